@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(jl2p VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Joint Language-to-Pose: natural language to safe robot motion")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(JL2P_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(JL2P_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(JL2P_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(Jl2pTargets)
+
+# ---- dependencies (all from Debian 12's packages; scripts/install-deps.sh) ----
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(pugixml 1.13 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
+# libgpiod is optional: the GPIO backend is only built where the library is found.
+pkg_check_modules(GPIOD IMPORTED_TARGET libgpiod>=1.6)
+if(GPIOD_FOUND)
+  message(STATUS "jl2p: libgpiod ${GPIOD_VERSION} found: GPIO enable/e-stop backend is built")
+else()
+  message(STATUS "jl2p: libgpiod not found: GPIO backend is NOT built (fake GPIO only)")
+endif()
+
+if(JL2P_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+if(JL2P_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Paths tests use to find shared data and the built CLI.
+set(JL2P_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
+    CACHE PATH "Read-only shared data (real KIT-ML samples); tests skip when absent")
+
+# ---- the libraries, in data-flow order, then the nodes that wire them ----
+add_subdirectory(jl2p_core)
+add_subdirectory(retarget)
+add_subdirectory(hw)
+add_subdirectory(nodes)
+if(JL2P_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(JL2P_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

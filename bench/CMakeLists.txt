@@ -1,0 +1,2 @@
+# Google Benchmark programs for the hot paths; figures go to bench/RESULTS.md.
+jl2p_add_benchmark(jl2p_bench_util SOURCES util_bench.cpp DEPS jl2p_core)

@@ -1,0 +1,50 @@
+# Helpers shared by every target of the project, so each library's CMakeLists stays short.
+
+# Warnings are errors on our own code (dependencies are included as SYSTEM headers).
+set(JL2P_WARNING_FLAGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor
+    -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+# GCC 12 reports -Wrestrict inside libstdc++'s std::string operator+ at -O2 and above, a known
+# false positive (GCC bug 105329); it is fixed in GCC 13.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND JL2P_WARNING_FLAGS -Wno-restrict)
+endif()
+set(JL2P_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+
+# Applies the project's compile options to one of our targets.
+function(jl2p_configure_target target)
+  target_compile_options(${target} PRIVATE ${JL2P_WARNING_FLAGS})
+  if(JL2P_SANITIZE)
+    target_compile_options(${target} PRIVATE ${JL2P_SANITIZER_FLAGS})
+    target_link_options(${target} PRIVATE ${JL2P_SANITIZER_FLAGS})
+  endif()
+endfunction()
+
+# jl2p_add_library(NAME SOURCES... DEPS...): a library with public headers in include/.
+function(jl2p_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
+                                     PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  jl2p_configure_target(${name})
+endfunction()
+
+# jl2p_add_test(NAME SOURCES... DEPS...): one gtest executable, every test discovered by ctest.
+function(jl2p_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} jl2p_test_support GTest::gtest GTest::gmock
+                                        GTest::gtest_main)
+  jl2p_configure_target(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "JL2P_SHARED_DATA=${JL2P_SHARED_DATA_DIR}")
+endfunction()
+
+# jl2p_add_benchmark(NAME SOURCES... DEPS...): a Google Benchmark program (not run by ctest).
+function(jl2p_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  jl2p_configure_target(${name})
+endfunction()

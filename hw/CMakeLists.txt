@@ -1,0 +1,9 @@
+# jl2p_hw: the hardware layer (sim, Modbus, bus servos, GPIO) and the safe trajectory executor.
+jl2p_add_library(jl2p_hw
+  SOURCES src/hardware_interface.cpp
+  PUBLIC_DEPS jl2p_core jl2p_retarget
+  PRIVATE_DEPS PkgConfig::MODBUS)
+if(GPIOD_FOUND)
+  target_link_libraries(jl2p_hw PRIVATE PkgConfig::GPIOD)
+  target_compile_definitions(jl2p_hw PUBLIC JL2P_HAVE_GPIOD=1)
+endif()

@@ -1,0 +1,19 @@
+# jl2p_core: shared utilities, the KIT motion data, the JL2P model, training and evaluation.
+jl2p_add_library(jl2p_core
+  SOURCES
+    src/util/atomic_file.cpp
+    src/util/binary_file.cpp
+    src/util/csv.cpp
+    src/util/error.cpp
+    src/util/log.cpp
+    src/util/progress.cpp
+    src/util/read_file.cpp
+    src/util/yaml.cpp
+    src/motion/motion.cpp
+    src/motion/skeleton.cpp
+  PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads
+  PRIVATE_DEPS ZLIB::ZLIB)
+
+if(JL2P_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

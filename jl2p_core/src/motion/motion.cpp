@@ -1,0 +1,34 @@
+#include "jl2p/motion/motion.hpp"
+
+#include <cmath>
+
+#include "jl2p/util/error.hpp"
+
+namespace jl2p {
+
+Motion::Motion(int frame_count, double fps) : positions_(Positions::Zero(frame_count, 63)), fps_(fps) {}
+
+Motion::Motion(Positions positions, double fps) : positions_(std::move(positions)), fps_(fps) {}
+
+void Motion::validate(std::string_view source) const {
+  const std::string where(source);
+  if (frame_count() == 0) throw InputError(where, "motion has no frames");
+  if (!std::isfinite(fps_) || fps_ <= 0) {
+    throw InputError(where, "frame rate must be a positive number, got " + std::to_string(fps_));
+  }
+  for (int f = 0; f < frame_count(); ++f) {
+    for (int c = 0; c < positions_.cols(); ++c) {
+      if (!std::isfinite(positions_(f, c))) {
+        throw InputError(where, "frame " + std::to_string(f) + ", joint " +
+                                    std::string(kit::kJointNames[static_cast<std::size_t>(c / 3)]) +
+                                    ": coordinate is not a finite number");
+      }
+    }
+  }
+  if (!labels_.empty() && static_cast<int>(labels_.size()) != frame_count()) {
+    throw InputError(where, std::to_string(labels_.size()) + " frame labels for " +
+                                std::to_string(frame_count()) + " frames");
+  }
+}
+
+}  // namespace jl2p

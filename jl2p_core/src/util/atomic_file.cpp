@@ -1,0 +1,156 @@
+#include "jl2p/util/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <stdio.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <streambuf>
+#include <string>
+#include <vector>
+
+#include "jl2p/util/error.hpp"
+
+namespace jl2p {
+namespace {
+
+[[noreturn]] void refuse_to_overwrite(const std::filesystem::path& target) {
+  throw InputError(target.string(), "already exists; refusing to overwrite it (use --force)");
+}
+
+}  // namespace
+
+// A stream buffer over a POSIX file descriptor that remembers the first write error, so that
+// commit() can report it (std::ofstream would only say "failbit").
+class AtomicFile::FdBuffer : public std::streambuf {
+ public:
+  explicit FdBuffer(int fd) : fd_(fd) { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+  ~FdBuffer() override { close_fd(); }
+
+  int error() const { return error_; }
+
+  // Writes what is buffered, then fsyncs and closes. Returns 0 or the first errno seen.
+  int finish() {
+    flush_buffer();
+    if (error_ == 0 && ::fsync(fd_) != 0) error_ = errno;
+    if (close_fd() != 0 && error_ == 0) error_ = errno;
+    return error_;
+  }
+
+ protected:
+  int_type overflow(int_type ch) override {
+    if (!flush_buffer()) return traits_type::eof();
+    if (!traits_type::eq_int_type(ch, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(ch);
+      pbump(1);
+    }
+    return traits_type::not_eof(ch);
+  }
+  int sync() override { return flush_buffer() ? 0 : -1; }
+
+ private:
+  bool flush_buffer() {
+    const char* data = pbase();
+    std::size_t left = static_cast<std::size_t>(pptr() - pbase());
+    while (left > 0 && error_ == 0) {
+      const ssize_t n = ::write(fd_, data, left);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        error_ = errno;
+        break;
+      }
+      data += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    return error_ == 0;
+  }
+  int close_fd() {
+    if (fd_ < 0) return 0;
+    const int rc = ::close(fd_);
+    fd_ = -1;
+    return rc;
+  }
+
+  int fd_;
+  int error_ = 0;
+  std::array<char, 1 << 16> buffer_{};
+};
+
+AtomicFile::AtomicFile(std::filesystem::path target, Overwrite overwrite)
+    : target_(std::move(target)), overwrite_(overwrite) {
+  if (target_.empty()) throw InputError("output path is empty");
+  if (overwrite_ == Overwrite::kRefuse && std::filesystem::exists(target_)) {
+    refuse_to_overwrite(target_);
+  }
+  if (std::filesystem::is_directory(target_)) {
+    throw InputError(target_.string(), "is a directory, expected a file path");
+  }
+  const std::filesystem::path dir =
+      target_.has_parent_path() ? target_.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError(target_.string(), "directory '" + dir.string() + "' does not exist");
+  }
+  const std::string pattern = (dir / ("." + target_.filename().string() + ".tmp.XXXXXX")).string();
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) throw_system_error(target_, "cannot create a temporary file beside it", errno);
+  ::fchmod(fd, 0644);
+  temp_ = name.data();
+  buffer_ = std::make_unique<FdBuffer>(fd);
+  stream_ = std::make_unique<std::ostream>(buffer_.get());
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    stream_.reset();
+    buffer_.reset();
+    std::error_code ignored;
+    std::filesystem::remove(temp_, ignored);
+  }
+}
+
+std::ostream& AtomicFile::stream() { return *stream_; }
+
+void AtomicFile::commit() {
+  if (committed_) return;
+  stream_->flush();
+  const int error = buffer_->finish();
+  if (error != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(temp_, ignored);
+    throw_system_error(target_, "write failed", error);
+  }
+  int rename_error = 0;
+  if (overwrite_ == Overwrite::kRefuse) {
+    // Keep the refusal true at the moment of the rename, not only when we started.
+    if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) != 0) {
+      rename_error = errno;
+      if (rename_error == EINVAL) {  // file system without RENAME_NOREPLACE
+        rename_error = std::filesystem::exists(target_) ? EEXIST : 0;
+        if (rename_error == 0 && ::rename(temp_.c_str(), target_.c_str()) != 0) rename_error = errno;
+      }
+    }
+  } else if (::rename(temp_.c_str(), target_.c_str()) != 0) {
+    rename_error = errno;
+  }
+  if (rename_error != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(temp_, ignored);
+    if (rename_error == EEXIST) refuse_to_overwrite(target_);
+    throw_system_error(target_, "cannot move the finished file into place", rename_error);
+  }
+  committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& target, Overwrite overwrite,
+                           const std::function<void(std::ostream&)>& write) {
+  AtomicFile file(target, overwrite);
+  write(file.stream());
+  file.commit();
+}
+
+}  // namespace jl2p

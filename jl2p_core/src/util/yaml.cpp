@@ -1,0 +1,127 @@
+#include "jl2p/util/yaml.hpp"
+
+#include <algorithm>
+
+#include "jl2p/util/read_file.hpp"
+
+namespace jl2p {
+namespace {
+
+std::string format_location(const std::string& source, const YAML::Mark& mark) {
+  if (mark.is_null()) return source;
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+}  // namespace
+
+YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> source,
+                   std::string key_path, YAML::Mark mark)
+    : node_(std::move(node)), source_(std::move(source)), key_path_(std::move(key_path)),
+      mark_(mark) {}
+
+YamlNode YamlNode::load_file(const std::filesystem::path& path) {
+  return load_string(read_file(path), path.string());
+}
+
+YamlNode YamlNode::load_string(const std::string& text, const std::string& source_name) {
+  auto source = std::make_shared<const std::string>(source_name);
+  try {
+    YAML::Node root = YAML::Load(text);
+    const YAML::Mark mark = root.IsDefined() && !root.IsNull() ? root.Mark() : YAML::Mark();
+    return YamlNode(root, source, "", mark);
+  } catch (const YAML::Exception& e) {
+    throw InputError(format_location(*source, e.mark), "invalid YAML: " + e.msg);
+  }
+}
+
+bool YamlNode::has(std::string_view key) const {
+  return node_.IsMap() && node_[std::string(key)].IsDefined();
+}
+
+std::optional<YamlNode> YamlNode::find(std::string_view key) const {
+  if (!node_.IsMap()) {
+    if (node_.IsNull()) return std::nullopt;  // an empty section: every key absent
+    fail("expected a map with key '" + std::string(key) + "', got " + describe_found());
+  }
+  const YAML::Node child = node_[std::string(key)];
+  if (!child.IsDefined()) return std::nullopt;
+  const std::string path = key_path_.empty() ? std::string(key) : key_path_ + "." + std::string(key);
+  return YamlNode(child, source_, path, child.Mark().is_null() ? mark_ : child.Mark());
+}
+
+YamlNode YamlNode::operator[](std::string_view key) const {
+  auto child = find(key);
+  if (!child) fail("missing required key '" + std::string(key) + "'");
+  return *child;
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (const auto& item : node_) out.push_back(item.first.as<std::string>());
+  return out;
+}
+
+void YamlNode::expect_keys(std::initializer_list<std::string_view> allowed) const {
+  if (!node_.IsMap()) return;
+  for (const auto& item : node_) {
+    const std::string key = item.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    const std::string path = key_path_.empty() ? key : key_path_ + "." + key;
+    throw InputError(format_location(*source_, item.first.Mark()) + ": " + path,
+                     "unknown key '" + key + "' (expected one of: " + list + ")");
+  }
+}
+
+std::size_t YamlNode::size() const {
+  if (node_.IsNull()) return 0;
+  if (!node_.IsSequence()) fail("expected a list, got " + describe_found());
+  return node_.size();
+}
+
+YamlNode YamlNode::at(std::size_t index) const {
+  if (index >= size()) {
+    fail("index " + std::to_string(index) + " out of range (list has " + std::to_string(size()) +
+         " entries)");
+  }
+  const YAML::Node child = node_[index];
+  return YamlNode(child, source_, key_path_ + "[" + std::to_string(index) + "]",
+                  child.Mark().is_null() ? mark_ : child.Mark());
+}
+
+std::vector<YamlNode> YamlNode::elements() const {
+  std::vector<YamlNode> out;
+  const std::size_t n = size();
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) out.push_back(at(i));
+  return out;
+}
+
+std::string YamlNode::location() const { return format_location(*source_, mark_); }
+
+std::string YamlNode::where() const {
+  return key_path_.empty() ? location() : location() + ": " + key_path_;
+}
+
+void YamlNode::fail(const std::string& message) const { throw InputError(where(), message); }
+
+std::string YamlNode::scalar_text() const {
+  std::string text = node_.Scalar();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text;
+}
+
+std::string YamlNode::describe_found() const {
+  if (!node_.IsDefined()) return "nothing";
+  switch (node_.Type()) {
+    case YAML::NodeType::Null: return "an empty value";
+    case YAML::NodeType::Scalar: return "'" + scalar_text() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    default: return "an undefined value";
+  }
+}
+
+}  // namespace jl2p

@@ -1,0 +1,12 @@
+jl2p_add_test(jl2p_core_util_tests
+  SOURCES
+    util/atomic_file_test.cpp
+    util/binary_file_test.cpp
+    util/csv_test.cpp
+    util/progress_test.cpp
+    util/yaml_test.cpp
+  DEPS jl2p_core)
+
+jl2p_add_test(jl2p_core_motion_tests
+  SOURCES motion/skeleton_test.cpp motion/motion_test.cpp
+  DEPS jl2p_core)

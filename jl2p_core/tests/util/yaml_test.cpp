@@ -1,0 +1,103 @@
+#include "jl2p/util/yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "jl2p/testing/temp_dir.hpp"
+
+namespace jl2p {
+namespace {
+
+// The message of the InputError `statement` throws ("" when it throws nothing).
+template <typename F>
+std::string error_of(F&& statement) {
+  try {
+    statement();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+constexpr const char* kRobot =
+    "name: arm\n"
+    "joints:\n"
+    "  - name: shoulder\n"
+    "    limits: {lower: -1.5, upper: 1.5, velocity: 2.0}\n"
+    "  - name: elbow\n"
+    "    limits:\n"
+    "      lower: -2\n"
+    "      upper: fast\n";
+
+TEST(Yaml, ReadsValuesAlongKeyPaths) {
+  const auto root = YamlNode::load_string(kRobot, "arm.yaml");
+  EXPECT_EQ(root.get<std::string>("name"), "arm");
+  const auto joints = root["joints"];
+  ASSERT_EQ(joints.size(), 2u);
+  EXPECT_DOUBLE_EQ(joints.at(0)["limits"].get<double>("velocity"), 2.0);
+  EXPECT_EQ(joints.at(1)["limits"].key_path(), "joints[1].limits");
+  EXPECT_DOUBLE_EQ(joints.at(1)["limits"].get_or<double>("velocity", 9.0), 9.0);
+}
+
+TEST(Yaml, WrongTypeNamesFileLineColumnAndKey) {
+  const auto root = YamlNode::load_string(kRobot, "arm.yaml");
+  const std::string message =
+      error_of([&] { root["joints"].at(1)["limits"].get<double>("upper"); });
+  EXPECT_EQ(message, "arm.yaml:8:14: joints[1].limits.upper: expected a number, got 'fast'");
+}
+
+TEST(Yaml, MissingKeyNamesTheParentAndTheKey) {
+  const auto root = YamlNode::load_string(kRobot, "arm.yaml");
+  const std::string message = error_of([&] { root["joints"].at(0)["limits"].get<double>("acceleration"); });
+  EXPECT_EQ(message,
+            "arm.yaml:4:13: joints[0].limits: missing required key 'acceleration'");
+}
+
+TEST(Yaml, UnknownKeyIsReportedWithTheAllowedOnes) {
+  const auto root = YamlNode::load_string("name: a\nveloctiy: 3\n", "r.yaml");
+  const std::string message = error_of([&] { root.expect_keys({"name", "velocity"}); });
+  EXPECT_EQ(message, "r.yaml:2:1: veloctiy: unknown key 'veloctiy' (expected one of: name, velocity)");
+}
+
+TEST(Yaml, NanAndInfinityAreRejected) {
+  const auto root = YamlNode::load_string("a: .nan\nb: -.inf\n", "n.yaml");
+  EXPECT_NE(error_of([&] { root.get<double>("a"); }).find("n.yaml:1:4: a: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { root.get<double>("b"); }).find("n.yaml:2:4: b:"), std::string::npos);
+}
+
+TEST(Yaml, IntegersAndBooleansAreChecked) {
+  const auto root = YamlNode::load_string("id: 1.5\nok: maybe\nn: 7\nlist: [1, 2, x]\n", "t.yaml");
+  EXPECT_EQ(root.get<int>("n"), 7);
+  EXPECT_EQ(error_of([&] { root.get<int>("id"); }), "t.yaml:1:5: id: expected an integer, got '1.5'");
+  EXPECT_EQ(error_of([&] { root.get<bool>("ok"); }),
+            "t.yaml:2:5: ok: expected true or false, got 'maybe'");
+  EXPECT_EQ(error_of([&] { root.get<std::vector<int>>("list"); }),
+            "t.yaml:4:14: list[2]: expected an integer, got 'x'");
+}
+
+TEST(Yaml, SyntaxErrorNamesLineAndColumn) {
+  const std::string message =
+      error_of([] { YamlNode::load_string("joints:\n  - name: a\n   bad: [1, 2\n", "broken.yaml"); });
+  EXPECT_EQ(message.rfind("broken.yaml:", 0), 0u) << message;
+  EXPECT_NE(message.find("invalid YAML"), std::string::npos) << message;
+}
+
+TEST(Yaml, MissingFileIsNamed) {
+  const std::string message = error_of([] { YamlNode::load_file("/nonexistent/robot.yaml"); });
+  EXPECT_EQ(message, "/nonexistent/robot.yaml: no such file");
+}
+
+TEST(Yaml, LoadsFromAFile) {
+  testing::TempDir dir;
+  std::ofstream(dir / "hw.yaml") << "backend: sim\nrate_hz: 200\n";
+  const auto root = YamlNode::load_file(dir / "hw.yaml");
+  EXPECT_EQ(root.get<std::string>("backend"), "sim");
+  EXPECT_EQ(root.get<int>("rate_hz"), 200);
+  EXPECT_EQ(error_of([&] { root.get<std::string>("port"); }).find((dir / "hw.yaml").string() + ":1:1"),
+            0u);
+}
+
+}  // namespace
+}  // namespace jl2p

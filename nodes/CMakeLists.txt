@@ -1,0 +1,12 @@
+# The programs users run. They parse arguments and wire the libraries together; the logic
+# lives in the libraries.
+add_executable(jl2p
+  jl2p/main.cpp
+  jl2p/command_registry.cpp
+  jl2p/commands.cpp
+  jl2p/version_command.cpp)
+target_link_libraries(jl2p PRIVATE jl2p_core jl2p_retarget jl2p_hw CLI11::CLI11)
+target_compile_definitions(jl2p PRIVATE JL2P_VERSION="${PROJECT_VERSION}"
+                                        JL2P_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+jl2p_configure_target(jl2p)
+install(TARGETS jl2p RUNTIME DESTINATION bin)

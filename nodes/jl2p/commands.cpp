@@ -1,0 +1,11 @@
+// The one list of `jl2p` subcommands. A new command: write its register_*_command() in its
+// own file, declare it in command_registry.hpp, add it here and to the README.
+#include "command_registry.hpp"
+
+namespace jl2p::cli {
+
+void register_all_commands(CommandRegistry& registry) {
+  register_version_command(registry);
+}
+
+}  // namespace jl2p::cli

@@ -1,0 +1,85 @@
+// `jl2p`: natural language to safe robot motion. Exit codes: 0 ok, 1 runtime failure,
+// 2 bad usage or bad input; errors are one line on standard error, "jl2p: error: ...".
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "command_registry.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+
+namespace {
+
+constexpr const char* kErrorPrefix = "jl2p: error: ";
+
+// The command path the user typed so far ("jl2p data synth"), for the help hint.
+std::string chosen_command_path(const CLI::App& root) {
+  std::string path = root.get_name();
+  const CLI::App* app = &root;
+  while (!app->get_subcommands().empty()) {
+    app = app->get_subcommands().front();
+    path += " " + app->get_name();
+  }
+  return path;
+}
+
+int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
+  if (error.get_exit_code() == 0) return root.exit(error);  // --help, --version
+  std::string message = error.what();
+  const auto extras = root.remaining();
+  if (root.get_subcommands().empty() && !extras.empty()) {
+    // CLI11 would say "A subcommand is required" for `jl2p fly`: name the word instead.
+    const std::string& word = extras.front();
+    message = (word.rfind('-', 0) == 0 ? "unknown option '" : "unknown command '") + word + "'";
+  } else if (root.get_subcommands().empty()) {
+    message = "no command given";
+  }
+  std::cerr << kErrorPrefix << message << " (see '" << chosen_command_path(root) << " --help')\n";
+  return static_cast<int>(jl2p::ExitCode::kBadInput);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"jl2p: natural language to safe robot motion (JL2P, Ahuja & Morency 2019)", "jl2p"};
+  app.set_version_flag("--version", std::string("jl2p ") + JL2P_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();  // global options may follow the subcommand
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "debug, info, warn, error or off")
+      ->check(CLI::IsMember({"debug", "info", "warn", "warning", "error", "off"}))
+      ->capture_default_str();
+  bool verbose = false;
+  bool quiet = false;
+  app.add_flag("-v,--verbose", verbose, "Same as --log-level debug");
+  app.add_flag("-q,--quiet", quiet, "Same as --log-level warn (no progress bars)");
+
+  jl2p::cli::CommandRegistry registry(app);
+  jl2p::cli::register_all_commands(registry);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return report_parse_error(app, error);
+  }
+
+  try {
+    jl2p::set_log_level(verbose ? jl2p::LogLevel::kDebug
+                        : quiet ? jl2p::LogLevel::kWarn
+                                : jl2p::parse_log_level(log_level));
+    const auto* action = registry.chosen();
+    if (action == nullptr) {
+      std::cerr << kErrorPrefix << "no command given (see 'jl2p --help')\n";
+      return static_cast<int>(jl2p::ExitCode::kBadInput);
+    }
+    (*action)();
+    return static_cast<int>(jl2p::ExitCode::kOk);
+  } catch (const jl2p::Error& error) {
+    std::cerr << kErrorPrefix << error.what() << "\n";
+    return static_cast<int>(error.exit_code());
+  } catch (const std::exception& error) {
+    std::cerr << kErrorPrefix << "internal error: " << error.what() << "\n";
+    return static_cast<int>(jl2p::ExitCode::kRuntimeFailure);
+  }
+}

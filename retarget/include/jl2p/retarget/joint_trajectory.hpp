@@ -1,0 +1,34 @@
+// A robot joint-angle trajectory: what retarget produces and hw executes.
+//
+// Units: seconds; radians for revolute joints, metres for prismatic ones (and per second,
+// per second squared for the derivatives). Row k of each matrix is time step k; column j is
+// joint_names[j].
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace jl2p {
+
+struct JointTrajectory {
+  std::vector<std::string> joint_names;
+  std::vector<double> times_s;  // starts at 0, strictly increasing
+  Eigen::MatrixXd positions;    // times x joints
+  Eigen::MatrixXd velocities;   // times x joints, or empty when not given
+  Eigen::MatrixXd accelerations;  // times x joints, or empty when not given
+
+  int step_count() const { return static_cast<int>(times_s.size()); }
+  int joint_count() const { return static_cast<int>(joint_names.size()); }
+  double duration_s() const { return times_s.empty() ? 0.0 : times_s.back(); }
+  // Column of a joint by name, or -1.
+  int joint_column(std::string_view name) const;
+
+  // InputError naming `source` unless: at least one step and one joint, unique non-empty
+  // names, times starting at 0 and strictly increasing, matrices of matching shape (the
+  // derivatives may be empty), every number finite.
+  void validate(std::string_view source) const;
+};
+
+}  // namespace jl2p

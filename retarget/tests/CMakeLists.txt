@@ -1,0 +1,1 @@
+jl2p_add_test(jl2p_retarget_tests SOURCES joint_trajectory_test.cpp DEPS jl2p_retarget)

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package jl2p's build, tests and benchmarks need.
+# Idempotent: packages already present are left alone; when nothing is missing it
+# touches neither the network nor apt's lists.
+set -euo pipefail
+
+packages=(
+  # toolchain and build
+  build-essential cmake ninja-build pkg-config git clang-format
+  # libraries the code links against
+  libeigen3-dev libceres-dev libyaml-cpp-dev libmodbus-dev libgpiod-dev
+  libcli11-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev libzip-dev
+  liburdfdom-dev libcairo2-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev socat python3 python3-numpy
+  python3-pymodbus
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if ((EUID != 0)); then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds jl2p twice (release, and with AddressSanitizer +
+# UndefinedBehaviorSanitizer) and runs every test in both builds. The README's test command;
+# CI runs exactly this.
+#   scripts/test.sh            both builds
+#   scripts/test.sh --quick    the release build only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+quick=0
+[[ "${1:-}" == "--quick" ]] && quick=1
+
+bash scripts/install-deps.sh
+jobs=$(nproc)
+
+run_suite() {  # build_dir, extra cmake args...
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -G Ninja "$@" >/dev/null
+  cmake --build "$dir" --parallel "$jobs"
+  (cd "$dir" && ctest --output-on-failure --timeout 600 --parallel "$jobs")
+}
+
+echo "== release build and tests =="
+run_suite build -DCMAKE_BUILD_TYPE=Release
+
+if ((quick == 0)); then
+  echo "== sanitizer build (address + undefined) and tests =="
+  # Benchmarks are not run by the tests, so the sanitizer build skips them.
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+    run_suite build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DJL2P_SANITIZE=ON \
+    -DJL2P_BUILD_BENCHMARKS=OFF
+fi

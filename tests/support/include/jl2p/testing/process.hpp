@@ -1,0 +1,18 @@
+// Running a program the way a user would, for tests of the command-line tools.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace jl2p::testing {
+
+struct ProcessResult {
+  int exit_code = -1;  // 128 + signal number when killed by a signal
+  std::string out;     // standard output
+  std::string err;     // standard error
+};
+
+// Runs argv[0] with the arguments, feeding `input` on standard input; waits for it to end.
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& input = {});
+
+}  // namespace jl2p::testing
