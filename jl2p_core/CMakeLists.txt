@@ -10,9 +10,11 @@ jl2p_add_library(jl2p_core
     src/util/read_file.cpp
     src/util/yaml.cpp
     src/motion/motion.cpp
+    src/motion/motion_io.cpp
+    src/motion/resample.cpp
     src/motion/skeleton.cpp
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads
-  PRIVATE_DEPS ZLIB::ZLIB)
+  PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json)
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

@@ -8,5 +8,9 @@ jl2p_add_test(jl2p_core_util_tests
   DEPS jl2p_core)
 
 jl2p_add_test(jl2p_core_motion_tests
-  SOURCES motion/skeleton_test.cpp motion/motion_test.cpp
+  SOURCES
+    motion/skeleton_test.cpp
+    motion/motion_test.cpp
+    motion/motion_io_test.cpp
+    motion/resample_test.cpp
   DEPS jl2p_core)
