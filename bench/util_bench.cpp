@@ -86,7 +86,8 @@ void BM_BinaryOpen10MB(benchmark::State& state) {
     benchmark::DoNotOptimize(reader.get_array<float>("weights").data());
   }
   std::filesystem::remove(path);
-  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(kTenMegabytesOfFloats * 4));
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<std::int64_t>(kTenMegabytesOfFloats * 4));
 }
 BENCHMARK(BM_BinaryOpen10MB)->Unit(benchmark::kMillisecond);
 
@@ -95,7 +96,8 @@ void BM_BaselineReadFile10MB(benchmark::State& state) {
   const auto path = write_ten_megabyte_file();
   for (auto _ : state) benchmark::DoNotOptimize(jl2p::read_file(path).data());
   std::filesystem::remove(path);
-  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(kTenMegabytesOfFloats * 4));
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<std::int64_t>(kTenMegabytesOfFloats * 4));
 }
 BENCHMARK(BM_BaselineReadFile10MB)->Unit(benchmark::kMillisecond);
 

@@ -14,7 +14,8 @@ testing::ProcessResult jl2p(std::vector<std::string> args) {
 // Exactly one line on standard error.
 ::testing::AssertionResult is_one_error_line(const std::string& err) {
   if (err.rfind("jl2p: error: ", 0) != 0) return ::testing::AssertionFailure() << "got: " << err;
-  if (err.find('\n') != err.size() - 1) return ::testing::AssertionFailure() << "not one line: " << err;
+  if (err.find('\n') != err.size() - 1)
+    return ::testing::AssertionFailure() << "not one line: " << err;
   return ::testing::AssertionSuccess();
 }
 

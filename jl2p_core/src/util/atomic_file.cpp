@@ -1,8 +1,8 @@
 #include "jl2p/util/atomic_file.hpp"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <stdio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -113,7 +113,9 @@ AtomicFile::~AtomicFile() {
   }
 }
 
-std::ostream& AtomicFile::stream() { return *stream_; }
+std::ostream& AtomicFile::stream() {
+  return *stream_;
+}
 
 void AtomicFile::commit() {
   if (committed_) return;
@@ -131,7 +133,8 @@ void AtomicFile::commit() {
       rename_error = errno;
       if (rename_error == EINVAL) {  // file system without RENAME_NOREPLACE
         rename_error = std::filesystem::exists(target_) ? EEXIST : 0;
-        if (rename_error == 0 && ::rename(temp_.c_str(), target_.c_str()) != 0) rename_error = errno;
+        if (rename_error == 0 && ::rename(temp_.c_str(), target_.c_str()) != 0)
+          rename_error = errno;
       }
     }
   } else if (::rename(temp_.c_str(), target_.c_str()) != 0) {

@@ -116,7 +116,8 @@ NumericTable parse_numeric_csv(std::string_view text, const std::string& source_
       const char* last = cell.data() + cell.size();
       if (!cell.empty() && *first == '+') ++first;
       const auto result = std::from_chars(first, last, row[i]);
-      if (cell.empty() || result.ec != std::errc() || result.ptr != last || !std::isfinite(row[i])) {
+      if (cell.empty() || result.ec != std::errc() || result.ptr != last ||
+          !std::isfinite(row[i])) {
         throw InputError(location(source_name, line_number, cell_columns[i]) + ": column '" +
                              table.columns[i] + "'",
                          "'" + std::string(cell) + "' is not a finite number");

@@ -25,12 +25,16 @@ std::string format_duration(double seconds) {
 
 ProgressBar::ProgressBar(std::string label, std::size_t total, ProgressStyle style,
                          std::ostream* out)
-    : label_(std::move(label)), total_(total),
+    : label_(std::move(label)),
+      total_(total),
       terminal_(style == ProgressStyle::kTerminal ||
                 (style == ProgressStyle::kAuto && out == nullptr && ::isatty(STDERR_FILENO) != 0)),
-      enabled_(log_enabled(LogLevel::kInfo)), out_(out != nullptr ? out : &std::cerr) {}
+      enabled_(log_enabled(LogLevel::kInfo)),
+      out_(out != nullptr ? out : &std::cerr) {}
 
-ProgressBar::~ProgressBar() { finish(); }
+ProgressBar::~ProgressBar() {
+  finish();
+}
 
 void ProgressBar::advance(std::size_t steps) {
   const std::lock_guard lock(mutex_);

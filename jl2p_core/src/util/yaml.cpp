@@ -14,9 +14,11 @@ std::string format_location(const std::string& source, const YAML::Mark& mark) {
 
 }  // namespace
 
-YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> source,
-                   std::string key_path, YAML::Mark mark)
-    : node_(std::move(node)), source_(std::move(source)), key_path_(std::move(key_path)),
+YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> source, std::string key_path,
+                   YAML::Mark mark)
+    : node_(std::move(node)),
+      source_(std::move(source)),
+      key_path_(std::move(key_path)),
       mark_(mark) {}
 
 YamlNode YamlNode::load_file(const std::filesystem::path& path) {
@@ -45,7 +47,8 @@ std::optional<YamlNode> YamlNode::find(std::string_view key) const {
   }
   const YAML::Node child = node_[std::string(key)];
   if (!child.IsDefined()) return std::nullopt;
-  const std::string path = key_path_.empty() ? std::string(key) : key_path_ + "." + std::string(key);
+  const std::string path =
+      key_path_.empty() ? std::string(key) : key_path_ + "." + std::string(key);
   return YamlNode(child, source_, path, child.Mark().is_null() ? mark_ : child.Mark());
 }
 
@@ -99,13 +102,17 @@ std::vector<YamlNode> YamlNode::elements() const {
   return out;
 }
 
-std::string YamlNode::location() const { return format_location(*source_, mark_); }
+std::string YamlNode::location() const {
+  return format_location(*source_, mark_);
+}
 
 std::string YamlNode::where() const {
   return key_path_.empty() ? location() : location() + ": " + key_path_;
 }
 
-void YamlNode::fail(const std::string& message) const { throw InputError(where(), message); }
+void YamlNode::fail(const std::string& message) const {
+  throw InputError(where(), message);
+}
 
 std::string YamlNode::scalar_text() const {
   std::string text = node_.Scalar();

@@ -49,7 +49,8 @@ TEST(AtomicFile, ExceptionInWriterLeavesNoFile) {
 
 TEST(AtomicFile, ExceptionInWriterKeepsTheOldContent) {
   testing::TempDir dir;
-  write_file_atomically(dir / "model.bin", Overwrite::kRefuse, [](std::ostream& out) { out << "old"; });
+  write_file_atomically(dir / "model.bin", Overwrite::kRefuse,
+                        [](std::ostream& out) { out << "old"; });
   EXPECT_THROW(write_file_atomically(dir / "model.bin", Overwrite::kReplace,
                                      [](std::ostream& out) {
                                        out << "new, half";
@@ -62,9 +63,11 @@ TEST(AtomicFile, ExceptionInWriterKeepsTheOldContent) {
 
 TEST(AtomicFile, RefusesToOverwriteAnExistingFile) {
   testing::TempDir dir;
-  write_file_atomically(dir / "traj.csv", Overwrite::kRefuse, [](std::ostream& out) { out << "mine"; });
+  write_file_atomically(dir / "traj.csv", Overwrite::kRefuse,
+                        [](std::ostream& out) { out << "mine"; });
   try {
-    write_file_atomically(dir / "traj.csv", Overwrite::kRefuse, [](std::ostream& out) { out << "x"; });
+    write_file_atomically(dir / "traj.csv", Overwrite::kRefuse,
+                          [](std::ostream& out) { out << "x"; });
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("traj.csv"), std::string::npos) << e.what();
@@ -105,21 +108,22 @@ TEST(AtomicFile, MissingDirectoryIsABadInputNamingIt) {
 TEST(AtomicFileDeathTest, WriteErrorMidwayLeavesTheTargetUntouched) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   testing::TempDir dir;
-  write_file_atomically(dir / "big.bin", Overwrite::kRefuse, [](std::ostream& out) { out << "old"; });
+  write_file_atomically(dir / "big.bin", Overwrite::kRefuse,
+                        [](std::ostream& out) { out << "old"; });
   const auto write_past_the_limit = [&] {
-        ::signal(SIGXFSZ, SIG_IGN);  // make the kernel return EFBIG instead of killing us
-        const rlimit limit{1 << 16, 1 << 16};
-        ::setrlimit(RLIMIT_FSIZE, &limit);
-        bool reported = false;
-        try {
-          write_file_atomically(dir / "big.bin", Overwrite::kReplace, [](std::ostream& out) {
-            for (int i = 0; i < 64; ++i) out << std::string(1 << 14, 'y');
-          });
-        } catch (const RuntimeError& e) {
-          reported = std::string(e.what()).find("write failed") != std::string::npos;
-        }
-        const bool intact = slurp(dir / "big.bin") == "old" && entries_in(dir.path()) == 1;
-        std::exit(reported && intact ? 0 : 1);
+    ::signal(SIGXFSZ, SIG_IGN);  // make the kernel return EFBIG instead of killing us
+    const rlimit limit{1 << 16, 1 << 16};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    bool reported = false;
+    try {
+      write_file_atomically(dir / "big.bin", Overwrite::kReplace, [](std::ostream& out) {
+        for (int i = 0; i < 64; ++i) out << std::string(1 << 14, 'y');
+      });
+    } catch (const RuntimeError& e) {
+      reported = std::string(e.what()).find("write failed") != std::string::npos;
+    }
+    const bool intact = slurp(dir / "big.bin") == "old" && entries_in(dir.path()) == 1;
+    std::exit(reported && intact ? 0 : 1);
   };
   EXPECT_EXIT(write_past_the_limit(), ::testing::ExitedWithCode(0), "");
 }

@@ -49,28 +49,31 @@ TEST(Yaml, WrongTypeNamesFileLineColumnAndKey) {
 
 TEST(Yaml, MissingKeyNamesTheParentAndTheKey) {
   const auto root = YamlNode::load_string(kRobot, "arm.yaml");
-  const std::string message = error_of([&] { root["joints"].at(0)["limits"].get<double>("acceleration"); });
-  EXPECT_EQ(message,
-            "arm.yaml:4:13: joints[0].limits: missing required key 'acceleration'");
+  const std::string message =
+      error_of([&] { root["joints"].at(0)["limits"].get<double>("acceleration"); });
+  EXPECT_EQ(message, "arm.yaml:4:13: joints[0].limits: missing required key 'acceleration'");
 }
 
 TEST(Yaml, UnknownKeyIsReportedWithTheAllowedOnes) {
   const auto root = YamlNode::load_string("name: a\nveloctiy: 3\n", "r.yaml");
   const std::string message = error_of([&] { root.expect_keys({"name", "velocity"}); });
-  EXPECT_EQ(message, "r.yaml:2:1: veloctiy: unknown key 'veloctiy' (expected one of: name, velocity)");
+  EXPECT_EQ(message,
+            "r.yaml:2:1: veloctiy: unknown key 'veloctiy' (expected one of: name, velocity)");
 }
 
 TEST(Yaml, NanAndInfinityAreRejected) {
   const auto root = YamlNode::load_string("a: .nan\nb: -.inf\n", "n.yaml");
-  EXPECT_NE(error_of([&] { root.get<double>("a"); }).find("n.yaml:1:4: a: expected a finite number"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { root.get<double>("a"); }).find("n.yaml:1:4: a: expected a finite number"),
+      std::string::npos);
   EXPECT_NE(error_of([&] { root.get<double>("b"); }).find("n.yaml:2:4: b:"), std::string::npos);
 }
 
 TEST(Yaml, IntegersAndBooleansAreChecked) {
   const auto root = YamlNode::load_string("id: 1.5\nok: maybe\nn: 7\nlist: [1, 2, x]\n", "t.yaml");
   EXPECT_EQ(root.get<int>("n"), 7);
-  EXPECT_EQ(error_of([&] { root.get<int>("id"); }), "t.yaml:1:5: id: expected an integer, got '1.5'");
+  EXPECT_EQ(error_of([&] { root.get<int>("id"); }),
+            "t.yaml:1:5: id: expected an integer, got '1.5'");
   EXPECT_EQ(error_of([&] { root.get<bool>("ok"); }),
             "t.yaml:2:5: ok: expected true or false, got 'maybe'");
   EXPECT_EQ(error_of([&] { root.get<std::vector<int>>("list"); }),
@@ -78,8 +81,8 @@ TEST(Yaml, IntegersAndBooleansAreChecked) {
 }
 
 TEST(Yaml, SyntaxErrorNamesLineAndColumn) {
-  const std::string message =
-      error_of([] { YamlNode::load_string("joints:\n  - name: a\n   bad: [1, 2\n", "broken.yaml"); });
+  const std::string message = error_of(
+      [] { YamlNode::load_string("joints:\n  - name: a\n   bad: [1, 2\n", "broken.yaml"); });
   EXPECT_EQ(message.rfind("broken.yaml:", 0), 0u) << message;
   EXPECT_NE(message.find("invalid YAML"), std::string::npos) << message;
 }
@@ -95,8 +98,9 @@ TEST(Yaml, LoadsFromAFile) {
   const auto root = YamlNode::load_file(dir / "hw.yaml");
   EXPECT_EQ(root.get<std::string>("backend"), "sim");
   EXPECT_EQ(root.get<int>("rate_hz"), 200);
-  EXPECT_EQ(error_of([&] { root.get<std::string>("port"); }).find((dir / "hw.yaml").string() + ":1:1"),
-            0u);
+  EXPECT_EQ(
+      error_of([&] { root.get<std::string>("port"); }).find((dir / "hw.yaml").string() + ":1:1"),
+      0u);
 }
 
 }  // namespace

@@ -60,7 +60,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   std::array<char, 4096> buffer{};
   int open_outputs = 2;
   while (open_outputs > 0) {
-    std::array<pollfd, 3> fds{{{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}, {in_fd, POLLOUT, 0}}};
+    std::array<pollfd, 3> fds{
+        {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}, {in_fd, POLLOUT, 0}}};
     const int n = ::poll(fds.data(), in_fd >= 0 ? 3 : 2, -1);
     if (n < 0 && errno == EINTR) continue;
     for (int i = 0; i < 2; ++i) {

@@ -22,7 +22,9 @@ std::string_view log_level_name(LogLevel level);
 // Writes one line "[level] message" to standard error if `level` is enabled.
 void log_message(LogLevel level, std::string_view message);
 
-inline bool log_enabled(LogLevel level) { return level >= log_level(); }
+inline bool log_enabled(LogLevel level) {
+  return level >= log_level();
+}
 
 template <typename... Args>
 void log_at(LogLevel level, const Args&... args) {
@@ -32,12 +34,20 @@ void log_at(LogLevel level, const Args&... args) {
   log_message(level, text.str());
 }
 template <typename... Args>
-void log_debug(const Args&... args) { log_at(LogLevel::kDebug, args...); }
+void log_debug(const Args&... args) {
+  log_at(LogLevel::kDebug, args...);
+}
 template <typename... Args>
-void log_info(const Args&... args) { log_at(LogLevel::kInfo, args...); }
+void log_info(const Args&... args) {
+  log_at(LogLevel::kInfo, args...);
+}
 template <typename... Args>
-void log_warn(const Args&... args) { log_at(LogLevel::kWarn, args...); }
+void log_warn(const Args&... args) {
+  log_at(LogLevel::kWarn, args...);
+}
 template <typename... Args>
-void log_error(const Args&... args) { log_at(LogLevel::kError, args...); }
+void log_error(const Args&... args) {
+  log_at(LogLevel::kError, args...);
+}
 
 }  // namespace jl2p

@@ -98,8 +98,9 @@ T YamlNode::as() const {
   } else if constexpr (std::is_integral_v<T>) {
     T value{};
     if (!node_.IsScalar() || !YAML::convert<T>::decode(node_, value)) {
-      fail(std::string("expected ") + (std::is_signed_v<T> ? "an integer" : "a non-negative integer") +
-           ", got " + describe_found());
+      fail(std::string("expected ") +
+           (std::is_signed_v<T> ? "an integer" : "a non-negative integer") + ", got " +
+           describe_found());
     }
     return value;
   } else if constexpr (std::is_floating_point_v<T>) {
