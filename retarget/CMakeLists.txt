@@ -1,8 +1,11 @@
 # jl2p_retarget: robot models, human-to-robot mapping, Ceres IK under limits, trajectories.
 jl2p_add_library(jl2p_retarget
-  SOURCES src/joint_trajectory.cpp
+  SOURCES
+    src/joint_kind.cpp
+    src/joint_trajectory.cpp
+    src/trajectory_io.cpp
   PUBLIC_DEPS jl2p_core
-  PRIVATE_DEPS Ceres::ceres)
+  PRIVATE_DEPS Ceres::ceres nlohmann_json::nlohmann_json)
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

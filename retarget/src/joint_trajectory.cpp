@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p {
@@ -55,6 +56,36 @@ void JointTrajectory::validate(std::string_view source) const {
   check_matrix(positions, *this, "position", where, false);
   check_matrix(velocities, *this, "velocity", where, true);
   check_matrix(accelerations, *this, "acceleration", where, true);
+  if (!joint_kinds.empty()) {
+    if (joint_kinds.size() != joint_names.size()) {
+      throw InputError(where, std::to_string(joint_kinds.size()) + " joint kinds for " +
+                                  std::to_string(joint_names.size()) + " joints");
+    }
+    for (std::size_t j = 0; j < joint_kinds.size(); ++j) {
+      if (joint_kinds[j] == JointKind::kFixed) {
+        throw InputError(where, "joint '" + joint_names[j] +
+                                    "' is fixed; a trajectory holds only moving joints");
+      }
+    }
+  }
+  if (!limits.empty()) {
+    if (limits.size() != joint_names.size()) {
+      throw InputError(where, std::to_string(limits.size()) + " joint limits for " +
+                                  std::to_string(joint_names.size()) + " joints");
+    }
+    for (std::size_t j = 0; j < limits.size(); ++j) {
+      const JointLimits& l = limits[j];
+      if (std::isnan(l.lower) || std::isnan(l.upper) || !(l.lower <= l.upper)) {
+        throw InputError(where, "joint '" + joint_names[j] + "': lower limit " +
+                                    format_number(l.lower) + " is above upper limit " +
+                                    format_number(l.upper));
+      }
+      if (!(l.velocity > 0.0) || !(l.acceleration > 0.0)) {
+        throw InputError(where, "joint '" + joint_names[j] +
+                                    "': velocity and acceleration limits must be positive");
+      }
+    }
+  }
 }
 
 }  // namespace jl2p

@@ -40,7 +40,8 @@ TEST(JointTrajectory, ValidationNamesWhatIsWrong) {
   EXPECT_EQ(validation_error(t), "traj.csv: time at step 2 is not after step 1");
   t = two_joint_trajectory();
   t.positions(1, 1) = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(validation_error(t), "traj.csv: position of joint 'elbow' at step 1 is not a finite number");
+  EXPECT_EQ(validation_error(t),
+            "traj.csv: position of joint 'elbow' at step 1 is not a finite number");
   t = two_joint_trajectory();
   t.joint_names[1] = "shoulder";
   EXPECT_EQ(validation_error(t), "traj.csv: joint 'shoulder' appears twice");

@@ -10,24 +10,38 @@
 #include <string_view>
 #include <vector>
 
+#include "jl2p/retarget/joint_kind.hpp"
+#include "jl2p/retarget/joint_limits.hpp"
+
 namespace jl2p {
 
 struct JointTrajectory {
   std::vector<std::string> joint_names;
-  std::vector<double> times_s;  // starts at 0, strictly increasing
-  Eigen::MatrixXd positions;    // times x joints
-  Eigen::MatrixXd velocities;   // times x joints, or empty when not given
+  std::vector<double> times_s;    // starts at 0, strictly increasing
+  Eigen::MatrixXd positions;      // times x joints
+  Eigen::MatrixXd velocities;     // times x joints, or empty when not given
   Eigen::MatrixXd accelerations;  // times x joints, or empty when not given
+  // Optional, each empty or one entry per joint: the kind of each joint (revolute or
+  // prismatic; empty means all revolute) and the limits the trajectory was made under.
+  std::vector<JointKind> joint_kinds;
+  std::vector<JointLimits> limits;
 
   int step_count() const { return static_cast<int>(times_s.size()); }
   int joint_count() const { return static_cast<int>(joint_names.size()); }
   double duration_s() const { return times_s.empty() ? 0.0 : times_s.back(); }
   // Column of a joint by name, or -1.
   int joint_column(std::string_view name) const;
+  // Kind of joint j (kRevolute when joint_kinds is empty).
+  JointKind joint_kind(int joint) const {
+    return joint_kinds.empty() ? JointKind::kRevolute
+                               : joint_kinds[static_cast<std::size_t>(joint)];
+  }
 
   // InputError naming `source` unless: at least one step and one joint, unique non-empty
   // names, times starting at 0 and strictly increasing, matrices of matching shape (the
-  // derivatives may be empty), every number finite.
+  // derivatives may be empty), every number finite, joint_kinds and limits empty or one per
+  // joint (kinds revolute or prismatic; limits with lower <= upper and positive velocity and
+  // acceleration limits).
   void validate(std::string_view source) const;
 };
 
