@@ -9,6 +9,7 @@ jl2p_add_library(jl2p_core
     src/util/progress.cpp
     src/util/read_file.cpp
     src/util/yaml.cpp
+    src/motion/bvh.cpp
     src/motion/motion.cpp
     src/motion/motion_io.cpp
     src/motion/resample.cpp

@@ -12,5 +12,6 @@ jl2p_add_test(jl2p_core_motion_tests
     motion/skeleton_test.cpp
     motion/motion_test.cpp
     motion/motion_io_test.cpp
+    motion/bvh_test.cpp
     motion/resample_test.cpp
   DEPS jl2p_core)

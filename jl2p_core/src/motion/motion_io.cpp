@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "jl2p/motion/bvh.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
 #include "jl2p/util/read_file.hpp"
 
 namespace jl2p {
@@ -73,8 +75,9 @@ MotionFileFormat motion_file_format(const std::filesystem::path& path) {
   const std::string extension = lower_extension(path);
   if (extension == ".csv") return MotionFileFormat::kCsv;
   if (extension == ".json") return MotionFileFormat::kJson;
+  if (extension == ".bvh") return MotionFileFormat::kBvh;
   throw InputError(path.string(), "unknown motion file extension '" + path.extension().string() +
-                                      "' (expected .csv or .json)");
+                                      "' (expected .csv, .json or .bvh)");
 }
 
 // ---- CSV ----
@@ -245,6 +248,8 @@ Motion read_motion_file(const std::filesystem::path& path) {
       return parse_motion_csv(text, path.string());
     case MotionFileFormat::kJson:
       return parse_motion_json(text, path.string());
+    case MotionFileFormat::kBvh:
+      return parse_motion_bvh(text, path.string());
   }
   throw InputError(path.string(), "unknown motion file format");
 }
@@ -260,6 +265,14 @@ void write_motion_file(const std::filesystem::path& path, const Motion& motion, 
       case MotionFileFormat::kJson:
         write_motion_json(out, motion);
         break;
+      case MotionFileFormat::kBvh: {
+        const BvhExportStats stats = write_motion_bvh(out, motion);
+        if (stats.max_error_mm > 1.0) {
+          log_warn(path.string(), ": the BVH reproduces the motion only within ", stats.max_error_mm,
+                   " mm (its bone lengths vary over time)");
+        }
+        break;
+      }
     }
   });
 }

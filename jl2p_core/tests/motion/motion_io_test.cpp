@@ -78,7 +78,7 @@ TEST(MotionIo, CsvWithoutFpsCommentTakesTheRateFromTimeAndAcceptsAnyColumnOrder)
 TEST(MotionIo, BadFilesGiveOneClearErrorNamingFileAndField) {
   testing::TempDir dir;
   EXPECT_EQ(input_error([&] { read_motion_file(dir / "walk.txt"); }),
-            (dir / "walk.txt").string() + ": unknown motion file extension '.txt' (expected .csv or .json)");
+            (dir / "walk.txt").string() + ": unknown motion file extension '.txt' (expected .csv, .json or .bvh)");
   EXPECT_NE(input_error([&] { read_motion_file(dir / "absent.csv"); }).find("no such file"), std::string::npos);
 
   std::ostringstream csv;

@@ -7,6 +7,8 @@
 //   .json  {"format": "jl2p-motion", "version": 1, "units": "mm", "up_axis": "y", "fps": F,
 //          "joints": [21 names], "frames": [[x0,y0,z0, x1,...], ...] (3 numbers per joint in
 //          the order of "joints"), "labels": [one string per frame] (optional)}
+//   .bvh   metres, y up, rotations per joint (see jl2p/motion/bvh.hpp); a warning is logged
+//          when the BVH reproduces the positions less well than 1 mm. No labels.
 // Every reader validates the result (Motion::validate): a file with no frames, a NaN, a
 // missing column or joint is one InputError naming the file and the field.
 #pragma once
@@ -21,7 +23,7 @@
 
 namespace jl2p {
 
-enum class MotionFileFormat { kCsv, kJson };
+enum class MotionFileFormat { kCsv, kJson, kBvh };
 
 // The format of a file by its extension; InputError naming the file for any other extension.
 MotionFileFormat motion_file_format(const std::filesystem::path& path);

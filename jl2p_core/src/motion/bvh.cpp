@@ -1,0 +1,466 @@
+#include "jl2p/motion/bvh.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "jl2p/util/csv.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p {
+
+const std::array<int, kit::kJointCount> kBvhParents = {
+    -1, 0, 1, 2, 3, 2, 5, 6, 2, 8, 9, 0, 11, 12, 13, 14, 0, 16, 17, 18, 19};
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+constexpr double kDegrees = 180.0 / std::numbers::pi;
+constexpr double kTiny = 1e-9;  // mm; below this a bone has no direction
+
+enum class Channel { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };
+constexpr std::array<std::string_view, 6> kChannelNames = {"Xposition", "Yposition", "Zposition",
+                                                          "Xrotation", "Yrotation", "Zrotation"};
+
+struct BvhJoint {
+  std::string name;
+  int parent = -1;
+  Vec3 offset = Vec3::Zero();  // file units, in the parent's frame
+  std::vector<Channel> channels;
+  std::optional<Vec3> end_site;
+};
+
+// The hierarchy of a BVH file; joints in file order, parents before children.
+struct BvhSkeleton {
+  std::vector<BvhJoint> joints;
+  int channel_count = 0;
+};
+
+Mat3 axis_rotation(Channel channel, double degrees) {
+  const double radians = degrees / kDegrees;
+  switch (channel) {
+    case Channel::kXrotation:
+      return Eigen::AngleAxisd(radians, Vec3::UnitX()).toRotationMatrix();
+    case Channel::kYrotation:
+      return Eigen::AngleAxisd(radians, Vec3::UnitY()).toRotationMatrix();
+    default:
+      return Eigen::AngleAxisd(radians, Vec3::UnitZ()).toRotationMatrix();
+  }
+}
+
+// Global positions (file units) of every joint for one frame of channel values.
+void forward_kinematics(const BvhSkeleton& skeleton, const double* values, std::vector<Vec3>& positions,
+                        std::vector<Mat3>& rotations) {
+  positions.resize(skeleton.joints.size());
+  rotations.resize(skeleton.joints.size());
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const BvhJoint& joint = skeleton.joints[j];
+    Vec3 translation = joint.offset;
+    Mat3 local = Mat3::Identity();
+    for (const Channel channel : joint.channels) {
+      const double value = *values++;
+      switch (channel) {
+        case Channel::kXposition: translation.x() = value; break;
+        case Channel::kYposition: translation.y() = value; break;
+        case Channel::kZposition: translation.z() = value; break;
+        default: local = local * axis_rotation(channel, value); break;
+      }
+    }
+    if (joint.parent < 0) {
+      positions[j] = translation;
+      rotations[j] = local;
+    } else {
+      const auto parent = static_cast<std::size_t>(joint.parent);
+      positions[j] = positions[parent] + rotations[parent] * translation;
+      rotations[j] = rotations[parent] * local;
+    }
+  }
+}
+
+// ---- export ----
+
+// Rotation R minimising sum |R from_i - to_i|^2 (Kabsch), a proper rotation.
+Mat3 best_rotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+  Mat3 covariance = Mat3::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) covariance += from[i] * to[i].transpose();
+  const Eigen::JacobiSVD<Mat3> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Mat3 correction = Mat3::Identity();
+  correction(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  return svd.matrixV() * correction * svd.matrixU().transpose();
+}
+
+// ZXY Euler angles (radians) of `m` = Rz(a) Rx(b) Ry(c), the one of the two equivalent
+// solutions (and 2 pi multiples) nearest to `previous`, so curves stay continuous.
+Vec3 euler_zxy_near(const Mat3& m, const Vec3& previous) {
+  const double sin_b = std::clamp(m(2, 1), -1.0, 1.0);
+  const double b = std::asin(sin_b);
+  double a = 0;
+  double c = 0;
+  if (std::sqrt(m(0, 1) * m(0, 1) + m(1, 1) * m(1, 1)) > 1e-9) {
+    a = std::atan2(-m(0, 1), m(1, 1));
+    c = std::atan2(-m(2, 0), m(2, 2));
+  } else {  // gimbal lock (b = +-90 deg): only a + c (or c - a) is defined; keep a
+    a = previous.x();
+    c = sin_b > 0 ? std::atan2(m(0, 2), m(0, 0)) - a : std::atan2(m(0, 2), m(0, 0)) + a;
+  }
+  const auto unwrap = [](double angle, double near) {
+    return angle + 2 * std::numbers::pi * std::round((near - angle) / (2 * std::numbers::pi));
+  };
+  const auto nearest = [&](const Vec3& angles) {
+    return Vec3(unwrap(angles.x(), previous.x()), unwrap(angles.y(), previous.y()),
+                unwrap(angles.z(), previous.z()));
+  };
+  const Vec3 first = nearest(Vec3(a, b, c));
+  const Vec3 second = nearest(Vec3(a + std::numbers::pi, std::numbers::pi - b, c + std::numbers::pi));
+  return (first - previous).cwiseAbs().sum() <= (second - previous).cwiseAbs().sum() ? first : second;
+}
+
+std::array<std::vector<int>, kit::kJointCount> bvh_children() {
+  std::array<std::vector<int>, kit::kJointCount> children;
+  for (int j = 1; j < kit::kJointCount; ++j) children[static_cast<std::size_t>(kBvhParents[static_cast<std::size_t>(j)])].push_back(j);
+  return children;
+}
+
+void write_joint(std::ostream& out, const BvhSkeleton& skeleton,
+                 const std::array<std::vector<int>, kit::kJointCount>& children, int j, int depth) {
+  const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
+  const BvhJoint& joint = skeleton.joints[static_cast<std::size_t>(j)];
+  out << indent << (j == 0 ? "ROOT " : "JOINT ") << joint.name << "\n" << indent << "{\n";
+  out << indent << "  OFFSET " << format_number(joint.offset.x()) << " " << format_number(joint.offset.y())
+      << " " << format_number(joint.offset.z()) << "\n";
+  out << indent << "  CHANNELS " << joint.channels.size();
+  for (const Channel channel : joint.channels) out << " " << kChannelNames[static_cast<std::size_t>(channel)];
+  out << "\n";
+  for (const int child : children[static_cast<std::size_t>(j)]) write_joint(out, skeleton, children, child, depth + 1);
+  if (joint.end_site) {
+    out << indent << "  End Site\n" << indent << "  {\n" << indent << "    OFFSET "
+        << format_number(joint.end_site->x()) << " " << format_number(joint.end_site->y()) << " "
+        << format_number(joint.end_site->z()) << "\n" << indent << "  }\n";
+  }
+  out << indent << "}\n";
+}
+
+}  // namespace
+
+BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
+  const auto children = bvh_children();
+  const int frames = motion.frame_count();
+  const double mm_to_unit = 1.0 / kBvhMillimetresPerUnit;
+
+  // Rest offsets (file units): the mean length of each bone along its frame-0 direction.
+  BvhSkeleton skeleton;
+  skeleton.joints.resize(kit::kJointCount);
+  std::array<Vec3, kit::kJointCount> rest;  // mm
+  rest.fill(Vec3::Zero());
+  for (int j = 0; j < kit::kJointCount; ++j) {
+    BvhJoint& joint = skeleton.joints[static_cast<std::size_t>(j)];
+    joint.name = std::string(kit::kJointNames[static_cast<std::size_t>(j)]);
+    joint.parent = kBvhParents[static_cast<std::size_t>(j)];
+    if (j == 0) {
+      joint.channels = {Channel::kXposition, Channel::kYposition, Channel::kZposition,
+                        Channel::kZrotation, Channel::kXrotation, Channel::kYrotation};
+      continue;
+    }
+    joint.channels = {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation};
+    double mean_length = 0;
+    for (int f = 0; f < frames; ++f) mean_length += (motion.joint(f, j) - motion.joint(f, joint.parent)).norm();
+    mean_length /= frames;
+    const Vec3 first = motion.joint(0, j) - motion.joint(0, joint.parent);
+    rest[static_cast<std::size_t>(j)] = first.norm() > kTiny ? Vec3(first.normalized() * mean_length) : Vec3::Zero();
+    joint.offset = rest[static_cast<std::size_t>(j)] * mm_to_unit;
+  }
+  for (int j = 0; j < kit::kJointCount; ++j) {
+    if (children[static_cast<std::size_t>(j)].empty()) {
+      // A tip so that the leaf's bone has a length in animation tools: half its incoming bone.
+      skeleton.joints[static_cast<std::size_t>(j)].end_site = 0.5 * skeleton.joints[static_cast<std::size_t>(j)].offset;
+    }
+  }
+  skeleton.channel_count = 6 + 3 * (kit::kJointCount - 1);
+
+  // Per frame: a global rotation per joint mapping its rest child offsets onto the frame's
+  // bone vectors, then local = parent^T * global as continuous ZXY Euler angles.
+  std::vector<double> values(static_cast<std::size_t>(frames) * static_cast<std::size_t>(skeleton.channel_count));
+  std::array<Vec3, kit::kJointCount> previous_angles;  // Eigen does not zero on {}
+  previous_angles.fill(Vec3::Zero());
+  std::array<Mat3, kit::kJointCount> global{};
+  for (int f = 0; f < frames; ++f) {
+    double* row = values.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(skeleton.channel_count);
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      const auto& kids = children[static_cast<std::size_t>(j)];
+      const int parent = kBvhParents[static_cast<std::size_t>(j)];
+      const Mat3 parent_global = parent < 0 ? Mat3::Identity() : global[static_cast<std::size_t>(parent)];
+      Mat3 rotation = parent_global;
+      if (kids.size() == 1) {
+        const int child = kids.front();
+        const Vec3 from = parent_global * rest[static_cast<std::size_t>(child)];
+        const Vec3 to = motion.joint(f, child) - motion.joint(f, j);
+        if (from.norm() > kTiny && to.norm() > kTiny) {
+          rotation = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix() * parent_global;
+        }
+      } else if (kids.size() > 1) {
+        std::vector<Vec3> from;
+        std::vector<Vec3> to;
+        for (const int child : kids) {
+          from.push_back(rest[static_cast<std::size_t>(child)]);
+          to.push_back(motion.joint(f, child) - motion.joint(f, j));
+        }
+        rotation = best_rotation(from, to);
+      }
+      global[static_cast<std::size_t>(j)] = rotation;
+      const Mat3 local = parent_global.transpose() * rotation;
+      const Vec3 angles = euler_zxy_near(local, previous_angles[static_cast<std::size_t>(j)]);
+      previous_angles[static_cast<std::size_t>(j)] = angles;
+      if (j == 0) {
+        for (int a = 0; a < 3; ++a) *row++ = motion.joint(f, 0)[a] * mm_to_unit;
+      }
+      *row++ = angles.x() * kDegrees;  // Z
+      *row++ = angles.y() * kDegrees;  // X
+      *row++ = angles.z() * kDegrees;  // Y
+    }
+  }
+
+  out << "HIERARCHY\n";
+  write_joint(out, skeleton, children, 0, 0);
+  out << "MOTION\nFrames: " << frames << "\nFrame Time: " << format_number(1.0 / motion.fps()) << "\n";
+  BvhExportStats stats;
+  std::vector<Vec3> positions;
+  std::vector<Mat3> rotations;
+  std::string line;
+  for (int f = 0; f < frames; ++f) {
+    const double* row = values.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(skeleton.channel_count);
+    line.clear();
+    for (int c = 0; c < skeleton.channel_count; ++c) {
+      if (c) line += ' ';
+      line += format_number(row[c]);
+    }
+    out << line << "\n";
+    forward_kinematics(skeleton, row, positions, rotations);
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      const double error = (positions[static_cast<std::size_t>(j)] * kBvhMillimetresPerUnit - motion.joint(f, j)).norm();
+      stats.max_error_mm = std::max(stats.max_error_mm, error);
+    }
+  }
+  return stats;
+}
+
+// ---- import ----
+
+namespace {
+
+struct Token {
+  std::string_view text;
+  int line = 0;
+};
+
+class BvhParser {
+ public:
+  BvhParser(std::string_view text, std::string source) : source_(std::move(source)) {
+    int line = 1;
+    std::size_t i = 0;
+    while (i < text.size()) {
+      const char c = text[i];
+      if (c == '\n') {
+        ++line;
+        ++i;
+      } else if (c == ' ' || c == '\t' || c == '\r') {
+        ++i;
+      } else {
+        const std::size_t start = i;
+        while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\r' && text[i] != '\n') ++i;
+        tokens_.push_back({text.substr(start, i - start), line});
+      }
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& message) const {
+    const int line = position_ < tokens_.size() ? tokens_[position_].line
+                     : tokens_.empty()          ? 1
+                                                : tokens_.back().line;
+    throw InputError(source_ + ":" + std::to_string(line), message);
+  }
+
+  bool at_end() const { return position_ >= tokens_.size(); }
+  const Token& peek() const {
+    if (at_end()) fail("unexpected end of file");
+    return tokens_[position_];
+  }
+  std::string_view next() {
+    const Token& token = peek();
+    ++position_;
+    return token.text;
+  }
+  void expect(std::string_view word) {
+    if (at_end()) fail("unexpected end of file, expected '" + std::string(word) + "'");
+    if (peek().text != word) fail("expected '" + std::string(word) + "', got '" + std::string(peek().text) + "'");
+    ++position_;
+  }
+  double number(const char* what) {
+    if (at_end()) fail(std::string("unexpected end of file, expected ") + what);
+    const std::string_view text = peek().text;
+    double value = 0;
+    const char* first = text.data();
+    if (*first == '+') ++first;
+    const auto result = std::from_chars(first, text.data() + text.size(), value);
+    if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value)) {
+      fail(std::string(what) + ": '" + std::string(text) + "' is not a finite number");
+    }
+    ++position_;
+    return value;
+  }
+  int line() const { return at_end() ? -1 : tokens_[position_].line; }
+
+  BvhSkeleton hierarchy() {
+    expect("HIERARCHY");
+    expect("ROOT");
+    BvhSkeleton skeleton;
+    // Iterative descent (no recursion, so deep or hostile files cannot exhaust the stack).
+    std::vector<int> open;  // joints whose '}' is pending; -2 marks an End Site
+    start_joint(skeleton, -1);
+    open.push_back(0);
+    while (!open.empty()) {
+      const std::string_view word = next();
+      const int current = open.back();
+      if (word == "}") {
+        open.pop_back();
+      } else if (current == -2) {
+        fail("unexpected '" + std::string(word) + "' in an End Site (expected OFFSET or '}')");
+      } else if (word == "OFFSET") {
+        Vec3& offset = skeleton.joints[static_cast<std::size_t>(current)].offset;
+        for (int a = 0; a < 3; ++a) offset[a] = number("OFFSET");
+      } else if (word == "CHANNELS") {
+        channels(skeleton, skeleton.joints[static_cast<std::size_t>(current)]);
+      } else if (word == "JOINT") {
+        open.push_back(start_joint(skeleton, current));
+      } else if (word == "End") {
+        expect("Site");
+        expect("{");
+        expect("OFFSET");
+        Vec3 end;
+        for (int a = 0; a < 3; ++a) end[a] = number("End Site OFFSET");
+        skeleton.joints[static_cast<std::size_t>(current)].end_site = end;
+        open.push_back(-2);
+      } else {
+        --position_;
+        fail("unexpected '" + std::string(word) + "' in joint '" + skeleton.joints[static_cast<std::size_t>(current)].name + "'");
+      }
+    }
+    return skeleton;
+  }
+
+  // The MOTION section: channel values per frame, each frame on one line.
+  std::vector<double> motion(const BvhSkeleton& skeleton, int& frames, double& frame_time) {
+    expect("MOTION");
+    expect("Frames:");
+    const double frame_count = number("Frames");
+    if (frame_count < 1 || frame_count != std::floor(frame_count)) fail("Frames must be a positive whole number");
+    expect("Frame");
+    expect("Time:");
+    frame_time = number("Frame Time");
+    if (frame_time <= 0) fail("Frame Time must be positive");
+    const std::size_t per_frame = static_cast<std::size_t>(skeleton.channel_count);
+    const std::size_t remaining = tokens_.size() - position_;
+    if (per_frame == 0) fail("the hierarchy has no channels");
+    if (frame_count * static_cast<double>(per_frame) != static_cast<double>(remaining)) {
+      fail("Frames: " + format_number(frame_count) + " needs " + format_number(frame_count * static_cast<double>(per_frame)) +
+           " channel values, the file has " + std::to_string(remaining));
+    }
+    frames = static_cast<int>(frame_count);
+    std::vector<double> values(remaining);
+    for (std::size_t f = 0; f < static_cast<std::size_t>(frames); ++f) {
+      const int line_of_frame = line();
+      for (std::size_t c = 0; c < per_frame; ++c) {
+        if (line() != line_of_frame) fail("frame " + std::to_string(f) + " has " + std::to_string(c) + " values, expected " + std::to_string(per_frame));
+        values[f * per_frame + c] = number("channel value");
+      }
+    }
+    return values;
+  }
+
+ private:
+  int start_joint(BvhSkeleton& skeleton, int parent) {
+    const std::string name(next());
+    for (const auto& joint : skeleton.joints) {
+      if (joint.name == name) {
+        --position_;
+        fail("joint '" + name + "' defined twice");
+      }
+    }
+    expect("{");
+    BvhJoint joint;
+    joint.name = name;
+    joint.parent = parent;
+    skeleton.joints.push_back(std::move(joint));
+    return static_cast<int>(skeleton.joints.size()) - 1;
+  }
+
+  void channels(BvhSkeleton& skeleton, BvhJoint& joint) {
+    if (!joint.channels.empty()) fail("joint '" + joint.name + "' has two CHANNELS lines");
+    const double count = number("CHANNELS count");
+    if (count < 0 || count > 6 || count != std::floor(count)) fail("CHANNELS count must be 0 to 6");
+    for (int i = 0; i < static_cast<int>(count); ++i) {
+      const std::string_view name = next();
+      bool known = false;
+      for (std::size_t c = 0; c < kChannelNames.size(); ++c) {
+        if (kChannelNames[c] == name) {
+          joint.channels.push_back(static_cast<Channel>(c));
+          known = true;
+        }
+      }
+      if (!known) {
+        --position_;
+        fail("unknown channel '" + std::string(name) + "' (expected X/Y/Z position or rotation)");
+      }
+    }
+    skeleton.channel_count += static_cast<int>(count);
+  }
+
+  std::string source_;
+  std::vector<Token> tokens_;
+  std::size_t position_ = 0;
+};
+
+}  // namespace
+
+Motion parse_motion_bvh(std::string_view text, const std::string& source, double mm_per_unit) {
+  if (!std::isfinite(mm_per_unit) || mm_per_unit <= 0) {
+    throw InputError(source, "millimetres per BVH unit must be a positive number, got " + format_number(mm_per_unit));
+  }
+  BvhParser parser(text, source);
+  const BvhSkeleton skeleton = parser.hierarchy();
+  std::array<std::size_t, kit::kJointCount> bvh_index{};
+  for (int j = 0; j < kit::kJointCount; ++j) {
+    const auto name = kit::kJointNames[static_cast<std::size_t>(j)];
+    std::size_t found = skeleton.joints.size();
+    for (std::size_t b = 0; b < skeleton.joints.size(); ++b) {
+      if (skeleton.joints[b].name == name) found = b;
+    }
+    if (found == skeleton.joints.size()) {
+      throw InputError(source, "KIT joint '" + std::string(name) + "' is not in the BVH hierarchy");
+    }
+    bvh_index[static_cast<std::size_t>(j)] = found;
+  }
+  int frames = 0;
+  double frame_time = 0;
+  const std::vector<double> values = parser.motion(skeleton, frames, frame_time);
+  if (!parser.at_end()) parser.fail("unexpected text after the last frame");
+  Motion motion(frames, 1.0 / frame_time);
+  std::vector<Vec3> positions;
+  std::vector<Mat3> rotations;
+  for (int f = 0; f < frames; ++f) {
+    forward_kinematics(skeleton, values.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(skeleton.channel_count),
+                       positions, rotations);
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      motion.set_joint(f, j, positions[bvh_index[static_cast<std::size_t>(j)]] * mm_per_unit);
+    }
+  }
+  motion.validate(source);
+  return motion;
+}
+
+}  // namespace jl2p
