@@ -1,9 +1,20 @@
 # jl2p_hw: the hardware layer (sim, Modbus, bus servos, GPIO) and the safe trajectory executor.
 jl2p_add_library(jl2p_hw
-  SOURCES src/hardware_interface.cpp
+  SOURCES
+    src/hardware_interface.cpp
+    src/clock.cpp
+    src/sim_hardware.cpp
+    src/safety_io.cpp
+    src/gpio_safety_io.cpp
+    src/trajectory_executor.cpp
+    src/hardware_config.cpp
   PUBLIC_DEPS jl2p_core jl2p_retarget
   PRIVATE_DEPS PkgConfig::MODBUS)
 if(GPIOD_FOUND)
   target_link_libraries(jl2p_hw PRIVATE PkgConfig::GPIOD)
   target_compile_definitions(jl2p_hw PUBLIC JL2P_HAVE_GPIOD=1)
+endif()
+
+if(JL2P_BUILD_TESTS)
+  add_subdirectory(tests)
 endif()

@@ -1,8 +1,13 @@
 // The lifecycle every hardware backend implements (after ros2_control's SystemInterface).
 //
 // A backend knows nothing of trajectories or safety policy: the TrajectoryExecutor owns the
-// control loop, and acts on the results returned here (a failed result never throws).
+// control loop and acts on the results returned here (a failed result never throws).
 // Units: radians (revolute) or metres (prismatic), per second for velocities.
+//
+// The public calls are non-virtual: they enforce the state machine once for every backend
+//   unconfigured --configure--> inactive --activate--> active --deactivate--> inactive
+// and a backend only implements the on_* steps. A call in the wrong state fails with a message
+// and never reaches the backend, so a backend's on_write only ever runs while active.
 #pragma once
 
 #include <string>
@@ -20,7 +25,7 @@ struct HardwareResult {
   explicit operator bool() const { return ok; }
 };
 
-enum class LifecycleState { kUnconfigured, kInactive, kActive, kFailed };
+enum class LifecycleState { kUnconfigured, kInactive, kActive };
 const char* to_string(LifecycleState state);
 
 // What read() reports for each joint, in the order of joint_names().
@@ -31,19 +36,43 @@ struct JointState {
 
 class HardwareInterface {
  public:
+  explicit HardwareInterface(std::vector<std::string> joint_names);
   virtual ~HardwareInterface() = default;
+  HardwareInterface(const HardwareInterface&) = delete;
+  HardwareInterface& operator=(const HardwareInterface&) = delete;
 
-  virtual const std::vector<std::string>& joint_names() const = 0;
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  std::size_t joint_count() const { return joint_names_.size(); }
+  LifecycleState state() const { return state_; }
+  // A short name of the backend for messages ("sim", "dynamixel /dev/ttyUSB0").
+  virtual std::string describe() const = 0;
+
   // Opens the bus and checks that every configured servo answers. Unconfigured -> inactive.
-  virtual HardwareResult configure() = 0;
+  HardwareResult configure();
   // Enables the drives (torque on). Inactive -> active.
-  virtual HardwareResult activate() = 0;
-  virtual HardwareResult read(JointState& state) = 0;
+  HardwareResult activate();
+  // Positions (and velocities where available) of every joint; active or inactive.
+  HardwareResult read(JointState& state);
   // Position commands, one per joint, already within limits (the executor guarantees it).
-  virtual HardwareResult write(const std::vector<double>& positions) = 0;
-  // Torque off or hold, per the backend's configuration. Active -> inactive.
-  virtual HardwareResult deactivate() = 0;
-  virtual LifecycleState state() const = 0;
+  // Only while active.
+  HardwareResult write(const std::vector<double>& positions);
+  // Torque off (or hold, where the backend is configured so). Active -> inactive, even when
+  // the backend reports a failure (the executor must never believe a faulty bus is active).
+  HardwareResult deactivate();
+
+ protected:
+  virtual HardwareResult on_configure() = 0;
+  virtual HardwareResult on_activate() = 0;
+  // `state` arrives sized to the joint count (positions; velocities empty).
+  virtual HardwareResult on_read(JointState& state) = 0;
+  virtual HardwareResult on_write(const std::vector<double>& positions) = 0;
+  virtual HardwareResult on_deactivate() = 0;
+
+ private:
+  HardwareResult wrong_state(const char* call, const char* needed) const;
+
+  std::vector<std::string> joint_names_;
+  LifecycleState state_ = LifecycleState::kUnconfigured;
 };
 
 }  // namespace jl2p::hw

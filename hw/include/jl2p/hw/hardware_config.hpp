@@ -1,0 +1,67 @@
+// The hardware configuration file (config/hardware/*.yaml): which backend drives which joints,
+// with what limits, and how the executor runs the loop. Format and units in the README:
+//
+//   backend: sim                 # sim | dynamixel | feetech | modbus
+//   executor: {rate_hz: 200, tracking_tolerance: 0.2, stop_mode: hold}
+//   sim: {seed: 1, noise_stddev: 0.0, latency_s: 0.0, faults: {...}}
+//   gpio: {chip: gpiochip0, enable: {offset: 17}, estop: {offset: 27, active_low: true}}
+//   joints:
+//     - name: shoulder_pitch     # must be a joint of the robot
+//       limits: {lower: -1.5, upper: 1.5, velocity: 2.0}   # rad, rad/s
+//       sim: {time_constant_s: 0.03}
+//
+// Every joint ends up with finite position and velocity limits: the tighter of the file's and
+// the robot model's. Every error names file:line:col and the key.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "jl2p/hw/clock.hpp"
+#include "jl2p/hw/gpio_safety_io.hpp"
+#include "jl2p/hw/hardware_interface.hpp"
+#include "jl2p/hw/safety_io.hpp"
+#include "jl2p/hw/sim_hardware.hpp"
+#include "jl2p/hw/trajectory_executor.hpp"
+#include "jl2p/retarget/joint_limits.hpp"
+#include "jl2p/util/yaml.hpp"
+
+namespace jl2p::hw {
+
+enum class BackendKind { kSim };
+const char* to_string(BackendKind kind);
+
+// A joint of the robot the hardware is matched against, with the model's limits.
+struct RobotJoint {
+  std::string name;
+  JointLimits limits;
+};
+
+struct HardwareConfig {
+  std::string source;  // file name, for messages
+  BackendKind backend = BackendKind::kSim;
+  std::vector<std::string> joint_names;
+  std::vector<JointLimits> limits;  // per joint: finite lower <= upper, finite velocity > 0
+  ExecutorConfig executor;
+  SimConfig sim;  // always filled: dry runs use it whatever the backend
+  std::optional<GpioConfig> gpio;
+};
+
+// Reads and checks a hardware config. With `robot` non-empty every joint must be one of the
+// robot's and limits are intersected with the robot's; with it empty, the file's limits must
+// be complete. Throws InputError naming file:line:col and key on any problem.
+HardwareConfig load_hardware_config(const std::filesystem::path& path,
+                                    std::span<const RobotJoint> robot = {});
+HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJoint> robot = {});
+
+// The backend of the config, unconfigured; with `dry_run` always the sim (on `clock`).
+std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, const Clock& clock,
+                                                 bool dry_run);
+// The GPIO safety lines of the config, or null where it has none or in a dry run.
+std::unique_ptr<SafetyIo> make_safety_io(const HardwareConfig& config, bool dry_run);
+
+}  // namespace jl2p::hw

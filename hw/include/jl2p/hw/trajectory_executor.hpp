@@ -1,0 +1,137 @@
+// The control loop and the last safety gate between a trajectory and the servos.
+//
+// Every control period T = 1 / rate_hz, cycle k (trajectory time t = k T):
+//   1. read the joints (a failure is retried, at most max_attempts times within
+//      fault_deadline_s);
+//   2. read the e-stop line (a line that cannot be read counts as pressed); compare each
+//      measured position with the command in force (tracking tolerance);
+//   3. command = trajectory interpolated linearly at t, then limited to
+//      [last command - velocity limit x T, last command + velocity limit x T], then clamped to
+//      [lower, upper]. The first "last command" is the measured start position, which must be
+//      within limits (else nothing moves). Hence by construction every command written is
+//      within the position limits and within one velocity-limited step of the previous one;
+//   4. write (retried like the read);
+//   5. log commanded and measured positions.
+// An e-stop or a tracking error stops motion in the same cycle: hold (write the measured
+// position, or the point nearest to it within one step of the last command, and stay active) or
+// torque off (deactivate), per ExecutorConfig::stop_mode, which also applies at the end of a
+// completed trajectory. A read/write failure that outlives its retries deactivates the
+// hardware. Torque off and bus faults also release the enable line.
+//
+// Joints of the hardware that the trajectory does not name hold their start position.
+// Units: radians (or metres), seconds.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "jl2p/hw/clock.hpp"
+#include "jl2p/hw/hardware_interface.hpp"
+#include "jl2p/hw/safety_io.hpp"
+#include "jl2p/retarget/joint_limits.hpp"
+#include "jl2p/retarget/joint_trajectory.hpp"
+#include "jl2p/util/atomic_file.hpp"
+
+namespace jl2p::hw {
+
+enum class StopMode { kHold, kTorqueOff };
+const char* to_string(StopMode mode);
+
+struct ExecutorConfig {
+  double rate_hz = 200.0;            // control rate, (0, 10000]
+  double tracking_tolerance = 0.2;   // rad: |measured - command in force| beyond this stops
+  StopMode stop_mode = StopMode::kHold;
+  double fault_deadline_s = 0.02;    // a failing read/write is retried for at most this long
+  int max_attempts = 3;              // ... and at most this many calls in all (>= 1)
+
+  // InputError naming `where` unless every field is in range.
+  void validate(const std::string& where) const;
+};
+
+enum class ExecutionOutcome {
+  kCompleted,      // the whole trajectory was played
+  kRefused,        // nothing moved: e-stop pressed or a joint outside its limits at start
+  kEstop,          // stopped by the e-stop
+  kTrackingError,  // stopped: a joint strayed from its command by more than the tolerance
+  kBusFault,       // stopped: a read/write kept failing; the hardware was deactivated
+};
+const char* to_string(ExecutionOutcome outcome);
+
+// Ordered by severity: the log's event column holds the most severe event of each cycle.
+enum class EventKind {
+  kNone = 0,
+  kStart = 1,
+  kVelocityLimited = 2,  // first time a joint's command was limited to one step
+  kPositionLimited = 3,  // first time a joint's command was clamped to its position limits
+  kRetry = 4,            // a read or write failed and was retried
+  kDeadlineMiss = 5,     // a cycle's work ended after its period (first ones only)
+  kCompleted = 6,
+  kStopped = 7,          // how motion was stopped (hold / torque off) after a fault
+  kRefused = 8,
+  kEstop = 9,
+  kTrackingError = 10,
+  kBusFault = 11,
+};
+const char* to_string(EventKind kind);
+
+struct ExecutionEvent {
+  long cycle = 0;
+  double time_s = 0.0;  // trajectory time of the cycle
+  EventKind kind = EventKind::kNone;
+  std::string message;
+};
+
+// One row per cycle in which the joints were read.
+struct ExecutionLog {
+  std::vector<std::string> joint_names;  // hardware order
+  std::vector<double> times_s;
+  std::vector<int> events;                // EventKind of the row
+  std::vector<double> commanded;          // rows x joints, row-major: the command written
+  std::vector<double> measured;           // rows x joints, row-major
+  std::size_t rows() const { return times_s.size(); }
+};
+
+struct ExecutionReport {
+  ExecutionOutcome outcome = ExecutionOutcome::kCompleted;
+  std::string message;  // one line: what happened, naming the joint or bus at fault
+  long cycles = 0;
+  long deadline_misses = 0;
+  double max_tracking_error = 0.0;  // rad, over all joints and cycles
+  double max_cycle_work_s = 0.0;    // longest time from a cycle's start to the end of its work
+  long velocity_limited_commands = 0;
+  long position_limited_commands = 0;
+  LifecycleState final_state = LifecycleState::kInactive;
+  std::vector<double> start_positions;  // measured before the first command (hardware order)
+  std::vector<ExecutionEvent> events;
+  ExecutionLog log;
+
+  bool completed() const { return outcome == ExecutionOutcome::kCompleted; }
+};
+
+// The log as CSV (format in the README): '#' lines with the run's summary and every event,
+// then `time_s,event,cmd_<joint>...,meas_<joint>...`. Written atomically.
+void write_execution_log(const ExecutionReport& report, const std::string& backend,
+                         const std::filesystem::path& path, Overwrite overwrite);
+
+class TrajectoryExecutor {
+ public:
+  // `limits` are per hardware joint; every one needs finite lower <= upper and a finite
+  // velocity limit > 0 (InputError otherwise). `safety` may be null (no enable/e-stop lines).
+  TrajectoryExecutor(HardwareInterface& hardware, std::vector<JointLimits> limits,
+                     ExecutorConfig config, Clock& clock, SafetyIo* safety = nullptr);
+
+  // Plays `trajectory` on hardware that is configured and inactive, and reports how it went.
+  // A trajectory that does not fit the hardware (invalid, or naming an unknown joint) is an
+  // InputError thrown before anything moves; hardware faults are reported, never thrown.
+  ExecutionReport run(const JointTrajectory& trajectory);
+
+ private:
+  HardwareInterface& hardware_;
+  std::vector<JointLimits> limits_;
+  ExecutorConfig config_;
+  Clock& clock_;
+  SafetyIo* safety_;
+};
+
+}  // namespace jl2p::hw

@@ -1,0 +1,240 @@
+#include "jl2p/hw/hardware_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "jl2p/util/csv.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p::hw {
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+BackendKind parse_backend(const YamlNode& node) {
+  const auto name = node.as<std::string>();
+  if (name == "sim") return BackendKind::kSim;
+  node.fail("unknown backend '" + name + "' (expected one of: sim)");
+}
+
+ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
+  ExecutorConfig config;
+  if (!node) return config;
+  node->expect_keys({"rate_hz", "tracking_tolerance", "stop_mode", "fault_deadline_s", "max_attempts"});
+  config.rate_hz = node->get_or<double>("rate_hz", config.rate_hz);
+  config.tracking_tolerance = node->get_or<double>("tracking_tolerance", config.tracking_tolerance);
+  config.fault_deadline_s = node->get_or<double>("fault_deadline_s", config.fault_deadline_s);
+  config.max_attempts = node->get_or<int>("max_attempts", config.max_attempts);
+  if (const auto mode = node->find("stop_mode")) {
+    const auto name = mode->as<std::string>();
+    if (name == "hold") {
+      config.stop_mode = StopMode::kHold;
+    } else if (name == "torque_off") {
+      config.stop_mode = StopMode::kTorqueOff;
+    } else {
+      mode->fail("unknown stop_mode '" + name + "' (expected hold or torque_off)");
+    }
+  }
+  config.validate(node->where());
+  return config;
+}
+
+// The tighter of the file's limits (any field may be absent) and the robot's.
+JointLimits parse_limits(const YamlNode& joint, const std::string& name, const RobotJoint* robot) {
+  JointLimits limits = robot != nullptr ? robot->limits : JointLimits{};
+  const auto node = joint.find("limits");
+  if (node) {
+    node->expect_keys({"lower", "upper", "velocity", "acceleration"});
+    if (const auto v = node->find("lower")) limits.lower = std::max(limits.lower, v->as<double>());
+    if (const auto v = node->find("upper")) limits.upper = std::min(limits.upper, v->as<double>());
+    if (const auto v = node->find("velocity")) {
+      if (!(v->as<double>() > 0.0)) v->fail("velocity limit must be > 0");
+      limits.velocity = std::min(limits.velocity, v->as<double>());
+    }
+    if (const auto v = node->find("acceleration")) {
+      if (!(v->as<double>() > 0.0)) v->fail("acceleration limit must be > 0");
+      limits.acceleration = std::min(limits.acceleration, v->as<double>());
+    }
+  }
+  const YamlNode& at = node ? *node : joint;
+  const std::string source = robot != nullptr ? " (the file's and the robot's)" : "";
+  if (!std::isfinite(limits.lower) || !std::isfinite(limits.upper)) {
+    at.fail("joint '" + name + "' needs finite lower and upper position limits" +
+            (robot != nullptr ? std::string(", here or in the robot model") : std::string()));
+  }
+  if (limits.lower > limits.upper) {
+    at.fail("joint '" + name + "': lower limit " + format_number(limits.lower) +
+            " is above upper limit " + format_number(limits.upper) + source);
+  }
+  if (!std::isfinite(limits.velocity)) {
+    at.fail("joint '" + name + "' needs a finite velocity limit" +
+            (robot != nullptr ? std::string(", here or in the robot model") : std::string()));
+  }
+  return limits;
+}
+
+SimJointParams parse_sim_joint(const YamlNode& joint, const JointLimits& limits) {
+  SimJointParams params;
+  params.max_velocity = limits.velocity;
+  params.initial_position = limits.clamp(0.0);
+  const auto node = joint.find("sim");
+  if (!node) return params;
+  node->expect_keys({"time_constant_s", "max_velocity", "initial_position"});
+  params.time_constant_s = node->get_or<double>("time_constant_s", params.time_constant_s);
+  if (params.time_constant_s < 0.0) (*node)["time_constant_s"].fail("must be >= 0");
+  params.max_velocity = node->get_or<double>("max_velocity", params.max_velocity);
+  if (!(params.max_velocity > 0.0)) (*node)["max_velocity"].fail("must be > 0");
+  params.initial_position = node->get_or<double>("initial_position", params.initial_position);
+  if (!limits.contains(params.initial_position)) {
+    (*node)["initial_position"].fail("must be within the joint's limits [" +
+                                     format_number(limits.lower) + ", " +
+                                     format_number(limits.upper) + "]");
+  }
+  return params;
+}
+
+std::size_t fault_joint(const YamlNode& fault, const std::vector<std::string>& names) {
+  const YamlNode node = fault["joint"];
+  const auto name = node.as<std::string>();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) node.fail("unknown joint '" + name + "' (joints: " + join(names) + ")");
+  return static_cast<std::size_t>(it - names.begin());
+}
+
+long non_negative_cycles(const YamlNode& node, std::string_view key) {
+  const YamlNode value = node[key];
+  const auto cycles = value.as<long>();
+  if (cycles < 0) value.fail("must be >= 0");
+  return cycles;
+}
+
+void parse_sim(const std::optional<YamlNode>& node, const std::vector<std::string>& names,
+               SimConfig& sim) {
+  if (!node) return;
+  node->expect_keys({"seed", "noise_stddev", "latency_s", "faults"});
+  sim.seed = node->get_or<std::uint64_t>("seed", sim.seed);
+  sim.noise_stddev = node->get_or<double>("noise_stddev", sim.noise_stddev);
+  if (sim.noise_stddev < 0.0) (*node)["noise_stddev"].fail("must be >= 0");
+  sim.latency_s = node->get_or<double>("latency_s", sim.latency_s);
+  if (sim.latency_s < 0.0) (*node)["latency_s"].fail("must be >= 0");
+  const auto faults = node->find("faults");
+  if (!faults) return;
+  faults->expect_keys({"stop_answering_after_cycles", "transient_failure", "stuck_joint",
+                       "drifting_joint"});
+  if (faults->has("stop_answering_after_cycles")) {
+    sim.faults.stop_answering_after_cycles = non_negative_cycles(*faults, "stop_answering_after_cycles");
+  }
+  if (const auto f = faults->find("transient_failure")) {
+    f->expect_keys({"after_cycles", "count"});
+    SimFaults::Transient t;
+    t.after_cycles = non_negative_cycles(*f, "after_cycles");
+    t.count = f->get<int>("count");
+    if (t.count < 1) (*f)["count"].fail("must be >= 1");
+    sim.faults.transient_failure = t;
+  }
+  if (const auto f = faults->find("stuck_joint")) {
+    f->expect_keys({"joint", "after_cycles"});
+    sim.faults.stuck_joint = SimFaults::Stuck{fault_joint(*f, names), non_negative_cycles(*f, "after_cycles")};
+  }
+  if (const auto f = faults->find("drifting_joint")) {
+    f->expect_keys({"joint", "rate", "after_cycles"});
+    sim.faults.drifting_joint = SimFaults::Drift{fault_joint(*f, names), f->get<double>("rate"),
+                                                 non_negative_cycles(*f, "after_cycles")};
+  }
+}
+
+GpioLineConfig parse_gpio_line(const YamlNode& node) {
+  node.expect_keys({"offset", "active_low"});
+  GpioLineConfig line;
+  line.offset = node.get<unsigned>("offset");
+  line.active_low = node.get_or<bool>("active_low", false);
+  return line;
+}
+
+std::optional<GpioConfig> parse_gpio(const std::optional<YamlNode>& node) {
+  if (!node) return std::nullopt;
+  node->expect_keys({"chip", "consumer", "enable", "estop"});
+  GpioConfig gpio;
+  gpio.chip = node->get<std::string>("chip");
+  gpio.consumer = node->get_or<std::string>("consumer", gpio.consumer);
+  if (const auto line = node->find("enable")) gpio.enable = parse_gpio_line(*line);
+  if (const auto line = node->find("estop")) gpio.estop = parse_gpio_line(*line);
+  if (!gpio.enable && !gpio.estop) node->fail("gpio needs an enable or an estop line");
+  if (gpio.enable && gpio.estop && gpio.enable->offset == gpio.estop->offset) {
+    (*node)["estop"].fail("enable and estop cannot be the same line");
+  }
+  return gpio;
+}
+
+}  // namespace
+
+const char* to_string(BackendKind kind) {
+  switch (kind) {
+    case BackendKind::kSim: return "sim";
+  }
+  return "unknown";
+}
+
+HardwareConfig load_hardware_config(const std::filesystem::path& path,
+                                    std::span<const RobotJoint> robot) {
+  return parse_hardware_config(YamlNode::load_file(path), robot);
+}
+
+HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJoint> robot) {
+  if (!root.is_map()) root.fail("a hardware config must be a map with 'backend' and 'joints'");
+  root.expect_keys({"backend", "executor", "sim", "gpio", "joints"});
+  HardwareConfig config;
+  config.source = root.location();
+  config.backend = parse_backend(root["backend"]);
+  config.executor = parse_executor(root.find("executor"));
+
+  const YamlNode joints = root["joints"];
+  if (joints.size() == 0) joints.fail("needs at least one joint");
+  std::vector<std::string> robot_names;
+  for (const auto& r : robot) robot_names.push_back(r.name);
+  std::set<std::string> seen;
+  for (const YamlNode& joint : joints.elements()) {
+    joint.expect_keys({"name", "limits", "sim"});
+    const YamlNode name_node = joint["name"];
+    const auto name = name_node.as<std::string>();
+    if (name.empty()) name_node.fail("joint name is empty");
+    if (!seen.insert(name).second) name_node.fail("joint '" + name + "' appears twice");
+    const RobotJoint* robot_joint = nullptr;
+    if (!robot.empty()) {
+      const auto it = std::find_if(robot.begin(), robot.end(),
+                                   [&](const RobotJoint& r) { return r.name == name; });
+      if (it == robot.end()) {
+        name_node.fail("'" + name + "' is not a joint of the robot (robot joints: " +
+                       join(robot_names) + ")");
+      }
+      robot_joint = &*it;
+    }
+    config.joint_names.push_back(name);
+    config.limits.push_back(parse_limits(joint, name, robot_joint));
+    config.sim.joints.push_back(parse_sim_joint(joint, config.limits.back()));
+  }
+  parse_sim(root.find("sim"), config.joint_names, config.sim);
+  config.gpio = parse_gpio(root.find("gpio"));
+  return config;
+}
+
+std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, const Clock& clock,
+                                                 bool dry_run) {
+  if (dry_run || config.backend == BackendKind::kSim) {
+    return std::make_unique<SimHardware>(config.joint_names, config.sim, clock);
+  }
+  throw InputError(config.source, std::string("backend '") + to_string(config.backend) +
+                                      "' cannot be created");
+}
+
+std::unique_ptr<SafetyIo> make_safety_io(const HardwareConfig& config, bool dry_run) {
+  if (dry_run || !config.gpio) return nullptr;
+  return open_gpio_safety_io(*config.gpio);
+}
+
+}  // namespace jl2p::hw
