@@ -416,7 +416,22 @@ ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory) {
     }
     columns[static_cast<std::size_t>(it - names.begin())] = c;
   }
-  Execution execution(hardware_, limits_, config_, clock_, safety_, trajectory, std::move(columns));
+  // Limits the trajectory was made under tighten the hardware's (never loosen them).
+  std::vector<JointLimits> limits = limits_;
+  for (std::size_t j = 0; j < limits.size() && !trajectory.limits.empty(); ++j) {
+    if (columns[j] < 0) continue;
+    const JointLimits& t = trajectory.limits[static_cast<std::size_t>(columns[j])];
+    JointLimits& l = limits[j];
+    l.lower = std::max(l.lower, t.lower);
+    l.upper = std::min(l.upper, t.upper);
+    l.velocity = std::min(l.velocity, t.velocity);
+    l.acceleration = std::min(l.acceleration, t.acceleration);
+    if (l.lower > l.upper) {
+      throw InputError("trajectory", "joint '" + hardware_.joint_names()[j] +
+                                         "': its limits do not overlap the hardware's");
+    }
+  }
+  Execution execution(hardware_, limits, config_, clock_, safety_, trajectory, std::move(columns));
   return execution.run();
 }
 

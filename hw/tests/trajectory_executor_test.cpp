@@ -95,6 +95,19 @@ TEST(TrajectoryExecutor, TorqueOffModeDeactivatesAtTheEndAndReleasesEnable) {
   EXPECT_EQ(safety.enable_history(), (std::vector<bool>{true, false}));
 }
 
+TEST(TrajectoryExecutor, LimitsTheTrajectoryCarriesTightenTheHardwares) {
+  Rig rig({"a"}, sim_for(1, 0.0, 10.0), {kLimits}, at_rate(100));
+  JointTrajectory t = ramp({"a"}, 0.0, 0.9, 0.5);
+  t.limits = {JointLimits{-0.5, 0.4, 0.5}};
+  const ExecutionReport r = rig.executor.run(t);
+  ASSERT_TRUE(r.completed()) << r.message;
+  for (const auto& w : rig.recorder.writes) EXPECT_LE(w[0], 0.4);
+  EXPECT_EQ(rig.recorder.writes.back()[0], 0.4);
+  EXPECT_EQ(rig.recorder.writes.size(), 81u);  // 0.4 rad at 0.5 rad/s, 100 Hz
+  t.limits = {JointLimits{2.0, 3.0, 0.5}};
+  EXPECT_THROW(rig.executor.run(t), InputError);
+}
+
 TEST(TrajectoryExecutor, JointsTheTrajectoryDoesNotNameHoldTheirStart) {
   SimConfig sim = sim_for(2);
   sim.joints[1].initial_position = 0.3;

@@ -18,7 +18,8 @@
 // completed trajectory. A read/write failure that outlives its retries deactivates the
 // hardware. Torque off and bus faults also release the enable line.
 //
-// Joints of the hardware that the trajectory does not name hold their start position.
+// Joints of the hardware that the trajectory does not name hold their start position. Limits
+// a trajectory carries (JointTrajectory::limits) tighten the hardware's, never loosen them.
 // Units: radians (or metres), seconds.
 #pragma once
 
