@@ -2,10 +2,13 @@
 jl2p_add_library(jl2p_retarget
   SOURCES
     src/joint_kind.cpp
+    src/kinematics.cpp
+    src/robot_loaders.cpp
+    src/robot_model.cpp
     src/joint_trajectory.cpp
     src/trajectory_io.cpp
   PUBLIC_DEPS jl2p_core
-  PRIVATE_DEPS Ceres::ceres nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS Ceres::ceres nlohmann_json::nlohmann_json urdfdom::urdfdom_model)
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "error_message.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
@@ -132,19 +133,8 @@ TEST(TrajectoryCsv, PositionsOnlyWithoutCommentsAreRadiansAndRevolute) {
   EXPECT_EQ(u.joint_names, (std::vector<std::string>{"a", "b_velocity"}));
 }
 
-// The InputError message of `action`, or "" when it succeeds.
-template <typename Action>
-std::string error_of(Action action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 std::string csv_error(const std::string& text) {
-  return error_of([&] { parse_trajectory_csv(text, "bad.csv"); });
+  return testing::input_error_of([&] { parse_trajectory_csv(text, "bad.csv"); });
 }
 
 TEST(TrajectoryCsv, BadFilesGiveOneClearError) {
@@ -185,7 +175,7 @@ TEST(TrajectoryJson, StatesUnitsAndWritesInfiniteLimitsAsNull) {
 }
 
 std::string json_error(const std::string& text) {
-  return error_of([&] { parse_trajectory_json(text, "bad.json"); });
+  return testing::input_error_of([&] { parse_trajectory_json(text, "bad.json"); });
 }
 
 TEST(TrajectoryJson, BadFilesNameTheField) {
@@ -254,12 +244,12 @@ TEST(TrajectoryFile, RefusesBadRequestsWithoutCreatingAFile) {
   JointTrajectory t = sample_trajectory();
   EXPECT_THROW(write_trajectory_file(dir / "t.txt", t), InputError);
   t.velocities.resize(0, 0);
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(testing::input_error_of([&] {
               write_trajectory_file(dir / "t.csv", t, {AngleUnit::kRadians, true, false});
             }),
             "trajectory: has no velocities to write");
   EXPECT_FALSE(std::filesystem::exists(dir / "t.csv"));
-  EXPECT_THAT(error_of([&] { read_trajectory_file(dir / "missing.yaml"); }),
+  EXPECT_THAT(testing::input_error_of([&] { read_trajectory_file(dir / "missing.yaml"); }),
               HasSubstr("unknown trajectory file type '.yaml' (expected .csv or .json)"));
   EXPECT_THROW(read_trajectory_file(dir / "missing.csv"), InputError);
 }

@@ -1,0 +1,226 @@
+// Building a RobotModel from the project's YAML or from URDF (urdfdom).
+#include <console_bridge/console.h>
+
+#include <urdf_parser/urdf_parser.h>
+#include <algorithm>
+#include <cctype>
+#include <limits>
+#include <mutex>
+
+#include "jl2p/retarget/robot_model.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
+#include "jl2p/util/yaml.hpp"
+
+namespace jl2p {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) * Ry(pitch) * Rx(roll).
+Eigen::Matrix3d rpy_rotation(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d yaml_vector3(const YamlNode& node) {
+  const auto values = node.as<std::vector<double>>();
+  if (values.size() != 3) node.fail("expected 3 numbers, got " + std::to_string(values.size()));
+  return {values[0], values[1], values[2]};
+}
+
+RobotJoint yaml_joint(const YamlNode& node, std::string& parent, std::string& child) {
+  node.expect_keys({"name", "type", "parent", "child", "origin", "axis", "limits", "rest"});
+  RobotJoint joint;
+  joint.name = node.get<std::string>("name");
+  const YamlNode type_node = node["type"];
+  const auto type = type_node.as<std::string>();
+  const bool continuous = type == "continuous";
+  const auto kind =
+      continuous ? std::optional<JointKind>(JointKind::kRevolute) : parse_joint_kind(type);
+  if (!kind)
+    type_node.fail("unknown joint type '" + type +
+                   "' (expected revolute, continuous, prismatic or fixed)");
+  joint.kind = *kind;
+  parent = node.get<std::string>("parent");
+  child = node.get<std::string>("child");
+  if (const auto origin = node.find("origin")) {
+    origin->expect_keys({"xyz", "rpy"});
+    if (const auto xyz = origin->find("xyz")) joint.origin_translation = yaml_vector3(*xyz);
+    if (const auto rpy = origin->find("rpy")) {
+      const Eigen::Vector3d r = yaml_vector3(*rpy);
+      joint.origin_rotation = rpy_rotation(r[0], r[1], r[2]);
+    }
+  }
+  if (joint.kind == JointKind::kFixed) {
+    for (const char* key : {"axis", "limits", "rest"}) {
+      if (node.has(key)) node[key].fail("a fixed joint has no " + std::string(key));
+    }
+    return joint;
+  }
+  const YamlNode axis = node["axis"];
+  joint.axis = yaml_vector3(axis);
+  if (joint.axis.norm() < 1e-9) axis.fail("joint '" + joint.name + "': axis is zero");
+  const YamlNode limits = node["limits"];
+  if (continuous) {
+    limits.expect_keys({"velocity", "acceleration"});
+    joint.limits.lower = -kInf;
+    joint.limits.upper = kInf;
+  } else {
+    limits.expect_keys({"lower", "upper", "velocity", "acceleration"});
+    joint.limits.lower = limits.get<double>("lower");
+    joint.limits.upper = limits.get<double>("upper");
+    if (joint.limits.lower > joint.limits.upper) {
+      limits["lower"].fail("joint '" + joint.name + "': lower limit " +
+                           limits["lower"].as<std::string>() + " is above upper limit " +
+                           limits["upper"].as<std::string>());
+    }
+  }
+  joint.limits.velocity = limits.get<double>("velocity");
+  joint.limits.acceleration = limits.get<double>("acceleration");
+  if (joint.limits.velocity <= 0) limits["velocity"].fail("must be positive");
+  if (joint.limits.acceleration <= 0) limits["acceleration"].fail("must be positive");
+  if (const auto rest = node.find("rest")) {
+    joint.rest = rest->as<double>();
+    if (!joint.limits.contains(joint.rest)) rest->fail("rest position is outside the limits");
+  } else {
+    joint.rest = joint.limits.clamp(0.0);
+  }
+  return joint;
+}
+
+// Collects urdfdom's console messages so that a parse failure becomes one InputError.
+class CapturingOutput : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty())
+      first_error = text;
+  }
+  std::string first_error;
+};
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+RobotModel parse_robot_yaml(const std::string& text, const std::string& source_name) {
+  const YamlNode root = YamlNode::load_string(text, source_name);
+  if (!root.is_map()) root.fail("expected a robot description (a map with name, root, joints)");
+  root.expect_keys({"name", "root", "joints", "frames"});
+  RobotModel model(root.get<std::string>("name"), root.get<std::string>("root"), source_name);
+  const YamlNode joints = root["joints"];
+  if (joints.size() == 0) joints.fail("a robot needs at least one joint");
+  for (const YamlNode& node : joints.elements()) {
+    std::string parent, child;
+    RobotJoint joint = yaml_joint(node, parent, child);
+    model.add_joint(std::move(joint), parent, child, node.where());
+  }
+  std::vector<YamlNode> frame_nodes;
+  if (const auto frames = root.find("frames")) frame_nodes = frames->elements();
+  // Tool frames go on links that exist once every joint is known.
+  for (const YamlNode& node : frame_nodes) {
+    node.expect_keys({"name", "link", "xyz"});
+    const auto xyz = node.find("xyz");
+    model.add_frame(node.get<std::string>("name"), node.get<std::string>("link"),
+                    xyz ? yaml_vector3(*xyz) : Eigen::Vector3d::Zero(), node.where());
+  }
+  model.finalize();
+  return model;
+}
+
+RobotModel parse_robot_urdf(const std::string& text, const std::string& source_name,
+                            double acceleration_per_velocity) {
+  static std::mutex console_mutex;  // console_bridge's handler is process-wide
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  {
+    const std::lock_guard lock(console_mutex);
+    CapturingOutput capture;
+    console_bridge::useOutputHandler(&capture);
+    urdf_model = urdf::parseURDF(text);
+    console_bridge::restorePreviousOutputHandler();
+    if (!urdf_model) {
+      throw InputError(source_name,
+                       "invalid URDF: " + (capture.first_error.empty()
+                                               ? std::string("urdfdom could not parse it")
+                                               : capture.first_error));
+    }
+  }
+  const auto root_link = urdf_model->getRoot();
+  if (!root_link) throw InputError(source_name, "invalid URDF: no root link");
+  RobotModel model(urdf_model->getName(), root_link->name, source_name);
+  // urdfdom keeps joints in a map (sorted by name); URDF document order is what a user sees,
+  // so keep it: configuration order = order of <joint> elements in the file.
+  std::vector<std::string> order;
+  for (std::size_t pos = text.find("<joint"); pos != std::string::npos;
+       pos = text.find("<joint", pos + 1)) {
+    const std::size_t name_at = text.find("name=", pos);
+    if (name_at == std::string::npos) break;
+    const char quote = text[name_at + 5];
+    const std::size_t end = text.find(quote, name_at + 6);
+    const std::string name = text.substr(name_at + 6, end - name_at - 6);
+    if (urdf_model->joints_.count(name) &&
+        std::find(order.begin(), order.end(), name) == order.end()) {
+      order.push_back(name);
+    }
+  }
+  for (const auto& [name, j] : urdf_model->joints_) {
+    if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
+  }
+  for (const std::string& name : order) {
+    const auto& j = *urdf_model->joints_.at(name);
+    const std::string& where = source_name;  // the messages name the joint
+    RobotJoint joint;
+    joint.name = name;
+    const auto& p = j.parent_to_joint_origin_transform;
+    joint.origin_translation = {p.position.x, p.position.y, p.position.z};
+    joint.origin_rotation =
+        Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+            .normalized()
+            .toRotationMatrix();
+    joint.axis = {j.axis.x, j.axis.y, j.axis.z};
+    switch (j.type) {
+      case urdf::Joint::REVOLUTE: joint.kind = JointKind::kRevolute; break;
+      case urdf::Joint::CONTINUOUS: joint.kind = JointKind::kRevolute; break;
+      case urdf::Joint::PRISMATIC: joint.kind = JointKind::kPrismatic; break;
+      case urdf::Joint::FIXED: joint.kind = JointKind::kFixed; break;
+      default:
+        throw InputError(
+            where, "joint '" + name +
+                       "': type is not supported (only revolute, continuous, prismatic and fixed)");
+    }
+    if (joint.kind != JointKind::kFixed) {
+      if (!j.limits)
+        throw InputError(where, "joint '" + name + "': a movable joint needs a <limit>");
+      if (j.type == urdf::Joint::CONTINUOUS) {
+        joint.limits.lower = -kInf;
+        joint.limits.upper = kInf;
+      } else {
+        joint.limits.lower = j.limits->lower;
+        joint.limits.upper = j.limits->upper;
+      }
+      joint.limits.velocity = j.limits->velocity;
+      joint.limits.acceleration = acceleration_per_velocity * j.limits->velocity;
+      if (joint.limits.lower <= joint.limits.upper) joint.rest = joint.limits.clamp(0.0);
+    }
+    model.add_joint(std::move(joint), j.parent_link_name, j.child_link_name, where);
+  }
+  model.finalize();
+  return model;
+}
+
+RobotModel load_robot_model(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".yaml" || ext == ".yml") return parse_robot_yaml(read_file(path), path.string());
+  if (ext == ".urdf") return parse_robot_urdf(read_file(path), path.string());
+  throw InputError(path.string(), "unknown robot file type '" + path.extension().string() +
+                                      "' (expected .yaml, .yml or .urdf)");
+}
+
+}  // namespace jl2p
