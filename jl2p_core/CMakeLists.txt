@@ -9,13 +9,19 @@ jl2p_add_library(jl2p_core
     src/util/progress.cpp
     src/util/read_file.cpp
     src/util/yaml.cpp
+    src/data/annotations.cpp
+    src/data/humanml3d.cpp
+    src/data/kit_release.cpp
+    src/data/meaning.cpp
+    src/data/mmm.cpp
+    src/data/npy.cpp
     src/motion/bvh.cpp
     src/motion/motion.cpp
     src/motion/motion_io.cpp
     src/motion/resample.cpp
     src/motion/skeleton.cpp
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads
-  PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json pugixml::pugixml PkgConfig::LIBZIP)
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

@@ -15,3 +15,11 @@ jl2p_add_test(jl2p_core_motion_tests
     motion/bvh_test.cpp
     motion/resample_test.cpp
   DEPS jl2p_core)
+
+jl2p_add_test(jl2p_core_data_tests
+  SOURCES
+    data/annotations_test.cpp
+    data/kit_sources_test.cpp
+    data/mmm_test.cpp
+    data/npy_test.cpp
+  DEPS jl2p_core PkgConfig::LIBZIP)

@@ -1,0 +1,165 @@
+#include "jl2p/data/annotations.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
+
+namespace jl2p {
+namespace {
+
+using Json = nlohmann::json;
+
+// Reads fields of one JSON object, naming "source: key.path" in every error.
+class JsonFields {
+ public:
+  JsonFields(const Json& object, std::string where) : object_(object), where_(std::move(where)) {
+    if (!object_.is_object()) throw InputError(where_, "expected a JSON object, got " + std::string(object_.type_name()));
+  }
+  const Json* find(const char* key) const {
+    const auto it = object_.find(key);
+    return it == object_.end() ? nullptr : &*it;
+  }
+  const Json& required(const char* key) const {
+    const Json* value = find(key);
+    if (value == nullptr) throw InputError(where_, "missing key '" + std::string(key) + "'");
+    return *value;
+  }
+  std::string path(const char* key) const { return where_ + "." + key; }
+  std::string string(const char* key) const {
+    const Json& value = required(key);
+    if (!value.is_string()) throw InputError(path(key), "expected a string, got " + std::string(value.type_name()));
+    return value.get<std::string>();
+  }
+  double seconds(const char* key) const {
+    const Json& value = required(key);
+    if (!value.is_number()) throw InputError(path(key), "expected a number of seconds, got " + std::string(value.type_name()));
+    const double s = value.get<double>();
+    if (!std::isfinite(s) || s < 0) throw InputError(path(key), "time must be a finite number >= 0");
+    return s;
+  }
+  const std::string& where() const { return where_; }
+
+ private:
+  const Json& object_;
+  std::string where_;
+};
+
+template <typename Enum>
+Enum enum_field(const JsonFields& fields, const char* key, std::optional<Enum> (*parse)(std::string_view), Enum fallback) {
+  if (fields.find(key) == nullptr) return fallback;
+  const std::string name = fields.string(key);
+  const auto value = parse(name);
+  if (!value) throw InputError(fields.path(key), "unknown value '" + name + "'");
+  return *value;
+}
+
+Meaning parse_meaning(const Json& json, const std::string& where) {
+  const JsonFields fields(json, where);
+  const Json& clauses = fields.required("clauses");
+  if (!clauses.is_array() || clauses.empty()) throw InputError(fields.path("clauses"), "expected a non-empty array");
+  Meaning meaning;
+  for (std::size_t i = 0; i < clauses.size(); ++i) {
+    const JsonFields clause_fields(clauses[i], fields.path("clauses") + "[" + std::to_string(i) + "]");
+    Clause clause;
+    const std::string action = clause_fields.string("action");
+    const auto parsed = parse_action(action);
+    if (!parsed) throw InputError(clause_fields.path("action"), "unknown action '" + action + "'");
+    clause.action = *parsed;
+    clause.direction = enum_field<Direction>(clause_fields, "direction", parse_direction, Direction::kNone);
+    clause.speed = enum_field<Speed>(clause_fields, "speed", parse_speed, Speed::kNone);
+    clause.side = enum_field<Side>(clause_fields, "side", parse_side, Side::kNone);
+    clause.rotation = enum_field<Rotation>(clause_fields, "rotation", parse_rotation, Rotation::kNone);
+    if (const Json* count = clause_fields.find("count")) {
+      if (!count->is_number_integer() || count->get<long long>() < 0 || count->get<long long>() > 1000) {
+        throw InputError(clause_fields.path("count"), "expected a whole number 0..1000");
+      }
+      clause.count = count->get<int>();
+    }
+    if (const Json* angle = clause_fields.find("angle_deg")) {
+      if (!angle->is_number() || !std::isfinite(angle->get<double>())) {
+        throw InputError(clause_fields.path("angle_deg"), "expected a finite number of degrees");
+      }
+      clause.angle_deg = angle->get<double>();
+    }
+    meaning.clauses.push_back(clause);
+  }
+  return meaning;
+}
+
+Json meaning_to_json(const Meaning& meaning) {
+  Json clauses = Json::array();
+  for (const Clause& clause : meaning.clauses) {
+    Json c;
+    c["action"] = std::string(action_name(clause.action));
+    if (clause.direction != Direction::kNone) c["direction"] = std::string(direction_name(clause.direction));
+    if (clause.speed != Speed::kNone) c["speed"] = std::string(speed_name(clause.speed));
+    if (clause.count != 0) c["count"] = clause.count;
+    if (clause.side != Side::kNone) c["side"] = std::string(side_name(clause.side));
+    if (clause.angle_deg != 0) c["angle_deg"] = clause.angle_deg;
+    if (clause.rotation != Rotation::kNone) c["rotation"] = std::string(rotation_name(clause.rotation));
+    clauses.push_back(std::move(c));
+  }
+  return Json{{"clauses", std::move(clauses)}};
+}
+
+}  // namespace
+
+AnnotationTable parse_annotations(std::string_view json_text, const std::string& source) {
+  Json doc;
+  try {
+    doc = Json::parse(json_text);
+  } catch (const Json::parse_error& e) {
+    throw InputError(source, "invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+  }
+  if (!doc.is_object()) throw InputError(source, "expected a JSON object of motions keyed by id");
+  AnnotationTable table;
+  for (const auto& [id, entry] : doc.items()) {
+    const JsonFields fields(entry, source + ": " + id);
+    AnnotatedMotion motion;
+    motion.path = fields.find("path") != nullptr ? fields.string("path") : std::string();
+    motion.duration_s = fields.seconds("duration");
+    const Json& annotations = fields.required("annotations");
+    if (!annotations.is_array()) throw InputError(fields.path("annotations"), "expected an array");
+    for (std::size_t i = 0; i < annotations.size(); ++i) {
+      const JsonFields a(annotations[i], fields.path("annotations") + "[" + std::to_string(i) + "]");
+      TextAnnotation annotation;
+      annotation.seg_id = a.find("seg_id") != nullptr ? a.string("seg_id") : id + "_" + std::to_string(i);
+      annotation.text = a.string("text");
+      annotation.start_s = a.seconds("start");
+      annotation.end_s = a.seconds("end");
+      if (annotation.end_s < annotation.start_s) {
+        throw InputError(a.path("end"), "ends before it starts (" + std::to_string(annotation.end_s) + " < " +
+                                            std::to_string(annotation.start_s) + ")");
+      }
+      motion.annotations.push_back(std::move(annotation));
+    }
+    if (const Json* labels = fields.find("labels")) motion.meaning = parse_meaning(*labels, fields.path("labels"));
+    table.emplace(id, std::move(motion));
+  }
+  return table;
+}
+
+AnnotationTable load_annotations(const std::filesystem::path& path) {
+  return parse_annotations(read_file(path), path.string());
+}
+
+std::string annotations_to_json(const AnnotationTable& table) {
+  Json doc = Json::object();
+  for (const auto& [id, motion] : table) {
+    Json entry;
+    entry["path"] = motion.path;
+    entry["duration"] = motion.duration_s;
+    Json annotations = Json::array();
+    for (const auto& a : motion.annotations) {
+      annotations.push_back({{"seg_id", a.seg_id}, {"text", a.text}, {"start", a.start_s}, {"end", a.end_s}});
+    }
+    entry["annotations"] = std::move(annotations);
+    if (motion.meaning) entry["labels"] = meaning_to_json(*motion.meaning);
+    doc[id] = std::move(entry);
+  }
+  return doc.dump(1) + "\n";
+}
+
+}  // namespace jl2p

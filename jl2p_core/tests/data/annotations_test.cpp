@@ -1,0 +1,79 @@
+#include "jl2p/data/annotations.hpp"
+
+#include <gtest/gtest.h>
+
+#include "jl2p/testing/shared_data.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p {
+namespace {
+
+std::string annotations_error(const std::string& json) {
+  try {
+    parse_annotations(json, "a.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+TEST(Annotations, KitMlAnnotationsLoadWithTheirTimes) {
+  JL2P_REQUIRE_SHARED_DATA(data);
+  const AnnotationTable table = load_annotations(data / "kit-ml/kitml_annotations.json");
+  EXPECT_EQ(table.size(), 5766u);
+  std::size_t sentences = 0;
+  for (const auto& [id, motion] : table) {
+    sentences += motion.annotations.size();
+    for (const auto& a : motion.annotations) {
+      EXPECT_LE(a.start_s, a.end_s) << a.seg_id;
+      EXPECT_LE(a.end_s, motion.duration_s + 1e-6) << a.seg_id;
+    }
+  }
+  EXPECT_EQ(sentences, 12164u);
+  const AnnotatedMotion& first = table.at("00001");
+  EXPECT_EQ(first.path, "KIT/4/WalkingStraightForward01_poses");
+  EXPECT_DOUBLE_EQ(first.duration_s, 3.78);
+  ASSERT_EQ(first.annotations.size(), 1u);
+  EXPECT_EQ(first.annotations[0].text, "A person is walking forwards.");
+  EXPECT_EQ(first.annotations[0].seg_id, "00001_0");
+  EXPECT_DOUBLE_EQ(first.annotations[0].end_s, 3.78);
+  EXPECT_TRUE(table.contains("M03966"));
+}
+
+TEST(Annotations, RoundTripKeepsTextsTimesAndMeanings) {
+  AnnotationTable table;
+  AnnotatedMotion& motion = table["s00007"];
+  motion.path = "synthetic";
+  motion.duration_s = 4.5;
+  motion.annotations = {{"s00007_0", "A person walks 4 steps forward, then turns around.", 0.0, 4.5}};
+  Meaning meaning;
+  meaning.clauses.push_back({Action::kWalk, Direction::kForward, Speed::kSlow, 4, Side::kNone, 0, Rotation::kNone});
+  meaning.clauses.push_back({Action::kTurn, Direction::kLeft, Speed::kNone, 0, Side::kNone, 180, Rotation::kNone});
+  motion.meaning = meaning;
+  const AnnotationTable back = parse_annotations(annotations_to_json(table), "a.json");
+  ASSERT_EQ(back.size(), 1u);
+  const AnnotatedMotion& read = back.at("s00007");
+  EXPECT_EQ(read.annotations[0].text, motion.annotations[0].text);
+  EXPECT_DOUBLE_EQ(read.duration_s, 4.5);
+  ASSERT_TRUE(read.meaning.has_value());
+  EXPECT_EQ(*read.meaning, meaning);
+  EXPECT_EQ(describe(meaning), "walk dir=forward speed=slow count=4; turn dir=left angle=180");
+}
+
+TEST(Annotations, BadFilesNameTheKeyPath) {
+  EXPECT_EQ(annotations_error("[]"), "a.json: expected a JSON object of motions keyed by id");
+  EXPECT_EQ(annotations_error(R"({"01": {"annotations": []}})"), "a.json: 01: missing key 'duration'");
+  EXPECT_EQ(annotations_error(R"({"01": {"duration": 2, "annotations": [{"text": "x", "start": 0, "end": -1}]}})"),
+            "a.json: 01.annotations[0].end: time must be a finite number >= 0");
+  EXPECT_EQ(annotations_error(R"({"01": {"duration": 2, "annotations": [{"text": 5, "start": 0, "end": 1}]}})"),
+            "a.json: 01.annotations[0].text: expected a string, got number");
+  EXPECT_EQ(annotations_error(R"({"01": {"duration": 2, "annotations": [{"text": "x", "start": 1.5, "end": 1}]}})")
+                .rfind("a.json: 01.annotations[0].end: ends before it starts", 0),
+            0u);
+  EXPECT_EQ(annotations_error(R"({"01": {"duration": 2, "annotations": [], "labels": {"clauses": [{"action": "fly"}]}}})"),
+            "a.json: 01.labels.clauses[0].action: unknown action 'fly'");
+  EXPECT_NE(annotations_error(R"({"01": {"duration": )").find("a.json: invalid JSON"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace jl2p
