@@ -16,6 +16,8 @@ jl2p_add_library(jl2p_core
     src/data/mmm.cpp
     src/data/npy.cpp
     src/motion/bvh.cpp
+    src/motion/features.cpp
+    src/motion/normaliser.cpp
     src/motion/motion.cpp
     src/motion/motion_io.cpp
     src/motion/resample.cpp

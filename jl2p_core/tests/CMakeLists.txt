@@ -13,6 +13,7 @@ jl2p_add_test(jl2p_core_motion_tests
     motion/motion_test.cpp
     motion/motion_io_test.cpp
     motion/bvh_test.cpp
+    motion/features_test.cpp
     motion/resample_test.cpp
   DEPS jl2p_core)
 
@@ -23,3 +24,14 @@ jl2p_add_test(jl2p_core_data_tests
     data/mmm_test.cpp
     data/npy_test.cpp
   DEPS jl2p_core PkgConfig::LIBZIP)
+
+jl2p_add_test(jl2p_core_nn_tests
+  SOURCES
+    nn/gru_test.cpp
+    nn/linear_embedding_test.cpp
+    nn/loss_test.cpp
+    nn/lstm_test.cpp
+    nn/optimizer_test.cpp
+    nn/packed_sequences_test.cpp
+    nn/parameters_test.cpp
+  DEPS jl2p_core)
