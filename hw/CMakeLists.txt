@@ -8,6 +8,8 @@ jl2p_add_library(jl2p_hw
     src/gpio_safety_io.cpp
     src/trajectory_executor.cpp
     src/hardware_config.cpp
+    src/dynamixel_protocol.cpp
+    src/feetech_protocol.cpp
   PUBLIC_DEPS jl2p_core jl2p_retarget
   PRIVATE_DEPS PkgConfig::MODBUS)
 if(GPIOD_FOUND)

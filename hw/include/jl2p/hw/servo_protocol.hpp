@@ -1,0 +1,76 @@
+// Packet codecs of serial bus servos, apart from any port (as in DynamixelSDK): they turn
+// requests into bytes and bytes into packets, so they are tested on byte vectors alone.
+//
+// Two protocols implement ServoProtocol: Dynamixel Protocol 2.0 (dynamixel_protocol.hpp) and
+// Feetech SCS/STS (feetech_protocol.hpp). The bus servo backend speaks through this interface.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace jl2p::hw {
+
+using Bytes = std::vector<std::uint8_t>;
+
+// One packet off the wire: `code` is the instruction of an instruction packet, or the status
+// code (Dynamixel: 0x55, with the error byte first in `params`; Feetech: the error byte).
+struct ServoPacket {
+  std::uint8_t id = 0;
+  std::uint8_t code = 0;
+  Bytes params;  // Dynamixel: already de-stuffed
+};
+
+enum class DecodeStatus {
+  kComplete,   // `packet` holds the packet; `consumed` bytes (garbage before it included) used
+  kNeedMore,   // no complete packet yet; `consumed` leading bytes are garbage and may go
+  kBadCheck,   // a whole packet whose CRC/checksum is wrong; `consumed` covers it
+  kMalformed,  // a header with an impossible length; `consumed` skips the header
+};
+
+struct DecodeResult {
+  DecodeStatus status = DecodeStatus::kNeedMore;
+  std::size_t consumed = 0;
+  ServoPacket packet;
+};
+
+// A servo's reply to one of our requests, as the backend needs it.
+struct ServoReply {
+  std::uint8_t id = 0;
+  std::uint8_t error = 0;  // the status error byte; 0 = fine
+  Bytes data;              // parameters after the error byte
+};
+
+class ServoProtocol {
+ public:
+  virtual ~ServoProtocol() = default;
+  virtual const char* name() const = 0;  // "dynamixel", "feetech sts", ...
+  virtual std::uint8_t broadcast_id() const = 0;
+
+  virtual Bytes ping(std::uint8_t id) const = 0;
+  virtual Bytes read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const = 0;
+  virtual Bytes write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data) const = 0;
+  // `data` holds `length` bytes per id, in the order of `ids`. No servo replies.
+  virtual Bytes sync_write(std::uint16_t address, std::uint16_t length,
+                           std::span<const std::uint8_t> ids,
+                           std::span<const std::uint8_t> data) const = 0;
+  // Every listed servo replies with its own status packet, in the order of `ids`.
+  virtual Bytes sync_read(std::uint16_t address, std::uint16_t length,
+                          std::span<const std::uint8_t> ids) const = 0;
+
+  // Finds the first packet in `buffer`.
+  virtual DecodeResult decode(std::span<const std::uint8_t> buffer) const = 0;
+  // A decoded status packet as a reply; false if it is not a status packet.
+  virtual bool to_reply(const ServoPacket& packet, ServoReply& reply) const = 0;
+  // Whether a status error byte means the reply cannot be trusted or the servo is faulty.
+  virtual bool is_fault(std::uint8_t error) const = 0;
+  virtual std::string describe_error(std::uint8_t error) const = 0;
+
+  // Register values of `size` bytes (1, 2 or 4) in the protocol's byte order and sign
+  // convention (Dynamixel: two's complement; Feetech: sign and magnitude, sign in bit 15).
+  virtual std::int64_t decode_value(const std::uint8_t* bytes, int size) const = 0;
+  virtual void encode_value(std::int64_t value, int size, std::uint8_t* out) const = 0;
+};
+
+}  // namespace jl2p::hw
