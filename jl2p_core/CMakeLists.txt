@@ -25,6 +25,20 @@ jl2p_add_library(jl2p_core
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads
   PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json pugixml::pugixml PkgConfig::LIBZIP)
 
+# Neural-network layers (hand-written forward/backward) and the JL2P model.
+target_sources(jl2p_core PRIVATE
+  src/nn/embedding.cpp
+  src/nn/gru.cpp
+  src/nn/linear.cpp
+  src/nn/loss.cpp
+  src/nn/lstm.cpp
+  src/nn/optimizer.cpp
+  src/nn/packed_sequences.cpp
+  src/nn/parameters.cpp
+  src/model/generate.cpp
+  src/model/jl2p_model.cpp
+  src/model/training_step.cpp)
+
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -35,3 +35,8 @@ jl2p_add_test(jl2p_core_nn_tests
     nn/packed_sequences_test.cpp
     nn/parameters_test.cpp
   DEPS jl2p_core)
+
+jl2p_add_test(jl2p_core_model_tests
+  SOURCES
+    model/jl2p_model_test.cpp
+  DEPS jl2p_core)

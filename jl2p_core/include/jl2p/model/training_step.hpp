@@ -1,0 +1,76 @@
+// Loss and gradients of one batch along one path of Algorithm 1 (the paper's coordinate
+// descent): the trainer flips a coin per batch to pick the sentence path (cross-modal loss L_c)
+// or the pose path (autoencoder loss L_u), calls ParallelGradients::compute, then clips the
+// gradient norm and takes an Adam step (jl2p/nn/optimizer.hpp).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "jl2p/model/jl2p_model.hpp"
+#include "jl2p/nn/loss.hpp"
+
+namespace jl2p::model {
+
+enum class EncoderPath {
+  kSentence,  // z = pe(sentence): L_c
+  kPose,      // z = qe(poses):   L_u
+};
+
+// `batch` samples of `steps` frames each, with their sentences.
+template <typename Scalar>
+struct TrainingBatch {
+  std::vector<Sentence> sentences;  // one per sample
+  Matrix<Scalar> poses;             // F x steps*batch, time-major, z-normalised features
+  Index steps = 0;
+  Index batch_size() const { return static_cast<Index>(sentences.size()); }
+};
+
+// Builds the time-major pose matrix from per-sample windows, each (F x steps): column = frame.
+template <typename Scalar>
+Matrix<Scalar> time_major_poses(const std::vector<Matrix<Scalar>>& windows);
+
+// Scratch space of one thread (reused between calls).
+template <typename Scalar>
+struct ModelWorkspace {
+  SentenceEncoderCache<Scalar> sentence;
+  nn::GruCache<Scalar> pose;
+  PoseDecoderCache<Scalar> decoder;
+  Matrix<Scalar> d_outputs;
+  Matrix<Scalar> dz;
+};
+
+// Summed loss of the batch: z from `path`, decoded for batch.steps frames from each window's
+// first frame and compared with every frame. If grads is not null it is SET to the gradient of
+// that loss (not added to). Sizes that do not match the model are an InputError.
+template <typename Scalar>
+Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
+                  const TrainingBatch<Scalar>& batch, EncoderPath path, nn::LossKind loss,
+                  ModelWorkspace<Scalar>& workspace, ParameterBuffer<Scalar>* grads);
+
+// batch_loss over `threads` threads: the batch is cut into that many contiguous slices of
+// samples, each thread computes its slice's loss and gradient in its own buffers, and the
+// slices are summed in slice order, so the result is the same on every run for a given thread
+// count (and equal to the single-thread result up to float rounding).
+template <typename Scalar>
+class ParallelGradients {
+ public:
+  ParallelGradients(const Jl2pModel& model, int threads);
+  int threads() const { return static_cast<int>(workers_.size()); }
+
+  // Returns the summed loss and sets `grads` to its gradient.
+  Scalar compute(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
+                 EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>& grads);
+
+ private:
+  struct Worker {
+    ModelWorkspace<Scalar> workspace;
+    TrainingBatch<Scalar> slice;
+    ParameterBuffer<Scalar> grads;
+    Scalar loss = 0;
+  };
+  const Jl2pModel* model_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+};
+
+}  // namespace jl2p::model

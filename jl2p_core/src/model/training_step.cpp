@@ -1,0 +1,132 @@
+#include "jl2p/model/training_step.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <string>
+#include <thread>
+
+#include "jl2p/util/error.hpp"
+
+namespace jl2p::model {
+
+template <typename Scalar>
+Matrix<Scalar> time_major_poses(const std::vector<Matrix<Scalar>>& windows) {
+  if (windows.empty()) return {};
+  const Index F = windows.front().rows();
+  const Index steps = windows.front().cols();
+  const Index B = static_cast<Index>(windows.size());
+  Matrix<Scalar> poses(F, steps * B);
+  for (Index b = 0; b < B; ++b) {
+    const Matrix<Scalar>& w = windows[static_cast<std::size_t>(b)];
+    if (w.rows() != F || w.cols() != steps) {
+      throw InputError("pose window " + std::to_string(b),
+                       "is " + std::to_string(w.rows()) + " x " + std::to_string(w.cols()) +
+                           ", the first is " + std::to_string(F) + " x " + std::to_string(steps));
+    }
+    for (Index t = 0; t < steps; ++t) poses.col(t * B + b) = w.col(t);
+  }
+  return poses;
+}
+
+template <typename Scalar>
+Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
+                  const TrainingBatch<Scalar>& batch, EncoderPath path, nn::LossKind loss,
+                  ModelWorkspace<Scalar>& workspace, ParameterBuffer<Scalar>* grads) {
+  const Index B = batch.batch_size();
+  const Index F = model.config().feature_dim;
+  if (B < 1 || batch.steps < 1 || batch.poses.rows() != F ||
+      batch.poses.cols() != batch.steps * B) {
+    throw InputError("training batch", "poses are " + std::to_string(batch.poses.rows()) + " x " +
+                                           std::to_string(batch.poses.cols()) + " for " +
+                                           std::to_string(B) + " sentences of " +
+                                           std::to_string(batch.steps) +
+                                           " frames; the model expects " + std::to_string(F) +
+                                           " features x (frames * samples), at least one of each");
+  }
+  const Matrix<Scalar> z =
+      path == EncoderPath::kSentence
+          ? model.sentence_encoder().forward(params, batch.sentences, workspace.sentence)
+          : model.pose_encoder().forward<Scalar>(params, batch.poses, batch.steps, workspace.pose);
+  const Matrix<Scalar>& outputs = model.pose_decoder().forward<Scalar>(
+      params, z, batch.poses.leftCols(B), batch.steps, workspace.decoder);
+  const Scalar value = nn::loss<Scalar>(loss, outputs, batch.poses,
+                                        grads != nullptr ? &workspace.d_outputs : nullptr);
+  if (grads == nullptr) return value;
+  grads->set_zero();
+  model.pose_decoder().backward<Scalar>(params, workspace.decoder, workspace.d_outputs, *grads,
+                                        workspace.dz, nullptr);
+  if (path == EncoderPath::kSentence) {
+    model.sentence_encoder().backward<Scalar>(params, workspace.sentence, workspace.dz, *grads);
+  } else {
+    model.pose_encoder().backward<Scalar>(params, workspace.pose, workspace.dz, *grads);
+  }
+  return value;
+}
+
+template <typename Scalar>
+ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel& model, int threads) : model_(&model) {
+  if (threads < 1) throw InputError("--threads", "must be at least 1");
+  for (int k = 0; k < threads; ++k) {
+    workers_.push_back(std::make_unique<Worker>());
+    workers_.back()->grads = ParameterBuffer<Scalar>(model.layout());
+  }
+}
+
+template <typename Scalar>
+Scalar ParallelGradients<Scalar>::compute(const ParameterBuffer<Scalar>& params,
+                                          const TrainingBatch<Scalar>& batch, EncoderPath path,
+                                          nn::LossKind loss, ParameterBuffer<Scalar>& grads) {
+  const Index B = batch.batch_size();
+  const Index slices = std::min<Index>(static_cast<Index>(workers_.size()), std::max<Index>(B, 1));
+  if (slices <= 1) {
+    return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, &grads);
+  }
+  if (batch.poses.cols() != batch.steps * B) {
+    // Let batch_loss report the mismatch with its full message.
+    return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, &grads);
+  }
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(slices));
+  const auto run = [&](Index k) {
+    Worker& w = *workers_[static_cast<std::size_t>(k)];
+    try {
+      const Index begin = B * k / slices;
+      const Index end = B * (k + 1) / slices;
+      const Index n = end - begin;
+      w.slice.steps = batch.steps;
+      w.slice.sentences.assign(batch.sentences.begin() + begin, batch.sentences.begin() + end);
+      w.slice.poses.resize(batch.poses.rows(), batch.steps * n);
+      for (Index t = 0; t < batch.steps; ++t) {
+        w.slice.poses.middleCols(t * n, n) = batch.poses.middleCols(t * B + begin, n);
+      }
+      w.loss = batch_loss(*model_, params, w.slice, path, loss, w.workspace, &w.grads);
+    } catch (...) {
+      errors[static_cast<std::size_t>(k)] = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (Index k = 1; k < slices; ++k) pool.emplace_back(run, k);
+    run(0);
+  }
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  grads.flat() = workers_[0]->grads.flat();
+  Scalar total = workers_[0]->loss;
+  for (Index k = 1; k < slices; ++k) {
+    grads.flat() += workers_[static_cast<std::size_t>(k)]->grads.flat();
+    total += workers_[static_cast<std::size_t>(k)]->loss;
+  }
+  return total;
+}
+
+#define JL2P_INSTANTIATE_TRAINING(S)                                                             \
+  template Matrix<S> time_major_poses<S>(const std::vector<Matrix<S>>&);                         \
+  template S batch_loss<S>(const Jl2pModel&, const ParameterBuffer<S>&, const TrainingBatch<S>&, \
+                           EncoderPath, nn::LossKind, ModelWorkspace<S>&, ParameterBuffer<S>*);  \
+  template class ParallelGradients<S>;
+JL2P_INSTANTIATE_TRAINING(float)
+JL2P_INSTANTIATE_TRAINING(double)
+#undef JL2P_INSTANTIATE_TRAINING
+
+}  // namespace jl2p::model

@@ -1,0 +1,165 @@
+#include "jl2p/nn/lstm.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace jl2p::nn {
+
+Lstm::Lstm(ParameterLayout& layout, const std::string& name, Index input_size, Index hidden_size,
+           int layers)
+    : input_(input_size), hidden_(hidden_size) {
+  if (layers < 1) throw std::logic_error("Lstm '" + name + "': at least one layer is needed");
+  for (int l = 0; l < layers; ++l) {
+    const std::string suffix = "_l" + std::to_string(l);
+    const Index in = l == 0 ? input_size : hidden_size;
+    layers_.push_back({layout.add(name + ".weight_ih" + suffix, 4 * hidden_size, in),
+                       layout.add(name + ".weight_hh" + suffix, 4 * hidden_size, hidden_size),
+                       layout.add(name + ".bias_ih" + suffix, 4 * hidden_size, 1),
+                       layout.add(name + ".bias_hh" + suffix, 4 * hidden_size, 1)});
+  }
+}
+
+template <typename Scalar>
+void Lstm::initialize(ParameterBuffer<Scalar>& params, ParameterInitializer& init) const {
+  const double bound = 1.0 / std::sqrt(static_cast<double>(hidden_));
+  for (const LayerParams& p : layers_) {
+    for (ParamId id : {p.weight_ih, p.weight_hh, p.bias_ih, p.bias_hh}) {
+      init.uniform(params[id], bound);
+    }
+  }
+}
+
+template <typename Scalar>
+Matrix<Scalar> Lstm::forward(const ParameterBuffer<Scalar>& params, const PackedLayout& layout,
+                             const Eigen::Ref<const Matrix<Scalar>>& input,
+                             LstmCache<Scalar>& cache) const {
+  const Index H = hidden_;
+  const Index total = layout.total_steps();
+  if (input.rows() != input_ || input.cols() != total) {
+    throw std::logic_error("Lstm::forward: input is " + std::to_string(input.rows()) + " x " +
+                           std::to_string(input.cols()) + ", expected " + std::to_string(input_) +
+                           " x " + std::to_string(total));
+  }
+  cache.layout = layout;
+  cache.input = input;
+  cache.layers.resize(layers_.size());
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    const LayerParams& p = layers_[l];
+    typename LstmCache<Scalar>::Layer& L = cache.layers[l];
+    const Matrix<Scalar>& x = l == 0 ? cache.input : cache.layers[l - 1].h;
+    // Input projection of every step of every sample: one GEMM.
+    L.gates.resize(4 * H, total);
+    L.gates.noalias() = params[p.weight_ih] * x;
+    L.gates.colwise() += params[p.bias_ih].col(0) + params[p.bias_hh].col(0);
+    L.c.resize(H, total);
+    L.h.resize(H, total);
+    L.h_prev.resize(H, total);
+    L.c_prev.resize(H, total);
+    const auto w_hh = params[p.weight_hh];
+    for (Index t = 0; t < layout.max_length(); ++t) {
+      const Index n = layout.step_size(t);
+      const Index off = layout.step_offset(t);
+      if (t == 0) {
+        L.h_prev.middleCols(off, n).setZero();
+        L.c_prev.middleCols(off, n).setZero();
+      } else {
+        // The n running samples are the first n of the previous step's block.
+        const Index prev = layout.step_offset(t - 1);
+        L.h_prev.middleCols(off, n) = L.h.middleCols(prev, n);
+        L.c_prev.middleCols(off, n) = L.c.middleCols(prev, n);
+        L.gates.middleCols(off, n).noalias() += w_hh * L.h_prev.middleCols(off, n);
+      }
+      auto g = L.gates.middleCols(off, n);
+      g.topRows(2 * H) = g.topRows(2 * H).array().logistic();  // i, f
+      g.middleRows(2 * H, H) = g.middleRows(2 * H, H).array().tanh();
+      g.bottomRows(H) = g.bottomRows(H).array().logistic();  // o
+      L.c.middleCols(off, n) = g.middleRows(H, H).cwiseProduct(L.c_prev.middleCols(off, n)) +
+                               g.topRows(H).cwiseProduct(g.middleRows(2 * H, H));
+      L.h.middleCols(off, n) =
+          g.bottomRows(H).cwiseProduct(L.c.middleCols(off, n).array().tanh().matrix());
+    }
+  }
+  Matrix<Scalar> last(H, layout.batch_size());
+  const Matrix<Scalar>& top = cache.layers.back().h;
+  for (Index b = 0; b < layout.batch_size(); ++b) {
+    last.col(b) = top.col(layout.column(b, layout.length(b) - 1));
+  }
+  return last;
+}
+
+template <typename Scalar>
+void Lstm::backward(const ParameterBuffer<Scalar>& params, const LstmCache<Scalar>& cache,
+                    const Eigen::Ref<const Matrix<Scalar>>& d_last, ParameterBuffer<Scalar>& grads,
+                    Matrix<Scalar>* d_input) const {
+  const PackedLayout& layout = cache.layout;
+  const Index H = hidden_;
+  const Index total = layout.total_steps();
+  const Index B = layout.batch_size();
+  // Gradient w.r.t. the current layer's h sequence; starts as d_last at the last steps.
+  Matrix<Scalar> d_h_seq = Matrix<Scalar>::Zero(H, total);
+  for (Index b = 0; b < B; ++b) d_h_seq.col(layout.column(b, layout.length(b) - 1)) = d_last.col(b);
+  Matrix<Scalar> d_gates(4 * H, total);
+  Matrix<Scalar> dh_carry(H, B), dc_carry(H, B), dh(H, B), dc(H, B);
+  for (std::size_t l = layers_.size(); l-- > 0;) {
+    const LayerParams& p = layers_[l];
+    const typename LstmCache<Scalar>::Layer& L = cache.layers[l];
+    const auto w_hh = params[p.weight_hh];
+    Index carried = 0;  // columns of dh_carry/dc_carry that hold values from step t+1
+    for (Index t = layout.max_length(); t-- > 0;) {
+      const Index n = layout.step_size(t);
+      const Index off = layout.step_offset(t);
+      auto dh_t = dh.leftCols(n);
+      auto dc_t = dc.leftCols(n);
+      dh_t = d_h_seq.middleCols(off, n);
+      dc_t.setZero();
+      dh_t.leftCols(carried) += dh_carry.leftCols(carried);
+      dc_t.leftCols(carried) += dc_carry.leftCols(carried);
+      const auto g = L.gates.middleCols(off, n);
+      const auto gi = g.topRows(H).array();
+      const auto gf = g.middleRows(H, H).array();
+      const auto gg = g.middleRows(2 * H, H).array();
+      const auto go = g.bottomRows(H).array();
+      const Matrix<Scalar> tanh_c = L.c.middleCols(off, n).array().tanh().matrix();
+      auto dg = d_gates.middleCols(off, n);
+      // h = o * tanh(c)
+      dg.bottomRows(H) = (dh_t.array() * tanh_c.array() * go * (1 - go)).matrix();
+      dc_t.array() += dh_t.array() * go * (1 - tanh_c.array().square());
+      // c = f * c_prev + i * g
+      dg.topRows(H) = (dc_t.array() * gg * gi * (1 - gi)).matrix();
+      dg.middleRows(H, H) =
+          (dc_t.array() * L.c_prev.middleCols(off, n).array() * gf * (1 - gf)).matrix();
+      dg.middleRows(2 * H, H) = (dc_t.array() * gi * (1 - gg.square())).matrix();
+      if (t > 0) {
+        dh_carry.leftCols(n).noalias() = w_hh.transpose() * dg;
+        dc_carry.leftCols(n) = dc_t.cwiseProduct(g.middleRows(H, H));
+        carried = n;
+      }
+    }
+    const Matrix<Scalar>& x = l == 0 ? cache.input : cache.layers[l - 1].h;
+    grads[p.weight_ih].noalias() += d_gates * x.transpose();
+    const Index n0 = layout.step_size(0);  // step 0 has h_prev = 0: no recurrent gradient
+    grads[p.weight_hh].noalias() +=
+        d_gates.rightCols(total - n0) * L.h_prev.rightCols(total - n0).transpose();
+    const Vector<Scalar> d_bias = d_gates.rowwise().sum();
+    grads[p.bias_ih].col(0) += d_bias;
+    grads[p.bias_hh].col(0) += d_bias;
+    if (l > 0) {
+      d_h_seq.noalias() = params[p.weight_ih].transpose() * d_gates;
+    } else if (d_input != nullptr) {
+      d_input->noalias() = params[p.weight_ih].transpose() * d_gates;
+    }
+  }
+}
+
+#define JL2P_INSTANTIATE_LSTM(S)                                                                \
+  template void Lstm::initialize<S>(ParameterBuffer<S>&, ParameterInitializer&) const;          \
+  template Matrix<S> Lstm::forward<S>(const ParameterBuffer<S>&, const PackedLayout&,           \
+                                      const Eigen::Ref<const Matrix<S>>&, LstmCache<S>&) const; \
+  template void Lstm::backward<S>(const ParameterBuffer<S>&, const LstmCache<S>&,               \
+                                  const Eigen::Ref<const Matrix<S>>&, ParameterBuffer<S>&,      \
+                                  Matrix<S>*) const;
+JL2P_INSTANTIATE_LSTM(float)
+JL2P_INSTANTIATE_LSTM(double)
+#undef JL2P_INSTANTIATE_LSTM
+
+}  // namespace jl2p::nn
