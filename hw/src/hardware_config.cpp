@@ -19,7 +19,9 @@ std::string join(const std::vector<std::string>& names) {
 BackendKind parse_backend(const YamlNode& node) {
   const auto name = node.as<std::string>();
   if (name == "sim") return BackendKind::kSim;
-  node.fail("unknown backend '" + name + "' (expected one of: sim)");
+  if (name == "dynamixel") return BackendKind::kDynamixel;
+  if (name == "feetech") return BackendKind::kFeetech;
+  node.fail("unknown backend '" + name + "' (expected one of: sim, dynamixel, feetech)");
 }
 
 ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
@@ -171,11 +173,112 @@ std::optional<GpioConfig> parse_gpio(const std::optional<YamlNode>& node) {
   return gpio;
 }
 
+
+std::uint16_t register_address(const YamlNode& node) {
+  const auto address = node.as<long>();
+  if (address < 0 || address > 0xFFFF) node.fail("register address must be in [0, 65535]");
+  return static_cast<std::uint16_t>(address);
+}
+
+int register_size(const YamlNode& node) {
+  const int size = node.as<int>();
+  if (size != 1 && size != 2 && size != 4) node.fail("register size must be 1, 2 or 4 bytes");
+  return size;
+}
+
+ServoBusConfig parse_servo_bus(BackendKind backend, const YamlNode& root) {
+  const char* section = backend == BackendKind::kDynamixel ? "dynamixel" : "feetech";
+  const YamlNode bus = root[section];
+  ServoBusConfig config;
+  config.kind = ServoBusKind::kDynamixel;
+  if (backend == BackendKind::kFeetech) {
+    bus.expect_keys({"device", "baud", "reply_timeout_s", "sync_read", "series", "control_table"});
+    config.kind = ServoBusKind::kFeetechSts;
+    if (const auto series = bus.find("series")) {
+      const auto name = series->as<std::string>();
+      if (name == "scs") {
+        config.kind = ServoBusKind::kFeetechScs;
+      } else if (name != "sts") {
+        series->fail("unknown series '" + name + "' (expected sts or scs)");
+      }
+    }
+  } else {
+    bus.expect_keys({"device", "baud", "reply_timeout_s", "sync_read", "control_table"});
+  }
+  config.device = bus.get<std::string>("device");
+  config.baud = bus.get_or<int>("baud", config.baud);
+  if (!is_supported_baud_rate(config.baud)) {
+    bus["baud"].fail("unsupported baud rate " + std::to_string(config.baud) +
+                     " (a standard rate from 9600 to 4000000)");
+  }
+  config.reply_timeout_s = bus.get_or<double>("reply_timeout_s", config.reply_timeout_s);
+  if (!(config.reply_timeout_s > 0.0)) bus["reply_timeout_s"].fail("must be > 0");
+  config.use_sync_read = bus.get_or<bool>("sync_read", config.use_sync_read);
+  config.table = default_control_table(config.kind);
+  if (const auto t = bus.find("control_table")) {
+    t->expect_keys({"torque_enable", "goal_position", "goal_position_size", "present_position",
+                    "present_position_size", "present_velocity", "present_velocity_size",
+                    "velocity_unit_rpm"});
+    ControlTable& c = config.table;
+    if (const auto v = t->find("torque_enable")) c.torque_enable = register_address(*v);
+    if (const auto v = t->find("goal_position")) c.goal_position = register_address(*v);
+    if (const auto v = t->find("goal_position_size")) c.goal_position_size = register_size(*v);
+    if (const auto v = t->find("present_position")) c.present_position = register_address(*v);
+    if (const auto v = t->find("present_position_size")) c.present_position_size = register_size(*v);
+    if (const auto v = t->find("present_velocity")) {
+      if (v->is_null()) {
+        c.present_velocity.reset();
+      } else {
+        c.present_velocity = register_address(*v);
+      }
+    }
+    if (const auto v = t->find("present_velocity_size")) c.present_velocity_size = register_size(*v);
+    if (const auto v = t->find("velocity_unit_rpm")) {
+      c.velocity_unit_rpm = v->as<double>();
+      if (!(c.velocity_unit_rpm > 0.0)) v->fail("must be > 0");
+    }
+  }
+  return config;
+}
+
+ServoJointConfig parse_servo_joint(const YamlNode& joint, const std::string& name,
+                                   const JointLimits& limits) {
+  ServoJointConfig s;
+  const YamlNode id = joint["id"];
+  const auto id_value = id.as<int>();
+  if (id_value < 0 || id_value > 252) id.fail("servo id must be in [0, 252]");
+  s.id = static_cast<std::uint8_t>(id_value);
+  s.counts_per_revolution = joint.get_or<double>("counts_per_revolution", s.counts_per_revolution);
+  if (!(s.counts_per_revolution > 0.0)) joint["counts_per_revolution"].fail("must be > 0");
+  s.zero_offset = joint.get_or<double>("zero_offset", s.zero_offset);
+  s.direction = joint.get_or<int>("direction", s.direction);
+  if (s.direction != 1 && s.direction != -1) joint["direction"].fail("must be 1 or -1");
+  if (const auto range = joint.find("position_range")) {
+    const auto values = range->as<std::vector<long>>();
+    if (values.size() != 2 || values[0] > values[1]) range->fail("expected [min_counts, max_counts]");
+    s.min_counts = values[0];
+    s.max_counts = values[1];
+  }
+  // The executor never commands beyond the limits; they must map into the servo's range.
+  for (const double bound : {limits.lower, limits.upper}) {
+    const std::int64_t counts = s.to_counts(bound);
+    if (counts < s.min_counts || counts > s.max_counts) {
+      (joint.has("limits") ? joint["limits"] : joint)
+          .fail("joint '" + name + "': limit " + format_number(bound) + " rad is " +
+                std::to_string(counts) + " counts, outside the servo's position_range [" +
+                std::to_string(s.min_counts) + ", " + std::to_string(s.max_counts) + "]");
+    }
+  }
+  return s;
+}
+
 }  // namespace
 
 const char* to_string(BackendKind kind) {
   switch (kind) {
     case BackendKind::kSim: return "sim";
+    case BackendKind::kDynamixel: return "dynamixel";
+    case BackendKind::kFeetech: return "feetech";
   }
   return "unknown";
 }
@@ -187,7 +290,7 @@ HardwareConfig load_hardware_config(const std::filesystem::path& path,
 
 HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJoint> robot) {
   if (!root.is_map()) root.fail("a hardware config must be a map with 'backend' and 'joints'");
-  root.expect_keys({"backend", "executor", "sim", "gpio", "joints"});
+  root.expect_keys({"backend", "executor", "sim", "gpio", "joints", "dynamixel", "feetech"});
   HardwareConfig config;
   config.source = root.location();
   config.backend = parse_backend(root["backend"]);
@@ -198,8 +301,16 @@ HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const Robot
   std::vector<std::string> robot_names;
   for (const auto& r : robot) robot_names.push_back(r.name);
   std::set<std::string> seen;
+  const bool servo_bus =
+      config.backend == BackendKind::kDynamixel || config.backend == BackendKind::kFeetech;
+  if (servo_bus) config.servo_bus = parse_servo_bus(config.backend, root);
   for (const YamlNode& joint : joints.elements()) {
-    joint.expect_keys({"name", "limits", "sim"});
+    if (servo_bus) {
+      joint.expect_keys({"name", "limits", "sim", "id", "counts_per_revolution", "zero_offset",
+                         "direction", "position_range"});
+    } else {
+      joint.expect_keys({"name", "limits", "sim"});
+    }
     const YamlNode name_node = joint["name"];
     const auto name = name_node.as<std::string>();
     if (name.empty()) name_node.fail("joint name is empty");
@@ -217,6 +328,18 @@ HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const Robot
     config.joint_names.push_back(name);
     config.limits.push_back(parse_limits(joint, name, robot_joint));
     config.sim.joints.push_back(parse_sim_joint(joint, config.limits.back()));
+    if (servo_bus) {
+      config.servo_bus->joints.push_back(parse_servo_joint(joint, name, config.limits.back()));
+    }
+  }
+  if (servo_bus) {
+    std::set<int> ids;
+    for (std::size_t j = 0; j < config.joint_names.size(); ++j) {
+      if (!ids.insert(config.servo_bus->joints[j].id).second) {
+        joints.at(j)["id"].fail("servo id " + std::to_string(config.servo_bus->joints[j].id) +
+                                " is used by two joints");
+      }
+    }
   }
   parse_sim(root.find("sim"), config.joint_names, config.sim);
   config.gpio = parse_gpio(root.find("gpio"));
@@ -228,6 +351,7 @@ std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, c
   if (dry_run || config.backend == BackendKind::kSim) {
     return std::make_unique<SimHardware>(config.joint_names, config.sim, clock);
   }
+  if (config.servo_bus) return std::make_unique<ServoBusHardware>(config.joint_names, *config.servo_bus);
   throw InputError(config.source, std::string("backend '") + to_string(config.backend) +
                                       "' cannot be created");
 }

@@ -31,9 +31,8 @@ double velocity_towards(double p, double c, double tau, double vmax) {
 
 }  // namespace
 
-SimHardware::SimHardware(std::vector<std::string> joint_names, SimConfig config,
-                         const Clock& clock)
-    : HardwareInterface(std::move(joint_names)), config_(std::move(config)), clock_(clock),
+SimHardware::SimHardware(std::vector<std::string> names, SimConfig config, const Clock& clock)
+    : HardwareInterface(std::move(names)), config_(std::move(config)), clock_(clock),
       rng_(config_.seed) {
   const std::size_t n = joint_count();
   if (config_.joints.size() != n) {
@@ -42,7 +41,7 @@ SimHardware::SimHardware(std::vector<std::string> joint_names, SimConfig config,
   }
   for (std::size_t j = 0; j < n; ++j) {
     const SimJointParams& p = config_.joints[j];
-    const std::string where = "sim: joint '" + joint_names_at(j) + "'";
+    const std::string where = "sim: joint '" + joint_names()[j] + "'";
     if (!(p.time_constant_s >= 0.0) || !std::isfinite(p.time_constant_s)) {
       throw InputError(where, "time_constant_s must be a finite number >= 0");
     }
@@ -68,8 +67,6 @@ SimHardware::SimHardware(std::vector<std::string> joint_names, SimConfig config,
   target_ = position_;
   velocity_.assign(n, 0.0);
 }
-
-std::string SimHardware::joint_names_at(std::size_t j) const { return joint_names()[j]; }
 
 std::optional<HardwareResult> SimHardware::injected_failure(bool is_read) {
   const SimFaults& f = config_.faults;

@@ -2,6 +2,7 @@
 // so that tests can check what actually reached the hardware.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "jl2p/hw/hardware_interface.hpp"
@@ -15,6 +16,8 @@ class RecordingHardware final : public HardwareInterface {
   std::string describe() const override { return inner_.describe(); }
 
   std::vector<std::vector<double>> writes;  // every command, in order
+  // Called after each write with the number of writes so far (to inject a fault mid-run).
+  std::function<void(std::size_t)> after_write;
   int activations = 0;
   int deactivations = 0;
 
@@ -27,7 +30,9 @@ class RecordingHardware final : public HardwareInterface {
   HardwareResult on_read(JointState& state) override { return inner_.read(state); }
   HardwareResult on_write(const std::vector<double>& positions) override {
     writes.push_back(positions);
-    return inner_.write(positions);
+    HardwareResult result = inner_.write(positions);
+    if (after_write) after_write(writes.size());
+    return result;
   }
   HardwareResult on_deactivate() override {
     ++deactivations;

@@ -91,7 +91,6 @@ class SimHardware final : public HardwareInterface {
   void integrate(double dt_s);
   // The failure of an injected fault in force at the current call, if any.
   std::optional<HardwareResult> injected_failure(bool is_read);
-  std::string joint_names_at(std::size_t j) const;
 
   SimConfig config_;
   const Clock& clock_;
