@@ -13,7 +13,7 @@ packages=(
   liburdfdom-dev libcairo2-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev socat python3 python3-numpy
-  python3-pymodbus
+  python3-pymodbus python3-serial python3-serial-asyncio
 )
 
 missing=()
