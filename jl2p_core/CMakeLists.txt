@@ -10,16 +10,19 @@ jl2p_add_library(jl2p_core
     src/util/read_file.cpp
     src/util/yaml.cpp
     src/data/annotations.cpp
+    src/data/checker.cpp
     src/data/humanml3d.cpp
     src/data/kit_release.cpp
     src/data/meaning.cpp
     src/data/mmm.cpp
     src/data/npy.cpp
+    src/data/procedural.cpp
+    src/data/synth.cpp
     src/motion/bvh.cpp
     src/motion/features.cpp
-    src/motion/normaliser.cpp
     src/motion/motion.cpp
     src/motion/motion_io.cpp
+    src/motion/normaliser.cpp
     src/motion/resample.cpp
     src/motion/skeleton.cpp
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads

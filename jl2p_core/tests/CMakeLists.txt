@@ -20,9 +20,11 @@ jl2p_add_test(jl2p_core_motion_tests
 jl2p_add_test(jl2p_core_data_tests
   SOURCES
     data/annotations_test.cpp
+    data/checker_test.cpp
     data/kit_sources_test.cpp
     data/mmm_test.cpp
     data/npy_test.cpp
+    data/procedural_test.cpp
   DEPS jl2p_core PkgConfig::LIBZIP)
 
 jl2p_add_test(jl2p_core_nn_tests

@@ -9,7 +9,7 @@ namespace {
 
 constexpr std::array<std::string_view, kActionCount> kActionNames = {
     "stand", "walk", "jog", "run", "turn", "circle", "jump", "hop", "wave", "raise_arms", "kick", "squat", "kneel", "bow"};
-constexpr std::array<std::string_view, 5> kDirectionNames = {"none", "forward", "backward", "left", "right"};
+constexpr std::array<std::string_view, 6> kDirectionNames = {"none", "forward", "backward", "left", "right", "in_place"};
 constexpr std::array<std::string_view, 4> kSpeedNames = {"none", "slow", "normal", "fast"};
 constexpr std::array<std::string_view, 4> kSideNames = {"none", "left", "right", "both"};
 constexpr std::array<std::string_view, 3> kRotationNames = {"none", "clockwise", "counterclockwise"};

@@ -20,7 +20,7 @@ enum class Action {
   kRun,        // direction, speed, count = steps
   kTurn,       // direction (left/right), angle_deg (90 or 180)
   kCircle,     // walk along a circle: rotation (cw/ccw), angle_deg (90, 180, 360)
-  kJump,       // direction (none = in place, or forward), count = jumps
+  kJump,       // direction (in place or forward), count = jumps
   kHop,        // side = the leg hopped on, count = hops
   kWave,       // side = hand(s), count = waves
   kRaiseArms,  // side = arm(s)
@@ -31,7 +31,7 @@ enum class Action {
 };
 inline constexpr int kActionCount = 14;
 
-enum class Direction { kNone, kForward, kBackward, kLeft, kRight };
+enum class Direction { kNone, kForward, kBackward, kLeft, kRight, kInPlace };  // in place: jumps
 enum class Speed { kNone, kSlow, kNormal, kFast };
 enum class Side { kNone, kLeft, kRight, kBoth };
 enum class Rotation { kNone, kClockwise, kCounterClockwise };  // seen from above, y up
