@@ -1,8 +1,14 @@
 # jl2p_retarget: robot models, human-to-robot mapping, Ceres IK under limits, trajectories.
 jl2p_add_library(jl2p_retarget
   SOURCES
+    src/ik_solver.cpp
+    src/ik_trajectory.cpp
     src/joint_kind.cpp
     src/kinematics.cpp
+    src/limit_bounds.cpp
+    src/mapping.cpp
+    src/resample.cpp
+    src/retarget.cpp
     src/robot_loaders.cpp
     src/robot_model.cpp
     src/joint_trajectory.cpp

@@ -155,7 +155,8 @@ void RobotModel::finalize() {
   finalized_ = true;
 }
 
-RobotModel RobotModel::with_base(BaseMotion motion, const BaseLimits& limits) const {
+RobotModel RobotModel::with_base(BaseMotion motion, const BaseLimits& limits,
+                                 double base_height) const {
   if (!finalized_) throw std::logic_error("RobotModel::with_base before finalize()");
   if (motion == BaseMotion::kFixed) return *this;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -188,6 +189,7 @@ RobotModel RobotModel::with_base(BaseMotion motion, const BaseLimits& limits) co
     joint.kind = chain[i].kind;
     joint.axis = chain[i].axis;
     joint.limits = chain[i].limits;
+    if (joint.name == "base_z") joint.rest = base_height;
     const std::string parent = i == 0 ? "world" : std::string(chain[i - 1].name) + "_link";
     const std::string child =
         i + 1 == chain.size() ? links_[0].name : std::string(chain[i].name) + "_link";

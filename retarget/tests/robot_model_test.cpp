@@ -10,6 +10,7 @@
 #include "error_message.hpp"
 #include "jl2p/retarget/kinematics.hpp"
 #include "jl2p/util/error.hpp"
+#include "test_robots.hpp"
 
 namespace jl2p {
 namespace {
@@ -17,87 +18,13 @@ namespace {
 using ::testing::HasSubstr;
 constexpr double kPi = std::numbers::pi;
 
-// A yaw joint on a 0.1 m post, a 0.3 m upper arm pitching about y, a 0.2 m forearm, a 0.05 m
-// prismatic slide and a tool 0.02 m beyond it. Joints listed out of order on purpose.
-const char* const kArmYaml = R"(
-name: test_arm
-root: base
-joints:
-  - name: elbow
-    type: revolute
-    parent: upper
-    child: fore
-    origin: {xyz: [0.3, 0, 0]}
-    axis: [0, 2, 0]
-    limits: {lower: -2.5, upper: 2.5, velocity: 3, acceleration: 20}
-  - name: yaw
-    type: revolute
-    parent: base
-    child: turret
-    origin: {xyz: [0, 0, 0.1]}
-    axis: [0, 0, 1]
-    limits: {lower: -3, upper: 3, velocity: 2, acceleration: 10}
-  - name: shoulder
-    type: revolute
-    parent: turret
-    child: upper
-    axis: [0, 1, 0]
-    limits: {lower: -1.5, upper: 1.5, velocity: 2, acceleration: 10}
-    rest: 0.5
-  - name: slide
-    type: prismatic
-    parent: fore
-    child: slider
-    origin: {xyz: [0.2, 0, 0], rpy: [0, 0, 0]}
-    axis: [1, 0, 0]
-    limits: {lower: 0, upper: 0.05, velocity: 0.1, acceleration: 1}
-  - name: mount
-    type: fixed
-    parent: slider
-    child: flange
-    origin: {xyz: [0, 0, 0], rpy: [0, 0, 1.5707963267948966]}
-frames:
-  - {name: tool, link: flange, xyz: [0.02, 0, 0]}
-)";
-
-const char* const kArmUrdf = R"(<?xml version="1.0"?>
-<robot name="test_arm">
-  <link name="base"/><link name="turret"/><link name="upper"/><link name="fore"/>
-  <link name="slider"/><link name="flange"/>
-  <joint name="elbow" type="revolute">
-    <parent link="upper"/><child link="fore"/>
-    <origin xyz="0.3 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-2.5" upper="2.5" velocity="3" effort="1"/>
-  </joint>
-  <joint name="yaw" type="revolute">
-    <parent link="base"/><child link="turret"/>
-    <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>
-    <limit lower="-3" upper="3" velocity="2" effort="1"/>
-  </joint>
-  <joint name="shoulder" type="revolute">
-    <parent link="turret"/><child link="upper"/>
-    <axis xyz="0 1 0"/>
-    <limit lower="-1.5" upper="1.5" velocity="2" effort="1"/>
-  </joint>
-  <joint name="slide" type="prismatic">
-    <parent link="fore"/><child link="slider"/>
-    <origin xyz="0.2 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="0" upper="0.05" velocity="0.1" effort="1"/>
-  </joint>
-  <joint name="mount" type="fixed">
-    <parent link="slider"/><child link="flange"/>
-    <origin xyz="0 0 0" rpy="0 0 1.5707963267948966"/>
-  </joint>
-</robot>
-)";
-
 Eigen::Vector3d position_of(const RobotModel& model, const std::string& frame,
                             const Eigen::VectorXd& q) {
   return frame_positions(model, q)[static_cast<std::size_t>(model.frame_index(frame, "test"))];
 }
 
 TEST(RobotModel, YamlBuildsTheTreeInConfigurationOrder) {
-  const RobotModel model = parse_robot_yaml(kArmYaml, "arm.yaml");
+  const RobotModel model = parse_robot_yaml(testing::kArmYaml, "arm.yaml");
   EXPECT_EQ(model.name(), "test_arm");
   EXPECT_EQ(model.dof_count(), 4);
   EXPECT_EQ(model.dof_names(), (std::vector<std::string>{"elbow", "yaw", "shoulder", "slide"}));
@@ -117,7 +44,7 @@ TEST(RobotModel, YamlBuildsTheTreeInConfigurationOrder) {
 }
 
 TEST(RobotModel, ForwardKinematicsMatchesHandComputedPoses) {
-  const RobotModel model = parse_robot_yaml(kArmYaml, "arm.yaml");
+  const RobotModel model = parse_robot_yaml(testing::kArmYaml, "arm.yaml");
   // All zero: the arm lies along +x at height 0.1, the slider at x = 0.3 + 0.2. The fixed
   // mount turns the flange 90 deg about z, so the tool's 0.02 offset (x of the flange) points
   // along y of the slider.
@@ -137,8 +64,8 @@ TEST(RobotModel, ForwardKinematicsMatchesHandComputedPoses) {
 }
 
 TEST(RobotModel, UrdfAndYamlOfTheSameRobotGiveIdenticalKinematics) {
-  const RobotModel yaml = parse_robot_yaml(kArmYaml, "arm.yaml");
-  const RobotModel urdf = parse_robot_urdf(kArmUrdf, "arm.urdf", 20.0 / 3.0);
+  const RobotModel yaml = parse_robot_yaml(testing::kArmYaml, "arm.yaml");
+  const RobotModel urdf = parse_robot_urdf(testing::kArmUrdf, "arm.urdf", 20.0 / 3.0);
   EXPECT_EQ(urdf.dof_names(), yaml.dof_names());
   EXPECT_DOUBLE_EQ(urdf.dof_limits()[0].acceleration, 20.0);  // 20/3 per second x 3 rad/s
   std::mt19937 rng(7);
@@ -161,7 +88,7 @@ TEST(RobotModel, UrdfAndYamlOfTheSameRobotGiveIdenticalKinematics) {
 
 TEST(RobotModel, ForwardKinematicsWorksOnAutodiffScalars) {
   // The Jet instantiation must agree with doubles, and its derivative with finite differences.
-  const RobotModel model = parse_robot_yaml(kArmYaml, "arm.yaml");
+  const RobotModel model = parse_robot_yaml(testing::kArmYaml, "arm.yaml");
   Eigen::Vector4d q(0.3, -0.4, 0.2, 0.01);
   using Jet = ceres::Jet<double, 4>;
   std::array<Jet, 4> qj;
@@ -183,7 +110,7 @@ TEST(RobotModel, ForwardKinematicsWorksOnAutodiffScalars) {
 }
 
 TEST(RobotModel, MovingBasesAddVirtualJointsBeforeTheRoot) {
-  const RobotModel arm = parse_robot_yaml(kArmYaml, "arm.yaml");
+  const RobotModel arm = parse_robot_yaml(testing::kArmYaml, "arm.yaml");
   const RobotModel planar = arm.with_base(BaseMotion::kPlanar);
   EXPECT_EQ(planar.dof_names(), (std::vector<std::string>{"base_x", "base_y", "base_yaw", "elbow",
                                                           "yaw", "shoulder", "slide"}));
@@ -213,37 +140,38 @@ std::string replace(std::string text, const std::string& from, const std::string
 }
 
 TEST(RobotModel, BadYamlNamesTheFileAndElement) {
-  EXPECT_EQ(yaml_error(kArmYaml), "");
-  EXPECT_EQ(yaml_error(replace(kArmYaml, "lower: -1.5, upper: 1.5", "lower: 1.6, upper: 1.5")),
-            "bad.yaml:24:21: joints[2].limits.lower: joint 'shoulder': lower limit 1.6 is above "
-            "upper limit 1.5");
-  EXPECT_EQ(yaml_error(replace(kArmYaml, "axis: [0, 0, 1]", "axis: [0, 0, 0]")),
+  EXPECT_EQ(yaml_error(testing::kArmYaml), "");
+  EXPECT_EQ(
+      yaml_error(replace(testing::kArmYaml, "lower: -1.5, upper: 1.5", "lower: 1.6, upper: 1.5")),
+      "bad.yaml:24:21: joints[2].limits.lower: joint 'shoulder': lower limit 1.6 is above "
+      "upper limit 1.5");
+  EXPECT_EQ(yaml_error(replace(testing::kArmYaml, "axis: [0, 0, 1]", "axis: [0, 0, 0]")),
             "bad.yaml:17:11: joints[1].axis: joint 'yaw': axis is zero");
   EXPECT_EQ(
-      yaml_error(replace(kArmYaml, "parent: turret", "parent: turet")),
+      yaml_error(replace(testing::kArmYaml, "parent: turret", "parent: turet")),
       "bad.yaml:19:5: joints[2]: joint 'shoulder': unknown parent link 'turet' (neither the root "
       "'base' nor the child of a joint)");
   // upper -> fore -> slider -> upper: a cycle.
-  std::string cycle =
-      replace(kArmYaml, "parent: turret\n    child: upper", "parent: turret\n    child: upper2");
+  std::string cycle = replace(testing::kArmYaml, "parent: turret\n    child: upper",
+                              "parent: turret\n    child: upper2");
   cycle = replace(replace(cycle, "child: flange", "child: upper"), "link: flange", "link: fore");
   EXPECT_THAT(yaml_error(cycle),
               HasSubstr("is part of a cycle (its links never reach the root 'base')"));
   EXPECT_EQ(
-      yaml_error(replace(kArmYaml, "type: prismatic", "type: hinge")),
+      yaml_error(replace(testing::kArmYaml, "type: prismatic", "type: hinge")),
       "bad.yaml:27:11: joints[3].type: unknown joint type 'hinge' (expected revolute, continuous, "
       "prismatic or fixed)");
   EXPECT_EQ(
-      yaml_error(replace(kArmYaml, "velocity: 3,", "velocty: 3,")),
+      yaml_error(replace(testing::kArmYaml, "velocity: 3,", "velocty: 3,")),
       "bad.yaml:11:39: joints[0].limits.velocty: unknown key 'velocty' (expected one of: lower, "
       "upper, velocity, acceleration)");
-  EXPECT_EQ(yaml_error(replace(kArmYaml, "rest: 0.5", "rest: 2.5")),
+  EXPECT_EQ(yaml_error(replace(testing::kArmYaml, "rest: 0.5", "rest: 2.5")),
             "bad.yaml:25:11: joints[2].rest: rest position is outside the limits");
-  EXPECT_EQ(yaml_error(replace(kArmYaml, "link: flange", "link: flang")),
+  EXPECT_EQ(yaml_error(replace(testing::kArmYaml, "link: flange", "link: flang")),
             "bad.yaml:39:5: frames[0]: frame 'tool': unknown link 'flang'");
-  EXPECT_THAT(yaml_error(replace(kArmYaml, "child: slider", "child: fore")),
+  EXPECT_THAT(yaml_error(replace(testing::kArmYaml, "child: slider", "child: fore")),
               HasSubstr("parent and child are the same link 'fore'"));
-  EXPECT_THAT(yaml_error(replace(kArmYaml, "name: slide", "name: yaw")),
+  EXPECT_THAT(yaml_error(replace(testing::kArmYaml, "name: slide", "name: yaw")),
               HasSubstr("joint 'yaw' is defined twice (first at bad.yaml:12:5: joints[1])"));
 }
 
@@ -252,15 +180,16 @@ std::string urdf_error(const std::string& text) {
 }
 
 TEST(RobotModel, BadUrdfNamesTheFileAndElement) {
-  EXPECT_EQ(urdf_error(kArmUrdf), "");
+  EXPECT_EQ(urdf_error(testing::kArmUrdf), "");
+  EXPECT_EQ(urdf_error(replace(testing::kArmUrdf, R"(lower="-1.5" upper="1.5")",
+                               R"(lower="1.6" upper="1.5")")),
+            "bad.urdf: joint 'shoulder': lower limit 1.6 is above upper limit 1.5");
   EXPECT_EQ(
-      urdf_error(replace(kArmUrdf, R"(lower="-1.5" upper="1.5")", R"(lower="1.6" upper="1.5")")),
-      "bad.urdf: joint 'shoulder': lower limit 1.6 is above upper limit 1.5");
-  EXPECT_EQ(urdf_error(replace(kArmUrdf, R"(<axis xyz="0 0 1"/>)", R"(<axis xyz="0 0 0"/>)")),
-            "bad.urdf: joint 'yaw': axis is zero");
-  EXPECT_THAT(
-      urdf_error(replace(kArmUrdf, R"(<parent link="turret"/>)", R"(<parent link="turet"/>)")),
-      HasSubstr("bad.urdf: invalid URDF: "));
+      urdf_error(replace(testing::kArmUrdf, R"(<axis xyz="0 0 1"/>)", R"(<axis xyz="0 0 0"/>)")),
+      "bad.urdf: joint 'yaw': axis is zero");
+  EXPECT_THAT(urdf_error(replace(testing::kArmUrdf, R"(<parent link="turret"/>)",
+                                 R"(<parent link="turet"/>)")),
+              HasSubstr("bad.urdf: invalid URDF: "));
   EXPECT_THAT(urdf_error("<robot"), HasSubstr("bad.urdf: invalid URDF: "));
 }
 

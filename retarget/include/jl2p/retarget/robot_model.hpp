@@ -82,8 +82,10 @@ class RobotModel {
   void finalize();
 
   // A copy whose base moves: virtual joints (named as in BaseMotion) between a new root link
-  // "world" and this model's root link. kFixed returns a copy.
-  RobotModel with_base(BaseMotion motion, const BaseLimits& limits = {}) const;
+  // "world" and this model's root link. kFixed returns a copy. A floating base rests at
+  // base_z = `base_height` (metres; e.g. the height that puts the feet on the floor).
+  RobotModel with_base(BaseMotion motion, const BaseLimits& limits = {},
+                       double base_height = 0.0) const;
 
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }              // the file it was loaded from

@@ -1,0 +1,12 @@
+# Human right wrist -> the SO-100-class desk arm (loaded from its URDF). The gripper tip
+# follows the wrist relative to the right shoulder, at a fixed 0.45 scale and moved forward and
+# up so that the human's comfortable reach falls inside the arm's; the gripper points along the
+# forearm. Wrist roll has no human counterpart here: it stays at rest.
+robot: so100_arm.urdf
+base: fixed
+targets:
+  - position: {robot: gripper_tip, human: RW, anchor: {robot: upper_arm, human: RS},
+               scale: 0.45, offset: [0.1, 0, 0.15]}
+    weight: 1.0
+  - direction: {robot: [wrist, gripper_tip], human: [RE, RW]}
+    weight: 0.2

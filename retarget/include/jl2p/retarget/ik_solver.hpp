@@ -1,0 +1,81 @@
+// Inverse kinematics of one frame: a small Ceres problem (one fixed-size autodiff cost functor
+// over the whole configuration, DENSE_QR), warm-started from the previous frame, with box
+// bounds on every joint (see limit_bounds.hpp) and two regularisers:
+//   smoothness: the deviation from the constant-velocity prediction q_{k-1} + dt * v_{k-1}
+//               (penalises acceleration, so there is no lag and no jitter between frames);
+//   rest:       the deviation from the rest pose (settles joints the targets leave free).
+//
+// Targets live in the robot's world frame (metres; z up, x forward):
+//   position  p(frame) - p(anchor) = desired  (anchor -1: the world origin); optionally x, y only
+//   direction (p(frame) - p(anchor)) / |...| = desired (a unit vector)
+// Residual scales: 1 cm of position error and 0.1 (about 5.7 deg) of direction error weigh as
+// much as one unit of weight; the regularisers weigh per radian (or metre).
+//
+// An IkSolver holds one Ceres problem and its scratch space: use one per thread; the
+// RobotModel it reads is shared.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "jl2p/retarget/limit_bounds.hpp"
+#include "jl2p/retarget/robot_model.hpp"
+
+namespace jl2p {
+
+enum class IkTargetKind { kPosition, kDirection };
+
+struct IkTarget {
+  IkTargetKind kind = IkTargetKind::kPosition;
+  int frame = -1;                // RobotModel frame index
+  int anchor = -1;               // frame index; -1: world origin (positions only)
+  bool horizontal_only = false;  // positions: constrain world x and y only
+  double weight = 1.0;
+  std::string label;  // for reports, e.g. "r_hand <- RW"
+};
+
+struct IkOptions {
+  double smoothness_weight = 0.1;
+  double rest_weight = 0.01;
+  int max_iterations = 30;
+};
+
+inline constexpr double kIkPositionScaleM = 0.01;
+inline constexpr double kIkDirectionScale = 0.1;
+inline constexpr int kMaxIkDof = 40;  // configurations up to this size (incl. a moving base)
+
+class IkSolver {
+ public:
+  // InputError if the model has more than kMaxIkDof joints or a target names a bad frame.
+  IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOptions options = {});
+  ~IkSolver();
+  IkSolver(const IkSolver&) = delete;
+  IkSolver& operator=(const IkSolver&) = delete;
+
+  const RobotModel& model() const { return model_; }
+  const std::vector<IkTarget>& targets() const { return targets_; }
+  // Values per frame: 3 per target (x, y, z; the z of a horizontal-only target is ignored).
+  int desired_size() const { return 3 * static_cast<int>(targets_.size()); }
+
+  // Solves one frame. `q` is the warm start on entry (clamped into `bounds`) and the solution
+  // on exit, always inside `bounds`. `prediction` is the constant-velocity prediction the
+  // smoothness regulariser pulls towards.
+  void solve(const double* desired, const Eigen::VectorXd& prediction,
+             const std::vector<StepBounds>& bounds, Eigen::VectorXd& q);
+
+  // Error of each target at q: millimetres for positions, degrees for directions.
+  std::vector<double> target_errors(const double* desired, const Eigen::VectorXd& q) const;
+  // What the targets measure at q (the `desired` that q would satisfy exactly).
+  std::vector<double> measure(const Eigen::VectorXd& q) const;
+
+ private:
+  struct Problem;
+  const RobotModel& model_;
+  std::vector<IkTarget> targets_;
+  IkOptions options_;
+  std::unique_ptr<Problem> problem_;
+};
+
+}  // namespace jl2p

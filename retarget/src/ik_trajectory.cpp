@@ -1,0 +1,156 @@
+#include "jl2p/retarget/ik_trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "jl2p/util/error.hpp"
+
+namespace jl2p {
+namespace {
+
+constexpr int kMaxBrakingSteps = 1000000;
+
+// Steps of a synchronised trapezoidal move over `distance` per joint: accelerate for a quarter
+// of the time, cruise for half, decelerate for a quarter. Peak speed is 4/3 * d / T and
+// acceleration 16/3 * d / T^2 per joint, so T is the largest of what each joint needs.
+int ramp_step_count(const Eigen::VectorXd& distance, const std::vector<JointLimits>& limits,
+                    double dt) {
+  double duration = 0.0;
+  for (Eigen::Index j = 0; j < distance.size(); ++j) {
+    const double d = std::abs(distance[j]);
+    if (d == 0.0) continue;
+    const JointLimits& l = limits[static_cast<std::size_t>(j)];
+    const double v = l.velocity * (1.0 - kLimitMargin);
+    const double a = l.acceleration * (1.0 - kLimitMargin);
+    duration = std::max({duration, 4.0 * d / (3.0 * v), std::sqrt(16.0 * d / (3.0 * a))});
+  }
+  return duration == 0.0 ? 0 : static_cast<int>(std::ceil(duration / dt - 1e-9));
+}
+
+// Fraction of the move done at time t of a trapezoid lasting `total` (quarter ramps).
+double trapezoid_fraction(double t, double total) {
+  const double ta = total / 4.0;
+  const double peak = 1.0 / (total - ta);
+  const double accel = peak / ta;
+  if (t <= 0.0) return 0.0;
+  if (t >= total) return 1.0;
+  if (t < ta) return 0.5 * accel * t * t;
+  if (t <= total - ta) return 0.5 * accel * ta * ta + peak * (t - ta);
+  const double left = total - t;
+  return 1.0 - 0.5 * accel * left * left;
+}
+
+}  // namespace
+
+void finite_difference_derivatives(JointTrajectory& t, double dt) {
+  const Eigen::Index steps = t.positions.rows();
+  const Eigen::Index n = t.positions.cols();
+  t.velocities = Eigen::MatrixXd::Zero(steps, n);
+  t.accelerations = Eigen::MatrixXd::Zero(steps, n);
+  for (Eigen::Index k = 1; k < steps; ++k) {
+    t.velocities.row(k) = (t.positions.row(k) - t.positions.row(k - 1)) / dt;
+    t.accelerations.row(k) = (t.velocities.row(k) - t.velocities.row(k - 1)) / dt;
+  }
+}
+
+IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& targets, double dt,
+                                       const IkTrajectoryOptions& options) {
+  const RobotModel& model = solver.model();
+  const int dof = model.dof_count();
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("solve_ik_trajectory: bad dt");
+  if (targets.rows() < 1 || targets.cols() != solver.desired_size()) {
+    throw std::invalid_argument("solve_ik_trajectory: targets have the wrong shape");
+  }
+  const std::vector<JointLimits> limits = model.dof_limits();
+  Eigen::VectorXd start = options.start_pose.size() ? options.start_pose : model.rest_pose();
+  if (start.size() != dof) {
+    throw InputError("start pose", "has " + std::to_string(start.size()) + " values, robot '" +
+                                       model.name() + "' has " + std::to_string(dof) + " joints");
+  }
+  for (int j = 0; j < dof; ++j) {
+    if (!limits[static_cast<std::size_t>(j)].contains(start[j])) {
+      throw InputError("start pose", "joint '" + model.dof_names()[static_cast<std::size_t>(j)] +
+                                         "' is outside its position limits");
+    }
+  }
+
+  std::vector<Eigen::VectorXd> steps;
+  steps.push_back(start);
+
+  // The first frame's solution under position limits only, refined from the start pose.
+  std::vector<StepBounds> bounds(static_cast<std::size_t>(dof));
+  for (int j = 0; j < dof; ++j) {
+    bounds[static_cast<std::size_t>(j)] = {limits[static_cast<std::size_t>(j)].lower,
+                                           limits[static_cast<std::size_t>(j)].upper};
+  }
+  Eigen::VectorXd first = start;
+  for (int pass = 0; pass < 3; ++pass) solver.solve(targets.row(0).data(), first, bounds, first);
+
+  const int ramp = ramp_step_count(first - start, limits, dt);
+  for (int k = 1; k <= ramp; ++k) {
+    const double s = trapezoid_fraction(k * dt, ramp * dt);
+    steps.push_back(start + s * (first - start));
+  }
+
+  IkTrajectoryResult result;
+  result.ramp_steps = static_cast<int>(steps.size());
+  Eigen::VectorXd q = steps.back();
+  // The ramp's last step still moves a little (the mean speed of its last dt).
+  Eigen::VectorXd velocity = steps.size() > 1 ? Eigen::VectorXd((q - steps[steps.size() - 2]) / dt)
+                                              : Eigen::VectorXd::Zero(dof);
+  for (Eigen::Index f = 0; f < targets.rows(); ++f) {
+    for (int j = 0; j < dof; ++j) {
+      bounds[static_cast<std::size_t>(j)] =
+          step_bounds(limits[static_cast<std::size_t>(j)], q[j], velocity[j], dt);
+    }
+    const Eigen::VectorXd prediction = q + dt * velocity;
+    Eigen::VectorXd next = q;
+    solver.solve(targets.row(f).data(), prediction, bounds, next);
+    velocity = (next - q) / dt;
+    q = next;
+    steps.push_back(q);
+
+    IkFrameReport report;
+    report.step = static_cast<int>(steps.size()) - 1;
+    report.target_errors = solver.target_errors(targets.row(f).data(), q);
+    for (std::size_t t = 0; t < report.target_errors.size(); ++t) {
+      const double e = report.target_errors[t];
+      if (solver.targets()[t].kind == IkTargetKind::kPosition) {
+        report.max_position_error_mm = std::max(report.max_position_error_mm, e);
+      } else {
+        report.max_direction_error_deg = std::max(report.max_direction_error_deg, e);
+      }
+    }
+    report.unreachable = report.max_position_error_mm > options.unreachable_position_mm ||
+                         report.max_direction_error_deg > options.unreachable_direction_deg;
+    if (report.unreachable) result.unreachable_frames.push_back(static_cast<int>(f));
+    result.frames.push_back(std::move(report));
+  }
+
+  // Brake to a stop.
+  for (int k = 0; k < kMaxBrakingSteps && velocity.cwiseAbs().maxCoeff() > 0.0; ++k) {
+    Eigen::VectorXd next(dof);
+    for (int j = 0; j < dof; ++j) {
+      next[j] = braking_step(limits[static_cast<std::size_t>(j)], q[j], velocity[j], dt);
+    }
+    velocity = (next - q) / dt;
+    q = next;
+    steps.push_back(q);
+    ++result.braking_steps;
+  }
+
+  JointTrajectory& t = result.trajectory;
+  t.joint_names = model.dof_names();
+  t.joint_kinds = model.dof_kinds();
+  t.limits = limits;
+  t.positions.resize(static_cast<Eigen::Index>(steps.size()), dof);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    t.times_s.push_back(static_cast<double>(k) * dt);
+    t.positions.row(static_cast<Eigen::Index>(k)) = steps[k].transpose();
+  }
+  finite_difference_derivatives(t, dt);
+  return result;
+}
+
+}  // namespace jl2p

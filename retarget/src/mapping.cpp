@@ -1,0 +1,401 @@
+#include "jl2p/retarget/mapping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "jl2p/retarget/kinematics.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
+#include "jl2p/util/yaml.hpp"
+
+namespace jl2p {
+namespace {
+
+std::string frame_name_in(const YamlNode& node, const RobotModel& robot) {
+  const auto name = node.as<std::string>();
+  if (!robot.find_frame(name)) {
+    node.fail("robot '" + robot.name() + "' has no frame or link '" + name + "'");
+  }
+  return name;
+}
+
+int human_joint_in(const YamlNode& node) {
+  return kit::joint_index(node.as<std::string>(), node.where());
+}
+
+std::pair<YamlNode, YamlNode> pair_of(const YamlNode& node) {
+  if (!node.is_sequence() || node.size() != 2) node.fail("expected a list of two names [from, to]");
+  return {node.at(0), node.at(1)};
+}
+
+MappingTarget parse_position(const YamlNode& node, const RobotModel& robot, BaseMotion base) {
+  node.expect_keys({"robot", "human", "anchor", "axes", "floor", "scale", "offset"});
+  MappingTarget t;
+  t.kind = IkTargetKind::kPosition;
+  t.robot_frame = frame_name_in(node["robot"], robot);
+  t.human_joint = human_joint_in(node["human"]);
+  const YamlNode anchor = node["anchor"];
+  if (anchor.is_scalar()) {
+    if (anchor.as<std::string>() != "floor")
+      anchor.fail("expected 'floor' or {robot: FRAME, human: JOINT}");
+    if (base == BaseMotion::kFixed) {
+      anchor.fail("a floor anchor needs a moving base (base: planar or floating)");
+    }
+    t.human_anchor = -1;
+  } else {
+    anchor.expect_keys({"robot", "human"});
+    t.robot_anchor = frame_name_in(anchor["robot"], robot);
+    t.human_anchor = human_joint_in(anchor["human"]);
+    if (t.robot_anchor == t.robot_frame)
+      anchor["robot"].fail("the anchor is the target frame itself");
+    if (t.human_anchor == t.human_joint)
+      anchor["human"].fail("the anchor is the target joint itself");
+  }
+  if (const auto axes = node.find("axes")) {
+    const auto a = axes->as<std::string>();
+    if (a != "xyz" && a != "xy") axes->fail("expected 'xyz' or 'xy'");
+    t.horizontal_only = a == "xy";
+  }
+  if (const auto floor = node.find("floor")) {
+    if (t.human_anchor >= 0) floor->fail("'floor' applies to floor anchors only");
+    const auto f = floor->as<std::string>();
+    if (f != "start" && f != "lowest") floor->fail("expected 'start' or 'lowest'");
+    t.floor = f == "lowest" ? FloorReference::kLowest : FloorReference::kStart;
+  }
+  if (const auto scale = node.find("scale")) {
+    t.scale = scale->as<double>();
+    if (!(t.scale > 0.0)) scale->fail("must be positive");
+  }
+  if (const auto offset = node.find("offset")) {
+    const auto v = offset->as<std::vector<double>>();
+    if (v.size() != 3) offset->fail("expected 3 numbers [x, y, z] in metres");
+    t.offset = {v[0], v[1], v[2]};
+  }
+  t.label = t.robot_frame + " <- " +
+            std::string(kit::kJointNames[static_cast<std::size_t>(t.human_joint)]);
+  return t;
+}
+
+MappingTarget parse_direction(const YamlNode& node, const RobotModel& robot) {
+  node.expect_keys({"robot", "human"});
+  MappingTarget t;
+  t.kind = IkTargetKind::kDirection;
+  const auto [robot_from, robot_to] = pair_of(node["robot"]);
+  const auto [human_from, human_to] = pair_of(node["human"]);
+  t.robot_anchor = frame_name_in(robot_from, robot);
+  t.robot_frame = frame_name_in(robot_to, robot);
+  t.human_anchor = human_joint_in(human_from);
+  t.human_joint = human_joint_in(human_to);
+  if (t.robot_anchor == t.robot_frame) node["robot"].fail("a direction needs two different frames");
+  if (t.human_anchor == t.human_joint) node["human"].fail("a direction needs two different joints");
+  t.label = t.robot_anchor + "->" + t.robot_frame + " <- " +
+            std::string(kit::kJointNames[static_cast<std::size_t>(t.human_anchor)]) + "->" +
+            std::string(kit::kJointNames[static_cast<std::size_t>(t.human_joint)]);
+  return t;
+}
+
+// Lowest frame of the robot at rest: a floating base stands on the floor (z = 0).
+double standing_height(const RobotModel& robot) {
+  double lowest = 0.0;
+  for (const auto& p : frame_positions(robot, robot.rest_pose())) lowest = std::min(lowest, p.z());
+  return -lowest;
+}
+
+Eigen::Vector3d kit_to_robot(const Eigen::Vector3d& mm) {
+  return Eigen::Vector3d(mm.z(), mm.x(), mm.y()) / 1000.0;
+}
+
+// Heading (yaw about z, radians) of a body: its left is the mean of hips and shoulders, and
+// it faces left x up. Falls back to `previous` when the body gives no horizontal line.
+double heading_of(const std::array<Eigen::Vector3d, kit::kJointCount>& p, double previous) {
+  const Eigen::Vector3d left = (p[kit::kLH] - p[kit::kRH]) + (p[kit::kLS] - p[kit::kRS]);
+  if (std::hypot(left.x(), left.y()) < 1e-6) return previous;
+  return std::atan2(left.y(), left.x()) - std::numbers::pi / 2.0;
+}
+
+Eigen::Matrix3d yaw_rotation(double yaw) {
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+// The joints on the KIT tree path from `from` to `to`, both included.
+std::vector<int> kit_path(int from, int to) {
+  const auto ancestors = [](int j) {
+    std::vector<int> out;
+    for (; j >= 0; j = kit::kParents[static_cast<std::size_t>(j)]) out.push_back(j);
+    return out;
+  };
+  const auto up = ancestors(from);
+  const auto down = ancestors(to);
+  std::vector<int> path;
+  for (int j : up) {
+    path.push_back(j);
+    const auto it = std::find(down.begin(), down.end(), j);
+    if (it != down.end()) {
+      path.insert(path.end(), std::make_reverse_iterator(it), down.rend());
+      break;
+    }
+  }
+  return path;
+}
+
+}  // namespace
+
+double robot_chain_length(const RobotModel& model, int from_frame, int to_frame) {
+  const auto positions = frame_positions(model, model.rest_pose());
+  const auto ancestors = [&](int link) {
+    std::vector<int> out;
+    for (; link >= 0;) {
+      out.push_back(link);
+      const int joint = model.links()[static_cast<std::size_t>(link)].parent_joint;
+      link = joint < 0 ? -1 : model.joints()[static_cast<std::size_t>(joint)].parent_link;
+    }
+    return out;
+  };
+  const int link_a = model.frames()[static_cast<std::size_t>(from_frame)].link;
+  const int link_b = model.frames()[static_cast<std::size_t>(to_frame)].link;
+  const auto up = ancestors(link_a);
+  const auto down = ancestors(link_b);
+  // Frames of the path: from, its links up to the common ancestor, down to `to`'s link, to.
+  std::vector<int> points = {from_frame};
+  for (int link : up) {
+    points.push_back(link);  // a link's frame index is its link index
+    const auto it = std::find(down.begin(), down.end(), link);
+    if (it != down.end()) {
+      points.insert(points.end(), std::make_reverse_iterator(it), down.rend());
+      break;
+    }
+  }
+  points.push_back(to_frame);
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    length += (positions[static_cast<std::size_t>(points[i])] -
+               positions[static_cast<std::size_t>(points[i - 1])])
+                  .norm();
+  }
+  return length;
+}
+
+double human_chain_length(const HumanFrames& human, int from_joint, int to_joint) {
+  const auto path = kit_path(from_joint, to_joint);
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    double sum = 0.0;
+    for (const auto& frame : human) {
+      sum +=
+          (frame[static_cast<std::size_t>(path[i])] - frame[static_cast<std::size_t>(path[i - 1])])
+              .norm();
+    }
+    length += sum / static_cast<double>(human.size());
+  }
+  return length;
+}
+
+Mapping parse_mapping_yaml(const std::string& text, const std::string& source_name,
+                           const std::filesystem::path& base_dir) {
+  const YamlNode root = YamlNode::load_string(text, source_name);
+  if (!root.is_map()) root.fail("expected a mapping (a map with robot, base, targets)");
+  root.expect_keys(
+      {"robot", "base", "base_limits", "body_scale", "regularisation", "unreachable", "targets"});
+  Mapping m;
+  m.source = source_name;
+  const YamlNode robot_node = root["robot"];
+  const std::filesystem::path robot_path = base_dir / robot_node.as<std::string>();
+  if (!std::filesystem::exists(robot_path)) {
+    robot_node.fail("robot file '" + robot_path.string() + "' does not exist");
+  }
+  m.robot = std::make_shared<const RobotModel>(load_robot_model(robot_path));
+  const RobotModel& robot = *m.robot;
+
+  if (const auto base = root.find("base")) {
+    const auto b = base->as<std::string>();
+    if (b == "fixed") {
+      m.base = BaseMotion::kFixed;
+    } else if (b == "planar") {
+      m.base = BaseMotion::kPlanar;
+    } else if (b == "floating") {
+      m.base = BaseMotion::kFloating;
+    } else {
+      base->fail("expected fixed, planar or floating, got '" + b + "'");
+    }
+  }
+  if (const auto limits = root.find("base_limits")) {
+    if (m.base == BaseMotion::kFixed) limits->fail("a fixed base has no limits");
+    limits->expect_keys({"linear_velocity", "linear_acceleration", "angular_velocity",
+                         "angular_acceleration", "max_tilt"});
+    BaseLimits& l = m.base_limits;
+    l.linear_velocity = limits->get_or<double>("linear_velocity", l.linear_velocity);
+    l.linear_acceleration = limits->get_or<double>("linear_acceleration", l.linear_acceleration);
+    l.angular_velocity = limits->get_or<double>("angular_velocity", l.angular_velocity);
+    l.angular_acceleration = limits->get_or<double>("angular_acceleration", l.angular_acceleration);
+    l.max_tilt_rad = limits->get_or<double>("max_tilt", l.max_tilt_rad);
+    for (double v : {l.linear_velocity, l.linear_acceleration, l.angular_velocity,
+                     l.angular_acceleration, l.max_tilt_rad}) {
+      if (!(v > 0.0)) limits->fail("every base limit must be positive");
+    }
+  }
+  if (const auto scale = root.find("body_scale")) {
+    if (scale->is_scalar()) {
+      m.body_scale.fixed = scale->as<double>();
+      if (!(m.body_scale.fixed > 0.0)) scale->fail("must be positive");
+    } else {
+      scale->expect_keys({"robot", "human"});
+      const auto [rf, rt] = pair_of((*scale)["robot"]);
+      const auto [hf, ht] = pair_of((*scale)["human"]);
+      m.body_scale.robot_from = frame_name_in(rf, robot);
+      m.body_scale.robot_to = frame_name_in(rt, robot);
+      m.body_scale.human_from = human_joint_in(hf);
+      m.body_scale.human_to = human_joint_in(ht);
+      if (m.body_scale.human_from == m.body_scale.human_to)
+        (*scale)["human"].fail("needs two different joints");
+      if (m.body_scale.robot_from == m.body_scale.robot_to)
+        (*scale)["robot"].fail("needs two different frames");
+    }
+  }
+  if (const auto reg = root.find("regularisation")) {
+    reg->expect_keys({"smoothness", "rest", "max_iterations"});
+    m.ik.smoothness_weight = reg->get_or<double>("smoothness", m.ik.smoothness_weight);
+    m.ik.rest_weight = reg->get_or<double>("rest", m.ik.rest_weight);
+    m.ik.max_iterations = reg->get_or<int>("max_iterations", m.ik.max_iterations);
+    if (m.ik.smoothness_weight < 0 || m.ik.rest_weight < 0)
+      reg->fail("weights must not be negative");
+    if (m.ik.max_iterations < 1) (*reg)["max_iterations"].fail("must be at least 1");
+  }
+  if (const auto unreachable = root.find("unreachable")) {
+    unreachable->expect_keys({"position_mm", "direction_deg"});
+    m.trajectory.unreachable_position_mm =
+        unreachable->get_or<double>("position_mm", m.trajectory.unreachable_position_mm);
+    m.trajectory.unreachable_direction_deg =
+        unreachable->get_or<double>("direction_deg", m.trajectory.unreachable_direction_deg);
+  }
+
+  const YamlNode targets = root["targets"];
+  if (targets.size() == 0) targets.fail("a mapping needs at least one target");
+  for (const YamlNode& node : targets.elements()) {
+    node.expect_keys({"position", "direction", "weight"});
+    if (node.has("position") == node.has("direction")) {
+      node.fail("a target is either a 'position' or a 'direction'");
+    }
+    MappingTarget t = node.has("position") ? parse_position(node["position"], robot, m.base)
+                                           : parse_direction(node["direction"], robot);
+    t.weight = node.get_or<double>("weight", 1.0);
+    if (!(t.weight > 0.0)) node["weight"].fail("must be positive");
+    m.targets.push_back(std::move(t));
+  }
+
+  const double height = m.base == BaseMotion::kFloating ? standing_height(robot) : 0.0;
+  m.model = std::make_shared<const RobotModel>(robot.with_base(m.base, m.base_limits, height));
+  for (const MappingTarget& t : m.targets) {
+    IkTarget ik;
+    ik.kind = t.kind;
+    ik.frame = *m.model->find_frame(t.robot_frame);
+    ik.anchor = t.robot_anchor.empty() ? -1 : *m.model->find_frame(t.robot_anchor);
+    ik.horizontal_only = t.horizontal_only;
+    ik.weight = t.weight;
+    ik.label = t.label;
+    m.ik_targets.push_back(ik);
+  }
+  return m;
+}
+
+Mapping load_mapping(const std::filesystem::path& path) {
+  return parse_mapping_yaml(read_file(path), path.string(), path.parent_path());
+}
+
+HumanFrames human_in_robot_frame(const Motion& motion) {
+  HumanFrames out(static_cast<std::size_t>(motion.frame_count()));
+  for (int f = 0; f < motion.frame_count(); ++f) {
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      out[static_cast<std::size_t>(f)][static_cast<std::size_t>(j)] =
+          kit_to_robot(motion.joint(f, j));
+    }
+  }
+  if (out.empty()) return out;
+  Eigen::Vector3d origin = out[0][kit::kRoot];
+  origin.z() = 0.0;
+  const Eigen::Matrix3d turn = yaw_rotation(-heading_of(out[0], 0.0));
+  for (auto& frame : out) {
+    for (auto& p : frame) p = turn * (p - origin);
+  }
+  return out;
+}
+
+MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std::string& source) {
+  motion.validate(source);
+  const HumanFrames human = human_in_robot_frame(motion);
+  const RobotModel& model = *mapping.model;
+  MappedMotion out;
+  if (!mapping.body_scale.robot_from.empty()) {
+    const BodyScale& b = mapping.body_scale;
+    const double h = human_chain_length(human, b.human_from, b.human_to);
+    if (!(h > 1e-6)) throw InputError(source, "the human chain of body_scale has zero length");
+    out.body_scale =
+        robot_chain_length(model, *model.find_frame(b.robot_from), *model.find_frame(b.robot_to)) /
+        h;
+  } else {
+    out.body_scale = mapping.body_scale.fixed;
+  }
+  const auto rest_positions = frame_positions(model, model.rest_pose());
+  const std::size_t frames = human.size();
+  const std::size_t count = mapping.targets.size();
+  std::vector<double> floor_reference(count, 0.0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const MappingTarget& t = mapping.targets[i];
+    const auto joint = static_cast<std::size_t>(t.human_joint);
+    if (t.kind == IkTargetKind::kDirection) {
+      out.target_scale.push_back(1.0);
+    } else if (t.human_anchor < 0) {
+      out.target_scale.push_back(t.scale > 0.0 ? t.scale : out.body_scale);
+      double ref = human[0][joint].z();
+      if (t.floor == FloorReference::kLowest) {
+        for (const auto& frame : human) ref = std::min(ref, frame[joint].z());
+      }
+      floor_reference[i] = ref;
+    } else if (t.scale > 0.0) {
+      out.target_scale.push_back(t.scale);
+    } else {
+      const double h = human_chain_length(human, t.human_anchor, t.human_joint);
+      if (!(h > 1e-6)) {
+        throw InputError(
+            source, "target '" + t.label + "': the human bones from " +
+                        std::string(kit::kJointNames[static_cast<std::size_t>(t.human_anchor)]) +
+                        " have zero length");
+      }
+      const auto& ik = mapping.ik_targets[i];
+      out.target_scale.push_back(robot_chain_length(model, ik.anchor, ik.frame) / h);
+    }
+  }
+  out.desired.resize(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(3 * count));
+  double heading = 0.0;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const auto& p = human[f];
+    // A fixed base sees the body in its own heading; a moving base follows it in the world.
+    heading = heading_of(p, heading);
+    const Eigen::Matrix3d turn =
+        mapping.base == BaseMotion::kFixed ? yaw_rotation(-heading) : Eigen::Matrix3d::Identity();
+    for (std::size_t i = 0; i < count; ++i) {
+      const MappingTarget& t = mapping.targets[i];
+      const Eigen::Vector3d& joint = p[static_cast<std::size_t>(t.human_joint)];
+      Eigen::Vector3d v;
+      if (t.kind == IkTargetKind::kDirection) {
+        v = turn * (joint - p[static_cast<std::size_t>(t.human_anchor)]);
+        const double n = v.norm();
+        v = n > 1e-9 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::UnitZ();
+      } else if (t.human_anchor < 0) {
+        const double s = out.target_scale[i];
+        const double rest_z =
+            rest_positions[static_cast<std::size_t>(mapping.ik_targets[i].frame)].z();
+        v = {s * joint.x(), s * joint.y(), rest_z + s * (joint.z() - floor_reference[i])};
+      } else {
+        v = out.target_scale[i] * (turn * (joint - p[static_cast<std::size_t>(t.human_anchor)]));
+      }
+      if (t.kind == IkTargetKind::kPosition) v += t.offset;
+      out.desired.block<1, 3>(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(3 * i)) =
+          v.transpose();
+    }
+  }
+  return out;
+}
+
+}  // namespace jl2p

@@ -1,0 +1,150 @@
+// The robots shipped in config/robots/, each with its mapping, on procedural human motions.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "human_motion.hpp"
+#include "jl2p/retarget/kinematics.hpp"
+#include "jl2p/retarget/resample.hpp"
+#include "jl2p/retarget/retarget.hpp"
+#include "limit_check.hpp"
+
+namespace jl2p {
+namespace {
+
+const std::filesystem::path kRobots = std::filesystem::path(JL2P_CONFIG_DIR) / "robots";
+
+Mapping mapping_of(const std::string& name) {
+  return load_mapping(kRobots / (name + "_mapping.yaml"));
+}
+
+// Every exported sample of the knots and of the 100 Hz resampling is within limits.
+void expect_within_limits(const Mapping& m, const RetargetResult& r) {
+  const auto limits = m.model->dof_limits();
+  EXPECT_TRUE(testing::within_limits(r.ik.trajectory, limits));
+  EXPECT_TRUE(testing::within_limits(resample_within_limits(r.ik.trajectory, 100.0), limits));
+  EXPECT_TRUE(testing::within_limits(r.trajectory, limits));
+}
+
+double median_error_mm(const Mapping& m, const RetargetResult& r) {
+  return quantile(sorted_position_errors_mm(m, r.ik), 0.5);
+}
+
+Eigen::Vector3d frame_at(const Mapping& m, const RetargetResult& r, int step,
+                         const std::string& frame) {
+  const Eigen::VectorXd q = r.ik.trajectory.positions.row(step).transpose();
+  return frame_positions(*m.model, q)[static_cast<std::size_t>(*m.model->find_frame(frame))];
+}
+
+TEST(ExampleRobots, UpperBody11DofRaisesItsRightArmToWave) {
+  const Mapping m = mapping_of("upper_body_11dof");
+  EXPECT_EQ(m.model->dof_count(), 11);
+  const RetargetResult r = retarget_motion(m, testing::arm_wave(), "wave");
+  expect_within_limits(m, r);
+  EXPECT_LT(median_error_mm(m, r), 15.0);
+  // Mid-wave the right hand is above the right shoulder and out to the right; the left hangs.
+  const int mid = r.ik.frames[r.ik.frames.size() / 2].step;
+  const Eigen::Vector3d hand = frame_at(m, r, mid, "r_hand"),
+                        shoulder = frame_at(m, r, mid, "r_shoulder");
+  EXPECT_GT(hand.z(), shoulder.z());
+  EXPECT_LT(hand.y(), shoulder.y() - 0.2);
+  EXPECT_LT(frame_at(m, r, mid, "l_hand").z(), frame_at(m, r, mid, "l_shoulder").z() - 0.35);
+  // The wave is within the robot's limits: every frame is reached.
+  for (int f : r.ik.unreachable_frames) {
+    const auto& errors = r.ik.frames[static_cast<std::size_t>(f)].target_errors;
+    std::string what;
+    for (std::size_t t = 0; t < errors.size(); ++t)
+      what += " " + m.targets[t].label + ": " + std::to_string(errors[t]);
+    ADD_FAILURE() << "frame " << f << " unreachable:" << what;
+  }
+}
+
+TEST(ExampleRobots, UpperBody11DofIgnoresTheWalkersHeading) {
+  // A fixed base sees the body in its own heading: walking in a circle does not turn the torso.
+  const Mapping m = mapping_of("upper_body_11dof");
+  const RetargetResult r = retarget_motion(m, testing::walk(4.0, 30.0, 800.0, 1.2), "walk");
+  expect_within_limits(m, r);
+  const int yaw = *m.model->find_dof("torso_yaw");
+  EXPECT_LT(r.ik.trajectory.positions.col(yaw).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LT(median_error_mm(m, r), 15.0);
+}
+
+TEST(ExampleRobots, Humanoid20DofWalksForwardWithFeetOnTheFloor) {
+  const Mapping m = mapping_of("humanoid_20dof");
+  EXPECT_EQ(m.robot->dof_count(), 20);
+  EXPECT_EQ(m.model->dof_count(), 26);  // + floating base
+  const double seconds = 4.0;
+  const RetargetResult r = retarget_motion(m, testing::walk(seconds), "walk");
+  expect_within_limits(m, r);
+  EXPECT_LT(median_error_mm(m, r), 25.0);
+  // It starts standing on the floor and walks forward about scale x the human's distance.
+  const auto& t = r.ik.trajectory;
+  const int x = *m.model->find_dof("base_x");
+  const Eigen::Vector3d human_end = human_in_robot_frame(testing::walk(seconds)).back()[kit::kRoot];
+  EXPECT_NEAR(t.positions(t.step_count() - 1, x), r.mapped.body_scale * human_end.x(), 0.15);
+  EXPECT_GT(t.positions(t.step_count() - 1, x), 1.0);
+  for (const auto& sole : {"l_sole", "r_sole"}) {
+    double lowest = 1e9;
+    for (int k = 0; k < t.step_count(); k += 3)
+      lowest = std::min(lowest, frame_at(m, r, k, sole).z());
+    EXPECT_NEAR(lowest, 0.0, 0.015) << sole;                      // neither floating nor sinking
+    EXPECT_NEAR(frame_at(m, r, 0, sole).z(), 0.0, 1e-9) << sole;  // the rest pose stands
+  }
+}
+
+TEST(ExampleRobots, So100ArmFollowsTheRightWristAndItsUrdfMatchesItsYaml) {
+  const Mapping m = mapping_of("so100_arm");
+  EXPECT_EQ(m.model->dof_count(), 5);
+  EXPECT_EQ(std::filesystem::path(m.robot->source()).extension(), ".urdf");
+  const RobotModel yaml = load_robot_model(kRobots / "so100_arm.yaml");
+  EXPECT_EQ(yaml.dof_names(), m.robot->dof_names());
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q(5);
+    for (int j = 0; j < 5; ++j) {
+      const JointLimits& l = yaml.dof_limits()[static_cast<std::size_t>(j)];
+      EXPECT_DOUBLE_EQ(l.acceleration,
+                       m.robot->dof_limits()[static_cast<std::size_t>(j)].acceleration);
+      q[j] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
+    }
+    const auto a = frame_positions(yaml, q), b = frame_positions(*m.robot, q);
+    for (const RobotLink& link : yaml.links()) {
+      EXPECT_LE((a[static_cast<std::size_t>(*yaml.find_frame(link.name))] -
+                 b[static_cast<std::size_t>(*m.robot->find_frame(link.name))])
+                    .norm(),
+                1e-12);
+    }
+  }
+  const RetargetResult r = retarget_motion(m, testing::arm_wave(), "wave");
+  expect_within_limits(m, r);
+  EXPECT_LT(median_error_mm(m, r), 10.0);
+  // The wave raises the human's hand: the tip rises above its rest height.
+  const int mid = r.ik.frames[r.ik.frames.size() / 2].step;
+  EXPECT_GT(frame_at(m, r, mid, "gripper_tip").z(), frame_at(m, r, 0, "gripper_tip").z() + 0.05);
+}
+
+TEST(ExampleRobots, WheeledArmDrivesWhereTheHumanWalks) {
+  const Mapping m = mapping_of("wheeled_arm");
+  EXPECT_EQ(m.model->dof_count(), 7);  // base_x, base_y, base_yaw + 4 arm joints
+  const RetargetResult straight = retarget_motion(m, testing::walk(4.0, 30.0, 800.0), "walk");
+  expect_within_limits(m, straight);
+  const auto& t = straight.ik.trajectory;
+  const int x = *m.model->find_dof("base_x"), y = *m.model->find_dof("base_y"),
+            yaw = *m.model->find_dof("base_yaw");
+  const double walked =
+      human_in_robot_frame(testing::walk(4.0, 30.0, 800.0)).back()[kit::kRoot].x();
+  EXPECT_NEAR(t.positions(t.step_count() - 1, x), walked, 0.05);
+  EXPECT_NEAR(t.positions(t.step_count() - 1, y), 0.0, 0.05);
+  // Its forward speed is a base-velocity trajectory within the base's limits.
+  EXPECT_GT(t.velocities.col(x).maxCoeff(), 0.5);
+  EXPECT_LE(t.velocities.col(x).maxCoeff(), m.base_limits.linear_velocity);
+  // Walking in a left-hand curve turns the base left.
+  const RetargetResult curve = retarget_motion(m, testing::walk(4.0, 30.0, 800.0, 0.5), "curve");
+  expect_within_limits(m, curve);
+  const auto& c = curve.ik.trajectory;
+  EXPECT_GT(c.positions(c.step_count() - 1, yaw), 0.8);
+}
+
+}  // namespace
+}  // namespace jl2p
