@@ -28,8 +28,10 @@ jl2p_add_library(jl2p_core
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads
   PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json pugixml::pugixml PkgConfig::LIBZIP)
 
-# Neural-network layers (hand-written forward/backward) and the JL2P model.
+# Text (tokeniser, vocabulary), neural-network layers (hand-written forward/backward) and the
+# JL2P model.
 target_sources(jl2p_core PRIVATE
+  src/nn/allocator.cpp
   src/nn/embedding.cpp
   src/nn/gru.cpp
   src/nn/linear.cpp
@@ -37,10 +39,13 @@ target_sources(jl2p_core PRIVATE
   src/nn/lstm.cpp
   src/nn/optimizer.cpp
   src/nn/packed_sequences.cpp
+  src/nn/parameter_io.cpp
   src/nn/parameters.cpp
   src/model/generate.cpp
   src/model/jl2p_model.cpp
-  src/model/training_step.cpp)
+  src/model/training_step.cpp
+  src/text/tokenizer.cpp
+  src/text/vocabulary.cpp)
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

@@ -35,10 +35,17 @@ jl2p_add_test(jl2p_core_nn_tests
     nn/lstm_test.cpp
     nn/optimizer_test.cpp
     nn/packed_sequences_test.cpp
+    nn/parameter_io_test.cpp
     nn/parameters_test.cpp
   DEPS jl2p_core)
 
 jl2p_add_test(jl2p_core_model_tests
   SOURCES
     model/jl2p_model_test.cpp
+  DEPS jl2p_core)
+
+jl2p_add_test(jl2p_core_text_tests
+  SOURCES
+    text/tokenizer_test.cpp
+    text/vocabulary_test.cpp
   DEPS jl2p_core)

@@ -5,6 +5,7 @@
 #include <string>
 #include <thread>
 
+#include "jl2p/nn/allocator.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p::model {
@@ -66,6 +67,7 @@ Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
 template <typename Scalar>
 ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel& model, int threads) : model_(&model) {
   if (threads < 1) throw InputError("--threads", "must be at least 1");
+  nn::keep_freed_memory_for_reuse();
   for (int k = 0; k < threads; ++k) {
     workers_.push_back(std::make_unique<Worker>());
     workers_.back()->grads = ParameterBuffer<Scalar>(model.layout());

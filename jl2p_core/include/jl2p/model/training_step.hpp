@@ -52,6 +52,7 @@ Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
 // samples, each thread computes its slice's loss and gradient in its own buffers, and the
 // slices are summed in slice order, so the result is the same on every run for a given thread
 // count (and equal to the single-thread result up to float rounding).
+// Constructing one calls nn::keep_freed_memory_for_reuse() (a process-wide malloc setting).
 template <typename Scalar>
 class ParallelGradients {
  public:

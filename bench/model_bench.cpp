@@ -1,0 +1,100 @@
+// Speed of the JL2P model: one training step of Algorithm 1 (forward, backward, clipping and
+// Adam; the encoder path alternates like the coin flip does on average) and generation.
+// Configurations of issue 4, whose PyTorch baselines on this machine (2 threads, OpenBLAS) are
+// 74 samples/s (hidden 1024, batch 100, T 16) and 240 samples/s (hidden 256, batch 64, T 32);
+// generation of 50 frames at hidden 256 on one thread: 2.5 ms (target < 1 ms).
+// Sentences have 5..15 words (KIT-ML's are ~9 on average), word vectors 300-d.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "jl2p/model/generate.hpp"
+#include "jl2p/model/training_step.hpp"
+#include "jl2p/nn/optimizer.hpp"
+
+namespace {
+
+using jl2p::model::EncoderPath;
+using jl2p::model::Jl2pConfig;
+using jl2p::model::Jl2pModel;
+using jl2p::model::Sentence;
+using jl2p::nn::Index;
+using jl2p::nn::Matrix;
+
+constexpr Index kVocabulary = 2000;
+
+Jl2pConfig config_with_hidden(Index hidden) {
+  Jl2pConfig config;
+  config.vocabulary_size = kVocabulary;
+  config.embedding_dim = 300;
+  config.hidden_size = hidden;
+  return config;
+}
+
+Sentence random_sentence(std::mt19937_64& rng, Index min_words, Index max_words) {
+  std::uniform_int_distribution<Index> length(min_words, max_words);
+  std::uniform_int_distribution<std::int32_t> word(0, kVocabulary - 1);
+  Sentence sentence(static_cast<std::size_t>(length(rng)));
+  for (auto& w : sentence) w = word(rng);
+  return sentence;
+}
+
+// Args: hidden, batch, steps (T), threads.
+void BM_TrainingStep(benchmark::State& state) {
+  const Index hidden = state.range(0), batch_size = state.range(1), steps = state.range(2);
+  const int threads = static_cast<int>(state.range(3));
+  const Jl2pModel model(config_with_hidden(hidden));
+  jl2p::nn::ParameterBuffer<float> params = model.initial_parameters<float>(1);
+  jl2p::nn::ParameterBuffer<float> grads(model.layout());
+  jl2p::nn::Adam<float> adam(model.layout(), {});
+  jl2p::model::ParallelGradients<float> gradients(model, threads);
+  std::mt19937_64 rng(2);
+  jl2p::model::TrainingBatch<float> batch;
+  for (Index b = 0; b < batch_size; ++b) batch.sentences.push_back(random_sentence(rng, 5, 15));
+  batch.steps = steps;
+  batch.poses = Matrix<float>::Random(68, steps * batch_size);
+  int iteration = 0;
+  for (auto _ : state) {
+    const EncoderPath path = iteration++ % 2 == 0 ? EncoderPath::kSentence : EncoderPath::kPose;
+    benchmark::DoNotOptimize(
+        gradients.compute(params, batch, path, jl2p::nn::LossKind::kSmoothL1, grads));
+    jl2p::nn::clip_gradient_norm(grads, 5.0);
+    adam.step(params, grads);
+  }
+  state.SetItemsProcessed(state.iterations() * batch_size);
+  state.counters["params_M"] = static_cast<double>(model.trainable_parameter_count()) / 1e6;
+}
+BENCHMARK(BM_TrainingStep)
+    ->ArgNames({"hidden", "batch", "T", "threads"})
+    ->Args({1024, 100, 16, 2})
+    ->Args({1024, 100, 16, 1})
+    ->Args({256, 64, 32, 2})
+    ->Args({256, 64, 32, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Args: hidden, frames, window. One sentence of 9 words, one thread.
+void BM_Generate(benchmark::State& state) {
+  const Index hidden = state.range(0), frames = state.range(1), window = state.range(2);
+  const Jl2pModel model(config_with_hidden(hidden));
+  const jl2p::nn::ParameterBuffer<float> params = model.initial_parameters<float>(3);
+  std::mt19937_64 rng(4);
+  const std::vector<Sentence> sentences = {random_sentence(rng, 9, 9)};
+  const Matrix<float> first = Matrix<float>::Zero(68, 1);
+  jl2p::model::GenerationWorkspace<float> workspace;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        jl2p::model::generate<float>(model, params, sentences, first, frames, window, workspace));
+  }
+  state.SetItemsProcessed(state.iterations() * frames);
+}
+BENCHMARK(BM_Generate)
+    ->ArgNames({"hidden", "frames", "window"})
+    ->Args({256, 50, 16})
+    ->Args({256, 1, 16})
+    ->Args({1024, 50, 16})
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
