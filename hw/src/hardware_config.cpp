@@ -21,7 +21,8 @@ BackendKind parse_backend(const YamlNode& node) {
   if (name == "sim") return BackendKind::kSim;
   if (name == "dynamixel") return BackendKind::kDynamixel;
   if (name == "feetech") return BackendKind::kFeetech;
-  node.fail("unknown backend '" + name + "' (expected one of: sim, dynamixel, feetech)");
+  if (name == "modbus") return BackendKind::kModbus;
+  node.fail("unknown backend '" + name + "' (expected one of: sim, dynamixel, feetech, modbus)");
 }
 
 ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
@@ -272,6 +273,125 @@ ServoJointConfig parse_servo_joint(const YamlNode& joint, const std::string& nam
   return s;
 }
 
+
+int bounded_int(const YamlNode& node, int lower, int upper, const char* what) {
+  const int value = node.as<int>();
+  if (value < lower || value > upper) {
+    node.fail(std::string(what) + " must be in [" + std::to_string(lower) + ", " +
+              std::to_string(upper) + "]");
+  }
+  return value;
+}
+
+std::vector<ModbusRegisterWrite> parse_register_writes(const std::optional<YamlNode>& node) {
+  std::vector<ModbusRegisterWrite> writes;
+  if (!node) return writes;
+  for (const YamlNode& w : node->elements()) {
+    w.expect_keys({"slave", "address", "value"});
+    writes.push_back({bounded_int(w["slave"], 0, 247, "slave id"),
+                      bounded_int(w["address"], 0, 65535, "register address"),
+                      static_cast<std::uint16_t>(bounded_int(w["value"], 0, 65535, "register value"))});
+  }
+  return writes;
+}
+
+ModbusConfig parse_modbus(const YamlNode& root) {
+  const YamlNode bus = root["modbus"];
+  bus.expect_keys({"transport", "host", "port", "device", "baud", "parity", "data_bits",
+                   "stop_bits", "rs485", "response_timeout_s", "retries", "enable_sequence",
+                   "disable_sequence"});
+  ModbusConfig config;
+  const YamlNode transport = bus["transport"];
+  const auto name = transport.as<std::string>();
+  if (name == "tcp") {
+    config.transport = ModbusTransport::kTcp;
+    config.host = bus.get<std::string>("host");
+    config.port = bounded_int(bus["port"], 1, 65535, "port");
+  } else if (name == "rtu") {
+    config.transport = ModbusTransport::kRtu;
+    config.device = bus.get<std::string>("device");
+    config.baud = bus.get_or<int>("baud", config.baud);
+    if (config.baud <= 0) bus["baud"].fail("must be > 0");
+    if (const auto parity = bus.find("parity")) {
+      const auto p = parity->as<std::string>();
+      if (p == "none") {
+        config.parity = 'N';
+      } else if (p == "even") {
+        config.parity = 'E';
+      } else if (p == "odd") {
+        config.parity = 'O';
+      } else {
+        parity->fail("unknown parity '" + p + "' (expected none, even or odd)");
+      }
+    }
+    if (const auto bits = bus.find("data_bits")) config.data_bits = bounded_int(*bits, 5, 8, "data_bits");
+    if (const auto bits = bus.find("stop_bits")) config.stop_bits = bounded_int(*bits, 1, 2, "stop_bits");
+    config.rs485 = bus.get_or<bool>("rs485", config.rs485);
+  } else {
+    transport.fail("unknown transport '" + name + "' (expected tcp or rtu)");
+  }
+  config.response_timeout_s = bus.get_or<double>("response_timeout_s", config.response_timeout_s);
+  if (!(config.response_timeout_s > 0.0)) bus["response_timeout_s"].fail("must be > 0");
+  if (const auto retries = bus.find("retries")) config.retries = bounded_int(*retries, 0, 10, "retries");
+  config.enable_sequence = parse_register_writes(bus.find("enable_sequence"));
+  config.disable_sequence = parse_register_writes(bus.find("disable_sequence"));
+  return config;
+}
+
+ModbusRegister parse_modbus_register(const YamlNode& node, bool goal) {
+  if (goal) {
+    node.expect_keys({"address", "type", "word_order"});
+  } else {
+    node.expect_keys({"address", "type", "word_order", "table"});
+  }
+  ModbusRegister r;
+  r.address = bounded_int(node["address"], 0, 65535, "register address");
+  if (const auto type = node.find("type")) {
+    try {
+      r.type = parse_register_type(type->as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      type->fail(e.what());
+    }
+  }
+  if (r.address + register_count(r.type) > 65536) node["address"].fail("register runs past 65535");
+  if (const auto order = node.find("word_order")) {
+    const auto o = order->as<std::string>();
+    if (o == "big") {
+      r.word_order = WordOrder::kBig;
+    } else if (o == "little") {
+      r.word_order = WordOrder::kLittle;
+    } else {
+      order->fail("unknown word_order '" + o + "' (expected big or little)");
+    }
+  }
+  if (const auto table = node.find("table")) {
+    const auto t = table->as<std::string>();
+    if (t == "holding") {
+      r.table = RegisterTable::kHolding;
+    } else if (t == "input") {
+      r.table = RegisterTable::kInput;
+    } else {
+      table->fail("unknown table '" + t + "' (expected holding or input)");
+    }
+  }
+  return r;
+}
+
+ModbusJointConfig parse_modbus_joint(const YamlNode& joint, const std::string& name,
+                                     const JointLimits& limits) {
+  ModbusJointConfig m;
+  m.slave = bounded_int(joint["slave"], 0, 247, "slave id");
+  m.goal = parse_modbus_register(joint["goal"], true);
+  m.present = parse_modbus_register(joint["present"], false);
+  m.scale = joint.get_or<double>("scale", m.scale);
+  if (m.scale == 0.0) joint["scale"].fail("must not be 0");
+  m.offset = joint.get_or<double>("offset", m.offset);
+  m.direction = joint.get_or<int>("direction", m.direction);
+  if (m.direction != 1 && m.direction != -1) joint["direction"].fail("must be 1 or -1");
+  check_modbus_limits(m, limits, (joint.has("limits") ? joint["limits"] : joint).where() + ": joint '" + name + "'");
+  return m;
+}
+
 }  // namespace
 
 const char* to_string(BackendKind kind) {
@@ -279,6 +399,7 @@ const char* to_string(BackendKind kind) {
     case BackendKind::kSim: return "sim";
     case BackendKind::kDynamixel: return "dynamixel";
     case BackendKind::kFeetech: return "feetech";
+    case BackendKind::kModbus: return "modbus";
   }
   return "unknown";
 }
@@ -290,7 +411,7 @@ HardwareConfig load_hardware_config(const std::filesystem::path& path,
 
 HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJoint> robot) {
   if (!root.is_map()) root.fail("a hardware config must be a map with 'backend' and 'joints'");
-  root.expect_keys({"backend", "executor", "sim", "gpio", "joints", "dynamixel", "feetech"});
+  root.expect_keys({"backend", "executor", "sim", "gpio", "joints", "dynamixel", "feetech", "modbus"});
   HardwareConfig config;
   config.source = root.location();
   config.backend = parse_backend(root["backend"]);
@@ -303,11 +424,16 @@ HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const Robot
   std::set<std::string> seen;
   const bool servo_bus =
       config.backend == BackendKind::kDynamixel || config.backend == BackendKind::kFeetech;
+  const bool modbus = config.backend == BackendKind::kModbus;
   if (servo_bus) config.servo_bus = parse_servo_bus(config.backend, root);
+  if (modbus) config.modbus = parse_modbus(root);
   for (const YamlNode& joint : joints.elements()) {
     if (servo_bus) {
       joint.expect_keys({"name", "limits", "sim", "id", "counts_per_revolution", "zero_offset",
                          "direction", "position_range"});
+    } else if (modbus) {
+      joint.expect_keys({"name", "limits", "sim", "slave", "goal", "present", "scale", "offset",
+                         "direction"});
     } else {
       joint.expect_keys({"name", "limits", "sim"});
     }
@@ -331,6 +457,16 @@ HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const Robot
     if (servo_bus) {
       config.servo_bus->joints.push_back(parse_servo_joint(joint, name, config.limits.back()));
     }
+    if (modbus) config.modbus->joints.push_back(parse_modbus_joint(joint, name, config.limits.back()));
+  }
+  if (modbus) {
+    // The register map as a whole (no two joints on one register): checked by the backend,
+    // which only connects at configure.
+    try {
+      const ModbusHardware check(config.joint_names, *config.modbus);
+    } catch (const InputError& e) {
+      root["modbus"].fail(e.what());
+    }
   }
   if (servo_bus) {
     std::set<int> ids;
@@ -352,6 +488,7 @@ std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, c
     return std::make_unique<SimHardware>(config.joint_names, config.sim, clock);
   }
   if (config.servo_bus) return std::make_unique<ServoBusHardware>(config.joint_names, *config.servo_bus);
+  if (config.modbus) return std::make_unique<ModbusHardware>(config.joint_names, *config.modbus);
   throw InputError(config.source, std::string("backend '") + to_string(config.backend) +
                                       "' cannot be created");
 }

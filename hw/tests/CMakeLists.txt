@@ -1,7 +1,9 @@
 jl2p_add_test(jl2p_hw_tests
   SOURCES sim_hardware_test.cpp hardware_config_test.cpp trajectory_executor_test.cpp
     servo_protocol_test.cpp servo_bus_hardware_test.cpp fake_servo_bus.cpp
+    modbus_hardware_test.cpp modbus_test_server.cpp child_process.cpp
   DEPS jl2p_hw)
 target_compile_definitions(jl2p_hw_tests PRIVATE
-  JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware")
-target_link_libraries(jl2p_hw_tests PRIVATE util)  # openpty
+  JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
+  JL2P_HW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(jl2p_hw_tests PRIVATE util PkgConfig::MODBUS)  # openpty, the test server

@@ -6,11 +6,13 @@
 //   sim: {seed: 1, noise_stddev: 0.0, latency_s: 0.0, faults: {...}}
 //   gpio: {chip: gpiochip0, enable: {offset: 17}, estop: {offset: 27, active_low: true}}
 //   dynamixel: {device: /dev/ttyUSB0, baud: 1000000}      # or feetech: {..., series: sts}
+//   modbus: {transport: tcp, host: 192.168.0.10, port: 502}  # or rtu: device, baud, ...
 //   joints:
 //     - name: shoulder_pitch     # must be a joint of the robot
 //       limits: {lower: -1.5, upper: 1.5, velocity: 2.0}   # rad, rad/s
 //       sim: {time_constant_s: 0.03}
 //       id: 1                    # bus servos: id, counts_per_revolution, zero_offset, ...
+//       slave: 1                 # modbus: slave, goal, present, scale, offset, direction
 //
 // Every joint ends up with finite position and velocity limits: the tighter of the file's and
 // the robot model's. Every error names file:line:col and the key.
@@ -26,6 +28,7 @@
 #include "jl2p/hw/clock.hpp"
 #include "jl2p/hw/gpio_safety_io.hpp"
 #include "jl2p/hw/hardware_interface.hpp"
+#include "jl2p/hw/modbus_hardware.hpp"
 #include "jl2p/hw/safety_io.hpp"
 #include "jl2p/hw/servo_bus_hardware.hpp"
 #include "jl2p/hw/sim_hardware.hpp"
@@ -35,7 +38,7 @@
 
 namespace jl2p::hw {
 
-enum class BackendKind { kSim, kDynamixel, kFeetech };
+enum class BackendKind { kSim, kDynamixel, kFeetech, kModbus };
 const char* to_string(BackendKind kind);
 
 // A joint of the robot the hardware is matched against, with the model's limits.
@@ -52,6 +55,7 @@ struct HardwareConfig {
   ExecutorConfig executor;
   SimConfig sim;  // always filled: dry runs use it whatever the backend
   std::optional<ServoBusConfig> servo_bus;  // dynamixel and feetech
+  std::optional<ModbusConfig> modbus;
   std::optional<GpioConfig> gpio;
 };
 
