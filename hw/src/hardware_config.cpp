@@ -16,13 +16,25 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
-BackendKind parse_backend(const YamlNode& node) {
+// One of a fixed set of names, e.g. parse_choice(node, "stop_mode", {{"hold", kHold}, ...}).
+template <typename T>
+T parse_choice(const YamlNode& node, const char* what,
+               std::initializer_list<std::pair<const char*, T>> choices) {
   const auto name = node.as<std::string>();
-  if (name == "sim") return BackendKind::kSim;
-  if (name == "dynamixel") return BackendKind::kDynamixel;
-  if (name == "feetech") return BackendKind::kFeetech;
-  if (name == "modbus") return BackendKind::kModbus;
-  node.fail("unknown backend '" + name + "' (expected one of: sim, dynamixel, feetech, modbus)");
+  std::string expected;
+  for (const auto& [choice, value] : choices) {
+    if (name == choice) return value;
+    expected += (expected.empty() ? "" : ", ") + std::string(choice);
+  }
+  node.fail("unknown " + std::string(what) + " '" + name + "' (expected one of: " + expected + ")");
+}
+
+BackendKind parse_backend(const YamlNode& node) {
+  return parse_choice<BackendKind>(node, "backend",
+                                   {{"sim", BackendKind::kSim},
+                                    {"dynamixel", BackendKind::kDynamixel},
+                                    {"feetech", BackendKind::kFeetech},
+                                    {"modbus", BackendKind::kModbus}});
 }
 
 ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
@@ -34,14 +46,8 @@ ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
   config.fault_deadline_s = node->get_or<double>("fault_deadline_s", config.fault_deadline_s);
   config.max_attempts = node->get_or<int>("max_attempts", config.max_attempts);
   if (const auto mode = node->find("stop_mode")) {
-    const auto name = mode->as<std::string>();
-    if (name == "hold") {
-      config.stop_mode = StopMode::kHold;
-    } else if (name == "torque_off") {
-      config.stop_mode = StopMode::kTorqueOff;
-    } else {
-      mode->fail("unknown stop_mode '" + name + "' (expected hold or torque_off)");
-    }
+    config.stop_mode = parse_choice<StopMode>(
+        *mode, "stop_mode", {{"hold", StopMode::kHold}, {"torque_off", StopMode::kTorqueOff}});
   }
   config.validate(node->where());
   return config;
@@ -196,12 +202,8 @@ ServoBusConfig parse_servo_bus(BackendKind backend, const YamlNode& root) {
     bus.expect_keys({"device", "baud", "reply_timeout_s", "sync_read", "series", "control_table"});
     config.kind = ServoBusKind::kFeetechSts;
     if (const auto series = bus.find("series")) {
-      const auto name = series->as<std::string>();
-      if (name == "scs") {
-        config.kind = ServoBusKind::kFeetechScs;
-      } else if (name != "sts") {
-        series->fail("unknown series '" + name + "' (expected sts or scs)");
-      }
+      config.kind = parse_choice<ServoBusKind>(
+          *series, "series", {{"sts", ServoBusKind::kFeetechSts}, {"scs", ServoBusKind::kFeetechScs}});
     }
   } else {
     bus.expect_keys({"device", "baud", "reply_timeout_s", "sync_read", "control_table"});
@@ -301,34 +303,21 @@ ModbusConfig parse_modbus(const YamlNode& root) {
                    "stop_bits", "rs485", "response_timeout_s", "retries", "enable_sequence",
                    "disable_sequence"});
   ModbusConfig config;
-  const YamlNode transport = bus["transport"];
-  const auto name = transport.as<std::string>();
-  if (name == "tcp") {
-    config.transport = ModbusTransport::kTcp;
+  config.transport = parse_choice<ModbusTransport>(
+      bus["transport"], "transport", {{"tcp", ModbusTransport::kTcp}, {"rtu", ModbusTransport::kRtu}});
+  if (config.transport == ModbusTransport::kTcp) {
     config.host = bus.get<std::string>("host");
     config.port = bounded_int(bus["port"], 1, 65535, "port");
-  } else if (name == "rtu") {
-    config.transport = ModbusTransport::kRtu;
+  } else {
     config.device = bus.get<std::string>("device");
     config.baud = bus.get_or<int>("baud", config.baud);
     if (config.baud <= 0) bus["baud"].fail("must be > 0");
     if (const auto parity = bus.find("parity")) {
-      const auto p = parity->as<std::string>();
-      if (p == "none") {
-        config.parity = 'N';
-      } else if (p == "even") {
-        config.parity = 'E';
-      } else if (p == "odd") {
-        config.parity = 'O';
-      } else {
-        parity->fail("unknown parity '" + p + "' (expected none, even or odd)");
-      }
+      config.parity = parse_choice<char>(*parity, "parity", {{"none", 'N'}, {"even", 'E'}, {"odd", 'O'}});
     }
     if (const auto bits = bus.find("data_bits")) config.data_bits = bounded_int(*bits, 5, 8, "data_bits");
     if (const auto bits = bus.find("stop_bits")) config.stop_bits = bounded_int(*bits, 1, 2, "stop_bits");
     config.rs485 = bus.get_or<bool>("rs485", config.rs485);
-  } else {
-    transport.fail("unknown transport '" + name + "' (expected tcp or rtu)");
   }
   config.response_timeout_s = bus.get_or<double>("response_timeout_s", config.response_timeout_s);
   if (!(config.response_timeout_s > 0.0)) bus["response_timeout_s"].fail("must be > 0");
@@ -355,24 +344,12 @@ ModbusRegister parse_modbus_register(const YamlNode& node, bool goal) {
   }
   if (r.address + register_count(r.type) > 65536) node["address"].fail("register runs past 65535");
   if (const auto order = node.find("word_order")) {
-    const auto o = order->as<std::string>();
-    if (o == "big") {
-      r.word_order = WordOrder::kBig;
-    } else if (o == "little") {
-      r.word_order = WordOrder::kLittle;
-    } else {
-      order->fail("unknown word_order '" + o + "' (expected big or little)");
-    }
+    r.word_order = parse_choice<WordOrder>(*order, "word_order",
+                                           {{"big", WordOrder::kBig}, {"little", WordOrder::kLittle}});
   }
   if (const auto table = node.find("table")) {
-    const auto t = table->as<std::string>();
-    if (t == "holding") {
-      r.table = RegisterTable::kHolding;
-    } else if (t == "input") {
-      r.table = RegisterTable::kInput;
-    } else {
-      table->fail("unknown table '" + t + "' (expected holding or input)");
-    }
+    r.table = parse_choice<RegisterTable>(
+        *table, "table", {{"holding", RegisterTable::kHolding}, {"input", RegisterTable::kInput}});
   }
   return r;
 }

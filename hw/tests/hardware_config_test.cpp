@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "config_error.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
 
@@ -15,16 +16,11 @@ namespace {
 using ::testing::HasSubstr;
 
 HardwareConfig parse(const std::string& text, std::span<const RobotJoint> robot = {}) {
-  return parse_hardware_config(YamlNode::load_string(text, "hw.yaml"), robot);
+  return testing::parse_config(text, "hw.yaml", robot);
 }
 
 std::string error_of(const std::string& text, std::span<const RobotJoint> robot = {}) {
-  try {
-    parse(text, robot);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::config_error(text, "hw.yaml", robot);
 }
 
 const char* kSimConfig = R"(
@@ -125,7 +121,7 @@ TEST(HardwareConfig, ErrorsNameTheFileLineAndKey) {
 }
 
 TEST(HardwareConfig, LoadsAFileAndMakesTheSim) {
-  testing::TempDir dir;
+  jl2p::testing::TempDir dir;
   {
     std::ofstream out(dir / "sim.yaml");
     out << kSimConfig;

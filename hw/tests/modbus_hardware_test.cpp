@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "config_error.hpp"
 #include "jl2p/hw/hardware_config.hpp"
 #include "jl2p/hw/serial_port.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
@@ -231,10 +232,7 @@ TEST(ModbusHardware, TheExecutorStopsWhenTheDriveStopsAnswering) {
 }
 
 TEST(ModbusConfig, LoadsFromYamlAndChecksLimitsAgainstTheRegisterType) {
-  const auto parse = [](const std::string& text) {
-    return parse_hardware_config(YamlNode::load_string(text, "drive.yaml"));
-  };
-  const HardwareConfig c = parse(R"(
+  const HardwareConfig c = testing::parse_config(R"(
 backend: modbus
 modbus:
   transport: rtu
@@ -253,7 +251,7 @@ joints:
     present: {address: 12, type: float32, word_order: little, table: input}
     scale: 57.29577951308232
     limits: {lower: -1, upper: 1, velocity: 1}
-)");
+)", "drive.yaml");
   ASSERT_TRUE(c.modbus);
   EXPECT_EQ(c.modbus->transport, ModbusTransport::kRtu);
   EXPECT_EQ(c.modbus->parity, 'E');
@@ -266,14 +264,7 @@ joints:
   ManualClock clock;
   EXPECT_EQ(make_hardware(c, clock, false)->describe(), "modbus rtu /dev/ttyUSB1");
 
-  const auto error = [&](const std::string& text) -> std::string {
-    try {
-      parse(text);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+  const auto error = [](const std::string& text) { return testing::config_error(text, "drive.yaml"); };
   const std::string head = "backend: modbus\nmodbus: {transport: tcp, host: 10.0.0.2, port: 502}\njoints:\n";
   EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0, type: int16}, present: {address: 1, type: int16},\n"
                            "     scale: 100000, limits: {lower: -1, upper: 1, velocity: 1}}\n"),

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "config_error.hpp"
 #include "fake_servo_bus.hpp"
 #include "jl2p/hw/dynamixel_protocol.hpp"
 #include "jl2p/hw/hardware_config.hpp"
@@ -217,16 +218,13 @@ TEST(ServoBusHardware, RejectsBadSettingsAndMissingDevices) {
 }
 
 TEST(ServoBusConfig, LoadsFromYamlAndChecksLimitsAgainstTheRange) {
-  const auto parse = [](const std::string& text) {
-    return parse_hardware_config(YamlNode::load_string(text, "bus.yaml"));
-  };
-  const HardwareConfig c = parse(R"(
+  const HardwareConfig c = testing::parse_config(R"(
 backend: feetech
 feetech: {device: /dev/ttyACM0, baud: 500000, series: scs, control_table: {present_velocity: null}}
 joints:
   - {name: a, id: 3, direction: -1, zero_offset: 512, counts_per_revolution: 1024,
      position_range: [0, 1023], limits: {lower: -1, upper: 1, velocity: 2}}
-)");
+)", "bus.yaml");
   ASSERT_TRUE(c.servo_bus);
   EXPECT_EQ(c.servo_bus->kind, ServoBusKind::kFeetechScs);
   EXPECT_EQ(c.servo_bus->baud, 500000);
@@ -239,14 +237,7 @@ joints:
   EXPECT_EQ(make_hardware(c, clock, false)->describe(), "feetech scs /dev/ttyACM0");
   EXPECT_EQ(make_hardware(c, clock, true)->describe(), "sim");
 
-  const auto error = [&](const std::string& text) -> std::string {
-    try {
-      parse(text);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+  const auto error = [](const std::string& text) { return testing::config_error(text, "bus.yaml"); };
   EXPECT_THAT(error("backend: dynamixel\ndynamixel: {device: /dev/x}\n"
                     "joints: [{name: a, id: 1, limits: {lower: -4, upper: 1, velocity: 1}}]\n"),
               HasSubstr("joints[0].limits: joint 'a': limit -4 rad is -560 counts, outside the "
