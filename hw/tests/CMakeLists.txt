@@ -2,8 +2,12 @@ jl2p_add_test(jl2p_hw_tests
   SOURCES sim_hardware_test.cpp hardware_config_test.cpp trajectory_executor_test.cpp
     servo_protocol_test.cpp servo_bus_hardware_test.cpp fake_servo_bus.cpp
     modbus_hardware_test.cpp modbus_test_server.cpp child_process.cpp
+    gpio_safety_io_test.cpp
   DEPS jl2p_hw)
 target_compile_definitions(jl2p_hw_tests PRIVATE
   JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
   JL2P_HW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(jl2p_hw_tests PRIVATE util PkgConfig::MODBUS)  # openpty, the test server
+if(GPIOD_FOUND)
+  target_link_libraries(jl2p_hw_tests PRIVATE PkgConfig::GPIOD)  # to find simulated chips
+endif()
