@@ -54,7 +54,7 @@ ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
 }
 
 // The tighter of the file's limits (any field may be absent) and the robot's.
-JointLimits parse_limits(const YamlNode& joint, const std::string& name, const RobotJoint* robot) {
+JointLimits parse_limits(const YamlNode& joint, const std::string& name, const RobotJointLimits* robot) {
   JointLimits limits = robot != nullptr ? robot->limits : JointLimits{};
   const auto node = joint.find("limits");
   if (node) {
@@ -381,12 +381,20 @@ const char* to_string(BackendKind kind) {
   return "unknown";
 }
 
+std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model) {
+  std::vector<RobotJointLimits> out;
+  const auto names = model.dof_names();
+  const auto limits = model.dof_limits();
+  for (std::size_t i = 0; i < names.size(); ++i) out.push_back({names[i], limits[i]});
+  return out;
+}
+
 HardwareConfig load_hardware_config(const std::filesystem::path& path,
-                                    std::span<const RobotJoint> robot) {
+                                    std::span<const RobotJointLimits> robot) {
   return parse_hardware_config(YamlNode::load_file(path), robot);
 }
 
-HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJoint> robot) {
+HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJointLimits> robot) {
   if (!root.is_map()) root.fail("a hardware config must be a map with 'backend' and 'joints'");
   root.expect_keys({"backend", "executor", "sim", "gpio", "joints", "dynamixel", "feetech", "modbus"});
   HardwareConfig config;
@@ -418,10 +426,10 @@ HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const Robot
     const auto name = name_node.as<std::string>();
     if (name.empty()) name_node.fail("joint name is empty");
     if (!seen.insert(name).second) name_node.fail("joint '" + name + "' appears twice");
-    const RobotJoint* robot_joint = nullptr;
+    const RobotJointLimits* robot_joint = nullptr;
     if (!robot.empty()) {
       const auto it = std::find_if(robot.begin(), robot.end(),
-                                   [&](const RobotJoint& r) { return r.name == name; });
+                                   [&](const RobotJointLimits& r) { return r.name == name; });
       if (it == robot.end()) {
         name_node.fail("'" + name + "' is not a joint of the robot (robot joints: " +
                        join(robot_names) + ")");

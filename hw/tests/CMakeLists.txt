@@ -6,7 +6,8 @@ jl2p_add_test(jl2p_hw_tests
   DEPS jl2p_hw)
 target_compile_definitions(jl2p_hw_tests PRIVATE
   JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
-  JL2P_HW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  JL2P_HW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 target_link_libraries(jl2p_hw_tests PRIVATE util PkgConfig::MODBUS)  # openpty, the test server
 if(GPIOD_FOUND)
   target_link_libraries(jl2p_hw_tests PRIVATE PkgConfig::GPIOD)  # to find simulated chips

@@ -10,13 +10,13 @@
 namespace jl2p::hw::testing {
 
 inline HardwareConfig parse_config(const std::string& text, const std::string& source,
-                                   std::span<const RobotJoint> robot = {}) {
+                                   std::span<const RobotJointLimits> robot = {}) {
   return parse_hardware_config(YamlNode::load_string(text, source), robot);
 }
 
 // "no error" when the text loads.
 inline std::string config_error(const std::string& text, const std::string& source,
-                                std::span<const RobotJoint> robot = {}) {
+                                std::span<const RobotJointLimits> robot = {}) {
   try {
     parse_config(text, source, robot);
   } catch (const InputError& e) {

@@ -15,11 +15,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
-HardwareConfig parse(const std::string& text, std::span<const RobotJoint> robot = {}) {
+HardwareConfig parse(const std::string& text, std::span<const RobotJointLimits> robot = {}) {
   return testing::parse_config(text, "hw.yaml", robot);
 }
 
-std::string error_of(const std::string& text, std::span<const RobotJoint> robot = {}) {
+std::string error_of(const std::string& text, std::span<const RobotJointLimits> robot = {}) {
   return testing::config_error(text, "hw.yaml", robot);
 }
 
@@ -70,21 +70,21 @@ TEST(HardwareConfig, ReadsEveryFieldOfASimConfig) {
 
 TEST(HardwareConfig, IntersectsLimitsWithTheRobotsAndChecksNames) {
   JointLimits robot_limits{-1.0, 2.0, 1.5, 10.0};
-  const std::vector<RobotJoint> robot = {{"shoulder", robot_limits}, {"elbow", robot_limits}};
+  const std::vector<RobotJointLimits> robot = {{"shoulder", robot_limits}, {"elbow", robot_limits}};
   const HardwareConfig c = parse(kSimConfig, robot);
   EXPECT_EQ(c.limits[0].lower, -1.0);    // robot tighter
   EXPECT_EQ(c.limits[0].upper, 1.5);     // file tighter
   EXPECT_EQ(c.limits[0].velocity, 1.5);  // robot tighter
   EXPECT_EQ(c.limits[0].acceleration, 10.0);
 
-  const std::vector<RobotJoint> other = {{"shoulder", robot_limits}, {"wrist", robot_limits}};
+  const std::vector<RobotJointLimits> other = {{"shoulder", robot_limits}, {"wrist", robot_limits}};
   EXPECT_THAT(error_of(kSimConfig, other),
               HasSubstr("hw.yaml:18:11: joints[1].name: 'elbow' is not a joint of the robot "
                         "(robot joints: shoulder, wrist)"));
 }
 
 TEST(HardwareConfig, LimitsMayComeFromTheRobotAlone) {
-  const std::vector<RobotJoint> robot = {{"a", JointLimits{-1.0, 1.0, 2.0}}};
+  const std::vector<RobotJointLimits> robot = {{"a", JointLimits{-1.0, 1.0, 2.0}}};
   const HardwareConfig c = parse("backend: sim\njoints: [{name: a}]\n", robot);
   EXPECT_EQ(c.limits[0].upper, 1.0);
   EXPECT_THAT(error_of("backend: sim\njoints: [{name: a}]\n"),
@@ -168,6 +168,29 @@ TEST(HardwareConfig, EveryShippedConfigLoads) {
     ++loaded;
   }
   EXPECT_GE(loaded, 2);
+}
+
+}  // namespace
+}  // namespace jl2p::hw
+
+namespace jl2p::hw {
+namespace {
+
+TEST(HardwareConfig, TheSo100ServosMatchTheSo100RobotModel) {
+  const RobotModel robot = load_robot_model(std::string(JL2P_ROBOTS_DIR) + "/so100_arm.yaml");
+  const auto joints = robot_joint_limits(robot);
+  const HardwareConfig c =
+      load_hardware_config(std::string(JL2P_HARDWARE_CONFIG_DIR) + "/so100_feetech.yaml", joints);
+  EXPECT_EQ(c.backend, BackendKind::kFeetech);
+  ASSERT_EQ(c.joint_names.size(), 5u);
+  for (std::size_t j = 0; j < c.joint_names.size(); ++j) {
+    const auto it = std::find_if(joints.begin(), joints.end(),
+                                 [&](const auto& r) { return r.name == c.joint_names[j]; });
+    ASSERT_NE(it, joints.end());
+    EXPECT_GE(c.limits[j].lower, it->limits.lower);
+    EXPECT_LE(c.limits[j].upper, it->limits.upper);
+    EXPECT_LE(c.limits[j].velocity, it->limits.velocity);
+  }
 }
 
 }  // namespace

@@ -34,6 +34,7 @@
 #include "jl2p/hw/sim_hardware.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
 #include "jl2p/retarget/joint_limits.hpp"
+#include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/util/yaml.hpp"
 
 namespace jl2p::hw {
@@ -42,10 +43,12 @@ enum class BackendKind { kSim, kDynamixel, kFeetech, kModbus };
 const char* to_string(BackendKind kind);
 
 // A joint of the robot the hardware is matched against, with the model's limits.
-struct RobotJoint {
+struct RobotJointLimits {
   std::string name;
   JointLimits limits;
 };
+// The movable joints of a robot model (virtual base joints included), with their limits.
+std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model);
 
 struct HardwareConfig {
   std::string source;  // file name, for messages
@@ -63,8 +66,8 @@ struct HardwareConfig {
 // robot's and limits are intersected with the robot's; with it empty, the file's limits must
 // be complete. Throws InputError naming file:line:col and key on any problem.
 HardwareConfig load_hardware_config(const std::filesystem::path& path,
-                                    std::span<const RobotJoint> robot = {});
-HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJoint> robot = {});
+                                    std::span<const RobotJointLimits> robot = {});
+HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJointLimits> robot = {});
 
 // The backend of the config, unconfigured; with `dry_run` always the sim (on `clock`).
 std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, const Clock& clock,
