@@ -45,7 +45,8 @@ target_sources(jl2p_core PRIVATE
   src/model/jl2p_model.cpp
   src/model/training_step.cpp
   src/text/tokenizer.cpp
-  src/text/vocabulary.cpp)
+  src/text/vocabulary.cpp
+  src/text/word_vectors.cpp)
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

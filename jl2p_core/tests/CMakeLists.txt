@@ -48,4 +48,5 @@ jl2p_add_test(jl2p_core_text_tests
   SOURCES
     text/tokenizer_test.cpp
     text/vocabulary_test.cpp
-  DEPS jl2p_core)
+    text/word_vectors_test.cpp
+  DEPS jl2p_core ZLIB::ZLIB)

@@ -68,24 +68,35 @@ template <typename Scalar>
 ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel& model, int threads) : model_(&model) {
   if (threads < 1) throw InputError("--threads", "must be at least 1");
   nn::keep_freed_memory_for_reuse();
-  for (int k = 0; k < threads; ++k) {
-    workers_.push_back(std::make_unique<Worker>());
-    workers_.back()->grads = ParameterBuffer<Scalar>(model.layout());
-  }
+  for (int k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>());
 }
 
 template <typename Scalar>
 Scalar ParallelGradients<Scalar>::compute(const ParameterBuffer<Scalar>& params,
                                           const TrainingBatch<Scalar>& batch, EncoderPath path,
                                           nn::LossKind loss, ParameterBuffer<Scalar>& grads) {
+  return run(params, batch, path, loss, &grads);
+}
+
+template <typename Scalar>
+Scalar ParallelGradients<Scalar>::evaluate(const ParameterBuffer<Scalar>& params,
+                                           const TrainingBatch<Scalar>& batch, EncoderPath path,
+                                           nn::LossKind loss) {
+  return run(params, batch, path, loss, nullptr);
+}
+
+template <typename Scalar>
+Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
+                                      const TrainingBatch<Scalar>& batch, EncoderPath path,
+                                      nn::LossKind loss, ParameterBuffer<Scalar>* grads) {
   const Index B = batch.batch_size();
   const Index slices = std::min<Index>(static_cast<Index>(workers_.size()), std::max<Index>(B, 1));
   if (slices <= 1) {
-    return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, &grads);
+    return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, grads);
   }
   if (batch.poses.cols() != batch.steps * B) {
     // Let batch_loss report the mismatch with its full message.
-    return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, &grads);
+    return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, grads);
   }
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(slices));
   const auto run = [&](Index k) {
@@ -100,7 +111,11 @@ Scalar ParallelGradients<Scalar>::compute(const ParameterBuffer<Scalar>& params,
       for (Index t = 0; t < batch.steps; ++t) {
         w.slice.poses.middleCols(t * n, n) = batch.poses.middleCols(t * B + begin, n);
       }
-      w.loss = batch_loss(*model_, params, w.slice, path, loss, w.workspace, &w.grads);
+      if (grads != nullptr && w.grads.size() != grads->size()) {
+        w.grads = ParameterBuffer<Scalar>(grads->shared_layout());  // first use: allocate
+      }
+      w.loss = batch_loss(*model_, params, w.slice, path, loss, w.workspace,
+                          grads != nullptr ? &w.grads : nullptr);
     } catch (...) {
       errors[static_cast<std::size_t>(k)] = std::current_exception();
     }
@@ -113,11 +128,13 @@ Scalar ParallelGradients<Scalar>::compute(const ParameterBuffer<Scalar>& params,
   for (const std::exception_ptr& e : errors) {
     if (e) std::rethrow_exception(e);
   }
-  grads.flat() = workers_[0]->grads.flat();
-  Scalar total = workers_[0]->loss;
-  for (Index k = 1; k < slices; ++k) {
-    grads.flat() += workers_[static_cast<std::size_t>(k)]->grads.flat();
-    total += workers_[static_cast<std::size_t>(k)]->loss;
+  Scalar total = 0;
+  for (Index k = 0; k < slices; ++k) total += workers_[static_cast<std::size_t>(k)]->loss;
+  if (grads != nullptr) {
+    grads->flat() = workers_[0]->grads.flat();
+    for (Index k = 1; k < slices; ++k) {
+      grads->flat() += workers_[static_cast<std::size_t>(k)]->grads.flat();
+    }
   }
   return total;
 }

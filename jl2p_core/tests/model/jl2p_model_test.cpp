@@ -162,6 +162,9 @@ TEST(ParallelGradients, MatchesOneThreadAndIsDeterministic) {
       ParallelGradients<double> parallel(model, threads);
       const double loss_many = parallel.compute(params, batch, path, nn::LossKind::kSmoothL1, many);
       EXPECT_NEAR(loss_many, loss_one, 1e-12 * loss_one) << threads;
+      EXPECT_NEAR(parallel.evaluate(params, batch, path, nn::LossKind::kSmoothL1), loss_one,
+                  1e-12 * loss_one)
+          << threads;
       EXPECT_LT((many.flat() - one.flat()).norm(), 1e-12 * one.flat().norm()) << threads;
     }
   }

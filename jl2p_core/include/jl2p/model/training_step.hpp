@@ -62,6 +62,9 @@ class ParallelGradients {
   // Returns the summed loss and sets `grads` to its gradient.
   Scalar compute(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
                  EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>& grads);
+  // The summed loss only (validation), over the same slices.
+  Scalar evaluate(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
+                  EncoderPath path, nn::LossKind loss);
 
  private:
   struct Worker {
@@ -70,6 +73,9 @@ class ParallelGradients {
     ParameterBuffer<Scalar> grads;
     Scalar loss = 0;
   };
+  Scalar run(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
+             EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>* grads);
+
   const Jl2pModel* model_;
   std::vector<std::unique_ptr<Worker>> workers_;
 };
