@@ -11,6 +11,8 @@ jl2p_add_library(jl2p_core
     src/util/yaml.cpp
     src/data/annotations.cpp
     src/data/checker.cpp
+    src/data/corpus.cpp
+    src/data/dataset.cpp
     src/data/humanml3d.cpp
     src/data/kit_release.cpp
     src/data/meaning.cpp

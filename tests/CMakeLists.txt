@@ -8,3 +8,7 @@ jl2p_configure_target(jl2p_test_support)
 jl2p_add_test(jl2p_cli_tests SOURCES cli/cli_test.cpp DEPS jl2p_core)
 target_compile_definitions(jl2p_cli_tests PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>")
 add_dependencies(jl2p_cli_tests jl2p)
+
+jl2p_add_test(jl2p_data_cli_tests SOURCES cli/data_cli_test.cpp DEPS jl2p_core)
+target_compile_definitions(jl2p_data_cli_tests PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>")
+add_dependencies(jl2p_data_cli_tests jl2p)

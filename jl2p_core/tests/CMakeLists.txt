@@ -21,6 +21,7 @@ jl2p_add_test(jl2p_core_data_tests
   SOURCES
     data/annotations_test.cpp
     data/checker_test.cpp
+    data/dataset_test.cpp
     data/kit_sources_test.cpp
     data/mmm_test.cpp
     data/npy_test.cpp

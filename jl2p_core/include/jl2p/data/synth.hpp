@@ -38,8 +38,9 @@ struct SynthSample {
 SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps);
 
 // Meaning combinations held out of training for the compositional test split: jogging
-// backward, hopping on the right leg, kicking with the left foot. True if any clause of the
-// stated meaning is one of them.
+// backward, hopping on the right leg, kicking with the left foot. True if any clause of
+// `meaning` is one of them; the corpus applies it to the full meaning, so that neither the text
+// nor the motion of a training sample shows a held-out combination.
 bool is_held_out_combination(const Meaning& stated);
 
 }  // namespace jl2p

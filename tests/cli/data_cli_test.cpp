@@ -1,0 +1,104 @@
+// `jl2p data ...` as a user runs it: corpora written, statistics printed, bad input refused.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "jl2p/data/dataset.hpp"
+#include "jl2p/testing/process.hpp"
+#include "jl2p/testing/shared_data.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/read_file.hpp"
+
+namespace jl2p {
+namespace {
+
+testing::ProcessResult jl2p(std::vector<std::string> args) {
+  args.insert(args.begin(), JL2P_CLI_PATH);
+  return testing::run_process(args);
+}
+
+bool is_one_error_line(const std::string& err) {
+  return err.rfind("jl2p: error: ", 0) == 0 && err.find('\n') == err.size() - 1;
+}
+
+TEST(DataCli, EverySubcommandHasHelp) {
+  for (const std::string command : {"synth", "import-kit", "import-humanml3d", "stats"}) {
+    const auto result = jl2p({"data", command, "--help"});
+    EXPECT_EQ(result.exit_code, 0) << command;
+    EXPECT_NE(result.out.find("Usage"), std::string::npos) << command;
+  }
+}
+
+TEST(DataCli, SynthWritesACorpusThatStatsDescribes) {
+  testing::TempDir dir;
+  const auto out = (dir / "corpus").string();
+  const auto made = jl2p({"-q", "data", "synth", "--out", out, "--count", "60", "--seed", "3"});
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  for (const char* file : {"corpus.json", "annotations.json", "train.jl2pds", "test.jl2pds", "normaliser.jl2pnorm", "splits/train.txt"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "corpus" / file)) << file;
+  }
+  const DatasetSplit train = DatasetSplit::load(dir / "corpus/train.jl2pds");
+  EXPECT_GT(train.motions.size(), 30u);
+  EXPECT_DOUBLE_EQ(train.fps, 12.5);
+
+  const auto stats = jl2p({"data", "stats", out});
+  ASSERT_EQ(stats.exit_code, 0) << stats.err;
+  EXPECT_NE(stats.out.find("train"), std::string::npos) << stats.out;
+  EXPECT_NE(stats.out.find("vocabulary: "), std::string::npos) << stats.out;
+  EXPECT_NE(stats.out.find("root_ty"), std::string::npos) << stats.out;
+
+  // Again without --force: refused, nothing changed; with --force: replaced.
+  const std::string before = read_file(dir / "corpus/corpus.json");
+  const auto again = jl2p({"-q", "data", "synth", "--out", out, "--count", "10"});
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(again.err)) << again.err;
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_EQ(read_file(dir / "corpus/corpus.json"), before);
+  EXPECT_EQ(jl2p({"-q", "data", "synth", "--out", out, "--count", "10", "--force"}).exit_code, 0);
+  EXPECT_NE(read_file(dir / "corpus/corpus.json"), before);
+}
+
+TEST(DataCli, ImportKitTurnsTheRealReleaseFileIntoACorpus) {
+  JL2P_REQUIRE_SHARED_DATA(data);
+  testing::TempDir dir;
+  std::filesystem::create_directories(dir / "release");
+  std::filesystem::copy_file(data / "kit-ml/00001_mmm.xml", dir / "release/00001_mmm.xml");
+  std::ofstream(dir / "release/00001_annotations.json") << R"(["A person is walking forwards."])";
+  std::ofstream(dir / "release/00001_meta.json") << "{}";
+  const auto result = jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit").string(), "--model",
+                            (data / "kit-ml/mmm_reference_model.xml").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const DatasetSplit train = DatasetSplit::load(dir / "kit/train.jl2pds");
+  ASSERT_EQ(train.motions.size(), 1u);
+  EXPECT_EQ(train.motions[0].frame_count, 48u);  // 378 frames at 100 Hz -> every 8th
+  ASSERT_EQ(train.sentences.size(), 1u);
+  EXPECT_EQ(train.sentences[0].text, "A person is walking forwards.");
+  EXPECT_EQ(train.vocabulary.word(train.sentences[0].tokens.back()), "forwards");
+
+  const auto no_model = jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit2").string()});
+  EXPECT_EQ(no_model.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(no_model.err)) << no_model.err;
+  EXPECT_NE(no_model.err.find("--model"), std::string::npos) << no_model.err;
+}
+
+TEST(DataCli, BadInputIsOneErrorLineAndNoCorpus) {
+  testing::TempDir dir;
+  std::filesystem::create_directories(dir / "broken/new_joints");
+  std::filesystem::create_directories(dir / "broken/texts");
+  std::ofstream(dir / "broken/new_joints/000001.npy") << "not numpy";
+  std::ofstream(dir / "broken/texts/000001.txt") << "a person walks.#a/DET#0.0#0.0\n";
+  const auto result = jl2p({"-q", "data", "import-humanml3d", (dir / "broken").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(result.err)) << result.err;
+  EXPECT_NE(result.err.find("000001.npy: not a .npy file"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/corpus.json"));
+
+  const auto stats = jl2p({"data", "stats", (dir / "nothing").string()});
+  EXPECT_EQ(stats.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(stats.err)) << stats.err;
+  const auto count = jl2p({"data", "synth", "--out", (dir / "x").string(), "--count", "0"});
+  EXPECT_EQ(count.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace jl2p
