@@ -5,16 +5,21 @@ jl2p_add_library(jl2p_retarget
     src/ik_trajectory.cpp
     src/joint_kind.cpp
     src/kinematics.cpp
+    src/lafan_export.cpp
     src/limit_bounds.cpp
     src/mapping.cpp
     src/resample.cpp
     src/retarget.cpp
+    src/robot_catalog.cpp
     src/robot_loaders.cpp
     src/robot_model.cpp
     src/joint_trajectory.cpp
     src/trajectory_io.cpp
   PUBLIC_DEPS jl2p_core
   PRIVATE_DEPS Ceres::ceres nlohmann_json::nlohmann_json urdfdom::urdfdom_model)
+# Where `--robot NAME` finds config/robots/NAME_mapping.yaml when run from outside the tree.
+set_source_files_properties(src/robot_catalog.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "JL2P_SOURCE_ROBOTS_DIR=\"${PROJECT_SOURCE_DIR}/config/robots\"")
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

@@ -312,10 +312,15 @@ void write_trajectory_json(std::ostream& out, const JointTrajectory& trajectory,
   out << doc.dump(1) << "\n";
 }
 
-void write_trajectory_file(const std::filesystem::path& path, const JointTrajectory& trajectory,
-                           const TrajectoryFileOptions& options, Overwrite overwrite) {
+void check_trajectory_file_type(const std::filesystem::path& path) {
   const std::string ext = extension_of(path);
   if (ext != ".csv" && ext != ".json") unknown_extension(path);
+}
+
+void write_trajectory_file(const std::filesystem::path& path, const JointTrajectory& trajectory,
+                           const TrajectoryFileOptions& options, Overwrite overwrite) {
+  check_trajectory_file_type(path);
+  const std::string ext = extension_of(path);
   check_writable(trajectory, options);  // before any file is created
   write_file_atomically(path, overwrite, [&](std::ostream& out) {
     if (ext == ".csv") {

@@ -3,6 +3,7 @@ jl2p_add_test(jl2p_retarget_tests
     example_robots_test.cpp
     ik_test.cpp
     joint_trajectory_test.cpp
+    lafan_export_test.cpp
     limit_bounds_test.cpp
     resample_test.cpp
     robot_model_test.cpp

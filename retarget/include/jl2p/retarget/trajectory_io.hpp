@@ -55,6 +55,9 @@ void write_trajectory_file(const std::filesystem::path& path, const JointTraject
                            const TrajectoryFileOptions& options = {},
                            Overwrite overwrite = Overwrite::kRefuse);
 
+// InputError unless `path` ends in .csv or .json (any case): check before long work.
+void check_trajectory_file_type(const std::filesystem::path& path);
+
 // Readers: the trajectory in radians and metres, validated. Every problem is one InputError
 // naming the file (and line, column or JSON field).
 JointTrajectory parse_trajectory_csv(std::string_view text, const std::string& source_name);

@@ -1,0 +1,110 @@
+// `jl2p retarget MOTION --robot R --out TRAJ`: a human motion (.csv, .json, .bvh) to a robot
+// joint trajectory (.csv, .json) within the robot's limits, plus optionally the LAFAN1-style
+// layout for floating-base humanoids. The logic lives in jl2p_retarget.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+
+#include "command_registry.hpp"
+#include "jl2p/motion/motion_io.hpp"
+#include "jl2p/retarget/lafan_export.hpp"
+#include "jl2p/retarget/retarget.hpp"
+#include "jl2p/retarget/robot_catalog.hpp"
+#include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+
+namespace jl2p::cli {
+namespace {
+
+struct RetargetArgs {
+  std::string motion;
+  std::string robot;
+  std::string out;
+  std::string lafan;
+  double rate_hz = std::numeric_limits<double>::quiet_NaN();  // NaN: not given
+  bool degrees = false;
+  bool velocities = false;
+  bool force = false;
+};
+
+void print_report(const Mapping& mapping, const RetargetResult& r, const RetargetArgs& args) {
+  const auto errors = sorted_position_errors_mm(mapping, r.ik);
+  double worst_direction = 0.0;
+  for (const auto& frame : r.ik.frames)
+    worst_direction = std::max(worst_direction, frame.max_direction_error_deg);
+  const JointTrajectory& t = r.trajectory;
+  std::cout << std::fixed << std::setprecision(1);
+  std::cout << "robot " << mapping.model->name() << ": " << t.joint_count() << " joints, "
+            << t.step_count() << " steps, " << t.duration_s() << " s (ramp in "
+            << r.ik.ramp_steps - 1 << " and braking " << r.ik.braking_steps
+            << " motion-rate steps)\n";
+  std::cout << "keypoint error (mm): median " << quantile(errors, 0.5) << ", p95 "
+            << quantile(errors, 0.95) << ", max " << (errors.empty() ? 0.0 : errors.back())
+            << "; worst direction error " << worst_direction << " deg\n";
+  const auto& unreachable = r.ik.unreachable_frames;
+  std::cout << "unreachable frames: " << unreachable.size() << " of " << r.ik.frames.size();
+  for (std::size_t i = 0; i < unreachable.size() && i < 10; ++i)
+    std::cout << (i ? ", " : " (") << unreachable[i];
+  if (!unreachable.empty()) std::cout << (unreachable.size() > 10 ? ", ...)" : ")");
+  std::cout << "\nwrote " << args.out << (args.lafan.empty() ? "" : " and " + args.lafan) << "\n";
+}
+
+void run_retarget(const RetargetArgs& args) {
+  const bool rate_given = !std::isnan(args.rate_hz);
+  if (rate_given && !(args.rate_hz > 0.0 && std::isfinite(args.rate_hz))) {
+    throw InputError("--rate", "must be a positive number of samples per second");
+  }
+  check_trajectory_file_type(args.out);
+  const Mapping mapping = load_mapping(resolve_robot_mapping(args.robot, "--robot"));
+  if (!args.lafan.empty() && mapping.base != BaseMotion::kFloating) {
+    throw InputError("--lafan", "the LAFAN layout needs a floating-base humanoid; robot '" +
+                                    mapping.model->name() + "' has a " +
+                                    (mapping.base == BaseMotion::kFixed ? "fixed" : "planar") +
+                                    " base");
+  }
+  const Motion motion = read_motion_file(args.motion);
+  const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
+  // Refuse before the work when an output exists and --force was not given.
+  for (const auto& path : {args.out, args.lafan}) {
+    if (!path.empty() && !args.force && std::filesystem::exists(path)) {
+      throw InputError(path, "exists; pass --force to replace it");
+    }
+  }
+  RetargetOptions options;
+  options.rate_hz = rate_given ? args.rate_hz : 0.0;
+  log_info("retargeting ", motion.frame_count(), " frames at ", motion.fps(), " Hz to ",
+           mapping.model->name());
+  const RetargetResult result = retarget_motion(mapping, motion, args.motion, options);
+  TrajectoryFileOptions file;
+  file.angle_unit = args.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
+  file.include_velocities = args.velocities;
+  if (!args.lafan.empty()) write_lafan_file(args.lafan, result.trajectory, overwrite);
+  write_trajectory_file(args.out, result.trajectory, file, overwrite);
+  print_report(mapping, result, args);
+}
+
+}  // namespace
+
+void register_retarget_command(CommandRegistry& registry) {
+  auto args = std::make_shared<RetargetArgs>();
+  CLI::App& app = registry.add(
+      "retarget", "Turn a human motion into a robot joint trajectory within the robot's limits",
+      [args] { run_retarget(*args); });
+  app.add_option("motion", args->motion, "Human motion: .csv, .json or .bvh (KIT skeleton, mm)")
+      ->required();
+  app.add_option("--robot", args->robot,
+                 "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml file")
+      ->required();
+  app.add_option("--out", args->out, "Output trajectory: .csv or .json")->required();
+  app.add_option("--rate", args->rate_hz, "Output rate in Hz (default: the motion's frame rate)");
+  app.add_flag("--degrees", args->degrees, "Write revolute joints in degrees (default radians)");
+  app.add_flag("--velocities", args->velocities, "Also write one velocity column per joint");
+  app.add_option("--lafan", args->lafan,
+                 "Also write the headerless LAFAN1-style CSV (floating-base humanoids)");
+  app.add_flag("--force", args->force, "Replace output files that exist");
+}
+
+}  // namespace jl2p::cli

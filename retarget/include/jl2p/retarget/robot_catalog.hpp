@@ -1,0 +1,20 @@
+// Finding a robot's mapping by name, for the command line.
+//
+// `--robot NAME` means NAME_mapping.yaml in the first of these directories that has it:
+// $JL2P_ROBOTS_DIR, ./config/robots, and the config/robots of the jl2p source tree this was
+// built from. A path to an existing .yaml file is taken as the mapping itself.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace jl2p {
+
+std::vector<std::filesystem::path> robot_search_dirs();
+// The robot names (NAME of NAME_mapping.yaml) found in the search directories, sorted.
+std::vector<std::string> known_robots();
+// The mapping file for `robot`; InputError naming `where` and listing the known robots.
+std::filesystem::path resolve_robot_mapping(const std::string& robot, const std::string& where);
+
+}  // namespace jl2p

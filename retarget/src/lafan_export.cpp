@@ -1,0 +1,56 @@
+#include "jl2p/retarget/lafan_export.hpp"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+
+#include "jl2p/util/csv.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p {
+namespace {
+
+constexpr std::array<const char*, 6> kFloatingBase = {"base_x",   "base_y",     "base_z",
+                                                      "base_yaw", "base_pitch", "base_roll"};
+
+void check_floating(const JointTrajectory& t) {
+  t.validate("trajectory");
+  bool floating = t.joint_count() > 6;
+  for (std::size_t i = 0; floating && i < kFloatingBase.size(); ++i) {
+    floating = t.joint_names[i] == kFloatingBase[i];
+  }
+  if (!floating) {
+    throw InputError("--lafan",
+                     "the LAFAN layout needs a floating-base humanoid (a mapping with "
+                     "'base: floating'), this trajectory has none");
+  }
+}
+
+}  // namespace
+
+void write_lafan_csv(std::ostream& out, const JointTrajectory& t) {
+  check_floating(t);
+  // Rows are written by hand: the layout has no header line (CsvWriter always writes one).
+  std::string line;
+  for (int k = 0; k < t.step_count(); ++k) {
+    const auto q = t.positions.row(k);
+    const Eigen::Quaterniond r = Eigen::AngleAxisd(q[3], Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(q[4], Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(q[5], Eigen::Vector3d::UnitX());
+    const std::array<double, 7> root = {q[0], q[1], q[2], r.x(), r.y(), r.z(), r.w()};
+    line.clear();
+    for (double v : root) line += format_number(v) + ",";
+    for (int j = 6; j < t.joint_count(); ++j)
+      line += format_number(q[j]) + (j + 1 < t.joint_count() ? "," : "");
+    out << line << "\n";
+  }
+}
+
+void write_lafan_file(const std::filesystem::path& path, const JointTrajectory& trajectory,
+                      Overwrite overwrite) {
+  check_floating(trajectory);
+  write_file_atomically(path, overwrite,
+                        [&](std::ostream& out) { write_lafan_csv(out, trajectory); });
+}
+
+}  // namespace jl2p

@@ -1,0 +1,59 @@
+#include "jl2p/retarget/robot_catalog.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+
+#include "jl2p/util/error.hpp"
+
+namespace jl2p {
+namespace {
+
+constexpr std::string_view kMappingSuffix = "_mapping.yaml";
+
+}  // namespace
+
+std::vector<std::filesystem::path> robot_search_dirs() {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* env = std::getenv("JL2P_ROBOTS_DIR"); env && *env) dirs.emplace_back(env);
+  dirs.emplace_back("config/robots");
+  dirs.emplace_back(JL2P_SOURCE_ROBOTS_DIR);
+  return dirs;
+}
+
+std::vector<std::string> known_robots() {
+  std::set<std::string> names;
+  for (const auto& dir : robot_search_dirs()) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      const std::string file = entry.path().filename().string();
+      if (file.size() > kMappingSuffix.size() &&
+          file.compare(file.size() - kMappingSuffix.size(), kMappingSuffix.size(),
+                       kMappingSuffix) == 0) {
+        names.insert(file.substr(0, file.size() - kMappingSuffix.size()));
+      }
+    }
+  }
+  return {names.begin(), names.end()};
+}
+
+std::filesystem::path resolve_robot_mapping(const std::string& robot, const std::string& where) {
+  const std::filesystem::path as_path(robot);
+  if (as_path.extension() == ".yaml" || as_path.extension() == ".yml") {
+    if (!std::filesystem::is_regular_file(as_path))
+      throw InputError(where, robot + ": no such file");
+    return as_path;
+  }
+  for (const auto& dir : robot_search_dirs()) {
+    const auto candidate = dir / (robot + std::string(kMappingSuffix));
+    if (std::filesystem::is_regular_file(candidate)) return candidate;
+  }
+  std::string list;
+  for (const auto& name : known_robots()) list += (list.empty() ? "" : ", ") + name;
+  throw InputError(where, "unknown robot '" + robot +
+                              "' (known: " + (list.empty() ? "none found" : list) +
+                              "; or give a mapping .yaml file)");
+}
+
+}  // namespace jl2p

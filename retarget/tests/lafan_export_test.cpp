@@ -1,0 +1,58 @@
+#include "jl2p/retarget/lafan_export.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <numbers>
+#include <sstream>
+
+#include "error_message.hpp"
+#include "jl2p/util/csv.hpp"
+
+namespace jl2p {
+namespace {
+
+JointTrajectory floating_trajectory() {
+  JointTrajectory t;
+  t.joint_names = {"base_x",     "base_y",    "base_z", "base_yaw",
+                   "base_pitch", "base_roll", "knee",   "elbow"};
+  t.times_s = {0.0, 0.02};
+  t.positions = Eigen::MatrixXd::Zero(2, 8);
+  t.positions.row(1) << 1.0, -0.5, 0.6, std::numbers::pi / 2, 0.2, -0.1, 0.7, -1.2;
+  return t;
+}
+
+TEST(LafanExport, RowsAreRootPositionQuaternionXyzwThenJoints) {
+  std::ostringstream out;
+  write_lafan_csv(out, floating_trajectory());
+  const NumericTable table = parse_numeric_csv("c0,c1,c2,c3,c4,c5,c6,c7,c8\n" + out.str(), "lafan");
+  ASSERT_EQ(table.rows.size(), 2u);
+  EXPECT_EQ(table.rows[0], (std::vector<double>{0, 0, 0, 0, 0, 0, 1, 0, 0}));
+  const auto& row = table.rows[1];
+  EXPECT_EQ(row[0], 1.0);
+  EXPECT_EQ(row[2], 0.6);
+  const Eigen::Quaterniond q(row[6], row[3], row[4], row[5]);
+  const Eigen::Matrix3d expected =
+      (Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(-0.1, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  EXPECT_TRUE(q.toRotationMatrix().isApprox(expected, 1e-12));
+  EXPECT_NEAR(q.norm(), 1.0, 1e-12);
+  EXPECT_EQ(row[7], 0.7);
+  EXPECT_EQ(row[8], -1.2);
+  EXPECT_EQ(out.str().find("base"), std::string::npos);  // no header
+}
+
+TEST(LafanExport, NeedsAFloatingBase) {
+  JointTrajectory t = floating_trajectory();
+  t.joint_names[2] = "lift";
+  std::ostringstream out;
+  EXPECT_THAT(testing::input_error_of([&] { write_lafan_csv(out, t); }),
+              ::testing::HasSubstr("--lafan: the LAFAN layout needs a floating-base humanoid"));
+  EXPECT_TRUE(out.str().empty());
+}
+
+}  // namespace
+}  // namespace jl2p
