@@ -5,7 +5,8 @@ add_executable(jl2p
   jl2p/command_registry.cpp
   jl2p/commands.cpp
   jl2p/data_command.cpp
-  jl2p/version_command.cpp)
+  jl2p/version_command.cpp
+  jl2p/retarget_command.cpp)
 target_link_libraries(jl2p PRIVATE jl2p_core jl2p_retarget jl2p_hw CLI11::CLI11)
 target_compile_definitions(jl2p PRIVATE JL2P_VERSION="${PROJECT_VERSION}"
                                         JL2P_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
