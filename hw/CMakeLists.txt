@@ -13,6 +13,7 @@ jl2p_add_library(jl2p_hw
     src/serial_port.cpp
     src/servo_bus_hardware.cpp
     src/modbus_hardware.cpp
+    src/hardware_session.cpp
   PUBLIC_DEPS jl2p_core jl2p_retarget
   PRIVATE_DEPS PkgConfig::MODBUS)
 if(GPIOD_FOUND)

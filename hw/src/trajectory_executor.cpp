@@ -401,12 +401,12 @@ TrajectoryExecutor::TrajectoryExecutor(HardwareInterface& hardware, std::vector<
   }
 }
 
-ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory) {
+TrajectoryExecutor::Plan TrajectoryExecutor::plan(const JointTrajectory& trajectory) const {
   trajectory.validate("trajectory");
-  std::vector<int> columns(hardware_.joint_count(), -1);
+  Plan plan{std::vector<int>(hardware_.joint_count(), -1), limits_};
+  const auto& names = hardware_.joint_names();
   for (int c = 0; c < trajectory.joint_count(); ++c) {
     const std::string& name = trajectory.joint_names[static_cast<std::size_t>(c)];
-    const auto& names = hardware_.joint_names();
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
       std::string known;
@@ -414,24 +414,29 @@ ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory) {
       throw InputError("trajectory", "joint '" + name + "' is not a joint of the hardware (" +
                                          known + ")");
     }
-    columns[static_cast<std::size_t>(it - names.begin())] = c;
+    plan.columns[static_cast<std::size_t>(it - names.begin())] = c;
   }
   // Limits the trajectory was made under tighten the hardware's (never loosen them).
-  std::vector<JointLimits> limits = limits_;
-  for (std::size_t j = 0; j < limits.size() && !trajectory.limits.empty(); ++j) {
-    if (columns[j] < 0) continue;
-    const JointLimits& t = trajectory.limits[static_cast<std::size_t>(columns[j])];
-    JointLimits& l = limits[j];
+  for (std::size_t j = 0; j < plan.limits.size() && !trajectory.limits.empty(); ++j) {
+    if (plan.columns[j] < 0) continue;
+    const JointLimits& t = trajectory.limits[static_cast<std::size_t>(plan.columns[j])];
+    JointLimits& l = plan.limits[j];
     l.lower = std::max(l.lower, t.lower);
     l.upper = std::min(l.upper, t.upper);
     l.velocity = std::min(l.velocity, t.velocity);
     l.acceleration = std::min(l.acceleration, t.acceleration);
     if (l.lower > l.upper) {
-      throw InputError("trajectory", "joint '" + hardware_.joint_names()[j] +
-                                         "': its limits do not overlap the hardware's");
+      throw InputError("trajectory", "joint '" + names[j] + "': its limits do not overlap the hardware's");
     }
   }
-  Execution execution(hardware_, limits, config_, clock_, safety_, trajectory, std::move(columns));
+  return plan;
+}
+
+void TrajectoryExecutor::check_fits(const JointTrajectory& trajectory) const { plan(trajectory); }
+
+ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory) {
+  Plan p = plan(trajectory);
+  Execution execution(hardware_, p.limits, config_, clock_, safety_, trajectory, std::move(p.columns));
   return execution.run();
 }
 

@@ -126,8 +126,16 @@ class TrajectoryExecutor {
   // A trajectory that does not fit the hardware (invalid, or naming an unknown joint) is an
   // InputError thrown before anything moves; hardware faults are reported, never thrown.
   ExecutionReport run(const JointTrajectory& trajectory);
+  // The InputError run() would throw for `trajectory`, without touching the hardware.
+  void check_fits(const JointTrajectory& trajectory) const;
 
  private:
+  struct Plan {
+    std::vector<int> columns;         // trajectory column of each hardware joint, or -1
+    std::vector<JointLimits> limits;  // the hardware's, tightened by the trajectory's
+  };
+  Plan plan(const JointTrajectory& trajectory) const;
+
   HardwareInterface& hardware_;
   std::vector<JointLimits> limits_;
   ExecutorConfig config_;
