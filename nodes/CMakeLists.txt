@@ -6,6 +6,7 @@ add_executable(jl2p
   jl2p/commands.cpp
   jl2p/data_command.cpp
   jl2p/version_command.cpp
+  jl2p/hw_command.cpp
   jl2p/retarget_command.cpp)
 target_link_libraries(jl2p PRIVATE jl2p_core jl2p_retarget jl2p_hw CLI11::CLI11)
 target_compile_definitions(jl2p PRIVATE JL2P_VERSION="${PROJECT_VERSION}"

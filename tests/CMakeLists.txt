@@ -18,3 +18,9 @@ target_include_directories(jl2p_retarget_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}
 target_compile_definitions(jl2p_retarget_cli_tests PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>"
                            JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 add_dependencies(jl2p_retarget_cli_tests jl2p)
+
+jl2p_add_test(jl2p_hw_cli_tests SOURCES cli/hw_cli_test.cpp DEPS jl2p_core)
+target_compile_definitions(jl2p_hw_cli_tests PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>"
+                           JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
+                           JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+add_dependencies(jl2p_hw_cli_tests jl2p)

@@ -90,7 +90,9 @@ JointLimits parse_limits(const YamlNode& joint, const std::string& name, const R
 SimJointParams parse_sim_joint(const YamlNode& joint, const JointLimits& limits) {
   SimJointParams params;
   params.max_velocity = limits.velocity;
-  params.initial_position = limits.clamp(0.0);
+  // 0 where it is strictly inside the limits, else their middle (never on a limit, where
+  // noise alone would put the measured start outside and the executor would refuse).
+  params.initial_position = limits.lower < 0.0 && 0.0 < limits.upper ? 0.0 : 0.5 * (limits.lower + limits.upper);
   const auto node = joint.find("sim");
   if (!node) return params;
   node->expect_keys({"time_constant_s", "max_velocity", "initial_position"});

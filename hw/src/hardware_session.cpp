@@ -10,12 +10,12 @@ HardwareCheck check_hardware(const HardwareConfig& config, bool dry_run) {
   HardwareCheck check;
   check.backend = hardware->describe();
   if (HardwareResult r = hardware->configure(); !r) {
-    check.message = "could not configure: " + r.message;
+    check.message = r.message;
     return check;
   }
   JointState state;
   if (HardwareResult r = hardware->read(state); !r) {
-    check.message = "could not read the joints: " + r.message;
+    check.message = r.message;
     return check;
   }
   check.ok = true;
@@ -28,7 +28,8 @@ HardwareCheck check_hardware(const HardwareConfig& config, bool dry_run) {
     reading.within_limits = reading.limits.contains(reading.position);
     if (!reading.within_limits && check.ok) {
       check.ok = false;
-      check.message = "joint '" + reading.name + "' is outside its limits: nothing would move";
+      check.message = check.backend + ": joint '" + reading.name +
+                      "' is outside its limits: nothing would move";
     }
     check.joints.push_back(reading);
   }

@@ -184,7 +184,8 @@ HardwareResult ServoBusHardware::on_configure() {
   try {
     port_ = std::make_unique<SerialPort>(config_.device, config_.baud);
   } catch (const Error& e) {
-    return HardwareResult::failure(describe() + ": " + e.what());
+    // The port's message starts with the device: "/dev/ttyUSB0: cannot open ...".
+    return HardwareResult::failure(std::string(protocol_->name()) + " " + e.what());
   }
   for (std::size_t j = 0; j < ids_.size(); ++j) {
     if (HardwareResult r = transact(protocol_->ping(ids_[j]), std::span(&ids_[j], 1), "ping", replies_); !r) {

@@ -58,7 +58,7 @@ TEST(HardwareConfig, ReadsEveryFieldOfASimConfig) {
   EXPECT_EQ(c.sim.joints[0].time_constant_s, 0.03);
   EXPECT_EQ(c.sim.joints[0].initial_position, 0.25);
   EXPECT_EQ(c.sim.joints[0].max_velocity, 2.0);  // defaults to the velocity limit
-  EXPECT_EQ(c.sim.joints[1].initial_position, 0.1);  // 0 clamped into the limits
+  EXPECT_EQ(c.sim.joints[1].initial_position, 1.05);  // 0 is outside [0.1, 2]: the middle
   ASSERT_TRUE(c.sim.faults.stuck_joint);
   EXPECT_EQ(c.sim.faults.stuck_joint->joint, 1u);
   ASSERT_TRUE(c.sim.faults.drifting_joint);

@@ -48,7 +48,7 @@ TEST(HardwareSession, ChecksAServoBusAndNamesWhatIsWrong) {
                            "  - {name: b, id: 2, limits: {lower: -1, upper: 1, velocity: 1}}\n";
   const HardwareCheck check = check_hardware(testing::parse_config(text, "dxl.yaml"), false);
   EXPECT_FALSE(check.ok);
-  EXPECT_EQ(check.message, "joint 'b' is outside its limits: nothing would move");
+  EXPECT_EQ(check.message, "dynamixel " + bus.device_path() + ": joint 'b' is outside its limits: nothing would move");
   ASSERT_EQ(check.joints.size(), 2u);
   EXPECT_TRUE(check.joints[0].within_limits);
   EXPECT_FALSE(check.joints[1].within_limits);
@@ -58,7 +58,7 @@ TEST(HardwareSession, ChecksAServoBusAndNamesWhatIsWrong) {
                               "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}\n";
   const HardwareCheck none = check_hardware(testing::parse_config(missing, "dxl.yaml"), false);
   EXPECT_FALSE(none.ok);
-  EXPECT_THAT(none.message, HasSubstr("could not configure: dynamixel /dev/ttyJL2P_NONE:"));
+  EXPECT_THAT(none.message, HasSubstr("dynamixel /dev/ttyJL2P_NONE: cannot open the serial port"));
   EXPECT_TRUE(check_hardware(testing::parse_config(missing, "dxl.yaml"), true).ok);  // the sim
 }
 

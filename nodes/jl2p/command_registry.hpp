@@ -36,6 +36,7 @@ void register_all_commands(CommandRegistry& registry);
 
 // The commands, one file each.
 void register_version_command(CommandRegistry& registry);
+void register_hw_command(CommandRegistry& registry);
 void register_retarget_command(CommandRegistry& registry);
 void register_data_command(CommandRegistry& registry);
 

@@ -6,6 +6,7 @@ namespace jl2p::cli {
 
 void register_all_commands(CommandRegistry& registry) {
   register_version_command(registry);
+  register_hw_command(registry);
   register_retarget_command(registry);
   register_data_command(registry);
 }

@@ -28,7 +28,7 @@ TEST(Cli, HelpListsTheCommandsAndExitsZero) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const std::string command : {"version", "data", "retarget"}) {
+  for (const std::string command : {"version", "data", "retarget", "hw"}) {
     const auto result = jl2p({command, "--help"});
     EXPECT_EQ(result.exit_code, 0) << command;
     EXPECT_NE(result.out.find("Usage"), std::string::npos) << command << ": " << result.out;

@@ -24,7 +24,7 @@ struct JointReading {
 struct HardwareCheck {
   std::string backend;  // HardwareInterface::describe()
   bool ok = false;      // configured, read, and every joint within its limits
-  std::string message;  // why not, when !ok
+  std::string message;  // why not, when !ok: one line naming the backend and the joint or servo
   std::vector<JointReading> joints;
 };
 

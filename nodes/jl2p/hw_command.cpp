@@ -1,0 +1,120 @@
+// `jl2p hw check` and `jl2p hw run`: a hardware config (config/hardware/*.yaml) checked against
+// the bus, and a joint trajectory (.csv or .json) played on it, or on the sim with --dry-run.
+// The logic lives in jl2p_hw (hardware_session.hpp).
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "command_registry.hpp"
+#include "jl2p/hw/hardware_session.hpp"
+#include "jl2p/retarget/robot_model.hpp"
+#include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+
+namespace jl2p::cli {
+namespace {
+
+struct HwArgs {
+  std::string hardware;
+  std::string robot;
+  std::string trajectory;
+  std::string log;
+  double rate_hz = 0.0;
+  bool dry_run = false;
+  bool force = false;
+};
+
+hw::HardwareConfig load_config(const HwArgs& args) {
+  if (args.robot.empty()) return hw::load_hardware_config(args.hardware);
+  const RobotModel robot = load_robot_model(args.robot);
+  return hw::load_hardware_config(args.hardware, hw::robot_joint_limits(robot));
+}
+
+std::string fixed(double value, int digits) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(digits) << value;
+  return text.str();
+}
+
+void run_check(const HwArgs& args) {
+  const hw::HardwareConfig config = load_config(args);
+  const hw::HardwareCheck check = hw::check_hardware(config, args.dry_run);
+  std::cout << "hardware: " << check.backend << " (" << config.joint_names.size() << " joints"
+            << (args.dry_run ? ", dry run on the sim" : "") << ")\n";
+  if (!check.joints.empty()) {
+    std::cout << std::left << std::setw(20) << "joint" << std::right << std::setw(12) << "rad"
+              << std::setw(10) << "deg" << std::setw(12) << "rad/s" << "  limits (rad)\n";
+  }
+  for (const hw::JointReading& j : check.joints) {
+    std::cout << std::left << std::setw(20) << j.name << std::right << std::setw(12) << fixed(j.position, 4)
+              << std::setw(10) << fixed(j.position * 180.0 / std::numbers::pi, 2) << std::setw(12)
+              << (j.velocity ? fixed(*j.velocity, 3) : std::string("-")) << "  ["
+              << fixed(j.limits.lower, 3) << ", " << fixed(j.limits.upper, 3) << "]"
+              << (j.within_limits ? "" : "  OUTSIDE LIMITS") << "\n";
+  }
+  if (!check.ok) throw RuntimeError(check.message);
+}
+
+void run_run(const HwArgs& args) {
+  hw::HardwareConfig config = load_config(args);
+  if (args.rate_hz != 0.0) {
+    config.executor.rate_hz = args.rate_hz;
+    config.executor.validate("--rate");
+  }
+  if (!args.log.empty() && !args.force && std::filesystem::exists(args.log)) {
+    throw InputError(args.log, "exists; pass --force to replace it");
+  }
+  const JointTrajectory trajectory = read_trajectory_file(args.trajectory);
+  log_debug("playing ", args.trajectory, " (", trajectory.step_count(), " steps, ",
+            trajectory.duration_s(), " s) on ", args.dry_run ? "the sim (dry run)" : "the hardware");
+  const hw::SessionReport report = hw::play_trajectory(config, trajectory, args.dry_run);
+  const hw::ExecutionReport& r = report.execution;
+  // The log is written whatever happened: it is the record of a fault too.
+  if (!args.log.empty()) {
+    hw::write_execution_log(r, report.backend, args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
+  }
+  std::cout << "backend: " << report.backend << (args.dry_run ? " (dry run)" : "") << "\n"
+            << "outcome: " << hw::to_string(r.outcome) << ": " << r.message << "\n"
+            << "cycles: " << r.cycles << " at " << config.executor.rate_hz << " Hz, deadline misses: "
+            << r.deadline_misses << ", longest cycle: " << fixed(r.max_cycle_work_s * 1e6, 1) << " us\n"
+            << "max tracking error: " << fixed(r.max_tracking_error, 4) << " rad; commands limited: "
+            << r.velocity_limited_commands << " by velocity, " << r.position_limited_commands
+            << " by position\n"
+            << "hardware left " << hw::to_string(r.final_state) << "\n";
+  if (!args.log.empty()) std::cout << "wrote " << args.log << " (" << r.log.rows() << " rows)\n";
+  // Every report message names the joint or the bus at fault.
+  if (!r.completed()) throw RuntimeError(r.message);
+}
+
+}  // namespace
+
+void register_hw_command(CommandRegistry& registry) {
+  CLI::App& group = registry.add_group("hw", "Check the hardware and play trajectories on it");
+  auto args = std::make_shared<HwArgs>();
+
+  CLI::App& check = registry.add(
+      "check", "Configure the hardware of a config (nothing moves) and print every joint",
+      [args] { run_check(*args); }, &group);
+  check.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")->required();
+  check.add_option("--robot", args->robot, "Robot model (.yaml or .urdf) whose joints and limits to match");
+  check.add_flag("--dry-run", args->dry_run, "Check the config on the sim instead of the bus");
+
+  CLI::App& run = registry.add(
+      "run", "Play a joint trajectory on the hardware (or the sim with --dry-run), within limits",
+      [args] { run_run(*args); }, &group);
+  run.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")->required();
+  run.add_option("--trajectory", args->trajectory, "Joint trajectory: .csv or .json (radians)")->required();
+  run.add_option("--robot", args->robot, "Robot model (.yaml or .urdf) whose joints and limits to match");
+  run.add_option("--log", args->log, "Write the execution log (CSV: commanded and measured per joint)");
+  run.add_option("--rate", args->rate_hz, "Control rate in Hz (default: the config's executor.rate_hz)");
+  run.add_flag("--dry-run", args->dry_run,
+               "Run on the sim, faster than real time and deterministic (no bus, no GPIO)");
+  run.add_flag("--force", args->force, "Replace the log file if it exists");
+}
+
+}  // namespace jl2p::cli
