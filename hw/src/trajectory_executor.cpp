@@ -68,6 +68,8 @@ class Execution {
       }
       if (done) break;
     }
+    // The last cycle's period counts: N cycles at rate R take N / R seconds.
+    report_.elapsed_s = std::max(clock_.now_s(), start_s + static_cast<double>(report_.cycles) * period_s_) - start_s;
     return finish();
   }
 

@@ -75,6 +75,8 @@ TEST(TrajectoryExecutor, PlaysATrajectoryToItsEnd) {
   const ExecutionReport r = rig.executor.run(ramp({"a", "b"}, 0.0, 0.5, 1.0));
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(r.cycles, 101);  // t = 0, 0.01, ..., 1.0
+  EXPECT_NEAR(r.elapsed_s, 1.01, 1e-12);  // on the ManualClock: exactly 101 periods
+  EXPECT_NEAR(r.achieved_rate_hz(), 100.0, 1e-9);
   EXPECT_EQ(r.log.rows(), 101u);
   EXPECT_EQ(rig.recorder.writes.back(), (std::vector<double>{0.5, 0.5}));
   EXPECT_NEAR(rig.recorder.writes[50][0], 0.25, 1e-12);  // linear interpolation at t = 0.5
@@ -389,6 +391,8 @@ TEST(TrajectoryExecutor, RunsInRealTimeOnTheSteadyClock) {
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(r.cycles, 11);
   EXPECT_GE(clock.now_s() - begin, 0.05);  // the loop waited for each period
+  EXPECT_GE(r.elapsed_s, 0.055);           // 11 periods of 5 ms
+  EXPECT_LE(r.achieved_rate_hz(), 200.0);
 }
 
 }  // namespace

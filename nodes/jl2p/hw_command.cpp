@@ -80,8 +80,9 @@ void run_run(const HwArgs& args) {
   }
   std::cout << "backend: " << report.backend << (args.dry_run ? " (dry run)" : "") << "\n"
             << "outcome: " << hw::to_string(r.outcome) << ": " << r.message << "\n"
-            << "cycles: " << r.cycles << " at " << config.executor.rate_hz << " Hz, deadline misses: "
-            << r.deadline_misses << ", longest cycle: " << fixed(r.max_cycle_work_s * 1e6, 1) << " us\n"
+            << "cycles: " << r.cycles << " at " << config.executor.rate_hz << " Hz (achieved "
+            << fixed(r.achieved_rate_hz(), 2) << " Hz), deadline misses: " << r.deadline_misses
+            << ", longest cycle: " << fixed(r.max_cycle_work_s * 1e6, 1) << " us\n"
             << "max tracking error: " << fixed(r.max_tracking_error, 4) << " rad; commands limited: "
             << r.velocity_limited_commands << " by velocity, " << r.position_limited_commands
             << " by position\n"

@@ -100,6 +100,9 @@ struct ExecutionReport {
   long deadline_misses = 0;
   double max_tracking_error = 0.0;  // rad, over all joints and cycles
   double max_cycle_work_s = 0.0;    // longest time from a cycle's start to the end of its work
+  double elapsed_s = 0.0;           // clock time from the first cycle to the end of the last
+  // Cycles per second actually achieved (cycles / elapsed_s; the rate when under one cycle).
+  double achieved_rate_hz() const { return elapsed_s > 0.0 ? static_cast<double>(cycles) / elapsed_s : 0.0; }
   long velocity_limited_commands = 0;
   long position_limited_commands = 0;
   LifecycleState final_state = LifecycleState::kInactive;
