@@ -26,8 +26,9 @@ run_suite build -DCMAKE_BUILD_TYPE=Release
 
 if ((quick == 0)); then
   echo "== sanitizer build (address + undefined) and tests =="
-  # Benchmarks are not run by the tests, so the sanitizer build skips them.
+  # -O1 with line tables only: the usual sanitizer setting, quicker to compile than -O2 -g.
+  # Assertions stay on. Benchmarks are not run by the tests, so this build skips them.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-    run_suite build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DJL2P_SANITIZE=ON \
-    -DJL2P_BUILD_BENCHMARKS=OFF
+    run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+    -DJL2P_SANITIZE=ON -DJL2P_BUILD_BENCHMARKS=OFF
 fi
