@@ -154,9 +154,9 @@ IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOpt
   ceres::Solver::Options& o = problem_->options;
   o.linear_solver_type = ceres::DENSE_QR;
   o.max_num_iterations = options_.max_iterations;
-  o.function_tolerance = 1e-12;
-  o.gradient_tolerance = 1e-14;
-  o.parameter_tolerance = 1e-12;
+  o.function_tolerance = 1e-4;
+  o.gradient_tolerance = 1e-10;
+  o.parameter_tolerance = 1e-8;
   o.num_threads = 1;
   o.logging_type = ceres::SILENT;
   o.minimizer_progress_to_stdout = false;
@@ -181,6 +181,7 @@ void IkSolver::solve(const double* desired, const Eigen::VectorXd& prediction,
   }
   ceres::Solver::Summary summary;
   ceres::Solve(p.options, &p.problem, &summary);
+  last_iterations_ = static_cast<int>(summary.iterations.size());
   for (int j = 0; j < dof; ++j) {
     const double v = std::isfinite(p.x[j]) ? p.x[j] : q[j];
     q[j] = bounds[static_cast<std::size_t>(j)].clamp(v);

@@ -105,8 +105,10 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
           step_bounds(limits[static_cast<std::size_t>(j)], q[j], velocity[j], dt);
     }
     const Eigen::VectorXd prediction = q + dt * velocity;
-    Eigen::VectorXd next = q;
+    // Warm start: the constant-velocity prediction (inside the bounds but for rounding).
+    Eigen::VectorXd next = prediction;
     solver.solve(targets.row(f).data(), prediction, bounds, next);
+    result.mean_iterations += solver.last_iterations() / static_cast<double>(targets.rows());
     velocity = (next - q) / dt;
     q = next;
     steps.push_back(q);

@@ -135,6 +135,13 @@ void RobotModel::finalize() {
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     links_[static_cast<std::size_t>(joints_[j].child_link)].parent_joint = static_cast<int>(j);
   }
+  for (RobotJoint& j : joints_) {
+    j.origin_is_identity = j.origin_rotation.isIdentity(1e-15);
+    j.axis_index = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (std::abs(std::abs(j.axis[a]) - 1.0) < 1e-15) j.axis_index = a;
+    }
+  }
   dof_joints_.assign(static_cast<std::size_t>(dof_count_), -1);
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     if (joints_[j].dof >= 0)

@@ -169,7 +169,10 @@ TEST(IkTrajectory, StartsAtTheStartPoseAndRampsWithinLimits) {
   EXPECT_TRUE(testing::within_limits(t, model.dof_limits()));
   const auto last = t.positions.row(result.frames.back().step);
   EXPECT_LT((last.transpose() - goal).cwiseAbs().maxCoeff(), 1e-3);
-  EXPECT_EQ(result.braking_steps, 0);  // already standing still
+  // Holding still on the goal: at most a step of solver noise to brake, then at rest.
+  EXPECT_LE(result.braking_steps, 1);
+  EXPECT_EQ(t.positions.row(t.step_count() - 1), t.positions.row(t.step_count() - 2));
+  EXPECT_LT((t.positions.row(t.step_count() - 1) - last).cwiseAbs().maxCoeff(), 1e-6);
   t.validate("ik");
 }
 

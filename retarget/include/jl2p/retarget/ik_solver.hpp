@@ -39,7 +39,7 @@ struct IkTarget {
 struct IkOptions {
   double smoothness_weight = 0.1;
   double rest_weight = 0.01;
-  int max_iterations = 30;
+  int max_iterations = 10;
 };
 
 inline constexpr double kIkPositionScaleM = 0.01;
@@ -65,6 +65,9 @@ class IkSolver {
   void solve(const double* desired, const Eigen::VectorXd& prediction,
              const std::vector<StepBounds>& bounds, Eigen::VectorXd& q);
 
+  // Ceres iterations of the last solve() (a measure of how hard the frame was).
+  int last_iterations() const { return last_iterations_; }
+
   // Error of each target at q: millimetres for positions, degrees for directions.
   std::vector<double> target_errors(const double* desired, const Eigen::VectorXd& q) const;
   // What the targets measure at q (the `desired` that q would satisfy exactly).
@@ -76,6 +79,7 @@ class IkSolver {
   std::vector<IkTarget> targets_;
   IkOptions options_;
   std::unique_ptr<Problem> problem_;
+  int last_iterations_ = 0;
 };
 
 }  // namespace jl2p

@@ -42,6 +42,7 @@ struct IkTrajectoryResult {
   int braking_steps = 0;       // the last braking_steps rows bring the robot to rest
   std::vector<IkFrameReport> frames;  // one per input frame
   std::vector<int> unreachable_frames;
+  double mean_iterations = 0.0;  // Ceres iterations per frame
 };
 
 IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& targets, double dt,

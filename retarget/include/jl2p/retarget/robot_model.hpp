@@ -35,6 +35,10 @@ struct RobotJoint {
   JointLimits limits;  // radians or metres; unused for fixed joints
   double rest = 0.0;   // rest position, within limits
   int dof = -1;        // index into the configuration vector q, -1 when fixed
+  // Set by finalize(), for fast kinematics: origin_rotation is the identity; the axis is
+  // +-x, +-y or +-z (0, 1, 2; -1 otherwise).
+  bool origin_is_identity = true;
+  int axis_index = -1;
 };
 
 struct RobotLink {

@@ -1,0 +1,81 @@
+// Retargeting throughput on one core: IK frames per second for the example robots, on
+// procedural human motions (arm wave, walking), with the keypoint error reached (median and
+// 95th percentile, mm, position targets). Targets: 5,000 frames/s for the 11-DOF upper body,
+// 2,000 frames/s for the 20-DOF humanoid (26 with its floating base).
+//
+//   build-release/bench/jl2p_bench_retarget --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "human_motion.hpp"
+#include "jl2p/retarget/kinematics.hpp"
+#include "jl2p/retarget/retarget.hpp"
+
+namespace jl2p {
+namespace {
+
+const std::filesystem::path kRobots = std::filesystem::path(JL2P_CONFIG_DIR) / "robots";
+
+// Solves the whole motion per iteration (a fresh solver: its construction is part of the cost).
+void retarget_frames(benchmark::State& state, const std::string& robot, const Motion& motion) {
+  const Mapping mapping = load_mapping(kRobots / (robot + "_mapping.yaml"));
+  const MappedMotion mapped = map_motion(mapping, motion, "bench");
+  const double dt = 1.0 / motion.fps();
+  IkTrajectoryResult result;
+  double iterations = 0;
+  for (auto _ : state) {
+    IkSolver solver(*mapping.model, mapping.ik_targets, mapping.ik);
+    result = solve_ik_trajectory(solver, mapped.desired, dt, mapping.trajectory);
+    benchmark::DoNotOptimize(result.trajectory.positions.data());
+    iterations = result.mean_iterations;
+  }
+  state.counters["ceres_iterations"] = iterations;
+  const auto errors = sorted_position_errors_mm(mapping, result);
+  state.SetItemsProcessed(state.iterations() * motion.frame_count());
+  state.counters["frames_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * motion.frame_count()), benchmark::Counter::kIsRate);
+  state.counters["median_mm"] = quantile(errors, 0.5);
+  state.counters["p95_mm"] = quantile(errors, 0.95);
+  state.counters["unreachable"] = static_cast<double>(result.unreachable_frames.size());
+}
+
+void BM_UpperBody11Dof_Wave(benchmark::State& state) {
+  retarget_frames(state, "upper_body_11dof", testing::arm_wave(10.0, 30.0));
+}
+void BM_UpperBody11Dof_Walk(benchmark::State& state) {
+  retarget_frames(state, "upper_body_11dof", testing::walk(10.0, 30.0, 1000.0, 0.3));
+}
+void BM_Humanoid20Dof_Walk(benchmark::State& state) {
+  retarget_frames(state, "humanoid_20dof", testing::walk(10.0, 30.0, 1000.0, 0.3));
+}
+void BM_Humanoid20Dof_Wave(benchmark::State& state) {
+  retarget_frames(state, "humanoid_20dof", testing::arm_wave(10.0, 30.0));
+}
+void BM_So100_Wave(benchmark::State& state) {
+  retarget_frames(state, "so100_arm", testing::arm_wave(10.0, 30.0));
+}
+
+// Forward kinematics alone (doubles), the inner loop of every IK evaluation.
+void BM_ForwardKinematics_Humanoid(benchmark::State& state) {
+  const Mapping mapping = load_mapping(kRobots / "humanoid_20dof_mapping.yaml");
+  KinematicsWorkspace<double> ws(*mapping.model);
+  const Eigen::VectorXd q = mapping.model->rest_pose();
+  for (auto _ : state) {
+    forward_kinematics(*mapping.model, q.data(), ws);
+    benchmark::DoNotOptimize(ws.link_translation.back().data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK(BM_UpperBody11Dof_Wave)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpperBody11Dof_Walk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Humanoid20Dof_Walk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Humanoid20Dof_Wave)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_So100_Wave)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForwardKinematics_Humanoid);
+
+}  // namespace
+}  // namespace jl2p
+
+BENCHMARK_MAIN();
