@@ -22,6 +22,7 @@ jl2p_add_test(jl2p_core_data_tests
     data/annotations_test.cpp
     data/checker_test.cpp
     data/dataset_test.cpp
+    data/fuzz_regression_test.cpp
     data/kit_sources_test.cpp
     data/mmm_test.cpp
     data/npy_test.cpp
@@ -51,3 +52,5 @@ jl2p_add_test(jl2p_core_text_tests
     text/vocabulary_test.cpp
     text/word_vectors_test.cpp
   DEPS jl2p_core ZLIB::ZLIB)
+target_compile_definitions(jl2p_core_data_tests PRIVATE JL2P_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../fuzz"
+                                                   JL2P_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions")

@@ -345,11 +345,11 @@ std::string corpus_stats(const std::filesystem::path& dir) {
     std::vector<FeatureMatrix> frames;
     for (std::size_t m = 0; m < train->motions.size(); ++m) frames.push_back(train->motion_features(m).cast<double>());
     const FeatureNormaliser stats = FeatureNormaliser::fit(frames);
-    out << "train feature mean / std (" << train->fps << " Hz; mm, mm per frame, rad per frame):\n";
+    out << "train feature mean / std (" << format_number(train->fps) << " Hz; mm, mm per frame, rad per frame):\n";
     for (int d = 0; d < kFeatureDim; ++d) {
       out << "  " << std::left << std::setw(10) << feature_names()[static_cast<std::size_t>(d)] << std::right << std::setw(12)
-          << format_number(std::round(stats.mean()(d) * 1000) / 1000) << std::setw(12)
-          << format_number(std::round(std::sqrt(stats.variance()(d)) * 1000) / 1000) << (d % 2 == 1 ? "\n" : "");
+          << format_number(std::round(stats.mean()(d) * 1000) / 1000 + 0.0) << std::setw(12)
+          << format_number(std::round(std::sqrt(stats.variance()(d)) * 1000) / 1000 + 0.0) << (d % 2 == 1 ? "\n" : "");
     }
     out << "\n";
   }
