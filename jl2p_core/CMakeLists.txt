@@ -53,3 +53,8 @@ target_sources(jl2p_core PRIVATE
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+option(JL2P_FUZZ "Build the libFuzzer targets of the file readers (clang only)" OFF)
+if(JL2P_FUZZ)
+  add_subdirectory(fuzz)
+endif()
