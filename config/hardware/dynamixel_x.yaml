@@ -13,6 +13,10 @@ dynamixel:
                   present_position: 132, present_position_size: 4,
                   present_velocity: 128, present_velocity_size: 4, velocity_unit_rpm: 0.229}
 executor: {rate_hz: 100, tracking_tolerance: 0.15, stop_mode: hold, fault_deadline_s: 0.03}
+gpio:                        # optional safety lines (libgpiod; not opened in a dry run)
+  chip: gpiochip0            # name, number or /dev path
+  enable: {offset: 17}       # output: asserted while the servos may move
+  estop: {offset: 27, active_low: true}   # input: pressed = stop now (unreadable = pressed)
 joints:
   - name: shoulder_pitch
     id: 1

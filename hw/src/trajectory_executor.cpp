@@ -34,8 +34,9 @@ class Execution {
     start_position_.assign(n_, 0.0);
     velocity_limited_.assign(n_, false);
     position_limited_.assign(n_, false);
+    // Room for the whole run up front (up to 2^20 cycles), so the loop does not allocate.
     const double expected_cycles = trajectory.duration_s() * config.rate_hz + 16.0;
-    const auto rows = static_cast<std::size_t>(std::min(expected_cycles, 1e7));
+    const auto rows = static_cast<std::size_t>(std::min(expected_cycles, 1048576.0));
     report_.log.times_s.reserve(rows);
     report_.log.events.reserve(rows);
     report_.log.commanded.reserve(rows * n_);
@@ -58,12 +59,13 @@ class Execution {
       ++report_.cycles;
       const double work_s = clock_.now_s() - cycle_begin_s;
       report_.max_cycle_work_s = std::max(report_.max_cycle_work_s, work_s);
-      if (clock_.now_s() > start_s + time_s_ + period_s_) {
+      const double late_s = clock_.now_s() - (start_s + time_s_ + period_s_);
+      if (late_s > 0.0) {
         ++report_.deadline_misses;
         if (report_.deadline_misses <= kMaxDeadlineMissEvents) {
           add_event(EventKind::kDeadlineMiss,
-                    "cycle work took " + format_rad(work_s * 1e3) + " ms, period is " +
-                        format_rad(period_s_ * 1e3) + " ms");
+                    "cycle ended " + format_rad(late_s * 1e3) + " ms after its deadline (work " +
+                        format_rad(work_s * 1e3) + " ms, period " + format_rad(period_s_ * 1e3) + " ms)");
         }
       }
       if (done) break;

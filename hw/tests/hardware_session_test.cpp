@@ -43,7 +43,7 @@ TEST(HardwareSession, ChecksAServoBusAndNamesWhatIsWrong) {
   testing::FakeServoBus bus(ServoBusKind::kDynamixel, {1, 2});
   bus.set_register(2, 132, 0, 4);  // servo 2 at -pi: outside [-1, 1]
   const std::string text = "backend: dynamixel\ndynamixel: {device: " + bus.device_path() +
-                           "}\njoints:\n"
+                           ", reply_timeout_s: 0.5}\njoints:\n"
                            "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}\n"
                            "  - {name: b, id: 2, limits: {lower: -1, upper: 1, velocity: 1}}\n";
   const HardwareCheck check = check_hardware(testing::parse_config(text, "dxl.yaml"), false);

@@ -64,7 +64,9 @@ ModbusConfig three_joints(ModbusTransport transport, int port_or_baud, const std
   c.port = port_or_baud;
   c.device = device;
   c.baud = transport == ModbusTransport::kRtu ? port_or_baud : c.baud;
-  c.response_timeout_s = 0.05;
+  // Generous: the server is a thread, and a loaded CI machine may not run it for a while.
+  // Only the tests that expect a timeout wait this long.
+  c.response_timeout_s = 0.3;
   c.retries = 1;
   ModbusJointConfig a;
   a.slave = 1;
@@ -203,7 +205,9 @@ TEST(ModbusHardware, ACommandBeyondTheRegisterTypeWritesNothing) {
 TEST(ModbusHardware, TheExecutorStopsWhenTheDriveStopsAnswering) {
   ModbusTestServer server({1, 2});
   make_drive(server);
-  ModbusHardware hw({"a", "b", "c"}, three_joints(ModbusTransport::kTcp, server.port()));
+  ModbusConfig config_no_retry = three_joints(ModbusTransport::kTcp, server.port());
+  config_no_retry.retries = 0;
+  ModbusHardware hw({"a", "b", "c"}, config_no_retry);
   testing::RecordingHardware recorder(hw);
   ASSERT_TRUE(recorder.configure());
   recorder.after_write = [&](std::size_t writes) {
@@ -307,7 +311,7 @@ ModbusConfig rtu_config(const std::string& device) {
   c.joints.pop_back();  // one slave on this line
   c.enable_sequence = {{1, 50, 1}};
   c.disable_sequence = {{1, 50, 0}};
-  c.response_timeout_s = 0.2;
+  c.response_timeout_s = 0.5;
   return c;
 }
 

@@ -28,7 +28,9 @@ ServoBusConfig bus_config(ServoBusKind kind, const std::string& device, std::vec
   ServoBusConfig c;
   c.kind = kind;
   c.device = device;
-  c.reply_timeout_s = 0.02;
+  // Generous: the fake bus is a thread, and a loaded CI machine may not run it for a while.
+  // Only the tests that expect a timeout wait this long.
+  c.reply_timeout_s = 0.25;
   c.table = default_control_table(kind);
   for (std::uint8_t id : ids) {
     ServoJointConfig s;
@@ -101,7 +103,7 @@ TEST_P(ServoBusTest, AServoThatDoesNotAnswerIsNamed) {
   ServoBusHardware hw({"a", "b", "c"}, bus_config(kind(), bus.device_path(), {1, 2, 9}));
   const HardwareResult r = hw.configure();
   EXPECT_FALSE(r);
-  EXPECT_THAT(r.message, HasSubstr("ping: servo id 9 (joint 'c') did not reply within 20 ms"));
+  EXPECT_THAT(r.message, HasSubstr("ping: servo id 9 (joint 'c') did not reply within 250 ms"));
   EXPECT_EQ(hw.state(), LifecycleState::kUnconfigured);
 }
 
