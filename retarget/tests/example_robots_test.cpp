@@ -103,7 +103,7 @@ TEST(ExampleRobots, So100ArmFollowsTheRightWristAndItsUrdfMatchesItsYaml) {
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::VectorXd q(5);
     for (int j = 0; j < 5; ++j) {
-      const JointLimits& l = yaml.dof_limits()[static_cast<std::size_t>(j)];
+      const JointLimits l = yaml.dof_limits()[static_cast<std::size_t>(j)];
       EXPECT_DOUBLE_EQ(l.acceleration,
                        m.robot->dof_limits()[static_cast<std::size_t>(j)].acceleration);
       q[j] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);

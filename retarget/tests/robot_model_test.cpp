@@ -72,7 +72,7 @@ TEST(RobotModel, UrdfAndYamlOfTheSameRobotGiveIdenticalKinematics) {
   for (int trial = 0; trial < 50; ++trial) {
     Eigen::VectorXd q(4);
     for (int i = 0; i < 4; ++i) {
-      const JointLimits& l = yaml.dof_limits()[static_cast<std::size_t>(i)];
+      const JointLimits l = yaml.dof_limits()[static_cast<std::size_t>(i)];
       q[i] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
     }
     const auto a = frame_positions(yaml, q);
