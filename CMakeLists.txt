@@ -13,6 +13,19 @@ endif()
 option(JL2P_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(JL2P_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(JL2P_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(JL2P_NATIVE "Optimise for the CPU of the building machine (-march=native)" ON)
+
+# jl2p is built from source on the machine that runs it (a robot computer builds its own), so
+# the default is to use its whole instruction set: Eigen's kernels run 2-3x faster with AVX2/FMA
+# than with the SSE2 baseline. AVX-512 stays off: GCC 12 reports false -Wmaybe-uninitialized
+# warnings inside its own avx512 headers. Set for every target alike, so that Eigen code inlined
+# in different targets agrees. -ffp-contract=off keeps scalar arithmetic exactly IEEE (no fused
+# multiply-adds the source did not ask for), so results do not depend on the CPU the build
+# targets; Eigen's kernels use FMA instructions explicitly and keep their speed.
+add_compile_options(-ffp-contract=off)
+if(JL2P_NATIVE)
+  add_compile_options(-march=native -mno-avx512f)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Jl2pTargets)

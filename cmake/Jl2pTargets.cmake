@@ -48,3 +48,12 @@ function(jl2p_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
   jl2p_configure_target(${name})
 endfunction()
+
+# jl2p_add_cli_test(NAME SOURCES... DEPS...): a test of the built `jl2p` program, which it runs
+# through "jl2p/testing/cli.hpp" (JL2P_CLI_PATH).
+function(jl2p_add_cli_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  jl2p_add_test(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS})
+  target_compile_definitions(${name} PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>")
+  add_dependencies(${name} jl2p)
+endfunction()

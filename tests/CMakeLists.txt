@@ -1,26 +1,21 @@
 # Shared test helpers, and the tests of the `jl2p` program as a user runs it.
 add_library(jl2p_test_support STATIC support/src/process.cpp support/src/temp_dir.cpp
-                                     support/src/shared_data.cpp)
+                                     support/src/shared_data.cpp support/src/cli.cpp)
 target_include_directories(jl2p_test_support PUBLIC support/include)
 target_link_libraries(jl2p_test_support PUBLIC GTest::gtest)
 jl2p_configure_target(jl2p_test_support)
 
-jl2p_add_test(jl2p_cli_tests SOURCES cli/cli_test.cpp DEPS jl2p_core)
-target_compile_definitions(jl2p_cli_tests PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>")
-add_dependencies(jl2p_cli_tests jl2p)
+jl2p_add_cli_test(jl2p_cli_tests SOURCES cli/cli_test.cpp DEPS jl2p_core)
 
-jl2p_add_test(jl2p_data_cli_tests SOURCES cli/data_cli_test.cpp DEPS jl2p_core)
-target_compile_definitions(jl2p_data_cli_tests PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>")
-add_dependencies(jl2p_data_cli_tests jl2p)
+jl2p_add_cli_test(jl2p_data_cli_tests SOURCES cli/data_cli_test.cpp DEPS jl2p_core)
 
-jl2p_add_test(jl2p_retarget_cli_tests SOURCES cli/retarget_cli_test.cpp DEPS jl2p_core jl2p_retarget)
+jl2p_add_cli_test(jl2p_retarget_cli_tests SOURCES cli/retarget_cli_test.cpp
+                  DEPS jl2p_core jl2p_retarget)
 target_include_directories(jl2p_retarget_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
-target_compile_definitions(jl2p_retarget_cli_tests PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>"
+target_compile_definitions(jl2p_retarget_cli_tests PRIVATE
                            JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
-add_dependencies(jl2p_retarget_cli_tests jl2p)
 
-jl2p_add_test(jl2p_hw_cli_tests SOURCES cli/hw_cli_test.cpp DEPS jl2p_core)
-target_compile_definitions(jl2p_hw_cli_tests PRIVATE JL2P_CLI_PATH="$<TARGET_FILE:jl2p>"
+jl2p_add_cli_test(jl2p_hw_cli_tests SOURCES cli/hw_cli_test.cpp DEPS jl2p_core)
+target_compile_definitions(jl2p_hw_cli_tests PRIVATE
                            JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
                            JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
-add_dependencies(jl2p_hw_cli_tests jl2p)

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "jl2p/data/dataset.hpp"
-#include "jl2p/testing/process.hpp"
+#include "jl2p/testing/cli.hpp"
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/read_file.hpp"
@@ -12,18 +12,12 @@
 namespace jl2p {
 namespace {
 
-testing::ProcessResult jl2p(std::vector<std::string> args) {
-  args.insert(args.begin(), JL2P_CLI_PATH);
-  return testing::run_process(args);
-}
-
-bool is_one_error_line(const std::string& err) {
-  return err.rfind("jl2p: error: ", 0) == 0 && err.find('\n') == err.size() - 1;
-}
+using testing::is_one_error_line;
+using testing::run_jl2p;
 
 TEST(DataCli, EverySubcommandHasHelp) {
   for (const std::string command : {"synth", "import-kit", "import-humanml3d", "stats"}) {
-    const auto result = jl2p({"data", command, "--help"});
+    const auto result = run_jl2p({"data", command, "--help"});
     EXPECT_EQ(result.exit_code, 0) << command;
     EXPECT_NE(result.out.find("Usage"), std::string::npos) << command;
   }
@@ -32,7 +26,7 @@ TEST(DataCli, EverySubcommandHasHelp) {
 TEST(DataCli, SynthWritesACorpusThatStatsDescribes) {
   testing::TempDir dir;
   const auto out = (dir / "corpus").string();
-  const auto made = jl2p({"-q", "data", "synth", "--out", out, "--count", "60", "--seed", "3"});
+  const auto made = run_jl2p({"-q", "data", "synth", "--out", out, "--count", "60", "--seed", "3"});
   ASSERT_EQ(made.exit_code, 0) << made.err;
   for (const char* file : {"corpus.json", "annotations.json", "train.jl2pds", "test.jl2pds", "normaliser.jl2pnorm", "splits/train.txt"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "corpus" / file)) << file;
@@ -41,7 +35,7 @@ TEST(DataCli, SynthWritesACorpusThatStatsDescribes) {
   EXPECT_GT(train.motions.size(), 30u);
   EXPECT_DOUBLE_EQ(train.fps, 12.5);
 
-  const auto stats = jl2p({"data", "stats", out});
+  const auto stats = run_jl2p({"data", "stats", out});
   ASSERT_EQ(stats.exit_code, 0) << stats.err;
   EXPECT_NE(stats.out.find("train"), std::string::npos) << stats.out;
   EXPECT_NE(stats.out.find("vocabulary: "), std::string::npos) << stats.out;
@@ -49,12 +43,12 @@ TEST(DataCli, SynthWritesACorpusThatStatsDescribes) {
 
   // Again without --force: refused, nothing changed; with --force: replaced.
   const std::string before = read_file(dir / "corpus/corpus.json");
-  const auto again = jl2p({"-q", "data", "synth", "--out", out, "--count", "10"});
+  const auto again = run_jl2p({"-q", "data", "synth", "--out", out, "--count", "10"});
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(again.err)) << again.err;
   EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
   EXPECT_EQ(read_file(dir / "corpus/corpus.json"), before);
-  EXPECT_EQ(jl2p({"-q", "data", "synth", "--out", out, "--count", "10", "--force"}).exit_code, 0);
+  EXPECT_EQ(run_jl2p({"-q", "data", "synth", "--out", out, "--count", "10", "--force"}).exit_code, 0);
   EXPECT_NE(read_file(dir / "corpus/corpus.json"), before);
 }
 
@@ -65,7 +59,7 @@ TEST(DataCli, ImportKitTurnsTheRealReleaseFileIntoACorpus) {
   std::filesystem::copy_file(data / "kit-ml/00001_mmm.xml", dir / "release/00001_mmm.xml");
   std::ofstream(dir / "release/00001_annotations.json") << R"(["A person is walking forwards."])";
   std::ofstream(dir / "release/00001_meta.json") << "{}";
-  const auto result = jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit").string(), "--model",
+  const auto result = run_jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit").string(), "--model",
                             (data / "kit-ml/mmm_reference_model.xml").string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const DatasetSplit train = DatasetSplit::load(dir / "kit/train.jl2pds");
@@ -75,7 +69,7 @@ TEST(DataCli, ImportKitTurnsTheRealReleaseFileIntoACorpus) {
   EXPECT_EQ(train.sentences[0].text, "A person is walking forwards.");
   EXPECT_EQ(train.vocabulary.word(train.sentences[0].tokens.back()), "forwards");
 
-  const auto no_model = jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit2").string()});
+  const auto no_model = run_jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit2").string()});
   EXPECT_EQ(no_model.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(no_model.err)) << no_model.err;
   EXPECT_NE(no_model.err.find("--model"), std::string::npos) << no_model.err;
@@ -87,16 +81,16 @@ TEST(DataCli, BadInputIsOneErrorLineAndNoCorpus) {
   std::filesystem::create_directories(dir / "broken/texts");
   std::ofstream(dir / "broken/new_joints/000001.npy") << "not numpy";
   std::ofstream(dir / "broken/texts/000001.txt") << "a person walks.#a/DET#0.0#0.0\n";
-  const auto result = jl2p({"-q", "data", "import-humanml3d", (dir / "broken").string(), "--out", (dir / "out").string()});
+  const auto result = run_jl2p({"-q", "data", "import-humanml3d", (dir / "broken").string(), "--out", (dir / "out").string()});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(result.err)) << result.err;
   EXPECT_NE(result.err.find("000001.npy: not a .npy file"), std::string::npos) << result.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out/corpus.json"));
 
-  const auto stats = jl2p({"data", "stats", (dir / "nothing").string()});
+  const auto stats = run_jl2p({"data", "stats", (dir / "nothing").string()});
   EXPECT_EQ(stats.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(stats.err)) << stats.err;
-  const auto count = jl2p({"data", "synth", "--out", (dir / "x").string(), "--count", "0"});
+  const auto count = run_jl2p({"data", "synth", "--out", (dir / "x").string(), "--count", "0"});
   EXPECT_EQ(count.exit_code, 2);
 }
 

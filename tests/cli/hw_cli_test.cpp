@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "jl2p/testing/process.hpp"
+#include "jl2p/testing/cli.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/read_file.hpp"
@@ -14,19 +14,10 @@
 namespace jl2p {
 namespace {
 
+using testing::is_one_error_line;
+using testing::run_jl2p;
+
 using ::testing::HasSubstr;
-
-testing::ProcessResult jl2p(std::vector<std::string> args) {
-  args.insert(args.begin(), JL2P_CLI_PATH);
-  return testing::run_process(args);
-}
-
-::testing::AssertionResult is_one_error_line(const testing::ProcessResult& r) {
-  if (r.err.rfind("jl2p: error: ", 0) != 0 || r.err.find('\n') != r.err.size() - 1) {
-    return ::testing::AssertionFailure() << "stderr: " << r.err;
-  }
-  return ::testing::AssertionSuccess();
-}
 
 std::string config(const std::string& name) { return std::string(JL2P_HARDWARE_CONFIG_DIR) + "/" + name; }
 
@@ -45,7 +36,7 @@ class HwCli : public ::testing::Test {
 };
 
 TEST_F(HwCli, CheckPrintsEveryJoint) {
-  const auto r = jl2p({"hw", "check", "--hardware", config("sim.yaml")});
+  const auto r = run_jl2p({"hw", "check", "--hardware", config("sim.yaml")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("hardware: sim (4 joints)"));
   for (const char* joint : {"shoulder_pitch", "shoulder_roll", "elbow", "wrist"}) {
@@ -55,25 +46,25 @@ TEST_F(HwCli, CheckPrintsEveryJoint) {
 }
 
 TEST_F(HwCli, CheckMatchesTheRobotAndNamesAMissingBus) {
-  const auto dry = jl2p({"hw", "check", "--hardware", config("so100_feetech.yaml"), "--robot",
+  const auto dry = run_jl2p({"hw", "check", "--hardware", config("so100_feetech.yaml"), "--robot",
                          std::string(JL2P_ROBOTS_DIR) + "/so100_arm.yaml", "--dry-run"});
   EXPECT_EQ(dry.exit_code, 0) << dry.err;
   EXPECT_THAT(dry.out, HasSubstr("wrist_roll"));
-  const auto wrong_robot = jl2p({"hw", "check", "--hardware", config("so100_feetech.yaml"), "--robot",
+  const auto wrong_robot = run_jl2p({"hw", "check", "--hardware", config("so100_feetech.yaml"), "--robot",
                                  std::string(JL2P_ROBOTS_DIR) + "/upper_body_11dof.yaml"});
   EXPECT_EQ(wrong_robot.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(wrong_robot));
   EXPECT_THAT(wrong_robot.err, HasSubstr("so100_feetech.yaml:15:12: joints[0].name: 'shoulder_pan' is not a joint of the robot"));
   write("bus.yaml", "backend: dynamixel\ndynamixel: {device: " + path("no-such-tty") +
                         "}\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}]\n");
-  const auto no_bus = jl2p({"hw", "check", "--hardware", path("bus.yaml")});
+  const auto no_bus = run_jl2p({"hw", "check", "--hardware", path("bus.yaml")});
   EXPECT_EQ(no_bus.exit_code, 1);
   EXPECT_TRUE(is_one_error_line(no_bus));
   EXPECT_THAT(no_bus.err, HasSubstr("no-such-tty: cannot open the serial port"));
 }
 
 TEST_F(HwCli, DryRunPlaysWithinLimitsAndWritesTheLog) {
-  const auto r = jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
+  const auto r = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
                        "--dry-run", "--log", path("run.csv")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("outcome: completed"));
@@ -86,7 +77,7 @@ TEST_F(HwCli, DryRunPlaysWithinLimitsAndWritesTheLog) {
   EXPECT_EQ(log.rows.back()[log.column_index("cmd_shoulder_pitch")], 0.2);
 
   // Deterministic: the same run again gives the same log, byte for byte.
-  const auto again = jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
+  const auto again = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
                            "--dry-run", "--log", path("run2.csv")});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(read_file(path("run.csv")), read_file(path("run2.csv")));
@@ -98,7 +89,7 @@ TEST_F(HwCli, AFaultExitsOneWithTheLogWritten) {
         "sim: {faults: {stuck_joint: {joint: elbow, after_cycles: 20}}}\njoints:\n"
         "  - {name: shoulder_pitch, limits: {lower: -1.5, upper: 1.5, velocity: 2}}\n"
         "  - {name: elbow, limits: {lower: 0, upper: 2.4, velocity: 3}}\n");
-  const auto r = jl2p({"hw", "run", "--hardware", path("faulty.yaml"), "--trajectory", path("arm.csv"),
+  const auto r = run_jl2p({"hw", "run", "--hardware", path("faulty.yaml"), "--trajectory", path("arm.csv"),
                        "--dry-run", "--log", path("run.csv")});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(is_one_error_line(r));
@@ -111,7 +102,7 @@ TEST_F(HwCli, AFaultExitsOneWithTheLogWritten) {
 
 TEST_F(HwCli, BadInputExitsTwoAndWritesNothing) {
   write("run.csv", "keep me\n");
-  const auto exists = jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
+  const auto exists = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
                             "--dry-run", "--log", path("run.csv")});
   EXPECT_EQ(exists.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(exists));
@@ -119,7 +110,7 @@ TEST_F(HwCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(read_file(path("run.csv")), "keep me\n");
 
   write("other.csv", "time_s,knee\n0,0\n1,0.5\n");
-  const auto unknown = jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("other.csv"),
+  const auto unknown = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("other.csv"),
                              "--dry-run", "--log", path("new.csv")});
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(unknown));
@@ -127,12 +118,12 @@ TEST_F(HwCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(path("new.csv")));
 
   write("typo.yaml", "backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, veloctiy: 1}}\n");
-  const auto typo = jl2p({"hw", "check", "--hardware", path("typo.yaml")});
+  const auto typo = run_jl2p({"hw", "check", "--hardware", path("typo.yaml")});
   EXPECT_EQ(typo.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(typo));
   EXPECT_THAT(typo.err, HasSubstr("typo.yaml:3:45: joints[0].limits.veloctiy: unknown key 'veloctiy'"));
 
-  const auto rate = jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
+  const auto rate = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
                           "--dry-run", "--rate", "-5"});
   EXPECT_EQ(rate.exit_code, 2);
   EXPECT_THAT(rate.err, HasSubstr("--rate: rate_hz must be in (0, 10000]"));

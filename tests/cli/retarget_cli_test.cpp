@@ -9,7 +9,7 @@
 #include "jl2p/retarget/mapping.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
-#include "jl2p/testing/process.hpp"
+#include "jl2p/testing/cli.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/read_file.hpp"
 #include "limit_check.hpp"
@@ -17,19 +17,10 @@
 namespace jl2p {
 namespace {
 
+using testing::is_one_error_line;
+using testing::run_jl2p;
+
 using ::testing::HasSubstr;
-
-testing::ProcessResult jl2p(std::vector<std::string> args) {
-  args.insert(args.begin(), JL2P_CLI_PATH);
-  return testing::run_process(args);
-}
-
-::testing::AssertionResult is_one_error_line(const testing::ProcessResult& r) {
-  if (r.err.rfind("jl2p: error: ", 0) != 0 || r.err.find('\n') != r.err.size() - 1) {
-    return ::testing::AssertionFailure() << "stderr: " << r.err;
-  }
-  return ::testing::AssertionSuccess();
-}
 
 class RetargetCli : public ::testing::Test {
  protected:
@@ -42,7 +33,7 @@ class RetargetCli : public ::testing::Test {
 };
 
 TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
-  const auto r = jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
+  const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
                        path("traj.csv"), "--rate", "100", "--degrees", "--velocities"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("keypoint error (mm): median"));
@@ -59,7 +50,7 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
 }
 
 TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
-  const auto r = jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
+  const auto r = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
                        path("walk.json"), "--lafan", path("walk_lafan.csv")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const JointTrajectory t = read_trajectory_file(path("walk.json"));
@@ -78,7 +69,7 @@ TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
 TEST_F(RetargetCli, ReadsBvhMotions) {
   write_motion_file(dir_ / "wave.bvh", testing::arm_wave(3.0), Overwrite::kRefuse);
   const auto r =
-      jl2p({"retarget", path("wave.bvh"), "--robot", "so100_arm", "--out", path("arm.csv")});
+      run_jl2p({"retarget", path("wave.bvh"), "--robot", "so100_arm", "--out", path("arm.csv")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_trajectory_file(path("arm.csv")).joint_count(), 5);
 }
@@ -86,17 +77,17 @@ TEST_F(RetargetCli, ReadsBvhMotions) {
 TEST_F(RetargetCli, ExistingOutputIsKeptUnlessForced) {
   const std::vector<std::string> args = {"retarget",    path("walk.csv"), "--robot",
                                          "wheeled_arm", "--out",          path("w.csv")};
-  ASSERT_EQ(jl2p(args).exit_code, 0);
+  ASSERT_EQ(run_jl2p(args).exit_code, 0);
   write_file_atomically(dir_ / "w.csv", Overwrite::kReplace,
                         [](std::ostream& o) { o << "mine\n"; });
-  const auto refused = jl2p(args);
+  const auto refused = run_jl2p(args);
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(refused));
   EXPECT_THAT(refused.err, HasSubstr("w.csv: exists; pass --force to replace it"));
   EXPECT_EQ(read_file(path("w.csv")), "mine\n");
   auto forced = args;
   forced.push_back("--force");
-  EXPECT_EQ(jl2p(forced).exit_code, 0);
+  EXPECT_EQ(run_jl2p(forced).exit_code, 0);
   EXPECT_EQ(read_trajectory_file(path("w.csv")).joint_count(), 7);
 }
 
@@ -124,7 +115,7 @@ TEST_F(RetargetCli, BadInputIsOneClearErrorAndNoOutput) {
   for (const Case& c : cases) {
     auto args = c.args;
     args.insert(args.begin(), "retarget");
-    const auto r = jl2p(args);
+    const auto r = run_jl2p(args);
     EXPECT_EQ(r.exit_code, 2) << c.message;
     EXPECT_TRUE(is_one_error_line(r));
     EXPECT_THAT(r.err, HasSubstr(c.message));
@@ -139,7 +130,7 @@ TEST_F(RetargetCli, ABadMappingNamesItsFileAndKey) {
       << "targets:\n  - position: {robot: gripper_tip, human: RWrist, anchor: {robot: upper_arm, "
          "human: RS}}\n";
   });
-  const auto r = jl2p(
+  const auto r = run_jl2p(
       {"retarget", path("walk.csv"), "--robot", path("bad_mapping.yaml"), "--out", path("o.csv")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(r));
