@@ -1,0 +1,107 @@
+// `jl2p train`: Algorithm 1 of the paper (coordinate descent between the sentence and the pose
+// encoder) with the curriculum over prediction lengths, the paper's ablations and the Lin et al.
+// baseline, checkpoints and resumption.
+//
+// Samples: every training sentence paired with every non-overlapping window of `window` frames
+// of its motion (a motion shorter than one window gives none), shuffled each epoch by the seed.
+// Curriculum: stages predict the first 2, 4, ... `window` frames of each window; a stage ends
+// when the validation loss (sentence path, the current stage's length) has risen against the
+// previous epoch `patience` epochs in a row, or after max_stage_epochs; the weights of the
+// stage's best validation epoch are then restored and the next stage starts. Training ends after
+// the last stage (or max_epochs, or the time budget).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "jl2p/model/model_file.hpp"
+#include "jl2p/nn/loss.hpp"
+
+namespace jl2p::model {
+
+enum class TrainingSchedule {
+  kJoint,        // JL2P: a seeded coin flip per batch between L_c (sentence) and L_u (pose)
+  kSeparate,     // --no-joint: L_u alone through its curriculum, then L_c alone through its own
+  kLinBaseline,  // --baseline lin: pose autoencoder (L2, no curriculum) first, then the
+                 // sentence encoder alone regresses the fixed pose embedding (L2 on z)
+};
+
+struct TrainerConfig {
+  // Network.
+  Index hidden_size = 256;
+  Index embedding_dim = 300;
+  int sentence_layers = 2;
+  std::filesystem::path word_vectors;  // empty: a learned table
+  bool freeze_word_vectors = false;
+  // Optimisation.
+  Index batch_size = 100;
+  double learning_rate = 1e-3;
+  double lr_decay = 0.99;  // per epoch, never reset
+  double clip_norm = 0;    // 0: no clipping
+  nn::LossKind loss = nn::LossKind::kSmoothL1;
+  TrainingSchedule schedule = TrainingSchedule::kJoint;
+  // Windows and curriculum.
+  Index window = 16;                // T
+  bool curriculum = true;           // false: one stage at T
+  std::vector<Index> stages;        // empty: 2, 4, 8, ... up to T (T included)
+  int patience = 3;                 // epochs of rising validation loss that end a stage
+  int max_stage_epochs = 0;         // 0: no limit
+  int max_epochs = 1000;            // over all stages and phases
+  double time_budget_s = 0;         // 0: none; else stop (keeping the best weights) after it
+  std::int64_t max_train_samples = 0;  // 0: all; else the first N samples (quick runs, tests)
+  std::uint64_t seed = 11212;
+  int threads = 2;
+
+  // From config/train/*.yaml (every key optional; unknown keys rejected, file:line named).
+  static TrainerConfig load_yaml(const std::filesystem::path& path);
+  // The stage lengths this config trains, in order.
+  std::vector<Index> stage_lengths() const;
+  void validate(const std::string& where) const;
+};
+
+struct EpochReport {
+  int epoch = 0;              // 1-based over the whole run
+  std::string phase;          // "joint", "pose", "sentence", "lin-pose", "lin-sentence"
+  Index stage_frames = 0;     // prediction length of this epoch
+  double train_loss = 0;      // mean per sample
+  double validation_loss = 0; // mean per sample, the phase's validation path
+  double samples_per_s = 0;
+  double seconds = 0;         // wall time of the epoch
+  double learning_rate = 0;
+  bool stage_ended = false;   // best weights restored after this epoch
+};
+
+struct TrainerCallbacks {
+  std::function<void(const EpochReport&)> on_epoch;
+  // Called every batch with (samples done in the epoch, samples per epoch, running loss).
+  std::function<void(std::int64_t, std::int64_t, double)> on_batch;
+};
+
+// Trains on a corpus folder (jl2p/data/corpus.hpp: train.jl2pds, val.jl2pds, normaliser).
+// With a checkpoint path, the full state (weights, best weights, Adam, RNG, schedule position)
+// is written atomically after every epoch and when `stop` becomes true; resume() continues
+// from it bit-for-bit. Returns the trained model (best validation weights of the last stage).
+class Trainer {
+ public:
+  Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  // Continues from a checkpoint this trainer's config and corpus wrote; InputError if the
+  // file is damaged or was made with another config or corpus.
+  void resume(const std::filesystem::path& checkpoint);
+  TrainedModel run(const TrainerCallbacks& callbacks, const std::filesystem::path& checkpoint,
+                   const std::atomic<bool>* stop);
+  const std::vector<EpochReport>& history() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace jl2p::model
