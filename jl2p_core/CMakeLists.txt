@@ -58,3 +58,9 @@ option(JL2P_FUZZ "Build the libFuzzer targets of the file readers (clang only)" 
 if(JL2P_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Evaluation: APE/PCK metrics, the paired t-test, command following (jl2p eval, jl2p ablate).
+target_sources(jl2p_core PRIVATE
+  src/eval/command_following.cpp
+  src/eval/metrics.cpp
+  src/eval/t_test.cpp)

@@ -54,3 +54,10 @@ jl2p_add_test(jl2p_core_text_tests
   DEPS jl2p_core ZLIB::ZLIB)
 target_compile_definitions(jl2p_core_data_tests PRIVATE JL2P_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../fuzz"
                                                    JL2P_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions")
+
+jl2p_add_test(jl2p_core_eval_tests
+  SOURCES
+    eval_command_following_test.cpp
+    eval_metrics_test.cpp
+    eval_t_test_test.cpp
+  DEPS jl2p_core)

@@ -403,6 +403,11 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause, cons
   return verdict.result();
 }
 
+ClauseSplitRange clause_split_range(const Motion& motion) {
+  const int shortest = std::max(2, static_cast<int>(std::lround(0.4 * motion.fps())));
+  return {shortest, motion.frame_count() - shortest};
+}
+
 CheckResult check_meaning(const Motion& motion, const Meaning& meaning) {
   const BodyEstimate body = estimate_body(motion);
   const int frames = motion.frame_count();
@@ -410,9 +415,9 @@ CheckResult check_meaning(const Motion& motion, const Meaning& meaning) {
     return check_clause(measure(motion, 0, frames, body), meaning.clauses.front(), body);
   }
   if (meaning.clauses.size() != 2) return {false, "the checker takes one or two clauses"};
-  const int shortest = std::max(2, static_cast<int>(std::lround(0.4 * motion.fps())));
+  const ClauseSplitRange splits = clause_split_range(motion);
   CheckResult first_failure;
-  for (int split = shortest; split <= frames - shortest; ++split) {
+  for (int split = splits.first; split <= splits.last; ++split) {
     const CheckResult a = check_clause(measure(motion, 0, split, body), meaning.clauses[0], body);
     if (!a.satisfied) {
       if (first_failure.reason.empty()) first_failure.reason = "clause 1 " + a.reason;

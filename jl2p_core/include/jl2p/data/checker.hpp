@@ -53,4 +53,11 @@ CheckResult check_clause(const MotionMeasurements& measured, const Clause& claus
 // (every split frame is tried, each part at least 0.4 s long).
 CheckResult check_meaning(const Motion& motion, const Meaning& meaning);
 
+// The split frames check_meaning tries for two clauses, [first, last] (first > last: none):
+// clause 1 covers [0, split), clause 2 [split, frames).
+struct ClauseSplitRange {
+  int first = 0, last = -1;
+};
+ClauseSplitRange clause_split_range(const Motion& motion);
+
 }  // namespace jl2p
