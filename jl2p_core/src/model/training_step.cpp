@@ -44,6 +44,16 @@ Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
                                            " frames; the model expects " + std::to_string(F) +
                                            " features x (frames * samples), at least one of each");
   }
+  if (path == EncoderPath::kSentenceToPoseEmbedding) {
+    const Matrix<Scalar> target =
+        model.pose_encoder().forward<Scalar>(params, batch.poses, batch.steps, workspace.pose);
+    const Matrix<Scalar> z = model.sentence_encoder().forward(params, batch.sentences, workspace.sentence);
+    const Scalar value = nn::loss<Scalar>(loss, z, target, grads != nullptr ? &workspace.dz : nullptr);
+    if (grads == nullptr) return value;
+    grads->set_zero();
+    model.sentence_encoder().backward<Scalar>(params, workspace.sentence, workspace.dz, *grads);
+    return value;
+  }
   const Matrix<Scalar> z =
       path == EncoderPath::kSentence
           ? model.sentence_encoder().forward(params, batch.sentences, workspace.sentence)

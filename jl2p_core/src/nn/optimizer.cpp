@@ -17,7 +17,8 @@ Adam<Scalar>::Adam(std::shared_ptr<const ParameterLayout> layout, const AdamConf
 }
 
 template <typename Scalar>
-void Adam<Scalar>::step(ParameterBuffer<Scalar>& params, const ParameterBuffer<Scalar>& grads) {
+void Adam<Scalar>::step(ParameterBuffer<Scalar>& params, const ParameterBuffer<Scalar>& grads,
+                        std::string_view only_prefix) {
   if (params.size() != m_.size() || grads.size() != m_.size()) {
     throw std::logic_error("Adam::step: buffers do not match the optimiser's layout");
   }
@@ -30,7 +31,7 @@ void Adam<Scalar>::step(ParameterBuffer<Scalar>& params, const ParameterBuffer<S
       static_cast<Scalar>(1.0 / std::sqrt(1.0 - std::pow(config_.beta2, k)));
   const Scalar eps = static_cast<Scalar>(config_.epsilon);
   for (const ParameterEntry& e : params.layout().entries()) {
-    if (!e.trainable) continue;
+    if (!e.trainable || !e.name.starts_with(only_prefix)) continue;
     auto p = params.flat().segment(e.offset, e.size()).array();
     const auto g = grads.flat().segment(e.offset, e.size()).array();
     auto m = m_.flat().segment(e.offset, e.size()).array();

@@ -29,8 +29,8 @@ class TextToMotion {
  public:
   explicit TextToMotion(const TrainedModel& model) : model_(&model) {}
 
-  // One motion per sentence, `seconds` long (rounded up to whole frames, at least one),
-  // labelled with its sentence. InputError for a bad sentence (naming "sentence N") or
+  // One motion per sentence, seconds * fps frames (rounded up, at least one), starting from the
+  // model's start pose. InputError for a bad sentence (naming "sentence N") or
   // seconds not in (0, 600].
   std::vector<Motion> generate(std::span<const std::string> sentences, double seconds);
   // The z-normalised features of the same (F x frames per sentence), for tests and evaluation.

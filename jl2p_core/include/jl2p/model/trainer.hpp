@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,7 +86,8 @@ struct TrainerCallbacks {
 // Trains on a corpus folder (jl2p/data/corpus.hpp: train.jl2pds, val.jl2pds, normaliser).
 // With a checkpoint path, the full state (weights, best weights, Adam, RNG, schedule position)
 // is written atomically after every epoch and when `stop` becomes true; resume() continues
-// from it bit-for-bit. Returns the trained model (best validation weights of the last stage).
+// from it bit-for-bit. Returns the trained model (best validation weights of the last stage),
+// or nothing when `stop` ended the run early (after writing the checkpoint).
 class Trainer {
  public:
   Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir);
@@ -95,7 +98,7 @@ class Trainer {
   // Continues from a checkpoint this trainer's config and corpus wrote; InputError if the
   // file is damaged or was made with another config or corpus.
   void resume(const std::filesystem::path& checkpoint);
-  TrainedModel run(const TrainerCallbacks& callbacks, const std::filesystem::path& checkpoint,
+  std::optional<TrainedModel> run(const TrainerCallbacks& callbacks, const std::filesystem::path& checkpoint,
                    const std::atomic<bool>* stop);
   const std::vector<EpochReport>& history() const;
 

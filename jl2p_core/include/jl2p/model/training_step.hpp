@@ -15,6 +15,9 @@ namespace jl2p::model {
 enum class EncoderPath {
   kSentence,  // z = pe(sentence): L_c
   kPose,      // z = qe(poses):   L_u
+  // Lin et al.'s second stage: the sentence encoder regresses the pose encoder's z, loss
+  // d(pe(sentence), qe(poses)) on z itself (no decoding); gradients reach pe only.
+  kSentenceToPoseEmbedding,
 };
 
 // `batch` samples of `steps` frames each, with their sentences.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 #include "jl2p/nn/parameters.hpp"
 
@@ -25,7 +26,10 @@ class Adam {
   // One update from the gradients:
   //   m = b1 m + (1 - b1) g,  v = b2 v + (1 - b2) g^2,
   //   p -= lr / (1 - b1^k) * m / (sqrt(v) / sqrt(1 - b2^k) + eps)   (k = steps so far + 1).
-  void step(ParameterBuffer<Scalar>& params, const ParameterBuffer<Scalar>& grads);
+  // With `only_prefix`, only tensors whose name starts with it are updated (and their
+  // moments advanced): a stage that trains one sub-network keeps the rest fixed.
+  void step(ParameterBuffer<Scalar>& params, const ParameterBuffer<Scalar>& grads,
+            std::string_view only_prefix = {});
   // Learning rate *= lr_decay.
   void end_epoch() { learning_rate_ *= config_.lr_decay; }
 

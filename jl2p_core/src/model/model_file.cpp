@@ -1,0 +1,99 @@
+#include "jl2p/model/model_file.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "jl2p/nn/parameter_io.hpp"
+#include "jl2p/util/binary_file.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p::model {
+
+namespace {
+
+// Sizes far beyond any real model are treated as corruption before anything is allocated.
+constexpr std::uint64_t kMaxDimension = 1u << 20;
+
+Index read_dimension(BinaryReader& reader, const std::string& field) {
+  const auto value = reader.get<std::uint64_t>(field);
+  if (value == 0 || value > kMaxDimension) {
+    reader.fail(field + " is " + std::to_string(value) + ", expected 1.." + std::to_string(kMaxDimension));
+  }
+  return static_cast<Index>(value);
+}
+
+}  // namespace
+
+void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) const {
+  const Jl2pConfig& c = config();
+  if (weights.size() != network->layout()->total_size()) {
+    throw std::logic_error("TrainedModel::save: weights do not match the network");
+  }
+  if (start_pose.size() != c.feature_dim) throw std::logic_error("TrainedModel::save: start pose size");
+  BinaryWriter writer;
+  writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.vocabulary_size));
+  writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.embedding_dim));
+  writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.hidden_size));
+  writer.put<std::uint32_t>(static_cast<std::uint32_t>(c.sentence_layers));
+  writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.feature_dim));
+  writer.put<std::uint8_t>(c.train_embedding ? 1 : 0);
+  writer.put<double>(fps);
+  writer.put<std::uint64_t>(static_cast<std::uint64_t>(window));
+  writer.put<double>(facing_sigma_frames);
+  writer.put_array<float>(std::span<const float>(start_pose.data(), static_cast<std::size_t>(start_pose.size())));
+  vocabulary.write(writer);
+  normaliser.write(writer);
+  writer.put_string(training_json);
+  nn::write_parameters(writer, weights);
+  writer.write_file(path, kModelFileMagic, kModelFileVersion, overwrite);
+}
+
+TrainedModel TrainedModel::load(const std::filesystem::path& path) {
+  BinaryReader reader = BinaryReader::open(path, kModelFileMagic, kModelFileVersion);
+  Jl2pConfig config;
+  config.vocabulary_size = read_dimension(reader, "vocabulary size");
+  config.embedding_dim = read_dimension(reader, "embedding dimension");
+  config.hidden_size = read_dimension(reader, "hidden size");
+  const auto layers = reader.get<std::uint32_t>("sentence encoder layers");
+  if (layers == 0 || layers > 16) reader.fail("sentence encoder layers is " + std::to_string(layers) + ", expected 1..16");
+  config.sentence_layers = static_cast<int>(layers);
+  config.feature_dim = read_dimension(reader, "feature dimension");
+  if (config.feature_dim != kFeatureDim) {
+    reader.fail("feature dimension is " + std::to_string(config.feature_dim) + ", expected " + std::to_string(kFeatureDim));
+  }
+  config.train_embedding = reader.get<std::uint8_t>("train embedding flag") != 0;
+
+  TrainedModel model;
+  model.fps = reader.get<double>("fps");
+  if (!(model.fps > 0 && model.fps <= 1000)) reader.fail("fps is not in (0, 1000]");
+  model.window = read_dimension(reader, "window length");
+  model.facing_sigma_frames = reader.get<double>("facing sigma");
+  if (!(model.facing_sigma_frames >= 0) || !std::isfinite(model.facing_sigma_frames)) {
+    reader.fail("facing sigma is not a finite number >= 0");
+  }
+  const std::vector<float> start = reader.get_array<float>("start pose");
+  if (static_cast<Index>(start.size()) != config.feature_dim) reader.fail("start pose is not 68 values long");
+  model.start_pose = Eigen::Map<const Eigen::VectorXf>(start.data(), config.feature_dim);
+  if (!model.start_pose.allFinite()) reader.fail("start pose has a value that is not finite");
+  model.vocabulary = text::Vocabulary::read(reader);
+  if (static_cast<Index>(model.vocabulary.size()) != config.vocabulary_size) {
+    reader.fail("vocabulary has " + std::to_string(model.vocabulary.size()) + " words, the config says " +
+                std::to_string(config.vocabulary_size));
+  }
+  model.normaliser = FeatureNormaliser::read(reader);
+  model.training_json = reader.get_string("training description");
+  try {
+    config.validate(path.string());
+    model.network = std::make_shared<const Jl2pModel>(config);
+  } catch (const InputError& e) {
+    reader.fail(e.what());
+  }
+  model.weights = ParameterBuffer<float>(model.network->layout());
+  nn::read_parameters(reader, model.weights);
+  reader.expect_end();
+  return model;
+}
+
+}  // namespace jl2p::model

@@ -1,0 +1,582 @@
+#include "jl2p/model/trainer.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "jl2p/data/dataset.hpp"
+#include "jl2p/model/training_step.hpp"
+#include "jl2p/nn/optimizer.hpp"
+#include "jl2p/nn/parameter_io.hpp"
+#include "jl2p/text/word_vectors.hpp"
+#include "jl2p/util/binary_file.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+#include "jl2p/util/yaml.hpp"
+
+namespace jl2p::model {
+
+namespace {
+
+constexpr std::string_view kCheckpointMagic = "JL2PCKPT";
+constexpr std::uint32_t kCheckpointVersion = 1;
+// Validation runs on at most this many samples (a fixed, seeded subset), so an epoch's cost is
+// dominated by training.
+constexpr std::size_t kMaxValidationSamples = 2000;
+
+const char* loss_name(nn::LossKind loss) { return loss == nn::LossKind::kL2 ? "l2" : "smooth_l1"; }
+const char* schedule_name(TrainingSchedule s) {
+  switch (s) {
+    case TrainingSchedule::kJoint: return "joint";
+    case TrainingSchedule::kSeparate: return "separate";
+    case TrainingSchedule::kLinBaseline: return "lin";
+  }
+  return "?";
+}
+
+// One phase of the schedule: which path each batch takes, at which prediction lengths.
+struct Phase {
+  std::string name;
+  std::optional<EncoderPath> path;  // nothing: a seeded coin flip per batch (Algorithm 1)
+  EncoderPath validation_path = EncoderPath::kSentence;
+  nn::LossKind loss = nn::LossKind::kSmoothL1;
+  std::vector<Index> stages;
+  std::string update_prefix;  // only these tensors change (empty: all)
+};
+
+std::vector<Phase> phases_of(const TrainerConfig& c) {
+  const std::vector<Index> stages = c.stage_lengths();
+  switch (c.schedule) {
+    case TrainingSchedule::kJoint:
+      return {{"joint", std::nullopt, EncoderPath::kSentence, c.loss, stages, ""}};
+    case TrainingSchedule::kSeparate:
+      return {{"pose", EncoderPath::kPose, EncoderPath::kPose, c.loss, stages, ""},
+              {"sentence", EncoderPath::kSentence, EncoderPath::kSentence, c.loss, stages, ""}};
+    case TrainingSchedule::kLinBaseline:
+      return {{"lin-pose", EncoderPath::kPose, EncoderPath::kPose, nn::LossKind::kL2, {c.window}, ""},
+              {"lin-sentence", EncoderPath::kSentenceToPoseEmbedding, EncoderPath::kSentenceToPoseEmbedding,
+               nn::LossKind::kL2, {c.window}, "pe."}};
+  }
+  return {};
+}
+
+// A training or validation pair: a sentence and one window of its motion.
+struct Sample {
+  std::int32_t sentence = 0;
+  std::int32_t motion = 0;
+  std::int32_t first_frame = 0;  // of the window, within the motion
+};
+
+// A split's motions as normalised feature matrices (F x frames, column = frame).
+struct SplitData {
+  std::vector<Matrix<float>> motions;
+  std::vector<Sentence> sentences;
+  std::vector<Sample> samples;
+};
+
+SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& normaliser, Index window) {
+  SplitData data;
+  for (std::size_t m = 0; m < split.motions.size(); ++m) {
+    const FeatureMatrix raw = split.motion_features(m).cast<double>();
+    data.motions.push_back(normaliser.normalise(raw).transpose().cast<float>());
+  }
+  for (std::size_t s = 0; s < split.sentences.size(); ++s) {
+    const DatasetSentence& sentence = split.sentences[s];
+    data.sentences.push_back(sentence.tokens);
+    if (sentence.tokens.empty()) continue;
+    const Index frames = data.motions[sentence.motion].cols();
+    for (Index start = 0; start + window <= frames; start += window) {
+      data.samples.push_back({static_cast<std::int32_t>(s), static_cast<std::int32_t>(sentence.motion),
+                              static_cast<std::int32_t>(start)});
+    }
+  }
+  return data;
+}
+
+// Uniform integer in [0, n) from the engine, the same on every platform (std::shuffle and
+// the std distributions are implementation-defined).
+std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t n) {
+  const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
+  std::uint64_t r;
+  do r = rng(); while (r >= limit);
+  return r % n;
+}
+
+template <typename T>
+void seeded_shuffle(std::vector<T>& values, std::mt19937_64& rng) {
+  for (std::size_t i = values.size(); i > 1; --i) std::swap(values[i - 1], values[uniform_below(rng, i)]);
+}
+
+void fill_batch(const SplitData& data, std::span<const std::int32_t> order, Index steps, TrainingBatch<float>& batch) {
+  const Index B = static_cast<Index>(order.size());
+  const Index F = data.motions.front().rows();
+  batch.steps = steps;
+  batch.sentences.clear();
+  batch.poses.resize(F, steps * B);
+  for (Index b = 0; b < B; ++b) {
+    const Sample& s = data.samples[static_cast<std::size_t>(order[static_cast<std::size_t>(b)])];
+    batch.sentences.push_back(data.sentences[static_cast<std::size_t>(s.sentence)]);
+    const Matrix<float>& motion = data.motions[static_cast<std::size_t>(s.motion)];
+    for (Index t = 0; t < steps; ++t) batch.poses.col(t * B + b) = motion.col(s.first_frame + t);
+  }
+}
+
+std::string config_fingerprint(const TrainerConfig& c) {
+  std::ostringstream out;
+  out << c.hidden_size << ' ' << c.embedding_dim << ' ' << c.sentence_layers << ' ' << c.word_vectors.string() << ' '
+      << c.freeze_word_vectors << ' ' << c.batch_size << ' ' << c.learning_rate << ' ' << c.lr_decay << ' '
+      << c.clip_norm << ' ' << loss_name(c.loss) << ' ' << schedule_name(c.schedule) << ' ' << c.window << ' '
+      << c.curriculum << ' ' << c.patience << ' ' << c.max_stage_epochs << ' ' << c.max_train_samples << ' '
+      << c.seed << ' ' << c.threads;
+  for (Index s : c.stage_lengths()) out << ' ' << s;
+  return out.str();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Config
+
+std::vector<Index> TrainerConfig::stage_lengths() const {
+  if (!curriculum) return {window};
+  if (!stages.empty()) return stages;
+  std::vector<Index> lengths;
+  for (Index t = 2; t < window; t *= 2) lengths.push_back(t);
+  lengths.push_back(window);
+  return lengths;
+}
+
+void TrainerConfig::validate(const std::string& where) const {
+  const auto need = [&](bool ok, const std::string& what) {
+    if (!ok) throw InputError(where, what);
+  };
+  need(hidden_size >= 1 && hidden_size <= 8192, "hidden_size must be in 1..8192");
+  need(embedding_dim >= 1 && embedding_dim <= 4096, "embedding_dim must be in 1..4096");
+  need(sentence_layers >= 1 && sentence_layers <= 8, "sentence_layers must be in 1..8");
+  need(batch_size >= 1 && batch_size <= 100000, "batch_size must be in 1..100000");
+  need(learning_rate > 0 && std::isfinite(learning_rate), "learning_rate must be a positive number");
+  need(lr_decay > 0 && lr_decay <= 1, "lr_decay must be in (0, 1]");
+  need(clip_norm >= 0 && std::isfinite(clip_norm), "clip_norm must be >= 0 (0 = off)");
+  need(window >= 1 && window <= 4096, "window must be in 1..4096 frames");
+  need(patience >= 1, "patience must be at least 1 epoch");
+  need(max_stage_epochs >= 0, "max_stage_epochs must be >= 0 (0 = no limit)");
+  need(max_epochs >= 1, "max_epochs must be at least 1");
+  need(time_budget_s >= 0 && std::isfinite(time_budget_s), "time_budget_s must be >= 0 (0 = none)");
+  need(max_train_samples >= 0, "max_train_samples must be >= 0 (0 = all)");
+  need(threads >= 1 && threads <= 256, "threads must be in 1..256");
+  const std::vector<Index> lengths = stage_lengths();
+  for (std::size_t i = 0; i < lengths.size(); ++i) {
+    need(lengths[i] >= 1 && lengths[i] <= window, "curriculum stages must be in 1..window");
+    need(i == 0 || lengths[i] > lengths[i - 1], "curriculum stages must increase");
+  }
+  need(lengths.back() == window, "the last curriculum stage must be the window length");
+}
+
+TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
+  const YamlNode root = YamlNode::load_file(path);
+  if (!root.is_map()) root.fail("expected a map of training settings");
+  root.expect_keys({"hidden_size", "embedding_dim", "sentence_layers", "word_vectors", "freeze_word_vectors",
+                    "batch_size", "learning_rate", "lr_decay", "clip_norm", "loss", "schedule", "window",
+                    "curriculum", "stages", "patience", "max_stage_epochs", "max_epochs", "time_budget_s",
+                    "max_train_samples", "seed", "threads"});
+  TrainerConfig c;
+  c.hidden_size = root.get_or<std::int64_t>("hidden_size", c.hidden_size);
+  c.embedding_dim = root.get_or<std::int64_t>("embedding_dim", c.embedding_dim);
+  c.sentence_layers = root.get_or<int>("sentence_layers", c.sentence_layers);
+  if (const auto vectors = root.find("word_vectors")) {
+    c.word_vectors = vectors->as<std::string>();
+    if (c.word_vectors.is_relative()) c.word_vectors = path.parent_path() / c.word_vectors;
+  }
+  c.freeze_word_vectors = root.get_or<bool>("freeze_word_vectors", c.freeze_word_vectors);
+  c.batch_size = root.get_or<std::int64_t>("batch_size", c.batch_size);
+  c.learning_rate = root.get_or<double>("learning_rate", c.learning_rate);
+  c.lr_decay = root.get_or<double>("lr_decay", c.lr_decay);
+  c.clip_norm = root.get_or<double>("clip_norm", c.clip_norm);
+  if (const auto loss = root.find("loss")) {
+    const auto name = loss->as<std::string>();
+    if (name == "smooth_l1") c.loss = nn::LossKind::kSmoothL1;
+    else if (name == "l2") c.loss = nn::LossKind::kL2;
+    else loss->fail("expected smooth_l1 or l2, got '" + name + "'");
+  }
+  if (const auto schedule = root.find("schedule")) {
+    const auto name = schedule->as<std::string>();
+    if (name == "joint") c.schedule = TrainingSchedule::kJoint;
+    else if (name == "separate") c.schedule = TrainingSchedule::kSeparate;
+    else if (name == "lin") c.schedule = TrainingSchedule::kLinBaseline;
+    else schedule->fail("expected joint, separate or lin, got '" + name + "'");
+  }
+  c.window = root.get_or<std::int64_t>("window", c.window);
+  c.curriculum = root.get_or<bool>("curriculum", c.curriculum);
+  if (const auto stages = root.find("stages")) {
+    for (const YamlNode& s : stages->elements()) c.stages.push_back(s.as<std::int64_t>());
+  }
+  c.patience = root.get_or<int>("patience", c.patience);
+  c.max_stage_epochs = root.get_or<int>("max_stage_epochs", c.max_stage_epochs);
+  c.max_epochs = root.get_or<int>("max_epochs", c.max_epochs);
+  c.time_budget_s = root.get_or<double>("time_budget_s", c.time_budget_s);
+  c.max_train_samples = root.get_or<std::int64_t>("max_train_samples", c.max_train_samples);
+  c.seed = root.get_or<std::uint64_t>("seed", c.seed);
+  c.threads = root.get_or<int>("threads", c.threads);
+  c.validate(path.string());
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Trainer state: everything a checkpoint holds, so a resumed run continues bit-for-bit.
+
+struct Trainer::State {
+  TrainerConfig config;
+  std::filesystem::path corpus_dir;
+  std::vector<Phase> phases;
+  DatasetSplit train_split;  // vocabulary, fps, sigma
+  FeatureNormaliser normaliser;
+  SplitData train, validation;
+  std::vector<std::int32_t> validation_order;
+  std::string corpus_fingerprint;
+  std::shared_ptr<const Jl2pModel> network;
+  ParameterBuffer<float> weights, best_weights, grads;
+  std::unique_ptr<nn::Adam<float>> adam;
+  std::mt19937_64 rng;
+
+  // Schedule position.
+  int epoch = 0;  // completed epochs
+  std::size_t phase = 0, stage = 0;
+  int stage_epochs = 0, rising = 0;
+  double previous_validation = INFINITY, best_validation = INFINITY;
+  bool finished = false;
+  // Position inside the current epoch (a checkpoint taken on Ctrl-C lands mid-epoch).
+  std::vector<std::int32_t> order;  // shuffled sample indices; empty: the epoch has not started
+  std::size_t next_sample = 0;
+  double epoch_loss = 0, epoch_seconds = 0, total_seconds = 0;
+  std::vector<EpochReport> history;
+
+  void write_checkpoint(const std::filesystem::path& path) const;
+  void read_checkpoint(const std::filesystem::path& path);
+  TrainedModel trained_model() const;
+};
+
+Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  config.validate("training config");
+  s.config = std::move(config);
+  s.corpus_dir = corpus_dir;
+  s.phases = phases_of(s.config);
+  if (!std::filesystem::exists(corpus_dir / "corpus.json")) {
+    throw InputError(corpus_dir.string(), "not a corpus folder (no corpus.json; make one with jl2p data synth or import-kit)");
+  }
+  s.train_split = DatasetSplit::load(corpus_dir / "train.jl2pds");
+  const DatasetSplit validation_split = DatasetSplit::load(corpus_dir / "val.jl2pds");
+  s.normaliser = FeatureNormaliser::load(corpus_dir / "normaliser.jl2pnorm");
+  s.train = prepare_split(s.train_split, s.normaliser, s.config.window);
+  s.validation = prepare_split(validation_split, s.normaliser, s.config.window);
+  if (s.train.samples.empty()) {
+    throw InputError((corpus_dir / "train.jl2pds").string(),
+                     "no training sample: no motion is at least one window (" + std::to_string(s.config.window) +
+                         " frames) long");
+  }
+  if (s.validation.samples.empty()) {
+    throw InputError((corpus_dir / "val.jl2pds").string(),
+                     "no validation sample: no motion is at least one window long");
+  }
+  if (s.config.max_train_samples > 0 &&
+      static_cast<std::size_t>(s.config.max_train_samples) < s.train.samples.size()) {
+    s.train.samples.resize(static_cast<std::size_t>(s.config.max_train_samples));
+  }
+  s.corpus_fingerprint = std::to_string(s.train_split.motions.size()) + " " +
+                         std::to_string(s.train_split.sentences.size()) + " " +
+                         std::to_string(s.train_split.frame_count()) + " " +
+                         std::to_string(s.train_split.vocabulary.size()) + " " +
+                         std::to_string(validation_split.frame_count());
+
+  Jl2pConfig net;
+  net.vocabulary_size = static_cast<Index>(s.train_split.vocabulary.size());
+  net.embedding_dim = s.config.embedding_dim;
+  net.hidden_size = s.config.hidden_size;
+  net.sentence_layers = s.config.sentence_layers;
+  net.train_embedding = !s.config.freeze_word_vectors;
+  s.network = std::make_shared<const Jl2pModel>(net);
+  s.weights = s.network->initial_parameters<float>(s.config.seed);
+  if (!s.config.word_vectors.empty()) {
+    const text::WordVectors vectors =
+        text::load_word_vectors(s.config.word_vectors, text::words_to_load(s.train_split.vocabulary));
+    if (static_cast<Index>(vectors.dim) != net.embedding_dim) {
+      throw InputError(s.config.word_vectors.string(), "vectors have " + std::to_string(vectors.dim) +
+                                                           " dimensions, embedding_dim is " +
+                                                           std::to_string(net.embedding_dim));
+    }
+    Eigen::MatrixXf table = s.weights[s.network->sentence_encoder().embedding().weight()];
+    const text::EmbeddingCoverage coverage =
+        text::fill_embedding_table(s.train_split.vocabulary, vectors, table, s.config.seed);
+    s.weights[s.network->sentence_encoder().embedding().weight()] = table;
+    log_info("word vectors ", s.config.word_vectors.string(), ": ", coverage.summary());
+  }
+  s.best_weights = s.weights;
+  s.grads = ParameterBuffer<float>(s.network->layout());
+  nn::AdamConfig adam;
+  adam.learning_rate = s.config.learning_rate;
+  adam.lr_decay = s.config.lr_decay;
+  s.adam = std::make_unique<nn::Adam<float>>(s.network->layout(), adam);
+  s.rng.seed(s.config.seed);
+
+  // A fixed validation subset, drawn by its own seeded generator.
+  s.validation_order.resize(s.validation.samples.size());
+  for (std::size_t i = 0; i < s.validation_order.size(); ++i) s.validation_order[i] = static_cast<std::int32_t>(i);
+  std::mt19937_64 validation_rng(s.config.seed ^ 0x9e3779b97f4a7c15ULL);
+  seeded_shuffle(s.validation_order, validation_rng);
+  if (s.validation_order.size() > kMaxValidationSamples) s.validation_order.resize(kMaxValidationSamples);
+}
+
+Trainer::~Trainer() = default;
+
+const std::vector<EpochReport>& Trainer::history() const { return state_->history; }
+
+void Trainer::State::write_checkpoint(const std::filesystem::path& path) const {
+  BinaryWriter w;
+  w.put_string(config_fingerprint(config));
+  w.put_string(corpus_fingerprint);
+  w.put<std::int32_t>(epoch);
+  w.put<std::uint64_t>(phase);
+  w.put<std::uint64_t>(stage);
+  w.put<std::int32_t>(stage_epochs);
+  w.put<std::int32_t>(rising);
+  w.put<double>(previous_validation);
+  w.put<double>(best_validation);
+  w.put<std::uint8_t>(finished ? 1 : 0);
+  w.put_array<std::int32_t>(order);
+  w.put<std::uint64_t>(next_sample);
+  w.put<double>(epoch_loss);
+  w.put<double>(epoch_seconds);
+  w.put<double>(total_seconds);
+  std::ostringstream engine;
+  engine << rng;
+  w.put_string(engine.str());
+  w.put<std::int64_t>(adam->steps());
+  w.put<double>(adam->learning_rate());
+  w.put<std::uint64_t>(history.size());
+  for (const EpochReport& r : history) {
+    w.put<std::int32_t>(r.epoch);
+    w.put_string(r.phase);
+    w.put<std::int64_t>(r.stage_frames);
+    w.put<double>(r.train_loss);
+    w.put<double>(r.validation_loss);
+    w.put<double>(r.samples_per_s);
+    w.put<double>(r.seconds);
+    w.put<double>(r.learning_rate);
+    w.put<std::uint8_t>(r.stage_ended ? 1 : 0);
+  }
+  nn::write_parameters(w, weights);
+  nn::write_parameters(w, best_weights);
+  nn::write_parameters(w, adam->first_moment());
+  nn::write_parameters(w, adam->second_moment());
+  w.write_file(path, kCheckpointMagic, kCheckpointVersion, Overwrite::kReplace);
+}
+
+void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
+  BinaryReader r = BinaryReader::open(path, kCheckpointMagic, kCheckpointVersion);
+  if (r.get_string("config") != config_fingerprint(config)) {
+    r.fail("was written with another training config; resume with the same config and flags");
+  }
+  if (r.get_string("corpus") != corpus_fingerprint) r.fail("was written for another corpus");
+  epoch = r.get<std::int32_t>("epoch");
+  phase = r.get<std::uint64_t>("phase");
+  stage = r.get<std::uint64_t>("stage");
+  stage_epochs = r.get<std::int32_t>("stage epochs");
+  rising = r.get<std::int32_t>("rising epochs");
+  previous_validation = r.get<double>("previous validation loss");
+  best_validation = r.get<double>("best validation loss");
+  finished = r.get<std::uint8_t>("finished") != 0;
+  order = r.get_array<std::int32_t>("sample order");
+  next_sample = r.get<std::uint64_t>("next sample");
+  epoch_loss = r.get<double>("epoch loss");
+  epoch_seconds = r.get<double>("epoch seconds");
+  total_seconds = r.get<double>("total seconds");
+  if (phase >= phases.size() || stage >= phases[phase].stages.size() || next_sample > order.size()) {
+    r.fail("schedule position is out of range");
+  }
+  for (std::int32_t i : order) {
+    if (i < 0 || static_cast<std::size_t>(i) >= train.samples.size()) r.fail("sample order is out of range");
+  }
+  std::istringstream engine(r.get_string("random engine"));
+  engine >> rng;
+  if (!engine) r.fail("random engine state is damaged");
+  const auto steps = r.get<std::int64_t>("optimizer steps");
+  const double learning_rate = r.get<double>("learning rate");
+  const auto reports = r.get<std::uint64_t>("history length");
+  if (reports != static_cast<std::uint64_t>(epoch)) r.fail("history does not match the epoch count");
+  history.clear();
+  for (std::uint64_t k = 0; k < reports; ++k) {
+    EpochReport e;
+    e.epoch = r.get<std::int32_t>("history epoch");
+    e.phase = r.get_string("history phase");
+    e.stage_frames = r.get<std::int64_t>("history stage");
+    e.train_loss = r.get<double>("history train loss");
+    e.validation_loss = r.get<double>("history validation loss");
+    e.samples_per_s = r.get<double>("history samples/s");
+    e.seconds = r.get<double>("history seconds");
+    e.learning_rate = r.get<double>("history learning rate");
+    e.stage_ended = r.get<std::uint8_t>("history stage end") != 0;
+    history.push_back(std::move(e));
+  }
+  nn::read_parameters(r, weights);
+  nn::read_parameters(r, best_weights);
+  ParameterBuffer<float> m(network->layout()), v(network->layout());
+  nn::read_parameters(r, m);
+  nn::read_parameters(r, v);
+  r.expect_end();
+  if (!(learning_rate > 0) || steps < 0) r.fail("optimizer state is damaged");
+  adam->restore(steps, learning_rate, m, v);
+}
+
+void Trainer::resume(const std::filesystem::path& checkpoint) { state_->read_checkpoint(checkpoint); }
+
+std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, const std::filesystem::path& checkpoint,
+                                         const std::atomic<bool>* stop) {
+  State& s = *state_;
+  const TrainerConfig& c = s.config;
+  ParallelGradients<float> gradients(*s.network, c.threads);
+  TrainingBatch<float> batch;
+  const auto stopped = [&] { return stop != nullptr && stop->load(); };
+  const auto save = [&] {
+    if (!checkpoint.empty()) s.write_checkpoint(checkpoint);
+  };
+  using Clock = std::chrono::steady_clock;
+
+  while (!s.finished) {
+    const Phase& phase = s.phases[s.phase];
+    const Index steps = phase.stages[s.stage];
+    if (s.order.empty()) {  // a new epoch
+      s.order.resize(s.train.samples.size());
+      for (std::size_t i = 0; i < s.order.size(); ++i) s.order[i] = static_cast<std::int32_t>(i);
+      seeded_shuffle(s.order, s.rng);
+      s.next_sample = 0;
+      s.epoch_loss = 0;
+      s.epoch_seconds = 0;
+    }
+    // Training batches.
+    while (s.next_sample < s.order.size()) {
+      if (stopped()) {
+        save();
+        return std::nullopt;
+      }
+      const auto started = Clock::now();
+      const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(c.batch_size), s.order.size() - s.next_sample);
+      fill_batch(s.train, std::span<const std::int32_t>(s.order).subspan(s.next_sample, count), steps, batch);
+      const EncoderPath path = phase.path ? *phase.path : ((s.rng() >> 63) != 0 ? EncoderPath::kSentence : EncoderPath::kPose);
+      const float loss = gradients.compute(s.weights, batch, path, phase.loss, s.grads);
+      if (!std::isfinite(loss)) {
+        throw RuntimeError("training", "the loss became " + std::to_string(loss) + " in epoch " +
+                                           std::to_string(s.epoch + 1) + "; lower learning_rate or set clip_norm");
+      }
+      if (c.clip_norm > 0) nn::clip_gradient_norm(s.grads, c.clip_norm);
+      s.adam->step(s.weights, s.grads, phase.update_prefix);
+      s.next_sample += count;
+      s.epoch_loss += loss;
+      s.epoch_seconds += std::chrono::duration<double>(Clock::now() - started).count();
+      if (callbacks.on_batch) {
+        callbacks.on_batch(static_cast<std::int64_t>(s.next_sample), static_cast<std::int64_t>(s.order.size()),
+                           s.epoch_loss / static_cast<double>(s.next_sample));
+      }
+    }
+    // Validation on the fixed subset, the phase's path, the current prediction length.
+    const auto validation_started = Clock::now();
+    double validation_loss = 0;
+    for (std::size_t begin = 0; begin < s.validation_order.size(); begin += static_cast<std::size_t>(c.batch_size)) {
+      const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(c.batch_size), s.validation_order.size() - begin);
+      fill_batch(s.validation, std::span<const std::int32_t>(s.validation_order).subspan(begin, count), steps, batch);
+      validation_loss += gradients.evaluate(s.weights, batch, phase.validation_path, phase.loss);
+    }
+    validation_loss /= static_cast<double>(s.validation_order.size());
+    s.epoch_seconds += std::chrono::duration<double>(Clock::now() - validation_started).count();
+    s.total_seconds += s.epoch_seconds;
+
+    ++s.epoch;
+    ++s.stage_epochs;
+    EpochReport report;
+    report.epoch = s.epoch;
+    report.phase = phase.name;
+    report.stage_frames = steps;
+    report.train_loss = s.epoch_loss / static_cast<double>(s.order.size());
+    report.validation_loss = validation_loss;
+    report.seconds = s.epoch_seconds;
+    report.samples_per_s = static_cast<double>(s.order.size()) / std::max(s.epoch_seconds, 1e-9);
+    report.learning_rate = s.adam->learning_rate();
+    s.adam->end_epoch();
+
+    if (validation_loss < s.best_validation) {
+      s.best_validation = validation_loss;
+      s.best_weights = s.weights;
+    }
+    s.rising = validation_loss > s.previous_validation ? s.rising + 1 : 0;
+    s.previous_validation = validation_loss;
+    const bool out_of_time = c.time_budget_s > 0 && s.total_seconds >= c.time_budget_s;
+    const bool out_of_epochs = s.epoch >= c.max_epochs;
+    const bool stage_done = s.rising >= c.patience || (c.max_stage_epochs > 0 && s.stage_epochs >= c.max_stage_epochs);
+    if (stage_done || out_of_time || out_of_epochs) {
+      report.stage_ended = true;
+      s.weights = s.best_weights;  // the stage's best validation epoch
+      s.stage_epochs = 0;
+      s.rising = 0;
+      s.previous_validation = INFINITY;
+      s.best_validation = INFINITY;  // the next stage is judged at its own length
+      if (out_of_time || out_of_epochs) {
+        s.finished = true;
+      } else if (++s.stage == phase.stages.size()) {
+        s.stage = 0;
+        if (++s.phase == s.phases.size()) s.finished = true;
+      }
+    }
+    s.order.clear();
+    s.history.push_back(report);
+    save();
+    if (callbacks.on_epoch) callbacks.on_epoch(report);
+  }
+  return s.trained_model();
+}
+
+TrainedModel Trainer::State::trained_model() const {
+  TrainedModel model;
+  model.network = network;
+  model.weights = best_weights;
+  model.vocabulary = train_split.vocabulary;
+  model.normaliser = normaliser;
+  model.fps = train_split.fps;
+  model.window = config.window;
+  model.facing_sigma_frames = train_split.facing_sigma_frames;
+  model.start_pose = Eigen::VectorXf::Zero(kFeatureDim);
+  for (const Matrix<float>& motion : train.motions) model.start_pose += motion.col(0);
+  model.start_pose /= static_cast<float>(train.motions.size());
+  nlohmann::json info;
+  info["format"] = "jl2p-training";
+  info["corpus"] = corpus_dir.string();
+  info["schedule"] = schedule_name(config.schedule);
+  info["loss"] = loss_name(config.loss);
+  info["hidden_size"] = config.hidden_size;
+  info["embedding_dim"] = config.embedding_dim;
+  info["sentence_layers"] = config.sentence_layers;
+  info["batch_size"] = config.batch_size;
+  info["learning_rate"] = config.learning_rate;
+  info["lr_decay"] = config.lr_decay;
+  info["window"] = config.window;
+  info["stages"] = config.stage_lengths();
+  info["patience"] = config.patience;
+  info["seed"] = config.seed;
+  info["threads"] = config.threads;
+  info["epochs"] = epoch;
+  info["seconds"] = total_seconds;
+  // The best validation loss of the last completed stage (the weights returned).
+  double final_validation = INFINITY;
+  for (auto it = history.rbegin(); it != history.rend(); ++it) {
+    if (it != history.rbegin() && it->stage_ended) break;
+    final_validation = std::min(final_validation, it->validation_loss);
+  }
+  if (std::isfinite(final_validation)) info["validation_loss"] = final_validation;
+  info["train_samples"] = train.samples.size();
+  model.training_json = info.dump();
+  return model;
+}
+
+}  // namespace jl2p::model

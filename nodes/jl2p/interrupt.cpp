@@ -1,0 +1,36 @@
+#include "interrupt.hpp"
+
+#include <csignal>
+#include <unistd.h>
+
+namespace jl2p::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+struct sigaction g_previous_int {};
+struct sigaction g_previous_term {};
+
+extern "C" void on_stop_signal(int) {
+  if (g_stop.exchange(true)) _exit(130);  // the second signal: the user insists
+}
+
+}  // namespace
+
+StopOnSignal::StopOnSignal() {
+  g_stop = false;
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &g_previous_int);
+  sigaction(SIGTERM, &action, &g_previous_term);
+}
+
+StopOnSignal::~StopOnSignal() {
+  sigaction(SIGINT, &g_previous_int, nullptr);
+  sigaction(SIGTERM, &g_previous_term, nullptr);
+}
+
+bool StopOnSignal::stop_requested() { return g_stop.load(); }
+const std::atomic<bool>& StopOnSignal::flag() { return g_stop; }
+
+}  // namespace jl2p::cli

@@ -1,0 +1,21 @@
+// Ctrl-C (SIGINT) and SIGTERM as a flag long-running commands poll: while a StopOnSignal
+// exists, the first signal sets stop_requested() and the work winds down cleanly (a checkpoint
+// written, servos decelerated); a second one ends the process at once (exit 130).
+#pragma once
+
+#include <atomic>
+
+namespace jl2p::cli {
+
+class StopOnSignal {
+ public:
+  StopOnSignal();   // installs the handlers
+  ~StopOnSignal();  // restores the previous ones
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+  static bool stop_requested();
+  static const std::atomic<bool>& flag();
+};
+
+}  // namespace jl2p::cli
