@@ -4,6 +4,9 @@ add_executable(jl2p
   jl2p/main.cpp
   jl2p/command_registry.cpp
   jl2p/commands.cpp
+  jl2p/interrupt.cpp
+  jl2p/train_command.cpp
+  jl2p/generate_command.cpp
   jl2p/data_command.cpp
   jl2p/version_command.cpp
   jl2p/hw_command.cpp

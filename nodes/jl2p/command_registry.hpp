@@ -39,5 +39,7 @@ void register_version_command(CommandRegistry& registry);
 void register_hw_command(CommandRegistry& registry);
 void register_retarget_command(CommandRegistry& registry);
 void register_data_command(CommandRegistry& registry);
+void register_train_command(CommandRegistry& registry);
+void register_generate_command(CommandRegistry& registry);
 
 }  // namespace jl2p::cli
