@@ -67,6 +67,7 @@ set(JL2P_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 # ---- the libraries, in data-flow order, then the nodes that wire them ----
 add_subdirectory(jl2p_core)
 add_subdirectory(retarget)
+add_subdirectory(viz)
 add_subdirectory(hw)
 add_subdirectory(nodes)
 if(JL2P_BUILD_TESTS)

@@ -10,8 +10,10 @@ add_executable(jl2p
   jl2p/data_command.cpp
   jl2p/version_command.cpp
   jl2p/hw_command.cpp
-  jl2p/retarget_command.cpp)
-target_link_libraries(jl2p PRIVATE jl2p_core jl2p_retarget jl2p_hw CLI11::CLI11)
+  jl2p/retarget_command.cpp
+  jl2p/plot_command.cpp
+  jl2p/render_command.cpp)
+target_link_libraries(jl2p PRIVATE jl2p_core jl2p_retarget jl2p_hw jl2p_viz CLI11::CLI11)
 target_compile_definitions(jl2p PRIVATE JL2P_VERSION="${PROJECT_VERSION}"
                                         JL2P_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 jl2p_configure_target(jl2p)

@@ -10,10 +10,12 @@ packages=(
   # libraries the code links against
   libeigen3-dev libceres-dev libyaml-cpp-dev libmodbus-dev libgpiod-dev
   libcli11-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev libzip-dev
-  liburdfdom-dev libcairo2-dev
+  liburdfdom-dev libcairo2-dev fonts-dejavu-core
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev socat python3 python3-numpy
   python3-pymodbus python3-serial python3-serial-asyncio
+  # headless browser for the render viewer test
+  chromium
 )
 
 missing=()

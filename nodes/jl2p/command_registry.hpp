@@ -41,5 +41,7 @@ void register_retarget_command(CommandRegistry& registry);
 void register_data_command(CommandRegistry& registry);
 void register_train_command(CommandRegistry& registry);
 void register_generate_command(CommandRegistry& registry);
+void register_plot_command(CommandRegistry& registry);
+void register_render_command(CommandRegistry& registry);
 
 }  // namespace jl2p::cli

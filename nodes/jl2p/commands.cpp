@@ -11,6 +11,8 @@ void register_all_commands(CommandRegistry& registry) {
   register_data_command(registry);
   register_train_command(registry);
   register_generate_command(registry);
+  register_plot_command(registry);
+  register_render_command(registry);
 }
 
 }  // namespace jl2p::cli

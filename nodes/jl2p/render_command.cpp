@@ -1,0 +1,124 @@
+// `jl2p render MOTION|"sentence" [--model M] [--robot R] --out view.html [--sheet x.png]`: the
+// self-contained HTML viewer of a motion (and of its retargeted robot), and a contact sheet.
+// A first argument that is not an existing file is a sentence, generated with --model.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "command_registry.hpp"
+#include "jl2p/model/text_to_motion.hpp"
+#include "jl2p/motion/motion_io.hpp"
+#include "jl2p/retarget/retarget.hpp"
+#include "jl2p/retarget/robot_catalog.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+#include "jl2p/viz/contact_sheet.hpp"
+#include "jl2p/viz/file_names.hpp"
+#include "jl2p/viz/viewer.hpp"
+
+namespace jl2p::cli {
+namespace {
+
+struct RenderArgs {
+  std::string input;
+  std::string model;
+  double seconds = 4.0;  // length of a generated motion
+  std::string robot;
+  std::string out;
+  std::string sheet;
+  int key_frames = 8;
+  bool force = false;
+};
+
+struct RenderInput {
+  Motion motion;
+  std::string title;   // shown on the page and the sheet
+  std::string source;  // names the input in errors
+};
+
+RenderInput read_or_generate(const RenderArgs& args) {
+  if (std::filesystem::is_regular_file(args.input)) {
+    if (!args.model.empty()) {
+      log_warn("'", args.input, "' is a file: reading it, --model is not used");
+    }
+    return {read_motion_file(args.input), std::filesystem::path(args.input).filename().string(),
+            args.input};
+  }
+  if (args.model.empty()) {
+    throw InputError(args.input, "no such motion file; to render a sentence pass --model MODEL");
+  }
+  const model::TrainedModel trained = model::TrainedModel::load(args.model);
+  model::TextToMotion generator(trained);
+  const std::vector<std::string> sentences{args.input};
+  log_info("generating ", args.seconds, " s for \"", args.input, "\" with ", args.model);
+  return {std::move(generator.generate(sentences, args.seconds).front()), args.input, "sentence"};
+}
+
+void run_render(const RenderArgs& args) {
+  if (args.out.empty() && args.sheet.empty()) {
+    throw InputError("--out", "give --out VIEW.html, --sheet SHEET.png or both");
+  }
+  if (!(args.seconds > 0 && std::isfinite(args.seconds))) {
+    throw InputError("--seconds", "must be a positive number of seconds");
+  }
+  if (!args.out.empty()) viz::check_viewer_file_name(args.out);
+  if (!args.sheet.empty()) viz::check_picture_file_name(args.sheet);
+  // Refuse before any work when an output exists and --force was not given.
+  for (const auto& path : {args.out, args.sheet}) {
+    if (!path.empty() && !args.force && std::filesystem::exists(path)) {
+      throw InputError(path, "exists; pass --force to replace it");
+    }
+  }
+  const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
+  std::optional<Mapping> mapping;
+  if (!args.robot.empty()) mapping = load_mapping(resolve_robot_mapping(args.robot, "--robot"));
+  const RenderInput input = read_or_generate(args);
+
+  // All the work before the first file, so that a failure writes neither.
+  viz::ViewerScene scene{input.title, input.motion, std::nullopt};
+  if (mapping && !args.out.empty()) {
+    log_info("retargeting ", input.motion.frame_count(), " frames to ", mapping->model->name());
+    const RetargetResult result = retarget_motion(*mapping, input.motion, input.source);
+    scene.robot = viz::animate_robot(*mapping, result);
+  }
+  if (!args.sheet.empty()) {
+    viz::ContactSheetOptions sheet;
+    sheet.key_frames = args.key_frames;
+    sheet.title = input.title;
+    viz::write_contact_sheet(args.sheet, input.motion, input.source, sheet, overwrite);
+    std::cout << "wrote " << args.sheet << "\n";
+  }
+  if (!args.out.empty()) {
+    viz::write_viewer_html(args.out, scene, input.source, overwrite);
+    std::cout << "wrote " << args.out << "\n";
+  }
+}
+
+}  // namespace
+
+void register_render_command(CommandRegistry& registry) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App& app = registry.add(
+      "render",
+      "Animate a motion in a self-contained HTML page (with --robot: the retargeted robot and "
+      "its joint plots), and/or draw a contact sheet of key frames",
+      [args] { run_render(*args); });
+  app.add_option("input", args->input,
+                 "Motion file (.csv, .json, .bvh), or a sentence to generate with --model")
+      ->required();
+  app.add_option("--model", args->model, "Trained model file, to render a sentence");
+  app.add_option("--seconds", args->seconds,
+                 "Length of a generated motion in seconds")
+      ->capture_default_str();
+  app.add_option("--robot", args->robot,
+                 "Also show this robot: name (config/robots/NAME_mapping.yaml) or mapping .yaml");
+  app.add_option("--out", args->out, "The viewer page: .html");
+  app.add_option("--sheet", args->sheet, "Contact sheet of key frames: .png, .svg or .pdf");
+  app.add_option("--key-frames", args->key_frames, "Key frames on the contact sheet (1..64)")
+      ->capture_default_str();
+  app.add_flag("--force", args->force, "Replace output files that exist");
+}
+
+}  // namespace jl2p::cli

@@ -1,0 +1,36 @@
+// A contact sheet: key frames of a motion side by side, for READMEs and issue reports (PNG, SVG
+// or PDF by the extension of `out`).
+//
+// Each key frame is an orthographic side view of the KIT skeleton seen from the performer's
+// right at frame 0: forward (+z) to the right, up (+y) up, the floor (y = 0) as a line. The
+// view is centred on the frame's root, so a walk stays in its cell; all cells share one scale.
+// The right side of the body is drawn red on top, the left blue behind, the spine dark grey.
+// Under each cell: the frame's time in seconds, its number, and its label when the motion has
+// labels. At most 8 cells per row; more key frames wrap onto further rows.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "jl2p/motion/motion.hpp"
+#include "jl2p/util/atomic_file.hpp"
+
+namespace jl2p::viz {
+
+struct ContactSheetOptions {
+  int key_frames = 8;  // 1..64; fewer when the motion has fewer frames
+  std::string title;   // drawn above the cells when not empty
+};
+
+// `count` frame indices spread evenly over 0..frame_count-1, the first and last included,
+// strictly increasing (min(count, frame_count) of them).
+std::vector<int> key_frame_indices(int frame_count, int count);
+
+// InputError naming `out` for an unknown extension or a key frame count outside 1..64, naming
+// `source` for an invalid motion; InputError if `out` exists and `overwrite` is kRefuse.
+void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
+                         const std::string& source, const ContactSheetOptions& options,
+                         Overwrite overwrite);
+
+}  // namespace jl2p::viz

@@ -1,0 +1,182 @@
+#include "jl2p/viz/viewer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <nlohmann/json.hpp>
+
+#include "jl2p/retarget/kinematics.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/viz/file_names.hpp"
+#include "canvas.hpp"
+#include "skeleton_style.hpp"
+#include "viewer_page.hpp"
+
+namespace jl2p::viz {
+namespace {
+
+using nlohmann::json;
+
+// Coordinates to 0.1 mm: finer than any motion capture, and it keeps the page small.
+double round_mm(double value) {
+  return std::round(value * 10.0) / 10.0;
+}
+double round_to(double value, double quantum) {
+  return std::round(value / quantum) * quantum;
+}
+
+json human_json(const Motion& motion) {
+  json joints = json::array(), parents = json::array(), sides = json::array();
+  for (int j = 0; j < kit::kJointCount; ++j) {
+    joints.push_back(std::string(kit::kJointNames[static_cast<std::size_t>(j)]));
+    parents.push_back(kit::kParents[static_cast<std::size_t>(j)]);
+    const BodySide side = body_side(j);
+    sides.push_back(side == BodySide::kLeft ? "left" : side == BodySide::kRight ? "right" : "centre");
+  }
+  json frames = json::array();
+  for (int f = 0; f < motion.frame_count(); ++f) {
+    json row = json::array();
+    for (int c = 0; c < 3 * kit::kJointCount; ++c) row.push_back(round_mm(motion.positions()(f, c)));
+    frames.push_back(std::move(row));
+  }
+  return {{"fps", motion.fps()},     {"joints", joints}, {"parents", parents},
+          {"sides", sides},          {"frames", frames}, {"labels", motion.labels()}};
+}
+
+json robot_json(const RobotAnimation& robot) {
+  const JointTrajectory& t = robot.trajectory;
+  json frames = json::array();
+  for (Eigen::Index s = 0; s < robot.point_positions.rows(); ++s) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < robot.point_positions.cols(); ++c) {
+      row.push_back(round_mm(robot.point_positions(s, c)));
+    }
+    frames.push_back(std::move(row));
+  }
+  json joints = json::array();
+  for (int j = 0; j < t.joint_count(); ++j) {
+    const bool prismatic = t.joint_kind(j) == JointKind::kPrismatic;
+    // Revolute joints are shown in degrees, prismatic ones in metres.
+    const double to_unit = prismatic ? 1.0 : 180.0 / std::numbers::pi;
+    json values = json::array();
+    for (int s = 0; s < t.step_count(); ++s) values.push_back(round_to(t.positions(s, j) * to_unit, 1e-3));
+    json joint = {{"name", t.joint_names[static_cast<std::size_t>(j)]},
+                  {"unit", prismatic ? "m" : "deg"},
+                  {"values", values}};
+    if (static_cast<std::size_t>(j) < t.limits.size()) {
+      const JointLimits& l = t.limits[static_cast<std::size_t>(j)];
+      // Unlimited (continuous) joints get null limits and no limit lines.
+      joint["lower"] = std::isfinite(l.lower) ? json(l.lower * to_unit) : json(nullptr);
+      joint["upper"] = std::isfinite(l.upper) ? json(l.upper * to_unit) : json(nullptr);
+    }
+    joints.push_back(std::move(joint));
+  }
+  json visible = json::array();
+  for (const bool v : robot.point_visible) visible.push_back(v);
+  return {{"name", robot.name},
+          {"times", t.times_s},
+          {"points", robot.point_names},
+          {"parents", robot.point_parents},
+          {"visible", visible},
+          {"frames", frames},
+          {"joints", joints},
+          {"human_frame", robot.human_frame}};
+}
+
+}  // namespace
+
+RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& result) {
+  const RobotModel& model = *mapping.model;
+  const JointTrajectory& t = result.ik.trajectory;
+  RobotAnimation a;
+  a.name = model.name();
+  a.trajectory = t;
+  const auto& links = model.links();
+  const auto& frames = model.frames();
+  // Link origins first, then the tool frames (offset from their link).
+  std::vector<int> frame_link;
+  std::vector<Eigen::Vector3d> frame_offset;
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    a.point_names.push_back(links[l].name);
+    const int joint = links[l].parent_joint;
+    a.point_parents.push_back(joint < 0 ? -1 : model.joints()[static_cast<std::size_t>(joint)].parent_link);
+    frame_link.push_back(static_cast<int>(l));
+    frame_offset.push_back(Eigen::Vector3d::Zero());
+  }
+  for (const RobotFrame& f : frames) {
+    if (f.offset.isZero() && static_cast<std::size_t>(f.link) < links.size() &&
+        links[static_cast<std::size_t>(f.link)].name == f.name) {
+      continue;  // a link's own frame, already a point
+    }
+    a.point_names.push_back(f.name);
+    a.point_parents.push_back(f.link);
+    frame_link.push_back(f.link);
+    frame_offset.push_back(f.offset);
+  }
+  // The robot as loaded starts at its own root link; the links before it (the world and a
+  // moving base's virtual links) stay hidden, as do lines into them.
+  const auto& robot_links = mapping.robot->links();
+  const int root =
+      model.find_link(robot_links[static_cast<std::size_t>(mapping.robot->root_link())].name)
+          .value_or(model.root_link());
+  a.point_visible.assign(a.point_names.size(), false);
+  for (std::size_t p = 0; p < a.point_names.size(); ++p) {
+    const int parent = a.point_parents[p];
+    a.point_visible[p] = static_cast<int>(p) == root ||
+                         (parent >= 0 && parent < static_cast<int>(p) &&
+                          a.point_visible[static_cast<std::size_t>(parent)]);
+    if (static_cast<int>(p) == root) a.point_parents[p] = -1;
+  }
+  const auto points = static_cast<Eigen::Index>(a.point_names.size());
+  a.point_positions.resize(t.step_count(), 3 * points);
+  KinematicsWorkspace<double> ws(model);
+  for (int s = 0; s < t.step_count(); ++s) {
+    const Eigen::VectorXd q = t.positions.row(s).transpose();
+    forward_kinematics(model, q.data(), ws);
+    for (Eigen::Index p = 0; p < points; ++p) {
+      const auto link = static_cast<std::size_t>(frame_link[static_cast<std::size_t>(p)]);
+      const Eigen::Vector3d w = ws.link_translation[link] +
+                                ws.link_rotation[link] * frame_offset[static_cast<std::size_t>(p)];
+      a.point_positions.block<1, 3>(s, 3 * p) = 1000.0 * Eigen::RowVector3d(w.y(), w.z(), w.x());
+    }
+  }
+  // Which human frame goes with each step: the last frame solved at or before it.
+  a.human_frame.assign(static_cast<std::size_t>(t.step_count()), 0);
+  for (std::size_t k = 0; k < result.ik.frames.size(); ++k) {
+    const int step = result.ik.frames[k].step;
+    for (int s = step; s < t.step_count(); ++s) a.human_frame[static_cast<std::size_t>(s)] = static_cast<int>(k);
+  }
+  return a;
+}
+
+std::string viewer_html(const ViewerScene& scene, const std::string& source) {
+  scene.human.validate(source);
+  json data = {{"title", scene.title}, {"human", human_json(scene.human)}};
+  data["robot"] = scene.robot ? robot_json(*scene.robot) : json(nullptr);
+  // "</" would end the <script> element early; "<\/" is the same JSON string.
+  std::string text = data.dump(-1, ' ', true, json::error_handler_t::replace);
+  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3)) {
+    text.replace(at, 2, "<\\/");
+  }
+  std::string page(kViewerPageTemplate);
+  const std::size_t at = page.find(kViewerSceneToken);
+  if (at == std::string::npos) throw RuntimeError("viewer", "the page template lost its scene token");
+  page.replace(at, kViewerSceneToken.size(), text);
+  return page;
+}
+
+void check_viewer_file_name(const std::filesystem::path& out) {
+  const std::string ext = lower_extension(out);
+  if (ext != ".html" && ext != ".htm") {
+    throw InputError(out.string(), "the viewer is an HTML page: name it .html");
+  }
+}
+
+void write_viewer_html(const std::filesystem::path& out, const ViewerScene& scene,
+                       const std::string& source, Overwrite overwrite) {
+  check_viewer_file_name(out);
+  const std::string page = viewer_html(scene, source);
+  write_file_atomically(out, overwrite, [&](std::ostream& stream) { stream << page; });
+}
+
+}  // namespace jl2p::viz

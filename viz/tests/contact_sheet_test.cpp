@@ -1,0 +1,100 @@
+// Contact sheets: key frames spread over the motion, one drawn cell each, clear errors.
+#include "jl2p/viz/contact_sheet.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "human_motion.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/error.hpp"
+#include "png_image.hpp"
+
+namespace jl2p::viz {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using testing::PngImage;
+
+constexpr int kCellWidth = 170, kCellHeight = 250, kCaption = 46;
+
+TEST(KeyFrames, SpreadEvenlyIncludingFirstAndLast) {
+  EXPECT_THAT(key_frame_indices(101, 5), ElementsAre(0, 25, 50, 75, 100));
+  EXPECT_THAT(key_frame_indices(3, 8), ElementsAre(0, 1, 2));
+  EXPECT_THAT(key_frame_indices(10, 1), ElementsAre(0));
+  for (int n = 1; n <= 30; ++n) {
+    const auto frames = key_frame_indices(30, n);
+    ASSERT_EQ(static_cast<int>(frames.size()), n);
+    EXPECT_EQ(frames.front(), 0);
+    if (n > 1) {
+      EXPECT_EQ(frames.back(), 29);
+    }
+    for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_LT(frames[i - 1], frames[i]);
+  }
+}
+
+TEST(ContactSheet, EveryKeyFrameCellHasASkeletonDrawnAndTheSizeFollowsTheCount) {
+  testing::TempDir dir;
+  const Motion wave = testing::arm_wave(4.0, 12.5);
+  ContactSheetOptions options;
+  options.key_frames = 6;
+  options.title = "a person waves with the right hand";
+  write_contact_sheet(dir / "sheet.png", wave, "wave", options, Overwrite::kRefuse);
+  ASSERT_TRUE(testing::has_png_signature(dir / "sheet.png"));
+  const PngImage image(dir / "sheet.png");
+  EXPECT_EQ(image.width(), 6 * kCellWidth + 20);
+  EXPECT_EQ(image.height(), 34 + kCellHeight + kCaption + 20);
+  const auto skeleton = [](testing::Rgb8 p) {  // spine grey, left blue or right red
+    return (p.r < 90 && p.g < 90 && p.b < 90) || (p.b > 180 && p.r < 100) ||
+           (p.r > 180 && p.g < 80);
+  };
+  for (int i = 0; i < 6; ++i) {
+    const int left = 10 + kCellWidth * i;
+    EXPECT_GT(image.count(left, 34, left + kCellWidth, 34 + kCellHeight, skeleton), 300) << i;
+  }
+  // Past the last cell: nothing but white.
+  EXPECT_EQ(image.count(0, 34 + kCellHeight + kCaption, image.width(), image.height(),
+                        testing::not_white),
+            0);
+}
+
+TEST(ContactSheet, ManyKeyFramesWrapIntoRowsOfEight) {
+  testing::TempDir dir;
+  ContactSheetOptions options;
+  options.key_frames = 12;
+  write_contact_sheet(dir / "s.png", testing::walk(3.0, 12.5), "walk", options, Overwrite::kRefuse);
+  const PngImage image(dir / "s.png");
+  EXPECT_EQ(image.width(), 8 * kCellWidth + 20);
+  EXPECT_EQ(image.height(), 10 + 2 * (kCellHeight + kCaption) + 20);
+}
+
+TEST(ContactSheet, BadCountExtensionMotionAndExistingFileAreInputErrors) {
+  testing::TempDir dir;
+  const Motion wave = testing::arm_wave(1.0, 12.5);
+  ContactSheetOptions options;
+  options.key_frames = 0;
+  try {
+    write_contact_sheet(dir / "s.png", wave, "wave", options, Overwrite::kRefuse);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("key frames must be 1..64, not 0"));
+  }
+  options.key_frames = 4;
+  EXPECT_THROW(write_contact_sheet(dir / "s.gif", wave, "wave", options, Overwrite::kRefuse),
+               InputError);
+  Motion broken = wave;
+  broken.positions()(2, 5) = NAN;
+  try {
+    write_contact_sheet(dir / "s.png", broken, "broken.csv", options, Overwrite::kRefuse);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("broken.csv"));
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+  write_contact_sheet(dir / "s.png", wave, "wave", options, Overwrite::kRefuse);
+  EXPECT_THROW(write_contact_sheet(dir / "s.png", wave, "wave", options, Overwrite::kRefuse),
+               InputError);
+}
+
+}  // namespace
+}  // namespace jl2p::viz

@@ -1,0 +1,144 @@
+// The viewer page: self-contained, the scene embedded intact, the robot's stick figure from
+// forward kinematics.
+#include "jl2p/viz/viewer.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "human_motion.hpp"
+#include "jl2p/retarget/kinematics.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
+
+namespace jl2p::viz {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+// The JSON inside <script id="jl2p-scene" ...> ... </script>.
+nlohmann::json embedded_scene(const std::string& page) {
+  const std::string open = "<script id=\"jl2p-scene\" type=\"application/json\">";
+  const std::size_t begin = page.find(open);
+  EXPECT_NE(begin, std::string::npos);
+  const std::size_t start = begin + open.size();
+  const std::size_t end = page.find("</script>", start);
+  return nlohmann::json::parse(page.substr(start, end - start));
+}
+
+TEST(Viewer, ThePageFetchesNothingAndEmbedsTheMotionToATenthOfAMillimetre) {
+  const Motion wave = testing::arm_wave(2.0, 12.5);
+  const std::string page = viewer_html({"wave", wave, std::nullopt}, "wave.json");
+  // Offline: no external scripts, styles, images or fetches.
+  EXPECT_THAT(page, Not(HasSubstr("src=")));
+  EXPECT_THAT(page, Not(HasSubstr("<link")));
+  EXPECT_THAT(page, Not(HasSubstr("http:")));
+  EXPECT_THAT(page, Not(HasSubstr("https:")));
+  EXPECT_THAT(page, Not(HasSubstr("fetch(")));
+  EXPECT_THAT(page, Not(HasSubstr("@@JL2P_SCENE@@")));
+  const auto scene = embedded_scene(page);
+  EXPECT_EQ(scene["title"], "wave");
+  EXPECT_TRUE(scene["robot"].is_null());
+  const auto& human = scene["human"];
+  EXPECT_EQ(human["fps"].get<double>(), 12.5);
+  ASSERT_EQ(human["frames"].size(), static_cast<std::size_t>(wave.frame_count()));
+  EXPECT_EQ(human["joints"][10], "RW");
+  EXPECT_EQ(human["parents"][10], 9);
+  EXPECT_EQ(human["sides"][10], "right");
+  EXPECT_EQ(human["sides"][5], "left");
+  EXPECT_EQ(human["sides"][4], "centre");
+  for (int f = 0; f < wave.frame_count(); ++f) {
+    for (int c = 0; c < 63; ++c) {
+      ASSERT_NEAR(human["frames"][f][c].get<double>(), wave.positions()(f, c), 0.05 + 1e-9);
+    }
+  }
+}
+
+TEST(Viewer, ATitleWithAClosingScriptTagCannotEndTheDataEarly) {
+  const std::string title = "a person </script><script>alert(1)</script> waves";
+  const std::string page = viewer_html({title, testing::arm_wave(1.0, 12.5), std::nullopt}, "t");
+  EXPECT_THAT(page, Not(HasSubstr("</script><script>alert")));
+  EXPECT_EQ(embedded_scene(page)["title"], title);
+}
+
+TEST(Viewer, RobotPointsAreTheForwardKinematicsOfEveryStepInTheViewersFrame) {
+  const Mapping mapping = load_mapping(JL2P_ROBOTS_DIR "/upper_body_11dof_mapping.yaml");
+  const Motion wave = testing::arm_wave(2.0, 12.5);
+  const RetargetResult result = retarget_motion(mapping, wave, "wave");
+  const RobotAnimation robot = animate_robot(mapping, result);
+  const JointTrajectory& t = result.ik.trajectory;
+  ASSERT_EQ(robot.point_positions.rows(), t.step_count());
+  ASSERT_EQ(robot.point_names.size(), robot.point_parents.size());
+  ASSERT_EQ(robot.point_positions.cols(), 3 * static_cast<Eigen::Index>(robot.point_names.size()));
+  // Every named frame of the model is a point, at FK(q) converted to mm with y up.
+  const RobotModel& model = *mapping.model;
+  for (const int step : {0, t.step_count() / 2, t.step_count() - 1}) {
+    const auto world = frame_positions(model, t.positions.row(step).transpose());
+    for (std::size_t f = 0; f < model.frames().size(); ++f) {
+      const auto it = std::find(robot.point_names.begin(), robot.point_names.end(),
+                                model.frames()[f].name);
+      ASSERT_NE(it, robot.point_names.end()) << model.frames()[f].name;
+      const auto p = static_cast<Eigen::Index>(it - robot.point_names.begin());
+      const Eigen::Vector3d shown = robot.point_positions.block<1, 3>(step, 3 * p).transpose();
+      EXPECT_NEAR((shown - 1000.0 * Eigen::Vector3d(world[f].y(), world[f].z(), world[f].x())).norm(),
+                  0.0, 1e-9);
+    }
+  }
+  // Each step shows the last human frame solved at or before it: 0 during the ramp, then
+  // frame k at its step, the last frame while braking.
+  ASSERT_EQ(robot.human_frame.size(), static_cast<std::size_t>(t.step_count()));
+  for (std::size_t k = 0; k < result.ik.frames.size(); ++k) {
+    EXPECT_EQ(robot.human_frame[static_cast<std::size_t>(result.ik.frames[k].step)],
+              static_cast<int>(k));
+  }
+  EXPECT_EQ(robot.human_frame.back(), wave.frame_count() - 1);
+  // The embedded joints carry their limits, revolute ones in degrees.
+  const auto scene = embedded_scene(viewer_html({"wave", wave, robot}, "wave"));
+  const auto& joints = scene["robot"]["joints"];
+  ASSERT_EQ(joints.size(), static_cast<std::size_t>(t.joint_count()));
+  const JointLimits& limits = t.limits[0];
+  EXPECT_EQ(joints[0]["unit"], "deg");
+  EXPECT_NEAR(joints[0]["upper"].get<double>(), limits.upper * 180.0 / 3.14159265358979323846, 1e-9);
+  EXPECT_NEAR(joints[0]["values"][5].get<double>(), t.positions(5, 0) * 180.0 / 3.14159265358979323846,
+              1e-3);
+}
+
+TEST(Viewer, AFloatingBaseHidesItsVirtualLinks) {
+  const Mapping mapping = load_mapping(JL2P_ROBOTS_DIR "/humanoid_20dof_mapping.yaml");
+  const Motion walk = testing::walk(1.0, 12.5);
+  const RobotAnimation robot = animate_robot(mapping, retarget_motion(mapping, walk, "walk"));
+  const RobotModel& model = *mapping.model;
+  const std::string& root = mapping.robot->links()[0].name;
+  for (std::size_t p = 0; p < robot.point_names.size(); ++p) {
+    const bool virtual_link = p < model.links().size() && !mapping.robot->find_link(robot.point_names[p]);
+    EXPECT_EQ(robot.point_visible[p], !virtual_link) << robot.point_names[p];
+    if (robot.point_names[p] == root) {
+      EXPECT_EQ(robot.point_parents[p], -1);
+    }
+  }
+}
+
+TEST(Viewer, WritesOnlyHtmlAndKeepsExistingFiles) {
+  testing::TempDir dir;
+  const ViewerScene scene{"wave", testing::arm_wave(1.0, 12.5), std::nullopt};
+  EXPECT_THROW(write_viewer_html(dir / "v.png", scene, "wave", Overwrite::kRefuse), InputError);
+  write_viewer_html(dir / "v.html", scene, "wave", Overwrite::kRefuse);
+  EXPECT_THAT(read_file(dir / "v.html"), HasSubstr("<!DOCTYPE html>"));
+  try {
+    write_viewer_html(dir / "v.html", scene, "wave", Overwrite::kRefuse);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("v.html"));
+  }
+  Motion empty;
+  EXPECT_THROW(write_viewer_html(dir / "w.html", {"e", empty, std::nullopt}, "empty.csv",
+                                 Overwrite::kRefuse),
+               InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "w.html"));
+}
+
+}  // namespace
+}  // namespace jl2p::viz
