@@ -64,3 +64,6 @@ target_sources(jl2p_core PRIVATE
   src/eval/command_following.cpp
   src/eval/metrics.cpp
   src/eval/t_test.cpp)
+  src/eval/ablation.cpp
+  src/eval/evaluate.cpp
+  src/eval/report.cpp

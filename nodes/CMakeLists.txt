@@ -8,6 +8,8 @@ add_executable(jl2p
   jl2p/train_command.cpp
   jl2p/generate_command.cpp
   jl2p/data_command.cpp
+  jl2p/eval_command.cpp
+  jl2p/ablate_command.cpp
   jl2p/version_command.cpp
   jl2p/hw_command.cpp
   jl2p/retarget_command.cpp

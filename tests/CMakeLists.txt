@@ -19,3 +19,5 @@ jl2p_add_cli_test(jl2p_hw_cli_tests SOURCES cli/hw_cli_test.cpp DEPS jl2p_core)
 target_compile_definitions(jl2p_hw_cli_tests PRIVATE
                            JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
                            JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+
+jl2p_add_cli_test(jl2p_eval_cli_tests SOURCES cli/eval_cli_test.cpp DEPS jl2p_core)

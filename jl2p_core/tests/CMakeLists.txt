@@ -59,5 +59,7 @@ jl2p_add_test(jl2p_core_eval_tests
   SOURCES
     eval_command_following_test.cpp
     eval_metrics_test.cpp
+    eval_evaluate_test.cpp
     eval_t_test_test.cpp
+    eval_report_test.cpp
   DEPS jl2p_core)

@@ -1,0 +1,97 @@
+// `jl2p eval`: trained models on a corpus split, measured as in the paper's Table 1 and
+// Figs. 6-7, plus command following (see metrics.hpp, t_test.hpp, command_following.hpp).
+//
+// Samples: every sentence of the split, paired with its whole motion (as the trainer pairs
+// them), in the split file's order. For each sample the model decodes from the sentence,
+// starting at the ground truth's first frame (normalised with the model's normaliser, as the
+// authors evaluate), for as many frames as the ground truth has, in windows of the model's T.
+// Both feature sequences go through features_to_motion, so both start with the root above the
+// origin facing +Z, in mm, at the corpus frame rate; frame k is compared with frame k.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "jl2p/data/dataset.hpp"
+#include "jl2p/eval/command_following.hpp"
+#include "jl2p/eval/metrics.hpp"
+#include "jl2p/eval/t_test.hpp"
+#include "jl2p/model/model_file.hpp"
+#include "jl2p/motion/motion.hpp"
+
+namespace jl2p::eval {
+
+struct EvaluationSample {
+  std::size_t sentence = 0;  // index in the split file's sentences
+  std::size_t motion = 0;    // index into EvaluationSet::truths
+  std::string text;
+};
+
+struct EvaluationSet {
+  std::string split;                      // "test", "test_compositional", ...
+  std::filesystem::path file;             // the dataset file read
+  double fps = 12.5;
+  std::vector<FeatureMatrix> truth_features;  // per motion, frames x 68 (not normalised)
+  std::vector<Motion> truths;                 // per motion, features_to_motion of the above
+  std::vector<std::optional<Meaning>> meanings;  // per motion
+  std::vector<EvaluationSample> samples;
+};
+
+// The dataset file of a split: "test" -> DIR/test.jl2pds, "compositional" (or
+// "test_compositional") -> DIR/test_compositional.jl2pds, any other name -> DIR/NAME.jl2pds.
+std::filesystem::path split_file(const std::filesystem::path& corpus_dir, const std::string& split);
+
+// Reads a split for evaluation; `limit` > 0 keeps the first `limit` samples. InputError naming
+// the file if it is missing or damaged, or has no sentence.
+EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split, std::size_t limit);
+
+struct ModelResult {
+  std::string name;              // shown in tables ("jl2p", "JL2P w/o L1", ...)
+  std::filesystem::path path;    // the model file, if any
+  PositionErrors errors;
+  CommandFollowing following;    // samples with a meaning only
+  std::size_t unknown_words = 0; // words of the split's sentences missing from the vocabulary
+};
+
+// Generates every sample of `set` with `model` on `threads` threads, in batches of samples of
+// similar length. The result does not depend on the thread count; another sample set (--limit)
+// batches differently, which changes results only by float32 rounding. InputError if the
+// model's frame rate is not the split's.
+ModelResult evaluate_model(const model::TrainedModel& model, std::string name, const EvaluationSet& set, int threads = 2);
+
+// Command following of the ground-truth motions themselves: the checker's ceiling.
+CommandFollowing ground_truth_following(const EvaluationSet& set);
+
+// Everything `jl2p eval` reports about models on one split.
+struct EvaluationReport {
+  std::string split;
+  std::filesystem::path corpus;
+  std::size_t samples = 0;
+  double fps = 12.5;
+  std::vector<ModelResult> models;          // the first is the reference of the t-tests
+  CommandFollowing ground_truth;
+  std::vector<std::optional<PairedTTest>> tests;  // per model: per-sample mean APE vs the first
+                                                  // (nothing for the first, or < 2 samples)
+  std::string command;                      // the command line that made it, for provenance
+};
+
+// Fills report.tests from report.models.
+void compute_significance(EvaluationReport& report);
+
+// The Markdown tables: APE (Table 1 layout, significance marks on Mean), PCK at 35, 40, ...,
+// 55 mm, and command following (ground truth first).
+std::string markdown_report(const EvaluationReport& report);
+
+// The CSV files of every number in `dir` (created if missing): ape.csv, ape_per_joint.csv,
+// pck.csv, ape_over_time.csv, per_sample_ape.csv, t_test.csv, command_following.csv. Every
+// existing target is checked before the first is written (InputError naming it unless
+// `overwrite` is kReplace); each file is written atomically. Returns the files written.
+std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& report, const std::filesystem::path& dir,
+                                                    Overwrite overwrite);
+// The names write_report_csv writes.
+const std::vector<std::string>& report_csv_files();
+
+}  // namespace jl2p::eval

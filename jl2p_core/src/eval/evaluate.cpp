@@ -1,0 +1,144 @@
+#include "jl2p/eval/evaluate.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <thread>
+
+#include "jl2p/model/generate.hpp"
+#include "jl2p/model/text_to_motion.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+
+namespace jl2p::eval {
+namespace {
+
+// Samples generated together (one decoder batch); sorted by length so a batch's frame count,
+// its longest sample's, is close to every member's.
+constexpr std::size_t kBatchSize = 32;
+
+}  // namespace
+
+std::filesystem::path split_file(const std::filesystem::path& corpus_dir, const std::string& split) {
+  const std::string name = split == "compositional" ? "test_compositional" : split;
+  return corpus_dir / (name + ".jl2pds");
+}
+
+EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split, std::size_t limit) {
+  EvaluationSet set;
+  set.file = split_file(corpus_dir, split);
+  if (!std::filesystem::exists(set.file)) {
+    throw InputError(set.file.string(), "no such split file (is " + corpus_dir.string() +
+                                            " a corpus folder from `jl2p data synth` or an import, with split '" + split + "'?)");
+  }
+  const DatasetSplit data = DatasetSplit::load(set.file);
+  set.split = data.name;
+  set.fps = data.fps;
+  for (std::size_t m = 0; m < data.motions.size(); ++m) {
+    set.truth_features.push_back(data.motion_features(m).cast<double>());
+    set.truths.push_back(features_to_motion(set.truth_features.back(), data.fps));
+    set.meanings.push_back(data.motions[m].meaning);
+  }
+  for (std::size_t s = 0; s < data.sentences.size(); ++s) {
+    if (limit > 0 && set.samples.size() >= limit) break;
+    set.samples.push_back({s, data.sentences[s].motion, data.sentences[s].text});
+  }
+  if (set.samples.empty()) throw InputError(set.file.string(), "the split has no sentence to evaluate");
+  return set;
+}
+
+ModelResult evaluate_model(const model::TrainedModel& model, std::string name, const EvaluationSet& set, int threads) {
+  ModelResult result;
+  result.name = std::move(name);
+  if (model.fps != set.fps) {
+    throw InputError(result.name, "the model makes motion at " + std::to_string(model.fps) + " fps, the split " +
+                                      set.file.string() + " is at " + std::to_string(set.fps) + " fps");
+  }
+  // Token ids in the model's vocabulary (the split's own ids belong to its corpus).
+  std::vector<model::Sentence> sentences;
+  sentences.reserve(set.samples.size());
+  for (const EvaluationSample& sample : set.samples) {
+    const std::string where = set.file.string() + ": sentence " + std::to_string(sample.sentence);
+    model::SentenceTokens tokens = model::encode_sentence(model, sample.text, where);
+    result.unknown_words += tokens.unknown_words.size();
+    sentences.push_back(std::move(tokens.ids));
+  }
+  std::vector<std::size_t> order(set.samples.size());
+  std::iota(order.begin(), order.end(), 0);
+  const auto frames_of = [&](std::size_t i) { return set.truths[set.samples[i].motion].frame_count(); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return frames_of(a) < frames_of(b); });
+
+  std::vector<Motion> generated(set.samples.size());
+  std::atomic<std::size_t> next_batch{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const std::size_t batches = (order.size() + kBatchSize - 1) / kBatchSize;
+  auto work = [&] {
+    model::GenerationWorkspace<float> workspace;
+    try {
+      for (std::size_t b = next_batch++; b < batches; b = next_batch++) {
+        const std::size_t begin = b * kBatchSize;
+        const std::size_t end = std::min(order.size(), begin + kBatchSize);
+        std::vector<model::Sentence> batch_sentences;
+        model::Matrix<float> first_frames(kFeatureDim, static_cast<Eigen::Index>(end - begin));
+        for (std::size_t i = begin; i < end; ++i) {
+          const EvaluationSample& sample = set.samples[order[i]];
+          batch_sentences.push_back(sentences[order[i]]);
+          const FeatureMatrix first = model.normaliser.normalise(set.truth_features[sample.motion].topRows(1));
+          first_frames.col(static_cast<Eigen::Index>(i - begin)) = first.row(0).transpose().cast<float>();
+        }
+        const auto frames = static_cast<model::Index>(frames_of(order[end - 1]));
+        const std::vector<model::Matrix<float>> features = model::generate<float>(*model.network, model.weights, batch_sentences,
+                                                                          first_frames, frames, model.window, workspace);
+        for (std::size_t i = begin; i < end; ++i) {
+          // Decoding is causal: the first frames of a longer generation are the shorter one's.
+          const model::Matrix<float> own = features[i - begin].leftCols(frames_of(order[i]));
+          generated[order[i]] = model::motion_from_model_features(model, own);
+        }
+      }
+    } catch (...) {
+      const std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next_batch = batches;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const EvaluationSample& sample = set.samples[i];
+    const Motion& truth = set.truths[sample.motion];
+    result.errors.add(truth, generated[i], set.file.string() + ": sentence " + std::to_string(sample.sentence));
+    if (set.meanings[sample.motion]) result.following.add(generated[i], *set.meanings[sample.motion]);
+  }
+  if (result.unknown_words > 0) {
+    log_warn(result.name, ": ", result.unknown_words, " words of ", set.file.string(), " are not in the model's vocabulary (read as <unk>)");
+  }
+  return result;
+}
+
+CommandFollowing ground_truth_following(const EvaluationSet& set) {
+  CommandFollowing following;
+  for (const EvaluationSample& sample : set.samples) {
+    if (set.meanings[sample.motion]) following.add(set.truths[sample.motion], *set.meanings[sample.motion]);
+  }
+  return following;
+}
+
+void compute_significance(EvaluationReport& report) {
+  report.tests.assign(report.models.size(), std::nullopt);
+  if (report.models.empty()) return;
+  const JointGroup& mean = table1_groups().front();
+  const std::vector<double> reference = report.models.front().errors.sample_ape_mm(mean);
+  for (std::size_t m = 1; m < report.models.size(); ++m) {
+    const std::vector<double> other = report.models[m].errors.sample_ape_mm(mean);
+    if (reference.size() >= 2 && other.size() == reference.size()) report.tests[m] = paired_t_test(reference, other);
+  }
+}
+
+}  // namespace jl2p::eval

@@ -1,0 +1,279 @@
+// The tables and CSV files of an EvaluationReport (declared in evaluate.hpp).
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+#include "jl2p/eval/evaluate.hpp"
+#include "jl2p/util/csv.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p::eval {
+namespace {
+
+std::string fixed(double value, int decimals) {
+  if (!std::isfinite(value)) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+std::string percent(const Tally& tally) { return tally.total == 0 ? "n/a" : fixed(100 * tally.accuracy(), 1) + "%"; }
+
+// A model name as one Markdown table cell.
+std::string cell(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    if (c == '|') escaped += '\\';
+    escaped += c == '\n' ? ' ' : c;
+  }
+  return escaped;
+}
+
+void table_header(std::ostream& out, const std::vector<std::string>& columns) {
+  out << "|";
+  for (const std::string& column : columns) out << " " << column << " |";
+  out << "\n|";
+  for (std::size_t i = 0; i < columns.size(); ++i) out << (i == 0 ? " --- |" : " ---: |");
+  out << "\n";
+}
+
+// The PCK thresholds shown in the table: the multiples of 5 mm (all when there are none).
+std::vector<std::size_t> shown_thresholds(const std::vector<double>& thresholds) {
+  std::vector<std::size_t> shown;
+  for (std::size_t i = 0; i < thresholds.size(); ++i) {
+    if (std::fmod(thresholds[i], 5.0) == 0) shown.push_back(i);
+  }
+  if (shown.empty()) {
+    for (std::size_t i = 0; i < thresholds.size(); ++i) shown.push_back(i);
+  }
+  return shown;
+}
+
+std::string format_p(double p) {
+  if (p == 0) return "0";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, p < 1e-3 ? "%.2g" : "%.3f", p);
+  return buffer;
+}
+
+std::vector<std::string> model_comments(const EvaluationReport& report, const std::string& what) {
+  std::vector<std::string> comments = {
+      "jl2p eval: " + what,
+      "split " + report.split + " of corpus " + report.corpus.string() + ", " + std::to_string(report.samples) + " samples, " +
+          format_number(report.fps) + " fps",
+  };
+  if (!report.command.empty()) comments.push_back("made by: " + report.command);
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    const ModelResult& model = report.models[m];
+    comments.push_back("model " + std::to_string(m) + ": " + model.name + (model.path.empty() ? "" : " (" + model.path.string() + ")"));
+  }
+  return comments;
+}
+
+// The Fig. 6 parts not already a Table 1 column (arms, legs).
+std::vector<const JointGroup*> over_time_groups() {
+  std::vector<const JointGroup*> groups;
+  for (const JointGroup& group : table1_groups()) groups.push_back(&group);
+  for (const JointGroup& part : figure6_parts()) {
+    bool known = false;
+    for (const JointGroup* group : groups) known = known || group->column == part.column;
+    if (!known) groups.push_back(&part);
+  }
+  return groups;
+}
+
+}  // namespace
+
+std::string markdown_report(const EvaluationReport& report) {
+  std::ostringstream out;
+  const auto& groups = table1_groups();
+  out << "### APE in mm (split " << report.split << ", " << report.samples << " samples)\n\n";
+  std::vector<std::string> columns = {"Model"};
+  for (const JointGroup& group : groups) columns.push_back(group.name);
+  table_header(out, columns);
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    const ModelResult& model = report.models[m];
+    out << "| " << cell(model.name) << " |";
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      out << " " << fixed(model.errors.ape_mm(groups[g]), 1);
+      if (g == 0 && m < report.tests.size() && report.tests[m]) out << significance_mark(report.tests[m]->p_value);
+      out << " |";
+    }
+    out << "\n";
+  }
+  if (report.models.size() > 1) {
+    out << "\nTwo-tailed paired t-test of each model's per-sample mean APE against " << report.models.front().name
+        << ": *** p < 0.001, ** p < 0.01, * p < 0.05.";
+    for (std::size_t m = 1; m < report.models.size(); ++m) {
+      if (m >= report.tests.size() || !report.tests[m]) continue;
+      const PairedTTest& test = *report.tests[m];
+      out << " " << report.models[m].name << ": t = " << fixed(test.t, 2) << ", " << fixed(test.dof, 0) << " dof, p = " << format_p(test.p_value)
+          << ".";
+    }
+    out << "\n";
+  }
+
+  if (!report.models.empty() && !report.models.front().errors.pck_thresholds_mm().empty()) {
+    const std::vector<double>& thresholds = report.models.front().errors.pck_thresholds_mm();
+    const std::vector<std::size_t> shown = shown_thresholds(thresholds);
+    out << "\n### PCK: share of joint positions within sigma mm of the ground truth\n\n";
+    columns = {"Model"};
+    for (const std::size_t i : shown) columns.push_back(fixed(thresholds[i], thresholds[i] == std::round(thresholds[i]) ? 0 : 1) + " mm");
+    table_header(out, columns);
+    for (const ModelResult& model : report.models) {
+      const std::vector<double> pck = model.errors.pck();
+      out << "| " << cell(model.name) << " |";
+      for (const std::size_t i : shown) out << " " << fixed(pck[i], 3) << " |";
+      out << "\n";
+    }
+  }
+
+  if (report.ground_truth.overall().total > 0) {
+    out << "\n### Command following: share of checks passed (n = samples or clauses checked)\n\n";
+    columns = {"Motion", "Overall (n=" + std::to_string(report.ground_truth.overall().total) + ")"};
+    for (const LabelKind kind : kLabelKinds) {
+      std::string name(label_kind_name(kind));
+      name[0] = static_cast<char>(name[0] - 'a' + 'A');
+      columns.push_back(name + " (n=" + std::to_string(report.ground_truth.kind(kind).total) + ")");
+    }
+    table_header(out, columns);
+    const auto row = [&out](const std::string& name, const CommandFollowing& following) {
+      out << "| " << cell(name) << " | " << percent(following.overall()) << " |";
+      for (const LabelKind kind : kLabelKinds) out << " " << percent(following.kind(kind)) << " |";
+      out << "\n";
+    };
+    row("ground truth", report.ground_truth);
+    for (const ModelResult& model : report.models) row(model.name, model.following);
+  }
+  return out.str();
+}
+
+const std::vector<std::string>& report_csv_files() {
+  static const std::vector<std::string> files = {"ape.csv",           "ape_per_joint.csv", "pck.csv",
+                                                 "ape_over_time.csv", "per_sample_ape.csv", "t_test.csv",
+                                                 "command_following.csv"};
+  return files;
+}
+
+std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& report, const std::filesystem::path& dir,
+                                                    Overwrite overwrite) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw_system_error(dir, "create directory", error.value());
+  std::vector<std::filesystem::path> written;
+  for (const std::string& name : report_csv_files()) {
+    const std::filesystem::path target = dir / name;
+    if (overwrite == Overwrite::kRefuse && std::filesystem::exists(target)) {
+      throw InputError(target.string(), "exists (pass --force to replace it)");
+    }
+    written.push_back(target);
+  }
+  const auto& groups = table1_groups();
+  const auto write = [&](const std::string& name, const std::string& what, std::vector<std::string> columns,
+                         const std::function<void(CsvWriter&)>& rows) {
+    write_file_atomically(dir / name, overwrite, [&](std::ostream& out) {
+      CsvWriter csv(out, std::move(columns), model_comments(report, what));
+      rows(csv);
+    });
+  };
+  const auto with_groups = [&groups](std::vector<std::string> columns) {
+    for (const JointGroup& group : groups) columns.push_back(group.column);
+    return columns;
+  };
+
+  write("ape.csv", "APE per Table-1 body part, mm (mean over samples of each sample's mean over frames)",
+        with_groups({"model", "samples"}), [&](CsvWriter& csv) {
+          for (std::size_t m = 0; m < report.models.size(); ++m) {
+            const PositionErrors& errors = report.models[m].errors;
+            std::vector<double> row = {static_cast<double>(m), static_cast<double>(errors.sample_count())};
+            for (const JointGroup& group : groups) row.push_back(errors.ape_mm(group));
+            csv.row(row);
+          }
+        });
+  std::vector<std::string> joint_columns = {"model"};
+  for (const std::string_view joint : kit::kJointNames) joint_columns.emplace_back(joint);
+  write("ape_per_joint.csv", "APE per KIT joint, mm", joint_columns, [&](CsvWriter& csv) {
+    for (std::size_t m = 0; m < report.models.size(); ++m) {
+      std::vector<double> row = {static_cast<double>(m)};
+      for (int j = 0; j < kit::kJointCount; ++j) row.push_back(report.models[m].errors.ape_mm({"", "", {j}}));
+      csv.row(row);
+    }
+  });
+  write("pck.csv", "PCK: share of (joint, frame) pairs within threshold_mm of the ground truth (absolute mm, all 21 joints)",
+        {"model", "threshold_mm", "pck"}, [&](CsvWriter& csv) {
+          for (std::size_t m = 0; m < report.models.size(); ++m) {
+            const PositionErrors& errors = report.models[m].errors;
+            const std::vector<double> pck = errors.pck();
+            for (std::size_t i = 0; i < pck.size(); ++i) {
+              csv.row(std::vector<double>{static_cast<double>(m), errors.pck_thresholds_mm()[i], pck[i]});
+            }
+          }
+        });
+  const std::vector<const JointGroup*> time_groups = over_time_groups();
+  std::vector<std::string> time_columns = {"model", "frame", "time_s", "samples"};
+  for (const JointGroup* group : time_groups) time_columns.push_back(group->column);
+  write("ape_over_time.csv", "APE per body part at each frame index, mm (mean over the samples that have that frame)", time_columns,
+        [&](CsvWriter& csv) {
+          for (std::size_t m = 0; m < report.models.size(); ++m) {
+            const PositionErrors& errors = report.models[m].errors;
+            std::vector<std::vector<double>> curves;
+            for (const JointGroup* group : time_groups) curves.push_back(errors.ape_over_time_mm(*group));
+            for (std::size_t f = 0; f < errors.samples_per_frame().size(); ++f) {
+              std::vector<double> row = {static_cast<double>(m), static_cast<double>(f), static_cast<double>(f) / report.fps,
+                                         static_cast<double>(errors.samples_per_frame()[f])};
+              for (const auto& curve : curves) row.push_back(curve[f]);
+              csv.row(row);
+            }
+          }
+        });
+  write("per_sample_ape.csv", "APE per sample and body part, mm (sample = sentence index in the split file)",
+        with_groups({"model", "sample", "frames"}), [&](CsvWriter& csv) {
+          for (std::size_t m = 0; m < report.models.size(); ++m) {
+            const auto& samples = report.models[m].errors.samples();
+            for (std::size_t s = 0; s < samples.size(); ++s) {
+              std::vector<double> row = {static_cast<double>(m), static_cast<double>(s), static_cast<double>(samples[s].frames)};
+              for (const JointGroup& group : groups) row.push_back(samples[s].ape_mm(group));
+              csv.row(row);
+            }
+          }
+        });
+  write("t_test.csv",
+        "two-tailed paired t-test of each model's per-sample mean APE against model 0 (mean_difference_mm = model - model 0; "
+        "models with identical differences on every sample, an infinite t, are left out)",
+        {"model", "pairs", "mean_difference_mm", "t", "dof", "p_value"}, [&](CsvWriter& csv) {
+          for (std::size_t m = 0; m < report.tests.size(); ++m) {
+            if (!report.tests[m] || !std::isfinite(report.tests[m]->t)) continue;
+            const PairedTTest& test = *report.tests[m];
+            csv.row(std::vector<double>{static_cast<double>(m), static_cast<double>(test.pairs), test.mean_difference, test.t, test.dof,
+                                        test.p_value});
+          }
+        });
+  std::vector<std::string> following_columns = {"model"};
+  std::vector<std::string> tallies = {"overall"};
+  for (const LabelKind kind : kLabelKinds) tallies.emplace_back(label_kind_name(kind));
+  for (const std::string& tally : tallies) {
+    for (const char* field : {"_passed", "_total", "_accuracy"}) following_columns.push_back(tally + field);
+  }
+  write("command_following.csv",
+        "command following: overall per sample, per label kind per clause stating it; model -1 = the ground truth; "
+        "accuracy = passed / total (0 when total is 0)",
+        following_columns, [&](CsvWriter& csv) {
+          const auto row = [&csv](double model, const CommandFollowing& following) {
+            std::vector<double> values = {model};
+            const auto add = [&values](const Tally& tally) {
+              values.push_back(static_cast<double>(tally.passed));
+              values.push_back(static_cast<double>(tally.total));
+              values.push_back(tally.total == 0 ? 0.0 : tally.accuracy());
+            };
+            add(following.overall());
+            for (const LabelKind kind : kLabelKinds) add(following.kind(kind));
+            csv.row(values);
+          };
+          row(-1, report.ground_truth);
+          for (std::size_t m = 0; m < report.models.size(); ++m) row(static_cast<double>(m), report.models[m].following);
+        });
+  return written;
+}
+
+}  // namespace jl2p::eval

@@ -1,0 +1,88 @@
+// The evaluation pipeline on a small synthetic corpus and a tiny trained model.
+#include "jl2p/eval/evaluate.hpp"
+
+#include <gtest/gtest.h>
+
+#include "jl2p/data/corpus.hpp"
+#include "jl2p/model/trainer.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p::eval {
+namespace {
+
+class EvaluatePipeline : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir;
+    write_synthetic_corpus(corpus(), 60, 9, CorpusOptions{}, 2, Overwrite::kRefuse);
+    model::TrainerConfig config;
+    config.hidden_size = 12;
+    config.embedding_dim = 6;
+    config.batch_size = 16;
+    config.window = 8;
+    config.max_epochs = 1;
+    config.max_train_samples = 32;
+    config.threads = 1;
+    model::Trainer trainer(config, corpus());
+    model_ = new model::TrainedModel(*trainer.run({}, {}, nullptr));
+  }
+  static void TearDownTestSuite() {
+    delete model_;
+    delete dir_;
+  }
+  static std::filesystem::path corpus() { return *dir_ / "corpus"; }
+
+  static testing::TempDir* dir_;
+  static model::TrainedModel* model_;
+};
+testing::TempDir* EvaluatePipeline::dir_ = nullptr;
+model::TrainedModel* EvaluatePipeline::model_ = nullptr;
+
+TEST_F(EvaluatePipeline, EverySentenceIsComparedOverItsWholeMotion) {
+  const EvaluationSet set = load_evaluation_set(corpus(), "test", 0);
+  ASSERT_FALSE(set.samples.empty());
+  EXPECT_EQ(set.split, "test");
+  const ModelResult result = evaluate_model(*model_, "tiny", set, 2);
+  ASSERT_EQ(result.errors.sample_count(), set.samples.size());
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    EXPECT_EQ(result.errors.samples()[i].frames, set.truths[set.samples[i].motion].frame_count());
+  }
+  const double mean = result.errors.ape_mm(table1_groups().front());
+  EXPECT_TRUE(std::isfinite(mean) && mean > 0) << mean;
+  EXPECT_EQ(result.following.overall().total, set.samples.size());  // every synthetic sample has a meaning
+  // Ground truth in its own frame: frame 0 of every motion has the root above the origin.
+  for (const Motion& truth : set.truths) {
+    EXPECT_NEAR(truth.joint(0, kit::kRoot).x(), 0, 1e-6);
+    EXPECT_NEAR(truth.joint(0, kit::kRoot).z(), 0, 1e-6);
+  }
+}
+
+TEST_F(EvaluatePipeline, ResultsDoNotDependOnThreadsAndLimitKeepsTheFirstSamples) {
+  const EvaluationSet set = load_evaluation_set(corpus(), "test", 0);
+  const EvaluationSet first = load_evaluation_set(corpus(), "test", 3);
+  ASSERT_EQ(first.samples.size(), std::min<std::size_t>(3, set.samples.size()));
+  const std::vector<double> one = evaluate_model(*model_, "tiny", set, 1).errors.sample_ape_mm(table1_groups().front());
+  const std::vector<double> two = evaluate_model(*model_, "tiny", set, 2).errors.sample_ape_mm(table1_groups().front());
+  EXPECT_EQ(one, two);
+  const std::vector<double> limited = evaluate_model(*model_, "tiny", first, 2).errors.sample_ape_mm(table1_groups().front());
+  // Other batch sizes round the float32 products differently: equal to float precision.
+  for (std::size_t i = 0; i < limited.size(); ++i) EXPECT_NEAR(limited[i], one[i], 1e-4 * one[i]) << i;
+}
+
+TEST_F(EvaluatePipeline, BadSplitsAndRatesAreInputErrors) {
+  EXPECT_THROW(load_evaluation_set(corpus(), "nonexistent", 0), InputError);
+  EXPECT_EQ(split_file(corpus(), "compositional"), corpus() / "test_compositional.jl2pds");
+  const EvaluationSet set = load_evaluation_set(corpus(), "test", 2);
+  model::TrainedModel other_rate = *model_;
+  other_rate.fps = 25;
+  try {
+    evaluate_model(other_rate, "fast", set, 1);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fps"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace jl2p::eval

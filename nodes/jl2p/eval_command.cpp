@@ -1,0 +1,92 @@
+// `jl2p eval`: trained models on a corpus split: APE (Table 1), PCK, APE over time, paired
+// t-tests and command following (jl2p/eval/evaluate.hpp). Tables on stdout, CSV with --out.
+#include <iostream>
+#include <set>
+
+#include "command_registry.hpp"
+#include "jl2p/eval/evaluate.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+
+namespace jl2p::cli {
+namespace {
+
+struct EvalFlags {
+  std::vector<std::string> models;
+  std::string data, split = "test", out;
+  std::size_t limit = 0;
+  int threads = 2;
+  bool force = false;
+};
+
+// The table name of each model: its file name without extension, or the whole path when two
+// models share a file name.
+std::vector<std::string> model_names(const std::vector<std::string>& paths) {
+  std::vector<std::string> names;
+  std::multiset<std::string> stems;
+  for (const auto& path : paths) stems.insert(std::filesystem::path(path).stem().string());
+  for (const auto& path : paths) {
+    const std::string stem = std::filesystem::path(path).stem().string();
+    names.push_back(stems.count(stem) > 1 ? path : stem);
+  }
+  return names;
+}
+
+void run_eval(const EvalFlags& f) {
+  const Overwrite overwrite = f.force ? Overwrite::kReplace : Overwrite::kRefuse;
+  // Refuse before the work, not after it.
+  if (!f.out.empty() && overwrite == Overwrite::kRefuse) {
+    for (const std::string& name : eval::report_csv_files()) {
+      const std::filesystem::path target = std::filesystem::path(f.out) / name;
+      if (std::filesystem::exists(target)) throw InputError(target.string(), "exists (pass --force to replace it)");
+    }
+  }
+  // Every model is read before the first is evaluated: a damaged last one fails at once.
+  std::vector<model::TrainedModel> models;
+  for (const std::string& path : f.models) {
+    if (!std::filesystem::exists(path)) throw InputError(path, "no such model file (--model)");
+    models.push_back(model::TrainedModel::load(path));
+  }
+  const eval::EvaluationSet set = eval::load_evaluation_set(f.data, f.split, f.limit);
+  eval::EvaluationReport report;
+  report.split = set.split;
+  report.corpus = f.data;
+  report.samples = set.samples.size();
+  report.fps = set.fps;
+  report.command = "jl2p eval";
+  for (const auto& path : f.models) report.command += " --model " + path;
+  report.command += " --data " + f.data + " --split " + f.split + (f.limit ? " --limit " + std::to_string(f.limit) : "");
+  report.ground_truth = eval::ground_truth_following(set);
+  const std::vector<std::string> names = model_names(f.models);
+  for (std::size_t m = 0; m < f.models.size(); ++m) {
+    log_info("evaluating ", f.models[m], " on ", set.samples.size(), " samples of ", set.file.string());
+    eval::ModelResult result = eval::evaluate_model(models[m], names[m], set, f.threads);
+    result.path = f.models[m];
+    report.models.push_back(std::move(result));
+  }
+  eval::compute_significance(report);
+  if (!f.out.empty()) {
+    for (const auto& file : eval::write_report_csv(report, f.out, overwrite)) log_info("wrote ", file.string());
+  }
+  std::cout << eval::markdown_report(report);
+}
+
+}  // namespace
+
+void register_eval_command(CommandRegistry& registry) {
+  auto f = std::make_shared<EvalFlags>();
+  CLI::App& app = registry.add("eval", "Evaluate trained models on a corpus split: APE (Table 1), PCK, APE over time, t-tests, command following",
+                               [f] { run_eval(*f); });
+  app.add_option("--model", f->models, "Model file (.jl2pmodel); repeat for more, the first is the reference of the t-tests")
+      ->required();
+  app.add_option("--data", f->data, "Corpus folder (jl2p data synth / import-kit)")->required();
+  app.add_option("--split", f->split, "Split to evaluate: test, compositional (held-out combinations) or val")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"test", "compositional", "val"}));
+  app.add_option("--out", f->out, "Folder for the CSV files of every number (created if missing)");
+  app.add_option("--limit", f->limit, "Evaluate only the first N sentences of the split (0 = all)")->capture_default_str();
+  app.add_option("--threads", f->threads, "Generation threads")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_flag("--force", f->force, "Replace existing CSV files in --out");
+}
+
+}  // namespace jl2p::cli
