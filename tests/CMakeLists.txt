@@ -21,3 +21,9 @@ target_compile_definitions(jl2p_hw_cli_tests PRIVATE
                            JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 
 jl2p_add_cli_test(jl2p_eval_cli_tests SOURCES cli/eval_cli_test.cpp DEPS jl2p_core)
+
+jl2p_add_cli_test(jl2p_run_cli_tests SOURCES cli/run_cli_test.cpp
+                  DEPS jl2p_core jl2p_retarget jl2p_run_test_model)
+target_compile_definitions(jl2p_run_cli_tests PRIVATE
+                           JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
+                           JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")

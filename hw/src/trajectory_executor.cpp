@@ -24,13 +24,15 @@ class Execution {
  public:
   Execution(HardwareInterface& hardware, const std::vector<JointLimits>& limits,
             const ExecutorConfig& config, Clock& clock, SafetyIo* safety,
-            const JointTrajectory& trajectory, std::vector<int> columns)
+            const JointTrajectory& trajectory, std::vector<int> columns,
+            const std::atomic<bool>* stop_request)
       : hw_(hardware), limits_(limits), config_(config), clock_(clock), safety_(safety),
-        trajectory_(trajectory), columns_(std::move(columns)), n_(hardware.joint_count()),
-        period_s_(1.0 / config.rate_hz) {
+        trajectory_(trajectory), columns_(std::move(columns)), stop_request_(stop_request),
+        n_(hardware.joint_count()), period_s_(1.0 / config.rate_hz) {
     report_.log.joint_names = hardware.joint_names();
     command_.assign(n_, 0.0);
     last_command_.assign(n_, 0.0);
+    command_velocity_.assign(n_, 0.0);
     start_position_.assign(n_, 0.0);
     velocity_limited_.assign(n_, false);
     position_limited_.assign(n_, false);
@@ -129,12 +131,23 @@ class Execution {
     if (!result) add_event(EventKind::kBusFault, "could not release the enable line: " + result.message);
   }
 
+  bool stop_requested() const {
+    return stop_request_ != nullptr && stop_request_->load(std::memory_order_relaxed);
+  }
+
   // Start-up checks; false (with the outcome set) when nothing may move.
   bool start() {
     report_.outcome = ExecutionOutcome::kRefused;
-    if (hw_.state() != LifecycleState::kInactive) {
-      report_.message = hw_.describe() + ": hardware must be configured and inactive to start, but it is " +
-                        to_string(hw_.state());
+    if (hw_.state() == LifecycleState::kUnconfigured) {
+      report_.message = hw_.describe() +
+                        ": hardware must be configured and inactive (or active, holding) to "
+                        "start, but it is " + to_string(hw_.state());
+      add_event(EventKind::kRefused, report_.message);
+      return false;
+    }
+    if (stop_requested()) {
+      report_.outcome = ExecutionOutcome::kStopRequested;
+      report_.message = "stop requested before the start: nothing moved";
       add_event(EventKind::kRefused, report_.message);
       return false;
     }
@@ -170,7 +183,9 @@ class Execution {
         return false;
       }
     }
-    if (const HardwareResult r = hw_.activate(); !r) {
+    if (hw_.state() == LifecycleState::kActive) {
+      // Holding the end of a previous run: carry on from here, the torque stays on.
+    } else if (const HardwareResult r = hw_.activate(); !r) {
       report_.outcome = ExecutionOutcome::kBusFault;
       report_.message = "could not activate the hardware: " + r.message;
       add_event(EventKind::kBusFault, report_.message);
@@ -240,6 +255,23 @@ class Execution {
     return reached;
   }
 
+  // Braking after a stop request: each joint's command velocity shrinks by at most its
+  // acceleration limit x T per cycle (to zero at once where it has no finite one), the command
+  // stays within the position limits. Returns whether every joint has come to rest.
+  bool brake_command() {
+    bool at_rest = true;
+    for (std::size_t j = 0; j < n_; ++j) {
+      const JointLimits& lim = limits_[j];
+      const double v = command_velocity_[j];
+      const double dv = std::isfinite(lim.acceleration) ? lim.acceleration * period_s_ : std::abs(v);
+      const double speed = std::max(std::abs(v) - dv, 0.0);
+      const double next = lim.clamp(last_command_[j] + std::copysign(speed, v) * period_s_);
+      command_[j] = next;
+      if (next != last_command_[j]) at_rest = false;
+    }
+    return at_rest;
+  }
+
   void torque_off() {
     const HardwareResult r = hw_.deactivate();
     release_enable();
@@ -295,13 +327,35 @@ class Execution {
         return true;
       }
     }
-    desired_positions();
-    const bool reached = limit_command();
+    if (!braking_ && stop_requested()) {
+      braking_ = true;
+      add_event(EventKind::kStopped, "stop requested: braking at the acceleration limits");
+    }
+    bool reached = false;
+    bool at_rest = false;
+    if (braking_) {
+      at_rest = brake_command();
+    } else {
+      desired_positions();
+      reached = limit_command();
+    }
     if (const HardwareResult r = with_retries("write", [&] { return hw_.write(command_); }); !r) {
       stop(ExecutionOutcome::kBusFault, EventKind::kBusFault, "write failed: " + r.message, true);
       return true;
     }
+    for (std::size_t j = 0; j < n_; ++j) command_velocity_[j] = (command_[j] - last_command_[j]) / period_s_;
     last_command_ = command_;
+    if (braking_) {
+      if (at_rest) {
+        report_.outcome = ExecutionOutcome::kStopRequested;
+        report_.message = "stopped on request at t=" + format_rad(time_s_) + " s of " +
+                          format_rad(trajectory_.duration_s()) + " s, braked within limits";
+        add_event(EventKind::kStopped, report_.message);
+        if (config_.stop_mode == StopMode::kTorqueOff) torque_off();
+      }
+      log_row();
+      return at_rest;
+    }
     const bool done = reached && time_s_ >= trajectory_.duration_s();
     if (done) {
       report_.message = "completed " + format_rad(trajectory_.duration_s()) + " s in " +
@@ -320,6 +374,7 @@ class Execution {
   SafetyIo* safety_;
   const JointTrajectory& trajectory_;
   std::vector<int> columns_;  // trajectory column of each hardware joint, or -1
+  const std::atomic<bool>* stop_request_;
   std::size_t n_;
   double period_s_;
 
@@ -327,6 +382,8 @@ class Execution {
   JointState measured_;
   std::vector<double> command_;
   std::vector<double> last_command_;  // the command in force: within limits at all times
+  std::vector<double> command_velocity_;  // (last command - the one before) / T
+  bool braking_ = false;                  // a stop was requested: bringing every joint to rest
   std::vector<double> start_position_;
   std::vector<bool> velocity_limited_;
   std::vector<bool> position_limited_;
@@ -350,6 +407,7 @@ const char* to_string(ExecutionOutcome outcome) {
     case ExecutionOutcome::kEstop: return "estop";
     case ExecutionOutcome::kTrackingError: return "tracking_error";
     case ExecutionOutcome::kBusFault: return "bus_fault";
+    case ExecutionOutcome::kStopRequested: return "stop_requested";
   }
   return "unknown";
 }
@@ -438,9 +496,12 @@ TrajectoryExecutor::Plan TrajectoryExecutor::plan(const JointTrajectory& traject
 
 void TrajectoryExecutor::check_fits(const JointTrajectory& trajectory) const { plan(trajectory); }
 
-ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory) {
+ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory,
+                                        const std::atomic<bool>* stop_request) {
+  static_assert(std::atomic<bool>::is_always_lock_free, "stop requests are set by signal handlers");
   Plan p = plan(trajectory);
-  Execution execution(hardware_, p.limits, config_, clock_, safety_, trajectory, std::move(p.columns));
+  Execution execution(hardware_, p.limits, config_, clock_, safety_, trajectory, std::move(p.columns),
+                      stop_request);
   return execution.run();
 }
 

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -393,6 +394,57 @@ TEST(TrajectoryExecutor, RunsInRealTimeOnTheSteadyClock) {
   EXPECT_GE(clock.now_s() - begin, 0.05);  // the loop waited for each period
   EXPECT_GE(r.elapsed_s, 0.055);           // 11 periods of 5 ms
   EXPECT_LE(r.achieved_rate_hz(), 200.0);
+}
+
+// A stop request mid-run (Ctrl-C, a new command): the command velocity comes down to zero at
+// the acceleration limit, positions stay within limits, then the robot holds where it stopped.
+TEST(TrajectoryExecutor, AStopRequestBrakesWithinTheAccelerationLimitAndHolds) {
+  const JointLimits limits{-1.0, 1.0, 1.0, 4.0};  // rad, rad/s, rad/s^2
+  Rig rig({"a"}, sim_for(1, 0.0, 10.0), {limits}, at_rate(100));
+  std::atomic<bool> stop{false};
+  rig.recorder.after_write = [&](std::size_t writes) {
+    if (writes == 30) stop = true;
+  };
+  // 0 -> 0.9 rad in 1 s: 0.9 rad/s, well inside the velocity limit.
+  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.9, 1.0), &stop);
+  EXPECT_EQ(r.outcome, ExecutionOutcome::kStopRequested) << r.message;
+  EXPECT_EQ(r.final_state, LifecycleState::kActive);
+  const auto& w = rig.recorder.writes;
+  ASSERT_GT(w.size(), 31u);
+  const double period = 0.01;
+  for (std::size_t k = 2; k < w.size(); ++k) {
+    const double v1 = (w[k - 1][0] - w[k - 2][0]) / period;
+    const double v2 = (w[k][0] - w[k - 1][0]) / period;
+    if (k > 30) {
+      EXPECT_LE(std::abs(v2 - v1), limits.acceleration * period + 1e-9) << "write " << k;
+    }
+    EXPECT_LE(std::abs(v2), limits.velocity + 1e-9);
+  }
+  // From 0.9 rad/s at 4 rad/s^2: at rest after ceil(0.9 / 0.04) = 23 braking cycles, and
+  // about v^2 / 2a = 0.10 rad further on (not the 0.9 rad the trajectory still asked).
+  EXPECT_LE(w.size(), 30u + 24u);
+  EXPECT_EQ(w[w.size() - 1][0], w[w.size() - 2][0]);
+  EXPECT_NEAR(w.back()[0] - w[29][0], 0.9 * 0.9 / (2 * 4.0), 0.02);
+  EXPECT_LT(w.back()[0], 0.5);
+  EXPECT_EQ(count_events(r, EventKind::kStopped), 2);  // braking, then at rest
+
+  // The hardware still holds: the next run continues from there without toggling the torque.
+  stop = false;
+  rig.recorder.after_write = nullptr;
+  const double held = w.back()[0];
+  const ExecutionReport next = rig.executor.run(ramp({"a"}, held, 0.0, 1.0));
+  ASSERT_TRUE(next.completed()) << next.message;
+  EXPECT_EQ(rig.recorder.activations, 1);
+  EXPECT_NEAR(next.start_positions[0], held, 1e-9);
+}
+
+TEST(TrajectoryExecutor, AStopRequestedBeforeTheStartMovesNothing) {
+  Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100));
+  const std::atomic<bool> stop{true};
+  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.5, 1.0), &stop);
+  EXPECT_EQ(r.outcome, ExecutionOutcome::kStopRequested);
+  EXPECT_TRUE(rig.recorder.writes.empty());
+  EXPECT_EQ(rig.recorder.activations, 0);
 }
 
 }  // namespace

@@ -18,11 +18,19 @@
 // completed trajectory. A read/write failure that outlives its retries deactivates the
 // hardware. Torque off and bus faults also release the enable line.
 //
+// A stop request (run()'s `stop_request`, set from another thread or a signal handler) ends a
+// run early and safely: from the next cycle on each joint's command velocity is brought to zero
+// at the joint's acceleration limit (at once where it has none), still within the position and
+// velocity limits, and then the robot holds (or torque off, per stop_mode); outcome
+// kStopRequested. A run may start on hardware that is still active (holding the end of the
+// previous run): it continues from the measured position without toggling the torque.
+//
 // Joints of the hardware that the trajectory does not name hold their start position. Limits
 // a trajectory carries (JointTrajectory::limits) tighten the hardware's, never loosen them.
 // Units: radians (or metres), seconds.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -56,6 +64,7 @@ enum class ExecutionOutcome {
   kEstop,          // stopped by the e-stop
   kTrackingError,  // stopped: a joint strayed from its command by more than the tolerance
   kBusFault,       // stopped: a read/write kept failing; the hardware was deactivated
+  kStopRequested,  // stopped early on request (Ctrl-C, a new command), braking within limits
 };
 const char* to_string(ExecutionOutcome outcome);
 
@@ -125,10 +134,13 @@ class TrajectoryExecutor {
   TrajectoryExecutor(HardwareInterface& hardware, std::vector<JointLimits> limits,
                      ExecutorConfig config, Clock& clock, SafetyIo* safety = nullptr);
 
-  // Plays `trajectory` on hardware that is configured and inactive, and reports how it went.
-  // A trajectory that does not fit the hardware (invalid, or naming an unknown joint) is an
-  // InputError thrown before anything moves; hardware faults are reported, never thrown.
-  ExecutionReport run(const JointTrajectory& trajectory);
+  // Plays `trajectory` on hardware that is configured (inactive, or active from a previous
+  // run), and reports how it went. A trajectory that does not fit the hardware (invalid, or
+  // naming an unknown joint) is an InputError thrown before anything moves; hardware faults are
+  // reported, never thrown. `stop_request` (may be null) is polled once per cycle; when it is
+  // true the run brakes to a stop (see above), and when it is true at start nothing moves.
+  ExecutionReport run(const JointTrajectory& trajectory,
+                      const std::atomic<bool>* stop_request = nullptr);
   // The InputError run() would throw for `trajectory`, without touching the hardware.
   void check_fits(const JointTrajectory& trajectory) const;
 

@@ -1,0 +1,216 @@
+// `jl2p run "SENTENCE" --robot R`: generate a motion from the sentence, retarget it to the
+// robot within its limits, execute it (on the sim by default) and print what was executed.
+// Also from a motion file (--motion) or a trajectory file (--trajectory), one sentence per line
+// on standard input (--stdin), or as a standalone launch file says (--launch). Ctrl-C brakes
+// the robot to a stop within its limits and exits 130. The logic lives in run_pipeline.hpp.
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "command_registry.hpp"
+#include "interrupt.hpp"
+#include "jl2p/motion/motion_io.hpp"
+#include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+#include "run_launch.hpp"
+#include "run_pipeline.hpp"
+
+namespace jl2p::cli {
+namespace {
+
+constexpr int kInterruptedExitCode = 130;  // 128 + SIGINT, as shells report it
+
+struct RunArgs {
+  std::string sentence;
+  std::string motion;
+  std::string trajectory;
+  std::string robot;
+  std::string hardware = "config/hardware/sim.yaml";
+  std::string model = "models/jl2p_procedural.jl2pmodel";
+  double seconds = 4.0;
+  bool dry_run = false;
+  bool no_execute = false;
+  std::string csv;
+  std::string log;
+  bool from_stdin = false;
+  std::string launch;
+  bool force = false;
+};
+
+[[noreturn]] void throw_interrupted() {
+  throw Error(static_cast<ExitCode>(kInterruptedExitCode),
+              "interrupted: the motion braked to a stop within the limits");
+}
+
+// `path` for the n-th of several commands: run.csv -> run-2.csv (n = 0: `path` itself).
+std::string numbered(const std::string& path, int n) {
+  if (path.empty() || n == 0) return path;
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(n) + p.extension().string())).string();
+}
+
+void refuse_existing(const std::string& path, bool force) {
+  if (!path.empty() && !force && std::filesystem::exists(path)) {
+    throw InputError(path, "exists; pass --force to replace it");
+  }
+}
+
+void print_plan(const run::Plan& plan) {
+  std::cout << std::fixed << std::setprecision(1);
+  if (!plan.text.empty()) std::cout << plan.source << ": \"" << plan.text << "\"\n";
+  if (plan.human) {
+    std::cout << "motion: " << plan.human->frame_count() << " frames at " << plan.human->fps() << " Hz ("
+              << std::setprecision(2) << plan.human->duration_s() << " s)";
+    if (!plan.text.empty()) std::cout << ", generated in " << std::setprecision(1) << plan.generate_s * 1e3 << " ms";
+    std::cout << ", retargeted in " << std::setprecision(1) << plan.retarget_s * 1e3 << " ms\n";
+  }
+  const JointTrajectory& t = plan.trajectory;
+  std::cout << "trajectory: " << t.joint_count() << " joints, " << t.step_count() << " steps, "
+            << std::setprecision(2) << t.duration_s() << " s\n";
+  std::cout.unsetf(std::ios::floatfield);
+}
+
+// One command from plan to summary. Returns false when the execution did not complete.
+bool run_one(run::RunSession& session, const RunArgs& args, const std::function<run::Plan()>& make_plan,
+             int index) {
+  const std::string csv = numbered(args.csv, index);
+  const std::string log = numbered(args.log, index);
+  refuse_existing(csv, args.force);
+  refuse_existing(log, args.force);
+  const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
+  const run::Plan plan = make_plan();
+  print_plan(plan);
+  if (!csv.empty()) {
+    write_trajectory_file(csv, plan.trajectory, {}, overwrite);
+    std::cout << "wrote " << csv << "\n";
+  }
+  if (args.no_execute) return true;
+  if (StopOnSignal::stop_requested()) throw_interrupted();
+  const hw::ExecutionReport report = session.execute(plan, &StopOnSignal::flag());
+  if (!log.empty()) {
+    // The record of a fault or a stop too.
+    hw::write_execution_log(report, session.backend(), log, overwrite);
+  }
+  run::print_summary(std::cout, plan, session.summarise(report));
+  if (!log.empty()) std::cout << "wrote " << log << " (" << report.log.rows() << " rows)\n";
+  std::cout.flush();
+  if (report.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
+  return report.completed();
+}
+
+// Runs sentences one after the other; a bad one is reported and skipped. Throws at the end
+// (RuntimeError) when any failed; an interruption ends at once.
+void run_sentences(run::RunSession& session, const RunArgs& args,
+                   const std::function<std::optional<std::string>()>& next_sentence) {
+  int index = 0;
+  int failed = 0;
+  while (const std::optional<std::string> sentence = next_sentence()) {
+    if (sentence->find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
+    ++index;
+    const std::string source = "sentence " + std::to_string(index);
+    try {
+      const bool ok = run_one(session, args, [&] { return session.plan_sentence(*sentence, source); }, index);
+      if (!ok) ++failed;
+    } catch (const Error& e) {
+      if (static_cast<int>(e.exit_code()) == kInterruptedExitCode) throw;
+      std::cerr << "jl2p: error: " << e.what() << " (skipped)\n";
+      ++failed;
+    }
+  }
+  if (StopOnSignal::stop_requested()) throw_interrupted();
+  if (failed > 0) {
+    throw RuntimeError("run", std::to_string(failed) + " of " + std::to_string(index) + " sentences failed");
+  }
+}
+
+void run_run(RunArgs args, const CLI::App& app) {
+  std::optional<std::vector<std::string>> launch_sentences;
+  if (!args.launch.empty()) {
+    const run::LaunchFile launch = run::load_launch_file(args.launch);
+    // The launch file's values, unless given on the command line.
+    const auto given = [&](const char* option) { return app.get_option(option)->count() > 0; };
+    if (!given("--robot")) args.robot = launch.parameters.robot;
+    if (!given("--hardware")) args.hardware = launch.parameters.hardware.string();
+    if (!given("--model")) args.model = launch.parameters.model.string();
+    if (!given("--seconds")) args.seconds = launch.parameters.seconds;
+    if (!launch.parameters.execute) args.no_execute = true;
+    launch_sentences = launch.sentences;
+    if (!launch_sentences) args.from_stdin = true;
+  }
+  const int inputs = (args.sentence.empty() ? 0 : 1) + (args.motion.empty() ? 0 : 1) +
+                     (args.trajectory.empty() ? 0 : 1) + (args.from_stdin || launch_sentences ? 1 : 0);
+  if (inputs != 1) {
+    throw InputError("run", "give exactly one input: a sentence, --motion FILE, --trajectory FILE, --stdin "
+                            "or --launch FILE");
+  }
+  if (args.robot.empty()) throw InputError("--robot", "is required (a robot name or mapping .yaml)");
+  if (!args.csv.empty()) check_trajectory_file_type(args.csv);
+
+  const StopOnSignal signals;  // Ctrl-C: the executor brakes, then exit 130
+  run::RunSettings settings;
+  settings.robot = args.robot;
+  settings.hardware = args.hardware;
+  settings.model = args.model;
+  settings.seconds = args.seconds;
+  settings.dry_run = args.dry_run;
+  run::RunSession session(settings);
+  log_debug("robot ", session.mapping().robot->name(), " on ", session.backend(),
+           args.dry_run ? " (dry run)" : "", args.no_execute ? " (not executing)" : "");
+
+  bool ok = true;
+  if (!args.motion.empty()) {
+    ok = run_one(session, args, [&] { return session.plan_motion(read_motion_file(args.motion), args.motion); }, 0);
+  } else if (!args.trajectory.empty()) {
+    ok = run_one(session, args,
+                 [&] { return session.plan_trajectory(read_trajectory_file(args.trajectory), args.trajectory); }, 0);
+  } else if (!args.sentence.empty()) {
+    ok = run_one(session, args, [&] { return session.plan_sentence(args.sentence, "sentence"); }, 0);
+  } else if (launch_sentences) {
+    std::size_t next = 0;
+    run_sentences(session, args, [&]() -> std::optional<std::string> {
+      if (next >= launch_sentences->size() || StopOnSignal::stop_requested()) return std::nullopt;
+      return (*launch_sentences)[next++];
+    });
+  } else {
+    session.load_model();  // before the first line: a missing model is an error at once
+    std::cerr << "jl2p run: reading sentences from standard input, one per line (Ctrl-D ends)\n";
+    run_sentences(session, args, []() -> std::optional<std::string> {
+      std::string line;
+      if (StopOnSignal::stop_requested() || !std::getline(std::cin, line)) return std::nullopt;
+      return line;
+    });
+  }
+  if (!ok) throw RuntimeError("run", "the execution did not complete (see the summary above)");
+}
+
+}  // namespace
+
+void register_run_command(CommandRegistry& registry) {
+  auto args = std::make_shared<RunArgs>();
+  auto app_of_run = std::make_shared<const CLI::App*>(nullptr);  // set below, read when run
+  CLI::App& app = registry.add(
+      "run", "Sentence to robot: generate, retarget within limits, execute (sim by default), summarise",
+      [args, app_of_run] { run_run(*args, **app_of_run); });
+  *app_of_run = &app;
+  app.add_option("sentence", args->sentence, "What the robot should do, e.g. \"a person waves\"");
+  app.add_option("--robot", args->robot, "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml");
+  app.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")->capture_default_str();
+  app.add_option("--model", args->model, "Trained model (.jl2pmodel)")->capture_default_str();
+  app.add_option("--seconds", args->seconds, "Length of the generated motion, s")->capture_default_str();
+  app.add_option("--motion", args->motion, "Play a human motion file instead (.csv, .json, .bvh; mm)");
+  app.add_option("--trajectory", args->trajectory, "Play a joint trajectory instead (.csv, .json; rad)");
+  app.add_flag("--stdin", args->from_stdin, "Read sentences from standard input, one per line, run each in turn");
+  app.add_option("--launch", args->launch, "Run as a standalone launch file says (launch/*.yaml)");
+  app.add_flag("--dry-run", args->dry_run, "Execute on the sim, faster than real time and deterministic");
+  app.add_flag("--no-execute", args->no_execute, "Plan (and write --csv) but do not execute");
+  app.add_option("--csv", args->csv, "Write the planned trajectory (.csv or .json, rad)");
+  app.add_option("--log", args->log, "Write the execution log (CSV: commanded and measured per joint)");
+  app.add_flag("--force", args->force, "Replace output files that exist");
+}
+
+}  // namespace jl2p::cli

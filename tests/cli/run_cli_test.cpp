@@ -1,0 +1,222 @@
+// `jl2p run` as a user runs it: a trajectory, a motion file and sentences (on an untrained
+// model file, see run_test_model.hpp) retargeted and executed on the sim within the robot's
+// limits; --stdin runs sentences in a row and skips a bad one; --launch; Ctrl-C brakes within
+// the acceleration limits and exits 130; bad input is one error line and writes nothing.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "jl2p/data/procedural.hpp"
+#include "jl2p/motion/motion_io.hpp"
+#include "jl2p/retarget/robot_model.hpp"
+#include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/testing/cli.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/csv.hpp"
+#include "jl2p/util/read_file.hpp"
+#include "run_test_model.hpp"
+
+namespace jl2p {
+namespace {
+
+using testing::is_one_error_line;
+using testing::run_jl2p;
+using testing::run_process;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::string kRobot = "upper_body_11dof";
+const std::string kSim = std::string(JL2P_HARDWARE_CONFIG_DIR) + "/sim.yaml";
+
+int count(const std::string& text, const std::string& word) {
+  int n = 0;
+  for (auto at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
+  return n;
+}
+
+class RunCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_dir_ = new testing::TempDir();
+    run::write_untrained_model(model_dir_->path() / "untrained.jl2pmodel", 64, 7);
+  }
+  static void TearDownTestSuite() {
+    delete model_dir_;
+    model_dir_ = nullptr;
+  }
+  static std::string model() { return (model_dir_->path() / "untrained.jl2pmodel").string(); }
+
+  std::string path(const std::string& name) const { return (dir_.path() / name).string(); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+  // `jl2p run` with the robot, the sim and the untrained model, unless `extra` gives them.
+  std::vector<std::string> run_args(std::vector<std::string> extra) const {
+    std::vector<std::string> args = {"run", "--hardware", kSim};
+    const auto given = [&](const char* option) { return std::find(extra.begin(), extra.end(), option) != extra.end(); };
+    if (!given("--robot")) args.insert(args.end(), {"--robot", kRobot});
+    if (!given("--model")) args.insert(args.end(), {"--model", model()});
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  }
+  // The robot model's limits by joint name.
+  static JointLimits limits_of(const std::string& joint) {
+    static const RobotModel robot = load_robot_model(std::string(JL2P_ROBOTS_DIR) + "/upper_body_11dof.yaml");
+    const auto dof = robot.find_dof(joint);
+    EXPECT_TRUE(dof.has_value()) << joint;
+    return robot.dof_limits()[static_cast<std::size_t>(dof.value_or(0))];
+  }
+  // Every step of the trajectory file within the robot's position and velocity limits.
+  static void expect_within_limits(const std::string& file) {
+    const JointTrajectory t = read_trajectory_file(file);
+    EXPECT_EQ(t.joint_count(), 11);
+    for (int j = 0; j < t.joint_count(); ++j) {
+      const JointLimits lim = limits_of(t.joint_names[static_cast<std::size_t>(j)]);
+      for (int k = 0; k < t.step_count(); ++k) {
+        EXPECT_TRUE(lim.contains(t.positions(k, j))) << t.joint_names[static_cast<std::size_t>(j)];
+        if (k == 0) continue;
+        const double dt = t.times_s[static_cast<std::size_t>(k)] - t.times_s[static_cast<std::size_t>(k - 1)];
+        EXPECT_LE(std::abs(t.positions(k, j) - t.positions(k - 1, j)) / dt, lim.velocity * (1 + 1e-9));
+      }
+    }
+  }
+
+  static testing::TempDir* model_dir_;
+  testing::TempDir dir_;
+};
+testing::TempDir* RunCli::model_dir_ = nullptr;
+
+TEST_F(RunCli, PlaysATrajectoryOnTheSimAndSummarisesWhatWasExecuted) {
+  write("wave.csv", "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch,r_elbow\n"
+                    "0,0,0.2\n0.5,-1.0,1.0\n1.0,-1.5,1.5\n1.5,-1.0,0.5\n");
+  const auto r = run_jl2p(run_args({"--trajectory", path("wave.csv"), "--dry-run", "--log", path("log.csv")}));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
+  EXPECT_THAT(r.out, HasSubstr("joints: 11"));
+  EXPECT_THAT(r.out, HasSubstr("within velocity limits: yes; faults: none"));
+  EXPECT_THAT(r.out, HasSubstr("r_elbow"));
+  const NumericTable log = read_numeric_csv(path("log.csv"));
+  EXPECT_GT(log.rows.size(), 300u);  // 1.5 s at 200 Hz
+}
+
+TEST_F(RunCli, RetargetsAMotionFileWithinTheRobotsLimits) {
+  std::mt19937_64 rng(3);
+  Meaning meaning;
+  Clause wave;
+  wave.action = Action::kWave;
+  wave.side = Side::kRight;
+  meaning.clauses = {wave};
+  write_motion_file(path("idle.csv"), animate(meaning, make_body(1700, rng), 12.5, rng).motion, Overwrite::kRefuse);
+  const auto r = run_jl2p(run_args({"--motion", path("idle.csv"), "--dry-run", "--csv", path("traj.csv")}));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("wrote " + path("traj.csv")));
+  EXPECT_THAT(r.out, HasSubstr("completed"));
+  expect_within_limits(path("traj.csv"));
+}
+
+TEST_F(RunCli, TurnsASentenceIntoAnExecutedTrajectory) {
+  const auto r = run_jl2p(run_args({"a person walks forward, then waves with the right hand", "--seconds", "3",
+                                    "--dry-run", "--csv", path("traj.csv")}));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("motion: 38 frames at 12.5 Hz"));  // ceil(3 x 12.5)
+  EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
+  expect_within_limits(path("traj.csv"));
+}
+
+TEST_F(RunCli, StdinRunsSentencesInARowAndSkipsABadOne) {
+  const std::string not_utf8 = "a person \xff\xfe waves";
+  auto args = run_args({"--stdin", "--dry-run", "--seconds", "2", "--csv", path("t.csv")});
+  args.insert(args.begin(), JL2P_CLI_PATH);
+  const auto good = run_process(args, "a person walks forward\n\na person waves\nsomeone turns left slowly\n");
+  ASSERT_EQ(good.exit_code, 0) << good.err << good.out;
+  EXPECT_EQ(count(good.out, "executed on sim: completed"), 3) << good.out;
+  for (const char* file : {"t-1.csv", "t-2.csv", "t-3.csv"}) expect_within_limits(path(file));
+
+  args.push_back("--force");
+  const auto mixed = run_process(args, "a person waves\n" + not_utf8 + "\na man jumps twice\n");
+  EXPECT_EQ(mixed.exit_code, 1) << mixed.err;
+  EXPECT_EQ(count(mixed.out, "executed on sim: completed"), 2) << mixed.out;
+  EXPECT_THAT(mixed.err, HasSubstr("jl2p: error: sentence 2: "));
+  EXPECT_THAT(mixed.err, HasSubstr("(skipped)"));
+  EXPECT_THAT(mixed.err, HasSubstr("1 of 3 sentences failed"));
+}
+
+TEST_F(RunCli, LaunchFileRunsItsSentences) {
+  write("params.yaml", "robot: " + kRobot + "\nhardware: " + kSim + "\nmodel: " + model() + "\nseconds: 2\n");
+  write("launch.yaml", "parameters: params.yaml\nsentences: [\"a person waves\", \"a person walks forward\"]\n");
+  const auto r = run_jl2p({"run", "--launch", path("launch.yaml"), "--dry-run"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_EQ(count(r.out, "executed on sim: completed"), 2) << r.out;
+  write("typo.yaml", "parameters: params.yaml\nrobott: x\n");
+  const auto typo = run_jl2p({"run", "--launch", path("typo.yaml")});
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(typo));
+  EXPECT_THAT(typo.err, HasSubstr("typo.yaml:2:1"));
+}
+
+TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
+  // 6 s of real-time motion; SIGINT after 1 s.
+  write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch\n0,0\n3,-2.5\n6,0\n");
+  std::vector<std::string> args = {"/usr/bin/timeout", "--preserve-status", "-s", "INT", "1", JL2P_CLI_PATH};
+  for (const auto& a : run_args({"--trajectory", path("long.csv"), "--log", path("log.csv")})) args.push_back(a);
+  const auto r = run_process(args);
+  EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
+  EXPECT_THAT(r.err, HasSubstr("interrupted: the motion braked to a stop within the limits"));
+  EXPECT_THAT(r.out, HasSubstr("stop_requested"));
+  const NumericTable log = read_numeric_csv(path("log.csv"));
+  const auto column = std::find(log.columns.begin(), log.columns.end(), "cmd_r_shoulder_pitch") - log.columns.begin();
+  const JointLimits lim = limits_of("r_shoulder_pitch");
+  ASSERT_GT(log.rows.size(), 3u);
+  const double dt = log.rows[1][0] - log.rows[0][0];
+  for (std::size_t k = 2; k < log.rows.size(); ++k) {
+    const double v1 = (log.rows[k - 1][column] - log.rows[k - 2][column]) / dt;
+    const double v2 = (log.rows[k][column] - log.rows[k - 1][column]) / dt;
+    EXPECT_LE(std::abs(v2 - v1) / dt, lim.acceleration * 1.001 + 1.0) << "row " << k;
+  }
+  // At rest at the end, well before the trajectory's 6 s.
+  EXPECT_EQ(log.rows.back()[column], log.rows[log.rows.size() - 2][column]);
+  EXPECT_LT(log.rows.back()[0], 3.0);
+}
+
+TEST_F(RunCli, BadInputIsOneErrorLineAndWritesNothing) {
+  const auto no_robot = run_jl2p(run_args({"a person waves", "--robot", "robot_that_does_not_exist"}));
+  EXPECT_EQ(no_robot.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(no_robot));
+  EXPECT_THAT(no_robot.err, HasSubstr("robot_that_does_not_exist"));
+
+  const auto no_model = run_jl2p(run_args({"a person waves", "--model", path("missing.jl2pmodel"), "--csv",
+                                           path("t.csv")}));
+  EXPECT_EQ(no_model.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(no_model));
+  EXPECT_THAT(no_model.err, HasSubstr("missing.jl2pmodel"));
+  EXPECT_FALSE(std::filesystem::exists(path("t.csv")));
+
+  const auto zero = run_jl2p(run_args({"a person waves", "--seconds", "0"}));
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_THAT(zero.err, HasSubstr("--seconds"));
+
+  const auto empty = run_jl2p(run_args({"   ", "--dry-run"}));
+  EXPECT_EQ(empty.exit_code, 2) << empty.out;
+  EXPECT_TRUE(is_one_error_line(empty));
+
+  write("alien.csv", "# jl2p joint trajectory, format 1\ntime_s,tail\n0,0\n1,0.5\n");
+  const auto alien = run_jl2p(run_args({"--trajectory", path("alien.csv"), "--dry-run"}));
+  EXPECT_EQ(alien.exit_code, 2);
+  EXPECT_THAT(alien.err, HasSubstr("joint 'tail' is not a joint of robot 'upper_body_11dof'"));
+  EXPECT_THAT(alien.out, Not(HasSubstr("executed")));
+
+  write("keep.csv", "mine\n");
+  const auto exists = run_jl2p(run_args({"a person waves", "--dry-run", "--csv", path("keep.csv")}));
+  EXPECT_EQ(exists.exit_code, 2);
+  EXPECT_THAT(exists.err, HasSubstr("exists; pass --force"));
+  EXPECT_EQ(read_file(path("keep.csv")), "mine\n");
+
+  const auto two_inputs = run_jl2p(run_args({"a person waves", "--trajectory", path("alien.csv")}));
+  EXPECT_EQ(two_inputs.exit_code, 2);
+  EXPECT_THAT(two_inputs.err, HasSubstr("exactly one input"));
+}
+
+}  // namespace
+}  // namespace jl2p
