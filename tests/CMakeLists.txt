@@ -27,3 +27,9 @@ jl2p_add_cli_test(jl2p_run_cli_tests SOURCES cli/run_cli_test.cpp
 target_compile_definitions(jl2p_run_cli_tests PRIVATE
                            JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
                            JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+
+jl2p_add_cli_test(jl2p_viz_cli_tests SOURCES cli/viz_cli_test.cpp
+                  DEPS jl2p_core nlohmann_json::nlohmann_json)
+target_include_directories(jl2p_viz_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
+target_compile_definitions(jl2p_viz_cli_tests PRIVATE
+                           JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")

@@ -1,0 +1,182 @@
+// `jl2p plot trajectory` and `jl2p render` as a user runs them: pictures and pages written,
+// existing files kept, one-line errors, and the viewer page working in headless Chromium.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "human_motion.hpp"
+#include "jl2p/motion/motion_io.hpp"
+#include "jl2p/testing/cli.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/read_file.hpp"
+
+namespace jl2p {
+namespace {
+
+using testing::is_one_error_line;
+using testing::run_jl2p;
+using ::testing::HasSubstr;
+
+bool is_png(const std::filesystem::path& path) {
+  return std::filesystem::exists(path) && read_file(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0;
+}
+
+// The first program on PATH with one of `names`, or empty.
+std::filesystem::path find_program(std::initializer_list<const char*> names) {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    for (const char* name : names) {
+      const std::filesystem::path candidate = std::filesystem::path(dir) / name;
+      if (std::filesystem::exists(candidate)) return candidate;
+    }
+  }
+  return {};
+}
+
+class VizCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    write_motion_file(dir_ / "walk.csv", testing::walk(3.0, 12.5), Overwrite::kRefuse);
+    write_motion_file(dir_ / "turn.json", testing::walk(3.0, 12.5, 1000.0, 0.5),
+                      Overwrite::kRefuse);
+    write_motion_file(dir_ / "wave.json", testing::arm_wave(3.0, 12.5), Overwrite::kRefuse);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  testing::TempDir dir_;
+};
+
+TEST_F(VizCli, PlotTrajectoryDrawsOneColumnPerMotion) {
+  const auto r = run_jl2p({"plot", "trajectory", path("walk.csv"), path("turn.json"), "--out",
+                           path("paths.png")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("wrote " + path("paths.png")));
+  EXPECT_TRUE(is_png(path("paths.png")));
+  const auto svg = run_jl2p({"plot", "trajectory", path("walk.csv"), "--label", "ground truth",
+                             "--out", path("paths.svg")});
+  ASSERT_EQ(svg.exit_code, 0) << svg.err;
+  EXPECT_THAT(read_file(path("paths.svg")), HasSubstr("<svg"));
+}
+
+TEST_F(VizCli, PlotTrajectoryKeepsAnExistingPictureUnlessForced) {
+  ASSERT_EQ(run_jl2p({"plot", "trajectory", path("walk.csv"), "--out", path("p.png")}).exit_code,
+            0);
+  const std::string before = read_file(path("p.png"));
+  const auto refused =
+      run_jl2p({"plot", "trajectory", path("turn.json"), "--out", path("p.png")});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(refused));
+  EXPECT_THAT(refused.err, HasSubstr("p.png"));
+  EXPECT_EQ(read_file(path("p.png")), before);
+  const auto forced =
+      run_jl2p({"plot", "trajectory", path("turn.json"), "--out", path("p.png"), "--force"});
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(read_file(path("p.png")), before);
+}
+
+TEST_F(VizCli, PlotTrajectoryBadInputsAreOneLineErrors) {
+  const auto ext = run_jl2p({"plot", "trajectory", path("walk.csv"), "--out", path("p.jpg")});
+  EXPECT_EQ(ext.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(ext));
+  EXPECT_THAT(ext.err, HasSubstr("p.jpg: unknown picture type '.jpg'; use .png, .svg or .pdf"));
+  const auto missing = run_jl2p({"plot", "trajectory", path("nope.csv"), "--out", path("p.png")});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(missing));
+  EXPECT_THAT(missing.err, HasSubstr("nope.csv"));
+  EXPECT_FALSE(std::filesystem::exists(path("p.jpg")));
+  EXPECT_FALSE(std::filesystem::exists(path("p.png")));
+}
+
+TEST_F(VizCli, RenderWritesThePageAndTheContactSheet) {
+  const auto r = run_jl2p({"render", path("wave.json"), "--out", path("wave.html"), "--sheet",
+                           path("wave.png"), "--key-frames", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(is_png(path("wave.png")));
+  const std::string page = read_file(path("wave.html"));
+  EXPECT_THAT(page, HasSubstr("<!DOCTYPE html>"));
+  EXPECT_THAT(page, HasSubstr("\"title\":\"wave.json\""));
+  EXPECT_THAT(page, HasSubstr("\"robot\":null"));
+}
+
+TEST_F(VizCli, RenderRefusesExistingOutputsAndBadNamesBeforeWritingAnything) {
+  { std::ofstream(path("taken.png")) << "mine"; }
+  const auto taken = run_jl2p({"render", path("walk.csv"), "--out", path("v.html"), "--sheet",
+                               path("taken.png")});
+  EXPECT_EQ(taken.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(taken));
+  EXPECT_THAT(taken.err, HasSubstr("taken.png: exists; pass --force to replace it"));
+  EXPECT_EQ(read_file(path("taken.png")), "mine");
+  EXPECT_FALSE(std::filesystem::exists(path("v.html")));
+
+  const auto bad_page = run_jl2p({"render", path("walk.csv"), "--out", path("v.png"), "--sheet",
+                                  path("s.png")});
+  EXPECT_EQ(bad_page.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(bad_page));
+  EXPECT_THAT(bad_page.err, HasSubstr("v.png: the viewer is an HTML page"));
+  EXPECT_FALSE(std::filesystem::exists(path("s.png")));
+
+  const auto nothing = run_jl2p({"render", path("walk.csv")});
+  EXPECT_EQ(nothing.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(nothing));
+  EXPECT_THAT(nothing.err, HasSubstr("--out"));
+}
+
+TEST_F(VizCli, RenderOfASentenceNeedsAModelAndGeneratesWithOne) {
+  const auto no_model =
+      run_jl2p({"render", "a person walks forward", "--out", path("s.html")});
+  EXPECT_EQ(no_model.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(no_model));
+  EXPECT_THAT(no_model.err, HasSubstr("a person walks forward: no such motion file; to render a "
+                                      "sentence pass --model MODEL"));
+  // A tiny model (one epoch on a small procedural corpus) is enough to exercise the path.
+  ASSERT_EQ(run_jl2p({"data", "synth", "--out", path("corpus"), "--count", "40"}).exit_code, 0);
+  const auto train = run_jl2p({"train", "--data", path("corpus"), "--out", path("tiny.jl2pmodel"),
+                               "--max-epochs", "1", "--hidden", "8", "--max-samples", "16"});
+  ASSERT_EQ(train.exit_code, 0) << train.err;
+  const auto r = run_jl2p({"render", "a person walks forward", "--model", path("tiny.jl2pmodel"),
+                           "--seconds", "2", "--out", path("s.html"), "--sheet", path("s.png")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(is_png(path("s.png")));
+  const std::string page = read_file(path("s.html"));
+  EXPECT_THAT(page, HasSubstr("\"title\":\"a person walks forward\""));
+  EXPECT_THAT(page, HasSubstr("\"fps\":12.5"));
+}
+
+// Loads the page with a robot in headless Chromium and reads the page's own check (written
+// into #jl2p-selftest): no script or console error, the 3D views not blank, and the picture
+// at 60% of the duration differs from the one at time 0.
+TEST_F(VizCli, ThePageRunsInHeadlessChromiumWithoutErrorsAndMoves) {
+  const std::filesystem::path chromium = find_program({"chromium", "chromium-browser"});
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh)";
+  const std::filesystem::path timeout = find_program({"timeout"});  // coreutils
+  ASSERT_FALSE(timeout.empty());
+  const auto r = run_jl2p({"render", path("wave.json"), "--robot",
+                           JL2P_ROBOTS_DIR "/upper_body_11dof_mapping.yaml", "--out",
+                           path("wave.html")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto dom = testing::run_process(
+      {timeout.string(), "60", chromium.string(), "--headless", "--disable-gpu", "--no-sandbox",
+       "--no-first-run", "--user-data-dir=" + path("chromium-profile"),
+       "--virtual-time-budget=500", "--dump-dom", "file://" + path("wave.html")});
+  ASSERT_EQ(dom.exit_code, 0) << dom.err;
+  const std::string open = "<pre id=\"jl2p-selftest\" hidden=\"\">";
+  const std::size_t begin = dom.out.find(open);
+  ASSERT_NE(begin, std::string::npos) << dom.out.substr(0, 2000);
+  const std::size_t start = begin + open.size();
+  const auto check = nlohmann::json::parse(dom.out.substr(start, dom.out.find("</pre>", start) - start));
+  EXPECT_TRUE(check["errors"].empty()) << check.dump();
+  EXPECT_TRUE(check["ok"].get<bool>()) << check.dump();
+  EXPECT_GT(check["drawn_pixels"].get<int>(), 5000) << check.dump();
+  EXPECT_TRUE(check["changed"].get<bool>()) << check.dump();
+  // The error banner stayed hidden and empty.
+  EXPECT_THAT(dom.out, HasSubstr("<pre id=\"jl2p-errors\" hidden=\"\"></pre>"));
+}
+
+}  // namespace
+}  // namespace jl2p
