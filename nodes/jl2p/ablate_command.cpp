@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "command_registry.hpp"
+#include "eval_plots.hpp"
 #include "interrupt.hpp"
 #include "jl2p/eval/ablation.hpp"
 #include "jl2p/util/csv.hpp"
@@ -59,10 +60,18 @@ void run_ablate(const AblateFlags& f) {
          << r.train_loss << " val " << r.validation_loss;
     log_debug(line.str());
   };
+  // run_ablation checks its own files before training; the plots are the command's.
+  if (options.overwrite == Overwrite::kRefuse) {
+    for (const std::string& name : eval_plot_files()) {
+      const std::filesystem::path target = std::filesystem::path(f.out) / name;
+      if (std::filesystem::exists(target)) throw InputError(target.string(), "exists (pass --force to replace it)");
+    }
+  }
   StopOnSignal signals;
   options.stop = &StopOnSignal::flag();
   const eval::EvaluationReport report = eval::run_ablation(f.data, f.out, options);
-  log_info("wrote ", (std::filesystem::path(f.out) / "table.md").string());
+  write_eval_plots(report, f.out, options.overwrite);
+  log_info("wrote ", (std::filesystem::path(f.out) / "table.md").string(), ", the models, CSV files and plots");
   std::cout << eval::markdown_report(report);
 }
 
@@ -74,7 +83,7 @@ void register_ablate_command(CommandRegistry& registry) {
                                "Train JL2P, its three ablations and Lin et al. with one seed and budget, evaluate them, write the Table 1 analog",
                                [f] { run_ablate(*f); });
   app.add_option("--data", f->data, "Corpus folder (jl2p data synth / import-kit)")->required();
-  app.add_option("--out", f->out, "Folder for the five models, table.md and the CSV files")->required();
+  app.add_option("--out", f->out, "Folder for the five models, table.md, the CSV files and plots")->required();
   app.add_option("--config", f->config, "Training settings YAML shared by all five (config/train/*.yaml)");
   app.add_option("--budget-seconds", f->budget_s, "Training time of each model, seconds (0 = until its schedule ends)")
       ->capture_default_str()
@@ -88,7 +97,7 @@ void register_ablate_command(CommandRegistry& registry) {
   app.add_option("--hidden", f->hidden, "Hidden size (overrides the config)")->check(CLI::Range(1, 8192));
   app.add_option("--seed", f->seed, "Random seed of every model (default from the config: 11212)")
       ->each([f](const std::string&) { f->seed_given = true; });
-  app.add_flag("--force", f->force, "Replace existing models, table and CSV files in --out");
+  app.add_flag("--force", f->force, "Replace existing models, table, CSV and PNG files in --out");
 }
 
 }  // namespace jl2p::cli

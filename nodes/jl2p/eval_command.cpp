@@ -4,11 +4,44 @@
 #include <set>
 
 #include "command_registry.hpp"
+#include "eval_plots.hpp"
 #include "jl2p/eval/evaluate.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/viz/plot.hpp"
 
 namespace jl2p::cli {
+
+const std::vector<std::string>& eval_plot_files() {
+  static const std::vector<std::string> files = {"pck.png", "ape_over_time.png"};
+  return files;
+}
+
+std::vector<std::filesystem::path> write_eval_plots(const eval::EvaluationReport& report, const std::filesystem::path& dir,
+                                                    Overwrite overwrite) {
+  if (report.models.empty()) return {};
+  viz::LinePlot pck{"PCK (split " + report.split + ", " + std::to_string(report.samples) + " samples)", "threshold (mm)",
+                    "share of joints within the threshold", {}};
+  for (const eval::ModelResult& model : report.models) {
+    pck.series.push_back({model.name, model.errors.pck_thresholds_mm(), model.errors.pck()});
+  }
+  const eval::ModelResult& first = report.models.front();
+  viz::LinePlot over_time{"APE over time: " + first.name + " (split " + report.split + ")", "time (s)", "APE (mm)", {}};
+  const std::vector<std::size_t>& reached = first.errors.samples_per_frame();
+  std::size_t frames = 0;
+  while (frames < reached.size() && 10 * reached[frames] >= first.errors.sample_count()) ++frames;
+  for (const eval::JointGroup& part : eval::figure6_parts()) {
+    viz::Series series{part.name, {}, first.errors.ape_over_time_mm(part)};
+    series.y.resize(frames);
+    for (std::size_t f = 0; f < frames; ++f) series.x.push_back(static_cast<double>(f) / report.fps);
+    over_time.series.push_back(std::move(series));
+  }
+  const std::vector<std::filesystem::path> files = {dir / eval_plot_files()[0], dir / eval_plot_files()[1]};
+  viz::write_line_plot(files[0], pck, overwrite);
+  viz::write_line_plot(files[1], over_time, overwrite);
+  return files;
+}
+
 namespace {
 
 struct EvalFlags {
@@ -36,7 +69,9 @@ void run_eval(const EvalFlags& f) {
   const Overwrite overwrite = f.force ? Overwrite::kReplace : Overwrite::kRefuse;
   // Refuse before the work, not after it.
   if (!f.out.empty() && overwrite == Overwrite::kRefuse) {
-    for (const std::string& name : eval::report_csv_files()) {
+    std::vector<std::string> targets = eval::report_csv_files();
+    targets.insert(targets.end(), eval_plot_files().begin(), eval_plot_files().end());
+    for (const std::string& name : targets) {
       const std::filesystem::path target = std::filesystem::path(f.out) / name;
       if (std::filesystem::exists(target)) throw InputError(target.string(), "exists (pass --force to replace it)");
     }
@@ -67,6 +102,7 @@ void run_eval(const EvalFlags& f) {
   eval::compute_significance(report);
   if (!f.out.empty()) {
     for (const auto& file : eval::write_report_csv(report, f.out, overwrite)) log_info("wrote ", file.string());
+    for (const auto& file : write_eval_plots(report, f.out, overwrite)) log_info("wrote ", file.string());
   }
   std::cout << eval::markdown_report(report);
 }
@@ -83,10 +119,10 @@ void register_eval_command(CommandRegistry& registry) {
   app.add_option("--split", f->split, "Split to evaluate: test, compositional (held-out combinations) or val")
       ->capture_default_str()
       ->check(CLI::IsMember({"test", "compositional", "val"}));
-  app.add_option("--out", f->out, "Folder for the CSV files of every number (created if missing)");
+  app.add_option("--out", f->out, "Folder for the CSV files of every number and the plots pck.png, ape_over_time.png (created if missing)");
   app.add_option("--limit", f->limit, "Evaluate only the first N sentences of the split (0 = all)")->capture_default_str();
   app.add_option("--threads", f->threads, "Generation threads")->capture_default_str()->check(CLI::Range(1, 256));
-  app.add_flag("--force", f->force, "Replace existing CSV files in --out");
+  app.add_flag("--force", f->force, "Replace existing CSV and PNG files in --out");
 }
 
 }  // namespace jl2p::cli

@@ -51,9 +51,10 @@ TEST_F(EvalCli, PrintsTheTablesAndWritesEveryCsvFileOnce) {
   EXPECT_NE(result.out.find("| 35 mm |"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("| ground truth |"), std::string::npos) << result.out;
   for (const char* file : {"ape.csv", "ape_per_joint.csv", "pck.csv", "ape_over_time.csv", "per_sample_ape.csv", "t_test.csv",
-                           "command_following.csv"}) {
+                           "command_following.csv", "pck.png", "ape_over_time.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out / "eval" / file)) << file;
   }
+  EXPECT_EQ(read_file(out / "eval/pck.png").substr(1, 3), "PNG");
   const NumericTable ape = read_numeric_csv(out / "eval/ape.csv");
   ASSERT_EQ(ape.rows.size(), 2u);
   // The same model twice: the same numbers, and a t-test of identical samples (t = 0, p = 1).
@@ -137,6 +138,8 @@ TEST_F(EvalCli, AblateTrainsFiveModelsAndWritesTheTable) {
     EXPECT_EQ(std::count(rows[i + 2].begin(), rows[i + 2].end(), '|'), 13) << rows[i + 2];  // 12 cells
   }
   EXPECT_EQ(read_numeric_csv(out / "ablation/ape.csv").rows.size(), 5u);
+  EXPECT_TRUE(std::filesystem::exists(out / "ablation/pck.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "ablation/ape_over_time.png"));
 
   // A second run into the same folder is refused before any training.
   const auto again = run_jl2p({"-q", "ablate", "--data", corpus(), "--out", dir, "--budget-seconds", "1"});
