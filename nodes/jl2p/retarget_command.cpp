@@ -12,6 +12,7 @@
 #include "jl2p/retarget/lafan_export.hpp"
 #include "jl2p/retarget/retarget.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
+#include "jl2p/retarget/start_pose.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -24,6 +25,7 @@ struct RetargetArgs {
   std::string robot;
   std::string out;
   std::string lafan;
+  std::string start_pose = "rest";  // a .csv/.yaml file of joint values, or "rest"
   double rate_hz = std::numeric_limits<double>::quiet_NaN();  // NaN: not given
   bool degrees = false;
   bool velocities = false;
@@ -38,7 +40,9 @@ void print_report(const Mapping& mapping, const RetargetResult& r, const Retarge
   const JointTrajectory& t = r.trajectory;
   std::cout << std::fixed << std::setprecision(1);
   std::cout << "robot " << mapping.model->name() << ": " << t.joint_count() << " joints, "
-            << t.step_count() << " steps, " << t.duration_s() << " s (ramp in "
+            << t.step_count() << " steps, " << t.duration_s() << " s from the "
+            << (args.start_pose == "rest" ? "rest pose" : "start pose " + args.start_pose)
+            << " (ramp in "
             << r.ik.ramp_steps - 1 << " and braking " << r.ik.braking_steps
             << " motion-rate steps)\n";
   std::cout << "keypoint error (mm): median " << quantile(errors, 0.5) << ", p95 "
@@ -75,6 +79,7 @@ void run_retarget(const RetargetArgs& args) {
   }
   RetargetOptions options;
   options.rate_hz = rate_given ? args.rate_hz : 0.0;
+  if (args.start_pose != "rest") options.start_pose = load_start_pose(args.start_pose, mapping);
   log_info("retargeting ", motion.frame_count(), " frames at ", motion.fps(), " Hz to ",
            mapping.model->name());
   const RetargetResult result = retarget_motion(mapping, motion, args.motion, options);
@@ -104,6 +109,10 @@ void register_retarget_command(CommandRegistry& registry) {
   app.add_flag("--velocities", args->velocities, "Also write one velocity column per joint");
   app.add_option("--lafan", args->lafan,
                  "Also write the headerless LAFAN1-style CSV (floating-base humanoids)");
+  app.add_option("--start-pose", args->start_pose,
+                 "Pose the robot starts from: 'rest' (default) or a one-row .csv / a .yaml map "
+                 "of joint name to value (radians, metres); the trajectory ramps from it into "
+                 "the motion within limits");
   app.add_flag("--force", args->force, "Replace output files that exist");
 }
 

@@ -2,10 +2,9 @@
 
 #include <ceres/ceres.h>
 
-#include <array>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <type_traits>
 #include <utility>
 
 #include "jl2p/retarget/kinematics.hpp"
@@ -14,7 +13,10 @@
 namespace jl2p {
 namespace {
 
-// What the cost functor reads; owned by the solver, updated before each frame's solve.
+// Which bound a joint is held at while solving (the active set of the bound constraints).
+enum class HeldAt : signed char { kFree, kLower, kUpper };
+
+// What the cost function reads; owned by the solver, updated before each frame's solve.
 struct FrameCostData {
   const RobotModel* model = nullptr;
   const std::vector<IkTarget>* targets = nullptr;
@@ -23,90 +25,154 @@ struct FrameCostData {
   Eigen::VectorXd rest;
   double smoothness_weight = 0.0;
   double rest_weight = 0.0;
-  int residual_count = 0;
+  // Joints held at a bound (IkSolver::solve): while `hold` is set their Jacobian columns are
+  // zero, so every Ceres step leaves them exactly where they are.
+  const std::vector<HeldAt>* held = nullptr;
+  bool hold = false;
 };
 
-int residual_count(const std::vector<IkTarget>& targets, int parameters) {
-  int n = 2 * parameters;
+int residual_count(const std::vector<IkTarget>& targets, int dof) {
+  int n = 2 * dof;
   for (const IkTarget& t : targets) n += t.horizontal_only ? 2 : 3;
   return n;
 }
 
-// Residuals of one frame over the whole configuration of D joints: one FK per evaluation.
-template <int D>
-class FrameCost {
+// The movable joints (indices into RobotModel::joints()) between a frame and the root.
+std::vector<int> moving_joints_above(const RobotModel& model, int frame) {
+  std::vector<int> out;
+  int link = model.frames()[static_cast<std::size_t>(frame)].link;
+  for (;;) {
+    const int joint = model.links()[static_cast<std::size_t>(link)].parent_joint;
+    if (joint < 0) return out;
+    const RobotJoint& j = model.joints()[static_cast<std::size_t>(joint)];
+    if (j.dof >= 0) out.push_back(joint);
+    link = j.parent_link;
+  }
+}
+
+// Residuals of one frame over the whole configuration, with their exact Jacobian from one FK
+// (the geometric Jacobian: a revolute joint moves a point p at (R axis) x (p - joint origin)
+// per radian, a prismatic one at R axis per metre; world frame, metres). The same residuals
+// written over Ceres Jets agree to rounding (IkSolver.JacobianMatchesAutomaticDifferentiation),
+// at a fraction of the cost of autodiff through the kinematic tree.
+class FrameCost final : public ceres::CostFunction {
  public:
   explicit FrameCost(const FrameCostData* data)
-      : data_(data), doubles_(*data->model), jets_(*data->model) {}
+      : data_(data), workspace_(*data->model), target_jacobian_(3, data->model->dof_count()) {
+    const RobotModel& model = *data->model;
+    set_num_residuals(residual_count(*data->targets, model.dof_count()));
+    mutable_parameter_block_sizes()->push_back(model.dof_count());
+    for (const IkTarget& t : *data->targets) {
+      frame_joints_.push_back(moving_joints_above(model, t.frame));
+      anchor_joints_.push_back(t.anchor >= 0 ? moving_joints_above(model, t.anchor)
+                                             : std::vector<int>{});
+    }
+  }
 
-  template <typename T>
-  bool operator()(const T* q, T* residuals) const {
-    KinematicsWorkspace<T>& ws = workspace<T>();
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     const RobotModel& model = *data_->model;
-    forward_kinematics(model, q, ws);
+    const int dof = model.dof_count();
+    const double* q = parameters[0];
+    forward_kinematics(model, q, workspace_);
+    double* jacobian = jacobians != nullptr ? jacobians[0] : nullptr;  // row-major
+    if (jacobian != nullptr) std::fill_n(jacobian, num_residuals() * dof, 0.0);
     int r = 0;
     const double* desired = data_->desired;
-    for (const IkTarget& target : *data_->targets) {
-      Eigen::Matrix<T, 3, 1> v = frame_position(model, ws, target.frame);
-      if (target.anchor >= 0) v -= frame_position(model, ws, target.anchor);
-      if (target.kind == IkTargetKind::kDirection) {
-        using std::sqrt;
-        v /= sqrt(v.squaredNorm() + T(1e-18));
+    const auto& targets = *data_->targets;
+    for (std::size_t i = 0; i < targets.size(); ++i, desired += 3) {
+      const IkTarget& target = targets[i];
+      const Eigen::Vector3d frame = frame_position(model, workspace_, target.frame);
+      Eigen::Vector3d v = frame;
+      Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+      if (target.anchor >= 0) {
+        anchor = frame_position(model, workspace_, target.anchor);
+        v -= anchor;
       }
-      const double scale =
-          target.weight /
-          (target.kind == IkTargetKind::kPosition ? kIkPositionScaleM : kIkDirectionScale);
+      // d(residual)/d(v): scale * I for positions; for directions the derivative of the
+      // normalisation u = v / s, s = sqrt(|v|^2 + eps): (I - u u^T) / s.
+      Eigen::Matrix3d d_residual = Eigen::Matrix3d::Identity();
+      const bool position = target.kind == IkTargetKind::kPosition;
+      if (!position) {
+        const double s = std::sqrt(v.squaredNorm() + 1e-18);
+        v /= s;
+        d_residual = (Eigen::Matrix3d::Identity() - v * v.transpose()) / s;
+      }
+      const double scale = target.weight / (position ? kIkPositionScaleM : kIkDirectionScale);
       const int axes = target.horizontal_only ? 2 : 3;
-      for (int a = 0; a < axes; ++a) residuals[r++] = scale * (v[a] - desired[a]);
-      desired += 3;
+      for (int a = 0; a < axes; ++a) residuals[r + a] = scale * (v[a] - desired[a]);
+      if (jacobian != nullptr) {
+        target_jacobian_.setZero();
+        add_point_jacobian(frame_joints_[i], frame, 1.0);
+        if (target.anchor >= 0) add_point_jacobian(anchor_joints_[i], anchor, -1.0);
+        for (int a = 0; a < axes; ++a) {
+          Eigen::Map<Eigen::RowVectorXd>(jacobian + (r + a) * dof, dof) =
+              scale * (d_residual.row(a) * target_jacobian_);
+        }
+      }
+      r += axes;
     }
-    for (int j = 0; j < D; ++j) {
-      residuals[r++] = data_->smoothness_weight * (q[j] - data_->prediction[j]);
-      residuals[r++] = data_->rest_weight * (q[j] - data_->rest[j]);
+    for (int j = 0; j < dof; ++j) {
+      residuals[r] = data_->smoothness_weight * (q[j] - data_->prediction[j]);
+      if (jacobian != nullptr) jacobian[r * dof + j] = data_->smoothness_weight;
+      ++r;
+      residuals[r] = data_->rest_weight * (q[j] - data_->rest[j]);
+      if (jacobian != nullptr) jacobian[r * dof + j] = data_->rest_weight;
+      ++r;
+    }
+    if (jacobian != nullptr && data_->hold) {
+      for (int j = 0; j < dof; ++j) {
+        if ((*data_->held)[static_cast<std::size_t>(j)] == HeldAt::kFree) continue;
+        for (int row = 0; row < num_residuals(); ++row) jacobian[row * dof + j] = 0.0;
+      }
     }
     return true;
   }
 
  private:
-  template <typename T>
-  KinematicsWorkspace<T>& workspace() const {
-    if constexpr (std::is_same_v<T, double>) {
-      return doubles_;
-    } else {
-      return jets_;
+  // target_jacobian_ += sign * d(point)/dq, for a point on the link below `joints`.
+  void add_point_jacobian(const std::vector<int>& joints, const Eigen::Vector3d& point,
+                          double sign) const {
+    const RobotModel& model = *data_->model;
+    for (const int index : joints) {
+      const RobotJoint& joint = model.joints()[static_cast<std::size_t>(index)];
+      const auto child = static_cast<std::size_t>(joint.child_link);
+      const Eigen::Vector3d axis = workspace_.link_rotation[child] * joint.axis;  // world
+      if (joint.kind == JointKind::kRevolute) {
+        target_jacobian_.col(joint.dof) +=
+            sign * axis.cross(point - workspace_.link_translation[child]);
+      } else {
+        target_jacobian_.col(joint.dof) += sign * axis;
+      }
     }
   }
 
   const FrameCostData* data_;
-  mutable KinematicsWorkspace<double> doubles_;
-  mutable KinematicsWorkspace<ceres::Jet<double, D>> jets_;
+  std::vector<std::vector<int>> frame_joints_;   // per target
+  std::vector<std::vector<int>> anchor_joints_;  // per target (empty: world origin)
+  mutable KinematicsWorkspace<double> workspace_;
+  mutable Eigen::Matrix<double, 3, Eigen::Dynamic> target_jacobian_;  // d(v)/dq of one target
 };
 
-using CostFactory = ceres::CostFunction* (*)(const FrameCostData*);
+// Ends a solve at its first rejected step. Ceres handles bounds by clamping its steps into the
+// box, so a joint pressing against its bound makes the trust region shrink step after step
+// (10 iterations for little progress); a rejected step is the sign to stop and hold the
+// pressing joints at their bounds instead (see IkSolver::solve).
+class StopAtRejectedStep final : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    if (summary.iteration > 0 && !summary.step_is_successful) {
+      stopped = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool stopped = false;
+};
 
-template <int D>
-ceres::CostFunction* make_cost(const FrameCostData* data) {
-  return new ceres::AutoDiffCostFunction<FrameCost<D>, ceres::DYNAMIC, D>(new FrameCost<D>(data),
-                                                                          data->residual_count);
-}
-
-// The functor is compiled for parameter blocks of 4, 8, ..., kMaxIkDof values (each size is a
-// separate instantiation of FK over Jets); a configuration is padded up to the next size, the
-// padding held at zero by the rest regulariser and unused by the kinematics.
-constexpr int kBlockStep = 4;
-static_assert(kMaxIkDof % kBlockStep == 0);
-
-constexpr int padded_size(int dof) {
-  return (dof + kBlockStep - 1) / kBlockStep * kBlockStep;
-}
-
-template <int... I>
-constexpr std::array<CostFactory, sizeof...(I)> cost_factories(std::integer_sequence<int, I...>) {
-  return {&make_cost<(I + 1) * kBlockStep>...};
-}
-
-constexpr auto kCostFactories =
-    cost_factories(std::make_integer_sequence<int, kMaxIkDof / kBlockStep>());
+// Active-set rounds per frame: each round is one Ceres solve with the held joints fixed (the
+// held set of a walking humanoid settles within two rounds in most frames).
+constexpr int kMaxActiveSetRounds = 4;
 
 }  // namespace
 
@@ -115,16 +181,21 @@ struct IkSolver::Problem {
   Eigen::VectorXd x;  // the parameter block Ceres works on
   ceres::Problem problem;
   ceres::Solver::Options options;
+  const FrameCost* cost = nullptr;  // owned by `problem`
+  // Joints held at a bound, carried from frame to frame (a joint at its limit stays there for
+  // a while); FrameCost reads it.
+  std::vector<HeldAt> held;
+  StopAtRejectedStep stop_at_rejected_step;
+  // Scratch of the KKT test.
+  Eigen::VectorXd residuals;
+  IkJacobian jacobian;
+  Eigen::VectorXd gradient;
 };
 
 IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOptions options)
     : model_(model), targets_(std::move(targets)), options_(options) {
   const int dof = model_.dof_count();
-  if (dof < 1 || dof > kMaxIkDof) {
-    throw InputError(model_.source(), "IK supports 1 to " + std::to_string(kMaxIkDof) +
-                                          " joints (with the moving base), robot has " +
-                                          std::to_string(dof));
-  }
+  if (dof < 1) throw InputError(model_.source(), "IK needs at least one movable joint");
   const int frame_count = static_cast<int>(model_.frames().size());
   for (const IkTarget& t : targets_) {
     if (t.frame < 0 || t.frame >= frame_count || t.anchor < -1 || t.anchor >= frame_count ||
@@ -136,23 +207,20 @@ IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOpt
   FrameCostData& d = problem_->data;
   d.model = &model_;
   d.targets = &targets_;
-  const int size = padded_size(dof);
-  d.prediction = Eigen::VectorXd::Zero(size);
-  d.rest = Eigen::VectorXd::Zero(size);
-  d.rest.head(dof) = model_.rest_pose();
+  d.prediction = Eigen::VectorXd::Zero(dof);
+  d.rest = model_.rest_pose();
   d.smoothness_weight = options_.smoothness_weight;
   d.rest_weight = options_.rest_weight;
-  d.residual_count = residual_count(targets_, size);
+  d.held = &problem_->held;
   problem_->x = d.rest;
-  problem_->problem.AddResidualBlock(
-      kCostFactories[static_cast<std::size_t>(size / kBlockStep - 1)](&d), nullptr,
-      problem_->x.data());
-  for (int j = dof; j < size; ++j) {
-    problem_->problem.SetParameterLowerBound(problem_->x.data(), j, -1.0);
-    problem_->problem.SetParameterUpperBound(problem_->x.data(), j, 1.0);
-  }
+  auto* cost = new FrameCost(&d);
+  problem_->cost = cost;
+  problem_->problem.AddResidualBlock(cost, nullptr, problem_->x.data());
+  problem_->held.assign(static_cast<std::size_t>(dof), HeldAt::kFree);
   ceres::Solver::Options& o = problem_->options;
-  o.linear_solver_type = ceres::DENSE_QR;
+  // The normal equations (dof x dof) are much cheaper than a QR of the residual rows here,
+  // and the problem is well conditioned (the regularisers keep J^T J positive definite).
+  o.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   o.max_num_iterations = options_.max_iterations;
   o.function_tolerance = 1e-4;
   o.gradient_tolerance = 1e-10;
@@ -164,28 +232,91 @@ IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOpt
 
 IkSolver::~IkSolver() = default;
 
+// Minimises the frame's cost over the box by an active-set method around Ceres. Ceres
+// handles bounds by clamping its steps into the box, which stalls when a joint presses against
+// its bound (see StopAtRejectedStep). So such joints are held at their bound (FrameCost zeroes
+// their Jacobian columns: Ceres' steps leave them exactly there) and the rest are solved with
+// Ceres' own bounds; after each round the gradient decides (KKT conditions) which free joints
+// press against a bound (held) and which held joints pull back inside (released), until
+// nothing changes. The held set carries over to the next frame (a joint at its limit stays
+// there a while), and the last round runs to Ceres' own convergence.
 void IkSolver::solve(const double* desired, const Eigen::VectorXd& prediction,
                      const std::vector<StepBounds>& bounds, Eigen::VectorXd& q) {
   Problem& p = *problem_;
   p.data.desired = desired;
-  p.data.prediction.head(prediction.size()) = prediction;
+  p.data.prediction = prediction;
   const int dof = model_.dof_count();
   for (int j = 0; j < dof; ++j) {
     const StepBounds& b = bounds[static_cast<std::size_t>(j)];
     // Ceres wants lower < upper; a box pinned to one value is solved as a hair-wide one and
-    // clamped below.
+    // clamped below (and held: there is nothing to solve for).
     const double upper = std::max(b.upper, b.lower + 1e-12);
     p.problem.SetParameterLowerBound(p.x.data(), j, b.lower);
     p.problem.SetParameterUpperBound(p.x.data(), j, upper);
     p.x[j] = b.clamp(q[j]);
+    if (b.upper <= b.lower) p.held[static_cast<std::size_t>(j)] = HeldAt::kLower;
   }
-  ceres::Solver::Summary summary;
-  ceres::Solve(p.options, &p.problem, &summary);
-  last_iterations_ = static_cast<int>(summary.iterations.size());
+  last_iterations_ = 0;
+  for (int round = 0; round < kMaxActiveSetRounds; ++round) {
+    const bool last_round = round + 1 == kMaxActiveSetRounds;
+    int held_count = 0;
+    for (int j = 0; j < dof; ++j) {
+      const HeldAt h = p.held[static_cast<std::size_t>(j)];
+      if (h == HeldAt::kFree) continue;
+      const StepBounds& b = bounds[static_cast<std::size_t>(j)];
+      p.x[j] = h == HeldAt::kLower ? b.lower : b.upper;
+      ++held_count;
+    }
+    p.stop_at_rejected_step.stopped = false;
+    if (held_count < dof) {
+      p.options.callbacks.clear();
+      if (!last_round) p.options.callbacks.push_back(&p.stop_at_rejected_step);
+      ceres::Solver::Summary summary;
+      p.data.hold = true;
+      ceres::Solve(p.options, &p.problem, &summary);
+      p.data.hold = false;
+      last_iterations_ += static_cast<int>(summary.iterations.size());
+    }
+    if (last_round) break;
+    // KKT: the gradient of 1/2 |r|^2 is J^T r (all columns); at a lower bound a positive
+    // component presses outward (the cost falls below the bound), at an upper bound a
+    // negative one does.
+    evaluate(desired, prediction, p.x, p.residuals, p.jacobian);
+    p.gradient.noalias() = p.jacobian.transpose() * p.residuals;
+    bool changed = false;
+    for (int j = 0; j < dof; ++j) {
+      const StepBounds& b = bounds[static_cast<std::size_t>(j)];
+      if (b.upper <= b.lower) continue;  // pinned: stays held
+      const double tolerance = 1e-12 * (1.0 + std::abs(p.x[j]));
+      const bool presses_lower = p.x[j] <= b.lower + tolerance && p.gradient[j] > 0.0;
+      const bool presses_upper = p.x[j] >= b.upper - tolerance && p.gradient[j] < 0.0;
+      const HeldAt want =
+          presses_lower ? HeldAt::kLower : (presses_upper ? HeldAt::kUpper : HeldAt::kFree);
+      HeldAt& h = p.held[static_cast<std::size_t>(j)];
+      if (want != h) {
+        h = want;
+        changed = true;
+      }
+    }
+    if (!changed && !p.stop_at_rejected_step.stopped) break;
+  }
   for (int j = 0; j < dof; ++j) {
     const double v = std::isfinite(p.x[j]) ? p.x[j] : q[j];
     q[j] = bounds[static_cast<std::size_t>(j)].clamp(v);
   }
+}
+
+void IkSolver::evaluate(const double* desired, const Eigen::VectorXd& prediction,
+                        const Eigen::VectorXd& q, Eigen::VectorXd& residuals,
+                        IkJacobian& jacobian) {
+  Problem& p = *problem_;
+  p.data.desired = desired;
+  p.data.prediction = prediction;
+  residuals.resize(p.cost->num_residuals());
+  jacobian.resize(p.cost->num_residuals(), model_.dof_count());
+  const double* parameters[] = {q.data()};
+  double* jacobians[] = {jacobian.data()};
+  p.cost->Evaluate(parameters, residuals.data(), jacobians);
 }
 
 std::vector<double> IkSolver::measure(const Eigen::VectorXd& q) const {

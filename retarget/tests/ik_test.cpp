@@ -1,12 +1,15 @@
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <random>
 
 #include "jl2p/retarget/ik_solver.hpp"
 #include "jl2p/retarget/ik_trajectory.hpp"
 #include "jl2p/retarget/kinematics.hpp"
+#include "jl2p/retarget/mapping.hpp"
 #include "limit_check.hpp"
 #include "test_robots.hpp"
 
@@ -105,6 +108,171 @@ TEST(IkSolver, SingleFrameSolvesConvergeFromANearbyWarmStart) {
     EXPECT_LT((q - truth).cwiseAbs().maxCoeff(), 1e-3) << "trial " << trial;
     for (double e : solver.target_errors(desired.data(), q)) EXPECT_LT(e, 0.01);  // mm
   }
+}
+
+// The residuals IkSolver documents, written once over the scalar type (the way a Ceres
+// autodiff functor is), to check the solver's analytic Jacobian against automatic
+// differentiation.
+template <typename T>
+std::vector<T> reference_residuals(const RobotModel& model, const std::vector<IkTarget>& targets,
+                                   const IkOptions& options, const double* desired,
+                                   const Eigen::VectorXd& prediction, const T* q) {
+  KinematicsWorkspace<T> ws(model);
+  forward_kinematics(model, q, ws);
+  std::vector<T> r;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const IkTarget& t = targets[i];
+    Eigen::Matrix<T, 3, 1> v = frame_position(model, ws, t.frame);
+    if (t.anchor >= 0) v -= frame_position(model, ws, t.anchor);
+    double scale = t.weight / kIkPositionScaleM;
+    if (t.kind == IkTargetKind::kDirection) {
+      using std::sqrt;
+      v /= sqrt(v.squaredNorm() + T(1e-18));
+      scale = t.weight / kIkDirectionScale;
+    }
+    for (int a = 0; a < (t.horizontal_only ? 2 : 3); ++a) {
+      r.push_back(scale * (v[a] - desired[3 * i + static_cast<std::size_t>(a)]));
+    }
+  }
+  const Eigen::VectorXd rest = model.rest_pose();
+  for (int j = 0; j < model.dof_count(); ++j) {
+    r.push_back(options.smoothness_weight * (q[j] - prediction[j]));
+    r.push_back(options.rest_weight * (q[j] - rest[j]));
+  }
+  return r;
+}
+
+// Random values for every joint: inside finite limits, within +-1 (rad or m) otherwise.
+Eigen::VectorXd random_configuration(const RobotModel& model, std::mt19937& rng) {
+  Eigen::VectorXd q(model.dof_count());
+  const auto limits = model.dof_limits();
+  for (int j = 0; j < model.dof_count(); ++j) {
+    const JointLimits& l = limits[static_cast<std::size_t>(j)];
+    q[j] = std::uniform_real_distribution<double>(std::max(l.lower, -1.0),
+                                                  std::min(l.upper, 1.0))(rng);
+  }
+  return q;
+}
+
+TEST(IkSolver, JacobianMatchesAutomaticDifferentiation) {
+  constexpr int kJetSize = 32;  // enough for every robot below
+  using Jet = ceres::Jet<double, kJetSize>;
+  struct Case {
+    std::shared_ptr<const RobotModel> model;
+    std::vector<IkTarget> targets;
+    IkOptions options;
+  };
+  std::vector<Case> cases;
+  const RobotModel arm = test_arm();
+  for (const BaseMotion base : {BaseMotion::kFixed, BaseMotion::kPlanar, BaseMotion::kFloating}) {
+    auto model = std::make_shared<const RobotModel>(arm.with_base(base));
+    std::vector<IkTarget> targets = arm_targets(*model);
+    targets.push_back({IkTargetKind::kDirection, *model->find_frame("slider"),
+                       *model->find_frame("upper"), false, 0.5, "forearm direction"});
+    targets.push_back({IkTargetKind::kPosition, *model->find_frame("tool"), -1, true, 2.0, "xy"});
+    cases.push_back({model, targets, {0.3, 0.05, 10}});
+  }
+  const auto robots = std::filesystem::path(JL2P_CONFIG_DIR) / "robots";
+  for (const char* name : {"upper_body_11dof", "humanoid_20dof", "so100_arm", "wheeled_arm"}) {
+    const Mapping m = load_mapping(robots / (std::string(name) + "_mapping.yaml"));
+    cases.push_back({m.model, m.ik_targets, m.ik});
+  }
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const Case& c : cases) {
+    const RobotModel& model = *c.model;
+    const int dof = model.dof_count();
+    ASSERT_LE(dof, kJetSize);
+    IkSolver solver(model, c.targets, c.options);
+    for (int trial = 0; trial < 10; ++trial) {
+      const Eigen::VectorXd q = random_configuration(model, rng);
+      const Eigen::VectorXd prediction = random_configuration(model, rng);
+      std::vector<double> desired(static_cast<std::size_t>(solver.desired_size()));
+      for (double& d : desired) d = unit(rng);
+      Eigen::VectorXd residuals;
+      IkJacobian jacobian;
+      solver.evaluate(desired.data(), prediction, q, residuals, jacobian);
+
+      std::vector<Jet> q_jet(static_cast<std::size_t>(dof));
+      for (int j = 0; j < dof; ++j) q_jet[static_cast<std::size_t>(j)] = Jet(q[j], j);
+      const std::vector<Jet> reference = reference_residuals(
+          model, c.targets, c.options, desired.data(), prediction, q_jet.data());
+      ASSERT_EQ(residuals.size(), static_cast<Eigen::Index>(reference.size())) << model.name();
+      ASSERT_EQ(jacobian.cols(), dof);
+      for (Eigen::Index r = 0; r < residuals.size(); ++r) {
+        const Jet& e = reference[static_cast<std::size_t>(r)];
+        EXPECT_NEAR(residuals[r], e.a, 1e-12 * (1.0 + std::abs(e.a))) << model.name() << " " << r;
+        for (int j = 0; j < dof; ++j) {
+          EXPECT_NEAR(jacobian(r, j), e.v[j], 1e-9 * (1.0 + std::abs(e.v[j])))
+              << model.name() << " residual " << r << " joint " << j;
+        }
+      }
+    }
+  }
+}
+
+// Frames whose targets pull joints against their boxes (targets of a configuration up to
+// 0.3 rad or m away, narrow boxes): the answer is always at least as good as the feasible
+// points at hand (the box centre, the goal clamped into the box), and in at least 95% of
+// these hard frames it meets the KKT conditions of the box optimum: the gradient vanishes for
+// joints inside the box and points outward at an active bound (to 1% of the gradient at the
+// start: Ceres stops at a relative cost change of 1e-4 or its iteration cap, so the gradient
+// is small, not zero).
+TEST(IkSolver, BoxSolutionsAreBoxOptima) {
+  const RobotModel model = test_arm().with_base(BaseMotion::kPlanar);
+  std::vector<IkTarget> targets = arm_targets(model);
+  targets.push_back({IkTargetKind::kDirection, *model.find_frame("slider"),
+                     *model.find_frame("upper"), false, 0.5, "forearm direction"});
+  IkSolver solver(model, targets);
+  std::mt19937 rng(23);
+  int active = 0;      // joints ending on a bound
+  int kkt_points = 0;  // trials ending at a KKT point
+  const auto cost_and_gradient = [&](const double* desired, const Eigen::VectorXd& prediction,
+                                     const Eigen::VectorXd& q, Eigen::VectorXd* gradient) {
+    Eigen::VectorXd residuals;
+    IkJacobian jacobian;
+    solver.evaluate(desired, prediction, q, residuals, jacobian);
+    if (gradient != nullptr) *gradient = jacobian.transpose() * residuals;
+    return 0.5 * residuals.squaredNorm();
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::VectorXd centre = random_configuration(model, rng);
+    Eigen::VectorXd goal = centre;
+    std::vector<StepBounds> bounds;
+    for (int j = 0; j < model.dof_count(); ++j) {
+      const JointLimits l = model.dof_limits()[static_cast<std::size_t>(j)];
+      goal[j] = l.clamp(centre[j] + std::uniform_real_distribution<double>(-0.3, 0.3)(rng));
+      const double half = std::uniform_real_distribution<double>(0.005, 0.1)(rng);
+      bounds.push_back({std::max(l.lower, centre[j] - half), std::min(l.upper, centre[j] + half)});
+    }
+    const auto desired = solver.measure(goal);
+    Eigen::VectorXd q = centre;
+    solver.solve(desired.data(), centre, bounds, q);
+    Eigen::VectorXd gradient, start_gradient;
+    const double cost = cost_and_gradient(desired.data(), centre, q, &gradient);
+    const double start_cost = cost_and_gradient(desired.data(), centre, centre, &start_gradient);
+    Eigen::VectorXd clamped_goal = goal;
+    for (int j = 0; j < model.dof_count(); ++j)
+      clamped_goal[j] = bounds[static_cast<std::size_t>(j)].clamp(goal[j]);
+    EXPECT_LE(cost, start_cost) << "trial " << trial;
+    EXPECT_LE(cost, cost_and_gradient(desired.data(), centre, clamped_goal, nullptr) + 1e-9)
+        << "trial " << trial;
+    const double scale = start_gradient.cwiseAbs().maxCoeff();
+    bool kkt = true;
+    for (int j = 0; j < model.dof_count(); ++j) {
+      const StepBounds& b = bounds[static_cast<std::size_t>(j)];
+      ASSERT_GE(q[j], b.lower);
+      ASSERT_LE(q[j], b.upper);
+      double projected = gradient[j];
+      if (q[j] <= b.lower) projected = std::min(projected, 0.0);
+      if (q[j] >= b.upper) projected = std::max(projected, 0.0);
+      active += q[j] <= b.lower || q[j] >= b.upper;
+      kkt = kkt && std::abs(projected) <= 1e-2 * scale;
+    }
+    kkt_points += kkt;
+  }
+  EXPECT_GE(kkt_points, 190);
+  EXPECT_GT(active, 200);  // the boxes did bind
 }
 
 // Targets that jump around: teleports, unreachable points far away, per-frame noise, a

@@ -2,7 +2,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "human_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
@@ -121,6 +125,99 @@ TEST_F(RetargetCli, BadInputIsOneClearErrorAndNoOutput) {
     EXPECT_THAT(r.err, HasSubstr(c.message));
     EXPECT_FALSE(std::filesystem::exists(path("o.csv")));
     EXPECT_FALSE(std::filesystem::exists(path("l.csv")));
+  }
+}
+
+// A pose of upper_body_11dof inside its limits and away from rest (radians).
+const std::vector<std::pair<std::string, double>> kUpperBodyPose = {
+    {"torso_yaw", 0.5},         {"head_pan", -0.3},       {"head_tilt", 0.2},
+    {"l_shoulder_pitch", -1.0}, {"l_shoulder_roll", 0.5}, {"l_shoulder_yaw", 0.3},
+    {"l_elbow", -1.0},          {"r_shoulder_pitch", -1.5}, {"r_shoulder_roll", -0.4},
+    {"r_shoulder_yaw", -0.2},   {"r_elbow", -0.8}};
+
+void write_yaml_pose(const std::filesystem::path& file,
+                     const std::vector<std::pair<std::string, double>>& pose) {
+  write_file_atomically(file, Overwrite::kRefuse, [&](std::ostream& o) {
+    o << "# joint: radians\n";
+    for (const auto& [name, value] : pose) o << name << ": " << value << "\n";
+  });
+}
+
+TEST_F(RetargetCli, StartsFromAGivenPoseAndRampsIntoTheMotionWithinLimits) {
+  const Mapping m = load_mapping(resolve_robot_mapping("upper_body_11dof", "test"));
+  Eigen::VectorXd expected(m.model->dof_count());
+  for (const auto& [name, value] : kUpperBodyPose) expected[*m.model->find_dof(name)] = value;
+  write_yaml_pose(dir_ / "pose.yaml", kUpperBodyPose);
+  // The same pose as a one-row CSV, with a time column as a trajectory CSV has.
+  write_file_atomically(dir_ / "pose.csv", Overwrite::kRefuse, [&](std::ostream& o) {
+    o << "# current pose\ntime_s";
+    for (const auto& entry : kUpperBodyPose) o << "," << entry.first;
+    o << "\n12.5";
+    for (const auto& entry : kUpperBodyPose) o << "," << entry.second;
+    o << "\n";
+  });
+  for (const std::string rate : {"", "100"}) {
+    for (const std::string pose : {"pose.yaml", "pose.csv"}) {
+      const std::string out = path("from_" + pose + rate + ".csv");
+      std::vector<std::string> args = {"retarget", path("wave.json"), "--robot",
+                                       "upper_body_11dof", "--out", out, "--start-pose",
+                                       path(pose)};
+      if (!rate.empty()) args.insert(args.end(), {"--rate", rate});
+      const auto r = run_jl2p(args);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_THAT(r.out, HasSubstr("from the start pose " + path(pose)));
+      const JointTrajectory t = read_trajectory_file(out);
+      ASSERT_EQ(t.joint_names, m.model->dof_names());
+      EXPECT_LT((t.positions.row(0).transpose() - expected).cwiseAbs().maxCoeff(), 1e-12)
+          << pose << " at rate '" << rate << "'";
+      EXPECT_TRUE(testing::within_limits(t, m.model->dof_limits())) << pose << " " << rate;
+      // It ramps away from the pose into the wave (the wave starts near rest, not there).
+      EXPECT_GT((t.positions.row(t.step_count() / 2).transpose() - expected).norm(), 0.5);
+    }
+  }
+  // "rest" is the default.
+  const auto rest = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof",
+                              "--out", path("rest.csv"), "--start-pose", "rest"});
+  ASSERT_EQ(rest.exit_code, 0) << rest.err;
+  EXPECT_EQ(Eigen::VectorXd(read_trajectory_file(path("rest.csv")).positions.row(0).transpose()),
+            m.model->rest_pose());
+}
+
+TEST_F(RetargetCli, ABadStartPoseIsOneClearErrorNamingTheFileAndJoint) {
+  auto with = [](std::vector<std::pair<std::string, double>> pose, const std::string& joint,
+                 std::optional<double> value) {
+    const auto it = std::find_if(pose.begin(), pose.end(),
+                                 [&](const auto& entry) { return entry.first == joint; });
+    if (it != pose.end()) pose.erase(it);
+    if (value) pose.emplace_back(joint, *value);
+    return pose;
+  };
+  write_yaml_pose(dir_ / "unknown.yaml", with(kUpperBodyPose, "r_elbw", 0.0));
+  write_yaml_pose(dir_ / "missing.yaml", with(kUpperBodyPose, "r_elbow", std::nullopt));
+  write_yaml_pose(dir_ / "outside.yaml", with(kUpperBodyPose, "r_elbow", 0.5));
+  write_file_atomically(dir_ / "two_rows.csv", Overwrite::kRefuse,
+                        [](std::ostream& o) { o << "torso_yaw\n0\n0.1\n"; });
+  write_file_atomically(dir_ / "outside.csv", Overwrite::kRefuse,
+                        [](std::ostream& o) { o << "head_tilt\n1.5\n"; });
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"unknown.yaml", "unknown.yaml:13:9: r_elbw: robot 'upper_body_11dof' has no movable "
+                       "joint 'r_elbw'"},
+      {"missing.yaml", "missing.yaml:2:1: missing joint r_elbow of robot 'upper_body_11dof'"},
+      {"outside.yaml", "outside.yaml:12:10: r_elbow: joint 'r_elbow' = 0.5 is outside its "
+                       "position limits [-2.3, 0]"},
+      {"two_rows.csv", "two_rows.csv: a start pose has exactly one row"},
+      {"outside.csv", "outside.csv: column 'head_tilt': joint 'head_tilt' = 1.5 is outside its "
+                      "position limits [-0.6, 0.8]"},
+      {"absent.yaml", "absent.yaml"},
+      {"pose.txt", "pose.txt: unknown start pose file type '.txt'"},
+  };
+  for (const auto& [file, message] : cases) {
+    const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof",
+                             "--out", path("o.csv"), "--start-pose", path(file)});
+    EXPECT_EQ(r.exit_code, 2) << file;
+    EXPECT_TRUE(is_one_error_line(r)) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(message));
+    EXPECT_FALSE(std::filesystem::exists(path("o.csv")));
   }
 }
 

@@ -1,6 +1,8 @@
-// Inverse kinematics of one frame: a small Ceres problem (one fixed-size autodiff cost functor
-// over the whole configuration, DENSE_QR), warm-started from the previous frame, with box
-// bounds on every joint (see limit_bounds.hpp) and two regularisers:
+// Inverse kinematics of one frame: a small Ceres problem (one cost function over the whole
+// configuration with its analytic Jacobian, checked against Ceres autodiff in the tests;
+// dense normal equations), warm-started from the previous frame, with box bounds on every
+// joint (see limit_bounds.hpp) solved by an active-set method around Ceres (joints pressing
+// against a bound are held there, the KKT conditions decide), and two regularisers:
 //   smoothness: the deviation from the constant-velocity prediction q_{k-1} + dt * v_{k-1}
 //               (penalises acceleration, so there is no lag and no jitter between frames);
 //   rest:       the deviation from the rest pose (settles joints the targets leave free).
@@ -44,11 +46,14 @@ struct IkOptions {
 
 inline constexpr double kIkPositionScaleM = 0.01;
 inline constexpr double kIkDirectionScale = 0.1;
-inline constexpr int kMaxIkDof = 40;  // configurations up to this size (incl. a moving base)
+
+// Jacobian of the residuals: rows = residuals, columns = configuration values.
+using IkJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 class IkSolver {
  public:
-  // InputError if the model has more than kMaxIkDof joints or a target names a bad frame.
+  // InputError if the model has no movable joint; std::invalid_argument for a target that
+  // names a bad frame.
   IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOptions options = {});
   ~IkSolver();
   IkSolver(const IkSolver&) = delete;
@@ -70,6 +75,12 @@ class IkSolver {
 
   // Error of each target at q: millimetres for positions, degrees for directions.
   std::vector<double> target_errors(const double* desired, const Eigen::VectorXd& q) const;
+  // The residuals the solver minimises at q and their Jacobian (for tests and diagnostics):
+  // per target its 3 (2 for horizontal-only) scaled errors in target order, then per joint
+  // the smoothness and the rest residual.
+  void evaluate(const double* desired, const Eigen::VectorXd& prediction, const Eigen::VectorXd& q,
+                Eigen::VectorXd& residuals, IkJacobian& jacobian);
+
   // What the targets measure at q (the `desired` that q would satisfy exactly).
   std::vector<double> measure(const Eigen::VectorXd& q) const;
 
