@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "jl2p/data/corpus.hpp"
+#include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/model/trainer.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
@@ -56,6 +57,21 @@ TEST_F(EvaluatePipeline, EverySentenceIsComparedOverItsWholeMotion) {
     EXPECT_NEAR(truth.joint(0, kit::kRoot).x(), 0, 1e-6);
     EXPECT_NEAR(truth.joint(0, kit::kRoot).z(), 0, 1e-6);
   }
+}
+
+TEST_F(EvaluatePipeline, PerfectFeaturesComeBackAsTheGroundTruth) {
+  // The generated path (model output, z-normalised float32 -> de-normalise -> integrate) and the
+  // ground-truth path (features -> integrate) agree: ground-truth features passed through the
+  // generated path give APE ~0 (float32 rounding of the normalised values only).
+  const EvaluationSet set = load_evaluation_set(corpus(), "test", 0);
+  PositionErrors errors;
+  for (std::size_t m = 0; m < set.truths.size(); ++m) {
+    const FeatureMatrix normalised = model_->normaliser.normalise(set.truth_features[m]);
+    const model::Matrix<float> as_generated = normalised.transpose().cast<float>();
+    errors.add(set.truths[m], model::motion_from_model_features(*model_, as_generated), "motion " + std::to_string(m));
+  }
+  for (const JointGroup& group : table1_groups()) EXPECT_LT(errors.ape_mm(group), 0.5) << group.name;
+  EXPECT_EQ(errors.pck().front(), 1);
 }
 
 TEST_F(EvaluatePipeline, ResultsDoNotDependOnThreadsAndLimitKeepsTheFirstSamples) {
