@@ -9,3 +9,7 @@ jl2p_add_benchmark(jl2p_bench_retarget SOURCES retarget_bench.cpp DEPS jl2p_reta
 target_include_directories(jl2p_bench_retarget PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
 target_compile_definitions(jl2p_bench_retarget PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 jl2p_add_benchmark(jl2p_bench_eval SOURCES eval_bench.cpp DEPS jl2p_core)
+# Not a benchmark: writes jl2p's outputs and gradients on a fixed batch for torch_reference.py.
+add_executable(jl2p_model_reference_dump model_reference_dump.cpp)
+target_link_libraries(jl2p_model_reference_dump PRIVATE jl2p_core CLI11::CLI11)
+jl2p_configure_target(jl2p_model_reference_dump)

@@ -73,10 +73,9 @@ BENCHMARK(BM_TrainingStep)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Args: hidden, frames, window. One sentence of 9 words, one thread.
-void BM_Generate(benchmark::State& state) {
-  const Index hidden = state.range(0), frames = state.range(1), window = state.range(2);
-  const Jl2pModel model(config_with_hidden(hidden));
+// One sentence of 9 words, one thread.
+void run_generate(benchmark::State& state, Jl2pConfig config, Index frames, Index window) {
+  const Jl2pModel model(config);
   const jl2p::nn::ParameterBuffer<float> params = model.initial_parameters<float>(3);
   std::mt19937_64 rng(4);
   const std::vector<Sentence> sentences = {random_sentence(rng, 9, 9)};
@@ -88,11 +87,28 @@ void BM_Generate(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * frames);
 }
+
+// Args: hidden, frames, window (300-d word vectors).
+void BM_Generate(benchmark::State& state) {
+  run_generate(state, config_with_hidden(state.range(0)), state.range(1), state.range(2));
+}
 BENCHMARK(BM_Generate)
     ->ArgNames({"hidden", "frames", "window"})
     ->Args({256, 50, 16})
     ->Args({256, 1, 16})
     ->Args({1024, 50, 16})
+    ->Unit(benchmark::kMicrosecond);
+
+// Args: hidden, embedding, frames, window. The shipped model's sizes
+// (config/train/jl2p_procedural.yaml): 4 s at 12.5 Hz, target under 1 ms on one core.
+void BM_GenerateShippedConfig(benchmark::State& state) {
+  Jl2pConfig config = config_with_hidden(state.range(0));
+  config.embedding_dim = state.range(1);
+  run_generate(state, config, state.range(2), state.range(3));
+}
+BENCHMARK(BM_GenerateShippedConfig)
+    ->ArgNames({"hidden", "embedding", "frames", "window"})
+    ->Args({192, 128, 50, 32})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

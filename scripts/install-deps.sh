@@ -17,6 +17,7 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev socat python3 python3-numpy
   python3-pymodbus python3-serial python3-serial-asyncio
+  python3-torch libopenblas0-pthread
   # headless browser for the render viewer test
   chromium
 )

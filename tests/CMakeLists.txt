@@ -33,3 +33,6 @@ jl2p_add_cli_test(jl2p_viz_cli_tests SOURCES cli/viz_cli_test.cpp
 target_include_directories(jl2p_viz_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
 target_compile_definitions(jl2p_viz_cli_tests PRIVATE
                            JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+
+# PyTorch cross-check of the model (skipped without python3-torch).
+add_subdirectory(torch)

@@ -1,0 +1,552 @@
+#!/usr/bin/python3
+"""The JL2P network in PyTorch, as a cross-check of jl2p's hand-written layers and as the
+speed baseline of issue 4 (run it with Debian's /usr/bin/python3 and python3-torch).
+
+  torch_reference.py check MODEL DUMP [--sensitivity]
+      MODEL: a jl2p model file (JL2PMODL v1); DUMP: what `jl2p_model_reference_dump MODEL DUMP`
+      wrote (JL2PTREF v1: the batch plus jl2p's z, decoder outputs, loss and gradients, in
+      double and in float). Loads the weights into torch.nn modules (nn.Embedding, a 2-layer
+      nn.LSTM over pack_padded_sequence, nn.GRU, nn.GRUCell, nn.Linear), runs the same batch in
+      float64, and compares per tensor e = ||jl2p - torch||_2 / ||torch||_2 (Frobenius norm of
+      the whole tensor; a tensor whose torch value is all zeros must be all zeros in jl2p).
+      Tolerances, for jl2p double and jl2p float (2 threads) alike: z, outputs and loss 1e-4,
+      gradients 1e-3 (the issue's figures; measured: ~1e-15 in double, ~1e-6 in float at
+      hidden 64..1024, T up to 32). Prints a table, exits 1 on any disagreement, 2 on bad input.
+      --sensitivity: afterwards swaps the first two gate blocks of every recurrent layer in
+      torch (LSTM i/f, GRU r/z: a gate-order bug) and requires the decoder outputs of both paths
+      to FAIL the check, so a passing check is known to be able to fail.
+
+  torch_reference.py speed --out TORCH.json
+      PyTorch float32 training samples/s (Adam + gradient clipping, encoder path alternating
+      like the coin flip) at hidden 1024 / batch 100 / T 16 and hidden 256 / batch 64 / T 32 on
+      2 threads, and the time to generate 50 frames from one 9-word sentence on 1 thread at
+      hidden 256 and 1024 (embedding 300, window 16) and at the shipped config (hidden 192,
+      embedding 128, window 32). The same workloads as bench/model_bench.cpp.
+
+  torch_reference.py compare TORCH.json JL2P.json
+      The side-by-side table with the ratios (JL2P.json: Google Benchmark's --benchmark_out).
+"""
+
+import argparse
+import json
+import os
+import struct
+import sys
+import time
+import zlib
+
+import numpy as np
+import torch
+from torch import nn
+from torch.nn.utils.rnn import pack_padded_sequence, pad_sequence
+
+FEATURES = 68
+HEADER = struct.Struct("<8sIQI")  # magic, version, payload size, CRC-32 of the payload
+
+
+class InputFileError(Exception):
+    """A file that is not what it should be (exit code 2)."""
+
+
+class Payload:
+    """Little-endian reader of a jl2p binary container (jl2p/util/binary_file.hpp)."""
+
+    def __init__(self, path, magic, max_version):
+        self.path = path
+        try:
+            with open(path, "rb") as f:
+                data = f.read()
+        except OSError as e:
+            raise InputFileError(f"{path}: {e.strerror}") from e
+        if len(data) < HEADER.size:
+            raise InputFileError(f"{path}: shorter than the {HEADER.size}-byte header")
+        file_magic, version, size, crc = HEADER.unpack_from(data)
+        if file_magic != magic:
+            raise InputFileError(f"{path}: magic is {file_magic!r}, expected {magic!r}")
+        if version > max_version:
+            raise InputFileError(f"{path}: version {version} is newer than {max_version}")
+        self.data = data[HEADER.size:]
+        if len(self.data) != size:
+            raise InputFileError(f"{path}: payload is {len(self.data)} bytes, header says {size}")
+        if zlib.crc32(self.data) != crc:
+            raise InputFileError(f"{path}: checksum mismatch (corrupted file)")
+        self.offset = 0
+
+    def take(self, count, field):
+        if self.offset + count > len(self.data):
+            raise InputFileError(f"{self.path}: truncated at {field}")
+        chunk = self.data[self.offset:self.offset + count]
+        self.offset += count
+        return chunk
+
+    def get(self, fmt, field):
+        s = struct.Struct("<" + fmt)
+        return s.unpack(self.take(s.size, field))[0]
+
+    def get_string(self, field):
+        return self.take(self.get("Q", field), field).decode("utf-8")
+
+    def get_array(self, dtype, field):
+        count = self.get("Q", field)
+        dtype = np.dtype(dtype).newbyteorder("<")
+        return np.frombuffer(self.take(count * dtype.itemsize, field), dtype=dtype).copy()
+
+    def get_named_matrices(self, dtype, kind):
+        """u64 count, then per matrix: name, u64 rows, u64 cols, array (column-major), as
+        {name: (rows x cols) array}: the weights section (nn/parameter_io.hpp) and the dump."""
+        matrices = {}
+        for _ in range(self.get("Q", kind + " count")):
+            name = self.get_string(kind + " name")
+            rows, cols = self.get("Q", name + " rows"), self.get("Q", name + " cols")
+            values = self.get_array(dtype, name + " values")
+            if values.size != rows * cols:
+                raise InputFileError(f"{self.path}: {kind} {name} has {values.size} values for "
+                                     f"{rows} x {cols}")
+            matrices[name] = column_major(values, rows, cols)
+        return matrices
+
+    def expect_end(self):
+        if self.offset != len(self.data):
+            raise InputFileError(f"{self.path}: {len(self.data) - self.offset} unread bytes")
+
+
+def column_major(values, rows, cols):
+    """jl2p stores a (rows x cols) tensor column-major: the row-major (cols x rows) transpose."""
+    return values.reshape(cols, rows).T
+
+
+def read_model(path):
+    """The config and weights of a jl2p model file (layout: jl2p/model/model_file.hpp).
+    Returns (config dict, {tensor name: float32 (rows x cols) array in jl2p's orientation})."""
+    p = Payload(path, b"JL2PMODL", 1)
+    config = {
+        "vocabulary_size": p.get("Q", "vocabulary size"),
+        "embedding_dim": p.get("Q", "embedding dimension"),
+        "hidden_size": p.get("Q", "hidden size"),
+        "sentence_layers": p.get("I", "sentence encoder layers"),
+        "feature_dim": p.get("Q", "feature dimension"),
+        "train_embedding": p.get("B", "train embedding flag") != 0,
+        "fps": p.get("d", "fps"),
+        "window": p.get("Q", "window length"),
+        "facing_sigma_frames": p.get("d", "facing sigma"),
+    }
+    p.get_array("f4", "start pose")
+    for _ in range(p.get("Q", "vocabulary size")):
+        p.get_string("vocabulary word")
+    p.get("I", "normaliser dimension")
+    p.get_array("f8", "normaliser mean")
+    p.get_array("f8", "normaliser variance")
+    p.get_string("training description")
+    weights = p.get_named_matrices("f4", "tensor")
+    p.expect_end()
+    if config["feature_dim"] != FEATURES:
+        raise InputFileError(f"{path}: feature dimension {config['feature_dim']}, expected 68")
+    return config, weights
+
+
+def read_dump(path):
+    """{record name: float64 (rows x cols) array} of a jl2p_model_reference_dump file."""
+    p = Payload(path, b"JL2PTREF", 1)
+    records = p.get_named_matrices("f8", "record")
+    p.expect_end()
+    return records
+
+
+class SentenceEncoder(nn.Module):
+    """pe: embedding -> multi-layer LSTM over the packed sentences -> top layer's last state."""
+
+    def __init__(self, vocabulary, embedding_dim, hidden, layers):
+        super().__init__()
+        self.embedding = nn.Embedding(vocabulary, embedding_dim)
+        self.lstm = nn.LSTM(embedding_dim, hidden, num_layers=layers)
+
+    def forward(self, sentences):
+        """sentences: list of 1-D LongTensors (token ids). Returns z (batch x hidden)."""
+        lengths = torch.tensor([len(s) for s in sentences])
+        padded = pad_sequence(sentences)  # (max words, batch)
+        packed = pack_padded_sequence(self.embedding(padded), lengths, enforce_sorted=False)
+        _, (h_n, _) = self.lstm(packed)  # h_n in the original batch order
+        return h_n[-1]
+
+
+class PoseEncoder(nn.Module):
+    """qe: GRU over the window, z = its state after the last frame."""
+
+    def __init__(self, features, hidden):
+        super().__init__()
+        self.gru = nn.GRU(features, hidden)
+
+    def forward(self, poses):
+        """poses: (steps, batch, features). Returns z (batch x hidden)."""
+        _, h_n = self.gru(poses)
+        return h_n[0]
+
+
+class PoseDecoder(nn.Module):
+    """qd: h_0 = z, x_0 = first frame; h_t = cell(x_{t-1}, h_{t-1}), y_t = x_{t-1} + out(h_t),
+    x_t = y_t (no teacher forcing)."""
+
+    def __init__(self, features, hidden):
+        super().__init__()
+        self.cell = nn.GRUCell(features, hidden)
+        self.out = nn.Linear(hidden, features)
+
+    def forward(self, z, first_frame, steps):
+        """Returns y_1..y_steps as (steps, batch, features)."""
+        h, x = z, first_frame
+        outputs = []
+        for _ in range(steps):
+            h = self.cell(x, h)
+            x = x + self.out(h)
+            outputs.append(x)
+        return torch.stack(outputs)
+
+
+class Jl2p(nn.Module):
+    """Parameter names equal jl2p's tensor names ("pe.lstm.weight_ih_l0", "qd.cell.bias_hh")."""
+
+    def __init__(self, vocabulary, embedding_dim, hidden, layers=2, features=FEATURES):
+        super().__init__()
+        self.pe = SentenceEncoder(vocabulary, embedding_dim, hidden, layers)
+        self.qe = PoseEncoder(features, hidden)
+        self.qd = PoseDecoder(features, hidden)
+
+    def batch_loss(self, sentences, poses, path):
+        """jl2p's model::batch_loss: z from `path` ("sentence" or "pose"), decode steps frames
+        from each window's first frame, Smooth L1 (beta 1) summed over every element of
+        y_1..y_T against frames 0..T-1. Returns (z, outputs, loss)."""
+        z = self.pe(sentences) if path == "sentence" else self.qe(poses)
+        outputs = self.qd(z, poses[0], poses.shape[0])
+        loss = nn.functional.smooth_l1_loss(outputs, poses, reduction="sum", beta=1.0)
+        return z, outputs, loss
+
+
+def jl2p_to_torch(name, matrix):
+    """A jl2p (rows x cols) tensor as the torch parameter: biases are vectors, the embedding
+    table is stored dim x vocabulary (torch: vocabulary x dim)."""
+    if name.endswith(".embedding.weight"):
+        return matrix.T
+    if matrix.shape[1] == 1 and "bias" in name:
+        return matrix[:, 0]
+    return matrix
+
+
+def model_from_file(config, weights, dtype):
+    model = Jl2p(config["vocabulary_size"], config["embedding_dim"], config["hidden_size"],
+                 config["sentence_layers"], config["feature_dim"]).to(dtype)
+    params = dict(model.named_parameters())
+    if set(params) != set(weights):
+        raise InputFileError("tensors differ from the torch model: only in the file "
+                             f"{sorted(set(weights) - set(params))}, only in torch "
+                             f"{sorted(set(params) - set(weights))}")
+    with torch.no_grad():
+        for name, p in params.items():
+            value = torch.from_numpy(np.ascontiguousarray(jl2p_to_torch(name, weights[name])))
+            if tuple(value.shape) != tuple(p.shape):
+                raise InputFileError(f"tensor {name} is {tuple(value.shape)}, torch expects "
+                                     f"{tuple(p.shape)}")
+            p.copy_(value.to(dtype))
+    model.pe.embedding.weight.requires_grad_(config["train_embedding"])
+    return model
+
+
+def batch_from_dump(records):
+    batch, steps = int(records["batch.size"][0, 0]), int(records["batch.steps"][0, 0])
+    sentences = [torch.from_numpy(records[f"batch.sentence.{b}"][0].astype(np.int64))
+                 for b in range(batch)]
+    poses = records["batch.poses"]  # 68 x T*B, column t*B + b
+    poses = torch.from_numpy(np.ascontiguousarray(poses.T.reshape(steps, batch, FEATURES)))
+    return sentences, poses
+
+
+def time_major_columns(outputs):
+    """(steps, batch, F) -> jl2p's F x steps*batch layout."""
+    steps, batch, features = outputs.shape
+    return outputs.reshape(steps * batch, features).T
+
+
+def relative_error(ours, reference):
+    diff = np.linalg.norm(ours - reference)
+    scale = np.linalg.norm(reference)
+    if scale == 0.0:
+        return 0.0 if diff == 0.0 else float("inf")
+    return diff / scale
+
+
+TOLERANCES = {  # precision -> (z/outputs/loss, gradients)
+    "double": (1e-4, 1e-3),
+    "float": (1e-4, 1e-3),
+}
+
+
+def torch_reference_values(model, sentences, poses, path):
+    """{record suffix: float64 array in jl2p's layout} computed by torch."""
+    model.zero_grad(set_to_none=True)
+    z, outputs, loss = model.batch_loss(sentences, poses, path)
+    loss.backward()
+    values = {
+        "z": z.detach().numpy().T,
+        "outputs": time_major_columns(outputs.detach()).numpy(),
+        "loss": np.array([[loss.item()]]),
+    }
+    for name, p in model.named_parameters():
+        grad = p.grad if p.grad is not None else torch.zeros_like(p)
+        grad = grad.detach().numpy()
+        if name.endswith(".embedding.weight"):
+            grad = grad.T
+        elif grad.ndim == 1:
+            grad = grad[:, None]
+        values["grad." + name] = grad
+    return values
+
+
+def compare(records, references, print_table):
+    """Rows (precision, path, quantity, error, tolerance, ok) for every record of both
+    precisions, printed as a table if asked."""
+    rows = []
+    for precision, (tol_value, tol_grad) in TOLERANCES.items():
+        for path, reference in references.items():
+            for key, expected in reference.items():
+                name = f"{precision}.{path}.{key}"
+                if name not in records:
+                    raise InputFileError(f"dump has no record {name}")
+                ours = records[name]
+                if ours.shape != expected.shape:
+                    raise InputFileError(f"record {name} is {ours.shape}, torch's {expected.shape}")
+                tol = tol_grad if key.startswith("grad.") else tol_value
+                error = relative_error(ours, expected)
+                rows.append((precision, path, key, error, tol, error <= tol))
+    if print_table:
+        print(f"{'jl2p':<7} {'path':<9} {'quantity':<28} {'||jl2p-torch||/||torch||':>24} "
+              f"{'tolerance':>9}")
+        for precision, path, key, error, tol, ok in rows:
+            print(f"{precision:<7} {path:<9} {key:<28} {error:>24.3e} {tol:>9.0e}"
+                  f"{'' if ok else '  FAIL'}")
+    return rows
+
+
+def swap_gates(model):
+    """The classic port bug, to prove the check can fail: the first two gate blocks of every
+    recurrent weight swapped (LSTM input/forget, GRU reset/update)."""
+    with torch.no_grad():
+        for module in (model.pe.lstm, model.qe.gru, model.qd.cell):
+            hidden = module.hidden_size
+            for name, p in module.named_parameters():
+                first = p[:hidden].clone()
+                p[:hidden] = p[hidden:2 * hidden]
+                p[hidden:2 * hidden] = first
+
+
+def run_check(args):
+    torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
+    config, weights = read_model(args.model)
+    records = read_dump(args.dump)
+    sentences, poses = batch_from_dump(records)
+    model = model_from_file(config, weights, torch.float64)
+    references = {path: torch_reference_values(model, sentences, poses, path)
+                  for path in ("sentence", "pose")}
+    print(f"model {args.model}: vocabulary {config['vocabulary_size']}, embedding "
+          f"{config['embedding_dim']}, hidden {config['hidden_size']}, "
+          f"{config['sentence_layers']} LSTM layers; batch {poses.shape[1]} x T {poses.shape[0]}; "
+          f"torch {torch.__version__} float64")
+    failures = sum(not row[-1] for row in compare(records, references, print_table=True))
+    if failures:
+        print(f"torch_reference: {failures} quantities disagree with PyTorch")
+        return 1
+    print("torch_reference: jl2p agrees with PyTorch (double and float)")
+    if args.sensitivity:
+        swap_gates(model)
+        perturbed = {path: torch_reference_values(model, sentences, poses, path)
+                     for path in ("sentence", "pose")}
+        rows = compare(records, perturbed, print_table=False)
+        missed = [path for path in ("sentence", "pose")
+                  if all(ok for _, p, key, _, _, ok in rows if p == path and key == "outputs")]
+        if missed:
+            print(f"torch_reference: sensitivity FAILED: swapped gates not detected on {missed}")
+            return 1
+        print("torch_reference: sensitivity ok: swapped gates (LSTM i/f, GRU r/z) make the "
+              f"check fail ({sum(not r[-1] for r in rows)} quantities disagree)")
+    return 0
+
+
+# ---------------------------------------------------------------------------------------------
+# Speed
+
+VOCABULARY = 2000
+EMBEDDING = 300
+
+
+def random_sentences(generator, count, min_words, max_words):
+    lengths = torch.randint(min_words, max_words + 1, (count,), generator=generator)
+    return [torch.randint(0, VOCABULARY, (int(n),), generator=generator) for n in lengths]
+
+
+def measure_training(hidden, batch, steps, threads, min_seconds):
+    """Samples/s of Algorithm 1's step: loss of one path, backward, clip to norm 5, Adam."""
+    torch.set_num_threads(threads)
+    torch.manual_seed(1)
+    generator = torch.Generator().manual_seed(2)
+    model = Jl2p(VOCABULARY, EMBEDDING, hidden)
+    optimiser = torch.optim.Adam(model.parameters(), lr=1e-3)
+    sentences = random_sentences(generator, batch, 5, 15)
+    poses = torch.rand((steps, batch, FEATURES), generator=generator) * 2 - 1
+
+    def step(iteration):
+        path = "sentence" if iteration % 2 == 0 else "pose"
+        optimiser.zero_grad(set_to_none=True)
+        _, _, loss = model.batch_loss(sentences, poses, path)
+        loss.backward()
+        nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+        optimiser.step()
+
+    for i in range(2):  # warm-up: allocations, both paths
+        step(i)
+    iterations, start = 0, time.perf_counter()
+    while iterations < 4 or time.perf_counter() - start < min_seconds:
+        step(iterations)
+        iterations += 1
+    elapsed = time.perf_counter() - start
+    return {"hidden": hidden, "batch": batch, "T": steps, "threads": threads,
+            "iterations": iterations, "samples_per_s": batch * iterations / elapsed}
+
+
+def measure_generation(hidden, embedding, frames, window, min_seconds):
+    """Median ms to generate `frames` frames from one 9-word sentence on one thread, as
+    model::generate does: z = pe(sentence), windows of `window` frames restarting from z."""
+    torch.set_num_threads(1)
+    torch.manual_seed(3)
+    generator = torch.Generator().manual_seed(4)
+    model = Jl2p(VOCABULARY, embedding, hidden).eval()
+    sentence = random_sentences(generator, 1, 9, 9)
+    first = torch.zeros((1, FEATURES))
+
+    def generate():
+        with torch.no_grad():
+            z = model.pe(sentence)
+            x, h = first, z
+            out = torch.empty((frames, FEATURES))
+            for frame in range(frames):
+                if frame % window == 0:
+                    h = z
+                h = model.qd.cell(x, h)
+                x = x + model.qd.out(h)
+                out[frame] = x[0]
+            return out
+
+    for _ in range(3):
+        generate()
+    times, start = [], time.perf_counter()
+    while len(times) < 10 or time.perf_counter() - start < min_seconds:
+        t0 = time.perf_counter()
+        generate()
+        times.append(time.perf_counter() - t0)
+    return {"hidden": hidden, "embedding": embedding, "frames": frames, "window": window,
+            "repetitions": len(times), "ms": 1e3 * float(np.median(times))}
+
+
+def loaded_blas():
+    """Shared libraries of a BLAS mapped into this process (after a matmul)."""
+    torch.ones(64, 64) @ torch.ones(64, 64)
+    try:
+        with open("/proc/self/maps") as maps:
+            libs = {line.split()[-1] for line in maps if "blas" in line.lower()}
+    except OSError:
+        return []
+    return sorted(libs)
+
+
+def run_speed(args):
+    result = {
+        "torch": torch.__version__,
+        "blas": loaded_blas(),
+        "openblas_env": {k: os.environ[k] for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE",
+                                                    "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS")
+                         if k in os.environ},
+        "training": [measure_training(h, b, t, 2, args.min_seconds)
+                     for h, b, t in ((1024, 100, 16), (256, 64, 32))],
+        "generation": [measure_generation(h, e, 50, w, args.min_seconds / 2)
+                       for h, e, w in ((256, EMBEDDING, 16), (1024, EMBEDDING, 16),
+                                       (192, 128, 32))],
+    }
+    with open(args.out, "w") as f:
+        json.dump(result, f, indent=1)
+    print(f"torch {result['torch']}, BLAS {', '.join(result['blas']) or 'none found'}")
+    return 0
+
+
+def google_benchmark_runs(path):
+    with open(path) as f:
+        report = json.load(f)
+    runs = {}
+    for b in report["benchmarks"]:
+        if b.get("run_type", "iteration") == "iteration":
+            runs[b["name"]] = b
+    return report.get("context", {}), runs
+
+
+def run_compare(args):
+    with open(args.torch_json) as f:
+        ours = json.load(f)
+    context, runs = google_benchmark_runs(args.jl2p_json)
+    print(f"PyTorch {ours['torch']} (BLAS: {', '.join(ours['blas']) or 'none found'}; "
+          f"OpenBLAS variables set: {ours['openblas_env'] or 'none'}) vs jl2p "
+          f"({context.get('num_cpus', '?')} CPUs, load {context.get('load_avg', '?')})")
+    print(f"{'training, float32, 2 threads':<44} {'torch samples/s':>15} {'jl2p samples/s':>15} "
+          f"{'jl2p/torch':>10}")
+    status = 0
+    for t in ours["training"]:
+        name = (f"BM_TrainingStep/hidden:{t['hidden']}/batch:{t['batch']}/T:{t['T']}/"
+                f"threads:{t['threads']}/real_time")
+        if name not in runs:
+            print(f"missing jl2p benchmark {name}")
+            status = 1
+            continue
+        jl2p_rate = runs[name]["items_per_second"]
+        print(f"{'hidden ' + str(t['hidden']) + ', batch ' + str(t['batch']) + ', T ' + str(t['T']):<44} "
+              f"{t['samples_per_s']:>15.1f} {jl2p_rate:>15.1f} {jl2p_rate / t['samples_per_s']:>9.2f}x")
+    print(f"{'generating 50 frames, 1 thread':<44} {'torch ms':>15} {'jl2p ms':>15} "
+          f"{'torch/jl2p':>10}")
+    for g in ours["generation"]:
+        if g["embedding"] == EMBEDDING:
+            name = f"BM_Generate/hidden:{g['hidden']}/frames:{g['frames']}/window:{g['window']}"
+        else:
+            name = (f"BM_GenerateShippedConfig/hidden:{g['hidden']}/embedding:{g['embedding']}/"
+                    f"frames:{g['frames']}/window:{g['window']}")
+        if name not in runs:
+            print(f"missing jl2p benchmark {name}")
+            status = 1
+            continue
+        run = runs[name]
+        scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[run.get("time_unit", "ns")]
+        jl2p_ms = run["real_time"] * scale
+        label = f"hidden {g['hidden']}, embedding {g['embedding']}, window {g['window']}"
+        print(f"{label:<44} {g['ms']:>15.3f} {jl2p_ms:>15.3f} {g['ms'] / jl2p_ms:>9.2f}x")
+    return status
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    check = sub.add_parser("check", help="compare a jl2p dump with PyTorch")
+    check.add_argument("model")
+    check.add_argument("dump")
+    check.add_argument("--sensitivity", action="store_true",
+                       help="also require swapped gates to be detected")
+    speed = sub.add_parser("speed", help="PyTorch training and generation speed")
+    speed.add_argument("--out", required=True)
+    speed.add_argument("--min-seconds", type=float, default=6.0,
+                       help="measuring time per training configuration")
+    comp = sub.add_parser("compare", help="side-by-side table with Google Benchmark's JSON")
+    comp.add_argument("torch_json")
+    comp.add_argument("jl2p_json")
+    args = parser.parse_args()
+    try:
+        return {"check": run_check, "speed": run_speed, "compare": run_compare}[args.command](args)
+    except InputFileError as e:
+        print(f"torch_reference: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
