@@ -36,3 +36,5 @@ target_compile_definitions(jl2p_viz_cli_tests PRIVATE
 
 # PyTorch cross-check of the model (skipped without python3-torch).
 add_subdirectory(torch)
+
+add_subdirectory(ros)

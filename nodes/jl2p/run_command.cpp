@@ -171,6 +171,7 @@ void run_run(RunArgs args, const CLI::App& app) {
   } else if (!args.sentence.empty()) {
     ok = run_one(session, args, [&] { return session.plan_sentence(args.sentence, "sentence"); }, 0);
   } else if (launch_sentences) {
+    session.load_model();  // before the first sentence: a missing model is one error
     std::size_t next = 0;
     run_sentences(session, args, [&]() -> std::optional<std::string> {
       if (next >= launch_sentences->size() || StopOnSignal::stop_requested()) return std::nullopt;
