@@ -306,6 +306,10 @@ void IkSolver::solve(const double* desired, const Eigen::VectorXd& prediction,
   }
 }
 
+void IkSolver::forget_held_joints() {
+  std::fill(problem_->held.begin(), problem_->held.end(), HeldAt::kFree);
+}
+
 void IkSolver::evaluate(const double* desired, const Eigen::VectorXd& prediction,
                         const Eigen::VectorXd& q, Eigen::VectorXd& residuals,
                         IkJacobian& jacobian) {

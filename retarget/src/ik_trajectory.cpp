@@ -77,6 +77,7 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
 
   std::vector<Eigen::VectorXd> steps;
   steps.push_back(start);
+  solver.forget_held_joints();
 
   // The first frame's solution under position limits only, refined from the start pose.
   std::vector<StepBounds> bounds(static_cast<std::size_t>(dof));

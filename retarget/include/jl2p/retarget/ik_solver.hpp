@@ -70,6 +70,11 @@ class IkSolver {
   void solve(const double* desired, const Eigen::VectorXd& prediction,
              const std::vector<StepBounds>& bounds, Eigen::VectorXd& q);
 
+  // Joints that pressed against a bound stay held there at the start of the next solve()
+  // (a joint at its limit stays there a while); this forgets them, so that a new trajectory
+  // does not depend on what the solver solved before.
+  void forget_held_joints();
+
   // Ceres iterations of the last solve() (a measure of how hard the frame was).
   int last_iterations() const { return last_iterations_; }
 
