@@ -60,6 +60,10 @@ void write_line_plot(const std::filesystem::path& out, const LinePlot& plot, Ove
     for (std::size_t k = 0; k < s.x.size(); ++k) range.add(s.x[k], s.y[k]);
   }
   if (range.empty()) throw InputError(out.string(), "the plot has no finite point to draw");
+  // Headroom for the legend (top right), so it covers less of the curves.
+  const bool has_legend = std::any_of(plot.series.begin(), plot.series.end(),
+                                      [](const Series& s) { return !s.label.empty(); });
+  if (has_legend) range.add(range.x_max, range.y_max + 0.15 * (range.y_max - range.y_min));
 
   Canvas canvas(out, kWidth, kHeight, overwrite);
   cairo_t* cr = canvas.cr();

@@ -34,6 +34,12 @@ LinePlot pck_like_plot() {
   return plot;
 }
 
+std::function<bool(testing::Rgb8)> palette_pixel(std::size_t index) {
+  const Rgb c = palette_color(index);
+  return near_color(static_cast<int>(c.r * 255), static_cast<int>(c.g * 255),
+                    static_cast<int>(c.b * 255));
+}
+
 TEST(LinePlot, WritesAPngOfTheStatedSizeWithEachSeriesInItsColour) {
   testing::TempDir dir;
   write_line_plot(dir / "pck.png", pck_like_plot(), Overwrite::kRefuse);
@@ -42,27 +48,20 @@ TEST(LinePlot, WritesAPngOfTheStatedSizeWithEachSeriesInItsColour) {
   EXPECT_EQ(image.width(), 960);
   EXPECT_EQ(image.height(), 600);
   // Both curves are drawn (2 px wide over most of the width) in palette colours 0 and 1.
-  const Rgb c0 = palette_color(0), c1 = palette_color(1);
-  EXPECT_GT(image.count(near_color(static_cast<int>(c0.r * 255), static_cast<int>(c0.g * 255),
-                                   static_cast<int>(c0.b * 255))),
-            800);
-  EXPECT_GT(image.count(near_color(static_cast<int>(c1.r * 255), static_cast<int>(c1.g * 255),
-                                   static_cast<int>(c1.b * 255))),
-            800);
+  EXPECT_GT(image.count(palette_pixel(0)), 800);
+  EXPECT_GT(image.count(palette_pixel(1)), 800);
 }
 
-TEST(LinePlot, AnEmptySeriesDrawsOnlyTheFrameAndADrawnOneAddsPixels) {
+TEST(LinePlot, ASeriesWithoutPointsDrawsOnlyItsLegendSwatch) {
   testing::TempDir dir;
-  LinePlot flat = pck_like_plot();
-  flat.series[1].x = {40};  // one lone point keeps the plot valid
-  flat.series[1].y = {0.5};
-  flat.series[0] = {"", {}, {}};
-  write_line_plot(dir / "sparse.png", flat, Overwrite::kRefuse);
-  write_line_plot(dir / "full.png", pck_like_plot(), Overwrite::kRefuse);
-  const int sparse = PngImage(dir / "sparse.png").count(testing::not_white);
-  const int full = PngImage(dir / "full.png").count(testing::not_white);
-  EXPECT_GT(sparse, 2000);  // axes, ticks and labels
-  EXPECT_GT(full, sparse + 1500);
+  LinePlot plot = pck_like_plot();
+  plot.series[0].x.clear();
+  plot.series[0].y.clear();
+  write_line_plot(dir / "p.png", plot, Overwrite::kRefuse);
+  const PngImage image(dir / "p.png");
+  EXPECT_LT(image.count(palette_pixel(0)), 150);  // the 24 x 2 legend swatch, anti-aliased
+  EXPECT_GT(image.count(palette_pixel(1)), 800);
+  EXPECT_GT(image.count(testing::not_white), 5000);  // frame, ticks, labels, curve
 }
 
 TEST(LinePlot, SvgAndPdfByExtension) {
