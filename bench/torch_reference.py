@@ -411,8 +411,9 @@ def measure_training(hidden, batch, steps, threads, min_seconds):
 
 
 def measure_generation(hidden, embedding, frames, window, min_seconds):
-    """Median ms to generate `frames` frames from one 9-word sentence on one thread, as
-    model::generate does: z = pe(sentence), windows of `window` frames restarting from z."""
+    """Median wall-clock and CPU ms to generate `frames` frames from one 9-word sentence on one
+    thread, as model::generate does: z = pe(sentence), windows of `window` frames restarting
+    from z. CPU time is the figure that survives a loaded machine."""
     torch.set_num_threads(1)
     torch.manual_seed(3)
     generator = torch.Generator().manual_seed(4)
@@ -435,13 +436,15 @@ def measure_generation(hidden, embedding, frames, window, min_seconds):
 
     for _ in range(3):
         generate()
-    times, start = [], time.perf_counter()
+    times, cpu_times, start = [], [], time.perf_counter()
     while len(times) < 10 or time.perf_counter() - start < min_seconds:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         generate()
         times.append(time.perf_counter() - t0)
+        cpu_times.append(time.process_time() - c0)
     return {"hidden": hidden, "embedding": embedding, "frames": frames, "window": window,
-            "repetitions": len(times), "ms": 1e3 * float(np.median(times))}
+            "repetitions": len(times), "ms": 1e3 * float(np.median(times)),
+            "cpu_ms": 1e3 * float(np.median(cpu_times))}
 
 
 def loaded_blas():
@@ -505,7 +508,7 @@ def run_compare(args):
         print(f"{'hidden ' + str(t['hidden']) + ', batch ' + str(t['batch']) + ', T ' + str(t['T']):<44} "
               f"{t['samples_per_s']:>15.1f} {jl2p_rate:>15.1f} {jl2p_rate / t['samples_per_s']:>9.2f}x")
     print(f"{'generating 50 frames, 1 thread':<44} {'torch ms':>15} {'jl2p ms':>15} "
-          f"{'torch/jl2p':>10}")
+          f"{'torch/jl2p':>10} {'torch CPU ms':>13} {'jl2p CPU ms':>12} {'torch/jl2p':>10}")
     for g in ours["generation"]:
         if g["embedding"] == EMBEDDING:
             name = f"BM_Generate/hidden:{g['hidden']}/frames:{g['frames']}/window:{g['window']}"
@@ -518,9 +521,10 @@ def run_compare(args):
             continue
         run = runs[name]
         scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[run.get("time_unit", "ns")]
-        jl2p_ms = run["real_time"] * scale
+        jl2p_ms, jl2p_cpu_ms = run["real_time"] * scale, run["cpu_time"] * scale
         label = f"hidden {g['hidden']}, embedding {g['embedding']}, window {g['window']}"
-        print(f"{label:<44} {g['ms']:>15.3f} {jl2p_ms:>15.3f} {g['ms'] / jl2p_ms:>9.2f}x")
+        print(f"{label:<44} {g['ms']:>15.3f} {jl2p_ms:>15.3f} {g['ms'] / jl2p_ms:>9.2f}x "
+              f"{g['cpu_ms']:>13.3f} {jl2p_cpu_ms:>12.3f} {g['cpu_ms'] / jl2p_cpu_ms:>9.2f}x")
     return status
 
 
