@@ -13,7 +13,7 @@ packages=(
   liburdfdom-dev libcairo2-dev fonts-dejavu-core
   # the ROS 1 node (nodes/ros) and its tests: roscpp, messages, roscore, rostopic, roslaunch
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
-  python3-roslaunch python3-rostopic python3-trajectory-msgs rosout rospack-tools
+  python3-roslaunch python3-roslib python3-rostopic python3-trajectory-msgs rosout rospack-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev socat python3 python3-numpy
   python3-pymodbus python3-serial python3-serial-asyncio

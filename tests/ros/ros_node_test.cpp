@@ -1,8 +1,9 @@
-// jl2p_node on a real ROS 1 master: roscore on 127.0.0.1 at a free port, the node on the sim
+// jl2p_node on a real ROS 1 master: roscore on 127.0.0.1 at a free port, the node started by
+// roslaunch with launch/jl2p_sim.launch on the sim
 // with an untrained model file (run_test_model.hpp), a sentence published with `rostopic pub`,
 // the JointTrajectory received with `rostopic echo` and checked (the robot's joint names,
 // within limits, a plausible duration); a malformed command gets an error on `status` and the
-// node keeps serving. Skipped, with the reason, where ROS or the node is not installed.
+// node keeps serving; a command while another executes replaces it. Skipped, with the reason, where ROS or the node is not installed.
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -131,7 +132,7 @@ class Child {
 class RosNode : public ::testing::Test {
  protected:
   void SetUp() override {
-    for (const char* tool : {"roscore", "rostopic"}) {
+    for (const char* tool : {"roscore", "rostopic", "roslaunch"}) {
       if (which(tool).empty()) GTEST_SKIP() << tool << " not installed (ROS 1: see scripts/install-deps.sh)";
     }
     if (!executable(JL2P_NODE_PATH)) GTEST_SKIP() << "jl2p_node not built: roscpp was not found at configure time";
@@ -151,11 +152,13 @@ class RosNode : public ::testing::Test {
     run::write_untrained_model(model_, 64, 5);
   }
 
+  // The node as users start it: roslaunch with the package's launch file (config/node's
+  // upper_body_sim.yaml: the 11-DOF upper body on the sim, 4 s motions), the test's model.
   std::unique_ptr<Child> start_node() {
-    auto node = std::make_unique<Child>(std::vector<std::string>{
-        JL2P_NODE_PATH, "_robot:=upper_body_11dof", "_hardware:=" + std::string(JL2P_HARDWARE_CONFIG_DIR) + "/sim.yaml",
-        "_model:=" + model_, "_seconds:=2", "_rate:=50"});
-    return node;
+    setenv("ROS_PACKAGE_PATH", JL2P_SOURCE_DIR, 1);
+    setenv("JL2P_NODE", JL2P_NODE_PATH, 1);
+    return std::make_unique<Child>(
+        std::vector<std::string>{"roslaunch", "jl2p", "jl2p_sim.launch", "model:=" + model_});
   }
 
   static void publish(const std::string& sentence) {
@@ -220,18 +223,27 @@ TEST_F(RosNode, PublishesATrajectoryWithinLimitsForASentenceAndReportsABadComman
     EXPECT_GT(t, previous_time);
     previous_time = t;
   }
-  // 2 s of motion, plus the ramp from the start pose and the braking at the end.
-  EXPECT_GE(previous_time, 2.0);
-  EXPECT_LT(previous_time, 8.0);
+  // 4 s of motion, plus the ramp from the start pose and the braking at the end.
+  EXPECT_GE(previous_time, 4.0);
+  EXPECT_LT(previous_time, 10.0);
   EXPECT_THAT(status.output(), ::testing::HasSubstr("command to trajectory"));
 
   // A malformed command: an error on status, nothing executed, and the node serves on.
   status.mark();
   publish("   ");
   ASSERT_TRUE(status.wait_for("error: command 2: has no words", 30)) << status.output();
+  // Commands while one executes replace it: the running one brakes to a stop within limits,
+  // the next one starts from there; once they stop coming, the last one completes.
   status.mark();
-  publish("a person walks forward");
-  ASSERT_TRUE(status.wait_for("completed command 3", 60)) << status.output();
+  {
+    Child repeating({"rostopic", "pub", "-r", "5", "/command", "std_msgs/String", "data: 'a person walks forward'"});
+    ASSERT_TRUE(status.wait_for("stop_requested: stopped on request", 60)) << status.output();
+  }
+  EXPECT_THAT(status.output(), ::testing::HasSubstr("replaced command"));
+  status.mark();
+  ASSERT_TRUE(status.wait_for("completed command", 60)) << status.output();
+  EXPECT_THAT(status.output().substr(0, status.output().find("completed command")),
+              ::testing::Not(::testing::HasSubstr("error")));
 }
 
 }  // namespace
