@@ -44,7 +44,8 @@ jl2p_add_test(jl2p_core_nn_tests
 jl2p_add_test(jl2p_core_model_tests
   SOURCES
     model/jl2p_model_test.cpp
-  DEPS jl2p_core)
+    model/trainer_test.cpp
+  DEPS jl2p_core nlohmann_json::nlohmann_json)
 
 jl2p_add_test(jl2p_core_text_tests
   SOURCES

@@ -514,7 +514,9 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, cons
     s.previous_validation = validation_loss;
     const bool out_of_time = c.time_budget_s > 0 && s.total_seconds >= c.time_budget_s;
     const bool out_of_epochs = s.epoch >= c.max_epochs;
-    const bool stage_done = s.rising >= c.patience || (c.max_stage_epochs > 0 && s.stage_epochs >= c.max_stage_epochs);
+    const bool final_stage = s.phase + 1 == s.phases.size() && s.stage + 1 == phase.stages.size();
+    const bool stage_done = s.rising >= c.patience ||
+                            (!final_stage && c.max_stage_epochs > 0 && s.stage_epochs >= c.max_stage_epochs);
     if (stage_done || out_of_time || out_of_epochs) {
       report.stage_ended = true;
       s.weights = s.best_weights;  // the stage's best validation epoch

@@ -53,6 +53,20 @@ TEST(Adam, ConvergesOnAQuadraticAndNeverTouchesFrozenTensors) {
   EXPECT_NEAR(adam.learning_rate(), 0.05 * std::pow(0.9, 40), 1e-15);
 }
 
+TEST(Adam, APrefixLimitsTheStepToThoseTensors) {
+  ParameterLayout l;
+  const ParamId encoder = l.add("pe.w", 2, 1);
+  const ParamId decoder = l.add("qd.w", 2, 1);
+  const auto layout = std::make_shared<const ParameterLayout>(l);
+  ParameterBuffer<double> params(layout), grads(layout);
+  grads.flat().setConstant(1.0);
+  Adam<double> adam(layout, {.learning_rate = 0.1});
+  adam.step(params, grads, "pe.");
+  EXPECT_NEAR(params[encoder](0), -0.1, 1e-6);
+  EXPECT_EQ(params[decoder](0), 0.0);
+  EXPECT_EQ(adam.first_moment()[decoder](0), 0.0);  // its moments did not advance either
+}
+
 TEST(Adam, RestoredStateContinuesExactlyLikeTheOriginal) {
   Quadratic q;
   ParameterBuffer<float> a(q.layout), grads(q.layout);

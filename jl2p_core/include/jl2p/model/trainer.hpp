@@ -6,7 +6,8 @@
 // of its motion (a motion shorter than one window gives none), shuffled each epoch by the seed.
 // Curriculum: stages predict the first 2, 4, ... `window` frames of each window; a stage ends
 // when the validation loss (sentence path, the current stage's length) has risen against the
-// previous epoch `patience` epochs in a row, or after max_stage_epochs; the weights of the
+// previous epoch `patience` epochs in a row, or after max_stage_epochs (all stages but the
+// run's last, which goes on until patience, max_epochs or the time budget); the weights of the
 // stage's best validation epoch are then restored and the next stage starts. Training ends after
 // the last stage (or max_epochs, or the time budget).
 #pragma once
@@ -51,7 +52,7 @@ struct TrainerConfig {
   bool curriculum = true;           // false: one stage at T
   std::vector<Index> stages;        // empty: 2, 4, 8, ... up to T (T included)
   int patience = 3;                 // epochs of rising validation loss that end a stage
-  int max_stage_epochs = 0;         // 0: no limit
+  int max_stage_epochs = 0;         // cap of every stage but the run's last; 0: no cap
   int max_epochs = 1000;            // over all stages and phases
   double time_budget_s = 0;         // 0: none; else stop (keeping the best weights) after it
   std::int64_t max_train_samples = 0;  // 0: all; else the first N samples (quick runs, tests)

@@ -92,7 +92,9 @@ class ParameterBuffer {
 
  private:
   std::shared_ptr<const ParameterLayout> layout_;
-  std::vector<Scalar> data_;
+  // Aligned to Eigen's widest packet, so every tensor sits at the same alignment in every run and
+  // Eigen's vectorised loops split it the same way: results do not depend on where malloc put it.
+  std::vector<Scalar, Eigen::aligned_allocator<Scalar>> data_;
 };
 
 // Deterministic initialisers (same numbers on every platform for a given seed).

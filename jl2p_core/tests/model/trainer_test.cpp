@@ -1,0 +1,277 @@
+// The trainer (Algorithm 1 + curriculum + ablations), the model file and text-to-motion, on a
+// small procedural corpus written once for the whole test suite.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "jl2p/data/corpus.hpp"
+#include "jl2p/model/text_to_motion.hpp"
+#include "jl2p/model/trainer.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p::model {
+namespace {
+
+using ::testing::HasSubstr;
+
+class TrainerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir();
+    write_synthetic_corpus(corpus(), 160, 5, CorpusOptions{}, 2, Overwrite::kRefuse);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static std::filesystem::path corpus() { return *dir_ / "corpus"; }
+  static const testing::TempDir& dir() { return *dir_; }
+
+  // A model small enough that a few epochs take well under a second.
+  static TrainerConfig tiny_config() {
+    TrainerConfig c;
+    c.hidden_size = 24;
+    c.embedding_dim = 16;
+    c.batch_size = 16;
+    c.window = 8;
+    c.max_epochs = 6;
+    c.max_train_samples = 120;
+    c.learning_rate = 3e-3;
+    c.seed = 3;
+    c.threads = 2;
+    return c;
+  }
+
+ private:
+  static testing::TempDir* dir_;
+};
+testing::TempDir* TrainerTest::dir_ = nullptr;
+
+std::string input_error_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+TEST_F(TrainerTest, CurriculumRunsItsStagesInOrderAndEndsAtTheWindow) {
+  TrainerConfig c = tiny_config();
+  c.max_stage_epochs = 1;  // stages 2 and 4 take one epoch each; the last one the rest
+  Trainer trainer(c, corpus());
+  const std::optional<TrainedModel> model = trainer.run({}, {}, nullptr);
+  ASSERT_TRUE(model.has_value());
+  const auto& history = trainer.history();
+  ASSERT_EQ(history.size(), 6u);
+  EXPECT_EQ(history[0].stage_frames, 2);
+  EXPECT_TRUE(history[0].stage_ended);
+  EXPECT_EQ(history[1].stage_frames, 4);
+  EXPECT_TRUE(history[1].stage_ended);
+  for (std::size_t k = 2; k < history.size(); ++k) EXPECT_EQ(history[k].stage_frames, 8);
+  EXPECT_EQ(history.back().phase, "joint");
+  // The learning rate decays by lr_decay every epoch, never reset.
+  EXPECT_NEAR(history[3].learning_rate, c.learning_rate * std::pow(c.lr_decay, 3), 1e-12);
+}
+
+TEST_F(TrainerTest, TrainingLowersTheValidationLoss) {
+  TrainerConfig c = tiny_config();
+  c.curriculum = false;
+  c.max_epochs = 8;
+  Trainer trainer(c, corpus());
+  ASSERT_TRUE(trainer.run({}, {}, nullptr).has_value());
+  const auto& history = trainer.history();
+  EXPECT_LT(history.back().validation_loss, 0.8 * history.front().validation_loss);
+  EXPECT_LT(history.back().train_loss, history.front().train_loss);
+}
+
+TEST_F(TrainerTest, TheReturnedModelHoldsTheBestWeightsOfTheLastStage) {
+  TrainerConfig c = tiny_config();
+  c.curriculum = false;
+  Trainer trainer(c, corpus());
+  const std::optional<TrainedModel> model = trainer.run({}, {}, nullptr);
+  ASSERT_TRUE(model.has_value());
+  double best = INFINITY;
+  for (const EpochReport& r : trainer.history()) best = std::min(best, r.validation_loss);
+  const auto info = nlohmann::json::parse(model->training_json);
+  EXPECT_DOUBLE_EQ(info.at("validation_loss").get<double>(), best);
+  EXPECT_EQ(info.at("epochs").get<int>(), 6);
+}
+
+TEST_F(TrainerTest, SameSeedAndThreadsGiveTheSameWeights) {
+  const TrainerConfig c = tiny_config();
+  Trainer first(c, corpus());
+  Trainer second(c, corpus());
+  const auto a = first.run({}, {}, nullptr);
+  const auto b = second.run({}, {}, nullptr);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->weights.flat(), b->weights.flat());
+  TrainerConfig other = c;
+  other.seed = 4;
+  Trainer third(other, corpus());
+  const auto d = third.run({}, {}, nullptr);
+  EXPECT_NE(a->weights.flat(), d->weights.flat());
+}
+
+TEST_F(TrainerTest, AnInterruptedRunResumesBitForBit) {
+  const TrainerConfig c = tiny_config();
+  Trainer uninterrupted(c, corpus());
+  const auto expected = uninterrupted.run({}, {}, nullptr);
+  ASSERT_TRUE(expected);
+
+  const std::filesystem::path checkpoint = dir() / "resume.ckpt";
+  std::atomic<bool> stop{false};
+  int batches = 0;
+  TrainerCallbacks callbacks;
+  callbacks.on_batch = [&](std::int64_t, std::int64_t, double) {
+    if (++batches == 13) stop = true;  // mid-epoch (8 batches per epoch)
+  };
+  Trainer interrupted(c, corpus());
+  EXPECT_FALSE(interrupted.run(callbacks, checkpoint, &stop).has_value());
+  ASSERT_TRUE(std::filesystem::exists(checkpoint));
+
+  Trainer resumed(c, corpus());
+  resumed.resume(checkpoint);
+  EXPECT_EQ(resumed.history().size(), 1u);
+  const auto result = resumed.run({}, checkpoint, nullptr);
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->weights.flat(), expected->weights.flat());
+  ASSERT_EQ(resumed.history().size(), uninterrupted.history().size());
+  EXPECT_EQ(resumed.history().back().validation_loss, uninterrupted.history().back().validation_loss);
+}
+
+TEST_F(TrainerTest, ACheckpointOfAnotherConfigOrADamagedOneIsRefused) {
+  const TrainerConfig c = tiny_config();
+  const std::filesystem::path checkpoint = dir() / "other.ckpt";
+  TrainerConfig short_run = c;
+  short_run.max_epochs = 1;
+  Trainer(short_run, corpus()).run({}, checkpoint, nullptr);
+  TrainerConfig other = c;
+  other.hidden_size = 32;
+  Trainer different(other, corpus());
+  EXPECT_THAT(input_error_of([&] { different.resume(checkpoint); }), HasSubstr("another training config"));
+
+  std::string bytes;
+  {
+    std::ifstream in(checkpoint, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x40);
+  std::ofstream(checkpoint, std::ios::binary) << bytes;
+  Trainer same(c, corpus());
+  EXPECT_THAT(input_error_of([&] { same.resume(checkpoint); }), HasSubstr("checksum"));
+}
+
+TEST_F(TrainerTest, AblationsAndTheBaselineRunTheirPhases) {
+  TrainerConfig separate = tiny_config();
+  separate.schedule = TrainingSchedule::kSeparate;
+  separate.curriculum = false;
+  separate.max_stage_epochs = 2;
+  Trainer no_joint(separate, corpus());
+  ASSERT_TRUE(no_joint.run({}, {}, nullptr));
+  EXPECT_EQ(no_joint.history().front().phase, "pose");
+  EXPECT_EQ(no_joint.history()[1].phase, "pose");
+  EXPECT_EQ(no_joint.history()[2].phase, "sentence");
+
+  TrainerConfig lin = tiny_config();
+  lin.schedule = TrainingSchedule::kLinBaseline;
+  lin.max_stage_epochs = 2;
+  Trainer baseline(lin, corpus());
+  const auto model = baseline.run({}, {}, nullptr);
+  ASSERT_TRUE(model);
+  const auto& history = baseline.history();
+  EXPECT_EQ(history[0].phase, "lin-pose");
+  EXPECT_EQ(history[0].stage_frames, 8);  // no curriculum for Lin et al.
+  EXPECT_EQ(history[2].phase, "lin-sentence");
+  EXPECT_EQ(nlohmann::json::parse(model->training_json).at("schedule"), "lin");
+}
+
+TEST_F(TrainerTest, ConfigYamlIsCheckedKeyByKey) {
+  const std::filesystem::path good = dir() / "good.yaml";
+  std::ofstream(good) << "hidden_size: 64\nwindow: 16\nloss: l2\nschedule: lin\nstages: [4, 16]\n";
+  const TrainerConfig c = TrainerConfig::load_yaml(good);
+  EXPECT_EQ(c.hidden_size, 64);
+  EXPECT_EQ(c.loss, nn::LossKind::kL2);
+  EXPECT_EQ(c.schedule, TrainingSchedule::kLinBaseline);
+  EXPECT_EQ(c.stage_lengths(), (std::vector<Index>{4, 16}));
+
+  const std::filesystem::path typo = dir() / "typo.yaml";
+  std::ofstream(typo) << "hidden_size: 64\nlearning_rat: 0.1\n";
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(typo); }),
+              ::testing::AllOf(HasSubstr("typo.yaml:2:1"), HasSubstr("learning_rat")));
+  const std::filesystem::path stages = dir() / "stages.yaml";
+  std::ofstream(stages) << "window: 16\nstages: [2, 8]\n";
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(stages); }), HasSubstr("last curriculum stage"));
+  const std::filesystem::path loss = dir() / "loss.yaml";
+  std::ofstream(loss) << "loss: huber\n";
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(loss); }), HasSubstr("smooth_l1 or l2"));
+}
+
+TEST_F(TrainerTest, ACorpusWithoutWindowsIsAClearError) {
+  TrainerConfig c = tiny_config();
+  c.window = 4000;
+  EXPECT_THAT(input_error_of([&] { Trainer(c, corpus()); }), HasSubstr("no training sample"));
+  EXPECT_THAT(input_error_of([&] { Trainer(tiny_config(), dir() / "nothing"); }), HasSubstr("not a corpus folder"));
+}
+
+TEST_F(TrainerTest, TheModelFileRoundTripsAndRejectsDamage) {
+  Trainer trainer(tiny_config(), corpus());
+  const auto model = trainer.run({}, {}, nullptr);
+  ASSERT_TRUE(model);
+  const std::filesystem::path path = dir() / "tiny.jl2pmodel";
+  model->save(path, Overwrite::kRefuse);
+  EXPECT_THROW(model->save(path, Overwrite::kRefuse), InputError);
+  const TrainedModel loaded = TrainedModel::load(path);
+  EXPECT_EQ(loaded.weights.flat(), model->weights.flat());
+  EXPECT_EQ(loaded.vocabulary.words(), model->vocabulary.words());
+  EXPECT_EQ(loaded.normaliser.mean(), model->normaliser.mean());
+  EXPECT_EQ(loaded.start_pose, model->start_pose);
+  EXPECT_EQ(loaded.window, 8);
+  EXPECT_EQ(loaded.fps, model->fps);
+  EXPECT_EQ(loaded.config().hidden_size, 24);
+  EXPECT_EQ(loaded.training_json, model->training_json);
+
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::filesystem::path truncated = dir() / "truncated.jl2pmodel";
+  std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() - 100);
+  EXPECT_THAT(input_error_of([&] { TrainedModel::load(truncated); }), HasSubstr("truncated.jl2pmodel"));
+  const std::filesystem::path flipped = dir() / "flipped.jl2pmodel";
+  bytes[200] = static_cast<char>(bytes[200] ^ 1);
+  std::ofstream(flipped, std::ios::binary) << bytes;
+  EXPECT_THAT(input_error_of([&] { TrainedModel::load(flipped); }), HasSubstr("checksum"));
+}
+
+TEST_F(TrainerTest, TextToMotionMakesMotionsOfTheAskedLength) {
+  Trainer trainer(tiny_config(), corpus());
+  const auto model = trainer.run({}, {}, nullptr);
+  ASSERT_TRUE(model);
+  TextToMotion generator(*model);
+  const std::vector<std::string> sentences = {"a person walks forward", "someone waves with the left hand"};
+  const std::vector<Motion> motions = generator.generate(sentences, 4.0);
+  ASSERT_EQ(motions.size(), 2u);
+  for (const Motion& m : motions) {
+    EXPECT_EQ(m.frame_count(), 50);  // 4 s at 12.5 Hz, windows of 8 chained
+    EXPECT_EQ(m.fps(), 12.5);
+    EXPECT_TRUE(m.positions().allFinite());
+  }
+  // Unknown words fall back to <unk> and are reported; no word at all is an error.
+  const SentenceTokens tokens = encode_sentence(*model, "a person zorbs forward", "sentence 1");
+  EXPECT_EQ(tokens.unknown_words, std::vector<std::string>{"zorbs"});
+  EXPECT_THAT(input_error_of([&] { generator.generate(std::vector<std::string>{"  ...  "}, 4.0); }),
+              HasSubstr("sentence 1"));
+  EXPECT_THAT(input_error_of([&] { generator.generate(sentences, 0.0); }), HasSubstr("--seconds"));
+  std::string huge;
+  for (int k = 0; k < 300; ++k) huge += "walk ";
+  EXPECT_THAT(input_error_of([&] { generator.generate(std::vector<std::string>{"walk", huge}, 1); }),
+              HasSubstr("sentence 2"));
+}
+
+}  // namespace
+}  // namespace jl2p::model
