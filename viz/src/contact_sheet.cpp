@@ -17,14 +17,16 @@ constexpr double kCaption = 46;                         // text under each cell
 constexpr int kMaxColumns = 8;
 constexpr int kMaxKeyFrames = 64;
 
-// Side view of one frame: page x = (z - root z), page y = -y, times `scale`.
+// Side view of one frame: page x = (z - root z), page y = -(y - lowest y), times `scale`.
 struct SideView {
   double root_z;    // mm
+  double lowest_y;  // mm: min(0, the lowest joint of the key frames), at the cell's bottom
   double scale;     // canvas units per mm
   double origin_x;  // canvas: where the root's z lands
-  double floor_y;   // canvas: where y = 0 lands
+  double bottom_y;  // canvas: where lowest_y lands
   double px(const Eigen::Vector3d& p) const { return origin_x + (p.z() - root_z) * scale; }
-  double py(const Eigen::Vector3d& p) const { return floor_y - p.y() * scale; }
+  double py(const Eigen::Vector3d& p) const { return bottom_y - (p.y() - lowest_y) * scale; }
+  double floor_y() const { return bottom_y + lowest_y * scale; }  // canvas: y = 0
 };
 
 void draw_skeleton(cairo_t* cr, const Motion& motion, int frame, const SideView& view) {
@@ -92,16 +94,18 @@ void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
 
   // One scale for all cells: the tallest pose (head circle included) and the widest reach
   // forward or back from the root fit.
-  double top_mm = 1000, reach_mm = 300;
+  // A motion whose joints go below the floor (y < 0) is lifted so they stay in the cell.
+  double top_mm = 1000, reach_mm = 300, lowest_mm = 0;
   for (const int f : frames) {
     const double root_z = motion.joint(f, kit::kRoot).z();
     for (int j = 0; j < kit::kJointCount; ++j) {
+      lowest_mm = std::min(lowest_mm, motion.joint(f, j).y());
       top_mm = std::max(top_mm, motion.joint(f, j).y() + 200);
       reach_mm = std::max(reach_mm, std::abs(motion.joint(f, j).z() - root_z));
     }
   }
   const double scale =
-      std::min((kCellHeight - 30) / top_mm, (kCellWidth / 2 - 12) / reach_mm);
+      std::min((kCellHeight - 30) / (top_mm - lowest_mm), (kCellWidth / 2 - 12) / reach_mm);
 
   const int count = static_cast<int>(frames.size());
   const int columns = std::min(count, kMaxColumns);
@@ -122,12 +126,12 @@ void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
     cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
     cairo_rectangle(cr, left + 3, top, kCellWidth - 6, kCellHeight);
     cairo_fill(cr);
-    const SideView view{motion.joint(f, kit::kRoot).z(), scale, left + kCellWidth / 2,
+    const SideView view{motion.joint(f, kit::kRoot).z(), lowest_mm, scale, left + kCellWidth / 2,
                         top + kCellHeight - 12};
     cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);  // the floor
     cairo_set_line_width(cr, 1.5);
-    cairo_move_to(cr, left + 8, view.floor_y);
-    cairo_line_to(cr, left + kCellWidth - 8, view.floor_y);
+    cairo_move_to(cr, left + 8, view.floor_y());
+    cairo_line_to(cr, left + kCellWidth - 8, view.floor_y());
     cairo_stroke(cr);
     draw_skeleton(cr, motion, f, view);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);

@@ -58,6 +58,25 @@ TEST(ContactSheet, EveryKeyFrameCellHasASkeletonDrawnAndTheSizeFollowsTheCount) 
             0);
 }
 
+TEST(ContactSheet, AMotionBelowTheFloorIsLiftedIntoItsCells) {
+  testing::TempDir dir;
+  const Motion wave = testing::arm_wave(2.0, 12.5);
+  Motion sunk = wave;  // every joint 600 mm lower: the feet at y = -600
+  for (int f = 0; f < sunk.frame_count(); ++f) {
+    for (int j = 0; j < kit::kJointCount; ++j) sunk.positions()(f, 3 * j + 1) -= 600;
+  }
+  ContactSheetOptions options;
+  options.key_frames = 2;
+  write_contact_sheet(dir / "a.png", wave, "wave", options, Overwrite::kRefuse);
+  write_contact_sheet(dir / "b.png", sunk, "sunk", options, Overwrite::kRefuse);
+  const auto drawn = [](testing::Rgb8 p) { return p.r < 200 || p.g < 200 || p.b < 200; };
+  const PngImage a(dir / "a.png"), b(dir / "b.png");
+  const int cell_top = 10, cell_bottom = 10 + kCellHeight;
+  const int in_a = a.count(0, cell_top, a.width(), cell_bottom, drawn);
+  const int in_b = b.count(0, cell_top, b.width(), cell_bottom, drawn);
+  EXPECT_GT(in_b, in_a * 0.85);  // all of it inside the cell, not hanging below
+}
+
 TEST(ContactSheet, ManyKeyFramesWrapIntoRowsOfEight) {
   testing::TempDir dir;
   ContactSheetOptions options;
