@@ -8,6 +8,7 @@ jl2p_configure_target(jl2p_test_support)
 jl2p_add_cli_test(jl2p_cli_tests SOURCES cli/cli_test.cpp DEPS jl2p_core)
 
 jl2p_add_cli_test(jl2p_data_cli_tests SOURCES cli/data_cli_test.cpp DEPS jl2p_core)
+jl2p_add_cli_test(jl2p_model_cli_tests SOURCES cli/model_cli_test.cpp DEPS jl2p_core)
 
 jl2p_add_cli_test(jl2p_retarget_cli_tests SOURCES cli/retarget_cli_test.cpp
                   DEPS jl2p_core jl2p_retarget)

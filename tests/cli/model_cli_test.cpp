@@ -1,0 +1,149 @@
+// `jl2p train` and `jl2p generate` as a user runs them: a model trained on a corpus (procedural
+// and a tiny KIT-ML release), motions generated from it, bad input refused with one error line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "jl2p/model/model_file.hpp"
+#include "jl2p/motion/motion_io.hpp"
+#include "jl2p/testing/cli.hpp"
+#include "jl2p/testing/shared_data.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/read_file.hpp"
+
+namespace jl2p {
+namespace {
+
+using testing::is_one_error_line;
+using testing::run_jl2p;
+
+constexpr const char* kTinyConfig = "hidden_size: 16\nembedding_dim: 8\nbatch_size: 16\nwindow: 8\nmax_epochs: 3\nthreads: 2\n";
+
+class ModelCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir();
+    std::ofstream(*dir_ / "tiny.yaml") << kTinyConfig;
+    const auto synth = run_jl2p({"-q", "data", "synth", "--out", (*dir_ / "corpus").string(), "--count", "80"});
+    ASSERT_EQ(synth.exit_code, 0) << synth.err;
+    const auto train = run_jl2p({"-q", "train", "--data", (*dir_ / "corpus").string(), "--config",
+                                 (*dir_ / "tiny.yaml").string(), "--out", model().string()});
+    ASSERT_EQ(train.exit_code, 0) << train.err;
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static std::filesystem::path model() { return *dir_ / "tiny.jl2pmodel"; }
+  static const testing::TempDir& dir() { return *dir_; }
+
+ private:
+  static testing::TempDir* dir_;
+};
+testing::TempDir* ModelCli::dir_ = nullptr;
+
+TEST_F(ModelCli, TrainWritesALoadableModelAndRemovesItsCheckpoint) {
+  const model::TrainedModel loaded = model::TrainedModel::load(model());
+  EXPECT_EQ(loaded.config().hidden_size, 16);
+  EXPECT_EQ(loaded.window, 8);
+  EXPECT_NE(loaded.training_json.find("jl2p train --data"), std::string::npos) << loaded.training_json;
+  EXPECT_FALSE(std::filesystem::exists(model().string() + ".ckpt"));
+
+  // Refused before any training: the existing model is untouched.
+  const std::string before = read_file(model());
+  const auto again = run_jl2p({"-q", "train", "--data", (dir() / "corpus").string(), "--config",
+                               (dir() / "tiny.yaml").string(), "--out", model().string()});
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(again)) << again.err;
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_EQ(read_file(model()), before);
+}
+
+TEST_F(ModelCli, AblationFlagsTrainTheirVariants) {
+  for (const std::vector<std::string>& flags : std::vector<std::vector<std::string>>{
+           {"--no-curriculum"}, {"--loss", "l2"}, {"--no-joint"}, {"--baseline", "lin"}}) {
+    const std::filesystem::path out = dir() / ("ablation_" + flags.front().substr(2) + ".jl2pmodel");
+    std::vector<std::string> args = {"-q", "train", "--data", (dir() / "corpus").string(), "--config",
+                                     (dir() / "tiny.yaml").string(), "--out", out.string(), "--max-epochs", "2"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const auto result = run_jl2p(args);
+    EXPECT_EQ(result.exit_code, 0) << flags.front() << ": " << result.err;
+    EXPECT_TRUE(std::filesystem::exists(out)) << flags.front();
+  }
+  const auto both = run_jl2p({"-q", "train", "--data", (dir() / "corpus").string(), "--out",
+                              (dir() / "never.jl2pmodel").string(), "--no-joint", "--baseline", "lin"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(both)) << both.err;
+  EXPECT_FALSE(std::filesystem::exists(dir() / "never.jl2pmodel"));
+}
+
+TEST_F(ModelCli, GenerateWritesOneMotionPerSentence) {
+  const auto one = run_jl2p({"-q", "generate", "a person walks forward", "--model", model().string(), "--seconds", "4",
+                             "--out", (dir() / "walk.csv").string()});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const Motion walk = read_motion_file(dir() / "walk.csv");
+  EXPECT_EQ(walk.frame_count(), 50);
+  EXPECT_DOUBLE_EQ(walk.fps(), 12.5);
+
+  const auto two = run_jl2p({"-q", "generate", "a person jumps", "a person waves", "--model", model().string(),
+                             "--seconds", "2", "--out", (dir() / "motion_{n}.bvh").string()});
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(read_motion_file(dir() / "motion_1.bvh").frame_count(), 25);
+  EXPECT_TRUE(std::filesystem::exists(dir() / "motion_2.bvh"));
+}
+
+TEST_F(ModelCli, BadGenerateInputIsOneErrorLineAndNoFile) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const std::string m = model().string();
+  const std::string out = (dir() / "bad.csv").string();
+  std::ofstream(dir() / "broken.jl2pmodel") << "JL2PMODL but not really a model";
+  const std::vector<Case> cases = {
+      {{"generate", "   ", "--model", m, "--out", out}, "sentence 1"},
+      {{"generate", "a person walks", "--model", (dir() / "missing.jl2pmodel").string(), "--out", out}, "missing.jl2pmodel"},
+      {{"generate", "a person walks", "--model", (dir() / "broken.jl2pmodel").string(), "--out", out}, "broken.jl2pmodel"},
+      {{"generate", "a person walks", "--model", m, "--out", (dir() / "bad.txt").string()}, "bad.txt"},
+      {{"generate", "a", "b", "--model", m, "--out", out}, "{n}"},
+      {{"generate", "a person walks", "--model", m, "--seconds", "-1", "--out", out}, "--seconds"},
+  };
+  for (const Case& c : cases) {
+    const auto result = run_jl2p(c.args);
+    EXPECT_EQ(result.exit_code, 2) << c.expected << ": " << result.err;
+    EXPECT_TRUE(is_one_error_line(result)) << result.err;
+    EXPECT_NE(result.err.find(c.expected), std::string::npos) << result.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(dir() / "bad.txt"));
+}
+
+TEST(ModelCliKit, TrainsOnATinyKitReleaseMadeFromTheRealMotion) {
+  JL2P_REQUIRE_SHARED_DATA(data);
+  testing::TempDir dir;
+  std::filesystem::create_directories(dir / "release");
+  std::filesystem::create_directories(dir / "splits");
+  const std::vector<std::string> ids = {"00001", "00002", "00003", "00004", "00005"};
+  for (const std::string& id : ids) {
+    std::filesystem::copy_file(data / "kit-ml/00001_mmm.xml", dir / "release" / (id + "_mmm.xml"));
+    std::ofstream(dir / "release" / (id + "_annotations.json")) << R"(["A person is walking forwards."])";
+    std::ofstream(dir / "release" / (id + "_meta.json")) << "{}";
+  }
+  std::ofstream(dir / "splits/train.txt") << "00001\n00002\n00003\n";
+  std::ofstream(dir / "splits/val.txt") << "00004\n";
+  std::ofstream(dir / "splits/test.txt") << "00005\n";
+  std::ofstream(dir / "tiny.yaml") << kTinyConfig;
+  const auto imported = run_jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit").string(),
+                                  "--model", (data / "kit-ml/mmm_reference_model.xml").string(), "--splits", (dir / "splits").string()});
+  ASSERT_EQ(imported.exit_code, 0) << imported.err;
+  const auto trained = run_jl2p({"-q", "train", "--data", (dir / "kit").string(), "--config", (dir / "tiny.yaml").string(),
+                                 "--out", (dir / "kit.jl2pmodel").string()});
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  const auto generated = run_jl2p({"-q", "generate", "a person is walking forwards", "--model",
+                                   (dir / "kit.jl2pmodel").string(), "--out", (dir / "walk.json").string()});
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  EXPECT_EQ(read_motion_file(dir / "walk.json").frame_count(), 50);
+}
+
+}  // namespace
+}  // namespace jl2p
