@@ -17,6 +17,7 @@
 #include "jl2p/retarget/trajectory_io.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/viz/viewer.hpp"
 #include "run_launch.hpp"
 #include "run_pipeline.hpp"
 
@@ -37,6 +38,7 @@ struct RunArgs {
   bool no_execute = false;
   std::string csv;
   std::string log;
+  std::string render;
   bool from_stdin = false;
   std::string launch;
   bool force = false;
@@ -80,14 +82,25 @@ bool run_one(run::RunSession& session, const RunArgs& args, const std::function<
              int index) {
   const std::string csv = numbered(args.csv, index);
   const std::string log = numbered(args.log, index);
+  const std::string render = numbered(args.render, index);
   refuse_existing(csv, args.force);
   refuse_existing(log, args.force);
+  refuse_existing(render, args.force);
   const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
   const run::Plan plan = make_plan();
   print_plan(plan);
   if (!csv.empty()) {
     write_trajectory_file(csv, plan.trajectory, {}, overwrite);
     std::cout << "wrote " << csv << "\n";
+  }
+  if (!render.empty()) {
+    if (!plan.human || !plan.retarget) {
+      throw InputError("--render", "needs a human motion: give a sentence or --motion, not --trajectory");
+    }
+    viz::ViewerScene scene{plan.text.empty() ? plan.source : plan.text, *plan.human,
+                           viz::animate_robot(session.mapping(), *plan.retarget)};
+    viz::write_viewer_html(render, scene, plan.source, overwrite);
+    std::cout << "wrote " << render << "\n";
   }
   if (args.no_execute) return true;
   if (StopOnSignal::stop_requested()) throw_interrupted();
@@ -150,6 +163,9 @@ void run_run(RunArgs args, const CLI::App& app) {
   }
   if (args.robot.empty()) throw InputError("--robot", "is required (a robot name or mapping .yaml)");
   if (!args.csv.empty()) check_trajectory_file_type(args.csv);
+  if (!args.render.empty() && !args.trajectory.empty()) {
+    throw InputError("--render", "needs a human motion: give a sentence or --motion, not --trajectory");
+  }
 
   const StopOnSignal signals;  // Ctrl-C: the executor brakes, then exit 130
   run::RunSettings settings;
@@ -211,6 +227,7 @@ void register_run_command(CommandRegistry& registry) {
   app.add_flag("--no-execute", args->no_execute, "Plan (and write --csv) but do not execute");
   app.add_option("--csv", args->csv, "Write the planned trajectory (.csv or .json, rad)");
   app.add_option("--log", args->log, "Write the execution log (CSV: commanded and measured per joint)");
+  app.add_option("--render", args->render, "Write the HTML view: the human motion and the robot, animated");
   app.add_flag("--force", args->force, "Replace output files that exist");
 }
 

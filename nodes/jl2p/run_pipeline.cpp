@@ -343,9 +343,10 @@ Plan RunSession::plan_motion(const Motion& motion, const std::string& source) {
   // between coarse motion-rate steps (which would exceed the acceleration limits).
   options.rate_hz = hardware_config_.executor.rate_hz;
   const auto start = std::chrono::steady_clock::now();
-  RetargetResult result = retarget_motion(mapping_, motion, source, options);
+  auto result = std::make_shared<RetargetResult>(retarget_motion(mapping_, motion, source, options));
   plan.retarget_s = seconds_since(start);
-  plan.trajectory = std::move(result.trajectory);
+  plan.trajectory = result->trajectory;
+  plan.retarget = std::move(result);
   return finish_plan(std::move(plan));
 }
 

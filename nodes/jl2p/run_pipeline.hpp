@@ -24,6 +24,7 @@
 #include "jl2p/motion/motion.hpp"
 #include "jl2p/retarget/joint_trajectory.hpp"
 #include "jl2p/retarget/mapping.hpp"
+#include "jl2p/retarget/retarget.hpp"
 
 namespace jl2p::model {
 struct TrainedModel;
@@ -56,6 +57,7 @@ struct Plan {
   std::string source;                // "sentence 2", a file name
   std::string text;                  // the sentence, when there is one
   std::optional<Motion> human;       // the generated or read human motion (mm)
+  std::shared_ptr<const RetargetResult> retarget;  // the solve behind `trajectory`, when retargeted
   JointTrajectory trajectory;        // every joint of the robot model, within limits
   JointTrajectory executable;        // the same restricted to the hardware's joints
   std::vector<std::string> undriven; // joints of the trajectory the hardware does not drive

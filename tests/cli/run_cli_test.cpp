@@ -118,8 +118,9 @@ TEST_F(RunCli, RetargetsAMotionFileWithinTheRobotsLimits) {
 
 TEST_F(RunCli, TurnsASentenceIntoAnExecutedTrajectory) {
   const auto r = run_jl2p(run_args({"a person walks forward, then waves with the right hand", "--seconds", "3",
-                                    "--dry-run", "--csv", path("traj.csv")}));
+                                    "--dry-run", "--csv", path("traj.csv"), "--render", path("view.html")}));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(read_file(path("view.html")), HasSubstr("a person walks forward, then waves with the right hand"));
   EXPECT_THAT(r.out, HasSubstr("motion: 38 frames at 12.5 Hz"));  // ceil(3 x 12.5)
   EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
   expect_within_limits(path("traj.csv"));
@@ -212,6 +213,11 @@ TEST_F(RunCli, BadInputIsOneErrorLineAndWritesNothing) {
   EXPECT_EQ(exists.exit_code, 2);
   EXPECT_THAT(exists.err, HasSubstr("exists; pass --force"));
   EXPECT_EQ(read_file(path("keep.csv")), "mine\n");
+
+  const auto render_of_trajectory = run_jl2p(run_args({"--trajectory", path("alien.csv"), "--render", path("v.html")}));
+  EXPECT_EQ(render_of_trajectory.exit_code, 2);
+  EXPECT_THAT(render_of_trajectory.err, HasSubstr("--render: needs a human motion"));
+  EXPECT_FALSE(std::filesystem::exists(path("v.html")));
 
   const auto two_inputs = run_jl2p(run_args({"a person waves", "--trajectory", path("alien.csv")}));
   EXPECT_EQ(two_inputs.exit_code, 2);
