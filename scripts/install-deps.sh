@@ -10,7 +10,7 @@ packages=(
   # libraries the code links against
   libeigen3-dev libceres-dev libyaml-cpp-dev libmodbus-dev libgpiod-dev
   libcli11-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev libzip-dev
-  liburdfdom-dev libcairo2-dev fonts-dejavu-core
+  liburdfdom-dev libcairo2-dev libfontconfig-dev fonts-dejavu-core
   # the ROS 1 node (nodes/ros) and its tests: roscpp, messages, roscore, rostopic, roslaunch
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
   python3-roslaunch python3-roslib python3-rostopic python3-trajectory-msgs rosout rospack-tools

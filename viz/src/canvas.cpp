@@ -2,12 +2,15 @@
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 #include <ostream>
 
 #include "jl2p/util/error.hpp"
@@ -28,6 +31,19 @@ void check_status(cairo_status_t status, const std::filesystem::path& target) {
     throw RuntimeError(target.string(), std::string("drawing failed: ") +
                                             cairo_status_to_string(status));
   }
+}
+
+// cairo and fontconfig keep their font caches for the life of the process. Releasing them at
+// exit (once, after every Canvas is gone) lets leak checkers, such as the sanitizer build, see
+// a clean exit.
+void release_font_caches_at_exit() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    std::atexit([] {
+      cairo_debug_reset_static_data();
+      FcFini();
+    });
+  });
 }
 
 }  // namespace
@@ -113,6 +129,7 @@ void set_color(cairo_t* cr, const Rgb& color, double alpha) {
 
 namespace {
 void select_font(cairo_t* cr, double size, bool bold) {
+  release_font_caches_at_exit();
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
