@@ -74,6 +74,17 @@ TEST_F(EvaluatePipeline, PerfectFeaturesComeBackAsTheGroundTruth) {
   EXPECT_EQ(errors.pck().front(), 1);
 }
 
+TEST_F(EvaluatePipeline, TheFirstFrameHeldIsExactAtFrameZeroAndStandsStill) {
+  const EvaluationSet set = load_evaluation_set(corpus(), "test", 0);
+  const ModelResult held = evaluate_first_frame_held(set);
+  EXPECT_EQ(held.name, "first frame held");
+  ASSERT_EQ(held.errors.sample_count(), set.samples.size());
+  EXPECT_EQ(held.errors.ape_over_time_mm(table1_groups().front()).front(), 0);
+  EXPECT_GT(held.errors.ape_mm(table1_groups().front()), 0);
+  // Standing still follows no command that moves.
+  EXPECT_LT(held.following.kind(LabelKind::kAction).passed, held.following.kind(LabelKind::kAction).total);
+}
+
 TEST_F(EvaluatePipeline, ResultsDoNotDependOnThreadsAndLimitKeepsTheFirstSamples) {
   const EvaluationSet set = load_evaluation_set(corpus(), "test", 0);
   const EvaluationSet first = load_evaluation_set(corpus(), "test", 3);

@@ -49,7 +49,7 @@ struct EvalFlags {
   std::string data, split = "test", out;
   std::size_t limit = 0;
   int threads = 2;
-  bool force = false;
+  bool force = false, reference = false;
 };
 
 // The table name of each model: its file name without extension, or the whole path when two
@@ -90,7 +90,8 @@ void run_eval(const EvalFlags& f) {
   report.fps = set.fps;
   report.command = "jl2p eval";
   for (const auto& path : f.models) report.command += " --model " + path;
-  report.command += " --data " + f.data + " --split " + f.split + (f.limit ? " --limit " + std::to_string(f.limit) : "");
+  report.command += " --data " + f.data + " --split " + f.split + (f.limit ? " --limit " + std::to_string(f.limit) : "") +
+                    (f.reference ? " --reference" : "");
   report.ground_truth = eval::ground_truth_following(set);
   const std::vector<std::string> names = model_names(f.models);
   for (std::size_t m = 0; m < f.models.size(); ++m) {
@@ -99,6 +100,7 @@ void run_eval(const EvalFlags& f) {
     result.path = f.models[m];
     report.models.push_back(std::move(result));
   }
+  if (f.reference) report.models.push_back(eval::evaluate_first_frame_held(set));
   eval::compute_significance(report);
   if (!f.out.empty()) {
     for (const auto& file : eval::write_report_csv(report, f.out, overwrite)) log_info("wrote ", file.string());
@@ -122,6 +124,7 @@ void register_eval_command(CommandRegistry& registry) {
   app.add_option("--out", f->out, "Folder for the CSV files of every number and the plots pck.png, ape_over_time.png (created if missing)");
   app.add_option("--limit", f->limit, "Evaluate only the first N sentences of the split (0 = all)")->capture_default_str();
   app.add_option("--threads", f->threads, "Generation threads")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_flag("--reference", f->reference, "Add a last row 'first frame held' (each sample's first frame, never moving): the floor a model must beat");
   app.add_flag("--force", f->force, "Replace existing CSV and PNG files in --out");
 }
 

@@ -76,10 +76,12 @@ TEST_F(EvalCli, PrintsTheTablesAndWritesEveryCsvFileOnce) {
   EXPECT_EQ(run_jl2p(forced).exit_code, 0);
 }
 
-TEST_F(EvalCli, LimitAndTheCompositionalSplit) {
-  const auto result = run_jl2p({"-q", "eval", "--model", model().string(), "--data", corpus(), "--split", "compositional", "--limit", "2"});
+TEST_F(EvalCli, LimitTheCompositionalSplitAndTheReferenceRow) {
+  const auto result =
+      run_jl2p({"-q", "eval", "--model", model().string(), "--data", corpus(), "--split", "compositional", "--limit", "2", "--reference"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("split test_compositional, 2 samples"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("| first frame held |"), std::string::npos) << result.out;
 }
 
 TEST_F(EvalCli, AMissingModelIsOneErrorLineNamingIt) {

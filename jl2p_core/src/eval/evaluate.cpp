@@ -122,6 +122,19 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name, c
   return result;
 }
 
+ModelResult evaluate_first_frame_held(const EvaluationSet& set) {
+  ModelResult result;
+  result.name = "first frame held";
+  for (const EvaluationSample& sample : set.samples) {
+    const Motion& truth = set.truths[sample.motion];
+    Motion held = truth;
+    for (int f = 1; f < held.frame_count(); ++f) held.positions().row(f) = truth.positions().row(0);
+    result.errors.add(truth, held, set.file.string() + ": sentence " + std::to_string(sample.sentence));
+    if (set.meanings[sample.motion]) result.following.add(held, *set.meanings[sample.motion]);
+  }
+  return result;
+}
+
 CommandFollowing ground_truth_following(const EvaluationSet& set) {
   CommandFollowing following;
   for (const EvaluationSample& sample : set.samples) {

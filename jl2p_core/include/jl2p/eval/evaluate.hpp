@@ -62,6 +62,10 @@ struct ModelResult {
 // model's frame rate is not the split's.
 ModelResult evaluate_model(const model::TrainedModel& model, std::string name, const EvaluationSet& set, int threads = 2);
 
+// The reference that does nothing: every sample's first ground-truth frame held for the whole
+// motion (named "first frame held"). A model worth its training beats it.
+ModelResult evaluate_first_frame_held(const EvaluationSet& set);
+
 // Command following of the ground-truth motions themselves: the checker's ceiling.
 CommandFollowing ground_truth_following(const EvaluationSet& set);
 
