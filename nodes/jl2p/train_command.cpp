@@ -1,5 +1,6 @@
 // `jl2p train`: trains JL2P (or an ablation, or the Lin et al. baseline) on a corpus folder and
 // writes the model file (jl2p/model/trainer.hpp, model_file.hpp).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -89,24 +90,29 @@ void run_training(const TrainFlags& f) {
     trainer.resume(checkpoint);
     log_info("resumed from ", checkpoint.string(), " after epoch ", trainer.history().size());
   }
+  // One bar per epoch: samples done (a resumed epoch starts part-way), samples/s, stage T,
+  // running train loss and the last validation loss.
   std::unique_ptr<ProgressBar> bar;
   std::int64_t shown = 0;
+  double last_validation = NAN;
   model::TrainerCallbacks callbacks;
-  callbacks.on_batch = [&](std::int64_t done, std::int64_t total, double loss) {
+  callbacks.on_batch = [&](const model::BatchProgress& p) {
     if (!bar) {
-      bar = std::make_unique<ProgressBar>("epoch " + std::to_string(trainer.history().size() + 1),
-                                          static_cast<std::size_t>(total));
-      shown = 0;
+      bar = std::make_unique<ProgressBar>("epoch " + std::to_string(p.epoch),
+                                          static_cast<std::size_t>(p.samples_total));
+      shown = p.samples_done;  // counted from here, so a resumed epoch's rate is right
     }
     std::ostringstream status;
-    status << "loss " << std::fixed << std::setprecision(3) << loss;
+    status << "T " << p.stage_frames << "  train " << std::fixed << std::setprecision(3) << p.train_loss;
+    if (!std::isnan(last_validation)) status << "  val " << last_validation;
     bar->set_status(status.str());
-    bar->advance(static_cast<std::size_t>(done - shown));
-    shown = done;
+    bar->advance(static_cast<std::size_t>(p.samples_done - shown));
+    shown = p.samples_done;
   };
   callbacks.on_epoch = [&](const model::EpochReport& r) {
     if (bar) bar->finish();
     bar.reset();
+    last_validation = r.validation_loss;
     log_info(epoch_line(r));
   };
   StopOnSignal signals;

@@ -477,8 +477,8 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, cons
       s.epoch_loss += loss;
       s.epoch_seconds += std::chrono::duration<double>(Clock::now() - started).count();
       if (callbacks.on_batch) {
-        callbacks.on_batch(static_cast<std::int64_t>(s.next_sample), static_cast<std::int64_t>(s.order.size()),
-                           s.epoch_loss / static_cast<double>(s.next_sample));
+        callbacks.on_batch({s.epoch + 1, steps, static_cast<std::int64_t>(s.next_sample),
+                            static_cast<std::int64_t>(s.order.size()), s.epoch_loss / static_cast<double>(s.next_sample)});
       }
     }
     // Validation on the fixed subset, the phase's path, the current prediction length.

@@ -126,7 +126,7 @@ TEST_F(TrainerTest, AnInterruptedRunResumesBitForBit) {
   std::atomic<bool> stop{false};
   int batches = 0;
   TrainerCallbacks callbacks;
-  callbacks.on_batch = [&](std::int64_t, std::int64_t, double) {
+  callbacks.on_batch = [&](const BatchProgress&) {
     if (++batches == 13) stop = true;  // mid-epoch (8 batches per epoch)
   };
   Trainer interrupted(c, corpus());

@@ -78,10 +78,17 @@ struct EpochReport {
   bool stage_ended = false;   // best weights restored after this epoch
 };
 
+struct BatchProgress {
+  int epoch = 0;                   // 1-based, the epoch under way
+  Index stage_frames = 0;          // its prediction length
+  std::int64_t samples_done = 0;   // in this epoch (a resumed epoch starts part-way)
+  std::int64_t samples_total = 0;  // per epoch
+  double train_loss = 0;           // mean per sample so far in this epoch
+};
+
 struct TrainerCallbacks {
   std::function<void(const EpochReport&)> on_epoch;
-  // Called every batch with (samples done in the epoch, samples per epoch, running loss).
-  std::function<void(std::int64_t, std::int64_t, double)> on_batch;
+  std::function<void(const BatchProgress&)> on_batch;  // after every batch
 };
 
 // Trains on a corpus folder (jl2p/data/corpus.hpp: train.jl2pds, val.jl2pds, normaliser).
