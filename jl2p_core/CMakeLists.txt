@@ -44,7 +44,10 @@ target_sources(jl2p_core PRIVATE
   src/nn/parameter_io.cpp
   src/nn/parameters.cpp
   src/model/generate.cpp
+  src/model/model_file.cpp
+  src/model/text_to_motion.cpp
   src/model/jl2p_model.cpp
+  src/model/trainer.cpp
   src/model/training_step.cpp
   src/text/tokenizer.cpp
   src/text/vocabulary.cpp
@@ -61,9 +64,9 @@ endif()
 
 # Evaluation: APE/PCK metrics, the paired t-test, command following (jl2p eval, jl2p ablate).
 target_sources(jl2p_core PRIVATE
-  src/eval/command_following.cpp
-  src/eval/metrics.cpp
-  src/eval/t_test.cpp)
   src/eval/ablation.cpp
+  src/eval/command_following.cpp
   src/eval/evaluate.cpp
+  src/eval/metrics.cpp
   src/eval/report.cpp
+  src/eval/t_test.cpp)
