@@ -512,7 +512,14 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, cons
     }
     s.rising = validation_loss > s.previous_validation ? s.rising + 1 : 0;
     s.previous_validation = validation_loss;
-    const bool out_of_time = c.time_budget_s > 0 && s.total_seconds >= c.time_budget_s;
+    // The time budget is shared equally by the phases, so a two-phase schedule (--no-joint,
+    // Lin et al.) trains both of its encoders; running out ends the phase.
+    double phase_seconds = report.seconds;
+    for (auto it = s.history.rbegin(); it != s.history.rend() && it->phase == phase.name; ++it) {
+      phase_seconds += it->seconds;
+    }
+    const bool out_of_time =
+        c.time_budget_s > 0 && phase_seconds >= c.time_budget_s / static_cast<double>(s.phases.size());
     const bool out_of_epochs = s.epoch >= c.max_epochs;
     const bool final_stage = s.phase + 1 == s.phases.size() && s.stage + 1 == phase.stages.size();
     const bool stage_done = s.rising >= c.patience ||
@@ -524,9 +531,9 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, cons
       s.rising = 0;
       s.previous_validation = INFINITY;
       s.best_validation = INFINITY;  // the next stage is judged at its own length
-      if (out_of_time || out_of_epochs) {
+      if (out_of_epochs) {
         s.finished = true;
-      } else if (++s.stage == phase.stages.size()) {
+      } else if (out_of_time || ++s.stage == phase.stages.size()) {
         s.stage = 0;
         if (++s.phase == s.phases.size()) s.finished = true;
       }

@@ -176,6 +176,15 @@ TEST_F(TrainerTest, AblationsAndTheBaselineRunTheirPhases) {
   EXPECT_EQ(no_joint.history()[1].phase, "pose");
   EXPECT_EQ(no_joint.history()[2].phase, "sentence");
 
+  // A time budget is shared by the phases: used up, it ends the phase, not the run.
+  TrainerConfig budgeted = separate;
+  budgeted.time_budget_s = 1e-9;
+  Trainer quick(budgeted, corpus());
+  ASSERT_TRUE(quick.run({}, {}, nullptr));
+  ASSERT_EQ(quick.history().size(), 2u);
+  EXPECT_EQ(quick.history()[0].phase, "pose");
+  EXPECT_EQ(quick.history()[1].phase, "sentence");
+
   TrainerConfig lin = tiny_config();
   lin.schedule = TrainingSchedule::kLinBaseline;
   lin.max_stage_epochs = 2;

@@ -54,7 +54,8 @@ struct TrainerConfig {
   int patience = 3;                 // epochs of rising validation loss that end a stage
   int max_stage_epochs = 0;         // cap of every stage but the run's last; 0: no cap
   int max_epochs = 1000;            // over all stages and phases
-  double time_budget_s = 0;         // 0: none; else stop (keeping the best weights) after it
+  double time_budget_s = 0;         // 0: none; else each of the schedule's phases gets an equal
+                                    // share and ends (best weights kept) when it is used up
   std::int64_t max_train_samples = 0;  // 0: all; else the first N samples (quick runs, tests)
   std::uint64_t seed = 11212;
   int threads = 2;
