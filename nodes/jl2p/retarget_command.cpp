@@ -42,8 +42,7 @@ void print_report(const Mapping& mapping, const RetargetResult& r, const Retarge
   std::cout << "robot " << mapping.model->name() << ": " << t.joint_count() << " joints, "
             << t.step_count() << " steps, " << t.duration_s() << " s from the "
             << (args.start_pose == "rest" ? "rest pose" : "start pose " + args.start_pose)
-            << " (ramp in "
-            << r.ik.ramp_steps - 1 << " and braking " << r.ik.braking_steps
+            << " (ramp in " << r.ik.ramp_steps - 1 << " and braking " << r.ik.braking_steps
             << " motion-rate steps)\n";
   std::cout << "keypoint error (mm): median " << quantile(errors, 0.5) << ", p95 "
             << quantile(errors, 0.95) << ", max " << (errors.empty() ? 0.0 : errors.back())

@@ -38,7 +38,7 @@ class RetargetCli : public ::testing::Test {
 
 TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
   const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
-                       path("traj.csv"), "--rate", "100", "--degrees", "--velocities"});
+                           path("traj.csv"), "--rate", "100", "--degrees", "--velocities"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("keypoint error (mm): median"));
   EXPECT_THAT(r.out, HasSubstr("unreachable frames: 0 of 121"));
@@ -55,7 +55,7 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
 
 TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
   const auto r = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
-                       path("walk.json"), "--lafan", path("walk_lafan.csv")});
+                           path("walk.json"), "--lafan", path("walk_lafan.csv")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const JointTrajectory t = read_trajectory_file(path("walk.json"));
   ASSERT_EQ(t.limits.size(), 26u);
@@ -130,8 +130,8 @@ TEST_F(RetargetCli, BadInputIsOneClearErrorAndNoOutput) {
 
 // A pose of upper_body_11dof inside its limits and away from rest (radians).
 const std::vector<std::pair<std::string, double>> kUpperBodyPose = {
-    {"torso_yaw", 0.5},         {"head_pan", -0.3},       {"head_tilt", 0.2},
-    {"l_shoulder_pitch", -1.0}, {"l_shoulder_roll", 0.5}, {"l_shoulder_yaw", 0.3},
+    {"torso_yaw", 0.5},         {"head_pan", -0.3},         {"head_tilt", 0.2},
+    {"l_shoulder_pitch", -1.0}, {"l_shoulder_roll", 0.5},   {"l_shoulder_yaw", 0.3},
     {"l_elbow", -1.0},          {"r_shoulder_pitch", -1.5}, {"r_shoulder_roll", -0.4},
     {"r_shoulder_yaw", -0.2},   {"r_elbow", -0.8}};
 
@@ -159,9 +159,9 @@ TEST_F(RetargetCli, StartsFromAGivenPoseAndRampsIntoTheMotionWithinLimits) {
   for (const std::string rate : {"", "100"}) {
     for (const std::string pose : {"pose.yaml", "pose.csv"}) {
       const std::string out = path("from_" + pose + rate + ".csv");
-      std::vector<std::string> args = {"retarget", path("wave.json"), "--robot",
-                                       "upper_body_11dof", "--out", out, "--start-pose",
-                                       path(pose)};
+      std::vector<std::string> args = {"retarget",         path("wave.json"), "--robot",
+                                       "upper_body_11dof", "--out",           out,
+                                       "--start-pose",     path(pose)};
       if (!rate.empty()) args.insert(args.end(), {"--rate", rate});
       const auto r = run_jl2p(args);
       ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -176,8 +176,8 @@ TEST_F(RetargetCli, StartsFromAGivenPoseAndRampsIntoTheMotionWithinLimits) {
     }
   }
   // "rest" is the default.
-  const auto rest = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof",
-                              "--out", path("rest.csv"), "--start-pose", "rest"});
+  const auto rest = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
+                              path("rest.csv"), "--start-pose", "rest"});
   ASSERT_EQ(rest.exit_code, 0) << rest.err;
   EXPECT_EQ(Eigen::VectorXd(read_trajectory_file(path("rest.csv")).positions.row(0).transpose()),
             m.model->rest_pose());
@@ -200,20 +200,23 @@ TEST_F(RetargetCli, ABadStartPoseIsOneClearErrorNamingTheFileAndJoint) {
   write_file_atomically(dir_ / "outside.csv", Overwrite::kRefuse,
                         [](std::ostream& o) { o << "head_tilt\n1.5\n"; });
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"unknown.yaml", "unknown.yaml:13:9: r_elbw: robot 'upper_body_11dof' has no movable "
-                       "joint 'r_elbw'"},
+      {"unknown.yaml",
+       "unknown.yaml:13:9: r_elbw: robot 'upper_body_11dof' has no movable "
+       "joint 'r_elbw'"},
       {"missing.yaml", "missing.yaml:2:1: missing joint r_elbow of robot 'upper_body_11dof'"},
-      {"outside.yaml", "outside.yaml:12:10: r_elbow: joint 'r_elbow' = 0.5 is outside its "
-                       "position limits [-2.3, 0]"},
+      {"outside.yaml",
+       "outside.yaml:12:10: r_elbow: joint 'r_elbow' = 0.5 is outside its "
+       "position limits [-2.3, 0]"},
       {"two_rows.csv", "two_rows.csv: a start pose has exactly one row"},
-      {"outside.csv", "outside.csv: column 'head_tilt': joint 'head_tilt' = 1.5 is outside its "
-                      "position limits [-0.6, 0.8]"},
+      {"outside.csv",
+       "outside.csv: column 'head_tilt': joint 'head_tilt' = 1.5 is outside its "
+       "position limits [-0.6, 0.8]"},
       {"absent.yaml", "absent.yaml"},
       {"pose.txt", "pose.txt: unknown start pose file type '.txt'"},
   };
   for (const auto& [file, message] : cases) {
-    const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof",
-                             "--out", path("o.csv"), "--start-pose", path(file)});
+    const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
+                             path("o.csv"), "--start-pose", path(file)});
     EXPECT_EQ(r.exit_code, 2) << file;
     EXPECT_TRUE(is_one_error_line(r)) << r.err;
     EXPECT_THAT(r.err, HasSubstr(message));
