@@ -65,24 +65,25 @@ void move_fault(std::optional<Fault>& fault, const std::vector<std::string>& fro
 }  // namespace
 
 // The backend behind a mutex: the executor (one thread) and joint-state publishers (another)
-// share it; every successful read is kept for read_joints() during an execution.
+// share it. While an execution runs, only the executor calls the backend (the lifecycle state
+// it changes is not guarded by the backend) and latest() answers from the executor's last read.
 class SharedHardware final : public hw::HardwareInterface {
  public:
   explicit SharedHardware(hw::HardwareInterface& inner)
       : HardwareInterface(inner.joint_names()), inner_(inner) {}
   std::string describe() const override { return inner_.describe(); }
 
-  std::atomic<bool> executing{false};
-  // The latest successful read, or a fresh one when nothing is executing.
+  void set_executing(bool executing) {
+    const std::lock_guard lock(mutex_);
+    executing_ = executing;
+  }
+  // The latest successful read while executing, else a fresh read.
   hw::HardwareResult latest(hw::JointState& state) {
-    if (executing.load()) {
-      const std::lock_guard lock(mutex_);
-      if (have_last_) {
-        state = last_;
-        return hw::HardwareResult::success();
-      }
-    }
-    return read(state);
+    const std::lock_guard lock(mutex_);
+    if (!executing_) return read(state);  // re-enters the (recursive) lock in on_read
+    if (!have_last_) return hw::HardwareResult::failure(describe() + ": no reading yet");
+    state = last_;
+    return hw::HardwareResult::success();
   }
 
  protected:
@@ -110,7 +111,8 @@ class SharedHardware final : public hw::HardwareInterface {
     return call();
   }
   hw::HardwareInterface& inner_;
-  std::mutex mutex_;
+  std::recursive_mutex mutex_;
+  bool executing_ = false;
   hw::JointState last_;
   bool have_last_ = false;
 };
@@ -403,10 +405,10 @@ Plan RunSession::plan_file(const std::filesystem::path& path) {
 }
 
 hw::ExecutionReport RunSession::execute(const Plan& plan, const std::atomic<bool>* stop) {
-  hardware_->executing = true;
+  hardware_->set_executing(true);
   struct Done {
     SharedHardware& hardware;
-    ~Done() { hardware.executing = false; }
+    ~Done() { hardware.set_executing(false); }
   } done{*hardware_};
   return executor_->run(plan.executable, stop);
 }
