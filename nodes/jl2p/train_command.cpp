@@ -1,7 +1,6 @@
 // `jl2p train`: trains JL2P (or an ablation, or the Lin et al. baseline) on a corpus folder and
 // writes the model file (jl2p/model/trainer.hpp, model_file.hpp).
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <nlohmann/json.hpp>

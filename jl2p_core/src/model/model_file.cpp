@@ -1,7 +1,6 @@
 #include "jl2p/model/model_file.hpp"
 
 #include <cmath>
-#include <limits>
 #include <string>
 #include <vector>
 

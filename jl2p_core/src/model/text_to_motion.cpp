@@ -9,8 +9,7 @@
 namespace jl2p::model {
 
 SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sentence, const std::string& where) {
-  const std::vector<std::string> words = text::tokenize(sentence, where);
-  if (words.empty()) throw InputError(where, "the sentence has no words");
+  const std::vector<std::string> words = text::tokenize(sentence, where);  // 1..kMaxWords words
   SentenceTokens tokens;
   tokens.ids = model.vocabulary.encode(words);
   for (std::size_t i = 0; i < words.size(); ++i) {
