@@ -83,16 +83,11 @@ void run_eval(const EvalFlags& f) {
     models.push_back(model::TrainedModel::load(path));
   }
   const eval::EvaluationSet set = eval::load_evaluation_set(f.data, f.split, f.limit);
-  eval::EvaluationReport report;
-  report.split = set.split;
-  report.corpus = f.data;
-  report.samples = set.samples.size();
-  report.fps = set.fps;
-  report.command = "jl2p eval";
-  for (const auto& path : f.models) report.command += " --model " + path;
-  report.command += " --data " + f.data + " --split " + f.split + (f.limit ? " --limit " + std::to_string(f.limit) : "") +
-                    (f.reference ? " --reference" : "");
-  report.ground_truth = eval::ground_truth_following(set);
+  std::string command = "jl2p eval";
+  for (const auto& path : f.models) command += " --model " + path;
+  command += " --data " + f.data + " --split " + f.split + (f.limit ? " --limit " + std::to_string(f.limit) : "") +
+             (f.reference ? " --reference" : "");
+  eval::EvaluationReport report = eval::start_report(set, f.data, std::move(command));
   const std::vector<std::string> names = model_names(f.models);
   for (std::size_t m = 0; m < f.models.size(); ++m) {
     log_info("evaluating ", f.models[m], " on ", set.samples.size(), " samples of ", set.file.string());

@@ -39,6 +39,40 @@ class EvalCli : public ::testing::Test {
 };
 testing::TempDir* EvalCli::dir_ = nullptr;
 
+// command_following_per_sample.tsv: one row per model and sample with a meaning, its passes
+// adding up to command_following.csv's overall tally, a reason exactly on the failures.
+void expect_per_sample_verdicts_match_the_tallies(const std::filesystem::path& dir) {
+  const NumericTable tallies = read_numeric_csv(dir / "command_following.csv");
+  std::istringstream tsv(read_file(dir / "command_following_per_sample.tsv"));
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(tsv, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::istringstream cells(line);
+    for (std::string field; std::getline(cells, field, '\t');) fields.push_back(field);
+    if (line.back() == '\t') fields.emplace_back();  // an empty last field (no reason)
+    rows.push_back(fields);
+  }
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.front(), (std::vector<std::string>{"model", "sample", "passed", "sentence", "reason"}));
+  for (const auto& tally : tallies.rows) {
+    const double model = tally[tallies.column_index("model")];
+    if (model < 0) continue;  // the ground truth has no per-sample rows
+    double passed = 0, total = 0;
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      ASSERT_EQ(rows[r].size(), 5u) << r;
+      if (std::stod(rows[r][0]) != model) continue;
+      ++total;
+      passed += rows[r][2] == "1";
+      EXPECT_FALSE(rows[r][3].empty()) << "row " << r << " has no sentence";
+      EXPECT_EQ(rows[r][2] == "1", rows[r][4].empty()) << "row " << r << ": a reason exactly when it failed";
+    }
+    EXPECT_EQ(total, tally[tallies.column_index("overall_total")]) << "model " << model;
+    EXPECT_EQ(passed, tally[tallies.column_index("overall_passed")]) << "model " << model;
+  }
+}
+
 TEST_F(EvalCli, PrintsTheTablesAndWritesEveryCsvFileOnce) {
   testing::TempDir out;
   const std::vector<std::string> args = {"-q", "eval", "--model", model().string(), "--model", model().string(), "--data", corpus(),
@@ -51,9 +85,10 @@ TEST_F(EvalCli, PrintsTheTablesAndWritesEveryCsvFileOnce) {
   EXPECT_NE(result.out.find("| 35 mm |"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("| ground truth |"), std::string::npos) << result.out;
   for (const char* file : {"ape.csv", "ape_per_joint.csv", "pck.csv", "ape_over_time.csv", "per_sample_ape.csv", "t_test.csv",
-                           "command_following.csv", "pck.png", "ape_over_time.png"}) {
+                           "command_following.csv", "command_following_per_sample.tsv", "pck.png", "ape_over_time.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out / "eval" / file)) << file;
   }
+  expect_per_sample_verdicts_match_the_tallies(out / "eval");
   EXPECT_EQ(read_file(out / "eval/pck.png").substr(1, 3), "PNG");
   const NumericTable ape = read_numeric_csv(out / "eval/ape.csv");
   ASSERT_EQ(ape.rows.size(), 2u);

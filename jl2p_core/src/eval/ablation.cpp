@@ -45,13 +45,7 @@ EvaluationReport run_ablation(const std::filesystem::path& corpus_dir, const std
   std::filesystem::create_directories(out_dir, error);
   if (error) throw_system_error(out_dir, "create directory", error.value());
 
-  EvaluationReport report;
-  report.split = set.split;
-  report.corpus = corpus_dir;
-  report.samples = set.samples.size();
-  report.fps = set.fps;
-  report.command = options.command;
-  report.ground_truth = ground_truth_following(set);
+  EvaluationReport report = start_report(set, corpus_dir, options.command);
   for (std::size_t i = 0; i < variants.size(); ++i) {
     const AblationVariant& variant = variants[i];
     if (options.on_variant) options.on_variant(i, variants.size(), variant);

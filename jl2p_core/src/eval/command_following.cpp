@@ -94,7 +94,7 @@ double Tally::accuracy() const {
   return total == 0 ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(passed) / static_cast<double>(total);
 }
 
-void CommandFollowing::add(const Motion& motion, const Meaning& meaning) {
+MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meaning) {
   const MeaningVerdict verdict = check_meaning_by_kind(motion, meaning);
   ++overall_.total;
   overall_.passed += verdict.satisfied;
@@ -105,6 +105,7 @@ void CommandFollowing::add(const Motion& motion, const Meaning& meaning) {
       kinds_[k].passed += *clause[k];
     }
   }
+  return verdict;
 }
 
 }  // namespace jl2p::eval

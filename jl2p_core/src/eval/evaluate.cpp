@@ -19,6 +19,11 @@ namespace {
 // its longest sample's, is close to every member's.
 constexpr std::size_t kBatchSize = 32;
 
+void add_verdict(ModelResult& result, std::size_t sample, const Motion& motion, const Meaning& meaning) {
+  MeaningVerdict verdict = result.following.add(motion, meaning);
+  result.verdicts.push_back({sample, verdict.satisfied, std::move(verdict.reason)});
+}
+
 }  // namespace
 
 std::filesystem::path split_file(const std::filesystem::path& corpus_dir, const std::string& split) {
@@ -114,7 +119,7 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name, c
     const EvaluationSample& sample = set.samples[i];
     const Motion& truth = set.truths[sample.motion];
     result.errors.add(truth, generated[i], set.file.string() + ": sentence " + std::to_string(sample.sentence));
-    if (set.meanings[sample.motion]) result.following.add(generated[i], *set.meanings[sample.motion]);
+    if (set.meanings[sample.motion]) add_verdict(result, i, generated[i], *set.meanings[sample.motion]);
   }
   if (result.unknown_words > 0) {
     log_warn(result.name, ": ", result.unknown_words, " words of ", set.file.string(), " are not in the model's vocabulary (read as <unk>)");
@@ -130,7 +135,7 @@ ModelResult evaluate_first_frame_held(const EvaluationSet& set) {
     Motion held = truth;
     for (int f = 1; f < held.frame_count(); ++f) held.positions().row(f) = truth.positions().row(0);
     result.errors.add(truth, held, set.file.string() + ": sentence " + std::to_string(sample.sentence));
-    if (set.meanings[sample.motion]) result.following.add(held, *set.meanings[sample.motion]);
+    if (set.meanings[sample.motion]) add_verdict(result, &sample - set.samples.data(), held, *set.meanings[sample.motion]);
   }
   return result;
 }
@@ -141,6 +146,18 @@ CommandFollowing ground_truth_following(const EvaluationSet& set) {
     if (set.meanings[sample.motion]) following.add(set.truths[sample.motion], *set.meanings[sample.motion]);
   }
   return following;
+}
+
+EvaluationReport start_report(const EvaluationSet& set, const std::filesystem::path& corpus_dir, std::string command) {
+  EvaluationReport report;
+  report.split = set.split;
+  report.corpus = corpus_dir;
+  report.samples = set.samples.size();
+  report.fps = set.fps;
+  for (const EvaluationSample& sample : set.samples) report.sentences.push_back(sample.text);
+  report.ground_truth = ground_truth_following(set);
+  report.command = std::move(command);
+  return report;
 }
 
 void compute_significance(EvaluationReport& report) {

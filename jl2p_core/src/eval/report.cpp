@@ -1,4 +1,5 @@
 // The tables and CSV files of an EvaluationReport (declared in evaluate.hpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -152,7 +153,7 @@ std::string markdown_report(const EvaluationReport& report) {
 const std::vector<std::string>& report_csv_files() {
   static const std::vector<std::string> files = {"ape.csv",           "ape_per_joint.csv", "pck.csv",
                                                  "ape_over_time.csv", "per_sample_ape.csv", "t_test.csv",
-                                                 "command_following.csv"};
+                                                 "command_following.csv", "command_following_per_sample.tsv"};
   return files;
 }
 
@@ -273,6 +274,23 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
           row(-1, report.ground_truth);
           for (std::size_t m = 0; m < report.models.size(); ++m) row(static_cast<double>(m), report.models[m].following);
         });
+  write_file_atomically(dir / "command_following_per_sample.tsv", overwrite, [&](std::ostream& out) {
+    for (const std::string& comment : model_comments(report, "command following per sample (sample = index in the split's sentence order)")) {
+      out << "# " << comment << "\n";
+    }
+    out << "model\tsample\tpassed\tsentence\treason\n";
+    const auto one_line = [](std::string text) {
+      std::replace_if(text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; }, ' ');
+      return text;
+    };
+    for (std::size_t m = 0; m < report.models.size(); ++m) {
+      for (const SampleVerdict& verdict : report.models[m].verdicts) {
+        const std::string sentence = verdict.sample < report.sentences.size() ? report.sentences[verdict.sample] : "";
+        out << m << '\t' << verdict.sample << '\t' << (verdict.satisfied ? 1 : 0) << '\t' << one_line(sentence) << '\t'
+            << one_line(verdict.reason) << '\n';
+      }
+    }
+  });
   return written;
 }
 

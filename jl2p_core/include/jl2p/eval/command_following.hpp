@@ -64,7 +64,8 @@ struct Tally {
 // The tallies of a set of samples (one model on one split).
 class CommandFollowing {
  public:
-  void add(const Motion& motion, const Meaning& meaning);
+  // Checks one sample, counts it and returns its verdict.
+  MeaningVerdict add(const Motion& motion, const Meaning& meaning);
 
   const Tally& overall() const { return overall_; }  // per sample
   const Tally& kind(LabelKind kind) const { return kinds_[static_cast<std::size_t>(kind)]; }  // per clause

@@ -48,11 +48,19 @@ std::filesystem::path split_file(const std::filesystem::path& corpus_dir, const 
 // the file if it is missing or damaged, or has no sentence.
 EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split, std::size_t limit);
 
+// One sample's command-following verdict, for the per-sample listing.
+struct SampleVerdict {
+  std::size_t sample = 0;  // index into EvaluationSet::samples
+  bool satisfied = false;
+  std::string reason;      // what failed (empty when satisfied)
+};
+
 struct ModelResult {
   std::string name;              // shown in tables ("jl2p", "JL2P w/o L1", ...)
   std::filesystem::path path;    // the model file, if any
   PositionErrors errors;
   CommandFollowing following;    // samples with a meaning only
+  std::vector<SampleVerdict> verdicts;  // per sample with a meaning, in sample order
   std::size_t unknown_words = 0; // words of the split's sentences missing from the vocabulary
 };
 
@@ -75,12 +83,17 @@ struct EvaluationReport {
   std::filesystem::path corpus;
   std::size_t samples = 0;
   double fps = 12.5;
+  std::vector<std::string> sentences;       // per sample, as EvaluationSet::samples
   std::vector<ModelResult> models;          // the first is the reference of the t-tests
   CommandFollowing ground_truth;
   std::vector<std::optional<PairedTTest>> tests;  // per model: per-sample mean APE vs the first
                                                   // (nothing for the first, or < 2 samples)
   std::string command;                      // the command line that made it, for provenance
 };
+
+// A report of `set` with no model yet: split, corpus, sample count, fps, sentences, the
+// ground truth's command following and the command line.
+EvaluationReport start_report(const EvaluationSet& set, const std::filesystem::path& corpus_dir, std::string command);
 
 // Fills report.tests from report.models.
 void compute_significance(EvaluationReport& report);
@@ -90,7 +103,9 @@ void compute_significance(EvaluationReport& report);
 std::string markdown_report(const EvaluationReport& report);
 
 // The CSV files of every number in `dir` (created if missing): ape.csv, ape_per_joint.csv,
-// pck.csv, ape_over_time.csv, per_sample_ape.csv, t_test.csv, command_following.csv. Every
+// pck.csv, ape_over_time.csv, per_sample_ape.csv, t_test.csv, command_following.csv, and
+// command_following_per_sample.tsv (model, sample, passed, sentence, reason; tab-separated
+// because sentences and reasons contain commas). Every
 // existing target is checked before the first is written (InputError naming it unless
 // `overwrite` is kReplace); each file is written atomically. Returns the files written.
 std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& report, const std::filesystem::path& dir,
