@@ -37,7 +37,7 @@ HardwareCheck check_hardware(const HardwareConfig& config, bool dry_run) {
 }
 
 SessionReport play_trajectory(const HardwareConfig& config, const JointTrajectory& trajectory,
-                              bool dry_run) {
+                              bool dry_run, const std::atomic<bool>* stop_request) {
   std::unique_ptr<Clock> clock;
   if (dry_run) {
     clock = std::make_unique<ManualClock>();
@@ -58,7 +58,7 @@ SessionReport play_trajectory(const HardwareConfig& config, const JointTrajector
     report.execution.final_state = hardware->state();
     return report;
   }
-  report.execution = executor.run(trajectory);
+  report.execution = executor.run(trajectory, stop_request);
   return report;
 }
 

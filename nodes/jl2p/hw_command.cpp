@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "command_registry.hpp"
+#include "interrupt.hpp"
 #include "jl2p/hw/hardware_session.hpp"
 #include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
@@ -72,7 +73,8 @@ void run_run(const HwArgs& args) {
   const JointTrajectory trajectory = read_trajectory_file(args.trajectory);
   log_debug("playing ", args.trajectory, " (", trajectory.step_count(), " steps, ",
             trajectory.duration_s(), " s) on ", args.dry_run ? "the sim (dry run)" : "the hardware");
-  const hw::SessionReport report = hw::play_trajectory(config, trajectory, args.dry_run);
+  const StopOnSignal signals;  // Ctrl-C: the executor brakes within the limits, then exit 130
+  const hw::SessionReport report = hw::play_trajectory(config, trajectory, args.dry_run, &StopOnSignal::flag());
   const hw::ExecutionReport& r = report.execution;
   // The log is written whatever happened: it is the record of a fault too.
   if (!args.log.empty()) {
@@ -88,6 +90,7 @@ void run_run(const HwArgs& args) {
             << " by position\n"
             << "hardware left " << hw::to_string(r.final_state) << "\n";
   if (!args.log.empty()) std::cout << "wrote " << args.log << " (" << r.log.rows() << " rows)\n";
+  if (r.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
   // Every report message names the joint or the bus at fault.
   if (!r.completed()) throw RuntimeError(r.message);
 }

@@ -3,6 +3,8 @@
 #include <csignal>
 #include <unistd.h>
 
+#include "jl2p/util/error.hpp"
+
 namespace jl2p::cli {
 namespace {
 
@@ -11,7 +13,7 @@ struct sigaction g_previous_int {};
 struct sigaction g_previous_term {};
 
 extern "C" void on_stop_signal(int) {
-  if (g_stop.exchange(true)) _exit(130);  // the second signal: the user insists
+  if (g_stop.exchange(true)) _exit(kInterruptedExitCode);  // the second signal: the user insists
 }
 
 }  // namespace
@@ -28,6 +30,10 @@ StopOnSignal::StopOnSignal() {
 StopOnSignal::~StopOnSignal() {
   sigaction(SIGINT, &g_previous_int, nullptr);
   sigaction(SIGTERM, &g_previous_term, nullptr);
+}
+
+[[noreturn]] void throw_interrupted() {
+  throw Error(static_cast<ExitCode>(kInterruptedExitCode), "interrupted: the motion braked to a stop within the limits");
 }
 
 bool StopOnSignal::stop_requested() { return g_stop.load(); }

@@ -7,6 +7,12 @@
 
 namespace jl2p::cli {
 
+inline constexpr int kInterruptedExitCode = 130;  // 128 + SIGINT, as shells report it
+
+// The error a command ends with when a signal stopped its motion: exit 130, "interrupted: the
+// motion braked to a stop within the limits".
+[[noreturn]] void throw_interrupted();
+
 class StopOnSignal {
  public:
   StopOnSignal();   // installs the handlers

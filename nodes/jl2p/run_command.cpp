@@ -24,8 +24,6 @@
 namespace jl2p::cli {
 namespace {
 
-constexpr int kInterruptedExitCode = 130;  // 128 + SIGINT, as shells report it
-
 struct RunArgs {
   std::string sentence;
   std::string motion;
@@ -43,11 +41,6 @@ struct RunArgs {
   std::string launch;
   bool force = false;
 };
-
-[[noreturn]] void throw_interrupted() {
-  throw Error(static_cast<ExitCode>(kInterruptedExitCode),
-              "interrupted: the motion braked to a stop within the limits");
-}
 
 // `path` for the n-th of several commands: run.csv -> run-2.csv (n = 0: `path` itself).
 std::string numbered(const std::string& path, int n) {

@@ -83,6 +83,28 @@ TEST_F(HwCli, DryRunPlaysWithinLimitsAndWritesTheLog) {
   EXPECT_EQ(read_file(path("run.csv")), read_file(path("run2.csv")));
 }
 
+TEST_F(HwCli, CtrlCBrakesWithinTheLimitsAndExits130WithTheLog) {
+  // 6 s of real-time motion on the sim (no --dry-run: the clock is real); SIGINT after 1 s.
+  write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,shoulder_pitch\n0,0\n3,1.4\n6,0\n");
+  const auto r = testing::run_process({"/usr/bin/timeout", "--preserve-status", "-s", "INT", "1", JL2P_CLI_PATH, "hw", "run",
+                                       "--hardware", config("sim.yaml"), "--trajectory", path("long.csv"), "--log", path("log.csv")});
+  EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
+  EXPECT_TRUE(is_one_error_line(r)) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("interrupted: the motion braked to a stop within the limits"));
+  EXPECT_THAT(r.out, HasSubstr("outcome: stop_requested"));
+  const NumericTable log = read_numeric_csv(path("log.csv"));
+  const std::size_t column = log.column_index("cmd_shoulder_pitch");
+  ASSERT_GT(log.rows.size(), 3u);
+  const double dt = log.rows[1][0] - log.rows[0][0];
+  const double velocity_limit = 2.0;  // sim.yaml's shoulder_pitch, rad/s
+  for (std::size_t k = 1; k < log.rows.size(); ++k) {
+    EXPECT_LE(std::abs(log.rows[k][column] - log.rows[k - 1][column]) / dt, velocity_limit * 1.001) << "row " << k;
+  }
+  // At rest at the end, well before the trajectory's 6 s.
+  EXPECT_EQ(log.rows.back()[column], log.rows[log.rows.size() - 2][column]);
+  EXPECT_LT(log.rows.back()[0], 3.0);
+}
+
 TEST_F(HwCli, AFaultExitsOneWithTheLogWritten) {
   write("faulty.yaml",
         "backend: sim\nexecutor: {rate_hz: 100, tracking_tolerance: 0.1, stop_mode: torque_off}\n"

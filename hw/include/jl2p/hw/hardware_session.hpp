@@ -3,6 +3,7 @@
 // dry run (faster than real time, deterministic).
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,8 +40,9 @@ struct SessionReport {
 // Configures the backend (and the GPIO lines of the config) and plays `trajectory` under the
 // config's executor settings. A backend that cannot be configured gives outcome kRefused.
 // InputError if the trajectory does not fit the hardware; RuntimeError if GPIO lines are
-// configured but cannot be opened.
+// configured but cannot be opened. `stop_request` (may be null) is the executor's: when it
+// turns true the motion brakes to a stop within the limits (outcome kStopRequested).
 SessionReport play_trajectory(const HardwareConfig& config, const JointTrajectory& trajectory,
-                              bool dry_run);
+                              bool dry_run, const std::atomic<bool>* stop_request = nullptr);
 
 }  // namespace jl2p::hw
