@@ -15,16 +15,31 @@ option(JL2P_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(JL2P_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(JL2P_NATIVE "Optimise for the CPU of the building machine (-march=native)" ON)
 
+option(JL2P_AVX512 "With JL2P_NATIVE, also use AVX-512 where the CPU has it" ON)
+
 # jl2p is built from source on the machine that runs it (a robot computer builds its own), so
 # the default is to use its whole instruction set: Eigen's kernels run 2-3x faster with AVX2/FMA
-# than with the SSE2 baseline. AVX-512 stays off: GCC 12 reports false -Wmaybe-uninitialized
-# warnings inside its own avx512 headers. Set for every target alike, so that Eigen code inlined
-# in different targets agrees. -ffp-contract=off keeps scalar arithmetic exactly IEEE (no fused
-# multiply-adds the source did not ask for), so results do not depend on the CPU the build
-# targets; Eigen's kernels use FMA instructions explicitly and keep their speed.
+# than with the SSE2 baseline, and AVX-512 makes the hidden-1024 training step about 1.6x faster
+# again on this project's machines (bench/RESULTS.md). Set for every target alike, so that Eigen code
+# inlined in different targets agrees. -ffp-contract=off keeps scalar arithmetic exactly IEEE
+# (no fused multiply-adds the source did not ask for), so scalar results do not depend on the
+# CPU the build targets (matrix products still sum in an order that depends on the instruction
+# set); Eigen's kernels use FMA instructions explicitly and keep their speed.
 add_compile_options(-ffp-contract=off)
 if(JL2P_NATIVE)
-  add_compile_options(-march=native -mno-avx512f)
+  add_compile_options(-march=native)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS -march=native)
+  check_cxx_source_compiles("#ifndef __AVX512F__\n#error no AVX-512\n#endif\nint main() { return 0; }" JL2P_CPU_HAS_AVX512)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(NOT JL2P_AVX512)
+    add_compile_options(-mno-avx512f)
+  elseif(JL2P_CPU_HAS_AVX512 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12's own AVX-512 headers trip -Wuninitialized and -Wmaybe-uninitialized once inlined
+    # (GCC bug 105593, fixed in 13). The sanitizer build of scripts/test.sh sets
+    # JL2P_AVX512=OFF and keeps both warnings as errors, so our code is still checked for them.
+    add_compile_options(-Wno-uninitialized -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

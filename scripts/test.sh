@@ -30,5 +30,5 @@ if ((quick == 0)); then
   # Assertions stay on. Benchmarks are not run by the tests, so this build skips them.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
     run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-    -DJL2P_SANITIZE=ON -DJL2P_BUILD_BENCHMARKS=OFF
+    -DJL2P_SANITIZE=ON -DJL2P_BUILD_BENCHMARKS=OFF -DJL2P_AVX512=OFF
 fi

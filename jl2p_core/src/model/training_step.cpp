@@ -1,6 +1,7 @@
 #include "jl2p/model/training_step.hpp"
 
 #include <algorithm>
+#include <barrier>
 #include <exception>
 #include <string>
 #include <thread>
@@ -109,6 +110,7 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
     return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, grads);
   }
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(slices));
+  std::barrier computed(static_cast<std::ptrdiff_t>(slices));  // every slice's loss and gradient is ready
   const auto run = [&](Index k) {
     Worker& w = *workers_[static_cast<std::size_t>(k)];
     try {
@@ -129,6 +131,17 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
     } catch (...) {
       errors[static_cast<std::size_t>(k)] = std::current_exception();
     }
+    if (grads == nullptr) return;
+    computed.arrive_and_wait();
+    if (std::any_of(errors.begin(), errors.end(), [](const std::exception_ptr& e) { return e != nullptr; })) return;
+    // The sum over slices, each thread its share of the parameters, in slice order: the same
+    // sums as one thread would make.
+    const Index size = grads->size();
+    const Index first = size * k / slices;
+    auto all = grads->flat();
+    auto sum = all.segment(first, size * (k + 1) / slices - first);
+    sum = workers_[0]->grads.flat().segment(first, sum.size());
+    for (Index j = 1; j < slices; ++j) sum += workers_[static_cast<std::size_t>(j)]->grads.flat().segment(first, sum.size());
   };
   {
     std::vector<std::jthread> pool;
@@ -140,12 +153,6 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
   }
   Scalar total = 0;
   for (Index k = 0; k < slices; ++k) total += workers_[static_cast<std::size_t>(k)]->loss;
-  if (grads != nullptr) {
-    grads->flat() = workers_[0]->grads.flat();
-    for (Index k = 1; k < slices; ++k) {
-      grads->flat() += workers_[static_cast<std::size_t>(k)]->grads.flat();
-    }
-  }
   return total;
 }
 
