@@ -41,14 +41,25 @@ void register_data_command(CommandRegistry& registry) {
     auto count = std::make_shared<std::uint64_t>(1000);
     auto seed = std::make_shared<std::uint64_t>(1);
     auto threads = std::make_shared<int>(2);
+    auto variation = std::make_shared<Variation>(Variation::kVaried);
     auto flags = std::make_shared<CorpusFlags>();
     CLI::App& app = registry.add(
         "synth", "Generate the procedural motion-language corpus (motions, sentences, labels, splits)",
-        [=] { write_synthetic_corpus(*out, *count, *seed, flags->options(), *threads, flags->overwrite()); }, &group);
+        [=] {
+          CorpusOptions options = flags->options();
+          options.variation = *variation;
+          write_synthetic_corpus(*out, *count, *seed, options, *threads, flags->overwrite());
+        },
+        &group);
     app.add_option("--out", *out, "Corpus folder to write")->required();
     app.add_option("--count", *count, "Number of samples")->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--seed", *seed, "Random seed (same seed, same corpus)")->capture_default_str();
     app.add_option("--threads", *threads, "Worker threads")->capture_default_str()->check(CLI::Range(1, 256));
+    app.add_option("--variation", *variation,
+                   "What no sentence states (idle lengths, which foot leads, a wave's phase and rate, ...): varied (drawn at "
+                   "random) or canonical (the middle of each range, so one meaning and subject make one motion)")
+        ->transform(CLI::CheckedTransformer(variation_names()))
+        ->capture_default_str();
     flags->add_to(app);
   }
   {

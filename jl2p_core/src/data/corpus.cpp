@@ -161,7 +161,10 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
   if (count == 0) throw InputError("--count", "must be at least 1");
   if (threads < 1) throw InputError("--threads", "must be at least 1");
   CorpusOptions with_source = options;
-  if (with_source.source.empty()) with_source.source = "jl2p procedural corpus, seed " + std::to_string(seed) + ", " + std::to_string(count) + " samples";
+  if (with_source.source.empty()) {
+    with_source.source = "jl2p procedural corpus, seed " + std::to_string(seed) + ", " + std::to_string(count) + " samples" +
+                         (options.variation == Variation::kCanonical ? ", canonical variation" : "");
+  }
   CorpusBuilder builder(dir, with_source, overwrite);
   // Random 80/20 by sample (the 80 split again 72/8 for validation), from the seed.
   std::vector<std::uint8_t> split_of(count);  // 0 train, 1 val, 2 test
@@ -190,7 +193,7 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
     batch.assign(size, Made{});
     auto work = [&](int worker) {
       for (std::uint64_t i = static_cast<std::uint64_t>(worker); i < size; i += static_cast<std::uint64_t>(threads)) {
-        SynthSample sample = synth_sample(seed, first + i, with_source.fps);
+        SynthSample sample = synth_sample(seed, first + i, with_source.fps, options.variation);
         Made& made = batch[i];
         made.id = sample.id;
         made.features = builder.features_of(sample.motion.motion);

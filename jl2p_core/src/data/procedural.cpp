@@ -19,7 +19,7 @@ double uniform(std::mt19937_64& rng, double low, double high) {
   return std::uniform_real_distribution<double>(low, high)(rng);
 }
 int uniform_int(std::mt19937_64& rng, int low, int high) { return std::uniform_int_distribution<int>(low, high)(rng); }
-bool coin(std::mt19937_64& rng, double p = 0.5) { return std::bernoulli_distribution(p)(rng); }
+bool coin(std::mt19937_64& rng) { return std::bernoulli_distribution(0.5)(rng); }
 
 Mat3 rot_x(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
 Mat3 rot_y(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
@@ -167,14 +167,26 @@ class SkeletonBuilder {
 
 class Animator {
  public:
-  Animator(const BodyShape& body, double fps, std::mt19937_64& rng) : builder_(body), fps_(fps), rng_(rng) {
+  Animator(const BodyShape& body, double fps, std::mt19937_64& rng, Variation variation)
+      : builder_(body), fps_(fps), rng_(rng), variation_(variation) {
     standing_root_height_ = body.thigh + body.shin + body.ankle_height;
-    stance_half_width_ = body.hip_half_width * uniform(rng, 1.0, 1.25);
+    stance_half_width_ = body.hip_half_width * nuisance(1.0, 1.25);
   }
 
   const SkeletonBuilder& builder() const { return builder_; }
   double dt() const { return 1.0 / fps_; }
   std::mt19937_64& rng() { return rng_; }
+
+  // A detail of the motion no sentence states (a duration, a phase, a style amount): drawn
+  // uniformly from [low, high], or the middle of the range in canonical variation.
+  double nuisance(double low, double high) {
+    return variation_ == Variation::kCanonical ? 0.5 * (low + high) : uniform(rng_, low, high);
+  }
+  // One of `options` unstated choices (which foot leads, which knee goes down): 0 in
+  // canonical variation.
+  int nuisance_choice(int options) { return variation_ == Variation::kCanonical ? 0 : uniform_int(rng_, 0, options - 1); }
+  // An unstated yes/no (up through the side or the front): no in canonical variation.
+  bool nuisance_coin() { return variation_ == Variation::kVaried && coin(rng_); }
 
   // Where the body stands now (after the last clause).
   Vec3 position() const { return position_; }
@@ -205,7 +217,7 @@ class Animator {
   // Standing still for `seconds` with a little postural sway.
   void idle(double seconds, const std::string& label) {
     const int frames = std::max(1, static_cast<int>(std::lround(seconds * fps_)));
-    const double phase = uniform(rng_, 0, 2 * kPi);
+    const double phase = nuisance(0, 2 * kPi);
     for (int f = 0; f < frames; ++f) {
       Pose pose = standing_pose(position_, heading_);
       const double t = f / fps_;
@@ -233,6 +245,7 @@ class Animator {
   SkeletonBuilder builder_;
   double fps_;
   std::mt19937_64& rng_;
+  Variation variation_;
   double standing_root_height_ = 0;
   double stance_half_width_ = 0;
   Vec3 position_ = Vec3::Zero();
@@ -418,17 +431,17 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
   const Speed speed_word = clause.speed == Speed::kNone ? Speed::kNormal : clause.speed;
   const Action gait = action == Action::kCircle ? Action::kWalk : action;
   const SpeedBand band = locomotion_speed_band(gait, speed_word);
-  const double speed = uniform(rng, band.low, band.high) * direction_speed_factor(direction);
+  const double speed = animator.nuisance(band.low, band.high) * direction_speed_factor(direction);
   GaitStyle style;
   if (gait == Action::kWalk) {
-    style.step_period = (speed_word == Speed::kSlow ? 0.66 : speed_word == Speed::kFast ? 0.47 : 0.55) * uniform(rng, 0.95, 1.05);
-    style.lift = uniform(rng, 70, 95);
-    style.arm_swing = (direction == Direction::kForward ? uniform(rng, 14, 26) : uniform(rng, 4, 10)) * kDeg;
+    style.step_period = (speed_word == Speed::kSlow ? 0.66 : speed_word == Speed::kFast ? 0.47 : 0.55) * animator.nuisance(0.95, 1.05);
+    style.lift = animator.nuisance(70, 95);
+    style.arm_swing = (direction == Direction::kForward ? animator.nuisance(14, 26) : animator.nuisance(4, 10)) * kDeg;
     style.crouch = 10;
   } else {
-    style.step_period = (gait == Action::kJog ? 0.36 : 0.31) * uniform(rng, 0.95, 1.05);
-    style.lift = gait == Action::kJog ? uniform(rng, 130, 170) : uniform(rng, 190, 250);
-    style.arm_swing = (gait == Action::kJog ? uniform(rng, 28, 38) : uniform(rng, 38, 50)) * kDeg;
+    style.step_period = (gait == Action::kJog ? 0.36 : 0.31) * animator.nuisance(0.95, 1.05);
+    style.lift = gait == Action::kJog ? animator.nuisance(130, 170) : animator.nuisance(190, 250);
+    style.arm_swing = (gait == Action::kJog ? animator.nuisance(28, 38) : animator.nuisance(38, 50)) * kDeg;
     style.elbow = (gait == Action::kJog ? 70 : 85) * kDeg;
     style.lean = (gait == Action::kJog ? 7 : 12) * kDeg;
     style.crouch = gait == Action::kJog ? 40 : 60;
@@ -450,7 +463,7 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
   if (action == Action::kCircle) {
     arc_angle = (clause.angle_deg == 0 ? 360.0 : clause.angle_deg) * kDeg *
                 (clause.rotation == Rotation::kClockwise ? -1.0 : 1.0);
-    radius = uniform(rng, 1000, 1500);
+    radius = animator.nuisance(1000, 1500);
     path_length = std::abs(arc_angle) * radius;
     steps = std::max(3, static_cast<int>(std::lround(path_length / (speed * style.step_period))) + 1);
   } else {
@@ -476,9 +489,9 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
 
   std::array<Foothold, 2> start = {foothold(origin, heading0, lateral, 1, toe_out), foothold(origin, heading0, lateral, -1, toe_out)};
   std::vector<Swing> swings;
-  const double t0 = uniform(rng, 0.05, 0.15);
+  const double t0 = animator.nuisance(0.05, 0.15);
   // The first foot: the lead side for sideways steps, otherwise either.
-  const int first = sideways ? (direction == Direction::kLeft ? 0 : 1) : uniform_int(rng, 0, 1);
+  const int first = sideways ? (direction == Direction::kLeft ? 0 : 1) : animator.nuisance_choice(2);
   for (int i = 0; i < steps; ++i) {
     Swing swing;
     swing.foot = (i % 2 == 0) ? first : 1 - first;
@@ -504,12 +517,11 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
 
 // Turning on the spot by stepping: each swing rotates one foot further.
 LocomotionPlan turn_in_place(Animator& animator, const Clause& clause, const std::string& label) {
-  std::mt19937_64& rng = animator.rng();
   const double angle = (clause.angle_deg == 0 ? 90.0 : clause.angle_deg) * kDeg * (clause.direction == Direction::kRight ? -1.0 : 1.0);
   const int steps = std::max(2, static_cast<int>(std::ceil(std::abs(angle) / (60 * kDeg)))) + 1;
   GaitStyle style;
-  style.step_period = uniform(rng, 0.5, 0.6);
-  style.lift = uniform(rng, 55, 75);
+  style.step_period = animator.nuisance(0.5, 0.6);
+  style.lift = animator.nuisance(55, 75);
   style.arm_swing = 0;
   const double heading0 = animator.heading();
   const Vec3 origin = animator.position();
@@ -518,7 +530,7 @@ LocomotionPlan turn_in_place(Animator& animator, const Clause& clause, const std
   // The foot on the side of the turn moves first.
   const int first = angle > 0 ? 0 : 1;
   std::vector<Swing> swings;
-  const double t0 = uniform(rng, 0.05, 0.15);
+  const double t0 = animator.nuisance(0.05, 0.15);
   for (int i = 0; i < steps; ++i) {
     Swing swing;
     swing.foot = (i % 2 == 0) ? first : 1 - first;
@@ -552,15 +564,15 @@ int jump(Animator& animator, const Clause& clause, const std::string& label, boo
   const bool forward = clause.direction == Direction::kForward;
   const int stance = one_leg ? (clause.side == Side::kLeft ? 0 : 1) : -1;  // the leg hopped on
   const double leg = animator.builder().leg_length();
-  const double crouch = one_leg ? uniform(rng, 50, 80) : uniform(rng, 120, 180);
-  const double apex = one_leg ? uniform(rng, 90, 130) : uniform(rng, 160, 240);  // feet clearance at the top
+  const double crouch = one_leg ? animator.nuisance(50, 80) : animator.nuisance(120, 180);
+  const double apex = one_leg ? animator.nuisance(90, 130) : animator.nuisance(160, 240);  // feet clearance at the top
   const double flight = 2 * std::sqrt(2 * (apex + 30) / 9810.0);                   // s, ballistic
-  const double prepare = one_leg ? 0.22 : uniform(rng, 0.35, 0.45);
+  const double prepare = one_leg ? 0.22 : animator.nuisance(0.35, 0.45);
   const double land = one_leg ? 0.2 : 0.3;
   const double cycle = prepare + flight + land;
   const double lift_time = one_leg ? 0.4 : 0.0;  // raising the free leg before the first hop
   const double duration = lift_time + count * cycle + lift_time + 0.2;
-  const double distance = forward ? uniform(rng, 400, 800) : (one_leg ? uniform(rng, 0, 150) : 0.0);
+  const double distance = forward ? animator.nuisance(400, 800) : (one_leg ? animator.nuisance(0, 150) : 0.0);
   const Vec3 origin = animator.position();
   const double heading = animator.heading();
   const Vec3 facing = forward_of(heading);
@@ -615,12 +627,12 @@ int jump(Animator& animator, const Clause& clause, const std::string& label, boo
 int wave(Animator& animator, const Clause& clause, const std::string& label) {
   std::mt19937_64& rng = animator.rng();
   const int count = clause.count > 0 ? clause.count : uniform_int(rng, 2, 5);
-  const double frequency = uniform(rng, 1.1, 1.6);  // waves per second
-  const double raise = uniform(rng, 0.45, 0.65);
+  const double frequency = animator.nuisance(1.1, 1.6);  // waves per second
+  const double raise = animator.nuisance(0.45, 0.65);
   const double duration = raise + count / frequency + raise;
-  const double amplitude = uniform(rng, 28, 40) * kDeg;
-  const double abduction = uniform(rng, 70, 90) * kDeg;
-  const double phase0 = coin(rng) ? 0.0 : kPi;
+  const double amplitude = animator.nuisance(28, 40) * kDeg;
+  const double abduction = animator.nuisance(70, 90) * kDeg;
+  const double phase0 = animator.nuisance_coin() ? 0.0 : kPi;
   const bool left = clause.side == Side::kLeft || clause.side == Side::kBoth;
   const bool right = clause.side == Side::kRight || clause.side == Side::kBoth || clause.side == Side::kNone;
   play(animator, duration, label, [&](Pose& pose, double t) {
@@ -644,12 +656,11 @@ int wave(Animator& animator, const Clause& clause, const std::string& label) {
 }
 
 void raise_arms(Animator& animator, const Clause& clause, const std::string& label) {
-  std::mt19937_64& rng = animator.rng();
-  const double raise = uniform(rng, 0.6, 0.9);
-  const double held = uniform(rng, 0.8, 1.4);
+  const double raise = animator.nuisance(0.6, 0.9);
+  const double held = animator.nuisance(0.8, 1.4);
   const double duration = 2 * raise + held;
-  const bool sideways = coin(rng);  // up through the side or through the front
-  const double angle = uniform(rng, 150, 172) * kDeg;
+  const bool sideways = animator.nuisance_coin();  // up through the side or through the front
+  const double angle = animator.nuisance(150, 172) * kDeg;
   const bool left = clause.side != Side::kRight;
   const bool right = clause.side != Side::kLeft;
   play(animator, duration, label, [&](Pose& pose, double t) {
@@ -664,12 +675,11 @@ void raise_arms(Animator& animator, const Clause& clause, const std::string& lab
 }
 
 void kick(Animator& animator, const Clause& clause, const std::string& label) {
-  std::mt19937_64& rng = animator.rng();
   const int kicker = clause.side == Side::kLeft ? 0 : 1;
   const double leg = animator.builder().leg_length();
-  const double duration = uniform(rng, 1.1, 1.5);
-  const double reach = uniform(rng, 0.45, 0.6) * leg;
-  const double height = uniform(rng, 0.35, 0.5) * leg;
+  const double duration = animator.nuisance(1.1, 1.5);
+  const double reach = animator.nuisance(0.45, 0.6) * leg;
+  const double height = animator.nuisance(0.35, 0.5) * leg;
   const Vec3 facing = forward_of(animator.heading());
   play(animator, duration, label, [&](Pose& pose, double t) {
     const double u = t / duration;
@@ -689,12 +699,11 @@ void kick(Animator& animator, const Clause& clause, const std::string& label) {
 }
 
 void squat(Animator& animator, const std::string& label) {
-  std::mt19937_64& rng = animator.rng();
-  const double down = uniform(rng, 0.8, 1.2);
-  const double held = uniform(rng, 0.4, 1.0);
+  const double down = animator.nuisance(0.8, 1.2);
+  const double held = animator.nuisance(0.4, 1.0);
   const double duration = 2 * down + held;
-  const double depth = uniform(rng, 0.36, 0.46) * animator.standing_root_height();
-  const double lean = uniform(rng, 25, 40) * kDeg;
+  const double depth = animator.nuisance(0.36, 0.46) * animator.standing_root_height();
+  const double lean = animator.nuisance(25, 40) * kDeg;
   const Vec3 facing = forward_of(animator.heading());
   play(animator, duration, label, [&](Pose& pose, double t) {
     const double d = hold(t, 0, down, down + held, duration);
@@ -709,11 +718,10 @@ void squat(Animator& animator, const std::string& label) {
 }
 
 void kneel(Animator& animator, const std::string& label) {
-  std::mt19937_64& rng = animator.rng();
   const BodyShape& body = animator.builder().body();
-  const int knee_down = uniform_int(rng, 0, 1);
-  const double down = uniform(rng, 1.0, 1.4);
-  const double held = uniform(rng, 0.6, 1.2);
+  const int knee_down = animator.nuisance_choice(2);
+  const double down = animator.nuisance(1.0, 1.4);
+  const double held = animator.nuisance(0.6, 1.2);
   const double duration = 2 * down + held;
   const Vec3 facing = forward_of(animator.heading());
   const double knee_height = 0.05 * body.thigh + 25;  // knee joint above the floor when kneeling
@@ -736,12 +744,11 @@ void kneel(Animator& animator, const std::string& label) {
 }
 
 void bow(Animator& animator, const std::string& label) {
-  std::mt19937_64& rng = animator.rng();
-  const double down = uniform(rng, 0.7, 1.0);
-  const double held = uniform(rng, 0.3, 0.8);
+  const double down = animator.nuisance(0.7, 1.0);
+  const double held = animator.nuisance(0.3, 0.8);
   const double duration = 2 * down + held;
-  const double lean = uniform(rng, 25, 40) * kDeg;
-  const double chest = uniform(rng, 10, 20) * kDeg;
+  const double lean = animator.nuisance(25, 40) * kDeg;
+  const double chest = animator.nuisance(10, 20) * kDeg;
   const Vec3 facing = forward_of(animator.heading());
   play(animator, duration, label, [&](Pose& pose, double t) {
     const double d = hold(t, 0, down, down + held, duration);
@@ -757,6 +764,11 @@ void bow(Animator& animator, const std::string& label) {
 }
 
 }  // namespace
+
+const std::map<std::string, Variation>& variation_names() {
+  static const std::map<std::string, Variation> names = {{"varied", Variation::kVaried}, {"canonical", Variation::kCanonical}};
+  return names;
+}
 
 BodyShape make_body(double height, std::mt19937_64& rng, double jitter) {
   const auto j = [&] { return 1.0 + uniform(rng, -jitter, jitter); };
@@ -801,11 +813,11 @@ double direction_speed_factor(Direction direction) {
   }
 }
 
-ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps, std::mt19937_64& rng) {
+ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps, std::mt19937_64& rng, Variation variation) {
   if (meaning.clauses.empty()) throw std::invalid_argument("animate: a meaning needs at least one clause");
-  Animator animator(body, fps, rng);
+  Animator animator(body, fps, rng, variation);
   ProceduralMotion result;
-  animator.idle(uniform(rng, 0.3, 0.7), "idle");
+  animator.idle(animator.nuisance(0.3, 0.7), "idle");
   for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
     const Clause& clause = meaning.clauses[c];
     const std::string label = std::to_string(c);
@@ -813,7 +825,7 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
     realised.first_frame = animator.frame_count();
     switch (clause.action) {
       case Action::kStand:
-        animator.idle(uniform(rng, 1.5, 3.0), label);
+        animator.idle(animator.nuisance(1.5, 3.0), label);
         break;
       case Action::kWalk:
       case Action::kJog:
@@ -861,7 +873,7 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
     }
     realised.end_frame = animator.frame_count();
     result.clauses.push_back(realised);
-    animator.idle(c + 1 < meaning.clauses.size() ? uniform(rng, 0.2, 0.4) : uniform(rng, 0.3, 0.7), "idle");
+    animator.idle(c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7), "idle");
   }
   result.motion = animator.build();
   return result;

@@ -385,7 +385,7 @@ bool is_held_out_combination(const Meaning& meaning) {
   return false;
 }
 
-SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps) {
+SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps, Variation variation) {
   // One generator per sample, seeded from (seed, index) through SplitMix64-like mixing.
   std::uint64_t state = seed * 0x9E3779B97F4A7C15ull ^ (index + 0x632BE59BD9B4E019ull);
   state = (state ^ (state >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -399,7 +399,7 @@ SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps) {
   sample.text = describe_meaning(sample.full, rng);
   sample.height_mm = std::uniform_real_distribution<double>(1550, 1950)(rng);
   const BodyShape body = make_body(sample.height_mm, rng);
-  sample.motion = animate(sample.full, body, fps, rng);
+  sample.motion = animate(sample.full, body, fps, rng, variation);
   return sample;
 }
 

@@ -78,10 +78,11 @@ struct SplitData {
   std::vector<Sample> samples;
 };
 
-SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& normaliser, Index window) {
+SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& normaliser, Index window, bool pad_last_window) {
   SplitData data;
   for (std::size_t m = 0; m < split.motions.size(); ++m) {
-    const FeatureMatrix raw = split.motion_features(m).cast<double>();
+    FeatureMatrix raw = split.motion_features(m).cast<double>();
+    if (pad_last_window) raw = hold_last_pose_to_whole_windows(raw, window);
     data.motions.push_back(normaliser.normalise(raw).transpose().cast<float>());
   }
   for (std::size_t s = 0; s < split.sentences.size(); ++s) {
@@ -131,7 +132,7 @@ std::string config_fingerprint(const TrainerConfig& c) {
       << c.freeze_word_vectors << ' ' << c.batch_size << ' ' << c.learning_rate << ' ' << c.lr_decay << ' '
       << c.clip_norm << ' ' << loss_name(c.loss) << ' ' << schedule_name(c.schedule) << ' ' << c.window << ' '
       << c.curriculum << ' ' << c.patience << ' ' << c.max_stage_epochs << ' ' << c.max_train_samples << ' '
-      << c.seed << ' ' << c.threads;
+      << c.seed << ' ' << c.threads << ' ' << c.pad_last_window;
   for (Index s : c.stage_lengths()) out << ' ' << s;
   return out.str();
 }
@@ -176,12 +177,27 @@ void TrainerConfig::validate(const std::string& where) const {
   need(lengths.back() == window, "the last curriculum stage must be the window length");
 }
 
+FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window) {
+  const Index frames = features.rows();
+  const Index padded = (frames + window - 1) / window * window;
+  if (padded == frames || frames == 0) return features;
+  FeatureMatrix out(padded, features.cols());
+  out.topRows(frames) = features;
+  for (Index f = frames; f < padded; ++f) {
+    out.row(f) = features.row(frames - 1);
+    out(f, kFeatureVelocityX) = 0;
+    out(f, kFeatureVelocityZ) = 0;
+    out(f, kFeatureYawVelocity) = 0;
+  }
+  return out;
+}
+
 TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map()) root.fail("expected a map of training settings");
   root.expect_keys({"hidden_size", "embedding_dim", "sentence_layers", "word_vectors", "freeze_word_vectors",
                     "batch_size", "learning_rate", "lr_decay", "clip_norm", "loss", "schedule", "window",
-                    "curriculum", "stages", "patience", "max_stage_epochs", "max_epochs", "time_budget_s",
+                    "pad_last_window", "curriculum", "stages", "patience", "max_stage_epochs", "max_epochs", "time_budget_s",
                     "max_train_samples", "seed", "threads"});
   TrainerConfig c;
   c.hidden_size = root.get_or<std::int64_t>("hidden_size", c.hidden_size);
@@ -210,6 +226,7 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
     else schedule->fail("expected joint, separate or lin, got '" + name + "'");
   }
   c.window = root.get_or<std::int64_t>("window", c.window);
+  c.pad_last_window = root.get_or<bool>("pad_last_window", c.pad_last_window);
   c.curriculum = root.get_or<bool>("curriculum", c.curriculum);
   if (const auto stages = root.find("stages")) {
     for (const YamlNode& s : stages->elements()) c.stages.push_back(s.as<std::int64_t>());
@@ -271,8 +288,8 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir) 
   s.train_split = DatasetSplit::load(corpus_dir / "train.jl2pds");
   const DatasetSplit validation_split = DatasetSplit::load(corpus_dir / "val.jl2pds");
   s.normaliser = FeatureNormaliser::load(corpus_dir / "normaliser.jl2pnorm");
-  s.train = prepare_split(s.train_split, s.normaliser, s.config.window);
-  s.validation = prepare_split(validation_split, s.normaliser, s.config.window);
+  s.train = prepare_split(s.train_split, s.normaliser, s.config.window, s.config.pad_last_window);
+  s.validation = prepare_split(validation_split, s.normaliser, s.config.window, s.config.pad_last_window);
   if (s.train.samples.empty()) {
     throw InputError((corpus_dir / "train.jl2pds").string(),
                      "no training sample: no motion is at least one window (" + std::to_string(s.config.window) +
@@ -570,6 +587,7 @@ TrainedModel Trainer::State::trained_model() const {
   info["learning_rate"] = config.learning_rate;
   info["lr_decay"] = config.lr_decay;
   info["window"] = config.window;
+  info["pad_last_window"] = config.pad_last_window;
   info["stages"] = config.stage_lengths();
   info["patience"] = config.patience;
   info["seed"] = config.seed;

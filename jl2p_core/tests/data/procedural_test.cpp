@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "jl2p/data/checker.hpp"
 #include "jl2p/data/synth.hpp"
 #include "jl2p/motion/bvh.hpp"
 
@@ -64,6 +65,50 @@ TEST(Procedural, SubjectsVaryInSizeAndTheSameSeedGivesTheSameMotion) {
   EXPECT_EQ(a.text.sentence, b.text.sentence);
   EXPECT_NE(synth_sample(6, 17, 12.5).text.sentence + std::to_string(synth_sample(6, 17, 12.5).height_mm),
             a.text.sentence + std::to_string(a.height_mm));
+}
+
+// Canonical variation: a fully stated meaning on one subject is one motion, whatever the
+// generator; varied, the same meaning differs from draw to draw.
+TEST(Procedural, CanonicalVariationMakesOneMotionPerMeaningAndSubject) {
+  std::mt19937_64 body_rng(8);
+  const BodyShape body = make_body(1700, body_rng);
+  const std::vector<Clause> clauses = {
+      {Action::kWalk, Direction::kForward, Speed::kSlow, 5, Side::kNone, 0, Rotation::kNone},
+      {Action::kJog, Direction::kBackward, Speed::kNormal, 6, Side::kNone, 0, Rotation::kNone},
+      {Action::kWave, Direction::kNone, Speed::kNone, 3, Side::kRight, 0, Rotation::kNone},
+      {Action::kJump, Direction::kForward, Speed::kNone, 2, Side::kNone, 0, Rotation::kNone},
+      {Action::kTurn, Direction::kLeft, Speed::kNone, 0, Side::kNone, 90, Rotation::kNone},
+      {Action::kKneel, Direction::kNone, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone},
+      {Action::kRaiseArms, Direction::kNone, Speed::kNone, 0, Side::kBoth, 0, Rotation::kNone},
+      {Action::kCircle, Direction::kNone, Speed::kNormal, 0, Side::kNone, 360, Rotation::kClockwise},
+  };
+  for (const Clause& clause : clauses) {
+    Meaning meaning;
+    meaning.clauses.push_back(clause);
+    std::mt19937_64 first(1), second(2);
+    const Motion a = animate(meaning, body, 12.5, first, Variation::kCanonical).motion;
+    const Motion b = animate(meaning, body, 12.5, second, Variation::kCanonical).motion;
+    ASSERT_EQ(a.frame_count(), b.frame_count()) << action_name(clause.action);
+    EXPECT_EQ(a.positions(), b.positions()) << action_name(clause.action);
+    EXPECT_TRUE(check_meaning(a, meaning).satisfied) << action_name(clause.action) << ": " << check_meaning(a, meaning).reason;
+    std::mt19937_64 third(1), fourth(2);
+    const Motion c = animate(meaning, body, 12.5, third).motion;
+    const Motion d = animate(meaning, body, 12.5, fourth).motion;
+    EXPECT_FALSE(c.frame_count() == d.frame_count() && c.positions() == d.positions()) << action_name(clause.action);
+  }
+}
+
+// The canonical corpus keeps each sample's meaning, sentence and subject, and the checker
+// agrees with every one of its motions.
+TEST(Procedural, CanonicalSamplesKeepTheirTextAndPassTheChecker) {
+  for (std::uint64_t i = 0; i < 200; ++i) {
+    const SynthSample varied = synth_sample(21, i, 12.5);
+    const SynthSample canonical = synth_sample(21, i, 12.5, Variation::kCanonical);
+    EXPECT_EQ(canonical.text.sentence, varied.text.sentence);
+    EXPECT_EQ(canonical.height_mm, varied.height_mm);
+    const CheckResult check = check_meaning(canonical.motion.motion, canonical.text.stated);
+    EXPECT_TRUE(check.satisfied) << canonical.id << " '" << canonical.text.sentence << "': " << check.reason;
+  }
 }
 
 TEST(Procedural, WalkingCoversTheDistanceItsStepsImply) {

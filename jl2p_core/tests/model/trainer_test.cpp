@@ -226,6 +226,37 @@ TEST_F(TrainerTest, ACorpusWithoutWindowsIsAClearError) {
   EXPECT_THAT(input_error_of([&] { Trainer(tiny_config(), dir() / "nothing"); }), HasSubstr("not a corpus folder"));
 }
 
+TEST_F(TrainerTest, PaddingTheLastWindowGivesEveryMotionItsWindows) {
+  // A window longer than any motion: none without padding, exactly one per sentence with it.
+  TrainerConfig c = tiny_config();
+  c.window = 400;
+  c.curriculum = false;
+  c.max_epochs = 1;
+  c.max_train_samples = 0;
+  c.pad_last_window = true;
+  Trainer trainer(c, corpus());
+  const std::optional<TrainedModel> model = trainer.run({}, {}, nullptr);
+  ASSERT_TRUE(model.has_value());
+  const DatasetSplit train = DatasetSplit::load(corpus() / "train.jl2pds");
+  EXPECT_EQ(nlohmann::json::parse(model->training_json).at("train_samples"), train.sentences.size());
+  EXPECT_EQ(nlohmann::json::parse(model->training_json).at("pad_last_window"), true);
+}
+
+TEST(HoldLastPose, CompletesTheLastWindowStandingStill) {
+  FeatureMatrix features = FeatureMatrix::Random(10, kFeatureDim);
+  const FeatureMatrix padded = hold_last_pose_to_whole_windows(features, 4);
+  ASSERT_EQ(padded.rows(), 12);
+  EXPECT_EQ(padded.topRows(10), features);
+  for (Eigen::Index f = 10; f < 12; ++f) {
+    for (int c = 0; c < kFeatureDim; ++c) {
+      const bool velocity = c == kFeatureVelocityX || c == kFeatureVelocityZ || c == kFeatureYawVelocity;
+      EXPECT_EQ(padded(f, c), velocity ? 0.0 : features(9, c)) << "frame " << f << " column " << c;
+    }
+  }
+  EXPECT_EQ(hold_last_pose_to_whole_windows(features, 5), features);  // already whole
+  EXPECT_EQ(hold_last_pose_to_whole_windows(features, 32).rows(), 32);
+}
+
 TEST_F(TrainerTest, TheModelFileRoundTripsAndRejectsDamage) {
   Trainer trainer(tiny_config(), corpus());
   const auto model = trainer.run({}, {}, nullptr);

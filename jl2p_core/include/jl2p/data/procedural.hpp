@@ -8,7 +8,9 @@
 // Units: mm, seconds, y up; the body starts facing +Z with its left on +X at the origin.
 #pragma once
 
+#include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "jl2p/data/meaning.hpp"
@@ -46,11 +48,25 @@ struct ProceduralMotion {
   std::vector<ClauseRealisation> clauses;
 };
 
+// How much of what a sentence cannot state varies between motions of one meaning: the idles'
+// lengths, when the first step starts and which foot leads, step rate and lift, a wave's rate,
+// phase and amplitude, jump heights, how deep a squat goes, which knee goes down, and so on.
+//   kVaried     drawn at random (the corpus default: people differ)
+//   kCanonical  the middle of each range and the first of each choice, so that a meaning and
+//               a subject make one motion; what a sentence leaves open that the checker judges
+//               (a count or a speed not stated) is still drawn at random.
+// A deterministic sentence -> motion model can only learn the average of what varies (see
+// bench/following_ceiling.cpp); kCanonical takes that ambiguity out of the data.
+enum class Variation { kVaried, kCanonical };
+// "varied" and "canonical", for command-line options.
+const std::map<std::string, Variation>& variation_names();
+
 // Animates every clause of `meaning` one after the other (each starts and ends standing),
 // with short standing idles before, between and after. Unstated attributes are chosen at
 // random (e.g. a walk without a speed gets a normal pace, without a count 3-8 steps).
 // std::invalid_argument for a clause the animator cannot realise (e.g. a turn of 45 degrees).
-ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps, std::mt19937_64& rng);
+ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps, std::mt19937_64& rng,
+                         Variation variation = Variation::kVaried);
 
 // Walking speeds the corpus uses, mm/s, by action and speed word (forward; backward and
 // sideways use 70% and 35% of them). The checker's speed classes sit between these bands.

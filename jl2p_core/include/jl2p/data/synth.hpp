@@ -35,7 +35,8 @@ struct SynthSample {
   ProceduralMotion motion;
 };
 
-SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps);
+// The same (seed, index) gives the same meaning, sentence and subject in either variation.
+SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps, Variation variation = Variation::kVaried);
 
 // Meaning combinations held out of training for the compositional test split: jogging
 // backward, hopping on the right leg, kicking with the left foot. True if any clause of

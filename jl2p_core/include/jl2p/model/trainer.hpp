@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "jl2p/model/model_file.hpp"
+#include "jl2p/motion/features.hpp"
 #include "jl2p/nn/loss.hpp"
 
 namespace jl2p::model {
@@ -49,6 +50,12 @@ struct TrainerConfig {
   TrainingSchedule schedule = TrainingSchedule::kJoint;
   // Windows and curriculum.
   Index window = 16;                // T
+  bool pad_last_window = false;     // true: a motion's last, partial window is completed by
+                                    // holding its last pose (standing where it stopped: root
+                                    // velocities zero, contacts kept), so every motion gives
+                                    // ceil(frames / T) windows and a motion shorter than T one;
+                                    // false: the authors' rule, whole windows only (a motion
+                                    // shorter than T gives none)
   bool curriculum = true;           // false: one stage at T
   std::vector<Index> stages;        // empty: 2, 4, 8, ... up to T (T included)
   int patience = 3;                 // epochs of rising validation loss that end a stage
@@ -66,6 +73,11 @@ struct TrainerConfig {
   std::vector<Index> stage_lengths() const;
   void validate(const std::string& where) const;
 };
+
+// `features` (frames x 68, not normalised) held at its last pose until it is a whole number of
+// windows long: the subject stands where it stopped (root velocities zero, contacts kept). What
+// pad_last_window trains on; unchanged if already whole (or empty).
+FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window);
 
 struct EpochReport {
   int epoch = 0;              // 1-based over the whole run
