@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "shipped_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/util/error.hpp"
@@ -34,7 +35,7 @@ std::vector<std::filesystem::path> output_paths(const std::string& out, std::siz
 
 void register_generate_command(CommandRegistry& registry) {
   auto sentences = std::make_shared<std::vector<std::string>>();
-  auto model_path = std::make_shared<std::string>("models/jl2p_procedural.jl2pmodel");
+  auto model_path = std::make_shared<std::string>(shipped_file("models/jl2p_procedural.jl2pmodel").string());
   auto out = std::make_shared<std::string>();
   auto seconds = std::make_shared<double>(4.0);
   auto force = std::make_shared<bool>(false);

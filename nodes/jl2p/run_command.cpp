@@ -13,6 +13,7 @@
 
 #include "command_registry.hpp"
 #include "interrupt.hpp"
+#include "shipped_file.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
 #include "jl2p/util/error.hpp"
@@ -29,8 +30,8 @@ struct RunArgs {
   std::string motion;
   std::string trajectory;
   std::string robot;
-  std::string hardware = "config/hardware/sim.yaml";
-  std::string model = "models/jl2p_procedural.jl2pmodel";
+  std::string hardware = shipped_file("config/hardware/sim.yaml").string();
+  std::string model = shipped_file("models/jl2p_procedural.jl2pmodel").string();
   double seconds = 4.0;
   bool dry_run = false;
   bool no_execute = false;

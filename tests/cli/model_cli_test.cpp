@@ -92,6 +92,14 @@ TEST_F(ModelCli, GenerateWritesOneMotionPerSentence) {
   EXPECT_TRUE(std::filesystem::exists(dir() / "motion_2.bvh"));
 }
 
+TEST_F(ModelCli, GenerateFindsTheShippedModelFromAnyFolder) {
+  // No --model, run from a folder without models/: the shipped model of the source tree.
+  const auto r = testing::run_process({"/usr/bin/env", "-C", dir().path().string(), JL2P_CLI_PATH, "-q", "generate",
+                                       "a person waves with the right hand", "--out", "wave.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_motion_file(dir() / "wave.csv").frame_count(), 50);
+}
+
 TEST_F(ModelCli, BadGenerateInputIsOneErrorLineAndNoFile) {
   struct Case {
     std::vector<std::string> args;
