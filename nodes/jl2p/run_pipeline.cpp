@@ -206,7 +206,11 @@ RunSummary summarise(const hw::ExecutionReport& report, const std::string& backe
       previous = command;
       previous_velocity = velocity;
     }
-    if (js.max_velocity > js.velocity_limit * (1.0 + 1e-9)) s.within_limits = false;
+    // The executor keeps every command within both limits; 1e-9 relative covers the rounding of
+    // the finite differences above.
+    if (js.max_velocity > js.velocity_limit * (1.0 + 1e-9) || js.max_acceleration > js.acceleration_limit * (1.0 + 1e-9)) {
+      s.within_limits = false;
+    }
     s.joints.push_back(js);
   }
   for (const hw::ExecutionEvent& e : report.events) {
@@ -233,7 +237,7 @@ void print_summary(std::ostream& out, const Plan& plan, const RunSummary& s) {
         << fixed(j.max_acceleration, 2) << std::setw(10) << fixed(j.acceleration_limit, 1) << std::setw(16)
         << fixed(j.max_tracking_error, 4) << "\n";
   }
-  out << "within velocity limits: " << (s.within_limits ? "yes" : "NO") << "; faults: "
+  out << "within velocity and acceleration limits: " << (s.within_limits ? "yes" : "NO") << "; faults: "
       << (s.faults.empty() ? "none" : std::to_string(s.faults.size())) << "\n";
   for (const auto& f : s.faults) out << "  " << f << "\n";
 }

@@ -83,7 +83,7 @@ struct RunSummary {
   long cycles = 0;
   std::vector<JointSummary> joints;
   std::vector<std::string> faults;  // events of kind retry and more severe, in order
-  bool within_limits = true;        // every joint's max velocity <= its limit (+1e-9)
+  bool within_limits = true;        // every joint's max velocity and acceleration <= its limits (+1e-9)
 };
 
 RunSummary summarise(const hw::ExecutionReport& report, const std::string& backend,

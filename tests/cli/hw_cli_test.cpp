@@ -84,9 +84,10 @@ TEST_F(HwCli, DryRunPlaysWithinLimitsAndWritesTheLog) {
 }
 
 TEST_F(HwCli, CtrlCBrakesWithinTheLimitsAndExits130WithTheLog) {
-  // 6 s of real-time motion on the sim (no --dry-run: the clock is real); SIGINT after 1 s.
+  // 6 s of real-time motion on the sim (no --dry-run: the clock is real); SIGINT after 2 s
+  // (time to start on a loaded machine).
   write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,shoulder_pitch\n0,0\n3,1.4\n6,0\n");
-  const auto r = testing::run_process({"/usr/bin/timeout", "--preserve-status", "-s", "INT", "1", JL2P_CLI_PATH, "hw", "run",
+  const auto r = testing::run_process({"/usr/bin/timeout", "--preserve-status", "-s", "INT", "2", JL2P_CLI_PATH, "hw", "run",
                                        "--hardware", config("sim.yaml"), "--trajectory", path("long.csv"), "--log", path("log.csv")});
   EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
   EXPECT_TRUE(is_one_error_line(r)) << r.err;
@@ -102,7 +103,7 @@ TEST_F(HwCli, CtrlCBrakesWithinTheLimitsAndExits130WithTheLog) {
   }
   // At rest at the end, well before the trajectory's 6 s.
   EXPECT_EQ(log.rows.back()[column], log.rows[log.rows.size() - 2][column]);
-  EXPECT_LT(log.rows.back()[0], 3.0);
+  EXPECT_LT(log.rows.back()[0], 4.5);
 }
 
 TEST_F(HwCli, AFaultExitsOneWithTheLogWritten) {

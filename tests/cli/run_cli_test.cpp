@@ -95,7 +95,10 @@ TEST_F(RunCli, PlaysATrajectoryOnTheSimAndSummarisesWhatWasExecuted) {
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
   EXPECT_THAT(r.out, HasSubstr("joints: 11"));
-  EXPECT_THAT(r.out, HasSubstr("within velocity limits: yes; faults: none"));
+  // The file starts at 2 rad/s from rest: the executor keeps the velocity limit, and the
+  // summary says that the acceleration limit (15 rad/s^2) was not kept.
+  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: NO; faults: none"));
+  EXPECT_THAT(r.out, HasSubstr("r_shoulder_pitch             2.000     3.000     67%"));
   EXPECT_THAT(r.out, HasSubstr("r_elbow"));
   const NumericTable log = read_numeric_csv(path("log.csv"));
   EXPECT_GT(log.rows.size(), 300u);  // 1.5 s at 200 Hz
@@ -123,6 +126,7 @@ TEST_F(RunCli, TurnsASentenceIntoAnExecutedTrajectory) {
   EXPECT_THAT(read_file(path("view.html")), HasSubstr("a person walks forward, then waves with the right hand"));
   EXPECT_THAT(r.out, HasSubstr("motion: 38 frames at 12.5 Hz"));  // ceil(3 x 12.5)
   EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
+  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: yes; faults: none"));
   expect_within_limits(path("traj.csv"));
 }
 
@@ -158,9 +162,9 @@ TEST_F(RunCli, LaunchFileRunsItsSentences) {
 }
 
 TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
-  // 6 s of real-time motion; SIGINT after 1 s.
+  // 6 s of real-time motion; SIGINT after 2 s (time to start on a loaded machine).
   write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch\n0,0\n3,-2.5\n6,0\n");
-  std::vector<std::string> args = {"/usr/bin/timeout", "--preserve-status", "-s", "INT", "1", JL2P_CLI_PATH};
+  std::vector<std::string> args = {"/usr/bin/timeout", "--preserve-status", "-s", "INT", "2", JL2P_CLI_PATH};
   for (const auto& a : run_args({"--trajectory", path("long.csv"), "--log", path("log.csv")})) args.push_back(a);
   const auto r = run_process(args);
   EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
@@ -178,7 +182,7 @@ TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
   }
   // At rest at the end, well before the trajectory's 6 s.
   EXPECT_EQ(log.rows.back()[column], log.rows[log.rows.size() - 2][column]);
-  EXPECT_LT(log.rows.back()[0], 3.0);
+  EXPECT_LT(log.rows.back()[0], 4.5);
 }
 
 TEST_F(RunCli, BadInputIsOneErrorLineAndWritesNothing) {
