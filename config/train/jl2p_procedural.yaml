@@ -1,6 +1,6 @@
 # The shipped model (models/jl2p_procedural.jl2pmodel): JL2P on the procedural corpus in
 # canonical variation. Reproduce with scripts/train-shipped-model.sh (corpus: jl2p data synth
-# --count 20000 --seed 1 --variation canonical).
+# --count 60000 --seed 1 --variation canonical).
 # Sizes are smaller than the authors' KIT-ML run (hidden 1024, word2vec 300) because the
 # corpus has a 200-word vocabulary and the model must generate 4 s in under 1 ms on one core.
 hidden_size: 192        # LSTM, GRU and decoder state = size of z
@@ -15,6 +15,6 @@ window: 32              # T: 2.56 s at 12.5 Hz; 91% of the corpus's motions hold
 curriculum: true        # stages 2, 4, 8, 16, 32
 patience: 3             # epochs of rising validation loss that end a stage
 max_stage_epochs: 6     # stages 2..16 at most 6 epochs each; the last until patience or budget
-max_epochs: 70          # all stages together (the shipped run: 61 epochs, 4.4 min idle)
+max_epochs: 70          # all stages together (the shipped run: 70 epochs, 16 min)
 seed: 11212
 threads: 2
