@@ -37,7 +37,8 @@ if(JL2P_NATIVE)
   elseif(JL2P_CPU_HAS_AVX512 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # GCC 12's own AVX-512 headers trip -Wuninitialized and -Wmaybe-uninitialized once inlined
     # (GCC bug 105593, fixed in 13). The sanitizer build of scripts/test.sh sets
-    # JL2P_AVX512=OFF and keeps both warnings as errors, so our code is still checked for them.
+    # JL2P_AVX512=OFF and keeps both warnings as errors; it builds at -O1, where
+    # -Wmaybe-uninitialized sees less than at -O3, so the check there is weaker, not absent.
     add_compile_options(-Wno-uninitialized -Wno-maybe-uninitialized)
   endif()
 endif()

@@ -9,14 +9,18 @@
 // the motions the sentence stands for (L2 loss) or their median (L1; Smooth L1 lies between).
 //
 // For each motion of the split with a meaning, its stated meaning is animated K times with fresh
-// subjects and random unstated attributes (data::animate, as the corpus does), each turned into
+// subjects; what the meaning leaves unstated is drawn by data::animate's defaults, which differ
+// in places from the corpus's own draws (synth.cpp fills a full meaning first: e.g. an unstated
+// walking speed is sometimes slow or fast there, always normal here), so the figure is an
+// estimate of the ceiling, not its exact value. Each realisation is turned into
 // features, and the per-frame, per-feature mean and median over the K taken (as long as the
 // motion of the split; a shorter realisation holds its last frame). Both are judged by the
 // command-following checker against the stated meaning, as `jl2p eval` judges a model. "one
 // realisation" is the check of a single animated motion (cut to the same length): the checker's
 // agreement with the corpus, near 100%.
 //
-// The median over a small K is itself noisy (a random draw keeps some detail), so the figure
+// The median is the upper one of the two middle values for an even K. The median over a small K
+// is itself noisy (a random draw keeps some detail), so the figure
 // falls as K grows towards the true median; report several K. --variation canonical animates
 // as `jl2p data synth --variation canonical` does (use it with a corpus made that way).
 #include <CLI/CLI.hpp>

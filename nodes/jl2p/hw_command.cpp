@@ -71,10 +71,15 @@ void run_run(const HwArgs& args) {
     throw InputError(args.log, "exists; pass --force to replace it");
   }
   const JointTrajectory trajectory = read_trajectory_file(args.trajectory);
-  log_debug("playing ", args.trajectory, " (", trajectory.step_count(), " steps, ",
-            trajectory.duration_s(), " s) on ", args.dry_run ? "the sim (dry run)" : "the hardware");
-  const StopOnSignal signals;  // Ctrl-C: the executor brakes within the limits, then exit 130
-  const hw::SessionReport report = hw::play_trajectory(config, trajectory, args.dry_run, &StopOnSignal::flag());
+  // Ctrl-C while the motion plays: the executor brakes within the limits, then exit 130. Only
+  // around the motion: afterwards a signal ends the process as usual.
+  const hw::SessionReport report = [&] {
+    const StopOnSignal signals;
+    std::cout << "playing " << args.trajectory << ": " << trajectory.step_count() << " steps, "
+              << fixed(trajectory.duration_s(), 2) << " s on " << (args.dry_run ? "the sim (dry run)" : "the hardware")
+              << std::endl;  // flushed: on screen before anything moves
+    return hw::play_trajectory(config, trajectory, args.dry_run, &StopOnSignal::flag());
+  }();
   const hw::ExecutionReport& r = report.execution;
   // The log is written whatever happened: it is the record of a fault too.
   if (!args.log.empty()) {

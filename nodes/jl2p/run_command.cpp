@@ -97,6 +97,7 @@ bool run_one(run::RunSession& session, const RunArgs& args, const std::function<
     std::cout << "wrote " << render << "\n";
   }
   if (args.no_execute) return true;
+  std::cout.flush();  // the plan is on screen (or in the pipe) before anything moves
   if (StopOnSignal::stop_requested()) throw_interrupted();
   const hw::ExecutionReport report = session.execute(plan, &StopOnSignal::flag());
   if (!log.empty()) {

@@ -206,8 +206,9 @@ RunSummary summarise(const hw::ExecutionReport& report, const std::string& backe
       previous = command;
       previous_velocity = velocity;
     }
-    // The executor keeps every command within both limits; 1e-9 relative covers the rounding of
-    // the finite differences above.
+    // Retargeted motion keeps both limits; a trajectory file is held only within the velocity
+    // limit by the executor, so its acceleration can exceed the limit and is reported here.
+    // 1e-9 relative covers the rounding of the finite differences above.
     if (js.max_velocity > js.velocity_limit * (1.0 + 1e-9) || js.max_acceleration > js.acceleration_limit * (1.0 + 1e-9)) {
       s.within_limits = false;
     }

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -84,11 +85,15 @@ TEST_F(HwCli, DryRunPlaysWithinLimitsAndWritesTheLog) {
 }
 
 TEST_F(HwCli, CtrlCBrakesWithinTheLimitsAndExits130WithTheLog) {
-  // 6 s of real-time motion on the sim (no --dry-run: the clock is real); SIGINT after 2 s
-  // (time to start on a loaded machine).
-  write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,shoulder_pitch\n0,0\n3,1.4\n6,0\n");
-  const auto r = testing::run_process({"/usr/bin/timeout", "--preserve-status", "-s", "INT", "2", JL2P_CLI_PATH, "hw", "run",
-                                       "--hardware", config("sim.yaml"), "--trajectory", path("long.csv"), "--log", path("log.csv")});
+  // 6 s of real-time motion on the sim (no --dry-run: the clock is real), near the velocity
+  // limit; SIGINT 1 s after it starts. The joint must brake at its acceleration limit, not stop
+  // dead.
+  write("accel.yaml", "backend: sim\nexecutor: {rate_hz: 200}\njoints:\n"
+                      "  - {name: shoulder_pitch, limits: {lower: -1.5, upper: 1.5, velocity: 0.5, acceleration: 1.0}}\n");
+  write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,shoulder_pitch\n0,0\n3,1.45\n6,0\n");
+  const auto r = testing::run_process_and_signal({JL2P_CLI_PATH, "hw", "run", "--hardware", path("accel.yaml"), "--trajectory",
+                                                  path("long.csv"), "--log", path("log.csv")},
+                                                 "playing ", SIGINT, 1.0);
   EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
   EXPECT_TRUE(is_one_error_line(r)) << r.err;
   EXPECT_THAT(r.err, HasSubstr("interrupted: the motion braked to a stop within the limits"));
@@ -97,13 +102,24 @@ TEST_F(HwCli, CtrlCBrakesWithinTheLimitsAndExits130WithTheLog) {
   const std::size_t column = log.column_index("cmd_shoulder_pitch");
   ASSERT_GT(log.rows.size(), 3u);
   const double dt = log.rows[1][0] - log.rows[0][0];
-  const double velocity_limit = 2.0;  // sim.yaml's shoulder_pitch, rad/s
+  double fastest = 0;
   for (std::size_t k = 1; k < log.rows.size(); ++k) {
-    EXPECT_LE(std::abs(log.rows[k][column] - log.rows[k - 1][column]) / dt, velocity_limit * 1.001) << "row " << k;
+    const double v = (log.rows[k][column] - log.rows[k - 1][column]) / dt;
+    fastest = std::max(fastest, std::abs(v));
+    EXPECT_LE(std::abs(v), 0.5 * 1.001) << "row " << k;
+    if (k >= 2) {
+      const double v_before = (log.rows[k - 1][column] - log.rows[k - 2][column]) / dt;
+      // The braking at the end (0.48 s from 0.48 rad/s): within the acceleration limit. (The
+      // file's own start, from rest to 0.48 rad/s at once, is not: the executor limits velocity.)
+      if (log.rows[k][0] > log.rows.back()[0] - 0.6) {
+        EXPECT_LE(std::abs(v - v_before) / dt, 1.0 * 1.001 + 1e-6) << "row " << k;
+      }
+    }
   }
+  EXPECT_GT(fastest, 0.45);  // it was moving near the limit when the signal came
   // At rest at the end, well before the trajectory's 6 s.
   EXPECT_EQ(log.rows.back()[column], log.rows[log.rows.size() - 2][column]);
-  EXPECT_LT(log.rows.back()[0], 4.5);
+  EXPECT_LT(log.rows.back()[0], 3.0);
 }
 
 TEST_F(HwCli, AFaultExitsOneWithTheLogWritten) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -162,11 +163,11 @@ TEST_F(RunCli, LaunchFileRunsItsSentences) {
 }
 
 TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
-  // 6 s of real-time motion; SIGINT after 2 s (time to start on a loaded machine).
+  // 6 s of real-time motion; SIGINT 1 s after the plan is printed (just before it moves).
   write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch\n0,0\n3,-2.5\n6,0\n");
-  std::vector<std::string> args = {"/usr/bin/timeout", "--preserve-status", "-s", "INT", "2", JL2P_CLI_PATH};
+  std::vector<std::string> args = {JL2P_CLI_PATH};
   for (const auto& a : run_args({"--trajectory", path("long.csv"), "--log", path("log.csv")})) args.push_back(a);
-  const auto r = run_process(args);
+  const auto r = testing::run_process_and_signal(args, "trajectory: ", SIGINT, 1.0);
   EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
   EXPECT_THAT(r.err, HasSubstr("interrupted: the motion braked to a stop within the limits"));
   EXPECT_THAT(r.out, HasSubstr("stop_requested"));
@@ -182,7 +183,7 @@ TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
   }
   // At rest at the end, well before the trajectory's 6 s.
   EXPECT_EQ(log.rows.back()[column], log.rows[log.rows.size() - 2][column]);
-  EXPECT_LT(log.rows.back()[0], 4.5);
+  EXPECT_LT(log.rows.back()[0], 3.0);
 }
 
 TEST_F(RunCli, BadInputIsOneErrorLineAndWritesNothing) {

@@ -132,8 +132,9 @@ std::string config_fingerprint(const TrainerConfig& c) {
       << c.freeze_word_vectors << ' ' << c.batch_size << ' ' << c.learning_rate << ' ' << c.lr_decay << ' '
       << c.clip_norm << ' ' << loss_name(c.loss) << ' ' << schedule_name(c.schedule) << ' ' << c.window << ' '
       << c.curriculum << ' ' << c.patience << ' ' << c.max_stage_epochs << ' ' << c.max_train_samples << ' '
-      << c.seed << ' ' << c.threads << ' ' << c.pad_last_window;
+      << c.seed << ' ' << c.threads;
   for (Index s : c.stage_lengths()) out << ' ' << s;
+  if (c.pad_last_window) out << " pad_last_window";  // only when set: older checkpoints stay resumable
   return out.str();
 }
 
@@ -178,6 +179,7 @@ void TrainerConfig::validate(const std::string& where) const {
 }
 
 FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window) {
+  if (window < 1) throw InputError("window", "must be at least 1 frame, got " + std::to_string(window));
   const Index frames = features.rows();
   const Index padded = (frames + window - 1) / window * window;
   if (padded == frames || frames == 0) return features;

@@ -145,7 +145,19 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
   };
   {
     std::vector<std::jthread> pool;
-    for (Index k = 1; k < slices; ++k) pool.emplace_back(run, k);
+    pool.reserve(static_cast<std::size_t>(slices - 1));
+    for (Index k = 1; k < slices; ++k) {
+      try {
+        pool.emplace_back(run, k);
+      } catch (...) {
+        // No thread for slices k..: they fail, and leave the barrier so the others do not wait.
+        for (Index j = k; j < slices; ++j) {
+          errors[static_cast<std::size_t>(j)] = std::current_exception();
+          if (grads != nullptr) computed.arrive_and_drop();
+        }
+        break;
+      }
+    }
     run(0);
   }
   for (const std::exception_ptr& e : errors) {

@@ -81,6 +81,13 @@ TEST(Procedural, CanonicalVariationMakesOneMotionPerMeaningAndSubject) {
       {Action::kKneel, Direction::kNone, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone},
       {Action::kRaiseArms, Direction::kNone, Speed::kNone, 0, Side::kBoth, 0, Rotation::kNone},
       {Action::kCircle, Direction::kNone, Speed::kNormal, 0, Side::kNone, 360, Rotation::kClockwise},
+      {Action::kWalk, Direction::kLeft, Speed::kNormal, 4, Side::kNone, 0, Rotation::kNone},
+      {Action::kRun, Direction::kForward, Speed::kFast, 8, Side::kNone, 0, Rotation::kNone},
+      {Action::kHop, Direction::kNone, Speed::kNone, 3, Side::kLeft, 0, Rotation::kNone},
+      {Action::kKick, Direction::kNone, Speed::kNone, 0, Side::kRight, 0, Rotation::kNone},
+      {Action::kSquat, Direction::kNone, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone},
+      {Action::kBow, Direction::kNone, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone},
+      {Action::kStand, Direction::kNone, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone},
   };
   for (const Clause& clause : clauses) {
     Meaning meaning;

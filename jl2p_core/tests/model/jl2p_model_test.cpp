@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "../nn/gradient_check.hpp"
@@ -146,6 +147,22 @@ TEST(Jl2pModel, DecoderIsResidualAndFeedsItsOutputBack) {
   }
 }
 
+// A slice that throws (here: a token id outside the vocabulary) is the batch's error, whatever
+// thread ran it, and the other threads do not wait for it forever.
+TEST(ParallelGradients, AFailingSliceIsAnErrorNotAHang) {
+  Jl2pConfig config = tiny_config();
+  config.hidden_size = 6;
+  const Jl2pModel model(config);
+  const ParameterBuffer<double> params = model.initial_parameters<double>(8);
+  TrainingBatch<double> batch = tiny_batch(4);
+  batch.sentences.back() = {1, static_cast<int>(config.vocabulary_size) + 5};
+  ParameterBuffer<double> grads(model.layout());
+  for (int threads : {1, 2, 4}) {
+    ParallelGradients<double> parallel(model, threads);
+    EXPECT_ANY_THROW(parallel.compute(params, batch, EncoderPath::kSentence, nn::LossKind::kSmoothL1, grads)) << threads;
+  }
+}
+
 TEST(ParallelGradients, MatchesOneThreadAndIsDeterministic) {
   Jl2pConfig config = tiny_config();
   config.hidden_size = 6;
@@ -160,6 +177,7 @@ TEST(ParallelGradients, MatchesOneThreadAndIsDeterministic) {
     const double loss_one = single.compute(params, batch, path, nn::LossKind::kSmoothL1, one);
     for (int threads : {2, 3, 8}) {
       ParallelGradients<double> parallel(model, threads);
+      many.flat().setConstant(std::numeric_limits<double>::quiet_NaN());  // every element must be written
       const double loss_many = parallel.compute(params, batch, path, nn::LossKind::kSmoothL1, many);
       EXPECT_NEAR(loss_many, loss_one, 1e-12 * loss_one) << threads;
       EXPECT_NEAR(parallel.evaluate(params, batch, path, nn::LossKind::kSmoothL1), loss_one,

@@ -255,6 +255,7 @@ TEST(HoldLastPose, CompletesTheLastWindowStandingStill) {
   }
   EXPECT_EQ(hold_last_pose_to_whole_windows(features, 5), features);  // already whole
   EXPECT_EQ(hold_last_pose_to_whole_windows(features, 32).rows(), 32);
+  EXPECT_THAT(input_error_of([&] { hold_last_pose_to_whole_windows(features, 0); }), HasSubstr("at least 1"));
 }
 
 TEST_F(TrainerTest, TheModelFileRoundTripsAndRejectsDamage) {

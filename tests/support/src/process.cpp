@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cerrno>
+#include <chrono>
+#include <optional>
 #include <stdexcept>
 
 namespace jl2p::testing {
@@ -16,9 +18,13 @@ void make_pipe(std::array<int, 2>& fds) {
   if (::pipe(fds.data()) != 0) throw std::runtime_error("pipe failed");
 }
 
-}  // namespace
+struct Interruption {
+  std::string ready;  // empty: none
+  int signal = 0;
+  double delay_s = 0;
+};
 
-ProcessResult run_process(const std::vector<std::string>& argv, const std::string& input) {
+ProcessResult run(const std::vector<std::string>& argv, const std::string& input, const Interruption& interruption) {
   if (argv.empty()) throw std::invalid_argument("run_process: empty argv");
   std::array<int, 2> in_pipe{}, out_pipe{}, err_pipe{};
   make_pipe(in_pipe);
@@ -59,10 +65,20 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   ::sigaction(SIGPIPE, &new_action, &old_action);
   std::array<char, 4096> buffer{};
   int open_outputs = 2;
+  bool signalled = interruption.ready.empty();
+  std::optional<std::chrono::steady_clock::time_point> signal_at;
   while (open_outputs > 0) {
+    if (!signalled && !signal_at && result.out.find(interruption.ready) != std::string::npos) {
+      signal_at = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(interruption.delay_s));
+    }
+    if (!signalled && signal_at && std::chrono::steady_clock::now() >= *signal_at) {
+      ::kill(pid, interruption.signal);
+      signalled = true;
+    }
     std::array<pollfd, 3> fds{
         {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}, {in_fd, POLLOUT, 0}}};
-    const int n = ::poll(fds.data(), in_fd >= 0 ? 3 : 2, -1);
+    const int n = ::poll(fds.data(), in_fd >= 0 ? 3 : 2, signal_at && !signalled ? 10 : -1);
     if (n < 0 && errno == EINTR) continue;
     for (int i = 0; i < 2; ++i) {
       if ((fds[static_cast<std::size_t>(i)].revents & (POLLIN | POLLHUP)) == 0) continue;
@@ -92,6 +108,15 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   }
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
+}
+
+}  // namespace
+
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& input) { return run(argv, input, {}); }
+
+ProcessResult run_process_and_signal(const std::vector<std::string>& argv, const std::string& ready, int signal,
+                                     double delay_s) {
+  return run(argv, {}, {ready, signal, delay_s});
 }
 
 }  // namespace jl2p::testing

@@ -76,7 +76,7 @@ struct TrainerConfig {
 
 // `features` (frames x 68, not normalised) held at its last pose until it is a whole number of
 // windows long: the subject stands where it stopped (root velocities zero, contacts kept). What
-// pad_last_window trains on; unchanged if already whole (or empty).
+// pad_last_window trains on; unchanged if already whole (or empty). InputError if window < 1.
 FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window);
 
 struct EpochReport {
