@@ -147,15 +147,19 @@ TEST(Jl2pModel, DecoderIsResidualAndFeedsItsOutputBack) {
   }
 }
 
+Jl2pConfig parallel_test_config() {
+  Jl2pConfig config = tiny_config();
+  config.hidden_size = 6;
+  return config;
+}
+
 // A slice that throws (here: a token id outside the vocabulary) is the batch's error, whatever
 // thread ran it, and the other threads do not wait for it forever.
 TEST(ParallelGradients, AFailingSliceIsAnErrorNotAHang) {
-  Jl2pConfig config = tiny_config();
-  config.hidden_size = 6;
-  const Jl2pModel model(config);
+  const Jl2pModel model(parallel_test_config());
   const ParameterBuffer<double> params = model.initial_parameters<double>(8);
   TrainingBatch<double> batch = tiny_batch(4);
-  batch.sentences.back() = {1, static_cast<int>(config.vocabulary_size) + 5};
+  batch.sentences.back() = {1, static_cast<int>(model.config().vocabulary_size) + 5};
   ParameterBuffer<double> grads(model.layout());
   for (int threads : {1, 2, 4}) {
     ParallelGradients<double> parallel(model, threads);
@@ -164,9 +168,7 @@ TEST(ParallelGradients, AFailingSliceIsAnErrorNotAHang) {
 }
 
 TEST(ParallelGradients, MatchesOneThreadAndIsDeterministic) {
-  Jl2pConfig config = tiny_config();
-  config.hidden_size = 6;
-  const Jl2pModel model(config);
+  const Jl2pModel model(parallel_test_config());
   const ParameterBuffer<double> params = model.initial_parameters<double>(8);
   TrainingBatch<double> batch = tiny_batch(4);
   batch.sentences.push_back({2, 2, 2, 2, 2, 2});
