@@ -4,17 +4,13 @@
 
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/testing/input_error.hpp"
 
 namespace jl2p {
 namespace {
 
 std::string annotations_error(const std::string& json) {
-  try {
-    parse_annotations(json, "a.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
+  return testing::input_error_of([&] { parse_annotations(json, "a.json"); });
 }
 
 TEST(Annotations, KitMlAnnotationsLoadWithTheirTimes) {

@@ -12,6 +12,7 @@
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
+#include "jl2p/testing/input_error.hpp"
 
 namespace jl2p {
 namespace {
@@ -21,14 +22,7 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+std::string error_of(const std::function<void()>& action) { return testing::input_error_of(action); }
 
 TEST(KitRelease, LoadsAFolderAndTheSameFilesFromAZip) {
   JL2P_REQUIRE_SHARED_DATA(data);

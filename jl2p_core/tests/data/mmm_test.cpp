@@ -4,17 +4,13 @@
 
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/testing/input_error.hpp"
 
 namespace jl2p {
 namespace {
 
 std::string mmm_error(const std::string& xml) {
-  try {
-    parse_mmm_motion(xml, "m.xml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
+  return testing::input_error_of([&] { parse_mmm_motion(xml, "m.xml"); });
 }
 
 // Bone length between `joint` and its parent over all frames: max - min, mm.

@@ -3,17 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/testing/input_error.hpp"
 
 namespace jl2p {
 namespace {
 
 std::string npy_error(const std::string& bytes) {
-  try {
-    parse_npy(bytes, "j.npy");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
+  return testing::input_error_of([&] { parse_npy(bytes, "j.npy"); });
 }
 
 TEST(Npy, ReadsWhatNumpyWritesInFloat32AndFloat64) {

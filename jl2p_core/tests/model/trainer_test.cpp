@@ -11,6 +11,7 @@
 #include "jl2p/model/trainer.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/testing/input_error.hpp"
 
 namespace jl2p::model {
 namespace {
@@ -50,14 +51,7 @@ class TrainerTest : public ::testing::Test {
 };
 testing::TempDir* TrainerTest::dir_ = nullptr;
 
-std::string input_error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using testing::input_error_of;
 
 TEST_F(TrainerTest, CurriculumRunsItsStagesInOrderAndEndsAtTheWindow) {
   TrainerConfig c = tiny_config();

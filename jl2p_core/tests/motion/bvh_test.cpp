@@ -7,6 +7,7 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "test_motions.hpp"
 
 namespace jl2p {
@@ -21,12 +22,7 @@ double max_joint_error_mm(const Motion& a, const Motion& b) {
 }
 
 std::string bvh_error(const std::string& text) {
-  try {
-    parse_motion_bvh(text, "m.bvh");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
+  return testing::input_error_of([&] { parse_motion_bvh(text, "m.bvh"); });
 }
 
 std::string bvh_text(const Motion& motion) {

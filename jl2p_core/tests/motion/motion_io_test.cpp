@@ -7,19 +7,13 @@
 
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "test_motions.hpp"
 
 namespace jl2p {
 namespace {
 
-std::string input_error(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+std::string input_error(const std::function<void()>& action) { return testing::input_error_of(action); }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
