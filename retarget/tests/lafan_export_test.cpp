@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "error_message.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/util/csv.hpp"
 
 namespace jl2p {

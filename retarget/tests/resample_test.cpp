@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "error_message.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/retarget/limit_bounds.hpp"
 #include "limit_check.hpp"
 

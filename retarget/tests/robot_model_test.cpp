@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "error_message.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/retarget/kinematics.hpp"
 #include "jl2p/util/error.hpp"
 #include "test_robots.hpp"

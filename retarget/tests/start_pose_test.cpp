@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "error_message.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/retarget/start_pose.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/atomic_file.hpp"

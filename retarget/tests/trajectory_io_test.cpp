@@ -11,7 +11,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "error_message.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"

@@ -154,13 +154,8 @@ TEST(Mmm, MotionJointsMissingFromTheModelAreNamed) {
 }
 
 TEST(Mmm, MalformedModelsAreRejected) {
-  const auto model_error = [](const std::string& xml) -> std::string {
-    try {
-      parse_mmm_model(xml, "model.xml");
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "(no InputError)";
+  const auto model_error = [](const std::string& xml) {
+    return testing::input_error_of([&] { parse_mmm_model(xml, "model.xml"); });
   };
   EXPECT_EQ(model_error("<Robot RootNode='a'><RobotNode name='a'><Child name='b'/></RobotNode></Robot>"),
             "model.xml:1: RobotNode 'a'/Child: no RobotNode named 'b'");

@@ -4,21 +4,13 @@
 
 #include <fstream>
 
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 
 namespace jl2p {
 namespace {
 
-// The message of the InputError `statement` throws ("" when it throws nothing).
-template <typename F>
-std::string error_of(F&& statement) {
-  try {
-    statement();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::input_error_of;
 
 constexpr const char* kRobot =
     "name: arm\n"
@@ -43,20 +35,20 @@ TEST(Yaml, ReadsValuesAlongKeyPaths) {
 TEST(Yaml, WrongTypeNamesFileLineColumnAndKey) {
   const auto root = YamlNode::load_string(kRobot, "arm.yaml");
   const std::string message =
-      error_of([&] { root["joints"].at(1)["limits"].get<double>("upper"); });
+      input_error_of([&] { root["joints"].at(1)["limits"].get<double>("upper"); });
   EXPECT_EQ(message, "arm.yaml:8:14: joints[1].limits.upper: expected a number, got 'fast'");
 }
 
 TEST(Yaml, MissingKeyNamesTheParentAndTheKey) {
   const auto root = YamlNode::load_string(kRobot, "arm.yaml");
   const std::string message =
-      error_of([&] { root["joints"].at(0)["limits"].get<double>("acceleration"); });
+      input_error_of([&] { root["joints"].at(0)["limits"].get<double>("acceleration"); });
   EXPECT_EQ(message, "arm.yaml:4:13: joints[0].limits: missing required key 'acceleration'");
 }
 
 TEST(Yaml, UnknownKeyIsReportedWithTheAllowedOnes) {
   const auto root = YamlNode::load_string("name: a\nveloctiy: 3\n", "r.yaml");
-  const std::string message = error_of([&] { root.expect_keys({"name", "velocity"}); });
+  const std::string message = input_error_of([&] { root.expect_keys({"name", "velocity"}); });
   EXPECT_EQ(message,
             "r.yaml:2:1: veloctiy: unknown key 'veloctiy' (expected one of: name, velocity)");
 }
@@ -64,31 +56,31 @@ TEST(Yaml, UnknownKeyIsReportedWithTheAllowedOnes) {
 TEST(Yaml, NanAndInfinityAreRejected) {
   const auto root = YamlNode::load_string("a: .nan\nb: -.inf\n", "n.yaml");
   EXPECT_NE(
-      error_of([&] { root.get<double>("a"); }).find("n.yaml:1:4: a: expected a finite number"),
+      input_error_of([&] { root.get<double>("a"); }).find("n.yaml:1:4: a: expected a finite number"),
       std::string::npos);
-  EXPECT_NE(error_of([&] { root.get<double>("b"); }).find("n.yaml:2:4: b:"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { root.get<double>("b"); }).find("n.yaml:2:4: b:"), std::string::npos);
 }
 
 TEST(Yaml, IntegersAndBooleansAreChecked) {
   const auto root = YamlNode::load_string("id: 1.5\nok: maybe\nn: 7\nlist: [1, 2, x]\n", "t.yaml");
   EXPECT_EQ(root.get<int>("n"), 7);
-  EXPECT_EQ(error_of([&] { root.get<int>("id"); }),
+  EXPECT_EQ(input_error_of([&] { root.get<int>("id"); }),
             "t.yaml:1:5: id: expected an integer, got '1.5'");
-  EXPECT_EQ(error_of([&] { root.get<bool>("ok"); }),
+  EXPECT_EQ(input_error_of([&] { root.get<bool>("ok"); }),
             "t.yaml:2:5: ok: expected true or false, got 'maybe'");
-  EXPECT_EQ(error_of([&] { root.get<std::vector<int>>("list"); }),
+  EXPECT_EQ(input_error_of([&] { root.get<std::vector<int>>("list"); }),
             "t.yaml:4:14: list[2]: expected an integer, got 'x'");
 }
 
 TEST(Yaml, SyntaxErrorNamesLineAndColumn) {
-  const std::string message = error_of(
+  const std::string message = input_error_of(
       [] { YamlNode::load_string("joints:\n  - name: a\n   bad: [1, 2\n", "broken.yaml"); });
   EXPECT_EQ(message.rfind("broken.yaml:", 0), 0u) << message;
   EXPECT_NE(message.find("invalid YAML"), std::string::npos) << message;
 }
 
 TEST(Yaml, MissingFileIsNamed) {
-  const std::string message = error_of([] { YamlNode::load_file("/nonexistent/robot.yaml"); });
+  const std::string message = input_error_of([] { YamlNode::load_file("/nonexistent/robot.yaml"); });
   EXPECT_EQ(message, "/nonexistent/robot.yaml: no such file");
 }
 
@@ -99,7 +91,7 @@ TEST(Yaml, LoadsFromAFile) {
   EXPECT_EQ(root.get<std::string>("backend"), "sim");
   EXPECT_EQ(root.get<int>("rate_hz"), 200);
   EXPECT_EQ(
-      error_of([&] { root.get<std::string>("port"); }).find((dir / "hw.yaml").string() + ":1:1"),
+      input_error_of([&] { root.get<std::string>("port"); }).find((dir / "hw.yaml").string() + ":1:1"),
       0u);
 }
 

@@ -7,7 +7,7 @@
 
 namespace jl2p::testing {
 
-// What the InputError thrown by `action()` says, or "(no InputError)" if it throws none.
+// What the InputError thrown by `action()` says, or "" if it throws none.
 template <typename Action>
 std::string input_error_of(Action&& action) {
   try {
@@ -15,7 +15,7 @@ std::string input_error_of(Action&& action) {
   } catch (const InputError& e) {
     return e.what();
   }
-  return "(no InputError)";
+  return "";
 }
 
 }  // namespace jl2p::testing
