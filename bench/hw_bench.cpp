@@ -65,14 +65,15 @@ JointTrajectory smooth_trajectory() {
   return t;
 }
 
-// Per cycle: interpolation, limiting, read + write through the lifecycle checks, tracking
+// Per cycle: the spline, the limiter, read + write through the lifecycle checks, tracking
 // check, log row. 10 s at 500 Hz = 5001 cycles a run, on a ManualClock (no sleeping).
 template <typename MakeHardware>
 void run_executor(benchmark::State& state, MakeHardware make) {
   const JointTrajectory trajectory = smooth_trajectory();
-  const std::vector<JointLimits> limits(kJoints, JointLimits{-1.0, 1.0, 2.0});
+  const std::vector<JointLimits> limits(kJoints, JointLimits{-1.0, 1.0, 2.0, 20.0});
   ExecutorConfig config;
   config.rate_hz = 500.0;
+  config.allow_limiting = true;  // it starts and ends moving: the limiter works at both ends
   long cycles = 0;
   for (auto _ : state) {
     state.PauseTiming();

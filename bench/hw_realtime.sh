@@ -16,7 +16,7 @@ trap 'rm -rf "$work"' EXIT
   echo "executor: {rate_hz: $rate, tracking_tolerance: 0.5, stop_mode: hold}"
   echo "joints:"
   for j in $(seq 0 19); do
-    echo "  - {name: joint$j, limits: {lower: -1, upper: 1, velocity: 3}, sim: {time_constant_s: 0.02}}"
+    echo "  - {name: joint$j, limits: {lower: -1, upper: 1, velocity: 3, acceleration: 15}, sim: {time_constant_s: 0.02}}"
   done
 } > "$work/sim20.yaml"
 

@@ -6,6 +6,7 @@ jl2p_add_library(jl2p_hw
     src/sim_hardware.cpp
     src/safety_io.cpp
     src/gpio_safety_io.cpp
+    src/trajectory_sampler.cpp
     src/trajectory_executor.cpp
     src/hardware_config.cpp
     src/dynamixel_protocol.cpp

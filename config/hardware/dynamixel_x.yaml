@@ -1,5 +1,5 @@
 # jl2p hardware config: a 4-joint arm of Dynamixel X-series servos (XM430/XL430) on a U2D2
-# adapter, Protocol 2.0. Units: radians, rad/s, seconds; servo positions in counts.
+# adapter, Protocol 2.0. Units: radians, rad/s, rad/s^2, seconds; servo positions in counts.
 #   counts = zero_offset + direction * radians * counts_per_revolution / (2 pi)
 # The limits must map into each servo's position_range (checked when the file is loaded).
 backend: dynamixel
@@ -20,15 +20,15 @@ gpio:                        # optional safety lines (libgpiod; not opened in a 
 joints:
   - name: shoulder_pitch
     id: 1
-    limits: {lower: -1.57, upper: 1.57, velocity: 1.5}
+    limits: {lower: -1.57, upper: 1.57, velocity: 1.5, acceleration: 7.5}
   - name: shoulder_roll
     id: 2
     direction: -1
-    limits: {lower: -0.5, upper: 2.5, velocity: 1.5}
+    limits: {lower: -0.5, upper: 2.5, velocity: 1.5, acceleration: 7.5}
   - name: elbow
     id: 3
-    limits: {lower: 0.0, upper: 2.4, velocity: 2.0}
+    limits: {lower: 0.0, upper: 2.4, velocity: 2.0, acceleration: 10.0}
   - name: wrist
     id: 4
     zero_offset: 1024        # horn mounted a quarter turn off
-    limits: {lower: -1.5, upper: 1.5, velocity: 3.0}
+    limits: {lower: -1.5, upper: 1.5, velocity: 3.0, acceleration: 15.0}

@@ -10,6 +10,6 @@ sim:
     stuck_joint: {joint: elbow, after_cycles: 100}   # elbow jams 0.5 s into the run
 joints:
   - name: shoulder_pitch
-    limits: {lower: -1.57, upper: 1.57, velocity: 2.0}
+    limits: {lower: -1.57, upper: 1.57, velocity: 2.0, acceleration: 10.0}
   - name: elbow
-    limits: {lower: 0.0, upper: 2.4, velocity: 3.0}
+    limits: {lower: 0.0, upper: 2.4, velocity: 3.0, acceleration: 15.0}

@@ -40,11 +40,13 @@ BackendKind parse_backend(const YamlNode& node) {
 ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
   ExecutorConfig config;
   if (!node) return config;
-  node->expect_keys({"rate_hz", "tracking_tolerance", "stop_mode", "fault_deadline_s", "max_attempts"});
+  node->expect_keys({"rate_hz", "tracking_tolerance", "stop_mode", "fault_deadline_s", "max_attempts",
+                     "allow_limiting"});
   config.rate_hz = node->get_or<double>("rate_hz", config.rate_hz);
   config.tracking_tolerance = node->get_or<double>("tracking_tolerance", config.tracking_tolerance);
   config.fault_deadline_s = node->get_or<double>("fault_deadline_s", config.fault_deadline_s);
   config.max_attempts = node->get_or<int>("max_attempts", config.max_attempts);
+  config.allow_limiting = node->get_or<bool>("allow_limiting", config.allow_limiting);
   if (const auto mode = node->find("stop_mode")) {
     config.stop_mode = parse_choice<StopMode>(
         *mode, "stop_mode", {{"hold", StopMode::kHold}, {"torque_off", StopMode::kTorqueOff}});
@@ -82,6 +84,10 @@ JointLimits parse_limits(const YamlNode& joint, const std::string& name, const R
   }
   if (!std::isfinite(limits.velocity)) {
     at.fail("joint '" + name + "' needs a finite velocity limit" +
+            (robot != nullptr ? std::string(", here or in the robot model") : std::string()));
+  }
+  if (!std::isfinite(limits.acceleration)) {
+    at.fail("joint '" + name + "' needs a finite acceleration limit (rad/s^2)" +
             (robot != nullptr ? std::string(", here or in the robot model") : std::string()));
   }
   return limits;

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <optional>
 #include <sstream>
 
+#include "jl2p/hw/trajectory_sampler.hpp"
+#include "jl2p/retarget/limit_bounds.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
@@ -11,12 +15,109 @@ namespace jl2p::hw {
 namespace {
 
 constexpr long kMaxDeadlineMissEvents = 10;
+// A command within this of its target counts as on it (rad): far below any encoder's resolution
+// (4096 counts a turn: 1.5e-3 rad), far above the rounding of the spline and the limiter's
+// keeping 1e-7 below the limits (what a trajectory made at exactly the limits meets).
+constexpr double kOnTarget = 1e-6;
 
 std::string format_rad(double value) {
   std::ostringstream text;
   text.precision(4);
   text << value;
   return text.str();
+}
+
+// Trajectory positions per hardware joint at the times of the control cycles: the sampled
+// spline clamped to the position limits (the start position for joints the trajectory does not
+// name), with the speed at which that target moves from one cycle to the next.
+class TargetSampler {
+ public:
+  TargetSampler(const JointTrajectory& trajectory, const std::vector<int>& columns,
+                const std::vector<JointLimits>& limits, std::vector<double> start)
+      : sampler_(trajectory),
+        columns_(columns),
+        limits_(limits),
+        unclamped_(columns.size()),
+        target_(std::move(start)),
+        previous_(target_),
+        velocity_(columns.size(), 0.0) {}
+
+  // Targets at cycle time `t_s`, `period_s` after the previous call (the first call: at rest).
+  void advance(double t_s, double period_s) {
+    sampler_.seek(t_s);
+    for (std::size_t j = 0; j < columns_.size(); ++j) {
+      previous_[j] = target_[j];
+      if (columns_[j] >= 0) {
+        unclamped_[j] = sampler_.position(columns_[j]);
+        target_[j] = limits_[j].clamp(unclamped_[j]);
+      } else {
+        unclamped_[j] = target_[j];
+      }
+      velocity_[j] = first_ ? 0.0 : (target_[j] - previous_[j]) / period_s;
+      if (first_) previous_[j] = target_[j];
+    }
+    first_ = false;
+  }
+  double target(std::size_t j) const { return target_[j]; }
+  double velocity(std::size_t j) const { return velocity_[j]; }
+  double unclamped(std::size_t j) const { return unclamped_[j]; }  // before the position limits
+  bool clamped(std::size_t j) const { return unclamped_[j] != target_[j]; }
+
+ private:
+  TrajectorySampler sampler_;
+  const std::vector<int>& columns_;
+  const std::vector<JointLimits>& limits_;
+  std::vector<double> unclamped_;
+  std::vector<double> target_;
+  std::vector<double> previous_;
+  std::vector<double> velocity_;  // (target - previous target) / T
+  bool first_ = true;
+};
+
+// Where playing the trajectory exactly (from its first point at rest, to its last at rest,
+// sampled every period) would break a limit first: the joint, the time and the figure.
+std::optional<std::string> first_limit_violation(const JointTrajectory& trajectory,
+                                                 const std::vector<int>& columns,
+                                                 const std::vector<JointLimits>& limits,
+                                                 const std::vector<std::string>& names,
+                                                 double period_s) {
+  // 1e-6 relative: far above the rounding of finite differences, far below any real excess.
+  constexpr double kSlack = 1.0 + 1e-6;
+  TrajectorySampler sampler(trajectory);
+  const std::size_t n = columns.size();
+  std::vector<double> position(n, 0.0);
+  std::vector<double> velocity(n, 0.0);
+  const double duration = trajectory.duration_s();
+  // One cycle past the end, where the joint stands at the last point.
+  const long cycles = static_cast<long>(std::ceil(duration / period_s - 1e-9)) + 2;
+  for (long k = 0; k < cycles; ++k) {
+    const double t = std::min(static_cast<double>(k) * period_s, duration);
+    sampler.seek(t);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (columns[j] < 0) continue;
+      const JointLimits& lim = limits[j];
+      const double q = sampler.position(columns[j]);
+      const double v = k == 0 ? 0.0 : (q - position[j]) / period_s;
+      const double a = (v - velocity[j]) / period_s;
+      position[j] = q;
+      velocity[j] = v;
+      const std::string at = "joint '" + names[j] +
+                             "' at t=" + format_number(static_cast<double>(k) * period_s) + " s ";
+      if (!lim.contains(q)) {
+        return at + "is at " + format_rad(q) + ", outside its limits [" + format_rad(lim.lower) +
+               ", " + format_rad(lim.upper) + "]";
+      }
+      if (std::abs(v) > lim.velocity * kSlack) {
+        return at + "needs a velocity of " + format_rad(std::abs(v)) + ", its limit is " +
+               format_rad(lim.velocity);
+      }
+      if (std::abs(a) > lim.acceleration * kSlack) {
+        return at + "needs an acceleration of " + format_rad(std::abs(a)) + ", its limit is " +
+               format_rad(lim.acceleration);
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 // One execution: the state of the loop, so that run() reads as the sequence of steps.
@@ -26,16 +127,24 @@ class Execution {
             const ExecutorConfig& config, Clock& clock, SafetyIo* safety,
             const JointTrajectory& trajectory, std::vector<int> columns,
             const std::atomic<bool>* stop_request)
-      : hw_(hardware), limits_(limits), config_(config), clock_(clock), safety_(safety),
-        trajectory_(trajectory), columns_(std::move(columns)), stop_request_(stop_request),
-        n_(hardware.joint_count()), period_s_(1.0 / config.rate_hz) {
+      : hw_(hardware),
+        limits_(limits),
+        config_(config),
+        clock_(clock),
+        safety_(safety),
+        trajectory_(trajectory),
+        columns_(std::move(columns)),
+        stop_request_(stop_request),
+        n_(hardware.joint_count()),
+        period_s_(1.0 / config.rate_hz) {
     report_.log.joint_names = hardware.joint_names();
+    for (std::size_t j = 0; j < n_; ++j)
+      report_.joints.push_back({hardware.joint_names()[j], limits[j]});
     command_.assign(n_, 0.0);
     last_command_.assign(n_, 0.0);
     command_velocity_.assign(n_, 0.0);
-    start_position_.assign(n_, 0.0);
-    velocity_limited_.assign(n_, false);
-    position_limited_.assign(n_, false);
+    limited_.assign(n_, false);
+    clamped_.assign(n_, false);
     // Room for the whole run up front (up to 2^20 cycles), so the loop does not allocate.
     const double expected_cycles = trajectory.duration_s() * config.rate_hz + 16.0;
     const auto rows = static_cast<std::size_t>(std::min(expected_cycles, 1048576.0));
@@ -54,9 +163,10 @@ class Execution {
       if (k > 0) clock_.sleep_until_s(start_s + time_s_);
       const double cycle_begin_s = clock_.now_s();
       row_event_ = EventKind::kNone;
-      if (k == 0) add_event(EventKind::kStart, "playing " + std::to_string(trajectory_.step_count()) +
-                                                   " steps over " + format_rad(trajectory_.duration_s()) +
-                                                   " s at " + format_rad(config_.rate_hz) + " Hz");
+      if (k == 0)
+        add_event(EventKind::kStart, "playing " + std::to_string(trajectory_.step_count()) +
+                                         " steps over " + format_rad(trajectory_.duration_s()) +
+                                         " s at " + format_rad(config_.rate_hz) + " Hz");
       const bool done = cycle();
       ++report_.cycles;
       const double work_s = clock_.now_s() - cycle_begin_s;
@@ -65,19 +175,26 @@ class Execution {
       if (late_s > 0.0) {
         ++report_.deadline_misses;
         if (report_.deadline_misses <= kMaxDeadlineMissEvents) {
-          add_event(EventKind::kDeadlineMiss,
-                    "cycle ended " + format_rad(late_s * 1e3) + " ms after its deadline (work " +
-                        format_rad(work_s * 1e3) + " ms, period " + format_rad(period_s_ * 1e3) + " ms)");
+          add_event(EventKind::kDeadlineMiss, "cycle ended " + format_rad(late_s * 1e3) +
+                                                  " ms after its deadline (work " +
+                                                  format_rad(work_s * 1e3) + " ms, period " +
+                                                  format_rad(period_s_ * 1e3) + " ms)");
         }
       }
       if (done) break;
     }
     // The last cycle's period counts: N cycles at rate R take N / R seconds.
-    report_.elapsed_s = std::max(clock_.now_s(), start_s + static_cast<double>(report_.cycles) * period_s_) - start_s;
+    report_.elapsed_s =
+        std::max(clock_.now_s(), start_s + static_cast<double>(report_.cycles) * period_s_) -
+        start_s;
     return finish();
   }
 
  private:
+  // What the loop is doing: following the trajectory, or braking to rest (after a stop
+  // request or, in hold mode, an e-stop or tracking error) with the outcome to report then.
+  enum class Phase { kPlaying, kBraking };
+
   ExecutionReport finish() {
     report_.final_state = hw_.state();
     return std::move(report_);
@@ -128,53 +245,63 @@ class Execution {
   void release_enable() {
     if (safety_ == nullptr) return;
     const HardwareResult result = safety_->set_enable(false);
-    if (!result) add_event(EventKind::kBusFault, "could not release the enable line: " + result.message);
+    if (!result)
+      add_event(EventKind::kBusFault, "could not release the enable line: " + result.message);
   }
 
   bool stop_requested() const {
     return stop_request_ != nullptr && stop_request_->load(std::memory_order_relaxed);
   }
 
+  bool refuse(const std::string& message) {
+    report_.message = message;
+    add_event(EventKind::kRefused, report_.message);
+    return false;
+  }
+
   // Start-up checks; false (with the outcome set) when nothing may move.
   bool start() {
     report_.outcome = ExecutionOutcome::kRefused;
     if (hw_.state() == LifecycleState::kUnconfigured) {
-      report_.message = hw_.describe() +
-                        ": hardware must be configured and inactive (or active, holding) to "
-                        "start, but it is " + to_string(hw_.state());
-      add_event(EventKind::kRefused, report_.message);
-      return false;
+      return refuse(hw_.describe() +
+                    ": hardware must be configured and inactive (or active, holding) to start, "
+                    "but it is " +
+                    to_string(hw_.state()));
     }
     if (stop_requested()) {
       report_.outcome = ExecutionOutcome::kStopRequested;
-      report_.message = "stop requested before the start: nothing moved";
-      add_event(EventKind::kRefused, report_.message);
-      return false;
+      return refuse("stop requested before the start: nothing moved");
     }
-    if (estop_pressed()) {
-      report_.message = "refused to start: " + estop_message_;
-      add_event(EventKind::kRefused, report_.message);
-      return false;
-    }
+    if (estop_pressed()) return refuse("refused to start: " + estop_message_);
     if (const HardwareResult r = with_retries("read", [&] { return hw_.read(measured_); }); !r) {
       report_.outcome = ExecutionOutcome::kBusFault;
       report_.message = "could not read the start position: " + r.message;
       add_event(EventKind::kBusFault, report_.message);
       return false;
     }
+    const std::vector<double>& start = measured_.positions;
     for (std::size_t j = 0; j < n_; ++j) {
-      const double p = measured_.positions[j];
-      if (!limits_[j].contains(p)) {
-        report_.message = "refused to start: joint '" + hw_.joint_names()[j] + "' is at " +
-                          format_rad(p) + ", outside its limits [" + format_rad(limits_[j].lower) +
-                          ", " + format_rad(limits_[j].upper) + "]";
-        add_event(EventKind::kRefused, report_.message);
-        return false;
+      if (!limits_[j].contains(start[j])) {
+        return refuse("refused to start: joint '" + hw_.joint_names()[j] + "' is at " +
+                      format_rad(start[j]) + ", outside its limits [" +
+                      format_rad(limits_[j].lower) + ", " + format_rad(limits_[j].upper) + "]");
       }
     }
-    start_position_ = measured_.positions;
-    report_.start_positions = start_position_;
-    last_command_ = start_position_;
+    for (std::size_t j = 0; j < n_ && !config_.allow_limiting; ++j) {
+      if (columns_[j] < 0) continue;
+      const double gap = std::abs(trajectory_.positions(0, columns_[j]) - start[j]);
+      if (gap > config_.tracking_tolerance) {
+        return refuse(
+            "refused to start: the trajectory starts joint '" + hw_.joint_names()[j] + "' at " +
+            format_rad(trajectory_.positions(0, columns_[j])) + ", " + format_rad(gap) +
+            " from where it is (" + format_rad(start[j]) + "), more than the tracking tolerance " +
+            format_rad(config_.tracking_tolerance) +
+            "; start it from the robot's pose, or allow limiting to move there within the limits");
+      }
+    }
+    report_.start_positions = start;
+    last_command_ = start;
+    targets_.emplace(trajectory_, columns_, limits_, start);
     if (safety_ != nullptr) {
       if (const HardwareResult r = safety_->set_enable(true); !r) {
         report_.outcome = ExecutionOutcome::kBusFault;
@@ -196,78 +323,55 @@ class Execution {
     return true;
   }
 
-  // Position the trajectory asks of hardware joint j at time_s_ (linear interpolation; the
-  // last point after the end; the start position for joints the trajectory does not name).
-  void desired_positions() {
-    const auto& times = trajectory_.times_s;
-    while (segment_ + 1 < times.size() && times[segment_ + 1] <= time_s_) ++segment_;
-    const int k = static_cast<int>(segment_);
-    const bool past_end = segment_ + 1 >= times.size();
-    const double alpha =
-        past_end ? 0.0 : (time_s_ - times[segment_]) / (times[segment_ + 1] - times[segment_]);
-    for (std::size_t j = 0; j < n_; ++j) {
-      const int c = columns_[j];
-      if (c < 0) {
-        command_[j] = start_position_[j];
-      } else if (past_end) {
-        command_[j] = trajectory_.positions(k, c);
-      } else {
-        const double a = trajectory_.positions(k, c);
-        const double b = trajectory_.positions(k + 1, c);
-        command_[j] = a + alpha * (b - a);
-      }
-    }
-  }
-
-  // Limits command_ in place: one velocity-limited step from last_command_, then the position
-  // limits. Both hold afterwards because last_command_ itself is within the position limits.
-  // Returns whether the command now equals the (clamped) desired position of every joint.
-  bool limit_command() {
+  // command_ = one limited step towards the trajectory at time_s_. Returns whether every joint
+  // is on its (clamped) target, slow enough to stand still at the next step.
+  bool follow_command() {
+    targets_->advance(time_s_, period_s_);
     bool reached = true;
     for (std::size_t j = 0; j < n_; ++j) {
       const JointLimits& lim = limits_[j];
-      const double desired = command_[j];
-      const double step = lim.velocity * period_s_;
-      double limited = std::clamp(desired, last_command_[j] - step, last_command_[j] + step);
-      if (limited != desired) {
-        ++report_.velocity_limited_commands;
-        if (!velocity_limited_[j]) {
-          velocity_limited_[j] = true;
-          add_event(EventKind::kVelocityLimited,
-                    "joint '" + hw_.joint_names()[j] + "': trajectory faster than its velocity limit " +
-                        format_rad(lim.velocity) + "; commands limited to one step per period");
+      const double target = targets_->target(j);
+      const double next = track_step(lim, last_command_[j], command_velocity_[j], target,
+                                     targets_->velocity(j), period_s_);
+      JointPeaks& peaks = report_.joints[j];
+      if (std::abs(next - target) > kOnTarget) {
+        reached = false;
+        ++peaks.limited_commands;
+        ++report_.limited_commands;
+        if (!limited_[j]) {
+          limited_[j] = true;
+          add_event(EventKind::kMotionLimited,
+                    "joint '" + peaks.name + "': the trajectory is beyond its velocity limit " +
+                        format_rad(lim.velocity) + " or acceleration limit " +
+                        format_rad(lim.acceleration) + "; commands slowed within them");
+        }
+      } else if (std::abs(next - last_command_[j]) > lim.acceleration * period_s_ * period_s_) {
+        reached = false;  // on target, but too fast to stand still at the next step
+      }
+      if (targets_->clamped(j)) {
+        ++peaks.position_clamped_commands;
+        ++report_.position_clamped_commands;
+        if (!clamped_[j]) {
+          clamped_[j] = true;
+          add_event(EventKind::kPositionClamped,
+                    "joint '" + peaks.name + "': the trajectory asks " +
+                        format_rad(targets_->unclamped(j)) + ", outside its limits [" +
+                        format_rad(lim.lower) + ", " + format_rad(lim.upper) +
+                        "]; commands clamped");
         }
       }
-      const double clamped = lim.clamp(limited);
-      if (clamped != limited || lim.clamp(desired) != desired) {
-        if (lim.clamp(desired) != desired) ++report_.position_limited_commands;
-        if (!position_limited_[j] && lim.clamp(desired) != desired) {
-          position_limited_[j] = true;
-          add_event(EventKind::kPositionLimited,
-                    "joint '" + hw_.joint_names()[j] + "': trajectory asks " + format_rad(desired) +
-                        ", outside its limits [" + format_rad(lim.lower) + ", " +
-                        format_rad(lim.upper) + "]; commands clamped");
-        }
-      }
-      command_[j] = clamped;
-      if (clamped != lim.clamp(desired)) reached = false;
+      command_[j] = next;
     }
     return reached;
   }
 
-  // Braking after a stop request: each joint's command velocity shrinks by at most its
-  // acceleration limit x T per cycle (to zero at once where it has no finite one), the command
-  // stays within the position limits. Returns whether every joint has come to rest.
+  // command_ = one step of braking at the acceleration limits. Returns whether every joint is
+  // at rest.
   bool brake_command() {
     bool at_rest = true;
     for (std::size_t j = 0; j < n_; ++j) {
-      const JointLimits& lim = limits_[j];
-      const double v = command_velocity_[j];
-      const double dv = std::isfinite(lim.acceleration) ? lim.acceleration * period_s_ : std::abs(v);
-      const double speed = std::max(std::abs(v) - dv, 0.0);
-      const double next = lim.clamp(last_command_[j] + std::copysign(speed, v) * period_s_);
-      command_[j] = next;
-      if (next != last_command_[j]) at_rest = false;
+      command_[j] = braking_step(limits_[j], last_command_[j], command_velocity_[j], period_s_);
+      if (command_[j] != last_command_[j]) at_rest = false;
     }
     return at_rest;
   }
@@ -279,78 +383,103 @@ class Execution {
                                      : "deactivation reported a failure: " + r.message);
   }
 
-  // The stop of a fault: hold or torque off per config (a bus fault always deactivates).
-  void stop(ExecutionOutcome outcome, EventKind kind, const std::string& message, bool measured) {
+  // A fault (e-stop, tracking error) while playing: torque off at once, or brake to rest and
+  // hold, per stop_mode. Returns whether the run is over.
+  bool stop_for(ExecutionOutcome outcome, EventKind kind, const std::string& message) {
     report_.outcome = outcome;
     report_.message = message;
     add_event(kind, message);
-    if (outcome != ExecutionOutcome::kBusFault && config_.stop_mode == StopMode::kHold && measured) {
-      // Hold where the joints are, within limits and one step from the last command.
-      for (std::size_t j = 0; j < n_; ++j) {
-        const double step = limits_[j].velocity * period_s_;
-        command_[j] = limits_[j].clamp(std::clamp(measured_.positions[j], last_command_[j] - step,
-                                                  last_command_[j] + step));
-      }
-      const HardwareResult r = with_retries("write", [&] { return hw_.write(command_); });
-      if (r) {
-        last_command_ = command_;
-        add_event(EventKind::kStopped, "holding the measured position");
-        log_row();
-        return;
-      }
-      add_event(EventKind::kBusFault, "hold command failed, deactivating: " + r.message);
+    if (config_.stop_mode == StopMode::kTorqueOff) {
+      torque_off();
+      log_row();
+      return true;
     }
+    phase_ = Phase::kBraking;
+    add_event(EventKind::kStopped, "braking to rest at the acceleration limits, then holding");
+    return false;
+  }
+
+  // A read or write that failed through its retries: the hardware is deactivated.
+  void bus_fault(const std::string& message, bool measured) {
+    report_.outcome = ExecutionOutcome::kBusFault;
+    report_.message = message;
+    add_event(EventKind::kBusFault, message);
     torque_off();
     if (measured) log_row();
+  }
+
+  // The checks of a cycle after the read; true when the run is over.
+  bool check_faults() {
+    if (estop_pressed()) {
+      if (phase_ == Phase::kBraking) {
+        // Already stopping; an e-stop still takes the torque off where the mode says so.
+        if (config_.stop_mode == StopMode::kHold) return false;
+      }
+      return stop_for(ExecutionOutcome::kEstop, EventKind::kEstop, estop_message_);
+    }
+    if (phase_ == Phase::kBraking) return false;  // the commands leave the trajectory now
+    for (std::size_t j = 0; j < n_; ++j) {
+      const double error = std::abs(measured_.positions[j] - last_command_[j]);
+      if (error > config_.tracking_tolerance) {
+        return stop_for(ExecutionOutcome::kTrackingError, EventKind::kTrackingError,
+                        "tracking error: joint '" + hw_.joint_names()[j] + "' measured " +
+                            format_rad(measured_.positions[j]) + ", commanded " +
+                            format_rad(last_command_[j]) + " (error " + format_rad(error) +
+                            " > tolerance " + format_rad(config_.tracking_tolerance) + ")");
+      }
+    }
+    if (stop_requested()) {
+      phase_ = Phase::kBraking;
+      report_.outcome = ExecutionOutcome::kStopRequested;
+      report_.message = "stopped on request at t=" + format_rad(time_s_) + " s of " +
+                        format_rad(trajectory_.duration_s()) + " s, braked within limits";
+      add_event(EventKind::kStopped, "stop requested: braking at the acceleration limits");
+    }
+    return false;
+  }
+
+  // Peaks of the command just written (command_ against last_command_ and its velocity).
+  void record_peaks() {
+    for (std::size_t j = 0; j < n_; ++j) {
+      JointPeaks& peaks = report_.joints[j];
+      const double velocity = (command_[j] - last_command_[j]) / period_s_;
+      peaks.max_velocity = std::max(peaks.max_velocity, std::abs(velocity));
+      peaks.max_acceleration =
+          std::max(peaks.max_acceleration, std::abs(velocity - command_velocity_[j]) / period_s_);
+      command_velocity_[j] = velocity;
+    }
   }
 
   // One control cycle; true when the run is over.
   bool cycle() {
     if (const HardwareResult r = with_retries("read", [&] { return hw_.read(measured_); }); !r) {
-      stop(ExecutionOutcome::kBusFault, EventKind::kBusFault, "read failed: " + r.message, false);
-      return true;
-    }
-    if (estop_pressed()) {
-      stop(ExecutionOutcome::kEstop, EventKind::kEstop, estop_message_, true);
+      bus_fault("read failed: " + r.message, false);
       return true;
     }
     for (std::size_t j = 0; j < n_; ++j) {
       const double error = std::abs(measured_.positions[j] - last_command_[j]);
+      report_.joints[j].max_tracking_error = std::max(report_.joints[j].max_tracking_error, error);
       report_.max_tracking_error = std::max(report_.max_tracking_error, error);
-      if (error > config_.tracking_tolerance) {
-        stop(ExecutionOutcome::kTrackingError, EventKind::kTrackingError,
-             "tracking error: joint '" + hw_.joint_names()[j] + "' measured " +
-                 format_rad(measured_.positions[j]) + ", commanded " + format_rad(last_command_[j]) +
-                 " (error " + format_rad(error) + " > tolerance " +
-                 format_rad(config_.tracking_tolerance) + ")",
-             true);
-        return true;
-      }
     }
-    if (!braking_ && stop_requested()) {
-      braking_ = true;
-      add_event(EventKind::kStopped, "stop requested: braking at the acceleration limits");
-    }
+    if (check_faults()) return true;
     bool reached = false;
     bool at_rest = false;
-    if (braking_) {
+    if (phase_ == Phase::kBraking) {
       at_rest = brake_command();
     } else {
-      desired_positions();
-      reached = limit_command();
+      reached = follow_command();
     }
     if (const HardwareResult r = with_retries("write", [&] { return hw_.write(command_); }); !r) {
-      stop(ExecutionOutcome::kBusFault, EventKind::kBusFault, "write failed: " + r.message, true);
+      bus_fault("write failed: " + r.message, true);
       return true;
     }
-    for (std::size_t j = 0; j < n_; ++j) command_velocity_[j] = (command_[j] - last_command_[j]) / period_s_;
+    record_peaks();
     last_command_ = command_;
-    if (braking_) {
+    if (phase_ == Phase::kBraking) {
       if (at_rest) {
-        report_.outcome = ExecutionOutcome::kStopRequested;
-        report_.message = "stopped on request at t=" + format_rad(time_s_) + " s of " +
-                          format_rad(trajectory_.duration_s()) + " s, braked within limits";
-        add_event(EventKind::kStopped, report_.message);
+        add_event(EventKind::kStopped, report_.outcome == ExecutionOutcome::kStopRequested
+                                           ? report_.message
+                                           : std::string("at rest, holding"));
         if (config_.stop_mode == StopMode::kTorqueOff) torque_off();
       }
       log_row();
@@ -380,14 +509,13 @@ class Execution {
 
   ExecutionReport report_;
   JointState measured_;
+  std::optional<TargetSampler> targets_;  // from start() on
   std::vector<double> command_;
-  std::vector<double> last_command_;  // the command in force: within limits at all times
-  std::vector<double> command_velocity_;  // (last command - the one before) / T
-  bool braking_ = false;                  // a stop was requested: bringing every joint to rest
-  std::vector<double> start_position_;
-  std::vector<bool> velocity_limited_;
-  std::vector<bool> position_limited_;
-  std::size_t segment_ = 0;
+  std::vector<double> last_command_;      // the command in force: within limits at all times
+  std::vector<double> command_velocity_;  // (last command - the one before) / T; 0 at start
+  Phase phase_ = Phase::kPlaying;
+  std::vector<bool> limited_;  // per joint: a kMotionLimited event was given
+  std::vector<bool> clamped_;  // per joint: a kPositionClamped event was given
   long cycle_ = 0;
   double time_s_ = 0.0;
   EventKind row_event_ = EventKind::kNone;
@@ -416,8 +544,8 @@ const char* to_string(EventKind kind) {
   switch (kind) {
     case EventKind::kNone: return "none";
     case EventKind::kStart: return "start";
-    case EventKind::kVelocityLimited: return "velocity_limited";
-    case EventKind::kPositionLimited: return "position_limited";
+    case EventKind::kMotionLimited: return "motion_limited";
+    case EventKind::kPositionClamped: return "position_clamped";
     case EventKind::kRetry: return "retry";
     case EventKind::kDeadlineMiss: return "deadline_miss";
     case EventKind::kCompleted: return "completed";
@@ -431,7 +559,10 @@ const char* to_string(EventKind kind) {
 }
 
 void ExecutorConfig::validate(const std::string& where) const {
-  if (!(rate_hz > 0.0 && rate_hz <= 10000.0)) throw InputError(where, "rate_hz must be in (0, 10000]");
+  if (!(rate_hz >= kMinRateHz && rate_hz <= kMaxRateHz)) {
+    throw InputError(where, "rate_hz must be in [" + format_number(kMinRateHz) + ", " +
+                                format_number(kMaxRateHz) + "] Hz, got " + format_number(rate_hz));
+  }
   if (!(tracking_tolerance > 0.0) || !std::isfinite(tracking_tolerance)) {
     throw InputError(where, "tracking_tolerance must be a finite number > 0");
   }
@@ -443,7 +574,10 @@ void ExecutorConfig::validate(const std::string& where) const {
 
 TrajectoryExecutor::TrajectoryExecutor(HardwareInterface& hardware, std::vector<JointLimits> limits,
                                        ExecutorConfig config, Clock& clock, SafetyIo* safety)
-    : hardware_(hardware), limits_(std::move(limits)), config_(config), clock_(clock),
+    : hardware_(hardware),
+      limits_(std::move(limits)),
+      config_(config),
+      clock_(clock),
       safety_(safety) {
   config_.validate("executor");
   if (limits_.size() != hardware_.joint_count()) {
@@ -460,6 +594,9 @@ TrajectoryExecutor::TrajectoryExecutor(HardwareInterface& hardware, std::vector<
     if (!std::isfinite(l.velocity) || !(l.velocity > 0.0)) {
       throw InputError(where, "needs a finite velocity limit > 0");
     }
+    if (!std::isfinite(l.acceleration) || !(l.acceleration > 0.0)) {
+      throw InputError(where, "needs a finite acceleration limit > 0");
+    }
   }
 }
 
@@ -473,8 +610,8 @@ TrajectoryExecutor::Plan TrajectoryExecutor::plan(const JointTrajectory& traject
     if (it == names.end()) {
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw InputError("trajectory", "joint '" + name + "' is not a joint of the hardware (" +
-                                         known + ")");
+      throw InputError("trajectory",
+                       "joint '" + name + "' is not a joint of the hardware (" + known + ")");
     }
     plan.columns[static_cast<std::size_t>(it - names.begin())] = c;
   }
@@ -488,21 +625,59 @@ TrajectoryExecutor::Plan TrajectoryExecutor::plan(const JointTrajectory& traject
     l.velocity = std::min(l.velocity, t.velocity);
     l.acceleration = std::min(l.acceleration, t.acceleration);
     if (l.lower > l.upper) {
-      throw InputError("trajectory", "joint '" + names[j] + "': its limits do not overlap the hardware's");
+      throw InputError("trajectory",
+                       "joint '" + names[j] + "': its limits do not overlap the hardware's");
+    }
+  }
+  if (!config_.allow_limiting) {
+    if (const auto violation = first_limit_violation(trajectory, plan.columns, plan.limits, names,
+                                                     1.0 / config_.rate_hz)) {
+      throw InputError("trajectory", "cannot be followed within the limits at " +
+                                         format_number(config_.rate_hz) + " Hz: " + *violation +
+                                         " (allow limiting to play it slowed within the limits)");
     }
   }
   return plan;
 }
 
-void TrajectoryExecutor::check_fits(const JointTrajectory& trajectory) const { plan(trajectory); }
+void TrajectoryExecutor::check_fits(const JointTrajectory& trajectory) const {
+  plan(trajectory);
+}
 
 ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory,
                                         const std::atomic<bool>* stop_request) {
   static_assert(std::atomic<bool>::is_always_lock_free, "stop requests are set by signal handlers");
   Plan p = plan(trajectory);
-  Execution execution(hardware_, p.limits, config_, clock_, safety_, trajectory, std::move(p.columns),
-                      stop_request);
+  Execution execution(hardware_, p.limits, config_, clock_, safety_, trajectory,
+                      std::move(p.columns), stop_request);
   return execution.run();
+}
+
+bool ExecutionReport::within_limits() const {
+  return std::all_of(joints.begin(), joints.end(),
+                     [](const JointPeaks& j) { return j.within_limits(); });
+}
+
+void print_joint_peaks(std::ostream& out, const std::vector<JointPeaks>& joints) {
+  const auto fixed = [](double value, int digits) {
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(digits) << value;
+    return text.str();
+  };
+  out << std::left << std::setw(20) << "joint" << std::right << std::setw(14) << "max |v| rad/s"
+      << std::setw(8) << "limit" << std::setw(6) << "used" << std::setw(16) << "max |a| rad/s2"
+      << std::setw(8) << "limit" << std::setw(6) << "used" << std::setw(14) << "tracking rad"
+      << std::setw(9) << "limited" << std::setw(9) << "clamped"
+      << "\n";
+  for (const JointPeaks& j : joints) {
+    out << std::left << std::setw(20) << j.name << std::right << std::setw(14)
+        << fixed(j.max_velocity, 3) << std::setw(8) << fixed(j.limits.velocity, 2) << std::setw(5)
+        << fixed(100.0 * j.max_velocity / j.limits.velocity, 0) << "%" << std::setw(16)
+        << fixed(j.max_acceleration, 2) << std::setw(8) << fixed(j.limits.acceleration, 1)
+        << std::setw(5) << fixed(100.0 * j.max_acceleration / j.limits.acceleration, 0) << "%"
+        << std::setw(14) << fixed(j.max_tracking_error, 4) << std::setw(9) << j.limited_commands
+        << std::setw(9) << j.position_clamped_commands << "\n";
+  }
 }
 
 void write_execution_log(const ExecutionReport& report, const std::string& backend,
@@ -513,11 +688,13 @@ void write_execution_log(const ExecutionReport& report, const std::string& backe
   for (const auto& name : log.joint_names) columns.push_back("meas_" + name);
   std::vector<std::string> comments = {
       "jl2p execution log v1; units: time_s seconds, cmd_*/meas_* radians (metres for prismatic)",
-      "backend: " + backend + "; outcome: " + to_string(report.outcome) + "; cycles: " +
-          std::to_string(report.cycles) + "; deadline_misses: " + std::to_string(report.deadline_misses),
+      "backend: " + backend + "; outcome: " + to_string(report.outcome) +
+          "; cycles: " + std::to_string(report.cycles) +
+          "; deadline_misses: " + std::to_string(report.deadline_misses),
       "result: " + report.message,
-      "event codes: 0 none, 1 start, 2 velocity_limited, 3 position_limited, 4 retry, "
-      "5 deadline_miss, 6 completed, 7 stopped, 8 refused, 9 estop, 10 tracking_error, 11 bus_fault"};
+      "event codes: 0 none, 1 start, 2 motion_limited, 3 position_clamped, 4 retry, "
+      "5 deadline_miss, 6 completed, 7 stopped, 8 refused, 9 estop, 10 tracking_error, 11 "
+      "bus_fault"};
   for (const ExecutionEvent& e : report.events) {
     comments.push_back("event: cycle " + std::to_string(e.cycle) + " t=" + format_number(e.time_s) +
                        " s " + to_string(e.kind) + ": " + e.message);

@@ -1,5 +1,6 @@
 jl2p_add_test(jl2p_hw_tests
   SOURCES sim_hardware_test.cpp hardware_config_test.cpp trajectory_executor_test.cpp
+    trajectory_sampler_test.cpp
     servo_protocol_test.cpp servo_bus_hardware_test.cpp fake_servo_bus.cpp
     modbus_hardware_test.cpp modbus_test_server.cpp child_process.cpp
     gpio_safety_io_test.cpp hardware_session_test.cpp

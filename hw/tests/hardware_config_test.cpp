@@ -38,10 +38,10 @@ sim:
     transient_failure: {after_cycles: 5, count: 2}
 joints:
   - name: shoulder
-    limits: {lower: -1.5, upper: 1.5, velocity: 2.0}
+    limits: {lower: -1.5, upper: 1.5, velocity: 2.0, acceleration: 10}
     sim: {time_constant_s: 0.03, initial_position: 0.25}
   - name: elbow
-    limits: {lower: 0.1, upper: 2.0, velocity: 3.0}
+    limits: {lower: 0.1, upper: 2.0, velocity: 3.0, acceleration: 15}
 )";
 
 TEST(HardwareConfig, ReadsEveryFieldOfASimConfig) {
@@ -84,13 +84,19 @@ TEST(HardwareConfig, IntersectsLimitsWithTheRobotsAndChecksNames) {
 }
 
 TEST(HardwareConfig, LimitsMayComeFromTheRobotAlone) {
-  const std::vector<RobotJointLimits> robot = {{"a", JointLimits{-1.0, 1.0, 2.0}}};
+  const std::vector<RobotJointLimits> robot = {{"a", JointLimits{-1.0, 1.0, 2.0, 10.0}}};
   const HardwareConfig c = parse("backend: sim\njoints: [{name: a}]\n", robot);
   EXPECT_EQ(c.limits[0].upper, 1.0);
   EXPECT_THAT(error_of("backend: sim\njoints: [{name: a}]\n"),
               HasSubstr("joint 'a' needs finite lower and upper position limits"));
   EXPECT_THAT(error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1}}]\n"),
               HasSubstr("joints[0].limits: joint 'a' needs a finite velocity limit"));
+  // Without an acceleration limit the executor could not bound the commands' acceleration.
+  EXPECT_THAT(error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
+              HasSubstr("hw.yaml:2:28: joints[0].limits: joint 'a' needs a finite acceleration limit"));
+  const std::vector<RobotJointLimits> no_acceleration = {{"a", JointLimits{-1.0, 1.0, 2.0}}};
+  EXPECT_THAT(error_of("backend: sim\njoints: [{name: a}]\n", no_acceleration),
+              HasSubstr("needs a finite acceleration limit (rad/s^2), here or in the robot model"));
 }
 
 TEST(HardwareConfig, ErrorsNameTheFileLineAndKey) {
@@ -98,25 +104,25 @@ TEST(HardwareConfig, ErrorsNameTheFileLineAndKey) {
               HasSubstr("hw.yaml:1:10: backend: unknown backend 'warp'"));
   EXPECT_THAT(error_of("backend: sim\njoints: []\n"), HasSubstr("joints: needs at least one joint"));
   EXPECT_THAT(error_of("backend: sim\nexecutor: {rate_hz: 0}\njoints: [{name: a}]\n"),
-              HasSubstr("executor: rate_hz must be in (0, 10000]"));
+              HasSubstr("hw.yaml:2:11: executor: rate_hz must be in [10, 2000] Hz, got 0"));
   EXPECT_THAT(error_of("backend: sim\nexecutor: {stop_mode: brake}\njoints: [{name: a}]\n"),
               HasSubstr("executor.stop_mode: unknown stop_mode 'brake'"));
   EXPECT_THAT(
-      error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: 1, upper: -1, velocity: 1}}\n"),
+      error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: 1, upper: -1, velocity: 1, acceleration: 5}}\n"),
       HasSubstr("lower limit 1 is above upper limit -1"));
   EXPECT_THAT(error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, veloctiy: 1}}\n"),
               HasSubstr("joints[0].limits.veloctiy: unknown key 'veloctiy'"));
-  EXPECT_THAT(error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, velocity: 1}}\n"
-                       "  - {name: a, limits: {lower: -1, upper: 1, velocity: 1}}\n"),
+  EXPECT_THAT(error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"
+                       "  - {name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
               HasSubstr("joints[1].name: joint 'a' appears twice"));
   EXPECT_THAT(error_of("backend: sim\nsim: {faults: {stuck_joint: {joint: b, after_cycles: 1}}}\n"
-                       "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
+                       "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("sim.faults.stuck_joint.joint: unknown joint 'b' (joints: a)"));
-  EXPECT_THAT(error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1},"
+  EXPECT_THAT(error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5},"
                        " sim: {initial_position: 3}}]\n"),
               HasSubstr("joints[0].sim.initial_position: must be within the joint's limits [-1, 1]"));
   EXPECT_THAT(error_of("backend: sim\ngpio: {chip: gpiochip0}\n"
-                       "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
+                       "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("gpio: gpio needs an enable or an estop line"));
 }
 
@@ -139,7 +145,7 @@ TEST(HardwareConfig, LoadsAFileAndMakesTheSim) {
 TEST(HardwareConfig, ReadsGpioLines) {
   const HardwareConfig c = parse(
       "backend: sim\ngpio: {chip: gpiochip3, enable: {offset: 17}, estop: {offset: 27, active_low: true}}\n"
-      "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1}}]\n");
+      "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n");
   ASSERT_TRUE(c.gpio);
   EXPECT_EQ(c.gpio->chip, "gpiochip3");
   EXPECT_EQ(c.gpio->enable->offset, 17u);

@@ -14,10 +14,10 @@ using ::testing::HasSubstr;
 
 const char* kTwoJoints = R"(
 backend: sim
-executor: {rate_hz: 100}
+executor: {rate_hz: 100, allow_limiting: true}  # the trajectory starts away from the sim
 joints:
-  - {name: a, limits: {lower: -1, upper: 1, velocity: 1}, sim: {initial_position: 0.5}}
-  - {name: b, limits: {lower: 0, upper: 2, velocity: 1}}
+  - {name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}, sim: {initial_position: 0.5}}
+  - {name: b, limits: {lower: 0, upper: 2, velocity: 1, acceleration: 5}}
 )";
 
 JointTrajectory two_steps(const std::vector<std::string>& names) {
@@ -44,8 +44,8 @@ TEST(HardwareSession, ChecksAServoBusAndNamesWhatIsWrong) {
   bus.set_register(2, 132, 0, 4);  // servo 2 at -pi: outside [-1, 1]
   const std::string text = "backend: dynamixel\ndynamixel: {device: " + bus.device_path() +
                            ", reply_timeout_s: 0.5}\njoints:\n"
-                           "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}\n"
-                           "  - {name: b, id: 2, limits: {lower: -1, upper: 1, velocity: 1}}\n";
+                           "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"
+                           "  - {name: b, id: 2, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n";
   const HardwareCheck check = check_hardware(testing::parse_config(text, "dxl.yaml"), false);
   EXPECT_FALSE(check.ok);
   EXPECT_EQ(check.message, "dynamixel " + bus.device_path() + ": joint 'b' is outside its limits: nothing would move");
@@ -55,7 +55,7 @@ TEST(HardwareSession, ChecksAServoBusAndNamesWhatIsWrong) {
   EXPECT_EQ(bus.get_register(1, 64, 1), 0);  // a check never enables torque
 
   const std::string missing = "backend: dynamixel\ndynamixel: {device: /dev/ttyJL2P_NONE}\njoints:\n"
-                              "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}\n";
+                              "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n";
   const HardwareCheck none = check_hardware(testing::parse_config(missing, "dxl.yaml"), false);
   EXPECT_FALSE(none.ok);
   EXPECT_THAT(none.message, HasSubstr("dynamixel /dev/ttyJL2P_NONE: cannot open the serial port"));
@@ -69,7 +69,7 @@ TEST(HardwareSession, PlaysADryRunAndRejectsABadTrajectoryBeforeTheBusOpens) {
   EXPECT_EQ(report.backend, "sim");
 
   const std::string missing = "backend: dynamixel\ndynamixel: {device: /dev/ttyJL2P_NONE}\njoints:\n"
-                              "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}\n";
+                              "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n";
   const HardwareConfig dxl = testing::parse_config(missing, "dxl.yaml");
   EXPECT_THROW(play_trajectory(dxl, two_steps({"zz"}), false), InputError);
   const SessionReport refused = play_trajectory(dxl, two_steps({"a"}), false);

@@ -217,7 +217,8 @@ TEST(ModbusHardware, TheExecutorStopsWhenTheDriveStopsAnswering) {
   ExecutorConfig config;
   config.rate_hz = 100;
   config.max_attempts = 2;
-  const JointLimits limits{-1.0, 1.0, 2.0};
+  config.allow_limiting = true;  // the drive's joints start away from the trajectory
+  const JointLimits limits{-1.0, 1.0, 2.0, 20.0};
   TrajectoryExecutor executor(recorder, {limits, limits, limits}, config, clock);
   JointTrajectory t;
   t.joint_names = {"a", "c"};
@@ -254,7 +255,7 @@ joints:
     goal: {address: 10, type: float32, word_order: little}
     present: {address: 12, type: float32, word_order: little, table: input}
     scale: 57.29577951308232
-    limits: {lower: -1, upper: 1, velocity: 1}
+    limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}
 )", "drive.yaml");
   ASSERT_TRUE(c.modbus);
   EXPECT_EQ(c.modbus->transport, ModbusTransport::kRtu);
@@ -271,13 +272,13 @@ joints:
   const auto error = [](const std::string& text) { return testing::config_error(text, "drive.yaml"); };
   const std::string head = "backend: modbus\nmodbus: {transport: tcp, host: 10.0.0.2, port: 502}\njoints:\n";
   EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0, type: int16}, present: {address: 1, type: int16},\n"
-                           "     scale: 100000, limits: {lower: -1, upper: 1, velocity: 1}}\n"),
+                           "     scale: 100000, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
               HasSubstr("joints[0].limits: joint 'a': limit -1 rad is -1e+05 counts, beyond what the int16 goal register holds"));
   EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0, type: int64}, present: {address: 1},\n"
-                           "     limits: {lower: -1, upper: 1, velocity: 1}}\n"),
+                           "     limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
               HasSubstr("joints[0].goal.type: unknown register type 'int64'"));
-  EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0}, present: {address: 10}, limits: {lower: -1, upper: 1, velocity: 1}}\n"
-                           "  - {name: b, slave: 1, goal: {address: 1}, present: {address: 12}, limits: {lower: -1, upper: 1, velocity: 1}}\n"),
+  EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0}, present: {address: 10}, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"
+                           "  - {name: b, slave: 1, goal: {address: 1}, present: {address: 12}, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
               HasSubstr("modbus: modbus: joints 'a' and 'b' share goal register 1 of slave 1"));
   EXPECT_THAT(error("backend: modbus\nmodbus: {transport: udp}\njoints: [{name: a}]\n"),
               HasSubstr("modbus.transport: unknown transport 'udp'"));

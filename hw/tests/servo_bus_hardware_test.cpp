@@ -169,7 +169,7 @@ TEST_P(ServoBusTest, TheExecutorPlaysOnTheBusAndStopsWhenAServoGoesSilent) {
   config.rate_hz = 100;
   config.max_attempts = 2;
   config.stop_mode = StopMode::kHold;
-  const JointLimits limits{-1.0, 1.0, 2.0};
+  const JointLimits limits{-1.0, 1.0, 2.0, 20.0};
   TrajectoryExecutor executor(recorder, {limits, limits}, config, clock);
   JointTrajectory t;
   t.joint_names = {"a", "b"};
@@ -225,7 +225,7 @@ backend: feetech
 feetech: {device: /dev/ttyACM0, baud: 500000, series: scs, control_table: {present_velocity: null}}
 joints:
   - {name: a, id: 3, direction: -1, zero_offset: 512, counts_per_revolution: 1024,
-     position_range: [0, 1023], limits: {lower: -1, upper: 1, velocity: 2}}
+     position_range: [0, 1023], limits: {lower: -1, upper: 1, velocity: 2, acceleration: 10}}
 )", "bus.yaml");
   ASSERT_TRUE(c.servo_bus);
   EXPECT_EQ(c.servo_bus->kind, ServoBusKind::kFeetechScs);
@@ -241,19 +241,19 @@ joints:
 
   const auto error = [](const std::string& text) { return testing::config_error(text, "bus.yaml"); };
   EXPECT_THAT(error("backend: dynamixel\ndynamixel: {device: /dev/x}\n"
-                    "joints: [{name: a, id: 1, limits: {lower: -4, upper: 1, velocity: 1}}]\n"),
+                    "joints: [{name: a, id: 1, limits: {lower: -4, upper: 1, velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("joints[0].limits: joint 'a': limit -4 rad is -560 counts, outside the "
                         "servo's position_range [0, 4095]"));
   EXPECT_THAT(error("backend: dynamixel\ndynamixel: {device: /dev/x, baud: 1234}\n"
-                    "joints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
+                    "joints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("dynamixel.baud: unsupported baud rate 1234"));
   EXPECT_THAT(error("backend: dynamixel\ndynamixel: {device: /dev/x}\n"
-                    "joints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}},\n"
-                    "         {name: b, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
+                    "joints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}},\n"
+                    "         {name: b, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("joints[1].id: servo id 1 is used by two joints"));
-  EXPECT_THAT(error("backend: dynamixel\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
+  EXPECT_THAT(error("backend: dynamixel\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("missing required key 'dynamixel'"));
-  EXPECT_THAT(error("backend: sim\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
+  EXPECT_THAT(error("backend: sim\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("joints[0].id: unknown key 'id'"));
 }
 

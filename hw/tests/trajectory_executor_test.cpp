@@ -22,7 +22,9 @@ namespace {
 using ::testing::HasSubstr;
 using testing::RecordingHardware;
 
-JointTrajectory ramp(const std::vector<std::string>& names, double from, double to, double duration,
+// From `from` to `to` in `duration` seconds, starting and ending at rest: smoothstep
+// (3 s^2 - 2 s^3) sampled at `steps` points, peak velocity 1.5 d / T, acceleration 6 d / T^2.
+JointTrajectory move(const std::vector<std::string>& names, double from, double to, double duration,
                      int steps = 11) {
   JointTrajectory t;
   t.joint_names = names;
@@ -30,16 +32,55 @@ JointTrajectory ramp(const std::vector<std::string>& names, double from, double 
   for (int k = 0; k < steps; ++k) {
     const double s = static_cast<double>(k) / (steps - 1);
     t.times_s.push_back(s * duration);
-    t.positions.row(k).setConstant(from + s * (to - from));
+    t.positions.row(k).setConstant(from + (3 * s * s - 2 * s * s * s) * (to - from));
   }
   return t;
+}
+
+// Two points: a jump to `to` at time `duration`.
+JointTrajectory jump(const std::vector<std::string>& names, double from, double to,
+                     double duration) {
+  JointTrajectory t;
+  t.joint_names = names;
+  t.times_s = {0.0, duration};
+  t.positions.resize(2, static_cast<int>(names.size()));
+  t.positions.row(0).setConstant(from);
+  t.positions.row(1).setConstant(to);
+  return t;
+}
+
+// Every command of `writes` within `limits` (per joint), its velocity and acceleration from
+// rest at `start` included; "" when so, else where it is not.
+std::string limit_breach(const std::vector<std::vector<double>>& writes,
+                         const std::vector<double>& start, const std::vector<JointLimits>& limits,
+                         double period) {
+  std::vector<double> previous = start;
+  std::vector<double> velocity(start.size(), 0.0);
+  for (std::size_t k = 0; k < writes.size(); ++k) {
+    for (std::size_t j = 0; j < start.size(); ++j) {
+      const JointLimits& l = limits[j];
+      const double q = writes[k][j];
+      const double v = (q - previous[j]) / period;
+      const double a = (v - velocity[j]) / period;
+      const std::string at = "write " + std::to_string(k) + " joint " + std::to_string(j) + ": ";
+      if (!l.contains(q)) return at + "position " + std::to_string(q);
+      if (std::abs(v) > l.velocity * (1 + 1e-9)) return at + "velocity " + std::to_string(v);
+      if (std::abs(a) > l.acceleration * (1 + 1e-9))
+        return at + "acceleration " + std::to_string(a);
+      previous[j] = q;
+      velocity[j] = v;
+    }
+  }
+  return "";
 }
 
 // A sim behind a recorder, configured, with its executor.
 struct Rig {
   Rig(std::vector<std::string> names, SimConfig sim_config, std::vector<JointLimits> limits,
       ExecutorConfig config, SafetyIo* safety = nullptr)
-      : sim(names, std::move(sim_config), clock), recorder(sim), limits_(limits),
+      : sim(names, std::move(sim_config), clock),
+        recorder(sim),
+        limits_(limits),
         executor(recorder, std::move(limits), config, clock, safety) {
     EXPECT_TRUE(recorder.configure());
   }
@@ -56,12 +97,17 @@ SimConfig sim_for(std::size_t joints, double tau = 0.01, double vmax = 2.0) {
   return config;
 }
 
-const JointLimits kLimits{-1.0, 1.0, 1.0};
+const JointLimits kLimits{-1.0, 1.0, 1.0, 10.0};  // rad, rad/s, rad/s^2
 
 ExecutorConfig at_rate(double hz, StopMode mode = StopMode::kHold) {
   ExecutorConfig c;
   c.rate_hz = hz;
   c.stop_mode = mode;
+  return c;
+}
+
+ExecutorConfig limiting(ExecutorConfig c) {
+  c.allow_limiting = true;
   return c;
 }
 
@@ -73,41 +119,79 @@ int count_events(const ExecutionReport& r, EventKind kind) {
 
 TEST(TrajectoryExecutor, PlaysATrajectoryToItsEnd) {
   Rig rig({"a", "b"}, sim_for(2), {kLimits, kLimits}, at_rate(100));
-  const ExecutionReport r = rig.executor.run(ramp({"a", "b"}, 0.0, 0.5, 1.0));
+  const JointTrajectory t = move({"a", "b"}, 0.0, 0.5, 1.0);
+  const ExecutionReport r = rig.executor.run(t);
   ASSERT_TRUE(r.completed()) << r.message;
-  EXPECT_EQ(r.cycles, 101);  // t = 0, 0.01, ..., 1.0
+  EXPECT_EQ(r.cycles, 101);               // t = 0, 0.01, ..., 1.0
   EXPECT_NEAR(r.elapsed_s, 1.01, 1e-12);  // on the ManualClock: exactly 101 periods
   EXPECT_NEAR(r.achieved_rate_hz(), 100.0, 1e-9);
   EXPECT_EQ(r.log.rows(), 101u);
   EXPECT_EQ(rig.recorder.writes.back(), (std::vector<double>{0.5, 0.5}));
-  EXPECT_NEAR(rig.recorder.writes[50][0], 0.25, 1e-12);  // linear interpolation at t = 0.5
-  EXPECT_EQ(r.final_state, LifecycleState::kActive);     // hold: stays active at the end
+  EXPECT_NEAR(rig.recorder.writes[50][0], 0.25, 1e-9);  // the point at t = 0.5
+  EXPECT_EQ(r.final_state, LifecycleState::kActive);    // hold: stays active at the end
   EXPECT_EQ(r.deadline_misses, 0);
-  EXPECT_EQ(r.velocity_limited_commands, 0);
+  EXPECT_EQ(r.limited_commands, 0);
+  EXPECT_EQ(r.position_clamped_commands, 0);
   EXPECT_LT(r.max_tracking_error, 0.01);
   EXPECT_EQ(count_events(r, EventKind::kStart), 1);
   EXPECT_EQ(count_events(r, EventKind::kCompleted), 1);
+  // The report's peaks are those of the commands written: within limits, near the smoothstep's.
+  ASSERT_EQ(r.joints.size(), 2u);
+  EXPECT_EQ(limit_breach(rig.recorder.writes, {0.0, 0.0}, {kLimits, kLimits}, 0.01), "");
+  EXPECT_TRUE(r.within_limits());
+  EXPECT_NEAR(r.joints[0].max_velocity, 0.75, 0.02);
+  EXPECT_LT(r.joints[0].max_acceleration, 6.0);  // the smoothstep's own: 3 rad/s^2
+  EXPECT_EQ(r.joints[1].name, "b");
+}
+
+// Between its points the trajectory is a spline continuous in velocity: a coarse trajectory
+// (12.5 Hz, as retarget writes by default) played at 200 Hz has no velocity corners.
+TEST(TrajectoryExecutor, InterpolatesCoarseTrajectoriesWithoutVelocityCorners) {
+  Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(200));
+  const JointTrajectory t = move({"a"}, 0.0, 0.8, 2.0, 26);  // 25 steps of 80 ms
+  const ExecutionReport r = rig.executor.run(t);
+  ASSERT_TRUE(r.completed()) << r.message;
+  EXPECT_EQ(r.limited_commands, 0);
+  // The smoothstep's own peak acceleration is 6 * 0.8 / 4 = 1.2 rad/s^2 (the spline through its
+  // points is only continuous in velocity: up to about twice that); linear interpolation between
+  // the points would step the velocity by up to 0.05 rad/s in one 5 ms cycle (10 rad/s^2).
+  EXPECT_LT(r.joints[0].max_acceleration, 3.0);
+  EXPECT_NEAR(r.joints[0].max_velocity, 0.6, 0.02);
 }
 
 TEST(TrajectoryExecutor, TorqueOffModeDeactivatesAtTheEndAndReleasesEnable) {
   FakeSafetyIo safety;
   Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100, StopMode::kTorqueOff), &safety);
-  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.2, 0.5));
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.2, 0.5));
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(r.final_state, LifecycleState::kInactive);
   EXPECT_EQ(safety.enable_history(), (std::vector<bool>{true, false}));
 }
 
 TEST(TrajectoryExecutor, LimitsTheTrajectoryCarriesTightenTheHardwares) {
-  Rig rig({"a"}, sim_for(1, 0.0, 10.0), {kLimits}, at_rate(100));
-  JointTrajectory t = ramp({"a"}, 0.0, 0.9, 0.5);
-  t.limits = {JointLimits{-0.5, 0.4, 0.5}};
+  const JointLimits tight{-0.5, 0.4, 0.5, 10.0};
+  JointTrajectory t = move({"a"}, 0.0, 0.9, 0.5);
+  t.limits = {tight};
+  {
+    Rig rig({"a"}, sim_for(1, 0.0, 10.0), {kLimits}, at_rate(100));
+    // Beyond the trajectory's own limits: refused before anything moves.
+    try {
+      rig.executor.run(t);
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("cannot be followed within the limits at 100 Hz: joint 'a'"));
+    }
+    EXPECT_TRUE(rig.recorder.writes.empty());
+  }
+  Rig rig({"a"}, sim_for(1, 0.0, 10.0), {kLimits}, limiting(at_rate(100)));
   const ExecutionReport r = rig.executor.run(t);
   ASSERT_TRUE(r.completed()) << r.message;
-  for (const auto& w : rig.recorder.writes) EXPECT_LE(w[0], 0.4);
+  EXPECT_EQ(limit_breach(rig.recorder.writes, {0.0}, {tight}, 0.01), "");
   EXPECT_EQ(rig.recorder.writes.back()[0], 0.4);
-  EXPECT_EQ(rig.recorder.writes.size(), 81u);  // 0.4 rad at 0.5 rad/s, 100 Hz
-  t.limits = {JointLimits{2.0, 3.0, 0.5}};
+  EXPECT_GT(r.limited_commands, 0);
+  EXPECT_GT(r.position_clamped_commands, 0);
+  EXPECT_EQ(r.joints[0].limits.velocity, 0.5);
+  t.limits = {JointLimits{2.0, 3.0, 0.5, 1.0}};
   EXPECT_THROW(rig.executor.run(t), InputError);
 }
 
@@ -115,35 +199,92 @@ TEST(TrajectoryExecutor, JointsTheTrajectoryDoesNotNameHoldTheirStart) {
   SimConfig sim = sim_for(2);
   sim.joints[1].initial_position = 0.3;
   Rig rig({"a", "b"}, sim, {kLimits, kLimits}, at_rate(100));
-  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.5, 0.5));
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 1.0));
   ASSERT_TRUE(r.completed()) << r.message;
   for (const auto& w : rig.recorder.writes) EXPECT_EQ(w[1], 0.3);
 }
 
-TEST(TrajectoryExecutor, LimitsStepsAndPositionsAndFinishesAtTheClampedEnd) {
-  // Jump to 5 rad at once: commands ramp at 1 rad/s and stop at the upper limit 1.
-  JointTrajectory jump = ramp({"a"}, 0.0, 5.0, 0.01, 2);
-  Rig rig({"a"}, sim_for(1, 0.0, 10.0), {kLimits}, at_rate(100));
-  const ExecutionReport r = rig.executor.run(jump);
+// A jump to 5 rad, far past the upper limit 1, played with limiting allowed: the command
+// speeds up at the acceleration limit to the velocity limit, brakes in time and stops on the
+// limit, never past it.
+TEST(TrajectoryExecutor, LimitingAJumpAcceleratesCruisesAndBrakesOntoTheLimit) {
+  Rig rig({"a"}, sim_for(1, 0.0, 10.0), {kLimits}, limiting(at_rate(100)));
+  const ExecutionReport r = rig.executor.run(jump({"a"}, 0.0, 5.0, 0.01));
   ASSERT_TRUE(r.completed()) << r.message;
-  EXPECT_EQ(rig.recorder.writes.size(), 101u);  // 100 steps of 0.01 rad, then at the limit
-  EXPECT_EQ(rig.recorder.writes.back()[0], 1.0);
-  EXPECT_GT(r.velocity_limited_commands, 90);
-  EXPECT_GT(r.position_limited_commands, 0);
-  EXPECT_EQ(count_events(r, EventKind::kVelocityLimited), 1);
-  EXPECT_EQ(count_events(r, EventKind::kPositionLimited), 1);
+  const auto& w = rig.recorder.writes;
+  EXPECT_EQ(limit_breach(w, {0.0}, {kLimits}, 0.01), "");
+  EXPECT_EQ(w.back()[0], 1.0);
+  // 1 rad at 1 rad/s with 0.1 s to speed up and 0.1 s to stop: about 1.1 s.
+  EXPECT_NEAR(static_cast<double>(w.size()) * 0.01, 1.1, 0.05);
+  EXPECT_NEAR(r.joints[0].max_velocity, 1.0, 1e-6);
+  EXPECT_GT(r.limited_commands, 90);
+  EXPECT_GT(r.position_clamped_commands, 0);
+  EXPECT_EQ(count_events(r, EventKind::kMotionLimited), 1);
+  EXPECT_EQ(count_events(r, EventKind::kPositionClamped), 1);
+  EXPECT_TRUE(r.within_limits());
 }
 
-// The property the executor exists for: over random trajectories, many of them violating the
-// limits on purpose, and with faults injected, every command that reaches the hardware is
-// within the position limits and within one velocity-limited step of the previous command
-// (the first one: of the measured start position).
+// What cannot be followed is refused before anything moves, naming the joint, time and figure.
+TEST(TrajectoryExecutor, RefusesWhatItCannotFollowUnlessLimitingIsAllowed) {
+  const auto refusal = [](const JointTrajectory& t, ExecutorConfig config) -> std::string {
+    Rig rig({"a"}, sim_for(1), {kLimits}, config);
+    try {
+      rig.executor.check_fits(t);
+      rig.executor.run(t);
+    } catch (const InputError& e) {
+      EXPECT_TRUE(rig.recorder.writes.empty());
+      EXPECT_EQ(rig.recorder.activations, 0);
+      return e.what();
+    }
+    return "";
+  };
+  // 0.05 rad in 0.1 s from rest: 14 rad/s^2 in the first cycle (the spline's 6 d / T^2 = 30).
+  EXPECT_THAT(refusal(jump({"a"}, 0.0, 0.05, 0.1), at_rate(100)),
+              HasSubstr("cannot be followed within the limits at 100 Hz: joint 'a' at t=0.01 s "
+                        "needs an acceleration of 14, its limit is 10"));
+  EXPECT_THAT(refusal(move({"a"}, 0.0, 0.9, 1.0), at_rate(100)),  // 1.35 rad/s at the middle
+              HasSubstr("at t=0.25 s needs a velocity of 1.016, its limit is 1"));
+  EXPECT_THAT(refusal(move({"a"}, 0.0, 1.5, 20.0), at_rate(100)),
+              HasSubstr(", outside its limits [-1, 1]"));
+  // Ending in motion (a velocity given at the last point) needs an acceleration to stop.
+  JointTrajectory moving = jump({"a"}, 0.0, 0.5, 1.0);
+  moving.velocities = Eigen::MatrixXd::Zero(2, 1);
+  moving.velocities(1, 0) = 0.5;
+  EXPECT_THAT(refusal(moving, at_rate(100)), HasSubstr("at t=1.01 s needs an acceleration of"));
+  // The same ones with limiting allowed are played (limited); smooth ones are never refused.
+  EXPECT_EQ(refusal(jump({"a"}, 0.0, 0.05, 0.1), limiting(at_rate(100))), "");
+  EXPECT_EQ(refusal(moving, limiting(at_rate(100))), "");
+  EXPECT_EQ(refusal(move({"a"}, 0.0, 0.5, 1.0), at_rate(100)), "");
+}
+
+TEST(TrajectoryExecutor, RefusesATrajectoryThatStartsAwayFromTheRobot) {
+  SimConfig sim = sim_for(1);
+  sim.joints[0].initial_position = -0.5;
+  {
+    Rig rig({"a"}, sim, {kLimits}, at_rate(100));
+    const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.2, 1.0));
+    EXPECT_EQ(r.outcome, ExecutionOutcome::kRefused);
+    EXPECT_THAT(r.message, HasSubstr("the trajectory starts joint 'a' at 0, 0.5 from where it is"));
+    EXPECT_TRUE(rig.recorder.writes.empty());
+    EXPECT_EQ(rig.recorder.activations, 0);
+  }
+  Rig rig({"a"}, sim, {kLimits}, limiting(at_rate(100)));
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.2, 1.0));
+  ASSERT_TRUE(r.completed()) << r.message;
+  EXPECT_EQ(limit_breach(rig.recorder.writes, {-0.5}, {kLimits}, 0.01), "");
+  EXPECT_EQ(rig.recorder.writes.back()[0], 0.2);
+}
+
+// The property the executor exists for: over random trajectories (sampled at 1 Hz to 1 kHz,
+// with steps, spikes and jumps from the start pose, far outside the limits on purpose), random
+// control rates, stop requests and faults, every command that reaches the hardware is within
+// the position, velocity and acceleration limits (finite differences from rest at the start).
 TEST(TrajectoryExecutor, NoCommandOutsideLimitsEverReachesTheHardware) {
-  std::mt19937_64 rng(20261212);
+  std::mt19937_64 rng(20261216);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   long commands_checked = 0;
   int refused = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 600; ++trial) {
     const int joints = 1 + static_cast<int>(unit(rng) * 4);
     std::vector<std::string> names;
     std::vector<JointLimits> limits;
@@ -152,36 +293,41 @@ TEST(TrajectoryExecutor, NoCommandOutsideLimitsEverReachesTheHardware) {
       names.push_back("j" + std::to_string(j));
       const double lower = -3.0 * unit(rng);
       const double upper = lower + 0.01 + 3.0 * unit(rng);
-      limits.push_back({lower, upper, 0.05 + 5.0 * unit(rng)});
-      sim.joints.push_back({0.1 * unit(rng), 0.05 + 5.0 * unit(rng),
-                            lower + unit(rng) * (upper - lower)});
+      limits.push_back({lower, upper, 0.05 + 5.0 * unit(rng), 0.5 + 50.0 * unit(rng)});
+      sim.joints.push_back(
+          {0.1 * unit(rng), 0.05 + 5.0 * unit(rng), lower + unit(rng) * (upper - lower)});
     }
     sim.noise_stddev = unit(rng) < 0.3 ? 0.01 : 0.0;
     sim.latency_s = unit(rng) < 0.3 ? 0.01 : 0.0;
     sim.seed = static_cast<std::uint64_t>(trial);
     if (unit(rng) < 0.2) sim.faults.stuck_joint = SimFaults::Stuck{0, 20};
     if (unit(rng) < 0.2) sim.faults.stop_answering_after_cycles = 30;
-    ExecutorConfig config = at_rate(50.0 + 450.0 * unit(rng),
-                                    unit(rng) < 0.5 ? StopMode::kHold : StopMode::kTorqueOff);
+    ExecutorConfig config = limiting(at_rate(
+        10.0 + 990.0 * unit(rng), unit(rng) < 0.5 ? StopMode::kHold : StopMode::kTorqueOff));
     config.tracking_tolerance = unit(rng) < 0.5 ? 100.0 : 0.2;
 
-    // Random times; positions a random walk with big jumps well outside the limits.
+    // Sampled at 1 Hz to 1 kHz; each point random (a spike), or a step held for a while.
     JointTrajectory t;
     t.joint_names = names;
-    const int steps = 2 + static_cast<int>(unit(rng) * 30);
+    const int steps = 2 + static_cast<int>(unit(rng) * 40);
+    const double sample_period = std::pow(10.0, -3.0 * unit(rng));
     t.positions.resize(steps, joints);
-    double time = 0.0;
     for (int k = 0; k < steps; ++k) {
-      t.times_s.push_back(time);
-      time += 0.001 + 0.2 * unit(rng);
+      t.times_s.push_back(k * sample_period);
       for (int j = 0; j < joints; ++j) {
         const JointLimits& l = limits[static_cast<std::size_t>(j)];
         const double span = l.upper - l.lower;
-        t.positions(k, j) = l.lower - span + 3.0 * span * unit(rng);
+        const bool hold = k > 0 && unit(rng) < 0.5;
+        t.positions(k, j) = hold ? t.positions(k - 1, j) : l.lower - span + 3.0 * span * unit(rng);
       }
     }
     Rig rig(names, sim, limits, config);
-    const ExecutionReport r = rig.executor.run(t);
+    std::atomic<bool> stop{false};
+    const long stop_after = unit(rng) < 0.3 ? static_cast<long>(unit(rng) * 200) : -1;
+    rig.recorder.after_write = [&](std::size_t writes) {
+      if (static_cast<long>(writes) == stop_after) stop = true;
+    };
+    const ExecutionReport r = rig.executor.run(t, &stop);
     if (r.outcome == ExecutionOutcome::kRefused) {
       // Only noise can put a measured start outside the limits here; then nothing moved.
       ASSERT_GT(sim.noise_stddev, 0.0) << r.message;
@@ -189,24 +335,15 @@ TEST(TrajectoryExecutor, NoCommandOutsideLimitsEverReachesTheHardware) {
       ++refused;
       continue;
     }
-    const double period = 1.0 / config.rate_hz;
     ASSERT_EQ(r.start_positions.size(), names.size());
-    std::vector<double> previous = r.start_positions;
-    for (const auto& command : rig.recorder.writes) {
-      for (int j = 0; j < joints; ++j) {
-        const auto jj = static_cast<std::size_t>(j);
-        const JointLimits& l = limits[jj];
-        ASSERT_GE(command[jj], l.lower) << "trial " << trial << " joint " << j;
-        ASSERT_LE(command[jj], l.upper) << "trial " << trial << " joint " << j;
-        ASSERT_LE(std::abs(command[jj] - previous[jj]), l.velocity * period * (1.0 + 1e-12))
-            << "trial " << trial << " joint " << j;
-      }
-      previous = command;
-      ++commands_checked;
-    }
+    ASSERT_EQ(limit_breach(rig.recorder.writes, r.start_positions, limits, 1.0 / config.rate_hz),
+              "")
+        << "trial " << trial << ": " << to_string(r.outcome) << " at " << config.rate_hz << " Hz";
+    ASSERT_TRUE(r.within_limits()) << "trial " << trial;
+    commands_checked += static_cast<long>(rig.recorder.writes.size());
   }
-  EXPECT_GT(commands_checked, 10000);
-  EXPECT_LT(refused, 20);
+  EXPECT_GT(commands_checked, 40000);
+  EXPECT_LT(refused, 60);
 }
 
 TEST(TrajectoryExecutor, ABusThatStopsAnsweringIsDeactivatedAndTheLogIsComplete) {
@@ -214,7 +351,7 @@ TEST(TrajectoryExecutor, ABusThatStopsAnsweringIsDeactivatedAndTheLogIsComplete)
   sim.faults.stop_answering_after_cycles = 20;  // read 1 is the start read
   FakeSafetyIo safety;
   Rig rig({"a", "b"}, sim, {kLimits, kLimits}, at_rate(100), &safety);
-  const ExecutionReport r = rig.executor.run(ramp({"a", "b"}, 0.0, 0.5, 1.0));
+  const ExecutionReport r = rig.executor.run(move({"a", "b"}, 0.0, 0.5, 1.0));
   EXPECT_EQ(r.outcome, ExecutionOutcome::kBusFault);
   EXPECT_THAT(r.message, HasSubstr("read failed: sim: the bus stopped answering"));
   EXPECT_EQ(r.final_state, LifecycleState::kInactive);
@@ -231,32 +368,33 @@ TEST(TrajectoryExecutor, ATransientFailureIsRetriedAndTheRunCompletes) {
   SimConfig sim = sim_for(1);
   sim.faults.transient_failure = SimFaults::Transient{10, 2};
   Rig rig({"a"}, sim, {kLimits}, at_rate(100));
-  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.5, 0.5));
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 1.0));
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(count_events(r, EventKind::kRetry), 2);
-  EXPECT_EQ(r.log.rows(), 51u);
+  EXPECT_EQ(r.log.rows(), 101u);
 }
 
-TEST(TrajectoryExecutor, AStuckJointIsATrackingErrorAndIsHeld) {
+// Hold mode: a controlled stop. Every joint brakes to rest at its acceleration limit (the
+// commands stay within every limit), then holds.
+TEST(TrajectoryExecutor, AStuckJointIsATrackingErrorAndTheRobotBrakesToAHold) {
   SimConfig sim = sim_for(2, 0.0, 5.0);
   sim.faults.stuck_joint = SimFaults::Stuck{1, 10};
   ExecutorConfig config = at_rate(100);
   config.tracking_tolerance = 0.05;
   Rig rig({"a", "b"}, sim, {kLimits, kLimits}, config);
-  const ExecutionReport r = rig.executor.run(ramp({"a", "b"}, 0.0, 0.9, 1.0));
+  const ExecutionReport r = rig.executor.run(move({"a", "b"}, 0.0, 0.9, 2.0));
   EXPECT_EQ(r.outcome, ExecutionOutcome::kTrackingError);
   EXPECT_THAT(r.message, HasSubstr("tracking error: joint 'b' measured"));
   EXPECT_THAT(r.message, HasSubstr("> tolerance 0.05"));
   EXPECT_EQ(r.final_state, LifecycleState::kActive);  // hold
   EXPECT_EQ(r.events.back().kind, EventKind::kStopped);
-  // The hold command is the measured position, as near as one step from the last command
-  // allows: the stuck joint is driven back towards where it is, never on.
+  EXPECT_THAT(r.events.back().message, HasSubstr("at rest, holding"));
   const auto& writes = rig.recorder.writes;
-  const double before = writes[writes.size() - 2][1];
-  const double measured = rig.sim.true_positions()[1];
-  ASSERT_LT(measured, before - 0.01);
-  EXPECT_NEAR(writes.back()[1], before - 0.01, 1e-12);
-  EXPECT_EQ(r.log.events.back(), static_cast<int>(EventKind::kTrackingError));
+  EXPECT_EQ(limit_breach(writes, {0.0, 0.0}, {kLimits, kLimits}, 0.01), "");
+  ASSERT_GE(writes.size(), 2u);
+  EXPECT_EQ(writes.back(), writes[writes.size() - 2]);  // at rest
+  EXPECT_LT(writes.back()[1], 0.9);                     // stopped, far from the end
+  EXPECT_EQ(count_events(r, EventKind::kTrackingError), 1);
 }
 
 TEST(TrajectoryExecutor, ADriftingJointStopsWithTorqueOff) {
@@ -266,28 +404,32 @@ TEST(TrajectoryExecutor, ADriftingJointStopsWithTorqueOff) {
   ExecutorConfig config = at_rate(100, StopMode::kTorqueOff);
   config.tracking_tolerance = 0.1;
   Rig rig({"a"}, sim, {kLimits}, config, &safety);
-  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.0, 2.0));
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.0, 2.0));
   EXPECT_EQ(r.outcome, ExecutionOutcome::kTrackingError);
   EXPECT_EQ(r.final_state, LifecycleState::kInactive);
   EXPECT_FALSE(safety.enabled());
   EXPECT_LT(r.cycles, 20);  // 0.1 rad at 2 rad/s: caught within 0.06 s of the fault
 }
 
-TEST(TrajectoryExecutor, EstopStopsWithinOnePeriod) {
+TEST(TrajectoryExecutor, EstopStopsInTheCycleItIsSeen) {
   for (StopMode mode : {StopMode::kHold, StopMode::kTorqueOff}) {
     FakeSafetyIo safety;
     safety.press_estop_after_reads(10);  // read 1 is at start: pressed in cycle 9
     Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100, mode), &safety);
-    const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.5, 1.0));
+    const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 1.0));
     EXPECT_EQ(r.outcome, ExecutionOutcome::kEstop);
-    EXPECT_EQ(r.cycles, 10);
     EXPECT_THAT(r.message, HasSubstr("e-stop pressed"));
+    const auto& writes = rig.recorder.writes;
     if (mode == StopMode::kHold) {
-      ASSERT_EQ(rig.recorder.writes.size(), 10u);  // 9 cycles of motion, then the hold
-      EXPECT_NEAR(rig.recorder.writes.back()[0], rig.sim.true_positions()[0], 1e-12);
+      // 9 cycles of motion, then braking from about 0.13 rad/s at 10 rad/s^2: 2 cycles.
+      EXPECT_EQ(limit_breach(writes, {0.0}, {kLimits}, 0.01), "");
+      ASSERT_GE(writes.size(), 11u);
+      EXPECT_LE(writes.size(), 13u);
+      EXPECT_EQ(writes.back(), writes[writes.size() - 2]);
       EXPECT_EQ(r.final_state, LifecycleState::kActive);
     } else {
-      EXPECT_EQ(rig.recorder.writes.size(), 9u);  // nothing written after the e-stop
+      EXPECT_EQ(r.cycles, 10);
+      EXPECT_EQ(writes.size(), 9u);  // nothing written after the e-stop
       EXPECT_EQ(r.final_state, LifecycleState::kInactive);
       EXPECT_FALSE(safety.enabled());
     }
@@ -298,7 +440,7 @@ TEST(TrajectoryExecutor, AnUnreadableEstopLineCountsAsPressed) {
   FakeSafetyIo safety;
   safety.fail_reads_after(3);
   Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100, StopMode::kTorqueOff), &safety);
-  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.5, 1.0));
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 1.0));
   EXPECT_EQ(r.outcome, ExecutionOutcome::kEstop);
   EXPECT_THAT(r.message, HasSubstr("e-stop line could not be read (treated as pressed)"));
   EXPECT_EQ(r.final_state, LifecycleState::kInactive);
@@ -309,7 +451,7 @@ TEST(TrajectoryExecutor, RefusesToStartWhenNothingMayMove) {
     FakeSafetyIo safety;
     safety.press_estop();
     Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100), &safety);
-    const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.5, 1.0));
+    const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 1.0));
     EXPECT_EQ(r.outcome, ExecutionOutcome::kRefused);
     EXPECT_EQ(rig.recorder.activations, 0);
     EXPECT_TRUE(safety.enable_history().empty());
@@ -318,7 +460,7 @@ TEST(TrajectoryExecutor, RefusesToStartWhenNothingMayMove) {
     SimConfig sim = sim_for(1);
     sim.joints[0].initial_position = 1.5;  // outside [-1, 1]
     Rig rig({"a"}, sim, {kLimits}, at_rate(100));
-    const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.5, 1.0));
+    const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 1.0));
     EXPECT_EQ(r.outcome, ExecutionOutcome::kRefused);
     EXPECT_THAT(r.message, HasSubstr("joint 'a' is at 1.5, outside its limits [-1, 1]"));
     EXPECT_TRUE(rig.recorder.writes.empty());
@@ -327,21 +469,21 @@ TEST(TrajectoryExecutor, RefusesToStartWhenNothingMayMove) {
     ManualClock clock;
     SimHardware sim({"a"}, sim_for(1), clock);  // never configured
     TrajectoryExecutor executor(sim, {kLimits}, at_rate(100), clock);
-    const ExecutionReport r = executor.run(ramp({"a"}, 0.0, 0.5, 1.0));
+    const ExecutionReport r = executor.run(move({"a"}, 0.0, 0.5, 1.0));
     EXPECT_EQ(r.outcome, ExecutionOutcome::kRefused);
     EXPECT_THAT(r.message, HasSubstr("must be configured and inactive"));
   }
 }
 
-TEST(TrajectoryExecutor, RejectsTrajectoriesAndLimitsThatDoNotFit) {
+TEST(TrajectoryExecutor, RejectsTrajectoriesLimitsAndRatesThatDoNotFit) {
   Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100));
   try {
-    rig.executor.run(ramp({"z"}, 0.0, 0.5, 1.0));
+    rig.executor.run(move({"z"}, 0.0, 0.5, 1.0));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("joint 'z' is not a joint of the hardware (a)"));
   }
-  JointTrajectory backwards = ramp({"a"}, 0.0, 0.5, 1.0);
+  JointTrajectory backwards = move({"a"}, 0.0, 0.5, 1.0);
   backwards.times_s[3] = backwards.times_s[2];
   EXPECT_THROW(rig.executor.run(backwards), InputError);
   EXPECT_TRUE(rig.recorder.writes.empty());
@@ -349,10 +491,20 @@ TEST(TrajectoryExecutor, RejectsTrajectoriesAndLimitsThatDoNotFit) {
   ManualClock clock;
   SimHardware sim({"a"}, sim_for(1), clock);
   EXPECT_THROW(TrajectoryExecutor(sim, {JointLimits{-1.0, 1.0}}, at_rate(100), clock), InputError);
-  EXPECT_THROW(TrajectoryExecutor(sim, {JointLimits{1.0, -1.0, 1.0}}, at_rate(100), clock),
+  EXPECT_THROW(TrajectoryExecutor(sim, {JointLimits{-1.0, 1.0, 1.0}}, at_rate(100), clock),
+               InputError);  // no acceleration limit
+  EXPECT_THROW(TrajectoryExecutor(sim, {JointLimits{1.0, -1.0, 1.0, 1.0}}, at_rate(100), clock),
                InputError);
   EXPECT_THROW(TrajectoryExecutor(sim, {kLimits, kLimits}, at_rate(100), clock), InputError);
-  EXPECT_THROW(TrajectoryExecutor(sim, {kLimits}, at_rate(0), clock), InputError);
+  // Control rates outside [10, 2000] Hz: a slow loop's steps would be too coarse to be safe.
+  for (const double hz : {0.0, 0.5, 9.99, 2000.1, 1e9, std::nan("")}) {
+    try {
+      TrajectoryExecutor(sim, {kLimits}, at_rate(hz), clock);
+      ADD_FAILURE() << hz;
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("rate_hz must be in [10, 2000] Hz")) << hz;
+    }
+  }
 }
 
 TEST(TrajectoryExecutor, DryRunsAreDeterministicAndTheLogReadsBack) {
@@ -364,18 +516,21 @@ TEST(TrajectoryExecutor, DryRunsAreDeterministicAndTheLogReadsBack) {
     sim.latency_s = 0.01;
     sim.seed = 99;
     Rig rig({"a", "b"}, sim, {kLimits, kLimits}, at_rate(200));
-    const ExecutionReport r = rig.executor.run(ramp({"a", "b"}, 0.0, 0.8, 1.0));
+    const ExecutionReport r = rig.executor.run(move({"a", "b"}, 0.0, 0.6, 1.0));
     ASSERT_TRUE(r.completed()) << r.message;
     const auto path = dir / ("log" + std::to_string(i) + ".csv");
     write_execution_log(r, "sim", path, Overwrite::kRefuse);
     EXPECT_THROW(write_execution_log(r, "sim", path, Overwrite::kRefuse), InputError);
     logs[i] = read_file(path);
     const NumericTable table = read_numeric_csv(path);
-    EXPECT_EQ(table.columns, (std::vector<std::string>{"time_s", "event", "cmd_a", "cmd_b",
-                                                       "meas_a", "meas_b"}));
+    EXPECT_EQ(table.columns,
+              (std::vector<std::string>{"time_s", "event", "cmd_a", "cmd_b", "meas_a", "meas_b"}));
     ASSERT_EQ(table.rows.size(), r.log.rows());
-    EXPECT_EQ(table.rows[0][1], static_cast<double>(EventKind::kStart));
-    EXPECT_EQ(table.rows.back()[2], 0.8);
+    // The first row's event: the start, or (the measured start is noisy) the first command
+    // held back on its way to the trajectory's first point.
+    EXPECT_THAT(table.rows[0][1], ::testing::AnyOf(static_cast<double>(EventKind::kStart),
+                                                   static_cast<double>(EventKind::kMotionLimited)));
+    EXPECT_EQ(table.rows.back()[2], 0.6);
     EXPECT_THAT(table.comments[1], HasSubstr("outcome: completed"));
   }
   EXPECT_EQ(logs[0], logs[1]);
@@ -388,12 +543,12 @@ TEST(TrajectoryExecutor, RunsInRealTimeOnTheSteadyClock) {
   ASSERT_TRUE(sim.configure());
   TrajectoryExecutor executor(sim, {kLimits}, at_rate(200), clock);
   const double begin = clock.now_s();
-  const ExecutionReport r = executor.run(ramp({"a"}, 0.0, 0.02, 0.05));
+  const ExecutionReport r = executor.run(move({"a"}, 0.0, 0.002, 0.05));
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(r.cycles, 11);
   EXPECT_GE(clock.now_s() - begin, 0.05);  // the loop waited for each period
-  EXPECT_GE(r.elapsed_s, 0.055);           // 11 periods of 5 ms
-  EXPECT_LE(r.achieved_rate_hz(), 200.0);
+  EXPECT_GE(r.elapsed_s, 0.055 - 1e-12);   // 11 periods of 5 ms
+  EXPECT_LE(r.achieved_rate_hz(), 200.0 + 1e-9);
 }
 
 // A stop request mid-run (Ctrl-C, a new command): the command velocity comes down to zero at
@@ -403,36 +558,28 @@ TEST(TrajectoryExecutor, AStopRequestBrakesWithinTheAccelerationLimitAndHolds) {
   Rig rig({"a"}, sim_for(1, 0.0, 10.0), {limits}, at_rate(100));
   std::atomic<bool> stop{false};
   rig.recorder.after_write = [&](std::size_t writes) {
-    if (writes == 30) stop = true;
+    if (writes == 80) stop = true;
   };
-  // 0 -> 0.9 rad in 1 s: 0.9 rad/s, well inside the velocity limit.
-  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.9, 1.0), &stop);
+  // 0 -> 0.9 rad in 2 s: at most 0.675 rad/s and 1.35 rad/s^2.
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.9, 2.0, 21), &stop);
   EXPECT_EQ(r.outcome, ExecutionOutcome::kStopRequested) << r.message;
   EXPECT_EQ(r.final_state, LifecycleState::kActive);
   const auto& w = rig.recorder.writes;
-  ASSERT_GT(w.size(), 31u);
-  const double period = 0.01;
-  for (std::size_t k = 2; k < w.size(); ++k) {
-    const double v1 = (w[k - 1][0] - w[k - 2][0]) / period;
-    const double v2 = (w[k][0] - w[k - 1][0]) / period;
-    if (k > 30) {
-      EXPECT_LE(std::abs(v2 - v1), limits.acceleration * period + 1e-9) << "write " << k;
-    }
-    EXPECT_LE(std::abs(v2), limits.velocity + 1e-9);
-  }
-  // From 0.9 rad/s at 4 rad/s^2: at rest after ceil(0.9 / 0.04) = 23 braking cycles, and
-  // about v^2 / 2a = 0.10 rad further on (not the 0.9 rad the trajectory still asked).
-  EXPECT_LE(w.size(), 30u + 24u);
+  EXPECT_EQ(limit_breach(w, {0.0}, {limits}, 0.01), "");
+  // From v at 4 rad/s^2: at rest after about v / 0.04 braking cycles, v^2 / 2a further on.
+  const double v = (w[79][0] - w[78][0]) / 0.01;
+  ASSERT_GT(v, 0.5);
+  EXPECT_LE(w.size(), 80u + static_cast<std::size_t>(std::ceil(v / 0.04)) + 1);
   EXPECT_EQ(w[w.size() - 1][0], w[w.size() - 2][0]);
-  EXPECT_NEAR(w.back()[0] - w[29][0], 0.9 * 0.9 / (2 * 4.0), 0.02);
-  EXPECT_LT(w.back()[0], 0.5);
+  EXPECT_NEAR(w.back()[0] - w[79][0], v * v / (2 * 4.0), 0.01);
+  EXPECT_LT(w.back()[0], 0.75);
   EXPECT_EQ(count_events(r, EventKind::kStopped), 2);  // braking, then at rest
 
   // The hardware still holds: the next run continues from there without toggling the torque.
   stop = false;
   rig.recorder.after_write = nullptr;
   const double held = w.back()[0];
-  const ExecutionReport next = rig.executor.run(ramp({"a"}, held, 0.0, 1.0));
+  const ExecutionReport next = rig.executor.run(move({"a"}, held, 0.0, 2.0));
   ASSERT_TRUE(next.completed()) << next.message;
   EXPECT_EQ(rig.recorder.activations, 1);
   EXPECT_NEAR(next.start_positions[0], held, 1e-9);
@@ -441,7 +588,7 @@ TEST(TrajectoryExecutor, AStopRequestBrakesWithinTheAccelerationLimitAndHolds) {
 TEST(TrajectoryExecutor, AStopRequestedBeforeTheStartMovesNothing) {
   Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100));
   const std::atomic<bool> stop{true};
-  const ExecutionReport r = rig.executor.run(ramp({"a"}, 0.0, 0.5, 1.0), &stop);
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 1.0), &stop);
   EXPECT_EQ(r.outcome, ExecutionOutcome::kStopRequested);
   EXPECT_TRUE(rig.recorder.writes.empty());
   EXPECT_EQ(rig.recorder.activations, 0);

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "command_registry.hpp"
@@ -25,7 +26,8 @@ struct HwArgs {
   std::string robot;
   std::string trajectory;
   std::string log;
-  double rate_hz = 0.0;
+  std::optional<double> rate_hz;
+  bool allow_limiting = false;
   bool dry_run = false;
   bool force = false;
 };
@@ -63,10 +65,11 @@ void run_check(const HwArgs& args) {
 
 void run_run(const HwArgs& args) {
   hw::HardwareConfig config = load_config(args);
-  if (args.rate_hz != 0.0) {
-    config.executor.rate_hz = args.rate_hz;
+  if (args.rate_hz) {
+    config.executor.rate_hz = *args.rate_hz;
     config.executor.validate("--rate");
   }
+  config.executor.allow_limiting = config.executor.allow_limiting || args.allow_limiting;
   if (!args.log.empty() && !args.force && std::filesystem::exists(args.log)) {
     throw InputError(args.log, "exists; pass --force to replace it");
   }
@@ -90,9 +93,11 @@ void run_run(const HwArgs& args) {
             << "cycles: " << r.cycles << " at " << config.executor.rate_hz << " Hz (achieved "
             << fixed(r.achieved_rate_hz(), 2) << " Hz), deadline misses: " << r.deadline_misses
             << ", longest cycle: " << fixed(r.max_cycle_work_s * 1e6, 1) << " us\n"
-            << "max tracking error: " << fixed(r.max_tracking_error, 4) << " rad; commands limited: "
-            << r.velocity_limited_commands << " by velocity, " << r.position_limited_commands
-            << " by position\n"
+            << "max tracking error: " << fixed(r.max_tracking_error, 4) << " rad\n";
+  hw::print_joint_peaks(std::cout, r.joints);
+  std::cout << "within velocity and acceleration limits: " << (r.within_limits() ? "yes" : "NO")
+            << "; commands limited: " << r.limited_commands << ", position-clamped: "
+            << r.position_clamped_commands << "\n"
             << "hardware left " << hw::to_string(r.final_state) << "\n";
   if (!args.log.empty()) std::cout << "wrote " << args.log << " (" << r.log.rows() << " rows)\n";
   if (r.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
@@ -120,7 +125,9 @@ void register_hw_command(CommandRegistry& registry) {
   run.add_option("--trajectory", args->trajectory, "Joint trajectory: .csv or .json (radians)")->required();
   run.add_option("--robot", args->robot, "Robot model (.yaml or .urdf) whose joints and limits to match");
   run.add_option("--log", args->log, "Write the execution log (CSV: commanded and measured per joint)");
-  run.add_option("--rate", args->rate_hz, "Control rate in Hz (default: the config's executor.rate_hz)");
+  run.add_option("--rate", args->rate_hz, "Control rate in Hz, 10 to 2000 (default: the config's executor.rate_hz)");
+  run.add_flag("--allow-limiting", args->allow_limiting,
+               "Play a trajectory the limits cannot follow, slowed within them (default: refuse it)");
   run.add_flag("--dry-run", args->dry_run,
                "Run on the sim, faster than real time and deterministic (no bus, no GPIO)");
   run.add_flag("--force", args->force, "Replace the log file if it exists");

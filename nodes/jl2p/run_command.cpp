@@ -34,6 +34,7 @@ struct RunArgs {
   std::string model = shipped_file("models/jl2p_procedural.jl2pmodel").string();
   double seconds = 4.0;
   bool dry_run = false;
+  bool allow_limiting = false;
   bool no_execute = false;
   std::string csv;
   std::string log;
@@ -169,6 +170,7 @@ void run_run(RunArgs args, const CLI::App& app) {
   settings.model = args.model;
   settings.seconds = args.seconds;
   settings.dry_run = args.dry_run;
+  settings.allow_limiting = args.allow_limiting;
   run::RunSession session(settings);
   log_debug("robot ", session.mapping().robot->name(), " on ", session.backend(),
            args.dry_run ? " (dry run)" : "", args.no_execute ? " (not executing)" : "");
@@ -219,6 +221,8 @@ void register_run_command(CommandRegistry& registry) {
   app.add_flag("--stdin", args->from_stdin, "Read sentences from standard input, one per line, run each in turn");
   app.add_option("--launch", args->launch, "Run as a standalone launch file says (launch/*.yaml)");
   app.add_flag("--dry-run", args->dry_run, "Execute on the sim, faster than real time and deterministic");
+  app.add_flag("--allow-limiting", args->allow_limiting,
+               "Play a --trajectory the limits cannot follow, slowed within them (default: refuse it)");
   app.add_flag("--no-execute", args->no_execute, "Plan (and write --csv) but do not execute");
   app.add_option("--csv", args->csv, "Write the planned trajectory (.csv or .json, rad)");
   app.add_option("--log", args->log, "Write the execution log (CSV: commanded and measured per joint)");

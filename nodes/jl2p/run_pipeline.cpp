@@ -175,45 +175,18 @@ hw::HardwareConfig hardware_for_robot(const std::filesystem::path& path, const R
   return config;
 }
 
-RunSummary summarise(const hw::ExecutionReport& report, const std::string& backend,
-                     const std::vector<JointLimits>& limits, double rate_hz) {
+RunSummary summarise(const hw::ExecutionReport& report, const std::string& backend) {
   RunSummary s;
   s.backend = backend;
   s.outcome = report.outcome;
   s.message = report.message;
   s.cycles = report.cycles;
   const hw::ExecutionLog& log = report.log;
-  const std::size_t n = log.joint_names.size();
-  const std::size_t rows = log.rows();
-  if (rows > 0) s.duration_s = log.times_s.back() - log.times_s.front();
-  const double period = 1.0 / rate_hz;
-  for (std::size_t j = 0; j < n; ++j) {
-    JointSummary js;
-    js.name = log.joint_names[j];
-    js.velocity_limit = limits.at(j).velocity;
-    js.acceleration_limit = limits.at(j).acceleration;
-    // Row r: the command written in cycle r and the position measured before it. The first
-    // command follows the measured start position, at rest.
-    double previous = report.start_positions.empty() ? log.commanded[j] : report.start_positions[j];
-    double previous_velocity = 0.0;
-    for (std::size_t r = 0; r < rows; ++r) {
-      const double command = log.commanded[r * n + j];
-      const double in_force = r == 0 ? previous : log.commanded[(r - 1) * n + j];
-      js.max_tracking_error = std::max(js.max_tracking_error, std::abs(log.measured[r * n + j] - in_force));
-      const double velocity = (command - previous) / period;
-      js.max_velocity = std::max(js.max_velocity, std::abs(velocity));
-      js.max_acceleration = std::max(js.max_acceleration, std::abs(velocity - previous_velocity) / period);
-      previous = command;
-      previous_velocity = velocity;
-    }
-    // Retargeted motion keeps both limits; a trajectory file is held only within the velocity
-    // limit by the executor, so its acceleration can exceed the limit and is reported here.
-    // 1e-9 relative covers the rounding of the finite differences above.
-    if (js.max_velocity > js.velocity_limit * (1.0 + 1e-9) || js.max_acceleration > js.acceleration_limit * (1.0 + 1e-9)) {
-      s.within_limits = false;
-    }
-    s.joints.push_back(js);
-  }
+  if (log.rows() > 0) s.duration_s = log.times_s.back() - log.times_s.front();
+  s.joints = report.joints;
+  s.limited_commands = report.limited_commands;
+  s.position_clamped_commands = report.position_clamped_commands;
+  s.within_limits = report.within_limits();
   for (const hw::ExecutionEvent& e : report.events) {
     if (static_cast<int>(e.kind) >= static_cast<int>(hw::EventKind::kRetry) &&
         e.kind != hw::EventKind::kCompleted && e.kind != hw::EventKind::kStopped) {
@@ -228,17 +201,10 @@ void print_summary(std::ostream& out, const Plan& plan, const RunSummary& s) {
       << "duration: " << fixed(s.duration_s, 2) << " s (" << s.cycles << " cycles), joints: "
       << s.joints.size() << (plan.undriven.empty() ? "" : " (not driven: " + join(plan.undriven) + ")")
       << "\n";
-  out << std::left << std::setw(20) << "joint" << std::right << std::setw(14) << "max |v| rad/s"
-      << std::setw(10) << "limit" << std::setw(8) << "used" << std::setw(16) << "max |a| rad/s2"
-      << std::setw(10) << "limit" << std::setw(16) << "tracking rad" << "\n";
-  for (const JointSummary& j : s.joints) {
-    out << std::left << std::setw(20) << j.name << std::right << std::setw(14) << fixed(j.max_velocity, 3)
-        << std::setw(10) << fixed(j.velocity_limit, 3) << std::setw(7)
-        << fixed(100.0 * j.max_velocity / j.velocity_limit, 0) << "%" << std::setw(16)
-        << fixed(j.max_acceleration, 2) << std::setw(10) << fixed(j.acceleration_limit, 1) << std::setw(16)
-        << fixed(j.max_tracking_error, 4) << "\n";
-  }
-  out << "within velocity and acceleration limits: " << (s.within_limits ? "yes" : "NO") << "; faults: "
+  hw::print_joint_peaks(out, s.joints);
+  out << "within velocity and acceleration limits: " << (s.within_limits ? "yes" : "NO")
+      << "; commands limited: " << s.limited_commands << ", position-clamped: "
+      << s.position_clamped_commands << "; faults: "
       << (s.faults.empty() ? "none" : std::to_string(s.faults.size())) << "\n";
   for (const auto& f : s.faults) out << "  " << f << "\n";
 }
@@ -247,6 +213,7 @@ RunSession::RunSession(RunSettings settings)
     : settings_(std::move(settings)),
       mapping_(load_mapping(resolve_robot_mapping(settings_.robot, "--robot"))),
       hardware_config_(hardware_for_robot(settings_.hardware, *mapping_.robot)) {
+  hardware_config_.executor.allow_limiting = hardware_config_.executor.allow_limiting || settings_.allow_limiting;
   if (!(settings_.seconds > 0.0 && settings_.seconds <= 600.0)) {
     throw InputError("--seconds", "must be in (0, 600], got " + format_number(settings_.seconds));
   }
@@ -419,8 +386,7 @@ hw::ExecutionReport RunSession::execute(const Plan& plan, const std::atomic<bool
 }
 
 RunSummary RunSession::summarise(const hw::ExecutionReport& report) const {
-  return run::summarise(report, hardware_->describe(), hardware_config_.limits,
-                        hardware_config_.executor.rate_hz);
+  return run::summarise(report, hardware_->describe());
 }
 
 }  // namespace jl2p::run

@@ -41,6 +41,9 @@ struct RunSettings {
   std::filesystem::path model = "models/jl2p_procedural.jl2pmodel";
   double seconds = 4.0;  // length of a generated motion, (0, 600]
   bool dry_run = false;  // the sim on a manual clock: deterministic, faster than real time
+  // Play trajectory files the limits cannot follow slowed within them (else refused); on top
+  // of the hardware config's executor.allow_limiting.
+  bool allow_limiting = false;
 };
 
 // The hardware config of `path` for `robot`. A real backend must name robot joints (limits
@@ -65,29 +68,20 @@ struct Plan {
   double retarget_s = 0.0;           // wall time of motion -> trajectory
 };
 
-// Per hardware joint, what the run actually did (from the execution log).
-struct JointSummary {
-  std::string name;
-  double max_velocity = 0.0;        // max |commanded velocity|, rad/s: finite differences
-  double velocity_limit = 0.0;      // rad/s
-  double max_acceleration = 0.0;    // max |commanded acceleration|, rad/s^2
-  double acceleration_limit = 0.0;  // rad/s^2 (inf when none)
-  double max_tracking_error = 0.0;  // max |measured - command in force|, rad
-};
-
 struct RunSummary {
   std::string backend;
   hw::ExecutionOutcome outcome = hw::ExecutionOutcome::kCompleted;
   std::string message;
   double duration_s = 0.0;  // trajectory time executed (log span)
   long cycles = 0;
-  std::vector<JointSummary> joints;
-  std::vector<std::string> faults;  // events of kind retry and more severe, in order
-  bool within_limits = true;        // every joint's max velocity and acceleration <= its limits (+1e-9)
+  std::vector<hw::JointPeaks> joints;  // what the commands did, per hardware joint
+  long limited_commands = 0;           // held back by the velocity/acceleration limits
+  long position_clamped_commands = 0;  // the trajectory asked a position outside the limits
+  std::vector<std::string> faults;     // events of kind retry and more severe, in order
+  bool within_limits = true;           // every joint's peaks within its limits
 };
 
-RunSummary summarise(const hw::ExecutionReport& report, const std::string& backend,
-                     const std::vector<JointLimits>& limits, double rate_hz);
+RunSummary summarise(const hw::ExecutionReport& report, const std::string& backend);
 void print_summary(std::ostream& out, const Plan& plan, const RunSummary& summary);
 
 class RunSession {

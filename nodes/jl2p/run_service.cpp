@@ -69,8 +69,12 @@ ExecutedCommand RunService::execute(const PlannedCommand& command, const std::at
   out.outcome = hw::to_string(report.outcome);
   out.message = report.message;
   out.within_limits = summary.within_limits;
-  for (const JointSummary& j : summary.joints) {
-    out.max_velocity_fraction = std::max(out.max_velocity_fraction, j.max_velocity / j.velocity_limit);
+  out.limited_commands = summary.limited_commands;
+  out.position_clamped_commands = summary.position_clamped_commands;
+  for (const hw::JointPeaks& j : summary.joints) {
+    out.max_velocity_fraction = std::max(out.max_velocity_fraction, j.max_velocity / j.limits.velocity);
+    out.max_acceleration_fraction =
+        std::max(out.max_acceleration_fraction, j.max_acceleration / j.limits.acceleration);
     out.max_tracking_error = std::max(out.max_tracking_error, j.max_tracking_error);
   }
   return out;

@@ -39,6 +39,9 @@ struct ExecutedCommand {
   std::string outcome;  // "completed", "stop_requested", "tracking_error", ...
   std::string message;
   double max_velocity_fraction = 0.0;  // max over joints of max |v| / velocity limit
+  double max_acceleration_fraction = 0.0;  // max over joints of max |a| / acceleration limit
+  long limited_commands = 0;           // held back by the velocity/acceleration limits
+  long position_clamped_commands = 0;  // the trajectory asked a position outside the limits
   double max_tracking_error = 0.0;     // rad
   bool within_limits = true;
 };

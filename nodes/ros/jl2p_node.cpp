@@ -131,7 +131,10 @@ class Node {
       std::ostringstream text;
       text << (done.completed ? "completed " : done.stopped_on_request ? "replaced " : "error: ") << source
            << ": " << done.outcome << ": " << done.message << "; max velocity " << std::fixed
-           << std::setprecision(0) << done.max_velocity_fraction * 100.0 << "% of limit, tracking error "
+           << std::setprecision(0) << done.max_velocity_fraction * 100.0 << "% of limit, max acceleration "
+           << done.max_acceleration_fraction * 100.0 << "% of limit, within limits: "
+           << (done.within_limits ? "yes" : "NO") << ", commands limited: " << done.limited_commands
+           << ", position-clamped: " << done.position_clamped_commands << ", tracking error "
            << std::setprecision(4) << done.max_tracking_error << " rad";
       status(text.str());
     } catch (const std::exception& e) {

@@ -53,6 +53,10 @@ void JointTrajectory::validate(std::string_view source) const {
                                   std::to_string(k - 1));
     }
   }
+  if (times_s.back() > kMaxDurationS) {
+    throw InputError(where, "lasts " + format_number(times_s.back()) + " s, more than the " +
+                                format_number(kMaxDurationS) + " s (one day) a trajectory may last");
+  }
   check_matrix(positions, *this, "position", where, false);
   check_matrix(velocities, *this, "velocity", where, true);
   check_matrix(accelerations, *this, "acceleration", where, true);

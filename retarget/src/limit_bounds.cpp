@@ -12,6 +12,9 @@ double effective_velocity(const JointLimits& l) {
 double effective_acceleration(const JointLimits& l) {
   return l.acceleration * (1.0 - kLimitMargin);
 }
+double braking_acceleration(const JointLimits& l) {
+  return l.acceleration * (1.0 - kBrakingMargin);
+}
 
 // Largest q in [lo, hi] with q + braking_distance(max(0, (q - position) / dt)) <= limit, for the
 // upper limit (mirror the problem for the lower one). The left side grows with q.
@@ -57,11 +60,12 @@ StepBounds step_bounds(const JointLimits& limits, double position, double veloci
     return {brake, brake};
   }
   // Keep the ability to stop before the position limits.
-  if (std::isfinite(limits.upper) && std::isfinite(amax)) {
-    hi = braking_bound(limits.upper, position, lo, hi, amax, dt);
+  const double abrake = braking_acceleration(limits);
+  if (std::isfinite(limits.upper) && std::isfinite(abrake)) {
+    hi = braking_bound(limits.upper, position, lo, hi, abrake, dt);
   }
-  if (std::isfinite(limits.lower) && std::isfinite(amax)) {
-    lo = -braking_bound(-limits.lower, -position, -hi, -lo, amax, dt);
+  if (std::isfinite(limits.lower) && std::isfinite(abrake)) {
+    lo = -braking_bound(-limits.lower, -position, -hi, -lo, abrake, dt);
   }
   return {lo, std::max(lo, hi)};
 }
@@ -71,6 +75,30 @@ double braking_step(const JointLimits& limits, double position, double velocity,
   const double speed = std::max(0.0, std::abs(velocity) - amax * dt);
   const double next = position + std::copysign(speed, velocity) * dt;
   return limits.clamp(next);
+}
+
+double approach_speed(double distance, double acceleration, double dt) {
+  if (!(distance > 0.0)) return 0.0;
+  if (std::isinf(acceleration)) return distance / dt;
+  // At a speed v in ((n - 1) a dt, n a dt] the joint moves n steps: dt (n v - a dt n (n - 1) / 2)
+  // in all, which is a dt^2 n (n + 1) / 2 at v = n a dt. Take the first n whose full-speed
+  // distance reaches `distance`, then solve its linear piece for v.
+  const double step = acceleration * dt;
+  const double n =
+      std::max(1.0, std::ceil(0.5 * (std::sqrt(1.0 + 8.0 * distance / (step * dt)) - 1.0)));
+  return (distance / dt + step * n * (n - 1.0) / 2.0) / n;
+}
+
+double track_step(const JointLimits& limits, double position, double velocity, double target,
+                  double target_velocity, double dt) {
+  const StepBounds bounds = step_bounds(limits, position, velocity, dt);
+  // The gap left after this step if the joint moved at the target's speed; close it at most
+  // as fast as the joint could still brake relative to the target.
+  const double gap = target - position - target_velocity * dt;
+  const double acceleration = braking_acceleration(limits);
+  if (!(std::abs(gap) > acceleration * dt * dt)) return bounds.clamp(target);  // one step closes it
+  const double closing = approach_speed(std::abs(gap), acceleration, dt);
+  return bounds.clamp(position + (target_velocity + std::copysign(closing, gap)) * dt);
 }
 
 }  // namespace jl2p

@@ -48,6 +48,12 @@ TEST(JointTrajectory, ValidationNamesWhatIsWrong) {
   t = two_joint_trajectory();
   t.velocities = Eigen::MatrixXd::Zero(2, 2);
   EXPECT_EQ(validation_error(t), "traj.csv: velocity is 2 x 2, expected 3 x 2");
+  // A step to t = 1e300 s (a unit error, or a corrupt file) is refused; a day is the most.
+  t = two_joint_trajectory();
+  t.times_s[2] = 1e300;
+  EXPECT_EQ(validation_error(t), "traj.csv: lasts 1e+300 s, more than the 86400 s (one day) a trajectory may last");
+  t.times_s[2] = 86400.0;
+  EXPECT_EQ(validation_error(t), "");
 }
 
 }  // namespace

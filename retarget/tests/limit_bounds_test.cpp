@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "limit_check.hpp"
@@ -32,6 +34,54 @@ TEST(LimitBounds, BoundsHoldAtTheLimitsAndLeaveRoomToBrake) {
   // Sitting on the limit: cannot go past it.
   b = step_bounds(l, 1.0, 0.0, dt);
   EXPECT_EQ(b.upper, 1.0);
+}
+
+TEST(LimitBounds, ApproachSpeedCoversExactlyTheDistance) {
+  const double a = 10.0;
+  const double dt = 0.01;
+  // One step at v then braking by a dt a step: the whole path is the distance given.
+  for (const double d : {1e-6, 5e-4, 1e-3, 0.0123, 0.5, 3.0}) {
+    const double v = approach_speed(d, a, dt);
+    EXPECT_NEAR(v * dt + braking_distance(v, a, dt), d, 1e-12 + 1e-9 * d) << d;
+    EXPECT_LE(v * dt, d + 1e-15) << d;  // never past the target in the first step
+  }
+  EXPECT_EQ(approach_speed(0.0, a, dt), 0.0);
+  EXPECT_EQ(approach_speed(-1.0, a, dt), 0.0);
+  EXPECT_DOUBLE_EQ(approach_speed(0.3, std::numeric_limits<double>::infinity(), dt), 30.0);
+}
+
+// Tracking a target that jumps: the joint gets there within its limits, and stops on it.
+TEST(LimitBounds, TrackStepReachesAStandingTargetWithoutOvershoot) {
+  const JointLimits l{-1.0, 1.0, 2.0, 10.0};
+  const double dt = 0.005;
+  double q = -0.5;
+  double v = 0.0;
+  double highest = q;
+  int k = 0;
+  for (; k < 2000 && !(q == 0.7 && v == 0.0); ++k) {
+    const double next = track_step(l, q, v, 0.7, 0.0, dt);
+    const double velocity = (next - q) / dt;
+    ASSERT_LE(std::abs(velocity), l.velocity * (1 + 1e-9)) << k;
+    ASSERT_LE(std::abs(velocity - v), l.acceleration * dt * (1 + 1e-9)) << k;
+    q = next;
+    v = velocity;
+    highest = std::max(highest, q);
+  }
+  EXPECT_EQ(q, 0.7);
+  EXPECT_LE(highest, 0.7);
+  // 1.2 rad at 2 rad/s, 0.2 s to reach full speed and 0.2 s to stop: about 0.8 s.
+  EXPECT_NEAR(k * dt, 0.8, 0.03);
+  // A target moving within the limits is followed exactly.
+  q = 0.0;
+  v = 0.0;
+  for (int i = 1; i < 200; ++i) {
+    const double target = 0.1 * std::sin(i * dt * 3.0) * std::sin(i * dt * 3.0);
+    const double previous = 0.1 * std::sin((i - 1) * dt * 3.0) * std::sin((i - 1) * dt * 3.0);
+    const double next = track_step(l, q, v, target, (target - previous) / dt, dt);
+    ASSERT_EQ(next, target) << i;
+    v = (next - q) / dt;
+    q = next;
+  }
 }
 
 // Any choice inside the bounds, step after step, stays within all limits: random choices,

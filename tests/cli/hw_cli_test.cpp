@@ -57,7 +57,7 @@ TEST_F(HwCli, CheckMatchesTheRobotAndNamesAMissingBus) {
   EXPECT_TRUE(is_one_error_line(wrong_robot));
   EXPECT_THAT(wrong_robot.err, HasSubstr("so100_feetech.yaml:15:12: joints[0].name: 'shoulder_pan' is not a joint of the robot"));
   write("bus.yaml", "backend: dynamixel\ndynamixel: {device: " + path("no-such-tty") +
-                        "}\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1}}]\n");
+                        "}\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n");
   const auto no_bus = run_jl2p({"hw", "check", "--hardware", path("bus.yaml")});
   EXPECT_EQ(no_bus.exit_code, 1);
   EXPECT_TRUE(is_one_error_line(no_bus));
@@ -65,11 +65,23 @@ TEST_F(HwCli, CheckMatchesTheRobotAndNamesAMissingBus) {
 }
 
 TEST_F(HwCli, DryRunPlaysWithinLimitsAndWritesTheLog) {
+  // arm.csv is faster than the robot and goes past the elbow's limit: refused before anything
+  // moves, naming the joint, time and figure.
+  const auto refused = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
+                                 "--dry-run", "--log", path("run.csv")});
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_TRUE(is_one_error_line(refused));
+  EXPECT_THAT(refused.err, HasSubstr("cannot be followed within the limits at 200 Hz: joint 'shoulder_pitch' at "
+                                     "t=0.01 s needs an acceleration of 11.76, its limit is 10"));
+  EXPECT_FALSE(std::filesystem::exists(path("run.csv")));
+
   const auto r = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
-                       "--dry-run", "--log", path("run.csv")});
+                       "--dry-run", "--log", path("run.csv"), "--allow-limiting"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("outcome: completed"));
-  EXPECT_THAT(r.out, HasSubstr("by position"));
+  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: yes; commands limited: "));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("position-clamped: 0\n")));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("shoulder_pitch +[0-9.]+ +2.00 +[0-9]+% +[0-9.]+ +10.0"));
   const NumericTable log = read_numeric_csv(path("run.csv"));
   const std::size_t elbow = log.column_index("cmd_elbow");
   double highest = 0.0;
@@ -79,18 +91,17 @@ TEST_F(HwCli, DryRunPlaysWithinLimitsAndWritesTheLog) {
 
   // Deterministic: the same run again gives the same log, byte for byte.
   const auto again = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
-                           "--dry-run", "--log", path("run2.csv")});
+                           "--dry-run", "--log", path("run2.csv"), "--allow-limiting"});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(read_file(path("run.csv")), read_file(path("run2.csv")));
 }
 
 TEST_F(HwCli, CtrlCBrakesWithinTheLimitsAndExits130WithTheLog) {
-  // 6 s of real-time motion on the sim (no --dry-run: the clock is real), near the velocity
-  // limit; SIGINT 1 s after it starts. The joint must brake at its acceleration limit, not stop
-  // dead.
+  // 6 s of real-time motion on the sim (no --dry-run: the clock is real), up to 0.45 rad/s;
+  // SIGINT 1 s after it starts. The joint must brake at its acceleration limit, not stop dead.
   write("accel.yaml", "backend: sim\nexecutor: {rate_hz: 200}\njoints:\n"
                       "  - {name: shoulder_pitch, limits: {lower: -1.5, upper: 1.5, velocity: 0.5, acceleration: 1.0}}\n");
-  write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,shoulder_pitch\n0,0\n3,1.45\n6,0\n");
+  write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,shoulder_pitch\n0,0\n3,0.9\n6,0\n");
   const auto r = testing::run_process_and_signal({JL2P_CLI_PATH, "hw", "run", "--hardware", path("accel.yaml"), "--trajectory",
                                                   path("long.csv"), "--log", path("log.csv")},
                                                  "playing ", SIGINT, 1.0);
@@ -109,14 +120,10 @@ TEST_F(HwCli, CtrlCBrakesWithinTheLimitsAndExits130WithTheLog) {
     EXPECT_LE(std::abs(v), 0.5 * 1.001) << "row " << k;
     if (k >= 2) {
       const double v_before = (log.rows[k - 1][column] - log.rows[k - 2][column]) / dt;
-      // The braking at the end (0.48 s from 0.48 rad/s): within the acceleration limit. (The
-      // file's own start, from rest to 0.48 rad/s at once, is not: the executor limits velocity.)
-      if (log.rows[k][0] > log.rows.back()[0] - 0.6) {
-        EXPECT_LE(std::abs(v - v_before) / dt, 1.0 * 1.001 + 1e-6) << "row " << k;
-      }
+      EXPECT_LE(std::abs(v - v_before) / dt, 1.0 * 1.001 + 1e-6) << "row " << k;  // braking too
     }
   }
-  EXPECT_GT(fastest, 0.45);  // it was moving near the limit when the signal came
+  EXPECT_GT(fastest, 0.3);  // it was moving when the signal came (0.4 rad/s at t = 1 s)
   // At rest at the end, well before the trajectory's 6 s.
   EXPECT_EQ(log.rows.back()[column], log.rows[log.rows.size() - 2][column]);
   EXPECT_LT(log.rows.back()[0], 3.0);
@@ -126,10 +133,10 @@ TEST_F(HwCli, AFaultExitsOneWithTheLogWritten) {
   write("faulty.yaml",
         "backend: sim\nexecutor: {rate_hz: 100, tracking_tolerance: 0.1, stop_mode: torque_off}\n"
         "sim: {faults: {stuck_joint: {joint: elbow, after_cycles: 20}}}\njoints:\n"
-        "  - {name: shoulder_pitch, limits: {lower: -1.5, upper: 1.5, velocity: 2}}\n"
-        "  - {name: elbow, limits: {lower: 0, upper: 2.4, velocity: 3}}\n");
+        "  - {name: shoulder_pitch, limits: {lower: -1.5, upper: 1.5, velocity: 2, acceleration: 10}}\n"
+        "  - {name: elbow, limits: {lower: 0, upper: 2.4, velocity: 3, acceleration: 15}}\n");
   const auto r = run_jl2p({"hw", "run", "--hardware", path("faulty.yaml"), "--trajectory", path("arm.csv"),
-                       "--dry-run", "--log", path("run.csv")});
+                       "--dry-run", "--log", path("run.csv"), "--allow-limiting"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(is_one_error_line(r));
   EXPECT_THAT(r.err, HasSubstr("tracking error: joint 'elbow'"));
@@ -162,10 +169,16 @@ TEST_F(HwCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_TRUE(is_one_error_line(typo));
   EXPECT_THAT(typo.err, HasSubstr("typo.yaml:3:45: joints[0].limits.veloctiy: unknown key 'veloctiy'"));
 
-  const auto rate = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
-                          "--dry-run", "--rate", "-5"});
-  EXPECT_EQ(rate.exit_code, 2);
-  EXPECT_THAT(rate.err, HasSubstr("--rate: rate_hz must be in (0, 10000]"));
+  // A control rate outside [10, 2000] Hz, 0 included, is refused, never ignored: at 0.5 Hz one
+  // step at the velocity limit is a jump.
+  for (const char* bad : {"-5", "0", "0.5", "1e9", "nan"}) {
+    const auto rate = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory", path("arm.csv"),
+                                "--dry-run", "--rate", bad, "--allow-limiting"});
+    EXPECT_EQ(rate.exit_code, 2) << bad;
+    EXPECT_TRUE(is_one_error_line(rate)) << rate.err;
+    EXPECT_THAT(rate.err, HasSubstr("--rate: rate_hz must be in [10, 2000] Hz, got ")) << bad;
+    EXPECT_THAT(rate.out, ::testing::Not(HasSubstr("playing"))) << bad;
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <csignal>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -89,20 +90,31 @@ class RunCli : public ::testing::Test {
 };
 testing::TempDir* RunCli::model_dir_ = nullptr;
 
-TEST_F(RunCli, PlaysATrajectoryOnTheSimAndSummarisesWhatWasExecuted) {
+// A trajectory file the robot cannot follow (it starts at 2 rad/s from rest, r_elbow asks up to
+// 1.5 rad above its upper limit 0) is refused before anything moves; with --allow-limiting it
+// is played slowed and clamped within the limits, and the summary says how much.
+TEST_F(RunCli, RefusesATrajectoryBeyondTheLimitsOrPlaysItLimited) {
   write("wave.csv", "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch,r_elbow\n"
                     "0,0,0.2\n0.5,-1.0,1.0\n1.0,-1.5,1.5\n1.5,-1.0,0.5\n");
-  const auto r = run_jl2p(run_args({"--trajectory", path("wave.csv"), "--dry-run", "--log", path("log.csv")}));
+  const auto refused = run_jl2p(run_args({"--trajectory", path("wave.csv"), "--dry-run", "--log", path("log.csv")}));
+  EXPECT_EQ(refused.exit_code, 2) << refused.err << refused.out;
+  EXPECT_THAT(refused.err, HasSubstr("cannot be followed within the limits at 200 Hz: joint 'r_elbow' at t=0 s "
+                                     "is at 0.2, outside its limits [-2.3, 0]"));
+  EXPECT_THAT(refused.out, Not(HasSubstr("executed")));
+  EXPECT_FALSE(std::filesystem::exists(path("log.csv")));
+
+  const auto r = run_jl2p(run_args({"--trajectory", path("wave.csv"), "--dry-run", "--log", path("log.csv"),
+                                    "--allow-limiting"}));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
   EXPECT_THAT(r.out, HasSubstr("joints: 11"));
-  // The file starts at 2 rad/s from rest: the executor keeps the velocity limit, and the
-  // summary says that the acceleration limit (15 rad/s^2) was not kept.
-  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: NO; faults: none"));
-  EXPECT_THAT(r.out, HasSubstr("r_shoulder_pitch             2.000     3.000     67%"));
-  EXPECT_THAT(r.out, HasSubstr("r_elbow"));
+  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: yes; commands limited: "));
+  EXPECT_THAT(r.out, Not(HasSubstr("position-clamped: 0;")));
+  // The executor's peaks: r_shoulder_pitch at most its 3 rad/s and 15 rad/s^2.
   const NumericTable log = read_numeric_csv(path("log.csv"));
   EXPECT_GT(log.rows.size(), 300u);  // 1.5 s at 200 Hz
+  const auto column = std::find(log.columns.begin(), log.columns.end(), "cmd_r_elbow") - log.columns.begin();
+  for (const auto& row : log.rows) EXPECT_LE(row[static_cast<std::size_t>(column)], 0.0);
 }
 
 TEST_F(RunCli, RetargetsAMotionFileWithinTheRobotsLimits) {
@@ -127,7 +139,7 @@ TEST_F(RunCli, TurnsASentenceIntoAnExecutedTrajectory) {
   EXPECT_THAT(read_file(path("view.html")), HasSubstr("a person walks forward, then waves with the right hand"));
   EXPECT_THAT(r.out, HasSubstr("motion: 38 frames at 12.5 Hz"));  // ceil(3 x 12.5)
   EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
-  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: yes; faults: none"));
+  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: yes; commands limited: 0, position-clamped: 0; faults: none"));
   expect_within_limits(path("traj.csv"));
 }
 

@@ -2,20 +2,20 @@
 // with what limits, and how the executor runs the loop. Format and units in the README:
 //
 //   backend: sim                 # sim | dynamixel | feetech | modbus
-//   executor: {rate_hz: 200, tracking_tolerance: 0.2, stop_mode: hold}
+//   executor: {rate_hz: 200, tracking_tolerance: 0.2, stop_mode: hold, allow_limiting: false}
 //   sim: {seed: 1, noise_stddev: 0.0, latency_s: 0.0, faults: {...}}
 //   gpio: {chip: gpiochip0, enable: {offset: 17}, estop: {offset: 27, active_low: true}}
 //   dynamixel: {device: /dev/ttyUSB0, baud: 1000000}      # or feetech: {..., series: sts}
 //   modbus: {transport: tcp, host: 192.168.0.10, port: 502}  # or rtu: device, baud, ...
 //   joints:
 //     - name: shoulder_pitch     # must be a joint of the robot
-//       limits: {lower: -1.5, upper: 1.5, velocity: 2.0}   # rad, rad/s
+//       limits: {lower: -1.5, upper: 1.5, velocity: 2.0, acceleration: 10}  # rad, /s, /s^2
 //       sim: {time_constant_s: 0.03}
 //       id: 1                    # bus servos: id, counts_per_revolution, zero_offset, ...
 //       slave: 1                 # modbus: slave, goal, present, scale, offset, direction
 //
-// Every joint ends up with finite position and velocity limits: the tighter of the file's and
-// the robot model's. Every error names file:line:col and the key.
+// Every joint ends up with finite position, velocity and acceleration limits: the tighter of
+// the file's and the robot model's. Every error names file:line:col and the key.
 #pragma once
 
 #include <filesystem>
@@ -54,7 +54,7 @@ struct HardwareConfig {
   std::string source;  // file name, for messages
   BackendKind backend = BackendKind::kSim;
   std::vector<std::string> joint_names;
-  std::vector<JointLimits> limits;  // per joint: finite lower <= upper, finite velocity > 0
+  std::vector<JointLimits> limits;  // per joint: finite lower <= upper, velocity, acceleration > 0
   ExecutorConfig executor;
   SimConfig sim;  // always filled: dry runs use it whatever the backend
   std::optional<ServoBusConfig> servo_bus;  // dynamixel and feetech

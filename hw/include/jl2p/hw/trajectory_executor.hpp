@@ -5,25 +5,33 @@
 //      fault_deadline_s);
 //   2. read the e-stop line (a line that cannot be read counts as pressed); compare each
 //      measured position with the command in force (tracking tolerance);
-//   3. command = trajectory interpolated linearly at t, then limited to
-//      [last command - velocity limit x T, last command + velocity limit x T], then clamped to
-//      [lower, upper]. The first "last command" is the measured start position, which must be
-//      within limits (else nothing moves). Hence by construction every command written is
-//      within the position limits and within one velocity-limited step of the previous one;
+//   3. target = the trajectory at t (TrajectorySampler: a cubic Hermite spline, continuous in
+//      velocity), clamped to [lower, upper]; command = track_step() towards it (limit_bounds.hpp):
+//      the target itself when one step within the limits reaches it, else the nearest
+//      position within the velocity and acceleration limits that can still brake before the
+//      position limits. The first command starts from the measured position at rest, which
+//      must be within limits (else nothing moves). Hence by construction every command
+//      written is within the position limits, and its finite-difference velocity
+//      (q_k - q_{k-1}) / T and acceleration are within the joint's limits;
 //   4. write (retried like the read);
 //   5. log commanded and measured positions.
-// An e-stop or a tracking error stops motion in the same cycle: hold (write the measured
-// position, or the point nearest to it within one step of the last command, and stay active) or
-// torque off (deactivate), per ExecutorConfig::stop_mode, which also applies at the end of a
-// completed trajectory. A read/write failure that outlives its retries deactivates the
-// hardware. Torque off and bus faults also release the enable line.
+// Before anything moves, a trajectory that could not be followed exactly (sampled at the
+// control rate from its first point at rest to its last at rest, some velocity, acceleration
+// or position is beyond the limits) is an InputError naming the first joint, time and figure,
+// and a trajectory whose first point is farther from the measured position than the tracking
+// tolerance is refused, unless ExecutorConfig::allow_limiting: then the limiter slows it
+// within the limits and the report counts every limited command.
+// An e-stop or a tracking error stops motion in the same cycle: per ExecutorConfig::stop_mode,
+// hold (every joint brakes to rest at its acceleration limit, then holds: a controlled stop,
+// IEC 60204-1 category 2) or torque off (deactivate at once: category 0); the stop mode also
+// applies at the end of a completed trajectory. A read/write failure that outlives its retries
+// deactivates the hardware. Torque off and bus faults also release the enable line.
 //
 // A stop request (run()'s `stop_request`, set from another thread or a signal handler) ends a
-// run early and safely: from the next cycle on each joint's command velocity is brought to zero
-// at the joint's acceleration limit (at once where it has none), still within the position and
-// velocity limits, and then the robot holds (or torque off, per stop_mode); outcome
-// kStopRequested. A run may start on hardware that is still active (holding the end of the
-// previous run): it continues from the measured position without toggling the torque.
+// run early and safely: from the next cycle on every joint brakes to rest at its acceleration
+// limit, and then the robot holds (or torque off, per stop_mode); outcome kStopRequested. A run
+// may start on hardware that is still active (holding the end of the previous run): it
+// continues from the measured position without toggling the torque.
 //
 // Joints of the hardware that the trajectory does not name hold their start position. Limits
 // a trajectory carries (JointTrajectory::limits) tighten the hardware's, never loosen them.
@@ -32,6 +40,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -48,11 +57,16 @@ enum class StopMode { kHold, kTorqueOff };
 const char* to_string(StopMode mode);
 
 struct ExecutorConfig {
-  double rate_hz = 200.0;            // control rate, (0, 10000]
-  double tracking_tolerance = 0.2;   // rad: |measured - command in force| beyond this stops
+  static constexpr double kMinRateHz = 10.0;
+  static constexpr double kMaxRateHz = 2000.0;
+  double rate_hz = 200.0;           // control rate, [kMinRateHz, kMaxRateHz]
+  double tracking_tolerance = 0.2;  // rad: |measured - command in force| beyond this stops
   StopMode stop_mode = StopMode::kHold;
-  double fault_deadline_s = 0.02;    // a failing read/write is retried for at most this long
-  int max_attempts = 3;              // ... and at most this many calls in all (>= 1)
+  double fault_deadline_s = 0.02;  // a failing read/write is retried for at most this long
+  int max_attempts = 3;            // ... and at most this many calls in all (>= 1)
+  // Play a trajectory the limits cannot follow (or one starting away from the robot), slowed
+  // within the limits, instead of refusing it.
+  bool allow_limiting = false;
 
   // InputError naming `where` unless every field is in range.
   void validate(const std::string& where) const;
@@ -72,12 +86,13 @@ const char* to_string(ExecutionOutcome outcome);
 enum class EventKind {
   kNone = 0,
   kStart = 1,
-  kVelocityLimited = 2,  // first time a joint's command was limited to one step
-  kPositionLimited = 3,  // first time a joint's command was clamped to its position limits
+  kMotionLimited = 2,    // first time a joint's command was held back by its velocity or
+                         // acceleration limit
+  kPositionClamped = 3,  // first time a joint's trajectory position was outside its limits
   kRetry = 4,            // a read or write failed and was retried
   kDeadlineMiss = 5,     // a cycle's work ended after its period (first ones only)
   kCompleted = 6,
-  kStopped = 7,          // how motion was stopped (hold / torque off) after a fault
+  kStopped = 7,  // how motion was stopped (hold / torque off) after a fault
   kRefused = 8,
   kEstop = 9,
   kTrackingError = 10,
@@ -92,13 +107,30 @@ struct ExecutionEvent {
   std::string message;
 };
 
+// Per hardware joint: what the commands that reached it did, against its limits.
+struct JointPeaks {
+  std::string name;
+  JointLimits limits;                  // enforced: the hardware's, tightened by the trajectory's
+  double max_velocity = 0.0;           // max |q_k - q_{k-1}| / T over the commands written
+  double max_acceleration = 0.0;       // max |v_k - v_{k-1}| / T (from rest at the start)
+  double max_tracking_error = 0.0;     // max |measured - command in force|
+  long limited_commands = 0;           // commands the velocity/acceleration limits held back
+  long position_clamped_commands = 0;  // commands whose trajectory position was out of limits
+
+  // Peaks within the limits, up to the rounding of the finite differences (1e-9 relative).
+  bool within_limits() const {
+    return max_velocity <= limits.velocity * (1.0 + 1e-9) &&
+           max_acceleration <= limits.acceleration * (1.0 + 1e-9);
+  }
+};
+
 // One row per cycle in which the joints were read.
 struct ExecutionLog {
   std::vector<std::string> joint_names;  // hardware order
   std::vector<double> times_s;
-  std::vector<int> events;                // EventKind of the row
-  std::vector<double> commanded;          // rows x joints, row-major: the command written
-  std::vector<double> measured;           // rows x joints, row-major
+  std::vector<int> events;        // EventKind of the row
+  std::vector<double> commanded;  // rows x joints, row-major: the command written
+  std::vector<double> measured;   // rows x joints, row-major
   std::size_t rows() const { return times_s.size(); }
 };
 
@@ -111,16 +143,24 @@ struct ExecutionReport {
   double max_cycle_work_s = 0.0;    // longest time from a cycle's start to the end of its work
   double elapsed_s = 0.0;           // clock time from the first cycle to the end of the last
   // Cycles per second actually achieved (cycles / elapsed_s; the rate when under one cycle).
-  double achieved_rate_hz() const { return elapsed_s > 0.0 ? static_cast<double>(cycles) / elapsed_s : 0.0; }
-  long velocity_limited_commands = 0;
-  long position_limited_commands = 0;
+  double achieved_rate_hz() const {
+    return elapsed_s > 0.0 ? static_cast<double>(cycles) / elapsed_s : 0.0;
+  }
+  long limited_commands = 0;           // held back by velocity/acceleration limits, all joints
+  long position_clamped_commands = 0;  // trajectory position outside the limits, all joints
+  std::vector<JointPeaks> joints;      // hardware order
   LifecycleState final_state = LifecycleState::kInactive;
   std::vector<double> start_positions;  // measured before the first command (hardware order)
   std::vector<ExecutionEvent> events;
   ExecutionLog log;
 
   bool completed() const { return outcome == ExecutionOutcome::kCompleted; }
+  bool within_limits() const;  // every joint's peaks within its limits
 };
+
+// A table, one row per joint: peak velocity and acceleration against the limits (and the share
+// of the velocity limit used), tracking error, limited and position-clamped commands.
+void print_joint_peaks(std::ostream& out, const std::vector<JointPeaks>& joints);
 
 // The log as CSV (format in the README): '#' lines with the run's summary and every event,
 // then `time_s,event,cmd_<joint>...,meas_<joint>...`. Written atomically.
@@ -129,8 +169,9 @@ void write_execution_log(const ExecutionReport& report, const std::string& backe
 
 class TrajectoryExecutor {
  public:
-  // `limits` are per hardware joint; every one needs finite lower <= upper and a finite
-  // velocity limit > 0 (InputError otherwise). `safety` may be null (no enable/e-stop lines).
+  // `limits` are per hardware joint; every one needs finite lower <= upper and finite velocity
+  // and acceleration limits > 0 (InputError otherwise). `safety` may be null (no enable/e-stop
+  // lines).
   TrajectoryExecutor(HardwareInterface& hardware, std::vector<JointLimits> limits,
                      ExecutorConfig config, Clock& clock, SafetyIo* safety = nullptr);
 
@@ -141,7 +182,9 @@ class TrajectoryExecutor {
   // true the run brakes to a stop (see above), and when it is true at start nothing moves.
   ExecutionReport run(const JointTrajectory& trajectory,
                       const std::atomic<bool>* stop_request = nullptr);
-  // The InputError run() would throw for `trajectory`, without touching the hardware.
+  // The InputError run() would throw for `trajectory` (it does not fit the hardware, or,
+  // unless allow_limiting, it cannot be followed within the limits), without touching the
+  // hardware.
   void check_fits(const JointTrajectory& trajectory) const;
 
  private:

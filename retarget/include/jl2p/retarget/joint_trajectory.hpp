@@ -16,6 +16,8 @@
 namespace jl2p {
 
 struct JointTrajectory {
+  static constexpr double kMaxDurationS = 86400.0;  // one day: longer is a unit or file error
+
   std::vector<std::string> joint_names;
   std::vector<double> times_s;    // starts at 0, strictly increasing
   Eigen::MatrixXd positions;      // times x joints
@@ -38,7 +40,7 @@ struct JointTrajectory {
   }
 
   // InputError naming `source` unless: at least one step and one joint, unique non-empty
-  // names, times starting at 0 and strictly increasing, matrices of matching shape (the
+  // names, times starting at 0, strictly increasing and at most kMaxDurationS, matrices of matching shape (the
   // derivatives may be empty), every number finite, joint_kinds and limits empty or one per
   // joint (kinds revolute or prismatic; limits with lower <= upper and positive velocity and
   // acceleration limits).

@@ -18,6 +18,10 @@ namespace jl2p {
 // The velocity and acceleration limits are used shrunk by this relative margin, so that
 // rounding in finite differences never shows a sample above the true limit.
 inline constexpr double kLimitMargin = 1e-7;
+// The room kept to brake before a position limit assumes this much less deceleration than the
+// acceleration limit allows, so that rounding, which adds up over a long braking at high control
+// rates, never leaves a state that cannot stop in time (the bounds have slack to brake harder).
+inline constexpr double kBrakingMargin = 1e-6;
 
 struct StepBounds {
   double lower = 0.0;
@@ -36,5 +40,18 @@ StepBounds step_bounds(const JointLimits& limits, double position, double veloci
 
 // The next position when braking as hard as the acceleration limit allows (to a stop).
 double braking_step(const JointLimits& limits, double position, double velocity, double dt);
+
+// Largest speed (>= 0) at which a joint can move `distance` (>= 0) or less in all: one step at
+// that speed, then braking at `acceleration` every step of dt until it stands. distance / dt
+// where the acceleration is infinite.
+double approach_speed(double distance, double acceleration, double dt);
+
+// The next position of a joint at `position` moving at `velocity` that follows a target now at
+// `target`, moving at `target_velocity`: the target itself when step_bounds() allows it, else
+// the nearest position in step_bounds() towards it, closing the gap no faster than it can
+// still brake to the target's speed on arrival (no overshoot of a target standing still).
+// The returned position is within step_bounds() by construction.
+double track_step(const JointLimits& limits, double position, double velocity, double target,
+                  double target_velocity, double dt);
 
 }  // namespace jl2p
