@@ -14,12 +14,14 @@
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
+#include "limit_breach.hpp"
 #include "recording_hardware.hpp"
 
 namespace jl2p::hw {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::limit_breach;
 using testing::RecordingHardware;
 
 // From `from` to `to` in `duration` seconds, starting and ending at rest: smoothstep
@@ -47,31 +49,6 @@ JointTrajectory jump(const std::vector<std::string>& names, double from, double 
   t.positions.row(0).setConstant(from);
   t.positions.row(1).setConstant(to);
   return t;
-}
-
-// Every command of `writes` within `limits` (per joint), its velocity and acceleration from
-// rest at `start` included; "" when so, else where it is not.
-std::string limit_breach(const std::vector<std::vector<double>>& writes,
-                         const std::vector<double>& start, const std::vector<JointLimits>& limits,
-                         double period) {
-  std::vector<double> previous = start;
-  std::vector<double> velocity(start.size(), 0.0);
-  for (std::size_t k = 0; k < writes.size(); ++k) {
-    for (std::size_t j = 0; j < start.size(); ++j) {
-      const JointLimits& l = limits[j];
-      const double q = writes[k][j];
-      const double v = (q - previous[j]) / period;
-      const double a = (v - velocity[j]) / period;
-      const std::string at = "write " + std::to_string(k) + " joint " + std::to_string(j) + ": ";
-      if (!l.contains(q)) return at + "position " + std::to_string(q);
-      if (std::abs(v) > l.velocity * (1 + 1e-9)) return at + "velocity " + std::to_string(v);
-      if (std::abs(a) > l.acceleration * (1 + 1e-9))
-        return at + "acceleration " + std::to_string(a);
-      previous[j] = q;
-      velocity[j] = v;
-    }
-  }
-  return "";
 }
 
 // A sim behind a recorder, configured, with its executor.
