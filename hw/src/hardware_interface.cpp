@@ -1,6 +1,7 @@
 #include "jl2p/hw/hardware_interface.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace jl2p::hw {
 
@@ -75,6 +76,10 @@ HardwareResult HardwareInterface::deactivate() {
   HardwareResult result = on_deactivate();
   state_ = LifecycleState::kInactive;
   return result;
+}
+
+std::vector<std::string> HardwareInterface::take_notices() {
+  return std::exchange(notices_, {});
 }
 
 }  // namespace jl2p::hw

@@ -24,6 +24,11 @@ void put_words(std::uint32_t bits, WordOrder order, std::uint16_t* out) {
   out[1] = order == WordOrder::kBig ? low : high;
 }
 
+// An exception reply: the drive answered, so the byte stream is still in step.
+bool is_exception_reply(int error) {
+  return error >= EMBXILFUN && error <= EMBXGTAR;
+}
+
 std::uint32_t get_words(const std::uint16_t* in, WordOrder order) {
   const std::uint32_t high = order == WordOrder::kBig ? in[0] : in[1];
   const std::uint32_t low = order == WordOrder::kBig ? in[1] : in[0];
@@ -139,9 +144,11 @@ ModbusHardware::ModbusHardware(std::vector<std::string> names, ModbusConfig conf
     const ModbusJointConfig& m = config_.joints[j];
     const std::string joint = where + ": joint '" + joint_names()[j] + "'";
     if (m.slave < 0 || m.slave > 247) throw InputError(joint, "slave id must be in [0, 247]");
-    if (!(m.scale != 0.0) || !std::isfinite(m.scale)) throw InputError(joint, "scale must be a finite number other than 0");
+    if (!(m.scale != 0.0) || !std::isfinite(m.scale))
+      throw InputError(joint, "scale must be a finite number other than 0");
     if (m.direction != 1 && m.direction != -1) throw InputError(joint, "direction must be 1 or -1");
-    if (m.goal.table != RegisterTable::kHolding) throw InputError(joint, "goal must be a holding register");
+    if (m.goal.table != RegisterTable::kHolding)
+      throw InputError(joint, "goal must be a holding register");
     for (const ModbusRegister* r : {&m.goal, &m.present}) {
       if (r->address < 0 || r->address + register_count(r->type) > 65536) {
         throw InputError(joint, "register address must be in [0, 65535]");
@@ -149,7 +156,8 @@ ModbusHardware::ModbusHardware(std::vector<std::string> names, ModbusConfig conf
     }
   }
   if (config_.retries < 0) throw InputError(where, "retries must be >= 0");
-  if (!(config_.response_timeout_s > 0.0)) throw InputError(where, "response_timeout_s must be > 0");
+  if (!(config_.response_timeout_s > 0.0))
+    throw InputError(where, "response_timeout_s must be > 0");
   read_blocks_ = make_blocks(joint_names(), config_.joints, false);
   write_blocks_ = make_blocks(joint_names(), config_.joints, true);
   counts_.resize(joint_count());
@@ -170,7 +178,8 @@ std::string ModbusHardware::describe() const {
 }
 
 std::vector<ModbusHardware::Block> ModbusHardware::make_blocks(
-    const std::vector<std::string>& names, const std::vector<ModbusJointConfig>& joints, bool goal) {
+    const std::vector<std::string>& names, const std::vector<ModbusJointConfig>& joints,
+    bool goal) {
   struct Entry {
     std::size_t joint;
     int slave, address, count;
@@ -190,9 +199,10 @@ std::vector<ModbusHardware::Block> ModbusHardware::make_blocks(
     if (i > 0) {
       const Entry& p = entries[i - 1];
       if (p.slave == e.slave && p.table == e.table && e.address < p.address + p.count) {
-        throw InputError("modbus", std::string("joints '") + names[p.joint] + "' and '" + names[e.joint] +
-                                       "' share " + (goal ? "goal" : "present") + " register " +
-                                       std::to_string(e.address) + " of slave " + std::to_string(e.slave));
+        throw InputError("modbus", std::string("joints '") + names[p.joint] + "' and '" +
+                                       names[e.joint] + "' share " + (goal ? "goal" : "present") +
+                                       " register " + std::to_string(e.address) + " of slave " +
+                                       std::to_string(e.slave));
       }
     }
     Block* block = blocks.empty() ? nullptr : &blocks.back();
@@ -208,11 +218,13 @@ std::vector<ModbusHardware::Block> ModbusHardware::make_blocks(
   }
   for (Block& b : blocks) {
     std::string joint_list;
-    for (const auto& [j, offset] : b.joints) joint_list += (joint_list.empty() ? "'" : ", '") + names[j] + "'";
+    for (const auto& [j, offset] : b.joints)
+      joint_list += (joint_list.empty() ? "'" : ", '") + names[j] + "'";
     b.what = "slave " + std::to_string(b.slave) + ", " +
              (b.table == RegisterTable::kHolding ? "holding" : "input") + " register" +
-             (b.count > 1 ? "s " + std::to_string(b.address) + "-" + std::to_string(b.address + b.count - 1)
-                          : " " + std::to_string(b.address)) +
+             (b.count > 1
+                  ? "s " + std::to_string(b.address) + "-" + std::to_string(b.address + b.count - 1)
+                  : " " + std::to_string(b.address)) +
              " (joint" + (b.joints.size() > 1 ? "s " : " ") + joint_list + ")";
   }
   return blocks;
@@ -225,49 +237,83 @@ HardwareResult ModbusHardware::request_failed(int error, const std::string& what
                                  (config_.retries > 0 ? "s" : "") + ": " + modbus_strerror(error));
 }
 
-HardwareResult ModbusHardware::read_block(const Block& block, std::uint16_t* out) {
-  modbus_set_slave(ctx_, block.slave);
+bool ModbusHardware::renew_link(int error) {
+  if (config_.transport == ModbusTransport::kRtu) {
+    // A late reply may still be on the line: drop what it holds so far (a later one fails
+    // its CRC or slave check and is dropped the same way).
+    const int dropped = modbus_flush(ctx_);
+    if (dropped > 0) {
+      notice(describe() + ": dropped " + std::to_string(dropped) +
+             " stale bytes after: " + modbus_strerror(error));
+    }
+    connected_ = true;
+    return true;
+  }
+  // TCP: a fresh connection, so that a late or garbled reply stays with the old one.
+  modbus_close(ctx_);
+  connected_ = modbus_connect(ctx_) == 0;
+  if (connected_) {
+    notice(describe() + ": reconnected after: " + modbus_strerror(error));
+  } else {
+    notice(describe() + ": could not reconnect after: " + std::string(modbus_strerror(error)) +
+           " (" + modbus_strerror(errno) + ")");
+  }
+  return connected_;
+}
+
+template <typename Request>
+int ModbusHardware::transact(Request&& request) {
   int error = 0;
   for (int attempt = 0; attempt <= config_.retries; ++attempt) {
+    if (!connected_ && !renew_link(error != 0 ? error : ENOTCONN)) {
+      error = errno != 0 ? errno : ENOTCONN;
+      continue;
+    }
+    errno = 0;
+    if (request()) return 0;
+    error = errno != 0 ? errno : EMBBADDATA;
+    // After anything but an exception reply the stream may be out of step: renew it before
+    // the next attempt and, after the last one, before whatever comes next (the disable
+    // sequence of a fault goes out on a fresh connection).
+    if (!is_exception_reply(error)) connected_ = false;
+  }
+  return error;
+}
+
+HardwareResult ModbusHardware::read_block(const Block& block, std::uint16_t* out) {
+  const int error = transact([&] {
+    modbus_set_slave(ctx_, block.slave);
     const int rc = block.table == RegisterTable::kHolding
                        ? modbus_read_registers(ctx_, block.address, block.count, out)
                        : modbus_read_input_registers(ctx_, block.address, block.count, out);
-    if (rc == block.count) return HardwareResult::success();
-    error = errno;
-    if (attempt < config_.retries) modbus_flush(ctx_);
-  }
-  return request_failed(error, block.what, "read");
+    return rc == block.count;
+  });
+  return error == 0 ? HardwareResult::success() : request_failed(error, block.what, "read");
 }
 
 HardwareResult ModbusHardware::write_block(const Block& block, const std::uint16_t* values) {
-  modbus_set_slave(ctx_, block.slave);
-  int error = 0;
-  for (int attempt = 0; attempt <= config_.retries; ++attempt) {
-    if (modbus_write_registers(ctx_, block.address, block.count, values) == block.count) {
-      return HardwareResult::success();
-    }
-    error = errno;
-    if (attempt < config_.retries) modbus_flush(ctx_);
-  }
-  return request_failed(error, block.what, "write");
+  const int error = transact([&] {
+    modbus_set_slave(ctx_, block.slave);
+    return modbus_write_registers(ctx_, block.address, block.count, values) == block.count;
+  });
+  return error == 0 ? HardwareResult::success() : request_failed(error, block.what, "write");
 }
 
 HardwareResult ModbusHardware::write_sequence(const std::vector<ModbusRegisterWrite>& sequence,
                                               const char* what) {
   std::string failures;
   for (const ModbusRegisterWrite& w : sequence) {
-    modbus_set_slave(ctx_, w.slave);
-    bool ok = false;
-    int error = 0;
-    for (int attempt = 0; attempt <= config_.retries && !ok; ++attempt) {
-      ok = modbus_write_register(ctx_, w.address, w.value) == 1;
-      if (!ok) error = errno;
-    }
-    if (!ok) {
+    const int error = transact([&] {
+      modbus_set_slave(ctx_, w.slave);
+      return modbus_write_register(ctx_, w.address, w.value) == 1;
+    });
+    if (error != 0) {
       failures += (failures.empty() ? "" : "; ") +
-                  request_failed(error, "slave " + std::to_string(w.slave) + ", holding register " +
+                  request_failed(error,
+                                 "slave " + std::to_string(w.slave) + ", holding register " +
                                      std::to_string(w.address) + " (" + what + ")",
-                                 "write").message;
+                                 "write")
+                      .message;
     }
   }
   return failures.empty() ? HardwareResult::success() : HardwareResult::failure(failures);
@@ -291,11 +337,13 @@ HardwareResult ModbusHardware::on_configure() {
              : modbus_new_rtu(config_.device.c_str(), config_.baud, config_.parity,
                               config_.data_bits, config_.stop_bits);
   if (ctx_ == nullptr) {
-    return HardwareResult::failure(describe() + ": cannot create the context: " + modbus_strerror(errno));
+    return HardwareResult::failure(describe() +
+                                   ": cannot create the context: " + modbus_strerror(errno));
   }
   const double whole = std::floor(config_.response_timeout_s);
-  modbus_set_response_timeout(ctx_, static_cast<std::uint32_t>(whole),
-                              static_cast<std::uint32_t>((config_.response_timeout_s - whole) * 1e6));
+  modbus_set_response_timeout(
+      ctx_, static_cast<std::uint32_t>(whole),
+      static_cast<std::uint32_t>((config_.response_timeout_s - whole) * 1e6));
   const auto fail = [&](const std::string& why) {
     const std::string message = describe() + ": " + why + ": " + modbus_strerror(errno);
     modbus_close(ctx_);
@@ -304,6 +352,7 @@ HardwareResult ModbusHardware::on_configure() {
     return HardwareResult::failure(message);
   };
   if (modbus_connect(ctx_) != 0) return fail("cannot connect");
+  connected_ = true;
   if (config_.transport == ModbusTransport::kRtu && config_.rs485 &&
       modbus_rtu_set_serial_mode(ctx_, MODBUS_RTU_RS485) != 0) {
     return fail("cannot switch the port to RS-485 mode");
@@ -325,9 +374,10 @@ HardwareResult ModbusHardware::on_activate() {
     for (const auto& [j, offset] : block.joints) {
       const ModbusRegister& reg = config_.joints[j].goal;
       if (!encode_register_value(counts_[j], reg.type, reg.word_order, buffer_.data() + offset)) {
-        return HardwareResult::failure(describe() + ": joint '" + joint_names()[j] + "': present value " +
-                                       format_number(counts_[j]) + " does not fit its " +
-                                       to_string(reg.type) + " goal register");
+        return HardwareResult::failure(describe() + ": joint '" + joint_names()[j] +
+                                       "': present value " + format_number(counts_[j]) +
+                                       " does not fit its " + to_string(reg.type) +
+                                       " goal register");
       }
     }
     if (HardwareResult r = write_block(block, buffer_.data()); !r) return r;
@@ -337,7 +387,8 @@ HardwareResult ModbusHardware::on_activate() {
 
 HardwareResult ModbusHardware::on_read(JointState& state) {
   if (HardwareResult r = read_present(counts_); !r) return r;
-  for (std::size_t j = 0; j < joint_count(); ++j) state.positions[j] = config_.joints[j].to_radians(counts_[j]);
+  for (std::size_t j = 0; j < joint_count(); ++j)
+    state.positions[j] = config_.joints[j].to_radians(counts_[j]);
   return HardwareResult::success();
 }
 
@@ -352,11 +403,12 @@ HardwareResult ModbusHardware::on_write(const std::vector<double>& positions) {
     for (const auto& [j, offset] : block.joints) {
       const ModbusJointConfig& m = config_.joints[j];
       const double counts = m.to_counts(positions[j]);
-      if (!encode_register_value(counts, m.goal.type, m.goal.word_order, all.data() + base + static_cast<std::size_t>(offset))) {
+      if (!encode_register_value(counts, m.goal.type, m.goal.word_order,
+                                 all.data() + base + static_cast<std::size_t>(offset))) {
         return HardwareResult::failure(describe() + ": joint '" + joint_names()[j] + "': command " +
-                                       format_number(positions[j]) + " rad is " + format_number(counts) +
-                                       " counts, beyond its " + to_string(m.goal.type) +
-                                       " goal register; nothing written");
+                                       format_number(positions[j]) + " rad is " +
+                                       format_number(counts) + " counts, beyond its " +
+                                       to_string(m.goal.type) + " goal register; nothing written");
       }
     }
     base += static_cast<std::size_t>(block.count);

@@ -52,8 +52,10 @@ ControlTable default_control_table(ServoBusKind kind) {
 std::unique_ptr<ServoProtocol> make_servo_protocol(ServoBusKind kind) {
   switch (kind) {
     case ServoBusKind::kDynamixel: return std::make_unique<dynamixel::Protocol>();
-    case ServoBusKind::kFeetechSts: return std::make_unique<feetech::Protocol>(feetech::Series::kSts);
-    case ServoBusKind::kFeetechScs: return std::make_unique<feetech::Protocol>(feetech::Series::kScs);
+    case ServoBusKind::kFeetechSts:
+      return std::make_unique<feetech::Protocol>(feetech::Series::kSts);
+    case ServoBusKind::kFeetechScs:
+      return std::make_unique<feetech::Protocol>(feetech::Series::kScs);
   }
   return nullptr;
 }
@@ -67,7 +69,8 @@ std::int64_t ServoJointConfig::to_counts(double radians) const {
 }
 
 ServoBusHardware::ServoBusHardware(std::vector<std::string> names, ServoBusConfig config)
-    : HardwareInterface(std::move(names)), config_(std::move(config)),
+    : HardwareInterface(std::move(names)),
+      config_(std::move(config)),
       protocol_(make_servo_protocol(config_.kind)) {
   const std::string where = describe();
   if (config_.joints.size() != joint_count()) {
@@ -79,9 +82,11 @@ ServoBusHardware::ServoBusHardware(std::vector<std::string> names, ServoBusConfi
     const ServoJointConfig& s = config_.joints[j];
     const std::string joint = where + ": joint '" + joint_names()[j] + "'";
     if (s.id >= protocol_->broadcast_id()) throw InputError(joint, "servo id must be below 254");
-    if (!seen.insert(s.id).second) throw InputError(joint, "servo id " + std::to_string(s.id) + " is used twice");
+    if (!seen.insert(s.id).second)
+      throw InputError(joint, "servo id " + std::to_string(s.id) + " is used twice");
     if (s.direction != 1 && s.direction != -1) throw InputError(joint, "direction must be 1 or -1");
-    if (!(s.counts_per_revolution > 0.0)) throw InputError(joint, "counts_per_revolution must be > 0");
+    if (!(s.counts_per_revolution > 0.0))
+      throw InputError(joint, "counts_per_revolution must be > 0");
     if (s.min_counts > s.max_counts) throw InputError(joint, "position range is empty");
     ids_.push_back(s.id);
   }
@@ -99,7 +104,8 @@ ServoBusHardware::ServoBusHardware(std::vector<std::string> names, ServoBusConfi
   }
   read_length_ = static_cast<std::uint16_t>(end - read_address_);
   if (read_length_ > kMaxReadSpan) {
-    throw InputError(where, "present_velocity is too far from present_position to read both at once");
+    throw InputError(where,
+                     "present_velocity is too far from present_position to read both at once");
   }
 }
 
@@ -112,7 +118,8 @@ std::string ServoBusHardware::describe() const {
 std::string ServoBusHardware::servo_name(std::uint8_t id) const {
   const auto it = std::find(ids_.begin(), ids_.end(), id);
   std::string name = "servo id " + std::to_string(id);
-  if (it != ids_.end()) name += " (joint '" + joint_names()[static_cast<std::size_t>(it - ids_.begin())] + "')";
+  if (it != ids_.end())
+    name += " (joint '" + joint_names()[static_cast<std::size_t>(it - ids_.begin())] + "')";
   return name;
 }
 
@@ -129,18 +136,33 @@ HardwareResult ServoBusHardware::transact(const Bytes& request, std::span<const 
   replies.resize(ids.size());
   if (HardwareResult r = send(request, what); !r) return r;
   SteadyClock clock;
+  bool echoed = false;  // the request came back: an adapter that echoes what it sends
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const std::uint8_t id = ids[i];
     const double deadline_s = clock.now_s() + config_.reply_timeout_s;
     for (;;) {
       const DecodeResult d = protocol_->decode(rx_);
+      // The request's own bytes, as the first packet: its echo. (Feetech status packets have
+      // the instruction packets' form, so the echo would read as a reply with an error.)
+      const bool echo = !echoed && i == 0 && d.status == DecodeStatus::kComplete &&
+                        d.consumed >= request.size() &&
+                        std::equal(request.begin(), request.end(),
+                                   rx_.begin() + static_cast<long>(d.consumed - request.size()));
       rx_.erase(rx_.begin(), rx_.begin() + static_cast<long>(d.consumed));
+      if (echo) {
+        echoed = true;
+        if (!echo_noticed_)
+          notice(describe() + ": the adapter echoes what it sends; echoes are skipped");
+        echo_noticed_ = true;
+        continue;
+      }
       if (d.status == DecodeStatus::kComplete) {
         ServoReply& reply = replies[i];
-        if (!protocol_->to_reply(d.packet, reply)) continue;  // an echo of an instruction
+        if (!protocol_->to_reply(d.packet, reply)) continue;  // an instruction packet
         if (reply.id != id) {
           return HardwareResult::failure(describe() + ": " + what + ": expected a reply from " +
-                                         servo_name(id) + ", got one from id " + std::to_string(reply.id));
+                                         servo_name(id) + ", got one from id " +
+                                         std::to_string(reply.id));
         }
         if (protocol_->is_fault(reply.error)) {
           return HardwareResult::failure(describe() + ": " + what + ": " + servo_name(id) +
@@ -149,9 +171,10 @@ HardwareResult ServoBusHardware::transact(const Bytes& request, std::span<const 
         break;
       }
       if (d.status == DecodeStatus::kBadCheck) {
-        return HardwareResult::failure(describe() + ": " + what + ": the reply of " + servo_name(id) +
-                                       (config_.kind == ServoBusKind::kDynamixel ? " failed its CRC check"
-                                                                                 : " failed its checksum"));
+        return HardwareResult::failure(
+            describe() + ": " + what + ": the reply of " + servo_name(id) +
+            (config_.kind == ServoBusKind::kDynamixel ? " failed its CRC check"
+                                                      : " failed its checksum"));
       }
       if (d.status == DecodeStatus::kMalformed) continue;
       const double remaining_s = deadline_s - clock.now_s();
@@ -162,9 +185,12 @@ HardwareResult ServoBusHardware::transact(const Bytes& request, std::span<const 
         }
       }
       if (rx_.size() == before && clock.now_s() >= deadline_s) {
-        return HardwareResult::failure(describe() + ": " + what + ": " + servo_name(id) +
-                                       " did not reply within " +
-                                       std::to_string(static_cast<int>(config_.reply_timeout_s * 1000)) + " ms");
+        return HardwareResult::failure(
+            describe() + ": " + what + ": " + servo_name(id) + " did not reply within " +
+            std::to_string(static_cast<int>(config_.reply_timeout_s * 1000)) + " ms" +
+            (echoed ? " (only the request's own echo came back: TX wired to RX, or an adapter "
+                      "not in half-duplex mode; a wiring or adapter problem, not a servo fault)"
+                    : ""));
       }
     }
   }
@@ -188,7 +214,9 @@ HardwareResult ServoBusHardware::on_configure() {
     return HardwareResult::failure(std::string(protocol_->name()) + " " + e.what());
   }
   for (std::size_t j = 0; j < ids_.size(); ++j) {
-    if (HardwareResult r = transact(protocol_->ping(ids_[j]), std::span(&ids_[j], 1), "ping", replies_); !r) {
+    if (HardwareResult r =
+            transact(protocol_->ping(ids_[j]), std::span(&ids_[j], 1), "ping", replies_);
+        !r) {
       port_.reset();
       return r;
     }
@@ -202,13 +230,21 @@ HardwareResult ServoBusHardware::on_activate() {
     // Goal := present position before torque on, so that enabling never moves the joint.
     const Bytes request = protocol_->read(ids_[j], t.present_position,
                                           static_cast<std::uint16_t>(t.present_position_size));
-    if (HardwareResult r = transact(request, std::span(&ids_[j], 1), "read present position", replies_); !r) return r;
+    if (HardwareResult r =
+            transact(request, std::span(&ids_[j], 1), "read present position", replies_);
+        !r)
+      return r;
     if (replies_[0].data.size() != static_cast<std::size_t>(t.present_position_size)) {
       return HardwareResult::failure(describe() + ": " + servo_name(ids_[j]) + " returned " +
-                                     std::to_string(replies_[0].data.size()) + " bytes of present position");
+                                     std::to_string(replies_[0].data.size()) +
+                                     " bytes of present position");
     }
-    const std::int64_t present = protocol_->decode_value(replies_[0].data.data(), t.present_position_size);
-    if (HardwareResult r = write_register(j, t.goal_position, present, t.goal_position_size, "set goal to present position"); !r) return r;
+    const std::int64_t present =
+        protocol_->decode_value(replies_[0].data.data(), t.present_position_size);
+    if (HardwareResult r = write_register(j, t.goal_position, present, t.goal_position_size,
+                                          "set goal to present position");
+        !r)
+      return r;
     if (HardwareResult r = write_register(j, t.torque_enable, 1, 1, "torque on"); !r) return r;
   }
   return HardwareResult::success();
@@ -217,11 +253,17 @@ HardwareResult ServoBusHardware::on_activate() {
 HardwareResult ServoBusHardware::on_read(JointState& state) {
   const ControlTable& t = config_.table;
   if (config_.use_sync_read) {
-    if (HardwareResult r = transact(protocol_->sync_read(read_address_, read_length_, ids_), ids_, "sync read", replies_); !r) return r;
+    if (HardwareResult r = transact(protocol_->sync_read(read_address_, read_length_, ids_), ids_,
+                                    "sync read", replies_);
+        !r)
+      return r;
   } else {
     std::vector<ServoReply> all(ids_.size());
     for (std::size_t j = 0; j < ids_.size(); ++j) {
-      if (HardwareResult r = transact(protocol_->read(ids_[j], read_address_, read_length_), std::span(&ids_[j], 1), "read", replies_); !r) return r;
+      if (HardwareResult r = transact(protocol_->read(ids_[j], read_address_, read_length_),
+                                      std::span(&ids_[j], 1), "read", replies_);
+          !r)
+        return r;
       all[j] = std::move(replies_[0]);
     }
     replies_ = std::move(all);
@@ -235,11 +277,14 @@ HardwareResult ServoBusHardware::on_read(JointState& state) {
                                      std::to_string(read_length_));
     }
     const ServoJointConfig& s = config_.joints[j];
-    const std::int64_t counts = protocol_->decode_value(data.data() + (t.present_position - read_address_), t.present_position_size);
+    const std::int64_t counts = protocol_->decode_value(
+        data.data() + (t.present_position - read_address_), t.present_position_size);
     state.positions[j] = s.to_radians(counts);
     if (t.present_velocity) {
-      const std::int64_t v = protocol_->decode_value(data.data() + (*t.present_velocity - read_address_), t.present_velocity_size);
-      state.velocities[j] = s.direction * static_cast<double>(v) * t.velocity_unit_rpm * kTwoPi / 60.0;
+      const std::int64_t v = protocol_->decode_value(
+          data.data() + (*t.present_velocity - read_address_), t.present_velocity_size);
+      state.velocities[j] =
+          s.direction * static_cast<double>(v) * t.velocity_unit_rpm * kTwoPi / 60.0;
     }
   }
   return HardwareResult::success();
@@ -252,14 +297,16 @@ HardwareResult ServoBusHardware::on_write(const std::vector<double>& positions) 
     const ServoJointConfig& s = config_.joints[j];
     const std::int64_t counts = s.to_counts(positions[j]);
     if (counts < s.min_counts || counts > s.max_counts) {
-      return HardwareResult::failure(describe() + ": joint '" + joint_names()[j] + "': command " +
-                                     std::to_string(positions[j]) + " rad is " + std::to_string(counts) +
-                                     " counts, outside the servo's range [" + std::to_string(s.min_counts) +
-                                     ", " + std::to_string(s.max_counts) + "]; nothing written");
+      return HardwareResult::failure(
+          describe() + ": joint '" + joint_names()[j] + "': command " +
+          std::to_string(positions[j]) + " rad is " + std::to_string(counts) +
+          " counts, outside the servo's range [" + std::to_string(s.min_counts) + ", " +
+          std::to_string(s.max_counts) + "]; nothing written");
     }
     protocol_->encode_value(counts, size, goal_bytes_.data() + j * static_cast<std::size_t>(size));
   }
-  return send(protocol_->sync_write(config_.table.goal_position, static_cast<std::uint16_t>(size), ids_, goal_bytes_),
+  return send(protocol_->sync_write(config_.table.goal_position, static_cast<std::uint16_t>(size),
+                                    ids_, goal_bytes_),
               "sync write");
 }
 

@@ -222,12 +222,18 @@ class Execution {
     HardwareResult result;
     for (int attempt = 1;; ++attempt) {
       result = call();
+      log_notices();
       if (result) return result;
       if (attempt >= config_.max_attempts || clock_.now_s() >= deadline_s) break;
       add_event(EventKind::kRetry, std::string(what) + " failed (attempt " +
                                        std::to_string(attempt) + "), retrying: " + result.message);
     }
     return result;
+  }
+
+  // What the backend recovered from by itself (a reconnect, a flushed stale reply).
+  void log_notices() {
+    for (std::string& notice : hw_.take_notices()) add_event(EventKind::kRetry, std::move(notice));
   }
 
   bool estop_pressed() {
@@ -378,6 +384,7 @@ class Execution {
 
   void torque_off() {
     const HardwareResult r = hw_.deactivate();
+    log_notices();
     release_enable();
     add_event(EventKind::kStopped, r ? std::string("hardware deactivated (torque off)")
                                      : "deactivation reported a failure: " + r.message);

@@ -15,7 +15,8 @@
 namespace jl2p::hw::testing {
 namespace {
 
-constexpr std::uint8_t kPing = 0x01, kRead = 0x02, kWrite = 0x03, kSyncRead = 0x82, kSyncWrite = 0x83;
+constexpr std::uint8_t kPing = 0x01, kRead = 0x02, kWrite = 0x03, kSyncRead = 0x82,
+                       kSyncWrite = 0x83;
 
 }  // namespace
 
@@ -55,7 +56,8 @@ FakeServoBus::~FakeServoBus() {
   ::close(master_fd_);
 }
 
-void FakeServoBus::set_register(std::uint8_t id, std::uint16_t address, std::int64_t value, int size) {
+void FakeServoBus::set_register(std::uint8_t id, std::uint16_t address, std::int64_t value,
+                                int size) {
   std::lock_guard lock(mutex_);
   protocol_->encode_value(value, size, servos_.at(id).table.data() + address);
 }
@@ -78,6 +80,11 @@ void FakeServoBus::corrupt_replies(int count) {
 void FakeServoBus::set_status_error(std::uint8_t id, std::uint8_t error) {
   std::lock_guard lock(mutex_);
   servos_.at(id).error = error;
+}
+
+void FakeServoBus::echo_requests(bool echo) {
+  std::lock_guard lock(mutex_);
+  echo_ = echo;
 }
 
 int FakeServoBus::packets(std::uint8_t instruction) const {
@@ -104,9 +111,13 @@ void FakeServoBus::serve() {
     for (;;) {
       const DecodeResult d = protocol_->decode(buffer);
       const ServoPacket packet = d.packet;
+      const Bytes raw(buffer.begin(), buffer.begin() + static_cast<long>(d.consumed));
       buffer.erase(buffer.begin(), buffer.begin() + static_cast<long>(d.consumed));
       if (d.status == DecodeStatus::kComplete) {
         std::lock_guard lock(mutex_);
+        if (echo_) {
+          [[maybe_unused]] const ssize_t echoed = ::write(master_fd_, raw.data(), raw.size());
+        }
         handle(packet);
       } else if (d.status == DecodeStatus::kNeedMore) {
         break;
@@ -128,7 +139,8 @@ void FakeServoBus::after_write(Servo& servo) {
   if (servo.table[table_.torque_enable] == 0) return;
   const std::int64_t goal =
       protocol_->decode_value(servo.table.data() + table_.goal_position, table_.goal_position_size);
-  protocol_->encode_value(goal, table_.present_position_size, servo.table.data() + table_.present_position);
+  protocol_->encode_value(goal, table_.present_position_size,
+                          servo.table.data() + table_.present_position);
 }
 
 void FakeServoBus::reply(std::uint8_t id, const Bytes& data) {
@@ -163,7 +175,8 @@ void FakeServoBus::handle(const ServoPacket& packet) {
   const bool addressed = servos_.count(packet.id) != 0;
   switch (packet.code) {
     case kPing:
-      if (addressed) reply(packet.id, kind_ == ServoBusKind::kDynamixel ? Bytes{0xFC, 0x03, 0x2E} : Bytes{});
+      if (addressed)
+        reply(packet.id, kind_ == ServoBusKind::kDynamixel ? Bytes{0xFC, 0x03, 0x2E} : Bytes{});
       break;
     case kRead: {
       if (!addressed) break;
@@ -187,7 +200,8 @@ void FakeServoBus::handle(const ServoPacket& packet) {
       for (std::size_t i = 2 * a; i + length < p.size() + 1; i += 1u + length) {
         const auto it = servos_.find(p[i]);
         if (it == servos_.end()) continue;
-        std::copy(p.begin() + static_cast<long>(i + 1), p.begin() + static_cast<long>(i + 1 + length),
+        std::copy(p.begin() + static_cast<long>(i + 1),
+                  p.begin() + static_cast<long>(i + 1 + length),
                   it->second.table.begin() + address);
         if (address == table_.goal_position) {
           goals.push_back(protocol_->decode_value(p.data() + i + 1, table_.goal_position_size));

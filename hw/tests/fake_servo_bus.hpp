@@ -40,6 +40,9 @@ class FakeServoBus {
   void drop_replies(std::uint8_t id, int count);
   void corrupt_replies(int count);
   void set_status_error(std::uint8_t id, std::uint8_t error);
+  // Every packet the backend sends comes back to it first, as from an adapter whose TX is
+  // joined to its RX.
+  void echo_requests(bool echo);
 
   // What the bus saw: instruction code -> number of packets.
   int packets(std::uint8_t instruction) const;
@@ -68,6 +71,7 @@ class FakeServoBus {
   mutable std::mutex mutex_;
   std::map<std::uint8_t, Servo> servos_;
   int corrupt_ = 0;
+  bool echo_ = false;
   std::map<std::uint8_t, int> packet_counts_;
   std::vector<std::vector<std::int64_t>> sync_goals_;
   std::thread thread_;

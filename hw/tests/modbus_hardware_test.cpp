@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <thread>
 
 #include "child_process.hpp"
@@ -234,6 +235,82 @@ TEST(ModbusHardware, TheExecutorStopsWhenTheDriveStopsAnswering) {
   // The last goal the drive got is the last command the executor wrote.
   EXPECT_EQ(server.get_register(2, RegisterTable::kHolding, 10),
             static_cast<std::uint16_t>(std::lround(500 - 1000 * recorder.writes.back()[2])));
+}
+
+// A run on drives that misbehave once, after the executor's 20th write: torque off at the end
+// (stop_mode), so the disable sequence is written whatever happens.
+struct MisbehavingDriveRun {
+  ExecutionReport report;
+  bool disabled = false;  // both slaves' enable registers read 0 afterwards
+
+  bool noticed(const std::string& what) const {
+    for (const ExecutionEvent& e : report.events) {
+      if (e.message.find(what) != std::string::npos) return true;
+    }
+    return false;
+  }
+};
+
+MisbehavingDriveRun run_on_misbehaving_drive(const std::function<void(ModbusTestServer&)>& misbehave) {
+  ModbusTestServer server({1, 2});
+  make_drive(server);
+  ModbusHardware hw({"a", "b", "c"}, three_joints(ModbusTransport::kTcp, server.port()));
+  testing::RecordingHardware recorder(hw);
+  EXPECT_TRUE(recorder.configure());
+  recorder.after_write = [&](std::size_t writes) {
+    if (writes == 20) misbehave(server);
+  };
+  ManualClock clock;
+  ExecutorConfig config;
+  config.rate_hz = 100;
+  config.stop_mode = StopMode::kTorqueOff;
+  const JointLimits limits{-1.0, 1.0, 2.0, 20.0};
+  TrajectoryExecutor executor(recorder, {limits, limits, limits}, config, clock);
+  JointTrajectory t;  // a from 0 to 0.3 rad, c from where it stands (0.5 rad) to 0.2 rad
+  t.joint_names = {"a", "c"};
+  t.times_s = {0.0, 1.0};
+  t.positions.resize(2, 2);
+  t.positions << 0.0, 0.5, 0.3, 0.2;
+  MisbehavingDriveRun run;
+  run.report = executor.run(t);
+  run.disabled = server.get_register(1, RegisterTable::kHolding, 50) == 0 &&
+                 server.get_register(2, RegisterTable::kHolding, 50) == 0;
+  return run;
+}
+
+TEST(ModbusHardware, ARunRecoversFromAConnectionTheDriveClosed) {
+  const auto run = run_on_misbehaving_drive([](ModbusTestServer& s) { s.close_connection_after(1); });
+  EXPECT_TRUE(run.report.completed()) << run.report.message;
+  EXPECT_TRUE(run.noticed(": reconnected after: ")) << run.report.message;
+  EXPECT_TRUE(run.disabled);
+}
+
+// One reply 0.45 s late (the client waits 0.3 s): the stale reply must not desynchronise the
+// stream for the rest of the run.
+TEST(ModbusHardware, ARunRecoversFromALateReply) {
+  const auto run = run_on_misbehaving_drive([](ModbusTestServer& s) { s.delay_next_reply(0.45); });
+  EXPECT_TRUE(run.report.completed()) << run.report.message;
+  EXPECT_TRUE(run.noticed(": reconnected after: Connection timed out")) << run.report.message;
+  EXPECT_TRUE(run.disabled);
+}
+
+TEST(ModbusHardware, ARunRecoversFromAGarbledReply) {
+  const auto run = run_on_misbehaving_drive([](ModbusTestServer& s) { s.garble_next_reply(); });
+  EXPECT_TRUE(run.report.completed()) << run.report.message;
+  EXPECT_TRUE(run.noticed(": reconnected after: ")) << run.report.message;
+  EXPECT_TRUE(run.disabled);
+}
+
+// Goal writes refused from then on (reads still answered): the run stops with a bus fault, and
+// the disable sequence still reaches both drives.
+TEST(ModbusHardware, ADriveRefusingWritesStopsTheRunAndIsDisabled) {
+  const auto run = run_on_misbehaving_drive([](ModbusTestServer& s) { s.fail_address(1, 0); });
+  EXPECT_EQ(run.report.outcome, ExecutionOutcome::kBusFault);
+  EXPECT_THAT(run.report.message, HasSubstr("write failed: modbus tcp 127.0.0.1"));
+  EXPECT_THAT(run.report.message, HasSubstr("Illegal data address"));
+  EXPECT_EQ(run.report.final_state, LifecycleState::kInactive);
+  EXPECT_TRUE(run.noticed("hardware deactivated (torque off)"));
+  EXPECT_TRUE(run.disabled);
 }
 
 TEST(ModbusConfig, LoadsFromYamlAndChecksLimitsAgainstTheRegisterType) {

@@ -9,7 +9,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace jl2p::hw::testing {
 
@@ -59,7 +61,8 @@ void ModbusTestServer::add_units(const std::vector<int>& unit_ids) {
   for (int id : unit_ids) units_[id].mapping = modbus_mapping_new(0, 0, 1000, 1000);
 }
 
-void ModbusTestServer::set_register(int unit, RegisterTable table, int address, std::uint16_t value) {
+void ModbusTestServer::set_register(int unit, RegisterTable table, int address,
+                                    std::uint16_t value) {
   std::lock_guard lock(mutex_);
   _modbus_mapping_t* m = units_.at(unit).mapping;
   (table == RegisterTable::kHolding ? m->tab_registers : m->tab_input_registers)[address] = value;
@@ -71,7 +74,8 @@ std::uint16_t ModbusTestServer::get_register(int unit, RegisterTable table, int 
   return (table == RegisterTable::kHolding ? m->tab_registers : m->tab_input_registers)[address];
 }
 
-void ModbusTestServer::mirror(int unit, int goal, int present, int count, RegisterTable present_table) {
+void ModbusTestServer::mirror(int unit, int goal, int present, int count,
+                              RegisterTable present_table) {
   std::lock_guard lock(mutex_);
   units_.at(unit).mirrors.push_back({goal, present, count, present_table});
 }
@@ -84,6 +88,21 @@ void ModbusTestServer::fail_address(int unit, int address) {
 void ModbusTestServer::ignore_requests(int count) {
   std::lock_guard lock(mutex_);
   ignore_ = count;
+}
+
+void ModbusTestServer::delay_next_reply(double seconds) {
+  std::lock_guard lock(mutex_);
+  delay_s_ = seconds;
+}
+
+void ModbusTestServer::garble_next_reply() {
+  std::lock_guard lock(mutex_);
+  garble_ = true;
+}
+
+void ModbusTestServer::close_connection_after(int count) {
+  std::lock_guard lock(mutex_);
+  close_after_ = count;
 }
 
 int ModbusTestServer::requests(int function) const {
@@ -110,6 +129,8 @@ void ModbusTestServer::serve_tcp() {
       const int length = modbus_receive(ctx_, query);
       if (length < 0) break;  // the client closed the connection
       if (length > 0) handle(query, length);
+      const std::lock_guard lock(mutex_);
+      if (std::exchange(close_now_, false)) break;
     }
     ::close(client);
   }
@@ -124,15 +145,29 @@ void ModbusTestServer::serve_rtu() {
 }
 
 void ModbusTestServer::handle(const std::uint8_t* query, int length) {
-  std::lock_guard lock(mutex_);
   const int header = modbus_get_header_length(ctx_);
+  double delay_s = 0.0;
+  {
+    std::lock_guard lock(mutex_);
+    ++requests_[query[header]];
+    if (ignore_ > 0) {
+      --ignore_;
+      return;
+    }
+    if (std::exchange(garble_, false)) {
+      // A reply header of another transaction, then junk.
+      const std::uint8_t junk[] = {0x13, 0x37, 0x00, 0x00, 0x00, 0x05,
+                                   0xEE, 0x03, 0x02, 0xBA, 0xD0};
+      [[maybe_unused]] const ssize_t n = ::write(modbus_get_socket(ctx_), junk, sizeof junk);
+      return;
+    }
+    delay_s = std::exchange(delay_s_, 0.0);
+    if (close_after_ > 0 && --close_after_ == 0) close_now_ = true;
+  }
+  if (delay_s > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
+  std::lock_guard lock(mutex_);
   const int unit_id = query[header - 1];
   const int function = query[header];
-  ++requests_[function];
-  if (ignore_ > 0) {
-    --ignore_;
-    return;
-  }
   const auto it = units_.find(unit_id);
   if (it == units_.end()) return;  // no such drive on the line: silence
   Unit& unit = it->second;

@@ -1,7 +1,8 @@
 // A Modbus drive simulator on libmodbus's own server API, served by a thread: TCP on a free
 // 127.0.0.1 port (several unit ids) or RTU on a serial device (one unit id). After every
 // write request it copies configured goal registers into present registers ("the drive is at
-// its goal"); on request it answers with exceptions or ignores requests.
+// its goal"); on request it misbehaves: exceptions, ignored requests, a late reply, a garbled
+// reply, a connection closed under the client.
 #pragma once
 
 #include <map>
@@ -14,7 +15,6 @@
 #include "jl2p/hw/modbus_hardware.hpp"
 
 struct _modbus_mapping_t;
-
 
 namespace jl2p::hw::testing {
 
@@ -38,6 +38,14 @@ class ModbusTestServer {
   void fail_address(int unit, int address);
   // The next `count` requests get no answer (the client times out).
   void ignore_requests(int count);
+  // The next reply is sent `seconds` late (the client times out first; the reply then waits on
+  // the connection, stale).
+  void delay_next_reply(double seconds);
+  // The next request is answered with bytes that are not its reply.
+  void garble_next_reply();
+  // TCP: the connection is closed once the next `count` requests are answered; the server
+  // then accepts a new one.
+  void close_connection_after(int count);
   // Number of requests seen with this function code (3 read holding, 4 read input,
   // 6 write single, 16 write multiple).
   int requests(int function) const;
@@ -66,6 +74,10 @@ class ModbusTestServer {
   mutable std::mutex mutex_;
   std::map<int, Unit> units_;
   int ignore_ = 0;
+  double delay_s_ = 0.0;
+  bool garble_ = false;
+  int close_after_ = 0;
+  bool close_now_ = false;
   std::map<int, int> requests_;
   std::thread thread_;
 };

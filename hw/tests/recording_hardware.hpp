@@ -14,6 +14,7 @@ class RecordingHardware final : public HardwareInterface {
   explicit RecordingHardware(HardwareInterface& inner)
       : HardwareInterface(inner.joint_names()), inner_(inner) {}
   std::string describe() const override { return inner_.describe(); }
+  std::vector<std::string> take_notices() override { return inner_.take_notices(); }
 
   std::vector<std::vector<double>> writes;  // every command, in order
   // Called after each write with the number of writes so far (to inject a fault mid-run).

@@ -145,6 +145,28 @@ TEST_P(ServoBusTest, AServoReportingAnErrorIsAFault) {
                                                                       : "reports overheating"));
 }
 
+// An adapter that echoes what it sends: its echoes are skipped (the replies behind them are
+// read), and where only the echo comes back the error says so, not "input voltage error"
+// (what a Feetech echo of a Read would decode as).
+TEST_P(ServoBusTest, AnEchoingAdapterIsToldApartFromAServoFault) {
+  FakeServoBus bus(kind(), {1, 2});
+  bus.echo_requests(true);
+  ServoBusHardware hw({"a", "b"}, bus_config(kind(), bus.device_path(), {1, 2}));
+  ASSERT_TRUE(hw.configure());
+  JointState state;
+  ASSERT_TRUE(hw.read(state));
+  const auto notices = hw.take_notices();
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_THAT(notices[0], HasSubstr("the adapter echoes what it sends"));
+  bus.drop_replies(1, -1);
+  bus.drop_replies(2, -1);
+  const HardwareResult r = hw.read(state);
+  EXPECT_FALSE(r);
+  EXPECT_THAT(r.message, HasSubstr("servo id 1 (joint 'a') did not reply within 250 ms (only the request's "
+                                   "own echo came back: TX wired to RX"));
+  EXPECT_THAT(r.message, ::testing::Not(HasSubstr("reports")));
+}
+
 TEST_P(ServoBusTest, ACommandBeyondTheServosRangeIsNotWritten) {
   FakeServoBus bus(kind(), {1});
   ServoBusHardware hw({"a"}, bus_config(kind(), bus.device_path(), {1}));

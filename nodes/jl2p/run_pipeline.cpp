@@ -8,6 +8,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
@@ -72,6 +73,9 @@ class SharedHardware final : public hw::HardwareInterface {
   explicit SharedHardware(hw::HardwareInterface& inner)
       : HardwareInterface(inner.joint_names()), inner_(inner) {}
   std::string describe() const override { return inner_.describe(); }
+  std::vector<std::string> take_notices() override {
+    return locked([&] { return inner_.take_notices(); });
+  }
 
   void set_executing(bool executing) {
     const std::lock_guard lock(mutex_);
@@ -106,7 +110,7 @@ class SharedHardware final : public hw::HardwareInterface {
 
  private:
   template <typename Call>
-  hw::HardwareResult locked(Call&& call) {
+  auto locked(Call&& call) -> std::invoke_result_t<Call&> {
     const std::lock_guard lock(mutex_);
     return call();
   }

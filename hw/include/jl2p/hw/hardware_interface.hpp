@@ -60,7 +60,14 @@ class HardwareInterface {
   // the backend reports a failure (the executor must never believe a faulty bus is active).
   HardwareResult deactivate();
 
+  // What the backend recovered from by itself since the last call (a reconnect, a stale reply
+  // flushed), one line each, for the execution log. Decorators forward their inner backend's.
+  virtual std::vector<std::string> take_notices();
+
  protected:
+  // Records a recovery for take_notices().
+  void notice(std::string what) { notices_.push_back(std::move(what)); }
+
   virtual HardwareResult on_configure() = 0;
   virtual HardwareResult on_activate() = 0;
   // `state` arrives sized to the joint count (positions; velocities empty).
@@ -73,6 +80,7 @@ class HardwareInterface {
 
   std::vector<std::string> joint_names_;
   LifecycleState state_ = LifecycleState::kUnconfigured;
+  std::vector<std::string> notices_;
 };
 
 }  // namespace jl2p::hw

@@ -8,7 +8,11 @@
 // FC04 read). configure connects and reads every present register (every slave answers);
 // activate writes each goal := its present value, then the enable sequence; deactivate
 // writes the disable sequence. A failed request is retried `retries` times; errors name the
-// slave, the registers and the joints.
+// slave, the registers and the joints. After a failure that is not an exception reply (a
+// timeout, a dropped connection, a garbled or stale reply), the link is renewed before the
+// next request: TCP reconnects (a late reply stays with the old socket), RTU flushes the line;
+// so a retry can succeed, and the disable sequence of a fault goes out on a fresh connection.
+// Each renewal is a notice (take_notices) for the execution log.
 #pragma once
 
 #include <cstdint>
@@ -76,7 +80,7 @@ struct ModbusConfig {
   int stop_bits = 1;               // rtu
   bool rs485 = false;              // rtu: switch the port to RS-485 mode (TIOCSRS485)
   double response_timeout_s = 0.05;
-  int retries = 1;  // extra attempts of a failed request
+  int retries = 1;                                    // extra attempts of a failed request
   std::vector<ModbusRegisterWrite> enable_sequence;   // written in order at activate
   std::vector<ModbusRegisterWrite> disable_sequence;  // written in order at deactivate
   std::vector<ModbusJointConfig> joints;              // one per joint name
@@ -112,7 +116,7 @@ class ModbusHardware final : public HardwareInterface {
     int count = 0;
     RegisterTable table = RegisterTable::kHolding;
     std::vector<std::pair<std::size_t, int>> joints;  // (joint, register offset in block)
-    std::string what;                                  // "slave 2, holding registers 10-13 (joints 'a', 'b')"
+    std::string what;  // "slave 2, holding registers 10-13 (joints 'a', 'b')"
   };
   static std::vector<Block> make_blocks(const std::vector<std::string>& names,
                                         const std::vector<ModbusJointConfig>& joints, bool goal);
@@ -120,10 +124,17 @@ class ModbusHardware final : public HardwareInterface {
   HardwareResult write_block(const Block& block, const std::uint16_t* values);
   HardwareResult write_sequence(const std::vector<ModbusRegisterWrite>& sequence, const char* what);
   HardwareResult request_failed(int error, const std::string& what, const char* action) const;
+  // Runs `request` (true on success) up to retries + 1 times, renewing the link as above;
+  // returns 0, or the errno of the last failure.
+  template <typename Request>
+  int transact(Request&& request);
+  // Reconnects (TCP) or flushes (RTU) after `error`; false when a reconnect failed.
+  bool renew_link(int error);
   HardwareResult read_present(std::vector<double>& counts);
 
   ModbusConfig config_;
   modbus_t* ctx_ = nullptr;
+  bool connected_ = false;  // false after a failure that may have left the stream out of step
   std::vector<Block> read_blocks_;
   std::vector<Block> write_blocks_;
   std::vector<std::uint16_t> buffer_;

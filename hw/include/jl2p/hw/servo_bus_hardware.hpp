@@ -77,8 +77,8 @@ class ServoBusHardware final : public HardwareInterface {
 
  private:
   // Sends `request` and collects one status packet from each of `ids`, in order.
-  HardwareResult transact(const Bytes& request, std::span<const std::uint8_t> ids,
-                          const char* what, std::vector<ServoReply>& replies);
+  HardwareResult transact(const Bytes& request, std::span<const std::uint8_t> ids, const char* what,
+                          std::vector<ServoReply>& replies);
   HardwareResult send(const Bytes& request, const char* what);
   std::string servo_name(std::uint8_t id) const;
   HardwareResult write_register(std::size_t joint, std::uint16_t address, std::int64_t value,
@@ -91,7 +91,8 @@ class ServoBusHardware final : public HardwareInterface {
   // The register span one read covers: present position (and velocity, when adjacent).
   std::uint16_t read_address_ = 0;
   std::uint16_t read_length_ = 0;
-  Bytes rx_;  // receive buffer, reused
+  Bytes rx_;                   // receive buffer, reused
+  bool echo_noticed_ = false;  // the adapter was seen echoing requests (one notice)
   std::vector<ServoReply> replies_;
   Bytes goal_bytes_;
 };
