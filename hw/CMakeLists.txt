@@ -8,6 +8,7 @@ jl2p_add_library(jl2p_hw
     src/gpio_safety_io.cpp
     src/trajectory_sampler.cpp
     src/trajectory_executor.cpp
+    src/execution_log.cpp
     src/hardware_config.cpp
     src/dynamixel_protocol.cpp
     src/feetech_protocol.cpp

@@ -37,7 +37,8 @@ HardwareCheck check_hardware(const HardwareConfig& config, bool dry_run) {
 }
 
 SessionReport play_trajectory(const HardwareConfig& config, const JointTrajectory& trajectory,
-                              bool dry_run, const std::atomic<bool>* stop_request) {
+                              bool dry_run, const std::atomic<bool>* stop_request,
+                              ExecutionLogSink* log) {
   std::unique_ptr<Clock> clock;
   if (dry_run) {
     clock = std::make_unique<ManualClock>();
@@ -58,7 +59,7 @@ SessionReport play_trajectory(const HardwareConfig& config, const JointTrajector
     report.execution.final_state = hardware->state();
     return report;
   }
-  report.execution = executor.run(trajectory, stop_request);
+  report.execution = executor.run(trajectory, stop_request, log);
   return report;
 }
 

@@ -126,7 +126,7 @@ class Execution {
   Execution(HardwareInterface& hardware, const std::vector<JointLimits>& limits,
             const ExecutorConfig& config, Clock& clock, SafetyIo* safety,
             const JointTrajectory& trajectory, std::vector<int> columns,
-            const std::atomic<bool>* stop_request)
+            const std::atomic<bool>* stop_request, ExecutionLogSink* sink)
       : hw_(hardware),
         limits_(limits),
         config_(config),
@@ -135,26 +135,33 @@ class Execution {
         trajectory_(trajectory),
         columns_(std::move(columns)),
         stop_request_(stop_request),
+        sink_(sink),
         n_(hardware.joint_count()),
         period_s_(1.0 / config.rate_hz) {
     report_.log.joint_names = hardware.joint_names();
-    for (std::size_t j = 0; j < n_; ++j)
+    for (std::size_t j = 0; j < n_; ++j) {
       report_.joints.push_back({hardware.joint_names()[j], limits[j]});
+    }
     command_.assign(n_, 0.0);
     last_command_.assign(n_, 0.0);
     command_velocity_.assign(n_, 0.0);
     limited_.assign(n_, false);
     clamped_.assign(n_, false);
-    // Room for the whole run up front (up to 2^20 cycles), so the loop does not allocate.
-    const double expected_cycles = trajectory.duration_s() * config.rate_hz + 16.0;
-    const auto rows = static_cast<std::size_t>(std::min(expected_cycles, 1048576.0));
-    report_.log.times_s.reserve(rows);
-    report_.log.events.reserve(rows);
-    report_.log.commanded.reserve(rows * n_);
-    report_.log.measured.reserve(rows * n_);
+    // Room for the in-memory log up front, so the loop does not allocate.
+    if (sink_ == nullptr) {
+      const double expected_cycles = trajectory.duration_s() * config.rate_hz + 16.0;
+      const auto rows = static_cast<std::size_t>(
+          std::min(expected_cycles, static_cast<double>(ExecutionLog::kMaxRows)));
+      report_.log.times_s.reserve(rows);
+      report_.log.events.reserve(rows);
+      report_.log.commanded.reserve(rows * n_);
+      report_.log.measured.reserve(rows * n_);
+    }
   }
 
   ExecutionReport run() {
+    if (sink_ != nullptr)
+      sink_->begin(hw_.describe(), hw_.joint_names(), config_.rate_hz);  // nothing moved yet
     if (!start()) return finish();
     const double start_s = clock_.now_s();
     for (long k = 0;; ++k) {
@@ -201,17 +208,32 @@ class Execution {
   }
 
   void add_event(EventKind kind, std::string message) {
-    report_.events.push_back({cycle_, time_s_, kind, std::move(message)});
+    ExecutionEvent event{cycle_, time_s_, kind, std::move(message)};
+    if (sink_ != nullptr) sink_->event(event);
+    if (report_.events.size() < ExecutionReport::kMaxEvents) {
+      report_.events.push_back(std::move(event));
+    } else {
+      ++report_.dropped_events;
+    }
     if (static_cast<int>(kind) > static_cast<int>(row_event_)) row_event_ = kind;
   }
 
   void log_row() {
-    report_.log.times_s.push_back(time_s_);
-    report_.log.events.push_back(static_cast<int>(row_event_));
-    report_.log.commanded.insert(report_.log.commanded.end(), last_command_.begin(),
-                                 last_command_.end());
-    report_.log.measured.insert(report_.log.measured.end(), measured_.positions.begin(),
-                                measured_.positions.end());
+    ++report_.log_rows;
+    report_.last_time_s = time_s_;
+    if (sink_ != nullptr) {
+      sink_->row(time_s_, row_event_, last_command_, measured_.positions);
+      return;
+    }
+    ExecutionLog& log = report_.log;
+    if (log.rows() >= ExecutionLog::kMaxRows) {
+      ++log.dropped_rows;
+      return;
+    }
+    log.times_s.push_back(time_s_);
+    log.events.push_back(static_cast<int>(row_event_));
+    log.commanded.insert(log.commanded.end(), last_command_.begin(), last_command_.end());
+    log.measured.insert(log.measured.end(), measured_.positions.begin(), measured_.positions.end());
   }
 
   // Calls `call` until it succeeds, it has been tried max_attempts times, or the deadline
@@ -511,6 +533,7 @@ class Execution {
   const JointTrajectory& trajectory_;
   std::vector<int> columns_;  // trajectory column of each hardware joint, or -1
   const std::atomic<bool>* stop_request_;
+  ExecutionLogSink* sink_;  // may be null: the log stays in memory
   std::size_t n_;
   double period_s_;
 
@@ -652,11 +675,12 @@ void TrajectoryExecutor::check_fits(const JointTrajectory& trajectory) const {
 }
 
 ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory,
-                                        const std::atomic<bool>* stop_request) {
+                                        const std::atomic<bool>* stop_request,
+                                        ExecutionLogSink* log) {
   static_assert(std::atomic<bool>::is_always_lock_free, "stop requests are set by signal handlers");
   Plan p = plan(trajectory);
   Execution execution(hardware_, p.limits, config_, clock_, safety_, trajectory,
-                      std::move(p.columns), stop_request);
+                      std::move(p.columns), stop_request, log);
   return execution.run();
 }
 
@@ -685,41 +709,6 @@ void print_joint_peaks(std::ostream& out, const std::vector<JointPeaks>& joints)
         << std::setw(14) << fixed(j.max_tracking_error, 4) << std::setw(9) << j.limited_commands
         << std::setw(9) << j.position_clamped_commands << "\n";
   }
-}
-
-void write_execution_log(const ExecutionReport& report, const std::string& backend,
-                         const std::filesystem::path& path, Overwrite overwrite) {
-  const ExecutionLog& log = report.log;
-  std::vector<std::string> columns = {"time_s", "event"};
-  for (const auto& name : log.joint_names) columns.push_back("cmd_" + name);
-  for (const auto& name : log.joint_names) columns.push_back("meas_" + name);
-  std::vector<std::string> comments = {
-      "jl2p execution log v1; units: time_s seconds, cmd_*/meas_* radians (metres for prismatic)",
-      "backend: " + backend + "; outcome: " + to_string(report.outcome) +
-          "; cycles: " + std::to_string(report.cycles) +
-          "; deadline_misses: " + std::to_string(report.deadline_misses),
-      "result: " + report.message,
-      "event codes: 0 none, 1 start, 2 motion_limited, 3 position_clamped, 4 retry, "
-      "5 deadline_miss, 6 completed, 7 stopped, 8 refused, 9 estop, 10 tracking_error, 11 "
-      "bus_fault"};
-  for (const ExecutionEvent& e : report.events) {
-    comments.push_back("event: cycle " + std::to_string(e.cycle) + " t=" + format_number(e.time_s) +
-                       " s " + to_string(e.kind) + ": " + e.message);
-  }
-  const std::size_t n = log.joint_names.size();
-  write_file_atomically(path, overwrite, [&](std::ostream& out) {
-    CsvWriter csv(out, columns, comments);
-    std::vector<double> row(columns.size());
-    for (std::size_t r = 0; r < log.rows(); ++r) {
-      row[0] = log.times_s[r];
-      row[1] = log.events[r];
-      for (std::size_t j = 0; j < n; ++j) {
-        row[2 + j] = log.commanded[r * n + j];
-        row[2 + n + j] = log.measured[r * n + j];
-      }
-      csv.row(row);
-    }
-  });
 }
 
 }  // namespace jl2p::hw

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "jl2p/hw/execution_log.hpp"
 #include "jl2p/hw/sim_hardware.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/csv.hpp"
@@ -493,25 +494,41 @@ TEST(TrajectoryExecutor, DryRunsAreDeterministicAndTheLogReadsBack) {
     sim.latency_s = 0.01;
     sim.seed = 99;
     Rig rig({"a", "b"}, sim, {kLimits, kLimits}, at_rate(200));
-    const ExecutionReport r = rig.executor.run(move({"a", "b"}, 0.0, 0.6, 1.0));
-    ASSERT_TRUE(r.completed()) << r.message;
     const auto path = dir / ("log" + std::to_string(i) + ".csv");
-    write_execution_log(r, "sim", path, Overwrite::kRefuse);
-    EXPECT_THROW(write_execution_log(r, "sim", path, Overwrite::kRefuse), InputError);
+    ExecutionLogFile log(path, Overwrite::kRefuse);
+    const ExecutionReport r = rig.executor.run(move({"a", "b"}, 0.0, 0.6, 1.0), nullptr, &log);
+    ASSERT_TRUE(r.completed()) << r.message;
+    log.finish(r);
+    EXPECT_EQ(r.log.rows(), 0u);  // streamed, not kept
+    EXPECT_EQ(log.rows(), r.log_rows);
+    ExecutionLogFile again(path, Overwrite::kRefuse);
+    EXPECT_THROW(again.begin("sim", {"a", "b"}, 200.0), InputError);  // never replaced silently
     logs[i] = read_file(path);
     const NumericTable table = read_numeric_csv(path);
     EXPECT_EQ(table.columns,
               (std::vector<std::string>{"time_s", "event", "cmd_a", "cmd_b", "meas_a", "meas_b"}));
-    ASSERT_EQ(table.rows.size(), r.log.rows());
+    ASSERT_EQ(static_cast<long>(table.rows.size()), r.log_rows);
     // The first row's event: the start, or (the measured start is noisy) the first command
     // held back on its way to the trajectory's first point.
     EXPECT_THAT(table.rows[0][1], ::testing::AnyOf(static_cast<double>(EventKind::kStart),
                                                    static_cast<double>(EventKind::kMotionLimited)));
     EXPECT_EQ(table.rows.back()[2], 0.6);
-    EXPECT_THAT(table.comments[1], HasSubstr("outcome: completed"));
+    EXPECT_THAT(logs[i], HasSubstr("\n# outcome: completed; cycles: 201; deadline_misses: 0\n"));
   }
   EXPECT_EQ(logs[0], logs[1]);
-  EXPECT_THAT(logs[0], HasSubstr("event: cycle 0 t=0 s start: playing 11 steps"));
+  EXPECT_THAT(logs[0], HasSubstr("# event: cycle 0 t=0 s start: playing 11 steps"));
+}
+
+// Without a log sink, the in-memory log keeps its first kMaxRows rows: a day-long run does not
+// grow without bound.
+TEST(TrajectoryExecutor, TheInMemoryLogIsBounded) {
+  Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(1000));
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 100.0));
+  ASSERT_TRUE(r.completed()) << r.message;
+  EXPECT_EQ(r.log.rows(), ExecutionLog::kMaxRows);
+  EXPECT_EQ(r.log_rows, 100001);
+  EXPECT_EQ(r.log.dropped_rows, 100001 - static_cast<long>(ExecutionLog::kMaxRows));
+  EXPECT_NEAR(r.last_time_s, 100.0, 1e-9);
 }
 
 TEST(TrajectoryExecutor, RunsInRealTimeOnTheSteadyClock) {

@@ -12,6 +12,7 @@
 
 #include "command_registry.hpp"
 #include "interrupt.hpp"
+#include "jl2p/hw/execution_log.hpp"
 #include "jl2p/hw/hardware_session.hpp"
 #include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
@@ -74,6 +75,9 @@ void run_run(const HwArgs& args) {
     throw InputError(args.log, "exists; pass --force to replace it");
   }
   const JointTrajectory trajectory = read_trajectory_file(args.trajectory);
+  // Streamed as the motion plays: the record of a fault, a stop or a crash too.
+  std::optional<hw::ExecutionLogFile> log_file;
+  if (!args.log.empty()) log_file.emplace(args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
   // Ctrl-C while the motion plays: the executor brakes within the limits, then exit 130. Only
   // around the motion: afterwards a signal ends the process as usual.
   const hw::SessionReport report = [&] {
@@ -81,13 +85,11 @@ void run_run(const HwArgs& args) {
     std::cout << "playing " << args.trajectory << ": " << trajectory.step_count() << " steps, "
               << fixed(trajectory.duration_s(), 2) << " s on " << (args.dry_run ? "the sim (dry run)" : "the hardware")
               << std::endl;  // flushed: on screen before anything moves
-    return hw::play_trajectory(config, trajectory, args.dry_run, &StopOnSignal::flag());
+    return hw::play_trajectory(config, trajectory, args.dry_run, &StopOnSignal::flag(),
+                               log_file ? &*log_file : nullptr);
   }();
   const hw::ExecutionReport& r = report.execution;
-  // The log is written whatever happened: it is the record of a fault too.
-  if (!args.log.empty()) {
-    hw::write_execution_log(r, report.backend, args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
-  }
+  if (log_file) log_file->finish(r);
   std::cout << "backend: " << report.backend << (args.dry_run ? " (dry run)" : "") << "\n"
             << "outcome: " << hw::to_string(r.outcome) << ": " << r.message << "\n"
             << "cycles: " << r.cycles << " at " << config.executor.rate_hz << " Hz (achieved "
@@ -99,7 +101,7 @@ void run_run(const HwArgs& args) {
             << "; commands limited: " << r.limited_commands << ", position-clamped: "
             << r.position_clamped_commands << "\n"
             << "hardware left " << hw::to_string(r.final_state) << "\n";
-  if (!args.log.empty()) std::cout << "wrote " << args.log << " (" << r.log.rows() << " rows)\n";
+  if (log_file) std::cout << "wrote " << args.log << " (" << log_file->rows() << " rows)\n";
   if (r.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
   // Every report message names the joint or the bus at fault.
   if (!r.completed()) throw RuntimeError(r.message);

@@ -14,6 +14,7 @@
 #include "command_registry.hpp"
 #include "interrupt.hpp"
 #include "shipped_file.hpp"
+#include "jl2p/hw/execution_log.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
 #include "jl2p/util/error.hpp"
@@ -100,13 +101,14 @@ bool run_one(run::RunSession& session, const RunArgs& args, const std::function<
   if (args.no_execute) return true;
   std::cout.flush();  // the plan is on screen (or in the pipe) before anything moves
   if (StopOnSignal::stop_requested()) throw_interrupted();
-  const hw::ExecutionReport report = session.execute(plan, &StopOnSignal::flag());
-  if (!log.empty()) {
-    // The record of a fault or a stop too.
-    hw::write_execution_log(report, session.backend(), log, overwrite);
-  }
+  // Streamed as the motion plays: the record of a fault, a stop or a crash too.
+  std::optional<hw::ExecutionLogFile> log_file;
+  if (!log.empty()) log_file.emplace(log, overwrite);
+  const hw::ExecutionReport report =
+      session.execute(plan, &StopOnSignal::flag(), log_file ? &*log_file : nullptr);
+  if (log_file) log_file->finish(report);
   run::print_summary(std::cout, plan, session.summarise(report));
-  if (!log.empty()) std::cout << "wrote " << log << " (" << report.log.rows() << " rows)\n";
+  if (log_file) std::cout << "wrote " << log << " (" << log_file->rows() << " rows)\n";
   std::cout.flush();
   if (report.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
   return report.completed();

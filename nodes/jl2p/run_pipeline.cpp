@@ -185,8 +185,7 @@ RunSummary summarise(const hw::ExecutionReport& report, const std::string& backe
   s.outcome = report.outcome;
   s.message = report.message;
   s.cycles = report.cycles;
-  const hw::ExecutionLog& log = report.log;
-  if (log.rows() > 0) s.duration_s = log.times_s.back() - log.times_s.front();
+  s.duration_s = report.last_time_s;
   s.joints = report.joints;
   s.limited_commands = report.limited_commands;
   s.position_clamped_commands = report.position_clamped_commands;
@@ -380,13 +379,14 @@ Plan RunSession::plan_file(const std::filesystem::path& path) {
   return plan_motion(read_motion_file(path), path.string());
 }
 
-hw::ExecutionReport RunSession::execute(const Plan& plan, const std::atomic<bool>* stop) {
+hw::ExecutionReport RunSession::execute(const Plan& plan, const std::atomic<bool>* stop,
+                                        hw::ExecutionLogSink* log) {
   hardware_->set_executing(true);
   struct Done {
     SharedHardware& hardware;
     ~Done() { hardware.set_executing(false); }
   } done{*hardware_};
-  return executor_->run(plan.executable, stop);
+  return executor_->run(plan.executable, stop, log);
 }
 
 RunSummary RunSession::summarise(const hw::ExecutionReport& report) const {

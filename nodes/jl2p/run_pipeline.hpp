@@ -112,7 +112,9 @@ class RunSession {
   Plan plan_file(const std::filesystem::path& path);
 
   // Executes the plan on the session's hardware; `stop` (may be null) brakes it to a stop.
-  hw::ExecutionReport execute(const Plan& plan, const std::atomic<bool>* stop = nullptr);
+  // `log` (may be null) receives the execution log as the run goes.
+  hw::ExecutionReport execute(const Plan& plan, const std::atomic<bool>* stop = nullptr,
+                              hw::ExecutionLogSink* log = nullptr);
   RunSummary summarise(const hw::ExecutionReport& report) const;
 
   // The hardware's joint state now (positions per hardware joint, rad); RuntimeError when

@@ -129,6 +129,22 @@ TEST_F(HwCli, CtrlCBrakesWithinTheLimitsAndExits130WithTheLog) {
   EXPECT_LT(log.rows.back()[0], 3.0);
 }
 
+// The log is streamed as the run goes: a process killed with SIGKILL (no handler, no clean-up)
+// 1.5 s into a real-time run leaves a log whose rows reach at least its last second.
+TEST_F(HwCli, AKilledRunLeavesTheLogUpToItsLastSecond) {
+  write("slow.csv", "# jl2p joint trajectory, format 1\ntime_s,shoulder_pitch\n0,0\n5,0.9\n10,0\n");
+  const auto r = testing::run_process_and_signal({JL2P_CLI_PATH, "hw", "run", "--hardware", config("sim.yaml"),
+                                                  "--trajectory", path("slow.csv"), "--log", path("log.csv")},
+                                                 "playing ", SIGKILL, 1.5);
+  EXPECT_NE(r.exit_code, 0);
+  const NumericTable log = read_numeric_csv(path("log.csv"));
+  ASSERT_FALSE(log.rows.empty());
+  EXPECT_GE(log.rows.back()[0], 0.4);  // 200 Hz rows flushed at least once a second
+  EXPECT_LT(log.rows.back()[0], 2.0);
+  EXPECT_THAT(read_file(path("log.csv")), HasSubstr("# event: cycle 0 t=0 s start: playing 3 steps"));
+  EXPECT_THAT(read_file(path("log.csv")), ::testing::Not(HasSubstr("# outcome:")));  // cut short
+}
+
 TEST_F(HwCli, AFaultExitsOneWithTheLogWritten) {
   write("faulty.yaml",
         "backend: sim\nexecutor: {rate_hz: 100, tracking_tolerance: 0.1, stop_mode: torque_off}\n"

@@ -42,7 +42,9 @@ struct SessionReport {
 // InputError if the trajectory does not fit the hardware; RuntimeError if GPIO lines are
 // configured but cannot be opened. `stop_request` (may be null) is the executor's: when it
 // turns true the motion brakes to a stop within the limits (outcome kStopRequested).
+// `log` (may be null) receives the execution log as the run goes.
 SessionReport play_trajectory(const HardwareConfig& config, const JointTrajectory& trajectory,
-                              bool dry_run, const std::atomic<bool>* stop_request = nullptr);
+                              bool dry_run, const std::atomic<bool>* stop_request = nullptr,
+                              ExecutionLogSink* log = nullptr);
 
 }  // namespace jl2p::hw

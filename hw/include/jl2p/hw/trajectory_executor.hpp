@@ -49,7 +49,6 @@
 #include "jl2p/hw/safety_io.hpp"
 #include "jl2p/retarget/joint_limits.hpp"
 #include "jl2p/retarget/joint_trajectory.hpp"
-#include "jl2p/util/atomic_file.hpp"
 
 namespace jl2p::hw {
 
@@ -124,13 +123,16 @@ struct JointPeaks {
   }
 };
 
-// One row per cycle in which the joints were read.
+// One row per cycle in which the joints were read. Kept in memory only without a log sink,
+// and then only the first kMaxRows rows (bounded memory on long runs; `dropped_rows` more).
 struct ExecutionLog {
-  std::vector<std::string> joint_names;  // hardware order
+  static constexpr std::size_t kMaxRows = 1 << 16;  // 5.5 min at 200 Hz
+  std::vector<std::string> joint_names;             // hardware order
   std::vector<double> times_s;
   std::vector<int> events;        // EventKind of the row
   std::vector<double> commanded;  // rows x joints, row-major: the command written
   std::vector<double> measured;   // rows x joints, row-major
+  long dropped_rows = 0;
   std::size_t rows() const { return times_s.size(); }
 };
 
@@ -138,6 +140,8 @@ struct ExecutionReport {
   ExecutionOutcome outcome = ExecutionOutcome::kCompleted;
   std::string message;  // one line: what happened, naming the joint or bus at fault
   long cycles = 0;
+  long log_rows = 0;         // rows logged (to the sink, or in memory)
+  double last_time_s = 0.0;  // trajectory time of the last cycle
   long deadline_misses = 0;
   double max_tracking_error = 0.0;  // rad, over all joints and cycles
   double max_cycle_work_s = 0.0;    // longest time from a cycle's start to the end of its work
@@ -151,7 +155,9 @@ struct ExecutionReport {
   std::vector<JointPeaks> joints;      // hardware order
   LifecycleState final_state = LifecycleState::kInactive;
   std::vector<double> start_positions;  // measured before the first command (hardware order)
-  std::vector<ExecutionEvent> events;
+  static constexpr std::size_t kMaxEvents = 1000;
+  std::vector<ExecutionEvent> events;  // the first kMaxEvents (a log sink gets every one)
+  long dropped_events = 0;
   ExecutionLog log;
 
   bool completed() const { return outcome == ExecutionOutcome::kCompleted; }
@@ -162,10 +168,19 @@ struct ExecutionReport {
 // of the velocity limit used), tracking error, limited and position-clamped commands.
 void print_joint_peaks(std::ostream& out, const std::vector<JointPeaks>& joints);
 
-// The log as CSV (format in the README): '#' lines with the run's summary and every event,
-// then `time_s,event,cmd_<joint>...,meas_<joint>...`. Written atomically.
-void write_execution_log(const ExecutionReport& report, const std::string& backend,
-                         const std::filesystem::path& path, Overwrite overwrite);
+// Where the execution log goes as the run goes (execution_log.hpp writes it to a file). The
+// executor calls begin() before anything moves (it may throw: then nothing moves), then row()
+// and event() from the control loop, which must not throw (a sink remembers a failure and
+// reports it when the caller finishes it, after the run).
+class ExecutionLogSink {
+ public:
+  virtual ~ExecutionLogSink() = default;
+  virtual void begin(const std::string& backend, const std::vector<std::string>& joint_names,
+                     double rate_hz) = 0;
+  virtual void row(double time_s, EventKind event, const std::vector<double>& commanded,
+                   const std::vector<double>& measured) = 0;
+  virtual void event(const ExecutionEvent& event) = 0;
+};
 
 class TrajectoryExecutor {
  public:
@@ -180,8 +195,10 @@ class TrajectoryExecutor {
   // naming an unknown joint) is an InputError thrown before anything moves; hardware faults are
   // reported, never thrown. `stop_request` (may be null) is polled once per cycle; when it is
   // true the run brakes to a stop (see above), and when it is true at start nothing moves.
+  // Rows and events go to `log` (may be null) as the run goes, instead of report.log.
   ExecutionReport run(const JointTrajectory& trajectory,
-                      const std::atomic<bool>* stop_request = nullptr);
+                      const std::atomic<bool>* stop_request = nullptr,
+                      ExecutionLogSink* log = nullptr);
   // The InputError run() would throw for `trajectory` (it does not fit the hardware, or,
   // unless allow_limiting, it cannot be followed within the limits), without touching the
   // hardware.
