@@ -10,6 +10,7 @@
 #include "interrupt.hpp"
 #include "jl2p/eval/ablation.hpp"
 #include "jl2p/util/csv.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 
@@ -61,6 +62,7 @@ void run_ablate(const AblateFlags& f) {
     log_debug(line.str());
   };
   // run_ablation checks its own files before training; the plots are the command's.
+  check_output_folder(f.out);
   if (options.overwrite == Overwrite::kRefuse) {
     for (const std::string& name : eval_plot_files()) {
       const std::filesystem::path target = std::filesystem::path(f.out) / name;

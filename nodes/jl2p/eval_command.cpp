@@ -6,6 +6,7 @@
 #include "command_registry.hpp"
 #include "eval_plots.hpp"
 #include "jl2p/eval/evaluate.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/plot.hpp"
@@ -68,6 +69,7 @@ std::vector<std::string> model_names(const std::vector<std::string>& paths) {
 void run_eval(const EvalFlags& f) {
   const Overwrite overwrite = f.force ? Overwrite::kReplace : Overwrite::kRefuse;
   // Refuse before the work, not after it.
+  if (!f.out.empty()) check_output_folder(f.out);
   if (!f.out.empty() && overwrite == Overwrite::kRefuse) {
     std::vector<std::string> targets = eval::report_csv_files();
     targets.insert(targets.end(), eval_plot_files().begin(), eval_plot_files().end());

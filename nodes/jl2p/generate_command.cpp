@@ -6,6 +6,7 @@
 #include "shipped_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 
@@ -45,9 +46,7 @@ void register_generate_command(CommandRegistry& registry) {
         const Overwrite overwrite = *force ? Overwrite::kReplace : Overwrite::kRefuse;
         for (const auto& path : paths) {
           motion_file_format(path);  // an unknown extension fails before any work
-          if (overwrite == Overwrite::kRefuse && std::filesystem::exists(path)) {
-            throw InputError(path.string(), "already exists (pass --force to replace it)");
-          }
+          check_output_file(path, overwrite);
         }
         const model::TrainedModel model = model::TrainedModel::load(*model_path);
         for (std::size_t i = 0; i < sentences->size(); ++i) {

@@ -16,6 +16,7 @@
 #include "jl2p/hw/hardware_session.hpp"
 #include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 
@@ -71,9 +72,7 @@ void run_run(const HwArgs& args) {
     config.executor.validate("--rate");
   }
   config.executor.allow_limiting = config.executor.allow_limiting || args.allow_limiting;
-  if (!args.log.empty() && !args.force && std::filesystem::exists(args.log)) {
-    throw InputError(args.log, "exists; pass --force to replace it");
-  }
+  if (!args.log.empty()) check_output_file(args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
   const JointTrajectory trajectory = read_trajectory_file(args.trajectory);
   // Streamed as the motion plays: the record of a fault, a stop or a crash too.
   std::optional<hw::ExecutionLogFile> log_file;

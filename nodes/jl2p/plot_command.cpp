@@ -6,6 +6,7 @@
 
 #include "command_registry.hpp"
 #include "jl2p/motion/motion_io.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/viz/trajectory_grid.hpp"
 
 namespace jl2p::cli {
@@ -19,14 +20,15 @@ struct PlotTrajectoryArgs {
 };
 
 void run_plot_trajectory(const PlotTrajectoryArgs& args) {
+  const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
+  check_output_file(args.out, overwrite);  // before reading every motion
   std::vector<std::string> titles;
   std::vector<Motion> row;
   for (const std::string& path : args.motions) {
     titles.push_back(std::filesystem::path(path).filename().string());
     row.push_back(read_motion_file(path));
   }
-  viz::write_trajectory_grid(args.out, titles, {args.label}, {row},
-                             args.force ? Overwrite::kReplace : Overwrite::kRefuse);
+  viz::write_trajectory_grid(args.out, titles, {args.label}, {row}, overwrite);
   std::cout << "wrote " << args.out << "\n";
 }
 

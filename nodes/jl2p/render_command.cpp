@@ -12,6 +12,7 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/retarget.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/contact_sheet.hpp"
@@ -66,12 +67,10 @@ void run_render(const RenderArgs& args) {
   if (!args.out.empty()) viz::check_viewer_file_name(args.out);
   if (!args.sheet.empty()) viz::check_picture_file_name(args.sheet);
   // Refuse before any work when an output exists and --force was not given.
-  for (const auto& path : {args.out, args.sheet}) {
-    if (!path.empty() && !args.force && std::filesystem::exists(path)) {
-      throw InputError(path, "exists; pass --force to replace it");
-    }
-  }
   const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
+  for (const auto& path : {args.out, args.sheet}) {
+    if (!path.empty()) check_output_file(path, overwrite);
+  }
   std::optional<Mapping> mapping;
   if (!args.robot.empty()) mapping = load_mapping(resolve_robot_mapping(args.robot, "--robot"));
   const RenderInput input = read_or_generate(args);

@@ -14,6 +14,7 @@
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/retarget/start_pose.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 
@@ -72,9 +73,7 @@ void run_retarget(const RetargetArgs& args) {
   const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
   // Refuse before the work when an output exists and --force was not given.
   for (const auto& path : {args.out, args.lafan}) {
-    if (!path.empty() && !args.force && std::filesystem::exists(path)) {
-      throw InputError(path, "exists; pass --force to replace it");
-    }
+    if (!path.empty()) check_output_file(path, overwrite);
   }
   RetargetOptions options;
   options.rate_hz = rate_given ? args.rate_hz : 0.0;

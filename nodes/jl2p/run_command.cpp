@@ -17,6 +17,7 @@
 #include "jl2p/hw/execution_log.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/viewer.hpp"
@@ -53,9 +54,7 @@ std::string numbered(const std::string& path, int n) {
 }
 
 void refuse_existing(const std::string& path, bool force) {
-  if (!path.empty() && !force && std::filesystem::exists(path)) {
-    throw InputError(path, "exists; pass --force to replace it");
-  }
+  if (!path.empty()) check_output_file(path, force ? Overwrite::kReplace : Overwrite::kRefuse);
 }
 
 void print_plan(const run::Plan& plan) {

@@ -9,6 +9,7 @@
 #include "command_registry.hpp"
 #include "interrupt.hpp"
 #include "jl2p/model/trainer.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
@@ -75,9 +76,8 @@ void run_training(const TrainFlags& f) {
   const std::filesystem::path out = f.out;
   const std::filesystem::path checkpoint = std::filesystem::path(f.checkpoint.empty() ? f.out + ".ckpt" : f.checkpoint);
   // Refuse before hours of work, not after.
-  if (std::filesystem::exists(out) && !f.force) {
-    throw InputError(out.string(), "already exists (pass --force to replace it)");
-  }
+  check_output_file(out, f.force ? Overwrite::kReplace : Overwrite::kRefuse);
+  check_output_file(checkpoint, Overwrite::kReplace);  // its folder exists
   if (f.resume && !std::filesystem::exists(checkpoint)) {
     throw InputError(checkpoint.string(), "no checkpoint to resume from");
   }

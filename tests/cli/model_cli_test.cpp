@@ -17,14 +17,16 @@ namespace {
 using testing::is_one_error_line;
 using testing::run_jl2p;
 
-constexpr const char* kTinyConfig = "hidden_size: 16\nembedding_dim: 8\nbatch_size: 16\nwindow: 8\nmax_epochs: 3\nthreads: 2\n";
+constexpr const char* kTinyConfig =
+    "hidden_size: 16\nembedding_dim: 8\nbatch_size: 16\nwindow: 8\nmax_epochs: 3\nthreads: 2\n";
 
 class ModelCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new testing::TempDir();
     std::ofstream(*dir_ / "tiny.yaml") << kTinyConfig;
-    const auto synth = run_jl2p({"-q", "data", "synth", "--out", (*dir_ / "corpus").string(), "--count", "80"});
+    const auto synth =
+        run_jl2p({"-q", "data", "synth", "--out", (*dir_ / "corpus").string(), "--count", "80"});
     ASSERT_EQ(synth.exit_code, 0) << synth.err;
     const auto train = run_jl2p({"-q", "train", "--data", (*dir_ / "corpus").string(), "--config",
                                  (*dir_ / "tiny.yaml").string(), "--out", model().string()});
@@ -46,7 +48,8 @@ TEST_F(ModelCli, TrainWritesALoadableModelAndRemovesItsCheckpoint) {
   const model::TrainedModel loaded = model::TrainedModel::load(model());
   EXPECT_EQ(loaded.config().hidden_size, 16);
   EXPECT_EQ(loaded.window, 8);
-  EXPECT_NE(loaded.training_json.find("jl2p train --data"), std::string::npos) << loaded.training_json;
+  EXPECT_NE(loaded.training_json.find("jl2p train --data"), std::string::npos)
+      << loaded.training_json;
   EXPECT_FALSE(std::filesystem::exists(model().string() + ".ckpt"));
 
   // Refused before any training: the existing model is untouched.
@@ -57,36 +60,52 @@ TEST_F(ModelCli, TrainWritesALoadableModelAndRemovesItsCheckpoint) {
   EXPECT_TRUE(is_one_error_line(again)) << again.err;
   EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
   EXPECT_EQ(read_file(model()), before);
+
+  // An output folder that does not exist is refused before an epoch is trained, not after.
+  const auto nowhere = run_jl2p({"-q", "train", "--data", (dir() / "corpus").string(), "--config",
+                                 (dir() / "tiny.yaml").string(), "--out",
+                                 (dir() / "no-such" / "m.jl2pmodel").string()});
+  EXPECT_EQ(nowhere.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(nowhere)) << nowhere.err;
+  EXPECT_NE(nowhere.err.find("no-such' does not exist"), std::string::npos) << nowhere.err;
+  EXPECT_EQ(nowhere.err.find("epoch"), std::string::npos) << nowhere.err;
 }
 
 TEST_F(ModelCli, AblationFlagsTrainTheirVariants) {
   for (const std::vector<std::string>& flags : std::vector<std::vector<std::string>>{
            {"--no-curriculum"}, {"--loss", "l2"}, {"--no-joint"}, {"--baseline", "lin"}}) {
-    const std::filesystem::path out = dir() / ("ablation_" + flags.front().substr(2) + ".jl2pmodel");
-    std::vector<std::string> args = {"-q", "train", "--data", (dir() / "corpus").string(), "--config",
-                                     (dir() / "tiny.yaml").string(), "--out", out.string(), "--max-epochs", "2"};
+    const std::filesystem::path out =
+        dir() / ("ablation_" + flags.front().substr(2) + ".jl2pmodel");
+    std::vector<std::string> args = {"-q",           "train",
+                                     "--data",       (dir() / "corpus").string(),
+                                     "--config",     (dir() / "tiny.yaml").string(),
+                                     "--out",        out.string(),
+                                     "--max-epochs", "2"};
     args.insert(args.end(), flags.begin(), flags.end());
     const auto result = run_jl2p(args);
     EXPECT_EQ(result.exit_code, 0) << flags.front() << ": " << result.err;
     EXPECT_TRUE(std::filesystem::exists(out)) << flags.front();
   }
-  const auto both = run_jl2p({"-q", "train", "--data", (dir() / "corpus").string(), "--out",
-                              (dir() / "never.jl2pmodel").string(), "--no-joint", "--baseline", "lin"});
+  const auto both =
+      run_jl2p({"-q", "train", "--data", (dir() / "corpus").string(), "--out",
+                (dir() / "never.jl2pmodel").string(), "--no-joint", "--baseline", "lin"});
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(both)) << both.err;
   EXPECT_FALSE(std::filesystem::exists(dir() / "never.jl2pmodel"));
 }
 
 TEST_F(ModelCli, GenerateWritesOneMotionPerSentence) {
-  const auto one = run_jl2p({"-q", "generate", "a person walks forward", "--model", model().string(), "--seconds", "4",
-                             "--out", (dir() / "walk.csv").string()});
+  const auto one =
+      run_jl2p({"-q", "generate", "a person walks forward", "--model", model().string(),
+                "--seconds", "4", "--out", (dir() / "walk.csv").string()});
   ASSERT_EQ(one.exit_code, 0) << one.err;
   const Motion walk = read_motion_file(dir() / "walk.csv");
   EXPECT_EQ(walk.frame_count(), 50);
   EXPECT_DOUBLE_EQ(walk.fps(), 12.5);
 
-  const auto two = run_jl2p({"-q", "generate", "a person jumps", "a person waves", "--model", model().string(),
-                             "--seconds", "2", "--out", (dir() / "motion_{n}.bvh").string()});
+  const auto two =
+      run_jl2p({"-q", "generate", "a person jumps", "a person waves", "--model", model().string(),
+                "--seconds", "2", "--out", (dir() / "motion_{n}.bvh").string()});
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(read_motion_file(dir() / "motion_1.bvh").frame_count(), 25);
   EXPECT_TRUE(std::filesystem::exists(dir() / "motion_2.bvh"));
@@ -94,8 +113,9 @@ TEST_F(ModelCli, GenerateWritesOneMotionPerSentence) {
 
 TEST_F(ModelCli, GenerateFindsTheShippedModelFromAnyFolder) {
   // No --model, run from a folder without models/: the shipped model of the source tree.
-  const auto r = testing::run_process({"/usr/bin/env", "-C", dir().path().string(), JL2P_CLI_PATH, "-q", "generate",
-                                       "a person waves with the right hand", "--out", "wave.csv"});
+  const auto r =
+      testing::run_process({"/usr/bin/env", "-C", dir().path().string(), JL2P_CLI_PATH, "-q",
+                            "generate", "a person waves with the right hand", "--out", "wave.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_motion_file(dir() / "wave.csv").frame_count(), 50);
 }
@@ -110,9 +130,14 @@ TEST_F(ModelCli, BadGenerateInputIsOneErrorLineAndNoFile) {
   std::ofstream(dir() / "broken.jl2pmodel") << "JL2PMODL but not really a model";
   const std::vector<Case> cases = {
       {{"generate", "   ", "--model", m, "--out", out}, "sentence 1"},
-      {{"generate", "a person walks", "--model", (dir() / "missing.jl2pmodel").string(), "--out", out}, "missing.jl2pmodel"},
-      {{"generate", "a person walks", "--model", (dir() / "broken.jl2pmodel").string(), "--out", out}, "broken.jl2pmodel"},
-      {{"generate", "a person walks", "--model", m, "--out", (dir() / "bad.txt").string()}, "bad.txt"},
+      {{"generate", "a person walks", "--model", (dir() / "missing.jl2pmodel").string(), "--out",
+        out},
+       "missing.jl2pmodel"},
+      {{"generate", "a person walks", "--model", (dir() / "broken.jl2pmodel").string(), "--out",
+        out},
+       "broken.jl2pmodel"},
+      {{"generate", "a person walks", "--model", m, "--out", (dir() / "bad.txt").string()},
+       "bad.txt"},
       {{"generate", "a", "b", "--model", m, "--out", out}, "{n}"},
       {{"generate", "a person walks", "--model", m, "--seconds", "-1", "--out", out}, "--seconds"},
   };
@@ -134,21 +159,26 @@ TEST(ModelCliKit, TrainsOnATinyKitReleaseMadeFromTheRealMotion) {
   const std::vector<std::string> ids = {"00001", "00002", "00003", "00004", "00005"};
   for (const std::string& id : ids) {
     std::filesystem::copy_file(data / "kit-ml/00001_mmm.xml", dir / "release" / (id + "_mmm.xml"));
-    std::ofstream(dir / "release" / (id + "_annotations.json")) << R"(["A person is walking forwards."])";
+    std::ofstream(dir / "release" / (id + "_annotations.json"))
+        << R"(["A person is walking forwards."])";
     std::ofstream(dir / "release" / (id + "_meta.json")) << "{}";
   }
   std::ofstream(dir / "splits/train.txt") << "00001\n00002\n00003\n";
   std::ofstream(dir / "splits/val.txt") << "00004\n";
   std::ofstream(dir / "splits/test.txt") << "00005\n";
   std::ofstream(dir / "tiny.yaml") << kTinyConfig;
-  const auto imported = run_jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit").string(),
-                                  "--model", (data / "kit-ml/mmm_reference_model.xml").string(), "--splits", (dir / "splits").string()});
+  const auto imported = run_jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out",
+                                  (dir / "kit").string(), "--model",
+                                  (data / "kit-ml/mmm_reference_model.xml").string(), "--splits",
+                                  (dir / "splits").string()});
   ASSERT_EQ(imported.exit_code, 0) << imported.err;
-  const auto trained = run_jl2p({"-q", "train", "--data", (dir / "kit").string(), "--config", (dir / "tiny.yaml").string(),
-                                 "--out", (dir / "kit.jl2pmodel").string()});
+  const auto trained =
+      run_jl2p({"-q", "train", "--data", (dir / "kit").string(), "--config",
+                (dir / "tiny.yaml").string(), "--out", (dir / "kit.jl2pmodel").string()});
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
-  const auto generated = run_jl2p({"-q", "generate", "a person is walking forwards", "--model",
-                                   (dir / "kit.jl2pmodel").string(), "--out", (dir / "walk.json").string()});
+  const auto generated =
+      run_jl2p({"-q", "generate", "a person is walking forwards", "--model",
+                (dir / "kit.jl2pmodel").string(), "--out", (dir / "walk.json").string()});
   ASSERT_EQ(generated.exit_code, 0) << generated.err;
   EXPECT_EQ(read_motion_file(dir / "walk.json").frame_count(), 50);
 }

@@ -17,7 +17,7 @@ namespace jl2p {
 namespace {
 
 [[noreturn]] void refuse_to_overwrite(const std::filesystem::path& target) {
-  throw InputError(target.string(), "already exists; refusing to overwrite it (use --force)");
+  throw InputError(target.string(), "exists; pass --force to replace it");
 }
 
 }  // namespace
@@ -79,20 +79,33 @@ class AtomicFile::FdBuffer : public std::streambuf {
   std::array<char, 1 << 16> buffer_{};
 };
 
-AtomicFile::AtomicFile(std::filesystem::path target, Overwrite overwrite)
-    : target_(std::move(target)), overwrite_(overwrite) {
-  if (target_.empty()) throw InputError("output path is empty");
-  if (overwrite_ == Overwrite::kRefuse && std::filesystem::exists(target_)) {
-    refuse_to_overwrite(target_);
+void check_output_file(const std::filesystem::path& target, Overwrite overwrite) {
+  if (target.empty()) throw InputError("output path is empty");
+  if (std::filesystem::is_directory(target)) {
+    throw InputError(target.string(), "is a directory, expected a file path");
   }
-  if (std::filesystem::is_directory(target_)) {
-    throw InputError(target_.string(), "is a directory, expected a file path");
+  if (overwrite == Overwrite::kRefuse && std::filesystem::exists(target)) {
+    refuse_to_overwrite(target);
   }
   const std::filesystem::path dir =
-      target_.has_parent_path() ? target_.parent_path() : std::filesystem::path(".");
+      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
   if (!std::filesystem::is_directory(dir)) {
-    throw InputError(target_.string(), "directory '" + dir.string() + "' does not exist");
+    throw InputError(target.string(), "directory '" + dir.string() + "' does not exist");
   }
+}
+
+void check_output_folder(const std::filesystem::path& folder) {
+  if (folder.empty()) throw InputError("output folder is empty");
+  if (std::filesystem::exists(folder) && !std::filesystem::is_directory(folder)) {
+    throw InputError(folder.string(), "exists and is not a folder");
+  }
+}
+
+AtomicFile::AtomicFile(std::filesystem::path target, Overwrite overwrite)
+    : target_(std::move(target)), overwrite_(overwrite) {
+  check_output_file(target_, overwrite_);
+  const std::filesystem::path dir =
+      target_.has_parent_path() ? target_.parent_path() : std::filesystem::path(".");
   const std::string pattern = (dir / ("." + target_.filename().string() + ".tmp.XXXXXX")).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');

@@ -17,6 +17,15 @@ namespace jl2p {
 // so commands refuse unless the user asked for replacement (e.g. `--force`).
 enum class Overwrite { kRefuse, kReplace };
 
+// The checks AtomicFile makes when it opens, for a command to make before any work: InputError
+// if `target` is empty or a folder, if its folder does not exist, or if it exists and
+// `overwrite` is kRefuse ("exists; pass --force to replace it").
+void check_output_file(const std::filesystem::path& target, Overwrite overwrite);
+
+// The same for an output folder (files go in it; it is created if missing): InputError if
+// `folder` is empty or exists as something other than a folder.
+void check_output_folder(const std::filesystem::path& folder);
+
 class AtomicFile {
  public:
   // Opens a temporary file beside `target`. Throws InputError if the target exists and
