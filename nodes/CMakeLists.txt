@@ -24,7 +24,8 @@ add_executable(jl2p
   jl2p/retarget_command.cpp
   jl2p/run_command.cpp
   jl2p/plot_command.cpp
-  jl2p/render_command.cpp)
+  jl2p/render_command.cpp
+  jl2p/option_checks.cpp)
 target_link_libraries(jl2p PRIVATE jl2p_core jl2p_retarget jl2p_hw jl2p_viz jl2p_run CLI11::CLI11)
 target_compile_definitions(jl2p PRIVATE JL2P_VERSION="${PROJECT_VERSION}"
                                         JL2P_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

@@ -4,6 +4,7 @@
 #include "command_registry.hpp"
 #include "jl2p/data/corpus.hpp"
 #include "jl2p/util/error.hpp"
+#include "option_checks.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -16,10 +17,10 @@ struct CorpusFlags {
   void add_to(CLI::App& app) {
     app.add_option("--fps", fps, "Frame rate of the dataset files (12.5 as the paper, 8.333 as the authors' code)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(number_in(1.0, kMaxFps, "frames per second"));
     app.add_option("--facing-sigma", facing_sigma_s, "Gaussian smoothing of the facing direction, seconds (0 = none)")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(number_in(0.0, 10.0, "s"));
     app.add_flag("--force", force, "Replace an existing corpus in --out");
   }
   CorpusOptions options() const {
@@ -52,7 +53,7 @@ void register_data_command(CommandRegistry& registry) {
         },
         &group);
     app.add_option("--out", *out, "Corpus folder to write")->required();
-    app.add_option("--count", *count, "Number of samples")->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--count", *count, "Number of samples")->capture_default_str()->check(integer_in(1, 10'000'000));
     app.add_option("--seed", *seed, "Random seed (same seed, same corpus)")->capture_default_str();
     app.add_option("--threads", *threads, "Worker threads")->capture_default_str()->check(CLI::Range(1, 256));
     app.add_option("--variation", *variation,
@@ -99,7 +100,7 @@ void register_data_command(CommandRegistry& registry) {
         [=] { import_humanml3d(*source, *out, *source_fps, *units == "m" ? 1000.0 : 1.0, flags->options(), flags->overwrite()); }, &group);
     app.add_option("DIR", *source, "Folder with new_joints/ and texts/")->required();
     app.add_option("--out", *out, "Corpus folder to write")->required();
-    app.add_option("--source-fps", *source_fps, "Frame rate of the .npy joints")->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--source-fps", *source_fps, "Frame rate of the .npy joints")->capture_default_str()->check(number_in(1.0, kMaxFps, "frames per second"));
     app.add_option("--units", *units, "Units of the .npy joints: mm or m")->capture_default_str()->check(CLI::IsMember({"mm", "m"}));
     flags->add_to(app);
   }

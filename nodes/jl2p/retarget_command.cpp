@@ -6,6 +6,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "command_registry.hpp"
 #include "jl2p/motion/motion_io.hpp"
@@ -17,6 +18,7 @@
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "option_checks.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -27,7 +29,7 @@ struct RetargetArgs {
   std::string out;
   std::string lafan;
   std::string start_pose = "rest";  // a .csv/.yaml file of joint values, or "rest"
-  double rate_hz = std::numeric_limits<double>::quiet_NaN();  // NaN: not given
+  std::optional<double> rate_hz;  // Hz; the motion's frame rate when not given
   bool degrees = false;
   bool velocities = false;
   bool force = false;
@@ -57,10 +59,6 @@ void print_report(const Mapping& mapping, const RetargetResult& r, const Retarge
 }
 
 void run_retarget(const RetargetArgs& args) {
-  const bool rate_given = !std::isnan(args.rate_hz);
-  if (rate_given && !(args.rate_hz > 0.0 && std::isfinite(args.rate_hz))) {
-    throw InputError("--rate", "must be a positive number of samples per second");
-  }
   check_trajectory_file_type(args.out);
   const Mapping mapping = load_mapping(resolve_robot_mapping(args.robot, "--robot"));
   if (!args.lafan.empty() && mapping.base != BaseMotion::kFloating) {
@@ -76,7 +74,7 @@ void run_retarget(const RetargetArgs& args) {
     if (!path.empty()) check_output_file(path, overwrite);
   }
   RetargetOptions options;
-  options.rate_hz = rate_given ? args.rate_hz : 0.0;
+  options.rate_hz = args.rate_hz.value_or(0.0);
   if (args.start_pose != "rest") options.start_pose = load_start_pose(args.start_pose, mapping);
   log_info("retargeting ", motion.frame_count(), " frames at ", motion.fps(), " Hz to ",
            mapping.model->name());
@@ -102,7 +100,8 @@ void register_retarget_command(CommandRegistry& registry) {
                  "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml file")
       ->required();
   app.add_option("--out", args->out, "Output trajectory: .csv or .json")->required();
-  app.add_option("--rate", args->rate_hz, "Output rate in Hz (default: the motion's frame rate)");
+  app.add_option("--rate", args->rate_hz, "Output rate in Hz, 1 to 2000 (default: the motion's frame rate)")
+      ->check(number_in(1.0, kMaxRateHz, "Hz"));
   app.add_flag("--degrees", args->degrees, "Write revolute joints in degrees (default radians)");
   app.add_flag("--velocities", args->velocities, "Also write one velocity column per joint");
   app.add_option("--lafan", args->lafan,

@@ -28,7 +28,8 @@ TEST(DataCli, SynthWritesACorpusThatStatsDescribes) {
   const auto out = (dir / "corpus").string();
   const auto made = run_jl2p({"-q", "data", "synth", "--out", out, "--count", "60", "--seed", "3"});
   ASSERT_EQ(made.exit_code, 0) << made.err;
-  for (const char* file : {"corpus.json", "annotations.json", "train.jl2pds", "test.jl2pds", "normaliser.jl2pnorm", "splits/train.txt"}) {
+  for (const char* file : {"corpus.json", "annotations.json", "train.jl2pds", "test.jl2pds",
+                           "normaliser.jl2pnorm", "splits/train.txt"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "corpus" / file)) << file;
   }
   const DatasetSplit train = DatasetSplit::load(dir / "corpus/train.jl2pds");
@@ -48,7 +49,8 @@ TEST(DataCli, SynthWritesACorpusThatStatsDescribes) {
   EXPECT_TRUE(is_one_error_line(again.err)) << again.err;
   EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
   EXPECT_EQ(read_file(dir / "corpus/corpus.json"), before);
-  EXPECT_EQ(run_jl2p({"-q", "data", "synth", "--out", out, "--count", "10", "--force"}).exit_code, 0);
+  EXPECT_EQ(run_jl2p({"-q", "data", "synth", "--out", out, "--count", "10", "--force"}).exit_code,
+            0);
   EXPECT_NE(read_file(dir / "corpus/corpus.json"), before);
 }
 
@@ -59,8 +61,9 @@ TEST(DataCli, ImportKitTurnsTheRealReleaseFileIntoACorpus) {
   std::filesystem::copy_file(data / "kit-ml/00001_mmm.xml", dir / "release/00001_mmm.xml");
   std::ofstream(dir / "release/00001_annotations.json") << R"(["A person is walking forwards."])";
   std::ofstream(dir / "release/00001_meta.json") << "{}";
-  const auto result = run_jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit").string(), "--model",
-                            (data / "kit-ml/mmm_reference_model.xml").string()});
+  const auto result = run_jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out",
+                                (dir / "kit").string(), "--model",
+                                (data / "kit-ml/mmm_reference_model.xml").string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const DatasetSplit train = DatasetSplit::load(dir / "kit/train.jl2pds");
   ASSERT_EQ(train.motions.size(), 1u);
@@ -69,7 +72,8 @@ TEST(DataCli, ImportKitTurnsTheRealReleaseFileIntoACorpus) {
   EXPECT_EQ(train.sentences[0].text, "A person is walking forwards.");
   EXPECT_EQ(train.vocabulary.word(train.sentences[0].tokens.back()), "forwards");
 
-  const auto no_model = run_jl2p({"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit2").string()});
+  const auto no_model = run_jl2p(
+      {"-q", "data", "import-kit", (dir / "release").string(), "--out", (dir / "kit2").string()});
   EXPECT_EQ(no_model.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(no_model.err)) << no_model.err;
   EXPECT_NE(no_model.err.find("--model"), std::string::npos) << no_model.err;
@@ -81,17 +85,58 @@ TEST(DataCli, BadInputIsOneErrorLineAndNoCorpus) {
   std::filesystem::create_directories(dir / "broken/texts");
   std::ofstream(dir / "broken/new_joints/000001.npy") << "not numpy";
   std::ofstream(dir / "broken/texts/000001.txt") << "a person walks.#a/DET#0.0#0.0\n";
-  const auto result = run_jl2p({"-q", "data", "import-humanml3d", (dir / "broken").string(), "--out", (dir / "out").string()});
+  const auto result = run_jl2p({"-q", "data", "import-humanml3d", (dir / "broken").string(),
+                                "--out", (dir / "out").string()});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(result.err)) << result.err;
   EXPECT_NE(result.err.find("000001.npy: not a .npy file"), std::string::npos) << result.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "out/corpus.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));  // no folder left behind
 
   const auto stats = run_jl2p({"data", "stats", (dir / "nothing").string()});
   EXPECT_EQ(stats.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(stats.err)) << stats.err;
-  const auto count = run_jl2p({"data", "synth", "--out", (dir / "x").string(), "--count", "0"});
-  EXPECT_EQ(count.exit_code, 2);
+  // Options out of range (NaN and infinities included) are refused where they are parsed: one
+  // line naming the option and the range, no folder.
+  const std::vector<std::vector<std::string>> bad = {
+      {"synth", "--count", "0"},
+      {"synth", "--facing-sigma", "nan"},
+      {"synth", "--facing-sigma", "-nan"},
+      {"synth", "--facing-sigma", "1e300"},
+      {"synth", "--fps", "2000"},
+      {"synth", "--fps", "1e5"},
+      {"synth", "--fps", "inf"},
+      {"import-humanml3d", (dir / "broken").string(), "--source-fps", "1e-300"},
+      {"import-humanml3d", (dir / "broken").string(), "--facing-sigma", "nan"}};
+  for (const auto& options : bad) {
+    std::vector<std::string> args = {"data"};
+    args.insert(args.end(), options.begin(), options.end());
+    args.insert(args.end(), {"--out", (dir / "x").string()});
+    const auto r = run_jl2p(args);
+    EXPECT_EQ(r.exit_code, 2) << options[2];
+    EXPECT_TRUE(is_one_error_line(r.err)) << r.err;
+    EXPECT_NE(r.err.find(options[options.size() - 2] + ": must be a"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+  }
+}
+
+// A corpus command that fails while writing (here a folder stands where annotations.json goes;
+// a full disk does the same) removes what it wrote: no normaliser without a corpus.json, and a
+// rerun works.
+TEST(DataCli, AFailedWriteLeavesNoPartialCorpus) {
+  testing::TempDir dir;
+  std::filesystem::create_directories(dir / "out/annotations.json");
+  const auto failed =
+      run_jl2p({"-q", "data", "synth", "--out", (dir / "out").string(), "--count", "20"});
+  EXPECT_EQ(failed.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(failed.err)) << failed.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/normaliser.jl2pnorm"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/splits"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/corpus.json"));
+  std::filesystem::remove(dir / "out/annotations.json");
+  const auto again =
+      run_jl2p({"-q", "data", "synth", "--out", (dir / "out").string(), "--count", "20"});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/corpus.json"));
 }
 
 }  // namespace

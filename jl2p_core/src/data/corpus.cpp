@@ -36,7 +36,12 @@ void write_text(const std::filesystem::path& path, Overwrite overwrite, const st
 
 CorpusBuilder::CorpusBuilder(std::filesystem::path dir, CorpusOptions options, Overwrite overwrite)
     : dir_(std::move(dir)), options_(std::move(options)), overwrite_(overwrite) {
-  if (!std::isfinite(options_.fps) || options_.fps <= 0) throw InputError("--fps", "must be a positive number");
+  if (!(options_.fps >= 1.0 && options_.fps <= 1000.0)) {
+    throw InputError("corpus", "fps must be in [1, 1000] frames per second, got " + format_number(options_.fps));
+  }
+  if (!(options_.facing_sigma_s >= 0.0 && options_.facing_sigma_s <= 10.0)) {
+    throw InputError("corpus", "facing sigma must be in [0, 10] s, got " + format_number(options_.facing_sigma_s));
+  }
   std::error_code error;
   if (std::filesystem::exists(dir_ / kCorpusFile, error) && overwrite_ == Overwrite::kRefuse) {
     throw InputError(dir_.string(), "already holds a corpus (pass --force to replace it)");
@@ -44,8 +49,7 @@ CorpusBuilder::CorpusBuilder(std::filesystem::path dir, CorpusOptions options, O
   if (std::filesystem::exists(dir_, error) && !std::filesystem::is_directory(dir_, error)) {
     throw InputError(dir_.string(), "exists and is not a folder");
   }
-  std::filesystem::create_directories(dir_ / "splits", error);
-  if (error) throw_system_error(dir_, "create folder", error.value());
+  // The folders are made by finish(), when there is something to write.
 }
 
 FeatureMatrix CorpusBuilder::features_of(const Motion& motion) const {
@@ -110,8 +114,7 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
       for (std::size_t m = 0; m < split.motions.size(); ++m) fit_on.push_back(split.motion_features(m).cast<double>());
     }
   }
-  FeatureNormaliser::fit(fit_on).save(dir_ / "normaliser.jl2pnorm", overwrite_);
-  write_text(dir_ / "annotations.json", overwrite_, annotations_to_json(annotations_));
+  const FeatureNormaliser normaliser = FeatureNormaliser::fit(fit_on);
   nlohmann::json manifest;
   manifest["format"] = kFormat;
   manifest["version"] = kCorpusVersion;
@@ -125,16 +128,48 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
   manifest["normaliser"] = "normaliser.jl2pnorm";
   std::map<std::string, std::size_t> counts;
   for (const auto& [name, split] : splits_) {
-    const std::string file = name + ".jl2pds";
-    split.save(dir_ / file, overwrite_);
-    std::string ids;
-    for (const auto& motion : split.motions) ids += motion.id + "\n";
-    write_text(dir_ / "splits" / (name + ".txt"), overwrite_, ids);
-    manifest["splits"][name] = {{"file", file}, {"motions", split.motions.size()}, {"sentences", split.sentences.size()},
-                                {"frames", split.frame_count()}};
+    manifest["splits"][name] = {{"file", name + ".jl2pds"}, {"motions", split.motions.size()},
+                                {"sentences", split.sentences.size()}, {"frames", split.frame_count()}};
     counts[name] = split.motions.size();
   }
-  write_text(dir_ / kCorpusFile, overwrite_, manifest.dump(1) + "\n");
+  // Every file, corpus.json last (a folder without it holds no corpus). A failure (a full disk)
+  // removes what this call wrote and the folders it made, so a rerun starts clean.
+  std::vector<std::filesystem::path> written;
+  std::vector<std::filesystem::path> made;
+  try {
+    std::vector<std::filesystem::path> missing = {dir_ / "splits"};  // the folders to make, innermost first
+    for (std::filesystem::path p = dir_; !p.empty() && !std::filesystem::exists(p); p = p.parent_path()) {
+      missing.push_back(p);
+      if (p == p.parent_path()) break;
+    }
+    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+      const std::filesystem::path& folder = *it;
+      if (std::filesystem::is_directory(folder)) continue;
+      std::error_code error;
+      std::filesystem::create_directory(folder, error);
+      if (error) throw_system_error(folder, "create folder", error.value());
+      made.push_back(folder);
+    }
+    const auto write = [&](const std::filesystem::path& path, const auto& save) {
+      save(path);
+      written.push_back(path);
+    };
+    write(dir_ / "normaliser.jl2pnorm", [&](const auto& path) { normaliser.save(path, overwrite_); });
+    write(dir_ / "annotations.json",
+          [&](const auto& path) { write_text(path, overwrite_, annotations_to_json(annotations_)); });
+    for (const auto& [name, split] : splits_) {
+      write(dir_ / (name + ".jl2pds"), [&](const auto& path) { split.save(path, overwrite_); });
+      std::string ids;
+      for (const auto& motion : split.motions) ids += motion.id + "\n";
+      write(dir_ / "splits" / (name + ".txt"), [&](const auto& path) { write_text(path, overwrite_, ids); });
+    }
+    write(dir_ / kCorpusFile, [&](const auto& path) { write_text(path, overwrite_, manifest.dump(1) + "\n"); });
+  } catch (...) {
+    std::error_code ignored;
+    for (const auto& path : written) std::filesystem::remove(path, ignored);
+    for (auto it = made.rbegin(); it != made.rend(); ++it) std::filesystem::remove(*it, ignored);
+    throw;
+  }
   return counts;
 }
 

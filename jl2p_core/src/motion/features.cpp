@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p {
@@ -15,8 +16,12 @@ using Vec3 = Eigen::Vector3d;
 // Gaussian smoothing along time with edge replication (scipy's gaussian_filter1d,
 // mode 'nearest', truncate 4 sigma).
 std::vector<Vec3> gaussian_smooth(const std::vector<Vec3>& values, double sigma) {
-  if (sigma <= 0 || values.size() < 2) return values;
-  const int radius = static_cast<int>(4.0 * sigma + 0.5);
+  if (!(sigma >= 0.0) || !std::isfinite(sigma)) {
+    throw InputError("facing smoothing", "sigma must be a finite number >= 0, got " + format_number(sigma));
+  }
+  if (sigma == 0 || values.size() < 2) return values;
+  // Past the ends the edge value repeats, so a kernel wider than the motion changes nothing.
+  const int radius = static_cast<int>(std::min(4.0 * sigma + 0.5, 4.0 * static_cast<double>(values.size())));
   std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
   double total = 0;
   for (int k = -radius; k <= radius; ++k) {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "jl2p/data/mmm.hpp"
@@ -52,6 +54,20 @@ TEST(Features, SyntheticTurningMotionRoundTripsWithAndWithoutFacingSmoothing) {
     const Motion back = features_to_motion(features, 12.5);
     EXPECT_LT(max_joint_error_mm(back, canonical_motion(motion, options)), 1e-6) << "sigma " << sigma;
   }
+}
+
+// A facing smoothing that is not a finite number >= 0 is an error, not a crash (NaN used to
+// size the kernel); a sigma far wider than the motion works like one as wide.
+TEST(Features, AFacingSigmaThatIsNotANumberIsAnError) {
+  const Motion motion = testing::make_rigid_motion(30, 12.5, kBvhParents, 90.0);
+  for (const double sigma : {std::nan(""), -std::nan(""), -1.0, std::numeric_limits<double>::infinity()}) {
+    FeatureOptions options;
+    options.facing_sigma_frames = sigma;
+    EXPECT_THROW(motion_to_features(motion, options), InputError) << sigma;
+  }
+  FeatureOptions huge;
+  huge.facing_sigma_frames = 1e300;
+  EXPECT_EQ(motion_to_features(motion, huge).rows(), 30);
 }
 
 TEST(Features, RealWalkRoundTripsAt100HzAnd12Point5Hz) {

@@ -1,0 +1,23 @@
+// Range checks for numeric options, applied where an option is parsed. CLI11's own
+// PositiveNumber and Range let NaN through and print their bounds with hundreds of digits;
+// these refuse NaN, infinities and anything outside the range, and say the range plainly:
+//   jl2p: error: --fps: must be a number in [1, 1000] frames per second, got nan
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace jl2p::cli {
+
+// A number in [lo, hi] (in (lo, hi] when `open_below`); `unit` ends the message ("Hz").
+CLI::Validator number_in(double lo, double hi, const std::string& unit, bool open_below = false);
+
+// An integer in [lo, hi].
+CLI::Validator integer_in(long long lo, long long hi);
+
+// Shared bounds: frame rates of motion data, and control or trajectory rates.
+inline constexpr double kMaxFps = 1000.0;       // what a model file accepts
+inline constexpr double kMaxRateHz = 2000.0;    // the executor's highest control rate
+inline constexpr double kMaxSeconds = 86400.0;  // a day: longer is a unit error
+
+}  // namespace jl2p::cli
