@@ -58,9 +58,8 @@ if(JL2P_BUILD_TESTS)
 endif()
 
 option(JL2P_FUZZ "Build the libFuzzer targets of the file readers (clang only)" OFF)
-if(JL2P_FUZZ)
-  add_subdirectory(fuzz)
-endif()
+# The fuzz targets (fuzz/) are added by the top-level CMakeLists.txt after hw: the YAML
+# readers of robots and hardware configs live in retarget and hw.
 
 # Evaluation: APE/PCK metrics, the paired t-test, command following (jl2p eval, jl2p ablate).
 target_sources(jl2p_core PRIVATE

@@ -1,5 +1,6 @@
 // libFuzzer targets for the readers of untrusted files: MMM motion and model XML, NumPy .npy,
-// BVH, annotation JSON and jl2p's own motion CSV/JSON. Each reader must either return or throw
+// BVH, annotation JSON, jl2p's own motion CSV/JSON, and the YAML readers (robot models and
+// hardware configs; the training config's keys). Each reader must either return or throw
 // jl2p::InputError; anything else (a crash, a sanitizer report, another exception) is a bug.
 //
 // Built only with -DJL2P_FUZZ=ON and clang (see CMakeLists.txt beside this file); the target is
@@ -12,9 +13,12 @@
 #include "jl2p/data/humanml3d.hpp"
 #include "jl2p/data/mmm.hpp"
 #include "jl2p/data/npy.hpp"
+#include "jl2p/hw/hardware_config.hpp"
 #include "jl2p/motion/bvh.hpp"
 #include "jl2p/motion/motion_io.hpp"
+#include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/yaml.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
@@ -34,8 +38,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #elif JL2P_FUZZ_TARGET == 6
     (void)jl2p::parse_motion_csv(bytes, "fuzz.csv").frame_count();
     (void)jl2p::parse_motion_json(bytes, "fuzz.json").frame_count();
+#elif JL2P_FUZZ_TARGET == 7
+    const std::string text(bytes);
+    (void)jl2p::hw::parse_hardware_config(jl2p::YamlNode::load_string(text, "fuzz_hw.yaml"))
+        .joint_names.size();
+    (void)jl2p::parse_robot_yaml(text, "fuzz_robot.yaml").dof_count();
 #else
-#error "JL2P_FUZZ_TARGET must be 1..6"
+#error "JL2P_FUZZ_TARGET must be 1..7"
 #endif
   } catch (const jl2p::InputError&) {
     // Expected for bad input.

@@ -32,8 +32,10 @@ StopOnSignal::~StopOnSignal() {
   sigaction(SIGTERM, &g_previous_term, nullptr);
 }
 
-[[noreturn]] void throw_interrupted() {
-  throw Error(static_cast<ExitCode>(kInterruptedExitCode), "interrupted: the motion braked to a stop within the limits");
+[[noreturn]] void throw_interrupted() { throw_interrupted("the motion braked to a stop within the limits"); }
+
+[[noreturn]] void throw_interrupted(const std::string& what) {
+  throw Error(static_cast<ExitCode>(kInterruptedExitCode), "interrupted: " + what);
 }
 
 bool StopOnSignal::stop_requested() { return g_stop.load(); }

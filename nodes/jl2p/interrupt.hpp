@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <string>
 
 namespace jl2p::cli {
 
@@ -12,6 +13,8 @@ inline constexpr int kInterruptedExitCode = 130;  // 128 + SIGINT, as shells rep
 // The error a command ends with when a signal stopped its motion: exit 130, "interrupted: the
 // motion braked to a stop within the limits".
 [[noreturn]] void throw_interrupted();
+// The same for other work: exit 130, "interrupted: " + `what`.
+[[noreturn]] void throw_interrupted(const std::string& what);
 
 class StopOnSignal {
  public:

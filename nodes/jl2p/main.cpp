@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command_registry.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 
@@ -42,6 +43,8 @@ int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A Ctrl-C or a kill while a file is being written leaves no temporary file behind.
+  jl2p::remove_temporary_files_on_signals();
   CLI::App app{"jl2p: natural language to safe robot motion (JL2P, Ahuja & Morency 2019)", "jl2p"};
   app.set_version_flag("--version", std::string("jl2p ") + JL2P_VERSION);
   app.require_subcommand(1);

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "command_registry.hpp"
+#include "interrupt.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/lafan_export.hpp"
 #include "jl2p/retarget/retarget.hpp"
@@ -18,6 +19,7 @@
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/util/progress.hpp"
 #include "option_checks.hpp"
 
 namespace jl2p::cli {
@@ -76,9 +78,21 @@ void run_retarget(const RetargetArgs& args) {
   RetargetOptions options;
   options.rate_hz = args.rate_hz.value_or(0.0);
   if (args.start_pose != "rest") options.start_pose = load_start_pose(args.start_pose, mapping);
-  log_info("retargeting ", motion.frame_count(), " frames at ", motion.fps(), " Hz to ",
-           mapping.model->name());
-  const RetargetResult result = retarget_motion(mapping, motion, args.motion, options);
+  std::cout << "retargeting " << motion.frame_count() << " frames at " << motion.fps() << " Hz to "
+            << mapping.model->name() << std::endl;  // flushed: the user sees the work start
+  // A long retarget shows its progress, and Ctrl-C stops it (exit 130, nothing written).
+  const RetargetResult result = [&] {
+    const StopOnSignal signals;
+    ProgressBar bar("retarget", static_cast<std::size_t>(motion.frame_count()));
+    options.on_frame = [&](std::size_t done, std::size_t total) {
+      bar.advance();
+      if (StopOnSignal::stop_requested()) {
+        throw_interrupted("retargeting stopped at frame " + std::to_string(done) + " of " +
+                          std::to_string(total) + "; nothing written");
+      }
+    };
+    return retarget_motion(mapping, motion, args.motion, options);
+  }();
   TrajectoryFileOptions file;
   file.angle_unit = args.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
   file.include_velocities = args.velocities;

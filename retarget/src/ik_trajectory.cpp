@@ -129,6 +129,9 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
                          report.max_direction_error_deg > options.unreachable_direction_deg;
     if (report.unreachable) result.unreachable_frames.push_back(static_cast<int>(f));
     result.frames.push_back(std::move(report));
+    if (options.on_frame) {
+      options.on_frame(static_cast<std::size_t>(f) + 1, static_cast<std::size_t>(targets.rows()));
+    }
   }
 
   // Brake to a stop.

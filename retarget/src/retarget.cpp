@@ -14,6 +14,7 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
   IkSolver solver(*mapping.model, mapping.ik_targets, mapping.ik);
   IkTrajectoryOptions trajectory_options = mapping.trajectory;
   trajectory_options.start_pose = options.start_pose;
+  trajectory_options.on_frame = options.on_frame;
   const double dt = 1.0 / motion.fps();
   result.ik = solve_ik_trajectory(solver, result.mapped.desired, dt, trajectory_options);
   if (options.rate_hz > 0.0 && std::abs(options.rate_hz - motion.fps()) > 1e-9 * motion.fps()) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -14,6 +15,7 @@
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
 #include "jl2p/testing/cli.hpp"
+#include "jl2p/testing/process.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/read_file.hpp"
 #include "limit_check.hpp"
@@ -51,6 +53,22 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
   EXPECT_TRUE(testing::within_limits(t, m.model->dof_limits()));
   // The file starts at the rest pose.
   EXPECT_EQ(Eigen::VectorXd(t.positions.row(0).transpose()), m.model->rest_pose());
+}
+
+// Ctrl-C during a long retarget stops it at once: exit 130, nothing written, no temporary file.
+TEST_F(RetargetCli, CtrlCStopsALongRetargetAndWritesNothing) {
+  write_motion_file(dir_ / "long.csv", testing::arm_wave(3600.0),
+                    Overwrite::kRefuse);  // 108k frames, ~3 s
+  const auto r = testing::run_process_and_signal({JL2P_CLI_PATH, "-q", "retarget", path("long.csv"),
+                                                  "--robot", "so100_arm", "--out", path("o.csv")},
+                                                 "retargeting ", SIGINT, 0.3);
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_TRUE(is_one_error_line(r)) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("interrupted: retargeting stopped at frame "));
+  EXPECT_THAT(r.err, HasSubstr(" of 108001; nothing written"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir_.path())) {
+    EXPECT_EQ(entry.path().filename().string().find("o.csv"), std::string::npos) << entry.path();
+  }
 }
 
 TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
@@ -108,9 +126,15 @@ TEST_F(RetargetCli, BadInputIsOneClearErrorAndNoOutput) {
       {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.txt")},
        "unknown trajectory file type '.txt'"},
       {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--rate", "-5"},
-       "--rate: must be a positive"},
+       "--rate: must be a number in [1, 2000] Hz, got "},
       {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--rate", "0"},
-       "--rate: must be a positive"},
+       "--rate: must be a number in [1, 2000] Hz, got 0"},
+      {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--rate", "nan"},
+       "--rate: must be a number in [1, 2000] Hz, got nan"},
+      {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--rate", "1e7"},
+       "--rate: must be a number in [1, 2000] Hz, got 1e7"},
+      {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--rate", "1e-9"},
+       "--rate: must be a number in [1, 2000] Hz, got 1e-9"},
       {{path("walk.csv"), "--robot", "wheeled_arm", "--out", path("o.csv"), "--lafan",
         path("l.csv")},
        "--lafan: the LAFAN layout needs a floating-base humanoid; robot 'wheeled_arm' has a planar "

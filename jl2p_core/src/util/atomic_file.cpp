@@ -1,11 +1,13 @@
 #include "jl2p/util/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <streambuf>
 #include <string>
@@ -15,6 +17,32 @@
 
 namespace jl2p {
 namespace {
+
+// The temporary files of the AtomicFiles open now, for a signal handler to remove: the paths
+// are owned by the AtomicFiles, which take them out before they change or free them.
+std::array<std::atomic<const char*>, 64> g_open_temporaries{};
+
+void register_temporary(const char* path) {
+  for (auto& slot : g_open_temporaries) {
+    const char* empty = nullptr;
+    if (slot.compare_exchange_strong(empty, path)) return;
+  }  // more than 64 open at once: this one is not removed on a signal
+}
+
+void unregister_temporary(const char* path) {
+  for (auto& slot : g_open_temporaries) {
+    const char* expected = path;
+    slot.compare_exchange_strong(expected, nullptr);
+  }
+}
+
+extern "C" void remove_temporaries_and_reraise(int signal_number) {
+  for (auto& slot : g_open_temporaries) {
+    if (const char* path = slot.load()) ::unlink(path);  // async-signal-safe
+  }
+  ::signal(signal_number, SIG_DFL);
+  ::raise(signal_number);
+}
 
 [[noreturn]] void refuse_to_overwrite(const std::filesystem::path& target) {
   throw InputError(target.string(), "exists; pass --force to replace it");
@@ -113,11 +141,13 @@ AtomicFile::AtomicFile(std::filesystem::path target, Overwrite overwrite)
   if (fd < 0) throw_system_error(target_, "cannot create a temporary file beside it", errno);
   ::fchmod(fd, 0644);
   temp_ = name.data();
+  register_temporary(temp_.c_str());
   buffer_ = std::make_unique<FdBuffer>(fd);
   stream_ = std::make_unique<std::ostream>(buffer_.get());
 }
 
 AtomicFile::~AtomicFile() {
+  unregister_temporary(temp_.c_str());
   if (!committed_) {
     stream_.reset();
     buffer_.reset();
@@ -160,6 +190,20 @@ void AtomicFile::commit() {
     throw_system_error(target_, "cannot move the finished file into place", rename_error);
   }
   committed_ = true;
+  unregister_temporary(temp_.c_str());
+}
+
+void remove_temporary_files_on_signals() {
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction previous {};
+    ::sigaction(signal_number, nullptr, &previous);
+    if (previous.sa_handler == SIG_IGN)
+      continue;  // ignored on entry (nohup, a background job): stays so
+    struct sigaction action {};
+    action.sa_handler = remove_temporaries_and_reraise;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(signal_number, &action, nullptr);
+  }
 }
 
 void write_file_atomically(const std::filesystem::path& target, Overwrite overwrite,

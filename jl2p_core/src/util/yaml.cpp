@@ -12,6 +12,33 @@ std::string format_location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
+// InputError at the second occurrence of a key repeated in any map of the document: a repeated
+// key would otherwise keep its first value and silently drop the other.
+void reject_repeated_keys(const YAML::Node& node, const std::string& source,
+                          const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      reject_repeated_keys(node[i], source, path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (const auto& item : node) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string();
+    const std::string child = path.empty() ? key : path + "." + key;
+    for (const auto& [other, mark] : seen) {
+      if (other == key && item.first.IsScalar()) {
+        throw InputError(format_location(source, item.first.Mark()) + ": " + child,
+                         "key '" + key + "' appears twice (first at line " +
+                             std::to_string(mark.line + 1) + ")");
+      }
+    }
+    seen.emplace_back(key, item.first.Mark());
+    reject_repeated_keys(item.second, source, child);
+  }
+}
+
 }  // namespace
 
 YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> source, std::string key_path,
@@ -29,6 +56,7 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& sourc
   auto source = std::make_shared<const std::string>(source_name);
   try {
     YAML::Node root = YAML::Load(text);
+    reject_repeated_keys(root, *source, "");
     const YAML::Mark mark = root.IsDefined() && !root.IsNull() ? root.Mark() : YAML::Mark();
     return YamlNode(root, source, "", mark);
   } catch (const YAML::Exception& e) {

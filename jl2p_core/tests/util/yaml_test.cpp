@@ -53,12 +53,34 @@ TEST(Yaml, UnknownKeyIsReportedWithTheAllowedOnes) {
             "r.yaml:2:1: veloctiy: unknown key 'veloctiy' (expected one of: name, velocity)");
 }
 
+// A repeated key is an error at its second occurrence, in any map of the document (yaml-cpp
+// keeps both and answers with the first, so the second would be dropped without a word).
+TEST(Yaml, ARepeatedKeyIsAnErrorWhereItRepeats) {
+  const auto error_of = [](const std::string& text) -> std::string {
+    try {
+      YamlNode::load_string(text, "hw.yaml");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of("rate_hz: 100\nbackend: sim\nrate_hz: 200\n"),
+            "hw.yaml:3:1: rate_hz: key 'rate_hz' appears twice (first at line 1)");
+  EXPECT_EQ(error_of("executor: {rate_hz: 100, rate_hz: 200}\n"),
+            "hw.yaml:1:26: executor.rate_hz: key 'rate_hz' appears twice (first at line 1)");
+  EXPECT_EQ(error_of("joints:\n  - {name: a}\n  - name: b\n    limits: {lower: 0, lower: 1}\n"),
+            "hw.yaml:4:24: joints[1].limits.lower: key 'lower' appears twice (first at line 4)");
+  EXPECT_EQ(error_of("a: {x: 1}\nb: {x: 2}\n"), "");  // the same key in two maps is fine
+}
+
 TEST(Yaml, NanAndInfinityAreRejected) {
   const auto root = YamlNode::load_string("a: .nan\nb: -.inf\n", "n.yaml");
-  EXPECT_NE(
-      input_error_of([&] { root.get<double>("a"); }).find("n.yaml:1:4: a: expected a finite number"),
-      std::string::npos);
-  EXPECT_NE(input_error_of([&] { root.get<double>("b"); }).find("n.yaml:2:4: b:"), std::string::npos);
+  EXPECT_NE(input_error_of([&] {
+              root.get<double>("a");
+            }).find("n.yaml:1:4: a: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(input_error_of([&] { root.get<double>("b"); }).find("n.yaml:2:4: b:"),
+            std::string::npos);
 }
 
 TEST(Yaml, IntegersAndBooleansAreChecked) {
@@ -80,7 +102,8 @@ TEST(Yaml, SyntaxErrorNamesLineAndColumn) {
 }
 
 TEST(Yaml, MissingFileIsNamed) {
-  const std::string message = input_error_of([] { YamlNode::load_file("/nonexistent/robot.yaml"); });
+  const std::string message =
+      input_error_of([] { YamlNode::load_file("/nonexistent/robot.yaml"); });
   EXPECT_EQ(message, "/nonexistent/robot.yaml: no such file");
 }
 
@@ -90,9 +113,10 @@ TEST(Yaml, LoadsFromAFile) {
   const auto root = YamlNode::load_file(dir / "hw.yaml");
   EXPECT_EQ(root.get<std::string>("backend"), "sim");
   EXPECT_EQ(root.get<int>("rate_hz"), 200);
-  EXPECT_EQ(
-      input_error_of([&] { root.get<std::string>("port"); }).find((dir / "hw.yaml").string() + ":1:1"),
-      0u);
+  EXPECT_EQ(input_error_of([&] {
+              root.get<std::string>("port");
+            }).find((dir / "hw.yaml").string() + ":1:1"),
+            0u);
 }
 
 }  // namespace

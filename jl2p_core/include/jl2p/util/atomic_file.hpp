@@ -52,6 +52,12 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Makes SIGINT, SIGTERM and SIGHUP remove the temporary file of every AtomicFile still open
+// before the process ends as the signal says (the handler re-raises it with the default
+// action); signals ignored on entry stay ignored. A program calls it once at start; a handler
+// installed later for a while (a command's Ctrl-C handling) takes precedence meanwhile.
+void remove_temporary_files_on_signals();
+
 // Runs `write` on the stream of an AtomicFile for `target` and commits it.
 void write_file_atomically(const std::filesystem::path& target, Overwrite overwrite,
                            const std::function<void(std::ostream&)>& write);

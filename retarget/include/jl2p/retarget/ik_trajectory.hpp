@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "jl2p/retarget/ik_solver.hpp"
@@ -26,6 +27,9 @@ struct IkTrajectoryOptions {
   Eigen::VectorXd start_pose;  // empty: the model's rest pose; must be within position limits
   double unreachable_position_mm = 30.0;  // a frame with a larger error is reported unreachable
   double unreachable_direction_deg = 15.0;
+  // Called after each solved frame with (frames done, frames in all), e.g. for a progress bar;
+  // it may throw to stop the solve (a Ctrl-C), which then returns nothing.
+  std::function<void(std::size_t, std::size_t)> on_frame;
 };
 
 struct IkFrameReport {

@@ -2,6 +2,7 @@
 // frame under the limits, and resample to the controller's rate if asked.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "jl2p/motion/motion.hpp"
@@ -13,6 +14,9 @@ namespace jl2p {
 struct RetargetOptions {
   double rate_hz = 0.0;        // output rate; 0 keeps the motion's frame rate
   Eigen::VectorXd start_pose;  // the robot's current pose (model joints incl. base); empty: rest
+  // After each solved frame: (frames done, frames in all); may throw to stop (see
+  // IkTrajectoryOptions::on_frame).
+  std::function<void(std::size_t, std::size_t)> on_frame;
 };
 
 struct RetargetResult {
