@@ -157,7 +157,9 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
     write(dir_ / "normaliser.jl2pnorm", [&](const auto& path) { normaliser.save(path, overwrite_); });
     write(dir_ / "annotations.json",
           [&](const auto& path) { write_text(path, overwrite_, annotations_to_json(annotations_)); });
-    for (const auto& [name, split] : splits_) {
+    for (const auto& entry : splits_) {  // no structured binding: lambdas capture it below
+      const std::string& name = entry.first;
+      const DatasetSplit& split = entry.second;
       write(dir_ / (name + ".jl2pds"), [&](const auto& path) { split.save(path, overwrite_); });
       std::string ids;
       for (const auto& motion : split.motions) ids += motion.id + "\n";
