@@ -9,6 +9,7 @@ jl2p_add_library(jl2p_core
     src/util/progress.cpp
     src/util/read_file.cpp
     src/util/yaml.cpp
+    src/util/utf8.cpp
     src/data/annotations.cpp
     src/data/checker.cpp
     src/data/corpus.cpp

@@ -7,6 +7,7 @@
 #include "command_registry.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
+#include "jl2p/util/utf8.hpp"
 #include "jl2p/viz/trajectory_grid.hpp"
 
 namespace jl2p::cli {
@@ -22,6 +23,7 @@ struct PlotTrajectoryArgs {
 void run_plot_trajectory(const PlotTrajectoryArgs& args) {
   const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
   check_output_file(args.out, overwrite);  // before reading every motion
+  check_utf8(args.label, "--label");       // drawn as text: it must be text
   std::vector<std::string> titles;
   std::vector<Motion> row;
   for (const std::string& path : args.motions) {

@@ -91,6 +91,20 @@ TEST_F(VizCli, PlotTrajectoryBadInputsAreOneLineErrors) {
   EXPECT_THAT(missing.err, HasSubstr("nope.csv"));
   EXPECT_FALSE(std::filesystem::exists(path("p.jpg")));
   EXPECT_FALSE(std::filesystem::exists(path("p.png")));
+
+  // A label that is not text, and more motions than one picture holds: exit 2 naming them.
+  const auto label = run_jl2p({"plot", "trajectory", path("walk.csv"), "--out", path("p.png"), "--label", "bad \xff label"});
+  EXPECT_EQ(label.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(label));
+  EXPECT_THAT(label.err, HasSubstr("--label: byte 4 is not valid UTF-8 text"));
+  std::vector<std::string> many = {"plot", "trajectory"};
+  for (int i = 0; i < 200; ++i) many.push_back(path("walk.csv"));
+  many.insert(many.end(), {"--out", path("p.png")});
+  const auto crowded = run_jl2p(many);
+  EXPECT_EQ(crowded.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(crowded));
+  EXPECT_THAT(crowded.err, HasSubstr("200 columns x 1 rows: at most 100 of each in one picture"));
+  EXPECT_FALSE(std::filesystem::exists(path("p.png")));
 }
 
 TEST_F(VizCli, RenderWritesThePageAndTheContactSheet) {

@@ -7,6 +7,7 @@
 
 #include "canvas.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/utf8.hpp"
 #include "plot_frame.hpp"
 
 namespace jl2p::viz {
@@ -18,6 +19,7 @@ constexpr double kRowLabelWidth = 130;
 constexpr double kTitleFont = 12, kTitleLine = 15;
 constexpr double kMinExtentMm = 500;   // a path standing still still gets a readable scale
 constexpr double kBottom = 70;         // scale bars and the caption
+constexpr std::size_t kMaxCells = 100;  // 100 x 240 units: within cairo's 32767-pixel canvas
 
 // Page coordinates of a floor point seen from above: page right = -x, page up = +z.
 struct TopView {
@@ -38,6 +40,18 @@ void check_grid(const std::filesystem::path& out, const std::vector<std::string>
                 const std::vector<std::string>& row_labels,
                 const std::vector<std::vector<Motion>>& motions) {
   if (column_titles.empty()) throw InputError(out.string(), "the grid has no column");
+  // A picture at most kMaxCells cells wide and high (the widest a cairo canvas can be).
+  if (column_titles.size() > kMaxCells || motions.size() > kMaxCells) {
+    throw InputError(out.string(), std::to_string(column_titles.size()) + " columns x " +
+                                       std::to_string(motions.size()) + " rows: at most " +
+                                       std::to_string(kMaxCells) + " of each in one picture");
+  }
+  for (std::size_t c = 0; c < column_titles.size(); ++c) {
+    check_utf8(column_titles[c], out.string() + ": column " + std::to_string(c + 1) + " title");
+  }
+  for (std::size_t r = 0; r < row_labels.size(); ++r) {
+    check_utf8(row_labels[r], out.string() + ": row " + std::to_string(r + 1) + " label");
+  }
   if (motions.size() != row_labels.size()) {
     throw InputError(out.string(), std::to_string(row_labels.size()) + " row labels for " +
                                        std::to_string(motions.size()) + " rows of motions");

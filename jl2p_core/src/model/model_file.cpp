@@ -12,6 +12,11 @@ namespace jl2p::model {
 
 namespace {
 
+// Trained weights stay far below this (the shipped model's largest is 4.1); a weight this
+// large is a damaged file, which would otherwise surface as "a value is not a finite number"
+// deep in generation.
+constexpr double kMaxWeightMagnitude = 1e4;
+
 // Sizes far beyond any real model are treated as corruption before anything is allocated.
 constexpr std::uint64_t kMaxDimension = 1u << 20;
 
@@ -90,7 +95,7 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
     reader.fail(e.what());
   }
   model.weights = ParameterBuffer<float>(model.network->layout());
-  nn::read_parameters(reader, model.weights);
+  nn::read_parameters(reader, model.weights, kMaxWeightMagnitude);
   reader.expect_end();
   return model;
 }

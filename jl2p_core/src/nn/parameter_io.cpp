@@ -1,8 +1,12 @@
 #include "jl2p/nn/parameter_io.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "jl2p/util/csv.hpp"
 
 namespace jl2p::nn {
 
@@ -24,7 +28,7 @@ void write_parameters(BinaryWriter& writer, const ParameterBuffer<Scalar>& param
 }
 
 template <typename Scalar>
-void read_parameters(BinaryReader& reader, ParameterBuffer<Scalar>& params) {
+void read_parameters(BinaryReader& reader, ParameterBuffer<Scalar>& params, double max_magnitude) {
   const std::vector<ParameterEntry>& entries = params.layout().entries();
   const auto count = reader.get<std::uint64_t>("tensor count");
   if (count != entries.size()) {
@@ -53,6 +57,13 @@ void read_parameters(BinaryReader& reader, ParameterBuffer<Scalar>& params) {
         reader.fail("tensor '" + e.name + "' holds a non-finite value at index " +
                     std::to_string(i));
       }
+      if (std::abs(values[i]) > max_magnitude) {
+        std::ostringstream value;
+        value << std::setprecision(3) << values[i];
+        reader.fail("tensor '" + e.name + "' holds " + value.str() + " at index " +
+                    std::to_string(i) + ", beyond any trained weight (at most " +
+                    format_number(max_magnitude) + " in magnitude): the file is damaged");
+      }
       params.data()[e.offset + static_cast<Index>(i)] = static_cast<Scalar>(values[i]);
     }
   }
@@ -60,7 +71,7 @@ void read_parameters(BinaryReader& reader, ParameterBuffer<Scalar>& params) {
 
 template void write_parameters<float>(BinaryWriter&, const ParameterBuffer<float>&);
 template void write_parameters<double>(BinaryWriter&, const ParameterBuffer<double>&);
-template void read_parameters<float>(BinaryReader&, ParameterBuffer<float>&);
-template void read_parameters<double>(BinaryReader&, ParameterBuffer<double>&);
+template void read_parameters<float>(BinaryReader&, ParameterBuffer<float>&, double);
+template void read_parameters<double>(BinaryReader&, ParameterBuffer<double>&, double);
 
 }  // namespace jl2p::nn

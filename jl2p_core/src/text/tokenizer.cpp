@@ -3,48 +3,12 @@
 #include <cstdint>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/utf8.hpp"
 
 namespace jl2p::text {
 namespace {
 
-struct CodePoint {
-  char32_t value;
-  std::string_view bytes;  // its UTF-8 encoding in the input
-};
-
-// Decodes strict UTF-8 (no overlong forms, no surrogates, at most U+10FFFF).
-std::vector<CodePoint> decode_utf8(std::string_view text, const std::string& where) {
-  std::vector<CodePoint> out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto lead = static_cast<unsigned char>(text[i]);
-    std::size_t length = 0;
-    char32_t value = 0;
-    char32_t minimum = 0;
-    if (lead < 0x80) {
-      length = 1, value = lead;
-    } else if ((lead & 0xE0) == 0xC0) {
-      length = 2, value = lead & 0x1F, minimum = 0x80;
-    } else if ((lead & 0xF0) == 0xE0) {
-      length = 3, value = lead & 0x0F, minimum = 0x800;
-    } else if ((lead & 0xF8) == 0xF0) {
-      length = 4, value = lead & 0x07, minimum = 0x10000;
-    }
-    bool valid = length > 0 && i + length <= text.size();
-    for (std::size_t k = 1; valid && k < length; ++k) {
-      const auto next = static_cast<unsigned char>(text[i + k]);
-      valid = (next & 0xC0) == 0x80;
-      value = (value << 6) | (next & 0x3F);
-    }
-    valid = valid && value >= minimum && value <= 0x10FFFF && !(value >= 0xD800 && value <= 0xDFFF);
-    if (!valid) {
-      throw InputError(where, "byte " + std::to_string(i) + " is not valid UTF-8 text");
-    }
-    out.push_back({value, text.substr(i, length)});
-    i += length;
-  }
-  return out;
-}
+using CodePoint = Utf8CodePoint;
 
 bool is_digit(char32_t c) {
   return c >= U'0' && c <= U'9';

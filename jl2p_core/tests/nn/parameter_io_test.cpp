@@ -66,5 +66,27 @@ TEST(ParameterIo, ShapeNameAndValueMismatchesNameTheTensor) {
   EXPECT_NE(nan_error.find("nan.bin"), std::string::npos) << nan_error;
 }
 
+// A finite but absurd weight (a flipped exponent bit: 3e38) is refused when a bound is given,
+// naming the tensor and the file, instead of turning every feature into infinity later.
+TEST(ParameterIo, AnAbsurdlyLargeValueFailsABoundedRead) {
+  testing::TempDir dir;
+  ParameterBuffer<float> params(layout_with(3));
+  params[ParamId{0}](0, 0) = 3e38f;
+  write(dir / "big.bin", params);
+  ParameterBuffer<float> loaded(params.shared_layout());
+  BinaryReader unbounded = BinaryReader::open(dir / "big.bin", "JL2PTEST", kVersion);
+  EXPECT_NO_THROW(read_parameters(unbounded, loaded));  // optimiser moments may be large
+  BinaryReader bounded = BinaryReader::open(dir / "big.bin", "JL2PTEST", kVersion);
+  try {
+    read_parameters(bounded, loaded, 1e4);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.bin"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("holds 3e+38 at index 0, beyond any trained weight"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace jl2p::nn

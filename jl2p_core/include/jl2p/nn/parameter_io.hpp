@@ -10,6 +10,8 @@
 //                         table's bytes are already PyTorch's (vocabulary x dim) weight)
 #pragma once
 
+#include <limits>
+
 #include "jl2p/nn/parameters.hpp"
 #include "jl2p/util/binary_file.hpp"
 
@@ -20,7 +22,10 @@ void write_parameters(BinaryWriter& writer, const ParameterBuffer<Scalar>& param
 
 // Fills `params`, whose layout says what must be there: the same tensors, names and shapes in
 // the same order, finite values. Anything else is an InputError naming the file and tensor.
+// `max_magnitude`: a value of larger magnitude fails the read (a damaged file; trained weights
+// are far smaller, but optimiser moments need not be).
 template <typename Scalar>
-void read_parameters(BinaryReader& reader, ParameterBuffer<Scalar>& params);
+void read_parameters(BinaryReader& reader, ParameterBuffer<Scalar>& params,
+                     double max_magnitude = std::numeric_limits<double>::infinity());
 
 }  // namespace jl2p::nn
