@@ -5,6 +5,7 @@ jl2p_add_test(jl2p_core_util_tests
     util/csv_test.cpp
     util/progress_test.cpp
     util/yaml_test.cpp
+    util/utf8_test.cpp
   DEPS jl2p_core)
 
 jl2p_add_test(jl2p_core_motion_tests

@@ -9,6 +9,7 @@
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/util/utf8.hpp"
 
 namespace {
 
@@ -36,7 +37,7 @@ int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
   } else if (root.get_subcommands().empty()) {
     message = "no command given";
   }
-  std::cerr << kErrorPrefix << message << " (see '" << chosen_command_path(root) << " --help')\n";
+  std::cerr << kErrorPrefix << jl2p::printable(message) << " (see '" << chosen_command_path(root) << " --help')\n";
   return static_cast<int>(jl2p::ExitCode::kBadInput);
 }
 
@@ -79,10 +80,10 @@ int main(int argc, char** argv) {
     (*action)();
     return static_cast<int>(jl2p::ExitCode::kOk);
   } catch (const jl2p::Error& error) {
-    std::cerr << kErrorPrefix << error.what() << "\n";
+    std::cerr << kErrorPrefix << jl2p::printable(error.what()) << "\n";  // one line, no raw bytes
     return static_cast<int>(error.exit_code());
   } catch (const std::exception& error) {
-    std::cerr << kErrorPrefix << "internal error: " << error.what() << "\n";
+    std::cerr << kErrorPrefix << "internal error: " << jl2p::printable(error.what()) << "\n";
     return static_cast<int>(jl2p::ExitCode::kRuntimeFailure);
   }
 }

@@ -1,9 +1,12 @@
 // `jl2p data ...` as a user runs it: corpora written, statistics printed, bad input refused.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
+#include <random>
 
 #include "jl2p/data/dataset.hpp"
+#include "jl2p/data/procedural.hpp"
 #include "jl2p/testing/cli.hpp"
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/testing/temp_dir.hpp"
@@ -77,6 +80,56 @@ TEST(DataCli, ImportKitTurnsTheRealReleaseFileIntoACorpus) {
   EXPECT_EQ(no_model.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(no_model.err)) << no_model.err;
   EXPECT_NE(no_model.err.find("--model"), std::string::npos) << no_model.err;
+}
+
+// A HumanML3D-style new_joints/ID.npy of a motion: float32, (frames, 21, 3), millimetres.
+void write_humanml3d_npy(const std::filesystem::path& path, const Motion& motion) {
+  const std::string shape = "(" + std::to_string(motion.frame_count()) + ", 21, 3)";
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': " + shape + ", }";
+  header.append(63 - (10 + header.size()) % 64, ' ');  // the data starts at a multiple of 64
+  header += '\n';
+  std::ofstream out(path, std::ios::binary);
+  out.write("\x93NUMPY\x01\x00", 8);
+  const auto length = static_cast<std::uint16_t>(header.size());
+  out.put(static_cast<char>(length & 0xFF)).put(static_cast<char>(length >> 8));
+  out << header;
+  for (int f = 0; f < motion.frame_count(); ++f) {
+    for (int j = 0; j < 21; ++j) {
+      for (int a = 0; a < 3; ++a) {
+        const auto v = static_cast<float>(motion.joint(f, j)[a]);
+        out.write(reinterpret_cast<const char*>(&v), sizeof v);
+      }
+    }
+  }
+}
+
+// An id a split file lists with no motion file is said on standard error, not dropped in
+// silence; the motions that are there are imported.
+TEST(DataCli, ImportHumanml3dWarnsOfSplitIdsWithoutFiles) {
+  testing::TempDir dir;
+  std::filesystem::create_directories(dir / "h3d/new_joints");
+  std::filesystem::create_directories(dir / "h3d/texts");
+  std::mt19937_64 rng(5);
+  Meaning meaning;
+  Clause walk;
+  walk.action = Action::kWalk;
+  meaning.clauses = {walk};
+  for (const char* id : {"000001", "000002"}) {
+    write_humanml3d_npy(dir / "h3d/new_joints" / (std::string(id) + ".npy"),
+                        animate(meaning, make_body(1700, rng), 20.0, rng).motion);
+    std::ofstream(dir / "h3d/texts" / (std::string(id) + ".txt"))
+        << "a person walks forward.#a/DET person/NOUN#0.0#0.0\n";
+  }
+  std::ofstream(dir / "h3d/train.txt") << "000001\n000009\n";
+  std::ofstream(dir / "h3d/val.txt") << "000002\n";
+  const auto r = run_jl2p({"-q", "data", "import-humanml3d", (dir / "h3d").string(), "--source-fps",
+                           "20", "--out", (dir / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 ids of the split files have no motion in new_joints/ and are left out "
+                       "(first: 000009 (train.txt))"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(DatasetSplit::load(dir / "out/train.jl2pds").motions.size(), 1u);
 }
 
 TEST(DataCli, BadInputIsOneErrorLineAndNoCorpus) {

@@ -171,7 +171,8 @@ TEST_F(EvalCli, ABadSplitOrCorpusIsOneErrorLine) {
       run_jl2p({"eval", "--model", model().string(), "--data", (*dir_ / "elsewhere").string()});
   EXPECT_EQ(no_corpus.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(no_corpus)) << no_corpus.err;
-  EXPECT_NE(no_corpus.err.find("test.jl2pds"), std::string::npos) << no_corpus.err;
+  EXPECT_NE(no_corpus.err.find("elsewhere: not a corpus folder (no corpus.json"), std::string::npos)
+      << no_corpus.err;
   const auto no_model = run_jl2p({"eval", "--data", corpus()});
   EXPECT_EQ(no_model.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(no_model)) << no_model.err;

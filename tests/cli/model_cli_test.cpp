@@ -38,6 +38,7 @@ class ModelCli : public ::testing::Test {
   }
   static std::filesystem::path model() { return *dir_ / "tiny.jl2pmodel"; }
   static const testing::TempDir& dir() { return *dir_; }
+  static std::filesystem::path dir_path() { return dir_->path(); }
 
  private:
   static testing::TempDir* dir_;
@@ -69,6 +70,25 @@ TEST_F(ModelCli, TrainWritesALoadableModelAndRemovesItsCheckpoint) {
   EXPECT_TRUE(is_one_error_line(nowhere)) << nowhere.err;
   EXPECT_NE(nowhere.err.find("no-such' does not exist"), std::string::npos) << nowhere.err;
   EXPECT_EQ(nowhere.err.find("epoch"), std::string::npos) << nowhere.err;
+}
+
+// train reads corpus.json with the reader `data stats` uses: a manifest one refuses, both refuse.
+TEST_F(ModelCli, TrainRefusesTheCorpusManifestsStatsRefuses) {
+  testing::TempDir dir;
+  std::filesystem::copy(dir_path() / "corpus", dir / "corpus",
+                        std::filesystem::copy_options::recursive);
+  std::ofstream(dir / "corpus" / "corpus.json", std::ios::trunc)
+      << R"({"format": "something-else", "splits": {}})";
+  const auto stats = run_jl2p({"data", "stats", (dir / "corpus").string()});
+  const auto train =
+      run_jl2p({"-q", "train", "--data", (dir / "corpus").string(), "--config",
+                (dir_path() / "tiny.yaml").string(), "--out", (dir / "m.jl2pmodel").string()});
+  for (const auto* r : {&stats, &train}) {
+    EXPECT_EQ(r->exit_code, 2) << r->err;
+    EXPECT_TRUE(is_one_error_line(*r)) << r->err;
+    EXPECT_NE(r->err.find("corpus.json: not a jl2p corpus manifest"), std::string::npos) << r->err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.jl2pmodel"));
 }
 
 TEST_F(ModelCli, AblationFlagsTrainTheirVariants) {

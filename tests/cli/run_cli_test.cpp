@@ -5,9 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -25,11 +25,11 @@
 namespace jl2p {
 namespace {
 
+using ::testing::HasSubstr;
 using testing::is_one_error_line;
+using ::testing::Not;
 using testing::run_jl2p;
 using testing::run_process;
-using ::testing::HasSubstr;
-using ::testing::Not;
 
 const std::string kRobot = "upper_body_11dof";
 const std::string kSim = std::string(JL2P_HARDWARE_CONFIG_DIR) + "/sim.yaml";
@@ -53,11 +53,15 @@ class RunCli : public ::testing::Test {
   static std::string model() { return (model_dir_->path() / "untrained.jl2pmodel").string(); }
 
   std::string path(const std::string& name) const { return (dir_.path() / name).string(); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name)) << text;
+  }
   // `jl2p run` with the robot, the sim and the untrained model, unless `extra` gives them.
   std::vector<std::string> run_args(std::vector<std::string> extra) const {
     std::vector<std::string> args = {"run", "--hardware", kSim};
-    const auto given = [&](const char* option) { return std::find(extra.begin(), extra.end(), option) != extra.end(); };
+    const auto given = [&](const char* option) {
+      return std::find(extra.begin(), extra.end(), option) != extra.end();
+    };
     if (!given("--robot")) args.insert(args.end(), {"--robot", kRobot});
     if (!given("--model")) args.insert(args.end(), {"--model", model()});
     args.insert(args.end(), extra.begin(), extra.end());
@@ -65,7 +69,8 @@ class RunCli : public ::testing::Test {
   }
   // The robot model's limits by joint name.
   static JointLimits limits_of(const std::string& joint) {
-    static const RobotModel robot = load_robot_model(std::string(JL2P_ROBOTS_DIR) + "/upper_body_11dof.yaml");
+    static const RobotModel robot =
+        load_robot_model(std::string(JL2P_ROBOTS_DIR) + "/upper_body_11dof.yaml");
     const auto dof = robot.find_dof(joint);
     EXPECT_TRUE(dof.has_value()) << joint;
     return robot.dof_limits()[static_cast<std::size_t>(dof.value_or(0))];
@@ -79,8 +84,10 @@ class RunCli : public ::testing::Test {
       for (int k = 0; k < t.step_count(); ++k) {
         EXPECT_TRUE(lim.contains(t.positions(k, j))) << t.joint_names[static_cast<std::size_t>(j)];
         if (k == 0) continue;
-        const double dt = t.times_s[static_cast<std::size_t>(k)] - t.times_s[static_cast<std::size_t>(k - 1)];
-        EXPECT_LE(std::abs(t.positions(k, j) - t.positions(k - 1, j)) / dt, lim.velocity * (1 + 1e-9));
+        const double dt =
+            t.times_s[static_cast<std::size_t>(k)] - t.times_s[static_cast<std::size_t>(k - 1)];
+        EXPECT_LE(std::abs(t.positions(k, j) - t.positions(k - 1, j)) / dt,
+                  lim.velocity * (1 + 1e-9));
       }
     }
   }
@@ -94,17 +101,20 @@ testing::TempDir* RunCli::model_dir_ = nullptr;
 // 1.5 rad above its upper limit 0) is refused before anything moves; with --allow-limiting it
 // is played slowed and clamped within the limits, and the summary says how much.
 TEST_F(RunCli, RefusesATrajectoryBeyondTheLimitsOrPlaysItLimited) {
-  write("wave.csv", "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch,r_elbow\n"
-                    "0,0,0.2\n0.5,-1.0,1.0\n1.0,-1.5,1.5\n1.5,-1.0,0.5\n");
-  const auto refused = run_jl2p(run_args({"--trajectory", path("wave.csv"), "--dry-run", "--log", path("log.csv")}));
+  write("wave.csv",
+        "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch,r_elbow\n"
+        "0,0,0.2\n0.5,-1.0,1.0\n1.0,-1.5,1.5\n1.5,-1.0,0.5\n");
+  const auto refused =
+      run_jl2p(run_args({"--trajectory", path("wave.csv"), "--dry-run", "--log", path("log.csv")}));
   EXPECT_EQ(refused.exit_code, 2) << refused.err << refused.out;
-  EXPECT_THAT(refused.err, HasSubstr("cannot be followed within the limits at 200 Hz: joint 'r_elbow' at t=0 s "
-                                     "is at 0.2, outside its limits [-2.3, 0]"));
+  EXPECT_THAT(refused.err,
+              HasSubstr("cannot be followed within the limits at 200 Hz: joint 'r_elbow' at t=0 s "
+                        "is at 0.2, outside its limits [-2.3, 0]"));
   EXPECT_THAT(refused.out, Not(HasSubstr("executed")));
   EXPECT_FALSE(std::filesystem::exists(path("log.csv")));
 
-  const auto r = run_jl2p(run_args({"--trajectory", path("wave.csv"), "--dry-run", "--log", path("log.csv"),
-                                    "--allow-limiting"}));
+  const auto r = run_jl2p(run_args({"--trajectory", path("wave.csv"), "--dry-run", "--log",
+                                    path("log.csv"), "--allow-limiting"}));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
   EXPECT_THAT(r.out, HasSubstr("joints: 11"));
@@ -113,7 +123,8 @@ TEST_F(RunCli, RefusesATrajectoryBeyondTheLimitsOrPlaysItLimited) {
   // The executor's peaks: r_shoulder_pitch at most its 3 rad/s and 15 rad/s^2.
   const NumericTable log = read_numeric_csv(path("log.csv"));
   EXPECT_GT(log.rows.size(), 300u);  // 1.5 s at 200 Hz
-  const auto column = std::find(log.columns.begin(), log.columns.end(), "cmd_r_elbow") - log.columns.begin();
+  const auto column =
+      std::find(log.columns.begin(), log.columns.end(), "cmd_r_elbow") - log.columns.begin();
   for (const auto& row : log.rows) EXPECT_LE(row[static_cast<std::size_t>(column)], 0.0);
 }
 
@@ -124,8 +135,10 @@ TEST_F(RunCli, RetargetsAMotionFileWithinTheRobotsLimits) {
   wave.action = Action::kWave;
   wave.side = Side::kRight;
   meaning.clauses = {wave};
-  write_motion_file(path("idle.csv"), animate(meaning, make_body(1700, rng), 12.5, rng).motion, Overwrite::kRefuse);
-  const auto r = run_jl2p(run_args({"--motion", path("idle.csv"), "--dry-run", "--csv", path("traj.csv")}));
+  write_motion_file(path("idle.csv"), animate(meaning, make_body(1700, rng), 12.5, rng).motion,
+                    Overwrite::kRefuse);
+  const auto r =
+      run_jl2p(run_args({"--motion", path("idle.csv"), "--dry-run", "--csv", path("traj.csv")}));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_THAT(r.out, HasSubstr("wrote " + path("traj.csv")));
   EXPECT_THAT(r.out, HasSubstr("completed"));
@@ -133,13 +146,16 @@ TEST_F(RunCli, RetargetsAMotionFileWithinTheRobotsLimits) {
 }
 
 TEST_F(RunCli, TurnsASentenceIntoAnExecutedTrajectory) {
-  const auto r = run_jl2p(run_args({"a person walks forward, then waves with the right hand", "--seconds", "3",
-                                    "--dry-run", "--csv", path("traj.csv"), "--render", path("view.html")}));
+  const auto r =
+      run_jl2p(run_args({"a person walks forward, then waves with the right hand", "--seconds", "3",
+                         "--dry-run", "--csv", path("traj.csv"), "--render", path("view.html")}));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  EXPECT_THAT(read_file(path("view.html")), HasSubstr("a person walks forward, then waves with the right hand"));
+  EXPECT_THAT(read_file(path("view.html")),
+              HasSubstr("a person walks forward, then waves with the right hand"));
   EXPECT_THAT(r.out, HasSubstr("motion: 38 frames at 12.5 Hz"));  // ceil(3 x 12.5)
   EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
-  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: yes; commands limited: 0, position-clamped: 0; faults: none"));
+  EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: yes; commands limited: 0, "
+                               "position-clamped: 0; faults: none"));
   expect_within_limits(path("traj.csv"));
 }
 
@@ -147,7 +163,8 @@ TEST_F(RunCli, StdinRunsSentencesInARowAndSkipsABadOne) {
   const std::string not_utf8 = "a person \xff\xfe waves";
   auto args = run_args({"--stdin", "--dry-run", "--seconds", "2", "--csv", path("t.csv")});
   args.insert(args.begin(), JL2P_CLI_PATH);
-  const auto good = run_process(args, "a person walks forward\n\na person waves\nsomeone turns left slowly\n");
+  const auto good =
+      run_process(args, "a person walks forward\n\na person waves\nsomeone turns left slowly\n");
   ASSERT_EQ(good.exit_code, 0) << good.err << good.out;
   EXPECT_EQ(count(good.out, "executed on sim: completed"), 3) << good.out;
   for (const char* file : {"t-1.csv", "t-2.csv", "t-3.csv"}) expect_within_limits(path(file));
@@ -162,8 +179,10 @@ TEST_F(RunCli, StdinRunsSentencesInARowAndSkipsABadOne) {
 }
 
 TEST_F(RunCli, LaunchFileRunsItsSentences) {
-  write("params.yaml", "robot: " + kRobot + "\nhardware: " + kSim + "\nmodel: " + model() + "\nseconds: 2\n");
-  write("launch.yaml", "parameters: params.yaml\nsentences: [\"a person waves\", \"a person walks forward\"]\n");
+  write("params.yaml",
+        "robot: " + kRobot + "\nhardware: " + kSim + "\nmodel: " + model() + "\nseconds: 2\n");
+  write("launch.yaml",
+        "parameters: params.yaml\nsentences: [\"a person waves\", \"a person walks forward\"]\n");
   const auto r = run_jl2p({"run", "--launch", path("launch.yaml"), "--dry-run"});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_EQ(count(r.out, "executed on sim: completed"), 2) << r.out;
@@ -176,15 +195,18 @@ TEST_F(RunCli, LaunchFileRunsItsSentences) {
 
 TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
   // 6 s of real-time motion; SIGINT 1 s after the plan is printed (just before it moves).
-  write("long.csv", "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch\n0,0\n3,-2.5\n6,0\n");
+  write("long.csv",
+        "# jl2p joint trajectory, format 1\ntime_s,r_shoulder_pitch\n0,0\n3,-2.5\n6,0\n");
   std::vector<std::string> args = {JL2P_CLI_PATH};
-  for (const auto& a : run_args({"--trajectory", path("long.csv"), "--log", path("log.csv")})) args.push_back(a);
+  for (const auto& a : run_args({"--trajectory", path("long.csv"), "--log", path("log.csv")}))
+    args.push_back(a);
   const auto r = testing::run_process_and_signal(args, "trajectory: ", SIGINT, 1.0);
   EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
   EXPECT_THAT(r.err, HasSubstr("interrupted: the motion braked to a stop within the limits"));
   EXPECT_THAT(r.out, HasSubstr("stop_requested"));
   const NumericTable log = read_numeric_csv(path("log.csv"));
-  const auto column = std::find(log.columns.begin(), log.columns.end(), "cmd_r_shoulder_pitch") - log.columns.begin();
+  const auto column = std::find(log.columns.begin(), log.columns.end(), "cmd_r_shoulder_pitch") -
+                      log.columns.begin();
   const JointLimits lim = limits_of("r_shoulder_pitch");
   ASSERT_GT(log.rows.size(), 3u);
   const double dt = log.rows[1][0] - log.rows[0][0];
@@ -199,13 +221,14 @@ TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
 }
 
 TEST_F(RunCli, BadInputIsOneErrorLineAndWritesNothing) {
-  const auto no_robot = run_jl2p(run_args({"a person waves", "--robot", "robot_that_does_not_exist"}));
+  const auto no_robot =
+      run_jl2p(run_args({"a person waves", "--robot", "robot_that_does_not_exist"}));
   EXPECT_EQ(no_robot.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(no_robot));
   EXPECT_THAT(no_robot.err, HasSubstr("robot_that_does_not_exist"));
 
-  const auto no_model = run_jl2p(run_args({"a person waves", "--model", path("missing.jl2pmodel"), "--csv",
-                                           path("t.csv")}));
+  const auto no_model = run_jl2p(
+      run_args({"a person waves", "--model", path("missing.jl2pmodel"), "--csv", path("t.csv")}));
   EXPECT_EQ(no_model.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(no_model));
   EXPECT_THAT(no_model.err, HasSubstr("missing.jl2pmodel"));
@@ -226,12 +249,14 @@ TEST_F(RunCli, BadInputIsOneErrorLineAndWritesNothing) {
   EXPECT_THAT(alien.out, Not(HasSubstr("executed")));
 
   write("keep.csv", "mine\n");
-  const auto exists = run_jl2p(run_args({"a person waves", "--dry-run", "--csv", path("keep.csv")}));
+  const auto exists =
+      run_jl2p(run_args({"a person waves", "--dry-run", "--csv", path("keep.csv")}));
   EXPECT_EQ(exists.exit_code, 2);
   EXPECT_THAT(exists.err, HasSubstr("exists; pass --force"));
   EXPECT_EQ(read_file(path("keep.csv")), "mine\n");
 
-  const auto render_of_trajectory = run_jl2p(run_args({"--trajectory", path("alien.csv"), "--render", path("v.html")}));
+  const auto render_of_trajectory =
+      run_jl2p(run_args({"--trajectory", path("alien.csv"), "--render", path("v.html")}));
   EXPECT_EQ(render_of_trajectory.exit_code, 2);
   EXPECT_THAT(render_of_trajectory.err, HasSubstr("--render: needs a human motion"));
   EXPECT_FALSE(std::filesystem::exists(path("v.html")));

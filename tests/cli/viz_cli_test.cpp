@@ -18,9 +18,9 @@
 namespace jl2p {
 namespace {
 
+using ::testing::HasSubstr;
 using testing::is_one_error_line;
 using testing::run_jl2p;
-using ::testing::HasSubstr;
 
 bool is_png(const std::filesystem::path& path) {
   return std::filesystem::exists(path) && read_file(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0;
@@ -53,8 +53,8 @@ class VizCli : public ::testing::Test {
 };
 
 TEST_F(VizCli, PlotTrajectoryDrawsOneColumnPerMotion) {
-  const auto r = run_jl2p({"plot", "trajectory", path("walk.csv"), path("turn.json"), "--out",
-                           path("paths.png")});
+  const auto r = run_jl2p(
+      {"plot", "trajectory", path("walk.csv"), path("turn.json"), "--out", path("paths.png")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("wrote " + path("paths.png")));
   EXPECT_TRUE(is_png(path("paths.png")));
@@ -68,8 +68,7 @@ TEST_F(VizCli, PlotTrajectoryKeepsAnExistingPictureUnlessForced) {
   ASSERT_EQ(run_jl2p({"plot", "trajectory", path("walk.csv"), "--out", path("p.png")}).exit_code,
             0);
   const std::string before = read_file(path("p.png"));
-  const auto refused =
-      run_jl2p({"plot", "trajectory", path("turn.json"), "--out", path("p.png")});
+  const auto refused = run_jl2p({"plot", "trajectory", path("turn.json"), "--out", path("p.png")});
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(refused));
   EXPECT_THAT(refused.err, HasSubstr("p.png"));
@@ -93,7 +92,8 @@ TEST_F(VizCli, PlotTrajectoryBadInputsAreOneLineErrors) {
   EXPECT_FALSE(std::filesystem::exists(path("p.png")));
 
   // A label that is not text, and more motions than one picture holds: exit 2 naming them.
-  const auto label = run_jl2p({"plot", "trajectory", path("walk.csv"), "--out", path("p.png"), "--label", "bad \xff label"});
+  const auto label = run_jl2p({"plot", "trajectory", path("walk.csv"), "--out", path("p.png"),
+                               "--label", "bad \xff label"});
   EXPECT_EQ(label.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(label));
   EXPECT_THAT(label.err, HasSubstr("--label: byte 4 is not valid UTF-8 text"));
@@ -120,16 +120,16 @@ TEST_F(VizCli, RenderWritesThePageAndTheContactSheet) {
 
 TEST_F(VizCli, RenderRefusesExistingOutputsAndBadNamesBeforeWritingAnything) {
   { std::ofstream(path("taken.png")) << "mine"; }
-  const auto taken = run_jl2p({"render", path("walk.csv"), "--out", path("v.html"), "--sheet",
-                               path("taken.png")});
+  const auto taken =
+      run_jl2p({"render", path("walk.csv"), "--out", path("v.html"), "--sheet", path("taken.png")});
   EXPECT_EQ(taken.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(taken));
   EXPECT_THAT(taken.err, HasSubstr("taken.png: exists; pass --force to replace it"));
   EXPECT_EQ(read_file(path("taken.png")), "mine");
   EXPECT_FALSE(std::filesystem::exists(path("v.html")));
 
-  const auto bad_page = run_jl2p({"render", path("walk.csv"), "--out", path("v.png"), "--sheet",
-                                  path("s.png")});
+  const auto bad_page =
+      run_jl2p({"render", path("walk.csv"), "--out", path("v.png"), "--sheet", path("s.png")});
   EXPECT_EQ(bad_page.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(bad_page));
   EXPECT_THAT(bad_page.err, HasSubstr("v.png: the viewer is an HTML page"));
@@ -142,8 +142,7 @@ TEST_F(VizCli, RenderRefusesExistingOutputsAndBadNamesBeforeWritingAnything) {
 }
 
 TEST_F(VizCli, RenderOfASentenceNeedsAModelAndGeneratesWithOne) {
-  const auto no_model =
-      run_jl2p({"render", "a person walks forward", "--out", path("s.html")});
+  const auto no_model = run_jl2p({"render", "a person walks forward", "--out", path("s.html")});
   EXPECT_EQ(no_model.exit_code, 2);
   EXPECT_TRUE(is_one_error_line(no_model));
   EXPECT_THAT(no_model.err, HasSubstr("a person walks forward: no such motion file; to render a "
@@ -170,20 +169,21 @@ TEST_F(VizCli, ThePageRunsInHeadlessChromiumWithoutErrorsAndMoves) {
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh)";
   const std::filesystem::path timeout = find_program({"timeout"});  // coreutils
   ASSERT_FALSE(timeout.empty());
-  const auto r = run_jl2p({"render", path("wave.json"), "--robot",
-                           JL2P_ROBOTS_DIR "/upper_body_11dof_mapping.yaml", "--out",
-                           path("wave.html")});
+  const auto r =
+      run_jl2p({"render", path("wave.json"), "--robot",
+                JL2P_ROBOTS_DIR "/upper_body_11dof_mapping.yaml", "--out", path("wave.html")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto dom = testing::run_process(
       {timeout.string(), "60", chromium.string(), "--headless", "--disable-gpu", "--no-sandbox",
-       "--no-first-run", "--user-data-dir=" + path("chromium-profile"),
-       "--virtual-time-budget=500", "--dump-dom", "file://" + path("wave.html")});
+       "--no-first-run", "--user-data-dir=" + path("chromium-profile"), "--virtual-time-budget=500",
+       "--dump-dom", "file://" + path("wave.html")});
   ASSERT_EQ(dom.exit_code, 0) << dom.err;
   const std::string open = "<pre id=\"jl2p-selftest\" hidden=\"\">";
   const std::size_t begin = dom.out.find(open);
   ASSERT_NE(begin, std::string::npos) << dom.out.substr(0, 2000);
   const std::size_t start = begin + open.size();
-  const auto check = nlohmann::json::parse(dom.out.substr(start, dom.out.find("</pre>", start) - start));
+  const auto check =
+      nlohmann::json::parse(dom.out.substr(start, dom.out.find("</pre>", start) - start));
   EXPECT_TRUE(check["errors"].empty()) << check.dump();
   EXPECT_TRUE(check["ok"].get<bool>()) << check.dump();
   EXPECT_GT(check["drawn_pixels"].get<int>(), 5000) << check.dump();

@@ -324,6 +324,20 @@ void import_humanml3d(const std::filesystem::path& source, const std::filesystem
   auto splits = read_split_files(source, {"train", "val", "test"});
   if (splits.empty()) splits = random_splits(ids, 11212, {"train", "val", "test"}, {0.6, 0.2, 0.2});
   const auto split_of = split_by_id(splits);
+  // An id a split file lists without a motion file is said, not dropped in silence.
+  {
+    const std::set<std::string> present(ids.begin(), ids.end());
+    std::size_t missing = 0;
+    std::string first;
+    for (const auto& [id, split] : split_of) {
+      if (present.contains(id)) continue;
+      if (missing++ == 0) first = id + " (" + split + ".txt)";
+    }
+    if (missing > 0) {
+      log_warn(source.string(), ": ", missing, " ids of the split files have no motion in new_joints/ and are left out (first: ",
+               first, ")");
+    }
+  }
   CorpusOptions with_source = options;
   if (with_source.source.empty()) with_source.source = "HumanML3D-style folder " + source.string();
   CorpusBuilder builder(dir, with_source, overwrite);
@@ -351,27 +365,58 @@ void import_humanml3d(const std::filesystem::path& source, const std::filesystem
   builder.finish();
 }
 
-std::string corpus_stats(const std::filesystem::path& dir) {
+std::filesystem::path CorpusManifest::split_file(const std::string& split) const {
+  const auto it = split_files.find(split);
+  if (it == split_files.end()) {
+    std::string known;
+    for (const auto& [name, file] : split_files) known += (known.empty() ? "" : ", ") + name;
+    throw InputError((dir / kCorpusFile).string(), "the corpus has no '" + split + "' split (it has: " + known + ")");
+  }
+  return it->second;
+}
+
+CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
   const std::string manifest_path = (dir / kCorpusFile).string();
+  if (!std::filesystem::exists(dir / kCorpusFile)) {
+    throw InputError(dir.string(), "not a corpus folder (no corpus.json; make one with jl2p data synth or import-kit)");
+  }
   nlohmann::json manifest;
   try {
     manifest = nlohmann::json::parse(read_file(dir / kCorpusFile));
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(manifest_path, "invalid JSON at byte " + std::to_string(e.byte));
   }
-  if (!manifest.is_object() || manifest.value("format", "") != kFormat) throw InputError(manifest_path, "not a jl2p corpus manifest");
+  if (!manifest.is_object() || !manifest.contains("format") || !manifest["format"].is_string() ||
+      manifest["format"].get<std::string>() != kFormat) {
+    throw InputError(manifest_path, "not a jl2p corpus manifest");
+  }
   if (!manifest.contains("splits") || !manifest["splits"].is_object()) throw InputError(manifest_path, "missing key 'splits'");
-  std::ostringstream out;
-  out << "corpus " << dir.string() << ": " << manifest.value("source", std::string("?")) << "\n";
-  std::optional<DatasetSplit> train;
-  std::size_t vocabulary = 0;
-  out << std::left << std::setw(20) << "split" << std::right << std::setw(9) << "motions" << std::setw(11) << "sentences" << std::setw(10)
-      << "frames" << std::setw(12) << "hours" << std::setw(10) << "mean s" << "\n";
+  CorpusManifest out;
+  out.dir = dir;
+  if (manifest.contains("source") && manifest["source"].is_string()) out.source = manifest["source"].get<std::string>();
   for (const auto& [name, entry] : manifest["splits"].items()) {
     if (!entry.is_object() || !entry.contains("file") || !entry["file"].is_string()) {
       throw InputError(manifest_path + ": splits." + name, "missing key 'file'");
     }
-    DatasetSplit split = DatasetSplit::load(dir / entry["file"].get<std::string>());
+    const std::filesystem::path file = entry["file"].get<std::string>();
+    if (file.empty() || file.has_parent_path() || file.is_absolute()) {
+      throw InputError(manifest_path + ": splits." + name + ".file", "must be a file name in the corpus folder");
+    }
+    out.split_files[name] = dir / file;
+  }
+  return out;
+}
+
+std::string corpus_stats(const std::filesystem::path& dir) {
+  const CorpusManifest manifest = read_corpus_manifest(dir);
+  std::ostringstream out;
+  out << "corpus " << dir.string() << ": " << (manifest.source.empty() ? "?" : manifest.source) << "\n";
+  std::optional<DatasetSplit> train;
+  std::size_t vocabulary = 0;
+  out << std::left << std::setw(20) << "split" << std::right << std::setw(9) << "motions" << std::setw(11) << "sentences" << std::setw(10)
+      << "frames" << std::setw(12) << "hours" << std::setw(10) << "mean s" << "\n";
+  for (const auto& [name, file] : manifest.split_files) {
+    DatasetSplit split = DatasetSplit::load(file);
     vocabulary = split.vocabulary.size();
     const double seconds = static_cast<double>(split.frame_count()) / split.fps;
     out << std::left << std::setw(20) << name << std::right << std::setw(9) << split.motions.size() << std::setw(11) << split.sentences.size()

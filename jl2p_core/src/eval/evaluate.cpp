@@ -7,6 +7,7 @@
 #include <numeric>
 #include <thread>
 
+#include "jl2p/data/corpus.hpp"
 #include "jl2p/model/generate.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/util/error.hpp"
@@ -28,7 +29,7 @@ void add_verdict(ModelResult& result, std::size_t sample, const Motion& motion, 
 
 std::filesystem::path split_file(const std::filesystem::path& corpus_dir, const std::string& split) {
   const std::string name = split == "compositional" ? "test_compositional" : split;
-  return corpus_dir / (name + ".jl2pds");
+  return read_corpus_manifest(corpus_dir).split_file(name);
 }
 
 EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split, std::size_t limit) {

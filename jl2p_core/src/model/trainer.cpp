@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "jl2p/data/corpus.hpp"
 #include "jl2p/data/dataset.hpp"
 #include "jl2p/model/training_step.hpp"
 #include "jl2p/nn/optimizer.hpp"
@@ -284,11 +285,10 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir) 
   s.config = std::move(config);
   s.corpus_dir = corpus_dir;
   s.phases = phases_of(s.config);
-  if (!std::filesystem::exists(corpus_dir / "corpus.json")) {
-    throw InputError(corpus_dir.string(), "not a corpus folder (no corpus.json; make one with jl2p data synth or import-kit)");
-  }
-  s.train_split = DatasetSplit::load(corpus_dir / "train.jl2pds");
-  const DatasetSplit validation_split = DatasetSplit::load(corpus_dir / "val.jl2pds");
+  // The same reader as `jl2p data stats`: a manifest one refuses, the other refuses too.
+  const CorpusManifest manifest = read_corpus_manifest(corpus_dir);
+  s.train_split = DatasetSplit::load(manifest.split_file("train"));
+  const DatasetSplit validation_split = DatasetSplit::load(manifest.split_file("val"));
   s.normaliser = FeatureNormaliser::load(corpus_dir / "normaliser.jl2pnorm");
   s.train = prepare_split(s.train_split, s.normaliser, s.config.window, s.config.pad_last_window);
   s.validation = prepare_split(validation_split, s.normaliser, s.config.window, s.config.pad_last_window);

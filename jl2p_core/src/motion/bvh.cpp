@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "jl2p/util/csv.hpp"
@@ -385,11 +387,9 @@ class BvhParser {
  private:
   int start_joint(BvhSkeleton& skeleton, int parent) {
     const std::string name(next());
-    for (const auto& joint : skeleton.joints) {
-      if (joint.name == name) {
-        --position_;
-        fail("joint '" + name + "' defined twice");
-      }
+    if (!joint_names_.insert(name).second) {  // a set: linear in the joint count, not quadratic
+      --position_;
+      fail("joint '" + name + "' defined twice");
     }
     expect("{");
     BvhJoint joint;
@@ -423,6 +423,7 @@ class BvhParser {
   std::string source_;
   std::vector<Token> tokens_;
   std::size_t position_ = 0;
+  std::unordered_set<std::string> joint_names_;  // of the hierarchy so far
 };
 
 }  // namespace

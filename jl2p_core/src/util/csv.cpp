@@ -70,6 +70,8 @@ std::size_t NumericTable::column_index(std::string_view name) const {
 NumericTable parse_numeric_csv(std::string_view text, const std::string& source_name) {
   NumericTable table;
   table.source = source_name;
+  // A UTF-8 byte-order mark (what spreadsheet programs put first) is not part of the header.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   std::size_t line_number = 0;
   bool have_header = false;
   while (!text.empty()) {

@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/utf8.hpp"
 
 namespace jl2p {
 namespace {
@@ -44,9 +45,10 @@ std::string_view log_level_name(LogLevel level) {
 
 void log_message(LogLevel level, std::string_view message) {
   if (!log_enabled(level) || level == LogLevel::kOff) return;
+  const std::string line = printable(message);  // what a file held cannot drive the terminal
   const std::lock_guard lock(g_output_mutex);
   std::fprintf(stderr, "[%.*s] %.*s\n", static_cast<int>(log_level_name(level).size()),
-               log_level_name(level).data(), static_cast<int>(message.size()), message.data());
+               log_level_name(level).data(), static_cast<int>(line.size()), line.data());
   std::fflush(stderr);
 }
 

@@ -4,6 +4,46 @@
 
 namespace jl2p {
 
+namespace {
+
+// Length of the valid UTF-8 sequence that starts `text`, or 0.
+std::size_t valid_sequence_length(std::string_view text) {
+  const auto lead = static_cast<unsigned char>(text[0]);
+  const std::size_t length = lead < 0x80             ? 1
+                             : (lead & 0xE0) == 0xC0 ? 2
+                             : (lead & 0xF0) == 0xE0 ? 3
+                                                     : 4;
+  if (length > text.size()) return 0;
+  try {
+    decode_utf8(text.substr(0, length), "");
+  } catch (const InputError&) {
+    return 0;
+  }
+  return length;
+}
+
+}  // namespace
+
+std::string printable(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  while (!text.empty()) {
+    const auto byte = static_cast<unsigned char>(text[0]);
+    const std::size_t length = byte < 0x20 || byte == 0x7F ? 0 : valid_sequence_length(text);
+    if (length == 0) {
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xF];
+      text.remove_prefix(1);
+    } else {
+      out.append(text.substr(0, length));
+      text.remove_prefix(length);
+    }
+  }
+  return out;
+}
+
 std::vector<Utf8CodePoint> decode_utf8(std::string_view text, const std::string& where) {
   std::vector<Utf8CodePoint> out;
   std::size_t i = 0;

@@ -52,6 +52,16 @@ TEST(Csv, BadCellNamesLineColumnAndColumnName) {
   EXPECT_EQ(error_parsing("a,b\n1,\n"), "t.csv:2:3: column 'b': '' is not a finite number");
 }
 
+// A byte-order mark first (as spreadsheet programs write UTF-8 CSV) is skipped: the '#' line
+// after it stays a comment instead of becoming a 3-column "header".
+TEST(Csv, AByteOrderMarkIsSkipped) {
+  const NumericTable table = parse_numeric_csv(
+      "\xEF\xBB\xBF# jl2p motion, 12.5 fps, mm\ntime_s,a\n0,1\n0.08,2\n", "bom.csv");
+  EXPECT_EQ(table.columns, (std::vector<std::string>{"time_s", "a"}));
+  ASSERT_EQ(table.rows.size(), 2u);
+  EXPECT_EQ(table.comments.at(0), "jl2p motion, 12.5 fps, mm");
+}
+
 TEST(Csv, RowLengthAndEmptyFileAreReported) {
   EXPECT_EQ(error_parsing("a,b\n1,2,3\n"), "t.csv:2:1: row has 3 values, header has 2 columns");
   EXPECT_EQ(error_parsing("# only a comment\n"), "t.csv: no header line (empty CSV file)");

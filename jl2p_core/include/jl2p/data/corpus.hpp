@@ -88,6 +88,21 @@ void import_kit_release(const std::filesystem::path& release, const std::filesys
 void import_humanml3d(const std::filesystem::path& source, const std::filesystem::path& dir, double source_fps, double mm_per_unit,
                       const CorpusOptions& options, Overwrite overwrite);
 
+// What corpus.json says: the one reader of it, for every command that opens a corpus (stats,
+// train, eval), so that all accept the same folders.
+struct CorpusManifest {
+  std::filesystem::path dir;
+  std::string source;
+  std::map<std::string, std::filesystem::path> split_files;  // split name -> its .jl2pds
+
+  // The file of `split`; InputError naming corpus.json when the corpus has no such split.
+  std::filesystem::path split_file(const std::string& split) const;
+};
+
+// InputError naming DIR/corpus.json unless it exists and is a jl2p corpus manifest whose
+// splits each name a file.
+CorpusManifest read_corpus_manifest(const std::filesystem::path& dir);
+
 // `jl2p data stats`: counts, durations, vocabulary size, feature mean/std of a corpus folder.
 std::string corpus_stats(const std::filesystem::path& dir);
 

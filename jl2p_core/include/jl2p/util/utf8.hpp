@@ -22,4 +22,9 @@ inline void check_utf8(std::string_view text, const std::string& where) {
   decode_utf8(text, where);
 }
 
+// `text` safe to print on one terminal line: control bytes (newlines, escape sequences, ...)
+// and bytes that are not valid UTF-8 become \xNN; valid UTF-8 text stays as it is. For messages
+// that quote what a file held.
+std::string printable(std::string_view text);
+
 }  // namespace jl2p
