@@ -382,7 +382,10 @@ HardwareResult ModbusHardware::on_activate() {
     }
     if (HardwareResult r = write_block(block, buffer_.data()); !r) return r;
   }
-  return write_sequence(config_.enable_sequence, "enable sequence");
+  HardwareResult enabled = write_sequence(config_.enable_sequence, "enable sequence");
+  // A sequence that failed part-way may have enabled some drives: disable them all again.
+  if (!enabled) write_sequence(config_.disable_sequence, "disable sequence");
+  return enabled;
 }
 
 HardwareResult ModbusHardware::on_read(JointState& state) {

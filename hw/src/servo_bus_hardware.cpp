@@ -13,6 +13,9 @@
 namespace jl2p::hw {
 namespace {
 
+// No servo answers from the broadcast id: a packet from it is an echo of a broadcast request.
+constexpr std::uint8_t kBroadcastServoId = 0xFE;
+
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr std::uint16_t kMaxReadSpan = 32;  // bytes: position and velocity in one request
 
@@ -159,6 +162,7 @@ HardwareResult ServoBusHardware::transact(const Bytes& request, std::span<const 
       if (d.status == DecodeStatus::kComplete) {
         ServoReply& reply = replies[i];
         if (!protocol_->to_reply(d.packet, reply)) continue;  // an instruction packet
+        if (reply.id == kBroadcastServoId) continue;  // a late echo of a broadcast (sync write)
         if (reply.id != id) {
           return HardwareResult::failure(describe() + ": " + what + ": expected a reply from " +
                                          servo_name(id) + ", got one from id " +
@@ -225,6 +229,13 @@ HardwareResult ServoBusHardware::on_configure() {
 }
 
 HardwareResult ServoBusHardware::on_activate() {
+  // A failure part-way leaves no servo on: those already switched on are switched off again.
+  HardwareResult result = activate_servos();
+  if (!result) on_deactivate();
+  return result;
+}
+
+HardwareResult ServoBusHardware::activate_servos() {
   const ControlTable& t = config_.table;
   for (std::size_t j = 0; j < ids_.size(); ++j) {
     // Goal := present position before torque on, so that enabling never moves the joint.

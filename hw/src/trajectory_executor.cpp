@@ -101,18 +101,20 @@ std::optional<std::string> first_limit_violation(const JointTrajectory& trajecto
       const double a = (v - velocity[j]) / period_s;
       position[j] = q;
       velocity[j] = v;
-      const std::string at = "joint '" + names[j] +
-                             "' at t=" + format_number(static_cast<double>(k) * period_s) + " s ";
+      const auto at = [&] {  // built only for the message: the check runs every sample
+        return "joint '" + names[j] + "' at t=" + format_number(static_cast<double>(k) * period_s) +
+               " s ";
+      };
       if (!lim.contains(q)) {
-        return at + "is at " + format_rad(q) + ", outside its limits [" + format_rad(lim.lower) +
+        return at() + "is at " + format_rad(q) + ", outside its limits [" + format_rad(lim.lower) +
                ", " + format_rad(lim.upper) + "]";
       }
       if (std::abs(v) > lim.velocity * kSlack) {
-        return at + "needs a velocity of " + format_rad(std::abs(v)) + ", its limit is " +
+        return at() + "needs a velocity of " + format_rad(std::abs(v)) + ", its limit is " +
                format_rad(lim.velocity);
       }
       if (std::abs(a) > lim.acceleration * kSlack) {
-        return at + "needs an acceleration of " + format_rad(std::abs(a)) + ", its limit is " +
+        return at() + "needs an acceleration of " + format_rad(std::abs(a)) + ", its limit is " +
                format_rad(lim.acceleration);
       }
     }
@@ -126,7 +128,8 @@ class Execution {
   Execution(HardwareInterface& hardware, const std::vector<JointLimits>& limits,
             const ExecutorConfig& config, Clock& clock, SafetyIo* safety,
             const JointTrajectory& trajectory, std::vector<int> columns,
-            const std::atomic<bool>* stop_request, ExecutionLogSink* sink)
+            const std::atomic<bool>* stop_request, ExecutionLogSink* sink,
+            const std::vector<double>* held_command)
       : hw_(hardware),
         limits_(limits),
         config_(config),
@@ -136,6 +139,7 @@ class Execution {
         columns_(std::move(columns)),
         stop_request_(stop_request),
         sink_(sink),
+        held_command_(held_command),
         n_(hardware.joint_count()),
         period_s_(1.0 / config.rate_hz) {
     report_.log.joint_names = hardware.joint_names();
@@ -164,10 +168,21 @@ class Execution {
       sink_->begin(hw_.describe(), hw_.joint_names(), config_.rate_hz);  // nothing moved yet
     if (!start()) return finish();
     const double start_s = clock_.now_s();
+    // Wall time lost to late cycles: a late cycle is not caught up by running the next ones
+    // back to back (which would move the joints faster than their limits in real time); the
+    // trajectory's clock waits instead.
+    double lost_s = 0.0;
     for (long k = 0;; ++k) {
       cycle_ = k;
       time_s_ = static_cast<double>(k) * period_s_;
-      if (k > 0) clock_.sleep_until_s(start_s + time_s_);
+      if (k > 0) {
+        // After a cycle that overran its period, the next one comes a full period after it
+        // ended (its write may have reached the servos only at the end).
+        const double due_s = start_s + lost_s + time_s_;
+        const double now_s = clock_.now_s();
+        if (now_s > due_s) lost_s += now_s + period_s_ - due_s;
+        clock_.sleep_until_s(start_s + lost_s + time_s_);
+      }
       const double cycle_begin_s = clock_.now_s();
       row_event_ = EventKind::kNone;
       if (k == 0)
@@ -178,7 +193,7 @@ class Execution {
       ++report_.cycles;
       const double work_s = clock_.now_s() - cycle_begin_s;
       report_.max_cycle_work_s = std::max(report_.max_cycle_work_s, work_s);
-      const double late_s = clock_.now_s() - (start_s + time_s_ + period_s_);
+      const double late_s = clock_.now_s() - (start_s + lost_s + time_s_ + period_s_);
       if (late_s > 0.0) {
         ++report_.deadline_misses;
         if (report_.deadline_misses <= kMaxDeadlineMissEvents) {
@@ -192,7 +207,8 @@ class Execution {
     }
     // The last cycle's period counts: N cycles at rate R take N / R seconds.
     report_.elapsed_s =
-        std::max(clock_.now_s(), start_s + static_cast<double>(report_.cycles) * period_s_) -
+        std::max(clock_.now_s(),
+                 start_s + lost_s + static_cast<double>(report_.cycles) * period_s_) -
         start_s;
     return finish();
   }
@@ -204,6 +220,7 @@ class Execution {
 
   ExecutionReport finish() {
     report_.final_state = hw_.state();
+    report_.last_command = last_command_;
     return std::move(report_);
   }
 
@@ -287,6 +304,31 @@ class Execution {
     return false;
   }
 
+  // The read of the start: false with the outcome set (bus fault, torque off where active).
+  bool read_start(const std::string& what) {
+    const HardwareResult r = with_retries("read", [&] { return hw_.read(measured_); });
+    if (r) return true;
+    report_.outcome = ExecutionOutcome::kBusFault;
+    report_.message = what + r.message;
+    add_event(EventKind::kBusFault, report_.message);
+    if (hw_.state() == LifecycleState::kActive) torque_off();
+    return false;
+  }
+
+  // Every measured joint within its limits, else refused (nothing may move).
+  bool start_within_limits() {
+    for (std::size_t j = 0; j < n_; ++j) {
+      const double p = measured_.positions[j];
+      if (!limits_[j].contains(p)) {
+        refuse("refused to start: joint '" + hw_.joint_names()[j] + "' is at " + format_rad(p) +
+               ", outside its limits [" + format_rad(limits_[j].lower) + ", " +
+               format_rad(limits_[j].upper) + "]");
+        return false;
+      }
+    }
+    return true;
+  }
+
   // Start-up checks; false (with the outcome set) when nothing may move.
   bool start() {
     report_.outcome = ExecutionOutcome::kRefused;
@@ -301,20 +343,14 @@ class Execution {
       return refuse("stop requested before the start: nothing moved");
     }
     if (estop_pressed()) return refuse("refused to start: " + estop_message_);
-    if (const HardwareResult r = with_retries("read", [&] { return hw_.read(measured_); }); !r) {
-      report_.outcome = ExecutionOutcome::kBusFault;
-      report_.message = "could not read the start position: " + r.message;
-      add_event(EventKind::kBusFault, report_.message);
-      return false;
-    }
-    const std::vector<double>& start = measured_.positions;
-    for (std::size_t j = 0; j < n_; ++j) {
-      if (!limits_[j].contains(start[j])) {
-        return refuse("refused to start: joint '" + hw_.joint_names()[j] + "' is at " +
-                      format_rad(start[j]) + ", outside its limits [" +
-                      format_rad(limits_[j].lower) + ", " + format_rad(limits_[j].upper) + "]");
-      }
-    }
+    const bool was_active = hw_.state() == LifecycleState::kActive;
+    if (!read_start("could not read the start position: ")) return false;
+    if (!start_within_limits()) return false;
+    // On hardware still active from the previous run the servos hold its last command (the
+    // measured position may sag below it): the commands go on from there, without a step.
+    std::vector<double> start = measured_.positions;
+    if (was_active && held_command_ != nullptr && held_command_->size() == n_)
+      start = *held_command_;
     for (std::size_t j = 0; j < n_ && !config_.allow_limiting; ++j) {
       if (columns_[j] < 0) continue;
       const double gap = std::abs(trajectory_.positions(0, columns_[j]) - start[j]);
@@ -327,26 +363,35 @@ class Execution {
             "; start it from the robot's pose, or allow limiting to move there within the limits");
       }
     }
-    report_.start_positions = start;
-    last_command_ = start;
-    targets_.emplace(trajectory_, columns_, limits_, start);
     if (safety_ != nullptr) {
       if (const HardwareResult r = safety_->set_enable(true); !r) {
         report_.outcome = ExecutionOutcome::kBusFault;
         report_.message = "could not assert the enable line: " + r.message;
         add_event(EventKind::kBusFault, report_.message);
+        if (was_active) torque_off();
         return false;
       }
     }
-    if (hw_.state() == LifecycleState::kActive) {
-      // Holding the end of a previous run: carry on from here, the torque stays on.
-    } else if (const HardwareResult r = hw_.activate(); !r) {
-      report_.outcome = ExecutionOutcome::kBusFault;
-      report_.message = "could not activate the hardware: " + r.message;
-      add_event(EventKind::kBusFault, report_.message);
-      release_enable();
-      return false;
+    if (!was_active) {
+      if (const HardwareResult r = hw_.activate(); !r) {
+        report_.outcome = ExecutionOutcome::kBusFault;
+        report_.message = "could not activate the hardware: " + r.message;
+        add_event(EventKind::kBusFault, report_.message);
+        release_enable();
+        return false;
+      }
+      // Enabling may have moved a joint (a brake released, a loaded joint settling): the first
+      // command starts from where the joints are now, not from before.
+      if (!read_start("could not read the position after enabling: ")) return false;
+      if (!start_within_limits()) {
+        torque_off();
+        return false;
+      }
+      start = measured_.positions;
     }
+    report_.start_positions = start;
+    last_command_ = start;
+    targets_.emplace(trajectory_, columns_, limits_, start);
     report_.outcome = ExecutionOutcome::kCompleted;
     return true;
   }
@@ -404,12 +449,14 @@ class Execution {
     return at_rest;
   }
 
-  void torque_off() {
+  // Category 0: the enable line drops first (it needs no bus), then the drives are told.
+  HardwareResult torque_off() {
+    release_enable();
     const HardwareResult r = hw_.deactivate();
     log_notices();
-    release_enable();
     add_event(EventKind::kStopped, r ? std::string("hardware deactivated (torque off)")
                                      : "deactivation reported a failure: " + r.message);
+    return r;
   }
 
   // A fault (e-stop, tracking error) while playing: torque off at once, or brake to rest and
@@ -440,13 +487,38 @@ class Execution {
   // The checks of a cycle after the read; true when the run is over.
   bool check_faults() {
     if (estop_pressed()) {
-      if (phase_ == Phase::kBraking) {
-        // Already stopping; an e-stop still takes the torque off where the mode says so.
-        if (config_.stop_mode == StopMode::kHold) return false;
+      if (phase_ == Phase::kBraking && config_.stop_mode == StopMode::kHold) {
+        // Already braking to a hold: the e-stop is that stop; it is reported as the cause.
+        if (report_.outcome != ExecutionOutcome::kEstop) {
+          report_.outcome = ExecutionOutcome::kEstop;
+          report_.message = estop_message_;
+          add_event(EventKind::kEstop, estop_message_ + " while braking: braking on to a hold");
+        }
+        return false;
       }
       return stop_for(ExecutionOutcome::kEstop, EventKind::kEstop, estop_message_);
     }
-    if (phase_ == Phase::kBraking) return false;  // the commands leave the trajectory now
+    if (phase_ == Phase::kBraking) {
+      // Still watched while braking: a joint that falls far behind its braking commands
+      // (stalled, or against an obstacle) ends the stop at once, torque off.
+      for (std::size_t j = 0; j < n_; ++j) {
+        const double error = std::abs(measured_.positions[j] - last_command_[j]);
+        if (error > 2.0 * config_.tracking_tolerance) {
+          const std::string message = "tracking error while braking: joint '" +
+                                      hw_.joint_names()[j] + "' is " + format_rad(error) +
+                                      " from its command (more than twice the tolerance " +
+                                      format_rad(config_.tracking_tolerance) + "): torque off";
+          if (report_.outcome != ExecutionOutcome::kEstop)
+            report_.outcome = ExecutionOutcome::kTrackingError;
+          report_.message = message;
+          add_event(EventKind::kTrackingError, message);
+          torque_off();
+          log_row();
+          return true;
+        }
+      }
+      return false;
+    }
     for (std::size_t j = 0; j < n_; ++j) {
       const double error = std::abs(measured_.positions[j] - last_command_[j]);
       if (error > config_.tracking_tolerance) {
@@ -519,7 +591,12 @@ class Execution {
       report_.message = "completed " + format_rad(trajectory_.duration_s()) + " s in " +
                         std::to_string(cycle_ + 1) + " cycles";
       add_event(EventKind::kCompleted, report_.message);
-      if (config_.stop_mode == StopMode::kTorqueOff) torque_off();
+      if (config_.stop_mode == StopMode::kTorqueOff) {
+        if (const HardwareResult r = torque_off(); !r) {
+          report_.outcome = ExecutionOutcome::kBusFault;
+          report_.message += ", but the hardware could not be deactivated: " + r.message;
+        }
+      }
     }
     log_row();
     return done;
@@ -533,7 +610,8 @@ class Execution {
   const JointTrajectory& trajectory_;
   std::vector<int> columns_;  // trajectory column of each hardware joint, or -1
   const std::atomic<bool>* stop_request_;
-  ExecutionLogSink* sink_;  // may be null: the log stays in memory
+  ExecutionLogSink* sink_;                   // may be null: the log stays in memory
+  const std::vector<double>* held_command_;  // the previous run's last command, or null
   std::size_t n_;
   double period_s_;
 
@@ -680,8 +758,21 @@ ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory,
   static_assert(std::atomic<bool>::is_always_lock_free, "stop requests are set by signal handlers");
   Plan p = plan(trajectory);
   Execution execution(hardware_, p.limits, config_, clock_, safety_, trajectory,
-                      std::move(p.columns), stop_request, log);
-  return execution.run();
+                      std::move(p.columns), stop_request, log,
+                      held_command_.empty() ? nullptr : &held_command_);
+  try {
+    ExecutionReport report = execution.run();
+    // What the servos hold until the next run (nothing when the torque is off).
+    held_command_ =
+        report.final_state == LifecycleState::kActive ? report.last_command : std::vector<double>{};
+    return report;
+  } catch (...) {
+    // Nothing may leave the loop with the drives on: torque off (enable line first), then on.
+    held_command_.clear();
+    if (safety_ != nullptr) safety_->set_enable(false);
+    if (hardware_.state() == LifecycleState::kActive) hardware_.deactivate();
+    throw;
+  }
 }
 
 bool ExecutionReport::within_limits() const {

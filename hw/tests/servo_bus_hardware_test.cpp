@@ -19,12 +19,13 @@
 namespace jl2p::hw {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::FakeServoBus;
+using ::testing::HasSubstr;
 
 constexpr double kRadPerCount = 2.0 * std::numbers::pi / 4096.0;
 
-ServoBusConfig bus_config(ServoBusKind kind, const std::string& device, std::vector<std::uint8_t> ids) {
+ServoBusConfig bus_config(ServoBusKind kind, const std::string& device,
+                          std::vector<std::uint8_t> ids) {
   ServoBusConfig c;
   c.kind = kind;
   c.device = device;
@@ -127,9 +128,10 @@ TEST_P(ServoBusTest, ACorruptedReplyIsRejected) {
   JointState state;
   const HardwareResult r = hw.read(state);
   EXPECT_FALSE(r);
-  EXPECT_THAT(r.message, HasSubstr(kind() == ServoBusKind::kDynamixel
-                                       ? "the reply of servo id 1 (joint 'a') failed its CRC check"
-                                       : "the reply of servo id 1 (joint 'a') failed its checksum"));
+  EXPECT_THAT(r.message,
+              HasSubstr(kind() == ServoBusKind::kDynamixel
+                            ? "the reply of servo id 1 (joint 'a') failed its CRC check"
+                            : "the reply of servo id 1 (joint 'a') failed its checksum"));
   EXPECT_TRUE(hw.read(state));
 }
 
@@ -141,8 +143,9 @@ TEST_P(ServoBusTest, AServoReportingAnErrorIsAFault) {
   JointState state;
   const HardwareResult r = hw.read(state);
   EXPECT_FALSE(r);
-  EXPECT_THAT(r.message, HasSubstr(kind() == ServoBusKind::kDynamixel ? "reports hardware error alert"
-                                                                      : "reports overheating"));
+  EXPECT_THAT(r.message,
+              HasSubstr(kind() == ServoBusKind::kDynamixel ? "reports hardware error alert"
+                                                           : "reports overheating"));
 }
 
 // An adapter that echoes what it sends: its echoes are skipped (the replies behind them are
@@ -162,9 +165,22 @@ TEST_P(ServoBusTest, AnEchoingAdapterIsToldApartFromAServoFault) {
   bus.drop_replies(2, -1);
   const HardwareResult r = hw.read(state);
   EXPECT_FALSE(r);
-  EXPECT_THAT(r.message, HasSubstr("servo id 1 (joint 'a') did not reply within 250 ms (only the request's "
-                                   "own echo came back: TX wired to RX"));
+  EXPECT_THAT(r.message,
+              HasSubstr("servo id 1 (joint 'a') did not reply within 250 ms (only the request's "
+                        "own echo came back: TX wired to RX"));
   EXPECT_THAT(r.message, ::testing::Not(HasSubstr("reports")));
+}
+
+// An activation that fails part-way (servo 2 silent) leaves no servo on: servo 1, already
+// switched on, is switched off again.
+TEST_P(ServoBusTest, AFailedActivationLeavesNoServoOn) {
+  FakeServoBus bus(kind(), {1, 2});
+  ServoBusHardware hw({"a", "b"}, bus_config(kind(), bus.device_path(), {1, 2}));
+  ASSERT_TRUE(hw.configure());
+  bus.drop_replies(2, -1);
+  EXPECT_FALSE(hw.activate());
+  EXPECT_EQ(hw.state(), LifecycleState::kInactive);
+  EXPECT_EQ(bus.get_register(1, table().torque_enable, 1), 0);
 }
 
 TEST_P(ServoBusTest, ACommandBeyondTheServosRangeIsNotWritten) {
@@ -225,11 +241,13 @@ INSTANTIATE_TEST_SUITE_P(Buses, ServoBusTest,
                          });
 
 TEST(ServoBusHardware, RejectsBadSettingsAndMissingDevices) {
-  EXPECT_THROW(ServoBusHardware({"a", "b"}, bus_config(ServoBusKind::kDynamixel, "/dev/null", {1, 1})),
-               InputError);
+  EXPECT_THROW(
+      ServoBusHardware({"a", "b"}, bus_config(ServoBusKind::kDynamixel, "/dev/null", {1, 1})),
+      InputError);
   EXPECT_THROW(ServoBusHardware({"a"}, bus_config(ServoBusKind::kDynamixel, "/dev/null", {1, 2})),
                InputError);
-  ServoBusHardware missing({"a"}, bus_config(ServoBusKind::kDynamixel, "/dev/ttyJL2P_MISSING", {1}));
+  ServoBusHardware missing({"a"},
+                           bus_config(ServoBusKind::kDynamixel, "/dev/ttyJL2P_MISSING", {1}));
   const HardwareResult r = missing.configure();
   EXPECT_FALSE(r);
   EXPECT_THAT(r.message, HasSubstr("/dev/ttyJL2P_MISSING: cannot open the serial port"));
@@ -248,7 +266,8 @@ feetech: {device: /dev/ttyACM0, baud: 500000, series: scs, control_table: {prese
 joints:
   - {name: a, id: 3, direction: -1, zero_offset: 512, counts_per_revolution: 1024,
      position_range: [0, 1023], limits: {lower: -1, upper: 1, velocity: 2, acceleration: 10}}
-)", "bus.yaml");
+)",
+                                                 "bus.yaml");
   ASSERT_TRUE(c.servo_bus);
   EXPECT_EQ(c.servo_bus->kind, ServoBusKind::kFeetechScs);
   EXPECT_EQ(c.servo_bus->baud, 500000);
@@ -261,21 +280,29 @@ joints:
   EXPECT_EQ(make_hardware(c, clock, false)->describe(), "feetech scs /dev/ttyACM0");
   EXPECT_EQ(make_hardware(c, clock, true)->describe(), "sim");
 
-  const auto error = [](const std::string& text) { return testing::config_error(text, "bus.yaml"); };
+  const auto error = [](const std::string& text) {
+    return testing::config_error(text, "bus.yaml");
+  };
   EXPECT_THAT(error("backend: dynamixel\ndynamixel: {device: /dev/x}\n"
-                    "joints: [{name: a, id: 1, limits: {lower: -4, upper: 1, velocity: 1, acceleration: 5}}]\n"),
+                    "joints: [{name: a, id: 1, limits: {lower: -4, upper: 1, velocity: 1, "
+                    "acceleration: 5}}]\n"),
               HasSubstr("joints[0].limits: joint 'a': limit -4 rad is -560 counts, outside the "
                         "servo's position_range [0, 4095]"));
   EXPECT_THAT(error("backend: dynamixel\ndynamixel: {device: /dev/x, baud: 1234}\n"
-                    "joints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
+                    "joints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, "
+                    "acceleration: 5}}]\n"),
               HasSubstr("dynamixel.baud: unsupported baud rate 1234"));
   EXPECT_THAT(error("backend: dynamixel\ndynamixel: {device: /dev/x}\n"
-                    "joints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}},\n"
-                    "         {name: b, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
+                    "joints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, "
+                    "acceleration: 5}},\n"
+                    "         {name: b, id: 1, limits: {lower: -1, upper: 1, velocity: 1, "
+                    "acceleration: 5}}]\n"),
               HasSubstr("joints[1].id: servo id 1 is used by two joints"));
-  EXPECT_THAT(error("backend: dynamixel\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
+  EXPECT_THAT(error("backend: dynamixel\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, "
+                    "velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("missing required key 'dynamixel'"));
-  EXPECT_THAT(error("backend: sim\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
+  EXPECT_THAT(error("backend: sim\njoints: [{name: a, id: 1, limits: {lower: -1, upper: 1, "
+                    "velocity: 1, acceleration: 5}}]\n"),
               HasSubstr("joints[0].id: unknown key 'id'"));
 }
 

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "jl2p/hw/execution_log.hpp"
 #include "jl2p/hw/sim_hardware.hpp"
@@ -326,7 +327,8 @@ TEST(TrajectoryExecutor, NoCommandOutsideLimitsEverReachesTheHardware) {
 
 TEST(TrajectoryExecutor, ABusThatStopsAnsweringIsDeactivatedAndTheLogIsComplete) {
   SimConfig sim = sim_for(2);
-  sim.faults.stop_answering_after_cycles = 20;  // read 1 is the start read
+  sim.faults.stop_answering_after_cycles =
+      20;  // reads 1 and 2: the start, before and after enabling
   FakeSafetyIo safety;
   Rig rig({"a", "b"}, sim, {kLimits, kLimits}, at_rate(100), &safety);
   const ExecutionReport r = rig.executor.run(move({"a", "b"}, 0.0, 0.5, 1.0));
@@ -335,8 +337,8 @@ TEST(TrajectoryExecutor, ABusThatStopsAnsweringIsDeactivatedAndTheLogIsComplete)
   EXPECT_EQ(r.final_state, LifecycleState::kInactive);
   EXPECT_EQ(rig.recorder.deactivations, 1);
   EXPECT_FALSE(safety.enabled());
-  EXPECT_EQ(r.log.rows(), 19u);  // every cycle that was read
-  EXPECT_EQ(rig.recorder.writes.size(), 19u);
+  EXPECT_EQ(r.log.rows(), 18u);  // every cycle that was read
+  EXPECT_EQ(rig.recorder.writes.size(), 18u);
   EXPECT_EQ(count_events(r, EventKind::kRetry), 2);  // 3 attempts in all
   EXPECT_EQ(r.events.back().kind, EventKind::kStopped);
   EXPECT_THAT(r.events.back().message, HasSubstr("deactivation reported a failure"));
@@ -577,6 +579,135 @@ TEST(TrajectoryExecutor, AStopRequestBrakesWithinTheAccelerationLimitAndHolds) {
   ASSERT_TRUE(next.completed()) << next.message;
   EXPECT_EQ(rig.recorder.activations, 1);
   EXPECT_NEAR(next.start_positions[0], held, 1e-9);
+}
+
+// One joint on a test double: it settles `settle` rad when enabled, sags `sag` rad below the
+// command it holds, may stall the clock once, and may fail its deactivation. Records the clock
+// time of every write.
+class SaggingJoint final : public HardwareInterface {
+ public:
+  SaggingJoint(ManualClock& clock, double position)
+      : HardwareInterface({"a"}), clock_(clock), position_(position) {}
+  std::string describe() const override { return "sagging joint"; }
+  double settle = 0.0;
+  double sag = 0.0;
+  long stall_at_write = -1;  // this write takes 0.1 s of clock time
+  bool fail_deactivate = false;
+  std::vector<double> writes;
+  std::vector<double> write_times;
+
+ protected:
+  HardwareResult on_configure() override { return HardwareResult::success(); }
+  HardwareResult on_activate() override {
+    position_ -= settle;
+    return HardwareResult::success();
+  }
+  HardwareResult on_read(JointState& state) override {
+    state.positions = {position_};
+    return HardwareResult::success();
+  }
+  HardwareResult on_write(const std::vector<double>& command) override {
+    if (static_cast<long>(writes.size()) == stall_at_write) clock_.advance_s(0.1);
+    writes.push_back(command[0]);
+    write_times.push_back(clock_.now_s());
+    position_ = command[0] - sag;
+    return HardwareResult::success();
+  }
+  HardwareResult on_deactivate() override {
+    return fail_deactivate ? HardwareResult::failure("disable write timed out")
+                           : HardwareResult::success();
+  }
+
+ private:
+  ManualClock& clock_;
+  double position_;
+};
+
+std::vector<std::vector<double>> as_rows(const std::vector<double>& values) {
+  std::vector<std::vector<double>> rows;
+  for (const double v : values) rows.push_back({v});
+  return rows;
+}
+
+// The first command starts from where the joint is after enabling (here it settles 0.03 rad),
+// not from the reading before: a step of 0.03 rad in 5 ms would be 6 rad/s.
+TEST(TrajectoryExecutor, TheFirstCommandStartsFromThePositionAfterEnabling) {
+  ManualClock clock;
+  SaggingJoint joint(clock, 0.5);
+  joint.settle = 0.03;
+  ASSERT_TRUE(joint.configure());
+  TrajectoryExecutor executor(joint, {kLimits}, at_rate(200), clock);
+  const ExecutionReport r = executor.run(move({"a"}, 0.5, 0.6, 1.0));
+  ASSERT_TRUE(r.completed()) << r.message;
+  EXPECT_DOUBLE_EQ(r.start_positions[0], 0.47);
+  EXPECT_EQ(limit_breach(as_rows(joint.writes), {0.47}, {kLimits}, 0.005), "");
+}
+
+// A second run on hardware still holding the first one's end starts from the command the
+// servo holds, not from its sagging measurement (0.02 rad below: a step of 4 rad/s at 200 Hz).
+TEST(TrajectoryExecutor, ASecondRunContinuesFromTheHeldCommand) {
+  ManualClock clock;
+  SaggingJoint joint(clock, 0.0);
+  joint.sag = 0.02;
+  ASSERT_TRUE(joint.configure());
+  TrajectoryExecutor executor(joint, {kLimits}, at_rate(200), clock);
+  ASSERT_TRUE(executor.run(move({"a"}, 0.0, 0.5, 1.0)).completed());
+  const double held = joint.writes.back();
+  const std::size_t first_of_second = joint.writes.size();
+  const ExecutionReport r = executor.run(move({"a"}, 0.5, 0.2, 1.0));
+  ASSERT_TRUE(r.completed()) << r.message;
+  EXPECT_EQ(r.start_positions[0], held);
+  const std::vector<double> second(joint.writes.begin() + static_cast<long>(first_of_second),
+                                   joint.writes.end());
+  EXPECT_EQ(limit_breach(as_rows(second), {held}, {kLimits}, 0.005), "");
+}
+
+// A cycle that ends 0.1 s late is not caught up by running the next ones back to back: every
+// write stays at least one period after the one before.
+TEST(TrajectoryExecutor, ALateCycleIsNotCaughtUp) {
+  ManualClock clock;
+  SaggingJoint joint(clock, 0.0);
+  joint.stall_at_write = 50;
+  ASSERT_TRUE(joint.configure());
+  TrajectoryExecutor executor(joint, {kLimits}, at_rate(200), clock);
+  const ExecutionReport r = executor.run(move({"a"}, 0.0, 0.5, 1.0));
+  ASSERT_TRUE(r.completed()) << r.message;
+  EXPECT_EQ(r.deadline_misses, 1);
+  for (std::size_t k = 1; k < joint.write_times.size(); ++k) {
+    EXPECT_GE(joint.write_times[k] - joint.write_times[k - 1], 0.005 - 1e-9) << "write " << k;
+  }
+  EXPECT_NEAR(r.elapsed_s, 0.1 + 201 * 0.005, 1e-9);
+}
+
+// Torque off at the end that the drive does not confirm is not "completed".
+TEST(TrajectoryExecutor, AFailedTorqueOffAtTheEndIsABusFault) {
+  ManualClock clock;
+  SaggingJoint joint(clock, 0.0);
+  joint.fail_deactivate = true;
+  ASSERT_TRUE(joint.configure());
+  TrajectoryExecutor executor(joint, {kLimits}, at_rate(100, StopMode::kTorqueOff), clock);
+  const ExecutionReport r = executor.run(move({"a"}, 0.0, 0.2, 0.5));
+  EXPECT_EQ(r.outcome, ExecutionOutcome::kBusFault);
+  EXPECT_THAT(r.message,
+              HasSubstr("but the hardware could not be deactivated: disable write timed out"));
+}
+
+// Whatever is thrown while the drives are on (here by the log sink) leaves them off.
+TEST(TrajectoryExecutor, AnExceptionInTheLoopTurnsTheTorqueOff) {
+  struct ThrowingSink final : ExecutionLogSink {
+    void begin(const std::string&, const std::vector<std::string>&, double) override {}
+    void row(double, EventKind, const std::vector<double>&, const std::vector<double>&) override {
+      if (++rows == 5) throw std::runtime_error("disk gone");
+    }
+    void event(const ExecutionEvent&) override {}
+    int rows = 0;
+  } sink;
+  FakeSafetyIo safety;
+  Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100), &safety);
+  EXPECT_THROW(rig.executor.run(move({"a"}, 0.0, 0.5, 1.0), nullptr, &sink), std::runtime_error);
+  EXPECT_EQ(rig.recorder.state(), LifecycleState::kInactive);
+  EXPECT_EQ(rig.recorder.deactivations, 1);
+  EXPECT_FALSE(safety.enabled());
 }
 
 TEST(TrajectoryExecutor, AStopRequestedBeforeTheStartMovesNothing) {

@@ -88,7 +88,6 @@ void run_run(const HwArgs& args) {
                                log_file ? &*log_file : nullptr);
   }();
   const hw::ExecutionReport& r = report.execution;
-  if (log_file) log_file->finish(r);
   std::cout << "backend: " << report.backend << (args.dry_run ? " (dry run)" : "") << "\n"
             << "outcome: " << hw::to_string(r.outcome) << ": " << r.message << "\n"
             << "cycles: " << r.cycles << " at " << config.executor.rate_hz << " Hz (achieved "
@@ -100,7 +99,11 @@ void run_run(const HwArgs& args) {
             << "; commands limited: " << r.limited_commands << ", position-clamped: "
             << r.position_clamped_commands << "\n"
             << "hardware left " << hw::to_string(r.final_state) << "\n";
-  if (log_file) std::cout << "wrote " << args.log << " (" << log_file->rows() << " rows)\n";
+  std::cout.flush();  // the outcome is on screen even if finishing the log fails (a full disk)
+  if (log_file) {
+    log_file->finish(r);
+    std::cout << "wrote " << args.log << " (" << log_file->rows() << " rows)\n";
+  }
   if (r.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
   // Every report message names the joint or the bus at fault.
   if (!r.completed()) throw RuntimeError(r.message);

@@ -1,4 +1,4 @@
-// Ctrl-C (SIGINT) and SIGTERM as a flag long-running commands poll: while a StopOnSignal
+// Ctrl-C (SIGINT), SIGTERM and SIGHUP as a flag long-running commands poll: while a StopOnSignal
 // exists, the first signal sets stop_requested() and the work winds down cleanly (a checkpoint
 // written, servos decelerated); a second one ends the process at once (exit 130).
 #pragma once

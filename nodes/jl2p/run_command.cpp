@@ -105,9 +105,12 @@ bool run_one(run::RunSession& session, const RunArgs& args, const std::function<
   if (!log.empty()) log_file.emplace(log, overwrite);
   const hw::ExecutionReport report =
       session.execute(plan, &StopOnSignal::flag(), log_file ? &*log_file : nullptr);
-  if (log_file) log_file->finish(report);
   run::print_summary(std::cout, plan, session.summarise(report));
-  if (log_file) std::cout << "wrote " << log << " (" << log_file->rows() << " rows)\n";
+  std::cout.flush();  // the outcome is on screen even if finishing the log fails (a full disk)
+  if (log_file) {
+    log_file->finish(report);
+    std::cout << "wrote " << log << " (" << log_file->rows() << " rows)\n";
+  }
   std::cout.flush();
   if (report.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
   return report.completed();

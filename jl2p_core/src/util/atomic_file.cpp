@@ -21,6 +21,7 @@ namespace {
 // The temporary files of the AtomicFiles open now, for a signal handler to remove: the paths
 // are owned by the AtomicFiles, which take them out before they change or free them.
 std::array<std::atomic<const char*>, 64> g_open_temporaries{};
+static_assert(std::atomic<const char*>::is_always_lock_free, "read by a signal handler");
 
 void register_temporary(const char* path) {
   for (auto& slot : g_open_temporaries) {
@@ -141,9 +142,9 @@ AtomicFile::AtomicFile(std::filesystem::path target, Overwrite overwrite)
   if (fd < 0) throw_system_error(target_, "cannot create a temporary file beside it", errno);
   ::fchmod(fd, 0644);
   temp_ = name.data();
-  register_temporary(temp_.c_str());
   buffer_ = std::make_unique<FdBuffer>(fd);
   stream_ = std::make_unique<std::ostream>(buffer_.get());
+  register_temporary(temp_.c_str());  // last: from here on the destructor unregisters it
 }
 
 AtomicFile::~AtomicFile() {

@@ -81,6 +81,7 @@ class ServoBusHardware final : public HardwareInterface {
                           std::vector<ServoReply>& replies);
   HardwareResult send(const Bytes& request, const char* what);
   std::string servo_name(std::uint8_t id) const;
+  HardwareResult activate_servos();  // goal := present, torque on, servo by servo
   HardwareResult write_register(std::size_t joint, std::uint16_t address, std::int64_t value,
                                 int size, const char* what);
 

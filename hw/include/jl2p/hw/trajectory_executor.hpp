@@ -9,8 +9,10 @@
 //      velocity), clamped to [lower, upper]; command = track_step() towards it (limit_bounds.hpp):
 //      the target itself when one step within the limits reaches it, else the nearest
 //      position within the velocity and acceleration limits that can still brake before the
-//      position limits. The first command starts from the measured position at rest, which
-//      must be within limits (else nothing moves). Hence by construction every command
+//      position limits. The first command starts at rest from the position measured after
+//      the drives were enabled, which must be within limits (else nothing moves), or, on
+//      hardware still holding the previous run's end, from that run's last command. Hence by
+//      construction every command
 //      written is within the position limits, and its finite-difference velocity
 //      (q_k - q_{k-1}) / T and acceleration are within the joint's limits;
 //   4. write (retried like the read);
@@ -23,15 +25,18 @@
 // within the limits and the report counts every limited command.
 // An e-stop or a tracking error stops motion in the same cycle: per ExecutorConfig::stop_mode,
 // hold (every joint brakes to rest at its acceleration limit, then holds: a controlled stop,
-// IEC 60204-1 category 2) or torque off (deactivate at once: category 0); the stop mode also
-// applies at the end of a completed trajectory. A read/write failure that outlives its retries
-// deactivates the hardware. Torque off and bus faults also release the enable line.
+// IEC 60204-1 category 2; a joint that falls more than twice the tolerance behind its braking
+// commands ends it with torque off) or torque off (release the enable line, then deactivate,
+// at once: category 0); the stop mode also applies at the end of a completed trajectory. A
+// read/write failure that outlives its retries deactivates the hardware, and so does anything
+// thrown while the drives are on. A late cycle is not caught up: the trajectory's time waits,
+// so the commands never move faster in real time than the limits allow.
 //
 // A stop request (run()'s `stop_request`, set from another thread or a signal handler) ends a
 // run early and safely: from the next cycle on every joint brakes to rest at its acceleration
 // limit, and then the robot holds (or torque off, per stop_mode); outcome kStopRequested. A run
 // may start on hardware that is still active (holding the end of the previous run): it
-// continues from the measured position without toggling the torque.
+// continues from the command the servos hold, without toggling the torque.
 //
 // Joints of the hardware that the trajectory does not name hold their start position. Limits
 // a trajectory carries (JointTrajectory::limits) tighten the hardware's, never loosen them.
@@ -154,7 +159,8 @@ struct ExecutionReport {
   long position_clamped_commands = 0;  // trajectory position outside the limits, all joints
   std::vector<JointPeaks> joints;      // hardware order
   LifecycleState final_state = LifecycleState::kInactive;
-  std::vector<double> start_positions;  // measured before the first command (hardware order)
+  std::vector<double> start_positions;  // where the first command starts from (hardware order)
+  std::vector<double> last_command;     // the last command in force (hardware order)
   static constexpr std::size_t kMaxEvents = 1000;
   std::vector<ExecutionEvent> events;  // the first kMaxEvents (a log sink gets every one)
   long dropped_events = 0;
@@ -216,6 +222,9 @@ class TrajectoryExecutor {
   ExecutorConfig config_;
   Clock& clock_;
   SafetyIo* safety_;
+  // The last command of the previous run while the hardware still holds it (empty when the
+  // torque went off): the next run starts from it.
+  std::vector<double> held_command_;
 };
 
 }  // namespace jl2p::hw
