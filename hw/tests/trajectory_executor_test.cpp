@@ -623,6 +623,17 @@ class SaggingJoint final : public HardwareInterface {
   double position_;
 };
 
+// A SaggingJoint, configured, with its executor.
+struct SaggingRig {
+  explicit SaggingRig(double position, ExecutorConfig config = at_rate(200))
+      : joint(clock, position), executor(joint, {kLimits}, config, clock) {
+    EXPECT_TRUE(joint.configure());
+  }
+  ManualClock clock;
+  SaggingJoint joint;
+  TrajectoryExecutor executor;
+};
+
 std::vector<std::vector<double>> as_rows(const std::vector<double>& values) {
   std::vector<std::vector<double>> rows;
   for (const double v : values) rows.push_back({v});
@@ -632,61 +643,50 @@ std::vector<std::vector<double>> as_rows(const std::vector<double>& values) {
 // The first command starts from where the joint is after enabling (here it settles 0.03 rad),
 // not from the reading before: a step of 0.03 rad in 5 ms would be 6 rad/s.
 TEST(TrajectoryExecutor, TheFirstCommandStartsFromThePositionAfterEnabling) {
-  ManualClock clock;
-  SaggingJoint joint(clock, 0.5);
-  joint.settle = 0.03;
-  ASSERT_TRUE(joint.configure());
-  TrajectoryExecutor executor(joint, {kLimits}, at_rate(200), clock);
-  const ExecutionReport r = executor.run(move({"a"}, 0.5, 0.6, 1.0));
+  SaggingRig rig(0.5);
+  rig.joint.settle = 0.03;
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.5, 0.6, 1.0));
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_DOUBLE_EQ(r.start_positions[0], 0.47);
-  EXPECT_EQ(limit_breach(as_rows(joint.writes), {0.47}, {kLimits}, 0.005), "");
+  EXPECT_EQ(limit_breach(as_rows(rig.joint.writes), {0.47}, {kLimits}, 0.005), "");
 }
 
 // A second run on hardware still holding the first one's end starts from the command the
 // servo holds, not from its sagging measurement (0.02 rad below: a step of 4 rad/s at 200 Hz).
 TEST(TrajectoryExecutor, ASecondRunContinuesFromTheHeldCommand) {
-  ManualClock clock;
-  SaggingJoint joint(clock, 0.0);
-  joint.sag = 0.02;
-  ASSERT_TRUE(joint.configure());
-  TrajectoryExecutor executor(joint, {kLimits}, at_rate(200), clock);
-  ASSERT_TRUE(executor.run(move({"a"}, 0.0, 0.5, 1.0)).completed());
-  const double held = joint.writes.back();
-  const std::size_t first_of_second = joint.writes.size();
-  const ExecutionReport r = executor.run(move({"a"}, 0.5, 0.2, 1.0));
+  SaggingRig rig(0.0);
+  rig.joint.sag = 0.02;
+  ASSERT_TRUE(rig.executor.run(move({"a"}, 0.0, 0.5, 1.0)).completed());
+  const double held = rig.joint.writes.back();
+  const std::size_t first_of_second = rig.joint.writes.size();
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.5, 0.2, 1.0));
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(r.start_positions[0], held);
-  const std::vector<double> second(joint.writes.begin() + static_cast<long>(first_of_second),
-                                   joint.writes.end());
+  const std::vector<double> second(rig.joint.writes.begin() + static_cast<long>(first_of_second),
+                                   rig.joint.writes.end());
   EXPECT_EQ(limit_breach(as_rows(second), {held}, {kLimits}, 0.005), "");
 }
 
 // A cycle that ends 0.1 s late is not caught up by running the next ones back to back: every
 // write stays at least one period after the one before.
 TEST(TrajectoryExecutor, ALateCycleIsNotCaughtUp) {
-  ManualClock clock;
-  SaggingJoint joint(clock, 0.0);
-  joint.stall_at_write = 50;
-  ASSERT_TRUE(joint.configure());
-  TrajectoryExecutor executor(joint, {kLimits}, at_rate(200), clock);
-  const ExecutionReport r = executor.run(move({"a"}, 0.0, 0.5, 1.0));
+  SaggingRig rig(0.0);
+  rig.joint.stall_at_write = 50;
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.5, 1.0));
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(r.deadline_misses, 1);
-  for (std::size_t k = 1; k < joint.write_times.size(); ++k) {
-    EXPECT_GE(joint.write_times[k] - joint.write_times[k - 1], 0.005 - 1e-9) << "write " << k;
+  for (std::size_t k = 1; k < rig.joint.write_times.size(); ++k) {
+    EXPECT_GE(rig.joint.write_times[k] - rig.joint.write_times[k - 1], 0.005 - 1e-9)
+        << "write " << k;
   }
   EXPECT_NEAR(r.elapsed_s, 0.1 + 201 * 0.005, 1e-9);
 }
 
 // Torque off at the end that the drive does not confirm is not "completed".
 TEST(TrajectoryExecutor, AFailedTorqueOffAtTheEndIsABusFault) {
-  ManualClock clock;
-  SaggingJoint joint(clock, 0.0);
-  joint.fail_deactivate = true;
-  ASSERT_TRUE(joint.configure());
-  TrajectoryExecutor executor(joint, {kLimits}, at_rate(100, StopMode::kTorqueOff), clock);
-  const ExecutionReport r = executor.run(move({"a"}, 0.0, 0.2, 0.5));
+  SaggingRig rig(0.0, at_rate(100, StopMode::kTorqueOff));
+  rig.joint.fail_deactivate = true;
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.0, 0.2, 0.5));
   EXPECT_EQ(r.outcome, ExecutionOutcome::kBusFault);
   EXPECT_THAT(r.message,
               HasSubstr("but the hardware could not be deactivated: disable write timed out"));
