@@ -316,8 +316,8 @@ Plan RunSession::plan_motion(const Motion& motion, const std::string& source) {
   plan.human = motion;
   RetargetOptions options;
   options.start_pose = start_pose();
-  // At the control rate, so that the executor's linear interpolation adds no velocity corners
-  // between coarse motion-rate steps (which would exceed the acceleration limits).
+  // At the control rate, so that the executor plays the retargeted steps exactly (its spline
+  // between coarse motion-rate steps can need more acceleration than the limits allow).
   options.rate_hz = hardware_config_.executor.rate_hz;
   const auto start = std::chrono::steady_clock::now();
   auto result = std::make_shared<RetargetResult>(retarget_motion(mapping_, motion, source, options));
