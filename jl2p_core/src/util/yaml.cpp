@@ -12,8 +12,9 @@ std::string format_location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
-// InputError at the second occurrence of a key repeated in any map of the document: a repeated
-// key would otherwise keep its first value and silently drop the other.
+// InputError at the second occurrence of a key repeated in any map of the document (a repeated
+// key would otherwise keep its first value and silently drop the other), and at a key that is
+// not a plain value (yaml-cpp would throw its own exception at the first look at it).
 void reject_repeated_keys(const YAML::Node& node, const std::string& source,
                           const std::string& path) {
   if (node.IsSequence()) {
@@ -25,7 +26,12 @@ void reject_repeated_keys(const YAML::Node& node, const std::string& source,
   if (!node.IsMap()) return;
   std::vector<std::pair<std::string, YAML::Mark>> seen;
   for (const auto& item : node) {
-    const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string();
+    if (!item.first.IsScalar()) {  // "? [a, b]" or "? " with nothing: no configuration key
+      throw InputError(
+          format_location(source, item.first.Mark()) + (path.empty() ? "" : ": " + path),
+          "a key must be a plain word, not a list, a map or nothing");
+    }
+    const std::string key = item.first.Scalar();
     const std::string child = path.empty() ? key : path + "." + key;
     for (const auto& [other, mark] : seen) {
       if (other == key && item.first.IsScalar()) {

@@ -13,6 +13,7 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
+#include "jl2p/util/yaml.hpp"
 
 namespace jl2p {
 namespace {
@@ -45,6 +46,7 @@ TEST(FuzzRegressions, EveryReaderHandlesEverySavedInput) {
       expect_clean(name, [&] { parse_humanml3d_texts(bytes, "id", 1.0, name); });
       expect_clean(name, [&] { parse_motion_csv(bytes, name); });
       expect_clean(name, [&] { parse_motion_json(bytes, name); });
+      expect_clean(name, [&] { (void)YamlNode::load_string(bytes, name).keys(); });
     }
   }
   EXPECT_GE(files, 9u);  // the seeds at least

@@ -71,6 +71,12 @@ TEST(Yaml, ARepeatedKeyIsAnErrorWhereItRepeats) {
   EXPECT_EQ(error_of("joints:\n  - {name: a}\n  - name: b\n    limits: {lower: 0, lower: 1}\n"),
             "hw.yaml:4:24: joints[1].limits.lower: key 'lower' appears twice (first at line 4)");
   EXPECT_EQ(error_of("a: {x: 1}\nb: {x: 2}\n"), "");  // the same key in two maps is fine
+
+  // A key that is not a plain value (found by fuzz_yaml: yaml-cpp threw its own exception).
+  EXPECT_EQ(error_of("? [a, b]\n: 1\n"),
+            "hw.yaml:1:3: a key must be a plain word, not a list, a map or nothing");
+  EXPECT_EQ(error_of("joints:\n  ? \n  : 1\n"),
+            "hw.yaml:3:3: joints: a key must be a plain word, not a list, a map or nothing");
 }
 
 TEST(Yaml, NanAndInfinityAreRejected) {
