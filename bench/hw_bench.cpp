@@ -60,7 +60,8 @@ JointTrajectory smooth_trajectory() {
   t.positions.resize(steps, kJoints);
   for (int k = 0; k < steps; ++k) {
     t.times_s.push_back(0.01 * k);
-    for (int j = 0; j < kJoints; ++j) t.positions(k, j) = 0.5 * std::sin(0.01 * k * (1.0 + 0.1 * j));
+    for (int j = 0; j < kJoints; ++j)
+      t.positions(k, j) = 0.5 * std::sin(0.01 * k * (1.0 + 0.1 * j));
   }
   return t;
 }
@@ -112,7 +113,8 @@ BENCHMARK(BM_ExecutorCycle20JointsExecutorOnly)->Unit(benchmark::kMillisecond);
 void servo_codec_cycle(benchmark::State& state, const ServoProtocol& protocol, int goal_size,
                        int read_length, bool dynamixel) {
   std::vector<std::uint8_t> ids(kJoints);
-  for (int i = 0; i < kJoints; ++i) ids[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(i + 1);
+  for (int i = 0; i < kJoints; ++i)
+    ids[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(i + 1);
   // The replies as a servo bus would return them, back to back.
   Bytes replies;
   for (std::uint8_t id : ids) {
@@ -130,10 +132,13 @@ void servo_codec_cycle(benchmark::State& state, const ServoProtocol& protocol, i
   std::int64_t checksum = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < ids.size(); ++i) {
-      protocol.encode_value(2048 + static_cast<std::int64_t>(i), goal_size, goals.data() + i * static_cast<std::size_t>(goal_size));
+      protocol.encode_value(2048 + static_cast<std::int64_t>(i), goal_size,
+                            goals.data() + i * static_cast<std::size_t>(goal_size));
     }
-    const Bytes write = protocol.sync_write(dynamixel ? 116 : 42, static_cast<std::uint16_t>(goal_size), ids, goals);
-    const Bytes read = protocol.sync_read(dynamixel ? 128 : 56, static_cast<std::uint16_t>(read_length), ids);
+    const Bytes write = protocol.sync_write(dynamixel ? 116 : 42,
+                                            static_cast<std::uint16_t>(goal_size), ids, goals);
+    const Bytes read =
+        protocol.sync_read(dynamixel ? 128 : 56, static_cast<std::uint16_t>(read_length), ids);
     std::span<const std::uint8_t> rest(replies);
     ServoReply reply;
     for (std::size_t i = 0; i < ids.size(); ++i) {

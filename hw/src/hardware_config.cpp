@@ -40,8 +40,8 @@ BackendKind parse_backend(const YamlNode& node) {
 ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
   ExecutorConfig config;
   if (!node) return config;
-  node->expect_keys({"rate_hz", "tracking_tolerance", "stop_mode", "fault_deadline_s", "max_attempts",
-                     "allow_limiting"});
+  node->expect_keys({"rate_hz", "tracking_tolerance", "stop_mode", "fault_deadline_s",
+                     "max_attempts", "allow_limiting"});
   config.rate_hz = node->get_or<double>("rate_hz", config.rate_hz);
   config.tracking_tolerance = node->get_or<double>("tracking_tolerance", config.tracking_tolerance);
   config.fault_deadline_s = node->get_or<double>("fault_deadline_s", config.fault_deadline_s);
@@ -56,7 +56,8 @@ ExecutorConfig parse_executor(const std::optional<YamlNode>& node) {
 }
 
 // The tighter of the file's limits (any field may be absent) and the robot's.
-JointLimits parse_limits(const YamlNode& joint, const std::string& name, const RobotJointLimits* robot) {
+JointLimits parse_limits(const YamlNode& joint, const std::string& name,
+                         const RobotJointLimits* robot) {
   JointLimits limits = robot != nullptr ? robot->limits : JointLimits{};
   const auto node = joint.find("limits");
   if (node) {
@@ -98,7 +99,8 @@ SimJointParams parse_sim_joint(const YamlNode& joint, const JointLimits& limits)
   params.max_velocity = limits.velocity;
   // 0 where it is strictly inside the limits, else their middle (never on a limit, where
   // noise alone would put the measured start outside and the executor would refuse).
-  params.initial_position = limits.lower < 0.0 && 0.0 < limits.upper ? 0.0 : 0.5 * (limits.lower + limits.upper);
+  params.initial_position =
+      limits.lower < 0.0 && 0.0 < limits.upper ? 0.0 : 0.5 * (limits.lower + limits.upper);
   const auto node = joint.find("sim");
   if (!node) return params;
   node->expect_keys({"time_constant_s", "max_velocity", "initial_position"});
@@ -141,10 +143,11 @@ void parse_sim(const std::optional<YamlNode>& node, const std::vector<std::strin
   if (sim.latency_s < 0.0) (*node)["latency_s"].fail("must be >= 0");
   const auto faults = node->find("faults");
   if (!faults) return;
-  faults->expect_keys({"stop_answering_after_cycles", "transient_failure", "stuck_joint",
-                       "drifting_joint"});
+  faults->expect_keys(
+      {"stop_answering_after_cycles", "transient_failure", "stuck_joint", "drifting_joint"});
   if (faults->has("stop_answering_after_cycles")) {
-    sim.faults.stop_answering_after_cycles = non_negative_cycles(*faults, "stop_answering_after_cycles");
+    sim.faults.stop_answering_after_cycles =
+        non_negative_cycles(*faults, "stop_answering_after_cycles");
   }
   if (const auto f = faults->find("transient_failure")) {
     f->expect_keys({"after_cycles", "count"});
@@ -156,7 +159,8 @@ void parse_sim(const std::optional<YamlNode>& node, const std::vector<std::strin
   }
   if (const auto f = faults->find("stuck_joint")) {
     f->expect_keys({"joint", "after_cycles"});
-    sim.faults.stuck_joint = SimFaults::Stuck{fault_joint(*f, names), non_negative_cycles(*f, "after_cycles")};
+    sim.faults.stuck_joint =
+        SimFaults::Stuck{fault_joint(*f, names), non_negative_cycles(*f, "after_cycles")};
   }
   if (const auto f = faults->find("drifting_joint")) {
     f->expect_keys({"joint", "rate", "after_cycles"});
@@ -188,7 +192,6 @@ std::optional<GpioConfig> parse_gpio(const std::optional<YamlNode>& node) {
   return gpio;
 }
 
-
 std::uint16_t register_address(const YamlNode& node) {
   const auto address = node.as<long>();
   if (address < 0 || address > 0xFFFF) node.fail("register address must be in [0, 65535]");
@@ -211,7 +214,8 @@ ServoBusConfig parse_servo_bus(BackendKind backend, const YamlNode& root) {
     config.kind = ServoBusKind::kFeetechSts;
     if (const auto series = bus.find("series")) {
       config.kind = parse_choice<ServoBusKind>(
-          *series, "series", {{"sts", ServoBusKind::kFeetechSts}, {"scs", ServoBusKind::kFeetechScs}});
+          *series, "series",
+          {{"sts", ServoBusKind::kFeetechSts}, {"scs", ServoBusKind::kFeetechScs}});
     }
   } else {
     bus.expect_keys({"device", "baud", "reply_timeout_s", "sync_read", "control_table"});
@@ -235,7 +239,8 @@ ServoBusConfig parse_servo_bus(BackendKind backend, const YamlNode& root) {
     if (const auto v = t->find("goal_position")) c.goal_position = register_address(*v);
     if (const auto v = t->find("goal_position_size")) c.goal_position_size = register_size(*v);
     if (const auto v = t->find("present_position")) c.present_position = register_address(*v);
-    if (const auto v = t->find("present_position_size")) c.present_position_size = register_size(*v);
+    if (const auto v = t->find("present_position_size"))
+      c.present_position_size = register_size(*v);
     if (const auto v = t->find("present_velocity")) {
       if (v->is_null()) {
         c.present_velocity.reset();
@@ -243,7 +248,8 @@ ServoBusConfig parse_servo_bus(BackendKind backend, const YamlNode& root) {
         c.present_velocity = register_address(*v);
       }
     }
-    if (const auto v = t->find("present_velocity_size")) c.present_velocity_size = register_size(*v);
+    if (const auto v = t->find("present_velocity_size"))
+      c.present_velocity_size = register_size(*v);
     if (const auto v = t->find("velocity_unit_rpm")) {
       c.velocity_unit_rpm = v->as<double>();
       if (!(c.velocity_unit_rpm > 0.0)) v->fail("must be > 0");
@@ -266,7 +272,8 @@ ServoJointConfig parse_servo_joint(const YamlNode& joint, const std::string& nam
   if (s.direction != 1 && s.direction != -1) joint["direction"].fail("must be 1 or -1");
   if (const auto range = joint.find("position_range")) {
     const auto values = range->as<std::vector<long>>();
-    if (values.size() != 2 || values[0] > values[1]) range->fail("expected [min_counts, max_counts]");
+    if (values.size() != 2 || values[0] > values[1])
+      range->fail("expected [min_counts, max_counts]");
     s.min_counts = values[0];
     s.max_counts = values[1];
   }
@@ -283,7 +290,6 @@ ServoJointConfig parse_servo_joint(const YamlNode& joint, const std::string& nam
   return s;
 }
 
-
 int bounded_int(const YamlNode& node, int lower, int upper, const char* what) {
   const int value = node.as<int>();
   if (value < lower || value > upper) {
@@ -298,9 +304,10 @@ std::vector<ModbusRegisterWrite> parse_register_writes(const std::optional<YamlN
   if (!node) return writes;
   for (const YamlNode& w : node->elements()) {
     w.expect_keys({"slave", "address", "value"});
-    writes.push_back({bounded_int(w["slave"], 0, 247, "slave id"),
-                      bounded_int(w["address"], 0, 65535, "register address"),
-                      static_cast<std::uint16_t>(bounded_int(w["value"], 0, 65535, "register value"))});
+    writes.push_back(
+        {bounded_int(w["slave"], 0, 247, "slave id"),
+         bounded_int(w["address"], 0, 65535, "register address"),
+         static_cast<std::uint16_t>(bounded_int(w["value"], 0, 65535, "register value"))});
   }
   return writes;
 }
@@ -312,7 +319,8 @@ ModbusConfig parse_modbus(const YamlNode& root) {
                    "disable_sequence"});
   ModbusConfig config;
   config.transport = parse_choice<ModbusTransport>(
-      bus["transport"], "transport", {{"tcp", ModbusTransport::kTcp}, {"rtu", ModbusTransport::kRtu}});
+      bus["transport"], "transport",
+      {{"tcp", ModbusTransport::kTcp}, {"rtu", ModbusTransport::kRtu}});
   if (config.transport == ModbusTransport::kTcp) {
     config.host = bus.get<std::string>("host");
     config.port = bounded_int(bus["port"], 1, 65535, "port");
@@ -321,15 +329,19 @@ ModbusConfig parse_modbus(const YamlNode& root) {
     config.baud = bus.get_or<int>("baud", config.baud);
     if (config.baud <= 0) bus["baud"].fail("must be > 0");
     if (const auto parity = bus.find("parity")) {
-      config.parity = parse_choice<char>(*parity, "parity", {{"none", 'N'}, {"even", 'E'}, {"odd", 'O'}});
+      config.parity =
+          parse_choice<char>(*parity, "parity", {{"none", 'N'}, {"even", 'E'}, {"odd", 'O'}});
     }
-    if (const auto bits = bus.find("data_bits")) config.data_bits = bounded_int(*bits, 5, 8, "data_bits");
-    if (const auto bits = bus.find("stop_bits")) config.stop_bits = bounded_int(*bits, 1, 2, "stop_bits");
+    if (const auto bits = bus.find("data_bits"))
+      config.data_bits = bounded_int(*bits, 5, 8, "data_bits");
+    if (const auto bits = bus.find("stop_bits"))
+      config.stop_bits = bounded_int(*bits, 1, 2, "stop_bits");
     config.rs485 = bus.get_or<bool>("rs485", config.rs485);
   }
   config.response_timeout_s = bus.get_or<double>("response_timeout_s", config.response_timeout_s);
   if (!(config.response_timeout_s > 0.0)) bus["response_timeout_s"].fail("must be > 0");
-  if (const auto retries = bus.find("retries")) config.retries = bounded_int(*retries, 0, 10, "retries");
+  if (const auto retries = bus.find("retries"))
+    config.retries = bounded_int(*retries, 0, 10, "retries");
   config.enable_sequence = parse_register_writes(bus.find("enable_sequence"));
   config.disable_sequence = parse_register_writes(bus.find("disable_sequence"));
   return config;
@@ -352,8 +364,8 @@ ModbusRegister parse_modbus_register(const YamlNode& node, bool goal) {
   }
   if (r.address + register_count(r.type) > 65536) node["address"].fail("register runs past 65535");
   if (const auto order = node.find("word_order")) {
-    r.word_order = parse_choice<WordOrder>(*order, "word_order",
-                                           {{"big", WordOrder::kBig}, {"little", WordOrder::kLittle}});
+    r.word_order = parse_choice<WordOrder>(
+        *order, "word_order", {{"big", WordOrder::kBig}, {"little", WordOrder::kLittle}});
   }
   if (const auto table = node.find("table")) {
     r.table = parse_choice<RegisterTable>(
@@ -373,7 +385,9 @@ ModbusJointConfig parse_modbus_joint(const YamlNode& joint, const std::string& n
   m.offset = joint.get_or<double>("offset", m.offset);
   m.direction = joint.get_or<int>("direction", m.direction);
   if (m.direction != 1 && m.direction != -1) joint["direction"].fail("must be 1 or -1");
-  check_modbus_limits(m, limits, (joint.has("limits") ? joint["limits"] : joint).where() + ": joint '" + name + "'");
+  check_modbus_limits(
+      m, limits,
+      (joint.has("limits") ? joint["limits"] : joint).where() + ": joint '" + name + "'");
   return m;
 }
 
@@ -402,9 +416,11 @@ HardwareConfig load_hardware_config(const std::filesystem::path& path,
   return parse_hardware_config(YamlNode::load_file(path), robot);
 }
 
-HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJointLimits> robot) {
+HardwareConfig parse_hardware_config(const YamlNode& root,
+                                     std::span<const RobotJointLimits> robot) {
   if (!root.is_map()) root.fail("a hardware config must be a map with 'backend' and 'joints'");
-  root.expect_keys({"backend", "executor", "sim", "gpio", "joints", "dynamixel", "feetech", "modbus"});
+  root.expect_keys(
+      {"backend", "executor", "sim", "gpio", "joints", "dynamixel", "feetech", "modbus"});
   HardwareConfig config;
   config.source = root.location();
   config.backend = parse_backend(root["backend"]);
@@ -425,8 +441,8 @@ HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const Robot
       joint.expect_keys({"name", "limits", "sim", "id", "counts_per_revolution", "zero_offset",
                          "direction", "position_range"});
     } else if (modbus) {
-      joint.expect_keys({"name", "limits", "sim", "slave", "goal", "present", "scale", "offset",
-                         "direction"});
+      joint.expect_keys(
+          {"name", "limits", "sim", "slave", "goal", "present", "scale", "offset", "direction"});
     } else {
       joint.expect_keys({"name", "limits", "sim"});
     }
@@ -439,8 +455,8 @@ HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const Robot
       const auto it = std::find_if(robot.begin(), robot.end(),
                                    [&](const RobotJointLimits& r) { return r.name == name; });
       if (it == robot.end()) {
-        name_node.fail("'" + name + "' is not a joint of the robot (robot joints: " +
-                       join(robot_names) + ")");
+        name_node.fail("'" + name +
+                       "' is not a joint of the robot (robot joints: " + join(robot_names) + ")");
       }
       robot_joint = &*it;
     }
@@ -450,7 +466,8 @@ HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const Robot
     if (servo_bus) {
       config.servo_bus->joints.push_back(parse_servo_joint(joint, name, config.limits.back()));
     }
-    if (modbus) config.modbus->joints.push_back(parse_modbus_joint(joint, name, config.limits.back()));
+    if (modbus)
+      config.modbus->joints.push_back(parse_modbus_joint(joint, name, config.limits.back()));
   }
   if (modbus) {
     // The register map as a whole (no two joints on one register): checked by the backend,
@@ -480,10 +497,11 @@ std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, c
   if (dry_run || config.backend == BackendKind::kSim) {
     return std::make_unique<SimHardware>(config.joint_names, config.sim, clock);
   }
-  if (config.servo_bus) return std::make_unique<ServoBusHardware>(config.joint_names, *config.servo_bus);
+  if (config.servo_bus)
+    return std::make_unique<ServoBusHardware>(config.joint_names, *config.servo_bus);
   if (config.modbus) return std::make_unique<ModbusHardware>(config.joint_names, *config.modbus);
-  throw InputError(config.source, std::string("backend '") + to_string(config.backend) +
-                                      "' cannot be created");
+  throw InputError(config.source,
+                   std::string("backend '") + to_string(config.backend) + "' cannot be created");
 }
 
 std::unique_ptr<SafetyIo> make_safety_io(const HardwareConfig& config, bool dry_run) {

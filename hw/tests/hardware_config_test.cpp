@@ -57,7 +57,7 @@ TEST(HardwareConfig, ReadsEveryFieldOfASimConfig) {
   EXPECT_EQ(c.sim.latency_s, 0.004);
   EXPECT_EQ(c.sim.joints[0].time_constant_s, 0.03);
   EXPECT_EQ(c.sim.joints[0].initial_position, 0.25);
-  EXPECT_EQ(c.sim.joints[0].max_velocity, 2.0);  // defaults to the velocity limit
+  EXPECT_EQ(c.sim.joints[0].max_velocity, 2.0);       // defaults to the velocity limit
   EXPECT_EQ(c.sim.joints[1].initial_position, 1.05);  // 0 is outside [0.1, 2]: the middle
   ASSERT_TRUE(c.sim.faults.stuck_joint);
   EXPECT_EQ(c.sim.faults.stuck_joint->joint, 1u);
@@ -92,8 +92,9 @@ TEST(HardwareConfig, LimitsMayComeFromTheRobotAlone) {
   EXPECT_THAT(error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1}}]\n"),
               HasSubstr("joints[0].limits: joint 'a' needs a finite velocity limit"));
   // Without an acceleration limit the executor could not bound the commands' acceleration.
-  EXPECT_THAT(error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
-              HasSubstr("hw.yaml:2:28: joints[0].limits: joint 'a' needs a finite acceleration limit"));
+  EXPECT_THAT(
+      error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1}}]\n"),
+      HasSubstr("hw.yaml:2:28: joints[0].limits: joint 'a' needs a finite acceleration limit"));
   const std::vector<RobotJointLimits> no_acceleration = {{"a", JointLimits{-1.0, 1.0, 2.0}}};
   EXPECT_THAT(error_of("backend: sim\njoints: [{name: a}]\n", no_acceleration),
               HasSubstr("needs a finite acceleration limit (rad/s^2), here or in the robot model"));
@@ -102,28 +103,39 @@ TEST(HardwareConfig, LimitsMayComeFromTheRobotAlone) {
 TEST(HardwareConfig, ErrorsNameTheFileLineAndKey) {
   EXPECT_THAT(error_of("backend: warp\njoints: []\n"),
               HasSubstr("hw.yaml:1:10: backend: unknown backend 'warp'"));
-  EXPECT_THAT(error_of("backend: sim\njoints: []\n"), HasSubstr("joints: needs at least one joint"));
+  EXPECT_THAT(error_of("backend: sim\njoints: []\n"),
+              HasSubstr("joints: needs at least one joint"));
   EXPECT_THAT(error_of("backend: sim\nexecutor: {rate_hz: 0}\njoints: [{name: a}]\n"),
               HasSubstr("hw.yaml:2:11: executor: rate_hz must be in [10, 2000] Hz, got 0"));
   EXPECT_THAT(error_of("backend: sim\nexecutor: {stop_mode: brake}\njoints: [{name: a}]\n"),
               HasSubstr("executor.stop_mode: unknown stop_mode 'brake'"));
+  EXPECT_THAT(error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: 1, upper: -1, "
+                       "velocity: 1, acceleration: 5}}\n"),
+              HasSubstr("lower limit 1 is above upper limit -1"));
   EXPECT_THAT(
-      error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: 1, upper: -1, velocity: 1, acceleration: 5}}\n"),
-      HasSubstr("lower limit 1 is above upper limit -1"));
-  EXPECT_THAT(error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, veloctiy: 1}}\n"),
-              HasSubstr("joints[0].limits.veloctiy: unknown key 'veloctiy'"));
-  EXPECT_THAT(error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"
-                       "  - {name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
-              HasSubstr("joints[1].name: joint 'a' appears twice"));
-  EXPECT_THAT(error_of("backend: sim\nsim: {faults: {stuck_joint: {joint: b, after_cycles: 1}}}\n"
-                       "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
-              HasSubstr("sim.faults.stuck_joint.joint: unknown joint 'b' (joints: a)"));
-  EXPECT_THAT(error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5},"
-                       " sim: {initial_position: 3}}]\n"),
-              HasSubstr("joints[0].sim.initial_position: must be within the joint's limits [-1, 1]"));
-  EXPECT_THAT(error_of("backend: sim\ngpio: {chip: gpiochip0}\n"
-                       "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
-              HasSubstr("gpio: gpio needs an enable or an estop line"));
+      error_of(
+          "backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, veloctiy: 1}}\n"),
+      HasSubstr("joints[0].limits.veloctiy: unknown key 'veloctiy'"));
+  EXPECT_THAT(
+      error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, velocity: 1, "
+               "acceleration: 5}}\n"
+               "  - {name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
+      HasSubstr("joints[1].name: joint 'a' appears twice"));
+  EXPECT_THAT(
+      error_of(
+          "backend: sim\nsim: {faults: {stuck_joint: {joint: b, after_cycles: 1}}}\n"
+          "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
+      HasSubstr("sim.faults.stuck_joint.joint: unknown joint 'b' (joints: a)"));
+  EXPECT_THAT(
+      error_of("backend: sim\njoints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, "
+               "acceleration: 5},"
+               " sim: {initial_position: 3}}]\n"),
+      HasSubstr("joints[0].sim.initial_position: must be within the joint's limits [-1, 1]"));
+  EXPECT_THAT(
+      error_of(
+          "backend: sim\ngpio: {chip: gpiochip0}\n"
+          "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n"),
+      HasSubstr("gpio: gpio needs an enable or an estop line"));
 }
 
 TEST(HardwareConfig, LoadsAFileAndMakesTheSim) {
@@ -144,7 +156,8 @@ TEST(HardwareConfig, LoadsAFileAndMakesTheSim) {
 
 TEST(HardwareConfig, ReadsGpioLines) {
   const HardwareConfig c = parse(
-      "backend: sim\ngpio: {chip: gpiochip3, enable: {offset: 17}, estop: {offset: 27, active_low: true}}\n"
+      "backend: sim\ngpio: {chip: gpiochip3, enable: {offset: 17}, estop: {offset: 27, active_low: "
+      "true}}\n"
       "joints: [{name: a, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}]\n");
   ASSERT_TRUE(c.gpio);
   EXPECT_EQ(c.gpio->chip, "gpiochip3");

@@ -22,8 +22,8 @@
 namespace jl2p::hw {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::ChildProcess;
+using ::testing::HasSubstr;
 using testing::ModbusTestServer;
 
 std::vector<std::uint16_t> encode(double value, RegisterType type, WordOrder order) {
@@ -59,7 +59,8 @@ TEST(ModbusRegisters, EncodeEveryTypeAndWordOrder) {
 
 // Three joints: a and b on slave 1 with consecutive int32 goals (holding 0-3) and consecutive
 // input-register presents (100-103); c on slave 2 with an int16 goal and present, reversed.
-ModbusConfig three_joints(ModbusTransport transport, int port_or_baud, const std::string& device = {}) {
+ModbusConfig three_joints(ModbusTransport transport, int port_or_baud,
+                          const std::string& device = {}) {
   ModbusConfig c;
   c.transport = transport;
   c.port = port_or_baud;
@@ -112,8 +113,9 @@ TEST(ModbusHardware, DrivesOverTcp) {
   ModbusTestServer server({1, 2});
   make_drive(server);
   // The drives stand at a = 0.1 rad, b = -0.2 rad, c = 0.3 rad.
-  for (const auto& [address, words] : {std::pair{100, encode(1000, RegisterType::kInt32, WordOrder::kBig)},
-                                      std::pair{102, encode(-2000, RegisterType::kInt32, WordOrder::kLittle)}}) {
+  for (const auto& [address, words] :
+       {std::pair{100, encode(1000, RegisterType::kInt32, WordOrder::kBig)},
+        std::pair{102, encode(-2000, RegisterType::kInt32, WordOrder::kLittle)}}) {
     server.set_register(1, RegisterTable::kInput, address, words[0]);
     server.set_register(1, RegisterTable::kInput, address + 1, words[1]);
   }
@@ -170,8 +172,9 @@ TEST(ModbusHardware, TimeoutsAreRetriedThenReported) {
   server.ignore_requests(100);
   const HardwareResult r = hw.read(state);
   EXPECT_FALSE(r);
-  EXPECT_THAT(r.message, HasSubstr("slave 1, input registers 100-103 (joints 'a', 'b'): read failed "
-                                   "after 2 attempts: Connection timed out"));
+  EXPECT_THAT(r.message,
+              HasSubstr("slave 1, input registers 100-103 (joints 'a', 'b'): read failed "
+                        "after 2 attempts: Connection timed out"));
 }
 
 TEST(ModbusHardware, ASilentSlaveAndARefusedConnectionAreReported) {
@@ -199,7 +202,8 @@ TEST(ModbusHardware, ACommandBeyondTheRegisterTypeWritesNothing) {
   const int before = server.requests(16);
   const HardwareResult r = hw.write({0.0, 0.0, -40.0});  // 40500 counts > int16
   EXPECT_FALSE(r);
-  EXPECT_THAT(r.message, HasSubstr("joint 'c': command -40 rad is 40500 counts, beyond its int16 goal register; nothing written"));
+  EXPECT_THAT(r.message, HasSubstr("joint 'c': command -40 rad is 40500 counts, beyond its int16 "
+                                   "goal register; nothing written"));
   EXPECT_EQ(server.requests(16), before);
 }
 
@@ -251,7 +255,8 @@ struct MisbehavingDriveRun {
   }
 };
 
-MisbehavingDriveRun run_on_misbehaving_drive(const std::function<void(ModbusTestServer&)>& misbehave) {
+MisbehavingDriveRun run_on_misbehaving_drive(
+    const std::function<void(ModbusTestServer&)>& misbehave) {
   ModbusTestServer server({1, 2});
   make_drive(server);
   ModbusHardware hw({"a", "b", "c"}, three_joints(ModbusTransport::kTcp, server.port()));
@@ -279,7 +284,8 @@ MisbehavingDriveRun run_on_misbehaving_drive(const std::function<void(ModbusTest
 }
 
 TEST(ModbusHardware, ARunRecoversFromAConnectionTheDriveClosed) {
-  const auto run = run_on_misbehaving_drive([](ModbusTestServer& s) { s.close_connection_after(1); });
+  const auto run =
+      run_on_misbehaving_drive([](ModbusTestServer& s) { s.close_connection_after(1); });
   EXPECT_TRUE(run.report.completed()) << run.report.message;
   EXPECT_TRUE(run.noticed(": reconnected after: ")) << run.report.message;
   EXPECT_TRUE(run.disabled);
@@ -333,7 +339,8 @@ joints:
     present: {address: 12, type: float32, word_order: little, table: input}
     scale: 57.29577951308232
     limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}
-)", "drive.yaml");
+)",
+                                                 "drive.yaml");
   ASSERT_TRUE(c.modbus);
   EXPECT_EQ(c.modbus->transport, ModbusTransport::kRtu);
   EXPECT_EQ(c.modbus->parity, 'E');
@@ -346,16 +353,27 @@ joints:
   ManualClock clock;
   EXPECT_EQ(make_hardware(c, clock, false)->describe(), "modbus rtu /dev/ttyUSB1");
 
-  const auto error = [](const std::string& text) { return testing::config_error(text, "drive.yaml"); };
-  const std::string head = "backend: modbus\nmodbus: {transport: tcp, host: 10.0.0.2, port: 502}\njoints:\n";
-  EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0, type: int16}, present: {address: 1, type: int16},\n"
-                           "     scale: 100000, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
-              HasSubstr("joints[0].limits: joint 'a': limit -1 rad is -1e+05 counts, beyond what the int16 goal register holds"));
-  EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0, type: int64}, present: {address: 1},\n"
-                           "     limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
-              HasSubstr("joints[0].goal.type: unknown register type 'int64'"));
-  EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0}, present: {address: 10}, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"
-                           "  - {name: b, slave: 1, goal: {address: 1}, present: {address: 12}, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
+  const auto error = [](const std::string& text) {
+    return testing::config_error(text, "drive.yaml");
+  };
+  const std::string head =
+      "backend: modbus\nmodbus: {transport: tcp, host: 10.0.0.2, port: 502}\njoints:\n";
+  EXPECT_THAT(
+      error(head +
+            "  - {name: a, slave: 1, goal: {address: 0, type: int16}, present: {address: 1, type: "
+            "int16},\n"
+            "     scale: 100000, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
+      HasSubstr("joints[0].limits: joint 'a': limit -1 rad is -1e+05 counts, beyond what the int16 "
+                "goal register holds"));
+  EXPECT_THAT(
+      error(head +
+            "  - {name: a, slave: 1, goal: {address: 0, type: int64}, present: {address: 1},\n"
+            "     limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
+      HasSubstr("joints[0].goal.type: unknown register type 'int64'"));
+  EXPECT_THAT(error(head + "  - {name: a, slave: 1, goal: {address: 0}, present: {address: 10}, "
+                           "limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"
+                           "  - {name: b, slave: 1, goal: {address: 1}, present: {address: 12}, "
+                           "limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
               HasSubstr("modbus: modbus: joints 'a' and 'b' share goal register 1 of slave 1"));
   EXPECT_THAT(error("backend: modbus\nmodbus: {transport: udp}\njoints: [{name: a}]\n"),
               HasSubstr("modbus.transport: unknown transport 'udp'"));
@@ -370,7 +388,8 @@ struct PtyPair {
 
 // socat -d -d prints "... N PTY is /dev/pts/N" for each end once it is open.
 std::optional<PtyPair> start_socat() {
-  PtyPair pair{ChildProcess::start({"socat", "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0"}, 2), {}, {}};
+  PtyPair pair{
+      ChildProcess::start({"socat", "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0"}, 2), {}, {}};
   if (!pair.socat) return std::nullopt;
   std::vector<std::string> ends;
   while (ends.size() < 2) {
@@ -435,7 +454,10 @@ TEST(ModbusHardware, AnRtuReplyWithABadCrcIsReported) {
   const HardwareResult r = hw.configure();
   answerer.join();
   EXPECT_FALSE(r);
-  EXPECT_THAT(r.message, HasSubstr("slave 2, holding register 20 (joint 'c'): read failed after 2 attempts: Invalid CRC"));
+  EXPECT_THAT(
+      r.message,
+      HasSubstr(
+          "slave 2, holding register 20 (joint 'c'): read failed after 2 attempts: Invalid CRC"));
 }
 
 // ---- pymodbus, an independent implementation of the protocol ----

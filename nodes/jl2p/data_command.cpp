@@ -15,10 +15,13 @@ struct CorpusFlags {
   bool force = false;
 
   void add_to(CLI::App& app) {
-    app.add_option("--fps", fps, "Frame rate of the dataset files (12.5 as the paper, 8.333 as the authors' code)")
+    app.add_option(
+           "--fps", fps,
+           "Frame rate of the dataset files (12.5 as the paper, 8.333 as the authors' code)")
         ->capture_default_str()
         ->check(number_in(1.0, kMaxFps, "frames per second"));
-    app.add_option("--facing-sigma", facing_sigma_s, "Gaussian smoothing of the facing direction, seconds (0 = none)")
+    app.add_option("--facing-sigma", facing_sigma_s,
+                   "Gaussian smoothing of the facing direction, seconds (0 = none)")
         ->capture_default_str()
         ->check(number_in(0.0, 10.0, "s"));
     app.add_flag("--force", force, "Replace an existing corpus in --out");
@@ -45,7 +48,8 @@ void register_data_command(CommandRegistry& registry) {
     auto variation = std::make_shared<Variation>(Variation::kVaried);
     auto flags = std::make_shared<CorpusFlags>();
     CLI::App& app = registry.add(
-        "synth", "Generate the procedural motion-language corpus (motions, sentences, labels, splits)",
+        "synth",
+        "Generate the procedural motion-language corpus (motions, sentences, labels, splits)",
         [=] {
           CorpusOptions options = flags->options();
           options.variation = *variation;
@@ -53,12 +57,18 @@ void register_data_command(CommandRegistry& registry) {
         },
         &group);
     app.add_option("--out", *out, "Corpus folder to write")->required();
-    app.add_option("--count", *count, "Number of samples")->capture_default_str()->check(integer_in(1, 10'000'000));
+    app.add_option("--count", *count, "Number of samples")
+        ->capture_default_str()
+        ->check(integer_in(1, 10'000'000));
     app.add_option("--seed", *seed, "Random seed (same seed, same corpus)")->capture_default_str();
-    app.add_option("--threads", *threads, "Worker threads")->capture_default_str()->check(CLI::Range(1, 256));
+    app.add_option("--threads", *threads, "Worker threads")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 256));
     app.add_option("--variation", *variation,
-                   "What no sentence states (idle lengths, which foot leads, a wave's phase and rate, ...): varied (drawn at "
-                   "random) or canonical (the middle of each range, so one meaning and subject make one motion)")
+                   "What no sentence states (idle lengths, which foot leads, a wave's phase and "
+                   "rate, ...): varied (drawn at "
+                   "random) or canonical (the middle of each range, so one meaning and subject "
+                   "make one motion)")
         ->transform(CLI::CheckedTransformer(variation_names()))
         ->capture_default_str();
     flags->add_to(app);
@@ -83,10 +93,13 @@ void register_data_command(CommandRegistry& registry) {
     app.add_option("RELEASE", *release, "KIT-ML release folder or .zip")->required();
     app.add_option("--out", *out, "Corpus folder to write")->required();
     app.add_option("--model", *model, "MMM reference model XML (default: mmm.xml in the release)");
-    app.add_option("--scale", *scale, "subject: offsets x subject height; reference: the 1 m model, as the JL2P authors")
+    app.add_option(
+           "--scale", *scale,
+           "subject: offsets x subject height; reference: the 1 m model, as the JL2P authors")
         ->capture_default_str()
         ->check(CLI::IsMember({"subject", "reference"}));
-    app.add_option("--splits", *splits, "Folder with train.txt, val.txt, test.txt (default: seeded 60/20/20)");
+    app.add_option("--splits", *splits,
+                   "Folder with train.txt, val.txt, test.txt (default: seeded 60/20/20)");
     flags->add_to(app);
   }
   {
@@ -96,19 +109,28 @@ void register_data_command(CommandRegistry& registry) {
     auto units = std::make_shared<std::string>("mm");
     auto flags = std::make_shared<CorpusFlags>();
     CLI::App& app = registry.add(
-        "import-humanml3d", "Import a HumanML3D-style KIT folder (new_joints/*.npy, texts/*.txt, split files)",
-        [=] { import_humanml3d(*source, *out, *source_fps, *units == "m" ? 1000.0 : 1.0, flags->options(), flags->overwrite()); }, &group);
+        "import-humanml3d",
+        "Import a HumanML3D-style KIT folder (new_joints/*.npy, texts/*.txt, split files)",
+        [=] {
+          import_humanml3d(*source, *out, *source_fps, *units == "m" ? 1000.0 : 1.0,
+                           flags->options(), flags->overwrite());
+        },
+        &group);
     app.add_option("DIR", *source, "Folder with new_joints/ and texts/")->required();
     app.add_option("--out", *out, "Corpus folder to write")->required();
-    app.add_option("--source-fps", *source_fps, "Frame rate of the .npy joints")->capture_default_str()->check(number_in(1.0, kMaxFps, "frames per second"));
-    app.add_option("--units", *units, "Units of the .npy joints: mm or m")->capture_default_str()->check(CLI::IsMember({"mm", "m"}));
+    app.add_option("--source-fps", *source_fps, "Frame rate of the .npy joints")
+        ->capture_default_str()
+        ->check(number_in(1.0, kMaxFps, "frames per second"));
+    app.add_option("--units", *units, "Units of the .npy joints: mm or m")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"mm", "m"}));
     flags->add_to(app);
   }
   {
     auto dir = std::make_shared<std::string>();
     CLI::App& app = registry.add(
-        "stats", "Print counts, durations, vocabulary size and feature mean/std of a corpus", [=] { std::cout << corpus_stats(*dir); },
-        &group);
+        "stats", "Print counts, durations, vocabulary size and feature mean/std of a corpus",
+        [=] { std::cout << corpus_stats(*dir); }, &group);
     app.add_option("DIR", *dir, "Corpus folder")->required();
   }
 }

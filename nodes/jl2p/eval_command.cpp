@@ -18,26 +18,33 @@ const std::vector<std::string>& eval_plot_files() {
   return files;
 }
 
-std::vector<std::filesystem::path> write_eval_plots(const eval::EvaluationReport& report, const std::filesystem::path& dir,
+std::vector<std::filesystem::path> write_eval_plots(const eval::EvaluationReport& report,
+                                                    const std::filesystem::path& dir,
                                                     Overwrite overwrite) {
   if (report.models.empty()) return {};
-  viz::LinePlot pck{"PCK (split " + report.split + ", " + std::to_string(report.samples) + " samples)", "threshold (mm)",
-                    "share of joints within the threshold", {}};
+  viz::LinePlot pck{
+      "PCK (split " + report.split + ", " + std::to_string(report.samples) + " samples)",
+      "threshold (mm)",
+      "share of joints within the threshold",
+      {}};
   for (const eval::ModelResult& model : report.models) {
     pck.series.push_back({model.name, model.errors.pck_thresholds_mm(), model.errors.pck()});
   }
   const eval::ModelResult& first = report.models.front();
-  viz::LinePlot over_time{"APE over time: " + first.name + " (split " + report.split + ")", "time (s)", "APE (mm)", {}};
+  viz::LinePlot over_time{
+      "APE over time: " + first.name + " (split " + report.split + ")", "time (s)", "APE (mm)", {}};
   const std::vector<std::size_t>& reached = first.errors.samples_per_frame();
   std::size_t frames = 0;
   while (frames < reached.size() && 10 * reached[frames] >= first.errors.sample_count()) ++frames;
   for (const eval::JointGroup& part : eval::figure6_parts()) {
     viz::Series series{part.name, {}, first.errors.ape_over_time_mm(part)};
     series.y.resize(frames);
-    for (std::size_t f = 0; f < frames; ++f) series.x.push_back(static_cast<double>(f) / report.fps);
+    for (std::size_t f = 0; f < frames; ++f)
+      series.x.push_back(static_cast<double>(f) / report.fps);
     over_time.series.push_back(std::move(series));
   }
-  const std::vector<std::filesystem::path> files = {dir / eval_plot_files()[0], dir / eval_plot_files()[1]};
+  const std::vector<std::filesystem::path> files = {dir / eval_plot_files()[0],
+                                                    dir / eval_plot_files()[1]};
   viz::write_line_plot(files[0], pck, overwrite);
   viz::write_line_plot(files[1], over_time, overwrite);
   return files;
@@ -75,7 +82,8 @@ void run_eval(const EvalFlags& f) {
     targets.insert(targets.end(), eval_plot_files().begin(), eval_plot_files().end());
     for (const std::string& name : targets) {
       const std::filesystem::path target = std::filesystem::path(f.out) / name;
-      if (std::filesystem::exists(target)) throw InputError(target.string(), "exists (pass --force to replace it)");
+      if (std::filesystem::exists(target))
+        throw InputError(target.string(), "exists (pass --force to replace it)");
     }
   }
   // Every model is read before the first is evaluated: a damaged last one fails at once.
@@ -87,12 +95,14 @@ void run_eval(const EvalFlags& f) {
   const eval::EvaluationSet set = eval::load_evaluation_set(f.data, f.split, f.limit);
   std::string command = "jl2p eval";
   for (const auto& path : f.models) command += " --model " + path;
-  command += " --data " + f.data + " --split " + f.split + (f.limit ? " --limit " + std::to_string(f.limit) : "") +
+  command += " --data " + f.data + " --split " + f.split +
+             (f.limit ? " --limit " + std::to_string(f.limit) : "") +
              (f.reference ? " --reference" : "");
   eval::EvaluationReport report = eval::start_report(set, f.data, std::move(command));
   const std::vector<std::string> names = model_names(f.models);
   for (std::size_t m = 0; m < f.models.size(); ++m) {
-    log_info("evaluating ", f.models[m], " on ", set.samples.size(), " samples of ", set.file.string());
+    log_info("evaluating ", f.models[m], " on ", set.samples.size(), " samples of ",
+             set.file.string());
     eval::ModelResult result = eval::evaluate_model(models[m], names[m], set, f.threads);
     result.path = f.models[m];
     report.models.push_back(std::move(result));
@@ -100,8 +110,10 @@ void run_eval(const EvalFlags& f) {
   if (f.reference) report.models.push_back(eval::evaluate_first_frame_held(set));
   eval::compute_significance(report);
   if (!f.out.empty()) {
-    for (const auto& file : eval::write_report_csv(report, f.out, overwrite)) log_info("wrote ", file.string());
-    for (const auto& file : write_eval_plots(report, f.out, overwrite)) log_info("wrote ", file.string());
+    for (const auto& file : eval::write_report_csv(report, f.out, overwrite))
+      log_info("wrote ", file.string());
+    for (const auto& file : write_eval_plots(report, f.out, overwrite))
+      log_info("wrote ", file.string());
   }
   std::cout << eval::markdown_report(report);
 }
@@ -110,18 +122,30 @@ void run_eval(const EvalFlags& f) {
 
 void register_eval_command(CommandRegistry& registry) {
   auto f = std::make_shared<EvalFlags>();
-  CLI::App& app = registry.add("eval", "Evaluate trained models on a corpus split: APE (Table 1), PCK, APE over time, t-tests, command following",
+  CLI::App& app = registry.add("eval",
+                               "Evaluate trained models on a corpus split: APE (Table 1), PCK, APE "
+                               "over time, t-tests, command following",
                                [f] { run_eval(*f); });
-  app.add_option("--model", f->models, "Model file (.jl2pmodel); repeat for more, the first is the reference of the t-tests")
+  app.add_option(
+         "--model", f->models,
+         "Model file (.jl2pmodel); repeat for more, the first is the reference of the t-tests")
       ->required();
   app.add_option("--data", f->data, "Corpus folder (jl2p data synth / import-kit)")->required();
-  app.add_option("--split", f->split, "Split to evaluate: test, compositional (held-out combinations) or val")
+  app.add_option("--split", f->split,
+                 "Split to evaluate: test, compositional (held-out combinations) or val")
       ->capture_default_str()
       ->check(CLI::IsMember({"test", "compositional", "val"}));
-  app.add_option("--out", f->out, "Folder for the CSV files of every number and the plots pck.png, ape_over_time.png (created if missing)");
-  app.add_option("--limit", f->limit, "Evaluate only the first N sentences of the split (0 = all)")->capture_default_str();
-  app.add_option("--threads", f->threads, "Generation threads")->capture_default_str()->check(CLI::Range(1, 256));
-  app.add_flag("--reference", f->reference, "Add a last row 'first frame held' (each sample's first frame, never moving): the floor a model must beat");
+  app.add_option("--out", f->out,
+                 "Folder for the CSV files of every number and the plots pck.png, "
+                 "ape_over_time.png (created if missing)");
+  app.add_option("--limit", f->limit, "Evaluate only the first N sentences of the split (0 = all)")
+      ->capture_default_str();
+  app.add_option("--threads", f->threads, "Generation threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  app.add_flag("--reference", f->reference,
+               "Add a last row 'first frame held' (each sample's first frame, never moving): the "
+               "floor a model must beat");
   app.add_flag("--force", f->force, "Replace existing CSV and PNG files in --out");
 }
 

@@ -3,12 +3,12 @@
 #include <vector>
 
 #include "command_registry.hpp"
-#include "shipped_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "shipped_file.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -21,7 +21,9 @@ std::vector<std::filesystem::path> output_paths(const std::string& out, std::siz
   const std::size_t placeholder = out.find(kNumberPlaceholder);
   if (count == 1 && placeholder == std::string::npos) return {out};
   if (placeholder == std::string::npos) {
-    throw InputError("--out", "several sentences need a name with {n} in it (e.g. motion_{n}.bvh), got '" + out + "'");
+    throw InputError(
+        "--out",
+        "several sentences need a name with {n} in it (e.g. motion_{n}.bvh), got '" + out + "'");
   }
   std::vector<std::filesystem::path> paths;
   for (std::size_t i = 1; i <= count; ++i) {
@@ -36,7 +38,8 @@ std::vector<std::filesystem::path> output_paths(const std::string& out, std::siz
 
 void register_generate_command(CommandRegistry& registry) {
   auto sentences = std::make_shared<std::vector<std::string>>();
-  auto model_path = std::make_shared<std::string>(shipped_file("models/jl2p_procedural.jl2pmodel").string());
+  auto model_path =
+      std::make_shared<std::string>(shipped_file("models/jl2p_procedural.jl2pmodel").string());
   auto out = std::make_shared<std::string>();
   auto seconds = std::make_shared<double>(4.0);
   auto force = std::make_shared<bool>(false);
@@ -50,22 +53,27 @@ void register_generate_command(CommandRegistry& registry) {
         }
         const model::TrainedModel model = model::TrainedModel::load(*model_path);
         for (std::size_t i = 0; i < sentences->size(); ++i) {
-          const auto tokens = model::encode_sentence(model, (*sentences)[i], "sentence " + std::to_string(i + 1));
+          const auto tokens =
+              model::encode_sentence(model, (*sentences)[i], "sentence " + std::to_string(i + 1));
           for (const std::string& word : tokens.unknown_words) {
-            log_warn("sentence ", i + 1, ": '", word, "' is not in the model's vocabulary (read as <unk>)");
+            log_warn("sentence ", i + 1, ": '", word,
+                     "' is not in the model's vocabulary (read as <unk>)");
           }
         }
         model::TextToMotion generator(model);
         const std::vector<Motion> motions = generator.generate(*sentences, *seconds);
         for (std::size_t i = 0; i < motions.size(); ++i) {
           write_motion_file(paths[i], motions[i], overwrite);
-          log_info("wrote ", paths[i].string(), " (", motions[i].frame_count(), " frames at ", motions[i].fps(),
-                   " fps)");
+          log_info("wrote ", paths[i].string(), " (", motions[i].frame_count(), " frames at ",
+                   motions[i].fps(), " fps)");
         }
       });
-  app.add_option("SENTENCE", *sentences, "One or more sentences, e.g. \"a person jogs backward\"")->required();
+  app.add_option("SENTENCE", *sentences, "One or more sentences, e.g. \"a person jogs backward\"")
+      ->required();
   app.add_option("--model", *model_path, "Model file (jl2p train)")->capture_default_str();
-  app.add_option("--out", *out, "Output .bvh, .csv or .json; with several sentences a name with {n}")->required();
+  app.add_option("--out", *out,
+                 "Output .bvh, .csv or .json; with several sentences a name with {n}")
+      ->required();
   app.add_option("--seconds", *seconds, "Length of each motion")->capture_default_str();
   app.add_flag("--force", *force, "Replace existing output files");
 }

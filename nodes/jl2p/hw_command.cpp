@@ -53,11 +53,13 @@ void run_check(const HwArgs& args) {
             << (args.dry_run ? ", dry run on the sim" : "") << ")\n";
   if (!check.joints.empty()) {
     std::cout << std::left << std::setw(20) << "joint" << std::right << std::setw(12) << "rad"
-              << std::setw(10) << "deg" << std::setw(12) << "rad/s" << "  limits (rad)\n";
+              << std::setw(10) << "deg" << std::setw(12) << "rad/s"
+              << "  limits (rad)\n";
   }
   for (const hw::JointReading& j : check.joints) {
-    std::cout << std::left << std::setw(20) << j.name << std::right << std::setw(12) << fixed(j.position, 4)
-              << std::setw(10) << fixed(j.position * 180.0 / std::numbers::pi, 2) << std::setw(12)
+    std::cout << std::left << std::setw(20) << j.name << std::right << std::setw(12)
+              << fixed(j.position, 4) << std::setw(10)
+              << fixed(j.position * 180.0 / std::numbers::pi, 2) << std::setw(12)
               << (j.velocity ? fixed(*j.velocity, 3) : std::string("-")) << "  ["
               << fixed(j.limits.lower, 3) << ", " << fixed(j.limits.upper, 3) << "]"
               << (j.within_limits ? "" : "  OUTSIDE LIMITS") << "\n";
@@ -72,17 +74,20 @@ void run_run(const HwArgs& args) {
     config.executor.validate("--rate");
   }
   config.executor.allow_limiting = config.executor.allow_limiting || args.allow_limiting;
-  if (!args.log.empty()) check_output_file(args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
+  if (!args.log.empty())
+    check_output_file(args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
   const JointTrajectory trajectory = read_trajectory_file(args.trajectory);
   // Streamed as the motion plays: the record of a fault, a stop or a crash too.
   std::optional<hw::ExecutionLogFile> log_file;
-  if (!args.log.empty()) log_file.emplace(args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
+  if (!args.log.empty())
+    log_file.emplace(args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
   // Ctrl-C while the motion plays: the executor brakes within the limits, then exit 130. Only
   // around the motion: afterwards a signal ends the process as usual.
   const hw::SessionReport report = [&] {
     const StopOnSignal signals;
     std::cout << "playing " << args.trajectory << ": " << trajectory.step_count() << " steps, "
-              << fixed(trajectory.duration_s(), 2) << " s on " << (args.dry_run ? "the sim (dry run)" : "the hardware")
+              << fixed(trajectory.duration_s(), 2) << " s on "
+              << (args.dry_run ? "the sim (dry run)" : "the hardware")
               << std::endl;  // flushed: on screen before anything moves
     return hw::play_trajectory(config, trajectory, args.dry_run, &StopOnSignal::flag(),
                                log_file ? &*log_file : nullptr);
@@ -96,8 +101,8 @@ void run_run(const HwArgs& args) {
             << "max tracking error: " << fixed(r.max_tracking_error, 4) << " rad\n";
   hw::print_joint_peaks(std::cout, r.joints);
   std::cout << "within velocity and acceleration limits: " << (r.within_limits() ? "yes" : "NO")
-            << "; commands limited: " << r.limited_commands << ", position-clamped: "
-            << r.position_clamped_commands << "\n"
+            << "; commands limited: " << r.limited_commands
+            << ", position-clamped: " << r.position_clamped_commands << "\n"
             << "hardware left " << hw::to_string(r.final_state) << "\n";
   std::cout.flush();  // the outcome is on screen even if finishing the log fails (a full disk)
   if (log_file) {
@@ -118,20 +123,28 @@ void register_hw_command(CommandRegistry& registry) {
   CLI::App& check = registry.add(
       "check", "Configure the hardware of a config (nothing moves) and print every joint",
       [args] { run_check(*args); }, &group);
-  check.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")->required();
-  check.add_option("--robot", args->robot, "Robot model (.yaml or .urdf) whose joints and limits to match");
+  check.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")
+      ->required();
+  check.add_option("--robot", args->robot,
+                   "Robot model (.yaml or .urdf) whose joints and limits to match");
   check.add_flag("--dry-run", args->dry_run, "Check the config on the sim instead of the bus");
 
   CLI::App& run = registry.add(
       "run", "Play a joint trajectory on the hardware (or the sim with --dry-run), within limits",
       [args] { run_run(*args); }, &group);
-  run.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")->required();
-  run.add_option("--trajectory", args->trajectory, "Joint trajectory: .csv or .json (radians)")->required();
-  run.add_option("--robot", args->robot, "Robot model (.yaml or .urdf) whose joints and limits to match");
-  run.add_option("--log", args->log, "Write the execution log (CSV: commanded and measured per joint)");
-  run.add_option("--rate", args->rate_hz, "Control rate in Hz, 10 to 2000 (default: the config's executor.rate_hz)");
-  run.add_flag("--allow-limiting", args->allow_limiting,
-               "Play a trajectory the limits cannot follow, slowed within them (default: refuse it)");
+  run.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")
+      ->required();
+  run.add_option("--trajectory", args->trajectory, "Joint trajectory: .csv or .json (radians)")
+      ->required();
+  run.add_option("--robot", args->robot,
+                 "Robot model (.yaml or .urdf) whose joints and limits to match");
+  run.add_option("--log", args->log,
+                 "Write the execution log (CSV: commanded and measured per joint)");
+  run.add_option("--rate", args->rate_hz,
+                 "Control rate in Hz, 10 to 2000 (default: the config's executor.rate_hz)");
+  run.add_flag(
+      "--allow-limiting", args->allow_limiting,
+      "Play a trajectory the limits cannot follow, slowed within them (default: refuse it)");
   run.add_flag("--dry-run", args->dry_run,
                "Run on the sim, faster than real time and deterministic (no bus, no GPIO)");
   run.add_flag("--force", args->force, "Replace the log file if it exists");

@@ -37,7 +37,8 @@ int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
   } else if (root.get_subcommands().empty()) {
     message = "no command given";
   }
-  std::cerr << kErrorPrefix << jl2p::printable(message) << " (see '" << chosen_command_path(root) << " --help')\n";
+  std::cerr << kErrorPrefix << jl2p::printable(message) << " (see '" << chosen_command_path(root)
+            << " --help')\n";
   return static_cast<int>(jl2p::ExitCode::kBadInput);
 }
 

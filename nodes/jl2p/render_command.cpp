@@ -108,8 +108,7 @@ void register_render_command(CommandRegistry& registry) {
                  "Motion file (.csv, .json, .bvh), or a sentence to generate with --model")
       ->required();
   app.add_option("--model", args->model, "Trained model file, to render a sentence");
-  app.add_option("--seconds", args->seconds,
-                 "Length of a generated motion in seconds")
+  app.add_option("--seconds", args->seconds, "Length of a generated motion in seconds")
       ->capture_default_str();
   app.add_option("--robot", args->robot,
                  "Also show this robot: name (config/robots/NAME_mapping.yaml) or mapping .yaml");

@@ -31,7 +31,7 @@ struct RetargetArgs {
   std::string out;
   std::string lafan;
   std::string start_pose = "rest";  // a .csv/.yaml file of joint values, or "rest"
-  std::optional<double> rate_hz;  // Hz; the motion's frame rate when not given
+  std::optional<double> rate_hz;    // Hz; the motion's frame rate when not given
   bool degrees = false;
   bool velocities = false;
   bool force = false;
@@ -114,7 +114,8 @@ void register_retarget_command(CommandRegistry& registry) {
                  "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml file")
       ->required();
   app.add_option("--out", args->out, "Output trajectory: .csv or .json")->required();
-  app.add_option("--rate", args->rate_hz, "Output rate in Hz, 1 to 2000 (default: the motion's frame rate)")
+  app.add_option("--rate", args->rate_hz,
+                 "Output rate in Hz, 1 to 2000 (default: the motion's frame rate)")
       ->check(number_in(1.0, kMaxRateHz, "Hz"));
   app.add_flag("--degrees", args->degrees, "Write revolute joints in degrees (default radians)");
   app.add_flag("--velocities", args->velocities, "Also write one velocity column per joint");

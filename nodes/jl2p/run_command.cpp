@@ -13,7 +13,6 @@
 
 #include "command_registry.hpp"
 #include "interrupt.hpp"
-#include "shipped_file.hpp"
 #include "jl2p/hw/execution_log.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
@@ -23,6 +22,7 @@
 #include "jl2p/viz/viewer.hpp"
 #include "run_launch.hpp"
 #include "run_pipeline.hpp"
+#include "shipped_file.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -50,7 +50,8 @@ struct RunArgs {
 std::string numbered(const std::string& path, int n) {
   if (path.empty() || n == 0) return path;
   const std::filesystem::path p(path);
-  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(n) + p.extension().string())).string();
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(n) + p.extension().string()))
+      .string();
 }
 
 void refuse_existing(const std::string& path, bool force) {
@@ -61,9 +62,10 @@ void print_plan(const run::Plan& plan) {
   std::cout << std::fixed << std::setprecision(1);
   if (!plan.text.empty()) std::cout << plan.source << ": \"" << plan.text << "\"\n";
   if (plan.human) {
-    std::cout << "motion: " << plan.human->frame_count() << " frames at " << plan.human->fps() << " Hz ("
-              << std::setprecision(2) << plan.human->duration_s() << " s)";
-    if (!plan.text.empty()) std::cout << ", generated in " << std::setprecision(1) << plan.generate_s * 1e3 << " ms";
+    std::cout << "motion: " << plan.human->frame_count() << " frames at " << plan.human->fps()
+              << " Hz (" << std::setprecision(2) << plan.human->duration_s() << " s)";
+    if (!plan.text.empty())
+      std::cout << ", generated in " << std::setprecision(1) << plan.generate_s * 1e3 << " ms";
     std::cout << ", retargeted in " << std::setprecision(1) << plan.retarget_s * 1e3 << " ms\n";
   }
   const JointTrajectory& t = plan.trajectory;
@@ -73,8 +75,8 @@ void print_plan(const run::Plan& plan) {
 }
 
 // One command from plan to summary. Returns false when the execution did not complete.
-bool run_one(run::RunSession& session, const RunArgs& args, const std::function<run::Plan()>& make_plan,
-             int index) {
+bool run_one(run::RunSession& session, const RunArgs& args,
+             const std::function<run::Plan()>& make_plan, int index) {
   const std::string csv = numbered(args.csv, index);
   const std::string log = numbered(args.log, index);
   const std::string render = numbered(args.render, index);
@@ -90,7 +92,8 @@ bool run_one(run::RunSession& session, const RunArgs& args, const std::function<
   }
   if (!render.empty()) {
     if (!plan.human || !plan.retarget) {
-      throw InputError("--render", "needs a human motion: give a sentence or --motion, not --trajectory");
+      throw InputError("--render",
+                       "needs a human motion: give a sentence or --motion, not --trajectory");
     }
     viz::ViewerScene scene{plan.text.empty() ? plan.source : plan.text, *plan.human,
                            viz::animate_robot(session.mapping(), *plan.retarget)};
@@ -127,7 +130,8 @@ void run_sentences(run::RunSession& session, const RunArgs& args,
     ++index;
     const std::string source = "sentence " + std::to_string(index);
     try {
-      const bool ok = run_one(session, args, [&] { return session.plan_sentence(*sentence, source); }, index);
+      const bool ok = run_one(
+          session, args, [&] { return session.plan_sentence(*sentence, source); }, index);
       if (!ok) ++failed;
     } catch (const Error& e) {
       if (static_cast<int>(e.exit_code()) == kInterruptedExitCode) throw;
@@ -137,7 +141,8 @@ void run_sentences(run::RunSession& session, const RunArgs& args,
   }
   if (StopOnSignal::stop_requested()) throw_interrupted();
   if (failed > 0) {
-    throw RuntimeError("run", std::to_string(failed) + " of " + std::to_string(index) + " sentences failed");
+    throw RuntimeError(
+        "run", std::to_string(failed) + " of " + std::to_string(index) + " sentences failed");
   }
 }
 
@@ -156,15 +161,20 @@ void run_run(RunArgs args, const CLI::App& app) {
     if (!launch_sentences) args.from_stdin = true;
   }
   const int inputs = (args.sentence.empty() ? 0 : 1) + (args.motion.empty() ? 0 : 1) +
-                     (args.trajectory.empty() ? 0 : 1) + (args.from_stdin || launch_sentences ? 1 : 0);
+                     (args.trajectory.empty() ? 0 : 1) +
+                     (args.from_stdin || launch_sentences ? 1 : 0);
   if (inputs != 1) {
-    throw InputError("run", "give exactly one input: a sentence, --motion FILE, --trajectory FILE, --stdin "
-                            "or --launch FILE");
+    throw InputError(
+        "run",
+        "give exactly one input: a sentence, --motion FILE, --trajectory FILE, --stdin "
+        "or --launch FILE");
   }
-  if (args.robot.empty()) throw InputError("--robot", "is required (a robot name or mapping .yaml)");
+  if (args.robot.empty())
+    throw InputError("--robot", "is required (a robot name or mapping .yaml)");
   if (!args.csv.empty()) check_trajectory_file_type(args.csv);
   if (!args.render.empty() && !args.trajectory.empty()) {
-    throw InputError("--render", "needs a human motion: give a sentence or --motion, not --trajectory");
+    throw InputError("--render",
+                     "needs a human motion: give a sentence or --motion, not --trajectory");
   }
 
   const StopOnSignal signals;  // Ctrl-C: the executor brakes, then exit 130
@@ -177,16 +187,23 @@ void run_run(RunArgs args, const CLI::App& app) {
   settings.allow_limiting = args.allow_limiting;
   run::RunSession session(settings);
   log_debug("robot ", session.mapping().robot->name(), " on ", session.backend(),
-           args.dry_run ? " (dry run)" : "", args.no_execute ? " (not executing)" : "");
+            args.dry_run ? " (dry run)" : "", args.no_execute ? " (not executing)" : "");
 
   bool ok = true;
   if (!args.motion.empty()) {
-    ok = run_one(session, args, [&] { return session.plan_motion(read_motion_file(args.motion), args.motion); }, 0);
+    ok = run_one(
+        session, args,
+        [&] { return session.plan_motion(read_motion_file(args.motion), args.motion); }, 0);
   } else if (!args.trajectory.empty()) {
-    ok = run_one(session, args,
-                 [&] { return session.plan_trajectory(read_trajectory_file(args.trajectory), args.trajectory); }, 0);
+    ok = run_one(
+        session, args,
+        [&] {
+          return session.plan_trajectory(read_trajectory_file(args.trajectory), args.trajectory);
+        },
+        0);
   } else if (!args.sentence.empty()) {
-    ok = run_one(session, args, [&] { return session.plan_sentence(args.sentence, "sentence"); }, 0);
+    ok = run_one(
+        session, args, [&] { return session.plan_sentence(args.sentence, "sentence"); }, 0);
   } else if (launch_sentences) {
     session.load_model();  // before the first sentence: a missing model is one error
     std::size_t next = 0;
@@ -212,25 +229,36 @@ void register_run_command(CommandRegistry& registry) {
   auto args = std::make_shared<RunArgs>();
   auto app_of_run = std::make_shared<const CLI::App*>(nullptr);  // set below, read when run
   CLI::App& app = registry.add(
-      "run", "Sentence to robot: generate, retarget within limits, execute (sim by default), summarise",
+      "run",
+      "Sentence to robot: generate, retarget within limits, execute (sim by default), summarise",
       [args, app_of_run] { run_run(*args, **app_of_run); });
   *app_of_run = &app;
   app.add_option("sentence", args->sentence, "What the robot should do, e.g. \"a person waves\"");
-  app.add_option("--robot", args->robot, "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml");
-  app.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")->capture_default_str();
+  app.add_option("--robot", args->robot,
+                 "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml");
+  app.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")
+      ->capture_default_str();
   app.add_option("--model", args->model, "Trained model (.jl2pmodel)")->capture_default_str();
-  app.add_option("--seconds", args->seconds, "Length of the generated motion, s")->capture_default_str();
-  app.add_option("--motion", args->motion, "Play a human motion file instead (.csv, .json, .bvh; mm)");
-  app.add_option("--trajectory", args->trajectory, "Play a joint trajectory instead (.csv, .json; rad)");
-  app.add_flag("--stdin", args->from_stdin, "Read sentences from standard input, one per line, run each in turn");
+  app.add_option("--seconds", args->seconds, "Length of the generated motion, s")
+      ->capture_default_str();
+  app.add_option("--motion", args->motion,
+                 "Play a human motion file instead (.csv, .json, .bvh; mm)");
+  app.add_option("--trajectory", args->trajectory,
+                 "Play a joint trajectory instead (.csv, .json; rad)");
+  app.add_flag("--stdin", args->from_stdin,
+               "Read sentences from standard input, one per line, run each in turn");
   app.add_option("--launch", args->launch, "Run as a standalone launch file says (launch/*.yaml)");
-  app.add_flag("--dry-run", args->dry_run, "Execute on the sim, faster than real time and deterministic");
-  app.add_flag("--allow-limiting", args->allow_limiting,
-               "Play a --trajectory the limits cannot follow, slowed within them (default: refuse it)");
+  app.add_flag("--dry-run", args->dry_run,
+               "Execute on the sim, faster than real time and deterministic");
+  app.add_flag(
+      "--allow-limiting", args->allow_limiting,
+      "Play a --trajectory the limits cannot follow, slowed within them (default: refuse it)");
   app.add_flag("--no-execute", args->no_execute, "Plan (and write --csv) but do not execute");
   app.add_option("--csv", args->csv, "Write the planned trajectory (.csv or .json, rad)");
-  app.add_option("--log", args->log, "Write the execution log (CSV: commanded and measured per joint)");
-  app.add_option("--render", args->render, "Write the HTML view: the human motion and the robot, animated");
+  app.add_option("--log", args->log,
+                 "Write the execution log (CSV: commanded and measured per joint)");
+  app.add_option("--render", args->render,
+                 "Write the HTML view: the human motion and the robot, animated");
   app.add_flag("--force", args->force, "Replace output files that exist");
 }
 

@@ -42,7 +42,8 @@ std::string join(const std::vector<std::string>& names) {
 }
 
 // Index of `name` in `names`, or nullopt.
-std::optional<std::size_t> index_of(const std::vector<std::string>& names, const std::string& name) {
+std::optional<std::size_t> index_of(const std::vector<std::string>& names,
+                                    const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end()) return std::nullopt;
   return static_cast<std::size_t>(it - names.begin());
@@ -56,7 +57,8 @@ void move_fault(std::optional<Fault>& fault, const std::vector<std::string>& fro
   if (!fault) return;
   const auto moved = index_of(to, from.at(fault->joint));
   if (!moved) {
-    log_warn(source, ": injected fault on '", from.at(fault->joint), "' dropped: not a joint of the robot");
+    log_warn(source, ": injected fault on '", from.at(fault->joint),
+             "' dropped: not a joint of the robot");
     fault.reset();
     return;
   }
@@ -91,8 +93,12 @@ class SharedHardware final : public hw::HardwareInterface {
   }
 
  protected:
-  hw::HardwareResult on_configure() override { return locked([&] { return inner_.configure(); }); }
-  hw::HardwareResult on_activate() override { return locked([&] { return inner_.activate(); }); }
+  hw::HardwareResult on_configure() override {
+    return locked([&] { return inner_.configure(); });
+  }
+  hw::HardwareResult on_activate() override {
+    return locked([&] { return inner_.activate(); });
+  }
   hw::HardwareResult on_read(hw::JointState& state) override {
     return locked([&] {
       hw::HardwareResult r = inner_.read(state);
@@ -106,7 +112,9 @@ class SharedHardware final : public hw::HardwareInterface {
   hw::HardwareResult on_write(const std::vector<double>& positions) override {
     return locked([&] { return inner_.write(positions); });
   }
-  hw::HardwareResult on_deactivate() override { return locked([&] { return inner_.deactivate(); }); }
+  hw::HardwareResult on_deactivate() override {
+    return locked([&] { return inner_.deactivate(); });
+  }
 
  private:
   template <typename Call>
@@ -124,8 +132,8 @@ class SharedHardware final : public hw::HardwareInterface {
 hw::HardwareConfig hardware_for_robot(const std::filesystem::path& path, const RobotModel& robot) {
   const YamlNode root = YamlNode::load_file(path);
   const std::vector<hw::RobotJointLimits> robot_joints = hw::robot_joint_limits(robot);
-  const bool sim = root.is_map() && root.find("backend") &&
-                   root["backend"].as<std::string>() == "sim";
+  const bool sim =
+      root.is_map() && root.find("backend") && root["backend"].as<std::string>() == "sim";
   if (!sim) return hw::parse_hardware_config(root, robot_joints);
 
   std::vector<std::string> robot_names;
@@ -139,11 +147,11 @@ hw::HardwareConfig hardware_for_robot(const std::filesystem::path& path, const R
     }
   }
   // A sim of the robot's own joints is checked against the robot (a foreign name is a typo).
-  const hw::HardwareConfig file =
-      names_robot_joints ? hw::parse_hardware_config(root, robot_joints) : hw::parse_hardware_config(root);
+  const hw::HardwareConfig file = names_robot_joints ? hw::parse_hardware_config(root, robot_joints)
+                                                     : hw::parse_hardware_config(root);
   if (!names_robot_joints) {
-    log_debug(file.source, ": simulating the ", robot_joints.size(), " joints of robot '", robot.name(),
-             "' with the robot's limits (the file's joints are not the robot's)");
+    log_debug(file.source, ": simulating the ", robot_joints.size(), " joints of robot '",
+              robot.name(), "' with the robot's limits (the file's joints are not the robot's)");
   }
   hw::HardwareConfig config = file;
   config.joint_names.clear();
@@ -152,7 +160,8 @@ hw::HardwareConfig hardware_for_robot(const std::filesystem::path& path, const R
   for (const auto& joint : robot_joints) {
     const auto in_file = names_robot_joints ? index_of(file.joint_names, joint.name) : std::nullopt;
     JointLimits limits = in_file ? file.limits[*in_file] : joint.limits;
-    if (!std::isfinite(limits.lower) || !std::isfinite(limits.upper) || !std::isfinite(limits.velocity)) {
+    if (!std::isfinite(limits.lower) || !std::isfinite(limits.upper) ||
+        !std::isfinite(limits.velocity)) {
       throw InputError(file.source, "robot joint '" + joint.name +
                                         "' has no finite position or velocity limit; the sim needs "
                                         "one: list the joint with limits in the hardware config");
@@ -193,22 +202,24 @@ RunSummary summarise(const hw::ExecutionReport& report, const std::string& backe
   for (const hw::ExecutionEvent& e : report.events) {
     if (static_cast<int>(e.kind) >= static_cast<int>(hw::EventKind::kRetry) &&
         e.kind != hw::EventKind::kCompleted && e.kind != hw::EventKind::kStopped) {
-      s.faults.push_back("t=" + fixed(e.time_s, 3) + " s " + hw::to_string(e.kind) + ": " + e.message);
+      s.faults.push_back("t=" + fixed(e.time_s, 3) + " s " + hw::to_string(e.kind) + ": " +
+                         e.message);
     }
   }
   return s;
 }
 
 void print_summary(std::ostream& out, const Plan& plan, const RunSummary& s) {
-  out << "executed on " << s.backend << ": " << hw::to_string(s.outcome) << ": " << s.message << "\n"
-      << "duration: " << fixed(s.duration_s, 2) << " s (" << s.cycles << " cycles), joints: "
-      << s.joints.size() << (plan.undriven.empty() ? "" : " (not driven: " + join(plan.undriven) + ")")
-      << "\n";
+  out << "executed on " << s.backend << ": " << hw::to_string(s.outcome) << ": " << s.message
+      << "\n"
+      << "duration: " << fixed(s.duration_s, 2) << " s (" << s.cycles
+      << " cycles), joints: " << s.joints.size()
+      << (plan.undriven.empty() ? "" : " (not driven: " + join(plan.undriven) + ")") << "\n";
   hw::print_joint_peaks(out, s.joints);
   out << "within velocity and acceleration limits: " << (s.within_limits ? "yes" : "NO")
-      << "; commands limited: " << s.limited_commands << ", position-clamped: "
-      << s.position_clamped_commands << "; faults: "
-      << (s.faults.empty() ? "none" : std::to_string(s.faults.size())) << "\n";
+      << "; commands limited: " << s.limited_commands
+      << ", position-clamped: " << s.position_clamped_commands
+      << "; faults: " << (s.faults.empty() ? "none" : std::to_string(s.faults.size())) << "\n";
   for (const auto& f : s.faults) out << "  " << f << "\n";
 }
 
@@ -216,7 +227,8 @@ RunSession::RunSession(RunSettings settings)
     : settings_(std::move(settings)),
       mapping_(load_mapping(resolve_robot_mapping(settings_.robot, "--robot"))),
       hardware_config_(hardware_for_robot(settings_.hardware, *mapping_.robot)) {
-  hardware_config_.executor.allow_limiting = hardware_config_.executor.allow_limiting || settings_.allow_limiting;
+  hardware_config_.executor.allow_limiting =
+      hardware_config_.executor.allow_limiting || settings_.allow_limiting;
   if (!(settings_.seconds > 0.0 && settings_.seconds <= 600.0)) {
     throw InputError("--seconds", "must be in (0, 600], got " + format_number(settings_.seconds));
   }
@@ -228,8 +240,8 @@ RunSession::RunSession(RunSettings settings)
   backend_ = hw::make_hardware(hardware_config_, *clock_, settings_.dry_run);
   hardware_ = std::make_unique<SharedHardware>(*backend_);
   safety_ = hw::make_safety_io(hardware_config_, settings_.dry_run);
-  executor_ = std::make_unique<hw::TrajectoryExecutor>(*hardware_, hardware_config_.limits,
-                                                       hardware_config_.executor, *clock_, safety_.get());
+  executor_ = std::make_unique<hw::TrajectoryExecutor>(
+      *hardware_, hardware_config_.limits, hardware_config_.executor, *clock_, safety_.get());
   if (const hw::HardwareResult r = hardware_->configure(); !r) {
     throw RuntimeError(hardware_->describe(), "could not configure: " + r.message);
   }
@@ -240,14 +252,17 @@ RunSession::~RunSession() {
   if (hardware_ && hardware_->state() == hw::LifecycleState::kActive) hardware_->deactivate();
 }
 
-std::string RunSession::backend() const { return hardware_->describe(); }
+std::string RunSession::backend() const {
+  return hardware_->describe();
+}
 
 void RunSession::load_model() {
   if (model_) return;
   const auto start = std::chrono::steady_clock::now();
   model_ = std::make_unique<model::TrainedModel>(model::TrainedModel::load(settings_.model));
   text_to_motion_ = std::make_unique<model::TextToMotion>(*model_);
-  log_debug("model ", settings_.model.string(), " loaded in ", fixed(seconds_since(start) * 1e3, 1), " ms");
+  log_debug("model ", settings_.model.string(), " loaded in ", fixed(seconds_since(start) * 1e3, 1),
+            " ms");
 }
 
 hw::JointState RunSession::read_joints() {
@@ -293,7 +308,8 @@ Plan RunSession::finish_plan(Plan plan) {
   const auto pick = [&](const Eigen::MatrixXd& m) {
     if (m.size() == 0) return Eigen::MatrixXd();
     Eigen::MatrixXd out(m.rows(), static_cast<Eigen::Index>(columns.size()));
-    for (std::size_t i = 0; i < columns.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = m.col(columns[i]);
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      out.col(static_cast<Eigen::Index>(i)) = m.col(columns[i]);
     return out;
   };
   for (int c : columns) {
@@ -320,7 +336,8 @@ Plan RunSession::plan_motion(const Motion& motion, const std::string& source) {
   // between coarse motion-rate steps can need more acceleration than the limits allow).
   options.rate_hz = hardware_config_.executor.rate_hz;
   const auto start = std::chrono::steady_clock::now();
-  auto result = std::make_shared<RetargetResult>(retarget_motion(mapping_, motion, source, options));
+  auto result =
+      std::make_shared<RetargetResult>(retarget_motion(mapping_, motion, source, options));
   plan.retarget_s = seconds_since(start);
   plan.trajectory = result->trajectory;
   plan.retarget = std::move(result);
@@ -353,8 +370,8 @@ Plan RunSession::plan_trajectory(const JointTrajectory& trajectory, const std::s
   const std::vector<std::string> robot_names = mapping_.model->dof_names();
   for (const auto& name : trajectory.joint_names) {
     if (!index_of(robot_names, name)) {
-      throw InputError(source, "joint '" + name + "' is not a joint of robot '" + mapping_.robot->name() +
-                                   "' (" + join(robot_names) + ")");
+      throw InputError(source, "joint '" + name + "' is not a joint of robot '" +
+                                   mapping_.robot->name() + "' (" + join(robot_names) + ")");
     }
   }
   Plan plan;

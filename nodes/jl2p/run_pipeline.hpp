@@ -36,7 +36,7 @@ namespace jl2p::run {
 class SharedHardware;
 
 struct RunSettings {
-  std::string robot;                                   // robot name or mapping .yaml
+  std::string robot;  // robot name or mapping .yaml
   std::filesystem::path hardware = "config/hardware/sim.yaml";
   std::filesystem::path model = "models/jl2p_procedural.jl2pmodel";
   double seconds = 4.0;  // length of a generated motion, (0, 600]
@@ -57,15 +57,15 @@ hw::HardwareConfig hardware_for_robot(const std::filesystem::path& path, const R
 
 // One command made ready to execute.
 struct Plan {
-  std::string source;                // "sentence 2", a file name
-  std::string text;                  // the sentence, when there is one
-  std::optional<Motion> human;       // the generated or read human motion (mm)
+  std::string source;                              // "sentence 2", a file name
+  std::string text;                                // the sentence, when there is one
+  std::optional<Motion> human;                     // the generated or read human motion (mm)
   std::shared_ptr<const RetargetResult> retarget;  // the solve behind `trajectory`, when retargeted
-  JointTrajectory trajectory;        // every joint of the robot model, within limits
-  JointTrajectory executable;        // the same restricted to the hardware's joints
-  std::vector<std::string> undriven; // joints of the trajectory the hardware does not drive
-  double generate_s = 0.0;           // wall time of text -> motion
-  double retarget_s = 0.0;           // wall time of motion -> trajectory
+  JointTrajectory trajectory;                      // every joint of the robot model, within limits
+  JointTrajectory executable;                      // the same restricted to the hardware's joints
+  std::vector<std::string> undriven;  // joints of the trajectory the hardware does not drive
+  double generate_s = 0.0;            // wall time of text -> motion
+  double retarget_s = 0.0;            // wall time of motion -> trajectory
 };
 
 struct RunSummary {

@@ -10,7 +10,8 @@ namespace {
 std::vector<std::vector<double>> rows_of(const Eigen::MatrixXd& m) {
   std::vector<std::vector<double>> rows(static_cast<std::size_t>(m.rows()));
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    for (Eigen::Index c = 0; c < m.cols(); ++c) rows[static_cast<std::size_t>(r)].push_back(m(r, c));
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      rows[static_cast<std::size_t>(r)].push_back(m(r, c));
   }
   return rows;
 }
@@ -29,9 +30,15 @@ RunService::RunService(const RunServiceSettings& s) {
 
 RunService::~RunService() = default;
 
-void RunService::load_model() { session_->load_model(); }
-std::string RunService::robot_name() const { return session_->mapping().robot->name(); }
-std::string RunService::backend() const { return session_->backend(); }
+void RunService::load_model() {
+  session_->load_model();
+}
+std::string RunService::robot_name() const {
+  return session_->mapping().robot->name();
+}
+std::string RunService::backend() const {
+  return session_->backend();
+}
 std::vector<std::string> RunService::hardware_joint_names() const {
   return session_->hardware_config().joint_names;
 }
@@ -52,7 +59,8 @@ PlannedCommand RunService::plan_sentence(const std::string& sentence, const std:
     out.human_fps = plan->human->fps();
     for (const auto& frame : human_in_robot_frame(*plan->human)) {
       auto& joints = out.human.emplace_back();
-      for (std::size_t j = 0; j < joints.size(); ++j) joints[j] = {frame[j].x(), frame[j].y(), frame[j].z()};
+      for (std::size_t j = 0; j < joints.size(); ++j)
+        joints[j] = {frame[j].x(), frame[j].y(), frame[j].z()};
     }
   }
   out.plan = plan;
@@ -72,7 +80,8 @@ ExecutedCommand RunService::execute(const PlannedCommand& command, const std::at
   out.limited_commands = summary.limited_commands;
   out.position_clamped_commands = summary.position_clamped_commands;
   for (const hw::JointPeaks& j : summary.joints) {
-    out.max_velocity_fraction = std::max(out.max_velocity_fraction, j.max_velocity / j.limits.velocity);
+    out.max_velocity_fraction =
+        std::max(out.max_velocity_fraction, j.max_velocity / j.limits.velocity);
     out.max_acceleration_fraction =
         std::max(out.max_acceleration_fraction, j.max_acceleration / j.limits.acceleration);
     out.max_tracking_error = std::max(out.max_tracking_error, j.max_tracking_error);

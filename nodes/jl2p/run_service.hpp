@@ -30,7 +30,7 @@ struct PlannedCommand {
   double generate_s = 0.0, retarget_s = 0.0;
   double human_fps = 12.5;
   std::vector<std::array<std::array<double, 3>, 21>> human;  // per frame, per KIT joint (m)
-  std::shared_ptr<const void> plan;  // the Plan, for execute()
+  std::shared_ptr<const void> plan;                          // the Plan, for execute()
 };
 
 struct ExecutedCommand {
@@ -38,11 +38,11 @@ struct ExecutedCommand {
   bool stopped_on_request = false;
   std::string outcome;  // "completed", "stop_requested", "tracking_error", ...
   std::string message;
-  double max_velocity_fraction = 0.0;  // max over joints of max |v| / velocity limit
+  double max_velocity_fraction = 0.0;      // max over joints of max |v| / velocity limit
   double max_acceleration_fraction = 0.0;  // max over joints of max |a| / acceleration limit
-  long limited_commands = 0;           // held back by the velocity/acceleration limits
-  long position_clamped_commands = 0;  // the trajectory asked a position outside the limits
-  double max_tracking_error = 0.0;     // rad
+  long limited_commands = 0;               // held back by the velocity/acceleration limits
+  long position_clamped_commands = 0;      // the trajectory asked a position outside the limits
+  double max_tracking_error = 0.0;         // rad
   bool within_limits = true;
 };
 

@@ -45,11 +45,13 @@ std::string command_line_of(const TrainFlags& f) {
 }
 
 model::TrainerConfig config_of(const TrainFlags& f) {
-  model::TrainerConfig c = f.config.empty() ? model::TrainerConfig{} : model::TrainerConfig::load_yaml(f.config);
+  model::TrainerConfig c =
+      f.config.empty() ? model::TrainerConfig{} : model::TrainerConfig::load_yaml(f.config);
   if (f.no_curriculum) c.curriculum = false;
   if (f.loss == "l2") c.loss = nn::LossKind::kL2;
   if (f.loss == "smooth_l1") c.loss = nn::LossKind::kSmoothL1;
-  if (f.no_joint && f.baseline == "lin") throw InputError("--no-joint", "cannot be combined with --baseline lin");
+  if (f.no_joint && f.baseline == "lin")
+    throw InputError("--no-joint", "cannot be combined with --baseline lin");
   if (f.no_joint) c.schedule = model::TrainingSchedule::kSeparate;
   if (f.baseline == "lin") c.schedule = model::TrainingSchedule::kLinBaseline;
   if (f.threads > 0) c.threads = f.threads;
@@ -64,17 +66,19 @@ model::TrainerConfig config_of(const TrainFlags& f) {
 
 std::string epoch_line(const model::EpochReport& r) {
   std::ostringstream line;
-  line << std::fixed << "epoch " << r.epoch << "  " << r.phase << "  T " << r.stage_frames << "  train "
-       << std::setprecision(3) << r.train_loss << "  val " << r.validation_loss << "  " << std::setprecision(0)
-       << r.samples_per_s << " samples/s  " << std::setprecision(1) << r.seconds << " s  lr " << std::setprecision(6)
-       << r.learning_rate << (r.stage_ended ? "  (stage end: best weights restored)" : "");
+  line << std::fixed << "epoch " << r.epoch << "  " << r.phase << "  T " << r.stage_frames
+       << "  train " << std::setprecision(3) << r.train_loss << "  val " << r.validation_loss
+       << "  " << std::setprecision(0) << r.samples_per_s << " samples/s  " << std::setprecision(1)
+       << r.seconds << " s  lr " << std::setprecision(6) << r.learning_rate
+       << (r.stage_ended ? "  (stage end: best weights restored)" : "");
   return line.str();
 }
 
 void run_training(const TrainFlags& f) {
   const model::TrainerConfig config = config_of(f);
   const std::filesystem::path out = f.out;
-  const std::filesystem::path checkpoint = std::filesystem::path(f.checkpoint.empty() ? f.out + ".ckpt" : f.checkpoint);
+  const std::filesystem::path checkpoint =
+      std::filesystem::path(f.checkpoint.empty() ? f.out + ".ckpt" : f.checkpoint);
   // Refuse before hours of work, not after.
   check_output_file(out, f.force ? Overwrite::kReplace : Overwrite::kRefuse);
   check_output_file(checkpoint, Overwrite::kReplace);  // its folder exists
@@ -82,7 +86,9 @@ void run_training(const TrainFlags& f) {
     throw InputError(checkpoint.string(), "no checkpoint to resume from");
   }
   if (!f.resume && std::filesystem::exists(checkpoint) && !f.force) {
-    throw InputError(checkpoint.string(), "a checkpoint of an earlier run exists (pass --resume to continue it, or --force to start over)");
+    throw InputError(checkpoint.string(),
+                     "a checkpoint of an earlier run exists (pass --resume to continue it, or "
+                     "--force to start over)");
   }
   model::Trainer trainer(config, f.data);
   if (f.resume) {
@@ -102,7 +108,8 @@ void run_training(const TrainFlags& f) {
       shown = p.samples_done;  // counted from here, so a resumed epoch's rate is right
     }
     std::ostringstream status;
-    status << "T " << p.stage_frames << "  train " << std::fixed << std::setprecision(3) << p.train_loss;
+    status << "T " << p.stage_frames << "  train " << std::fixed << std::setprecision(3)
+           << p.train_loss;
     if (!std::isnan(last_validation)) status << "  val " << last_validation;
     bar->set_status(status.str());
     bar->advance(static_cast<std::size_t>(p.samples_done - shown));
@@ -115,7 +122,8 @@ void run_training(const TrainFlags& f) {
     log_info(epoch_line(r));
   };
   StopOnSignal signals;
-  std::optional<model::TrainedModel> trained = trainer.run(callbacks, checkpoint, &StopOnSignal::flag());
+  std::optional<model::TrainedModel> trained =
+      trainer.run(callbacks, checkpoint, &StopOnSignal::flag());
   if (bar) bar->finish();
   if (!trained) {
     throw RuntimeError("jl2p train", "interrupted; the state is in " + checkpoint.string() +
@@ -134,26 +142,38 @@ void run_training(const TrainFlags& f) {
 
 void register_train_command(CommandRegistry& registry) {
   auto f = std::make_shared<TrainFlags>();
-  CLI::App& app = registry.add("train", "Train a JL2P model (or an ablation / the Lin et al. baseline) on a corpus", [f] {
-    run_training(*f);
-  });
+  CLI::App& app = registry.add(
+      "train", "Train a JL2P model (or an ablation / the Lin et al. baseline) on a corpus",
+      [f] { run_training(*f); });
   app.add_option("--data", f->data, "Corpus folder (jl2p data synth / import-kit)")->required();
-  app.add_option("--config", f->config, "Training settings YAML (config/train/*.yaml); flags below override it");
+  app.add_option("--config", f->config,
+                 "Training settings YAML (config/train/*.yaml); flags below override it");
   app.add_option("--out", f->out, "Model file to write (.jl2pmodel)")->required();
-  app.add_flag("--force", f->force, "Replace an existing model file or start over an existing checkpoint");
-  app.add_option("--checkpoint", f->checkpoint, "Checkpoint file, written every epoch and on Ctrl-C (default OUT.ckpt)");
+  app.add_flag("--force", f->force,
+               "Replace an existing model file or start over an existing checkpoint");
+  app.add_option("--checkpoint", f->checkpoint,
+                 "Checkpoint file, written every epoch and on Ctrl-C (default OUT.ckpt)");
   app.add_flag("--resume", f->resume, "Continue from the checkpoint");
-  app.add_flag("--no-curriculum", f->no_curriculum, "Ablation: train at the full window length from the start");
-  app.add_option("--loss", f->loss, "smooth_l1 (default) or l2 (ablation)")->check(CLI::IsMember({"smooth_l1", "l2"}));
-  app.add_flag("--no-joint", f->no_joint, "Ablation: the autoencoder loss first, then the cross-modal loss");
-  app.add_option("--baseline", f->baseline, "lin: Lin et al. (pose autoencoder first, language regressed onto it)")
+  app.add_flag("--no-curriculum", f->no_curriculum,
+               "Ablation: train at the full window length from the start");
+  app.add_option("--loss", f->loss, "smooth_l1 (default) or l2 (ablation)")
+      ->check(CLI::IsMember({"smooth_l1", "l2"}));
+  app.add_flag("--no-joint", f->no_joint,
+               "Ablation: the autoencoder loss first, then the cross-modal loss");
+  app.add_option("--baseline", f->baseline,
+                 "lin: Lin et al. (pose autoencoder first, language regressed onto it)")
       ->check(CLI::IsMember({"lin"}));
-  app.add_option("--threads", f->threads, "Threads over the batch (default from the config: 2)")->check(CLI::Range(1, 256));
-  app.add_option("--max-epochs", f->max_epochs, "Stop after this many epochs in all")->check(CLI::PositiveNumber);
-  app.add_option("--budget-seconds", f->budget_s, "Stop after this much training time (best weights kept)")
+  app.add_option("--threads", f->threads, "Threads over the batch (default from the config: 2)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("--max-epochs", f->max_epochs, "Stop after this many epochs in all")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--budget-seconds", f->budget_s,
+                 "Stop after this much training time (best weights kept)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--hidden", f->hidden, "Hidden size (overrides the config)")->check(CLI::Range(1, 8192));
-  app.add_option("--max-samples", f->max_samples, "Use only the first N training samples (quick runs)")
+  app.add_option("--hidden", f->hidden, "Hidden size (overrides the config)")
+      ->check(CLI::Range(1, 8192));
+  app.add_option("--max-samples", f->max_samples,
+                 "Use only the first N training samples (quick runs)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", f->seed, "Seed of the initial weights, shuffles and coin flips")
       ->each([f](const std::string&) { f->seed_given = true; });

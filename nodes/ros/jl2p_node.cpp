@@ -107,12 +107,14 @@ class Node {
       const auto received = std::chrono::steady_clock::now();
       plan = session_.plan_sentence(sentence, source);
       trajectory_pub_.publish(to_trajectory_msg(plan, ros::Time::now(), frame_id_));
-      const double latency = std::chrono::duration<double>(std::chrono::steady_clock::now() - received).count();
+      const double latency =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - received).count();
       std::ostringstream text;
       text << "published " << source << ": " << plan.joint_names.size() << " joints, "
            << plan.times_s.size() << " points, " << std::fixed << std::setprecision(2)
-           << (plan.times_s.empty() ? 0.0 : plan.times_s.back()) << " s; command to trajectory " << ms(latency) << " (generate "
-           << ms(plan.generate_s) << ", retarget " << ms(plan.retarget_s) << ")";
+           << (plan.times_s.empty() ? 0.0 : plan.times_s.back()) << " s; command to trajectory "
+           << ms(latency) << " (generate " << ms(plan.generate_s) << ", retarget "
+           << ms(plan.retarget_s) << ")";
       status(text.str());
     } catch (const std::exception& e) {
       status("error: " + std::string(e.what()));  // nothing moved
@@ -129,11 +131,14 @@ class Node {
     try {
       const run::ExecutedCommand done = session_.execute(plan, &stop_);
       std::ostringstream text;
-      text << (done.completed ? "completed " : done.stopped_on_request ? "replaced " : "error: ") << source
-           << ": " << done.outcome << ": " << done.message << "; max velocity " << std::fixed
-           << std::setprecision(0) << done.max_velocity_fraction * 100.0 << "% of limit, max acceleration "
-           << done.max_acceleration_fraction * 100.0 << "% of limit, within limits: "
-           << (done.within_limits ? "yes" : "NO") << ", commands limited: " << done.limited_commands
+      text << (done.completed            ? "completed "
+               : done.stopped_on_request ? "replaced "
+                                         : "error: ")
+           << source << ": " << done.outcome << ": " << done.message << "; max velocity "
+           << std::fixed << std::setprecision(0) << done.max_velocity_fraction * 100.0
+           << "% of limit, max acceleration " << done.max_acceleration_fraction * 100.0
+           << "% of limit, within limits: " << (done.within_limits ? "yes" : "NO")
+           << ", commands limited: " << done.limited_commands
            << ", position-clamped: " << done.position_clamped_commands << ", tracking error "
            << std::setprecision(4) << done.max_tracking_error << " rad";
       status(text.str());
@@ -212,8 +217,9 @@ int main(int argc, char** argv) {
     pnh.param<std::string>("frame_id", frame_id, "world");
     if (!(rate > 0.0 && rate <= 1000.0)) throw jl2p::InputError("~rate", "must be in (0, 1000] Hz");
     jl2p::run::RunServiceSettings settings;
-    const bool robot_is_path = robot.find('/') != std::string::npos ||
-                               (robot.size() > 5 && robot.compare(robot.size() - 5, 5, ".yaml") == 0);
+    const bool robot_is_path =
+        robot.find('/') != std::string::npos ||
+        (robot.size() > 5 && robot.compare(robot.size() - 5, 5, ".yaml") == 0);
     settings.robot = robot_is_path ? resolve(root, robot) : robot;
     settings.hardware = resolve(root, hardware);
     settings.model = resolve(root, model);

@@ -55,7 +55,8 @@ void JointTrajectory::validate(std::string_view source) const {
   }
   if (times_s.back() > kMaxDurationS) {
     throw InputError(where, "lasts " + format_number(times_s.back()) + " s, more than the " +
-                                format_number(kMaxDurationS) + " s (one day) a trajectory may last");
+                                format_number(kMaxDurationS) +
+                                " s (one day) a trajectory may last");
   }
   check_matrix(positions, *this, "position", where, false);
   check_matrix(velocities, *this, "velocity", where, true);

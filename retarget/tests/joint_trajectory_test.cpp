@@ -51,7 +51,8 @@ TEST(JointTrajectory, ValidationNamesWhatIsWrong) {
   // A step to t = 1e300 s (a unit error, or a corrupt file) is refused; a day is the most.
   t = two_joint_trajectory();
   t.times_s[2] = 1e300;
-  EXPECT_EQ(validation_error(t), "traj.csv: lasts 1e+300 s, more than the 86400 s (one day) a trajectory may last");
+  EXPECT_EQ(validation_error(t),
+            "traj.csv: lasts 1e+300 s, more than the 86400 s (one day) a trajectory may last");
   t.times_s[2] = 86400.0;
   EXPECT_EQ(validation_error(t), "");
 }

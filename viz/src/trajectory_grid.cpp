@@ -13,12 +13,12 @@
 namespace jl2p::viz {
 namespace {
 
-constexpr double kCell = 240;          // cell side, canvas units
-constexpr double kCellPad = 14;        // free border inside a cell
+constexpr double kCell = 240;    // cell side, canvas units
+constexpr double kCellPad = 14;  // free border inside a cell
 constexpr double kRowLabelWidth = 130;
 constexpr double kTitleFont = 12, kTitleLine = 15;
-constexpr double kMinExtentMm = 500;   // a path standing still still gets a readable scale
-constexpr double kBottom = 70;         // scale bars and the caption
+constexpr double kMinExtentMm = 500;    // a path standing still still gets a readable scale
+constexpr double kBottom = 70;          // scale bars and the caption
 constexpr std::size_t kMaxCells = 100;  // 100 x 240 units: within cairo's 32767-pixel canvas
 
 // Page coordinates of a floor point seen from above: page right = -x, page up = +z.

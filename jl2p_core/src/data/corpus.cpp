@@ -14,11 +14,11 @@
 #include "jl2p/data/synth.hpp"
 #include "jl2p/motion/normaliser.hpp"
 #include "jl2p/motion/resample.hpp"
+#include "jl2p/text/tokenizer.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
-#include "jl2p/text/tokenizer.hpp"
 #include "jl2p/util/read_file.hpp"
 
 namespace jl2p {
@@ -37,10 +37,12 @@ void write_text(const std::filesystem::path& path, Overwrite overwrite, const st
 CorpusBuilder::CorpusBuilder(std::filesystem::path dir, CorpusOptions options, Overwrite overwrite)
     : dir_(std::move(dir)), options_(std::move(options)), overwrite_(overwrite) {
   if (!(options_.fps >= 1.0 && options_.fps <= 1000.0)) {
-    throw InputError("corpus", "fps must be in [1, 1000] frames per second, got " + format_number(options_.fps));
+    throw InputError(
+        "corpus", "fps must be in [1, 1000] frames per second, got " + format_number(options_.fps));
   }
   if (!(options_.facing_sigma_s >= 0.0 && options_.facing_sigma_s <= 10.0)) {
-    throw InputError("corpus", "facing sigma must be in [0, 10] s, got " + format_number(options_.facing_sigma_s));
+    throw InputError("corpus", "facing sigma must be in [0, 10] s, got " +
+                                   format_number(options_.facing_sigma_s));
   }
   std::error_code error;
   if (std::filesystem::exists(dir_ / kCorpusFile, error) && overwrite_ == Overwrite::kRefuse) {
@@ -57,15 +59,18 @@ FeatureMatrix CorpusBuilder::features_of(const Motion& motion) const {
   features.facing_sigma_frames = options_.facing_sigma_s * options_.fps;
   const double ratio = motion.fps() / options_.fps;
   const long step = std::lround(ratio);
-  if (std::abs(ratio - static_cast<double>(step)) < 1e-9 && step >= 1) return motion_to_features(subsample(motion, static_cast<int>(step)), features);
+  if (std::abs(ratio - static_cast<double>(step)) < 1e-9 && step >= 1)
+    return motion_to_features(subsample(motion, static_cast<int>(step)), features);
   return motion_to_features(resample(motion, options_.fps), features);
 }
 
-void CorpusBuilder::add(const std::string& split, const std::string& id, const Motion& motion, AnnotatedMotion annotation) {
+void CorpusBuilder::add(const std::string& split, const std::string& id, const Motion& motion,
+                        AnnotatedMotion annotation) {
   add_features(split, id, features_of(motion), std::move(annotation));
 }
 
-void CorpusBuilder::add_features(const std::string& split, const std::string& id, const FeatureMatrix& features, AnnotatedMotion annotation) {
+void CorpusBuilder::add_features(const std::string& split, const std::string& id,
+                                 const FeatureMatrix& features, AnnotatedMotion annotation) {
   if (annotations_.contains(id)) throw InputError(id, "motion id added twice to the corpus");
   DatasetSplit& target = splits_[split];
   target.name = split;
@@ -95,7 +100,8 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
     std::vector<DatasetSentence> kept;
     for (auto& sentence : split.sentences) {
       try {
-        split_words.push_back(text::tokenize(sentence.text, split.motions[sentence.motion].id + ": \"" + sentence.text + "\""));
+        split_words.push_back(text::tokenize(
+            sentence.text, split.motions[sentence.motion].id + ": \"" + sentence.text + "\""));
       } catch (const InputError& e) {
         log_warn(e.what(), " (sentence left out)");
         continue;
@@ -109,9 +115,11 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
   std::vector<FeatureMatrix> fit_on;
   for (auto& [name, split] : splits_) {
     split.vocabulary = vocabulary;
-    for (std::size_t i = 0; i < split.sentences.size(); ++i) split.sentences[i].tokens = vocabulary.encode(words[name][i]);
+    for (std::size_t i = 0; i < split.sentences.size(); ++i)
+      split.sentences[i].tokens = vocabulary.encode(words[name][i]);
     if (!has_train || name == "train") {
-      for (std::size_t m = 0; m < split.motions.size(); ++m) fit_on.push_back(split.motion_features(m).cast<double>());
+      for (std::size_t m = 0; m < split.motions.size(); ++m)
+        fit_on.push_back(split.motion_features(m).cast<double>());
     }
   }
   const FeatureNormaliser normaliser = FeatureNormaliser::fit(fit_on);
@@ -128,8 +136,10 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
   manifest["normaliser"] = "normaliser.jl2pnorm";
   std::map<std::string, std::size_t> counts;
   for (const auto& [name, split] : splits_) {
-    manifest["splits"][name] = {{"file", name + ".jl2pds"}, {"motions", split.motions.size()},
-                                {"sentences", split.sentences.size()}, {"frames", split.frame_count()}};
+    manifest["splits"][name] = {{"file", name + ".jl2pds"},
+                                {"motions", split.motions.size()},
+                                {"sentences", split.sentences.size()},
+                                {"frames", split.frame_count()}};
     counts[name] = split.motions.size();
   }
   // Every file, corpus.json last (a folder without it holds no corpus). A failure (a full disk)
@@ -137,8 +147,10 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
   std::vector<std::filesystem::path> written;
   std::vector<std::filesystem::path> made;
   try {
-    std::vector<std::filesystem::path> missing = {dir_ / "splits"};  // the folders to make, innermost first
-    for (std::filesystem::path p = dir_; !p.empty() && !std::filesystem::exists(p); p = p.parent_path()) {
+    std::vector<std::filesystem::path> missing = {
+        dir_ / "splits"};  // the folders to make, innermost first
+    for (std::filesystem::path p = dir_; !p.empty() && !std::filesystem::exists(p);
+         p = p.parent_path()) {
       missing.push_back(p);
       if (p == p.parent_path()) break;
     }
@@ -154,18 +166,22 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
       save(path);
       written.push_back(path);
     };
-    write(dir_ / "normaliser.jl2pnorm", [&](const auto& path) { normaliser.save(path, overwrite_); });
-    write(dir_ / "annotations.json",
-          [&](const auto& path) { write_text(path, overwrite_, annotations_to_json(annotations_)); });
+    write(dir_ / "normaliser.jl2pnorm",
+          [&](const auto& path) { normaliser.save(path, overwrite_); });
+    write(dir_ / "annotations.json", [&](const auto& path) {
+      write_text(path, overwrite_, annotations_to_json(annotations_));
+    });
     for (const auto& entry : splits_) {  // no structured binding: lambdas capture it below
       const std::string& name = entry.first;
       const DatasetSplit& split = entry.second;
       write(dir_ / (name + ".jl2pds"), [&](const auto& path) { split.save(path, overwrite_); });
       std::string ids;
       for (const auto& motion : split.motions) ids += motion.id + "\n";
-      write(dir_ / "splits" / (name + ".txt"), [&](const auto& path) { write_text(path, overwrite_, ids); });
+      write(dir_ / "splits" / (name + ".txt"),
+            [&](const auto& path) { write_text(path, overwrite_, ids); });
     }
-    write(dir_ / kCorpusFile, [&](const auto& path) { write_text(path, overwrite_, manifest.dump(1) + "\n"); });
+    write(dir_ / kCorpusFile,
+          [&](const auto& path) { write_text(path, overwrite_, manifest.dump(1) + "\n"); });
   } catch (...) {
     std::error_code ignored;
     for (const auto& path : written) std::filesystem::remove(path, ignored);
@@ -175,16 +191,21 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
   return counts;
 }
 
-std::map<std::string, std::vector<std::string>> random_splits(const std::vector<std::string>& ids, std::uint64_t seed,
-                                                              const std::vector<std::string>& names, const std::vector<double>& fractions) {
+std::map<std::string, std::vector<std::string>> random_splits(
+    const std::vector<std::string>& ids, std::uint64_t seed, const std::vector<std::string>& names,
+    const std::vector<double>& fractions) {
   std::vector<std::string> order = ids;
   std::mt19937_64 rng(seed);
   std::shuffle(order.begin(), order.end(), rng);
   std::map<std::string, std::vector<std::string>> splits;
   std::size_t start = 0;
   for (std::size_t s = 0; s < names.size(); ++s) {
-    const std::size_t end = s + 1 == names.size() ? order.size()
-                                                  : std::min(order.size(), start + static_cast<std::size_t>(std::llround(fractions[s] * static_cast<double>(order.size()))));
+    const std::size_t end =
+        s + 1 == names.size()
+            ? order.size()
+            : std::min(order.size(),
+                       start + static_cast<std::size_t>(
+                                   std::llround(fractions[s] * static_cast<double>(order.size()))));
     auto& target = splits[names[s]];
     target.assign(order.begin() + static_cast<long>(start), order.begin() + static_cast<long>(end));
     std::sort(target.begin(), target.end());
@@ -193,14 +214,16 @@ std::map<std::string, std::vector<std::string>> random_splits(const std::vector<
   return splits;
 }
 
-void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t count, std::uint64_t seed, const CorpusOptions& options,
-                            int threads, Overwrite overwrite) {
+void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t count,
+                            std::uint64_t seed, const CorpusOptions& options, int threads,
+                            Overwrite overwrite) {
   if (count == 0) throw InputError("--count", "must be at least 1");
   if (threads < 1) throw InputError("--threads", "must be at least 1");
   CorpusOptions with_source = options;
   if (with_source.source.empty()) {
-    with_source.source = "jl2p procedural corpus, seed " + std::to_string(seed) + ", " + std::to_string(count) + " samples" +
-                         (options.variation == Variation::kCanonical ? ", canonical variation" : "");
+    with_source.source =
+        "jl2p procedural corpus, seed " + std::to_string(seed) + ", " + std::to_string(count) +
+        " samples" + (options.variation == Variation::kCanonical ? ", canonical variation" : "");
   }
   CorpusBuilder builder(dir, with_source, overwrite);
   // Random 80/20 by sample (the 80 split again 72/8 for validation), from the seed.
@@ -229,14 +252,16 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
     const std::uint64_t size = std::min(kBatch, count - first);
     batch.assign(size, Made{});
     auto work = [&](int worker) {
-      for (std::uint64_t i = static_cast<std::uint64_t>(worker); i < size; i += static_cast<std::uint64_t>(threads)) {
+      for (std::uint64_t i = static_cast<std::uint64_t>(worker); i < size;
+           i += static_cast<std::uint64_t>(threads)) {
         SynthSample sample = synth_sample(seed, first + i, with_source.fps, options.variation);
         Made& made = batch[i];
         made.id = sample.id;
         made.features = builder.features_of(sample.motion.motion);
         made.annotation.path = "synthetic";
         made.annotation.duration_s = sample.motion.motion.duration_s();
-        made.annotation.annotations.push_back({sample.id + "_0", sample.text.sentence, 0.0, made.annotation.duration_s});
+        made.annotation.annotations.push_back(
+            {sample.id + "_0", sample.text.sentence, 0.0, made.annotation.duration_s});
         made.annotation.meaning = sample.text.stated;
         made.held_out = is_held_out_combination(sample.full);
         progress.advance();
@@ -260,16 +285,21 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
 namespace {
 
 // The --model file, or the reference model inside a release folder.
-std::filesystem::path find_kit_model(const std::filesystem::path& model, const std::filesystem::path& path) {
+std::filesystem::path find_kit_model(const std::filesystem::path& model,
+                                     const std::filesystem::path& path) {
   if (!model.empty()) return model;
   for (const char* name : {"mmm.xml", "mmm_reference_model.xml"}) {
     std::error_code error;
-    if (std::filesystem::is_directory(path, error) && std::filesystem::exists(path / name, error)) return path / name;
+    if (std::filesystem::is_directory(path, error) && std::filesystem::exists(path / name, error))
+      return path / name;
   }
-  throw InputError(path.string(), "no MMM reference model in the release (pass --model PATH, e.g. mmm_reference_model.xml)");
+  throw InputError(
+      path.string(),
+      "no MMM reference model in the release (pass --model PATH, e.g. mmm_reference_model.xml)");
 }
 
-std::map<std::string, std::string> split_by_id(const std::map<std::string, std::vector<std::string>>& splits) {
+std::map<std::string, std::string> split_by_id(
+    const std::map<std::string, std::vector<std::string>>& splits) {
   std::map<std::string, std::string> by_id;
   for (const auto& [name, ids] : splits) {
     for (const auto& id : ids) by_id[id] = name;
@@ -279,21 +309,24 @@ std::map<std::string, std::string> split_by_id(const std::map<std::string, std::
 
 }  // namespace
 
-void import_kit_release(const std::filesystem::path& release_path, const std::filesystem::path& dir, const KitImportOptions& kit,
-                        const CorpusOptions& options, Overwrite overwrite) {
+void import_kit_release(const std::filesystem::path& release_path, const std::filesystem::path& dir,
+                        const KitImportOptions& kit, const CorpusOptions& options,
+                        Overwrite overwrite) {
   const KitReleaseFiles release = KitReleaseFiles::open(release_path);
   const MmmModel model = load_mmm_model(find_kit_model(kit.model, release_path));
   std::map<std::string, std::vector<std::string>> splits;
   if (!kit.split_dir.empty()) {
     splits = read_split_files(kit.split_dir, {"train", "val", "test"});
-    if (splits.empty()) throw InputError(kit.split_dir.string(), "no train.txt, val.txt or test.txt");
+    if (splits.empty())
+      throw InputError(kit.split_dir.string(), "no train.txt, val.txt or test.txt");
   } else {
     splits = random_splits(release.ids(), 11212, {"train", "val", "test"}, {0.6, 0.2, 0.2});
   }
   const auto split_of = split_by_id(splits);
   CorpusOptions with_source = options;
   if (with_source.source.empty()) {
-    with_source.source = "KIT-ML release " + release_path.string() + (kit.scale == KitScale::kReference ? " (reference scale)" : "");
+    with_source.source = "KIT-ML release " + release_path.string() +
+                         (kit.scale == KitScale::kReference ? " (reference scale)" : "");
   }
   CorpusBuilder builder(dir, with_source, overwrite);
   ProgressBar progress("import-kit", release.ids().size());
@@ -309,17 +342,20 @@ void import_kit_release(const std::filesystem::path& release_path, const std::fi
     annotation.path = release.describe(sample.id + "_mmm.xml");
     annotation.duration_s = sample.motion.duration_s();
     for (std::size_t i = 0; i < sample.sentences.size(); ++i) {
-      annotation.annotations.push_back({sample.id + "_" + std::to_string(i), sample.sentences[i], 0.0, annotation.duration_s});
+      annotation.annotations.push_back(
+          {sample.id + "_" + std::to_string(i), sample.sentences[i], 0.0, annotation.duration_s});
     }
     builder.add(split->second, sample.id, sample.motion, std::move(annotation));
   });
   progress.finish();
-  if (skipped > 0) log_warn(release_path.string(), ": ", skipped, " motions are in no split and were left out");
+  if (skipped > 0)
+    log_warn(release_path.string(), ": ", skipped, " motions are in no split and were left out");
   builder.finish();
 }
 
-void import_humanml3d(const std::filesystem::path& source, const std::filesystem::path& dir, double source_fps, double mm_per_unit,
-                      const CorpusOptions& options, Overwrite overwrite) {
+void import_humanml3d(const std::filesystem::path& source, const std::filesystem::path& dir,
+                      double source_fps, double mm_per_unit, const CorpusOptions& options,
+                      Overwrite overwrite) {
   const std::vector<std::string> ids = humanml3d_ids(source);
   auto splits = read_split_files(source, {"train", "val", "test"});
   if (splits.empty()) splits = random_splits(ids, 11212, {"train", "val", "test"}, {0.6, 0.2, 0.2});
@@ -334,7 +370,8 @@ void import_humanml3d(const std::filesystem::path& source, const std::filesystem
       if (missing++ == 0) first = id + " (" + split + ".txt)";
     }
     if (missing > 0) {
-      log_warn(source.string(), ": ", missing, " ids of the split files have no motion in new_joints/ and are left out (first: ",
+      log_warn(source.string(), ": ", missing,
+               " ids of the split files have no motion in new_joints/ and are left out (first: ",
                first, ")");
     }
   }
@@ -361,7 +398,8 @@ void import_humanml3d(const std::filesystem::path& source, const std::filesystem
     builder.add(split->second, id, sample.motion, std::move(annotation));
   }
   progress.finish();
-  if (skipped > 0) log_warn(source.string(), ": ", skipped, " motions are in no split and were left out");
+  if (skipped > 0)
+    log_warn(source.string(), ": ", skipped, " motions are in no split and were left out");
   builder.finish();
 }
 
@@ -370,7 +408,8 @@ std::filesystem::path CorpusManifest::split_file(const std::string& split) const
   if (it == split_files.end()) {
     std::string known;
     for (const auto& [name, file] : split_files) known += (known.empty() ? "" : ", ") + name;
-    throw InputError((dir / kCorpusFile).string(), "the corpus has no '" + split + "' split (it has: " + known + ")");
+    throw InputError((dir / kCorpusFile).string(),
+                     "the corpus has no '" + split + "' split (it has: " + known + ")");
   }
   return it->second;
 }
@@ -378,7 +417,9 @@ std::filesystem::path CorpusManifest::split_file(const std::string& split) const
 CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
   const std::string manifest_path = (dir / kCorpusFile).string();
   if (!std::filesystem::exists(dir / kCorpusFile)) {
-    throw InputError(dir.string(), "not a corpus folder (no corpus.json; make one with jl2p data synth or import-kit)");
+    throw InputError(
+        dir.string(),
+        "not a corpus folder (no corpus.json; make one with jl2p data synth or import-kit)");
   }
   nlohmann::json manifest;
   try {
@@ -390,17 +431,20 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
       manifest["format"].get<std::string>() != kFormat) {
     throw InputError(manifest_path, "not a jl2p corpus manifest");
   }
-  if (!manifest.contains("splits") || !manifest["splits"].is_object()) throw InputError(manifest_path, "missing key 'splits'");
+  if (!manifest.contains("splits") || !manifest["splits"].is_object())
+    throw InputError(manifest_path, "missing key 'splits'");
   CorpusManifest out;
   out.dir = dir;
-  if (manifest.contains("source") && manifest["source"].is_string()) out.source = manifest["source"].get<std::string>();
+  if (manifest.contains("source") && manifest["source"].is_string())
+    out.source = manifest["source"].get<std::string>();
   for (const auto& [name, entry] : manifest["splits"].items()) {
     if (!entry.is_object() || !entry.contains("file") || !entry["file"].is_string()) {
       throw InputError(manifest_path + ": splits." + name, "missing key 'file'");
     }
     const std::filesystem::path file = entry["file"].get<std::string>();
     if (file.empty() || file.has_parent_path() || file.is_absolute()) {
-      throw InputError(manifest_path + ": splits." + name + ".file", "must be a file name in the corpus folder");
+      throw InputError(manifest_path + ": splits." + name + ".file",
+                       "must be a file name in the corpus folder");
     }
     out.split_files[name] = dir / file;
   }
@@ -410,31 +454,41 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
 std::string corpus_stats(const std::filesystem::path& dir) {
   const CorpusManifest manifest = read_corpus_manifest(dir);
   std::ostringstream out;
-  out << "corpus " << dir.string() << ": " << (manifest.source.empty() ? "?" : manifest.source) << "\n";
+  out << "corpus " << dir.string() << ": " << (manifest.source.empty() ? "?" : manifest.source)
+      << "\n";
   std::optional<DatasetSplit> train;
   std::size_t vocabulary = 0;
-  out << std::left << std::setw(20) << "split" << std::right << std::setw(9) << "motions" << std::setw(11) << "sentences" << std::setw(10)
-      << "frames" << std::setw(12) << "hours" << std::setw(10) << "mean s" << "\n";
+  out << std::left << std::setw(20) << "split" << std::right << std::setw(9) << "motions"
+      << std::setw(11) << "sentences" << std::setw(10) << "frames" << std::setw(12) << "hours"
+      << std::setw(10) << "mean s"
+      << "\n";
   for (const auto& [name, file] : manifest.split_files) {
     DatasetSplit split = DatasetSplit::load(file);
     vocabulary = split.vocabulary.size();
     const double seconds = static_cast<double>(split.frame_count()) / split.fps;
-    out << std::left << std::setw(20) << name << std::right << std::setw(9) << split.motions.size() << std::setw(11) << split.sentences.size()
-        << std::setw(10) << split.frame_count() << std::setw(12) << std::fixed << std::setprecision(3) << seconds / 3600 << std::setw(10)
-        << std::setprecision(2) << (split.motions.empty() ? 0.0 : seconds / static_cast<double>(split.motions.size())) << "\n";
+    out << std::left << std::setw(20) << name << std::right << std::setw(9) << split.motions.size()
+        << std::setw(11) << split.sentences.size() << std::setw(10) << split.frame_count()
+        << std::setw(12) << std::fixed << std::setprecision(3) << seconds / 3600 << std::setw(10)
+        << std::setprecision(2)
+        << (split.motions.empty() ? 0.0 : seconds / static_cast<double>(split.motions.size()))
+        << "\n";
     out.unsetf(std::ios::fixed);
     if (name == "train") train = std::move(split);
   }
   out << "vocabulary: " << vocabulary << " tokens (built on train)\n";
   if (train && train->frame_count() > 0) {
     std::vector<FeatureMatrix> frames;
-    for (std::size_t m = 0; m < train->motions.size(); ++m) frames.push_back(train->motion_features(m).cast<double>());
+    for (std::size_t m = 0; m < train->motions.size(); ++m)
+      frames.push_back(train->motion_features(m).cast<double>());
     const FeatureNormaliser stats = FeatureNormaliser::fit(frames);
-    out << "train feature mean / std (" << format_number(train->fps) << " Hz; mm, mm per frame, rad per frame):\n";
+    out << "train feature mean / std (" << format_number(train->fps)
+        << " Hz; mm, mm per frame, rad per frame):\n";
     for (int d = 0; d < kFeatureDim; ++d) {
-      out << "  " << std::left << std::setw(10) << feature_names()[static_cast<std::size_t>(d)] << std::right << std::setw(12)
+      out << "  " << std::left << std::setw(10) << feature_names()[static_cast<std::size_t>(d)]
+          << std::right << std::setw(12)
           << format_number(std::round(stats.mean()(d) * 1000) / 1000 + 0.0) << std::setw(12)
-          << format_number(std::round(std::sqrt(stats.variance()(d)) * 1000) / 1000 + 0.0) << (d % 2 == 1 ? "\n" : "");
+          << format_number(std::round(std::sqrt(stats.variance()(d)) * 1000) / 1000 + 0.0)
+          << (d % 2 == 1 ? "\n" : "");
     }
     out << "\n";
   }

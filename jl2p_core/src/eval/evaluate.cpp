@@ -20,24 +20,29 @@ namespace {
 // its longest sample's, is close to every member's.
 constexpr std::size_t kBatchSize = 32;
 
-void add_verdict(ModelResult& result, std::size_t sample, const Motion& motion, const Meaning& meaning) {
+void add_verdict(ModelResult& result, std::size_t sample, const Motion& motion,
+                 const Meaning& meaning) {
   MeaningVerdict verdict = result.following.add(motion, meaning);
   result.verdicts.push_back({sample, verdict.satisfied, std::move(verdict.reason)});
 }
 
 }  // namespace
 
-std::filesystem::path split_file(const std::filesystem::path& corpus_dir, const std::string& split) {
+std::filesystem::path split_file(const std::filesystem::path& corpus_dir,
+                                 const std::string& split) {
   const std::string name = split == "compositional" ? "test_compositional" : split;
   return read_corpus_manifest(corpus_dir).split_file(name);
 }
 
-EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split, std::size_t limit) {
+EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split,
+                                  std::size_t limit) {
   EvaluationSet set;
   set.file = split_file(corpus_dir, split);
   if (!std::filesystem::exists(set.file)) {
-    throw InputError(set.file.string(), "no such split file (is " + corpus_dir.string() +
-                                            " a corpus folder from `jl2p data synth` or an import, with split '" + split + "'?)");
+    throw InputError(set.file.string(),
+                     "no such split file (is " + corpus_dir.string() +
+                         " a corpus folder from `jl2p data synth` or an import, with split '" +
+                         split + "'?)");
   }
   const DatasetSplit data = DatasetSplit::load(set.file);
   set.split = data.name;
@@ -51,16 +56,19 @@ EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const
     if (limit > 0 && set.samples.size() >= limit) break;
     set.samples.push_back({s, data.sentences[s].motion, data.sentences[s].text});
   }
-  if (set.samples.empty()) throw InputError(set.file.string(), "the split has no sentence to evaluate");
+  if (set.samples.empty())
+    throw InputError(set.file.string(), "the split has no sentence to evaluate");
   return set;
 }
 
-ModelResult evaluate_model(const model::TrainedModel& model, std::string name, const EvaluationSet& set, int threads) {
+ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
+                           const EvaluationSet& set, int threads) {
   ModelResult result;
   result.name = std::move(name);
   if (model.fps != set.fps) {
-    throw InputError(result.name, "the model makes motion at " + std::to_string(model.fps) + " fps, the split " +
-                                      set.file.string() + " is at " + std::to_string(set.fps) + " fps");
+    throw InputError(result.name, "the model makes motion at " + std::to_string(model.fps) +
+                                      " fps, the split " + set.file.string() + " is at " +
+                                      std::to_string(set.fps) + " fps");
   }
   // Token ids in the model's vocabulary (the split's own ids belong to its corpus).
   std::vector<model::Sentence> sentences;
@@ -73,8 +81,11 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name, c
   }
   std::vector<std::size_t> order(set.samples.size());
   std::iota(order.begin(), order.end(), 0);
-  const auto frames_of = [&](std::size_t i) { return set.truths[set.samples[i].motion].frame_count(); };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return frames_of(a) < frames_of(b); });
+  const auto frames_of = [&](std::size_t i) {
+    return set.truths[set.samples[i].motion].frame_count();
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return frames_of(a) < frames_of(b); });
 
   std::vector<Motion> generated(set.samples.size());
   std::atomic<std::size_t> next_batch{0};
@@ -92,12 +103,15 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name, c
         for (std::size_t i = begin; i < end; ++i) {
           const EvaluationSample& sample = set.samples[order[i]];
           batch_sentences.push_back(sentences[order[i]]);
-          const FeatureMatrix first = model.normaliser.normalise(set.truth_features[sample.motion].topRows(1));
-          first_frames.col(static_cast<Eigen::Index>(i - begin)) = first.row(0).transpose().cast<float>();
+          const FeatureMatrix first =
+              model.normaliser.normalise(set.truth_features[sample.motion].topRows(1));
+          first_frames.col(static_cast<Eigen::Index>(i - begin)) =
+              first.row(0).transpose().cast<float>();
         }
         const auto frames = static_cast<model::Index>(frames_of(order[end - 1]));
-        const std::vector<model::Matrix<float>> features = model::generate<float>(*model.network, model.weights, batch_sentences,
-                                                                          first_frames, frames, model.window, workspace);
+        const std::vector<model::Matrix<float>> features =
+            model::generate<float>(*model.network, model.weights, batch_sentences, first_frames,
+                                   frames, model.window, workspace);
         for (std::size_t i = begin; i < end; ++i) {
           // Decoding is causal: the first frames of a longer generation are the shorter one's.
           const model::Matrix<float> own = features[i - begin].leftCols(frames_of(order[i]));
@@ -119,11 +133,14 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name, c
   for (std::size_t i = 0; i < set.samples.size(); ++i) {
     const EvaluationSample& sample = set.samples[i];
     const Motion& truth = set.truths[sample.motion];
-    result.errors.add(truth, generated[i], set.file.string() + ": sentence " + std::to_string(sample.sentence));
-    if (set.meanings[sample.motion]) add_verdict(result, i, generated[i], *set.meanings[sample.motion]);
+    result.errors.add(truth, generated[i],
+                      set.file.string() + ": sentence " + std::to_string(sample.sentence));
+    if (set.meanings[sample.motion])
+      add_verdict(result, i, generated[i], *set.meanings[sample.motion]);
   }
   if (result.unknown_words > 0) {
-    log_warn(result.name, ": ", result.unknown_words, " words of ", set.file.string(), " are not in the model's vocabulary (read as <unk>)");
+    log_warn(result.name, ": ", result.unknown_words, " words of ", set.file.string(),
+             " are not in the model's vocabulary (read as <unk>)");
   }
   return result;
 }
@@ -135,8 +152,10 @@ ModelResult evaluate_first_frame_held(const EvaluationSet& set) {
     const Motion& truth = set.truths[sample.motion];
     Motion held = truth;
     for (int f = 1; f < held.frame_count(); ++f) held.positions().row(f) = truth.positions().row(0);
-    result.errors.add(truth, held, set.file.string() + ": sentence " + std::to_string(sample.sentence));
-    if (set.meanings[sample.motion]) add_verdict(result, &sample - set.samples.data(), held, *set.meanings[sample.motion]);
+    result.errors.add(truth, held,
+                      set.file.string() + ": sentence " + std::to_string(sample.sentence));
+    if (set.meanings[sample.motion])
+      add_verdict(result, &sample - set.samples.data(), held, *set.meanings[sample.motion]);
   }
   return result;
 }
@@ -144,12 +163,14 @@ ModelResult evaluate_first_frame_held(const EvaluationSet& set) {
 CommandFollowing ground_truth_following(const EvaluationSet& set) {
   CommandFollowing following;
   for (const EvaluationSample& sample : set.samples) {
-    if (set.meanings[sample.motion]) following.add(set.truths[sample.motion], *set.meanings[sample.motion]);
+    if (set.meanings[sample.motion])
+      following.add(set.truths[sample.motion], *set.meanings[sample.motion]);
   }
   return following;
 }
 
-EvaluationReport start_report(const EvaluationSet& set, const std::filesystem::path& corpus_dir, std::string command) {
+EvaluationReport start_report(const EvaluationSet& set, const std::filesystem::path& corpus_dir,
+                              std::string command) {
   EvaluationReport report;
   report.split = set.split;
   report.corpus = corpus_dir;
@@ -168,7 +189,8 @@ void compute_significance(EvaluationReport& report) {
   const std::vector<double> reference = report.models.front().errors.sample_ape_mm(mean);
   for (std::size_t m = 1; m < report.models.size(); ++m) {
     const std::vector<double> other = report.models[m].errors.sample_ape_mm(mean);
-    if (reference.size() >= 2 && other.size() == reference.size()) report.tests[m] = paired_t_test(reference, other);
+    if (reference.size() >= 2 && other.size() == reference.size())
+      report.tests[m] = paired_t_test(reference, other);
   }
 }
 

@@ -23,7 +23,8 @@ constexpr std::uint64_t kMaxDimension = 1u << 20;
 Index read_dimension(BinaryReader& reader, const std::string& field) {
   const auto value = reader.get<std::uint64_t>(field);
   if (value == 0 || value > kMaxDimension) {
-    reader.fail(field + " is " + std::to_string(value) + ", expected 1.." + std::to_string(kMaxDimension));
+    reader.fail(field + " is " + std::to_string(value) + ", expected 1.." +
+                std::to_string(kMaxDimension));
   }
   return static_cast<Index>(value);
 }
@@ -35,7 +36,8 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
   if (weights.size() != network->layout()->total_size()) {
     throw std::logic_error("TrainedModel::save: weights do not match the network");
   }
-  if (start_pose.size() != c.feature_dim) throw std::logic_error("TrainedModel::save: start pose size");
+  if (start_pose.size() != c.feature_dim)
+    throw std::logic_error("TrainedModel::save: start pose size");
   BinaryWriter writer;
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.vocabulary_size));
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.embedding_dim));
@@ -46,7 +48,8 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
   writer.put<double>(fps);
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(window));
   writer.put<double>(facing_sigma_frames);
-  writer.put_array<float>(std::span<const float>(start_pose.data(), static_cast<std::size_t>(start_pose.size())));
+  writer.put_array<float>(
+      std::span<const float>(start_pose.data(), static_cast<std::size_t>(start_pose.size())));
   vocabulary.write(writer);
   normaliser.write(writer);
   writer.put_string(training_json);
@@ -61,11 +64,13 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
   config.embedding_dim = read_dimension(reader, "embedding dimension");
   config.hidden_size = read_dimension(reader, "hidden size");
   const auto layers = reader.get<std::uint32_t>("sentence encoder layers");
-  if (layers == 0 || layers > 16) reader.fail("sentence encoder layers is " + std::to_string(layers) + ", expected 1..16");
+  if (layers == 0 || layers > 16)
+    reader.fail("sentence encoder layers is " + std::to_string(layers) + ", expected 1..16");
   config.sentence_layers = static_cast<int>(layers);
   config.feature_dim = read_dimension(reader, "feature dimension");
   if (config.feature_dim != kFeatureDim) {
-    reader.fail("feature dimension is " + std::to_string(config.feature_dim) + ", expected " + std::to_string(kFeatureDim));
+    reader.fail("feature dimension is " + std::to_string(config.feature_dim) + ", expected " +
+                std::to_string(kFeatureDim));
   }
   config.train_embedding = reader.get<std::uint8_t>("train embedding flag") != 0;
 
@@ -78,13 +83,14 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
     reader.fail("facing sigma is not a finite number >= 0");
   }
   const std::vector<float> start = reader.get_array<float>("start pose");
-  if (static_cast<Index>(start.size()) != config.feature_dim) reader.fail("start pose is not 68 values long");
+  if (static_cast<Index>(start.size()) != config.feature_dim)
+    reader.fail("start pose is not 68 values long");
   model.start_pose = Eigen::Map<const Eigen::VectorXf>(start.data(), config.feature_dim);
   if (!model.start_pose.allFinite()) reader.fail("start pose has a value that is not finite");
   model.vocabulary = text::Vocabulary::read(reader);
   if (static_cast<Index>(model.vocabulary.size()) != config.vocabulary_size) {
-    reader.fail("vocabulary has " + std::to_string(model.vocabulary.size()) + " words, the config says " +
-                std::to_string(config.vocabulary_size));
+    reader.fail("vocabulary has " + std::to_string(model.vocabulary.size()) +
+                " words, the config says " + std::to_string(config.vocabulary_size));
   }
   model.normaliser = FeatureNormaliser::read(reader);
   model.training_json = reader.get_string("training description");

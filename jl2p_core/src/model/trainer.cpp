@@ -29,7 +29,9 @@ constexpr std::uint32_t kCheckpointVersion = 1;
 // dominated by training.
 constexpr std::size_t kMaxValidationSamples = 2000;
 
-const char* loss_name(nn::LossKind loss) { return loss == nn::LossKind::kL2 ? "l2" : "smooth_l1"; }
+const char* loss_name(nn::LossKind loss) {
+  return loss == nn::LossKind::kL2 ? "l2" : "smooth_l1";
+}
 const char* schedule_name(TrainingSchedule s) {
   switch (s) {
     case TrainingSchedule::kJoint: return "joint";
@@ -58,9 +60,14 @@ std::vector<Phase> phases_of(const TrainerConfig& c) {
       return {{"pose", EncoderPath::kPose, EncoderPath::kPose, c.loss, stages, ""},
               {"sentence", EncoderPath::kSentence, EncoderPath::kSentence, c.loss, stages, ""}};
     case TrainingSchedule::kLinBaseline:
-      return {{"lin-pose", EncoderPath::kPose, EncoderPath::kPose, nn::LossKind::kL2, {c.window}, ""},
-              {"lin-sentence", EncoderPath::kSentenceToPoseEmbedding, EncoderPath::kSentenceToPoseEmbedding,
-               nn::LossKind::kL2, {c.window}, "pe."}};
+      return {
+          {"lin-pose", EncoderPath::kPose, EncoderPath::kPose, nn::LossKind::kL2, {c.window}, ""},
+          {"lin-sentence",
+           EncoderPath::kSentenceToPoseEmbedding,
+           EncoderPath::kSentenceToPoseEmbedding,
+           nn::LossKind::kL2,
+           {c.window},
+           "pe."}};
   }
   return {};
 }
@@ -79,7 +86,8 @@ struct SplitData {
   std::vector<Sample> samples;
 };
 
-SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& normaliser, Index window, bool pad_last_window) {
+SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& normaliser,
+                        Index window, bool pad_last_window) {
   SplitData data;
   for (std::size_t m = 0; m < split.motions.size(); ++m) {
     FeatureMatrix raw = split.motion_features(m).cast<double>();
@@ -92,7 +100,8 @@ SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& norm
     if (sentence.tokens.empty()) continue;
     const Index frames = data.motions[sentence.motion].cols();
     for (Index start = 0; start + window <= frames; start += window) {
-      data.samples.push_back({static_cast<std::int32_t>(s), static_cast<std::int32_t>(sentence.motion),
+      data.samples.push_back({static_cast<std::int32_t>(s),
+                              static_cast<std::int32_t>(sentence.motion),
                               static_cast<std::int32_t>(start)});
     }
   }
@@ -104,16 +113,19 @@ SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& norm
 std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t n) {
   const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
   std::uint64_t r;
-  do r = rng(); while (r >= limit);
+  do r = rng();
+  while (r >= limit);
   return r % n;
 }
 
 template <typename T>
 void seeded_shuffle(std::vector<T>& values, std::mt19937_64& rng) {
-  for (std::size_t i = values.size(); i > 1; --i) std::swap(values[i - 1], values[uniform_below(rng, i)]);
+  for (std::size_t i = values.size(); i > 1; --i)
+    std::swap(values[i - 1], values[uniform_below(rng, i)]);
 }
 
-void fill_batch(const SplitData& data, std::span<const std::int32_t> order, Index steps, TrainingBatch<float>& batch) {
+void fill_batch(const SplitData& data, std::span<const std::int32_t> order, Index steps,
+                TrainingBatch<float>& batch) {
   const Index B = static_cast<Index>(order.size());
   const Index F = data.motions.front().rows();
   batch.steps = steps;
@@ -129,13 +141,15 @@ void fill_batch(const SplitData& data, std::span<const std::int32_t> order, Inde
 
 std::string config_fingerprint(const TrainerConfig& c) {
   std::ostringstream out;
-  out << c.hidden_size << ' ' << c.embedding_dim << ' ' << c.sentence_layers << ' ' << c.word_vectors.string() << ' '
-      << c.freeze_word_vectors << ' ' << c.batch_size << ' ' << c.learning_rate << ' ' << c.lr_decay << ' '
-      << c.clip_norm << ' ' << loss_name(c.loss) << ' ' << schedule_name(c.schedule) << ' ' << c.window << ' '
-      << c.curriculum << ' ' << c.patience << ' ' << c.max_stage_epochs << ' ' << c.max_train_samples << ' '
-      << c.seed << ' ' << c.threads;
+  out << c.hidden_size << ' ' << c.embedding_dim << ' ' << c.sentence_layers << ' '
+      << c.word_vectors.string() << ' ' << c.freeze_word_vectors << ' ' << c.batch_size << ' '
+      << c.learning_rate << ' ' << c.lr_decay << ' ' << c.clip_norm << ' ' << loss_name(c.loss)
+      << ' ' << schedule_name(c.schedule) << ' ' << c.window << ' ' << c.curriculum << ' '
+      << c.patience << ' ' << c.max_stage_epochs << ' ' << c.max_train_samples << ' ' << c.seed
+      << ' ' << c.threads;
   for (Index s : c.stage_lengths()) out << ' ' << s;
-  if (c.pad_last_window) out << " pad_last_window";  // only when set: older checkpoints stay resumable
+  if (c.pad_last_window)
+    out << " pad_last_window";  // only when set: older checkpoints stay resumable
   return out.str();
 }
 
@@ -161,7 +175,8 @@ void TrainerConfig::validate(const std::string& where) const {
   need(embedding_dim >= 1 && embedding_dim <= 4096, "embedding_dim must be in 1..4096");
   need(sentence_layers >= 1 && sentence_layers <= 8, "sentence_layers must be in 1..8");
   need(batch_size >= 1 && batch_size <= 100000, "batch_size must be in 1..100000");
-  need(learning_rate > 0 && std::isfinite(learning_rate), "learning_rate must be a positive number");
+  need(learning_rate > 0 && std::isfinite(learning_rate),
+       "learning_rate must be a positive number");
   need(lr_decay > 0 && lr_decay <= 1, "lr_decay must be in (0, 1]");
   need(clip_norm >= 0 && std::isfinite(clip_norm), "clip_norm must be >= 0 (0 = off)");
   need(window >= 1 && window <= 4096, "window must be in 1..4096 frames");
@@ -180,7 +195,8 @@ void TrainerConfig::validate(const std::string& where) const {
 }
 
 FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window) {
-  if (window < 1) throw InputError("window", "must be at least 1 frame, got " + std::to_string(window));
+  if (window < 1)
+    throw InputError("window", "must be at least 1 frame, got " + std::to_string(window));
   const Index frames = features.rows();
   const Index padded = (frames + window - 1) / window * window;
   if (padded == frames || frames == 0) return features;
@@ -198,10 +214,12 @@ FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Ind
 TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map()) root.fail("expected a map of training settings");
-  root.expect_keys({"hidden_size", "embedding_dim", "sentence_layers", "word_vectors", "freeze_word_vectors",
-                    "batch_size", "learning_rate", "lr_decay", "clip_norm", "loss", "schedule", "window",
-                    "pad_last_window", "curriculum", "stages", "patience", "max_stage_epochs", "max_epochs", "time_budget_s",
-                    "max_train_samples", "seed", "threads"});
+  root.expect_keys(
+      {"hidden_size", "embedding_dim",    "sentence_layers", "word_vectors",  "freeze_word_vectors",
+       "batch_size",  "learning_rate",    "lr_decay",        "clip_norm",     "loss",
+       "schedule",    "window",           "pad_last_window", "curriculum",    "stages",
+       "patience",    "max_stage_epochs", "max_epochs",      "time_budget_s", "max_train_samples",
+       "seed",        "threads"});
   TrainerConfig c;
   c.hidden_size = root.get_or<std::int64_t>("hidden_size", c.hidden_size);
   c.embedding_dim = root.get_or<std::int64_t>("embedding_dim", c.embedding_dim);
@@ -217,16 +235,23 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
   c.clip_norm = root.get_or<double>("clip_norm", c.clip_norm);
   if (const auto loss = root.find("loss")) {
     const auto name = loss->as<std::string>();
-    if (name == "smooth_l1") c.loss = nn::LossKind::kSmoothL1;
-    else if (name == "l2") c.loss = nn::LossKind::kL2;
-    else loss->fail("expected smooth_l1 or l2, got '" + name + "'");
+    if (name == "smooth_l1")
+      c.loss = nn::LossKind::kSmoothL1;
+    else if (name == "l2")
+      c.loss = nn::LossKind::kL2;
+    else
+      loss->fail("expected smooth_l1 or l2, got '" + name + "'");
   }
   if (const auto schedule = root.find("schedule")) {
     const auto name = schedule->as<std::string>();
-    if (name == "joint") c.schedule = TrainingSchedule::kJoint;
-    else if (name == "separate") c.schedule = TrainingSchedule::kSeparate;
-    else if (name == "lin") c.schedule = TrainingSchedule::kLinBaseline;
-    else schedule->fail("expected joint, separate or lin, got '" + name + "'");
+    if (name == "joint")
+      c.schedule = TrainingSchedule::kJoint;
+    else if (name == "separate")
+      c.schedule = TrainingSchedule::kSeparate;
+    else if (name == "lin")
+      c.schedule = TrainingSchedule::kLinBaseline;
+    else
+      schedule->fail("expected joint, separate or lin, got '" + name + "'");
   }
   c.window = root.get_or<std::int64_t>("window", c.window);
   c.pad_last_window = root.get_or<bool>("pad_last_window", c.pad_last_window);
@@ -279,7 +304,8 @@ struct Trainer::State {
   TrainedModel trained_model() const;
 };
 
-Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir) : state_(std::make_unique<State>()) {
+Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
+    : state_(std::make_unique<State>()) {
   State& s = *state_;
   config.validate("training config");
   s.config = std::move(config);
@@ -291,11 +317,12 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir) 
   const DatasetSplit validation_split = DatasetSplit::load(manifest.split_file("val"));
   s.normaliser = FeatureNormaliser::load(corpus_dir / "normaliser.jl2pnorm");
   s.train = prepare_split(s.train_split, s.normaliser, s.config.window, s.config.pad_last_window);
-  s.validation = prepare_split(validation_split, s.normaliser, s.config.window, s.config.pad_last_window);
+  s.validation =
+      prepare_split(validation_split, s.normaliser, s.config.window, s.config.pad_last_window);
   if (s.train.samples.empty()) {
     throw InputError((corpus_dir / "train.jl2pds").string(),
-                     "no training sample: no motion is at least one window (" + std::to_string(s.config.window) +
-                         " frames) long");
+                     "no training sample: no motion is at least one window (" +
+                         std::to_string(s.config.window) + " frames) long");
   }
   if (s.validation.samples.empty()) {
     throw InputError((corpus_dir / "val.jl2pds").string(),
@@ -320,12 +347,12 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir) 
   s.network = std::make_shared<const Jl2pModel>(net);
   s.weights = s.network->initial_parameters<float>(s.config.seed);
   if (!s.config.word_vectors.empty()) {
-    const text::WordVectors vectors =
-        text::load_word_vectors(s.config.word_vectors, text::words_to_load(s.train_split.vocabulary));
+    const text::WordVectors vectors = text::load_word_vectors(
+        s.config.word_vectors, text::words_to_load(s.train_split.vocabulary));
     if (static_cast<Index>(vectors.dim) != net.embedding_dim) {
-      throw InputError(s.config.word_vectors.string(), "vectors have " + std::to_string(vectors.dim) +
-                                                           " dimensions, embedding_dim is " +
-                                                           std::to_string(net.embedding_dim));
+      throw InputError(s.config.word_vectors.string(),
+                       "vectors have " + std::to_string(vectors.dim) +
+                           " dimensions, embedding_dim is " + std::to_string(net.embedding_dim));
     }
     Eigen::MatrixXf table = s.weights[s.network->sentence_encoder().embedding().weight()];
     const text::EmbeddingCoverage coverage =
@@ -343,15 +370,19 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir) 
 
   // A fixed validation subset, drawn by its own seeded generator.
   s.validation_order.resize(s.validation.samples.size());
-  for (std::size_t i = 0; i < s.validation_order.size(); ++i) s.validation_order[i] = static_cast<std::int32_t>(i);
+  for (std::size_t i = 0; i < s.validation_order.size(); ++i)
+    s.validation_order[i] = static_cast<std::int32_t>(i);
   std::mt19937_64 validation_rng(s.config.seed ^ 0x9e3779b97f4a7c15ULL);
   seeded_shuffle(s.validation_order, validation_rng);
-  if (s.validation_order.size() > kMaxValidationSamples) s.validation_order.resize(kMaxValidationSamples);
+  if (s.validation_order.size() > kMaxValidationSamples)
+    s.validation_order.resize(kMaxValidationSamples);
 }
 
 Trainer::~Trainer() = default;
 
-const std::vector<EpochReport>& Trainer::history() const { return state_->history; }
+const std::vector<EpochReport>& Trainer::history() const {
+  return state_->history;
+}
 
 void Trainer::State::write_checkpoint(const std::filesystem::path& path) const {
   BinaryWriter w;
@@ -413,11 +444,13 @@ void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
   epoch_loss = r.get<double>("epoch loss");
   epoch_seconds = r.get<double>("epoch seconds");
   total_seconds = r.get<double>("total seconds");
-  if (phase >= phases.size() || stage >= phases[phase].stages.size() || next_sample > order.size()) {
+  if (phase >= phases.size() || stage >= phases[phase].stages.size() ||
+      next_sample > order.size()) {
     r.fail("schedule position is out of range");
   }
   for (std::int32_t i : order) {
-    if (i < 0 || static_cast<std::size_t>(i) >= train.samples.size()) r.fail("sample order is out of range");
+    if (i < 0 || static_cast<std::size_t>(i) >= train.samples.size())
+      r.fail("sample order is out of range");
   }
   std::istringstream engine(r.get_string("random engine"));
   engine >> rng;
@@ -425,7 +458,8 @@ void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
   const auto steps = r.get<std::int64_t>("optimizer steps");
   const double learning_rate = r.get<double>("learning rate");
   const auto reports = r.get<std::uint64_t>("history length");
-  if (reports != static_cast<std::uint64_t>(epoch)) r.fail("history does not match the epoch count");
+  if (reports != static_cast<std::uint64_t>(epoch))
+    r.fail("history does not match the epoch count");
   history.clear();
   for (std::uint64_t k = 0; k < reports; ++k) {
     EpochReport e;
@@ -450,9 +484,12 @@ void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
   adam->restore(steps, learning_rate, m, v);
 }
 
-void Trainer::resume(const std::filesystem::path& checkpoint) { state_->read_checkpoint(checkpoint); }
+void Trainer::resume(const std::filesystem::path& checkpoint) {
+  state_->read_checkpoint(checkpoint);
+}
 
-std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, const std::filesystem::path& checkpoint,
+std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
+                                         const std::filesystem::path& checkpoint,
                                          const std::atomic<bool>* stop) {
   State& s = *state_;
   const TrainerConfig& c = s.config;
@@ -482,13 +519,18 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, cons
         return std::nullopt;
       }
       const auto started = Clock::now();
-      const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(c.batch_size), s.order.size() - s.next_sample);
-      fill_batch(s.train, std::span<const std::int32_t>(s.order).subspan(s.next_sample, count), steps, batch);
-      const EncoderPath path = phase.path ? *phase.path : ((s.rng() >> 63) != 0 ? EncoderPath::kSentence : EncoderPath::kPose);
+      const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(c.batch_size),
+                                                      s.order.size() - s.next_sample);
+      fill_batch(s.train, std::span<const std::int32_t>(s.order).subspan(s.next_sample, count),
+                 steps, batch);
+      const EncoderPath path =
+          phase.path ? *phase.path
+                     : ((s.rng() >> 63) != 0 ? EncoderPath::kSentence : EncoderPath::kPose);
       const float loss = gradients.compute(s.weights, batch, path, phase.loss, s.grads);
       if (!std::isfinite(loss)) {
         throw RuntimeError("training", "the loss became " + std::to_string(loss) + " in epoch " +
-                                           std::to_string(s.epoch + 1) + "; lower learning_rate or set clip_norm");
+                                           std::to_string(s.epoch + 1) +
+                                           "; lower learning_rate or set clip_norm");
       }
       if (c.clip_norm > 0) nn::clip_gradient_norm(s.grads, c.clip_norm);
       s.adam->step(s.weights, s.grads, phase.update_prefix);
@@ -497,15 +539,20 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, cons
       s.epoch_seconds += std::chrono::duration<double>(Clock::now() - started).count();
       if (callbacks.on_batch) {
         callbacks.on_batch({s.epoch + 1, steps, static_cast<std::int64_t>(s.next_sample),
-                            static_cast<std::int64_t>(s.order.size()), s.epoch_loss / static_cast<double>(s.next_sample)});
+                            static_cast<std::int64_t>(s.order.size()),
+                            s.epoch_loss / static_cast<double>(s.next_sample)});
       }
     }
     // Validation on the fixed subset, the phase's path, the current prediction length.
     const auto validation_started = Clock::now();
     double validation_loss = 0;
-    for (std::size_t begin = 0; begin < s.validation_order.size(); begin += static_cast<std::size_t>(c.batch_size)) {
-      const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(c.batch_size), s.validation_order.size() - begin);
-      fill_batch(s.validation, std::span<const std::int32_t>(s.validation_order).subspan(begin, count), steps, batch);
+    for (std::size_t begin = 0; begin < s.validation_order.size();
+         begin += static_cast<std::size_t>(c.batch_size)) {
+      const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(c.batch_size),
+                                                      s.validation_order.size() - begin);
+      fill_batch(s.validation,
+                 std::span<const std::int32_t>(s.validation_order).subspan(begin, count), steps,
+                 batch);
       validation_loss += gradients.evaluate(s.weights, batch, phase.validation_path, phase.loss);
     }
     validation_loss /= static_cast<double>(s.validation_order.size());
@@ -538,11 +585,12 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks, cons
       phase_seconds += it->seconds;
     }
     const bool out_of_time =
-        c.time_budget_s > 0 && phase_seconds >= c.time_budget_s / static_cast<double>(s.phases.size());
+        c.time_budget_s > 0 &&
+        phase_seconds >= c.time_budget_s / static_cast<double>(s.phases.size());
     const bool out_of_epochs = s.epoch >= c.max_epochs;
     const bool final_stage = s.phase + 1 == s.phases.size() && s.stage + 1 == phase.stages.size();
-    const bool stage_done = s.rising >= c.patience ||
-                            (!final_stage && c.max_stage_epochs > 0 && s.stage_epochs >= c.max_stage_epochs);
+    const bool stage_done = s.rising >= c.patience || (!final_stage && c.max_stage_epochs > 0 &&
+                                                       s.stage_epochs >= c.max_stage_epochs);
     if (stage_done || out_of_time || out_of_epochs) {
       report.stage_ended = true;
       s.weights = s.best_weights;  // the stage's best validation epoch

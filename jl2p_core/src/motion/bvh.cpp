@@ -15,8 +15,8 @@
 
 namespace jl2p {
 
-const std::array<int, kit::kJointCount> kBvhParents = {
-    -1, 0, 1, 2, 3, 2, 5, 6, 2, 8, 9, 0, 11, 12, 13, 14, 0, 16, 17, 18, 19};
+const std::array<int, kit::kJointCount> kBvhParents = {-1, 0,  1,  2,  3,  2, 5,  6,  2,  8, 9,
+                                                       0,  11, 12, 13, 14, 0, 16, 17, 18, 19};
 
 namespace {
 
@@ -28,7 +28,7 @@ constexpr double kTiny = 1e-9;  // mm; below this a bone has no direction
 
 enum class Channel { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };
 constexpr std::array<std::string_view, 6> kChannelNames = {"Xposition", "Yposition", "Zposition",
-                                                          "Xrotation", "Yrotation", "Zrotation"};
+                                                           "Xrotation", "Yrotation", "Zrotation"};
 
 struct BvhJoint {
   std::string name;
@@ -47,18 +47,15 @@ struct BvhSkeleton {
 Mat3 axis_rotation(Channel channel, double degrees) {
   const double radians = degrees / kDegrees;
   switch (channel) {
-    case Channel::kXrotation:
-      return Eigen::AngleAxisd(radians, Vec3::UnitX()).toRotationMatrix();
-    case Channel::kYrotation:
-      return Eigen::AngleAxisd(radians, Vec3::UnitY()).toRotationMatrix();
-    default:
-      return Eigen::AngleAxisd(radians, Vec3::UnitZ()).toRotationMatrix();
+    case Channel::kXrotation: return Eigen::AngleAxisd(radians, Vec3::UnitX()).toRotationMatrix();
+    case Channel::kYrotation: return Eigen::AngleAxisd(radians, Vec3::UnitY()).toRotationMatrix();
+    default: return Eigen::AngleAxisd(radians, Vec3::UnitZ()).toRotationMatrix();
   }
 }
 
 // Global positions (file units) of every joint for one frame of channel values.
-void forward_kinematics(const BvhSkeleton& skeleton, const double* values, std::vector<Vec3>& positions,
-                        std::vector<Mat3>& rotations) {
+void forward_kinematics(const BvhSkeleton& skeleton, const double* values,
+                        std::vector<Vec3>& positions, std::vector<Mat3>& rotations) {
   positions.resize(skeleton.joints.size());
   rotations.resize(skeleton.joints.size());
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
@@ -119,13 +116,16 @@ Vec3 euler_zxy_near(const Mat3& m, const Vec3& previous) {
                 unwrap(angles.z(), previous.z()));
   };
   const Vec3 first = nearest(Vec3(a, b, c));
-  const Vec3 second = nearest(Vec3(a + std::numbers::pi, std::numbers::pi - b, c + std::numbers::pi));
-  return (first - previous).cwiseAbs().sum() <= (second - previous).cwiseAbs().sum() ? first : second;
+  const Vec3 second =
+      nearest(Vec3(a + std::numbers::pi, std::numbers::pi - b, c + std::numbers::pi));
+  return (first - previous).cwiseAbs().sum() <= (second - previous).cwiseAbs().sum() ? first
+                                                                                     : second;
 }
 
 std::array<std::vector<int>, kit::kJointCount> bvh_children() {
   std::array<std::vector<int>, kit::kJointCount> children;
-  for (int j = 1; j < kit::kJointCount; ++j) children[static_cast<std::size_t>(kBvhParents[static_cast<std::size_t>(j)])].push_back(j);
+  for (int j = 1; j < kit::kJointCount; ++j)
+    children[static_cast<std::size_t>(kBvhParents[static_cast<std::size_t>(j)])].push_back(j);
   return children;
 }
 
@@ -134,16 +134,20 @@ void write_joint(std::ostream& out, const BvhSkeleton& skeleton,
   const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
   const BvhJoint& joint = skeleton.joints[static_cast<std::size_t>(j)];
   out << indent << (j == 0 ? "ROOT " : "JOINT ") << joint.name << "\n" << indent << "{\n";
-  out << indent << "  OFFSET " << format_number(joint.offset.x()) << " " << format_number(joint.offset.y())
-      << " " << format_number(joint.offset.z()) << "\n";
+  out << indent << "  OFFSET " << format_number(joint.offset.x()) << " "
+      << format_number(joint.offset.y()) << " " << format_number(joint.offset.z()) << "\n";
   out << indent << "  CHANNELS " << joint.channels.size();
-  for (const Channel channel : joint.channels) out << " " << kChannelNames[static_cast<std::size_t>(channel)];
+  for (const Channel channel : joint.channels)
+    out << " " << kChannelNames[static_cast<std::size_t>(channel)];
   out << "\n";
-  for (const int child : children[static_cast<std::size_t>(j)]) write_joint(out, skeleton, children, child, depth + 1);
+  for (const int child : children[static_cast<std::size_t>(j)])
+    write_joint(out, skeleton, children, child, depth + 1);
   if (joint.end_site) {
-    out << indent << "  End Site\n" << indent << "  {\n" << indent << "    OFFSET "
-        << format_number(joint.end_site->x()) << " " << format_number(joint.end_site->y()) << " "
-        << format_number(joint.end_site->z()) << "\n" << indent << "  }\n";
+    out << indent << "  End Site\n"
+        << indent << "  {\n"
+        << indent << "    OFFSET " << format_number(joint.end_site->x()) << " "
+        << format_number(joint.end_site->y()) << " " << format_number(joint.end_site->z()) << "\n"
+        << indent << "  }\n";
   }
   out << indent << "}\n";
 }
@@ -171,39 +175,46 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
     }
     joint.channels = {Channel::kZrotation, Channel::kXrotation, Channel::kYrotation};
     double mean_length = 0;
-    for (int f = 0; f < frames; ++f) mean_length += (motion.joint(f, j) - motion.joint(f, joint.parent)).norm();
+    for (int f = 0; f < frames; ++f)
+      mean_length += (motion.joint(f, j) - motion.joint(f, joint.parent)).norm();
     mean_length /= frames;
     const Vec3 first = motion.joint(0, j) - motion.joint(0, joint.parent);
-    rest[static_cast<std::size_t>(j)] = first.norm() > kTiny ? Vec3(first.normalized() * mean_length) : Vec3::Zero();
+    rest[static_cast<std::size_t>(j)] =
+        first.norm() > kTiny ? Vec3(first.normalized() * mean_length) : Vec3::Zero();
     joint.offset = rest[static_cast<std::size_t>(j)] * mm_to_unit;
   }
   for (int j = 0; j < kit::kJointCount; ++j) {
     if (children[static_cast<std::size_t>(j)].empty()) {
       // A tip so that the leaf's bone has a length in animation tools: half its incoming bone.
-      skeleton.joints[static_cast<std::size_t>(j)].end_site = 0.5 * skeleton.joints[static_cast<std::size_t>(j)].offset;
+      skeleton.joints[static_cast<std::size_t>(j)].end_site =
+          0.5 * skeleton.joints[static_cast<std::size_t>(j)].offset;
     }
   }
   skeleton.channel_count = 6 + 3 * (kit::kJointCount - 1);
 
   // Per frame: a global rotation per joint mapping its rest child offsets onto the frame's
   // bone vectors, then local = parent^T * global as continuous ZXY Euler angles.
-  std::vector<double> values(static_cast<std::size_t>(frames) * static_cast<std::size_t>(skeleton.channel_count));
+  std::vector<double> values(static_cast<std::size_t>(frames) *
+                             static_cast<std::size_t>(skeleton.channel_count));
   std::array<Vec3, kit::kJointCount> previous_angles;  // Eigen does not zero on {}
   previous_angles.fill(Vec3::Zero());
   std::array<Mat3, kit::kJointCount> global{};
   for (int f = 0; f < frames; ++f) {
-    double* row = values.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(skeleton.channel_count);
+    double* row = values.data() +
+                  static_cast<std::size_t>(f) * static_cast<std::size_t>(skeleton.channel_count);
     for (int j = 0; j < kit::kJointCount; ++j) {
       const auto& kids = children[static_cast<std::size_t>(j)];
       const int parent = kBvhParents[static_cast<std::size_t>(j)];
-      const Mat3 parent_global = parent < 0 ? Mat3::Identity() : global[static_cast<std::size_t>(parent)];
+      const Mat3 parent_global =
+          parent < 0 ? Mat3::Identity() : global[static_cast<std::size_t>(parent)];
       Mat3 rotation = parent_global;
       if (kids.size() == 1) {
         const int child = kids.front();
         const Vec3 from = parent_global * rest[static_cast<std::size_t>(child)];
         const Vec3 to = motion.joint(f, child) - motion.joint(f, j);
         if (from.norm() > kTiny && to.norm() > kTiny) {
-          rotation = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix() * parent_global;
+          rotation =
+              Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix() * parent_global;
         }
       } else if (kids.size() > 1) {
         std::vector<Vec3> from;
@@ -229,13 +240,15 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
 
   out << "HIERARCHY\n";
   write_joint(out, skeleton, children, 0, 0);
-  out << "MOTION\nFrames: " << frames << "\nFrame Time: " << format_number(1.0 / motion.fps()) << "\n";
+  out << "MOTION\nFrames: " << frames << "\nFrame Time: " << format_number(1.0 / motion.fps())
+      << "\n";
   BvhExportStats stats;
   std::vector<Vec3> positions;
   std::vector<Mat3> rotations;
   std::string line;
   for (int f = 0; f < frames; ++f) {
-    const double* row = values.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(skeleton.channel_count);
+    const double* row = values.data() + static_cast<std::size_t>(f) *
+                                            static_cast<std::size_t>(skeleton.channel_count);
     line.clear();
     for (int c = 0; c < skeleton.channel_count; ++c) {
       if (c) line += ' ';
@@ -244,7 +257,9 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
     out << line << "\n";
     forward_kinematics(skeleton, row, positions, rotations);
     for (int j = 0; j < kit::kJointCount; ++j) {
-      const double error = (positions[static_cast<std::size_t>(j)] * kBvhMillimetresPerUnit - motion.joint(f, j)).norm();
+      const double error =
+          (positions[static_cast<std::size_t>(j)] * kBvhMillimetresPerUnit - motion.joint(f, j))
+              .norm();
       stats.max_error_mm = std::max(stats.max_error_mm, error);
     }
   }
@@ -274,7 +289,9 @@ class BvhParser {
         ++i;
       } else {
         const std::size_t start = i;
-        while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\r' && text[i] != '\n') ++i;
+        while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\r' &&
+               text[i] != '\n')
+          ++i;
         tokens_.push_back({text.substr(start, i - start), line});
       }
     }
@@ -299,7 +316,8 @@ class BvhParser {
   }
   void expect(std::string_view word) {
     if (at_end()) fail("unexpected end of file, expected '" + std::string(word) + "'");
-    if (peek().text != word) fail("expected '" + std::string(word) + "', got '" + std::string(peek().text) + "'");
+    if (peek().text != word)
+      fail("expected '" + std::string(word) + "', got '" + std::string(peek().text) + "'");
     ++position_;
   }
   double number(const char* what) {
@@ -309,7 +327,8 @@ class BvhParser {
     const char* first = text.data();
     if (*first == '+') ++first;
     const auto result = std::from_chars(first, text.data() + text.size(), value);
-    if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value)) {
+    if (result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+        !std::isfinite(value)) {
       fail(std::string(what) + ": '" + std::string(text) + "' is not a finite number");
     }
     ++position_;
@@ -349,7 +368,8 @@ class BvhParser {
         open.push_back(-2);
       } else {
         --position_;
-        fail("unexpected '" + std::string(word) + "' in joint '" + skeleton.joints[static_cast<std::size_t>(current)].name + "'");
+        fail("unexpected '" + std::string(word) + "' in joint '" +
+             skeleton.joints[static_cast<std::size_t>(current)].name + "'");
       }
     }
     return skeleton;
@@ -360,7 +380,8 @@ class BvhParser {
     expect("MOTION");
     expect("Frames:");
     const double frame_count = number("Frames");
-    if (frame_count < 1 || frame_count != std::floor(frame_count)) fail("Frames must be a positive whole number");
+    if (frame_count < 1 || frame_count != std::floor(frame_count))
+      fail("Frames must be a positive whole number");
     expect("Frame");
     expect("Time:");
     frame_time = number("Frame Time");
@@ -369,7 +390,8 @@ class BvhParser {
     const std::size_t remaining = tokens_.size() - position_;
     if (per_frame == 0) fail("the hierarchy has no channels");
     if (frame_count * static_cast<double>(per_frame) != static_cast<double>(remaining)) {
-      fail("Frames: " + format_number(frame_count) + " needs " + format_number(frame_count * static_cast<double>(per_frame)) +
+      fail("Frames: " + format_number(frame_count) + " needs " +
+           format_number(frame_count * static_cast<double>(per_frame)) +
            " channel values, the file has " + std::to_string(remaining));
     }
     frames = static_cast<int>(frame_count);
@@ -377,7 +399,9 @@ class BvhParser {
     for (std::size_t f = 0; f < static_cast<std::size_t>(frames); ++f) {
       const int line_of_frame = line();
       for (std::size_t c = 0; c < per_frame; ++c) {
-        if (line() != line_of_frame) fail("frame " + std::to_string(f) + " has " + std::to_string(c) + " values, expected " + std::to_string(per_frame));
+        if (line() != line_of_frame)
+          fail("frame " + std::to_string(f) + " has " + std::to_string(c) + " values, expected " +
+               std::to_string(per_frame));
         values[f * per_frame + c] = number("channel value");
       }
     }
@@ -430,7 +454,8 @@ class BvhParser {
 
 Motion parse_motion_bvh(std::string_view text, const std::string& source, double mm_per_unit) {
   if (!std::isfinite(mm_per_unit) || mm_per_unit <= 0) {
-    throw InputError(source, "millimetres per BVH unit must be a positive number, got " + format_number(mm_per_unit));
+    throw InputError(source, "millimetres per BVH unit must be a positive number, got " +
+                                 format_number(mm_per_unit));
   }
   BvhParser parser(text, source);
   const BvhSkeleton skeleton = parser.hierarchy();
@@ -454,7 +479,9 @@ Motion parse_motion_bvh(std::string_view text, const std::string& source, double
   std::vector<Vec3> positions;
   std::vector<Mat3> rotations;
   for (int f = 0; f < frames; ++f) {
-    forward_kinematics(skeleton, values.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(skeleton.channel_count),
+    forward_kinematics(skeleton,
+                       values.data() + static_cast<std::size_t>(f) *
+                                           static_cast<std::size_t>(skeleton.channel_count),
                        positions, rotations);
     for (int j = 0; j < kit::kJointCount; ++j) {
       motion.set_joint(f, j, positions[bvh_index[static_cast<std::size_t>(j)]] * mm_per_unit);

@@ -17,11 +17,13 @@ using Vec3 = Eigen::Vector3d;
 // mode 'nearest', truncate 4 sigma).
 std::vector<Vec3> gaussian_smooth(const std::vector<Vec3>& values, double sigma) {
   if (!(sigma >= 0.0) || !std::isfinite(sigma)) {
-    throw InputError("facing smoothing", "sigma must be a finite number >= 0, got " + format_number(sigma));
+    throw InputError("facing smoothing",
+                     "sigma must be a finite number >= 0, got " + format_number(sigma));
   }
   if (sigma == 0 || values.size() < 2) return values;
   // Past the ends the edge value repeats, so a kernel wider than the motion changes nothing.
-  const int radius = static_cast<int>(std::min(4.0 * sigma + 0.5, 4.0 * static_cast<double>(values.size())));
+  const int radius =
+      static_cast<int>(std::min(4.0 * sigma + 0.5, 4.0 * static_cast<double>(values.size())));
   std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
   double total = 0;
   for (int k = -radius; k <= radius; ++k) {
@@ -34,7 +36,8 @@ std::vector<Vec3> gaussian_smooth(const std::vector<Vec3>& values, double sigma)
   for (int i = 0; i < n; ++i) {
     for (int k = -radius; k <= radius; ++k) {
       const int source = std::clamp(i + k, 0, n - 1);
-      smoothed[static_cast<std::size_t>(i)] += kernel[static_cast<std::size_t>(k + radius)] * values[static_cast<std::size_t>(source)];
+      smoothed[static_cast<std::size_t>(i)] +=
+          kernel[static_cast<std::size_t>(k + radius)] * values[static_cast<std::size_t>(source)];
     }
   }
   return smoothed;
@@ -56,9 +59,13 @@ double floor_height(const Motion& motion) {
   return soft_minimum(lowest_foot);
 }
 
-Eigen::Matrix3d yaw_rotation(double angle) { return Eigen::AngleAxisd(angle, Vec3::UnitY()).toRotationMatrix(); }
+Eigen::Matrix3d yaw_rotation(double angle) {
+  return Eigen::AngleAxisd(angle, Vec3::UnitY()).toRotationMatrix();
+}
 
-double wrap_angle(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }
+double wrap_angle(double angle) {
+  return std::remainder(angle, 2 * std::numbers::pi);
+}
 
 }  // namespace
 
@@ -87,14 +94,17 @@ const std::array<std::string, kFeatureDim>& feature_names() {
 std::vector<double> facing_headings(const Motion& motion, double sigma_frames) {
   std::vector<Vec3> forward(static_cast<std::size_t>(motion.frame_count()));
   for (int f = 0; f < motion.frame_count(); ++f) {
-    Vec3 across = (motion.joint(f, kit::kLH) - motion.joint(f, kit::kRH)) + (motion.joint(f, kit::kLS) - motion.joint(f, kit::kRS));
+    Vec3 across = (motion.joint(f, kit::kLH) - motion.joint(f, kit::kRH)) +
+                  (motion.joint(f, kit::kLS) - motion.joint(f, kit::kRS));
     across.y() = 0;
     // Left is +X when facing +Z with y up: forward = left x up.
-    forward[static_cast<std::size_t>(f)] = across.norm() > 1e-9 ? Vec3(across.normalized().cross(Vec3::UnitY())) : Vec3::UnitZ();
+    forward[static_cast<std::size_t>(f)] =
+        across.norm() > 1e-9 ? Vec3(across.normalized().cross(Vec3::UnitY())) : Vec3::UnitZ();
   }
   forward = gaussian_smooth(forward, sigma_frames);
   std::vector<double> headings(forward.size());
-  for (std::size_t f = 0; f < forward.size(); ++f) headings[f] = std::atan2(forward[f].x(), forward[f].z());
+  for (std::size_t f = 0; f < forward.size(); ++f)
+    headings[f] = std::atan2(forward[f].x(), forward[f].z());
   return headings;
 }
 
@@ -117,10 +127,12 @@ FeatureMatrix motion_to_features(const Motion& motion, const FeatureOptions& opt
   // Velocities from frame f to f + 1; the last frame repeats the one before.
   for (int f = 0; f + 1 < frames; ++f) {
     const Eigen::Matrix3d next_to_local = yaw_rotation(-heading[static_cast<std::size_t>(f + 1)]);
-    const Vec3 step = next_to_local * (motion.joint(f + 1, kit::kRoot) - motion.joint(f, kit::kRoot));
+    const Vec3 step =
+        next_to_local * (motion.joint(f + 1, kit::kRoot) - motion.joint(f, kit::kRoot));
     features(f, kFeatureVelocityX) = step.x();
     features(f, kFeatureVelocityZ) = step.z();
-    features(f, kFeatureYawVelocity) = -wrap_angle(heading[static_cast<std::size_t>(f + 1)] - heading[static_cast<std::size_t>(f)]);
+    features(f, kFeatureYawVelocity) = -wrap_angle(heading[static_cast<std::size_t>(f + 1)] -
+                                                   heading[static_cast<std::size_t>(f)]);
   }
   // Contacts: slow and near the joint's lowest height of the motion.
   for (int c = 0; c < 4; ++c) {
@@ -128,14 +140,19 @@ FeatureMatrix motion_to_features(const Motion& motion, const FeatureOptions& opt
     double lowest = motion.joint(0, joint).y();
     for (int f = 0; f < frames; ++f) lowest = std::min(lowest, motion.joint(f, joint).y());
     for (int f = 0; f + 1 < frames; ++f) {
-      const double speed = (motion.joint(f + 1, joint) - motion.joint(f, joint)).norm() * motion.fps();
-      const bool contact = speed < options.contact_speed_mm_per_s && motion.joint(f, joint).y() - lowest < options.contact_height_mm;
+      const double speed =
+          (motion.joint(f + 1, joint) - motion.joint(f, joint)).norm() * motion.fps();
+      const bool contact = speed < options.contact_speed_mm_per_s &&
+                           motion.joint(f, joint).y() - lowest < options.contact_height_mm;
       features(f, kFeatureContacts + c) = contact ? 1.0 : 0.0;
     }
-    if (frames == 1) features(0, kFeatureContacts + c) = motion.joint(0, joint).y() - lowest < options.contact_height_mm ? 1.0 : 0.0;
+    if (frames == 1)
+      features(0, kFeatureContacts + c) =
+          motion.joint(0, joint).y() - lowest < options.contact_height_mm ? 1.0 : 0.0;
   }
   if (frames > 1) {
-    features.block<1, 7>(frames - 1, kFeatureVelocityX) = features.block<1, 7>(frames - 2, kFeatureVelocityX);
+    features.block<1, 7>(frames - 1, kFeatureVelocityX) =
+        features.block<1, 7>(frames - 2, kFeatureVelocityX);
   }
   return features;
 }
@@ -151,11 +168,13 @@ Motion features_to_motion(const FeatureMatrix& features, double fps) {
     const Eigen::Matrix3d to_world = yaw_rotation(heading);
     motion.set_joint(f, kit::kRoot, reference + Vec3(0, features(f, kFeatureRootHeight), 0));
     for (int j = 1; j < kit::kJointCount; ++j) {
-      const Vec3 local(features(f, feature_column(j, 0)), features(f, feature_column(j, 1)), features(f, feature_column(j, 2)));
+      const Vec3 local(features(f, feature_column(j, 0)), features(f, feature_column(j, 1)),
+                       features(f, feature_column(j, 2)));
       motion.set_joint(f, j, reference + to_world * local);
     }
     heading -= features(f, kFeatureYawVelocity);
-    reference += yaw_rotation(heading) * Vec3(features(f, kFeatureVelocityX), 0, features(f, kFeatureVelocityZ));
+    reference += yaw_rotation(heading) *
+                 Vec3(features(f, kFeatureVelocityX), 0, features(f, kFeatureVelocityZ));
   }
   motion.validate("motion from features");
   return motion;
@@ -170,7 +189,8 @@ Motion canonical_motion(const Motion& motion, const FeatureOptions& options) {
   Motion canonical(motion.frame_count(), motion.fps());
   canonical.labels() = motion.labels();
   for (int f = 0; f < motion.frame_count(); ++f) {
-    for (int j = 0; j < kit::kJointCount; ++j) canonical.set_joint(f, j, turn * (motion.joint(f, j) - origin));
+    for (int j = 0; j < kit::kJointCount; ++j)
+      canonical.set_joint(f, j, turn * (motion.joint(f, j) - origin));
   }
   return canonical;
 }

@@ -23,7 +23,8 @@ double max_joint_error_mm(const Motion& a, const Motion& b) {
   EXPECT_EQ(a.frame_count(), b.frame_count());
   double worst = 0;
   for (int f = 0; f < std::min(a.frame_count(), b.frame_count()); ++f) {
-    for (int j = 0; j < kit::kJointCount; ++j) worst = std::max(worst, (a.joint(f, j) - b.joint(f, j)).norm());
+    for (int j = 0; j < kit::kJointCount; ++j)
+      worst = std::max(worst, (a.joint(f, j) - b.joint(f, j)).norm());
   }
   return worst;
 }
@@ -52,7 +53,8 @@ TEST(Features, SyntheticTurningMotionRoundTripsWithAndWithoutFacingSmoothing) {
     const FeatureMatrix features = motion_to_features(motion, options);
     ASSERT_EQ(features.rows(), 150);
     const Motion back = features_to_motion(features, 12.5);
-    EXPECT_LT(max_joint_error_mm(back, canonical_motion(motion, options)), 1e-6) << "sigma " << sigma;
+    EXPECT_LT(max_joint_error_mm(back, canonical_motion(motion, options)), 1e-6)
+        << "sigma " << sigma;
   }
 }
 
@@ -60,7 +62,8 @@ TEST(Features, SyntheticTurningMotionRoundTripsWithAndWithoutFacingSmoothing) {
 // size the kernel); a sigma far wider than the motion works like one as wide.
 TEST(Features, AFacingSigmaThatIsNotANumberIsAnError) {
   const Motion motion = testing::make_rigid_motion(30, 12.5, kBvhParents, 90.0);
-  for (const double sigma : {std::nan(""), -std::nan(""), -1.0, std::numeric_limits<double>::infinity()}) {
+  for (const double sigma :
+       {std::nan(""), -std::nan(""), -1.0, std::numeric_limits<double>::infinity()}) {
     FeatureOptions options;
     options.facing_sigma_frames = sigma;
     EXPECT_THROW(motion_to_features(motion, options), InputError) << sigma;
@@ -127,7 +130,8 @@ std::vector<std::string> csv_cells(const std::string& line) {
 AuthorsStats load_authors_stats(const std::filesystem::path& data) {
   AuthorsStats stats;
   for (const bool mean : {true, false}) {
-    std::ifstream in(data / (std::string("kit-ml/stats/") + (mean ? "mean" : "variance") + "_11212_0_rifke_KITMocap_8.csv"));
+    std::ifstream in(data / (std::string("kit-ml/stats/") + (mean ? "mean" : "variance") +
+                             "_11212_0_rifke_KITMocap_8.csv"));
     std::string header, values;
     std::getline(in, header);
     std::getline(in, values);
@@ -144,7 +148,9 @@ TEST(Features, RealWalkLiesWithinTheAuthorsFeatureDistribution) {
   JL2P_REQUIRE_SHARED_DATA(data);
   const AuthorsStats stats = load_authors_stats(data);
   ASSERT_EQ(stats.names.size(), static_cast<std::size_t>(kFeatureDim));
-  for (int d = 0; d < kFeatureDim; ++d) EXPECT_EQ(stats.names[static_cast<std::size_t>(d)], feature_names()[static_cast<std::size_t>(d)]);
+  for (int d = 0; d < kFeatureDim; ++d)
+    EXPECT_EQ(stats.names[static_cast<std::size_t>(d)],
+              feature_names()[static_cast<std::size_t>(d)]);
   // The authors computed features at 100 Hz on the unscaled (1 m) model.
   const FeatureMatrix features = motion_to_features(kit_00001(data, KitScale::kReference));
   const Eigen::Matrix<double, 1, kFeatureDim> ours = features.colwise().mean();
@@ -160,10 +166,12 @@ TEST(Features, RealWalkLiesWithinTheAuthorsFeatureDistribution) {
     const double mean = ours(d) * (flips ? -1.0 : 1.0);
     const double sd = std::sqrt(stats.variance[static_cast<std::size_t>(d)]);
     EXPECT_LT(std::abs(mean - stats.mean[static_cast<std::size_t>(d)]), 2.0 * sd + 1e-3)
-        << name << ": ours " << mean << ", theirs " << stats.mean[static_cast<std::size_t>(d)] << " +- " << sd;
+        << name << ": ours " << mean << ", theirs " << stats.mean[static_cast<std::size_t>(d)]
+        << " +- " << sd;
   }
   // Hip width and root height of the 1 m model match theirs closely.
-  EXPECT_NEAR(ours(feature_column(kit::kLH, 0)), stats.mean[static_cast<std::size_t>(feature_column(kit::kLH, 0))], 3.0);
+  EXPECT_NEAR(ours(feature_column(kit::kLH, 0)),
+              stats.mean[static_cast<std::size_t>(feature_column(kit::kLH, 0))], 3.0);
   EXPECT_NEAR(ours(kFeatureRootHeight), stats.mean[kFeatureRootHeight], 50.0);
 }
 

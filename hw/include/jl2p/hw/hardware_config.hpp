@@ -56,7 +56,7 @@ struct HardwareConfig {
   std::vector<std::string> joint_names;
   std::vector<JointLimits> limits;  // per joint: finite lower <= upper, velocity, acceleration > 0
   ExecutorConfig executor;
-  SimConfig sim;  // always filled: dry runs use it whatever the backend
+  SimConfig sim;                            // always filled: dry runs use it whatever the backend
   std::optional<ServoBusConfig> servo_bus;  // dynamixel and feetech
   std::optional<ModbusConfig> modbus;
   std::optional<GpioConfig> gpio;
@@ -67,7 +67,8 @@ struct HardwareConfig {
 // be complete. Throws InputError naming file:line:col and key on any problem.
 HardwareConfig load_hardware_config(const std::filesystem::path& path,
                                     std::span<const RobotJointLimits> robot = {});
-HardwareConfig parse_hardware_config(const YamlNode& root, std::span<const RobotJointLimits> robot = {});
+HardwareConfig parse_hardware_config(const YamlNode& root,
+                                     std::span<const RobotJointLimits> robot = {});
 
 // The backend of the config, unconfigured; with `dry_run` always the sim (on `clock`).
 std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, const Clock& clock,

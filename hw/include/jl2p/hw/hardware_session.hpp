@@ -16,8 +16,8 @@ namespace jl2p::hw {
 
 struct JointReading {
   std::string name;
-  double position = 0.0;            // rad (m)
-  std::optional<double> velocity;   // rad/s, where the hardware reports it
+  double position = 0.0;           // rad (m)
+  std::optional<double> velocity;  // rad/s, where the hardware reports it
   JointLimits limits;
   bool within_limits = false;
 };

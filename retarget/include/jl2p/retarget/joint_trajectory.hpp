@@ -40,9 +40,9 @@ struct JointTrajectory {
   }
 
   // InputError naming `source` unless: at least one step and one joint, unique non-empty
-  // names, times starting at 0, strictly increasing and at most kMaxDurationS, matrices of matching shape (the
-  // derivatives may be empty), every number finite, joint_kinds and limits empty or one per
-  // joint (kinds revolute or prismatic; limits with lower <= upper and positive velocity and
+  // names, times starting at 0, strictly increasing and at most kMaxDurationS, matrices of matching
+  // shape (the derivatives may be empty), every number finite, joint_kinds and limits empty or one
+  // per joint (kinds revolute or prismatic; limits with lower <= upper and positive velocity and
   // acceleration limits).
   void validate(std::string_view source) const;
 };
