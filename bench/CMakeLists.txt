@@ -21,3 +21,8 @@ jl2p_add_benchmark(jl2p_bench_viz SOURCES viz_bench.cpp DEPS jl2p_viz)
 target_include_directories(jl2p_bench_viz PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
 target_compile_definitions(jl2p_bench_viz PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 include(run_bench.cmake)  # jl2p_bench_run: sentence -> JointTrajectory (with ROS messages where found)
+# Not a benchmark: the retargeting fidelity measures of 8 sentences (bench/retarget_fidelity.sh).
+add_executable(jl2p_retarget_fidelity retarget_fidelity.cpp)
+target_link_libraries(jl2p_retarget_fidelity PRIVATE jl2p_retarget CLI11::CLI11)
+target_include_directories(jl2p_retarget_fidelity PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
+jl2p_configure_target(jl2p_retarget_fidelity)

@@ -27,6 +27,7 @@ jl2p_add_library(jl2p_core
     src/motion/motion_io.cpp
     src/motion/normaliser.cpp
     src/motion/resample.cpp
+    src/motion/rigid_bones.cpp
     src/motion/skeleton.cpp
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads
   PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json pugixml::pugixml PkgConfig::LIBZIP)

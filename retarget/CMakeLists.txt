@@ -14,6 +14,7 @@ jl2p_add_library(jl2p_retarget
     src/robot_loaders.cpp
     src/robot_model.cpp
     src/start_pose.cpp
+    src/time_scaling.cpp
     src/joint_trajectory.cpp
     src/trajectory_io.cpp
   PUBLIC_DEPS jl2p_core

@@ -5,3 +5,4 @@ model: models/jl2p_procedural.jl2pmodel
 execute: true
 rate: 50
 seconds: 4
+time_scaling: auto                        # auto: slow down where the motion outruns the limits; none

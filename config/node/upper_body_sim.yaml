@@ -7,3 +7,4 @@ model: models/jl2p_procedural.jl2pmodel   # trained model
 execute: true                             # false: plan and publish joint_trajectory, never move
 rate: 50                                  # Hz: joint_states publication
 seconds: 4                                # s: length of the motion generated for a sentence
+time_scaling: auto                        # auto: slow down where the motion outruns the limits; none

@@ -1,12 +1,15 @@
 # Human -> humanoid_20dof on a floating base. The pelvis follows the human root over the floor
 # (scaled by leg length), the hip line and the spine orient it, the ankles follow the human's
 # over the floor with `floor: lowest` so a planted foot stays on the ground, thighs and feet
-# follow the human's directions, hands follow the wrists relative to the shoulders.
+# follow the human's directions, hands follow the wrists relative to the shoulders. Hip and
+# shoulder yaws (free to swing when a knee or elbow is nearly straight) have posture weight 1.
 robot: humanoid_20dof.yaml
 base: floating
 base_limits: {linear_velocity: 1.5, linear_acceleration: 6.0, angular_velocity: 3.0,
               angular_acceleration: 15.0, max_tilt: 1.2}
 body_scale: {robot: [r_hip_yaw_link, r_foot], human: [RH, RA]}
+regularisation: {damping: 0.1, singular_damping: 2}
+posture: {l_hip_yaw: 1, r_hip_yaw: 1, l_shoulder_yaw: 1, r_shoulder_yaw: 1}
 targets:
   - position: {robot: pelvis, human: root, anchor: floor}
     weight: 2.0

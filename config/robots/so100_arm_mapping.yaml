@@ -4,6 +4,7 @@
 # forearm. Wrist roll has no human counterpart here: it stays at rest.
 robot: so100_arm.urdf
 base: fixed
+regularisation: {damping: 0.1, singular_damping: 2}
 targets:
   - position: {robot: gripper_tip, human: RW, anchor: {robot: upper_arm, human: RS},
                scale: 0.45, offset: [0.1, 0, 0.15]}

@@ -3,6 +3,8 @@
 # the head. Head pan has no human counterpart in the KIT skeleton: it stays at rest.
 robot: upper_body_11dof.yaml
 base: fixed
+regularisation: {damping: 0.1, singular_damping: 2}
+posture: {torso_yaw: 2, head_pan: 2, l_shoulder_yaw: 1, r_shoulder_yaw: 1}
 targets:
   - position: {robot: l_hand, human: LW, anchor: {robot: l_shoulder, human: LS}}
     weight: 1.0
@@ -13,6 +15,6 @@ targets:
   - direction: {robot: [r_shoulder, r_forearm], human: [RS, RE]}
     weight: 0.5
   - direction: {robot: [r_shoulder, l_shoulder], human: [RS, LS]}
-    weight: 1.0
+    weight: 10.0
   - direction: {robot: [neck, head_top], human: [BLN, BUN]}
     weight: 0.3

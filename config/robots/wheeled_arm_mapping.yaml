@@ -6,6 +6,7 @@ base: planar
 base_limits: {linear_velocity: 1.2, linear_acceleration: 1.5, angular_velocity: 1.5,
               angular_acceleration: 3.0}
 body_scale: 1.0
+regularisation: {damping: 0.1, singular_damping: 2}
 targets:
   - position: {robot: base_link, human: root, anchor: floor, axes: xy}
     weight: 2.0

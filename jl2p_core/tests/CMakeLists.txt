@@ -16,6 +16,7 @@ jl2p_add_test(jl2p_core_motion_tests
     motion/bvh_test.cpp
     motion/features_test.cpp
     motion/resample_test.cpp
+    motion/rigid_bones_test.cpp
   DEPS jl2p_core)
 
 jl2p_add_test(jl2p_core_data_tests

@@ -5,6 +5,7 @@
 #include "command_registry.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
+#include "jl2p/motion/rigid_bones.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -61,7 +62,14 @@ void register_generate_command(CommandRegistry& registry) {
           }
         }
         model::TextToMotion generator(model);
-        const std::vector<Motion> motions = generator.generate(*sentences, *seconds);
+        // The network's bones stretch from frame to frame; what is written has the motion's
+        // median bone lengths (so a BVH reproduces it exactly). All are fitted before any is
+        // written.
+        std::vector<Motion> motions;
+        for (const Motion& raw : generator.generate(*sentences, *seconds)) {
+          const std::string source = "sentence " + std::to_string(motions.size() + 1);
+          motions.push_back(fit_rigid_bones(raw, source).motion);
+        }
         for (std::size_t i = 0; i < motions.size(); ++i) {
           write_motion_file(paths[i], motions[i], overwrite);
           log_info("wrote ", paths[i].string(), " (", motions[i].frame_count(), " frames at ",

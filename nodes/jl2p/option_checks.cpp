@@ -35,4 +35,13 @@ CLI::Validator integer_in(long long lo, long long hi) {
       range);
 }
 
+CLI::Option* add_time_scaling_option(CLI::App& app, std::string& value) {
+  return app
+      .add_option("--time-scaling", value,
+                  "auto (default): where the motion is faster than the robot's velocity or "
+                  "acceleration limits, slow it down along the same path; none: keep the "
+                  "human's timing (the robot lags there)")
+      ->check(CLI::IsMember({"auto", "none"}));
+}
+
 }  // namespace jl2p::cli

@@ -15,6 +15,9 @@ CLI::Validator number_in(double lo, double hi, const std::string& unit, bool ope
 // An integer in [lo, hi].
 CLI::Validator integer_in(long long lo, long long hi);
 
+// --time-scaling auto|none, checked where it is parsed (retarget, run).
+CLI::Option* add_time_scaling_option(CLI::App& app, std::string& value);
+
 // Shared bounds: frame rates of motion data, and control or trajectory rates.
 inline constexpr double kMaxFps = 1000.0;       // what a model file accepts
 inline constexpr double kMaxRateHz = 2000.0;    // the executor's highest control rate

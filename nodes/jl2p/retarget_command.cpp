@@ -34,14 +34,11 @@ struct RetargetArgs {
   std::optional<double> rate_hz;    // Hz; the motion's frame rate when not given
   bool degrees = false;
   bool velocities = false;
+  std::string time_scaling = "auto";
   bool force = false;
 };
 
 void print_report(const Mapping& mapping, const RetargetResult& r, const RetargetArgs& args) {
-  const auto errors = sorted_position_errors_mm(mapping, r.ik);
-  double worst_direction = 0.0;
-  for (const auto& frame : r.ik.frames)
-    worst_direction = std::max(worst_direction, frame.max_direction_error_deg);
   const JointTrajectory& t = r.trajectory;
   std::cout << std::fixed << std::setprecision(1);
   std::cout << "robot " << mapping.model->name() << ": " << t.joint_count() << " joints, "
@@ -49,15 +46,9 @@ void print_report(const Mapping& mapping, const RetargetResult& r, const Retarge
             << (args.start_pose == "rest" ? "rest pose" : "start pose " + args.start_pose)
             << " (ramp in " << r.ik.ramp_steps - 1 << " and braking " << r.ik.braking_steps
             << " motion-rate steps)\n";
-  std::cout << "keypoint error (mm): median " << quantile(errors, 0.5) << ", p95 "
-            << quantile(errors, 0.95) << ", max " << (errors.empty() ? 0.0 : errors.back())
-            << "; worst direction error " << worst_direction << " deg\n";
-  const auto& unreachable = r.ik.unreachable_frames;
-  std::cout << "unreachable frames: " << unreachable.size() << " of " << r.ik.frames.size();
-  for (std::size_t i = 0; i < unreachable.size() && i < 10; ++i)
-    std::cout << (i ? ", " : " (") << unreachable[i];
-  if (!unreachable.empty()) std::cout << (unreachable.size() > 10 ? ", ...)" : ")");
-  std::cout << "\nwrote " << args.out << (args.lafan.empty() ? "" : " and " + args.lafan) << "\n";
+  std::cout.unsetf(std::ios::floatfield);
+  print_fidelity(std::cout, summarise_fidelity(mapping, r));
+  std::cout << "wrote " << args.out << (args.lafan.empty() ? "" : " and " + args.lafan) << "\n";
 }
 
 void run_retarget(const RetargetArgs& args) {
@@ -77,6 +68,7 @@ void run_retarget(const RetargetArgs& args) {
   }
   RetargetOptions options;
   options.rate_hz = args.rate_hz.value_or(0.0);
+  options.time_scaling = parse_time_scaling_mode(args.time_scaling, "--time-scaling");
   if (args.start_pose != "rest") options.start_pose = load_start_pose(args.start_pose, mapping);
   std::cout << "retargeting " << motion.frame_count() << " frames at " << motion.fps() << " Hz to "
             << mapping.model->name() << std::endl;  // flushed: the user sees the work start
@@ -125,6 +117,7 @@ void register_retarget_command(CommandRegistry& registry) {
                  "Pose the robot starts from: 'rest' (default) or a one-row .csv / a .yaml map "
                  "of joint name to value (radians, metres); the trajectory ramps from it into "
                  "the motion within limits");
+  add_time_scaling_option(app, args->time_scaling);
   app.add_flag("--force", args->force, "Replace output files that exist");
 }
 

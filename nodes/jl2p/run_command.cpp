@@ -20,6 +20,7 @@
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/viewer.hpp"
+#include "option_checks.hpp"
 #include "run_launch.hpp"
 #include "run_pipeline.hpp"
 #include "shipped_file.hpp"
@@ -37,6 +38,7 @@ struct RunArgs {
   double seconds = 4.0;
   bool dry_run = false;
   bool allow_limiting = false;
+  std::string time_scaling = "auto";
   bool no_execute = false;
   std::string csv;
   std::string log;
@@ -58,7 +60,7 @@ void refuse_existing(const std::string& path, bool force) {
   if (!path.empty()) check_output_file(path, force ? Overwrite::kReplace : Overwrite::kRefuse);
 }
 
-void print_plan(const run::Plan& plan) {
+void print_plan(const run::Plan& plan, const Mapping& mapping) {
   std::cout << std::fixed << std::setprecision(1);
   if (!plan.text.empty()) std::cout << plan.source << ": \"" << plan.text << "\"\n";
   if (plan.human) {
@@ -72,6 +74,7 @@ void print_plan(const run::Plan& plan) {
   std::cout << "trajectory: " << t.joint_count() << " joints, " << t.step_count() << " steps, "
             << std::setprecision(2) << t.duration_s() << " s\n";
   std::cout.unsetf(std::ios::floatfield);
+  if (plan.retarget) print_fidelity(std::cout, summarise_fidelity(mapping, *plan.retarget));
 }
 
 // One command from plan to summary. Returns false when the execution did not complete.
@@ -85,7 +88,7 @@ bool run_one(run::RunSession& session, const RunArgs& args,
   refuse_existing(render, args.force);
   const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
   const run::Plan plan = make_plan();
-  print_plan(plan);
+  print_plan(plan, session.mapping());
   if (!csv.empty()) {
     write_trajectory_file(csv, plan.trajectory, {}, overwrite);
     std::cout << "wrote " << csv << "\n";
@@ -156,6 +159,7 @@ void run_run(RunArgs args, const CLI::App& app) {
     if (!given("--hardware")) args.hardware = launch.parameters.hardware.string();
     if (!given("--model")) args.model = launch.parameters.model.string();
     if (!given("--seconds")) args.seconds = launch.parameters.seconds;
+    if (!given("--time-scaling")) args.time_scaling = launch.parameters.time_scaling;
     if (!launch.parameters.execute) args.no_execute = true;
     launch_sentences = launch.sentences;
     if (!launch_sentences) args.from_stdin = true;
@@ -185,6 +189,7 @@ void run_run(RunArgs args, const CLI::App& app) {
   settings.seconds = args.seconds;
   settings.dry_run = args.dry_run;
   settings.allow_limiting = args.allow_limiting;
+  settings.time_scaling = parse_time_scaling_mode(args.time_scaling, "--time-scaling");
   run::RunSession session(settings);
   log_debug("robot ", session.mapping().robot->name(), " on ", session.backend(),
             args.dry_run ? " (dry run)" : "", args.no_execute ? " (not executing)" : "");
@@ -253,6 +258,7 @@ void register_run_command(CommandRegistry& registry) {
   app.add_flag(
       "--allow-limiting", args->allow_limiting,
       "Play a --trajectory the limits cannot follow, slowed within them (default: refuse it)");
+  add_time_scaling_option(app, args->time_scaling);
   app.add_flag("--no-execute", args->no_execute, "Plan (and write --csv) but do not execute");
   app.add_option("--csv", args->csv, "Write the planned trajectory (.csv or .json, rad)");
   app.add_option("--log", args->log,

@@ -33,6 +33,7 @@ struct NodeParameters {
   bool execute = true;
   double rate_hz = 50.0;
   double seconds = 4.0;
+  std::string time_scaling = "auto";  // auto | none
 };
 
 struct LaunchFile {
@@ -45,7 +46,8 @@ std::filesystem::path package_root_of(const std::filesystem::path& file);
 
 // Reads the parameter keys of `node` into `params` (only those present), paths resolved
 // against `root`. InputError naming file:line:col and the key on a bad value.
-void read_node_parameters(const YamlNode& node, const std::filesystem::path& root, NodeParameters& params);
+void read_node_parameters(const YamlNode& node, const std::filesystem::path& root,
+                          NodeParameters& params);
 NodeParameters load_node_parameters(const std::filesystem::path& path);
 // Unknown keys, a missing robot, a bad value: one InputError naming file, line and key.
 LaunchFile load_launch_file(const std::filesystem::path& path);

@@ -331,6 +331,7 @@ Plan RunSession::plan_motion(const Motion& motion, const std::string& source) {
   plan.source = source;
   plan.human = motion;
   RetargetOptions options;
+  options.time_scaling = settings_.time_scaling;
   options.start_pose = start_pose();
   // At the control rate, so that the executor plays the retargeted steps exactly (its spline
   // between coarse motion-rate steps can need more acceleration than the limits allow).

@@ -44,6 +44,7 @@ struct RunSettings {
   // Play trajectory files the limits cannot follow slowed within them (else refused); on top
   // of the hardware config's executor.allow_limiting.
   bool allow_limiting = false;
+  TimeScalingMode time_scaling = TimeScalingMode::kAuto;  // of retargeted motions
 };
 
 // The hardware config of `path` for `robot`. A real backend must name robot joints (limits

@@ -1,6 +1,7 @@
 #include "run_service.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 #include "run_pipeline.hpp"
 
@@ -25,6 +26,7 @@ RunService::RunService(const RunServiceSettings& s) {
   settings.model = s.model;
   settings.seconds = s.seconds;
   settings.dry_run = s.dry_run;
+  settings.time_scaling = parse_time_scaling_mode(s.time_scaling, "time_scaling");
   session_ = std::make_unique<RunSession>(std::move(settings));
 }
 
@@ -55,6 +57,11 @@ PlannedCommand RunService::plan_sentence(const std::string& sentence, const std:
   out.accelerations = rows_of(t.accelerations);
   out.generate_s = plan->generate_s;
   out.retarget_s = plan->retarget_s;
+  if (plan->retarget) {
+    std::ostringstream fidelity;
+    print_fidelity(fidelity, summarise_fidelity(session_->mapping(), *plan->retarget));
+    out.fidelity = fidelity.str();
+  }
   if (plan->human) {
     out.human_fps = plan->human->fps();
     for (const auto& frame : human_in_robot_frame(*plan->human)) {

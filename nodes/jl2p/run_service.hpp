@@ -20,6 +20,7 @@ struct RunServiceSettings {
   std::string model = "models/jl2p_procedural.jl2pmodel";
   double seconds = 4.0;
   bool dry_run = false;
+  std::string time_scaling = "auto";  // auto | none (see jl2p/retarget/retarget.hpp)
 };
 
 struct PlannedCommand {
@@ -29,6 +30,9 @@ struct PlannedCommand {
   std::vector<std::vector<double>> positions, velocities, accelerations;  // per step, per joint
   double generate_s = 0.0, retarget_s = 0.0;
   double human_fps = 12.5;
+  // How closely the robot follows the human motion (jl2p/retarget/retarget.hpp's
+  // print_fidelity), one line per measure; empty for a trajectory file.
+  std::string fidelity;
   std::vector<std::array<std::array<double, 3>, 21>> human;  // per frame, per KIT joint (m)
   std::shared_ptr<const void> plan;                          // the Plan, for execute()
 };

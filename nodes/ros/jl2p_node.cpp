@@ -8,11 +8,10 @@
 //             status            std_msgs/String (latched): "ready ...", "planning ...",
 //                               "published ...", "executing ...", "completed ...", "error: ..."
 // Private parameters (set from config/node/*.yaml by the launch file): ~robot (required),
-// ~hardware, ~model, ~execute, ~rate, ~seconds, ~package_root (relative paths are resolved
-// against it), ~frame_id.
-// A bad command is reported on status and in the log; it never moves the robot. A command that
-// arrives while another is executing replaces it: the running one brakes to a stop within the
-// limits, the new one starts from where the robot stopped.
+// ~hardware, ~model, ~execute, ~rate, ~seconds, ~time_scaling, ~package_root (relative paths are
+// resolved against it), ~frame_id. A bad command is reported on status and in the log; it never
+// moves the robot. A command that arrives while another is executing replaces it: the running one
+// brakes to a stop within the limits, the new one starts from where the robot stopped.
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
@@ -116,6 +115,9 @@ class Node {
            << ms(latency) << " (generate " << ms(plan.generate_s) << ", retarget "
            << ms(plan.retarget_s) << ")";
       status(text.str());
+      // The fidelity lines (keypoint error, unreachable frames, time scaling, verdict).
+      std::istringstream lines(plan.fidelity);
+      for (std::string line; std::getline(lines, line);) status(source + ": " + line);
     } catch (const std::exception& e) {
       status("error: " + std::string(e.what()));  // nothing moved
       return;
@@ -202,7 +204,7 @@ int main(int argc, char** argv) {
   using jl2p::ros_node::resolve;
   try {
     const jl2p::run::RunServiceSettings defaults;
-    std::string root, robot, hardware, model, frame_id;
+    std::string root, robot, hardware, model, frame_id, time_scaling = defaults.time_scaling;
     bool execute = true;
     double rate = 50.0, seconds = defaults.seconds;
     pnh.param<std::string>("package_root", root, "");
@@ -214,6 +216,7 @@ int main(int argc, char** argv) {
     pnh.param("execute", execute, execute);
     pnh.param("rate", rate, rate);
     pnh.param("seconds", seconds, seconds);
+    pnh.param<std::string>("time_scaling", time_scaling, time_scaling);
     pnh.param<std::string>("frame_id", frame_id, "world");
     if (!(rate > 0.0 && rate <= 1000.0)) throw jl2p::InputError("~rate", "must be in (0, 1000] Hz");
     jl2p::run::RunServiceSettings settings;
@@ -224,6 +227,7 @@ int main(int argc, char** argv) {
     settings.hardware = resolve(root, hardware);
     settings.model = resolve(root, model);
     settings.seconds = seconds;
+    settings.time_scaling = time_scaling;  // checked by RunService: "auto" or "none"
     jl2p::ros_node::Node node(nh, settings, execute, rate, frame_id);
     ros::AsyncSpinner spinner(2);
     spinner.start();

@@ -22,9 +22,13 @@ struct FrameCostData {
   const std::vector<IkTarget>* targets = nullptr;
   const double* desired = nullptr;  // 3 per target
   Eigen::VectorXd prediction;
+  Eigen::VectorXd previous;
   Eigen::VectorXd rest;
   double smoothness_weight = 0.0;
-  double rest_weight = 0.0;
+  Eigen::VectorXd damping_weights;  // per joint: IkOptions::damping_weight + singularity damping
+  double inverse_time_step = 1.0;   // 1 / s: the damping weighs (q - previous) / time step
+  bool damped = true;               // false: no previous frame (the damping residuals are 0)
+  Eigen::VectorXd rest_weights;     // per joint
   // Joints held at a bound (IkSolver::solve): while `hold` is set their Jacobian columns are
   // zero, so every Ceres step leaves them exactly where they are.
   const std::vector<HeldAt>* held = nullptr;
@@ -32,7 +36,7 @@ struct FrameCostData {
 };
 
 int residual_count(const std::vector<IkTarget>& targets, int dof) {
-  int n = 2 * dof;
+  int n = 3 * dof;  // per joint: smoothness, damping, rest
   for (const IkTarget& t : targets) n += t.horizontal_only ? 2 : 3;
   return n;
 }
@@ -116,8 +120,13 @@ class FrameCost final : public ceres::CostFunction {
       residuals[r] = data_->smoothness_weight * (q[j] - data_->prediction[j]);
       if (jacobian != nullptr) jacobian[r * dof + j] = data_->smoothness_weight;
       ++r;
-      residuals[r] = data_->rest_weight * (q[j] - data_->rest[j]);
-      if (jacobian != nullptr) jacobian[r * dof + j] = data_->rest_weight;
+      const double damping =
+          data_->damped ? data_->damping_weights[j] * data_->inverse_time_step : 0.0;
+      residuals[r] = damping * (q[j] - data_->previous[j]);
+      if (jacobian != nullptr) jacobian[r * dof + j] = damping;
+      ++r;
+      residuals[r] = data_->rest_weights[j] * (q[j] - data_->rest[j]);
+      if (jacobian != nullptr) jacobian[r * dof + j] = data_->rest_weights[j];
       ++r;
     }
     if (jacobian != nullptr && data_->hold) {
@@ -190,6 +199,7 @@ struct IkSolver::Problem {
   Eigen::VectorXd residuals;
   IkJacobian jacobian;
   Eigen::VectorXd gradient;
+  std::vector<Eigen::Index> position_rows;  // residual rows of the position targets
 };
 
 IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOptions options)
@@ -207,16 +217,31 @@ IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOpt
   FrameCostData& d = problem_->data;
   d.model = &model_;
   d.targets = &targets_;
+  if (!options_.posture_weights.empty() &&
+      static_cast<int>(options_.posture_weights.size()) != dof) {
+    throw std::invalid_argument("IkSolver: posture_weights needs one weight per joint");
+  }
   d.prediction = Eigen::VectorXd::Zero(dof);
+  d.previous = Eigen::VectorXd::Zero(dof);
   d.rest = model_.rest_pose();
   d.smoothness_weight = options_.smoothness_weight;
-  d.rest_weight = options_.rest_weight;
+  d.damping_weights = Eigen::VectorXd::Constant(dof, options_.damping_weight);
+  d.rest_weights = Eigen::VectorXd::Constant(dof, options_.rest_weight);
+  for (std::size_t j = 0; j < options_.posture_weights.size(); ++j)
+    d.rest_weights[static_cast<Eigen::Index>(j)] = options_.posture_weights[j];
   d.held = &problem_->held;
   problem_->x = d.rest;
   auto* cost = new FrameCost(&d);
   problem_->cost = cost;
   problem_->problem.AddResidualBlock(cost, nullptr, problem_->x.data());
   problem_->held.assign(static_cast<std::size_t>(dof), HeldAt::kFree);
+  Eigen::Index row = 0;
+  for (const IkTarget& t : targets_) {
+    const int axes = t.horizontal_only ? 2 : 3;
+    for (int a = 0; a < axes; ++a, ++row) {
+      if (t.kind == IkTargetKind::kPosition) problem_->position_rows.push_back(row);
+    }
+  }
   ceres::Solver::Options& o = problem_->options;
   // The normal equations (dof x dof) are much cheaper than a QR of the residual rows here,
   // and the problem is well conditioned (the regularisers keep J^T J positive definite).
@@ -241,11 +266,16 @@ IkSolver::~IkSolver() = default;
 // nothing changes. The held set carries over to the next frame (a joint at its limit stays
 // there a while), and the last round runs to Ceres' own convergence.
 void IkSolver::solve(const double* desired, const Eigen::VectorXd& prediction,
-                     const std::vector<StepBounds>& bounds, Eigen::VectorXd& q) {
+                     const Eigen::VectorXd& previous, const std::vector<StepBounds>& bounds,
+                     Eigen::VectorXd& q) {
   Problem& p = *problem_;
+  const int dof = model_.dof_count();
+  p.data.damped = previous.size() == dof;
+  if (p.data.damped && options_.singular_damping > 0.0)
+    update_singular_damping(desired, prediction, previous, q);
   p.data.desired = desired;
   p.data.prediction = prediction;
-  const int dof = model_.dof_count();
+  if (p.data.damped) p.data.previous = previous;
   for (int j = 0; j < dof; ++j) {
     const StepBounds& b = bounds[static_cast<std::size_t>(j)];
     // Ceres wants lower < upper; a box pinned to one value is solved as a hair-wide one and
@@ -281,7 +311,7 @@ void IkSolver::solve(const double* desired, const Eigen::VectorXd& prediction,
     // KKT: the gradient of 1/2 |r|^2 is J^T r (all columns); at a lower bound a positive
     // component presses outward (the cost falls below the bound), at an upper bound a
     // negative one does.
-    evaluate(desired, prediction, p.x, p.residuals, p.jacobian);
+    evaluate(desired, prediction, previous, p.x, p.residuals, p.jacobian);
     p.gradient.noalias() = p.jacobian.transpose() * p.residuals;
     bool changed = false;
     for (int j = 0; j < dof; ++j) {
@@ -306,16 +336,47 @@ void IkSolver::solve(const double* desired, const Eigen::VectorXd& prediction,
   }
 }
 
+// Leverage of a joint: how far its motion moves the position targets, |its column of the
+// position-target rows of the Jacobian| (residual units per radian; a weight-1 target counts 1
+// per cm). Below kFullLeverage a joint that moves a position target is near a singularity of its
+// chain (the shoulder's twist with the elbow almost straight) and gets extra damping, growing
+// quadratically to singular_damping at zero leverage, so that it does not swing far to shave a
+// millimetre off a target. Joints that move no position target (a head tilt that only aims a
+// direction) get none.
+void IkSolver::update_singular_damping(const double* desired, const Eigen::VectorXd& prediction,
+                                       const Eigen::VectorXd& previous, const Eigen::VectorXd& q) {
+  Problem& p = *problem_;
+  const int dof = model_.dof_count();
+  evaluate(desired, prediction, previous, q, p.residuals, p.jacobian);
+  for (int j = 0; j < dof; ++j) {
+    double squared = 0.0;
+    for (const Eigen::Index row : p.position_rows)
+      squared += p.jacobian(row, j) * p.jacobian(row, j);
+    const double leverage = std::sqrt(squared);
+    const double shortfall = leverage > 0.0 ? std::max(0.0, 1.0 - leverage / kFullLeverage) : 0.0;
+    p.data.damping_weights[j] =
+        options_.damping_weight + options_.singular_damping * shortfall * shortfall;
+  }
+}
+
+void IkSolver::set_time_step(double seconds) {
+  if (!(seconds > 0.0) || !std::isfinite(seconds))
+    throw std::invalid_argument("IkSolver: the time step must be positive");
+  problem_->data.inverse_time_step = 1.0 / seconds;
+}
+
 void IkSolver::forget_held_joints() {
   std::fill(problem_->held.begin(), problem_->held.end(), HeldAt::kFree);
 }
 
 void IkSolver::evaluate(const double* desired, const Eigen::VectorXd& prediction,
-                        const Eigen::VectorXd& q, Eigen::VectorXd& residuals,
-                        IkJacobian& jacobian) {
+                        const Eigen::VectorXd& previous, const Eigen::VectorXd& q,
+                        Eigen::VectorXd& residuals, IkJacobian& jacobian) {
   Problem& p = *problem_;
   p.data.desired = desired;
   p.data.prediction = prediction;
+  p.data.damped = previous.size() == model_.dof_count();
+  if (p.data.damped) p.data.previous = previous;
   residuals.resize(p.cost->num_residuals());
   jacobian.resize(p.cost->num_residuals(), model_.dof_count());
   const double* parameters[] = {q.data()};

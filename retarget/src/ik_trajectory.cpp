@@ -54,16 +54,13 @@ void finite_difference_derivatives(JointTrajectory& t, double dt) {
   }
 }
 
-IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& targets, double dt,
-                                       const IkTrajectoryOptions& options) {
-  const RobotModel& model = solver.model();
+namespace {
+
+// The start pose of a solve (the rest pose unless given), checked against the model.
+Eigen::VectorXd checked_start_pose(const RobotModel& model, const Eigen::VectorXd& given) {
   const int dof = model.dof_count();
-  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("solve_ik_trajectory: bad dt");
-  if (targets.rows() < 1 || targets.cols() != solver.desired_size()) {
-    throw std::invalid_argument("solve_ik_trajectory: targets have the wrong shape");
-  }
   const std::vector<JointLimits> limits = model.dof_limits();
-  Eigen::VectorXd start = options.start_pose.size() ? options.start_pose : model.rest_pose();
+  Eigen::VectorXd start = given.size() ? given : model.rest_pose();
   if (start.size() != dof) {
     throw InputError("start pose", "has " + std::to_string(start.size()) + " values, robot '" +
                                        model.name() + "' has " + std::to_string(dof) + " joints");
@@ -74,19 +71,70 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
                                          "' is outside its position limits");
     }
   }
+  return start;
+}
+
+std::vector<StepBounds> position_bounds(const std::vector<JointLimits>& limits) {
+  std::vector<StepBounds> bounds;
+  for (const JointLimits& l : limits) bounds.push_back({l.lower, l.upper});
+  return bounds;
+}
+
+// The first frame's solution under position limits only, refined from `start`.
+Eigen::VectorXd solve_first_frame(IkSolver& solver, const double* desired,
+                                  const std::vector<StepBounds>& bounds,
+                                  const Eigen::VectorXd& start) {
+  Eigen::VectorXd first = start;
+  // No frame before it: undamped (the ramp brings the robot there).
+  for (int pass = 0; pass < 3; ++pass)
+    solver.solve(desired, first, Eigen::VectorXd(), bounds, first);
+  return first;
+}
+
+}  // namespace
+
+Eigen::MatrixXd solve_ik_path(IkSolver& solver, const IkTargetFrames& targets, double dt,
+                              const Eigen::VectorXd& start_pose) {
+  const RobotModel& model = solver.model();
+  solver.set_time_step(dt);
+  if (targets.rows() < 1 || targets.cols() != solver.desired_size()) {
+    throw std::invalid_argument("solve_ik_path: targets have the wrong shape");
+  }
+  const Eigen::VectorXd start = checked_start_pose(model, start_pose);
+  const std::vector<StepBounds> bounds = position_bounds(model.dof_limits());
+  solver.forget_held_joints();
+  Eigen::MatrixXd path(targets.rows(), model.dof_count());
+  Eigen::VectorXd q = solve_first_frame(solver, targets.row(0).data(), bounds, start);
+  path.row(0) = q.transpose();
+  Eigen::VectorXd velocity = Eigen::VectorXd::Zero(model.dof_count());  // per frame
+  for (Eigen::Index f = 1; f < targets.rows(); ++f) {
+    const Eigen::VectorXd previous = q;
+    const Eigen::VectorXd prediction = q + velocity;
+    solver.solve(targets.row(f).data(), prediction, previous, bounds, q);
+    velocity = q - previous;
+    path.row(f) = q.transpose();
+  }
+  return path;
+}
+
+IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& targets, double dt,
+                                       const IkTrajectoryOptions& options) {
+  const RobotModel& model = solver.model();
+  const int dof = model.dof_count();
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("solve_ik_trajectory: bad dt");
+  if (targets.rows() < 1 || targets.cols() != solver.desired_size()) {
+    throw std::invalid_argument("solve_ik_trajectory: targets have the wrong shape");
+  }
+  const std::vector<JointLimits> limits = model.dof_limits();
+  const Eigen::VectorXd start = checked_start_pose(model, options.start_pose);
 
   std::vector<Eigen::VectorXd> steps;
   steps.push_back(start);
   solver.forget_held_joints();
+  solver.set_time_step(dt);
 
-  // The first frame's solution under position limits only, refined from the start pose.
-  std::vector<StepBounds> bounds(static_cast<std::size_t>(dof));
-  for (int j = 0; j < dof; ++j) {
-    bounds[static_cast<std::size_t>(j)] = {limits[static_cast<std::size_t>(j)].lower,
-                                           limits[static_cast<std::size_t>(j)].upper};
-  }
-  Eigen::VectorXd first = start;
-  for (int pass = 0; pass < 3; ++pass) solver.solve(targets.row(0).data(), first, bounds, first);
+  std::vector<StepBounds> bounds = position_bounds(limits);
+  const Eigen::VectorXd first = solve_first_frame(solver, targets.row(0).data(), bounds, start);
 
   const int ramp = ramp_step_count(first - start, limits, dt);
   for (int k = 1; k <= ramp; ++k) {
@@ -108,7 +156,7 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
     const Eigen::VectorXd prediction = q + dt * velocity;
     // Warm start: the constant-velocity prediction (inside the bounds but for rounding).
     Eigen::VectorXd next = prediction;
-    solver.solve(targets.row(f).data(), prediction, bounds, next);
+    solver.solve(targets.row(f).data(), prediction, q, bounds, next);
     result.mean_iterations += solver.last_iterations() / static_cast<double>(targets.rows());
     velocity = (next - q) / dt;
     q = next;

@@ -107,14 +107,6 @@ Eigen::Vector3d kit_to_robot(const Eigen::Vector3d& mm) {
   return Eigen::Vector3d(mm.z(), mm.x(), mm.y()) / 1000.0;
 }
 
-// Heading (yaw about z, radians) of a body: its left is the mean of hips and shoulders, and
-// it faces left x up. Falls back to `previous` when the body gives no horizontal line.
-double heading_of(const std::array<Eigen::Vector3d, kit::kJointCount>& p, double previous) {
-  const Eigen::Vector3d left = (p[kit::kLH] - p[kit::kRH]) + (p[kit::kLS] - p[kit::kRS]);
-  if (std::hypot(left.x(), left.y()) < 1e-6) return previous;
-  return std::atan2(left.y(), left.x()) - std::numbers::pi / 2.0;
-}
-
 Eigen::Matrix3d yaw_rotation(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
@@ -141,6 +133,12 @@ std::vector<int> kit_path(int from, int to) {
 }
 
 }  // namespace
+
+double body_heading(const std::array<Eigen::Vector3d, kit::kJointCount>& p, double previous) {
+  const Eigen::Vector3d left = (p[kit::kLH] - p[kit::kRH]) + (p[kit::kLS] - p[kit::kRS]);
+  if (std::hypot(left.x(), left.y()) < 1e-6) return previous;
+  return std::atan2(left.y(), left.x()) - std::numbers::pi / 2.0;
+}
 
 double robot_chain_length(const RobotModel& model, int from_frame, int to_frame) {
   const auto positions = frame_positions(model, model.rest_pose());
@@ -196,8 +194,8 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
                            const std::filesystem::path& base_dir) {
   const YamlNode root = YamlNode::load_string(text, source_name);
   if (!root.is_map()) root.fail("expected a mapping (a map with robot, base, targets)");
-  root.expect_keys(
-      {"robot", "base", "base_limits", "body_scale", "regularisation", "unreachable", "targets"});
+  root.expect_keys({"robot", "base", "base_limits", "body_scale", "regularisation", "posture",
+                    "unreachable", "targets"});
   Mapping m;
   m.source = source_name;
   const YamlNode robot_node = root["robot"];
@@ -254,12 +252,19 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
     }
   }
   if (const auto reg = root.find("regularisation")) {
-    reg->expect_keys({"smoothness", "rest", "max_iterations"});
-    m.ik.smoothness_weight = reg->get_or<double>("smoothness", m.ik.smoothness_weight);
-    m.ik.rest_weight = reg->get_or<double>("rest", m.ik.rest_weight);
+    reg->expect_keys({"smoothness", "damping", "singular_damping", "rest", "max_iterations"});
+    const auto weight = [&](std::string_view key, double fallback) {
+      const auto node = reg->find(key);
+      if (!node) return fallback;
+      const auto w = node->as<double>();
+      if (w < 0.0) node->fail("a weight must not be negative, got " + std::to_string(w));
+      return w;
+    };
+    m.ik.smoothness_weight = weight("smoothness", m.ik.smoothness_weight);
+    m.ik.damping_weight = weight("damping", m.ik.damping_weight);
+    m.ik.singular_damping = weight("singular_damping", m.ik.singular_damping);
+    m.ik.rest_weight = weight("rest", m.ik.rest_weight);
     m.ik.max_iterations = reg->get_or<int>("max_iterations", m.ik.max_iterations);
-    if (m.ik.smoothness_weight < 0 || m.ik.rest_weight < 0)
-      reg->fail("weights must not be negative");
     if (m.ik.max_iterations < 1) (*reg)["max_iterations"].fail("must be at least 1");
   }
   if (const auto unreachable = root.find("unreachable")) {
@@ -286,6 +291,22 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
 
   const double height = m.base == BaseMotion::kFloating ? standing_height(robot) : 0.0;
   m.model = std::make_shared<const RobotModel>(robot.with_base(m.base, m.base_limits, height));
+  if (const auto posture = root.find("posture")) {
+    if (!posture->is_map()) posture->fail("expected a map of joint name to weight");
+    const std::vector<std::string>& names = m.model->dof_names();
+    m.ik.posture_weights.assign(names.size(), m.ik.rest_weight);
+    for (const std::string& joint : posture->keys()) {
+      const YamlNode node = (*posture)[joint];
+      const auto at = std::find(names.begin(), names.end(), joint);
+      if (at == names.end()) {
+        node.fail("robot '" + m.model->name() + "' has no joint '" + joint + "'" +
+                  (m.base == BaseMotion::kFixed ? "" : " (base joints: base_x, base_yaw, ...)"));
+      }
+      const auto w = node.as<double>();
+      if (w < 0.0) node.fail("a weight must not be negative, got " + std::to_string(w));
+      m.ik.posture_weights[static_cast<std::size_t>(at - names.begin())] = w;
+    }
+  }
   for (const MappingTarget& t : m.targets) {
     IkTarget ik;
     ik.kind = t.kind;
@@ -314,7 +335,7 @@ HumanFrames human_in_robot_frame(const Motion& motion) {
   if (out.empty()) return out;
   Eigen::Vector3d origin = out[0][kit::kRoot];
   origin.z() = 0.0;
-  const Eigen::Matrix3d turn = yaw_rotation(-heading_of(out[0], 0.0));
+  const Eigen::Matrix3d turn = yaw_rotation(-body_heading(out[0], 0.0));
   for (auto& frame : out) {
     for (auto& p : frame) p = turn * (p - origin);
   }
@@ -371,7 +392,7 @@ MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std:
   for (std::size_t f = 0; f < frames; ++f) {
     const auto& p = human[f];
     // A fixed base sees the body in its own heading; a moving base follows it in the world.
-    heading = heading_of(p, heading);
+    heading = body_heading(p, heading);
     const Eigen::Matrix3d turn =
         mapping.base == BaseMotion::kFixed ? yaw_rotation(-heading) : Eigen::Matrix3d::Identity();
     for (std::size_t i = 0; i < count; ++i) {

@@ -2,22 +2,63 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
+#include "jl2p/motion/rigid_bones.hpp"
 #include "jl2p/retarget/resample.hpp"
+#include "jl2p/retarget/time_scaling.hpp"
+#include "jl2p/util/error.hpp"
 
 namespace jl2p {
+
+TimeScalingMode parse_time_scaling_mode(const std::string& text, const std::string& where) {
+  if (text == "auto") return TimeScalingMode::kAuto;
+  if (text == "none") return TimeScalingMode::kNone;
+  throw InputError(where, "expected 'auto' or 'none', got '" + text + "'");
+}
 
 RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
                                const std::string& source, const RetargetOptions& options) {
   RetargetResult result;
-  result.mapped = map_motion(mapping, motion, source);
+  result.time_scaling = options.time_scaling;
+  const Motion* human = &motion;
+  RigidBonesFit fit;
+  if (options.rigid_bones) {
+    fit = fit_rigid_bones(motion, source);
+    result.rigid_bones_change_mm = fit.max_change_mm;
+    human = &fit.motion;
+  }
+  result.mapped = map_motion(mapping, *human, source);
+  result.human_duration_s = human->duration_s();
   IkSolver solver(*mapping.model, mapping.ik_targets, mapping.ik);
   IkTrajectoryOptions trajectory_options = mapping.trajectory;
   trajectory_options.start_pose = options.start_pose;
   trajectory_options.on_frame = options.on_frame;
-  const double dt = 1.0 / motion.fps();
-  result.ik = solve_ik_trajectory(solver, result.mapped.desired, dt, trajectory_options);
-  if (options.rate_hz > 0.0 && std::abs(options.rate_hz - motion.fps()) > 1e-9 * motion.fps()) {
+  const double dt = 1.0 / human->fps();
+  const IkTargetFrames* targets = &result.mapped.desired;
+  IkTargetFrames retimed;
+  if (options.time_scaling == TimeScalingMode::kAuto && targets->rows() > 1) {
+    const Eigen::MatrixXd path = solve_ik_path(solver, *targets, dt, options.start_pose);
+    const TimeScaling scaling = time_scale_path(path, mapping.model->dof_limits(), dt);
+    if (scaling.duration_s() > result.human_duration_s * (1.0 + 1e-9)) {
+      std::vector<IkTargetKind> kinds;
+      for (const IkTarget& t : mapping.ik_targets) kinds.push_back(t.kind);
+      retimed = resample_targets(*targets, kinds, scaling, dt);
+      targets = &retimed;
+      for (Eigen::Index k = 0; k < retimed.rows(); ++k) {
+        result.human_frames.push_back(
+            scaling.frame_at(std::min(static_cast<double>(k) * dt, scaling.duration_s())));
+      }
+      result.time_scale = static_cast<double>(retimed.rows() - 1) * dt / result.human_duration_s;
+    }
+  }
+  if (result.human_frames.empty()) {
+    for (Eigen::Index k = 0; k < targets->rows(); ++k)
+      result.human_frames.push_back(static_cast<double>(k));
+  }
+  result.ik = solve_ik_trajectory(solver, *targets, dt, trajectory_options);
+  if (options.rate_hz > 0.0 && std::abs(options.rate_hz - human->fps()) > 1e-9 * human->fps()) {
     result.trajectory = resample_within_limits(result.ik.trajectory, options.rate_hz);
   } else {
     result.trajectory = result.ik.trajectory;
@@ -36,6 +77,57 @@ std::vector<double> sorted_position_errors_mm(const Mapping& mapping,
   }
   std::sort(errors.begin(), errors.end());
   return errors;
+}
+
+bool RetargetFidelity::follows() const {
+  return frames > 0 && static_cast<double>(unreachable_frames.size()) <= 0.05 * frames &&
+         p95_error_mm <= 30.0;
+}
+
+RetargetFidelity summarise_fidelity(const Mapping& mapping, const RetargetResult& result) {
+  RetargetFidelity f;
+  const auto errors = sorted_position_errors_mm(mapping, result.ik);
+  f.median_error_mm = quantile(errors, 0.5);
+  f.p95_error_mm = quantile(errors, 0.95);
+  f.max_error_mm = errors.empty() ? 0.0 : errors.back();
+  for (const IkFrameReport& frame : result.ik.frames)
+    f.worst_direction_error_deg =
+        std::max(f.worst_direction_error_deg, frame.max_direction_error_deg);
+  f.frames = static_cast<int>(result.ik.frames.size());
+  f.unreachable_frames = result.ik.unreachable_frames;
+  f.time_scale = result.time_scale;
+  f.time_scaling = result.time_scaling;
+  return f;
+}
+
+void print_fidelity(std::ostream& out, const RetargetFidelity& f) {
+  const auto fixed1 = [](double v) {
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(1) << v;
+    return text.str();
+  };
+  out << "keypoint error (mm): median " << fixed1(f.median_error_mm) << ", p95 "
+      << fixed1(f.p95_error_mm) << ", max " << fixed1(f.max_error_mm) << "; worst direction error "
+      << fixed1(f.worst_direction_error_deg) << " deg\n";
+  out << "unreachable frames: " << f.unreachable_frames.size() << " of " << f.frames;
+  for (std::size_t i = 0; i < f.unreachable_frames.size() && i < 10; ++i)
+    out << (i ? ", " : " (") << f.unreachable_frames[i];
+  if (!f.unreachable_frames.empty()) out << (f.unreachable_frames.size() > 10 ? ", ...)" : ")");
+  out << "\n";
+  if (f.time_scaling == TimeScalingMode::kNone) {
+    out << "time scaling: none (the human's timing; where the robot is slower it lags, and the "
+           "lag shows as keypoint error)\n";
+  } else if (f.time_scale > 1.0) {
+    out << "time scaling: auto, the robot's motion lasts " << fixed1(100.0 * (f.time_scale - 1.0))
+        << "% longer than the human's (slowed where the human is faster than the robot's "
+           "velocity and acceleration limits)\n";
+  } else {
+    out << "time scaling: auto, the human's timing (within the robot's limits)\n";
+  }
+  out << "follows the human motion: "
+      << (f.follows() ? "yes"
+                      : "partly (over 5% of the frames out of reach or a p95 error over 30 mm)")
+      << "\n";
 }
 
 double quantile(const std::vector<double>& sorted, double q) {

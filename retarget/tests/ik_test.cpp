@@ -104,7 +104,7 @@ TEST(IkSolver, SingleFrameSolvesConvergeFromANearbyWarmStart) {
                                     (l.upper - l.lower) / 6.0);
     }
     const auto desired = solver.measure(truth);
-    solver.solve(desired.data(), truth, bounds, q);
+    solver.solve(desired.data(), truth, truth, bounds, q);
     EXPECT_LT((q - truth).cwiseAbs().maxCoeff(), 1e-3) << "trial " << trial;
     for (double e : solver.target_errors(desired.data(), q)) EXPECT_LT(e, 0.01);  // mm
   }
@@ -116,7 +116,8 @@ TEST(IkSolver, SingleFrameSolvesConvergeFromANearbyWarmStart) {
 template <typename T>
 std::vector<T> reference_residuals(const RobotModel& model, const std::vector<IkTarget>& targets,
                                    const IkOptions& options, const double* desired,
-                                   const Eigen::VectorXd& prediction, const T* q) {
+                                   const Eigen::VectorXd& prediction,
+                                   const Eigen::VectorXd& previous, const T* q) {
   KinematicsWorkspace<T> ws(model);
   forward_kinematics(model, q, ws);
   std::vector<T> r;
@@ -136,8 +137,12 @@ std::vector<T> reference_residuals(const RobotModel& model, const std::vector<Ik
   }
   const Eigen::VectorXd rest = model.rest_pose();
   for (int j = 0; j < model.dof_count(); ++j) {
+    const double posture = options.posture_weights.empty()
+                               ? options.rest_weight
+                               : options.posture_weights[static_cast<std::size_t>(j)];
     r.push_back(options.smoothness_weight * (q[j] - prediction[j]));
-    r.push_back(options.rest_weight * (q[j] - rest[j]));
+    r.push_back(options.damping_weight * (q[j] - previous[j]));
+    r.push_back(posture * (q[j] - rest[j]));
   }
   return r;
 }
@@ -170,7 +175,12 @@ TEST(IkSolver, JacobianMatchesAutomaticDifferentiation) {
     targets.push_back({IkTargetKind::kDirection, *model->find_frame("slider"),
                        *model->find_frame("upper"), false, 0.5, "forearm direction"});
     targets.push_back({IkTargetKind::kPosition, *model->find_frame("tool"), -1, true, 2.0, "xy"});
-    cases.push_back({model, targets, {0.3, 0.05, 10}});
+    IkOptions options;
+    options.smoothness_weight = 0.3;
+    options.damping_weight = 0.7;
+    options.rest_weight = 0.05;
+    for (int j = 0; j < model->dof_count(); ++j) options.posture_weights.push_back(0.1 * j);
+    cases.push_back({model, targets, options});
   }
   const auto robots = std::filesystem::path(JL2P_CONFIG_DIR) / "robots";
   for (const char* name : {"upper_body_11dof", "humanoid_20dof", "so100_arm", "wheeled_arm"}) {
@@ -187,16 +197,17 @@ TEST(IkSolver, JacobianMatchesAutomaticDifferentiation) {
     for (int trial = 0; trial < 10; ++trial) {
       const Eigen::VectorXd q = random_configuration(model, rng);
       const Eigen::VectorXd prediction = random_configuration(model, rng);
+      const Eigen::VectorXd previous = random_configuration(model, rng);
       std::vector<double> desired(static_cast<std::size_t>(solver.desired_size()));
       for (double& d : desired) d = unit(rng);
       Eigen::VectorXd residuals;
       IkJacobian jacobian;
-      solver.evaluate(desired.data(), prediction, q, residuals, jacobian);
+      solver.evaluate(desired.data(), prediction, previous, q, residuals, jacobian);
 
       std::vector<Jet> q_jet(static_cast<std::size_t>(dof));
       for (int j = 0; j < dof; ++j) q_jet[static_cast<std::size_t>(j)] = Jet(q[j], j);
       const std::vector<Jet> reference = reference_residuals(
-          model, c.targets, c.options, desired.data(), prediction, q_jet.data());
+          model, c.targets, c.options, desired.data(), prediction, previous, q_jet.data());
       ASSERT_EQ(residuals.size(), static_cast<Eigen::Index>(reference.size())) << model.name();
       ASSERT_EQ(jacobian.cols(), dof);
       for (Eigen::Index r = 0; r < residuals.size(); ++r) {
@@ -231,7 +242,7 @@ TEST(IkSolver, BoxSolutionsAreBoxOptima) {
                                      const Eigen::VectorXd& q, Eigen::VectorXd* gradient) {
     Eigen::VectorXd residuals;
     IkJacobian jacobian;
-    solver.evaluate(desired, prediction, q, residuals, jacobian);
+    solver.evaluate(desired, prediction, prediction, q, residuals, jacobian);
     if (gradient != nullptr) *gradient = jacobian.transpose() * residuals;
     return 0.5 * residuals.squaredNorm();
   };
@@ -247,7 +258,7 @@ TEST(IkSolver, BoxSolutionsAreBoxOptima) {
     }
     const auto desired = solver.measure(goal);
     Eigen::VectorXd q = centre;
-    solver.solve(desired.data(), centre, bounds, q);
+    solver.solve(desired.data(), centre, centre, bounds, q);
     Eigen::VectorXd gradient, start_gradient;
     const double cost = cost_and_gradient(desired.data(), centre, q, &gradient);
     const double start_cost = cost_and_gradient(desired.data(), centre, centre, &start_gradient);

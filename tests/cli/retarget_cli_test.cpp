@@ -43,7 +43,10 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
                            path("traj.csv"), "--rate", "100", "--degrees", "--velocities"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("keypoint error (mm): median"));
-  EXPECT_THAT(r.out, HasSubstr("unreachable frames: 0 of 121"));
+  // Time scaling may stretch the 121 frames a little (the wave's peaks ask over 90% of a limit).
+  EXPECT_THAT(r.out, HasSubstr("unreachable frames: 0 of 12"));
+  EXPECT_THAT(r.out, HasSubstr("time scaling: auto"));
+  EXPECT_THAT(r.out, HasSubstr("follows the human motion: yes"));
   EXPECT_THAT(read_file(path("traj.csv")), HasSubstr("revolute joints deg, deg/s, deg/s^2"));
   const JointTrajectory t = read_trajectory_file(path("traj.csv"));  // back in radians
   const Mapping m = load_mapping(resolve_robot_mapping("upper_body_11dof", "test"));

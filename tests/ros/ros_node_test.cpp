@@ -3,7 +3,8 @@
 // with an untrained model file (run_test_model.hpp), a sentence published with `rostopic pub`,
 // the JointTrajectory received with `rostopic echo` and checked (the robot's joint names,
 // within limits, a plausible duration); a malformed command gets an error on `status` and the
-// node keeps serving; a command while another executes replaces it. Skipped, with the reason, where ROS or the node is not installed.
+// node keeps serving; a command while another executes replaces it. Skipped, with the reason, where
+// ROS or the node is not installed.
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -34,7 +35,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-bool executable(const std::string& path) { return !path.empty() && access(path.c_str(), X_OK) == 0; }
+bool executable(const std::string& path) {
+  return !path.empty() && access(path.c_str(), X_OK) == 0;
+}
 
 std::string which(const std::string& program) {
   const char* path = std::getenv("PATH");
@@ -107,7 +110,8 @@ class Child {
   bool wait_for(const std::string& text, double seconds) {
     const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
     while (output_.find(text, searched_) == std::string::npos) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
       if (left <= 0) return false;
       pollfd p{out_, POLLIN, 0};
       if (poll(&p, 1, static_cast<int>(left)) <= 0) continue;
@@ -133,16 +137,19 @@ class RosNode : public ::testing::Test {
  protected:
   void SetUp() override {
     for (const char* tool : {"roscore", "rostopic", "roslaunch"}) {
-      if (which(tool).empty()) GTEST_SKIP() << tool << " not installed (ROS 1: see scripts/install-deps.sh)";
+      if (which(tool).empty())
+        GTEST_SKIP() << tool << " not installed (ROS 1: see scripts/install-deps.sh)";
     }
-    if (!executable(JL2P_NODE_PATH)) GTEST_SKIP() << "jl2p_node not built: roscpp was not found at configure time";
+    if (!executable(JL2P_NODE_PATH))
+      GTEST_SKIP() << "jl2p_node not built: roscpp was not found at configure time";
     const int port = free_port();
     setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(port)).c_str(), 1);
     setenv("ROS_IP", "127.0.0.1", 1);
     unsetenv("ROS_HOSTNAME");
     setenv("ROS_HOME", dir_.path().c_str(), 1);
     setenv("ROS_LOG_DIR", (dir_.path() / "log").c_str(), 1);
-    roscore_ = std::make_unique<Child>(std::vector<std::string>{"roscore", "-p", std::to_string(port)});
+    roscore_ =
+        std::make_unique<Child>(std::vector<std::string>{"roscore", "-p", std::to_string(port)});
     // The master is up when rostopic can talk to it (bounded retries).
     const auto deadline = Clock::now() + std::chrono::seconds(30);
     while (testing::run_process({which("rostopic"), "list"}).exit_code != 0) {
@@ -162,8 +169,8 @@ class RosNode : public ::testing::Test {
   }
 
   static void publish(const std::string& sentence) {
-    const auto r = testing::run_process(
-        {which("rostopic"), "pub", "-1", "/command", "std_msgs/String", "data: '" + sentence + "'"});
+    const auto r = testing::run_process({which("rostopic"), "pub", "-1", "/command",
+                                         "std_msgs/String", "data: '" + sentence + "'"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }
 
@@ -194,6 +201,10 @@ TEST_F(RosNode, PublishesATrajectoryWithinLimitsForASentenceAndReportsABadComman
   ASSERT_TRUE(trajectory.wait_for("time_from_start", 60)) << status.output();
   ASSERT_TRUE(trajectory.wait_for("---", 30));
   ASSERT_TRUE(status.wait_for("completed command 1", 60)) << status.output();
+  // The plan's fidelity came before it executed: keypoint errors, the timing, the verdict.
+  EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: keypoint error (mm): median"));
+  EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: time scaling: auto"));
+  EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: follows the human motion: "));
 
   // The message as YAML: the robot's joints, every point within limits, a plausible duration.
   std::string text = trajectory.output();
@@ -219,7 +230,8 @@ TEST_F(RosNode, PublishesATrajectoryWithinLimitsForASentenceAndReportsABadComman
     for (std::size_t j = 0; j < names.size(); ++j) {
       EXPECT_LE(std::abs(velocities[j].as<double>()), limits[j].velocity * (1 + 1e-6)) << names[j];
     }
-    const double t = p["time_from_start"]["secs"].as<double>() + 1e-9 * p["time_from_start"]["nsecs"].as<double>();
+    const double t = p["time_from_start"]["secs"].as<double>() +
+                     1e-9 * p["time_from_start"]["nsecs"].as<double>();
     EXPECT_GT(t, previous_time);
     previous_time = t;
   }
@@ -236,14 +248,16 @@ TEST_F(RosNode, PublishesATrajectoryWithinLimitsForASentenceAndReportsABadComman
   // the next one starts from there; once they stop coming, the last one completes.
   status.mark();
   {
-    Child repeating({"rostopic", "pub", "-r", "5", "/command", "std_msgs/String", "data: 'a person walks forward'"});
+    Child repeating({"rostopic", "pub", "-r", "5", "/command", "std_msgs/String",
+                     "data: 'a person walks forward'"});
     ASSERT_TRUE(status.wait_for("stop_requested: stopped on request", 60)) << status.output();
   }
   EXPECT_THAT(status.output(), ::testing::HasSubstr("replaced command"));
   status.mark();
   ASSERT_TRUE(status.wait_for("completed command", 60)) << status.output();
+  // No error status ("error: ..."; the fidelity lines speak of keypoint errors).
   EXPECT_THAT(status.output().substr(0, status.output().find("completed command")),
-              ::testing::Not(::testing::HasSubstr("error")));
+              ::testing::Not(::testing::HasSubstr("error: ")));
 }
 
 }  // namespace

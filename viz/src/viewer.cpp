@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
+#include "canvas.hpp"
 #include "jl2p/retarget/kinematics.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/viz/file_names.hpp"
-#include "canvas.hpp"
 #include "skeleton_style.hpp"
 #include "viewer_page.hpp"
 
@@ -31,16 +31,19 @@ json human_json(const Motion& motion) {
     joints.push_back(std::string(kit::kJointNames[static_cast<std::size_t>(j)]));
     parents.push_back(kit::kParents[static_cast<std::size_t>(j)]);
     const BodySide side = body_side(j);
-    sides.push_back(side == BodySide::kLeft ? "left" : side == BodySide::kRight ? "right" : "centre");
+    sides.push_back(side == BodySide::kLeft    ? "left"
+                    : side == BodySide::kRight ? "right"
+                                               : "centre");
   }
   json frames = json::array();
   for (int f = 0; f < motion.frame_count(); ++f) {
     json row = json::array();
-    for (int c = 0; c < 3 * kit::kJointCount; ++c) row.push_back(round_mm(motion.positions()(f, c)));
+    for (int c = 0; c < 3 * kit::kJointCount; ++c)
+      row.push_back(round_mm(motion.positions()(f, c)));
     frames.push_back(std::move(row));
   }
-  return {{"fps", motion.fps()},     {"joints", joints}, {"parents", parents},
-          {"sides", sides},          {"frames", frames}, {"labels", motion.labels()}};
+  return {{"fps", motion.fps()}, {"joints", joints}, {"parents", parents},
+          {"sides", sides},      {"frames", frames}, {"labels", motion.labels()}};
 }
 
 json robot_json(const RobotAnimation& robot) {
@@ -59,7 +62,8 @@ json robot_json(const RobotAnimation& robot) {
     // Revolute joints are shown in degrees, prismatic ones in metres.
     const double to_unit = prismatic ? 1.0 : 180.0 / std::numbers::pi;
     json values = json::array();
-    for (int s = 0; s < t.step_count(); ++s) values.push_back(round_to(t.positions(s, j) * to_unit, 1e-3));
+    for (int s = 0; s < t.step_count(); ++s)
+      values.push_back(round_to(t.positions(s, j) * to_unit, 1e-3));
     json joint = {{"name", t.joint_names[static_cast<std::size_t>(j)]},
                   {"unit", prismatic ? "m" : "deg"},
                   {"values", values}};
@@ -99,7 +103,8 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
   for (std::size_t l = 0; l < links.size(); ++l) {
     a.point_names.push_back(links[l].name);
     const int joint = links[l].parent_joint;
-    a.point_parents.push_back(joint < 0 ? -1 : model.joints()[static_cast<std::size_t>(joint)].parent_link);
+    a.point_parents.push_back(
+        joint < 0 ? -1 : model.joints()[static_cast<std::size_t>(joint)].parent_link);
     frame_link.push_back(static_cast<int>(l));
     frame_offset.push_back(Eigen::Vector3d::Zero());
   }
@@ -122,9 +127,9 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
   a.point_visible.assign(a.point_names.size(), false);
   for (std::size_t p = 0; p < a.point_names.size(); ++p) {
     const int parent = a.point_parents[p];
-    a.point_visible[p] = static_cast<int>(p) == root ||
-                         (parent >= 0 && parent < static_cast<int>(p) &&
-                          a.point_visible[static_cast<std::size_t>(parent)]);
+    a.point_visible[p] =
+        static_cast<int>(p) == root || (parent >= 0 && parent < static_cast<int>(p) &&
+                                        a.point_visible[static_cast<std::size_t>(parent)]);
     if (static_cast<int>(p) == root) a.point_parents[p] = -1;
   }
   const auto points = static_cast<Eigen::Index>(a.point_names.size());
@@ -140,11 +145,13 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
       a.point_positions.block<1, 3>(s, 3 * p) = 1000.0 * Eigen::RowVector3d(w.y(), w.z(), w.x());
     }
   }
-  // Which human frame goes with each step: the last frame solved at or before it.
+  // Which human frame goes with each step: the one the last frame solved at or before it
+  // follows (time scaling may hold a human frame over several steps).
   a.human_frame.assign(static_cast<std::size_t>(t.step_count()), 0);
   for (std::size_t k = 0; k < result.ik.frames.size(); ++k) {
     const int step = result.ik.frames[k].step;
-    for (int s = step; s < t.step_count(); ++s) a.human_frame[static_cast<std::size_t>(s)] = static_cast<int>(k);
+    const int human = static_cast<int>(std::lround(result.human_frames[k]));
+    for (int s = step; s < t.step_count(); ++s) a.human_frame[static_cast<std::size_t>(s)] = human;
   }
   return a;
 }
@@ -160,7 +167,8 @@ std::string viewer_html(const ViewerScene& scene, const std::string& source) {
   }
   std::string page(kViewerPageTemplate);
   const std::size_t at = page.find(kViewerSceneToken);
-  if (at == std::string::npos) throw RuntimeError("viewer", "the page template lost its scene token");
+  if (at == std::string::npos)
+    throw RuntimeError("viewer", "the page template lost its scene token");
   page.replace(at, kViewerSceneToken.size(), text);
   return page;
 }

@@ -78,21 +78,23 @@ TEST(Viewer, RobotPointsAreTheForwardKinematicsOfEveryStepInTheViewersFrame) {
   for (const int step : {0, t.step_count() / 2, t.step_count() - 1}) {
     const auto world = frame_positions(model, t.positions.row(step).transpose());
     for (std::size_t f = 0; f < model.frames().size(); ++f) {
-      const auto it = std::find(robot.point_names.begin(), robot.point_names.end(),
-                                model.frames()[f].name);
+      const auto it =
+          std::find(robot.point_names.begin(), robot.point_names.end(), model.frames()[f].name);
       ASSERT_NE(it, robot.point_names.end()) << model.frames()[f].name;
       const auto p = static_cast<Eigen::Index>(it - robot.point_names.begin());
       const Eigen::Vector3d shown = robot.point_positions.block<1, 3>(step, 3 * p).transpose();
-      EXPECT_NEAR((shown - 1000.0 * Eigen::Vector3d(world[f].y(), world[f].z(), world[f].x())).norm(),
-                  0.0, 1e-9);
+      EXPECT_NEAR(
+          (shown - 1000.0 * Eigen::Vector3d(world[f].y(), world[f].z(), world[f].x())).norm(), 0.0,
+          1e-9);
     }
   }
   // Each step shows the last human frame solved at or before it: 0 during the ramp, then
   // frame k at its step, the last frame while braking.
   ASSERT_EQ(robot.human_frame.size(), static_cast<std::size_t>(t.step_count()));
+  ASSERT_EQ(result.human_frames.size(), result.ik.frames.size());
   for (std::size_t k = 0; k < result.ik.frames.size(); ++k) {
     EXPECT_EQ(robot.human_frame[static_cast<std::size_t>(result.ik.frames[k].step)],
-              static_cast<int>(k));
+              static_cast<int>(std::lround(result.human_frames[k])));
   }
   EXPECT_EQ(robot.human_frame.back(), wave.frame_count() - 1);
   // The embedded joints carry their limits, revolute ones in degrees.
@@ -101,9 +103,10 @@ TEST(Viewer, RobotPointsAreTheForwardKinematicsOfEveryStepInTheViewersFrame) {
   ASSERT_EQ(joints.size(), static_cast<std::size_t>(t.joint_count()));
   const JointLimits& limits = t.limits[0];
   EXPECT_EQ(joints[0]["unit"], "deg");
-  EXPECT_NEAR(joints[0]["upper"].get<double>(), limits.upper * 180.0 / 3.14159265358979323846, 1e-9);
-  EXPECT_NEAR(joints[0]["values"][5].get<double>(), t.positions(5, 0) * 180.0 / 3.14159265358979323846,
-              1e-3);
+  EXPECT_NEAR(joints[0]["upper"].get<double>(), limits.upper * 180.0 / 3.14159265358979323846,
+              1e-9);
+  EXPECT_NEAR(joints[0]["values"][5].get<double>(),
+              t.positions(5, 0) * 180.0 / 3.14159265358979323846, 1e-3);
 }
 
 TEST(Viewer, AFloatingBaseHidesItsVirtualLinks) {
@@ -113,7 +116,8 @@ TEST(Viewer, AFloatingBaseHidesItsVirtualLinks) {
   const RobotModel& model = *mapping.model;
   const std::string& root = mapping.robot->links()[0].name;
   for (std::size_t p = 0; p < robot.point_names.size(); ++p) {
-    const bool virtual_link = p < model.links().size() && !mapping.robot->find_link(robot.point_names[p]);
+    const bool virtual_link =
+        p < model.links().size() && !mapping.robot->find_link(robot.point_names[p]);
     EXPECT_EQ(robot.point_visible[p], !virtual_link) << robot.point_names[p];
     if (robot.point_names[p] == root) {
       EXPECT_EQ(robot.point_parents[p], -1);

@@ -1,7 +1,6 @@
 #include "jl2p/motion/bvh.hpp"
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -10,6 +9,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "jl2p/motion/rigid_bones.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
@@ -83,16 +83,6 @@ void forward_kinematics(const BvhSkeleton& skeleton, const double* values,
 }
 
 // ---- export ----
-
-// Rotation R minimising sum |R from_i - to_i|^2 (Kabsch), a proper rotation.
-Mat3 best_rotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
-  Mat3 covariance = Mat3::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) covariance += from[i] * to[i].transpose();
-  const Eigen::JacobiSVD<Mat3> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Mat3 correction = Mat3::Identity();
-  correction(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  return svd.matrixV() * correction * svd.matrixU().transpose();
-}
 
 // ZXY Euler angles (radians) of `m` = Rz(a) Rx(b) Ry(c), the one of the two equivalent
 // solutions (and 2 pi multiples) nearest to `previous`, so curves stay continuous.
@@ -223,7 +213,7 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
           from.push_back(rest[static_cast<std::size_t>(child)]);
           to.push_back(motion.joint(f, child) - motion.joint(f, j));
         }
-        rotation = best_rotation(from, to);
+        rotation = best_fit_rotation(from, to);
       }
       global[static_cast<std::size_t>(j)] = rotation;
       const Mat3 local = parent_global.transpose() * rotation;

@@ -2,10 +2,14 @@
 // configuration with its analytic Jacobian, checked against Ceres autodiff in the tests;
 // dense normal equations), warm-started from the previous frame, with box bounds on every
 // joint (see limit_bounds.hpp) solved by an active-set method around Ceres (joints pressing
-// against a bound are held there, the KKT conditions decide), and two regularisers:
+// against a bound are held there, the KKT conditions decide), and three regularisers per joint:
 //   smoothness: the deviation from the constant-velocity prediction q_{k-1} + dt * v_{k-1}
-//               (penalises acceleration, so there is no lag and no jitter between frames);
-//   rest:       the deviation from the rest pose (settles joints the targets leave free).
+//               (penalises acceleration: no jitter between frames);
+//   damping:    the velocity (q - q_{k-1}) / dt (as damped differential IK does: a joint moves
+//               only as far as a target needs; 1 rad/s at weight 1 weighs like 1 cm), raised
+//               near a singularity of the joint's chain (see update_singular_damping);
+//   posture:    the deviation from the rest pose, weighted per joint (keeps redundant joints
+//               such as a torso yaw where they are unless a target turns them).
 //
 // Targets live in the robot's world frame (metres; z up, x forward):
 //   position  p(frame) - p(anchor) = desired  (anchor -1: the world origin); optionally x, y only
@@ -40,9 +44,16 @@ struct IkTarget {
 
 struct IkOptions {
   double smoothness_weight = 0.1;
-  double rest_weight = 0.01;
+  double damping_weight = 0.1;          // per rad/s (see set_time_step)
+  double singular_damping = 2.0;        // extra damping at zero leverage (see kFullLeverage)
+  double rest_weight = 0.01;            // the posture weight of every joint not in posture_weights
+  std::vector<double> posture_weights;  // empty, or one per configuration value
   int max_iterations = 10;
 };
+
+// Leverage (residual units per radian or metre) from which a joint gets no singularity damping:
+// a weight-1 hand target moved 5 cm per radian.
+inline constexpr double kFullLeverage = 5.0;
 
 inline constexpr double kIkPositionScaleM = 0.01;
 inline constexpr double kIkDirectionScale = 0.1;
@@ -67,8 +78,14 @@ class IkSolver {
   // Solves one frame. `q` is the warm start on entry (clamped into `bounds`) and the solution
   // on exit, always inside `bounds`. `prediction` is the constant-velocity prediction the
   // smoothness regulariser pulls towards.
+  // `previous` is the last frame's solution the damping pulls towards (empty: no damping, for
+  // a frame with no frame before it).
   void solve(const double* desired, const Eigen::VectorXd& prediction,
-             const std::vector<StepBounds>& bounds, Eigen::VectorXd& q);
+             const Eigen::VectorXd& previous, const std::vector<StepBounds>& bounds,
+             Eigen::VectorXd& q);
+
+  // Seconds between frames, which the damping divides the change from `previous` by (default 1).
+  void set_time_step(double seconds);
 
   // Joints that pressed against a bound stay held there at the start of the next solve()
   // (a joint at its limit stays there a while); this forgets them, so that a new trajectory
@@ -82,8 +99,9 @@ class IkSolver {
   std::vector<double> target_errors(const double* desired, const Eigen::VectorXd& q) const;
   // The residuals the solver minimises at q and their Jacobian (for tests and diagnostics):
   // per target its 3 (2 for horizontal-only) scaled errors in target order, then per joint
-  // the smoothness and the rest residual.
-  void evaluate(const double* desired, const Eigen::VectorXd& prediction, const Eigen::VectorXd& q,
+  // the smoothness, the damping and the posture residual.
+  void evaluate(const double* desired, const Eigen::VectorXd& prediction,
+                const Eigen::VectorXd& previous, const Eigen::VectorXd& q,
                 Eigen::VectorXd& residuals, IkJacobian& jacobian);
 
   // What the targets measure at q (the `desired` that q would satisfy exactly).
@@ -91,6 +109,8 @@ class IkSolver {
 
  private:
   struct Problem;
+  void update_singular_damping(const double* desired, const Eigen::VectorXd& prediction,
+                               const Eigen::VectorXd& previous, const Eigen::VectorXd& q);
   const RobotModel& model_;
   std::vector<IkTarget> targets_;
   IkOptions options_;

@@ -52,6 +52,12 @@ struct IkTrajectoryResult {
 IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& targets, double dt,
                                        const IkTrajectoryOptions& options = {});
 
+// The IK solution of every frame under position limits only (the geometric path a time
+// scaling then times, see time_scaling.hpp): frame 0 refined from the start pose (the rest
+// pose if empty), each next frame warm-started from the last. Rows = frames, dt apart.
+Eigen::MatrixXd solve_ik_path(IkSolver& solver, const IkTargetFrames& targets, double dt,
+                              const Eigen::VectorXd& start_pose = {});
+
 // Backward finite differences of positions (rows = steps, dt apart): velocity and
 // acceleration of step 0 are zero (the robot starts standing still).
 void finite_difference_derivatives(JointTrajectory& trajectory, double dt);

@@ -96,6 +96,11 @@ Mapping load_mapping(const std::filesystem::path& path);
 using HumanFrames = std::vector<std::array<Eigen::Vector3d, kit::kJointCount>>;
 HumanFrames human_in_robot_frame(const Motion& motion);
 
+// Heading (yaw about z, radians) of a body in the robot's frame: its left is the mean of the
+// hip and shoulder lines, and it faces left turned -90 deg about z. `previous` when the body
+// gives no horizontal line.
+double body_heading(const std::array<Eigen::Vector3d, kit::kJointCount>& body, double previous);
+
 struct MappedMotion {
   IkTargetFrames desired;            // frames x (3 per target), see IkSolver
   std::vector<double> target_scale;  // per target: the limb ratio used (1 for directions)

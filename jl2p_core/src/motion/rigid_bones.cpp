@@ -1,0 +1,146 @@
+#include "jl2p/motion/rigid_bones.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include "jl2p/motion/bvh.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+constexpr double kNoDirectionMm = 1e-9;  // a bone shorter than this in a frame has no direction
+constexpr int kProcrustesRounds = 3;     // mean-shape refinements (converged to 1e-9 in tests)
+
+std::array<std::vector<int>, kit::kJointCount> segment_children() {
+  std::array<std::vector<int>, kit::kJointCount> children;
+  for (int j = 1; j < kit::kJointCount; ++j)
+    children[static_cast<std::size_t>(kBvhParents[static_cast<std::size_t>(j)])].push_back(j);
+  return children;
+}
+
+Vec3 offset(const Motion& motion, int frame, int joint) {
+  return motion.joint(frame, joint) -
+         motion.joint(frame, kBvhParents[static_cast<std::size_t>(joint)]);
+}
+
+double median(std::vector<double> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+}  // namespace
+
+Eigen::Matrix3d best_fit_rotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) covariance += from[i] * to[i].transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance,
+                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d correction = Eigen::Matrix3d::Identity();
+  correction(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  return svd.matrixV() * correction * svd.matrixU().transpose();
+}
+
+RigidBonesFit fit_rigid_bones(const Motion& motion, std::string_view source) {
+  motion.validate(source);
+  const int frames = motion.frame_count();
+  const auto children = segment_children();
+
+  // Median length of every bone, and a direction for frames where the bone has none.
+  std::array<double, kit::kJointCount> length{};
+  std::array<Vec3, kit::kJointCount> fallback_direction;
+  fallback_direction.fill(Vec3::UnitY());
+  for (int j = 1; j < kit::kJointCount; ++j) {
+    std::vector<double> lengths(static_cast<std::size_t>(frames));
+    bool found_direction = false;
+    for (int f = 0; f < frames; ++f) {
+      const Vec3 v = offset(motion, f, j);
+      lengths[static_cast<std::size_t>(f)] = v.norm();
+      if (!found_direction && v.norm() > kNoDirectionMm) {
+        fallback_direction[static_cast<std::size_t>(j)] = v.normalized();
+        found_direction = true;
+      }
+    }
+    length[static_cast<std::size_t>(j)] = median(std::move(lengths));
+    if (length[static_cast<std::size_t>(j)] < kMinBoneLengthMm) {
+      const auto parent = static_cast<std::size_t>(kBvhParents[static_cast<std::size_t>(j)]);
+      throw InputError(std::string(source),
+                       "the bone " + std::string(kit::kJointNames[parent]) + " -> " +
+                           std::string(kit::kJointNames[static_cast<std::size_t>(j)]) +
+                           " has no length (median " +
+                           std::to_string(length[static_cast<std::size_t>(j)]) +
+                           " mm over the frames), so the motion has no skeleton to fit");
+    }
+  }
+
+  // Template offsets of the multi-child segments: the Procrustes mean shape, scaled to the
+  // median lengths, started from frame 0.
+  std::array<std::vector<Vec3>, kit::kJointCount> shape;
+  for (int j = 0; j < kit::kJointCount; ++j) {
+    const auto& kids = children[static_cast<std::size_t>(j)];
+    if (kids.size() < 2) continue;
+    auto& t = shape[static_cast<std::size_t>(j)];
+    const auto scale_to_lengths = [&] {
+      for (std::size_t i = 0; i < kids.size(); ++i) {
+        const double l = length[static_cast<std::size_t>(kids[i])];
+        t[i] = t[i].norm() > kNoDirectionMm
+                   ? Vec3(t[i].normalized() * l)
+                   : Vec3(fallback_direction[static_cast<std::size_t>(kids[i])] * l);
+      }
+    };
+    for (const int c : kids) t.push_back(offset(motion, 0, c));
+    scale_to_lengths();
+    std::vector<Vec3> observed(kids.size());
+    for (int round = 0; round < kProcrustesRounds; ++round) {
+      std::vector<Vec3> sum(kids.size(), Vec3::Zero());
+      for (int f = 0; f < frames; ++f) {
+        for (std::size_t i = 0; i < kids.size(); ++i) observed[i] = offset(motion, f, kids[i]);
+        const Eigen::Matrix3d r = best_fit_rotation(t, observed);
+        for (std::size_t i = 0; i < kids.size(); ++i) sum[i] += r.transpose() * observed[i];
+      }
+      t = sum;
+      scale_to_lengths();
+    }
+  }
+
+  RigidBonesFit fit{motion, 0.0};
+  std::vector<Vec3> observed;
+  for (int f = 0; f < frames; ++f) {
+    for (int j = 0; j < kit::kJointCount; ++j) {  // parents before children
+      const auto& kids = children[static_cast<std::size_t>(j)];
+      const Vec3 at = fit.motion.joint(f, j);
+      if (kids.size() == 1) {
+        const int c = kids.front();
+        const Vec3 v = offset(motion, f, c);
+        const Vec3 direction =
+            v.norm() > kNoDirectionMm
+                ? Vec3(v.normalized())
+                : (f > 0
+                       ? Vec3(
+                             (fit.motion.joint(f - 1, c) - fit.motion.joint(f - 1, j)).normalized())
+                       : fallback_direction[static_cast<std::size_t>(c)]);
+        fit.motion.set_joint(f, c, at + length[static_cast<std::size_t>(c)] * direction);
+      } else if (kids.size() > 1) {
+        observed.clear();
+        for (const int c : kids) observed.push_back(offset(motion, f, c));
+        const auto& t = shape[static_cast<std::size_t>(j)];
+        const Eigen::Matrix3d r = best_fit_rotation(t, observed);
+        for (std::size_t i = 0; i < kids.size(); ++i)
+          fit.motion.set_joint(f, kids[i], at + r * t[i]);
+      }
+    }
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      fit.max_change_mm =
+          std::max(fit.max_change_mm, (fit.motion.joint(f, j) - motion.joint(f, j)).norm());
+    }
+  }
+  return fit;
+}
+
+}  // namespace jl2p

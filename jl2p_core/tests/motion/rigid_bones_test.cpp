@@ -1,0 +1,77 @@
+#include "jl2p/motion/rigid_bones.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "jl2p/motion/bvh.hpp"
+#include "jl2p/testing/input_error.hpp"
+#include "test_motions.hpp"
+
+namespace jl2p {
+namespace {
+
+double bone_length(const Motion& m, int frame, int joint) {
+  return (m.joint(frame, joint) - m.joint(frame, kBvhParents[static_cast<std::size_t>(joint)]))
+      .norm();
+}
+
+TEST(RigidBones, RigidMotionComesBackUnchanged) {
+  const Motion motion = testing::make_rigid_motion(80, 12.5, kBvhParents, 360.0);
+  const RigidBonesFit fit = fit_rigid_bones(motion, "walk.csv");
+  EXPECT_LT(fit.max_change_mm, 1e-6);
+}
+
+TEST(RigidBones, StretchingBonesGetTheirMedianLengthAndKeepTheirDirections) {
+  const Motion motion = testing::make_swaying_motion(40, 12.5);  // bones vary by tens of mm
+  const RigidBonesFit fit = fit_rigid_bones(motion, "sway.csv");
+  EXPECT_GT(fit.max_change_mm, 10.0);
+  for (int j = 1; j < kit::kJointCount; ++j) {
+    std::vector<double> input;
+    for (int f = 0; f < motion.frame_count(); ++f) {
+      EXPECT_NEAR(bone_length(fit.motion, f, j), bone_length(fit.motion, 0, j), 1e-9)
+          << kit::kJointNames[static_cast<std::size_t>(j)] << " frame " << f;
+      input.push_back(bone_length(motion, f, j));
+    }
+    std::sort(input.begin(), input.end());
+    EXPECT_NEAR(bone_length(fit.motion, 0, j), input[input.size() / 2], 1e-9);
+  }
+  // A bone that is its parent's only child keeps its direction in every frame (LE from LS).
+  for (int f = 0; f < motion.frame_count(); ++f) {
+    const Eigen::Vector3d in = motion.joint(f, kit::kLE) - motion.joint(f, kit::kLS);
+    const Eigen::Vector3d out = fit.motion.joint(f, kit::kLE) - fit.motion.joint(f, kit::kLS);
+    EXPECT_GT(in.normalized().dot(out.normalized()), 1.0 - 1e-12) << f;
+    EXPECT_EQ(fit.motion.joint(f, kit::kRoot), motion.joint(f, kit::kRoot));
+  }
+}
+
+TEST(RigidBones, FittedMotionWrittenAsBvhReproducesItsPositions) {
+  const Motion motion = testing::make_swaying_motion(30, 12.5);
+  std::ostringstream before;
+  ASSERT_GT(write_motion_bvh(before, motion).max_error_mm, 1.0);
+  std::ostringstream after;
+  EXPECT_LT(write_motion_bvh(after, fit_rigid_bones(motion, "sway.csv").motion).max_error_mm, 1e-6);
+}
+
+TEST(RigidBones, AMotionWithoutBonesIsRefusedNamingTheBone) {
+  const Motion at_origin(5, 12.5);
+  const std::string message =
+      testing::input_error_of([&] { fit_rigid_bones(at_origin, "empty.csv"); });
+  EXPECT_NE(message.find("empty.csv"), std::string::npos) << message;
+  EXPECT_NE(message.find("the bone root -> BP has no length"), std::string::npos) << message;
+
+  Motion collapsed = testing::make_rigid_motion(5, 12.5, kBvhParents);
+  for (int f = 0; f < 5; ++f) collapsed.set_joint(f, kit::kLW, collapsed.joint(f, kit::kLE));
+  EXPECT_NE(testing::input_error_of([&] {
+              fit_rigid_bones(collapsed, "m.csv");
+            }).find("the bone LE -> LW has no length"),
+            std::string::npos);
+
+  Motion nan = testing::make_rigid_motion(5, 12.5, kBvhParents);
+  nan.set_joint(2, kit::kRW, {std::nan(""), 0, 0});
+  EXPECT_NE(testing::input_error_of([&] { fit_rigid_bones(nan, "n.csv"); }).find("frame 2"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace jl2p
