@@ -46,10 +46,11 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
       for (const IkTarget& t : mapping.ik_targets) kinds.push_back(t.kind);
       retimed = resample_targets(*targets, kinds, scaling, dt);
       targets = &retimed;
-      for (Eigen::Index k = 0; k < retimed.rows(); ++k) {
-        result.human_frames.push_back(
-            scaling.frame_at(std::min(static_cast<double>(k) * dt, scaling.duration_s())));
-      }
+      const double step = retimed.rows() > 1
+                              ? scaling.duration_s() / static_cast<double>(retimed.rows() - 1)
+                              : 0.0;  // dt, stretched to whole steps
+      for (Eigen::Index k = 0; k < retimed.rows(); ++k)
+        result.human_frames.push_back(scaling.frame_at(static_cast<double>(k) * step));
       result.time_scale = static_cast<double>(retimed.rows() - 1) * dt / result.human_duration_s;
     }
   }

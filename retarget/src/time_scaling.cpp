@@ -9,13 +9,14 @@ namespace jl2p {
 namespace {
 
 constexpr int kBisectionSteps = 60;
+constexpr double kStep = 1.0 / kTimeScalingSubsteps;  // ds between grid points, frames
 
-// The constraints of one grid point: the bounds they put on u = s-ddot for a given x = s-dot^2
-// (acceleration rows with q'_j != 0), and the cap they put on x itself.
+// The constraints of one grid point: the path's derivatives there and the cap they and the
+// human's pace put on x = s-dot^2 directly.
 struct GridPoint {
   Eigen::VectorXd first;   // q'(s), per joint
   Eigen::VectorXd second;  // q''(s), per joint
-  double x_cap = 0.0;      // velocity limits, the human's pace, rows with q'_j = 0
+  double x_cap = 0.0;
 };
 
 struct UBounds {
@@ -37,34 +38,67 @@ UBounds acceleration_bounds(const GridPoint& g, const std::vector<double>& accel
   return b;
 }
 
-// Is there a u at grid point g with the next x = x + 2u in [0, next_max]?
+// Is there a u at grid point g with the next x = x + 2 u ds in [0, next_max]?
 bool feasible(const GridPoint& g, const std::vector<double>& accel, double x, double next_max) {
   UBounds b = acceleration_bounds(g, accel, x);
-  b.lower = std::max(b.lower, -x / 2.0);
-  b.upper = std::min(b.upper, (next_max - x) / 2.0);
+  b.lower = std::max(b.lower, -x / (2.0 * kStep));
+  b.upper = std::min(b.upper, (next_max - x) / (2.0 * kStep));
   return b.lower <= b.upper;
+}
+
+// Rows i-1, i, i+1, i+2 of `rows`: the Catmull-Rom segment i -> i+1. Beyond the ends the rows
+// are extrapolated linearly, so that the path neither stops nor bends at its first and last
+// frame for want of a neighbour (a one-frame path stands still).
+struct Segment {
+  Eigen::RowVectorXd p0, p1, p2, p3;
+};
+template <typename Rows>
+Segment segment_of(const Rows& rows, Eigen::Index i) {
+  const Eigen::Index last = rows.rows() - 1;
+  const auto row = [&](Eigen::Index k) -> Eigen::RowVectorXd {
+    if (last == 0) return rows.row(0);
+    if (k < 0) return 2.0 * rows.row(0) - rows.row(1);
+    if (k > last) return 2.0 * rows.row(last) - rows.row(last - 1);
+    return rows.row(k);
+  };
+  return {row(i - 1), row(std::min(i, last)), row(std::min(i + 1, last)), row(i + 2)};
+}
+
+// The spline and its first two derivatives at fraction f of a segment (per frame, per frame^2).
+Eigen::RowVectorXd spline_at(const Segment& s, double f) {
+  return 0.5 * (2.0 * s.p1 + (-s.p0 + s.p2) * f +
+                (2.0 * s.p0 - 5.0 * s.p1 + 4.0 * s.p2 - s.p3) * (f * f) +
+                (-s.p0 + 3.0 * s.p1 - 3.0 * s.p2 + s.p3) * (f * f * f));
+}
+Eigen::RowVectorXd spline_slope(const Segment& s, double f) {
+  return 0.5 * ((-s.p0 + s.p2) + 2.0 * (2.0 * s.p0 - 5.0 * s.p1 + 4.0 * s.p2 - s.p3) * f +
+                3.0 * (-s.p0 + 3.0 * s.p1 - 3.0 * s.p2 + s.p3) * (f * f));
+}
+Eigen::RowVectorXd spline_curvature(const Segment& s, double f) {
+  return 0.5 * (2.0 * (2.0 * s.p0 - 5.0 * s.p1 + 4.0 * s.p2 - s.p3) +
+                6.0 * (-s.p0 + 3.0 * s.p1 - 3.0 * s.p2 + s.p3) * f);
 }
 
 }  // namespace
 
 double TimeScaling::frame_at(double t) const {
-  if (frame_times.empty() || t <= 0.0) return 0.0;
-  const auto last = frame_times.size() - 1;
-  if (t >= frame_times.back()) return static_cast<double>(last);
+  if (grid_times.empty() || t <= 0.0) return 0.0;
+  const auto last = grid_times.size() - 1;
+  if (t >= grid_times.back()) return static_cast<double>(last) * kStep;
   const auto next = static_cast<std::size_t>(
-      std::upper_bound(frame_times.begin(), frame_times.end(), t) - frame_times.begin());
-  const std::size_t i = next - 1;
-  const double into = t - frame_times[i];
-  const double span = frame_times[next] - frame_times[i];
-  const double v0 = speeds[i];
-  const double v1 = speeds[next];
-  // Constant s-ddot: s = v0 t + (v1 - v0) t^2 / (2 span) reaches 1 at `span` exactly when
-  // span = 2 / (v0 + v1); a segment stretched to max_slowdown is crossed at constant speed.
-  double fraction = std::abs(span * (v0 + v1) - 2.0) < 1e-9
-                        ? v0 * into + (v1 - v0) * into * into / (2.0 * span)
-                        : into / span;
-  fraction = std::clamp(fraction, 0.0, 1.0);
-  return static_cast<double>(i) + fraction;
+      std::upper_bound(grid_times.begin(), grid_times.end(), t) - grid_times.begin());
+  const std::size_t g = next - 1;
+  const double into = t - grid_times[g];
+  const double span = grid_times[next] - grid_times[g];
+  const double v0 = grid_speeds[g];
+  const double v1 = grid_speeds[next];
+  // Constant s-ddot: ds = v0 t + (v1 - v0) t^2 / (2 span) reaches the step at `span` exactly
+  // when span = 2 step / (v0 + v1); a step stretched to max_slowdown is crossed at constant speed.
+  double ds = std::abs(span * (v0 + v1) - 2.0 * kStep) < 1e-9 * kStep
+                  ? v0 * into + (v1 - v0) * into * into / (2.0 * span)
+                  : kStep * into / span;
+  ds = std::clamp(ds, 0.0, kStep);
+  return static_cast<double>(g) * kStep + ds;
 }
 
 TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<JointLimits>& limits,
@@ -88,74 +122,69 @@ TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<Joint
         limits[static_cast<std::size_t>(j)].acceleration * options.limit_share;
   }
 
-  std::vector<GridPoint> grid(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) {
-    GridPoint& g = grid[static_cast<std::size_t>(i)];
-    const Eigen::Index prev = std::max<Eigen::Index>(i - 1, 0);
-    const Eigen::Index next = std::min<Eigen::Index>(i + 1, n - 1);
-    g.first = next > prev ? Eigen::VectorXd((path.row(next) - path.row(prev)).transpose() /
-                                            static_cast<double>(next - prev))
-                          : Eigen::VectorXd::Zero(dof);
-    // q'' at the ends: that of the nearest interior point.
-    const Eigen::Index mid = std::clamp<Eigen::Index>(i, 1, std::max<Eigen::Index>(n - 2, 1));
-    g.second = n >= 3
-                   ? Eigen::VectorXd(
-                         (path.row(mid + 1) - 2.0 * path.row(mid) + path.row(mid - 1)).transpose())
-                   : Eigen::VectorXd::Zero(dof);
-    g.x_cap = pace * pace;
+  const auto points = static_cast<std::size_t>((n - 1) * kTimeScalingSubsteps + 1);
+  std::vector<GridPoint> grid(points);
+  for (std::size_t g = 0; g < points; ++g) {
+    const auto frame = static_cast<Eigen::Index>(g / kTimeScalingSubsteps);
+    const double f = static_cast<double>(g % kTimeScalingSubsteps) * kStep;
+    // The last point ends the last segment (f = 1) rather than starting a new one.
+    const bool end = frame == n - 1 && n > 1;
+    const Segment s = segment_of(path, end ? frame - 1 : frame);
+    GridPoint& p = grid[g];
+    p.first = spline_slope(s, end ? 1.0 : f).transpose();
+    p.second = spline_curvature(s, end ? 1.0 : f).transpose();
+    p.x_cap = pace * pace;
     for (Eigen::Index j = 0; j < dof; ++j) {
-      const double d = std::abs(g.first[j]);
+      const double d = std::abs(p.first[j]);
       const double v = velocity[static_cast<std::size_t>(j)];
-      if (d > 0.0) g.x_cap = std::min(g.x_cap, (v / d) * (v / d));
-      if (d == 0.0 && g.second[j] != 0.0)
-        g.x_cap = std::min(g.x_cap, accel[static_cast<std::size_t>(j)] / std::abs(g.second[j]));
+      if (d > 0.0) p.x_cap = std::min(p.x_cap, (v / d) * (v / d));
+      if (d == 0.0 && p.second[j] != 0.0)
+        p.x_cap = std::min(p.x_cap, accel[static_cast<std::size_t>(j)] / std::abs(p.second[j]));
     }
   }
 
   // Backward pass: the largest x at each point from which the rest of the path stays feasible.
-  std::vector<double> x_max(static_cast<std::size_t>(n));
+  std::vector<double> x_max(points);
   x_max.back() = grid.back().x_cap;
-  for (Eigen::Index i = n - 2; i >= 0; --i) {
-    const GridPoint& g = grid[static_cast<std::size_t>(i)];
-    const double next_max = x_max[static_cast<std::size_t>(i + 1)];
+  for (std::size_t g = points - 1; g-- > 0;) {
+    const GridPoint& p = grid[g];
+    const double next_max = x_max[g + 1];
     double lo = 0.0;
-    double hi = g.x_cap;
-    if (feasible(g, accel, hi, next_max)) {
+    double hi = p.x_cap;
+    if (feasible(p, accel, hi, next_max)) {
       lo = hi;
     } else {
       for (int step = 0; step < kBisectionSteps; ++step) {
         const double mid = 0.5 * (lo + hi);
-        (feasible(g, accel, mid, next_max) ? lo : hi) = mid;
+        (feasible(p, accel, mid, next_max) ? lo : hi) = mid;
       }
     }
-    x_max[static_cast<std::size_t>(i)] = lo;
+    x_max[g] = lo;
   }
 
   // Forward pass: the fastest start, then the largest feasible acceleration at every point.
-  std::vector<double> x(static_cast<std::size_t>(n));
+  std::vector<double> x(points);
   x[0] = x_max[0];
-  for (Eigen::Index i = 0; i + 1 < n; ++i) {
-    const GridPoint& g = grid[static_cast<std::size_t>(i)];
-    const double xi = x[static_cast<std::size_t>(i)];
-    const double next_max = x_max[static_cast<std::size_t>(i + 1)];
-    const UBounds b = acceleration_bounds(g, accel, xi);
-    const double u = std::min(b.upper, (next_max - xi) / 2.0);
-    x[static_cast<std::size_t>(i + 1)] = std::clamp(xi + 2.0 * u, 0.0, next_max);
+  for (std::size_t g = 0; g + 1 < points; ++g) {
+    const UBounds b = acceleration_bounds(grid[g], accel, x[g]);
+    const double u = std::min(b.upper, (x_max[g + 1] - x[g]) / (2.0 * kStep));
+    x[g + 1] = std::clamp(x[g] + 2.0 * kStep * u, 0.0, x_max[g + 1]);
   }
 
-  scaling.frame_times.assign(static_cast<std::size_t>(n), 0.0);
-  scaling.speeds.resize(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i)
-    scaling.speeds[static_cast<std::size_t>(i)] = std::sqrt(x[static_cast<std::size_t>(i)]);
-  for (Eigen::Index i = 0; i + 1 < n; ++i) {
-    const double sum = scaling.speeds[static_cast<std::size_t>(i)] +
-                       scaling.speeds[static_cast<std::size_t>(i + 1)];
-    // At least dt (x <= pace^2); at most max_slowdown dt (a point the limits stop the path at).
-    const double span = sum > 0.0 ? std::clamp(2.0 / sum, dt, options.max_slowdown * dt)
-                                  : options.max_slowdown * dt;
-    scaling.frame_times[static_cast<std::size_t>(i + 1)] =
-        scaling.frame_times[static_cast<std::size_t>(i)] + span;
+  scaling.grid_times.assign(points, 0.0);
+  scaling.grid_speeds.resize(points);
+  for (std::size_t g = 0; g < points; ++g) scaling.grid_speeds[g] = std::sqrt(x[g]);
+  for (std::size_t g = 0; g + 1 < points; ++g) {
+    const double sum = scaling.grid_speeds[g] + scaling.grid_speeds[g + 1];
+    // At least the human's time (x <= pace^2); at most max_slowdown times it (a point the
+    // limits stop the path at).
+    const double fastest = kStep * dt;
+    const double slowest = options.max_slowdown * kStep * dt;
+    const double span = sum > 0.0 ? std::clamp(2.0 * kStep / sum, fastest, slowest) : slowest;
+    scaling.grid_times[g + 1] = scaling.grid_times[g] + span;
   }
+  for (std::size_t g = 0; g < points; g += kTimeScalingSubsteps)
+    scaling.frame_times.push_back(scaling.grid_times[g]);
   return scaling;
 }
 
@@ -168,32 +197,24 @@ IkTargetFrames resample_targets(const IkTargetFrames& targets,
     throw std::invalid_argument("resample_targets: shapes do not match");
   }
   const double duration = scaling.duration_s();
-  const auto samples = static_cast<Eigen::Index>(std::llround(std::ceil(duration / dt - 1e-9))) + 1;
-  IkTargetFrames out(samples, targets.cols());
-  for (Eigen::Index k = 0; k < samples; ++k) {
-    const double s = scaling.frame_at(std::min(static_cast<double>(k) * dt, duration));
+  // Whole steps of dt: the scaled motion is stretched by less than a step to end on one (so the
+  // last step is as long as the others), never sped up.
+  const auto steps = static_cast<Eigen::Index>(std::ceil(duration / dt - 1e-9));
+  const double stretch = steps > 0 ? duration / (static_cast<double>(steps) * dt) : 1.0;
+  IkTargetFrames out(steps + 1, targets.cols());
+  for (Eigen::Index k = 0; k <= steps; ++k) {
+    const double s = scaling.frame_at(std::min(static_cast<double>(k) * dt * stretch, duration));
     const auto i = std::min<Eigen::Index>(static_cast<Eigen::Index>(std::floor(s)), n - 1);
-    const double f = s - static_cast<double>(i);
-    const Eigen::Index i0 = std::max<Eigen::Index>(i - 1, 0);
-    const Eigen::Index i2 = std::min<Eigen::Index>(i + 1, n - 1);
-    const Eigen::Index i3 = std::min<Eigen::Index>(i + 2, n - 1);
-    // Catmull-Rom through rows i0, i, i2, i3 at fraction f of the segment i -> i2.
-    const double f2 = f * f;
-    const double f3 = f2 * f;
-    out.row(k) =
-        0.5 *
-        ((2.0 * targets.row(i)) + (-targets.row(i0) + targets.row(i2)) * f +
-         (2.0 * targets.row(i0) - 5.0 * targets.row(i) + 4.0 * targets.row(i2) - targets.row(i3)) *
-             f2 +
-         (-targets.row(i0) + 3.0 * targets.row(i) - 3.0 * targets.row(i2) + targets.row(i3)) * f3);
+    out.row(k) = spline_at(segment_of(targets, i), s - static_cast<double>(i));
     for (std::size_t t = 0; t < kinds.size(); ++t) {
       if (kinds[t] != IkTargetKind::kDirection) continue;
       auto v = out.block<1, 3>(k, static_cast<Eigen::Index>(3 * t));
       const double norm = v.norm();
-      if (norm > 1e-12)
+      if (norm > 1e-12) {
         v /= norm;
-      else
+      } else {
         v = targets.block<1, 3>(i, static_cast<Eigen::Index>(3 * t));
+      }
     }
   }
   return out;

@@ -8,6 +8,7 @@ jl2p_add_test(jl2p_retarget_tests
     resample_test.cpp
     robot_model_test.cpp
     start_pose_test.cpp
+    time_scaling_test.cpp
     trajectory_io_test.cpp
   DEPS jl2p_retarget nlohmann_json::nlohmann_json Ceres::ceres)
 target_compile_definitions(jl2p_retarget_tests PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

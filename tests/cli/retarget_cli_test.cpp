@@ -138,6 +138,8 @@ TEST_F(RetargetCli, BadInputIsOneClearErrorAndNoOutput) {
        "--rate: must be a number in [1, 2000] Hz, got 1e7"},
       {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--rate", "1e-9"},
        "--rate: must be a number in [1, 2000] Hz, got 1e-9"},
+      {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--time-scaling", "fast"},
+       "--time-scaling: fast not in {auto,none}"},
       {{path("walk.csv"), "--robot", "wheeled_arm", "--out", path("o.csv"), "--lafan",
         path("l.csv")},
        "--lafan: the LAFAN layout needs a floating-base humanoid; robot 'wheeled_arm' has a planar "
@@ -247,6 +249,49 @@ TEST_F(RetargetCli, ABadStartPoseIsOneClearErrorNamingTheFileAndJoint) {
     EXPECT_EQ(r.exit_code, 2) << file;
     EXPECT_TRUE(is_one_error_line(r)) << r.err;
     EXPECT_THAT(r.err, HasSubstr(message));
+    EXPECT_FALSE(std::filesystem::exists(path("o.csv")));
+  }
+}
+
+TEST_F(RetargetCli, TimeScalingNoneKeepsTheHumansTimingAndSaysSo) {
+  const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
+                           path("traj.csv"), "--time-scaling", "none"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("unreachable frames: 0 of 121"));
+  EXPECT_THAT(r.out, HasSubstr("time scaling: none (the human's timing"));
+}
+
+TEST_F(RetargetCli, BadRegularisationAndPostureWeightsNameTheFileKeyAndValue) {
+  const std::string robot = (std::filesystem::path(JL2P_ROBOTS_DIR) / "so100_arm.urdf").string();
+  struct Case {
+    std::string yaml;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"regularisation: {damping: -0.5}\n",
+       "bad_mapping.yaml:2:27: regularisation.damping: a weight must not be negative, got -0.5"},
+      {"regularisation: {singular_damping: .nan}\n",
+       "regularisation.singular_damping: expected a finite number"},
+      {"regularisation: {smoothnes: 1}\n", "smoothnes"},
+      {"posture: {torso_yaw: 1}\n",
+       "posture.torso_yaw: robot 'so100_arm' has no joint 'torso_yaw'"},
+      {"posture: {shoulder_pan: -2}\n",
+       "posture.shoulder_pan: a weight must not be negative, got -2"},
+      {"posture: [shoulder_pan]\n", "posture: expected a map of joint name to weight"},
+  };
+  for (const Case& c : cases) {
+    std::filesystem::remove(dir_ / "bad_mapping.yaml");
+    write_file_atomically(dir_ / "bad_mapping.yaml", Overwrite::kRefuse, [&](std::ostream& o) {
+      o << "robot: " << robot << "\n"
+        << c.yaml
+        << "targets:\n  - position: {robot: gripper_tip, human: RW, anchor: {robot: upper_arm, "
+           "human: RS}}\n";
+    });
+    const auto r = run_jl2p({"retarget", path("walk.csv"), "--robot", path("bad_mapping.yaml"),
+                             "--out", path("o.csv")});
+    EXPECT_EQ(r.exit_code, 2) << c.yaml;
+    EXPECT_TRUE(is_one_error_line(r)) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.message));
     EXPECT_FALSE(std::filesystem::exists(path("o.csv")));
   }
 }

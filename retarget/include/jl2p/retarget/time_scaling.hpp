@@ -2,11 +2,12 @@
 // robot has, the robot follows the same path slower where it must, instead of lagging behind
 // (and letting the IK make up for the lag with other joints).
 //
-// In the spirit of TOPP-RA (Pham & Pham, 2018): the path q(s) is given at grid points s = 0, 1,
-// ..., N-1 (the motion's frames, in configuration space: the IK solution under position limits
-// only); its derivatives q'(s), q''(s) are finite differences over the grid. The unknowns are
-// x_i = s-dot^2 (frames^2 / s^2) at each grid point and u_i = s-ddot on the segment to the next,
-// with x_{i+1} = x_i + 2 u_i. Per joint j the constraints are
+// In the spirit of TOPP-RA (Pham & Pham, 2018): the path q(s) is the Catmull-Rom spline through
+// the motion's frames s = 0, 1, ..., N-1 (in configuration space: the IK solution under position
+// limits only; the same interpolation resample_targets() then applies to the targets), gridded
+// at kTimeScalingSubsteps points per frame with its exact derivatives q'(s), q''(s). The
+// unknowns are x = s-dot^2 (frames^2 / s^2) at each grid point and u = s-ddot on the step to the
+// next, x' = x + 2 u ds. Per joint j the constraints are
 //   velocity      |q'_j| sqrt(x) <= v_j
 //   acceleration  |q'_j u + q''_j x| <= a_j
 //   the human's pace x <= 1 / dt^2 (never faster than the motion)
@@ -30,11 +31,14 @@ struct TimeScalingOptions {
   double max_slowdown = 20.0;  // no segment lasts longer than this many times dt
 };
 
+inline constexpr int kTimeScalingSubsteps = 4;  // grid points per frame of the path
+
 struct TimeScaling {
-  std::vector<double> frame_times;  // s; when each frame of the path is reached, [0] = 0
-  std::vector<double> speeds;       // s-dot at each frame, frames per second (<= 1 / dt)
-  double duration_s() const { return frame_times.empty() ? 0.0 : frame_times.back(); }
-  // The frame index s (fractional) reached at time t: constant s-ddot within each segment.
+  std::vector<double> grid_times;   // s; when each grid point is reached, [0] = 0
+  std::vector<double> grid_speeds;  // s-dot at each grid point, frames per second (<= 1 / dt)
+  std::vector<double> frame_times;  // s; when each frame of the path is reached
+  double duration_s() const { return grid_times.empty() ? 0.0 : grid_times.back(); }
+  // The frame index s (fractional) reached at time t: constant s-ddot between grid points.
   double frame_at(double t) const;
 };
 
@@ -43,7 +47,8 @@ struct TimeScaling {
 TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<JointLimits>& limits,
                             double dt, const TimeScalingOptions& options = {});
 
-// `targets` (rows = frames of the path) sampled every dt from 0 to the scaling's duration, by
+// `targets` (rows = frames of the path) sampled every dt from 0 to the scaling's duration
+// (rounded up to whole steps, the timing stretched by less than a step to fit), by
 // Catmull-Rom interpolation in the frame index (directions renormalised). kinds: one per
 // target (3 columns each).
 IkTargetFrames resample_targets(const IkTargetFrames& targets,
