@@ -1,6 +1,6 @@
-// Retargeting throughput on one core: IK frames per second for the example robots, on
-// procedural human motions (arm wave, walking), with the keypoint error reached (median and
-// 95th percentile, mm, position targets). Targets: 5,000 frames/s for the 11-DOF upper body,
+// Retargeting throughput on one core: human motion frames per second through retarget_motion
+// for the example robots, on procedural human motions (arm wave, walking), with the keypoint
+// error reached (median and 95th percentile, mm, position targets) and the time scale. Targets: 5,000 frames/s for the 11-DOF upper body,
 // 2,000 frames/s for the 20-DOF humanoid (26 with its floating base). `ceres_iterations` is
 // the mean per frame, summed over the active-set rounds of IkSolver::solve.
 //
@@ -18,27 +18,38 @@ namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(JL2P_CONFIG_DIR) / "robots";
 
-// Solves the whole motion per iteration (a fresh solver: its construction is part of the cost).
-void retarget_frames(benchmark::State& state, const std::string& robot, const Motion& motion) {
-  const Mapping mapping = load_mapping(kRobots / (robot + "_mapping.yaml"));
-  const MappedMotion mapped = map_motion(mapping, motion, "bench");
-  const double dt = 1.0 / motion.fps();
-  IkTrajectoryResult result;
-  double iterations = 0;
-  for (auto _ : state) {
-    IkSolver solver(*mapping.model, mapping.ik_targets, mapping.ik);
-    result = solve_ik_trajectory(solver, mapped.desired, dt, mapping.trajectory);
-    benchmark::DoNotOptimize(result.trajectory.positions.data());
-    iterations = result.mean_iterations;
+enum class Pipeline {
+  kNow,       // retarget_motion as shipped: rigid bones, time scaling (an IK path solve, then
+              // the solve under the limits), damping
+  kPrevious,  // the pipeline before issue 15: one solve at the human's timing, no damping
+};
+
+// Retargets the whole motion per iteration (a fresh solver: its construction is part of the
+// cost). frames_per_s counts the human motion's frames.
+void retarget_frames(benchmark::State& state, const std::string& robot, const Motion& motion,
+                     Pipeline pipeline = Pipeline::kNow) {
+  Mapping mapping = load_mapping(kRobots / (robot + "_mapping.yaml"));
+  RetargetOptions options;
+  if (pipeline == Pipeline::kPrevious) {
+    mapping.ik.damping_weight = 0.0;
+    mapping.ik.singular_damping = 0.0;
+    options.rigid_bones = false;
+    options.time_scaling = TimeScalingMode::kNone;
   }
-  state.counters["ceres_iterations"] = iterations;
-  const auto errors = sorted_position_errors_mm(mapping, result);
+  RetargetResult result;
+  for (auto _ : state) {
+    result = retarget_motion(mapping, motion, "bench", options);
+    benchmark::DoNotOptimize(result.trajectory.positions.data());
+  }
+  state.counters["ceres_iterations"] = result.ik.mean_iterations;
+  const auto errors = sorted_position_errors_mm(mapping, result.ik);
   state.SetItemsProcessed(state.iterations() * motion.frame_count());
   state.counters["frames_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations() * motion.frame_count()), benchmark::Counter::kIsRate);
   state.counters["median_mm"] = quantile(errors, 0.5);
   state.counters["p95_mm"] = quantile(errors, 0.95);
-  state.counters["unreachable"] = static_cast<double>(result.unreachable_frames.size());
+  state.counters["unreachable"] = static_cast<double>(result.ik.unreachable_frames.size());
+  state.counters["time_scale"] = result.time_scale;
 }
 
 void BM_UpperBody11Dof_Wave(benchmark::State& state) {
@@ -49,6 +60,10 @@ void BM_UpperBody11Dof_Walk(benchmark::State& state) {
 }
 void BM_Humanoid20Dof_Walk(benchmark::State& state) {
   retarget_frames(state, "humanoid_20dof", testing::walk(10.0, 30.0, 1000.0, 0.3));
+}
+void BM_Humanoid20Dof_Walk_Previous(benchmark::State& state) {
+  retarget_frames(state, "humanoid_20dof", testing::walk(10.0, 30.0, 1000.0, 0.3),
+                  Pipeline::kPrevious);
 }
 void BM_Humanoid20Dof_Wave(benchmark::State& state) {
   retarget_frames(state, "humanoid_20dof", testing::arm_wave(10.0, 30.0));
@@ -72,6 +87,7 @@ void BM_ForwardKinematics_Humanoid(benchmark::State& state) {
 BENCHMARK(BM_UpperBody11Dof_Wave)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UpperBody11Dof_Walk)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Humanoid20Dof_Walk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Humanoid20Dof_Walk_Previous)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Humanoid20Dof_Wave)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_So100_Wave)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForwardKinematics_Humanoid);

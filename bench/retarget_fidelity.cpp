@@ -1,11 +1,13 @@
 // jl2p_retarget_fidelity [--model FILE] [--robots DIR] [--baseline-robots DIR] [--seconds S]
+//                        [--held-out]
 //
 // The retargeting fidelity of issue 15 (retarget/tests/fidelity_measures.hpp) over 8 sentences
 // of the shipped model, per robot and sentence: the worst redundant-yaw excess, the still limbs'
 // worst joint range and velocity share, unreachable frames, the p95 keypoint error of the reached
 // frames, the time scale, and the retargeting speed. --baseline-robots DIR measures the same
 // with the mappings in DIR, the previous pipeline (no rigid bones, no time scaling, no damping)
-// beside it; bench/retarget_fidelity.sh fills DIR from an older commit.
+// beside it; bench/retarget_fidelity.sh fills DIR from an older commit. --held-out measures 8
+// other sentences, which the shipped mappings were not tuned on.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -30,8 +32,8 @@ struct Totals {
   double seconds = 0;
 };
 
-void run(const std::vector<Motion>& motions, const std::filesystem::path& robots, bool baseline,
-         const char* label) {
+void run(const std::vector<std::string>& sentences, const std::vector<Motion>& motions,
+         const std::filesystem::path& robots, bool baseline, const char* label) {
   std::printf("\n== %s (%s)\n", label, robots.c_str());
   std::printf("%-17s %-36s %8s %-16s %8s %8s %-16s %9s %8s %6s\n", "robot", "sentence", "yaw+deg",
               "(joint)", "still", "v-share", "(joint)", "unreach", "p95 mm", "scale");
@@ -54,8 +56,7 @@ void run(const std::vector<Motion>& motions, const std::filesystem::path& robots
       const Motion used = baseline ? motion : fit_rigid_bones(motion, "sentence").motion;
       const testing::FidelityMeasures m = testing::measure_fidelity(spec, mapping, used, r);
       std::printf("%-17s %-36s %8.1f %-16s %8.1f %7.0f%% %-16s %4d/%-4d %8.1f %6.2f\n",
-                  spec.robot.c_str(),
-                  testing::fidelity_sentences()[static_cast<std::size_t>(s)].c_str(),
+                  spec.robot.c_str(), sentences[static_cast<std::size_t>(s)].c_str(),
                   m.worst_yaw_excess_deg, m.worst_yaw_joint.c_str(), m.worst_still_range_deg,
                   100.0 * m.worst_still_velocity_share, m.worst_still_joint.c_str(),
                   m.unreachable_frames, m.frames, m.p95_error_mm, m.time_scale);
@@ -84,18 +85,22 @@ int main(int argc, char** argv) {
   std::string robots = "config/robots";
   std::string baseline_robots;
   double seconds = 4.0;
+  bool held_out = false;
   app.add_option("--model", model_path, "Model file")->capture_default_str();
   app.add_option("--robots", robots, "Folder of the mappings measured")->capture_default_str();
   app.add_option("--baseline-robots", baseline_robots,
                  "Folder of baseline mappings, run with the previous pipeline");
   app.add_option("--seconds", seconds, "Length of each generated motion")->capture_default_str();
+  app.add_flag("--held-out", held_out, "Measure the sentences the mappings were not tuned on");
   CLI11_PARSE(app, argc, argv);
   try {
     const model::TrainedModel model = model::TrainedModel::load(model_path);
     model::TextToMotion generator(model);
-    const std::vector<Motion> motions = generator.generate(testing::fidelity_sentences(), seconds);
-    if (!baseline_robots.empty()) run(motions, baseline_robots, true, "baseline");
-    run(motions, robots, false, "now");
+    const std::vector<std::string>& sentences =
+        held_out ? testing::held_out_fidelity_sentences() : testing::fidelity_sentences();
+    const std::vector<Motion> motions = generator.generate(sentences, seconds);
+    if (!baseline_robots.empty()) run(sentences, motions, baseline_robots, true, "baseline");
+    run(sentences, motions, robots, false, "now");
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -30,6 +30,20 @@ inline const std::vector<std::string>& fidelity_sentences() {
   return sentences;
 }
 
+// Sentences the mappings were not tuned on, in the same order of kinds (so a spec's sentence
+// indices apply: 0 a right-arm wave, 3 raising the arms).
+inline const std::vector<std::string>& held_out_fidelity_sentences() {
+  static const std::vector<std::string> sentences = {"someone waves his right arm",
+                                                     "a man waves the left arm slowly",
+                                                     "a person waves both arms above the head",
+                                                     "a person lifts both hands up",
+                                                     "a person walks forward slowly",
+                                                     "a person turns around to the right",
+                                                     "a person bows",
+                                                     "a person kicks with the left leg"};
+  return sentences;
+}
+
 // What a redundant yaw joint may follow in the person.
 enum class YawCounterpart {
   kNone,           // nothing (head pan: the KIT skeleton has no head orientation)
