@@ -12,6 +12,7 @@ jl2p_add_library(jl2p_retarget
     src/retarget.cpp
     src/robot_catalog.cpp
     src/robot_loaders.cpp
+    src/robot_view.cpp
     src/robot_model.cpp
     src/start_pose.cpp
     src/time_scaling.cpp

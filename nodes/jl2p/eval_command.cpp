@@ -1,15 +1,20 @@
 // `jl2p eval`: trained models on a corpus split: APE (Table 1), PCK, APE over time, paired
 // t-tests and command following (jl2p/eval/evaluate.hpp). Tables on stdout, CSV with --out.
 #include <iostream>
+#include <optional>
 #include <set>
 
 #include "command_registry.hpp"
 #include "eval_plots.hpp"
 #include "jl2p/eval/evaluate.hpp"
+#include "jl2p/motion/rigid_bones.hpp"
+#include "jl2p/retarget/robot_catalog.hpp"
+#include "jl2p/retarget/robot_view.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/plot.hpp"
+#include "option_checks.hpp"
 
 namespace jl2p::cli {
 
@@ -57,6 +62,8 @@ struct EvalFlags {
   std::string data, split = "test", out;
   std::size_t limit = 0;
   int threads = 2;
+  std::string robot;  // name or mapping .yaml: also judge the motions shown on this robot
+  std::string time_scaling = "auto";  // of the motions retargeted to --robot
   bool force = false, reference = false;
 };
 
@@ -92,18 +99,37 @@ void run_eval(const EvalFlags& f) {
     if (!std::filesystem::exists(path)) throw InputError(path, "no such model file (--model)");
     models.push_back(model::TrainedModel::load(path));
   }
+  // The robot is read before the work too; its motions are the generated ones retargeted
+  // (from rest, time-scaled) and seen as a person (jl2p/retarget/robot_view.hpp).
+  std::optional<Mapping> mapping;
+  std::optional<eval::RobotView> robot;
+  if (!f.robot.empty()) {
+    mapping = load_mapping(resolve_robot_mapping(f.robot, "--robot"));
+    robot = eval::RobotView{
+        mapping->model->name(),
+        [&mapping, &f](const Motion& generated) {
+          const Motion rigid = fit_rigid_bones(generated, "generated motion").motion;
+          RetargetOptions options;
+          options.time_scaling = parse_time_scaling_mode(f.time_scaling, "--time-scaling");
+          return robot_motion_as_person(
+              *mapping, rigid, retarget_motion(*mapping, rigid, "generated motion", options));
+        },
+        [&mapping](const Meaning& meaning) { return robot_can_show(*mapping, meaning); }};
+  }
   const eval::EvaluationSet set = eval::load_evaluation_set(f.data, f.split, f.limit);
   std::string command = "jl2p eval";
   for (const auto& path : f.models) command += " --model " + path;
   command += " --data " + f.data + " --split " + f.split +
              (f.limit ? " --limit " + std::to_string(f.limit) : "") +
-             (f.reference ? " --reference" : "");
+             (f.reference ? " --reference" : "") +
+             (f.robot.empty() ? "" : " --robot " + f.robot + " --time-scaling " + f.time_scaling);
   eval::EvaluationReport report = eval::start_report(set, f.data, std::move(command));
   const std::vector<std::string> names = model_names(f.models);
   for (std::size_t m = 0; m < f.models.size(); ++m) {
     log_info("evaluating ", f.models[m], " on ", set.samples.size(), " samples of ",
              set.file.string());
-    eval::ModelResult result = eval::evaluate_model(models[m], names[m], set, f.threads);
+    eval::ModelResult result =
+        eval::evaluate_model(models[m], names[m], set, f.threads, robot ? &*robot : nullptr);
     result.path = f.models[m];
     report.models.push_back(std::move(result));
   }
@@ -146,6 +172,10 @@ void register_eval_command(CommandRegistry& registry) {
   app.add_flag("--reference", f->reference,
                "Add a last row 'first frame held' (each sample's first frame, never moving): the "
                "floor a model must beat");
+  app.add_option("--robot", f->robot,
+                 "Also judge each motion as a robot shows it: robot name or mapping .yaml (the "
+                 "samples whose actions the robot can show, beside the model's own)");
+  add_time_scaling_option(app, f->time_scaling);
   app.add_flag("--force", f->force, "Replace existing CSV and PNG files in --out");
 }
 

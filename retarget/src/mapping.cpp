@@ -387,6 +387,7 @@ MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std:
       out.target_scale.push_back(robot_chain_length(model, ik.anchor, ik.frame) / h);
     }
   }
+  out.floor_height = floor_reference;
   out.desired.resize(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(3 * count));
   double heading = 0.0;
   for (std::size_t f = 0; f < frames; ++f) {

@@ -7,6 +7,7 @@ jl2p_add_test(jl2p_retarget_tests
     limit_bounds_test.cpp
     resample_test.cpp
     robot_model_test.cpp
+    robot_view_test.cpp
     start_pose_test.cpp
     time_scaling_test.cpp
     trajectory_io_test.cpp

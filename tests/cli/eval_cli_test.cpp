@@ -128,6 +128,32 @@ TEST_F(EvalCli, LimitTheCompositionalSplitAndTheReferenceRow) {
   EXPECT_NE(result.out.find("| first frame held |"), std::string::npos) << result.out;
 }
 
+// --robot: the motions shown on a robot, judged beside the model's own on the samples the robot
+// can show (the fixed-base upper body cannot walk: fewer samples than the humanoid).
+TEST_F(EvalCli, RobotRowsJudgeTheMotionsAsTheRobotShowsThem) {
+  const auto humanoid = run_jl2p({"-q", "eval", "--model", model().string(), "--data", corpus(),
+                                  "--limit", "6", "--robot", "humanoid_20dof"});
+  ASSERT_EQ(humanoid.exit_code, 0) << humanoid.err;
+  EXPECT_NE(humanoid.out.find("| tiny, the 6 samples humanoid_20dof can show |"), std::string::npos)
+      << humanoid.out;
+  EXPECT_NE(humanoid.out.find("| tiny on humanoid_20dof (n=6) |"), std::string::npos)
+      << humanoid.out;
+  EXPECT_NE(humanoid.out.find("humanoid_20dof follows "), std::string::npos) << humanoid.out;
+  const auto upper =
+      run_jl2p({"-q", "eval", "--model", model().string(), "--data", corpus(), "--limit", "6",
+                "--robot", "upper_body_11dof", "--time-scaling", "none"});
+  ASSERT_EQ(upper.exit_code, 0) << upper.err;
+  EXPECT_NE(upper.out.find("samples upper_body_11dof can show |"), std::string::npos) << upper.out;
+  EXPECT_EQ(upper.out.find("the 6 samples upper_body_11dof can show"), std::string::npos)
+      << upper.out;
+  const auto bad =
+      run_jl2p({"eval", "--model", model().string(), "--data", corpus(), "--robot", "nao"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(bad)) << bad.err;
+  EXPECT_NE(bad.err.find("--robot: unknown robot 'nao'"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find("evaluating"), std::string::npos) << bad.err;
+}
+
 // --out names a folder: a file there is refused before anything is evaluated.
 TEST_F(EvalCli, AnOutputThatIsAFileIsRefusedBeforeTheWork) {
   testing::TempDir dir;

@@ -26,6 +26,44 @@ void add_verdict(ModelResult& result, std::size_t sample, const Motion& motion,
   result.verdicts.push_back({sample, verdict.satisfied, std::move(verdict.reason)});
 }
 
+// The samples with a meaning the robot can show, each generated motion shown on the robot (on
+// `threads` threads, each taking every threads-th sample), then tallied in sample order.
+RobotFollowing robot_following(const RobotView& robot, const EvaluationSet& set,
+                               const std::vector<Motion>& generated, int threads) {
+  std::vector<std::size_t> shown_samples;
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const auto& meaning = set.meanings[set.samples[i].motion];
+    if (meaning && robot.can_show(*meaning)) shown_samples.push_back(i);
+  }
+  std::vector<Motion> shown(shown_samples.size());
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto count = static_cast<std::size_t>(std::max(1, threads));
+  const auto work = [&](std::size_t first) {
+    try {
+      for (std::size_t k = first; k < shown_samples.size(); k += count)
+        shown[k] = robot.show(generated[shown_samples[k]]);
+    } catch (...) {
+      const std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < count; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+  RobotFollowing out;
+  out.robot = robot.name;
+  for (std::size_t k = 0; k < shown_samples.size(); ++k) {
+    const Meaning& meaning = *set.meanings[set.samples[shown_samples[k]].motion];
+    MeaningVerdict verdict = out.on_robot.add(shown[k], meaning);
+    out.verdicts.push_back({shown_samples[k], verdict.satisfied, std::move(verdict.reason)});
+    out.model.add(generated[shown_samples[k]], meaning);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::filesystem::path split_file(const std::filesystem::path& corpus_dir,
@@ -62,7 +100,7 @@ EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const
 }
 
 ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
-                           const EvaluationSet& set, int threads) {
+                           const EvaluationSet& set, int threads, const RobotView* robot) {
   ModelResult result;
   result.name = std::move(name);
   if (model.fps != set.fps) {
@@ -138,6 +176,7 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
     if (set.meanings[sample.motion])
       add_verdict(result, i, generated[i], *set.meanings[sample.motion]);
   }
+  if (robot != nullptr) result.robot = robot_following(*robot, set, generated, threads);
   if (result.unknown_words > 0) {
     log_warn(result.name, ": ", result.unknown_words, " words of ", set.file.string(),
              " are not in the model's vocabulary (read as <unk>)");

@@ -19,7 +19,9 @@ std::string fixed(double value, int decimals) {
   return buffer;
 }
 
-std::string percent(const Tally& tally) { return tally.total == 0 ? "n/a" : fixed(100 * tally.accuracy(), 1) + "%"; }
+std::string percent(const Tally& tally) {
+  return tally.total == 0 ? "n/a" : fixed(100 * tally.accuracy(), 1) + "%";
+}
 
 // A model name as one Markdown table cell.
 std::string cell(const std::string& text) {
@@ -61,13 +63,14 @@ std::string format_p(double p) {
 std::vector<std::string> model_comments(const EvaluationReport& report, const std::string& what) {
   std::vector<std::string> comments = {
       "jl2p eval: " + what,
-      "split " + report.split + " of corpus " + report.corpus.string() + ", " + std::to_string(report.samples) + " samples, " +
-          format_number(report.fps) + " fps",
+      "split " + report.split + " of corpus " + report.corpus.string() + ", " +
+          std::to_string(report.samples) + " samples, " + format_number(report.fps) + " fps",
   };
   if (!report.command.empty()) comments.push_back("made by: " + report.command);
   for (std::size_t m = 0; m < report.models.size(); ++m) {
     const ModelResult& model = report.models[m];
-    comments.push_back("model " + std::to_string(m) + ": " + model.name + (model.path.empty() ? "" : " (" + model.path.string() + ")"));
+    comments.push_back("model " + std::to_string(m) + ": " + model.name +
+                       (model.path.empty() ? "" : " (" + model.path.string() + ")"));
   }
   return comments;
 }
@@ -98,19 +101,20 @@ std::string markdown_report(const EvaluationReport& report) {
     out << "| " << cell(model.name) << " |";
     for (std::size_t g = 0; g < groups.size(); ++g) {
       out << " " << fixed(model.errors.ape_mm(groups[g]), 1);
-      if (g == 0 && m < report.tests.size() && report.tests[m]) out << significance_mark(report.tests[m]->p_value);
+      if (g == 0 && m < report.tests.size() && report.tests[m])
+        out << significance_mark(report.tests[m]->p_value);
       out << " |";
     }
     out << "\n";
   }
   if (report.models.size() > 1) {
-    out << "\nTwo-tailed paired t-test of each model's per-sample mean APE against " << report.models.front().name
-        << ": *** p < 0.001, ** p < 0.01, * p < 0.05.";
+    out << "\nTwo-tailed paired t-test of each model's per-sample mean APE against "
+        << report.models.front().name << ": *** p < 0.001, ** p < 0.01, * p < 0.05.";
     for (std::size_t m = 1; m < report.models.size(); ++m) {
       if (m >= report.tests.size() || !report.tests[m]) continue;
       const PairedTTest& test = *report.tests[m];
-      out << " " << report.models[m].name << ": t = " << fixed(test.t, 2) << ", " << fixed(test.dof, 0) << " dof, p = " << format_p(test.p_value)
-          << ".";
+      out << " " << report.models[m].name << ": t = " << fixed(test.t, 2) << ", "
+          << fixed(test.dof, 0) << " dof, p = " << format_p(test.p_value) << ".";
     }
     out << "\n";
   }
@@ -120,7 +124,9 @@ std::string markdown_report(const EvaluationReport& report) {
     const std::vector<std::size_t> shown = shown_thresholds(thresholds);
     out << "\n### PCK: share of joint positions within sigma mm of the ground truth\n\n";
     columns = {"Model"};
-    for (const std::size_t i : shown) columns.push_back(fixed(thresholds[i], thresholds[i] == std::round(thresholds[i]) ? 0 : 1) + " mm");
+    for (const std::size_t i : shown)
+      columns.push_back(fixed(thresholds[i], thresholds[i] == std::round(thresholds[i]) ? 0 : 1) +
+                        " mm");
     table_header(out, columns);
     for (const ModelResult& model : report.models) {
       const std::vector<double> pck = model.errors.pck();
@@ -146,18 +152,44 @@ std::string markdown_report(const EvaluationReport& report) {
     };
     row("ground truth", report.ground_truth);
     for (const ModelResult& model : report.models) row(model.name, model.following);
+    for (const ModelResult& model : report.models) {
+      if (!model.robot) continue;
+      const RobotFollowing& r = *model.robot;
+      const std::string n = std::to_string(r.model.overall().total);
+      row(model.name + ", the " + n + " samples " + r.robot + " can show", r.model);
+      row(model.name + " on " + r.robot + " (n=" + n + ")", r.on_robot);
+    }
+    for (const ModelResult& model : report.models) {
+      if (!model.robot || model.robot->model.overall().total == 0) continue;
+      const RobotFollowing& r = *model.robot;
+      const double own = r.model.overall().accuracy();
+      out << "\n"
+          << r.robot << " follows " << percent(r.on_robot.overall()) << " of " << model.name
+          << "'s " << r.model.overall().total << " samples it can show; " << model.name
+          << "'s own motions " << percent(r.model.overall())
+          << (own > 0.0 ? " (the robot's share of the model's: " +
+                              fixed(100.0 * r.on_robot.overall().accuracy() / own, 1) + "%)"
+                        : std::string())
+          << ".\n";
+    }
   }
   return out.str();
 }
 
 const std::vector<std::string>& report_csv_files() {
-  static const std::vector<std::string> files = {"ape.csv",           "ape_per_joint.csv", "pck.csv",
-                                                 "ape_over_time.csv", "per_sample_ape.csv", "t_test.csv",
-                                                 "command_following.csv", "command_following_per_sample.tsv"};
+  static const std::vector<std::string> files = {"ape.csv",
+                                                 "ape_per_joint.csv",
+                                                 "pck.csv",
+                                                 "ape_over_time.csv",
+                                                 "per_sample_ape.csv",
+                                                 "t_test.csv",
+                                                 "command_following.csv",
+                                                 "command_following_per_sample.tsv"};
   return files;
 }
 
-std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& report, const std::filesystem::path& dir,
+std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& report,
+                                                    const std::filesystem::path& dir,
                                                     Overwrite overwrite) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
@@ -171,7 +203,8 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
     written.push_back(target);
   }
   const auto& groups = table1_groups();
-  const auto write = [&](const std::string& name, const std::string& what, std::vector<std::string> columns,
+  const auto write = [&](const std::string& name, const std::string& what,
+                         std::vector<std::string> columns,
                          const std::function<void(CsvWriter&)>& rows) {
     write_file_atomically(dir / name, overwrite, [&](std::ostream& out) {
       CsvWriter csv(out, std::move(columns), model_comments(report, what));
@@ -183,11 +216,13 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
     return columns;
   };
 
-  write("ape.csv", "APE per Table-1 body part, mm (mean over samples of each sample's mean over frames)",
+  write("ape.csv",
+        "APE per Table-1 body part, mm (mean over samples of each sample's mean over frames)",
         with_groups({"model", "samples"}), [&](CsvWriter& csv) {
           for (std::size_t m = 0; m < report.models.size(); ++m) {
             const PositionErrors& errors = report.models[m].errors;
-            std::vector<double> row = {static_cast<double>(m), static_cast<double>(errors.sample_count())};
+            std::vector<double> row = {static_cast<double>(m),
+                                       static_cast<double>(errors.sample_count())};
             for (const JointGroup& group : groups) row.push_back(errors.ape_mm(group));
             csv.row(row);
           }
@@ -197,67 +232,79 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
   write("ape_per_joint.csv", "APE per KIT joint, mm", joint_columns, [&](CsvWriter& csv) {
     for (std::size_t m = 0; m < report.models.size(); ++m) {
       std::vector<double> row = {static_cast<double>(m)};
-      for (int j = 0; j < kit::kJointCount; ++j) row.push_back(report.models[m].errors.ape_mm({"", "", {j}}));
+      for (int j = 0; j < kit::kJointCount; ++j)
+        row.push_back(report.models[m].errors.ape_mm({"", "", {j}}));
       csv.row(row);
     }
   });
-  write("pck.csv", "PCK: share of (joint, frame) pairs within threshold_mm of the ground truth (absolute mm, all 21 joints)",
+  write("pck.csv",
+        "PCK: share of (joint, frame) pairs within threshold_mm of the ground truth (absolute mm, "
+        "all 21 joints)",
         {"model", "threshold_mm", "pck"}, [&](CsvWriter& csv) {
           for (std::size_t m = 0; m < report.models.size(); ++m) {
             const PositionErrors& errors = report.models[m].errors;
             const std::vector<double> pck = errors.pck();
             for (std::size_t i = 0; i < pck.size(); ++i) {
-              csv.row(std::vector<double>{static_cast<double>(m), errors.pck_thresholds_mm()[i], pck[i]});
+              csv.row(std::vector<double>{static_cast<double>(m), errors.pck_thresholds_mm()[i],
+                                          pck[i]});
             }
           }
         });
   const std::vector<const JointGroup*> time_groups = over_time_groups();
   std::vector<std::string> time_columns = {"model", "frame", "time_s", "samples"};
   for (const JointGroup* group : time_groups) time_columns.push_back(group->column);
-  write("ape_over_time.csv", "APE per body part at each frame index, mm (mean over the samples that have that frame)", time_columns,
-        [&](CsvWriter& csv) {
+  write("ape_over_time.csv",
+        "APE per body part at each frame index, mm (mean over the samples that have that frame)",
+        time_columns, [&](CsvWriter& csv) {
           for (std::size_t m = 0; m < report.models.size(); ++m) {
             const PositionErrors& errors = report.models[m].errors;
             std::vector<std::vector<double>> curves;
-            for (const JointGroup* group : time_groups) curves.push_back(errors.ape_over_time_mm(*group));
+            for (const JointGroup* group : time_groups)
+              curves.push_back(errors.ape_over_time_mm(*group));
             for (std::size_t f = 0; f < errors.samples_per_frame().size(); ++f) {
-              std::vector<double> row = {static_cast<double>(m), static_cast<double>(f), static_cast<double>(f) / report.fps,
+              std::vector<double> row = {static_cast<double>(m), static_cast<double>(f),
+                                         static_cast<double>(f) / report.fps,
                                          static_cast<double>(errors.samples_per_frame()[f])};
               for (const auto& curve : curves) row.push_back(curve[f]);
               csv.row(row);
             }
           }
         });
-  write("per_sample_ape.csv", "APE per sample and body part, mm (sample = sentence index in the split file)",
+  write("per_sample_ape.csv",
+        "APE per sample and body part, mm (sample = sentence index in the split file)",
         with_groups({"model", "sample", "frames"}), [&](CsvWriter& csv) {
           for (std::size_t m = 0; m < report.models.size(); ++m) {
             const auto& samples = report.models[m].errors.samples();
             for (std::size_t s = 0; s < samples.size(); ++s) {
-              std::vector<double> row = {static_cast<double>(m), static_cast<double>(s), static_cast<double>(samples[s].frames)};
+              std::vector<double> row = {static_cast<double>(m), static_cast<double>(s),
+                                         static_cast<double>(samples[s].frames)};
               for (const JointGroup& group : groups) row.push_back(samples[s].ape_mm(group));
               csv.row(row);
             }
           }
         });
   write("t_test.csv",
-        "two-tailed paired t-test of each model's per-sample mean APE against model 0 (mean_difference_mm = model - model 0; "
+        "two-tailed paired t-test of each model's per-sample mean APE against model 0 "
+        "(mean_difference_mm = model - model 0; "
         "models with identical differences on every sample, an infinite t, are left out)",
         {"model", "pairs", "mean_difference_mm", "t", "dof", "p_value"}, [&](CsvWriter& csv) {
           for (std::size_t m = 0; m < report.tests.size(); ++m) {
             if (!report.tests[m] || !std::isfinite(report.tests[m]->t)) continue;
             const PairedTTest& test = *report.tests[m];
-            csv.row(std::vector<double>{static_cast<double>(m), static_cast<double>(test.pairs), test.mean_difference, test.t, test.dof,
-                                        test.p_value});
+            csv.row(std::vector<double>{static_cast<double>(m), static_cast<double>(test.pairs),
+                                        test.mean_difference, test.t, test.dof, test.p_value});
           }
         });
   std::vector<std::string> following_columns = {"model"};
   std::vector<std::string> tallies = {"overall"};
   for (const LabelKind kind : kLabelKinds) tallies.emplace_back(label_kind_name(kind));
   for (const std::string& tally : tallies) {
-    for (const char* field : {"_passed", "_total", "_accuracy"}) following_columns.push_back(tally + field);
+    for (const char* field : {"_passed", "_total", "_accuracy"})
+      following_columns.push_back(tally + field);
   }
   write("command_following.csv",
-        "command following: overall per sample, per label kind per clause stating it; model -1 = the ground truth; "
+        "command following: overall per sample, per label kind per clause stating it; model -1 = "
+        "the ground truth; "
         "accuracy = passed / total (0 when total is 0)",
         following_columns, [&](CsvWriter& csv) {
           const auto row = [&csv](double model, const CommandFollowing& following) {
@@ -272,25 +319,41 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
             csv.row(values);
           };
           row(-1, report.ground_truth);
-          for (std::size_t m = 0; m < report.models.size(); ++m) row(static_cast<double>(m), report.models[m].following);
+          for (std::size_t m = 0; m < report.models.size(); ++m)
+            row(static_cast<double>(m), report.models[m].following);
         });
-  write_file_atomically(dir / "command_following_per_sample.tsv", overwrite, [&](std::ostream& out) {
-    for (const std::string& comment : model_comments(report, "command following per sample (sample = index in the split's sentence order)")) {
-      out << "# " << comment << "\n";
-    }
-    out << "model\tsample\tpassed\tsentence\treason\n";
-    const auto one_line = [](std::string text) {
-      std::replace_if(text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; }, ' ');
-      return text;
-    };
-    for (std::size_t m = 0; m < report.models.size(); ++m) {
-      for (const SampleVerdict& verdict : report.models[m].verdicts) {
-        const std::string sentence = verdict.sample < report.sentences.size() ? report.sentences[verdict.sample] : "";
-        out << m << '\t' << verdict.sample << '\t' << (verdict.satisfied ? 1 : 0) << '\t' << one_line(sentence) << '\t'
-            << one_line(verdict.reason) << '\n';
-      }
-    }
-  });
+  write_file_atomically(
+      dir / "command_following_per_sample.tsv", overwrite, [&](std::ostream& out) {
+        for (const std::string& comment : model_comments(
+                 report,
+                 "command following per sample (sample = index in the split's sentence order)")) {
+          out << "# " << comment << "\n";
+        }
+        out << "model\tsample\tpassed\tsentence\treason\n";
+        const auto one_line = [](std::string text) {
+          std::replace_if(
+              text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; },
+              ' ');
+          return text;
+        };
+        const auto rows = [&](const std::string& model,
+                              const std::vector<SampleVerdict>& verdicts) {
+          for (const SampleVerdict& verdict : verdicts) {
+            const std::string sentence =
+                verdict.sample < report.sentences.size() ? report.sentences[verdict.sample] : "";
+            out << model << '\t' << verdict.sample << '\t' << (verdict.satisfied ? 1 : 0) << '\t'
+                << one_line(sentence) << '\t' << one_line(verdict.reason) << '\n';
+          }
+        };
+        for (std::size_t m = 0; m < report.models.size(); ++m)
+          rows(std::to_string(m), report.models[m].verdicts);
+        // Model M's motions shown on a robot (--robot): model "M@ROBOT".
+        for (std::size_t m = 0; m < report.models.size(); ++m) {
+          if (report.models[m].robot)
+            rows(std::to_string(m) + "@" + report.models[m].robot->robot,
+                 report.models[m].robot->verdicts);
+        }
+      });
   return written;
 }
 

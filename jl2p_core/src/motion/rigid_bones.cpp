@@ -1,5 +1,6 @@
 #include "jl2p/motion/rigid_bones.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -27,6 +28,54 @@ std::array<std::vector<int>, kit::kJointCount> segment_children() {
 Vec3 offset(const Motion& motion, int frame, int joint) {
   return motion.joint(frame, joint) -
          motion.joint(frame, kBvhParents[static_cast<std::size_t>(joint)]);
+}
+
+// The legs: root (hip), middle (knee), end (ankle). (The arms keep their bone directions: a
+// forearm that stretches would otherwise bend the elbow to keep the wrist, and a hanging arm's
+// elbow would swing.)
+struct Limb {
+  int root, middle, end;
+};
+constexpr std::array<Limb, 2> kLimbs = {
+    {{kit::kLH, kit::kLK, kit::kLA}, {kit::kRH, kit::kRK, kit::kRA}}};
+
+const Limb* limb_from(int root) {
+  for (const Limb& limb : kLimbs)
+    if (limb.root == root) return &limb;
+  return nullptr;
+}
+bool is_limb_middle(int joint) {
+  for (const Limb& limb : kLimbs)
+    if (limb.middle == joint) return true;
+  return false;
+}
+
+// Places a leg's knee and ankle from its (already placed) hip with the bones' lengths, keeping
+// the ankle where the input has it whenever it is within reach (a planted foot stays on the
+// floor) and the knee in the input's bend plane; out of reach the leg stretches straight
+// towards the input's ankle.
+void place_limb(const Motion& input, int frame, const Limb& limb,
+                const std::array<double, kit::kJointCount>& length, Motion& out) {
+  const double upper = length[static_cast<std::size_t>(limb.middle)];
+  const double lower = length[static_cast<std::size_t>(limb.end)];
+  const Vec3 root = out.joint(frame, limb.root);
+  const Vec3 bend = input.joint(frame, limb.middle) - input.joint(frame, limb.root);
+  Vec3 reach = input.joint(frame, limb.end) - root;
+  double d = reach.norm();
+  const Vec3 along = d > kNoDirectionMm ? Vec3(reach / d) : Vec3(bend.normalized());
+  // Within [|upper - lower|, upper + lower], kept off both ends by a hair (no NaN in acos).
+  const double shortest = std::abs(upper - lower) + 1e-9;
+  const double longest = upper + lower - 1e-9;
+  d = std::clamp(d, shortest, longest);
+  Vec3 side = bend - bend.dot(along) * along;  // towards the input's middle joint
+  if (side.norm() < kNoDirectionMm) side = along.unitOrthogonal();
+  side.normalize();
+  const double cos_angle =
+      std::clamp((upper * upper + d * d - lower * lower) / (2 * upper * d), -1.0, 1.0);
+  const double angle = std::acos(cos_angle);
+  const Vec3 middle = root + upper * (std::cos(angle) * along + std::sin(angle) * side);
+  out.set_joint(frame, limb.middle, middle);
+  out.set_joint(frame, limb.end, root + d * along);
 }
 
 double median(std::vector<double> values) {
@@ -115,6 +164,11 @@ RigidBonesFit fit_rigid_bones(const Motion& motion, std::string_view source) {
     for (int j = 0; j < kit::kJointCount; ++j) {  // parents before children
       const auto& kids = children[static_cast<std::size_t>(j)];
       const Vec3 at = fit.motion.joint(f, j);
+      if (const Limb* limb = limb_from(j)) {
+        place_limb(motion, f, *limb, length, fit.motion);
+        continue;
+      }
+      if (is_limb_middle(j)) continue;  // placed with its limb
       if (kids.size() == 1) {
         const int c = kids.front();
         const Vec3 v = offset(motion, f, c);

@@ -36,12 +36,42 @@ TEST(RigidBones, StretchingBonesGetTheirMedianLengthAndKeepTheirDirections) {
     std::sort(input.begin(), input.end());
     EXPECT_NEAR(bone_length(fit.motion, 0, j), input[input.size() / 2], 1e-9);
   }
-  // A bone that is its parent's only child keeps its direction in every frame (LE from LS).
+  // A bone that is its parent's only child and not in a leg keeps its direction in every frame
+  // (the foot from the ankle, the upper neck from the lower, the forearm from the elbow).
   for (int f = 0; f < motion.frame_count(); ++f) {
-    const Eigen::Vector3d in = motion.joint(f, kit::kLE) - motion.joint(f, kit::kLS);
-    const Eigen::Vector3d out = fit.motion.joint(f, kit::kLE) - fit.motion.joint(f, kit::kLS);
-    EXPECT_GT(in.normalized().dot(out.normalized()), 1.0 - 1e-12) << f;
+    for (const auto& [from, to] :
+         {std::pair{kit::kLA, kit::kLMrot}, std::pair{kit::kBLN, kit::kBUN},
+          std::pair{kit::kLS, kit::kLE}, std::pair{kit::kRE, kit::kRW}}) {
+      const Eigen::Vector3d in = motion.joint(f, to) - motion.joint(f, from);
+      const Eigen::Vector3d out = fit.motion.joint(f, to) - fit.motion.joint(f, from);
+      EXPECT_GT(in.normalized().dot(out.normalized()), 1.0 - 1e-12) << f;
+    }
     EXPECT_EQ(fit.motion.joint(f, kit::kRoot), motion.joint(f, kit::kRoot));
+  }
+}
+
+// A knee that wanders (the thigh and shin stretching) does not move the ankle: a planted foot
+// stays where it was, the knee in its bend plane.
+TEST(RigidBones, LegsKeepTheirAnklesWhereTheRigidLegReachesThem) {
+  const Motion rigid = testing::make_rigid_motion(40, 12.5, kBvhParents, 90.0);
+  Motion stretched = rigid;
+  for (int f = 0; f < rigid.frame_count(); ++f) {
+    // Along the bone: the thighs stretch, the shins shrink.
+    for (const auto& [root, middle] :
+         {std::pair{kit::kLH, kit::kLK}, std::pair{kit::kRS, kit::kRE}}) {
+      const Eigen::Vector3d bone = (rigid.joint(f, middle) - rigid.joint(f, root)).normalized();
+      stretched.set_joint(f, middle, rigid.joint(f, middle) + 30.0 * std::sin(0.7 * f) * bone);
+    }
+  }
+  const RigidBonesFit fit = fit_rigid_bones(stretched, "stretched.csv");
+  for (int f = 0; f < rigid.frame_count(); ++f) {
+    for (const int end : {kit::kLA, kit::kLF, kit::kRA, kit::kRF}) {
+      EXPECT_LT((fit.motion.joint(f, end) - rigid.joint(f, end)).norm(), 1e-6)
+          << kit::kJointNames[static_cast<std::size_t>(end)] << " frame " << f;
+    }
+    // The knee is back on the rigid leg, to the median length of its stretched bones (within
+    // 3 mm of the rigid ones here).
+    EXPECT_LT((fit.motion.joint(f, kit::kLK) - rigid.joint(f, kit::kLK)).norm(), 5.0) << f;
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,11 +32,11 @@ struct EvaluationSample {
 };
 
 struct EvaluationSet {
-  std::string split;                      // "test", "test_compositional", ...
-  std::filesystem::path file;             // the dataset file read
+  std::string split;           // "test", "test_compositional", ...
+  std::filesystem::path file;  // the dataset file read
   double fps = 12.5;
-  std::vector<FeatureMatrix> truth_features;  // per motion, frames x 68 (not normalised)
-  std::vector<Motion> truths;                 // per motion, features_to_motion of the above
+  std::vector<FeatureMatrix> truth_features;     // per motion, frames x 68 (not normalised)
+  std::vector<Motion> truths;                    // per motion, features_to_motion of the above
   std::vector<std::optional<Meaning>> meanings;  // per motion
   std::vector<EvaluationSample> samples;
 };
@@ -46,29 +47,51 @@ std::filesystem::path split_file(const std::filesystem::path& corpus_dir, const 
 
 // Reads a split for evaluation; `limit` > 0 keeps the first `limit` samples. InputError naming
 // the file if it is missing or damaged, or has no sentence.
-EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split, std::size_t limit);
+EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split,
+                                  std::size_t limit);
 
 // One sample's command-following verdict, for the per-sample listing.
 struct SampleVerdict {
   std::size_t sample = 0;  // index into EvaluationSet::samples
   bool satisfied = false;
-  std::string reason;      // what failed (empty when satisfied)
+  std::string reason;  // what failed (empty when satisfied)
+};
+
+// A robot that shows each generated motion: the robot's motion seen as a person
+// (jl2p/retarget/robot_view.hpp; retargeting lives above this library, so `jl2p eval --robot`
+// passes it in). `show` is called from several threads at once.
+struct RobotView {
+  std::string name;
+  std::function<Motion(const Motion& generated)> show;
+  std::function<bool(const Meaning&)> can_show;  // the samples judged on the robot
+};
+
+// Command following of a model's motions shown on a robot, beside the model's own on the same
+// samples (those the robot can show).
+struct RobotFollowing {
+  std::string robot;
+  CommandFollowing on_robot;
+  CommandFollowing model;
+  std::vector<SampleVerdict> verdicts;  // the robot's, per sample it can show, in sample order
 };
 
 struct ModelResult {
-  std::string name;              // shown in tables ("jl2p", "JL2P w/o L1", ...)
-  std::filesystem::path path;    // the model file, if any
+  std::string name;            // shown in tables ("jl2p", "JL2P w/o L1", ...)
+  std::filesystem::path path;  // the model file, if any
   PositionErrors errors;
-  CommandFollowing following;    // samples with a meaning only
+  CommandFollowing following;           // samples with a meaning only
   std::vector<SampleVerdict> verdicts;  // per sample with a meaning, in sample order
-  std::size_t unknown_words = 0; // words of the split's sentences missing from the vocabulary
+  std::size_t unknown_words = 0;  // words of the split's sentences missing from the vocabulary
+  std::optional<RobotFollowing> robot;  // with a RobotView
 };
 
 // Generates every sample of `set` with `model` on `threads` threads, in batches of samples of
 // similar length. The result does not depend on the thread count; another sample set (--limit)
 // batches differently, which changes results only by float32 rounding. InputError if the
 // model's frame rate is not the split's.
-ModelResult evaluate_model(const model::TrainedModel& model, std::string name, const EvaluationSet& set, int threads = 2);
+ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
+                           const EvaluationSet& set, int threads = 2,
+                           const RobotView* robot = nullptr);
 
 // The reference that does nothing: every sample's first ground-truth frame held for the whole
 // motion (named "first frame held"). A model worth its training beats it.
@@ -83,17 +106,18 @@ struct EvaluationReport {
   std::filesystem::path corpus;
   std::size_t samples = 0;
   double fps = 12.5;
-  std::vector<std::string> sentences;       // per sample, as EvaluationSet::samples
-  std::vector<ModelResult> models;          // the first is the reference of the t-tests
+  std::vector<std::string> sentences;  // per sample, as EvaluationSet::samples
+  std::vector<ModelResult> models;     // the first is the reference of the t-tests
   CommandFollowing ground_truth;
   std::vector<std::optional<PairedTTest>> tests;  // per model: per-sample mean APE vs the first
                                                   // (nothing for the first, or < 2 samples)
-  std::string command;                      // the command line that made it, for provenance
+  std::string command;                            // the command line that made it, for provenance
 };
 
 // A report of `set` with no model yet: split, corpus, sample count, fps, sentences, the
 // ground truth's command following and the command line.
-EvaluationReport start_report(const EvaluationSet& set, const std::filesystem::path& corpus_dir, std::string command);
+EvaluationReport start_report(const EvaluationSet& set, const std::filesystem::path& corpus_dir,
+                              std::string command);
 
 // Fills report.tests from report.models.
 void compute_significance(EvaluationReport& report);
@@ -108,7 +132,8 @@ std::string markdown_report(const EvaluationReport& report);
 // because sentences and reasons contain commas). Every
 // existing target is checked before the first is written (InputError naming it unless
 // `overwrite` is kReplace); each file is written atomically. Returns the files written.
-std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& report, const std::filesystem::path& dir,
+std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& report,
+                                                    const std::filesystem::path& dir,
                                                     Overwrite overwrite);
 // The names write_report_csv writes.
 const std::vector<std::string>& report_csv_files();

@@ -1,12 +1,16 @@
 // Constant bone lengths for a motion whose bones stretch (model output, noisy capture).
 //
 // The skeleton is the MMM body model's segments (kBvhParents: the shoulders and the neck hang
-// from the torso, hips and pelvis from the root). Every bone keeps its direction in every
-// frame and gets the motion's median length; a joint with several children (the torso, the
-// root) carries them as one rigid segment: their offsets are a fixed template (the Procrustes
-// mean shape over the motion, scaled to the median lengths) turned by the best-fit rotation of
-// each frame. The root stays where it is. A motion that is already rigid comes back unchanged
-// (to rounding), and a fitted motion written as BVH reproduces its positions to rounding.
+// from the torso, hips and pelvis from the root). Every bone gets the motion's median length;
+// a joint with several children (the torso, the root) carries them as one rigid segment: their
+// offsets are a fixed template (the Procrustes mean shape over the motion, scaled to the median
+// lengths) turned by the best-fit rotation of each frame. The legs keep their ends: an ankle
+// stays where the input has it whenever the rigid leg reaches it (a planted foot stays on the
+// floor), the knee in the input's bend plane (two-bone IK); out of reach the leg points
+// straight at it. Every other bone keeps its direction (an arm too: keeping the wrist would
+// bend the elbow with every stretch of the forearm). The root stays where it is. A motion that is
+// already rigid comes back unchanged (to rounding), and a fitted motion written as BVH reproduces
+// its positions to rounding.
 #pragma once
 
 #include <Eigen/Core>

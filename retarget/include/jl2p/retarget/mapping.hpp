@@ -104,6 +104,7 @@ double body_heading(const std::array<Eigen::Vector3d, kit::kJointCount>& body, d
 struct MappedMotion {
   IkTargetFrames desired;            // frames x (3 per target), see IkSolver
   std::vector<double> target_scale;  // per target: the limb ratio used (1 for directions)
+  std::vector<double> floor_height;  // per target: the human height (m) a floor target rises from
   double body_scale = 1.0;
 };
 

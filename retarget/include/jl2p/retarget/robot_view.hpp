@@ -1,0 +1,31 @@
+// The robot's motion seen as a person: what the command-following checker judges when it asks
+// "did the robot do what was said" (`jl2p eval --robot`).
+//
+// Every solved frame's robot frames (forward kinematics) are mapped back through the mapping's
+// targets to the KIT joints they follow, scaled to the person's size: an anchored position
+// target puts its human joint at its human anchor + (robot frame - robot anchor - offset) /
+// scale; a floor target puts it at the robot frame's place over the floor / body scale; a
+// direction target puts its human joint along the robot's direction at the person's bone
+// length. A joint no target follows moves with its parent as it stood in the person's first
+// frame (a fixed-base robot's legs stand still, whatever the person's did). Frames at the
+// robot's timing (time-scaled motions last longer), in jl2p::Motion's conventions (mm, y up,
+// facing +Z at frame 0).
+#pragma once
+
+#include "jl2p/data/meaning.hpp"
+#include "jl2p/motion/motion.hpp"
+#include "jl2p/retarget/mapping.hpp"
+#include "jl2p/retarget/retarget.hpp"
+
+namespace jl2p {
+
+// `human` is the motion retarget_motion was given (bones made rigid as it does, when it did).
+Motion robot_motion_as_person(const Mapping& mapping, const Motion& human,
+                              const RetargetResult& result);
+
+// Whether the robot's mapping follows what the meaning's actions need: waves and raised arms the
+// stated side's wrists; walking, turning and circles a root that moves over the floor; jumps,
+// hops, kicks, squats and kneeling a root that moves in height and both ankles; bows the spine.
+bool robot_can_show(const Mapping& mapping, const Meaning& meaning);
+
+}  // namespace jl2p
