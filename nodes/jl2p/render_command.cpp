@@ -30,6 +30,7 @@ struct RenderArgs {
   std::string out;
   std::string sheet;
   int key_frames = 8;
+  std::string view = "side";  // of the contact sheet
   bool force = false;
 };
 
@@ -86,6 +87,7 @@ void run_render(const RenderArgs& args) {
     viz::ContactSheetOptions sheet;
     sheet.key_frames = args.key_frames;
     sheet.title = input.title;
+    sheet.view = viz::parse_sheet_view(args.view, "--view");
     viz::write_contact_sheet(args.sheet, input.motion, input.source, sheet, overwrite);
     std::cout << "wrote " << args.sheet << "\n";
   }
@@ -116,6 +118,10 @@ void register_render_command(CommandRegistry& registry) {
   app.add_option("--sheet", args->sheet, "Contact sheet of key frames: .png, .svg or .pdf");
   app.add_option("--key-frames", args->key_frames, "Key frames on the contact sheet (1..64)")
       ->capture_default_str();
+  app.add_option("--view", args->view,
+                 "Contact sheet seen from the side (default), the front (a wave in the frontal "
+                 "plane shows) or the top")
+      ->check(CLI::IsMember({"side", "front", "top"}));
   app.add_flag("--force", args->force, "Replace output files that exist");
 }
 

@@ -173,23 +173,39 @@ TEST_F(VizCli, ThePageRunsInHeadlessChromiumWithoutErrorsAndMoves) {
       run_jl2p({"render", path("wave.json"), "--robot",
                 JL2P_ROBOTS_DIR "/upper_body_11dof_mapping.yaml", "--out", path("wave.html")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto dom = testing::run_process(
-      {timeout.string(), "60", chromium.string(), "--headless", "--disable-gpu", "--no-sandbox",
-       "--no-first-run", "--user-data-dir=" + path("chromium-profile"), "--virtual-time-budget=500",
-       "--dump-dom", "file://" + path("wave.html")});
-  ASSERT_EQ(dom.exit_code, 0) << dom.err;
-  const std::string open = "<pre id=\"jl2p-selftest\" hidden=\"\">";
-  const std::size_t begin = dom.out.find(open);
-  ASSERT_NE(begin, std::string::npos) << dom.out.substr(0, 2000);
-  const std::size_t start = begin + open.size();
-  const auto check =
-      nlohmann::json::parse(dom.out.substr(start, dom.out.find("</pre>", start) - start));
+  // The page's check as headless Chromium leaves it, opened at `url`.
+  const auto load = [&](const std::string& url, std::string& dom_out) {
+    const auto dom = testing::run_process({timeout.string(), "60", chromium.string(), "--headless",
+                                           "--disable-gpu", "--no-sandbox", "--no-first-run",
+                                           "--user-data-dir=" + path("chromium-profile"),
+                                           "--virtual-time-budget=500", "--dump-dom", url});
+    EXPECT_EQ(dom.exit_code, 0) << dom.err;
+    dom_out = dom.out;
+    const std::string open = "<pre id=\"jl2p-selftest\" hidden=\"\">";
+    const std::size_t begin = dom.out.find(open);
+    if (begin == std::string::npos) return nlohmann::json();
+    const std::size_t start = begin + open.size();
+    return nlohmann::json::parse(dom.out.substr(start, dom.out.find("</pre>", start) - start));
+  };
+  std::string dom;
+  const auto check = load("file://" + path("wave.html"), dom);
+  ASSERT_TRUE(check.is_object()) << dom.substr(0, 2000);
   EXPECT_TRUE(check["errors"].empty()) << check.dump();
   EXPECT_TRUE(check["ok"].get<bool>()) << check.dump();
   EXPECT_GT(check["drawn_pixels"].get<int>(), 5000) << check.dump();
   EXPECT_TRUE(check["changed"].get<bool>()) << check.dump();
+  // The robot is drawn as bodies: one per segment of the 11-DOF upper body's chain.
+  EXPECT_GE(check["robot_bodies"].get<int>(), 11) << check.dump();
+  EXPECT_EQ(check["start_time"].get<double>(), 0.0) << check.dump();
   // The error banner stayed hidden and empty.
-  EXPECT_THAT(dom.out, HasSubstr("<pre id=\"jl2p-errors\" hidden=\"\"></pre>"));
+  EXPECT_THAT(dom, HasSubstr("<pre id=\"jl2p-errors\" hidden=\"\"></pre>"));
+  // #t=1.5 opens the page paused at 1.5 s.
+  const auto seek = load("file://" + path("wave.html") + "#t=1.5", dom);
+  ASSERT_TRUE(seek.is_object()) << dom.substr(0, 2000);
+  EXPECT_TRUE(seek["errors"].empty()) << seek.dump();
+  EXPECT_DOUBLE_EQ(seek["start_time"].get<double>(), 1.5) << seek.dump();
+  EXPECT_THAT(seek["clock"].get<std::string>(), HasSubstr("t = 1.50 /")) << seek.dump();
+  EXPECT_THAT(dom, HasSubstr(">Play</button>"));  // paused there
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "canvas.hpp"
 #include "jl2p/util/error.hpp"
@@ -13,41 +14,60 @@ namespace jl2p::viz {
 namespace {
 
 constexpr double kCellWidth = 170, kCellHeight = 250;  // canvas units
-constexpr double kCaption = 46;                         // text under each cell
+constexpr double kCaption = 46;                        // text under each cell
 constexpr int kMaxColumns = 8;
 constexpr int kMaxKeyFrames = 64;
 
-// Side view of one frame: page x = (z - root z), page y = -(y - lowest y), times `scale`.
-struct SideView {
-  double root_z;    // mm
-  double lowest_y;  // mm: min(0, the lowest joint of the key frames), at the cell's bottom
-  double scale;     // canvas units per mm
-  double origin_x;  // canvas: where the root's z lands
-  double bottom_y;  // canvas: where lowest_y lands
-  double px(const Eigen::Vector3d& p) const { return origin_x + (p.z() - root_z) * scale; }
-  double py(const Eigen::Vector3d& p) const { return bottom_y - (p.y() - lowest_y) * scale; }
-  double floor_y() const { return bottom_y + lowest_y * scale; }  // canvas: y = 0
+// One frame seen along an axis: page x = (across - root's) * scale, page y = -(up - lowest)
+// * scale, nearer (larger `depth`) drawn on top. Side: across z, up y, depth -x (from the
+// performer's right); front: across x, up y, depth z (facing them); top: across x, up z,
+// depth y (from above).
+struct CellView {
+  SheetView kind;
+  Eigen::Vector3d root;  // mm: the frame's root
+  double lowest;  // mm: the lowest `up` of the key frames (min 0 for side and front), at the bottom
+  double scale;   // canvas units per mm
+  double origin_x;  // canvas: where the root's `across` lands
+  double bottom_y;  // canvas: where `lowest` lands
+  double across(const Eigen::Vector3d& p) const {
+    return kind == SheetView::kSide ? p.z() - root.z() : p.x() - root.x();
+  }
+  double up(const Eigen::Vector3d& p) const {
+    return kind == SheetView::kTop ? p.z() - root.z() : p.y();
+  }
+  double depth(const Eigen::Vector3d& p) const {
+    return kind == SheetView::kSide ? -p.x() : kind == SheetView::kFront ? p.z() : p.y();
+  }
+  double px(const Eigen::Vector3d& p) const { return origin_x + across(p) * scale; }
+  double py(const Eigen::Vector3d& p) const { return bottom_y - (up(p) - lowest) * scale; }
+  double floor_y() const { return bottom_y + lowest * scale; }  // canvas: y = 0 (side, front)
 };
 
-void draw_skeleton(cairo_t* cr, const Motion& motion, int frame, const SideView& view) {
+void draw_skeleton(cairo_t* cr, const Motion& motion, int frame, const CellView& view) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  // Left behind, centre, right in front (the viewer stands at the performer's right).
-  for (const BodySide side : {BodySide::kLeft, BodySide::kCentre, BodySide::kRight}) {
+  // Far bones first, so the nearer side is drawn on top.
+  std::vector<int> bones;
+  for (int j = 1; j < kit::kJointCount; ++j) bones.push_back(j);
+  const auto depth_of = [&](int j) {
+    return view.depth(motion.joint(frame, j)) +
+           view.depth(motion.joint(frame, kit::kParents[static_cast<std::size_t>(j)]));
+  };
+  std::stable_sort(bones.begin(), bones.end(),
+                   [&](int a, int b) { return depth_of(a) < depth_of(b); });
+  for (const int j : bones) {
+    const BodySide side = body_side(j);
     const Rgb color = side == BodySide::kLeft    ? Rgb{0.25, 0.45, 0.85}
                       : side == BodySide::kRight ? Rgb{0.85, 0.20, 0.20}
                                                  : Rgb{0.25, 0.25, 0.25};
-    for (int j = 1; j < kit::kJointCount; ++j) {
-      if (body_side(j) != side) continue;
-      const Eigen::Vector3d a = motion.joint(frame, kit::kParents[static_cast<std::size_t>(j)]);
-      const Eigen::Vector3d b = motion.joint(frame, j);
-      set_color(cr, color);
-      cairo_set_line_width(cr, side == BodySide::kCentre ? 4 : 3);
-      cairo_move_to(cr, view.px(a), view.py(a));
-      cairo_line_to(cr, view.px(b), view.py(b));
-      cairo_stroke(cr);
-      cairo_arc(cr, view.px(b), view.py(b), 2.5, 0, 2 * std::numbers::pi);
-      cairo_fill(cr);
-    }
+    const Eigen::Vector3d a = motion.joint(frame, kit::kParents[static_cast<std::size_t>(j)]);
+    const Eigen::Vector3d b = motion.joint(frame, j);
+    set_color(cr, color);
+    cairo_set_line_width(cr, side == BodySide::kCentre ? 4 : 3);
+    cairo_move_to(cr, view.px(a), view.py(a));
+    cairo_line_to(cr, view.px(b), view.py(b));
+    cairo_stroke(cr);
+    cairo_arc(cr, view.px(b), view.py(b), 2.5, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
   }
   const Eigen::Vector3d head = motion.joint(frame, kit::kBUN);  // a head circle above the neck
   const Eigen::Vector3d neck = motion.joint(frame, kit::kBLN);
@@ -67,6 +87,13 @@ std::string time_caption(const Motion& motion, int frame) {
 
 }  // namespace
 
+SheetView parse_sheet_view(const std::string& text, const std::string& where) {
+  if (text == "side") return SheetView::kSide;
+  if (text == "front") return SheetView::kFront;
+  if (text == "top") return SheetView::kTop;
+  throw InputError(where, "expected side, front or top, got '" + text + "'");
+}
+
 std::vector<int> key_frame_indices(int frame_count, int count) {
   const int n = std::min(count, frame_count);
   std::vector<int> frames;
@@ -74,8 +101,8 @@ std::vector<int> key_frame_indices(int frame_count, int count) {
   if (n == 1) return {0};
   for (int i = 0; i < n; ++i) {
     // Rounded even spacing; with n <= frame_count the rounding keeps them strictly increasing.
-    frames.push_back(static_cast<int>(std::lround(static_cast<double>(i) * (frame_count - 1) /
-                                                  (n - 1))));
+    frames.push_back(
+        static_cast<int>(std::lround(static_cast<double>(i) * (frame_count - 1) / (n - 1))));
   }
   return frames;
 }
@@ -93,15 +120,18 @@ void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
   const std::vector<int> frames = key_frame_indices(motion.frame_count(), options.key_frames);
 
   // One scale for all cells: the tallest pose (head circle included) and the widest reach
-  // forward or back from the root fit.
-  // A motion whose joints go below the floor (y < 0) is lifted so they stay in the cell.
-  double top_mm = 1000, reach_mm = 300, lowest_mm = 0;
+  // across from the root fit. Side and front: a motion whose joints go below the floor (y < 0)
+  // is lifted so they stay in the cell; top: the cells span the frames' reach forward and back.
+  const SheetView kind = options.view;
+  const bool from_above = kind == SheetView::kTop;
+  double top_mm = from_above ? 300 : 1000, reach_mm = 300, lowest_mm = from_above ? -300 : 0;
   for (const int f : frames) {
-    const double root_z = motion.joint(f, kit::kRoot).z();
+    const CellView probe{kind, motion.joint(f, kit::kRoot), 0, 1, 0, 0};
     for (int j = 0; j < kit::kJointCount; ++j) {
-      lowest_mm = std::min(lowest_mm, motion.joint(f, j).y());
-      top_mm = std::max(top_mm, motion.joint(f, j).y() + 200);
-      reach_mm = std::max(reach_mm, std::abs(motion.joint(f, j).z() - root_z));
+      const Eigen::Vector3d p = motion.joint(f, j);
+      lowest_mm = std::min(lowest_mm, probe.up(p) - (from_above ? 100 : 0));
+      top_mm = std::max(top_mm, probe.up(p) + (from_above ? 100 : 200));
+      reach_mm = std::max(reach_mm, std::abs(probe.across(p)) + (from_above ? 100 : 0));
     }
   }
   const double scale =
@@ -122,28 +152,31 @@ void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
   for (int i = 0; i < count; ++i) {
     const int f = frames[static_cast<std::size_t>(i)];
     const double left = 10 + kCellWidth * (i % kMaxColumns);
-    const double top = header + (kCellHeight + kCaption) * (i / kMaxColumns);
+    const double cell_top = header + (kCellHeight + kCaption) * (i / kMaxColumns);
     cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
-    cairo_rectangle(cr, left + 3, top, kCellWidth - 6, kCellHeight);
+    cairo_rectangle(cr, left + 3, cell_top, kCellWidth - 6, kCellHeight);
     cairo_fill(cr);
-    const SideView view{motion.joint(f, kit::kRoot).z(), lowest_mm, scale, left + kCellWidth / 2,
-                        top + kCellHeight - 12};
-    cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);  // the floor
-    cairo_set_line_width(cr, 1.5);
-    cairo_move_to(cr, left + 8, view.floor_y());
-    cairo_line_to(cr, left + kCellWidth - 8, view.floor_y());
-    cairo_stroke(cr);
+    const CellView view{kind,  motion.joint(f, kit::kRoot), lowest_mm,
+                        scale, left + kCellWidth / 2,       cell_top + kCellHeight - 12};
+    if (!from_above) {
+      cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);  // the floor
+      cairo_set_line_width(cr, 1.5);
+      cairo_move_to(cr, left + 8, view.floor_y());
+      cairo_line_to(cr, left + kCellWidth - 8, view.floor_y());
+      cairo_stroke(cr);
+    }
     draw_skeleton(cr, motion, f, view);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    draw_text(cr, left + kCellWidth / 2, top + kCellHeight + 16, time_caption(motion, f), 11,
+    draw_text(cr, left + kCellWidth / 2, cell_top + kCellHeight + 16, time_caption(motion, f), 11,
               Align::kCenter);
     if (!motion.labels().empty()) {
-      const auto lines = wrap_text(cr, motion.labels()[static_cast<std::size_t>(f)], 10,
-                                   kCellWidth - 10);
+      const auto lines =
+          wrap_text(cr, motion.labels()[static_cast<std::size_t>(f)], 10, kCellWidth - 10);
       cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
       for (std::size_t k = 0; k < lines.size() && k < 2; ++k) {
-        draw_text(cr, left + kCellWidth / 2, top + kCellHeight + 30 + 12 * static_cast<double>(k),
-                  lines[k], 10, Align::kCenter);
+        draw_text(cr, left + kCellWidth / 2,
+                  cell_top + kCellHeight + 30 + 12 * static_cast<double>(k), lines[k], 10,
+                  Align::kCenter);
       }
     }
   }

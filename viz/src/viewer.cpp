@@ -77,6 +77,11 @@ json robot_json(const RobotAnimation& robot) {
   }
   json visible = json::array();
   for (const bool v : robot.point_visible) visible.push_back(v);
+  json bodies = json::array();
+  for (const RobotBody& b : robot.bodies) {
+    bodies.push_back(
+        {{"from", b.from}, {"to", b.to}, {"radius", round_to(b.radius_mm, 0.1)}, {"side", b.side}});
+  }
   return {{"name", robot.name},
           {"times", t.times_s},
           {"points", robot.point_names},
@@ -84,7 +89,8 @@ json robot_json(const RobotAnimation& robot) {
           {"visible", visible},
           {"frames", frames},
           {"joints", joints},
-          {"human_frame", robot.human_frame}};
+          {"human_frame", robot.human_frame},
+          {"bodies", bodies}};
 }
 
 }  // namespace
@@ -143,6 +149,27 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
       const Eigen::Vector3d w = ws.link_translation[link] +
                                 ws.link_rotation[link] * frame_offset[static_cast<std::size_t>(p)];
       a.point_positions.block<1, 3>(s, 3 * p) = 1000.0 * Eigen::RowVector3d(w.y(), w.z(), w.x());
+    }
+  }
+  // Bodies: a capsule per visible segment, 3.5% of the robot's height at rest thick (10-45 mm).
+  {
+    const auto rest = frame_positions(model, model.rest_pose());
+    double low = 0.0, high = 0.0;
+    for (const auto& p : rest) {
+      low = std::min(low, p.z());
+      high = std::max(high, p.z());
+    }
+    const double radius = std::clamp(0.035 * 1000.0 * (high - low), 10.0, 45.0);
+    const auto side_of = [](const std::string& name) {
+      if (name.rfind("l_", 0) == 0 || name.rfind("left", 0) == 0) return "left";
+      if (name.rfind("r_", 0) == 0 || name.rfind("right", 0) == 0) return "right";
+      return "centre";
+    };
+    for (std::size_t p = 0; p < a.point_names.size(); ++p) {
+      const int parent = a.point_parents[p];
+      if (parent < 0 || !a.point_visible[p] || !a.point_visible[static_cast<std::size_t>(parent)])
+        continue;
+      a.bodies.push_back({parent, static_cast<int>(p), radius, side_of(a.point_names[p])});
     }
   }
   // Which human frame goes with each step: the one the last frame solved at or before it

@@ -58,6 +58,42 @@ TEST(ContactSheet, EveryKeyFrameCellHasASkeletonDrawnAndTheSizeFollowsTheCount) 
             0);
 }
 
+// From the front the raised waving arm is out to the side of the body (wide in x); from the
+// side it is hidden behind the body's depth. Every view draws a skeleton in every cell.
+TEST(ContactSheet, FrontAndTopViewsShowWhatTheSideViewHides) {
+  testing::TempDir dir;
+  const Motion wave = testing::arm_wave(4.0, 12.5);
+  const auto red = [](testing::Rgb8 p) { return p.r > 180 && p.g < 80; };
+  const auto skeleton = [](testing::Rgb8 p) {
+    return (p.r < 90 && p.g < 90 && p.b < 90) || (p.b > 180 && p.r < 100) ||
+           (p.r > 180 && p.g < 80);
+  };
+  std::vector<int> red_columns;
+  for (const SheetView view : {SheetView::kSide, SheetView::kFront, SheetView::kTop}) {
+    ContactSheetOptions options;
+    options.key_frames = 3;
+    options.view = view;
+    const auto file = dir / ("sheet" + std::to_string(static_cast<int>(view)) + ".png");
+    write_contact_sheet(file, wave, "wave", options, Overwrite::kRefuse);
+    const PngImage image(file);
+    int columns = 0;  // pixel columns of the middle cell (mid-wave) holding the right arm
+    const int left = 10 + kCellWidth;
+    for (int x = left; x < left + kCellWidth; ++x)
+      columns += image.count(x, 10, x + 1, 10 + kCellHeight, red) > 0 ? 1 : 0;
+    red_columns.push_back(columns);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_GT(image.count(10 + kCellWidth * i, 10, 10 + kCellWidth * (i + 1), 10 + kCellHeight,
+                            skeleton),
+                150)
+          << static_cast<int>(view) << " cell " << i;
+    }
+  }
+  EXPECT_GT(red_columns[1], 2 * red_columns[0])
+      << "front " << red_columns[1] << " side " << red_columns[0];
+  EXPECT_EQ(parse_sheet_view("front", "--view"), SheetView::kFront);
+  EXPECT_THROW(parse_sheet_view("diagonal", "--view"), InputError);
+}
+
 TEST(ContactSheet, AMotionBelowTheFloorIsLiftedIntoItsCells) {
   testing::TempDir dir;
   const Motion wave = testing::arm_wave(2.0, 12.5);

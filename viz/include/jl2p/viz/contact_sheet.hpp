@@ -1,10 +1,12 @@
 // A contact sheet: key frames of a motion side by side, for READMEs and issue reports (PNG, SVG
 // or PDF by the extension of `out`).
 //
-// Each key frame is an orthographic side view of the KIT skeleton seen from the performer's
-// right at frame 0: forward (+z) to the right, up (+y) up, the floor (y = 0) as a line. The
-// view is centred on the frame's root, so a walk stays in its cell; all cells share one scale.
-// The right side of the body is drawn red on top, the left blue behind, the spine dark grey.
+// Each key frame is an orthographic view of the KIT skeleton, by default from the side (the
+// performer's right at frame 0: forward (+z) to the right, up (+y) up, the floor (y = 0) as a
+// line); from the front (facing the performer: their left (+x) to the right, up up; a wave in
+// the frontal plane shows here) or from the top (their left to the right, forward up). The view
+// is centred on the frame's root, so a walk stays in its cell; all cells share one scale. The
+// right side of the body is drawn red, the left blue, the spine dark grey, the nearer on top.
 // Under each cell: the frame's time in seconds, its number, and its label when the motion has
 // labels. At most 8 cells per row; more key frames wrap onto further rows.
 #pragma once
@@ -18,9 +20,15 @@
 
 namespace jl2p::viz {
 
+enum class SheetView { kSide, kFront, kTop };
+
+// "side", "front" or "top"; InputError naming `where` for anything else.
+SheetView parse_sheet_view(const std::string& text, const std::string& where);
+
 struct ContactSheetOptions {
   int key_frames = 8;  // 1..64; fewer when the motion has fewer frames
   std::string title;   // drawn above the cells when not empty
+  SheetView view = SheetView::kSide;
 };
 
 // `count` frame indices spread evenly over 0..frame_count-1, the first and last included,

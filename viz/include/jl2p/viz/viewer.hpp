@@ -2,16 +2,19 @@
 // JSON, no network fetch, no external library) that animates a human motion in 3D and, when a
 // robot is given, the retargeted robot's stick figure beside it with its joint-angle plots.
 //
-// The page: drag to orbit, wheel to zoom, play/pause (space), a time slider, a speed choice.
-// The human (KIT skeleton, mm, y up) is drawn with its root's path on the floor; the robot's
-// link origins (forward kinematics of each step's joint positions) with lines from each link to
-// its parent link. The joint plots show each joint's position over time (revolute in degrees,
+// The page: drag to orbit, wheel to zoom, play/pause (space), step a frame back or on (left and
+// right arrows), first and last frame (Home, End), a time slider, a speed choice; VIEW.html#t=1.5
+// opens it paused at 1.5 s. The human (KIT skeleton, mm, y up) is drawn with its root's path on
+// the floor; the robot as capsules along its kinematic chain between its link origins (forward
+// kinematics of each step's joint positions), left blue and right red as the human, standing on
+// the floor grid. The joint plots show each joint's position over time (revolute in degrees,
 // prismatic in metres) with its lower and upper position limits as dashed red lines.
 //
 // On load the page checks itself and writes the result, as JSON, into the hidden element
 // <pre id="jl2p-selftest">: {"ok", "errors", "drawn_pixels", "hash_first", "hash_later",
-// "changed"} (pixels that differ from the background in the 3D view at time 0; FNV-1a hashes of
-// the view's pixels at time 0 and at 60% of the duration). Script errors and console.error
+// "changed", "robot_bodies", "start_time"} (pixels that differ from the background in the 3D
+// view at time 0; FNV-1a hashes of the view's pixels at time 0 and at 60% of the duration; the
+// robot bodies drawn; the time the page opened at, from #t=). Script errors and console.error
 // messages are also shown in a red banner (<pre id="jl2p-errors">).
 #pragma once
 
@@ -29,6 +32,15 @@
 
 namespace jl2p::viz {
 
+// A body of the robot as the viewer draws it: a capsule along the kinematic chain, from a
+// point to its parent point (mm). Sides by the name of the point: l_/left_ left (blue), r_/right_
+// right (red), else centre (grey).
+struct RobotBody {
+  int from = 0, to = 0;  // indices into RobotAnimation::point_names
+  double radius_mm = 20.0;
+  std::string side;  // "left", "right" or "centre"
+};
+
 // A retargeted robot as the viewer draws it.
 struct RobotAnimation {
   std::string name;
@@ -40,8 +52,9 @@ struct RobotAnimation {
   // Steps x (3 x points): positions in the viewer's frame (the human's: mm, y up), converted
   // from the robot's world frame (m, z up, x forward): (x, y, z)_view = 1000 (y, z, x)_robot.
   Eigen::MatrixXd point_positions;
-  JointTrajectory trajectory;    // the steps, with kinds and limits
-  std::vector<int> human_frame;  // per step: the frame of the human motion shown with it
+  JointTrajectory trajectory;     // the steps, with kinds and limits
+  std::vector<int> human_frame;   // per step: the frame of the human motion shown with it
+  std::vector<RobotBody> bodies;  // one per visible point with a visible parent
 };
 
 // Forward kinematics of every step of `result.ik.trajectory` (the motion-rate solve, ramp and
