@@ -129,6 +129,20 @@ TEST_F(ModelCli, GenerateWritesOneMotionPerSentence) {
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(read_motion_file(dir() / "motion_1.bvh").frame_count(), 25);
   EXPECT_TRUE(std::filesystem::exists(dir() / "motion_2.bvh"));
+  // What is written has rigid bones, so the BVH's rotations reproduce it (no warning that it
+  // does only within some millimetres), and the CSV of the same sentence is the BVH's motion.
+  const auto bvh = run_jl2p({"generate", "a person walks forward", "--model", model().string(),
+                             "--seconds", "4", "--out", (dir() / "walk.bvh").string()});
+  ASSERT_EQ(bvh.exit_code, 0) << bvh.err;
+  EXPECT_EQ(bvh.err.find("reproduces the motion only within"), std::string::npos) << bvh.err;
+  const Motion from_bvh = read_motion_file(dir() / "walk.bvh");
+  ASSERT_EQ(from_bvh.frame_count(), walk.frame_count());
+  double worst = 0.0;
+  for (int f = 0; f < walk.frame_count(); ++f) {
+    for (int j = 0; j < kit::kJointCount; ++j)
+      worst = std::max(worst, (from_bvh.joint(f, j) - walk.joint(f, j)).norm());
+  }
+  EXPECT_LT(worst, 0.01);  // mm: the BVH's decimal digits
 }
 
 TEST_F(ModelCli, GenerateFindsTheShippedModelFromAnyFolder) {

@@ -33,6 +33,7 @@ class RetargetCli : public ::testing::Test {
   void SetUp() override {
     write_motion_file(dir_ / "wave.json", testing::arm_wave(4.0), Overwrite::kRefuse);
     write_motion_file(dir_ / "walk.csv", testing::walk(2.0), Overwrite::kRefuse);
+    write_motion_file(dir_ / "collapsed.csv", Motion(10, 12.5), Overwrite::kRefuse);  // at 0
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   testing::TempDir dir_;
@@ -140,6 +141,8 @@ TEST_F(RetargetCli, BadInputIsOneClearErrorAndNoOutput) {
        "--rate: must be a number in [1, 2000] Hz, got 1e-9"},
       {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--time-scaling", "fast"},
        "--time-scaling: fast not in {auto,none}"},
+      {{path("collapsed.csv"), "--robot", "humanoid_20dof", "--out", path("o.csv")},
+       "collapsed.csv: the bone root -> BP has no length"},
       {{path("walk.csv"), "--robot", "wheeled_arm", "--out", path("o.csv"), "--lafan",
         path("l.csv")},
        "--lafan: the LAFAN layout needs a floating-base humanoid; robot 'wheeled_arm' has a planar "

@@ -1,5 +1,7 @@
 #include "jl2p/util/progress.hpp"
 
+#include <exception>
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -30,9 +32,17 @@ ProgressBar::ProgressBar(std::string label, std::size_t total, ProgressStyle sty
       terminal_(style == ProgressStyle::kTerminal ||
                 (style == ProgressStyle::kAuto && out == nullptr && ::isatty(STDERR_FILENO) != 0)),
       enabled_(log_enabled(LogLevel::kInfo)),
-      out_(out != nullptr ? out : &std::cerr) {}
+      out_(out != nullptr ? out : &std::cerr),
+      uncaught_at_start_(std::uncaught_exceptions()) {}
 
 ProgressBar::~ProgressBar() {
+  if (std::uncaught_exceptions() > uncaught_at_start_) {
+    // The work failed: its error is what the user should see, not a "done" line.
+    const std::lock_guard lock(mutex_);
+    if (enabled_ && terminal_ && drawn_) *out_ << "\r\033[K" << std::flush;  // erase the bar
+    finished_ = true;
+    return;
+  }
   finish();
 }
 
@@ -97,6 +107,7 @@ void ProgressBar::draw_locked(bool final_line) {
   if (!status_.empty()) line << "  " << status_;
   if (terminal_) {
     *out_ << "\r\033[K" << line.str() << (final_line ? "\n" : "") << std::flush;
+    drawn_ = !final_line;
   } else {
     *out_ << line.str() << "\n" << std::flush;
   }

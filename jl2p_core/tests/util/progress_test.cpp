@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <stdexcept>
 
 #include "jl2p/util/log.hpp"
 
@@ -46,6 +47,24 @@ TEST(ProgressBar, TerminalModeRedrawsInPlace) {
   EXPECT_EQ(text.rfind("\r\033[Ktrain [##########..........]", 0), 0u) << text;
   EXPECT_NE(text.find("[####################]  4/4  100%"), std::string::npos) << text;
   EXPECT_EQ(text.back(), '\n');
+}
+
+// Work that fails leaves its error as the last word: no "done" line, the terminal bar erased.
+TEST(ProgressBar, AFailureUnwindingThroughItPrintsNoDoneLine) {
+  for (const ProgressStyle style : {ProgressStyle::kPlainLines, ProgressStyle::kTerminal}) {
+    std::ostringstream out;
+    try {
+      ProgressBar bar("retarget", 10, style, &out);
+      bar.advance(3);
+      throw std::runtime_error("bad frame");
+    } catch (const std::runtime_error&) {
+    }
+    EXPECT_EQ(out.str().find("done in"), std::string::npos) << out.str();
+    if (style == ProgressStyle::kTerminal) {
+      EXPECT_GE(out.str().size(), 4u);
+      EXPECT_EQ(out.str().substr(out.str().size() - 4), "\r\033[K") << out.str();
+    }
+  }
 }
 
 TEST(ProgressBar, QuietLogLevelSilencesIt) {

@@ -22,7 +22,9 @@ class ProgressBar {
   // is a terminal. `out` defaults to standard error.
   ProgressBar(std::string label, std::size_t total, ProgressStyle style = ProgressStyle::kAuto,
               std::ostream* out = nullptr);
-  ~ProgressBar();  // finishes if not finished
+  // Finishes if not finished; when an exception is unwinding (the work failed) it prints no
+  // last line and erases a terminal bar instead.
+  ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
 
@@ -44,6 +46,7 @@ class ProgressBar {
   bool terminal_;
   bool enabled_;
   std::ostream* out_;
+  int uncaught_at_start_;  // std::uncaught_exceptions() when constructed
   std::mutex mutex_;
   std::size_t done_ = 0;
   std::string status_;
@@ -51,6 +54,7 @@ class ProgressBar {
   Clock::time_point last_draw_{};
   std::size_t last_tenth_printed_ = 0;
   bool finished_ = false;
+  bool drawn_ = false;  // a line is on the terminal
 };
 
 }  // namespace jl2p
