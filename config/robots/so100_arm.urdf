@@ -5,13 +5,29 @@
      project's YAML (same kinematics; URDF has no acceleration limits, so jl2p uses 5 x the
      velocity limit per second, which the YAML states explicitly). -->
 <robot name="so100_arm">
-  <link name="base"/>
-  <link name="shoulder"/>
-  <link name="upper_arm"/>
-  <link name="lower_arm"/>
-  <link name="wrist"/>
-  <link name="gripper"/>
-  <link name="gripper_tip"/>
+  <!-- Visual geometry (what `jl2p render --robot so100_arm` draws): simple primitives along
+       each link, not the real arm's meshes. -->
+  <link name="base">
+    <visual><origin xyz="0 0 0.03"/><geometry><box size="0.11 0.09 0.06"/></geometry></visual>
+  </link>
+  <link name="shoulder">
+    <visual><origin xyz="0.015 0 0.025"/><geometry><cylinder radius="0.03" length="0.05"/></geometry></visual>
+  </link>
+  <link name="upper_arm">
+    <visual><origin xyz="0 0 0.058"/><geometry><box size="0.035 0.04 0.13"/></geometry></visual>
+  </link>
+  <link name="lower_arm">
+    <visual><origin xyz="0.0675 0 0" rpy="0 1.5708 0"/><geometry><cylinder radius="0.016" length="0.135"/></geometry></visual>
+  </link>
+  <link name="wrist">
+    <visual><origin xyz="0.03 0 0"/><geometry><box size="0.06 0.035 0.03"/></geometry></visual>
+  </link>
+  <link name="gripper">
+    <visual><origin xyz="0.05 0 0"/><geometry><box size="0.1 0.04 0.02"/></geometry></visual>
+  </link>
+  <link name="gripper_tip">
+    <visual><geometry><sphere radius="0.008"/></geometry></visual>
+  </link>
   <joint name="shoulder_pan" type="revolute">
     <parent link="base"/><child link="shoulder"/>
     <origin xyz="0 0 0.06" rpy="0 0 0"/><axis xyz="0 0 1"/>

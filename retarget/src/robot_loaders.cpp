@@ -2,13 +2,20 @@
 #include <console_bridge/console.h>
 
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <limits>
 #include <mutex>
+#include <optional>
+#include <sstream>
 
 #include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
 #include "jl2p/util/read_file.hpp"
 #include "jl2p/util/yaml.hpp"
 
@@ -135,6 +142,104 @@ RobotModel parse_robot_yaml(const std::string& text, const std::string& source_n
   return model;
 }
 
+namespace {
+
+// Bounding box (min, max) of a binary or ASCII STL file, in its own units; nothing when it
+// cannot be read.
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> stl_bounds(
+    const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  const auto add = [&](const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  // Binary: 80-byte header, uint32 count, 50 bytes per triangle (normal, 3 vertices, attribute).
+  if (bytes.size() >= 84) {
+    std::uint32_t count = 0;
+    std::memcpy(&count, bytes.data() + 80, sizeof count);
+    if (bytes.size() == 84 + 50 * static_cast<std::size_t>(count) && count > 0) {
+      for (std::size_t t = 0; t < count; ++t) {
+        for (int v = 0; v < 3; ++v) {
+          float xyz[3];
+          std::memcpy(xyz, bytes.data() + 84 + 50 * t + 12 + 12 * static_cast<std::size_t>(v),
+                      sizeof xyz);
+          add({xyz[0], xyz[1], xyz[2]});
+        }
+      }
+      return std::pair{lo, hi};
+    }
+  }
+  // ASCII: "vertex x y z" lines.
+  std::istringstream text(bytes);
+  for (std::string word; text >> word;) {
+    if (word != "vertex") continue;
+    Eigen::Vector3d p;
+    if (!(text >> p.x() >> p.y() >> p.z())) return std::nullopt;
+    add(p);
+  }
+  if (!(lo.array() <= hi.array()).all()) return std::nullopt;
+  return std::pair{lo, hi};
+}
+
+// The viewer's shape of a URDF visual; a mesh becomes its bounding box (an STL file given by a
+// path relative to the URDF, absolute, or file://; anything else is skipped with a warning).
+std::optional<LinkVisual> link_visual(const urdf::Visual& visual, const std::string& source) {
+  LinkVisual v;
+  const auto& o = visual.origin;
+  v.origin_translation = {o.position.x, o.position.y, o.position.z};
+  v.origin_rotation = Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z)
+                          .normalized()
+                          .toRotationMatrix();
+  const urdf::Geometry& g = *visual.geometry;
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(g);
+      v.shape = LinkVisual::Shape::kBox;
+      v.size = {box.dim.x, box.dim.y, box.dim.z};
+      return v;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(g);
+      v.shape = LinkVisual::Shape::kCylinder;
+      v.size = {c.radius, c.radius, c.length};
+      return v;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sphere = static_cast<const urdf::Sphere&>(g);
+      v.shape = LinkVisual::Shape::kSphere;
+      v.size = Eigen::Vector3d::Constant(sphere.radius);
+      return v;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(g);
+      std::string file = mesh.filename;
+      if (file.rfind("file://", 0) == 0) file = file.substr(7);
+      const std::filesystem::path path = std::filesystem::path(file).is_absolute()
+                                             ? std::filesystem::path(file)
+                                             : std::filesystem::path(source).parent_path() / file;
+      const auto bounds = file.find("://") == std::string::npos ? stl_bounds(path) : std::nullopt;
+      if (!bounds) {
+        log_warn(source, ": mesh '", mesh.filename,
+                 "' is not an STL file jl2p can find; the viewer leaves it out");
+        return std::nullopt;
+      }
+      const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      v.shape = LinkVisual::Shape::kBox;
+      v.size = (bounds->second - bounds->first).cwiseProduct(scale);
+      v.origin_translation +=
+          v.origin_rotation * (0.5 * (bounds->first + bounds->second)).cwiseProduct(scale);
+      return v;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 RobotModel parse_robot_urdf(const std::string& text, const std::string& source_name,
                             double acceleration_per_velocity) {
   static std::mutex console_mutex;  // console_bridge's handler is process-wide
@@ -210,6 +315,12 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& source_n
       if (joint.limits.lower <= joint.limits.upper) joint.rest = joint.limits.clamp(0.0);
     }
     model.add_joint(std::move(joint), j.parent_link_name, j.child_link_name, where);
+  }
+  for (const auto& [link_name, link] : urdf_model->links_) {
+    for (const auto& visual : link->visual_array) {
+      if (!visual || !visual->geometry) continue;
+      if (const auto v = link_visual(*visual, source_name)) model.add_link_visual(link_name, *v);
+    }
   }
   model.finalize();
   return model;

@@ -162,6 +162,16 @@ void RobotModel::finalize() {
   finalized_ = true;
 }
 
+void RobotModel::add_link_visual(const std::string& link, const LinkVisual& visual) {
+  visuals_[link].push_back(visual);
+}
+
+const std::vector<LinkVisual>& RobotModel::visuals_of(int link) const {
+  static const std::vector<LinkVisual> none;
+  const auto it = visuals_.find(links_[static_cast<std::size_t>(link)].name);
+  return it == visuals_.end() ? none : it->second;
+}
+
 RobotModel RobotModel::with_base(BaseMotion motion, const BaseLimits& limits,
                                  double base_height) const {
   if (!finalized_) throw std::logic_error("RobotModel::with_base before finalize()");
@@ -189,6 +199,7 @@ RobotModel RobotModel::with_base(BaseMotion motion, const BaseLimits& limits,
     chain.push_back({"base_roll", JointKind::kRevolute, Eigen::Vector3d::UnitX(), tilt});
   }
   RobotModel out(name_, "world", source_);
+  out.visuals_ = visuals_;
   const std::string where = source_ + ": root";
   for (std::size_t i = 0; i < chain.size(); ++i) {
     RobotJoint joint;

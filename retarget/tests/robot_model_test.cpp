@@ -7,8 +7,10 @@
 #include <numbers>
 #include <random>
 
-#include "jl2p/testing/input_error.hpp"
 #include "jl2p/retarget/kinematics.hpp"
+#include "jl2p/testing/input_error.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "test_robots.hpp"
 
@@ -191,6 +193,47 @@ TEST(RobotModel, BadUrdfNamesTheFileAndElement) {
                                  R"(<parent link="turet"/>)")),
               HasSubstr("bad.urdf: invalid URDF: "));
   EXPECT_THAT(urdf_error("<robot"), HasSubstr("bad.urdf: invalid URDF: "));
+}
+
+TEST(RobotModel, UrdfVisualsAreKeptForViewersAndAMeshAsItsStlBoundingBox) {
+  testing::TempDir dir;
+  write_file_atomically(dir / "part.stl", Overwrite::kRefuse, [](std::ostream& o) {
+    o << "solid part\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 0.2 0 0\n"
+         "   vertex 0 0.1 0.05\n  endloop\n endfacet\nendsolid part\n";
+  });
+  write_file_atomically(dir / "r.urdf", Overwrite::kRefuse, [](std::ostream& o) {
+    o << R"(<robot name="r">
+  <link name="a"><visual><origin xyz="0 0 0.1"/><geometry><box size="0.1 0.2 0.3"/></geometry></visual></link>
+  <link name="b">
+    <visual><geometry><cylinder radius="0.02" length="0.4"/></geometry></visual>
+    <visual><origin xyz="1 0 0"/><geometry><mesh filename="part.stl" scale="2 2 2"/></geometry></visual>
+    <visual><geometry><mesh filename="package://elsewhere/missing.dae"/></geometry></visual>
+  </link>
+  <link name="c"><visual><geometry><sphere radius="0.05"/></geometry></visual></link>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>
+</robot>)";
+  });
+  const RobotModel model = load_robot_model(dir / "r.urdf");
+  const auto& a = model.visuals_of(*model.find_link("a"));
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].shape, LinkVisual::Shape::kBox);
+  EXPECT_TRUE(a[0].size.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+  EXPECT_TRUE(a[0].origin_translation.isApprox(Eigen::Vector3d(0, 0, 0.1)));
+  const auto& b = model.visuals_of(*model.find_link("b"));
+  ASSERT_EQ(b.size(), 2u);  // the unreadable mesh is left out (with a warning), not an error
+  EXPECT_EQ(b[0].shape, LinkVisual::Shape::kCylinder);
+  EXPECT_TRUE(b[0].size.isApprox(Eigen::Vector3d(0.02, 0.02, 0.4)));
+  // The STL spans (0..0.2, 0..0.1, 0..0.05), scaled by 2: a box 0.4 x 0.2 x 0.1 centred at
+  // (0.2, 0.1, 0.05) from the visual's origin (1, 0, 0).
+  EXPECT_EQ(b[1].shape, LinkVisual::Shape::kBox);
+  EXPECT_TRUE(b[1].size.isApprox(Eigen::Vector3d(0.4, 0.2, 0.1)));
+  EXPECT_TRUE(b[1].origin_translation.isApprox(Eigen::Vector3d(1.2, 0.1, 0.05)));
+  EXPECT_EQ(model.visuals_of(*model.find_link("c"))[0].shape, LinkVisual::Shape::kSphere);
+  // A moving base keeps them.
+  const RobotModel moving = model.with_base(BaseMotion::kPlanar);
+  EXPECT_EQ(moving.visuals_of(*moving.find_link("b")).size(), 2u);
 }
 
 TEST(RobotModel, LoadingPicksTheFormatByExtension) {

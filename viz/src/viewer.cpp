@@ -77,6 +77,20 @@ json robot_json(const RobotAnimation& robot) {
   }
   json visible = json::array();
   for (const bool v : robot.point_visible) visible.push_back(v);
+  json visuals = json::array();
+  for (const RobotVisual& v : robot.visuals) {
+    json steps = json::array();
+    for (Eigen::Index s = 0; s < v.points.rows(); ++s) {
+      json row = json::array();
+      for (Eigen::Index c = 0; c < v.points.cols(); ++c)
+        row.push_back(round_to(v.points(s, c), 0.1));
+      steps.push_back(std::move(row));
+    }
+    visuals.push_back({{"shape", v.shape},
+                       {"side", v.side},
+                       {"radius", round_to(v.radius_mm, 0.1)},
+                       {"frames", std::move(steps)}});
+  }
   json bodies = json::array();
   for (const RobotBody& b : robot.bodies) {
     bodies.push_back(
@@ -90,7 +104,8 @@ json robot_json(const RobotAnimation& robot) {
           {"frames", frames},
           {"joints", joints},
           {"human_frame", robot.human_frame},
-          {"bodies", bodies}};
+          {"bodies", bodies},
+          {"visuals", visuals}};
 }
 
 }  // namespace
@@ -151,6 +166,13 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
       a.point_positions.block<1, 3>(s, 3 * p) = 1000.0 * Eigen::RowVector3d(w.y(), w.z(), w.x());
     }
   }
+  // A visual's local points (box corners, cylinder ends, sphere centre) and where it hangs.
+  struct VisualCorners {
+    int link;
+    LinkVisual visual;
+    std::vector<Eigen::Vector3d> local;
+  };
+  std::vector<VisualCorners> visual_corners;
   // Bodies: a capsule per visible segment, 3.5% of the robot's height at rest thick (10-45 mm).
   {
     const auto rest = frame_positions(model, model.rest_pose());
@@ -169,7 +191,54 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
       const int parent = a.point_parents[p];
       if (parent < 0 || !a.point_visible[p] || !a.point_visible[static_cast<std::size_t>(parent)])
         continue;
+      // A link drawn by its visuals (a tool point on it too) needs no capsule.
+      if (!model.visuals_of(frame_link[p]).empty()) continue;
       a.bodies.push_back({parent, static_cast<int>(p), radius, side_of(a.point_names[p])});
+    }
+    // URDF visuals of the visible links, placed at every step.
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      if (!a.point_visible[l]) continue;
+      for (const LinkVisual& v : model.visuals_of(static_cast<int>(l))) {
+        RobotVisual out;
+        out.side = side_of(links[l].name);
+        std::vector<Eigen::Vector3d> local;  // in the visual's frame, metres
+        if (v.shape == LinkVisual::Shape::kBox) {
+          out.shape = "box";
+          for (int c = 0; c < 8; ++c) {
+            local.push_back(0.5 * Eigen::Vector3d((c & 1) ? v.size.x() : -v.size.x(),
+                                                  (c & 2) ? v.size.y() : -v.size.y(),
+                                                  (c & 4) ? v.size.z() : -v.size.z()));
+          }
+        } else if (v.shape == LinkVisual::Shape::kCylinder) {
+          out.shape = "cylinder";
+          out.radius_mm = 1000.0 * v.size.x();
+          local = {Eigen::Vector3d(0, 0, -0.5 * v.size.z()),
+                   Eigen::Vector3d(0, 0, 0.5 * v.size.z())};
+        } else {
+          out.shape = "sphere";
+          out.radius_mm = 1000.0 * v.size.x();
+          local = {Eigen::Vector3d::Zero()};
+        }
+        out.points.resize(t.step_count(), 3 * static_cast<Eigen::Index>(local.size()));
+        a.visuals.push_back(std::move(out));
+        visual_corners.push_back({static_cast<int>(l), v, std::move(local)});
+      }
+    }
+  }
+  for (int s = 0; s < t.step_count() && !visual_corners.empty(); ++s) {
+    const Eigen::VectorXd q = t.positions.row(s).transpose();
+    forward_kinematics(model, q.data(), ws);
+    for (std::size_t i = 0; i < visual_corners.size(); ++i) {
+      const VisualCorners& c = visual_corners[i];
+      const auto link = static_cast<std::size_t>(c.link);
+      const Eigen::Matrix3d rotation = ws.link_rotation[link] * c.visual.origin_rotation;
+      const Eigen::Vector3d origin =
+          ws.link_translation[link] + ws.link_rotation[link] * c.visual.origin_translation;
+      for (std::size_t k = 0; k < c.local.size(); ++k) {
+        const Eigen::Vector3d w = origin + rotation * c.local[k];
+        a.visuals[i].points.block<1, 3>(s, 3 * static_cast<Eigen::Index>(k)) =
+            1000.0 * Eigen::RowVector3d(w.y(), w.z(), w.x());
+      }
     }
   }
   // Which human frame goes with each step: the one the last frame solved at or before it

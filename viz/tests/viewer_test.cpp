@@ -125,6 +125,55 @@ TEST(Viewer, AFloatingBaseHidesItsVirtualLinks) {
   }
 }
 
+// A robot without URDF visuals is drawn as capsules along its chain; one with visuals (the
+// SO-100's URDF) by its boxes, cylinders and spheres, placed by forward kinematics.
+TEST(Viewer, RobotsAreDrawnByTheirUrdfVisualsOrAsCapsules) {
+  const Motion wave = testing::arm_wave(2.0, 12.5);
+  const Mapping upper = load_mapping(JL2P_ROBOTS_DIR "/upper_body_11dof_mapping.yaml");
+  const RobotAnimation capsules = animate_robot(upper, retarget_motion(upper, wave, "wave"));
+  EXPECT_TRUE(capsules.visuals.empty());
+  EXPECT_GE(capsules.bodies.size(), 11u);
+  int left = 0, right = 0;
+  for (const RobotBody& b : capsules.bodies) {
+    left += b.side == "left";
+    right += b.side == "right";
+    EXPECT_GT(b.radius_mm, 9.9);
+  }
+  EXPECT_GT(left, 2);
+  EXPECT_EQ(left, right);
+
+  const Mapping arm = load_mapping(JL2P_ROBOTS_DIR "/so100_arm_mapping.yaml");
+  const RetargetResult result = retarget_motion(arm, wave, "wave");
+  const RobotAnimation a = animate_robot(arm, result);
+  ASSERT_EQ(a.visuals.size(), 7u);  // one per link of so100_arm.urdf
+  EXPECT_TRUE(a.bodies.empty());    // every link has its visual
+  const RobotModel& model = *arm.model;
+  ASSERT_EQ(a.visuals[0].shape, "box");  // the base's
+  // The base box (0.11 x 0.09 x 0.06 m, centred 0.03 m up; the base never moves): its corner
+  // + + + at (55, 45, 60) mm in the robot's frame, i.e. (45, 60, 55) in the viewer's.
+  const RobotVisual& box = a.visuals[0];
+  EXPECT_EQ(box.points.cols(), 24);
+  ASSERT_EQ(box.points.rows(), result.ik.trajectory.step_count());
+  EXPECT_NEAR((box.points.block<1, 3>(0, 21) - Eigen::RowVector3d(45, 60, 55)).norm(), 0.0, 1e-6);
+  // The gripper tip's sphere sits on the tip frame at every step.
+  const RobotVisual& tip = a.visuals.back();
+  EXPECT_EQ(tip.shape, "sphere");
+  EXPECT_NEAR(tip.radius_mm, 8.0, 1e-9);
+  const int tip_frame = *model.find_frame("gripper_tip");
+  for (const int step : {0, result.ik.trajectory.step_count() / 2}) {
+    const auto world = frame_positions(model, result.ik.trajectory.positions.row(step).transpose());
+    const Eigen::Vector3d p = world[static_cast<std::size_t>(tip_frame)];
+    EXPECT_NEAR((tip.points.row(step) - 1000.0 * Eigen::RowVector3d(p.y(), p.z(), p.x())).norm(),
+                0.0, 1e-6);
+  }
+  // In the page: the visuals' shapes and frames.
+  const auto scene = embedded_scene(viewer_html({"wave", wave, a}, "wave"));
+  ASSERT_EQ(scene["robot"]["visuals"].size(), 7u);
+  EXPECT_EQ(scene["robot"]["visuals"][1]["shape"], "cylinder");
+  EXPECT_EQ(scene["robot"]["visuals"][0]["frames"].size(),
+            static_cast<std::size_t>(result.ik.trajectory.step_count()));
+}
+
 TEST(Viewer, WritesOnlyHtmlAndKeepsExistingFiles) {
   testing::TempDir dir;
   const ViewerScene scene{"wave", testing::arm_wave(1.0, 12.5), std::nullopt};

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -44,6 +45,17 @@ struct RobotJoint {
 struct RobotLink {
   std::string name;
   int parent_joint = -1;  // -1 for the root link
+};
+
+// A URDF <visual> of a link, for viewers: a box (size = its x, y, z extents), a cylinder along
+// its local z (size = radius, radius, length) or a sphere (size = radius x 3); metres, placed by
+// its origin in the link frame. A mesh is kept as its bounding box.
+struct LinkVisual {
+  enum class Shape { kBox, kCylinder, kSphere };
+  Shape shape = Shape::kBox;
+  Eigen::Vector3d origin_translation = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d origin_rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
 };
 
 // A named point on a link: a link origin (offset zero) or a tool point.
@@ -84,6 +96,11 @@ class RobotModel {
   void add_frame(const std::string& name, const std::string& link, const Eigen::Vector3d& offset,
                  const std::string& where);
   void finalize();
+  // A visual of a link (the URDF loader); the link must exist by finalize().
+  void add_link_visual(const std::string& link, const LinkVisual& visual);
+  // The visuals of a link by index (empty for most robots: the YAML format has none).
+  const std::vector<LinkVisual>& visuals_of(int link) const;
+  bool has_visuals() const { return !visuals_.empty(); }
 
   // A copy whose base moves: virtual joints (named as in BaseMotion) between a new root link
   // "world" and this model's root link. kFixed returns a copy. A floating base rests at
@@ -118,6 +135,7 @@ class RobotModel {
   std::string name_;
   std::string source_;
   std::vector<RobotLink> links_;
+  std::map<std::string, std::vector<LinkVisual>> visuals_;  // by link name
   std::vector<RobotJoint> joints_;
   std::vector<std::string> joint_wheres_;  // per joint, for errors found at finalize()
   std::vector<RobotFrame> frames_;
@@ -148,7 +166,9 @@ class RobotModel {
 RobotModel parse_robot_yaml(const std::string& text, const std::string& source_name);
 // URDF via urdfdom. URDF has no acceleration limits: each movable joint gets
 // `acceleration_per_velocity` x its velocity limit (per second), and the rest pose is 0 clamped
-// into the limits. Named frames are the links.
+// into the limits. Named frames are the links. <visual> geometry is kept for viewers
+// (LinkVisual; a mesh as the bounding box of its STL file, a mesh jl2p cannot read is left out
+// with a warning).
 RobotModel parse_robot_urdf(const std::string& text, const std::string& source_name,
                             double acceleration_per_velocity = 5.0);
 // By extension: .yaml/.yml or .urdf.

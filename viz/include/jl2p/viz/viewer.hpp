@@ -5,10 +5,11 @@
 // The page: drag to orbit, wheel to zoom, play/pause (space), step a frame back or on (left and
 // right arrows), first and last frame (Home, End), a time slider, a speed choice; VIEW.html#t=1.5
 // opens it paused at 1.5 s. The human (KIT skeleton, mm, y up) is drawn with its root's path on
-// the floor; the robot as capsules along its kinematic chain between its link origins (forward
-// kinematics of each step's joint positions), left blue and right red as the human, standing on
-// the floor grid. The joint plots show each joint's position over time (revolute in degrees,
-// prismatic in metres) with its lower and upper position limits as dashed red lines.
+// the floor; the robot by its URDF visual geometry where it has it (boxes, cylinders, spheres;
+// meshes as bounding boxes) and capsules along its kinematic chain between its link origins
+// elsewhere (forward kinematics of each step's joint positions), left blue and right red as the
+// human, standing on the floor grid. The joint plots show each joint's position over time (revolute
+// in degrees, prismatic in metres) with its lower and upper position limits as dashed red lines.
 //
 // On load the page checks itself and writes the result, as JSON, into the hidden element
 // <pre id="jl2p-selftest">: {"ok", "errors", "drawn_pixels", "hash_first", "hash_later",
@@ -41,6 +42,16 @@ struct RobotBody {
   std::string side;  // "left", "right" or "centre"
 };
 
+// A URDF visual of a link as the viewer draws it, placed per step (viewer frame, mm): a box by
+// its 8 corners (x, y, z signs - - -, + - -, - + -, + + -, - - +, + - +, - + +, + + +), a
+// cylinder by the centres of its two ends, a sphere by its centre.
+struct RobotVisual {
+  std::string shape;       // "box", "cylinder" or "sphere"
+  std::string side;        // as RobotBody
+  double radius_mm = 0.0;  // cylinders and spheres
+  Eigen::MatrixXd points;  // steps x (3 x 8, 2 or 1 points)
+};
+
 // A retargeted robot as the viewer draws it.
 struct RobotAnimation {
   std::string name;
@@ -52,9 +63,11 @@ struct RobotAnimation {
   // Steps x (3 x points): positions in the viewer's frame (the human's: mm, y up), converted
   // from the robot's world frame (m, z up, x forward): (x, y, z)_view = 1000 (y, z, x)_robot.
   Eigen::MatrixXd point_positions;
-  JointTrajectory trajectory;     // the steps, with kinds and limits
-  std::vector<int> human_frame;   // per step: the frame of the human motion shown with it
-  std::vector<RobotBody> bodies;  // one per visible point with a visible parent
+  JointTrajectory trajectory;    // the steps, with kinds and limits
+  std::vector<int> human_frame;  // per step: the frame of the human motion shown with it
+  // A capsule per visible point with a visible parent, except into a link that has visuals.
+  std::vector<RobotBody> bodies;
+  std::vector<RobotVisual> visuals;  // the URDF visuals of the visible links
 };
 
 // Forward kinematics of every step of `result.ik.trajectory` (the motion-rate solve, ramp and
