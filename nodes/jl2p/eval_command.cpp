@@ -109,7 +109,8 @@ void run_eval(const EvalFlags& f) {
         mapping->model->name(),
         [&mapping, &f](const Motion& generated) {
           const Motion rigid = fit_rigid_bones(generated, "generated motion").motion;
-          RetargetOptions options;
+          RetargetOptions options;  // the bones are rigid already
+          options.rigid_bones = false;
           options.time_scaling = parse_time_scaling_mode(f.time_scaling, "--time-scaling");
           return robot_motion_as_person(
               *mapping, rigid, retarget_motion(*mapping, rigid, "generated motion", options));
@@ -175,7 +176,8 @@ void register_eval_command(CommandRegistry& registry) {
   app.add_option("--robot", f->robot,
                  "Also judge each motion as a robot shows it: robot name or mapping .yaml (the "
                  "samples whose actions the robot can show, beside the model's own)");
-  add_time_scaling_option(app, f->time_scaling);
+  CLI::Option* robot_option = app.get_option("--robot");
+  add_time_scaling_option(app, f->time_scaling)->needs(robot_option);
   app.add_flag("--force", f->force, "Replace existing CSV and PNG files in --out");
 }
 

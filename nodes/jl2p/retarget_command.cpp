@@ -77,10 +77,13 @@ void run_retarget(const RetargetArgs& args) {
     const StopOnSignal signals;
     ProgressBar bar("retarget", static_cast<std::size_t>(motion.frame_count()));
     options.on_frame = [&](std::size_t done, std::size_t total) {
+      bar.set_total(total);
       bar.advance();
       if (StopOnSignal::stop_requested()) {
-        throw_interrupted("retargeting stopped at frame " + std::to_string(done) + " of " +
-                          std::to_string(total) + "; nothing written");
+        // `done` of `total` IK solves (two per frame with time scaling).
+        throw_interrupted("retargeting of " + std::to_string(motion.frame_count()) +
+                          " frames stopped after " + std::to_string(done) + " of " +
+                          std::to_string(total) + " IK solves; nothing written");
       }
     };
     return retarget_motion(mapping, motion, args.motion, options);

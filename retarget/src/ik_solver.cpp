@@ -179,6 +179,9 @@ class StopAtRejectedStep final : public ceres::IterationCallback {
   bool stopped = false;
 };
 
+// A position target nearer than this to a joint's origin gives it no lever (metres).
+constexpr double kMinLeverArmM = 0.01;
+
 // Active-set rounds per frame: each round is one Ceres solve with the held joints fixed (the
 // held set of a walking humanoid settles within two rounds in most frames).
 constexpr int kMaxActiveSetRounds = 4;
@@ -200,6 +203,10 @@ struct IkSolver::Problem {
   IkJacobian jacobian;
   Eigen::VectorXd gradient;
   std::vector<Eigen::Index> position_rows;  // residual rows of the position targets
+  // Per configuration value: its joint and the frames of the position targets it moves.
+  std::vector<int> joint_of_value;
+  std::vector<std::vector<int>> position_frames_below;
+  std::unique_ptr<KinematicsWorkspace<double>> workspace;  // of the singularity check
 };
 
 IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOptions options)
@@ -235,6 +242,23 @@ IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOpt
   problem_->cost = cost;
   problem_->problem.AddResidualBlock(cost, nullptr, problem_->x.data());
   problem_->held.assign(static_cast<std::size_t>(dof), HeldAt::kFree);
+  problem_->joint_of_value.assign(static_cast<std::size_t>(dof), -1);
+  problem_->position_frames_below.assign(static_cast<std::size_t>(dof), {});
+  problem_->workspace = std::make_unique<KinematicsWorkspace<double>>(model_);
+  for (std::size_t j = 0; j < model_.joints().size(); ++j) {
+    const int value = model_.joints()[j].dof;
+    if (value >= 0) problem_->joint_of_value[static_cast<std::size_t>(value)] = static_cast<int>(j);
+  }
+  for (const IkTarget& t : targets_) {
+    if (t.kind != IkTargetKind::kPosition) continue;
+    for (const int frame : {t.frame, t.anchor}) {
+      if (frame < 0) continue;
+      for (const int joint : moving_joints_above(model_, frame)) {
+        const int value = model_.joints()[static_cast<std::size_t>(joint)].dof;
+        problem_->position_frames_below[static_cast<std::size_t>(value)].push_back(frame);
+      }
+    }
+  }
   Eigen::Index row = 0;
   for (const IkTarget& t : targets_) {
     const int axes = t.horizontal_only ? 2 : 3;
@@ -342,18 +366,33 @@ void IkSolver::solve(const double* desired, const Eigen::VectorXd& prediction,
 // chain (the shoulder's twist with the elbow almost straight) and gets extra damping, growing
 // quadratically to singular_damping at zero leverage, so that it does not swing far to shave a
 // millimetre off a target. Joints that move no position target (a head tilt that only aims a
-// direction) get none.
+// direction), or only targets at their own origin (an ankle's, at the ankle), and prismatic
+// joints get none.
 void IkSolver::update_singular_damping(const double* desired, const Eigen::VectorXd& prediction,
                                        const Eigen::VectorXd& previous, const Eigen::VectorXd& q) {
   Problem& p = *problem_;
   const int dof = model_.dof_count();
   evaluate(desired, prediction, previous, q, p.residuals, p.jacobian);
+  forward_kinematics(model_, q.data(), *p.workspace);
   for (int j = 0; j < dof; ++j) {
+    // A joint only counts as near a singularity when a position target it moves is off its
+    // origin (an ankle's target at the ankle never moves with it).
+    const RobotJoint& joint =
+        model_.joints()[static_cast<std::size_t>(p.joint_of_value[static_cast<std::size_t>(j)])];
+    const Eigen::Vector3d origin =
+        p.workspace->link_translation[static_cast<std::size_t>(joint.child_link)];
+    bool has_lever = false;
+    for (const int frame : p.position_frames_below[static_cast<std::size_t>(j)]) {
+      has_lever = has_lever ||
+                  (frame_position(model_, *p.workspace, frame) - origin).norm() >= kMinLeverArmM;
+    }
     double squared = 0.0;
     for (const Eigen::Index row : p.position_rows)
       squared += p.jacobian(row, j) * p.jacobian(row, j);
     const double leverage = std::sqrt(squared);
-    const double shortfall = leverage > 0.0 ? std::max(0.0, 1.0 - leverage / kFullLeverage) : 0.0;
+    const double shortfall = joint.kind == JointKind::kRevolute && has_lever
+                                 ? std::max(0.0, 1.0 - leverage / kFullLeverage)
+                                 : 0.0;
     p.data.damping_weights[j] =
         options_.damping_weight + options_.singular_damping * shortfall * shortfall;
   }

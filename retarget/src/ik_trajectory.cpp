@@ -94,7 +94,8 @@ Eigen::VectorXd solve_first_frame(IkSolver& solver, const double* desired,
 }  // namespace
 
 Eigen::MatrixXd solve_ik_path(IkSolver& solver, const IkTargetFrames& targets, double dt,
-                              const Eigen::VectorXd& start_pose) {
+                              const Eigen::VectorXd& start_pose,
+                              const std::function<void(std::size_t, std::size_t)>& on_frame) {
   const RobotModel& model = solver.model();
   solver.set_time_step(dt);
   if (targets.rows() < 1 || targets.cols() != solver.desired_size()) {
@@ -113,6 +114,8 @@ Eigen::MatrixXd solve_ik_path(IkSolver& solver, const IkTargetFrames& targets, d
     solver.solve(targets.row(f).data(), prediction, previous, bounds, q);
     velocity = q - previous;
     path.row(f) = q.transpose();
+    if (on_frame)
+      on_frame(static_cast<std::size_t>(f) + 1, static_cast<std::size_t>(targets.rows()));
   }
   return path;
 }

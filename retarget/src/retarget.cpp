@@ -34,12 +34,26 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
   IkSolver solver(*mapping.model, mapping.ik_targets, mapping.ik);
   IkTrajectoryOptions trajectory_options = mapping.trajectory;
   trajectory_options.start_pose = options.start_pose;
-  trajectory_options.on_frame = options.on_frame;
   const double dt = 1.0 / human->fps();
+  // Progress over both solves: the path (N frames, the second solve estimated as long), then the
+  // solve under the limits (M frames): N + M in all.
+  const auto path_frames = static_cast<std::size_t>(result.mapped.desired.rows());
+  const bool two_passes =
+      options.time_scaling == TimeScalingMode::kAuto && result.mapped.desired.rows() > 1;
+  std::function<void(std::size_t, std::size_t)> on_path;
+  if (options.on_frame && two_passes) {
+    on_path = [&](std::size_t done, std::size_t total) { options.on_frame(done, 2 * total); };
+  }
+  if (options.on_frame) {
+    trajectory_options.on_frame = [&, offset = two_passes ? path_frames : 0](std::size_t done,
+                                                                             std::size_t total) {
+      options.on_frame(offset + done, offset + total);
+    };
+  }
   const IkTargetFrames* targets = &result.mapped.desired;
   IkTargetFrames retimed;
-  if (options.time_scaling == TimeScalingMode::kAuto && targets->rows() > 1) {
-    const Eigen::MatrixXd path = solve_ik_path(solver, *targets, dt, options.start_pose);
+  if (two_passes) {
+    const Eigen::MatrixXd path = solve_ik_path(solver, *targets, dt, options.start_pose, on_path);
     const TimeScaling scaling = time_scale_path(path, mapping.model->dof_limits(), dt);
     if (scaling.duration_s() > result.human_duration_s * (1.0 + 1e-9)) {
       std::vector<IkTargetKind> kinds;

@@ -13,8 +13,8 @@ namespace {
 
 using Body = std::array<Eigen::Vector3d, kit::kJointCount>;
 
-// The person at fractional frame s (linear between frames), in the robot's frame, turned into
-// its own heading for a fixed base (as map_motion sees it).
+// The person at fractional frame s (linear between frames), in the robot's frame as
+// human_in_robot_frame gives it (only its bone lengths are used).
 Body person_at(const HumanFrames& human, double s) {
   const auto last = static_cast<double>(human.size() - 1);
   s = std::clamp(s, 0.0, last);
@@ -98,6 +98,11 @@ Motion robot_motion_as_person(const Mapping& mapping, const Motion& human,
         }
         done[jj] = true;
       }
+    }
+    // A joint whose anchor no target places (a mapping whose anchors form a cycle) stands where
+    // the person's first frame has it.
+    for (std::size_t j = 0; j < done.size(); ++j) {
+      if (!done[j]) body[j] = first[j];
     }
     for (int j = 0; j < kit::kJointCount; ++j) {
       const Eigen::Vector3d& p = body[static_cast<std::size_t>(j)];  // m, z up, x forward

@@ -192,7 +192,7 @@ IkTargetFrames resample_targets(const IkTargetFrames& targets,
                                 const std::vector<IkTargetKind>& kinds, const TimeScaling& scaling,
                                 double dt) {
   const Eigen::Index n = targets.rows();
-  if (static_cast<Eigen::Index>(scaling.frame_times.size()) != n ||
+  if (n == 0 || static_cast<Eigen::Index>(scaling.frame_times.size()) != n ||
       targets.cols() != 3 * static_cast<Eigen::Index>(kinds.size())) {
     throw std::invalid_argument("resample_targets: shapes do not match");
   }

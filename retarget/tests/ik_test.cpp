@@ -331,6 +331,36 @@ TEST(IkTrajectory, AdversarialTargetsNeverBreakALimit) {
   }
 }
 
+// Singularity damping: with the arms hanging straight, a shoulder's twist moves the hand
+// nowhere (zero leverage) and gets damping + singular_damping; the elbow, with the forearm as its
+// lever, gets the plain damping. Read off the damping rows of the Jacobian (weight / time step).
+TEST(IkSolver, AJointWithoutLeverageIsDampedMore) {
+  const Mapping m =
+      load_mapping(std::filesystem::path(JL2P_CONFIG_DIR) / "robots/upper_body_11dof_mapping.yaml");
+  IkOptions options = m.ik;
+  options.damping_weight = 0.1;
+  options.singular_damping = 3.0;
+  IkSolver solver(*m.model, m.ik_targets, options);
+  solver.set_time_step(0.08);
+  const Eigen::VectorXd rest = m.model->rest_pose();
+  const std::vector<double> desired = solver.measure(rest);
+  std::vector<StepBounds> bounds;
+  for (const JointLimits& l : m.model->dof_limits()) bounds.push_back({l.lower, l.upper});
+  Eigen::VectorXd q = rest;
+  solver.solve(desired.data(), rest, rest, bounds, q);
+  Eigen::VectorXd residuals;
+  IkJacobian jacobian;
+  solver.evaluate(desired.data(), rest, rest, q, residuals, jacobian);
+  const int dof = m.model->dof_count();
+  const Eigen::Index first_regulariser = jacobian.rows() - 3 * dof;
+  const auto damping_of = [&](const char* joint) {
+    const int j = *m.model->find_dof(joint);
+    return jacobian(first_regulariser + 3 * j + 1, j) * 0.08;  // rows: smoothness, damping, rest
+  };
+  EXPECT_NEAR(damping_of("l_shoulder_yaw"), 0.1 + 3.0, 1e-6);
+  EXPECT_NEAR(damping_of("l_elbow"), 0.1, 1e-9);
+}
+
 TEST(IkTrajectory, StartsAtTheStartPoseAndRampsWithinLimits) {
   const RobotModel model = test_arm();
   IkSolver solver(model, arm_targets(model));

@@ -45,7 +45,11 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("keypoint error (mm): median"));
   // Time scaling may stretch the 121 frames a little (the wave's peaks ask over 90% of a limit).
-  EXPECT_THAT(r.out, HasSubstr("unreachable frames: 0 of 12"));
+  const std::string count = "unreachable frames: 0 of ";
+  ASSERT_THAT(r.out, HasSubstr(count));
+  const int frames = std::stoi(r.out.substr(r.out.find(count) + count.size()));
+  EXPECT_GE(frames, 121);
+  EXPECT_LE(frames, 130);
   EXPECT_THAT(r.out, HasSubstr("time scaling: auto"));
   EXPECT_THAT(r.out, HasSubstr("follows the human motion: yes"));
   EXPECT_THAT(read_file(path("traj.csv")), HasSubstr("revolute joints deg, deg/s, deg/s^2"));
@@ -68,8 +72,8 @@ TEST_F(RetargetCli, CtrlCStopsALongRetargetAndWritesNothing) {
                                                  "retargeting ", SIGINT, 0.3);
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_TRUE(is_one_error_line(r)) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("interrupted: retargeting stopped at frame "));
-  EXPECT_THAT(r.err, HasSubstr(" of 108001; nothing written"));
+  EXPECT_THAT(r.err, HasSubstr("interrupted: retargeting of 108001 frames stopped after "));
+  EXPECT_THAT(r.err, HasSubstr(" IK solves; nothing written"));
   for (const auto& entry : std::filesystem::directory_iterator(dir_.path())) {
     EXPECT_EQ(entry.path().filename().string().find("o.csv"), std::string::npos) << entry.path();
   }

@@ -20,7 +20,7 @@ constexpr int kMaxKeyFrames = 64;
 
 // One frame seen along an axis: page x = (across - root's) * scale, page y = -(up - lowest)
 // * scale, nearer (larger `depth`) drawn on top. Side: across z, up y, depth -x (from the
-// performer's right); front: across x, up y, depth z (facing them); top: across x, up z,
+// performer's right); front: across x, up y, depth z (facing them); top: across -x, up z,
 // depth y (from above).
 struct CellView {
   SheetView kind;
@@ -30,7 +30,10 @@ struct CellView {
   double origin_x;  // canvas: where the root's `across` lands
   double bottom_y;  // canvas: where `lowest` lands
   double across(const Eigen::Vector3d& p) const {
-    return kind == SheetView::kSide ? p.z() - root.z() : p.x() - root.x();
+    if (kind == SheetView::kSide) return p.z() - root.z();
+    // Facing the performer their left (+x) is on the page's right; from above, with forward up
+    // the page, it is on the left.
+    return kind == SheetView::kFront ? p.x() - root.x() : root.x() - p.x();
   }
   double up(const Eigen::Vector3d& p) const {
     return kind == SheetView::kTop ? p.z() - root.z() : p.y();

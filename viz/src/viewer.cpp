@@ -173,7 +173,8 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
     std::vector<Eigen::Vector3d> local;
   };
   std::vector<VisualCorners> visual_corners;
-  // Bodies: a capsule per visible segment, 3.5% of the robot's height at rest thick (10-45 mm).
+  // Bodies: a capsule per visible segment, of radius 3.5% of the robot's height at rest (10-45
+  // mm).
   {
     const auto rest = frame_positions(model, model.rest_pose());
     double low = 0.0, high = 0.0;

@@ -62,7 +62,10 @@ void place_limb(const Motion& input, int frame, const Limb& limb,
   const Vec3 bend = input.joint(frame, limb.middle) - input.joint(frame, limb.root);
   Vec3 reach = input.joint(frame, limb.end) - root;
   double d = reach.norm();
-  const Vec3 along = d > kNoDirectionMm ? Vec3(reach / d) : Vec3(bend.normalized());
+  // Reach, else the thigh's direction, else straight down (a leg collapsed onto its hip).
+  const Vec3 along = d > kNoDirectionMm             ? Vec3(reach / d)
+                     : bend.norm() > kNoDirectionMm ? Vec3(bend.normalized())
+                                                    : Vec3(-Vec3::UnitY());
   // Within [|upper - lower|, upper + lower], kept off both ends by a hair (no NaN in acos).
   const double shortest = std::abs(upper - lower) + 1e-9;
   const double longest = upper + lower - 1e-9;

@@ -65,6 +65,11 @@ void ProgressBar::advance(std::size_t steps) {
   }
 }
 
+void ProgressBar::set_total(std::size_t total) {
+  const std::lock_guard lock(mutex_);
+  total_ = total;
+}
+
 void ProgressBar::set_status(std::string status) {
   const std::lock_guard lock(mutex_);
   status_ = std::move(status);

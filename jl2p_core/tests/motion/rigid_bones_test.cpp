@@ -58,7 +58,7 @@ TEST(RigidBones, LegsKeepTheirAnklesWhereTheRigidLegReachesThem) {
   for (int f = 0; f < rigid.frame_count(); ++f) {
     // Along the bone: the thighs stretch, the shins shrink.
     for (const auto& [root, middle] :
-         {std::pair{kit::kLH, kit::kLK}, std::pair{kit::kRS, kit::kRE}}) {
+         {std::pair{kit::kLH, kit::kLK}, std::pair{kit::kRH, kit::kRK}}) {
       const Eigen::Vector3d bone = (rigid.joint(f, middle) - rigid.joint(f, root)).normalized();
       stretched.set_joint(f, middle, rigid.joint(f, middle) + 30.0 * std::sin(0.7 * f) * bone);
     }

@@ -29,6 +29,8 @@ class ProgressBar {
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   void advance(std::size_t steps = 1);
+  // A better estimate of the total (work whose size shows as it goes).
+  void set_total(std::size_t total);
   // Free text shown after the counts, e.g. "loss 0.182  T 8".
   void set_status(std::string status);
   // Prints the final line; later calls do nothing.

@@ -55,8 +55,10 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
 // The IK solution of every frame under position limits only (the geometric path a time
 // scaling then times, see time_scaling.hpp): frame 0 refined from the start pose (the rest
 // pose if empty), each next frame warm-started from the last. Rows = frames, dt apart.
+// `on_frame` as IkTrajectoryOptions::on_frame.
 Eigen::MatrixXd solve_ik_path(IkSolver& solver, const IkTargetFrames& targets, double dt,
-                              const Eigen::VectorXd& start_pose = {});
+                              const Eigen::VectorXd& start_pose = {},
+                              const std::function<void(std::size_t, std::size_t)>& on_frame = {});
 
 // Backward finite differences of positions (rows = steps, dt apart): velocity and
 // acceleration of step 0 are zero (the robot starts standing still).

@@ -29,7 +29,8 @@ struct RetargetOptions {
   bool rigid_bones = true;     // fit the motion to constant bone lengths first
   double rate_hz = 0.0;        // output rate; 0 keeps the motion's frame rate
   Eigen::VectorXd start_pose;  // the robot's current pose (model joints incl. base); empty: rest
-  // After each solved frame: (frames done, frames in all); may throw to stop (see
+  // After each solved frame: (frames done, frames in all, over both solves with time scaling;
+  // the total grows once the second solve's length is known); may throw to stop (see
   // IkTrajectoryOptions::on_frame).
   std::function<void(std::size_t, std::size_t)> on_frame;
 };

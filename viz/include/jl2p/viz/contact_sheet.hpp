@@ -4,8 +4,8 @@
 // Each key frame is an orthographic view of the KIT skeleton, by default from the side (the
 // performer's right at frame 0: forward (+z) to the right, up (+y) up, the floor (y = 0) as a
 // line); from the front (facing the performer: their left (+x) to the right, up up; a wave in
-// the frontal plane shows here) or from the top (their left to the right, forward up). The view
-// is centred on the frame's root, so a walk stays in its cell; all cells share one scale. The
+// the frontal plane shows here) or from the top (forward up, so their left is on the left). The
+// view is centred on the frame's root, so a walk stays in its cell; all cells share one scale. The
 // right side of the body is drawn red, the left blue, the spine dark grey, the nearer on top.
 // Under each cell: the frame's time in seconds, its number, and its label when the motion has
 // labels. At most 8 cells per row; more key frames wrap onto further rows.

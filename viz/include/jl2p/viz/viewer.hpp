@@ -34,8 +34,8 @@
 namespace jl2p::viz {
 
 // A body of the robot as the viewer draws it: a capsule along the kinematic chain, from a
-// point to its parent point (mm). Sides by the name of the point: l_/left_ left (blue), r_/right_
-// right (red), else centre (grey).
+// point's parent point (`from`) to the point (`to`), `radius_mm` thick on each side. Sides by the
+// name of the point: l_/left_ left (blue), r_/right_ right (red), else centre (grey).
 struct RobotBody {
   int from = 0, to = 0;  // indices into RobotAnimation::point_names
   double radius_mm = 20.0;
