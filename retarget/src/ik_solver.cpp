@@ -203,10 +203,9 @@ struct IkSolver::Problem {
   IkJacobian jacobian;
   Eigen::VectorXd gradient;
   std::vector<Eigen::Index> position_rows;  // residual rows of the position targets
-  // Per configuration value: its joint and the frames of the position targets it moves.
-  std::vector<int> joint_of_value;
-  std::vector<std::vector<int>> position_frames_below;
-  std::unique_ptr<KinematicsWorkspace<double>> workspace;  // of the singularity check
+  // Per configuration value: whether it is a revolute joint with a lever on a position target
+  // (a target it moves that is not fixed at its own origin); only those get singularity damping.
+  std::vector<bool> has_lever;
 };
 
 IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOptions options)
@@ -242,20 +241,26 @@ IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOpt
   problem_->cost = cost;
   problem_->problem.AddResidualBlock(cost, nullptr, problem_->x.data());
   problem_->held.assign(static_cast<std::size_t>(dof), HeldAt::kFree);
-  problem_->joint_of_value.assign(static_cast<std::size_t>(dof), -1);
-  problem_->position_frames_below.assign(static_cast<std::size_t>(dof), {});
-  problem_->workspace = std::make_unique<KinematicsWorkspace<double>>(model_);
-  for (std::size_t j = 0; j < model_.joints().size(); ++j) {
-    const int value = model_.joints()[j].dof;
-    if (value >= 0) problem_->joint_of_value[static_cast<std::size_t>(value)] = static_cast<int>(j);
-  }
+  // A frame at a joint's origin, with only joints at the same point in between, never moves
+  // with it (an ankle's target at the ankle): no lever. (Rigid offsets: measured at rest.)
+  problem_->has_lever.assign(static_cast<std::size_t>(dof), false);
+  const auto rest = frame_positions(model_, model_.rest_pose());
   for (const IkTarget& t : targets_) {
     if (t.kind != IkTargetKind::kPosition) continue;
     for (const int frame : {t.frame, t.anchor}) {
       if (frame < 0) continue;
-      for (const int joint : moving_joints_above(model_, frame)) {
-        const int value = model_.joints()[static_cast<std::size_t>(joint)].dof;
-        problem_->position_frames_below[static_cast<std::size_t>(value)].push_back(frame);
+      const std::vector<int> above = moving_joints_above(model_, frame);
+      // Joints from the frame's nearest upwards: while every joint so far sits within
+      // kMinLeverArmM of the frame (an ankle's pitch and roll at the ankle), none has a lever.
+      bool all_at_frame = true;
+      for (const int index : above) {
+        const RobotJoint& joint = model_.joints()[static_cast<std::size_t>(index)];
+        // A link's own frame has the link's index.
+        const Eigen::Vector3d origin = rest[static_cast<std::size_t>(joint.child_link)];
+        all_at_frame =
+            all_at_frame && (rest[static_cast<std::size_t>(frame)] - origin).norm() < kMinLeverArmM;
+        if (joint.kind == JointKind::kRevolute && !all_at_frame)
+          problem_->has_lever[static_cast<std::size_t>(joint.dof)] = true;
       }
     }
   }
@@ -373,24 +378,12 @@ void IkSolver::update_singular_damping(const double* desired, const Eigen::Vecto
   Problem& p = *problem_;
   const int dof = model_.dof_count();
   evaluate(desired, prediction, previous, q, p.residuals, p.jacobian);
-  forward_kinematics(model_, q.data(), *p.workspace);
   for (int j = 0; j < dof; ++j) {
-    // A joint only counts as near a singularity when a position target it moves is off its
-    // origin (an ankle's target at the ankle never moves with it).
-    const RobotJoint& joint =
-        model_.joints()[static_cast<std::size_t>(p.joint_of_value[static_cast<std::size_t>(j)])];
-    const Eigen::Vector3d origin =
-        p.workspace->link_translation[static_cast<std::size_t>(joint.child_link)];
-    bool has_lever = false;
-    for (const int frame : p.position_frames_below[static_cast<std::size_t>(j)]) {
-      has_lever = has_lever ||
-                  (frame_position(model_, *p.workspace, frame) - origin).norm() >= kMinLeverArmM;
-    }
     double squared = 0.0;
     for (const Eigen::Index row : p.position_rows)
       squared += p.jacobian(row, j) * p.jacobian(row, j);
     const double leverage = std::sqrt(squared);
-    const double shortfall = joint.kind == JointKind::kRevolute && has_lever
+    const double shortfall = p.has_lever[static_cast<std::size_t>(j)]
                                  ? std::max(0.0, 1.0 - leverage / kFullLeverage)
                                  : 0.0;
     p.data.damping_weights[j] =
