@@ -1,8 +1,9 @@
 // Retargeting throughput on one core: human motion frames per second through retarget_motion
 // for the example robots, on procedural human motions (arm wave, walking), with the keypoint
-// error reached (median and 95th percentile, mm, position targets) and the time scale. Targets: 5,000 frames/s for the 11-DOF upper body,
-// 2,000 frames/s for the 20-DOF humanoid (26 with its floating base). `ceres_iterations` is
-// the mean per frame, summed over the active-set rounds of IkSolver::solve.
+// error reached (median and 95th percentile, mm, position targets) and the time scale. Targets:
+// 5,000 frames/s for the 11-DOF upper body, 2,000 frames/s for the 20-DOF humanoid (26 with its
+// floating base). `ceres_iterations` is the mean per frame, summed over the active-set rounds of
+// IkSolver::solve.
 //
 //   build-release/bench/jl2p_bench_retarget --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
