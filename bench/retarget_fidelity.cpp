@@ -19,7 +19,6 @@
 #include "fidelity_measures.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
-#include "jl2p/motion/rigid_bones.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace {
@@ -53,8 +52,7 @@ void run(const std::vector<std::string>& sentences, const std::vector<Motion>& m
       const RetargetResult r = retarget_motion(mapping, motion, "sentence", options);
       totals.seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const Motion used = baseline ? motion : fit_rigid_bones(motion, "sentence").motion;
-      const testing::FidelityMeasures m = testing::measure_fidelity(spec, mapping, used, r);
+      const testing::FidelityMeasures m = testing::measure_fidelity(spec, mapping, r);
       std::printf("%-17s %-36s %8.1f %-16s %8.1f %7.0f%% %-16s %4d/%-4d %8.1f %6.2f\n",
                   spec.robot.c_str(), sentences[static_cast<std::size_t>(s)].c_str(),
                   m.worst_yaw_excess_deg, m.worst_yaw_joint.c_str(), m.worst_still_range_deg,

@@ -7,7 +7,6 @@
 #include "command_registry.hpp"
 #include "eval_plots.hpp"
 #include "jl2p/eval/evaluate.hpp"
-#include "jl2p/motion/rigid_bones.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/retarget/robot_view.hpp"
 #include "jl2p/util/atomic_file.hpp"
@@ -105,15 +104,13 @@ void run_eval(const EvalFlags& f) {
   std::optional<eval::RobotView> robot;
   if (!f.robot.empty()) {
     mapping = load_mapping(resolve_robot_mapping(f.robot, "--robot"));
+    RetargetOptions options;
+    options.time_scaling = parse_time_scaling_mode(f.time_scaling, "--time-scaling");
     robot = eval::RobotView{
         mapping->model->name(),
-        [&mapping, &f](const Motion& generated) {
-          const Motion rigid = fit_rigid_bones(generated, "generated motion").motion;
-          RetargetOptions options;  // the bones are rigid already
-          options.rigid_bones = false;
-          options.time_scaling = parse_time_scaling_mode(f.time_scaling, "--time-scaling");
+        [&mapping, options](const Motion& generated) {
           return robot_motion_as_person(
-              *mapping, rigid, retarget_motion(*mapping, rigid, "generated motion", options));
+              *mapping, retarget_motion(*mapping, generated, "generated motion", options));
         },
         [&mapping](const Meaning& meaning) { return robot_can_show(*mapping, meaning); }};
   }

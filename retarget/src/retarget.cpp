@@ -22,13 +22,13 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
                                const std::string& source, const RetargetOptions& options) {
   RetargetResult result;
   result.time_scaling = options.time_scaling;
-  const Motion* human = &motion;
-  RigidBonesFit fit;
+  result.human = motion;
   if (options.rigid_bones) {
-    fit = fit_rigid_bones(motion, source);
+    RigidBonesFit fit = fit_rigid_bones(motion, source);
     result.rigid_bones_change_mm = fit.max_change_mm;
-    human = &fit.motion;
+    result.human = std::move(fit.motion);
   }
+  const Motion* human = &result.human;
   result.mapped = map_motion(mapping, *human, source);
   result.human_duration_s = human->duration_s();
   IkSolver solver(*mapping.model, mapping.ik_targets, mapping.ik);

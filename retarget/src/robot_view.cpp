@@ -28,8 +28,8 @@ Body person_at(const HumanFrames& human, double s) {
 
 }  // namespace
 
-Motion robot_motion_as_person(const Mapping& mapping, const Motion& human,
-                              const RetargetResult& result) {
+Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& result) {
+  const Motion& human = result.human;
   const HumanFrames person = human_in_robot_frame(human);
   const RobotModel& model = *mapping.model;
   const auto rest = frame_positions(model, model.rest_pose());

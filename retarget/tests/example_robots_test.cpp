@@ -9,15 +9,10 @@
 #include "jl2p/retarget/resample.hpp"
 #include "jl2p/retarget/retarget.hpp"
 #include "limit_check.hpp"
+#include "shipped_mapping.hpp"
 
 namespace jl2p {
 namespace {
-
-const std::filesystem::path kRobots = std::filesystem::path(JL2P_CONFIG_DIR) / "robots";
-
-Mapping mapping_of(const std::string& name) {
-  return load_mapping(kRobots / (name + "_mapping.yaml"));
-}
 
 // Every exported sample of the knots and of the 100 Hz resampling is within limits.
 void expect_within_limits(const Mapping& m, const RetargetResult& r) {
@@ -38,7 +33,7 @@ Eigen::Vector3d frame_at(const Mapping& m, const RetargetResult& r, int step,
 }
 
 TEST(ExampleRobots, UpperBody11DofRaisesItsRightArmToWave) {
-  const Mapping m = mapping_of("upper_body_11dof");
+  const Mapping m = testing::shipped_mapping("upper_body_11dof");
   EXPECT_EQ(m.model->dof_count(), 11);
   const RetargetResult r = retarget_motion(m, testing::arm_wave(), "wave");
   expect_within_limits(m, r);
@@ -62,7 +57,7 @@ TEST(ExampleRobots, UpperBody11DofRaisesItsRightArmToWave) {
 
 TEST(ExampleRobots, UpperBody11DofIgnoresTheWalkersHeading) {
   // A fixed base sees the body in its own heading: walking in a circle does not turn the torso.
-  const Mapping m = mapping_of("upper_body_11dof");
+  const Mapping m = testing::shipped_mapping("upper_body_11dof");
   const RetargetResult r = retarget_motion(m, testing::walk(4.0, 30.0, 800.0, 1.2), "walk");
   expect_within_limits(m, r);
   const int yaw = *m.model->find_dof("torso_yaw");
@@ -71,7 +66,7 @@ TEST(ExampleRobots, UpperBody11DofIgnoresTheWalkersHeading) {
 }
 
 TEST(ExampleRobots, Humanoid20DofWalksForwardWithFeetOnTheFloor) {
-  const Mapping m = mapping_of("humanoid_20dof");
+  const Mapping m = testing::shipped_mapping("humanoid_20dof");
   EXPECT_EQ(m.robot->dof_count(), 20);
   EXPECT_EQ(m.model->dof_count(), 26);  // + floating base
   const double seconds = 4.0;
@@ -94,10 +89,10 @@ TEST(ExampleRobots, Humanoid20DofWalksForwardWithFeetOnTheFloor) {
 }
 
 TEST(ExampleRobots, So100ArmFollowsTheRightWristAndItsUrdfMatchesItsYaml) {
-  const Mapping m = mapping_of("so100_arm");
+  const Mapping m = testing::shipped_mapping("so100_arm");
   EXPECT_EQ(m.model->dof_count(), 5);
   EXPECT_EQ(std::filesystem::path(m.robot->source()).extension(), ".urdf");
-  const RobotModel yaml = load_robot_model(kRobots / "so100_arm.yaml");
+  const RobotModel yaml = load_robot_model(testing::kShippedRobots / "so100_arm.yaml");
   EXPECT_EQ(yaml.dof_names(), m.robot->dof_names());
   std::mt19937 rng(5);
   for (int trial = 0; trial < 20; ++trial) {
@@ -125,7 +120,7 @@ TEST(ExampleRobots, So100ArmFollowsTheRightWristAndItsUrdfMatchesItsYaml) {
 }
 
 TEST(ExampleRobots, WheeledArmDrivesWhereTheHumanWalks) {
-  const Mapping m = mapping_of("wheeled_arm");
+  const Mapping m = testing::shipped_mapping("wheeled_arm");
   EXPECT_EQ(m.model->dof_count(), 7);  // base_x, base_y, base_yaw + 4 arm joints
   const RetargetResult straight = retarget_motion(m, testing::walk(4.0, 30.0, 800.0), "walk");
   expect_within_limits(m, straight);

@@ -188,9 +188,9 @@ struct FidelityMeasures {
 inline constexpr double kStillLimbMm = 100.0;
 
 inline FidelityMeasures measure_fidelity(const FidelitySpec& spec, const Mapping& mapping,
-                                         const Motion& human_motion, const RetargetResult& r) {
+                                         const RetargetResult& r) {
   FidelityMeasures out;
-  const HumanFrames human = human_in_robot_frame(human_motion);
+  const HumanFrames human = human_in_robot_frame(r.human);
   const RobotModel& model = *mapping.model;
   for (const YawJoint& y : spec.yaw_joints) {
     const int dof = *model.find_dof(y.joint);

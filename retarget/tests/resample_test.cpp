@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "jl2p/testing/input_error.hpp"
 #include "jl2p/retarget/limit_bounds.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "limit_check.hpp"
 
 namespace jl2p {

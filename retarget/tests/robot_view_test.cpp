@@ -6,20 +6,13 @@
 
 #include "human_motion.hpp"
 #include "jl2p/data/checker.hpp"
-#include "jl2p/motion/rigid_bones.hpp"
+#include "shipped_mapping.hpp"
 
 namespace jl2p {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(JL2P_CONFIG_DIR) / "robots";
-
-Mapping mapping_of(const std::string& name) {
-  return load_mapping(kRobots / (name + "_mapping.yaml"));
-}
-
 Motion seen_on(const Mapping& mapping, const Motion& person) {
-  const Motion rigid = fit_rigid_bones(person, "person").motion;
-  return robot_motion_as_person(mapping, rigid, retarget_motion(mapping, person, "person"));
+  return robot_motion_as_person(mapping, retarget_motion(mapping, person, "person"));
 }
 
 Meaning meaning_of(Action action, Direction direction = Direction::kNone, Side side = Side::kNone) {
@@ -31,7 +24,7 @@ Meaning meaning_of(Action action, Direction direction = Direction::kNone, Side s
 }
 
 TEST(RobotView, AHumanoidTakesThePersonsStepsAsFarAsThePersonScaledToTheirSize) {
-  const Mapping m = mapping_of("humanoid_20dof");
+  const Mapping m = testing::shipped_mapping("humanoid_20dof");
   for (const double turn_rad_s : {0.0, 0.4}) {  // straight, and turning left 92 deg
     const Motion person = testing::walk(4.0, 30.0, 800.0, turn_rad_s);
     const Motion robot = seen_on(m, person);
@@ -57,7 +50,7 @@ TEST(RobotView, AHumanoidTakesThePersonsStepsAsFarAsThePersonScaledToTheirSize) 
 }
 
 TEST(RobotView, AFixedBaseRobotDoesNotWalkWhateverThePersonDoes) {
-  const Mapping m = mapping_of("upper_body_11dof");
+  const Mapping m = testing::shipped_mapping("upper_body_11dof");
   const Motion robot = seen_on(m, testing::walk(4.0, 30.0, 800.0));
   const double travel =
       (robot.joint(robot.frame_count() - 1, kit::kRoot) - robot.joint(0, kit::kRoot)).norm();
@@ -68,7 +61,7 @@ TEST(RobotView, AFixedBaseRobotDoesNotWalkWhateverThePersonDoes) {
 TEST(RobotView, TheRaisedWavingArmIsRaisedOnTheRobotToo) {
   const Motion person = testing::arm_wave(6.0, 30.0);
   for (const char* name : {"upper_body_11dof", "humanoid_20dof"}) {
-    const Motion robot = seen_on(mapping_of(name), person);
+    const Motion robot = seen_on(testing::shipped_mapping(name), person);
     const BodyEstimate body = estimate_body(person);
     const MotionMeasurements p = measure(person, 0, person.frame_count(), body);
     const MotionMeasurements r = measure(robot, 0, robot.frame_count(), estimate_body(robot));
@@ -80,10 +73,10 @@ TEST(RobotView, TheRaisedWavingArmIsRaisedOnTheRobotToo) {
 }
 
 TEST(RobotView, WhatEachShippedRobotCanShow) {
-  const Mapping upper = mapping_of("upper_body_11dof");
-  const Mapping humanoid = mapping_of("humanoid_20dof");
-  const Mapping arm = mapping_of("so100_arm");
-  const Mapping wheeled = mapping_of("wheeled_arm");
+  const Mapping upper = testing::shipped_mapping("upper_body_11dof");
+  const Mapping humanoid = testing::shipped_mapping("humanoid_20dof");
+  const Mapping arm = testing::shipped_mapping("so100_arm");
+  const Mapping wheeled = testing::shipped_mapping("wheeled_arm");
   const Meaning wave_left = meaning_of(Action::kWave, Direction::kNone, Side::kLeft);
   const Meaning wave_right = meaning_of(Action::kWave, Direction::kNone, Side::kRight);
   const Meaning walk = meaning_of(Action::kWalk, Direction::kForward);

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "jl2p/testing/input_error.hpp"
 #include "jl2p/retarget/start_pose.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/atomic_file.hpp"
 

@@ -10,7 +10,6 @@
 #include "fidelity_measures.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
-#include "jl2p/motion/rigid_bones.hpp"
 
 namespace jl2p {
 namespace {
@@ -60,8 +59,7 @@ void expect_within(const std::string& robot, const Bounds& bounds,
   for (const int s : spec->sentences) {
     const Motion& motion = motions[static_cast<std::size_t>(s)];
     const RetargetResult r = retarget_motion(mapping, motion, "sentence");
-    const testing::FidelityMeasures m =
-        testing::measure_fidelity(*spec, mapping, fit_rigid_bones(motion, "sentence").motion, r);
+    const testing::FidelityMeasures m = testing::measure_fidelity(*spec, mapping, r);
     const std::string what =
         robot + ": " + testing::fidelity_sentences()[static_cast<std::size_t>(s)];
     EXPECT_LE(m.worst_yaw_excess_deg, bounds.yaw_excess_deg) << what << " " << m.worst_yaw_joint;
@@ -95,8 +93,7 @@ TEST_F(RetargetFidelity, HumanoidMeetsTheTargetsButTheStillLegsShowThePersonsKne
   const Mapping mapping = mapping_of("humanoid_20dof");
   for (const int s : arms.sentences) {
     const RetargetResult r = retarget_motion(mapping, motion(s), "sentence");
-    const testing::FidelityMeasures m =
-        testing::measure_fidelity(arms, mapping, fit_rigid_bones(motion(s), "sentence").motion, r);
+    const testing::FidelityMeasures m = testing::measure_fidelity(arms, mapping, r);
     EXPECT_LE(m.worst_still_range_deg, 15.0) << s << " " << m.worst_still_joint;
     EXPECT_LE(m.worst_still_velocity_share, 0.30) << s;
   }

@@ -19,9 +19,8 @@
 
 namespace jl2p {
 
-// `human` is the motion retarget_motion was given (bones made rigid as it does, when it did).
-Motion robot_motion_as_person(const Mapping& mapping, const Motion& human,
-                              const RetargetResult& result);
+// The person's proportions and first pose come from `result.human`.
+Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& result);
 
 // Whether the robot's mapping follows what the meaning's actions need: waves and raised arms the
 // stated side's wrists; walking, turning and circles a root that moves over the floor; jumps,
