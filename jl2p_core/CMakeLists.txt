@@ -49,6 +49,7 @@ target_sources(jl2p_core PRIVATE
   src/model/model_file.cpp
   src/model/text_to_motion.cpp
   src/model/jl2p_model.cpp
+  src/model/sequence_model.cpp
   src/model/trainer.cpp
   src/model/training_step.cpp
   src/text/tokenizer.cpp

@@ -46,6 +46,7 @@ jl2p_add_test(jl2p_core_nn_tests
 jl2p_add_test(jl2p_core_model_tests
   SOURCES
     model/jl2p_model_test.cpp
+    model/sequence_model_test.cpp
     model/trainer_test.cpp
   DEPS jl2p_core nlohmann_json::nlohmann_json)
 
@@ -66,3 +67,5 @@ jl2p_add_test(jl2p_core_eval_tests
     eval_t_test_test.cpp
     eval_report_test.cpp
   DEPS jl2p_core)
+# The model tests read the shipped model file (a version 1 file must still load).
+target_compile_definitions(jl2p_core_model_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

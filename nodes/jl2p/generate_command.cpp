@@ -9,6 +9,7 @@
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "option_checks.hpp"
 #include "shipped_file.hpp"
 
 namespace jl2p::cli {
@@ -40,9 +41,9 @@ std::vector<std::filesystem::path> output_paths(const std::string& out, std::siz
 void register_generate_command(CommandRegistry& registry) {
   auto sentences = std::make_shared<std::vector<std::string>>();
   auto model_path =
-      std::make_shared<std::string>(shipped_file("models/jl2p_procedural.jl2pmodel").string());
+      std::make_shared<std::string>(shipped_file(kDefaultModelFile).string());
   auto out = std::make_shared<std::string>();
-  auto seconds = std::make_shared<double>(4.0);
+  auto seconds = std::make_shared<std::optional<double>>();  // nothing: the model's own
   auto force = std::make_shared<bool>(false);
   CLI::App& app = registry.add(
       "generate", "Generate motion from sentences with a trained model (BVH, CSV or JSON)", [=] {
@@ -70,6 +71,7 @@ void register_generate_command(CommandRegistry& registry) {
           const std::string source = "sentence " + std::to_string(motions.size() + 1);
           motions.push_back(fit_rigid_bones(raw, source).motion);
         }
+        log_duration_plans(generator.plans());
         for (std::size_t i = 0; i < motions.size(); ++i) {
           write_motion_file(paths[i], motions[i], overwrite);
           log_info("wrote ", paths[i].string(), " (", motions[i].frame_count(), " frames at ",
@@ -82,7 +84,10 @@ void register_generate_command(CommandRegistry& registry) {
   app.add_option("--out", *out,
                  "Output .bvh, .csv or .json; with several sentences a name with {n}")
       ->required();
-  app.add_option("--seconds", *seconds, "Length of each motion")->capture_default_str();
+  app.add_option("--seconds", *seconds,
+                 "Length of each motion (default: the model's predicted duration of each "
+                 "command; 4 s for a JL2P model)")
+      ->check(number_in(0, model::kMaxMotionSeconds, "seconds", true));
   app.add_flag("--force", *force, "Replace existing output files");
 }
 

@@ -1,6 +1,7 @@
 // `jl2p render MOTION|"sentence" [--model M] [--robot R] --out view.html [--sheet x.png]`: the
 // self-contained HTML viewer of a motion (and of its retargeted robot), and a contact sheet.
-// A first argument that is not an existing file is a sentence, generated with --model.
+// A first argument that is not an existing file is a sentence, generated with --model (default:
+// the shipped model).
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -18,14 +19,16 @@
 #include "jl2p/viz/contact_sheet.hpp"
 #include "jl2p/viz/file_names.hpp"
 #include "jl2p/viz/viewer.hpp"
+#include "option_checks.hpp"
+#include "shipped_file.hpp"
 
 namespace jl2p::cli {
 namespace {
 
 struct RenderArgs {
   std::string input;
-  std::string model;
-  double seconds = 4.0;  // length of a generated motion
+  std::string model;              // empty: the shipped model
+  std::optional<double> seconds;  // of a generated motion; nothing: the model's own
   std::string robot;
   std::string out;
   std::string sheet;
@@ -48,22 +51,20 @@ RenderInput read_or_generate(const RenderArgs& args) {
     return {read_motion_file(args.input), std::filesystem::path(args.input).filename().string(),
             args.input};
   }
-  if (args.model.empty()) {
-    throw InputError(args.input, "no such motion file; to render a sentence pass --model MODEL");
-  }
-  const model::TrainedModel trained = model::TrainedModel::load(args.model);
+  const std::string model_path =
+      args.model.empty() ? shipped_file(kDefaultModelFile).string() : args.model;
+  const model::TrainedModel trained = model::TrainedModel::load(model_path);
   model::TextToMotion generator(trained);
   const std::vector<std::string> sentences{args.input};
-  log_info("generating ", args.seconds, " s for \"", args.input, "\" with ", args.model);
-  return {std::move(generator.generate(sentences, args.seconds).front()), args.input, "sentence"};
+  log_info("no motion file '", args.input, "': generating it as a sentence with ", model_path);
+  Motion motion = std::move(generator.generate(sentences, args.seconds).front());
+  log_duration_plans(generator.plans());
+  return {std::move(motion), args.input, "sentence"};
 }
 
 void run_render(const RenderArgs& args) {
   if (args.out.empty() && args.sheet.empty()) {
     throw InputError("--out", "give --out VIEW.html, --sheet SHEET.png or both");
-  }
-  if (!(args.seconds > 0 && std::isfinite(args.seconds))) {
-    throw InputError("--seconds", "must be a positive number of seconds");
   }
   if (!args.out.empty()) viz::check_viewer_file_name(args.out);
   if (!args.sheet.empty()) viz::check_picture_file_name(args.sheet);
@@ -109,9 +110,12 @@ void register_render_command(CommandRegistry& registry) {
   app.add_option("input", args->input,
                  "Motion file (.csv, .json, .bvh), or a sentence to generate with --model")
       ->required();
-  app.add_option("--model", args->model, "Trained model file, to render a sentence");
-  app.add_option("--seconds", args->seconds, "Length of a generated motion in seconds")
-      ->capture_default_str();
+  app.add_option("--model", args->model,
+                 "Trained model file, to render a sentence (default: the shipped model)");
+  app.add_option("--seconds", args->seconds,
+                 "Length of a generated motion in seconds (default: the model's predicted "
+                 "duration; 4 s for a JL2P model)")
+      ->check(number_in(0, model::kMaxMotionSeconds, "seconds", true));
   app.add_option("--robot", args->robot,
                  "Also show this robot: name (config/robots/NAME_mapping.yaml) or mapping .yaml");
   app.add_option("--out", args->out, "The viewer page: .html");

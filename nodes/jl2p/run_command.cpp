@@ -17,6 +17,7 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/trajectory_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
+#include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/viewer.hpp"
@@ -33,9 +34,9 @@ struct RunArgs {
   std::string motion;
   std::string trajectory;
   std::string robot;
-  std::string hardware = shipped_file("config/hardware/sim.yaml").string();
-  std::string model = shipped_file("models/jl2p_procedural.jl2pmodel").string();
-  double seconds = 4.0;
+  std::string hardware = shipped_file(kDefaultHardwareFile).string();
+  std::string model = shipped_file(kDefaultModelFile).string();
+  std::optional<double> seconds;  // nothing: the model's own
   bool dry_run = false;
   bool allow_limiting = false;
   std::string time_scaling = "auto";
@@ -244,8 +245,10 @@ void register_run_command(CommandRegistry& registry) {
   app.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")
       ->capture_default_str();
   app.add_option("--model", args->model, "Trained model (.jl2pmodel)")->capture_default_str();
-  app.add_option("--seconds", args->seconds, "Length of the generated motion, s")
-      ->capture_default_str();
+  app.add_option("--seconds", args->seconds,
+                 "Length of the generated motion, s (default: the model's predicted duration of "
+                 "the command; 4 s for a JL2P model)")
+      ->check(number_in(0, model::kMaxMotionSeconds, "seconds", true));
   app.add_option("--motion", args->motion,
                  "Play a human motion file instead (.csv, .json, .bvh; mm)");
   app.add_option("--trajectory", args->trajectory,

@@ -4,10 +4,11 @@
 // Parameter file (also loaded by the ROS launch file into the node's private namespace):
 //   robot: upper_body_11dof                    # robot name or mapping .yaml
 //   hardware: config/hardware/sim.yaml         # hardware config
-//   model: models/jl2p_procedural.jl2pmodel    # trained model
+//   model: models/jl2p_procedural.jl2pmodel    # trained model (default: the shipped one)
 //   execute: true                              # false: plan and publish, never move
 //   rate: 50                                   # Hz, joint_states publication, (0, 1000]
-//   seconds: 4                                 # length of a generated motion, (0, 600]
+//   seconds: 4                                 # length of a generated motion, (0, 600];
+//                                              # absent: the model's own (see RunSettings)
 // Relative paths are relative to the jl2p package root: the nearest directory above the file
 // that holds package.xml (else the file's own directory).
 //
@@ -23,16 +24,17 @@
 #include <vector>
 
 #include "jl2p/util/yaml.hpp"
+#include "defaults.hpp"
 
 namespace jl2p::run {
 
 struct NodeParameters {
   std::string robot;
-  std::filesystem::path hardware = "config/hardware/sim.yaml";
-  std::filesystem::path model = "models/jl2p_procedural.jl2pmodel";
+  std::filesystem::path hardware = cli::kDefaultHardwareFile;
+  std::filesystem::path model = cli::kDefaultModelFile;
   bool execute = true;
   double rate_hz = 50.0;
-  double seconds = 4.0;
+  std::optional<double> seconds;  // nothing: the model's own
   std::string time_scaling = "auto";  // auto | none
 };
 

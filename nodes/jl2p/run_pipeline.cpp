@@ -229,8 +229,8 @@ RunSession::RunSession(RunSettings settings)
       hardware_config_(hardware_for_robot(settings_.hardware, *mapping_.robot)) {
   hardware_config_.executor.allow_limiting =
       hardware_config_.executor.allow_limiting || settings_.allow_limiting;
-  if (!(settings_.seconds > 0.0 && settings_.seconds <= 600.0)) {
-    throw InputError("--seconds", "must be in (0, 600], got " + format_number(settings_.seconds));
+  if (settings_.seconds && !(*settings_.seconds > 0.0 && *settings_.seconds <= model::kMaxMotionSeconds)) {
+    throw InputError("--seconds", "must be in (0, 600], got " + format_number(*settings_.seconds));
   }
   if (settings_.dry_run) {
     clock_ = std::make_unique<hw::ManualClock>();
@@ -352,6 +352,8 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
   try {
     const std::vector<std::string> one{sentence};
     motions = text_to_motion_->generate(one, settings_.seconds);
+    for (const model::DurationPlan& duration : text_to_motion_->plans())
+      log_info(source, ": ", model::duration_plan_text(duration));
   } catch (const InputError& e) {
     // The model names the sentence by its index in a batch of one; the user knows it by `source`.
     std::string what = e.what();

@@ -25,6 +25,7 @@
 #include "jl2p/retarget/joint_trajectory.hpp"
 #include "jl2p/retarget/mapping.hpp"
 #include "jl2p/retarget/retarget.hpp"
+#include "defaults.hpp"
 
 namespace jl2p::model {
 struct TrainedModel;
@@ -37,9 +38,11 @@ class SharedHardware;
 
 struct RunSettings {
   std::string robot;  // robot name or mapping .yaml
-  std::filesystem::path hardware = "config/hardware/sim.yaml";
-  std::filesystem::path model = "models/jl2p_procedural.jl2pmodel";
-  double seconds = 4.0;  // length of a generated motion, (0, 600]
+  std::filesystem::path hardware = cli::kDefaultHardwareFile;
+  std::filesystem::path model = cli::kDefaultModelFile;
+  // Length of a generated motion, (0, 600]; nothing: the model's own (a sequence model's
+  // predicted duration of the command, 4 s for JL2P).
+  std::optional<double> seconds;
   bool dry_run = false;  // the sim on a manual clock: deterministic, faster than real time
   // Play trajectory files the limits cannot follow slowed within them (else refused); on top
   // of the hardware config's executor.allow_limiting.

@@ -7,8 +7,11 @@
 #include <array>
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "defaults.hpp"
 
 namespace jl2p::run {
 
@@ -16,9 +19,9 @@ class RunSession;
 
 struct RunServiceSettings {
   std::string robot;  // name or mapping .yaml
-  std::string hardware = "config/hardware/sim.yaml";
-  std::string model = "models/jl2p_procedural.jl2pmodel";
-  double seconds = 4.0;
+  std::string hardware = cli::kDefaultHardwareFile;
+  std::string model = cli::kDefaultModelFile;
+  std::optional<double> seconds;  // nothing: the model's own (see RunSettings)
   bool dry_run = false;
   std::string time_scaling = "auto";  // auto | none (see jl2p/retarget/retarget.hpp)
 };

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "defaults.hpp"
+
 namespace jl2p::cli {
 
 // `relative` (e.g. "models/jl2p_procedural.jl2pmodel") if it exists from the current folder,

@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
     const jl2p::run::RunServiceSettings defaults;
     std::string root, robot, hardware, model, frame_id, time_scaling = defaults.time_scaling;
     bool execute = true;
-    double rate = 50.0, seconds = defaults.seconds;
+    double rate = 50.0, seconds = 0.0;
     pnh.param<std::string>("package_root", root, "");
     if (!pnh.getParam("robot", robot) || robot.empty()) {
       throw jl2p::InputError("~robot", "is required (a robot name or mapping .yaml)");
@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
     pnh.param<std::string>("model", model, defaults.model);
     pnh.param("execute", execute, execute);
     pnh.param("rate", rate, rate);
-    pnh.param("seconds", seconds, seconds);
+    const bool seconds_given = pnh.getParam("seconds", seconds);  // else the model's own
     pnh.param<std::string>("time_scaling", time_scaling, time_scaling);
     pnh.param<std::string>("frame_id", frame_id, "world");
     if (!(rate > 0.0 && rate <= 1000.0)) throw jl2p::InputError("~rate", "must be in (0, 1000] Hz");
@@ -226,7 +226,7 @@ int main(int argc, char** argv) {
     settings.robot = robot_is_path ? resolve(root, robot) : robot;
     settings.hardware = resolve(root, hardware);
     settings.model = resolve(root, model);
-    settings.seconds = seconds;
+    if (seconds_given) settings.seconds = seconds;
     settings.time_scaling = time_scaling;  // checked by RunService: "auto" or "none"
     jl2p::ros_node::Node node(nh, settings, execute, rate, frame_id);
     ros::AsyncSpinner spinner(2);

@@ -141,12 +141,16 @@ TEST_F(VizCli, RenderRefusesExistingOutputsAndBadNamesBeforeWritingAnything) {
   EXPECT_THAT(nothing.err, HasSubstr("--out"));
 }
 
-TEST_F(VizCli, RenderOfASentenceNeedsAModelAndGeneratesWithOne) {
-  const auto no_model = run_jl2p({"render", "a person walks forward", "--out", path("s.html")});
-  EXPECT_EQ(no_model.exit_code, 2);
-  EXPECT_TRUE(is_one_error_line(no_model));
-  EXPECT_THAT(no_model.err, HasSubstr("a person walks forward: no such motion file; to render a "
-                                      "sentence pass --model MODEL"));
+TEST_F(VizCli, RenderOfASentenceGeneratesWithTheShippedModelOrTheOneGiven) {
+  const auto shipped = run_jl2p({"render", "a person walks forward", "--out", path("s.html")});
+  EXPECT_EQ(shipped.exit_code, 0) << shipped.err;
+  EXPECT_TRUE(std::filesystem::exists(path("s.html")));
+  const auto missing = run_jl2p({"render", "a person walks forward", "--model",
+                                 path("none.jl2pmodel"), "--out", path("n.html")});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(missing));
+  EXPECT_THAT(missing.err, HasSubstr("none.jl2pmodel"));
+  EXPECT_FALSE(std::filesystem::exists(path("n.html")));
   // A tiny model (one epoch on a small procedural corpus) is enough to exercise the path.
   ASSERT_EQ(run_jl2p({"data", "synth", "--out", path("corpus"), "--count", "40"}).exit_code, 0);
   const auto train = run_jl2p({"train", "--data", path("corpus"), "--out", path("tiny.jl2pmodel"),

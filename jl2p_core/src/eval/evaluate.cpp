@@ -1,6 +1,7 @@
 #include "jl2p/eval/evaluate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <exception>
 #include <mutex>
@@ -125,13 +126,22 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return frames_of(a) < frames_of(b); });
 
+  // A sequence model plans each command over its own predicted duration (clamped to what it was
+  // trained on): its motion for command following is that long, as a user gets it; for the
+  // position errors it is cut or held to the ground truth's length.
+  const bool plans_duration = model.kind == model::ModelKind::kSequence;
+  std::vector<double> planned_s(set.samples.size(), 0.0);
+  const auto planned_frames = [&](std::size_t i) {
+    return static_cast<std::size_t>(std::max(1.0, std::ceil(planned_s[i] * model.fps - 1e-9)));
+  };
   std::vector<Motion> generated(set.samples.size());
+  std::vector<Motion> commanded(plans_duration ? set.samples.size() : 0);
   std::atomic<std::size_t> next_batch{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const std::size_t batches = (order.size() + kBatchSize - 1) / kBatchSize;
   auto work = [&] {
-    model::GenerationWorkspace<float> workspace;
+    model::InferenceWorkspace workspace;
     try {
       for (std::size_t b = next_batch++; b < batches; b = next_batch++) {
         const std::size_t begin = b * kBatchSize;
@@ -146,14 +156,29 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
           first_frames.col(static_cast<Eigen::Index>(i - begin)) =
               first.row(0).transpose().cast<float>();
         }
-        const auto frames = static_cast<model::Index>(frames_of(order[end - 1]));
+        std::vector<double> batch_plans;
+        std::size_t longest = frames_of(order[end - 1]);
+        if (plans_duration) {
+          batch_plans = model::predict_durations(model, batch_sentences, workspace);
+          for (std::size_t i = begin; i < end; ++i) {
+            double& plan = batch_plans[i - begin];
+            plan = std::clamp(plan, model.min_duration_s, model.max_duration_s);
+            planned_s[order[i]] = plan;
+            longest = std::max(longest, planned_frames(order[i]));
+          }
+        }
         const std::vector<model::Matrix<float>> features =
-            model::generate<float>(*model.network, model.weights, batch_sentences, first_frames,
-                                   frames, model.window, workspace);
+            model::model_features(model, batch_sentences, first_frames,
+                                  static_cast<model::Index>(longest), batch_plans, workspace);
         for (std::size_t i = begin; i < end; ++i) {
           // Decoding is causal: the first frames of a longer generation are the shorter one's.
-          const model::Matrix<float> own = features[i - begin].leftCols(frames_of(order[i]));
-          generated[order[i]] = model::motion_from_model_features(model, own);
+          const model::Matrix<float>& all = features[i - begin];
+          generated[order[i]] = model::motion_from_model_features(
+              model, all.leftCols(static_cast<model::Index>(frames_of(order[i]))));
+          if (plans_duration) {
+            commanded[order[i]] = model::motion_from_model_features(
+                model, all.leftCols(static_cast<model::Index>(planned_frames(order[i]))));
+          }
         }
       }
     } catch (...) {
@@ -174,9 +199,11 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
     result.errors.add(truth, generated[i],
                       set.file.string() + ": sentence " + std::to_string(sample.sentence));
     if (set.meanings[sample.motion])
-      add_verdict(result, i, generated[i], *set.meanings[sample.motion]);
+      add_verdict(result, i, plans_duration ? commanded[i] : generated[i],
+                  *set.meanings[sample.motion]);
   }
-  if (robot != nullptr) result.robot = robot_following(*robot, set, generated, threads);
+  if (robot != nullptr)
+    result.robot = robot_following(*robot, set, plans_duration ? commanded : generated, threads);
   if (result.unknown_words > 0) {
     log_warn(result.name, ": ", result.unknown_words, " words of ", set.file.string(),
              " are not in the model's vocabulary (read as <unk>)");

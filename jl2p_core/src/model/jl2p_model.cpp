@@ -59,10 +59,11 @@ template <typename Scalar>
 void SentenceEncoder::backward(const ParameterBuffer<Scalar>& params,
                                SentenceEncoderCache<Scalar>& cache,
                                const Eigen::Ref<const Matrix<Scalar>>& dz,
-                               ParameterBuffer<Scalar>& grads) const {
+                               ParameterBuffer<Scalar>& grads,
+                               const Matrix<Scalar>* d_words) const {
   const bool train_embedding = grads.layout().entry(embedding_.weight()).trainable;
   lstm_.backward<Scalar>(params, cache.lstm, dz, grads,
-                         train_embedding ? &cache.d_embedded : nullptr);
+                         train_embedding ? &cache.d_embedded : nullptr, d_words);
   if (train_embedding) embedding_.backward<Scalar>(cache.packed_ids, cache.d_embedded, grads);
 }
 
@@ -180,7 +181,7 @@ ParameterBuffer<Scalar> Jl2pModel::initial_parameters(std::uint64_t seed) const 
       const ParameterBuffer<S>&, std::span<const Sentence>, SentenceEncoderCache<S>&) const;      \
   template void SentenceEncoder::backward<S>(const ParameterBuffer<S>&, SentenceEncoderCache<S>&, \
                                              const Eigen::Ref<const Matrix<S>>&,                  \
-                                             ParameterBuffer<S>&) const;                          \
+                                             ParameterBuffer<S>&, const Matrix<S>*) const;        \
   template void PoseDecoder::initialize<S>(ParameterBuffer<S>&, nn::ParameterInitializer&) const; \
   template const Matrix<S>& PoseDecoder::forward<S>(                                              \
       const ParameterBuffer<S>&, const Eigen::Ref<const Matrix<S>>&,                              \

@@ -31,14 +31,33 @@ Index read_dimension(BinaryReader& reader, const std::string& field) {
 
 }  // namespace
 
+std::string_view model_kind_name(ModelKind kind) {
+  return kind == ModelKind::kSequence ? "sequence" : "jl2p";
+}
+
+std::optional<ModelKind> parse_model_kind(std::string_view name) {
+  if (name == "jl2p") return ModelKind::kJl2p;
+  if (name == "sequence") return ModelKind::kSequence;
+  return std::nullopt;
+}
+
+const Jl2pConfig& TrainedModel::config() const {
+  return kind == ModelKind::kSequence ? sequence->config() : network->config();
+}
+
+const std::shared_ptr<const ParameterLayout>& TrainedModel::layout() const {
+  return kind == ModelKind::kSequence ? sequence->layout() : network->layout();
+}
+
 void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) const {
   const Jl2pConfig& c = config();
-  if (weights.size() != network->layout()->total_size()) {
+  if (weights.size() != layout()->total_size()) {
     throw std::logic_error("TrainedModel::save: weights do not match the network");
   }
   if (start_pose.size() != c.feature_dim)
     throw std::logic_error("TrainedModel::save: start pose size");
   BinaryWriter writer;
+  writer.put_string(std::string(model_kind_name(kind)));
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.vocabulary_size));
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.embedding_dim));
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.hidden_size));
@@ -48,6 +67,10 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
   writer.put<double>(fps);
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(window));
   writer.put<double>(facing_sigma_frames);
+  if (kind == ModelKind::kSequence) {
+    writer.put<double>(min_duration_s);
+    writer.put<double>(max_duration_s);
+  }
   writer.put_array<float>(
       std::span<const float>(start_pose.data(), static_cast<std::size_t>(start_pose.size())));
   vocabulary.write(writer);
@@ -59,6 +82,13 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
 
 TrainedModel TrainedModel::load(const std::filesystem::path& path) {
   BinaryReader reader = BinaryReader::open(path, kModelFileMagic, kModelFileVersion);
+  TrainedModel model;
+  if (reader.version() >= 2) {
+    const std::string kind = reader.get_string("model kind");
+    const std::optional<ModelKind> parsed = parse_model_kind(kind);
+    if (!parsed) reader.fail("model kind '" + kind + "' is unknown (expected jl2p or sequence)");
+    model.kind = *parsed;
+  }
   Jl2pConfig config;
   config.vocabulary_size = read_dimension(reader, "vocabulary size");
   config.embedding_dim = read_dimension(reader, "embedding dimension");
@@ -74,13 +104,20 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
   }
   config.train_embedding = reader.get<std::uint8_t>("train embedding flag") != 0;
 
-  TrainedModel model;
   model.fps = reader.get<double>("fps");
   if (!(model.fps > 0 && model.fps <= 1000)) reader.fail("fps is not in (0, 1000]");
   model.window = read_dimension(reader, "window length");
   model.facing_sigma_frames = reader.get<double>("facing sigma");
   if (!(model.facing_sigma_frames >= 0) || !std::isfinite(model.facing_sigma_frames)) {
     reader.fail("facing sigma is not a finite number >= 0");
+  }
+  if (model.kind == ModelKind::kSequence) {
+    model.min_duration_s = reader.get<double>("shortest duration");
+    model.max_duration_s = reader.get<double>("longest duration");
+    if (!(model.min_duration_s > 0 && model.min_duration_s <= model.max_duration_s &&
+          model.max_duration_s <= 3600)) {
+      reader.fail("trained durations are not 0 < shortest <= longest <= 3600 s");
+    }
   }
   const std::vector<float> start = reader.get_array<float>("start pose");
   if (static_cast<Index>(start.size()) != config.feature_dim)
@@ -96,11 +133,15 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
   model.training_json = reader.get_string("training description");
   try {
     config.validate(path.string());
-    model.network = std::make_shared<const Jl2pModel>(config);
+    if (model.kind == ModelKind::kSequence) {
+      model.sequence = std::make_shared<const SequenceModel>(config);
+    } else {
+      model.network = std::make_shared<const Jl2pModel>(config);
+    }
   } catch (const InputError& e) {
     reader.fail(e.what());
   }
-  model.weights = ParameterBuffer<float>(model.network->layout());
+  model.weights = ParameterBuffer<float>(model.layout());
   nn::read_parameters(reader, model.weights, kMaxWeightMagnitude);
   reader.expect_end();
   return model;

@@ -1,12 +1,24 @@
 #include "jl2p/model/text_to_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "jl2p/text/tokenizer.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/csv.hpp"
+#include "jl2p/util/log.hpp"
 
 namespace jl2p::model {
+
+namespace {
+
+// Seconds in a message, to the centisecond.
+std::string seconds_text(double seconds) {
+  return format_number(std::round(seconds * 100) / 100);
+}
+
+}  // namespace
 
 SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sentence, const std::string& where) {
   const std::vector<std::string> words = text::tokenize(sentence, where);  // 1..kMaxWords words
@@ -18,16 +30,128 @@ SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sente
   return tokens;
 }
 
-std::vector<Matrix<float>> TextToMotion::generate_features(std::span<const Sentence> sentences, Index frames) {
-  const Index count = static_cast<Index>(sentences.size());
-  const Matrix<float> first_frames = model_->start_pose.replicate(1, count);
-  return model::generate<float>(*model_->network, model_->weights, sentences, first_frames, frames, model_->window,
-                                workspace_);
+std::vector<double> predict_durations(const TrainedModel& model,
+                                      std::span<const Sentence> sentences,
+                                      InferenceWorkspace& workspace) {
+  if (model.kind != ModelKind::kSequence) return {};
+  model.sequence->encode(model.weights, sentences, workspace.sequence);
+  std::vector<double> seconds(sentences.size());
+  for (std::size_t b = 0; b < sentences.size(); ++b) {
+    seconds[b] = kDurationReference *
+                 std::exp(static_cast<double>(workspace.sequence.duration(0, static_cast<Index>(b))));
+  }
+  return seconds;
 }
 
-std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentences, double seconds) {
-  if (!(seconds > 0 && seconds <= 600)) {
-    throw InputError("--seconds", "the duration must be in (0, 600] seconds, got " + std::to_string(seconds));
+DurationPlan plan_duration(const TrainedModel& model, double predicted_s,
+                           std::optional<double> requested_s, const std::string& where) {
+  DurationPlan plan;
+  plan.predicted_s = predicted_s;
+  const double wanted = requested_s.value_or(predicted_s);
+  plan.planned_s = std::clamp(wanted, model.min_duration_s, model.max_duration_s);
+  plan.clamped = plan.planned_s != wanted;
+  if (plan.clamped) {
+    log_warn(where, ": ", requested_s ? "the requested " : "the predicted ", seconds_text(wanted),
+             " s is outside the ", seconds_text(model.min_duration_s), "-",
+             seconds_text(model.max_duration_s),
+             " s the model was trained on; the command is planned over ",
+             seconds_text(plan.planned_s), " s");
+  }
+  return plan;
+}
+
+std::string duration_plan_text(const DurationPlan& plan) {
+  if (plan.planned_s == plan.predicted_s) {
+    return "the command takes " + seconds_text(plan.predicted_s) + " s (predicted)";
+  }
+  return "the command is planned over " + seconds_text(plan.planned_s) + " s (predicted " +
+         seconds_text(plan.predicted_s) + " s)";
+}
+
+void log_duration_plans(std::span<const DurationPlan> plans) {
+  for (std::size_t i = 0; i < plans.size(); ++i)
+    log_info("sentence ", i + 1, ": ", duration_plan_text(plans[i]));
+}
+
+namespace {
+
+// Frame `from` on of `features` (F x frames) become frame from-1 with the root at rest: the
+// subject stands where the command ended (as the trainer pads motions past their end).
+void hold_pose_from(Matrix<float>& features, Index from, const FeatureNormaliser& normaliser) {
+  if (from >= features.cols()) return;
+  const FeatureMatrix rest = normaliser.normalise(FeatureMatrix::Zero(1, kFeatureDim));
+  Eigen::VectorXf held = features.col(from - 1);
+  for (int k : {kFeatureVelocityX, kFeatureVelocityZ, kFeatureYawVelocity})
+    held(k) = static_cast<float>(rest(0, k));
+  for (Index f = from; f < features.cols(); ++f) features.col(f) = held;
+}
+
+}  // namespace
+
+std::vector<Matrix<float>> model_features(const TrainedModel& model,
+                                          std::span<const Sentence> sentences,
+                                          const Eigen::Ref<const Matrix<float>>& first_frames,
+                                          Index frames, std::span<const double> planned_s,
+                                          InferenceWorkspace& workspace) {
+  if (model.kind == ModelKind::kJl2p) {
+    return model::generate<float>(*model.network, model.weights, sentences, first_frames, frames,
+                                  model.window, workspace.jl2p);
+  }
+  const Index B = static_cast<Index>(sentences.size());
+  if (frames < 1) throw InputError("generate", "the number of frames must be at least 1");
+  if (static_cast<Index>(planned_s.size()) != B) {
+    throw InputError("generate", std::to_string(planned_s.size()) + " durations for " +
+                                     std::to_string(B) + " sentences");
+  }
+  std::vector<Index> command_frames(planned_s.size());
+  Index longest = 1;
+  for (std::size_t b = 0; b < planned_s.size(); ++b) {
+    if (!(planned_s[b] > 0) || !std::isfinite(planned_s[b]))
+      throw InputError("generate", "a planned duration is not a positive number of seconds");
+    command_frames[b] = std::clamp<Index>(
+        static_cast<Index>(std::ceil(planned_s[b] * model.fps - 1e-9)), 1, frames);
+    longest = std::max(longest, command_frames[b]);
+  }
+  model.sequence->encode(model.weights, sentences, workspace.sequence);
+  if (first_frames.rows() != model.config().feature_dim || first_frames.cols() != B) {
+    throw InputError("generate", "first frames are " + std::to_string(first_frames.rows()) +
+                                     " x " + std::to_string(first_frames.cols()) + ", expected " +
+                                     std::to_string(model.config().feature_dim) + " x " +
+                                     std::to_string(B));
+  }
+  std::vector<Matrix<float>> motions(planned_s.size(), Matrix<float>(first_frames.rows(), frames));
+  for (Index b = 0; b < B; ++b) motions[static_cast<std::size_t>(b)].col(0) = first_frames.col(b);
+  if (longest > 1) {
+    const Matrix<float>& outputs = model.sequence->decode<float>(
+        model.weights, first_frames, planned_s, model.fps, longest - 1, workspace.sequence);
+    for (Index b = 0; b < B; ++b) {
+      Matrix<float>& motion = motions[static_cast<std::size_t>(b)];
+      for (Index k = 1; k < command_frames[static_cast<std::size_t>(b)]; ++k)
+        motion.col(k) = outputs.col((k - 1) * B + b);
+    }
+  }
+  for (Index b = 0; b < B; ++b) {
+    hold_pose_from(motions[static_cast<std::size_t>(b)], command_frames[static_cast<std::size_t>(b)],
+                   model.normaliser);
+  }
+  return motions;
+}
+
+std::vector<Matrix<float>> TextToMotion::generate_features(std::span<const Sentence> sentences,
+                                                           Index frames) {
+  const Index count = static_cast<Index>(sentences.size());
+  const Matrix<float> first_frames = model_->start_pose.replicate(1, count);
+  std::vector<double> planned = predict_durations(*model_, sentences, workspace_);
+  for (double& seconds : planned)
+    seconds = std::clamp(seconds, model_->min_duration_s, model_->max_duration_s);
+  return model_features(*model_, sentences, first_frames, frames, planned, workspace_);
+}
+
+std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentences,
+                                           std::optional<double> seconds) {
+  if (seconds && !(*seconds > 0 && *seconds <= kMaxMotionSeconds)) {
+    throw InputError("seconds", "the duration must be in (0, " + format_number(kMaxMotionSeconds) +
+                                    "] seconds, got " + format_number(*seconds));
   }
   if (sentences.empty()) throw InputError("sentence", "no sentence given");
   std::vector<Sentence> ids;
@@ -35,10 +159,31 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     ids.push_back(encode_sentence(*model_, sentences[i], "sentence " + std::to_string(i + 1)).ids);
   }
-  const auto frames = std::max<Index>(1, static_cast<Index>(std::ceil(seconds * model_->fps - 1e-9)));
+  const auto frames_for = [&](double s) {
+    return std::max<Index>(1, static_cast<Index>(std::ceil(s * model_->fps - 1e-9)));
+  };
+  const Matrix<float> first_frames = model_->start_pose.replicate(1, static_cast<Index>(ids.size()));
   std::vector<Motion> motions;
-  for (const Matrix<float>& features : generate_features(ids, frames)) {
-    motions.push_back(motion_from_model_features(*model_, features));
+  plans_.clear();
+  if (model_->kind == ModelKind::kJl2p) {
+    for (const Matrix<float>& features :
+         model_features(*model_, ids, first_frames, frames_for(seconds.value_or(kDefaultJl2pSeconds)),
+                        {}, workspace_)) {
+      motions.push_back(motion_from_model_features(*model_, features));
+    }
+    return motions;
+  }
+  // One sentence at a time: each motion is as long as its own command.
+  const std::vector<double> predicted = predict_durations(*model_, ids, workspace_);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    plans_.push_back(plan_duration(*model_, predicted[i], seconds,
+                                   "sentence " + std::to_string(i + 1) + " \"" + sentences[i] + "\""));
+    const double planned = plans_.back().planned_s;
+    const Index frames = frames_for(seconds.value_or(planned));
+    const std::vector<Matrix<float>> features = model_features(
+        *model_, std::span<const Sentence>(&ids[i], 1), first_frames.col(static_cast<Index>(i)),
+        frames, std::span<const double>(&planned, 1), workspace_);
+    motions.push_back(motion_from_model_features(*model_, features.front()));
   }
   return motions;
 }

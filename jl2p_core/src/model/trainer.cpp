@@ -53,6 +53,9 @@ struct Phase {
 
 std::vector<Phase> phases_of(const TrainerConfig& c) {
   const std::vector<Index> stages = c.stage_lengths();
+  if (c.model == ModelKind::kSequence) {
+    return {{"sequence", EncoderPath::kSentence, EncoderPath::kSentence, c.loss, stages, ""}};
+  }
   switch (c.schedule) {
     case TrainingSchedule::kJoint:
       return {{"joint", std::nullopt, EncoderPath::kSentence, c.loss, stages, ""}};
@@ -82,23 +85,36 @@ struct Sample {
 // A split's motions as normalised feature matrices (F x frames, column = frame).
 struct SplitData {
   std::vector<Matrix<float>> motions;
+  std::vector<Eigen::VectorXf> held;  // per motion: its last frame with the root at rest
   std::vector<Sentence> sentences;
   std::vector<Sample> samples;
 };
 
 SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& normaliser,
-                        Index window, bool pad_last_window) {
+                        const TrainerConfig& config) {
+  const Index window = config.window;
   SplitData data;
   for (std::size_t m = 0; m < split.motions.size(); ++m) {
     FeatureMatrix raw = split.motion_features(m).cast<double>();
-    if (pad_last_window) raw = hold_last_pose_to_whole_windows(raw, window);
+    if (config.pad_last_window) raw = hold_last_pose_to_whole_windows(raw, window);
     data.motions.push_back(normaliser.normalise(raw).transpose().cast<float>());
+    if (config.model == ModelKind::kSequence && raw.rows() > 0) {
+      const FeatureMatrix held = hold_last_pose_to_whole_windows(raw, raw.rows() + 1);
+      data.held.push_back(normaliser.normalise(held.bottomRows(1)).row(0).transpose().cast<float>());
+    }
   }
   for (std::size_t s = 0; s < split.sentences.size(); ++s) {
     const DatasetSentence& sentence = split.sentences[s];
     data.sentences.push_back(sentence.tokens);
     if (sentence.tokens.empty()) continue;
     const Index frames = data.motions[sentence.motion].cols();
+    if (config.model == ModelKind::kSequence) {  // the whole motion, from its first frame
+      if (frames >= 2) {
+        data.samples.push_back({static_cast<std::int32_t>(s),
+                                static_cast<std::int32_t>(sentence.motion), 0});
+      }
+      continue;
+    }
     for (Index start = 0; start + window <= frames; start += window) {
       data.samples.push_back({static_cast<std::int32_t>(s),
                               static_cast<std::int32_t>(sentence.motion),
@@ -124,6 +140,44 @@ void seeded_shuffle(std::vector<T>& values, std::mt19937_64& rng) {
     std::swap(values[i - 1], values[uniform_below(rng, i)]);
 }
 
+// The sequence model's batch: each sample's whole motion from frame 0, decoded for the batch's
+// longest motion (at most `max_steps` frames after the first); frames past a motion's end hold
+// its last pose (standing still, as after the command).
+void fill_sequence_batch(const SplitData& data, std::span<const std::int32_t> order,
+                         Index max_steps, double fps, TrainingBatch<float>& batch) {
+  const Index B = static_cast<Index>(order.size());
+  const Index F = data.motions.front().rows();
+  Index longest = 1;
+  for (std::int32_t i : order) {
+    const Sample& s = data.samples[static_cast<std::size_t>(i)];
+    longest = std::max(longest, data.motions[static_cast<std::size_t>(s.motion)].cols() - 1);
+  }
+  const Index steps = std::min(max_steps, longest);
+  batch.steps = steps;
+  batch.fps = fps;
+  batch.sentences.clear();
+  batch.durations_s.clear();
+  batch.poses.resize(F, (steps + 1) * B);
+  for (Index b = 0; b < B; ++b) {
+    const Sample& s = data.samples[static_cast<std::size_t>(order[static_cast<std::size_t>(b)])];
+    batch.sentences.push_back(data.sentences[static_cast<std::size_t>(s.sentence)]);
+    const Matrix<float>& motion = data.motions[static_cast<std::size_t>(s.motion)];
+    batch.durations_s.push_back(static_cast<double>(motion.cols()) / fps);
+    for (Index t = 0; t <= steps; ++t) {
+      batch.poses.col(t * B + b) =
+          t < motion.cols() ? motion.col(t) : data.held[static_cast<std::size_t>(s.motion)];
+    }
+  }
+}
+
+// Sequence model: the shuffled order regrouped so that each batch holds motions of similar
+// length (less decoding past the motions' ends): chunks of kLengthSortBatches batches are
+// sorted by length, then the batches of the epoch are shuffled again.
+constexpr std::size_t kLengthSortBatches = 20;
+
+void group_by_length(const SplitData& data, std::size_t batch_size, std::mt19937_64& rng,
+                     std::vector<std::int32_t>& order);
+
 void fill_batch(const SplitData& data, std::span<const std::int32_t> order, Index steps,
                 TrainingBatch<float>& batch) {
   const Index B = static_cast<Index>(order.size());
@@ -139,6 +193,28 @@ void fill_batch(const SplitData& data, std::span<const std::int32_t> order, Inde
   }
 }
 
+void group_by_length(const SplitData& data, std::size_t batch_size, std::mt19937_64& rng,
+                     std::vector<std::int32_t>& order) {
+  const auto frames = [&](std::int32_t i) {
+    const Sample& s = data.samples[static_cast<std::size_t>(i)];
+    return data.motions[static_cast<std::size_t>(s.motion)].cols();
+  };
+  const std::size_t chunk = batch_size * kLengthSortBatches;
+  for (std::size_t begin = 0; begin < order.size(); begin += chunk) {
+    const auto first = order.begin() + static_cast<std::ptrdiff_t>(begin);
+    const auto last = order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), begin + chunk));
+    std::stable_sort(first, last, [&](std::int32_t a, std::int32_t b) { return frames(a) < frames(b); });
+  }
+  std::vector<std::vector<std::int32_t>> batches;
+  for (std::size_t begin = 0; begin < order.size(); begin += batch_size) {
+    batches.emplace_back(order.begin() + static_cast<std::ptrdiff_t>(begin),
+                         order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), begin + batch_size)));
+  }
+  seeded_shuffle(batches, rng);
+  order.clear();
+  for (const std::vector<std::int32_t>& b : batches) order.insert(order.end(), b.begin(), b.end());
+}
+
 std::string config_fingerprint(const TrainerConfig& c) {
   std::ostringstream out;
   out << c.hidden_size << ' ' << c.embedding_dim << ' ' << c.sentence_layers << ' '
@@ -150,6 +226,7 @@ std::string config_fingerprint(const TrainerConfig& c) {
   for (Index s : c.stage_lengths()) out << ' ' << s;
   if (c.pad_last_window)
     out << " pad_last_window";  // only when set: older checkpoints stay resumable
+  if (c.model == ModelKind::kSequence) out << " sequence " << c.duration_weight;
   return out.str();
 }
 
@@ -192,6 +269,12 @@ void TrainerConfig::validate(const std::string& where) const {
     need(i == 0 || lengths[i] > lengths[i - 1], "curriculum stages must increase");
   }
   need(lengths.back() == window, "the last curriculum stage must be the window length");
+  need(duration_weight >= 0 && std::isfinite(duration_weight),
+       "duration_weight must be a number >= 0");
+  need(model == ModelKind::kJl2p || schedule == TrainingSchedule::kJoint,
+       "schedule applies to the jl2p model only (the sequence model has one path)");
+  need(model == ModelKind::kJl2p || !pad_last_window,
+       "pad_last_window applies to the jl2p model only (the sequence model trains whole motions)");
 }
 
 FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window) {
@@ -215,12 +298,20 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map()) root.fail("expected a map of training settings");
   root.expect_keys(
-      {"hidden_size", "embedding_dim",    "sentence_layers", "word_vectors",  "freeze_word_vectors",
+      {"model",       "duration_weight",
+       "hidden_size", "embedding_dim",    "sentence_layers", "word_vectors",  "freeze_word_vectors",
        "batch_size",  "learning_rate",    "lr_decay",        "clip_norm",     "loss",
        "schedule",    "window",           "pad_last_window", "curriculum",    "stages",
        "patience",    "max_stage_epochs", "max_epochs",      "time_budget_s", "max_train_samples",
        "seed",        "threads"});
   TrainerConfig c;
+  if (const auto model = root.find("model")) {
+    const auto name = model->as<std::string>();
+    const std::optional<ModelKind> kind = parse_model_kind(name);
+    if (!kind) model->fail("expected jl2p or sequence, got '" + name + "'");
+    c.model = *kind;
+  }
+  c.duration_weight = root.get_or<double>("duration_weight", c.duration_weight);
   c.hidden_size = root.get_or<std::int64_t>("hidden_size", c.hidden_size);
   c.embedding_dim = root.get_or<std::int64_t>("embedding_dim", c.embedding_dim);
   c.sentence_layers = root.get_or<int>("sentence_layers", c.sentence_layers);
@@ -282,7 +373,15 @@ struct Trainer::State {
   SplitData train, validation;
   std::vector<std::int32_t> validation_order;
   std::string corpus_fingerprint;
-  std::shared_ptr<const Jl2pModel> network;
+  std::shared_ptr<const Jl2pModel> network;        // the config's model kind: one of the two
+  std::shared_ptr<const SequenceModel> sequence;
+  double min_duration_s = 0, max_duration_s = 0;   // of the training motions
+  const std::shared_ptr<const ParameterLayout>& layout() const {
+    return sequence ? sequence->layout() : network->layout();
+  }
+  const SentenceEncoder& sentence_encoder() const {
+    return sequence ? sequence->sentence_encoder() : network->sentence_encoder();
+  }
   ParameterBuffer<float> weights, best_weights, grads;
   std::unique_ptr<nn::Adam<float>> adam;
   std::mt19937_64 rng;
@@ -316,9 +415,8 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
   s.train_split = DatasetSplit::load(manifest.split_file("train"));
   const DatasetSplit validation_split = DatasetSplit::load(manifest.split_file("val"));
   s.normaliser = FeatureNormaliser::load(corpus_dir / "normaliser.jl2pnorm");
-  s.train = prepare_split(s.train_split, s.normaliser, s.config.window, s.config.pad_last_window);
-  s.validation =
-      prepare_split(validation_split, s.normaliser, s.config.window, s.config.pad_last_window);
+  s.train = prepare_split(s.train_split, s.normaliser, s.config);
+  s.validation = prepare_split(validation_split, s.normaliser, s.config);
   if (s.train.samples.empty()) {
     throw InputError((corpus_dir / "train.jl2pds").string(),
                      "no training sample: no motion is at least one window (" +
@@ -344,8 +442,19 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
   net.hidden_size = s.config.hidden_size;
   net.sentence_layers = s.config.sentence_layers;
   net.train_embedding = !s.config.freeze_word_vectors;
-  s.network = std::make_shared<const Jl2pModel>(net);
-  s.weights = s.network->initial_parameters<float>(s.config.seed);
+  if (s.config.model == ModelKind::kSequence) {
+    s.sequence = std::make_shared<const SequenceModel>(net);
+    s.weights = s.sequence->initial_parameters<float>(s.config.seed);
+    s.min_duration_s = INFINITY;
+    for (const Matrix<float>& motion : s.train.motions) {
+      const double seconds = static_cast<double>(motion.cols()) / s.train_split.fps;
+      s.min_duration_s = std::min(s.min_duration_s, seconds);
+      s.max_duration_s = std::max(s.max_duration_s, seconds);
+    }
+  } else {
+    s.network = std::make_shared<const Jl2pModel>(net);
+    s.weights = s.network->initial_parameters<float>(s.config.seed);
+  }
   if (!s.config.word_vectors.empty()) {
     const text::WordVectors vectors = text::load_word_vectors(
         s.config.word_vectors, text::words_to_load(s.train_split.vocabulary));
@@ -354,18 +463,18 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
                        "vectors have " + std::to_string(vectors.dim) +
                            " dimensions, embedding_dim is " + std::to_string(net.embedding_dim));
     }
-    Eigen::MatrixXf table = s.weights[s.network->sentence_encoder().embedding().weight()];
+    Eigen::MatrixXf table = s.weights[s.sentence_encoder().embedding().weight()];
     const text::EmbeddingCoverage coverage =
         text::fill_embedding_table(s.train_split.vocabulary, vectors, table, s.config.seed);
-    s.weights[s.network->sentence_encoder().embedding().weight()] = table;
+    s.weights[s.sentence_encoder().embedding().weight()] = table;
     log_info("word vectors ", s.config.word_vectors.string(), ": ", coverage.summary());
   }
   s.best_weights = s.weights;
-  s.grads = ParameterBuffer<float>(s.network->layout());
+  s.grads = ParameterBuffer<float>(s.layout());
   nn::AdamConfig adam;
   adam.learning_rate = s.config.learning_rate;
   adam.lr_decay = s.config.lr_decay;
-  s.adam = std::make_unique<nn::Adam<float>>(s.network->layout(), adam);
+  s.adam = std::make_unique<nn::Adam<float>>(s.layout(), adam);
   s.rng.seed(s.config.seed);
 
   // A fixed validation subset, drawn by its own seeded generator.
@@ -476,7 +585,7 @@ void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
   }
   nn::read_parameters(r, weights);
   nn::read_parameters(r, best_weights);
-  ParameterBuffer<float> m(network->layout()), v(network->layout());
+  ParameterBuffer<float> m(layout()), v(layout());
   nn::read_parameters(r, m);
   nn::read_parameters(r, v);
   r.expect_end();
@@ -493,8 +602,17 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
                                          const std::atomic<bool>* stop) {
   State& s = *state_;
   const TrainerConfig& c = s.config;
-  ParallelGradients<float> gradients(*s.network, c.threads);
+  ParallelGradients<float> gradients =
+      s.sequence ? ParallelGradients<float>(*s.sequence, c.duration_weight, c.threads)
+                 : ParallelGradients<float>(*s.network, c.threads);
   TrainingBatch<float> batch;
+  const auto fill = [&](const SplitData& data, std::span<const std::int32_t> order, Index steps) {
+    if (s.sequence) {
+      fill_sequence_batch(data, order, steps, s.train_split.fps, batch);
+    } else {
+      fill_batch(data, order, steps, batch);
+    }
+  };
   const auto stopped = [&] { return stop != nullptr && stop->load(); };
   const auto save = [&] {
     if (!checkpoint.empty()) s.write_checkpoint(checkpoint);
@@ -508,6 +626,7 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
       s.order.resize(s.train.samples.size());
       for (std::size_t i = 0; i < s.order.size(); ++i) s.order[i] = static_cast<std::int32_t>(i);
       seeded_shuffle(s.order, s.rng);
+      if (s.sequence) group_by_length(s.train, static_cast<std::size_t>(c.batch_size), s.rng, s.order);
       s.next_sample = 0;
       s.epoch_loss = 0;
       s.epoch_seconds = 0;
@@ -521,8 +640,7 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
       const auto started = Clock::now();
       const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(c.batch_size),
                                                       s.order.size() - s.next_sample);
-      fill_batch(s.train, std::span<const std::int32_t>(s.order).subspan(s.next_sample, count),
-                 steps, batch);
+      fill(s.train, std::span<const std::int32_t>(s.order).subspan(s.next_sample, count), steps);
       const EncoderPath path =
           phase.path ? *phase.path
                      : ((s.rng() >> 63) != 0 ? EncoderPath::kSentence : EncoderPath::kPose);
@@ -550,9 +668,8 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
          begin += static_cast<std::size_t>(c.batch_size)) {
       const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(c.batch_size),
                                                       s.validation_order.size() - begin);
-      fill_batch(s.validation,
-                 std::span<const std::int32_t>(s.validation_order).subspan(begin, count), steps,
-                 batch);
+      fill(s.validation, std::span<const std::int32_t>(s.validation_order).subspan(begin, count),
+           steps);
       validation_loss += gradients.evaluate(s.weights, batch, phase.validation_path, phase.loss);
     }
     validation_loss /= static_cast<double>(s.validation_order.size());
@@ -615,7 +732,11 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
 
 TrainedModel Trainer::State::trained_model() const {
   TrainedModel model;
+  model.kind = config.model;
   model.network = network;
+  model.sequence = sequence;
+  model.min_duration_s = min_duration_s;
+  model.max_duration_s = max_duration_s;
   model.weights = best_weights;
   model.vocabulary = train_split.vocabulary;
   model.normaliser = normaliser;
@@ -627,6 +748,8 @@ TrainedModel Trainer::State::trained_model() const {
   model.start_pose /= static_cast<float>(train.motions.size());
   nlohmann::json info;
   info["format"] = "jl2p-training";
+  info["model"] = model_kind_name(config.model);
+  if (sequence) info["duration_weight"] = config.duration_weight;
   info["corpus"] = corpus_dir.string();
   info["schedule"] = schedule_name(config.schedule);
   info["loss"] = loss_name(config.loss);

@@ -1,6 +1,7 @@
 #include "jl2p/model/training_step.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <barrier>
 #include <exception>
 #include <string>
@@ -76,10 +77,73 @@ Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
 }
 
 template <typename Scalar>
+Scalar sequence_batch_loss(const SequenceModel& model, const ParameterBuffer<Scalar>& params,
+                           const TrainingBatch<Scalar>& batch, nn::LossKind loss,
+                           double duration_weight, ModelWorkspace<Scalar>& workspace,
+                           ParameterBuffer<Scalar>* grads) {
+  const Index B = batch.batch_size();
+  const Index F = model.config().feature_dim;
+  if (B < 1 || batch.steps < 1 || batch.poses.rows() != F ||
+      batch.poses.cols() != (batch.steps + 1) * B ||
+      static_cast<Index>(batch.durations_s.size()) != B) {
+    throw InputError("training batch", "poses are " + std::to_string(batch.poses.rows()) + " x " +
+                                           std::to_string(batch.poses.cols()) + " with " +
+                                           std::to_string(batch.durations_s.size()) +
+                                           " durations for " + std::to_string(B) +
+                                           " sentences of " + std::to_string(batch.steps) +
+                                           " decoded frames; the sequence model expects " +
+                                           std::to_string(F) +
+                                           " features x (frames + 1) * samples and one duration "
+                                           "per sample");
+  }
+  SequenceModelCache<Scalar>& cache = workspace.sequence;
+  model.encode(params, batch.sentences, cache);
+  const Matrix<Scalar>& outputs =
+      model.decode<Scalar>(params, batch.poses.leftCols(B), batch.durations_s, batch.fps,
+                           batch.steps, cache);
+  SequenceOutputGradients<Scalar>& d = workspace.sequence_grads;
+  Scalar value = nn::loss<Scalar>(loss, outputs, batch.poses.rightCols(batch.steps * B),
+                                  grads != nullptr ? &d.d_outputs : nullptr);
+  d.d_duration.resize(1, B);
+  for (Index b = 0; b < B; ++b) {
+    const Scalar target = static_cast<Scalar>(
+        std::log(batch.durations_s[static_cast<std::size_t>(b)] / kDurationReference));
+    const Scalar error = cache.duration(0, b) - target;
+    value += static_cast<Scalar>(duration_weight) * error * error;
+    d.d_duration(0, b) = static_cast<Scalar>(2 * duration_weight) * error;
+  }
+  if (grads == nullptr) return value;
+  grads->set_zero();
+  model.backward<Scalar>(params, cache, d, *grads, nullptr);
+  return value;
+}
+
+template <typename Scalar>
 ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel& model, int threads) : model_(&model) {
   if (threads < 1) throw InputError("--threads", "must be at least 1");
   nn::keep_freed_memory_for_reuse();
   for (int k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>());
+}
+
+template <typename Scalar>
+ParallelGradients<Scalar>::ParallelGradients(const SequenceModel& model, double duration_weight,
+                                             int threads)
+    : sequence_(&model), duration_weight_(duration_weight) {
+  if (threads < 1) throw InputError("--threads", "must be at least 1");
+  nn::keep_freed_memory_for_reuse();
+  for (int k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>());
+}
+
+template <typename Scalar>
+Scalar ParallelGradients<Scalar>::slice_loss(const ParameterBuffer<Scalar>& params,
+                                             const TrainingBatch<Scalar>& batch, EncoderPath path,
+                                             nn::LossKind loss, ModelWorkspace<Scalar>& workspace,
+                                             ParameterBuffer<Scalar>* grads) const {
+  if (sequence_ != nullptr) {
+    return sequence_batch_loss(*sequence_, params, batch, loss, duration_weight_, workspace,
+                               grads);
+  }
+  return batch_loss(*model_, params, batch, path, loss, workspace, grads);
 }
 
 template <typename Scalar>
@@ -102,12 +166,14 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
                                       nn::LossKind loss, ParameterBuffer<Scalar>* grads) {
   const Index B = batch.batch_size();
   const Index slices = std::min<Index>(static_cast<Index>(workers_.size()), std::max<Index>(B, 1));
-  if (slices <= 1) {
-    return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, grads);
-  }
-  if (batch.poses.cols() != batch.steps * B) {
-    // Let batch_loss report the mismatch with its full message.
-    return batch_loss(*model_, params, batch, path, loss, workers_[0]->workspace, grads);
+  // JL2P compares `steps` frames per sample; the sequence model is given one more.
+  const Index frames = sequence_ != nullptr ? batch.steps + 1 : batch.steps;
+  const bool shapes_fit =
+      B > 0 && batch.poses.cols() == frames * B &&
+      (sequence_ == nullptr || static_cast<Index>(batch.durations_s.size()) == B);
+  if (slices <= 1 || !shapes_fit) {
+    // One slice, or a mismatch that the loss reports with its full message.
+    return slice_loss(params, batch, path, loss, workers_[0]->workspace, grads);
   }
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(slices));
   std::barrier computed(static_cast<std::ptrdiff_t>(slices));  // every slice's loss and gradient is ready
@@ -118,15 +184,20 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
       const Index end = B * (k + 1) / slices;
       const Index n = end - begin;
       w.slice.steps = batch.steps;
+      w.slice.fps = batch.fps;
       w.slice.sentences.assign(batch.sentences.begin() + begin, batch.sentences.begin() + end);
-      w.slice.poses.resize(batch.poses.rows(), batch.steps * n);
-      for (Index t = 0; t < batch.steps; ++t) {
+      if (!batch.durations_s.empty()) {
+        w.slice.durations_s.assign(batch.durations_s.begin() + begin,
+                                   batch.durations_s.begin() + end);
+      }
+      w.slice.poses.resize(batch.poses.rows(), frames * n);
+      for (Index t = 0; t < frames; ++t) {
         w.slice.poses.middleCols(t * n, n) = batch.poses.middleCols(t * B + begin, n);
       }
       if (grads != nullptr && w.grads.size() != grads->size()) {
         w.grads = ParameterBuffer<Scalar>(grads->shared_layout());  // first use: allocate
       }
-      w.loss = batch_loss(*model_, params, w.slice, path, loss, w.workspace,
+      w.loss = slice_loss(params, w.slice, path, loss, w.workspace,
                           grads != nullptr ? &w.grads : nullptr);
     } catch (...) {
       errors[static_cast<std::size_t>(k)] = std::current_exception();
@@ -172,6 +243,9 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
   template Matrix<S> time_major_poses<S>(const std::vector<Matrix<S>>&);                         \
   template S batch_loss<S>(const Jl2pModel&, const ParameterBuffer<S>&, const TrainingBatch<S>&, \
                            EncoderPath, nn::LossKind, ModelWorkspace<S>&, ParameterBuffer<S>*);  \
+  template S sequence_batch_loss<S>(const SequenceModel&, const ParameterBuffer<S>&,              \
+                                    const TrainingBatch<S>&, nn::LossKind, double,                \
+                                    ModelWorkspace<S>&, ParameterBuffer<S>*);                     \
   template class ParallelGradients<S>;
 JL2P_INSTANTIATE_TRAINING(float)
 JL2P_INSTANTIATE_TRAINING(double)

@@ -90,14 +90,20 @@ Matrix<Scalar> Lstm::forward(const ParameterBuffer<Scalar>& params, const Packed
 template <typename Scalar>
 void Lstm::backward(const ParameterBuffer<Scalar>& params, const LstmCache<Scalar>& cache,
                     const Eigen::Ref<const Matrix<Scalar>>& d_last, ParameterBuffer<Scalar>& grads,
-                    Matrix<Scalar>* d_input) const {
+                    Matrix<Scalar>* d_input, const Matrix<Scalar>* d_top_sequence) const {
   const PackedLayout& layout = cache.layout;
   const Index H = hidden_;
   const Index total = layout.total_steps();
   const Index B = layout.batch_size();
   // Gradient w.r.t. the current layer's h sequence; starts as d_last at the last steps.
   Matrix<Scalar> d_h_seq = Matrix<Scalar>::Zero(H, total);
-  for (Index b = 0; b < B; ++b) d_h_seq.col(layout.column(b, layout.length(b) - 1)) = d_last.col(b);
+  if (d_top_sequence != nullptr) {
+    if (d_top_sequence->rows() != H || d_top_sequence->cols() != total) {
+      throw std::logic_error("Lstm::backward: d_top_sequence is not H x total steps");
+    }
+    d_h_seq = *d_top_sequence;
+  }
+  for (Index b = 0; b < B; ++b) d_h_seq.col(layout.column(b, layout.length(b) - 1)) += d_last.col(b);
   Matrix<Scalar> d_gates(4 * H, total);
   Matrix<Scalar> dh_carry(H, B), dc_carry(H, B), dh(H, B), dc(H, B);
   for (std::size_t l = layers_.size(); l-- > 0;) {
@@ -157,7 +163,7 @@ void Lstm::backward(const ParameterBuffer<Scalar>& params, const LstmCache<Scala
                                       const Eigen::Ref<const Matrix<S>>&, LstmCache<S>&) const; \
   template void Lstm::backward<S>(const ParameterBuffer<S>&, const LstmCache<S>&,               \
                                   const Eigen::Ref<const Matrix<S>>&, ParameterBuffer<S>&,      \
-                                  Matrix<S>*) const;
+                                  Matrix<S>*, const Matrix<S>*) const;
 JL2P_INSTANTIATE_LSTM(float)
 JL2P_INSTANTIATE_LSTM(double)
 #undef JL2P_INSTANTIATE_LSTM

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "../nn/gradient_check.hpp"
+#include "tiny_config.hpp"
 #include "jl2p/model/generate.hpp"
 #include "jl2p/model/training_step.hpp"
 #include "jl2p/nn/optimizer.hpp"
@@ -15,16 +16,8 @@ namespace jl2p::model {
 namespace {
 
 using nn::testing::random_matrix;
+using testing::tiny_config;
 
-Jl2pConfig tiny_config() {
-  Jl2pConfig config;
-  config.vocabulary_size = 7;
-  config.embedding_dim = 3;
-  config.hidden_size = 4;
-  config.sentence_layers = 2;
-  config.feature_dim = 5;
-  return config;
-}
 
 // Sentences of different lengths (a repeated word included) and random pose windows.
 TrainingBatch<double> tiny_batch(Index steps) {
@@ -190,7 +183,10 @@ TEST(ParallelGradients, MatchesOneThreadAndIsDeterministic) {
   }
   // Float, 2 threads: bitwise the same on every run.
   const ParameterBuffer<float> params_f = params.cast<float>();
-  TrainingBatch<float> batch_f{batch.sentences, batch.poses.cast<float>(), batch.steps};
+  TrainingBatch<float> batch_f;
+  batch_f.sentences = batch.sentences;
+  batch_f.poses = batch.poses.cast<float>();
+  batch_f.steps = batch.steps;
   ParallelGradients<float> parallel(model, 2);
   ParameterBuffer<float> first(model.layout()), second(model.layout());
   const float a =
@@ -285,7 +281,9 @@ TEST(Generate, RejectsBadArguments) {
 TEST(TrainingStep, AlgorithmOneOverfitsAFixedBatch) {
   const Jl2pModel model(tiny_config());
   ParameterBuffer<float> params = model.initial_parameters<float>(2);
-  TrainingBatch<float> batch{tiny_batch(4).sentences, Matrix<float>(), 4};
+  TrainingBatch<float> batch;
+  batch.sentences = tiny_batch(4).sentences;
+  batch.steps = 4;
   // Smooth motions: each sample drifts from a start frame at its own speed.
   batch.poses.resize(5, 4 * 4);
   for (Index b = 0; b < 4; ++b) {

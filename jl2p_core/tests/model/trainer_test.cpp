@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +13,7 @@
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/testing/input_error.hpp"
+#include "jl2p/util/binary_file.hpp"
 
 namespace jl2p::model {
 namespace {
@@ -301,11 +303,117 @@ TEST_F(TrainerTest, TextToMotionMakesMotionsOfTheAskedLength) {
   EXPECT_EQ(tokens.unknown_words, std::vector<std::string>{"zorbs"});
   EXPECT_THAT(input_error_of([&] { generator.generate(std::vector<std::string>{"  ...  "}, 4.0); }),
               HasSubstr("sentence 1"));
-  EXPECT_THAT(input_error_of([&] { generator.generate(sentences, 0.0); }), HasSubstr("--seconds"));
+  EXPECT_THAT(input_error_of([&] { generator.generate(sentences, 0.0); }), HasSubstr("(0, 600]"));
+  EXPECT_THAT(input_error_of([&] { generator.generate(sentences, std::nan("")); }),
+              HasSubstr("seconds"));
+  EXPECT_THAT(input_error_of([&] { generator.generate(sentences, 601.0); }), HasSubstr("601"));
+  // Without a length a JL2P model makes its default 4 s and no duration plan.
+  EXPECT_EQ(generator.generate(sentences, std::nullopt).front().frame_count(), 50);
+  EXPECT_TRUE(generator.plans().empty());
   std::string huge;
   for (int k = 0; k < 300; ++k) huge += "walk ";
   EXPECT_THAT(input_error_of([&] { generator.generate(std::vector<std::string>{"walk", huge}, 1); }),
               HasSubstr("sentence 2"));
+}
+
+TrainerConfig tiny_sequence_config(TrainerConfig c) {
+  c.model = ModelKind::kSequence;
+  c.window = 96;
+  c.stages = {4, 96};
+  c.max_stage_epochs = 2;
+  c.max_epochs = 6;
+  c.duration_weight = 10;
+  return c;
+}
+
+TEST_F(TrainerTest, TheSequenceModelTrainsOnWholeMotionsAndLearnsDurations) {
+  Trainer trainer(tiny_sequence_config(tiny_config()), corpus());
+  const auto model = trainer.run({}, {}, nullptr);
+  ASSERT_TRUE(model);
+  const std::vector<EpochReport>& history = trainer.history();
+  ASSERT_GE(history.size(), 3u);
+  EXPECT_EQ(history.front().phase, "sequence");
+  EXPECT_EQ(history.front().stage_frames, 4);
+  EXPECT_EQ(history.back().stage_frames, 96);
+  // At the last stage the validation loss falls.
+  std::vector<double> last_stage;
+  for (const EpochReport& r : history)
+    if (r.stage_frames == 96) last_stage.push_back(r.validation_loss);
+  ASSERT_GE(last_stage.size(), 2u);
+  EXPECT_LT(*std::min_element(last_stage.begin() + 1, last_stage.end()), last_stage.front());
+  EXPECT_EQ(model->kind, ModelKind::kSequence);
+  EXPECT_GT(model->min_duration_s, 0.5);
+  EXPECT_GE(model->max_duration_s, model->min_duration_s);
+  EXPECT_LT(model->max_duration_s, 60.0);
+
+  // The file keeps the kind and the trained durations.
+  const std::filesystem::path path = dir() / "sequence.jl2pmodel";
+  model->save(path, Overwrite::kReplace);
+  const TrainedModel loaded = TrainedModel::load(path);
+  EXPECT_EQ(loaded.kind, ModelKind::kSequence);
+  EXPECT_EQ(loaded.weights.flat(), model->weights.flat());
+  EXPECT_EQ(loaded.min_duration_s, model->min_duration_s);
+  EXPECT_EQ(loaded.max_duration_s, model->max_duration_s);
+  EXPECT_TRUE(loaded.layout()->find("qd.query.weight"));
+
+  // Without --seconds each motion lasts its own predicted command; with it, the asked length,
+  // the pose held still past a command planned shorter (here clamped to the longest trained).
+  TextToMotion generator(loaded);
+  const std::vector<std::string> sentences = {"a person walks forward", "someone waves"};
+  const std::vector<Motion> own = generator.generate(sentences, std::nullopt);
+  ASSERT_EQ(generator.plans().size(), 2u);
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    const DurationPlan& plan = generator.plans()[i];
+    EXPECT_GE(plan.planned_s, loaded.min_duration_s);
+    EXPECT_LE(plan.planned_s, loaded.max_duration_s);
+    EXPECT_EQ(own[i].frame_count(), static_cast<int>(std::ceil(plan.planned_s * 12.5 - 1e-9)));
+    EXPECT_TRUE(own[i].positions().allFinite());
+  }
+  const double longer = loaded.max_duration_s + 3.0;
+  const Motion held = generator.generate(std::vector<std::string>{"a person walks"}, longer).front();
+  EXPECT_TRUE(generator.plans().front().clamped);
+  const int planned = static_cast<int>(std::ceil(loaded.max_duration_s * 12.5 - 1e-9));
+  ASSERT_GT(held.frame_count(), planned + 10);
+  for (int f = planned + 1; f < held.frame_count(); ++f) {
+    EXPECT_LT((held.positions().row(f) - held.positions().row(planned)).norm(), 1e-3) << "frame " << f;
+  }
+}
+
+TEST_F(TrainerTest, TheSequenceModelRefusesJl2pOnlySettings) {
+  TrainerConfig c = tiny_sequence_config(tiny_config());
+  c.schedule = TrainingSchedule::kLinBaseline;
+  EXPECT_THAT(input_error_of([&] { c.validate("config"); }), HasSubstr("schedule"));
+  c = tiny_sequence_config(tiny_config());
+  c.pad_last_window = true;
+  EXPECT_THAT(input_error_of([&] { c.validate("config"); }), HasSubstr("pad_last_window"));
+  const std::filesystem::path yaml = dir() / "bad_kind.yaml";
+  std::ofstream(yaml) << "model: transformer\n";
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(yaml); }),
+              HasSubstr("expected jl2p or sequence"));
+}
+
+TEST_F(TrainerTest, AModelFileOfAnUnknownKindIsOneErrorNamingTheFile) {
+  BinaryWriter writer;
+  writer.put_string("transformer");
+  const std::filesystem::path path = dir() / "unknown_kind.jl2pmodel";
+  writer.write_file(path, kModelFileMagic, kModelFileVersion, Overwrite::kReplace);
+  const std::string error = input_error_of([&] { TrainedModel::load(path); });
+  EXPECT_THAT(error, HasSubstr("unknown_kind.jl2pmodel"));
+  EXPECT_THAT(error, HasSubstr("model kind 'transformer' is unknown"));
+  BinaryWriter newer;
+  newer.put_string("jl2p");
+  const std::filesystem::path future = dir() / "future.jl2pmodel";
+  newer.write_file(future, kModelFileMagic, kModelFileVersion + 1, Overwrite::kReplace);
+  EXPECT_THAT(input_error_of([&] { TrainedModel::load(future); }), HasSubstr("future.jl2pmodel"));
+}
+
+// Files written before the kind field (version 1, as the shipped JL2P model) load as JL2P.
+TEST(ModelFile, AVersionOneFileIsAJl2pModel) {
+  const TrainedModel shipped =
+      TrainedModel::load(std::filesystem::path(JL2P_SOURCE_DIR) / "models/jl2p_procedural.jl2pmodel");
+  EXPECT_EQ(shipped.kind, ModelKind::kJl2p);
+  EXPECT_TRUE(shipped.network);
+  EXPECT_EQ(shipped.config().hidden_size, 192);
 }
 
 }  // namespace

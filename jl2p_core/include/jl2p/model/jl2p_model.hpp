@@ -31,6 +31,7 @@ namespace jl2p::model {
 
 using nn::Index;
 using nn::Matrix;
+using nn::Vector;
 using nn::ParameterBuffer;
 using nn::ParameterLayout;
 
@@ -71,10 +72,18 @@ class SentenceEncoder {
   template <typename Scalar>
   Matrix<Scalar> forward(const ParameterBuffer<Scalar>& params, std::span<const Sentence> sentences,
                          SentenceEncoderCache<Scalar>& cache) const;
-  // Adds the gradients of the loss given dz = d loss / d z (H x batch) to `grads`.
+  // Adds the gradients of the loss given dz = d loss / d z (H x batch) to `grads`; and, if
+  // d_words is not null, the gradient w.r.t. every word's output (word_outputs' layout).
   template <typename Scalar>
   void backward(const ParameterBuffer<Scalar>& params, SentenceEncoderCache<Scalar>& cache,
-                const Eigen::Ref<const Matrix<Scalar>>& dz, ParameterBuffer<Scalar>& grads) const;
+                const Eigen::Ref<const Matrix<Scalar>>& dz, ParameterBuffer<Scalar>& grads,
+                const Matrix<Scalar>* d_words = nullptr) const;
+  // After forward: the top LSTM layer's output at every word (H x total words, packed: word t of
+  // sentence b is column cache.lstm.layout.column(b, t)).
+  template <typename Scalar>
+  static const Matrix<Scalar>& word_outputs(const SentenceEncoderCache<Scalar>& cache) {
+    return cache.lstm.layers.back().h;
+  }
 
  private:
   nn::Embedding embedding_;

@@ -1,12 +1,14 @@
 // A trained JL2P model as one file: what `jl2p train` writes and `jl2p generate`, `jl2p eval`,
 // `jl2p run` and the ROS node read.
 //
-// File: BinaryWriter container (util/binary_file.hpp), magic "JL2PMODL", version 1; payload,
+// File: BinaryWriter container (util/binary_file.hpp), magic "JL2PMODL", version 2; payload,
 // little-endian, in this order:
+//   kind       string: "jl2p" or "sequence" (version 2 on; a version 1 file is JL2P)
 //   config     u64 vocabulary_size, u64 embedding_dim, u64 hidden_size, u32 sentence_layers,
 //              u64 feature_dim (68), u8 train_embedding
 //   motion     f64 fps (frames per second of the features), u64 window (frames per decoded
 //              window, the T of training), f64 facing_sigma_frames
+//   durations  sequence model only: f64 shortest, f64 longest motion of training (seconds)
 //   start pose f32 array (feature_dim): the z-normalised first frame generation starts from
 //              (the mean first frame of the training windows)
 //   vocabulary text::Vocabulary::write (u64 count + strings; 0 "<pad>", 1 "<unk>")
@@ -14,16 +16,18 @@
 //   training   string: JSON describing how it was made (data, config, command, epochs, losses)
 //   weights    nn::write_parameters (u64 tensor count; per tensor: name, u64 rows, u64 cols,
 //              f32 array column-major; see parameter_io.hpp)
-// A truncated or corrupted file, a newer version, or weights that do not fit the config is one
-// InputError naming the file.
+// A truncated or corrupted file, an unknown kind, a newer version, or weights that do not fit
+// the kind and config is one InputError naming the file.
 #pragma once
 
 #include <Eigen/Core>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "jl2p/model/jl2p_model.hpp"
+#include "jl2p/model/sequence_model.hpp"
 #include "jl2p/motion/features.hpp"
 #include "jl2p/motion/normaliser.hpp"
 #include "jl2p/text/vocabulary.hpp"
@@ -32,11 +36,21 @@
 namespace jl2p::model {
 
 inline constexpr std::string_view kModelFileMagic = "JL2PMODL";
-inline constexpr std::uint32_t kModelFileVersion = 1;
+inline constexpr std::uint32_t kModelFileVersion = 2;
+
+enum class ModelKind {
+  kJl2p,      // the paper's model (jl2p_model.hpp)
+  kSequence,  // whole-motion decoding with time, attention and duration (sequence_model.hpp)
+};
+// "jl2p", "sequence".
+std::string_view model_kind_name(ModelKind kind);
+std::optional<ModelKind> parse_model_kind(std::string_view name);
 
 struct TrainedModel {
-  std::shared_ptr<const Jl2pModel> network;  // structure from the config
-  ParameterBuffer<float> weights;            // of network->layout()
+  ModelKind kind = ModelKind::kJl2p;
+  std::shared_ptr<const Jl2pModel> network;        // kJl2p: structure from the config
+  std::shared_ptr<const SequenceModel> sequence;   // kSequence
+  ParameterBuffer<float> weights;                  // of layout()
   text::Vocabulary vocabulary;
   FeatureNormaliser normaliser;
   double fps = 12.5;                 // frame rate of generated features
@@ -44,8 +58,13 @@ struct TrainedModel {
   double facing_sigma_frames = 0;    // the features' facing smoothing (provenance)
   Eigen::VectorXf start_pose;        // feature_dim, z-normalised
   std::string training_json = "{}";  // provenance
+  // kSequence: the shortest and longest motion it was trained on; a duration it is asked to
+  // plan is clamped to these.
+  double min_duration_s = 0, max_duration_s = 0;
 
-  const Jl2pConfig& config() const { return network->config(); }
+  const Jl2pConfig& config() const;
+  const std::shared_ptr<const ParameterLayout>& layout() const;
+  Index trainable_parameter_count() const { return layout()->trainable_size(); }
 
   void save(const std::filesystem::path& path, Overwrite overwrite) const;
   static TrainedModel load(const std::filesystem::path& path);

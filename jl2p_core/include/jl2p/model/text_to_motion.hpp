@@ -5,6 +5,7 @@
 //        -> Motion (21 joints, mm, y up, frame 0 at the origin facing +Z, at the model's fps)
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,20 +26,70 @@ struct SentenceTokens {
 SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sentence,
                                const std::string& where);
 
+// The default length of a JL2P motion when the caller gives none (JL2P cannot predict one).
+inline constexpr double kDefaultJl2pSeconds = 4.0;
+// The longest motion a caller may ask for.
+inline constexpr double kMaxMotionSeconds = 600.0;
+
+// Scratch space of model_features (one per thread).
+struct InferenceWorkspace {
+  GenerationWorkspace<float> jl2p;
+  SequenceModelCache<float> sequence;
+};
+
+// How long a sequence model plans a sentence's command.
+struct DurationPlan {
+  double predicted_s = 0;  // the duration head's prediction
+  double planned_s = 0;    // what the decoder is told: the request or the prediction, clamped
+  bool clamped = false;    // planned_s was brought into the trained range
+};
+
+// The sequence model's predicted duration of each sentence's command, seconds (not clamped).
+std::vector<double> predict_durations(const TrainedModel& model,
+                                      std::span<const Sentence> sentences,
+                                      InferenceWorkspace& workspace);
+
+// What a trained model makes of sentences: `frames` frames per sentence (F x frames,
+// z-normalised), starting from first_frames (F x sentences). JL2P decodes in windows of its T.
+// The sequence model decodes frame 0 = the first frame, then the command planned over
+// planned_s[b] seconds (one per sentence, > 0), and holds the last pose (standing, root at
+// rest) for any frame past the plan.
+std::vector<Matrix<float>> model_features(const TrainedModel& model,
+                                          std::span<const Sentence> sentences,
+                                          const Eigen::Ref<const Matrix<float>>& first_frames,
+                                          Index frames, std::span<const double> planned_s,
+                                          InferenceWorkspace& workspace);
+
+// A sequence model's plan for one sentence: `requested_s` if given, else the prediction, clamped
+// to the trained range with a warning naming `where` when outside it.
+DurationPlan plan_duration(const TrainedModel& model, double predicted_s,
+                           std::optional<double> requested_s, const std::string& where);
+
+// "the command takes 4.32 s (predicted)" or "... planned over 6 s (predicted 4.32 s)".
+std::string duration_plan_text(const DurationPlan& plan);
+// One info line per plan, "sentence N: " + duration_plan_text.
+void log_duration_plans(std::span<const DurationPlan> plans);
+
 class TextToMotion {
  public:
   explicit TextToMotion(const TrainedModel& model) : model_(&model) {}
 
-  // One motion per sentence, seconds * fps frames (rounded up, at least one), starting from the
-  // model's start pose. InputError for a bad sentence (naming "sentence N") or
-  // seconds not in (0, 600].
-  std::vector<Motion> generate(std::span<const std::string> sentences, double seconds);
-  // The z-normalised features of the same (F x frames per sentence), for tests and evaluation.
+  // One motion per sentence from the model's start pose, `seconds` long (frames = seconds * fps
+  // rounded up, at least one). Without `seconds`: a sequence model's own predicted duration of
+  // each command (plans() tells it), a JL2P model's kDefaultJl2pSeconds. InputError for a bad
+  // sentence (naming "sentence N") or seconds not in (0, kMaxMotionSeconds].
+  std::vector<Motion> generate(std::span<const std::string> sentences,
+                               std::optional<double> seconds);
+  // The z-normalised features of the same (F x frames per sentence), for tests and evaluation;
+  // a sequence model plans each command over its own predicted duration.
   std::vector<Matrix<float>> generate_features(std::span<const Sentence> sentences, Index frames);
+  // A sequence model's duration plan of each sentence of the last generate() (empty for JL2P).
+  const std::vector<DurationPlan>& plans() const { return plans_; }
 
  private:
   const TrainedModel* model_;
-  GenerationWorkspace<float> workspace_;
+  InferenceWorkspace workspace_;
+  std::vector<DurationPlan> plans_;
 };
 
 // Normalised features (F x frames, as the model outputs them) -> Motion at `fps`.

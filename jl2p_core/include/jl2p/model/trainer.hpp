@@ -36,6 +36,10 @@ enum class TrainingSchedule {
 
 struct TrainerConfig {
   // Network.
+  ModelKind model = ModelKind::kJl2p;  // kSequence: whole motions, one sample per sentence,
+                                       // stages cap the decoded frames, `window` the longest
+  double duration_weight = 100;        // kSequence: weight of the duration head's squared error
+                                       // (ln seconds) against the summed pose loss of a sample
   Index hidden_size = 256;
   Index embedding_dim = 300;
   int sentence_layers = 2;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "jl2p/model/jl2p_model.hpp"
+#include "jl2p/model/sequence_model.hpp"
 #include "jl2p/nn/loss.hpp"
 
 namespace jl2p::model {
@@ -20,13 +21,20 @@ enum class EncoderPath {
   kSentenceToPoseEmbedding,
 };
 
-// `batch` samples of `steps` frames each, with their sentences.
+// `batch` samples with their sentences. JL2P: `steps` frames per sample, all compared. The
+// sequence model: steps + 1 frames per sample, the first given and the next `steps` decoded
+// and compared, with each sample's whole-motion duration for the time features and the
+// duration head (frames past a motion's end hold its last pose).
 template <typename Scalar>
 struct TrainingBatch {
   std::vector<Sentence> sentences;  // one per sample
-  Matrix<Scalar> poses;             // F x steps*batch, time-major, z-normalised features
+  Matrix<Scalar> poses;             // F x frames*batch, time-major, z-normalised features
   Index steps = 0;
+  std::vector<double> durations_s;  // sequence model: per sample, the motion's length
+  double fps = 12.5;                // sequence model: frame rate of the poses
   Index batch_size() const { return static_cast<Index>(sentences.size()); }
+  // Frames per sample in `poses`.
+  Index frames() const { return batch_size() > 0 ? poses.cols() / batch_size() : 0; }
 };
 
 // Builds the time-major pose matrix from per-sample windows, each (F x steps): column = frame.
@@ -41,7 +49,18 @@ struct ModelWorkspace {
   PoseDecoderCache<Scalar> decoder;
   Matrix<Scalar> d_outputs;
   Matrix<Scalar> dz;
+  SequenceModelCache<Scalar> sequence;
+  SequenceOutputGradients<Scalar> sequence_grads;
 };
+
+// The sequence model's summed loss of the batch: the pose loss of frames 1..steps plus
+// duration_weight * (u - ln(D / kDurationReference))^2 per sample for its duration head u.
+// If grads is not null it is SET to the gradient. Sizes that do not match are an InputError.
+template <typename Scalar>
+Scalar sequence_batch_loss(const SequenceModel& model, const ParameterBuffer<Scalar>& params,
+                           const TrainingBatch<Scalar>& batch, nn::LossKind loss,
+                           double duration_weight, ModelWorkspace<Scalar>& workspace,
+                           ParameterBuffer<Scalar>* grads);
 
 // Summed loss of the batch: z from `path`, decoded for batch.steps frames from each window's
 // first frame and compared with every frame. If grads is not null it is SET to the gradient of
@@ -60,6 +79,8 @@ template <typename Scalar>
 class ParallelGradients {
  public:
   ParallelGradients(const Jl2pModel& model, int threads);
+  // For the sequence model (`path` is then ignored: it has only the sentence path).
+  ParallelGradients(const SequenceModel& model, double duration_weight, int threads);
   int threads() const { return static_cast<int>(workers_.size()); }
 
   // Returns the summed loss and sets `grads` to its gradient.
@@ -79,7 +100,13 @@ class ParallelGradients {
   Scalar run(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
              EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>* grads);
 
-  const Jl2pModel* model_;
+  Scalar slice_loss(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
+                    EncoderPath path, nn::LossKind loss, ModelWorkspace<Scalar>& workspace,
+                    ParameterBuffer<Scalar>* grads) const;
+
+  const Jl2pModel* model_ = nullptr;           // one of the two
+  const SequenceModel* sequence_ = nullptr;
+  double duration_weight_ = 0;
   std::vector<std::unique_ptr<Worker>> workers_;
 };
 

@@ -56,11 +56,14 @@ class Lstm {
                          LstmCache<Scalar>& cache) const;
 
   // d_last: gradient of the loss w.r.t. forward's output (H x batch). Adds the weight gradients
-  // to `grads`; if d_input is not null, sets it to the gradient w.r.t. the packed input.
+  // to `grads`; if d_input is not null, sets it to the gradient w.r.t. the packed input. If
+  // d_top_sequence is not null, it is the gradient w.r.t. the top layer's whole packed hidden
+  // sequence (H x total_steps, cache.layers.back().h: what an attention over the words reads),
+  // added to d_last's.
   template <typename Scalar>
   void backward(const ParameterBuffer<Scalar>& params, const LstmCache<Scalar>& cache,
                 const Eigen::Ref<const Matrix<Scalar>>& d_last, ParameterBuffer<Scalar>& grads,
-                Matrix<Scalar>* d_input) const;
+                Matrix<Scalar>* d_input, const Matrix<Scalar>* d_top_sequence = nullptr) const;
 
  private:
   struct LayerParams {

@@ -1,0 +1,13 @@
+// The files jl2p uses when the user names none, in one place for every command, the launch
+// files' readers and the ROS node (relative to a checkout or the package root; see
+// shipped_file.hpp). C++17-clean: the ROS node includes it.
+#pragma once
+
+namespace jl2p::cli {
+
+// The model of `generate`, `render`, `run` and the ROS node.
+inline constexpr const char* kDefaultModelFile = "models/jl2p_procedural.jl2pmodel";
+// The hardware of `run` and the ROS node: the simulated servos.
+inline constexpr const char* kDefaultHardwareFile = "config/hardware/sim.yaml";
+
+}  // namespace jl2p::cli
