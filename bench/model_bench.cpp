@@ -1,4 +1,4 @@
-// Speed of the JL2P model: one training step of Algorithm 1 (forward, backward, clipping and
+// Speed of the JL2P model (and of the sequence model, at the end): one training step of Algorithm 1 (forward, backward, clipping and
 // Adam; the encoder path alternates like the coin flip does on average) and generation.
 // Configurations of issue 4, whose PyTorch baselines on this machine (2 threads, OpenBLAS) are
 // 74 samples/s (hidden 1024, batch 100, T 16) and 240 samples/s (hidden 256, batch 64, T 32);
@@ -9,6 +9,7 @@
 #include <random>
 
 #include "jl2p/model/generate.hpp"
+#include "jl2p/model/sequence_model.hpp"
 #include "jl2p/model/training_step.hpp"
 #include "jl2p/nn/optimizer.hpp"
 
@@ -110,6 +111,63 @@ BENCHMARK(BM_GenerateShippedConfig)
     ->ArgNames({"hidden", "embedding", "frames", "window"})
     ->Args({192, 128, 50, 32})
     ->Unit(benchmark::kMicrosecond);
+
+// The sequence model (jl2p/model/sequence_model.hpp) at the shipped sequence config: one
+// training step on whole motions of `frames` frames (decoded frames + 1), and the decoding of
+// 50 frames from one 9-word sentence on one thread (encoder and duration head included).
+jl2p::model::SequenceModel shipped_sequence_model() {
+  Jl2pConfig config = config_with_hidden(192);
+  config.embedding_dim = 128;
+  return jl2p::model::SequenceModel(config);
+}
+
+// Args: batch, decoded frames, threads.
+void BM_SequenceTrainingStep(benchmark::State& state) {
+  const Index batch_size = state.range(0), steps = state.range(1);
+  const jl2p::model::SequenceModel model = shipped_sequence_model();
+  jl2p::nn::ParameterBuffer<float> params = model.initial_parameters<float>(1);
+  jl2p::nn::ParameterBuffer<float> grads(model.layout());
+  jl2p::nn::Adam<float> adam(model.layout(), {});
+  jl2p::model::ParallelGradients<float> gradients(model, 100.0,
+                                                  static_cast<int>(state.range(2)));
+  std::mt19937_64 rng(2);
+  jl2p::model::TrainingBatch<float> batch;
+  for (Index b = 0; b < batch_size; ++b) batch.sentences.push_back(random_sentence(rng, 5, 15));
+  batch.steps = steps;
+  batch.poses = Matrix<float>::Random(68, (steps + 1) * batch_size);
+  batch.durations_s.assign(static_cast<std::size_t>(batch_size), 4.8);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gradients.compute(params, batch, EncoderPath::kSentence,
+                                               jl2p::nn::LossKind::kSmoothL1, grads));
+    adam.step(params, grads);
+  }
+  state.SetItemsProcessed(state.iterations() * batch_size);
+}
+BENCHMARK(BM_SequenceTrainingStep)
+    ->ArgNames({"batch", "frames", "threads"})
+    ->Args({100, 60, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_SequenceGenerate(benchmark::State& state) {
+  const jl2p::model::SequenceModel model = shipped_sequence_model();
+  const jl2p::nn::ParameterBuffer<float> params = model.initial_parameters<float>(3);
+  std::mt19937_64 rng(4);
+  const std::vector<Sentence> sentences = {random_sentence(rng, 9, 9)};
+  const Matrix<float> first = Matrix<float>::Zero(68, 1);
+  const std::vector<double> duration = {4.0};
+  const Index frames = state.range(0);
+  jl2p::model::SequenceModelCache<float> cache;
+  jl2p::model::SequenceGenerationWorkspace<float> workspace;
+  Matrix<float> outputs;
+  for (auto _ : state) {
+    model.encode(params, sentences, cache);
+    model.generate<float>(params, cache, first, duration, 12.5, frames - 1, workspace, outputs);
+    benchmark::DoNotOptimize(outputs.data());
+  }
+  state.SetItemsProcessed(state.iterations() * frames);
+}
+BENCHMARK(BM_SequenceGenerate)->ArgNames({"frames"})->Arg(50)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,20 +1,33 @@
 #!/usr/bin/python3
-"""The JL2P network in PyTorch, as a cross-check of jl2p's hand-written layers and as the
-speed baseline of issue 4 (run it with Debian's /usr/bin/python3 and python3-torch).
+"""The JL2P network and the sequence model in PyTorch, as a cross-check of jl2p's hand-written
+layers, and the JL2P speed baseline of issue 4 (run it with Debian's /usr/bin/python3 and
+python3-torch).
 
   torch_reference.py check MODEL DUMP [--sensitivity]
-      MODEL: a jl2p model file (JL2PMODL v1); DUMP: what `jl2p_model_reference_dump MODEL DUMP`
-      wrote (JL2PTREF v1: the batch plus jl2p's z, decoder outputs, loss and gradients, in
-      double and in float). Loads the weights into torch.nn modules (nn.Embedding, a 2-layer
-      nn.LSTM over pack_padded_sequence, nn.GRU, nn.GRUCell, nn.Linear), runs the same batch in
-      float64, and compares per tensor e = ||jl2p - torch||_2 / ||torch||_2 (Frobenius norm of
-      the whole tensor; a tensor whose torch value is all zeros must be all zeros in jl2p).
-      Tolerances, for jl2p double and jl2p float (2 threads) alike: z, outputs and loss 1e-4,
-      gradients 1e-3 (the issue's figures; measured: ~1e-15 in double, ~1e-6 in float at
-      hidden 64..1024, T up to 32). Prints a table, exits 1 on any disagreement, 2 on bad input.
-      --sensitivity: afterwards swaps the first two gate blocks of every recurrent layer in
-      torch (LSTM i/f, GRU r/z: a gate-order bug) and requires the decoder outputs of both paths
-      to FAIL the check, so a passing check is known to be able to fail.
+      MODEL: a jl2p model file (JL2PMODL v1, or v2 of kind "jl2p" or "sequence"); DUMP: what
+      `jl2p_model_reference_dump MODEL DUMP` wrote (JL2PTREF v1: the batch plus jl2p's z,
+      decoder outputs, loss and gradients, in double and in float; for the sequence model also
+      the duration head u). Loads the weights into torch.nn modules and runs the same batch in
+      float64:
+        JL2P: nn.Embedding, a multi-layer nn.LSTM over pack_padded_sequence, nn.GRU,
+          nn.GRUCell, nn.Linear; both paths (sentence and pose encoder), Smooth L1 summed.
+        sequence: nn.Embedding, nn.LSTM over pack_padded_sequence returning every word's
+          top-layer output, nn.Linear duration head, nn.GRUCell over [x_t; c_t; tau(t+1)],
+          nn.Linear query and output layer; the scaled dot-product attention over each
+          sentence's own words, the 19 time features tau and the loss (Smooth L1 of frames
+          1..T summed plus the dump's duration weight * (u - ln(D / 5 s))^2 per sample)
+          written here in torch.
+      Compares per tensor e = ||jl2p - torch||_2 / ||torch||_2 (Frobenius norm of the whole
+      tensor; a tensor whose torch value is all zeros must be all zeros in jl2p).
+      Tolerances, for jl2p double and jl2p float (2 threads) alike: z, u, outputs and loss 1e-4,
+      gradients 1e-3 (the issue's figures; measured for both kinds: ~1e-15 in double, ~1e-6
+      in float; JL2P at hidden 8..1024, the sequence model at hidden 8..192, T 1..32).
+      Prints a table, exits 1 on any disagreement, 2 on bad input.
+      --sensitivity: afterwards plants bugs in torch and requires each to make the decoder
+      outputs of every path FAIL the check, so a passing check is known to be able to fail:
+      the first two gate blocks of every recurrent layer swapped (LSTM i/f, GRU r/z: a
+      gate-order bug); for the sequence model also the attention without its 1/sqrt(H) scale
+      and the time features of frame t instead of t+1 (off by one).
 
   torch_reference.py speed --out TORCH.json
       PyTorch float32 training samples/s (Adam + gradient clipping, encoder path alternating
@@ -29,6 +42,7 @@ speed baseline of issue 4 (run it with Debian's /usr/bin/python3 and python3-tor
 
 import argparse
 import json
+import math
 import os
 import struct
 import sys
@@ -38,7 +52,7 @@ import zlib
 import numpy as np
 import torch
 from torch import nn
-from torch.nn.utils.rnn import pack_padded_sequence, pad_sequence
+from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence, pad_sequence
 
 FEATURES = 68
 HEADER = struct.Struct("<8sIQI")  # magic, version, payload size, CRC-32 of the payload
@@ -65,6 +79,7 @@ class Payload:
             raise InputFileError(f"{path}: magic is {file_magic!r}, expected {magic!r}")
         if version > max_version:
             raise InputFileError(f"{path}: version {version} is newer than {max_version}")
+        self.version = version
         self.data = data[HEADER.size:]
         if len(self.data) != size:
             raise InputFileError(f"{path}: payload is {len(self.data)} bytes, header says {size}")
@@ -115,11 +130,19 @@ def column_major(values, rows, cols):
     return values.reshape(cols, rows).T
 
 
+MODEL_KINDS = ("jl2p", "sequence")
+
+
 def read_model(path):
-    """The config and weights of a jl2p model file (layout: jl2p/model/model_file.hpp).
-    Returns (config dict, {tensor name: float32 (rows x cols) array in jl2p's orientation})."""
-    p = Payload(path, b"JL2PMODL", 1)
+    """The config and weights of a jl2p model file (layout: jl2p/model/model_file.hpp; a
+    version 1 file has no kind and is JL2P). Returns (config dict with "kind", {tensor name:
+    float32 (rows x cols) array in jl2p's orientation})."""
+    p = Payload(path, b"JL2PMODL", 2)
+    kind = p.get_string("model kind") if p.version >= 2 else "jl2p"
+    if kind not in MODEL_KINDS:
+        raise InputFileError(f"{path}: model kind '{kind}' is unknown (expected jl2p or sequence)")
     config = {
+        "kind": kind,
         "vocabulary_size": p.get("Q", "vocabulary size"),
         "embedding_dim": p.get("Q", "embedding dimension"),
         "hidden_size": p.get("Q", "hidden size"),
@@ -130,6 +153,9 @@ def read_model(path):
         "window": p.get("Q", "window length"),
         "facing_sigma_frames": p.get("d", "facing sigma"),
     }
+    if kind == "sequence":
+        config["min_duration_s"] = p.get("d", "shortest duration")
+        config["max_duration_s"] = p.get("d", "longest duration")
     p.get_array("f4", "start pose")
     for _ in range(p.get("Q", "vocabulary size")):
         p.get_string("vocabulary word")
@@ -160,13 +186,20 @@ class SentenceEncoder(nn.Module):
         self.embedding = nn.Embedding(vocabulary, embedding_dim)
         self.lstm = nn.LSTM(embedding_dim, hidden, num_layers=layers)
 
-    def forward(self, sentences):
-        """sentences: list of 1-D LongTensors (token ids). Returns z (batch x hidden)."""
+    def encode(self, sentences):
+        """sentences: list of 1-D LongTensors (token ids). Returns (words, lengths, z): the top
+        layer's output at every word (max words x batch x hidden, zero past a sentence's end),
+        the sentence lengths (batch) and z (batch x hidden), all in the original batch order."""
         lengths = torch.tensor([len(s) for s in sentences])
         padded = pad_sequence(sentences)  # (max words, batch)
         packed = pack_padded_sequence(self.embedding(padded), lengths, enforce_sorted=False)
-        _, (h_n, _) = self.lstm(packed)  # h_n in the original batch order
-        return h_n[-1]
+        outputs, (h_n, _) = self.lstm(packed)
+        words, _ = pad_packed_sequence(outputs)
+        return words, lengths, h_n[-1]
+
+    def forward(self, sentences):
+        """Returns z (batch x hidden)."""
+        return self.encode(sentences)[2]
 
 
 class PoseEncoder(nn.Module):
@@ -205,6 +238,8 @@ class PoseDecoder(nn.Module):
 class Jl2p(nn.Module):
     """Parameter names equal jl2p's tensor names ("pe.lstm.weight_ih_l0", "qd.cell.bias_hh")."""
 
+    PATHS = ("sentence", "pose")
+
     def __init__(self, vocabulary, embedding_dim, hidden, layers=2, features=FEATURES):
         super().__init__()
         self.pe = SentenceEncoder(vocabulary, embedding_dim, hidden, layers)
@@ -220,6 +255,101 @@ class Jl2p(nn.Module):
         loss = nn.functional.smooth_l1_loss(outputs, poses, reduction="sum", beta=1.0)
         return z, outputs, loss
 
+    def checked_values(self, batch, path):
+        """{record suffix: torch tensor} of the dump's quantities other than the gradients."""
+        z, outputs, loss = self.batch_loss(batch.sentences, batch.poses, path)
+        return {"z": z, "outputs": outputs, "loss": loss}
+
+
+TIME_FEATURES = 19
+DURATION_REFERENCE_S = 5.0  # the duration head's unit: u = ln(D / 5 s)
+PROGRESS_HARMONICS = 4
+TIME_PERIODS_S = (0.5, 1.0, 2.0, 4.0)
+
+
+def time_features(frame, fps, durations):
+    """tau(frame) of jl2p's model::time_features for every sample (durations: batch, seconds;
+    returns batch x 19): progress s / D clamped at 2, ln(D / 5 s), whether s is past D, sin and
+    cos of pi j min(progress, 1) for j = 1..4, sin and cos of 2 pi s / P for the four periods."""
+    s = frame / fps
+    progress = s / durations
+    done = torch.clamp(progress, max=1.0)
+    columns = [torch.clamp(progress, max=2.0), torch.log(durations / DURATION_REFERENCE_S),
+               (progress >= 1.0).to(durations.dtype)]
+    for j in range(1, PROGRESS_HARMONICS + 1):
+        columns += [torch.sin(math.pi * j * done), torch.cos(math.pi * j * done)]
+    for period in TIME_PERIODS_S:
+        angle = torch.full_like(durations, 2 * math.pi * s / period)
+        columns += [torch.sin(angle), torch.cos(angle)]
+    assert len(columns) == TIME_FEATURES
+    return torch.stack(columns, dim=1)
+
+
+class SequenceSentenceEncoder(SentenceEncoder):
+    """The sequence model's pe: JL2P's sentence encoder plus the duration head u = Linear(z)."""
+
+    def __init__(self, vocabulary, embedding_dim, hidden, layers):
+        super().__init__(vocabulary, embedding_dim, hidden, layers)
+        self.duration = nn.Linear(hidden, 1)
+
+
+class SequenceDecoder(nn.Module):
+    """The sequence model's qd: h_0 = z, x_0 = the first frame, c_0 = 0; for t = 0..steps-1
+    h = cell([x_t; c_t; tau(t+1)], h), q = query(h), a = softmax over the sentence's own words
+    of (e_w . q) / sqrt(H), c_{t+1} = sum_w a_w e_w, y_t = x_t + out([h; c_{t+1}]), x_{t+1} = y_t.
+    attention_scale and time_offset are there for the planted bugs of --sensitivity."""
+
+    def __init__(self, features, hidden):
+        super().__init__()
+        self.cell = nn.GRUCell(features + hidden + TIME_FEATURES, hidden)
+        self.query = nn.Linear(hidden, hidden)
+        self.out = nn.Linear(2 * hidden, features)
+        self.attention_scale = 1.0 / math.sqrt(hidden)
+        self.time_offset = 1  # step t is given tau(t + 1), the time of the frame it decodes
+
+    def forward(self, z, words, lengths, first_frame, durations, fps, steps):
+        """words: (max words, batch, hidden); returns y_0..y_{steps-1} (steps, batch, F)."""
+        padding = torch.arange(words.shape[0])[:, None] >= lengths[None, :]  # (words, batch)
+        h, x, c = z, first_frame, torch.zeros_like(z)
+        outputs = []
+        for t in range(steps):
+            tau = time_features(t + self.time_offset, fps, durations)
+            h = self.cell(torch.cat([x, c, tau], dim=1), h)
+            scores = torch.einsum("wbh,bh->wb", words, self.query(h)) * self.attention_scale
+            attention = torch.softmax(scores.masked_fill(padding, -math.inf), dim=0)
+            c = torch.einsum("wb,wbh->bh", attention, words)
+            x = x + self.out(torch.cat([h, c], dim=1))
+            outputs.append(x)
+        return torch.stack(outputs)
+
+
+class SequenceModel(nn.Module):
+    """jl2p's model::SequenceModel (sequence_model.hpp), parameters named like jl2p's tensors
+    ("pe.duration.weight", "qd.cell.weight_ih", "qd.query.bias", "qd.out.weight")."""
+
+    PATHS = ("sequence",)
+
+    def __init__(self, vocabulary, embedding_dim, hidden, layers=2, features=FEATURES):
+        super().__init__()
+        self.pe = SequenceSentenceEncoder(vocabulary, embedding_dim, hidden, layers)
+        self.qd = SequenceDecoder(features, hidden)
+
+    def checked_values(self, batch, path):
+        """model::sequence_batch_loss: decode frames 1..T from frame 0, Smooth L1 (beta 1)
+        summed against them, plus duration_weight * (u - ln(D / 5 s))^2 summed over samples."""
+        words, lengths, z = self.pe.encode(batch.sentences)
+        duration = self.pe.duration(z)[:, 0]
+        steps = batch.poses.shape[0] - 1
+        outputs = self.qd(z, words, lengths, batch.poses[0], batch.durations, batch.fps, steps)
+        pose_loss = nn.functional.smooth_l1_loss(outputs, batch.poses[1:], reduction="sum",
+                                                 beta=1.0)
+        duration_error = duration - torch.log(batch.durations / DURATION_REFERENCE_S)
+        loss = pose_loss + batch.duration_weight * torch.sum(duration_error ** 2)
+        return {"z": z, "duration": duration[:, None], "outputs": outputs, "loss": loss}
+
+
+MODEL_CLASSES = {"jl2p": Jl2p, "sequence": SequenceModel}
+
 
 def jl2p_to_torch(name, matrix):
     """A jl2p (rows x cols) tensor as the torch parameter: biases are vectors, the embedding
@@ -232,8 +362,9 @@ def jl2p_to_torch(name, matrix):
 
 
 def model_from_file(config, weights, dtype):
-    model = Jl2p(config["vocabulary_size"], config["embedding_dim"], config["hidden_size"],
-                 config["sentence_layers"], config["feature_dim"]).to(dtype)
+    model = MODEL_CLASSES[config["kind"]](config["vocabulary_size"], config["embedding_dim"],
+                                          config["hidden_size"], config["sentence_layers"],
+                                          config["feature_dim"]).to(dtype)
     params = dict(model.named_parameters())
     if set(params) != set(weights):
         raise InputFileError("tensors differ from the torch model: only in the file "
@@ -250,13 +381,41 @@ def model_from_file(config, weights, dtype):
     return model
 
 
-def batch_from_dump(records):
-    batch, steps = int(records["batch.size"][0, 0]), int(records["batch.steps"][0, 0])
-    sentences = [torch.from_numpy(records[f"batch.sentence.{b}"][0].astype(np.int64))
+class Batch:
+    """The dump's batch: sentences (list of LongTensors), poses (frames, batch, 68) float64;
+    the sequence model's also durations (batch) in seconds, fps and the duration weight."""
+
+    def __init__(self, sentences, poses, durations=None, fps=None, duration_weight=None):
+        self.sentences, self.poses = sentences, poses
+        self.durations, self.fps, self.duration_weight = durations, fps, duration_weight
+
+
+def dump_record(records, name):
+    if name not in records:
+        raise InputFileError(f"dump has no record {name}")
+    return records[name]
+
+
+def batch_from_dump(records, kind):
+    """JL2P's batch has T frames per sample, the sequence model's T + 1 (the first is given)."""
+    batch = int(dump_record(records, "batch.size")[0, 0])
+    steps = int(dump_record(records, "batch.steps")[0, 0])
+    sentences = [torch.from_numpy(dump_record(records, f"batch.sentence.{b}")[0].astype(np.int64))
                  for b in range(batch)]
-    poses = records["batch.poses"]  # 68 x T*B, column t*B + b
-    poses = torch.from_numpy(np.ascontiguousarray(poses.T.reshape(steps, batch, FEATURES)))
-    return sentences, poses
+    frames = steps + 1 if kind == "sequence" else steps
+    poses = dump_record(records, "batch.poses")  # 68 x frames*B, column t*B + b
+    if poses.shape != (FEATURES, frames * batch):
+        raise InputFileError(f"batch.poses is {poses.shape}, a {kind} model's batch of {batch} x "
+                             f"T {steps} is {(FEATURES, frames * batch)} (dump of another kind?)")
+    poses = torch.from_numpy(np.ascontiguousarray(poses.T.reshape(frames, batch, FEATURES)))
+    if kind != "sequence":
+        return Batch(sentences, poses)
+    durations = dump_record(records, "batch.durations")
+    if durations.shape != (1, batch):
+        raise InputFileError(f"batch.durations is {durations.shape}, expected {(1, batch)}")
+    return Batch(sentences, poses, torch.from_numpy(durations[0].copy()),
+                 float(dump_record(records, "batch.fps")[0, 0]),
+                 float(dump_record(records, "batch.duration_weight")[0, 0]))
 
 
 def time_major_columns(outputs):
@@ -273,22 +432,29 @@ def relative_error(ours, reference):
     return diff / scale
 
 
-TOLERANCES = {  # precision -> (z/outputs/loss, gradients)
+TOLERANCES = {  # precision -> (z/duration/outputs/loss, gradients)
     "double": (1e-4, 1e-3),
     "float": (1e-4, 1e-3),
 }
 
 
-def torch_reference_values(model, sentences, poses, path):
+def jl2p_layout(key, value):
+    """A torch value of checked_values as the dump's record: z (batch x H) and u (batch x 1)
+    one column per sample, outputs time-major, the loss 1 x 1."""
+    value = value.detach()
+    if key == "outputs":
+        return time_major_columns(value).numpy()
+    if key == "loss":
+        return np.array([[value.item()]])
+    return value.numpy().T
+
+
+def torch_reference_values(model, batch, path):
     """{record suffix: float64 array in jl2p's layout} computed by torch."""
     model.zero_grad(set_to_none=True)
-    z, outputs, loss = model.batch_loss(sentences, poses, path)
-    loss.backward()
-    values = {
-        "z": z.detach().numpy().T,
-        "outputs": time_major_columns(outputs.detach()).numpy(),
-        "loss": np.array([[loss.item()]]),
-    }
+    checked = model.checked_values(batch, path)
+    checked["loss"].backward()
+    values = {key: jl2p_layout(key, value) for key, value in checked.items()}
     for name, p in model.named_parameters():
         grad = p.grad if p.grad is not None else torch.zeros_like(p)
         grad = grad.detach().numpy()
@@ -308,9 +474,7 @@ def compare(records, references, print_table):
         for path, reference in references.items():
             for key, expected in reference.items():
                 name = f"{precision}.{path}.{key}"
-                if name not in records:
-                    raise InputFileError(f"dump has no record {name}")
-                ours = records[name]
+                ours = dump_record(records, name)
                 if ours.shape != expected.shape:
                     raise InputFileError(f"record {name} is {ours.shape}, torch's {expected.shape}")
                 tol = tol_grad if key.startswith("grad.") else tol_value
@@ -326,46 +490,78 @@ def compare(records, references, print_table):
 
 
 def swap_gates(model):
-    """The classic port bug, to prove the check can fail: the first two gate blocks of every
-    recurrent weight swapped (LSTM input/forget, GRU reset/update)."""
+    """The classic port bug: the first two gate blocks of every recurrent weight swapped (LSTM
+    input/forget, GRU reset/update)."""
     with torch.no_grad():
-        for module in (model.pe.lstm, model.qe.gru, model.qd.cell):
+        for module in model.modules():
+            if not isinstance(module, (nn.LSTM, nn.GRU, nn.GRUCell)):
+                continue
             hidden = module.hidden_size
-            for name, p in module.named_parameters():
+            for p in module.parameters():
                 first = p[:hidden].clone()
                 p[:hidden] = p[hidden:2 * hidden]
                 p[hidden:2 * hidden] = first
+
+
+def drop_attention_scale(model):
+    model.qd.attention_scale = 1.0
+
+
+def time_features_off_by_one(model):
+    model.qd.time_offset = 0
+
+
+# kind -> [(description, function planting the bug in a fresh copy of the torch model)]
+PLANTED_BUGS = {
+    "jl2p": [("swapped gates (LSTM i/f, GRU r/z)", swap_gates)],
+    "sequence": [("swapped gates (LSTM i/f, GRU r/z)", swap_gates),
+                 ("attention without its 1/sqrt(H) scale", drop_attention_scale),
+                 ("time features of frame t instead of t+1", time_features_off_by_one)],
+}
+
+
+def reference_values(model, batch):
+    return {path: torch_reference_values(model, batch, path) for path in model.PATHS}
+
+
+def check_sensitivity(config, weights, records, batch):
+    """Every planted bug must make the decoder outputs of every path FAIL. Returns the number
+    of bugs the check missed."""
+    missed_bugs = 0
+    for description, plant in PLANTED_BUGS[config["kind"]]:
+        model = model_from_file(config, weights, torch.float64)
+        plant(model)
+        rows = compare(records, reference_values(model, batch), print_table=False)
+        missed = [path for path in model.PATHS
+                  if all(ok for _, p, key, _, _, ok in rows if p == path and key == "outputs")]
+        if missed:
+            print(f"torch_reference: sensitivity FAILED: {description} not detected on {missed}")
+            missed_bugs += 1
+        else:
+            print(f"torch_reference: sensitivity ok: {description}: the check fails "
+                  f"({sum(not r[-1] for r in rows)} quantities disagree)")
+    return missed_bugs
 
 
 def run_check(args):
     torch.set_num_threads(max(1, min(2, os.cpu_count() or 1)))
     config, weights = read_model(args.model)
     records = read_dump(args.dump)
-    sentences, poses = batch_from_dump(records)
+    batch = batch_from_dump(records, config["kind"])
     model = model_from_file(config, weights, torch.float64)
-    references = {path: torch_reference_values(model, sentences, poses, path)
-                  for path in ("sentence", "pose")}
-    print(f"model {args.model}: vocabulary {config['vocabulary_size']}, embedding "
-          f"{config['embedding_dim']}, hidden {config['hidden_size']}, "
-          f"{config['sentence_layers']} LSTM layers; batch {poses.shape[1]} x T {poses.shape[0]}; "
+    references = reference_values(model, batch)
+    steps = batch.poses.shape[0] - (1 if config["kind"] == "sequence" else 0)
+    print(f"model {args.model}: kind {config['kind']}, vocabulary {config['vocabulary_size']}, "
+          f"embedding {config['embedding_dim']}, hidden {config['hidden_size']}, "
+          f"{config['sentence_layers']} LSTM layers; batch {batch.poses.shape[1]} x T {steps}; "
           f"torch {torch.__version__} float64")
     failures = sum(not row[-1] for row in compare(records, references, print_table=True))
     if failures:
         print(f"torch_reference: {failures} quantities disagree with PyTorch")
         return 1
     print("torch_reference: jl2p agrees with PyTorch (double and float)")
-    if args.sensitivity:
-        swap_gates(model)
-        perturbed = {path: torch_reference_values(model, sentences, poses, path)
-                     for path in ("sentence", "pose")}
-        rows = compare(records, perturbed, print_table=False)
-        missed = [path for path in ("sentence", "pose")
-                  if all(ok for _, p, key, _, _, ok in rows if p == path and key == "outputs")]
-        if missed:
-            print(f"torch_reference: sensitivity FAILED: swapped gates not detected on {missed}")
-            return 1
-        print("torch_reference: sensitivity ok: swapped gates (LSTM i/f, GRU r/z) make the "
-              f"check fail ({sum(not r[-1] for r in rows)} quantities disagree)")
+    if args.sensitivity and check_sensitivity(config, weights, records, batch):
+        return 1
     return 0
 
 
@@ -536,7 +732,7 @@ def main():
     check.add_argument("model")
     check.add_argument("dump")
     check.add_argument("--sensitivity", action="store_true",
-                       help="also require swapped gates to be detected")
+                       help="also require planted bugs (swapped gates, ...) to be detected")
     speed = sub.add_parser("speed", help="PyTorch training and generation speed")
     speed.add_argument("--out", required=True)
     speed.add_argument("--min-seconds", type=float, default=6.0,

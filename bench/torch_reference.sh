@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
-# The PyTorch cross-check and speed baseline of the JL2P model, in one run:
+# The PyTorch cross-check of a model and the speed baseline of the JL2P model, in one run:
 #   1. jl2p_model_reference_dump + torch_reference.py check: jl2p (double and float) against
-#      PyTorch float64 on one batch of MODEL (default: the shipped model, else a fresh
-#      hidden-192 / embedding-128 model); exits non-zero on disagreement.
+#      PyTorch float64 on one batch of MODEL, of either kind (JL2P or sequence; default: the
+#      shipped model, else a fresh hidden-192 / embedding-128 JL2P model), with the planted
+#      bugs of --sensitivity; exits non-zero on disagreement.
 #   2. PyTorch speed (torch_reference.py speed), then jl2p's Google Benchmark
 #      (jl2p_bench_model: BM_TrainingStep at 2 threads, BM_Generate, BM_GenerateShippedConfig),
-#      then the side-by-side table with the ratios.
+#      then the side-by-side table with the ratios. JL2P only, whatever MODEL's kind: these
+#      are fixed workloads of fresh JL2P models, not of MODEL.
 # PyTorch runs at its best: Debian's python3-torch on libopenblas0-pthread, OPENBLAS_CORETYPE
 # and OPENBLAS_L2_SIZE unset, torch.set_num_threads(2) for training and 1 for generation.
 #
 # Usage: bench/torch_reference.sh [--build DIR] [--model FILE] [--check-only]
 #   --build DIR   build tree with jl2p_bench_model and jl2p_model_reference_dump
 #                 (default: build-torch, else build, next to this script's repository)
+#   --model FILE  the model file to cross-check, JL2P or sequence
+#   --check-only  stop after the cross-check (step 1)
 set -euo pipefail
 unset OPENBLAS_CORETYPE OPENBLAS_L2_SIZE OPENBLAS_NUM_THREADS OMP_NUM_THREADS
 
@@ -25,21 +29,24 @@ while (($#)); do
     --build) build=$2; shift 2 ;;
     --model) model=$2; shift 2 ;;
     --check-only) check_only=1; shift ;;
-    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "torch_reference.sh: error: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+# --check-only needs only the dump tool, the speed run also the benchmark.
+needed=(jl2p_model_reference_dump)
+((check_only)) || needed+=(jl2p_bench_model)
 if [[ -z $build ]]; then
   for candidate in "$repo/build-torch" "$repo/build"; do
-    [[ -x $candidate/bench/jl2p_bench_model ]] && { build=$candidate; break; }
+    [[ -x $candidate/bench/${needed[-1]} ]] && { build=$candidate; break; }
   done
 fi
 dump_tool=$build/bench/jl2p_model_reference_dump
 bench=$build/bench/jl2p_bench_model
-for tool in "$dump_tool" "$bench"; do
-  if [[ ! -x $tool ]]; then
-    echo "torch_reference.sh: error: $tool not built (ninja -C BUILD jl2p_bench_model" \
-         "jl2p_model_reference_dump; or pass --build DIR)" >&2
+for tool in "${needed[@]}"; do
+  if [[ ! -x $build/bench/$tool ]]; then
+    echo "torch_reference.sh: error: $build/bench/$tool not built (ninja -C BUILD" \
+         "${needed[*]}; or pass --build DIR)" >&2
     exit 2
   fi
 done

@@ -1,14 +1,28 @@
 #!/usr/bin/env bash
-# Rebuilds models/jl2p_procedural.jl2pmodel from scratch: the procedural corpus in canonical
-# variation (60k samples, every detail no sentence states fixed; see README, "Motion data"),
-# then training with config/train/jl2p_procedural.yaml (about 16 minutes on a 2-core machine
-# with AVX-512, 70 epochs).
-#   bash scripts/train-shipped-model.sh [BUILD_DIR] [OUT]
+# Rebuilds the shipped models from scratch: the procedural corpus in canonical variation (60k
+# samples, every detail no sentence states fixed; see README, "Motion data"), then training.
+#   jl2p      models/jl2p_procedural.jl2pmodel with config/train/jl2p_procedural.yaml (the
+#             paper's model: about 16 minutes on a 2-core machine with AVX-512, 70 epochs)
+#   sequence  models/sequence_procedural.jl2pmodel with config/train/sequence_procedural.yaml
+#             (the default model: at most 50 minutes of training, its time budget)
+#   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|all] [OUT]
+# OUT replaces the model's path in models/ (one model only).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
-out=${2:-models/jl2p_procedural.jl2pmodel}
+which=${2:-all}
+out=${3:-}
 corpus=${CORPUS:-$build/corpus-procedural-canonical-60k}
+case $which in
+  jl2p | sequence) ;;
+  all) [[ -z $out ]] || { echo "train-shipped-model.sh: OUT needs one model, not all" >&2; exit 2; } ;;
+  *) echo "train-shipped-model.sh: expected jl2p, sequence or all, got '$which'" >&2; exit 2 ;;
+esac
 [[ -x $build/nodes/jl2p ]] || { cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C "$build" jl2p; }
 [[ -f $corpus/corpus.json ]] || "$build/nodes/jl2p" data synth --count 60000 --seed 1 --variation canonical --out "$corpus"
-"$build/nodes/jl2p" train --data "$corpus" --config config/train/jl2p_procedural.yaml --out "$out" --force
+train() {  # NAME: config/train/NAME_procedural.yaml -> models/NAME_procedural.jl2pmodel
+  "$build/nodes/jl2p" train --data "$corpus" --config "config/train/$1_procedural.yaml" \
+    --out "${out:-models/$1_procedural.jl2pmodel}" --force
+}
+[[ $which == sequence ]] || train jl2p
+[[ $which == jl2p ]] || train sequence

@@ -10,13 +10,14 @@ embedding_dim: 128
 sentence_layers: 2
 batch_size: 100
 learning_rate: 1.0e-3
-lr_decay: 0.99
+lr_decay: 0.97          # per epoch: the long rollouts train noisily at a high rate
 loss: smooth_l1
 window: 256             # the longest decoded motion: 20.5 s at 12.5 Hz (longer ones are cut)
 curriculum: true
 stages: [8, 16, 32, 64, 256]   # decoded frames of each stage (the motions' first frames)
-patience: 3
-max_stage_epochs: 5
-max_epochs: 60
+patience: 5             # the validation loss of whole motions is noisy
+max_stage_epochs: 4     # stages 8..64; the last until patience, max_epochs or the budget
+max_epochs: 80
+time_budget_s: 3000     # 50 min of training on 2 cores at most
 seed: 11212
 threads: 2

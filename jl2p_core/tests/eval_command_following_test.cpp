@@ -106,6 +106,18 @@ TEST(CommandFollowing, TwoClausesAreJudgedOnTheirOwnParts) {
   if (swapped.clauses[0].action != swapped.clauses[1].action) {
     EXPECT_FALSE(check_meaning_by_kind(sample->motion.motion, swapped).satisfied);
   }
+  // The two-clause tally counts samples of two clauses only.
+  CommandFollowing following;
+  following.add(sample->motion.motion, sample->text.stated);
+  if (swapped.clauses[0].action != swapped.clauses[1].action)
+    following.add(sample->motion.motion, swapped);
+  const auto one = find_sample([](const Meaning& m) { return m.clauses.size() == 1; });
+  ASSERT_TRUE(one.has_value());
+  following.add(one->motion.motion, one->text.stated);
+  const bool both = swapped.clauses[0].action != swapped.clauses[1].action;
+  EXPECT_EQ(following.two_clauses().total, both ? 2u : 1u);
+  EXPECT_EQ(following.two_clauses().passed, 1u);
+  EXPECT_EQ(following.overall().total, both ? 3u : 2u);
 }
 
 TEST(CommandFollowing, ReducedClausesKeepTheActionAndOneKind) {

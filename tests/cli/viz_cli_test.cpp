@@ -142,9 +142,9 @@ TEST_F(VizCli, RenderRefusesExistingOutputsAndBadNamesBeforeWritingAnything) {
 }
 
 TEST_F(VizCli, RenderOfASentenceGeneratesWithTheShippedModelOrTheOneGiven) {
-  const auto shipped = run_jl2p({"render", "a person walks forward", "--out", path("s.html")});
+  const auto shipped = run_jl2p({"render", "a person walks forward", "--out", path("shipped.html")});
   EXPECT_EQ(shipped.exit_code, 0) << shipped.err;
-  EXPECT_TRUE(std::filesystem::exists(path("s.html")));
+  EXPECT_TRUE(std::filesystem::exists(path("shipped.html")));
   const auto missing = run_jl2p({"render", "a person walks forward", "--model",
                                  path("none.jl2pmodel"), "--out", path("n.html")});
   EXPECT_EQ(missing.exit_code, 2);

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# ctest torch_cross_check: jl2p's model (double and float) against PyTorch on a tiny fresh
-# model (vocabulary 40, embedding 12, hidden 16, 2 LSTM layers; batch 6 x 8 frames), plus:
-# swapped gates must be detected, a truncated dump must be a clear error (exit 2), and the dump
-# tool must refuse to replace an existing file without --force.
+# ctest torch_cross_check: jl2p's models (double and float) against PyTorch on a tiny fresh
+# model of each kind, JL2P and sequence (vocabulary 40, embedding 12, hidden 16, 2 LSTM layers;
+# batch 6 x 8 frames), plus: planted bugs (swapped gates; for the sequence model also the
+# attention scale and the time features) must be detected, a truncated dump must be a clear
+# error (exit 2), and the dump tool must refuse to replace an existing file without --force.
 # Usage: torch_cross_check.sh DUMP_TOOL TORCH_REFERENCE_PY. Exit 77 = skipped (no torch).
 set -euo pipefail
 dump_tool=$1
@@ -18,26 +19,37 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/jl2p-torch-check.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*"; exit 1; }
 
-"$dump_tool" "$work/tiny.jl2pmodel" "$work/dump.bin" --make-model --vocabulary 40 \
-  --embedding 12 --hidden 16 --batch 6 --steps 8 --seed 3
-"$python" "$reference" check "$work/tiny.jl2pmodel" "$work/dump.bin" --sensitivity
+for kind in jl2p sequence; do
+  echo "== $kind model"
+  "$dump_tool" "$work/$kind.jl2pmodel" "$work/$kind.bin" --make-model --kind "$kind" \
+    --vocabulary 40 --embedding 12 --hidden 16 --batch 6 --steps 8 --seed 3
+  "$python" "$reference" check "$work/$kind.jl2pmodel" "$work/$kind.bin" --sensitivity
+done
 
 # Existing output, no --force: exit 2, the file is untouched.
-before=$(cksum < "$work/dump.bin")
+before=$(cksum < "$work/jl2p.bin")
 set +e
-"$dump_tool" "$work/tiny.jl2pmodel" "$work/dump.bin" 2> "$work/refuse.err"
+"$dump_tool" "$work/jl2p.jl2pmodel" "$work/jl2p.bin" 2> "$work/refuse.err"
 status=$?
 set -e
 [[ $status -eq 2 ]] || fail "dump over an existing file exited $status, expected 2"
-[[ "$(cksum < "$work/dump.bin")" == "$before" ]] || fail "existing dump was modified"
-grep -q "dump.bin" "$work/refuse.err" || fail "refusal does not name the file: $(cat "$work/refuse.err")"
+[[ "$(cksum < "$work/jl2p.bin")" == "$before" ]] || fail "existing dump was modified"
+grep -q "jl2p.bin" "$work/refuse.err" || fail "refusal does not name the file: $(cat "$work/refuse.err")"
 
 # A truncated dump: one error line naming the file, exit 2.
-head -c 1000 "$work/dump.bin" > "$work/truncated.bin"
+head -c 1000 "$work/jl2p.bin" > "$work/truncated.bin"
 set +e
-"$python" "$reference" check "$work/tiny.jl2pmodel" "$work/truncated.bin" > "$work/trunc.out" 2> "$work/trunc.err"
+"$python" "$reference" check "$work/jl2p.jl2pmodel" "$work/truncated.bin" > "$work/trunc.out" 2> "$work/trunc.err"
 status=$?
 set -e
 [[ $status -eq 2 ]] || fail "truncated dump exited $status, expected 2"
 grep -q "truncated.bin" "$work/trunc.err" || fail "error does not name the file: $(cat "$work/trunc.err")"
+
+# A dump of the other kind: a clear error (exit 2), not a comparison.
+set +e
+"$python" "$reference" check "$work/sequence.jl2pmodel" "$work/jl2p.bin" \
+  > "$work/kind.out" 2> "$work/kind.err"
+status=$?
+set -e
+[[ $status -eq 2 ]] || fail "a JL2P dump against a sequence model exited $status, expected 2"
 echo "torch_cross_check: ok"

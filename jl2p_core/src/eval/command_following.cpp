@@ -98,6 +98,10 @@ MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meanin
   const MeaningVerdict verdict = check_meaning_by_kind(motion, meaning);
   ++overall_.total;
   overall_.passed += verdict.satisfied;
+  if (meaning.clauses.size() == 2) {
+    ++two_clauses_.total;
+    two_clauses_.passed += verdict.satisfied;
+  }
   for (const KindVerdicts& clause : verdict.clauses) {
     for (std::size_t k = 0; k < kLabelKindCount; ++k) {
       if (!clause[k].has_value()) continue;

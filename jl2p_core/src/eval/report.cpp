@@ -138,7 +138,8 @@ std::string markdown_report(const EvaluationReport& report) {
 
   if (report.ground_truth.overall().total > 0) {
     out << "\n### Command following: share of checks passed (n = samples or clauses checked)\n\n";
-    columns = {"Motion", "Overall (n=" + std::to_string(report.ground_truth.overall().total) + ")"};
+    columns = {"Motion", "Overall (n=" + std::to_string(report.ground_truth.overall().total) + ")",
+               "Two clauses (n=" + std::to_string(report.ground_truth.two_clauses().total) + ")"};
     for (const LabelKind kind : kLabelKinds) {
       std::string name(label_kind_name(kind));
       name[0] = static_cast<char>(name[0] - 'a' + 'A');
@@ -146,7 +147,8 @@ std::string markdown_report(const EvaluationReport& report) {
     }
     table_header(out, columns);
     const auto row = [&out](const std::string& name, const CommandFollowing& following) {
-      out << "| " << cell(name) << " | " << percent(following.overall()) << " |";
+      out << "| " << cell(name) << " | " << percent(following.overall()) << " | "
+          << percent(following.two_clauses()) << " |";
       for (const LabelKind kind : kLabelKinds) out << " " << percent(following.kind(kind)) << " |";
       out << "\n";
     };
@@ -296,14 +298,15 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
           }
         });
   std::vector<std::string> following_columns = {"model"};
-  std::vector<std::string> tallies = {"overall"};
+  std::vector<std::string> tallies = {"overall", "two_clauses"};
   for (const LabelKind kind : kLabelKinds) tallies.emplace_back(label_kind_name(kind));
   for (const std::string& tally : tallies) {
     for (const char* field : {"_passed", "_total", "_accuracy"})
       following_columns.push_back(tally + field);
   }
   write("command_following.csv",
-        "command following: overall per sample, per label kind per clause stating it; model -1 = "
+        "command following: overall per sample, two_clauses per sample of two clauses, per label "
+        "kind per clause stating it; model -1 = "
         "the ground truth; "
         "accuracy = passed / total (0 when total is 0)",
         following_columns, [&](CsvWriter& csv) {
@@ -315,6 +318,7 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
               values.push_back(tally.total == 0 ? 0.0 : tally.accuracy());
             };
             add(following.overall());
+            add(following.two_clauses());
             for (const LabelKind kind : kLabelKinds) add(following.kind(kind));
             csv.row(values);
           };

@@ -105,21 +105,17 @@ void SequenceModel::attend(const SequenceDecoderCache<Scalar>& cache, Index b,
   context.noalias() = words * weights;
 }
 
-template <typename Scalar>
-const Matrix<Scalar>& SequenceModel::decode(const ParameterBuffer<Scalar>& params,
-                                            const Eigen::Ref<const Matrix<Scalar>>& first_frame,
-                                            std::span<const double> durations_s, double fps,
-                                            Index steps, SequenceModelCache<Scalar>& cache) const {
-  const Index H = config_.hidden_size;
+void SequenceModel::check_decode_arguments(Index batch, Index first_rows, Index first_cols,
+                                           std::span<const double> durations_s, double fps,
+                                           Index steps) const {
   const Index F = config_.feature_dim;
-  const Index B = cache.z.cols();
-  if (first_frame.rows() != F || first_frame.cols() != B || steps < 1 ||
-      static_cast<Index>(durations_s.size()) != B) {
+  if (first_rows != F || first_cols != batch || steps < 1 ||
+      static_cast<Index>(durations_s.size()) != batch) {
     throw InputError("sequence decoder",
-                     "the first frames are " + std::to_string(first_frame.rows()) + " x " +
-                         std::to_string(first_frame.cols()) + " and there are " +
+                     "the first frames are " + std::to_string(first_rows) + " x " +
+                         std::to_string(first_cols) + " and there are " +
                          std::to_string(durations_s.size()) + " durations for " +
-                         std::to_string(B) + " sentences; expected " + std::to_string(F) +
+                         std::to_string(batch) + " sentences; expected " + std::to_string(F) +
                          " x B, B durations and at least one step");
   }
   for (double d : durations_s) {
@@ -128,6 +124,17 @@ const Matrix<Scalar>& SequenceModel::decode(const ParameterBuffer<Scalar>& param
   }
   if (!(fps > 0) || !std::isfinite(fps))
     throw InputError("sequence decoder", "the frame rate is not a positive number");
+}
+
+template <typename Scalar>
+const Matrix<Scalar>& SequenceModel::decode(const ParameterBuffer<Scalar>& params,
+                                            const Eigen::Ref<const Matrix<Scalar>>& first_frame,
+                                            std::span<const double> durations_s, double fps,
+                                            Index steps, SequenceModelCache<Scalar>& cache) const {
+  const Index H = config_.hidden_size;
+  const Index F = config_.feature_dim;
+  const Index B = cache.z.cols();
+  check_decode_arguments(B, first_frame.rows(), first_frame.cols(), durations_s, fps, steps);
   SequenceDecoderCache<Scalar>& d = cache.decoder;
   const Index max_words = *std::max_element(d.word_count.begin(), d.word_count.end());
   const Index m = steps * B;
@@ -174,6 +181,74 @@ const Matrix<Scalar>& SequenceModel::decode(const ParameterBuffer<Scalar>& param
     }
   }
   return d.outputs;
+}
+
+template <typename Scalar>
+void SequenceModel::generate(const ParameterBuffer<Scalar>& params,
+                             const SequenceModelCache<Scalar>& encoded,
+                             const Eigen::Ref<const Matrix<Scalar>>& first_frame,
+                             std::span<const double> durations_s, double fps, Index steps,
+                             SequenceGenerationWorkspace<Scalar>& ws,
+                             Matrix<Scalar>& outputs) const {
+  const Index H = config_.hidden_size;
+  const Index F = config_.feature_dim;
+  const Index K = kTimeFeatures;
+  const Index B = encoded.z.cols();
+  check_decode_arguments(B, first_frame.rows(), first_frame.cols(), durations_s, fps, steps);
+  const SequenceDecoderCache<Scalar>& d = encoded.decoder;
+  const auto w_ih = params[cell_.weight_ih()];  // 3H x (F + H + K): [x | c | tau] columns
+  const auto w_out = params[output_.weight()];  // F x 2H: [h | c] columns
+  const Scalar scale = Scalar(1) / std::sqrt(static_cast<Scalar>(H));
+  const auto samples = static_cast<std::size_t>(B);
+  ws.keys.resize(samples);
+  ws.key_bias.resize(samples);
+  ws.cell_values.resize(samples);
+  ws.out_values.resize(samples);
+  ws.previous_attention.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k) {
+    const auto words = d.words.middleCols(d.word_begin[k], d.word_count[k]);
+    // e . (W_q h + b_q) = (W_q^T e) . h + e . b_q
+    ws.keys[k].noalias() = scale * (words.transpose() * params[query_.weight()]);
+    ws.key_bias[k].noalias() = scale * (words.transpose() * params[query_.bias()].col(0));
+    ws.cell_values[k].noalias() = w_ih.middleCols(F, H) * words;
+    ws.out_values[k].noalias() = w_out.rightCols(H) * words;
+  }
+  outputs.resize(F, steps * B);
+  ws.x = first_frame;
+  ws.h = encoded.z;
+  ws.tau.resize(K, B);
+  ws.gates.resize(3 * H, B);
+  ws.hidden_n.resize(H, B);
+  ws.h_next.resize(H, B);
+  for (Index t = 0; t < steps; ++t) {
+    for (Index b = 0; b < B; ++b) {
+      time_features<Scalar>(t + 1, fps, durations_s[static_cast<std::size_t>(b)], ws.tau.col(b));
+    }
+    ws.gates.noalias() = w_ih.leftCols(F) * ws.x;
+    ws.gates.noalias() += w_ih.rightCols(K) * ws.tau;
+    ws.gates.colwise() += params[cell_.bias_ih()].col(0);
+    if (t > 0) {  // c_0 = 0
+      for (std::size_t k = 0; k < samples; ++k) {
+        ws.gates.col(static_cast<Index>(k)).noalias() +=
+            ws.cell_values[k] * ws.previous_attention[k];
+      }
+    }
+    cell_.step_forward<Scalar>(params, ws.h, {ws.gates, ws.hidden_n, ws.h_next}, ws.gh);
+    ws.h.swap(ws.h_next);
+    auto y = outputs.middleCols(t * B, B);
+    y.noalias() = w_out.leftCols(H) * ws.h;
+    y.colwise() += params[output_.bias()].col(0);
+    y += ws.x;
+    for (std::size_t k = 0; k < samples; ++k) {
+      const auto b = static_cast<Index>(k);
+      ws.attention.noalias() = ws.keys[k] * ws.h.col(b) + ws.key_bias[k];
+      ws.attention = (ws.attention.array() - ws.attention.maxCoeff()).exp();
+      ws.attention /= ws.attention.sum();
+      y.col(b).noalias() += ws.out_values[k] * ws.attention;
+      ws.previous_attention[k] = ws.attention;
+    }
+    ws.x = y;
+  }
 }
 
 template <typename Scalar>
@@ -264,6 +339,9 @@ void SequenceModel::backward(const ParameterBuffer<Scalar>& params,
   template const Matrix<S>& SequenceModel::decode<S>(                                              \
       const ParameterBuffer<S>&, const Eigen::Ref<const Matrix<S>>&, std::span<const double>,      \
       double, Index, SequenceModelCache<S>&) const;                                                \
+  template void SequenceModel::generate<S>(                                                        \
+      const ParameterBuffer<S>&, const SequenceModelCache<S>&, const Eigen::Ref<const Matrix<S>>&, \
+      std::span<const double>, double, Index, SequenceGenerationWorkspace<S>&, Matrix<S>&) const;  \
   template void SequenceModel::backward<S>(const ParameterBuffer<S>&, SequenceModelCache<S>&,      \
                                            const SequenceOutputGradients<S>&, ParameterBuffer<S>&, \
                                            Matrix<S>*) const;

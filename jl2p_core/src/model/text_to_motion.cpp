@@ -30,11 +30,28 @@ SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sente
   return tokens;
 }
 
+namespace {
+
+// The sequence model's encoding of `sentences` in workspace.sequence, computed unless it holds
+// them already (predict_durations then model_features encode a batch once).
+void encode_once(const TrainedModel& model, std::span<const Sentence> sentences,
+                 InferenceWorkspace& workspace) {
+  if (std::equal(sentences.begin(), sentences.end(), workspace.encoded.begin(),
+                 workspace.encoded.end())) {
+    return;
+  }
+  workspace.encoded.clear();
+  model.sequence->encode(model.weights, sentences, workspace.sequence);
+  workspace.encoded.assign(sentences.begin(), sentences.end());
+}
+
+}  // namespace
+
 std::vector<double> predict_durations(const TrainedModel& model,
                                       std::span<const Sentence> sentences,
                                       InferenceWorkspace& workspace) {
   if (model.kind != ModelKind::kSequence) return {};
-  model.sequence->encode(model.weights, sentences, workspace.sequence);
+  encode_once(model, sentences, workspace);
   std::vector<double> seconds(sentences.size());
   for (std::size_t b = 0; b < sentences.size(); ++b) {
     seconds[b] = kDurationReference *
@@ -112,7 +129,7 @@ std::vector<Matrix<float>> model_features(const TrainedModel& model,
         static_cast<Index>(std::ceil(planned_s[b] * model.fps - 1e-9)), 1, frames);
     longest = std::max(longest, command_frames[b]);
   }
-  model.sequence->encode(model.weights, sentences, workspace.sequence);
+  encode_once(model, sentences, workspace);
   if (first_frames.rows() != model.config().feature_dim || first_frames.cols() != B) {
     throw InputError("generate", "first frames are " + std::to_string(first_frames.rows()) +
                                      " x " + std::to_string(first_frames.cols()) + ", expected " +
@@ -122,8 +139,9 @@ std::vector<Matrix<float>> model_features(const TrainedModel& model,
   std::vector<Matrix<float>> motions(planned_s.size(), Matrix<float>(first_frames.rows(), frames));
   for (Index b = 0; b < B; ++b) motions[static_cast<std::size_t>(b)].col(0) = first_frames.col(b);
   if (longest > 1) {
-    const Matrix<float>& outputs = model.sequence->decode<float>(
-        model.weights, first_frames, planned_s, model.fps, longest - 1, workspace.sequence);
+    Matrix<float>& outputs = workspace.sequence_outputs;
+    model.sequence->generate<float>(model.weights, workspace.sequence, first_frames, planned_s,
+                                    model.fps, longest - 1, workspace.sequence_generation, outputs);
     for (Index b = 0; b < B; ++b) {
       Matrix<float>& motion = motions[static_cast<std::size_t>(b)];
       for (Index k = 1; k < command_frames[static_cast<std::size_t>(b)]; ++k)

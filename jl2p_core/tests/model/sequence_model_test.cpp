@@ -6,17 +6,16 @@
 #include <numbers>
 
 #include "../nn/gradient_check.hpp"
-#include "tiny_config.hpp"
 #include "jl2p/model/training_step.hpp"
 #include "jl2p/nn/optimizer.hpp"
 #include "jl2p/util/error.hpp"
+#include "tiny_config.hpp"
 
 namespace jl2p::model {
 namespace {
 
 using nn::testing::random_matrix;
 using testing::tiny_config;
-
 
 // Sentences of different lengths (so the attention has 1 to 5 words) and random motions of
 // steps + 1 frames with different durations.
@@ -103,6 +102,27 @@ TEST(SequenceModel, DecodingIsCausalAndEachSampleIsIndependentOfTheOthers) {
   const Matrix<double> single =
       model.decode<double>(params, first.col(1), alone_duration, 10, 6, cache);
   for (Index t = 0; t < 6; ++t) EXPECT_LT((single.col(t) - long_run.col(t * 2 + 1)).norm(), 1e-12);
+}
+
+// The inference path folds the words into the weights; it must make decode()'s frames.
+TEST(SequenceModel, GenerateMakesTheFramesOfDecode) {
+  const SequenceModel model(tiny_config());
+  const ParameterBuffer<double> params = model.initial_parameters<double>(12);
+  const Matrix<double> first = random_matrix(5, 3, 6);
+  const std::vector<Sentence> sentences = {{1, 2, 3}, {6}, {4, 4, 5, 1, 2}};
+  const std::vector<double> durations = {1.2, 0.7, 3.0};
+  SequenceModelCache<double> cache;
+  model.encode(params, sentences, cache);
+  const Matrix<double> decoded = model.decode<double>(params, first, durations, 10, 9, cache);
+  SequenceGenerationWorkspace<double> workspace;
+  Matrix<double> generated;
+  model.generate<double>(params, cache, first, durations, 10, 9, workspace, generated);
+  ASSERT_EQ(generated.rows(), decoded.rows());
+  ASSERT_EQ(generated.cols(), decoded.cols());
+  EXPECT_LT((generated - decoded).norm(), 1e-12 * decoded.norm());
+  const std::vector<double> bad = {1.0, 0.0, 1.0};
+  EXPECT_THROW(model.generate<double>(params, cache, first, bad, 10, 9, workspace, generated),
+               InputError);
 }
 
 TEST(SequenceModel, TheDurationChangesTheMotion) {

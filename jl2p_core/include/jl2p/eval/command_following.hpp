@@ -68,10 +68,13 @@ class CommandFollowing {
   MeaningVerdict add(const Motion& motion, const Meaning& meaning);
 
   const Tally& overall() const { return overall_; }  // per sample
+  // Overall, among the samples whose meaning has two clauses ("..., then ...").
+  const Tally& two_clauses() const { return two_clauses_; }
   const Tally& kind(LabelKind kind) const { return kinds_[static_cast<std::size_t>(kind)]; }  // per clause
 
  private:
   Tally overall_;
+  Tally two_clauses_;
   std::array<Tally, kLabelKindCount> kinds_{};
 };
 

@@ -67,6 +67,18 @@ struct SequenceModelCache {
   Matrix<Scalar> duration;  // 1 x batch: the duration head's u
 };
 
+// Scratch space of SequenceModel::generate (one per thread).
+template <typename Scalar>
+struct SequenceGenerationWorkspace {
+  // Per sample, the word outputs E folded into the weights that read the context c = E a:
+  // scores = keys h + key_bias, the GRU input's context part = cell_values a, the output's
+  // context part = out_values a.
+  std::vector<Matrix<Scalar>> keys, cell_values, out_values;
+  std::vector<Vector<Scalar>> key_bias, previous_attention;
+  Matrix<Scalar> x, h, h_next, gates, hidden_n, gh, tau;
+  Vector<Scalar> attention;
+};
+
 // Gradients a backward pass starts from.
 template <typename Scalar>
 struct SequenceOutputGradients {
@@ -98,6 +110,15 @@ class SequenceModel {
                                const Eigen::Ref<const Matrix<Scalar>>& first_frame,
                                std::span<const double> durations_s, double fps, Index steps,
                                SequenceModelCache<Scalar>& cache) const;
+  // The same frames as decode() (equal up to float rounding) after encode() into `encoded`,
+  // for inference: nothing is kept for a backward pass, and each sentence's word outputs are
+  // folded into the query, cell-input and output weights once, so a step costs about what a
+  // JL2P decoder step costs. Sets outputs (F x steps*batch, time-major as decode's).
+  template <typename Scalar>
+  void generate(const ParameterBuffer<Scalar>& params, const SequenceModelCache<Scalar>& encoded,
+                const Eigen::Ref<const Matrix<Scalar>>& first_frame,
+                std::span<const double> durations_s, double fps, Index steps,
+                SequenceGenerationWorkspace<Scalar>& workspace, Matrix<Scalar>& outputs) const;
   // Adds the weight gradients to `grads` given the gradients of the outputs and/or of the
   // duration head; sets d_first_frame if not null.
   template <typename Scalar>
@@ -106,6 +127,10 @@ class SequenceModel {
                 Matrix<Scalar>* d_first_frame) const;
 
  private:
+  // InputError unless first_frame is F x batch, one positive duration per sample, fps > 0 and
+  // steps >= 1.
+  void check_decode_arguments(Index batch, Index first_rows, Index first_cols,
+                              std::span<const double> durations_s, double fps, Index steps) const;
   template <typename Scalar>
   void attend(const SequenceDecoderCache<Scalar>& cache, Index b,
               const Eigen::Ref<const Vector<Scalar>>& query, Eigen::Ref<Vector<Scalar>> weights,

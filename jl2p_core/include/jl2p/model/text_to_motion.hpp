@@ -34,7 +34,10 @@ inline constexpr double kMaxMotionSeconds = 600.0;
 // Scratch space of model_features (one per thread).
 struct InferenceWorkspace {
   GenerationWorkspace<float> jl2p;
-  SequenceModelCache<float> sequence;
+  SequenceModelCache<float> sequence;  // the encoding of `encoded`
+  std::vector<Sentence> encoded;       // what `sequence` holds (encoded once per batch)
+  SequenceGenerationWorkspace<float> sequence_generation;
+  Matrix<float> sequence_outputs;
 };
 
 // How long a sequence model plans a sentence's command.

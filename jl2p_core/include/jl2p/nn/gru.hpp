@@ -36,6 +36,8 @@ class GruCell {
 
   Index input_size() const { return input_; }
   Index hidden_size() const { return hidden_; }
+  ParamId weight_ih() const { return weight_ih_; }
+  ParamId bias_ih() const { return bias_ih_; }
 
   // PyTorch's default: uniform in +-1/sqrt(H).
   template <typename Scalar>
