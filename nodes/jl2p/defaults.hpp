@@ -5,8 +5,9 @@
 
 namespace jl2p::cli {
 
-// The model of `generate`, `render`, `run` and the ROS node.
-inline constexpr const char* kDefaultModelFile = "models/jl2p_procedural.jl2pmodel";
+// The model of `generate`, `render`, `run` and the ROS node: the sequence model (the paper's
+// JL2P model, models/jl2p_procedural.jl2pmodel, is one --model away).
+inline constexpr const char* kDefaultModelFile = "models/sequence_procedural.jl2pmodel";
 // The hardware of `run` and the ROS node: the simulated servos.
 inline constexpr const char* kDefaultHardwareFile = "config/hardware/sim.yaml";
 

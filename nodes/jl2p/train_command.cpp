@@ -135,7 +135,7 @@ void run_training(const TrainFlags& f) {
   trained->save(out, f.force ? Overwrite::kReplace : Overwrite::kRefuse);
   std::filesystem::remove(checkpoint);
   log_info("wrote ", out.string(), " (", trainer.history().size(), " epochs, ",
-           trained->network->trainable_parameter_count(), " weights)");
+           trained->trainable_parameter_count(), " weights)");
 }
 
 }  // namespace
@@ -143,7 +143,9 @@ void run_training(const TrainFlags& f) {
 void register_train_command(CommandRegistry& registry) {
   auto f = std::make_shared<TrainFlags>();
   CLI::App& app = registry.add(
-      "train", "Train a JL2P model (or an ablation / the Lin et al. baseline) on a corpus",
+      "train",
+      "Train a JL2P model (or an ablation / the Lin et al. baseline), or with a config of model: "
+      "sequence the sequence model, on a corpus",
       [f] { run_training(*f); });
   app.add_option("--data", f->data, "Corpus folder (jl2p data synth / import-kit)")->required();
   app.add_option("--config", f->config,

@@ -114,6 +114,33 @@ TEST_F(ModelCli, AblationFlagsTrainTheirVariants) {
   EXPECT_FALSE(std::filesystem::exists(dir() / "never.jl2pmodel"));
 }
 
+TEST_F(ModelCli, TrainWritesASequenceModelThatPlansItsOwnDuration) {
+  std::ofstream(dir() / "sequence.yaml")
+      << "hidden_size: 16\nembedding_dim: 8\nbatch_size: 16\nmax_epochs: 3\nthreads: 2\n"
+      << "model: sequence\nwindow: 64\nstages: [8, 64]\nmax_stage_epochs: 1\n";
+  const auto model_path = dir() / "sequence.jl2pmodel";
+  const auto train = run_jl2p({"-q", "train", "--data", (dir() / "corpus").string(), "--config",
+                               (dir() / "sequence.yaml").string(), "--out", model_path.string()});
+  ASSERT_EQ(train.exit_code, 0) << train.err;
+  EXPECT_EQ(model::TrainedModel::load(model_path).kind, model::ModelKind::kSequence);
+  const auto own = run_jl2p({"generate", "a person walks forward", "--model", model_path.string(),
+                             "--out", (dir() / "own.csv").string()});
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  EXPECT_NE(own.err.find("sentence 1: the command takes "), std::string::npos) << own.err;
+  const auto set =
+      run_jl2p({"-q", "generate", "a person walks forward", "--model", model_path.string(),
+                "--seconds", "3", "--out", (dir() / "set.csv").string()});
+  ASSERT_EQ(set.exit_code, 0) << set.err;
+  EXPECT_EQ(read_motion_file(dir() / "set.csv").frame_count(), 38);  // ceil(3 * 12.5)
+  for (const char* bad : {"0", "-1", "nan", "601"}) {
+    const auto refused = run_jl2p({"generate", "a person walks", "--model", model_path.string(),
+                                   "--seconds", bad, "--out", (dir() / "bad.csv").string()});
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_NE(refused.err.find("--seconds"), std::string::npos) << refused.err;
+    EXPECT_FALSE(std::filesystem::exists(dir() / "bad.csv"));
+  }
+}
+
 TEST_F(ModelCli, GenerateWritesOneMotionPerSentence) {
   const auto one =
       run_jl2p({"-q", "generate", "a person walks forward", "--model", model().string(),
@@ -151,7 +178,18 @@ TEST_F(ModelCli, GenerateFindsTheShippedModelFromAnyFolder) {
       testing::run_process({"/usr/bin/env", "-C", dir().path().string(), JL2P_CLI_PATH, "-q",
                             "generate", "a person waves with the right hand", "--out", "wave.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(read_motion_file(dir() / "wave.csv").frame_count(), 50);
+  // The shipped sequence model makes the command as long as it predicts it (said on stderr).
+  const int frames = read_motion_file(dir() / "wave.csv").frame_count();
+  EXPECT_GT(frames, 25);
+  EXPECT_LT(frames, 250);
+  const auto timed = testing::run_process(
+      {"/usr/bin/env", "-C", dir().path().string(), JL2P_CLI_PATH, "generate",
+       "a person waves with the right hand", "--out", "wave4.csv", "--seconds", "4"});
+  ASSERT_EQ(timed.exit_code, 0) << timed.err;
+  EXPECT_EQ(read_motion_file(dir() / "wave4.csv").frame_count(), 50);
+  EXPECT_NE(timed.err.find("sentence 1: the command is planned over 4 s (predicted "),
+            std::string::npos)
+      << timed.err;
 }
 
 TEST_F(ModelCli, BadGenerateInputIsOneErrorLineAndNoFile) {

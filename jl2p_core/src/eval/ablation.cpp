@@ -8,6 +8,7 @@
 namespace jl2p::eval {
 
 model::TrainerConfig AblationVariant::apply(model::TrainerConfig base) const {
+  base.model = model::ModelKind::kJl2p;  // the rows are JL2P and its ablations
   base.schedule = schedule;
   base.curriculum = curriculum;
   base.loss = loss;
@@ -19,7 +20,8 @@ const std::vector<AblationVariant>& ablation_variants() {
   using nn::LossKind;
   static const std::vector<AblationVariant> variants = {
       {"jl2p", "JL2P", TrainingSchedule::kJoint, true, LossKind::kSmoothL1},
-      {"no_curriculum", "JL2P w/o Curriculum", TrainingSchedule::kJoint, false, LossKind::kSmoothL1},
+      {"no_curriculum", "JL2P w/o Curriculum", TrainingSchedule::kJoint, false,
+       LossKind::kSmoothL1},
       {"l2_loss", "JL2P w/o L1", TrainingSchedule::kJoint, true, LossKind::kL2},
       {"no_joint", "JL2P w/o Joint Emb.", TrainingSchedule::kSeparate, true, LossKind::kSmoothL1},
       {"lin", "Lin et al.", TrainingSchedule::kLinBaseline, false, LossKind::kL2},
@@ -27,17 +29,20 @@ const std::vector<AblationVariant>& ablation_variants() {
   return variants;
 }
 
-EvaluationReport run_ablation(const std::filesystem::path& corpus_dir, const std::filesystem::path& out_dir,
+EvaluationReport run_ablation(const std::filesystem::path& corpus_dir,
+                              const std::filesystem::path& out_dir,
                               const AblationOptions& options) {
   options.base.validate("ablation config");
   const auto& variants = ablation_variants();
   // Refuse before hours of training, not after.
   std::vector<std::filesystem::path> targets = {out_dir / "table.md"};
-  for (const AblationVariant& variant : variants) targets.push_back(out_dir / (variant.file_stem + ".jl2pmodel"));
+  for (const AblationVariant& variant : variants)
+    targets.push_back(out_dir / (variant.file_stem + ".jl2pmodel"));
   for (const std::string& name : report_csv_files()) targets.push_back(out_dir / name);
   if (options.overwrite == Overwrite::kRefuse) {
     for (const auto& target : targets) {
-      if (std::filesystem::exists(target)) throw InputError(target.string(), "exists (pass --force to replace it)");
+      if (std::filesystem::exists(target))
+        throw InputError(target.string(), "exists (pass --force to replace it)");
     }
   }
   const EvaluationSet set = load_evaluation_set(corpus_dir, options.split, options.limit);
@@ -51,7 +56,9 @@ EvaluationReport run_ablation(const std::filesystem::path& corpus_dir, const std
     if (options.on_variant) options.on_variant(i, variants.size(), variant);
     model::Trainer trainer(variant.apply(options.base), corpus_dir);
     std::optional<model::TrainedModel> trained = trainer.run(options.training, {}, options.stop);
-    if (!trained) throw RuntimeError("jl2p ablate", "interrupted while training " + variant.file_stem + " (no table written)");
+    if (!trained)
+      throw RuntimeError("jl2p ablate",
+                         "interrupted while training " + variant.file_stem + " (no table written)");
     const std::filesystem::path path = out_dir / (variant.file_stem + ".jl2pmodel");
     trained->save(path, options.overwrite);
     ModelResult result = evaluate_model(*trained, variant.table_name, set, options.base.threads);
@@ -66,12 +73,15 @@ EvaluationReport run_ablation(const std::filesystem::path& corpus_dir, const std
   if (!options.command.empty()) table << "Made by `" << options.command << "`.\n\n";
   const model::TrainerConfig& c = options.base;
   table << "One seed (" << c.seed << ") and budget for each model: "
-        << (c.time_budget_s > 0 ? format_number(c.time_budget_s) + " s of training" : std::string("no time limit")) << ", at most "
-        << c.max_epochs << " epochs; hidden size " << c.hidden_size << ", batch " << c.batch_size << ", learning rate "
-        << format_number(c.learning_rate) << ", window T = " << c.window << ". Evaluated on split " << set.split << " ("
+        << (c.time_budget_s > 0 ? format_number(c.time_budget_s) + " s of training"
+                                : std::string("no time limit"))
+        << ", at most " << c.max_epochs << " epochs; hidden size " << c.hidden_size << ", batch "
+        << c.batch_size << ", learning rate " << format_number(c.learning_rate)
+        << ", window T = " << c.window << ". Evaluated on split " << set.split << " ("
         << set.samples.size() << " samples) from each sample's first ground-truth frame.\n\n";
   table << markdown_report(report);
-  write_file_atomically(out_dir / "table.md", options.overwrite, [&](std::ostream& out) { out << table.str(); });
+  write_file_atomically(out_dir / "table.md", options.overwrite,
+                        [&](std::ostream& out) { out << table.str(); });
   return report;
 }
 
