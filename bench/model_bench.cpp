@@ -1,8 +1,8 @@
-// Speed of the JL2P model (and of the sequence model, at the end): one training step of Algorithm 1 (forward, backward, clipping and
-// Adam; the encoder path alternates like the coin flip does on average) and generation.
-// Configurations of issue 4, whose PyTorch baselines on this machine (2 threads, OpenBLAS) are
-// 74 samples/s (hidden 1024, batch 100, T 16) and 240 samples/s (hidden 256, batch 64, T 32);
-// generation of 50 frames at hidden 256 on one thread: 2.5 ms (target < 1 ms).
+// Speed of the JL2P model (and of the sequence model, at the end): one training step of Algorithm 1
+// (forward, backward, clipping and Adam; the encoder path alternates like the coin flip does on
+// average) and generation. Configurations of issue 4, whose PyTorch baselines on this machine (2
+// threads, OpenBLAS) are 74 samples/s (hidden 1024, batch 100, T 16) and 240 samples/s (hidden 256,
+// batch 64, T 32); generation of 50 frames at hidden 256 on one thread: 2.5 ms (target < 1 ms).
 // Sentences have 5..15 words (KIT-ML's are ~9 on average), word vectors 300-d.
 #include <benchmark/benchmark.h>
 
@@ -128,8 +128,7 @@ void BM_SequenceTrainingStep(benchmark::State& state) {
   jl2p::nn::ParameterBuffer<float> params = model.initial_parameters<float>(1);
   jl2p::nn::ParameterBuffer<float> grads(model.layout());
   jl2p::nn::Adam<float> adam(model.layout(), {});
-  jl2p::model::ParallelGradients<float> gradients(model, 100.0,
-                                                  static_cast<int>(state.range(2)));
+  jl2p::model::ParallelGradients<float> gradients(model, 100.0, static_cast<int>(state.range(2)));
   std::mt19937_64 rng(2);
   jl2p::model::TrainingBatch<float> batch;
   for (Index b = 0; b < batch_size; ++b) batch.sentences.push_back(random_sentence(rng, 5, 15));

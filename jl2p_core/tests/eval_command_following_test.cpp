@@ -18,12 +18,16 @@ constexpr std::uint64_t kSeed = 2024;
 std::optional<SynthSample> find_sample(const std::function<bool(const Meaning&)>& wanted) {
   for (std::uint64_t i = 0; i < 400; ++i) {
     SynthSample sample = synth_sample(kSeed, i, 12.5);
-    if (wanted(sample.text.stated) && check_meaning_by_kind(sample.motion.motion, sample.text.stated).satisfied) return sample;
+    if (wanted(sample.text.stated) &&
+        check_meaning_by_kind(sample.motion.motion, sample.text.stated).satisfied)
+      return sample;
   }
   return std::nullopt;
 }
 
-bool is_gait(Action action) { return action == Action::kWalk || action == Action::kJog || action == Action::kRun; }
+bool is_gait(Action action) {
+  return action == Action::kWalk || action == Action::kJog || action == Action::kRun;
+}
 
 TEST(CommandFollowing, GroundTruthFollowsItsOwnLabels) {
   CommandFollowing following;
@@ -45,8 +49,8 @@ TEST(CommandFollowing, GroundTruthFollowsItsOwnLabels) {
 
 TEST(CommandFollowing, AContradictedDirectionFailsOnlyTheDirection) {
   const auto sample = find_sample([](const Meaning& m) {
-    return m.clauses.size() == 1 && is_gait(m.clauses[0].action) && m.clauses[0].direction == Direction::kForward &&
-           m.clauses[0].speed != Speed::kNone;
+    return m.clauses.size() == 1 && is_gait(m.clauses[0].action) &&
+           m.clauses[0].direction == Direction::kForward && m.clauses[0].speed != Speed::kNone;
   });
   ASSERT_TRUE(sample.has_value());
   Meaning wrong = sample->text.stated;
@@ -64,7 +68,8 @@ TEST(CommandFollowing, AContradictedDirectionFailsOnlyTheDirection) {
 
 TEST(CommandFollowing, AContradictedSideFailsOnlyTheSide) {
   const auto sample = find_sample([](const Meaning& m) {
-    return m.clauses.size() == 1 && m.clauses[0].action == Action::kWave && m.clauses[0].side == Side::kLeft;
+    return m.clauses.size() == 1 && m.clauses[0].action == Action::kWave &&
+           m.clauses[0].side == Side::kLeft;
   });
   ASSERT_TRUE(sample.has_value());
   Meaning wrong = sample->text.stated;
@@ -75,10 +80,13 @@ TEST(CommandFollowing, AContradictedSideFailsOnlyTheSide) {
 }
 
 TEST(CommandFollowing, AMotionStandingStillDoesNotWalk) {
-  const auto sample = find_sample([](const Meaning& m) { return m.clauses.size() == 1 && m.clauses[0].action == Action::kWalk; });
+  const auto sample = find_sample([](const Meaning& m) {
+    return m.clauses.size() == 1 && m.clauses[0].action == Action::kWalk;
+  });
   ASSERT_TRUE(sample.has_value());
   Motion frozen = sample->motion.motion;
-  for (int f = 1; f < frozen.frame_count(); ++f) frozen.positions().row(f) = frozen.positions().row(0);
+  for (int f = 1; f < frozen.frame_count(); ++f)
+    frozen.positions().row(f) = frozen.positions().row(0);
   CommandFollowing following;
   following.add(frozen, sample->text.stated);
   EXPECT_EQ(following.overall().passed, 0u);
@@ -121,7 +129,8 @@ TEST(CommandFollowing, TwoClausesAreJudgedOnTheirOwnParts) {
 }
 
 TEST(CommandFollowing, ReducedClausesKeepTheActionAndOneKind) {
-  Clause walk{.action = Action::kWalk, .direction = Direction::kLeft, .speed = Speed::kFast, .count = 4};
+  Clause walk{
+      .action = Action::kWalk, .direction = Direction::kLeft, .speed = Speed::kFast, .count = 4};
   EXPECT_TRUE(clause_states(walk, LabelKind::kCount));
   EXPECT_FALSE(clause_states(walk, LabelKind::kSide));
   const Clause speed = reduced_clause(walk, LabelKind::kSpeed);
@@ -131,7 +140,8 @@ TEST(CommandFollowing, ReducedClausesKeepTheActionAndOneKind) {
   EXPECT_EQ(speed.count, 0);
   Clause circle{.action = Action::kCircle, .angle_deg = 90, .rotation = Rotation::kClockwise};
   EXPECT_TRUE(clause_states(circle, LabelKind::kTurn));
-  EXPECT_EQ(reduced_clause(circle, LabelKind::kAction).angle_deg, 90);  // unstated, it would mean 360
+  EXPECT_EQ(reduced_clause(circle, LabelKind::kAction).angle_deg,
+            90);  // unstated, it would mean 360
   EXPECT_EQ(reduced_clause(circle, LabelKind::kAction).rotation, Rotation::kNone);
   EXPECT_EQ(reduced_clause(circle, LabelKind::kTurn).rotation, Rotation::kClockwise);
 }

@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "jl2p/util/yaml.hpp"
 #include "defaults.hpp"
+#include "jl2p/util/yaml.hpp"
 
 namespace jl2p::run {
 
@@ -34,7 +34,7 @@ struct NodeParameters {
   std::filesystem::path model = cli::kDefaultModelFile;
   bool execute = true;
   double rate_hz = 50.0;
-  std::optional<double> seconds;  // nothing: the model's own
+  std::optional<double> seconds;      // nothing: the model's own
   std::string time_scaling = "auto";  // auto | none
 };
 

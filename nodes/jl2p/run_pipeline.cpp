@@ -229,7 +229,8 @@ RunSession::RunSession(RunSettings settings)
       hardware_config_(hardware_for_robot(settings_.hardware, *mapping_.robot)) {
   hardware_config_.executor.allow_limiting =
       hardware_config_.executor.allow_limiting || settings_.allow_limiting;
-  if (settings_.seconds && !(*settings_.seconds > 0.0 && *settings_.seconds <= model::kMaxMotionSeconds)) {
+  if (settings_.seconds &&
+      !(*settings_.seconds > 0.0 && *settings_.seconds <= model::kMaxMotionSeconds)) {
     throw InputError("--seconds", "must be in (0, 600], got " + format_number(*settings_.seconds));
   }
   if (settings_.dry_run) {

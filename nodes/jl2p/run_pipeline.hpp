@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "defaults.hpp"
 #include "jl2p/hw/hardware_config.hpp"
 #include "jl2p/hw/hardware_interface.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
@@ -25,7 +26,6 @@
 #include "jl2p/retarget/joint_trajectory.hpp"
 #include "jl2p/retarget/mapping.hpp"
 #include "jl2p/retarget/retarget.hpp"
-#include "defaults.hpp"
 
 namespace jl2p::model {
 struct TrainedModel;

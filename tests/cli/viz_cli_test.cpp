@@ -142,7 +142,8 @@ TEST_F(VizCli, RenderRefusesExistingOutputsAndBadNamesBeforeWritingAnything) {
 }
 
 TEST_F(VizCli, RenderOfASentenceGeneratesWithTheShippedModelOrTheOneGiven) {
-  const auto shipped = run_jl2p({"render", "a person walks forward", "--out", path("shipped.html")});
+  const auto shipped =
+      run_jl2p({"render", "a person walks forward", "--out", path("shipped.html")});
   EXPECT_EQ(shipped.exit_code, 0) << shipped.err;
   EXPECT_TRUE(std::filesystem::exists(path("shipped.html")));
   const auto missing = run_jl2p({"render", "a person walks forward", "--model",

@@ -57,28 +57,33 @@ MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meanin
   const BodyEstimate body = estimate_body(motion);
   const int frames = motion.frame_count();
 
-  const auto passes = [&body](const MotionMeasurements& measured, const Clause& clause, LabelKind kind) {
+  const auto passes = [&body](const MotionMeasurements& measured, const Clause& clause,
+                              LabelKind kind) {
     return check_clause(measured, reduced_clause(clause, kind), body).satisfied;
   };
   if (meaning.clauses.size() == 1) {
     const MotionMeasurements measured = measure(motion, 0, frames, body);
     const Clause& clause = meaning.clauses.front();
     for (const LabelKind kind : kLabelKinds) {
-      if (clause_states(clause, kind)) verdict.clauses[0][static_cast<std::size_t>(kind)] = passes(measured, clause, kind);
+      if (clause_states(clause, kind))
+        verdict.clauses[0][static_cast<std::size_t>(kind)] = passes(measured, clause, kind);
     }
     return verdict;
   }
   if (meaning.clauses.size() != 2) return verdict;  // the checker takes one or two clauses
   for (std::size_t c = 0; c < 2; ++c) {
     for (const LabelKind kind : kLabelKinds) {
-      if (clause_states(meaning.clauses[c], kind)) verdict.clauses[c][static_cast<std::size_t>(kind)] = false;
+      if (clause_states(meaning.clauses[c], kind))
+        verdict.clauses[c][static_cast<std::size_t>(kind)] = false;
     }
   }
   const ClauseSplitRange splits = clause_split_range(motion);
   for (int split = splits.first; split <= splits.last; ++split) {
-    const std::array<MotionMeasurements, 2> parts = {measure(motion, 0, split, body), measure(motion, split, frames, body)};
-    const std::array<bool, 2> action_passes = {passes(parts[0], meaning.clauses[0], LabelKind::kAction),
-                                               passes(parts[1], meaning.clauses[1], LabelKind::kAction)};
+    const std::array<MotionMeasurements, 2> parts = {measure(motion, 0, split, body),
+                                                     measure(motion, split, frames, body)};
+    const std::array<bool, 2> action_passes = {
+        passes(parts[0], meaning.clauses[0], LabelKind::kAction),
+        passes(parts[1], meaning.clauses[1], LabelKind::kAction)};
     for (std::size_t c = 0; c < 2; ++c) {
       if (!action_passes[1 - c]) continue;  // the other clause must at least do its action
       for (const LabelKind kind : kLabelKinds) {
@@ -91,7 +96,8 @@ MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meanin
 }
 
 double Tally::accuracy() const {
-  return total == 0 ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(passed) / static_cast<double>(total);
+  return total == 0 ? std::numeric_limits<double>::quiet_NaN()
+                    : static_cast<double>(passed) / static_cast<double>(total);
 }
 
 MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meaning) {

@@ -1,8 +1,8 @@
 #include "jl2p/eval/evaluate.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <mutex>
 #include <numeric>

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "jl2p/text/tokenizer.hpp"
-#include "jl2p/util/error.hpp"
 #include "jl2p/util/csv.hpp"
+#include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 
 namespace jl2p::model {
@@ -20,7 +20,8 @@ std::string seconds_text(double seconds) {
 
 }  // namespace
 
-SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sentence, const std::string& where) {
+SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sentence,
+                               const std::string& where) {
   const std::vector<std::string> words = text::tokenize(sentence, where);  // 1..kMaxWords words
   SentenceTokens tokens;
   tokens.ids = model.vocabulary.encode(words);
@@ -54,8 +55,9 @@ std::vector<double> predict_durations(const TrainedModel& model,
   encode_once(model, sentences, workspace);
   std::vector<double> seconds(sentences.size());
   for (std::size_t b = 0; b < sentences.size(); ++b) {
-    seconds[b] = kDurationReference *
-                 std::exp(static_cast<double>(workspace.sequence.duration(0, static_cast<Index>(b))));
+    seconds[b] =
+        kDurationReference *
+        std::exp(static_cast<double>(workspace.sequence.duration(0, static_cast<Index>(b))));
   }
   return seconds;
 }
@@ -131,8 +133,8 @@ std::vector<Matrix<float>> model_features(const TrainedModel& model,
   }
   encode_once(model, sentences, workspace);
   if (first_frames.rows() != model.config().feature_dim || first_frames.cols() != B) {
-    throw InputError("generate", "first frames are " + std::to_string(first_frames.rows()) +
-                                     " x " + std::to_string(first_frames.cols()) + ", expected " +
+    throw InputError("generate", "first frames are " + std::to_string(first_frames.rows()) + " x " +
+                                     std::to_string(first_frames.cols()) + ", expected " +
                                      std::to_string(model.config().feature_dim) + " x " +
                                      std::to_string(B));
   }
@@ -149,8 +151,8 @@ std::vector<Matrix<float>> model_features(const TrainedModel& model,
     }
   }
   for (Index b = 0; b < B; ++b) {
-    hold_pose_from(motions[static_cast<std::size_t>(b)], command_frames[static_cast<std::size_t>(b)],
-                   model.normaliser);
+    hold_pose_from(motions[static_cast<std::size_t>(b)],
+                   command_frames[static_cast<std::size_t>(b)], model.normaliser);
   }
   return motions;
 }
@@ -180,13 +182,14 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   const auto frames_for = [&](double s) {
     return std::max<Index>(1, static_cast<Index>(std::ceil(s * model_->fps - 1e-9)));
   };
-  const Matrix<float> first_frames = model_->start_pose.replicate(1, static_cast<Index>(ids.size()));
+  const Matrix<float> first_frames =
+      model_->start_pose.replicate(1, static_cast<Index>(ids.size()));
   std::vector<Motion> motions;
   plans_.clear();
   if (model_->kind == ModelKind::kJl2p) {
     for (const Matrix<float>& features :
-         model_features(*model_, ids, first_frames, frames_for(seconds.value_or(kDefaultJl2pSeconds)),
-                        {}, workspace_)) {
+         model_features(*model_, ids, first_frames,
+                        frames_for(seconds.value_or(kDefaultJl2pSeconds)), {}, workspace_)) {
       motions.push_back(motion_from_model_features(*model_, features));
     }
     return motions;
@@ -194,8 +197,9 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   // One sentence at a time: each motion is as long as its own command.
   const std::vector<double> predicted = predict_durations(*model_, ids, workspace_);
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    plans_.push_back(plan_duration(*model_, predicted[i], seconds,
-                                   "sentence " + std::to_string(i + 1) + " \"" + sentences[i] + "\""));
+    plans_.push_back(
+        plan_duration(*model_, predicted[i], seconds,
+                      "sentence " + std::to_string(i + 1) + " \"" + sentences[i] + "\""));
     const double planned = plans_.back().planned_s;
     const Index frames = frames_for(seconds.value_or(planned));
     const std::vector<Matrix<float>> features = model_features(
@@ -208,7 +212,8 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
 
 Motion motion_from_model_features(const TrainedModel& model, const Matrix<float>& features) {
   if (features.rows() != kFeatureDim || features.cols() < 1) {
-    throw InputError("generated features", "expected 68 x frames, got " + std::to_string(features.rows()) + " x " +
+    throw InputError("generated features", "expected 68 x frames, got " +
+                                               std::to_string(features.rows()) + " x " +
                                                std::to_string(features.cols()));
   }
   const FeatureMatrix normalised = features.transpose().cast<double>();

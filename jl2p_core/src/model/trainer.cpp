@@ -100,7 +100,8 @@ SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& norm
     data.motions.push_back(normaliser.normalise(raw).transpose().cast<float>());
     if (config.model == ModelKind::kSequence && raw.rows() > 0) {
       const FeatureMatrix held = hold_last_pose_to_whole_windows(raw, raw.rows() + 1);
-      data.held.push_back(normaliser.normalise(held.bottomRows(1)).row(0).transpose().cast<float>());
+      data.held.push_back(
+          normaliser.normalise(held.bottomRows(1)).row(0).transpose().cast<float>());
     }
   }
   for (std::size_t s = 0; s < split.sentences.size(); ++s) {
@@ -110,8 +111,8 @@ SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& norm
     const Index frames = data.motions[sentence.motion].cols();
     if (config.model == ModelKind::kSequence) {  // the whole motion, from its first frame
       if (frames >= 2) {
-        data.samples.push_back({static_cast<std::int32_t>(s),
-                                static_cast<std::int32_t>(sentence.motion), 0});
+        data.samples.push_back(
+            {static_cast<std::int32_t>(s), static_cast<std::int32_t>(sentence.motion), 0});
       }
       continue;
     }
@@ -202,13 +203,16 @@ void group_by_length(const SplitData& data, std::size_t batch_size, std::mt19937
   const std::size_t chunk = batch_size * kLengthSortBatches;
   for (std::size_t begin = 0; begin < order.size(); begin += chunk) {
     const auto first = order.begin() + static_cast<std::ptrdiff_t>(begin);
-    const auto last = order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), begin + chunk));
-    std::stable_sort(first, last, [&](std::int32_t a, std::int32_t b) { return frames(a) < frames(b); });
+    const auto last =
+        order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), begin + chunk));
+    std::stable_sort(first, last,
+                     [&](std::int32_t a, std::int32_t b) { return frames(a) < frames(b); });
   }
   std::vector<std::vector<std::int32_t>> batches;
   for (std::size_t begin = 0; begin < order.size(); begin += batch_size) {
-    batches.emplace_back(order.begin() + static_cast<std::ptrdiff_t>(begin),
-                         order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), begin + batch_size)));
+    batches.emplace_back(
+        order.begin() + static_cast<std::ptrdiff_t>(begin),
+        order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), begin + batch_size)));
   }
   seeded_shuffle(batches, rng);
   order.clear();
@@ -297,13 +301,30 @@ FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Ind
 TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map()) root.fail("expected a map of training settings");
-  root.expect_keys(
-      {"model",       "duration_weight",
-       "hidden_size", "embedding_dim",    "sentence_layers", "word_vectors",  "freeze_word_vectors",
-       "batch_size",  "learning_rate",    "lr_decay",        "clip_norm",     "loss",
-       "schedule",    "window",           "pad_last_window", "curriculum",    "stages",
-       "patience",    "max_stage_epochs", "max_epochs",      "time_budget_s", "max_train_samples",
-       "seed",        "threads"});
+  root.expect_keys({"model",
+                    "duration_weight",
+                    "hidden_size",
+                    "embedding_dim",
+                    "sentence_layers",
+                    "word_vectors",
+                    "freeze_word_vectors",
+                    "batch_size",
+                    "learning_rate",
+                    "lr_decay",
+                    "clip_norm",
+                    "loss",
+                    "schedule",
+                    "window",
+                    "pad_last_window",
+                    "curriculum",
+                    "stages",
+                    "patience",
+                    "max_stage_epochs",
+                    "max_epochs",
+                    "time_budget_s",
+                    "max_train_samples",
+                    "seed",
+                    "threads"});
   TrainerConfig c;
   if (const auto model = root.find("model")) {
     const auto name = model->as<std::string>();
@@ -373,9 +394,9 @@ struct Trainer::State {
   SplitData train, validation;
   std::vector<std::int32_t> validation_order;
   std::string corpus_fingerprint;
-  std::shared_ptr<const Jl2pModel> network;        // the config's model kind: one of the two
+  std::shared_ptr<const Jl2pModel> network;  // the config's model kind: one of the two
   std::shared_ptr<const SequenceModel> sequence;
-  double min_duration_s = 0, max_duration_s = 0;   // of the training motions
+  double min_duration_s = 0, max_duration_s = 0;  // of the training motions
   const std::shared_ptr<const ParameterLayout>& layout() const {
     return sequence ? sequence->layout() : network->layout();
   }
@@ -626,7 +647,8 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
       s.order.resize(s.train.samples.size());
       for (std::size_t i = 0; i < s.order.size(); ++i) s.order[i] = static_cast<std::int32_t>(i);
       seeded_shuffle(s.order, s.rng);
-      if (s.sequence) group_by_length(s.train, static_cast<std::size_t>(c.batch_size), s.rng, s.order);
+      if (s.sequence)
+        group_by_length(s.train, static_cast<std::size_t>(c.batch_size), s.rng, s.order);
       s.next_sample = 0;
       s.epoch_loss = 0;
       s.epoch_seconds = 0;

@@ -1,8 +1,8 @@
 #include "jl2p/model/training_step.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <barrier>
+#include <cmath>
 #include <exception>
 #include <string>
 #include <thread>
@@ -49,8 +49,10 @@ Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
   if (path == EncoderPath::kSentenceToPoseEmbedding) {
     const Matrix<Scalar> target =
         model.pose_encoder().forward<Scalar>(params, batch.poses, batch.steps, workspace.pose);
-    const Matrix<Scalar> z = model.sentence_encoder().forward(params, batch.sentences, workspace.sentence);
-    const Scalar value = nn::loss<Scalar>(loss, z, target, grads != nullptr ? &workspace.dz : nullptr);
+    const Matrix<Scalar> z =
+        model.sentence_encoder().forward(params, batch.sentences, workspace.sentence);
+    const Scalar value =
+        nn::loss<Scalar>(loss, z, target, grads != nullptr ? &workspace.dz : nullptr);
     if (grads == nullptr) return value;
     grads->set_zero();
     model.sentence_encoder().backward<Scalar>(params, workspace.sentence, workspace.dz, *grads);
@@ -86,21 +88,19 @@ Scalar sequence_batch_loss(const SequenceModel& model, const ParameterBuffer<Sca
   if (B < 1 || batch.steps < 1 || batch.poses.rows() != F ||
       batch.poses.cols() != (batch.steps + 1) * B ||
       static_cast<Index>(batch.durations_s.size()) != B) {
-    throw InputError("training batch", "poses are " + std::to_string(batch.poses.rows()) + " x " +
-                                           std::to_string(batch.poses.cols()) + " with " +
-                                           std::to_string(batch.durations_s.size()) +
-                                           " durations for " + std::to_string(B) +
-                                           " sentences of " + std::to_string(batch.steps) +
-                                           " decoded frames; the sequence model expects " +
-                                           std::to_string(F) +
-                                           " features x (frames + 1) * samples and one duration "
-                                           "per sample");
+    throw InputError("training batch",
+                     "poses are " + std::to_string(batch.poses.rows()) + " x " +
+                         std::to_string(batch.poses.cols()) + " with " +
+                         std::to_string(batch.durations_s.size()) + " durations for " +
+                         std::to_string(B) + " sentences of " + std::to_string(batch.steps) +
+                         " decoded frames; the sequence model expects " + std::to_string(F) +
+                         " features x (frames + 1) * samples and one duration "
+                         "per sample");
   }
   SequenceModelCache<Scalar>& cache = workspace.sequence;
   model.encode(params, batch.sentences, cache);
-  const Matrix<Scalar>& outputs =
-      model.decode<Scalar>(params, batch.poses.leftCols(B), batch.durations_s, batch.fps,
-                           batch.steps, cache);
+  const Matrix<Scalar>& outputs = model.decode<Scalar>(
+      params, batch.poses.leftCols(B), batch.durations_s, batch.fps, batch.steps, cache);
   SequenceOutputGradients<Scalar>& d = workspace.sequence_grads;
   Scalar value = nn::loss<Scalar>(loss, outputs, batch.poses.rightCols(batch.steps * B),
                                   grads != nullptr ? &d.d_outputs : nullptr);
@@ -140,8 +140,7 @@ Scalar ParallelGradients<Scalar>::slice_loss(const ParameterBuffer<Scalar>& para
                                              nn::LossKind loss, ModelWorkspace<Scalar>& workspace,
                                              ParameterBuffer<Scalar>* grads) const {
   if (sequence_ != nullptr) {
-    return sequence_batch_loss(*sequence_, params, batch, loss, duration_weight_, workspace,
-                               grads);
+    return sequence_batch_loss(*sequence_, params, batch, loss, duration_weight_, workspace, grads);
   }
   return batch_loss(*model_, params, batch, path, loss, workspace, grads);
 }
@@ -176,7 +175,8 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
     return slice_loss(params, batch, path, loss, workers_[0]->workspace, grads);
   }
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(slices));
-  std::barrier computed(static_cast<std::ptrdiff_t>(slices));  // every slice's loss and gradient is ready
+  std::barrier computed(
+      static_cast<std::ptrdiff_t>(slices));  // every slice's loss and gradient is ready
   const auto run = [&](Index k) {
     Worker& w = *workers_[static_cast<std::size_t>(k)];
     try {
@@ -204,7 +204,9 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
     }
     if (grads == nullptr) return;
     computed.arrive_and_wait();
-    if (std::any_of(errors.begin(), errors.end(), [](const std::exception_ptr& e) { return e != nullptr; })) return;
+    if (std::any_of(errors.begin(), errors.end(),
+                    [](const std::exception_ptr& e) { return e != nullptr; }))
+      return;
     // The sum over slices, each thread its share of the parameters, in slice order: the same
     // sums as one thread would make.
     const Index size = grads->size();
@@ -212,7 +214,8 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
     auto all = grads->flat();
     auto sum = all.segment(first, size * (k + 1) / slices - first);
     sum = workers_[0]->grads.flat().segment(first, sum.size());
-    for (Index j = 1; j < slices; ++j) sum += workers_[static_cast<std::size_t>(j)]->grads.flat().segment(first, sum.size());
+    for (Index j = 1; j < slices; ++j)
+      sum += workers_[static_cast<std::size_t>(j)]->grads.flat().segment(first, sum.size());
   };
   {
     std::vector<std::jthread> pool;
@@ -243,9 +246,9 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
   template Matrix<S> time_major_poses<S>(const std::vector<Matrix<S>>&);                         \
   template S batch_loss<S>(const Jl2pModel&, const ParameterBuffer<S>&, const TrainingBatch<S>&, \
                            EncoderPath, nn::LossKind, ModelWorkspace<S>&, ParameterBuffer<S>*);  \
-  template S sequence_batch_loss<S>(const SequenceModel&, const ParameterBuffer<S>&,              \
-                                    const TrainingBatch<S>&, nn::LossKind, double,                \
-                                    ModelWorkspace<S>&, ParameterBuffer<S>*);                     \
+  template S sequence_batch_loss<S>(const SequenceModel&, const ParameterBuffer<S>&,             \
+                                    const TrainingBatch<S>&, nn::LossKind, double,               \
+                                    ModelWorkspace<S>&, ParameterBuffer<S>*);                    \
   template class ParallelGradients<S>;
 JL2P_INSTANTIATE_TRAINING(float)
 JL2P_INSTANTIATE_TRAINING(double)

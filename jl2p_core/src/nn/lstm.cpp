@@ -103,7 +103,8 @@ void Lstm::backward(const ParameterBuffer<Scalar>& params, const LstmCache<Scala
     }
     d_h_seq = *d_top_sequence;
   }
-  for (Index b = 0; b < B; ++b) d_h_seq.col(layout.column(b, layout.length(b) - 1)) += d_last.col(b);
+  for (Index b = 0; b < B; ++b)
+    d_h_seq.col(layout.column(b, layout.length(b) - 1)) += d_last.col(b);
   Matrix<Scalar> d_gates(4 * H, total);
   Matrix<Scalar> dh_carry(H, B), dc_carry(H, B), dh(H, B), dc(H, B);
   for (std::size_t l = layers_.size(); l-- > 0;) {

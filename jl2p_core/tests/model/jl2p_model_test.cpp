@@ -6,18 +6,17 @@
 #include <random>
 
 #include "../nn/gradient_check.hpp"
-#include "tiny_config.hpp"
 #include "jl2p/model/generate.hpp"
 #include "jl2p/model/training_step.hpp"
 #include "jl2p/nn/optimizer.hpp"
 #include "jl2p/util/error.hpp"
+#include "tiny_config.hpp"
 
 namespace jl2p::model {
 namespace {
 
 using nn::testing::random_matrix;
 using testing::tiny_config;
-
 
 // Sentences of different lengths (a repeated word included) and random pose windows.
 TrainingBatch<double> tiny_batch(Index steps) {
@@ -156,7 +155,9 @@ TEST(ParallelGradients, AFailingSliceIsAnErrorNotAHang) {
   ParameterBuffer<double> grads(model.layout());
   for (int threads : {1, 2, 4}) {
     ParallelGradients<double> parallel(model, threads);
-    EXPECT_ANY_THROW(parallel.compute(params, batch, EncoderPath::kSentence, nn::LossKind::kSmoothL1, grads)) << threads;
+    EXPECT_ANY_THROW(
+        parallel.compute(params, batch, EncoderPath::kSentence, nn::LossKind::kSmoothL1, grads))
+        << threads;
   }
 }
 
@@ -172,7 +173,8 @@ TEST(ParallelGradients, MatchesOneThreadAndIsDeterministic) {
     const double loss_one = single.compute(params, batch, path, nn::LossKind::kSmoothL1, one);
     for (int threads : {2, 3, 8}) {
       ParallelGradients<double> parallel(model, threads);
-      many.flat().setConstant(std::numeric_limits<double>::quiet_NaN());  // every element must be written
+      many.flat().setConstant(
+          std::numeric_limits<double>::quiet_NaN());  // every element must be written
       const double loss_many = parallel.compute(params, batch, path, nn::LossKind::kSmoothL1, many);
       EXPECT_NEAR(loss_many, loss_one, 1e-12 * loss_one) << threads;
       EXPECT_NEAR(parallel.evaluate(params, batch, path, nn::LossKind::kSmoothL1), loss_one,

@@ -10,10 +10,10 @@
 #include "jl2p/data/corpus.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/model/trainer.hpp"
-#include "jl2p/testing/temp_dir.hpp"
-#include "jl2p/util/error.hpp"
 #include "jl2p/testing/input_error.hpp"
+#include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/binary_file.hpp"
+#include "jl2p/util/error.hpp"
 
 namespace jl2p::model {
 namespace {
@@ -136,7 +136,8 @@ TEST_F(TrainerTest, AnInterruptedRunResumesBitForBit) {
   ASSERT_TRUE(result);
   EXPECT_EQ(result->weights.flat(), expected->weights.flat());
   ASSERT_EQ(resumed.history().size(), uninterrupted.history().size());
-  EXPECT_EQ(resumed.history().back().validation_loss, uninterrupted.history().back().validation_loss);
+  EXPECT_EQ(resumed.history().back().validation_loss,
+            uninterrupted.history().back().validation_loss);
 }
 
 TEST_F(TrainerTest, ACheckpointOfAnotherConfigOrADamagedOneIsRefused) {
@@ -148,7 +149,8 @@ TEST_F(TrainerTest, ACheckpointOfAnotherConfigOrADamagedOneIsRefused) {
   TrainerConfig other = c;
   other.hidden_size = 32;
   Trainer different(other, corpus());
-  EXPECT_THAT(input_error_of([&] { different.resume(checkpoint); }), HasSubstr("another training config"));
+  EXPECT_THAT(input_error_of([&] { different.resume(checkpoint); }),
+              HasSubstr("another training config"));
 
   std::string bytes;
   {
@@ -209,17 +211,20 @@ TEST_F(TrainerTest, ConfigYamlIsCheckedKeyByKey) {
               ::testing::AllOf(HasSubstr("typo.yaml:2:1"), HasSubstr("learning_rat")));
   const std::filesystem::path stages = dir() / "stages.yaml";
   std::ofstream(stages) << "window: 16\nstages: [2, 8]\n";
-  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(stages); }), HasSubstr("last curriculum stage"));
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(stages); }),
+              HasSubstr("last curriculum stage"));
   const std::filesystem::path loss = dir() / "loss.yaml";
   std::ofstream(loss) << "loss: huber\n";
-  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(loss); }), HasSubstr("smooth_l1 or l2"));
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(loss); }),
+              HasSubstr("smooth_l1 or l2"));
 }
 
 TEST_F(TrainerTest, ACorpusWithoutWindowsIsAClearError) {
   TrainerConfig c = tiny_config();
   c.window = 4000;
   EXPECT_THAT(input_error_of([&] { Trainer(c, corpus()); }), HasSubstr("no training sample"));
-  EXPECT_THAT(input_error_of([&] { Trainer(tiny_config(), dir() / "nothing"); }), HasSubstr("not a corpus folder"));
+  EXPECT_THAT(input_error_of([&] { Trainer(tiny_config(), dir() / "nothing"); }),
+              HasSubstr("not a corpus folder"));
 }
 
 TEST_F(TrainerTest, PaddingTheLastWindowGivesEveryMotionItsWindows) {
@@ -234,7 +239,8 @@ TEST_F(TrainerTest, PaddingTheLastWindowGivesEveryMotionItsWindows) {
   const std::optional<TrainedModel> model = trainer.run({}, {}, nullptr);
   ASSERT_TRUE(model.has_value());
   const DatasetSplit train = DatasetSplit::load(corpus() / "train.jl2pds");
-  EXPECT_EQ(nlohmann::json::parse(model->training_json).at("train_samples"), train.sentences.size());
+  EXPECT_EQ(nlohmann::json::parse(model->training_json).at("train_samples"),
+            train.sentences.size());
   EXPECT_EQ(nlohmann::json::parse(model->training_json).at("pad_last_window"), true);
 }
 
@@ -245,13 +251,15 @@ TEST(HoldLastPose, CompletesTheLastWindowStandingStill) {
   EXPECT_EQ(padded.topRows(10), features);
   for (Eigen::Index f = 10; f < 12; ++f) {
     for (int c = 0; c < kFeatureDim; ++c) {
-      const bool velocity = c == kFeatureVelocityX || c == kFeatureVelocityZ || c == kFeatureYawVelocity;
+      const bool velocity =
+          c == kFeatureVelocityX || c == kFeatureVelocityZ || c == kFeatureYawVelocity;
       EXPECT_EQ(padded(f, c), velocity ? 0.0 : features(9, c)) << "frame " << f << " column " << c;
     }
   }
   EXPECT_EQ(hold_last_pose_to_whole_windows(features, 5), features);  // already whole
   EXPECT_EQ(hold_last_pose_to_whole_windows(features, 32).rows(), 32);
-  EXPECT_THAT(input_error_of([&] { hold_last_pose_to_whole_windows(features, 0); }), HasSubstr("at least 1"));
+  EXPECT_THAT(input_error_of([&] { hold_last_pose_to_whole_windows(features, 0); }),
+              HasSubstr("at least 1"));
 }
 
 TEST_F(TrainerTest, TheModelFileRoundTripsAndRejectsDamage) {
@@ -278,7 +286,8 @@ TEST_F(TrainerTest, TheModelFileRoundTripsAndRejectsDamage) {
   }
   const std::filesystem::path truncated = dir() / "truncated.jl2pmodel";
   std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() - 100);
-  EXPECT_THAT(input_error_of([&] { TrainedModel::load(truncated); }), HasSubstr("truncated.jl2pmodel"));
+  EXPECT_THAT(input_error_of([&] { TrainedModel::load(truncated); }),
+              HasSubstr("truncated.jl2pmodel"));
   const std::filesystem::path flipped = dir() / "flipped.jl2pmodel";
   bytes[200] = static_cast<char>(bytes[200] ^ 1);
   std::ofstream(flipped, std::ios::binary) << bytes;
@@ -290,7 +299,8 @@ TEST_F(TrainerTest, TextToMotionMakesMotionsOfTheAskedLength) {
   const auto model = trainer.run({}, {}, nullptr);
   ASSERT_TRUE(model);
   TextToMotion generator(*model);
-  const std::vector<std::string> sentences = {"a person walks forward", "someone waves with the left hand"};
+  const std::vector<std::string> sentences = {"a person walks forward",
+                                              "someone waves with the left hand"};
   const std::vector<Motion> motions = generator.generate(sentences, 4.0);
   ASSERT_EQ(motions.size(), 2u);
   for (const Motion& m : motions) {
@@ -312,7 +322,9 @@ TEST_F(TrainerTest, TextToMotionMakesMotionsOfTheAskedLength) {
   EXPECT_TRUE(generator.plans().empty());
   std::string huge;
   for (int k = 0; k < 300; ++k) huge += "walk ";
-  EXPECT_THAT(input_error_of([&] { generator.generate(std::vector<std::string>{"walk", huge}, 1); }),
+  EXPECT_THAT(input_error_of([&] {
+                generator.generate(std::vector<std::string>{"walk", huge}, 1);
+              }),
               HasSubstr("sentence 2"));
 }
 
@@ -370,12 +382,14 @@ TEST_F(TrainerTest, TheSequenceModelTrainsOnWholeMotionsAndLearnsDurations) {
     EXPECT_TRUE(own[i].positions().allFinite());
   }
   const double longer = loaded.max_duration_s + 3.0;
-  const Motion held = generator.generate(std::vector<std::string>{"a person walks"}, longer).front();
+  const Motion held =
+      generator.generate(std::vector<std::string>{"a person walks"}, longer).front();
   EXPECT_TRUE(generator.plans().front().clamped);
   const int planned = static_cast<int>(std::ceil(loaded.max_duration_s * 12.5 - 1e-9));
   ASSERT_GT(held.frame_count(), planned + 10);
   for (int f = planned + 1; f < held.frame_count(); ++f) {
-    EXPECT_LT((held.positions().row(f) - held.positions().row(planned)).norm(), 1e-3) << "frame " << f;
+    EXPECT_LT((held.positions().row(f) - held.positions().row(planned)).norm(), 1e-3)
+        << "frame " << f;
   }
 }
 
@@ -409,8 +423,8 @@ TEST_F(TrainerTest, AModelFileOfAnUnknownKindIsOneErrorNamingTheFile) {
 
 // Files written before the kind field (version 1, as the shipped JL2P model) load as JL2P.
 TEST(ModelFile, AVersionOneFileIsAJl2pModel) {
-  const TrainedModel shipped =
-      TrainedModel::load(std::filesystem::path(JL2P_SOURCE_DIR) / "models/jl2p_procedural.jl2pmodel");
+  const TrainedModel shipped = TrainedModel::load(std::filesystem::path(JL2P_SOURCE_DIR) /
+                                                  "models/jl2p_procedural.jl2pmodel");
   EXPECT_EQ(shipped.kind, ModelKind::kJl2p);
   EXPECT_TRUE(shipped.network);
   EXPECT_EQ(shipped.config().hidden_size, 192);

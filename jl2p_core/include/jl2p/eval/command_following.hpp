@@ -34,7 +34,8 @@ namespace jl2p::eval {
 enum class LabelKind { kAction, kDirection, kSpeed, kCount, kSide, kTurn };
 inline constexpr std::size_t kLabelKindCount = 6;
 inline constexpr std::array<LabelKind, kLabelKindCount> kLabelKinds = {
-    LabelKind::kAction, LabelKind::kDirection, LabelKind::kSpeed, LabelKind::kCount, LabelKind::kSide, LabelKind::kTurn};
+    LabelKind::kAction, LabelKind::kDirection, LabelKind::kSpeed,
+    LabelKind::kCount,  LabelKind::kSide,      LabelKind::kTurn};
 
 // "action", "direction", "speed", "count", "side", "turn".
 std::string_view label_kind_name(LabelKind kind);
@@ -70,7 +71,9 @@ class CommandFollowing {
   const Tally& overall() const { return overall_; }  // per sample
   // Overall, among the samples whose meaning has two clauses ("..., then ...").
   const Tally& two_clauses() const { return two_clauses_; }
-  const Tally& kind(LabelKind kind) const { return kinds_[static_cast<std::size_t>(kind)]; }  // per clause
+  const Tally& kind(LabelKind kind) const {
+    return kinds_[static_cast<std::size_t>(kind)];
+  }  // per clause
 
  private:
   Tally overall_;

@@ -31,9 +31,9 @@ namespace jl2p::model {
 
 using nn::Index;
 using nn::Matrix;
-using nn::Vector;
 using nn::ParameterBuffer;
 using nn::ParameterLayout;
+using nn::Vector;
 
 struct Jl2pConfig {
   Index vocabulary_size = 0;    // words of the vocabulary, <pad> and <unk> included

@@ -48,9 +48,9 @@ std::optional<ModelKind> parse_model_kind(std::string_view name);
 
 struct TrainedModel {
   ModelKind kind = ModelKind::kJl2p;
-  std::shared_ptr<const Jl2pModel> network;        // kJl2p: structure from the config
-  std::shared_ptr<const SequenceModel> sequence;   // kSequence
-  ParameterBuffer<float> weights;                  // of layout()
+  std::shared_ptr<const Jl2pModel> network;       // kJl2p: structure from the config
+  std::shared_ptr<const SequenceModel> sequence;  // kSequence
+  ParameterBuffer<float> weights;                 // of layout()
   text::Vocabulary vocabulary;
   FeatureNormaliser normaliser;
   double fps = 12.5;                 // frame rate of generated features

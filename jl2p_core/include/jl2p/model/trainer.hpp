@@ -53,20 +53,20 @@ struct TrainerConfig {
   nn::LossKind loss = nn::LossKind::kSmoothL1;
   TrainingSchedule schedule = TrainingSchedule::kJoint;
   // Windows and curriculum.
-  Index window = 16;                // T
-  bool pad_last_window = false;     // true: a motion's last, partial window is completed by
-                                    // holding its last pose (standing where it stopped: root
-                                    // velocities zero, contacts kept), so every motion gives
-                                    // ceil(frames / T) windows and a motion shorter than T one;
-                                    // false: the authors' rule, whole windows only (a motion
-                                    // shorter than T gives none)
-  bool curriculum = true;           // false: one stage at T
-  std::vector<Index> stages;        // empty: 2, 4, 8, ... up to T (T included)
-  int patience = 3;                 // epochs of rising validation loss that end a stage
-  int max_stage_epochs = 0;         // cap of every stage but the run's last; 0: no cap
-  int max_epochs = 1000;            // over all stages and phases
-  double time_budget_s = 0;         // 0: none; else each of the schedule's phases gets an equal
-                                    // share and ends (best weights kept) when it is used up
+  Index window = 16;                   // T
+  bool pad_last_window = false;        // true: a motion's last, partial window is completed by
+                                       // holding its last pose (standing where it stopped: root
+                                       // velocities zero, contacts kept), so every motion gives
+                                       // ceil(frames / T) windows and a motion shorter than T one;
+                                       // false: the authors' rule, whole windows only (a motion
+                                       // shorter than T gives none)
+  bool curriculum = true;              // false: one stage at T
+  std::vector<Index> stages;           // empty: 2, 4, 8, ... up to T (T included)
+  int patience = 3;                    // epochs of rising validation loss that end a stage
+  int max_stage_epochs = 0;            // cap of every stage but the run's last; 0: no cap
+  int max_epochs = 1000;               // over all stages and phases
+  double time_budget_s = 0;            // 0: none; else each of the schedule's phases gets an equal
+                                       // share and ends (best weights kept) when it is used up
   std::int64_t max_train_samples = 0;  // 0: all; else the first N samples (quick runs, tests)
   std::uint64_t seed = 11212;
   int threads = 2;
@@ -84,15 +84,15 @@ struct TrainerConfig {
 FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window);
 
 struct EpochReport {
-  int epoch = 0;              // 1-based over the whole run
-  std::string phase;          // "joint", "pose", "sentence", "lin-pose", "lin-sentence"
-  Index stage_frames = 0;     // prediction length of this epoch
-  double train_loss = 0;      // mean per sample
-  double validation_loss = 0; // mean per sample, the phase's validation path
+  int epoch = 0;               // 1-based over the whole run
+  std::string phase;           // "joint", "pose", "sentence", "lin-pose", "lin-sentence"
+  Index stage_frames = 0;      // prediction length of this epoch
+  double train_loss = 0;       // mean per sample
+  double validation_loss = 0;  // mean per sample, the phase's validation path
   double samples_per_s = 0;
-  double seconds = 0;         // wall time of the epoch
+  double seconds = 0;  // wall time of the epoch
   double learning_rate = 0;
-  bool stage_ended = false;   // best weights restored after this epoch
+  bool stage_ended = false;  // best weights restored after this epoch
 };
 
 struct BatchProgress {
@@ -123,8 +123,9 @@ class Trainer {
   // Continues from a checkpoint this trainer's config and corpus wrote; InputError if the
   // file is damaged or was made with another config or corpus.
   void resume(const std::filesystem::path& checkpoint);
-  std::optional<TrainedModel> run(const TrainerCallbacks& callbacks, const std::filesystem::path& checkpoint,
-                   const std::atomic<bool>* stop);
+  std::optional<TrainedModel> run(const TrainerCallbacks& callbacks,
+                                  const std::filesystem::path& checkpoint,
+                                  const std::atomic<bool>* stop);
   const std::vector<EpochReport>& history() const;
 
  private:

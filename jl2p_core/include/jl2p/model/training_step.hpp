@@ -104,7 +104,7 @@ class ParallelGradients {
                     EncoderPath path, nn::LossKind loss, ModelWorkspace<Scalar>& workspace,
                     ParameterBuffer<Scalar>* grads) const;
 
-  const Jl2pModel* model_ = nullptr;           // one of the two
+  const Jl2pModel* model_ = nullptr;  // one of the two
   const SequenceModel* sequence_ = nullptr;
   double duration_weight_ = 0;
   std::vector<std::unique_ptr<Worker>> workers_;
