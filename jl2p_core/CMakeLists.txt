@@ -15,6 +15,7 @@ jl2p_add_library(jl2p_core
     src/data/corpus.cpp
     src/data/dataset.cpp
     src/data/humanml3d.cpp
+    src/data/kit_phrasing.cpp
     src/data/kit_release.cpp
     src/data/meaning.cpp
     src/data/mmm.cpp

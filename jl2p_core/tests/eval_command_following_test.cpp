@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -126,6 +127,38 @@ TEST(CommandFollowing, TwoClausesAreJudgedOnTheirOwnParts) {
   EXPECT_EQ(following.two_clauses().total, both ? 2u : 1u);
   EXPECT_EQ(following.two_clauses().passed, 1u);
   EXPECT_EQ(following.overall().total, both ? 3u : 2u);
+}
+
+TEST(CommandFollowing, HeldOutCombinationsAreTalliedBySample) {
+  const auto holds = [](HeldOutCombination wanted) {
+    return [wanted](const Meaning& m) {
+      return std::any_of(m.clauses.begin(), m.clauses.end(),
+                         [&](const Clause& c) { return held_out_combination(c) == wanted; });
+    };
+  };
+  const auto hop_right = find_sample(holds(HeldOutCombination::kHopRight));
+  const auto plain = find_sample([](const Meaning& m) { return !is_held_out_combination(m); });
+  ASSERT_TRUE(hop_right && plain);
+  CommandFollowing following;
+  following.add(hop_right->motion.motion, hop_right->text.stated);
+  following.add(plain->motion.motion, plain->text.stated);
+  Meaning mirrored = hop_right->text.stated;  // the motion hops on the right leg, not the left
+  for (Clause& c : mirrored.clauses) {
+    if (c.action == Action::kHop) c.side = Side::kLeft;
+  }
+  following.add(hop_right->motion.motion, mirrored);
+  EXPECT_EQ(following.held_out(HeldOutCombination::kHopRight).total, 1u);
+  EXPECT_EQ(following.held_out(HeldOutCombination::kHopRight).passed, 1u);
+  EXPECT_EQ(following.held_out(HeldOutCombination::kKickLeft).total, 0u);
+  EXPECT_EQ(following.held_out(HeldOutCombination::kJogBackward).total, 0u);
+  EXPECT_EQ(following.overall().total, 3u);
+  EXPECT_EQ(held_out_combination({.action = Action::kJog, .direction = Direction::kBackward}),
+            HeldOutCombination::kJogBackward);
+  EXPECT_EQ(held_out_combination({.action = Action::kRun, .direction = Direction::kBackward}),
+            std::nullopt);
+  EXPECT_EQ(held_out_combination({.action = Action::kKick, .side = Side::kLeft}),
+            HeldOutCombination::kKickLeft);
+  EXPECT_EQ(held_out_combination_name(HeldOutCombination::kHopRight), "hop right");
 }
 
 TEST(CommandFollowing, ReducedClausesKeepTheActionAndOneKind) {

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <set>
+
 #include "jl2p/data/corpus.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/model/trainer.hpp"
@@ -51,7 +56,8 @@ TEST_F(EvaluatePipeline, EverySentenceIsComparedOverItsWholeMotion) {
   }
   const double mean = result.errors.ape_mm(table1_groups().front());
   EXPECT_TRUE(std::isfinite(mean) && mean > 0) << mean;
-  EXPECT_EQ(result.following.overall().total, set.samples.size());  // every synthetic sample has a meaning
+  EXPECT_EQ(result.following.overall().total,
+            set.samples.size());  // every synthetic sample has a meaning
   // Ground truth in its own frame: frame 0 of every motion has the root above the origin.
   for (const Motion& truth : set.truths) {
     EXPECT_NEAR(truth.joint(0, kit::kRoot).x(), 0, 1e-6);
@@ -68,9 +74,11 @@ TEST_F(EvaluatePipeline, PerfectFeaturesComeBackAsTheGroundTruth) {
   for (std::size_t m = 0; m < set.truths.size(); ++m) {
     const FeatureMatrix normalised = model_->normaliser.normalise(set.truth_features[m]);
     const model::Matrix<float> as_generated = normalised.transpose().cast<float>();
-    errors.add(set.truths[m], model::motion_from_model_features(*model_, as_generated), "motion " + std::to_string(m));
+    errors.add(set.truths[m], model::motion_from_model_features(*model_, as_generated),
+               "motion " + std::to_string(m));
   }
-  for (const JointGroup& group : table1_groups()) EXPECT_LT(errors.ape_mm(group), 0.5) << group.name;
+  for (const JointGroup& group : table1_groups())
+    EXPECT_LT(errors.ape_mm(group), 0.5) << group.name;
   EXPECT_EQ(errors.pck().front(), 1);
 }
 
@@ -82,19 +90,65 @@ TEST_F(EvaluatePipeline, TheFirstFrameHeldIsExactAtFrameZeroAndStandsStill) {
   EXPECT_EQ(held.errors.ape_over_time_mm(table1_groups().front()).front(), 0);
   EXPECT_GT(held.errors.ape_mm(table1_groups().front()), 0);
   // Standing still follows no command that moves.
-  EXPECT_LT(held.following.kind(LabelKind::kAction).passed, held.following.kind(LabelKind::kAction).total);
+  EXPECT_LT(held.following.kind(LabelKind::kAction).passed,
+            held.following.kind(LabelKind::kAction).total);
 }
 
 TEST_F(EvaluatePipeline, ResultsDoNotDependOnThreadsAndLimitKeepsTheFirstSamples) {
   const EvaluationSet set = load_evaluation_set(corpus(), "test", 0);
   const EvaluationSet first = load_evaluation_set(corpus(), "test", 3);
   ASSERT_EQ(first.samples.size(), std::min<std::size_t>(3, set.samples.size()));
-  const std::vector<double> one = evaluate_model(*model_, "tiny", set, 1).errors.sample_ape_mm(table1_groups().front());
-  const std::vector<double> two = evaluate_model(*model_, "tiny", set, 2).errors.sample_ape_mm(table1_groups().front());
+  const std::vector<double> one =
+      evaluate_model(*model_, "tiny", set, 1).errors.sample_ape_mm(table1_groups().front());
+  const std::vector<double> two =
+      evaluate_model(*model_, "tiny", set, 2).errors.sample_ape_mm(table1_groups().front());
   EXPECT_EQ(one, two);
-  const std::vector<double> limited = evaluate_model(*model_, "tiny", first, 2).errors.sample_ape_mm(table1_groups().front());
+  const std::vector<double> limited =
+      evaluate_model(*model_, "tiny", first, 2).errors.sample_ape_mm(table1_groups().front());
   // Other batch sizes round the float32 products differently: equal to float precision.
-  for (std::size_t i = 0; i < limited.size(); ++i) EXPECT_NEAR(limited[i], one[i], 1e-4 * one[i]) << i;
+  for (std::size_t i = 0; i < limited.size(); ++i)
+    EXPECT_NEAR(limited[i], one[i], 1e-4 * one[i]) << i;
+}
+
+// A sequence model's commands last its predicted duration, or with DurationSource::kTruth
+// the ground truth's (seen through the robot hook, which gets every commanded motion).
+TEST_F(EvaluatePipeline, ASequenceModelPlansItsOwnDurationOrTheTruthsOnRequest) {
+  model::TrainerConfig config;
+  config.model = model::ModelKind::kSequence;
+  config.hidden_size = 12;
+  config.embedding_dim = 6;
+  config.batch_size = 16;
+  config.window = 64;
+  config.stages = {64};
+  config.max_epochs = 1;
+  config.max_train_samples = 32;
+  config.threads = 1;
+  model::Trainer trainer(config, corpus());
+  const model::TrainedModel sequence = *trainer.run({}, {}, nullptr);
+  const EvaluationSet set = load_evaluation_set(corpus(), "test", 0);
+  std::mutex mutex;
+  std::multiset<int> shown_frames;
+  const RobotView recorder{"recorder",
+                           [&](const Motion& generated) {
+                             const std::lock_guard lock(mutex);
+                             shown_frames.insert(generated.frame_count());
+                             return generated;
+                           },
+                           [](const Meaning&) { return true; }};
+  std::multiset<int> truth_frames;
+  for (const EvaluationSample& sample : set.samples)
+    truth_frames.insert(set.truths[sample.motion].frame_count());
+
+  evaluate_model(sequence, "tiny", set, 2, &recorder, DurationSource::kTruth);
+  EXPECT_EQ(shown_frames, truth_frames);
+
+  shown_frames.clear();
+  evaluate_model(sequence, "tiny", set, 2, &recorder, DurationSource::kPredicted);
+  ASSERT_EQ(shown_frames.size(), set.samples.size());
+  EXPECT_NE(shown_frames, truth_frames);  // an untrained duration head is not the truth
+  const auto [shortest, longest] = std::minmax_element(shown_frames.begin(), shown_frames.end());
+  EXPECT_GE(*shortest, std::floor(sequence.min_duration_s * sequence.fps));
+  EXPECT_LE(*longest, std::ceil(sequence.max_duration_s * sequence.fps));
 }
 
 TEST_F(EvaluatePipeline, BadSplitsAndRatesAreInputErrors) {

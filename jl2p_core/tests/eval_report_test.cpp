@@ -16,7 +16,8 @@ namespace {
 Motion shifted(const Motion& motion, double x_mm) {
   Motion moved = motion;
   for (int f = 0; f < moved.frame_count(); ++f) {
-    for (int j = 0; j < kit::kJointCount; ++j) moved.set_joint(f, j, motion.joint(f, j) + Eigen::Vector3d(x_mm, 0, 0));
+    for (int j = 0; j < kit::kJointCount; ++j)
+      moved.set_joint(f, j, motion.joint(f, j) + Eigen::Vector3d(x_mm, 0, 0));
   }
   return moved;
 }
@@ -59,13 +60,16 @@ TEST(EvaluationReport, SignificanceIsAgainstTheFirstModel) {
 
 TEST(EvaluationReport, MarkdownHasTable1LayoutWithMarks) {
   const std::string markdown = markdown_report(known_report());
-  EXPECT_NE(markdown.find("| Model | Mean | Mean w/o Root | Root | Torso | Head | LArm | RArm | LHip | RHip | LFoot | RFoot |"),
+  EXPECT_NE(markdown.find("| Model | Mean | Mean w/o Root | Root | Torso | Head | LArm | RArm | "
+                          "LHip | RHip | LFoot | RFoot |"),
             std::string::npos)
       << markdown;
   EXPECT_NE(markdown.find("| A | 10.0 | 10.0 | 10.0 |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("| B | 13.0* | 13.0 |"), std::string::npos) << markdown;
-  EXPECT_NE(markdown.find("| Model | 35 mm | 40 mm | 45 mm | 50 mm | 55 mm |"), std::string::npos) << markdown;
-  EXPECT_NE(markdown.find("| A | 1.000 | 1.000 |"), std::string::npos) << markdown;  // every joint 10 mm off
+  EXPECT_NE(markdown.find("| Model | 35 mm | 40 mm | 45 mm | 50 mm | 55 mm |"), std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find("| A | 1.000 | 1.000 |"), std::string::npos)
+      << markdown;  // every joint 10 mm off
   EXPECT_NE(markdown.find("| ground truth |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("Overall (n=5)"), std::string::npos) << markdown;
 }
@@ -88,7 +92,8 @@ TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {
   const NumericTable pck = read_numeric_csv(dir / "out/pck.csv");
   EXPECT_EQ(pck.rows.size(), 2 * default_pck_thresholds_mm().size());
   const NumericTable over_time = read_numeric_csv(dir / "out/ape_over_time.csv");
-  EXPECT_TRUE(over_time.has_column("arms") && over_time.has_column("legs") && over_time.has_column("mean"));
+  EXPECT_TRUE(over_time.has_column("arms") && over_time.has_column("legs") &&
+              over_time.has_column("mean"));
   EXPECT_NEAR(over_time.rows[1][over_time.column_index("time_s")], 1 / 12.5, 1e-12);
   EXPECT_NEAR(over_time.rows[0][over_time.column_index("root")], 10, 1e-9);
   const NumericTable per_sample = read_numeric_csv(dir / "out/per_sample_ape.csv");
@@ -101,6 +106,8 @@ TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {
   ASSERT_EQ(following.rows.size(), 3u);
   EXPECT_EQ(following.rows[0][following.column_index("model")], -1);
   EXPECT_EQ(following.rows[0][following.column_index("overall_total")], 5);
+  for (const char* column : {"jog_backward_total", "hop_right_passed", "kick_left_accuracy"})
+    EXPECT_TRUE(following.has_column(column)) << column;
 
   const std::string before = read_file(dir / "out/ape.csv");
   EXPECT_THROW(write_report_csv(known_report(), dir / "out", Overwrite::kRefuse), InputError);

@@ -45,14 +45,14 @@ void register_data_command(CommandRegistry& registry) {
     auto count = std::make_shared<std::uint64_t>(1000);
     auto seed = std::make_shared<std::uint64_t>(1);
     auto threads = std::make_shared<int>(2);
-    auto variation = std::make_shared<Variation>(Variation::kVaried);
+    auto synth = std::make_shared<SynthOptions>();
     auto flags = std::make_shared<CorpusFlags>();
     CLI::App& app = registry.add(
         "synth",
         "Generate the procedural motion-language corpus (motions, sentences, labels, splits)",
         [=] {
           CorpusOptions options = flags->options();
-          options.variation = *variation;
+          options.synth = *synth;
           write_synthetic_corpus(*out, *count, *seed, options, *threads, flags->overwrite());
         },
         &group);
@@ -64,13 +64,23 @@ void register_data_command(CommandRegistry& registry) {
     app.add_option("--threads", *threads, "Worker threads")
         ->capture_default_str()
         ->check(CLI::Range(1, 256));
-    app.add_option("--variation", *variation,
+    app.add_option("--variation", synth->variation,
                    "What no sentence states (idle lengths, which foot leads, a wave's phase and "
                    "rate, ...): varied (drawn at "
                    "random) or canonical (the middle of each range, so one meaning and subject "
                    "make one motion)")
         ->transform(CLI::CheckedTransformer(variation_names()))
         ->capture_default_str();
+    app.add_option("--phrasing", synth->phrasing,
+                   "How sentences are worded: procedural (the corpus's own templates) or kit "
+                   "(also the wordings, orders and typing errors of KIT-ML's annotations)")
+        ->transform(CLI::CheckedTransformer(phrasing_names()))
+        ->capture_default_str();
+    app.add_option("--two-clauses", synth->two_clause_share,
+                   "Share of samples whose meaning has two clauses (\"walks forward, then turns "
+                   "left\")")
+        ->capture_default_str()
+        ->check(number_in(0, 1, ""));
     flags->add_to(app);
   }
   {

@@ -63,6 +63,7 @@ struct EvalFlags {
   int threads = 2;
   std::string robot;  // name or mapping .yaml: also judge the motions shown on this robot
   std::string time_scaling = "auto";  // of the motions retargeted to --robot
+  eval::DurationSource durations = eval::DurationSource::kPredicted;  // of sequence models
   bool force = false, reference = false;
 };
 
@@ -120,14 +121,15 @@ void run_eval(const EvalFlags& f) {
   command += " --data " + f.data + " --split " + f.split +
              (f.limit ? " --limit " + std::to_string(f.limit) : "") +
              (f.reference ? " --reference" : "") +
-             (f.robot.empty() ? "" : " --robot " + f.robot + " --time-scaling " + f.time_scaling);
+             (f.robot.empty() ? "" : " --robot " + f.robot + " --time-scaling " + f.time_scaling) +
+             (f.durations == eval::DurationSource::kTruth ? " --duration truth" : "");
   eval::EvaluationReport report = eval::start_report(set, f.data, std::move(command));
   const std::vector<std::string> names = model_names(f.models);
   for (std::size_t m = 0; m < f.models.size(); ++m) {
     log_info("evaluating ", f.models[m], " on ", set.samples.size(), " samples of ",
              set.file.string());
-    eval::ModelResult result =
-        eval::evaluate_model(models[m], names[m], set, f.threads, robot ? &*robot : nullptr);
+    eval::ModelResult result = eval::evaluate_model(models[m], names[m], set, f.threads,
+                                                    robot ? &*robot : nullptr, f.durations);
     result.path = f.models[m];
     report.models.push_back(std::move(result));
   }
@@ -175,6 +177,11 @@ void register_eval_command(CommandRegistry& registry) {
                  "samples whose actions the robot can show, beside the model's own)");
   CLI::Option* robot_option = app.get_option("--robot");
   add_time_scaling_option(app, f->time_scaling)->needs(robot_option);
+  app.add_option("--duration", f->durations,
+                 "How long a sequence model's commands are: predicted (by the model, as a user "
+                 "gets them) or truth (the ground truth's, an oracle)")
+      ->transform(CLI::CheckedTransformer(eval::duration_source_names()))
+      ->capture_default_str();
   app.add_flag("--force", f->force, "Replace existing CSV and PNG files in --out");
 }
 

@@ -68,6 +68,8 @@ std::string epoch_line(const model::EpochReport& r) {
   std::ostringstream line;
   line << std::fixed << "epoch " << r.epoch << "  " << r.phase << "  T " << r.stage_frames
        << "  train " << std::setprecision(3) << r.train_loss << "  val " << r.validation_loss
+       << "  |grad| " << std::setprecision(2) << r.gradient_norm_mean << " (max "
+       << r.gradient_norm_max << ")"
        << "  " << std::setprecision(0) << r.samples_per_s << " samples/s  " << std::setprecision(1)
        << r.seconds << " s  lr " << std::setprecision(6) << r.learning_rate
        << (r.stage_ended ? "  (stage end: best weights restored)" : "");

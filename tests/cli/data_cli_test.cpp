@@ -57,6 +57,22 @@ TEST(DataCli, SynthWritesACorpusThatStatsDescribes) {
   EXPECT_NE(read_file(dir / "corpus/corpus.json"), before);
 }
 
+TEST(DataCli, SynthInKitPhrasingSaysSoAndRefusesAnUnknownPhrasing) {
+  testing::TempDir dir;
+  const auto out = (dir / "kit").string();
+  const auto made = run_jl2p(
+      {"-q", "data", "synth", "--out", out, "--count", "40", "--seed", "3", "--phrasing", "kit"});
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  EXPECT_NE(read_file(dir / "kit/corpus.json").find("kit phrasing"), std::string::npos);
+
+  const auto bad =
+      run_jl2p({"-q", "data", "synth", "--out", (dir / "x").string(), "--phrasing", "shakespeare"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(bad.err)) << bad.err;
+  EXPECT_NE(bad.err.find("--phrasing"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+}
+
 TEST(DataCli, ImportKitTurnsTheRealReleaseFileIntoACorpus) {
   JL2P_REQUIRE_SHARED_DATA(data);
   testing::TempDir dir;
@@ -152,6 +168,8 @@ TEST(DataCli, BadInputIsOneErrorLineAndNoCorpus) {
   // line naming the option and the range, no folder.
   const std::vector<std::vector<std::string>> bad = {
       {"synth", "--count", "0"},
+      {"synth", "--two-clauses", "1.5"},
+      {"synth", "--two-clauses", "nan"},
       {"synth", "--facing-sigma", "nan"},
       {"synth", "--facing-sigma", "-nan"},
       {"synth", "--facing-sigma", "1e300"},

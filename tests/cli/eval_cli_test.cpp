@@ -57,19 +57,21 @@ void expect_per_sample_verdicts_match_the_tallies(const std::filesystem::path& d
     rows.push_back(fields);
   }
   ASSERT_FALSE(rows.empty());
-  EXPECT_EQ(rows.front(),
-            (std::vector<std::string>{"model", "sample", "passed", "sentence", "reason"}));
+  EXPECT_EQ(rows.front(), (std::vector<std::string>{"model", "sample", "passed", "seconds",
+                                                    "truth_seconds", "sentence", "reason"}));
   for (const auto& tally : tallies.rows) {
     const double model = tally[tallies.column_index("model")];
     if (model < 0) continue;  // the ground truth has no per-sample rows
     double passed = 0, total = 0;
     for (std::size_t r = 1; r < rows.size(); ++r) {
-      ASSERT_EQ(rows[r].size(), 5u) << r;
+      ASSERT_EQ(rows[r].size(), 7u) << r;
       if (std::stod(rows[r][0]) != model) continue;
       ++total;
       passed += rows[r][2] == "1";
-      EXPECT_FALSE(rows[r][3].empty()) << "row " << r << " has no sentence";
-      EXPECT_EQ(rows[r][2] == "1", rows[r][4].empty())
+      EXPECT_GT(std::stod(rows[r][3]), 0) << "row " << r << ": the motion's duration";
+      EXPECT_GT(std::stod(rows[r][4]), 0) << "row " << r << ": the ground truth's duration";
+      EXPECT_FALSE(rows[r][5].empty()) << "row " << r << " has no sentence";
+      EXPECT_EQ(rows[r][2] == "1", rows[r][6].empty())
           << "row " << r << ": a reason exactly when it failed";
     }
     EXPECT_EQ(total, tally[tallies.column_index("overall_total")]) << "model " << model;

@@ -223,7 +223,12 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
   if (with_source.source.empty()) {
     with_source.source =
         "jl2p procedural corpus, seed " + std::to_string(seed) + ", " + std::to_string(count) +
-        " samples" + (options.variation == Variation::kCanonical ? ", canonical variation" : "");
+        " samples" +
+        (options.synth.variation == Variation::kCanonical ? ", canonical variation" : "") +
+        (options.synth.phrasing == Phrasing::kKit ? ", kit phrasing" : "") +
+        (options.synth.two_clause_share != kTwoClauseShare
+             ? ", two clauses in " + format_number(options.synth.two_clause_share)
+             : "");
   }
   CorpusBuilder builder(dir, with_source, overwrite);
   // Random 80/20 by sample (the 80 split again 72/8 for validation), from the seed.
@@ -254,7 +259,7 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
     auto work = [&](int worker) {
       for (std::uint64_t i = static_cast<std::uint64_t>(worker); i < size;
            i += static_cast<std::uint64_t>(threads)) {
-        SynthSample sample = synth_sample(seed, first + i, with_source.fps, options.variation);
+        SynthSample sample = synth_sample(seed, first + i, with_source.fps, options.synth);
         Made& made = batch[i];
         made.id = sample.id;
         made.features = builder.features_of(sample.motion.motion);

@@ -1,46 +1,94 @@
 #include "jl2p/data/synth.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
 #include <vector>
 
+#include "phrasing.hpp"
+
 namespace jl2p {
+namespace phrasing {
+
+std::string number_word(int n, Rng& rng) {
+  static const std::array<const char*, 11> kWords = {
+      "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"};
+  if (n >= 0 && n <= 10 && chance(rng, 0.5)) return kWords[static_cast<std::size_t>(n)];
+  return std::to_string(n);
+}
+
+std::string times_phrase(int n, Rng& rng) {
+  if (n == 1) return "once";
+  if (n == 2 && chance(rng, 0.5)) return "twice";
+  return number_word(n, rng) + " times";
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string text;
+  for (const auto& w : words) {
+    if (w.empty()) continue;
+    if (!text.empty()) text += ' ';
+    text += w;
+  }
+  return text;
+}
+
+std::string subject_pronoun(const Subject& subject) {
+  if (subject.his == "his") return "he";
+  if (subject.his == "her") return "she";
+  if (subject.his == "its") return "it";
+  return "the person";
+}
+
+std::string capitalised(std::string text) {
+  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z')
+    text[0] = static_cast<char>(text[0] - 'a' + 'A');
+  return text;
+}
+
+}  // namespace phrasing
+
 namespace {
 
-template <typename T>
-const T& pick(std::mt19937_64& rng, const std::vector<T>& options) {
-  return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(rng)];
-}
-int uniform_int(std::mt19937_64& rng, int low, int high) { return std::uniform_int_distribution<int>(low, high)(rng); }
-bool chance(std::mt19937_64& rng, double p) { return std::bernoulli_distribution(p)(rng); }
+using namespace phrasing;
 
 Clause sample_clause(std::mt19937_64& rng) {
   // Rough shares of what KIT-ML's sentences describe (walking dominates).
   static const std::vector<std::pair<Action, double>> kWeights = {
-      {Action::kWalk, 28}, {Action::kJog, 7},  {Action::kRun, 6},       {Action::kTurn, 8},   {Action::kCircle, 6},
-      {Action::kJump, 7},  {Action::kHop, 5},  {Action::kWave, 7},      {Action::kRaiseArms, 5}, {Action::kKick, 6},
-      {Action::kSquat, 4}, {Action::kKneel, 3}, {Action::kBow, 3},      {Action::kStand, 3}};
+      {Action::kWalk, 28},     {Action::kJog, 7},  {Action::kRun, 6},   {Action::kTurn, 8},
+      {Action::kCircle, 6},    {Action::kJump, 7}, {Action::kHop, 5},   {Action::kWave, 7},
+      {Action::kRaiseArms, 5}, {Action::kKick, 6}, {Action::kSquat, 4}, {Action::kKneel, 3},
+      {Action::kBow, 3},       {Action::kStand, 3}};
   std::vector<double> weights;
   for (const auto& [action, weight] : kWeights) weights.push_back(weight);
   Clause clause;
-  clause.action = kWeights[std::discrete_distribution<std::size_t>(weights.begin(), weights.end())(rng)].first;
-  const auto speed = [&] { return pick(rng, std::vector<Speed>{Speed::kSlow, Speed::kNormal, Speed::kNormal, Speed::kFast}); };
+  clause.action =
+      kWeights[std::discrete_distribution<std::size_t>(weights.begin(), weights.end())(rng)].first;
+  const auto speed = [&] {
+    return pick(rng,
+                std::vector<Speed>{Speed::kSlow, Speed::kNormal, Speed::kNormal, Speed::kFast});
+  };
   const auto side = [&](bool both) {
-    return both ? pick(rng, std::vector<Side>{Side::kLeft, Side::kRight, Side::kBoth}) : pick(rng, std::vector<Side>{Side::kLeft, Side::kRight});
+    return both ? pick(rng, std::vector<Side>{Side::kLeft, Side::kRight, Side::kBoth})
+                : pick(rng, std::vector<Side>{Side::kLeft, Side::kRight});
   };
   switch (clause.action) {
     case Action::kWalk:
-      clause.direction = pick(rng, std::vector<Direction>{Direction::kForward, Direction::kForward, Direction::kForward,
-                                                          Direction::kBackward, Direction::kLeft, Direction::kRight});
+      clause.direction = pick(
+          rng, std::vector<Direction>{Direction::kForward, Direction::kForward, Direction::kForward,
+                                      Direction::kBackward, Direction::kLeft, Direction::kRight});
       clause.speed = speed();
-      clause.count = clause.direction == Direction::kLeft || clause.direction == Direction::kRight ? 2 * uniform_int(rng, 1, 4)
-                                                                                                     : uniform_int(rng, 4, 8);
+      clause.count = clause.direction == Direction::kLeft || clause.direction == Direction::kRight
+                         ? 2 * uniform_int(rng, 1, 4)
+                         : uniform_int(rng, 4, 8);
       break;
     case Action::kJog:
     case Action::kRun:
       clause.direction = chance(rng, 0.75) ? Direction::kForward : Direction::kBackward;
-      clause.speed = clause.direction == Direction::kBackward ? pick(rng, std::vector<Speed>{Speed::kSlow, Speed::kNormal}) : speed();
+      clause.speed = clause.direction == Direction::kBackward
+                         ? pick(rng, std::vector<Speed>{Speed::kSlow, Speed::kNormal})
+                         : speed();
       clause.count = uniform_int(rng, 6, 12);
       break;
     case Action::kTurn:
@@ -63,75 +111,67 @@ Clause sample_clause(std::mt19937_64& rng) {
       clause.side = side(true);
       clause.count = uniform_int(rng, 2, 4);
       break;
-    case Action::kRaiseArms:
-      clause.side = side(true);
-      break;
-    case Action::kKick:
-      clause.side = side(false);
-      break;
-    default:
-      break;
+    case Action::kRaiseArms: clause.side = side(true); break;
+    case Action::kKick: clause.side = side(false); break;
+    default: break;
   }
   return clause;
 }
 
 // ---- sentences ----
 
-struct Subject {
-  std::string text;     // "A man"
-  std::string his;      // "his"
-};
-
 Subject pick_subject(std::mt19937_64& rng) {
   static const std::vector<Subject> kSubjects = {
-      {"A person", "his"}, {"A person", "their"}, {"A person", "her"}, {"A man", "his"},       {"A woman", "her"},
-      {"Someone", "his"},  {"Someone", "their"},  {"The person", "his"}, {"A human", "his"},  {"A subject", "his"},
-      {"He", "his"},       {"She", "her"},        {"The man", "his"},  {"The woman", "her"},  {"A figure", "its"},
-      {"The subject", "his"}};
+      {"A person", "his"}, {"A person", "their"}, {"A person", "her"},  {"A man", "his"},
+      {"A woman", "her"},  {"Someone", "his"},    {"Someone", "their"}, {"The person", "his"},
+      {"A human", "his"},  {"A subject", "his"},  {"He", "his"},        {"She", "her"},
+      {"The man", "his"},  {"The woman", "her"},  {"A figure", "its"},  {"The subject", "his"}};
   return pick(rng, kSubjects);
-}
-
-enum class Form { kThird, kIng };  // "walks", "walking"
-
-std::string number_word(int n, std::mt19937_64& rng) {
-  static const std::array<const char*, 11> kWords = {"zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"};
-  if (n >= 0 && n <= 10 && chance(rng, 0.5)) return kWords[static_cast<std::size_t>(n)];
-  return std::to_string(n);
-}
-
-std::string times_phrase(int n, std::mt19937_64& rng) {
-  if (n == 1) return "once";
-  if (n == 2 && chance(rng, 0.5)) return "twice";
-  return number_word(n, rng) + " times";
 }
 
 // Verb forms: {third person, -ing}.
 struct Verb {
   std::string third, ing;
 };
-std::string verb(const Verb& v, Form form) { return form == Form::kThird ? v.third : v.ing; }
+std::string verb(const Verb& v, Form form) {
+  return form == Form::kThird ? v.third : v.ing;
+}
 
 std::string speed_word(Speed speed, Action action, std::mt19937_64& rng) {
   switch (speed) {
     case Speed::kSlow:
-      return action == Action::kWalk ? pick(rng, std::vector<std::string>{"slowly", "slowly", "at a slow pace", "leisurely"})
-                                     : pick(rng, std::vector<std::string>{"slowly", "at a slow pace"});
+      return action == Action::kWalk
+                 ? pick(rng,
+                        std::vector<std::string>{"slowly", "slowly", "at a slow pace", "leisurely"})
+                 : pick(rng, std::vector<std::string>{"slowly", "at a slow pace"});
     case Speed::kFast:
-      return action == Action::kWalk ? pick(rng, std::vector<std::string>{"quickly", "fast", "briskly", "at a fast pace", "rapidly"})
-                                     : pick(rng, std::vector<std::string>{"quickly", "fast", "at a fast pace", "rapidly"});
+      return action == Action::kWalk
+                 ? pick(rng, std::vector<std::string>{"quickly", "fast", "briskly",
+                                                      "at a fast pace", "rapidly"})
+                 : pick(rng,
+                        std::vector<std::string>{"quickly", "fast", "at a fast pace", "rapidly"});
     case Speed::kNormal:
-      return pick(rng, std::vector<std::string>{"at a normal pace", "at a moderate pace", "at a normal speed"});
-    default:
-      return "";
+      return pick(rng, std::vector<std::string>{"at a normal pace", "at a moderate pace",
+                                                "at a normal speed"});
+    default: return "";
   }
 }
 
 std::string direction_words(Direction direction, const std::string& his, std::mt19937_64& rng) {
   switch (direction) {
-    case Direction::kForward: return pick(rng, std::vector<std::string>{"forward", "forward", "forwards", "straight ahead", "ahead", "straight forward"});
-    case Direction::kBackward: return pick(rng, std::vector<std::string>{"backward", "backward", "backwards", "in reverse"});
-    case Direction::kLeft: return pick(rng, std::vector<std::string>{"sideways to the left", "to the left sideways", "sideways to " + his + " left", "to the left side"});
-    case Direction::kRight: return pick(rng, std::vector<std::string>{"sideways to the right", "to the right sideways", "sideways to " + his + " right", "to the right side"});
+    case Direction::kForward:
+      return pick(rng, std::vector<std::string>{"forward", "forward", "forwards", "straight ahead",
+                                                "ahead", "straight forward"});
+    case Direction::kBackward:
+      return pick(rng, std::vector<std::string>{"backward", "backward", "backwards", "in reverse"});
+    case Direction::kLeft:
+      return pick(rng,
+                  std::vector<std::string>{"sideways to the left", "to the left sideways",
+                                           "sideways to " + his + " left", "to the left side"});
+    case Direction::kRight:
+      return pick(rng,
+                  std::vector<std::string>{"sideways to the right", "to the right sideways",
+                                           "sideways to " + his + " right", "to the right side"});
     default: return "";
   }
 }
@@ -141,18 +181,11 @@ std::string side_name_words(Side side, const std::string& his, std::mt19937_64& 
   return owner + (side == Side::kLeft ? " left" : " right");
 }
 
-std::string join(const std::vector<std::string>& words) {
-  std::string text;
-  for (const auto& w : words) {
-    if (w.empty()) continue;
-    if (!text.empty()) text += ' ';
-    text += w;
-  }
-  return text;
-}
+}  // namespace
 
 // A verb phrase (without subject) for one clause, and the meaning it states.
-std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, const std::string& his, std::mt19937_64& rng) {
+Phrase phrasing::procedural_clause_phrase(const Clause& full, Form form, const std::string& his,
+                                          Rng& rng) {
   Clause stated;
   stated.action = full.action;
   std::vector<std::string> words;
@@ -160,9 +193,12 @@ std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, cons
     case Action::kWalk:
     case Action::kJog:
     case Action::kRun: {
-      const bool sideways = full.direction == Direction::kLeft || full.direction == Direction::kRight;
+      const bool sideways =
+          full.direction == Direction::kLeft || full.direction == Direction::kRight;
       Verb v{"walks", "walking"};
-      if (full.action == Action::kJog) v = pick(rng, std::vector<Verb>{{"jogs", "jogging"}, {"jogs", "jogging"}, {"trots", "trotting"}});
+      if (full.action == Action::kJog)
+        v = pick(rng, std::vector<Verb>{
+                          {"jogs", "jogging"}, {"jogs", "jogging"}, {"trots", "trotting"}});
       if (full.action == Action::kRun) v = pick(rng, std::vector<Verb>{{"runs", "running"}});
       if (sideways && chance(rng, 0.35)) v = Verb{"side-steps", "side-stepping"};
       if (full.action == Action::kWalk && full.speed == Speed::kSlow && chance(rng, 0.2)) {
@@ -177,10 +213,12 @@ std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, cons
       const bool say_direction = full.direction != Direction::kForward || chance(rng, 0.8);
       if (!say_direction) stated.direction = Direction::kNone;
       std::string direction = say_direction ? direction_words(full.direction, his, rng) : "";
-      if (v.third == "side-steps") direction = full.direction == Direction::kLeft ? "to the left" : "to the right";
+      if (v.third == "side-steps")
+        direction = full.direction == Direction::kLeft ? "to the left" : "to the right";
       // Speed: always when not normal and no verb implies it; sometimes when normal.
       std::string speed;
-      if (stated.speed == Speed::kNone && (full.speed != Speed::kNormal ? chance(rng, 0.85) : chance(rng, 0.15))) {
+      if (stated.speed == Speed::kNone &&
+          (full.speed != Speed::kNormal ? chance(rng, 0.85) : chance(rng, 0.15))) {
         stated.speed = full.speed;
         speed = speed_word(full.speed, full.action, rng);
       }
@@ -189,6 +227,7 @@ std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, cons
       const std::string count = say_count ? number_word(full.count, rng) + " steps" : "";
       if (say_count && chance(rng, 0.4) && full.action == Action::kWalk) {
         words = {form == Form::kThird ? "takes" : "taking", count, direction, speed};
+        if (speed.empty()) stated.speed = Speed::kNone;  // a "strolls" it replaced is not said
       } else if (chance(rng, 0.3) && !speed.empty() && speed.find(' ') == std::string::npos) {
         words = {speed, verb(v, form), count, direction};
       } else if (chance(rng, 0.5)) {
@@ -199,25 +238,34 @@ std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, cons
       break;
     }
     case Action::kTurn: {
-      const Verb v = pick(rng, std::vector<Verb>{{"turns", "turning"}, {"turns", "turning"}, {"rotates", "rotating"}});
+      const Verb v = pick(
+          rng,
+          std::vector<Verb>{{"turns", "turning"}, {"turns", "turning"}, {"rotates", "rotating"}});
       const std::string dir = full.direction == Direction::kLeft ? "left" : "right";
       if (full.angle_deg == 180 && chance(rng, 0.5)) {
         stated.angle_deg = 180;
-        words = {pick(rng, std::vector<std::string>{verb({"turns around", "turning around"}, form), verb({"turns back", "turning back"}, form),
-                                                    verb({"does a half turn", "doing a half turn"}, form),
-                                                    verb({"turns 180 degrees", "turning 180 degrees"}, form)})};
+        words = {pick(rng, std::vector<std::string>{
+                               verb({"turns around", "turning around"}, form),
+                               verb({"turns back", "turning back"}, form),
+                               verb({"does a half turn", "doing a half turn"}, form),
+                               verb({"turns 180 degrees", "turning 180 degrees"}, form)})};
         break;
       }
       stated.direction = full.direction;
       const bool say_angle = chance(rng, 0.6);
       if (say_angle) stated.angle_deg = full.angle_deg;
-      const std::string angle = !say_angle ? ""
-                                : full.angle_deg == 90 ? pick(rng, std::vector<std::string>{"90 degrees", "ninety degrees", "by 90 degrees"})
-                                                       : pick(rng, std::vector<std::string>{"180 degrees", "a hundred and eighty degrees", "by 180 degrees"});
+      const std::string angle =
+          !say_angle ? ""
+          : full.angle_deg == 90
+              ? pick(rng, std::vector<std::string>{"90 degrees", "ninety degrees", "by 90 degrees"})
+              : pick(rng, std::vector<std::string>{"180 degrees", "a hundred and eighty degrees",
+                                                   "by 180 degrees"});
       if (chance(rng, 0.2) && full.angle_deg == 90 && say_angle) {
         words = {form == Form::kThird ? "makes" : "making", "a quarter turn to the", dir};
       } else {
-        words = {verb(v, form), angle, pick(rng, std::vector<std::string>{dir, "to the " + dir, "to " + his + " " + dir})};
+        words = {
+            verb(v, form), angle,
+            pick(rng, std::vector<std::string>{dir, "to the " + dir, "to " + his + " " + dir})};
       }
       break;
     }
@@ -225,18 +273,23 @@ std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, cons
       stated.rotation = full.rotation;
       const bool say_part = full.angle_deg != 360 || chance(rng, 0.5);
       if (say_part) stated.angle_deg = full.angle_deg;
-      const std::string part = full.angle_deg == 90    ? "a quarter circle"
-                               : full.angle_deg == 180 ? pick(rng, std::vector<std::string>{"a half circle", "a semicircle"})
-                               : say_part              ? pick(rng, std::vector<std::string>{"a full circle", "a complete circle"})
-                                                       : "in a circle";
-      const std::string turning = full.rotation == Rotation::kClockwise
-                                      ? pick(rng, std::vector<std::string>{"clockwise", "clockwise", "to the right"})
-                                      : pick(rng, std::vector<std::string>{"counterclockwise", "counter-clockwise", "anticlockwise", "to the left"});
+      const std::string part =
+          full.angle_deg == 90 ? "a quarter circle"
+          : full.angle_deg == 180
+              ? pick(rng, std::vector<std::string>{"a half circle", "a semicircle"})
+          : say_part ? pick(rng, std::vector<std::string>{"a full circle", "a complete circle"})
+                     : "in a circle";
+      const std::string turning =
+          full.rotation == Rotation::kClockwise
+              ? pick(rng, std::vector<std::string>{"clockwise", "clockwise", "to the right"})
+              : pick(rng, std::vector<std::string>{"counterclockwise", "counter-clockwise",
+                                                   "anticlockwise", "to the left"});
       words = {verb({"walks", "walking"}, form), part, turning};
       break;
     }
     case Action::kJump: {
-      const Verb v = pick(rng, std::vector<Verb>{{"jumps", "jumping"}, {"jumps", "jumping"}, {"leaps", "leaping"}});
+      const Verb v = pick(
+          rng, std::vector<Verb>{{"jumps", "jumping"}, {"jumps", "jumping"}, {"leaps", "leaping"}});
       const bool say_count = chance(rng, 0.5);
       if (say_count) stated.count = full.count;
       std::string where;
@@ -245,7 +298,8 @@ std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, cons
         where = pick(rng, std::vector<std::string>{"forward", "forwards", "ahead"});
       } else if (chance(rng, 0.7)) {
         stated.direction = Direction::kInPlace;
-        where = pick(rng, std::vector<std::string>{"in place", "on the spot", "up and down", "in the same spot"});
+        where = pick(rng, std::vector<std::string>{"in place", "on the spot", "up and down",
+                                                   "in the same spot"});
       }
       words = {verb(v, form), where, say_count ? times_phrase(full.count, rng) : ""};
       break;
@@ -255,9 +309,12 @@ std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, cons
       if (say_side) stated.side = full.side;
       const bool say_count = chance(rng, 0.4);
       if (say_count) stated.count = full.count;
-      const std::string leg = say_side ? "on " + side_name_words(full.side, his, rng) + " " + pick(rng, std::vector<std::string>{"leg", "foot"})
-                                       : "on one " + pick(rng, std::vector<std::string>{"leg", "foot"});
-      words = {verb(pick(rng, std::vector<Verb>{{"hops", "hopping"}, {"jumps", "jumping"}}), form), leg, say_count ? times_phrase(full.count, rng) : ""};
+      const std::string leg = say_side
+                                  ? "on " + side_name_words(full.side, his, rng) + " " +
+                                        pick(rng, std::vector<std::string>{"leg", "foot"})
+                                  : "on one " + pick(rng, std::vector<std::string>{"leg", "foot"});
+      words = {verb(pick(rng, std::vector<Verb>{{"hops", "hopping"}, {"jumps", "jumping"}}), form),
+               leg, say_count ? times_phrase(full.count, rng) : ""};
       break;
     }
     case Action::kWave: {
@@ -267,90 +324,119 @@ std::pair<std::string, Clause> clause_phrase(const Clause& full, Form form, cons
       if (say_count) stated.count = full.count;
       std::string hand;
       if (say_side) {
-        hand = full.side == Side::kBoth ? pick(rng, std::vector<std::string>{"with both hands", "with both arms", "both hands"})
-                                        : pick(rng, std::vector<std::string>{"with " + side_name_words(full.side, his, rng) + " hand",
-                                                                             side_name_words(full.side, his, rng) + " hand",
-                                                                             "with " + side_name_words(full.side, his, rng) + " arm"});
+        hand = full.side == Side::kBoth
+                   ? pick(rng, std::vector<std::string>{"with both hands", "with both arms",
+                                                        "both hands"})
+                   : pick(rng, std::vector<std::string>{
+                                   "with " + side_name_words(full.side, his, rng) + " hand",
+                                   side_name_words(full.side, his, rng) + " hand",
+                                   "with " + side_name_words(full.side, his, rng) + " arm"});
       } else {
         hand = pick(rng, std::vector<std::string>{"", "hello", "goodbye"});
       }
-      words = {verb({"waves", "waving"}, form), hand, say_count ? times_phrase(full.count, rng) : ""};
+      words = {verb({"waves", "waving"}, form), hand,
+               say_count ? times_phrase(full.count, rng) : ""};
       break;
     }
     case Action::kRaiseArms: {
       stated.side = full.side;
-      const Verb v = pick(rng, std::vector<Verb>{{"raises", "raising"}, {"lifts", "lifting"}, {"puts up", "putting up"}});
+      const Verb v =
+          pick(rng, std::vector<Verb>{
+                        {"raises", "raising"}, {"lifts", "lifting"}, {"puts up", "putting up"}});
       std::string limbs;
       if (full.side == Side::kBoth) {
-        limbs = pick(rng, std::vector<std::string>{"both arms", "both hands", his + " arms", his + " hands", "the arms"});
+        limbs = pick(rng, std::vector<std::string>{"both arms", "both hands", his + " arms",
+                                                   his + " hands", "the arms"});
       } else {
-        limbs = side_name_words(full.side, his, rng) + " " + pick(rng, std::vector<std::string>{"arm", "hand"});
+        limbs = side_name_words(full.side, his, rng) + " " +
+                pick(rng, std::vector<std::string>{"arm", "hand"});
       }
-      words = {verb(v, form), limbs, pick(rng, std::vector<std::string>{"", "", "up", "above " + his + " head", "over " + his + " head"})};
+      words = {verb(v, form), limbs,
+               pick(rng, std::vector<std::string>{"", "", "up", "above " + his + " head",
+                                                  "over " + his + " head"})};
       break;
     }
     case Action::kKick: {
       const bool say_side = chance(rng, 0.85);
       if (say_side) stated.side = full.side;
-      const std::string limb = say_side ? "with " + side_name_words(full.side, his, rng) + " " + pick(rng, std::vector<std::string>{"foot", "leg"}) : "";
-      words = {verb(pick(rng, std::vector<Verb>{{"kicks", "kicking"}, {"kicks", "kicking"}, {"kicks forward", "kicking forward"},
+      const std::string limb = say_side ? "with " + side_name_words(full.side, his, rng) + " " +
+                                              pick(rng, std::vector<std::string>{"foot", "leg"})
+                                        : "";
+      words = {verb(pick(rng, std::vector<Verb>{{"kicks", "kicking"},
+                                                {"kicks", "kicking"},
+                                                {"kicks forward", "kicking forward"},
                                                 {"kicks something", "kicking something"}}),
                     form),
                limb};
       break;
     }
     case Action::kSquat:
-      words = {pick(rng, std::vector<std::string>{verb({"squats", "squatting"}, form), verb({"squats down", "squatting down"}, form),
-                                                  verb({"does a squat", "doing a squat"}, form), verb({"crouches down", "crouching down"}, form),
-                                                  verb({"squats down and stands up again", "squatting down and standing up again"}, form)})};
+      words = {pick(rng, std::vector<std::string>{verb({"squats", "squatting"}, form),
+                                                  verb({"squats down", "squatting down"}, form),
+                                                  verb({"does a squat", "doing a squat"}, form),
+                                                  verb({"crouches down", "crouching down"}, form),
+                                                  verb({"squats down and stands up again",
+                                                        "squatting down and standing up again"},
+                                                       form)})};
       break;
     case Action::kKneel:
-      words = {pick(rng, std::vector<std::string>{verb({"kneels down", "kneeling down"}, form), verb({"kneels", "kneeling"}, form),
-                                                  verb({"goes down on one knee", "going down on one knee"}, form),
-                                                  verb({"kneels on the floor", "kneeling on the floor"}, form),
-                                                  verb({"kneels down and gets back up", "kneeling down and getting back up"}, form)})};
+      words = {pick(
+          rng,
+          std::vector<std::string>{
+              verb({"kneels down", "kneeling down"}, form), verb({"kneels", "kneeling"}, form),
+              verb({"goes down on one knee", "going down on one knee"}, form),
+              verb({"kneels on the floor", "kneeling on the floor"}, form),
+              verb({"kneels down and gets back up", "kneeling down and getting back up"}, form)})};
       break;
     case Action::kBow:
-      words = {pick(rng, std::vector<std::string>{verb({"bows", "bowing"}, form), verb({"bows down", "bowing down"}, form),
-                                                  verb({"takes a bow", "taking a bow"}, form), verb({"makes a bow", "making a bow"}, form),
-                                                  verb({"bends forward and straightens up again", "bending forward and straightening up again"}, form)})};
+      words = {
+          pick(rng, std::vector<std::string>{verb({"bows", "bowing"}, form),
+                                             verb({"bows down", "bowing down"}, form),
+                                             verb({"takes a bow", "taking a bow"}, form),
+                                             verb({"makes a bow", "making a bow"}, form),
+                                             verb({"bends forward and straightens up again",
+                                                   "bending forward and straightening up again"},
+                                                  form)})};
       break;
     case Action::kStand:
-      words = {pick(rng, std::vector<std::string>{verb({"stands still", "standing still"}, form), verb({"stands in place", "standing in place"}, form),
-                                                  verb({"stands without moving", "standing without moving"}, form),
-                                                  verb({"remains standing", "remaining standing"}, form)})};
+      words = {pick(rng, std::vector<std::string>{
+                             verb({"stands still", "standing still"}, form),
+                             verb({"stands in place", "standing in place"}, form),
+                             verb({"stands without moving", "standing without moving"}, form),
+                             verb({"remains standing", "remaining standing"}, form)})};
       break;
   }
   return {join(words), stated};
 }
 
-std::string capitalised(std::string text) {
-  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = static_cast<char>(text[0] - 'a' + 'A');
-  return text;
-}
-
-}  // namespace
-
-Meaning sample_full_meaning(std::mt19937_64& rng) {
+Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share) {
   Meaning meaning;
   meaning.clauses.push_back(sample_clause(rng));
-  if (chance(rng, 0.15)) {
+  if (chance(rng, two_clause_share)) {
     Clause second = sample_clause(rng);
-    while (second.action == Action::kStand && meaning.clauses[0].action == Action::kStand) second = sample_clause(rng);
+    while (second.action == Action::kStand && meaning.clauses[0].action == Action::kStand)
+      second = sample_clause(rng);
     meaning.clauses.push_back(second);
   }
   return meaning;
 }
 
-Description describe_meaning(const Meaning& full, std::mt19937_64& rng) {
+const std::map<std::string, Phrasing>& phrasing_names() {
+  static const std::map<std::string, Phrasing> names = {{"procedural", Phrasing::kProcedural},
+                                                        {"kit", Phrasing::kKit}};
+  return names;
+}
+
+Description describe_meaning(const Meaning& full, std::mt19937_64& rng, Phrasing phrasing) {
+  if (phrasing == Phrasing::kKit) return describe_meaning_kit_style(full, rng);
   const Subject subject = pick_subject(rng);
   Description description;
-  const bool fragment = chance(rng, 0.12);          // "Walking forward."
+  const bool fragment = chance(rng, 0.12);                  // "Walking forward."
   const bool progressive = !fragment && chance(rng, 0.25);  // "A man is walking forward."
   const Form form = fragment || progressive ? Form::kIng : Form::kThird;
   std::vector<std::string> phrases;
   for (const Clause& clause : full.clauses) {
-    auto [phrase, stated] = clause_phrase(clause, form, subject.his, rng);
+    auto [phrase, stated] = procedural_clause_phrase(clause, form, subject.his, rng);
     phrases.push_back(phrase);
     description.stated.clauses.push_back(stated);
   }
@@ -360,15 +446,22 @@ Description describe_meaning(const Meaning& full, std::mt19937_64& rng) {
   } else {
     const int style = fragment ? 0 : uniform_int(rng, 0, 3);
     if (style == 0) {
-      description.sentence = capitalised(join({head, phrases[0]})) + pick(rng, std::vector<std::string>{", then ", " and then ", ", and then "}) + phrases[1] + ".";
+      description.sentence =
+          capitalised(join({head, phrases[0]})) +
+          pick(rng, std::vector<std::string>{", then ", " and then ", ", and then "}) + phrases[1] +
+          ".";
     } else if (style == 1) {
       std::string lowered = subject.text;
       lowered[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lowered[0])));
-      description.sentence = "First " + join({lowered, progressive ? "is" : "", phrases[0]}) + ", then " + phrases[1] + ".";
+      description.sentence = "First " + join({lowered, progressive ? "is" : "", phrases[0]}) +
+                             ", then " + phrases[1] + ".";
     } else if (style == 2) {
-      const std::string again = subject.his == "his" ? "he" : subject.his == "her" ? "she" : subject.his == "its" ? "it" : "the person";
-      description.sentence = capitalised(join({head, phrases[0]})) + ". " +
-                             join({pick(rng, std::vector<std::string>{"Then", "After that", "Afterwards"}), again, progressive ? "is" : "", phrases[1]}) + ".";
+      const std::string again = subject_pronoun(subject);
+      description.sentence =
+          capitalised(join({head, phrases[0]})) + ". " +
+          join({pick(rng, std::vector<std::string>{"Then", "After that", "Afterwards"}), again,
+                progressive ? "is" : "", phrases[1]}) +
+          ".";
     } else {
       description.sentence = capitalised(join({head, phrases[0]})) + " and " + phrases[1] + ".";
     }
@@ -376,16 +469,30 @@ Description describe_meaning(const Meaning& full, std::mt19937_64& rng) {
   return description;
 }
 
-bool is_held_out_combination(const Meaning& meaning) {
-  for (const Clause& c : meaning.clauses) {
-    if (c.action == Action::kJog && c.direction == Direction::kBackward) return true;
-    if (c.action == Action::kHop && c.side == Side::kRight) return true;
-    if (c.action == Action::kKick && c.side == Side::kLeft) return true;
+std::string_view held_out_combination_name(HeldOutCombination combination) {
+  switch (combination) {
+    case HeldOutCombination::kJogBackward: return "jog backward";
+    case HeldOutCombination::kHopRight: return "hop right";
+    case HeldOutCombination::kKickLeft: return "kick left";
   }
-  return false;
+  return "";
 }
 
-SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps, Variation variation) {
+std::optional<HeldOutCombination> held_out_combination(const Clause& c) {
+  if (c.action == Action::kJog && c.direction == Direction::kBackward)
+    return HeldOutCombination::kJogBackward;
+  if (c.action == Action::kHop && c.side == Side::kRight) return HeldOutCombination::kHopRight;
+  if (c.action == Action::kKick && c.side == Side::kLeft) return HeldOutCombination::kKickLeft;
+  return std::nullopt;
+}
+
+bool is_held_out_combination(const Meaning& meaning) {
+  return std::any_of(meaning.clauses.begin(), meaning.clauses.end(),
+                     [](const Clause& c) { return held_out_combination(c).has_value(); });
+}
+
+SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps,
+                         const SynthOptions& options) {
   // One generator per sample, seeded from (seed, index) through SplitMix64-like mixing.
   std::uint64_t state = seed * 0x9E3779B97F4A7C15ull ^ (index + 0x632BE59BD9B4E019ull);
   state = (state ^ (state >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -395,11 +502,17 @@ SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps, Va
   char id[32];
   std::snprintf(id, sizeof id, "s%06llu", static_cast<unsigned long long>(index));
   sample.id = id;
-  sample.full = sample_full_meaning(rng);
+  sample.full = sample_full_meaning(rng, options.two_clause_share);
   sample.text = describe_meaning(sample.full, rng);
   sample.height_mm = std::uniform_real_distribution<double>(1550, 1950)(rng);
   const BodyShape body = make_body(sample.height_mm, rng);
-  sample.motion = animate(sample.full, body, fps, rng, variation);
+  sample.motion = animate(sample.full, body, fps, rng, options.variation);
+  if (options.phrasing != Phrasing::kProcedural) {
+    // From a stream of its own, so that the meaning, subject and motion stay those of the
+    // procedural sample.
+    std::mt19937_64 text_rng(state ^ 0x4B49544D4C2D3132ull);  // "KITML-12"
+    sample.text = describe_meaning(sample.full, text_rng, options.phrasing);
+  }
   return sample;
 }
 

@@ -1,5 +1,6 @@
 #include "jl2p/eval/command_following.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "jl2p/data/checker.hpp"
@@ -107,6 +108,15 @@ MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meanin
   if (meaning.clauses.size() == 2) {
     ++two_clauses_.total;
     two_clauses_.passed += verdict.satisfied;
+  }
+  for (const HeldOutCombination combination : kHeldOutCombinations) {
+    const bool holds =
+        std::any_of(meaning.clauses.begin(), meaning.clauses.end(),
+                    [&](const Clause& c) { return held_out_combination(c) == combination; });
+    if (!holds) continue;
+    Tally& tally = held_out_[static_cast<std::size_t>(combination)];
+    ++tally.total;
+    tally.passed += verdict.satisfied;
   }
   for (const KindVerdicts& clause : verdict.clauses) {
     for (std::size_t k = 0; k < kLabelKindCount; ++k) {

@@ -21,10 +21,15 @@ namespace {
 // its longest sample's, is close to every member's.
 constexpr std::size_t kBatchSize = 32;
 
-void add_verdict(ModelResult& result, std::size_t sample, const Motion& motion,
+// Judges `motion` against `meaning`, tallies it in `following` and lists it in `verdicts`.
+void add_verdict(CommandFollowing& following, std::vector<SampleVerdict>& verdicts,
+                 std::size_t sample, const Motion& motion, const Motion& truth,
                  const Meaning& meaning) {
-  MeaningVerdict verdict = result.following.add(motion, meaning);
-  result.verdicts.push_back({sample, verdict.satisfied, std::move(verdict.reason)});
+  MeaningVerdict verdict = following.add(motion, meaning);
+  // Durations as frames / fps, the way commands are planned (frames_for_seconds).
+  const auto seconds = [](const Motion& m) { return m.frame_count() / m.fps(); };
+  verdicts.push_back(
+      {sample, verdict.satisfied, std::move(verdict.reason), seconds(motion), seconds(truth)});
 }
 
 // The samples with a meaning the robot can show, each generated motion shown on the robot (on
@@ -57,9 +62,10 @@ RobotFollowing robot_following(const RobotView& robot, const EvaluationSet& set,
   RobotFollowing out;
   out.robot = robot.name;
   for (std::size_t k = 0; k < shown_samples.size(); ++k) {
-    const Meaning& meaning = *set.meanings[set.samples[shown_samples[k]].motion];
-    MeaningVerdict verdict = out.on_robot.add(shown[k], meaning);
-    out.verdicts.push_back({shown_samples[k], verdict.satisfied, std::move(verdict.reason)});
+    const EvaluationSample& sample = set.samples[shown_samples[k]];
+    const Meaning& meaning = *set.meanings[sample.motion];
+    add_verdict(out.on_robot, out.verdicts, shown_samples[k], shown[k], set.truths[sample.motion],
+                meaning);
     out.model.add(generated[shown_samples[k]], meaning);
   }
   return out;
@@ -100,8 +106,15 @@ EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const
   return set;
 }
 
+const std::map<std::string, DurationSource>& duration_source_names() {
+  static const std::map<std::string, DurationSource> names = {
+      {"predicted", DurationSource::kPredicted}, {"truth", DurationSource::kTruth}};
+  return names;
+}
+
 ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
-                           const EvaluationSet& set, int threads, const RobotView* robot) {
+                           const EvaluationSet& set, int threads, const RobotView* robot,
+                           DurationSource durations) {
   ModelResult result;
   result.name = std::move(name);
   if (model.fps != set.fps) {
@@ -132,7 +145,7 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
   const bool plans_duration = model.kind == model::ModelKind::kSequence;
   std::vector<double> planned_s(set.samples.size(), 0.0);
   const auto planned_frames = [&](std::size_t i) {
-    return static_cast<std::size_t>(std::max(1.0, std::ceil(planned_s[i] * model.fps - 1e-9)));
+    return static_cast<std::size_t>(model::frames_for_seconds(planned_s[i], model.fps));
   };
   std::vector<Motion> generated(set.samples.size());
   std::vector<Motion> commanded(plans_duration ? set.samples.size() : 0);
@@ -159,10 +172,14 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
         std::vector<double> batch_plans;
         std::size_t longest = frames_of(order[end - 1]);
         if (plans_duration) {
-          batch_plans = model::predict_durations(model, batch_sentences, workspace);
+          batch_plans = durations == DurationSource::kTruth
+                            ? std::vector<double>(end - begin)
+                            : model::predict_durations(model, batch_sentences, workspace);
           for (std::size_t i = begin; i < end; ++i) {
             double& plan = batch_plans[i - begin];
-            plan = std::clamp(plan, model.min_duration_s, model.max_duration_s);
+            plan = durations == DurationSource::kTruth
+                       ? static_cast<double>(frames_of(order[i])) / model.fps
+                       : std::clamp(plan, model.min_duration_s, model.max_duration_s);
             planned_s[order[i]] = plan;
             longest = std::max(longest, planned_frames(order[i]));
           }
@@ -199,7 +216,8 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
     result.errors.add(truth, generated[i],
                       set.file.string() + ": sentence " + std::to_string(sample.sentence));
     if (set.meanings[sample.motion])
-      add_verdict(result, i, plans_duration ? commanded[i] : generated[i],
+      add_verdict(result.following, result.verdicts, i,
+                  plans_duration ? commanded[i] : generated[i], truth,
                   *set.meanings[sample.motion]);
   }
   if (robot != nullptr)
@@ -221,7 +239,8 @@ ModelResult evaluate_first_frame_held(const EvaluationSet& set) {
     result.errors.add(truth, held,
                       set.file.string() + ": sentence " + std::to_string(sample.sentence));
     if (set.meanings[sample.motion])
-      add_verdict(result, &sample - set.samples.data(), held, *set.meanings[sample.motion]);
+      add_verdict(result.following, result.verdicts, &sample - set.samples.data(), held, truth,
+                  *set.meanings[sample.motion]);
   }
   return result;
 }

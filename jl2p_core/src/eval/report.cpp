@@ -1,5 +1,6 @@
 // The tables and CSV files of an EvaluationReport (declared in evaluate.hpp).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -31,6 +32,13 @@ std::string cell(const std::string& text) {
     escaped += c == '\n' ? ' ' : c;
   }
   return escaped;
+}
+
+// "Hop right (n=128)" for the name "hop right" and a tally of 128.
+std::string count_column(std::string_view name, const Tally& tally) {
+  std::string column(name);
+  column[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(column[0])));
+  return column + " (n=" + std::to_string(tally.total) + ")";
 }
 
 void table_header(std::ostream& out, const std::vector<std::string>& columns) {
@@ -87,6 +95,30 @@ std::vector<const JointGroup*> over_time_groups() {
   return groups;
 }
 
+// The share of samples followed per held-out combination (compositional split), if any sample
+// states one.
+void write_held_out_table(std::ostream& out, const EvaluationReport& report) {
+  std::size_t stated = 0;
+  for (const HeldOutCombination c : kHeldOutCombinations)
+    stated += report.ground_truth.held_out(c).total;
+  if (stated == 0) return;
+  out << "\n### Held-out combinations: share of the samples whose sentence states one that are "
+         "followed\n\n";
+  std::vector<std::string> columns = {"Motion"};
+  for (const HeldOutCombination c : kHeldOutCombinations) {
+    columns.push_back(count_column(held_out_combination_name(c), report.ground_truth.held_out(c)));
+  }
+  table_header(out, columns);
+  const auto row = [&out](const std::string& name, const CommandFollowing& following) {
+    out << "| " << cell(name) << " |";
+    for (const HeldOutCombination c : kHeldOutCombinations)
+      out << " " << percent(following.held_out(c)) << " |";
+    out << "\n";
+  };
+  row("ground truth", report.ground_truth);
+  for (const ModelResult& model : report.models) row(model.name, model.following);
+}
+
 }  // namespace
 
 std::string markdown_report(const EvaluationReport& report) {
@@ -141,9 +173,7 @@ std::string markdown_report(const EvaluationReport& report) {
     columns = {"Motion", "Overall (n=" + std::to_string(report.ground_truth.overall().total) + ")",
                "Two clauses (n=" + std::to_string(report.ground_truth.two_clauses().total) + ")"};
     for (const LabelKind kind : kLabelKinds) {
-      std::string name(label_kind_name(kind));
-      name[0] = static_cast<char>(name[0] - 'a' + 'A');
-      columns.push_back(name + " (n=" + std::to_string(report.ground_truth.kind(kind).total) + ")");
+      columns.push_back(count_column(label_kind_name(kind), report.ground_truth.kind(kind)));
     }
     table_header(out, columns);
     const auto row = [&out](const std::string& name, const CommandFollowing& following) {
@@ -154,6 +184,7 @@ std::string markdown_report(const EvaluationReport& report) {
     };
     row("ground truth", report.ground_truth);
     for (const ModelResult& model : report.models) row(model.name, model.following);
+    write_held_out_table(out, report);
     for (const ModelResult& model : report.models) {
       if (!model.robot) continue;
       const RobotFollowing& r = *model.robot;
@@ -300,14 +331,19 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
   std::vector<std::string> following_columns = {"model"};
   std::vector<std::string> tallies = {"overall", "two_clauses"};
   for (const LabelKind kind : kLabelKinds) tallies.emplace_back(label_kind_name(kind));
+  for (const HeldOutCombination c : kHeldOutCombinations) {
+    std::string name(held_out_combination_name(c));
+    std::replace(name.begin(), name.end(), ' ', '_');
+    tallies.push_back(name);
+  }
   for (const std::string& tally : tallies) {
     for (const char* field : {"_passed", "_total", "_accuracy"})
       following_columns.push_back(tally + field);
   }
   write("command_following.csv",
         "command following: overall per sample, two_clauses per sample of two clauses, per label "
-        "kind per clause stating it; model -1 = "
-        "the ground truth; "
+        "kind per clause stating it, jog_backward / hop_right / kick_left per sample whose "
+        "sentence states that held-out combination; model -1 = the ground truth; "
         "accuracy = passed / total (0 when total is 0)",
         following_columns, [&](CsvWriter& csv) {
           const auto row = [&csv](double model, const CommandFollowing& following) {
@@ -320,6 +356,7 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
             add(following.overall());
             add(following.two_clauses());
             for (const LabelKind kind : kLabelKinds) add(following.kind(kind));
+            for (const HeldOutCombination c : kHeldOutCombinations) add(following.held_out(c));
             csv.row(values);
           };
           row(-1, report.ground_truth);
@@ -333,7 +370,7 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
                  "command following per sample (sample = index in the split's sentence order)")) {
           out << "# " << comment << "\n";
         }
-        out << "model\tsample\tpassed\tsentence\treason\n";
+        out << "model\tsample\tpassed\tseconds\ttruth_seconds\tsentence\treason\n";
         const auto one_line = [](std::string text) {
           std::replace_if(
               text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; },
@@ -346,7 +383,8 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
             const std::string sentence =
                 verdict.sample < report.sentences.size() ? report.sentences[verdict.sample] : "";
             out << model << '\t' << verdict.sample << '\t' << (verdict.satisfied ? 1 : 0) << '\t'
-                << one_line(sentence) << '\t' << one_line(verdict.reason) << '\n';
+                << format_number(verdict.seconds) << '\t' << format_number(verdict.truth_seconds)
+                << '\t' << one_line(sentence) << '\t' << one_line(verdict.reason) << '\n';
           }
         };
         for (std::size_t m = 0; m < report.models.size(); ++m)

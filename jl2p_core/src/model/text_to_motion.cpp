@@ -127,8 +127,7 @@ std::vector<Matrix<float>> model_features(const TrainedModel& model,
   for (std::size_t b = 0; b < planned_s.size(); ++b) {
     if (!(planned_s[b] > 0) || !std::isfinite(planned_s[b]))
       throw InputError("generate", "a planned duration is not a positive number of seconds");
-    command_frames[b] = std::clamp<Index>(
-        static_cast<Index>(std::ceil(planned_s[b] * model.fps - 1e-9)), 1, frames);
+    command_frames[b] = std::min(frames_for_seconds(planned_s[b], model.fps), frames);
     longest = std::max(longest, command_frames[b]);
   }
   encode_once(model, sentences, workspace);
@@ -179,9 +178,6 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     ids.push_back(encode_sentence(*model_, sentences[i], "sentence " + std::to_string(i + 1)).ids);
   }
-  const auto frames_for = [&](double s) {
-    return std::max<Index>(1, static_cast<Index>(std::ceil(s * model_->fps - 1e-9)));
-  };
   const Matrix<float> first_frames =
       model_->start_pose.replicate(1, static_cast<Index>(ids.size()));
   std::vector<Motion> motions;
@@ -189,7 +185,8 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   if (model_->kind == ModelKind::kJl2p) {
     for (const Matrix<float>& features :
          model_features(*model_, ids, first_frames,
-                        frames_for(seconds.value_or(kDefaultJl2pSeconds)), {}, workspace_)) {
+                        frames_for_seconds(seconds.value_or(kDefaultJl2pSeconds), model_->fps), {},
+                        workspace_)) {
       motions.push_back(motion_from_model_features(*model_, features));
     }
     return motions;
@@ -201,7 +198,7 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
         plan_duration(*model_, predicted[i], seconds,
                       "sentence " + std::to_string(i + 1) + " \"" + sentences[i] + "\""));
     const double planned = plans_.back().planned_s;
-    const Index frames = frames_for(seconds.value_or(planned));
+    const Index frames = frames_for_seconds(seconds.value_or(planned), model_->fps);
     const std::vector<Matrix<float>> features = model_features(
         *model_, std::span<const Sentence>(&ids[i], 1), first_frames.col(static_cast<Index>(i)),
         frames, std::span<const double>(&planned, 1), workspace_);

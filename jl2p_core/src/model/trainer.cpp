@@ -24,7 +24,7 @@ namespace jl2p::model {
 namespace {
 
 constexpr std::string_view kCheckpointMagic = "JL2PCKPT";
-constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr std::uint32_t kCheckpointVersion = 2;  // 2: gradient norms per epoch
 // Validation runs on at most this many samples (a fixed, seeded subset), so an epoch's cost is
 // dominated by training.
 constexpr std::size_t kMaxValidationSamples = 2000;
@@ -417,6 +417,8 @@ struct Trainer::State {
   std::vector<std::int32_t> order;  // shuffled sample indices; empty: the epoch has not started
   std::size_t next_sample = 0;
   double epoch_loss = 0, epoch_seconds = 0, total_seconds = 0;
+  // The epoch's gradient norms so far, before clipping.
+  double epoch_gradient_norm_sum = 0, epoch_gradient_norm_max = 0;
   std::vector<EpochReport> history;
 
   void write_checkpoint(const std::filesystem::path& path) const;
@@ -529,6 +531,8 @@ void Trainer::State::write_checkpoint(const std::filesystem::path& path) const {
   w.put_array<std::int32_t>(order);
   w.put<std::uint64_t>(next_sample);
   w.put<double>(epoch_loss);
+  w.put<double>(epoch_gradient_norm_sum);
+  w.put<double>(epoch_gradient_norm_max);
   w.put<double>(epoch_seconds);
   w.put<double>(total_seconds);
   std::ostringstream engine;
@@ -543,6 +547,8 @@ void Trainer::State::write_checkpoint(const std::filesystem::path& path) const {
     w.put<std::int64_t>(r.stage_frames);
     w.put<double>(r.train_loss);
     w.put<double>(r.validation_loss);
+    w.put<double>(r.gradient_norm_mean);
+    w.put<double>(r.gradient_norm_max);
     w.put<double>(r.samples_per_s);
     w.put<double>(r.seconds);
     w.put<double>(r.learning_rate);
@@ -557,6 +563,12 @@ void Trainer::State::write_checkpoint(const std::filesystem::path& path) const {
 
 void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
   BinaryReader r = BinaryReader::open(path, kCheckpointMagic, kCheckpointVersion);
+  if (r.version() < kCheckpointVersion) {
+    // Version 1 lacks the gradient norms; a checkpoint only bridges one run, so start over.
+    throw InputError(path.string(), "checkpoint format version " + std::to_string(r.version()) +
+                                        " was written by an older jl2p; start the training over "
+                                        "(without resuming)");
+  }
   if (r.get_string("config") != config_fingerprint(config)) {
     r.fail("was written with another training config; resume with the same config and flags");
   }
@@ -572,6 +584,8 @@ void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
   order = r.get_array<std::int32_t>("sample order");
   next_sample = r.get<std::uint64_t>("next sample");
   epoch_loss = r.get<double>("epoch loss");
+  epoch_gradient_norm_sum = r.get<double>("epoch gradient norm sum");
+  epoch_gradient_norm_max = r.get<double>("epoch gradient norm max");
   epoch_seconds = r.get<double>("epoch seconds");
   total_seconds = r.get<double>("total seconds");
   if (phase >= phases.size() || stage >= phases[phase].stages.size() ||
@@ -598,6 +612,8 @@ void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
     e.stage_frames = r.get<std::int64_t>("history stage");
     e.train_loss = r.get<double>("history train loss");
     e.validation_loss = r.get<double>("history validation loss");
+    e.gradient_norm_mean = r.get<double>("history gradient norm mean");
+    e.gradient_norm_max = r.get<double>("history gradient norm max");
     e.samples_per_s = r.get<double>("history samples/s");
     e.seconds = r.get<double>("history seconds");
     e.learning_rate = r.get<double>("history learning rate");
@@ -651,6 +667,8 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
         group_by_length(s.train, static_cast<std::size_t>(c.batch_size), s.rng, s.order);
       s.next_sample = 0;
       s.epoch_loss = 0;
+      s.epoch_gradient_norm_sum = 0;
+      s.epoch_gradient_norm_max = 0;
       s.epoch_seconds = 0;
     }
     // Training batches.
@@ -672,7 +690,10 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
                                            std::to_string(s.epoch + 1) +
                                            "; lower learning_rate or set clip_norm");
       }
-      if (c.clip_norm > 0) nn::clip_gradient_norm(s.grads, c.clip_norm);
+      const double gradient_norm = c.clip_norm > 0 ? nn::clip_gradient_norm(s.grads, c.clip_norm)
+                                                   : nn::gradient_norm(s.grads);
+      s.epoch_gradient_norm_sum += gradient_norm;
+      s.epoch_gradient_norm_max = std::max(s.epoch_gradient_norm_max, gradient_norm);
       s.adam->step(s.weights, s.grads, phase.update_prefix);
       s.next_sample += count;
       s.epoch_loss += loss;
@@ -705,6 +726,10 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
     report.phase = phase.name;
     report.stage_frames = steps;
     report.train_loss = s.epoch_loss / static_cast<double>(s.order.size());
+    const auto batches = (s.order.size() + static_cast<std::size_t>(c.batch_size) - 1) /
+                         static_cast<std::size_t>(c.batch_size);
+    report.gradient_norm_mean = s.epoch_gradient_norm_sum / static_cast<double>(batches);
+    report.gradient_norm_max = s.epoch_gradient_norm_max;
     report.validation_loss = validation_loss;
     report.seconds = s.epoch_seconds;
     report.samples_per_s = static_cast<double>(s.order.size()) / std::max(s.epoch_seconds, 1e-9);

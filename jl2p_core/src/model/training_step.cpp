@@ -119,16 +119,9 @@ Scalar sequence_batch_loss(const SequenceModel& model, const ParameterBuffer<Sca
 }
 
 template <typename Scalar>
-ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel& model, int threads) : model_(&model) {
-  if (threads < 1) throw InputError("--threads", "must be at least 1");
-  nn::keep_freed_memory_for_reuse();
-  for (int k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>());
-}
-
-template <typename Scalar>
-ParallelGradients<Scalar>::ParallelGradients(const SequenceModel& model, double duration_weight,
-                                             int threads)
-    : sequence_(&model), duration_weight_(duration_weight) {
+ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel* model, const SequenceModel* sequence,
+                                             double duration_weight, int threads)
+    : model_(model), sequence_(sequence), duration_weight_(duration_weight) {
   if (threads < 1) throw InputError("--threads", "must be at least 1");
   nn::keep_freed_memory_for_reuse();
   for (int k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>());

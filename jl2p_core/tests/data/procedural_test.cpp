@@ -29,11 +29,13 @@ TEST(Procedural, MotionsAreKinematicallyPlausible) {
       }
     }
     for (int f = 0; f < motion.frame_count(); ++f) {
-      for (int j = 0; j < kit::kJointCount; ++j) ASSERT_GE(motion.joint(f, j).y(), -1e-6) << sample.id << " below the floor";
+      for (int j = 0; j < kit::kJointCount; ++j)
+        ASSERT_GE(motion.joint(f, j).y(), -1e-6) << sample.id << " below the floor";
       if (f > 0) {
         // No joint faster than 12 m/s (a sprinting foot), i.e. no jumps between frames.
         for (int j = 0; j < kit::kJointCount; ++j) {
-          ASSERT_LT((motion.joint(f, j) - motion.joint(f - 1, j)).norm() * motion.fps(), 12000.0) << sample.id << " frame " << f;
+          ASSERT_LT((motion.joint(f, j) - motion.joint(f - 1, j)).norm() * motion.fps(), 12000.0)
+              << sample.id << " frame " << f;
         }
       }
     }
@@ -63,8 +65,9 @@ TEST(Procedural, SubjectsVaryInSizeAndTheSameSeedGivesTheSameMotion) {
   const SynthSample b = synth_sample(5, 17, 12.5);
   EXPECT_EQ(a.motion.motion.positions(), b.motion.motion.positions());
   EXPECT_EQ(a.text.sentence, b.text.sentence);
-  EXPECT_NE(synth_sample(6, 17, 12.5).text.sentence + std::to_string(synth_sample(6, 17, 12.5).height_mm),
-            a.text.sentence + std::to_string(a.height_mm));
+  EXPECT_NE(
+      synth_sample(6, 17, 12.5).text.sentence + std::to_string(synth_sample(6, 17, 12.5).height_mm),
+      a.text.sentence + std::to_string(a.height_mm));
 }
 
 // Canonical variation: a fully stated meaning on one subject is one motion, whatever the
@@ -80,7 +83,8 @@ TEST(Procedural, CanonicalVariationMakesOneMotionPerMeaningAndSubject) {
       {Action::kTurn, Direction::kLeft, Speed::kNone, 0, Side::kNone, 90, Rotation::kNone},
       {Action::kKneel, Direction::kNone, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone},
       {Action::kRaiseArms, Direction::kNone, Speed::kNone, 0, Side::kBoth, 0, Rotation::kNone},
-      {Action::kCircle, Direction::kNone, Speed::kNormal, 0, Side::kNone, 360, Rotation::kClockwise},
+      {Action::kCircle, Direction::kNone, Speed::kNormal, 0, Side::kNone, 360,
+       Rotation::kClockwise},
       {Action::kWalk, Direction::kLeft, Speed::kNormal, 4, Side::kNone, 0, Rotation::kNone},
       {Action::kRun, Direction::kForward, Speed::kFast, 8, Side::kNone, 0, Rotation::kNone},
       {Action::kHop, Direction::kNone, Speed::kNone, 3, Side::kLeft, 0, Rotation::kNone},
@@ -97,11 +101,13 @@ TEST(Procedural, CanonicalVariationMakesOneMotionPerMeaningAndSubject) {
     const Motion b = animate(meaning, body, 12.5, second, Variation::kCanonical).motion;
     ASSERT_EQ(a.frame_count(), b.frame_count()) << action_name(clause.action);
     EXPECT_EQ(a.positions(), b.positions()) << action_name(clause.action);
-    EXPECT_TRUE(check_meaning(a, meaning).satisfied) << action_name(clause.action) << ": " << check_meaning(a, meaning).reason;
+    EXPECT_TRUE(check_meaning(a, meaning).satisfied)
+        << action_name(clause.action) << ": " << check_meaning(a, meaning).reason;
     std::mt19937_64 third(1), fourth(2);
     const Motion c = animate(meaning, body, 12.5, third).motion;
     const Motion d = animate(meaning, body, 12.5, fourth).motion;
-    EXPECT_FALSE(c.frame_count() == d.frame_count() && c.positions() == d.positions()) << action_name(clause.action);
+    EXPECT_FALSE(c.frame_count() == d.frame_count() && c.positions() == d.positions())
+        << action_name(clause.action);
   }
 }
 
@@ -110,11 +116,12 @@ TEST(Procedural, CanonicalVariationMakesOneMotionPerMeaningAndSubject) {
 TEST(Procedural, CanonicalSamplesKeepTheirTextAndPassTheChecker) {
   for (std::uint64_t i = 0; i < 200; ++i) {
     const SynthSample varied = synth_sample(21, i, 12.5);
-    const SynthSample canonical = synth_sample(21, i, 12.5, Variation::kCanonical);
+    const SynthSample canonical = synth_sample(21, i, 12.5, {.variation = Variation::kCanonical});
     EXPECT_EQ(canonical.text.sentence, varied.text.sentence);
     EXPECT_EQ(canonical.height_mm, varied.height_mm);
     const CheckResult check = check_meaning(canonical.motion.motion, canonical.text.stated);
-    EXPECT_TRUE(check.satisfied) << canonical.id << " '" << canonical.text.sentence << "': " << check.reason;
+    EXPECT_TRUE(check.satisfied) << canonical.id << " '" << canonical.text.sentence
+                                 << "': " << check.reason;
   }
 }
 
@@ -122,7 +129,8 @@ TEST(Procedural, WalkingCoversTheDistanceItsStepsImply) {
   std::mt19937_64 rng(3);
   const BodyShape body = make_body(1750, rng);
   Meaning walk;
-  walk.clauses.push_back({Action::kWalk, Direction::kForward, Speed::kNormal, 6, Side::kNone, 0, Rotation::kNone});
+  walk.clauses.push_back(
+      {Action::kWalk, Direction::kForward, Speed::kNormal, 6, Side::kNone, 0, Rotation::kNone});
   const ProceduralMotion result = animate(walk, body, 25.0, rng);
   const Motion& motion = result.motion;
   ASSERT_EQ(result.clauses.size(), 1u);
@@ -130,11 +138,13 @@ TEST(Procedural, WalkingCoversTheDistanceItsStepsImply) {
   const SpeedBand band = locomotion_speed_band(Action::kWalk, Speed::kNormal);
   EXPECT_GE(speed, band.low);
   EXPECT_LE(speed, band.high);
-  const Eigen::Vector3d travel = motion.joint(motion.frame_count() - 1, kit::kRoot) - motion.joint(0, kit::kRoot);
+  const Eigen::Vector3d travel =
+      motion.joint(motion.frame_count() - 1, kit::kRoot) - motion.joint(0, kit::kRoot);
   EXPECT_GT(travel.z(), 5 * 0.5 * speed);  // 5 step lengths of at least half a second
   EXPECT_LT(std::abs(travel.x()), 50.0);
   Meaning bad;
-  bad.clauses.push_back({Action::kTurn, Direction::kLeft, Speed::kNone, 0, Side::kNone, 45, Rotation::kNone});
+  bad.clauses.push_back(
+      {Action::kTurn, Direction::kLeft, Speed::kNone, 0, Side::kNone, 45, Rotation::kNone});
   EXPECT_THROW(animate(bad, body, 25.0, rng), std::invalid_argument);
 }
 

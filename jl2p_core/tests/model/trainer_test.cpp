@@ -138,6 +138,28 @@ TEST_F(TrainerTest, AnInterruptedRunResumesBitForBit) {
   ASSERT_EQ(resumed.history().size(), uninterrupted.history().size());
   EXPECT_EQ(resumed.history().back().validation_loss,
             uninterrupted.history().back().validation_loss);
+  // The gradient norms of the epoch cut in two are those of the whole epoch.
+  for (std::size_t e = 0; e < resumed.history().size(); ++e) {
+    const EpochReport& r = resumed.history()[e];
+    const EpochReport& u = uninterrupted.history()[e];
+    EXPECT_EQ(r.gradient_norm_mean, u.gradient_norm_mean) << "epoch " << e + 1;
+    EXPECT_EQ(r.gradient_norm_max, u.gradient_norm_max) << "epoch " << e + 1;
+    EXPECT_GT(u.gradient_norm_mean, 0);
+    EXPECT_GE(u.gradient_norm_max, u.gradient_norm_mean);
+  }
+}
+
+TEST_F(TrainerTest, ReportsTheGradientNormBeforeClipping) {
+  TrainerConfig c = tiny_config();
+  c.max_epochs = 1;
+  Trainer unclipped(c, corpus());
+  ASSERT_TRUE(unclipped.run({}, {}, nullptr));
+  c.clip_norm = 1e-3;
+  Trainer clipped(c, corpus());
+  ASSERT_TRUE(clipped.run({}, {}, nullptr));
+  // The first batch is the same in both; every batch's norm is far above the clip.
+  EXPECT_GT(clipped.history().front().gradient_norm_mean, 100 * c.clip_norm);
+  EXPECT_GT(unclipped.history().front().gradient_norm_max, 100 * c.clip_norm);
 }
 
 TEST_F(TrainerTest, ACheckpointOfAnotherConfigOrADamagedOneIsRefused) {
@@ -157,6 +179,16 @@ TEST_F(TrainerTest, ACheckpointOfAnotherConfigOrADamagedOneIsRefused) {
     std::ifstream in(checkpoint, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
+  // A checkpoint of format version 1 (before the gradient norms): refused with the reason.
+  std::string old_version = bytes;
+  ASSERT_EQ(old_version.substr(0, 8), "JL2PCKPT");
+  ASSERT_EQ(old_version[8], 2);  // the version, little-endian uint32 after the magic
+  old_version[8] = 1;
+  std::ofstream(checkpoint, std::ios::binary) << old_version;
+  Trainer older(c, corpus());
+  EXPECT_THAT(input_error_of([&] { older.resume(checkpoint); }),
+              HasSubstr("checkpoint format version 1 was written by an older jl2p"));
+
   bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x40);
   std::ofstream(checkpoint, std::ios::binary) << bytes;
   Trainer same(c, corpus());

@@ -25,6 +25,7 @@
 #include "jl2p/data/dataset.hpp"
 #include "jl2p/data/mmm.hpp"
 #include "jl2p/data/procedural.hpp"
+#include "jl2p/data/synth.hpp"
 #include "jl2p/motion/motion.hpp"
 
 namespace jl2p {
@@ -33,7 +34,7 @@ struct CorpusOptions {
   double fps = 12.5;            // frame rate of the dataset files (12.5 paper, 8.33 code)
   double facing_sigma_s = 0.2;  // facing smoothing (the authors' 20 frames at 100 Hz)
   std::string source;           // provenance, stored in corpus.json
-  Variation variation = Variation::kVaried;  // write_synthetic_corpus only (see procedural.hpp)
+  SynthOptions synth;           // write_synthetic_corpus only (see synth.hpp)
 };
 
 class CorpusBuilder {

@@ -6,26 +6,46 @@
 // any one of them remade alone.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <random>
 #include <string>
+#include <string_view>
 
 #include "jl2p/data/meaning.hpp"
 #include "jl2p/data/procedural.hpp"
 
 namespace jl2p {
 
+// The share of samples whose meaning has two clauses, unless asked otherwise.
+inline constexpr double kTwoClauseShare = 0.15;
+
 // A meaning with every attribute the animation needs chosen (direction, speed, count, side,
-// angle, rotation), one clause or (15%) two.
-Meaning sample_full_meaning(std::mt19937_64& rng);
+// angle, rotation), one clause or (with probability two_clause_share) two.
+Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share = kTwoClauseShare);
 
 struct Description {
   std::string sentence;
   Meaning stated;  // the attributes the sentence states; the rest are kNone / 0
 };
 
-// A sentence for `full`; it may leave attributes unsaid (never the action, never a side).
-Description describe_meaning(const Meaning& full, std::mt19937_64& rng);
+// How the corpus words its sentences.
+//   kProcedural  the corpus's own templates (the default, and what every corpus made before
+//                this option has).
+//   kKit         also the wordings of KIT-ML's training-split annotations, learned from their
+//                style (no sentence copied): "performs a kick", "makes a left turn", "for 4
+//                steps", "a few steps", "counter clockwise", "after walking forward, ...",
+//                "... before turning left"; their surface: lower-case starts, no full stop, a
+//                typo in about one sentence in 25 (never in a word that states an attribute).
+enum class Phrasing { kProcedural, kKit };
+// "procedural" and "kit", for command-line options.
+const std::map<std::string, Phrasing>& phrasing_names();
+
+// A sentence for `full`; it may leave attributes unsaid (never the action).
+Description describe_meaning(const Meaning& full, std::mt19937_64& rng,
+                             Phrasing phrasing = Phrasing::kProcedural);
 
 struct SynthSample {
   std::string id;        // "s000042"
@@ -35,13 +55,31 @@ struct SynthSample {
   ProceduralMotion motion;
 };
 
-// The same (seed, index) gives the same meaning, sentence and subject in either variation.
-SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps, Variation variation = Variation::kVaried);
+// What a procedural corpus is made of. The defaults make the sentences and motions of the
+// corpora made before each option existed.
+struct SynthOptions {
+  Variation variation = Variation::kVaried;  // what no sentence states (procedural.hpp)
+  Phrasing phrasing = Phrasing::kProcedural;
+  double two_clause_share = kTwoClauseShare;  // in [0, 1]
+};
+
+// The same (seed, index) gives the same meaning, sentence and subject in either variation, and
+// the same meaning, subject and motion in either phrasing (a kit sentence is drawn from a
+// stream of its own). Another two_clause_share gives other samples.
+SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps,
+                         const SynthOptions& options = {});
 
 // Meaning combinations held out of training for the compositional test split: jogging
-// backward, hopping on the right leg, kicking with the left foot. True if any clause of
-// `meaning` is one of them; the corpus applies it to the full meaning, so that neither the text
-// nor the motion of a training sample shows a held-out combination.
-bool is_held_out_combination(const Meaning& stated);
+// backward, hopping on the right leg, kicking with the left foot.
+enum class HeldOutCombination { kJogBackward, kHopRight, kKickLeft };
+inline constexpr std::array<HeldOutCombination, 3> kHeldOutCombinations = {
+    HeldOutCombination::kJogBackward, HeldOutCombination::kHopRight, HeldOutCombination::kKickLeft};
+// "jog backward", "hop right", "kick left".
+std::string_view held_out_combination_name(HeldOutCombination combination);
+// The held-out combination the clause is, if it is one.
+std::optional<HeldOutCombination> held_out_combination(const Clause& clause);
+// True if any clause of `meaning` is a held-out combination; the corpus applies it to the full
+// meaning, so that neither the text nor the motion of a training sample shows one.
+bool is_held_out_combination(const Meaning& meaning);
 
 }  // namespace jl2p

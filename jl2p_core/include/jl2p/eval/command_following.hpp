@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "jl2p/data/meaning.hpp"
+#include "jl2p/data/synth.hpp"
 #include "jl2p/motion/motion.hpp"
 
 namespace jl2p::eval {
@@ -71,6 +72,10 @@ class CommandFollowing {
   const Tally& overall() const { return overall_; }  // per sample
   // Overall, among the samples whose meaning has two clauses ("..., then ...").
   const Tally& two_clauses() const { return two_clauses_; }
+  // Overall, among the samples whose meaning (as the sentence states it) holds the combination.
+  const Tally& held_out(HeldOutCombination combination) const {
+    return held_out_[static_cast<std::size_t>(combination)];
+  }
   const Tally& kind(LabelKind kind) const {
     return kinds_[static_cast<std::size_t>(kind)];
   }  // per clause
@@ -78,6 +83,7 @@ class CommandFollowing {
  private:
   Tally overall_;
   Tally two_clauses_;
+  std::array<Tally, kHeldOutCombinations.size()> held_out_;
   std::array<Tally, kLabelKindCount> kinds_{};
 };
 

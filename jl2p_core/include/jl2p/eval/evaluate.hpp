@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,7 +55,9 @@ EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const
 struct SampleVerdict {
   std::size_t sample = 0;  // index into EvaluationSet::samples
   bool satisfied = false;
-  std::string reason;  // what failed (empty when satisfied)
+  std::string reason;        // what failed (empty when satisfied)
+  double seconds = 0;        // the motion judged: frames / fps (for --robot, the robot's motion)
+  double truth_seconds = 0;  // the sample's ground truth: frames / fps
 };
 
 // A robot that shows each generated motion: the robot's motion seen as a person
@@ -85,13 +88,23 @@ struct ModelResult {
   std::optional<RobotFollowing> robot;  // with a RobotView
 };
 
+// How long a sequence model's command is planned (a JL2P model has no duration of its own and
+// always decodes the ground truth's length):
+//   kPredicted  the model's own prediction, clamped to its trained range, as a user gets it;
+//   kTruth      the ground truth's duration: an oracle that tells the duration head's errors
+//               from the rest of the model's.
+enum class DurationSource { kPredicted, kTruth };
+// "predicted" and "truth", for command-line options.
+const std::map<std::string, DurationSource>& duration_source_names();
+
 // Generates every sample of `set` with `model` on `threads` threads, in batches of samples of
 // similar length. The result does not depend on the thread count; another sample set (--limit)
 // batches differently, which changes results only by float32 rounding. InputError if the
 // model's frame rate is not the split's.
 ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
                            const EvaluationSet& set, int threads = 2,
-                           const RobotView* robot = nullptr);
+                           const RobotView* robot = nullptr,
+                           DurationSource durations = DurationSource::kPredicted);
 
 // The reference that does nothing: every sample's first ground-truth frame held for the whole
 // motion (named "first frame held"). A model worth its training beats it.

@@ -5,6 +5,8 @@
 //        -> Motion (21 joints, mm, y up, frame 0 at the origin facing +Z, at the model's fps)
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -30,6 +32,12 @@ SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sente
 inline constexpr double kDefaultJl2pSeconds = 4.0;
 // The longest motion a caller may ask for.
 inline constexpr double kMaxMotionSeconds = 600.0;
+
+// The frames a motion of `seconds` takes at `fps`: rounded up, at least 1; a duration of a whole
+// number of frames (to within 1e-9 frames) takes exactly that many.
+inline Index frames_for_seconds(double seconds, double fps) {
+  return std::max<Index>(1, static_cast<Index>(std::ceil(seconds * fps - 1e-9)));
+}
 
 // Scratch space of model_features (one per thread).
 struct InferenceWorkspace {

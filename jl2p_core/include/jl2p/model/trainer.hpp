@@ -84,11 +84,13 @@ struct TrainerConfig {
 FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window);
 
 struct EpochReport {
-  int epoch = 0;               // 1-based over the whole run
-  std::string phase;           // "joint", "pose", "sentence", "lin-pose", "lin-sentence"
-  Index stage_frames = 0;      // prediction length of this epoch
-  double train_loss = 0;       // mean per sample
-  double validation_loss = 0;  // mean per sample, the phase's validation path
+  int epoch = 0;                  // 1-based over the whole run
+  std::string phase;              // "joint", "pose", "sentence", "lin-pose", "lin-sentence"
+  Index stage_frames = 0;         // prediction length of this epoch
+  double train_loss = 0;          // mean per sample
+  double validation_loss = 0;     // mean per sample, the phase's validation path
+  double gradient_norm_mean = 0;  // L2 norm of a batch's gradient before clipping: mean
+  double gradient_norm_max = 0;   // and largest over the epoch's batches
   double samples_per_s = 0;
   double seconds = 0;  // wall time of the epoch
   double learning_rate = 0;

@@ -78,9 +78,11 @@ Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
 template <typename Scalar>
 class ParallelGradients {
  public:
-  ParallelGradients(const Jl2pModel& model, int threads);
+  ParallelGradients(const Jl2pModel& model, int threads)
+      : ParallelGradients(&model, nullptr, 0, threads) {}
   // For the sequence model (`path` is then ignored: it has only the sentence path).
-  ParallelGradients(const SequenceModel& model, double duration_weight, int threads);
+  ParallelGradients(const SequenceModel& model, double duration_weight, int threads)
+      : ParallelGradients(nullptr, &model, duration_weight, threads) {}
   int threads() const { return static_cast<int>(workers_.size()); }
 
   // Returns the summed loss and sets `grads` to its gradient.
@@ -97,6 +99,9 @@ class ParallelGradients {
     ParameterBuffer<Scalar> grads;
     Scalar loss = 0;
   };
+  // Exactly one of the models is given.
+  ParallelGradients(const Jl2pModel* model, const SequenceModel* sequence, double duration_weight,
+                    int threads);
   Scalar run(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
              EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>* grads);
 

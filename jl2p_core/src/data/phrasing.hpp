@@ -1,0 +1,67 @@
+// Building blocks of the corpus's sentence generators (private to jl2p_core/src/data): random
+// choices, verb forms, numbers, and the procedural clause templates that the KIT-ML-style
+// phrasing (kit_phrasing.cpp) mixes with its own.
+#pragma once
+
+#include <cstddef>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "jl2p/data/meaning.hpp"
+
+namespace jl2p::phrasing {
+
+using Rng = std::mt19937_64;
+
+template <typename T>
+const T& pick(Rng& rng, const std::vector<T>& options) {
+  return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(rng)];
+}
+inline int uniform_int(Rng& rng, int low, int high) {
+  return std::uniform_int_distribution<int>(low, high)(rng);
+}
+inline bool chance(Rng& rng, double p) {
+  return std::bernoulli_distribution(p)(rng);
+}
+
+// "walks" (a sentence with a subject) or "walking" ("A man is walking", "Walking forward.").
+enum class Form { kThird, kIng };
+
+// The sentence's subject and its possessive ("A man", "his").
+struct Subject {
+  std::string text;
+  std::string his;
+};
+
+// "two" or "2" (numbers up to ten are spelt half of the time).
+std::string number_word(int n, Rng& rng);
+// "once", "twice", "three times".
+std::string times_phrase(int n, Rng& rng);
+// The words joined by single spaces, empty ones skipped.
+std::string join(const std::vector<std::string>& words);
+// The first letter in upper case.
+std::string capitalised(std::string text);
+
+// "he" for a subject whose possessive is "his", "she", "it", else "the person" (for "their"):
+// the subject of a second sentence ("... Then he turns left.").
+std::string subject_pronoun(const Subject& subject);
+
+// One realistic typo (a doubled, dropped or swapped letter) in a word of five or more letters
+// that states neither the action nor an attribute, if the sentence has one; the sentence as is
+// otherwise.
+std::string with_typo(const std::string& sentence, Rng& rng);
+
+// A clause worded by the procedural templates: the verb phrase without its subject and the
+// attributes it states.
+using Phrase = std::pair<std::string, Clause>;
+Phrase procedural_clause_phrase(const Clause& full, Form form, const std::string& his, Rng& rng);
+
+}  // namespace jl2p::phrasing
+
+namespace jl2p {
+struct Description;
+// describe_meaning for Phrasing::kKit (kit_phrasing.cpp).
+Description describe_meaning_kit_style(const Meaning& full, phrasing::Rng& rng);
+}  // namespace jl2p
