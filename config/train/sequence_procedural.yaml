@@ -2,7 +2,7 @@
 # time features, attention over the words and a duration head (jl2p_core/include/jl2p/model/
 # sequence_model.hpp), on the same corpus as the shipped JL2P model. Reproduce with
 # scripts/train-shipped-model.sh (corpus: jl2p data synth --count 60000 --seed 1 --variation
-# canonical).
+# canonical --phrasing kit).
 model: sequence
 duration_weight: 100    # squared error of ln(seconds), against a sample's summed pose loss
 hidden_size: 192        # as the shipped JL2P model
@@ -17,7 +17,7 @@ curriculum: true
 stages: [8, 16, 32, 64, 256]   # decoded frames of each stage (the motions' first frames)
 patience: 5             # the validation loss of whole motions is noisy
 max_stage_epochs: 4     # stages 8..64; the last until patience, max_epochs or the budget
-max_epochs: 80
-time_budget_s: 3000     # 50 min of training on 2 cores at most
+max_epochs: 67          # all stages together (the shipped run: 67 epochs, about 50 min on 2 cores)
+time_budget_s: 0        # none: the epoch count makes the run the same on every machine
 seed: 11212
 threads: 2

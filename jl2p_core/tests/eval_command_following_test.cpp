@@ -131,10 +131,7 @@ TEST(CommandFollowing, TwoClausesAreJudgedOnTheirOwnParts) {
 
 TEST(CommandFollowing, HeldOutCombinationsAreTalliedBySample) {
   const auto holds = [](HeldOutCombination wanted) {
-    return [wanted](const Meaning& m) {
-      return std::any_of(m.clauses.begin(), m.clauses.end(),
-                         [&](const Clause& c) { return held_out_combination(c) == wanted; });
-    };
+    return [wanted](const Meaning& m) { return shows_combination(m, wanted); };
   };
   const auto hop_right = find_sample(holds(HeldOutCombination::kHopRight));
   const auto plain = find_sample([](const Meaning& m) { return !is_held_out_combination(m); });
@@ -152,12 +149,25 @@ TEST(CommandFollowing, HeldOutCombinationsAreTalliedBySample) {
   EXPECT_EQ(following.held_out(HeldOutCombination::kKickLeft).total, 0u);
   EXPECT_EQ(following.held_out(HeldOutCombination::kJogBackward).total, 0u);
   EXPECT_EQ(following.overall().total, 3u);
-  EXPECT_EQ(held_out_combination({.action = Action::kJog, .direction = Direction::kBackward}),
-            HeldOutCombination::kJogBackward);
-  EXPECT_EQ(held_out_combination({.action = Action::kRun, .direction = Direction::kBackward}),
-            std::nullopt);
-  EXPECT_EQ(held_out_combination({.action = Action::kKick, .side = Side::kLeft}),
-            HeldOutCombination::kKickLeft);
+  const auto one = [](Clause c) { return Meaning{.clauses = {c}}; };
+  const Clause kick_left{.action = Action::kKick, .side = Side::kLeft};
+  const Clause kick_right{.action = Action::kKick, .side = Side::kRight};
+  const Clause walk{.action = Action::kWalk, .direction = Direction::kForward};
+  EXPECT_TRUE(shows_combination(one({.action = Action::kJog, .direction = Direction::kBackward}),
+                                HeldOutCombination::kJogBackward));
+  EXPECT_TRUE(shows_combination(one({.action = Action::kRun, .direction = Direction::kBackward}),
+                                HeldOutCombination::kRunBackward));
+  EXPECT_FALSE(shows_combination(one({.action = Action::kRun, .direction = Direction::kForward}),
+                                 HeldOutCombination::kRunBackward));
+  EXPECT_TRUE(shows_combination(one(kick_left), HeldOutCombination::kKickLeft));
+  EXPECT_FALSE(shows_combination(one(kick_right), HeldOutCombination::kKickLeft));
+  // An order: a kick followed by walking is held out, walking followed by a kick is not.
+  EXPECT_TRUE(
+      shows_combination(Meaning{.clauses = {kick_right, walk}}, HeldOutCombination::kKickThenWalk));
+  EXPECT_FALSE(
+      shows_combination(Meaning{.clauses = {walk, kick_right}}, HeldOutCombination::kKickThenWalk));
+  EXPECT_FALSE(is_held_out_combination(Meaning{.clauses = {walk, kick_right}}));
+  EXPECT_TRUE(is_held_out_combination(Meaning{.clauses = {kick_right, walk}}));
   EXPECT_EQ(held_out_combination_name(HeldOutCombination::kHopRight), "hop right");
 }
 

@@ -106,7 +106,8 @@ TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {
   ASSERT_EQ(following.rows.size(), 3u);
   EXPECT_EQ(following.rows[0][following.column_index("model")], -1);
   EXPECT_EQ(following.rows[0][following.column_index("overall_total")], 5);
-  for (const char* column : {"jog_backward_total", "hop_right_passed", "kick_left_accuracy"})
+  for (const char* column : {"jog_backward_total", "run_backward_passed", "hop_right_passed",
+                             "kick_left_accuracy", "kick_then_walk_total"})
     EXPECT_TRUE(following.has_column(column)) << column;
 
   const std::string before = read_file(dir / "out/ape.csv");

@@ -110,10 +110,7 @@ MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meanin
     two_clauses_.passed += verdict.satisfied;
   }
   for (const HeldOutCombination combination : kHeldOutCombinations) {
-    const bool holds =
-        std::any_of(meaning.clauses.begin(), meaning.clauses.end(),
-                    [&](const Clause& c) { return held_out_combination(c) == combination; });
-    if (!holds) continue;
+    if (!shows_combination(meaning, combination)) continue;
     Tally& tally = held_out_[static_cast<std::size_t>(combination)];
     ++tally.total;
     tally.passed += verdict.satisfied;

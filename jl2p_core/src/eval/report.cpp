@@ -342,7 +342,8 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
   }
   write("command_following.csv",
         "command following: overall per sample, two_clauses per sample of two clauses, per label "
-        "kind per clause stating it, jog_backward / hop_right / kick_left per sample whose "
+        "kind per clause stating it, jog_backward / run_backward / hop_right / kick_left / "
+        "kick_then_walk per sample whose "
         "sentence states that held-out combination; model -1 = the ground truth; "
         "accuracy = passed / total (0 when total is 0)",
         following_columns, [&](CsvWriter& csv) {
