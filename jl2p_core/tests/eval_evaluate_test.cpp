@@ -79,7 +79,7 @@ TEST_F(EvaluatePipeline, PerfectFeaturesComeBackAsTheGroundTruth) {
   }
   for (const JointGroup& group : table1_groups())
     EXPECT_LT(errors.ape_mm(group), 0.5) << group.name;
-  EXPECT_EQ(errors.pck().front(), 1);
+  EXPECT_NEAR(errors.pck().front(), 1, 1e-12);  // a mean over the samples: 1 to rounding
 }
 
 TEST_F(EvaluatePipeline, TheFirstFrameHeldIsExactAtFrameZeroAndStandsStill) {

@@ -84,6 +84,22 @@ void forward_kinematics(const BvhSkeleton& skeleton, const double* values,
 
 // ---- export ----
 
+// The smallest rotation turning direction `from` onto direction `to`. Eigen's
+// Quaternion::FromTwoVectors loses about half the digits when the two are nearly opposite (a
+// knee bent back on itself: 1 + cos near 1e-12 moves the child by some 0.01 mm); the angle from
+// atan2(|from x to|, from . to) about the cross product keeps them.
+Mat3 rotation_between(const Vec3& from, const Vec3& to) {
+  const Vec3 axis = from.cross(to);
+  const double sine = axis.norm();  // |from| |to| sin(angle)
+  const double cosine = from.dot(to);
+  if (sine <= 1e-15 * from.norm() * to.norm()) {
+    // Parallel: no turn; opposite: half a turn about any perpendicular axis.
+    return cosine >= 0 ? Mat3::Identity()
+                       : Mat3(Eigen::AngleAxisd(std::numbers::pi, from.unitOrthogonal()));
+  }
+  return Mat3(Eigen::AngleAxisd(std::atan2(sine, cosine), axis / sine));
+}
+
 // ZXY Euler angles (radians) of `m` = Rz(a) Rx(b) Ry(c), the one of the two equivalent
 // solutions (and 2 pi multiples) nearest to `previous`, so curves stay continuous.
 Vec3 euler_zxy_near(const Mat3& m, const Vec3& previous) {
@@ -203,8 +219,7 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
         const Vec3 from = parent_global * rest[static_cast<std::size_t>(child)];
         const Vec3 to = motion.joint(f, child) - motion.joint(f, j);
         if (from.norm() > kTiny && to.norm() > kTiny) {
-          rotation =
-              Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix() * parent_global;
+          rotation = rotation_between(from, to) * parent_global;
         }
       } else if (kids.size() > 1) {
         std::vector<Vec3> from;
