@@ -3,8 +3,8 @@
 // of one sample and of the command-following checker.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include "jl2p/data/checker.hpp"
 #include "jl2p/data/corpus.hpp"
@@ -13,13 +13,15 @@
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("jl2p-bench-" + std::to_string(::getpid()) + "-" + name);
+  return std::filesystem::temp_directory_path() /
+         ("jl2p-bench-" + std::to_string(::getpid()) + "-" + name);
 }
 
 // One sample: meaning, sentence, animation at 12.5 Hz.
 void BM_SynthSample(benchmark::State& state) {
   std::uint64_t index = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(jl2p::synth_sample(1, index++, 12.5).motion.motion.frame_count());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(jl2p::synth_sample(1, index++, 12.5).motion.motion.frame_count());
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SynthSample)->Unit(benchmark::kMicrosecond);
@@ -28,7 +30,8 @@ BENCHMARK(BM_SynthSample)->Unit(benchmark::kMicrosecond);
 void BM_SynthCorpus(benchmark::State& state) {
   const auto dir = scratch("synth");
   for (auto _ : state) {
-    jl2p::write_synthetic_corpus(dir, static_cast<std::uint64_t>(state.range(0)), 1, {}, 2, jl2p::Overwrite::kReplace);
+    jl2p::write_synthetic_corpus(dir, static_cast<std::uint64_t>(state.range(0)), 1, {}, 2,
+                                 jl2p::Overwrite::kReplace);
   }
   std::filesystem::remove_all(dir);
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -38,12 +41,14 @@ BENCHMARK(BM_SynthCorpus)->Arg(10000)->Iterations(1)->Unit(benchmark::kSecond)->
 // Every split of a 10k corpus into memory (checked: CRC, counts, indices, finite features).
 void BM_LoadCorpus(benchmark::State& state) {
   const auto dir = scratch("load");
-  jl2p::write_synthetic_corpus(dir, static_cast<std::uint64_t>(state.range(0)), 2, {}, 2, jl2p::Overwrite::kReplace);
+  jl2p::write_synthetic_corpus(dir, static_cast<std::uint64_t>(state.range(0)), 2, {}, 2,
+                               jl2p::Overwrite::kReplace);
   std::size_t frames = 0;
   for (auto _ : state) {
     frames = 0;
     for (const char* split : {"train", "val", "test", "test_compositional"}) {
-      const jl2p::DatasetSplit loaded = jl2p::DatasetSplit::load(dir / (std::string(split) + ".jl2pds"));
+      const jl2p::DatasetSplit loaded =
+          jl2p::DatasetSplit::load(dir / (std::string(split) + ".jl2pds"));
       frames += loaded.frame_count();
     }
     benchmark::DoNotOptimize(frames);

@@ -39,11 +39,14 @@ void BM_PositionErrorsAdd(benchmark::State& state) {
   }
   for (auto _ : state) {
     jl2p::eval::PositionErrors errors;
-    for (std::size_t i = 0; i < samples.size(); ++i) errors.add(samples[i].motion.motion, generated[i], "bench");
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      errors.add(samples[i].motion.motion, generated[i], "bench");
     benchmark::DoNotOptimize(errors.ape_mm(jl2p::eval::table1_groups().front()));
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(samples.size()));  // samples/s
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * frames), benchmark::Counter::kIsRate);
+  state.SetItemsProcessed(state.iterations() *
+                          static_cast<std::int64_t>(samples.size()));  // samples/s
+  state.counters["frames_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * frames), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PositionErrorsAdd)->Unit(benchmark::kMicrosecond);
 
@@ -54,7 +57,8 @@ void BM_CommandFollowing(benchmark::State& state) {
     for (const auto& sample : samples) following.add(sample.motion.motion, sample.text.stated);
     benchmark::DoNotOptimize(following.overall().passed);
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(samples.size()));  // samples/s
+  state.SetItemsProcessed(state.iterations() *
+                          static_cast<std::int64_t>(samples.size()));  // samples/s
 }
 BENCHMARK(BM_CommandFollowing)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 

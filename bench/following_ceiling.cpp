@@ -50,8 +50,8 @@ struct Tallies {
 
 // Per-frame mean and median over `realisations`, each `frames` long (a shorter one holds its
 // last frame).
-void frame_statistics(const std::vector<FeatureMatrix>& realisations, Eigen::Index frames, FeatureMatrix& mean,
-                      FeatureMatrix& median) {
+void frame_statistics(const std::vector<FeatureMatrix>& realisations, Eigen::Index frames,
+                      FeatureMatrix& mean, FeatureMatrix& median) {
   const Eigen::Index columns = realisations.front().cols();
   mean.setZero(frames, columns);
   median.setZero(frames, columns);
@@ -72,8 +72,8 @@ void frame_statistics(const std::vector<FeatureMatrix>& realisations, Eigen::Ind
   }
 }
 
-Tallies measure_ceiling(const jl2p::DatasetSplit& split, int realisations, std::size_t limit, std::uint64_t seed,
-                        jl2p::Variation variation) {
+Tallies measure_ceiling(const jl2p::DatasetSplit& split, int realisations, std::size_t limit,
+                        std::uint64_t seed, jl2p::Variation variation) {
   Tallies tallies;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> height(1550, 1950);  // the corpus's subjects, mm
@@ -86,25 +86,32 @@ Tallies measure_ceiling(const jl2p::DatasetSplit& split, int realisations, std::
     features.clear();
     for (int k = 0; k < realisations; ++k) {
       const jl2p::BodyShape body = jl2p::make_body(height(rng), rng);
-      features.push_back(jl2p::motion_to_features(jl2p::animate(meaning, body, split.fps, rng, variation).motion));
+      features.push_back(
+          jl2p::motion_to_features(jl2p::animate(meaning, body, split.fps, rng, variation).motion));
     }
     const auto frames = static_cast<Eigen::Index>(split.motions[m].frame_count);
     frame_statistics(features, frames, mean, median);
     const FeatureMatrix one = features.front().topRows(std::min(frames, features.front().rows()));
     ++tallies.motions;
-    tallies.mean += jl2p::check_meaning(jl2p::features_to_motion(mean, split.fps), meaning).satisfied;
-    tallies.median += jl2p::check_meaning(jl2p::features_to_motion(median, split.fps), meaning).satisfied;
+    tallies.mean +=
+        jl2p::check_meaning(jl2p::features_to_motion(mean, split.fps), meaning).satisfied;
+    tallies.median +=
+        jl2p::check_meaning(jl2p::features_to_motion(median, split.fps), meaning).satisfied;
     tallies.one += jl2p::check_meaning(jl2p::features_to_motion(one, split.fps), meaning).satisfied;
   }
   return tallies;
 }
 
-double percent(int part, int whole) { return whole == 0 ? 0.0 : 100.0 * part / whole; }
+double percent(int part, int whole) {
+  return whole == 0 ? 0.0 : 100.0 * part / whole;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Command following of the loss-optimal deterministic regressor (per-frame mean / median of K realisations)"};
+  CLI::App app{
+      "Command following of the loss-optimal deterministic regressor (per-frame mean / median of K "
+      "realisations)"};
   std::string data, split_name = "test";
   std::size_t limit = 500;
   std::vector<int> counts = {16, 64};
@@ -113,20 +120,26 @@ int main(int argc, char** argv) {
   app.add_option("--data", data, "Procedural corpus folder (jl2p data synth)")->required();
   app.add_option("--split", split_name, "Split: test, compositional or val");
   app.add_option("--limit", limit, "Motions to measure (0 = all)");
-  app.add_option("--realisations", counts, "K values, e.g. 16,64")->delimiter(',')->check(CLI::Range(1, 4096));
+  app.add_option("--realisations", counts, "K values, e.g. 16,64")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 4096));
   app.add_option("--seed", seed, "Seed of the realisations");
-  app.add_option("--variation", variation, "How the corpus was made: varied or canonical (jl2p data synth --variation)")
+  app.add_option("--variation", variation,
+                 "How the corpus was made: varied or canonical (jl2p data synth --variation)")
       ->transform(CLI::CheckedTransformer(jl2p::variation_names()));
   CLI11_PARSE(app, argc, argv);
   try {
-    const jl2p::DatasetSplit split = jl2p::DatasetSplit::load(jl2p::eval::split_file(data, split_name));
-    std::printf("split %s of %s: command following of the per-frame mean / median of K realisations of each stated meaning\n",
-                split.name.c_str(), data.c_str());
+    const jl2p::DatasetSplit split =
+        jl2p::DatasetSplit::load(jl2p::eval::split_file(data, split_name));
+    std::printf(
+        "split %s of %s: command following of the per-frame mean / median of K realisations of "
+        "each stated meaning\n",
+        split.name.c_str(), data.c_str());
     std::printf("%6s %8s %8s %8s %16s\n", "K", "motions", "mean", "median", "one realisation");
     for (const int k : counts) {
       const Tallies t = measure_ceiling(split, k, limit, seed, variation);
-      std::printf("%6d %8d %7.1f%% %7.1f%% %15.1f%%\n", k, t.motions, percent(t.mean, t.motions), percent(t.median, t.motions),
-                  percent(t.one, t.motions));
+      std::printf("%6d %8d %7.1f%% %7.1f%% %15.1f%%\n", k, t.motions, percent(t.mean, t.motions),
+                  percent(t.median, t.motions), percent(t.one, t.motions));
     }
   } catch (const std::exception& e) {
     std::cerr << "jl2p_following_ceiling: error: " << e.what() << "\n";

@@ -38,7 +38,8 @@ const double g_rss_at_start_mb = resident_mb();
 std::string model_path() {
   const std::string shipped = std::string(JL2P_SOURCE_DIR) + "/models/jl2p_procedural.jl2pmodel";
   if (std::filesystem::exists(shipped)) return shipped;
-  const std::string untrained = (std::filesystem::temp_directory_path() / "jl2p_bench_run_untrained.jl2pmodel").string();
+  const std::string untrained =
+      (std::filesystem::temp_directory_path() / "jl2p_bench_run_untrained.jl2pmodel").string();
   jl2p::run::write_untrained_model(untrained, 256, 1);
   return untrained;
 }
@@ -52,13 +53,14 @@ void BM_CommandToTrajectory(benchmark::State& state) {
   settings.dry_run = true;
   jl2p::run::RunService service(settings);
   service.load_model();
-  const char* sentences[] = {"a person walks forward, then waves with the right hand", "a person waves",
-                             "someone turns left slowly"};
+  const char* sentences[] = {"a person walks forward, then waves with the right hand",
+                             "a person waves", "someone turns left slowly"};
   std::size_t i = 0, points = 0;
   for (auto _ : state) {
     const jl2p::run::PlannedCommand plan = service.plan_sentence(sentences[i++ % 3], "command");
 #ifdef JL2P_HAVE_ROS
-    const trajectory_msgs::JointTrajectory msg = jl2p::ros_node::to_trajectory_msg(plan, ros::Time(0), "world");
+    const trajectory_msgs::JointTrajectory msg =
+        jl2p::ros_node::to_trajectory_msg(plan, ros::Time(0), "world");
     const ros::SerializedMessage bytes = ros::serialization::serializeMessage(msg);
     benchmark::DoNotOptimize(bytes.num_bytes);
 #endif
@@ -68,8 +70,9 @@ void BM_CommandToTrajectory(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points);
   state.counters["session_rss_mb"] = resident_mb();
   state.counters["session_added_mb"] = resident_mb() - g_rss_at_start_mb;
-  state.SetLabel(settings.model.find("untrained") != std::string::npos ? "untrained model, hidden 256"
-                                                                        : "shipped model");
+  state.SetLabel(settings.model.find("untrained") != std::string::npos
+                     ? "untrained model, hidden 256"
+                     : "shipped model");
 }
 BENCHMARK(BM_CommandToTrajectory)->Unit(benchmark::kMillisecond)->UseRealTime();
 

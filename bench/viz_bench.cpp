@@ -25,8 +25,8 @@ const std::filesystem::path kRobots = std::filesystem::path(JL2P_CONFIG_DIR) / "
 
 // A directory of this run's files, removed when the program ends.
 struct BenchDir {
-  std::filesystem::path path = std::filesystem::temp_directory_path() /
-                               ("jl2p-viz-bench-" + std::to_string(::getpid()));
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("jl2p-viz-bench-" + std::to_string(::getpid()));
   BenchDir() { std::filesystem::create_directories(path); }
   ~BenchDir() { std::filesystem::remove_all(path); }
 };

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds jl2p twice (release, and with AddressSanitizer +
-# UndefinedBehaviorSanitizer) and runs every test in both builds. The README's test command;
+# Installs what is missing, checks the formatting of the C++ tree (scripts/check-format.sh),
+# builds jl2p twice (release, and with AddressSanitizer + UndefinedBehaviorSanitizer) and runs
+# every test in both builds. The README's test command;
 # CI runs exactly this.
 #   scripts/test.sh            both builds
 #   scripts/test.sh --quick    the release build only
@@ -12,6 +13,9 @@ quick=0
 
 bash scripts/install-deps.sh
 jobs=$(nproc)
+
+echo "== formatting (.clang-format) =="
+bash scripts/check-format.sh
 
 run_suite() {  # build_dir, extra cmake args...
   local dir=$1

@@ -8,7 +8,7 @@ namespace {
 
 constexpr std::array<std::uint8_t, 4> kHeader = {0xFF, 0xFF, 0xFD, 0x00};
 constexpr std::size_t kHeaderIdLength = 7;  // header(4) + id(1) + length(2)
-constexpr std::size_t kMaxLength = 4096;     // far beyond any control table read
+constexpr std::size_t kMaxLength = 4096;    // far beyond any control table read
 
 constexpr std::array<std::uint16_t, 256> make_crc_table() {
   std::array<std::uint16_t, 256> table{};
@@ -43,7 +43,8 @@ std::uint16_t crc16(std::span<const std::uint8_t> bytes) {
   return crc;
 }
 
-Bytes encode_packet(std::uint8_t id, std::uint8_t instruction, std::span<const std::uint8_t> params) {
+Bytes encode_packet(std::uint8_t id, std::uint8_t instruction,
+                    std::span<const std::uint8_t> params) {
   Bytes out;
   out.reserve(kHeaderIdLength + params.size() + params.size() / 8 + 3);
   for (std::uint8_t b : kHeader) out.push_back(b);
@@ -72,7 +73,8 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer) {
       result.consumed = buffer.size() >= 3 ? buffer.size() - 3 : 0;
       return result;
     }
-    if (std::equal(kHeader.begin(), kHeader.end(), buffer.begin() + static_cast<long>(start))) break;
+    if (std::equal(kHeader.begin(), kHeader.end(), buffer.begin() + static_cast<long>(start)))
+      break;
   }
   result.consumed = start;
   if (buffer.size() < start + kHeaderIdLength) return result;
@@ -114,7 +116,9 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer) {
   return result;
 }
 
-Bytes Protocol::ping(std::uint8_t id) const { return encode_packet(id, kPing, {}); }
+Bytes Protocol::ping(std::uint8_t id) const {
+  return encode_packet(id, kPing, {});
+}
 
 Bytes Protocol::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const {
   Bytes params;
@@ -167,9 +171,9 @@ bool Protocol::to_reply(const ServoPacket& packet, ServoReply& reply) const {
 }
 
 std::string Protocol::describe_error(std::uint8_t error) const {
-  static const char* const kNames[] = {"no error",          "result fail",       "instruction error",
-                                       "CRC error",         "data range error",  "data length error",
-                                       "data limit error",  "access error"};
+  static const char* const kNames[] = {"no error",         "result fail",      "instruction error",
+                                       "CRC error",        "data range error", "data length error",
+                                       "data limit error", "access error"};
   const int number = error & 0x7F;
   std::string text = number < 8 ? kNames[number] : "error " + std::to_string(number);
   if (error & kAlertBit) {

@@ -18,7 +18,8 @@ std::uint8_t checksum(std::span<const std::uint8_t> id_through_params) {
   return static_cast<std::uint8_t>(~sum & 0xFF);
 }
 
-Bytes encode_packet(std::uint8_t id, std::uint8_t instruction, std::span<const std::uint8_t> params) {
+Bytes encode_packet(std::uint8_t id, std::uint8_t instruction,
+                    std::span<const std::uint8_t> params) {
   if (params.size() > 253) throw std::invalid_argument("feetech: at most 253 parameter bytes");
   Bytes out;
   out.reserve(6 + params.size());
@@ -67,7 +68,9 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer) {
   return result;
 }
 
-Bytes Protocol::ping(std::uint8_t id) const { return encode_packet(id, kPing, {}); }
+Bytes Protocol::ping(std::uint8_t id) const {
+  return encode_packet(id, kPing, {});
+}
 
 Bytes Protocol::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const {
   if (length > 0xFF) throw std::invalid_argument("feetech: read length is one byte");
@@ -131,15 +134,16 @@ std::string Protocol::describe_error(std::uint8_t error) const {
   add(kOverCurrent, "over current");
   add(kOverload, "overload");
   const std::uint8_t other = error & ~(kVoltage | kAngle | kOverheat | kOverCurrent | kOverload);
-  if (other != 0) text += (text.empty() ? "" : ", ") + std::string("error bits ") + std::to_string(other);
+  if (other != 0)
+    text += (text.empty() ? "" : ", ") + std::string("error bits ") + std::to_string(other);
   return text.empty() ? "no error" : text;
 }
 
 std::int64_t Protocol::decode_value(const std::uint8_t* bytes, int size) const {
   if (size == 1) return bytes[0];
   if (size != 2) throw std::invalid_argument("feetech: register size must be 1 or 2");
-  const unsigned raw = series_ == Series::kSts ? (bytes[0] | (bytes[1] << 8))
-                                               : ((bytes[0] << 8) | bytes[1]);
+  const unsigned raw =
+      series_ == Series::kSts ? (bytes[0] | (bytes[1] << 8)) : ((bytes[0] << 8) | bytes[1]);
   const auto magnitude = static_cast<std::int64_t>(raw & 0x7FFF);
   return (raw & 0x8000) ? -magnitude : magnitude;
 }

@@ -74,8 +74,9 @@ class GpiodSafetyIo final : public SafetyIo {
                          std::string("no such line: ") + std::strerror(errno));
     }
     const int flags = line_config.active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0;
-    const int rc = output ? gpiod_line_request_output_flags(line, config_.consumer.c_str(), flags, 0)
-                          : gpiod_line_request_input_flags(line, config_.consumer.c_str(), flags);
+    const int rc = output
+                       ? gpiod_line_request_output_flags(line, config_.consumer.c_str(), flags, 0)
+                       : gpiod_line_request_input_flags(line, config_.consumer.c_str(), flags);
     if (rc != 0) {
       throw RuntimeError(line_name(config_, role, line_config),
                          std::string("cannot request the line (in use?): ") + std::strerror(errno));
@@ -99,7 +100,9 @@ class GpiodSafetyIo final : public SafetyIo {
 
 }  // namespace
 
-bool gpio_supported() { return true; }
+bool gpio_supported() {
+  return true;
+}
 
 std::unique_ptr<SafetyIo> open_gpio_safety_io(const GpioConfig& config) {
   return std::make_unique<GpiodSafetyIo>(config);
@@ -107,7 +110,9 @@ std::unique_ptr<SafetyIo> open_gpio_safety_io(const GpioConfig& config) {
 
 #else
 
-bool gpio_supported() { return false; }
+bool gpio_supported() {
+  return false;
+}
 
 std::unique_ptr<SafetyIo> open_gpio_safety_io(const GpioConfig& config) {
   throw RuntimeError("gpio " + config.chip,

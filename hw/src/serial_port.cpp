@@ -31,7 +31,9 @@ int timeout_ms(double timeout_s) {
   return timeout_s <= 0.0 ? 0 : static_cast<int>(std::ceil(timeout_s * 1000.0));
 }
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 }  // namespace
 
@@ -69,8 +71,8 @@ SerialPort::SerialPort(std::string device, int baud) : device_(std::move(device)
   if (tcsetattr(fd_, TCSANOW, &tty) != 0) {
     const std::string why = errno_text();
     ::close(fd_);
-    throw RuntimeError(device_, "cannot configure the serial port at " + std::to_string(baud) +
-                                    " baud: " + why);
+    throw RuntimeError(
+        device_, "cannot configure the serial port at " + std::to_string(baud) + " baud: " + why);
   }
   ioctl(fd_, TIOCEXCL);  // no second program on the same bus (best effort)
   tcflush(fd_, TCIOFLUSH);
@@ -122,6 +124,8 @@ HardwareResult SerialPort::read_some(Bytes& out, double timeout_s) {
   return HardwareResult::success();
 }
 
-void SerialPort::discard_input() { tcflush(fd_, TCIFLUSH); }
+void SerialPort::discard_input() {
+  tcflush(fd_, TCIFLUSH);
+}
 
 }  // namespace jl2p::hw

@@ -32,7 +32,9 @@ double velocity_towards(double p, double c, double tau, double vmax) {
 }  // namespace
 
 SimHardware::SimHardware(std::vector<std::string> names, SimConfig config, const Clock& clock)
-    : HardwareInterface(std::move(names)), config_(std::move(config)), clock_(clock),
+    : HardwareInterface(std::move(names)),
+      config_(std::move(config)),
+      clock_(clock),
       rng_(config_.seed) {
   const std::size_t n = joint_count();
   if (config_.joints.size() != n) {
@@ -56,7 +58,8 @@ SimHardware::SimHardware(std::vector<std::string> names, SimConfig config, const
     throw InputError("sim", "noise_stddev and latency_s must be >= 0");
   }
   const auto check_joint = [&](std::size_t joint, const char* fault) {
-    if (joint >= n) throw InputError("sim.faults." + std::string(fault), "joint index out of range");
+    if (joint >= n)
+      throw InputError("sim.faults." + std::string(fault), "joint index out of range");
   };
   if (config_.faults.stuck_joint) check_joint(config_.faults.stuck_joint->joint, "stuck_joint");
   if (config_.faults.drifting_joint) {
@@ -157,7 +160,8 @@ void SimHardware::integrate(double dt_s) {
     drift_offset_ += f.drifting_joint->rate * dt_s;
   }
   for (std::size_t j = 0; j < joint_count(); ++j) {
-    const bool stuck = f.stuck_joint && f.stuck_joint->joint == j && reads_ > f.stuck_joint->after_cycles;
+    const bool stuck =
+        f.stuck_joint && f.stuck_joint->joint == j && reads_ > f.stuck_joint->after_cycles;
     if (!torque_on_ || stuck) {
       velocity_[j] = 0.0;
       continue;

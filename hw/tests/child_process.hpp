@@ -2,9 +2,9 @@
 // with a deadline, and it is terminated (by its own pid) when the object goes.
 #pragma once
 
+#include <sys/types.h>
 #include <optional>
 #include <string>
-#include <sys/types.h>
 #include <vector>
 
 namespace jl2p::hw::testing {

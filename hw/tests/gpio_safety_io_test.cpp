@@ -44,7 +44,9 @@ TEST(FakeSafetyIo, RecordsEnableAndReportsTheEstop) {
 
 #ifdef JL2P_HAVE_GPIOD
 
-TEST(GpioSafetyIo, IsBuiltWithLibgpiod) { EXPECT_TRUE(gpio_supported()); }
+TEST(GpioSafetyIo, IsBuiltWithLibgpiod) {
+  EXPECT_TRUE(gpio_supported());
+}
 
 TEST(GpioSafetyIo, AMissingChipIsAClearError) {
   GpioConfig config;
@@ -71,7 +73,8 @@ std::optional<std::string> simulated_chip(std::string& why_not) {
       const std::string label = gpiod_chip_label(chip);
       const unsigned lines = gpiod_chip_num_lines(chip);
       gpiod_chip_close(chip);
-      if ((label.find("mockup") != std::string::npos || label.find("sim") != std::string::npos) && lines >= 2) {
+      if ((label.find("mockup") != std::string::npos || label.find("sim") != std::string::npos) &&
+          lines >= 2) {
         return name;
       }
     }

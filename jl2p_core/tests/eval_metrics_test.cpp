@@ -13,13 +13,16 @@
 namespace jl2p::eval {
 namespace {
 
-Motion sample_motion(std::uint64_t index) { return synth_sample(7, index, 12.5).motion.motion; }
+Motion sample_motion(std::uint64_t index) {
+  return synth_sample(7, index, 12.5).motion.motion;
+}
 
 // The motion with every joint moved by `offset_mm`.
 Motion shifted(const Motion& motion, const Eigen::Vector3d& offset_mm) {
   Motion moved = motion;
   for (int f = 0; f < moved.frame_count(); ++f) {
-    for (int j = 0; j < kit::kJointCount; ++j) moved.set_joint(f, j, motion.joint(f, j) + offset_mm);
+    for (int j = 0; j < kit::kJointCount; ++j)
+      moved.set_joint(f, j, motion.joint(f, j) + offset_mm);
   }
   return moved;
 }
@@ -44,7 +47,8 @@ TEST(PositionErrors, AGlobalShiftOfTenMillimetresIsAnApeOfTenEverywhere) {
   const Motion truth = sample_motion(1);
   PositionErrors errors(std::vector<double>{9, 11});
   errors.add(truth, shifted(truth, {6, 0, 8}), "sample 1");
-  for (const JointGroup& group : table1_groups()) EXPECT_NEAR(errors.ape_mm(group), 10, 1e-9) << group.name;
+  for (const JointGroup& group : table1_groups())
+    EXPECT_NEAR(errors.ape_mm(group), 10, 1e-9) << group.name;
   for (const JointGroup& part : figure6_parts()) {
     for (const double mm : errors.ape_over_time_mm(part)) EXPECT_NEAR(mm, 10, 1e-9) << part.name;
   }
@@ -57,7 +61,8 @@ TEST(PositionErrors, AGlobalShiftOfTenMillimetresIsAnApeOfTenEverywhere) {
 TEST(PositionErrors, OneJointsErrorReachesOnlyItsGroups) {
   const Motion truth = sample_motion(2);
   Motion generated = truth;
-  for (int f = 0; f < generated.frame_count(); ++f) generated.set_joint(f, kit::kLW, truth.joint(f, kit::kLW) + Eigen::Vector3d(0, 21, 0));
+  for (int f = 0; f < generated.frame_count(); ++f)
+    generated.set_joint(f, kit::kLW, truth.joint(f, kit::kLW) + Eigen::Vector3d(0, 21, 0));
   PositionErrors errors;
   errors.add(truth, generated, "sample 2");
   const auto& groups = table1_groups();
@@ -68,10 +73,11 @@ TEST(PositionErrors, OneJointsErrorReachesOnlyItsGroups) {
     ADD_FAILURE() << "no group " << name;
     return 0.0;
   };
-  EXPECT_NEAR(ape("Mean"), 1.0, 1e-12);             // 21 mm / 21 joints
-  EXPECT_NEAR(ape("Mean w/o Root"), 1.05, 1e-12);   // 21 mm / 20 joints
-  EXPECT_NEAR(ape("LArm"), 7.0, 1e-12);             // 21 mm / 3 joints
-  for (const char* name : {"Root", "Torso", "Head", "RArm", "LHip", "RHip", "LFoot", "RFoot"}) EXPECT_EQ(ape(name), 0) << name;
+  EXPECT_NEAR(ape("Mean"), 1.0, 1e-12);            // 21 mm / 21 joints
+  EXPECT_NEAR(ape("Mean w/o Root"), 1.05, 1e-12);  // 21 mm / 20 joints
+  EXPECT_NEAR(ape("LArm"), 7.0, 1e-12);            // 21 mm / 3 joints
+  for (const char* name : {"Root", "Torso", "Head", "RArm", "LHip", "RHip", "LFoot", "RFoot"})
+    EXPECT_EQ(ape(name), 0) << name;
 }
 
 TEST(PositionErrors, SamplesWeighEquallyAndOnlyCommonFramesAreCompared) {
@@ -118,9 +124,11 @@ TEST(PositionErrors, RejectsMismatchedRatesBadMotionsAndBadThresholds) {
 
 TEST(JointGroups, PartsCoverEveryJointOnce) {
   std::multiset<int> table;
-  for (std::size_t g = 2; g < table1_groups().size(); ++g) table.insert(table1_groups()[g].joints.begin(), table1_groups()[g].joints.end());
+  for (std::size_t g = 2; g < table1_groups().size(); ++g)
+    table.insert(table1_groups()[g].joints.begin(), table1_groups()[g].joints.end());
   std::multiset<int> figure;
-  for (const JointGroup& part : figure6_parts()) figure.insert(part.joints.begin(), part.joints.end());
+  for (const JointGroup& part : figure6_parts())
+    figure.insert(part.joints.begin(), part.joints.end());
   for (int j = 0; j < kit::kJointCount; ++j) {
     EXPECT_EQ(table.count(j), 1u) << kit::kJointNames[static_cast<std::size_t>(j)];
     EXPECT_EQ(figure.count(j), 1u) << kit::kJointNames[static_cast<std::size_t>(j)];
@@ -144,7 +152,8 @@ TEST(JointGroups, ReproduceThePapersMeanColumnsFromItsPartColumns) {
     // Joint-weighted mean of the parts (columns 3..10) = Mean w/o Root, to the rounding of
     // the printed values (each part within 0.05 mm).
     double sum = 0;
-    for (std::size_t g = 3; g < groups.size(); ++g) sum += row[g] * static_cast<double>(groups[g].joints.size());
+    for (std::size_t g = 3; g < groups.size(); ++g)
+      sum += row[g] * static_cast<double>(groups[g].joints.size());
     EXPECT_NEAR(sum / 20, row[1], 0.06) << row[0];
     EXPECT_NEAR((row[2] + 20 * row[1]) / 21, row[0], 0.1) << row[0];
   }

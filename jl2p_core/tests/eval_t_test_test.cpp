@@ -16,9 +16,11 @@ namespace {
 TEST(IncompleteBeta, MatchesClosedForms) {
   // I_x(1, 1) = x; I_x(2, 3) = sum_{j=2..4} C(4, j) x^j (1-x)^(4-j) = 0.3483 at x = 0.3.
   EXPECT_NEAR(regularized_incomplete_beta(1, 1, 0.37), 0.37, 1e-14);
-  EXPECT_NEAR(regularized_incomplete_beta(2, 3, 0.3), 6 * 0.09 * 0.49 + 4 * 0.027 * 0.7 + 0.0081, 1e-14);
+  EXPECT_NEAR(regularized_incomplete_beta(2, 3, 0.3), 6 * 0.09 * 0.49 + 4 * 0.027 * 0.7 + 0.0081,
+              1e-14);
   // Both branches of the continued fraction (x below and above (a + 1) / (a + b + 2)).
-  EXPECT_NEAR(regularized_incomplete_beta(3, 2, 0.7), 1 - regularized_incomplete_beta(2, 3, 0.3), 1e-14);
+  EXPECT_NEAR(regularized_incomplete_beta(3, 2, 0.7), 1 - regularized_incomplete_beta(2, 3, 0.3),
+              1e-14);
   EXPECT_EQ(regularized_incomplete_beta(2, 3, 0), 0);
   EXPECT_EQ(regularized_incomplete_beta(2, 3, 1), 1);
   EXPECT_TRUE(std::isnan(regularized_incomplete_beta(-1, 3, 0.5)));
@@ -65,7 +67,8 @@ TEST(PairedTTest, MatchesHandComputedCasesWithOneAndFourDegreesOfFreedom) {
   EXPECT_NEAR(one.p_value, 0.295167235301, 1e-12);
   // d = (1, 0, 1, 1, 2): mean 1, variance 0.5, t = 1 / sqrt(0.1) = sqrt(10); dof 4, closed form
   // F(t) = 1/2 + 3/8 t / sqrt(u) (1 - t^2 / (12 u)), u = 1 + t^2 / 4: p = 0.034109423167.
-  const PairedTTest four = paired_t_test(std::vector<double>{1, 2, 3, 4, 5}, std::vector<double>{2, 2, 4, 5, 7});
+  const PairedTTest four =
+      paired_t_test(std::vector<double>{1, 2, 3, 4, 5}, std::vector<double>{2, 2, 4, 5, 7});
   EXPECT_NEAR(four.t, std::sqrt(10.0), 1e-13);
   EXPECT_EQ(four.dof, 4);
   EXPECT_NEAR(four.p_value, 0.034109423167, 1e-12);
@@ -85,7 +88,8 @@ TEST(PairedTTest, IdenticalAndConstantDifferences) {
 TEST(PairedTTest, RejectsUnpairedTooFewAndNonFiniteValues) {
   EXPECT_THROW(paired_t_test(std::vector<double>{1, 2}, std::vector<double>{1, 2, 3}), InputError);
   EXPECT_THROW(paired_t_test(std::vector<double>{1}, std::vector<double>{1}), InputError);
-  EXPECT_THROW(paired_t_test(std::vector<double>{1, std::nan("")}, std::vector<double>{1, 2}), InputError);
+  EXPECT_THROW(paired_t_test(std::vector<double>{1, std::nan("")}, std::vector<double>{1, 2}),
+               InputError);
 }
 
 TEST(SignificanceMark, FollowsTable1) {

@@ -9,7 +9,8 @@
 
 namespace jl2p::run {
 
-void write_untrained_model(const std::filesystem::path& path, long hidden_size, std::uint64_t seed) {
+void write_untrained_model(const std::filesystem::path& path, long hidden_size,
+                           std::uint64_t seed) {
   const std::vector<std::string> sentences = {
       "a person walks forward", "a person waves with the right hand", "someone turns left slowly",
       "a man jumps twice", "a person walks forward, then waves with the right hand"};
@@ -29,10 +30,12 @@ void write_untrained_model(const std::filesystem::path& path, long hidden_size, 
   // Mean: a standing subject's features. Spread: 20 mm on joint positions, 5 mm/frame on the
   // root velocity, 0.02 rad/frame on the yaw velocity, 0.1 on the contacts.
   std::mt19937_64 rng(seed);
-  const ProceduralMotion standing = animate(Meaning{{Clause{}}}, make_body(1750, rng), 12.5, rng);  // stand
+  const ProceduralMotion standing =
+      animate(Meaning{{Clause{}}}, make_body(1750, rng), 12.5, rng);  // stand
   const FeatureMatrix features = motion_to_features(standing.motion);
   const Eigen::Matrix<double, 1, kFeatureDim> mean = features.colwise().mean();
-  Eigen::Matrix<double, 1, kFeatureDim> variance = Eigen::Matrix<double, 1, kFeatureDim>::Constant(400.0);
+  Eigen::Matrix<double, 1, kFeatureDim> variance =
+      Eigen::Matrix<double, 1, kFeatureDim>::Constant(400.0);
   variance[kFeatureVelocityX] = variance[kFeatureVelocityZ] = 25.0;
   variance[kFeatureYawVelocity] = 4e-4;
   for (int c = 0; c < 4; ++c) variance[kFeatureContacts + c] = 0.01;

@@ -11,6 +11,7 @@
 namespace jl2p::run {
 
 // hidden_size: the LSTM/GRU width (the shipped model's size for a fair benchmark).
-void write_untrained_model(const std::filesystem::path& path, long hidden_size = 64, std::uint64_t seed = 1);
+void write_untrained_model(const std::filesystem::path& path, long hidden_size = 64,
+                           std::uint64_t seed = 1);
 
 }  // namespace jl2p::run

@@ -4,11 +4,13 @@ namespace jl2p::ros_node {
 namespace {
 
 // Parent of each KIT joint (jl2p/motion/skeleton.hpp kParents, which is C++20-only here).
-constexpr int kKitParents[21] = {-1, 0, 1, 2, 3, 3, 5, 6, 3, 8, 9, 0, 11, 12, 13, 14, 0, 16, 17, 18, 19};
+constexpr int kKitParents[21] = {-1, 0,  1,  2,  3,  3, 5,  6,  3,  8, 9,
+                                 0,  11, 12, 13, 14, 0, 16, 17, 18, 19};
 
 }  // namespace
 
-trajectory_msgs::JointTrajectory to_trajectory_msg(const run::PlannedCommand& plan, const ros::Time& stamp,
+trajectory_msgs::JointTrajectory to_trajectory_msg(const run::PlannedCommand& plan,
+                                                   const ros::Time& stamp,
                                                    const std::string& frame_id) {
   trajectory_msgs::JointTrajectory msg;
   msg.header.stamp = stamp;
@@ -27,7 +29,8 @@ trajectory_msgs::JointTrajectory to_trajectory_msg(const run::PlannedCommand& pl
 
 sensor_msgs::JointState to_joint_state_msg(const std::vector<std::string>& names,
                                            const std::vector<double>& positions,
-                                           const std::vector<double>& velocities, const ros::Time& stamp) {
+                                           const std::vector<double>& velocities,
+                                           const ros::Time& stamp) {
   sensor_msgs::JointState msg;
   msg.header.stamp = stamp;
   msg.name = names;
@@ -36,8 +39,9 @@ sensor_msgs::JointState to_joint_state_msg(const std::vector<std::string>& names
   return msg;
 }
 
-visualization_msgs::MarkerArray to_skeleton_markers(const run::PlannedCommand& plan, std::size_t frame,
-                                                    const ros::Time& stamp, const std::string& frame_id) {
+visualization_msgs::MarkerArray to_skeleton_markers(const run::PlannedCommand& plan,
+                                                    std::size_t frame, const ros::Time& stamp,
+                                                    const std::string& frame_id) {
   const auto& joints = plan.human.at(frame);
   const auto point = [](const std::array<double, 3>& v) {
     geometry_msgs::Point p;

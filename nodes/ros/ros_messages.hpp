@@ -17,13 +17,16 @@ namespace jl2p::ros_node {
 
 // Every step with positions, and velocities and accelerations where the plan has them;
 // time_from_start = times_s.
-trajectory_msgs::JointTrajectory to_trajectory_msg(const run::PlannedCommand& plan, const ros::Time& stamp,
+trajectory_msgs::JointTrajectory to_trajectory_msg(const run::PlannedCommand& plan,
+                                                   const ros::Time& stamp,
                                                    const std::string& frame_id);
 sensor_msgs::JointState to_joint_state_msg(const std::vector<std::string>& names,
                                            const std::vector<double>& positions,
-                                           const std::vector<double>& velocities, const ros::Time& stamp);
+                                           const std::vector<double>& velocities,
+                                           const ros::Time& stamp);
 // One frame of the human skeleton: bones (LINE_LIST, id 0) and joints (SPHERE_LIST, id 1).
-visualization_msgs::MarkerArray to_skeleton_markers(const run::PlannedCommand& plan, std::size_t frame,
-                                                    const ros::Time& stamp, const std::string& frame_id);
+visualization_msgs::MarkerArray to_skeleton_markers(const run::PlannedCommand& plan,
+                                                    std::size_t frame, const ros::Time& stamp,
+                                                    const std::string& frame_id);
 
 }  // namespace jl2p::ros_node

@@ -18,7 +18,8 @@ TEST(Cli, HelpListsTheCommandsAndExitsZero) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const std::string command : {"version", "data", "train", "generate", "retarget", "hw", "run", "eval", "ablate", "plot", "render"}) {
+  for (const std::string command : {"version", "data", "train", "generate", "retarget", "hw", "run",
+                                    "eval", "ablate", "plot", "render"}) {
     const auto result = run_jl2p({command, "--help"});
     EXPECT_EQ(result.exit_code, 0) << command;
     EXPECT_NE(result.out.find("Usage"), std::string::npos) << command << ": " << result.out;

@@ -28,8 +28,8 @@ cairo_status_t write_to_ostream(void* closure, const unsigned char* data, unsign
 
 void check_status(cairo_status_t status, const std::filesystem::path& target) {
   if (status != CAIRO_STATUS_SUCCESS) {
-    throw RuntimeError(target.string(), std::string("drawing failed: ") +
-                                            cairo_status_to_string(status));
+    throw RuntimeError(target.string(),
+                       std::string("drawing failed: ") + cairo_status_to_string(status));
   }
 }
 

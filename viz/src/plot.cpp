@@ -69,8 +69,8 @@ void write_line_plot(const std::filesystem::path& out, const LinePlot& plot, Ove
   cairo_t* cr = canvas.cr();
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   draw_text(cr, kWidth / 2, 30, plot.title, 16, Align::kCenter, true);
-  const PlotArea area = draw_axes(cr, {80, 50, kWidth - 24, kHeight - 60}, range, plot.x_label,
-                                  plot.y_label);
+  const PlotArea area =
+      draw_axes(cr, {80, 50, kWidth - 24, kHeight - 60}, range, plot.x_label, plot.y_label);
   cairo_save(cr);
   cairo_rectangle(cr, area.left, area.top, area.right - area.left, area.bottom - area.top);
   cairo_clip(cr);

@@ -21,8 +21,8 @@ PlotArea draw_axes(cairo_t* cr, const Rect& outer, const DataRange& range,
   constexpr double kTickFont = 11, kLabelFont = 13;
   const std::vector<double> x_ticks = nice_ticks(range.x_min, range.x_max, 8);
   const std::vector<double> y_ticks = nice_ticks(range.y_min, range.y_max, 6);
-  const PlotArea area{outer.left, outer.top, outer.right, outer.bottom,
-                      x_ticks.front(),  x_ticks.back(), y_ticks.front(), y_ticks.back()};
+  const PlotArea area{outer.left,      outer.top,      outer.right,     outer.bottom,
+                      x_ticks.front(), x_ticks.back(), y_ticks.front(), y_ticks.back()};
   const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
   const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
 

@@ -87,9 +87,7 @@ TEST(LinePlot, UnknownExtensionIsAnInputErrorAndWritesNothing) {
 
 TEST(LinePlot, RefusesToReplaceAnExistingFileUnlessAsked) {
   testing::TempDir dir;
-  {
-    std::ofstream(dir / "p.png") << "keep me";
-  }
+  { std::ofstream(dir / "p.png") << "keep me"; }
   EXPECT_THROW(write_line_plot(dir / "p.png", pck_like_plot(), Overwrite::kRefuse), InputError);
   EXPECT_EQ(read_file(dir / "p.png"), "keep me");
   write_line_plot(dir / "p.png", pck_like_plot(), Overwrite::kReplace);

@@ -4,10 +4,10 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -40,9 +40,9 @@ class PngImage {
       for (int x = 0; x < width_; ++x) {
         std::uint32_t argb;  // native-endian 32-bit ARGB, as cairo stores it
         std::memcpy(&argb, data + y * stride + 4 * x, 4);
-        pixels_[static_cast<std::size_t>(y * width_ + x)] = {
-            static_cast<int>((argb >> 16) & 0xff), static_cast<int>((argb >> 8) & 0xff),
-            static_cast<int>(argb & 0xff)};
+        pixels_[static_cast<std::size_t>(y * width_ + x)] = {static_cast<int>((argb >> 16) & 0xff),
+                                                             static_cast<int>((argb >> 8) & 0xff),
+                                                             static_cast<int>(argb & 0xff)};
       }
     }
     cairo_surface_destroy(surface);

@@ -24,7 +24,8 @@ struct Centroid {
   double x = 0, y = 0;
   int pixels = 0;
 };
-Centroid centroid(const PngImage& image, int y0, int y1, const std::function<bool(testing::Rgb8)>& match) {
+Centroid centroid(const PngImage& image, int y0, int y1,
+                  const std::function<bool(testing::Rgb8)>& match) {
   Centroid c;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < image.width(); ++x) {

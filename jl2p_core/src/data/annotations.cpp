@@ -15,7 +15,8 @@ using Json = nlohmann::json;
 class JsonFields {
  public:
   JsonFields(const Json& object, std::string where) : object_(object), where_(std::move(where)) {
-    if (!object_.is_object()) throw InputError(where_, "expected a JSON object, got " + std::string(object_.type_name()));
+    if (!object_.is_object())
+      throw InputError(where_, "expected a JSON object, got " + std::string(object_.type_name()));
   }
   const Json* find(const char* key) const {
     const auto it = object_.find(key);
@@ -29,14 +30,18 @@ class JsonFields {
   std::string path(const char* key) const { return where_ + "." + key; }
   std::string string(const char* key) const {
     const Json& value = required(key);
-    if (!value.is_string()) throw InputError(path(key), "expected a string, got " + std::string(value.type_name()));
+    if (!value.is_string())
+      throw InputError(path(key), "expected a string, got " + std::string(value.type_name()));
     return value.get<std::string>();
   }
   double seconds(const char* key) const {
     const Json& value = required(key);
-    if (!value.is_number()) throw InputError(path(key), "expected a number of seconds, got " + std::string(value.type_name()));
+    if (!value.is_number())
+      throw InputError(path(key),
+                       "expected a number of seconds, got " + std::string(value.type_name()));
     const double s = value.get<double>();
-    if (!std::isfinite(s) || s < 0) throw InputError(path(key), "time must be a finite number >= 0");
+    if (!std::isfinite(s) || s < 0)
+      throw InputError(path(key), "time must be a finite number >= 0");
     return s;
   }
   const std::string& where() const { return where_; }
@@ -47,7 +52,8 @@ class JsonFields {
 };
 
 template <typename Enum>
-Enum enum_field(const JsonFields& fields, const char* key, std::optional<Enum> (*parse)(std::string_view), Enum fallback) {
+Enum enum_field(const JsonFields& fields, const char* key,
+                std::optional<Enum> (*parse)(std::string_view), Enum fallback) {
   if (fields.find(key) == nullptr) return fallback;
   const std::string name = fields.string(key);
   const auto value = parse(name);
@@ -58,21 +64,26 @@ Enum enum_field(const JsonFields& fields, const char* key, std::optional<Enum> (
 Meaning parse_meaning(const Json& json, const std::string& where) {
   const JsonFields fields(json, where);
   const Json& clauses = fields.required("clauses");
-  if (!clauses.is_array() || clauses.empty()) throw InputError(fields.path("clauses"), "expected a non-empty array");
+  if (!clauses.is_array() || clauses.empty())
+    throw InputError(fields.path("clauses"), "expected a non-empty array");
   Meaning meaning;
   for (std::size_t i = 0; i < clauses.size(); ++i) {
-    const JsonFields clause_fields(clauses[i], fields.path("clauses") + "[" + std::to_string(i) + "]");
+    const JsonFields clause_fields(clauses[i],
+                                   fields.path("clauses") + "[" + std::to_string(i) + "]");
     Clause clause;
     const std::string action = clause_fields.string("action");
     const auto parsed = parse_action(action);
     if (!parsed) throw InputError(clause_fields.path("action"), "unknown action '" + action + "'");
     clause.action = *parsed;
-    clause.direction = enum_field<Direction>(clause_fields, "direction", parse_direction, Direction::kNone);
+    clause.direction =
+        enum_field<Direction>(clause_fields, "direction", parse_direction, Direction::kNone);
     clause.speed = enum_field<Speed>(clause_fields, "speed", parse_speed, Speed::kNone);
     clause.side = enum_field<Side>(clause_fields, "side", parse_side, Side::kNone);
-    clause.rotation = enum_field<Rotation>(clause_fields, "rotation", parse_rotation, Rotation::kNone);
+    clause.rotation =
+        enum_field<Rotation>(clause_fields, "rotation", parse_rotation, Rotation::kNone);
     if (const Json* count = clause_fields.find("count")) {
-      if (!count->is_number_integer() || count->get<long long>() < 0 || count->get<long long>() > 1000) {
+      if (!count->is_number_integer() || count->get<long long>() < 0 ||
+          count->get<long long>() > 1000) {
         throw InputError(clause_fields.path("count"), "expected a whole number 0..1000");
       }
       clause.count = count->get<int>();
@@ -93,12 +104,14 @@ Json meaning_to_json(const Meaning& meaning) {
   for (const Clause& clause : meaning.clauses) {
     Json c;
     c["action"] = std::string(action_name(clause.action));
-    if (clause.direction != Direction::kNone) c["direction"] = std::string(direction_name(clause.direction));
+    if (clause.direction != Direction::kNone)
+      c["direction"] = std::string(direction_name(clause.direction));
     if (clause.speed != Speed::kNone) c["speed"] = std::string(speed_name(clause.speed));
     if (clause.count != 0) c["count"] = clause.count;
     if (clause.side != Side::kNone) c["side"] = std::string(side_name(clause.side));
     if (clause.angle_deg != 0) c["angle_deg"] = clause.angle_deg;
-    if (clause.rotation != Rotation::kNone) c["rotation"] = std::string(rotation_name(clause.rotation));
+    if (clause.rotation != Rotation::kNone)
+      c["rotation"] = std::string(rotation_name(clause.rotation));
     clauses.push_back(std::move(c));
   }
   return Json{{"clauses", std::move(clauses)}};
@@ -123,19 +136,23 @@ AnnotationTable parse_annotations(std::string_view json_text, const std::string&
     const Json& annotations = fields.required("annotations");
     if (!annotations.is_array()) throw InputError(fields.path("annotations"), "expected an array");
     for (std::size_t i = 0; i < annotations.size(); ++i) {
-      const JsonFields a(annotations[i], fields.path("annotations") + "[" + std::to_string(i) + "]");
+      const JsonFields a(annotations[i],
+                         fields.path("annotations") + "[" + std::to_string(i) + "]");
       TextAnnotation annotation;
-      annotation.seg_id = a.find("seg_id") != nullptr ? a.string("seg_id") : id + "_" + std::to_string(i);
+      annotation.seg_id =
+          a.find("seg_id") != nullptr ? a.string("seg_id") : id + "_" + std::to_string(i);
       annotation.text = a.string("text");
       annotation.start_s = a.seconds("start");
       annotation.end_s = a.seconds("end");
       if (annotation.end_s < annotation.start_s) {
-        throw InputError(a.path("end"), "ends before it starts (" + std::to_string(annotation.end_s) + " < " +
+        throw InputError(a.path("end"), "ends before it starts (" +
+                                            std::to_string(annotation.end_s) + " < " +
                                             std::to_string(annotation.start_s) + ")");
       }
       motion.annotations.push_back(std::move(annotation));
     }
-    if (const Json* labels = fields.find("labels")) motion.meaning = parse_meaning(*labels, fields.path("labels"));
+    if (const Json* labels = fields.find("labels"))
+      motion.meaning = parse_meaning(*labels, fields.path("labels"));
     table.emplace(id, std::move(motion));
   }
   return table;
@@ -153,7 +170,8 @@ std::string annotations_to_json(const AnnotationTable& table) {
     entry["duration"] = motion.duration_s;
     Json annotations = Json::array();
     for (const auto& a : motion.annotations) {
-      annotations.push_back({{"seg_id", a.seg_id}, {"text", a.text}, {"start", a.start_s}, {"end", a.end_s}});
+      annotations.push_back(
+          {{"seg_id", a.seg_id}, {"text", a.text}, {"start", a.start_s}, {"end", a.end_s}});
     }
     entry["annotations"] = std::move(annotations);
     if (motion.meaning) entry["labels"] = meaning_to_json(*motion.meaning);

@@ -14,19 +14,26 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr std::array<std::array<int, 3>, 2> kFootJoints = {{{kit::kLA, kit::kLMrot, kit::kLF}, {kit::kRA, kit::kRMrot, kit::kRF}}};
+constexpr std::array<std::array<int, 3>, 2> kFootJoints = {
+    {{kit::kLA, kit::kLMrot, kit::kLF}, {kit::kRA, kit::kRMrot, kit::kRF}}};
 constexpr std::array<int, 2> kKnees = {kit::kLK, kit::kRK};
 constexpr std::array<int, 2> kShoulders = {kit::kLS, kit::kRS};
 constexpr std::array<int, 2> kElbows = {kit::kLE, kit::kRE};
 constexpr std::array<int, 2> kWrists = {kit::kLW, kit::kRW};
 
-Vec3 forward_of(double heading) { return {std::sin(heading), 0, std::cos(heading)}; }
-Vec3 left_of(double heading) { return {std::cos(heading), 0, -std::sin(heading)}; }
+Vec3 forward_of(double heading) {
+  return {std::sin(heading), 0, std::cos(heading)};
+}
+Vec3 left_of(double heading) {
+  return {std::cos(heading), 0, -std::sin(heading)};
+}
 
 // Lift of a foot's ankle above its lowest height in the motion, mm. (The ankle, not the toe:
 // real toes clear the floor by only 1-2 cm in a walking swing, while the heel rises well.)
-double foot_lift(const Motion& motion, int frame, int side, const std::array<std::array<double, 3>, 2>& floor) {
-  return motion.joint(frame, kFootJoints[static_cast<std::size_t>(side)][0]).y() - floor[static_cast<std::size_t>(side)][0];
+double foot_lift(const Motion& motion, int frame, int side,
+                 const std::array<std::array<double, 3>, 2>& floor) {
+  return motion.joint(frame, kFootJoints[static_cast<std::size_t>(side)][0]).y() -
+         floor[static_cast<std::size_t>(side)][0];
 }
 
 // Number of turning points of `signal` that are more than `step` away from the previous one.
@@ -72,7 +79,10 @@ std::array<std::array<double, 3>, 2> foot_floors(const Motion& motion) {
     for (int k = 0; k < 3; ++k) {
       double lowest = 1e300;
       for (int f = 0; f < motion.frame_count(); ++f) {
-        lowest = std::min(lowest, motion.joint(f, kFootJoints[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)]).y());
+        lowest = std::min(
+            lowest,
+            motion.joint(f, kFootJoints[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)])
+                .y());
       }
       floor[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)] = lowest;
     }
@@ -88,8 +98,11 @@ BodyEstimate estimate_body(const Motion& motion) {
   for (int f = 0; f < motion.frame_count(); ++f) {
     for (int s = 0; s < 2; ++s) {
       const int hip = s == 0 ? kit::kLH : kit::kRH;
-      legs.push_back((motion.joint(f, kKnees[static_cast<std::size_t>(s)]) - motion.joint(f, hip)).norm() +
-                     (motion.joint(f, kFootJoints[static_cast<std::size_t>(s)][0]) - motion.joint(f, kKnees[static_cast<std::size_t>(s)])).norm());
+      legs.push_back(
+          (motion.joint(f, kKnees[static_cast<std::size_t>(s)]) - motion.joint(f, hip)).norm() +
+          (motion.joint(f, kFootJoints[static_cast<std::size_t>(s)][0]) -
+           motion.joint(f, kKnees[static_cast<std::size_t>(s)]))
+              .norm());
     }
   }
   std::nth_element(legs.begin(), legs.begin() + static_cast<long>(legs.size() / 2), legs.end());
@@ -112,8 +125,11 @@ MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyE
   std::vector<double> heading = facing_headings(motion, 1.0);
   // Unwrap the headings over the range.
   for (int f = begin + 1; f < end; ++f) {
-    heading[static_cast<std::size_t>(f)] = heading[static_cast<std::size_t>(f - 1)] +
-                                           std::remainder(heading[static_cast<std::size_t>(f)] - heading[static_cast<std::size_t>(f - 1)], 2 * std::numbers::pi);
+    heading[static_cast<std::size_t>(f)] =
+        heading[static_cast<std::size_t>(f - 1)] +
+        std::remainder(
+            heading[static_cast<std::size_t>(f)] - heading[static_cast<std::size_t>(f - 1)],
+            2 * std::numbers::pi);
   }
   const double h0 = heading[static_cast<std::size_t>(begin)];
   m.turn_deg = (heading[static_cast<std::size_t>(end - 1)] - h0) / kDeg;
@@ -144,7 +160,8 @@ MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyE
   // Feet: lifts with hysteresis, flights (both up), share of frames up.
   const double up = 30 * scale;
   const double down = 12 * scale;
-  std::array<bool, 2> lifted = {foot_lift(motion, begin, 0, floor) > up, foot_lift(motion, begin, 1, floor) > up};
+  std::array<bool, 2> lifted = {foot_lift(motion, begin, 0, floor) > up,
+                                foot_lift(motion, begin, 1, floor) > up};
   bool flying = lifted[0] && lifted[1];
   std::array<int, 2> up_frames = {0, 0};
   for (int f = begin; f < end; ++f) {
@@ -164,7 +181,9 @@ MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyE
     if (both && !flying) ++m.flights;
     flying = both || (flying && lift[0] > 10 * scale && lift[1] > 10 * scale);
   }
-  for (int s = 0; s < 2; ++s) m.foot_up_share[s] = static_cast<double>(up_frames[static_cast<std::size_t>(s)]) / (end - begin);
+  for (int s = 0; s < 2; ++s)
+    m.foot_up_share[s] =
+        static_cast<double>(up_frames[static_cast<std::size_t>(s)]) / (end - begin);
   // Hands: raised (wrist above the shoulder) for 30% of the range; waves = forearm swings.
   for (int s = 0; s < 2; ++s) {
     const auto i = static_cast<std::size_t>(s);
@@ -191,14 +210,16 @@ MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyE
     for (int s = 0; s < 2; ++s) {
       const auto i = static_cast<std::size_t>(s);
       if (foot_lift(motion, f, s, floor) > 0.15 * body.leg_mm) {
-        const double ahead = (motion.joint(f, kFootJoints[i][0]) - hips).dot(forward_of(heading[static_cast<std::size_t>(f)]));
+        const double ahead = (motion.joint(f, kFootJoints[i][0]) - hips)
+                                 .dot(forward_of(heading[static_cast<std::size_t>(f)]));
         m.kick_reach[i] = std::max(m.kick_reach[i], ahead / body.leg_mm);
       }
       lowest_knee = std::min(lowest_knee, motion.joint(f, kKnees[i]).y());
     }
     lowest_root = std::min(lowest_root, motion.joint(f, kit::kRoot).y());
     const Vec3 spine = motion.joint(f, kit::kBLN) - motion.joint(f, kit::kBP);
-    m.torso_tilt_deg = std::max(m.torso_tilt_deg, std::acos(std::clamp(spine.normalized().y(), -1.0, 1.0)) / kDeg);
+    m.torso_tilt_deg =
+        std::max(m.torso_tilt_deg, std::acos(std::clamp(spine.normalized().y(), -1.0, 1.0)) / kDeg);
   }
   m.root_drop = std::max(0.0, (body.standing_root_mm - lowest_root) / body.standing_root_mm);
   m.lowest_knee = lowest_knee / body.leg_mm;
@@ -218,10 +239,12 @@ Speed classify_speed(Action gait, double speed) {
 }
 
 Action classify_gait(double speed) {
-  if (speed < 0.5 * (locomotion_speed_band(Action::kWalk, Speed::kFast).high + locomotion_speed_band(Action::kJog, Speed::kSlow).low)) {
+  if (speed < 0.5 * (locomotion_speed_band(Action::kWalk, Speed::kFast).high +
+                     locomotion_speed_band(Action::kJog, Speed::kSlow).low)) {
     return Action::kWalk;
   }
-  if (speed < 0.5 * (locomotion_speed_band(Action::kJog, Speed::kFast).high + locomotion_speed_band(Action::kRun, Speed::kSlow).low)) {
+  if (speed < 0.5 * (locomotion_speed_band(Action::kJog, Speed::kFast).high +
+                     locomotion_speed_band(Action::kRun, Speed::kSlow).low)) {
     return Action::kJog;
   }
   return Action::kRun;
@@ -265,7 +288,8 @@ std::array<bool, 2> hands_of(Side side) {
 
 }  // namespace
 
-CheckResult check_clause(const MotionMeasurements& m, const Clause& clause, const BodyEstimate& body) {
+CheckResult check_clause(const MotionMeasurements& m, const Clause& clause,
+                         const BodyEstimate& body) {
   Verdict verdict(clause);
   const int steps = m.lifts[0] + m.lifts[1];
   const double scale = body.leg_mm / 860.0;
@@ -282,27 +306,39 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause, cons
     case Action::kRun: {
       const Direction direction = travel_direction(m);
       const Direction wanted = clause.direction == Direction::kNone ? direction : clause.direction;
-      verdict.require(m.distance_mm > 250 * scale, "travelled only " + number(m.distance_mm) + " mm");
+      verdict.require(m.distance_mm > 250 * scale,
+                      "travelled only " + number(m.distance_mm) + " mm");
       verdict.require(direction != Direction::kNone && direction == wanted,
-                      "travelled " + std::string(direction_name(direction)) + ", expected " + std::string(direction_name(wanted)));
-      verdict.require(std::abs(m.turn_deg) < 40, "turned " + number(m.turn_deg) + " deg while going straight");
-      if (clause.action == Action::kWalk) verdict.require(m.flights == 0, "left the floor with both feet " + std::to_string(m.flights) + " times");
+                      "travelled " + std::string(direction_name(direction)) + ", expected " +
+                          std::string(direction_name(wanted)));
+      verdict.require(std::abs(m.turn_deg) < 40,
+                      "turned " + number(m.turn_deg) + " deg while going straight");
+      if (clause.action == Action::kWalk)
+        verdict.require(m.flights == 0,
+                        "left the floor with both feet " + std::to_string(m.flights) + " times");
       const double factor = direction_speed_factor(direction);
       const double forward_speed = m.speed_mm_per_s / factor;
       const Action gait = classify_gait(forward_speed);
-      verdict.require(gait == clause.action, "moved at " + number(m.speed_mm_per_s) + " mm/s, a " + std::string(action_name(gait)));
+      verdict.require(gait == clause.action, "moved at " + number(m.speed_mm_per_s) + " mm/s, a " +
+                                                 std::string(action_name(gait)));
       if (clause.speed != Speed::kNone) {
         const Speed speed = classify_speed(gait, forward_speed);
-        verdict.require(speed == clause.speed, "moved at " + number(m.speed_mm_per_s) + " mm/s, " + std::string(speed_name(speed)));
+        verdict.require(speed == clause.speed, "moved at " + number(m.speed_mm_per_s) + " mm/s, " +
+                                                   std::string(speed_name(speed)));
       }
-      if (clause.count > 0) verdict.require(steps == clause.count, "took " + std::to_string(steps) + " steps, expected " + std::to_string(clause.count));
+      if (clause.count > 0)
+        verdict.require(
+            steps == clause.count,
+            "took " + std::to_string(steps) + " steps, expected " + std::to_string(clause.count));
       break;
     }
     case Action::kTurn: {
-      verdict.require(m.distance_mm < 400 * scale, "travelled " + number(m.distance_mm) + " mm while turning on the spot");
+      verdict.require(m.distance_mm < 400 * scale,
+                      "travelled " + number(m.distance_mm) + " mm while turning on the spot");
       const double angle = clause.angle_deg == 0 ? 0.0 : clause.angle_deg;
       if (angle != 0) {
-        verdict.require(std::abs(std::abs(m.turn_deg) - angle) < 35, "turned " + number(m.turn_deg) + " deg, expected " + number(angle));
+        verdict.require(std::abs(std::abs(m.turn_deg) - angle) < 35,
+                        "turned " + number(m.turn_deg) + " deg, expected " + number(angle));
       } else {
         verdict.require(std::abs(m.turn_deg) > 50, "turned only " + number(m.turn_deg) + " deg");
       }
@@ -312,38 +348,53 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause, cons
     }
     case Action::kCircle: {
       const double angle = clause.angle_deg == 0 ? 360.0 : clause.angle_deg;
-      verdict.require(m.path_mm > 0.7 * angle * kDeg * 1000 * scale, "walked only " + number(m.path_mm) + " mm");
-      verdict.require(std::abs(std::abs(m.turn_deg) - angle) < 50, "turned " + number(m.turn_deg) + " deg along the way, expected " + number(angle));
+      verdict.require(m.path_mm > 0.7 * angle * kDeg * 1000 * scale,
+                      "walked only " + number(m.path_mm) + " mm");
+      verdict.require(
+          std::abs(std::abs(m.turn_deg) - angle) < 50,
+          "turned " + number(m.turn_deg) + " deg along the way, expected " + number(angle));
       verdict.require(m.flights == 0, "jumped");
-      if (clause.rotation == Rotation::kCounterClockwise) verdict.require(m.turn_deg > 0, "went clockwise");
-      if (clause.rotation == Rotation::kClockwise) verdict.require(m.turn_deg < 0, "went counterclockwise");
+      if (clause.rotation == Rotation::kCounterClockwise)
+        verdict.require(m.turn_deg > 0, "went clockwise");
+      if (clause.rotation == Rotation::kClockwise)
+        verdict.require(m.turn_deg < 0, "went counterclockwise");
       break;
     }
     case Action::kJump: {
       verdict.require(m.flights >= 1, "never left the floor with both feet");
       // Both feet leave together every time (running lifts them one after the other).
       verdict.require(m.lifts[0] == m.flights && m.lifts[1] == m.flights,
-                      "feet lifted " + std::to_string(m.lifts[0]) + " and " + std::to_string(m.lifts[1]) + " times for " +
-                          std::to_string(m.flights) + " flights");
-      if (clause.count > 0) verdict.require(m.flights == clause.count, std::to_string(m.flights) + " jumps, expected " + std::to_string(clause.count));
+                      "feet lifted " + std::to_string(m.lifts[0]) + " and " +
+                          std::to_string(m.lifts[1]) + " times for " + std::to_string(m.flights) +
+                          " flights");
+      if (clause.count > 0)
+        verdict.require(m.flights == clause.count, std::to_string(m.flights) + " jumps, expected " +
+                                                       std::to_string(clause.count));
       if (clause.direction != Direction::kNone && clause.direction != Direction::kInPlace) {
         const Direction direction = travel_direction(m);
-        verdict.require(m.distance_mm > 250 * scale && direction == clause.direction,
-                        "jumped " + number(m.distance_mm) + " mm " + std::string(direction_name(direction)));
+        verdict.require(
+            m.distance_mm > 250 * scale && direction == clause.direction,
+            "jumped " + number(m.distance_mm) + " mm " + std::string(direction_name(direction)));
       }
-      if (clause.direction == Direction::kInPlace) verdict.require(m.distance_mm < 200 * scale, "moved " + number(m.distance_mm) + " mm");
+      if (clause.direction == Direction::kInPlace)
+        verdict.require(m.distance_mm < 200 * scale, "moved " + number(m.distance_mm) + " mm");
       break;
     }
     case Action::kHop: {
       // One foot stays up; the other leaves the floor `count` times.
       const int free_foot = m.foot_up_share[0] > m.foot_up_share[1] ? 0 : 1;
       const int stance = 1 - free_foot;
-      verdict.require(m.foot_up_share[free_foot] > 0.4, "no foot held up (" + number(m.foot_up_share[free_foot]) + " of the time)");
+      verdict.require(m.foot_up_share[free_foot] > 0.4,
+                      "no foot held up (" + number(m.foot_up_share[free_foot]) + " of the time)");
       verdict.require(m.lifts[stance] >= 1, "the standing foot never left the floor");
       if (clause.side != Side::kNone) {
-        verdict.require(clause.side == (stance == 0 ? Side::kLeft : Side::kRight), "hopped on the " + std::string(stance == 0 ? "left" : "right") + " leg");
+        verdict.require(clause.side == (stance == 0 ? Side::kLeft : Side::kRight),
+                        "hopped on the " + std::string(stance == 0 ? "left" : "right") + " leg");
       }
-      if (clause.count > 0) verdict.require(m.lifts[stance] == clause.count, std::to_string(m.lifts[stance]) + " hops, expected " + std::to_string(clause.count));
+      if (clause.count > 0)
+        verdict.require(
+            m.lifts[stance] == clause.count,
+            std::to_string(m.lifts[stance]) + " hops, expected " + std::to_string(clause.count));
       break;
     }
     case Action::kWave: {
@@ -353,23 +404,28 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause, cons
       if (clause.side != Side::kNone) {
         for (int s = 0; s < 2; ++s) {
           const char* hand = s == 0 ? "left" : "right";
-          if (wanted[static_cast<std::size_t>(s)]) verdict.require(m.waves[s] >= 1, std::string("the ") + hand + " hand did not wave");
-          if (!wanted[static_cast<std::size_t>(s)]) verdict.require(!m.hand_raised[s], std::string("the ") + hand + " hand was raised too");
+          if (wanted[static_cast<std::size_t>(s)])
+            verdict.require(m.waves[s] >= 1, std::string("the ") + hand + " hand did not wave");
+          if (!wanted[static_cast<std::size_t>(s)])
+            verdict.require(!m.hand_raised[s], std::string("the ") + hand + " hand was raised too");
         }
       }
       if (clause.count > 0) {
         const int waved = std::max(m.waves[0], m.waves[1]);
-        verdict.require(std::abs(waved - clause.count) <= 1, std::to_string(waved) + " waves, expected " + std::to_string(clause.count));
+        verdict.require(std::abs(waved - clause.count) <= 1,
+                        std::to_string(waved) + " waves, expected " + std::to_string(clause.count));
       }
       break;
     }
     case Action::kRaiseArms: {
-      const auto wanted = clause.side == Side::kNone ? std::array<bool, 2>{true, true} : hands_of(clause.side);
+      const auto wanted =
+          clause.side == Side::kNone ? std::array<bool, 2>{true, true} : hands_of(clause.side);
       for (int s = 0; s < 2; ++s) {
         const char* hand = s == 0 ? "left" : "right";
         if (clause.side == Side::kNone) continue;
         verdict.require(m.hand_raised[s] == wanted[static_cast<std::size_t>(s)],
-                        std::string("the ") + hand + " hand was " + (m.hand_raised[s] ? "" : "not ") + "raised");
+                        std::string("the ") + hand + " hand was " +
+                            (m.hand_raised[s] ? "" : "not ") + "raised");
       }
       verdict.require(m.hand_raised[0] || m.hand_raised[1], "no hand raised");
       verdict.require(m.waves[0] <= 1 && m.waves[1] <= 1, "waved");
@@ -377,11 +433,13 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause, cons
     }
     case Action::kKick: {
       const int kicker = m.kick_reach[0] > m.kick_reach[1] ? 0 : 1;
-      verdict.require(m.kick_reach[kicker] > 0.25, "no foot swung forward (reach " + number(m.kick_reach[kicker]) + " legs)");
+      verdict.require(m.kick_reach[kicker] > 0.25,
+                      "no foot swung forward (reach " + number(m.kick_reach[kicker]) + " legs)");
       verdict.require(m.flights == 0, "jumped");
       verdict.require(m.foot_up_share[1 - kicker] < 0.2, "both feet were off the floor");
       if (clause.side != Side::kNone) {
-        verdict.require(clause.side == (kicker == 0 ? Side::kLeft : Side::kRight), "kicked with the " + std::string(kicker == 0 ? "left" : "right") + " foot");
+        verdict.require(clause.side == (kicker == 0 ? Side::kLeft : Side::kRight),
+                        "kicked with the " + std::string(kicker == 0 ? "left" : "right") + " foot");
       }
       break;
     }
@@ -392,10 +450,12 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause, cons
       break;
     case Action::kKneel:
       verdict.require(m.root_drop > 0.25, "pelvis dropped only " + number(m.root_drop));
-      verdict.require(m.lowest_knee < 0.15, "no knee near the floor (" + number(m.lowest_knee) + " legs)");
+      verdict.require(m.lowest_knee < 0.15,
+                      "no knee near the floor (" + number(m.lowest_knee) + " legs)");
       break;
     case Action::kBow:
-      verdict.require(m.torso_tilt_deg > 20, "torso tilted only " + number(m.torso_tilt_deg) + " deg");
+      verdict.require(m.torso_tilt_deg > 20,
+                      "torso tilted only " + number(m.torso_tilt_deg) + " deg");
       verdict.require(m.root_drop < 0.15, "pelvis dropped " + number(m.root_drop));
       verdict.require(steps == 0, "stepped");
       break;
@@ -423,7 +483,8 @@ CheckResult check_meaning(const Motion& motion, const Meaning& meaning) {
       if (first_failure.reason.empty()) first_failure.reason = "clause 1 " + a.reason;
       continue;
     }
-    const CheckResult b = check_clause(measure(motion, split, frames, body), meaning.clauses[1], body);
+    const CheckResult b =
+        check_clause(measure(motion, split, frames, body), meaning.clauses[1], body);
     if (b.satisfied) return {true, ""};
     first_failure.reason = "clause 2 " + b.reason;
   }

@@ -14,19 +14,25 @@ constexpr std::uint32_t kVersion = 1;
 
 template <typename Enum>
 Enum enum_from_byte(BinaryReader& reader, std::uint8_t value, int count, const char* what) {
-  if (value >= count) reader.fail(std::string(what) + " value " + std::to_string(value) + " is out of range");
+  if (value >= count)
+    reader.fail(std::string(what) + " value " + std::to_string(value) + " is out of range");
   return static_cast<Enum>(value);
 }
 
 }  // namespace
 
-Eigen::Map<const DatasetSplit::FeatureRows> DatasetSplit::motion_features(std::size_t motion) const {
+Eigen::Map<const DatasetSplit::FeatureRows> DatasetSplit::motion_features(
+    std::size_t motion) const {
   const DatasetMotion& m = motions.at(motion);
-  return Eigen::Map<const FeatureRows>(features.data() + static_cast<std::size_t>(m.first_frame) * kFeatureDim, m.frame_count, kFeatureDim);
+  return Eigen::Map<const FeatureRows>(
+      features.data() + static_cast<std::size_t>(m.first_frame) * kFeatureDim, m.frame_count,
+      kFeatureDim);
 }
 
-std::uint32_t DatasetSplit::add_motion(std::string id, const FeatureMatrix& motion_features, std::optional<Meaning> meaning) {
-  if (frame_count() + static_cast<std::size_t>(motion_features.rows()) > std::numeric_limits<std::uint32_t>::max()) {
+std::uint32_t DatasetSplit::add_motion(std::string id, const FeatureMatrix& motion_features,
+                                       std::optional<Meaning> meaning) {
+  if (frame_count() + static_cast<std::size_t>(motion_features.rows()) >
+      std::numeric_limits<std::uint32_t>::max()) {
     throw RuntimeError("dataset split " + name, "more than 2^32 frames");
   }
   DatasetMotion motion;
@@ -34,7 +40,8 @@ std::uint32_t DatasetSplit::add_motion(std::string id, const FeatureMatrix& moti
   motion.first_frame = static_cast<std::uint32_t>(frame_count());
   motion.frame_count = static_cast<std::uint32_t>(motion_features.rows());
   motion.meaning = std::move(meaning);
-  const Eigen::Matrix<float, Eigen::Dynamic, kFeatureDim, Eigen::RowMajor> rows = motion_features.cast<float>();
+  const Eigen::Matrix<float, Eigen::Dynamic, kFeatureDim, Eigen::RowMajor> rows =
+      motion_features.cast<float>();
   features.insert(features.end(), rows.data(), rows.data() + rows.size());
   motions.push_back(std::move(motion));
   return static_cast<std::uint32_t>(motions.size() - 1);
@@ -82,10 +89,12 @@ DatasetSplit DatasetSplit::load(const std::filesystem::path& path) {
   DatasetSplit split;
   split.name = reader.get_string("split name");
   split.fps = reader.get<double>("fps");
-  if (!std::isfinite(split.fps) || split.fps <= 0) reader.fail("frame rate is not a positive number");
+  if (!std::isfinite(split.fps) || split.fps <= 0)
+    reader.fail("frame rate is not a positive number");
   split.facing_sigma_frames = reader.get<double>("facing sigma");
   const auto dim = reader.get<std::uint32_t>("feature dimension");
-  if (dim != kFeatureDim) reader.fail("features have " + std::to_string(dim) + " dimensions, this build uses 68");
+  if (dim != kFeatureDim)
+    reader.fail("features have " + std::to_string(dim) + " dimensions, this build uses 68");
   split.vocabulary = text::Vocabulary::read(reader);
   const auto motion_count = reader.get<std::uint64_t>("motion count");
   if (motion_count > reader.remaining()) reader.fail("motion count is larger than the file");
@@ -102,18 +111,25 @@ DatasetSplit DatasetSplit::load(const std::filesystem::path& path) {
     if (has_meaning > 1) reader.fail("motion '" + motion.id + "': bad meaning flag");
     if (has_meaning == 1) {
       const auto clauses = reader.get<std::uint64_t>("clause count");
-      if (clauses == 0 || clauses > 16) reader.fail("motion '" + motion.id + "': " + std::to_string(clauses) + " clauses");
+      if (clauses == 0 || clauses > 16)
+        reader.fail("motion '" + motion.id + "': " + std::to_string(clauses) + " clauses");
       Meaning meaning;
       for (std::uint64_t c = 0; c < clauses; ++c) {
         Clause clause;
-        clause.action = enum_from_byte<Action>(reader, reader.get<std::uint8_t>("clause action"), kActionCount, "action");
-        clause.direction = enum_from_byte<Direction>(reader, reader.get<std::uint8_t>("clause direction"), 6, "direction");
-        clause.speed = enum_from_byte<Speed>(reader, reader.get<std::uint8_t>("clause speed"), 4, "speed");
-        clause.side = enum_from_byte<Side>(reader, reader.get<std::uint8_t>("clause side"), 4, "side");
-        clause.rotation = enum_from_byte<Rotation>(reader, reader.get<std::uint8_t>("clause rotation"), 3, "rotation");
+        clause.action = enum_from_byte<Action>(reader, reader.get<std::uint8_t>("clause action"),
+                                               kActionCount, "action");
+        clause.direction = enum_from_byte<Direction>(
+            reader, reader.get<std::uint8_t>("clause direction"), 6, "direction");
+        clause.speed =
+            enum_from_byte<Speed>(reader, reader.get<std::uint8_t>("clause speed"), 4, "speed");
+        clause.side =
+            enum_from_byte<Side>(reader, reader.get<std::uint8_t>("clause side"), 4, "side");
+        clause.rotation = enum_from_byte<Rotation>(
+            reader, reader.get<std::uint8_t>("clause rotation"), 3, "rotation");
         clause.count = reader.get<std::int32_t>("clause count");
         clause.angle_deg = reader.get<double>("clause angle");
-        if (clause.count < 0 || !std::isfinite(clause.angle_deg)) reader.fail("motion '" + motion.id + "': bad clause count or angle");
+        if (clause.count < 0 || !std::isfinite(clause.angle_deg))
+          reader.fail("motion '" + motion.id + "': bad clause count or angle");
         meaning.clauses.push_back(clause);
       }
       motion.meaning = std::move(meaning);
@@ -122,11 +138,12 @@ DatasetSplit DatasetSplit::load(const std::filesystem::path& path) {
   }
   split.features = reader.get_array<float>("features");
   if (split.features.size() != frames * kFeatureDim) {
-    reader.fail("feature array has " + std::to_string(split.features.size()) + " values, the motions need " +
-                std::to_string(frames * kFeatureDim));
+    reader.fail("feature array has " + std::to_string(split.features.size()) +
+                " values, the motions need " + std::to_string(frames * kFeatureDim));
   }
   for (std::size_t i = 0; i < split.features.size(); ++i) {
-    if (!std::isfinite(split.features[i])) reader.fail("feature value " + std::to_string(i) + " is not a finite number");
+    if (!std::isfinite(split.features[i]))
+      reader.fail("feature value " + std::to_string(i) + " is not a finite number");
   }
   const auto sentence_count = reader.get<std::uint64_t>("sentence count");
   if (sentence_count > reader.remaining()) reader.fail("sentence count is larger than the file");
@@ -134,13 +151,18 @@ DatasetSplit DatasetSplit::load(const std::filesystem::path& path) {
     DatasetSentence sentence;
     sentence.text = reader.get_string("sentence text");
     sentence.motion = reader.get<std::uint32_t>("sentence motion");
-    if (sentence.motion >= split.motions.size()) reader.fail("sentence " + std::to_string(i) + " refers to motion " + std::to_string(sentence.motion));
+    if (sentence.motion >= split.motions.size())
+      reader.fail("sentence " + std::to_string(i) + " refers to motion " +
+                  std::to_string(sentence.motion));
     sentence.start_s = reader.get<double>("sentence start");
     sentence.end_s = reader.get<double>("sentence end");
-    if (!(sentence.start_s >= 0 && sentence.end_s >= sentence.start_s)) reader.fail("sentence " + std::to_string(i) + ": bad time span");
+    if (!(sentence.start_s >= 0 && sentence.end_s >= sentence.start_s))
+      reader.fail("sentence " + std::to_string(i) + ": bad time span");
     sentence.tokens = reader.get_array<std::int32_t>("sentence tokens");
     for (const auto token : sentence.tokens) {
-      if (token < 0 || static_cast<std::size_t>(token) >= split.vocabulary.size()) reader.fail("sentence " + std::to_string(i) + ": token id " + std::to_string(token) + " outside the vocabulary");
+      if (token < 0 || static_cast<std::size_t>(token) >= split.vocabulary.size())
+        reader.fail("sentence " + std::to_string(i) + ": token id " + std::to_string(token) +
+                    " outside the vocabulary");
     }
     split.sentences.push_back(std::move(sentence));
   }

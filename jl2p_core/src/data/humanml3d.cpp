@@ -28,7 +28,8 @@ std::vector<std::string_view> split_lines(std::string_view text) {
 double parse_seconds(std::string_view text, const std::string& where) {
   double value = 0;
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value) || value < 0) {
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+      !std::isfinite(value) || value < 0) {
     throw InputError(where, "'" + std::string(text) + "' is not a time in seconds >= 0");
   }
   return value;
@@ -36,8 +37,8 @@ double parse_seconds(std::string_view text, const std::string& where) {
 
 }  // namespace
 
-std::vector<TextAnnotation> parse_humanml3d_texts(std::string_view text, const std::string& id, double duration_s,
-                                                  const std::string& source) {
+std::vector<TextAnnotation> parse_humanml3d_texts(std::string_view text, const std::string& id,
+                                                  double duration_s, const std::string& source) {
   std::vector<TextAnnotation> annotations;
   const auto lines = split_lines(text);
   for (std::size_t n = 0; n < lines.size(); ++n) {
@@ -53,9 +54,11 @@ std::vector<TextAnnotation> parse_humanml3d_texts(std::string_view text, const s
       start = hash + 1;
     }
     if (fields.size() != 4) {
-      throw InputError(where, "expected 'caption#tokens#start#end', got " + std::to_string(fields.size()) + " '#'-separated fields");
+      throw InputError(where, "expected 'caption#tokens#start#end', got " +
+                                  std::to_string(fields.size()) + " '#'-separated fields");
     }
-    if (fields[0].find_first_not_of(" \t") == std::string_view::npos) throw InputError(where, "empty caption");
+    if (fields[0].find_first_not_of(" \t") == std::string_view::npos)
+      throw InputError(where, "empty caption");
     TextAnnotation annotation;
     annotation.seg_id = id + "_" + std::to_string(annotations.size());
     annotation.text = std::string(fields[0]);
@@ -71,20 +74,24 @@ std::vector<TextAnnotation> parse_humanml3d_texts(std::string_view text, const s
 std::vector<std::string> humanml3d_ids(const std::filesystem::path& dir) {
   const auto joints = dir / "new_joints";
   std::error_code error;
-  if (!std::filesystem::is_directory(joints, error)) throw InputError(joints.string(), "no such folder (expected new_joints/*.npy)");
+  if (!std::filesystem::is_directory(joints, error))
+    throw InputError(joints.string(), "no such folder (expected new_joints/*.npy)");
   std::vector<std::string> ids;
   for (const auto& entry : std::filesystem::directory_iterator(joints)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".npy") ids.push_back(entry.path().stem().string());
+    if (entry.is_regular_file() && entry.path().extension() == ".npy")
+      ids.push_back(entry.path().stem().string());
   }
   std::sort(ids.begin(), ids.end());
   if (ids.empty()) throw InputError(joints.string(), "no .npy files");
   return ids;
 }
 
-Humanml3dSample load_humanml3d_sample(const std::filesystem::path& dir, const std::string& id, const Humanml3dOptions& options) {
+Humanml3dSample load_humanml3d_sample(const std::filesystem::path& dir, const std::string& id,
+                                      const Humanml3dOptions& options) {
   const auto npy_path = dir / "new_joints" / (id + ".npy");
   const NpyArray array = load_npy(npy_path);
-  if (array.shape.size() != 3 || array.shape[0] < 1 || array.shape[1] != kit::kJointCount || array.shape[2] != 3) {
+  if (array.shape.size() != 3 || array.shape[0] < 1 || array.shape[1] != kit::kJointCount ||
+      array.shape[2] != 3) {
     std::string shape;
     for (const auto d : array.shape) shape += (shape.empty() ? "" : ", ") + std::to_string(d);
     throw InputError(npy_path.string(), "shape (" + shape + ") is not (frames >= 1, 21, 3)");
@@ -95,18 +102,21 @@ Humanml3dSample load_humanml3d_sample(const std::filesystem::path& dir, const st
   sample.motion = Motion(frames, options.fps);
   for (int f = 0; f < frames; ++f) {
     for (int c = 0; c < 3 * kit::kJointCount; ++c) {
-      sample.motion.positions()(f, c) = array.values[static_cast<std::size_t>(f) * 63 + static_cast<std::size_t>(c)] * options.mm_per_unit;
+      sample.motion.positions()(f, c) =
+          array.values[static_cast<std::size_t>(f) * 63 + static_cast<std::size_t>(c)] *
+          options.mm_per_unit;
     }
   }
   face_forward_at_frame_zero(sample.motion);
   sample.motion.validate(npy_path.string());
   const auto text_path = dir / "texts" / (id + ".txt");
-  sample.annotations = parse_humanml3d_texts(read_file(text_path), id, sample.motion.duration_s(), text_path.string());
+  sample.annotations = parse_humanml3d_texts(read_file(text_path), id, sample.motion.duration_s(),
+                                             text_path.string());
   return sample;
 }
 
-std::map<std::string, std::vector<std::string>> read_split_files(const std::filesystem::path& dir,
-                                                                 const std::vector<std::string>& names) {
+std::map<std::string, std::vector<std::string>> read_split_files(
+    const std::filesystem::path& dir, const std::vector<std::string>& names) {
   std::map<std::string, std::vector<std::string>> splits;
   std::set<std::string> seen;
   for (const std::string& name : names) {
@@ -122,7 +132,8 @@ std::map<std::string, std::vector<std::string>> read_split_files(const std::file
       while (!id.empty() && (id.front() == ' ' || id.front() == '\t')) id.remove_prefix(1);
       if (id.empty()) continue;
       if (!seen.emplace(id).second) {
-        throw InputError(path.string() + ":" + std::to_string(n + 1), "id '" + std::string(id) + "' is in more than one split (or twice)");
+        throw InputError(path.string() + ":" + std::to_string(n + 1),
+                         "id '" + std::string(id) + "' is in more than one split (or twice)");
       }
       ids.emplace_back(id);
     }

@@ -18,7 +18,9 @@ constexpr std::string_view kMotionSuffix = "_mmm.xml";
 std::string motion_id(const std::string& base_name) {
   if (base_name.size() <= kMotionSuffix.size() || !base_name.ends_with(kMotionSuffix)) return {};
   const std::string id = base_name.substr(0, base_name.size() - kMotionSuffix.size());
-  if (id.size() < 5 || !std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; })) return {};
+  if (id.size() < 5 ||
+      !std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return {};
   return id;
 }
 
@@ -26,9 +28,9 @@ std::string motion_id(const std::string& base_name) {
 
 struct KitReleaseFiles::Impl {
   std::filesystem::path path;
-  zip_t* archive = nullptr;                             // null for a folder
-  std::map<std::string, std::filesystem::path> files;   // folder: base name -> path
-  std::map<std::string, zip_uint64_t> entries;          // zip: base name -> entry index
+  zip_t* archive = nullptr;                            // null for a folder
+  std::map<std::string, std::filesystem::path> files;  // folder: base name -> path
+  std::map<std::string, zip_uint64_t> entries;         // zip: base name -> entry index
   ~Impl() {
     if (archive != nullptr) zip_discard(archive);
   }
@@ -42,7 +44,8 @@ KitReleaseFiles::KitReleaseFiles(std::unique_ptr<Impl> impl) : impl_(std::move(i
     if (const std::string id = motion_id(name); !id.empty()) ids_.push_back(id);
   }
   std::sort(ids_.begin(), ids_.end());
-  if (ids_.empty()) throw InputError(impl_->path.string(), "no NNNNN_mmm.xml motion files in the KIT-ML release");
+  if (ids_.empty())
+    throw InputError(impl_->path.string(), "no NNNNN_mmm.xml motion files in the KIT-ML release");
 }
 
 KitReleaseFiles::~KitReleaseFiles() = default;
@@ -63,7 +66,8 @@ KitReleaseFiles KitReleaseFiles::open(const std::filesystem::path& path) {
     }
     return KitReleaseFiles(std::move(impl));
   }
-  if (!std::filesystem::exists(path, error)) throw InputError(path.string(), "no such file or directory");
+  if (!std::filesystem::exists(path, error))
+    throw InputError(path.string(), "no such file or directory");
   int code = 0;
   impl->archive = zip_open(path.c_str(), ZIP_RDONLY, &code);
   if (impl->archive == nullptr) {
@@ -97,30 +101,38 @@ std::string KitReleaseFiles::describe(const std::string& name) const {
 }
 
 std::string KitReleaseFiles::read(const std::string& name) const {
-  if (const auto it = impl_->files.find(name); it != impl_->files.end()) return read_file(it->second);
+  if (const auto it = impl_->files.find(name); it != impl_->files.end())
+    return read_file(it->second);
   const auto it = impl_->entries.find(name);
-  if (it == impl_->entries.end()) throw InputError(describe(name), "missing from the KIT-ML release");
+  if (it == impl_->entries.end())
+    throw InputError(describe(name), "missing from the KIT-ML release");
   zip_stat_t stat;
   zip_stat_init(&stat);
-  if (zip_stat_index(impl_->archive, it->second, 0, &stat) != 0 || (stat.valid & ZIP_STAT_SIZE) == 0) {
+  if (zip_stat_index(impl_->archive, it->second, 0, &stat) != 0 ||
+      (stat.valid & ZIP_STAT_SIZE) == 0) {
     throw InputError(describe(name), "cannot read the zip entry's size");
   }
   zip_file_t* file = zip_fopen_index(impl_->archive, it->second, 0);
-  if (file == nullptr) throw InputError(describe(name), std::string("cannot open the zip entry: ") + zip_strerror(impl_->archive));
+  if (file == nullptr)
+    throw InputError(describe(name),
+                     std::string("cannot open the zip entry: ") + zip_strerror(impl_->archive));
   std::string bytes(static_cast<std::size_t>(stat.size), '\0');
   const zip_int64_t got = zip_fread(file, bytes.data(), stat.size);
   zip_fclose(file);
-  if (got < 0 || static_cast<zip_uint64_t>(got) != stat.size) throw InputError(describe(name), "truncated or corrupt zip entry");
+  if (got < 0 || static_cast<zip_uint64_t>(got) != stat.size)
+    throw InputError(describe(name), "truncated or corrupt zip entry");
   return bytes;
 }
 
-void for_each_kit_release_sample(const KitReleaseFiles& release, const MmmModel& model, KitScale scale,
+void for_each_kit_release_sample(const KitReleaseFiles& release, const MmmModel& model,
+                                 KitScale scale,
                                  const std::function<void(KitReleaseSample&&)>& visit) {
   for (const std::string& id : release.ids()) {
     KitReleaseSample sample;
     sample.id = id;
     const std::string motion_name = id + "_mmm.xml";
-    const MmmMotion mmm = parse_mmm_motion(release.read(motion_name), release.describe(motion_name));
+    const MmmMotion mmm =
+        parse_mmm_motion(release.read(motion_name), release.describe(motion_name));
     sample.motion = kit_motion_from_mmm(model, mmm, scale, release.describe(motion_name));
 
     const std::string annotations_name = id + "_annotations.json";
@@ -133,16 +145,19 @@ void for_each_kit_release_sample(const KitReleaseFiles& release, const MmmModel&
     }
     if (!sentences.is_array()) throw InputError(where, "expected a JSON array of sentences");
     for (std::size_t i = 0; i < sentences.size(); ++i) {
-      if (!sentences[i].is_string()) throw InputError(where + ": [" + std::to_string(i) + "]", "expected a string");
+      if (!sentences[i].is_string())
+        throw InputError(where + ": [" + std::to_string(i) + "]", "expected a string");
       sample.sentences.push_back(sentences[i].get<std::string>());
     }
 
     const std::string meta_name = id + "_meta.json";
     sample.meta_json = release.read(meta_name);
     try {
-      if (!nlohmann::json::parse(sample.meta_json).is_object()) throw InputError(release.describe(meta_name), "expected a JSON object");
+      if (!nlohmann::json::parse(sample.meta_json).is_object())
+        throw InputError(release.describe(meta_name), "expected a JSON object");
     } catch (const nlohmann::json::parse_error& e) {
-      throw InputError(release.describe(meta_name), "invalid JSON at byte " + std::to_string(e.byte));
+      throw InputError(release.describe(meta_name),
+                       "invalid JSON at byte " + std::to_string(e.byte));
     }
     visit(std::move(sample));
   }

@@ -16,13 +16,16 @@ constexpr std::string_view kMagic = "\x93NUMPY";
 constexpr std::size_t kMaxDimensions = 8;
 
 // The value of `key` in the header dictionary text, up to the next top-level ',' or '}'.
-std::string_view header_value(std::string_view header, std::string_view key, const std::string& source) {
+std::string_view header_value(std::string_view header, std::string_view key,
+                              const std::string& source) {
   const std::string quoted = "'" + std::string(key) + "'";
   const auto at = header.find(quoted);
-  if (at == std::string_view::npos) throw InputError(source, "npy header has no '" + std::string(key) + "'");
+  if (at == std::string_view::npos)
+    throw InputError(source, "npy header has no '" + std::string(key) + "'");
   std::size_t i = at + quoted.size();
   while (i < header.size() && header[i] == ' ') ++i;
-  if (i >= header.size() || header[i] != ':') throw InputError(source, "npy header: no ':' after '" + std::string(key) + "'");
+  if (i >= header.size() || header[i] != ':')
+    throw InputError(source, "npy header: no ':' after '" + std::string(key) + "'");
   ++i;
   while (i < header.size() && header[i] == ' ') ++i;
   const std::size_t start = i;
@@ -34,7 +37,8 @@ std::string_view header_value(std::string_view header, std::string_view key, con
     if (depth == 0 && (c == ',' || c == '}')) break;
     if (depth < 0) break;
   }
-  if (depth != 0 || i >= header.size()) throw InputError(source, "npy header: malformed value of '" + std::string(key) + "'");
+  if (depth != 0 || i >= header.size())
+    throw InputError(source, "npy header: malformed value of '" + std::string(key) + "'");
   std::string_view value = header.substr(start, i - start);
   while (!value.empty() && value.back() == ' ') value.remove_suffix(1);
   return value;
@@ -60,7 +64,8 @@ std::vector<std::size_t> parse_shape(std::string_view text, const std::string& s
       if (text[i] != ',') throw InputError(source, "npy header: shape has a bad dimension");
       ++i;
     }
-    if (shape.size() > kMaxDimensions) throw InputError(source, "npy header: more than 8 dimensions");
+    if (shape.size() > kMaxDimensions)
+      throw InputError(source, "npy header: more than 8 dimensions");
   }
   return shape;
 }
@@ -68,21 +73,26 @@ std::vector<std::size_t> parse_shape(std::string_view text, const std::string& s
 }  // namespace
 
 NpyArray parse_npy(std::string_view bytes, const std::string& source) {
-  if (bytes.size() < 10 || bytes.substr(0, kMagic.size()) != kMagic) throw InputError(source, "not a .npy file (bad magic)");
+  if (bytes.size() < 10 || bytes.substr(0, kMagic.size()) != kMagic)
+    throw InputError(source, "not a .npy file (bad magic)");
   const auto major = static_cast<unsigned char>(bytes[6]);
   std::size_t header_length = 0;
   std::size_t header_start = 0;
   if (major == 1) {
-    header_length = static_cast<unsigned char>(bytes[8]) | (static_cast<std::size_t>(static_cast<unsigned char>(bytes[9])) << 8);
+    header_length = static_cast<unsigned char>(bytes[8]) |
+                    (static_cast<std::size_t>(static_cast<unsigned char>(bytes[9])) << 8);
     header_start = 10;
   } else if (major == 2 || major == 3) {
     if (bytes.size() < 12) throw InputError(source, "truncated .npy header");
-    for (int b = 3; b >= 0; --b) header_length = (header_length << 8) | static_cast<unsigned char>(bytes[8 + static_cast<std::size_t>(b)]);
+    for (int b = 3; b >= 0; --b)
+      header_length =
+          (header_length << 8) | static_cast<unsigned char>(bytes[8 + static_cast<std::size_t>(b)]);
     header_start = 12;
   } else {
     throw InputError(source, "unsupported .npy format version " + std::to_string(major));
   }
-  if (header_length > bytes.size() - header_start) throw InputError(source, "truncated .npy header");
+  if (header_length > bytes.size() - header_start)
+    throw InputError(source, "truncated .npy header");
   const std::string_view header = bytes.substr(header_start, header_length);
   if (header.empty() || header.back() != '\n' || header.front() != '{') {
     throw InputError(source, "npy header is not a dictionary ending in a newline");
@@ -94,7 +104,8 @@ NpyArray parse_npy(std::string_view bytes, const std::string& source) {
   } else if (descr == "'<f8'") {
     item_size = 8;
   } else {
-    throw InputError(source, "npy dtype " + std::string(descr) + " is not supported (expected '<f4' or '<f8')");
+    throw InputError(
+        source, "npy dtype " + std::string(descr) + " is not supported (expected '<f4' or '<f8')");
   }
   const std::string_view fortran = header_value(header, "fortran_order", source);
   if (fortran != "False") throw InputError(source, "npy array in Fortran order is not supported");
@@ -109,8 +120,8 @@ NpyArray parse_npy(std::string_view bytes, const std::string& source) {
   }
   const std::string_view data = bytes.substr(header_start + header_length);
   if (data.size() != count * item_size) {
-    throw InputError(source, "npy data has " + std::to_string(data.size()) + " bytes, shape needs " +
-                                 std::to_string(count * item_size));
+    throw InputError(source, "npy data has " + std::to_string(data.size()) +
+                                 " bytes, shape needs " + std::to_string(count * item_size));
   }
   array.values.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -122,17 +133,23 @@ NpyArray parse_npy(std::string_view bytes, const std::string& source) {
     } else {
       std::memcpy(&value, data.data() + 8 * i, 8);
     }
-    if (!std::isfinite(value)) throw InputError(source, "npy value " + std::to_string(i) + " is not a finite number");
+    if (!std::isfinite(value))
+      throw InputError(source, "npy value " + std::to_string(i) + " is not a finite number");
     array.values[i] = value;
   }
   return array;
 }
 
-NpyArray load_npy(const std::filesystem::path& path) { return parse_npy(read_file(path), path.string()); }
+NpyArray load_npy(const std::filesystem::path& path) {
+  return parse_npy(read_file(path), path.string());
+}
 
-std::string npy_bytes(const std::vector<std::size_t>& shape, const std::vector<double>& values, bool float32) {
-  std::string header = std::string("{'descr': '") + (float32 ? "<f4" : "<f8") + "', 'fortran_order': False, 'shape': (";
-  for (std::size_t i = 0; i < shape.size(); ++i) header += std::to_string(shape[i]) + (shape.size() == 1 || i + 1 < shape.size() ? "," : "");
+std::string npy_bytes(const std::vector<std::size_t>& shape, const std::vector<double>& values,
+                      bool float32) {
+  std::string header = std::string("{'descr': '") + (float32 ? "<f4" : "<f8") +
+                       "', 'fortran_order': False, 'shape': (";
+  for (std::size_t i = 0; i < shape.size(); ++i)
+    header += std::to_string(shape[i]) + (shape.size() == 1 || i + 1 < shape.size() ? "," : "");
   header += "), }";
   // Pad with spaces so that the data starts at a multiple of 64 bytes, as NumPy does.
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';

@@ -18,12 +18,22 @@ constexpr double kDeg = kPi / 180.0;
 double uniform(std::mt19937_64& rng, double low, double high) {
   return std::uniform_real_distribution<double>(low, high)(rng);
 }
-int uniform_int(std::mt19937_64& rng, int low, int high) { return std::uniform_int_distribution<int>(low, high)(rng); }
-bool coin(std::mt19937_64& rng) { return std::bernoulli_distribution(0.5)(rng); }
+int uniform_int(std::mt19937_64& rng, int low, int high) {
+  return std::uniform_int_distribution<int>(low, high)(rng);
+}
+bool coin(std::mt19937_64& rng) {
+  return std::bernoulli_distribution(0.5)(rng);
+}
 
-Mat3 rot_x(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
-Mat3 rot_y(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
-Mat3 rot_z(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
+Mat3 rot_x(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
+}
+Mat3 rot_y(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
+}
+Mat3 rot_z(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+}
 
 // 0 -> 0, 1 -> 1 with zero velocity and acceleration at both ends (minimum jerk).
 double ease(double u) {
@@ -31,7 +41,9 @@ double ease(double u) {
   return u * u * u * (10 + u * (-15 + 6 * u));
 }
 // 0 at the ends, 1 in the middle, smooth.
-double bump(double u) { return u <= 0 || u >= 1 ? 0.0 : std::sin(kPi * u); }
+double bump(double u) {
+  return u <= 0 || u >= 1 ? 0.0 : std::sin(kPi * u);
+}
 // Ramps 0 -> 1 over [a, b], holds 1, ramps back over [c, d].
 double hold(double t, double a, double b, double c, double d) {
   if (t <= a || t >= d) return 0;
@@ -41,9 +53,13 @@ double hold(double t, double a, double b, double c, double d) {
 }
 
 // Heading (rad from +Z towards +X) of a horizontal direction.
-Vec3 forward_of(double heading) { return {std::sin(heading), 0, std::cos(heading)}; }
+Vec3 forward_of(double heading) {
+  return {std::sin(heading), 0, std::cos(heading)};
+}
 // The body's left when facing `heading` (+X when facing +Z).
-Vec3 left_of(double heading) { return {std::cos(heading), 0, -std::sin(heading)}; }
+Vec3 left_of(double heading) {
+  return {std::cos(heading), 0, -std::sin(heading)};
+}
 
 // ---- the pose and the skeleton builder ----
 
@@ -61,18 +77,18 @@ ArmPose arm_from_angles(double pitch, double abduction, double flexion, double s
 }
 
 struct FootPose {
-  Vec3 ankle;          // world, mm
-  double yaw = 0;      // toe heading
-  double pitch = 0;    // rad, + = toes up
+  Vec3 ankle;        // world, mm
+  double yaw = 0;    // toe heading
+  double pitch = 0;  // rad, + = toes up
 };
 
 struct Pose {
   Vec3 root = Vec3::Zero();
   double heading = 0;
-  double pelvis_roll = 0;  // rad, + = left hip up
-  double lean = 0;         // forward bend at BP (rad)
-  double chest_bend = 0;   // further bend at BT (rad)
-  double neck_bend = 0;    // at BLN (rad)
+  double pelvis_roll = 0;        // rad, + = left hip up
+  double lean = 0;               // forward bend at BP (rad)
+  double chest_bend = 0;         // further bend at BT (rad)
+  double neck_bend = 0;          // at BLN (rad)
   std::array<FootPose, 2> feet;  // 0 left, 1 right
   std::array<ArmPose, 2> arms;
   std::array<Vec3, 2> knee_pole = {Vec3::Zero(), Vec3::Zero()};  // zero: the foot's forward
@@ -89,8 +105,12 @@ constexpr std::array<int, 2> kWrist = {kit::kLW, kit::kRW};
 constexpr std::array<double, 2> kSideSign = {1.0, -1.0};  // left on +X
 
 // MMM foot offsets (1 m body, ankle frame: x left, y up, z forward).
-Vec3 ball_offset(double side) { return {-0.6 * side, -18.7, 23.8}; }
-Vec3 toe_offset(double side) { return {-8.8 * side, -14.4, 53.7}; }
+Vec3 ball_offset(double side) {
+  return {-0.6 * side, -18.7, 23.8};
+}
+Vec3 toe_offset(double side) {
+  return {-8.8 * side, -14.4, 53.7};
+}
 
 class SkeletonBuilder {
  public:
@@ -99,14 +119,18 @@ class SkeletonBuilder {
   // Lowest height of a foot's joints (ankle, ball, toe) for this foot pose, mm.
   double foot_lowest(const FootPose& foot, int side) const {
     const Mat3 r = rot_y(foot.yaw) * rot_x(-foot.pitch);
-    const Vec3 ball = foot.ankle + r * (ball_offset(kSideSign[static_cast<std::size_t>(side)]) * body_.foot_scale);
-    const Vec3 toe = ball + r * (toe_offset(kSideSign[static_cast<std::size_t>(side)]) * body_.foot_scale);
+    const Vec3 ball = foot.ankle + r * (ball_offset(kSideSign[static_cast<std::size_t>(side)]) *
+                                        body_.foot_scale);
+    const Vec3 toe =
+        ball + r * (toe_offset(kSideSign[static_cast<std::size_t>(side)]) * body_.foot_scale);
     return std::min({foot.ankle.y(), ball.y(), toe.y()});
   }
 
   double leg_length() const { return body_.thigh + body_.shin; }
   Vec3 hip(const Pose& pose, int side) const {
-    return pose.root + rot_y(pose.heading) * rot_z(-pose.pelvis_roll) * Vec3(kSideSign[static_cast<std::size_t>(side)] * body_.hip_half_width, 0, 0);
+    return pose.root +
+           rot_y(pose.heading) * rot_z(-pose.pelvis_roll) *
+               Vec3(kSideSign[static_cast<std::size_t>(side)] * body_.hip_half_width, 0, 0);
   }
 
   void build(const Pose& input, Motion& motion, int frame) const {
@@ -126,7 +150,8 @@ class SkeletonBuilder {
     set(kit::kBUN, bln + neck * Vec3(0, body_.neck_to_head, 0));
     for (int s = 0; s < 2; ++s) {
       const auto i = static_cast<std::size_t>(s);
-      const Vec3 shoulder = bt + chest * Vec3(kSideSign[i] * body_.shoulder_half_width, body_.shoulder_height, 0);
+      const Vec3 shoulder =
+          bt + chest * Vec3(kSideSign[i] * body_.shoulder_half_width, body_.shoulder_height, 0);
       const Vec3 elbow = shoulder + chest * pose.arms[i].upper.normalized() * body_.upper_arm;
       set(kShoulder[i], shoulder);
       set(kElbow[i], elbow);
@@ -138,15 +163,21 @@ class SkeletonBuilder {
       if (clearance < 0) foot.ankle.y() -= clearance;  // never below the floor
       const Vec3 hip = pose.root + pelvis * Vec3(kSideSign[i] * body_.hip_half_width, 0, 0);
       Vec3 to_ankle = foot.ankle - hip;
-      const double reach = std::clamp(to_ankle.norm(), std::abs(body_.thigh - body_.shin) + 1.0, body_.thigh + body_.shin - 1e-6);
+      const double reach = std::clamp(to_ankle.norm(), std::abs(body_.thigh - body_.shin) + 1.0,
+                                      body_.thigh + body_.shin - 1e-6);
       const Vec3 along = to_ankle.norm() > 1e-9 ? Vec3(to_ankle.normalized()) : Vec3(0, -1, 0);
       const Vec3 ankle = hip + along * reach;
       Vec3 pole = input.knee_pole[i].isZero() ? forward_of(foot.yaw) : input.knee_pole[i];
       Vec3 bend = pole - pole.dot(along) * along;
-      if (bend.norm() < 1e-9) bend = forward_of(pose.heading) - forward_of(pose.heading).dot(along) * along;
+      if (bend.norm() < 1e-9)
+        bend = forward_of(pose.heading) - forward_of(pose.heading).dot(along) * along;
       bend.normalize();
-      const double cos_hip = std::clamp((body_.thigh * body_.thigh + reach * reach - body_.shin * body_.shin) / (2 * body_.thigh * reach), -1.0, 1.0);
-      const Vec3 knee = hip + body_.thigh * (cos_hip * along + std::sqrt(1 - cos_hip * cos_hip) * bend);
+      const double cos_hip =
+          std::clamp((body_.thigh * body_.thigh + reach * reach - body_.shin * body_.shin) /
+                         (2 * body_.thigh * reach),
+                     -1.0, 1.0);
+      const Vec3 knee =
+          hip + body_.thigh * (cos_hip * along + std::sqrt(1 - cos_hip * cos_hip) * bend);
       const Mat3 foot_rotation = rot_y(foot.yaw) * rot_x(-foot.pitch);
       const Vec3 ball = ankle + foot_rotation * (ball_offset(kSideSign[i]) * body_.foot_scale);
       set(kHip[i], hip);
@@ -184,7 +215,9 @@ class Animator {
   }
   // One of `options` unstated choices (which foot leads, which knee goes down): 0 in
   // canonical variation.
-  int nuisance_choice(int options) { return variation_ == Variation::kCanonical ? 0 : uniform_int(rng_, 0, options - 1); }
+  int nuisance_choice(int options) {
+    return variation_ == Variation::kCanonical ? 0 : uniform_int(rng_, 0, options - 1);
+  }
   // An unstated yes/no (up through the side or the front): no in canonical variation.
   bool nuisance_coin() { return variation_ == Variation::kVaried && coin(rng_); }
 
@@ -201,7 +234,8 @@ class Animator {
     pose.root = Vec3(position.x(), standing_root_height_ - 8.0, position.z());
     for (int s = 0; s < 2; ++s) {
       const auto i = static_cast<std::size_t>(s);
-      pose.feet[i].ankle = position + left_of(heading) * (kSideSign[i] * stance_half_width_) + Vec3(0, builder_.body().ankle_height, 0);
+      pose.feet[i].ankle = position + left_of(heading) * (kSideSign[i] * stance_half_width_) +
+                           Vec3(0, builder_.body().ankle_height, 0);
       pose.feet[i].yaw = heading + kSideSign[i] * 5 * kDeg;  // toes slightly out
       pose.arms[i] = arm_from_angles(2 * kDeg, 7 * kDeg, 12 * kDeg, kSideSign[i]);
     }
@@ -236,7 +270,8 @@ class Animator {
 
   Motion build() const {
     Motion motion(frame_count(), fps_);
-    for (int f = 0; f < frame_count(); ++f) builder_.build(poses_[static_cast<std::size_t>(f)], motion, f);
+    for (int f = 0; f < frame_count(); ++f)
+      builder_.build(poses_[static_cast<std::size_t>(f)], motion, f);
     motion.labels() = labels_;
     return motion;
   }
@@ -262,26 +297,27 @@ struct Foothold {
 };
 
 struct Swing {
-  int foot = 0;  // 0 left, 1 right
+  int foot = 0;               // 0 left, 1 right
   double start = 0, end = 0;  // s
   Foothold to;
 };
 
 struct GaitStyle {
-  double lift = 70;          // ankle lift mm
+  double lift = 70;  // ankle lift mm
   double arm_swing = 20 * kDeg;
   double elbow = 15 * kDeg;
   double lean = 4 * kDeg;
-  double crouch = 10;        // root lowered mm
-  double bob = 0;            // extra vertical oscillation (jog/run), mm
-  bool flight = false;       // root from mid-stance interpolation instead of feet midpoint
+  double crouch = 10;   // root lowered mm
+  double bob = 0;       // extra vertical oscillation (jog/run), mm
+  bool flight = false;  // root from mid-stance interpolation instead of feet midpoint
   double step_period = 0.55;
 };
 
 // Samples the plan at the frame rate: feet from their footholds and swings, root over the
 // feet (midpoint, or mid-stance interpolation for running), heading from the feet.
-void play_footsteps(Animator& animator, std::array<Foothold, 2> start, const std::vector<Swing>& swings,
-                    const GaitStyle& style, double end_time, const std::string& label) {
+void play_footsteps(Animator& animator, std::array<Foothold, 2> start,
+                    const std::vector<Swing>& swings, const GaitStyle& style, double end_time,
+                    const std::string& label) {
   const double dt = animator.dt();
   const int frames = static_cast<int>(std::ceil(end_time / dt)) + 1;
   const double ankle_height = animator.builder().body().ankle_height;
@@ -303,7 +339,8 @@ void play_footsteps(Animator& animator, std::array<Foothold, 2> start, const std
         if (t > swing.start) {
           const double u = (t - swing.start) / (swing.end - swing.start);
           const double e = ease(u);
-          pose.ankle = from.position + (swing.to.position - from.position) * e + Vec3(0, ankle_height + style.lift * bump(u), 0);
+          pose.ankle = from.position + (swing.to.position - from.position) * e +
+                       Vec3(0, ankle_height + style.lift * bump(u), 0);
           double dyaw = std::remainder(swing.to.yaw - from.yaw, 2 * kPi);
           pose.yaw = from.yaw + dyaw * e;
           pose.pitch = -15 * kDeg * std::sin(2 * kPi * u);
@@ -326,11 +363,13 @@ void play_footsteps(Animator& animator, std::array<Foothold, 2> start, const std
     }
   } else {
     // Mid-stance interpolation: the root passes over each foothold halfway through its stance.
-    std::vector<std::pair<double, Vec3>> keys = {{0.0, 0.5 * (start[0].position + start[1].position)}};
+    std::vector<std::pair<double, Vec3>> keys = {
+        {0.0, 0.5 * (start[0].position + start[1].position)}};
     for (std::size_t i = 0; i + 2 < swings.size(); ++i) {
       keys.emplace_back(0.5 * (swings[i].end + swings[i + 2].start), swings[i].to.position);
     }
-    const Vec3 final_mid = 0.5 * (swings[swings.size() - 1].to.position + swings[swings.size() - 2].to.position);
+    const Vec3 final_mid =
+        0.5 * (swings[swings.size() - 1].to.position + swings[swings.size() - 2].to.position);
     keys.emplace_back(swings.back().end + 0.2 * style.step_period, final_mid);
     if (swings.size() >= 1) keys[0].first = swings.front().start;
     for (int f = 0; f < frames; ++f) {
@@ -378,13 +417,18 @@ void play_footsteps(Animator& animator, std::array<Foothold, 2> start, const std
   const double leg = animator.builder().leg_length();
   for (int f = 0; f < frames; ++f) {
     const double t = f * dt;
-    Pose pose = animator.standing_pose(smooth_root[static_cast<std::size_t>(f)], heading[static_cast<std::size_t>(f)]);
+    Pose pose = animator.standing_pose(smooth_root[static_cast<std::size_t>(f)],
+                                       heading[static_cast<std::size_t>(f)]);
     pose.feet = feet[static_cast<std::size_t>(f)];
     // Gait intensity: 0 standing, 1 in full stride (ramps over the first and last step).
-    const double active = swings.empty() ? 0.0 : hold(t, swings.front().start - 0.1, swings.front().start + style.step_period,
-                                                     swings.back().end - style.step_period, swings.back().end + 0.1);
+    const double active =
+        swings.empty()
+            ? 0.0
+            : hold(t, swings.front().start - 0.1, swings.front().start + style.step_period,
+                   swings.back().end - style.step_period, swings.back().end + 0.1);
     double height = animator.standing_root_height() - 8.0 - style.crouch * active;
-    if (style.bob > 0) height += style.bob * active * std::cos(4 * kPi * t / (2 * style.step_period));
+    if (style.bob > 0)
+      height += style.bob * active * std::cos(4 * kPi * t / (2 * style.step_period));
     // Low enough that every grounded leg reaches its foot with the knee a little bent.
     for (int s = 0; s < 2; ++s) {
       if (!grounded[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)]) continue;
@@ -393,7 +437,8 @@ void play_footsteps(Animator& animator, std::array<Foothold, 2> start, const std
       const Vec3 ankle = pose.feet[static_cast<std::size_t>(s)].ankle;
       const double horizontal = Vec3(hip.x() - ankle.x(), 0, hip.z() - ankle.z()).norm();
       const double reach = 0.985 * leg;
-      if (horizontal < reach) height = std::min(height, ankle.y() + std::sqrt(reach * reach - horizontal * horizontal));
+      if (horizontal < reach)
+        height = std::min(height, ankle.y() + std::sqrt(reach * reach - horizontal * horizontal));
     }
     pose.root.y() = height;
     pose.lean = 3 * kDeg + style.lean * active;
@@ -403,7 +448,9 @@ void play_footsteps(Animator& animator, std::array<Foothold, 2> start, const std
     const double swing = std::clamp(right_ahead / 400.0, -1.0, 1.0) * style.arm_swing * active;
     for (int s = 0; s < 2; ++s) {
       const double sign = s == 0 ? 1.0 : -1.0;
-      pose.arms[static_cast<std::size_t>(s)] = arm_from_angles(2 * kDeg + sign * swing, 8 * kDeg, 12 * kDeg + style.elbow * active, kSideSign[static_cast<std::size_t>(s)]);
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles(2 * kDeg + sign * swing, 8 * kDeg, 12 * kDeg + style.elbow * active,
+                          kSideSign[static_cast<std::size_t>(s)]);
     }
     animator.push(pose, label);
   }
@@ -412,7 +459,8 @@ void play_footsteps(Animator& animator, std::array<Foothold, 2> start, const std
 
 // Footholds of a foot standing beside the path point `center` facing `heading`.
 Foothold foothold(const Vec3& center, double heading, double lateral, double side, double toe_out) {
-  return {Vec3(center.x(), 0, center.z()) + left_of(heading) * (side * lateral), heading + side * toe_out};
+  return {Vec3(center.x(), 0, center.z()) + left_of(heading) * (side * lateral),
+          heading + side * toe_out};
 }
 
 struct LocomotionPlan {
@@ -425,7 +473,7 @@ struct LocomotionPlan {
 LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::string& label) {
   std::mt19937_64& rng = animator.rng();
   const Action action = clause.action;
-  const Direction direction = action == Action::kCircle ? Direction::kForward
+  const Direction direction = action == Action::kCircle              ? Direction::kForward
                               : clause.direction == Direction::kNone ? Direction::kForward
                                                                      : clause.direction;
   const Speed speed_word = clause.speed == Speed::kNone ? Speed::kNormal : clause.speed;
@@ -434,14 +482,20 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
   const double speed = animator.nuisance(band.low, band.high) * direction_speed_factor(direction);
   GaitStyle style;
   if (gait == Action::kWalk) {
-    style.step_period = (speed_word == Speed::kSlow ? 0.66 : speed_word == Speed::kFast ? 0.47 : 0.55) * animator.nuisance(0.95, 1.05);
+    style.step_period = (speed_word == Speed::kSlow   ? 0.66
+                         : speed_word == Speed::kFast ? 0.47
+                                                      : 0.55) *
+                        animator.nuisance(0.95, 1.05);
     style.lift = animator.nuisance(70, 95);
-    style.arm_swing = (direction == Direction::kForward ? animator.nuisance(14, 26) : animator.nuisance(4, 10)) * kDeg;
+    style.arm_swing =
+        (direction == Direction::kForward ? animator.nuisance(14, 26) : animator.nuisance(4, 10)) *
+        kDeg;
     style.crouch = 10;
   } else {
     style.step_period = (gait == Action::kJog ? 0.36 : 0.31) * animator.nuisance(0.95, 1.05);
     style.lift = gait == Action::kJog ? animator.nuisance(130, 170) : animator.nuisance(190, 250);
-    style.arm_swing = (gait == Action::kJog ? animator.nuisance(28, 38) : animator.nuisance(38, 50)) * kDeg;
+    style.arm_swing =
+        (gait == Action::kJog ? animator.nuisance(28, 38) : animator.nuisance(38, 50)) * kDeg;
     style.elbow = (gait == Action::kJog ? 70 : 85) * kDeg;
     style.lean = (gait == Action::kJog ? 7 : 12) * kDeg;
     style.crouch = gait == Action::kJog ? 40 : 60;
@@ -457,18 +511,20 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
   const bool sideways = direction == Direction::kLeft || direction == Direction::kRight;
 
   int steps = clause.count;
-  double path_length = 0;        // mm along the path
-  double arc_angle = 0;          // rad, + = turning left
+  double path_length = 0;  // mm along the path
+  double arc_angle = 0;    // rad, + = turning left
   double radius = 0;
   if (action == Action::kCircle) {
     arc_angle = (clause.angle_deg == 0 ? 360.0 : clause.angle_deg) * kDeg *
                 (clause.rotation == Rotation::kClockwise ? -1.0 : 1.0);
     radius = animator.nuisance(1000, 1500);
     path_length = std::abs(arc_angle) * radius;
-    steps = std::max(3, static_cast<int>(std::lround(path_length / (speed * style.step_period))) + 1);
+    steps =
+        std::max(3, static_cast<int>(std::lround(path_length / (speed * style.step_period))) + 1);
   } else {
     if (steps == 0) steps = sideways ? 2 * uniform_int(rng, 2, 4) : uniform_int(rng, 4, 8);
-    if (sideways && steps % 2 != 0) throw std::invalid_argument("sideways walking takes an even number of steps");
+    if (sideways && steps % 2 != 0)
+      throw std::invalid_argument("sideways walking takes an even number of steps");
     if (steps < 2) throw std::invalid_argument("locomotion needs at least 2 steps");
     const double step_length = speed * style.step_period;
     path_length = sideways ? step_length * steps : step_length * (steps - 1);
@@ -487,11 +543,13 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
     return {center + rot_y(angle) * from_center, heading0 + angle};
   };
 
-  std::array<Foothold, 2> start = {foothold(origin, heading0, lateral, 1, toe_out), foothold(origin, heading0, lateral, -1, toe_out)};
+  std::array<Foothold, 2> start = {foothold(origin, heading0, lateral, 1, toe_out),
+                                   foothold(origin, heading0, lateral, -1, toe_out)};
   std::vector<Swing> swings;
   const double t0 = animator.nuisance(0.05, 0.15);
   // The first foot: the lead side for sideways steps, otherwise either.
-  const int first = sideways ? (direction == Direction::kLeft ? 0 : 1) : animator.nuisance_choice(2);
+  const int first =
+      sideways ? (direction == Direction::kLeft ? 0 : 1) : animator.nuisance_choice(2);
   for (int i = 0; i < steps; ++i) {
     Swing swing;
     swing.foot = (i % 2 == 0) ? first : 1 - first;
@@ -504,7 +562,8 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
       s = path_length * std::min(i + 1, steps - 1) / (steps - 1.0);
     }
     const auto [point, path_heading] = path_point(s);
-    swing.to = foothold(point, path_heading, lateral, kSideSign[static_cast<std::size_t>(swing.foot)], toe_out);
+    swing.to = foothold(point, path_heading, lateral,
+                        kSideSign[static_cast<std::size_t>(swing.foot)], toe_out);
     swings.push_back(swing);
   }
   const double end_time = swings.back().end + 0.35;
@@ -517,7 +576,8 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
 
 // Turning on the spot by stepping: each swing rotates one foot further.
 LocomotionPlan turn_in_place(Animator& animator, const Clause& clause, const std::string& label) {
-  const double angle = (clause.angle_deg == 0 ? 90.0 : clause.angle_deg) * kDeg * (clause.direction == Direction::kRight ? -1.0 : 1.0);
+  const double angle = (clause.angle_deg == 0 ? 90.0 : clause.angle_deg) * kDeg *
+                       (clause.direction == Direction::kRight ? -1.0 : 1.0);
   const int steps = std::max(2, static_cast<int>(std::ceil(std::abs(angle) / (60 * kDeg)))) + 1;
   GaitStyle style;
   style.step_period = animator.nuisance(0.5, 0.6);
@@ -526,7 +586,8 @@ LocomotionPlan turn_in_place(Animator& animator, const Clause& clause, const std
   const double heading0 = animator.heading();
   const Vec3 origin = animator.position();
   const double lateral = animator.stance_half_width();
-  std::array<Foothold, 2> start = {foothold(origin, heading0, lateral, 1, 5 * kDeg), foothold(origin, heading0, lateral, -1, 5 * kDeg)};
+  std::array<Foothold, 2> start = {foothold(origin, heading0, lateral, 1, 5 * kDeg),
+                                   foothold(origin, heading0, lateral, -1, 5 * kDeg)};
   // The foot on the side of the turn moves first.
   const int first = angle > 0 ? 0 : 1;
   std::vector<Swing> swings;
@@ -537,7 +598,8 @@ LocomotionPlan turn_in_place(Animator& animator, const Clause& clause, const std
     swing.start = t0 + i * style.step_period;
     swing.end = swing.start + 0.8 * style.step_period;
     const double heading = heading0 + angle * std::min(i + 1, steps - 1) / (steps - 1.0);
-    swing.to = foothold(origin, heading, lateral, kSideSign[static_cast<std::size_t>(swing.foot)], 5 * kDeg);
+    swing.to = foothold(origin, heading, lateral, kSideSign[static_cast<std::size_t>(swing.foot)],
+                        5 * kDeg);
     swings.push_back(swing);
   }
   play_footsteps(animator, start, swings, style, swings.back().end + 0.35, label);
@@ -565,14 +627,16 @@ int jump(Animator& animator, const Clause& clause, const std::string& label, boo
   const int stance = one_leg ? (clause.side == Side::kLeft ? 0 : 1) : -1;  // the leg hopped on
   const double leg = animator.builder().leg_length();
   const double crouch = one_leg ? animator.nuisance(50, 80) : animator.nuisance(120, 180);
-  const double apex = one_leg ? animator.nuisance(90, 130) : animator.nuisance(160, 240);  // feet clearance at the top
-  const double flight = 2 * std::sqrt(2 * (apex + 30) / 9810.0);                   // s, ballistic
+  const double apex = one_leg ? animator.nuisance(90, 130)
+                              : animator.nuisance(160, 240);      // feet clearance at the top
+  const double flight = 2 * std::sqrt(2 * (apex + 30) / 9810.0);  // s, ballistic
   const double prepare = one_leg ? 0.22 : animator.nuisance(0.35, 0.45);
   const double land = one_leg ? 0.2 : 0.3;
   const double cycle = prepare + flight + land;
   const double lift_time = one_leg ? 0.4 : 0.0;  // raising the free leg before the first hop
   const double duration = lift_time + count * cycle + lift_time + 0.2;
-  const double distance = forward ? animator.nuisance(400, 800) : (one_leg ? animator.nuisance(0, 150) : 0.0);
+  const double distance =
+      forward ? animator.nuisance(400, 800) : (one_leg ? animator.nuisance(0, 150) : 0.0);
   const Vec3 origin = animator.position();
   const double heading = animator.heading();
   const Vec3 facing = forward_of(heading);
@@ -610,14 +674,17 @@ int jump(Animator& animator, const Clause& clause, const std::string& label, boo
       if (one_leg && s != stance) {
         // The free leg: the foot raised behind, knee bent, held for the whole clause.
         const double raised = hold(t, 0, lift_time, duration - lift_time - 0.2, duration - 0.2);
-        foot.ankle = spot + Vec3(0, ankle_height + raised * (0.28 * leg + std::max(0.0, rise)), 0) - facing * (raised * 0.22 * leg);
+        foot.ankle = spot + Vec3(0, ankle_height + raised * (0.28 * leg + std::max(0.0, rise)), 0) -
+                     facing * (raised * 0.22 * leg);
         foot.pitch = -raised * 30 * kDeg;
       }
     }
     // Arms swing up for the take-off.
     const double arms = airborne ? 1.0 : (rise < 0 ? -0.5 * (-rise / crouch) : 0.0);
     for (int s = 0; s < 2; ++s) {
-      pose.arms[static_cast<std::size_t>(s)] = arm_from_angles((one_leg ? 15 : 35) * kDeg * arms, (one_leg ? 25 : 10) * kDeg, 25 * kDeg, kSideSign[static_cast<std::size_t>(s)]);
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles((one_leg ? 15 : 35) * kDeg * arms, (one_leg ? 25 : 10) * kDeg, 25 * kDeg,
+                          kSideSign[static_cast<std::size_t>(s)]);
     }
   });
   animator.finish_at(origin + facing * (distance * count), heading);
@@ -634,10 +701,13 @@ int wave(Animator& animator, const Clause& clause, const std::string& label) {
   const double abduction = animator.nuisance(70, 90) * kDeg;
   const double phase0 = animator.nuisance_coin() ? 0.0 : kPi;
   const bool left = clause.side == Side::kLeft || clause.side == Side::kBoth;
-  const bool right = clause.side == Side::kRight || clause.side == Side::kBoth || clause.side == Side::kNone;
+  const bool right =
+      clause.side == Side::kRight || clause.side == Side::kBoth || clause.side == Side::kNone;
   play(animator, duration, label, [&](Pose& pose, double t) {
     const double up = hold(t, 0, raise, duration - raise, duration);
-    const double waving = (t > raise && t < duration - raise) ? std::sin(2 * kPi * frequency * (t - raise) + phase0) : 0.0;
+    const double waving = (t > raise && t < duration - raise)
+                              ? std::sin(2 * kPi * frequency * (t - raise) + phase0)
+                              : 0.0;
     for (int s = 0; s < 2; ++s) {
       if (!(s == 0 ? left : right)) continue;
       const double side = kSideSign[static_cast<std::size_t>(s)];
@@ -668,8 +738,10 @@ void raise_arms(Animator& animator, const Clause& clause, const std::string& lab
     for (int s = 0; s < 2; ++s) {
       if (!(s == 0 ? left : right)) continue;
       const double side = kSideSign[static_cast<std::size_t>(s)];
-      pose.arms[static_cast<std::size_t>(s)] = sideways ? arm_from_angles(5 * kDeg, 7 * kDeg + up * (angle - 7 * kDeg), 12 * kDeg * (1 - up), side)
-                                                        : arm_from_angles(2 * kDeg + up * angle, 7 * kDeg, 12 * kDeg * (1 - up), side);
+      pose.arms[static_cast<std::size_t>(s)] =
+          sideways ? arm_from_angles(5 * kDeg, 7 * kDeg + up * (angle - 7 * kDeg),
+                                     12 * kDeg * (1 - up), side)
+                   : arm_from_angles(2 * kDeg + up * angle, 7 * kDeg, 12 * kDeg * (1 - up), side);
     }
   });
 }
@@ -687,13 +759,15 @@ void kick(Animator& animator, const Clause& clause, const std::string& label) {
     const double strike = bump(std::clamp((u - 0.25) / 0.5, 0.0, 1.0));
     const double back = u < 0.3 ? bump(u / 0.3) : 0.0;
     FootPose& foot = pose.feet[static_cast<std::size_t>(kicker)];
-    foot.ankle += facing * (reach * strike - 0.15 * leg * back) + Vec3(0, height * strike + 0.12 * leg * back, 0);
+    foot.ankle += facing * (reach * strike - 0.15 * leg * back) +
+                  Vec3(0, height * strike + 0.12 * leg * back, 0);
     foot.pitch = -25 * kDeg * strike;
     pose.lean = 3 * kDeg - 10 * kDeg * strike;
     pose.root -= facing * (40 * strike);
     for (int s = 0; s < 2; ++s) {
       const double counter = (s == kicker ? -1.0 : 1.0) * 25 * kDeg * strike;
-      pose.arms[static_cast<std::size_t>(s)] = arm_from_angles(2 * kDeg + counter, 15 * kDeg, 20 * kDeg, kSideSign[static_cast<std::size_t>(s)]);
+      pose.arms[static_cast<std::size_t>(s)] = arm_from_angles(
+          2 * kDeg + counter, 15 * kDeg, 20 * kDeg, kSideSign[static_cast<std::size_t>(s)]);
     }
   });
 }
@@ -711,8 +785,11 @@ void squat(Animator& animator, const std::string& label) {
     pose.root -= facing * (80 * d);
     pose.lean = 3 * kDeg + lean * d;
     for (int s = 0; s < 2; ++s) {
-      pose.feet[static_cast<std::size_t>(s)].yaw += kSideSign[static_cast<std::size_t>(s)] * 10 * kDeg * d;
-      pose.arms[static_cast<std::size_t>(s)] = arm_from_angles(2 * kDeg + d * 80 * kDeg - d * lean, 8 * kDeg, 12 * kDeg, kSideSign[static_cast<std::size_t>(s)]);
+      pose.feet[static_cast<std::size_t>(s)].yaw +=
+          kSideSign[static_cast<std::size_t>(s)] * 10 * kDeg * d;
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles(2 * kDeg + d * 80 * kDeg - d * lean, 8 * kDeg, 12 * kDeg,
+                          kSideSign[static_cast<std::size_t>(s)]);
     }
   });
 }
@@ -758,7 +835,9 @@ void bow(Animator& animator, const std::string& label) {
     pose.root -= facing * (60 * d);
     for (int s = 0; s < 2; ++s) {
       // Arms hang: undo the trunk's bend so they point down.
-      pose.arms[static_cast<std::size_t>(s)] = arm_from_angles(2 * kDeg - (lean + chest) * d * 0.8, 7 * kDeg, 12 * kDeg, kSideSign[static_cast<std::size_t>(s)]);
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles(2 * kDeg - (lean + chest) * d * 0.8, 7 * kDeg, 12 * kDeg,
+                          kSideSign[static_cast<std::size_t>(s)]);
     }
   });
 }
@@ -766,7 +845,8 @@ void bow(Animator& animator, const std::string& label) {
 }  // namespace
 
 const std::map<std::string, Variation>& variation_names() {
-  static const std::map<std::string, Variation> names = {{"varied", Variation::kVaried}, {"canonical", Variation::kCanonical}};
+  static const std::map<std::string, Variation> names = {{"varied", Variation::kVaried},
+                                                         {"canonical", Variation::kCanonical}};
   return names;
 }
 
@@ -813,8 +893,10 @@ double direction_speed_factor(Direction direction) {
   }
 }
 
-ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps, std::mt19937_64& rng, Variation variation) {
-  if (meaning.clauses.empty()) throw std::invalid_argument("animate: a meaning needs at least one clause");
+ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps,
+                         std::mt19937_64& rng, Variation variation) {
+  if (meaning.clauses.empty())
+    throw std::invalid_argument("animate: a meaning needs at least one clause");
   Animator animator(body, fps, rng, variation);
   ProceduralMotion result;
   animator.idle(animator.nuisance(0.3, 0.7), "idle");
@@ -824,9 +906,7 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
     ClauseRealisation realised;
     realised.first_frame = animator.frame_count();
     switch (clause.action) {
-      case Action::kStand:
-        animator.idle(animator.nuisance(1.5, 3.0), label);
-        break;
+      case Action::kStand: animator.idle(animator.nuisance(1.5, 3.0), label); break;
       case Action::kWalk:
       case Action::kJog:
       case Action::kRun:
@@ -846,34 +926,20 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
         realised.turn_deg = plan.turn_deg;
         break;
       }
-      case Action::kJump:
-        realised.repetitions = jump(animator, clause, label, false);
-        break;
-      case Action::kHop:
-        realised.repetitions = jump(animator, clause, label, true);
-        break;
-      case Action::kWave:
-        realised.repetitions = wave(animator, clause, label);
-        break;
-      case Action::kRaiseArms:
-        raise_arms(animator, clause, label);
-        break;
-      case Action::kKick:
-        kick(animator, clause, label);
-        break;
-      case Action::kSquat:
-        squat(animator, label);
-        break;
-      case Action::kKneel:
-        kneel(animator, label);
-        break;
-      case Action::kBow:
-        bow(animator, label);
-        break;
+      case Action::kJump: realised.repetitions = jump(animator, clause, label, false); break;
+      case Action::kHop: realised.repetitions = jump(animator, clause, label, true); break;
+      case Action::kWave: realised.repetitions = wave(animator, clause, label); break;
+      case Action::kRaiseArms: raise_arms(animator, clause, label); break;
+      case Action::kKick: kick(animator, clause, label); break;
+      case Action::kSquat: squat(animator, label); break;
+      case Action::kKneel: kneel(animator, label); break;
+      case Action::kBow: bow(animator, label); break;
     }
     realised.end_frame = animator.frame_count();
     result.clauses.push_back(realised);
-    animator.idle(c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7), "idle");
+    animator.idle(
+        c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7),
+        "idle");
   }
   result.motion = animator.build();
   return result;

@@ -47,8 +47,8 @@ const std::vector<JointGroup>& figure6_parts() {
       {"Arms", "arms", {Joint::kLS, Joint::kLE, Joint::kLW, Joint::kRS, Joint::kRE, Joint::kRW}},
       {"Legs",
        "legs",
-       {Joint::kLH, Joint::kLK, Joint::kLA, Joint::kLMrot, Joint::kLF, Joint::kRH, Joint::kRK, Joint::kRA, Joint::kRMrot,
-        Joint::kRF}},
+       {Joint::kLH, Joint::kLK, Joint::kLA, Joint::kLMrot, Joint::kLF, Joint::kRH, Joint::kRK,
+        Joint::kRA, Joint::kRMrot, Joint::kRF}},
   };
   return parts;
 }
@@ -65,25 +65,30 @@ double SampleErrors::ape_mm(const JointGroup& group) const {
   return sum / static_cast<double>(group.joints.size());
 }
 
-Eigen::Matrix<double, Eigen::Dynamic, kit::kJointCount> joint_errors_mm(const Motion& truth, const Motion& generated,
+Eigen::Matrix<double, Eigen::Dynamic, kit::kJointCount> joint_errors_mm(const Motion& truth,
+                                                                        const Motion& generated,
                                                                         const std::string& where) {
   truth.validate(where + ": ground truth");
   generated.validate(where + ": generated motion");
   if (truth.fps() != generated.fps()) {
-    throw InputError(where, "ground truth at " + std::to_string(truth.fps()) + " fps, generated motion at " +
-                                std::to_string(generated.fps()) + " fps (compare motions at one frame rate)");
+    throw InputError(where, "ground truth at " + std::to_string(truth.fps()) +
+                                " fps, generated motion at " + std::to_string(generated.fps()) +
+                                " fps (compare motions at one frame rate)");
   }
   const int frames = std::min(truth.frame_count(), generated.frame_count());
   Eigen::Matrix<double, Eigen::Dynamic, kit::kJointCount> errors(frames, kit::kJointCount);
   for (int f = 0; f < frames; ++f) {
-    for (int j = 0; j < kit::kJointCount; ++j) errors(f, j) = (generated.joint(f, j) - truth.joint(f, j)).norm();
+    for (int j = 0; j < kit::kJointCount; ++j)
+      errors(f, j) = (generated.joint(f, j) - truth.joint(f, j)).norm();
   }
   return errors;
 }
 
-PositionErrors::PositionErrors(std::vector<double> pck_thresholds_mm) : thresholds_(std::move(pck_thresholds_mm)) {
+PositionErrors::PositionErrors(std::vector<double> pck_thresholds_mm)
+    : thresholds_(std::move(pck_thresholds_mm)) {
   for (const double t : thresholds_) {
-    if (!(std::isfinite(t) && t > 0)) throw InputError("PCK thresholds", "every threshold must be a positive number of mm");
+    if (!(std::isfinite(t) && t > 0))
+      throw InputError("PCK thresholds", "every threshold must be a positive number of mm");
   }
   frame_error_sums_.resize(0, kit::kJointCount);
 }
@@ -93,7 +98,8 @@ void PositionErrors::add(const Motion& truth, const Motion& generated, const std
   const auto frames = errors.rows();
   SampleErrors sample;
   sample.frames = static_cast<int>(frames);
-  for (int j = 0; j < kit::kJointCount; ++j) sample.joint_ape_mm[static_cast<std::size_t>(j)] = errors.col(j).mean();
+  for (int j = 0; j < kit::kJointCount; ++j)
+    sample.joint_ape_mm[static_cast<std::size_t>(j)] = errors.col(j).mean();
   const double pairs = static_cast<double>(errors.size());
   for (const double threshold : thresholds_) {
     sample.pck.push_back(static_cast<double>((errors.array() <= threshold).count()) / pairs);
@@ -127,7 +133,8 @@ std::vector<double> PositionErrors::sample_ape_mm(const JointGroup& group) const
 std::vector<double> PositionErrors::pck() const {
   std::vector<double> shares(thresholds_.size(), samples_.empty() ? kNaN : 0.0);
   for (const SampleErrors& sample : samples_) {
-    for (std::size_t i = 0; i < thresholds_.size(); ++i) shares[i] += sample.pck[i] / static_cast<double>(samples_.size());
+    for (std::size_t i = 0; i < thresholds_.size(); ++i)
+      shares[i] += sample.pck[i] / static_cast<double>(samples_.size());
   }
   return shares;
 }
@@ -137,7 +144,8 @@ std::vector<double> PositionErrors::ape_over_time_mm(const JointGroup& group) co
   for (std::size_t f = 0; f < curve.size(); ++f) {
     double sum = 0;
     for (const int j : group.joints) sum += frame_error_sums_(static_cast<Eigen::Index>(f), j);
-    curve[f] = sum / static_cast<double>(group.joints.size()) / static_cast<double>(frame_samples_[f]);
+    curve[f] =
+        sum / static_cast<double>(group.joints.size()) / static_cast<double>(frame_samples_[f]);
   }
   return curve;
 }

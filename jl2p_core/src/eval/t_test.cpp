@@ -53,7 +53,8 @@ double regularized_incomplete_beta(double a, double b, double x) {
   if (!(a > 0 && b > 0 && x >= 0 && x <= 1)) return kNaN;
   if (x == 0 || x == 1) return x;
   // x^a (1-x)^b / (a B(a, b)), in logarithms.
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  const double log_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
   if (x < (a + 1) / (a + b + 2)) return std::exp(log_front) * incomplete_beta_fraction(a, b, x) / a;
   // Symmetry I_x(a, b) = 1 - I_{1-x}(b, a), where the fraction converges.
   return 1 - std::exp(log_front) * incomplete_beta_fraction(b, a, 1 - x) / b;
@@ -69,10 +70,12 @@ double student_t_cdf(double t, double dof) {
 
 PairedTTest paired_t_test(std::span<const double> a, std::span<const double> b) {
   if (a.size() != b.size()) {
-    throw InputError("paired t-test", std::to_string(a.size()) + " and " + std::to_string(b.size()) +
+    throw InputError("paired t-test", std::to_string(a.size()) + " and " +
+                                          std::to_string(b.size()) +
                                           " values (the samples must pair up)");
   }
-  if (a.size() < 2) throw InputError("paired t-test", "needs at least 2 pairs, got " + std::to_string(a.size()));
+  if (a.size() < 2)
+    throw InputError("paired t-test", "needs at least 2 pairs, got " + std::to_string(a.size()));
   PairedTTest test;
   test.pairs = a.size();
   const double n = static_cast<double>(a.size());
@@ -92,7 +95,9 @@ PairedTTest paired_t_test(std::span<const double> a, std::span<const double> b) 
   test.dof = n - 1;
   const double standard_error = std::sqrt(squares / test.dof / n);
   if (standard_error == 0) {
-    test.t = test.mean_difference == 0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), test.mean_difference);
+    test.t = test.mean_difference == 0
+                 ? 0.0
+                 : std::copysign(std::numeric_limits<double>::infinity(), test.mean_difference);
   } else {
     test.t = test.mean_difference / standard_error;
   }

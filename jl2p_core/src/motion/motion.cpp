@@ -6,7 +6,8 @@
 
 namespace jl2p {
 
-Motion::Motion(int frame_count, double fps) : positions_(Positions::Zero(frame_count, 63)), fps_(fps) {}
+Motion::Motion(int frame_count, double fps)
+    : positions_(Positions::Zero(frame_count, 63)), fps_(fps) {}
 
 Motion::Motion(Positions positions, double fps) : positions_(std::move(positions)), fps_(fps) {}
 

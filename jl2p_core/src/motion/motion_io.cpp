@@ -56,7 +56,8 @@ double csv_fps(const NumericTable& table) {
     throw InputError(table.source, "no 'fps: F' comment and no time_s column: frame rate unknown");
   }
   if (table.rows.size() < 2) {
-    throw InputError(table.source, "no 'fps: F' comment and fewer than 2 frames: frame rate unknown");
+    throw InputError(table.source,
+                     "no 'fps: F' comment and fewer than 2 frames: frame rate unknown");
   }
   const std::size_t time = table.column_index("time_s");
   const double step = table.rows[1][time] - table.rows[0][time];
@@ -88,13 +89,14 @@ void write_motion_csv(std::ostream& out, const Motion& motion) {
     for (int a = 0; a < 3; ++a) columns.push_back(motion_csv_column(j, a));
   }
   CsvWriter writer(out, std::move(columns),
-                   {"jl2p motion; units: mm, seconds; y up, floor at y = 0; " + std::string(kFpsKey) +
-                    " " + format_number(motion.fps())});
+                   {"jl2p motion; units: mm, seconds; y up, floor at y = 0; " +
+                    std::string(kFpsKey) + " " + format_number(motion.fps())});
   std::array<double, 2 + 3 * kit::kJointCount> row{};
   for (int f = 0; f < motion.frame_count(); ++f) {
     row[0] = f;
     row[1] = motion.time_s(f);
-    for (int c = 0; c < 3 * kit::kJointCount; ++c) row[static_cast<std::size_t>(2 + c)] = motion.positions()(f, c);
+    for (int c = 0; c < 3 * kit::kJointCount; ++c)
+      row[static_cast<std::size_t>(2 + c)] = motion.positions()(f, c);
     writer.row(row);
   }
 }
@@ -103,7 +105,8 @@ Motion parse_motion_csv(std::string_view text, const std::string& source) {
   const NumericTable table = parse_numeric_csv(text, source);
   std::array<std::size_t, 3 * kit::kJointCount> columns{};
   for (int j = 0; j < kit::kJointCount; ++j) {
-    for (int a = 0; a < 3; ++a) columns[static_cast<std::size_t>(3 * j + a)] = table.column_index(motion_csv_column(j, a));
+    for (int a = 0; a < 3; ++a)
+      columns[static_cast<std::size_t>(3 * j + a)] = table.column_index(motion_csv_column(j, a));
   }
   const double fps = csv_fps(table);
   Motion motion(static_cast<int>(table.rows.size()), fps);
@@ -122,7 +125,8 @@ Motion parse_motion_csv(std::string_view text, const std::string& source) {
   }
   for (std::size_t f = 0; f < table.rows.size(); ++f) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      motion.positions()(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(c)) = table.rows[f][columns[c]];
+      motion.positions()(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(c)) =
+          table.rows[f][columns[c]];
     }
   }
   motion.validate(source);
@@ -153,14 +157,16 @@ void write_motion_json(std::ostream& out, const Motion& motion) {
 
 namespace {
 
-const nlohmann::json& json_member(const nlohmann::json& object, const char* key, const std::string& source) {
+const nlohmann::json& json_member(const nlohmann::json& object, const char* key,
+                                  const std::string& source) {
   const auto it = object.find(key);
   if (it == object.end()) throw InputError(source, "missing key '" + std::string(key) + "'");
   return *it;
 }
 
 double json_number(const nlohmann::json& value, const std::string& where) {
-  if (!value.is_number()) throw InputError(where, "expected a number, got " + std::string(value.type_name()));
+  if (!value.is_number())
+    throw InputError(where, "expected a number, got " + std::string(value.type_name()));
   const double number = value.get<double>();
   if (!std::isfinite(number)) throw InputError(where, "not a finite number");
   return number;
@@ -183,7 +189,8 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
   const auto& version = json_member(doc, "version", source);
   if (!version.is_number_integer() || version.get<int>() < 1 || version.get<int>() > kJsonVersion) {
     throw InputError(source + ": version", "unsupported version " + version.dump() +
-                                               " (this build reads 1.." + std::to_string(kJsonVersion) + ")");
+                                               " (this build reads 1.." +
+                                               std::to_string(kJsonVersion) + ")");
   }
   const auto& units = json_member(doc, "units", source);
   if (!units.is_string() || units.get<std::string>() != "mm") {
@@ -196,8 +203,9 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
   const double fps = json_number(json_member(doc, "fps", source), source + ": fps");
   const auto& joints = json_member(doc, "joints", source);
   if (!joints.is_array() || joints.size() != kit::kJointCount) {
-    throw InputError(source + ": joints", "expected an array of the " + std::to_string(kit::kJointCount) +
-                                              " KIT joint names");
+    throw InputError(
+        source + ": joints",
+        "expected an array of the " + std::to_string(kit::kJointCount) + " KIT joint names");
   }
   std::array<int, kit::kJointCount> joint_of_slot{};
   std::array<bool, kit::kJointCount> seen{};
@@ -205,7 +213,8 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
     const std::string where = source + ": joints[" + std::to_string(i) + "]";
     if (!joints[i].is_string()) throw InputError(where, "expected a joint name");
     const int joint = kit::joint_index(joints[i].get<std::string>(), where);
-    if (seen[static_cast<std::size_t>(joint)]) throw InputError(where, "joint '" + joints[i].get<std::string>() + "' listed twice");
+    if (seen[static_cast<std::size_t>(joint)])
+      throw InputError(where, "joint '" + joints[i].get<std::string>() + "' listed twice");
     seen[static_cast<std::size_t>(joint)] = true;
     joint_of_slot[i] = joint;
   }
@@ -215,12 +224,14 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const std::string where = source + ": frames[" + std::to_string(f) + "]";
     if (!frames[f].is_array() || frames[f].size() != 3 * kit::kJointCount) {
-      throw InputError(where, "expected an array of " + std::to_string(3 * kit::kJointCount) + " numbers");
+      throw InputError(where,
+                       "expected an array of " + std::to_string(3 * kit::kJointCount) + " numbers");
     }
     for (std::size_t slot = 0; slot < kit::kJointCount; ++slot) {
       for (std::size_t a = 0; a < 3; ++a) {
         const std::size_t i = 3 * slot + a;
-        motion.positions()(static_cast<Eigen::Index>(f), 3 * joint_of_slot[slot] + static_cast<Eigen::Index>(a)) =
+        motion.positions()(static_cast<Eigen::Index>(f),
+                           3 * joint_of_slot[slot] + static_cast<Eigen::Index>(a)) =
             json_number(frames[f][i], where + "[" + std::to_string(i) + "]");
       }
     }
@@ -244,32 +255,26 @@ Motion read_motion_file(const std::filesystem::path& path) {
   const MotionFileFormat format = motion_file_format(path);
   const std::string text = read_file(path);
   switch (format) {
-    case MotionFileFormat::kCsv:
-      return parse_motion_csv(text, path.string());
-    case MotionFileFormat::kJson:
-      return parse_motion_json(text, path.string());
-    case MotionFileFormat::kBvh:
-      return parse_motion_bvh(text, path.string());
+    case MotionFileFormat::kCsv: return parse_motion_csv(text, path.string());
+    case MotionFileFormat::kJson: return parse_motion_json(text, path.string());
+    case MotionFileFormat::kBvh: return parse_motion_bvh(text, path.string());
   }
   throw InputError(path.string(), "unknown motion file format");
 }
 
-void write_motion_file(const std::filesystem::path& path, const Motion& motion, Overwrite overwrite) {
+void write_motion_file(const std::filesystem::path& path, const Motion& motion,
+                       Overwrite overwrite) {
   const MotionFileFormat format = motion_file_format(path);
   motion.validate("motion for " + path.string());
   write_file_atomically(path, overwrite, [&](std::ostream& out) {
     switch (format) {
-      case MotionFileFormat::kCsv:
-        write_motion_csv(out, motion);
-        break;
-      case MotionFileFormat::kJson:
-        write_motion_json(out, motion);
-        break;
+      case MotionFileFormat::kCsv: write_motion_csv(out, motion); break;
+      case MotionFileFormat::kJson: write_motion_json(out, motion); break;
       case MotionFileFormat::kBvh: {
         const BvhExportStats stats = write_motion_bvh(out, motion);
         if (stats.max_error_mm > 1.0) {
-          log_warn(path.string(), ": the BVH reproduces the motion only within ", stats.max_error_mm,
-                   " mm (its bone lengths vary over time)");
+          log_warn(path.string(), ": the BVH reproduces the motion only within ",
+                   stats.max_error_mm, " mm (its bone lengths vary over time)");
         }
         break;
       }

@@ -14,12 +14,14 @@ constexpr double kZeroVariance = 1e-30;
 
 }  // namespace
 
-FeatureNormaliser::FeatureNormaliser(Eigen::Matrix<double, 1, kFeatureDim> mean, Eigen::Matrix<double, 1, kFeatureDim> variance)
+FeatureNormaliser::FeatureNormaliser(Eigen::Matrix<double, 1, kFeatureDim> mean,
+                                     Eigen::Matrix<double, 1, kFeatureDim> variance)
     : mean_(std::move(mean)), variance_(std::move(variance)) {
   for (int d = 0; d < kFeatureDim; ++d) {
     if (!std::isfinite(mean_(d)) || !std::isfinite(variance_(d)) || variance_(d) < 0) {
-      throw InputError("normaliser", "dimension " + feature_names()[static_cast<std::size_t>(d)] +
-                                         ": mean and variance must be finite and the variance >= 0");
+      throw InputError("normaliser",
+                       "dimension " + feature_names()[static_cast<std::size_t>(d)] +
+                           ": mean and variance must be finite and the variance >= 0");
     }
     if (variance_(d) == 0) variance_(d) = kZeroVariance;
   }
@@ -36,7 +38,8 @@ FeatureNormaliser FeatureNormaliser::fit(const std::vector<FeatureMatrix>& split
   if (count == 0) throw InputError("normaliser", "the training split has no frames to fit on");
   const Eigen::Matrix<double, 1, kFeatureDim> mean = sum / count;
   Eigen::Matrix<double, 1, kFeatureDim> squares = Eigen::Matrix<double, 1, kFeatureDim>::Zero();
-  for (const auto& features : split) squares += (features.rowwise() - mean).array().square().matrix().colwise().sum();
+  for (const auto& features : split)
+    squares += (features.rowwise() - mean).array().square().matrix().colwise().sum();
   return FeatureNormaliser(mean, squares / count);
 }
 
@@ -60,13 +63,16 @@ void FeatureNormaliser::write(BinaryWriter& writer) const {
 
 FeatureNormaliser FeatureNormaliser::read(BinaryReader& reader) {
   const auto dim = reader.get<std::uint32_t>("normaliser dimension");
-  if (dim != kFeatureDim) reader.fail("normaliser has " + std::to_string(dim) + " dimensions, expected 68");
+  if (dim != kFeatureDim)
+    reader.fail("normaliser has " + std::to_string(dim) + " dimensions, expected 68");
   const auto mean = reader.get_array<double>("normaliser mean");
   const auto variance = reader.get_array<double>("normaliser variance");
-  if (mean.size() != kFeatureDim || variance.size() != kFeatureDim) reader.fail("normaliser arrays are not 68 long");
+  if (mean.size() != kFeatureDim || variance.size() != kFeatureDim)
+    reader.fail("normaliser arrays are not 68 long");
   try {
-    return FeatureNormaliser(Eigen::Map<const Eigen::Matrix<double, 1, kFeatureDim>>(mean.data()),
-                             Eigen::Map<const Eigen::Matrix<double, 1, kFeatureDim>>(variance.data()));
+    return FeatureNormaliser(
+        Eigen::Map<const Eigen::Matrix<double, 1, kFeatureDim>>(mean.data()),
+        Eigen::Map<const Eigen::Matrix<double, 1, kFeatureDim>>(variance.data()));
   } catch (const InputError& e) {
     reader.fail(e.what());
   }

@@ -17,8 +17,8 @@ int joint_index(std::string_view name, std::string_view where) {
   if (const auto j = find_joint(name)) return *j;
   std::string names;
   for (const auto n : kJointNames) names += (names.empty() ? "" : ", ") + std::string(n);
-  throw InputError(std::string(where),
-                   "unknown KIT joint '" + std::string(name) + "' (expected one of: " + names + ")");
+  throw InputError(std::string(where), "unknown KIT joint '" + std::string(name) +
+                                           "' (expected one of: " + names + ")");
 }
 
 }  // namespace jl2p::kit

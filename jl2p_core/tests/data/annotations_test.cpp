@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/util/error.hpp"
-#include "jl2p/testing/input_error.hpp"
 
 namespace jl2p {
 namespace {
@@ -41,10 +41,13 @@ TEST(Annotations, RoundTripKeepsTextsTimesAndMeanings) {
   AnnotatedMotion& motion = table["s00007"];
   motion.path = "synthetic";
   motion.duration_s = 4.5;
-  motion.annotations = {{"s00007_0", "A person walks 4 steps forward, then turns around.", 0.0, 4.5}};
+  motion.annotations = {
+      {"s00007_0", "A person walks 4 steps forward, then turns around.", 0.0, 4.5}};
   Meaning meaning;
-  meaning.clauses.push_back({Action::kWalk, Direction::kForward, Speed::kSlow, 4, Side::kNone, 0, Rotation::kNone});
-  meaning.clauses.push_back({Action::kTurn, Direction::kLeft, Speed::kNone, 0, Side::kNone, 180, Rotation::kNone});
+  meaning.clauses.push_back(
+      {Action::kWalk, Direction::kForward, Speed::kSlow, 4, Side::kNone, 0, Rotation::kNone});
+  meaning.clauses.push_back(
+      {Action::kTurn, Direction::kLeft, Speed::kNone, 0, Side::kNone, 180, Rotation::kNone});
   motion.meaning = meaning;
   const AnnotationTable back = parse_annotations(annotations_to_json(table), "a.json");
   ASSERT_EQ(back.size(), 1u);
@@ -58,17 +61,26 @@ TEST(Annotations, RoundTripKeepsTextsTimesAndMeanings) {
 
 TEST(Annotations, BadFilesNameTheKeyPath) {
   EXPECT_EQ(annotations_error("[]"), "a.json: expected a JSON object of motions keyed by id");
-  EXPECT_EQ(annotations_error(R"({"01": {"annotations": []}})"), "a.json: 01: missing key 'duration'");
-  EXPECT_EQ(annotations_error(R"({"01": {"duration": 2, "annotations": [{"text": "x", "start": 0, "end": -1}]}})"),
-            "a.json: 01.annotations[0].end: time must be a finite number >= 0");
-  EXPECT_EQ(annotations_error(R"({"01": {"duration": 2, "annotations": [{"text": 5, "start": 0, "end": 1}]}})"),
+  EXPECT_EQ(annotations_error(R"({"01": {"annotations": []}})"),
+            "a.json: 01: missing key 'duration'");
+  EXPECT_EQ(
+      annotations_error(
+          R"({"01": {"duration": 2, "annotations": [{"text": "x", "start": 0, "end": -1}]}})"),
+      "a.json: 01.annotations[0].end: time must be a finite number >= 0");
+  EXPECT_EQ(annotations_error(
+                R"({"01": {"duration": 2, "annotations": [{"text": 5, "start": 0, "end": 1}]}})"),
             "a.json: 01.annotations[0].text: expected a string, got number");
-  EXPECT_EQ(annotations_error(R"({"01": {"duration": 2, "annotations": [{"text": "x", "start": 1.5, "end": 1}]}})")
-                .rfind("a.json: 01.annotations[0].end: ends before it starts", 0),
-            0u);
-  EXPECT_EQ(annotations_error(R"({"01": {"duration": 2, "annotations": [], "labels": {"clauses": [{"action": "fly"}]}}})"),
-            "a.json: 01.labels.clauses[0].action: unknown action 'fly'");
-  EXPECT_NE(annotations_error(R"({"01": {"duration": )").find("a.json: invalid JSON"), std::string::npos);
+  EXPECT_EQ(
+      annotations_error(
+          R"({"01": {"duration": 2, "annotations": [{"text": "x", "start": 1.5, "end": 1}]}})")
+          .rfind("a.json: 01.annotations[0].end: ends before it starts", 0),
+      0u);
+  EXPECT_EQ(
+      annotations_error(
+          R"({"01": {"duration": 2, "annotations": [], "labels": {"clauses": [{"action": "fly"}]}}})"),
+      "a.json: 01.labels.clauses[0].action: unknown action 'fly'");
+  EXPECT_NE(annotations_error(R"({"01": {"duration": )").find("a.json: invalid JSON"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ TEST(Checker, AgreesWithTheCorpusOwnLabels) {
     const CheckResult stated = check_meaning(sample.motion.motion, sample.text.stated);
     agree_stated += stated.satisfied;
     agree_full += check_meaning(sample.motion.motion, sample.full).satisfied;
-    if (!stated.satisfied && failures.size() < 2000) failures += sample.text.sentence + " -> " + stated.reason + "\n";
+    if (!stated.satisfied && failures.size() < 2000)
+      failures += sample.text.sentence + " -> " + stated.reason + "\n";
   }
   EXPECT_GE(agree_stated, 0.98 * kSamples) << failures;
   EXPECT_GE(agree_full, 0.98 * kSamples);
@@ -36,12 +37,18 @@ std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
   Clause& c = wrong.clauses.front();
   switch (attribute) {
     case 0:
-      if (c.direction == Direction::kForward) c.direction = Direction::kBackward;
-      else if (c.direction == Direction::kBackward) c.direction = Direction::kForward;
-      else if (c.direction == Direction::kLeft) c.direction = Direction::kRight;
-      else if (c.direction == Direction::kRight) c.direction = Direction::kLeft;
-      else if (c.direction == Direction::kInPlace) c.direction = Direction::kForward;
-      else return std::nullopt;
+      if (c.direction == Direction::kForward)
+        c.direction = Direction::kBackward;
+      else if (c.direction == Direction::kBackward)
+        c.direction = Direction::kForward;
+      else if (c.direction == Direction::kLeft)
+        c.direction = Direction::kRight;
+      else if (c.direction == Direction::kRight)
+        c.direction = Direction::kLeft;
+      else if (c.direction == Direction::kInPlace)
+        c.direction = Direction::kForward;
+      else
+        return std::nullopt;
       return wrong;
     case 1:
       if (c.side == Side::kNone) return std::nullopt;
@@ -57,7 +64,8 @@ std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
       return wrong;
     case 4:
       if (c.rotation == Rotation::kNone) return std::nullopt;
-      c.rotation = c.rotation == Rotation::kClockwise ? Rotation::kCounterClockwise : Rotation::kClockwise;
+      c.rotation =
+          c.rotation == Rotation::kClockwise ? Rotation::kCounterClockwise : Rotation::kClockwise;
       return wrong;
     case 5:
       if (c.action != Action::kTurn) return std::nullopt;
@@ -65,9 +73,11 @@ std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
       return wrong;
     default: {
       // Another action, no attributes (walk, jog and run are told apart by speed: skip those).
-      const bool locomotion = c.action == Action::kWalk || c.action == Action::kJog || c.action == Action::kRun || c.action == Action::kCircle;
-      for (const Action other : {Action::kStand, Action::kJump, Action::kWave, Action::kSquat, Action::kKneel, Action::kBow,
-                                 Action::kKick, Action::kRaiseArms, Action::kTurn, Action::kHop, Action::kWalk}) {
+      const bool locomotion = c.action == Action::kWalk || c.action == Action::kJog ||
+                              c.action == Action::kRun || c.action == Action::kCircle;
+      for (const Action other : {Action::kStand, Action::kJump, Action::kWave, Action::kSquat,
+                                 Action::kKneel, Action::kBow, Action::kKick, Action::kRaiseArms,
+                                 Action::kTurn, Action::kHop, Action::kWalk}) {
         if (other == c.action || (locomotion && other == Action::kWalk)) continue;
         Clause replaced;
         replaced.action = other;
@@ -104,12 +114,15 @@ TEST(Checker, RejectsLabelsThatContradictTheMotion) {
 TEST(Checker, TwoClausesMustHappenInOrder) {
   for (int i = 0; i < 200; ++i) {
     const SynthSample sample = synth_sample(9, static_cast<std::uint64_t>(i), 12.5);
-    if (sample.full.clauses.size() != 2 || sample.full.clauses[0].action == sample.full.clauses[1].action) continue;
+    if (sample.full.clauses.size() != 2 ||
+        sample.full.clauses[0].action == sample.full.clauses[1].action)
+      continue;
     Meaning swapped = sample.full;
     std::swap(swapped.clauses[0], swapped.clauses[1]);
     EXPECT_TRUE(check_meaning(sample.motion.motion, sample.full).satisfied) << sample.text.sentence;
     // Swapped clauses can only pass if each clause also fits the other's part (e.g. stand).
-    const bool either_stands = sample.full.clauses[0].action == Action::kStand || sample.full.clauses[1].action == Action::kStand;
+    const bool either_stands = sample.full.clauses[0].action == Action::kStand ||
+                               sample.full.clauses[1].action == Action::kStand;
     if (!either_stands) {
       EXPECT_FALSE(check_meaning(sample.motion.motion, swapped).satisfied) << sample.text.sentence;
     }
@@ -118,22 +131,26 @@ TEST(Checker, TwoClausesMustHappenInOrder) {
 
 TEST(Checker, RealKitWalkIsAForwardWalk) {
   JL2P_REQUIRE_SHARED_DATA(data);
-  const Motion walk = subsample(kit_motion_from_mmm(load_mmm_model(data / "kit-ml/mmm_reference_model.xml"),
-                                                    load_mmm_motion(data / "kit-ml/00001_mmm.xml"), KitScale::kSubjectHeight, "00001"),
-                                8);
+  const Motion walk =
+      subsample(kit_motion_from_mmm(load_mmm_model(data / "kit-ml/mmm_reference_model.xml"),
+                                    load_mmm_motion(data / "kit-ml/00001_mmm.xml"),
+                                    KitScale::kSubjectHeight, "00001"),
+                8);
   const BodyEstimate body = estimate_body(walk);
   const MotionMeasurements m = measure(walk, 0, walk.frame_count(), body);
   EXPECT_NEAR(m.forward_mm, 1360.0, 100.0);
   EXPECT_GE(m.lifts[0] + m.lifts[1], 3);
   EXPECT_LT(std::abs(m.turn_deg), 20.0);
   Meaning forward;
-  forward.clauses.push_back({Action::kWalk, Direction::kForward, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone});
+  forward.clauses.push_back(
+      {Action::kWalk, Direction::kForward, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone});
   EXPECT_TRUE(check_meaning(walk, forward).satisfied) << check_meaning(walk, forward).reason;
   Meaning backward = forward;
   backward.clauses[0].direction = Direction::kBackward;
   EXPECT_FALSE(check_meaning(walk, backward).satisfied);
   // Through the features and back (as generated motion arrives) the verdict is the same.
-  EXPECT_TRUE(check_meaning(features_to_motion(motion_to_features(walk), walk.fps()), forward).satisfied);
+  EXPECT_TRUE(
+      check_meaning(features_to_motion(motion_to_features(walk), walk.fps()), forward).satisfied);
 }
 
 }  // namespace

@@ -25,11 +25,14 @@ DatasetSplit small_split() {
   FeatureMatrix a = FeatureMatrix::Random(5, kFeatureDim) * 100;
   FeatureMatrix b = FeatureMatrix::Random(3, kFeatureDim);
   Meaning meaning;
-  meaning.clauses.push_back({Action::kWave, Direction::kNone, Speed::kNone, 3, Side::kLeft, 0, Rotation::kNone});
+  meaning.clauses.push_back(
+      {Action::kWave, Direction::kNone, Speed::kNone, 3, Side::kLeft, 0, Rotation::kNone});
   split.add_motion("m0", a, std::nullopt);
   split.add_motion("m1", b, meaning);
-  split.sentences.push_back({"A person walks.", 0, 0.0, 0.32, split.vocabulary.encode(text::tokenize("A person walks."))});
-  split.sentences.push_back({"A person waves twice.", 1, 0.0, 0.16, split.vocabulary.encode(text::tokenize("A person waves twice."))});
+  split.sentences.push_back({"A person walks.", 0, 0.0, 0.32,
+                             split.vocabulary.encode(text::tokenize("A person walks."))});
+  split.sentences.push_back({"A person waves twice.", 1, 0.0, 0.16,
+                             split.vocabulary.encode(text::tokenize("A person waves twice."))});
   return split;
 }
 
@@ -52,7 +55,8 @@ TEST(Dataset, SavesAndLoadsEverythingExactly) {
   ASSERT_EQ(back.sentences.size(), 2u);
   EXPECT_EQ(back.sentences[1].text, "A person waves twice.");
   EXPECT_EQ(back.sentences[1].tokens, split.sentences[1].tokens);
-  EXPECT_EQ(back.sentences[1].tokens.back(), text::Vocabulary::kUnk);  // "twice" is not in the vocabulary
+  EXPECT_EQ(back.sentences[1].tokens.back(),
+            text::Vocabulary::kUnk);  // "twice" is not in the vocabulary
 }
 
 TEST(Dataset, DamagedOrInconsistentFilesAreRefused) {
@@ -61,7 +65,8 @@ TEST(Dataset, DamagedOrInconsistentFilesAreRefused) {
   split.save(dir / "ok.jl2pds", Overwrite::kRefuse);
   // Truncated: the container's size check.
   std::filesystem::copy_file(dir / "ok.jl2pds", dir / "short.jl2pds");
-  std::filesystem::resize_file(dir / "short.jl2pds", std::filesystem::file_size(dir / "ok.jl2pds") - 10);
+  std::filesystem::resize_file(dir / "short.jl2pds",
+                               std::filesystem::file_size(dir / "ok.jl2pds") - 10);
   EXPECT_THROW(DatasetSplit::load(dir / "short.jl2pds"), InputError);
   // A flipped byte: the checksum.
   std::string bytes = read_file(dir / "ok.jl2pds");
@@ -75,7 +80,8 @@ TEST(Dataset, DamagedOrInconsistentFilesAreRefused) {
     DatasetSplit::load(dir / "token.jl2pds");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("token id 99 outside the vocabulary"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("token id 99 outside the vocabulary"), std::string::npos)
+        << e.what();
   }
   split = small_split();
   split.sentences[1].motion = 7;
@@ -103,17 +109,20 @@ TEST(Corpus, SyntheticSplitsAreDisjointSeededAndCompositional) {
     total += splits[name].motions.size();
   }
   EXPECT_EQ(total, 240u);
-  const double non_compositional = static_cast<double>(240 - splits["test_compositional"].motions.size());
+  const double non_compositional =
+      static_cast<double>(240 - splits["test_compositional"].motions.size());
   EXPECT_NEAR(static_cast<double>(splits["test"].motions.size()) / non_compositional, 0.2, 0.02);
   EXPECT_NEAR(static_cast<double>(splits["val"].motions.size()) / non_compositional, 0.08, 0.02);
   EXPECT_GT(splits["test_compositional"].motions.size(), 5u);
   // Training data never shows a held-out combination; the compositional split only those.
   for (std::size_t i = 0; i < splits["train"].motions.size(); ++i) {
-    const SynthSample sample = synth_sample(5, std::stoull(splits["train"].motions[i].id.substr(1)), 12.5);
+    const SynthSample sample =
+        synth_sample(5, std::stoull(splits["train"].motions[i].id.substr(1)), 12.5);
     EXPECT_FALSE(is_held_out_combination(sample.full)) << sample.text.sentence;
   }
-  for (const auto& m : splits["test_compositional"].motions) EXPECT_TRUE(is_held_out_combination(*m.meaning) ||
-                                                                        is_held_out_combination(synth_sample(5, std::stoull(m.id.substr(1)), 12.5).full));
+  for (const auto& m : splits["test_compositional"].motions)
+    EXPECT_TRUE(is_held_out_combination(*m.meaning) ||
+                is_held_out_combination(synth_sample(5, std::stoull(m.id.substr(1)), 12.5).full));
   // One sentence per motion, tokens from the train vocabulary, features as the corpus rate.
   const DatasetSplit& train = splits["train"];
   EXPECT_EQ(train.sentences.size(), train.motions.size());
@@ -125,7 +134,8 @@ TEST(Corpus, SyntheticSplitsAreDisjointSeededAndCompositional) {
   write_synthetic_corpus(dir / "b", 240, 5, options, 1, Overwrite::kRefuse);
   EXPECT_EQ(read_file(dir / "a/train.jl2pds"), read_file(dir / "b/train.jl2pds"));
   EXPECT_EQ(read_file(dir / "a/annotations.json"), read_file(dir / "b/annotations.json"));
-  EXPECT_THROW(write_synthetic_corpus(dir / "a", 10, 5, options, 1, Overwrite::kRefuse), InputError);
+  EXPECT_THROW(write_synthetic_corpus(dir / "a", 10, 5, options, 1, Overwrite::kRefuse),
+               InputError);
 }
 
 TEST(Corpus, RandomSplitsFollowTheFractions) {

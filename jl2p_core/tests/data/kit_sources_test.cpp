@@ -8,11 +8,11 @@
 #include "jl2p/data/kit_release.hpp"
 #include "jl2p/data/npy.hpp"
 #include "jl2p/motion/resample.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
-#include "jl2p/testing/input_error.hpp"
 
 namespace jl2p {
 namespace {
@@ -22,14 +22,17 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-std::string error_of(const std::function<void()>& action) { return testing::input_error_of(action); }
+std::string error_of(const std::function<void()>& action) {
+  return testing::input_error_of(action);
+}
 
 TEST(KitRelease, LoadsAFolderAndTheSameFilesFromAZip) {
   JL2P_REQUIRE_SHARED_DATA(data);
   testing::TempDir dir;
   const std::string xml = read_file(data / "kit-ml/00001_mmm.xml");
   write_text(dir / "release/2017/00001_mmm.xml", xml);
-  write_text(dir / "release/2017/00001_annotations.json", R"(["A person is walking forwards.", "walking"])");
+  write_text(dir / "release/2017/00001_annotations.json",
+             R"(["A person is walking forwards.", "walking"])");
   write_text(dir / "release/2017/00001_meta.json", R"({"nb_annotations": 2})");
   write_text(dir / "release/README.txt", "not a motion");
   const MmmModel model = load_mmm_model(data / "kit-ml/mmm_reference_model.xml");
@@ -41,7 +44,8 @@ TEST(KitRelease, LoadsAFolderAndTheSameFilesFromAZip) {
                               [&](KitReleaseSample&& s) { from_folder.push_back(std::move(s)); });
   ASSERT_EQ(from_folder.size(), 1u);
   EXPECT_EQ(from_folder[0].motion.frame_count(), 378);
-  EXPECT_EQ(from_folder[0].sentences, (std::vector<std::string>{"A person is walking forwards.", "walking"}));
+  EXPECT_EQ(from_folder[0].sentences,
+            (std::vector<std::string>{"A person is walking forwards.", "walking"}));
 
   // The same files in a zip, under a sub-folder.
   int code = 0;
@@ -56,7 +60,8 @@ TEST(KitRelease, LoadsAFolderAndTheSameFilesFromAZip) {
   }
   ASSERT_EQ(zip_close(archive), 0);
   std::vector<KitReleaseSample> from_zip;
-  for_each_kit_release_sample(KitReleaseFiles::open(dir / "release.zip"), model, KitScale::kSubjectHeight,
+  for_each_kit_release_sample(KitReleaseFiles::open(dir / "release.zip"), model,
+                              KitScale::kSubjectHeight,
                               [&](KitReleaseSample&& s) { from_zip.push_back(std::move(s)); });
   ASSERT_EQ(from_zip.size(), 1u);
   EXPECT_EQ(from_zip[0].motion.positions(), from_folder[0].motion.positions());
@@ -65,20 +70,24 @@ TEST(KitRelease, LoadsAFolderAndTheSameFilesFromAZip) {
   // A missing annotation file and a broken one are named.
   std::filesystem::remove(dir / "release/2017/00001_meta.json");
   EXPECT_EQ(error_of([&] {
-              for_each_kit_release_sample(KitReleaseFiles::open(dir / "release"), model, KitScale::kSubjectHeight,
-                                          [](KitReleaseSample&&) {});
+              for_each_kit_release_sample(KitReleaseFiles::open(dir / "release"), model,
+                                          KitScale::kSubjectHeight, [](KitReleaseSample&&) {});
             }),
             (dir / "release/00001_meta.json").string() + ": missing from the KIT-ML release");
   write_text(dir / "release/2017/00001_meta.json", "{}");
   write_text(dir / "release/2017/00001_annotations.json", R"(["ok", 3])");
   EXPECT_EQ(error_of([&] {
-              for_each_kit_release_sample(KitReleaseFiles::open(dir / "release"), model, KitScale::kSubjectHeight,
-                                          [](KitReleaseSample&&) {});
+              for_each_kit_release_sample(KitReleaseFiles::open(dir / "release"), model,
+                                          KitScale::kSubjectHeight, [](KitReleaseSample&&) {});
             }),
             (dir / "release/2017/00001_annotations.json").string() + ": [1]: expected a string");
-  EXPECT_NE(error_of([&] { KitReleaseFiles::open(dir / "release/README.txt"); }).find("not a KIT-ML release folder or readable zip"),
+  EXPECT_NE(error_of([&] {
+              KitReleaseFiles::open(dir / "release/README.txt");
+            }).find("not a KIT-ML release folder or readable zip"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { KitReleaseFiles::open(dir / "nothing"); }).find("no such file or directory"), std::string::npos);
+  EXPECT_NE(
+      error_of([&] { KitReleaseFiles::open(dir / "nothing"); }).find("no such file or directory"),
+      std::string::npos);
 }
 
 TEST(Humanml3d, LoadsJointsTextsAndSplits) {
@@ -86,10 +95,14 @@ TEST(Humanml3d, LoadsJointsTextsAndSplits) {
   testing::TempDir dir;
   // new_joints/00001.npy as HumanML3D stores KIT: 12.5 Hz, mm, float32.
   const MmmModel model = load_mmm_model(data / "kit-ml/mmm_reference_model.xml");
-  const Motion walk = subsample(kit_motion_from_mmm(model, load_mmm_motion(data / "kit-ml/00001_mmm.xml"),
-                                                    KitScale::kSubjectHeight, "00001"), 8);
-  std::vector<double> values(walk.positions().data(), walk.positions().data() + walk.positions().size());
-  write_text(dir / "kit/new_joints/00001.npy", npy_bytes({static_cast<std::size_t>(walk.frame_count()), 21, 3}, values, true));
+  const Motion walk =
+      subsample(kit_motion_from_mmm(model, load_mmm_motion(data / "kit-ml/00001_mmm.xml"),
+                                    KitScale::kSubjectHeight, "00001"),
+                8);
+  std::vector<double> values(walk.positions().data(),
+                             walk.positions().data() + walk.positions().size());
+  write_text(dir / "kit/new_joints/00001.npy",
+             npy_bytes({static_cast<std::size_t>(walk.frame_count()), 21, 3}, values, true));
   write_text(dir / "kit/texts/00001.txt",
              "a person walks forward.#a/DET person/NOUN walk/VERB forward/ADV#0.0#0.0\n"
              "someone takes steps#someone/PRON take/VERB step/NOUN#0.5#2.0\n");
@@ -100,7 +113,8 @@ TEST(Humanml3d, LoadsJointsTextsAndSplits) {
   const Humanml3dSample sample = load_humanml3d_sample(dir / "kit", "00001", {});
   EXPECT_EQ(sample.motion.frame_count(), 48);
   EXPECT_DOUBLE_EQ(sample.motion.fps(), 12.5);
-  EXPECT_LT((sample.motion.positions() - walk.positions()).cwiseAbs().maxCoeff(), 1e-3);  // float32 of mm
+  EXPECT_LT((sample.motion.positions() - walk.positions()).cwiseAbs().maxCoeff(),
+            1e-3);  // float32 of mm
   ASSERT_EQ(sample.annotations.size(), 2u);
   EXPECT_EQ(sample.annotations[0].text, "a person walks forward.");
   EXPECT_DOUBLE_EQ(sample.annotations[0].end_s, 47 / 12.5);  // 0#0: the whole motion
@@ -111,17 +125,25 @@ TEST(Humanml3d, LoadsJointsTextsAndSplits) {
   EXPECT_FALSE(splits.contains("val"));
 
   write_text(dir / "kit/val.txt", "00003\n");
-  EXPECT_EQ(error_of([&] { read_split_files(dir / "kit", {"train", "val", "test"}); }),
-            (dir / "kit/test.txt").string() + ":2: id '00003' is in more than one split (or twice)");
+  EXPECT_EQ(
+      error_of([&] {
+        read_split_files(dir / "kit", {"train", "val", "test"});
+      }),
+      (dir / "kit/test.txt").string() + ":2: id '00003' is in more than one split (or twice)");
   EXPECT_EQ(error_of([&] { parse_humanml3d_texts("walks#x#0.0\n", "7", 1.0, "t.txt"); }),
             "t.txt:1: expected 'caption#tokens#start#end', got 3 '#'-separated fields");
   EXPECT_EQ(error_of([&] { parse_humanml3d_texts("walks#x#0.0#nan\n", "7", 1.0, "t.txt"); }),
             "t.txt:1: end: 'nan' is not a time in seconds >= 0");
-  write_text(dir / "kit/new_joints/00002.npy", npy_bytes({4, 20, 3}, std::vector<double>(240, 0.0), false));
+  write_text(dir / "kit/new_joints/00002.npy",
+             npy_bytes({4, 20, 3}, std::vector<double>(240, 0.0), false));
   EXPECT_EQ(error_of([&] { load_humanml3d_sample(dir / "kit", "00002", {}); }),
-            (dir / "kit/new_joints/00002.npy").string() + ": shape (4, 20, 3) is not (frames >= 1, 21, 3)");
-  write_text(dir / "kit/new_joints/00003.npy", npy_bytes({2, 21, 3}, std::vector<double>(126, 1.0), false));
-  EXPECT_NE(error_of([&] { load_humanml3d_sample(dir / "kit", "00003", {}); }).find("texts/00003.txt: no such file"),
+            (dir / "kit/new_joints/00002.npy").string() +
+                ": shape (4, 20, 3) is not (frames >= 1, 21, 3)");
+  write_text(dir / "kit/new_joints/00003.npy",
+             npy_bytes({2, 21, 3}, std::vector<double>(126, 1.0), false));
+  EXPECT_NE(error_of([&] {
+              load_humanml3d_sample(dir / "kit", "00003", {});
+            }).find("texts/00003.txt: no such file"),
             std::string::npos);
 }
 

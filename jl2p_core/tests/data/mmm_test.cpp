@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/util/error.hpp"
-#include "jl2p/testing/input_error.hpp"
 
 namespace jl2p {
 namespace {
@@ -18,7 +18,9 @@ double bone_length_spread(const Motion& motion, int joint) {
   double lowest = 1e300;
   double highest = 0;
   for (int f = 0; f < motion.frame_count(); ++f) {
-    const double length = (motion.joint(f, joint) - motion.joint(f, kit::kParents[static_cast<std::size_t>(joint)])).norm();
+    const double length =
+        (motion.joint(f, joint) - motion.joint(f, kit::kParents[static_cast<std::size_t>(joint)]))
+            .norm();
     lowest = std::min(lowest, length);
     highest = std::max(highest, length);
   }
@@ -46,7 +48,8 @@ TEST_F(KitMotion00001, ParsesTheReleaseFile) {
   EXPECT_DOUBLE_EQ(mmm_.root_position_mm(0, 2), 973.526);
   EXPECT_DOUBLE_EQ(mmm_.joint_angles(377, 43), -0.261794);
   EXPECT_EQ(model_.nodes.front().name, "root_joint");
-  for (std::size_t n = 1; n < model_.nodes.size(); ++n) EXPECT_LT(model_.nodes[n].parent, static_cast<int>(n));
+  for (std::size_t n = 1; n < model_.nodes.size(); ++n)
+    EXPECT_LT(model_.nodes[n].parent, static_cast<int>(n));
 }
 
 TEST_F(KitMotion00001, WalksForwardOnTheFloorWithConstantBones) {
@@ -71,7 +74,8 @@ TEST_F(KitMotion00001, WalksForwardOnTheFloorWithConstantBones) {
   double lowest_overall = 1e300;
   for (int f = 0; f < motion.frame_count(); ++f) {
     double lowest = 1e300;
-    for (const int j : {kit::kLA, kit::kLMrot, kit::kLF, kit::kRA, kit::kRMrot, kit::kRF}) lowest = std::min(lowest, motion.joint(f, j).y());
+    for (const int j : {kit::kLA, kit::kLMrot, kit::kLF, kit::kRA, kit::kRMrot, kit::kRF})
+      lowest = std::min(lowest, motion.joint(f, j).y());
     EXPECT_GT(lowest, 0.0) << f;
     EXPECT_LT(lowest, 100.0) << f;
     lowest_overall = std::min(lowest_overall, lowest);
@@ -91,20 +95,25 @@ TEST_F(KitMotion00001, ReferenceScaleIsTheOneMetreModelStoodOnTheFloor) {
   EXPECT_NEAR((reference.joint(0, kit::kLH) - reference.joint(0, kit::kRH)).norm(), 104.0, 1e-6);
   double lowest = 1e300;
   for (int f = 0; f < reference.frame_count(); ++f) {
-    for (const int j : {kit::kLA, kit::kLMrot, kit::kLF, kit::kRA, kit::kRMrot, kit::kRF}) lowest = std::min(lowest, reference.joint(f, j).y());
+    for (const int j : {kit::kLA, kit::kLMrot, kit::kLF, kit::kRA, kit::kRMrot, kit::kRF})
+      lowest = std::min(lowest, reference.joint(f, j).y());
   }
   EXPECT_NEAR(lowest, 0.0, 1e-9);
 }
 
 TEST(Mmm, MalformedMotionFilesNameFileAndElement) {
   const std::string head =
-      "<?xml version='1.0'?>\n<MMM>\n<Motion name='s'>\n<ModelProcessorConfig><Height>1.8</Height></ModelProcessorConfig>\n"
-      "<JointOrder><Joint name='BPx_joint'/><Joint name='BPy_joint'/></JointOrder>\n<MotionFrames>\n";
+      "<?xml version='1.0'?>\n<MMM>\n<Motion "
+      "name='s'>\n<ModelProcessorConfig><Height>1.8</Height></ModelProcessorConfig>\n"
+      "<JointOrder><Joint name='BPx_joint'/><Joint "
+      "name='BPy_joint'/></JointOrder>\n<MotionFrames>\n";
   const std::string frame0 =
-      "<MotionFrame><Timestep>0</Timestep><RootPosition>1 2 3</RootPosition><RootRotation>0 0 0</RootRotation>"
+      "<MotionFrame><Timestep>0</Timestep><RootPosition>1 2 3</RootPosition><RootRotation>0 0 "
+      "0</RootRotation>"
       "<JointPosition>0.1 0.2</JointPosition></MotionFrame>\n";
   const std::string frame1 =
-      "<MotionFrame><Timestep>0.01</Timestep><RootPosition>1 2 3</RootPosition><RootRotation>0 0 0</RootRotation>"
+      "<MotionFrame><Timestep>0.01</Timestep><RootPosition>1 2 3</RootPosition><RootRotation>0 0 "
+      "0</RootRotation>"
       "<JointPosition>0.1 0.2</JointPosition></MotionFrame>\n";
   const std::string tail = "</MotionFrames>\n</Motion>\n</MMM>\n";
   EXPECT_EQ(parse_mmm_motion(head + frame0 + frame1 + tail, "m.xml").frame_count(), 2);
@@ -112,22 +121,28 @@ TEST(Mmm, MalformedMotionFilesNameFileAndElement) {
       << mmm_error(head + frame0 + frame1);
   std::string short_row = frame1;
   short_row.replace(short_row.find("0.1 0.2"), 7, "0.1");
-  EXPECT_EQ(mmm_error(head + frame0 + short_row + tail), "m.xml:8: MotionFrame[1]/JointPosition: 1 values, expected 2");
+  EXPECT_EQ(mmm_error(head + frame0 + short_row + tail),
+            "m.xml:8: MotionFrame[1]/JointPosition: 1 values, expected 2");
   std::string nan_root = frame1;
   nan_root.replace(nan_root.find("1 2 3"), 5, "1 nan 3");
-  EXPECT_EQ(mmm_error(head + frame0 + nan_root + tail), "m.xml:8: MotionFrame[1]/RootPosition: 'nan' is not a finite number");
+  EXPECT_EQ(mmm_error(head + frame0 + nan_root + tail),
+            "m.xml:8: MotionFrame[1]/RootPosition: 'nan' is not a finite number");
   EXPECT_EQ(mmm_error(head + tail), "m.xml:6: Motion/MotionFrames: no <MotionFrame>");
   std::string no_height = head;
   no_height.replace(no_height.find("<Height>1.8</Height>"), 20, "");
-  EXPECT_EQ(mmm_error(no_height + frame0 + tail), "m.xml:4: Motion/ModelProcessorConfig: missing element <Height>");
-  EXPECT_EQ(mmm_error(head + frame1 + frame0 + tail), "m.xml:6: MotionFrame[1]/Timestep: timesteps do not increase");
+  EXPECT_EQ(mmm_error(no_height + frame0 + tail),
+            "m.xml:4: Motion/ModelProcessorConfig: missing element <Height>");
+  EXPECT_EQ(mmm_error(head + frame1 + frame0 + tail),
+            "m.xml:6: MotionFrame[1]/Timestep: timesteps do not increase");
   EXPECT_EQ(mmm_error("<robot/>"), "m.xml: not an MMM motion file: no <MMM> element");
 }
 
 TEST(Mmm, MotionJointsMissingFromTheModelAreNamed) {
   const MmmModel model = parse_mmm_model(
-      "<Robot RootNode='root_joint'><RobotNode name='root_joint'><Child name='BPx_joint'/></RobotNode>"
-      "<RobotNode name='BPx_joint'><Joint type='revolute'><axis x='1' y='0' z='0'/></Joint></RobotNode></Robot>",
+      "<Robot RootNode='root_joint'><RobotNode name='root_joint'><Child "
+      "name='BPx_joint'/></RobotNode>"
+      "<RobotNode name='BPx_joint'><Joint type='revolute'><axis x='1' y='0' "
+      "z='0'/></Joint></RobotNode></Robot>",
       "model.xml");
   MmmMotion motion;
   motion.height_m = 1.7;
@@ -140,7 +155,8 @@ TEST(Mmm, MotionJointsMissingFromTheModelAreNamed) {
     kit_motion_from_mmm(model, motion, KitScale::kSubjectHeight, "x_mmm.xml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "x_mmm.xml: JointOrder: joint 'Tail_joint' is not in the MMM reference model");
+    EXPECT_STREQ(e.what(),
+                 "x_mmm.xml: JointOrder: joint 'Tail_joint' is not in the MMM reference model");
   }
   motion.joint_names = {"BPx_joint", "BPx_joint"};
   motion.joint_names.pop_back();
@@ -149,7 +165,8 @@ TEST(Mmm, MotionJointsMissingFromTheModelAreNamed) {
     kit_motion_from_mmm(model, motion, KitScale::kSubjectHeight, "x_mmm.xml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "x_mmm.xml: MMM reference model has no node 'BTx_joint' for KIT joint BT");
+    EXPECT_STREQ(e.what(),
+                 "x_mmm.xml: MMM reference model has no node 'BTx_joint' for KIT joint BT");
   }
 }
 
@@ -157,15 +174,21 @@ TEST(Mmm, MalformedModelsAreRejected) {
   const auto model_error = [](const std::string& xml) {
     return testing::input_error_of([&] { parse_mmm_model(xml, "model.xml"); });
   };
-  EXPECT_EQ(model_error("<Robot RootNode='a'><RobotNode name='a'><Child name='b'/></RobotNode></Robot>"),
-            "model.xml:1: RobotNode 'a'/Child: no RobotNode named 'b'");
-  EXPECT_EQ(model_error("<Robot RootNode='a'><RobotNode name='a'><Child name='a'/></RobotNode></Robot>"),
-            "model.xml:1: RobotNode 'a': is the child of two nodes (or of itself)");
-  EXPECT_EQ(model_error("<Robot RootNode='a'><RobotNode name='a'><Joint type='ball'/></RobotNode></Robot>"),
-            "model.xml:1: RobotNode 'a'/Joint@type: unknown joint type 'ball' (expected revolute, prismatic or fixed)");
-  EXPECT_EQ(model_error("<Robot RootNode='a'><RobotNode name='a'><Transform><Matrix4x4><row1 c1='1'/></Matrix4x4>"
-                        "</Transform></RobotNode></Robot>"),
-            "model.xml:1: RobotNode 'a'/Transform/Matrix4x4/row1: missing attribute 'c2'");
+  EXPECT_EQ(
+      model_error("<Robot RootNode='a'><RobotNode name='a'><Child name='b'/></RobotNode></Robot>"),
+      "model.xml:1: RobotNode 'a'/Child: no RobotNode named 'b'");
+  EXPECT_EQ(
+      model_error("<Robot RootNode='a'><RobotNode name='a'><Child name='a'/></RobotNode></Robot>"),
+      "model.xml:1: RobotNode 'a': is the child of two nodes (or of itself)");
+  EXPECT_EQ(model_error(
+                "<Robot RootNode='a'><RobotNode name='a'><Joint type='ball'/></RobotNode></Robot>"),
+            "model.xml:1: RobotNode 'a'/Joint@type: unknown joint type 'ball' (expected revolute, "
+            "prismatic or fixed)");
+  EXPECT_EQ(
+      model_error(
+          "<Robot RootNode='a'><RobotNode name='a'><Transform><Matrix4x4><row1 c1='1'/></Matrix4x4>"
+          "</Transform></RobotNode></Robot>"),
+      "model.xml:1: RobotNode 'a'/Transform/Matrix4x4/row1: missing attribute 'c2'");
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "jl2p/util/error.hpp"
 #include "jl2p/testing/input_error.hpp"
+#include "jl2p/util/error.hpp"
 
 namespace jl2p {
 namespace {
@@ -23,7 +23,8 @@ TEST(Npy, ReadsWhatNumpyWritesInFloat32AndFloat64) {
     const NpyArray array = parse_npy(bytes, "j.npy");
     EXPECT_EQ(array.shape, (std::vector<std::size_t>{2, 3}));
     ASSERT_EQ(array.values.size(), 6u);
-    for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(array.values[i], values[i], float32 ? 1e-7 * std::abs(values[i]) + 1e-7 : 0.0);
+    for (std::size_t i = 0; i < 6; ++i)
+      EXPECT_NEAR(array.values[i], values[i], float32 ? 1e-7 * std::abs(values[i]) + 1e-7 : 0.0);
   }
   // A version 2.0 header (4-byte length) and a 1-d shape written "(3,)".
   std::string v2 = npy_bytes({3}, {1, 2, 3}, false);
@@ -47,11 +48,13 @@ std::string with_header(const std::string& dictionary, const std::string& data) 
 TEST(Npy, RejectsWhatItCannotReadExactly) {
   const std::string good = npy_bytes({2, 21, 3}, std::vector<double>(126, 1.0), true);
   EXPECT_EQ(npy_error("PK\x03\x04 not numpy"), "j.npy: not a .npy file (bad magic)");
-  EXPECT_EQ(npy_error(good.substr(0, good.size() - 1)), "j.npy: npy data has 503 bytes, shape needs 504");
+  EXPECT_EQ(npy_error(good.substr(0, good.size() - 1)),
+            "j.npy: npy data has 503 bytes, shape needs 504");
   EXPECT_EQ(npy_error(good.substr(0, 30)), "j.npy: truncated .npy header");
   std::string big_endian = good;
   big_endian.replace(big_endian.find("'<f4'"), 5, "'>f4'");
-  EXPECT_EQ(npy_error(big_endian), "j.npy: npy dtype '>f4' is not supported (expected '<f4' or '<f8')");
+  EXPECT_EQ(npy_error(big_endian),
+            "j.npy: npy dtype '>f4' is not supported (expected '<f4' or '<f8')");
   std::string fortran = good;
   fortran.replace(fortran.find("False"), 5, "True ");
   EXPECT_EQ(npy_error(fortran), "j.npy: npy array in Fortran order is not supported");
@@ -62,10 +65,13 @@ TEST(Npy, RejectsWhatItCannotReadExactly) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   nan_value.replace(nan_value.size() - 8, 4, reinterpret_cast<const char*>(&nan), 4);
   EXPECT_EQ(npy_error(nan_value), "j.npy: npy value 124 is not a finite number");
-  EXPECT_EQ(npy_error(with_header("{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296, 2), }", "")),
-            "j.npy: npy shape is too large");
-  EXPECT_EQ(npy_error(with_header("{'descr': '<f8', 'fortran_order': False, 'shape': (2, x), }", "")),
-            "j.npy: npy header: shape has a bad dimension");
+  EXPECT_EQ(
+      npy_error(with_header(
+          "{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296, 2), }", "")),
+      "j.npy: npy shape is too large");
+  EXPECT_EQ(
+      npy_error(with_header("{'descr': '<f8', 'fortran_order': False, 'shape': (2, x), }", "")),
+      "j.npy: npy header: shape has a bad dimension");
   EXPECT_EQ(npy_error(with_header("{'descr': '<f8', 'fortran_order': False, 'shape': 2, }", "")),
             "j.npy: npy header: shape '2' is not a tuple");
   std::string no_shape = good;

@@ -5,15 +5,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
-#include "jl2p/testing/input_error.hpp"
 #include "test_motions.hpp"
 
 namespace jl2p {
 namespace {
 
-std::string input_error(const std::function<void()>& action) { return testing::input_error_of(action); }
+std::string input_error(const std::function<void()>& action) {
+  return testing::input_error_of(action);
+}
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -72,48 +74,61 @@ TEST(MotionIo, CsvWithoutFpsCommentTakesTheRateFromTimeAndAcceptsAnyColumnOrder)
 TEST(MotionIo, BadFilesGiveOneClearErrorNamingFileAndField) {
   testing::TempDir dir;
   EXPECT_EQ(input_error([&] { read_motion_file(dir / "walk.txt"); }),
-            (dir / "walk.txt").string() + ": unknown motion file extension '.txt' (expected .csv, .json or .bvh)");
-  EXPECT_NE(input_error([&] { read_motion_file(dir / "absent.csv"); }).find("no such file"), std::string::npos);
+            (dir / "walk.txt").string() +
+                ": unknown motion file extension '.txt' (expected .csv, .json or .bvh)");
+  EXPECT_NE(input_error([&] { read_motion_file(dir / "absent.csv"); }).find("no such file"),
+            std::string::npos);
 
   std::ostringstream csv;
   write_motion_csv(csv, testing::make_swaying_motion(3, 10));
   std::string missing_column = csv.str();
   missing_column.replace(missing_column.find(",LK_y,"), 6, ",LK_w,");
-  EXPECT_EQ(input_error([&] { parse_motion_csv(missing_column, "m.csv"); }), "m.csv: missing column 'LK_y'");
+  EXPECT_EQ(input_error([&] { parse_motion_csv(missing_column, "m.csv"); }),
+            "m.csv: missing column 'LK_y'");
 
   std::string with_nan = csv.str();
   const auto row = with_nan.find("\n1,");
   with_nan.replace(with_nan.find(',', row + 4) + 1, 0, "nan");  // "nan<number>" in root_x
-  EXPECT_NE(input_error([&] { parse_motion_csv(with_nan, "m.csv"); }).find("m.csv:4:"), std::string::npos);
+  EXPECT_NE(input_error([&] { parse_motion_csv(with_nan, "m.csv"); }).find("m.csv:4:"),
+            std::string::npos);
 
   std::string uneven = csv.str();
   uneven.replace(uneven.find("\n2,0.2,"), 7, "\n2,0.3,");
-  EXPECT_NE(input_error([&] { parse_motion_csv(uneven, "m.csv"); }).find("evenly spaced"), std::string::npos);
+  EXPECT_NE(input_error([&] { parse_motion_csv(uneven, "m.csv"); }).find("evenly spaced"),
+            std::string::npos);
 
   std::string header_only = csv.str().substr(0, csv.str().find("\n0,") + 1);
-  EXPECT_EQ(input_error([&] { parse_motion_csv(header_only, "m.csv"); }), "m.csv: motion has no frames");
+  EXPECT_EQ(input_error([&] { parse_motion_csv(header_only, "m.csv"); }),
+            "m.csv: motion has no frames");
 
   std::ostringstream json;
   write_motion_json(json, testing::make_swaying_motion(2, 10));
   const std::string good = json.str();
   std::string bad_joint = good;
   bad_joint.replace(bad_joint.find("\"LK\""), 4, "\"LQ\"");
-  EXPECT_NE(input_error([&] { parse_motion_json(bad_joint, "m.json"); })
-                .find("m.json: joints[12]: unknown KIT joint 'LQ'"),
+  EXPECT_NE(input_error([&] {
+              parse_motion_json(bad_joint, "m.json");
+            }).find("m.json: joints[12]: unknown KIT joint 'LQ'"),
             std::string::npos);
   std::string nan_json = good;  // JSON has no NaN: writers emit null, which must be rejected
   const auto first = nan_json.find("[[") + 2;
   nan_json.replace(first, nan_json.find(',', first) - first, "null");
   EXPECT_EQ(input_error([&] { parse_motion_json(nan_json, "m.json"); }),
             "m.json: frames[0][0]: expected a number, got null");
-  EXPECT_NE(input_error([&] { parse_motion_json(good.substr(0, good.size() / 2), "m.json"); }).find("m.json: invalid JSON"),
+  EXPECT_NE(input_error([&] {
+              parse_motion_json(good.substr(0, good.size() / 2), "m.json");
+            }).find("m.json: invalid JSON"),
             std::string::npos);
   std::string other_units = good;
   other_units.replace(other_units.find("\"mm\""), 4, "\"m\"");
-  EXPECT_EQ(input_error([&] { parse_motion_json(other_units, "m.json"); }).rfind("m.json: units: expected \"mm\"", 0), 0u);
+  EXPECT_EQ(input_error([&] {
+              parse_motion_json(other_units, "m.json");
+            }).rfind("m.json: units: expected \"mm\"", 0),
+            0u);
   std::string newer = good;
   newer.replace(newer.find("\"version\":1"), 11, "\"version\":7");
-  EXPECT_NE(input_error([&] { parse_motion_json(newer, "m.json"); }).find("unsupported version 7"), std::string::npos);
+  EXPECT_NE(input_error([&] { parse_motion_json(newer, "m.json"); }).find("unsupported version 7"),
+            std::string::npos);
 }
 
 TEST(MotionIo, WritingRefusesToReplaceAndNeverLeavesAPartialFile) {

@@ -31,7 +31,8 @@ TEST(Motion, StoresJointsPerFrameInMillimetres) {
 TEST(Motion, ValidationNamesTheBadFrameAndJoint) {
   Motion motion(4, 12.5);
   motion.set_joint(3, kit::kLK, {0.0, std::numeric_limits<double>::quiet_NaN(), 0.0});
-  EXPECT_EQ(validation_error(motion), "walk.csv: frame 3, joint LK: coordinate is not a finite number");
+  EXPECT_EQ(validation_error(motion),
+            "walk.csv: frame 3, joint LK: coordinate is not a finite number");
   EXPECT_EQ(validation_error(Motion(0, 12.5)), "walk.csv: motion has no frames");
   EXPECT_NE(validation_error(Motion(2, 0.0)).find("frame rate"), std::string::npos);
   Motion labelled(2, 12.5);

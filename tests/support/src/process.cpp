@@ -24,7 +24,8 @@ struct Interruption {
   double delay_s = 0;
 };
 
-ProcessResult run(const std::vector<std::string>& argv, const std::string& input, const Interruption& interruption) {
+ProcessResult run(const std::vector<std::string>& argv, const std::string& input,
+                  const Interruption& interruption) {
   if (argv.empty()) throw std::invalid_argument("run_process: empty argv");
   std::array<int, 2> in_pipe{}, out_pipe{}, err_pipe{};
   make_pipe(in_pipe);
@@ -69,8 +70,9 @@ ProcessResult run(const std::vector<std::string>& argv, const std::string& input
   std::optional<std::chrono::steady_clock::time_point> signal_at;
   while (open_outputs > 0) {
     if (!signalled && !signal_at && result.out.find(interruption.ready) != std::string::npos) {
-      signal_at = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                          std::chrono::duration<double>(interruption.delay_s));
+      signal_at = std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(interruption.delay_s));
     }
     if (!signalled && signal_at && std::chrono::steady_clock::now() >= *signal_at) {
       ::kill(pid, interruption.signal);
@@ -112,10 +114,12 @@ ProcessResult run(const std::vector<std::string>& argv, const std::string& input
 
 }  // namespace
 
-ProcessResult run_process(const std::vector<std::string>& argv, const std::string& input) { return run(argv, input, {}); }
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& input) {
+  return run(argv, input, {});
+}
 
-ProcessResult run_process_and_signal(const std::vector<std::string>& argv, const std::string& ready, int signal,
-                                     double delay_s) {
+ProcessResult run_process_and_signal(const std::vector<std::string>& argv, const std::string& ready,
+                                     int signal, double delay_s) {
   return run(argv, {}, {ready, signal, delay_s});
 }
 

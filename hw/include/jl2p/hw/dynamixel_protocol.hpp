@@ -27,7 +27,8 @@ constexpr std::uint8_t kAlertBit = 0x80;  // status error: hardware error alert
 std::uint16_t crc16(std::span<const std::uint8_t> bytes);
 
 // A whole packet: header, id, length, the stuffed instruction and parameters, CRC.
-Bytes encode_packet(std::uint8_t id, std::uint8_t instruction, std::span<const std::uint8_t> params);
+Bytes encode_packet(std::uint8_t id, std::uint8_t instruction,
+                    std::span<const std::uint8_t> params);
 DecodeResult decode_packet(std::span<const std::uint8_t> buffer);
 
 class Protocol final : public ServoProtocol {
@@ -36,7 +37,8 @@ class Protocol final : public ServoProtocol {
   std::uint8_t broadcast_id() const override { return kBroadcastId; }
   Bytes ping(std::uint8_t id) const override;
   Bytes read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const override;
-  Bytes write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data) const override;
+  Bytes write(std::uint8_t id, std::uint16_t address,
+              std::span<const std::uint8_t> data) const override;
   Bytes sync_write(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids,
                    std::span<const std::uint8_t> data) const override;
   Bytes sync_read(std::uint16_t address, std::uint16_t length,

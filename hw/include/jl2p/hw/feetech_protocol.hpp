@@ -32,17 +32,21 @@ enum ErrorBit : std::uint8_t {
 enum class Series { kSts, kScs };  // STS/SMS: little-endian; SCS: big-endian
 
 std::uint8_t checksum(std::span<const std::uint8_t> id_through_params);
-Bytes encode_packet(std::uint8_t id, std::uint8_t instruction, std::span<const std::uint8_t> params);
+Bytes encode_packet(std::uint8_t id, std::uint8_t instruction,
+                    std::span<const std::uint8_t> params);
 DecodeResult decode_packet(std::span<const std::uint8_t> buffer);
 
 class Protocol final : public ServoProtocol {
  public:
   explicit Protocol(Series series) : series_(series) {}
-  const char* name() const override { return series_ == Series::kSts ? "feetech sts" : "feetech scs"; }
+  const char* name() const override {
+    return series_ == Series::kSts ? "feetech sts" : "feetech scs";
+  }
   std::uint8_t broadcast_id() const override { return kBroadcastId; }
   Bytes ping(std::uint8_t id) const override;
   Bytes read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const override;
-  Bytes write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data) const override;
+  Bytes write(std::uint8_t id, std::uint16_t address,
+              std::span<const std::uint8_t> data) const override;
   Bytes sync_write(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids,
                    std::span<const std::uint8_t> data) const override;
   Bytes sync_read(std::uint16_t address, std::uint16_t length,

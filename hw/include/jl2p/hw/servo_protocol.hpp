@@ -50,7 +50,8 @@ class ServoProtocol {
 
   virtual Bytes ping(std::uint8_t id) const = 0;
   virtual Bytes read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const = 0;
-  virtual Bytes write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data) const = 0;
+  virtual Bytes write(std::uint8_t id, std::uint16_t address,
+                      std::span<const std::uint8_t> data) const = 0;
   // `data` holds `length` bytes per id, in the order of `ids`. No servo replies.
   virtual Bytes sync_write(std::uint16_t address, std::uint16_t length,
                            std::span<const std::uint8_t> ids,

@@ -27,16 +27,16 @@ struct MotionMeasurements {
   int flights = 0;                     // both feet off the floor together
   double foot_up_share[2] = {0, 0};    // share of frames each foot is off the floor
   bool hand_raised[2] = {false, false};
-  int waves[2] = {0, 0};               // side-to-side cycles of each raised forearm
-  double kick_reach[2] = {0, 0};       // ankle ahead of the hips while raised, / leg length
-  double root_drop = 0;                // largest root lowering, / standing root height
-  double lowest_knee = 0;              // lowest knee joint height / leg length
-  double torso_tilt_deg = 0;           // largest tilt of BP -> BLN from vertical
+  int waves[2] = {0, 0};          // side-to-side cycles of each raised forearm
+  double kick_reach[2] = {0, 0};  // ankle ahead of the hips while raised, / leg length
+  double root_drop = 0;           // largest root lowering, / standing root height
+  double lowest_knee = 0;         // lowest knee joint height / leg length
+  double torso_tilt_deg = 0;      // largest tilt of BP -> BLN from vertical
 };
 
 struct BodyEstimate {
-  double leg_mm = 0;                  // thigh + shin
-  double standing_root_mm = 0;        // root height when standing straight
+  double leg_mm = 0;            // thigh + shin
+  double standing_root_mm = 0;  // root height when standing straight
 };
 
 BodyEstimate estimate_body(const Motion& motion);
@@ -48,7 +48,8 @@ struct CheckResult {
 };
 
 // One clause over [begin, end).
-CheckResult check_clause(const MotionMeasurements& measured, const Clause& clause, const BodyEstimate& body);
+CheckResult check_clause(const MotionMeasurements& measured, const Clause& clause,
+                         const BodyEstimate& body);
 // The whole meaning: one clause over the whole motion; two clauses over some split of it
 // (every split frame is tried, each part at least 0.4 s long).
 CheckResult check_meaning(const Motion& motion, const Meaning& meaning);

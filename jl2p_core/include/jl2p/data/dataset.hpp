@@ -59,7 +59,8 @@ struct DatasetSplit {
   // Frames x 68 of one motion, a view into `features`.
   Eigen::Map<const FeatureRows> motion_features(std::size_t motion) const;
   // Appends a motion's features (converted to float32); returns its index.
-  std::uint32_t add_motion(std::string id, const FeatureMatrix& features, std::optional<Meaning> meaning);
+  std::uint32_t add_motion(std::string id, const FeatureMatrix& features,
+                           std::optional<Meaning> meaning);
 
   void save(const std::filesystem::path& path, Overwrite overwrite) const;
   static DatasetSplit load(const std::filesystem::path& path);

@@ -17,8 +17,8 @@
 namespace jl2p {
 
 struct Humanml3dOptions {
-  double fps = 12.5;           // KIT in HumanML3D is stored at 12.5 Hz
-  double mm_per_unit = 1.0;    // the joints' units (1 for mm, 1000 for metres)
+  double fps = 12.5;         // KIT in HumanML3D is stored at 12.5 Hz
+  double mm_per_unit = 1.0;  // the joints' units (1 for mm, 1000 for metres)
 };
 
 struct Humanml3dSample {
@@ -29,8 +29,8 @@ struct Humanml3dSample {
 
 // One texts/ID.txt file; InputError naming file:line for a line without 4 '#' fields or with
 // bad times. Times 0#0 become 0..duration_s.
-std::vector<TextAnnotation> parse_humanml3d_texts(std::string_view text, const std::string& id, double duration_s,
-                                                  const std::string& source);
+std::vector<TextAnnotation> parse_humanml3d_texts(std::string_view text, const std::string& id,
+                                                  double duration_s, const std::string& source);
 
 // The ids of new_joints/*.npy, sorted; InputError if the folder has no new_joints/.
 std::vector<std::string> humanml3d_ids(const std::filesystem::path& dir);
@@ -40,7 +40,7 @@ Humanml3dSample load_humanml3d_sample(const std::filesystem::path& dir, const st
 
 // Split files of a dataset folder: name ("train") -> ids, for every NAME.txt of `names` that
 // exists. InputError naming file:line for an empty or duplicate id.
-std::map<std::string, std::vector<std::string>> read_split_files(const std::filesystem::path& dir,
-                                                                 const std::vector<std::string>& names);
+std::map<std::string, std::vector<std::string>> read_split_files(
+    const std::filesystem::path& dir, const std::vector<std::string>& names);
 
 }  // namespace jl2p

@@ -44,7 +44,8 @@ class KitReleaseFiles {
 
 // Calls `visit` for each motion of the release in id order: FK with `model` at `scale`.
 // The first bad file stops the import with its InputError.
-void for_each_kit_release_sample(const KitReleaseFiles& release, const MmmModel& model, KitScale scale,
+void for_each_kit_release_sample(const KitReleaseFiles& release, const MmmModel& model,
+                                 KitScale scale,
                                  const std::function<void(KitReleaseSample&&)>& visit);
 
 }  // namespace jl2p

@@ -28,10 +28,10 @@ namespace jl2p {
 struct MmmNode {
   enum class Kind { kFixed, kRevolute, kPrismatic };
   std::string name;
-  int parent = -1;                                      // index into MmmModel::nodes
+  int parent = -1;                                              // index into MmmModel::nodes
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();  // from the parent, mm (1 m body)
   Kind kind = Kind::kFixed;
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();      // unit; rotation axis or translation direction
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit; rotation axis or translation direction
 };
 
 // The model's nodes, every parent before its children (index 0 is the root node).
@@ -44,12 +44,13 @@ MmmModel parse_mmm_model(std::string_view xml, const std::string& source);
 MmmModel load_mmm_model(const std::filesystem::path& path);
 
 struct MmmMotion {
-  double height_m = 0;  // subject height (ModelProcessorConfig/Height)
+  double height_m = 0;                   // subject height (ModelProcessorConfig/Height)
   std::vector<std::string> joint_names;  // JointOrder
   std::vector<double> timesteps_s;
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> root_position_mm;
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> root_rotation_rad;  // roll, pitch, yaw
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> joint_angles;  // frames x joints
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
+      joint_angles;  // frames x joints
   int frame_count() const { return static_cast<int>(timesteps_s.size()); }
 };
 

@@ -22,6 +22,7 @@ NpyArray parse_npy(std::string_view bytes, const std::string& source);
 NpyArray load_npy(const std::filesystem::path& path);
 
 // Writes `values` with `shape` as a '<f4' or '<f8' .npy (version 1.0) to a byte string.
-std::string npy_bytes(const std::vector<std::size_t>& shape, const std::vector<double>& values, bool float32);
+std::string npy_bytes(const std::vector<std::size_t>& shape, const std::vector<double>& values,
+                      bool float32);
 
 }  // namespace jl2p

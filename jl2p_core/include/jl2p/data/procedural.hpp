@@ -65,8 +65,8 @@ const std::map<std::string, Variation>& variation_names();
 // with short standing idles before, between and after. Unstated attributes are chosen at
 // random (e.g. a walk without a speed gets a normal pace, without a count 3-8 steps).
 // std::invalid_argument for a clause the animator cannot realise (e.g. a turn of 45 degrees).
-ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps, std::mt19937_64& rng,
-                         Variation variation = Variation::kVaried);
+ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps,
+                         std::mt19937_64& rng, Variation variation = Variation::kVaried);
 
 // Walking speeds the corpus uses, mm/s, by action and speed word (forward; backward and
 // sideways use 70% and 35% of them). The checker's speed classes sit between these bands.

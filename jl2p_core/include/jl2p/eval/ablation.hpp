@@ -38,14 +38,14 @@ struct AblationVariant {
 const std::vector<AblationVariant>& ablation_variants();
 
 struct AblationOptions {
-  model::TrainerConfig base;      // time_budget_s is the budget of each model
-  std::string split = "test";     // evaluated split
-  std::size_t limit = 0;          // 0: every sample
+  model::TrainerConfig base;   // time_budget_s is the budget of each model
+  std::string split = "test";  // evaluated split
+  std::size_t limit = 0;       // 0: every sample
   Overwrite overwrite = Overwrite::kRefuse;
-  std::string command;            // the command line, written into table.md
+  std::string command;  // the command line, written into table.md
   // Called before each model's training with (index, count, variant).
   std::function<void(std::size_t, std::size_t, const AblationVariant&)> on_variant;
-  model::TrainerCallbacks training;  // passed to each Trainer::run
+  model::TrainerCallbacks training;         // passed to each Trainer::run
   const std::atomic<bool>* stop = nullptr;  // becomes true: RuntimeError after the current epoch
 };
 
@@ -53,7 +53,7 @@ struct AblationOptions {
 // command, the setup and the Markdown tables) and the CSV files of write_report_csv. Every
 // target is checked before training starts: InputError naming an existing one unless
 // overwrite is kReplace.
-EvaluationReport run_ablation(const std::filesystem::path& corpus_dir, const std::filesystem::path& out_dir,
-                              const AblationOptions& options);
+EvaluationReport run_ablation(const std::filesystem::path& corpus_dir,
+                              const std::filesystem::path& out_dir, const AblationOptions& options);
 
 }  // namespace jl2p::eval

@@ -33,9 +33,9 @@ namespace jl2p::eval {
 
 // A named set of KIT joints whose APE is the mean of its joints' APE.
 struct JointGroup {
-  std::string name;                 // as in the paper's table: "Mean", "Root", "LArm", ...
-  std::string column;               // file-safe column name: "mean", "root", "left_arm", ...
-  std::vector<int> joints;          // kit::Joint indices
+  std::string name;         // as in the paper's table: "Mean", "Root", "LArm", ...
+  std::string column;       // file-safe column name: "mean", "root", "left_arm", ...
+  std::vector<int> joints;  // kit::Joint indices
 };
 
 // The 11 columns of the paper's Table 1, in its order:
@@ -64,7 +64,8 @@ struct SampleErrors {
 
 // Per-frame joint errors |generated - truth|, mm: min(frames) x 21. InputError naming `where` if
 // a motion is invalid or the frame rates differ.
-Eigen::Matrix<double, Eigen::Dynamic, kit::kJointCount> joint_errors_mm(const Motion& truth, const Motion& generated,
+Eigen::Matrix<double, Eigen::Dynamic, kit::kJointCount> joint_errors_mm(const Motion& truth,
+                                                                        const Motion& generated,
                                                                         const std::string& where);
 
 // The errors of a set of samples (one model on one split), accumulated sample by sample.

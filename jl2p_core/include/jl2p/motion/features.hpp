@@ -45,14 +45,16 @@ inline constexpr int kFeatureContacts = 64;  // 4 columns
 inline constexpr std::array<int, 4> kContactJoints = {kit::kLA, kit::kLF, kit::kRA, kit::kRF};
 
 // Column of joint j (1..20), axis a (0 x, 1 y, 2 z) in the feature vector.
-constexpr int feature_column(int joint, int axis) { return 1 + 3 * (joint - 1) + axis; }
+constexpr int feature_column(int joint, int axis) {
+  return 1 + 3 * (joint - 1) + axis;
+}
 
 using FeatureMatrix = Eigen::Matrix<double, Eigen::Dynamic, kFeatureDim, Eigen::RowMajor>;
 
 struct FeatureOptions {
-  double facing_sigma_frames = 20;       // Gaussian sigma of the facing smoothing; 0 = none
-  double contact_speed_mm_per_s = 300;   // a foot joint slower than this ...
-  double contact_height_mm = 50;         // ... and this close to its lowest height is in contact
+  double facing_sigma_frames = 20;      // Gaussian sigma of the facing smoothing; 0 = none
+  double contact_speed_mm_per_s = 300;  // a foot joint slower than this ...
+  double contact_height_mm = 50;        // ... and this close to its lowest height is in contact
 };
 
 // The 68 column names, as in the authors' statistics files ("root_ty", "BP_tx", ...).

@@ -31,7 +31,8 @@ MotionFileFormat motion_file_format(const std::filesystem::path& path);
 Motion read_motion_file(const std::filesystem::path& path);
 // Validates `motion` first, then writes atomically (see AtomicFile; kRefuse keeps an existing
 // file and throws InputError).
-void write_motion_file(const std::filesystem::path& path, const Motion& motion, Overwrite overwrite);
+void write_motion_file(const std::filesystem::path& path, const Motion& motion,
+                       Overwrite overwrite);
 
 // The formats on streams and strings; `source` names the input in error messages.
 void write_motion_csv(std::ostream& out, const Motion& motion);

@@ -16,7 +16,8 @@ namespace jl2p {
 class FeatureNormaliser {
  public:
   FeatureNormaliser() = default;
-  FeatureNormaliser(Eigen::Matrix<double, 1, kFeatureDim> mean, Eigen::Matrix<double, 1, kFeatureDim> variance);
+  FeatureNormaliser(Eigen::Matrix<double, 1, kFeatureDim> mean,
+                    Eigen::Matrix<double, 1, kFeatureDim> variance);
 
   // Over every frame of every motion of the split; InputError if there are no frames.
   static FeatureNormaliser fit(const std::vector<FeatureMatrix>& split);

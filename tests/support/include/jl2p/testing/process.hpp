@@ -18,7 +18,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
 // Like run_process (nothing on standard input), and sends `signal` to the program `delay_s`
 // seconds after its standard output first contains `ready`: an interruption at a known point
 // of its work, however slowly a loaded machine starts it.
-ProcessResult run_process_and_signal(const std::vector<std::string>& argv, const std::string& ready, int signal,
-                                     double delay_s);
+ProcessResult run_process_and_signal(const std::vector<std::string>& argv, const std::string& ready,
+                                     int signal, double delay_s);
 
 }  // namespace jl2p::testing
