@@ -1,7 +1,6 @@
 # The shipped model (models/jl2p_procedural.jl2pmodel): JL2P on the procedural corpus in
-# canonical variation, worded as KIT-ML's annotators word things. Reproduce with
-# scripts/train-shipped-model.sh (corpus: jl2p data synth --count 60000 --seed 1 --variation
-# canonical --phrasing kit).
+# canonical variation. Reproduce with scripts/train-shipped-model.sh (corpus: jl2p data synth
+# --count 60000 --seed 1 --variation canonical).
 # Sizes are smaller than the authors' KIT-ML run (hidden 1024, word2vec 300) because the
 # corpus has a 200-word vocabulary and the model must generate 4 s in under 1 ms on one core.
 hidden_size: 192        # LSTM, GRU and decoder state = size of z
