@@ -6,8 +6,9 @@
 #             paper's model: about 16 minutes on a 2-core machine with AVX-512, 70 epochs at
 #             most), on the corpus in the procedural wording
 #   sequence  models/sequence_procedural.jl2pmodel with config/train/sequence_procedural.yaml
-#             (the default model: 67 epochs, about 50 minutes on a 2-core machine), on the same
-#             motions worded as KIT-ML's annotators word things (--phrasing kit)
+#             (the default model: 67 epochs, under an hour on a 2-core machine), on a corpus
+#             worded as KIT-ML's annotators word things (--phrasing kit) with twice the share
+#             of two-clause samples (--two-clauses 0.3)
 #   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|all] [OUT]
 # OUT replaces the model's path in models/ (one model only). The shipped JL2P file predates the
 # wider held-out set (README, "The shipped models"): a rerun trains it without those samples.
@@ -22,12 +23,12 @@ case $which in
   *) echo "train-shipped-model.sh: expected jl2p, sequence or all, got '$which'" >&2; exit 2 ;;
 esac
 [[ -x $build/nodes/jl2p ]] || { cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C "$build" jl2p; }
-train() {  # NAME PHRASING: config/train/NAME_procedural.yaml -> models/NAME_procedural.jl2pmodel
-  local corpus=$build/corpus-$2-canonical-60k
+train() {  # NAME PHRASING TWO_CLAUSE_SHARE: config/train/NAME_procedural.yaml -> models/NAME_...
+  local corpus=$build/corpus-$2-canonical-60k-two$3
   [[ -f $corpus/corpus.json ]] || "$build/nodes/jl2p" data synth --count 60000 --seed 1 \
-    --variation canonical --phrasing "$2" --out "$corpus"
+    --variation canonical --phrasing "$2" --two-clauses "$3" --out "$corpus"
   "$build/nodes/jl2p" train --data "$corpus" --config "config/train/$1_procedural.yaml" \
     --out "${out:-models/$1_procedural.jl2pmodel}" --force
 }
-[[ $which == sequence ]] || train jl2p procedural
-[[ $which == jl2p ]] || train sequence kit
+[[ $which == sequence ]] || train jl2p procedural 0.15
+[[ $which == jl2p ]] || train sequence kit 0.3

@@ -1,8 +1,9 @@
 # The shipped sequence model (models/sequence_procedural.jl2pmodel): whole-motion decoding with
 # time features, attention over the words and a duration head (jl2p_core/include/jl2p/model/
-# sequence_model.hpp), on the shipped JL2P model's motions worded as KIT-ML's annotators word
-# them. Reproduce with scripts/train-shipped-model.sh (corpus: jl2p data synth --count 60000
-# --seed 1 --variation canonical --phrasing kit).
+# sequence_model.hpp), on the procedural corpus worded as KIT-ML's annotators word things, with
+# twice the default share of two-clause samples. Reproduce with scripts/train-shipped-model.sh
+# (corpus: jl2p data synth --count 60000 --seed 1 --variation canonical --phrasing kit
+# --two-clauses 0.3).
 model: sequence
 duration_weight: 100    # squared error of ln(seconds), against a sample's summed pose loss
 hidden_size: 192        # as the shipped JL2P model
