@@ -81,15 +81,31 @@ set(JL2P_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Read-only shared data (real KIT-ML samples); tests skip when absent")
 
 # ---- the libraries, in data-flow order, then the nodes that wire them ----
+add_subdirectory(base)
 add_subdirectory(jl2p_core)
+add_subdirectory(trajectory)
 add_subdirectory(retarget)
 add_subdirectory(viz)
 add_subdirectory(hw)
+add_subdirectory(run)
 if(JL2P_FUZZ)
   add_subdirectory(jl2p_core/fuzz)
 endif()
 add_subdirectory(nodes)
+
+# The layering (docs/DESIGN.md, Architecture): hw plays trajectories without the IK solver, the
+# robot-model parsers or the ML code; retarget and viz work without the ML code.
+include(Jl2pLayering)
+jl2p_forbid_links(jl2p_trajectory FORBIDDEN jl2p_core jl2p_retarget jl2p_hw Ceres::ceres)
+jl2p_forbid_links(jl2p_hw FORBIDDEN jl2p_core jl2p_retarget Ceres::ceres urdfdom::urdfdom_model)
+jl2p_forbid_links(jl2p_retarget FORBIDDEN jl2p_core jl2p_hw)
+jl2p_forbid_links(jl2p_viz FORBIDDEN jl2p_core jl2p_hw)
+jl2p_forbid_links(jl2p_core FORBIDDEN jl2p_trajectory jl2p_retarget jl2p_hw Ceres::ceres)
+
 if(JL2P_BUILD_TESTS)
+  foreach(library jl2p_base jl2p_core jl2p_trajectory jl2p_retarget jl2p_hw jl2p_viz jl2p_run)
+    jl2p_add_link_alone_check(${library})
+  endforeach()
   add_subdirectory(tests)
 endif()
 if(JL2P_BUILD_BENCHMARKS)

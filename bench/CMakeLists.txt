@@ -1,7 +1,7 @@
 # Google Benchmark programs for the hot paths; figures go to bench/RESULTS.md.
-jl2p_add_benchmark(jl2p_bench_util SOURCES util_bench.cpp DEPS jl2p_core)
+jl2p_add_benchmark(jl2p_bench_util SOURCES util_bench.cpp DEPS jl2p_base)
 jl2p_add_benchmark(jl2p_bench_model SOURCES model_bench.cpp DEPS jl2p_core)
-jl2p_add_benchmark(jl2p_bench_motion SOURCES motion_bench.cpp DEPS jl2p_core)
+jl2p_add_benchmark(jl2p_bench_motion SOURCES motion_bench.cpp DEPS jl2p_core)  # synthetic motions
 jl2p_add_benchmark(jl2p_bench_data SOURCES data_bench.cpp DEPS jl2p_core)
 jl2p_add_benchmark(jl2p_bench_hw SOURCES hw_bench.cpp ${PROJECT_SOURCE_DIR}/hw/tests/modbus_test_server.cpp DEPS jl2p_hw PkgConfig::MODBUS)
 target_include_directories(jl2p_bench_hw PRIVATE ${PROJECT_SOURCE_DIR}/hw/tests)
@@ -23,6 +23,6 @@ target_compile_definitions(jl2p_bench_viz PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOU
 include(run_bench.cmake)  # jl2p_bench_run: sentence -> JointTrajectory (with ROS messages where found)
 # Not a benchmark: the retargeting fidelity measures of 8 sentences (bench/retarget_fidelity.sh).
 add_executable(jl2p_retarget_fidelity retarget_fidelity.cpp)
-target_link_libraries(jl2p_retarget_fidelity PRIVATE jl2p_retarget CLI11::CLI11)
+target_link_libraries(jl2p_retarget_fidelity PRIVATE jl2p_core jl2p_retarget CLI11::CLI11)
 target_include_directories(jl2p_retarget_fidelity PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
 jl2p_configure_target(jl2p_retarget_fidelity)

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <sstream>
 
-#include "jl2p/data/mmm.hpp"
 #include "jl2p/data/synth.hpp"
 #include "jl2p/motion/bvh.hpp"
 #include "jl2p/motion/features.hpp"
+#include "jl2p/motion/mmm.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace {

@@ -6,14 +6,14 @@
 //
 // The model: models/jl2p_procedural.jl2pmodel when it exists, else an untrained one of hidden
 // size 256 (the motion means nothing, the work is the same size). C++17 where ROS is found
-// (its message headers do not compile as C++20): this file sees jl2p only via run_service.hpp.
+// (its message headers do not compile as C++20): this file sees jl2p only via jl2p/run/service.hpp.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "run_service.hpp"
+#include "jl2p/run/service.hpp"
 #include "run_test_model.hpp"
 #ifdef JL2P_HAVE_ROS
 #include <ros/serialization.h>

@@ -16,7 +16,7 @@ jl2p_add_library(jl2p_hw
     src/servo_bus_hardware.cpp
     src/modbus_hardware.cpp
     src/hardware_session.cpp
-  PUBLIC_DEPS jl2p_core jl2p_retarget
+  PUBLIC_DEPS jl2p_trajectory
   PRIVATE_DEPS PkgConfig::MODBUS)
 if(GPIOD_FOUND)
   target_link_libraries(jl2p_hw PRIVATE PkgConfig::GPIOD)

@@ -1,15 +1,7 @@
-# jl2p_core: shared utilities, the KIT motion data, the JL2P model, training and evaluation.
+# jl2p_core: the machine-learning side: the KIT-ML data and the procedural corpus (data), text,
+# neural-network layers, the JL2P and sequence models, training, generation and evaluation.
 jl2p_add_library(jl2p_core
   SOURCES
-    src/util/atomic_file.cpp
-    src/util/binary_file.cpp
-    src/util/csv.cpp
-    src/util/error.cpp
-    src/util/log.cpp
-    src/util/progress.cpp
-    src/util/read_file.cpp
-    src/util/yaml.cpp
-    src/util/utf8.cpp
     src/data/annotations.cpp
     src/data/checker.cpp
     src/data/corpus.cpp
@@ -18,19 +10,10 @@ jl2p_add_library(jl2p_core
     src/data/kit_phrasing.cpp
     src/data/kit_release.cpp
     src/data/meaning.cpp
-    src/data/mmm.cpp
     src/data/npy.cpp
     src/data/procedural.cpp
     src/data/synth.cpp
-    src/motion/bvh.cpp
-    src/motion/features.cpp
-    src/motion/motion.cpp
-    src/motion/motion_io.cpp
-    src/motion/normaliser.cpp
-    src/motion/resample.cpp
-    src/motion/rigid_bones.cpp
-    src/motion/skeleton.cpp
-  PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads
+  PUBLIC_DEPS jl2p_base
   PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json pugixml::pugixml PkgConfig::LIBZIP)
 
 # Text (tokeniser, vocabulary), neural-network layers (hand-written forward/backward) and the

@@ -1,12 +1,3 @@
-# Sentence to robot (model -> retarget -> hardware), shared by `jl2p run` and the ROS node.
-jl2p_add_library(jl2p_run SOURCES jl2p/run_pipeline.cpp jl2p/run_launch.cpp jl2p/run_service.cpp
-                 PUBLIC_DEPS jl2p_core jl2p_retarget jl2p_hw)
-target_include_directories(jl2p_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/jl2p)
-# An untrained model file (run_test_model.hpp) that
-# the CLI and ROS tests and the benchmark write.
-jl2p_add_library(jl2p_run_test_model SOURCES jl2p/run_test_model.cpp PUBLIC_DEPS jl2p_core)
-target_include_directories(jl2p_run_test_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/jl2p)
-
 # The programs users run. They parse arguments and wire the libraries together; the logic
 # lives in the libraries.
 add_executable(jl2p

@@ -1,24 +1,18 @@
-# jl2p_retarget: robot models, human-to-robot mapping, Ceres IK under limits, trajectories.
+# jl2p_retarget: robot models, human-to-robot mapping, Ceres IK under limits, time scaling.
 jl2p_add_library(jl2p_retarget
   SOURCES
     src/ik_solver.cpp
     src/ik_trajectory.cpp
-    src/joint_kind.cpp
     src/kinematics.cpp
     src/lafan_export.cpp
-    src/limit_bounds.cpp
     src/mapping.cpp
-    src/resample.cpp
     src/retarget.cpp
     src/robot_catalog.cpp
     src/robot_loaders.cpp
-    src/robot_view.cpp
     src/robot_model.cpp
     src/start_pose.cpp
     src/time_scaling.cpp
-    src/joint_trajectory.cpp
-    src/trajectory_io.cpp
-  PUBLIC_DEPS jl2p_core
+  PUBLIC_DEPS jl2p_trajectory
   PRIVATE_DEPS Ceres::ceres nlohmann_json::nlohmann_json urdfdom::urdfdom_model)
 # Where `--robot NAME` finds config/robots/NAME_mapping.yaml when run from outside the tree.
 set_source_files_properties(src/robot_catalog.cpp PROPERTIES COMPILE_DEFINITIONS

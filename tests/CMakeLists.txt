@@ -12,7 +12,8 @@ jl2p_add_cli_test(jl2p_model_cli_tests SOURCES cli/model_cli_test.cpp DEPS jl2p_
 
 jl2p_add_cli_test(jl2p_retarget_cli_tests SOURCES cli/retarget_cli_test.cpp
                   DEPS jl2p_core jl2p_retarget)
-target_include_directories(jl2p_retarget_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
+target_include_directories(jl2p_retarget_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests
+                                                          ${PROJECT_SOURCE_DIR}/trajectory/tests)
 target_compile_definitions(jl2p_retarget_cli_tests PRIVATE
                            JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 
@@ -42,6 +43,6 @@ add_subdirectory(ros)
 
 # Retargeting fidelity of the shipped model's sentences on the shipped robots.
 jl2p_add_test(jl2p_retarget_fidelity_tests SOURCES quality/retarget_fidelity_test.cpp
-              DEPS jl2p_retarget)
+              DEPS jl2p_core jl2p_retarget)
 target_include_directories(jl2p_retarget_fidelity_tests PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
 target_compile_definitions(jl2p_retarget_fidelity_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

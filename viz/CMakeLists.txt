@@ -18,7 +18,7 @@ jl2p_add_library(jl2p_viz
     src/trajectory_grid.cpp
     src/viewer.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp"
-  PUBLIC_DEPS jl2p_core jl2p_retarget
+  PUBLIC_DEPS jl2p_retarget
   PRIVATE_DEPS PkgConfig::CAIRO PkgConfig::FONTCONFIG nlohmann_json::nlohmann_json)
 
 if(JL2P_BUILD_TESTS)

@@ -403,14 +403,6 @@ const char* to_string(BackendKind kind) {
   return "unknown";
 }
 
-std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model) {
-  std::vector<RobotJointLimits> out;
-  const auto names = model.dof_names();
-  const auto limits = model.dof_limits();
-  for (std::size_t i = 0; i < names.size(); ++i) out.push_back({names[i], limits[i]});
-  return out;
-}
-
 HardwareConfig load_hardware_config(const std::filesystem::path& path,
                                     std::span<const RobotJointLimits> robot) {
   return parse_hardware_config(YamlNode::load_file(path), robot);

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "jl2p/hw/trajectory_sampler.hpp"
-#include "jl2p/retarget/limit_bounds.hpp"
+#include "jl2p/trajectory/limit_bounds.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "config_error.hpp"
+#include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "jl2p/retarget/joint_limits.hpp"
+#include "jl2p/trajectory/joint_limits.hpp"
 
 namespace jl2p::hw::testing {
 

@@ -1,24 +1,3 @@
-jl2p_add_test(jl2p_core_util_tests
-  SOURCES
-    util/atomic_file_test.cpp
-    util/binary_file_test.cpp
-    util/csv_test.cpp
-    util/progress_test.cpp
-    util/yaml_test.cpp
-    util/utf8_test.cpp
-  DEPS jl2p_core)
-
-jl2p_add_test(jl2p_core_motion_tests
-  SOURCES
-    motion/skeleton_test.cpp
-    motion/motion_test.cpp
-    motion/motion_io_test.cpp
-    motion/bvh_test.cpp
-    motion/features_test.cpp
-    motion/resample_test.cpp
-    motion/rigid_bones_test.cpp
-  DEPS jl2p_core)
-
 jl2p_add_test(jl2p_core_data_tests
   SOURCES
     data/annotations_test.cpp
@@ -26,7 +5,6 @@ jl2p_add_test(jl2p_core_data_tests
     data/dataset_test.cpp
     data/fuzz_regression_test.cpp
     data/kit_sources_test.cpp
-    data/mmm_test.cpp
     data/npy_test.cpp
     data/phrasing_test.cpp
     data/procedural_test.cpp
@@ -62,11 +40,11 @@ target_compile_definitions(jl2p_core_data_tests PRIVATE JL2P_FUZZ_DIR="${CMAKE_C
 
 jl2p_add_test(jl2p_core_eval_tests
   SOURCES
-    eval_command_following_test.cpp
-    eval_metrics_test.cpp
-    eval_evaluate_test.cpp
-    eval_t_test_test.cpp
-    eval_report_test.cpp
+    eval/command_following_test.cpp
+    eval/metrics_test.cpp
+    eval/evaluate_test.cpp
+    eval/t_test_test.cpp
+    eval/report_test.cpp
   DEPS jl2p_core)
 # The model tests read the shipped model file (a version 1 file must still load).
 target_compile_definitions(jl2p_core_model_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,7 @@
 #include "eval_plots.hpp"
 #include "jl2p/eval/evaluate.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
-#include "jl2p/retarget/robot_view.hpp"
+#include "jl2p/run/robot_view.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -100,7 +100,7 @@ void run_eval(const EvalFlags& f) {
     models.push_back(model::TrainedModel::load(path));
   }
   // The robot is read before the work too; its motions are the generated ones retargeted
-  // (from rest, time-scaled) and seen as a person (jl2p/retarget/robot_view.hpp).
+  // (from rest, time-scaled) and seen as a person (jl2p/run/robot_view.hpp).
   std::optional<Mapping> mapping;
   std::optional<eval::RobotView> robot;
   if (!f.robot.empty()) {

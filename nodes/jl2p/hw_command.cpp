@@ -15,7 +15,7 @@
 #include "jl2p/hw/execution_log.hpp"
 #include "jl2p/hw/hardware_session.hpp"
 #include "jl2p/retarget/robot_model.hpp"
-#include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -37,7 +37,7 @@ struct HwArgs {
 hw::HardwareConfig load_config(const HwArgs& args) {
   if (args.robot.empty()) return hw::load_hardware_config(args.hardware);
   const RobotModel robot = load_robot_model(args.robot);
-  return hw::load_hardware_config(args.hardware, hw::robot_joint_limits(robot));
+  return hw::load_hardware_config(args.hardware, robot_joint_limits(robot));
 }
 
 std::string fixed(double value, int digits) {

@@ -2,7 +2,8 @@
 // robot within its limits, execute it (on the sim by default) and print what was executed.
 // Also from a motion file (--motion) or a trajectory file (--trajectory), one sentence per line
 // on standard input (--stdin), or as a standalone launch file says (--launch). Ctrl-C brakes
-// the robot to a stop within its limits and exits 130. The logic lives in run_pipeline.hpp.
+// the robot to a stop within its limits and exits 130. The logic lives in jl2p_run
+// (run/include/jl2p/run/pipeline.hpp).
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -16,14 +17,14 @@
 #include "jl2p/hw/execution_log.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
-#include "jl2p/retarget/trajectory_io.hpp"
+#include "jl2p/run/launch.hpp"
+#include "jl2p/run/pipeline.hpp"
+#include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/viewer.hpp"
 #include "option_checks.hpp"
-#include "run_launch.hpp"
-#include "run_pipeline.hpp"
 #include "shipped_file.hpp"
 
 namespace jl2p::cli {

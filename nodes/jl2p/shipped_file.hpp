@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "defaults.hpp"
+#include "jl2p/run/defaults.hpp"
 
 namespace jl2p::cli {
 

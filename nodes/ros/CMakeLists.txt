@@ -18,14 +18,14 @@ set(JL2P_HAVE_ROS ON CACHE INTERNAL "")
 
 # The node's message conversions, a library so the benchmark measures the same code.
 # C++17: Debian's ROS 1 message headers use std::allocator<void>::rebind, gone in C++20; this code
-# reaches jl2p through nodes/jl2p/run_service.hpp only, which is C++17-clean.
+# reaches jl2p through jl2p/run/service.hpp only, which is C++17-clean.
 add_library(jl2p_ros_messages STATIC ros_messages.cpp)
 set_target_properties(jl2p_ros_messages PROPERTIES CXX_STANDARD 17)
 target_include_directories(jl2p_ros_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # ROS headers are system headers: our warnings-as-errors do not apply to them.
 target_include_directories(jl2p_ros_messages SYSTEM PUBLIC ${roscpp_INCLUDE_DIRS} ${JL2P_ROS_MSGS_INCLUDE})
 target_link_libraries(jl2p_ros_messages PUBLIC jl2p_run ${roscpp_LIBRARIES})
-target_include_directories(jl2p_ros_messages PUBLIC ${PROJECT_SOURCE_DIR}/jl2p_core/include)
+target_include_directories(jl2p_ros_messages PUBLIC ${PROJECT_SOURCE_DIR}/base/include)
 jl2p_configure_target(jl2p_ros_messages)
 
 add_executable(jl2p_node jl2p_node.cpp)

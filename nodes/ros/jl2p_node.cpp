@@ -24,9 +24,9 @@
 #include <optional>
 #include <sstream>
 
+#include "jl2p/run/service.hpp"
 #include "jl2p/util/error.hpp"
 #include "ros_messages.hpp"
-#include "run_service.hpp"
 
 namespace jl2p::ros_node {
 namespace {

@@ -1,4 +1,4 @@
-// jl2p plans -> ROS 1 messages, for jl2p_node (and its benchmark). C++17: see run_service.hpp.
+// jl2p plans -> ROS 1 messages, for jl2p_node (and its benchmark). C++17: see jl2p/run/service.hpp.
 // Units: ROS conventions, radians / metres, seconds; markers in metres, z up, x forward (the
 // human motion mapped like retarget does: robot (x, y, z) = human (z, x, y) / 1000).
 #pragma once
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "run_service.hpp"
+#include "jl2p/run/service.hpp"
 
 namespace jl2p::ros_node {
 

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "jl2p/motion/rigid_bones.hpp"
-#include "jl2p/retarget/resample.hpp"
 #include "jl2p/retarget/time_scaling.hpp"
+#include "jl2p/trajectory/resample.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p {

@@ -254,6 +254,14 @@ std::vector<JointLimits> RobotModel::dof_limits() const {
   return out;
 }
 
+std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model) {
+  std::vector<RobotJointLimits> out;
+  const auto names = model.dof_names();
+  const auto limits = model.dof_limits();
+  for (std::size_t i = 0; i < names.size(); ++i) out.push_back({names[i], limits[i]});
+  return out;
+}
+
 Eigen::VectorXd RobotModel::rest_pose() const {
   Eigen::VectorXd q(dof_count_);
   for (int i = 0; i < dof_count_; ++i)

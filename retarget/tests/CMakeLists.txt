@@ -2,14 +2,10 @@ jl2p_add_test(jl2p_retarget_tests
   SOURCES
     example_robots_test.cpp
     ik_test.cpp
-    joint_trajectory_test.cpp
     lafan_export_test.cpp
-    limit_bounds_test.cpp
-    resample_test.cpp
     robot_model_test.cpp
-    robot_view_test.cpp
     start_pose_test.cpp
     time_scaling_test.cpp
-    trajectory_io_test.cpp
   DEPS jl2p_retarget nlohmann_json::nlohmann_json Ceres::ceres)
+target_include_directories(jl2p_retarget_tests PRIVATE ${PROJECT_SOURCE_DIR}/trajectory/tests)
 target_compile_definitions(jl2p_retarget_tests PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -6,8 +6,8 @@
 
 #include "human_motion.hpp"
 #include "jl2p/retarget/kinematics.hpp"
-#include "jl2p/retarget/resample.hpp"
 #include "jl2p/retarget/retarget.hpp"
+#include "jl2p/trajectory/resample.hpp"
 #include "limit_check.hpp"
 #include "shipped_mapping.hpp"
 

@@ -13,10 +13,10 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/mapping.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
-#include "jl2p/retarget/trajectory_io.hpp"
 #include "jl2p/testing/cli.hpp"
 #include "jl2p/testing/process.hpp"
 #include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/read_file.hpp"
 #include "limit_check.hpp"
 

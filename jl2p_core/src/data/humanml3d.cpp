@@ -5,8 +5,8 @@
 #include <cmath>
 #include <set>
 
-#include "jl2p/data/mmm.hpp"
 #include "jl2p/data/npy.hpp"
+#include "jl2p/motion/mmm.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
 

@@ -4,9 +4,9 @@
 
 #include <optional>
 
-#include "jl2p/data/mmm.hpp"
 #include "jl2p/data/synth.hpp"
 #include "jl2p/motion/features.hpp"
+#include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/resample.hpp"
 #include "jl2p/testing/shared_data.hpp"
 

@@ -33,22 +33,13 @@
 #include "jl2p/hw/servo_bus_hardware.hpp"
 #include "jl2p/hw/sim_hardware.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
-#include "jl2p/retarget/joint_limits.hpp"
-#include "jl2p/retarget/robot_model.hpp"
+#include "jl2p/trajectory/joint_limits.hpp"
 #include "jl2p/util/yaml.hpp"
 
 namespace jl2p::hw {
 
 enum class BackendKind { kSim, kDynamixel, kFeetech, kModbus };
 const char* to_string(BackendKind kind);
-
-// A joint of the robot the hardware is matched against, with the model's limits.
-struct RobotJointLimits {
-  std::string name;
-  JointLimits limits;
-};
-// The movable joints of a robot model (virtual base joints included), with their limits.
-std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model);
 
 struct HardwareConfig {
   std::string source;  // file name, for messages
@@ -62,9 +53,10 @@ struct HardwareConfig {
   std::optional<GpioConfig> gpio;
 };
 
-// Reads and checks a hardware config. With `robot` non-empty every joint must be one of the
-// robot's and limits are intersected with the robot's; with it empty, the file's limits must
-// be complete. Throws InputError naming file:line:col and key on any problem.
+// Reads and checks a hardware config. With `robot` non-empty (retarget's robot_joint_limits of
+// the robot model) every joint must be one of the robot's and limits are intersected with the
+// robot's; with it empty, the file's limits must be complete. Throws InputError naming
+// file:line:col and key on any problem.
 HardwareConfig load_hardware_config(const std::filesystem::path& path,
                                     std::span<const RobotJointLimits> robot = {});
 HardwareConfig parse_hardware_config(const YamlNode& root,

@@ -10,7 +10,7 @@
 
 #include "jl2p/hw/hardware_config.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
-#include "jl2p/retarget/joint_trajectory.hpp"
+#include "jl2p/trajectory/joint_trajectory.hpp"
 
 namespace jl2p::hw {
 

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "jl2p/hw/hardware_interface.hpp"
-#include "jl2p/retarget/joint_limits.hpp"
+#include "jl2p/trajectory/joint_limits.hpp"
 
 using modbus_t = struct _modbus;
 

@@ -52,8 +52,8 @@
 #include "jl2p/hw/clock.hpp"
 #include "jl2p/hw/hardware_interface.hpp"
 #include "jl2p/hw/safety_io.hpp"
-#include "jl2p/retarget/joint_limits.hpp"
-#include "jl2p/retarget/joint_trajectory.hpp"
+#include "jl2p/trajectory/joint_limits.hpp"
+#include "jl2p/trajectory/joint_trajectory.hpp"
 
 namespace jl2p::hw {
 

@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 
-#include "jl2p/retarget/joint_trajectory.hpp"
+#include "jl2p/trajectory/joint_trajectory.hpp"
 
 namespace jl2p::hw {
 

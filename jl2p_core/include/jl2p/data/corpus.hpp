@@ -23,9 +23,9 @@
 
 #include "jl2p/data/annotations.hpp"
 #include "jl2p/data/dataset.hpp"
-#include "jl2p/data/mmm.hpp"
 #include "jl2p/data/procedural.hpp"
 #include "jl2p/data/synth.hpp"
+#include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/motion.hpp"
 
 namespace jl2p {

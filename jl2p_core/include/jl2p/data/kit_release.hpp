@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "jl2p/data/mmm.hpp"
+#include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/motion.hpp"
 
 namespace jl2p {

@@ -61,7 +61,7 @@ struct SampleVerdict {
 };
 
 // A robot that shows each generated motion: the robot's motion seen as a person
-// (jl2p/retarget/robot_view.hpp; retargeting lives above this library, so `jl2p eval --robot`
+// (jl2p/run/robot_view.hpp; retargeting lives above this library, so `jl2p eval --robot`
 // passes it in). `show` is called from several threads at once.
 struct RobotView {
   std::string name;

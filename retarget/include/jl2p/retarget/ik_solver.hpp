@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "jl2p/retarget/limit_bounds.hpp"
 #include "jl2p/retarget/robot_model.hpp"
+#include "jl2p/trajectory/limit_bounds.hpp"
 
 namespace jl2p {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "jl2p/retarget/ik_solver.hpp"
-#include "jl2p/retarget/joint_trajectory.hpp"
+#include "jl2p/trajectory/joint_trajectory.hpp"
 
 namespace jl2p {
 

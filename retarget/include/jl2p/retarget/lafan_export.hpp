@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <ostream>
 
-#include "jl2p/retarget/joint_trajectory.hpp"
+#include "jl2p/trajectory/joint_trajectory.hpp"
 #include "jl2p/util/atomic_file.hpp"
 
 namespace jl2p {

@@ -20,8 +20,8 @@
 #include <string_view>
 #include <vector>
 
-#include "jl2p/retarget/joint_kind.hpp"
-#include "jl2p/retarget/joint_limits.hpp"
+#include "jl2p/trajectory/joint_kind.hpp"
+#include "jl2p/trajectory/joint_limits.hpp"
 
 namespace jl2p {
 
@@ -143,6 +143,10 @@ class RobotModel {
   int dof_count_ = 0;
   bool finalized_ = false;
 };
+
+// The movable joints of a robot model (virtual base joints included) with their limits: what a
+// hardware config is matched against (hw::load_hardware_config).
+std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model);
 
 // Loaders. Every problem is one InputError naming the file and the element (and, for YAML,
 // line:column): a lower limit above the upper, a cycle, an unknown parent link, a zero axis, a

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "jl2p/retarget/ik_trajectory.hpp"
-#include "jl2p/retarget/joint_limits.hpp"
+#include "jl2p/trajectory/joint_limits.hpp"
 
 namespace jl2p {
 

@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "jl2p/motion/motion.hpp"
-#include "jl2p/retarget/joint_trajectory.hpp"
 #include "jl2p/retarget/mapping.hpp"
 #include "jl2p/retarget/retarget.hpp"
+#include "jl2p/trajectory/joint_trajectory.hpp"
 #include "jl2p/util/atomic_file.hpp"
 
 namespace jl2p::viz {

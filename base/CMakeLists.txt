@@ -1,0 +1,29 @@
+# jl2p_base: what every other library uses: errors, files, CSV, YAML, logging (util) and the
+# human motion on the KIT skeleton: its readers (CSV, JSON, BVH, MMM XML), writers, resampling,
+# rigid bones and the 68-d features (motion).
+jl2p_add_library(jl2p_base
+  SOURCES
+    src/util/atomic_file.cpp
+    src/util/binary_file.cpp
+    src/util/csv.cpp
+    src/util/error.cpp
+    src/util/log.cpp
+    src/util/progress.cpp
+    src/util/read_file.cpp
+    src/util/yaml.cpp
+    src/util/utf8.cpp
+    src/motion/bvh.cpp
+    src/motion/features.cpp
+    src/motion/motion.cpp
+    src/motion/mmm.cpp
+    src/motion/motion_io.cpp
+    src/motion/normaliser.cpp
+    src/motion/resample.cpp
+    src/motion/rigid_bones.cpp
+    src/motion/skeleton.cpp
+  PUBLIC_DEPS Eigen3::Eigen yaml-cpp Threads::Threads
+  PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json pugixml::pugixml)
+
+if(JL2P_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

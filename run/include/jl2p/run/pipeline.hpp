@@ -1,0 +1,145 @@
+// Sentence (or motion, or trajectory) to robot: what `jl2p run` and the ROS node `jl2p_node`
+// share. One RunSession owns the robot, the hardware (configured once, kept between commands
+// so the robot continues from where it stopped) and, once a sentence arrives, the model.
+//
+//   sentence --TextToMotion--> Motion (mm, KIT skeleton) --retarget_motion--> JointTrajectory
+//   (rad/m, the robot's joints, from the robot's current pose, within limits)
+//   --TrajectoryExecutor--> hardware (sim by default), stoppable by a stop request.
+//
+// Units: radians (metres for prismatic joints), seconds; the human motion in millimetres.
+#pragma once
+
+#include <Eigen/Core>
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "jl2p/hw/hardware_config.hpp"
+#include "jl2p/hw/hardware_interface.hpp"
+#include "jl2p/hw/trajectory_executor.hpp"
+#include "jl2p/motion/motion.hpp"
+#include "jl2p/retarget/mapping.hpp"
+#include "jl2p/retarget/retarget.hpp"
+#include "jl2p/run/defaults.hpp"
+#include "jl2p/trajectory/joint_trajectory.hpp"
+
+namespace jl2p::model {
+struct TrainedModel;
+class TextToMotion;
+}  // namespace jl2p::model
+
+namespace jl2p::run {
+
+class SharedHardware;
+
+struct RunSettings {
+  std::string robot;  // robot name or mapping .yaml
+  std::filesystem::path hardware = cli::kDefaultHardwareFile;
+  std::filesystem::path model = cli::kDefaultModelFile;
+  // Length of a generated motion, (0, 600]; nothing: the model's own (a sequence model's
+  // predicted duration of the command, 4 s for JL2P).
+  std::optional<double> seconds;
+  bool dry_run = false;  // the sim on a manual clock: deterministic, faster than real time
+  // Play trajectory files the limits cannot follow slowed within them (else refused); on top
+  // of the hardware config's executor.allow_limiting.
+  bool allow_limiting = false;
+  TimeScalingMode time_scaling = TimeScalingMode::kAuto;  // of retargeted motions
+};
+
+// The hardware config of `path` for `robot`. A real backend must name robot joints (limits
+// are intersected with the robot's, see hw::load_hardware_config). A sim simulates the robot:
+// every movable joint of the robot, with the robot's limits tightened by a joint of the same
+// name in the file (and that joint's sim parameters); a sim file that names none of the
+// robot's joints (config/hardware/sim.yaml simulates a 4-joint arm) lends only its executor
+// and sim settings (rate, tolerance, seed, noise, latency; its injected faults are dropped).
+// InputError naming the file and key on any problem.
+hw::HardwareConfig hardware_for_robot(const std::filesystem::path& path, const RobotModel& robot);
+
+// One command made ready to execute.
+struct Plan {
+  std::string source;                              // "sentence 2", a file name
+  std::string text;                                // the sentence, when there is one
+  std::optional<Motion> human;                     // the generated or read human motion (mm)
+  std::shared_ptr<const RetargetResult> retarget;  // the solve behind `trajectory`, when retargeted
+  JointTrajectory trajectory;                      // every joint of the robot model, within limits
+  JointTrajectory executable;                      // the same restricted to the hardware's joints
+  std::vector<std::string> undriven;  // joints of the trajectory the hardware does not drive
+  double generate_s = 0.0;            // wall time of text -> motion
+  double retarget_s = 0.0;            // wall time of motion -> trajectory
+};
+
+struct RunSummary {
+  std::string backend;
+  hw::ExecutionOutcome outcome = hw::ExecutionOutcome::kCompleted;
+  std::string message;
+  double duration_s = 0.0;  // trajectory time executed (log span)
+  long cycles = 0;
+  std::vector<hw::JointPeaks> joints;  // what the commands did, per hardware joint
+  long limited_commands = 0;           // held back by the velocity/acceleration limits
+  long position_clamped_commands = 0;  // the trajectory asked a position outside the limits
+  std::vector<std::string> faults;     // events of kind retry and more severe, in order
+  bool within_limits = true;           // every joint's peaks within its limits
+};
+
+RunSummary summarise(const hw::ExecutionReport& report, const std::string& backend);
+void print_summary(std::ostream& out, const Plan& plan, const RunSummary& summary);
+
+class RunSession {
+ public:
+  // Loads the robot mapping and the hardware config, and configures the hardware (InputError
+  // for bad files, RuntimeError when the hardware cannot be configured). The model is loaded
+  // at the first sentence, or now with load_model().
+  explicit RunSession(RunSettings settings);
+  ~RunSession();
+  RunSession(const RunSession&) = delete;
+  RunSession& operator=(const RunSession&) = delete;
+
+  void load_model();
+  bool model_loaded() const { return model_ != nullptr; }
+
+  const RunSettings& settings() const { return settings_; }
+  const Mapping& mapping() const { return mapping_; }
+  const hw::HardwareConfig& hardware_config() const { return hardware_config_; }
+  std::string backend() const;  // the hardware's describe(): "sim", "dynamixel /dev/ttyUSB0"
+
+  // Planning never moves the robot. It starts from the robot's current pose (the last read of
+  // the hardware). InputError naming `source` for a bad sentence, motion or trajectory.
+  Plan plan_sentence(const std::string& sentence, const std::string& source);
+  Plan plan_motion(const Motion& motion, const std::string& source);
+  Plan plan_trajectory(const JointTrajectory& trajectory, const std::string& source);
+  // By the file's extension: .csv/.json with a `time_s` column or "times_s" field is a
+  // trajectory, else a motion (.csv, .json, .bvh).
+  Plan plan_file(const std::filesystem::path& path);
+
+  // Executes the plan on the session's hardware; `stop` (may be null) brakes it to a stop.
+  // `log` (may be null) receives the execution log as the run goes.
+  hw::ExecutionReport execute(const Plan& plan, const std::atomic<bool>* stop = nullptr,
+                              hw::ExecutionLogSink* log = nullptr);
+  RunSummary summarise(const hw::ExecutionReport& report) const;
+
+  // The hardware's joint state now (positions per hardware joint, rad); RuntimeError when
+  // the read fails. Safe to call from another thread while execute() runs: it then returns
+  // the executor's latest read instead of reading the bus again.
+  hw::JointState read_joints();
+
+ private:
+  Plan finish_plan(Plan plan);
+  Eigen::VectorXd start_pose();  // model joints: measured where the hardware drives them
+
+  RunSettings settings_;
+  Mapping mapping_;
+  hw::HardwareConfig hardware_config_;
+  std::unique_ptr<hw::Clock> clock_;
+  std::unique_ptr<hw::HardwareInterface> backend_;
+  std::unique_ptr<SharedHardware> hardware_;  // backend_ behind a mutex, with its last read
+  std::unique_ptr<hw::SafetyIo> safety_;
+  std::unique_ptr<hw::TrajectoryExecutor> executor_;
+  std::unique_ptr<model::TrainedModel> model_;
+  std::unique_ptr<model::TextToMotion> text_to_motion_;
+};
+
+}  // namespace jl2p::run

@@ -1,0 +1,7 @@
+jl2p_add_test(jl2p_trajectory_tests
+  SOURCES
+    joint_trajectory_test.cpp
+    limit_bounds_test.cpp
+    resample_test.cpp
+    trajectory_io_test.cpp
+  DEPS jl2p_trajectory nlohmann_json::nlohmann_json)

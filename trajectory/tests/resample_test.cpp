@@ -1,0 +1,93 @@
+#include "jl2p/trajectory/resample.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "jl2p/testing/input_error.hpp"
+#include "jl2p/trajectory/limit_bounds.hpp"
+#include "limit_check.hpp"
+
+namespace jl2p {
+namespace {
+
+// Knots at 12.5 Hz chattering between the extremes of their step bounds (the worst case a
+// limit-keeping IK can produce), standing still at both ends.
+JointTrajectory chattering_knots(const std::vector<JointLimits>& limits, double dt, unsigned seed) {
+  std::mt19937 rng(seed);
+  JointTrajectory t;
+  t.limits = limits;
+  const int steps = 120;
+  for (std::size_t j = 0; j < limits.size(); ++j) t.joint_names.push_back("j" + std::to_string(j));
+  t.positions.resize(steps, static_cast<Eigen::Index>(limits.size()));
+  for (int k = 0; k < steps; ++k) t.times_s.push_back(k * dt);
+  for (std::size_t j = 0; j < limits.size(); ++j) {
+    const JointLimits& l = limits[j];
+    double q = l.lower + 0.3 * (l.upper - l.lower), v = 0;
+    const auto col = static_cast<Eigen::Index>(j);
+    t.positions(0, col) = q;
+    for (int k = 1; k < steps; ++k) {
+      const StepBounds b = step_bounds(l, q, v, dt);
+      double next = std::bernoulli_distribution(0.5)(rng) ? b.upper : b.lower;
+      if (k >= steps - 40) next = braking_step(l, q, v, dt);  // come to rest
+      v = (next - q) / dt;
+      q = next;
+      t.positions(k, col) = q;
+    }
+  }
+  return t;
+}
+
+TEST(Resample, EverySampleAndEveryDifferenceStaysWithinLimits) {
+  const std::vector<JointLimits> limits = {{-1.0, 1.0, 2.0, 10.0}, {0.0, 0.05, 0.1, 1.0}};
+  for (unsigned seed = 0; seed < 5; ++seed) {
+    const JointTrajectory knots = chattering_knots(limits, 0.08, seed);
+    ASSERT_TRUE(testing::within_limits(knots, limits));
+    for (const double rate : {100.0, 333.0, 10.0}) {
+      const JointTrajectory out = resample_within_limits(knots, rate);
+      EXPECT_TRUE(testing::within_limits(out, limits)) << "rate " << rate << " seed " << seed;
+      for (Eigen::Index j = 0; j < 2; ++j) {
+        const JointLimits& l = limits[static_cast<std::size_t>(j)];
+        EXPECT_LE(out.velocities.col(j).cwiseAbs().maxCoeff(), l.velocity);
+        EXPECT_LE(out.accelerations.col(j).cwiseAbs().maxCoeff(), l.acceleration);
+      }
+    }
+  }
+}
+
+TEST(Resample, StartsAndEndsOnTheKnotsAndStaysClose) {
+  const std::vector<JointLimits> limits = {{-1.0, 1.0, 2.0, 10.0}};
+  const double dt = 0.08;
+  const JointTrajectory knots = chattering_knots(limits, dt, 9);
+  const JointTrajectory out = resample_within_limits(knots, 100.0);
+  EXPECT_DOUBLE_EQ(out.times_s[1], 0.01);
+  EXPECT_NEAR(out.duration_s(), knots.step_count() * dt, 1e-9);  // one knot period longer
+  EXPECT_EQ(out.positions(0, 0), knots.positions(0, 0));
+  EXPECT_NEAR(out.positions(out.step_count() - 1, 0), knots.positions(knots.step_count() - 1, 0),
+              1e-12);
+  // Half a knot period late, within acceleration * dt^2 / 8 of each knot.
+  for (int k = 0; k < knots.step_count(); ++k) {
+    const int s = static_cast<int>(std::lround((k + 0.5) * dt * 100.0));
+    EXPECT_NEAR(out.positions(s, 0), knots.positions(k, 0), 10.0 * dt * dt / 8.0 + 1e-12) << k;
+  }
+  out.validate("resampled");
+}
+
+TEST(Resample, RefusesUnevenTimesAndMovingEnds) {
+  const std::vector<JointLimits> limits = {{-1.0, 1.0, 2.0, 10.0}};
+  JointTrajectory knots = chattering_knots(limits, 0.08, 1);
+  knots.times_s[5] += 0.01;
+  EXPECT_THAT(testing::input_error_of([&] { resample_within_limits(knots, 100.0); }),
+              ::testing::HasSubstr("steps are not evenly spaced"));
+  knots = chattering_knots(limits, 0.08, 1);
+  knots.positions(knots.step_count() - 1, 0) += 0.1;
+  EXPECT_THAT(testing::input_error_of([&] { resample_within_limits(knots, 100.0); }),
+              ::testing::HasSubstr("does not start and end standing still"));
+  EXPECT_THAT(testing::input_error_of(
+                  [&] { resample_within_limits(chattering_knots(limits, 0.08, 1), 0.0); }),
+              ::testing::HasSubstr("--rate: must be a positive number"));
+}
+
+}  // namespace
+}  // namespace jl2p
