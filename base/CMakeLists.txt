@@ -11,6 +11,7 @@ jl2p_add_library(jl2p_base
     src/util/progress.cpp
     src/util/read_file.cpp
     src/util/yaml.cpp
+    src/util/text.cpp
     src/util/utf8.cpp
     src/motion/bvh.cpp
     src/motion/features.cpp

@@ -16,6 +16,8 @@ jl2p_add_library(jl2p_hw
     src/servo_bus_hardware.cpp
     src/modbus_hardware.cpp
     src/hardware_session.cpp
+    src/shared_hardware.cpp
+    src/execution_summary.cpp
   PUBLIC_DEPS jl2p_trajectory
   PRIVATE_DEPS PkgConfig::MODBUS)
 if(GPIOD_FOUND)

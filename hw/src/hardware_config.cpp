@@ -6,14 +6,34 @@
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p::hw {
 namespace {
 
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
+// Index of `name` in `names`, or nullopt.
+std::optional<std::size_t> index_of(const std::vector<std::string>& names,
+                                    const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - names.begin());
+}
+
+// The fault of the file, moved to the joint of the same name in `to` (dropped, with a warning,
+// when there is none).
+template <typename Fault>
+void move_fault(std::optional<Fault>& fault, const std::vector<std::string>& from,
+                const std::vector<std::string>& to, const std::string& source) {
+  if (!fault) return;
+  const auto moved = index_of(to, from.at(fault->joint));
+  if (!moved) {
+    log_warn(source, ": injected fault on '", from.at(fault->joint),
+             "' dropped: not a joint of the robot");
+    fault.reset();
+    return;
+  }
+  fault->joint = *moved;
 }
 
 // One of a fixed set of names, e.g. parse_choice(node, "stop_mode", {{"hold", kHold}, ...}).
@@ -499,6 +519,66 @@ std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, c
 std::unique_ptr<SafetyIo> make_safety_io(const HardwareConfig& config, bool dry_run) {
   if (dry_run || !config.gpio) return nullptr;
   return open_gpio_safety_io(*config.gpio);
+}
+
+HardwareConfig load_hardware_for_robot(const std::filesystem::path& path,
+                                       std::span<const RobotJointLimits> robot,
+                                       const std::string& robot_name) {
+  const YamlNode root = YamlNode::load_file(path);
+  const bool sim =
+      root.is_map() && root.find("backend") && root["backend"].as<std::string>() == "sim";
+  if (!sim) return parse_hardware_config(root, robot);
+
+  std::vector<std::string> robot_names;
+  for (const auto& j : robot) robot_names.push_back(j.name);
+  bool names_robot_joints = false;
+  if (const auto joints = root.find("joints")) {
+    for (const YamlNode& joint : joints->elements()) {
+      if (const auto name = joint.find("name")) {
+        names_robot_joints = names_robot_joints || index_of(robot_names, name->as<std::string>());
+      }
+    }
+  }
+  // A sim of the robot's own joints is checked against the robot (a foreign name is a typo).
+  const HardwareConfig file =
+      names_robot_joints ? parse_hardware_config(root, robot) : parse_hardware_config(root);
+  if (!names_robot_joints) {
+    log_debug(file.source, ": simulating the ", robot.size(), " joints of robot '", robot_name,
+              "' with the robot's limits (the file's joints are not the robot's)");
+  }
+  HardwareConfig config = file;
+  config.joint_names.clear();
+  config.limits.clear();
+  config.sim.joints.clear();
+  for (const auto& joint : robot) {
+    const auto in_file = names_robot_joints ? index_of(file.joint_names, joint.name) : std::nullopt;
+    JointLimits limits = in_file ? file.limits[*in_file] : joint.limits;
+    if (!std::isfinite(limits.lower) || !std::isfinite(limits.upper) ||
+        !std::isfinite(limits.velocity)) {
+      throw InputError(file.source, "robot joint '" + joint.name +
+                                        "' has no finite position or velocity limit; the sim needs "
+                                        "one: list the joint with limits in the hardware config");
+    }
+    SimJointParams params;
+    if (in_file) {
+      params = file.sim.joints[*in_file];
+    } else {
+      params.max_velocity = limits.velocity;
+      params.initial_position = limits.clamp(0.0);
+    }
+    config.joint_names.push_back(joint.name);
+    config.limits.push_back(limits);
+    config.sim.joints.push_back(params);
+  }
+  if (names_robot_joints) {
+    move_fault(config.sim.faults.stuck_joint, file.joint_names, config.joint_names, file.source);
+    move_fault(config.sim.faults.drifting_joint, file.joint_names, config.joint_names, file.source);
+  } else if (file.sim.faults.stuck_joint || file.sim.faults.drifting_joint ||
+             file.sim.faults.stop_answering_after_cycles || file.sim.faults.transient_failure) {
+    log_warn(file.source, ": its injected faults are dropped (its joints are not the robot's)");
+    config.sim.faults = {};
+  }
+  return config;
 }
 
 }  // namespace jl2p::hw

@@ -1,6 +1,9 @@
 #include "jl2p/hw/hardware_session.hpp"
 
 #include <memory>
+#include <utility>
+
+#include "jl2p/util/error.hpp"
 
 namespace jl2p::hw {
 
@@ -36,30 +39,66 @@ HardwareCheck check_hardware(const HardwareConfig& config, bool dry_run) {
   return check;
 }
 
+HardwareSession::HardwareSession(HardwareConfig config, bool dry_run)
+    : config_(std::move(config)), dry_run_(dry_run) {
+  if (dry_run_) {
+    clock_ = std::make_unique<ManualClock>();
+  } else {
+    clock_ = std::make_unique<SteadyClock>();
+  }
+  backend_ = make_hardware(config_, *clock_, dry_run_);
+  hardware_ = std::make_unique<SharedHardware>(*backend_);
+}
+
+HardwareSession::~HardwareSession() {
+  if (safety_) safety_->set_enable(false);
+  if (hardware_->state() == LifecycleState::kActive) hardware_->deactivate();
+}
+
+void HardwareSession::check_fits(const JointTrajectory& trajectory) const {
+  // The executor's own check; an executor without GPIO lines opens nothing.
+  TrajectoryExecutor(*hardware_, config_.limits, config_.executor, *clock_).check_fits(trajectory);
+}
+
+void HardwareSession::open() {
+  if (executor_) return;
+  std::unique_ptr<SafetyIo> safety = make_safety_io(config_, dry_run_);  // RuntimeError
+  if (const HardwareResult r = hardware_->configure(); !r) {
+    throw RuntimeError(hardware_->describe(), "could not configure: " + r.message);
+  }
+  safety_ = std::move(safety);
+  executor_ = std::make_unique<TrajectoryExecutor>(*hardware_, config_.limits, config_.executor,
+                                                   *clock_, safety_.get());
+}
+
+ExecutionReport HardwareSession::execute(const JointTrajectory& trajectory,
+                                         const std::atomic<bool>* stop, ExecutionLogSink* log) {
+  if (!executor_) throw RuntimeError(backend(), "not opened: nothing can move");
+  hardware_->set_executing(true);
+  struct Done {
+    SharedHardware& hardware;
+    ~Done() { hardware.set_executing(false); }
+  } done{*hardware_};
+  return executor_->run(trajectory, stop, log);
+}
+
+JointState HardwareSession::read_joints() {
+  JointState state;
+  if (const HardwareResult r = hardware_->latest(state); !r) {
+    throw RuntimeError(hardware_->describe(), "read failed: " + r.message);
+  }
+  return state;
+}
+
 SessionReport play_trajectory(const HardwareConfig& config, const JointTrajectory& trajectory,
                               bool dry_run, const std::atomic<bool>* stop_request,
                               ExecutionLogSink* log) {
-  std::unique_ptr<Clock> clock;
-  if (dry_run) {
-    clock = std::make_unique<ManualClock>();
-  } else {
-    clock = std::make_unique<SteadyClock>();
-  }
-  const auto hardware = make_hardware(config, *clock, dry_run);
-  // A trajectory that does not fit is an InputError before the bus or the GPIO lines open.
-  TrajectoryExecutor(*hardware, config.limits, config.executor, *clock).check_fits(trajectory);
-  const auto safety = make_safety_io(config, dry_run);
-  TrajectoryExecutor executor(*hardware, config.limits, config.executor, *clock, safety.get());
+  HardwareSession session(config, dry_run);
+  session.check_fits(trajectory);  // before the bus or the GPIO lines open
+  session.open();
   SessionReport report;
-  report.backend = hardware->describe();
-  if (HardwareResult r = hardware->configure(); !r) {
-    report.execution.outcome = ExecutionOutcome::kRefused;
-    report.execution.message = "could not configure: " + r.message;
-    report.execution.log.joint_names = hardware->joint_names();
-    report.execution.final_state = hardware->state();
-    return report;
-  }
-  report.execution = executor.run(trajectory, stop_request, log);
+  report.backend = session.backend();
+  report.execution = session.execute(trajectory, stop_request, log);
   return report;
 }
 

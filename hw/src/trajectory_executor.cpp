@@ -10,6 +10,7 @@
 #include "jl2p/trajectory/limit_bounds.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p::hw {
 namespace {
@@ -716,10 +717,8 @@ TrajectoryExecutor::Plan TrajectoryExecutor::plan(const JointTrajectory& traject
     const std::string& name = trajectory.joint_names[static_cast<std::size_t>(c)];
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       throw InputError("trajectory",
-                       "joint '" + name + "' is not a joint of the hardware (" + known + ")");
+                       "joint '" + name + "' is not a joint of the hardware (" + join(names) + ")");
     }
     plan.columns[static_cast<std::size_t>(it - names.begin())] = c;
   }

@@ -1,4 +1,5 @@
-// check_hardware and play_trajectory: what `jl2p hw check` and `jl2p hw run` do.
+// HardwareSession, check_hardware and play_trajectory: what `jl2p run`, the ROS node,
+// `jl2p hw check` and `jl2p hw run` do with the hardware.
 #include "jl2p/hw/hardware_session.hpp"
 
 #include <gmock/gmock.h>
@@ -9,6 +10,7 @@
 
 #include "config_error.hpp"
 #include "fake_servo_bus.hpp"
+#include "jl2p/util/error.hpp"
 #include "limit_breach.hpp"
 #include "recording_hardware.hpp"
 
@@ -81,9 +83,32 @@ TEST(HardwareSession, PlaysADryRunAndRejectsABadTrajectoryBeforeTheBusOpens) {
       "  - {name: a, id: 1, limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n";
   const HardwareConfig dxl = testing::parse_config(missing, "dxl.yaml");
   EXPECT_THROW(play_trajectory(dxl, two_steps({"zz"}), false), InputError);
-  const SessionReport refused = play_trajectory(dxl, two_steps({"a"}), false);
-  EXPECT_EQ(refused.execution.outcome, ExecutionOutcome::kRefused);
-  EXPECT_THAT(refused.execution.message, HasSubstr("could not configure"));
+  // A bus that cannot be opened is one error naming the backend, before anything moves.
+  try {
+    play_trajectory(dxl, two_steps({"a"}), false);
+    ADD_FAILURE() << "no error";
+  } catch (const RuntimeError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("dynamixel /dev/ttyJL2P_NONE"));
+    EXPECT_THAT(e.what(), HasSubstr("could not configure"));
+  }
+}
+
+// The session of `jl2p run` and the ROS node: nothing moves before open(); commands continue
+// from where the last one left the robot; joint reads answer between and during commands.
+TEST(HardwareSession, MovesOnlyOnceOpenedAndContinuesFromTheLastCommand) {
+  HardwareSession session(testing::parse_config(kTwoJoints, "sim.yaml"), true);
+  EXPECT_EQ(session.backend(), "sim");
+  EXPECT_THROW(session.execute(two_steps({"a", "b"})), RuntimeError);
+  EXPECT_THROW(session.check_fits(two_steps({"zz"})), InputError);
+  session.open();
+  session.open();  // once: the second call does nothing
+  EXPECT_DOUBLE_EQ(session.read_joints().positions.at(0), 0.5);
+  const ExecutionReport first = session.execute(two_steps({"a", "b"}));
+  ASSERT_TRUE(first.completed()) << first.message;
+  EXPECT_EQ(first.final_state, LifecycleState::kActive);  // stop_mode hold: the servos hold
+  EXPECT_NEAR(session.read_joints().positions.at(0), 0.25, 1e-3);
+  const ExecutionReport second = session.execute(two_steps({"a"}));
+  EXPECT_TRUE(second.completed()) << second.message;
 }
 
 // Every shipped hardware config, dry run (its sim, its limits, its executor settings and, in

@@ -40,7 +40,7 @@ std::vector<std::filesystem::path> output_paths(const std::string& out, std::siz
 
 void register_generate_command(CommandRegistry& registry) {
   auto sentences = std::make_shared<std::vector<std::string>>();
-  auto model_path = std::make_shared<std::string>(shipped_file(kDefaultModelFile).string());
+  auto model_path = std::make_shared<std::string>(shipped_file(run::kDefaultModelFile).string());
   auto out = std::make_shared<std::string>();
   auto seconds = std::make_shared<std::optional<double>>();  // nothing: the model's own
   auto force = std::make_shared<bool>(false);

@@ -19,6 +19,7 @@
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -40,12 +41,6 @@ hw::HardwareConfig load_config(const HwArgs& args) {
   return hw::load_hardware_config(args.hardware, robot_joint_limits(robot));
 }
 
-std::string fixed(double value, int digits) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(digits) << value;
-  return text.str();
-}
-
 void run_check(const HwArgs& args) {
   const hw::HardwareConfig config = load_config(args);
   const hw::HardwareCheck check = hw::check_hardware(config, args.dry_run);
@@ -58,10 +53,10 @@ void run_check(const HwArgs& args) {
   }
   for (const hw::JointReading& j : check.joints) {
     std::cout << std::left << std::setw(20) << j.name << std::right << std::setw(12)
-              << fixed(j.position, 4) << std::setw(10)
-              << fixed(j.position * 180.0 / std::numbers::pi, 2) << std::setw(12)
-              << (j.velocity ? fixed(*j.velocity, 3) : std::string("-")) << "  ["
-              << fixed(j.limits.lower, 3) << ", " << fixed(j.limits.upper, 3) << "]"
+              << format_fixed(j.position, 4) << std::setw(10)
+              << format_fixed(j.position * 180.0 / std::numbers::pi, 2) << std::setw(12)
+              << (j.velocity ? format_fixed(*j.velocity, 3) : std::string("-")) << "  ["
+              << format_fixed(j.limits.lower, 3) << ", " << format_fixed(j.limits.upper, 3) << "]"
               << (j.within_limits ? "" : "  OUTSIDE LIMITS") << "\n";
   }
   if (!check.ok) throw RuntimeError(check.message);
@@ -86,7 +81,7 @@ void run_run(const HwArgs& args) {
   const hw::SessionReport report = [&] {
     const StopOnSignal signals;
     std::cout << "playing " << args.trajectory << ": " << trajectory.step_count() << " steps, "
-              << fixed(trajectory.duration_s(), 2) << " s on "
+              << format_fixed(trajectory.duration_s(), 2) << " s on "
               << (args.dry_run ? "the sim (dry run)" : "the hardware")
               << std::endl;  // flushed: on screen before anything moves
     return hw::play_trajectory(config, trajectory, args.dry_run, &StopOnSignal::flag(),
@@ -96,9 +91,10 @@ void run_run(const HwArgs& args) {
   std::cout << "backend: " << report.backend << (args.dry_run ? " (dry run)" : "") << "\n"
             << "outcome: " << hw::to_string(r.outcome) << ": " << r.message << "\n"
             << "cycles: " << r.cycles << " at " << config.executor.rate_hz << " Hz (achieved "
-            << fixed(r.achieved_rate_hz(), 2) << " Hz), deadline misses: " << r.deadline_misses
-            << ", longest cycle: " << fixed(r.max_cycle_work_s * 1e6, 1) << " us\n"
-            << "max tracking error: " << fixed(r.max_tracking_error, 4) << " rad\n";
+            << format_fixed(r.achieved_rate_hz(), 2)
+            << " Hz), deadline misses: " << r.deadline_misses
+            << ", longest cycle: " << format_fixed(r.max_cycle_work_s * 1e6, 1) << " us\n"
+            << "max tracking error: " << format_fixed(r.max_tracking_error, 4) << " rad\n";
   hw::print_joint_peaks(std::cout, r.joints);
   std::cout << "within velocity and acceleration limits: " << (r.within_limits() ? "yes" : "NO")
             << "; commands limited: " << r.limited_commands

@@ -52,7 +52,7 @@ RenderInput read_or_generate(const RenderArgs& args) {
             args.input};
   }
   const std::string model_path =
-      args.model.empty() ? shipped_file(kDefaultModelFile).string() : args.model;
+      args.model.empty() ? shipped_file(run::kDefaultModelFile).string() : args.model;
   const model::TrainedModel trained = model::TrainedModel::load(model_path);
   model::TextToMotion generator(trained);
   const std::vector<std::string> sentences{args.input};

@@ -17,6 +17,7 @@
 #include "jl2p/hw/execution_log.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
+#include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/run/launch.hpp"
 #include "jl2p/run/pipeline.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
@@ -35,8 +36,8 @@ struct RunArgs {
   std::string motion;
   std::string trajectory;
   std::string robot;
-  std::string hardware = shipped_file(kDefaultHardwareFile).string();
-  std::string model = shipped_file(kDefaultModelFile).string();
+  std::string hardware = shipped_file(run::kDefaultHardwareFile).string();
+  std::string model = shipped_file(run::kDefaultModelFile).string();
   std::optional<double> seconds;  // nothing: the model's own
   bool dry_run = false;
   bool allow_limiting = false;
@@ -113,7 +114,7 @@ bool run_one(run::RunSession& session, const RunArgs& args,
   if (!log.empty()) log_file.emplace(log, overwrite);
   const hw::ExecutionReport report =
       session.execute(plan, &StopOnSignal::flag(), log_file ? &*log_file : nullptr);
-  run::print_summary(std::cout, plan, session.summarise(report));
+  hw::print_execution_summary(std::cout, session.summarise(report), plan.undriven);
   std::cout.flush();  // the outcome is on screen even if finishing the log fails (a full disk)
   if (log_file) {
     log_file->finish(report);
@@ -185,7 +186,7 @@ void run_run(RunArgs args, const CLI::App& app) {
 
   const StopOnSignal signals;  // Ctrl-C: the executor brakes, then exit 130
   run::RunSettings settings;
-  settings.robot = args.robot;
+  settings.robot = resolve_robot_mapping(args.robot, "--robot").string();  // a name or a file
   settings.hardware = args.hardware;
   settings.model = args.model;
   settings.seconds = args.seconds;

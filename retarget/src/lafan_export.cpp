@@ -20,7 +20,7 @@ void check_floating(const JointTrajectory& t) {
     floating = t.joint_names[i] == kFloatingBase[i];
   }
   if (!floating) {
-    throw InputError("--lafan",
+    throw InputError("trajectory",
                      "the LAFAN layout needs a floating-base humanoid (a mapping with "
                      "'base: floating'), this trajectory has none");
   }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 namespace {
@@ -49,8 +50,7 @@ std::filesystem::path resolve_robot_mapping(const std::string& robot, const std:
     const auto candidate = dir / (robot + std::string(kMappingSuffix));
     if (std::filesystem::is_regular_file(candidate)) return candidate;
   }
-  std::string list;
-  for (const auto& name : known_robots()) list += (list.empty() ? "" : ", ") + name;
+  const std::string list = join(known_robots());
   throw InputError(where, "unknown robot '" + robot +
                               "' (known: " + (list.empty() ? "none found" : list) +
                               "; or give a mapping .yaml file)");

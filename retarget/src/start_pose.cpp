@@ -8,6 +8,7 @@
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 #include "jl2p/util/yaml.hpp"
 
 namespace jl2p {
@@ -28,7 +29,7 @@ class StartPoseBuilder {
     const std::optional<int> dof = model_.find_dof(joint);
     if (!dof) {
       throw InputError(where, "robot '" + robot_.name() + "' has no movable joint '" + joint +
-                                  "' (joints: " + joined(model_.dof_names()) + ")");
+                                  "' (joints: " + join(model_.dof_names()) + ")");
     }
     const auto index = static_cast<std::size_t>(*dof);
     if (given_[index]) throw InputError(where, "joint '" + joint + "' is given twice");
@@ -51,19 +52,13 @@ class StartPoseBuilder {
     }
     if (!missing.empty()) {
       throw InputError(where, "missing joint" + std::string(missing.size() > 1 ? "s " : " ") +
-                                  joined(missing) + " of robot '" + robot_.name() +
+                                  join(missing) + " of robot '" + robot_.name() +
                                   "' (every joint needs a value: radians or metres)");
     }
     return pose_;
   }
 
  private:
-  static std::string joined(const std::vector<std::string>& names) {
-    std::string out;
-    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-    return out;
-  }
-
   const RobotModel& model_;
   const RobotModel& robot_;
   std::vector<JointLimits> limits_;

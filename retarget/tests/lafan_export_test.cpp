@@ -50,7 +50,7 @@ TEST(LafanExport, NeedsAFloatingBase) {
   t.joint_names[2] = "lift";
   std::ostringstream out;
   EXPECT_THAT(testing::input_error_of([&] { write_lafan_csv(out, t); }),
-              ::testing::HasSubstr("--lafan: the LAFAN layout needs a floating-base humanoid"));
+              ::testing::HasSubstr("trajectory: the LAFAN layout needs a floating-base humanoid"));
   EXPECT_TRUE(out.str().empty());
 }
 

@@ -77,7 +77,7 @@ PlannedCommand RunService::plan_sentence(const std::string& sentence, const std:
 ExecutedCommand RunService::execute(const PlannedCommand& command, const std::atomic<bool>* stop) {
   const auto& plan = *static_cast<const Plan*>(command.plan.get());
   const hw::ExecutionReport report = session_->execute(plan, stop);
-  const RunSummary summary = session_->summarise(report);
+  const hw::ExecutionSummary summary = session_->summarise(report);
   ExecutedCommand out;
   out.completed = report.completed();
   out.stopped_on_request = report.outcome == hw::ExecutionOutcome::kStopRequested;

@@ -10,7 +10,7 @@ namespace jl2p {
 JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate_hz) {
   knots.validate("trajectory");
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
-    throw InputError("--rate", "must be a positive number of samples per second");
+    throw InputError("rate_hz", "must be a positive number of samples per second");
   }
   const int n = knots.step_count();
   JointTrajectory out;

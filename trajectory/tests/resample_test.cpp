@@ -86,7 +86,7 @@ TEST(Resample, RefusesUnevenTimesAndMovingEnds) {
               ::testing::HasSubstr("does not start and end standing still"));
   EXPECT_THAT(testing::input_error_of(
                   [&] { resample_within_limits(chattering_knots(limits, 0.08, 1), 0.0); }),
-              ::testing::HasSubstr("--rate: must be a positive number"));
+              ::testing::HasSubstr("rate_hz: must be a positive number"));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p::kit {
 
@@ -15,10 +16,8 @@ std::optional<int> find_joint(std::string_view name) {
 
 int joint_index(std::string_view name, std::string_view where) {
   if (const auto j = find_joint(name)) return *j;
-  std::string names;
-  for (const auto n : kJointNames) names += (names.empty() ? "" : ", ") + std::string(n);
   throw InputError(std::string(where), "unknown KIT joint '" + std::string(name) +
-                                           "' (expected one of: " + names + ")");
+                                           "' (expected one of: " + join(kJointNames) + ")");
 }
 
 }  // namespace jl2p::kit

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "jl2p/util/read_file.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 namespace {
@@ -104,8 +105,7 @@ void YamlNode::expect_keys(std::initializer_list<std::string_view> allowed) cons
   for (const auto& item : node_) {
     const std::string key = item.first.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string list;
-    for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    const std::string list = join(allowed);
     const std::string path = key_path_.empty() ? key : key_path_ + "." + key;
     throw InputError(format_location(*source_, item.first.Mark()) + ": " + path,
                      "unknown key '" + key + "' (expected one of: " + list + ")");

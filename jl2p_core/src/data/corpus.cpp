@@ -217,8 +217,8 @@ std::map<std::string, std::vector<std::string>> random_splits(
 void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t count,
                             std::uint64_t seed, const CorpusOptions& options, int threads,
                             Overwrite overwrite) {
-  if (count == 0) throw InputError("--count", "must be at least 1");
-  if (threads < 1) throw InputError("--threads", "must be at least 1");
+  if (count == 0) throw InputError("count", "must be at least 1");
+  if (threads < 1) throw InputError("threads", "must be at least 1");
   CorpusOptions with_source = options;
   if (with_source.source.empty()) {
     with_source.source =

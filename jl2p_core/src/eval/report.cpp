@@ -9,15 +9,14 @@
 #include "jl2p/eval/evaluate.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p::eval {
 namespace {
 
+// A figure of the tables: "n/a" where it does not exist (an empty tally, a single sample).
 std::string fixed(double value, int decimals) {
-  if (!std::isfinite(value)) return "n/a";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
+  return std::isfinite(value) ? format_fixed(value, decimals) : "n/a";
 }
 
 std::string percent(const Tally& tally) {

@@ -166,17 +166,28 @@ std::vector<Matrix<float>> TextToMotion::generate_features(std::span<const Sente
   return model_features(*model_, sentences, first_frames, frames, planned, workspace_);
 }
 
-std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentences,
-                                           std::optional<double> seconds) {
+void check_motion_seconds(std::optional<double> seconds, const std::string& where) {
   if (seconds && !(*seconds > 0 && *seconds <= kMaxMotionSeconds)) {
-    throw InputError("seconds", "the duration must be in (0, " + format_number(kMaxMotionSeconds) +
-                                    "] seconds, got " + format_number(*seconds));
+    throw InputError(where, "the duration must be in (0, " + format_number(kMaxMotionSeconds) +
+                                "] seconds, got " + format_number(*seconds));
   }
+}
+
+std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentences,
+                                           std::optional<double> seconds,
+                                           std::span<const std::string> names) {
+  check_motion_seconds(seconds, "seconds");
   if (sentences.empty()) throw InputError("sentence", "no sentence given");
+  if (!names.empty() && names.size() != sentences.size()) {
+    throw InputError("sentence names", "one per sentence");
+  }
+  const auto name_of = [&](std::size_t i) {
+    return names.empty() ? "sentence " + std::to_string(i + 1) : names[i];
+  };
   std::vector<Sentence> ids;
   ids.reserve(sentences.size());
   for (std::size_t i = 0; i < sentences.size(); ++i) {
-    ids.push_back(encode_sentence(*model_, sentences[i], "sentence " + std::to_string(i + 1)).ids);
+    ids.push_back(encode_sentence(*model_, sentences[i], name_of(i)).ids);
   }
   const Matrix<float> first_frames =
       model_->start_pose.replicate(1, static_cast<Index>(ids.size()));
@@ -195,8 +206,7 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   const std::vector<double> predicted = predict_durations(*model_, ids, workspace_);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     plans_.push_back(
-        plan_duration(*model_, predicted[i], seconds,
-                      "sentence " + std::to_string(i + 1) + " \"" + sentences[i] + "\""));
+        plan_duration(*model_, predicted[i], seconds, name_of(i) + " \"" + sentences[i] + "\""));
     const double planned = plans_.back().planned_s;
     const Index frames = frames_for_seconds(seconds.value_or(planned), model_->fps);
     const std::vector<Matrix<float>> features = model_features(

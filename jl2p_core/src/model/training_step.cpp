@@ -122,7 +122,7 @@ template <typename Scalar>
 ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel* model, const SequenceModel* sequence,
                                              double duration_weight, int threads)
     : model_(model), sequence_(sequence), duration_weight_(duration_weight) {
-  if (threads < 1) throw InputError("--threads", "must be at least 1");
+  if (threads < 1) throw InputError("threads", "must be at least 1");
   nn::keep_freed_memory_for_reuse();
   for (int k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>());
 }

@@ -62,6 +62,18 @@ HardwareConfig load_hardware_config(const std::filesystem::path& path,
 HardwareConfig parse_hardware_config(const YamlNode& root,
                                      std::span<const RobotJointLimits> robot = {});
 
+// The hardware config of `path` for a robot (`robot`: retarget's robot_joint_limits of the robot
+// model named `robot_name`). A real backend must name robot joints (limits are intersected with
+// the robot's, as load_hardware_config). A sim simulates the robot: every movable joint of the
+// robot, with the robot's limits tightened by a joint of the same name in the file (and that
+// joint's sim parameters); a sim file that names none of the robot's joints
+// (config/hardware/sim.yaml simulates a 4-joint arm) lends only its executor and sim settings
+// (rate, tolerance, seed, noise, latency; its injected faults are dropped). InputError naming
+// the file and key on any problem.
+HardwareConfig load_hardware_for_robot(const std::filesystem::path& path,
+                                       std::span<const RobotJointLimits> robot,
+                                       const std::string& robot_name);
+
 // The backend of the config, unconfigured; with `dry_run` always the sim (on `clock`).
 std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, const Clock& clock,
                                                  bool dry_run);

@@ -32,6 +32,9 @@ SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sente
 inline constexpr double kDefaultJl2pSeconds = 4.0;
 // The longest motion a caller may ask for.
 inline constexpr double kMaxMotionSeconds = 600.0;
+// The one check of a requested motion length: InputError naming `where` ("seconds", the ROS
+// parameter; "--seconds" from the command line) unless nothing or in (0, kMaxMotionSeconds].
+void check_motion_seconds(std::optional<double> seconds, const std::string& where);
 
 // The frames a motion of `seconds` takes at `fps`: rounded up, at least 1; a duration of a whole
 // number of frames (to within 1e-9 frames) takes exactly that many.
@@ -88,9 +91,11 @@ class TextToMotion {
   // One motion per sentence from the model's start pose, `seconds` long (frames = seconds * fps
   // rounded up, at least one). Without `seconds`: a sequence model's own predicted duration of
   // each command (plans() tells it), a JL2P model's kDefaultJl2pSeconds. InputError for a bad
-  // sentence (naming "sentence N") or seconds not in (0, kMaxMotionSeconds].
+  // sentence or seconds not in (0, kMaxMotionSeconds]. Messages name sentence i `names[i]`
+  // ("sentence 2", a file and line), "sentence i+1" where `names` is empty.
   std::vector<Motion> generate(std::span<const std::string> sentences,
-                               std::optional<double> seconds);
+                               std::optional<double> seconds,
+                               std::span<const std::string> names = {});
   // The z-normalised features of the same (F x frames per sentence), for tests and evaluation;
   // a sequence model plans each command over its own predicted duration.
   std::vector<Matrix<float>> generate_features(std::span<const Sentence> sentences, Index frames);

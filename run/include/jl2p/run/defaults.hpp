@@ -1,9 +1,9 @@
 // The files jl2p uses when the user names none, in one place for every command, the launch
 // files' readers and the ROS node (relative to a checkout or the package root; see
-// shipped_file.hpp). C++17-clean: the ROS node includes it.
+// nodes/jl2p/shipped_file.hpp). C++17-clean: the ROS node includes it.
 #pragma once
 
-namespace jl2p::cli {
+namespace jl2p::run {
 
 // The model of `generate`, `render`, `run` and the ROS node: the sequence model (the paper's
 // JL2P model, models/jl2p_procedural.jl2pmodel, is one --model away).
@@ -11,4 +11,4 @@ inline constexpr const char* kDefaultModelFile = "models/sequence_procedural.jl2
 // The hardware of `run` and the ROS node: the simulated servos.
 inline constexpr const char* kDefaultHardwareFile = "config/hardware/sim.yaml";
 
-}  // namespace jl2p::cli
+}  // namespace jl2p::run

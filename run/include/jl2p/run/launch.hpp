@@ -30,8 +30,8 @@ namespace jl2p::run {
 
 struct NodeParameters {
   std::string robot;
-  std::filesystem::path hardware = cli::kDefaultHardwareFile;
-  std::filesystem::path model = cli::kDefaultModelFile;
+  std::filesystem::path hardware = kDefaultHardwareFile;
+  std::filesystem::path model = kDefaultModelFile;
   bool execute = true;
   double rate_hz = 50.0;
   std::optional<double> seconds;      // nothing: the model's own

@@ -18,9 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "jl2p/hw/hardware_config.hpp"
-#include "jl2p/hw/hardware_interface.hpp"
-#include "jl2p/hw/trajectory_executor.hpp"
+#include "jl2p/hw/execution_summary.hpp"
+#include "jl2p/hw/hardware_session.hpp"
 #include "jl2p/motion/motion.hpp"
 #include "jl2p/retarget/mapping.hpp"
 #include "jl2p/retarget/retarget.hpp"
@@ -34,12 +33,10 @@ class TextToMotion;
 
 namespace jl2p::run {
 
-class SharedHardware;
-
 struct RunSettings {
   std::string robot;  // robot name or mapping .yaml
-  std::filesystem::path hardware = cli::kDefaultHardwareFile;
-  std::filesystem::path model = cli::kDefaultModelFile;
+  std::filesystem::path hardware = kDefaultHardwareFile;
+  std::filesystem::path model = kDefaultModelFile;
   // Length of a generated motion, (0, 600]; nothing: the model's own (a sequence model's
   // predicted duration of the command, 4 s for JL2P).
   std::optional<double> seconds;
@@ -49,15 +46,6 @@ struct RunSettings {
   bool allow_limiting = false;
   TimeScalingMode time_scaling = TimeScalingMode::kAuto;  // of retargeted motions
 };
-
-// The hardware config of `path` for `robot`. A real backend must name robot joints (limits
-// are intersected with the robot's, see hw::load_hardware_config). A sim simulates the robot:
-// every movable joint of the robot, with the robot's limits tightened by a joint of the same
-// name in the file (and that joint's sim parameters); a sim file that names none of the
-// robot's joints (config/hardware/sim.yaml simulates a 4-joint arm) lends only its executor
-// and sim settings (rate, tolerance, seed, noise, latency; its injected faults are dropped).
-// InputError naming the file and key on any problem.
-hw::HardwareConfig hardware_for_robot(const std::filesystem::path& path, const RobotModel& robot);
 
 // One command made ready to execute.
 struct Plan {
@@ -72,27 +60,12 @@ struct Plan {
   double retarget_s = 0.0;            // wall time of motion -> trajectory
 };
 
-struct RunSummary {
-  std::string backend;
-  hw::ExecutionOutcome outcome = hw::ExecutionOutcome::kCompleted;
-  std::string message;
-  double duration_s = 0.0;  // trajectory time executed (log span)
-  long cycles = 0;
-  std::vector<hw::JointPeaks> joints;  // what the commands did, per hardware joint
-  long limited_commands = 0;           // held back by the velocity/acceleration limits
-  long position_clamped_commands = 0;  // the trajectory asked a position outside the limits
-  std::vector<std::string> faults;     // events of kind retry and more severe, in order
-  bool within_limits = true;           // every joint's peaks within its limits
-};
-
-RunSummary summarise(const hw::ExecutionReport& report, const std::string& backend);
-void print_summary(std::ostream& out, const Plan& plan, const RunSummary& summary);
-
 class RunSession {
  public:
-  // Loads the robot mapping and the hardware config, and configures the hardware (InputError
-  // for bad files, RuntimeError when the hardware cannot be configured). The model is loaded
-  // at the first sentence, or now with load_model().
+  // Loads the robot mapping and the hardware config (hw::load_hardware_for_robot) and opens
+  // the hardware (hw::HardwareSession: InputError for bad files, RuntimeError when the
+  // hardware cannot be opened). The model is loaded at the first sentence, or now with
+  // load_model().
   explicit RunSession(RunSettings settings);
   ~RunSession();
   RunSession(const RunSession&) = delete;
@@ -103,8 +76,8 @@ class RunSession {
 
   const RunSettings& settings() const { return settings_; }
   const Mapping& mapping() const { return mapping_; }
-  const hw::HardwareConfig& hardware_config() const { return hardware_config_; }
-  std::string backend() const;  // the hardware's describe(): "sim", "dynamixel /dev/ttyUSB0"
+  const hw::HardwareConfig& hardware_config() const { return hardware_.config(); }
+  std::string backend() const { return hardware_.backend(); }  // "sim", "dynamixel /dev/ttyUSB0"
 
   // Planning never moves the robot. It starts from the robot's current pose (the last read of
   // the hardware). InputError naming `source` for a bad sentence, motion or trajectory.
@@ -119,7 +92,9 @@ class RunSession {
   // `log` (may be null) receives the execution log as the run goes.
   hw::ExecutionReport execute(const Plan& plan, const std::atomic<bool>* stop = nullptr,
                               hw::ExecutionLogSink* log = nullptr);
-  RunSummary summarise(const hw::ExecutionReport& report) const;
+  hw::ExecutionSummary summarise(const hw::ExecutionReport& report) const {
+    return hw::summarise(report, backend());
+  }
 
   // The hardware's joint state now (positions per hardware joint, rad); RuntimeError when
   // the read fails. Safe to call from another thread while execute() runs: it then returns
@@ -132,12 +107,7 @@ class RunSession {
 
   RunSettings settings_;
   Mapping mapping_;
-  hw::HardwareConfig hardware_config_;
-  std::unique_ptr<hw::Clock> clock_;
-  std::unique_ptr<hw::HardwareInterface> backend_;
-  std::unique_ptr<SharedHardware> hardware_;  // backend_ behind a mutex, with its last read
-  std::unique_ptr<hw::SafetyIo> safety_;
-  std::unique_ptr<hw::TrajectoryExecutor> executor_;
+  hw::HardwareSession hardware_;
   std::unique_ptr<model::TrainedModel> model_;
   std::unique_ptr<model::TextToMotion> text_to_motion_;
 };

@@ -19,8 +19,8 @@ class RunSession;
 
 struct RunServiceSettings {
   std::string robot;  // name or mapping .yaml
-  std::string hardware = cli::kDefaultHardwareFile;
-  std::string model = cli::kDefaultModelFile;
+  std::string hardware = kDefaultHardwareFile;
+  std::string model = kDefaultModelFile;
   std::optional<double> seconds;  // nothing: the model's own (see RunSettings)
   bool dry_run = false;
   std::string time_scaling = "auto";  // auto | none (see jl2p/retarget/retarget.hpp)

@@ -1,0 +1,25 @@
+// Small text helpers for messages, tables and summaries.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace jl2p {
+
+// The items joined by `separator` ("a, b, c"): names in messages. Items convert to
+// std::string_view (std::string, string literals, std::string_view).
+template <typename Range>
+std::string join(const Range& items, std::string_view separator = ", ") {
+  std::string out;
+  for (const auto& item : items) {
+    if (!out.empty()) out += separator;
+    out += std::string_view(item);
+  }
+  return out;
+}
+
+// `value` with exactly `decimals` digits after the point ("1.50", "-0.004"): for figures a
+// person reads. format_number (csv.hpp) is for numbers that must read back exactly.
+std::string format_fixed(double value, int decimals);
+
+}  // namespace jl2p

@@ -1,0 +1,13 @@
+#include "jl2p/util/text.hpp"
+
+#include <cstdio>
+
+namespace jl2p {
+
+std::string format_fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+}  // namespace jl2p
