@@ -1,6 +1,6 @@
-// The corpus's two budgets (issue 3): generating 10k synthetic samples in under a minute on
-// 2 cores, and loading the whole 10k corpus into training tensors in under 2 s. Plus the cost
-// of one sample and of the command-following checker.
+// The corpus's two budgets (bench/RESULTS.md): generating 10k synthetic samples in under a minute
+// on 2 cores, and loading the whole 10k corpus into training tensors in under 2 s. Plus the cost of
+// one sample and of the command-following checker.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>

@@ -1,9 +1,9 @@
 // Speed of the JL2P model (and of the sequence model, at the end): one training step of Algorithm 1
 // (forward, backward, clipping and Adam; the encoder path alternates like the coin flip does on
-// average) and generation. Configurations of issue 4, whose PyTorch baselines on this machine (2
-// threads, OpenBLAS) are 74 samples/s (hidden 1024, batch 100, T 16) and 240 samples/s (hidden 256,
-// batch 64, T 32); generation of 50 frames at hidden 256 on one thread: 2.5 ms (target < 1 ms).
-// Sentences have 5..15 words (KIT-ML's are ~9 on average), word vectors 300-d.
+// average) and generation. The configurations of bench/RESULTS.md, whose PyTorch baselines on this
+// machine (2 threads, OpenBLAS) are 74 samples/s (hidden 1024, batch 100, T 16) and 240 samples/s
+// (hidden 256, batch 64, T 32); generation of 50 frames at hidden 256 on one thread: 2.5 ms (target
+// < 1 ms). Sentences have 5..15 words (KIT-ML's are ~9 on average), word vectors 300-d.
 #include <benchmark/benchmark.h>
 
 #include <random>

@@ -22,7 +22,8 @@ const std::filesystem::path kRobots = std::filesystem::path(JL2P_CONFIG_DIR) / "
 enum class Pipeline {
   kNow,       // retarget_motion as shipped: rigid bones, time scaling (an IK path solve, then
               // the solve under the limits), damping
-  kPrevious,  // the pipeline before issue 15: one solve at the human's timing, no damping
+  kPrevious,  // the pipeline before the fidelity work (commit 961da72): one solve at the human's
+              // timing, no damping
 };
 
 // Retargets the whole motion per iteration (a fresh solver: its construction is part of the

@@ -1,7 +1,7 @@
 // jl2p_retarget_fidelity [--model FILE] [--robots DIR] [--baseline-robots DIR] [--seconds S]
 //                        [--held-out]
 //
-// The retargeting fidelity of issue 15 (retarget/tests/fidelity_measures.hpp) over 8 sentences
+// The retargeting fidelity measures (retarget/tests/fidelity_measures.hpp) over 8 sentences
 // of the shipped model, per robot and sentence: the worst redundant-yaw excess, the still limbs'
 // worst joint range and velocity share, unreachable frames, the p95 keypoint error of the reached
 // frames, the time scale, and the retargeting speed. --baseline-robots DIR measures the same

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Retargeting fidelity over the shipped model's 8 fidelity sentences (bench/retarget_fidelity.cpp),
-# measured beside the pipeline before issue 15 in the same run: the robot mappings of commit
+# measured beside the earlier pipeline in the same run: the robot mappings of commit
 # 961da72 (the last one before this work) run without rigid bones, time scaling or damping.
 # Not part of ctest; the figures go to bench/RESULTS.md.
 #   bash bench/retarget_fidelity.sh [build-dir]

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The JL2P network and the sequence model in PyTorch, as a cross-check of jl2p's hand-written
-layers, and the JL2P speed baseline of issue 4 (run it with Debian's /usr/bin/python3 and
+layers, and the JL2P speed baseline of bench/RESULTS.md (run it with Debian's /usr/bin/python3 and
 python3-torch).
 
   torch_reference.py check MODEL DUMP [--sensitivity]

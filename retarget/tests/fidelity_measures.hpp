@@ -1,7 +1,8 @@
-// The retargeting fidelity measures of issue 15, shared by tests/quality/retarget_fidelity_test.cpp
-// and bench/retarget_fidelity.cpp: over 8 sentences of the shipped model and the robots that can
-// show them, do redundant yaw joints stay still when the person does not turn, do limbs stay
-// still where the person's do, are the frames reached and how closely.
+// The retargeting fidelity measures (README, "Retargeting"), shared by
+// tests/quality/retarget_fidelity_test.cpp and bench/retarget_fidelity.cpp: over 8 sentences of the
+// shipped model and the robots that can show them, do redundant yaw joints stay still when the
+// person does not turn, do limbs stay still where the person's do, are the frames reached and how
+// closely.
 //
 // Measured on the motion part of the trajectory (after the ramp from rest, before braking), at
 // the motion's rate. Angles in degrees, lengths in millimetres.

@@ -28,10 +28,12 @@ Vec3 left_of(double heading) {
   return {std::cos(heading), 0, -std::sin(heading)};
 }
 
+// Per foot (left, right), the lowest height over the motion of each of its kFootJoints, mm.
+using FootFloors = std::array<std::array<double, 3>, 2>;
+
 // Lift of a foot's ankle above its lowest height in the motion, mm. (The ankle, not the toe:
 // real toes clear the floor by only 1-2 cm in a walking swing, while the heel rises well.)
-double foot_lift(const Motion& motion, int frame, int side,
-                 const std::array<std::array<double, 3>, 2>& floor) {
+double foot_lift(const Motion& motion, int frame, int side, const FootFloors& floor) {
   return motion.joint(frame, kFootJoints[static_cast<std::size_t>(side)][0]).y() -
          floor[static_cast<std::size_t>(side)][0];
 }
@@ -73,8 +75,8 @@ int count_extremes(const std::vector<double>& signal, double step) {
   return extremes;
 }
 
-std::array<std::array<double, 3>, 2> foot_floors(const Motion& motion) {
-  std::array<std::array<double, 3>, 2> floor{};
+FootFloors foot_floors(const Motion& motion) {
+  FootFloors floor{};
   for (int s = 0; s < 2; ++s) {
     for (int k = 0; k < 3; ++k) {
       double lowest = 1e300;
@@ -113,15 +115,13 @@ BodyEstimate estimate_body(const Motion& motion) {
   return body;
 }
 
-MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyEstimate& body) {
-  MotionMeasurements m;
-  begin = std::clamp(begin, 0, motion.frame_count());
-  end = std::clamp(end, begin, motion.frame_count());
-  if (end - begin < 2) return m;
+namespace {
+
+// Heading, turn, travel, path and speed over [begin, end); returns the unwrapped facing heading
+// of every frame (rad), which the hand and kick measures use.
+std::vector<double> measure_travel(const Motion& motion, int begin, int end,
+                                   MotionMeasurements& m) {
   const double fps = motion.fps();
-  m.duration_s = (end - begin - 1) / fps;
-  const double scale = body.leg_mm / 860.0;  // thresholds are for a 1.75 m subject
-  const auto floor = foot_floors(motion);
   std::vector<double> heading = facing_headings(motion, 1.0);
   // Unwrap the headings over the range.
   for (int f = begin + 1; f < end; ++f) {
@@ -157,7 +157,12 @@ MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyE
   } else {
     m.speed_mm_per_s = m.distance_mm / std::max(m.duration_s, 1.0 / fps);
   }
-  // Feet: lifts with hysteresis, flights (both up), share of frames up.
+  return heading;
+}
+
+// Feet: lifts with hysteresis, flights (both up), share of frames up.
+void measure_feet(const Motion& motion, int begin, int end, const FootFloors& floor, double scale,
+                  MotionMeasurements& m) {
   const double up = 30 * scale;
   const double down = 12 * scale;
   std::array<bool, 2> lifted = {foot_lift(motion, begin, 0, floor) > up,
@@ -184,7 +189,11 @@ MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyE
   for (int s = 0; s < 2; ++s)
     m.foot_up_share[s] =
         static_cast<double>(up_frames[static_cast<std::size_t>(s)]) / (end - begin);
-  // Hands: raised (wrist above the shoulder) for 30% of the range; waves = forearm swings.
+}
+
+// Hands: raised (wrist above the shoulder) for 30% of the range; waves = forearm swings.
+void measure_hands(const Motion& motion, int begin, int end, const std::vector<double>& heading,
+                   MotionMeasurements& m) {
   for (int s = 0; s < 2; ++s) {
     const auto i = static_cast<std::size_t>(s);
     int raised_frames = 0;
@@ -202,7 +211,12 @@ MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyE
     m.hand_raised[i] = raised_frames >= 0.3 * (end - begin);
     m.waves[i] = m.hand_raised[i] ? (count_extremes(lateral, 0.25 * forearm) + 1) / 2 : 0;
   }
-  // Kicks, pelvis drop, knees, torso.
+}
+
+// Kicks, pelvis drop, knees, torso.
+void measure_posture(const Motion& motion, int begin, int end, const BodyEstimate& body,
+                     const FootFloors& floor, const std::vector<double>& heading,
+                     MotionMeasurements& m) {
   double lowest_root = 1e300;
   double lowest_knee = 1e300;
   for (int f = begin; f < end; ++f) {
@@ -223,6 +237,23 @@ MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyE
   }
   m.root_drop = std::max(0.0, (body.standing_root_mm - lowest_root) / body.standing_root_mm);
   m.lowest_knee = lowest_knee / body.leg_mm;
+}
+
+}  // namespace
+
+MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyEstimate& body) {
+  MotionMeasurements m;
+  begin = std::clamp(begin, 0, motion.frame_count());
+  end = std::clamp(end, begin, motion.frame_count());
+  if (end - begin < 2) return m;
+  const double fps = motion.fps();
+  m.duration_s = (end - begin - 1) / fps;
+  const double scale = body.leg_mm / 860.0;  // thresholds are for a 1.75 m subject
+  const FootFloors floor = foot_floors(motion);
+  const std::vector<double> heading = measure_travel(motion, begin, end, m);
+  measure_feet(motion, begin, end, floor, scale, m);
+  measure_hands(motion, begin, end, heading, m);
+  measure_posture(motion, begin, end, body, floor, heading, m);
   return m;
 }
 
@@ -288,177 +319,211 @@ std::array<bool, 2> hands_of(Side side) {
 
 }  // namespace
 
+namespace {
+
+// Standing: no travel, no turn, no step, hands down, upright.
+void check_stand(const MotionMeasurements& m, double scale, Verdict& verdict) {
+  const int steps = m.lifts[0] + m.lifts[1];
+  verdict.require(m.distance_mm < 150 * scale, "travelled " + number(m.distance_mm) + " mm");
+  verdict.require(std::abs(m.turn_deg) < 20, "turned " + number(m.turn_deg) + " deg");
+  verdict.require(steps == 0, "lifted a foot " + std::to_string(steps) + " times");
+  verdict.require(!m.hand_raised[0] && !m.hand_raised[1], "raised a hand");
+  verdict.require(m.root_drop < 0.1 && m.torso_tilt_deg < 15, "bent down");
+}
+
+// Walking, jogging, running: far enough, the stated direction, straight, the gait and speed
+// of the forward speed, no flight when walking, the stated number of steps.
+void check_locomotion(const MotionMeasurements& m, const Clause& clause, double scale,
+                      Verdict& verdict) {
+  const int steps = m.lifts[0] + m.lifts[1];
+  const Direction direction = travel_direction(m);
+  const Direction wanted = clause.direction == Direction::kNone ? direction : clause.direction;
+  verdict.require(m.distance_mm > 250 * scale, "travelled only " + number(m.distance_mm) + " mm");
+  verdict.require(direction != Direction::kNone && direction == wanted,
+                  "travelled " + std::string(direction_name(direction)) + ", expected " +
+                      std::string(direction_name(wanted)));
+  verdict.require(std::abs(m.turn_deg) < 40,
+                  "turned " + number(m.turn_deg) + " deg while going straight");
+  if (clause.action == Action::kWalk)
+    verdict.require(m.flights == 0,
+                    "left the floor with both feet " + std::to_string(m.flights) + " times");
+  const double factor = direction_speed_factor(direction);
+  const double forward_speed = m.speed_mm_per_s / factor;
+  const Action gait = classify_gait(forward_speed);
+  verdict.require(gait == clause.action, "moved at " + number(m.speed_mm_per_s) + " mm/s, a " +
+                                             std::string(action_name(gait)));
+  if (clause.speed != Speed::kNone) {
+    const Speed speed = classify_speed(gait, forward_speed);
+    verdict.require(speed == clause.speed, "moved at " + number(m.speed_mm_per_s) + " mm/s, " +
+                                               std::string(speed_name(speed)));
+  }
+  if (clause.count > 0)
+    verdict.require(steps == clause.count, "took " + std::to_string(steps) + " steps, expected " +
+                                               std::to_string(clause.count));
+}
+
+// Turning on the spot: little travel, the stated angle (or more than 50 deg), the stated way.
+void check_turn(const MotionMeasurements& m, const Clause& clause, double scale, Verdict& verdict) {
+  verdict.require(m.distance_mm < 400 * scale,
+                  "travelled " + number(m.distance_mm) + " mm while turning on the spot");
+  const double angle = clause.angle_deg == 0 ? 0.0 : clause.angle_deg;
+  if (angle != 0) {
+    verdict.require(std::abs(std::abs(m.turn_deg) - angle) < 35,
+                    "turned " + number(m.turn_deg) + " deg, expected " + number(angle));
+  } else {
+    verdict.require(std::abs(m.turn_deg) > 50, "turned only " + number(m.turn_deg) + " deg");
+  }
+  if (clause.direction == Direction::kLeft) verdict.require(m.turn_deg > 0, "turned right");
+  if (clause.direction == Direction::kRight) verdict.require(m.turn_deg < 0, "turned left");
+}
+
+// A circle: a path as long as the arc, the stated angle and way round, no jump.
+void check_circle(const MotionMeasurements& m, const Clause& clause, double scale,
+                  Verdict& verdict) {
+  const double angle = clause.angle_deg == 0 ? 360.0 : clause.angle_deg;
+  verdict.require(m.path_mm > 0.7 * angle * kDeg * 1000 * scale,
+                  "walked only " + number(m.path_mm) + " mm");
+  verdict.require(std::abs(std::abs(m.turn_deg) - angle) < 50,
+                  "turned " + number(m.turn_deg) + " deg along the way, expected " + number(angle));
+  verdict.require(m.flights == 0, "jumped");
+  if (clause.rotation == Rotation::kCounterClockwise)
+    verdict.require(m.turn_deg > 0, "went clockwise");
+  if (clause.rotation == Rotation::kClockwise)
+    verdict.require(m.turn_deg < 0, "went counterclockwise");
+}
+
+// Jumping: both feet leave together each time, the stated count, direction or on the spot.
+void check_jump(const MotionMeasurements& m, const Clause& clause, double scale, Verdict& verdict) {
+  verdict.require(m.flights >= 1, "never left the floor with both feet");
+  // Both feet leave together every time (running lifts them one after the other).
+  verdict.require(m.lifts[0] == m.flights && m.lifts[1] == m.flights,
+                  "feet lifted " + std::to_string(m.lifts[0]) + " and " +
+                      std::to_string(m.lifts[1]) + " times for " + std::to_string(m.flights) +
+                      " flights");
+  if (clause.count > 0)
+    verdict.require(m.flights == clause.count,
+                    std::to_string(m.flights) + " jumps, expected " + std::to_string(clause.count));
+  if (clause.direction != Direction::kNone && clause.direction != Direction::kInPlace) {
+    const Direction direction = travel_direction(m);
+    verdict.require(
+        m.distance_mm > 250 * scale && direction == clause.direction,
+        "jumped " + number(m.distance_mm) + " mm " + std::string(direction_name(direction)));
+  }
+  if (clause.direction == Direction::kInPlace)
+    verdict.require(m.distance_mm < 200 * scale, "moved " + number(m.distance_mm) + " mm");
+}
+
+// Hopping: one foot held up, the other leaving the floor the stated number of times.
+void check_hop(const MotionMeasurements& m, const Clause& clause, Verdict& verdict) {
+  // One foot stays up; the other leaves the floor `count` times.
+  const int free_foot = m.foot_up_share[0] > m.foot_up_share[1] ? 0 : 1;
+  const int stance = 1 - free_foot;
+  verdict.require(m.foot_up_share[free_foot] > 0.4,
+                  "no foot held up (" + number(m.foot_up_share[free_foot]) + " of the time)");
+  verdict.require(m.lifts[stance] >= 1, "the standing foot never left the floor");
+  if (clause.side != Side::kNone) {
+    verdict.require(clause.side == (stance == 0 ? Side::kLeft : Side::kRight),
+                    "hopped on the " + std::string(stance == 0 ? "left" : "right") + " leg");
+  }
+  if (clause.count > 0)
+    verdict.require(
+        m.lifts[stance] == clause.count,
+        std::to_string(m.lifts[stance]) + " hops, expected " + std::to_string(clause.count));
+}
+
+// Waving: the stated hand waves (the other stays down), about the stated number of times.
+void check_wave(const MotionMeasurements& m, const Clause& clause, Verdict& verdict) {
+  const auto wanted = hands_of(clause.side);
+  const bool any = m.waves[0] >= 1 || m.waves[1] >= 1;
+  verdict.require(any, "no hand waved");
+  if (clause.side != Side::kNone) {
+    for (int s = 0; s < 2; ++s) {
+      const char* hand = s == 0 ? "left" : "right";
+      if (wanted[static_cast<std::size_t>(s)])
+        verdict.require(m.waves[s] >= 1, std::string("the ") + hand + " hand did not wave");
+      if (!wanted[static_cast<std::size_t>(s)])
+        verdict.require(!m.hand_raised[s], std::string("the ") + hand + " hand was raised too");
+    }
+  }
+  if (clause.count > 0) {
+    const int waved = std::max(m.waves[0], m.waves[1]);
+    verdict.require(std::abs(waved - clause.count) <= 1,
+                    std::to_string(waved) + " waves, expected " + std::to_string(clause.count));
+  }
+}
+
+// Raising arms: the stated hands up, no waving.
+void check_raise_arms(const MotionMeasurements& m, const Clause& clause, Verdict& verdict) {
+  const auto wanted =
+      clause.side == Side::kNone ? std::array<bool, 2>{true, true} : hands_of(clause.side);
+  for (int s = 0; s < 2; ++s) {
+    const char* hand = s == 0 ? "left" : "right";
+    if (clause.side == Side::kNone) continue;
+    verdict.require(
+        m.hand_raised[s] == wanted[static_cast<std::size_t>(s)],
+        std::string("the ") + hand + " hand was " + (m.hand_raised[s] ? "" : "not ") + "raised");
+  }
+  verdict.require(m.hand_raised[0] || m.hand_raised[1], "no hand raised");
+  verdict.require(m.waves[0] <= 1 && m.waves[1] <= 1, "waved");
+}
+
+// Kicking: a foot swings forward while the other stays on the floor, the stated foot.
+void check_kick(const MotionMeasurements& m, const Clause& clause, Verdict& verdict) {
+  const int kicker = m.kick_reach[0] > m.kick_reach[1] ? 0 : 1;
+  verdict.require(m.kick_reach[kicker] > 0.25,
+                  "no foot swung forward (reach " + number(m.kick_reach[kicker]) + " legs)");
+  verdict.require(m.flights == 0, "jumped");
+  verdict.require(m.foot_up_share[1 - kicker] < 0.2, "both feet were off the floor");
+  if (clause.side != Side::kNone) {
+    verdict.require(clause.side == (kicker == 0 ? Side::kLeft : Side::kRight),
+                    "kicked with the " + std::string(kicker == 0 ? "left" : "right") + " foot");
+  }
+}
+
+// Squatting: the pelvis drops, the knees stay off the floor, no step.
+void check_squat(const MotionMeasurements& m, Verdict& verdict) {
+  const int steps = m.lifts[0] + m.lifts[1];
+  verdict.require(m.root_drop > 0.25, "pelvis dropped only " + number(m.root_drop));
+  verdict.require(m.lowest_knee > 0.15, "a knee touched the floor");
+  verdict.require(steps == 0, "stepped");
+}
+
+// Kneeling: the pelvis drops and a knee reaches the floor.
+void check_kneel(const MotionMeasurements& m, Verdict& verdict) {
+  verdict.require(m.root_drop > 0.25, "pelvis dropped only " + number(m.root_drop));
+  verdict.require(m.lowest_knee < 0.15,
+                  "no knee near the floor (" + number(m.lowest_knee) + " legs)");
+}
+
+// Bowing: the torso tilts, the pelvis stays up, no step.
+void check_bow(const MotionMeasurements& m, Verdict& verdict) {
+  const int steps = m.lifts[0] + m.lifts[1];
+  verdict.require(m.torso_tilt_deg > 20, "torso tilted only " + number(m.torso_tilt_deg) + " deg");
+  verdict.require(m.root_drop < 0.15, "pelvis dropped " + number(m.root_drop));
+  verdict.require(steps == 0, "stepped");
+}
+
+}  // namespace
+
 CheckResult check_clause(const MotionMeasurements& m, const Clause& clause,
                          const BodyEstimate& body) {
   Verdict verdict(clause);
-  const int steps = m.lifts[0] + m.lifts[1];
-  const double scale = body.leg_mm / 860.0;
+  const double scale = body.leg_mm / 860.0;  // distances are for an 860 mm leg
   switch (clause.action) {
-    case Action::kStand:
-      verdict.require(m.distance_mm < 150 * scale, "travelled " + number(m.distance_mm) + " mm");
-      verdict.require(std::abs(m.turn_deg) < 20, "turned " + number(m.turn_deg) + " deg");
-      verdict.require(steps == 0, "lifted a foot " + std::to_string(steps) + " times");
-      verdict.require(!m.hand_raised[0] && !m.hand_raised[1], "raised a hand");
-      verdict.require(m.root_drop < 0.1 && m.torso_tilt_deg < 15, "bent down");
-      break;
+    case Action::kStand: check_stand(m, scale, verdict); break;
     case Action::kWalk:
     case Action::kJog:
-    case Action::kRun: {
-      const Direction direction = travel_direction(m);
-      const Direction wanted = clause.direction == Direction::kNone ? direction : clause.direction;
-      verdict.require(m.distance_mm > 250 * scale,
-                      "travelled only " + number(m.distance_mm) + " mm");
-      verdict.require(direction != Direction::kNone && direction == wanted,
-                      "travelled " + std::string(direction_name(direction)) + ", expected " +
-                          std::string(direction_name(wanted)));
-      verdict.require(std::abs(m.turn_deg) < 40,
-                      "turned " + number(m.turn_deg) + " deg while going straight");
-      if (clause.action == Action::kWalk)
-        verdict.require(m.flights == 0,
-                        "left the floor with both feet " + std::to_string(m.flights) + " times");
-      const double factor = direction_speed_factor(direction);
-      const double forward_speed = m.speed_mm_per_s / factor;
-      const Action gait = classify_gait(forward_speed);
-      verdict.require(gait == clause.action, "moved at " + number(m.speed_mm_per_s) + " mm/s, a " +
-                                                 std::string(action_name(gait)));
-      if (clause.speed != Speed::kNone) {
-        const Speed speed = classify_speed(gait, forward_speed);
-        verdict.require(speed == clause.speed, "moved at " + number(m.speed_mm_per_s) + " mm/s, " +
-                                                   std::string(speed_name(speed)));
-      }
-      if (clause.count > 0)
-        verdict.require(
-            steps == clause.count,
-            "took " + std::to_string(steps) + " steps, expected " + std::to_string(clause.count));
-      break;
-    }
-    case Action::kTurn: {
-      verdict.require(m.distance_mm < 400 * scale,
-                      "travelled " + number(m.distance_mm) + " mm while turning on the spot");
-      const double angle = clause.angle_deg == 0 ? 0.0 : clause.angle_deg;
-      if (angle != 0) {
-        verdict.require(std::abs(std::abs(m.turn_deg) - angle) < 35,
-                        "turned " + number(m.turn_deg) + " deg, expected " + number(angle));
-      } else {
-        verdict.require(std::abs(m.turn_deg) > 50, "turned only " + number(m.turn_deg) + " deg");
-      }
-      if (clause.direction == Direction::kLeft) verdict.require(m.turn_deg > 0, "turned right");
-      if (clause.direction == Direction::kRight) verdict.require(m.turn_deg < 0, "turned left");
-      break;
-    }
-    case Action::kCircle: {
-      const double angle = clause.angle_deg == 0 ? 360.0 : clause.angle_deg;
-      verdict.require(m.path_mm > 0.7 * angle * kDeg * 1000 * scale,
-                      "walked only " + number(m.path_mm) + " mm");
-      verdict.require(
-          std::abs(std::abs(m.turn_deg) - angle) < 50,
-          "turned " + number(m.turn_deg) + " deg along the way, expected " + number(angle));
-      verdict.require(m.flights == 0, "jumped");
-      if (clause.rotation == Rotation::kCounterClockwise)
-        verdict.require(m.turn_deg > 0, "went clockwise");
-      if (clause.rotation == Rotation::kClockwise)
-        verdict.require(m.turn_deg < 0, "went counterclockwise");
-      break;
-    }
-    case Action::kJump: {
-      verdict.require(m.flights >= 1, "never left the floor with both feet");
-      // Both feet leave together every time (running lifts them one after the other).
-      verdict.require(m.lifts[0] == m.flights && m.lifts[1] == m.flights,
-                      "feet lifted " + std::to_string(m.lifts[0]) + " and " +
-                          std::to_string(m.lifts[1]) + " times for " + std::to_string(m.flights) +
-                          " flights");
-      if (clause.count > 0)
-        verdict.require(m.flights == clause.count, std::to_string(m.flights) + " jumps, expected " +
-                                                       std::to_string(clause.count));
-      if (clause.direction != Direction::kNone && clause.direction != Direction::kInPlace) {
-        const Direction direction = travel_direction(m);
-        verdict.require(
-            m.distance_mm > 250 * scale && direction == clause.direction,
-            "jumped " + number(m.distance_mm) + " mm " + std::string(direction_name(direction)));
-      }
-      if (clause.direction == Direction::kInPlace)
-        verdict.require(m.distance_mm < 200 * scale, "moved " + number(m.distance_mm) + " mm");
-      break;
-    }
-    case Action::kHop: {
-      // One foot stays up; the other leaves the floor `count` times.
-      const int free_foot = m.foot_up_share[0] > m.foot_up_share[1] ? 0 : 1;
-      const int stance = 1 - free_foot;
-      verdict.require(m.foot_up_share[free_foot] > 0.4,
-                      "no foot held up (" + number(m.foot_up_share[free_foot]) + " of the time)");
-      verdict.require(m.lifts[stance] >= 1, "the standing foot never left the floor");
-      if (clause.side != Side::kNone) {
-        verdict.require(clause.side == (stance == 0 ? Side::kLeft : Side::kRight),
-                        "hopped on the " + std::string(stance == 0 ? "left" : "right") + " leg");
-      }
-      if (clause.count > 0)
-        verdict.require(
-            m.lifts[stance] == clause.count,
-            std::to_string(m.lifts[stance]) + " hops, expected " + std::to_string(clause.count));
-      break;
-    }
-    case Action::kWave: {
-      const auto wanted = hands_of(clause.side);
-      const bool any = m.waves[0] >= 1 || m.waves[1] >= 1;
-      verdict.require(any, "no hand waved");
-      if (clause.side != Side::kNone) {
-        for (int s = 0; s < 2; ++s) {
-          const char* hand = s == 0 ? "left" : "right";
-          if (wanted[static_cast<std::size_t>(s)])
-            verdict.require(m.waves[s] >= 1, std::string("the ") + hand + " hand did not wave");
-          if (!wanted[static_cast<std::size_t>(s)])
-            verdict.require(!m.hand_raised[s], std::string("the ") + hand + " hand was raised too");
-        }
-      }
-      if (clause.count > 0) {
-        const int waved = std::max(m.waves[0], m.waves[1]);
-        verdict.require(std::abs(waved - clause.count) <= 1,
-                        std::to_string(waved) + " waves, expected " + std::to_string(clause.count));
-      }
-      break;
-    }
-    case Action::kRaiseArms: {
-      const auto wanted =
-          clause.side == Side::kNone ? std::array<bool, 2>{true, true} : hands_of(clause.side);
-      for (int s = 0; s < 2; ++s) {
-        const char* hand = s == 0 ? "left" : "right";
-        if (clause.side == Side::kNone) continue;
-        verdict.require(m.hand_raised[s] == wanted[static_cast<std::size_t>(s)],
-                        std::string("the ") + hand + " hand was " +
-                            (m.hand_raised[s] ? "" : "not ") + "raised");
-      }
-      verdict.require(m.hand_raised[0] || m.hand_raised[1], "no hand raised");
-      verdict.require(m.waves[0] <= 1 && m.waves[1] <= 1, "waved");
-      break;
-    }
-    case Action::kKick: {
-      const int kicker = m.kick_reach[0] > m.kick_reach[1] ? 0 : 1;
-      verdict.require(m.kick_reach[kicker] > 0.25,
-                      "no foot swung forward (reach " + number(m.kick_reach[kicker]) + " legs)");
-      verdict.require(m.flights == 0, "jumped");
-      verdict.require(m.foot_up_share[1 - kicker] < 0.2, "both feet were off the floor");
-      if (clause.side != Side::kNone) {
-        verdict.require(clause.side == (kicker == 0 ? Side::kLeft : Side::kRight),
-                        "kicked with the " + std::string(kicker == 0 ? "left" : "right") + " foot");
-      }
-      break;
-    }
-    case Action::kSquat:
-      verdict.require(m.root_drop > 0.25, "pelvis dropped only " + number(m.root_drop));
-      verdict.require(m.lowest_knee > 0.15, "a knee touched the floor");
-      verdict.require(steps == 0, "stepped");
-      break;
-    case Action::kKneel:
-      verdict.require(m.root_drop > 0.25, "pelvis dropped only " + number(m.root_drop));
-      verdict.require(m.lowest_knee < 0.15,
-                      "no knee near the floor (" + number(m.lowest_knee) + " legs)");
-      break;
-    case Action::kBow:
-      verdict.require(m.torso_tilt_deg > 20,
-                      "torso tilted only " + number(m.torso_tilt_deg) + " deg");
-      verdict.require(m.root_drop < 0.15, "pelvis dropped " + number(m.root_drop));
-      verdict.require(steps == 0, "stepped");
-      break;
+    case Action::kRun: check_locomotion(m, clause, scale, verdict); break;
+    case Action::kTurn: check_turn(m, clause, scale, verdict); break;
+    case Action::kCircle: check_circle(m, clause, scale, verdict); break;
+    case Action::kJump: check_jump(m, clause, scale, verdict); break;
+    case Action::kHop: check_hop(m, clause, verdict); break;
+    case Action::kWave: check_wave(m, clause, verdict); break;
+    case Action::kRaiseArms: check_raise_arms(m, clause, verdict); break;
+    case Action::kKick: check_kick(m, clause, verdict); break;
+    case Action::kSquat: check_squat(m, verdict); break;
+    case Action::kKneel: check_kneel(m, verdict); break;
+    case Action::kBow: check_bow(m, verdict); break;
   }
   return verdict.result();
 }

@@ -183,228 +183,285 @@ std::string side_name_words(Side side, const std::string& his, std::mt19937_64& 
 
 }  // namespace
 
+namespace {
+
+// The words of one clause of each action (procedural_clause_phrase); each records in `stated`
+// what its words say.
+
+// "walks forward slowly", "takes four steps to the left", "jogs backwards"
+std::vector<std::string> locomotion_words(const Clause& full, Form form, const std::string& his,
+                                          Rng& rng, Clause& stated) {
+  std::vector<std::string> words;
+  const bool sideways = full.direction == Direction::kLeft || full.direction == Direction::kRight;
+  Verb v{"walks", "walking"};
+  if (full.action == Action::kJog)
+    v = pick(rng,
+             std::vector<Verb>{{"jogs", "jogging"}, {"jogs", "jogging"}, {"trots", "trotting"}});
+  if (full.action == Action::kRun) v = pick(rng, std::vector<Verb>{{"runs", "running"}});
+  if (sideways && chance(rng, 0.35)) v = Verb{"side-steps", "side-stepping"};
+  if (full.action == Action::kWalk && full.speed == Speed::kSlow && chance(rng, 0.2)) {
+    v = Verb{"strolls", "strolling"};
+    stated.speed = Speed::kSlow;
+  }
+  if (full.action == Action::kRun && full.speed == Speed::kFast && chance(rng, 0.3)) {
+    v = Verb{"sprints", "sprinting"};
+    stated.speed = Speed::kFast;
+  }
+  stated.direction = full.direction;
+  const bool say_direction = full.direction != Direction::kForward || chance(rng, 0.8);
+  if (!say_direction) stated.direction = Direction::kNone;
+  std::string direction = say_direction ? direction_words(full.direction, his, rng) : "";
+  if (v.third == "side-steps")
+    direction = full.direction == Direction::kLeft ? "to the left" : "to the right";
+  // Speed: always when not normal and no verb implies it; sometimes when normal.
+  std::string speed;
+  if (stated.speed == Speed::kNone &&
+      (full.speed != Speed::kNormal ? chance(rng, 0.85) : chance(rng, 0.15))) {
+    stated.speed = full.speed;
+    speed = speed_word(full.speed, full.action, rng);
+  }
+  const bool say_count = chance(rng, 0.4);
+  if (say_count) stated.count = full.count;
+  const std::string count = say_count ? number_word(full.count, rng) + " steps" : "";
+  if (say_count && chance(rng, 0.4) && full.action == Action::kWalk) {
+    words = {form == Form::kThird ? "takes" : "taking", count, direction, speed};
+    if (speed.empty()) stated.speed = Speed::kNone;  // a "strolls" it replaced is not said
+  } else if (chance(rng, 0.3) && !speed.empty() && speed.find(' ') == std::string::npos) {
+    words = {speed, verb(v, form), count, direction};
+  } else if (chance(rng, 0.5)) {
+    words = {verb(v, form), direction, count, speed};
+  } else {
+    words = {verb(v, form), count, direction, speed};
+  }
+  return words;
+}
+
+// "turns left", "rotates 90 degrees to the right", "turns around"
+std::vector<std::string> turn_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                    Clause& stated) {
+  std::vector<std::string> words;
+  const Verb v = pick(
+      rng, std::vector<Verb>{{"turns", "turning"}, {"turns", "turning"}, {"rotates", "rotating"}});
+  const std::string dir = full.direction == Direction::kLeft ? "left" : "right";
+  if (full.angle_deg == 180 && chance(rng, 0.5)) {
+    stated.angle_deg = 180;
+    words = {pick(
+        rng, std::vector<std::string>{verb({"turns around", "turning around"}, form),
+                                      verb({"turns back", "turning back"}, form),
+                                      verb({"does a half turn", "doing a half turn"}, form),
+                                      verb({"turns 180 degrees", "turning 180 degrees"}, form)})};
+    return words;
+  }
+  stated.direction = full.direction;
+  const bool say_angle = chance(rng, 0.6);
+  if (say_angle) stated.angle_deg = full.angle_deg;
+  const std::string angle =
+      !say_angle ? ""
+      : full.angle_deg == 90
+          ? pick(rng, std::vector<std::string>{"90 degrees", "ninety degrees", "by 90 degrees"})
+          : pick(rng, std::vector<std::string>{"180 degrees", "a hundred and eighty degrees",
+                                               "by 180 degrees"});
+  if (chance(rng, 0.2) && full.angle_deg == 90 && say_angle) {
+    words = {form == Form::kThird ? "makes" : "making", "a quarter turn to the", dir};
+  } else {
+    words = {verb(v, form), angle,
+             pick(rng, std::vector<std::string>{dir, "to the " + dir, "to " + his + " " + dir})};
+  }
+  return words;
+}
+
+// "walks a half circle clockwise"
+std::vector<std::string> circle_words(const Clause& full, Form form, Rng& rng, Clause& stated) {
+  std::vector<std::string> words;
+  stated.rotation = full.rotation;
+  const bool say_part = full.angle_deg != 360 || chance(rng, 0.5);
+  if (say_part) stated.angle_deg = full.angle_deg;
+  const std::string part =
+      full.angle_deg == 90    ? "a quarter circle"
+      : full.angle_deg == 180 ? pick(rng, std::vector<std::string>{"a half circle", "a semicircle"})
+      : say_part ? pick(rng, std::vector<std::string>{"a full circle", "a complete circle"})
+                 : "in a circle";
+  const std::string turning =
+      full.rotation == Rotation::kClockwise
+          ? pick(rng, std::vector<std::string>{"clockwise", "clockwise", "to the right"})
+          : pick(rng, std::vector<std::string>{"counterclockwise", "counter-clockwise",
+                                               "anticlockwise", "to the left"});
+  words = {verb({"walks", "walking"}, form), part, turning};
+  return words;
+}
+
+// "jumps forward twice", "leaps on the spot"
+std::vector<std::string> jump_words(const Clause& full, Form form, Rng& rng, Clause& stated) {
+  std::vector<std::string> words;
+  const Verb v = pick(
+      rng, std::vector<Verb>{{"jumps", "jumping"}, {"jumps", "jumping"}, {"leaps", "leaping"}});
+  const bool say_count = chance(rng, 0.5);
+  if (say_count) stated.count = full.count;
+  std::string where;
+  if (full.direction == Direction::kForward) {
+    stated.direction = Direction::kForward;
+    where = pick(rng, std::vector<std::string>{"forward", "forwards", "ahead"});
+  } else if (chance(rng, 0.7)) {
+    stated.direction = Direction::kInPlace;
+    where = pick(rng, std::vector<std::string>{"in place", "on the spot", "up and down",
+                                               "in the same spot"});
+  }
+  words = {verb(v, form), where, say_count ? times_phrase(full.count, rng) : ""};
+  return words;
+}
+
+// "hops on his left leg three times"
+std::vector<std::string> hop_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                   Clause& stated) {
+  std::vector<std::string> words;
+  const bool say_side = chance(rng, 0.85);
+  if (say_side) stated.side = full.side;
+  const bool say_count = chance(rng, 0.4);
+  if (say_count) stated.count = full.count;
+  const std::string leg = say_side ? "on " + side_name_words(full.side, his, rng) + " " +
+                                         pick(rng, std::vector<std::string>{"leg", "foot"})
+                                   : "on one " + pick(rng, std::vector<std::string>{"leg", "foot"});
+  words = {verb(pick(rng, std::vector<Verb>{{"hops", "hopping"}, {"jumps", "jumping"}}), form), leg,
+           say_count ? times_phrase(full.count, rng) : ""};
+  return words;
+}
+
+// "waves with the right hand", "waves goodbye"
+std::vector<std::string> wave_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                    Clause& stated) {
+  std::vector<std::string> words;
+  const bool say_side = chance(rng, 0.85);
+  if (say_side) stated.side = full.side;
+  const bool say_count = chance(rng, 0.25);
+  if (say_count) stated.count = full.count;
+  std::string hand;
+  if (say_side) {
+    hand =
+        full.side == Side::kBoth
+            ? pick(rng, std::vector<std::string>{"with both hands", "with both arms", "both hands"})
+            : pick(rng, std::vector<std::string>{
+                            "with " + side_name_words(full.side, his, rng) + " hand",
+                            side_name_words(full.side, his, rng) + " hand",
+                            "with " + side_name_words(full.side, his, rng) + " arm"});
+  } else {
+    hand = pick(rng, std::vector<std::string>{"", "hello", "goodbye"});
+  }
+  words = {verb({"waves", "waving"}, form), hand, say_count ? times_phrase(full.count, rng) : ""};
+  return words;
+}
+
+// "raises both arms above his head"
+std::vector<std::string> raise_arms_words(const Clause& full, Form form, const std::string& his,
+                                          Rng& rng, Clause& stated) {
+  std::vector<std::string> words;
+  stated.side = full.side;
+  const Verb v = pick(
+      rng,
+      std::vector<Verb>{{"raises", "raising"}, {"lifts", "lifting"}, {"puts up", "putting up"}});
+  std::string limbs;
+  if (full.side == Side::kBoth) {
+    limbs = pick(rng, std::vector<std::string>{"both arms", "both hands", his + " arms",
+                                               his + " hands", "the arms"});
+  } else {
+    limbs = side_name_words(full.side, his, rng) + " " +
+            pick(rng, std::vector<std::string>{"arm", "hand"});
+  }
+  words = {verb(v, form), limbs,
+           pick(rng, std::vector<std::string>{"", "", "up", "above " + his + " head",
+                                              "over " + his + " head"})};
+  return words;
+}
+
+// "kicks with the left foot"
+std::vector<std::string> kick_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                    Clause& stated) {
+  std::vector<std::string> words;
+  const bool say_side = chance(rng, 0.85);
+  if (say_side) stated.side = full.side;
+  const std::string limb = say_side ? "with " + side_name_words(full.side, his, rng) + " " +
+                                          pick(rng, std::vector<std::string>{"foot", "leg"})
+                                    : "";
+  words = {verb(pick(rng, std::vector<Verb>{{"kicks", "kicking"},
+                                            {"kicks", "kicking"},
+                                            {"kicks forward", "kicking forward"},
+                                            {"kicks something", "kicking something"}}),
+                form),
+           limb};
+  return words;
+}
+
+// "squats down"
+std::vector<std::string> squat_words(Form form, Rng& rng) {
+  std::vector<std::string> words;
+  words = {pick(
+      rng, std::vector<std::string>{
+               verb({"squats", "squatting"}, form), verb({"squats down", "squatting down"}, form),
+               verb({"does a squat", "doing a squat"}, form),
+               verb({"crouches down", "crouching down"}, form),
+               verb({"squats down and stands up again", "squatting down and standing up again"},
+                    form)})};
+  return words;
+}
+
+// "kneels on the floor"
+std::vector<std::string> kneel_words(Form form, Rng& rng) {
+  std::vector<std::string> words;
+  words = {pick(
+      rng, std::vector<std::string>{
+               verb({"kneels down", "kneeling down"}, form), verb({"kneels", "kneeling"}, form),
+               verb({"goes down on one knee", "going down on one knee"}, form),
+               verb({"kneels on the floor", "kneeling on the floor"}, form),
+               verb({"kneels down and gets back up", "kneeling down and getting back up"}, form)})};
+  return words;
+}
+
+// "takes a bow"
+std::vector<std::string> bow_words(Form form, Rng& rng) {
+  std::vector<std::string> words;
+  words = {pick(rng, std::vector<std::string>{verb({"bows", "bowing"}, form),
+                                              verb({"bows down", "bowing down"}, form),
+                                              verb({"takes a bow", "taking a bow"}, form),
+                                              verb({"makes a bow", "making a bow"}, form),
+                                              verb({"bends forward and straightens up again",
+                                                    "bending forward and straightening up again"},
+                                                   form)})};
+  return words;
+}
+
+// "stands still"
+std::vector<std::string> stand_words(Form form, Rng& rng) {
+  std::vector<std::string> words;
+  words = {pick(rng, std::vector<std::string>{
+                         verb({"stands still", "standing still"}, form),
+                         verb({"stands in place", "standing in place"}, form),
+                         verb({"stands without moving", "standing without moving"}, form),
+                         verb({"remains standing", "remaining standing"}, form)})};
+  return words;
+}
+
+}  // namespace
+
 // A verb phrase (without subject) for one clause, and the meaning it states.
 Phrase phrasing::procedural_clause_phrase(const Clause& full, Form form, const std::string& his,
                                           Rng& rng) {
-  Clause stated;
+  Clause stated;  // what the words say: fills in as each part is said
   stated.action = full.action;
   std::vector<std::string> words;
   switch (full.action) {
     case Action::kWalk:
     case Action::kJog:
-    case Action::kRun: {
-      const bool sideways =
-          full.direction == Direction::kLeft || full.direction == Direction::kRight;
-      Verb v{"walks", "walking"};
-      if (full.action == Action::kJog)
-        v = pick(rng, std::vector<Verb>{
-                          {"jogs", "jogging"}, {"jogs", "jogging"}, {"trots", "trotting"}});
-      if (full.action == Action::kRun) v = pick(rng, std::vector<Verb>{{"runs", "running"}});
-      if (sideways && chance(rng, 0.35)) v = Verb{"side-steps", "side-stepping"};
-      if (full.action == Action::kWalk && full.speed == Speed::kSlow && chance(rng, 0.2)) {
-        v = Verb{"strolls", "strolling"};
-        stated.speed = Speed::kSlow;
-      }
-      if (full.action == Action::kRun && full.speed == Speed::kFast && chance(rng, 0.3)) {
-        v = Verb{"sprints", "sprinting"};
-        stated.speed = Speed::kFast;
-      }
-      stated.direction = full.direction;
-      const bool say_direction = full.direction != Direction::kForward || chance(rng, 0.8);
-      if (!say_direction) stated.direction = Direction::kNone;
-      std::string direction = say_direction ? direction_words(full.direction, his, rng) : "";
-      if (v.third == "side-steps")
-        direction = full.direction == Direction::kLeft ? "to the left" : "to the right";
-      // Speed: always when not normal and no verb implies it; sometimes when normal.
-      std::string speed;
-      if (stated.speed == Speed::kNone &&
-          (full.speed != Speed::kNormal ? chance(rng, 0.85) : chance(rng, 0.15))) {
-        stated.speed = full.speed;
-        speed = speed_word(full.speed, full.action, rng);
-      }
-      const bool say_count = chance(rng, 0.4);
-      if (say_count) stated.count = full.count;
-      const std::string count = say_count ? number_word(full.count, rng) + " steps" : "";
-      if (say_count && chance(rng, 0.4) && full.action == Action::kWalk) {
-        words = {form == Form::kThird ? "takes" : "taking", count, direction, speed};
-        if (speed.empty()) stated.speed = Speed::kNone;  // a "strolls" it replaced is not said
-      } else if (chance(rng, 0.3) && !speed.empty() && speed.find(' ') == std::string::npos) {
-        words = {speed, verb(v, form), count, direction};
-      } else if (chance(rng, 0.5)) {
-        words = {verb(v, form), direction, count, speed};
-      } else {
-        words = {verb(v, form), count, direction, speed};
-      }
-      break;
-    }
-    case Action::kTurn: {
-      const Verb v = pick(
-          rng,
-          std::vector<Verb>{{"turns", "turning"}, {"turns", "turning"}, {"rotates", "rotating"}});
-      const std::string dir = full.direction == Direction::kLeft ? "left" : "right";
-      if (full.angle_deg == 180 && chance(rng, 0.5)) {
-        stated.angle_deg = 180;
-        words = {pick(rng, std::vector<std::string>{
-                               verb({"turns around", "turning around"}, form),
-                               verb({"turns back", "turning back"}, form),
-                               verb({"does a half turn", "doing a half turn"}, form),
-                               verb({"turns 180 degrees", "turning 180 degrees"}, form)})};
-        break;
-      }
-      stated.direction = full.direction;
-      const bool say_angle = chance(rng, 0.6);
-      if (say_angle) stated.angle_deg = full.angle_deg;
-      const std::string angle =
-          !say_angle ? ""
-          : full.angle_deg == 90
-              ? pick(rng, std::vector<std::string>{"90 degrees", "ninety degrees", "by 90 degrees"})
-              : pick(rng, std::vector<std::string>{"180 degrees", "a hundred and eighty degrees",
-                                                   "by 180 degrees"});
-      if (chance(rng, 0.2) && full.angle_deg == 90 && say_angle) {
-        words = {form == Form::kThird ? "makes" : "making", "a quarter turn to the", dir};
-      } else {
-        words = {
-            verb(v, form), angle,
-            pick(rng, std::vector<std::string>{dir, "to the " + dir, "to " + his + " " + dir})};
-      }
-      break;
-    }
-    case Action::kCircle: {
-      stated.rotation = full.rotation;
-      const bool say_part = full.angle_deg != 360 || chance(rng, 0.5);
-      if (say_part) stated.angle_deg = full.angle_deg;
-      const std::string part =
-          full.angle_deg == 90 ? "a quarter circle"
-          : full.angle_deg == 180
-              ? pick(rng, std::vector<std::string>{"a half circle", "a semicircle"})
-          : say_part ? pick(rng, std::vector<std::string>{"a full circle", "a complete circle"})
-                     : "in a circle";
-      const std::string turning =
-          full.rotation == Rotation::kClockwise
-              ? pick(rng, std::vector<std::string>{"clockwise", "clockwise", "to the right"})
-              : pick(rng, std::vector<std::string>{"counterclockwise", "counter-clockwise",
-                                                   "anticlockwise", "to the left"});
-      words = {verb({"walks", "walking"}, form), part, turning};
-      break;
-    }
-    case Action::kJump: {
-      const Verb v = pick(
-          rng, std::vector<Verb>{{"jumps", "jumping"}, {"jumps", "jumping"}, {"leaps", "leaping"}});
-      const bool say_count = chance(rng, 0.5);
-      if (say_count) stated.count = full.count;
-      std::string where;
-      if (full.direction == Direction::kForward) {
-        stated.direction = Direction::kForward;
-        where = pick(rng, std::vector<std::string>{"forward", "forwards", "ahead"});
-      } else if (chance(rng, 0.7)) {
-        stated.direction = Direction::kInPlace;
-        where = pick(rng, std::vector<std::string>{"in place", "on the spot", "up and down",
-                                                   "in the same spot"});
-      }
-      words = {verb(v, form), where, say_count ? times_phrase(full.count, rng) : ""};
-      break;
-    }
-    case Action::kHop: {
-      const bool say_side = chance(rng, 0.85);
-      if (say_side) stated.side = full.side;
-      const bool say_count = chance(rng, 0.4);
-      if (say_count) stated.count = full.count;
-      const std::string leg = say_side
-                                  ? "on " + side_name_words(full.side, his, rng) + " " +
-                                        pick(rng, std::vector<std::string>{"leg", "foot"})
-                                  : "on one " + pick(rng, std::vector<std::string>{"leg", "foot"});
-      words = {verb(pick(rng, std::vector<Verb>{{"hops", "hopping"}, {"jumps", "jumping"}}), form),
-               leg, say_count ? times_phrase(full.count, rng) : ""};
-      break;
-    }
-    case Action::kWave: {
-      const bool say_side = chance(rng, 0.85);
-      if (say_side) stated.side = full.side;
-      const bool say_count = chance(rng, 0.25);
-      if (say_count) stated.count = full.count;
-      std::string hand;
-      if (say_side) {
-        hand = full.side == Side::kBoth
-                   ? pick(rng, std::vector<std::string>{"with both hands", "with both arms",
-                                                        "both hands"})
-                   : pick(rng, std::vector<std::string>{
-                                   "with " + side_name_words(full.side, his, rng) + " hand",
-                                   side_name_words(full.side, his, rng) + " hand",
-                                   "with " + side_name_words(full.side, his, rng) + " arm"});
-      } else {
-        hand = pick(rng, std::vector<std::string>{"", "hello", "goodbye"});
-      }
-      words = {verb({"waves", "waving"}, form), hand,
-               say_count ? times_phrase(full.count, rng) : ""};
-      break;
-    }
-    case Action::kRaiseArms: {
-      stated.side = full.side;
-      const Verb v =
-          pick(rng, std::vector<Verb>{
-                        {"raises", "raising"}, {"lifts", "lifting"}, {"puts up", "putting up"}});
-      std::string limbs;
-      if (full.side == Side::kBoth) {
-        limbs = pick(rng, std::vector<std::string>{"both arms", "both hands", his + " arms",
-                                                   his + " hands", "the arms"});
-      } else {
-        limbs = side_name_words(full.side, his, rng) + " " +
-                pick(rng, std::vector<std::string>{"arm", "hand"});
-      }
-      words = {verb(v, form), limbs,
-               pick(rng, std::vector<std::string>{"", "", "up", "above " + his + " head",
-                                                  "over " + his + " head"})};
-      break;
-    }
-    case Action::kKick: {
-      const bool say_side = chance(rng, 0.85);
-      if (say_side) stated.side = full.side;
-      const std::string limb = say_side ? "with " + side_name_words(full.side, his, rng) + " " +
-                                              pick(rng, std::vector<std::string>{"foot", "leg"})
-                                        : "";
-      words = {verb(pick(rng, std::vector<Verb>{{"kicks", "kicking"},
-                                                {"kicks", "kicking"},
-                                                {"kicks forward", "kicking forward"},
-                                                {"kicks something", "kicking something"}}),
-                    form),
-               limb};
-      break;
-    }
-    case Action::kSquat:
-      words = {pick(rng, std::vector<std::string>{verb({"squats", "squatting"}, form),
-                                                  verb({"squats down", "squatting down"}, form),
-                                                  verb({"does a squat", "doing a squat"}, form),
-                                                  verb({"crouches down", "crouching down"}, form),
-                                                  verb({"squats down and stands up again",
-                                                        "squatting down and standing up again"},
-                                                       form)})};
-      break;
-    case Action::kKneel:
-      words = {pick(
-          rng,
-          std::vector<std::string>{
-              verb({"kneels down", "kneeling down"}, form), verb({"kneels", "kneeling"}, form),
-              verb({"goes down on one knee", "going down on one knee"}, form),
-              verb({"kneels on the floor", "kneeling on the floor"}, form),
-              verb({"kneels down and gets back up", "kneeling down and getting back up"}, form)})};
-      break;
-    case Action::kBow:
-      words = {
-          pick(rng, std::vector<std::string>{verb({"bows", "bowing"}, form),
-                                             verb({"bows down", "bowing down"}, form),
-                                             verb({"takes a bow", "taking a bow"}, form),
-                                             verb({"makes a bow", "making a bow"}, form),
-                                             verb({"bends forward and straightens up again",
-                                                   "bending forward and straightening up again"},
-                                                  form)})};
-      break;
-    case Action::kStand:
-      words = {pick(rng, std::vector<std::string>{
-                             verb({"stands still", "standing still"}, form),
-                             verb({"stands in place", "standing in place"}, form),
-                             verb({"stands without moving", "standing without moving"}, form),
-                             verb({"remains standing", "remaining standing"}, form)})};
-      break;
+    case Action::kRun: words = locomotion_words(full, form, his, rng, stated); break;
+    case Action::kTurn: words = turn_words(full, form, his, rng, stated); break;
+    case Action::kCircle: words = circle_words(full, form, rng, stated); break;
+    case Action::kJump: words = jump_words(full, form, rng, stated); break;
+    case Action::kHop: words = hop_words(full, form, his, rng, stated); break;
+    case Action::kWave: words = wave_words(full, form, his, rng, stated); break;
+    case Action::kRaiseArms: words = raise_arms_words(full, form, his, rng, stated); break;
+    case Action::kKick: words = kick_words(full, form, his, rng, stated); break;
+    case Action::kSquat: words = squat_words(form, rng); break;
+    case Action::kKneel: words = kneel_words(form, rng); break;
+    case Action::kBow: words = bow_words(form, rng); break;
+    case Action::kStand: words = stand_words(form, rng); break;
   }
   return {join(words), stated};
 }

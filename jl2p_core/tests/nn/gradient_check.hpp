@@ -15,7 +15,7 @@ namespace jl2p::nn::testing {
 
 // Central-difference step; in double the truncation and rounding errors are then ~1e-11.
 inline constexpr double kStep = 1e-5;
-// The bar of issue 4: relative error of analytic vs numerical gradients.
+// The project's bar for every layer: relative error of analytic vs numerical gradients.
 inline constexpr double kMaxRelativeError = 1e-6;
 
 // Norm-wise relative error ||a - n|| / max(||a||, ||n||) (0 if both are 0).

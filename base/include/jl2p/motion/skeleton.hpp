@@ -1,7 +1,7 @@
 // The 21-joint KIT-ML skeleton used by the JL2P reference code, TEMOS and HumanML3D.
 //
-// Joint order and parents are fixed (see DESIGN.md): index 0 is the root, every joint's
-// parent has a smaller index, so a forward pass over the indices visits parents first.
+// Joint order and parents are fixed (kJointNames, kParents below): index 0 is the root, every
+// joint's parent has a smaller index, so a forward pass over the indices visits parents first.
 #pragma once
 
 #include <array>

@@ -7,13 +7,13 @@
 //   qd: GRU cell with h_0 = z and x_0 = the window's first ground-truth frame; for t = 1..steps
 //       h_t = cell(x_{t-1}, h_{t-1}),  y_t = x_{t-1} + Linear(h_t),  x_t = y_t (fed back, no
 //       teacher forcing). Every output frame y_1..y_steps is compared with ground truth frames
-//       1..steps, the first included (the authors' choice, REFERENCE-JL2P.md).
-// Frames are F = 68 z-normalised "rifke" features (DESIGN.md). Batches are column-major with one
-// column per sample; pose sequences are time-major: column t*batch + b is frame t of sample b.
-// Tensor names follow PyTorch's modules ("pe.lstm.weight_ih_l0", "qd.cell.weight_hh",
-// "qd.out.bias", ...) so weights can be cross-checked against torch.
-// The model object is immutable structure (sizes, tensor handles); weights live in a
-// ParameterBuffer and scratch space in per-thread caches, so one model serves many threads.
+//       1..steps, the first included (as the authors' code does; docs/DESIGN.md).
+// Frames are F = 68 z-normalised "rifke" features (jl2p/motion/features.hpp). Batches are
+// column-major with one column per sample; pose sequences are time-major: column t*batch + b is
+// frame t of sample b. Tensor names follow PyTorch's modules ("pe.lstm.weight_ih_l0",
+// "qd.cell.weight_hh", "qd.out.bias", ...) so weights can be cross-checked against torch. The model
+// object is immutable structure (sizes, tensor handles); weights live in a ParameterBuffer and
+// scratch space in per-thread caches, so one model serves many threads.
 #pragma once
 
 #include <cstdint>
