@@ -77,10 +77,10 @@ void BM_So100_Wave(benchmark::State& state) {
 // Forward kinematics alone (doubles), the inner loop of every IK evaluation.
 void BM_ForwardKinematics_Humanoid(benchmark::State& state) {
   const Mapping mapping = load_mapping(kRobots / "humanoid_20dof_mapping.yaml");
-  KinematicsWorkspace<double> ws(*mapping.model);
-  const Eigen::VectorXd q = mapping.model->rest_pose();
+  KinematicsWorkspace<double> ws(*mapping.ik_model);
+  const Eigen::VectorXd q = mapping.ik_model->rest_pose();
   for (auto _ : state) {
-    forward_kinematics(*mapping.model, q.data(), ws);
+    forward_kinematics(*mapping.ik_model, q.data(), ws);
     benchmark::DoNotOptimize(ws.link_translation.back().data());
   }
   state.SetItemsProcessed(state.iterations());

@@ -21,7 +21,8 @@ constexpr long kMaxDeadlineMissEvents = 10;
 // keeping 1e-7 below the limits (what a trajectory made at exactly the limits meets).
 constexpr double kOnTarget = 1e-6;
 
-std::string format_rad(double value) {
+// A figure in a message (radians, seconds, hertz): 4 significant digits ("0.5236", "1.2e+03").
+std::string format_short(double value) {
   std::ostringstream text;
   text.precision(4);
   text << value;
@@ -107,16 +108,16 @@ std::optional<std::string> first_limit_violation(const JointTrajectory& trajecto
                " s ";
       };
       if (!lim.contains(q)) {
-        return at() + "is at " + format_rad(q) + ", outside its limits [" + format_rad(lim.lower) +
-               ", " + format_rad(lim.upper) + "]";
+        return at() + "is at " + format_short(q) + ", outside its limits [" +
+               format_short(lim.lower) + ", " + format_short(lim.upper) + "]";
       }
       if (std::abs(v) > lim.velocity * kSlack) {
-        return at() + "needs a velocity of " + format_rad(std::abs(v)) + ", its limit is " +
-               format_rad(lim.velocity);
+        return at() + "needs a velocity of " + format_short(std::abs(v)) + ", its limit is " +
+               format_short(lim.velocity);
       }
       if (std::abs(a) > lim.acceleration * kSlack) {
-        return at() + "needs an acceleration of " + format_rad(std::abs(a)) + ", its limit is " +
-               format_rad(lim.acceleration);
+        return at() + "needs an acceleration of " + format_short(std::abs(a)) + ", its limit is " +
+               format_short(lim.acceleration);
       }
     }
   }
@@ -188,8 +189,8 @@ class Execution {
       row_event_ = EventKind::kNone;
       if (k == 0)
         add_event(EventKind::kStart, "playing " + std::to_string(trajectory_.step_count()) +
-                                         " steps over " + format_rad(trajectory_.duration_s()) +
-                                         " s at " + format_rad(config_.rate_hz) + " Hz");
+                                         " steps over " + format_short(trajectory_.duration_s()) +
+                                         " s at " + format_short(config_.rate_hz) + " Hz");
       const bool done = cycle();
       ++report_.cycles;
       const double work_s = clock_.now_s() - cycle_begin_s;
@@ -198,10 +199,10 @@ class Execution {
       if (late_s > 0.0) {
         ++report_.deadline_misses;
         if (report_.deadline_misses <= kMaxDeadlineMissEvents) {
-          add_event(EventKind::kDeadlineMiss, "cycle ended " + format_rad(late_s * 1e3) +
+          add_event(EventKind::kDeadlineMiss, "cycle ended " + format_short(late_s * 1e3) +
                                                   " ms after its deadline (work " +
-                                                  format_rad(work_s * 1e3) + " ms, period " +
-                                                  format_rad(period_s_ * 1e3) + " ms)");
+                                                  format_short(work_s * 1e3) + " ms, period " +
+                                                  format_short(period_s_ * 1e3) + " ms)");
         }
       }
       if (done) break;
@@ -321,9 +322,9 @@ class Execution {
     for (std::size_t j = 0; j < n_; ++j) {
       const double p = measured_.positions[j];
       if (!limits_[j].contains(p)) {
-        refuse("refused to start: joint '" + hw_.joint_names()[j] + "' is at " + format_rad(p) +
-               ", outside its limits [" + format_rad(limits_[j].lower) + ", " +
-               format_rad(limits_[j].upper) + "]");
+        refuse("refused to start: joint '" + hw_.joint_names()[j] + "' is at " + format_short(p) +
+               ", outside its limits [" + format_short(limits_[j].lower) + ", " +
+               format_short(limits_[j].upper) + "]");
         return false;
       }
     }
@@ -358,9 +359,9 @@ class Execution {
       if (gap > config_.tracking_tolerance) {
         return refuse(
             "refused to start: the trajectory starts joint '" + hw_.joint_names()[j] + "' at " +
-            format_rad(trajectory_.positions(0, columns_[j])) + ", " + format_rad(gap) +
-            " from where it is (" + format_rad(start[j]) + "), more than the tracking tolerance " +
-            format_rad(config_.tracking_tolerance) +
+            format_short(trajectory_.positions(0, columns_[j])) + ", " + format_short(gap) +
+            " from where it is (" + format_short(start[j]) +
+            "), more than the tracking tolerance " + format_short(config_.tracking_tolerance) +
             "; start it from the robot's pose, or allow limiting to move there within the limits");
       }
     }
@@ -416,8 +417,8 @@ class Execution {
           limited_[j] = true;
           add_event(EventKind::kMotionLimited,
                     "joint '" + peaks.name + "': the trajectory is beyond its velocity limit " +
-                        format_rad(lim.velocity) + " or acceleration limit " +
-                        format_rad(lim.acceleration) + "; commands slowed within them");
+                        format_short(lim.velocity) + " or acceleration limit " +
+                        format_short(lim.acceleration) + "; commands slowed within them");
         }
       } else if (std::abs(next - last_command_[j]) > lim.acceleration * period_s_ * period_s_) {
         reached = false;  // on target, but too fast to stand still at the next step
@@ -429,8 +430,8 @@ class Execution {
           clamped_[j] = true;
           add_event(EventKind::kPositionClamped,
                     "joint '" + peaks.name + "': the trajectory asks " +
-                        format_rad(targets_->unclamped(j)) + ", outside its limits [" +
-                        format_rad(lim.lower) + ", " + format_rad(lim.upper) +
+                        format_short(targets_->unclamped(j)) + ", outside its limits [" +
+                        format_short(lim.lower) + ", " + format_short(lim.upper) +
                         "]; commands clamped");
         }
       }
@@ -506,9 +507,9 @@ class Execution {
         const double error = std::abs(measured_.positions[j] - last_command_[j]);
         if (error > 2.0 * config_.tracking_tolerance) {
           const std::string message = "tracking error while braking: joint '" +
-                                      hw_.joint_names()[j] + "' is " + format_rad(error) +
+                                      hw_.joint_names()[j] + "' is " + format_short(error) +
                                       " from its command (more than twice the tolerance " +
-                                      format_rad(config_.tracking_tolerance) + "): torque off";
+                                      format_short(config_.tracking_tolerance) + "): torque off";
           if (report_.outcome != ExecutionOutcome::kEstop)
             report_.outcome = ExecutionOutcome::kTrackingError;
           report_.message = message;
@@ -525,16 +526,16 @@ class Execution {
       if (error > config_.tracking_tolerance) {
         return stop_for(ExecutionOutcome::kTrackingError, EventKind::kTrackingError,
                         "tracking error: joint '" + hw_.joint_names()[j] + "' measured " +
-                            format_rad(measured_.positions[j]) + ", commanded " +
-                            format_rad(last_command_[j]) + " (error " + format_rad(error) +
-                            " > tolerance " + format_rad(config_.tracking_tolerance) + ")");
+                            format_short(measured_.positions[j]) + ", commanded " +
+                            format_short(last_command_[j]) + " (error " + format_short(error) +
+                            " > tolerance " + format_short(config_.tracking_tolerance) + ")");
       }
     }
     if (stop_requested()) {
       phase_ = Phase::kBraking;
       report_.outcome = ExecutionOutcome::kStopRequested;
-      report_.message = "stopped on request at t=" + format_rad(time_s_) + " s of " +
-                        format_rad(trajectory_.duration_s()) + " s, braked within limits";
+      report_.message = "stopped on request at t=" + format_short(time_s_) + " s of " +
+                        format_short(trajectory_.duration_s()) + " s, braked within limits";
       add_event(EventKind::kStopped, "stop requested: braking at the acceleration limits");
     }
     return false;
@@ -589,7 +590,7 @@ class Execution {
     }
     const bool done = reached && time_s_ >= trajectory_.duration_s();
     if (done) {
-      report_.message = "completed " + format_rad(trajectory_.duration_s()) + " s in " +
+      report_.message = "completed " + format_short(trajectory_.duration_s()) + " s in " +
                         std::to_string(cycle_ + 1) + " cycles";
       add_event(EventKind::kCompleted, report_.message);
       if (config_.stop_mode == StopMode::kTorqueOff) {
@@ -709,9 +710,9 @@ TrajectoryExecutor::TrajectoryExecutor(HardwareInterface& hardware, std::vector<
   }
 }
 
-TrajectoryExecutor::Plan TrajectoryExecutor::plan(const JointTrajectory& trajectory) const {
+TrajectoryExecutor::TrajectoryFit TrajectoryExecutor::fit(const JointTrajectory& trajectory) const {
   trajectory.validate("trajectory");
-  Plan plan{std::vector<int>(hardware_.joint_count(), -1), limits_};
+  TrajectoryFit fitted{std::vector<int>(hardware_.joint_count(), -1), limits_};
   const auto& names = hardware_.joint_names();
   for (int c = 0; c < trajectory.joint_count(); ++c) {
     const std::string& name = trajectory.joint_names[static_cast<std::size_t>(c)];
@@ -720,13 +721,13 @@ TrajectoryExecutor::Plan TrajectoryExecutor::plan(const JointTrajectory& traject
       throw InputError("trajectory",
                        "joint '" + name + "' is not a joint of the hardware (" + join(names) + ")");
     }
-    plan.columns[static_cast<std::size_t>(it - names.begin())] = c;
+    fitted.columns[static_cast<std::size_t>(it - names.begin())] = c;
   }
   // Limits the trajectory was made under tighten the hardware's (never loosen them).
-  for (std::size_t j = 0; j < plan.limits.size() && !trajectory.limits.empty(); ++j) {
-    if (plan.columns[j] < 0) continue;
-    const JointLimits& t = trajectory.limits[static_cast<std::size_t>(plan.columns[j])];
-    JointLimits& l = plan.limits[j];
+  for (std::size_t j = 0; j < fitted.limits.size() && !trajectory.limits.empty(); ++j) {
+    if (fitted.columns[j] < 0) continue;
+    const JointLimits& t = trajectory.limits[static_cast<std::size_t>(fitted.columns[j])];
+    JointLimits& l = fitted.limits[j];
     l.lower = std::max(l.lower, t.lower);
     l.upper = std::min(l.upper, t.upper);
     l.velocity = std::min(l.velocity, t.velocity);
@@ -737,27 +738,27 @@ TrajectoryExecutor::Plan TrajectoryExecutor::plan(const JointTrajectory& traject
     }
   }
   if (!config_.allow_limiting) {
-    if (const auto violation = first_limit_violation(trajectory, plan.columns, plan.limits, names,
-                                                     1.0 / config_.rate_hz)) {
+    if (const auto violation = first_limit_violation(trajectory, fitted.columns, fitted.limits,
+                                                     names, 1.0 / config_.rate_hz)) {
       throw InputError("trajectory", "cannot be followed within the limits at " +
                                          format_number(config_.rate_hz) + " Hz: " + *violation +
                                          " (allow limiting to play it slowed within the limits)");
     }
   }
-  return plan;
+  return fitted;
 }
 
 void TrajectoryExecutor::check_fits(const JointTrajectory& trajectory) const {
-  plan(trajectory);
+  fit(trajectory);
 }
 
 ExecutionReport TrajectoryExecutor::run(const JointTrajectory& trajectory,
                                         const std::atomic<bool>* stop_request,
                                         ExecutionLogSink* log) {
   static_assert(std::atomic<bool>::is_always_lock_free, "stop requests are set by signal handlers");
-  Plan p = plan(trajectory);
-  Execution execution(hardware_, p.limits, config_, clock_, safety_, trajectory,
-                      std::move(p.columns), stop_request, log,
+  TrajectoryFit fitted = fit(trajectory);
+  Execution execution(hardware_, fitted.limits, config_, clock_, safety_, trajectory,
+                      std::move(fitted.columns), stop_request, log,
                       held_command_.empty() ? nullptr : &held_command_);
   try {
     ExecutionReport report = execution.run();

@@ -108,7 +108,7 @@ void run_eval(const EvalFlags& f) {
     RetargetOptions options;
     options.time_scaling = parse_time_scaling_mode(f.time_scaling, "--time-scaling");
     robot = eval::RobotView{
-        mapping->model->name(),
+        mapping->ik_model->name(),
         [&mapping, options](const Motion& generated) {
           return robot_motion_as_person(
               *mapping, retarget_motion(*mapping, generated, "generated motion", options));

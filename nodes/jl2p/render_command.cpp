@@ -80,7 +80,7 @@ void run_render(const RenderArgs& args) {
   // All the work before the first file, so that a failure writes neither.
   viz::ViewerScene scene{input.title, input.motion, std::nullopt};
   if (mapping && !args.out.empty()) {
-    log_info("retargeting ", input.motion.frame_count(), " frames to ", mapping->model->name());
+    log_info("retargeting ", input.motion.frame_count(), " frames to ", mapping->ik_model->name());
     const RetargetResult result = retarget_motion(*mapping, input.motion, input.source);
     scene.robot = viz::animate_robot(*mapping, result);
   }

@@ -41,7 +41,7 @@ struct RetargetArgs {
 void print_report(const Mapping& mapping, const RetargetResult& r, const RetargetArgs& args) {
   const JointTrajectory& t = r.trajectory;
   std::cout << std::fixed << std::setprecision(1);
-  std::cout << "robot " << mapping.model->name() << ": " << t.joint_count() << " joints, "
+  std::cout << "robot " << mapping.ik_model->name() << ": " << t.joint_count() << " joints, "
             << t.step_count() << " steps, " << t.duration_s() << " s from the "
             << (args.start_pose == "rest" ? "rest pose" : "start pose " + args.start_pose)
             << " (ramp in " << r.ik.ramp_steps - 1 << " and braking " << r.ik.braking_steps
@@ -56,7 +56,7 @@ void run_retarget(const RetargetArgs& args) {
   const Mapping mapping = load_mapping(resolve_robot_mapping(args.robot, "--robot"));
   if (!args.lafan.empty() && mapping.base != BaseMotion::kFloating) {
     throw InputError("--lafan", "the LAFAN layout needs a floating-base humanoid; robot '" +
-                                    mapping.model->name() + "' has a " +
+                                    mapping.ik_model->name() + "' has a " +
                                     (mapping.base == BaseMotion::kFixed ? "fixed" : "planar") +
                                     " base");
   }
@@ -71,7 +71,7 @@ void run_retarget(const RetargetArgs& args) {
   options.time_scaling = parse_time_scaling_mode(args.time_scaling, "--time-scaling");
   if (args.start_pose != "rest") options.start_pose = load_start_pose(args.start_pose, mapping);
   std::cout << "retargeting " << motion.frame_count() << " frames at " << motion.fps() << " Hz to "
-            << mapping.model->name() << std::endl;  // flushed: the user sees the work start
+            << mapping.ik_model->name() << std::endl;  // flushed: the user sees the work start
   // A long retarget shows its progress, and Ctrl-C stops it (exit 130, nothing written).
   const RetargetResult result = [&] {
     const StopOnSignal signals;

@@ -290,16 +290,16 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
   }
 
   const double height = m.base == BaseMotion::kFloating ? standing_height(robot) : 0.0;
-  m.model = std::make_shared<const RobotModel>(robot.with_base(m.base, m.base_limits, height));
+  m.ik_model = std::make_shared<const RobotModel>(robot.with_base(m.base, m.base_limits, height));
   if (const auto posture = root.find("posture")) {
     if (!posture->is_map()) posture->fail("expected a map of joint name to weight");
-    const std::vector<std::string>& names = m.model->dof_names();
+    const std::vector<std::string>& names = m.ik_model->dof_names();
     m.ik.posture_weights.assign(names.size(), m.ik.rest_weight);
     for (const std::string& joint : posture->keys()) {
       const YamlNode node = (*posture)[joint];
       const auto at = std::find(names.begin(), names.end(), joint);
       if (at == names.end()) {
-        node.fail("robot '" + m.model->name() + "' has no joint '" + joint + "'" +
+        node.fail("robot '" + m.ik_model->name() + "' has no joint '" + joint + "'" +
                   (m.base == BaseMotion::kFixed ? "" : " (base joints: base_x, base_yaw, ...)"));
       }
       const auto w = node.as<double>();
@@ -310,8 +310,8 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
   for (const MappingTarget& t : m.targets) {
     IkTarget ik;
     ik.kind = t.kind;
-    ik.frame = *m.model->find_frame(t.robot_frame);
-    ik.anchor = t.robot_anchor.empty() ? -1 : *m.model->find_frame(t.robot_anchor);
+    ik.frame = *m.ik_model->find_frame(t.robot_frame);
+    ik.anchor = t.robot_anchor.empty() ? -1 : *m.ik_model->find_frame(t.robot_anchor);
     ik.horizontal_only = t.horizontal_only;
     ik.weight = t.weight;
     ik.label = t.label;
@@ -345,7 +345,7 @@ HumanFrames human_in_robot_frame(const Motion& motion) {
 MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std::string& source) {
   motion.validate(source);
   const HumanFrames human = human_in_robot_frame(motion);
-  const RobotModel& model = *mapping.model;
+  const RobotModel& model = *mapping.ik_model;
   MappedMotion out;
   if (!mapping.body_scale.robot_from.empty()) {
     const BodyScale& b = mapping.body_scale;

@@ -31,7 +31,7 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
   const Motion* human = &result.human;
   result.mapped = map_motion(mapping, *human, source);
   result.human_duration_s = human->duration_s();
-  IkSolver solver(*mapping.model, mapping.ik_targets, mapping.ik);
+  IkSolver solver(*mapping.ik_model, mapping.ik_targets, mapping.ik);
   IkTrajectoryOptions trajectory_options = mapping.trajectory;
   trajectory_options.start_pose = options.start_pose;
   const double dt = 1.0 / human->fps();
@@ -54,7 +54,7 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
   IkTargetFrames retimed;
   if (two_passes) {
     const Eigen::MatrixXd path = solve_ik_path(solver, *targets, dt, options.start_pose, on_path);
-    const TimeScaling scaling = time_scale_path(path, mapping.model->dof_limits(), dt);
+    const TimeScaling scaling = time_scale_path(path, mapping.ik_model->dof_limits(), dt);
     if (scaling.duration_s() > result.human_duration_s * (1.0 + 1e-9)) {
       std::vector<IkTargetKind> kinds;
       for (const IkTarget& t : mapping.ik_targets) kinds.push_back(t.kind);

@@ -18,7 +18,7 @@ namespace {
 class StartPoseBuilder {
  public:
   explicit StartPoseBuilder(const Mapping& mapping)
-      : model_(*mapping.model),
+      : model_(*mapping.ik_model),
         robot_(*mapping.robot),
         limits_(model_.dof_limits()),
         pose_(model_.rest_pose()),

@@ -16,7 +16,7 @@ namespace {
 
 // Every exported sample of the knots and of the 100 Hz resampling is within limits.
 void expect_within_limits(const Mapping& m, const RetargetResult& r) {
-  const auto limits = m.model->dof_limits();
+  const auto limits = m.ik_model->dof_limits();
   EXPECT_TRUE(testing::within_limits(r.ik.trajectory, limits));
   EXPECT_TRUE(testing::within_limits(resample_within_limits(r.ik.trajectory, 100.0), limits));
   EXPECT_TRUE(testing::within_limits(r.trajectory, limits));
@@ -29,12 +29,12 @@ double median_error_mm(const Mapping& m, const RetargetResult& r) {
 Eigen::Vector3d frame_at(const Mapping& m, const RetargetResult& r, int step,
                          const std::string& frame) {
   const Eigen::VectorXd q = r.ik.trajectory.positions.row(step).transpose();
-  return frame_positions(*m.model, q)[static_cast<std::size_t>(*m.model->find_frame(frame))];
+  return frame_positions(*m.ik_model, q)[static_cast<std::size_t>(*m.ik_model->find_frame(frame))];
 }
 
 TEST(ExampleRobots, UpperBody11DofRaisesItsRightArmToWave) {
   const Mapping m = testing::shipped_mapping("upper_body_11dof");
-  EXPECT_EQ(m.model->dof_count(), 11);
+  EXPECT_EQ(m.ik_model->dof_count(), 11);
   const RetargetResult r = retarget_motion(m, testing::arm_wave(), "wave");
   expect_within_limits(m, r);
   EXPECT_LT(median_error_mm(m, r), 15.0);
@@ -60,7 +60,7 @@ TEST(ExampleRobots, UpperBody11DofIgnoresTheWalkersHeading) {
   const Mapping m = testing::shipped_mapping("upper_body_11dof");
   const RetargetResult r = retarget_motion(m, testing::walk(4.0, 30.0, 800.0, 1.2), "walk");
   expect_within_limits(m, r);
-  const int yaw = *m.model->find_dof("torso_yaw");
+  const int yaw = *m.ik_model->find_dof("torso_yaw");
   EXPECT_LT(r.ik.trajectory.positions.col(yaw).cwiseAbs().maxCoeff(), 0.1);
   EXPECT_LT(median_error_mm(m, r), 15.0);
 }
@@ -68,14 +68,14 @@ TEST(ExampleRobots, UpperBody11DofIgnoresTheWalkersHeading) {
 TEST(ExampleRobots, Humanoid20DofWalksForwardWithFeetOnTheFloor) {
   const Mapping m = testing::shipped_mapping("humanoid_20dof");
   EXPECT_EQ(m.robot->dof_count(), 20);
-  EXPECT_EQ(m.model->dof_count(), 26);  // + floating base
+  EXPECT_EQ(m.ik_model->dof_count(), 26);  // + floating base
   const double seconds = 4.0;
   const RetargetResult r = retarget_motion(m, testing::walk(seconds), "walk");
   expect_within_limits(m, r);
   EXPECT_LT(median_error_mm(m, r), 25.0);
   // It starts standing on the floor and walks forward about scale x the human's distance.
   const auto& t = r.ik.trajectory;
-  const int x = *m.model->find_dof("base_x");
+  const int x = *m.ik_model->find_dof("base_x");
   const Eigen::Vector3d human_end = human_in_robot_frame(testing::walk(seconds)).back()[kit::kRoot];
   EXPECT_NEAR(t.positions(t.step_count() - 1, x), r.mapped.body_scale * human_end.x(), 0.15);
   EXPECT_GT(t.positions(t.step_count() - 1, x), 1.0);
@@ -90,7 +90,7 @@ TEST(ExampleRobots, Humanoid20DofWalksForwardWithFeetOnTheFloor) {
 
 TEST(ExampleRobots, So100ArmFollowsTheRightWristAndItsUrdfMatchesItsYaml) {
   const Mapping m = testing::shipped_mapping("so100_arm");
-  EXPECT_EQ(m.model->dof_count(), 5);
+  EXPECT_EQ(m.ik_model->dof_count(), 5);
   EXPECT_EQ(std::filesystem::path(m.robot->source()).extension(), ".urdf");
   const RobotModel yaml = load_robot_model(testing::kShippedRobots / "so100_arm.yaml");
   EXPECT_EQ(yaml.dof_names(), m.robot->dof_names());
@@ -121,12 +121,12 @@ TEST(ExampleRobots, So100ArmFollowsTheRightWristAndItsUrdfMatchesItsYaml) {
 
 TEST(ExampleRobots, WheeledArmDrivesWhereTheHumanWalks) {
   const Mapping m = testing::shipped_mapping("wheeled_arm");
-  EXPECT_EQ(m.model->dof_count(), 7);  // base_x, base_y, base_yaw + 4 arm joints
+  EXPECT_EQ(m.ik_model->dof_count(), 7);  // base_x, base_y, base_yaw + 4 arm joints
   const RetargetResult straight = retarget_motion(m, testing::walk(4.0, 30.0, 800.0), "walk");
   expect_within_limits(m, straight);
   const auto& t = straight.ik.trajectory;
-  const int x = *m.model->find_dof("base_x"), y = *m.model->find_dof("base_y"),
-            yaw = *m.model->find_dof("base_yaw");
+  const int x = *m.ik_model->find_dof("base_x"), y = *m.ik_model->find_dof("base_y"),
+            yaw = *m.ik_model->find_dof("base_yaw");
   const double walked =
       human_in_robot_frame(testing::walk(4.0, 30.0, 800.0)).back()[kit::kRoot].x();
   EXPECT_NEAR(t.positions(t.step_count() - 1, x), walked, 0.05);

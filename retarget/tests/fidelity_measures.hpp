@@ -192,7 +192,7 @@ inline FidelityMeasures measure_fidelity(const FidelitySpec& spec, const Mapping
                                          const RetargetResult& r) {
   FidelityMeasures out;
   const HumanFrames human = human_in_robot_frame(r.human);
-  const RobotModel& model = *mapping.model;
+  const RobotModel& model = *mapping.ik_model;
   for (const YawJoint& y : spec.yaw_joints) {
     const int dof = *model.find_dof(y.joint);
     const double excess =

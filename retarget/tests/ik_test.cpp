@@ -185,7 +185,7 @@ TEST(IkSolver, JacobianMatchesAutomaticDifferentiation) {
   const auto robots = std::filesystem::path(JL2P_CONFIG_DIR) / "robots";
   for (const char* name : {"upper_body_11dof", "humanoid_20dof", "so100_arm", "wheeled_arm"}) {
     const Mapping m = load_mapping(robots / (std::string(name) + "_mapping.yaml"));
-    cases.push_back({m.model, m.ik_targets, m.ik});
+    cases.push_back({m.ik_model, m.ik_targets, m.ik});
   }
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -340,21 +340,21 @@ TEST(IkSolver, AJointWithoutLeverageIsDampedMore) {
   IkOptions options = m.ik;
   options.damping_weight = 0.1;
   options.singular_damping = 3.0;
-  IkSolver solver(*m.model, m.ik_targets, options);
+  IkSolver solver(*m.ik_model, m.ik_targets, options);
   solver.set_time_step(0.08);
-  const Eigen::VectorXd rest = m.model->rest_pose();
+  const Eigen::VectorXd rest = m.ik_model->rest_pose();
   const std::vector<double> desired = solver.measure(rest);
   std::vector<StepBounds> bounds;
-  for (const JointLimits& l : m.model->dof_limits()) bounds.push_back({l.lower, l.upper});
+  for (const JointLimits& l : m.ik_model->dof_limits()) bounds.push_back({l.lower, l.upper});
   Eigen::VectorXd q = rest;
   solver.solve(desired.data(), rest, rest, bounds, q);
   Eigen::VectorXd residuals;
   IkJacobian jacobian;
   solver.evaluate(desired.data(), rest, rest, q, residuals, jacobian);
-  const int dof = m.model->dof_count();
+  const int dof = m.ik_model->dof_count();
   const Eigen::Index first_regulariser = jacobian.rows() - 3 * dof;
   const auto damping_of = [&](const char* joint) {
-    const int j = *m.model->find_dof(joint);
+    const int j = *m.ik_model->find_dof(joint);
     return jacobian(first_regulariser + 3 * j + 1, j) * 0.08;  // rows: smoothness, damping, rest
   };
   EXPECT_NEAR(damping_of("l_shoulder_yaw"), 0.1 + 3.0, 1e-6);

@@ -36,10 +36,10 @@ TEST(StartPose, AMovingBaseStartsAtRestUnlessGiven) {
   testing::TempDir dir;
   write(dir / "pose.yaml", humanoid_pose_yaml());
   const Eigen::VectorXd pose = load_start_pose(dir / "pose.yaml", m);
-  ASSERT_EQ(pose.size(), m.model->dof_count());
-  const Eigen::VectorXd rest = m.model->rest_pose();
-  const std::vector<std::string> names = m.model->dof_names();
-  for (int j = 0; j < m.model->dof_count(); ++j) {
+  ASSERT_EQ(pose.size(), m.ik_model->dof_count());
+  const Eigen::VectorXd rest = m.ik_model->rest_pose();
+  const std::vector<std::string> names = m.ik_model->dof_names();
+  for (int j = 0; j < m.ik_model->dof_count(); ++j) {
     const std::string& name = names[static_cast<std::size_t>(j)];
     if (name.rfind("base_", 0) == 0) {
       EXPECT_EQ(pose[j], rest[j]) << name;  // standing height, origin, heading +x
@@ -52,8 +52,8 @@ TEST(StartPose, AMovingBaseStartsAtRestUnlessGiven) {
   }
   write(dir / "turned.yaml", humanoid_pose_yaml() + "base_yaw: 1.25\nbase_x: -0.5\n");
   const Eigen::VectorXd turned = load_start_pose(dir / "turned.yaml", m);
-  EXPECT_EQ(turned[*m.model->find_dof("base_yaw")], 1.25);
-  EXPECT_EQ(turned[*m.model->find_dof("base_x")], -0.5);
+  EXPECT_EQ(turned[*m.ik_model->find_dof("base_yaw")], 1.25);
+  EXPECT_EQ(turned[*m.ik_model->find_dof("base_x")], -0.5);
   // A tilt beyond the base's max_tilt is outside the base's limits.
   write(dir / "tilted.yaml", humanoid_pose_yaml() + "base_pitch: 1.5\n");
   EXPECT_THAT(testing::input_error_of([&] { load_start_pose(dir / "tilted.yaml", m); }),

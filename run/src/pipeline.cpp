@@ -27,18 +27,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Index of `name` in `names`, or nullopt.
-std::optional<std::size_t> index_of(const std::vector<std::string>& names,
-                                    const std::string& name) {
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) return std::nullopt;
-  return static_cast<std::size_t>(it - names.begin());
-}
-
-}  // namespace
-
-namespace {
-
 hw::HardwareConfig hardware_config_for(const RunSettings& settings, const Mapping& mapping) {
   hw::HardwareConfig config = hw::load_hardware_for_robot(
       settings.hardware, robot_joint_limits(*mapping.robot), mapping.robot->name());
@@ -53,6 +41,15 @@ RunSession::RunSession(RunSettings settings)
       mapping_(load_mapping(resolve_robot_mapping(settings_.robot, "robot"))),
       hardware_(hardware_config_for(settings_, mapping_), settings_.dry_run) {
   model::check_motion_seconds(settings_.seconds, "seconds");  // before the hardware opens
+  // The joint names, looked up once: the robot's degrees of freedom and the hardware's joints.
+  const std::vector<std::string> dofs = mapping_.ik_model->dof_names();
+  for (std::size_t i = 0; i < dofs.size(); ++i) robot_dof_.emplace(dofs[i], i);
+  for (const std::string& name : hardware_.config().joint_names) {
+    const auto dof = robot_dof_.find(name);
+    dof_of_hardware_joint_.push_back(dof == robot_dof_.end() ? std::nullopt
+                                                             : std::optional(dof->second));
+    hardware_joints_.insert(name);
+  }
   hardware_.open();
 }
 
@@ -72,14 +69,12 @@ hw::JointState RunSession::read_joints() {
 }
 
 Eigen::VectorXd RunSession::start_pose() {
-  const RobotModel& model = *mapping_.model;
+  const RobotModel& model = *mapping_.ik_model;
   Eigen::VectorXd pose = model.rest_pose();
   const hw::JointState state = read_joints();
-  const std::vector<std::string> names = model.dof_names();
   const std::vector<JointLimits> limits = model.dof_limits();
-  const std::vector<std::string>& hardware_joints = hardware_.config().joint_names;
-  for (std::size_t j = 0; j < hardware_joints.size(); ++j) {
-    if (const auto dof = index_of(names, hardware_joints[j])) {
+  for (std::size_t j = 0; j < dof_of_hardware_joint_.size(); ++j) {
+    if (const auto dof = dof_of_hardware_joint_[j]) {
       // Within the model's limits by the executor's guarantee; clamped against rounding.
       pose[static_cast<Eigen::Index>(*dof)] = limits[*dof].clamp(state.positions[j]);
     }
@@ -94,7 +89,7 @@ Plan RunSession::finish_plan(Plan plan) {
   std::vector<int> columns;
   for (int c = 0; c < t.joint_count(); ++c) {
     const std::string& name = t.joint_names[static_cast<std::size_t>(c)];
-    if (index_of(hardware_.config().joint_names, name)) {
+    if (hardware_joints_.count(name) != 0) {
       columns.push_back(c);
     } else {
       plan.undriven.push_back(name);
@@ -161,11 +156,11 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
 
 Plan RunSession::plan_trajectory(const JointTrajectory& trajectory, const std::string& source) {
   trajectory.validate(source);
-  const std::vector<std::string> robot_names = mapping_.model->dof_names();
   for (const auto& name : trajectory.joint_names) {
-    if (!index_of(robot_names, name)) {
+    if (robot_dof_.count(name) == 0) {
       throw InputError(source, "joint '" + name + "' is not a joint of robot '" +
-                                   mapping_.robot->name() + "' (" + join(robot_names) + ")");
+                                   mapping_.robot->name() + "' (" +
+                                   join(mapping_.ik_model->dof_names()) + ")");
     }
   }
   Plan plan;

@@ -31,7 +31,7 @@ Body person_at(const HumanFrames& human, double s) {
 Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& result) {
   const Motion& human = result.human;
   const HumanFrames person = human_in_robot_frame(human);
-  const RobotModel& model = *mapping.model;
+  const RobotModel& model = *mapping.ik_model;
   const auto rest = frame_positions(model, model.rest_pose());
   const Body first = person.front();
   // Which target places each joint: the first position target following it, else the first

@@ -55,12 +55,12 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
   EXPECT_THAT(read_file(path("traj.csv")), HasSubstr("revolute joints deg, deg/s, deg/s^2"));
   const JointTrajectory t = read_trajectory_file(path("traj.csv"));  // back in radians
   const Mapping m = load_mapping(resolve_robot_mapping("upper_body_11dof", "test"));
-  EXPECT_EQ(t.joint_names, m.model->dof_names());
+  EXPECT_EQ(t.joint_names, m.ik_model->dof_names());
   EXPECT_NEAR(t.times_s[1], 0.01, 1e-12);
   EXPECT_EQ(t.velocities.rows(), t.step_count());
-  EXPECT_TRUE(testing::within_limits(t, m.model->dof_limits()));
+  EXPECT_TRUE(testing::within_limits(t, m.ik_model->dof_limits()));
   // The file starts at the rest pose.
-  EXPECT_EQ(Eigen::VectorXd(t.positions.row(0).transpose()), m.model->rest_pose());
+  EXPECT_EQ(Eigen::VectorXd(t.positions.row(0).transpose()), m.ik_model->rest_pose());
 }
 
 // Ctrl-C during a long retarget stops it at once: exit 130, nothing written, no temporary file.
@@ -181,8 +181,8 @@ void write_yaml_pose(const std::filesystem::path& file,
 
 TEST_F(RetargetCli, StartsFromAGivenPoseAndRampsIntoTheMotionWithinLimits) {
   const Mapping m = load_mapping(resolve_robot_mapping("upper_body_11dof", "test"));
-  Eigen::VectorXd expected(m.model->dof_count());
-  for (const auto& [name, value] : kUpperBodyPose) expected[*m.model->find_dof(name)] = value;
+  Eigen::VectorXd expected(m.ik_model->dof_count());
+  for (const auto& [name, value] : kUpperBodyPose) expected[*m.ik_model->find_dof(name)] = value;
   write_yaml_pose(dir_ / "pose.yaml", kUpperBodyPose);
   // The same pose as a one-row CSV, with a time column as a trajectory CSV has.
   write_file_atomically(dir_ / "pose.csv", Overwrite::kRefuse, [&](std::ostream& o) {
@@ -203,10 +203,10 @@ TEST_F(RetargetCli, StartsFromAGivenPoseAndRampsIntoTheMotionWithinLimits) {
       ASSERT_EQ(r.exit_code, 0) << r.err;
       EXPECT_THAT(r.out, HasSubstr("from the start pose " + path(pose)));
       const JointTrajectory t = read_trajectory_file(out);
-      ASSERT_EQ(t.joint_names, m.model->dof_names());
+      ASSERT_EQ(t.joint_names, m.ik_model->dof_names());
       EXPECT_LT((t.positions.row(0).transpose() - expected).cwiseAbs().maxCoeff(), 1e-12)
           << pose << " at rate '" << rate << "'";
-      EXPECT_TRUE(testing::within_limits(t, m.model->dof_limits())) << pose << " " << rate;
+      EXPECT_TRUE(testing::within_limits(t, m.ik_model->dof_limits())) << pose << " " << rate;
       // It ramps away from the pose into the wave (the wave starts near rest, not there).
       EXPECT_GT((t.positions.row(t.step_count() / 2).transpose() - expected).norm(), 0.5);
     }
@@ -216,7 +216,7 @@ TEST_F(RetargetCli, StartsFromAGivenPoseAndRampsIntoTheMotionWithinLimits) {
                               path("rest.csv"), "--start-pose", "rest"});
   ASSERT_EQ(rest.exit_code, 0) << rest.err;
   EXPECT_EQ(Eigen::VectorXd(read_trajectory_file(path("rest.csv")).positions.row(0).transpose()),
-            m.model->rest_pose());
+            m.ik_model->rest_pose());
 }
 
 TEST_F(RetargetCli, ABadStartPoseIsOneClearErrorNamingTheFileAndJoint) {

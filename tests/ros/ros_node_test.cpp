@@ -211,8 +211,8 @@ TEST_F(RosNode, PublishesATrajectoryWithinLimitsForASentenceAndReportsABadComman
   text = text.substr(0, text.find("\n---"));
   const YamlNode msg = YamlNode::load_string(text, "joint_trajectory");
   const Mapping mapping = load_mapping(resolve_robot_mapping("upper_body_11dof", "test"));
-  const std::vector<std::string> names = mapping.model->dof_names();
-  const std::vector<JointLimits> limits = mapping.model->dof_limits();
+  const std::vector<std::string> names = mapping.ik_model->dof_names();
+  const std::vector<JointLimits> limits = mapping.ik_model->dof_limits();
   std::vector<std::string> got;
   for (const auto& n : msg["joint_names"].elements()) got.push_back(n.as<std::string>());
   EXPECT_EQ(got, names);

@@ -111,7 +111,7 @@ json robot_json(const RobotAnimation& robot) {
 }  // namespace
 
 RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& result) {
-  const RobotModel& model = *mapping.model;
+  const RobotModel& model = *mapping.ik_model;
   const JointTrajectory& t = result.ik.trajectory;
   RobotAnimation a;
   a.name = model.name();

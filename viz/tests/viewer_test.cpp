@@ -74,7 +74,7 @@ TEST(Viewer, RobotPointsAreTheForwardKinematicsOfEveryStepInTheViewersFrame) {
   ASSERT_EQ(robot.point_names.size(), robot.point_parents.size());
   ASSERT_EQ(robot.point_positions.cols(), 3 * static_cast<Eigen::Index>(robot.point_names.size()));
   // Every named frame of the model is a point, at FK(q) converted to mm with y up.
-  const RobotModel& model = *mapping.model;
+  const RobotModel& model = *mapping.ik_model;
   for (const int step : {0, t.step_count() / 2, t.step_count() - 1}) {
     const auto world = frame_positions(model, t.positions.row(step).transpose());
     for (std::size_t f = 0; f < model.frames().size(); ++f) {
@@ -113,7 +113,7 @@ TEST(Viewer, AFloatingBaseHidesItsVirtualLinks) {
   const Mapping mapping = load_mapping(JL2P_ROBOTS_DIR "/humanoid_20dof_mapping.yaml");
   const Motion walk = testing::walk(1.0, 12.5);
   const RobotAnimation robot = animate_robot(mapping, retarget_motion(mapping, walk, "walk"));
-  const RobotModel& model = *mapping.model;
+  const RobotModel& model = *mapping.ik_model;
   const std::string& root = mapping.robot->links()[0].name;
   for (std::size_t p = 0; p < robot.point_names.size(); ++p) {
     const bool virtual_link =
@@ -147,7 +147,7 @@ TEST(Viewer, RobotsAreDrawnByTheirUrdfVisualsOrAsCapsules) {
   const RobotAnimation a = animate_robot(arm, result);
   ASSERT_EQ(a.visuals.size(), 7u);  // one per link of so100_arm.urdf
   EXPECT_TRUE(a.bodies.empty());    // every link has its visual
-  const RobotModel& model = *arm.model;
+  const RobotModel& model = *arm.ik_model;
   ASSERT_EQ(a.visuals[0].shape, "box");  // the base's
   // The base box (0.11 x 0.09 x 0.06 m, centred 0.03 m up; the base never moves): its corner
   // + + + at (55, 45, 60) mm in the robot's frame, i.e. (45, 60, 55) in the viewer's.

@@ -1,5 +1,6 @@
 // The tables and CSV files of an EvaluationReport (declared in evaluate.hpp).
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -208,15 +209,197 @@ std::string markdown_report(const EvaluationReport& report) {
   return out.str();
 }
 
+namespace {
+
+// Columns per Table-1 body part after `columns`.
+std::vector<std::string> with_groups(std::vector<std::string> columns) {
+  for (const JointGroup& group : table1_groups()) columns.push_back(group.column);
+  return columns;
+}
+
+void write_ape(const EvaluationReport& report, std::ostream& out) {
+  CsvWriter csv(out, with_groups({"model", "samples"}),
+                model_comments(report,
+                               "APE per Table-1 body part, mm (mean over samples of each "
+                               "sample's mean over frames)"));
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    const PositionErrors& errors = report.models[m].errors;
+    std::vector<double> row = {static_cast<double>(m), static_cast<double>(errors.sample_count())};
+    for (const JointGroup& group : table1_groups()) row.push_back(errors.ape_mm(group));
+    csv.row(row);
+  }
+}
+
+void write_ape_per_joint(const EvaluationReport& report, std::ostream& out) {
+  std::vector<std::string> columns = {"model"};
+  for (const std::string_view joint : kit::kJointNames) columns.emplace_back(joint);
+  CsvWriter csv(out, std::move(columns), model_comments(report, "APE per KIT joint, mm"));
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    std::vector<double> row = {static_cast<double>(m)};
+    for (int j = 0; j < kit::kJointCount; ++j)
+      row.push_back(report.models[m].errors.ape_mm({"", "", {j}}));
+    csv.row(row);
+  }
+}
+
+void write_pck(const EvaluationReport& report, std::ostream& out) {
+  CsvWriter csv(out, {"model", "threshold_mm", "pck"},
+                model_comments(report,
+                               "PCK: share of (joint, frame) pairs within threshold_mm of "
+                               "the ground truth (absolute mm, all 21 joints)"));
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    const PositionErrors& errors = report.models[m].errors;
+    const std::vector<double> pck = errors.pck();
+    for (std::size_t i = 0; i < pck.size(); ++i) {
+      csv.row(std::vector<double>{static_cast<double>(m), errors.pck_thresholds_mm()[i], pck[i]});
+    }
+  }
+}
+
+void write_ape_over_time(const EvaluationReport& report, std::ostream& out) {
+  const std::vector<const JointGroup*> groups = over_time_groups();
+  std::vector<std::string> columns = {"model", "frame", "time_s", "samples"};
+  for (const JointGroup* group : groups) columns.push_back(group->column);
+  CsvWriter csv(out, std::move(columns),
+                model_comments(report,
+                               "APE per body part at each frame index, mm (mean over the "
+                               "samples that have that frame)"));
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    const PositionErrors& errors = report.models[m].errors;
+    std::vector<std::vector<double>> curves;
+    for (const JointGroup* group : groups) curves.push_back(errors.ape_over_time_mm(*group));
+    for (std::size_t f = 0; f < errors.samples_per_frame().size(); ++f) {
+      std::vector<double> row = {static_cast<double>(m), static_cast<double>(f),
+                                 static_cast<double>(f) / report.fps,
+                                 static_cast<double>(errors.samples_per_frame()[f])};
+      for (const auto& curve : curves) row.push_back(curve[f]);
+      csv.row(row);
+    }
+  }
+}
+
+void write_per_sample_ape(const EvaluationReport& report, std::ostream& out) {
+  CsvWriter csv(out, with_groups({"model", "sample", "frames"}),
+                model_comments(report,
+                               "APE per sample and body part, mm (sample = sentence "
+                               "index in the split file)"));
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    const auto& samples = report.models[m].errors.samples();
+    for (std::size_t s = 0; s < samples.size(); ++s) {
+      std::vector<double> row = {static_cast<double>(m), static_cast<double>(s),
+                                 static_cast<double>(samples[s].frames)};
+      for (const JointGroup& group : table1_groups()) row.push_back(samples[s].ape_mm(group));
+      csv.row(row);
+    }
+  }
+}
+
+void write_t_test(const EvaluationReport& report, std::ostream& out) {
+  CsvWriter csv(out, {"model", "pairs", "mean_difference_mm", "t", "dof", "p_value"},
+                model_comments(report,
+                               "two-tailed paired t-test of each model's per-sample mean APE "
+                               "against model 0 (mean_difference_mm = model - model 0; models "
+                               "with identical differences on every sample, an infinite t, are "
+                               "left out)"));
+  for (std::size_t m = 0; m < report.tests.size(); ++m) {
+    if (!report.tests[m] || !std::isfinite(report.tests[m]->t)) continue;
+    const PairedTTest& test = *report.tests[m];
+    csv.row(std::vector<double>{static_cast<double>(m), static_cast<double>(test.pairs),
+                                test.mean_difference, test.t, test.dof, test.p_value});
+  }
+}
+
+void write_command_following(const EvaluationReport& report, std::ostream& out) {
+  std::vector<std::string> tallies = {"overall", "two_clauses"};
+  for (const LabelKind kind : kLabelKinds) tallies.emplace_back(label_kind_name(kind));
+  for (const HeldOutCombination c : kHeldOutCombinations) {
+    std::string name(held_out_combination_name(c));
+    std::replace(name.begin(), name.end(), ' ', '_');
+    tallies.push_back(name);
+  }
+  std::vector<std::string> columns = {"model"};
+  for (const std::string& tally : tallies) {
+    for (const char* field : {"_passed", "_total", "_accuracy"}) columns.push_back(tally + field);
+  }
+  CsvWriter csv(out, std::move(columns),
+                model_comments(report,
+                               "command following: overall per sample, two_clauses per sample of "
+                               "two clauses, per label kind per clause stating it, jog_backward / "
+                               "run_backward / hop_right / kick_left / kick_then_walk per sample "
+                               "whose sentence states that held-out combination; model -1 = the "
+                               "ground truth; accuracy = passed / total (0 when total is 0)"));
+  const auto row = [&csv](double model, const CommandFollowing& following) {
+    std::vector<double> values = {model};
+    const auto add = [&values](const Tally& tally) {
+      values.push_back(static_cast<double>(tally.passed));
+      values.push_back(static_cast<double>(tally.total));
+      values.push_back(tally.total == 0 ? 0.0 : tally.accuracy());
+    };
+    add(following.overall());
+    add(following.two_clauses());
+    for (const LabelKind kind : kLabelKinds) add(following.kind(kind));
+    for (const HeldOutCombination c : kHeldOutCombinations) add(following.held_out(c));
+    csv.row(values);
+  };
+  row(-1, report.ground_truth);
+  for (std::size_t m = 0; m < report.models.size(); ++m)
+    row(static_cast<double>(m), report.models[m].following);
+}
+
+void write_command_following_per_sample(const EvaluationReport& report, std::ostream& out) {
+  for (const std::string& comment : model_comments(
+           report, "command following per sample (sample = index in the split's sentence order)")) {
+    out << "# " << comment << "\n";
+  }
+  out << "model\tsample\tpassed\tseconds\ttruth_seconds\tsentence\treason\n";
+  const auto one_line = [](std::string text) {
+    std::replace_if(
+        text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; }, ' ');
+    return text;
+  };
+  const auto rows = [&](const std::string& model, const std::vector<SampleVerdict>& verdicts) {
+    for (const SampleVerdict& verdict : verdicts) {
+      const std::string sentence =
+          verdict.sample < report.sentences.size() ? report.sentences[verdict.sample] : "";
+      out << model << '\t' << verdict.sample << '\t' << (verdict.satisfied ? 1 : 0) << '\t'
+          << format_number(verdict.seconds) << '\t' << format_number(verdict.truth_seconds) << '\t'
+          << one_line(sentence) << '\t' << one_line(verdict.reason) << '\n';
+    }
+  };
+  for (std::size_t m = 0; m < report.models.size(); ++m)
+    rows(std::to_string(m), report.models[m].verdicts);
+  // Model M's motions shown on a robot (--robot): model "M@ROBOT".
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    if (report.models[m].robot)
+      rows(std::to_string(m) + "@" + report.models[m].robot->robot,
+           report.models[m].robot->verdicts);
+  }
+}
+
+// Every file of the report, in the order they are written.
+struct ReportFile {
+  const char* name;
+  void (*write)(const EvaluationReport& report, std::ostream& out);
+};
+constexpr std::array<ReportFile, 8> kReportFiles = {{
+    {"ape.csv", write_ape},
+    {"ape_per_joint.csv", write_ape_per_joint},
+    {"pck.csv", write_pck},
+    {"ape_over_time.csv", write_ape_over_time},
+    {"per_sample_ape.csv", write_per_sample_ape},
+    {"t_test.csv", write_t_test},
+    {"command_following.csv", write_command_following},
+    {"command_following_per_sample.tsv", write_command_following_per_sample},
+}};
+
+}  // namespace
+
 const std::vector<std::string>& report_csv_files() {
-  static const std::vector<std::string> files = {"ape.csv",
-                                                 "ape_per_joint.csv",
-                                                 "pck.csv",
-                                                 "ape_over_time.csv",
-                                                 "per_sample_ape.csv",
-                                                 "t_test.csv",
-                                                 "command_following.csv",
-                                                 "command_following_per_sample.tsv"};
+  static const std::vector<std::string> files = [] {
+    std::vector<std::string> names;
+    for (const ReportFile& file : kReportFiles) names.emplace_back(file.name);
+    return names;
+  }();
   return files;
 }
 
@@ -227,175 +410,17 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
   std::filesystem::create_directories(dir, error);
   if (error) throw_system_error(dir, "create directory", error.value());
   std::vector<std::filesystem::path> written;
-  for (const std::string& name : report_csv_files()) {
-    const std::filesystem::path target = dir / name;
+  for (const ReportFile& file : kReportFiles) {
+    const std::filesystem::path target = dir / file.name;
     if (overwrite == Overwrite::kRefuse && std::filesystem::exists(target)) {
       throw InputError(target.string(), "exists (pass --force to replace it)");
     }
     written.push_back(target);
   }
-  const auto& groups = table1_groups();
-  const auto write = [&](const std::string& name, const std::string& what,
-                         std::vector<std::string> columns,
-                         const std::function<void(CsvWriter&)>& rows) {
-    write_file_atomically(dir / name, overwrite, [&](std::ostream& out) {
-      CsvWriter csv(out, std::move(columns), model_comments(report, what));
-      rows(csv);
-    });
-  };
-  const auto with_groups = [&groups](std::vector<std::string> columns) {
-    for (const JointGroup& group : groups) columns.push_back(group.column);
-    return columns;
-  };
-
-  write("ape.csv",
-        "APE per Table-1 body part, mm (mean over samples of each sample's mean over frames)",
-        with_groups({"model", "samples"}), [&](CsvWriter& csv) {
-          for (std::size_t m = 0; m < report.models.size(); ++m) {
-            const PositionErrors& errors = report.models[m].errors;
-            std::vector<double> row = {static_cast<double>(m),
-                                       static_cast<double>(errors.sample_count())};
-            for (const JointGroup& group : groups) row.push_back(errors.ape_mm(group));
-            csv.row(row);
-          }
-        });
-  std::vector<std::string> joint_columns = {"model"};
-  for (const std::string_view joint : kit::kJointNames) joint_columns.emplace_back(joint);
-  write("ape_per_joint.csv", "APE per KIT joint, mm", joint_columns, [&](CsvWriter& csv) {
-    for (std::size_t m = 0; m < report.models.size(); ++m) {
-      std::vector<double> row = {static_cast<double>(m)};
-      for (int j = 0; j < kit::kJointCount; ++j)
-        row.push_back(report.models[m].errors.ape_mm({"", "", {j}}));
-      csv.row(row);
-    }
-  });
-  write("pck.csv",
-        "PCK: share of (joint, frame) pairs within threshold_mm of the ground truth (absolute mm, "
-        "all 21 joints)",
-        {"model", "threshold_mm", "pck"}, [&](CsvWriter& csv) {
-          for (std::size_t m = 0; m < report.models.size(); ++m) {
-            const PositionErrors& errors = report.models[m].errors;
-            const std::vector<double> pck = errors.pck();
-            for (std::size_t i = 0; i < pck.size(); ++i) {
-              csv.row(std::vector<double>{static_cast<double>(m), errors.pck_thresholds_mm()[i],
-                                          pck[i]});
-            }
-          }
-        });
-  const std::vector<const JointGroup*> time_groups = over_time_groups();
-  std::vector<std::string> time_columns = {"model", "frame", "time_s", "samples"};
-  for (const JointGroup* group : time_groups) time_columns.push_back(group->column);
-  write("ape_over_time.csv",
-        "APE per body part at each frame index, mm (mean over the samples that have that frame)",
-        time_columns, [&](CsvWriter& csv) {
-          for (std::size_t m = 0; m < report.models.size(); ++m) {
-            const PositionErrors& errors = report.models[m].errors;
-            std::vector<std::vector<double>> curves;
-            for (const JointGroup* group : time_groups)
-              curves.push_back(errors.ape_over_time_mm(*group));
-            for (std::size_t f = 0; f < errors.samples_per_frame().size(); ++f) {
-              std::vector<double> row = {static_cast<double>(m), static_cast<double>(f),
-                                         static_cast<double>(f) / report.fps,
-                                         static_cast<double>(errors.samples_per_frame()[f])};
-              for (const auto& curve : curves) row.push_back(curve[f]);
-              csv.row(row);
-            }
-          }
-        });
-  write("per_sample_ape.csv",
-        "APE per sample and body part, mm (sample = sentence index in the split file)",
-        with_groups({"model", "sample", "frames"}), [&](CsvWriter& csv) {
-          for (std::size_t m = 0; m < report.models.size(); ++m) {
-            const auto& samples = report.models[m].errors.samples();
-            for (std::size_t s = 0; s < samples.size(); ++s) {
-              std::vector<double> row = {static_cast<double>(m), static_cast<double>(s),
-                                         static_cast<double>(samples[s].frames)};
-              for (const JointGroup& group : groups) row.push_back(samples[s].ape_mm(group));
-              csv.row(row);
-            }
-          }
-        });
-  write("t_test.csv",
-        "two-tailed paired t-test of each model's per-sample mean APE against model 0 "
-        "(mean_difference_mm = model - model 0; "
-        "models with identical differences on every sample, an infinite t, are left out)",
-        {"model", "pairs", "mean_difference_mm", "t", "dof", "p_value"}, [&](CsvWriter& csv) {
-          for (std::size_t m = 0; m < report.tests.size(); ++m) {
-            if (!report.tests[m] || !std::isfinite(report.tests[m]->t)) continue;
-            const PairedTTest& test = *report.tests[m];
-            csv.row(std::vector<double>{static_cast<double>(m), static_cast<double>(test.pairs),
-                                        test.mean_difference, test.t, test.dof, test.p_value});
-          }
-        });
-  std::vector<std::string> following_columns = {"model"};
-  std::vector<std::string> tallies = {"overall", "two_clauses"};
-  for (const LabelKind kind : kLabelKinds) tallies.emplace_back(label_kind_name(kind));
-  for (const HeldOutCombination c : kHeldOutCombinations) {
-    std::string name(held_out_combination_name(c));
-    std::replace(name.begin(), name.end(), ' ', '_');
-    tallies.push_back(name);
+  for (const ReportFile& file : kReportFiles) {
+    write_file_atomically(dir / file.name, overwrite,
+                          [&](std::ostream& out) { file.write(report, out); });
   }
-  for (const std::string& tally : tallies) {
-    for (const char* field : {"_passed", "_total", "_accuracy"})
-      following_columns.push_back(tally + field);
-  }
-  write("command_following.csv",
-        "command following: overall per sample, two_clauses per sample of two clauses, per label "
-        "kind per clause stating it, jog_backward / run_backward / hop_right / kick_left / "
-        "kick_then_walk per sample whose "
-        "sentence states that held-out combination; model -1 = the ground truth; "
-        "accuracy = passed / total (0 when total is 0)",
-        following_columns, [&](CsvWriter& csv) {
-          const auto row = [&csv](double model, const CommandFollowing& following) {
-            std::vector<double> values = {model};
-            const auto add = [&values](const Tally& tally) {
-              values.push_back(static_cast<double>(tally.passed));
-              values.push_back(static_cast<double>(tally.total));
-              values.push_back(tally.total == 0 ? 0.0 : tally.accuracy());
-            };
-            add(following.overall());
-            add(following.two_clauses());
-            for (const LabelKind kind : kLabelKinds) add(following.kind(kind));
-            for (const HeldOutCombination c : kHeldOutCombinations) add(following.held_out(c));
-            csv.row(values);
-          };
-          row(-1, report.ground_truth);
-          for (std::size_t m = 0; m < report.models.size(); ++m)
-            row(static_cast<double>(m), report.models[m].following);
-        });
-  write_file_atomically(
-      dir / "command_following_per_sample.tsv", overwrite, [&](std::ostream& out) {
-        for (const std::string& comment : model_comments(
-                 report,
-                 "command following per sample (sample = index in the split's sentence order)")) {
-          out << "# " << comment << "\n";
-        }
-        out << "model\tsample\tpassed\tseconds\ttruth_seconds\tsentence\treason\n";
-        const auto one_line = [](std::string text) {
-          std::replace_if(
-              text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; },
-              ' ');
-          return text;
-        };
-        const auto rows = [&](const std::string& model,
-                              const std::vector<SampleVerdict>& verdicts) {
-          for (const SampleVerdict& verdict : verdicts) {
-            const std::string sentence =
-                verdict.sample < report.sentences.size() ? report.sentences[verdict.sample] : "";
-            out << model << '\t' << verdict.sample << '\t' << (verdict.satisfied ? 1 : 0) << '\t'
-                << format_number(verdict.seconds) << '\t' << format_number(verdict.truth_seconds)
-                << '\t' << one_line(sentence) << '\t' << one_line(verdict.reason) << '\n';
-          }
-        };
-        for (std::size_t m = 0; m < report.models.size(); ++m)
-          rows(std::to_string(m), report.models[m].verdicts);
-        // Model M's motions shown on a robot (--robot): model "M@ROBOT".
-        for (std::size_t m = 0; m < report.models.size(); ++m) {
-          if (report.models[m].robot)
-            rows(std::to_string(m) + "@" + report.models[m].robot->robot,
-                 report.models[m].robot->verdicts);
-        }
-      });
   return written;
 }
 

@@ -211,11 +211,12 @@ class TrajectoryExecutor {
   void check_fits(const JointTrajectory& trajectory) const;
 
  private:
-  struct Plan {
+  // How a trajectory fits the hardware: its columns and the limits enforced.
+  struct TrajectoryFit {
     std::vector<int> columns;         // trajectory column of each hardware joint, or -1
     std::vector<JointLimits> limits;  // the hardware's, tightened by the trajectory's
   };
-  Plan plan(const JointTrajectory& trajectory) const;
+  TrajectoryFit fit(const JointTrajectory& trajectory) const;
 
   HardwareInterface& hardware_;
   std::vector<JointLimits> limits_;

@@ -73,14 +73,15 @@ struct BodyScale {
 };
 
 struct Mapping {
-  std::string source;                       // the mapping file
-  std::shared_ptr<const RobotModel> robot;  // as loaded (fixed to the world)
-  std::shared_ptr<const RobotModel> model;  // with the base's virtual joints: what IK solves
+  std::string source;                          // the mapping file
+  std::shared_ptr<const RobotModel> robot;     // as loaded (fixed to the world)
+  std::shared_ptr<const RobotModel> ik_model;  // `robot` with the base's virtual joints: what IK
+                                               // solves, and what trajectories name
   BaseMotion base = BaseMotion::kFixed;
   BaseLimits base_limits;
   BodyScale body_scale;
   std::vector<MappingTarget> targets;
-  std::vector<IkTarget> ik_targets;  // the targets, frames resolved in `model`
+  std::vector<IkTarget> ik_targets;  // the targets, frames resolved in `ik_model`
   IkOptions ik;
   IkTrajectoryOptions trajectory;  // unreachable thresholds (start pose: rest)
 };

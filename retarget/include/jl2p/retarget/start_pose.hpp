@@ -21,7 +21,7 @@
 
 namespace jl2p {
 
-// The configuration of `mapping.model` (robot joints and base, in its order) given by the file
+// The configuration of `mapping.ik_model` (robot joints and base, in its order) given by the file
 // (.csv, or .yaml/.yml). An unknown joint, a missing joint, a repeated joint, a second row, a
 // value outside the joint's position limits or another file type: one InputError naming the
 // file (with line:column for YAML) and the joint.

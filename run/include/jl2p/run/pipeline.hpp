@@ -12,9 +12,11 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -108,6 +110,9 @@ class RunSession {
   RunSettings settings_;
   Mapping mapping_;
   hw::HardwareSession hardware_;
+  std::map<std::string, std::size_t> robot_dof_;  // IK model joint name -> its index in q
+  std::vector<std::optional<std::size_t>> dof_of_hardware_joint_;  // per hardware joint
+  std::set<std::string> hardware_joints_;
   std::unique_ptr<model::TrainedModel> model_;
   std::unique_ptr<model::TextToMotion> text_to_motion_;
 };

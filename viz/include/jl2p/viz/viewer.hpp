@@ -71,7 +71,7 @@ struct RobotAnimation {
 };
 
 // Forward kinematics of every step of `result.ik.trajectory` (the motion-rate solve, ramp and
-// braking included) on `mapping.model`.
+// braking included) on `mapping.ik_model`.
 RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& result);
 
 struct ViewerScene {
