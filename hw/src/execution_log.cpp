@@ -5,6 +5,7 @@
 
 #include <cerrno>
 
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
@@ -35,7 +36,7 @@ void ExecutionLogFile::begin(const std::string& backend,
       O_WRONLY | O_CREAT | O_CLOEXEC | (overwrite_ == Overwrite::kRefuse ? O_EXCL : O_TRUNC);
   fd_ = ::open(path_.c_str(), flags, 0644);
   if (fd_ < 0) {
-    if (errno == EEXIST) throw InputError(path_.string(), "exists; pass --force to replace it");
+    if (errno == EEXIST) refuse_to_overwrite(path_);
     throw_system_error(path_, "cannot create", errno);
   }
   buffer_ =

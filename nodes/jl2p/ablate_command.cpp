@@ -68,8 +68,7 @@ void run_ablate(const AblateFlags& f) {
   if (options.overwrite == Overwrite::kRefuse) {
     for (const std::string& name : eval_plot_files()) {
       const std::filesystem::path target = std::filesystem::path(f.out) / name;
-      if (std::filesystem::exists(target))
-        throw InputError(target.string(), "exists (pass --force to replace it)");
+      if (std::filesystem::exists(target)) refuse_to_overwrite(target);
     }
   }
   StopOnSignal signals;

@@ -89,8 +89,7 @@ void run_eval(const EvalFlags& f) {
     targets.insert(targets.end(), eval_plot_files().begin(), eval_plot_files().end());
     for (const std::string& name : targets) {
       const std::filesystem::path target = std::filesystem::path(f.out) / name;
-      if (std::filesystem::exists(target))
-        throw InputError(target.string(), "exists (pass --force to replace it)");
+      if (std::filesystem::exists(target)) refuse_to_overwrite(target);
     }
   }
   // Every model is read before the first is evaluated: a damaged last one fails at once.

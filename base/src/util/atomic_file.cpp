@@ -45,11 +45,11 @@ extern "C" void remove_temporaries_and_reraise(int signal_number) {
   ::raise(signal_number);
 }
 
-[[noreturn]] void refuse_to_overwrite(const std::filesystem::path& target) {
+}  // namespace
+
+void refuse_to_overwrite(const std::filesystem::path& target) {
   throw InputError(target.string(), "exists; pass --force to replace it");
 }
-
-}  // namespace
 
 // A stream buffer over a POSIX file descriptor that remembers the first write error, so that
 // commit() can report it (std::ofstream would only say "failbit").

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
@@ -41,8 +42,7 @@ EvaluationReport run_ablation(const std::filesystem::path& corpus_dir,
   for (const std::string& name : report_csv_files()) targets.push_back(out_dir / name);
   if (options.overwrite == Overwrite::kRefuse) {
     for (const auto& target : targets) {
-      if (std::filesystem::exists(target))
-        throw InputError(target.string(), "exists (pass --force to replace it)");
+      if (std::filesystem::exists(target)) refuse_to_overwrite(target);
     }
   }
   const EvaluationSet set = load_evaluation_set(corpus_dir, options.split, options.limit);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "jl2p/eval/evaluate.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/text.hpp"
@@ -413,7 +414,7 @@ std::vector<std::filesystem::path> write_report_csv(const EvaluationReport& repo
   for (const ReportFile& file : kReportFiles) {
     const std::filesystem::path target = dir / file.name;
     if (overwrite == Overwrite::kRefuse && std::filesystem::exists(target)) {
-      throw InputError(target.string(), "exists (pass --force to replace it)");
+      refuse_to_overwrite(target);
     }
     written.push_back(target);
   }

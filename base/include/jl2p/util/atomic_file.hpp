@@ -21,6 +21,8 @@ enum class Overwrite { kRefuse, kReplace };
 // if `target` is empty or a folder, if its folder does not exist, or if it exists and
 // `overwrite` is kRefuse ("exists; pass --force to replace it").
 void check_output_file(const std::filesystem::path& target, Overwrite overwrite);
+// The one refusal of an existing output: InputError "`target`: exists; pass --force to replace it".
+[[noreturn]] void refuse_to_overwrite(const std::filesystem::path& target);
 
 // The same for an output folder (files go in it; it is created if missing): InputError if
 // `folder` is empty or exists as something other than a folder.
