@@ -15,6 +15,6 @@ bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build --parallel "$(nproc)" --target jl2p
 mkdir -p build/demo
-./build/nodes/jl2p run "$sentence" --robot "$robot" --hardware config/hardware/sim.yaml \
+./build/nodes/jl2p run "$sentence" --robot "$robot" \
   --csv build/demo/trajectory.csv --render build/demo/view.html --force
 echo "open build/demo/view.html in a browser to watch it; build/demo/trajectory.csv is the trajectory"

@@ -521,6 +521,44 @@ std::unique_ptr<SafetyIo> make_safety_io(const HardwareConfig& config, bool dry_
   return open_gpio_safety_io(*config.gpio);
 }
 
+namespace {
+
+// A joint the sim moves needs finite position, velocity and acceleration limits (the executor
+// bounds every command by them).
+void check_simulable(const std::string& joint, const JointLimits& limits,
+                     const std::string& where) {
+  if (!std::isfinite(limits.lower) || !std::isfinite(limits.upper) ||
+      !std::isfinite(limits.velocity) || !std::isfinite(limits.acceleration)) {
+    throw InputError(where, "robot joint '" + joint +
+                                "' has no finite position, velocity or acceleration limit; the sim "
+                                "needs them: list the joint with limits in a hardware config");
+  }
+}
+
+// The sim of a joint the file does not describe: as fast as its limit, starting at 0 (clamped).
+SimJointParams sim_params_of(const JointLimits& limits) {
+  SimJointParams params;
+  params.max_velocity = limits.velocity;
+  params.initial_position = limits.clamp(0.0);
+  return params;
+}
+
+}  // namespace
+
+HardwareConfig simulated_robot(std::span<const RobotJointLimits> robot,
+                               const std::string& robot_name) {
+  HardwareConfig config;
+  config.source = "the sim of robot '" + robot_name + "'";
+  config.backend = BackendKind::kSim;
+  for (const auto& joint : robot) {
+    check_simulable(joint.name, joint.limits, config.source);
+    config.joint_names.push_back(joint.name);
+    config.limits.push_back(joint.limits);
+    config.sim.joints.push_back(sim_params_of(joint.limits));
+  }
+  return config;
+}
+
 HardwareConfig load_hardware_for_robot(const std::filesystem::path& path,
                                        std::span<const RobotJointLimits> robot,
                                        const std::string& robot_name) {
@@ -542,42 +580,35 @@ HardwareConfig load_hardware_for_robot(const std::filesystem::path& path,
   // A sim of the robot's own joints is checked against the robot (a foreign name is a typo).
   const HardwareConfig file =
       names_robot_joints ? parse_hardware_config(root, robot) : parse_hardware_config(root);
+  HardwareConfig config = file;
   if (!names_robot_joints) {
     log_debug(file.source, ": simulating the ", robot.size(), " joints of robot '", robot_name,
               "' with the robot's limits (the file's joints are not the robot's)");
+    const HardwareConfig robot_sim = simulated_robot(robot, robot_name);
+    config.joint_names = robot_sim.joint_names;
+    config.limits = robot_sim.limits;
+    config.sim.joints = robot_sim.sim.joints;
+    const SimFaults& faults = file.sim.faults;
+    if (faults.stuck_joint || faults.drifting_joint || faults.stop_answering_after_cycles ||
+        faults.transient_failure) {
+      log_warn(file.source, ": its injected faults are dropped (its joints are not the robot's)");
+      config.sim.faults = {};
+    }
+    return config;
   }
-  HardwareConfig config = file;
   config.joint_names.clear();
   config.limits.clear();
   config.sim.joints.clear();
   for (const auto& joint : robot) {
-    const auto in_file = names_robot_joints ? index_of(file.joint_names, joint.name) : std::nullopt;
-    JointLimits limits = in_file ? file.limits[*in_file] : joint.limits;
-    if (!std::isfinite(limits.lower) || !std::isfinite(limits.upper) ||
-        !std::isfinite(limits.velocity)) {
-      throw InputError(file.source, "robot joint '" + joint.name +
-                                        "' has no finite position or velocity limit; the sim needs "
-                                        "one: list the joint with limits in the hardware config");
-    }
-    SimJointParams params;
-    if (in_file) {
-      params = file.sim.joints[*in_file];
-    } else {
-      params.max_velocity = limits.velocity;
-      params.initial_position = limits.clamp(0.0);
-    }
+    const auto in_file = index_of(file.joint_names, joint.name);
+    const JointLimits limits = in_file ? file.limits[*in_file] : joint.limits;
+    check_simulable(joint.name, limits, file.source);
     config.joint_names.push_back(joint.name);
     config.limits.push_back(limits);
-    config.sim.joints.push_back(params);
+    config.sim.joints.push_back(in_file ? file.sim.joints[*in_file] : sim_params_of(limits));
   }
-  if (names_robot_joints) {
-    move_fault(config.sim.faults.stuck_joint, file.joint_names, config.joint_names, file.source);
-    move_fault(config.sim.faults.drifting_joint, file.joint_names, config.joint_names, file.source);
-  } else if (file.sim.faults.stuck_joint || file.sim.faults.drifting_joint ||
-             file.sim.faults.stop_answering_after_cycles || file.sim.faults.transient_failure) {
-    log_warn(file.source, ": its injected faults are dropped (its joints are not the robot's)");
-    config.sim.faults = {};
-  }
+  move_fault(config.sim.faults.stuck_joint, file.joint_names, config.joint_names, file.source);
+  move_fault(config.sim.faults.drifting_joint, file.joint_names, config.joint_names, file.source);
   return config;
 }
 

@@ -101,6 +101,29 @@ TEST(HardwareConfig, LimitsMayComeFromTheRobotAlone) {
               HasSubstr("needs a finite acceleration limit (rad/s^2), here or in the robot model"));
 }
 
+// What `jl2p run` simulates without a hardware config: the robot's own joints and limits, the
+// default executor and sim settings; a joint without finite limits is one error naming it.
+TEST(HardwareConfig, SimulatesARobotsOwnJoints) {
+  const std::vector<RobotJointLimits> robot = {{"a", JointLimits{-1.0, 1.0, 2.0, 10.0}},
+                                               {"b", JointLimits{0.5, 2.0, 1.0, 5.0}}};
+  const HardwareConfig c = simulated_robot(robot, "two");
+  EXPECT_EQ(c.backend, BackendKind::kSim);
+  EXPECT_EQ(c.joint_names, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(c.limits[1].lower, 0.5);
+  EXPECT_EQ(c.limits[1].acceleration, 5.0);
+  ASSERT_EQ(c.sim.joints.size(), 2u);
+  EXPECT_EQ(c.sim.joints[1].initial_position, 0.5);  // 0 clamped into the limits
+  EXPECT_EQ(c.sim.joints[0].max_velocity, 2.0);
+  EXPECT_EQ(c.executor.rate_hz, ExecutorConfig{}.rate_hz);
+  const std::vector<RobotJointLimits> continuous = {{"wheel", JointLimits{}}};
+  try {
+    simulated_robot(continuous, "rover");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the sim of robot 'rover': robot joint 'wheel' has no finite"));
+  }
+}
+
 TEST(HardwareConfig, ErrorsNameTheFileLineAndKey) {
   EXPECT_THAT(error_of("backend: warp\njoints: []\n"),
               HasSubstr("hw.yaml:1:10: backend: unknown backend 'warp'"));

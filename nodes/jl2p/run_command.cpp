@@ -36,7 +36,7 @@ struct RunArgs {
   std::string motion;
   std::string trajectory;
   std::string robot;
-  std::string hardware = shipped_file(run::kDefaultHardwareFile).string();
+  std::string hardware;  // empty: the sim of the robot's own joints
   std::string model = shipped_file(run::kDefaultModelFile).string();
   std::optional<double> seconds;  // nothing: the model's own
   bool dry_run = false;
@@ -244,8 +244,9 @@ void register_run_command(CommandRegistry& registry) {
   app.add_option("sentence", args->sentence, "What the robot should do, e.g. \"a person waves\"");
   app.add_option("--robot", args->robot,
                  "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml");
-  app.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")
-      ->capture_default_str();
+  app.add_option("--hardware", args->hardware,
+                 "Hardware config (config/hardware/*.yaml; default: the sim of the robot's own "
+                 "joints)");
   app.add_option("--model", args->model, "Trained model (.jl2pmodel)")->capture_default_str();
   app.add_option("--seconds", args->seconds,
                  "Length of the generated motion, s (default: the model's predicted duration of "

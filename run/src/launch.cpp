@@ -45,7 +45,10 @@ void read_node_parameters(const YamlNode& node, const std::filesystem::path& roo
       params.robot = resolve(root, params.robot).string();
     }
   }
-  if (const auto v = node.find("hardware")) params.hardware = resolve(root, v->as<std::string>());
+  if (const auto v = node.find("hardware")) {
+    const auto hardware = v->as<std::string>();
+    params.hardware = hardware.empty() ? std::filesystem::path() : resolve(root, hardware);
+  }
   if (const auto v = node.find("model")) params.model = resolve(root, v->as<std::string>());
   if (const auto v = node.find("execute")) params.execute = v->as<bool>();
   if (const auto v = node.find("rate")) params.rate_hz = number_in(*v, 0.0, 1000.0, "(0, 1000] Hz");

@@ -28,8 +28,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 hw::HardwareConfig hardware_config_for(const RunSettings& settings, const Mapping& mapping) {
-  hw::HardwareConfig config = hw::load_hardware_for_robot(
-      settings.hardware, robot_joint_limits(*mapping.robot), mapping.robot->name());
+  const std::vector<RobotJointLimits> robot = robot_joint_limits(*mapping.robot);
+  hw::HardwareConfig config =
+      settings.hardware.empty()
+          ? hw::simulated_robot(robot, mapping.robot->name())
+          : hw::load_hardware_for_robot(settings.hardware, robot, mapping.robot->name());
   config.executor.allow_limiting = config.executor.allow_limiting || settings.allow_limiting;
   return config;
 }

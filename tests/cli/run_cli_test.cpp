@@ -159,6 +159,25 @@ TEST_F(RunCli, TurnsASentenceIntoAnExecutedTrajectory) {
   expect_within_limits(path("traj.csv"));
 }
 
+// Without --hardware, `jl2p run` simulates the robot's own joints: every shipped robot runs
+// (config/hardware/sim.yaml simulates a 4-joint arm whose names half overlap the wheeled arm's).
+TEST_F(RunCli, WithoutAHardwareConfigEveryShippedRobotRunsOnItsOwnSimulatedJoints) {
+  int robots = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(JL2P_ROBOTS_DIR)) {
+    const std::string file = entry.path().filename().string();
+    const std::string suffix = "_mapping.yaml";
+    if (file.size() <= suffix.size() || !file.ends_with(suffix)) continue;
+    const std::string robot = file.substr(0, file.size() - suffix.size());
+    const auto r = run_jl2p({"run", "a person walks forward", "--robot", robot, "--model", model(),
+                             "--seconds", "2", "--dry-run"});
+    EXPECT_EQ(r.exit_code, 0) << robot << ": " << r.err;
+    EXPECT_THAT(r.out, HasSubstr("executed on sim: completed")) << robot;
+    EXPECT_THAT(r.out, HasSubstr("within velocity and acceleration limits: yes")) << robot;
+    ++robots;
+  }
+  EXPECT_GE(robots, 4);
+}
+
 TEST_F(RunCli, StdinRunsSentencesInARowAndSkipsABadOne) {
   const std::string not_utf8 = "a person \xff\xfe waves";
   auto args = run_args({"--stdin", "--dry-run", "--seconds", "2", "--csv", path("t.csv")});

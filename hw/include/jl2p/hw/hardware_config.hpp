@@ -74,6 +74,13 @@ HardwareConfig load_hardware_for_robot(const std::filesystem::path& path,
                                        std::span<const RobotJointLimits> robot,
                                        const std::string& robot_name);
 
+// The sim of a robot's own joints (`robot`, named `robot_name`), with the default executor and
+// sim settings (those of config/hardware/sim.yaml): what `jl2p run` and the ROS node use when no
+// hardware config is given. Every joint needs finite position, velocity and acceleration limits
+// (InputError naming the robot and the joint).
+HardwareConfig simulated_robot(std::span<const RobotJointLimits> robot,
+                               const std::string& robot_name);
+
 // The backend of the config, unconfigured; with `dry_run` always the sim (on `clock`).
 std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, const Clock& clock,
                                                  bool dry_run);

@@ -8,7 +8,7 @@ namespace jl2p::run {
 // The model of `generate`, `render`, `run` and the ROS node: the sequence model (the paper's
 // JL2P model, models/jl2p_procedural.jl2pmodel, is one --model away).
 inline constexpr const char* kDefaultModelFile = "models/sequence_procedural.jl2pmodel";
-// The hardware of `run` and the ROS node: the simulated servos.
-inline constexpr const char* kDefaultHardwareFile = "config/hardware/sim.yaml";
+// No hardware config given (an empty path): `run` and the ROS node simulate the robot's own
+// joints (hw::simulated_robot), with the settings of config/hardware/sim.yaml.
 
 }  // namespace jl2p::run

@@ -30,7 +30,7 @@ namespace jl2p::run {
 
 struct NodeParameters {
   std::string robot;
-  std::filesystem::path hardware = kDefaultHardwareFile;
+  std::filesystem::path hardware;  // empty: the sim of the robot's own joints
   std::filesystem::path model = kDefaultModelFile;
   bool execute = true;
   double rate_hz = 50.0;

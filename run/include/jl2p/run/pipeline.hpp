@@ -36,8 +36,8 @@ class TextToMotion;
 namespace jl2p::run {
 
 struct RunSettings {
-  std::string robot;  // robot name or mapping .yaml
-  std::filesystem::path hardware = kDefaultHardwareFile;
+  std::string robot;               // robot name or mapping .yaml
+  std::filesystem::path hardware;  // empty: the sim of the robot's own joints
   std::filesystem::path model = kDefaultModelFile;
   // Length of a generated motion, (0, 600]; nothing: the model's own (a sequence model's
   // predicted duration of the command, 4 s for JL2P).

@@ -18,8 +18,8 @@ namespace jl2p::run {
 class RunSession;
 
 struct RunServiceSettings {
-  std::string robot;  // name or mapping .yaml
-  std::string hardware = kDefaultHardwareFile;
+  std::string robot;     // name or mapping .yaml
+  std::string hardware;  // empty: the sim of the robot's own joints
   std::string model = kDefaultModelFile;
   std::optional<double> seconds;  // nothing: the model's own (see RunSettings)
   bool dry_run = false;
