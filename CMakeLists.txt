@@ -96,11 +96,14 @@ add_subdirectory(nodes)
 # The layering (docs/DESIGN.md, Architecture): hw plays trajectories without the IK solver, the
 # robot-model parsers or the ML code; retarget and viz work without the ML code.
 include(Jl2pLayering)
+jl2p_forbid_links(jl2p_base FORBIDDEN jl2p_core jl2p_trajectory jl2p_retarget jl2p_hw jl2p_viz
+                  jl2p_run Ceres::ceres urdfdom::urdfdom_model)
 jl2p_forbid_links(jl2p_trajectory FORBIDDEN jl2p_core jl2p_retarget jl2p_hw Ceres::ceres)
 jl2p_forbid_links(jl2p_hw FORBIDDEN jl2p_core jl2p_retarget Ceres::ceres urdfdom::urdfdom_model)
 jl2p_forbid_links(jl2p_retarget FORBIDDEN jl2p_core jl2p_hw)
 jl2p_forbid_links(jl2p_viz FORBIDDEN jl2p_core jl2p_hw)
 jl2p_forbid_links(jl2p_core FORBIDDEN jl2p_trajectory jl2p_retarget jl2p_hw Ceres::ceres)
+jl2p_forbid_links(jl2p_run FORBIDDEN jl2p_viz)
 
 if(JL2P_BUILD_TESTS)
   foreach(library jl2p_base jl2p_core jl2p_trajectory jl2p_retarget jl2p_hw jl2p_viz jl2p_run)

@@ -14,7 +14,7 @@ jl2p_add_library(jl2p_core
     src/data/procedural.cpp
     src/data/synth.cpp
   PUBLIC_DEPS jl2p_base
-  PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json pugixml::pugixml PkgConfig::LIBZIP)
+  PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 
 # Text (tokeniser, vocabulary), neural-network layers (hand-written forward/backward) and the
 # JL2P model.

@@ -48,11 +48,12 @@ HardwareSession::HardwareSession(HardwareConfig config, bool dry_run)
   }
   backend_ = make_hardware(config_, *clock_, dry_run_);
   hardware_ = std::make_unique<SharedHardware>(*backend_);
+  // The executor's checks of its settings and limits, before anything opens.
+  TrajectoryExecutor(*hardware_, config_.limits, config_.executor, *clock_);
 }
 
 HardwareSession::~HardwareSession() {
-  if (safety_) safety_->set_enable(false);
-  if (hardware_->state() == LifecycleState::kActive) hardware_->deactivate();
+  close();
 }
 
 void HardwareSession::check_fits(const JointTrajectory& trajectory) const {
@@ -61,19 +62,31 @@ void HardwareSession::check_fits(const JointTrajectory& trajectory) const {
 }
 
 void HardwareSession::open() {
+  if (closed_) throw RuntimeError(backend(), "the session has ended: nothing can move");
   if (executor_) return;
   std::unique_ptr<SafetyIo> safety = make_safety_io(config_, dry_run_);  // RuntimeError
   if (const HardwareResult r = hardware_->configure(); !r) {
     throw RuntimeError(hardware_->describe(), "could not configure: " + r.message);
   }
-  safety_ = std::move(safety);
   executor_ = std::make_unique<TrajectoryExecutor>(*hardware_, config_.limits, config_.executor,
-                                                   *clock_, safety_.get());
+                                                   *clock_, safety.get());
+  safety_ = std::move(safety);
+}
+
+void HardwareSession::close() {
+  closed_ = true;
+  executor_.reset();
+  if (safety_) safety_->set_enable(false);
+  safety_.reset();
+  if (hardware_->state() == LifecycleState::kActive) hardware_->deactivate();
 }
 
 ExecutionReport HardwareSession::execute(const JointTrajectory& trajectory,
                                          const std::atomic<bool>* stop, ExecutionLogSink* log) {
-  if (!executor_) throw RuntimeError(backend(), "not opened: nothing can move");
+  if (!executor_) {
+    throw RuntimeError(backend(), closed_ ? "the session has ended: nothing can move"
+                                          : "not opened: nothing can move");
+  }
   hardware_->set_executing(true);
   struct Done {
     SharedHardware& hardware;

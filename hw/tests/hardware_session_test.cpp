@@ -109,6 +109,18 @@ TEST(HardwareSession, MovesOnlyOnceOpenedAndContinuesFromTheLastCommand) {
   EXPECT_NEAR(session.read_joints().positions.at(0), 0.25, 1e-3);
   const ExecutionReport second = session.execute(two_steps({"a"}));
   EXPECT_TRUE(second.completed()) << second.message;
+  // The end of the session switches the drives off; nothing moves after it.
+  session.close();
+  EXPECT_EQ(session.state(), LifecycleState::kInactive);
+  EXPECT_THROW(session.execute(two_steps({"a"})), RuntimeError);
+  EXPECT_THROW(session.open(), RuntimeError);
+}
+
+// A config the executor cannot run is refused when the session is built, before anything opens.
+TEST(HardwareSession, RefusesABadExecutorConfigBeforeOpening) {
+  HardwareConfig config = testing::parse_config(kTwoJoints, "sim.yaml");
+  config.executor.rate_hz = 5.0;  // below kMinRateHz
+  EXPECT_THROW(HardwareSession(config, true), InputError);
 }
 
 // Every shipped hardware config, dry run (its sim, its limits, its executor settings and, in

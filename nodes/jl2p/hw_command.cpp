@@ -14,7 +14,7 @@
 #include "interrupt.hpp"
 #include "jl2p/hw/execution_log.hpp"
 #include "jl2p/hw/hardware_session.hpp"
-#include "jl2p/retarget/robot_model.hpp"
+#include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
@@ -37,7 +37,7 @@ struct HwArgs {
 
 hw::HardwareConfig load_config(const HwArgs& args) {
   if (args.robot.empty()) return hw::load_hardware_config(args.hardware);
-  const RobotModel robot = load_robot_model(args.robot);
+  const RobotModel robot = load_robot_model_or_name(args.robot, "--robot");
   return hw::load_hardware_config(args.hardware, robot_joint_limits(robot));
 }
 
@@ -99,7 +99,11 @@ void run_run(const HwArgs& args) {
   std::cout << "within velocity and acceleration limits: " << (r.within_limits() ? "yes" : "NO")
             << "; commands limited: " << r.limited_commands
             << ", position-clamped: " << r.position_clamped_commands << "\n"
-            << "hardware left " << hw::to_string(r.final_state) << "\n";
+            << "hardware left " << hw::to_string(r.final_state)
+            << (r.final_state == hw::LifecycleState::kActive
+                    ? " (holding its last position), then switched off as the session ends"
+                    : "")
+            << "\n";
   std::cout.flush();  // the outcome is on screen even if finishing the log fails (a full disk)
   if (log_file) {
     log_file->finish(r);
@@ -122,7 +126,8 @@ void register_hw_command(CommandRegistry& registry) {
   check.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")
       ->required();
   check.add_option("--robot", args->robot,
-                   "Robot model (.yaml or .urdf) whose joints and limits to match");
+                   "Robot whose joints and limits to match: a shipped robot's name or a robot file "
+                   "(.yaml, .urdf)");
   check.add_flag("--dry-run", args->dry_run, "Check the config on the sim instead of the bus");
 
   CLI::App& run = registry.add(
@@ -133,7 +138,8 @@ void register_hw_command(CommandRegistry& registry) {
   run.add_option("--trajectory", args->trajectory, "Joint trajectory: .csv or .json (radians)")
       ->required();
   run.add_option("--robot", args->robot,
-                 "Robot model (.yaml or .urdf) whose joints and limits to match");
+                 "Robot whose joints and limits to match: a shipped robot's name or a robot file "
+                 "(.yaml, .urdf)");
   run.add_option("--log", args->log,
                  "Write the execution log (CSV: commanded and measured per joint)");
   run.add_option("--rate", args->rate_hz,

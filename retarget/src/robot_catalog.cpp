@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "jl2p/retarget/mapping.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/text.hpp"
 
@@ -54,6 +55,15 @@ std::filesystem::path resolve_robot_mapping(const std::string& robot, const std:
   throw InputError(where, "unknown robot '" + robot +
                               "' (known: " + (list.empty() ? "none found" : list) +
                               "; or give a mapping .yaml file)");
+}
+
+RobotModel load_robot_model_or_name(const std::string& robot, const std::string& where) {
+  const std::string extension = std::filesystem::path(robot).extension().string();
+  if (extension == ".yaml" || extension == ".yml" || extension == ".urdf") {
+    if (!std::filesystem::is_regular_file(robot)) throw InputError(where, robot + ": no such file");
+    return load_robot_model(robot);
+  }
+  return *load_mapping(resolve_robot_mapping(robot, where)).robot;
 }
 
 }  // namespace jl2p

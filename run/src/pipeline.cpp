@@ -37,13 +37,18 @@ hw::HardwareConfig hardware_config_for(const RunSettings& settings, const Mappin
   return config;
 }
 
+// The settings, their motion length checked before anything else is read or opened.
+RunSettings checked(RunSettings settings) {
+  model::check_motion_seconds(settings.seconds, "seconds");
+  return settings;
+}
+
 }  // namespace
 
 RunSession::RunSession(RunSettings settings)
-    : settings_(std::move(settings)),
+    : settings_(checked(std::move(settings))),
       mapping_(load_mapping(resolve_robot_mapping(settings_.robot, "robot"))),
       hardware_(hardware_config_for(settings_, mapping_), settings_.dry_run) {
-  model::check_motion_seconds(settings_.seconds, "seconds");  // before the hardware opens
   // The joint names, looked up once: the robot's degrees of freedom and the hardware's joints.
   const std::vector<std::string> dofs = mapping_.ik_model->dof_names();
   for (std::size_t i = 0; i < dofs.size(); ++i) robot_dof_.emplace(dofs[i], i);

@@ -20,16 +20,19 @@ namespace jl2p::hw {
 // ROS node: the clock (a manual one in a dry run), the backend (always the sim in a dry run)
 // behind a lock shared with joint-state readers, the GPIO enable/e-stop lines and the
 // trajectory executor. One policy for every failure:
-//   - a trajectory that does not fit the hardware is an InputError (check_fits), before the
-//     bus or the GPIO lines open;
+//   - a config the executor cannot run is an InputError when the session is built, before
+//     anything opens; a trajectory that does not fit is an InputError (check_fits) before it
+//     moves anything (`jl2p hw run` checks it before the bus or the GPIO lines open);
 //   - hardware that cannot be opened or configured is a RuntimeError naming the backend
 //     (open), before anything is enabled;
 //   - a fault while moving (e-stop, tracking error, a bus that stops answering) is the
 //     ExecutionReport's outcome, after the stop sequence of the config's stop_mode.
-// When the session ends the drives are deactivated (torque off, enable line released).
+// When the session ends (close, or the destructor) the enable line is released and the drives
+// are deactivated (torque off).
 class HardwareSession {
  public:
-  // Builds the backend and the executor of `config`; opens nothing.
+  // Builds the backend and checks the executor settings and limits of `config` (InputError);
+  // opens nothing.
   HardwareSession(HardwareConfig config, bool dry_run);
   ~HardwareSession();
   HardwareSession(const HardwareSession&) = delete;
@@ -40,6 +43,8 @@ class HardwareSession {
   // Opens the GPIO lines and configures the backend (nothing is enabled, nothing moves);
   // RuntimeError naming the backend when either fails. Once: later calls do nothing.
   void open();
+  // Ends the session: enable line released, drives off. Nothing moves after it.
+  void close();
 
   // Plays `trajectory` (open() first); `stop` (may be null) brakes it to a stop within the
   // limits; `log` (may be null) receives the execution log as the run goes.
@@ -52,6 +57,7 @@ class HardwareSession {
   const HardwareConfig& config() const { return config_; }
   bool dry_run() const { return dry_run_; }
   std::string backend() const { return hardware_->describe(); }  // "sim", "dynamixel /dev/ttyUSB0"
+  LifecycleState state() const { return hardware_->state(); }
 
  private:
   HardwareConfig config_;
@@ -60,7 +66,8 @@ class HardwareSession {
   std::unique_ptr<HardwareInterface> backend_;
   std::unique_ptr<SharedHardware> hardware_;      // backend_ behind a lock, with its last read
   std::unique_ptr<SafetyIo> safety_;              // after open(), where the config has GPIO lines
-  std::unique_ptr<TrajectoryExecutor> executor_;  // after open()
+  std::unique_ptr<TrajectoryExecutor> executor_;  // after open(), until close()
+  bool closed_ = false;
 };
 
 struct JointReading {

@@ -32,8 +32,8 @@ SentenceTokens encode_sentence(const TrainedModel& model, std::string_view sente
 inline constexpr double kDefaultJl2pSeconds = 4.0;
 // The longest motion a caller may ask for.
 inline constexpr double kMaxMotionSeconds = 600.0;
-// The one check of a requested motion length: InputError naming `where` ("seconds", the ROS
-// parameter; "--seconds" from the command line) unless nothing or in (0, kMaxMotionSeconds].
+// The one check of a requested motion length: InputError naming `where` ("seconds": the
+// library's parameter and the ROS node's) unless nothing or in (0, kMaxMotionSeconds].
 void check_motion_seconds(std::optional<double> seconds, const std::string& where);
 
 // The frames a motion of `seconds` takes at `fps`: rounded up, at least 1; a duration of a whole
