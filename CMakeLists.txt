@@ -114,3 +114,5 @@ endif()
 if(JL2P_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+include(Jl2pInstall)

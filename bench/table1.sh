@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper's Table 1 at full scale on the procedural corpus (README, "Table 1 at full scale"):
+# The paper's Table 1 at full scale on the procedural corpus (docs/evaluation.md, "Table 1 at full scale"):
 # JL2P, its three ablations and Lin et al. (jl2p ablate) and the sequence model, all with the
 # shipped configurations, trained on one 20k canonical corpus (seed 1), then evaluated in one
 # jl2p eval run per held-out corpus of seed 2 that no model was trained or tuned on: canonical

@@ -12,11 +12,10 @@ jl2p_add_library(jl2p_retarget
     src/robot_model.cpp
     src/start_pose.cpp
     src/time_scaling.cpp
+    src/urdf_export.cpp
   PUBLIC_DEPS jl2p_trajectory
   PRIVATE_DEPS Ceres::ceres urdfdom::urdfdom_model)
 # Where `--robot NAME` finds config/robots/NAME_mapping.yaml when run from outside the tree.
-set_source_files_properties(src/robot_catalog.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "JL2P_SOURCE_ROBOTS_DIR=\"${PROJECT_SOURCE_DIR}/config/robots\"")
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

@@ -2,7 +2,9 @@
 # Installs what is missing, builds jl2p and runs the main job: a sentence to a simulated robot
 # with the shipped model. The README's first command.
 #   bash scripts/demo.sh ["a sentence"] [ROBOT]
-# Writes build/demo/trajectory.csv (the joint trajectory a controller can run, rad) and
+# Installs only what the build needs (install-deps.sh --runtime). Writes
+# build/demo/trajectory.csv (the joint trajectory a controller can run: positions, velocities
+# and accelerations; rad) and
 # build/demo/view.html (the generated human motion and the robot, animated; open it in a
 # browser). These are the demo's own files: each run replaces them.
 set -euo pipefail
@@ -11,7 +13,7 @@ cd "$(dirname "$0")/.."
 sentence=${1:-"a person waves with the right hand"}
 robot=${2:-upper_body_11dof}
 
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh --runtime
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build --parallel "$(nproc)" --target jl2p
 mkdir -p build/demo

@@ -1,19 +1,29 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package jl2p's build, tests and benchmarks need.
+# Installs the Debian 12 packages jl2p needs.
+#   bash scripts/install-deps.sh            the build, the tests and the benchmarks (test.sh)
+#   bash scripts/install-deps.sh --runtime  only what building jl2p and the demo need (demo.sh)
 # Idempotent: packages already present are left alone; when nothing is missing it
 # touches neither the network nor apt's lists.
 set -euo pipefail
 
-packages=(
+runtime=(
   # toolchain and build
-  build-essential cmake ninja-build pkg-config git clang-format
+  build-essential cmake ninja-build pkg-config
   # libraries the code links against
   libeigen3-dev libceres-dev libyaml-cpp-dev libmodbus-dev libgpiod-dev
   libcli11-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev libzip-dev
   liburdfdom-dev libcairo2-dev libfontconfig-dev fonts-dejavu-core
+)
+packages=(
+  "${runtime[@]}"
+  # formatting check and sources
+  git clang-format
   # the ROS 1 node (nodes/ros) and its tests: roscpp, messages, roscore, rostopic, roslaunch
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
   python3-roslaunch python3-roslib python3-rostopic python3-trajectory-msgs rosout rospack-tools
+  ros-robot-state-publisher librosbag-dev
+  # URDF checks (check_urdf) in the tests
+  liburdfdom-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev socat python3 python3-numpy
   python3-pymodbus python3-serial python3-serial-asyncio
@@ -21,6 +31,13 @@ packages=(
   # headless browser for the render viewer test
   chromium
 )
+
+if [[ "${1:-}" == "--runtime" ]]; then
+  packages=("${runtime[@]}")
+elif [[ -n "${1:-}" ]]; then
+  echo "install-deps: unknown option '$1' (expected --runtime or nothing)" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do

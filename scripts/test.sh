@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, checks the formatting of the C++ tree (scripts/check-format.sh),
-# builds jl2p twice (release, and with AddressSanitizer + UndefinedBehaviorSanitizer) and runs
-# every test in both builds. The README's test command;
+# builds jl2p twice (release, and with AddressSanitizer + UndefinedBehaviorSanitizer), runs
+# every test in both builds, and checks the installed and packaged release build
+# (scripts/check-install.sh). The README's test command;
 # CI runs exactly this.
 #   scripts/test.sh            both builds
 #   scripts/test.sh --quick    the release build only
@@ -27,6 +28,9 @@ run_suite() {  # build_dir, extra cmake args...
 
 echo "== release build and tests =="
 run_suite build -DCMAKE_BUILD_TYPE=Release
+
+echo "== installed and packaged (cmake --install, cpack -G DEB) =="
+bash scripts/check-install.sh build
 
 if ((quick == 0)); then
   echo "== sanitizer build (address + undefined) and tests =="

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Rebuilds the shipped models from scratch: a procedural corpus in canonical variation (60k
-# samples of seed 1, every detail no sentence states fixed; see README, "Motion data"), then
+# samples of seed 1, every detail no sentence states fixed; see docs/data.md), then
 # training.
 #   jl2p      models/jl2p_procedural.jl2pmodel with config/train/jl2p_procedural.yaml (the
 #             paper's model: about 16 minutes on a 2-core machine with AVX-512, 70 epochs at
@@ -11,7 +11,7 @@
 #             of two-clause samples (--two-clauses 0.3)
 #   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|all] [OUT]
 # OUT replaces the model's path in models/ (one model only). The shipped JL2P file predates the
-# wider held-out set (README, "The shipped models"): a rerun trains it without those samples.
+# wider held-out set (docs/model.md, "The shipped models"): a rerun trains it without those samples.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}

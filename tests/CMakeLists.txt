@@ -6,6 +6,10 @@ target_link_libraries(jl2p_test_support PUBLIC GTest::gtest)
 jl2p_configure_target(jl2p_test_support)
 
 jl2p_add_cli_test(jl2p_cli_tests SOURCES cli/cli_test.cpp DEPS jl2p_core)
+target_compile_definitions(jl2p_cli_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The README's tour, run as written.
+jl2p_add_cli_test(jl2p_readme_tour_tests SOURCES cli/readme_tour_test.cpp DEPS jl2p_base)
+target_compile_definitions(jl2p_readme_tour_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 jl2p_add_cli_test(jl2p_data_cli_tests SOURCES cli/data_cli_test.cpp DEPS jl2p_core)
 jl2p_add_cli_test(jl2p_model_cli_tests SOURCES cli/model_cli_test.cpp DEPS jl2p_core)

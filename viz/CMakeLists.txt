@@ -13,6 +13,7 @@ jl2p_add_library(jl2p_viz
   SOURCES
     src/canvas.cpp
     src/contact_sheet.cpp
+    src/joint_plot.cpp
     src/plot.cpp
     src/plot_frame.cpp
     src/trajectory_grid.cpp

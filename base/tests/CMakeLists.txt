@@ -15,6 +15,8 @@ jl2p_add_test(jl2p_base_motion_tests
     motion/motion_io_test.cpp
     motion/bvh_test.cpp
     motion/mmm_test.cpp
+    motion/npy_test.cpp
+    motion/skeleton_map_test.cpp
     motion/features_test.cpp
     motion/resample_test.cpp
     motion/rigid_bones_test.cpp

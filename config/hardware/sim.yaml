@@ -1,5 +1,5 @@
 # jl2p hardware config: the simulated 4-joint arm (the default backend, and what dry runs use).
-# Units: radians, rad/s, rad/s^2, seconds. Format: README, section "Hardware".
+# Units: radians, rad/s, rad/s^2, seconds. Format: docs/hardware.md.
 backend: sim
 executor:
   rate_hz: 200               # control rate

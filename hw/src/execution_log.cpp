@@ -106,4 +106,21 @@ void ExecutionLogFile::finish(const ExecutionReport& report) {
   if (error != 0) throw_system_error(path_, "cannot write the execution log", error);
 }
 
+void RecordingLogSink::begin(const std::string& backend,
+                             const std::vector<std::string>& joint_names, double rate_hz) {
+  if (next_ != nullptr) next_->begin(backend, joint_names, rate_hz);
+  log_ = ExecutionLog{};
+  log_.joint_names = joint_names;
+}
+
+void RecordingLogSink::row(double time_s, EventKind event, const std::vector<double>& commanded,
+                           const std::vector<double>& measured) {
+  if (next_ != nullptr) next_->row(time_s, event, commanded, measured);
+  log_.append(time_s, event, commanded, measured);
+}
+
+void RecordingLogSink::event(const ExecutionEvent& event) {
+  if (next_ != nullptr) next_->event(event);
+}
+
 }  // namespace jl2p::hw

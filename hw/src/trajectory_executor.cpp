@@ -82,7 +82,8 @@ std::optional<std::string> first_limit_violation(const JointTrajectory& trajecto
                                                  const std::vector<int>& columns,
                                                  const std::vector<JointLimits>& limits,
                                                  const std::vector<std::string>& names,
-                                                 double period_s) {
+                                                 double rate_hz) {
+  const double period_s = 1.0 / rate_hz;
   // 1e-6 relative: far above the rounding of finite differences, far below any real excess.
   constexpr double kSlack = 1.0 + 1e-6;
   TrajectorySampler sampler(trajectory);
@@ -93,7 +94,8 @@ std::optional<std::string> first_limit_violation(const JointTrajectory& trajecto
   // One cycle past the end, where the joint stands at the last point.
   const long cycles = static_cast<long>(std::ceil(duration / period_s - 1e-9)) + 2;
   for (long k = 0; k < cycles; ++k) {
-    const double t = std::min(static_cast<double>(k) * period_s, duration);
+    const double cycle_s = static_cast<double>(k) / rate_hz;  // 163 / 100 Hz prints as 1.63
+    const double t = std::min(cycle_s, duration);
     sampler.seek(t);
     for (std::size_t j = 0; j < n; ++j) {
       if (columns[j] < 0) continue;
@@ -104,8 +106,7 @@ std::optional<std::string> first_limit_violation(const JointTrajectory& trajecto
       position[j] = q;
       velocity[j] = v;
       const auto at = [&] {  // built only for the message: the check runs every sample
-        return "joint '" + names[j] + "' at t=" + format_number(static_cast<double>(k) * period_s) +
-               " s ";
+        return "joint '" + names[j] + "' at t=" + format_number(cycle_s) + " s ";
       };
       if (!lim.contains(q)) {
         return at() + "is at " + format_short(q) + ", outside its limits [" +
@@ -176,7 +177,8 @@ class Execution {
     double lost_s = 0.0;
     for (long k = 0;; ++k) {
       cycle_ = k;
-      time_s_ = static_cast<double>(k) * period_s_;
+      time_s_ =
+          static_cast<double>(k) / config_.rate_hz;  // k * period_s_ prints 1.6300000000000001
       if (k > 0) {
         // After a cycle that overran its period, the next one comes a full period after it
         // ended (its write may have reached the servos only at the end).
@@ -244,15 +246,7 @@ class Execution {
       sink_->row(time_s_, row_event_, last_command_, measured_.positions);
       return;
     }
-    ExecutionLog& log = report_.log;
-    if (log.rows() >= ExecutionLog::kMaxRows) {
-      ++log.dropped_rows;
-      return;
-    }
-    log.times_s.push_back(time_s_);
-    log.events.push_back(static_cast<int>(row_event_));
-    log.commanded.insert(log.commanded.end(), last_command_.begin(), last_command_.end());
-    log.measured.insert(log.measured.end(), measured_.positions.begin(), measured_.positions.end());
+    report_.log.append(time_s_, row_event_, last_command_, measured_.positions);
   }
 
   // Calls `call` until it succeeds, it has been tried max_attempts times, or the deadline
@@ -739,7 +733,7 @@ TrajectoryExecutor::TrajectoryFit TrajectoryExecutor::fit(const JointTrajectory&
   }
   if (!config_.allow_limiting) {
     if (const auto violation = first_limit_violation(trajectory, fitted.columns, fitted.limits,
-                                                     names, 1.0 / config_.rate_hz)) {
+                                                     names, config_.rate_hz)) {
       throw InputError("trajectory", "cannot be followed within the limits at " +
                                          format_number(config_.rate_hz) + " Hz: " + *violation +
                                          " (allow limiting to play it slowed within the limits)");
@@ -800,6 +794,18 @@ void print_joint_peaks(std::ostream& out, const std::vector<JointPeaks>& joints)
         << std::setw(14) << fixed(j.max_tracking_error, 4) << std::setw(9) << j.limited_commands
         << std::setw(9) << j.position_clamped_commands << "\n";
   }
+}
+
+void ExecutionLog::append(double time_s, EventKind event, const std::vector<double>& commanded_row,
+                          const std::vector<double>& measured_row) {
+  if (rows() >= kMaxRows) {
+    ++dropped_rows;
+    return;
+  }
+  times_s.push_back(time_s);
+  events.push_back(static_cast<int>(event));
+  commanded.insert(commanded.end(), commanded_row.begin(), commanded_row.end());
+  measured.insert(measured.end(), measured_row.begin(), measured_row.end());
 }
 
 }  // namespace jl2p::hw

@@ -45,6 +45,7 @@ void register_ablate_command(CommandRegistry& registry);
 void register_train_command(CommandRegistry& registry);
 void register_generate_command(CommandRegistry& registry);
 void register_plot_command(CommandRegistry& registry);
+void register_robot_command(CommandRegistry& registry);
 void register_render_command(CommandRegistry& registry);
 
 }  // namespace jl2p::cli

@@ -1,5 +1,6 @@
 // The one list of `jl2p` subcommands. A new command: write its register_*_command() in its
-// own file, declare it in command_registry.hpp, add it here and to the README.
+// own file, declare it in command_registry.hpp, add it here, to the README's command list and
+// to its page in docs/.
 #include "command_registry.hpp"
 
 namespace jl2p::cli {
@@ -8,6 +9,7 @@ void register_all_commands(CommandRegistry& registry) {
   register_version_command(registry);
   register_hw_command(registry);
   register_retarget_command(registry);
+  register_robot_command(registry);
   register_data_command(registry);
   register_run_command(registry);
   register_eval_command(registry);

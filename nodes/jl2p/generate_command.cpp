@@ -6,11 +6,12 @@
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/motion/rigid_bones.hpp"
+#include "jl2p/run/defaults.hpp"
 #include "jl2p/util/atomic_file.hpp"
+#include "jl2p/util/data_dir.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "option_checks.hpp"
-#include "shipped_file.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -49,7 +50,7 @@ void register_generate_command(CommandRegistry& registry) {
         const std::vector<std::filesystem::path> paths = output_paths(*out, sentences->size());
         const Overwrite overwrite = *force ? Overwrite::kReplace : Overwrite::kRefuse;
         for (const auto& path : paths) {
-          motion_file_format(path);  // an unknown extension fails before any work
+          check_writable_motion_file(path);  // an unknown extension fails before any work
           check_output_file(path, overwrite);
         }
         const model::TrainedModel model = model::TrainedModel::load(*model_path);

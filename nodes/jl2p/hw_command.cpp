@@ -35,10 +35,22 @@ struct HwArgs {
   bool force = false;
 };
 
+// The hardware config as `jl2p run` reads it: with --robot, a sim config simulates the robot's
+// own joints (lending its settings) and a real backend must name robot joints; without
+// --hardware, the sim of the robot's own joints.
 hw::HardwareConfig load_config(const HwArgs& args) {
-  if (args.robot.empty()) return hw::load_hardware_config(args.hardware);
+  if (args.robot.empty()) {
+    if (args.hardware.empty()) {
+      throw InputError("--hardware",
+                       "is required without --robot (or give --robot to play on "
+                       "the sim of that robot's own joints)");
+    }
+    return hw::load_hardware_config(args.hardware);
+  }
   const RobotModel robot = load_robot_model_or_name(args.robot, "--robot");
-  return hw::load_hardware_config(args.hardware, robot_joint_limits(robot));
+  const std::vector<RobotJointLimits> limits = robot_joint_limits(robot);
+  if (args.hardware.empty()) return hw::simulated_robot(limits, robot.name());
+  return hw::load_hardware_for_robot(args.hardware, limits, robot.name());
 }
 
 void run_check(const HwArgs& args) {
@@ -123,8 +135,9 @@ void register_hw_command(CommandRegistry& registry) {
   CLI::App& check = registry.add(
       "check", "Configure the hardware of a config (nothing moves) and print every joint",
       [args] { run_check(*args); }, &group);
-  check.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")
-      ->required();
+  check.add_option("--hardware", args->hardware,
+                   "Hardware config (config/hardware/*.yaml; default with --robot: the sim of "
+                   "the robot's own joints)");
   check.add_option("--robot", args->robot,
                    "Robot whose joints and limits to match: a shipped robot's name or a robot file "
                    "(.yaml, .urdf)");
@@ -133,8 +146,9 @@ void register_hw_command(CommandRegistry& registry) {
   CLI::App& run = registry.add(
       "run", "Play a joint trajectory on the hardware (or the sim with --dry-run), within limits",
       [args] { run_run(*args); }, &group);
-  run.add_option("--hardware", args->hardware, "Hardware config (config/hardware/*.yaml)")
-      ->required();
+  run.add_option("--hardware", args->hardware,
+                 "Hardware config (config/hardware/*.yaml; default with --robot: the sim of the "
+                 "robot's own joints)");
   run.add_option("--trajectory", args->trajectory, "Joint trajectory: .csv or .json (radians)")
       ->required();
   run.add_option("--robot", args->robot,

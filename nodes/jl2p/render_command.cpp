@@ -13,14 +13,16 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/retarget.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
+#include "jl2p/run/defaults.hpp"
 #include "jl2p/util/atomic_file.hpp"
+#include "jl2p/util/data_dir.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/contact_sheet.hpp"
 #include "jl2p/viz/file_names.hpp"
 #include "jl2p/viz/viewer.hpp"
+#include "motion_input.hpp"
 #include "option_checks.hpp"
-#include "shipped_file.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -34,6 +36,7 @@ struct RenderArgs {
   std::string sheet;
   int key_frames = 8;
   std::string view = "side";  // of the contact sheet
+  MotionInputArgs motion_input;
   bool force = false;
 };
 
@@ -48,8 +51,8 @@ RenderInput read_or_generate(const RenderArgs& args) {
     if (!args.model.empty()) {
       log_warn("'", args.input, "' is a file: reading it, --model is not used");
     }
-    return {read_motion_file(args.input), std::filesystem::path(args.input).filename().string(),
-            args.input};
+    return {read_motion_file(args.input, motion_read_options(args.motion_input)),
+            std::filesystem::path(args.input).filename().string(), args.input};
   }
   const std::string model_path =
       args.model.empty() ? shipped_file(run::kDefaultModelFile).string() : args.model;
@@ -108,8 +111,10 @@ void register_render_command(CommandRegistry& registry) {
       "its joint plots), and/or draw a contact sheet of key frames",
       [args] { run_render(*args); });
   app.add_option("input", args->input,
-                 "Motion file (.csv, .json, .bvh), or a sentence to generate with --model")
+                 std::string("Motion file (") + kMotionFormats +
+                     "), or a sentence to generate with --model")
       ->required();
+  add_motion_input_options(app, args->motion_input);
   app.add_option("--model", args->model,
                  "Trained model file, to render a sentence (default: the shipped model)");
   app.add_option("--seconds", args->seconds,

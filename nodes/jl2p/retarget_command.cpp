@@ -1,4 +1,4 @@
-// `jl2p retarget MOTION --robot R --out TRAJ`: a human motion (.csv, .json, .bvh) to a robot
+// `jl2p retarget MOTION --robot R --out TRAJ`: a human motion (motion_input.hpp) to a robot
 // joint trajectory (.csv, .json) within the robot's limits, plus optionally the LAFAN1-style
 // layout for floating-base humanoids. The logic lives in jl2p_retarget.
 #include <cmath>
@@ -17,9 +17,11 @@
 #include "jl2p/retarget/start_pose.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
+#include "motion_input.hpp"
 #include "option_checks.hpp"
 
 namespace jl2p::cli {
@@ -30,11 +32,13 @@ struct RetargetArgs {
   std::string robot;
   std::string out;
   std::string lafan;
+  double lafan_fps = kLafanFps;
   std::string start_pose = "rest";  // a .csv/.yaml file of joint values, or "rest"
   std::optional<double> rate_hz;    // Hz; the motion's frame rate when not given
   bool degrees = false;
-  bool velocities = false;
+  bool positions_only = false;
   std::string time_scaling = "auto";
+  MotionInputArgs input;
   bool force = false;
 };
 
@@ -48,7 +52,11 @@ void print_report(const Mapping& mapping, const RetargetResult& r, const Retarge
             << " motion-rate steps)\n";
   std::cout.unsetf(std::ios::floatfield);
   print_fidelity(std::cout, summarise_fidelity(mapping, r));
-  std::cout << "wrote " << args.out << (args.lafan.empty() ? "" : " and " + args.lafan) << "\n";
+  std::cout << "wrote " << args.out;
+  if (!args.lafan.empty())
+    std::cout << " and " << args.lafan << " (LAFAN1 layout at " << format_number(args.lafan_fps)
+              << " fps)";
+  std::cout << "\n";
 }
 
 void run_retarget(const RetargetArgs& args) {
@@ -60,7 +68,7 @@ void run_retarget(const RetargetArgs& args) {
                                     (mapping.base == BaseMotion::kFixed ? "fixed" : "planar") +
                                     " base");
   }
-  const Motion motion = read_motion_file(args.motion);
+  const Motion motion = read_motion_file(args.motion, motion_read_options(args.input));
   const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
   // Refuse before the work when an output exists and --force was not given.
   for (const auto& path : {args.out, args.lafan}) {
@@ -88,10 +96,12 @@ void run_retarget(const RetargetArgs& args) {
     };
     return retarget_motion(mapping, motion, args.motion, options);
   }();
-  TrajectoryFileOptions file;
-  file.angle_unit = args.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
-  file.include_velocities = args.velocities;
-  if (!args.lafan.empty()) write_lafan_file(args.lafan, result.trajectory, overwrite);
+  const AngleUnit unit = args.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
+  const TrajectoryFileOptions file = args.positions_only
+                                         ? TrajectoryFileOptions::positions_only(unit)
+                                         : TrajectoryFileOptions{.angle_unit = unit};
+  if (!args.lafan.empty())
+    write_lafan_file(args.lafan, result.ik.trajectory, args.lafan_fps, overwrite);
   write_trajectory_file(args.out, result.trajectory, file, overwrite);
   print_report(mapping, result, args);
 }
@@ -103,8 +113,9 @@ void register_retarget_command(CommandRegistry& registry) {
   CLI::App& app = registry.add(
       "retarget", "Turn a human motion into a robot joint trajectory within the robot's limits",
       [args] { run_retarget(*args); });
-  app.add_option("motion", args->motion, "Human motion: .csv, .json or .bvh (KIT skeleton, mm)")
+  app.add_option("motion", args->motion, std::string("Human motion: ") + kMotionFormats)
       ->required();
+  add_motion_input_options(app, args->input);
   app.add_option("--robot", args->robot,
                  "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml file")
       ->required();
@@ -113,9 +124,13 @@ void register_retarget_command(CommandRegistry& registry) {
                  "Output rate in Hz, 1 to 2000 (default: the motion's frame rate)")
       ->check(number_in(1.0, kMaxRateHz, "Hz"));
   app.add_flag("--degrees", args->degrees, "Write revolute joints in degrees (default radians)");
-  app.add_flag("--velocities", args->velocities, "Also write one velocity column per joint");
+  app.add_flag("--positions-only", args->positions_only,
+               "Write positions only (default: positions, velocities and accelerations)");
   app.add_option("--lafan", args->lafan,
                  "Also write the headerless LAFAN1-style CSV (floating-base humanoids)");
+  app.add_option("--lafan-fps", args->lafan_fps, "Frame rate of the --lafan file, 1 to 2000")
+      ->capture_default_str()
+      ->check(number_in(1.0, kMaxRateHz, "fps"));
   app.add_option("--start-pose", args->start_pose,
                  "Pose the robot starts from: 'rest' (default) or a one-row .csv / a .yaml map "
                  "of joint name to value (radians, metres); the trajectory ramps from it into "

@@ -25,8 +25,13 @@
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/viz/viewer.hpp"
+#ifdef JL2P_HAVE_ROSBAG
+#include "run_bag.hpp"
+#endif
+#include "jl2p/run/defaults.hpp"
+#include "jl2p/util/data_dir.hpp"
+#include "motion_input.hpp"
 #include "option_checks.hpp"
-#include "shipped_file.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -43,13 +48,19 @@ struct RunArgs {
   bool allow_limiting = false;
   std::string time_scaling = "auto";
   bool no_execute = false;
+  MotionInputArgs motion_input;
   std::string csv;
+  bool positions_only = false;
   std::string log;
+  std::string bag;
   std::string render;
   bool from_stdin = false;
   std::string launch;
   bool force = false;
 };
+
+constexpr const char* kNoRosbag =
+    "this jl2p was built without librosbag (install librosbag-dev, then rebuild)";
 
 // `path` for the n-th of several commands: run.csv -> run-2.csv (n = 0: `path` itself).
 std::string numbered(const std::string& path, int n) {
@@ -80,20 +91,52 @@ void print_plan(const run::Plan& plan, const Mapping& mapping) {
   if (plan.retarget) print_fidelity(std::cout, summarise_fidelity(mapping, *plan.retarget));
 }
 
+// The run as a rosbag (nodes/ros/run_bag.hpp): the plan, and the measured joint states of the
+// execution when there was one (`log` null: plan only).
+void write_bag(const std::string& path, const run::Plan& plan, const run::RunSession& session,
+               const hw::ExecutionLog* log) {
+#ifdef JL2P_HAVE_ROSBAG
+  ros_node::MeasuredJointStates states;
+  if (log != nullptr) {
+    states.joint_names = log->joint_names;
+    states.times_s = log->times_s;
+    const std::size_t n = log->joint_names.size();
+    for (std::size_t r = 0; r < log->rows(); ++r) {
+      const auto first = log->measured.begin() + static_cast<std::ptrdiff_t>(r * n);
+      states.positions.emplace_back(first, first + static_cast<std::ptrdiff_t>(n));
+    }
+  }
+  ros_node::write_run_bag(
+      path, run::to_planned_command(std::make_shared<run::Plan>(plan), session.mapping()), states);
+  std::cout << "wrote " << path << " (" << states.times_s.size() << " joint states)\n";
+#else
+  (void)path, (void)plan, (void)session, (void)log;
+  throw InputError("--bag", kNoRosbag);
+#endif
+}
+
 // One command from plan to summary. Returns false when the execution did not complete.
 bool run_one(run::RunSession& session, const RunArgs& args,
              const std::function<run::Plan()>& make_plan, int index) {
   const std::string csv = numbered(args.csv, index);
   const std::string log = numbered(args.log, index);
   const std::string render = numbered(args.render, index);
+  const std::string bag = numbered(args.bag, index);
   refuse_existing(csv, args.force);
   refuse_existing(log, args.force);
   refuse_existing(render, args.force);
+  refuse_existing(bag, args.force);
   const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
   const run::Plan plan = make_plan();
   print_plan(plan, session.mapping());
   if (!csv.empty()) {
-    write_trajectory_file(csv, plan.trajectory, {}, overwrite);
+    // Positions, velocities and accelerations; a --trajectory file is written back with what
+    // it had.
+    const JointTrajectory& t = plan.trajectory;
+    TrajectoryFileOptions file = TrajectoryFileOptions::positions_only();
+    file.include_velocities = !args.positions_only && t.velocities.size() > 0;
+    file.include_accelerations = !args.positions_only && t.accelerations.size() > 0;
+    write_trajectory_file(csv, t, file, overwrite);
     std::cout << "wrote " << csv << "\n";
   }
   if (!render.empty()) {
@@ -106,20 +149,31 @@ bool run_one(run::RunSession& session, const RunArgs& args,
     viz::write_viewer_html(render, scene, plan.source, overwrite);
     std::cout << "wrote " << render << "\n";
   }
-  if (args.no_execute) return true;
+  if (args.no_execute) {
+    if (!bag.empty()) write_bag(bag, plan, session, nullptr);
+    return true;
+  }
   std::cout.flush();  // the plan is on screen (or in the pipe) before anything moves
   if (StopOnSignal::stop_requested()) throw_interrupted();
   // Streamed as the motion plays: the record of a fault, a stop or a crash too.
   std::optional<hw::ExecutionLogFile> log_file;
   if (!log.empty()) log_file.emplace(log, overwrite);
-  const hw::ExecutionReport report =
-      session.execute(plan, &StopOnSignal::flag(), log_file ? &*log_file : nullptr);
+  // With a bag, the rows are also kept for its joint states.
+  hw::RecordingLogSink recorder(log_file ? &*log_file : nullptr);
+  hw::ExecutionLogSink* sink = nullptr;
+  if (!bag.empty()) {
+    sink = &recorder;
+  } else if (log_file) {
+    sink = &*log_file;
+  }
+  const hw::ExecutionReport report = session.execute(plan, &StopOnSignal::flag(), sink);
   hw::print_execution_summary(std::cout, session.summarise(report), plan.undriven);
   std::cout.flush();  // the outcome is on screen even if finishing the log fails (a full disk)
   if (log_file) {
     log_file->finish(report);
     std::cout << "wrote " << log << " (" << log_file->rows() << " rows)\n";
   }
+  if (!bag.empty()) write_bag(bag, plan, session, &recorder.log());
   std::cout.flush();
   if (report.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
   return report.completed();
@@ -179,6 +233,11 @@ void run_run(RunArgs args, const CLI::App& app) {
   if (args.robot.empty())
     throw InputError("--robot", "is required (a robot name or mapping .yaml)");
   if (!args.csv.empty()) check_trajectory_file_type(args.csv);
+#ifndef JL2P_HAVE_ROSBAG
+  if (!args.bag.empty()) throw InputError("--bag", kNoRosbag);
+#endif
+  // A bag that exists is refused before anything runs (run_one checks each numbered one).
+  refuse_existing(numbered(args.bag, args.from_stdin || !args.launch.empty() ? 1 : 0), args.force);
   if (!args.render.empty() && !args.trajectory.empty()) {
     throw InputError("--render",
                      "needs a human motion: give a sentence or --motion, not --trajectory");
@@ -201,7 +260,11 @@ void run_run(RunArgs args, const CLI::App& app) {
   if (!args.motion.empty()) {
     ok = run_one(
         session, args,
-        [&] { return session.plan_motion(read_motion_file(args.motion), args.motion); }, 0);
+        [&] {
+          return session.plan_motion(
+              read_motion_file(args.motion, motion_read_options(args.motion_input)), args.motion);
+        },
+        0);
   } else if (!args.trajectory.empty()) {
     ok = run_one(
         session, args,
@@ -253,7 +316,8 @@ void register_run_command(CommandRegistry& registry) {
                  "the command; 4 s for a JL2P model)")
       ->check(number_in(0, model::kMaxMotionSeconds, "seconds", true));
   app.add_option("--motion", args->motion,
-                 "Play a human motion file instead (.csv, .json, .bvh; mm)");
+                 std::string("Play a human motion file instead: ") + kMotionFormats);
+  add_motion_input_options(app, args->motion_input);
   app.add_option("--trajectory", args->trajectory,
                  "Play a joint trajectory instead (.csv, .json; rad)");
   app.add_flag("--stdin", args->from_stdin,
@@ -266,9 +330,15 @@ void register_run_command(CommandRegistry& registry) {
       "Play a --trajectory the limits cannot follow, slowed within them (default: refuse it)");
   add_time_scaling_option(app, args->time_scaling);
   app.add_flag("--no-execute", args->no_execute, "Plan (and write --csv) but do not execute");
-  app.add_option("--csv", args->csv, "Write the planned trajectory (.csv or .json, rad)");
+  app.add_option("--csv", args->csv,
+                 "Write the planned trajectory (.csv or .json, rad): positions, velocities and "
+                 "accelerations");
+  app.add_flag("--positions-only", args->positions_only, "Write --csv with positions only");
   app.add_option("--log", args->log,
                  "Write the execution log (CSV: commanded and measured per joint)");
+  app.add_option("--bag", args->bag,
+                 "Write a rosbag: /joint_trajectory, /joint_states (measured, per control "
+                 "cycle), /human_motion (markers)");
   app.add_option("--render", args->render,
                  "Write the HTML view: the human motion and the robot, animated");
   app.add_flag("--force", args->force, "Replace output files that exist");

@@ -10,6 +10,7 @@
 #include "interrupt.hpp"
 #include "jl2p/model/trainer.hpp"
 #include "jl2p/util/atomic_file.hpp"
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
@@ -37,7 +38,7 @@ std::string command_line_of(const TrainFlags& f) {
   if (!f.baseline.empty()) line += " --baseline " + f.baseline;
   if (f.threads > 0) line += " --threads " + std::to_string(f.threads);
   if (f.max_epochs > 0) line += " --max-epochs " + std::to_string(f.max_epochs);
-  if (f.budget_s >= 0) line += " --budget-seconds " + std::to_string(f.budget_s);
+  if (f.budget_s >= 0) line += " --budget-seconds " + format_number(f.budget_s);
   if (f.hidden > 0) line += " --hidden " + std::to_string(f.hidden);
   if (f.max_samples >= 0) line += " --max-samples " + std::to_string(f.max_samples);
   if (f.seed_given) line += " --seed " + std::to_string(f.seed);

@@ -1,7 +1,9 @@
-// `jl2p version`: what this build is and which optional parts it has.
+// `jl2p version`: what this build is, which optional parts it has, and where its shipped files
+// (default model, robots, skeletons) come from.
 #include <iostream>
 
 #include "command_registry.hpp"
+#include "jl2p/util/data_dir.hpp"
 
 namespace jl2p::cli {
 
@@ -13,6 +15,13 @@ void register_version_command(CommandRegistry& registry) {
 #else
     std::cout << "gpio backend: not built (libgpiod was not found at build time)\n";
 #endif
+#ifdef JL2P_HAVE_ROSBAG
+    std::cout << "rosbag output (run --bag): built (librosbag)\n";
+#else
+    std::cout << "rosbag output (run --bag): not built (librosbag was not found at build time)\n";
+#endif
+    // The defaults (model, robots, skeletons) come from here (jl2p/util/data_dir.hpp).
+    std::cout << "shipped files: " << describe_data_dir() << "\n";
   });
 }
 

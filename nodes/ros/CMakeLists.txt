@@ -28,6 +28,40 @@ target_link_libraries(jl2p_ros_messages PUBLIC jl2p_run ${roscpp_LIBRARIES})
 target_include_directories(jl2p_ros_messages PUBLIC ${PROJECT_SOURCE_DIR}/base/include)
 jl2p_configure_target(jl2p_ros_messages)
 
+# `jl2p run --bag` where librosbag is found (Debian 12: librosbag-dev): the bag writer is C++17
+# like the messages, behind a header free of ROS types (run_bag.hpp).
+# The headers and library directly: rosbag's CMake package pulls in pluginlib and ament's Python
+# templates, which fail under a Python other than Debian's. rosbag/bag.h includes pluginlib,
+# which Debian 12 keeps with its own dependencies in folders of their own under /usr/include.
+find_path(JL2P_ROSBAG_INCLUDE rosbag/bag.h PATHS /usr/include /opt/ros/noetic/include)
+find_library(JL2P_ROSBAG_STORAGE_LIBRARY rosbag_storage PATHS /opt/ros/noetic/lib)
+set(JL2P_ROSBAG_INCLUDES ${JL2P_ROSBAG_INCLUDE})
+foreach(header pluginlib/class_loader.hpp class_loader/class_loader.hpp
+               rcpputils/shared_library.hpp rcutils/shared_library.h
+               ament_index_cpp/get_package_prefix.hpp)
+  string(MAKE_C_IDENTIFIER "${header}" id)
+  find_path(JL2P_ROSBAG_DEP_${id} ${header}
+            PATH_SUFFIXES pluginlib class_loader rcpputils rcutils ament_index_cpp)
+  if(NOT JL2P_ROSBAG_DEP_${id})
+    set(JL2P_ROSBAG_INCLUDE OFF)  # rosbag's headers cannot compile here
+  endif()
+  list(APPEND JL2P_ROSBAG_INCLUDES ${JL2P_ROSBAG_DEP_${id}})
+endforeach()
+if(JL2P_ROSBAG_INCLUDE AND JL2P_ROSBAG_STORAGE_LIBRARY)
+  add_library(jl2p_ros_bag STATIC run_bag.cpp)
+  set_target_properties(jl2p_ros_bag PROPERTIES CXX_STANDARD 17)
+  target_include_directories(jl2p_ros_bag SYSTEM PUBLIC ${JL2P_ROSBAG_INCLUDES})
+  target_link_libraries(jl2p_ros_bag PUBLIC jl2p_ros_messages ${JL2P_ROSBAG_STORAGE_LIBRARY})
+  jl2p_configure_target(jl2p_ros_bag)
+  target_link_libraries(jl2p PRIVATE jl2p_ros_bag)
+  target_compile_definitions(jl2p PRIVATE JL2P_HAVE_ROSBAG=1)
+  set(JL2P_HAVE_ROSBAG ON CACHE INTERNAL "")
+  message(STATUS "jl2p run --bag: built (${JL2P_ROSBAG_STORAGE_LIBRARY})")
+else()
+  set(JL2P_HAVE_ROSBAG OFF CACHE INTERNAL "")
+  message(STATUS "jl2p run --bag: not built (librosbag-dev not found)")
+endif()
+
 add_executable(jl2p_node jl2p_node.cpp)
 set_target_properties(jl2p_node PROPERTIES CXX_STANDARD 17)
 target_link_libraries(jl2p_node PRIVATE jl2p_ros_messages)

@@ -2,8 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <string>
 
+#include "jl2p/trajectory/resample.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
@@ -46,11 +48,14 @@ void write_lafan_csv(std::ostream& out, const JointTrajectory& t) {
   }
 }
 
-void write_lafan_file(const std::filesystem::path& path, const JointTrajectory& trajectory,
+void write_lafan_file(const std::filesystem::path& path, const JointTrajectory& knots, double fps,
                       Overwrite overwrite) {
-  check_floating(trajectory);
-  write_file_atomically(path, overwrite,
-                        [&](std::ostream& out) { write_lafan_csv(out, trajectory); });
+  check_floating(knots);
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("fps", "must be a positive number");
+  const bool at_rate =
+      knots.step_count() < 2 || std::abs((knots.times_s[1] - knots.times_s[0]) * fps - 1.0) < 1e-9;
+  const JointTrajectory rows = at_rate ? knots : resample_within_limits(knots, fps);
+  write_file_atomically(path, overwrite, [&](std::ostream& out) { write_lafan_csv(out, rows); });
 }
 
 }  // namespace jl2p

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "jl2p/retarget/mapping.hpp"
+#include "jl2p/util/data_dir.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/text.hpp"
 
@@ -19,7 +20,7 @@ std::vector<std::filesystem::path> robot_search_dirs() {
   std::vector<std::filesystem::path> dirs;
   if (const char* env = std::getenv("JL2P_ROBOTS_DIR"); env && *env) dirs.emplace_back(env);
   dirs.emplace_back("config/robots");
-  dirs.emplace_back(JL2P_SOURCE_ROBOTS_DIR);
+  dirs.push_back(shipped_file("config/robots"));  // jl2p/util/data_dir.hpp
   return dirs;
 }
 
@@ -52,9 +53,14 @@ std::filesystem::path resolve_robot_mapping(const std::string& robot, const std:
     if (std::filesystem::is_regular_file(candidate)) return candidate;
   }
   const std::string list = join(known_robots());
-  throw InputError(where, "unknown robot '" + robot +
-                              "' (known: " + (list.empty() ? "none found" : list) +
-                              "; or give a mapping .yaml file)");
+  if (list.empty()) {  // say where: an installed jl2p without its share folder, say
+    std::vector<std::string> dirs;
+    for (const auto& dir : robot_search_dirs()) dirs.push_back(dir.string());
+    throw InputError(where, "unknown robot '" + robot + "' (no robots found in " + join(dirs) +
+                                "; give a mapping .yaml file)");
+  }
+  throw InputError(
+      where, "unknown robot '" + robot + "' (known: " + list + "; or give a mapping .yaml file)");
 }
 
 RobotModel load_robot_model_or_name(const std::string& robot, const std::string& where) {

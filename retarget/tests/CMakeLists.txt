@@ -3,9 +3,11 @@ jl2p_add_test(jl2p_retarget_tests
     example_robots_test.cpp
     ik_test.cpp
     lafan_export_test.cpp
+    mocap_input_test.cpp
     robot_model_test.cpp
     start_pose_test.cpp
     time_scaling_test.cpp
+    urdf_export_test.cpp
   DEPS jl2p_retarget nlohmann_json::nlohmann_json Ceres::ceres)
 target_include_directories(jl2p_retarget_tests PRIVATE ${PROJECT_SOURCE_DIR}/trajectory/tests)
 target_compile_definitions(jl2p_retarget_tests PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

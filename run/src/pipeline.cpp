@@ -92,37 +92,19 @@ Eigen::VectorXd RunSession::start_pose() {
 
 Plan RunSession::finish_plan(Plan plan) {
   const JointTrajectory& t = plan.trajectory;
-  JointTrajectory e;
-  e.times_s = t.times_s;
-  std::vector<int> columns;
-  for (int c = 0; c < t.joint_count(); ++c) {
-    const std::string& name = t.joint_names[static_cast<std::size_t>(c)];
+  std::vector<std::string> driven;
+  for (const std::string& name : t.joint_names) {
     if (hardware_joints_.count(name) != 0) {
-      columns.push_back(c);
+      driven.push_back(name);
     } else {
       plan.undriven.push_back(name);
     }
   }
-  if (columns.empty()) {
+  if (driven.empty()) {
     throw InputError(plan.source, "none of its joints (" + join(t.joint_names) + ") is driven by " +
                                       hardware_.config().source);
   }
-  const auto pick = [&](const Eigen::MatrixXd& m) {
-    if (m.size() == 0) return Eigen::MatrixXd();
-    Eigen::MatrixXd out(m.rows(), static_cast<Eigen::Index>(columns.size()));
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      out.col(static_cast<Eigen::Index>(i)) = m.col(columns[i]);
-    return out;
-  };
-  for (int c : columns) {
-    const auto i = static_cast<std::size_t>(c);
-    e.joint_names.push_back(t.joint_names[i]);
-    if (!t.joint_kinds.empty()) e.joint_kinds.push_back(t.joint_kinds[i]);
-    if (!t.limits.empty()) e.limits.push_back(t.limits[i]);
-  }
-  e.positions = pick(t.positions);
-  e.velocities = pick(t.velocities);
-  e.accelerations = pick(t.accelerations);
+  JointTrajectory e = t.select_joints(driven, plan.source);
   hardware_.check_fits(e);  // InputError before anything moves
   plan.executable = std::move(e);
   return plan;
@@ -177,7 +159,7 @@ Plan RunSession::plan_trajectory(const JointTrajectory& trajectory, const std::s
   return finish_plan(std::move(plan));
 }
 
-Plan RunSession::plan_file(const std::filesystem::path& path) {
+Plan RunSession::plan_file(const std::filesystem::path& path, const MotionReadOptions& read) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -190,7 +172,7 @@ Plan RunSession::plan_file(const std::filesystem::path& path) {
                                      : text.find("\"times_s\"") != std::string::npos;
   }
   if (trajectory) return plan_trajectory(read_trajectory_file(path), path.string());
-  return plan_motion(read_motion_file(path), path.string());
+  return plan_motion(read_motion_file(path, read), path.string());
 }
 
 hw::ExecutionReport RunSession::execute(const Plan& plan, const std::atomic<bool>* stop,

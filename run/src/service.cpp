@@ -19,6 +19,34 @@ std::vector<std::vector<double>> rows_of(const Eigen::MatrixXd& m) {
 
 }  // namespace
 
+PlannedCommand to_planned_command(std::shared_ptr<const Plan> plan, const Mapping& mapping) {
+  PlannedCommand out;
+  out.source = plan->source;
+  const JointTrajectory& t = plan->trajectory;
+  out.joint_names = t.joint_names;
+  out.times_s = t.times_s;
+  out.positions = rows_of(t.positions);
+  out.velocities = rows_of(t.velocities);
+  out.accelerations = rows_of(t.accelerations);
+  out.generate_s = plan->generate_s;
+  out.retarget_s = plan->retarget_s;
+  if (plan->retarget) {
+    std::ostringstream fidelity;
+    print_fidelity(fidelity, summarise_fidelity(mapping, *plan->retarget));
+    out.fidelity = fidelity.str();
+  }
+  if (plan->human) {
+    out.human_fps = plan->human->fps();
+    for (const auto& frame : human_in_robot_frame(*plan->human)) {
+      auto& joints = out.human.emplace_back();
+      for (std::size_t j = 0; j < joints.size(); ++j)
+        joints[j] = {frame[j].x(), frame[j].y(), frame[j].z()};
+    }
+  }
+  out.plan = std::move(plan);
+  return out;
+}
+
 RunService::RunService(const RunServiceSettings& s) {
   RunSettings settings;
   settings.robot = s.robot;
@@ -46,32 +74,8 @@ std::vector<std::string> RunService::hardware_joint_names() const {
 }
 
 PlannedCommand RunService::plan_sentence(const std::string& sentence, const std::string& source) {
-  auto plan = std::make_shared<Plan>(session_->plan_sentence(sentence, source));
-  PlannedCommand out;
-  out.source = plan->source;
-  const JointTrajectory& t = plan->trajectory;
-  out.joint_names = t.joint_names;
-  out.times_s = t.times_s;
-  out.positions = rows_of(t.positions);
-  out.velocities = rows_of(t.velocities);
-  out.accelerations = rows_of(t.accelerations);
-  out.generate_s = plan->generate_s;
-  out.retarget_s = plan->retarget_s;
-  if (plan->retarget) {
-    std::ostringstream fidelity;
-    print_fidelity(fidelity, summarise_fidelity(session_->mapping(), *plan->retarget));
-    out.fidelity = fidelity.str();
-  }
-  if (plan->human) {
-    out.human_fps = plan->human->fps();
-    for (const auto& frame : human_in_robot_frame(*plan->human)) {
-      auto& joints = out.human.emplace_back();
-      for (std::size_t j = 0; j < joints.size(); ++j)
-        joints[j] = {frame[j].x(), frame[j].y(), frame[j].z()};
-    }
-  }
-  out.plan = plan;
-  return out;
+  return to_planned_command(std::make_shared<Plan>(session_->plan_sentence(sentence, source)),
+                            session_->mapping());
 }
 
 ExecutedCommand RunService::execute(const PlannedCommand& command, const std::atomic<bool>* stop) {

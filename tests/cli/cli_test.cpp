@@ -19,7 +19,7 @@ TEST(Cli, HelpListsTheCommandsAndExitsZero) {
 
 TEST(Cli, EveryCommandHasHelp) {
   for (const std::string command : {"version", "data", "train", "generate", "retarget", "hw", "run",
-                                    "eval", "ablate", "plot", "render"}) {
+                                    "eval", "ablate", "plot", "render", "robot"}) {
     const auto result = run_jl2p({command, "--help"});
     EXPECT_EQ(result.exit_code, 0) << command;
     EXPECT_NE(result.out.find("Usage"), std::string::npos) << command << ": " << result.out;
@@ -31,9 +31,28 @@ TEST(Cli, VersionCommandAndFlag) {
   EXPECT_EQ(command.exit_code, 0);
   EXPECT_EQ(command.out.rfind("jl2p ", 0), 0u) << command.out;
   EXPECT_NE(command.out.find("gpio backend:"), std::string::npos) << command.out;
+  // Run from its build folder, this jl2p takes its defaults from the source tree.
+  EXPECT_NE(command.out.find("shipped files: " + std::string(JL2P_SOURCE_DIR) +
+                             " (source tree (the program runs from its build folder "),
+            std::string::npos)
+      << command.out;
   const auto flag = run_jl2p({"--version"});
   EXPECT_EQ(flag.exit_code, 0);
   EXPECT_EQ(flag.out.rfind("jl2p ", 0), 0u) << flag.out;
+}
+
+TEST(Cli, RobotUrdfExportsAShippedRobotAndListsThem) {
+  const auto urdf = run_jl2p({"robot", "urdf", "wheeled_arm"});
+  ASSERT_EQ(urdf.exit_code, 0) << urdf.err;
+  EXPECT_NE(urdf.out.find("<robot name=\"wheeled_arm\">"), std::string::npos) << urdf.out;
+  const auto list = run_jl2p({"robot", "list"});
+  EXPECT_EQ(list.out, "humanoid_20dof\nso100_arm\nupper_body_11dof\nwheeled_arm\n");
+  const auto unknown = run_jl2p({"robot", "urdf", "r2d2"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(testing::is_one_error_line(unknown));
+  EXPECT_NE(unknown.err.find("unknown robot 'r2d2' (known: humanoid_20dof, so100_arm"),
+            std::string::npos)
+      << unknown.err;
 }
 
 TEST(Cli, NoCommandIsBadUsage) {

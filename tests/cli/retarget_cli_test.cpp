@@ -41,7 +41,7 @@ class RetargetCli : public ::testing::Test {
 
 TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
   const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
-                           path("traj.csv"), "--rate", "100", "--degrees", "--velocities"});
+                           path("traj.csv"), "--rate", "100", "--degrees"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("keypoint error (mm): median"));
   // Time scaling may stretch the 121 frames a little (the wave's peaks ask over 90% of a limit).
@@ -57,7 +57,9 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
   const Mapping m = load_mapping(resolve_robot_mapping("upper_body_11dof", "test"));
   EXPECT_EQ(t.joint_names, m.ik_model->dof_names());
   EXPECT_NEAR(t.times_s[1], 0.01, 1e-12);
+  // Positions, velocities and accelerations by default, as a controller needs them.
   EXPECT_EQ(t.velocities.rows(), t.step_count());
+  EXPECT_EQ(t.accelerations.rows(), t.step_count());
   EXPECT_TRUE(testing::within_limits(t, m.ik_model->dof_limits()));
   // The file starts at the rest pose.
   EXPECT_EQ(Eigen::VectorXd(t.positions.row(0).transpose()), m.ik_model->rest_pose());
@@ -93,7 +95,25 @@ TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
     ++rows;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), 7 + 20 - 1) << line;
   }
+  // LAFAN1's 30 fps, stated in the output: the walk is at 30 Hz, so one row per step.
+  EXPECT_THAT(r.out, HasSubstr("walk_lafan.csv (LAFAN1 layout at 30 fps)"));
+  ASSERT_NEAR(t.times_s[1], 1.0 / 30, 1e-12);
   EXPECT_EQ(rows, t.step_count());
+  // Another rate resamples within the limits (the B-spline lasts one step longer).
+  const auto other = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
+                               path("walk2.json"), "--lafan", path("walk_lafan2.csv"),
+                               "--lafan-fps", "12.5", "--positions-only"});
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_THAT(other.out, HasSubstr("walk_lafan2.csv (LAFAN1 layout at 12.5 fps)"));
+  std::istringstream lafan2(read_file(path("walk_lafan2.csv")));
+  rows = 0;
+  while (std::getline(lafan2, line)) ++rows;
+  EXPECT_NEAR(rows, (t.duration_s() + 1.0 / 30) * 12.5 + 1, 1.5);
+  EXPECT_EQ(read_trajectory_file(path("walk2.json")).velocities.size(), 0);  // positions only
+  EXPECT_EQ(run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
+                      path("walk3.json"), "--lafan", path("walk_lafan3.csv"), "--lafan-fps", "0"})
+                .exit_code,
+            2);
 }
 
 TEST_F(RetargetCli, ReadsBvhMotions) {
@@ -102,6 +122,29 @@ TEST_F(RetargetCli, ReadsBvhMotions) {
       run_jl2p({"retarget", path("wave.bvh"), "--robot", "so100_arm", "--out", path("arm.csv")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_trajectory_file(path("arm.csv")).joint_count(), 5);
+}
+
+// Mocap of other skeletons and formats reads directly; --skeleton names a map or a file.
+TEST_F(RetargetCli, ReadsBvhOfOtherNamingsAndRefusesAnUnknownSkeleton) {
+  write_motion_file(dir_ / "wave.bvh", testing::arm_wave(2.0), Overwrite::kRefuse);
+  const auto kit = run_jl2p({"retarget", path("wave.bvh"), "--robot", "so100_arm", "--out",
+                             path("a.csv"), "--skeleton", "kit"});
+  ASSERT_EQ(kit.exit_code, 0) << kit.err;
+  const auto wrong = run_jl2p({"retarget", path("wave.bvh"), "--robot", "so100_arm", "--out",
+                               path("b.csv"), "--skeleton", "lafan1"});
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(wrong));
+  EXPECT_THAT(wrong.err, HasSubstr("its joints match no known skeleton; it has root, BP, BT"));
+  const auto unknown = run_jl2p({"retarget", path("wave.bvh"), "--robot", "so100_arm", "--out",
+                                 path("c.csv"), "--skeleton", "vicon"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.err,
+              HasSubstr("--skeleton: unknown skeleton 'vicon' (known: kit, cmu, lafan1, mixamo"));
+  const auto xml = run_jl2p(
+      {"retarget", path("missing_mmm.xml"), "--robot", "so100_arm", "--out", path("d.csv")});
+  EXPECT_EQ(xml.exit_code, 2);
+  EXPECT_THAT(xml.err, HasSubstr("missing_mmm.xml: no such file"));
+  EXPECT_FALSE(std::filesystem::exists(path("b.csv")));
 }
 
 TEST_F(RetargetCli, ExistingOutputIsKeptUnlessForced) {

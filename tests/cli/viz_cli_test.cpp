@@ -64,6 +64,31 @@ TEST_F(VizCli, PlotTrajectoryDrawsOneColumnPerMotion) {
   EXPECT_THAT(read_file(path("paths.svg")), HasSubstr("<svg"));
 }
 
+TEST_F(VizCli, PlotJointsDrawsATrajectoryWithTheRobotsLimits) {
+  ASSERT_EQ(run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
+                      path("walk_traj.csv")})
+                .exit_code,
+            0);
+  const auto r = run_jl2p({"plot", "joints", path("walk_traj.csv"), "--robot", "humanoid_20dof",
+                           "--joints", "base_x,r_knee", "--out", path("joints.png")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("wrote " + path("joints.png") + " (2 joints)"));
+  EXPECT_TRUE(is_png(path("joints.png")));
+  // A joint the trajectory lacks, a robot without the trajectory's joints: one line, no picture.
+  const auto missing = run_jl2p(
+      {"plot", "joints", path("walk_traj.csv"), "--joints", "tail", "--out", path("x.png")});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(missing));
+  EXPECT_THAT(missing.err, HasSubstr("--joints: joint 'tail' is not in the trajectory (it has "
+                                     "base_x, base_y, base_z"));
+  const auto other = run_jl2p(
+      {"plot", "joints", path("walk_traj.csv"), "--robot", "so100_arm", "--out", path("x.png")});
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_THAT(other.err, HasSubstr("--robot: joint 'base_x' of the trajectory is not a joint of "
+                                   "robot 'so100_arm'"));
+  EXPECT_FALSE(std::filesystem::exists(path("x.png")));
+}
+
 TEST_F(VizCli, PlotTrajectoryKeepsAnExistingPictureUnlessForced) {
   ASSERT_EQ(run_jl2p({"plot", "trajectory", path("walk.csv"), "--out", path("p.png")}).exit_code,
             0);

@@ -161,16 +161,18 @@ class RosNode : public ::testing::Test {
 
   // The node as users start it: roslaunch with the package's launch file (config/node's
   // upper_body_sim.yaml: the 11-DOF upper body on the sim, 4 s motions), the test's model.
-  std::unique_ptr<Child> start_node() {
+  std::unique_ptr<Child> start_node(const std::vector<std::string>& arguments = {}) {
     setenv("ROS_PACKAGE_PATH", JL2P_SOURCE_DIR, 1);
     setenv("JL2P_NODE", JL2P_NODE_PATH, 1);
-    return std::make_unique<Child>(
-        std::vector<std::string>{"roslaunch", "jl2p", "jl2p_sim.launch", "model:=" + model_});
+    setenv("JL2P_BIN", JL2P_CLI_BIN, 1);
+    std::vector<std::string> argv{"roslaunch", "jl2p", "jl2p_sim.launch", "model:=" + model_};
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    return std::make_unique<Child>(argv);
   }
 
-  static void publish(const std::string& sentence) {
-    const auto r = testing::run_process({which("rostopic"), "pub", "-1", "/command",
-                                         "std_msgs/String", "data: '" + sentence + "'"});
+  static void publish(const std::string& sentence, const std::string& topic = "/command") {
+    const auto r = testing::run_process(
+        {which("rostopic"), "pub", "-1", topic, "std_msgs/String", "data: '" + sentence + "'"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }
 
@@ -258,6 +260,35 @@ TEST_F(RosNode, PublishesATrajectoryWithinLimitsForASentenceAndReportsABadComman
   // No error status ("error: ..."; the fidelity lines speak of keypoint errors).
   EXPECT_THAT(status.output().substr(0, status.output().find("completed command")),
               ::testing::Not(::testing::HasSubstr("error: ")));
+}
+
+// In a namespace, with the trajectory remapped onto a controller's command topic and the robot's
+// description loaded: the topics follow, robot_description holds `jl2p robot urdf`'s URDF, and
+// robot_state_publisher turns the node's joint states into /tf.
+TEST_F(RosNode, RunsInANamespaceWithRemappedTopicsAndTheRobotDescription) {
+  if (!executable(JL2P_CLI_BIN)) GTEST_SKIP() << "the jl2p program is not built";
+  const auto node = start_node(
+      {"ns:=arm", "trajectory_topic:=/arm_controller/command", "description:=upper_body_11dof"});
+  Child status({"rostopic", "echo", "/arm/status"});
+  ASSERT_TRUE(status.wait_for("ready: robot upper_body_11dof on sim", 60)) << status.output();
+  const auto description =
+      testing::run_process({which("rosparam"), "get", "/arm/robot_description"});
+  EXPECT_EQ(description.exit_code, 0) << description.err;
+  EXPECT_THAT(description.out, ::testing::AllOf(::testing::HasSubstr("<robot"),
+                                                ::testing::HasSubstr("upper_body_11dof")))
+      << description.out.substr(0, 300);
+  // robot_state_publisher publishes the robot's links from the node's joint states.
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  for (;;) {
+    const auto tf = testing::run_process({which("rostopic"), "info", "/tf"});
+    if (tf.out.find("/arm/robot_state_publisher") != std::string::npos) break;
+    ASSERT_LT(Clock::now(), deadline) << "robot_state_publisher does not publish /tf: " << tf.out;
+  }
+  Child trajectory({"rostopic", "echo", "-n", "1", "/arm_controller/command"});
+  wait_subscribed("/arm_controller/command");
+  publish("a person waves with the right hand", "/arm/command");
+  ASSERT_TRUE(trajectory.wait_for("time_from_start", 60)) << status.output();
+  EXPECT_THAT(trajectory.output(), ::testing::HasSubstr("torso_yaw"));
 }
 
 }  // namespace

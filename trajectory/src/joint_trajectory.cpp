@@ -1,10 +1,12 @@
 #include "jl2p/trajectory/joint_trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 namespace {
@@ -91,6 +93,40 @@ void JointTrajectory::validate(std::string_view source) const {
       }
     }
   }
+}
+
+JointTrajectory JointTrajectory::select_joints(const std::vector<std::string>& names,
+                                               const std::string& where) const {
+  JointTrajectory out;
+  out.times_s = times_s;
+  std::vector<int> columns;
+  for (const std::string& name : names) {
+    const int column = joint_column(name);
+    if (column < 0) {
+      throw InputError(where, "joint '" + name + "' is not in the trajectory (it has " +
+                                  join(joint_names) + ")");
+    }
+    if (std::find(columns.begin(), columns.end(), column) != columns.end())
+      throw InputError(where, "joint '" + name + "' is named twice");
+    columns.push_back(column);
+  }
+  const auto pick = [&](const Eigen::MatrixXd& m) {
+    if (m.size() == 0) return Eigen::MatrixXd();
+    Eigen::MatrixXd picked(m.rows(), static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      picked.col(static_cast<Eigen::Index>(c)) = m.col(columns[c]);
+    return picked;
+  };
+  out.positions = pick(positions);
+  out.velocities = pick(velocities);
+  out.accelerations = pick(accelerations);
+  for (const int column : columns) {
+    const auto j = static_cast<std::size_t>(column);
+    out.joint_names.push_back(joint_names[j]);
+    if (!joint_kinds.empty()) out.joint_kinds.push_back(joint_kinds[j]);
+    if (!limits.empty()) out.limits.push_back(limits[j]);
+  }
+  return out;
 }
 
 }  // namespace jl2p

@@ -21,6 +21,7 @@ namespace jl2p {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // Three joints (two revolute, one prismatic), four steps, awkward values that must survive.
 JointTrajectory sample_trajectory() {
@@ -237,6 +238,23 @@ TEST(TrajectoryFile, WritesAtomicallyByExtensionAndReadsBack) {
   EXPECT_EQ(read_file(dir / "t.csv"), before);
   write_trajectory_file(dir / "t.csv", t, {}, Overwrite::kReplace);
   EXPECT_NE(read_file(dir / "t.csv"), before);
+}
+
+TEST(TrajectoryFile, ByDefaultCarriesPositionsVelocitiesAndAccelerations) {
+  const JointTrajectory t = sample_trajectory();
+  const std::string csv = csv_text(t, {});
+  EXPECT_THAT(csv, HasSubstr("time_s,torso_yaw,lift,elbow,torso_yaw_velocity,lift_velocity,"
+                             "elbow_velocity,torso_yaw_acceleration,lift_acceleration,"
+                             "elbow_acceleration\n"));
+  expect_same(t, parse_trajectory_csv(csv, "t.csv"), 0.0, true, false);
+  const std::string json = json_text(t, {});
+  EXPECT_THAT(json, HasSubstr("\"accelerations\""));
+  expect_same(t, parse_trajectory_json(json, "t.json"), 0.0, true, true);
+  // The short form: positions only.
+  const std::string short_csv = csv_text(t, TrajectoryFileOptions::positions_only());
+  EXPECT_THAT(short_csv, HasSubstr("time_s,torso_yaw,lift,elbow\n"));
+  EXPECT_THAT(short_csv, Not(HasSubstr("velocity")));
+  EXPECT_THAT(json_text(t, TrajectoryFileOptions::positions_only()), Not(HasSubstr("velocities")));
 }
 
 TEST(TrajectoryFile, RefusesBadRequestsWithoutCreatingAFile) {

@@ -1,6 +1,7 @@
 jl2p_add_test(jl2p_viz_tests
   SOURCES
     contact_sheet_test.cpp
+    joint_plot_test.cpp
     plot_test.cpp
     trajectory_grid_test.cpp
     viewer_test.cpp

@@ -1,6 +1,7 @@
 #include "jl2p/motion/bvh.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -9,9 +10,11 @@
 #include <unordered_set>
 #include <vector>
 
+#include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/rigid_bones.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 
@@ -457,24 +460,85 @@ class BvhParser {
 
 }  // namespace
 
-Motion parse_motion_bvh(std::string_view text, const std::string& source, double mm_per_unit) {
-  if (!std::isfinite(mm_per_unit) || mm_per_unit <= 0) {
-    throw InputError(source, "millimetres per BVH unit must be a positive number, got " +
-                                 format_number(mm_per_unit));
+namespace {
+
+// Where each KIT joint comes from in a parsed hierarchy: a joint's origin or its End Site.
+struct KitSource {
+  std::size_t joint = 0;
+  bool end_site = false;
+};
+
+// The KIT joints' sources under `map`, or nothing when the hierarchy lacks one of them.
+std::optional<std::array<KitSource, kit::kJointCount>> match_skeleton(const BvhSkeleton& skeleton,
+                                                                      const SkeletonMap& map) {
+  std::array<KitSource, kit::kJointCount> sources{};
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    bool found = false;
+    for (const std::string& wanted : map.joints[k]) {
+      const bool end_site = wanted.size() > 4 && wanted.ends_with(".end");
+      const std::string_view name =
+          end_site ? std::string_view(wanted).substr(0, wanted.size() - 4) : wanted;
+      for (std::size_t b = 0; b < skeleton.joints.size() && !found; ++b) {
+        const BvhJoint& joint = skeleton.joints[b];
+        if (without_namespace(joint.name) != name || (end_site && !joint.end_site)) continue;
+        sources[k] = {b, end_site};
+        found = true;
+      }
+      if (found) break;
+    }
+    if (!found) return std::nullopt;
+  }
+  return sources;
+}
+
+[[noreturn]] void no_skeleton_fits(const BvhSkeleton& skeleton,
+                                   const std::vector<SkeletonMap>& skeletons,
+                                   const std::string& source) {
+  std::vector<std::string> found, tried;
+  for (const BvhJoint& joint : skeleton.joints) found.push_back(joint.name);
+  for (const SkeletonMap& map : skeletons)
+    tried.push_back(map.source.empty() ? map.name : map.name + " (" + map.source + ")");
+  throw InputError(source, "its joints match no known skeleton; it has " + join(found) +
+                               "; tried " + join(tried) +
+                               " (a skeleton map file names a joint for each KIT joint)");
+}
+
+}  // namespace
+
+Motion parse_motion_bvh(std::string_view text, const std::string& source,
+                        const std::vector<SkeletonMap>& skeletons, std::string* skeleton_used) {
+  for (const SkeletonMap& map : skeletons) {
+    if (!std::isfinite(map.mm_per_unit) || map.mm_per_unit <= 0) {
+      throw InputError(source, "millimetres per BVH unit must be a positive number, got " +
+                                   format_number(map.mm_per_unit));
+    }
   }
   BvhParser parser(text, source);
   const BvhSkeleton skeleton = parser.hierarchy();
-  std::array<std::size_t, kit::kJointCount> bvh_index{};
-  for (int j = 0; j < kit::kJointCount; ++j) {
-    const auto name = kit::kJointNames[static_cast<std::size_t>(j)];
-    std::size_t found = skeleton.joints.size();
-    for (std::size_t b = 0; b < skeleton.joints.size(); ++b) {
-      if (skeleton.joints[b].name == name) found = b;
+  const SkeletonMap* chosen = nullptr;
+  std::array<KitSource, kit::kJointCount> sources{};
+  for (const SkeletonMap& map : skeletons) {
+    const auto match = match_skeleton(skeleton, map);
+    if (!match) continue;
+    if (chosen) {
+      throw InputError(source, "its joints fit both skeleton '" + chosen->name + "' and '" +
+                                   map.name + "'; name the skeleton to read it with");
     }
-    if (found == skeleton.joints.size()) {
-      throw InputError(source, "KIT joint '" + std::string(name) + "' is not in the BVH hierarchy");
+    chosen = &map;
+    sources = *match;
+  }
+  if (!chosen) {
+    if (skeletons.size() == 1 && skeletons.front().source.empty()) {
+      // The KIT naming alone: name the first KIT joint missing, as before skeleton maps.
+      for (const auto name : kit::kJointNames) {
+        if (std::none_of(skeleton.joints.begin(), skeleton.joints.end(),
+                         [&](const BvhJoint& j) { return without_namespace(j.name) == name; })) {
+          throw InputError(source,
+                           "KIT joint '" + std::string(name) + "' is not in the BVH hierarchy");
+        }
+      }
     }
-    bvh_index[static_cast<std::size_t>(j)] = found;
+    no_skeleton_fits(skeleton, skeletons, source);
   }
   int frames = 0;
   double frame_time = 0;
@@ -489,11 +553,22 @@ Motion parse_motion_bvh(std::string_view text, const std::string& source, double
                                            static_cast<std::size_t>(skeleton.channel_count),
                        positions, rotations);
     for (int j = 0; j < kit::kJointCount; ++j) {
-      motion.set_joint(f, j, positions[bvh_index[static_cast<std::size_t>(j)]] * mm_per_unit);
+      const KitSource& from = sources[static_cast<std::size_t>(j)];
+      Vec3 p = positions[from.joint];
+      if (from.end_site) p += rotations[from.joint] * *skeleton.joints[from.joint].end_site;
+      motion.set_joint(f, j, p * chosen->mm_per_unit);
     }
   }
+  if (chosen->face_forward) face_forward_at_frame_zero(motion);
   motion.validate(source);
+  if (skeleton_used) *skeleton_used = chosen->name;
   return motion;
+}
+
+Motion parse_motion_bvh(std::string_view text, const std::string& source, double mm_per_unit) {
+  SkeletonMap kit = kit_skeleton_map();
+  kit.mm_per_unit = mm_per_unit;
+  return parse_motion_bvh(text, source, {kit});
 }
 
 }  // namespace jl2p

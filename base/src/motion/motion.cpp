@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p {
@@ -15,7 +16,7 @@ void Motion::validate(std::string_view source) const {
   const std::string where(source);
   if (frame_count() == 0) throw InputError(where, "motion has no frames");
   if (!std::isfinite(fps_) || fps_ <= 0) {
-    throw InputError(where, "frame rate must be a positive number, got " + std::to_string(fps_));
+    throw InputError(where, "frame rate must be a positive number, got " + format_number(fps_));
   }
   for (int f = 0; f < frame_count(); ++f) {
     for (int c = 0; c < positions_.cols(); ++c) {

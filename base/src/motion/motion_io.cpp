@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "jl2p/motion/bvh.hpp"
+#include "jl2p/motion/mmm.hpp"
+#include "jl2p/motion/npy.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -77,8 +79,11 @@ MotionFileFormat motion_file_format(const std::filesystem::path& path) {
   if (extension == ".csv") return MotionFileFormat::kCsv;
   if (extension == ".json") return MotionFileFormat::kJson;
   if (extension == ".bvh") return MotionFileFormat::kBvh;
+  if (extension == ".xml") return MotionFileFormat::kMmmXml;
+  if (extension == ".npy") return MotionFileFormat::kNpy;
   throw InputError(path.string(), "unknown motion file extension '" + path.extension().string() +
-                                      "' (expected .csv, .json or .bvh)");
+                                      "' (expected .csv, .json, .bvh, .xml (KIT-ML MMM) or .npy "
+                                      "(HumanML3D joints))");
 }
 
 // ---- CSV ----
@@ -251,19 +256,40 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
 
 // ---- dispatch ----
 
-Motion read_motion_file(const std::filesystem::path& path) {
+void check_writable_motion_file(const std::filesystem::path& path) {
   const MotionFileFormat format = motion_file_format(path);
+  if (format == MotionFileFormat::kMmmXml || format == MotionFileFormat::kNpy) {
+    throw InputError(path.string(), "jl2p reads " + lower_extension(path) +
+                                        " motions but does not write them (write .csv, .json "
+                                        "or .bvh)");
+  }
+}
+
+Motion read_motion_file(const std::filesystem::path& path, const MotionReadOptions& options) {
+  const MotionFileFormat format = motion_file_format(path);
+  if (format == MotionFileFormat::kMmmXml) {
+    if (options.mmm_model.empty()) {
+      throw InputError(path.string(), "an MMM motion needs the MMM reference model");
+    }
+    const MmmModel model = load_mmm_model(options.mmm_model);
+    return kit_motion_from_mmm(model, load_mmm_motion(path), KitScale::kSubjectHeight,
+                               path.string());
+  }
   const std::string text = read_file(path);
   switch (format) {
     case MotionFileFormat::kCsv: return parse_motion_csv(text, path.string());
     case MotionFileFormat::kJson: return parse_motion_json(text, path.string());
-    case MotionFileFormat::kBvh: return parse_motion_bvh(text, path.string());
+    case MotionFileFormat::kBvh:
+      return parse_motion_bvh(text, path.string(), options.bvh_skeletons);
+    case MotionFileFormat::kNpy: return parse_motion_npy(text, path.string(), options.npy_fps);
+    case MotionFileFormat::kMmmXml: break;
   }
   throw InputError(path.string(), "unknown motion file format");
 }
 
 void write_motion_file(const std::filesystem::path& path, const Motion& motion,
                        Overwrite overwrite) {
+  check_writable_motion_file(path);
   const MotionFileFormat format = motion_file_format(path);
   motion.validate("motion for " + path.string());
   write_file_atomically(path, overwrite, [&](std::ostream& out) {
@@ -278,6 +304,8 @@ void write_motion_file(const std::filesystem::path& path, const Motion& motion,
         }
         break;
       }
+      case MotionFileFormat::kMmmXml:
+      case MotionFileFormat::kNpy: break;  // refused above
     }
   });
 }

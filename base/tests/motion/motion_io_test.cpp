@@ -75,7 +75,8 @@ TEST(MotionIo, BadFilesGiveOneClearErrorNamingFileAndField) {
   testing::TempDir dir;
   EXPECT_EQ(input_error([&] { read_motion_file(dir / "walk.txt"); }),
             (dir / "walk.txt").string() +
-                ": unknown motion file extension '.txt' (expected .csv, .json or .bvh)");
+                ": unknown motion file extension '.txt' (expected .csv, .json, .bvh, .xml (KIT-ML "
+                "MMM) or .npy (HumanML3D joints))");
   EXPECT_NE(input_error([&] { read_motion_file(dir / "absent.csv"); }).find("no such file"),
             std::string::npos);
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
 
@@ -146,8 +147,8 @@ AnnotationTable parse_annotations(std::string_view json_text, const std::string&
       annotation.end_s = a.seconds("end");
       if (annotation.end_s < annotation.start_s) {
         throw InputError(a.path("end"), "ends before it starts (" +
-                                            std::to_string(annotation.end_s) + " < " +
-                                            std::to_string(annotation.start_s) + ")");
+                                            format_number(annotation.end_s) + " < " +
+                                            format_number(annotation.start_s) + ")");
       }
       motion.annotations.push_back(std::move(annotation));
     }

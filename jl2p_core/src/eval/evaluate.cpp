@@ -11,6 +11,7 @@
 #include "jl2p/data/corpus.hpp"
 #include "jl2p/model/generate.hpp"
 #include "jl2p/model/text_to_motion.hpp"
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 
@@ -118,9 +119,9 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
   ModelResult result;
   result.name = std::move(name);
   if (model.fps != set.fps) {
-    throw InputError(result.name, "the model makes motion at " + std::to_string(model.fps) +
+    throw InputError(result.name, "the model makes motion at " + format_number(model.fps) +
                                       " fps, the split " + set.file.string() + " is at " +
-                                      std::to_string(set.fps) + " fps");
+                                      format_number(set.fps) + " fps");
   }
   // Token ids in the model's vocabulary (the split's own ids belong to its corpus).
   std::vector<model::Sentence> sentences;

@@ -12,15 +12,19 @@
 // with each joint off by at most about the sum of its ancestors' bone length deviations.
 //
 // Import: any BVH whose hierarchy names all 21 KIT joints (other joints are allowed and
-// ignored), any channel order, translation channels on any joint (they replace the joint's
-// OFFSET, as in Blender). Positions come out in mm: `mm_per_unit` converts the file's units.
+// ignored), or of another naming through a skeleton map (jl2p/motion/skeleton_map.hpp: LAFAN1,
+// CMU, Mixamo), any channel order, translation channels on any joint (they replace the joint's
+// OFFSET, as in Blender). Positions come out in mm: the map's mm_per_unit converts the file's
+// units; a map of another skeleton also turns the motion to face +Z at frame 0.
 #pragma once
 
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "jl2p/motion/motion.hpp"
+#include "jl2p/motion/skeleton_map.hpp"
 
 namespace jl2p {
 
@@ -40,5 +44,11 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion);
 // joint, a wrong number of channel values, a NaN, zero frames or a non-positive frame time.
 Motion parse_motion_bvh(std::string_view text, const std::string& source,
                         double mm_per_unit = kBvhMillimetresPerUnit);
+// The same with the first of `skeletons` whose joints the hierarchy has (names compared without
+// a namespace prefix). InputError when none fits (listing the file's joints and the skeletons
+// tried) or when two fit (ambiguous: the caller picks one). `skeleton_used` gets the map's name.
+Motion parse_motion_bvh(std::string_view text, const std::string& source,
+                        const std::vector<SkeletonMap>& skeletons,
+                        std::string* skeleton_used = nullptr);
 
 }  // namespace jl2p

@@ -8,7 +8,13 @@
 //          "joints": [21 names], "frames": [[x0,y0,z0, x1,...], ...] (3 numbers per joint in
 //          the order of "joints"), "labels": [one string per frame] (optional)}
 //   .bvh   metres, y up, rotations per joint (see jl2p/motion/bvh.hpp); a warning is logged
-//          when the BVH reproduces the positions less well than 1 mm. No labels.
+//          when the BVH reproduces the positions less well than 1 mm. No labels. Read with
+//          the KIT joint names or another skeleton's through a skeleton map
+//          (jl2p/motion/skeleton_map.hpp).
+// Read only:
+//   .xml   a KIT-ML MMM motion (NNNNN_mmm.xml), through the MMM reference model's forward
+//          kinematics at the subject's height (jl2p/motion/mmm.hpp).
+//   .npy   a HumanML3D joint array (jl2p/motion/npy.hpp).
 // Every reader validates the result (Motion::validate): a file with no frames, a NaN, a
 // missing column or joint is one InputError naming the file and the field.
 #pragma once
@@ -17,18 +23,30 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "jl2p/motion/motion.hpp"
+#include "jl2p/motion/skeleton_map.hpp"
 #include "jl2p/util/atomic_file.hpp"
 
 namespace jl2p {
 
-enum class MotionFileFormat { kCsv, kJson, kBvh };
+enum class MotionFileFormat { kCsv, kJson, kBvh, kMmmXml, kNpy };
 
 // The format of a file by its extension; InputError naming the file for any other extension.
 MotionFileFormat motion_file_format(const std::filesystem::path& path);
+// InputError naming the file unless jl2p can write it (.csv, .json, .bvh): check before work.
+void check_writable_motion_file(const std::filesystem::path& path);
 
-Motion read_motion_file(const std::filesystem::path& path);
+// What reading the formats that need more than the file takes.
+struct MotionReadOptions {
+  std::filesystem::path mmm_model;  // the MMM reference model (.xml motions need it)
+  // Skeletons a .bvh may be written in; the one whose joints the file has is used.
+  std::vector<SkeletonMap> bvh_skeletons = {kit_skeleton_map()};
+  double npy_fps = 0.0;  // frame rate of a .npy joint array; 0: its skeleton's usual rate
+};
+
+Motion read_motion_file(const std::filesystem::path& path, const MotionReadOptions& options = {});
 // Validates `motion` first, then writes atomically (see AtomicFile; kRefuse keeps an existing
 // file and throws InputError).
 void write_motion_file(const std::filesystem::path& path, const Motion& motion,

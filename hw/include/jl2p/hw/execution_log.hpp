@@ -61,4 +61,22 @@ class ExecutionLogFile final : public ExecutionLogSink {
   std::chrono::steady_clock::time_point last_flush_;
 };
 
+// Keeps the rows in memory (bounded like ExecutionReport::log: the first kMaxRows) and passes
+// everything on to `next` (may be null), for a caller that needs the run besides its log file
+// (`jl2p run --bag`).
+class RecordingLogSink final : public ExecutionLogSink {
+ public:
+  explicit RecordingLogSink(ExecutionLogSink* next = nullptr) : next_(next) {}
+  void begin(const std::string& backend, const std::vector<std::string>& joint_names,
+             double rate_hz) override;
+  void row(double time_s, EventKind event, const std::vector<double>& commanded,
+           const std::vector<double>& measured) override;
+  void event(const ExecutionEvent& event) override;
+  const ExecutionLog& log() const { return log_; }
+
+ private:
+  ExecutionLogSink* next_;
+  ExecutionLog log_;
+};
+
 }  // namespace jl2p::hw

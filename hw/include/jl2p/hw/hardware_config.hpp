@@ -1,5 +1,5 @@
 // The hardware configuration file (config/hardware/*.yaml): which backend drives which joints,
-// with what limits, and how the executor runs the loop. Format and units in the README:
+// with what limits, and how the executor runs the loop. Format and units in docs/hardware.md:
 //
 //   backend: sim                 # sim | dynamixel | feetech | modbus
 //   executor: {rate_hz: 200, tracking_tolerance: 0.2, stop_mode: hold, allow_limiting: false}

@@ -139,6 +139,9 @@ struct ExecutionLog {
   std::vector<double> measured;   // rows x joints, row-major
   long dropped_rows = 0;
   std::size_t rows() const { return times_s.size(); }
+  // Adds a row, or counts it in dropped_rows once kMaxRows are kept.
+  void append(double time_s, EventKind event, const std::vector<double>& commanded_row,
+              const std::vector<double>& measured_row);
 };
 
 struct ExecutionReport {

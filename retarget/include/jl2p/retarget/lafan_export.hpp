@@ -4,7 +4,8 @@
 //   root quaternion x, y, z, w (world from root link),
 //   then every joint of the robot itself in radians (metres for prismatic), in the robot's
 //   joint order (the trajectory's columns after the floating base).
-// The rate is the trajectory's (uniform steps); nothing states it in the file.
+// The layout has no header, so nothing in the file states its rate: it is written at LAFAN1's
+// own 30 fps unless the caller asks for another, and the caller states the rate it wrote.
 #pragma once
 
 #include <filesystem>
@@ -15,10 +16,15 @@
 
 namespace jl2p {
 
-// InputError unless the trajectory's first six joints are the floating base (base_x, base_y,
-// base_z, base_yaw, base_pitch, base_roll: see RobotModel::with_base).
+inline constexpr double kLafanFps = 30.0;  // LAFAN1's frame rate
+
+// One row per step of `trajectory`, at its own rate. InputError unless the trajectory's first
+// six joints are the floating base (base_x, base_y, base_z, base_yaw, base_pitch, base_roll:
+// see RobotModel::with_base).
 void write_lafan_csv(std::ostream& out, const JointTrajectory& trajectory);
-void write_lafan_file(const std::filesystem::path& path, const JointTrajectory& trajectory,
+// Writes `knots` (uniform steps, e.g. the IK trajectory) at `fps` frames per second: resampled
+// within the limits (jl2p/trajectory/resample.hpp) unless the knots are at that rate already.
+void write_lafan_file(const std::filesystem::path& path, const JointTrajectory& knots, double fps,
                       Overwrite overwrite);
 
 }  // namespace jl2p

@@ -7,7 +7,7 @@
 // vectors of every frame are also turned by the human's heading of that frame (the line
 // through hips and shoulders), so a performer who turns around does not twist the robot.
 //
-// Mapping YAML (documented in the README):
+// Mapping YAML (documented in docs/retargeting.md):
 //   robot: upper_body_11dof.yaml       # robot file (.yaml or .urdf), relative to this file
 //   base: fixed                        # fixed | planar | floating
 //   base_limits: {linear_velocity: 1.0, linear_acceleration: 4.0,

@@ -1,8 +1,9 @@
 // Finding a robot's mapping by name, for the command line.
 //
 // `--robot NAME` means NAME_mapping.yaml in the first of these directories that has it:
-// $JL2P_ROBOTS_DIR, ./config/robots, and the config/robots of the jl2p source tree this was
-// built from. A path to an existing .yaml file is taken as the mapping itself.
+// $JL2P_ROBOTS_DIR, ./config/robots, and the config/robots of jl2p's shipped files
+// (jl2p/util/data_dir.hpp: installed, or the source tree of the build the program runs from). A
+// path to an existing .yaml file is taken as the mapping itself.
 #pragma once
 
 #include <filesystem>

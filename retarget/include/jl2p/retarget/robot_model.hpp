@@ -152,7 +152,7 @@ std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model);
 // line:column): a lower limit above the upper, a cycle, an unknown parent link, a zero axis, a
 // duplicate name, a non-positive velocity or acceleration limit, a rest pose outside limits.
 //
-// The project's YAML (documented in the README):
+// The project's YAML (documented in docs/retargeting.md):
 //   name: arm5                       # robot name
 //   root: base_link                  # root link
 //   joints:                          # any order; parents are found by name

@@ -23,9 +23,11 @@
 #include "jl2p/hw/execution_summary.hpp"
 #include "jl2p/hw/hardware_session.hpp"
 #include "jl2p/motion/motion.hpp"
+#include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/mapping.hpp"
 #include "jl2p/retarget/retarget.hpp"
 #include "jl2p/run/defaults.hpp"
+#include "jl2p/run/service.hpp"
 #include "jl2p/trajectory/joint_trajectory.hpp"
 
 namespace jl2p::model {
@@ -87,8 +89,8 @@ class RunSession {
   Plan plan_motion(const Motion& motion, const std::string& source);
   Plan plan_trajectory(const JointTrajectory& trajectory, const std::string& source);
   // By the file's extension: .csv/.json with a `time_s` column or "times_s" field is a
-  // trajectory, else a motion (.csv, .json, .bvh).
-  Plan plan_file(const std::filesystem::path& path);
+  // trajectory, else a motion (jl2p/motion/motion_io.hpp; `read` for .bvh, .xml, .npy).
+  Plan plan_file(const std::filesystem::path& path, const MotionReadOptions& read = {});
 
   // Executes the plan on the session's hardware; `stop` (may be null) brakes it to a stop.
   // `log` (may be null) receives the execution log as the run goes.
@@ -116,5 +118,9 @@ class RunSession {
   std::unique_ptr<model::TrainedModel> model_;
   std::unique_ptr<model::TextToMotion> text_to_motion_;
 };
+
+// A plan in the C++17-clean form of jl2p/run/service.hpp (for the ROS node and its bag files);
+// `mapping` is the robot's, for the fidelity lines.
+PlannedCommand to_planned_command(std::shared_ptr<const Plan> plan, const Mapping& mapping);
 
 }  // namespace jl2p::run

@@ -45,6 +45,12 @@ struct JointTrajectory {
   // per joint (kinds revolute or prismatic; limits with lower <= upper and positive velocity and
   // acceleration limits).
   void validate(std::string_view source) const;
+
+  // The trajectory of the named joints only, in that order (kinds, limits and derivatives
+  // kept). InputError naming `where` for a joint the trajectory does not have (listing those it
+  // has) or a name given twice.
+  JointTrajectory select_joints(const std::vector<std::string>& names,
+                                const std::string& where) const;
 };
 
 }  // namespace jl2p

@@ -7,8 +7,9 @@
 //   # prismatic joints: lift
 //   time_s,torso_yaw,lift,torso_yaw_velocity,lift_velocity
 //   0,0,0.1,0,0
-// One row per time step: `time_s`, then the position of each joint, then optionally one
-// `<joint>_velocity` column per joint (same order) and after those `<joint>_acceleration`.
+// One row per time step: `time_s`, then the position of each joint, then one `<joint>_velocity`
+// column per joint (same order) and after those `<joint>_acceleration` (both left out of the
+// positions-only form; a reader takes either).
 // With `--degrees` the units line reads "revolute joints deg, deg/s, deg/s^2"; prismatic joints
 // stay in metres. A reader without the comments assumes radians and revolute joints.
 //
@@ -37,10 +38,16 @@ namespace jl2p {
 
 enum class AngleUnit { kRadians, kDegrees };
 
+// By default a file carries what a controller needs (a ROS JointTrajectory's content): times
+// from the start, positions, velocities and accelerations. `positions_only()` is the short form.
 struct TrajectoryFileOptions {
   AngleUnit angle_unit = AngleUnit::kRadians;  // unit of revolute joints in the file
-  bool include_velocities = false;             // the trajectory must have velocities
-  bool include_accelerations = false;          // the trajectory must have accelerations
+  bool include_velocities = true;              // the trajectory must have velocities
+  bool include_accelerations = true;           // the trajectory must have accelerations
+
+  static TrajectoryFileOptions positions_only(AngleUnit unit = AngleUnit::kRadians) {
+    return {unit, false, false};
+  }
 };
 
 // Format-1 writers. The trajectory is validated first (InputError naming "trajectory"); asking

@@ -1,0 +1,43 @@
+#include "run_bag.hpp"
+
+#include <ros/time.h>
+#include <rosbag/bag.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "jl2p/util/error.hpp"
+#include "ros_messages.hpp"
+
+namespace jl2p::ros_node {
+
+void write_run_bag(const std::string& path, const run::PlannedCommand& plan,
+                   const MeasuredJointStates& states, const std::string& frame_id) {
+  const std::string temporary = path + ".tmp-" + std::to_string(getpid());
+  ros::Time::init();  // wall time, no master needed
+  const ros::Time start = ros::Time::now();
+  try {
+    rosbag::Bag bag(temporary, rosbag::bagmode::Write);
+    bag.write("/joint_trajectory", start, to_trajectory_msg(plan, start, frame_id));
+    for (std::size_t k = 0; k < states.times_s.size(); ++k) {
+      const ros::Time stamp = start + ros::Duration(states.times_s[k]);
+      bag.write("/joint_states", stamp,
+                to_joint_state_msg(states.joint_names, states.positions[k], {}, stamp));
+    }
+    for (std::size_t f = 0; f < plan.human.size(); ++f) {
+      const ros::Time stamp = start + ros::Duration(static_cast<double>(f) / plan.human_fps);
+      bag.write("/human_motion", stamp, to_skeleton_markers(plan, f, stamp, frame_id));
+    }
+    bag.close();
+  } catch (const std::exception& e) {
+    std::remove(temporary.c_str());
+    throw RuntimeError(path + ": could not write the bag: " + e.what());
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw RuntimeError(path + ": could not write the bag (rename failed)");
+  }
+}
+
+}  // namespace jl2p::ros_node
