@@ -13,6 +13,7 @@
   <depend>sensor_msgs</depend>
   <depend>trajectory_msgs</depend>
   <depend>visualization_msgs</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <export>
     <build_type>cmake</build_type>
   </export>

@@ -10,6 +10,7 @@ jl2p_add_library(jl2p_base
     src/util/data_dir.cpp
     src/util/error.cpp
     src/util/log.cpp
+    src/util/npy.cpp
     src/util/progress.cpp
     src/util/read_file.cpp
     src/util/yaml.cpp
@@ -21,7 +22,7 @@ jl2p_add_library(jl2p_base
     src/motion/mmm.cpp
     src/motion/motion_io.cpp
     src/motion/normaliser.cpp
-    src/motion/npy.cpp
+    src/motion/joint_array.cpp
     src/motion/resample.cpp
     src/motion/rigid_bones.cpp
     src/motion/skeleton.cpp

@@ -1,11 +1,12 @@
 # What `cmake --install build --prefix P` puts under P, and the Debian package (`cpack -G DEB`
-# in the build folder). The programs go to P/bin (jl2p) and P/lib/jl2p (jl2p_node); the shipped
-# files a default needs (models, robot, hardware, node and skeleton configs, launch files, the
-# ROS package manifest) to P/share/jl2p, where the installed programs look for them relative to
-# their own folder (base/include/jl2p/util/data_dir.hpp). With P/share/jl2p on
-# ROS_PACKAGE_PATH, `roslaunch jl2p jl2p_sim.launch` starts the installed node.
+# in the build folder). The programs go to P/bin (jl2p) and P/lib/jl2p (jl2p_node). The shipped
+# files a default needs (models; robot, hardware, node and skeleton configs; launch files; the
+# ROS package manifest; the README and its docs) go to P/share/jl2p, where the installed
+# programs look for them relative to their own folder (base/include/jl2p/util/data_dir.hpp).
+# With P/share/jl2p on ROS_PACKAGE_PATH, `roslaunch jl2p jl2p_sim.launch` starts the installed
+# node.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/config
-        DESTINATION share/jl2p)
+                  ${PROJECT_SOURCE_DIR}/docs DESTINATION share/jl2p)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/launch DESTINATION share/jl2p USE_SOURCE_PERMISSIONS)
 install(FILES ${PROJECT_SOURCE_DIR}/package.xml ${PROJECT_SOURCE_DIR}/README.md
         DESTINATION share/jl2p)

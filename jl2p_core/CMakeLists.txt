@@ -10,7 +10,6 @@ jl2p_add_library(jl2p_core
     src/data/kit_phrasing.cpp
     src/data/kit_release.cpp
     src/data/meaning.cpp
-    src/data/npy.cpp
     src/data/procedural.cpp
     src/data/synth.cpp
   PUBLIC_DEPS jl2p_base

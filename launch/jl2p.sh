@@ -5,5 +5,7 @@
 here=$(dirname "$0")
 if [ -n "$JL2P_BIN" ]; then exec "$JL2P_BIN" "$@"; fi
 if command -v jl2p >/dev/null 2>&1; then exec jl2p "$@"; fi
-if [ -x "$here/../../../bin/jl2p" ]; then exec "$here/../../../bin/jl2p" "$@"; fi
+case "$(cd "$here/.." && pwd)" in  # installed: PREFIX/share/jl2p/launch
+  */share/jl2p) [ -x "$here/../../../bin/jl2p" ] && exec "$here/../../../bin/jl2p" "$@" ;;
+esac
 exec "$here/../build/nodes/jl2p" "$@"

@@ -6,5 +6,7 @@
 here=$(dirname "$0")
 if [ -n "$JL2P_NODE" ]; then exec "$JL2P_NODE" "$@"; fi
 if command -v jl2p_node >/dev/null 2>&1; then exec jl2p_node "$@"; fi
-if [ -x "$here/../../../lib/jl2p/jl2p_node" ]; then exec "$here/../../../lib/jl2p/jl2p_node" "$@"; fi
+case "$(cd "$here/.." && pwd)" in  # installed: PREFIX/share/jl2p/launch
+  */share/jl2p) [ -x "$here/../../../lib/jl2p/jl2p_node" ] && exec "$here/../../../lib/jl2p/jl2p_node" "$@" ;;
+esac
 exec "$here/../build/nodes/ros/jl2p_node" "$@"

@@ -3,6 +3,7 @@ jl2p_add_test(jl2p_base_util_tests
     util/atomic_file_test.cpp
     util/binary_file_test.cpp
     util/csv_test.cpp
+    util/npy_test.cpp
     util/progress_test.cpp
     util/yaml_test.cpp
     util/utf8_test.cpp
@@ -15,7 +16,7 @@ jl2p_add_test(jl2p_base_motion_tests
     motion/motion_io_test.cpp
     motion/bvh_test.cpp
     motion/mmm_test.cpp
-    motion/npy_test.cpp
+    motion/joint_array_test.cpp
     motion/skeleton_map_test.cpp
     motion/features_test.cpp
     motion/resample_test.cpp

@@ -11,13 +11,13 @@
 
 #include "jl2p/data/annotations.hpp"
 #include "jl2p/data/humanml3d.hpp"
-#include "jl2p/data/npy.hpp"
 #include "jl2p/hw/hardware_config.hpp"
 #include "jl2p/motion/bvh.hpp"
 #include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/npy.hpp"
 #include "jl2p/util/yaml.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,7 +5,6 @@ jl2p_add_test(jl2p_core_data_tests
     data/dataset_test.cpp
     data/fuzz_regression_test.cpp
     data/kit_sources_test.cpp
-    data/npy_test.cpp
     data/phrasing_test.cpp
     data/procedural_test.cpp
   DEPS jl2p_core PkgConfig::LIBZIP)

@@ -16,15 +16,15 @@ void add_motion_input_options(CLI::App& app, MotionInputArgs& args) {
                  "Skeleton of a .bvh motion: a name (kit, lafan1, cmu, mixamo) or a skeleton "
                  "map .yaml (default: found from the file's joint names)");
   app.add_option("--npy-fps", args.npy_fps,
-                 "Frame rate of a .npy joint array (default: 20 for HumanML3D's 22 joints, "
-                 "12.5 for KIT's 21)")
-      ->check(number_in(0, kMaxFps, "frames per second", true));
+                 "Frame rate of a .npy joint array, 1 to 1000 (default: 20 for HumanML3D's 22 "
+                 "joints, 12.5 for KIT's 21)")
+      ->check(number_in(1, kMaxFps, "frames per second"));
 }
 
 MotionReadOptions motion_read_options(const MotionInputArgs& args) {
   MotionReadOptions options;
   options.mmm_model = shipped_file(run::kMmmModelFile);
-  options.npy_fps = args.npy_fps;
+  options.npy_fps = args.npy_fps.value_or(0.0);
   const std::filesystem::path skeleton(args.skeleton);
   const std::string extension = skeleton.extension().string();
   if (extension == ".yaml" || extension == ".yml") {

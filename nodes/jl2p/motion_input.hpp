@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "jl2p/motion/motion_io.hpp"
@@ -12,7 +13,7 @@ namespace jl2p::cli {
 
 struct MotionInputArgs {
   std::string skeleton;  // a skeleton map's name or file; empty: detect from the joint names
-  double npy_fps = 0.0;  // 0: the array's usual rate
+  std::optional<double> npy_fps;  // nothing: the array's usual rate
 };
 
 // Adds --skeleton and --npy-fps to `app`.

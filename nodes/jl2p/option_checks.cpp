@@ -3,8 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include "jl2p/util/csv.hpp"
+#include "jl2p/util/error.hpp"
 
 namespace jl2p::cli {
 
@@ -42,6 +44,21 @@ CLI::Option* add_time_scaling_option(CLI::App& app, std::string& value) {
                   "acceleration limits, slow it down along the same path; none: keep the "
                   "human's timing (the robot lags there)")
       ->check(CLI::IsMember({"auto", "none"}));
+}
+
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::vector<std::pair<std::string, std::filesystem::path>> seen;
+  for (const auto& [option, path] : outputs) {
+    if (path.empty()) continue;
+    std::error_code error;
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, error);
+    const std::filesystem::path key = error ? std::filesystem::path(path) : resolved;
+    for (const auto& [other, other_key] : seen) {
+      if (other_key == key)
+        throw InputError(option, "names the same file as " + other + ": " + path);
+    }
+    seen.emplace_back(option, key);
+  }
 }
 
 }  // namespace jl2p::cli

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace jl2p::cli {
 
@@ -17,6 +19,11 @@ CLI::Validator integer_in(long long lo, long long hi);
 
 // --time-scaling auto|none, checked where it is parsed (retarget, run).
 CLI::Option* add_time_scaling_option(CLI::App& app, std::string& value);
+
+// InputError naming the later option when two output options name the same file (the second
+// write would replace the first, or fail after it): `outputs` are (option, path), empty paths
+// skipped.
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 // Shared bounds: frame rates of motion data, and control or trajectory rates.
 inline constexpr double kMaxFps = 1000.0;       // what a model file accepts

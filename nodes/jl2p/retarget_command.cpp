@@ -61,6 +61,7 @@ void print_report(const Mapping& mapping, const RetargetResult& r, const Retarge
 
 void run_retarget(const RetargetArgs& args) {
   check_trajectory_file_type(args.out);
+  check_distinct_outputs({{"--out", args.out}, {"--lafan", args.lafan}});
   const Mapping mapping = load_mapping(resolve_robot_mapping(args.robot, "--robot"));
   if (!args.lafan.empty() && mapping.base != BaseMotion::kFloating) {
     throw InputError("--lafan", "the LAFAN layout needs a floating-base humanoid; robot '" +

@@ -4,11 +4,15 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "command_registry.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/retarget/urdf_export.hpp"
 #include "jl2p/util/atomic_file.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -49,7 +53,13 @@ void register_robot_command(CommandRegistry& registry) {
   registry.add(
       "list", "The shipped robots, one name per line",
       [] {
-        for (const std::string& name : known_robots()) std::cout << name << "\n";
+        const std::vector<std::string> names = known_robots();
+        if (names.empty()) {  // an installed jl2p without its share folder, say
+          std::vector<std::string> dirs;
+          for (const auto& dir : robot_search_dirs()) dirs.push_back(dir.string());
+          throw RuntimeError("robot list", "no robots found in " + join(dirs));
+        }
+        for (const std::string& name : names) std::cout << name << "\n";
       },
       &group);
 }

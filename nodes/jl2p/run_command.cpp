@@ -24,6 +24,7 @@
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/viz/file_names.hpp"
 #include "jl2p/viz/viewer.hpp"
 #ifdef JL2P_HAVE_ROSBAG
 #include "run_bag.hpp"
@@ -109,6 +110,10 @@ void write_bag(const std::string& path, const run::Plan& plan, const run::RunSes
   ros_node::write_run_bag(
       path, run::to_planned_command(std::make_shared<run::Plan>(plan), session.mapping()), states);
   std::cout << "wrote " << path << " (" << states.times_s.size() << " joint states)\n";
+  if (log != nullptr && log->dropped_rows > 0) {
+    log_warn(path, ": /joint_states holds the first ", states.times_s.size(),
+             " control cycles; the last ", log->dropped_rows, " are not in the bag (see --log)");
+  }
 #else
   (void)path, (void)plan, (void)session, (void)log;
   throw InputError("--bag", kNoRosbag);
@@ -233,6 +238,9 @@ void run_run(RunArgs args, const CLI::App& app) {
   if (args.robot.empty())
     throw InputError("--robot", "is required (a robot name or mapping .yaml)");
   if (!args.csv.empty()) check_trajectory_file_type(args.csv);
+  if (!args.render.empty()) viz::check_viewer_file_name(args.render);
+  check_distinct_outputs(
+      {{"--csv", args.csv}, {"--log", args.log}, {"--render", args.render}, {"--bag", args.bag}});
 #ifndef JL2P_HAVE_ROSBAG
   if (!args.bag.empty()) throw InputError("--bag", kNoRosbag);
 #endif

@@ -8,6 +8,7 @@
 #include "jl2p/util/data_dir.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/text.hpp"
+#include "jl2p/util/yaml.hpp"
 
 namespace jl2p {
 namespace {
@@ -67,6 +68,12 @@ RobotModel load_robot_model_or_name(const std::string& robot, const std::string&
   const std::string extension = std::filesystem::path(robot).extension().string();
   if (extension == ".yaml" || extension == ".yml" || extension == ".urdf") {
     if (!std::filesystem::is_regular_file(robot)) throw InputError(where, robot + ": no such file");
+    // A mapping names its robot file under `robot:`; a robot description has `joints:`.
+    if (extension != ".urdf") {
+      const YamlNode root = YamlNode::load_file(robot);
+      if (root.is_map() && root.has("robot") && !root.has("joints"))
+        return *load_mapping(robot).robot;
+    }
     return load_robot_model(robot);
   }
   return *load_mapping(resolve_robot_mapping(robot, where)).robot;

@@ -27,7 +27,8 @@ std::string xml_escape(const std::string& text) {
 }
 
 std::string triple(const Eigen::Vector3d& v) {
-  return format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z());
+  const Eigen::Vector3d w = v.array() + 0.0;  // -0 prints as 0
+  return format_number(w.x()) + " " + format_number(w.y()) + " " + format_number(w.z());
 }
 
 // Fixed-axis roll, pitch, yaw with R = Rz(yaw) * Ry(pitch) * Rx(roll) (URDF's convention).
@@ -43,8 +44,13 @@ std::string origin(const Eigen::Vector3d& xyz, const Eigen::Matrix3d& rotation) 
   return "<origin xyz=\"" + triple(xyz) + "\" rpy=\"" + triple(roll_pitch_yaw(rotation)) + "\"/>";
 }
 
-std::string limit_number(double value) {
+// URDF has no "unlimited": a velocity without a limit is 0 (URDF's "not given"), a position
+// bound without one (a joint limited on one side only) is written +-1e9.
+std::string velocity_limit(double value) {
   return std::isfinite(value) ? format_number(value) : "0";
+}
+std::string position_limit(double value) {
+  return std::isfinite(value) ? format_number(value + 0.0) : (value > 0 ? "1e9" : "-1e9");
 }
 
 void write_visual(std::ostream& out, const LinkVisual& v) {
@@ -111,10 +117,10 @@ void write_robot_urdf(std::ostream& out, const RobotModel& model) {
     if (j.kind != JointKind::kFixed) {
       out << "    <axis xyz=\"" << triple(j.axis) << "\"/>\n    <limit";
       if (!continuous) {
-        out << " lower=\"" << format_number(j.limits.lower) << "\" upper=\""
-            << format_number(j.limits.upper) << "\"";
+        out << " lower=\"" << position_limit(j.limits.lower) << "\" upper=\""
+            << position_limit(j.limits.upper) << "\"";
       }
-      out << " effort=\"0\" velocity=\"" << limit_number(j.limits.velocity) << "\"/>\n";
+      out << " effort=\"0\" velocity=\"" << velocity_limit(j.limits.velocity) << "\"/>\n";
     }
     out << "  </joint>\n";
   }

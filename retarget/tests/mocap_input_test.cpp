@@ -188,8 +188,10 @@ TEST(BvhSkeletons, AFileOfNoKnownNamingListsItsJointsAndTheSkeletonsTried) {
       testing::input_error_of(
           [&] { parse_motion_bvh(text, "odd.bvh", shipped_read_options().bvh_skeletons); }),
       ::testing::AllOf(::testing::HasSubstr("odd.bvh: its joints match no known skeleton; "
-                                            "it has pelvis, thigh; tried kit, cmu ("),
-                       ::testing::HasSubstr("lafan1.yaml"), ::testing::HasSubstr("mixamo")));
+                                            "it has pelvis, thigh; tried kit (no root for root), "
+                                            "cmu ("),
+                       ::testing::HasSubstr("lafan1.yaml: no Hips for root)"),
+                       ::testing::HasSubstr("mixamo")));
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ TEST(Cli, VersionCommandAndFlag) {
   EXPECT_NE(command.out.find("gpio backend:"), std::string::npos) << command.out;
   // Run from its build folder, this jl2p takes its defaults from the source tree.
   EXPECT_NE(command.out.find("shipped files: " + std::string(JL2P_SOURCE_DIR) +
-                             " (source tree (the program runs from its build folder "),
+                             " (source tree; the program runs from its build folder "),
             std::string::npos)
       << command.out;
   const auto flag = run_jl2p({"--version"});
@@ -45,6 +45,11 @@ TEST(Cli, RobotUrdfExportsAShippedRobotAndListsThem) {
   const auto urdf = run_jl2p({"robot", "urdf", "wheeled_arm"});
   ASSERT_EQ(urdf.exit_code, 0) << urdf.err;
   EXPECT_NE(urdf.out.find("<robot name=\"wheeled_arm\">"), std::string::npos) << urdf.out;
+  // A mapping file stands for its robot.
+  const auto mapped = run_jl2p(
+      {"robot", "urdf", std::string(JL2P_SOURCE_DIR) + "/config/robots/so100_arm_mapping.yaml"});
+  ASSERT_EQ(mapped.exit_code, 0) << mapped.err;
+  EXPECT_NE(mapped.out.find("<robot name=\"so100_arm\">"), std::string::npos);
   const auto list = run_jl2p({"robot", "list"});
   EXPECT_EQ(list.out, "humanoid_20dof\nso100_arm\nupper_body_11dof\nwheeled_arm\n");
   const auto unknown = run_jl2p({"robot", "urdf", "r2d2"});

@@ -147,6 +147,15 @@ TEST_F(RetargetCli, ReadsBvhOfOtherNamingsAndRefusesAnUnknownSkeleton) {
   EXPECT_FALSE(std::filesystem::exists(path("b.csv")));
 }
 
+TEST_F(RetargetCli, TwoOutputsNamingOneFileAreRefusedBeforeAnyIsWritten) {
+  const auto r = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
+                           path("same.csv"), "--lafan", path("same.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(r));
+  EXPECT_THAT(r.err, HasSubstr("--lafan: names the same file as --out: "));
+  EXPECT_FALSE(std::filesystem::exists(path("same.csv")));
+}
+
 TEST_F(RetargetCli, ExistingOutputIsKeptUnlessForced) {
   const std::vector<std::string> args = {"retarget",    path("walk.csv"), "--robot",
                                          "wheeled_arm", "--out",          path("w.csv")};

@@ -52,11 +52,14 @@ std::vector<std::string> prismatic_names(const JointTrajectory& t) {
   return names;
 }
 
-std::string units_comment(AngleUnit unit) {
-  const bool degrees = unit == AngleUnit::kDegrees;
-  return std::string("units: time s; revolute joints ") +
-         (degrees ? "deg, deg/s, deg/s^2" : "rad, rad/s, rad/s^2") +
-         "; prismatic joints m, m/s, m/s^2";
+// The units of the columns the file has ("rad, rad/s, rad/s^2" with both derivatives).
+std::string units_comment(const TrajectoryFileOptions& options) {
+  const std::string angle = options.angle_unit == AngleUnit::kDegrees ? "deg" : "rad";
+  const auto units = [&](const std::string& base) {
+    return base + (options.include_velocities ? ", " + base + "/s" : "") +
+           (options.include_accelerations ? ", " + base + "/s^2" : "");
+  };
+  return "units: time s; revolute joints " + units(angle) + "; prismatic joints " + units("m");
 }
 
 std::string extension_of(const std::filesystem::path& path) {
@@ -254,7 +257,7 @@ void write_trajectory_csv(std::ostream& out, const JointTrajectory& trajectory,
       columns.push_back(name + std::string(kAccelerationSuffix));
   }
   std::vector<std::string> comments = {std::string(kCsvTitle) + std::to_string(kFormatVersion),
-                                       units_comment(options.angle_unit)};
+                                       units_comment(options)};
   const auto prismatic = prismatic_names(trajectory);
   if (!prismatic.empty()) {
     std::string line = "prismatic joints:";

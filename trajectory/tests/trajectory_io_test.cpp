@@ -91,8 +91,8 @@ TEST(TrajectoryCsv, WritesTheDocumentedLayout) {
   std::getline(lines, line);
   EXPECT_EQ(line, "# jl2p joint trajectory, format 1");
   std::getline(lines, line);
-  EXPECT_EQ(line,
-            "# units: time s; revolute joints rad, rad/s, rad/s^2; prismatic joints m, m/s, m/s^2");
+  // The units of the columns the file has: positions and velocities here.
+  EXPECT_EQ(line, "# units: time s; revolute joints rad, rad/s; prismatic joints m, m/s");
   std::getline(lines, line);
   EXPECT_EQ(line, "# prismatic joints: lift");
   std::getline(lines, line);
@@ -111,7 +111,7 @@ TEST(TrajectoryCsv, RadiansRoundTripExactly) {
 TEST(TrajectoryCsv, DegreesConvertRevoluteJointsOnlyAndReadBackAsRadians) {
   const JointTrajectory t = sample_trajectory();
   const std::string text = csv_text(t, {AngleUnit::kDegrees, true, false});
-  EXPECT_THAT(text, HasSubstr("revolute joints deg, deg/s, deg/s^2"));
+  EXPECT_THAT(text, HasSubstr("revolute joints deg, deg/s; prismatic joints m, m/s"));
   // Step 1 in the file: torso_yaw 0.125 rad in degrees, lift 0.2 m unchanged.
   const NumericTable table = parse_numeric_csv(text, "t.csv");
   EXPECT_DOUBLE_EQ(table.rows[1][1], 0.125 * 180.0 / std::numbers::pi);
@@ -253,6 +253,7 @@ TEST(TrajectoryFile, ByDefaultCarriesPositionsVelocitiesAndAccelerations) {
   // The short form: positions only.
   const std::string short_csv = csv_text(t, TrajectoryFileOptions::positions_only());
   EXPECT_THAT(short_csv, HasSubstr("time_s,torso_yaw,lift,elbow\n"));
+  EXPECT_THAT(short_csv, HasSubstr("# units: time s; revolute joints rad; prismatic joints m\n"));
   EXPECT_THAT(short_csv, Not(HasSubstr("velocity")));
   EXPECT_THAT(json_text(t, TrajectoryFileOptions::positions_only()), Not(HasSubstr("velocities")));
 }

@@ -179,9 +179,10 @@ std::vector<std::string> wrap_text(cairo_t* cr, std::string_view text, double si
 }
 
 std::vector<double> nice_ticks(double lo, double hi, int target_count) {
-  if (!(hi > lo)) {
-    lo -= 0.5;
-    hi += 0.5;
+  if (!(hi > lo)) {  // a flat range: half a unit either side, or a relative margin far from 0
+    const double pad = std::max(0.5, std::abs(lo) * 1e-3);
+    lo -= pad;
+    hi += pad;
   }
   const double raw_step = (hi - lo) / std::max(1, target_count);
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw_step)));
@@ -192,12 +193,23 @@ std::vector<double> nice_ticks(double lo, double hi, int target_count) {
   }
   const double first = std::floor(lo / step + 1e-9);
   const double last = std::ceil(hi / step - 1e-9);
+  // Ranges beyond double's reach (1e300, or a span below the values' rounding) get their two
+  // ends as ticks instead of a runaway loop.
+  constexpr double kMaxTicks = 1000;
+  if (!std::isfinite(step) || !(step > 0) || !std::isfinite(first) || !std::isfinite(last) ||
+      !(last - first < kMaxTicks))
+    return {lo, hi};
   std::vector<double> ticks;
   for (double k = first; k <= last + 0.5; k += 1.0) ticks.push_back(k * step);
   return ticks;
 }
 
 std::string format_tick(double value, double step) {
+  if (!(step > 0) || !std::isfinite(step) || !std::isfinite(value)) {  // the two-end fallback
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.3g", value);
+    return buffer;
+  }
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
   if (std::abs(value) < step * 1e-6) value = 0.0;  // no "-0"
   char buffer[64];

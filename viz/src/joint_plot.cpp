@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "canvas.hpp"
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/utf8.hpp"
 #include "plot_frame.hpp"
@@ -95,6 +96,8 @@ std::vector<JointRow> joint_plot_rows(const JointTrajectory& t,
                                        std::to_string(limits.size()) + " limits were given");
   }
   const std::vector<JointLimits>& bounds = limits.empty() ? t.limits : limits;
+  // A value this far out is a unit or file error a picture cannot show (1e9 deg, 1e9 m).
+  constexpr double kMaxPlotted = 1e9;
   std::vector<JointRow> rows;
   for (std::size_t j = 0; j < joints; ++j) {
     const int col = static_cast<int>(j);
@@ -115,6 +118,14 @@ std::vector<JointRow> joint_plot_rows(const JointTrajectory& t,
                                 -lim.velocity * scale, lim.velocity * scale},
                      JointPanel{name + " acceleration", unit + "/s^2", std::move(acceleration),
                                 -lim.acceleration * scale, lim.acceleration * scale}}});
+    for (const JointPanel& panel : rows.back().panels) {
+      for (const double v : panel.values) {
+        if (std::abs(v) > kMaxPlotted) {
+          throw InputError("trajectory", panel.title + " reaches " + format_number(v) + " " +
+                                             panel.unit + ": too far out to plot");
+        }
+      }
+    }
   }
   return rows;
 }

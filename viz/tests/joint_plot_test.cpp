@@ -107,6 +107,11 @@ TEST(JointPlot, BadInputIsOneErrorAndWritesNothing) {
   EXPECT_THAT(testing::input_error_of(
                   [&] { write_joint_plot(dir / "j.png", wide, {}, "", Overwrite::kRefuse); }),
               HasSubstr("trajectory: has 101 joints; at most 100 fit one picture"));
+  JointTrajectory far = ramps();
+  far.positions(3, 0) = 1e20;  // radians: a unit or file error
+  EXPECT_THAT(testing::input_error_of(
+                  [&] { write_joint_plot(dir / "j.png", far, {}, "", Overwrite::kRefuse); }),
+              HasSubstr("trajectory: yaw position reaches 5.729577951308233e+21 deg: too far out"));
   JointTrajectory nan = ramps();
   nan.positions(3, 0) = std::nan("");
   EXPECT_THROW(write_joint_plot(dir / "j.png", nan, {}, "", Overwrite::kRefuse), InputError);

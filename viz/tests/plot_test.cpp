@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "canvas.hpp"
 #include "jl2p/testing/temp_dir.hpp"
@@ -123,6 +124,16 @@ TEST(NiceTicks, CoverTheRangeWithSteps1_2Or5TimesAPowerOfTen) {
   EXPECT_LE(degenerate.front(), 3);
   EXPECT_GE(degenerate.back(), 3);
   EXPECT_GT(degenerate.back(), degenerate.front());
+  // Far from zero or beyond double's reach: a few ticks, never a runaway loop.
+  const auto far = nice_ticks(1e20, 1e20, 5);
+  EXPECT_LE(far.size(), 1000u);
+  EXPECT_LE(far.front(), 1e20);
+  EXPECT_GE(far.back(), 1e20);
+  EXPECT_LE(nice_ticks(-1e300, 1e300, 5).size(), 10u);
+  const auto overflow = nice_ticks(-1e308, 1e308, 5);  // the span overflows to infinity
+  ASSERT_EQ(overflow.size(), 2u);
+  EXPECT_EQ(overflow[0], -1e308);
+  EXPECT_EQ(format_tick(1e300, std::numeric_limits<double>::infinity()), "1e+300");
 }
 
 }  // namespace

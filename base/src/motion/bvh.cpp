@@ -468,11 +468,16 @@ struct KitSource {
   bool end_site = false;
 };
 
-// The KIT joints' sources under `map`, or nothing when the hierarchy lacks one of them.
-std::optional<std::array<KitSource, kit::kJointCount>> match_skeleton(const BvhSkeleton& skeleton,
-                                                                      const SkeletonMap& map) {
+// How a skeleton map fits a hierarchy: every KIT joint's source, or the first KIT joint it
+// could not place.
+struct SkeletonMatch {
   std::array<KitSource, kit::kJointCount> sources{};
-  for (std::size_t k = 0; k < sources.size(); ++k) {
+  std::string missing;  // "no 'Hips' for root", empty when the map fits
+};
+
+SkeletonMatch match_skeleton(const BvhSkeleton& skeleton, const SkeletonMap& map) {
+  SkeletonMatch match;
+  for (std::size_t k = 0; k < match.sources.size(); ++k) {
     bool found = false;
     for (const std::string& wanted : map.joints[k]) {
       const bool end_site = wanted.size() > 4 && wanted.ends_with(".end");
@@ -481,23 +486,31 @@ std::optional<std::array<KitSource, kit::kJointCount>> match_skeleton(const BvhS
       for (std::size_t b = 0; b < skeleton.joints.size() && !found; ++b) {
         const BvhJoint& joint = skeleton.joints[b];
         if (without_namespace(joint.name) != name || (end_site && !joint.end_site)) continue;
-        sources[k] = {b, end_site};
+        match.sources[k] = {b, end_site};
         found = true;
       }
       if (found) break;
     }
-    if (!found) return std::nullopt;
+    if (!found) {
+      match.missing =
+          "no " + join(map.joints[k], " or ") + " for " + std::string(kit::kJointNames[k]);
+      return match;
+    }
   }
-  return sources;
+  return match;
 }
 
 [[noreturn]] void no_skeleton_fits(const BvhSkeleton& skeleton,
                                    const std::vector<SkeletonMap>& skeletons,
+                                   const std::vector<std::string>& misses,
                                    const std::string& source) {
   std::vector<std::string> found, tried;
   for (const BvhJoint& joint : skeleton.joints) found.push_back(joint.name);
-  for (const SkeletonMap& map : skeletons)
-    tried.push_back(map.source.empty() ? map.name : map.name + " (" + map.source + ")");
+  for (std::size_t i = 0; i < skeletons.size(); ++i) {
+    const SkeletonMap& map = skeletons[i];
+    tried.push_back(map.name + " (" + (map.source.empty() ? "" : map.source + ": ") + misses[i] +
+                    ")");
+  }
   throw InputError(source, "its joints match no known skeleton; it has " + join(found) +
                                "; tried " + join(tried) +
                                " (a skeleton map file names a joint for each KIT joint)");
@@ -517,15 +530,17 @@ Motion parse_motion_bvh(std::string_view text, const std::string& source,
   const BvhSkeleton skeleton = parser.hierarchy();
   const SkeletonMap* chosen = nullptr;
   std::array<KitSource, kit::kJointCount> sources{};
+  std::vector<std::string> misses;
   for (const SkeletonMap& map : skeletons) {
-    const auto match = match_skeleton(skeleton, map);
-    if (!match) continue;
+    SkeletonMatch match = match_skeleton(skeleton, map);
+    misses.push_back(match.missing);
+    if (!match.missing.empty()) continue;
     if (chosen) {
       throw InputError(source, "its joints fit both skeleton '" + chosen->name + "' and '" +
                                    map.name + "'; name the skeleton to read it with");
     }
     chosen = &map;
-    sources = *match;
+    sources = match.sources;
   }
   if (!chosen) {
     if (skeletons.size() == 1 && skeletons.front().source.empty()) {
@@ -538,7 +553,7 @@ Motion parse_motion_bvh(std::string_view text, const std::string& source,
         }
       }
     }
-    no_skeleton_fits(skeleton, skeletons, source);
+    no_skeleton_fits(skeleton, skeletons, misses, source);
   }
   int frames = 0;
   double frame_time = 0;

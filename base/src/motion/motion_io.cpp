@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "jl2p/motion/bvh.hpp"
+#include "jl2p/motion/joint_array.hpp"
 #include "jl2p/motion/mmm.hpp"
-#include "jl2p/motion/npy.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -281,7 +281,9 @@ Motion read_motion_file(const std::filesystem::path& path, const MotionReadOptio
     case MotionFileFormat::kJson: return parse_motion_json(text, path.string());
     case MotionFileFormat::kBvh:
       return parse_motion_bvh(text, path.string(), options.bvh_skeletons);
-    case MotionFileFormat::kNpy: return parse_motion_npy(text, path.string(), options.npy_fps);
+    case MotionFileFormat::kNpy:
+      return motion_from_joint_array(parse_npy(text, path.string()), path.string(),
+                                     {.fps = options.npy_fps});
     case MotionFileFormat::kMmmXml: break;
   }
   throw InputError(path.string(), "unknown motion file format");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "jl2p/motion/bvh.hpp"
+#include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p {
@@ -126,7 +127,7 @@ RigidBonesFit fit_rigid_bones(const Motion& motion, std::string_view source) {
                        "the bone " + std::string(kit::kJointNames[parent]) + " -> " +
                            std::string(kit::kJointNames[static_cast<std::size_t>(j)]) +
                            " has no length (median " +
-                           std::to_string(length[static_cast<std::size_t>(j)]) +
+                           format_number(length[static_cast<std::size_t>(j)]) +
                            " mm over the frames), so the motion has no skeleton to fit");
     }
   }

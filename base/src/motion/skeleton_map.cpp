@@ -30,7 +30,9 @@ SkeletonMap parse_skeleton_map(const std::string& yaml, const std::string& sourc
   map.description = root.get_or<std::string>("description", "");
   const YamlNode units = root["mm_per_unit"];
   map.mm_per_unit = units.as<double>();
-  if (!(map.mm_per_unit > 0)) units.fail("must be a positive number of millimetres per unit");
+  // Up to a kilometre per unit: more is a mistake (a human would not fit in a double's frame).
+  if (!(map.mm_per_unit > 0) || map.mm_per_unit > 1e6)
+    units.fail("must be a number of millimetres per unit in (0, 1e6]");
   const YamlNode joints = root["joints"];
   if (!joints.is_map()) joints.fail("expected a map of KIT joint to BVH joint name(s)");
   for (const std::string& key : joints.keys()) {

@@ -40,27 +40,32 @@ bool is_within(const fs::path& dir, const fs::path& root) {
 
 std::optional<DataDir> find_data_dir() {
   if (const char* env = std::getenv("JL2P_DATA_DIR"); env && *env) {
+    std::error_code error;
+    if (!fs::is_directory(env, error)) return std::nullopt;  // see describe_data_dir()
     return DataDir{env, "JL2P_DATA_DIR"};
   }
   const auto dir = program_dir();
   if (!dir) return std::nullopt;
   if (const auto share = installed_share(*dir)) return DataDir{*share, "installed"};
   if (is_within(*dir, JL2P_BUILD_DIR)) {
-    return DataDir{JL2P_SOURCE_DIR, std::string("source tree (the program runs from its build "
-                                                "folder ") +
-                                        JL2P_BUILD_DIR + ")"};
+    return DataDir{
+        JL2P_SOURCE_DIR,
+        std::string("source tree; the program runs from its build folder ") + JL2P_BUILD_DIR};
   }
   return std::nullopt;
 }
 
 fs::path shipped_file(const fs::path& relative) {
   if (const auto data = find_data_dir()) return data->path / relative;
+  if (const char* env = std::getenv("JL2P_DATA_DIR"); env && *env) return fs::path(env) / relative;
   const auto dir = program_dir();
   return (dir ? dir->parent_path() / "share" / "jl2p" : fs::path("share/jl2p")) / relative;
 }
 
 std::string describe_data_dir() {
   if (const auto data = find_data_dir()) return data->path.string() + " (" + data->origin + ")";
+  if (const char* env = std::getenv("JL2P_DATA_DIR"); env && *env)
+    return std::string("not found: JL2P_DATA_DIR is ") + env + ", which is not a folder";
   const auto dir = program_dir();
   return "not found: JL2P_DATA_DIR is unset, " +
          (dir ? (dir->parent_path() / "share" / "jl2p").string() : std::string("share/jl2p")) +

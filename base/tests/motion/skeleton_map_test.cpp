@@ -45,6 +45,8 @@ TEST(SkeletonMap, BadFilesAreOneErrorNamingTheSpot) {
               HasSubstr("unknown KIT joint 'Wrist'"));
   EXPECT_THAT(error(map_text("  LF: []\n")), HasSubstr("expected a BVH joint name or a list"));
   EXPECT_THAT(error(map_text("  LF: Toe\n", "0")), HasSubstr("t.yaml:2:"));
+  EXPECT_THAT(error(map_text("  LF: Toe\n", "1e300")),
+              HasSubstr("millimetres per unit in (0, 1e6]"));
   EXPECT_THAT(error(map_text("  LF: Toe\nscale: 2\n")), HasSubstr("scale"));
   EXPECT_THAT(testing::input_error_of([] { load_skeleton_map("/nonexistent/x.yaml"); }),
               HasSubstr("/nonexistent/x.yaml"));

@@ -5,9 +5,10 @@
 #include <cmath>
 #include <set>
 
-#include "jl2p/data/npy.hpp"
+#include "jl2p/motion/joint_array.hpp"
 #include "jl2p/motion/mmm.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/npy.hpp"
 #include "jl2p/util/read_file.hpp"
 
 namespace jl2p {
@@ -98,17 +99,8 @@ Humanml3dSample load_humanml3d_sample(const std::filesystem::path& dir, const st
   }
   Humanml3dSample sample;
   sample.id = id;
-  const int frames = static_cast<int>(array.shape[0]);
-  sample.motion = Motion(frames, options.fps);
-  for (int f = 0; f < frames; ++f) {
-    for (int c = 0; c < 3 * kit::kJointCount; ++c) {
-      sample.motion.positions()(f, c) =
-          array.values[static_cast<std::size_t>(f) * 63 + static_cast<std::size_t>(c)] *
-          options.mm_per_unit;
-    }
-  }
-  face_forward_at_frame_zero(sample.motion);
-  sample.motion.validate(npy_path.string());
+  sample.motion = motion_from_joint_array(array, npy_path.string(),
+                                          {.fps = options.fps, .mm_per_unit = options.mm_per_unit});
   const auto text_path = dir / "texts" / (id + ".txt");
   sample.annotations = parse_humanml3d_texts(read_file(text_path), id, sample.motion.duration_s(),
                                              text_path.string());

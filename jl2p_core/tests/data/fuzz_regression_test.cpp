@@ -7,11 +7,11 @@
 
 #include "jl2p/data/annotations.hpp"
 #include "jl2p/data/humanml3d.hpp"
-#include "jl2p/data/npy.hpp"
 #include "jl2p/motion/bvh.hpp"
 #include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/npy.hpp"
 #include "jl2p/util/read_file.hpp"
 #include "jl2p/util/yaml.hpp"
 

@@ -6,12 +6,12 @@
 
 #include "jl2p/data/humanml3d.hpp"
 #include "jl2p/data/kit_release.hpp"
-#include "jl2p/data/npy.hpp"
 #include "jl2p/motion/resample.hpp"
 #include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/npy.hpp"
 #include "jl2p/util/read_file.hpp"
 
 namespace jl2p {

@@ -14,7 +14,7 @@
 // Read only:
 //   .xml   a KIT-ML MMM motion (NNNNN_mmm.xml), through the MMM reference model's forward
 //          kinematics at the subject's height (jl2p/motion/mmm.hpp).
-//   .npy   a HumanML3D joint array (jl2p/motion/npy.hpp).
+//   .npy   a HumanML3D joint array (jl2p/motion/joint_array.hpp).
 // Every reader validates the result (Motion::validate): a file with no frames, a NaN, a
 // missing column or joint is one InputError naming the file and the field.
 #pragma once

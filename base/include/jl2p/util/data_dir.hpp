@@ -1,6 +1,7 @@
 // Where jl2p's shipped files (models/, config/, launch/) are, for defaults the user did not
 // name. The first of:
-//   1. $JL2P_DATA_DIR, when set (it must exist);
+//   1. $JL2P_DATA_DIR, when set (a folder; set to anything else, nothing is found and shipped
+//      files are looked for under it, so errors name it);
 //   2. PREFIX/share/jl2p beside an installed program PREFIX/bin/jl2p (or PREFIX/lib/jl2p/...):
 //      the program's own folder decides, so an installed or moved prefix keeps working;
 //   3. the source tree the program was built from, but only while the program runs from that
@@ -17,7 +18,7 @@ namespace jl2p {
 
 struct DataDir {
   std::filesystem::path path;
-  std::string origin;  // "JL2P_DATA_DIR", "installed", "source tree (build folder ...)"
+  std::string origin;  // "JL2P_DATA_DIR", "installed", "source tree; the program runs from ..."
 };
 
 std::optional<DataDir> find_data_dir();

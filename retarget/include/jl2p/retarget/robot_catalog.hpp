@@ -19,8 +19,9 @@ std::vector<std::filesystem::path> robot_search_dirs();
 std::vector<std::string> known_robots();
 // The mapping file for `robot`; InputError naming `where` and listing the known robots.
 std::filesystem::path resolve_robot_mapping(const std::string& robot, const std::string& where);
-// The robot model of `robot`: a robot file (.yaml, .yml or .urdf) as it is, or a shipped robot's
-// name (the robot of its mapping). InputError naming `where` for an unknown name or a bad file.
+// The robot model of `robot`: a robot file (.yaml, .yml or .urdf) as it is, a mapping file or a
+// shipped robot's name (the robot of the mapping). InputError naming `where` for an unknown name or
+// a bad file.
 RobotModel load_robot_model_or_name(const std::string& robot, const std::string& where);
 
 }  // namespace jl2p

@@ -1,4 +1,4 @@
-#include "jl2p/data/npy.hpp"
+#include "jl2p/util/npy.hpp"
 
 #include <charconv>
 #include <cmath>
