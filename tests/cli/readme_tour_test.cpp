@@ -1,6 +1,7 @@
-// The README's 5-minute tour runs as written: every command of the block after the
-// "<!-- tour: ..." marker, in order, in one fresh folder, with `$jl2p` this build's program.
-// Each must exit 0, and the files the tour names must be there afterwards.
+// The README's 5-minute tour runs as written: its block after the "<!-- tour: ..." marker, as
+// one `sh -e` script, with the `jl2p=...` line pointing at this build's program and TMPDIR at
+// the test's folder (the tour makes its own folder with mktemp -d). It must exit 0, and the
+// files the tour names must be in the folder it made.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -16,47 +17,47 @@
 namespace jl2p {
 namespace {
 
-// The tour's commands: its ```sh block, continuation lines joined, comments, blank lines and
-// the `jl2p=...` assignment left out.
-std::vector<std::string> tour_commands(const std::string& readme) {
+// The tour's ```sh block after the marker, or "" when the README has none.
+std::string tour_block(const std::string& readme) {
   const std::size_t marker = readme.find("<!-- tour:");
   if (marker == std::string::npos) return {};
   const std::size_t start = readme.find("```sh\n", marker);
+  if (start == std::string::npos) return {};
   const std::size_t end = readme.find("\n```", start + 6);
-  std::istringstream block(readme.substr(start + 6, end - start - 6));
-  std::vector<std::string> commands;
-  std::string pending;
-  for (std::string line; std::getline(block, line);) {
-    if (pending.empty() && (line.empty() || line[0] == '#' || line.starts_with("jl2p="))) continue;
-    const bool continued = !line.empty() && line.back() == '\\';
-    pending += continued ? line.substr(0, line.size() - 1) : line;
-    if (!continued) {
-      commands.push_back(pending);
-      pending.clear();
-    }
-  }
-  return commands;
+  return readme.substr(start + 6, end - start - 6);
 }
 
-TEST(ReadmeTour, EveryCommandRunsAsWritten) {
+TEST(ReadmeTour, RunsAsWrittenAsOneScript) {
   const std::string readme = read_file(std::filesystem::path(JL2P_SOURCE_DIR) / "README.md");
-  const std::vector<std::string> commands = tour_commands(readme);
-  ASSERT_GE(commands.size(), 6u) << "the README has no tour block";
-  testing::TempDir dir;
-  for (const std::string& command : commands) {
-    SCOPED_TRACE(command);
-    ASSERT_THAT(command, ::testing::StartsWith("$jl2p "));
-    const std::string line =
-        "cd '" + dir.path().string() + "' && jl2p='" + JL2P_CLI_PATH + "' && " + command;
-    const testing::ProcessResult result = testing::run_process({"/bin/sh", "-c", line});
-    EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  std::istringstream block(tour_block(readme));
+  std::string script = "set -e\n";
+  int commands = 0;
+  bool program_set = false;
+  for (std::string line; std::getline(block, line);) {
+    if (line.starts_with("jl2p=")) {  // the program: this build's
+      line = std::string("jl2p='") + JL2P_CLI_PATH + "'";
+      program_set = true;
+    }
+    if (line.starts_with("$jl2p ")) ++commands;
+    script += line + "\n";
   }
+  ASSERT_TRUE(program_set) << "the tour does not set jl2p=";
+  ASSERT_GE(commands, 6) << "the README has no tour block";
+  testing::TempDir dir;
+  const testing::ProcessResult result = testing::run_process(
+      {"/usr/bin/env", "TMPDIR=" + dir.path().string(), "/bin/sh", "-c", script});
+  ASSERT_EQ(result.exit_code, 0) << script << result.out << result.err;
+  // The folder the tour made, with what it wrote.
+  std::vector<std::filesystem::path> made;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    if (entry.is_directory()) made.push_back(entry.path());
+  ASSERT_EQ(made.size(), 1u);
   for (const char* file : {"walk.csv", "walk.html", "walk_joints.png", "wave.bvh",
                            "wave_so100.json", "upper_body_11dof.urdf"}) {
-    EXPECT_TRUE(std::filesystem::is_regular_file(dir / file)) << file;
+    EXPECT_TRUE(std::filesystem::is_regular_file(made[0] / file)) << file;
   }
   // The trajectory a controller gets: positions, velocities and accelerations.
-  EXPECT_THAT(read_file(dir / "walk.csv"), ::testing::HasSubstr("_acceleration"));
+  EXPECT_THAT(read_file(made[0] / "walk.csv"), ::testing::HasSubstr("_acceleration"));
 }
 
 }  // namespace
