@@ -12,6 +12,7 @@ endif()
 
 option(JL2P_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(JL2P_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(JL2P_WITH_MPI "Data-parallel training over MPI where it is installed" ON)
 option(JL2P_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(JL2P_NATIVE "Optimise for the CPU of the building machine (-march=native)" ON)
 
@@ -57,6 +58,9 @@ find_package(pugixml 1.13 REQUIRED)
 find_package(urdfdom REQUIRED)  # URDF robot models (retarget)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
+if(JL2P_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)  # Debian's libopenmpi-dev: mpirun -np N jl2p train
+endif()
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
 # libgpiod is optional: the GPIO backend is only built where the library is found.

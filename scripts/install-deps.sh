@@ -22,6 +22,8 @@ packages=(
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
   python3-roslaunch python3-roslib python3-rostopic python3-trajectory-msgs rosout rospack-tools
   ros-robot-state-publisher librosbag-dev
+  # data-parallel training (mpirun -np N jl2p train) and its tests
+  libopenmpi-dev openmpi-bin
   # URDF checks (check_urdf) in the tests
   liburdfdom-tools
   # tests and benchmarks

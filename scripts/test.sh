@@ -36,7 +36,9 @@ if ((quick == 0)); then
   echo "== sanitizer build (address + undefined) and tests =="
   # -O1 with line tables only: the usual sanitizer setting, quicker to compile than -O2 -g.
   # Assertions stay on. Benchmarks are not run by the tests, so this build skips them.
+  # It is built without MPI (OpenMPI's own allocations would fail the leak check at exit), so it
+  # tests that such a build refuses a job of several ranks; the release build tests MPI itself.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
     run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-    -DJL2P_SANITIZE=ON -DJL2P_BUILD_BENCHMARKS=OFF -DJL2P_AVX512=OFF
+    -DJL2P_SANITIZE=ON -DJL2P_BUILD_BENCHMARKS=OFF -DJL2P_AVX512=OFF -DJL2P_WITH_MPI=OFF
 fi

@@ -13,6 +13,16 @@ target_compile_definitions(jl2p_readme_tour_tests PRIVATE JL2P_SOURCE_DIR="${PRO
 
 jl2p_add_cli_test(jl2p_data_cli_tests SOURCES cli/data_cli_test.cpp DEPS jl2p_core)
 jl2p_add_cli_test(jl2p_model_cli_tests SOURCES cli/model_cli_test.cpp DEPS jl2p_core)
+# mpirun -np 2 jl2p train on loopback (skipped without mpirun; a build without MPI must refuse).
+jl2p_add_cli_test(jl2p_mpi_train_cli_tests SOURCES cli/mpi_train_cli_test.cpp DEPS jl2p_core)
+find_program(JL2P_MPIEXEC_PROGRAM NAMES mpiexec mpirun)
+if(JL2P_MPIEXEC_PROGRAM)
+  target_compile_definitions(jl2p_mpi_train_cli_tests PRIVATE
+                             JL2P_MPIEXEC="${JL2P_MPIEXEC_PROGRAM}")
+endif()
+if(MPI_CXX_FOUND)
+  target_compile_definitions(jl2p_mpi_train_cli_tests PRIVATE JL2P_MPI_BUILT_IN)
+endif()
 
 jl2p_add_cli_test(jl2p_retarget_cli_tests SOURCES cli/retarget_cli_test.cpp
                   DEPS jl2p_core jl2p_retarget)

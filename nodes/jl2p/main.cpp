@@ -80,6 +80,9 @@ int main(int argc, char** argv) {
     }
     (*action)();
     return static_cast<int>(jl2p::ExitCode::kOk);
+  } catch (const jl2p::GroupError& error) {  // a training rank's: rank 0 prints it
+    if (error.reported_here()) std::cerr << kErrorPrefix << jl2p::printable(error.what()) << "\n";
+    return static_cast<int>(error.exit_code());
   } catch (const jl2p::Error& error) {
     std::cerr << kErrorPrefix << jl2p::printable(error.what()) << "\n";  // one line, no raw bytes
     return static_cast<int>(error.exit_code());

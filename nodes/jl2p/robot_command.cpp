@@ -55,9 +55,7 @@ void register_robot_command(CommandRegistry& registry) {
       [] {
         const std::vector<std::string> names = known_robots();
         if (names.empty()) {  // an installed jl2p without its share folder, say
-          std::vector<std::string> dirs;
-          for (const auto& dir : robot_search_dirs()) dirs.push_back(dir.string());
-          throw RuntimeError("robot list", "no robots found in " + join(dirs));
+          throw RuntimeError("robot list", "no robots found in " + describe_robot_search_dirs());
         }
         for (const std::string& name : names) std::cout << name << "\n";
       },

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -14,6 +15,8 @@
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
+#include "jl2p/util/utf8.hpp"
+#include "mpi_training_group.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -77,68 +80,185 @@ std::string epoch_line(const model::EpochReport& r) {
   return line.str();
 }
 
-void run_training(const TrainFlags& f) {
-  const model::TrainerConfig config = config_of(f);
-  const std::filesystem::path out = f.out;
-  const std::filesystem::path checkpoint =
-      std::filesystem::path(f.checkpoint.empty() ? f.out + ".ckpt" : f.checkpoint);
-  // Refuse before hours of work, not after.
-  check_output_file(out, f.force ? Overwrite::kReplace : Overwrite::kRefuse);
-  check_output_file(checkpoint, Overwrite::kReplace);  // its folder exists
-  if (f.resume && !std::filesystem::exists(checkpoint)) {
-    throw InputError(checkpoint.string(), "no checkpoint to resume from");
+struct Outputs {
+  std::filesystem::path model, checkpoint;
+};
+
+Outputs outputs_of(const TrainFlags& f) {
+  return {f.out, f.checkpoint.empty() ? f.out + ".ckpt" : f.checkpoint};
+}
+
+// Refuse before hours of work, not after.
+void check_outputs(const TrainFlags& f, const Outputs& outputs) {
+  check_output_file(outputs.model, f.force ? Overwrite::kReplace : Overwrite::kRefuse);
+  check_output_file(outputs.checkpoint, Overwrite::kReplace);  // its folder exists
+  if (f.resume && !std::filesystem::exists(outputs.checkpoint)) {
+    throw InputError(outputs.checkpoint.string(), "no checkpoint to resume from");
   }
-  if (!f.resume && std::filesystem::exists(checkpoint) && !f.force) {
-    throw InputError(checkpoint.string(),
+  if (!f.resume && std::filesystem::exists(outputs.checkpoint) && !f.force) {
+    throw InputError(outputs.checkpoint.string(),
                      "a checkpoint of an earlier run exists (pass --resume to continue it, or "
                      "--force to start over)");
   }
-  model::Trainer trainer(config, f.data);
+}
+
+// The trainer, ready to run: the flags and outputs checked (by rank 0 in a group), the corpus
+// loaded and, with --resume, the checkpoint read (every rank reads it: a shared folder).
+std::unique_ptr<model::Trainer> prepare_trainer(const TrainFlags& f, const Outputs& outputs,
+                                                model::DataParallelGroup* group) {
+  const model::TrainerConfig config = config_of(f);
+  if (group == nullptr || group->rank() == 0) check_outputs(f, outputs);
+  auto trainer = std::make_unique<model::Trainer>(config, f.data);
+  trainer->share_work_with(group);
+  if (f.resume) trainer->resume(outputs.checkpoint);
+  return trainer;
+}
+
+// The first part where two fingerprints ("; " and ", " separated) differ.
+std::string first_difference(const std::string& ours, const std::string& theirs) {
+  const auto parts = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+      std::size_t end = text.find_first_of(";,", begin);
+      if (end == std::string::npos) end = text.size();
+      out.push_back(text.substr(begin, end - begin));
+      begin = end + 2;
+    }
+    return out;
+  };
+  const std::vector<std::string> a = parts(ours), b = parts(theirs);
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    if (a[i] == b[i]) continue;
+    if (a[i].starts_with("config:")) {
+      return "its training config differs from rank 0's (give every rank the same flags and "
+             "config file)";
+    }
+    return "its corpus differs from rank 0's (rank 0 '" + a[i] + "', this rank '" + b[i] + "')";
+  }
+  return "its corpus differs from rank 0's";
+}
+
+// Every rank's start-up, agreed before any work: a rank that failed, or that would train
+// another config or corpus than rank 0, ends every rank (rank 0 names it).
+std::unique_ptr<model::Trainer> prepare_trainer_in_group(const TrainFlags& f,
+                                                         const Outputs& outputs,
+                                                         model::DataParallelGroup& group) {
+  std::unique_ptr<model::Trainer> trainer;
+  std::string report;
+  ExitCode code = ExitCode::kOk;
+  try {
+    trainer = prepare_trainer(f, outputs, &group);
+    report = trainer->fingerprint();
+  } catch (const Error& e) {
+    code = e.exit_code();
+    report = e.what();
+  }
+  const double mine = static_cast<double>(code);
+  const std::vector<double> codes = group.all_gather(std::span<const double>(&mine, 1));
+  const std::vector<std::string> reports = group.all_gather_strings(report);
+  const bool here = group.rank() == 0;
+  for (std::size_t r = 0; r < codes.size(); ++r) {
+    if (codes[r] != 0) {
+      throw GroupError(static_cast<ExitCode>(static_cast<int>(codes[r])),
+                       "rank " + std::to_string(r) + ": " + reports[r], here);
+    }
+  }
+  for (std::size_t r = 1; r < reports.size(); ++r) {
+    if (reports[r] != reports[0]) {
+      throw GroupError(
+          ExitCode::kBadInput,
+          "rank " + std::to_string(r) + ": " + first_difference(reports[0], reports[r]), here);
+    }
+  }
+  return trainer;
+}
+
+void train(const TrainFlags& f, model::DataParallelGroup* group) {
+  const Outputs outputs = outputs_of(f);
+  const std::unique_ptr<model::Trainer> trainer = group != nullptr
+                                                      ? prepare_trainer_in_group(f, outputs, *group)
+                                                      : prepare_trainer(f, outputs, nullptr);
+  const bool writes = group == nullptr || group->rank() == 0;
   if (f.resume) {
-    trainer.resume(checkpoint);
-    log_info("resumed from ", checkpoint.string(), " after epoch ", trainer.history().size());
+    log_info("resumed from ", outputs.checkpoint.string(), " after epoch ",
+             trainer->history().size());
   }
   // One bar per epoch: samples done (a resumed epoch starts part-way), samples/s, stage T,
-  // running train loss and the last validation loss.
+  // running train loss and the last validation loss. Only the writing rank shows it.
   std::unique_ptr<ProgressBar> bar;
   std::int64_t shown = 0;
   double last_validation = NAN;
   model::TrainerCallbacks callbacks;
-  callbacks.on_batch = [&](const model::BatchProgress& p) {
-    if (!bar) {
-      bar = std::make_unique<ProgressBar>("epoch " + std::to_string(p.epoch),
-                                          static_cast<std::size_t>(p.samples_total));
-      shown = p.samples_done;  // counted from here, so a resumed epoch's rate is right
-    }
-    std::ostringstream status;
-    status << "T " << p.stage_frames << "  train " << std::fixed << std::setprecision(3)
-           << p.train_loss;
-    if (!std::isnan(last_validation)) status << "  val " << last_validation;
-    bar->set_status(status.str());
-    bar->advance(static_cast<std::size_t>(p.samples_done - shown));
-    shown = p.samples_done;
-  };
-  callbacks.on_epoch = [&](const model::EpochReport& r) {
-    if (bar) bar->finish();
-    bar.reset();
-    last_validation = r.validation_loss;
-    log_info(epoch_line(r));
-  };
+  if (writes) {
+    callbacks.on_batch = [&](const model::BatchProgress& p) {
+      if (!bar) {
+        bar = std::make_unique<ProgressBar>("epoch " + std::to_string(p.epoch),
+                                            static_cast<std::size_t>(p.samples_total));
+        shown = p.samples_done;  // counted from here, so a resumed epoch's rate is right
+      }
+      std::ostringstream status;
+      status << "T " << p.stage_frames << "  train " << std::fixed << std::setprecision(3)
+             << p.train_loss;
+      if (!std::isnan(last_validation)) status << "  val " << last_validation;
+      bar->set_status(status.str());
+      bar->advance(static_cast<std::size_t>(p.samples_done - shown));
+      shown = p.samples_done;
+    };
+    callbacks.on_epoch = [&](const model::EpochReport& r) {
+      if (bar) bar->finish();
+      bar.reset();
+      last_validation = r.validation_loss;
+      log_info(epoch_line(r));
+    };
+  }
   StopOnSignal signals;
   std::optional<model::TrainedModel> trained =
-      trainer.run(callbacks, checkpoint, &StopOnSignal::flag());
+      trainer->run(callbacks, outputs.checkpoint, &StopOnSignal::flag());
   if (bar) bar->finish();
   if (!trained) {
-    throw RuntimeError("jl2p train", "interrupted; the state is in " + checkpoint.string() +
-                                         " (continue with the same command and --resume)");
+    const std::string message = "jl2p train: interrupted; the state is in " +
+                                outputs.checkpoint.string() +
+                                " (continue with the same command and --resume)";
+    if (group != nullptr) throw GroupError(ExitCode::kRuntimeFailure, message, writes);
+    throw RuntimeError(message);
   }
+  if (group != nullptr && writes) {
+    double seconds = 0;
+    for (const model::EpochReport& r : trainer->history()) seconds += r.seconds;
+    log_info("data-parallel: ", group->size(), " ranks x ", trainer->config().threads,
+             " threads; summing the gradients took ", format_number(group->communication_seconds()),
+             " s of ", format_number(seconds), " s (rank 0)");
+  }
+  if (!writes) return;
   nlohmann::json info = nlohmann::json::parse(trained->training_json);
   info["command"] = command_line_of(f);
+  if (group != nullptr) info["ranks"] = group->size();
   trained->training_json = info.dump();
-  trained->save(out, f.force ? Overwrite::kReplace : Overwrite::kRefuse);
-  std::filesystem::remove(checkpoint);
-  log_info("wrote ", out.string(), " (", trainer.history().size(), " epochs, ",
+  trained->save(outputs.model, f.force ? Overwrite::kReplace : Overwrite::kRefuse);
+  std::filesystem::remove(outputs.checkpoint);
+  log_info("wrote ", outputs.model.string(), " (", trainer->history().size(), " epochs, ",
            trained->trainable_parameter_count(), " weights)");
+}
+
+void run_training(const TrainFlags& f) {
+  const std::unique_ptr<model::DataParallelGroup> group = join_training_job();
+  if (group == nullptr) return train(f, nullptr);
+  if (group->rank() != 0) set_log_level(LogLevel::kOff);  // rank 0 speaks for the job
+  try {
+    train(f, group.get());
+  } catch (const GroupError& e) {
+    // Every rank met it: rank 0 prints it, and no rank ends before that line is out (mpirun
+    // ends the job when the first rank exits non-zero).
+    if (group->rank() == 0) std::cerr << "jl2p: error: " << printable(e.what()) << std::endl;
+    group->any(false);
+    throw GroupError(e.exit_code(), e.what(), false);
+  } catch (const Error& e) {
+    // This rank's alone (a write error, say): the others would wait for it forever.
+    std::cerr << "jl2p: error: rank " << group->rank() << ": " << printable(e.what()) << "\n";
+    abort_training_job(*group, static_cast<int>(e.exit_code()));
+    throw;
+  }
 }
 
 }  // namespace

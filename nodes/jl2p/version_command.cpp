@@ -4,6 +4,7 @@
 
 #include "command_registry.hpp"
 #include "jl2p/util/data_dir.hpp"
+#include "mpi_training_group.hpp"
 
 namespace jl2p::cli {
 
@@ -20,6 +21,7 @@ void register_version_command(CommandRegistry& registry) {
 #else
     std::cout << "rosbag output (run --bag): not built (librosbag was not found at build time)\n";
 #endif
+    std::cout << "data-parallel training (mpirun -np N jl2p train): " << mpi_support() << "\n";
     // The defaults (model, robots, skeletons) come from here (jl2p/util/data_dir.hpp).
     std::cout << "shipped files: " << describe_data_dir() << "\n";
   });

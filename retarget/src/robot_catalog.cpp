@@ -25,6 +25,12 @@ std::vector<std::filesystem::path> robot_search_dirs() {
   return dirs;
 }
 
+std::string describe_robot_search_dirs() {
+  std::vector<std::string> dirs;
+  for (const auto& dir : robot_search_dirs()) dirs.push_back(dir.string());
+  return join(dirs);
+}
+
 std::vector<std::string> known_robots() {
   std::set<std::string> names;
   for (const auto& dir : robot_search_dirs()) {
@@ -55,10 +61,8 @@ std::filesystem::path resolve_robot_mapping(const std::string& robot, const std:
   }
   const std::string list = join(known_robots());
   if (list.empty()) {  // say where: an installed jl2p without its share folder, say
-    std::vector<std::string> dirs;
-    for (const auto& dir : robot_search_dirs()) dirs.push_back(dir.string());
-    throw InputError(where, "unknown robot '" + robot + "' (no robots found in " + join(dirs) +
-                                "; give a mapping .yaml file)");
+    throw InputError(where, "unknown robot '" + robot + "' (no robots found in " +
+                                describe_robot_search_dirs() + "; give a mapping .yaml file)");
   }
   throw InputError(
       where, "unknown robot '" + robot + "' (known: " + list + "; or give a mapping .yaml file)");

@@ -394,6 +394,9 @@ struct Trainer::State {
   SplitData train, validation;
   std::vector<std::int32_t> validation_order;
   std::string corpus_fingerprint;
+  std::string corpus_content;          // checksums of the corpus's features and sentences
+  DataParallelGroup* group = nullptr;  // not owned; nullptr: alone
+  bool writes() const { return group == nullptr || group->rank() == 0; }
   std::shared_ptr<const Jl2pModel> network;  // the config's model kind: one of the two
   std::shared_ptr<const SequenceModel> sequence;
   double min_duration_s = 0, max_duration_s = 0;  // of the training motions
@@ -459,6 +462,22 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
                          std::to_string(s.train_split.vocabulary.size()) + " " +
                          std::to_string(validation_split.frame_count());
 
+  const auto checksum = [](const auto& values) {
+    return std::to_string(crc32_of(std::string_view(reinterpret_cast<const char*>(values.data()),
+                                                    values.size() * sizeof(values[0]))));
+  };
+  std::vector<std::int32_t> tokens;  // every sentence's length, then its tokens
+  const std::initializer_list<const DatasetSplit*> splits = {&s.train_split, &validation_split};
+  for (const DatasetSplit* split : splits) {
+    for (const DatasetSentence& sentence : split->sentences) {
+      tokens.push_back(static_cast<std::int32_t>(sentence.tokens.size()));
+      tokens.insert(tokens.end(), sentence.tokens.begin(), sentence.tokens.end());
+    }
+  }
+  s.corpus_content = "train features " + checksum(s.train_split.features) +
+                     ", validation features " + checksum(validation_split.features) +
+                     ", sentences " + checksum(tokens);
+
   Jl2pConfig net;
   net.vocabulary_size = static_cast<Index>(s.train_split.vocabulary.size());
   net.embedding_dim = s.config.embedding_dim;
@@ -512,8 +531,27 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
 
 Trainer::~Trainer() = default;
 
+void Trainer::share_work_with(DataParallelGroup* group) {
+  if (group != nullptr && group->size() > state_->config.batch_size) {
+    throw InputError("jl2p train", std::to_string(group->size()) + " ranks for a batch of " +
+                                       std::to_string(state_->config.batch_size) +
+                                       " samples: each rank needs at least one (use fewer ranks "
+                                       "or a larger batch_size)");
+  }
+  state_->group = group;
+}
+
+std::string Trainer::fingerprint() const {
+  return "config: " + config_fingerprint(state_->config) +
+         "; corpus: " + state_->corpus_fingerprint + ", " + state_->corpus_content;
+}
+
 const std::vector<EpochReport>& Trainer::history() const {
   return state_->history;
+}
+
+const TrainerConfig& Trainer::config() const {
+  return state_->config;
 }
 
 void Trainer::State::write_checkpoint(const std::filesystem::path& path) const {
@@ -583,6 +621,8 @@ void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
   finished = r.get<std::uint8_t>("finished") != 0;
   order = r.get_array<std::int32_t>("sample order");
   next_sample = r.get<std::uint64_t>("next sample");
+  // Written between epochs (no order yet), earlier versions kept the last epoch's count here.
+  if (order.empty()) next_sample = 0;
   epoch_loss = r.get<double>("epoch loss");
   epoch_gradient_norm_sum = r.get<double>("epoch gradient norm sum");
   epoch_gradient_norm_max = r.get<double>("epoch gradient norm max");
@@ -650,9 +690,14 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
       fill_batch(data, order, steps, batch);
     }
   };
-  const auto stopped = [&] { return stop != nullptr && stop->load(); };
+  gradients.share_work_with(s.group);
+  // A stop asked of any rank stops every rank at the same batch.
+  const auto stopped = [&] {
+    const bool mine = stop != nullptr && stop->load();
+    return s.group != nullptr ? s.group->any(mine) : mine;
+  };
   const auto save = [&] {
-    if (!checkpoint.empty()) s.write_checkpoint(checkpoint);
+    if (!checkpoint.empty() && s.writes()) s.write_checkpoint(checkpoint);
   };
   using Clock = std::chrono::steady_clock;
 
@@ -686,9 +731,13 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
                      : ((s.rng() >> 63) != 0 ? EncoderPath::kSentence : EncoderPath::kPose);
       const float loss = gradients.compute(s.weights, batch, path, phase.loss, s.grads);
       if (!std::isfinite(loss)) {
-        throw RuntimeError("training", "the loss became " + std::to_string(loss) + " in epoch " +
-                                           std::to_string(s.epoch + 1) +
-                                           "; lower learning_rate or set clip_norm");
+        const std::string message = "training: the loss became " + std::to_string(loss) +
+                                    " in epoch " + std::to_string(s.epoch + 1) +
+                                    "; lower learning_rate or set clip_norm";
+        // Every rank sums the same loss, so every rank stops here.
+        if (s.group != nullptr)
+          throw GroupError(ExitCode::kRuntimeFailure, message, s.group->rank() == 0);
+        throw RuntimeError(message);
       }
       const double gradient_norm = c.clip_norm > 0 ? nn::clip_gradient_norm(s.grads, c.clip_norm)
                                                    : nn::gradient_norm(s.grads);
@@ -717,6 +766,9 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
     }
     validation_loss /= static_cast<double>(s.validation_order.size());
     s.epoch_seconds += std::chrono::duration<double>(Clock::now() - validation_started).count();
+    if (s.group != nullptr) {  // rank 0's time, so the time budget ends every rank's phase alike
+      s.epoch_seconds = s.group->all_gather(std::span<const double>(&s.epoch_seconds, 1)).front();
+    }
     s.total_seconds += s.epoch_seconds;
 
     ++s.epoch;
@@ -769,7 +821,8 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
         if (++s.phase == s.phases.size()) s.finished = true;
       }
     }
-    s.order.clear();
+    s.order.clear();  // between epochs: the next one shuffles anew
+    s.next_sample = 0;
     s.history.push_back(report);
     save();
     if (callbacks.on_epoch) callbacks.on_epoch(report);

@@ -6,6 +6,8 @@
 #include <exception>
 #include <string>
 #include <thread>
+#include <type_traits>
+#include <utility>
 
 #include "jl2p/nn/allocator.hpp"
 #include "jl2p/util/error.hpp"
@@ -153,18 +155,63 @@ Scalar ParallelGradients<Scalar>::evaluate(const ParameterBuffer<Scalar>& params
 }
 
 template <typename Scalar>
+void ParallelGradients<Scalar>::share_work_with(DataParallelGroup* group) {
+  if (group != nullptr && !std::is_same_v<Scalar, float>)
+    throw InputError("data-parallel training", "shares float gradients only");
+  group_ = group;
+}
+
+template <typename Scalar>
+bool ParallelGradients<Scalar>::shapes_fit(const TrainingBatch<Scalar>& batch) const {
+  const Index B = batch.batch_size();
+  return B > 0 && batch.poses.cols() == frames_per_sample(batch) * B &&
+         (sequence_ == nullptr || static_cast<Index>(batch.durations_s.size()) == B);
+}
+
+template <typename Scalar>
+void ParallelGradients<Scalar>::prepare_slice(Worker& w, const TrainingBatch<Scalar>& batch,
+                                              Index begin, Index end) const {
+  const Index B = batch.batch_size();
+  const Index n = end - begin;
+  const Index frames = frames_per_sample(batch);
+  w.slice.steps = batch.steps;
+  w.slice.fps = batch.fps;
+  w.slice.sentences.assign(batch.sentences.begin() + begin, batch.sentences.begin() + end);
+  w.slice.durations_s.clear();
+  if (!batch.durations_s.empty()) {
+    w.slice.durations_s.assign(batch.durations_s.begin() + begin, batch.durations_s.begin() + end);
+  }
+  w.slice.poses.resize(batch.poses.rows(), frames * n);
+  for (Index t = 0; t < frames; ++t) {
+    w.slice.poses.middleCols(t * n, n) = batch.poses.middleCols(t * B + begin, n);
+  }
+}
+
+template <typename Scalar>
+void ParallelGradients<Scalar>::compute_slice(Worker& w, const ParameterBuffer<Scalar>& params,
+                                              const TrainingBatch<Scalar>& batch, Index k,
+                                              Index slices, EncoderPath path, nn::LossKind loss,
+                                              ParameterBuffer<Scalar>* grads) const {
+  const Index B = batch.batch_size();
+  prepare_slice(w, batch, B * k / slices, B * (k + 1) / slices);
+  if (grads != nullptr && w.grads.size() != grads->size()) {
+    w.grads = ParameterBuffer<Scalar>(grads->shared_layout());  // first use: allocate
+  }
+  w.loss =
+      slice_loss(params, w.slice, path, loss, w.workspace, grads != nullptr ? &w.grads : nullptr);
+}
+
+template <typename Scalar>
 Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
                                       const TrainingBatch<Scalar>& batch, EncoderPath path,
                                       nn::LossKind loss, ParameterBuffer<Scalar>* grads) {
   const Index B = batch.batch_size();
+  if (group_ != nullptr && group_->size() > 1 && shapes_fit(batch)) {
+    return run_shared(params, batch, path, loss, grads);
+  }
   const Index slices = std::min<Index>(static_cast<Index>(workers_.size()), std::max<Index>(B, 1));
-  // JL2P compares `steps` frames per sample; the sequence model is given one more.
-  const Index frames = sequence_ != nullptr ? batch.steps + 1 : batch.steps;
-  const bool shapes_fit =
-      B > 0 && batch.poses.cols() == frames * B &&
-      (sequence_ == nullptr || static_cast<Index>(batch.durations_s.size()) == B);
-  if (slices <= 1 || !shapes_fit) {
-    // One slice, or a mismatch that the loss reports with its full message.
+  if (slices <= 1 || !shapes_fit(batch)) {
+    // One slice, or a mismatch that the loss reports with its full message (on every rank).
     return slice_loss(params, batch, path, loss, workers_[0]->workspace, grads);
   }
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(slices));
@@ -173,25 +220,7 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
   const auto run = [&](Index k) {
     Worker& w = *workers_[static_cast<std::size_t>(k)];
     try {
-      const Index begin = B * k / slices;
-      const Index end = B * (k + 1) / slices;
-      const Index n = end - begin;
-      w.slice.steps = batch.steps;
-      w.slice.fps = batch.fps;
-      w.slice.sentences.assign(batch.sentences.begin() + begin, batch.sentences.begin() + end);
-      if (!batch.durations_s.empty()) {
-        w.slice.durations_s.assign(batch.durations_s.begin() + begin,
-                                   batch.durations_s.begin() + end);
-      }
-      w.slice.poses.resize(batch.poses.rows(), frames * n);
-      for (Index t = 0; t < frames; ++t) {
-        w.slice.poses.middleCols(t * n, n) = batch.poses.middleCols(t * B + begin, n);
-      }
-      if (grads != nullptr && w.grads.size() != grads->size()) {
-        w.grads = ParameterBuffer<Scalar>(grads->shared_layout());  // first use: allocate
-      }
-      w.loss = slice_loss(params, w.slice, path, loss, w.workspace,
-                          grads != nullptr ? &w.grads : nullptr);
+      compute_slice(w, params, batch, k, slices, path, loss, grads);
     } catch (...) {
       errors[static_cast<std::size_t>(k)] = std::current_exception();
     }
@@ -232,6 +261,109 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
   }
   Scalar total = 0;
   for (Index k = 0; k < slices; ++k) total += workers_[static_cast<std::size_t>(k)]->loss;
+  return total;
+}
+
+namespace {
+
+// The exit code and message of a caught exception.
+std::pair<ExitCode, std::string> describe(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const Error& e) {
+    return {e.exit_code(), e.what()};
+  } catch (const std::exception& e) {
+    return {ExitCode::kRuntimeFailure, std::string("internal error: ") + e.what()};
+  } catch (...) {
+    return {ExitCode::kRuntimeFailure, "internal error"};
+  }
+}
+
+}  // namespace
+
+template <typename Scalar>
+Scalar ParallelGradients<Scalar>::run_shared(const ParameterBuffer<Scalar>& params,
+                                             const TrainingBatch<Scalar>& batch, EncoderPath path,
+                                             nn::LossKind loss, ParameterBuffer<Scalar>* grads) {
+  DataParallelGroup& group = *group_;
+  const Index B = batch.batch_size();
+  const Index per_rank = threads();
+  const Index ranks = group.size();
+  // Slice k is samples [B k / S, B (k + 1) / S), as in one process with S threads; rank r
+  // computes slices r * per_rank onwards (a short batch leaves the last ranks fewer or none).
+  const Index slices = std::min<Index>(ranks * per_rank, B);
+  std::vector<int> slices_per_rank(static_cast<std::size_t>(ranks));
+  for (Index r = 0; r < ranks; ++r) {
+    slices_per_rank[static_cast<std::size_t>(r)] =
+        static_cast<int>(std::clamp<Index>(slices - r * per_rank, 0, per_rank));
+  }
+  const Index first = std::min<Index>(group.rank() * per_rank, slices);
+  const Index mine = slices_per_rank[static_cast<std::size_t>(group.rank())];
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(mine));
+  const auto compute = [&](Index j) {
+    Worker& w = *workers_[static_cast<std::size_t>(j)];
+    try {
+      compute_slice(w, params, batch, first + j, slices, path, loss, grads);
+    } catch (...) {
+      errors[static_cast<std::size_t>(j)] = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (Index j = 1; j < mine; ++j) {
+      try {
+        pool.emplace_back(compute, j);
+      } catch (...) {
+        errors[static_cast<std::size_t>(j)] = std::current_exception();
+      }
+    }
+    if (mine > 0) compute(0);
+  }
+  // Every slice's loss and each rank's failure (its exit code, 0: none), on every rank.
+  std::vector<double> report(static_cast<std::size_t>(per_rank + 1), 0.0);
+  std::string failure;
+  for (Index j = 0; j < mine; ++j) {
+    const std::exception_ptr& error = errors[static_cast<std::size_t>(j)];
+    if (error && failure.empty()) {
+      const auto [code, message] = describe(error);
+      report[static_cast<std::size_t>(per_rank)] = static_cast<double>(code);
+      failure = message;
+    }
+    report[static_cast<std::size_t>(j)] = workers_[static_cast<std::size_t>(j)]->loss;
+  }
+  const std::vector<double> all = group.all_gather(report);
+  const auto at = [&](Index r, Index j) {
+    return all[static_cast<std::size_t>(r * (per_rank + 1) + j)];
+  };
+  bool failed = false;
+  for (Index r = 0; r < ranks; ++r) failed = failed || at(r, per_rank) != 0;
+  if (failed) {  // every rank ends here with the first failing rank's error
+    const std::vector<std::string> messages = group.all_gather_strings(failure);
+    for (Index r = 0; r < ranks; ++r) {
+      if (at(r, per_rank) == 0) continue;
+      throw GroupError(static_cast<ExitCode>(static_cast<int>(at(r, per_rank))),
+                       "rank " + std::to_string(r) + ": " + messages[static_cast<std::size_t>(r)],
+                       group.rank() == 0);
+    }
+  }
+  if (grads != nullptr) {
+    if constexpr (std::is_same_v<Scalar, float>) {
+      std::vector<std::span<const float>> own;
+      for (Index j = 0; j < mine; ++j) {
+        const ParameterBuffer<Scalar>& g = workers_[static_cast<std::size_t>(j)]->grads;
+        own.emplace_back(g.flat().data(), static_cast<std::size_t>(g.size()));
+      }
+      group.sum_slices_in_order(
+          own, slices_per_rank,
+          std::span<float>(grads->flat().data(), static_cast<std::size_t>(grads->size())));
+    }
+  }
+  // The slices' losses in slice order, as one process adds them.
+  Scalar total = 0;
+  for (Index r = 0; r < ranks; ++r) {
+    for (Index j = 0; j < slices_per_rank[static_cast<std::size_t>(r)]; ++j)
+      total += static_cast<Scalar>(at(r, j));
+  }
   return total;
 }
 

@@ -149,6 +149,27 @@ TEST_F(TrainerTest, AnInterruptedRunResumesBitForBit) {
   }
 }
 
+// A crash (a kill, a power cut) leaves the checkpoint of the last finished epoch: it resumes too.
+TEST_F(TrainerTest, TheCheckpointBetweenEpochsResumesBitForBit) {
+  const TrainerConfig c = tiny_config();
+  const std::filesystem::path checkpoint = dir() / "between.ckpt";
+  const std::filesystem::path after_first = dir() / "after_first_epoch.ckpt";
+  TrainerCallbacks callbacks;
+  callbacks.on_epoch = [&](const EpochReport& report) {
+    if (report.epoch == 1) std::filesystem::copy_file(checkpoint, after_first);
+  };
+  Trainer uninterrupted(c, corpus());
+  const auto expected = uninterrupted.run(callbacks, checkpoint, nullptr);
+  ASSERT_TRUE(expected);
+  ASSERT_TRUE(std::filesystem::exists(after_first));
+  Trainer resumed(c, corpus());
+  resumed.resume(after_first);
+  EXPECT_EQ(resumed.history().size(), 1u);
+  const auto result = resumed.run({}, {}, nullptr);
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->weights.flat(), expected->weights.flat());
+}
+
 TEST_F(TrainerTest, ReportsTheGradientNormBeforeClipping) {
   TrainerConfig c = tiny_config();
   c.max_epochs = 1;

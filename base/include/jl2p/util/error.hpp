@@ -43,6 +43,19 @@ class RuntimeError : public Error {
       : Error(ExitCode::kRuntimeFailure, where + ": " + message) {}
 };
 
+// An error every process of a data-parallel training run (jl2p/model/data_parallel.hpp) met at
+// the same point: the process that reports it (rank 0) prints the one line, the others end with
+// the same exit code and print nothing.
+class GroupError : public Error {
+ public:
+  GroupError(ExitCode code, const std::string& message, bool reported_here)
+      : Error(code, message), reported_here_(reported_here) {}
+  bool reported_here() const { return reported_here_; }
+
+ private:
+  bool reported_here_;
+};
+
 // "path: strerror(errno)" for a failed system call on a file, as a RuntimeError.
 [[noreturn]] void throw_system_error(const std::filesystem::path& path, const std::string& action,
                                      int errno_value);

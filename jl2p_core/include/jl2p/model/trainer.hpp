@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "jl2p/model/data_parallel.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/motion/features.hpp"
 #include "jl2p/nn/loss.hpp"
@@ -113,7 +114,9 @@ struct TrainerCallbacks {
 // Trains on a corpus folder (jl2p/data/corpus.hpp: train.jl2pds, val.jl2pds, normaliser).
 // With a checkpoint path, the full state (weights, best weights, Adam, RNG, schedule position)
 // is written atomically after every epoch and when `stop` becomes true; resume() continues
-// from it bit-for-bit. Returns the trained model (best validation weights of the last stage),
+// from it bit-for-bit. Shared with a group, each rank holds the whole state and takes the
+// same decisions; the stop is agreed by all ranks at each batch, and the epoch times and the
+// time budget are rank 0's. Returns the trained model (best validation weights of the last stage),
 // or nothing when `stop` ended the run early (after writing the checkpoint).
 class Trainer {
  public:
@@ -125,10 +128,19 @@ class Trainer {
   // Continues from a checkpoint this trainer's config and corpus wrote; InputError if the
   // file is damaged or was made with another config or corpus.
   void resume(const std::filesystem::path& checkpoint);
+  // Data-parallel training (jl2p/model/data_parallel.hpp): from now on this trainer is one rank
+  // of `group` (not owned; nullptr: alone). Every rank must run the same config on the same
+  // corpus (compare fingerprint()); only rank 0 writes the checkpoint. InputError if the group
+  // has more ranks than a batch has samples.
+  void share_work_with(DataParallelGroup* group);
+  // The config and corpus this trainer trains, content included, as text: ranks that print the
+  // same train the same.
+  std::string fingerprint() const;
   std::optional<TrainedModel> run(const TrainerCallbacks& callbacks,
                                   const std::filesystem::path& checkpoint,
                                   const std::atomic<bool>* stop);
   const std::vector<EpochReport>& history() const;
+  const TrainerConfig& config() const;
 
  private:
   struct State;

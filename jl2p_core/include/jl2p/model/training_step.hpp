@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "jl2p/model/data_parallel.hpp"
 #include "jl2p/model/jl2p_model.hpp"
 #include "jl2p/model/sequence_model.hpp"
 #include "jl2p/nn/loss.hpp"
@@ -74,6 +75,8 @@ Scalar batch_loss(const Jl2pModel& model, const ParameterBuffer<Scalar>& params,
 // samples, each thread computes its slice's loss and gradient in its own buffers, and the
 // slices are summed in slice order, so the result is the same on every run for a given thread
 // count (and equal to the single-thread result up to float rounding).
+// Shared with a DataParallelGroup, the batch is cut into ranks x threads slices instead, this
+// process computes its own and the group sums them in the same order.
 // Constructing one calls nn::keep_freed_memory_for_reuse() (a process-wide malloc setting).
 template <typename Scalar>
 class ParallelGradients {
@@ -84,6 +87,9 @@ class ParallelGradients {
   ParallelGradients(const SequenceModel& model, double duration_weight, int threads)
       : ParallelGradients(nullptr, &model, duration_weight, threads) {}
   int threads() const { return static_cast<int>(workers_.size()); }
+  // From now on every batch is shared with the group's other ranks (float only; nullptr: this
+  // process alone). Every rank must then call compute and evaluate with the same batches.
+  void share_work_with(DataParallelGroup* group);
 
   // Returns the summed loss and sets `grads` to its gradient.
   Scalar compute(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
@@ -105,6 +111,23 @@ class ParallelGradients {
   Scalar run(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
              EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>* grads);
 
+  // This process's slices of the batch, summed by the group.
+  Scalar run_shared(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
+                    EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>* grads);
+  // Copies samples [begin, end) of the batch into the worker's slice.
+  void prepare_slice(Worker& worker, const TrainingBatch<Scalar>& batch, Index begin,
+                     Index end) const;
+  // Frames per sample: JL2P compares `steps`; the sequence model is given one more.
+  Index frames_per_sample(const TrainingBatch<Scalar>& batch) const {
+    return sequence_ != nullptr ? batch.steps + 1 : batch.steps;
+  }
+  bool shapes_fit(const TrainingBatch<Scalar>& batch) const;
+  // Slice k of `slices` into the worker: its loss in w.loss, its gradient in w.grads (if
+  // grads is not null).
+  void compute_slice(Worker& worker, const ParameterBuffer<Scalar>& params,
+                     const TrainingBatch<Scalar>& batch, Index k, Index slices, EncoderPath path,
+                     nn::LossKind loss, ParameterBuffer<Scalar>* grads) const;
+
   Scalar slice_loss(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
                     EncoderPath path, nn::LossKind loss, ModelWorkspace<Scalar>& workspace,
                     ParameterBuffer<Scalar>* grads) const;
@@ -113,6 +136,7 @@ class ParallelGradients {
   const SequenceModel* sequence_ = nullptr;
   double duration_weight_ = 0;
   std::vector<std::unique_ptr<Worker>> workers_;
+  DataParallelGroup* group_ = nullptr;  // not owned
 };
 
 }  // namespace jl2p::model

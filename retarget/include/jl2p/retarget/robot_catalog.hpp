@@ -15,6 +15,8 @@
 namespace jl2p {
 
 std::vector<std::filesystem::path> robot_search_dirs();
+// The search directories as one comma-separated line, for errors that found no robot.
+std::string describe_robot_search_dirs();
 // The robot names (NAME of NAME_mapping.yaml) found in the search directories, sorted.
 std::vector<std::string> known_robots();
 // The mapping file for `robot`; InputError naming `where` and listing the known robots.
