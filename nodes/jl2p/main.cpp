@@ -10,6 +10,7 @@
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/utf8.hpp"
+#include "mpi_training_group.hpp"
 
 namespace {
 
@@ -73,6 +74,16 @@ int main(int argc, char** argv) {
     jl2p::set_log_level(verbose ? jl2p::LogLevel::kDebug
                         : quiet ? jl2p::LogLevel::kWarn
                                 : jl2p::parse_log_level(log_level));
+    // Under mpirun only `jl2p train` shares its work; any other command would run N times over
+    // the same files.
+    const std::string command = chosen_command_path(app);
+    if (const long ranks = jl2p::cli::launched_rank_count();
+        ranks > 1 && command != "jl2p train" && command != "jl2p version") {
+      std::cerr << kErrorPrefix << command << ": started by mpirun with " << ranks
+                << " ranks; only 'jl2p train' shares its work over ranks (run this command in one "
+                   "process)\n";
+      return static_cast<int>(jl2p::ExitCode::kBadInput);
+    }
     const auto* action = registry.chosen();
     if (action == nullptr) {
       std::cerr << kErrorPrefix << "no command given (see 'jl2p --help')\n";

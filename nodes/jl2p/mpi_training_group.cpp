@@ -14,14 +14,6 @@
 namespace jl2p::cli {
 namespace {
 
-// The rank count mpirun gave this process (OpenMPI, then MPICH/Hydra's PMI), 0 if none.
-long launcher_rank_count() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
-    if (const char* value = std::getenv(name)) return std::strtol(value, nullptr, 10);
-  }
-  return 0;
-}
-
 #ifdef JL2P_HAVE_MPI
 
 // MPI counts and offsets are ints.
@@ -140,6 +132,13 @@ class MpiTrainingGroup final : public model::DataParallelGroup {
 
 }  // namespace
 
+long launched_rank_count() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {  // Open MPI, MPICH (Hydra)
+    if (const char* value = std::getenv(name)) return std::strtol(value, nullptr, 10);
+  }
+  return 0;
+}
+
 std::string mpi_support() {
 #ifdef JL2P_HAVE_MPI
   char version[MPI_MAX_LIBRARY_VERSION_STRING];
@@ -153,7 +152,7 @@ std::string mpi_support() {
 }
 
 std::unique_ptr<model::DataParallelGroup> join_training_job() {
-  const long ranks = launcher_rank_count();
+  const long ranks = launched_rank_count();
   if (ranks <= 1) return nullptr;
 #ifdef JL2P_HAVE_MPI
   return std::make_unique<MpiTrainingGroup>();

@@ -10,6 +10,10 @@
 
 namespace jl2p::cli {
 
+// The rank count mpirun started this process with (Open MPI's or MPICH's environment), 0 when
+// not started by mpirun.
+long launched_rank_count();
+
 // What `jl2p version` says: "built (Open MPI v4.1.4)" or "not built (...)".
 std::string mpi_support();
 

@@ -114,29 +114,37 @@ std::unique_ptr<model::Trainer> prepare_trainer(const TrainFlags& f, const Outpu
   return trainer;
 }
 
-// The first part where two fingerprints ("; " and ", " separated) differ.
+std::vector<std::string> split_on(const std::string& text, const std::string& separator) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = text.find(separator, begin);
+    parts.push_back(text.substr(begin, end - begin));
+    if (end == std::string::npos) return parts;
+    begin = end + separator.size();
+  }
+}
+
+// What differs between rank 0's trainer fingerprint and another rank's (model::Trainer::
+// fingerprint: "config: k v, ...; corpus: ...; state: ..."), naming the first item that does.
 std::string first_difference(const std::string& ours, const std::string& theirs) {
-  const auto parts = [](const std::string& text) {
-    std::vector<std::string> out;
-    std::size_t begin = 0;
-    while (begin <= text.size()) {
-      std::size_t end = text.find_first_of(";,", begin);
-      if (end == std::string::npos) end = text.size();
-      out.push_back(text.substr(begin, end - begin));
-      begin = end + 2;
-    }
-    return out;
-  };
-  const std::vector<std::string> a = parts(ours), b = parts(theirs);
+  const std::vector<std::string> a = split_on(ours, "; "), b = split_on(theirs, "; ");
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
     if (a[i] == b[i]) continue;
-    if (a[i].starts_with("config:")) {
-      return "its training config differs from rank 0's (give every rank the same flags and "
-             "config file)";
-    }
-    return "its corpus differs from rank 0's (rank 0 '" + a[i] + "', this rank '" + b[i] + "')";
+    const std::string section = a[i].substr(0, a[i].find(": "));
+    const std::vector<std::string> x = split_on(a[i].substr(section.size() + 2), ", ");
+    const std::vector<std::string> y = split_on(b[i].substr(b[i].find(": ") + 2), ", ");
+    std::size_t k = 0;
+    while (k + 1 < std::min(x.size(), y.size()) && x[k] == y[k]) ++k;
+    const std::string what = section == "config"   ? "training config (give every rank the same "
+                                                     "flags and config file)"
+                             : section == "corpus" ? "corpus (give every rank the same corpus)"
+                                                   : "training state (resume every rank from the "
+                                                     "same checkpoint, or none)";
+    return "its " + what + " differs from rank 0's: rank 0 '" + x[k] + "', this rank '" + y[k] +
+           "'";
   }
-  return "its corpus differs from rank 0's";
+  return "its training differs from rank 0's";
 }
 
 // Every rank's start-up, agreed before any work: a rank that failed, or that would train
@@ -153,6 +161,9 @@ std::unique_ptr<model::Trainer> prepare_trainer_in_group(const TrainFlags& f,
   } catch (const Error& e) {
     code = e.exit_code();
     report = e.what();
+  } catch (const std::exception& e) {  // a filesystem error, say: still every rank's to hear
+    code = ExitCode::kRuntimeFailure;
+    report = std::string("internal error: ") + e.what();
   }
   const double mine = static_cast<double>(code);
   const std::vector<double> codes = group.all_gather(std::span<const double>(&mine, 1));
@@ -257,6 +268,11 @@ void run_training(const TrainFlags& f) {
     // This rank's alone (a write error, say): the others would wait for it forever.
     std::cerr << "jl2p: error: rank " << group->rank() << ": " << printable(e.what()) << "\n";
     abort_training_job(*group, static_cast<int>(e.exit_code()));
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "jl2p: error: rank " << group->rank()
+              << ": internal error: " << printable(e.what()) << "\n";
+    abort_training_job(*group, static_cast<int>(ExitCode::kRuntimeFailure));
     throw;
   }
 }

@@ -91,6 +91,11 @@ class MpiTrainCli : public ::testing::Test {
           run_jl2p({"-q", "data", "synth", "--out", (*dir_ / name).string(), "--count", count});
       ASSERT_EQ(synth.exit_code, 0) << synth.err;
     }
+    // The corpus with another corpus's normaliser: the same features, scaled otherwise.
+    std::filesystem::copy(*dir_ / "corpus", *dir_ / "renormalised");
+    std::filesystem::copy_file(*dir_ / "other" / "normaliser.jl2pnorm",
+                               *dir_ / "renormalised" / "normaliser.jl2pnorm",
+                               std::filesystem::copy_options::overwrite_existing);
 #endif
   }
   static void TearDownTestSuite() {
@@ -205,6 +210,11 @@ TEST_F(MpiTrainCli, MoreRanksThanTheBatchHasSamplesIsOneErrorAndNothingWritten) 
   EXPECT_FALSE(std::filesystem::exists(path("too_many.jl2pmodel.ckpt")));
 }
 
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 // mpirun's MPMD form gives rank 1 other arguments than rank 0.
 testing::ProcessResult train_with_rank1(const std::vector<std::string>& rank0,
                                         const std::vector<std::string>& rank1) {
@@ -224,11 +234,19 @@ TEST_F(MpiTrainCli, RanksThatDisagreeAreNamedByRankZeroAndNothingIsWritten) {
   };
   const std::vector<Case> cases = {
       {train_args("tiny.yaml", "other", "disagree.jl2pmodel", 1),
-       "rank 1: its corpus differs from rank 0's (rank 0 'corpus: "},
+       "rank 1: its corpus (give every rank the same corpus) differs from rank 0's: rank 0 "
+       "'motions "},
       {train_args("tiny.yaml", "corpus", "disagree.jl2pmodel", 2),
-       "rank 1: its training config differs from rank 0's"},
+       "rank 1: its training config (give every rank the same flags and config file) differs "
+       "from rank 0's: rank 0 'threads 1', this rank 'threads 2'"},
+      {concat(train_args("tiny.yaml", "corpus", "disagree.jl2pmodel", 1), {"--max-epochs", "1"}),
+       "rank 0 'max_epochs 3', this rank 'max_epochs 1'"},
+      {train_args("tiny.yaml", "renormalised", "disagree.jl2pmodel", 1), "rank 0 'normaliser "},
       {train_args("tiny.yaml", "no such corpus", "disagree.jl2pmodel", 1),
        "rank 1: " + path("no such corpus").string()},
+      // A path too long for the file system: not one of jl2p's errors, still one line.
+      {train_args("tiny.yaml", std::string(300, 'x'), "disagree.jl2pmodel", 1),
+       "rank 1: internal error: "},
   };
   for (const Case& c : cases) {
     const auto result =
@@ -288,13 +306,8 @@ testing::ProcessResult signal_ranks_once(const std::vector<std::string>& argv,
   return result;
 }
 
-std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-// SIGTERM to every rank (what a user's `pkill -TERM -f "jl2p train"` does): the stop is agreed
-// at one batch, rank 0 writes the checkpoint, and --resume ends with the uninterrupted weights.
+// SIGTERM to one rank (here rank 1, which writes nothing): every rank stops at the same batch,
+// rank 0 writes the checkpoint, and --resume ends with the uninterrupted weights.
 TEST_F(MpiTrainCli, RanksStoppedPartWayResumeToTheWeightsOfAnUninterruptedRun) {
   if (!mpi_built_in()) GTEST_SKIP() << "this jl2p is built without MPI";
   const auto whole = train_on_ranks(2, "slow.yaml", "whole.jl2pmodel", 1);
@@ -302,7 +315,7 @@ TEST_F(MpiTrainCli, RanksStoppedPartWayResumeToTheWeightsOfAnUninterruptedRun) {
   const std::vector<std::string> job =
       concat(mpirun(2), train_args("slow.yaml", "corpus", "stopped.jl2pmodel", 1));
   const auto stopped = signal_ranks_once(job, path("stopped.jl2pmodel.ckpt"),
-                                         path("stopped.jl2pmodel"), {0, 1}, SIGTERM);
+                                         path("stopped.jl2pmodel"), {1}, SIGTERM);
   ASSERT_FALSE(std::filesystem::exists(path("stopped.jl2pmodel")))
       << "the run ended before the signal: make kSlowConfig longer";
   EXPECT_NE(stopped.exit_code, 0);
@@ -329,6 +342,19 @@ TEST_F(MpiTrainCli, ARankThatDiesEndsTheJobAndItsCheckpointResumesAlone) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(model::TrainedModel::load(path("died.jl2pmodel")).training_json.find("\"epochs\":30"),
             std::string::npos);
+}
+
+// Any other command would run once per rank over the same files.
+TEST_F(MpiTrainCli, CommandsOtherThanTrainRefuseToRunOnSeveralRanks) {
+  const std::vector<std::string> argv = concat(
+      mpirun(2),
+      {JL2P_CLI_PATH, "-q", "data", "synth", "--out", path("twice").string(), "--count", "5"});
+  const auto result = testing::run_process(argv);
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("jl2p data synth: started by mpirun with 2 ranks; only 'jl2p train'"),
+            std::string::npos)
+      << result.err;
+  EXPECT_FALSE(std::filesystem::exists(path("twice")));
 }
 
 TEST_F(MpiTrainCli, ABuildWithoutMpiRefusesAJobOfTwoRanks) {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <span>
 #include <sstream>
 
 #include "jl2p/data/corpus.hpp"
@@ -234,6 +235,33 @@ std::string config_fingerprint(const TrainerConfig& c) {
   return out.str();
 }
 
+// CRC-32 of `values`' bytes, as decimal text.
+template <typename Values>
+std::string checksum_of(const Values& values) {
+  return std::to_string(crc32_of(std::string_view(reinterpret_cast<const char*>(values.data()),
+                                                  values.size() * sizeof(values[0]))));
+}
+
+// Every setting of the run, labelled (the checkpoint's config_fingerprint leaves out the ones a
+// resumed run may change): what ranks of one data-parallel run must share.
+std::string describe_config(const TrainerConfig& c) {
+  std::ostringstream out;
+  out << "model " << model_kind_name(c.model) << ", duration_weight " << c.duration_weight
+      << ", hidden_size " << c.hidden_size << ", embedding_dim " << c.embedding_dim
+      << ", sentence_layers " << c.sentence_layers << ", word_vectors '" << c.word_vectors.string()
+      << "', freeze_word_vectors " << c.freeze_word_vectors << ", batch_size " << c.batch_size
+      << ", learning_rate " << c.learning_rate << ", lr_decay " << c.lr_decay << ", clip_norm "
+      << c.clip_norm << ", loss " << loss_name(c.loss) << ", schedule " << schedule_name(c.schedule)
+      << ", window " << c.window << ", pad_last_window " << c.pad_last_window << ", curriculum "
+      << c.curriculum << ", stages";
+  for (Index stage : c.stage_lengths()) out << ' ' << stage;
+  out << ", patience " << c.patience << ", max_stage_epochs " << c.max_stage_epochs
+      << ", max_epochs " << c.max_epochs << ", time_budget_s " << c.time_budget_s
+      << ", max_train_samples " << c.max_train_samples << ", seed " << c.seed << ", threads "
+      << c.threads;
+  return out.str();
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -394,7 +422,7 @@ struct Trainer::State {
   SplitData train, validation;
   std::vector<std::int32_t> validation_order;
   std::string corpus_fingerprint;
-  std::string corpus_content;          // checksums of the corpus's features and sentences
+  std::string corpus_content;          // counts and checksums of the corpus, labelled
   DataParallelGroup* group = nullptr;  // not owned; nullptr: alone
   bool writes() const { return group == nullptr || group->rank() == 0; }
   std::shared_ptr<const Jl2pModel> network;  // the config's model kind: one of the two
@@ -462,10 +490,6 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
                          std::to_string(s.train_split.vocabulary.size()) + " " +
                          std::to_string(validation_split.frame_count());
 
-  const auto checksum = [](const auto& values) {
-    return std::to_string(crc32_of(std::string_view(reinterpret_cast<const char*>(values.data()),
-                                                    values.size() * sizeof(values[0]))));
-  };
   std::vector<std::int32_t> tokens;  // every sentence's length, then its tokens
   const std::initializer_list<const DatasetSplit*> splits = {&s.train_split, &validation_split};
   for (const DatasetSplit* split : splits) {
@@ -474,9 +498,19 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
       tokens.insert(tokens.end(), sentence.tokens.begin(), sentence.tokens.end());
     }
   }
-  s.corpus_content = "train features " + checksum(s.train_split.features) +
-                     ", validation features " + checksum(validation_split.features) +
-                     ", sentences " + checksum(tokens);
+  const auto normaliser_values = [&] {
+    std::vector<double> values(s.normaliser.mean().begin(), s.normaliser.mean().end());
+    values.insert(values.end(), s.normaliser.variance().begin(), s.normaliser.variance().end());
+    return values;
+  }();
+  s.corpus_content = "motions " + std::to_string(s.train_split.motions.size()) + ", sentences " +
+                     std::to_string(s.train_split.sentences.size()) + ", frames " +
+                     std::to_string(s.train_split.frame_count()) + ", words " +
+                     std::to_string(s.train_split.vocabulary.size()) + ", validation frames " +
+                     std::to_string(validation_split.frame_count()) + ", train features " +
+                     checksum_of(s.train_split.features) + ", validation features " +
+                     checksum_of(validation_split.features) + ", sentence tokens " +
+                     checksum_of(tokens) + ", normaliser " + checksum_of(normaliser_values);
 
   Jl2pConfig net;
   net.vocabulary_size = static_cast<Index>(s.train_split.vocabulary.size());
@@ -542,8 +576,13 @@ void Trainer::share_work_with(DataParallelGroup* group) {
 }
 
 std::string Trainer::fingerprint() const {
-  return "config: " + config_fingerprint(state_->config) +
-         "; corpus: " + state_->corpus_fingerprint + ", " + state_->corpus_content;
+  const State& s = *state_;
+  const auto weights = s.weights.flat();
+  return "config: " + describe_config(s.config) + "; corpus: " + s.corpus_content +
+         "; state: epochs done " + std::to_string(s.epoch) + ", next sample " +
+         std::to_string(s.next_sample) + ", weights " +
+         checksum_of(
+             std::span<const float>(weights.data(), static_cast<std::size_t>(weights.size())));
 }
 
 const std::vector<EpochReport>& Trainer::history() const {

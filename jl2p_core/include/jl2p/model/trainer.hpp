@@ -133,8 +133,10 @@ class Trainer {
   // corpus (compare fingerprint()); only rank 0 writes the checkpoint. InputError if the group
   // has more ranks than a batch has samples.
   void share_work_with(DataParallelGroup* group);
-  // The config and corpus this trainer trains, content included, as text: ranks that print the
-  // same train the same.
+  // What this trainer trains, as labelled text: "config: ...; corpus: ...; state: ..." (every
+  // setting; the corpus's counts and checksums of its features, sentences and normaliser; the
+  // position and a checksum of the weights, so a resumed rank differs from a fresh one). Ranks
+  // with the same text train the same.
   std::string fingerprint() const;
   std::optional<TrainedModel> run(const TrainerCallbacks& callbacks,
                                   const std::filesystem::path& checkpoint,
