@@ -58,10 +58,8 @@ struct PlotJointsArgs {
 // the robot with its moving base (base_x, ...: the joints `retarget` writes), a file for the
 // robot it describes. InputError naming --robot for a trajectory joint the robot does not have.
 std::vector<JointLimits> limits_from_robot(const JointTrajectory& t, const std::string& robot) {
-  const bool is_file = std::filesystem::path(robot).has_extension();
-  const RobotModel model = is_file
-                               ? load_robot_model_or_name(robot, "--robot")
-                               : *load_mapping(resolve_robot_mapping(robot, "--robot")).ik_model;
+  // A trajectory `retarget` wrote for a moving robot holds its base's joints too.
+  const RobotModel model = load_robot_model_or_name(robot, "--robot", BaseJoints::kIncluded);
   const std::vector<RobotJointLimits> known = robot_joint_limits(model);
   std::vector<JointLimits> limits;
   for (const auto& name : t.joint_names) {

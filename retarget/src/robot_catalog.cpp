@@ -68,7 +68,11 @@ std::filesystem::path resolve_robot_mapping(const std::string& robot, const std:
       where, "unknown robot '" + robot + "' (known: " + list + "; or give a mapping .yaml file)");
 }
 
-RobotModel load_robot_model_or_name(const std::string& robot, const std::string& where) {
+RobotModel load_robot_model_or_name(const std::string& robot, const std::string& where,
+                                    BaseJoints base) {
+  const auto robot_of = [&](const Mapping& mapping) {
+    return base == BaseJoints::kIncluded ? *mapping.ik_model : *mapping.robot;
+  };
   const std::string extension = std::filesystem::path(robot).extension().string();
   if (extension == ".yaml" || extension == ".yml" || extension == ".urdf") {
     if (!std::filesystem::is_regular_file(robot)) throw InputError(where, robot + ": no such file");
@@ -76,11 +80,11 @@ RobotModel load_robot_model_or_name(const std::string& robot, const std::string&
     if (extension != ".urdf") {
       const YamlNode root = YamlNode::load_file(robot);
       if (root.is_map() && root.has("robot") && !root.has("joints"))
-        return *load_mapping(robot).robot;
+        return robot_of(load_mapping(robot));
     }
     return load_robot_model(robot);
   }
-  return *load_mapping(resolve_robot_mapping(robot, where)).robot;
+  return robot_of(load_mapping(resolve_robot_mapping(robot, where)));
 }
 
 }  // namespace jl2p

@@ -74,6 +74,13 @@ TEST_F(VizCli, PlotJointsDrawsATrajectoryWithTheRobotsLimits) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("wrote " + path("joints.png") + " (2 joints)"));
   EXPECT_TRUE(is_png(path("joints.png")));
+  // The robot's mapping file, like its name, keeps the base's joints a trajectory holds.
+  const auto mapping =
+      run_jl2p({"plot", "joints", path("walk_traj.csv"), "--robot",
+                std::string(JL2P_ROBOTS_DIR) + "/humanoid_20dof_mapping.yaml", "--joints",
+                "base_x,r_knee", "--out", path("joints_of_mapping.png")});
+  ASSERT_EQ(mapping.exit_code, 0) << mapping.err;
+  EXPECT_TRUE(is_png(path("joints_of_mapping.png")));
   // A joint the trajectory lacks, a robot without the trajectory's joints: one line, no picture.
   const auto missing = run_jl2p(
       {"plot", "joints", path("walk_traj.csv"), "--joints", "tail", "--out", path("x.png")});

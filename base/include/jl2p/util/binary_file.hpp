@@ -85,6 +85,7 @@ class BinaryReader {
     const auto count = get<std::uint64_t>(field);
     if (count > remaining() / sizeof(T)) fail_truncated(field);
     std::vector<T> values(static_cast<std::size_t>(count));
+    if (values.empty()) return values;  // no memcpy from or to a null pointer, even of 0 bytes
     std::memcpy(values.data(), take(values.size() * sizeof(T), field), values.size() * sizeof(T));
     return values;
   }

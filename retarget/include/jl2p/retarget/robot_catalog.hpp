@@ -21,9 +21,15 @@ std::string describe_robot_search_dirs();
 std::vector<std::string> known_robots();
 // The mapping file for `robot`; InputError naming `where` and listing the known robots.
 std::filesystem::path resolve_robot_mapping(const std::string& robot, const std::string& where);
+// Whether a robot given by a mapping (a name or a mapping file) keeps the virtual joints of its
+// moving base (`base_x`, ...: what IK solves for and `jl2p retarget` writes) or only the
+// joints a hardware config drives.
+enum class BaseJoints { kLeftOut, kIncluded };
+
 // The robot model of `robot`: a robot file (.yaml, .yml or .urdf) as it is, a mapping file or a
-// shipped robot's name (the robot of the mapping). InputError naming `where` for an unknown name or
-// a bad file.
-RobotModel load_robot_model_or_name(const std::string& robot, const std::string& where);
+// shipped robot's name (the robot of the mapping, with its base's joints if `base` says so).
+// InputError naming `where` for an unknown name or a bad file.
+RobotModel load_robot_model_or_name(const std::string& robot, const std::string& where,
+                                    BaseJoints base = BaseJoints::kLeftOut);
 
 }  // namespace jl2p
