@@ -14,34 +14,28 @@ option(JL2P_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(JL2P_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(JL2P_WITH_MPI "Data-parallel training over MPI where it is installed" ON)
 option(JL2P_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(JL2P_NATIVE "Optimise for the CPU of the building machine (-march=native)" ON)
-
-option(JL2P_AVX512 "With JL2P_NATIVE, also use AVX-512 where the CPU has it" ON)
-
-# jl2p is built from source on the machine that runs it (a robot computer builds its own), so
-# the default is to use its whole instruction set: Eigen's kernels run 2-3x faster with AVX2/FMA
-# than with the SSE2 baseline, and AVX-512 makes the hidden-1024 training step about 1.6x faster
-# again on this project's machines (bench/RESULTS.md). Set for every target alike, so that Eigen code
-# inlined in different targets agrees. -ffp-contract=off keeps scalar arithmetic exactly IEEE
-# (no fused multiply-adds the source did not ask for), so scalar results do not depend on the
-# CPU the build targets (matrix products still sum in an order that depends on the instruction
-# set); Eigen's kernels use FMA instructions explicitly and keep their speed.
+# One binary for every machine of its architecture. On x86-64 the whole program is built for
+# x86-64-v2 (SSE4.2, POPCNT: every x86-64 CPU since 2009, the Atom and Celeron boards of many
+# robots among them, which lack AVX), and only the neural-network kernels (jl2p/nn/kernels.hpp:
+# the matrix products and the recurrent cells) come in AVX2 and AVX-512 sets too, chosen at run
+# time from CPUID. x86-64-v3 as the baseline would give up those boards for little: the IK and
+# everything but the kernels is a small part of the time (bench/RESULTS.md).
+#
+# One Eigen ABI: every translation unit sees Eigen with the settings Debian's libceres is built
+# with (generic x86-64: 16-byte alignment, malloc already aligned), so an Eigen function or block
+# shared with Ceres means the same on both sides. The kernels' units each have a private copy of
+# Eigen under another name (jl2p_core/src/nn/kernels/kernel_set.inc).
+#
+# -ffp-contract=off keeps scalar arithmetic exactly IEEE (no fused multiply-adds the source did
+# not ask for), so scalar results do not depend on the instruction set; the kernels' matrix
+# products use FMA explicitly where the set has it and sum in their own order.
 add_compile_options(-ffp-contract=off)
-if(JL2P_NATIVE)
-  add_compile_options(-march=native)
-  include(CheckCXXSourceCompiles)
-  set(CMAKE_REQUIRED_FLAGS -march=native)
-  check_cxx_source_compiles("#ifndef __AVX512F__\n#error no AVX-512\n#endif\nint main() { return 0; }" JL2P_CPU_HAS_AVX512)
-  unset(CMAKE_REQUIRED_FLAGS)
-  if(NOT JL2P_AVX512)
-    add_compile_options(-mno-avx512f)
-  elseif(JL2P_CPU_HAS_AVX512 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    # GCC 12's own AVX-512 headers trip -Wuninitialized and -Wmaybe-uninitialized once inlined
-    # (GCC bug 105593, fixed in 13). The sanitizer build of scripts/test.sh sets
-    # JL2P_AVX512=OFF and keeps both warnings as errors; it builds at -O1, where
-    # -Wmaybe-uninitialized sees less than at -O3, so the check there is weaker, not absent.
-    add_compile_options(-Wno-uninitialized -Wno-maybe-uninitialized)
-  endif()
+add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(JL2P_KERNELS_X86 ON)
+  add_compile_options(-march=x86-64-v2)
+else()
+  set(JL2P_KERNELS_X86 OFF)  # the generic kernel set only
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

@@ -12,8 +12,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/package.xml ${PROJECT_SOURCE_DIR}/README.md
         DESTINATION share/jl2p)
 
 # A package for this machine's Debian: its dependencies come from the libraries the programs
-# link (dpkg-shlibdeps). Built with JL2P_NATIVE=ON it runs only on CPUs like the builder's;
-# configure with -DJL2P_NATIVE=OFF for a package that goes to other machines.
+# link (dpkg-shlibdeps). It runs on every x86-64-v2 CPU and picks its kernels at run time
+# (jl2p/nn/kernels.hpp); scripts/check-install.sh runs it under qemu on CPUs without AVX-512
+# and without AVX.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME jl2p)
 set(CPACK_PACKAGE_VENDOR "jl2p maintainers")

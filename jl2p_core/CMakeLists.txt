@@ -19,6 +19,8 @@ jl2p_add_library(jl2p_core
 # JL2P model.
 target_sources(jl2p_core PRIVATE
   src/nn/allocator.cpp
+  src/nn/kernels/dispatch.cpp
+  src/nn/kernels/kernel_set_generic.cpp
   src/nn/embedding.cpp
   src/nn/gru.cpp
   src/nn/linear.cpp
@@ -38,6 +40,25 @@ target_sources(jl2p_core PRIVATE
   src/text/tokenizer.cpp
   src/text/vocabulary.cpp
   src/text/word_vectors.cpp)
+
+# The dispatched kernel sets (jl2p/nn/kernels.hpp): on x86-64 each AVX set is one unit built for
+# its own micro-architecture level; nothing else in the program uses those instructions
+# (scripts/check-isa.sh).
+if(JL2P_KERNELS_X86)
+  target_sources(jl2p_core PRIVATE src/nn/kernels/kernel_set_avx2.cpp
+                                   src/nn/kernels/kernel_set_avx512.cpp)
+  target_compile_definitions(jl2p_core PUBLIC JL2P_KERNELS_X86)
+  set_source_files_properties(src/nn/kernels/kernel_set_avx2.cpp
+                              PROPERTIES COMPILE_OPTIONS -march=x86-64-v3)
+  set(avx512_options -march=x86-64-v4)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12's own AVX-512 headers trip -Wuninitialized and -Wmaybe-uninitialized once inlined
+    # (GCC bug 105593, fixed in 13): off for this unit only.
+    list(APPEND avx512_options -Wno-uninitialized -Wno-maybe-uninitialized)
+  endif()
+  set_source_files_properties(src/nn/kernels/kernel_set_avx512.cpp
+                              PROPERTIES COMPILE_OPTIONS "${avx512_options}")
+endif()
 
 if(JL2P_BUILD_TESTS)
   add_subdirectory(tests)

@@ -3,7 +3,9 @@
 # installed jl2p run on the sim from an unrelated folder (it finds its shipped files in
 # PREFIX/share/jl2p), the prefix moved elsewhere, a copied binary without its share folder
 # (one error naming where it looked), and the Debian package from `cpack -G DEB` unpacked into a
-# clean prefix. Part of the test command (scripts/test.sh).
+# clean prefix; on x86-64, that package on CPUs without AVX-512 and without AVX (qemu-user): it
+# names its fallback kernels, refuses a set the CPU lacks, and plays the main job's trajectory
+# as the native run does, within rounding. Part of the test command (scripts/test.sh).
 #   bash scripts/check-install.sh [BUILD_DIR]     (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -54,3 +56,52 @@ echo "check-install: copied binary: refused, naming $tmp/lone/share/jl2p"
 deb=$(ls -t "$tmp/package"/jl2p_*.deb | head -1)
 dpkg-deb -x "$deb" "$tmp/deb"
 run_installed "$tmp/deb/usr" "Debian package $(basename "$deb")"
+
+# The package on other CPUs, emulated by qemu-user: Haswell (AVX2, no AVX-512) and Nehalem
+# (x86-64-v2: SSE4.2, no AVX). The trajectory is the native one within 5e-4 x max(1, |value|)
+# (each kernel set sums in its own order; docs/model.md, "Determinism"; measured: positions
+# within 6e-7 rad, the worst value 7.7e-5 relative, an acceleration).
+same_trajectory() {  # a.csv b.csv: the same rows and columns, numbers within 5e-4 x max(1, |v|)
+  awk -F, 'NR == FNR { row[FNR] = $0; rows = FNR; next }
+    { if (!(FNR in row)) { print "more rows"; exit 1 }
+      n = split(row[FNR], a, ","); if (n != NF) { print "row " FNR ": other columns"; exit 1 }
+      for (i = 1; i <= NF; ++i) {
+        if (a[i] == $i) continue
+        if (a[i] !~ /^-?[0-9.]/) { print "row " FNR ": " a[i] " vs " $i; exit 1 }
+        d = a[i] - $i; if (d < 0) d = -d; m = a[i] < 0 ? -a[i] : a[i]; if (m < 1) m = 1
+        if (d > 5e-4 * m) { print "row " FNR " column " i ": " a[i] " vs " $i; exit 1 }
+      }
+      last = FNR }
+    END { if (last != rows) { print "fewer rows"; exit 1 } }' "$1" "$2"
+}
+if [[ $(uname -m) == x86_64 ]]; then
+  command -v qemu-x86_64 >/dev/null ||
+    fail "qemu-x86_64 not found (scripts/install-deps.sh installs qemu-user)"
+  jl2p_deb=$tmp/deb/usr/bin/jl2p
+  mkdir -p "$tmp/native"
+  (cd "$tmp/native" && "$jl2p_deb" run "$sentence" --robot upper_body_11dof --dry-run --csv out.csv \
+    >run.log 2>&1) || fail "native run failed: $(tail -3 "$tmp/native/run.log")"
+  for cpu in Haswell:avx2:avx512 Nehalem:generic:avx2; do
+    IFS=: read -r model kernels lacking <<<"$cpu"
+    qemu=(qemu-x86_64 -cpu "$model")
+    work=$tmp/qemu-$model
+    mkdir -p "$work"
+    # qemu warns of CPUID bits it does not emulate: only jl2p's own lines are read.
+    version=$("${qemu[@]}" "$jl2p_deb" version 2>/dev/null) ||
+      fail "$model: the package does not start under qemu (SIGILL?)"
+    [[ $version == *"kernels: $kernels ("*"chosen from the CPU"* ]] ||
+      fail "$model: jl2p version does not name the $kernels kernels: $(grep kernels <<<"$version")"
+    set +e
+    refused=$(JL2P_KERNELS=$lacking "${qemu[@]}" "$jl2p_deb" version 2>&1)
+    status=$?
+    set -e
+    ((status == 2)) && [[ $refused == *"this CPU cannot run the '$lacking' kernels"* ]] ||
+      fail "$model: JL2P_KERNELS=$lacking was not refused (exit $status): $refused"
+    (cd "$work" && "${qemu[@]}" "$jl2p_deb" run "$sentence" --robot upper_body_11dof --dry-run \
+      --csv out.csv >run.log 2>&1) || fail "$model: jl2p run failed: $(tail -3 "$work/run.log")"
+    difference=$(same_trajectory "$tmp/native/out.csv" "$work/out.csv") ||
+      fail "$model: the trajectory differs from the native one: $difference"
+    echo "check-install: package under qemu -cpu $model: $kernels kernels, refuses $lacking," \
+      "the main job's trajectory is the native one within rounding"
+  done
+fi

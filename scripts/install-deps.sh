@@ -32,6 +32,9 @@ packages=(
   python3-torch libopenblas0-pthread
   # headless browser for the render viewer test
   chromium
+  # the portable binary under other CPUs (scripts/check-install.sh) and memory checks
+  # (scripts/check-valgrind.sh)
+  qemu-user valgrind
 )
 
 if [[ "${1:-}" == "--runtime" ]]; then

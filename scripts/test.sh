@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing, checks the formatting of the C++ tree (scripts/check-format.sh),
 # builds jl2p twice (release, and with AddressSanitizer + UndefinedBehaviorSanitizer), runs
-# every test in both builds, and checks the installed and packaged release build
-# (scripts/check-install.sh). The README's test command;
-# CI runs exactly this.
+# every test in both builds, and checks the release build: its instruction sets
+# (scripts/check-isa.sh), installed and packaged, also on older CPUs under qemu
+# (scripts/check-install.sh), and its main commands under valgrind (scripts/check-valgrind.sh).
+# The README's test command; CI runs exactly this.
 #   scripts/test.sh            both builds
 #   scripts/test.sh --quick    the release build only
 set -euo pipefail
@@ -29,8 +30,18 @@ run_suite() {  # build_dir, extra cmake args...
 echo "== release build and tests =="
 run_suite build -DCMAKE_BUILD_TYPE=Release
 
-echo "== installed and packaged (cmake --install, cpack -G DEB) =="
+echo "== one binary for every x86-64 CPU: x86-64-v2 outside the kernels (scripts/check-isa.sh) =="
+if [[ $(uname -m) == x86_64 ]]; then
+  programs=(build/nodes/jl2p)
+  [[ -x build/nodes/ros/jl2p_node ]] && programs+=(build/nodes/ros/jl2p_node)
+  bash scripts/check-isa.sh "${programs[@]}"
+fi
+
+echo "== installed and packaged (cmake --install, cpack -G DEB; qemu on older CPUs) =="
 bash scripts/check-install.sh build
+
+echo "== memory checks of the main commands (valgrind) =="
+bash scripts/check-valgrind.sh build
 
 if ((quick == 0)); then
   echo "== sanitizer build (address + undefined) and tests =="
@@ -40,5 +51,5 @@ if ((quick == 0)); then
   # tests that such a build refuses a job of several ranks; the release build tests MPI itself.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
     run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-    -DJL2P_SANITIZE=ON -DJL2P_BUILD_BENCHMARKS=OFF -DJL2P_AVX512=OFF -DJL2P_WITH_MPI=OFF
+    -DJL2P_SANITIZE=ON -DJL2P_BUILD_BENCHMARKS=OFF -DJL2P_WITH_MPI=OFF
 fi

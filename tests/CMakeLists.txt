@@ -54,9 +54,3 @@ target_compile_definitions(jl2p_viz_cli_tests PRIVATE
 add_subdirectory(torch)
 
 add_subdirectory(ros)
-
-# Retargeting fidelity of the shipped model's sentences on the shipped robots.
-jl2p_add_test(jl2p_retarget_fidelity_tests SOURCES quality/retarget_fidelity_test.cpp
-              DEPS jl2p_core jl2p_retarget)
-target_include_directories(jl2p_retarget_fidelity_tests PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
-target_compile_definitions(jl2p_retarget_fidelity_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,6 +12,7 @@ jl2p_add_test(jl2p_core_data_tests
 jl2p_add_test(jl2p_core_nn_tests
   SOURCES
     nn/gru_test.cpp
+    nn/kernels_test.cpp
     nn/linear_embedding_test.cpp
     nn/loss_test.cpp
     nn/lstm_test.cpp

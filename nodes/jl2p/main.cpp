@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command_registry.hpp"
+#include "jl2p/nn/kernels.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
                    "process)\n";
       return static_cast<int>(jl2p::ExitCode::kBadInput);
     }
+    jl2p::nn::kernels::active();  // a bad JL2P_KERNELS is an error before any work
     const auto* action = registry.chosen();
     if (action == nullptr) {
       std::cerr << kErrorPrefix << "no command given (see 'jl2p --help')\n";

@@ -136,11 +136,13 @@ std::string first_difference(const std::string& ours, const std::string& theirs)
     const std::vector<std::string> y = split_on(b[i].substr(b[i].find(": ") + 2), ", ");
     std::size_t k = 0;
     while (k + 1 < std::min(x.size(), y.size()) && x[k] == y[k]) ++k;
-    const std::string what = section == "config"   ? "training config (give every rank the same "
-                                                     "flags and config file)"
-                             : section == "corpus" ? "corpus (give every rank the same corpus)"
-                                                   : "training state (resume every rank from the "
-                                                     "same checkpoint, or none)";
+    const std::string what =
+        section == "config"    ? "training config (give every rank the same flags and config file)"
+        : section == "corpus"  ? "corpus (give every rank the same corpus)"
+        : section == "kernels" ? "kernel set (ranks on different CPUs sum in different orders: "
+                                 "set JL2P_KERNELS to one that every rank's CPU runs)"
+                               : "training state (resume every rank from the same checkpoint, or "
+                                 "none)";
     return "its " + what + " differs from rank 0's: rank 0 '" + x[k] + "', this rank '" + y[k] +
            "'";
   }

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "command_registry.hpp"
+#include "jl2p/nn/kernels.hpp"
 #include "jl2p/util/data_dir.hpp"
 #include "mpi_training_group.hpp"
 
@@ -11,6 +12,8 @@ namespace jl2p::cli {
 void register_version_command(CommandRegistry& registry) {
   registry.add("version", "Print the version and the optional parts this build has", [] {
     std::cout << "jl2p " << JL2P_VERSION << " (" << JL2P_BUILD_TYPE << " build)\n";
+    // The neural-network kernels this CPU runs (JL2P_KERNELS=generic|avx2|avx512 forces a set).
+    std::cout << "kernels: " << nn::kernels::describe_active() << "\n";
 #ifdef JL2P_HAVE_GPIOD
     std::cout << "gpio backend: built (libgpiod)\n";
 #else

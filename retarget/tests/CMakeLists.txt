@@ -1,6 +1,7 @@
 jl2p_add_test(jl2p_retarget_tests
   SOURCES
     example_robots_test.cpp
+    fidelity_test.cpp
     ik_test.cpp
     lafan_export_test.cpp
     mocap_input_test.cpp
@@ -8,6 +9,8 @@ jl2p_add_test(jl2p_retarget_tests
     start_pose_test.cpp
     time_scaling_test.cpp
     urdf_export_test.cpp
-  DEPS jl2p_retarget nlohmann_json::nlohmann_json Ceres::ceres)
+  DEPS jl2p_retarget nlohmann_json::nlohmann_json Ceres::ceres
+       jl2p_core)  # the fidelity test retargets the shipped model's motions (tests only)
 target_include_directories(jl2p_retarget_tests PRIVATE ${PROJECT_SOURCE_DIR}/trajectory/tests)
-target_compile_definitions(jl2p_retarget_tests PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_compile_definitions(jl2p_retarget_tests PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+                                                  JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,5 @@
 // The retargeting fidelity measures (docs/retargeting.md), shared by
-// tests/quality/retarget_fidelity_test.cpp and bench/retarget_fidelity.cpp: over 8 sentences of the
+// retarget/tests/fidelity_test.cpp and bench/retarget_fidelity.cpp: over 8 sentences of the
 // shipped model and the robots that can show them, do redundant yaw joints stay still when the
 // person does not turn, do limbs stay still where the person's do, are the frames reached and how
 // closely.

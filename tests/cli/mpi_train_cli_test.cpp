@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "jl2p/model/model_file.hpp"
+#include "jl2p/nn/kernels.hpp"
 #include "jl2p/testing/cli.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/read_file.hpp"
@@ -232,7 +233,7 @@ TEST_F(MpiTrainCli, RanksThatDisagreeAreNamedByRankZeroAndNothingIsWritten) {
     std::vector<std::string> rank1;
     std::string expected;
   };
-  const std::vector<Case> cases = {
+  std::vector<Case> cases = {
       {train_args("tiny.yaml", "other", "disagree.jl2pmodel", 1),
        "rank 1: its corpus (give every rank the same corpus) differs from rank 0's: rank 0 "
        "'motions "},
@@ -248,6 +249,15 @@ TEST_F(MpiTrainCli, RanksThatDisagreeAreNamedByRankZeroAndNothingIsWritten) {
       {train_args("tiny.yaml", std::string(300, 'x'), "disagree.jl2pmodel", 1),
        "rank 1: internal error: "},
   };
+  // A rank on another kernel set (a cluster of mixed CPUs) would sum in another order.
+  if (const std::string best = nn::kernels::active().name; best != "generic") {
+    cases.push_back(
+        {concat({"/usr/bin/env", "JL2P_KERNELS=generic"},
+                train_args("tiny.yaml", "corpus", "disagree.jl2pmodel", 1)),
+         "rank 1: its kernel set (ranks on different CPUs sum in different orders: set "
+         "JL2P_KERNELS to one that every rank's CPU runs) differs from rank 0's: rank 0 '" +
+             best + "', this rank 'generic'"});
+  }
   for (const Case& c : cases) {
     const auto result =
         train_with_rank1(train_args("tiny.yaml", "corpus", "disagree.jl2pmodel", 1), c.rank1);

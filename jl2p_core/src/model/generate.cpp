@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "jl2p/nn/products.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p::model {
@@ -35,7 +36,7 @@ std::vector<Matrix<Scalar>> generate(const Jl2pModel& model, const ParameterBuff
     cell.step_forward<Scalar>(params, ws.h, {ws.gates, ws.hidden_n, ws.h_next}, ws.gh);
     ws.h.swap(ws.h_next);
     // y = x + Linear(h): x is both the residual and, once updated, the next input.
-    ws.x.noalias() += params[out.weight()] * ws.h;
+    nn::add_product(ws.x, params[out.weight()], ws.h);
     ws.x.colwise() += params[out.bias()].col(0);
     for (Index b = 0; b < B; ++b) motions[static_cast<std::size_t>(b)].col(frame) = ws.x.col(b);
   }

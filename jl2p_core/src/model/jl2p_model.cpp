@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "jl2p/nn/products.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p::model {
@@ -140,7 +141,7 @@ void PoseDecoder::backward(const ParameterBuffer<Scalar>& params,
   for (Index t = cache.steps; t-- > 0;) {
     auto d_y = d_y_total.middleCols(t * B, B);
     d_y = d_outputs.middleCols(t * B, B) + d_x;
-    dh.noalias() += w_out.transpose() * d_y;
+    nn::add_product(dh, w_out.transpose(), d_y);
     cell_.step_backward<Scalar>(params, cache.gates.middleCols(t * B, B),
                                 cache.hidden_n.middleCols(t * B, B), cache.h.middleCols(t * B, B),
                                 dh, d_gi.middleCols(t * B, B), d_gh.middleCols(t * B, B), dh_prev);

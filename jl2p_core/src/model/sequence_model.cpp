@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "jl2p/nn/products.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p::model {
@@ -99,10 +100,10 @@ void SequenceModel::attend(const SequenceDecoderCache<Scalar>& cache, Index b,
   const auto words = cache.words.middleCols(cache.word_begin[static_cast<std::size_t>(b)],
                                             cache.word_count[static_cast<std::size_t>(b)]);
   const Scalar scale = Scalar(1) / std::sqrt(static_cast<Scalar>(config_.hidden_size));
-  weights.noalias() = scale * (words.transpose() * query);
+  nn::assign_product(weights, words.transpose(), query, scale);
   weights = (weights.array() - weights.maxCoeff()).exp();
   weights /= weights.sum();
-  context.noalias() = words * weights;
+  nn::assign_product(context, words, weights);
 }
 
 void SequenceModel::check_decode_arguments(Index batch, Index first_rows, Index first_cols,
@@ -208,10 +209,10 @@ void SequenceModel::generate(const ParameterBuffer<Scalar>& params,
   for (std::size_t k = 0; k < samples; ++k) {
     const auto words = d.words.middleCols(d.word_begin[k], d.word_count[k]);
     // e . (W_q h + b_q) = (W_q^T e) . h + e . b_q
-    ws.keys[k].noalias() = scale * (words.transpose() * params[query_.weight()]);
-    ws.key_bias[k].noalias() = scale * (words.transpose() * params[query_.bias()].col(0));
-    ws.cell_values[k].noalias() = w_ih.middleCols(F, H) * words;
-    ws.out_values[k].noalias() = w_out.rightCols(H) * words;
+    nn::assign_product(ws.keys[k], words.transpose(), params[query_.weight()], scale);
+    nn::assign_product(ws.key_bias[k], words.transpose(), params[query_.bias()].col(0), scale);
+    nn::assign_product(ws.cell_values[k], w_ih.middleCols(F, H), words);
+    nn::assign_product(ws.out_values[k], w_out.rightCols(H), words);
   }
   outputs.resize(F, steps * B);
   ws.x = first_frame;
@@ -224,27 +225,28 @@ void SequenceModel::generate(const ParameterBuffer<Scalar>& params,
     for (Index b = 0; b < B; ++b) {
       time_features<Scalar>(t + 1, fps, durations_s[static_cast<std::size_t>(b)], ws.tau.col(b));
     }
-    ws.gates.noalias() = w_ih.leftCols(F) * ws.x;
-    ws.gates.noalias() += w_ih.rightCols(K) * ws.tau;
+    nn::assign_product(ws.gates, w_ih.leftCols(F), ws.x);
+    nn::add_product(ws.gates, w_ih.rightCols(K), ws.tau);
     ws.gates.colwise() += params[cell_.bias_ih()].col(0);
     if (t > 0) {  // c_0 = 0
       for (std::size_t k = 0; k < samples; ++k) {
-        ws.gates.col(static_cast<Index>(k)).noalias() +=
-            ws.cell_values[k] * ws.previous_attention[k];
+        nn::add_product(ws.gates.col(static_cast<Index>(k)), ws.cell_values[k],
+                        ws.previous_attention[k]);
       }
     }
     cell_.step_forward<Scalar>(params, ws.h, {ws.gates, ws.hidden_n, ws.h_next}, ws.gh);
     ws.h.swap(ws.h_next);
     auto y = outputs.middleCols(t * B, B);
-    y.noalias() = w_out.leftCols(H) * ws.h;
+    nn::assign_product(y, w_out.leftCols(H), ws.h);
     y.colwise() += params[output_.bias()].col(0);
     y += ws.x;
     for (std::size_t k = 0; k < samples; ++k) {
       const auto b = static_cast<Index>(k);
-      ws.attention.noalias() = ws.keys[k] * ws.h.col(b) + ws.key_bias[k];
+      nn::assign_product(ws.attention, ws.keys[k], ws.h.col(b));
+      ws.attention += ws.key_bias[k];
       ws.attention = (ws.attention.array() - ws.attention.maxCoeff()).exp();
       ws.attention /= ws.attention.sum();
-      y.col(b).noalias() += ws.out_values[k] * ws.attention;
+      nn::add_product(y.col(b), ws.out_values[k], ws.attention);
       ws.previous_attention[k] = ws.attention;
     }
     ws.x = y;
@@ -280,7 +282,7 @@ void SequenceModel::backward(const ParameterBuffer<Scalar>& params,
     for (Index t = steps; t-- > 0;) {
       auto d_y = d_y_total.middleCols(t * B, B);
       d_y = grad_in.d_outputs.middleCols(t * B, B) + g_x;
-      d_hc.noalias() = w_out.transpose() * d_y;
+      nn::assign_product(d_hc, w_out.transpose(), d_y);
       dh += d_hc.topRows(H);
       dc += d_hc.bottomRows(H);
       for (Index b = 0; b < B; ++b) {
@@ -289,15 +291,15 @@ void SequenceModel::backward(const ParameterBuffer<Scalar>& params,
         const auto words = d.words.middleCols(d.word_begin[static_cast<std::size_t>(b)], n);
         auto d_words_b = d_words.middleCols(d.word_begin[static_cast<std::size_t>(b)], n);
         const auto weights = d.attention.col(t * B + b).head(n);
-        d_weights.noalias() = words.transpose() * dc.col(b);
-        d_words_b.noalias() += dc.col(b) * weights.transpose();
+        nn::assign_product(d_weights, words.transpose(), dc.col(b));
+        nn::add_product(d_words_b, dc.col(b), weights.transpose());
         const Scalar mean = weights.dot(d_weights);
         const Vector<Scalar> d_scores =
             scale * (weights.array() * (d_weights.array() - mean)).matrix();
-        d_query.col(t * B + b).noalias() = words * d_scores;
-        d_words_b.noalias() += d.query.col(t * B + b) * d_scores.transpose();
+        nn::assign_product(d_query.col(t * B + b), words, d_scores);
+        nn::add_product(d_words_b, d.query.col(t * B + b), d_scores.transpose());
       }
-      dh.noalias() += w_query.transpose() * d_query.middleCols(t * B, B);
+      nn::add_product(dh, w_query.transpose(), d_query.middleCols(t * B, B));
       cell_.step_backward<Scalar>(params, d.gates.middleCols(t * B, B),
                                   d.hidden_n.middleCols(t * B, B), d.h.middleCols(t * B, B), dh,
                                   d_gi.middleCols(t * B, B), d_gh.middleCols(t * B, B), dh_prev);

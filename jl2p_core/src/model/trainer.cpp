@@ -12,6 +12,7 @@
 #include "jl2p/data/corpus.hpp"
 #include "jl2p/data/dataset.hpp"
 #include "jl2p/model/training_step.hpp"
+#include "jl2p/nn/kernels.hpp"
 #include "jl2p/nn/optimizer.hpp"
 #include "jl2p/nn/parameter_io.hpp"
 #include "jl2p/text/word_vectors.hpp"
@@ -582,7 +583,8 @@ std::string Trainer::fingerprint() const {
          "; state: epochs done " + std::to_string(s.epoch) + ", next sample " +
          std::to_string(s.next_sample) + ", weights " +
          checksum_of(
-             std::span<const float>(weights.data(), static_cast<std::size_t>(weights.size())));
+             std::span<const float>(weights.data(), static_cast<std::size_t>(weights.size()))) +
+         "; kernels: " + nn::kernels::active().name;
 }
 
 const std::vector<EpochReport>& Trainer::history() const {

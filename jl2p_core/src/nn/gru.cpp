@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "jl2p/nn/products.hpp"
+
 namespace jl2p::nn {
 
 GruCell::GruCell(ParameterLayout& layout, const std::string& name, const std::string& suffix,
@@ -24,7 +26,7 @@ template <typename Scalar>
 void GruCell::project_input(const ParameterBuffer<Scalar>& params,
                             const Eigen::Ref<const Matrix<Scalar>>& x,
                             Eigen::Ref<Matrix<Scalar>> gi) const {
-  gi.noalias() = params[weight_ih_] * x;
+  assign_product(gi, params[weight_ih_], x);
   gi.colwise() += params[bias_ih_].col(0);
 }
 
@@ -34,16 +36,11 @@ void GruCell::step_forward(const ParameterBuffer<Scalar>& params,
                            Matrix<Scalar>& gh) const {
   const Index H = hidden_;
   gh.resize(3 * H, h_prev.cols());
-  gh.noalias() = params[weight_hh_] * h_prev;
+  assign_product(gh, params[weight_hh_], h_prev);
   gh.colwise() += params[bias_hh_].col(0);
-  auto g = step.gates;
-  g.topRows(2 * H) = (g.topRows(2 * H) + gh.topRows(2 * H)).array().logistic().matrix();
-  step.hidden_n = gh.bottomRows(H);
-  g.bottomRows(H) =
-      (g.bottomRows(H).array() + g.topRows(H).array() * gh.bottomRows(H).array()).tanh().matrix();
-  const auto z = g.middleRows(H, H).array();
-  const auto n = g.bottomRows(H).array();
-  step.h_out = ((1 - z) * n + z * h_prev.array()).matrix();
+  kernels::active().functions<Scalar>().gru_step_forward(
+      {kernel_view(step.gates), kernel_view(gh), kernel_view(h_prev), kernel_view(step.hidden_n),
+       kernel_view(step.h_out)});
 }
 
 template <typename Scalar>
@@ -54,21 +51,10 @@ void GruCell::step_backward(const ParameterBuffer<Scalar>& params,
                             const Eigen::Ref<const Matrix<Scalar>>& dh,
                             Eigen::Ref<Matrix<Scalar>> d_gi, Eigen::Ref<Matrix<Scalar>> d_gh,
                             Eigen::Ref<Matrix<Scalar>> dh_prev) const {
-  const Index H = hidden_;
-  const auto r = gates.topRows(H).array();
-  const auto z = gates.middleRows(H, H).array();
-  const auto n = gates.bottomRows(H).array();
-  const auto d = dh.array();
-  // n pre-activation: input part directly, hidden part through r.
-  d_gi.bottomRows(H) = (d * (1 - z) * (1 - n.square())).matrix();
-  d_gh.bottomRows(H) = (d_gi.bottomRows(H).array() * r).matrix();
-  // r pre-activation (shared by input and hidden parts).
-  d_gi.topRows(H) = (d_gi.bottomRows(H).array() * hidden_n.array() * r * (1 - r)).matrix();
-  // z pre-activation.
-  d_gi.middleRows(H, H) = (d * (h_prev.array() - n) * z * (1 - z)).matrix();
-  d_gh.topRows(2 * H) = d_gi.topRows(2 * H);
-  dh_prev = (d * z).matrix();
-  dh_prev.noalias() += params[weight_hh_].transpose() * d_gh;
+  kernels::active().functions<Scalar>().gru_step_backward(
+      {kernel_view(gates), kernel_view(hidden_n), kernel_view(h_prev), kernel_view(dh),
+       kernel_view(d_gi), kernel_view(d_gh), kernel_view(dh_prev)});
+  add_product(dh_prev, params[weight_hh_].transpose(), d_gh);
 }
 
 template <typename Scalar>
@@ -77,8 +63,8 @@ void GruCell::accumulate_weight_gradients(const Eigen::Ref<const Matrix<Scalar>>
                                           const Eigen::Ref<const Matrix<Scalar>>& d_gi,
                                           const Eigen::Ref<const Matrix<Scalar>>& d_gh,
                                           ParameterBuffer<Scalar>& grads) const {
-  grads[weight_ih_].noalias() += d_gi * x.transpose();
-  grads[weight_hh_].noalias() += d_gh * h_prev.transpose();
+  add_product(grads[weight_ih_], d_gi, x.transpose());
+  add_product(grads[weight_hh_], d_gh, h_prev.transpose());
   grads[bias_ih_].col(0) += d_gi.rowwise().sum();
   grads[bias_hh_].col(0) += d_gh.rowwise().sum();
 }
@@ -87,7 +73,7 @@ template <typename Scalar>
 void GruCell::input_gradient(const ParameterBuffer<Scalar>& params,
                              const Eigen::Ref<const Matrix<Scalar>>& d_gi,
                              Eigen::Ref<Matrix<Scalar>> dx) const {
-  dx.noalias() = params[weight_ih_].transpose() * d_gi;
+  assign_product(dx, params[weight_ih_].transpose(), d_gi);
 }
 
 Gru::Gru(ParameterLayout& layout, const std::string& name, Index input_size, Index hidden_size)

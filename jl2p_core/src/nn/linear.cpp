@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "jl2p/nn/products.hpp"
+
 namespace jl2p::nn {
 
 Linear::Linear(ParameterLayout& layout, const std::string& name, Index in_features,
@@ -22,7 +24,7 @@ template <typename Scalar>
 void Linear::forward(const ParameterBuffer<Scalar>& params,
                      const Eigen::Ref<const Matrix<Scalar>>& x,
                      Eigen::Ref<Matrix<Scalar>> y) const {
-  y.noalias() = params[weight_] * x;
+  assign_product(y, params[weight_], x);
   y.colwise() += params[bias_].col(0);
 }
 
@@ -31,9 +33,9 @@ void Linear::backward(const ParameterBuffer<Scalar>& params,
                       const Eigen::Ref<const Matrix<Scalar>>& x,
                       const Eigen::Ref<const Matrix<Scalar>>& dy, ParameterBuffer<Scalar>& grads,
                       Matrix<Scalar>* dx) const {
-  grads[weight_].noalias() += dy * x.transpose();
+  add_product(grads[weight_], dy, x.transpose());
   grads[bias_].col(0) += dy.rowwise().sum();
-  if (dx != nullptr) dx->noalias() = params[weight_].transpose() * dy;
+  if (dx != nullptr) assign_product(*dx, params[weight_].transpose(), dy);
 }
 
 #define JL2P_INSTANTIATE_LINEAR(S)                                                                 \

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "jl2p/nn/products.hpp"
+
 namespace jl2p::nn {
 
 Lstm::Lstm(ParameterLayout& layout, const std::string& name, Index input_size, Index hidden_size,
@@ -49,7 +51,7 @@ Matrix<Scalar> Lstm::forward(const ParameterBuffer<Scalar>& params, const Packed
     const Matrix<Scalar>& x = l == 0 ? cache.input : cache.layers[l - 1].h;
     // Input projection of every step of every sample: one GEMM.
     L.gates.resize(4 * H, total);
-    L.gates.noalias() = params[p.weight_ih] * x;
+    assign_product(L.gates, params[p.weight_ih], x);
     L.gates.colwise() += params[p.bias_ih].col(0) + params[p.bias_hh].col(0);
     L.c.resize(H, total);
     L.h.resize(H, total);
@@ -67,16 +69,11 @@ Matrix<Scalar> Lstm::forward(const ParameterBuffer<Scalar>& params, const Packed
         const Index prev = layout.step_offset(t - 1);
         L.h_prev.middleCols(off, n) = L.h.middleCols(prev, n);
         L.c_prev.middleCols(off, n) = L.c.middleCols(prev, n);
-        L.gates.middleCols(off, n).noalias() += w_hh * L.h_prev.middleCols(off, n);
+        add_product(L.gates.middleCols(off, n), w_hh, L.h_prev.middleCols(off, n));
       }
-      auto g = L.gates.middleCols(off, n);
-      g.topRows(2 * H) = g.topRows(2 * H).array().logistic();  // i, f
-      g.middleRows(2 * H, H) = g.middleRows(2 * H, H).array().tanh();
-      g.bottomRows(H) = g.bottomRows(H).array().logistic();  // o
-      L.c.middleCols(off, n) = g.middleRows(H, H).cwiseProduct(L.c_prev.middleCols(off, n)) +
-                               g.topRows(H).cwiseProduct(g.middleRows(2 * H, H));
-      L.h.middleCols(off, n) =
-          g.bottomRows(H).cwiseProduct(L.c.middleCols(off, n).array().tanh().matrix());
+      kernels::active().functions<Scalar>().lstm_step_forward(
+          {kernel_view(L.gates.middleCols(off, n)), kernel_view(L.c_prev.middleCols(off, n)),
+           kernel_view(L.c.middleCols(off, n)), kernel_view(L.h.middleCols(off, n))});
     }
   }
   Matrix<Scalar> last(H, layout.batch_size());
@@ -122,38 +119,29 @@ void Lstm::backward(const ParameterBuffer<Scalar>& params, const LstmCache<Scala
       dh_t.leftCols(carried) += dh_carry.leftCols(carried);
       dc_t.leftCols(carried) += dc_carry.leftCols(carried);
       const auto g = L.gates.middleCols(off, n);
-      const auto gi = g.topRows(H).array();
-      const auto gf = g.middleRows(H, H).array();
-      const auto gg = g.middleRows(2 * H, H).array();
-      const auto go = g.bottomRows(H).array();
-      const Matrix<Scalar> tanh_c = L.c.middleCols(off, n).array().tanh().matrix();
       auto dg = d_gates.middleCols(off, n);
-      // h = o * tanh(c)
-      dg.bottomRows(H) = (dh_t.array() * tanh_c.array() * go * (1 - go)).matrix();
-      dc_t.array() += dh_t.array() * go * (1 - tanh_c.array().square());
-      // c = f * c_prev + i * g
-      dg.topRows(H) = (dc_t.array() * gg * gi * (1 - gi)).matrix();
-      dg.middleRows(H, H) =
-          (dc_t.array() * L.c_prev.middleCols(off, n).array() * gf * (1 - gf)).matrix();
-      dg.middleRows(2 * H, H) = (dc_t.array() * gi * (1 - gg.square())).matrix();
+      kernels::active().functions<Scalar>().lstm_step_backward(
+          {kernel_view(g), kernel_view(L.c.middleCols(off, n)),
+           kernel_view(L.c_prev.middleCols(off, n)), kernel_view(dh_t), kernel_view(dc_t),
+           kernel_view(dg)});
       if (t > 0) {
-        dh_carry.leftCols(n).noalias() = w_hh.transpose() * dg;
+        assign_product(dh_carry.leftCols(n), w_hh.transpose(), dg);
         dc_carry.leftCols(n) = dc_t.cwiseProduct(g.middleRows(H, H));
         carried = n;
       }
     }
     const Matrix<Scalar>& x = l == 0 ? cache.input : cache.layers[l - 1].h;
-    grads[p.weight_ih].noalias() += d_gates * x.transpose();
+    add_product(grads[p.weight_ih], d_gates, x.transpose());
     const Index n0 = layout.step_size(0);  // step 0 has h_prev = 0: no recurrent gradient
-    grads[p.weight_hh].noalias() +=
-        d_gates.rightCols(total - n0) * L.h_prev.rightCols(total - n0).transpose();
+    add_product(grads[p.weight_hh], d_gates.rightCols(total - n0),
+                L.h_prev.rightCols(total - n0).transpose());
     const Vector<Scalar> d_bias = d_gates.rowwise().sum();
     grads[p.bias_ih].col(0) += d_bias;
     grads[p.bias_hh].col(0) += d_bias;
     if (l > 0) {
-      d_h_seq.noalias() = params[p.weight_ih].transpose() * d_gates;
+      assign_product(d_h_seq, params[p.weight_ih].transpose(), d_gates);
     } else if (d_input != nullptr) {
-      d_input->noalias() = params[p.weight_ih].transpose() * d_gates;
+      assign_product(*d_input, params[p.weight_ih].transpose(), d_gates);
     }
   }
 }
