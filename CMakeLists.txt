@@ -15,11 +15,12 @@ option(JL2P_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(JL2P_WITH_MPI "Data-parallel training over MPI where it is installed" ON)
 option(JL2P_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # One binary for every machine of its architecture. On x86-64 the whole program is built for
-# x86-64-v2 (SSE4.2, POPCNT: every x86-64 CPU since 2009, the Atom and Celeron boards of many
-# robots among them, which lack AVX), and only the neural-network kernels (jl2p/nn/kernels.hpp:
-# the matrix products and the recurrent cells) come in AVX2 and AVX-512 sets too, chosen at run
-# time from CPUID. x86-64-v3 as the baseline would give up those boards for little: the IK and
-# everything but the kernels is a small part of the time (bench/RESULTS.md).
+# x86-64-v2 (SSE4.2, POPCNT: Intel Core since Nehalem, Atom, Celeron and Pentium since
+# Silvermont, AMD since Bulldozer and Jaguar; the AVX-less Atom and Celeron boards of many robots
+# among them), and only the neural-network kernels (jl2p/nn/kernels.hpp: the matrix products and
+# the recurrent cells) come in AVX2 and AVX-512 sets too, chosen at run time from CPUID.
+# x86-64-v3 as the baseline would give up those boards for little: with the kernels dispatched,
+# training and generation run as fast as a -march=native build (bench/RESULTS.md, issue 25).
 #
 # One Eigen ABI: every translation unit sees Eigen with the settings Debian's libceres is built
 # with (generic x86-64: 16-byte alignment, malloc already aligned), so an Eigen function or block

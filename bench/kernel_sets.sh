@@ -22,7 +22,7 @@ while (($#)); do
     --baseline) baseline=$2; shift 2 ;;
     --rounds) rounds=$2; shift 2 ;;
     --filter) filter=$2; shift 2 ;;
-    -h|--help) sed -n '2,14p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "kernel_sets.sh: error: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -37,14 +37,15 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/jl2p-kernel-sets.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 echo "== $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "== columns: ${baseline:+baseline ($baseline) }$sets; $rounds rounds"
+measure() {  # column, round, benchmark program (JL2P_KERNELS as set by the caller)
+  "$3" --benchmark_filter="$filter" --benchmark_min_time=3 --benchmark_format=json \
+    >"$work/$1.$2.json" 2>"$work/$1.$2.log" ||
+    { echo "kernel_sets.sh: error: $1, round $2: $3 failed:" >&2; tail -5 "$work/$1.$2.log" >&2; exit 1; }
+}
 for ((r = 1; r <= rounds; ++r)); do
-  if [[ -n $baseline ]]; then
-    "$baseline/bench/jl2p_bench_model" --benchmark_filter="$filter" --benchmark_min_time=3 \
-      --benchmark_format=json >"$work/baseline.$r.json" 2>/dev/null
-  fi
+  [[ -z $baseline ]] || measure baseline "$r" "$baseline/bench/jl2p_bench_model"
   for set in $sets; do
-    JL2P_KERNELS=$set "$build/bench/jl2p_bench_model" --benchmark_filter="$filter" \
-      --benchmark_min_time=3 --benchmark_format=json >"$work/$set.$r.json" 2>/dev/null
+    JL2P_KERNELS=$set measure "$set" "$r" "$build/bench/jl2p_bench_model"
   done
   echo "== round $r done (load $(cut -d' ' -f1-3 /proc/loadavg))"
 done
@@ -67,11 +68,15 @@ print(head + (" | " + " | ".join(f"{c} / baseline" for c in columns if c != "bas
 print("|" + "---|" * (head.count("|")) + ("---|" * (len(columns) - 1) if "baseline" in columns else ""))
 for (name, unit), values in table.items():
     med = {c: statistics.median(v) for c, v in values.items()}
-    cells = [f"{med[c]:.4g} ({', '.join(f'{x:.4g}' for x in values[c])})" for c in columns]
+    cells = [f"{med[c]:.4g} ({', '.join(f'{x:.4g}' for x in values[c])})" if c in med else "-"
+             for c in columns]
     ratios = []
     if "baseline" in columns:
         for c in columns:
             if c == "baseline": continue
+            if c not in med or "baseline" not in med:
+                ratios.append("-")
+                continue
             ratio = med[c] / med["baseline"] if unit == "samples/s" else med["baseline"] / med[c]
             ratios.append(f"{ratio:.3f}")
     print(f"| {name} | {unit} | " + " | ".join(cells + ratios) + " |")

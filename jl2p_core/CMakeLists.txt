@@ -43,14 +43,16 @@ target_sources(jl2p_core PRIVATE
 
 # The dispatched kernel sets (jl2p/nn/kernels.hpp): on x86-64 each AVX set is one unit built for
 # its own micro-architecture level; nothing else in the program uses those instructions
-# (scripts/check-isa.sh).
+# (scripts/check-isa.sh). Always -O3, whatever the build type: the library functions they call
+# inline (std::min, ...) are then inlined, never emitted as a copy the linker could hand to
+# generic code.
 if(JL2P_KERNELS_X86)
   target_sources(jl2p_core PRIVATE src/nn/kernels/kernel_set_avx2.cpp
                                    src/nn/kernels/kernel_set_avx512.cpp)
   target_compile_definitions(jl2p_core PUBLIC JL2P_KERNELS_X86)
   set_source_files_properties(src/nn/kernels/kernel_set_avx2.cpp
-                              PROPERTIES COMPILE_OPTIONS -march=x86-64-v3)
-  set(avx512_options -march=x86-64-v4)
+                              PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-O3")
+  set(avx512_options -march=x86-64-v4 -O3)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # GCC 12's own AVX-512 headers trip -Wuninitialized and -Wmaybe-uninitialized once inlined
     # (GCC bug 105593, fixed in 13): off for this unit only.

@@ -9,6 +9,7 @@
 #   bash scripts/check-install.sh [BUILD_DIR]     (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+unset JL2P_KERNELS  # each run below picks its kernels from the CPU
 build=$(realpath "${1:-build}")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -59,20 +60,22 @@ run_installed "$tmp/deb/usr" "Debian package $(basename "$deb")"
 
 # The package on other CPUs, emulated by qemu-user: Haswell (AVX2, no AVX-512) and Nehalem
 # (x86-64-v2: SSE4.2, no AVX). The trajectory is the native one within 5e-4 x max(1, |value|)
-# (each kernel set sums in its own order; docs/model.md, "Determinism"; measured: positions
+# (each kernel set sums in its own order; docs/model.md, "Threads and determinism"; measured: positions
 # within 6e-7 rad, the worst value 7.7e-5 relative, an acceleration).
 same_trajectory() {  # a.csv b.csv: the same rows and columns, numbers within 5e-4 x max(1, |v|)
-  awk -F, 'NR == FNR { row[FNR] = $0; rows = FNR; next }
-    { if (!(FNR in row)) { print "more rows"; exit 1 }
-      n = split(row[FNR], a, ","); if (n != NF) { print "row " FNR ": other columns"; exit 1 }
+  awk -F, 'function differ(what) { print what; failed = 1; exit 1 }
+    NR == FNR { row[FNR] = $0; rows = FNR; next }
+    { if (!(FNR in row)) differ("more rows")
+      n = split(row[FNR], a, ","); if (n != NF) differ("row " FNR ": other columns")
       for (i = 1; i <= NF; ++i) {
-        if (a[i] == $i) continue
-        if (a[i] !~ /^-?[0-9.]/) { print "row " FNR ": " a[i] " vs " $i; exit 1 }
+        if (a[i] == $i && a[i] !~ /^[-+]?(nan|NaN|NAN)$/) continue
+        number = "^-?[0-9]+(\\.[0-9]*)?([eE][-+]?[0-9]+)?$"
+        if (a[i] !~ number || $i !~ number) differ("row " FNR ": " a[i] " vs " $i)
         d = a[i] - $i; if (d < 0) d = -d; m = a[i] < 0 ? -a[i] : a[i]; if (m < 1) m = 1
-        if (d > 5e-4 * m) { print "row " FNR " column " i ": " a[i] " vs " $i; exit 1 }
+        if (!(d <= 5e-4 * m)) differ("row " FNR " column " i ": " a[i] " vs " $i)
       }
       last = FNR }
-    END { if (last != rows) { print "fewer rows"; exit 1 } }' "$1" "$2"
+    END { if (failed) exit 1; if (last != rows) { print "fewer rows"; exit 1 } }' "$1" "$2"
 }
 if [[ $(uname -m) == x86_64 ]]; then
   command -v qemu-x86_64 >/dev/null ||

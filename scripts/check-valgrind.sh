@@ -38,6 +38,9 @@ memcheck version "$jl2p" version
 grep -q "^kernels: avx2 \|^kernels: generic " "$tmp/version.out" ||
   { echo "check-valgrind: unexpected kernels under valgrind: $(grep kernels "$tmp/version.out")" >&2; exit 1; }
 memcheck generate "$jl2p" -q generate "$sentence" --out wave.bvh
+JL2P_KERNELS=generic memcheck version-generic "$jl2p" version
+grep -q "^kernels: generic " "$tmp/version-generic.out" ||
+  { echo "check-valgrind: JL2P_KERNELS=generic did not choose the generic kernels" >&2; exit 1; }
 JL2P_KERNELS=generic memcheck generate-generic "$jl2p" -q generate "$sentence" --out wave_generic.bvh
 memcheck retarget "$jl2p" -q retarget wave.bvh --robot so100_arm --out wave.json --rate 50
 memcheck hw-run "$jl2p" -q hw run --robot so100_arm --trajectory wave.json --dry-run
@@ -49,4 +52,6 @@ memcheck train "$jl2p" -q train --data corpus --config tiny.yaml --out tiny.jl2p
 fidelity=$build/retarget/tests/jl2p_retarget_tests
 if [[ -x $fidelity ]]; then
   memcheck retarget-fidelity-tests "$fidelity" --gtest_filter='RetargetFidelity.*'
+else
+  echo "check-valgrind: $fidelity not built (JL2P_BUILD_TESTS=OFF): fidelity tests skipped"
 fi

@@ -52,4 +52,6 @@ if ((quick == 0)); then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
     run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DJL2P_SANITIZE=ON -DJL2P_BUILD_BENCHMARKS=OFF -DJL2P_WITH_MPI=OFF
+  # A debug build inlines less: no AVX code may leak out of the kernel sets there either.
+  [[ $(uname -m) != x86_64 ]] || bash scripts/check-isa.sh build-sanitize/nodes/jl2p
 fi

@@ -51,7 +51,7 @@ const std::shared_ptr<const ParameterLayout>& TrainedModel::layout() const {
 
 void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) const {
   const Jl2pConfig& c = config();
-  if (weights.size() != layout()->total_size()) {
+  if (weights.size() != layout()->buffer_size()) {
     throw std::logic_error("TrainedModel::save: weights do not match the network");
   }
   if (start_pose.size() != c.feature_dim)

@@ -11,8 +11,10 @@ ParamId ParameterLayout::add(const std::string& name, Index rows, Index cols, bo
     throw std::logic_error("ParameterLayout: tensor '" + name + "' has an empty shape");
   }
   if (find(name)) throw std::logic_error("ParameterLayout: duplicate tensor name '" + name + "'");
-  entries_.push_back({name, rows, cols, total_size_, trainable});
+  const Index offset = (buffer_size_ + kTensorAlignment - 1) / kTensorAlignment * kTensorAlignment;
+  entries_.push_back({name, rows, cols, offset, trainable});
   total_size_ += rows * cols;
+  buffer_size_ = offset + rows * cols;
   return ParamId{entries_.size() - 1};
 }
 

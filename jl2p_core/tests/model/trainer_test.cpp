@@ -396,7 +396,11 @@ TrainerConfig tiny_sequence_config(TrainerConfig c) {
 // within the tolerances docs/model.md states, for both model kinds, and each set is
 // reproducible on its own (SameSeedAndThreadsGiveTheSameWeights runs the active one).
 TEST_F(TrainerTest, EveryKernelSetTrainsAndGeneratesTheSameWithinRounding) {
-  const std::string chosen = nn::kernels::active().name;
+  std::vector<const nn::kernels::KernelSet*> sets;
+  for (const nn::kernels::KernelSet* set : nn::kernels::built_sets()) {
+    if (nn::kernels::cpu_runs(*set)) sets.push_back(set);
+  }
+  if (sets.size() < 2) GTEST_SKIP() << "this CPU runs only the generic kernel set";
   const std::vector<std::string> sentences = {"a person walks forward",
                                               "someone waves with the left hand"};
   for (const bool sequence : {false, true}) {
@@ -406,12 +410,12 @@ TEST_F(TrainerTest, EveryKernelSetTrainsAndGeneratesTheSameWithinRounding) {
     if (sequence) c.max_epochs = 2;
     std::optional<TrainedModel> reference;
     std::vector<Motion> reference_motions;
-    for (const nn::kernels::KernelSet* set : nn::kernels::built_sets()) {
-      if (!nn::kernels::cpu_runs(*set)) continue;
-      nn::kernels::select(set->name);
+    for (const nn::kernels::KernelSet* set : sets) {
+      const nn::kernels::ScopedSelection selection(set->name);
       Trainer trainer(c, corpus());
       std::optional<TrainedModel> model = trainer.run({}, {}, nullptr);
       ASSERT_TRUE(model);
+      ASSERT_TRUE(model->weights.flat().allFinite()) << set->name;
       if (!reference) {  // the generic set, first
         reference = std::move(model);
         reference_motions = TextToMotion(*reference).generate(sentences, 4.0);
@@ -425,13 +429,13 @@ TEST_F(TrainerTest, EveryKernelSetTrainsAndGeneratesTheSameWithinRounding) {
       ASSERT_EQ(motions.size(), reference_motions.size());
       for (std::size_t i = 0; i < motions.size(); ++i) {
         ASSERT_EQ(motions[i].frame_count(), reference_motions[i].frame_count());
+        ASSERT_TRUE(motions[i].positions().allFinite()) << set->name;
         const double apart =
             (motions[i].positions() - reference_motions[i].positions()).cwiseAbs().maxCoeff();
         EXPECT_LE(apart, 0.05) << set->name << " sentence " << i;
       }
     }
   }
-  nn::kernels::select(chosen);
 }
 
 TEST_F(TrainerTest, TheSequenceModelTrainsOnWholeMotionsAndLearnsDurations) {

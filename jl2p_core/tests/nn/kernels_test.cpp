@@ -36,6 +36,11 @@ struct Strided {
   ConstView<Scalar> cview() const { return {data.data(), rows, cols, stride}; }
 };
 
+// The larger of `worst` and |error|, NaN if either is: a kernel that writes NaN fails.
+double worse(double worst, double error) {
+  return !(std::abs(error) <= worst) ? std::abs(error) : worst;
+}
+
 std::vector<const KernelSet*> runnable() {
   std::vector<const KernelSet*> sets;
   for (const KernelSet* set : built_sets()) {
@@ -54,12 +59,13 @@ void check_gemm(const KernelSet& set, double tolerance) {
   for (const Shape s : {Shape{70, 65, 130}, Shape{5, 3, 4}, Shape{37, 1, 19}, Shape{6, 4, 0}}) {
     for (int transpose = 0; transpose < 4; ++transpose) {
       const bool ta = (transpose & 1) != 0, tb = (transpose & 2) != 0;
-      for (const bool accumulate : {false, true}) {
+      for (const int variant : {0, 1, 2, 3}) {  // assign or accumulate, alpha 1 or 0.5
+        const bool accumulate = (variant & 1) != 0;
         const Strided<Scalar> a(ta ? s.k : s.m, ta ? s.m : s.k, rng);
         const Strided<Scalar> b(tb ? s.n : s.k, tb ? s.k : s.n, rng);
         Strided<Scalar> c(s.m, s.n, rng);
         const Strided<Scalar> before = c;
-        const Scalar alpha = static_cast<Scalar>(accumulate ? 0.5 : 1.0);
+        const Scalar alpha = static_cast<Scalar>((variant & 2) != 0 ? 0.5 : 1.0);
         set.functions<Scalar>().gemm({c.view(), a.cview(), ta, b.cview(), tb, alpha, accumulate});
         double worst = 0;
         for (Index i = 0; i < s.m; ++i) {
@@ -69,12 +75,12 @@ void check_gemm(const KernelSet& set, double tolerance) {
               sum += (ta ? a.get(p, i) : a.get(i, p)) * (tb ? b.get(j, p) : b.get(p, j));
             }
             const double expected = alpha * sum + (accumulate ? before.get(i, j) : 0.0);
-            worst = std::max(worst, std::abs(c.get(i, j) - expected));
+            worst = worse(worst, c.get(i, j) - expected);
           }
         }
         EXPECT_LE(worst, tolerance * std::sqrt(static_cast<double>(s.k) + 1))
             << set.name << " " << s.m << "x" << s.n << "x" << s.k << " ta " << ta << " tb " << tb
-            << " accumulate " << accumulate;
+            << " accumulate " << accumulate << " alpha " << alpha;
         // The padding between columns is never written.
         for (Index j = 0; j < s.n; ++j) {
           for (Index i = s.m; i < c.stride; ++i) ASSERT_EQ(c.get(i, j), before.get(i, j));
@@ -136,7 +142,7 @@ void check_lstm(const KernelSet& set, double tolerance) {
                             d_gates.get(2 * H + r, j),
                             d_gates.get(3 * H + r, j)};
       for (std::size_t q = 0; q < std::size(got); ++q) {
-        worst = std::max(worst, std::abs(got[q] - expected[q]));
+        worst = worse(worst, got[q] - expected[q]);
       }
     }
   }
@@ -182,7 +188,7 @@ void check_gru(const KernelSet& set, double tolerance) {
           h.get(q, j),     d_gi.get(q, j),      d_gi.get(H + q, j),      d_gi.get(2 * H + q, j),
           d_gh.get(q, j),  d_gh.get(H + q, j),  d_gh.get(2 * H + q, j),  dh_prev.get(q, j)};
       for (std::size_t k = 0; k < std::size(got); ++k) {
-        worst = std::max(worst, std::abs(got[k] - expected[k]));
+        worst = worse(worst, got[k] - expected[k]);
       }
     }
   }
@@ -206,11 +212,14 @@ TEST(KernelsTest, TheGenericSetRunsEverywhereAndTheActiveOneIsTheFastestUnlessFo
     EXPECT_EQ(&active(), sets.back());
     EXPECT_THAT(describe_active(), HasSubstr("chosen from the CPU"));
   }
+  const KernelSet& before = active();
   for (const KernelSet* set : sets) {
-    select(set->name);
+    const ScopedSelection selection(set->name);
     EXPECT_EQ(&active(), set);
     EXPECT_THAT(describe_active(), HasSubstr(std::string(set->name) + " ("));
+    EXPECT_THAT(describe_active(), HasSubstr("selected by the program"));
   }
+  EXPECT_EQ(&active(), &before);  // each selection ended with its scope
 }
 
 TEST(KernelsTest, AnUnknownOrUnavailableSetIsOneErrorNamingIt) {

@@ -2,19 +2,31 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <memory>
 #include <stdexcept>
 
 namespace jl2p::nn {
 namespace {
 
-TEST(ParameterLayout, TensorsAreContiguousInDeclarationOrder) {
+TEST(ParameterLayout, TensorsStartOn64ByteBoundariesInDeclarationOrder) {
   ParameterLayout layout;
   const ParamId a = layout.add("a.weight", 3, 2);
   const ParamId b = layout.add("a.bias", 3, 1, /*trainable=*/false);
+  const ParamId c = layout.add("b.weight", 16, 1);
   EXPECT_EQ(layout.entry(a).offset, 0);
-  EXPECT_EQ(layout.entry(b).offset, 6);
-  EXPECT_EQ(layout.total_size(), 9);
-  EXPECT_EQ(layout.trainable_size(), 6);
+  EXPECT_EQ(layout.entry(b).offset, 16);  // after a gap of 10 scalars
+  EXPECT_EQ(layout.entry(c).offset, 32);
+  EXPECT_EQ(layout.total_size(), 25);
+  EXPECT_EQ(layout.buffer_size(), 48);
+  auto shared = std::make_shared<const ParameterLayout>(layout);
+  ParameterBuffer<float> floats(shared);
+  ParameterBuffer<double> doubles(shared);
+  for (const ParamId id : {a, b, c}) {
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(floats[id].data()) % 64, 0u);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(doubles[id].data()) % 64, 0u);
+  }
+  EXPECT_EQ(layout.trainable_size(), 22);
   ASSERT_TRUE(layout.find("a.bias"));
   EXPECT_EQ(layout.find("a.bias")->index, b.index);
   EXPECT_FALSE(layout.find("a.missing"));
@@ -32,12 +44,12 @@ TEST(ParameterBuffer, MapsAliasTheFlatBufferColumnMajor) {
   const ParamId w = layout.add("w", 2, 3);
   const ParamId b = layout.add("b", 2, 1);
   ParameterBuffer<float> buffer(std::make_shared<const ParameterLayout>(layout));
-  EXPECT_EQ(buffer.size(), 8);
+  EXPECT_EQ(buffer.size(), 18);  // w, a gap to the next 16 scalars, b
   EXPECT_EQ(buffer.flat().norm(), 0.0f);
   buffer[w](1, 2) = 5.0f;  // column 2, row 1 of a 2-row matrix: element 5
   buffer[b](0, 0) = 7.0f;
   EXPECT_EQ(buffer.data()[5], 5.0f);
-  EXPECT_EQ(buffer.data()[6], 7.0f);
+  EXPECT_EQ(buffer.data()[16], 7.0f);
   const ParameterBuffer<double> copy = buffer.cast<double>();
   EXPECT_EQ(copy[w](1, 2), 5.0);
   buffer.set_zero();

@@ -6,7 +6,7 @@
 // JL2P_KERNELS=generic|avx2|avx512 in the environment forces a set (for tests, benchmarks and a
 // data-parallel job over machines of different CPUs); naming one this CPU or this build lacks is
 // an error. Results differ between sets by the rounding of their sums only (docs/model.md,
-// "Determinism"); within one set they are reproducible bit for bit.
+// "Threads and determinism"); within one set they are reproducible bit for bit.
 #pragma once
 
 #include <string>
@@ -24,6 +24,20 @@ const KernelSet& active();
 // Makes `name` the active set (as JL2P_KERNELS would), for tests and benchmarks; InputError as
 // active() when the name is unknown or unavailable. Not to be called while layers run.
 void select(std::string_view name);
+
+// select(name) for the lifetime of this object, then the set that was active before (and how it
+// was chosen) again: for tests and benchmarks that compare the sets.
+class ScopedSelection {
+ public:
+  explicit ScopedSelection(std::string_view name);
+  ~ScopedSelection();
+  ScopedSelection(const ScopedSelection&) = delete;
+  ScopedSelection& operator=(const ScopedSelection&) = delete;
+
+ private:
+  const KernelSet* previous_;
+  const char* previous_how_;
+};
 
 // The sets this build has, in order of speed (generic first), and whether this CPU runs one.
 std::vector<const KernelSet*> built_sets();

@@ -6,11 +6,17 @@
 // clipping, the thread reduction and checkpointing are single loops over contiguous memory
 // (llm.c style), and the model file walks `layout().entries()` to save weights by name.
 // Each tensor is a column-major (rows x cols) matrix; a Linear weight is (out x in) like
-// PyTorch's, an embedding table is (dim x vocab), i.e. one column per token.
+// PyTorch's, an embedding table is (dim x vocab), i.e. one column per token. Every tensor starts
+// on a 64-byte boundary (the buffer is 64-byte aligned and offsets are multiples of 16 scalars;
+// the gaps hold zeros), where the AVX-512 kernels read it fastest (jl2p/nn/kernels.hpp) and
+// where it sits in every run, so vectorised loops split it alike and results do not depend on
+// where the allocator put it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <optional>
 #include <random>
 #include <string>
@@ -44,12 +50,33 @@ class ParameterLayout {
   void set_trainable(ParamId id, bool trainable) { entries_.at(id.index).trainable = trainable; }
   // Number of scalars over all tensors.
   Index total_size() const { return total_size_; }
+  // Length of the flat buffer: the tensors and the gaps that align them.
+  Index buffer_size() const { return buffer_size_; }
+  static constexpr Index kTensorAlignment = 16;  // scalars: 64 bytes of float, 128 of double
   // Number of scalars over the trainable tensors.
   Index trainable_size() const;
 
  private:
   std::vector<ParameterEntry> entries_;
   Index total_size_ = 0;
+  Index buffer_size_ = 0;
+};
+
+// std::allocator with 64-byte alignment (C++17 aligned new), for the parameter buffers. Not
+// Eigen's aligned_allocator: the program's Eigen aligns to 16 bytes (Ceres's setting).
+template <typename T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+  CacheLineAllocator() = default;
+  template <typename U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlignment); }
+  template <typename U>
+  bool operator==(const CacheLineAllocator<U>&) const {
+    return true;
+  }
 };
 
 template <typename Scalar>
@@ -59,7 +86,7 @@ class ParameterBuffer {
   // A zero-filled buffer of the layout's size; the layout is shared, never copied.
   explicit ParameterBuffer(std::shared_ptr<const ParameterLayout> layout)
       : layout_(std::move(layout)),
-        data_(static_cast<std::size_t>(layout_->total_size()), Scalar(0)) {}
+        data_(static_cast<std::size_t>(layout_->buffer_size()), Scalar(0)) {}
 
   const ParameterLayout& layout() const { return *layout_; }
   const std::shared_ptr<const ParameterLayout>& shared_layout() const { return layout_; }
@@ -92,9 +119,7 @@ class ParameterBuffer {
 
  private:
   std::shared_ptr<const ParameterLayout> layout_;
-  // Aligned to Eigen's widest packet, so every tensor sits at the same alignment in every run and
-  // Eigen's vectorised loops split it the same way: results do not depend on where malloc put it.
-  std::vector<Scalar, Eigen::aligned_allocator<Scalar>> data_;
+  std::vector<Scalar, CacheLineAllocator<Scalar>> data_;  // 64-byte aligned (see the top)
 };
 
 // Deterministic initialisers (same numbers on every platform for a given seed).

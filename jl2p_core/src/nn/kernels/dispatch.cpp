@@ -112,6 +112,20 @@ void select(std::string_view name) {
   g_active.store(&set, std::memory_order_release);
 }
 
+ScopedSelection::ScopedSelection(std::string_view name) : previous_(&active()) {
+  {
+    std::lock_guard<std::mutex> lock(g_choose);
+    previous_how_ = g_how;
+  }
+  select(name);
+}
+
+ScopedSelection::~ScopedSelection() {
+  std::lock_guard<std::mutex> lock(g_choose);
+  g_how = previous_how_;
+  g_active.store(previous_, std::memory_order_release);
+}
+
 std::string describe_active() {
   const KernelSet& set = active();
   std::lock_guard<std::mutex> lock(g_choose);
