@@ -20,9 +20,10 @@ fail() {
   exit 1
 }
 
-# A dry run of the main job with the installed program in PREFIX, from an empty folder.
+# A dry run of the main job with the installed program in PREFIX, from an empty folder; the
+# folder (with its out.csv) is left in $work.
 run_installed() {  # prefix, label
-  local prefix=$1 work
+  local prefix=$1
   work=$(mktemp -d -p "$tmp")
   (cd "$work" && "$prefix/bin/jl2p" version) | grep -q "shipped files: $prefix/share/jl2p (installed)" ||
     fail "$2: jl2p version does not name $prefix/share/jl2p"
@@ -81,9 +82,7 @@ if [[ $(uname -m) == x86_64 ]]; then
   command -v qemu-x86_64 >/dev/null ||
     fail "qemu-x86_64 not found (scripts/install-deps.sh installs qemu-user)"
   jl2p_deb=$tmp/deb/usr/bin/jl2p
-  mkdir -p "$tmp/native"
-  (cd "$tmp/native" && "$jl2p_deb" run "$sentence" --robot upper_body_11dof --dry-run --csv out.csv \
-    >run.log 2>&1) || fail "native run failed: $(tail -3 "$tmp/native/run.log")"
+  native=$work/out.csv  # the package's native run above
   for cpu in Haswell:avx2:avx512 Nehalem:generic:avx2; do
     IFS=: read -r model kernels lacking <<<"$cpu"
     qemu=(qemu-x86_64 -cpu "$model")
@@ -102,7 +101,7 @@ if [[ $(uname -m) == x86_64 ]]; then
       fail "$model: JL2P_KERNELS=$lacking was not refused (exit $status): $refused"
     (cd "$work" && "${qemu[@]}" "$jl2p_deb" run "$sentence" --robot upper_body_11dof --dry-run \
       --csv out.csv >run.log 2>&1) || fail "$model: jl2p run failed: $(tail -3 "$work/run.log")"
-    difference=$(same_trajectory "$tmp/native/out.csv" "$work/out.csv") ||
+    difference=$(same_trajectory "$native" "$work/out.csv") ||
       fail "$model: the trajectory differs from the native one: $difference"
     echo "check-install: package under qemu -cpu $model: $kernels kernels, refuses $lacking," \
       "the main job's trajectory is the native one within rounding"

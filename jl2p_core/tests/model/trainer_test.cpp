@@ -396,10 +396,7 @@ TrainerConfig tiny_sequence_config(TrainerConfig c) {
 // within the tolerances docs/model.md states, for both model kinds, and each set is
 // reproducible on its own (SameSeedAndThreadsGiveTheSameWeights runs the active one).
 TEST_F(TrainerTest, EveryKernelSetTrainsAndGeneratesTheSameWithinRounding) {
-  std::vector<const nn::kernels::KernelSet*> sets;
-  for (const nn::kernels::KernelSet* set : nn::kernels::built_sets()) {
-    if (nn::kernels::cpu_runs(*set)) sets.push_back(set);
-  }
+  const std::vector<const nn::kernels::KernelSet*> sets = nn::kernels::runnable_sets();
   if (sets.size() < 2) GTEST_SKIP() << "this CPU runs only the generic kernel set";
   const std::vector<std::string> sentences = {"a person walks forward",
                                               "someone waves with the left hand"};

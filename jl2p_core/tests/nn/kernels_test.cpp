@@ -41,14 +41,6 @@ double worse(double worst, double error) {
   return !(std::abs(error) <= worst) ? std::abs(error) : worst;
 }
 
-std::vector<const KernelSet*> runnable() {
-  std::vector<const KernelSet*> sets;
-  for (const KernelSet* set : built_sets()) {
-    if (cpu_runs(*set)) sets.push_back(set);
-  }
-  return sets;
-}
-
 template <typename Scalar>
 void check_gemm(const KernelSet& set, double tolerance) {
   std::mt19937 rng(7);
@@ -91,7 +83,7 @@ void check_gemm(const KernelSet& set, double tolerance) {
 }
 
 TEST(KernelsTest, EverySetMultipliesInEveryTranspositionWithinRounding) {
-  for (const KernelSet* set : runnable()) {
+  for (const KernelSet* set : runnable_sets()) {
     check_gemm<float>(*set, 2e-6);
     check_gemm<double>(*set, 1e-14);
   }
@@ -196,7 +188,7 @@ void check_gru(const KernelSet& set, double tolerance) {
 }
 
 TEST(KernelsTest, EverySetStepsTheRecurrentCellsWithinRounding) {
-  for (const KernelSet* set : runnable()) {
+  for (const KernelSet* set : runnable_sets()) {
     check_lstm<float>(*set, 2e-6);
     check_lstm<double>(*set, 1e-14);
     check_gru<float>(*set, 2e-6);
@@ -205,7 +197,7 @@ TEST(KernelsTest, EverySetStepsTheRecurrentCellsWithinRounding) {
 }
 
 TEST(KernelsTest, TheGenericSetRunsEverywhereAndTheActiveOneIsTheFastestUnlessForced) {
-  const std::vector<const KernelSet*> sets = runnable();
+  const std::vector<const KernelSet*> sets = runnable_sets();
   ASSERT_FALSE(sets.empty());
   EXPECT_STREQ(sets.front()->name, "generic");
   if (std::getenv("JL2P_KERNELS") == nullptr) {

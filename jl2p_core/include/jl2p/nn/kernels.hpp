@@ -39,12 +39,14 @@ class ScopedSelection {
   const char* previous_how_;
 };
 
-// The sets this build has, in order of speed (generic first), and whether this CPU runs one.
+// The sets this build has, in order of speed (generic first), whether this CPU runs one, and
+// the built sets it runs (the same order).
 std::vector<const KernelSet*> built_sets();
 bool cpu_runs(const KernelSet& set);
+std::vector<const KernelSet*> runnable_sets();
 
-// "avx512 (x86-64-v4 ...), chosen from the CPU (it also runs: generic, avx2)" or "..., forced by
-// JL2P_KERNELS", for `jl2p version`.
+// "avx512 (x86-64-v4: ...), chosen from the CPU; this CPU runs: generic, avx2, avx512" (or
+// "forced by JL2P_KERNELS", "selected by the program"), for `jl2p version`.
 std::string describe_active();
 
 }  // namespace jl2p::nn::kernels

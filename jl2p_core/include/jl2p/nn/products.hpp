@@ -39,13 +39,11 @@ struct ProductOperand {
 
 template <typename Scalar, typename X>
 ProductOperand<Scalar> product_operand(const X& x) {
-  const auto v = kernel_view(x);
-  return {{v.data, v.rows, v.cols, v.stride}, false};
+  return {kernel_view(x), false};
 }
 template <typename Scalar, typename X>
 ProductOperand<Scalar> product_operand(const Eigen::Transpose<X>& x) {
-  const auto v = kernel_view(x.nestedExpression());
-  return {{v.data, v.rows, v.cols, v.stride}, true};
+  return {kernel_view(x.nestedExpression()), true};
 }
 
 template <typename Dst, typename A, typename B, typename Scalar>

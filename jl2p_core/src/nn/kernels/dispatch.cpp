@@ -37,14 +37,6 @@ std::string names_of(const std::vector<const KernelSet*>& sets) {
   return join(names, ", ");
 }
 
-std::vector<const KernelSet*> runnable_sets() {
-  std::vector<const KernelSet*> sets;
-  for (const KernelSet* set : built_sets()) {
-    if (cpu_runs(*set)) sets.push_back(set);
-  }
-  return sets;
-}
-
 // The set called `name`, checked: InputError naming `where` when it is unknown or unavailable.
 const KernelSet& checked_set(std::string_view name, const std::string& where) {
   const KernelSet* set = find_built(name);
@@ -71,6 +63,14 @@ std::vector<const KernelSet*> built_sets() {
 #else
   return {&generic_kernel_set()};
 #endif
+}
+
+std::vector<const KernelSet*> runnable_sets() {
+  std::vector<const KernelSet*> sets;
+  for (const KernelSet* set : built_sets()) {
+    if (cpu_runs(*set)) sets.push_back(set);
+  }
+  return sets;
 }
 
 bool cpu_runs(const KernelSet& set) {
