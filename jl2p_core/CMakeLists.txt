@@ -4,6 +4,7 @@ jl2p_add_library(jl2p_core
   SOURCES
     src/data/annotations.cpp
     src/data/checker.cpp
+    src/data/command_phrasing.cpp
     src/data/corpus.cpp
     src/data/dataset.cpp
     src/data/humanml3d.cpp

@@ -72,13 +72,21 @@ void register_data_command(CommandRegistry& registry) {
         ->transform(CLI::CheckedTransformer(variation_names()))
         ->capture_default_str();
     app.add_option("--phrasing", synth->phrasing,
-                   "How sentences are worded: procedural (the corpus's own templates) or kit "
-                   "(also the wordings, orders and typing errors of KIT-ML's annotations)")
+                   "How sentences are worded: procedural (the corpus's own templates), kit "
+                   "(also the wordings, orders and typing errors of KIT-ML's annotations), "
+                   "command (as an operator commands a robot: \"please take three steps back, "
+                   "then wave\") or mixed (each sentence in one of these)")
         ->transform(CLI::CheckedTransformer(phrasing_names()))
+        ->capture_default_str();
+    app.add_option("--meanings", synth->meanings,
+                   "What the samples do: classic (one clause, or two in --two-clauses of them) "
+                   "or commands (one to three clauses, durations, stepping in place, counts "
+                   "from one)")
+        ->transform(CLI::CheckedTransformer(meaning_set_names()))
         ->capture_default_str();
     app.add_option("--two-clauses", synth->two_clause_share,
                    "Share of samples whose meaning has two clauses (\"walks forward, then turns "
-                   "left\")")
+                   "left\"), with --meanings classic")
         ->capture_default_str()
         ->check(number_in(0, 1, ""));
     flags->add_to(app);

@@ -1,6 +1,7 @@
 #include "jl2p/data/annotations.hpp"
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "jl2p/util/csv.hpp"
@@ -95,6 +96,14 @@ Meaning parse_meaning(const Json& json, const std::string& where) {
       }
       clause.angle_deg = angle->get<double>();
     }
+    if (const Json* seconds = clause_fields.find("duration_s")) {
+      if (!seconds->is_number() || !(seconds->get<double>() > 0) ||
+          seconds->get<double>() > kMaxClauseSeconds) {
+        throw InputError(clause_fields.path("duration_s"), "expected seconds above 0 and at most " +
+                                                               format_number(kMaxClauseSeconds));
+      }
+      clause.duration_s = seconds->get<double>();
+    }
     meaning.clauses.push_back(clause);
   }
   return meaning;
@@ -113,9 +122,42 @@ Json meaning_to_json(const Meaning& meaning) {
     if (clause.angle_deg != 0) c["angle_deg"] = clause.angle_deg;
     if (clause.rotation != Rotation::kNone)
       c["rotation"] = std::string(rotation_name(clause.rotation));
+    if (clause.duration_s != 0) c["duration_s"] = clause.duration_s;
     clauses.push_back(std::move(c));
   }
   return Json{{"clauses", std::move(clauses)}};
+}
+
+// {"clauses": [...], "frames": [[begin, end], ...]}: one frame range per clause, in order.
+Performance parse_performance(const Json& json, const std::string& where) {
+  Performance performance;
+  performance.meaning = parse_meaning(json, where);
+  const JsonFields fields(json, where);
+  const Json& frames = fields.required("frames");
+  if (!frames.is_array() || frames.size() != performance.meaning.clauses.size())
+    throw InputError(fields.path("frames"), "expected one [begin, end] per clause");
+  int previous_end = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Json& range = frames[i];
+    const std::string at = fields.path("frames") + "[" + std::to_string(i) + "]";
+    if (!range.is_array() || range.size() != 2 || !range[0].is_number_integer() ||
+        !range[1].is_number_integer())
+      throw InputError(at, "expected [begin, end] frame numbers");
+    const long long begin = range[0].get<long long>(), end = range[1].get<long long>();
+    if (begin < previous_end || end <= begin || end > std::numeric_limits<int>::max())
+      throw InputError(at, "frames out of order");
+    performance.frames.push_back({static_cast<int>(begin), static_cast<int>(end)});
+    previous_end = static_cast<int>(end);
+  }
+  return performance;
+}
+
+Json performance_to_json(const Performance& performance) {
+  Json json = meaning_to_json(performance.meaning);
+  Json frames = Json::array();
+  for (const ClauseFrames& f : performance.frames) frames.push_back({f.begin, f.end});
+  json["frames"] = std::move(frames);
+  return json;
 }
 
 }  // namespace
@@ -154,6 +196,8 @@ AnnotationTable parse_annotations(std::string_view json_text, const std::string&
     }
     if (const Json* labels = fields.find("labels"))
       motion.meaning = parse_meaning(*labels, fields.path("labels"));
+    if (const Json* performance = fields.find("performance"))
+      motion.performance = parse_performance(*performance, fields.path("performance"));
     table.emplace(id, std::move(motion));
   }
   return table;
@@ -176,6 +220,7 @@ std::string annotations_to_json(const AnnotationTable& table) {
     }
     entry["annotations"] = std::move(annotations);
     if (motion.meaning) entry["labels"] = meaning_to_json(*motion.meaning);
+    if (motion.performance) entry["performance"] = performance_to_json(*motion.performance);
     doc[id] = std::move(entry);
   }
   return doc.dump(1) + "\n";

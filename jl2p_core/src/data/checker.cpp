@@ -3,8 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 #include "jl2p/data/procedural.hpp"
 #include "jl2p/motion/features.hpp"
@@ -117,20 +119,18 @@ BodyEstimate estimate_body(const Motion& motion) {
 
 namespace {
 
-// Heading, turn, travel, path and speed over [begin, end); returns the unwrapped facing heading
-// of every frame (rad), which the hand and kick measures use.
-std::vector<double> measure_travel(const Motion& motion, int begin, int end,
-                                   MotionMeasurements& m) {
-  const double fps = motion.fps();
+// Every frame's facing heading (rad), unwrapped over the whole motion.
+std::vector<double> unwrapped_headings(const Motion& motion) {
   std::vector<double> heading = facing_headings(motion, 1.0);
-  // Unwrap the headings over the range.
-  for (int f = begin + 1; f < end; ++f) {
-    heading[static_cast<std::size_t>(f)] =
-        heading[static_cast<std::size_t>(f - 1)] +
-        std::remainder(
-            heading[static_cast<std::size_t>(f)] - heading[static_cast<std::size_t>(f - 1)],
-            2 * std::numbers::pi);
-  }
+  for (std::size_t f = 1; f < heading.size(); ++f)
+    heading[f] = heading[f - 1] + std::remainder(heading[f] - heading[f - 1], 2 * std::numbers::pi);
+  return heading;
+}
+
+// Turn, travel, path and speed over [begin, end), from the unwrapped headings.
+void measure_travel(const Motion& motion, int begin, int end, const std::vector<double>& heading,
+                    MotionMeasurements& m) {
+  const double fps = motion.fps();
   const double h0 = heading[static_cast<std::size_t>(begin)];
   m.turn_deg = (heading[static_cast<std::size_t>(end - 1)] - h0) / kDeg;
   const Vec3 root0 = motion.joint(begin, kit::kRoot);
@@ -138,13 +138,13 @@ std::vector<double> measure_travel(const Motion& motion, int begin, int end,
   m.forward_mm = travel.dot(forward_of(h0));
   m.left_mm = travel.dot(left_of(h0));
   m.distance_mm = std::hypot(m.forward_mm, m.left_mm);
-  std::vector<double> path = {0.0};
+  double path = 0;
   for (int f = begin + 1; f < end; ++f) {
     Vec3 step = motion.joint(f, kit::kRoot) - motion.joint(f - 1, kit::kRoot);
     step.y() = 0;
-    path.push_back(path.back() + step.norm());
+    path += step.norm();
   }
-  m.path_mm = path.back();
+  m.path_mm = path;
   // Speed: the fastest straight-line travel over any 0.5 s window (about one step of a walk,
   // so the stop-and-go within a step averages out while short runs still show their pace).
   const int window = std::max(2, static_cast<int>(std::lround(0.5 * fps)));
@@ -157,7 +157,6 @@ std::vector<double> measure_travel(const Motion& motion, int begin, int end,
   } else {
     m.speed_mm_per_s = m.distance_mm / std::max(m.duration_s, 1.0 / fps);
   }
-  return heading;
 }
 
 // Feet: lifts with hysteresis, flights (both up), share of frames up.
@@ -169,6 +168,7 @@ void measure_feet(const Motion& motion, int begin, int end, const FootFloors& fl
                                 foot_lift(motion, begin, 1, floor) > up};
   bool flying = lifted[0] && lifted[1];
   std::array<int, 2> up_frames = {0, 0};
+  int first_lift = -1, last_landing = -1;  // frames
   for (int f = begin; f < end; ++f) {
     std::array<double, 2> lift{};
     for (int s = 0; s < 2; ++s) {
@@ -177,8 +177,10 @@ void measure_feet(const Motion& motion, int begin, int end, const FootFloors& fl
       if (!lifted[i] && lift[i] > up) {
         lifted[i] = true;
         ++m.lifts[i];
+        if (first_lift < 0) first_lift = f;
       } else if (lifted[i] && lift[i] < down) {
         lifted[i] = false;
+        last_landing = f;
       }
       if (lift[i] > up) ++up_frames[i];
     }
@@ -189,6 +191,9 @@ void measure_feet(const Motion& motion, int begin, int end, const FootFloors& fl
   for (int s = 0; s < 2; ++s)
     m.foot_up_share[s] =
         static_cast<double>(up_frames[static_cast<std::size_t>(s)]) / (end - begin);
+  if (lifted[0] || lifted[1]) last_landing = end - 1;  // still stepping at the range's end
+  if (first_lift >= 0 && last_landing > first_lift)
+    m.stepping_s = (last_landing - first_lift) / motion.fps();
 }
 
 // Hands: raised (wrist above the shoulder) for 30% of the range; waves = forearm swings.
@@ -197,6 +202,7 @@ void measure_hands(const Motion& motion, int begin, int end, const std::vector<d
   for (int s = 0; s < 2; ++s) {
     const auto i = static_cast<std::size_t>(s);
     int raised_frames = 0;
+    int first_up = -1, last_up = -1;
     std::vector<double> lateral;
     double forearm = 0;
     for (int f = begin; f < end; ++f) {
@@ -205,9 +211,12 @@ void measure_hands(const Motion& motion, int begin, int end, const std::vector<d
       forearm = std::max(forearm, (wrist - elbow).norm());
       if (wrist.y() > motion.joint(f, kShoulders[i]).y()) {
         ++raised_frames;
+        if (first_up < 0) first_up = f;
+        last_up = f;
         lateral.push_back((wrist - elbow).dot(left_of(heading[static_cast<std::size_t>(f)])));
       }
     }
+    m.hand_up_s[i] = first_up >= 0 ? (last_up - first_up + 1) / motion.fps() : 0.0;
     m.hand_raised[i] = raised_frames >= 0.3 * (end - begin);
     m.waves[i] = m.hand_raised[i] ? (count_extremes(lateral, 0.25 * forearm) + 1) / 2 : 0;
   }
@@ -219,6 +228,7 @@ void measure_posture(const Motion& motion, int begin, int end, const BodyEstimat
                      MotionMeasurements& m) {
   double lowest_root = 1e300;
   double lowest_knee = 1e300;
+  std::vector<double> tilts;  // per frame, deg
   for (int f = begin; f < end; ++f) {
     const Vec3 hips = 0.5 * (motion.joint(f, kit::kLH) + motion.joint(f, kit::kRH));
     for (int s = 0; s < 2; ++s) {
@@ -232,29 +242,78 @@ void measure_posture(const Motion& motion, int begin, int end, const BodyEstimat
     }
     lowest_root = std::min(lowest_root, motion.joint(f, kit::kRoot).y());
     const Vec3 spine = motion.joint(f, kit::kBLN) - motion.joint(f, kit::kBP);
-    m.torso_tilt_deg =
-        std::max(m.torso_tilt_deg, std::acos(std::clamp(spine.normalized().y(), -1.0, 1.0)) / kDeg);
+    tilts.push_back(std::acos(std::clamp(spine.normalized().y(), -1.0, 1.0)) / kDeg);
+    m.torso_tilt_deg = std::max(m.torso_tilt_deg, tilts.back());
   }
   m.root_drop = std::max(0.0, (body.standing_root_mm - lowest_root) / body.standing_root_mm);
   m.lowest_knee = lowest_knee / body.leg_mm;
+  // How long the pelvis was down and the torso bent: frames past half the largest excursion
+  // (from standing for the pelvis, from the range's least tilt for the torso).
+  const double half_drop = body.standing_root_mm - 0.5 * (body.standing_root_mm - lowest_root);
+  const double least_tilt = *std::min_element(tilts.begin(), tilts.end());
+  const double half_tilt = 0.5 * (least_tilt + m.torso_tilt_deg);
+  int lowered = 0, bent = 0;
+  for (int f = begin; f < end; ++f) {
+    lowered += motion.joint(f, kit::kRoot).y() < half_drop;
+    bent += tilts[static_cast<std::size_t>(f - begin)] > half_tilt;
+  }
+  m.lowered_s = m.root_drop > 0.05 ? lowered / motion.fps() : 0.0;
+  m.bent_s = m.torso_tilt_deg - least_tilt > 5 ? bent / motion.fps() : 0.0;
 }
 
 }  // namespace
 
-MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyEstimate& body) {
+namespace {
+
+MotionMeasurements measure_range(const Motion& motion, int begin, int end, const BodyEstimate& body,
+                                 const FootFloors& floor, const std::vector<double>& heading) {
   MotionMeasurements m;
   begin = std::clamp(begin, 0, motion.frame_count());
   end = std::clamp(end, begin, motion.frame_count());
   if (end - begin < 2) return m;
-  const double fps = motion.fps();
-  m.duration_s = (end - begin - 1) / fps;
+  m.duration_s = (end - begin - 1) / motion.fps();
   const double scale = body.leg_mm / 860.0;  // thresholds are for a 1.75 m subject
-  const FootFloors floor = foot_floors(motion);
-  const std::vector<double> heading = measure_travel(motion, begin, end, m);
+  measure_travel(motion, begin, end, heading, m);
   measure_feet(motion, begin, end, floor, scale, m);
   measure_hands(motion, begin, end, heading, m);
   measure_posture(motion, begin, end, body, floor, heading, m);
   return m;
+}
+
+}  // namespace
+
+MotionMeasurer::MotionMeasurer(const Motion& motion)
+    : motion_(motion),
+      body_(estimate_body(motion)),
+      floor_(foot_floors(motion)),
+      heading_(unwrapped_headings(motion)) {}
+
+MotionMeasurements MotionMeasurer::measure(int begin, int end) const {
+  return measure_range(motion_, begin, end, body_, floor_, heading_);
+}
+
+MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyEstimate& body) {
+  motion.validate("motion to check");
+  return measure_range(motion, begin, end, body, foot_floors(motion), unwrapped_headings(motion));
+}
+
+double clause_duration_s(const MotionMeasurements& m, Action action) {
+  switch (action) {
+    case Action::kStand: return m.duration_s;
+    case Action::kWalk:
+    case Action::kJog:
+    case Action::kRun: return m.stepping_s;
+    case Action::kWave:
+    case Action::kRaiseArms: return std::max(m.hand_up_s[0], m.hand_up_s[1]);
+    case Action::kSquat:
+    case Action::kKneel: return m.lowered_s;
+    case Action::kBow: return m.bent_s;
+    default: return 0;
+  }
+}
+
+bool duration_matches(double measured_s, double stated_s) {
+  return std::abs(measured_s - stated_s) <= 0.1 * stated_s;
 }
 
 namespace {
@@ -333,8 +392,35 @@ void check_stand(const MotionMeasurements& m, double scale, Verdict& verdict) {
 
 // Walking, jogging, running: far enough, the stated direction, straight, the gait and speed
 // of the forward speed, no flight when walking, the stated number of steps.
+// Stepping on the spot: little travel, steps of both feet; jogging steps faster than walking
+// (about 2.8 steps a second against at most 2.2) and walking never leaves the floor.
+void check_in_place(const MotionMeasurements& m, const Clause& clause, double scale,
+                    Verdict& verdict) {
+  const int steps = m.lifts[0] + m.lifts[1];
+  verdict.require(m.distance_mm < 400 * scale,
+                  "travelled " + number(m.distance_mm) + " mm, expected to stay in place");
+  verdict.require(m.lifts[0] >= 1 && m.lifts[1] >= 1 && steps >= 3,
+                  "stepped " + std::to_string(steps) + " times on the spot");
+  verdict.require(std::abs(m.turn_deg) < 40, "turned " + number(m.turn_deg) + " deg");
+  const double cadence = m.stepping_s > 0 ? steps / m.stepping_s : 0.0;  // steps per second
+  if (clause.action == Action::kWalk) {
+    verdict.require(m.flights == 0,
+                    "left the floor with both feet " + std::to_string(m.flights) + " times");
+    verdict.require(cadence < 2.45, number(cadence) + " steps a second, a jog");
+  } else {
+    verdict.require(cadence >= 2.45, number(cadence) + " steps a second, a walk");
+  }
+  if (clause.count > 0)
+    verdict.require(steps == clause.count, "took " + std::to_string(steps) + " steps, expected " +
+                                               std::to_string(clause.count));
+}
+
 void check_locomotion(const MotionMeasurements& m, const Clause& clause, double scale,
                       Verdict& verdict) {
+  if (clause.direction == Direction::kInPlace) {
+    check_in_place(m, clause, scale, verdict);
+    return;
+  }
   const int steps = m.lifts[0] + m.lifts[1];
   const Direction direction = travel_direction(m);
   const Direction wanted = clause.direction == Direction::kNone ? direction : clause.direction;
@@ -525,36 +611,161 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause,
     case Action::kKneel: check_kneel(m, verdict); break;
     case Action::kBow: check_bow(m, verdict); break;
   }
+  if (clause.duration_s > 0) {
+    const double lasted = clause_duration_s(m, clause.action);
+    verdict.require(
+        duration_matches(lasted, clause.duration_s),
+        "lasted " + number(lasted) + " s, expected " + number(clause.duration_s) + " s");
+  }
   return verdict.result();
 }
 
-ClauseSplitRange clause_split_range(const Motion& motion) {
-  const int shortest = std::max(2, static_cast<int>(std::lround(0.4 * motion.fps())));
-  return {shortest, motion.frame_count() - shortest};
+int shortest_clause_frames(const Motion& motion) {
+  return std::max(2, static_cast<int>(std::lround(kShortestClauseSeconds * motion.fps())));
+}
+
+namespace {
+
+// The accepted splits of one motion into parts, searched from the last part back: a part's
+// range is measured and judged only once, and only where the parts after it can be accepted.
+class SplitSearch {
+ public:
+  using Accept = std::function<bool(std::size_t, const MotionMeasurements&)>;
+  using Visit =
+      std::function<bool(const std::vector<int>&, const std::vector<const MotionMeasurements*>&)>;
+
+  SplitSearch(const MotionMeasurer& measurer, std::size_t parts, const Accept& accept)
+      : measurer_(measurer),
+        parts_(parts),
+        accept_(accept),
+        frames_(measurer.motion().frame_count()),
+        shortest_(shortest_clause_frames(measurer.motion())) {}
+
+  // Visits the accepted splits in order of their first part's end, then the second's...;
+  // false if `visit` asked to stop.
+  bool run(const Visit& visit) {
+    std::vector<int> begins;
+    std::vector<const MotionMeasurements*> measured;
+    return walk(0, 0, begins, measured, visit);
+  }
+
+ private:
+  struct Judged {
+    MotionMeasurements measured;
+    bool accepted = false;
+  };
+
+  const Judged& judge(std::size_t part, int begin, int end) {
+    const auto key = std::make_tuple(part, begin, end);
+    auto found = judged_.find(key);
+    if (found == judged_.end()) {
+      Judged judged;
+      judged.measured = measurer_.measure(begin, end);
+      judged.accepted = accept_(part, judged.measured);
+      found = judged_.emplace(key, std::move(judged)).first;
+    }
+    return found->second;
+  }
+
+  // The last frame + 1 that part `part` starting at `begin` may end at.
+  int latest_end(std::size_t part) const {
+    return frames_ - static_cast<int>(parts_ - 1 - part) * shortest_;
+  }
+
+  // Whether parts part.. can be accepted on [begin, frames).
+  bool feasible(std::size_t part, int begin) {
+    if (part + 1 == parts_) return judge(part, begin, frames_).accepted;
+    const auto key = std::make_pair(part, begin);
+    if (const auto found = feasible_.find(key); found != feasible_.end()) return found->second;
+    bool any = false;
+    for (int end = begin + shortest_; end <= latest_end(part) && !any; ++end)
+      any = feasible(part + 1, end) && judge(part, begin, end).accepted;
+    feasible_.emplace(key, any);
+    return any;
+  }
+
+  bool walk(std::size_t part, int begin, std::vector<int>& begins,
+            std::vector<const MotionMeasurements*>& measured, const Visit& visit) {
+    begins.push_back(begin);
+    bool go_on = true;
+    if (part + 1 == parts_) {
+      const Judged& last = judge(part, begin, frames_);
+      if (last.accepted) {
+        measured.push_back(&last.measured);
+        go_on = visit(begins, measured);
+        measured.pop_back();
+      }
+    } else {
+      for (int end = begin + shortest_; end <= latest_end(part) && go_on; ++end) {
+        if (!feasible(part + 1, end)) continue;
+        const Judged& here = judge(part, begin, end);
+        if (!here.accepted) continue;
+        measured.push_back(&here.measured);
+        go_on = walk(part + 1, end, begins, measured, visit);
+        measured.pop_back();
+      }
+    }
+    begins.pop_back();
+    return go_on;
+  }
+
+  const MotionMeasurer& measurer_;
+  std::size_t parts_;
+  const Accept& accept_;
+  int frames_;
+  int shortest_;
+  std::map<std::tuple<std::size_t, int, int>, Judged> judged_;
+  std::map<std::pair<std::size_t, int>, bool> feasible_;
+};
+
+}  // namespace
+
+void for_each_accepted_split(
+    const MotionMeasurer& measurer, std::size_t parts,
+    const std::function<bool(std::size_t part, const MotionMeasurements&)>& accept,
+    const std::function<bool(const std::vector<int>& begins,
+                             const std::vector<const MotionMeasurements*>& measured)>& visit) {
+  if (parts == 0) return;
+  if (parts > 1 && measurer.motion().frame_count() <
+                       static_cast<int>(parts) * shortest_clause_frames(measurer.motion()))
+    return;
+  SplitSearch search(measurer, parts, accept);
+  search.run(visit);
 }
 
 CheckResult check_meaning(const Motion& motion, const Meaning& meaning) {
-  const BodyEstimate body = estimate_body(motion);
-  const int frames = motion.frame_count();
-  if (meaning.clauses.size() == 1) {
-    return check_clause(measure(motion, 0, frames, body), meaning.clauses.front(), body);
+  const MotionMeasurer measurer(motion);
+  const std::size_t parts = meaning.clauses.size();
+  if (parts == 1) {
+    return check_clause(measurer.measure(0, motion.frame_count()), meaning.clauses.front(),
+                        measurer.body());
   }
-  if (meaning.clauses.size() != 2) return {false, "the checker takes one or two clauses"};
-  const ClauseSplitRange splits = clause_split_range(motion);
-  CheckResult first_failure;
-  for (int split = splits.first; split <= splits.last; ++split) {
-    const CheckResult a = check_clause(measure(motion, 0, split, body), meaning.clauses[0], body);
-    if (!a.satisfied) {
-      if (first_failure.reason.empty()) first_failure.reason = "clause 1 " + a.reason;
-      continue;
+  if (parts == 0 || parts > kMaxClauses)
+    return {false, "the checker takes 1 to " + std::to_string(kMaxClauses) + " clauses"};
+  // Why the clause that got furthest failed, for the report.
+  std::size_t furthest = 0;
+  std::string furthest_reason;
+  const auto accept = [&](std::size_t part, const MotionMeasurements& measured) {
+    const CheckResult result = check_clause(measured, meaning.clauses[part], measurer.body());
+    // The last judged range of the furthest part: the one that starts latest, so the least
+    // mixed with the clauses before it.
+    if (!result.satisfied && (furthest_reason.empty() || part >= furthest)) {
+      furthest = part;
+      furthest_reason = "clause " + std::to_string(part + 1) + " " + result.reason;
     }
-    const CheckResult b =
-        check_clause(measure(motion, split, frames, body), meaning.clauses[1], body);
-    if (b.satisfied) return {true, ""};
-    first_failure.reason = "clause 2 " + b.reason;
-  }
-  if (first_failure.reason.empty()) first_failure.reason = "motion too short for two clauses";
-  return first_failure;
+    return result.satisfied;
+  };
+  bool satisfied = false;
+  for_each_accepted_split(
+      measurer, parts, accept,
+      [&](const std::vector<int>&, const std::vector<const MotionMeasurements*>&) {
+        satisfied = true;
+        return false;
+      });
+  if (satisfied) return {true, ""};
+  if (furthest_reason.empty())
+    furthest_reason = "motion too short for " + std::to_string(parts) + " clauses";
+  return {false, furthest_reason};
 }
 
 }  // namespace jl2p

@@ -77,6 +77,13 @@ void CorpusBuilder::add_features(const std::string& split, const std::string& id
   target.fps = options_.fps;
   target.facing_sigma_frames = options_.facing_sigma_s * options_.fps;
   const std::uint32_t motion = target.add_motion(id, features, annotation.meaning);
+  if (annotation.performance) {
+    for (const ClauseFrames& frames : annotation.performance->frames) {
+      if (frames.end > features.rows())
+        throw InputError(id, "a clause ends past the motion's last frame");
+    }
+    target.motions[motion].performance = annotation.performance;
+  }
   for (const TextAnnotation& text : annotation.annotations) {
     DatasetSentence sentence;
     sentence.text = text.text;
@@ -268,6 +275,7 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
         made.annotation.annotations.push_back(
             {sample.id + "_0", sample.text.sentence, 0.0, made.annotation.duration_s});
         made.annotation.meaning = sample.text.stated;
+        made.annotation.performance = performance_of(sample);
         made.held_out = is_held_out_combination(sample.full);
         progress.advance();
       }

@@ -10,13 +10,54 @@ namespace jl2p {
 namespace {
 
 constexpr const char* kMagic = "JL2PDSET";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 template <typename Enum>
 Enum enum_from_byte(BinaryReader& reader, std::uint8_t value, int count, const char* what) {
   if (value >= count)
     reader.fail(std::string(what) + " value " + std::to_string(value) + " is out of range");
   return static_cast<Enum>(value);
+}
+
+void write_meaning(BinaryWriter& writer, const Meaning& meaning) {
+  writer.put<std::uint64_t>(meaning.clauses.size());
+  for (const Clause& c : meaning.clauses) {
+    writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.action));
+    writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.direction));
+    writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.speed));
+    writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.side));
+    writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.rotation));
+    writer.put<std::int32_t>(c.count);
+    writer.put<double>(c.angle_deg);
+    writer.put<double>(c.duration_s);
+  }
+}
+
+Meaning read_meaning(BinaryReader& reader, const std::string& motion_id) {
+  const auto clauses = reader.get<std::uint64_t>("clause count");
+  if (clauses == 0 || clauses > 16)
+    reader.fail("motion '" + motion_id + "': " + std::to_string(clauses) + " clauses");
+  Meaning meaning;
+  for (std::uint64_t c = 0; c < clauses; ++c) {
+    Clause clause;
+    clause.action = enum_from_byte<Action>(reader, reader.get<std::uint8_t>("clause action"),
+                                           kActionCount, "action");
+    clause.direction = enum_from_byte<Direction>(
+        reader, reader.get<std::uint8_t>("clause direction"), 6, "direction");
+    clause.speed =
+        enum_from_byte<Speed>(reader, reader.get<std::uint8_t>("clause speed"), 4, "speed");
+    clause.side = enum_from_byte<Side>(reader, reader.get<std::uint8_t>("clause side"), 4, "side");
+    clause.rotation = enum_from_byte<Rotation>(reader, reader.get<std::uint8_t>("clause rotation"),
+                                               3, "rotation");
+    clause.count = reader.get<std::int32_t>("clause count");
+    clause.angle_deg = reader.get<double>("clause angle");
+    if (reader.version() >= 2) clause.duration_s = reader.get<double>("clause duration");
+    if (clause.count < 0 || !std::isfinite(clause.angle_deg) ||
+        !(clause.duration_s >= 0 && clause.duration_s <= kMaxClauseSeconds))
+      reader.fail("motion '" + motion_id + "': bad clause count, angle or duration");
+    meaning.clauses.push_back(clause);
+  }
+  return meaning;
 }
 
 }  // namespace
@@ -59,16 +100,13 @@ void DatasetSplit::save(const std::filesystem::path& path, Overwrite overwrite) 
     writer.put_string(motion.id);
     writer.put<std::uint32_t>(motion.frame_count);
     writer.put<std::uint8_t>(motion.meaning ? 1 : 0);
-    if (motion.meaning) {
-      writer.put<std::uint64_t>(motion.meaning->clauses.size());
-      for (const Clause& c : motion.meaning->clauses) {
-        writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.action));
-        writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.direction));
-        writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.speed));
-        writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.side));
-        writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.rotation));
-        writer.put<std::int32_t>(c.count);
-        writer.put<double>(c.angle_deg);
+    if (motion.meaning) write_meaning(writer, *motion.meaning);
+    writer.put<std::uint8_t>(motion.performance ? 1 : 0);
+    if (motion.performance) {
+      write_meaning(writer, motion.performance->meaning);
+      for (const ClauseFrames& frames : motion.performance->frames) {
+        writer.put<std::int32_t>(frames.begin);
+        writer.put<std::int32_t>(frames.end);
       }
     }
   }
@@ -109,30 +147,26 @@ DatasetSplit DatasetSplit::load(const std::filesystem::path& path) {
     if (frames > std::numeric_limits<std::uint32_t>::max()) reader.fail("more than 2^32 frames");
     const auto has_meaning = reader.get<std::uint8_t>("motion has meaning");
     if (has_meaning > 1) reader.fail("motion '" + motion.id + "': bad meaning flag");
-    if (has_meaning == 1) {
-      const auto clauses = reader.get<std::uint64_t>("clause count");
-      if (clauses == 0 || clauses > 16)
-        reader.fail("motion '" + motion.id + "': " + std::to_string(clauses) + " clauses");
-      Meaning meaning;
-      for (std::uint64_t c = 0; c < clauses; ++c) {
-        Clause clause;
-        clause.action = enum_from_byte<Action>(reader, reader.get<std::uint8_t>("clause action"),
-                                               kActionCount, "action");
-        clause.direction = enum_from_byte<Direction>(
-            reader, reader.get<std::uint8_t>("clause direction"), 6, "direction");
-        clause.speed =
-            enum_from_byte<Speed>(reader, reader.get<std::uint8_t>("clause speed"), 4, "speed");
-        clause.side =
-            enum_from_byte<Side>(reader, reader.get<std::uint8_t>("clause side"), 4, "side");
-        clause.rotation = enum_from_byte<Rotation>(
-            reader, reader.get<std::uint8_t>("clause rotation"), 3, "rotation");
-        clause.count = reader.get<std::int32_t>("clause count");
-        clause.angle_deg = reader.get<double>("clause angle");
-        if (clause.count < 0 || !std::isfinite(clause.angle_deg))
-          reader.fail("motion '" + motion.id + "': bad clause count or angle");
-        meaning.clauses.push_back(clause);
+    if (has_meaning == 1) motion.meaning = read_meaning(reader, motion.id);
+    const auto has_performance =
+        reader.version() >= 2 ? reader.get<std::uint8_t>("motion has performance") : 0;
+    if (has_performance > 1) reader.fail("motion '" + motion.id + "': bad performance flag");
+    if (has_performance == 1) {
+      Performance performance;
+      performance.meaning = read_meaning(reader, motion.id);
+      int previous_end = 0;
+      for (std::size_t c = 0; c < performance.meaning.clauses.size(); ++c) {
+        ClauseFrames span;
+        span.begin = reader.get<std::int32_t>("clause first frame");
+        span.end = reader.get<std::int32_t>("clause end frame");
+        if (span.begin < previous_end || span.end <= span.begin ||
+            static_cast<std::uint32_t>(span.end) > motion.frame_count)
+          reader.fail("motion '" + motion.id + "': clause " + std::to_string(c) +
+                      " frames out of order or past the motion");
+        previous_end = span.end;
+        performance.frames.push_back(span);
       }
-      motion.meaning = std::move(meaning);
+      motion.performance = std::move(performance);
     }
     split.motions.push_back(std::move(motion));
   }

@@ -32,47 +32,6 @@ constexpr double kLowerCaseStart = 0.3;  // "a person walks forward."
 constexpr double kNoFullStop = 0.3;      // "A person walks forward"
 constexpr double kTypo = 0.04;           // one mistyped word
 
-// The -ing form of every verb the templates use.
-const std::map<std::string, std::string>& ing_forms() {
-  static const std::map<std::string, std::string> forms = {
-      {"bends", "bending"},       {"bows", "bowing"},          {"comes", "coming"},
-      {"crouches", "crouching"},  {"does", "doing"},           {"gets", "getting"},
-      {"goes", "going"},          {"hops", "hopping"},         {"jogs", "jogging"},
-      {"jumps", "jumping"},       {"kicks", "kicking"},        {"kneels", "kneeling"},
-      {"lifts", "lifting"},       {"makes", "making"},         {"moves", "moving"},
-      {"performs", "performing"}, {"puts", "putting"},         {"raises", "raising"},
-      {"runs", "running"},        {"squats", "squatting"},     {"stands", "standing"},
-      {"steps", "stepping"},      {"stretches", "stretching"}, {"takes", "taking"},
-      {"turns", "turning"},       {"walks", "walking"},        {"waves", "waving"}};
-  return forms;
-}
-
-// A third-person phrase in `form`. The verbs are the first word, a word after "and" and a word
-// after an adverb ("slowly walks"); nouns such as the "steps" of "makes 4 steps" stay.
-std::string in_form(const std::string& third, Form form) {
-  if (form == Form::kThird) return third;
-  Words words;
-  for (std::size_t start = 0; start < third.size();) {
-    const std::size_t end = std::min(third.find(' ', start), third.size());
-    words.push_back(third.substr(start, end - start));
-    start = end + 1;
-  }
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    const auto adverb = [](const std::string& word) {
-      return word.size() > 2 && word.ends_with("ly");
-    };
-    const bool verb_position = i == 0 || words[i - 1] == "and" || adverb(words[i - 1]);
-    if (!verb_position) continue;
-    const auto found = ing_forms().find(words[i]);
-    if (found != ing_forms().end()) {
-      words[i] = found->second;
-    } else if (i == 0 && !adverb(words[i])) {
-      throw std::logic_error("kit phrasing: no -ing form of '" + words[i] + "' in '" + third + "'");
-    }
-  }
-  return join(words);
-}
-
 std::string side_word(Side side) {
   return side == Side::kLeft ? "left" : "right";
 }
@@ -109,6 +68,8 @@ std::string direction_phrase(Direction direction, const std::string& his, Rng& r
       return pick(rng, Words{"to the " + side, "to the " + side + " side", side + "wards",
                              "sideways to the " + side, "to " + his + " " + side});
     }
+    case Direction::kInPlace:
+      return pick(rng, Words{"in place", "on the spot", "on the same spot"});
     default: return "";
   }
 }
@@ -127,9 +88,10 @@ Phrase locomotion(const Clause& full, const std::string& his, Rng& rng) {
     return {pick(rng, kActionOnly.at(full.action)), stated};
   }
   const bool sideways = full.direction == Direction::kLeft || full.direction == Direction::kRight;
-  std::string verb = full.action == Action::kJog ? "jogs"
-                     : full.action == Action::kRun
-                         ? "runs"
+  std::string verb = full.action == Action::kJog   ? "jogs"
+                     : full.action == Action::kRun ? "runs"
+                     : full.direction == Direction::kInPlace
+                         ? pick(rng, Words{"walks", "steps"})
                          : pick(rng, Words{"walks", "walks", "goes", "moves"});
   if (full.action == Action::kWalk && sideways && chance(rng, 0.3)) verb = "steps sideways";
   std::string direction;
@@ -145,8 +107,8 @@ Phrase locomotion(const Clause& full, const std::string& his, Rng& rng) {
     stated.speed = full.speed;
     speed = speed_phrase(full.speed, rng);
   }
-  const bool counts = verb != "steps sideways";  // not "steps sideways 4 steps"
-  if (counts && chance(rng, 0.45)) {
+  const bool counts = verb != "steps sideways";         // not "steps sideways 4 steps"
+  if (counts && chance(rng, 0.45) && full.count > 0) {  // 0: a duration says how long
     stated.count = full.count;
     const std::string n = number_word(full.count, rng);
     switch (uniform_int(rng, 0, 3)) {
@@ -262,7 +224,7 @@ Phrase jump(const Clause& full, Rng& rng) {
     stated.direction = Direction::kInPlace;
     where = pick(rng, Words{"in place", "on the spot", "up and down", "on the same spot"});
   }
-  if (chance(rng, 0.5)) {
+  if (chance(rng, 0.5) && full.count > 0) {
     stated.count = full.count;
     if (full.count == 1)
       return {join({pick(rng, Words{"makes a single jump", "does one jump",
@@ -289,7 +251,7 @@ Phrase hop(const Clause& full, const std::string& his, Rng& rng) {
   } else {
     leg = pick(rng, Words{"on one leg", "on one foot", "on a single leg"});
   }
-  if (chance(rng, 0.4)) {
+  if (chance(rng, 0.4) && full.count > 0) {
     stated.count = full.count;
     if (chance(rng, 0.4))
       return {join({pick(rng, Words{"makes", "does", "performs"}), number_word(full.count, rng),
@@ -313,7 +275,7 @@ Phrase wave(const Clause& full, const std::string& his, Rng& rng) {
             : "with " + limb(full.side, his, {"hand", "hand", "arm"}, rng);
   }
   std::string times;
-  if (chance(rng, 0.25)) {
+  if (chance(rng, 0.25) && full.count > 0) {
     stated.count = full.count;
     times = times_phrase(full.count, rng);
   }
@@ -387,7 +349,7 @@ Phrase posture(const Clause& full, Rng& rng) {
 }
 
 // One clause in KIT style, third person.
-Phrase kit_clause_phrase(const Clause& full, const std::string& his, Rng& rng) {
+Phrase kit_words(const Clause& full, const std::string& his, Rng& rng) {
   switch (full.action) {
     case Action::kWalk:
     case Action::kJog:
@@ -403,13 +365,23 @@ Phrase kit_clause_phrase(const Clause& full, const std::string& his, Rng& rng) {
   }
 }
 
-// Either style, in `form`.
-Phrase clause_phrase(const Clause& full, Form form, const std::string& his, Rng& rng) {
-  if (!chance(rng, kKitClauseShare)) return procedural_clause_phrase(full, form, his, rng);
-  Phrase phrase = kit_clause_phrase(full, his, rng);
-  phrase.first = in_form(phrase.first, form);
+}  // namespace
+
+// Either style, in `form`, with the clause's duration.
+Phrase phrasing::kit_clause_phrase(const Clause& full, Form form, const std::string& his,
+                                   Rng& rng) {
+  Phrase phrase;
+  if (!chance(rng, kKitClauseShare)) {
+    phrase = procedural_clause_phrase(full, form, his, rng);
+  } else {
+    phrase = kit_words(full, his, rng);
+    phrase.first = in_form(phrase.first, form);
+  }
+  add_duration(phrase, full, rng);
   return phrase;
 }
+
+namespace {
 
 // Words a typo may not touch: those that state an action or an attribute.
 bool protected_word(const std::string& word) {
@@ -429,7 +401,10 @@ bool protected_word(const std::string& word) {
       "counterclockwise", "anticlockwise", "counter", "quarter", "whole", "complete", "degree",
       "degrees", "ninety", "hundred", "eighty", "slowly", "quickly", "hastily", "briskly",
       "rapidly", "leisurely", "medium", "normal", "moderate", "right", "hands", "three", "seven",
-      "eight", "twice", "times", "single"};
+      "eight", "twice", "times", "single",
+      // durations
+      "second", "seconds", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen",
+      "seventeen", "eighteen", "nineteen", "twenty"};
   return kWords.count(word) > 0;
 }
 
@@ -491,17 +466,26 @@ Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
   Description description;
   std::string sentence;
   if (full.clauses.size() == 1) {
-    const auto [phrase, stated] = clause_phrase(full.clauses[0], form, subject.his, rng);
+    const auto [phrase, stated] = kit_clause_phrase(full.clauses[0], form, subject.his, rng);
     description.stated.clauses.push_back(stated);
     sentence = join({head, phrase});
+  } else if (full.clauses.size() == 3) {
+    std::vector<std::string> phrases;
+    for (const Clause& clause : full.clauses) {
+      auto [phrase, stated] = kit_clause_phrase(clause, form, subject.his, rng);
+      phrases.push_back(phrase);
+      description.stated.clauses.push_back(stated);
+    }
+    sentence = join({head, three_in_order(phrases[0], phrases[1], phrases[2], rng)});
   } else {
     // How the two clauses are put in order; fragments only take the plain joins.
     const int order = style >= 2 ? uniform_int(rng, 0, 2) : uniform_int(rng, 0, 7);
     const Form first_form = order == 6 ? Form::kIng : form;
     const Form second_form = order == 5 ? Form::kIng : order == 6 ? Form::kThird : form;
-    const auto [first, first_stated] = clause_phrase(full.clauses[0], first_form, subject.his, rng);
+    const auto [first, first_stated] =
+        kit_clause_phrase(full.clauses[0], first_form, subject.his, rng);
     const auto [second, second_stated] =
-        clause_phrase(full.clauses[1], second_form, subject.his, rng);
+        kit_clause_phrase(full.clauses[1], second_form, subject.his, rng);
     description.stated.clauses = {first_stated, second_stated};
     std::string lowered = subject.text;
     lowered[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lowered[0])));

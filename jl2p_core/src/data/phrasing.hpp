@@ -26,8 +26,14 @@ inline bool chance(Rng& rng, double p) {
   return std::bernoulli_distribution(p)(rng);
 }
 
-// "walks" (a sentence with a subject) or "walking" ("A man is walking", "Walking forward.").
-enum class Form { kThird, kIng };
+// "walks" (a sentence with a subject), "walking" ("A man is walking", "Walking forward.") or
+// "walk" (a command: "Walk forward.").
+enum class Form { kThird, kIng, kImperative };
+
+// A third-person phrase in `form`. The verbs are the first word, a word after "and" and a word
+// after an adverb ("slowly walks"); nouns such as the "steps" of "makes 4 steps" stay.
+// std::logic_error for a verb the table of forms lacks (a template's mistake).
+std::string in_form(const std::string& third, Form form);
 
 // The sentence's subject and its possessive ("A man", "his").
 struct Subject {
@@ -57,6 +63,18 @@ std::string with_typo(const std::string& sentence, Rng& rng);
 // attributes it states.
 using Phrase = std::pair<std::string, Clause>;
 Phrase procedural_clause_phrase(const Clause& full, Form form, const std::string& his, Rng& rng);
+// A clause worded by the KIT-ML-style templates or (less often) the procedural ones.
+Phrase kit_clause_phrase(const Clause& full, Form form, const std::string& his, Rng& rng);
+
+// "five seconds", "2.5 s", "two and a half seconds", "10 secs".
+std::string seconds_phrase(double seconds, Rng& rng);
+// The clause's duration said after its words ("for five seconds") when it has one (nearly
+// always; recorded in the phrase's clause).
+void add_duration(Phrase& phrase, const Clause& full, Rng& rng);
+// Three clause phrases in order, in the style of `form` (third person, -ing, imperative):
+// "A, B and then C", "A, then B, then C", "first A, then B, and finally C", ...
+std::string three_in_order(const std::string& a, const std::string& b, const std::string& c,
+                           Rng& rng);
 
 }  // namespace jl2p::phrasing
 
@@ -64,4 +82,6 @@ namespace jl2p {
 struct Description;
 // describe_meaning for Phrasing::kKit (kit_phrasing.cpp).
 Description describe_meaning_kit_style(const Meaning& full, phrasing::Rng& rng);
+// describe_meaning for Phrasing::kCommand (command_phrasing.cpp).
+Description describe_meaning_as_command(const Meaning& full, phrasing::Rng& rng);
 }  // namespace jl2p

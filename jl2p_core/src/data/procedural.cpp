@@ -503,14 +503,29 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
     style.flight = true;
   }
   const double duty = gait == Action::kWalk ? 0.6 : gait == Action::kJog ? 0.4 : 0.35;
-  const double swing_time = (1 - duty) * 2 * style.step_period;
   const double heading0 = animator.heading();
   const Vec3 origin = animator.position();
   const double lateral = animator.stance_half_width();
   const double toe_out = 5 * kDeg;
   const bool sideways = direction == Direction::kLeft || direction == Direction::kRight;
+  const bool in_place = direction == Direction::kInPlace;
+  if (in_place && action == Action::kRun) throw std::invalid_argument("running is never in place");
+  if (in_place) style.arm_swing *= 0.7;
 
   int steps = clause.count;
+  if (clause.duration_s > 0) {
+    if (action == Action::kCircle) throw std::invalid_argument("a circle takes no duration");
+    // The stepping (first lift to last landing) lasts (steps - 1) periods and one swing: the
+    // steps come from the stated time at about the gait's period, then the period is fitted.
+    const double swing_periods = 2 * (1 - duty);
+    if (steps == 0) {
+      steps = std::max(2, static_cast<int>(std::lround(clause.duration_s / style.step_period -
+                                                       swing_periods + 1)));
+      if (sideways && steps % 2 != 0) ++steps;
+    }
+    style.step_period = clause.duration_s / (steps - 1 + swing_periods);
+  }
+  const double swing_time = (1 - duty) * 2 * style.step_period;
   double path_length = 0;  // mm along the path
   double arc_angle = 0;    // rad, + = turning left
   double radius = 0;
@@ -526,13 +541,14 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
     if (sideways && steps % 2 != 0)
       throw std::invalid_argument("sideways walking takes an even number of steps");
     if (steps < 2) throw std::invalid_argument("locomotion needs at least 2 steps");
-    const double step_length = speed * style.step_period;
+    const double step_length = in_place ? 0.0 : speed * style.step_period;
     path_length = sideways ? step_length * steps : step_length * (steps - 1);
   }
   const Vec3 travel = direction == Direction::kForward    ? forward_of(heading0)
                       : direction == Direction::kBackward ? Vec3(-forward_of(heading0))
                       : direction == Direction::kLeft     ? left_of(heading0)
-                                                          : Vec3(-left_of(heading0));
+                      : direction == Direction::kRight    ? Vec3(-left_of(heading0))
+                                                          : Vec3(0, 0, 0);
   // Point and heading of the path at arc length s.
   auto path_point = [&](double s) -> std::pair<Vec3, double> {
     if (action != Action::kCircle) return {origin + travel * s, heading0};
@@ -556,7 +572,9 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
     swing.start = t0 + i * style.step_period;
     swing.end = swing.start + swing_time;
     double s = 0;
-    if (sideways) {
+    if (in_place) {
+      s = 0;
+    } else if (sideways) {
       s = path_length * std::ceil((i + 1) / 2.0) / (steps / 2.0);
     } else {
       s = path_length * std::min(i + 1, steps - 1) / (steps - 1.0);
@@ -571,7 +589,7 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
   // The plan's end pose: exactly on the path's end (the smoothing may leave a few mm).
   const auto [end_point, end_heading] = path_point(path_length);
   animator.finish_at(end_point, end_heading);
-  return {speed, steps, arc_angle / kDeg};
+  return {in_place ? 0.0 : speed, steps, arc_angle / kDeg};
 }
 
 // Turning on the spot by stepping: each swing rotates one foot further.
@@ -693,9 +711,16 @@ int jump(Animator& animator, const Clause& clause, const std::string& label, boo
 
 int wave(Animator& animator, const Clause& clause, const std::string& label) {
   std::mt19937_64& rng = animator.rng();
-  const int count = clause.count > 0 ? clause.count : uniform_int(rng, 2, 5);
-  const double frequency = animator.nuisance(1.1, 1.6);  // waves per second
+  int count = clause.count > 0 ? clause.count : uniform_int(rng, 2, 5);
+  double frequency = animator.nuisance(1.1, 1.6);  // waves per second
   const double raise = animator.nuisance(0.45, 0.65);
+  if (clause.duration_s > 0) {
+    // The hand is above the shoulder from about the middle of the raise to the middle of the
+    // lowering: waving lasts the stated time less one raise.
+    const double waving = std::max(0.5, clause.duration_s - raise);
+    if (clause.count == 0) count = std::max(1, static_cast<int>(std::lround(waving * frequency)));
+    frequency = count / waving;
+  }
   const double duration = raise + count / frequency + raise;
   const double amplitude = animator.nuisance(28, 40) * kDeg;
   const double abduction = animator.nuisance(70, 90) * kDeg;
@@ -727,7 +752,10 @@ int wave(Animator& animator, const Clause& clause, const std::string& label) {
 
 void raise_arms(Animator& animator, const Clause& clause, const std::string& label) {
   const double raise = animator.nuisance(0.6, 0.9);
-  const double held = animator.nuisance(0.8, 1.4);
+  // Held up for the stated time (measured from the middle of the raise to the middle of the
+  // lowering), else for about a second.
+  const double held = clause.duration_s > 0 ? std::max(0.2, clause.duration_s - raise)
+                                            : animator.nuisance(0.8, 1.4);
   const double duration = 2 * raise + held;
   const bool sideways = animator.nuisance_coin();  // up through the side or through the front
   const double angle = animator.nuisance(150, 172) * kDeg;
@@ -772,9 +800,15 @@ void kick(Animator& animator, const Clause& clause, const std::string& label) {
   });
 }
 
-void squat(Animator& animator, const std::string& label) {
+// How long a held pose (squat, kneel, bow) stays down: the stated time, measured from the
+// middle of going down to the middle of coming up, else `usual` seconds.
+double held_time(const Clause& clause, double down, double usual) {
+  return clause.duration_s > 0 ? std::max(0.2, clause.duration_s - down) : usual;
+}
+
+void squat(Animator& animator, const Clause& clause, const std::string& label) {
   const double down = animator.nuisance(0.8, 1.2);
-  const double held = animator.nuisance(0.4, 1.0);
+  const double held = held_time(clause, down, animator.nuisance(0.4, 1.0));
   const double duration = 2 * down + held;
   const double depth = animator.nuisance(0.36, 0.46) * animator.standing_root_height();
   const double lean = animator.nuisance(25, 40) * kDeg;
@@ -794,11 +828,11 @@ void squat(Animator& animator, const std::string& label) {
   });
 }
 
-void kneel(Animator& animator, const std::string& label) {
+void kneel(Animator& animator, const Clause& clause, const std::string& label) {
   const BodyShape& body = animator.builder().body();
   const int knee_down = animator.nuisance_choice(2);
   const double down = animator.nuisance(1.0, 1.4);
-  const double held = animator.nuisance(0.6, 1.2);
+  const double held = held_time(clause, down, animator.nuisance(0.6, 1.2));
   const double duration = 2 * down + held;
   const Vec3 facing = forward_of(animator.heading());
   const double knee_height = 0.05 * body.thigh + 25;  // knee joint above the floor when kneeling
@@ -820,9 +854,9 @@ void kneel(Animator& animator, const std::string& label) {
   });
 }
 
-void bow(Animator& animator, const std::string& label) {
+void bow(Animator& animator, const Clause& clause, const std::string& label) {
   const double down = animator.nuisance(0.7, 1.0);
-  const double held = animator.nuisance(0.3, 0.8);
+  const double held = held_time(clause, down, animator.nuisance(0.3, 0.8));
   const double duration = 2 * down + held;
   const double lean = animator.nuisance(25, 40) * kDeg;
   const double chest = animator.nuisance(10, 20) * kDeg;
@@ -897,16 +931,38 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
                          std::mt19937_64& rng, Variation variation) {
   if (meaning.clauses.empty())
     throw std::invalid_argument("animate: a meaning needs at least one clause");
+  if (meaning.clauses.size() > kMaxClauses)
+    throw std::invalid_argument("animate: a meaning has at most 3 clauses");
+  for (const Clause& clause : meaning.clauses) {
+    if (clause.duration_s != 0 && !takes_duration(clause.action))
+      throw std::invalid_argument("animate: " + std::string(action_name(clause.action)) +
+                                  " takes no duration");
+    if (clause.duration_s < 0 || clause.duration_s > kMaxClauseSeconds)
+      throw std::invalid_argument("animate: a duration outside (0, 600] s");
+  }
   Animator animator(body, fps, rng, variation);
   ProceduralMotion result;
-  animator.idle(animator.nuisance(0.3, 0.7), "idle");
+  // A standing clause of a stated length takes the idles beside it into itself, so it stands
+  // for exactly that long.
+  const auto timed_stand = [&meaning](std::size_t c) {
+    return c < meaning.clauses.size() && meaning.clauses[c].action == Action::kStand &&
+           meaning.clauses[c].duration_s > 0;
+  };
+  const double first_idle = animator.nuisance(0.3, 0.7);
+  if (!timed_stand(0)) animator.idle(first_idle, "idle");
   for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
     const Clause& clause = meaning.clauses[c];
     const std::string label = std::to_string(c);
     ClauseRealisation realised;
     realised.first_frame = animator.frame_count();
     switch (clause.action) {
-      case Action::kStand: animator.idle(animator.nuisance(1.5, 3.0), label); break;
+      case Action::kStand:
+        if (clause.duration_s > 0) {
+          animator.idle(clause.duration_s + 1 / fps, label);
+        } else {
+          animator.idle(animator.nuisance(1.5, 3.0), label);
+        }
+        break;
       case Action::kWalk:
       case Action::kJog:
       case Action::kRun:
@@ -931,15 +987,15 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
       case Action::kWave: realised.repetitions = wave(animator, clause, label); break;
       case Action::kRaiseArms: raise_arms(animator, clause, label); break;
       case Action::kKick: kick(animator, clause, label); break;
-      case Action::kSquat: squat(animator, label); break;
-      case Action::kKneel: kneel(animator, label); break;
-      case Action::kBow: bow(animator, label); break;
+      case Action::kSquat: squat(animator, clause, label); break;
+      case Action::kKneel: kneel(animator, clause, label); break;
+      case Action::kBow: bow(animator, clause, label); break;
     }
     realised.end_frame = animator.frame_count();
     result.clauses.push_back(realised);
-    animator.idle(
-        c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7),
-        "idle");
+    const double idle =
+        c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7);
+    if (!timed_stand(c) && !timed_stand(c + 1)) animator.idle(idle, "idle");
   }
   result.motion = animator.build();
   return result;

@@ -3,13 +3,92 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <map>
+#include <stdexcept>
 #include <vector>
 
+#include "jl2p/data/checker.hpp"
+#include "jl2p/util/csv.hpp"
 #include "phrasing.hpp"
 
 namespace jl2p {
 namespace phrasing {
+
+namespace {
+
+struct VerbForms {
+  std::string ing, base;
+};
+
+// The -ing and base forms of every verb the templates use, by its third-person form.
+const std::map<std::string, VerbForms>& verb_forms() {
+  static const std::map<std::string, VerbForms> forms = {
+      {"bends", {"bending", "bend"}},
+      {"bows", {"bowing", "bow"}},
+      {"comes", {"coming", "come"}},
+      {"crouches", {"crouching", "crouch"}},
+      {"does", {"doing", "do"}},
+      {"gets", {"getting", "get"}},
+      {"goes", {"going", "go"}},
+      {"hops", {"hopping", "hop"}},
+      {"jogs", {"jogging", "jog"}},
+      {"jumps", {"jumping", "jump"}},
+      {"kicks", {"kicking", "kick"}},
+      {"kneels", {"kneeling", "kneel"}},
+      {"leaps", {"leaping", "leap"}},
+      {"lifts", {"lifting", "lift"}},
+      {"makes", {"making", "make"}},
+      {"moves", {"moving", "move"}},
+      {"performs", {"performing", "perform"}},
+      {"puts", {"putting", "put"}},
+      {"raises", {"raising", "raise"}},
+      {"remains", {"remaining", "remain"}},
+      {"rotates", {"rotating", "rotate"}},
+      {"runs", {"running", "run"}},
+      {"side-steps", {"side-stepping", "side-step"}},
+      {"sprints", {"sprinting", "sprint"}},
+      {"squats", {"squatting", "squat"}},
+      {"stands", {"standing", "stand"}},
+      {"steps", {"stepping", "step"}},
+      {"straightens", {"straightening", "straighten"}},
+      {"stretches", {"stretching", "stretch"}},
+      {"strolls", {"strolling", "stroll"}},
+      {"takes", {"taking", "take"}},
+      {"trots", {"trotting", "trot"}},
+      {"turns", {"turning", "turn"}},
+      {"walks", {"walking", "walk"}},
+      {"waves", {"waving", "wave"}}};
+  return forms;
+}
+
+}  // namespace
+
+std::string in_form(const std::string& third, Form form) {
+  if (form == Form::kThird) return third;
+  std::vector<std::string> words;
+  for (std::size_t start = 0; start < third.size();) {
+    const std::size_t end = std::min(third.find(' ', start), third.size());
+    words.push_back(third.substr(start, end - start));
+    start = end + 1;
+  }
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const auto adverb = [](const std::string& word) {
+      return word.size() > 2 && word.ends_with("ly");
+    };
+    const bool verb_position = i == 0 || words[i - 1] == "and" || adverb(words[i - 1]);
+    if (!verb_position) continue;
+    const auto found = verb_forms().find(words[i]);
+    if (found != verb_forms().end()) {
+      words[i] = form == Form::kIng ? found->second.ing : found->second.base;
+    } else if (i == 0 && !adverb(words[i])) {
+      throw std::logic_error("phrasing: no " + std::string(form == Form::kIng ? "-ing" : "base") +
+                             " form of '" + words[i] + "' in '" + third + "'");
+    }
+  }
+  return join(words);
+}
 
 std::string number_word(int n, Rng& rng) {
   static const std::array<const char*, 11> kWords = {
@@ -22,6 +101,46 @@ std::string times_phrase(int n, Rng& rng) {
   if (n == 1) return "once";
   if (n == 2 && chance(rng, 0.5)) return "twice";
   return number_word(n, rng) + " times";
+}
+
+std::string seconds_phrase(double seconds, Rng& rng) {
+  static const std::array<const char*, 21> kWords = {
+      "zero",     "one",     "two",     "three",     "four",     "five",     "six",
+      "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",   "thirteen",
+      "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"};
+  const double whole = std::floor(seconds);
+  const bool half = seconds - whole == 0.5;
+  std::string number;
+  if (seconds == whole && whole <= 20 && chance(rng, 0.45)) {
+    number = kWords[static_cast<std::size_t>(whole)];
+  } else if (half && whole >= 1 && whole <= 10 && chance(rng, 0.3)) {
+    number = std::string(kWords[static_cast<std::size_t>(whole)]) + " and a half";
+  } else {
+    number = format_number(seconds);
+  }
+  const bool one = seconds == 1;
+  const std::string unit = pick(
+      rng, one ? std::vector<std::string>{"second", "second", "sec", "s"}
+               : std::vector<std::string>{"seconds", "seconds", "seconds", "secs", "s", "sec"});
+  return number + " " + unit;
+}
+
+void add_duration(Phrase& phrase, const Clause& full, Rng& rng) {
+  if (full.duration_s <= 0 || chance(rng, 0.04)) return;
+  phrase.first += " for " + seconds_phrase(full.duration_s, rng);
+  phrase.second.duration_s = full.duration_s;
+}
+
+std::string three_in_order(const std::string& a, const std::string& b, const std::string& c,
+                           Rng& rng) {
+  switch (uniform_int(rng, 0, 5)) {
+    case 0: return a + ", " + b + " and then " + c;
+    case 1: return a + ", then " + b + ", then " + c;
+    case 2: return "first " + a + ", then " + b + ", and finally " + c;
+    case 3: return a + ", " + b + ", and then " + c;
+    case 4: return a + " and then " + b + ", after that " + c;
+    default: return a + ", then " + b + " and " + c;
+  }
 }
 
 std::string join(const std::vector<std::string>& words) {
@@ -134,7 +253,7 @@ struct Verb {
   std::string third, ing;
 };
 std::string verb(const Verb& v, Form form) {
-  return form == Form::kThird ? v.third : v.ing;
+  return form == Form::kIng ? v.ing : in_form(v.third, form);
 }
 
 std::string speed_word(Speed speed, Action action, std::mt19937_64& rng) {
@@ -172,6 +291,8 @@ std::string direction_words(Direction direction, const std::string& his, std::mt
       return pick(rng,
                   std::vector<std::string>{"sideways to the right", "to the right sideways",
                                            "sideways to " + his + " right", "to the right side"});
+    case Direction::kInPlace:
+      return pick(rng, std::vector<std::string>{"in place", "on the spot", "in one place"});
     default: return "";
   }
 }
@@ -220,11 +341,11 @@ std::vector<std::string> locomotion_words(const Clause& full, Form form, const s
     stated.speed = full.speed;
     speed = speed_word(full.speed, full.action, rng);
   }
-  const bool say_count = chance(rng, 0.4);
+  const bool say_count = chance(rng, 0.4) && full.count > 0;  // 0: a duration says it
   if (say_count) stated.count = full.count;
   const std::string count = say_count ? number_word(full.count, rng) + " steps" : "";
   if (say_count && chance(rng, 0.4) && full.action == Action::kWalk) {
-    words = {form == Form::kThird ? "takes" : "taking", count, direction, speed};
+    words = {in_form("takes", form), count, direction, speed};
     if (speed.empty()) stated.speed = Speed::kNone;  // a "strolls" it replaced is not said
   } else if (chance(rng, 0.3) && !speed.empty() && speed.find(' ') == std::string::npos) {
     words = {speed, verb(v, form), count, direction};
@@ -262,7 +383,7 @@ std::vector<std::string> turn_words(const Clause& full, Form form, const std::st
           : pick(rng, std::vector<std::string>{"180 degrees", "a hundred and eighty degrees",
                                                "by 180 degrees"});
   if (chance(rng, 0.2) && full.angle_deg == 90 && say_angle) {
-    words = {form == Form::kThird ? "makes" : "making", "a quarter turn to the", dir};
+    words = {in_form("makes", form), "a quarter turn to the", dir};
   } else {
     words = {verb(v, form), angle,
              pick(rng, std::vector<std::string>{dir, "to the " + dir, "to " + his + " " + dir})};
@@ -295,7 +416,7 @@ std::vector<std::string> jump_words(const Clause& full, Form form, Rng& rng, Cla
   std::vector<std::string> words;
   const Verb v = pick(
       rng, std::vector<Verb>{{"jumps", "jumping"}, {"jumps", "jumping"}, {"leaps", "leaping"}});
-  const bool say_count = chance(rng, 0.5);
+  const bool say_count = chance(rng, 0.5) && full.count > 0;  // 0: a duration says it
   if (say_count) stated.count = full.count;
   std::string where;
   if (full.direction == Direction::kForward) {
@@ -316,7 +437,7 @@ std::vector<std::string> hop_words(const Clause& full, Form form, const std::str
   std::vector<std::string> words;
   const bool say_side = chance(rng, 0.85);
   if (say_side) stated.side = full.side;
-  const bool say_count = chance(rng, 0.4);
+  const bool say_count = chance(rng, 0.4) && full.count > 0;  // 0: a duration says it
   if (say_count) stated.count = full.count;
   const std::string leg = say_side ? "on " + side_name_words(full.side, his, rng) + " " +
                                          pick(rng, std::vector<std::string>{"leg", "foot"})
@@ -332,7 +453,7 @@ std::vector<std::string> wave_words(const Clause& full, Form form, const std::st
   std::vector<std::string> words;
   const bool say_side = chance(rng, 0.85);
   if (say_side) stated.side = full.side;
-  const bool say_count = chance(rng, 0.25);
+  const bool say_count = chance(rng, 0.25) && full.count > 0;  // 0: a duration says it
   if (say_count) stated.count = full.count;
   std::string hand;
   if (say_side) {
@@ -466,6 +587,77 @@ Phrase phrasing::procedural_clause_phrase(const Clause& full, Form form, const s
   return {join(words), stated};
 }
 
+namespace {
+
+// A duration for a clause of `action` (which takes one), s: whole seconds mostly, else halves.
+double sample_duration(Action action, std::mt19937_64& rng) {
+  const double longest = action == Action::kStand                            ? 8
+                         : action == Action::kWalk || action == Action::kJog ? 8
+                         : action == Action::kRun                            ? 5
+                         : action == Action::kWave                           ? 6
+                                                                             : 4;
+  // From 1.5 s; locomotion from 2.5 s (a pace needs a few steps).
+  const bool gait = action == Action::kWalk || action == Action::kJog || action == Action::kRun;
+  const int halves = uniform_int(rng, gait ? 5 : 3, static_cast<int>(2 * longest));
+  const double seconds = halves / 2.0;
+  return chance(rng, 0.7) ? std::max(2.0, std::round(seconds)) : seconds;
+}
+
+// A clause of the commands corpus: the classic clause with in-place gaits, counts from one,
+// longer runs and, for the actions that take one, sometimes a duration instead of a count.
+Clause sample_command_clause(std::mt19937_64& rng) {
+  Clause clause = sample_clause(rng);
+  switch (clause.action) {
+    case Action::kWalk:
+      if (chance(rng, 0.08)) {
+        clause.direction = Direction::kInPlace;
+        clause.speed = Speed::kNone;  // the checker sees no speed in stepping on the spot
+        clause.count = uniform_int(rng, 4, 12);
+      } else if (clause.direction == Direction::kForward ||
+                 clause.direction == Direction::kBackward) {
+        clause.count = uniform_int(rng, 2, 10);
+        // Two or three steps are too short for a pace (the checker's speed window is half a
+        // second and the first and last steps are slower).
+        if (clause.count <= 3) clause.speed = Speed::kNone;
+      }
+      break;
+    case Action::kJog:
+      if (chance(rng, 0.15)) {
+        clause.direction = Direction::kInPlace;
+        clause.count = uniform_int(rng, 6, 16);
+        clause.speed = Speed::kNone;
+      }
+      break;
+    case Action::kJump: clause.count = uniform_int(rng, 1, 5); break;
+    case Action::kHop: clause.count = uniform_int(rng, 1, 6); break;
+    case Action::kWave: clause.count = uniform_int(rng, 1, 6); break;
+    default: break;
+  }
+  const double duration_share = clause.action == Action::kStand ? 0.5 : 0.25;
+  if (takes_duration(clause.action) && chance(rng, duration_share)) {
+    clause.duration_s = sample_duration(clause.action, rng);
+    // A locomotion clause or a wave of a stated length makes as many steps or waves as fit.
+    clause.count = 0;
+  }
+  return clause;
+}
+
+}  // namespace
+
+Meaning sample_command_meaning(std::mt19937_64& rng) {
+  const int clauses = std::discrete_distribution<int>({0, 60, 28, 12})(rng);
+  Meaning meaning;
+  while (static_cast<int>(meaning.clauses.size()) < clauses) {
+    Clause clause = sample_command_clause(rng);
+    // No two standing clauses in a row: they would be one.
+    if (!meaning.clauses.empty() && clause.action == Action::kStand &&
+        meaning.clauses.back().action == Action::kStand)
+      continue;
+    meaning.clauses.push_back(clause);
+  }
+  return meaning;
+}
+
 Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share) {
   Meaning meaning;
   meaning.clauses.push_back(sample_clause(rng));
@@ -480,12 +672,25 @@ Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share) {
 
 const std::map<std::string, Phrasing>& phrasing_names() {
   static const std::map<std::string, Phrasing> names = {{"procedural", Phrasing::kProcedural},
-                                                        {"kit", Phrasing::kKit}};
+                                                        {"kit", Phrasing::kKit},
+                                                        {"command", Phrasing::kCommand},
+                                                        {"mixed", Phrasing::kMixed}};
+  return names;
+}
+
+const std::map<std::string, MeaningSet>& meaning_set_names() {
+  static const std::map<std::string, MeaningSet> names = {{"classic", MeaningSet::kClassic},
+                                                          {"commands", MeaningSet::kCommands}};
   return names;
 }
 
 Description describe_meaning(const Meaning& full, std::mt19937_64& rng, Phrasing phrasing) {
+  if (phrasing == Phrasing::kMixed) {
+    phrasing = pick(rng, std::vector<Phrasing>{Phrasing::kProcedural, Phrasing::kKit,
+                                               Phrasing::kCommand, Phrasing::kCommand});
+  }
   if (phrasing == Phrasing::kKit) return describe_meaning_kit_style(full, rng);
+  if (phrasing == Phrasing::kCommand) return describe_meaning_as_command(full, rng);
   const Subject subject = pick_subject(rng);
   Description description;
   const bool fragment = chance(rng, 0.12);                  // "Walking forward."
@@ -493,13 +698,17 @@ Description describe_meaning(const Meaning& full, std::mt19937_64& rng, Phrasing
   const Form form = fragment || progressive ? Form::kIng : Form::kThird;
   std::vector<std::string> phrases;
   for (const Clause& clause : full.clauses) {
-    auto [phrase, stated] = procedural_clause_phrase(clause, form, subject.his, rng);
-    phrases.push_back(phrase);
-    description.stated.clauses.push_back(stated);
+    Phrase phrase = procedural_clause_phrase(clause, form, subject.his, rng);
+    add_duration(phrase, clause, rng);
+    phrases.push_back(phrase.first);
+    description.stated.clauses.push_back(phrase.second);
   }
   std::string head = fragment ? "" : subject.text + (progressive ? " is" : "");
   if (phrases.size() == 1) {
     description.sentence = capitalised(join({head, phrases[0]})) + ".";
+  } else if (phrases.size() == 3) {
+    description.sentence =
+        capitalised(join({head, three_in_order(phrases[0], phrases[1], phrases[2], rng)})) + ".";
   } else {
     const int style = fragment ? 0 : uniform_int(rng, 0, 3);
     if (style == 0) {
@@ -585,7 +794,9 @@ SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps,
   char id[32];
   std::snprintf(id, sizeof id, "s%06llu", static_cast<unsigned long long>(index));
   sample.id = id;
-  sample.full = sample_full_meaning(rng, options.two_clause_share);
+  sample.full = options.meanings == MeaningSet::kCommands
+                    ? sample_command_meaning(rng)
+                    : sample_full_meaning(rng, options.two_clause_share);
   sample.text = describe_meaning(sample.full, rng);
   sample.height_mm = std::uniform_real_distribution<double>(1550, 1950)(rng);
   const BodyShape body = make_body(sample.height_mm, rng);
@@ -597,6 +808,32 @@ SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps,
     sample.text = describe_meaning(sample.full, text_rng, options.phrasing);
   }
   return sample;
+}
+
+Performance performance_of(const SynthSample& sample) {
+  Performance performance;
+  performance.meaning = sample.full;
+  const Motion& motion = sample.motion.motion;
+  const MotionMeasurer measurer(motion);
+  for (std::size_t c = 0; c < sample.full.clauses.size(); ++c) {
+    const ClauseRealisation& realised = sample.motion.clauses.at(c);
+    Clause& clause = performance.meaning.clauses[c];
+    switch (clause.action) {
+      case Action::kWalk:
+      case Action::kJog:
+      case Action::kRun:
+      case Action::kJump:
+      case Action::kHop:
+      case Action::kWave: clause.count = realised.repetitions; break;
+      default: break;
+    }
+    if (takes_duration(clause.action)) {
+      clause.duration_s = clause_duration_s(
+          measurer.measure(realised.first_frame, realised.end_frame), clause.action);
+    }
+    performance.frames.push_back({realised.first_frame, realised.end_frame});
+  }
+  return performance;
 }
 
 }  // namespace jl2p

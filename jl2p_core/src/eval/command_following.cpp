@@ -15,6 +15,7 @@ std::string_view label_kind_name(LabelKind kind) {
     case LabelKind::kCount: return "count";
     case LabelKind::kSide: return "side";
     case LabelKind::kTurn: return "turn";
+    case LabelKind::kDuration: return "duration";
   }
   return "?";
 }
@@ -27,6 +28,7 @@ bool clause_states(const Clause& clause, LabelKind kind) {
     case LabelKind::kCount: return clause.count > 0;
     case LabelKind::kSide: return clause.side != Side::kNone;
     case LabelKind::kTurn: return clause.angle_deg != 0 || clause.rotation != Rotation::kNone;
+    case LabelKind::kDuration: return clause.duration_s > 0;
   }
   return false;
 }
@@ -45,7 +47,10 @@ Clause reduced_clause(const Clause& clause, LabelKind kind) {
       reduced.angle_deg = clause.angle_deg;
       reduced.rotation = clause.rotation;
       break;
+    case LabelKind::kDuration: reduced.duration_s = clause.duration_s; break;
   }
+  // A place to step on is a kind of locomotion, not a direction the action check may ignore.
+  if (clause.direction == Direction::kInPlace) reduced.direction = Direction::kInPlace;
   return reduced;
 }
 
@@ -55,44 +60,45 @@ MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meanin
   verdict.satisfied = whole.satisfied;
   verdict.reason = whole.reason;
   verdict.clauses.resize(meaning.clauses.size());
-  const BodyEstimate body = estimate_body(motion);
-  const int frames = motion.frame_count();
-
-  const auto passes = [&body](const MotionMeasurements& measured, const Clause& clause,
-                              LabelKind kind) {
-    return check_clause(measured, reduced_clause(clause, kind), body).satisfied;
+  if (meaning.clauses.empty() || meaning.clauses.size() > kMaxClauses) return verdict;
+  const MotionMeasurer measurer(motion);
+  const auto passes = [&measurer](const MotionMeasurements& measured, const Clause& clause,
+                                  LabelKind kind) {
+    return check_clause(measured, reduced_clause(clause, kind), measurer.body()).satisfied;
   };
-  if (meaning.clauses.size() == 1) {
-    const MotionMeasurements measured = measure(motion, 0, frames, body);
-    const Clause& clause = meaning.clauses.front();
-    for (const LabelKind kind : kLabelKinds) {
-      if (clause_states(clause, kind))
-        verdict.clauses[0][static_cast<std::size_t>(kind)] = passes(measured, clause, kind);
-    }
-    return verdict;
-  }
-  if (meaning.clauses.size() != 2) return verdict;  // the checker takes one or two clauses
-  for (std::size_t c = 0; c < 2; ++c) {
+  for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
     for (const LabelKind kind : kLabelKinds) {
       if (clause_states(meaning.clauses[c], kind))
         verdict.clauses[c][static_cast<std::size_t>(kind)] = false;
     }
   }
-  const ClauseSplitRange splits = clause_split_range(motion);
-  for (int split = splits.first; split <= splits.last; ++split) {
-    const std::array<MotionMeasurements, 2> parts = {measure(motion, 0, split, body),
-                                                     measure(motion, split, frames, body)};
-    const std::array<bool, 2> action_passes = {
-        passes(parts[0], meaning.clauses[0], LabelKind::kAction),
-        passes(parts[1], meaning.clauses[1], LabelKind::kAction)};
-    for (std::size_t c = 0; c < 2; ++c) {
-      if (!action_passes[1 - c]) continue;  // the other clause must at least do its action
-      for (const LabelKind kind : kLabelKinds) {
-        std::optional<bool>& result = verdict.clauses[c][static_cast<std::size_t>(kind)];
-        if (result.has_value() && !*result) result = passes(parts[c], meaning.clauses[c], kind);
-      }
+  if (meaning.clauses.size() == 1) {
+    const MotionMeasurements measured = measurer.measure(0, motion.frame_count());
+    for (const LabelKind kind : kLabelKinds) {
+      std::optional<bool>& result = verdict.clauses[0][static_cast<std::size_t>(kind)];
+      if (result.has_value()) result = passes(measured, meaning.clauses[0], kind);
     }
+    return verdict;
   }
+  // Over every split whose parts each do their clause's action: a kind passes if it passes on
+  // its clause's part of one of them.
+  for_each_accepted_split(
+      measurer, meaning.clauses.size(),
+      [&](std::size_t part, const MotionMeasurements& measured) {
+        return passes(measured, meaning.clauses[part], LabelKind::kAction);
+      },
+      [&](const std::vector<int>&, const std::vector<const MotionMeasurements*>& measured) {
+        bool all_passed = true;
+        for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
+          for (const LabelKind kind : kLabelKinds) {
+            std::optional<bool>& result = verdict.clauses[c][static_cast<std::size_t>(kind)];
+            if (result.has_value() && !*result)
+              result = passes(*measured[c], meaning.clauses[c], kind);
+            all_passed = all_passed && result.value_or(true);
+          }
+        }
+        return !all_passed;  // stop once every kind has passed
+      });
   return verdict;
 }
 
@@ -105,9 +111,10 @@ MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meanin
   const MeaningVerdict verdict = check_meaning_by_kind(motion, meaning);
   ++overall_.total;
   overall_.passed += verdict.satisfied;
-  if (meaning.clauses.size() == 2) {
-    ++two_clauses_.total;
-    two_clauses_.passed += verdict.satisfied;
+  if (meaning.clauses.size() >= 2) {
+    Tally& tally = meaning.clauses.size() == 2 ? two_clauses_ : three_clauses_;
+    ++tally.total;
+    tally.passed += verdict.satisfied;
   }
   for (const HeldOutCombination combination : kHeldOutCombinations) {
     if (!shows_combination(meaning, combination)) continue;

@@ -59,6 +59,52 @@ TEST(Annotations, RoundTripKeepsTextsTimesAndMeanings) {
   EXPECT_EQ(describe(meaning), "walk dir=forward speed=slow count=4; turn dir=left angle=180");
 }
 
+TEST(Annotations, PerformancesAndDurationsRoundTrip) {
+  AnnotationTable table;
+  AnnotatedMotion& motion = table["s00009"];
+  motion.duration_s = 6;
+  motion.annotations = {{"s00009_0", "Wave for 2.5 seconds, then stand still.", 0.0, 6}};
+  motion.meaning = parse_description("wave seconds=2.5; stand", "test");
+  Performance performance;
+  performance.meaning =
+      parse_description("wave side=right count=3 seconds=2.48; stand seconds=2", "test");
+  performance.frames = {{5, 40}, {44, 70}};
+  motion.performance = performance;
+  const AnnotationTable back = parse_annotations(annotations_to_json(table), "a.json");
+  EXPECT_EQ(back.at("s00009").meaning, motion.meaning);
+  EXPECT_EQ(back.at("s00009").performance, motion.performance);
+  const std::string frames_out_of_order =
+      R"({"01": {"duration": 2, "annotations": [], "performance": {"clauses": [{"action": "bow"},
+      {"action": "stand"}], "frames": [[5, 9], [8, 12]]}}})";
+  EXPECT_EQ(annotations_error(frames_out_of_order),
+            "a.json: 01.performance.frames[1]: frames out of order");
+  EXPECT_EQ(
+      annotations_error(
+          R"({"01": {"duration": 2, "annotations": [], "labels": {"clauses": [{"action": "wave", "duration_s": -1}]}}})"),
+      "a.json: 01.labels.clauses[0].duration_s: expected seconds above 0 and at most 600");
+}
+
+TEST(Meaning, DescriptionsReadBackAndBadOnesAreNamed) {
+  for (const char* text : {"walk dir=forward speed=slow count=4; turn dir=left angle=180",
+                           "jog dir=in_place seconds=10", "wave count=2 side=both; bow; kneel",
+                           "circle angle=90 rot=counterclockwise", "stand seconds=2.5"}) {
+    EXPECT_EQ(describe(parse_description(text, "list:3")), text);
+  }
+  const auto error = [](const char* text) {
+    return testing::input_error_of([text] { parse_description(text, "list:3"); });
+  };
+  EXPECT_EQ(error("fly"), "list:3: unknown action 'fly'");
+  EXPECT_EQ(error("walk dir=up"), "list:3: unknown direction 'up'");
+  EXPECT_EQ(error("walk dir=none"), "list:3: unknown direction 'none'");
+  EXPECT_EQ(error("walk pace=fast"), "list:3: unknown key 'pace'");
+  EXPECT_EQ(error("walk forward"), "list:3: expected key=value, got 'forward'");
+  EXPECT_EQ(error("wave count=2.5"), "list:3: count=2.5: expected a whole number 0..1000");
+  EXPECT_EQ(error("wave seconds=0"), "list:3: seconds=0: expected more than 0 and at most 600");
+  EXPECT_EQ(error("wave seconds=nan"), "list:3: seconds=nan: not a number");
+  EXPECT_EQ(error("bow; bow; bow; bow"), "list:3: 4 clauses, at most 3");
+  EXPECT_EQ(error(" ; "), "list:3: no clause");
+}
+
 TEST(Annotations, BadFilesNameTheKeyPath) {
   EXPECT_EQ(annotations_error("[]"), "a.json: expected a JSON object of motions keyed by id");
   EXPECT_EQ(annotations_error(R"({"01": {"annotations": []}})"),

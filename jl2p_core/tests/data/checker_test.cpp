@@ -31,6 +31,43 @@ TEST(Checker, AgreesWithTheCorpusOwnLabels) {
   EXPECT_GE(agree_full, 0.98 * kSamples);
 }
 
+// The commands corpus (durations, stepping in place, three clauses, counts from one): the
+// checker passes its ground truth, in both variations, and its performance's measured
+// durations are within 10% of every stated one.
+TEST(Checker, AgreesWithTheCommandsCorpus) {
+  for (const Variation variation : {Variation::kCanonical, Variation::kVaried}) {
+    SynthOptions options;
+    options.meanings = MeaningSet::kCommands;
+    options.phrasing = Phrasing::kCommand;
+    options.variation = variation;
+    int agree_stated = 0, agree_full = 0, timed = 0, timed_ok = 0, three = 0;
+    std::string failures;
+    for (int i = 0; i < kSamples; ++i) {
+      const SynthSample sample =
+          synth_sample(77, static_cast<std::uint64_t>(i) + 100000, 12.5, options);
+      const CheckResult stated = check_meaning(sample.motion.motion, sample.text.stated);
+      agree_stated += stated.satisfied;
+      const CheckResult full = check_meaning(sample.motion.motion, sample.full);
+      agree_full += full.satisfied;
+      three += sample.full.clauses.size() == 3;
+      if (!full.satisfied && failures.size() < 3000)
+        failures += describe(sample.full) + " -> " + full.reason + "\n";
+      const Performance performance = performance_of(sample);
+      for (std::size_t c = 0; c < sample.full.clauses.size(); ++c) {
+        if (sample.full.clauses[c].duration_s <= 0) continue;
+        ++timed;
+        timed_ok += duration_matches(performance.meaning.clauses[c].duration_s,
+                                     sample.full.clauses[c].duration_s);
+      }
+    }
+    EXPECT_GE(agree_stated, 0.99 * kSamples) << failures;
+    EXPECT_GE(agree_full, 1 * kSamples) << failures;
+    EXPECT_GT(timed, kSamples / 10);
+    EXPECT_EQ(timed_ok, timed);
+    EXPECT_GT(three, kSamples / 20);
+  }
+}
+
 // The same label with one attribute contradicted, or nothing if the clause has none of it.
 std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
   Meaning wrong = meaning;

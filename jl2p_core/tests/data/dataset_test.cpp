@@ -10,6 +10,7 @@
 #include "jl2p/motion/normaliser.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/text/tokenizer.hpp"
+#include "jl2p/util/binary_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
 
@@ -29,6 +30,13 @@ DatasetSplit small_split() {
       {Action::kWave, Direction::kNone, Speed::kNone, 3, Side::kLeft, 0, Rotation::kNone});
   split.add_motion("m0", a, std::nullopt);
   split.add_motion("m1", b, meaning);
+  Performance performance;
+  performance.meaning = meaning;
+  performance.meaning.clauses[0].duration_s = 2.25;
+  performance.meaning.clauses.push_back(
+      {Action::kStand, Direction::kNone, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone, 1.5});
+  performance.frames = {{0, 1}, {2, 3}};
+  split.motions[1].performance = performance;
   split.sentences.push_back({"A person walks.", 0, 0.0, 0.32,
                              split.vocabulary.encode(text::tokenize("A person walks."))});
   split.sentences.push_back({"A person waves twice.", 1, 0.0, 0.16,
@@ -50,6 +58,8 @@ TEST(Dataset, SavesAndLoadsEverythingExactly) {
   EXPECT_EQ(back.motions[1].frame_count, 3u);
   EXPECT_FALSE(back.motions[0].meaning.has_value());
   EXPECT_EQ(back.motions[1].meaning, split.motions[1].meaning);
+  EXPECT_FALSE(back.motions[0].performance.has_value());
+  EXPECT_EQ(back.motions[1].performance, split.motions[1].performance);
   EXPECT_EQ(back.features, split.features);
   EXPECT_EQ(back.motion_features(1), split.motion_features(1));
   ASSERT_EQ(back.sentences.size(), 2u);
@@ -57,6 +67,34 @@ TEST(Dataset, SavesAndLoadsEverythingExactly) {
   EXPECT_EQ(back.sentences[1].tokens, split.sentences[1].tokens);
   EXPECT_EQ(back.sentences[1].tokens.back(),
             text::Vocabulary::kUnk);  // "twice" is not in the vocabulary
+}
+
+// A version 1 file (before durations and performances) written field by field as its format
+// had it: it still loads, with no performance and no durations.
+TEST(Dataset, VersionOneFilesStillLoad) {
+  testing::TempDir dir;
+  BinaryWriter writer;
+  writer.put_string("test");
+  writer.put<double>(12.5);
+  writer.put<double>(2.5);
+  writer.put<std::uint32_t>(kFeatureDim);
+  text::Vocabulary::build({{"a", "person", "waves"}}).write(writer);
+  writer.put<std::uint64_t>(1);
+  writer.put_string("m0");
+  writer.put<std::uint32_t>(2);
+  writer.put<std::uint8_t>(1);
+  writer.put<std::uint64_t>(1);
+  for (const std::uint8_t byte : {8, 0, 0, 2, 0}) writer.put<std::uint8_t>(byte);  // wave right
+  writer.put<std::int32_t>(3);
+  writer.put<double>(0);
+  writer.put_array<float>(std::vector<float>(2 * kFeatureDim, 0.5f));
+  writer.put<std::uint64_t>(0);
+  writer.write_file(dir / "v1.jl2pds", "JL2PDSET", 1, Overwrite::kRefuse);
+  const DatasetSplit back = DatasetSplit::load(dir / "v1.jl2pds");
+  ASSERT_EQ(back.motions.size(), 1u);
+  ASSERT_TRUE(back.motions[0].meaning.has_value());
+  EXPECT_EQ(describe(*back.motions[0].meaning), "wave count=3 side=right");
+  EXPECT_FALSE(back.motions[0].performance.has_value());
 }
 
 TEST(Dataset, DamagedOrInconsistentFilesAreRefused) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <random>
 #include <set>
@@ -42,7 +43,7 @@ Words count_words(int n) {
 Words direction_words(Direction direction) {
   switch (direction) {
     case Direction::kForward: return {"forward", "forwards", "ahead", "front"};
-    case Direction::kBackward: return {"backward", "backwards", "reverse"};
+    case Direction::kBackward: return {"backward", "backwards", "reverse", "back"};
     case Direction::kLeft: return {"left", "leftwards"};
     case Direction::kRight: return {"right", "rightwards"};
     case Direction::kInPlace: return {"place", "spot", "up"};
@@ -52,10 +53,11 @@ Words direction_words(Direction direction) {
 
 Words speed_words(Speed speed) {
   switch (speed) {
-    case Speed::kSlow: return {"slow", "slowly", "leisurely", "strolls", "strolling"};
+    case Speed::kSlow: return {"slow", "slowly", "leisurely", "strolls", "strolling", "stroll"};
     case Speed::kFast:
-      return {"fast", "quickly", "briskly", "rapidly", "hastily", "high", "sprints", "sprinting"};
-    case Speed::kNormal: return {"normal", "moderate", "medium"};
+      return {"fast", "quickly", "briskly",   "rapidly", "hastily",
+              "high", "sprints", "sprinting", "sprint",  "full"};
+    case Speed::kNormal: return {"normal", "moderate", "medium", "usual"};
     default: return {};
   }
 }
@@ -91,6 +93,8 @@ std::string labels_missing_from_words(const std::string& sentence, const Meaning
     require(clause.rotation != Rotation::kCounterClockwise || has_any(tokens, counter) ||
                 has_any(tokens, {"left"}),
             "rotation");
+    require(clause.duration_s == 0 || has_any(tokens, {"seconds", "second", "secs", "sec", "s"}),
+            "duration");
   }
   return missing;
 }
@@ -109,6 +113,27 @@ TEST(KitPhrasing, KeepsTheMeaningSubjectAndMotionAndTheCheckerAgrees) {
   }
 }
 
+// What is stated is the truth (a label never contradicts the motion), and the words say it.
+void expect_stated_is_true_and_said(const Meaning& full, const Description& text) {
+  ASSERT_EQ(text.stated.clauses.size(), full.clauses.size()) << text.sentence;
+  for (std::size_t c = 0; c < full.clauses.size(); ++c) {
+    const Clause& stated = text.stated.clauses[c];
+    const Clause& truth = full.clauses[c];
+    EXPECT_EQ(stated.action, truth.action) << text.sentence;
+    EXPECT_TRUE(stated.count == 0 || stated.count == truth.count) << text.sentence;
+    EXPECT_TRUE(stated.direction == Direction::kNone || stated.direction == truth.direction)
+        << text.sentence;
+    EXPECT_TRUE(stated.speed == Speed::kNone || stated.speed == truth.speed) << text.sentence;
+    EXPECT_TRUE(stated.side == Side::kNone || stated.side == truth.side) << text.sentence;
+    EXPECT_TRUE(stated.angle_deg == 0 || stated.angle_deg == truth.angle_deg) << text.sentence;
+    EXPECT_TRUE(stated.rotation == Rotation::kNone || stated.rotation == truth.rotation)
+        << text.sentence;
+    EXPECT_TRUE(stated.duration_s == 0 || stated.duration_s == truth.duration_s) << text.sentence;
+  }
+  EXPECT_EQ(labels_missing_from_words(text.sentence, text.stated), "")
+      << "'" << text.sentence << "' " << describe(text.stated);
+}
+
 // In both phrasings.
 TEST(KitPhrasing, EveryStatedAttributeIsInTheWordsAndNothingIsStatedThatIsNotSo) {
   std::mt19937_64 rng(7);
@@ -116,24 +141,34 @@ TEST(KitPhrasing, EveryStatedAttributeIsInTheWordsAndNothingIsStatedThatIsNotSo)
     const Meaning full = sample_full_meaning(rng);
     const Description text =
         describe_meaning(full, rng, i % 2 == 0 ? Phrasing::kKit : Phrasing::kProcedural);
-    ASSERT_EQ(text.stated.clauses.size(), full.clauses.size()) << text.sentence;
-    for (std::size_t c = 0; c < full.clauses.size(); ++c) {
-      const Clause& stated = text.stated.clauses[c];
-      const Clause& truth = full.clauses[c];
-      EXPECT_EQ(stated.action, truth.action) << text.sentence;
-      // What is stated is the truth (a label never contradicts the motion).
-      EXPECT_TRUE(stated.count == 0 || stated.count == truth.count) << text.sentence;
-      EXPECT_TRUE(stated.direction == Direction::kNone || stated.direction == truth.direction)
-          << text.sentence;
-      EXPECT_TRUE(stated.speed == Speed::kNone || stated.speed == truth.speed) << text.sentence;
-      EXPECT_TRUE(stated.side == Side::kNone || stated.side == truth.side) << text.sentence;
-      EXPECT_TRUE(stated.angle_deg == 0 || stated.angle_deg == truth.angle_deg) << text.sentence;
-      EXPECT_TRUE(stated.rotation == Rotation::kNone || stated.rotation == truth.rotation)
-          << text.sentence;
-    }
-    EXPECT_EQ(labels_missing_from_words(text.sentence, text.stated), "") << text.sentence;
+    expect_stated_is_true_and_said(full, text);
     if (::testing::Test::HasFailure()) return;  // one sentence's failures are enough to read
   }
+}
+
+// The commands' meanings (durations, in place, three clauses) in every phrasing; no count of
+// zero is ever said, and a command is in the imperative (no third-person subject).
+TEST(CommandPhrasing, EveryStatedAttributeIsInTheWordsAndNothingIsStatedThatIsNotSo) {
+  std::mt19937_64 rng(8);
+  int durations = 0, three = 0;
+  for (int i = 0; i < 8000; ++i) {
+    const Meaning full = sample_command_meaning(rng);
+    const Phrasing phrasing = std::array{Phrasing::kCommand, Phrasing::kKit, Phrasing::kProcedural,
+                                         Phrasing::kMixed}[static_cast<std::size_t>(i % 4)];
+    const Description text = describe_meaning(full, rng, phrasing);
+    expect_stated_is_true_and_said(full, text);
+    const Words tokens = text::tokenize(text.sentence);
+    EXPECT_FALSE(has_any(tokens, {"0", "zero"})) << text.sentence;
+    if (phrasing == Phrasing::kCommand) {
+      EXPECT_FALSE(has_any(tokens, {"person", "he", "she", "his", "her", "man", "woman"}))
+          << text.sentence;
+    }
+    for (const Clause& clause : text.stated.clauses) durations += clause.duration_s > 0;
+    three += text.stated.clauses.size() == 3;
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(durations, 800);
+  EXPECT_GT(three, 500);
 }
 
 // Every sentence of both phrasings given a typo: the words that state something survive it.

@@ -31,15 +31,22 @@ bool is_gait(Action action) {
 }
 
 TEST(CommandFollowing, GroundTruthFollowsItsOwnLabels) {
+  // Commands: every kind, durations and three clauses among them.
+  SynthOptions options;
+  options.meanings = MeaningSet::kCommands;
+  options.phrasing = Phrasing::kCommand;
   CommandFollowing following;
   std::size_t clauses = 0;
-  for (std::uint64_t i = 0; i < 80; ++i) {
-    const SynthSample sample = synth_sample(kSeed, i, 12.5);
+  for (std::uint64_t i = 0; i < 120; ++i) {
+    const SynthSample sample = synth_sample(kSeed, i, 12.5, options);
     following.add(sample.motion.motion, sample.text.stated);
     clauses += sample.text.stated.clauses.size();
   }
-  EXPECT_EQ(following.overall().total, 80u);
-  EXPECT_GE(following.overall().accuracy(), 0.95);
+  EXPECT_EQ(following.overall().total, 120u);
+  EXPECT_GE(following.overall().accuracy(), 0.97);
+  EXPECT_GT(following.two_clauses().total, 0u);
+  EXPECT_GT(following.three_clauses().total, 0u);
+  EXPECT_GE(following.three_clauses().accuracy(), 0.9);
   EXPECT_EQ(following.kind(LabelKind::kAction).total, clauses);
   for (const LabelKind kind : kLabelKinds) {
     const Tally& tally = following.kind(kind);

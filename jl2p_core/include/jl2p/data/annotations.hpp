@@ -31,7 +31,8 @@ struct AnnotatedMotion {
   std::string path;  // where the motion comes from (dataset path, or file relative to the corpus)
   double duration_s = 0;
   std::vector<TextAnnotation> annotations;
-  std::optional<Meaning> meaning;  // ground truth of synthetic samples
+  std::optional<Meaning> meaning;          // what the sentence states (synthetic samples)
+  std::optional<Performance> performance;  // what the motion does (synthetic samples)
 };
 
 // Keyed by motion id, in id order.

@@ -8,7 +8,11 @@
 // subject's leg length where a length is involved.
 #pragma once
 
+#include <array>
+#include <cstddef>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "jl2p/data/meaning.hpp"
 #include "jl2p/motion/motion.hpp"
@@ -32,6 +36,11 @@ struct MotionMeasurements {
   double root_drop = 0;           // largest root lowering, / standing root height
   double lowest_knee = 0;         // lowest knee joint height / leg length
   double torso_tilt_deg = 0;      // largest tilt of BP -> BLN from vertical
+  // How long each part of the body was busy, s (what Clause::duration_s measures):
+  double stepping_s = 0;         // the first foot lift to the last landing
+  double hand_up_s[2] = {0, 0};  // the first to the last frame with the wrist above the shoulder
+  double lowered_s = 0;          // the pelvis more than half its largest drop below standing
+  double bent_s = 0;             // the torso tilted more than half its largest tilt
 };
 
 struct BodyEstimate {
@@ -42,6 +51,30 @@ struct BodyEstimate {
 BodyEstimate estimate_body(const Motion& motion);
 MotionMeasurements measure(const Motion& motion, int begin, int end, const BodyEstimate& body);
 
+// Measures many ranges of one motion (the checker tries many splits): what does not depend on
+// the range (the body, the feet's floor heights, the facing headings) is computed once. The
+// motion must outlive it. InputError (Motion::validate) for an invalid motion.
+class MotionMeasurer {
+ public:
+  explicit MotionMeasurer(const Motion& motion);
+  const Motion& motion() const { return motion_; }
+  const BodyEstimate& body() const { return body_; }
+  MotionMeasurements measure(int begin, int end) const;
+
+ private:
+  const Motion& motion_;
+  BodyEstimate body_;
+  std::array<std::array<double, 3>, 2> floor_{};  // per foot, per foot joint: lowest height, mm
+  std::vector<double> heading_;                   // per frame, unwrapped facing heading, rad
+};
+
+// How long `action` went on in a range (the measure of Clause::duration_s): the whole range for
+// standing, stepping_s for locomotion, the longer hand_up_s for a wave or a raise, lowered_s
+// for a squat or kneel, bent_s for a bow; 0 for an action that takes no duration.
+double clause_duration_s(const MotionMeasurements& measured, Action action);
+// Whether a measured duration is the stated one: within 10%.
+bool duration_matches(double measured_s, double stated_s);
+
 struct CheckResult {
   bool satisfied = false;
   std::string reason;  // what failed, e.g. "clause 1 (turn): turned -88 deg, expected left"
@@ -50,15 +83,22 @@ struct CheckResult {
 // One clause over [begin, end).
 CheckResult check_clause(const MotionMeasurements& measured, const Clause& clause,
                          const BodyEstimate& body);
-// The whole meaning: one clause over the whole motion; two clauses over some split of it
-// (every split frame is tried, each part at least 0.4 s long).
+// The whole meaning: one clause over the whole motion; two or three clauses over some split of
+// it into consecutive parts, each at least kShortestClauseSeconds long (every split is tried).
 CheckResult check_meaning(const Motion& motion, const Meaning& meaning);
+inline constexpr double kShortestClauseSeconds = 0.4;
 
-// The split frames check_meaning tries for two clauses, [first, last] (first > last: none):
-// clause 1 covers [0, split), clause 2 [split, frames).
-struct ClauseSplitRange {
-  int first = 0, last = -1;
-};
-ClauseSplitRange clause_split_range(const Motion& motion);
+// The shortest part check_meaning gives a clause, frames.
+int shortest_clause_frames(const Motion& motion);
+
+// Calls visit(part_begins) for every split of the measurer's motion into `parts` consecutive
+// parts (part k covers [begins[k], begins[k+1]), the last ends at the motion's end) such that
+// part k passes accept(k, measurements of part k) for every k; `visit` returns false to stop.
+// Parts are at least shortest_clause_frames long. What accept says about a range is asked once.
+void for_each_accepted_split(
+    const MotionMeasurer& measurer, std::size_t parts,
+    const std::function<bool(std::size_t part, const MotionMeasurements&)>& accept,
+    const std::function<bool(const std::vector<int>& begins,
+                             const std::vector<const MotionMeasurements*>& measured)>& visit);
 
 }  // namespace jl2p

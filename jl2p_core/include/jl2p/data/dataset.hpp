@@ -4,14 +4,17 @@
 // one frame rate, the sentences describing them as token ids of a vocabulary built on the
 // training split (jl2p/text), and, for synthetic data, each motion's structured meaning.
 //
-// File: BinaryWriter container, magic "JL2PDSET", version 1; payload in this order:
+// File: BinaryWriter container, magic "JL2PDSET", version 2; payload in this order:
 //   string split name, f64 fps, f64 facing sigma (frames), u32 feature dim (68),
 //   the vocabulary (text::Vocabulary::write: u64 count + strings; 0 <pad>, 1 <unk>),
-//   u64 motion count; per motion: string id, u32 frames, u8 has meaning, [u64 clauses; per
-//     clause u8 action, direction, speed, side, rotation, i32 count, f64 angle_deg],
+//   u64 motion count; per motion: string id, u32 frames, u8 has meaning, [meaning],
+//     u8 has performance, [meaning, per clause i32 first frame, i32 end frame]; a meaning is
+//     u64 clauses, per clause u8 action, direction, speed, side, rotation, i32 count,
+//     f64 angle_deg, f64 duration_s,
 //   f32 array of every motion's frames in order (sum of frames x 68),
 //   u64 sentence count; per sentence: string text, u32 motion index, f64 start_s, f64 end_s,
 //     i32 array of token ids.
+// Version 1 files (no performance, no durations) still load.
 // Loading checks every count, index, enum and value; a damaged file is one InputError.
 #pragma once
 
@@ -34,7 +37,8 @@ struct DatasetMotion {
   std::string id;
   std::uint32_t first_frame = 0;  // row of its first frame in DatasetSplit::features
   std::uint32_t frame_count = 0;
-  std::optional<Meaning> meaning;
+  std::optional<Meaning> meaning;          // what its sentence states (synthetic motions)
+  std::optional<Performance> performance;  // what it does (synthetic motions, version 2 files)
 };
 
 struct DatasetSentence {

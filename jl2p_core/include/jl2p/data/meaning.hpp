@@ -1,11 +1,12 @@
 // The structured meaning of a motion description: what the motion-language corpus stores as
 // ground truth for every synthetic sample, and what the command-following checker verifies.
 //
-// A meaning is one or two clauses ("walks forward, then turns around"). Each clause has an
-// action and the attributes that action takes; an attribute that the sentence does not state
-// is kNone / 0 and is not checked.
+// A meaning is one to three clauses ("walks forward, then turns around"), in the order they
+// are done. Each clause has an action and the attributes that action takes; an attribute that
+// the sentence does not state is kNone / 0 and is not checked.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,20 +15,21 @@
 namespace jl2p {
 
 enum class Action {
-  kStand,      // stand still
-  kWalk,       // direction, speed, count = steps
-  kJog,        // direction, speed, count = steps
-  kRun,        // direction, speed, count = steps
+  kStand,      // stand still; duration
+  kWalk,       // direction (forward, backward, left, right, in place), speed, count = steps;
+               // duration
+  kJog,        // direction (forward, backward, in place), speed, count = steps; duration
+  kRun,        // direction (forward, backward), speed, count = steps; duration
   kTurn,       // direction (left/right), angle_deg (90 or 180)
   kCircle,     // walk along a circle: rotation (cw/ccw), angle_deg (90, 180, 360)
   kJump,       // direction (in place or forward), count = jumps
   kHop,        // side = the leg hopped on, count = hops
-  kWave,       // side = hand(s), count = waves
-  kRaiseArms,  // side = arm(s)
+  kWave,       // side = hand(s), count = waves; duration
+  kRaiseArms,  // side = arm(s); duration = how long they are held up
   kKick,       // side = foot
-  kSquat,
-  kKneel,
-  kBow,
+  kSquat,      // duration = how long the squat is held
+  kKneel,      // duration = how long the kneel is held
+  kBow,        // duration = how long the bow is held
 };
 inline constexpr int kActionCount = 14;
 
@@ -44,13 +46,37 @@ struct Clause {
   Side side = Side::kNone;
   double angle_deg = 0;  // turn angle or the part of a circle walked; 0 = not stated
   Rotation rotation = Rotation::kNone;
+  // How long the clause lasts, s; 0 = not stated. What is measured (clause_duration_measure in
+  // checker.hpp): the feet's stepping for locomotion, the hand or arm up for a wave or a
+  // raise, the body lowered for a squat, kneel or bow, the whole clause for standing.
+  double duration_s = 0;
 
   bool operator==(const Clause&) const = default;
 };
 
+// The clauses that may state a duration (kStand, kWalk, kJog, kRun, kWave, kRaiseArms,
+// kSquat, kKneel, kBow), and the longest duration a clause may have.
+bool takes_duration(Action action);
+inline constexpr double kMaxClauseSeconds = 600;
+// The most clauses a meaning has.
+inline constexpr std::size_t kMaxClauses = 3;
+
 struct Meaning {
   std::vector<Clause> clauses;
   bool operator==(const Meaning&) const = default;
+};
+
+// What a motion does, clause by clause: every attribute as animated (a count as made, a
+// duration as measured), and the frames of each clause, [begin, end) at the motion's rate, in
+// order and apart (idle frames may lie before, between and after them).
+struct ClauseFrames {
+  int begin = 0, end = 0;
+  bool operator==(const ClauseFrames&) const = default;
+};
+struct Performance {
+  Meaning meaning;
+  std::vector<ClauseFrames> frames;  // one per clause
+  bool operator==(const Performance&) const = default;
 };
 
 // Lower-case names used in files: "walk", "forward", "slow", "left", "clockwise", ...
@@ -66,7 +92,12 @@ std::optional<Speed> parse_speed(std::string_view name);
 std::optional<Side> parse_side(std::string_view name);
 std::optional<Rotation> parse_rotation(std::string_view name);
 
-// A compact text form, "walk dir=forward speed=slow count=4; turn dir=left angle=180".
+// A compact text form, "walk dir=forward speed=slow count=4; turn dir=left angle=180",
+// "wave side=right seconds=2.5".
 std::string describe(const Meaning& meaning);
+// The inverse of describe(); InputError naming `where` and the word for an unknown action,
+// key or value, a count outside 0..1000, an angle or duration that is not a number in range,
+// or more than kMaxClauses clauses.
+Meaning parse_description(std::string_view text, const std::string& where);
 
 }  // namespace jl2p

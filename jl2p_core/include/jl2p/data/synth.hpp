@@ -25,6 +25,17 @@ inline constexpr double kTwoClauseShare = 0.15;
 // A meaning with every attribute the animation needs chosen (direction, speed, count, side,
 // angle, rotation), one clause or (with probability two_clause_share) two.
 Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share = kTwoClauseShare);
+// A meaning of what robot operators ask: one to three clauses (60/28/12%), stepping and jogging
+// in place, counts from one, and for the actions that take one a duration in a quarter of the
+// clauses (half of the standing ones), with no count then: as many steps or waves as fit.
+Meaning sample_command_meaning(std::mt19937_64& rng);
+
+// Which meanings a corpus holds:
+//   kClassic   sample_full_meaning (every corpus made before this option)
+//   kCommands  sample_command_meaning
+enum class MeaningSet { kClassic, kCommands };
+// "classic" and "commands", for command-line options.
+const std::map<std::string, MeaningSet>& meaning_set_names();
 
 struct Description {
   std::string sentence;
@@ -39,8 +50,14 @@ struct Description {
 //                steps", "a few steps", "counter clockwise", "after walking forward, ...",
 //                "... before turning left"; their surface: lower-case starts, no full stop, a
 //                typo in about one sentence in 25 (never in a word that states an attribute).
-enum class Phrasing { kProcedural, kKit };
-// "procedural" and "kit", for command-line options.
+//   kCommand     commands as robot operators give them: the imperative ("wave your right
+//                hand", "take three steps back"), polite forms ("please ...", "could you
+//                ..."), durations ("for 2.5 s", "keep walking for ten seconds"), counts in
+//                words and digits, and "then", "after that", "followed by", "first ...
+//                then", "before you ...", "after ...ing" between up to three clauses.
+//   kMixed       each sentence in one of the above (command half of the time).
+enum class Phrasing { kProcedural, kKit, kCommand, kMixed };
+// "procedural", "kit", "command" and "mixed", for command-line options.
 const std::map<std::string, Phrasing>& phrasing_names();
 
 // A sentence for `full`; it may leave attributes unsaid (never the action).
@@ -60,7 +77,8 @@ struct SynthSample {
 struct SynthOptions {
   Variation variation = Variation::kVaried;  // what no sentence states (procedural.hpp)
   Phrasing phrasing = Phrasing::kProcedural;
-  double two_clause_share = kTwoClauseShare;  // in [0, 1]
+  MeaningSet meanings = MeaningSet::kClassic;
+  double two_clause_share = kTwoClauseShare;  // in [0, 1] (kClassic meanings)
 };
 
 // The same (seed, index) gives the same meaning, sentence and subject in either variation, and
@@ -68,6 +86,10 @@ struct SynthOptions {
 // stream of its own). Another two_clause_share gives other samples.
 SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps,
                          const SynthOptions& options = {});
+
+// What the sample's motion does: its full meaning with the counts made and the durations
+// measured (clause_duration_s) on each clause's frames, and those frames.
+Performance performance_of(const SynthSample& sample);
 
 // Meaning combinations held out of training for the compositional test split. Four are single
 // clauses: jogging backward, running backward, hopping on the right leg, kicking with the left

@@ -14,9 +14,11 @@
 //   count      count stated (steps, jumps, hops, waves)
 //   side       side stated (left/right/both hand, foot or leg)
 //   turn       angle or rotation stated (how far and which way a turn or circle goes)
-// For a two-clause meaning the motion is split as check_meaning does (every split frame tried,
-// each part at least 0.4 s): a clause's kind passes if for some split its reduced clause passes
-// on its part and the other clause's action passes on the other part.
+//   duration   duration stated (how long the clause lasts, within 10%)
+// (A clause stepping in place keeps its direction in every kind: in place is a gait.)
+// For a meaning of two or three clauses the motion is split as check_meaning does (every split
+// tried, each part at least 0.4 s): a clause's kind passes if for some split its reduced clause
+// passes on its part and every other clause's action passes on its own part.
 #pragma once
 
 #include <array>
@@ -32,13 +34,13 @@
 
 namespace jl2p::eval {
 
-enum class LabelKind { kAction, kDirection, kSpeed, kCount, kSide, kTurn };
-inline constexpr std::size_t kLabelKindCount = 6;
+enum class LabelKind { kAction, kDirection, kSpeed, kCount, kSide, kTurn, kDuration };
+inline constexpr std::size_t kLabelKindCount = 7;
 inline constexpr std::array<LabelKind, kLabelKindCount> kLabelKinds = {
-    LabelKind::kAction, LabelKind::kDirection, LabelKind::kSpeed,
-    LabelKind::kCount,  LabelKind::kSide,      LabelKind::kTurn};
+    LabelKind::kAction, LabelKind::kDirection, LabelKind::kSpeed,   LabelKind::kCount,
+    LabelKind::kSide,   LabelKind::kTurn,      LabelKind::kDuration};
 
-// "action", "direction", "speed", "count", "side", "turn".
+// "action", "direction", "speed", "count", "side", "turn", "duration".
 std::string_view label_kind_name(LabelKind kind);
 // Whether the clause states an attribute of this kind (always for kAction).
 bool clause_states(const Clause& clause, LabelKind kind);
@@ -72,6 +74,8 @@ class CommandFollowing {
   const Tally& overall() const { return overall_; }  // per sample
   // Overall, among the samples whose meaning has two clauses ("..., then ...").
   const Tally& two_clauses() const { return two_clauses_; }
+  // Overall, among the samples whose meaning has three clauses.
+  const Tally& three_clauses() const { return three_clauses_; }
   // Overall, among the samples whose meaning (as the sentence states it) holds the combination.
   const Tally& held_out(HeldOutCombination combination) const {
     return held_out_[static_cast<std::size_t>(combination)];
@@ -83,6 +87,7 @@ class CommandFollowing {
  private:
   Tally overall_;
   Tally two_clauses_;
+  Tally three_clauses_;
   std::array<Tally, kHeldOutCombinations.size()> held_out_;
   std::array<Tally, kLabelKindCount> kinds_{};
 };
