@@ -58,6 +58,13 @@ if(JL2P_WITH_MPI)
 endif()
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
+# The Snowball stemmers (Debian's libstemmer-dev, no pkg-config file): how the plan model folds
+# a word's inflections into one key (jl2p/text/lexicon.hpp).
+find_path(STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
+find_library(STEMMER_LIBRARY stemmer REQUIRED)
+add_library(Stemmer::Stemmer UNKNOWN IMPORTED)
+set_target_properties(Stemmer::Stemmer PROPERTIES IMPORTED_LOCATION "${STEMMER_LIBRARY}"
+                                                  INTERFACE_INCLUDE_DIRECTORIES "${STEMMER_INCLUDE_DIR}")
 # libgpiod is optional: the GPIO backend is only built where the library is found.
 pkg_check_modules(GPIOD IMPORTED_TARGET libgpiod>=1.6)
 if(GPIOD_FOUND)

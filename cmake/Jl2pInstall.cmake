@@ -23,6 +23,9 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Data the program reads at run time, which dpkg-shlibdeps cannot see: WordNet 3.0, how the plan
+# model reads words it was not trained on (jl2p/text/wordnet.hpp).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "wordnet-base")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_STRIP_FILES ON)
 # The package and its staging copy of share/jl2p go to a dot folder: roslaunch searches the

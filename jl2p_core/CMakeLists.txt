@@ -14,7 +14,7 @@ jl2p_add_library(jl2p_core
     src/data/procedural.cpp
     src/data/synth.cpp
   PUBLIC_DEPS jl2p_base
-  PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
+  PRIVATE_DEPS ZLIB::ZLIB nlohmann_json::nlohmann_json PkgConfig::LIBZIP Stemmer::Stemmer)
 
 # Text (tokeniser, vocabulary), neural-network layers (hand-written forward/backward) and the
 # JL2P model.
@@ -38,9 +38,11 @@ target_sources(jl2p_core PRIVATE
   src/model/sequence_model.cpp
   src/model/trainer.cpp
   src/model/training_step.cpp
+  src/text/lexicon.cpp
   src/text/tokenizer.cpp
   src/text/vocabulary.cpp
-  src/text/word_vectors.cpp)
+  src/text/word_vectors.cpp
+  src/text/wordnet.cpp)
 
 # The dispatched kernel sets (jl2p/nn/kernels.hpp): on x86-64 each AVX set is one unit built for
 # its own micro-architecture level; nothing else in the program uses those instructions

@@ -13,6 +13,8 @@ runtime=(
   libeigen3-dev libceres-dev libyaml-cpp-dev libmodbus-dev libgpiod-dev
   libcli11-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev libzip-dev
   liburdfdom-dev libcairo2-dev libfontconfig-dev fonts-dejavu-core
+  # how commands are read: the Snowball stemmer and WordNet 3.0 (jl2p/text/lexicon.hpp)
+  libstemmer-dev wordnet-base
 )
 packages=(
   "${runtime[@]}"

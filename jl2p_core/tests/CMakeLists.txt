@@ -32,6 +32,7 @@ jl2p_add_test(jl2p_core_model_tests
 
 jl2p_add_test(jl2p_core_text_tests
   SOURCES
+    text/lexicon_test.cpp
     text/tokenizer_test.cpp
     text/vocabulary_test.cpp
     text/word_vectors_test.cpp
