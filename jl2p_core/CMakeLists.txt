@@ -31,8 +31,11 @@ target_sources(jl2p_core PRIVATE
   src/nn/packed_sequences.cpp
   src/nn/parameter_io.cpp
   src/nn/parameters.cpp
+  src/model/command_parser.cpp
+  src/model/command_reader.cpp
   src/model/generate.cpp
   src/model/model_file.cpp
+  src/model/parser_training.cpp
   src/model/text_to_motion.cpp
   src/model/jl2p_model.cpp
   src/model/sequence_model.cpp

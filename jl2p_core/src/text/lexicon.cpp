@@ -136,6 +136,7 @@ std::optional<std::pair<double, std::size_t>> number_at(const std::vector<std::s
   if (word(i) == "once") return std::make_pair(1.0, std::size_t{1});
   if (word(i) == "twice") return std::make_pair(2.0, std::size_t{1});
   if (word(i) == "thrice") return std::make_pair(3.0, std::size_t{1});
+  if (word(i) == "single") return std::make_pair(1.0, std::size_t{1});  // "a single jump"
   std::size_t k = i;
   if (word(k) == "a" && (word(k + 1) == "hundred" || scale_of(word(k + 1)) > 0)) ++k;
   if (!is_number_word(word(k))) return std::nullopt;

@@ -7,7 +7,7 @@
 //              exception lists ("walking", "walked" -> "walk"; "ran" -> "run"; "knelt" ->
 //              "kneel"; a word that is itself a lemma keeps its form: "left" stays "left").
 //   numbers    digits ("3", "2.5") and number words ("twenty five", "a hundred and eighty",
-//              "two and a half", "once", "twice") become one token each, its value kept:
+//              "two and a half", "once", "twice", "single") become one token each, its value kept:
 //              key "<num:90>", "<num:180>", "<num:360>" (the angles), "<num:int>" or
 //              "<num:frac>" (the value says the rest).
 //   contractions "don't" -> "do not", "let's" -> "let us", "robot's" -> "robot".
