@@ -35,7 +35,9 @@ target_sources(jl2p_core PRIVATE
   src/model/command_reader.cpp
   src/model/generate.cpp
   src/model/model_file.cpp
+  src/model/motion_plan.cpp
   src/model/parser_training.cpp
+  src/model/plan_decoder.cpp
   src/model/text_to_motion.cpp
   src/model/jl2p_model.cpp
   src/model/sequence_model.cpp

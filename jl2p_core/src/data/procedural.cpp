@@ -906,6 +906,39 @@ BodyShape make_body(double height, std::mt19937_64& rng, double jitter) {
   return body;
 }
 
+Clause completed_clause(const Clause& stated) {
+  Clause c = stated;
+  switch (c.action) {
+    case Action::kWalk:
+    case Action::kJog:
+    case Action::kRun:
+      if (c.direction == Direction::kNone) c.direction = Direction::kForward;
+      if (c.speed == Speed::kNone && c.direction != Direction::kInPlace) c.speed = Speed::kNormal;
+      break;
+    case Action::kTurn:
+      if (c.direction == Direction::kNone) c.direction = Direction::kLeft;
+      if (c.angle_deg == 0) c.angle_deg = 90;
+      break;
+    case Action::kCircle:
+      if (c.angle_deg == 0) c.angle_deg = 360;
+      if (c.rotation == Rotation::kNone) c.rotation = Rotation::kCounterClockwise;
+      break;
+    case Action::kJump:
+      if (c.direction == Direction::kNone) c.direction = Direction::kInPlace;
+      break;
+    case Action::kHop:
+    case Action::kWave:
+    case Action::kKick:
+      if (c.side == Side::kNone) c.side = Side::kRight;
+      break;
+    case Action::kRaiseArms:
+      if (c.side == Side::kNone) c.side = Side::kBoth;
+      break;
+    default: break;
+  }
+  return c;
+}
+
 SpeedBand locomotion_speed_band(Action action, Speed speed) {
   const int s = speed == Speed::kSlow ? 0 : speed == Speed::kFast ? 2 : 1;
   static constexpr SpeedBand kWalk[3] = {{600, 780}, {1050, 1280}, {1520, 1700}};

@@ -68,6 +68,12 @@ const std::map<std::string, Variation>& variation_names();
 ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps,
                          std::mt19937_64& rng, Variation variation = Variation::kVaried);
 
+// The clause as animate() realises what it leaves unstated: locomotion forward at a normal
+// pace, a turn to the left of 90 degrees, a full circle counterclockwise, a jump in place, a hop
+// on and a wave and a kick with the right, both arms raised. Counts and durations stay as given
+// (the animation draws a count it is not given).
+Clause completed_clause(const Clause& stated);
+
 // Walking speeds the corpus uses, mm/s, by action and speed word (forward; backward and
 // sideways use 70% and 35% of them). The checker's speed classes sit between these bands.
 struct SpeedBand {
