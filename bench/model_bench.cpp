@@ -8,8 +8,12 @@
 
 #include <random>
 
+#include "jl2p/data/synth.hpp"
+#include "jl2p/model/command_reader.hpp"
 #include "jl2p/model/generate.hpp"
+#include "jl2p/model/plan_decoder.hpp"
 #include "jl2p/model/sequence_model.hpp"
+#include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/model/training_step.hpp"
 #include "jl2p/nn/optimizer.hpp"
 
@@ -167,6 +171,99 @@ void BM_SequenceGenerate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * frames);
 }
 BENCHMARK(BM_SequenceGenerate)->ArgNames({"frames"})->Arg(50)->Unit(benchmark::kMicrosecond);
+
+// The plan model (jl2p/model/plan_decoder.hpp, command_parser.hpp) at the shipped plan
+// config: one training step of the decoder on whole motions, the decoding of 50 frames of a
+// plan, and a sentence read, parsed and planned then decoded (what `jl2p run` does before
+// retargeting). Untrained weights: the time does not depend on them.
+void BM_PlanTrainingStep(benchmark::State& state) {
+  const Index batch_size = state.range(0), steps = state.range(1);
+  const jl2p::model::PlanDecoder decoder({.hidden_size = 256, .feature_dim = 68});
+  jl2p::nn::ParameterBuffer<float> params = decoder.initial_parameters<float>(1);
+  jl2p::nn::ParameterBuffer<float> grads(decoder.layout());
+  jl2p::nn::Adam<float> adam(decoder.layout(), {});
+  jl2p::model::ParallelGradients<float> gradients(decoder, static_cast<int>(state.range(2)));
+  jl2p::model::TrainingBatch<float> batch;
+  batch.sentences.assign(static_cast<std::size_t>(batch_size), Sentence());
+  batch.steps = steps;
+  batch.poses = Matrix<float>::Random(68, (steps + 1) * batch_size);
+  batch.conditions = Matrix<float>::Random(jl2p::model::kPlanConditions, steps * batch_size);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gradients.compute(params, batch, EncoderPath::kSentence,
+                                               jl2p::nn::LossKind::kSmoothL1, grads));
+    adam.step(params, grads);
+  }
+  state.SetItemsProcessed(state.iterations() * batch_size);
+}
+BENCHMARK(BM_PlanTrainingStep)
+    ->ArgNames({"batch", "frames", "threads"})
+    ->Args({100, 60, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_PlanGenerate(benchmark::State& state) {
+  const jl2p::model::PlanDecoder decoder({.hidden_size = 256, .feature_dim = 68});
+  const jl2p::nn::ParameterBuffer<float> params = decoder.initial_parameters<float>(3);
+  const Index frames = state.range(0);
+  const Matrix<float> conditions = Matrix<float>::Random(jl2p::model::kPlanConditions, frames - 1);
+  const Matrix<float> first = Matrix<float>::Zero(68, 1);
+  jl2p::model::PlanGenerationWorkspace<float> workspace;
+  Matrix<float> outputs;
+  for (auto _ : state) {
+    decoder.generate<float>(params, first, conditions, frames - 1, workspace, outputs);
+    benchmark::DoNotOptimize(outputs.data());
+  }
+  state.SetItemsProcessed(state.iterations() * frames);
+}
+BENCHMARK(BM_PlanGenerate)->ArgNames({"frames"})->Arg(50)->Unit(benchmark::kMicrosecond);
+
+// Reading, parsing and planning "walk forward four steps slowly, then wave your right hand
+// twice" (12 words), and decoding its plan: the lexicon's WordNet lookups included.
+void BM_ParseAndGenerate(benchmark::State& state) {
+  const jl2p::text::Lexicon& lexicon = jl2p::text::Lexicon::installed();
+  std::vector<std::vector<std::string>> corpus_keys;
+  for (const char* sentence :
+       {"walk forward four steps slowly", "then wave your right hand twice", "turn left", "jump"}) {
+    std::vector<std::string> keys;
+    for (const auto& w : lexicon.read(sentence, "bench", 64, [](std::string_view) { return true; }))
+      keys.push_back(w.key);
+    corpus_keys.push_back(keys);
+  }
+  const jl2p::text::Vocabulary keys = jl2p::text::Vocabulary::build(corpus_keys);
+  const jl2p::model::CommandParser parser({.vocabulary_size = static_cast<Index>(keys.size())});
+  const jl2p::nn::ParameterBuffer<float> parser_params = parser.initial_parameters<float>(5);
+  const jl2p::model::CommandReader reader(parser, parser_params, keys, lexicon);
+  const jl2p::model::PlanDecoder decoder({.hidden_size = 256, .feature_dim = 68});
+  const jl2p::nn::ParameterBuffer<float> params = decoder.initial_parameters<float>(3);
+  std::mt19937_64 rng(6);
+  std::vector<jl2p::Performance> performances;  // tables from the commands corpus's own motions
+  for (std::uint64_t i = 0; i < 200; ++i) {
+    jl2p::SynthOptions options;
+    options.meanings = jl2p::MeaningSet::kCommands;
+    performances.push_back(jl2p::performance_of(jl2p::synth_sample(8, i, 12.5, options)));
+  }
+  const jl2p::model::PlanTables tables = jl2p::model::PlanTables::fit(performances, 12.5);
+  const jl2p::Meaning meaning =
+      jl2p::parse_description("walk dir=forward speed=slow count=4; wave side=right count=2", "b");
+  const Matrix<float> first = Matrix<float>::Zero(68, 1);
+  jl2p::model::PlanGenerationWorkspace<float> workspace;
+  Matrix<float> outputs;
+  Index frames = 0;
+  for (auto _ : state) {
+    const jl2p::model::ParsedCommand parsed =
+        reader.read("walk forward four steps slowly, then wave your right hand twice", "bench");
+    benchmark::DoNotOptimize(parsed.confidence);
+    // The untrained parser's meaning is noise: plan the meaning the sentence states.
+    const jl2p::model::MotionPlan plan = jl2p::model::plan_motion(meaning, tables, "bench");
+    frames = jl2p::model::frames_for_seconds(plan.duration_s, 12.5);
+    const Matrix<float> conditions = jl2p::model::plan_conditions(plan, 12.5, frames);
+    decoder.generate<float>(params, first, conditions.rightCols(frames - 1), frames - 1, workspace,
+                            outputs);
+    benchmark::DoNotOptimize(outputs.data());
+  }
+  state.counters["frames"] = static_cast<double>(frames);
+}
+BENCHMARK(BM_ParseAndGenerate)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

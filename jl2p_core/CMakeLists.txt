@@ -82,6 +82,7 @@ option(JL2P_FUZZ "Build the libFuzzer targets of the file readers (clang only)" 
 target_sources(jl2p_core PRIVATE
   src/eval/ablation.cpp
   src/eval/command_following.cpp
+  src/eval/command_list.cpp
   src/eval/evaluate.cpp
   src/eval/metrics.cpp
   src/eval/report.cpp

@@ -9,6 +9,7 @@ add_executable(jl2p
   jl2p/generate_command.cpp
   jl2p/data_command.cpp
   jl2p/eval_command.cpp
+  jl2p/eval_commands_command.cpp
   jl2p/ablate_command.cpp
   jl2p/version_command.cpp
   jl2p/hw_command.cpp

@@ -35,7 +35,7 @@ run_installed() {  # prefix, label
 }
 
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
-[[ -f "$tmp/prefix/share/jl2p/models/sequence_procedural.jl2pmodel" ]] || fail "models not installed"
+[[ -f "$tmp/prefix/share/jl2p/models/plan_procedural.jl2pmodel" ]] || fail "models not installed"
 [[ -f "$tmp/prefix/share/jl2p/launch/jl2p_sim.launch" ]] || fail "launch files not installed"
 run_installed "$tmp/prefix" "cmake --install"
 

@@ -9,7 +9,12 @@
 #             (the default model: 67 epochs, under an hour on a 2-core machine), on a corpus
 #             worded as KIT-ML's annotators word things (--phrasing kit) with twice the share
 #             of two-clause samples (--two-clauses 0.3)
-#   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|all] [OUT]
+#   plan      models/plan_procedural.jl2pmodel with config/train/plan_procedural.yaml (the plan
+#             model: the command parser, the plan and its decoder; see docs/model.md), on a corpus
+#             of the commands' meanings (--meanings commands: durations, stepping in place, up to
+#             three clauses) in every phrasing (--phrasing mixed), every combination included
+#             (--all-combinations: the held-out ones too)
+#   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|plan|all] [OUT]
 # OUT replaces the model's path in models/ (one model only). The shipped JL2P file predates the
 # wider held-out set (docs/model.md, "The shipped models"): a rerun trains it without those samples.
 set -euo pipefail
@@ -18,9 +23,9 @@ build=${1:-build}
 which=${2:-all}
 out=${3:-}
 case $which in
-  jl2p | sequence) ;;
+  jl2p | sequence | plan) ;;
   all) [[ -z $out ]] || { echo "train-shipped-model.sh: OUT needs one model, not all" >&2; exit 2; } ;;
-  *) echo "train-shipped-model.sh: expected jl2p, sequence or all, got '$which'" >&2; exit 2 ;;
+  *) echo "train-shipped-model.sh: expected jl2p, sequence, plan or all, got '$which'" >&2; exit 2 ;;
 esac
 [[ -x $build/nodes/jl2p ]] || { cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C "$build" jl2p; }
 train() {  # NAME PHRASING TWO_CLAUSE_SHARE: config/train/NAME_procedural.yaml -> models/NAME_...
@@ -30,5 +35,13 @@ train() {  # NAME PHRASING TWO_CLAUSE_SHARE: config/train/NAME_procedural.yaml -
   "$build/nodes/jl2p" train --data "$corpus" --config "config/train/$1_procedural.yaml" \
     --out "${out:-models/$1_procedural.jl2pmodel}" --force
 }
-[[ $which == sequence ]] || train jl2p procedural 0.15
-[[ $which == jl2p ]] || train sequence kit 0.3
+[[ $which == jl2p || $which == all ]] && train jl2p procedural 0.15
+[[ $which == sequence || $which == all ]] && train sequence kit 0.3
+if [[ $which == plan || $which == all ]]; then
+  corpus=$build/corpus-commands-mixed-canonical-all-60k
+  [[ -f $corpus/corpus.json ]] || "$build/nodes/jl2p" data synth --count 60000 --seed 1 \
+    --variation canonical --meanings commands --phrasing mixed --all-combinations --out "$corpus"
+  "$build/nodes/jl2p" train --data "$corpus" --config config/train/plan_procedural.yaml \
+    --out "${out:-models/plan_procedural.jl2pmodel}" --force
+fi
+exit 0

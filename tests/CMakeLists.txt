@@ -12,6 +12,11 @@ jl2p_add_cli_test(jl2p_readme_tour_tests SOURCES cli/readme_tour_test.cpp DEPS j
 target_compile_definitions(jl2p_readme_tour_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 jl2p_add_cli_test(jl2p_data_cli_tests SOURCES cli/data_cli_test.cpp DEPS jl2p_core)
+# The hand-written command lists: read by eval-commands, named by no program or training source.
+jl2p_add_cli_test(jl2p_hand_written_lists_tests SOURCES cli/hand_written_lists_test.cpp
+                  DEPS jl2p_base)
+target_compile_definitions(jl2p_hand_written_lists_tests PRIVATE
+                           JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jl2p_add_cli_test(jl2p_model_cli_tests SOURCES cli/model_cli_test.cpp DEPS jl2p_core)
 # mpirun -np 2 jl2p train on loopback (skipped without mpirun; a build without MPI must refuse).
 jl2p_add_cli_test(jl2p_mpi_train_cli_tests SOURCES cli/mpi_train_cli_test.cpp DEPS jl2p_core)
@@ -42,7 +47,8 @@ jl2p_add_cli_test(jl2p_run_cli_tests SOURCES cli/run_cli_test.cpp
                   DEPS jl2p_core jl2p_retarget jl2p_run_test_model)
 target_compile_definitions(jl2p_run_cli_tests PRIVATE
                            JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
-                           JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
+                           JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots"
+                           JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 jl2p_add_cli_test(jl2p_viz_cli_tests SOURCES cli/viz_cli_test.cpp
                   DEPS jl2p_core nlohmann_json::nlohmann_json)

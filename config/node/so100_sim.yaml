@@ -1,7 +1,7 @@
 # jl2p_node parameters: the SO-100 desk arm on the simulated hardware (see upper_body_sim.yaml).
 robot: so100_arm
 hardware: config/hardware/sim.yaml
-model: models/sequence_procedural.jl2pmodel
+model: models/plan_procedural.jl2pmodel
 execute: true
 rate: 50
 time_scaling: auto                        # auto: slow down where the motion outruns the limits; none

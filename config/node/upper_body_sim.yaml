@@ -3,7 +3,7 @@
 # Relative paths are relative to the jl2p package root (the folder holding package.xml).
 robot: upper_body_11dof                   # robot name (config/robots/NAME_mapping.yaml) or mapping .yaml
 hardware: config/hardware/sim.yaml        # hardware config; a sim simulates the robot's own joints
-model: models/sequence_procedural.jl2pmodel   # trained model (models/jl2p_procedural.jl2pmodel: the paper's JL2P)
+model: models/plan_procedural.jl2pmodel   # trained model (models/sequence_procedural.jl2pmodel: the sequence model; models/jl2p_procedural.jl2pmodel: the paper's JL2P)
 execute: true                             # false: plan and publish joint_trajectory, never move
 rate: 50                                  # Hz: joint_states publication
 time_scaling: auto                        # auto: slow down where the motion outruns the limits; none

@@ -27,6 +27,7 @@ jl2p_add_test(jl2p_core_model_tests
     model/command_parser_test.cpp
     model/jl2p_model_test.cpp
     model/plan_decoder_test.cpp
+    model/plan_model_test.cpp
     model/data_parallel_test.cpp
     model/sequence_model_test.cpp
     model/trainer_test.cpp

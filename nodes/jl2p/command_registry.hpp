@@ -41,6 +41,7 @@ void register_retarget_command(CommandRegistry& registry);
 void register_data_command(CommandRegistry& registry);
 void register_run_command(CommandRegistry& registry);
 void register_eval_command(CommandRegistry& registry);
+void register_eval_commands_command(CommandRegistry& registry);
 void register_ablate_command(CommandRegistry& registry);
 void register_train_command(CommandRegistry& registry);
 void register_generate_command(CommandRegistry& registry);

@@ -13,6 +13,7 @@ void register_all_commands(CommandRegistry& registry) {
   register_data_command(registry);
   register_run_command(registry);
   register_eval_command(registry);
+  register_eval_commands_command(registry);
   register_ablate_command(registry);
   register_train_command(registry);
   register_generate_command(registry);

@@ -84,6 +84,9 @@ void register_data_command(CommandRegistry& registry) {
                    "from one)")
         ->transform(CLI::CheckedTransformer(meaning_set_names()))
         ->capture_default_str();
+    app.add_flag("--all-combinations", synth->all_combinations,
+                 "Train, validate and test on every combination (the shipped model knows "
+                 "everything): no test_compositional split of held-out combinations");
     app.add_option("--two-clauses", synth->two_clause_share,
                    "Share of samples whose meaning has two clauses (\"walks forward, then turns "
                    "left\"), with --meanings classic")

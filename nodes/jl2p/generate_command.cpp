@@ -45,6 +45,7 @@ void register_generate_command(CommandRegistry& registry) {
   auto out = std::make_shared<std::string>();
   auto seconds = std::make_shared<std::optional<double>>();  // nothing: the model's own
   auto force = std::make_shared<bool>(false);
+  auto plan_path = std::make_shared<std::string>();
   CLI::App& app = registry.add(
       "generate", "Generate motion from sentences with a trained model (BVH, CSV or JSON)", [=] {
         const std::vector<std::filesystem::path> paths = output_paths(*out, sentences->size());
@@ -53,8 +54,14 @@ void register_generate_command(CommandRegistry& registry) {
           check_writable_motion_file(path);  // an unknown extension fails before any work
           check_output_file(path, overwrite);
         }
+        if (!plan_path->empty()) check_output_file(*plan_path, overwrite);
         const model::TrainedModel model = model::TrainedModel::load(*model_path);
-        for (std::size_t i = 0; i < sentences->size(); ++i) {
+        if (!plan_path->empty() && model.kind != model::ModelKind::kPlan)
+          throw InputError("--plan", "only a plan model makes a plan (this is a " +
+                                         std::string(model::model_kind_name(model.kind)) +
+                                         " model)");
+        for (std::size_t i = 0; i < sentences->size() && model.kind != model::ModelKind::kPlan;
+             ++i) {
           const auto tokens =
               model::encode_sentence(model, (*sentences)[i], "sentence " + std::to_string(i + 1));
           for (const std::string& word : tokens.unknown_words) {
@@ -72,6 +79,11 @@ void register_generate_command(CommandRegistry& registry) {
           motions.push_back(fit_rigid_bones(raw, source).motion);
         }
         log_duration_plans(generator.plans());
+        if (!plan_path->empty()) {
+          const std::string json = model::plans_json(generator.understandings(), *sentences);
+          write_file_atomically(*plan_path, overwrite, [&](std::ostream& o) { o << json; });
+          log_info("wrote ", *plan_path);
+        }
         for (std::size_t i = 0; i < motions.size(); ++i) {
           write_motion_file(paths[i], motions[i], overwrite);
           log_info("wrote ", paths[i].string(), " (", motions[i].frame_count(), " frames at ",
@@ -88,6 +100,8 @@ void register_generate_command(CommandRegistry& registry) {
                  "Length of each motion (default: the model's predicted duration of each "
                  "command; 4 s for a JL2P model)")
       ->check(number_in(0, model::kMaxMotionSeconds, "seconds", true));
+  app.add_option("--plan", *plan_path,
+                 "Also write what a plan model understood of each sentence, as JSON");
   app.add_flag("--force", *force, "Replace existing output files");
 }
 

@@ -58,6 +58,7 @@ struct RunArgs {
   bool from_stdin = false;
   std::string launch;
   bool force = false;
+  bool force_command = false;
 };
 
 constexpr const char* kNoRosbag =
@@ -260,6 +261,7 @@ void run_run(RunArgs args, const CLI::App& app) {
   settings.dry_run = args.dry_run;
   settings.allow_limiting = args.allow_limiting;
   settings.time_scaling = parse_time_scaling_mode(args.time_scaling, "--time-scaling");
+  settings.play_refused = args.force_command;
   run::RunSession session(settings);
   log_debug("robot ", session.mapping().robot->name(), " on ", session.backend(),
             args.dry_run ? " (dry run)" : "", args.no_execute ? " (not executing)" : "");
@@ -350,6 +352,9 @@ void register_run_command(CommandRegistry& registry) {
   app.add_option("--render", args->render,
                  "Write the HTML view: the human motion and the robot, animated");
   app.add_flag("--force", args->force, "Replace output files that exist");
+  app.add_flag("--force-command", args->force_command,
+               "Play a sentence the plan model refused (no action understood, or too unsure), "
+               "as it understood it");
 }
 
 }  // namespace jl2p::cli

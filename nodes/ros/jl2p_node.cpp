@@ -5,6 +5,10 @@
 //             joint_states      sensor_msgs/JointState: the hardware's read, at ~rate Hz
 //             human_motion      visualization_msgs/MarkerArray: the generated skeleton, played
 //                               at the motion's frame rate while the robot executes it
+//             plan              std_msgs/String (latched): what a plan model understood of the
+//                               command, as JSON (model::plans_json), before its trajectory; a
+//                               command it refuses gets an "error: ... refused ..." status and
+//                               neither plan nor trajectory
 //             status            std_msgs/String (latched): "ready ...", "planning ...",
 //                               "published ...", "executing ...", "completed ...", "error: ..."
 // Private parameters (set from config/node/*.yaml by the launch file): ~robot (required),
@@ -46,6 +50,7 @@ class Node {
     joint_state_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     human_pub_ = nh.advertise<visualization_msgs::MarkerArray>("human_motion", 10);
     status_pub_ = nh.advertise<std_msgs::String>("status", 10, /*latch=*/true);
+    plan_pub_ = nh.advertise<std_msgs::String>("plan", 10, /*latch=*/true);
     command_sub_ = nh.subscribe("command", 10, &Node::on_command, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / rate_hz), &Node::on_timer, this);
     try {
@@ -105,6 +110,12 @@ class Node {
     try {
       const auto received = std::chrono::steady_clock::now();
       plan = session_.plan_sentence(sentence, source);
+      if (!plan.plan_json.empty()) {  // what was understood, before the trajectory
+        std_msgs::String understood;
+        understood.data = plan.plan_json;
+        plan_pub_.publish(understood);
+        status(source + ": " + plan.understood);
+      }
       trajectory_pub_.publish(to_trajectory_msg(plan, ros::Time::now(), frame_id_));
       const double latency =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - received).count();
@@ -173,7 +184,7 @@ class Node {
   std::vector<std::string> joint_names_ = session_.hardware_joint_names();
   bool execute_;
   std::string frame_id_;
-  ros::Publisher trajectory_pub_, joint_state_pub_, human_pub_, status_pub_;
+  ros::Publisher trajectory_pub_, joint_state_pub_, human_pub_, status_pub_, plan_pub_;
   ros::Subscriber command_sub_;
   ros::Timer timer_;
 

@@ -137,8 +137,18 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
   const std::vector<Motion> motions = text_to_motion_->generate(one, settings_.seconds, name);
   for (const model::DurationPlan& duration : text_to_motion_->plans())
     log_info(source, ": ", model::duration_plan_text(duration));
+  std::string understood, plan_json;
+  if (!text_to_motion_->understandings().empty()) {
+    const model::CommandUnderstanding& u = text_to_motion_->understandings().front();
+    understood = model::understanding_text(u);
+    plan_json = model::plans_json(text_to_motion_->understandings(), one);
+    if (u.refused() && !settings_.play_refused)
+      throw InputError(source + " \"" + sentence + "\"", "refused before any motion: " + u.refusal);
+  }
   const double generate_s = seconds_since(start);
   Plan plan = plan_motion(motions.at(0), source);
+  plan.understood = std::move(understood);
+  plan.plan_json = std::move(plan_json);
   plan.text = sentence;
   plan.generate_s = generate_s;
   return plan;

@@ -30,6 +30,8 @@ PlannedCommand to_planned_command(std::shared_ptr<const Plan> plan, const Mappin
   out.accelerations = rows_of(t.accelerations);
   out.generate_s = plan->generate_s;
   out.retarget_s = plan->retarget_s;
+  out.understood = plan->understood;
+  out.plan_json = plan->plan_json;
   if (plan->retarget) {
     std::ostringstream fidelity;
     print_fidelity(fidelity, summarise_fidelity(mapping, *plan->retarget));

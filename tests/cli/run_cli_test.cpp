@@ -97,6 +97,32 @@ class RunCli : public ::testing::Test {
 };
 testing::TempDir* RunCli::model_dir_ = nullptr;
 
+// The shipped plan model: a sentence it cannot do is refused before anything moves, naming the
+// words it did not understand; one it can do is played, with what it understood said first.
+TEST_F(RunCli, TheShippedModelRefusesWhatItCannotDoBeforeAnyMotion) {
+  const std::string shipped = std::string(JL2P_SOURCE_DIR) + "/models/plan_procedural.jl2pmodel";
+  const auto refused = run_jl2p(
+      run_args({"zzz qqq xyzzy", "--model", shipped, "--dry-run", "--csv", path("refused.csv")}));
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_TRUE(is_one_error_line(refused.err)) << refused.err;
+  EXPECT_THAT(refused.err, HasSubstr("refused before any motion"));
+  EXPECT_THAT(refused.err, HasSubstr("zzz"));
+  EXPECT_THAT(refused.err, HasSubstr("jl2p can: stand, walk"));
+  EXPECT_FALSE(std::filesystem::exists(path("refused.csv")));
+  for (const char* sentence : {"juggle three balls", "please", "and then and then"}) {
+    const auto other = run_jl2p(run_args({sentence, "--model", shipped, "--dry-run"}));
+    EXPECT_EQ(other.exit_code, 2) << sentence << ": " << other.err;
+  }
+  const auto forced =
+      run_jl2p(run_args({"zzz qqq xyzzy", "--model", shipped, "--dry-run", "--force-command"}));
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  const auto wave = run_jl2p(run_args(
+      {"wave your right hand twice", "--model", shipped, "--dry-run", "--csv", path("wave.csv")}));
+  EXPECT_EQ(wave.exit_code, 0) << wave.err;
+  EXPECT_THAT(wave.err + wave.out, HasSubstr("understood: wave right hand, 2 times"));
+  expect_within_limits(path("wave.csv"));
+}
+
 // A trajectory file the robot cannot follow (it starts at 2 rad/s from rest, r_elbow asks up to
 // 1.5 rad above its upper limit 0) is refused before anything moves; with --allow-limiting it
 // is played slowed and clamped within the limits, and the summary says how much.

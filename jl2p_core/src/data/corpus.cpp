@@ -276,7 +276,7 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
             {sample.id + "_0", sample.text.sentence, 0.0, made.annotation.duration_s});
         made.annotation.meaning = sample.text.stated;
         made.annotation.performance = performance_of(sample);
-        made.held_out = is_held_out_combination(sample.full);
+        made.held_out = !options.synth.all_combinations && is_held_out_combination(sample.full);
         progress.advance();
       }
     };

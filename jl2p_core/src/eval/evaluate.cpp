@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <numeric>
 #include <thread>
@@ -113,11 +114,116 @@ const std::map<std::string, DurationSource>& duration_source_names() {
   return names;
 }
 
+namespace {
+
+// Runs work() on `threads` threads (this one among them), then rethrows the failure a worker
+// stored, if any.
+void run_workers(int threads, const std::function<void()>& work,
+                 const std::exception_ptr& failure) {
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// The position errors of each sample's `generated` motion against its ground truth, and the
+// command-following verdict of its `judged` one.
+void tally_samples(ModelResult& result, const EvaluationSet& set,
+                   const std::vector<Motion>& generated, const std::vector<Motion>& judged) {
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const EvaluationSample& sample = set.samples[i];
+    const Motion& truth = set.truths[sample.motion];
+    result.errors.add(truth, generated[i],
+                      set.file.string() + ": sentence " + std::to_string(sample.sentence));
+    if (set.meanings[sample.motion])
+      add_verdict(result.following, result.verdicts, i, judged[i], truth,
+                  *set.meanings[sample.motion]);
+  }
+}
+
+// A plan model: each sentence read and planned, its plan decoded from the ground truth's first
+// frame for as long as the plan says (the ground truth's length with kTruth), the position
+// errors on the ground truth's frames.
+ModelResult evaluate_plan_model(const model::TrainedModel& model, ModelResult result,
+                                const EvaluationSet& set, int threads, const RobotView* robot,
+                                DurationSource durations) {
+  std::vector<std::string> texts, names;
+  for (const EvaluationSample& sample : set.samples) {
+    texts.push_back(sample.text);
+    names.push_back(set.file.string() + ": sentence " + std::to_string(sample.sentence));
+  }
+  const std::vector<model::CommandUnderstanding> understood =
+      model::understand_commands(model, texts, names);
+  std::vector<model::MotionPlan> plans;
+  model::ParseAccuracy parse;
+  for (std::size_t i = 0; i < understood.size(); ++i) {
+    const model::CommandUnderstanding& u = understood[i];
+    result.unknown_words += u.parsed.unknown_words.size();
+    const auto& meaning = set.meanings[set.samples[i].motion];
+    if (meaning) {
+      model::add_to_accuracy(parse, u.parsed.meaning, *meaning);
+      result.refused += u.refused();
+    }
+    model::MotionPlan plan = u.plan;
+    if (plan.clauses.empty()) {
+      Meaning stand;
+      stand.clauses.push_back(Clause{});
+      plan = model::plan_motion(stand, model.plan_tables, names[i]);
+    }
+    if (durations == DurationSource::kTruth) {
+      plan =
+          model::plan_scaled_to(plan, set.truths[set.samples[i].motion].frame_count() / model.fps);
+    }
+    plans.push_back(std::move(plan));
+  }
+  result.parse = parse;
+  std::vector<Motion> generated(set.samples.size()), commanded(set.samples.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    model::InferenceWorkspace workspace;
+    try {
+      for (std::size_t i = next++; i < set.samples.size(); i = next++) {
+        const EvaluationSample& sample = set.samples[i];
+        const FeatureMatrix first =
+            model.normaliser.normalise(set.truth_features[sample.motion].topRows(1));
+        const Eigen::VectorXf first_frame = first.row(0).transpose().cast<float>();
+        const model::Index planned = model::frames_for_seconds(plans[i].duration_s, model.fps);
+        const model::Index truth = set.truths[sample.motion].frame_count();
+        const model::Matrix<float> features =
+            model::plan_features(model, plans[i], first_frame, std::max(planned, truth), workspace);
+        generated[i] = model::motion_from_model_features(model, features.leftCols(truth));
+        commanded[i] = model::motion_from_model_features(model, features.leftCols(planned));
+      }
+    } catch (...) {
+      const std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = set.samples.size();
+    }
+  };
+  run_workers(threads, work, failure);
+  tally_samples(result, set, generated, commanded);
+  if (robot != nullptr) result.robot = robot_following(*robot, set, commanded, threads);
+  return result;
+}
+
+}  // namespace
+
 ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
                            const EvaluationSet& set, int threads, const RobotView* robot,
                            DurationSource durations) {
   ModelResult result;
   result.name = std::move(name);
+  if (model.kind == model::ModelKind::kPlan) {
+    if (model.fps != set.fps) {
+      throw InputError(result.name, "the model makes motion at " + format_number(model.fps) +
+                                        " fps, the split " + set.file.string() + " is at " +
+                                        format_number(set.fps) + " fps");
+    }
+    return evaluate_plan_model(model, std::move(result), set, threads, robot, durations);
+  }
   if (model.fps != set.fps) {
     throw InputError(result.name, "the model makes motion at " + format_number(model.fps) +
                                       " fps, the split " + set.file.string() + " is at " +
@@ -205,22 +311,8 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
       next_batch = batches;
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
-
-  for (std::size_t i = 0; i < set.samples.size(); ++i) {
-    const EvaluationSample& sample = set.samples[i];
-    const Motion& truth = set.truths[sample.motion];
-    result.errors.add(truth, generated[i],
-                      set.file.string() + ": sentence " + std::to_string(sample.sentence));
-    if (set.meanings[sample.motion])
-      add_verdict(result.following, result.verdicts, i,
-                  plans_duration ? commanded[i] : generated[i], truth,
-                  *set.meanings[sample.motion]);
-  }
+  run_workers(threads, work, failure);
+  tally_samples(result, set, generated, plans_duration ? commanded : generated);
   if (robot != nullptr)
     result.robot = robot_following(*robot, set, plans_duration ? commanded : generated, threads);
   if (result.unknown_words > 0) {

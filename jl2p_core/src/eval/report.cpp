@@ -120,6 +120,31 @@ void write_held_out_table(std::ostream& out, const EvaluationReport& report) {
   for (const ModelResult& model : report.models) row(model.name, model.following);
 }
 
+// What plan models understood: the share of sentences whose whole meaning was read exactly, of
+// clause counts read right, of clauses right per field (among sentences with the right count),
+// and of sentences refused; so a failure is placed in the parse or in the motion.
+void write_plan_table(std::ostream& out, const EvaluationReport& report) {
+  bool any = false;
+  for (const ModelResult& model : report.models) any = any || model.parse.has_value();
+  if (!any) return;
+  out << "\n### The plan: what the parser read, against the labels\n\n";
+  std::vector<std::string> columns = {"Model", "meaning exact", "clause count"};
+  for (const char* field : model::kParseFieldNames) columns.emplace_back(field);
+  columns.emplace_back("refused");
+  table_header(out, columns);
+  const auto share = [](std::size_t part, std::size_t whole) {
+    return whole == 0 ? std::string("-") : fixed(100.0 * double(part) / double(whole), 1) + "%";
+  };
+  for (const ModelResult& model : report.models) {
+    if (!model.parse) continue;
+    const model::ParseAccuracy& p = *model.parse;
+    out << "| " << cell(model.name) << " | " << share(p.exact, p.sentences) << " | "
+        << share(p.clause_count, p.sentences) << " |";
+    for (const std::size_t right : p.fields) out << " " << share(right, p.clauses) << " |";
+    out << " " << share(model.refused, p.sentences) << " |\n";
+  }
+}
+
 }  // namespace
 
 std::string markdown_report(const EvaluationReport& report) {
@@ -171,21 +196,25 @@ std::string markdown_report(const EvaluationReport& report) {
 
   if (report.ground_truth.overall().total > 0) {
     out << "\n### Command following: share of checks passed (n = samples or clauses checked)\n\n";
-    columns = {"Motion", "Overall (n=" + std::to_string(report.ground_truth.overall().total) + ")",
-               "Two clauses (n=" + std::to_string(report.ground_truth.two_clauses().total) + ")"};
+    columns = {
+        "Motion", "Overall (n=" + std::to_string(report.ground_truth.overall().total) + ")",
+        "Two clauses (n=" + std::to_string(report.ground_truth.two_clauses().total) + ")",
+        "Three clauses (n=" + std::to_string(report.ground_truth.three_clauses().total) + ")"};
     for (const LabelKind kind : kLabelKinds) {
       columns.push_back(count_column(label_kind_name(kind), report.ground_truth.kind(kind)));
     }
     table_header(out, columns);
     const auto row = [&out](const std::string& name, const CommandFollowing& following) {
       out << "| " << cell(name) << " | " << percent(following.overall()) << " | "
-          << percent(following.two_clauses()) << " |";
+          << percent(following.two_clauses()) << " | " << percent(following.three_clauses())
+          << " |";
       for (const LabelKind kind : kLabelKinds) out << " " << percent(following.kind(kind)) << " |";
       out << "\n";
     };
     row("ground truth", report.ground_truth);
     for (const ModelResult& model : report.models) row(model.name, model.following);
     write_held_out_table(out, report);
+    write_plan_table(out, report);
     for (const ModelResult& model : report.models) {
       if (!model.robot) continue;
       const RobotFollowing& r = *model.robot;

@@ -1,5 +1,6 @@
 #include "jl2p/model/model_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -32,20 +33,23 @@ Index read_dimension(BinaryReader& reader, const std::string& field) {
 }  // namespace
 
 std::string_view model_kind_name(ModelKind kind) {
-  return kind == ModelKind::kSequence ? "sequence" : "jl2p";
+  return kind == ModelKind::kSequence ? "sequence" : kind == ModelKind::kPlan ? "plan" : "jl2p";
 }
 
 std::optional<ModelKind> parse_model_kind(std::string_view name) {
   if (name == "jl2p") return ModelKind::kJl2p;
   if (name == "sequence") return ModelKind::kSequence;
+  if (name == "plan") return ModelKind::kPlan;
   return std::nullopt;
 }
 
 const Jl2pConfig& TrainedModel::config() const {
+  if (kind == ModelKind::kPlan) return plan_config;
   return kind == ModelKind::kSequence ? sequence->config() : network->config();
 }
 
 const std::shared_ptr<const ParameterLayout>& TrainedModel::layout() const {
+  if (kind == ModelKind::kPlan) return plan->layout();
   return kind == ModelKind::kSequence ? sequence->layout() : network->layout();
 }
 
@@ -76,6 +80,17 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
   vocabulary.write(writer);
   normaliser.write(writer);
   writer.put_string(training_json);
+  if (kind == ModelKind::kPlan) {
+    const CommandParserConfig& p = parser->config();
+    writer.put<std::uint64_t>(static_cast<std::uint64_t>(p.embedding_dim));
+    writer.put<std::uint64_t>(static_cast<std::uint64_t>(p.hidden_size));
+    writer.put<std::uint64_t>(static_cast<std::uint64_t>(p.slot_size));
+    writer.put<double>(refusal_confidence);
+    writer.put<std::uint64_t>(action_keys.size());
+    for (const std::string& key : action_keys) writer.put_string(key);
+    plan_tables.write(writer);
+    nn::write_parameters(writer, parser_weights);
+  }
   nn::write_parameters(writer, weights);
   writer.write_file(path, kModelFileMagic, kModelFileVersion, overwrite);
 }
@@ -86,7 +101,8 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
   if (reader.version() >= 2) {
     const std::string kind = reader.get_string("model kind");
     const std::optional<ModelKind> parsed = parse_model_kind(kind);
-    if (!parsed) reader.fail("model kind '" + kind + "' is unknown (expected jl2p or sequence)");
+    if (!parsed)
+      reader.fail("model kind '" + kind + "' is unknown (expected jl2p, sequence or plan)");
     model.kind = *parsed;
   }
   Jl2pConfig config;
@@ -131,6 +147,37 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
   }
   model.normaliser = FeatureNormaliser::read(reader);
   model.training_json = reader.get_string("training description");
+  if (model.kind == ModelKind::kPlan) {
+    CommandParserConfig parser;
+    parser.vocabulary_size = config.vocabulary_size;
+    parser.embedding_dim = read_dimension(reader, "parser embedding");
+    parser.hidden_size = read_dimension(reader, "parser hidden size");
+    parser.slot_size = read_dimension(reader, "parser slot size");
+    model.refusal_confidence = reader.get<double>("refusal confidence");
+    if (!(model.refusal_confidence >= 0 && model.refusal_confidence < 1))
+      reader.fail("refusal confidence is not in [0, 1)");
+    const auto action_keys = reader.get<std::uint64_t>("action key count");
+    if (action_keys > reader.remaining()) reader.fail("action key count is larger than the file");
+    for (std::uint64_t i = 0; i < action_keys; ++i)
+      model.action_keys.push_back(reader.get_string("action key"));
+    if (!std::is_sorted(model.action_keys.begin(), model.action_keys.end()))
+      reader.fail("action keys are not sorted");
+    model.plan_tables = PlanTables::read(reader);
+    try {
+      model.parser = std::make_shared<const CommandParser>(parser);
+      model.plan = std::make_shared<const PlanDecoder>(
+          PlanDecoderConfig{.hidden_size = config.hidden_size, .feature_dim = config.feature_dim});
+    } catch (const InputError& e) {
+      reader.fail(e.what());
+    }
+    model.parser_weights = ParameterBuffer<float>(model.parser->layout());
+    nn::read_parameters(reader, model.parser_weights, kMaxWeightMagnitude);
+    model.plan_config = config;
+    model.weights = ParameterBuffer<float>(model.layout());
+    nn::read_parameters(reader, model.weights, kMaxWeightMagnitude);
+    reader.expect_end();
+    return model;
+  }
   try {
     config.validate(path.string());
     if (model.kind == ModelKind::kSequence) {

@@ -16,6 +16,9 @@ namespace {
 
 // The share of sentences with a key that ask for one action, above which the key names it.
 constexpr double kActionWordShare = 0.7;
+// Steps between two decays of the learning rate (by lr_decay): about 20,000 sentences at the
+// default batch, whatever the corpus's size.
+constexpr std::int64_t kDecaySteps = 300;
 
 struct Sample {
   ParserInput input;
@@ -84,6 +87,26 @@ Sample negative(const std::vector<Sample>& samples, const NegativeSource& source
     made.input.ids.push_back(unknown || source.plain_ids.empty() ? text::Vocabulary::kUnk
                                                                  : source.plain_ids[plain(rng)]);
     made.input.values.push_back(std::numeric_limits<double>::quiet_NaN());
+  }
+  return made;
+}
+
+// A positive sample with one or two <unk> words put in at random places.
+Sample with_unknown_words(const Sample& from, std::mt19937_64& rng) {
+  Sample made = from;
+  const int extra = std::uniform_int_distribution<int>(1, 2)(rng);
+  for (int k = 0; k < extra; ++k) {
+    const auto at = static_cast<std::ptrdiff_t>(
+        std::uniform_int_distribution<std::size_t>(0, made.input.ids.size())(rng));
+    made.input.ids.insert(made.input.ids.begin() + at, text::Vocabulary::kUnk);
+    made.input.values.insert(made.input.values.begin() + at,
+                             std::numeric_limits<double>::quiet_NaN());
+    // The pointers' positions after the new word move by one.
+    for (SlotTarget& slot : made.target) {
+      for (auto& positions : slot.positions) {
+        for (int& p : positions) p += p >= at ? 1 : 0;
+      }
+    }
   }
   return made;
 }
@@ -209,6 +232,11 @@ TrainedParser train_parser(const std::vector<LabelledSentence>& train,
   }
   if (samples.empty()) throw InputError("parser training", "no sentence the parser can learn from");
   const NegativeSource source = negative_source(samples, actions, trained.keys.size());
+  for (std::size_t id = 2; id < trained.keys.size(); ++id) {
+    if (source.names_action[id])
+      trained.action_keys.push_back(trained.keys.word(static_cast<std::int32_t>(id)));
+  }
+  std::sort(trained.action_keys.begin(), trained.action_keys.end());
 
   ParameterBuffer<float> params = parser.initial_parameters<float>(options.seed);
   ParameterBuffer<float> grads(parser.layout());
@@ -222,11 +250,15 @@ TrainedParser train_parser(const std::vector<LabelledSentence>& train,
   double best = -1;
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     const auto start = std::chrono::steady_clock::now();
-    std::vector<Sample> negatives;
+    std::vector<Sample> negatives;  // and positives with unknown words
     const auto negative_count =
         static_cast<std::size_t>(options.negative_share * double(samples.size()));
     for (std::size_t i = 0; i < negative_count; ++i)
       negatives.push_back(negative(samples, source, rng));
+    for (std::size_t i = 0; i < samples.size() / 10; ++i) {
+      negatives.push_back(with_unknown_words(
+          samples[std::uniform_int_distribution<std::size_t>(0, samples.size() - 1)(rng)], rng));
+    }
     std::vector<const Sample*> order;
     for (const Sample& s : samples) order.push_back(&s);
     for (const Sample& s : negatives) order.push_back(&s);
@@ -242,8 +274,8 @@ TrainedParser train_parser(const std::vector<LabelledSentence>& train,
       grads.flat() /= static_cast<float>(batch.size());
       if (options.clip_norm > 0) nn::clip_gradient_norm(grads, options.clip_norm);
       adam.step(params, grads);
+      if (adam.steps() % kDecaySteps == 0) adam.end_epoch();  // the rate's decay
     }
-    adam.end_epoch();
     ParseAccuracy accuracy;
     if (!validation.empty()) {
       const std::vector<ParsedCommand> parsed =

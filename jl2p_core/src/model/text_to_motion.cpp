@@ -1,5 +1,7 @@
 #include "jl2p/model/text_to_motion.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -173,6 +175,241 @@ void check_motion_seconds(std::optional<double> seconds, const std::string& wher
   }
 }
 
+namespace {
+
+std::string clause_text(const PlannedClause& planned) {
+  const Clause& c = planned.clause;
+  const auto side = [&] { return std::string(side_name(c.side)); };
+  std::string text;
+  switch (c.action) {
+    case Action::kWalk:
+    case Action::kJog:
+    case Action::kRun:
+      text = std::string(action_name(c.action)) + " " +
+             std::string(c.direction == Direction::kInPlace ? "in place"
+                                                            : direction_name(c.direction));
+      if (c.count > 0) text += ", " + std::to_string(c.count) + " steps";
+      if (c.speed != Speed::kNone) text += ", " + std::string(speed_name(c.speed));
+      break;
+    case Action::kTurn:
+      text = "turn " + std::string(direction_name(c.direction)) + " " + format_number(c.angle_deg) +
+             " degrees";
+      break;
+    case Action::kCircle:
+      text = "walk " +
+             std::string(c.angle_deg == 90    ? "a quarter circle"
+                         : c.angle_deg == 180 ? "a half circle"
+                                              : "a full circle") +
+             " " + std::string(rotation_name(c.rotation));
+      break;
+    case Action::kJump:
+      text = std::string("jump ") + (c.direction == Direction::kForward ? "forward" : "in place");
+      if (c.count > 0) text += ", " + std::to_string(c.count) + (c.count == 1 ? " time" : " times");
+      break;
+    case Action::kHop:
+      text = "hop on the " + side() + " leg";
+      if (c.count > 0) text += ", " + std::to_string(c.count) + (c.count == 1 ? " time" : " times");
+      break;
+    case Action::kWave:
+      text = c.side == Side::kBoth ? "wave both hands" : "wave " + side() + " hand";
+      if (c.count > 0) text += ", " + std::to_string(c.count) + (c.count == 1 ? " time" : " times");
+      break;
+    case Action::kRaiseArms:
+      text = c.side == Side::kBoth ? "raise both arms" : "raise " + side() + " arm";
+      break;
+    case Action::kKick: text = "kick with the " + side() + " foot"; break;
+    default: text = std::string(action_name(c.action)); break;
+  }
+  if (planned.stated.duration_s > 0)
+    text += ", for " + seconds_text(planned.stated.duration_s) + " s";
+  return text;
+}
+
+}  // namespace
+
+std::string describe_plan(const MotionPlan& plan) {
+  std::string text;
+  for (const PlannedClause& clause : plan.clauses) {
+    if (!text.empty()) text += "; then ";
+    text += clause_text(clause);
+  }
+  return text + (text.empty() ? "" : "; ") + "about " + seconds_text(plan.duration_s) + " s";
+}
+
+std::string known_actions_text() {
+  std::string text;
+  for (int a = 0; a < kActionCount; ++a) {
+    if (!text.empty()) text += ", ";
+    std::string name(action_name(static_cast<Action>(a)));
+    std::replace(name.begin(), name.end(), '_', ' ');
+    text += name;
+  }
+  return text;
+}
+
+std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
+                                                      std::span<const std::string> sentences,
+                                                      std::span<const std::string> names) {
+  if (model.kind != ModelKind::kPlan)
+    throw InputError("model", "only a plan model reads commands into plans");
+  if (!names.empty() && names.size() != sentences.size())
+    throw InputError("sentence names", "one per sentence");
+  const CommandReader reader(*model.parser, model.parser_weights, model.vocabulary,
+                             text::Lexicon::installed());
+  std::vector<CommandUnderstanding> understood;
+  for (std::size_t i = 0; i < sentences.size(); ++i) {
+    const std::string name = names.empty() ? "sentence " + std::to_string(i + 1) : names[i];
+    CommandUnderstanding u;
+    u.parsed = reader.read(sentences[i], name);
+    std::string unknown;
+    for (const std::string& word : u.parsed.unknown_words)
+      unknown += (unknown.empty() ? "" : ", ") + word;
+    const std::string unknown_text =
+        unknown.empty() ? "" : " (words not understood: " + unknown + ")";
+    for (Clause& clause : u.parsed.meaning.clauses) {
+      if (clause.count > kMaxPlannedCount) {
+        u.parsed.problems.push_back("a count of " + std::to_string(clause.count) + " (at most " +
+                                    std::to_string(kMaxPlannedCount) + ")");
+      }
+      if (clause.duration_s > 0 && !takes_duration(clause.action)) clause.duration_s = 0;
+    }
+    const bool names_an_action =
+        std::any_of(u.parsed.words.begin(), u.parsed.words.end(), [&](const text::ReadWord& w) {
+          return std::binary_search(model.action_keys.begin(), model.action_keys.end(), w.key);
+        });
+    if (u.parsed.meaning.clauses.empty() || !names_an_action) {
+      u.refusal =
+          std::string(names_an_action ? "no action understood" : "no word that names an action") +
+          unknown_text + "; jl2p can: " + known_actions_text();
+    } else if (!u.parsed.problems.empty()) {
+      std::string problems;
+      for (const std::string& p : u.parsed.problems) problems += (problems.empty() ? "" : "; ") + p;
+      u.refusal = "cannot do " + problems;
+    } else if (u.parsed.confidence < model.refusal_confidence) {
+      u.refusal = "not sure what was asked (confidence " +
+                  format_number(std::round(u.parsed.confidence * 100) / 100) + ", below " +
+                  format_number(std::round(model.refusal_confidence * 100) / 100) + ")" +
+                  unknown_text + "; jl2p can: " + known_actions_text();
+    }
+    if (!u.parsed.meaning.clauses.empty())
+      u.plan = plan_motion(u.parsed.meaning, model.plan_tables, name);
+    understood.push_back(std::move(u));
+  }
+  return understood;
+}
+
+std::string understanding_text(const CommandUnderstanding& understood) {
+  std::string text;
+  for (const text::ReadWord& word : understood.parsed.words) {
+    if (!word.read_as.empty()) text += "read '" + word.surface + "' as '" + word.read_as + "'; ";
+  }
+  if (!understood.plan.clauses.empty()) text += "understood: " + describe_plan(understood.plan);
+  if (understood.refused())
+    text += std::string(text.empty() ? "" : "; ") + "refused: " + understood.refusal;
+  return text;
+}
+
+std::string plans_json(std::span<const CommandUnderstanding> understood,
+                       std::span<const std::string> sentences) {
+  nlohmann::json commands = nlohmann::json::array();
+  for (std::size_t i = 0; i < understood.size(); ++i) {
+    const CommandUnderstanding& u = understood[i];
+    nlohmann::json command;
+    command["sentence"] = i < sentences.size() ? sentences[i] : "";
+    command["understood"] = u.plan.clauses.empty() ? "" : describe_plan(u.plan);
+    command["confidence"] = u.parsed.confidence;
+    command["refused"] = u.refused();
+    command["refusal"] = u.refusal;
+    command["unknown_words"] = u.parsed.unknown_words;
+    nlohmann::json substitutions = nlohmann::json::array();
+    for (const text::ReadWord& word : u.parsed.words) {
+      if (!word.read_as.empty())
+        substitutions.push_back({{"word", word.surface}, {"read_as", word.read_as}});
+    }
+    command["substitutions"] = std::move(substitutions);
+    command["duration_s"] = u.plan.duration_s;
+    nlohmann::json clauses = nlohmann::json::array();
+    for (const PlannedClause& planned : u.plan.clauses) {
+      const Clause& c = planned.clause;
+      nlohmann::json clause;
+      clause["action"] = std::string(action_name(c.action));
+      clause["direction"] = std::string(direction_name(c.direction));
+      clause["speed"] = std::string(speed_name(c.speed));
+      clause["side"] = std::string(side_name(c.side));
+      clause["rotation"] = std::string(rotation_name(c.rotation));
+      clause["angle_deg"] = c.angle_deg;
+      clause["count"] = c.count;
+      clause["duration_s"] = planned.stated.duration_s > 0
+                                 ? nlohmann::json(planned.stated.duration_s)
+                                 : nlohmann::json(nullptr);
+      clause["start_s"] = planned.start_s;
+      clause["end_s"] = planned.end_s;
+      Meaning stated;
+      stated.clauses.push_back(planned.stated);
+      clause["stated"] = describe(stated);
+      clauses.push_back(std::move(clause));
+    }
+    command["clauses"] = std::move(clauses);
+    commands.push_back(std::move(command));
+  }
+  return nlohmann::json{{"format", "jl2p-plan"}, {"version", 1}, {"commands", commands}}.dump(2) +
+         "\n";
+}
+
+MotionPlan plan_scaled_to(const MotionPlan& plan, double seconds) {
+  MotionPlan scaled = plan;
+  const double factor = plan.duration_s > 0 ? seconds / plan.duration_s : 1.0;
+  for (PlannedClause& clause : scaled.clauses) {
+    clause.start_s *= factor;
+    clause.end_s *= factor;
+  }
+  scaled.duration_s = seconds;
+  return scaled;
+}
+
+Matrix<float> plan_features(const TrainedModel& model, const MotionPlan& plan,
+                            const Eigen::Ref<const Eigen::VectorXf>& first_frame, Index frames,
+                            InferenceWorkspace& workspace) {
+  if (model.kind != ModelKind::kPlan) throw InputError("model", "not a plan model");
+  Matrix<float> features(kFeatureDim, frames);
+  features.col(0) = first_frame;
+  if (frames < 2) return features;
+  const Matrix<float> conditions = plan_conditions(plan, model.fps, frames);
+  Matrix<float>& outputs = workspace.sequence_outputs;
+  model.plan->generate<float>(model.weights, first_frame, conditions.rightCols(frames - 1),
+                              frames - 1, workspace.plan_generation, outputs);
+  features.rightCols(frames - 1) = outputs;
+  return features;
+}
+
+std::vector<Motion> TextToMotion::generate_plans(std::span<const std::string> sentences,
+                                                 std::optional<double> seconds,
+                                                 std::span<const std::string> names) {
+  understandings_ = understand_commands(*model_, sentences, names);
+  std::vector<Motion> motions;
+  for (std::size_t i = 0; i < understandings_.size(); ++i) {
+    CommandUnderstanding& u = understandings_[i];
+    const std::string name = (names.empty() ? "sentence " + std::to_string(i + 1) : names[i]) +
+                             " \"" + sentences[i] + "\"";
+    MotionPlan plan = u.plan;
+    if (u.refused()) {
+      log_warn(name, ": ", understanding_text(u));
+    } else {
+      log_info(name, ": ", understanding_text(u));
+    }
+    if (plan.clauses.empty()) {  // nothing understood: stand
+      Meaning stand;
+      stand.clauses.push_back(Clause{});
+      plan = plan_motion(stand, model_->plan_tables, name);
+    }
+    if (seconds) plan = plan_scaled_to(plan, *seconds);
+    const Index frames = frames_for_seconds(plan.duration_s, model_->fps);
+    motions.push_back(motion_from_model_features(
+        *model_, plan_features(*model_, plan, model_->start_pose, frames, workspace_)));
+  }
+  return motions;
+}
+
 std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentences,
                                            std::optional<double> seconds,
                                            std::span<const std::string> names) {
@@ -181,6 +418,9 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   if (!names.empty() && names.size() != sentences.size()) {
     throw InputError("sentence names", "one per sentence");
   }
+  plans_.clear();
+  understandings_.clear();
+  if (model_->kind == ModelKind::kPlan) return generate_plans(sentences, seconds, names);
   const auto name_of = [&](std::size_t i) {
     return names.empty() ? "sentence " + std::to_string(i + 1) : names[i];
   };
@@ -192,7 +432,6 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   const Matrix<float> first_frames =
       model_->start_pose.replicate(1, static_cast<Index>(ids.size()));
   std::vector<Motion> motions;
-  plans_.clear();
   if (model_->kind == ModelKind::kJl2p) {
     for (const Matrix<float>& features :
          model_features(*model_, ids, first_frames,

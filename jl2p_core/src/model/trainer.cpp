@@ -11,6 +11,7 @@
 
 #include "jl2p/data/corpus.hpp"
 #include "jl2p/data/dataset.hpp"
+#include "jl2p/model/parser_training.hpp"
 #include "jl2p/model/training_step.hpp"
 #include "jl2p/nn/kernels.hpp"
 #include "jl2p/nn/optimizer.hpp"
@@ -58,6 +59,9 @@ std::vector<Phase> phases_of(const TrainerConfig& c) {
   if (c.model == ModelKind::kSequence) {
     return {{"sequence", EncoderPath::kSentence, EncoderPath::kSentence, c.loss, stages, ""}};
   }
+  if (c.model == ModelKind::kPlan) {
+    return {{"plan", EncoderPath::kSentence, EncoderPath::kSentence, c.loss, stages, ""}};
+  }
   switch (c.schedule) {
     case TrainingSchedule::kJoint:
       return {{"joint", std::nullopt, EncoderPath::kSentence, c.loss, stages, ""}};
@@ -87,7 +91,8 @@ struct Sample {
 // A split's motions as normalised feature matrices (F x frames, column = frame).
 struct SplitData {
   std::vector<Matrix<float>> motions;
-  std::vector<Eigen::VectorXf> held;  // per motion: its last frame with the root at rest
+  std::vector<Eigen::VectorXf> held;      // per motion: its last frame with the root at rest
+  std::vector<Matrix<float>> conditions;  // plan model, per motion: C x frames, its plan's
   std::vector<Sentence> sentences;
   std::vector<Sample> samples;
 };
@@ -100,11 +105,27 @@ SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& norm
     FeatureMatrix raw = split.motion_features(m).cast<double>();
     if (config.pad_last_window) raw = hold_last_pose_to_whole_windows(raw, window);
     data.motions.push_back(normaliser.normalise(raw).transpose().cast<float>());
-    if (config.model == ModelKind::kSequence && raw.rows() > 0) {
+    const bool whole_motions =
+        config.model == ModelKind::kSequence || config.model == ModelKind::kPlan;
+    if (whole_motions && raw.rows() > 0) {
       const FeatureMatrix held = hold_last_pose_to_whole_windows(raw, raw.rows() + 1);
       data.held.push_back(
           normaliser.normalise(held.bottomRows(1)).row(0).transpose().cast<float>());
     }
+  }
+  if (config.model == ModelKind::kPlan) {
+    // One sample per motion that has a performance (its sentences train the parser).
+    for (std::size_t m = 0; m < split.motions.size(); ++m) {
+      const auto& performance = split.motions[m].performance;
+      const Index frames = data.motions[m].cols();
+      data.conditions.push_back(
+          performance && frames >= 2
+              ? plan_conditions(plan_of_performance(*performance, split.fps, frames), split.fps,
+                                frames)
+              : Matrix<float>());
+      if (performance && frames >= 2) data.samples.push_back({-1, static_cast<std::int32_t>(m), 0});
+    }
+    return data;
   }
   for (std::size_t s = 0; s < split.sentences.size(); ++s) {
     const DatasetSentence& sentence = split.sentences[s];
@@ -163,13 +184,29 @@ void fill_sequence_batch(const SplitData& data, std::span<const std::int32_t> or
   batch.poses.resize(F, (steps + 1) * B);
   for (Index b = 0; b < B; ++b) {
     const Sample& s = data.samples[static_cast<std::size_t>(order[static_cast<std::size_t>(b)])];
-    batch.sentences.push_back(data.sentences[static_cast<std::size_t>(s.sentence)]);
+    batch.sentences.push_back(s.sentence >= 0 ? data.sentences[static_cast<std::size_t>(s.sentence)]
+                                              : Sentence());
     const Matrix<float>& motion = data.motions[static_cast<std::size_t>(s.motion)];
     batch.durations_s.push_back(static_cast<double>(motion.cols()) / fps);
     for (Index t = 0; t <= steps; ++t) {
       batch.poses.col(t * B + b) =
           t < motion.cols() ? motion.col(t) : data.held[static_cast<std::size_t>(s.motion)];
     }
+  }
+}
+
+// The plan model's batch: the sequence model's poses (no sentences: empty ones, one per
+// sample) and each motion's conditions of frames 1..steps (past its end, its last column's).
+void fill_plan_batch(const SplitData& data, std::span<const std::int32_t> order, Index max_steps,
+                     double fps, TrainingBatch<float>& batch) {
+  fill_sequence_batch(data, order, max_steps, fps, batch);
+  const Index B = static_cast<Index>(order.size());
+  batch.conditions.resize(kPlanConditions, batch.steps * B);
+  for (Index b = 0; b < B; ++b) {
+    const Sample& s = data.samples[static_cast<std::size_t>(order[static_cast<std::size_t>(b)])];
+    const Matrix<float>& u = data.conditions[static_cast<std::size_t>(s.motion)];
+    for (Index t = 0; t < batch.steps; ++t)
+      batch.conditions.col(t * B + b) = u.col(std::min<Index>(t + 1, u.cols() - 1));
   }
 }
 
@@ -233,6 +270,10 @@ std::string config_fingerprint(const TrainerConfig& c) {
   if (c.pad_last_window)
     out << " pad_last_window";  // only when set: older checkpoints stay resumable
   if (c.model == ModelKind::kSequence) out << " sequence " << c.duration_weight;
+  if (c.model == ModelKind::kPlan) {
+    out << " plan " << c.parser_epochs << ' ' << c.parser_hidden_size << ' '
+        << c.parser_embedding_dim << ' ' << c.parser_slot_size;
+  }
   return out.str();
 }
 
@@ -259,7 +300,9 @@ std::string describe_config(const TrainerConfig& c) {
   out << ", patience " << c.patience << ", max_stage_epochs " << c.max_stage_epochs
       << ", max_epochs " << c.max_epochs << ", time_budget_s " << c.time_budget_s
       << ", max_train_samples " << c.max_train_samples << ", seed " << c.seed << ", threads "
-      << c.threads;
+      << c.threads << ", parser_epochs " << c.parser_epochs << ", parser_hidden_size "
+      << c.parser_hidden_size << ", parser_embedding_dim " << c.parser_embedding_dim
+      << ", parser_slot_size " << c.parser_slot_size;
   return out.str();
 }
 
@@ -296,6 +339,14 @@ void TrainerConfig::validate(const std::string& where) const {
   need(time_budget_s >= 0 && std::isfinite(time_budget_s), "time_budget_s must be >= 0 (0 = none)");
   need(max_train_samples >= 0, "max_train_samples must be >= 0 (0 = all)");
   need(threads >= 1 && threads <= 256, "threads must be in 1..256");
+  need(parser_epochs >= 1 && parser_epochs <= 1000, "parser_epochs must be in 1..1000");
+  need(parser_hidden_size >= 1 && parser_hidden_size <= 4096,
+       "parser_hidden_size must be in 1..4096");
+  need(parser_embedding_dim >= 1 && parser_embedding_dim <= 4096,
+       "parser_embedding_dim must be in 1..4096");
+  need(parser_slot_size >= 1 && parser_slot_size <= 4096, "parser_slot_size must be in 1..4096");
+  need(model != ModelKind::kPlan || word_vectors.empty(),
+       "word_vectors apply to the jl2p and sequence models (the plan model reads keys)");
   const std::vector<Index> lengths = stage_lengths();
   for (std::size_t i = 0; i < lengths.size(); ++i) {
     need(lengths[i] >= 1 && lengths[i] <= window, "curriculum stages must be in 1..window");
@@ -353,12 +404,16 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
                     "time_budget_s",
                     "max_train_samples",
                     "seed",
-                    "threads"});
+                    "threads",
+                    "parser_epochs",
+                    "parser_hidden_size",
+                    "parser_embedding_dim",
+                    "parser_slot_size"});
   TrainerConfig c;
   if (const auto model = root.find("model")) {
     const auto name = model->as<std::string>();
     const std::optional<ModelKind> kind = parse_model_kind(name);
-    if (!kind) model->fail("expected jl2p or sequence, got '" + name + "'");
+    if (!kind) model->fail("expected jl2p, sequence or plan, got '" + name + "'");
     c.model = *kind;
   }
   c.duration_weight = root.get_or<double>("duration_weight", c.duration_weight);
@@ -407,6 +462,11 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
   c.max_train_samples = root.get_or<std::int64_t>("max_train_samples", c.max_train_samples);
   c.seed = root.get_or<std::uint64_t>("seed", c.seed);
   c.threads = root.get_or<int>("threads", c.threads);
+  c.parser_epochs = root.get_or<int>("parser_epochs", c.parser_epochs);
+  c.parser_hidden_size = root.get_or<std::int64_t>("parser_hidden_size", c.parser_hidden_size);
+  c.parser_embedding_dim =
+      root.get_or<std::int64_t>("parser_embedding_dim", c.parser_embedding_dim);
+  c.parser_slot_size = root.get_or<std::int64_t>("parser_slot_size", c.parser_slot_size);
   c.validate(path.string());
   return c;
 }
@@ -428,8 +488,18 @@ struct Trainer::State {
   bool writes() const { return group == nullptr || group->rank() == 0; }
   std::shared_ptr<const Jl2pModel> network;  // the config's model kind: one of the two
   std::shared_ptr<const SequenceModel> sequence;
+  std::shared_ptr<const PlanDecoder> plan;
   double min_duration_s = 0, max_duration_s = 0;  // of the training motions
+  // kPlan: the parser, tables and refusal trained after the decoder (not checkpointed).
+  std::optional<TrainedParser> parser;
+  PlanTables plan_tables;
+  double refusal_confidence = 0;
+  std::vector<LabelledSentence> parser_train, parser_validation;
+  // Trains the parser, fits the plan tables and calibrates the refusal (kPlan, after the
+  // decoder).
+  void finish_plan();
   const std::shared_ptr<const ParameterLayout>& layout() const {
+    if (plan) return plan->layout();
     return sequence ? sequence->layout() : network->layout();
   }
   const SentenceEncoder& sentence_encoder() const {
@@ -472,10 +542,19 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
   s.normaliser = FeatureNormaliser::load(corpus_dir / "normaliser.jl2pnorm");
   s.train = prepare_split(s.train_split, s.normaliser, s.config);
   s.validation = prepare_split(validation_split, s.normaliser, s.config);
+  if (s.train.samples.empty() && s.config.model == ModelKind::kPlan) {
+    throw InputError((corpus_dir / "train.jl2pds").string(),
+                     "no motion with a performance: the plan model trains on a corpus from "
+                     "`jl2p data synth` (version 2 files)");
+  }
   if (s.train.samples.empty()) {
     throw InputError((corpus_dir / "train.jl2pds").string(),
                      "no training sample: no motion is at least one window (" +
                          std::to_string(s.config.window) + " frames) long");
+  }
+  if (s.config.model == ModelKind::kPlan) {
+    s.parser_train = labelled_sentences(s.train_split);
+    s.parser_validation = labelled_sentences(validation_split);
   }
   if (s.validation.samples.empty()) {
     throw InputError((corpus_dir / "val.jl2pds").string(),
@@ -519,7 +598,11 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
   net.hidden_size = s.config.hidden_size;
   net.sentence_layers = s.config.sentence_layers;
   net.train_embedding = !s.config.freeze_word_vectors;
-  if (s.config.model == ModelKind::kSequence) {
+  if (s.config.model == ModelKind::kPlan) {
+    s.plan = std::make_shared<const PlanDecoder>(
+        PlanDecoderConfig{.hidden_size = s.config.hidden_size, .feature_dim = kFeatureDim});
+    s.weights = s.plan->initial_parameters<float>(s.config.seed);
+  } else if (s.config.model == ModelKind::kSequence) {
     s.sequence = std::make_shared<const SequenceModel>(net);
     s.weights = s.sequence->initial_parameters<float>(s.config.seed);
     s.min_duration_s = INFINITY;
@@ -721,11 +804,14 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
   State& s = *state_;
   const TrainerConfig& c = s.config;
   ParallelGradients<float> gradients =
-      s.sequence ? ParallelGradients<float>(*s.sequence, c.duration_weight, c.threads)
-                 : ParallelGradients<float>(*s.network, c.threads);
+      s.plan       ? ParallelGradients<float>(*s.plan, c.threads)
+      : s.sequence ? ParallelGradients<float>(*s.sequence, c.duration_weight, c.threads)
+                   : ParallelGradients<float>(*s.network, c.threads);
   TrainingBatch<float> batch;
   const auto fill = [&](const SplitData& data, std::span<const std::int32_t> order, Index steps) {
-    if (s.sequence) {
+    if (s.plan) {
+      fill_plan_batch(data, order, steps, s.train_split.fps, batch);
+    } else if (s.sequence) {
       fill_sequence_batch(data, order, steps, s.train_split.fps, batch);
     } else {
       fill_batch(data, order, steps, batch);
@@ -749,7 +835,7 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
       s.order.resize(s.train.samples.size());
       for (std::size_t i = 0; i < s.order.size(); ++i) s.order[i] = static_cast<std::int32_t>(i);
       seeded_shuffle(s.order, s.rng);
-      if (s.sequence)
+      if (s.sequence || s.plan)
         group_by_length(s.train, static_cast<std::size_t>(c.batch_size), s.rng, s.order);
       s.next_sample = 0;
       s.epoch_loss = 0;
@@ -868,7 +954,44 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
     save();
     if (callbacks.on_epoch) callbacks.on_epoch(report);
   }
+  if (s.plan) s.finish_plan();
   return s.trained_model();
+}
+
+void Trainer::State::finish_plan() {
+  ParserTrainingOptions options;
+  options.network = {.embedding_dim = config.parser_embedding_dim,
+                     .hidden_size = config.parser_hidden_size,
+                     .slot_size = config.parser_slot_size};
+  options.epochs = config.parser_epochs;
+  options.seed = config.seed;
+  options.threads = config.threads;
+  const text::Lexicon& lexicon = text::Lexicon::installed();
+  parser =
+      train_parser(parser_train, parser_validation, options, lexicon, [](const ParserEpoch& e) {
+        log_info("parser epoch ", e.epoch, ": loss ", e.train_loss,
+                 ", validation meanings read exactly ", 100 * e.validation_exact, "%");
+      });
+  std::vector<Performance> performances;
+  for (const DatasetMotion& motion : train_split.motions) {
+    if (motion.performance) performances.push_back(*motion.performance);
+  }
+  plan_tables = PlanTables::fit(performances, train_split.fps);
+  // The refusal: below the confidence of all but the least sure 1% of the validation
+  // sentences (all of which ask for something), and never above 0.5.
+  const CommandParser parser_network(parser->config);
+  const CommandReader reader(parser_network, parser->params, parser->keys, lexicon);
+  std::vector<std::string> texts;
+  for (const LabelledSentence& sentence : parser_validation) texts.push_back(sentence.text);
+  std::vector<double> confidences;
+  if (!texts.empty()) {
+    for (const ParsedCommand& parsed : reader.read(texts, "validation sentence"))
+      confidences.push_back(parsed.meaning.clauses.empty() ? 0.0 : parsed.confidence);
+    std::sort(confidences.begin(), confidences.end());
+    refusal_confidence =
+        std::min(0.5, confidences[static_cast<std::size_t>(0.01 * double(confidences.size()))]);
+  }
+  log_info("plan: refusing parses less sure than ", refusal_confidence);
 }
 
 TrainedModel Trainer::State::trained_model() const {
@@ -876,10 +999,23 @@ TrainedModel Trainer::State::trained_model() const {
   model.kind = config.model;
   model.network = network;
   model.sequence = sequence;
+  if (plan) {
+    model.plan = plan;
+    model.parser = std::make_shared<const CommandParser>(parser->config);
+    model.parser_weights = parser->params;
+    model.plan_tables = plan_tables;
+    model.refusal_confidence = refusal_confidence;
+    model.action_keys = parser->action_keys;
+    model.plan_config.vocabulary_size = static_cast<Index>(parser->keys.size());
+    model.plan_config.embedding_dim = parser->config.embedding_dim;
+    model.plan_config.hidden_size = config.hidden_size;
+    model.plan_config.sentence_layers = 1;
+    model.plan_config.feature_dim = kFeatureDim;
+  }
   model.min_duration_s = min_duration_s;
   model.max_duration_s = max_duration_s;
   model.weights = best_weights;
-  model.vocabulary = train_split.vocabulary;
+  model.vocabulary = plan ? parser->keys : train_split.vocabulary;
   model.normaliser = normaliser;
   model.fps = train_split.fps;
   model.window = config.window;

@@ -121,9 +121,37 @@ Scalar sequence_batch_loss(const SequenceModel& model, const ParameterBuffer<Sca
 }
 
 template <typename Scalar>
+Scalar plan_batch_loss(const PlanDecoder& decoder, const ParameterBuffer<Scalar>& params,
+                       const TrainingBatch<Scalar>& batch, nn::LossKind loss,
+                       ModelWorkspace<Scalar>& workspace, ParameterBuffer<Scalar>* grads) {
+  const Index B = batch.batch_size();
+  const Index F = decoder.config().feature_dim;
+  if (B < 1 || batch.steps < 1 || batch.poses.rows() != F ||
+      batch.poses.cols() != (batch.steps + 1) * B || batch.conditions.cols() != batch.steps * B) {
+    throw InputError("training batch",
+                     "poses are " + std::to_string(batch.poses.rows()) + " x " +
+                         std::to_string(batch.poses.cols()) + " with conditions " +
+                         std::to_string(batch.conditions.rows()) + " x " +
+                         std::to_string(batch.conditions.cols()) + " for " + std::to_string(B) +
+                         " samples of " + std::to_string(batch.steps) +
+                         " decoded frames; the plan decoder expects " + std::to_string(F) +
+                         " features x (frames + 1) * samples and conditions of every frame");
+  }
+  const Matrix<Scalar>& outputs = decoder.decode<Scalar>(
+      params, batch.poses.leftCols(B), batch.conditions, batch.steps, workspace.plan);
+  const Scalar value = nn::loss<Scalar>(loss, outputs, batch.poses.rightCols(batch.steps * B),
+                                        grads != nullptr ? &workspace.d_outputs : nullptr);
+  if (grads == nullptr) return value;
+  grads->set_zero();
+  decoder.backward<Scalar>(params, workspace.plan, workspace.d_outputs, *grads, nullptr);
+  return value;
+}
+
+template <typename Scalar>
 ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel* model, const SequenceModel* sequence,
-                                             double duration_weight, int threads)
-    : model_(model), sequence_(sequence), duration_weight_(duration_weight) {
+                                             const PlanDecoder* plan, double duration_weight,
+                                             int threads)
+    : model_(model), sequence_(sequence), plan_(plan), duration_weight_(duration_weight) {
   if (threads < 1) throw InputError("threads", "must be at least 1");
   nn::keep_freed_memory_for_reuse();
   for (int k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>());
@@ -137,6 +165,7 @@ Scalar ParallelGradients<Scalar>::slice_loss(const ParameterBuffer<Scalar>& para
   if (sequence_ != nullptr) {
     return sequence_batch_loss(*sequence_, params, batch, loss, duration_weight_, workspace, grads);
   }
+  if (plan_ != nullptr) return plan_batch_loss(*plan_, params, batch, loss, workspace, grads);
   return batch_loss(*model_, params, batch, path, loss, workspace, grads);
 }
 
@@ -165,7 +194,8 @@ template <typename Scalar>
 bool ParallelGradients<Scalar>::shapes_fit(const TrainingBatch<Scalar>& batch) const {
   const Index B = batch.batch_size();
   return B > 0 && batch.poses.cols() == frames_per_sample(batch) * B &&
-         (sequence_ == nullptr || static_cast<Index>(batch.durations_s.size()) == B);
+         (sequence_ == nullptr || static_cast<Index>(batch.durations_s.size()) == B) &&
+         (plan_ == nullptr || batch.conditions.cols() == batch.steps * B);
 }
 
 template <typename Scalar>
@@ -184,6 +214,11 @@ void ParallelGradients<Scalar>::prepare_slice(Worker& w, const TrainingBatch<Sca
   w.slice.poses.resize(batch.poses.rows(), frames * n);
   for (Index t = 0; t < frames; ++t) {
     w.slice.poses.middleCols(t * n, n) = batch.poses.middleCols(t * B + begin, n);
+  }
+  if (plan_ != nullptr) {
+    w.slice.conditions.resize(batch.conditions.rows(), batch.steps * n);
+    for (Index t = 0; t < batch.steps; ++t)
+      w.slice.conditions.middleCols(t * n, n) = batch.conditions.middleCols(t * B + begin, n);
   }
 }
 
@@ -374,6 +409,9 @@ Scalar ParallelGradients<Scalar>::run_shared(const ParameterBuffer<Scalar>& para
   template S sequence_batch_loss<S>(const SequenceModel&, const ParameterBuffer<S>&,             \
                                     const TrainingBatch<S>&, nn::LossKind, double,               \
                                     ModelWorkspace<S>&, ParameterBuffer<S>*);                    \
+  template S plan_batch_loss<S>(const PlanDecoder&, const ParameterBuffer<S>&,                   \
+                                const TrainingBatch<S>&, nn::LossKind, ModelWorkspace<S>&,       \
+                                ParameterBuffer<S>*);                                            \
   template class ParallelGradients<S>;
 JL2P_INSTANTIATE_TRAINING(float)
 JL2P_INSTANTIATE_TRAINING(double)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <map>
 #include <mutex>
@@ -235,8 +236,23 @@ std::string Lexicon::substitute(std::string_view word) const {
 std::vector<ReadWord> Lexicon::read(std::string_view sentence, const std::string& where,
                                     std::size_t max_words,
                                     const std::function<bool(std::string_view key)>& known) const {
+  // A sign the tokeniser would drop ("for -3 seconds") or a number that is none ("for nan
+  // seconds") must not become a plain number.
+  for (std::size_t i = 0; i + 1 < sentence.size(); ++i) {
+    if (sentence[i] == '-' && std::isdigit(static_cast<unsigned char>(sentence[i + 1])) &&
+        (i == 0 || sentence[i - 1] == ' ')) {
+      std::size_t end = i + 1;
+      while (end < sentence.size() &&
+             (std::isdigit(static_cast<unsigned char>(sentence[end])) || sentence[end] == '.'))
+        ++end;
+      throw InputError(where, "'" + std::string(sentence.substr(i, end - i)) +
+                                  "': a count or a duration cannot be negative");
+    }
+  }
   std::vector<std::string> words;
   for (const std::string& token : tokenize(sentence, where, max_words)) {
+    if (token == "nan" || token == "inf" || token == "infinity")
+      throw InputError(where, "'" + token + "' is not a number a count or a duration can take");
     for (std::string& part : split_token(token)) {
       if (!part.empty()) words.push_back(std::move(part));
     }

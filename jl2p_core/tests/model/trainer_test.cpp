@@ -500,7 +500,7 @@ TEST_F(TrainerTest, TheSequenceModelRefusesJl2pOnlySettings) {
   const std::filesystem::path yaml = dir() / "bad_kind.yaml";
   std::ofstream(yaml) << "model: transformer\n";
   EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(yaml); }),
-              HasSubstr("expected jl2p or sequence"));
+              HasSubstr("expected jl2p, sequence or plan"));
 }
 
 TEST_F(TrainerTest, AModelFileOfAnUnknownKindIsOneErrorNamingTheFile) {

@@ -63,6 +63,22 @@ TEST(Lexicon, NumberPhrasesAreOneTokenWithTheirValue) {
   EXPECT_EQ(read_all("a hundred and eighty")[0].surface, "a hundred and eighty");
 }
 
+TEST(Lexicon, ANegativeOrNotANumberIsAnErrorNamingIt) {
+  const auto error = [](const char* sentence) {
+    try {
+      read_all(sentence);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error("walk for -3 seconds"), "test: '-3': a count or a duration cannot be negative");
+  EXPECT_EQ(error("-2.5 steps"), "test: '-2.5': a count or a duration cannot be negative");
+  EXPECT_EQ(error("wave for nan seconds"),
+            "test: 'nan' is not a number a count or a duration can take");
+  EXPECT_EQ(error("walk twenty-five steps"), "no error");  // a hyphen between words
+}
+
 TEST(Lexicon, ContractionsAreSplit) {
   std::vector<std::string> surfaces;
   for (const ReadWord& w : read_all("Don't move, let's wait; the robot's arm")) {

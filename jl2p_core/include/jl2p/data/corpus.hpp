@@ -75,7 +75,8 @@ std::map<std::string, std::vector<std::string>> random_splits(const std::vector<
 
 // `jl2p data synth`: `count` samples from `seed`, on `threads` threads; splits "train" (72%),
 // "val" (8%), "test" (20%) by a seeded shuffle, and "test_compositional" for every sample with
-// a held-out meaning combination (is_held_out_combination).
+// a held-out meaning combination (is_held_out_combination) unless options.synth says
+// all_combinations.
 void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t count,
                             std::uint64_t seed, const CorpusOptions& options, int threads,
                             Overwrite overwrite);

@@ -79,6 +79,9 @@ struct SynthOptions {
   Phrasing phrasing = Phrasing::kProcedural;
   MeaningSet meanings = MeaningSet::kClassic;
   double two_clause_share = kTwoClauseShare;  // in [0, 1] (kClassic meanings)
+  // A corpus for a model that must know everything (the shipped one): the held-out
+  // combinations go to train/val/test like any sample, and there is no test_compositional.
+  bool all_combinations = false;
 };
 
 // The same (seed, index) gives the same meaning, sentence and subject in either variation, and

@@ -22,6 +22,7 @@
 #include "jl2p/eval/metrics.hpp"
 #include "jl2p/eval/t_test.hpp"
 #include "jl2p/model/model_file.hpp"
+#include "jl2p/model/parser_training.hpp"
 #include "jl2p/motion/motion.hpp"
 
 namespace jl2p::eval {
@@ -86,6 +87,10 @@ struct ModelResult {
   std::vector<SampleVerdict> verdicts;  // per sample with a meaning, in sample order
   std::size_t unknown_words = 0;  // words of the split's sentences missing from the vocabulary
   std::optional<RobotFollowing> robot;  // with a RobotView
+  // A plan model: how its parser read the sentences with a meaning (against the labels), and
+  // how many of them it refused (its motion for a refused one is still judged).
+  std::optional<model::ParseAccuracy> parse;
+  std::size_t refused = 0;
 };
 
 // How long a sequence model's command is planned (a JL2P model has no duration of its own and

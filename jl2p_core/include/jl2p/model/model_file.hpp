@@ -3,7 +3,7 @@
 //
 // File: BinaryWriter container (util/binary_file.hpp), magic "JL2PMODL", version 2; payload,
 // little-endian, in this order:
-//   kind       string: "jl2p" or "sequence" (version 2 on; a version 1 file is JL2P)
+//   kind       string: "jl2p", "sequence" or "plan" (version 2 on; a version 1 file is JL2P)
 //   config     u64 vocabulary_size, u64 embedding_dim, u64 hidden_size, u32 sentence_layers,
 //              u64 feature_dim (68), u8 train_embedding
 //   motion     f64 fps (frames per second of the features), u64 window (frames per decoded
@@ -14,6 +14,11 @@
 //   vocabulary text::Vocabulary::write (u64 count + strings; 0 "<pad>", 1 "<unk>")
 //   normaliser FeatureNormaliser::write (u32 dim, f64 means, f64 variances)
 //   training   string: JSON describing how it was made (data, config, command, epochs, losses)
+//   plan       plan model only: u64 parser embedding, u64 parser hidden, u64 parser slot size,
+//              f64 refusal confidence, u64 count + strings: the keys that name an action,
+//              the plan tables (PlanTables::write), the parser's
+//              weights (nn::write_parameters); `vocabulary` is then the parser's keys and
+//              config.hidden_size the decoder's
 //   weights    nn::write_parameters (u64 tensor count; per tensor: name, u64 rows, u64 cols,
 //              f32 array column-major; see parameter_io.hpp)
 // A truncated or corrupted file, an unknown kind, a newer version, or weights that do not fit
@@ -26,7 +31,10 @@
 #include <optional>
 #include <string>
 
+#include "jl2p/model/command_parser.hpp"
 #include "jl2p/model/jl2p_model.hpp"
+#include "jl2p/model/motion_plan.hpp"
+#include "jl2p/model/plan_decoder.hpp"
 #include "jl2p/model/sequence_model.hpp"
 #include "jl2p/motion/features.hpp"
 #include "jl2p/motion/normaliser.hpp"
@@ -41,8 +49,9 @@ inline constexpr std::uint32_t kModelFileVersion = 2;
 enum class ModelKind {
   kJl2p,      // the paper's model (jl2p_model.hpp)
   kSequence,  // whole-motion decoding with time, attention and duration (sequence_model.hpp)
+  kPlan,      // a parsed plan, decoded clause by clause (command_parser.hpp, plan_decoder.hpp)
 };
-// "jl2p", "sequence".
+// "jl2p", "sequence", "plan".
 std::string_view model_kind_name(ModelKind kind);
 std::optional<ModelKind> parse_model_kind(std::string_view name);
 
@@ -50,7 +59,14 @@ struct TrainedModel {
   ModelKind kind = ModelKind::kJl2p;
   std::shared_ptr<const Jl2pModel> network;       // kJl2p: structure from the config
   std::shared_ptr<const SequenceModel> sequence;  // kSequence
-  ParameterBuffer<float> weights;                 // of layout()
+  std::shared_ptr<const PlanDecoder> plan;        // kPlan: the decoder (weights: `weights`)
+  std::shared_ptr<const CommandParser> parser;    // kPlan: the parser (keys: `vocabulary`)
+  ParameterBuffer<float> parser_weights;
+  PlanTables plan_tables;
+  double refusal_confidence = 0;         // kPlan: a parse less sure than this is refused
+  std::vector<std::string> action_keys;  // kPlan: keys that name an action (sorted)
+  Jl2pConfig plan_config;          // kPlan: what config() says (keys, parser embedding, decoder)
+  ParameterBuffer<float> weights;  // of layout()
   text::Vocabulary vocabulary;
   FeatureNormaliser normaliser;
   double fps = 12.5;                 // frame rate of generated features

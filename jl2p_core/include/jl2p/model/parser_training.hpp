@@ -1,15 +1,18 @@
 // Training the command parser on a corpus's labelled sentences (jl2p/model/command_parser.hpp).
 //
 // Samples: every training sentence with its stated meaning, read by the lexicon; a sentence
-// whose stated count or duration no number token holds is left out (counted). Besides them,
+// whose stated count or duration no number token holds is left out (counted). Each epoch a
+// tenth of them again with one or two <unk> words put in (a word the parser does not know
+// beside an action it does, "bow to the audience", still asks for the action). Besides them,
 // `negative_share` as many sentences that ask for nothing, made anew each epoch from the
 // training sentences so the parser learns to say "no clause": a sentence with every action word
 // replaced by <unk>, a few words that name no action ("left three times", "please"), <unk>s
 // among them. A word names an action when at least 70% of the training sentences holding it
 // ask for one action (the corpus's statistics, not a list).
-// Adam with gradient clipping; the batch is cut into `threads` slices summed in slice order
-// (the same weights on every run for a thread count). After each epoch the validation
-// sentences are read; the weights of the best epoch (exact meanings) are kept.
+// Adam with gradient clipping and a learning rate that decays every 300 steps; the batch is cut
+// into `threads` slices summed in slice order (the same weights on every run for a thread count).
+// After each epoch the validation sentences are read; the weights of the best epoch (exact
+// meanings) are kept.
 #pragma once
 
 #include <cstdint>
@@ -35,7 +38,7 @@ struct ParserTrainingOptions {
   int epochs = 12;
   Index batch_size = 64;
   double learning_rate = 2e-3;
-  double lr_decay = 0.9;  // per epoch
+  double lr_decay = 0.9;  // every 300 steps (about 20,000 sentences at batch 64)
   double clip_norm = 5;
   double negative_share = 0.2;
   std::size_t min_key_count = 2;  // keys seen fewer times in training are <unk>
@@ -71,6 +74,9 @@ struct TrainedParser {
   ParameterBuffer<float> params;
   std::vector<ParserEpoch> history;
   std::size_t left_out = 0;  // training sentences whose numbers the words cannot point at
+  // The keys that name an action (see above), sorted: a sentence with none of them asks for
+  // nothing the model can do, whatever the parser says.
+  std::vector<std::string> action_keys;
 };
 
 // InputError if there are no labelled training sentences.

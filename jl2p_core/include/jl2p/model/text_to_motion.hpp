@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "jl2p/model/command_reader.hpp"
 #include "jl2p/model/generate.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/motion/motion.hpp"
@@ -49,7 +50,51 @@ struct InferenceWorkspace {
   std::vector<Sentence> encoded;       // what `sequence` holds (encoded once per batch)
   SequenceGenerationWorkspace<float> sequence_generation;
   Matrix<float> sequence_outputs;
+  PlanGenerationWorkspace<float> plan_generation;
 };
+
+// What a plan model understood of a sentence, and what it will do.
+struct CommandUnderstanding {
+  ParsedCommand parsed;
+  MotionPlan plan;      // no clause when nothing was understood
+  std::string refusal;  // why the command is refused; empty: accepted
+  bool refused() const { return !refusal.empty(); }
+};
+
+// Reads and plans each sentence with a plan model. A sentence is refused (refusal says why,
+// naming the words not understood and listing the actions the model can do) when the parser
+// finds no action in it, is less sure than the model's refusal confidence, or points at a
+// number a clause cannot take (a count of 2.5, a duration of 0 or over 600 s, a count over
+// kMaxPlannedCount). InputError for a sentence text::tokenize refuses (empty, only
+// punctuation, over kMaxCommandWords words) or a model that is not a plan model. `names`
+// names the sentences in messages (empty: "sentence N").
+std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
+                                                      std::span<const std::string> sentences,
+                                                      std::span<const std::string> names = {});
+// The most steps, jumps, hops or waves a plan takes.
+inline constexpr int kMaxPlannedCount = 100;
+// "walk forward, 4 steps, slow; then wave right hand, 3 times; about 7.9 s".
+std::string describe_plan(const MotionPlan& plan);
+// "stand, walk, jog, ...": what a plan model can be asked.
+std::string known_actions_text();
+// A plan model's features of a plan from `first_frame` (F, z-normalised): `frames` frames,
+// F x frames.
+Matrix<float> plan_features(const TrainedModel& model, const MotionPlan& plan,
+                            const Eigen::Ref<const Eigen::VectorXf>& first_frame, Index frames,
+                            InferenceWorkspace& workspace);
+// The understandings as a JSON document (`jl2p generate --plan`, `jl2p run --plan`, the ROS
+// node's plan topic): {"format": "jl2p-plan", "version": 1, "commands": [{"sentence",
+// "understood" (describe_plan), "confidence", "refused", "refusal", "unknown_words",
+// "substitutions": [{"word", "read_as"}], "duration_s", "clauses": [{"action", "direction",
+// "speed", "side", "rotation", "angle_deg", "count", "duration_s" (stated, or null), "start_s",
+// "end_s", "stated" (describe() of what the sentence said)}]}]}.
+std::string plans_json(std::span<const CommandUnderstanding> understood,
+                       std::span<const std::string> sentences);
+// "understood: walk forward, 4 steps, normal; about 4.2 s" or "refused: ...".
+std::string understanding_text(const CommandUnderstanding& understood);
+
+// The plan with every time scaled so that it lasts `seconds`.
+MotionPlan plan_scaled_to(const MotionPlan& plan, double seconds);
 
 // How long a sequence model plans a sentence's command.
 struct DurationPlan {
@@ -101,11 +146,20 @@ class TextToMotion {
   std::vector<Matrix<float>> generate_features(std::span<const Sentence> sentences, Index frames);
   // A sequence model's duration plan of each sentence of the last generate() (empty for JL2P).
   const std::vector<DurationPlan>& plans() const { return plans_; }
+  // A plan model's reading of each sentence of the last generate(). A refused sentence is
+  // still generated (its clauses, or standing when it has none), with a warning: whether to
+  // move is the caller's decision.
+  const std::vector<CommandUnderstanding>& understandings() const { return understandings_; }
 
  private:
+  std::vector<Motion> generate_plans(std::span<const std::string> sentences,
+                                     std::optional<double> seconds,
+                                     std::span<const std::string> names);
+
   const TrainedModel* model_;
   InferenceWorkspace workspace_;
   std::vector<DurationPlan> plans_;
+  std::vector<CommandUnderstanding> understandings_;
 };
 
 // Normalised features (F x frames, as the model outputs them) -> Motion at `fps`.

@@ -41,6 +41,12 @@ struct TrainerConfig {
                                        // stages cap the decoded frames, `window` the longest
   double duration_weight = 100;        // kSequence: weight of the duration head's squared error
                                        // (ln seconds) against the summed pose loss of a sample
+  // kPlan: the decoder trains on whole motions under their performances' plans (hidden_size
+  // is its state), one sample per motion; then the command parser on the labelled sentences.
+  int parser_epochs = 12;
+  Index parser_hidden_size = 96;
+  Index parser_embedding_dim = 64;
+  Index parser_slot_size = 128;
   Index hidden_size = 256;
   Index embedding_dim = 300;
   int sentence_layers = 2;

@@ -9,6 +9,7 @@
 
 #include "jl2p/model/data_parallel.hpp"
 #include "jl2p/model/jl2p_model.hpp"
+#include "jl2p/model/plan_decoder.hpp"
 #include "jl2p/model/sequence_model.hpp"
 #include "jl2p/nn/loss.hpp"
 
@@ -33,6 +34,10 @@ struct TrainingBatch {
   Index steps = 0;
   std::vector<double> durations_s;  // sequence model: per sample, the motion's length
   double fps = 12.5;                // sequence model: frame rate of the poses
+  // Plan model: the plan's conditions of frames 1..steps (kPlanConditions x steps*batch,
+  // time-major); its poses are those of the sequence model (steps + 1 frames per sample) and
+  // its sentences empty (one per sample).
+  Matrix<Scalar> conditions;
   Index batch_size() const { return static_cast<Index>(sentences.size()); }
   // Frames per sample in `poses`.
   Index frames() const { return batch_size() > 0 ? poses.cols() / batch_size() : 0; }
@@ -52,6 +57,7 @@ struct ModelWorkspace {
   Matrix<Scalar> dz;
   SequenceModelCache<Scalar> sequence;
   SequenceOutputGradients<Scalar> sequence_grads;
+  PlanDecoderCache<Scalar> plan;
 };
 
 // The sequence model's summed loss of the batch: the pose loss of frames 1..steps plus
@@ -62,6 +68,13 @@ Scalar sequence_batch_loss(const SequenceModel& model, const ParameterBuffer<Sca
                            const TrainingBatch<Scalar>& batch, nn::LossKind loss,
                            double duration_weight, ModelWorkspace<Scalar>& workspace,
                            ParameterBuffer<Scalar>* grads);
+
+// The plan model's summed pose loss of frames 1..steps, decoded from each sample's first frame
+// under the batch's conditions. If grads is not null it is SET to the gradient.
+template <typename Scalar>
+Scalar plan_batch_loss(const PlanDecoder& decoder, const ParameterBuffer<Scalar>& params,
+                       const TrainingBatch<Scalar>& batch, nn::LossKind loss,
+                       ModelWorkspace<Scalar>& workspace, ParameterBuffer<Scalar>* grads);
 
 // Summed loss of the batch: z from `path`, decoded for batch.steps frames from each window's
 // first frame and compared with every frame. If grads is not null it is SET to the gradient of
@@ -82,10 +95,13 @@ template <typename Scalar>
 class ParallelGradients {
  public:
   ParallelGradients(const Jl2pModel& model, int threads)
-      : ParallelGradients(&model, nullptr, 0, threads) {}
+      : ParallelGradients(&model, nullptr, nullptr, 0, threads) {}
   // For the sequence model (`path` is then ignored: it has only the sentence path).
   ParallelGradients(const SequenceModel& model, double duration_weight, int threads)
-      : ParallelGradients(nullptr, &model, duration_weight, threads) {}
+      : ParallelGradients(nullptr, &model, nullptr, duration_weight, threads) {}
+  // For the plan model's decoder (`path` is ignored).
+  ParallelGradients(const PlanDecoder& decoder, int threads)
+      : ParallelGradients(nullptr, nullptr, &decoder, 0, threads) {}
   int threads() const { return static_cast<int>(workers_.size()); }
   // From now on every batch is shared with the group's other ranks (float only; nullptr: this
   // process alone). Every rank must then call compute and evaluate with the same batches.
@@ -106,8 +122,8 @@ class ParallelGradients {
     Scalar loss = 0;
   };
   // Exactly one of the models is given.
-  ParallelGradients(const Jl2pModel* model, const SequenceModel* sequence, double duration_weight,
-                    int threads);
+  ParallelGradients(const Jl2pModel* model, const SequenceModel* sequence, const PlanDecoder* plan,
+                    double duration_weight, int threads);
   Scalar run(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
              EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>* grads);
 
@@ -119,7 +135,7 @@ class ParallelGradients {
                      Index end) const;
   // Frames per sample: JL2P compares `steps`; the sequence model is given one more.
   Index frames_per_sample(const TrainingBatch<Scalar>& batch) const {
-    return sequence_ != nullptr ? batch.steps + 1 : batch.steps;
+    return sequence_ != nullptr || plan_ != nullptr ? batch.steps + 1 : batch.steps;
   }
   bool shapes_fit(const TrainingBatch<Scalar>& batch) const;
   // Slice k of `slices` into the worker: its loss in w.loss, its gradient in w.grads (if
@@ -134,6 +150,7 @@ class ParallelGradients {
 
   const Jl2pModel* model_ = nullptr;  // one of the two
   const SequenceModel* sequence_ = nullptr;
+  const PlanDecoder* plan_ = nullptr;
   double duration_weight_ = 0;
   std::vector<std::unique_ptr<Worker>> workers_;
   DataParallelGroup* group_ = nullptr;  // not owned

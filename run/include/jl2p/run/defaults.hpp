@@ -5,9 +5,10 @@
 
 namespace jl2p::run {
 
-// The model of `generate`, `render`, `run` and the ROS node: the sequence model (the paper's
-// JL2P model, models/jl2p_procedural.jl2pmodel, is one --model away).
-inline constexpr const char* kDefaultModelFile = "models/sequence_procedural.jl2pmodel";
+// The model of `generate`, `render`, `run` and the ROS node: the plan model (the sequence model,
+// models/sequence_procedural.jl2pmodel, and the paper's JL2P, models/jl2p_procedural.jl2pmodel,
+// are one --model away).
+inline constexpr const char* kDefaultModelFile = "models/plan_procedural.jl2pmodel";
 // Skeleton maps for BVH files of other namings (LAFAN1, CMU, Mixamo), and the MMM reference
 // model that KIT-ML's .xml motions need.
 inline constexpr const char* kSkeletonsFolder = "config/skeletons";

@@ -49,6 +49,9 @@ struct RunSettings {
   // of the hardware config's executor.allow_limiting.
   bool allow_limiting = false;
   TimeScalingMode time_scaling = TimeScalingMode::kAuto;  // of retargeted motions
+  // A plan model's refused sentence (model::understand_commands) is an InputError before any
+  // motion unless this is set: then it is played as understood, with a warning.
+  bool play_refused = false;
 };
 
 // One command made ready to execute.
@@ -60,6 +63,8 @@ struct Plan {
   JointTrajectory trajectory;                      // every joint of the robot model, within limits
   JointTrajectory executable;                      // the same restricted to the hardware's joints
   std::vector<std::string> undriven;  // joints of the trajectory the hardware does not drive
+  std::string understood;             // a plan model's reading of the sentence (understanding_text)
+  std::string plan_json;              // the same as model::plans_json
   double generate_s = 0.0;            // wall time of text -> motion
   double retarget_s = 0.0;            // wall time of motion -> trajectory
 };

@@ -33,6 +33,9 @@ struct PlannedCommand {
   std::vector<std::vector<double>> positions, velocities, accelerations;  // per step, per joint
   double generate_s = 0.0, retarget_s = 0.0;
   double human_fps = 12.5;
+  // A plan model's reading of the sentence ("understood: ...") and the plan as JSON
+  // (model::plans_json); empty for other models and for files.
+  std::string understood, plan_json;
   // How closely the robot follows the human motion (jl2p/retarget/retarget.hpp's
   // print_fidelity), one line per measure; empty for a trajectory file.
   std::string fidelity;

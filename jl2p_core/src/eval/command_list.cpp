@@ -1,0 +1,138 @@
+#include "jl2p/eval/command_list.hpp"
+
+#include <sstream>
+
+#include "jl2p/model/text_to_motion.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
+#include "jl2p/util/text.hpp"
+
+namespace jl2p::eval {
+namespace {
+
+// Each line of the file with its number, comments and blank lines left out.
+std::vector<std::pair<std::size_t, std::string>> content_lines(const std::filesystem::path& path) {
+  const std::string text = read_file(path);
+  std::vector<std::pair<std::size_t, std::string>> lines;
+  std::istringstream in(text);
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    lines.emplace_back(number, line);
+  }
+  return lines;
+}
+
+std::string percent(std::size_t part, std::size_t whole) {
+  return whole == 0 ? "-" : format_fixed(100.0 * double(part) / double(whole), 1) + "%";
+}
+
+}  // namespace
+
+std::vector<ListedCommand> read_command_list(const std::filesystem::path& path) {
+  std::vector<ListedCommand> commands;
+  for (const auto& [number, line] : content_lines(path)) {
+    const std::string where = path.string() + ":" + std::to_string(number);
+    if (line == "command\tmeaning") continue;
+    const std::size_t tab = line.find('\t');
+    if (tab == std::string::npos) throw InputError(where, "expected SENTENCE<TAB>MEANING");
+    ListedCommand command;
+    command.sentence = line.substr(0, tab);
+    if (command.sentence.find_first_not_of(" ") == std::string::npos)
+      throw InputError(where, "the sentence is empty");
+    command.meaning = parse_description(line.substr(tab + 1), where);
+    command.where = where;
+    commands.push_back(std::move(command));
+  }
+  if (commands.empty()) throw InputError(path.string(), "no command in the list");
+  return commands;
+}
+
+std::vector<std::string> read_sentence_list(const std::filesystem::path& path) {
+  std::vector<std::string> sentences;
+  for (const auto& [number, line] : content_lines(path)) sentences.push_back(line);
+  if (sentences.empty()) throw InputError(path.string(), "no sentence in the list");
+  return sentences;
+}
+
+CommandListResult evaluate_command_list(const model::TrainedModel& model, const std::string& name,
+                                        const std::vector<ListedCommand>& commands,
+                                        const std::vector<std::string>& refusals) {
+  CommandListResult result;
+  result.model = name;
+  std::vector<std::string> sentences, names;
+  for (const ListedCommand& command : commands) {
+    sentences.push_back(command.sentence);
+    names.push_back(command.where);
+  }
+  model::TextToMotion generator(model);
+  const std::vector<Motion> motions = generator.generate(sentences, std::nullopt, names);
+  const bool plan = model.kind == model::ModelKind::kPlan;
+  if (plan) result.parse = model::ParseAccuracy{};
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    CommandOutcome outcome;
+    outcome.sentence = commands[i].sentence;
+    outcome.expected = describe(commands[i].meaning);
+    if (plan) {
+      const model::CommandUnderstanding& u = generator.understandings()[i];
+      outcome.understood = model::understanding_text(u);
+      outcome.refused = u.refused();
+      model::add_to_accuracy(*result.parse, u.parsed.meaning, commands[i].meaning);
+    }
+    const MeaningVerdict verdict = result.following.add(motions[i], commands[i].meaning);
+    outcome.followed = verdict.satisfied && !outcome.refused;
+    outcome.reason = outcome.refused ? "refused" : verdict.reason;
+    ++result.commands;
+    result.followed += outcome.followed;
+    result.refused_commands += outcome.refused;
+    result.outcomes.push_back(std::move(outcome));
+  }
+  result.refusal_sentences = refusals.size();
+  if (plan && !refusals.empty()) {
+    const std::vector<model::CommandUnderstanding> understood =
+        model::understand_commands(model, refusals);
+    for (std::size_t i = 0; i < refusals.size(); ++i) {
+      if (understood[i].refused()) {
+        ++result.refused;
+      } else {
+        result.not_refused.push_back(refusals[i] + " -> " +
+                                     model::understanding_text(understood[i]));
+      }
+    }
+  } else {
+    result.not_refused = refusals;
+  }
+  return result;
+}
+
+std::string command_list_report(const std::vector<CommandListResult>& results) {
+  std::ostringstream out;
+  out << "### Commands written by hand: followed, understood, refused\n\n";
+  out << "| Model | followed | meaning read exactly | in-scope refused | out-of-scope refused |\n";
+  out << "| --- | ---: | ---: | ---: | ---: |\n";
+  for (const CommandListResult& r : results) {
+    out << "| " << r.model << " | " << percent(r.followed, r.commands) << " (" << r.followed << "/"
+        << r.commands << ") | "
+        << (r.parse ? percent(r.parse->exact, r.parse->sentences) : std::string("-")) << " | "
+        << percent(r.refused_commands, r.commands) << " | "
+        << percent(r.refused, r.refusal_sentences) << " (" << r.refused << "/"
+        << r.refusal_sentences << ") |\n";
+  }
+  for (const CommandListResult& r : results) {
+    out << "\n#### " << r.model << ": commands not followed\n\n";
+    for (const CommandOutcome& o : r.outcomes) {
+      if (o.followed) continue;
+      out << "- \"" << o.sentence << "\" (asks " << o.expected << ")"
+          << (o.understood.empty() ? "" : ": " + o.understood) << ": " << o.reason << "\n";
+    }
+    if (!r.not_refused.empty()) {
+      out << "\n#### " << r.model << ": sentences it should refuse but would play\n\n";
+      for (const std::string& s : r.not_refused) out << "- " << s << "\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace jl2p::eval
