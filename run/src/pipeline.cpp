@@ -134,6 +134,12 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> one{sentence};
   const std::vector<std::string> name{source};
+  if (model_->kind == model::ModelKind::kPlan && !settings_.play_refused) {
+    // Refused before anything is generated, moved or written: one error line.
+    const model::CommandUnderstanding u = model::understand_commands(*model_, one, name).front();
+    if (u.refused())
+      throw InputError(source + " \"" + sentence + "\"", "refused before any motion: " + u.refusal);
+  }
   const std::vector<Motion> motions = text_to_motion_->generate(one, settings_.seconds, name);
   for (const model::DurationPlan& duration : text_to_motion_->plans())
     log_info(source, ": ", model::duration_plan_text(duration));
@@ -142,8 +148,6 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
     const model::CommandUnderstanding& u = text_to_motion_->understandings().front();
     understood = model::understanding_text(u);
     plan_json = model::plans_json(text_to_motion_->understandings(), one);
-    if (u.refused() && !settings_.play_refused)
-      throw InputError(source + " \"" + sentence + "\"", "refused before any motion: " + u.refusal);
   }
   const double generate_s = seconds_since(start);
   Plan plan = plan_motion(motions.at(0), source);

@@ -178,7 +178,7 @@ TEST_F(ModelCli, GenerateFindsTheShippedModelFromAnyFolder) {
       testing::run_process({"/usr/bin/env", "-C", dir().path().string(), JL2P_CLI_PATH, "-q",
                             "generate", "a person waves with the right hand", "--out", "wave.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // The shipped sequence model makes the command as long as it predicts it (said on stderr).
+  // The shipped plan model makes the command as long as its plan (said on stderr).
   const int frames = read_motion_file(dir() / "wave.csv").frame_count();
   EXPECT_GT(frames, 25);
   EXPECT_LT(frames, 250);
@@ -187,8 +187,8 @@ TEST_F(ModelCli, GenerateFindsTheShippedModelFromAnyFolder) {
        "a person waves with the right hand", "--out", "wave4.csv", "--seconds", "4"});
   ASSERT_EQ(timed.exit_code, 0) << timed.err;
   EXPECT_EQ(read_motion_file(dir() / "wave4.csv").frame_count(), 50);
-  EXPECT_NE(timed.err.find("sentence 1: the command is planned over 4 s (predicted "),
-            std::string::npos)
+  EXPECT_NE(timed.err.find("understood: wave right hand"), std::string::npos) << timed.err;
+  EXPECT_NE(timed.err.find(": planned over 4 s (the plan takes about "), std::string::npos)
       << timed.err;
 }
 

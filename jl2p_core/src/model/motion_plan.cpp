@@ -237,28 +237,36 @@ PlanTables PlanTables::read(BinaryReader& reader) {
 MotionPlan plan_motion(const Meaning& stated, const PlanTables& tables, const std::string& where) {
   if (stated.clauses.empty() || stated.clauses.size() > kMaxClauses)
     throw InputError(where, "a plan takes 1 to 3 clauses");
+  // As the corpus animates it: a standing clause of a stated length takes the idles beside it
+  // into itself (procedural.hpp's animate), so it stands exactly that long.
+  const auto timed_stand = [&stated](std::size_t c) {
+    return c < stated.clauses.size() && stated.clauses[c].action == Action::kStand &&
+           stated.clauses[c].duration_s > 0;
+  };
   MotionPlan plan;
-  double t = tables.idle_before_s;
+  double t = timed_stand(0) ? 0.0 : tables.idle_before_s;
   for (std::size_t c = 0; c < stated.clauses.size(); ++c) {
     PlannedClause planned;
     planned.stated = stated.clauses[c];
     planned.clause = completed_clause(stated.clauses[c]);
     Clause& clause = planned.clause;
     double span = 0;
-    if (clause.duration_s > 0) {
+    if (timed_stand(c)) {
+      span = clause.duration_s;
+    } else if (clause.duration_s > 0) {
       if (clause.count == 0) clause.count = tables.count_for_duration(clause, clause.duration_s);
       span = tables.span_for_duration(clause, clause.duration_s);
     } else {
       if (clause.count == 0) clause.count = tables.default_count(clause);
       span = tables.span_for_count(clause, clause.count);
     }
-    if (c > 0) t += tables.idle_between_s;
+    if (c > 0 && !timed_stand(c) && !timed_stand(c - 1)) t += tables.idle_between_s;
     planned.start_s = t;
     planned.end_s = t + span;
     t = planned.end_s;
     plan.clauses.push_back(planned);
   }
-  plan.duration_s = t + tables.idle_after_s;
+  plan.duration_s = t + (timed_stand(stated.clauses.size() - 1) ? 0.0 : tables.idle_after_s);
   return plan;
 }
 

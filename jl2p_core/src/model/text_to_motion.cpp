@@ -277,10 +277,11 @@ std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
         std::any_of(u.parsed.words.begin(), u.parsed.words.end(), [&](const text::ReadWord& w) {
           return std::binary_search(model.action_keys.begin(), model.action_keys.end(), w.key);
         });
-    if (u.parsed.meaning.clauses.empty() || !names_an_action) {
-      u.refusal =
-          std::string(names_an_action ? "no action understood" : "no word that names an action") +
-          unknown_text + "; jl2p can: " + known_actions_text();
+    // Said when the words lack one; not a refusal by itself ("hands up" names none).
+    const std::string no_action_word = names_an_action ? "" : " (no word names an action)";
+    if (u.parsed.meaning.clauses.empty()) {
+      u.refusal = "no action understood" + no_action_word + unknown_text +
+                  "; jl2p can: " + known_actions_text();
     } else if (!u.parsed.problems.empty()) {
       std::string problems;
       for (const std::string& p : u.parsed.problems) problems += (problems.empty() ? "" : "; ") + p;
@@ -289,7 +290,7 @@ std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
       u.refusal = "not sure what was asked (confidence " +
                   format_number(std::round(u.parsed.confidence * 100) / 100) + ", below " +
                   format_number(std::round(model.refusal_confidence * 100) / 100) + ")" +
-                  unknown_text + "; jl2p can: " + known_actions_text();
+                  no_action_word + unknown_text + "; jl2p can: " + known_actions_text();
     }
     if (!u.parsed.meaning.clauses.empty())
       u.plan = plan_motion(u.parsed.meaning, model.plan_tables, name);
@@ -402,7 +403,11 @@ std::vector<Motion> TextToMotion::generate_plans(std::span<const std::string> se
       stand.clauses.push_back(Clause{});
       plan = plan_motion(stand, model_->plan_tables, name);
     }
-    if (seconds) plan = plan_scaled_to(plan, *seconds);
+    if (seconds) {
+      log_info(name, ": planned over ", seconds_text(*seconds), " s (the plan takes about ",
+               seconds_text(plan.duration_s), " s)");
+      plan = plan_scaled_to(plan, *seconds);
+    }
     const Index frames = frames_for_seconds(plan.duration_s, model_->fps);
     motions.push_back(motion_from_model_features(
         *model_, plan_features(*model_, plan, model_->start_pose, frames, workspace_)));

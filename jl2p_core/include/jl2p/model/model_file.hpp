@@ -64,7 +64,8 @@ struct TrainedModel {
   ParameterBuffer<float> parser_weights;
   PlanTables plan_tables;
   double refusal_confidence = 0;         // kPlan: a parse less sure than this is refused
-  std::vector<std::string> action_keys;  // kPlan: keys that name an action (sorted)
+  // kPlan: keys that name an action (sorted): a refusal says when a sentence has none.
+  std::vector<std::string> action_keys;
   Jl2pConfig plan_config;          // kPlan: what config() says (keys, parser embedding, decoder)
   ParameterBuffer<float> weights;  // of layout()
   text::Vocabulary vocabulary;

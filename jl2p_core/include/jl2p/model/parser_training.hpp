@@ -74,8 +74,8 @@ struct TrainedParser {
   ParameterBuffer<float> params;
   std::vector<ParserEpoch> history;
   std::size_t left_out = 0;  // training sentences whose numbers the words cannot point at
-  // The keys that name an action (see above), sorted: a sentence with none of them asks for
-  // nothing the model can do, whatever the parser says.
+  // The keys that name an action (see above), sorted: a refusal says so when a sentence has
+  // none (not a refusal by itself: "hands up" names an action with no such word).
   std::vector<std::string> action_keys;
 };
 
