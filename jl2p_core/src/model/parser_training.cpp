@@ -16,9 +16,6 @@ namespace {
 
 // The share of sentences with a key that ask for one action, above which the key names it.
 constexpr double kActionWordShare = 0.7;
-// Steps between two decays of the learning rate (by lr_decay): about 20,000 sentences at the
-// default batch, whatever the corpus's size.
-constexpr std::int64_t kDecaySteps = 300;
 
 struct Sample {
   ParserInput input;
@@ -274,8 +271,8 @@ TrainedParser train_parser(const std::vector<LabelledSentence>& train,
       grads.flat() /= static_cast<float>(batch.size());
       if (options.clip_norm > 0) nn::clip_gradient_norm(grads, options.clip_norm);
       adam.step(params, grads);
-      if (adam.steps() % kDecaySteps == 0) adam.end_epoch();  // the rate's decay
     }
+    adam.end_epoch();
     ParseAccuracy accuracy;
     if (!validation.empty()) {
       const std::vector<ParsedCommand> parsed =

@@ -271,8 +271,8 @@ std::string config_fingerprint(const TrainerConfig& c) {
     out << " pad_last_window";  // only when set: older checkpoints stay resumable
   if (c.model == ModelKind::kSequence) out << " sequence " << c.duration_weight;
   if (c.model == ModelKind::kPlan) {
-    out << " plan " << c.parser_epochs << ' ' << c.parser_hidden_size << ' '
-        << c.parser_embedding_dim << ' ' << c.parser_slot_size;
+    out << " plan " << c.parser_epochs << ' ' << c.parser_lr_decay << ' ' << c.parser_hidden_size
+        << ' ' << c.parser_embedding_dim << ' ' << c.parser_slot_size;
   }
   return out.str();
 }
@@ -300,9 +300,10 @@ std::string describe_config(const TrainerConfig& c) {
   out << ", patience " << c.patience << ", max_stage_epochs " << c.max_stage_epochs
       << ", max_epochs " << c.max_epochs << ", time_budget_s " << c.time_budget_s
       << ", max_train_samples " << c.max_train_samples << ", seed " << c.seed << ", threads "
-      << c.threads << ", parser_epochs " << c.parser_epochs << ", parser_hidden_size "
-      << c.parser_hidden_size << ", parser_embedding_dim " << c.parser_embedding_dim
-      << ", parser_slot_size " << c.parser_slot_size;
+      << c.threads << ", parser_epochs " << c.parser_epochs << ", parser_lr_decay "
+      << c.parser_lr_decay << ", parser_hidden_size " << c.parser_hidden_size
+      << ", parser_embedding_dim " << c.parser_embedding_dim << ", parser_slot_size "
+      << c.parser_slot_size;
   return out.str();
 }
 
@@ -340,6 +341,7 @@ void TrainerConfig::validate(const std::string& where) const {
   need(max_train_samples >= 0, "max_train_samples must be >= 0 (0 = all)");
   need(threads >= 1 && threads <= 256, "threads must be in 1..256");
   need(parser_epochs >= 1 && parser_epochs <= 1000, "parser_epochs must be in 1..1000");
+  need(parser_lr_decay > 0 && parser_lr_decay <= 1, "parser_lr_decay must be in (0, 1]");
   need(parser_hidden_size >= 1 && parser_hidden_size <= 4096,
        "parser_hidden_size must be in 1..4096");
   need(parser_embedding_dim >= 1 && parser_embedding_dim <= 4096,
@@ -406,6 +408,7 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
                     "seed",
                     "threads",
                     "parser_epochs",
+                    "parser_lr_decay",
                     "parser_hidden_size",
                     "parser_embedding_dim",
                     "parser_slot_size"});
@@ -463,6 +466,7 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
   c.seed = root.get_or<std::uint64_t>("seed", c.seed);
   c.threads = root.get_or<int>("threads", c.threads);
   c.parser_epochs = root.get_or<int>("parser_epochs", c.parser_epochs);
+  c.parser_lr_decay = root.get_or<double>("parser_lr_decay", c.parser_lr_decay);
   c.parser_hidden_size = root.get_or<std::int64_t>("parser_hidden_size", c.parser_hidden_size);
   c.parser_embedding_dim =
       root.get_or<std::int64_t>("parser_embedding_dim", c.parser_embedding_dim);
@@ -964,6 +968,7 @@ void Trainer::State::finish_plan() {
                      .hidden_size = config.parser_hidden_size,
                      .slot_size = config.parser_slot_size};
   options.epochs = config.parser_epochs;
+  options.lr_decay = config.parser_lr_decay;
   options.seed = config.seed;
   options.threads = config.threads;
   const text::Lexicon& lexicon = text::Lexicon::installed();

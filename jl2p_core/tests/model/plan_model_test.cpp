@@ -31,6 +31,7 @@ class PlanModelTest : public ::testing::Test {
     c.max_stage_epochs = 1;
     c.max_epochs = 3;
     c.parser_epochs = 40;
+    c.parser_lr_decay = 1;  // a small corpus's epochs are short
     c.parser_hidden_size = 48;
     c.parser_embedding_dim = 16;
     c.parser_slot_size = 48;

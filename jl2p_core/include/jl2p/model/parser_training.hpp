@@ -9,7 +9,7 @@
 // replaced by <unk>, a few words that name no action ("left three times", "please"), <unk>s
 // among them. A word names an action when at least 70% of the training sentences holding it
 // ask for one action (the corpus's statistics, not a list).
-// Adam with gradient clipping and a learning rate that decays every 300 steps; the batch is cut
+// Adam with gradient clipping and a learning rate that decays per epoch; the batch is cut
 // into `threads` slices summed in slice order (the same weights on every run for a thread count).
 // After each epoch the validation sentences are read; the weights of the best epoch (exact
 // meanings) are kept.
@@ -38,7 +38,7 @@ struct ParserTrainingOptions {
   int epochs = 12;
   Index batch_size = 64;
   double learning_rate = 2e-3;
-  double lr_decay = 0.9;  // every 300 steps (about 20,000 sentences at batch 64)
+  double lr_decay = 0.9;  // per epoch
   double clip_norm = 5;
   double negative_share = 0.2;
   std::size_t min_key_count = 2;  // keys seen fewer times in training are <unk>

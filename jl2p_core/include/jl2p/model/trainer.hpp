@@ -44,6 +44,7 @@ struct TrainerConfig {
   // kPlan: the decoder trains on whole motions under their performances' plans (hidden_size
   // is its state), one sample per motion; then the command parser on the labelled sentences.
   int parser_epochs = 12;
+  double parser_lr_decay = 0.9;  // per parser epoch (1: none, for small corpora)
   Index parser_hidden_size = 96;
   Index parser_embedding_dim = 64;
   Index parser_slot_size = 128;
