@@ -63,7 +63,7 @@ struct TrainedModel {
   std::shared_ptr<const CommandParser> parser;    // kPlan: the parser (keys: `vocabulary`)
   ParameterBuffer<float> parser_weights;
   PlanTables plan_tables;
-  double refusal_confidence = 0;         // kPlan: a parse less sure than this is refused
+  double refusal_confidence = 0;  // kPlan: a parse less sure than this is refused
   // kPlan: keys that name an action (sorted): a refusal says when a sentence has none.
   std::vector<std::string> action_keys;
   Jl2pConfig plan_config;          // kPlan: what config() says (keys, parser embedding, decoder)
