@@ -6,6 +6,9 @@
 # reached before the kernels are chosen and end the program with SIGILL on an older CPU. And
 # the other way round, that the AVX2 set holds ymm code and the AVX-512 set zmm code (a build
 # that lost their -march would pass the first check and run 2-3x slower).
+# TZCNT is not counted: GCC emits `rep bsf` for a count of trailing zeros (libstdc++'s from_chars
+# has one), which has TZCNT's encoding (f3 0f bc) and runs as BSF on a CPU without BMI1; a
+# program built for x86-64-v2 emits no other TZCNT.
 # Part of the test command (scripts/test.sh); x86-64 only.
 #   bash scripts/check-isa.sh PROGRAM...
 set -euo pipefail
@@ -34,7 +37,7 @@ for program in "$@"; do
       while (w < n && word[w] ~ /^(rex(\.[WRXB]+)?|\{e?vex[23]?\}|lock|rep|repz|repnz|repe|repne|notrack|bnd|data16|addr32|xacquire|xrelease|cs|ds|ss|es|fs|gs)$/) w++
       op = word[w]
       if ((op ~ /^v/ && op !~ /^ver[rw]$/) || line ~ /%[yz]mm|%k[0-7]|\{vex|\{evex/ ||
-          op ~ /^(andn|bextr|blsi|blsmsk|blsr|bzhi|lzcnt|tzcnt|mulx|pdep|pext|rorx|sarx|shlx|shrx|movbe)$/) {
+          op ~ /^(andn|bextr|blsi|blsmsk|blsr|bzhi|lzcnt|mulx|pdep|pext|rorx|sarx|shlx|shrx|movbe)$/) {
         if (!(name in seen)) { seen[name] = line; bad++ }
       }
     }
