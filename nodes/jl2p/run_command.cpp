@@ -55,6 +55,7 @@ struct RunArgs {
   std::string log;
   std::string bag;
   std::string render;
+  std::string plan;  // what a plan model understood, as JSON
   bool from_stdin = false;
   std::string launch;
   bool force = false;
@@ -128,13 +129,24 @@ bool run_one(run::RunSession& session, const RunArgs& args,
   const std::string log = numbered(args.log, index);
   const std::string render = numbered(args.render, index);
   const std::string bag = numbered(args.bag, index);
+  const std::string plan_file = numbered(args.plan, index);
+  refuse_existing(plan_file, args.force);
   refuse_existing(csv, args.force);
   refuse_existing(log, args.force);
   refuse_existing(render, args.force);
   refuse_existing(bag, args.force);
   const Overwrite overwrite = args.force ? Overwrite::kReplace : Overwrite::kRefuse;
   const run::Plan plan = make_plan();
+  if (!plan_file.empty() && plan.plan_json.empty()) {
+    throw InputError("--plan",
+                     std::string("only a sentence read by a plan model has a plan (this is ") +
+                         (plan.text.empty() ? "a file" : "not a plan model") + ")");
+  }
   print_plan(plan, session.mapping());
+  if (!plan_file.empty()) {
+    write_file_atomically(plan_file, overwrite, [&](std::ostream& o) { o << plan.plan_json; });
+    std::cout << "wrote " << plan_file << "\n";
+  }
   if (!csv.empty()) {
     // Positions, velocities and accelerations; a --trajectory file is written back with what
     // it had.
@@ -240,8 +252,11 @@ void run_run(RunArgs args, const CLI::App& app) {
     throw InputError("--robot", "is required (a robot name or mapping .yaml)");
   if (!args.csv.empty()) check_trajectory_file_type(args.csv);
   if (!args.render.empty()) viz::check_viewer_file_name(args.render);
-  check_distinct_outputs(
-      {{"--csv", args.csv}, {"--log", args.log}, {"--render", args.render}, {"--bag", args.bag}});
+  check_distinct_outputs({{"--csv", args.csv},
+                          {"--log", args.log},
+                          {"--render", args.render},
+                          {"--bag", args.bag},
+                          {"--plan", args.plan}});
 #ifndef JL2P_HAVE_ROSBAG
   if (!args.bag.empty()) throw InputError("--bag", kNoRosbag);
 #endif
@@ -351,6 +366,9 @@ void register_run_command(CommandRegistry& registry) {
                  "cycle), /human_motion (markers)");
   app.add_option("--render", args->render,
                  "Write the HTML view: the human motion and the robot, animated");
+  app.add_option("--plan", args->plan,
+                 "Also write what the plan model understood of each sentence, as JSON (before "
+                 "anything moves)");
   app.add_flag("--force", args->force, "Replace output files that exist");
   app.add_flag("--force-command", args->force_command,
                "Play a sentence the plan model refused (no action understood, or too unsure), "

@@ -134,13 +134,16 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> one{sentence};
   const std::vector<std::string> name{source};
-  if (model_->kind == model::ModelKind::kPlan && !settings_.play_refused) {
+  std::vector<Motion> motions;
+  if (model_->kind == model::ModelKind::kPlan) {
     // Refused before anything is generated, moved or written: one error line.
-    const model::CommandUnderstanding u = model::understand_commands(*model_, one, name).front();
-    if (u.refused())
+    const model::CommandUnderstanding& u = text_to_motion_->understand(one, name).front();
+    if (u.refused() && !settings_.play_refused)
       throw InputError(source + " \"" + sentence + "\"", "refused before any motion: " + u.refusal);
+    motions = text_to_motion_->generate_understood(settings_.seconds);
+  } else {
+    motions = text_to_motion_->generate(one, settings_.seconds, name);
   }
-  const std::vector<Motion> motions = text_to_motion_->generate(one, settings_.seconds, name);
   for (const model::DurationPlan& duration : text_to_motion_->plans())
     log_info(source, ": ", model::duration_plan_text(duration));
   std::string understood, plan_json;

@@ -116,11 +116,26 @@ TEST_F(RunCli, TheShippedModelRefusesWhatItCannotDoBeforeAnyMotion) {
   const auto forced =
       run_jl2p(run_args({"zzz qqq xyzzy", "--model", shipped, "--dry-run", "--force-command"}));
   EXPECT_EQ(forced.exit_code, 0) << forced.err;
-  const auto wave = run_jl2p(run_args(
-      {"wave your right hand twice", "--model", shipped, "--dry-run", "--csv", path("wave.csv")}));
+  const auto wave =
+      run_jl2p(run_args({"wave your right hand twice", "--model", shipped, "--dry-run", "--csv",
+                         path("wave.csv"), "--plan", path("wave.json")}));
   EXPECT_EQ(wave.exit_code, 0) << wave.err;
   EXPECT_THAT(wave.err + wave.out, HasSubstr("understood: wave right hand, 2 times"));
   expect_within_limits(path("wave.csv"));
+  // --plan: what was understood, as JSON; never over a file that exists, never from a file.
+  const std::string plan = read_file(path("wave.json"));
+  EXPECT_THAT(plan, HasSubstr("\"format\": \"jl2p-plan\""));
+  EXPECT_THAT(plan, HasSubstr("\"action\": \"wave\""));
+  EXPECT_THAT(plan, HasSubstr("\"count\": 2"));
+  const auto again = run_jl2p(run_args({"wave your right hand twice", "--model", shipped,
+                                        "--dry-run", "--plan", path("wave.json")}));
+  EXPECT_EQ(again.exit_code, 2) << again.err;
+  EXPECT_EQ(read_file(path("wave.json")), plan);
+  const auto from_file = run_jl2p(
+      run_args({"--trajectory", path("wave.csv"), "--dry-run", "--plan", path("file.json")}));
+  EXPECT_EQ(from_file.exit_code, 2) << from_file.err;
+  EXPECT_THAT(from_file.err, HasSubstr("--plan"));
+  EXPECT_FALSE(std::filesystem::exists(path("file.json")));
 }
 
 // A trajectory file the robot cannot follow (it starts at 2 rad/s from rest, r_elbow asks up to

@@ -157,6 +157,24 @@ FeatureMatrix motion_to_features(const Motion& motion, const FeatureOptions& opt
   return features;
 }
 
+FeatureMatrix mirrored_features(const FeatureMatrix& features) {
+  FeatureMatrix out = features;
+  for (int joint = 1; joint < kit::kJointCount; ++joint) {
+    const int partner = kit::kMirror[static_cast<std::size_t>(joint)];
+    out.col(feature_column(joint, 0)) = -features.col(feature_column(partner, 0));
+    for (int axis = 1; axis < 3; ++axis)
+      out.col(feature_column(joint, axis)) = features.col(feature_column(partner, axis));
+  }
+  out.col(kFeatureVelocityX) = -features.col(kFeatureVelocityX);
+  out.col(kFeatureYawVelocity) = -features.col(kFeatureYawVelocity);
+  // Contacts LA, LF, RA, RF: the left pair becomes the right pair.
+  for (int k = 0; k < 2; ++k) {
+    out.col(kFeatureContacts + k) = features.col(kFeatureContacts + 2 + k);
+    out.col(kFeatureContacts + 2 + k) = features.col(kFeatureContacts + k);
+  }
+  return out;
+}
+
 Motion features_to_motion(const FeatureMatrix& features, double fps) {
   if (features.rows() == 0) throw InputError("features", "no frames");
   if (!features.allFinite()) throw InputError("features", "a value is not a finite number");

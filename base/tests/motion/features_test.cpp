@@ -97,6 +97,35 @@ TEST(Features, RealWalkRoundTripsAt100HzAnd12Point5Hz) {
   }
 }
 
+// The motion reflected in x (the body's sagittal plane) with left and right joints swapped.
+Motion reflected_motion(const Motion& motion) {
+  Motion out = motion;
+  for (int f = 0; f < motion.frame_count(); ++f) {
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      Eigen::Vector3d p = motion.joint(f, kit::kMirror[static_cast<std::size_t>(j)]);
+      p.x() = -p.x();
+      out.set_joint(f, j, p);
+    }
+  }
+  return out;
+}
+
+TEST(Features, MirroredFeaturesAreTheFeaturesOfTheReflectedMotion) {
+  JL2P_REQUIRE_SHARED_DATA(data);
+  const Motion walk = subsample(kit_00001(data, KitScale::kSubjectHeight), 8);
+  const Motion turn = testing::make_rigid_motion(150, 12.5, kBvhParents, 540.0);
+  for (const Motion* motion : {&walk, &turn}) {
+    const FeatureMatrix features = motion_to_features(*motion);
+    const FeatureMatrix mirrored = mirrored_features(features);
+    const FeatureMatrix expected = motion_to_features(reflected_motion(*motion));
+    EXPECT_LT((mirrored - expected).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_EQ(mirrored_features(mirrored), features);
+    // A turn to one side is a turn to the other; a step to the right one to the left.
+    EXPECT_NEAR(mirrored.col(kFeatureYawVelocity).sum(), -features.col(kFeatureYawVelocity).sum(),
+                1e-9);
+  }
+}
+
 TEST(Features, WalkingForwardHasForwardVelocityAndAlternatingFootContacts) {
   JL2P_REQUIRE_SHARED_DATA(data);
   const Motion walk = subsample(kit_00001(data, KitScale::kSubjectHeight), 8);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <vector>
@@ -62,6 +63,111 @@ std::optional<Side> parse_side(std::string_view name) {
 }
 std::optional<Rotation> parse_rotation(std::string_view name) {
   return find_name<Rotation>(kRotationNames, name);
+}
+
+Meaning mirrored(const Meaning& meaning) {
+  Meaning out = meaning;
+  for (Clause& clause : out.clauses) {
+    if (clause.direction == Direction::kLeft) {
+      clause.direction = Direction::kRight;
+    } else if (clause.direction == Direction::kRight) {
+      clause.direction = Direction::kLeft;
+    }
+    if (clause.side == Side::kLeft) {
+      clause.side = Side::kRight;
+    } else if (clause.side == Side::kRight) {
+      clause.side = Side::kLeft;
+    }
+    if (clause.rotation == Rotation::kClockwise) {
+      clause.rotation = Rotation::kCounterClockwise;
+    } else if (clause.rotation == Rotation::kCounterClockwise) {
+      clause.rotation = Rotation::kClockwise;
+    }
+  }
+  return out;
+}
+
+Performance mirrored(const Performance& performance) {
+  return {mirrored(performance.meaning), performance.frames};
+}
+
+std::string mirrored_sentence(std::string_view sentence) {
+  // Word sequences (joined by one space or hyphen) and what they become, longest first.
+  struct Swap {
+    std::vector<std::string_view> words;
+    std::string_view becomes;
+  };
+  static const std::vector<Swap> kSwaps = {
+      {{"counter", "clock", "wise"}, "clockwise"},
+      {{"anti", "clock", "wise"}, "clockwise"},
+      {{"counter", "clockwise"}, "clockwise"},
+      {{"anti", "clockwise"}, "clockwise"},
+      {{"clock", "wise"}, "counterclockwise"},
+      {{"counterclockwise"}, "clockwise"},
+      {{"anticlockwise"}, "clockwise"},
+      {{"clockwise"}, "counterclockwise"},
+      {{"left"}, "right"},
+      {{"right"}, "left"},
+      {{"leftward"}, "rightward"},
+      {{"rightward"}, "leftward"},
+      {{"leftwards"}, "rightwards"},
+      {{"rightwards"}, "leftwards"},
+  };
+  const auto is_letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  const auto is_upper = [](char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; };
+  // The end of the word `word` if it starts at `at` (letters, any case), else npos.
+  const auto match = [&](std::size_t at, std::string_view word) {
+    if (at + word.size() > sentence.size()) return std::string_view::npos;
+    for (std::size_t k = 0; k < word.size(); ++k) {
+      if (std::tolower(static_cast<unsigned char>(sentence[at + k])) != word[k])
+        return std::string_view::npos;
+    }
+    const std::size_t end = at + word.size();
+    return end < sentence.size() && is_letter(sentence[end]) ? std::string_view::npos : end;
+  };
+  std::string out;
+  std::size_t i = 0;
+  while (i < sentence.size()) {
+    if (!is_letter(sentence[i])) {
+      out += sentence[i++];
+      continue;
+    }
+    std::size_t end = std::string_view::npos;
+    const Swap* swap = nullptr;
+    for (const Swap& candidate : kSwaps) {
+      std::size_t at = i;
+      for (std::size_t w = 0; w < candidate.words.size() && at != std::string_view::npos; ++w) {
+        if (w > 0) {
+          if (at >= sentence.size() || (sentence[at] != ' ' && sentence[at] != '-')) {
+            at = std::string_view::npos;
+            break;
+          }
+          ++at;
+        }
+        at = match(at, candidate.words[w]);
+      }
+      if (at != std::string_view::npos) {
+        end = at;
+        swap = &candidate;
+        break;
+      }
+    }
+    if (swap == nullptr) {  // another word: copied
+      while (i < sentence.size() && is_letter(sentence[i])) out += sentence[i++];
+      continue;
+    }
+    // The case of the first word carries over: all capitals, a capital first letter, or none.
+    const std::string_view first = sentence.substr(i, swap->words.front().size());
+    const bool all_upper = first.size() > 1 && std::all_of(first.begin(), first.end(), is_upper);
+    std::string replaced(swap->becomes);
+    for (std::size_t k = 0; k < replaced.size(); ++k) {
+      if (all_upper || (k == 0 && is_upper(first[0])))
+        replaced[k] = static_cast<char>(std::toupper(static_cast<unsigned char>(replaced[k])));
+    }
+    out += replaced;
+    i = end;
+  }
+  return out;
 }
 
 std::string describe(const Meaning& meaning) {

@@ -165,12 +165,7 @@ ModelResult evaluate_plan_model(const model::TrainedModel& model, ModelResult re
       model::add_to_accuracy(parse, u.parsed.meaning, *meaning);
       result.refused += u.refused();
     }
-    model::MotionPlan plan = u.plan;
-    if (plan.clauses.empty()) {
-      Meaning stand;
-      stand.clauses.push_back(Clause{});
-      plan = model::plan_motion(stand, model.plan_tables, names[i]);
-    }
+    model::MotionPlan plan = model::plan_or_stand(u, model.plan_tables, names[i]);
     if (durations == DurationSource::kTruth) {
       plan =
           model::plan_scaled_to(plan, set.truths[set.samples[i].motion].frame_count() / model.fps);

@@ -173,20 +173,17 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
     model.parser_weights = ParameterBuffer<float>(model.parser->layout());
     nn::read_parameters(reader, model.parser_weights, kMaxWeightMagnitude);
     model.plan_config = config;
-    model.weights = ParameterBuffer<float>(model.layout());
-    nn::read_parameters(reader, model.weights, kMaxWeightMagnitude);
-    reader.expect_end();
-    return model;
-  }
-  try {
-    config.validate(path.string());
-    if (model.kind == ModelKind::kSequence) {
-      model.sequence = std::make_shared<const SequenceModel>(config);
-    } else {
-      model.network = std::make_shared<const Jl2pModel>(config);
+  } else {
+    try {
+      config.validate(path.string());
+      if (model.kind == ModelKind::kSequence) {
+        model.sequence = std::make_shared<const SequenceModel>(config);
+      } else {
+        model.network = std::make_shared<const Jl2pModel>(config);
+      }
+    } catch (const InputError& e) {
+      reader.fail(e.what());
     }
-  } catch (const InputError& e) {
-    reader.fail(e.what());
   }
   model.weights = ParameterBuffer<float>(model.layout());
   nn::read_parameters(reader, model.weights, kMaxWeightMagnitude);

@@ -6,10 +6,10 @@
 #include <numeric>
 #include <random>
 #include <set>
-#include <thread>
 
 #include "jl2p/nn/optimizer.hpp"
 #include "jl2p/util/error.hpp"
+#include "slice_threads.hpp"
 
 namespace jl2p::model {
 namespace {
@@ -118,28 +118,26 @@ class ParallelParserGradients {
   double compute(const ParameterBuffer<float>& params, const std::vector<const Sample*>& batch,
                  ParameterBuffer<float>& grads) {
     const std::size_t slices = std::min(workers_.size(), batch.size());
-    const auto work = [&](std::size_t k) {
-      Worker& w = *workers_[k];
-      const std::size_t begin = batch.size() * k / slices;
-      const std::size_t end = batch.size() * (k + 1) / slices;
-      w.inputs.clear();
-      w.targets.clear();
-      for (std::size_t i = begin; i < end; ++i) {
-        w.inputs.push_back(batch[i]->input);
-        w.targets.push_back(batch[i]->target);
-      }
-      w.loss = parser_.loss<float>(params, w.inputs, w.targets, w.workspace, &w.grads);
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t k = 1; k < slices; ++k) pool.emplace_back(work, k);
-    work(0);
-    for (auto& thread : pool) thread.join();
-    grads.flat() = workers_[0]->grads.flat();
-    double loss = workers_[0]->loss;
-    for (std::size_t k = 1; k < slices; ++k) {
-      grads.flat() += workers_[k]->grads.flat();
-      loss += workers_[k]->loss;
-    }
+    run_slices<float>(
+        static_cast<Index>(slices),
+        [&](Index k) {
+          Worker& w = *workers_[static_cast<std::size_t>(k)];
+          const std::size_t begin = batch.size() * static_cast<std::size_t>(k) / slices;
+          const std::size_t end = batch.size() * static_cast<std::size_t>(k + 1) / slices;
+          w.inputs.clear();
+          w.targets.clear();
+          for (std::size_t i = begin; i < end; ++i) {
+            w.inputs.push_back(batch[i]->input);
+            w.targets.push_back(batch[i]->target);
+          }
+          w.loss = parser_.loss<float>(params, w.inputs, w.targets, w.workspace, &w.grads);
+        },
+        [&](Index k) -> const ParameterBuffer<float>& {
+          return workers_[static_cast<std::size_t>(k)]->grads;
+        },
+        &grads);
+    double loss = 0;
+    for (std::size_t k = 0; k < slices; ++k) loss += workers_[k]->loss;
     return loss;
   }
 

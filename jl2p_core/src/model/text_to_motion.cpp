@@ -383,26 +383,53 @@ Matrix<float> plan_features(const TrainedModel& model, const MotionPlan& plan,
   return features;
 }
 
-std::vector<Motion> TextToMotion::generate_plans(std::span<const std::string> sentences,
-                                                 std::optional<double> seconds,
-                                                 std::span<const std::string> names) {
+namespace {
+
+void check_sentences_and_names(std::span<const std::string> sentences,
+                               std::span<const std::string> names) {
+  if (sentences.empty()) throw InputError("sentence", "no sentence given");
+  if (!names.empty() && names.size() != sentences.size()) {
+    throw InputError("sentence names", "one per sentence");
+  }
+}
+
+}  // namespace
+
+MotionPlan plan_or_stand(const CommandUnderstanding& understood, const PlanTables& tables,
+                         const std::string& name) {
+  if (!understood.plan.clauses.empty()) return understood.plan;
+  Meaning stand;
+  stand.clauses.push_back(Clause{});
+  return plan_motion(stand, tables, name);
+}
+
+const std::vector<CommandUnderstanding>& TextToMotion::understand(
+    std::span<const std::string> sentences, std::span<const std::string> names) {
+  check_sentences_and_names(sentences, names);
+  plans_.clear();
+  understandings_.clear();
+  understood_names_.clear();
   understandings_ = understand_commands(*model_, sentences, names);
+  for (std::size_t i = 0; i < sentences.size(); ++i) {
+    understood_names_.push_back((names.empty() ? "sentence " + std::to_string(i + 1) : names[i]) +
+                                " \"" + sentences[i] + "\"");
+  }
+  return understandings_;
+}
+
+std::vector<Motion> TextToMotion::generate_understood(std::optional<double> seconds) {
+  check_motion_seconds(seconds, "seconds");
+  if (understandings_.empty()) throw InputError("sentence", "no sentence understood first");
   std::vector<Motion> motions;
   for (std::size_t i = 0; i < understandings_.size(); ++i) {
-    CommandUnderstanding& u = understandings_[i];
-    const std::string name = (names.empty() ? "sentence " + std::to_string(i + 1) : names[i]) +
-                             " \"" + sentences[i] + "\"";
-    MotionPlan plan = u.plan;
+    const CommandUnderstanding& u = understandings_[i];
+    const std::string& name = understood_names_[i];
     if (u.refused()) {
       log_warn(name, ": ", understanding_text(u));
     } else {
       log_info(name, ": ", understanding_text(u));
     }
-    if (plan.clauses.empty()) {  // nothing understood: stand
-      Meaning stand;
-      stand.clauses.push_back(Clause{});
-      plan = plan_motion(stand, model_->plan_tables, name);
-    }
+    MotionPlan plan = plan_or_stand(u, model_->plan_tables, name);
     if (seconds) {
       log_info(name, ": planned over ", seconds_text(*seconds), " s (the plan takes about ",
                seconds_text(plan.duration_s), " s)");
@@ -419,13 +446,13 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
                                            std::optional<double> seconds,
                                            std::span<const std::string> names) {
   check_motion_seconds(seconds, "seconds");
-  if (sentences.empty()) throw InputError("sentence", "no sentence given");
-  if (!names.empty() && names.size() != sentences.size()) {
-    throw InputError("sentence names", "one per sentence");
-  }
+  check_sentences_and_names(sentences, names);
   plans_.clear();
   understandings_.clear();
-  if (model_->kind == ModelKind::kPlan) return generate_plans(sentences, seconds, names);
+  if (model_->kind == ModelKind::kPlan) {
+    understand(sentences, names);
+    return generate_understood(seconds);
+  }
   const auto name_of = [&](std::size_t i) {
     return names.empty() ? "sentence " + std::to_string(i + 1) : names[i];
   };

@@ -11,8 +11,11 @@
 
 #include "jl2p/data/corpus.hpp"
 #include "jl2p/data/dataset.hpp"
+#include "jl2p/data/meaning.hpp"
+#include "jl2p/data/synth.hpp"
 #include "jl2p/model/parser_training.hpp"
 #include "jl2p/model/training_step.hpp"
+#include "jl2p/motion/features.hpp"
 #include "jl2p/nn/kernels.hpp"
 #include "jl2p/nn/optimizer.hpp"
 #include "jl2p/nn/parameter_io.hpp"
@@ -95,6 +98,10 @@ struct SplitData {
   std::vector<Matrix<float>> conditions;  // plan model, per motion: C x frames, its plan's
   std::vector<Sentence> sentences;
   std::vector<Sample> samples;
+  // Mirroring (plan model): the first `originals` samples are the corpus's; mirror_of[i] is the
+  // sample of original i's mirror image, or -1 (none: no mirror, or a held-out one).
+  std::size_t originals = 0;
+  std::vector<std::int32_t> mirror_of;
 };
 
 SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& normaliser,
@@ -125,6 +132,7 @@ SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& norm
               : Matrix<float>());
       if (performance && frames >= 2) data.samples.push_back({-1, static_cast<std::int32_t>(m), 0});
     }
+    data.originals = data.samples.size();
     return data;
   }
   for (std::size_t s = 0; s < split.sentences.size(); ++s) {
@@ -145,7 +153,30 @@ SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& norm
                               static_cast<std::int32_t>(start)});
     }
   }
+  data.originals = data.samples.size();
   return data;
+}
+
+// Appends the mirror image of each of the first data.originals samples (plan model): its
+// features mirrored, its performance's plan mirrored. `hold_out`: no mirror image that shows a
+// held-out combination (is_held_out_combination), as in a corpus that holds them out.
+void add_mirror_images(SplitData& data, const DatasetSplit& split,
+                       const FeatureNormaliser& normaliser, bool hold_out) {
+  data.mirror_of.assign(data.originals, -1);
+  for (std::size_t i = 0; i < data.originals; ++i) {
+    const auto m = static_cast<std::size_t>(data.samples[i].motion);
+    const Performance performance = mirrored(*split.motions[m].performance);
+    if (hold_out && is_held_out_combination(performance.meaning)) continue;
+    const FeatureMatrix raw = mirrored_features(split.motion_features(m).cast<double>());
+    data.motions.push_back(normaliser.normalise(raw).transpose().cast<float>());
+    const FeatureMatrix held = hold_last_pose_to_whole_windows(raw, raw.rows() + 1);
+    data.held.push_back(normaliser.normalise(held.bottomRows(1)).row(0).transpose().cast<float>());
+    const Index frames = data.motions.back().cols();
+    data.conditions.push_back(
+        plan_conditions(plan_of_performance(performance, split.fps, frames), split.fps, frames));
+    data.mirror_of[i] = static_cast<std::int32_t>(data.samples.size());
+    data.samples.push_back({-1, static_cast<std::int32_t>(data.motions.size() - 1), 0});
+  }
 }
 
 // Uniform integer in [0, n) from the engine, the same on every platform (std::shuffle and
@@ -273,6 +304,7 @@ std::string config_fingerprint(const TrainerConfig& c) {
   if (c.model == ModelKind::kPlan) {
     out << " plan " << c.parser_epochs << ' ' << c.parser_lr_decay << ' ' << c.parser_hidden_size
         << ' ' << c.parser_embedding_dim << ' ' << c.parser_slot_size;
+    if (c.mirror) out << " mirror";
   }
   return out.str();
 }
@@ -303,7 +335,7 @@ std::string describe_config(const TrainerConfig& c) {
       << c.threads << ", parser_epochs " << c.parser_epochs << ", parser_lr_decay "
       << c.parser_lr_decay << ", parser_hidden_size " << c.parser_hidden_size
       << ", parser_embedding_dim " << c.parser_embedding_dim << ", parser_slot_size "
-      << c.parser_slot_size;
+      << c.parser_slot_size << ", mirror " << c.mirror;
   return out.str();
 }
 
@@ -361,6 +393,7 @@ void TrainerConfig::validate(const std::string& where) const {
        "schedule applies to the jl2p model only (the sequence model has one path)");
   need(model == ModelKind::kJl2p || !pad_last_window,
        "pad_last_window applies to the jl2p model only (the sequence model trains whole motions)");
+  need(model == ModelKind::kPlan || !mirror, "mirror applies to the plan model only");
 }
 
 FeatureMatrix hold_last_pose_to_whole_windows(const FeatureMatrix& features, Index window) {
@@ -411,7 +444,8 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
                     "parser_lr_decay",
                     "parser_hidden_size",
                     "parser_embedding_dim",
-                    "parser_slot_size"});
+                    "parser_slot_size",
+                    "mirror"});
   TrainerConfig c;
   if (const auto model = root.find("model")) {
     const auto name = model->as<std::string>();
@@ -471,6 +505,7 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
   c.parser_embedding_dim =
       root.get_or<std::int64_t>("parser_embedding_dim", c.parser_embedding_dim);
   c.parser_slot_size = root.get_or<std::int64_t>("parser_slot_size", c.parser_slot_size);
+  c.mirror = root.get_or<bool>("mirror", c.mirror);
   c.validate(path.string());
   return c;
 }
@@ -556,10 +591,6 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
                      "no training sample: no motion is at least one window (" +
                          std::to_string(s.config.window) + " frames) long");
   }
-  if (s.config.model == ModelKind::kPlan) {
-    s.parser_train = labelled_sentences(s.train_split);
-    s.parser_validation = labelled_sentences(validation_split);
-  }
   if (s.validation.samples.empty()) {
     throw InputError((corpus_dir / "val.jl2pds").string(),
                      "no validation sample: no motion is at least one window long");
@@ -567,6 +598,27 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
   if (s.config.max_train_samples > 0 &&
       static_cast<std::size_t>(s.config.max_train_samples) < s.train.samples.size()) {
     s.train.samples.resize(static_cast<std::size_t>(s.config.max_train_samples));
+    s.train.originals = s.train.samples.size();
+  }
+  // A corpus that holds combinations out has a test_compositional split; mirroring keeps them out.
+  const bool holds_out = manifest.split_files.count("test_compositional") > 0;
+  if (s.config.mirror) {
+    add_mirror_images(s.train, s.train_split, s.normaliser, holds_out);
+    log_info("mirroring: ", s.train.samples.size() - s.train.originals, " of ", s.train.originals,
+             " training motions have a mirror image", holds_out ? " (none held out)" : "");
+  }
+  if (s.config.model == ModelKind::kPlan) {
+    s.parser_train = labelled_sentences(s.train_split);
+    s.parser_validation = labelled_sentences(validation_split);
+    if (s.config.mirror) {
+      std::mt19937_64 coin(s.config.seed ^ 0x6d6972726f72ULL);  // "mirror": its own stream
+      for (LabelledSentence& sentence : s.parser_train) {
+        if ((coin() >> 63) == 0) continue;
+        const Meaning meaning = mirrored(sentence.stated);
+        if (holds_out && is_held_out_combination(meaning)) continue;
+        sentence = {mirrored_sentence(sentence.text), meaning};
+      }
+    }
   }
   s.corpus_fingerprint = std::to_string(s.train_split.motions.size()) + " " +
                          std::to_string(s.train_split.sentences.size()) + " " +
@@ -836,8 +888,12 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
     const Phase& phase = s.phases[s.phase];
     const Index steps = phase.stages[s.stage];
     if (s.order.empty()) {  // a new epoch
-      s.order.resize(s.train.samples.size());
-      for (std::size_t i = 0; i < s.order.size(); ++i) s.order[i] = static_cast<std::int32_t>(i);
+      s.order.resize(s.train.originals);
+      for (std::size_t i = 0; i < s.order.size(); ++i) {
+        const bool mirror = !s.train.mirror_of.empty() && s.train.mirror_of[i] >= 0 &&
+                            (s.rng() >> 63) != 0;  // a coin per motion per epoch
+        s.order[i] = mirror ? s.train.mirror_of[i] : static_cast<std::int32_t>(i);
+      }
       seeded_shuffle(s.order, s.rng);
       if (s.sequence || s.plan)
         group_by_length(s.train, static_cast<std::size_t>(c.batch_size), s.rng, s.order);
@@ -1056,7 +1112,11 @@ TrainedModel Trainer::State::trained_model() const {
     final_validation = std::min(final_validation, it->validation_loss);
   }
   if (std::isfinite(final_validation)) info["validation_loss"] = final_validation;
-  info["train_samples"] = train.samples.size();
+  info["train_samples"] = train.originals;
+  if (config.mirror) {
+    info["mirror_images"] = std::count_if(train.mirror_of.begin(), train.mirror_of.end(),
+                                          [](auto i) { return i >= 0; });
+  }
   model.training_json = info.dump();
   return model;
 }

@@ -1,7 +1,6 @@
 #include "jl2p/model/training_step.hpp"
 
 #include <algorithm>
-#include <barrier>
 #include <cmath>
 #include <exception>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include "jl2p/nn/allocator.hpp"
 #include "jl2p/util/error.hpp"
+#include "slice_threads.hpp"
 
 namespace jl2p::model {
 
@@ -249,51 +249,16 @@ Scalar ParallelGradients<Scalar>::run(const ParameterBuffer<Scalar>& params,
     // One slice, or a mismatch that the loss reports with its full message (on every rank).
     return slice_loss(params, batch, path, loss, workers_[0]->workspace, grads);
   }
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(slices));
-  std::barrier computed(
-      static_cast<std::ptrdiff_t>(slices));  // every slice's loss and gradient is ready
-  const auto run = [&](Index k) {
-    Worker& w = *workers_[static_cast<std::size_t>(k)];
-    try {
-      compute_slice(w, params, batch, k, slices, path, loss, grads);
-    } catch (...) {
-      errors[static_cast<std::size_t>(k)] = std::current_exception();
-    }
-    if (grads == nullptr) return;
-    computed.arrive_and_wait();
-    if (std::any_of(errors.begin(), errors.end(),
-                    [](const std::exception_ptr& e) { return e != nullptr; }))
-      return;
-    // The sum over slices, each thread its share of the parameters, in slice order: the same
-    // sums as one thread would make.
-    const Index size = grads->size();
-    const Index first = size * k / slices;
-    auto all = grads->flat();
-    auto sum = all.segment(first, size * (k + 1) / slices - first);
-    sum = workers_[0]->grads.flat().segment(first, sum.size());
-    for (Index j = 1; j < slices; ++j)
-      sum += workers_[static_cast<std::size_t>(j)]->grads.flat().segment(first, sum.size());
-  };
-  {
-    std::vector<std::jthread> pool;
-    pool.reserve(static_cast<std::size_t>(slices - 1));
-    for (Index k = 1; k < slices; ++k) {
-      try {
-        pool.emplace_back(run, k);
-      } catch (...) {
-        // No thread for slices k..: they fail, and leave the barrier so the others do not wait.
-        for (Index j = k; j < slices; ++j) {
-          errors[static_cast<std::size_t>(j)] = std::current_exception();
-          if (grads != nullptr) computed.arrive_and_drop();
-        }
-        break;
-      }
-    }
-    run(0);
-  }
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  run_slices<Scalar>(
+      slices,
+      [&](Index k) {
+        compute_slice(*workers_[static_cast<std::size_t>(k)], params, batch, k, slices, path, loss,
+                      grads);
+      },
+      [&](Index k) -> const ParameterBuffer<Scalar>& {
+        return workers_[static_cast<std::size_t>(k)]->grads;
+      },
+      grads);
   Scalar total = 0;
   for (Index k = 0; k < slices; ++k) total += workers_[static_cast<std::size_t>(k)]->loss;
   return total;

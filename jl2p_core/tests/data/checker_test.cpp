@@ -68,6 +68,28 @@ TEST(Checker, AgreesWithTheCommandsCorpus) {
   }
 }
 
+// The mirror image of a motion (its features mirrored) does the mirrored meaning: what the
+// plan model's left-right augmentation trains on is as true as the corpus itself.
+TEST(Checker, MirroredMotionsDoTheMirroredMeaning) {
+  SynthOptions options;
+  options.meanings = MeaningSet::kCommands;
+  int agree = 0, sided = 0;
+  std::string failures;
+  for (int i = 0; i < kSamples; ++i) {
+    const SynthSample sample = synth_sample(78, static_cast<std::uint64_t>(i), 12.5, options);
+    const Motion mirror = features_to_motion(
+        mirrored_features(motion_to_features(sample.motion.motion)), sample.motion.motion.fps());
+    const Meaning meaning = mirrored(sample.full);
+    sided += meaning != sample.full;
+    const CheckResult result = check_meaning(mirror, meaning);
+    agree += result.satisfied;
+    if (!result.satisfied && failures.size() < 3000)
+      failures += describe(meaning) + " -> " + result.reason + "\n";
+  }
+  EXPECT_EQ(agree, kSamples) << failures;
+  EXPECT_GT(sided, kSamples / 4);  // most meanings have a side, a direction or a rotation
+}
+
 // The same label with one attribute contradicted, or nothing if the clause has none of it.
 std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
   Meaning wrong = meaning;

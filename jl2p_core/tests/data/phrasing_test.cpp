@@ -157,6 +157,9 @@ TEST(CommandPhrasing, EveryStatedAttributeIsInTheWordsAndNothingIsStatedThatIsNo
                                          Phrasing::kMixed}[static_cast<std::size_t>(i % 4)];
     const Description text = describe_meaning(full, rng, phrasing);
     expect_stated_is_true_and_said(full, text);
+    // Its mirror image (the training augmentation) says the mirrored meaning.
+    expect_stated_is_true_and_said(mirrored(full),
+                                   {mirrored_sentence(text.sentence), mirrored(text.stated)});
     const Words tokens = text::tokenize(text.sentence);
     EXPECT_FALSE(has_any(tokens, {"0", "zero"})) << text.sentence;
     if (phrasing == Phrasing::kCommand) {
@@ -169,6 +172,24 @@ TEST(CommandPhrasing, EveryStatedAttributeIsInTheWordsAndNothingIsStatedThatIsNo
   }
   EXPECT_GT(durations, 800);
   EXPECT_GT(three, 500);
+}
+
+TEST(Mirroring, SwapsSideAndRotationWordsKeepingCaseAndEverythingElse) {
+  EXPECT_EQ(mirrored_sentence("Wave your LEFT hand, then turn right."),
+            "Wave your RIGHT hand, then turn left.");
+  EXPECT_EQ(mirrored_sentence("walk a counter-clockwise circle; Anticlockwise, then clockwise"),
+            "walk a clockwise circle; Clockwise, then counterclockwise");
+  EXPECT_EQ(mirrored_sentence("counter clockwise, leftwards, upright, a counter, clock wise"),
+            "clockwise, rightwards, upright, a counter, counterclockwise");
+  EXPECT_EQ(mirrored_sentence(mirrored_sentence("sidestep to the right twice")),
+            "sidestep to the right twice");
+  const Meaning meaning = parse_description(
+      "circle rot=clockwise angle=360; hop side=left count=2; walk dir=right", "test");
+  EXPECT_EQ(
+      mirrored(meaning),
+      parse_description(
+          "circle rot=counterclockwise angle=360; hop side=right count=2; walk dir=left", "test"));
+  EXPECT_EQ(mirrored(mirrored(meaning)), meaning);
 }
 
 // Every sentence of both phrasings given a typo: the words that state something survive it.

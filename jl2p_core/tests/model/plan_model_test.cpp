@@ -3,6 +3,8 @@
 // plans.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "jl2p/data/corpus.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
@@ -93,6 +95,44 @@ TEST_F(PlanModelTest, MotionsLastAsLongAsTheirPlansAndAStatedDurationSetsTheClau
   const std::string json = plans_json(generator.understandings(), sentences);
   EXPECT_NE(json.find("\"format\": \"jl2p-plan\""), std::string::npos);
   EXPECT_NE(json.find("\"action\": \"walk\""), std::string::npos);
+}
+
+// Mirroring: every training motion gets a mirror image, except in a corpus that holds
+// combinations out, where none shows one (hop right, kick left are mirrors of trained ones).
+TEST(PlanMirroring, MirrorsEveryMotionAndNoHeldOutCombination) {
+  testing::TempDir dir;
+  CorpusOptions options;
+  options.synth.meanings = MeaningSet::kCommands;
+  options.synth.phrasing = Phrasing::kCommand;
+  write_synthetic_corpus(dir / "held", 800, 6, options, 2, Overwrite::kRefuse);
+  options.synth.all_combinations = true;
+  write_synthetic_corpus(dir / "all", 800, 6, options, 2, Overwrite::kRefuse);
+  TrainerConfig c;
+  c.model = ModelKind::kPlan;
+  c.mirror = true;
+  c.hidden_size = 8;
+  c.batch_size = 64;
+  c.window = 16;
+  c.stages = {16};
+  c.max_epochs = 1;
+  c.parser_epochs = 1;
+  c.parser_hidden_size = 8;
+  c.parser_embedding_dim = 8;
+  c.parser_slot_size = 8;
+  const auto images = [&](const char* corpus) {
+    Trainer trainer(c, dir / corpus);
+    const std::optional<TrainedModel> model = trainer.run({}, {}, nullptr);
+    const nlohmann::json info = nlohmann::json::parse(model->training_json);
+    return std::pair<int, int>(info.at("mirror_images").get<int>(),
+                               info.at("train_samples").get<int>());
+  };
+  const auto [all_images, all_motions] = images("all");
+  EXPECT_EQ(all_images, all_motions);
+  const auto [held_images, held_motions] = images("held");
+  EXPECT_LT(held_images, held_motions);
+  EXPECT_GT(held_images, 0.8 * held_motions);
+  c.model = ModelKind::kJl2p;
+  EXPECT_THROW(c.validate("test"), InputError);
 }
 
 }  // namespace

@@ -69,6 +69,12 @@ Motion features_to_motion(const FeatureMatrix& features, double fps);
 // (smoothed) facing is +Z and its root is above the origin.
 Motion canonical_motion(const Motion& motion, const FeatureOptions& options = {});
 
+// The features of the motion's mirror image in the body's sagittal plane (x -> -x, every joint
+// swapped with its kit::kMirror partner): joint x columns and root_Vx, root_Ry negated, left
+// and right contacts swapped. mirrored_features(motion_to_features(m)) equals the features of
+// m reflected in x with its left and right joints swapped, to rounding. Its own inverse.
+FeatureMatrix mirrored_features(const FeatureMatrix& features);
+
 // Headings (rad from +Z towards +X) of the smoothed facing per frame, as the features use.
 std::vector<double> facing_headings(const Motion& motion, double sigma_frames);
 

@@ -79,6 +79,16 @@ struct Performance {
   bool operator==(const Performance&) const = default;
 };
 
+// The meaning of the motion's mirror image (left and right swapped: sides, directions and
+// turns; clockwise and counterclockwise swapped). Its own inverse.
+Meaning mirrored(const Meaning& meaning);
+Performance mirrored(const Performance& performance);
+// The sentence with its side and rotation words swapped as mirrored() swaps the meaning:
+// left/right, leftward(s)/rightward(s), clockwise/counterclockwise (counter clockwise,
+// counter-clockwise, anticlockwise and anti-clockwise become clockwise). Case and every other
+// character are kept.
+std::string mirrored_sentence(std::string_view sentence);
+
 // Lower-case names used in files: "walk", "forward", "slow", "left", "clockwise", ...
 std::string_view action_name(Action action);
 std::string_view direction_name(Direction direction);

@@ -71,6 +71,10 @@ struct CommandUnderstanding {
 std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
                                                       std::span<const std::string> sentences,
                                                       std::span<const std::string> names = {});
+// The plan to play for an understanding: its own, or standing (the tables' plan of one stand
+// clause) when nothing was understood. `name` names the sentence in messages.
+MotionPlan plan_or_stand(const CommandUnderstanding& understood, const PlanTables& tables,
+                         const std::string& name);
 // The most steps, jumps, hops or waves a plan takes.
 inline constexpr int kMaxPlannedCount = 100;
 // "walk forward, 4 steps, slow; then wave right hand, 3 times; about 7.9 s".
@@ -151,15 +155,21 @@ class TextToMotion {
   // move is the caller's decision.
   const std::vector<CommandUnderstanding>& understandings() const { return understandings_; }
 
- private:
-  std::vector<Motion> generate_plans(std::span<const std::string> sentences,
-                                     std::optional<double> seconds,
-                                     std::span<const std::string> names);
+  // A plan model in two steps, so that a caller can refuse before anything is generated:
+  // understand() reads the sentences (understand_commands; understandings() holds them), then
+  // generate_understood() makes their motions as generate() does. InputError from understand()
+  // as from generate(), and from generate_understood() for a bad `seconds` or when nothing
+  // was understood first.
+  const std::vector<CommandUnderstanding>& understand(std::span<const std::string> sentences,
+                                                      std::span<const std::string> names = {});
+  std::vector<Motion> generate_understood(std::optional<double> seconds);
 
+ private:
   const TrainedModel* model_;
   InferenceWorkspace workspace_;
   std::vector<DurationPlan> plans_;
   std::vector<CommandUnderstanding> understandings_;
+  std::vector<std::string> understood_names_;  // 'name "sentence"' of each understanding
 };
 
 // Normalised features (F x frames, as the model outputs them) -> Motion at `fps`.

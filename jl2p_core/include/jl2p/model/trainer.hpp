@@ -48,6 +48,11 @@ struct TrainerConfig {
   Index parser_hidden_size = 96;
   Index parser_embedding_dim = 64;
   Index parser_slot_size = 128;
+  // kPlan: left-right mirroring as augmentation. Each epoch, each training motion is replaced
+  // by its mirror image (mirrored_features, the mirrored performance) with probability 1/2, and
+  // each parser sentence by its mirror (mirrored_sentence) with probability 1/2, drawn once. In
+  // a corpus with held-out combinations (a test_compositional split) no mirror image shows one.
+  bool mirror = false;
   Index hidden_size = 256;
   Index embedding_dim = 300;
   int sentence_layers = 2;
