@@ -1,14 +1,14 @@
 #!/usr/bin/python3
-"""The JL2P network and the sequence model in PyTorch, as a cross-check of jl2p's hand-written
-layers, and the JL2P speed baseline of bench/RESULTS.md (run it with Debian's /usr/bin/python3 and
-python3-torch).
+"""The JL2P network, the sequence model and the plan model's two networks in PyTorch, as a
+cross-check of jl2p's hand-written layers, and the JL2P speed baseline of bench/RESULTS.md (run
+it with Debian's /usr/bin/python3 and python3-torch).
 
   torch_reference.py check MODEL DUMP [--sensitivity]
-      MODEL: a jl2p model file (JL2PMODL v1, or v2 of kind "jl2p" or "sequence"); DUMP: what
-      `jl2p_model_reference_dump MODEL DUMP` wrote (JL2PTREF v1: the batch plus jl2p's z,
+      MODEL: a jl2p model file (JL2PMODL v1, or v2 of kind "jl2p", "sequence" or "plan"); DUMP:
+      what `jl2p_model_reference_dump MODEL DUMP` wrote (JL2PTREF v1: the batch plus jl2p's z,
       decoder outputs, loss and gradients, in double and in float; for the sequence model also
-      the duration head u). Loads the weights into torch.nn modules and runs the same batch in
-      float64:
+      the duration head u; for the plan model its parser's and its decoder's, each on a batch
+      of its own). Loads the weights into torch.nn modules and runs the same batch in float64:
         JL2P: nn.Embedding, a multi-layer nn.LSTM over pack_padded_sequence, nn.GRU,
           nn.GRUCell, nn.Linear; both paths (sentence and pose encoder), Smooth L1 summed.
         sequence: nn.Embedding, nn.LSTM over pack_padded_sequence returning every word's
@@ -17,17 +17,36 @@ python3-torch).
           sentence's own words, the 19 time features tau and the loss (Smooth L1 of frames
           1..T summed plus the dump's duration weight * (u - ln(D / 5 s))^2 per sample)
           written here in torch.
+        plan, path "parser" (model::CommandParser): nn.Embedding, a bidirectional nn.LSTM over
+          pack_padded_sequence (jl2p's "parser.forward.*" and "parser.backward.*"), five
+          nn.Linear (query, slot, heads, pointer, none); the three slots' scaled attention,
+          the tanh slot vectors, the six heads' softmax, the count and duration pointers over
+          {none} and the number tokens and the loss (each trained head's cross-entropy, each
+          pointer's -log of its right answers' total probability) written here in torch.
+          Compared: s, every slot's attention, the heads' logits and probabilities, the
+          pointers' probabilities, the loss and every parser gradient.
+        plan, path "decoder" (model::PlanDecoder): nn.GRUCell over [x_t; u_{t+1}] from h_0 = 0
+          (u = the plan's conditions of each frame, 93 per frame), nn.Linear, the residual;
+          Smooth L1 of frames 1..T summed. Compared: the outputs of training's decode and of
+          generation's generate, the loss and every decoder gradient.
       Compares per tensor e = ||jl2p - torch||_2 / ||torch||_2 (Frobenius norm of the whole
       tensor; a tensor whose torch value is all zeros must be all zeros in jl2p).
-      Tolerances, for jl2p double and jl2p float (2 threads) alike: z, u, outputs and loss 1e-4,
-      gradients 1e-3 (the issue's figures; measured for both kinds: ~1e-15 in double, ~1e-6
-      in float; JL2P at hidden 8..1024, the sequence model at hidden 8..192, T 1..32).
+      Tolerances, for jl2p double and jl2p float (2 threads) alike: z, u, outputs, the parser's
+      values and loss 1e-4, gradients 1e-3 (the issue's figures; measured for JL2P and the
+      sequence model: ~1e-15 in double, ~1e-6 in float; JL2P at hidden 8..1024, the sequence
+      model at hidden 8..192, T 1..32; the plan model, 2026-12-22, shipped file, batch 16, T 32:
+      worst 1.3e-15 (parser) and 4.2e-15 (decoder) in double, 4.5e-7 and 2.0e-6 in float; fresh
+      models at decoder hidden 8..256, parser 3..96 per direction, batch 1..6, T 1..32 alike).
       Prints a table, exits 1 on any disagreement, 2 on bad input.
-      --sensitivity: afterwards plants bugs in torch and requires each to make the decoder
-      outputs of every path FAIL the check, so a passing check is known to be able to fail:
-      the first two gate blocks of every recurrent layer swapped (LSTM i/f, GRU r/z: a
-      gate-order bug); for the sequence model also the attention without its 1/sqrt(H) scale
-      and the time features of frame t instead of t+1 (off by one).
+      --sensitivity: afterwards plants bugs in torch and requires each to make its quantity
+      FAIL the check (by default the decoder outputs of every path), so a passing check is
+      known to be able to fail: the first two gate blocks of every recurrent layer swapped
+      (LSTM i/f, GRU r/z: a gate-order bug); for the sequence model also the attention without
+      its 1/sqrt(H) scale and the time features of frame t instead of t+1 (off by one); for the
+      plan model, one network at a time: the parser LSTM's i/f gates (its logits must fail),
+      the parser's attention without its 1/sqrt(2H) scale (logits), pointers over every word
+      instead of the number tokens only (pointer probabilities), the decoder GRU's r/z gates
+      and the decoder reading the conditions of frame t instead of t+1 (outputs).
 
   torch_reference.py speed --out TORCH.json
       PyTorch float32 training samples/s (Adam + gradient clipping, encoder path alternating
@@ -130,17 +149,38 @@ def column_major(values, rows, cols):
     return values.reshape(cols, rows).T
 
 
-MODEL_KINDS = ("jl2p", "sequence")
+MODEL_KINDS = ("jl2p", "sequence", "plan")
+PLAN_TABLES = 3 * 3  # PlanTables: per relation (3) and back-off level (3) a table of lines
+PLAN_LINE_BYTES = 6 * 4 + 4 * 8  # i32 key x 6, f64 intercept, f64 slope, u64 samples, f64 median
+
+
+def read_plan_section(p, config):
+    """The plan section of a plan model file into config (the parser's sizes); skips the
+    refusal, the action keys and the plan tables. Returns the parser's weights."""
+    config["parser_embedding_dim"] = p.get("Q", "parser embedding")
+    config["parser_hidden_size"] = p.get("Q", "parser hidden size")
+    config["parser_slot_size"] = p.get("Q", "parser slot size")
+    p.get("d", "refusal confidence")
+    for _ in range(p.get("Q", "action key count")):
+        p.get_string("action key")
+    for _ in range(3):
+        p.get("d", "plan idle")
+    for _ in range(PLAN_TABLES):
+        for _ in range(p.get("Q", "plan table size")):
+            p.take(PLAN_LINE_BYTES, "plan line")
+    return p.get_named_matrices("f4", "parser tensor")
 
 
 def read_model(path):
     """The config and weights of a jl2p model file (layout: jl2p/model/model_file.hpp; a
     version 1 file has no kind and is JL2P). Returns (config dict with "kind", {tensor name:
-    float32 (rows x cols) array in jl2p's orientation})."""
+    float32 (rows x cols) array in jl2p's orientation}); a plan model's weights are the
+    decoder's ("plan.*") and the parser's ("parser.*") together."""
     p = Payload(path, b"JL2PMODL", 2)
     kind = p.get_string("model kind") if p.version >= 2 else "jl2p"
     if kind not in MODEL_KINDS:
-        raise InputFileError(f"{path}: model kind '{kind}' is unknown (expected jl2p or sequence)")
+        raise InputFileError(f"{path}: model kind '{kind}' is unknown (expected jl2p, sequence "
+                             "or plan)")
     config = {
         "kind": kind,
         "vocabulary_size": p.get("Q", "vocabulary size"),
@@ -163,8 +203,12 @@ def read_model(path):
     p.get_array("f8", "normaliser mean")
     p.get_array("f8", "normaliser variance")
     p.get_string("training description")
+    parser_weights = read_plan_section(p, config) if kind == "plan" else {}
     weights = p.get_named_matrices("f4", "tensor")
     p.expect_end()
+    if set(weights) & set(parser_weights):
+        raise InputFileError(f"{path}: a tensor name is both the parser's and the decoder's")
+    weights.update(parser_weights)
     if config["feature_dim"] != FEATURES:
         raise InputFileError(f"{path}: feature dimension {config['feature_dim']}, expected 68")
     return config, weights
@@ -348,7 +392,161 @@ class SequenceModel(nn.Module):
         return {"z": z, "duration": duration[:, None], "outputs": outputs, "loss": loss}
 
 
-MODEL_CLASSES = {"jl2p": Jl2p, "sequence": SequenceModel}
+PARSER_SLOTS = 3
+# The parser's heads, their logits stacked in this order: action (14 + "no clause"), direction,
+# speed, side, rotation, angle.
+HEAD_CLASSES = (15, 6, 4, 4, 3, 4)
+NO_CLAUSE = 14
+PLAN_CONDITIONS = 93
+
+
+class CommandParser(nn.Module):
+    """jl2p's model::CommandParser (command_parser.hpp): embedding, a bidirectional nn.LSTM
+    over the packed sentences (e_w = [f_w; b_w], s = [f_last; b_first], 2H each); per slot k
+    q_k = query(s)_k, a_k = softmax over the sentence's words of (e_w . q_k) / sqrt(2H),
+    c_k = sum_w a_kw e_w, g_k = tanh(slot([c_k; s; onehot(k)])), the heads' logits heads(g_k),
+    and two pointers (count, duration) over {none} and the number tokens: score_w = e_w . U_p g_k
+    (pointer(g_k), 2 x 2H), none = V_p g_k (none(g_k)). attention_scale and number_mask are
+    there for the planted bugs of --sensitivity."""
+
+    def __init__(self, vocabulary, embedding_dim, hidden, slot):
+        super().__init__()
+        width = 2 * hidden
+        self.embedding = nn.Embedding(vocabulary, embedding_dim)
+        self.lstm = nn.LSTM(embedding_dim, hidden, bidirectional=True)
+        self.query = nn.Linear(width, PARSER_SLOTS * width)
+        self.slot = nn.Linear(2 * width + PARSER_SLOTS, slot)
+        self.heads = nn.Linear(slot, sum(HEAD_CLASSES))
+        self.pointer = nn.Linear(slot, 2 * width)
+        self.none = nn.Linear(slot, 2)
+        self.attention_scale = 1.0 / math.sqrt(width)
+        self.number_mask = True  # the pointers choose among the number tokens only
+
+    def forward(self, sentences, values):
+        """sentences: list of 1-D LongTensors (key ids); values: per sentence, each word's
+        number value (NaN: no number). Returns s (batch x 2H) and per sample the attention
+        (slots x words), the logits (slots x 36) and the pointers' log-probabilities (slots x 2 x
+        (1 + words): none, then each word; -inf for a word that is no number)."""
+        lengths = torch.tensor([len(s) for s in sentences])
+        packed = pack_padded_sequence(self.embedding(pad_sequence(sentences)), lengths,
+                                      enforce_sorted=False)
+        outputs, (h_n, _) = self.lstm(packed)
+        words, _ = pad_packed_sequence(outputs)  # (max words, batch, 2H): [f_w; b_w]
+        sentence = torch.cat([h_n[0], h_n[1]], dim=1)  # forward after the last word, backward
+        width = sentence.shape[1]                      # after the first
+        queries = self.query(sentence).view(-1, PARSER_SLOTS, width)
+        onehot = torch.eye(PARSER_SLOTS, dtype=sentence.dtype)
+        attention, logits, pointers = [], [], []
+        for b, n in enumerate(lengths.tolist()):
+            e = words[:n, b]  # (words, 2H)
+            a = torch.softmax(queries[b] @ e.T * self.attention_scale, dim=1)
+            x = torch.cat([a @ e, sentence[b].expand(PARSER_SLOTS, width), onehot], dim=1)
+            g = torch.tanh(self.slot(x))
+            scores = torch.einsum("kpd,nd->kpn", self.pointer(g).view(PARSER_SLOTS, 2, width), e)
+            scores = torch.cat([self.none(g)[:, :, None], scores], dim=2)
+            valid = torch.cat([torch.tensor([True]), ~torch.isnan(values[b])])
+            if not self.number_mask:
+                valid = torch.ones_like(valid)
+            attention.append(a)
+            logits.append(self.heads(g))
+            pointers.append(torch.log_softmax(scores.masked_fill(~valid, -math.inf), dim=2))
+        return sentence, attention, logits, pointers
+
+
+class PlanDecoder(nn.Module):
+    """jl2p's model::PlanDecoder (plan_decoder.hpp): h_0 = 0, x_0 = the first frame; step t
+    h = cell([x_t; u_{t+1}], h), y_t = x_t + out(h), x_{t+1} = y_t (no teacher forcing), u_f =
+    the plan's conditions of frame f. condition_offset is there for a planted bug."""
+
+    def __init__(self, features, hidden):
+        super().__init__()
+        self.cell = nn.GRUCell(features + PLAN_CONDITIONS, hidden)
+        self.out = nn.Linear(hidden, features)
+        self.condition_offset = 1  # step t decodes frame t + 1 and reads its conditions
+
+    def forward(self, first_frame, conditions, steps):
+        """conditions: (frames, batch, 93) of frames 0..steps; returns y_0..y_{steps-1}."""
+        h = torch.zeros(first_frame.shape[0], self.cell.hidden_size, dtype=first_frame.dtype)
+        x = first_frame
+        outputs = []
+        for t in range(steps):
+            h = self.cell(torch.cat([x, conditions[t + self.condition_offset]], dim=1), h)
+            x = x + self.out(h)
+            outputs.append(x)
+        return torch.stack(outputs)
+
+
+class PlanModel(nn.Module):
+    """The plan model's two networks, each with its own batch and path: "parser" (tensors
+    "parser.*"; torch's bidirectional LSTM "parser.lstm.*[_reverse]" is jl2p's
+    "parser.forward.*" and "parser.backward.*") and "decoder" (tensors "plan.*")."""
+
+    PATHS = ("parser", "decoder")
+    PATH_TENSORS = {"parser": "parser.", "decoder": "plan."}
+
+    def __init__(self, keys, key_dim, parser_hidden, slot, hidden, features=FEATURES):
+        super().__init__()
+        self.parser = CommandParser(keys, key_dim, parser_hidden, slot)
+        self.plan = PlanDecoder(features, hidden)
+
+    @staticmethod
+    def jl2p_name(name):
+        if name.startswith("parser.lstm."):
+            direction = "backward" if name.endswith("_reverse") else "forward"
+            return f"parser.{direction}." + name[len("parser.lstm."):].removesuffix("_reverse")
+        return name
+
+    def parser_values(self, batch):
+        """model::CommandParser::loss and ::predict: the sum over samples and slots of each
+        trained head's cross-entropy and, in a slot with a clause, of each pointer's -log of
+        the probability of its right answers together (none, or every token of the value)."""
+        sentence, attention, logits, pointers = self.parser(batch.sentences, batch.values)
+        size = len(batch.sentences)
+        loss = torch.zeros((), dtype=sentence.dtype)
+        probabilities = []
+        bounds = [int(bound) for bound in np.cumsum((0,) + HEAD_CLASSES)]
+        for b in range(size):
+            heads = [torch.log_softmax(logits[b][:, lo:hi], dim=1)
+                     for lo, hi in zip(bounds[:-1], bounds[1:])]
+            probabilities.append(torch.exp(torch.cat(heads, dim=1)))
+            for k in range(PARSER_SLOTS):
+                classes = batch.classes[:, k * size + b]
+                for head, wanted in zip(heads, classes):
+                    if wanted >= 0:
+                        loss = loss - head[k, int(wanted)]
+                if classes[0] == NO_CLAUSE:
+                    continue
+                for p in range(2):
+                    right = torch.from_numpy(batch.right[b][:, p * PARSER_SLOTS + k] > 0)
+                    if not right.any():
+                        raise InputFileError(f"batch.right.{b}: slot {k} has a clause but "
+                                             f"pointer {p} no right answer")
+                    loss = loss - torch.logsumexp(pointers[b][k, p][right], dim=0)
+        values = {"sentence": sentence}
+        for b in range(size):
+            values[f"attention.{b}"] = attention[b]
+        # Slot-major like jl2p's columns k*B + b.
+        values["logits"] = torch.stack(logits, dim=1).reshape(PARSER_SLOTS * size, -1)
+        values["probabilities"] = torch.stack(probabilities, dim=1).reshape(PARSER_SLOTS * size,
+                                                                            -1)
+        for b in range(size):
+            values[f"pointer.{b}"] = torch.exp(pointers[b]).transpose(0, 1).reshape(
+                2 * PARSER_SLOTS, -1)
+        values["loss"] = loss
+        return values
+
+    def checked_values(self, batch, path):
+        if path == "parser":
+            return self.parser_values(batch)
+        # model::plan_batch_loss: frames 1..T decoded from frame 0, Smooth L1 (beta 1) summed.
+        steps = batch.poses.shape[0] - 1
+        outputs = self.plan(batch.poses[0], batch.conditions, steps)
+        loss = nn.functional.smooth_l1_loss(outputs, batch.poses[1:], reduction="sum", beta=1.0)
+        # The dump's "generated" is jl2p's inference path (PlanDecoder::generate): the same frames.
+        return {"outputs": outputs, "generated": outputs, "loss": loss}
+
+
+MODEL_CLASSES = {"jl2p": Jl2p, "sequence": SequenceModel, "plan": PlanModel}
 
 
 def jl2p_to_torch(name, matrix):
@@ -361,11 +559,25 @@ def jl2p_to_torch(name, matrix):
     return matrix
 
 
+def jl2p_parameters(model, path=None):
+    """{jl2p tensor name: torch parameter} of the model, or of one path's network (the plan
+    model's paths have their own tensors; the other models' paths share them all)."""
+    rename = getattr(model, "jl2p_name", lambda name: name)
+    params = {rename(name): p for name, p in model.named_parameters()}
+    prefix = getattr(model, "PATH_TENSORS", {}).get(path, "")
+    return {name: p for name, p in params.items() if name.startswith(prefix)}
+
+
 def model_from_file(config, weights, dtype):
-    model = MODEL_CLASSES[config["kind"]](config["vocabulary_size"], config["embedding_dim"],
-                                          config["hidden_size"], config["sentence_layers"],
-                                          config["feature_dim"]).to(dtype)
-    params = dict(model.named_parameters())
+    if config["kind"] == "plan":
+        model = PlanModel(config["vocabulary_size"], config["parser_embedding_dim"],
+                          config["parser_hidden_size"], config["parser_slot_size"],
+                          config["hidden_size"], config["feature_dim"]).to(dtype)
+    else:
+        model = MODEL_CLASSES[config["kind"]](config["vocabulary_size"], config["embedding_dim"],
+                                              config["hidden_size"], config["sentence_layers"],
+                                              config["feature_dim"]).to(dtype)
+    params = jl2p_parameters(model)
     if set(params) != set(weights):
         raise InputFileError("tensors differ from the torch model: only in the file "
                              f"{sorted(set(weights) - set(params))}, only in torch "
@@ -377,17 +589,24 @@ def model_from_file(config, weights, dtype):
                 raise InputFileError(f"tensor {name} is {tuple(value.shape)}, torch expects "
                                      f"{tuple(p.shape)}")
             p.copy_(value.to(dtype))
-    model.pe.embedding.weight.requires_grad_(config["train_embedding"])
+    if config["kind"] != "plan":  # the parser's key vectors are always trained
+        model.pe.embedding.weight.requires_grad_(config["train_embedding"])
     return model
 
 
 class Batch:
     """The dump's batch: sentences (list of LongTensors), poses (frames, batch, 68) float64;
-    the sequence model's also durations (batch) in seconds, fps and the duration weight."""
+    the sequence model's also durations (batch) in seconds, fps and the duration weight; the
+    plan model's also per sentence its words' number values (float64 tensors, NaN: no number)
+    and pointer targets (batch.right.<b>), the head classes (6 x slots*batch) and the
+    conditions of frames 0..T (frames, batch, 93)."""
 
-    def __init__(self, sentences, poses, durations=None, fps=None, duration_weight=None):
+    def __init__(self, sentences, poses, durations=None, fps=None, duration_weight=None,
+                 values=None, classes=None, right=None, conditions=None):
         self.sentences, self.poses = sentences, poses
         self.durations, self.fps, self.duration_weight = durations, fps, duration_weight
+        self.values, self.classes, self.right = values, classes, right
+        self.conditions = conditions
 
 
 def dump_record(records, name):
@@ -402,12 +621,14 @@ def batch_from_dump(records, kind):
     steps = int(dump_record(records, "batch.steps")[0, 0])
     sentences = [torch.from_numpy(dump_record(records, f"batch.sentence.{b}")[0].astype(np.int64))
                  for b in range(batch)]
-    frames = steps + 1 if kind == "sequence" else steps
+    frames = steps + 1 if kind in ("sequence", "plan") else steps
     poses = dump_record(records, "batch.poses")  # 68 x frames*B, column t*B + b
     if poses.shape != (FEATURES, frames * batch):
         raise InputFileError(f"batch.poses is {poses.shape}, a {kind} model's batch of {batch} x "
                              f"T {steps} is {(FEATURES, frames * batch)} (dump of another kind?)")
     poses = torch.from_numpy(np.ascontiguousarray(poses.T.reshape(frames, batch, FEATURES)))
+    if kind == "plan":
+        return plan_batch_from_dump(records, sentences, poses)
     if kind != "sequence":
         return Batch(sentences, poses)
     durations = dump_record(records, "batch.durations")
@@ -416,6 +637,34 @@ def batch_from_dump(records, kind):
     return Batch(sentences, poses, torch.from_numpy(durations[0].copy()),
                  float(dump_record(records, "batch.fps")[0, 0]),
                  float(dump_record(records, "batch.duration_weight")[0, 0]))
+
+
+def plan_batch_from_dump(records, sentences, poses):
+    """The plan model's batch: the parser's (values, classes, right answers) beside the
+    decoder's conditions."""
+    frames, batch = poses.shape[0], poses.shape[1]
+    values, right = [], []
+    for b, sentence in enumerate(sentences):
+        words = len(sentence)
+        v = dump_record(records, f"batch.values.{b}")
+        r = dump_record(records, f"batch.right.{b}")
+        if v.shape != (1, words) or r.shape != (1 + words, 2 * PARSER_SLOTS):
+            raise InputFileError(f"batch.values.{b} is {v.shape} and batch.right.{b} "
+                                 f"{r.shape} for {words} words")
+        values.append(torch.from_numpy(v[0].copy()))
+        right.append(r)
+    classes = dump_record(records, "batch.classes")
+    if classes.shape != (len(HEAD_CLASSES), PARSER_SLOTS * batch):
+        raise InputFileError(f"batch.classes is {classes.shape}, expected "
+                             f"{(len(HEAD_CLASSES), PARSER_SLOTS * batch)}")
+    conditions = dump_record(records, "batch.conditions")  # 93 x frames*B, column t*B + b
+    if conditions.shape != (PLAN_CONDITIONS, frames * batch):
+        raise InputFileError(f"batch.conditions is {conditions.shape}, expected "
+                             f"{(PLAN_CONDITIONS, frames * batch)}")
+    conditions = torch.from_numpy(
+        np.ascontiguousarray(conditions.T.reshape(frames, batch, PLAN_CONDITIONS)))
+    return Batch(sentences, poses, values=values, classes=classes, right=right,
+                 conditions=conditions)
 
 
 def time_major_columns(outputs):
@@ -440,9 +689,10 @@ TOLERANCES = {  # precision -> (z/duration/outputs/loss, gradients)
 
 def jl2p_layout(key, value):
     """A torch value of checked_values as the dump's record: z (batch x H) and u (batch x 1)
-    one column per sample, outputs time-major, the loss 1 x 1."""
+    one column per sample, outputs time-major, the loss 1 x 1; any other the transpose (the
+    plan model's parser values come as rows of the dump's columns)."""
     value = value.detach()
-    if key == "outputs":
+    if key in ("outputs", "generated"):
         return time_major_columns(value).numpy()
     if key == "loss":
         return np.array([[value.item()]])
@@ -455,7 +705,7 @@ def torch_reference_values(model, batch, path):
     checked = model.checked_values(batch, path)
     checked["loss"].backward()
     values = {key: jl2p_layout(key, value) for key, value in checked.items()}
-    for name, p in model.named_parameters():
+    for name, p in jl2p_parameters(model, path).items():
         grad = p.grad if p.grad is not None else torch.zeros_like(p)
         grad = grad.detach().numpy()
         if name.endswith(".embedding.weight"):
@@ -481,20 +731,20 @@ def compare(records, references, print_table):
                 error = relative_error(ours, expected)
                 rows.append((precision, path, key, error, tol, error <= tol))
     if print_table:
-        print(f"{'jl2p':<7} {'path':<9} {'quantity':<28} {'||jl2p-torch||/||torch||':>24} "
+        print(f"{'jl2p':<7} {'path':<9} {'quantity':<34} {'||jl2p-torch||/||torch||':>24} "
               f"{'tolerance':>9}")
         for precision, path, key, error, tol, ok in rows:
-            print(f"{precision:<7} {path:<9} {key:<28} {error:>24.3e} {tol:>9.0e}"
+            print(f"{precision:<7} {path:<9} {key:<34} {error:>24.3e} {tol:>9.0e}"
                   f"{'' if ok else '  FAIL'}")
     return rows
 
 
-def swap_gates(model):
+def swap_gates(model, types=(nn.LSTM, nn.GRU, nn.GRUCell)):
     """The classic port bug: the first two gate blocks of every recurrent weight swapped (LSTM
-    input/forget, GRU reset/update)."""
+    input/forget, GRU reset/update), of the modules of `types`."""
     with torch.no_grad():
         for module in model.modules():
-            if not isinstance(module, (nn.LSTM, nn.GRU, nn.GRUCell)):
+            if not isinstance(module, types):
                 continue
             hidden = module.hidden_size
             for p in module.parameters():
@@ -511,12 +761,36 @@ def time_features_off_by_one(model):
     model.qd.time_offset = 0
 
 
-# kind -> [(description, function planting the bug in a fresh copy of the torch model)]
+def drop_parser_attention_scale(model):
+    model.parser.attention_scale = 1.0
+
+
+def pointers_over_every_word(model):
+    model.parser.number_mask = False
+
+
+def conditions_off_by_one(model):
+    model.plan.condition_offset = 0
+
+
+# kind -> [(description, function planting the bug in a fresh copy of the torch model, {path:
+# quantity that must FAIL} or None: every path's decoder outputs)]; a quantity "q" also stands
+# for the per-sample records "q.<b>", any of which failing detects the bug.
 PLANTED_BUGS = {
-    "jl2p": [("swapped gates (LSTM i/f, GRU r/z)", swap_gates)],
-    "sequence": [("swapped gates (LSTM i/f, GRU r/z)", swap_gates),
-                 ("attention without its 1/sqrt(H) scale", drop_attention_scale),
-                 ("time features of frame t instead of t+1", time_features_off_by_one)],
+    "jl2p": [("swapped gates (LSTM i/f, GRU r/z)", swap_gates, None)],
+    "sequence": [("swapped gates (LSTM i/f, GRU r/z)", swap_gates, None),
+                 ("attention without its 1/sqrt(H) scale", drop_attention_scale, None),
+                 ("time features of frame t instead of t+1", time_features_off_by_one, None)],
+    "plan": [("parser LSTM gates swapped (i/f, both directions)",
+              lambda model: swap_gates(model.parser, (nn.LSTM,)), {"parser": "logits"}),
+             ("parser attention without its 1/sqrt(2H) scale", drop_parser_attention_scale,
+              {"parser": "logits"}),
+             ("parser pointers over every word, not the number tokens only",
+              pointers_over_every_word, {"parser": "pointer"}),
+             ("decoder GRU gates swapped (r/z)",
+              lambda model: swap_gates(model.plan, (nn.GRUCell,)), {"decoder": "outputs"}),
+             ("decoder conditions of frame t instead of t+1", conditions_off_by_one,
+              {"decoder": "outputs"})],
 }
 
 
@@ -525,15 +799,17 @@ def reference_values(model, batch):
 
 
 def check_sensitivity(config, weights, records, batch):
-    """Every planted bug must make the decoder outputs of every path FAIL. Returns the number
-    of bugs the check missed."""
+    """Every planted bug must make its quantity FAIL on each of its paths (by default the
+    decoder outputs of every path). Returns the number of bugs the check missed."""
     missed_bugs = 0
-    for description, plant in PLANTED_BUGS[config["kind"]]:
+    for description, plant, required in PLANTED_BUGS[config["kind"]]:
         model = model_from_file(config, weights, torch.float64)
         plant(model)
         rows = compare(records, reference_values(model, batch), print_table=False)
-        missed = [path for path in model.PATHS
-                  if all(ok for _, p, key, _, _, ok in rows if p == path and key == "outputs")]
+        required = required or {path: "outputs" for path in model.PATHS}
+        missed = [path for path, quantity in required.items()
+                  if all(ok for _, p, key, _, _, ok in rows
+                         if p == path and (key == quantity or key.startswith(quantity + ".")))]
         if missed:
             print(f"torch_reference: sensitivity FAILED: {description} not detected on {missed}")
             missed_bugs += 1
@@ -550,11 +826,17 @@ def run_check(args):
     batch = batch_from_dump(records, config["kind"])
     model = model_from_file(config, weights, torch.float64)
     references = reference_values(model, batch)
-    steps = batch.poses.shape[0] - (1 if config["kind"] == "sequence" else 0)
-    print(f"model {args.model}: kind {config['kind']}, vocabulary {config['vocabulary_size']}, "
-          f"embedding {config['embedding_dim']}, hidden {config['hidden_size']}, "
-          f"{config['sentence_layers']} LSTM layers; batch {batch.poses.shape[1]} x T {steps}; "
-          f"torch {torch.__version__} float64")
+    steps = batch.poses.shape[0] - (0 if config["kind"] == "jl2p" else 1)
+    if config["kind"] == "plan":
+        network = (f"parser: keys {config['vocabulary_size']}, key vectors "
+                   f"{config['parser_embedding_dim']}, LSTM {config['parser_hidden_size']} per "
+                   f"direction, slot {config['parser_slot_size']}; decoder hidden "
+                   f"{config['hidden_size']}")
+    else:
+        network = (f"vocabulary {config['vocabulary_size']}, embedding {config['embedding_dim']}, "
+                   f"hidden {config['hidden_size']}, {config['sentence_layers']} LSTM layers")
+    print(f"model {args.model}: kind {config['kind']}, {network}; batch {batch.poses.shape[1]} x "
+          f"T {steps}; torch {torch.__version__} float64")
     failures = sum(not row[-1] for row in compare(records, references, print_table=True))
     if failures:
         print(f"torch_reference: {failures} quantities disagree with PyTorch")

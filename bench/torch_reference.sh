@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The PyTorch cross-check of a model and the speed baseline of the JL2P model, in one run:
 #   1. jl2p_model_reference_dump + torch_reference.py check: jl2p (double and float) against
-#      PyTorch float64 on one batch of MODEL, of either kind (JL2P or sequence; default: the
-#      shipped model, else a fresh hidden-192 / embedding-128 JL2P model), with the planted
-#      bugs of --sensitivity; exits non-zero on disagreement.
+#      PyTorch float64 on one batch of MODEL, of any kind (JL2P, sequence, or plan: its parser
+#      and decoder; default: the shipped JL2P model, else a fresh hidden-192 / embedding-128
+#      JL2P model), with the planted bugs of --sensitivity; exits non-zero on disagreement.
 #   2. PyTorch speed (torch_reference.py speed), then jl2p's Google Benchmark
 #      (jl2p_bench_model: BM_TrainingStep at 2 threads, BM_Generate, BM_GenerateShippedConfig),
 #      then the side-by-side table with the ratios. JL2P only, whatever MODEL's kind: these
@@ -14,7 +14,7 @@
 # Usage: bench/torch_reference.sh [--build DIR] [--model FILE] [--check-only]
 #   --build DIR   build tree with jl2p_bench_model and jl2p_model_reference_dump
 #                 (default: build-torch, else build, next to this script's repository)
-#   --model FILE  the model file to cross-check, JL2P or sequence
+#   --model FILE  the model file to cross-check, JL2P, sequence or plan
 #   --check-only  stop after the cross-check (step 1)
 set -euo pipefail
 unset OPENBLAS_CORETYPE OPENBLAS_L2_SIZE OPENBLAS_NUM_THREADS OMP_NUM_THREADS

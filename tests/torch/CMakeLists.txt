@@ -1,5 +1,5 @@
-# The PyTorch cross-check (bench/torch_reference.py) on a tiny fresh model of each kind (JL2P
-# and sequence).
+# The PyTorch cross-check (bench/torch_reference.py) on a tiny fresh model of each kind (JL2P,
+# sequence and plan: about 15 s on 2 cores).
 # Skipped (exit 77) when Debian's /usr/bin/python3 cannot import torch (python3-torch).
 # jl2p_model_reference_dump is built with the benchmarks (bench/CMakeLists.txt).
 if(JL2P_BUILD_BENCHMARKS)
