@@ -1,5 +1,6 @@
 #include "jl2p/model/command_parser.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -16,6 +17,31 @@ template <typename Scalar>
 void softmax(const Eigen::Ref<const Vector<Scalar>>& logits, Eigen::Ref<Vector<Scalar>> out) {
   out = (logits.array() - logits.maxCoeff()).exp();
   out /= out.sum();
+}
+
+// A pointer's distribution over [none, word 0, ..., word n-1] (n = e.cols()): the softmax of
+// the none logit and the scores e_t . query of the words that are numbers (`values` not NaN);
+// 0 for the other words.
+template <typename Scalar>
+Vector<Scalar> pointer_distribution(const Matrix<Scalar>& e, const std::vector<double>& values,
+                                    const Eigen::Ref<const Vector<Scalar>>& query,
+                                    Scalar none_logit) {
+  const Index n = e.cols();
+  Vector<Scalar> scores = Vector<Scalar>::Zero(n + 1);
+  scores(0) = none_logit;
+  Scalar top = none_logit;
+  for (Index t = 0; t < n; ++t) {
+    if (std::isnan(values[static_cast<std::size_t>(t)])) continue;
+    scores(t + 1) = e.col(t).dot(query);
+    top = std::max(top, scores(t + 1));
+  }
+  Vector<Scalar> p = Vector<Scalar>::Zero(n + 1);
+  p(0) = std::exp(scores(0) - top);
+  for (Index t = 0; t < n; ++t) {
+    if (!std::isnan(values[static_cast<std::size_t>(t)])) p(t + 1) = std::exp(scores(t + 1) - top);
+  }
+  p /= p.sum();
+  return p;
 }
 
 }  // namespace
@@ -167,32 +193,18 @@ Scalar CommandParser::loss(const ParameterBuffer<Scalar>& params,
       }
       if (target.classes[0] == kNoClause) continue;  // no clause: no numbers to point at
       for (int pointer = 0; pointer < 2; ++pointer) {
-        // Scores over [none, word 0, ..., word n-1]; words that are no number are left out.
         const auto query = w.pointer_queries.col(column).segment(pointer * D, D);
-        Vector<Scalar> scores(n + 1);
-        scores(0) = w.none_logits(pointer, column);
-        Vector<Scalar> mask = Vector<Scalar>::Zero(n + 1);
-        mask(0) = 1;
-        for (Index t = 0; t < n; ++t) {
-          const bool number = !std::isnan(values[static_cast<std::size_t>(t)]);
-          mask(t + 1) = number ? 1 : 0;
-          scores(t + 1) = number ? e.col(t).dot(query) : Scalar(0);
-        }
-        Scalar top = -std::numeric_limits<Scalar>::infinity();
-        for (Index j = 0; j <= n; ++j) {
-          if (mask(j) > 0) top = std::max(top, scores(j));
-        }
-        Vector<Scalar> p = Vector<Scalar>::Zero(n + 1);
-        for (Index j = 0; j <= n; ++j) {
-          if (mask(j) > 0) p(j) = std::exp(scores(j) - top);
-        }
-        p /= p.sum();
+        const Vector<Scalar> p =
+            pointer_distribution<Scalar>(e, values, query, w.none_logits(pointer, column));
+        const auto is_number = [&](Index t) {
+          return !std::isnan(values[static_cast<std::size_t>(t)]);
+        };
         // The right answers: the stated value's positions, or none.
         Vector<Scalar> right = Vector<Scalar>::Zero(n + 1);
         const auto& positions = target.positions[static_cast<std::size_t>(pointer)];
         if (positions.empty()) right(0) = 1;
         for (const int position : positions) {
-          if (position < 0 || position >= n || mask(position + 1) == 0)
+          if (position < 0 || position >= n || !is_number(position))
             throw InputError("parser target", "a pointer to a word that is no number");
           right(position + 1) = 1;
         }
@@ -204,7 +216,7 @@ Scalar CommandParser::loss(const ParameterBuffer<Scalar>& params,
         d_none(pointer, column) = d_scores(0);
         auto d_query = d_pointer.col(column).segment(pointer * D, D);
         for (Index t = 0; t < n; ++t) {
-          if (mask(t + 1) == 0) continue;
+          if (!is_number(t)) continue;
           d_query += d_scores(t + 1) * e.col(t);
           de.col(t) += d_scores(t + 1) * query;
         }
@@ -291,17 +303,9 @@ std::vector<ParserOutput> CommandParser::predict(const ParameterBuffer<Scalar>& 
       }
       for (int pointer = 0; pointer < 2; ++pointer) {
         const auto query = w.pointer_queries.col(column).segment(pointer * D, D);
-        std::vector<double> scores = {static_cast<double>(w.none_logits(pointer, column))};
-        for (Index t = 0; t < e.cols(); ++t) {
-          scores.push_back(std::isnan(values[static_cast<std::size_t>(t)])
-                               ? -std::numeric_limits<double>::infinity()
-                               : static_cast<double>(e.col(t).dot(query)));
-        }
-        double top = -std::numeric_limits<double>::infinity();
-        for (const double s : scores) top = std::max(top, s);
-        double sum = 0;
-        for (double& s : scores) sum += (s = std::exp(s - top));
-        for (double& s : scores) s /= sum;
+        const Vector<Scalar> p =
+            pointer_distribution<Scalar>(e, values, query, w.none_logits(pointer, column));
+        const std::vector<double> scores(p.data(), p.data() + p.size());
         out.none_probability[static_cast<std::size_t>(pointer)] = scores[0];
         out.word_probabilities[static_cast<std::size_t>(pointer)].assign(scores.begin() + 1,
                                                                          scores.end());
