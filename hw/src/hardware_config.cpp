@@ -612,4 +612,11 @@ HardwareConfig load_hardware_for_robot(const std::filesystem::path& path,
   return config;
 }
 
+std::vector<RobotJointLimits> joint_limits(const HardwareConfig& config) {
+  std::vector<RobotJointLimits> out;
+  for (std::size_t j = 0; j < config.joint_names.size(); ++j)
+    out.push_back({config.joint_names[j], config.limits[j]});
+  return out;
+}
+
 }  // namespace jl2p::hw

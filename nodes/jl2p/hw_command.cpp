@@ -53,6 +53,23 @@ hw::HardwareConfig load_config(const HwArgs& args) {
   return hw::load_hardware_for_robot(args.hardware, limits, robot.name());
 }
 
+// A trajectory exported with the virtual joints of the robot's moving base (base_x, ...: what
+// `jl2p retarget` writes for a walking robot), which no hardware joint drives: played without
+// them, with one warning.
+JointTrajectory without_virtual_base_joints(const JointTrajectory& trajectory, const HwArgs& args) {
+  if (args.robot.empty()) return trajectory;
+  const RobotModel moving = load_robot_model_or_name(args.robot, "--robot", BaseJoints::kIncluded);
+  const RobotModel fixed = load_robot_model_or_name(args.robot, "--robot");
+  std::vector<std::string> kept, dropped;
+  for (const std::string& name : trajectory.joint_names)
+    (moving.find_dof(name) && !fixed.find_dof(name) ? dropped : kept).push_back(name);
+  if (dropped.empty()) return trajectory;
+  log_warn(args.trajectory, ": playing it without ", join(dropped),
+           ", the virtual joints of the moving base of robot '", fixed.name(),
+           "', which no hardware joint drives");
+  return trajectory.select_joints(kept, args.trajectory);
+}
+
 void run_check(const HwArgs& args) {
   const hw::HardwareConfig config = load_config(args);
   const hw::HardwareCheck check = hw::check_hardware(config, args.dry_run);
@@ -83,7 +100,8 @@ void run_run(const HwArgs& args) {
   config.executor.allow_limiting = config.executor.allow_limiting || args.allow_limiting;
   if (!args.log.empty())
     check_output_file(args.log, args.force ? Overwrite::kReplace : Overwrite::kRefuse);
-  const JointTrajectory trajectory = read_trajectory_file(args.trajectory);
+  const JointTrajectory trajectory =
+      without_virtual_base_joints(read_trajectory_file(args.trajectory), args);
   // Streamed as the motion plays: the record of a fault, a stop or a crash too.
   std::optional<hw::ExecutionLogFile> log_file;
   if (!args.log.empty())

@@ -1,6 +1,8 @@
-// `jl2p retarget MOTION --robot R --out TRAJ`: a human motion (motion_input.hpp) to a robot
-// joint trajectory (.csv, .json) within the robot's limits, plus optionally the LAFAN1-style
-// layout for floating-base humanoids. The logic lives in jl2p_retarget.
+// `jl2p retarget MOTION --robot R --out TRAJ [--hardware HW.yaml]`: a human motion
+// (motion_input.hpp) to a robot joint trajectory (.csv, .json) within the robot's limits, or
+// within the tighter of those and a hardware config's, plus optionally the LAFAN1-style layout
+// for floating-base humanoids. The logic lives in jl2p_retarget.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +12,7 @@
 
 #include "command_registry.hpp"
 #include "interrupt.hpp"
+#include "jl2p/hw/hardware_config.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/lafan_export.hpp"
 #include "jl2p/retarget/retarget.hpp"
@@ -21,6 +24,7 @@
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
+#include "jl2p/util/text.hpp"
 #include "motion_input.hpp"
 #include "option_checks.hpp"
 
@@ -30,6 +34,7 @@ namespace {
 struct RetargetArgs {
   std::string motion;
   std::string robot;
+  std::string hardware;  // a hardware config: plan within its limits too
   std::string out;
   std::string lafan;
   double lafan_fps = kLafanFps;
@@ -37,13 +42,16 @@ struct RetargetArgs {
   std::optional<double> rate_hz;    // Hz; the motion's frame rate when not given
   bool degrees = false;
   bool positions_only = false;
+  bool driven_only = false;  // leave out the virtual joints of a moving base (on with --hardware)
   std::string time_scaling = "auto";
   MotionInputArgs input;
   bool force = false;
 };
 
-void print_report(const Mapping& mapping, const RetargetResult& r, const RetargetArgs& args) {
+void print_report(const Mapping& mapping, const RetargetResult& r, const RetargetArgs& args,
+                  const std::string& limits) {
   const JointTrajectory& t = r.trajectory;
+  std::cout << limits << "\n";
   std::cout << std::fixed << std::setprecision(1);
   std::cout << "robot " << mapping.ik_model->name() << ": " << t.joint_count() << " joints, "
             << t.step_count() << " steps, " << t.duration_s() << " s from the "
@@ -62,7 +70,26 @@ void print_report(const Mapping& mapping, const RetargetResult& r, const Retarge
 void run_retarget(const RetargetArgs& args) {
   check_trajectory_file_type(args.out);
   check_distinct_outputs({{"--out", args.out}, {"--lafan", args.lafan}});
-  const Mapping mapping = load_mapping(resolve_robot_mapping(args.robot, "--robot"));
+  Mapping mapping = load_mapping(resolve_robot_mapping(args.robot, "--robot"));
+  std::string limits = limits_used_text(*mapping.ik_model, *mapping.ik_model, "");
+  std::optional<double> hardware_rate_hz;
+  if (!args.hardware.empty()) {
+    const hw::HardwareConfig hardware = hw::load_hardware_for_robot(
+        args.hardware, robot_joint_limits(*mapping.robot), mapping.robot->name());
+    // The file is for this hardware: every joint it moves needs a servo.
+    for (const std::string& joint : mapping.robot->dof_names()) {
+      if (std::find(hardware.joint_names.begin(), hardware.joint_names.end(), joint) ==
+          hardware.joint_names.end()) {
+        throw InputError(args.hardware, "joint '" + joint + "' of robot '" + mapping.robot->name() +
+                                            "' has no entry under joints: the trajectory "
+                                            "would move it with nothing to drive it");
+      }
+    }
+    const std::shared_ptr<const RobotModel> as_loaded = mapping.ik_model;
+    mapping = with_tighter_limits(std::move(mapping), hw::joint_limits(hardware), args.hardware);
+    limits = limits_used_text(*as_loaded, *mapping.ik_model, args.hardware);
+    hardware_rate_hz = hardware.executor.rate_hz;
+  }
   if (!args.lafan.empty() && mapping.base != BaseMotion::kFloating) {
     throw InputError("--lafan", "the LAFAN layout needs a floating-base humanoid; robot '" +
                                     mapping.ik_model->name() + "' has a " +
@@ -76,7 +103,8 @@ void run_retarget(const RetargetArgs& args) {
     if (!path.empty()) check_output_file(path, overwrite);
   }
   RetargetOptions options;
-  options.rate_hz = args.rate_hz.value_or(0.0);
+  // With --hardware, at its control rate unless asked otherwise: it then plays the steps exactly.
+  options.rate_hz = args.rate_hz.value_or(hardware_rate_hz.value_or(0.0));
   options.time_scaling = parse_time_scaling_mode(args.time_scaling, "--time-scaling");
   if (args.start_pose != "rest") options.start_pose = load_start_pose(args.start_pose, mapping);
   std::cout << "retargeting " << motion.frame_count() << " frames at " << motion.fps() << " Hz to "
@@ -103,8 +131,24 @@ void run_retarget(const RetargetArgs& args) {
                                          : TrajectoryFileOptions{.angle_unit = unit};
   if (!args.lafan.empty())
     write_lafan_file(args.lafan, result.ik.trajectory, args.lafan_fps, overwrite);
-  write_trajectory_file(args.out, result.trajectory, file, overwrite);
-  print_report(mapping, result, args);
+  // The robot's own joints only: what a controller drives (a moving base's virtual joints,
+  // base_x, ..., are where the robot walks to, which no servo does).
+  const std::vector<std::string> own = mapping.robot->dof_names();
+  const bool driven_only = (args.driven_only || !args.hardware.empty()) &&
+                           own.size() < result.trajectory.joint_names.size();
+  write_trajectory_file(
+      args.out, driven_only ? result.trajectory.select_joints(own, args.out) : result.trajectory,
+      file, overwrite);
+  print_report(mapping, result, args, limits);
+  if (driven_only) {
+    std::vector<std::string> left_out;
+    for (const std::string& name : result.trajectory.joint_names) {
+      if (std::find(own.begin(), own.end(), name) == own.end()) left_out.push_back(name);
+    }
+    std::cout << "left out of " << args.out << ": " << join(left_out)
+              << " (the virtual joints of the moving base; "
+              << (args.hardware.empty() ? "--driven-only" : "--hardware") << ")\n";
+  }
 }
 
 }  // namespace
@@ -120,11 +164,19 @@ void register_retarget_command(CommandRegistry& registry) {
   app.add_option("--robot", args->robot,
                  "Robot name (config/robots/NAME_mapping.yaml) or a mapping .yaml file")
       ->required();
+  app.add_option("--hardware", args->hardware,
+                 "Hardware config (config/hardware/*.yaml): plan within the tighter of its limits "
+                 "and the robot's, at its control rate unless --rate; every movable joint of the "
+                 "robot needs an entry in it");
   app.add_option("--out", args->out, "Output trajectory: .csv or .json")->required();
   app.add_option("--rate", args->rate_hz,
-                 "Output rate in Hz, 1 to 2000 (default: the motion's frame rate)")
+                 "Output rate in Hz, 1 to 2000 (default: the hardware's control rate with "
+                 "--hardware, else the motion's frame rate)")
       ->check(number_in(1.0, kMaxRateHz, "Hz"));
   app.add_flag("--degrees", args->degrees, "Write revolute joints in degrees (default radians)");
+  app.add_flag("--driven-only", args->driven_only,
+               "Leave the virtual joints of a moving base (base_x, ...) out of --out, as "
+               "--hardware does (--lafan keeps them)");
   app.add_flag("--positions-only", args->positions_only,
                "Write positions only (default: positions, velocities and accelerations)");
   app.add_option("--lafan", args->lafan,

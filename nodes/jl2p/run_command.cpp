@@ -278,6 +278,7 @@ void run_run(RunArgs args, const CLI::App& app) {
   settings.time_scaling = parse_time_scaling_mode(args.time_scaling, "--time-scaling");
   settings.play_refused = args.force_command;
   run::RunSession session(settings);
+  std::cout << session.limits_text() << "\n";
   log_debug("robot ", session.mapping().robot->name(), " on ", session.backend(),
             args.dry_run ? " (dry run)" : "", args.no_execute ? " (not executing)" : "");
 

@@ -324,6 +324,13 @@ Mapping load_mapping(const std::filesystem::path& path) {
   return parse_mapping_yaml(read_file(path), path.string(), path.parent_path());
 }
 
+Mapping with_tighter_limits(Mapping mapping, std::span<const RobotJointLimits> limits,
+                            const std::string& where) {
+  mapping.ik_model =
+      std::make_shared<const RobotModel>(mapping.ik_model->with_tighter_limits(limits, where));
+  return mapping;
+}
+
 HumanFrames human_in_robot_frame(const Motion& motion) {
   HumanFrames out(static_cast<std::size_t>(motion.frame_count()));
   for (int f = 0; f < motion.frame_count(); ++f) {

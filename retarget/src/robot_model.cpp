@@ -6,6 +6,7 @@
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 
@@ -252,6 +253,72 @@ std::vector<JointLimits> RobotModel::dof_limits() const {
   std::vector<JointLimits> out;
   for (int j : dof_joints_) out.push_back(joints_[static_cast<std::size_t>(j)].limits);
   return out;
+}
+
+RobotModel RobotModel::with_tighter_limits(std::span<const RobotJointLimits> limits,
+                                           const std::string& where) const {
+  RobotModel copy = *this;
+  for (const RobotJointLimits& given : limits) {
+    const std::optional<int> dof = find_dof(given.name);
+    if (!dof) {
+      throw InputError(where, "joint '" + given.name + "' is not a movable joint of robot '" +
+                                  name_ + "' (" + join(dof_names()) + ")");
+    }
+    RobotJoint& joint =
+        copy.joints_[static_cast<std::size_t>(dof_joints_[static_cast<std::size_t>(*dof)])];
+    JointLimits& l = joint.limits;
+    const JointLimits& g = given.limits;
+    const std::string what = "joint '" + given.name + "': ";
+    if (g.lower > l.upper || g.upper < l.lower) {
+      throw InputError(where, what + "its range [" + format_number(g.lower) + ", " +
+                                  format_number(g.upper) + "] and the robot model's [" +
+                                  format_number(l.lower) + ", " + format_number(l.upper) +
+                                  "] do not overlap");
+    }
+    l.lower = std::max(l.lower, g.lower);
+    l.upper = std::min(l.upper, g.upper);
+    l.velocity = std::min(l.velocity, g.velocity);
+    l.acceleration = std::min(l.acceleration, g.acceleration);
+    if (!l.contains(joint.rest)) {
+      throw InputError(where, what + "the robot's rest position " + format_number(joint.rest) +
+                                  " is outside the range [" + format_number(l.lower) + ", " +
+                                  format_number(l.upper) +
+                                  "] (the tighter of the robot model's and these limits)");
+    }
+  }
+  return copy;
+}
+
+std::vector<std::string> tightened_limits(const RobotModel& before, const RobotModel& after) {
+  std::vector<std::string> out;
+  const std::vector<std::string> names = before.dof_names();
+  const std::vector<JointLimits> was = before.dof_limits();
+  const std::vector<JointLimits> now = after.dof_limits();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::vector<std::string> fields;
+    const auto field = [&](const char* what, double a, double b) {
+      if (a != b)
+        fields.push_back(std::string(what) + " " + format_number(b) + " (robot " +
+                         format_number(a) + ")");
+    };
+    field("lower", was[i].lower, now[i].lower);
+    field("upper", was[i].upper, now[i].upper);
+    field("velocity", was[i].velocity, now[i].velocity);
+    field("acceleration", was[i].acceleration, now[i].acceleration);
+    if (!fields.empty()) out.push_back(names[i] + ": " + join(fields));
+  }
+  return out;
+}
+
+std::string limits_used_text(const RobotModel& before, const RobotModel& after,
+                             const std::string& hardware) {
+  const std::string robot = "the robot model's (" + before.name() + ")";
+  if (hardware.empty()) return "limits: " + robot;
+  const std::vector<std::string> tightened = tightened_limits(before, after);
+  std::string text = "limits: the tighter of " + robot + " and " + hardware + "'s";
+  if (tightened.empty()) return text + " (the robot's on every joint)";
+  return text + " (tighter on " + std::to_string(tightened.size()) + " of " +
+         std::to_string(before.dof_count()) + " joints: " + join(tightened, "; ") + ")";
 }
 
 std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model) {

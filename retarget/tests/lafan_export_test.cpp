@@ -73,10 +73,10 @@ std::vector<std::string> lines_of(const std::filesystem::path& path) {
 
 TEST(LafanExport, FilesAreWrittenAt30FpsUnlessAskedOtherwise) {
   testing::TempDir dir;
-  // 50 Hz knots, 1 s: resampled to 30 fps (the B-spline lasts one knot period longer).
+  // 50 Hz knots, 1 s: resampled to 30 fps (the B-spline lasts two knot periods longer).
   write_lafan_file(dir / "a.csv", knee_bend(50), kLafanFps, Overwrite::kRefuse);
   const auto rows = lines_of(dir / "a.csv");
-  EXPECT_NEAR(static_cast<double>(rows.size()), 1.02 * 30 + 1, 1.0);
+  EXPECT_NEAR(static_cast<double>(rows.size()), 1.04 * 30 + 1, 1.0);
   EXPECT_EQ(rows.front().substr(0, 9), "0,0,0.9,0");
   // Knots at the asked rate are written as they are, one row each.
   write_lafan_file(dir / "b.csv", knee_bend(30), 30, Overwrite::kRefuse);

@@ -141,6 +141,47 @@ std::string replace(std::string text, const std::string& from, const std::string
   return text.replace(at, from.size(), to);
 }
 
+// A hardware config's limits tighten the model field by field (never loosen it); what changed is
+// reported per joint; a joint it does not have, ranges that do not overlap and a rest position
+// left outside are errors naming the file and the joint.
+TEST(RobotModel, TighterLimitsTightenFieldByFieldAndRefuseWhatCannotHold) {
+  const RobotModel arm = parse_robot_yaml(testing::kArmYaml, "arm.yaml");
+  const auto limits_of = [](const RobotModel& m, const char* joint) {
+    return m.dof_limits()[static_cast<std::size_t>(m.find_dof(joint).value())];
+  };
+  JointLimits shoulder{-1.0, 4.0, 1.0, 50.0};  // lower, upper, velocity, acceleration
+  const RobotJointLimits given[] = {{"shoulder", shoulder}, {"slide", {-1.0, 1.0, 9.0, 0.5}}};
+  const RobotModel tight = arm.with_tighter_limits(given, "hw.yaml");
+  const JointLimits s = limits_of(tight, "shoulder");
+  EXPECT_EQ(s.lower, -1.0);
+  EXPECT_EQ(s.upper, 1.5);  // the model's
+  EXPECT_EQ(s.velocity, 1.0);
+  EXPECT_EQ(s.acceleration, 10.0);  // the model's
+  EXPECT_EQ(limits_of(tight, "slide").acceleration, 0.5);
+  EXPECT_EQ(limits_of(tight, "yaw").velocity, limits_of(arm, "yaw").velocity);
+  EXPECT_EQ(limits_of(arm, "shoulder").lower, -1.5);  // the original is untouched
+  EXPECT_THAT(tightened_limits(arm, tight),
+              ::testing::ElementsAre("shoulder: lower -1 (robot -1.5), velocity 1 (robot 2)",
+                                     "slide: acceleration 0.5 (robot 1)"));
+  EXPECT_EQ(limits_used_text(arm, tight, "hw.yaml"),
+            "limits: the tighter of the robot model's (test_arm) and hw.yaml's (tighter on 2 of "
+            "4 joints: shoulder: lower -1 (robot -1.5), velocity 1 (robot 2); slide: "
+            "acceleration 0.5 (robot 1))");
+  EXPECT_EQ(limits_used_text(arm, arm, ""), "limits: the robot model's (test_arm)");
+
+  const auto error = [&](const RobotJointLimits& one) {
+    return testing::input_error_of([&] { arm.with_tighter_limits({&one, 1}, "hw.yaml"); });
+  };
+  EXPECT_THAT(error({"mount", shoulder}),
+              HasSubstr("hw.yaml: joint 'mount' is not a movable joint of robot 'test_arm'"));
+  EXPECT_EQ(error({"shoulder", {2.0, 3.0, 1.0, 1.0}}),
+            "hw.yaml: joint 'shoulder': its range [2, 3] and the robot model's [-1.5, 1.5] do "
+            "not overlap");
+  EXPECT_THAT(error({"shoulder", {-1.0, 0.2, 1.0, 1.0}}),
+              HasSubstr("hw.yaml: joint 'shoulder': the robot's rest position 0.5 is outside the "
+                        "range [-1, 0.2]"));
+}
+
 TEST(RobotModel, BadYamlNamesTheFileAndElement) {
   EXPECT_EQ(yaml_error(testing::kArmYaml), "");
   EXPECT_EQ(

@@ -49,6 +49,14 @@ RunSession::RunSession(RunSettings settings)
     : settings_(checked(std::move(settings))),
       mapping_(load_mapping(resolve_robot_mapping(settings_.robot, "robot"))),
       hardware_(hardware_config_for(settings_, mapping_), settings_.dry_run) {
+  // Plan within the hardware's limits (the tighter of the file's and the robot's), so that
+  // what is retargeted plays as planned.
+  const hw::HardwareConfig& hardware = hardware_.config();
+  const std::shared_ptr<const RobotModel> as_loaded = mapping_.ik_model;
+  const std::string file = settings_.hardware.string();
+  mapping_ = with_tighter_limits(std::move(mapping_), hw::joint_limits(hardware),
+                                 file.empty() ? hardware.source : file);
+  limits_text_ = limits_used_text(*as_loaded, *mapping_.ik_model, file);
   // The joint names, looked up once: the robot's degrees of freedom and the hardware's joints.
   const std::vector<std::string> dofs = mapping_.ik_model->dof_names();
   for (std::size_t i = 0; i < dofs.size(); ++i) robot_dof_.emplace(dofs[i], i);

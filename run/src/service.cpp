@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "jl2p/run/pipeline.hpp"
+#include "jl2p/util/log.hpp"
 
 namespace jl2p::run {
 namespace {
@@ -58,6 +59,7 @@ RunService::RunService(const RunServiceSettings& s) {
   settings.dry_run = s.dry_run;
   settings.time_scaling = parse_time_scaling_mode(s.time_scaling, "time_scaling");
   session_ = std::make_unique<RunSession>(std::move(settings));
+  log_info(session_->limits_text());
 }
 
 RunService::~RunService() = default;

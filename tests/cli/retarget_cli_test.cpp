@@ -6,6 +6,7 @@
 #include <csignal>
 #include <optional>
 #include <sstream>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "jl2p/testing/process.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/read_file.hpp"
 #include "limit_check.hpp"
 
@@ -65,6 +67,103 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
   EXPECT_EQ(Eigen::VectorXd(t.positions.row(0).transpose()), m.ik_model->rest_pose());
 }
 
+// With --hardware the trajectory is planned within the tighter of the robot's and the file's
+// limits, at the file's control rate, and the report says which limits those were. The same
+// motion retargeted within the robot's limits alone breaks the file's: the test can fail.
+TEST_F(RetargetCli, PlansWithinAHardwareConfigsTighterLimitsAtItsRate) {
+  write_file_atomically(dir_ / "hw.yaml", Overwrite::kRefuse, [](std::ostream& o) {
+    o << "backend: sim\nexecutor: {rate_hz: 50}\njoints:\n"
+         "  - {name: r_shoulder_pitch, limits: {velocity: 1.0, acceleration: 4.0}}\n"
+         "  - {name: r_elbow, limits: {lower: -1.2}}\n";
+  });
+  const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof",
+                           "--hardware", path("hw.yaml"), "--out", path("traj.csv")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("limits: the tighter of the robot model's (upper_body_11dof) and " +
+                               path("hw.yaml") +
+                               "'s (tighter on 2 of 11 joints: r_shoulder_pitch: velocity 1 "
+                               "(robot 3), acceleration 4 (robot 15); r_elbow: lower -1.2 "
+                               "(robot -2.3))"));
+  const Mapping m = load_mapping(resolve_robot_mapping("upper_body_11dof", "test"));
+  std::vector<JointLimits> tighter = m.ik_model->dof_limits();
+  const auto at = [&](const char* joint) {
+    return static_cast<std::size_t>(m.ik_model->find_dof(joint).value());
+  };
+  tighter[at("r_shoulder_pitch")].velocity = 1.0;
+  tighter[at("r_shoulder_pitch")].acceleration = 4.0;
+  tighter[at("r_elbow")].lower = -1.2;
+  const JointTrajectory t = read_trajectory_file(path("traj.csv"));
+  EXPECT_NEAR(t.times_s[1], 0.02, 1e-12);  // the file's 50 Hz
+  EXPECT_TRUE(testing::within_limits(t, tighter));
+
+  const auto robot_only = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof",
+                                    "--rate", "50", "--out", path("robot.csv")});
+  ASSERT_EQ(robot_only.exit_code, 0) << robot_only.err;
+  EXPECT_THAT(robot_only.out, HasSubstr("limits: the robot model's (upper_body_11dof)\n"));
+  EXPECT_FALSE(testing::within_limits(read_trajectory_file(path("robot.csv")), tighter));
+}
+
+// A walking humanoid's file holds its moving base's virtual joints: `hw run --robot` plays it
+// without them, with one warning; --driven-only leaves them out of the file.
+TEST_F(RetargetCli, AnExportedHumanoidFilePlaysBackAndDrivenOnlyLeavesTheBaseOut) {
+  const auto full = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
+                              path("full.csv"), "--rate", "200"});
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const JointTrajectory with_base = read_trajectory_file(path("full.csv"));
+  ASSERT_EQ(with_base.joint_count(), 26);  // 20 joints and 6 of the floating base
+  const auto played = run_jl2p(
+      {"hw", "run", "--robot", "humanoid_20dof", "--trajectory", path("full.csv"), "--dry-run"});
+  EXPECT_EQ(played.exit_code, 0) << played.err;
+  EXPECT_THAT(played.out, HasSubstr("outcome: completed"));
+  EXPECT_THAT(played.err,
+              HasSubstr(path("full.csv") + ": playing it without base_x, base_y, base_z, base_yaw, "
+                                           "base_pitch, base_roll, the virtual joints of the "
+                                           "moving base of robot 'humanoid_20dof'"));
+  EXPECT_EQ(std::count(played.err.begin(), played.err.end(), '\n'), 1) << played.err;
+
+  const auto driven = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
+                                path("driven.csv"), "--rate", "200", "--driven-only"});
+  ASSERT_EQ(driven.exit_code, 0) << driven.err;
+  EXPECT_THAT(driven.out, HasSubstr("left out of " + path("driven.csv") +
+                                    ": base_x, base_y, base_z, base_yaw, base_pitch, base_roll"));
+  const JointTrajectory own = read_trajectory_file(path("driven.csv"));
+  EXPECT_EQ(own.joint_count(), 20);
+  EXPECT_EQ(own.positions, with_base.select_joints(own.joint_names, "test").positions);
+  const auto plays = run_jl2p(
+      {"hw", "run", "--robot", "humanoid_20dof", "--trajectory", path("driven.csv"), "--dry-run"});
+  EXPECT_EQ(plays.exit_code, 0) << plays.err;
+  EXPECT_TRUE(plays.err.empty()) << plays.err;
+}
+
+// A hardware config that leaves a joint of the robot without a servo, or whose limits exclude
+// the robot's rest pose: one error line naming the file and the joint, nothing written.
+TEST_F(RetargetCli, AHardwareConfigTheRobotCannotPlanWithinIsOneClearError) {
+  write_file_atomically(dir_ / "four_servos.yaml", Overwrite::kRefuse, [](std::ostream& o) {
+    o << "backend: feetech\nfeetech: {device: /dev/null}\njoints:\n";
+    int id = 1;
+    for (const char* joint : {"shoulder_pan", "shoulder_lift", "elbow_flex", "wrist_flex"})
+      o << "  - {name: " << joint << ", id: " << id++ << "}\n";
+  });
+  write_file_atomically(dir_ / "no_rest.yaml", Overwrite::kRefuse, [](std::ostream& o) {
+    o << "backend: sim\njoints:\n  - {name: r_elbow, limits: {lower: -1.2, upper: -0.5}}\n";
+  });
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"so100_arm", "four_servos.yaml",
+       "four_servos.yaml: joint 'wrist_roll' of robot 'so100_arm' has no entry under joints"},
+      {"upper_body_11dof", "no_rest.yaml",
+       "no_rest.yaml: joint 'r_elbow': the robot's rest position 0 is outside the range [-1.2, "
+       "-0.5]"},
+  };
+  for (const auto& [robot, file, message] : cases) {
+    const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", robot, "--hardware",
+                             path(file), "--out", path("o.csv")});
+    EXPECT_EQ(r.exit_code, 2) << file << r.out;
+    EXPECT_TRUE(is_one_error_line(r)) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(message));
+    EXPECT_FALSE(std::filesystem::exists(path("o.csv")));
+  }
+}
+
 // Ctrl-C during a long retarget stops it at once: exit 130, nothing written, no temporary file.
 TEST_F(RetargetCli, CtrlCStopsALongRetargetAndWritesNothing) {
   write_motion_file(dir_ / "long.csv", testing::arm_wave(3600.0),
@@ -99,7 +198,7 @@ TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
   EXPECT_THAT(r.out, HasSubstr("walk_lafan.csv (LAFAN1 layout at 30 fps)"));
   ASSERT_NEAR(t.times_s[1], 1.0 / 30, 1e-12);
   EXPECT_EQ(rows, t.step_count());
-  // Another rate resamples within the limits (the B-spline lasts one step longer).
+  // Another rate resamples within the limits (the B-spline lasts two steps longer).
   const auto other = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
                                path("walk2.json"), "--lafan", path("walk_lafan2.csv"),
                                "--lafan-fps", "12.5", "--positions-only"});
@@ -108,7 +207,7 @@ TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
   std::istringstream lafan2(read_file(path("walk_lafan2.csv")));
   rows = 0;
   while (std::getline(lafan2, line)) ++rows;
-  EXPECT_NEAR(rows, (t.duration_s() + 1.0 / 30) * 12.5 + 1, 1.5);
+  EXPECT_NEAR(rows, (t.duration_s() + 2.0 / 30) * 12.5 + 1, 1.5);
   EXPECT_EQ(read_trajectory_file(path("walk2.json")).velocities.size(), 0);  // positions only
   EXPECT_EQ(run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
                       path("walk3.json"), "--lafan", path("walk_lafan3.csv"), "--lafan-fps", "0"})

@@ -67,6 +67,19 @@ class RunCli : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   }
+  // A procedural wave of the right hand (`count` waves; 0: as many as the animator draws) at
+  // 12.5 Hz, written as a motion file.
+  void write_right_wave(const std::string& name, unsigned seed, int count) const {
+    std::mt19937_64 rng(seed);
+    Clause wave;
+    wave.action = Action::kWave;
+    wave.side = Side::kRight;
+    wave.count = count;
+    Meaning meaning;
+    meaning.clauses = {wave};
+    write_motion_file(path(name), animate(meaning, make_body(1700, rng), 12.5, rng).motion,
+                      Overwrite::kRefuse);
+  }
   // The robot model's limits by joint name.
   static JointLimits limits_of(const std::string& joint) {
     static const RobotModel robot =
@@ -170,20 +183,29 @@ TEST_F(RunCli, RefusesATrajectoryBeyondTheLimitsOrPlaysItLimited) {
 }
 
 TEST_F(RunCli, RetargetsAMotionFileWithinTheRobotsLimits) {
-  std::mt19937_64 rng(3);
-  Meaning meaning;
-  Clause wave;
-  wave.action = Action::kWave;
-  wave.side = Side::kRight;
-  meaning.clauses = {wave};
-  write_motion_file(path("idle.csv"), animate(meaning, make_body(1700, rng), 12.5, rng).motion,
-                    Overwrite::kRefuse);
+  write_right_wave("idle.csv", 3, 0);
   const auto r =
       run_jl2p(run_args({"--motion", path("idle.csv"), "--dry-run", "--csv", path("traj.csv")}));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_THAT(r.out, HasSubstr("wrote " + path("traj.csv")));
   EXPECT_THAT(r.out, HasSubstr("completed"));
   expect_within_limits(path("traj.csv"));
+}
+
+// The shipped SO-100 Feetech config (tighter than the robot model in velocity and acceleration)
+// plays what was planned for it: planned within its limits, nothing limited, nothing refused.
+// Planned within the robot model's limits alone, the same wave was refused (wrist_flex needed an
+// acceleration of 15.3 against the servos' 15).
+TEST_F(RunCli, PlansWithinTheHardwareConfigsLimitsSoNothingIsLimited) {
+  write_right_wave("wave.csv", 5, 3);
+  const auto r = run_jl2p({"run", "--robot", "so100_arm", "--hardware",
+                           std::string(JL2P_HARDWARE_CONFIG_DIR) + "/so100_feetech.yaml",
+                           "--motion", path("wave.csv"), "--dry-run"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("limits: the tighter of the robot model's (so100_arm) and "));
+  EXPECT_THAT(r.out, HasSubstr("so100_feetech.yaml's (tighter on "));
+  EXPECT_THAT(r.out, HasSubstr("executed on sim: completed"));
+  EXPECT_THAT(r.out, HasSubstr("commands limited: 0, position-clamped: 0; faults: none"));
 }
 
 TEST_F(RunCli, TurnsASentenceIntoAnExecutedTrajectory) {

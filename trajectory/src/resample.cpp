@@ -7,7 +7,8 @@
 
 namespace jl2p {
 
-JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate_hz) {
+JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate_hz,
+                                       SplineDegree degree) {
   knots.validate("trajectory");
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
     throw InputError("rate_hz", "must be a positive number of samples per second");
@@ -45,11 +46,15 @@ JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate
                                          "within its acceleration limit");
     }
   }
-  // Control points P_{-1} = P_0, P_0..P_{n-1}, P_n = P_{n-1}; the segment between the midpoints
-  // of (P_{i-1}, P_i) and (P_i, P_{i+1}) covers times [i, i + 1] * dt, i = 0..n-1, the
-  // curve starting at P_0 (time 0) and ending at P_{n-1} (time n * dt).
-  const auto point = [&](int i) { return knots.positions.row(std::clamp(i, 0, n - 1)); };
-  const double duration = n * dt;
+  // Cubic: control points P_0 three times, P_1..P_{n-2}, P_{n-1} three times (n + 4 in all),
+  // n + 1 uniform segments of dt each; segment i (times [i, i + 1] * dt) blends control points
+  // i..i+3. Quadratic: P_0 twice, ..., P_{n-1} twice, n segments blending i..i+2. Either curve
+  // starts at P_0 at rest (time 0) and ends at P_{n-1} at rest.
+  const bool cubic = degree == SplineDegree::kCubic;
+  const int pad = cubic ? 2 : 1;
+  const auto point = [&](int i) { return knots.positions.row(std::clamp(i - pad, 0, n - 1)); };
+  const int segments = cubic ? n + 1 : n;
+  const double duration = segments * dt;
   const int samples = static_cast<int>(std::floor(duration * rate_hz + 1e-9)) + 1;
   out.positions.resize(samples, joints);
   out.velocities.resize(samples, joints);
@@ -57,13 +62,26 @@ JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate
   for (int s = 0; s < samples; ++s) {
     const double t = std::min(s / rate_hz, duration);
     out.times_s.push_back(s / rate_hz);
-    int i = std::min(static_cast<int>(std::floor(t / dt)), n - 1);
+    const int i = std::min(static_cast<int>(std::floor(t / dt)), segments - 1);
     const double u = t / dt - i;  // in [0, 1]
-    const auto a = point(i - 1), b = point(i), c = point(i + 1);
-    // Uniform quadratic B-spline basis on (a, b, c).
-    out.positions.row(s) = 0.5 * (1 - u) * (1 - u) * a + (0.5 + u * (1 - u)) * b + 0.5 * u * u * c;
-    out.velocities.row(s) = ((1 - u) * (b - a) + u * (c - b)) / dt;
-    out.accelerations.row(s) = (a - 2 * b + c) / (dt * dt);
+    const double v = 1 - u;
+    const auto a = point(i), b = point(i + 1), c = point(i + 2);
+    if (cubic) {
+      // Uniform cubic B-spline basis on (a, b, c, d); its derivative is the quadratic B-spline
+      // of the control points' differences, its second derivative the linear one of their
+      // second differences.
+      const auto d = point(i + 3);
+      out.positions.row(s) = (v * v * v * a + (3 * u * u * u - 6 * u * u + 4) * b +
+                              (-3 * u * u * u + 3 * u * u + 3 * u + 1) * c + u * u * u * d) /
+                             6.0;
+      out.velocities.row(s) =
+          (0.5 * v * v * (b - a) + (0.5 + u * v) * (c - b) + 0.5 * u * u * (d - c)) / dt;
+      out.accelerations.row(s) = (v * (a - 2 * b + c) + u * (b - 2 * c + d)) / (dt * dt);
+    } else {
+      out.positions.row(s) = 0.5 * v * v * a + (0.5 + u * v) * b + 0.5 * u * u * c;
+      out.velocities.row(s) = (v * (b - a) + u * (c - b)) / dt;
+      out.accelerations.row(s) = (a - 2 * b + c) / (dt * dt);
+    }
     // A convex combination of positions within limits is within them; clamp the rounding.
     for (Eigen::Index j = 0; j < joints && !knots.limits.empty(); ++j) {
       out.positions(s, j) = knots.limits[static_cast<std::size_t>(j)].clamp(out.positions(s, j));

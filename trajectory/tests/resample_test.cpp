@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "hermite.hpp"
 #include "jl2p/testing/input_error.hpp"
 #include "jl2p/trajectory/limit_bounds.hpp"
 #include "limit_check.hpp"
@@ -44,9 +45,13 @@ TEST(Resample, EverySampleAndEveryDifferenceStaysWithinLimits) {
   for (unsigned seed = 0; seed < 5; ++seed) {
     const JointTrajectory knots = chattering_knots(limits, 0.08, seed);
     ASSERT_TRUE(testing::within_limits(knots, limits));
-    for (const double rate : {100.0, 333.0, 10.0}) {
-      const JointTrajectory out = resample_within_limits(knots, rate);
-      EXPECT_TRUE(testing::within_limits(out, limits)) << "rate " << rate << " seed " << seed;
+    for (const auto& [rate, degree] :
+         {std::pair{100.0, SplineDegree::kCubic}, std::pair{333.0, SplineDegree::kCubic},
+          std::pair{10.0, SplineDegree::kCubic}, std::pair{100.0, SplineDegree::kQuadratic},
+          std::pair{10.0, SplineDegree::kQuadratic}}) {
+      const JointTrajectory out = resample_within_limits(knots, rate, degree);
+      EXPECT_TRUE(testing::within_limits(out, limits))
+          << "rate " << rate << " seed " << seed << " degree " << static_cast<int>(degree);
       for (Eigen::Index j = 0; j < 2; ++j) {
         const JointLimits& l = limits[static_cast<std::size_t>(j)];
         EXPECT_LE(out.velocities.col(j).cwiseAbs().maxCoeff(), l.velocity);
@@ -62,16 +67,50 @@ TEST(Resample, StartsAndEndsOnTheKnotsAndStaysClose) {
   const JointTrajectory knots = chattering_knots(limits, dt, 9);
   const JointTrajectory out = resample_within_limits(knots, 100.0);
   EXPECT_DOUBLE_EQ(out.times_s[1], 0.01);
-  EXPECT_NEAR(out.duration_s(), knots.step_count() * dt, 1e-9);  // one knot period longer
-  EXPECT_EQ(out.positions(0, 0), knots.positions(0, 0));
+  EXPECT_NEAR(out.duration_s(), (knots.step_count() + 1) * dt, 1e-9);  // two knot periods longer
+  EXPECT_NEAR(out.positions(0, 0), knots.positions(0, 0), 1e-12);
   EXPECT_NEAR(out.positions(out.step_count() - 1, 0), knots.positions(knots.step_count() - 1, 0),
               1e-12);
-  // Half a knot period late, within acceleration * dt^2 / 8 of each knot.
+  EXPECT_NEAR(out.velocities(0, 0), 0.0, 1e-12);
+  EXPECT_NEAR(out.accelerations(0, 0), 0.0, 1e-9);
+  EXPECT_NEAR(out.velocities(out.step_count() - 1, 0), 0.0, 1e-12);
+  EXPECT_NEAR(out.accelerations(out.step_count() - 1, 0), 0.0, 1e-9);
+  // One knot period late, within acceleration * dt^2 / 6 of each knot.
   for (int k = 0; k < knots.step_count(); ++k) {
-    const int s = static_cast<int>(std::lround((k + 0.5) * dt * 100.0));
-    EXPECT_NEAR(out.positions(s, 0), knots.positions(k, 0), 10.0 * dt * dt / 8.0 + 1e-12) << k;
+    const int s = static_cast<int>(std::lround((k + 1) * dt * 100.0));
+    EXPECT_NEAR(out.positions(s, 0), knots.positions(k, 0), 10.0 * dt * dt / 6.0 + 1e-12) << k;
   }
   out.validate("resampled");
+}
+
+// The curve is C2: a controller's quintic through the samples' positions, velocities and
+// accelerations redraws it exactly where the sample period divides the knot period, so it stays
+// within the velocity and acceleration limits between the samples too.
+TEST(Resample, AQuinticThroughTheSamplesStaysWithinTheLimitsBetweenThem) {
+  const std::vector<JointLimits> limits = {{-1.0, 1.0, 2.0, 10.0}};
+  const double dt = 0.08;
+  const JointTrajectory knots = chattering_knots(limits, dt, 4);
+  for (const double rate : {12.5, 50.0, 100.0, 200.0}) {
+    const JointTrajectory out = resample_within_limits(knots, rate);
+    double worst_velocity = 0.0, worst_acceleration = 0.0, worst_jump = 0.0;
+    for (int s = 0; s + 1 < out.step_count(); ++s) {
+      const Eigen::Vector3d from(out.positions(s, 0), out.velocities(s, 0),
+                                 out.accelerations(s, 0));
+      const Eigen::Vector3d to(out.positions(s + 1, 0), out.velocities(s + 1, 0),
+                               out.accelerations(s + 1, 0));
+      for (int k = 0; k <= 16; ++k) {
+        const Eigen::Vector3d q = testing::quintic_hermite(from, to, 1.0 / rate, k / 16.0);
+        worst_velocity = std::max(worst_velocity, std::abs(q[1]));
+        worst_acceleration = std::max(worst_acceleration, std::abs(q[2]));
+      }
+      worst_jump = std::max(worst_jump, std::abs(to[2] - from[2]));
+    }
+    EXPECT_LE(worst_velocity, 2.0 * (1 + 1e-9)) << rate;
+    EXPECT_LE(worst_acceleration, 10.0 * (1 + 1e-9)) << rate;
+    // Continuous acceleration: between two samples it changes by at most the change between
+    // two knots' second differences over the part of a knot period between them.
+    EXPECT_LE(worst_jump, 2.0 * 10.0 / (rate * dt) * (1 + 1e-9)) << rate;
+  }
 }
 
 TEST(Resample, RefusesUnevenTimesAndMovingEnds) {

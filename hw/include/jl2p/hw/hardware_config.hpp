@@ -53,6 +53,11 @@ struct HardwareConfig {
   std::optional<GpioConfig> gpio;
 };
 
+// The config's joints with their limits (the tighter of the file's and the robot's), named as
+// the robot's joints: what retargeting plans within (jl2p/retarget/mapping.hpp
+// with_tighter_limits).
+std::vector<RobotJointLimits> joint_limits(const HardwareConfig& config);
+
 // Reads and checks a hardware config. With `robot` non-empty (retarget's robot_joint_limits of
 // the robot model) every joint must be one of the robot's and limits are intersected with the
 // robot's; with it empty, the file's limits must be complete. Throws InputError naming

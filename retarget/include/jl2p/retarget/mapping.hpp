@@ -37,6 +37,7 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,12 @@ struct Mapping {
 Mapping parse_mapping_yaml(const std::string& text, const std::string& source_name,
                            const std::filesystem::path& base_dir);
 Mapping load_mapping(const std::filesystem::path& path);
+// The mapping whose IK model plans within the tighter of the robot's limits and `limits` (a
+// hardware config's joints, named as the robot's: RobotModel::with_tighter_limits, InputError
+// naming `where`), so that what is retargeted plays on that hardware as planned. `robot` stays
+// as loaded.
+Mapping with_tighter_limits(Mapping mapping, std::span<const RobotJointLimits> limits,
+                            const std::string& where);
 
 // The human motion in the robot's world frame (metres, z up, x forward), per frame and joint,
 // moved so the root starts above the origin facing +x.

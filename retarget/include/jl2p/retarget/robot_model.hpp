@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -108,6 +109,13 @@ class RobotModel {
   RobotModel with_base(BaseMotion motion, const BaseLimits& limits = {},
                        double base_height = 0.0) const;
 
+  // A copy whose movable joints named in `limits` (a hardware config's) take the tighter of
+  // their own limits and those, field by field. InputError naming `where` and the joint for a
+  // name that is not a movable joint, position ranges that do not overlap, or a rest position
+  // outside the tightened range.
+  RobotModel with_tighter_limits(std::span<const RobotJointLimits> limits,
+                                 const std::string& where) const;
+
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }              // the file it was loaded from
   const std::vector<RobotJoint>& joints() const { return joints_; }  // parents first
@@ -147,6 +155,16 @@ class RobotModel {
 // The movable joints of a robot model (virtual base joints included) with their limits: what a
 // hardware config is matched against (hw::load_hardware_config).
 std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model);
+
+// What with_tighter_limits changed, one entry per joint of `before` whose limits `after`
+// tightened: "wrist_flex: acceleration 15 (robot 26.2), velocity 3 (robot 5.24)" (the
+// units of JointLimits). `after` must be a with_tighter_limits copy of `before`.
+std::vector<std::string> tightened_limits(const RobotModel& before, const RobotModel& after);
+// One line naming the limits a plan is made within: "limits: the robot model's (so100_arm)"
+// or, with a hardware config (`hardware`, its file name), "limits: the tighter of the robot
+// model's (so100_arm) and HW.yaml's (tighter on 2 of 5 joints: wrist_flex: ...; ...)".
+std::string limits_used_text(const RobotModel& before, const RobotModel& after,
+                             const std::string& hardware);
 
 // Loaders. Every problem is one InputError naming the file and the element (and, for YAML,
 // line:column): a lower limit above the upper, a cycle, an unknown parent link, a zero axis, a

@@ -71,7 +71,8 @@ struct Plan {
 
 class RunSession {
  public:
-  // Loads the robot mapping and the hardware config (hw::load_hardware_for_robot) and opens
+  // Loads the robot mapping and the hardware config (hw::load_hardware_for_robot), tightens the
+  // mapping's limits to the hardware's (with_tighter_limits: every plan fits it) and opens
   // the hardware (hw::HardwareSession: InputError for bad files, RuntimeError when the
   // hardware cannot be opened). The model is loaded at the first sentence, or now with
   // load_model().
@@ -87,6 +88,9 @@ class RunSession {
   const Mapping& mapping() const { return mapping_; }
   const hw::HardwareConfig& hardware_config() const { return hardware_.config(); }
   std::string backend() const { return hardware_.backend(); }  // "sim", "dynamixel /dev/ttyUSB0"
+  // Which limits plans are made within: the robot model's, tightened by the hardware config's
+  // (limits_used_text in jl2p/retarget/robot_model.hpp).
+  const std::string& limits_text() const { return limits_text_; }
 
   // Planning never moves the robot. It starts from the robot's current pose (the last read of
   // the hardware). InputError naming `source` for a bad sentence, motion or trajectory.
@@ -120,6 +124,7 @@ class RunSession {
   std::map<std::string, std::size_t> robot_dof_;  // IK model joint name -> its index in q
   std::vector<std::optional<std::size_t>> dof_of_hardware_joint_;  // per hardware joint
   std::set<std::string> hardware_joints_;
+  std::string limits_text_;
   std::unique_ptr<model::TrainedModel> model_;
   std::unique_ptr<model::TextToMotion> text_to_motion_;
 };
