@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ namespace {
 using namespace jl2p;
 
 struct Totals {
-  double worst_yaw = 0, worst_still_range = 0, worst_still_share = 0, worst_p95 = 0;
+  double worst_yaw = 0, worst_still_range = 0, worst_still_share = 0, worst_excess = 0,
+         worst_p95 = 0;
   int frames = 0, unreachable = 0;
   double seconds = 0;
 };
@@ -34,8 +36,9 @@ struct Totals {
 void run(const std::vector<std::string>& sentences, const std::vector<Motion>& motions,
          const std::filesystem::path& robots, bool baseline, const char* label) {
   std::printf("\n== %s (%s)\n", label, robots.c_str());
-  std::printf("%-17s %-36s %8s %-16s %8s %8s %-16s %9s %8s %6s\n", "robot", "sentence", "yaw+deg",
-              "(joint)", "still", "v-share", "(joint)", "unreach", "p95 mm", "scale");
+  std::printf("%-17s %-36s %8s %-16s %8s %8s %-16s %8s %-16s %9s %8s %6s\n", "robot", "sentence",
+              "yaw+deg", "(joint)", "still", "v-share", "(joint)", "excess", "(joint)", "unreach",
+              "p95 mm", "scale");
   for (const testing::FidelitySpec& spec : testing::fidelity_specs()) {
     Mapping mapping = load_mapping(robots / (spec.robot + "_mapping.yaml"));
     RetargetOptions options;
@@ -53,11 +56,13 @@ void run(const std::vector<std::string>& sentences, const std::vector<Motion>& m
       totals.seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const testing::FidelityMeasures m = testing::measure_fidelity(spec, mapping, r);
-      std::printf("%-17s %-36s %8.1f %-16s %8.1f %7.0f%% %-16s %4d/%-4d %8.1f %6.2f\n",
+      std::printf("%-17s %-36s %8.1f %-16s %8.1f %7.0f%% %-16s %8.1f %-16s %4d/%-4d %8.1f %6.2f\n",
                   spec.robot.c_str(), sentences[static_cast<std::size_t>(s)].c_str(),
                   m.worst_yaw_excess_deg, m.worst_yaw_joint.c_str(), m.worst_still_range_deg,
                   100.0 * m.worst_still_velocity_share, m.worst_still_joint.c_str(),
-                  m.unreachable_frames, m.frames, m.p95_error_mm, m.time_scale);
+                  m.worst_still_excess_deg, m.worst_excess_joint.c_str(), m.unreachable_frames,
+                  m.frames, m.p95_error_mm, m.time_scale);
+      totals.worst_excess = std::max(totals.worst_excess, m.worst_still_excess_deg);
       totals.worst_yaw = std::max(totals.worst_yaw, m.worst_yaw_excess_deg);
       totals.worst_still_range = std::max(totals.worst_still_range, m.worst_still_range_deg);
       totals.worst_still_share = std::max(totals.worst_still_share, m.worst_still_velocity_share);
@@ -66,10 +71,11 @@ void run(const std::vector<std::string>& sentences, const std::vector<Motion>& m
       totals.unreachable += m.unreachable_frames;
     }
     std::printf(
-        "%-17s worst: yaw excess %.1f deg; still limbs %.1f deg, %.0f%% of v-limit; "
-        "unreachable %d of %d frames (%.1f%%); p95 %.1f mm; %.0f frames/s\n",
+        "%-17s worst: yaw excess %.1f deg; still limbs %.1f deg, %.0f%% of v-limit, %.1f deg "
+        "beyond the person's own; unreachable %d of %d frames (%.1f%%); p95 %.1f mm; %.0f "
+        "frames/s\n",
         spec.robot.c_str(), totals.worst_yaw, totals.worst_still_range,
-        100.0 * totals.worst_still_share, totals.unreachable, totals.frames,
+        100.0 * totals.worst_still_share, totals.worst_excess, totals.unreachable, totals.frames,
         100.0 * totals.unreachable / std::max(totals.frames, 1), totals.worst_p95,
         totals.frames / std::max(totals.seconds, 1e-9));
   }
@@ -88,7 +94,9 @@ int main(int argc, char** argv) {
   app.add_option("--robots", robots, "Folder of the mappings measured")->capture_default_str();
   app.add_option("--baseline-robots", baseline_robots,
                  "Folder of baseline mappings, run with the previous pipeline");
-  app.add_option("--seconds", seconds, "Length of each generated motion")->capture_default_str();
+  app.add_option("--seconds", seconds,
+                 "Length of each generated motion; 0: the model's own (a plan model's plan)")
+      ->capture_default_str();
   app.add_flag("--held-out", held_out, "Measure the sentences the mappings were not tuned on");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -96,7 +104,8 @@ int main(int argc, char** argv) {
     model::TextToMotion generator(model);
     const std::vector<std::string>& sentences =
         held_out ? testing::held_out_fidelity_sentences() : testing::fidelity_sentences();
-    const std::vector<Motion> motions = generator.generate(sentences, seconds);
+    const std::vector<Motion> motions = generator.generate(
+        sentences, seconds > 0.0 ? std::optional<double>(seconds) : std::nullopt);
     if (!baseline_robots.empty()) run(sentences, motions, baseline_robots, true, "baseline");
     run(sentences, motions, robots, false, "now");
   } catch (const std::exception& e) {

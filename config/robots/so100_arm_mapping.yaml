@@ -1,7 +1,9 @@
 # Human right wrist -> the SO-100-class desk arm (loaded from its URDF). The gripper tip
 # follows the wrist relative to the right shoulder, at a fixed 0.45 scale and moved forward and
 # up so that the human's comfortable reach falls inside the arm's; the gripper points along the
-# forearm. Wrist roll has no human counterpart here: it stays at rest.
+# forearm as far as the arm can: within the vertical plane its shoulder pan turns to (the arm's
+# pitch joints cannot point it out of that plane). Wrist roll has no human counterpart here: it
+# stays at rest.
 robot: so100_arm.urdf
 base: fixed
 regularisation: {damping: 0.1, singular_damping: 2}
@@ -9,5 +11,5 @@ targets:
   - position: {robot: gripper_tip, human: RW, anchor: {robot: upper_arm, human: RS},
                scale: 0.45, offset: [0.1, 0, 0.15]}
     weight: 1.0
-  - direction: {robot: [wrist, gripper_tip], human: [RE, RW]}
+  - direction: {robot: [wrist, gripper_tip], human: [RE, RW], vertical_plane_of: gripper_tip}
     weight: 0.2

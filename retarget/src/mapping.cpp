@@ -79,7 +79,7 @@ MappingTarget parse_position(const YamlNode& node, const RobotModel& robot, Base
 }
 
 MappingTarget parse_direction(const YamlNode& node, const RobotModel& robot) {
-  node.expect_keys({"robot", "human"});
+  node.expect_keys({"robot", "human", "vertical_plane_of"});
   MappingTarget t;
   t.kind = IkTargetKind::kDirection;
   const auto [robot_from, robot_to] = pair_of(node["robot"]);
@@ -288,6 +288,20 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
     if (!(t.weight > 0.0)) node["weight"].fail("must be positive");
     m.targets.push_back(std::move(t));
   }
+  // A direction's vertical plane: the position target of the frame it names.
+  const std::vector<YamlNode> target_nodes = targets.elements();
+  for (std::size_t i = 0; i < m.targets.size(); ++i) {
+    const YamlNode& node = target_nodes[i];
+    if (!node.has("direction") || !node["direction"].has("vertical_plane_of")) continue;
+    const YamlNode plane = node["direction"]["vertical_plane_of"];
+    const std::string frame = frame_name_in(plane, robot);
+    const auto position = std::find_if(m.targets.begin(), m.targets.end(), [&](const auto& t) {
+      return t.kind == IkTargetKind::kPosition && t.robot_frame == frame;
+    });
+    if (position == m.targets.end())
+      plane.fail("no position target of the mapping moves '" + frame + "'");
+    m.targets[i].vertical_plane_of = static_cast<int>(position - m.targets.begin());
+  }
 
   const double height = m.base == BaseMotion::kFloating ? standing_height(robot) : 0.0;
   m.ik_model = std::make_shared<const RobotModel>(robot.with_base(m.base, m.base_limits, height));
@@ -422,6 +436,25 @@ MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std:
       if (t.kind == IkTargetKind::kPosition) v += t.offset;
       out.desired.block<1, 3>(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(3 * i)) =
           v.transpose();
+    }
+    // Directions into their vertical planes, now that the frame's positions are known: the plane
+    // through the z axis and the position target's horizontal direction (for an anchored
+    // target, its vector from the anchor, which lies in the same plane).
+    for (std::size_t i = 0; i < count; ++i) {
+      const int plane = mapping.targets[i].vertical_plane_of;
+      if (plane < 0) continue;
+      const auto row = static_cast<Eigen::Index>(f);
+      const Eigen::Vector3d to = out.desired.block<1, 3>(row, 3 * plane).transpose();
+      const Eigen::Vector3d horizontal(to.x(), to.y(), 0.0);
+      if (horizontal.norm() < 1e-6) continue;  // straight above or below: every plane holds it
+      const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ().cross(horizontal).normalized();
+      Eigen::Vector3d d =
+          out.desired.block<1, 3>(row, static_cast<Eigen::Index>(3 * i)).transpose();
+      d -= d.dot(normal) * normal;
+      // A direction across the plane keeps the plane's nearest (the horizontal one).
+      d = d.norm() > 1e-6 ? Eigen::Vector3d(d.normalized())
+                          : Eigen::Vector3d(horizontal.normalized());
+      out.desired.block<1, 3>(row, static_cast<Eigen::Index>(3 * i)) = d.transpose();
     }
   }
   return out;

@@ -1,4 +1,5 @@
 // The robots shipped in config/robots/, each with its mapping, on procedural human motions.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include "human_motion.hpp"
 #include "jl2p/retarget/kinematics.hpp"
 #include "jl2p/retarget/retarget.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/trajectory/resample.hpp"
 #include "limit_check.hpp"
 #include "shipped_mapping.hpp"
@@ -117,6 +119,42 @@ TEST(ExampleRobots, So100ArmFollowsTheRightWristAndItsUrdfMatchesItsYaml) {
   // The wave raises the human's hand: the tip rises above its rest height.
   const int mid = r.ik.frames[r.ik.frames.size() / 2].step;
   EXPECT_GT(frame_at(m, r, mid, "gripper_tip").z(), frame_at(m, r, 0, "gripper_tip").z() + 0.05);
+}
+
+// The SO-100 can point its gripper only within the vertical plane its shoulder pan turns to:
+// the gripper direction is asked within the plane of the tip's target, which leaves fewer
+// frames out of reach than asking the forearm's own direction.
+TEST(ExampleRobots, So100ArmPointsItsGripperWithinItsOwnPlane) {
+  const Mapping m = testing::shipped_mapping("so100_arm");
+  ASSERT_EQ(m.targets.size(), 2u);
+  ASSERT_EQ(m.targets[1].vertical_plane_of, 0);
+  const Motion wave = testing::arm_wave();
+  const MappedMotion mapped = map_motion(m, wave, "wave");
+  for (Eigen::Index f = 0; f < mapped.desired.rows(); ++f) {
+    const Eigen::Vector3d tip = mapped.desired.block<1, 3>(f, 0).transpose();
+    const Eigen::Vector3d d = mapped.desired.block<1, 3>(f, 3).transpose();
+    const Eigen::Vector3d normal =
+        Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(tip.x(), tip.y(), 0));
+    EXPECT_NEAR(d.norm(), 1.0, 1e-12) << f;
+    EXPECT_NEAR(d.dot(normal.normalized()), 0.0, 1e-12) << f;
+  }
+  Mapping unprojected = m;
+  unprojected.targets[1].vertical_plane_of = -1;
+  const RetargetResult in_plane = retarget_motion(m, wave, "wave");
+  const RetargetResult forearm = retarget_motion(unprojected, wave, "wave");
+  EXPECT_LT(in_plane.ik.unreachable_frames.size(), forearm.ik.unreachable_frames.size());
+
+  const std::string text =
+      "robot: so100_arm.urdf\ntargets:\n"
+      "  - position: {robot: gripper_tip, human: RW, anchor: {robot: upper_arm, "
+      "human: RS}}\n"
+      "  - direction: {robot: [wrist, gripper_tip], human: [RE, RW], "
+      "vertical_plane_of: wrist}\n";
+  EXPECT_THAT(
+      testing::input_error_of([&] { parse_mapping_yaml(text, "m.yaml", testing::kShippedRobots); }),
+      ::testing::HasSubstr(
+          "m.yaml:4:82: targets[1].direction.vertical_plane_of: no position target of "
+          "the mapping moves 'wrist'"));
 }
 
 TEST(ExampleRobots, WheeledArmDrivesWhereTheHumanWalks) {

@@ -60,8 +60,10 @@ struct YawJoint {
 // A limb of the robot and the human joints whose relative motion it shows.
 struct Limb {
   std::string name;
-  int human_end;   // wrist or ankle
-  int human_root;  // shoulder or hip
+  int human_end;     // wrist or ankle
+  int human_root;    // shoulder or hip
+  int human_middle;  // elbow or knee
+  int human_foot;    // the foot's metatarsal for a leg, -1 for an arm
   std::vector<std::string> joints;
 };
 
@@ -80,6 +82,8 @@ inline Limb arm_of(const std::string& side) {
       left ? "left arm" : "right arm",
       left ? kit::kLW : kit::kRW,
       left ? kit::kLS : kit::kRS,
+      left ? kit::kLE : kit::kRE,
+      -1,
       {side + "_shoulder_pitch", side + "_shoulder_roll", side + "_shoulder_yaw", side + "_elbow"}};
 }
 inline Limb leg_of(const std::string& side) {
@@ -87,6 +91,8 @@ inline Limb leg_of(const std::string& side) {
   return {left ? "left leg" : "right leg",
           left ? kit::kLA : kit::kRA,
           left ? kit::kLH : kit::kRH,
+          left ? kit::kLK : kit::kRK,
+          left ? kit::kLMrot : kit::kRMrot,
           {side + "_hip_yaw", side + "_hip_roll", side + "_hip_pitch", side + "_knee",
            side + "_ankle_pitch", side + "_ankle_roll"}};
 }
@@ -148,6 +154,56 @@ inline double relative_extent_mm(const HumanFrames& human, int end, int root) {
   return 1000.0 * (hi - lo).norm();
 }
 
+// What the person's own limb does that a robot joint of it shows, as an angle range (deg) over
+// the motion: an elbow or a knee its bend (the angle between the segments above and below it),
+// a shoulder or a hip joint the largest angle between two directions of the upper arm in the
+// torso's frame or of the thigh in the pelvis's, an ankle joint the bend between shank and foot.
+// The robot joint's range beyond this is what the robot adds: flailing, not the person's own bend.
+inline double person_angle_range_deg(const HumanFrames& human, const Limb& limb,
+                                     const std::string& joint) {
+  const auto bend = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                       const Eigen::Vector3d& c) {
+    return std::atan2((b - a).cross(c - b).norm(), (b - a).dot(c - b));
+  };
+  const auto ends_with = [&](const char* suffix) { return joint.ends_with(suffix); };
+  std::vector<double> angles;
+  if (ends_with("_elbow") || ends_with("_knee") || joint.find("_ankle") != std::string::npos) {
+    const bool ankle = joint.find("_ankle") != std::string::npos;
+    if (ankle && limb.human_foot < 0) return 0.0;
+    for (const auto& body : human) {
+      const auto at = [&](int j) { return body[static_cast<std::size_t>(j)]; };
+      angles.push_back(ankle
+                           ? bend(at(limb.human_middle), at(limb.human_end), at(limb.human_foot))
+                           : bend(at(limb.human_root), at(limb.human_middle), at(limb.human_end)));
+    }
+    const auto [lo, hi] = std::minmax_element(angles.begin(), angles.end());
+    return angles.empty() ? 0.0 : (*hi - *lo) * 180.0 / std::numbers::pi;
+  }
+  // The upper arm in the torso's frame, the thigh in the pelvis's (x: the body's left, z: up
+  // its spine), as the robot's shoulder and hip joints measure them.
+  const bool arm = limb.human_foot < 0;
+  std::vector<Eigen::Vector3d> directions;
+  for (const auto& body : human) {
+    const auto at = [&](int j) { return body[static_cast<std::size_t>(j)]; };
+    const Eigen::Vector3d left = arm ? at(kit::kLS) - at(kit::kRS) : at(kit::kLH) - at(kit::kRH);
+    const Eigen::Vector3d up = arm ? at(kit::kBUN) - at(kit::kBT) : at(kit::kBT) - at(kit::kRoot);
+    Eigen::Matrix3d frame;
+    frame.col(0) = left.normalized();
+    frame.col(2) = (up - up.dot(frame.col(0)) * frame.col(0)).normalized();
+    frame.col(1) = frame.col(2).cross(frame.col(0));
+    directions.push_back(frame.transpose() *
+                         (at(limb.human_middle) - at(limb.human_root)).normalized());
+  }
+  double widest = 0.0;
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    for (std::size_t k = i + 1; k < directions.size(); ++k) {
+      widest = std::max(widest, std::atan2(directions[i].cross(directions[k]).norm(),
+                                           directions[i].dot(directions[k])));
+    }
+  }
+  return widest * 180.0 / std::numbers::pi;
+}
+
 struct JointMotion {
   double range_deg = 0.0;
   double peak_velocity_share = 0.0;  // of the joint's velocity limit
@@ -180,6 +236,9 @@ struct FidelityMeasures {
   double worst_still_range_deg = 0.0;  // over every joint of those limbs
   double worst_still_velocity_share = 0.0;
   std::string worst_still_joint;
+  // The same joints' range beyond the person's own (person_angle_range_deg): what the robot adds.
+  double worst_still_excess_deg = 0.0;
+  std::string worst_excess_joint;
   int frames = 0;
   int unreachable_frames = 0;
   double p95_error_mm = 0.0;  // position targets of the reachable frames
@@ -213,6 +272,11 @@ inline FidelityMeasures measure_fidelity(const FidelitySpec& spec, const Mapping
       }
       out.worst_still_velocity_share =
           std::max(out.worst_still_velocity_share, m.peak_velocity_share);
+      const double excess = m.range_deg - person_angle_range_deg(human, limb, joint);
+      if (excess > out.worst_still_excess_deg) {
+        out.worst_still_excess_deg = excess;
+        out.worst_excess_joint = joint;
+      }
     }
   }
   out.frames = static_cast<int>(r.ik.frames.size());

@@ -1,15 +1,18 @@
-// The shipped model's 8 fidelity sentences (retarget/tests/fidelity_measures.hpp) retargeted to
-// the shipped robots: redundant yaw joints stay still, limbs stay still where the person's do,
-// the frames are reached and closely, and time scaling is what makes the fast ones reachable.
-// Deterministic: the shipped model and mappings, no random draws. bench/retarget_fidelity.sh
+// The 8 fidelity sentences (retarget/tests/fidelity_measures.hpp) of the paper's JL2P model and
+// of the default model, retargeted to the shipped robots: redundant yaw joints stay still, limbs
+// stay still where the person's do (and move no more than the person's own joints), the frames
+// are reached and closely, and time scaling is what makes the fast ones reachable.
+// Deterministic: the shipped models and mappings, no random draws. bench/retarget_fidelity.sh
 // prints the same measures as a table (bench/RESULTS.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "fidelity_measures.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
+#include "jl2p/run/defaults.hpp"
 
 namespace jl2p {
 namespace {
@@ -19,14 +22,20 @@ const std::filesystem::path kSource = JL2P_SOURCE_DIR;
 class RetargetFidelity : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const model::TrainedModel model =
-        model::TrainedModel::load(kSource / "models/jl2p_procedural.jl2pmodel");
-    model::TextToMotion generator(model);
-    motions_ = new std::vector<Motion>(generator.generate(testing::fidelity_sentences(), 4.0));
+    // JL2P over its usual 4 s; the default model over the lengths it plans.
+    motions_ = new std::vector<Motion>(generate(kSource / "models/jl2p_procedural.jl2pmodel", 4.0));
+    default_motions_ = new std::vector<Motion>(generate(kSource / run::kDefaultModelFile, {}));
   }
   static void TearDownTestSuite() {
     delete motions_;
-    motions_ = nullptr;
+    delete default_motions_;
+    motions_ = default_motions_ = nullptr;
+  }
+  static std::vector<Motion> generate(const std::filesystem::path& file,
+                                      std::optional<double> seconds) {
+    const model::TrainedModel model = model::TrainedModel::load(file);
+    model::TextToMotion generator(model);
+    return generator.generate(testing::fidelity_sentences(), seconds);
   }
   static const Motion& motion(int sentence) {
     return (*motions_)[static_cast<std::size_t>(sentence)];
@@ -39,12 +48,16 @@ class RetargetFidelity : public ::testing::Test {
   static Mapping mapping_of(const std::string& robot) {
     return load_mapping(kSource / "config/robots" / (robot + "_mapping.yaml"));
   }
-  static std::vector<Motion>* motions_;
+  static std::vector<Motion>* motions_;          // of models/jl2p_procedural.jl2pmodel
+  static std::vector<Motion>* default_motions_;  // of run::kDefaultModelFile
 };
 std::vector<Motion>* RetargetFidelity::motions_ = nullptr;
+std::vector<Motion>* RetargetFidelity::default_motions_ = nullptr;
 
 struct Bounds {
   double yaw_excess_deg, still_range_deg, still_velocity_share, unreachable_share, p95_mm;
+  // A still limb's joints beyond the person's own (testing::person_angle_range_deg).
+  double still_excess_deg = 90.0;
 };
 
 void expect_within(const std::string& robot, const Bounds& bounds,
@@ -66,6 +79,8 @@ void expect_within(const std::string& robot, const Bounds& bounds,
     EXPECT_LE(m.worst_still_range_deg, bounds.still_range_deg)
         << what << " " << m.worst_still_joint;
     EXPECT_LE(m.worst_still_velocity_share, bounds.still_velocity_share) << what;
+    EXPECT_LE(m.worst_still_excess_deg, bounds.still_excess_deg)
+        << what << " " << m.worst_excess_joint;
     EXPECT_LE(m.p95_error_mm, bounds.p95_mm) << what;
     EXPECT_GE(m.time_scale, 1.0) << what;
     EXPECT_LE(m.time_scale, 3.0) << what;
@@ -99,10 +114,24 @@ TEST_F(RetargetFidelity, HumanoidMeetsTheTargetsButTheStillLegsShowThePersonsKne
   }
 }
 
-// The 5-DOF desk arm cannot point its gripper out of its own vertical plane, and the raised arm
-// is out of its reach: more frames are unreachable than the target allows (about 20%).
+// The 5-DOF desk arm points its gripper within its own vertical plane (the mapping's
+// vertical_plane_of), but the raised arm is out of its reach and a hanging forearm cannot be
+// followed close to its base: more frames are unreachable than the 5% target allows (7.9%
+// here, 14% with the default model; 21% and 25% when the forearm's own direction was asked).
 TEST_F(RetargetFidelity, So100ArmKeepsItsReachedFramesClose) {
-  expect_within("so100_arm", {0.0, 0.0, 0.0, 0.25, 30.0}, *motions_);
+  expect_within("so100_arm", {0.0, 0.0, 0.0, 0.10, 30.0}, *motions_);
+}
+
+// The default model's person moves its "still" limbs more than JL2P's: during a turn its elbows
+// bend by about 20 deg (the wrist within 100 mm of the shoulder), and during waves and raised
+// arms its knees by about 20 deg. The robot shows that bend, so the raw ranges exceed the
+// issue's 15 deg, but it adds at most 5 deg to any joint beyond the person's own: what is left
+// belongs to the model, not to the retargeter (bench/RESULTS.md, issue 27).
+TEST_F(RetargetFidelity, WithTheDefaultModelStillLimbsMoveOnlyAsThePersonsOwnJoints) {
+  expect_within("upper_body_11dof", {5.0, 25.0, 0.35, 0.05, 30.0, 5.0}, *default_motions_);
+  expect_within("humanoid_20dof", {5.0, 25.0, 0.35, 0.05, 30.0, 5.0}, *default_motions_);
+  // The desk arm: see So100ArmKeepsItsReachedFramesClose.
+  expect_within("so100_arm", {0.0, 0.0, 0.0, 0.20, 30.0, 0.0}, *default_motions_);
 }
 
 // Without time scaling the waving arm lags behind (the wave needs about twice the arm's speed)

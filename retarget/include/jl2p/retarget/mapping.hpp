@@ -23,6 +23,7 @@
 //       weight: 0.5
 //     - position: {robot: tip, human: RW, anchor: {robot: shoulder, human: RS},
 //                  scale: 0.45, offset: [0.1, 0, 0.15]}   # a desk arm: fixed ratio, moved
+//     - direction: {robot: [wrist, tip], human: [RE, RW], vertical_plane_of: tip}
 // A position target anchored at a (robot frame, human joint) pair asks
 //   p_robot(frame) - p_robot(anchor) = s * (p_human(joint) - p_human(anchor)),
 // s = (length of the robot's kinematic chain anchor -> frame at rest) / (length of the human's
@@ -31,7 +32,11 @@
 // (human height - the joint's height at the start, or its lowest in the motion with
 // `floor: lowest`, which keeps a foot on the ground exactly where the human's is). `scale`
 // replaces the measured ratio, `offset` (metres, robot world) is added to the target. A
-// direction target asks the unit vector robot from -> to to equal the human's from -> to.
+// direction target asks the unit vector robot from -> to to equal the human's from -> to;
+// with `vertical_plane_of: FRAME` that vector projected into the vertical plane through the
+// world z axis and FRAME's position target (which must be a target of the mapping, anchored at
+// a frame on that axis's plane or at the floor), the only directions an arm of a base yaw joint
+// and pitch joints can point in (the SO-100's gripper).
 #pragma once
 
 #include <array>
@@ -64,6 +69,10 @@ struct MappingTarget {
   FloorReference floor = FloorReference::kStart;
   double scale = 0.0;                                // > 0: replaces the measured limb ratio
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // metres, robot world, added to positions
+  // Directions: the index of the position target whose vertical plane through the world z axis
+  // the direction is projected into (`vertical_plane_of`), -1: none. A desk arm of a base yaw
+  // and pitch joints points only within the vertical plane its yaw turns to.
+  int vertical_plane_of = -1;
 };
 
 // A length ratio robot / human: a fixed number, or two chains measured per motion.
