@@ -108,6 +108,7 @@ void write_bag(const std::string& path, const run::Plan& plan, const run::RunSes
       const auto first = log->measured.begin() + static_cast<std::ptrdiff_t>(r * n);
       states.positions.emplace_back(first, first + static_cast<std::ptrdiff_t>(n));
     }
+    states.velocities = ros_node::differentiated_velocities(states);
   }
   ros_node::write_run_bag(
       path, run::to_planned_command(std::make_shared<run::Plan>(plan), session.mapping()), states);

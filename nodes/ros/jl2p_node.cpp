@@ -3,8 +3,9 @@
 // Subscribes  command           std_msgs/String: a sentence
 // Publishes   joint_trajectory  trajectory_msgs/JointTrajectory: the plan of each command
 //             joint_states      sensor_msgs/JointState: the hardware's read, at ~rate Hz
-//             human_motion      visualization_msgs/MarkerArray: the generated skeleton, played
-//                               at the motion's frame rate while the robot executes it
+//             human_motion      visualization_msgs/MarkerArray: the generated skeleton, each
+//                               frame when the robot shows it (time scaling included) while
+//                               the robot executes it
 //             plan              std_msgs/String (latched): what a plan model understood of the
 //                               command, as JSON (model::plans_json), before its trajectory; a
 //                               command it refuses gets an "error: ... refused ..." status and
@@ -173,9 +174,13 @@ class Node {
     }
     const std::lock_guard lock(motion_mutex_);
     if (!human_ || human_->human.empty()) return;
+    // The last frame the robot has reached by now (time scaling included).
     const double t = (now - human_start_).toSec();
-    const auto frame = static_cast<std::size_t>(std::max(0.0, t * human_->human_fps));
-    if (frame >= human_->human.size() || frame == last_frame_published_) return;
+    std::size_t frame =
+        last_frame_published_ == static_cast<std::size_t>(-1) ? 0 : last_frame_published_;
+    while (frame + 1 < human_->human.size() && run::human_frame_time_s(*human_, frame + 1) <= t)
+      ++frame;
+    if (run::human_frame_time_s(*human_, frame) > t || frame == last_frame_published_) return;
     last_frame_published_ = frame;
     human_pub_.publish(to_skeleton_markers(*human_, frame, now, frame_id_));
   }

@@ -12,6 +12,20 @@
 
 namespace jl2p::ros_node {
 
+std::vector<std::vector<double>> differentiated_velocities(const MeasuredJointStates& states) {
+  const std::size_t rows = states.positions.size();
+  std::vector<std::vector<double>> out(rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t before = r == 0 ? 0 : r - 1, after = r + 1 < rows ? r + 1 : r;
+    const double dt = states.times_s[after] - states.times_s[before];
+    out[r].assign(states.positions[r].size(), 0.0);
+    if (!(dt > 0.0)) continue;
+    for (std::size_t j = 0; j < out[r].size(); ++j)
+      out[r][j] = (states.positions[after][j] - states.positions[before][j]) / dt;
+  }
+  return out;
+}
+
 void write_run_bag(const std::string& path, const run::PlannedCommand& plan,
                    const MeasuredJointStates& states, const std::string& frame_id) {
   const std::string temporary = path + ".tmp-" + std::to_string(getpid());
@@ -22,11 +36,14 @@ void write_run_bag(const std::string& path, const run::PlannedCommand& plan,
     bag.write("/joint_trajectory", start, to_trajectory_msg(plan, start, frame_id));
     for (std::size_t k = 0; k < states.times_s.size(); ++k) {
       const ros::Time stamp = start + ros::Duration(states.times_s[k]);
-      bag.write("/joint_states", stamp,
-                to_joint_state_msg(states.joint_names, states.positions[k], {}, stamp));
+      bag.write(
+          "/joint_states", stamp,
+          to_joint_state_msg(
+              states.joint_names, states.positions[k],
+              k < states.velocities.size() ? states.velocities[k] : std::vector<double>{}, stamp));
     }
     for (std::size_t f = 0; f < plan.human.size(); ++f) {
-      const ros::Time stamp = start + ros::Duration(static_cast<double>(f) / plan.human_fps);
+      const ros::Time stamp = start + ros::Duration(run::human_frame_time_s(plan, f));
       bag.write("/human_motion", stamp, to_skeleton_markers(plan, f, stamp, frame_id));
     }
     bag.close();

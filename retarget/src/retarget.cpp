@@ -18,6 +18,38 @@ TimeScalingMode parse_time_scaling_mode(const std::string& text, const std::stri
   throw InputError(where, "expected 'auto' or 'none', got '" + text + "'");
 }
 
+namespace {
+
+// When the trajectory shows each of the human's `frames`: solved frame k (the human's fractional
+// frame human_frames[k]) is IK step frames[k].step, shown at (step + delay) * dt; between them
+// linearly, beyond them one human frame per dt.
+std::vector<double> human_frame_times(const RetargetResult& r, int frames, double dt,
+                                      double delay_knots) {
+  std::vector<double> times(static_cast<std::size_t>(std::max(frames, 0)));
+  const std::size_t solved = r.ik.frames.size();
+  if (solved == 0 || r.human_frames.size() != solved) {
+    for (std::size_t f = 0; f < times.size(); ++f) times[f] = static_cast<double>(f) * dt;
+    return times;
+  }
+  const auto time_of = [&](std::size_t k) { return (r.ik.frames[k].step + delay_knots) * dt; };
+  std::size_t k = 0;
+  for (std::size_t f = 0; f < times.size(); ++f) {
+    const double h = static_cast<double>(f);
+    while (k + 1 < solved && r.human_frames[k + 1] <= h) ++k;
+    const double h0 = r.human_frames[k];
+    if (h <= h0 || k + 1 == solved) {
+      times[f] = std::max(0.0, time_of(k) + (h - h0) * dt);
+    } else {
+      const double h1 = r.human_frames[k + 1];
+      const double u = h1 > h0 ? (h - h0) / (h1 - h0) : 0.0;
+      times[f] = time_of(k) + u * (time_of(k + 1) - time_of(k));
+    }
+  }
+  return times;
+}
+
+}  // namespace
+
 RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
                                const std::string& source, const RetargetOptions& options) {
   RetargetResult result;
@@ -73,11 +105,15 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
       result.human_frames.push_back(static_cast<double>(k));
   }
   result.ik = solve_ik_trajectory(solver, *targets, dt, trajectory_options);
-  if (options.rate_hz > 0.0 && std::abs(options.rate_hz - human->fps()) > 1e-9 * human->fps()) {
+  const bool resampled =
+      options.rate_hz > 0.0 && std::abs(options.rate_hz - human->fps()) > 1e-9 * human->fps();
+  if (resampled) {
     result.trajectory = resample_within_limits(result.ik.trajectory, options.rate_hz);
   } else {
     result.trajectory = result.ik.trajectory;
   }
+  result.human_frame_times_s =
+      human_frame_times(result, human->frame_count(), dt, resampled ? resample_delay_knots() : 0.0);
   return result;
 }
 

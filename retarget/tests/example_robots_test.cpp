@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <random>
 
@@ -55,6 +57,38 @@ TEST(ExampleRobots, UpperBody11DofRaisesItsRightArmToWave) {
       what += " " + m.targets[t].label + ": " + std::to_string(errors[t]);
     ADD_FAILURE() << "frame " << f << " unreachable:" << what;
   }
+}
+
+// Where the trajectory shows each frame of the person: with time scaling the person's frames
+// spread over the slowed motion, and at the time given for a frame the robot's hand is where
+// the IK put it for that frame (the resampled curve runs one motion frame behind the IK steps).
+TEST(ExampleRobots, TheTrajectoryTimeOfEachHumanFrameFollowsTheTimeScaling) {
+  const Mapping m = testing::shipped_mapping("upper_body_11dof");
+  RetargetOptions options;
+  options.rate_hz = 100.0;
+  const Motion wave = testing::arm_wave(4.0, 12.5, 2.0);  // 2 waves a second: faster than the arm
+  const RetargetResult r = retarget_motion(m, wave, "wave", options);
+  ASSERT_GT(r.time_scale, 1.1);
+  const std::vector<double>& times = r.human_frame_times_s;
+  ASSERT_EQ(static_cast<int>(times.size()), wave.frame_count());
+  EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
+  EXPECT_NEAR(times.back() - times.front(), r.time_scale * wave.duration_s(), 2.0 / wave.fps());
+  EXPECT_LE(times.back(), r.trajectory.duration_s());
+  // At each human frame's time the resampled trajectory is where the IK put the solved frame
+  // nearest that human frame (the solved frames follow the slowed person at fractional frames).
+  int compared = 0;
+  for (std::size_t k = 0; k < r.ik.frames.size(); ++k) {
+    const double h = r.human_frames[k];
+    if (std::abs(h - std::round(h)) > 0.05) continue;
+    ++compared;
+    const auto step = static_cast<Eigen::Index>(
+        std::lround(times[static_cast<std::size_t>(std::lround(h))] * 100.0));
+    const Eigen::VectorXd shown =
+        r.trajectory.positions.row(std::min(step, r.trajectory.positions.rows() - 1)).transpose();
+    const Eigen::VectorXd solved = r.ik.trajectory.positions.row(r.ik.frames[k].step).transpose();
+    EXPECT_LT((shown - solved).cwiseAbs().maxCoeff(), 0.05) << k;
+  }
+  EXPECT_GT(compared, 10);
 }
 
 TEST(ExampleRobots, UpperBody11DofIgnoresTheWalkersHeading) {

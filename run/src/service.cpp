@@ -38,6 +38,7 @@ PlannedCommand to_planned_command(std::shared_ptr<const Plan> plan, const Mappin
     print_fidelity(fidelity, summarise_fidelity(mapping, *plan->retarget));
     out.fidelity = fidelity.str();
   }
+  if (plan->retarget) out.human_times_s = plan->retarget->human_frame_times_s;
   if (plan->human) {
     out.human_fps = plan->human->fps();
     for (const auto& frame : human_in_robot_frame(*plan->human)) {
@@ -48,6 +49,11 @@ PlannedCommand to_planned_command(std::shared_ptr<const Plan> plan, const Mappin
   }
   out.plan = std::move(plan);
   return out;
+}
+
+double human_frame_time_s(const PlannedCommand& plan, std::size_t frame) {
+  return frame < plan.human_times_s.size() ? plan.human_times_s[frame]
+                                           : static_cast<double>(frame) / plan.human_fps;
 }
 
 RunService::RunService(const RunServiceSettings& s) {

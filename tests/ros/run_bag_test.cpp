@@ -10,6 +10,8 @@
 #include <trajectory_msgs/JointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -78,6 +80,19 @@ TEST(RunBag, HoldsTheTrajectoryTheJointStatesAndTheHumanMotion) {
   EXPECT_EQ(states.front().name.size(), states.front().position.size());
   for (std::size_t k = 1; k < states.size(); ++k)
     EXPECT_GT(states[k].header.stamp, states[k - 1].header.stamp);
+  // Velocities with the positions: the central differences of the measured positions, so the
+  // waving arm's are not all zero.
+  double fastest = 0.0;
+  for (std::size_t k = 1; k + 1 < states.size(); ++k) {
+    ASSERT_EQ(states[k].velocity.size(), states[k].position.size());
+    const double dt = (states[k + 1].header.stamp - states[k - 1].header.stamp).toSec();
+    for (std::size_t j = 0; j < states[k].position.size(); ++j) {
+      const double v = (states[k + 1].position[j] - states[k - 1].position[j]) / dt;
+      EXPECT_NEAR(states[k].velocity[j], v, 1e-6 * (1.0 + std::abs(v)));
+      fastest = std::max(fastest, std::abs(states[k].velocity[j]));
+    }
+  }
+  EXPECT_GT(fastest, 0.5);  // rad/s
   EXPECT_GT(skeletons, 10u);
 }
 

@@ -90,4 +90,8 @@ JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate
   return out;
 }
 
+double resample_delay_knots(SplineDegree degree) {
+  return degree == SplineDegree::kCubic ? 1.0 : 0.5;
+}
+
 }  // namespace jl2p

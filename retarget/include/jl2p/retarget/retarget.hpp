@@ -44,6 +44,10 @@ struct RetargetResult {
   // Per solved frame (ik.frames): the frame of the human motion it follows, fractional where
   // time scaling resampled the motion (k for frame k without it).
   std::vector<double> human_frames;
+  // Per frame of `human`: the time (s) in `trajectory` at which the robot shows it (time scaling
+  // and the resampler's delay included), for a viewer or a topic that plays the person beside
+  // the robot.
+  std::vector<double> human_frame_times_s;
   // The robot's motion (the frames after the ramp, before braking) over the human's: 1 when the
   // motion is within the limits or time scaling is off.
   double time_scale = 1.0;

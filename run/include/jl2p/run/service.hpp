@@ -40,8 +40,14 @@ struct PlannedCommand {
   // print_fidelity), one line per measure; empty for a trajectory file.
   std::string fidelity;
   std::vector<std::array<std::array<double, 3>, 21>> human;  // per frame, per KIT joint (m)
-  std::shared_ptr<const void> plan;                          // the Plan, for execute()
+  // Per frame of `human`: the trajectory time (s) at which the robot shows it, time scaling
+  // included (RetargetResult::human_frame_times_s); frame / human_fps where empty.
+  std::vector<double> human_times_s;
+  std::shared_ptr<const void> plan;  // the Plan, for execute()
 };
+
+// When the robot shows frame `frame` of the plan's human motion (s from the trajectory's start).
+double human_frame_time_s(const PlannedCommand& plan, std::size_t frame);
 
 struct ExecutedCommand {
   bool completed = false;

@@ -34,4 +34,8 @@ enum class SplineDegree { kQuadratic = 2, kCubic = 3 };
 JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate_hz,
                                        SplineDegree degree = SplineDegree::kCubic);
 
+// How many knot periods the resampled curve runs behind its knots: it passes near knot k at time
+// (k + delay) * dt (1 for kCubic, 1/2 for kQuadratic).
+double resample_delay_knots(SplineDegree degree = SplineDegree::kCubic);
+
 }  // namespace jl2p
