@@ -94,6 +94,10 @@ TEST(RunBag, HoldsTheTrajectoryTheJointStatesAndTheHumanMotion) {
   }
   EXPECT_GT(fastest, 0.5);  // rad/s
   EXPECT_GT(skeletons, 10u);
+  // The bag lasts as long as its joint states (what `rosbag info` reports as its duration).
+  rosbag::View all(bag);
+  EXPECT_NEAR((all.getEndTime() - all.getBeginTime()).toSec(),
+              (states.back().header.stamp - trajectories[0].header.stamp).toSec(), 1e-6);
 }
 
 TEST(RunBag, AnExistingBagIsRefusedBeforeAnythingRuns) {
