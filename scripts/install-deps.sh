@@ -22,7 +22,8 @@ packages=(
   git clang-format
   # the ROS 1 node (nodes/ros) and its tests: roscpp, messages, roscore, rostopic, roslaunch
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
-  python3-roslaunch python3-roslib python3-rostopic python3-trajectory-msgs rosout rospack-tools
+  python3-roslaunch python3-roslib python3-rostopic python3-trajectory-msgs python3-sensor-msgs
+  python3-visualization-msgs rosout rospack-tools
   ros-robot-state-publisher librosbag-dev
   # data-parallel training (mpirun -np N jl2p train) and its tests
   libopenmpi-dev openmpi-bin

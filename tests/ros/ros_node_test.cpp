@@ -15,6 +15,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <sstream>
 
 #include <chrono>
 #include <cmath>
@@ -148,6 +150,7 @@ class RosNode : public ::testing::Test {
     unsetenv("ROS_HOSTNAME");
     setenv("ROS_HOME", dir_.path().c_str(), 1);
     setenv("ROS_LOG_DIR", (dir_.path() / "log").c_str(), 1);
+    setenv("PYTHONUNBUFFERED", "1", 1);  // rostopic echo's messages reach the pipe as they come
     roscore_ =
         std::make_unique<Child>(std::vector<std::string>{"roscore", "-p", std::to_string(port)});
     // The master is up when rostopic can talk to it (bounded retries).
@@ -198,11 +201,29 @@ TEST_F(RosNode, PublishesATrajectoryWithinLimitsForASentenceAndReportsABadComman
   ASSERT_TRUE(status.wait_for("ready: robot upper_body_11dof on sim", 60)) << status.output();
 
   Child trajectory({"rostopic", "echo", "-n", "1", "/joint_trajectory"});
+  Child states({"rostopic", "echo", "/joint_states"});
   wait_subscribed("/joint_trajectory");
+  wait_subscribed("/joint_states");
   publish("a person waves with the right hand");
   ASSERT_TRUE(trajectory.wait_for("time_from_start", 60)) << status.output();
   ASSERT_TRUE(trajectory.wait_for("---", 30));
-  ASSERT_TRUE(status.wait_for("completed command 1", 60)) << status.output();
+  // Until the command completes, the joint states are read as they come (a full pipe would
+  // stall rostopic).
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  while (!status.wait_for("completed command 1", 0.1)) {
+    ASSERT_LT(Clock::now(), deadline) << status.output();
+    states.wait_for("(never printed)", 0.1);
+  }
+  // The joint states carry the moving joints' velocities (the sim's), not zeros.
+  double fastest = 0.0;
+  std::istringstream state_lines(states.output());
+  for (std::string line; std::getline(state_lines, line);) {
+    if (line.rfind("velocity: [", 0) != 0) continue;
+    std::istringstream values(line.substr(11));
+    for (std::string value; std::getline(values, value, ',');)
+      fastest = std::max(fastest, std::abs(std::atof(value.c_str())));
+  }
+  EXPECT_GT(fastest, 0.1) << states.output().substr(0, 3000);
   // The plan's fidelity came before it executed: keypoint errors, the timing, the verdict.
   EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: keypoint error (mm): median"));
   EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: time scaling: auto"));
