@@ -137,6 +137,10 @@ TEST(HardwareConfig, ErrorsNameTheFileLineAndKey) {
                        "velocity: 1, acceleration: 5}}\n"),
               HasSubstr("lower limit 1 is above upper limit -1"));
   EXPECT_THAT(
+      error_of("backend: sim\njoints:\n  - {name: a, limits: {lower: .nan, upper: 1, "
+               "velocity: 1, acceleration: 5}}\n"),
+      HasSubstr("hw.yaml:3:31: joints[0].limits.lower: expected a finite number, got '.nan'"));
+  EXPECT_THAT(
       error_of(
           "backend: sim\njoints:\n  - {name: a, limits: {lower: -1, upper: 1, veloctiy: 1}}\n"),
       HasSubstr("joints[0].limits.veloctiy: unknown key 'veloctiy'"));

@@ -81,8 +81,8 @@ void run_retarget(const RetargetArgs& args) {
       if (std::find(hardware.joint_names.begin(), hardware.joint_names.end(), joint) ==
           hardware.joint_names.end()) {
         throw InputError(args.hardware, "joint '" + joint + "' of robot '" + mapping.robot->name() +
-                                            "' has no entry under joints: the trajectory "
-                                            "would move it with nothing to drive it");
+                                            "' has no entry under joints: no servo would "
+                                            "drive it");
       }
     }
     const std::shared_ptr<const RobotModel> as_loaded = mapping.ik_model;
@@ -166,8 +166,8 @@ void register_retarget_command(CommandRegistry& registry) {
       ->required();
   app.add_option("--hardware", args->hardware,
                  "Hardware config (config/hardware/*.yaml): plan within the tighter of its limits "
-                 "and the robot's, at its control rate unless --rate; every movable joint of the "
-                 "robot needs an entry in it");
+                 "and the robot's, at its control rate unless --rate; a real backend needs an "
+                 "entry for every movable joint of the robot");
   app.add_option("--out", args->out, "Output trajectory: .csv or .json")->required();
   app.add_option("--rate", args->rate_hz,
                  "Output rate in Hz, 1 to 2000 (default: the hardware's control rate with "

@@ -300,6 +300,11 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
     });
     if (position == m.targets.end())
       plane.fail("no position target of the mapping moves '" + frame + "'");
+    // The plane goes through the world's z axis: where a fixed base's yaw joint turns.
+    if (m.base != BaseMotion::kFixed && position->human_anchor < 0)
+      plane.fail(
+          "needs a fixed base or an anchored position target (the plane of a moving "
+          "base's arm moves with the base)");
     m.targets[i].vertical_plane_of = static_cast<int>(position - m.targets.begin());
   }
 

@@ -317,8 +317,8 @@ std::string limits_used_text(const RobotModel& before, const RobotModel& after,
   const std::vector<std::string> tightened = tightened_limits(before, after);
   std::string text = "limits: the tighter of " + robot + " and " + hardware + "'s";
   if (tightened.empty()) return text + " (the robot's on every joint)";
-  return text + " (tighter on " + std::to_string(tightened.size()) + " of " +
-         std::to_string(before.dof_count()) + " joints: " + join(tightened, "; ") + ")";
+  return text + " (tighter on " + std::to_string(tightened.size()) +
+         (tightened.size() == 1 ? " joint: " : " joints: ") + join(tightened, "; ") + ")";
 }
 
 std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model) {

@@ -189,6 +189,16 @@ TEST(ExampleRobots, So100ArmPointsItsGripperWithinItsOwnPlane) {
       ::testing::HasSubstr(
           "m.yaml:4:82: targets[1].direction.vertical_plane_of: no position target of "
           "the mapping moves 'wrist'"));
+  // On a moving base, a floor target's plane would not turn with the arm: refused.
+  const std::string planar =
+      "robot: so100_arm.urdf\nbase: planar\ntargets:\n"
+      "  - position: {robot: gripper_tip, human: RW, anchor: floor}\n"
+      "  - direction: {robot: [wrist, gripper_tip], human: [RE, RW], "
+      "vertical_plane_of: gripper_tip}\n";
+  EXPECT_THAT(testing::input_error_of(
+                  [&] { parse_mapping_yaml(planar, "m.yaml", testing::kShippedRobots); }),
+              ::testing::HasSubstr("targets[1].direction.vertical_plane_of: needs a fixed base or "
+                                   "an anchored position target"));
 }
 
 TEST(ExampleRobots, WheeledArmDrivesWhereTheHumanWalks) {

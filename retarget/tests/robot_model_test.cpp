@@ -164,8 +164,8 @@ TEST(RobotModel, TighterLimitsTightenFieldByFieldAndRefuseWhatCannotHold) {
               ::testing::ElementsAre("shoulder: lower -1 (robot -1.5), velocity 1 (robot 2)",
                                      "slide: acceleration 0.5 (robot 1)"));
   EXPECT_EQ(limits_used_text(arm, tight, "hw.yaml"),
-            "limits: the tighter of the robot model's (test_arm) and hw.yaml's (tighter on 2 of "
-            "4 joints: shoulder: lower -1 (robot -1.5), velocity 1 (robot 2); slide: "
+            "limits: the tighter of the robot model's (test_arm) and hw.yaml's (tighter on 2 "
+            "joints: shoulder: lower -1 (robot -1.5), velocity 1 (robot 2); slide: "
             "acceleration 0.5 (robot 1))");
   EXPECT_EQ(limits_used_text(arm, arm, ""), "limits: the robot model's (test_arm)");
 

@@ -81,7 +81,7 @@ TEST_F(RetargetCli, PlansWithinAHardwareConfigsTighterLimitsAtItsRate) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("limits: the tighter of the robot model's (upper_body_11dof) and " +
                                path("hw.yaml") +
-                               "'s (tighter on 2 of 11 joints: r_shoulder_pitch: velocity 1 "
+                               "'s (tighter on 2 joints: r_shoulder_pitch: velocity 1 "
                                "(robot 3), acceleration 4 (robot 15); r_elbow: lower -1.2 "
                                "(robot -2.3))"));
   const Mapping m = load_mapping(resolve_robot_mapping("upper_body_11dof", "test"));

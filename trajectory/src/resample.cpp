@@ -55,7 +55,9 @@ JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate
   const auto point = [&](int i) { return knots.positions.row(std::clamp(i - pad, 0, n - 1)); };
   const int segments = cubic ? n + 1 : n;
   const double duration = segments * dt;
-  const int samples = static_cast<int>(std::floor(duration * rate_hz + 1e-9)) + 1;
+  // Enough samples to reach the curve's end: a last one past it holds the end (at rest there,
+  // so the curve held constant beyond it is still within every limit).
+  const int samples = static_cast<int>(std::ceil(duration * rate_hz - 1e-9)) + 1;
   out.positions.resize(samples, joints);
   out.velocities.resize(samples, joints);
   out.accelerations.resize(samples, joints);

@@ -81,6 +81,14 @@ TEST(Resample, StartsAndEndsOnTheKnotsAndStaysClose) {
     EXPECT_NEAR(out.positions(s, 0), knots.positions(k, 0), 10.0 * dt * dt / 6.0 + 1e-12) << k;
   }
   out.validate("resampled");
+  // A rate that does not divide the curve's length: the last sample still holds the last knot,
+  // at rest, and the samples stay within the limits.
+  const JointTrajectory odd = resample_within_limits(knots, 30.0);
+  EXPECT_GE(odd.duration_s(), (knots.step_count() + 1) * dt - 1e-9);
+  EXPECT_NEAR(odd.positions(odd.step_count() - 1, 0), knots.positions(knots.step_count() - 1, 0),
+              1e-12);
+  EXPECT_NEAR(odd.velocities(odd.step_count() - 1, 0), 0.0, 1e-12);
+  EXPECT_TRUE(testing::within_limits(odd, limits));
 }
 
 // The curve is C2: a controller's quintic through the samples' positions, velocities and

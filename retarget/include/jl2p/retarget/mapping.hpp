@@ -34,9 +34,10 @@
 // replaces the measured ratio, `offset` (metres, robot world) is added to the target. A
 // direction target asks the unit vector robot from -> to to equal the human's from -> to;
 // with `vertical_plane_of: FRAME` that vector projected into the vertical plane through the
-// world z axis and FRAME's position target (which must be a target of the mapping, anchored at
-// a frame on that axis's plane or at the floor), the only directions an arm of a base yaw joint
-// and pitch joints can point in (the SO-100's gripper).
+// world z axis and FRAME's position target (a target of the mapping, anchored at a frame in
+// that plane, or at the floor on a fixed base whose yaw axis is the world z axis; checked
+// where it can be: a floor target on a moving base is refused), the only directions an arm of a
+// base yaw joint and pitch joints can point in (the SO-100's gripper).
 #pragma once
 
 #include <array>

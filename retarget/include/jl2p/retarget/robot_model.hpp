@@ -157,12 +157,13 @@ class RobotModel {
 std::vector<RobotJointLimits> robot_joint_limits(const RobotModel& model);
 
 // What with_tighter_limits changed, one entry per joint of `before` whose limits `after`
-// tightened: "wrist_flex: acceleration 15 (robot 26.2), velocity 3 (robot 5.24)" (the
-// units of JointLimits). `after` must be a with_tighter_limits copy of `before`.
+// tightened, its fields in the order lower, upper, velocity, acceleration: "wrist_flex:
+// velocity 3 (robot 4), acceleration 15 (robot 20)" (the units of JointLimits). `after` must be a
+// with_tighter_limits copy of `before`.
 std::vector<std::string> tightened_limits(const RobotModel& before, const RobotModel& after);
 // One line naming the limits a plan is made within: "limits: the robot model's (so100_arm)"
 // or, with a hardware config (`hardware`, its file name), "limits: the tighter of the robot
-// model's (so100_arm) and HW.yaml's (tighter on 2 of 5 joints: wrist_flex: ...; ...)".
+// model's (so100_arm) and HW.yaml's (tighter on 2 joints: wrist_flex: ...; ...)".
 std::string limits_used_text(const RobotModel& before, const RobotModel& after,
                              const std::string& hardware);
 

@@ -13,8 +13,8 @@
 // samples lie on one segment of the curve (the samples' period divides dt), since it then
 // redraws that cubic segment exactly. The price: the curve passes within
 // acceleration * dt^2 / 6 of each knot rather than through it, one knot period later (the
-// output lasts two knot periods longer: it starts at the first knot and ends on the last, both
-// standing still).
+// output lasts two knot periods longer, rounded up to whole samples: it starts at the first
+// knot and ends on the last, both standing still).
 #pragma once
 
 #include "jl2p/trajectory/joint_trajectory.hpp"
