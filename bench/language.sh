@@ -12,16 +12,7 @@
 # About 5 minutes on a 2-core machine. Tables in OUT_DIR/*.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${1:-build}
-out=${2:-$build/language}
-jl2p=$build/nodes/jl2p
-[[ -x $jl2p ]] || { cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C "$build" jl2p; }
-mkdir -p "$out"
-corpus() {  # NAME SYNTH_OPTIONS...
-  local dir=$out/$1
-  shift
-  [[ -f $dir/corpus.json ]] || "$jl2p" -q data synth --count 5000 --seed 4 "$@" --out "$dir"
-}
+source bench/held_out_corpora.sh "$@"
 corpus canonical --variation canonical --phrasing procedural
 corpus kit --variation canonical --phrasing kit
 corpus varied --variation varied --phrasing procedural

@@ -36,7 +36,7 @@ void retarget_frames(benchmark::State& state, const std::string& robot, const Mo
     mapping.ik.damping_weight = 0.0;
     mapping.ik.singular_damping = 0.0;
     options.rigid_bones = false;
-    options.time_scaling = TimeScalingMode::kNone;
+    options.fit = FitMode::kNone;
   }
   RetargetResult result;
   for (auto _ : state) {

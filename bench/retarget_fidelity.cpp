@@ -46,7 +46,7 @@ void run(const std::vector<std::string>& sentences, const std::vector<Motion>& m
       mapping.ik.damping_weight = 0.0;
       mapping.ik.singular_damping = 0.0;
       options.rigid_bones = false;
-      options.time_scaling = TimeScalingMode::kNone;
+      options.fit = FitMode::kNone;
     }
     Totals totals;
     for (const int s : spec.sentences) {

@@ -1,6 +1,7 @@
 # jl2p_retarget: robot models, human-to-robot mapping, Ceres IK under limits, time scaling.
 jl2p_add_library(jl2p_retarget
   SOURCES
+    src/amplitude_fit.cpp
     src/ik_solver.cpp
     src/ik_trajectory.cpp
     src/kinematics.cpp

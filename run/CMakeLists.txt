@@ -3,6 +3,7 @@
 # a person for `jl2p eval --robot`. The library that joins the ML side to retarget and hw.
 jl2p_add_library(jl2p_run
   SOURCES
+    src/keep_timing.cpp
     src/launch.cpp
     src/pipeline.cpp
     src/robot_view.cpp

@@ -4,4 +4,4 @@ hardware: config/hardware/sim.yaml
 model: models/plan_procedural.jl2pmodel
 execute: true
 rate: 50
-time_scaling: auto                        # auto: slow down where the motion outruns the limits; none
+fit: auto                                 # auto: keep the beat of jogs, paces and counted waves, slow down elsewhere; time; amplitude; none

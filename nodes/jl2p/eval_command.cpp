@@ -8,6 +8,7 @@
 #include "eval_plots.hpp"
 #include "jl2p/eval/evaluate.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
+#include "jl2p/run/keep_timing.hpp"
 #include "jl2p/run/robot_view.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
@@ -62,7 +63,7 @@ struct EvalFlags {
   std::size_t limit = 0;
   int threads = 2;
   std::string robot;  // name or mapping .yaml: also judge the motions shown on this robot
-  std::string time_scaling = "auto";  // of the motions retargeted to --robot
+  FitFlags fit;       // of the motions retargeted to --robot
   eval::DurationSource durations = eval::DurationSource::kPredicted;  // of sequence models
   bool force = false, reference = false;
 };
@@ -99,18 +100,23 @@ void run_eval(const EvalFlags& f) {
     models.push_back(model::TrainedModel::load(path));
   }
   // The robot is read before the work too; its motions are the generated ones retargeted
-  // (from rest, time-scaled) and seen as a person (jl2p/run/robot_view.hpp).
+  // (from rest, fitted as --fit says, with a plan model's plan telling kAuto which clauses keep
+  // their timing) and seen as a person (jl2p/run/robot_view.hpp).
   std::optional<Mapping> mapping;
   std::optional<eval::RobotView> robot;
+  const std::string fit = f.fit.resolved();
   if (!f.robot.empty()) {
     mapping = load_mapping(resolve_robot_mapping(f.robot, "--robot"));
     RetargetOptions options;
-    options.time_scaling = parse_time_scaling_mode(f.time_scaling, "--time-scaling");
+    options.fit = parse_fit_mode(fit, "--fit");
     robot = eval::RobotView{
         mapping->ik_model->name(),
-        [&mapping, options](const Motion& generated) {
+        [&mapping, options](const Motion& generated, const model::MotionPlan* plan) {
+          RetargetOptions shown = options;
+          if (plan != nullptr)
+            shown.keep_timing = run::keep_timing_spans(*plan, generated.duration_s());
           return robot_motion_as_person(
-              *mapping, retarget_motion(*mapping, generated, "generated motion", options));
+              *mapping, retarget_motion(*mapping, generated, "generated motion", shown));
         },
         [&mapping](const Meaning& meaning) { return robot_can_show(*mapping, meaning); }};
   }
@@ -120,7 +126,7 @@ void run_eval(const EvalFlags& f) {
   command += " --data " + f.data + " --split " + f.split +
              (f.limit ? " --limit " + std::to_string(f.limit) : "") +
              (f.reference ? " --reference" : "") +
-             (f.robot.empty() ? "" : " --robot " + f.robot + " --time-scaling " + f.time_scaling) +
+             (f.robot.empty() ? "" : " --robot " + f.robot + " --fit " + fit) +
              (f.durations == eval::DurationSource::kTruth ? " --duration truth" : "");
   eval::EvaluationReport report = eval::start_report(set, f.data, std::move(command));
   const std::vector<std::string> names = model_names(f.models);
@@ -175,7 +181,7 @@ void register_eval_command(CommandRegistry& registry) {
                  "Also judge each motion as a robot shows it: robot name or mapping .yaml (the "
                  "samples whose actions the robot can show, beside the model's own)");
   CLI::Option* robot_option = app.get_option("--robot");
-  add_time_scaling_option(app, f->time_scaling)->needs(robot_option);
+  add_fit_option(app, f->fit)->needs(robot_option);
   app.add_option("--duration", f->durations,
                  "How long a sequence model's commands are: predicted (by the model, as a user "
                  "gets them) or truth (the ground truth's, an oracle)")

@@ -7,6 +7,7 @@
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
 
 namespace jl2p::cli {
 
@@ -37,13 +38,30 @@ CLI::Validator integer_in(long long lo, long long hi) {
       range);
 }
 
-CLI::Option* add_time_scaling_option(CLI::App& app, std::string& value) {
+CLI::Option* add_fit_option(CLI::App& app, FitFlags& flags) {
+  app.add_option("--time-scaling", flags.time_scaling,
+                 "Deprecated: --time-scaling auto is --fit time, none is --fit none")
+      ->check(CLI::IsMember({"auto", "none"}))
+      ->group("");
   return app
-      .add_option("--time-scaling", value,
-                  "auto (default): where the motion is faster than the robot's velocity or "
-                  "acceleration limits, slow it down along the same path; none: keep the "
-                  "human's timing (the robot lags there)")
-      ->check(CLI::IsMember({"auto", "none"}));
+      .add_option("--fit", flags.fit,
+                  "How a motion faster than the robot's velocity or acceleration limits is "
+                  "fitted into them: auto (default): keep the person's timing where the "
+                  "sentence is about speed (jog, run, a stated pace or duration) by making the "
+                  "motion smaller there, slow it down elsewhere (without a sentence: as time); "
+                  "time: slow it down along the same path; amplitude: keep the timing "
+                  "everywhere, make it smaller; none: the person's timing and size (the robot "
+                  "lags)")
+      ->check(CLI::IsMember({"time", "amplitude", "auto", "none"}));
+}
+
+std::string FitFlags::resolved() const {
+  if (time_scaling.empty()) return fit.empty() ? "auto" : fit;
+  if (!fit.empty())
+    throw InputError("--time-scaling", "is the old name of --fit: give one of the two");
+  const std::string value = time_scaling == "none" ? "none" : "time";
+  log_warn("--time-scaling is deprecated: use --fit ", value);
+  return value;
 }
 
 void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {

@@ -17,8 +17,16 @@ CLI::Validator number_in(double lo, double hi, const std::string& unit, bool ope
 // An integer in [lo, hi].
 CLI::Validator integer_in(long long lo, long long hi);
 
-// --time-scaling auto|none, checked where it is parsed (retarget, run).
-CLI::Option* add_time_scaling_option(CLI::App& app, std::string& value);
+// --fit time|amplitude|auto|none, checked where it is parsed (retarget, run, eval), and the
+// deprecated --time-scaling auto|none (hidden; auto means --fit time).
+struct FitFlags {
+  std::string fit;           // empty when not given: auto
+  std::string time_scaling;  // the old option; empty when not given
+  // The fit asked for: --fit, or --time-scaling's (with a warning), or auto. InputError when
+  // both are given.
+  std::string resolved() const;
+};
+CLI::Option* add_fit_option(CLI::App& app, FitFlags& flags);  // returns --fit
 
 // InputError naming the later option when two output options name the same file (the second
 // write would replace the first, or fail after it): `outputs` are (option, path), empty paths

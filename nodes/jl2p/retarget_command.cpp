@@ -18,6 +18,7 @@
 #include "jl2p/retarget/retarget.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/retarget/start_pose.hpp"
+#include "jl2p/run/pipeline.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/csv.hpp"
@@ -43,7 +44,7 @@ struct RetargetArgs {
   bool degrees = false;
   bool positions_only = false;
   bool driven_only = false;  // leave out the virtual joints of a moving base (on with --hardware)
-  std::string time_scaling = "auto";
+  FitFlags fit;              // no sentence: auto fits by time
   MotionInputArgs input;
   bool force = false;
 };
@@ -85,9 +86,7 @@ void run_retarget(const RetargetArgs& args) {
                                             "drive it");
       }
     }
-    const std::shared_ptr<const RobotModel> as_loaded = mapping.ik_model;
-    mapping = with_tighter_limits(std::move(mapping), hw::joint_limits(hardware), args.hardware);
-    limits = limits_used_text(*as_loaded, *mapping.ik_model, args.hardware);
+    limits = run::plan_within_hardware(mapping, hardware, args.hardware);
     hardware_rate_hz = hardware.executor.rate_hz;
   }
   if (!args.lafan.empty() && mapping.base != BaseMotion::kFloating) {
@@ -105,7 +104,7 @@ void run_retarget(const RetargetArgs& args) {
   RetargetOptions options;
   // With --hardware, at its control rate unless asked otherwise: it then plays the steps exactly.
   options.rate_hz = args.rate_hz.value_or(hardware_rate_hz.value_or(0.0));
-  options.time_scaling = parse_time_scaling_mode(args.time_scaling, "--time-scaling");
+  options.fit = parse_fit_mode(args.fit.resolved(), "--fit");
   if (args.start_pose != "rest") options.start_pose = load_start_pose(args.start_pose, mapping);
   std::cout << "retargeting " << motion.frame_count() << " frames at " << motion.fps() << " Hz to "
             << mapping.ik_model->name() << std::endl;  // flushed: the user sees the work start
@@ -188,7 +187,7 @@ void register_retarget_command(CommandRegistry& registry) {
                  "Pose the robot starts from: 'rest' (default) or a one-row .csv / a .yaml map "
                  "of joint name to value (radians, metres); the trajectory ramps from it into "
                  "the motion within limits");
-  add_time_scaling_option(app, args->time_scaling);
+  add_fit_option(app, args->fit);
   app.add_flag("--force", args->force, "Replace output files that exist");
 }
 

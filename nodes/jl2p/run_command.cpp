@@ -47,7 +47,7 @@ struct RunArgs {
   std::optional<double> seconds;  // nothing: the model's own
   bool dry_run = false;
   bool allow_limiting = false;
-  std::string time_scaling = "auto";
+  FitFlags fit;
   bool no_execute = false;
   MotionInputArgs motion_input;
   std::string csv;
@@ -235,7 +235,7 @@ void run_run(RunArgs args, const CLI::App& app) {
     if (!given("--hardware")) args.hardware = launch.parameters.hardware.string();
     if (!given("--model")) args.model = launch.parameters.model.string();
     if (!given("--seconds")) args.seconds = launch.parameters.seconds;
-    if (!given("--time-scaling")) args.time_scaling = launch.parameters.time_scaling;
+    if (args.fit.fit.empty() && args.fit.time_scaling.empty()) args.fit.fit = launch.parameters.fit;
     if (!launch.parameters.execute) args.no_execute = true;
     launch_sentences = launch.sentences;
     if (!launch_sentences) args.from_stdin = true;
@@ -276,7 +276,7 @@ void run_run(RunArgs args, const CLI::App& app) {
   settings.seconds = args.seconds;
   settings.dry_run = args.dry_run;
   settings.allow_limiting = args.allow_limiting;
-  settings.time_scaling = parse_time_scaling_mode(args.time_scaling, "--time-scaling");
+  settings.fit = parse_fit_mode(args.fit.resolved(), "--fit");
   settings.play_refused = args.force_command;
   run::RunSession session(settings);
   std::cout << session.limits_text() << "\n";
@@ -355,7 +355,7 @@ void register_run_command(CommandRegistry& registry) {
   app.add_flag(
       "--allow-limiting", args->allow_limiting,
       "Play a --trajectory the limits cannot follow, slowed within them (default: refuse it)");
-  add_time_scaling_option(app, args->time_scaling);
+  add_fit_option(app, args->fit);
   app.add_flag("--no-execute", args->no_execute, "Plan (and write --csv) but do not execute");
   app.add_option("--csv", args->csv,
                  "Write the planned trajectory (.csv or .json, rad): positions, velocities and "

@@ -13,10 +13,11 @@
 //             status            std_msgs/String (latched): "ready ...", "planning ...",
 //                               "published ...", "executing ...", "completed ...", "error: ..."
 // Private parameters (set from config/node/*.yaml by the launch file): ~robot (required),
-// ~hardware, ~model, ~execute, ~rate, ~seconds, ~time_scaling, ~package_root (relative paths are
-// resolved against it), ~frame_id. A bad command is reported on status and in the log; it never
-// moves the robot. A command that arrives while another is executing replaces it: the running one
-// brakes to a stop within the limits, the new one starts from where the robot stopped.
+// ~hardware, ~model, ~execute, ~rate, ~seconds, ~fit (~time_scaling, its old name: auto = time),
+// ~package_root (relative paths are resolved against it), ~frame_id. A bad command is reported on
+// status and in the log; it never moves the robot. A command that arrives while another is
+// executing replaces it: the running one brakes to a stop within the limits, the new one starts
+// from where the robot stopped.
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
@@ -220,7 +221,7 @@ int main(int argc, char** argv) {
   using jl2p::ros_node::resolve;
   try {
     const jl2p::run::RunServiceSettings defaults;
-    std::string root, robot, hardware, model, frame_id, time_scaling = defaults.time_scaling;
+    std::string root, robot, hardware, model, frame_id, fit = defaults.fit, time_scaling;
     bool execute = true;
     double rate = 50.0, seconds = 0.0;
     pnh.param<std::string>("package_root", root, "");
@@ -232,7 +233,10 @@ int main(int argc, char** argv) {
     pnh.param("execute", execute, execute);
     pnh.param("rate", rate, rate);
     const bool seconds_given = pnh.getParam("seconds", seconds);  // else the model's own
-    pnh.param<std::string>("time_scaling", time_scaling, time_scaling);
+    if (!pnh.getParam("fit", fit) && pnh.getParam("time_scaling", time_scaling)) {
+      fit = time_scaling == "none" ? "none" : time_scaling == "auto" ? "time" : time_scaling;
+      ROS_WARN("~time_scaling is deprecated: use ~fit (%s)", fit.c_str());
+    }
     pnh.param<std::string>("frame_id", frame_id, "world");
     if (!(rate > 0.0 && rate <= 1000.0)) throw jl2p::InputError("~rate", "must be in (0, 1000] Hz");
     jl2p::run::RunServiceSettings settings;
@@ -243,7 +247,7 @@ int main(int argc, char** argv) {
     settings.hardware = resolve(root, hardware);
     settings.model = resolve(root, model);
     if (seconds_given) settings.seconds = seconds;
-    settings.time_scaling = time_scaling;  // checked by RunService: "auto" or "none"
+    settings.fit = fit;  // checked by RunService: time, amplitude, auto or none
     jl2p::ros_node::Node node(nh, settings, execute, rate, frame_id);
     ros::AsyncSpinner spinner(2);
     spinner.start();

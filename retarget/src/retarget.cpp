@@ -6,16 +6,39 @@
 #include <sstream>
 
 #include "jl2p/motion/rigid_bones.hpp"
+#include "jl2p/retarget/amplitude_fit.hpp"
 #include "jl2p/retarget/time_scaling.hpp"
 #include "jl2p/trajectory/resample.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p {
 
-TimeScalingMode parse_time_scaling_mode(const std::string& text, const std::string& where) {
-  if (text == "auto") return TimeScalingMode::kAuto;
-  if (text == "none") return TimeScalingMode::kNone;
-  throw InputError(where, "expected 'auto' or 'none', got '" + text + "'");
+FitMode parse_fit_mode(const std::string& text, const std::string& where) {
+  for (const FitMode mode : {FitMode::kTime, FitMode::kAmplitude, FitMode::kAuto, FitMode::kNone}) {
+    if (text == fit_mode_name(mode)) return mode;
+  }
+  throw InputError(where, "expected 'time', 'amplitude', 'auto' or 'none', got '" + text + "'");
+}
+
+std::string_view fit_mode_name(FitMode mode) {
+  switch (mode) {
+    case FitMode::kTime: return "time";
+    case FitMode::kAmplitude: return "amplitude";
+    case FitMode::kAuto: return "auto";
+    case FitMode::kNone: return "none";
+  }
+  return "auto";
+}
+
+double AmplitudeSummary::smallest() const {
+  return min_amplitude.empty() ? 1.0
+                               : *std::min_element(min_amplitude.begin(), min_amplitude.end());
+}
+
+int AmplitudeSummary::smallest_joint() const {
+  if (smallest() >= 1.0) return -1;
+  return static_cast<int>(std::min_element(min_amplitude.begin(), min_amplitude.end()) -
+                          min_amplitude.begin());
 }
 
 namespace {
@@ -23,6 +46,50 @@ namespace {
 // When the trajectory shows each of the human's `frames`: solved frame k (the human's fractional
 // frame human_frames[k]) is IK step frames[k].step, shown at (step + delay) * dt; between them
 // linearly, beyond them one human frame per dt.
+// Per frame (dt apart): does it keep its timing? All frames for kAmplitude, the frames inside a
+// span for kAuto, none otherwise.
+std::vector<bool> frames_keeping_timing(const RetargetOptions& options, Eigen::Index frames,
+                                        double dt) {
+  std::vector<bool> keep(static_cast<std::size_t>(frames), options.fit == FitMode::kAmplitude);
+  if (options.fit != FitMode::kAuto) return keep;
+  for (Eigen::Index k = 0; k < frames; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    keep[static_cast<std::size_t>(k)] =
+        std::any_of(options.keep_timing.begin(), options.keep_timing.end(),
+                    [t](const TimeSpan& s) { return t >= s.begin_s && t <= s.end_s; });
+  }
+  return keep;
+}
+
+// The targets of a path fitted in amplitude: the human's, moved by what the fit changed in what
+// the targets measure (so that a frame the fit left alone keeps the human's targets exactly,
+// and its report stays the human's). Heights over the floor (world-anchored position targets:
+// the pelvis, the feet) stay the person's, so a stance foot stays on the floor and a lifted one
+// is lifted as high while the stride shrinks (the shrunk legs alone would lift or sink the feet
+// beyond first order). Direction targets are renormalised.
+IkTargetFrames fitted_targets(const IkSolver& solver, const IkTargetFrames& desired,
+                              const Eigen::MatrixXd& path, const Eigen::MatrixXd& fitted) {
+  IkTargetFrames out = desired;
+  for (Eigen::Index k = 0; k < desired.rows(); ++k) {
+    if (path.row(k) == fitted.row(k)) continue;
+    const std::vector<double> before = solver.measure(path.row(k).transpose());
+    const std::vector<double> after = solver.measure(fitted.row(k).transpose());
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const IkTarget& target = solver.targets()[i / 3];
+      const bool height = i % 3 == 2;
+      if (height && target.kind == IkTargetKind::kPosition && target.anchor < 0) continue;
+      out(k, static_cast<Eigen::Index>(i)) += after[i] - before[i];
+    }
+    for (std::size_t t = 0; t < solver.targets().size(); ++t) {
+      if (solver.targets()[t].kind != IkTargetKind::kDirection) continue;
+      auto v = out.block<1, 3>(k, static_cast<Eigen::Index>(3 * t));
+      const double norm = v.norm();
+      if (norm > 1e-12) v /= norm;
+    }
+  }
+  return out;
+}
+
 std::vector<double> human_frame_times(const RetargetResult& r, int frames, double dt,
                                       double delay_knots) {
   std::vector<double> times(static_cast<std::size_t>(std::max(frames, 0)));
@@ -53,7 +120,7 @@ std::vector<double> human_frame_times(const RetargetResult& r, int frames, doubl
 RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
                                const std::string& source, const RetargetOptions& options) {
   RetargetResult result;
-  result.time_scaling = options.time_scaling;
+  result.fit = options.fit;
   result.human = motion;
   if (options.rigid_bones) {
     RigidBonesFit fit = fit_rigid_bones(motion, source);
@@ -70,8 +137,7 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
   // Progress over both solves: the path (N frames, the second solve estimated as long), then the
   // solve under the limits (M frames): N + M in all.
   const auto path_frames = static_cast<std::size_t>(result.mapped.desired.rows());
-  const bool two_passes =
-      options.time_scaling == TimeScalingMode::kAuto && result.mapped.desired.rows() > 1;
+  const bool two_passes = options.fit != FitMode::kNone && result.mapped.desired.rows() > 1;
   std::function<void(std::size_t, std::size_t)> on_path;
   if (options.on_frame && two_passes) {
     on_path = [&](std::size_t done, std::size_t total) { options.on_frame(done, 2 * total); };
@@ -83,10 +149,26 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
     };
   }
   const IkTargetFrames* targets = &result.mapped.desired;
-  IkTargetFrames retimed;
+  IkTargetFrames fitted, retimed;
   if (two_passes) {
-    const Eigen::MatrixXd path = solve_ik_path(solver, *targets, dt, options.start_pose, on_path);
-    const TimeScaling scaling = time_scale_path(path, mapping.ik_model->dof_limits(), dt);
+    Eigen::MatrixXd path = solve_ik_path(solver, *targets, dt, options.start_pose, on_path);
+    const std::vector<JointLimits> limits = mapping.ik_model->dof_limits();
+    const std::vector<bool> keep = frames_keeping_timing(options, path.rows(), dt);
+    result.amplitude.kept_frames = static_cast<int>(std::count(keep.begin(), keep.end(), true));
+    if (result.amplitude.kept_frames > 0) {
+      std::vector<bool> travel;
+      for (const std::string& name : mapping.ik_model->dof_names())
+        travel.push_back(name == "base_x" || name == "base_y" || name == "base_yaw");
+      AmplitudeFit fit = fit_amplitude(path, limits, travel, keep, dt);
+      result.amplitude.min_amplitude = fit.min_amplitude;
+      if (fit.changed()) {
+        fitted = fitted_targets(solver, *targets, path, fit.path);
+        targets = &fitted;
+        path = std::move(fit.path);
+      }
+    }
+    const TimeScaling scaling =
+        options.fit == FitMode::kAmplitude ? TimeScaling{} : time_scale_path(path, limits, dt);
     if (scaling.duration_s() > result.human_duration_s * (1.0 + 1e-9)) {
       std::vector<IkTargetKind> kinds;
       for (const IkTarget& t : mapping.ik_targets) kinds.push_back(t.kind);
@@ -147,7 +229,11 @@ RetargetFidelity summarise_fidelity(const Mapping& mapping, const RetargetResult
   f.frames = static_cast<int>(result.ik.frames.size());
   f.unreachable_frames = result.ik.unreachable_frames;
   f.time_scale = result.time_scale;
-  f.time_scaling = result.time_scaling;
+  f.fit = result.fit;
+  f.kept_frames = result.amplitude.kept_frames;
+  f.smallest_amplitude = result.amplitude.smallest();
+  if (const int j = result.amplitude.smallest_joint(); j >= 0)
+    f.smallest_amplitude_joint = mapping.ik_model->dof_names()[static_cast<std::size_t>(j)];
   return f;
 }
 
@@ -165,15 +251,30 @@ void print_fidelity(std::ostream& out, const RetargetFidelity& f) {
     out << (i ? ", " : " (") << f.unreachable_frames[i];
   if (!f.unreachable_frames.empty()) out << (f.unreachable_frames.size() > 10 ? ", ...)" : ")");
   out << "\n";
-  if (f.time_scaling == TimeScalingMode::kNone) {
-    out << "time scaling: none (the human's timing; where the robot is slower it lags, and the "
+  if (f.fit == FitMode::kNone) {
+    out << "fit: none (the human's timing and size; where the robot is slower it lags, and the "
            "lag shows as keypoint error)\n";
-  } else if (f.time_scale > 1.0) {
-    out << "time scaling: auto, the robot's motion lasts " << fixed1(100.0 * (f.time_scale - 1.0))
-        << "% longer than the human's (slowed where the human is faster than the robot's "
-           "velocity and acceleration limits)\n";
   } else {
-    out << "time scaling: auto, the human's timing (within the robot's limits)\n";
+    out << "fit: " << fit_mode_name(f.fit) << "; ";
+    if (f.kept_frames > 0) {
+      out << "timing kept over " << f.kept_frames << " of the person's frames, ";
+      if (f.smallest_amplitude_joint.empty()) {
+        out << "at full size";
+      } else {
+        out << "the motion there down to " << fixed1(100.0 * f.smallest_amplitude)
+            << "% of the person's (" << f.smallest_amplitude_joint << ")";
+      }
+      out << (f.fit == FitMode::kAmplitude ? "\n" : "; ");
+    }
+    if (f.fit == FitMode::kAmplitude) {
+      // Every frame kept its timing: said above.
+    } else if (f.time_scale > 1.0) {
+      out << "the robot's motion lasts " << fixed1(100.0 * (f.time_scale - 1.0))
+          << "% longer than the human's (slowed where the human is faster than the robot's "
+             "velocity and acceleration limits)\n";
+    } else {
+      out << "the human's timing (within the robot's limits)\n";
+    }
   }
   out << "follows the human motion: "
       << (f.follows() ? "yes"

@@ -1,5 +1,6 @@
 jl2p_add_test(jl2p_retarget_tests
   SOURCES
+    amplitude_fit_test.cpp
     example_robots_test.cpp
     fidelity_test.cpp
     ik_test.cpp

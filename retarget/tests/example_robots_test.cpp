@@ -91,6 +91,52 @@ TEST(ExampleRobots, TheTrajectoryTimeOfEachHumanFrameFollowsTheTimeScaling) {
   EXPECT_GT(compared, 10);
 }
 
+// The same too-fast wave fitted four ways: time stretches it, amplitude keeps every frame at the
+// person's timing and makes the wave smaller (within the limits, reported), auto keeps the
+// timing only in the spans it is given (none: as time), none keeps timing and size and lags.
+TEST(ExampleRobots, AWaveTooFastForTheArmIsFittedByTimeOrByAmplitude) {
+  const Mapping m = testing::shipped_mapping("upper_body_11dof");
+  const Motion wave = testing::arm_wave(4.0, 12.5, 2.0);
+  const auto fitted = [&](FitMode mode, std::vector<TimeSpan> keep = {}) {
+    RetargetOptions options;
+    options.fit = mode;
+    options.keep_timing = std::move(keep);
+    return retarget_motion(m, wave, "wave", options);
+  };
+  const RetargetResult by_time = fitted(FitMode::kTime);
+  const RetargetResult by_amplitude = fitted(FitMode::kAmplitude);
+  const RetargetResult as_is = fitted(FitMode::kNone);
+  EXPECT_GT(by_time.time_scale, 1.1);
+  EXPECT_EQ(by_amplitude.time_scale, 1.0);
+  ASSERT_EQ(by_amplitude.ik.frames.size(), as_is.ik.frames.size());
+  for (std::size_t k = 0; k < by_amplitude.human_frames.size(); ++k)
+    EXPECT_EQ(by_amplitude.human_frames[k], static_cast<double>(k));
+  expect_within_limits(m, by_amplitude);
+  EXPECT_EQ(by_amplitude.amplitude.kept_frames, wave.frame_count());
+  EXPECT_LT(by_amplitude.amplitude.smallest(), 0.9);
+  EXPECT_GE(by_amplitude.amplitude.smallest_joint(), 0);
+  // The hand's side-to-side range during the waves: smaller, but still a wave.
+  const auto hand_range = [&](const RetargetResult& r) {
+    double lo = 1e9, hi = -1e9;
+    for (const IkFrameReport& f : r.ik.frames) {
+      if (f.step < r.ik.trajectory.step_count() / 4) continue;
+      const double y = frame_at(m, r, f.step, "r_hand").y();
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+    return hi - lo;
+  };
+  EXPECT_LT(hand_range(by_amplitude), 0.95 * hand_range(as_is));
+  EXPECT_GT(hand_range(by_amplitude), 0.3 * hand_range(as_is));
+  EXPECT_EQ(fitted(FitMode::kAuto).time_scale, by_time.time_scale);
+  const RetargetResult kept = fitted(FitMode::kAuto, {{0.0, wave.duration_s()}});
+  // What the fit left over (its finite differences against the time scaling's spline) is
+  // time-scaled: a little, against the whole slowing of the time fit.
+  EXPECT_LT(kept.time_scale, 1.1);
+  EXPECT_LT(kept.time_scale - 1.0, 0.2 * (by_time.time_scale - 1.0));
+  EXPECT_EQ(kept.amplitude.kept_frames, wave.frame_count());
+}
+
 TEST(ExampleRobots, UpperBody11DofIgnoresTheWalkersHeading) {
   // A fixed base sees the body in its own heading: walking in a circle does not turn the torso.
   const Mapping m = testing::shipped_mapping("upper_body_11dof");

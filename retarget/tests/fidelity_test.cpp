@@ -139,7 +139,7 @@ TEST_F(RetargetFidelity, WithTheDefaultModelStillLimbsMoveOnlyAsThePersonsOwnJoi
 TEST_F(RetargetFidelity, TimeScalingIsWhatMakesTheWaveReachable) {
   const Mapping mapping = mapping_of("upper_body_11dof");
   RetargetOptions none;
-  none.time_scaling = TimeScalingMode::kNone;
+  none.fit = FitMode::kNone;
   const RetargetResult lagging = retarget_motion(mapping, motion(0), "wave", none);
   const RetargetResult scaled = retarget_motion(mapping, motion(0), "wave");
   EXPECT_GT(lagging.ik.unreachable_frames.size(), lagging.ik.frames.size() / 2);

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/log.hpp"
 
 namespace jl2p::run {
 namespace {
@@ -53,9 +54,18 @@ void read_node_parameters(const YamlNode& node, const std::filesystem::path& roo
   if (const auto v = node.find("execute")) params.execute = v->as<bool>();
   if (const auto v = node.find("rate")) params.rate_hz = number_in(*v, 0.0, 1000.0, "(0, 1000] Hz");
   if (const auto v = node.find("seconds")) params.seconds = number_in(*v, 0.0, 600.0, "(0, 600] s");
+  const auto fit = node.find("fit");
+  if (fit) {
+    params.fit = fit->as<std::string>();
+    parse_fit_mode(params.fit, fit->where());  // time, amplitude, auto or none
+  }
+  // Before `fit`: time_scaling auto (time scaling) or none.
   if (const auto v = node.find("time_scaling")) {
-    params.time_scaling = v->as<std::string>();
-    parse_time_scaling_mode(params.time_scaling, v->where());  // "auto" or "none"
+    if (fit) v->fail("is the old name of fit: give one of the two");
+    const std::string old = v->as<std::string>();
+    if (old != "auto" && old != "none") v->fail("expected 'auto' or 'none', got '" + old + "'");
+    params.fit = old == "none" ? "none" : "time";
+    log_warn(v->where(), ": time_scaling is deprecated: use fit: ", params.fit);
   }
 }
 
@@ -63,7 +73,8 @@ NodeParameters load_node_parameters(const std::filesystem::path& path) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map())
     root.fail("a node parameter file must be a map (robot, hardware, model, ...)");
-  root.expect_keys({"robot", "hardware", "model", "execute", "rate", "seconds", "time_scaling"});
+  root.expect_keys(
+      {"robot", "hardware", "model", "execute", "rate", "seconds", "fit", "time_scaling"});
   NodeParameters params;
   read_node_parameters(root, package_root_of(path), params);
   return params;
@@ -72,7 +83,7 @@ NodeParameters load_node_parameters(const std::filesystem::path& path) {
 LaunchFile load_launch_file(const std::filesystem::path& path) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map()) root.fail("a launch file must be a map (parameters, robot, sentences, ...)");
-  root.expect_keys({"parameters", "robot", "hardware", "model", "execute", "rate", "seconds",
+  root.expect_keys({"parameters", "robot", "hardware", "model", "execute", "rate", "seconds", "fit",
                     "time_scaling", "sentences"});
   LaunchFile launch;
   if (const auto file = root.find("parameters")) {

@@ -13,6 +13,7 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/retarget.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
+#include "jl2p/run/keep_timing.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
@@ -45,18 +46,20 @@ RunSettings checked(RunSettings settings) {
 
 }  // namespace
 
+std::string plan_within_hardware(Mapping& mapping, const hw::HardwareConfig& hardware,
+                                 const std::string& file) {
+  const std::shared_ptr<const RobotModel> as_loaded = mapping.ik_model;
+  mapping = with_tighter_limits(std::move(mapping), hw::joint_limits(hardware),
+                                file.empty() ? hardware.source : file);
+  return limits_used_text(*as_loaded, *mapping.ik_model, file);
+}
+
 RunSession::RunSession(RunSettings settings)
     : settings_(checked(std::move(settings))),
       mapping_(load_mapping(resolve_robot_mapping(settings_.robot, "robot"))),
       hardware_(hardware_config_for(settings_, mapping_), settings_.dry_run) {
-  // Plan within the hardware's limits (the tighter of the file's and the robot's), so that
-  // what is retargeted plays as planned.
-  const hw::HardwareConfig& hardware = hardware_.config();
-  const std::shared_ptr<const RobotModel> as_loaded = mapping_.ik_model;
-  const std::string file = settings_.hardware.string();
-  mapping_ = with_tighter_limits(std::move(mapping_), hw::joint_limits(hardware),
-                                 file.empty() ? hardware.source : file);
-  limits_text_ = limits_used_text(*as_loaded, *mapping_.ik_model, file);
+  // What is retargeted plays as planned.
+  limits_text_ = plan_within_hardware(mapping_, hardware_.config(), settings_.hardware.string());
   // The joint names, looked up once: the robot's degrees of freedom and the hardware's joints.
   const std::vector<std::string> dofs = mapping_.ik_model->dof_names();
   for (std::size_t i = 0; i < dofs.size(); ++i) robot_dof_.emplace(dofs[i], i);
@@ -118,12 +121,14 @@ Plan RunSession::finish_plan(Plan plan) {
   return plan;
 }
 
-Plan RunSession::plan_motion(const Motion& motion, const std::string& source) {
+Plan RunSession::plan_motion(const Motion& motion, const std::string& source,
+                             std::vector<TimeSpan> keep_timing) {
   Plan plan;
   plan.source = source;
   plan.human = motion;
   RetargetOptions options;
-  options.time_scaling = settings_.time_scaling;
+  options.fit = settings_.fit;
+  options.keep_timing = std::move(keep_timing);
   options.start_pose = start_pose();
   // At the control rate, so that the executor plays the retargeted steps exactly (its spline
   // between coarse motion-rate steps can need more acceleration than the limits allow).
@@ -155,13 +160,15 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
   for (const model::DurationPlan& duration : text_to_motion_->plans())
     log_info(source, ": ", model::duration_plan_text(duration));
   std::string understood, plan_json;
+  std::vector<TimeSpan> keep_timing;
   if (!text_to_motion_->understandings().empty()) {
     const model::CommandUnderstanding& u = text_to_motion_->understandings().front();
     understood = model::understanding_text(u);
     plan_json = model::plans_json(text_to_motion_->understandings(), one);
+    keep_timing = keep_timing_spans(u.plan, motions.at(0).duration_s());
   }
   const double generate_s = seconds_since(start);
-  Plan plan = plan_motion(motions.at(0), source);
+  Plan plan = plan_motion(motions.at(0), source, std::move(keep_timing));
   plan.understood = std::move(understood);
   plan.plan_json = std::move(plan_json);
   plan.text = sentence;

@@ -63,7 +63,7 @@ RunService::RunService(const RunServiceSettings& s) {
   settings.model = s.model;
   settings.seconds = s.seconds;
   settings.dry_run = s.dry_run;
-  settings.time_scaling = parse_time_scaling_mode(s.time_scaling, "time_scaling");
+  settings.fit = parse_fit_mode(s.fit, "fit");
   session_ = std::make_unique<RunSession>(std::move(settings));
   log_info(session_->limits_text());
 }

@@ -141,9 +141,8 @@ TEST_F(EvalCli, RobotRowsJudgeTheMotionsAsTheRobotShowsThem) {
   EXPECT_NE(humanoid.out.find("| tiny on humanoid_20dof (n=6) |"), std::string::npos)
       << humanoid.out;
   EXPECT_NE(humanoid.out.find("humanoid_20dof follows "), std::string::npos) << humanoid.out;
-  const auto upper =
-      run_jl2p({"-q", "eval", "--model", model().string(), "--data", corpus(), "--limit", "6",
-                "--robot", "upper_body_11dof", "--time-scaling", "none"});
+  const auto upper = run_jl2p({"-q", "eval", "--model", model().string(), "--data", corpus(),
+                               "--limit", "6", "--robot", "upper_body_11dof", "--fit", "none"});
   ASSERT_EQ(upper.exit_code, 0) << upper.err;
   EXPECT_NE(upper.out.find("samples upper_body_11dof can show |"), std::string::npos) << upper.out;
   EXPECT_EQ(upper.out.find("the 6 samples upper_body_11dof can show"), std::string::npos)

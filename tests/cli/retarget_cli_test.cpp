@@ -52,7 +52,7 @@ TEST_F(RetargetCli, WritesACsvAtTheControllerRateWithinTheRobotsLimits) {
   const int frames = std::stoi(r.out.substr(r.out.find(count) + count.size()));
   EXPECT_GE(frames, 121);
   EXPECT_LE(frames, 130);
-  EXPECT_THAT(r.out, HasSubstr("time scaling: auto"));
+  EXPECT_THAT(r.out, HasSubstr("fit: auto; "));
   EXPECT_THAT(r.out, HasSubstr("follows the human motion: yes"));
   EXPECT_THAT(read_file(path("traj.csv")), HasSubstr("revolute joints deg, deg/s, deg/s^2"));
   const JointTrajectory t = read_trajectory_file(path("traj.csv"));  // back in radians
@@ -294,8 +294,8 @@ TEST_F(RetargetCli, BadInputIsOneClearErrorAndNoOutput) {
        "--rate: must be a number in [1, 2000] Hz, got 1e7"},
       {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--rate", "1e-9"},
        "--rate: must be a number in [1, 2000] Hz, got 1e-9"},
-      {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--time-scaling", "fast"},
-       "--time-scaling: fast not in {auto,none}"},
+      {{path("walk.csv"), "--robot", "so100_arm", "--out", path("o.csv"), "--fit", "fast"},
+       "--fit: fast not in {time,amplitude,auto,none}"},
       {{path("collapsed.csv"), "--robot", "humanoid_20dof", "--out", path("o.csv")},
        "collapsed.csv: the bone root -> BP has no length"},
       {{path("walk.csv"), "--robot", "wheeled_arm", "--out", path("o.csv"), "--lafan",
@@ -411,12 +411,31 @@ TEST_F(RetargetCli, ABadStartPoseIsOneClearErrorNamingTheFileAndJoint) {
   }
 }
 
-TEST_F(RetargetCli, TimeScalingNoneKeepsTheHumansTimingAndSaysSo) {
+TEST_F(RetargetCli, FitNoneKeepsTheHumansTimingAndSaysSo) {
   const auto r = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
-                           path("traj.csv"), "--time-scaling", "none"});
+                           path("traj.csv"), "--fit", "none"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("unreachable frames: 0 of 121"));
-  EXPECT_THAT(r.out, HasSubstr("time scaling: none (the human's timing"));
+  EXPECT_THAT(r.out, HasSubstr("fit: none (the human's timing and size"));
+}
+
+// --fit amplitude keeps every frame at the person's timing and says how small the motion got;
+// the old --time-scaling still works (auto = --fit time), with a warning, and not beside --fit.
+TEST_F(RetargetCli, FitAmplitudeKeepsTheTimingAndTheOldOptionStillWorks) {
+  const auto amplitude = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof",
+                                   "--out", path("a.csv"), "--fit", "amplitude"});
+  ASSERT_EQ(amplitude.exit_code, 0) << amplitude.err;
+  EXPECT_THAT(amplitude.out, HasSubstr("fit: amplitude; timing kept over 121 of the person's"));
+  const auto old = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
+                             path("t.csv"), "--time-scaling", "auto"});
+  ASSERT_EQ(old.exit_code, 0) << old.err;
+  EXPECT_THAT(old.err, HasSubstr("--time-scaling is deprecated: use --fit time"));
+  EXPECT_THAT(old.out, HasSubstr("fit: time; "));
+  const auto both = run_jl2p({"retarget", path("wave.json"), "--robot", "upper_body_11dof", "--out",
+                              path("b.csv"), "--fit", "time", "--time-scaling", "none"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(both)) << both.err;
+  EXPECT_FALSE(std::filesystem::exists(path("b.csv")));
 }
 
 TEST_F(RetargetCli, BadRegularisationAndPostureWeightsNameTheFileKeyAndValue) {

@@ -275,6 +275,32 @@ TEST_F(RunCli, LaunchFileRunsItsSentences) {
   EXPECT_THAT(typo.err, HasSubstr("typo.yaml:2:1"));
 }
 
+// A parameter file's `fit`, and the old `time_scaling` read as `fit: time|none` with a warning;
+// both at once, or a fit that is not known, is one error naming the file, before anything runs.
+TEST_F(RunCli, LaunchFileFitAndItsOldName) {
+  const std::string params =
+      "robot: " + kRobot + "\nhardware: " + kSim + "\nmodel: " + model() + "\nseconds: 2\n";
+  write("launch.yaml", "parameters: params.yaml\nsentences: [\"a person waves\"]\n");
+  write("params.yaml", params + "fit: amplitude\n");
+  const auto amplitude = run_jl2p({"run", "--launch", path("launch.yaml"), "--dry-run"});
+  ASSERT_EQ(amplitude.exit_code, 0) << amplitude.err << amplitude.out;
+  EXPECT_THAT(amplitude.out, HasSubstr("fit: amplitude; timing kept over "));
+  write("params.yaml", params + "time_scaling: none\n");
+  const auto old = run_jl2p({"run", "--launch", path("launch.yaml"), "--dry-run"});
+  ASSERT_EQ(old.exit_code, 0) << old.err << old.out;
+  EXPECT_THAT(old.err, HasSubstr("time_scaling is deprecated: use fit: none"));
+  EXPECT_THAT(old.out, HasSubstr("fit: none (the human's timing and size"));
+  for (const auto& [bad, where] : {std::pair{"fit: fast\n", "params.yaml:5:"},
+                                   {"fit: time\ntime_scaling: none\n", "params.yaml:6:"}}) {
+    write("params.yaml", params + bad);
+    const auto r = run_jl2p({"run", "--launch", path("launch.yaml"), "--dry-run"});
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_TRUE(is_one_error_line(r)) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(where)) << r.err;
+    EXPECT_THAT(r.out, Not(HasSubstr("executed on sim"))) << bad;
+  }
+}
+
 TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
   // 6 s of real-time motion; SIGINT 1 s after the plan is printed (just before it moves).
   write("long.csv",

@@ -226,7 +226,7 @@ TEST_F(RosNode, PublishesATrajectoryWithinLimitsForASentenceAndReportsABadComman
   EXPECT_GT(fastest, 0.1) << states.output().substr(0, 3000);
   // The plan's fidelity came before it executed: keypoint errors, the timing, the verdict.
   EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: keypoint error (mm): median"));
-  EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: time scaling: auto"));
+  EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: fit: auto; "));
   EXPECT_THAT(status.output(), ::testing::HasSubstr("command 1: follows the human motion: "));
 
   // The message as YAML: the robot's joints, every point within limits, a plausible duration.

@@ -35,9 +35,11 @@ void add_verdict(CommandFollowing& following, std::vector<SampleVerdict>& verdic
 }
 
 // The samples with a meaning the robot can show, each generated motion shown on the robot (on
-// `threads` threads, each taking every threads-th sample), then tallied in sample order.
+// `threads` threads, each taking every threads-th sample; with a plan model's `plans`, one per
+// sample), then tallied in sample order.
 RobotFollowing robot_following(const RobotView& robot, const EvaluationSet& set,
-                               const std::vector<Motion>& generated, int threads) {
+                               const std::vector<Motion>& generated, int threads,
+                               const std::vector<model::MotionPlan>& plans = {}) {
   std::vector<std::size_t> shown_samples;
   for (std::size_t i = 0; i < set.samples.size(); ++i) {
     const auto& meaning = set.meanings[set.samples[i].motion];
@@ -50,7 +52,8 @@ RobotFollowing robot_following(const RobotView& robot, const EvaluationSet& set,
   const auto work = [&](std::size_t first) {
     try {
       for (std::size_t k = first; k < shown_samples.size(); k += count)
-        shown[k] = robot.show(generated[shown_samples[k]]);
+        shown[k] = robot.show(generated[shown_samples[k]],
+                              plans.empty() ? nullptr : &plans[shown_samples[k]]);
     } catch (...) {
       const std::lock_guard lock(failure_mutex);
       if (!failure) failure = std::current_exception();
@@ -200,7 +203,7 @@ ModelResult evaluate_plan_model(const model::TrainedModel& model, ModelResult re
   };
   run_workers(threads, work, failure);
   tally_samples(result, set, generated, commanded);
-  if (robot != nullptr) result.robot = robot_following(*robot, set, commanded, threads);
+  if (robot != nullptr) result.robot = robot_following(*robot, set, commanded, threads, plans);
   return result;
 }
 

@@ -129,8 +129,9 @@ TEST_F(EvaluatePipeline, ASequenceModelPlansItsOwnDurationOrTheTruthsOnRequest) 
   std::mutex mutex;
   std::multiset<int> shown_frames;
   const RobotView recorder{"recorder",
-                           [&](const Motion& generated) {
+                           [&](const Motion& generated, const model::MotionPlan* plan) {
                              const std::lock_guard lock(mutex);
+                             EXPECT_EQ(plan, nullptr);  // a sequence model has no plan
                              shown_frames.insert(generated.frame_count());
                              return generated;
                            },

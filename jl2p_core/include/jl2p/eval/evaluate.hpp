@@ -22,6 +22,7 @@
 #include "jl2p/eval/metrics.hpp"
 #include "jl2p/eval/t_test.hpp"
 #include "jl2p/model/model_file.hpp"
+#include "jl2p/model/motion_plan.hpp"
 #include "jl2p/model/parser_training.hpp"
 #include "jl2p/motion/motion.hpp"
 
@@ -63,10 +64,11 @@ struct SampleVerdict {
 
 // A robot that shows each generated motion: the robot's motion seen as a person
 // (jl2p/run/robot_view.hpp; retargeting lives above this library, so `jl2p eval --robot`
-// passes it in). `show` is called from several threads at once.
+// passes it in). `show` is called from several threads at once, with a plan model's plan of the
+// motion (null for other models).
 struct RobotView {
   std::string name;
-  std::function<Motion(const Motion& generated)> show;
+  std::function<Motion(const Motion& generated, const model::MotionPlan* plan)> show;
   std::function<bool(const Meaning&)> can_show;  // the samples judged on the robot
 };
 

@@ -34,8 +34,8 @@ struct NodeParameters {
   std::filesystem::path model = kDefaultModelFile;
   bool execute = true;
   double rate_hz = 50.0;
-  std::optional<double> seconds;      // nothing: the model's own
-  std::string time_scaling = "auto";  // auto | none
+  std::optional<double> seconds;  // nothing: the model's own
+  std::string fit = "auto";       // time | amplitude | auto | none (jl2p/retarget/retarget.hpp)
 };
 
 struct LaunchFile {

@@ -48,7 +48,7 @@ struct RunSettings {
   // Play trajectory files the limits cannot follow slowed within them (else refused); on top
   // of the hardware config's executor.allow_limiting.
   bool allow_limiting = false;
-  TimeScalingMode time_scaling = TimeScalingMode::kAuto;  // of retargeted motions
+  FitMode fit = FitMode::kAuto;  // of retargeted motions (a sentence's plan gives the spans)
   // A plan model's refused sentence (model::understand_commands) is an InputError before any
   // motion unless this is set: then it is played as understood, with a warning.
   bool play_refused = false;
@@ -95,7 +95,10 @@ class RunSession {
   // Planning never moves the robot. It starts from the robot's current pose (the last read of
   // the hardware). InputError naming `source` for a bad sentence, motion or trajectory.
   Plan plan_sentence(const std::string& sentence, const std::string& source);
-  Plan plan_motion(const Motion& motion, const std::string& source);
+  // `keep_timing`: the spans FitMode::kAuto keeps the person's timing in (a sentence's, see
+  // keep_timing.hpp); none for a motion file.
+  Plan plan_motion(const Motion& motion, const std::string& source,
+                   std::vector<TimeSpan> keep_timing = {});
   Plan plan_trajectory(const JointTrajectory& trajectory, const std::string& source);
   // By the file's extension: .csv/.json with a `time_s` column or "times_s" field is a
   // trajectory, else a motion (jl2p/motion/motion_io.hpp; `read` for .bvh, .xml, .npy).
@@ -128,6 +131,14 @@ class RunSession {
   std::unique_ptr<model::TrainedModel> model_;
   std::unique_ptr<model::TextToMotion> text_to_motion_;
 };
+
+// Tightens `mapping` to the hardware's limits (per joint the tighter of the robot model's and
+// the config's: with_tighter_limits) so that every plan made with it fits the hardware, and
+// returns which limits are used (limits_used_text). `file`: the hardware config file, empty for
+// the sim of the robot's own joints. InputError naming the file for limits that exclude the
+// robot's rest pose.
+std::string plan_within_hardware(Mapping& mapping, const hw::HardwareConfig& hardware,
+                                 const std::string& file);
 
 // A plan in the C++17-clean form of jl2p/run/service.hpp (for the ROS node and its bag files);
 // `mapping` is the robot's, for the fidelity lines.

@@ -23,7 +23,7 @@ struct RunServiceSettings {
   std::string model = kDefaultModelFile;
   std::optional<double> seconds;  // nothing: the model's own (see RunSettings)
   bool dry_run = false;
-  std::string time_scaling = "auto";  // auto | none (see jl2p/retarget/retarget.hpp)
+  std::string fit = "auto";  // time | amplitude | auto | none (see jl2p/retarget/retarget.hpp)
 };
 
 struct PlannedCommand {
