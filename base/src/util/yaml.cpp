@@ -13,14 +13,25 @@ std::string format_location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
+// The most values a document may hold with its aliases expanded: a few hundred bytes of nested
+// aliases (a "billion laughs") would otherwise stand for billions of values, and every walk over
+// them would run for minutes.
+constexpr std::size_t kMaxExpandedValues = 1'000'000;
+
 // InputError at the second occurrence of a key repeated in any map of the document (a repeated
-// key would otherwise keep its first value and silently drop the other), and at a key that is
-// not a plain value (yaml-cpp would throw its own exception at the first look at it).
+// key would otherwise keep its first value and silently drop the other), at a key that is not a
+// plain value (yaml-cpp would throw its own exception at the first look at it), and once the
+// walk, aliases expanded, has visited more than kMaxExpandedValues values.
 void reject_repeated_keys(const YAML::Node& node, const std::string& source,
-                          const std::string& path) {
+                          const std::string& path, std::size_t& visited) {
+  if (++visited > kMaxExpandedValues) {
+    throw InputError(source, "holds more than " + std::to_string(kMaxExpandedValues) +
+                                 " values once its aliases (*name) are expanded: nested "
+                                 "aliases are not a configuration");
+  }
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      reject_repeated_keys(node[i], source, path + "[" + std::to_string(i) + "]");
+      reject_repeated_keys(node[i], source, path + "[" + std::to_string(i) + "]", visited);
     }
     return;
   }
@@ -42,7 +53,7 @@ void reject_repeated_keys(const YAML::Node& node, const std::string& source,
       }
     }
     seen.emplace_back(key, item.first.Mark());
-    reject_repeated_keys(item.second, source, child);
+    reject_repeated_keys(item.second, source, child, visited);
   }
 }
 
@@ -63,7 +74,8 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& sourc
   auto source = std::make_shared<const std::string>(source_name);
   try {
     YAML::Node root = YAML::Load(text);
-    reject_repeated_keys(root, *source, "");
+    std::size_t visited = 0;
+    reject_repeated_keys(root, *source, "", visited);
     const YAML::Mark mark = root.IsDefined() && !root.IsNull() ? root.Mark() : YAML::Mark();
     return YamlNode(root, source, "", mark);
   } catch (const YAML::Exception& e) {

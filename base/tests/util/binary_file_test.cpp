@@ -89,5 +89,29 @@ TEST(BinaryFile, ReadingPastTheLastFieldNamesTheField) {
   }
 }
 
+// A device or an oversized file is refused before anything is allocated, naming the file.
+TEST(ReadFile, ADeviceOrAnOversizedFileIsRefusedBeforeItIsRead) {
+  EXPECT_THROW(
+      {
+        try {
+          read_file("/dev/zero");
+        } catch (const InputError& e) {
+          EXPECT_STREQ(e.what(), "/dev/zero: is not a regular file (a device, a pipe or a socket)");
+          throw;
+        }
+      },
+      InputError);
+  testing::TempDir dir;
+  write_sample(dir / "f.bin");
+  try {
+    read_file(dir / "f.bin", 10);
+    ADD_FAILURE() << "read a file over its limit";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bytes, over the 10 bytes an input may have"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace jl2p

@@ -125,5 +125,25 @@ TEST(Yaml, LoadsFromAFile) {
             0u);
 }
 
+// A few hundred bytes of nested aliases stand for 10^10 values: refused at once, naming the file,
+// while ordinary anchors and aliases still work.
+TEST(Yaml, NestedAliasesAreRefusedAtOnceAndPlainAliasesStillWork) {
+  std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char level = 'b'; level <= 'k'; ++level) {
+    const char prev = static_cast<char>(level - 1);
+    bomb += std::string(1, level) + ": &" + level + " [";
+    for (int i = 0; i < 10; ++i) bomb += std::string(i ? ", *" : "*") + prev;
+    bomb += "]\n";
+  }
+  ASSERT_LT(bomb.size(), 1000u);
+  const std::string error = input_error_of([&] { YamlNode::load_string(bomb, "hw.yaml"); });
+  EXPECT_NE(error.find("hw.yaml: holds more than 1000000 values once its aliases"),
+            std::string::npos)
+      << error;
+  const YamlNode shared =
+      YamlNode::load_string("limits: &l {velocity: 2.0}\na: *l\nb: *l\n", "robot.yaml");
+  EXPECT_EQ(shared["b"].get<double>("velocity"), 2.0);
+}
+
 }  // namespace
 }  // namespace jl2p
