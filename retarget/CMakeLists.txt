@@ -1,4 +1,5 @@
-# jl2p_retarget: robot models, human-to-robot mapping, Ceres IK under limits, time scaling.
+# jl2p_retarget: robot models, human-to-robot mapping, Ceres IK under limits, time scaling and
+# amplitude fitting.
 jl2p_add_library(jl2p_retarget
   SOURCES
     src/amplitude_fit.cpp

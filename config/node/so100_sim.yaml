@@ -4,4 +4,4 @@ hardware: config/hardware/sim.yaml
 model: models/plan_procedural.jl2pmodel
 execute: true
 rate: 50
-fit: auto                                 # auto: keep the beat of jogs, paces and counted waves, slow down elsewhere; time; amplitude; none
+fit: auto                                 # auto: keep the pace of jogs, runs, paced walks and timed clauses, slow down elsewhere; time; amplitude; none

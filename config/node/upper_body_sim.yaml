@@ -6,4 +6,4 @@ hardware: config/hardware/sim.yaml        # hardware config; a sim simulates the
 model: models/plan_procedural.jl2pmodel   # trained model (models/sequence_procedural.jl2pmodel: the sequence model; models/jl2p_procedural.jl2pmodel: the paper's JL2P)
 execute: true                             # false: plan and publish joint_trajectory, never move
 rate: 50                                  # Hz: joint_states publication
-fit: auto                                 # auto: keep the beat of jogs, paces and counted waves, slow down elsewhere; time; amplitude; none
+fit: auto                                 # auto: keep the pace of jogs, runs, paced walks and timed clauses, slow down elsewhere; time; amplitude; none

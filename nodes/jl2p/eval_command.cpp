@@ -114,7 +114,8 @@ void run_eval(const EvalFlags& f) {
         [&mapping, options](const Motion& generated, const model::MotionPlan* plan) {
           RetargetOptions shown = options;
           if (plan != nullptr)
-            shown.keep_timing = run::keep_timing_spans(*plan, generated.duration_s());
+            shown.keep_timing =
+                run::keep_timing_spans(*plan, generated.frame_count() / generated.fps());
           return robot_motion_as_person(
               *mapping, retarget_motion(*mapping, generated, "generated motion", shown));
         },
@@ -181,7 +182,7 @@ void register_eval_command(CommandRegistry& registry) {
                  "Also judge each motion as a robot shows it: robot name or mapping .yaml (the "
                  "samples whose actions the robot can show, beside the model's own)");
   CLI::Option* robot_option = app.get_option("--robot");
-  add_fit_option(app, f->fit)->needs(robot_option);
+  add_fit_option(app, f->fit, robot_option);
   app.add_option("--duration", f->durations,
                  "How long a sequence model's commands are: predicted (by the model, as a user "
                  "gets them) or truth (the ground truth's, an oracle)")

@@ -38,27 +38,33 @@ CLI::Validator integer_in(long long lo, long long hi) {
       range);
 }
 
-CLI::Option* add_fit_option(CLI::App& app, FitFlags& flags) {
-  app.add_option("--time-scaling", flags.time_scaling,
-                 "Deprecated: --time-scaling auto is --fit time, none is --fit none")
-      ->check(CLI::IsMember({"auto", "none"}))
-      ->group("");
-  return app
-      .add_option("--fit", flags.fit,
-                  "How a motion faster than the robot's velocity or acceleration limits is "
-                  "fitted into them: auto (default): keep the person's timing where the "
-                  "sentence is about speed (jog, run, a stated pace or duration) by making the "
-                  "motion smaller there, slow it down elsewhere (without a sentence: as time); "
-                  "time: slow it down along the same path; amplitude: keep the timing "
-                  "everywhere, make it smaller; none: the person's timing and size (the robot "
-                  "lags)")
-      ->check(CLI::IsMember({"time", "amplitude", "auto", "none"}));
+CLI::Option* add_fit_option(CLI::App& app, FitFlags& flags, CLI::Option* needs) {
+  // Checked in resolved(): a hidden option's name is missing from CLI11's own messages.
+  CLI::Option* old = app.add_option("--time-scaling", flags.time_scaling,
+                                    "Deprecated: --time-scaling auto is --fit time, none is "
+                                    "--fit none")
+                         ->group("");
+  if (needs != nullptr) old->needs(needs);
+  CLI::Option* fit =
+      app.add_option("--fit", flags.fit,
+                     "How a motion faster than the robot's velocity or acceleration limits is "
+                     "fitted into them: auto (default): keep the person's timing where the "
+                     "sentence is about speed (jog, run, a stated pace or duration) by making the "
+                     "motion smaller there, slow it down elsewhere (without a sentence: as time); "
+                     "time: slow it down along the same path; amplitude: keep the timing "
+                     "everywhere, make it smaller; none: the person's timing and size (the robot "
+                     "lags)")
+          ->check(CLI::IsMember({"time", "amplitude", "auto", "none"}));
+  if (needs != nullptr) fit->needs(needs);
+  return fit;
 }
 
 std::string FitFlags::resolved() const {
   if (time_scaling.empty()) return fit.empty() ? "auto" : fit;
   if (!fit.empty())
     throw InputError("--time-scaling", "is the old name of --fit: give one of the two");
+  if (time_scaling != "auto" && time_scaling != "none")
+    throw InputError("--time-scaling", "expected 'auto' or 'none', got '" + time_scaling + "'");
   const std::string value = time_scaling == "none" ? "none" : "time";
   log_warn("--time-scaling is deprecated: use --fit ", value);
   return value;

@@ -26,7 +26,8 @@ struct FitFlags {
   // both are given.
   std::string resolved() const;
 };
-CLI::Option* add_fit_option(CLI::App& app, FitFlags& flags);  // returns --fit
+// Both options need `needs` when given (eval: --robot). Returns --fit.
+CLI::Option* add_fit_option(CLI::App& app, FitFlags& flags, CLI::Option* needs = nullptr);
 
 // InputError naming the later option when two output options name the same file (the second
 // write would replace the first, or fail after it): `outputs` are (option, path), empty paths

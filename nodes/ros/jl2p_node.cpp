@@ -233,9 +233,17 @@ int main(int argc, char** argv) {
     pnh.param("execute", execute, execute);
     pnh.param("rate", rate, rate);
     const bool seconds_given = pnh.getParam("seconds", seconds);  // else the model's own
-    if (!pnh.getParam("fit", fit) && pnh.getParam("time_scaling", time_scaling)) {
-      fit = time_scaling == "none" ? "none" : time_scaling == "auto" ? "time" : time_scaling;
-      ROS_WARN("~time_scaling is deprecated: use ~fit (%s)", fit.c_str());
+    const bool fit_given = pnh.getParam("fit", fit);
+    if (pnh.getParam("time_scaling", time_scaling)) {  // the old name: auto | none
+      if (fit_given) {
+        throw jl2p::InputError("~time_scaling", "is the old name of ~fit: give one of the two");
+      }
+      if (time_scaling != "auto" && time_scaling != "none") {
+        throw jl2p::InputError("~time_scaling",
+                               "expected 'auto' or 'none', got '" + time_scaling + "'");
+      }
+      fit = time_scaling == "none" ? "none" : "time";
+      ROS_WARN("~time_scaling is deprecated: use ~fit: %s", fit.c_str());
     }
     pnh.param<std::string>("frame_id", frame_id, "world");
     if (!(rate > 0.0 && rate <= 1000.0)) throw jl2p::InputError("~rate", "must be in (0, 1000] Hz");

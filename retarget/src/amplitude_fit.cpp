@@ -160,6 +160,19 @@ AmplitudeFit fit_amplitude(const Eigen::MatrixXd& path, const std::vector<JointL
   }
   for (const std::vector<Eigen::Index>& group : groups)
     fit_group(path, limits, centre, travel, keep_timing, dt, window, options, group, fit);
+  // The joint that needed most, for reports (its group shares its amplitude).
+  double least = 1.0;
+  for (Eigen::Index j = 0; j < dof; ++j) {
+    const JointLimits& limit = limits[static_cast<std::size_t>(j)];
+    const Eigen::VectorXd need = needed_factor(path, j, options.limit_share * limit.velocity,
+                                               options.limit_share * limit.acceleration, dt);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (keep_timing[static_cast<std::size_t>(k)] && need[k] < least) {
+        least = need[k];
+        fit.limiting_joint = static_cast<int>(j);
+      }
+    }
+  }
   return fit;
 }
 

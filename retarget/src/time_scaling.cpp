@@ -122,6 +122,8 @@ TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<Joint
         limits[static_cast<std::size_t>(j)].acceleration * options.limit_share;
   }
 
+  if (!options.keep_pace.empty() && static_cast<Eigen::Index>(options.keep_pace.size()) != n)
+    throw std::invalid_argument("time_scale_path: one keep_pace entry per frame expected");
   const auto points = static_cast<std::size_t>((n - 1) * kTimeScalingSubsteps + 1);
   std::vector<GridPoint> grid(points);
   for (std::size_t g = 0; g < points; ++g) {
@@ -134,6 +136,12 @@ TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<Joint
     p.first = spline_slope(s, end ? 1.0 : f).transpose();
     p.second = spline_curvature(s, end ? 1.0 : f).transpose();
     p.x_cap = pace * pace;
+    // A point of a kept frame (and the segment from it) has no constraint but the pace.
+    if (!options.keep_pace.empty() && options.keep_pace[static_cast<std::size_t>(frame)]) {
+      p.first.setZero();
+      p.second.setZero();
+      continue;
+    }
     for (Eigen::Index j = 0; j < dof; ++j) {
       const double d = std::abs(p.first[j]);
       const double v = velocity[static_cast<std::size_t>(j)];

@@ -130,10 +130,8 @@ TEST(ExampleRobots, AWaveTooFastForTheArmIsFittedByTimeOrByAmplitude) {
   EXPECT_GT(hand_range(by_amplitude), 0.3 * hand_range(as_is));
   EXPECT_EQ(fitted(FitMode::kAuto).time_scale, by_time.time_scale);
   const RetargetResult kept = fitted(FitMode::kAuto, {{0.0, wave.duration_s()}});
-  // What the fit left over (its finite differences against the time scaling's spline) is
-  // time-scaled: a little, against the whole slowing of the time fit.
-  EXPECT_LT(kept.time_scale, 1.1);
-  EXPECT_LT(kept.time_scale - 1.0, 0.2 * (by_time.time_scale - 1.0));
+  EXPECT_EQ(kept.time_scale, 1.0);  // kept frames keep the pace in the time scaling too
+  expect_within_limits(m, kept);
   EXPECT_EQ(kept.amplitude.kept_frames, wave.frame_count());
 }
 

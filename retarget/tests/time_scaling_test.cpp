@@ -88,6 +88,25 @@ TEST(TimeScaling, AFastPathIsSlowedAlongTheSamePathToWithinTheLimits) {
   }
 }
 
+// Frames marked keep_pace keep the human's pace whatever the limits; the others are slowed.
+TEST(TimeScaling, KeptFramesKeepTheHumansPace) {
+  const Eigen::MatrixXd path = sine_path(0.6, 0.8, 5.0);  // 3x the velocity limit below
+  TimeScalingOptions options;
+  options.keep_pace.assign(static_cast<std::size_t>(path.rows()), true);
+  const TimeScaling kept = time_scale_path(path, limits(1.0, 4.0), kDt, options);
+  for (std::size_t i = 0; i < kept.frame_times.size(); ++i)
+    EXPECT_NEAR(kept.frame_times[i], static_cast<double>(i) * kDt, 1e-9) << i;
+  const auto half = static_cast<std::size_t>(path.rows() / 2);
+  for (std::size_t i = half; i < options.keep_pace.size(); ++i) options.keep_pace[i] = false;
+  const TimeScaling partly = time_scale_path(path, limits(1.0, 4.0), kDt, options);
+  // The first part (before the slowing down ahead of the second) at the human's pace.
+  for (std::size_t i = 1; i < half / 2; ++i)
+    EXPECT_NEAR(partly.frame_times[i] - partly.frame_times[i - 1], kDt, 1e-9) << i;
+  EXPECT_GT(partly.duration_s(), 1.5 * kept.duration_s());
+  options.keep_pace = {true};
+  EXPECT_THROW(time_scale_path(path, limits(1.0, 4.0), kDt, options), std::invalid_argument);
+}
+
 TEST(TimeScaling, FrameAtIsMonotoneAndHitsEveryFrameAtItsTime) {
   const Eigen::MatrixXd path = sine_path(0.6, 0.8, 3.0);
   const TimeScaling scaling = time_scale_path(path, limits(1.0, 4.0), kDt);

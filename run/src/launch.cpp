@@ -59,7 +59,7 @@ void read_node_parameters(const YamlNode& node, const std::filesystem::path& roo
     params.fit = fit->as<std::string>();
     parse_fit_mode(params.fit, fit->where());  // time, amplitude, auto or none
   }
-  // Before `fit`: time_scaling auto (time scaling) or none.
+  // The old name of `fit`: time_scaling auto (time scaling) or none.
   if (const auto v = node.find("time_scaling")) {
     if (fit) v->fail("is the old name of fit: give one of the two");
     const std::string old = v->as<std::string>();

@@ -165,7 +165,7 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
     const model::CommandUnderstanding& u = text_to_motion_->understandings().front();
     understood = model::understanding_text(u);
     plan_json = model::plans_json(text_to_motion_->understandings(), one);
-    keep_timing = keep_timing_spans(u.plan, motions.at(0).duration_s());
+    keep_timing = keep_timing_spans(u.plan, motions.at(0).frame_count() / motions.at(0).fps());
   }
   const double generate_s = seconds_since(start);
   Plan plan = plan_motion(motions.at(0), source, std::move(keep_timing));

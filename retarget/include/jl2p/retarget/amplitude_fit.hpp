@@ -13,13 +13,15 @@
 // a jog's crouch stays while its stride shortens. (About the rest pose instead, a wave's raised
 // arm came down with the swing and no longer read as a wave.) The amplitudes are in (0, 1]: one
 // a(k) shared by the body joints (the body's swing shrinks as a whole and keeps its shape), one
-// per travel joint. Each is 1 outside the frames asked to keep their timing, inside them the
-// largest value with |P'_j| <= share * v_j and |P''_j| <= share * a_j by the finite differences
-// the IK trajectory measures (velocity and acceleration at frame k are (Q(k+1) - Q(k-1)) / 2dt
-// and (Q(k+1) - 2Q(k) + Q(k-1)) / dt^2). The amplitude changes smoothly: the frame-wise need is
-// min-filtered and then averaged over the same window, which never exceeds the need at any
-// frame; what the change itself adds is removed by a few rounds of measuring P and lowering the
-// need where it still exceeds the limits.
+// per travel joint. Inside the frames asked to keep their timing each is the largest value with
+// |P'_j| <= share * v_j and |P''_j| <= share * a_j by central finite differences at the frames
+// ((Q(k+1) - Q(k-1)) / 2dt and (Q(k+1) - 2Q(k) + Q(k-1)) / dt^2; the IK trajectory's backward
+// differences and the time scaling's spline measure a little differently, hence the share below
+// theirs). The amplitude changes smoothly: the frame-wise need is min-filtered and then averaged
+// over the same window, which never exceeds the need at any frame, so it also reaches up to two
+// windows (about a second) beyond the kept frames and is 1 beyond that. What the change itself
+// adds is removed by a few rounds of measuring P and lowering the need where it still exceeds
+// the limits; what is left the final IK solve holds within the limits (as a little lag).
 #pragma once
 
 #include <Eigen/Core>
@@ -41,11 +43,13 @@ struct AmplitudeFit {
   Eigen::MatrixXd path;               // P, the same shape as Q
   Eigen::MatrixXd amplitude;          // a_j(k), the same shape; 1 where the motion is unchanged
   std::vector<double> min_amplitude;  // per joint, the smallest a_j(k)
+  int limiting_joint = -1;            // the joint whose need set the smallest amplitude
   bool changed() const;
 };
 
 // `keep_timing` has one entry per frame (true: fit this frame's amplitude); `travel` (true: a
-// travel joint) one per joint. Position limits hold: P is between Q and means of Q.
+// travel joint) one per joint. A body joint's position limits hold (P is between Q and means of
+// Q); a travel joint is assumed to have none.
 // std::invalid_argument for shapes that disagree, a dt that is not positive and finite, or options
 // out of range.
 AmplitudeFit fit_amplitude(const Eigen::MatrixXd& path, const std::vector<JointLimits>& limits,

@@ -5,8 +5,8 @@
 //   3. where the person is faster than the robot can be, the IK path under position limits is
 //      fitted to the velocity and acceleration limits (FitMode): timed along the same path
 //      (time_scaling.hpp: the robot slows down) or, in the spans that must keep their timing,
-//      made smaller about the rest pose (amplitude_fit.hpp: the robot keeps the beat), and the
-//      targets follow the fitted path, so the robot does not lag;
+//      made to swing less about its own centre (amplitude_fit.hpp: the robot keeps the beat), and
+//      the targets follow the fitted path, so the robot does not lag;
 //   4. the targets are solved frame by frame within every limit (ik_trajectory.hpp), and the
 //      trajectory is resampled to the controller's rate if asked.
 #pragma once
@@ -59,8 +59,9 @@ struct RetargetOptions {
 struct AmplitudeSummary {
   int kept_frames = 0;                // frames asked to keep their timing
   std::vector<double> min_amplitude;  // per robot joint (IK model order), 1 = unchanged
+  int limiting_joint = -1;            // the joint that needed the smallest amplitude
   double smallest() const;            // over the joints; 1 when unchanged
-  int smallest_joint() const;         // its index; -1 when unchanged
+  int smallest_joint() const;         // limiting_joint; -1 when unchanged
 };
 
 struct RetargetResult {

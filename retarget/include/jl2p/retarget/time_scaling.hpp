@@ -29,6 +29,10 @@ namespace jl2p {
 struct TimeScalingOptions {
   double limit_share = 0.9;    // of each velocity and acceleration limit, (0, 1]
   double max_slowdown = 20.0;  // no segment lasts longer than this many times dt
+  // Empty, or one per frame of the path: true where the path keeps the human's pace whatever
+  // the limits (frames an amplitude fit has already brought within them: the final IK solve
+  // holds every limit, so what is left shows as a little lag, never as a slowdown).
+  std::vector<bool> keep_pace;
 };
 
 inline constexpr int kTimeScalingSubsteps = 4;  // grid points per frame of the path

@@ -22,8 +22,8 @@ namespace jl2p::run {
 bool keeps_timing(const Clause& planned, const Clause& stated);
 
 // The spans of the plan's clauses that keep their timing, seconds from the motion's first frame,
-// scaled from the plan's duration to the motion's `motion_seconds` (a motion made longer or
-// shorter than planned).
+// scaled from the plan's duration to the motion's `motion_seconds` (its frames / fps: a motion
+// made longer or shorter than planned).
 std::vector<TimeSpan> keep_timing_spans(const model::MotionPlan& plan, double motion_seconds);
 
 }  // namespace jl2p::run
