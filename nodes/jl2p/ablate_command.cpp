@@ -13,6 +13,7 @@
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "option_checks.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -96,12 +97,13 @@ void register_ablate_command(CommandRegistry& registry) {
   app.add_option("--budget-seconds", f->budget_s,
                  "Training time of each model, seconds (0 = until its schedule ends)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_in(0.0, kMaxTrainingSeconds, "s"));
   app.add_option("--split", f->split, "Split to evaluate: test, compositional or val")
       ->capture_default_str()
       ->check(CLI::IsMember({"test", "compositional", "val"}));
   app.add_option("--limit", f->limit, "Evaluate only the first N sentences (0 = all)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integer_in(0, kMaxSentences));
   app.add_option("--threads", f->threads,
                  "Training and generation threads (default from the config: 2)")
       ->check(CLI::Range(1, 256));
@@ -110,6 +112,7 @@ void register_ablate_command(CommandRegistry& registry) {
   app.add_option("--hidden", f->hidden, "Hidden size (overrides the config)")
       ->check(CLI::Range(1, 8192));
   app.add_option("--seed", f->seed, "Random seed of every model (default from the config: 11212)")
+      ->check(integer_in(0, kMaxSeed))
       ->each([f](const std::string&) { f->seed_given = true; });
   app.add_flag("--force", f->force, "Replace existing models, table, CSV and PNG files in --out");
 }

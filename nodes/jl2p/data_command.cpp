@@ -60,7 +60,9 @@ void register_data_command(CommandRegistry& registry) {
     app.add_option("--count", *count, "Number of samples")
         ->capture_default_str()
         ->check(integer_in(1, 10'000'000));
-    app.add_option("--seed", *seed, "Random seed (same seed, same corpus)")->capture_default_str();
+    app.add_option("--seed", *seed, "Random seed (same seed, same corpus)")
+        ->capture_default_str()
+        ->check(integer_in(0, kMaxSeed));
     app.add_option("--threads", *threads, "Worker threads")
         ->capture_default_str()
         ->check(CLI::Range(1, 256));

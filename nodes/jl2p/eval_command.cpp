@@ -171,7 +171,8 @@ void register_eval_command(CommandRegistry& registry) {
                  "Folder for the CSV files of every number and the plots pck.png, "
                  "ape_over_time.png (created if missing)");
   app.add_option("--limit", f->limit, "Evaluate only the first N sentences of the split (0 = all)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integer_in(0, kMaxSentences));
   app.add_option("--threads", f->threads, "Generation threads")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));

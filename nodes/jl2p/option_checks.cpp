@@ -16,9 +16,12 @@ CLI::Validator number_in(double lo, double hi, const std::string& unit, bool ope
                             format_number(hi) + "]" + (unit.empty() ? "" : " " + unit);
   return CLI::Validator(
       [=](std::string& text) -> std::string {
+        // Plain decimal only: strtod alone also reads "0x10" (16), " 5" and "infinity".
+        const bool decimal =
+            !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
         char* end = nullptr;
-        const double value = std::strtod(text.c_str(), &end);
-        const bool parsed = end != text.c_str() && *end == '\0';
+        const double value = decimal ? std::strtod(text.c_str(), &end) : 0.0;
+        const bool parsed = decimal && end != text.c_str() && *end == '\0';
         const bool inside = parsed && (open_below ? value > lo : value >= lo) && value <= hi;
         return inside ? std::string() : "must be a number in " + range + ", got " + text;
       },

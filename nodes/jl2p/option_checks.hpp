@@ -5,6 +5,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,8 +36,11 @@ CLI::Option* add_fit_option(CLI::App& app, FitFlags& flags, CLI::Option* needs =
 void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 // Shared bounds: frame rates of motion data, and control or trajectory rates.
-inline constexpr double kMaxFps = 1000.0;       // what a model file accepts
-inline constexpr double kMaxRateHz = 2000.0;    // the executor's highest control rate
-inline constexpr double kMaxSeconds = 86400.0;  // a day: longer is a unit error
+inline constexpr double kMaxFps = 1000.0;                    // what a model file accepts
+inline constexpr double kMaxRateHz = 2000.0;                 // the executor's highest control rate
+inline constexpr double kMaxSeconds = 86400.0;               // a day: longer is a unit error
+inline constexpr double kMaxTrainingSeconds = 30 * 86400.0;  // a month of training
+inline constexpr long long kMaxSeed = std::numeric_limits<long long>::max();  // 2^63 - 1
+inline constexpr long long kMaxSentences = 10'000'000;                        // --limit
 
 }  // namespace jl2p::cli

@@ -17,6 +17,7 @@
 #include "jl2p/util/progress.hpp"
 #include "jl2p/util/utf8.hpp"
 #include "mpi_training_group.hpp"
+#include "option_checks.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -311,14 +312,15 @@ void register_train_command(CommandRegistry& registry) {
   app.add_option("--max-epochs", f->max_epochs, "Stop after this many epochs in all")
       ->check(CLI::PositiveNumber);
   app.add_option("--budget-seconds", f->budget_s,
-                 "Stop after this much training time (best weights kept)")
-      ->check(CLI::NonNegativeNumber);
+                 "Stop after this much training time, seconds (best weights kept)")
+      ->check(number_in(0.0, kMaxTrainingSeconds, "s"));
   app.add_option("--hidden", f->hidden, "Hidden size (overrides the config)")
       ->check(CLI::Range(1, 8192));
   app.add_option("--max-samples", f->max_samples,
                  "Use only the first N training samples (quick runs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in(0, kMaxSentences));
   app.add_option("--seed", f->seed, "Seed of the initial weights, shuffles and coin flips")
+      ->check(integer_in(0, kMaxSeed))
       ->each([f](const std::string&) { f->seed_given = true; });
 }
 

@@ -103,4 +103,27 @@ TEST(Cli, GlobalOptionsMayFollowTheCommand) {
 }
 
 }  // namespace
+// Numbers a user can mistype are refused where they are parsed, naming the option and its range,
+// before any file is read: the options checked here used to take -1, NaN or 2^64 silently.
+TEST(Cli, OutOfRangeSeedsLimitsAndBudgetsAreOneErrorNamingTheOption) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"eval", "--model", "m.jl2pmodel", "--data", "d", "--limit", "-1"},
+       "--limit: must be a whole number in [0, 10000000], got -1"},
+      {{"train", "--config", "c.yaml", "--data", "d", "--out", "o.jl2pmodel", "--seed", "-1"},
+       "--seed: must be a whole number in [0, 9223372036854775807], got -1"},
+      {{"train", "--config", "c.yaml", "--data", "d", "--out", "o.jl2pmodel", "--budget-seconds",
+        "nan"},
+       "--budget-seconds: must be a number in [0, 2592000] s, got nan"},
+      {{"data", "synth", "--count", "5", "--seed", "18446744073709551616", "--out", "x"},
+       "--seed: must be a whole number in [0, 9223372036854775807], got 18446744073709551616"},
+      {{"ablate", "--data", "d", "--out", "o", "--limit", "1e3"},
+       "--limit: must be a whole number in [0, 10000000], got 1e3"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto result = run_jl2p(args);
+    EXPECT_EQ(result.exit_code, 2) << args.front();
+    EXPECT_NE(result.err.find(message), std::string::npos) << result.err;
+  }
+}
+
 }  // namespace jl2p
