@@ -230,12 +230,13 @@ void train(const TrainFlags& f, model::DataParallelGroup* group) {
   std::optional<model::TrainedModel> trained =
       trainer->run(callbacks, outputs.checkpoint, &StopOnSignal::flag());
   if (bar) bar->finish();
-  if (!trained) {
-    const std::string message = "jl2p train: interrupted; the state is in " +
-                                outputs.checkpoint.string() +
-                                " (continue with the same command and --resume)";
-    if (group != nullptr) throw GroupError(ExitCode::kRuntimeFailure, message, writes);
-    throw RuntimeError(message);
+  if (!trained) {  // a signal stopped it: exit 130, as the README promises for Ctrl-C
+    const std::string what = "the state is in " + outputs.checkpoint.string() +
+                             " (continue with the same command and --resume)";
+    if (group != nullptr) {
+      throw GroupError(static_cast<ExitCode>(kInterruptedExitCode), "interrupted: " + what, writes);
+    }
+    throw_interrupted(what);
   }
   if (group != nullptr && writes) {
     double seconds = 0;

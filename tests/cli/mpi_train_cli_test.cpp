@@ -331,7 +331,7 @@ TEST_F(MpiTrainCli, RanksStoppedPartWayResumeToTheWeightsOfAnUninterruptedRun) {
   EXPECT_NE(stopped.exit_code, 0);
   const std::vector<std::string> errors = jl2p_error_lines(stopped.err);
   ASSERT_EQ(errors.size(), 1u) << stopped.err;
-  EXPECT_NE(errors[0].find("interrupted; the state is in"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("interrupted: the state is in"), std::string::npos) << errors[0];
   const auto resumed = testing::run_process(concat(job, {"--resume"}));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   expect_same_weights("stopped.jl2pmodel", "whole.jl2pmodel");
