@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "jl2p/retarget/retarget.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -66,9 +67,7 @@ std::string FitFlags::resolved() const {
   if (time_scaling.empty()) return fit.empty() ? "auto" : fit;
   if (!fit.empty())
     throw InputError("--time-scaling", "is the old name of --fit: give one of the two");
-  if (time_scaling != "auto" && time_scaling != "none")
-    throw InputError("--time-scaling", "expected 'auto' or 'none', got '" + time_scaling + "'");
-  const std::string value = time_scaling == "none" ? "none" : "time";
+  const std::string value(fit_mode_name(parse_time_scaling_mode(time_scaling, "--time-scaling")));
   log_warn("--time-scaling is deprecated: use --fit ", value);
   return value;
 }

@@ -75,14 +75,15 @@ void apply_amplitude(const Eigen::MatrixXd& q, const Eigen::MatrixXd& centre, bo
   }
 }
 
-// The need of the joint of `group` that needs most at each frame (1 outside keep_timing), then
-// lowered where the fitted path still exceeds a limit (the amplitude's own change adds velocity:
-// a'(k) (Q - r)); the group's joints of fit.path, fit.amplitude and fit.min_amplitude set.
-void fit_group(const Eigen::MatrixXd& path, const std::vector<JointLimits>& limits,
-               const Eigen::MatrixXd& centre, const std::vector<bool>& travel,
-               const std::vector<bool>& keep_timing, double dt, Eigen::Index window,
-               const AmplitudeFitOptions& options, const std::vector<Eigen::Index>& group,
-               AmplitudeFit& fit) {
+// The need of the joint of `group` that needs most at each frame (`needs`: per joint, 1 outside
+// keep_timing), then lowered where the fitted path still exceeds a limit (the amplitude's own
+// change adds velocity: a'(k) (Q - c)); the group's joints of fit.path, fit.amplitude and
+// fit.min_amplitude set.
+void fit_group(const Eigen::MatrixXd& path, const Eigen::MatrixXd& needs,
+               const std::vector<JointLimits>& limits, const Eigen::MatrixXd& centre,
+               const std::vector<bool>& travel, const std::vector<bool>& keep_timing, double dt,
+               Eigen::Index window, const AmplitudeFitOptions& options,
+               const std::vector<Eigen::Index>& group, AmplitudeFit& fit) {
   const Eigen::Index n = path.rows();
   const auto need_of = [&](const Eigen::MatrixXd& p) {
     Eigen::VectorXd need = Eigen::VectorXd::Ones(n);
@@ -93,10 +94,8 @@ void fit_group(const Eigen::MatrixXd& path, const std::vector<JointLimits>& limi
     }
     return need;
   };
-  Eigen::VectorXd need = need_of(path);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    if (!keep_timing[static_cast<std::size_t>(k)]) need[k] = 1.0;
-  }
+  Eigen::VectorXd need = Eigen::VectorXd::Ones(n);
+  for (const Eigen::Index j : group) need = need.cwiseMin(needs.col(j));
   if (group.empty() || need.minCoeff() >= 1.0) return;
   Eigen::VectorXd amplitude;
   for (int round = 0; round < options.rounds; ++round) {
@@ -158,21 +157,21 @@ AmplitudeFit fit_amplitude(const Eigen::MatrixXd& path, const std::vector<JointL
       groups.front().push_back(j);
     }
   }
-  for (const std::vector<Eigen::Index>& group : groups)
-    fit_group(path, limits, centre, travel, keep_timing, dt, window, options, group, fit);
-  // The joint that needed most, for reports (its group shares its amplitude).
-  double least = 1.0;
+  // Each joint's need on the human's path, 1 outside the kept frames.
+  Eigen::MatrixXd needs(n, dof);
   for (Eigen::Index j = 0; j < dof; ++j) {
     const JointLimits& limit = limits[static_cast<std::size_t>(j)];
-    const Eigen::VectorXd need = needed_factor(path, j, options.limit_share * limit.velocity,
-                                               options.limit_share * limit.acceleration, dt);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      if (keep_timing[static_cast<std::size_t>(k)] && need[k] < least) {
-        least = need[k];
-        fit.limiting_joint = static_cast<int>(j);
-      }
-    }
+    needs.col(j) = needed_factor(path, j, options.limit_share * limit.velocity,
+                                 options.limit_share * limit.acceleration, dt);
   }
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (!keep_timing[static_cast<std::size_t>(k)]) needs.row(k).setOnes();
+  }
+  // The joint that needed most, for reports (its group shares its amplitude).
+  Eigen::Index frame = 0, joint = 0;
+  if (needs.minCoeff(&frame, &joint) < 1.0) fit.limiting_joint = static_cast<int>(joint);
+  for (const std::vector<Eigen::Index>& group : groups)
+    fit_group(path, needs, limits, centre, travel, keep_timing, dt, window, options, group, fit);
   return fit;
 }
 

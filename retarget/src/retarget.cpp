@@ -30,6 +30,12 @@ std::string_view fit_mode_name(FitMode mode) {
   return "auto";
 }
 
+FitMode parse_time_scaling_mode(const std::string& text, const std::string& where) {
+  if (text == "auto") return FitMode::kTime;
+  if (text == "none") return FitMode::kNone;
+  throw InputError(where, "expected 'auto' or 'none', got '" + text + "'");
+}
+
 double AmplitudeSummary::smallest() const {
   return min_amplitude.empty() ? 1.0
                                : *std::min_element(min_amplitude.begin(), min_amplitude.end());

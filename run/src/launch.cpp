@@ -62,9 +62,7 @@ void read_node_parameters(const YamlNode& node, const std::filesystem::path& roo
   // The old name of `fit`: time_scaling auto (time scaling) or none.
   if (const auto v = node.find("time_scaling")) {
     if (fit) v->fail("is the old name of fit: give one of the two");
-    const std::string old = v->as<std::string>();
-    if (old != "auto" && old != "none") v->fail("expected 'auto' or 'none', got '" + old + "'");
-    params.fit = old == "none" ? "none" : "time";
+    params.fit = fit_mode_name(parse_time_scaling_mode(v->as<std::string>(), v->where()));
     log_warn(v->where(), ": time_scaling is deprecated: use fit: ", params.fit);
   }
 }

@@ -34,6 +34,9 @@ enum class FitMode {
 // "time", "amplitude", "auto" or "none"; InputError naming `where` for anything else.
 FitMode parse_fit_mode(const std::string& text, const std::string& where);
 std::string_view fit_mode_name(FitMode mode);
+// The fit meant by the old time-scaling setting (--time-scaling, time_scaling): "auto" is kTime,
+// "none" is kNone; InputError naming `where` for anything else.
+FitMode parse_time_scaling_mode(const std::string& text, const std::string& where);
 
 // A span of the motion, seconds from its first frame.
 struct TimeSpan {
