@@ -13,6 +13,7 @@ jl2p_add_library(jl2p_base
     src/util/npy.cpp
     src/util/progress.cpp
     src/util/read_file.cpp
+    src/util/stop_signal.cpp
     src/util/yaml.cpp
     src/util/text.cpp
     src/util/utf8.cpp

@@ -1,6 +1,7 @@
 jl2p_add_test(jl2p_base_util_tests
   SOURCES
     util/atomic_file_test.cpp
+    util/stop_signal_test.cpp
     util/binary_file_test.cpp
     util/csv_test.cpp
     util/npy_test.cpp

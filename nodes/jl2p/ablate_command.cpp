@@ -13,6 +13,7 @@
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/util/stop_signal.hpp"
 #include "option_checks.hpp"
 
 namespace jl2p::cli {
@@ -72,8 +73,8 @@ void run_ablate(const AblateFlags& f) {
       if (std::filesystem::exists(target)) refuse_to_overwrite(target);
     }
   }
-  StopOnSignal signals;
-  options.stop = &StopOnSignal::flag();
+  const StopScope signals;
+  options.stop = &stop_flag();
   const eval::EvaluationReport report = eval::run_ablation(f.data, f.out, options);
   write_eval_plots(report, f.out, options.overwrite);
   log_info("wrote ", (std::filesystem::path(f.out) / "table.md").string(),

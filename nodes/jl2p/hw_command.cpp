@@ -19,6 +19,7 @@
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/util/stop_signal.hpp"
 #include "jl2p/util/text.hpp"
 
 namespace jl2p::cli {
@@ -109,14 +110,14 @@ void run_run(const HwArgs& args) {
   // Ctrl-C while the motion plays: the executor brakes within the limits, then exit 130. Only
   // around the motion: afterwards a signal ends the process as usual.
   const hw::SessionReport report = [&] {
-    const StopOnSignal signals;
+    const StopScope signals;
     std::cout << "playing " << args.trajectory << ": " << trajectory.step_count() << " steps, "
               << format_fixed(trajectory.duration_s(), 2) << " s on "
               << (args.dry_run                              ? "the sim (dry run)"
                   : config.backend == hw::BackendKind::kSim ? "the sim"
                                                             : "the hardware")
               << std::endl;  // flushed: on screen before anything moves
-    return hw::play_trajectory(config, trajectory, args.dry_run, &StopOnSignal::flag(),
+    return hw::play_trajectory(config, trajectory, args.dry_run, &stop_flag(),
                                log_file ? &*log_file : nullptr);
   }();
   const hw::ExecutionReport& r = report.execution;

@@ -6,10 +6,11 @@
 #include <string>
 
 #include "command_registry.hpp"
+#include "interrupt.hpp"
 #include "jl2p/nn/kernels.hpp"
-#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/util/stop_signal.hpp"
 #include "jl2p/util/utf8.hpp"
 #include "mpi_training_group.hpp"
 
@@ -47,8 +48,10 @@ int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // A Ctrl-C or a kill while a file is being written leaves no temporary file behind.
-  jl2p::remove_temporary_files_on_signals();
+  // Ctrl-C or a kill: exit 130 at once, no half-written file left (a command that must wind
+  // down first, a motion braking, opens a StopScope).
+  // Under mpirun the job's signals reach every rank: rank 0 speaks for them.
+  jl2p::end_on_signals(jl2p::cli::launched_rank() == 0 ? jl2p::cli::kInterruptedLine : "");
   CLI::App app{"jl2p: natural language to safe robot motion (JL2P, Ahuja & Morency 2019)", "jl2p"};
   app.set_version_flag("--version", std::string("jl2p ") + JL2P_VERSION);
   app.require_subcommand(1);

@@ -139,6 +139,13 @@ long launched_rank_count() {
   return 0;
 }
 
+long launched_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"}) {
+    if (const char* value = std::getenv(name)) return std::strtol(value, nullptr, 10);
+  }
+  return 0;
+}
+
 std::string mpi_support() {
 #ifdef JL2P_HAVE_MPI
   char version[MPI_MAX_LIBRARY_VERSION_STRING];

@@ -13,6 +13,8 @@ namespace jl2p::cli {
 // The rank count mpirun started this process with (Open MPI's or MPICH's environment), 0 when
 // not started by mpirun.
 long launched_rank_count();
+// This process's rank in that job (0 when not started by mpirun).
+long launched_rank();
 
 // What `jl2p version` says: "built (Open MPI v4.1.4)" or "not built (...)".
 std::string mpi_support();

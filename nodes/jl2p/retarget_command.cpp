@@ -25,6 +25,7 @@
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
+#include "jl2p/util/stop_signal.hpp"
 #include "jl2p/util/text.hpp"
 #include "motion_input.hpp"
 #include "option_checks.hpp"
@@ -108,36 +109,57 @@ void run_retarget(const RetargetArgs& args) {
   if (args.start_pose != "rest") options.start_pose = load_start_pose(args.start_pose, mapping);
   std::cout << "retargeting " << motion.frame_count() << " frames at " << motion.fps() << " Hz to "
             << mapping.ik_model->name() << std::endl;  // flushed: the user sees the work start
-  // A long retarget shows its progress, and Ctrl-C stops it (exit 130, nothing written).
+  // A long retarget shows its progress, and Ctrl-C stops it in any phase (IK, resampling,
+  // writing): exit 130, nothing written. The scope ends after the last file's last row; a
+  // signal during its final flush to disk lets that file finish.
+  const StopScope signals;
+  const std::string frames = std::to_string(motion.frame_count()) + " frames";
+  bool stopped_in_ik = false;
   const RetargetResult result = [&] {
-    const StopOnSignal signals;
     ProgressBar bar("retarget", static_cast<std::size_t>(motion.frame_count()));
     options.on_frame = [&](std::size_t done, std::size_t total) {
       bar.set_total(total);
       bar.advance();
-      if (StopOnSignal::stop_requested()) {
+      if (stop_requested()) {
+        stopped_in_ik = true;
         // `done` of `total` IK solves (two per frame with time scaling).
-        throw_interrupted("retargeting of " + std::to_string(motion.frame_count()) +
-                          " frames stopped after " + std::to_string(done) + " of " +
-                          std::to_string(total) + " IK solves; nothing written");
+        throw_interrupted("retargeting of " + frames + " stopped after " + std::to_string(done) +
+                          " of " + std::to_string(total) + " IK solves; nothing written");
       }
     };
-    return retarget_motion(mapping, motion, args.motion, options);
+    try {
+      return retarget_motion(mapping, motion, args.motion, options);
+    } catch (const Interrupted&) {
+      if (stopped_in_ik) throw;
+      throw_interrupted("retargeting of " + frames + " stopped while resampling; nothing written");
+    }
   }();
   const AngleUnit unit = args.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
   const TrajectoryFileOptions file = args.positions_only
                                          ? TrajectoryFileOptions::positions_only(unit)
                                          : TrajectoryFileOptions{.angle_unit = unit};
-  if (!args.lafan.empty())
-    write_lafan_file(args.lafan, result.ik.trajectory, args.lafan_fps, overwrite);
   // The robot's own joints only: what a controller drives (a moving base's virtual joints,
   // base_x, ..., are where the robot walks to, which no servo does).
   const std::vector<std::string> own = mapping.robot->dof_names();
   const bool driven_only = (args.driven_only || !args.hardware.empty()) &&
                            own.size() < result.trajectory.joint_names.size();
-  write_trajectory_file(
-      args.out, driven_only ? result.trajectory.select_joints(own, args.out) : result.trajectory,
-      file, overwrite);
+  const std::optional<JointTrajectory> driven =
+      driven_only ? std::optional(result.trajectory.select_joints(own, args.out)) : std::nullopt;
+  try {
+    // Both files are written, then both committed: an interruption leaves neither.
+    std::optional<AtomicFile> lafan_file;
+    if (!args.lafan.empty()) {
+      lafan_file.emplace(args.lafan, overwrite);
+      write_lafan_file(*lafan_file, result.ik.trajectory, args.lafan_fps);
+    }
+    AtomicFile out_file(args.out, overwrite);
+    write_trajectory_file(out_file, driven ? *driven : result.trajectory, file);
+    stop_point("writing");
+    if (lafan_file) lafan_file->commit();
+    out_file.commit();
+  } catch (const Interrupted&) {
+    throw_interrupted("retargeting of " + frames + " stopped while writing; nothing written");
+  }
   print_report(mapping, result, args, limits);
   if (driven_only) {
     std::vector<std::string> left_out;

@@ -24,6 +24,7 @@
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
+#include "jl2p/util/stop_signal.hpp"
 #include "jl2p/viz/file_names.hpp"
 #include "jl2p/viz/viewer.hpp"
 #ifdef JL2P_HAVE_ROSBAG
@@ -173,7 +174,7 @@ bool run_one(run::RunSession& session, const RunArgs& args,
     return true;
   }
   std::cout.flush();  // the plan is on screen (or in the pipe) before anything moves
-  if (StopOnSignal::stop_requested()) throw_interrupted();
+  if (stop_requested()) throw_interrupted();
   // Streamed as the motion plays: the record of a fault, a stop or a crash too.
   std::optional<hw::ExecutionLogFile> log_file;
   if (!log.empty()) log_file.emplace(log, overwrite);
@@ -185,7 +186,7 @@ bool run_one(run::RunSession& session, const RunArgs& args,
   } else if (log_file) {
     sink = &*log_file;
   }
-  const hw::ExecutionReport report = session.execute(plan, &StopOnSignal::flag(), sink);
+  const hw::ExecutionReport report = session.execute(plan, &stop_flag(), sink);
   hw::print_execution_summary(std::cout, session.summarise(report), plan.undriven);
   std::cout.flush();  // the outcome is on screen even if finishing the log fails (a full disk)
   if (log_file) {
@@ -213,12 +214,12 @@ void run_sentences(run::RunSession& session, const RunArgs& args,
           session, args, [&] { return session.plan_sentence(*sentence, source); }, index);
       if (!ok) ++failed;
     } catch (const Error& e) {
-      if (static_cast<int>(e.exit_code()) == kInterruptedExitCode) throw;
+      if (e.exit_code() == ExitCode::kInterrupted) throw;
       std::cerr << "jl2p: error: " << e.what() << " (skipped)\n";
       ++failed;
     }
   }
-  if (StopOnSignal::stop_requested()) throw_interrupted();
+  if (stop_requested()) throw_interrupted();
   if (failed > 0) {
     throw RuntimeError(
         "run", std::to_string(failed) + " of " + std::to_string(index) + " sentences failed");
@@ -268,7 +269,7 @@ void run_run(RunArgs args, const CLI::App& app) {
                      "needs a human motion: give a sentence or --motion, not --trajectory");
   }
 
-  const StopOnSignal signals;  // Ctrl-C: the executor brakes, then exit 130
+  const StopScope signals;  // Ctrl-C: the executor brakes, then exit 130
   run::RunSettings settings;
   settings.robot = resolve_robot_mapping(args.robot, "--robot").string();  // a name or a file
   settings.hardware = args.hardware;
@@ -306,7 +307,7 @@ void run_run(RunArgs args, const CLI::App& app) {
     session.load_model();  // before the first sentence: a missing model is one error
     std::size_t next = 0;
     run_sentences(session, args, [&]() -> std::optional<std::string> {
-      if (next >= launch_sentences->size() || StopOnSignal::stop_requested()) return std::nullopt;
+      if (next >= launch_sentences->size() || stop_requested()) return std::nullopt;
       return (*launch_sentences)[next++];
     });
   } else {
@@ -314,7 +315,7 @@ void run_run(RunArgs args, const CLI::App& app) {
     std::cerr << "jl2p run: reading sentences from standard input, one per line (Ctrl-D ends)\n";
     run_sentences(session, args, []() -> std::optional<std::string> {
       std::string line;
-      if (StopOnSignal::stop_requested() || !std::getline(std::cin, line)) return std::nullopt;
+      if (stop_requested() || !std::getline(std::cin, line)) return std::nullopt;
       return line;
     });
   }

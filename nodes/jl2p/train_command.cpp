@@ -15,6 +15,7 @@
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
+#include "jl2p/util/stop_signal.hpp"
 #include "jl2p/util/utf8.hpp"
 #include "mpi_training_group.hpp"
 #include "option_checks.hpp"
@@ -226,15 +227,15 @@ void train(const TrainFlags& f, model::DataParallelGroup* group) {
       log_info(epoch_line(r));
     };
   }
-  StopOnSignal signals;
+  const StopScope signals;
   std::optional<model::TrainedModel> trained =
-      trainer->run(callbacks, outputs.checkpoint, &StopOnSignal::flag());
+      trainer->run(callbacks, outputs.checkpoint, &stop_flag());
   if (bar) bar->finish();
   if (!trained) {  // a signal stopped it: exit 130, as the README promises for Ctrl-C
     const std::string what = "the state is in " + outputs.checkpoint.string() +
                              " (continue with the same command and --resume)";
     if (group != nullptr) {
-      throw GroupError(static_cast<ExitCode>(kInterruptedExitCode), "interrupted: " + what, writes);
+      throw GroupError(ExitCode::kInterrupted, "interrupted: " + what, writes);
     }
     throw_interrupted(what);
   }

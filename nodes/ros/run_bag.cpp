@@ -6,7 +6,9 @@
 
 #include <cstdio>
 #include <exception>
+#include <memory>
 
+#include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "ros_messages.hpp"
 
@@ -31,12 +33,18 @@ void write_run_bag(const std::string& path, const run::PlannedCommand& plan,
   const std::string temporary = path + ".tmp-" + std::to_string(getpid());
   ros::Time::init();  // wall time, no master needed
   const ros::Time start = ros::Time::now();
+  OutputGroup output;  // the temporary goes on an error or a signal
+  output.add(temporary);
+  // rosbag's destructor closes the file and throws if that fails (a full disk): with an error
+  // already on its way that would end the process, so a bag that failed is closed here, and one
+  // whose close failed too is left unclosed (its memory is lost; the process is ending).
+  auto bag = std::make_unique<rosbag::Bag>();
   try {
-    rosbag::Bag bag(temporary, rosbag::bagmode::Write);
-    bag.write("/joint_trajectory", start, to_trajectory_msg(plan, start, frame_id));
+    bag->open(temporary, rosbag::bagmode::Write);
+    bag->write("/joint_trajectory", start, to_trajectory_msg(plan, start, frame_id));
     for (std::size_t k = 0; k < states.times_s.size(); ++k) {
       const ros::Time stamp = start + ros::Duration(states.times_s[k]);
-      bag.write(
+      bag->write(
           "/joint_states", stamp,
           to_joint_state_msg(
               states.joint_names, states.positions[k],
@@ -44,17 +52,21 @@ void write_run_bag(const std::string& path, const run::PlannedCommand& plan,
     }
     for (std::size_t f = 0; f < plan.human.size(); ++f) {
       const ros::Time stamp = start + ros::Duration(run::human_frame_time_s(plan, f));
-      bag.write("/human_motion", stamp, to_skeleton_markers(plan, f, stamp, frame_id));
+      bag->write("/human_motion", stamp, to_skeleton_markers(plan, f, stamp, frame_id));
     }
-    bag.close();
+    bag->close();
   } catch (const std::exception& e) {
-    std::remove(temporary.c_str());
+    try {
+      bag->close();
+    } catch (const std::exception&) {
+      [[maybe_unused]] rosbag::Bag* unclosable = bag.release();
+    }
     throw RuntimeError(path + ": could not write the bag: " + e.what());
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
     throw RuntimeError(path + ": could not write the bag (rename failed)");
   }
+  output.finish();
 }
 
 }  // namespace jl2p::ros_node

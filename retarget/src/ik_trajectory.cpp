@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/stop_signal.hpp"
 
 namespace jl2p {
 namespace {
@@ -116,6 +117,7 @@ Eigen::MatrixXd solve_ik_path(IkSolver& solver, const IkTargetFrames& targets, d
     path.row(f) = q.transpose();
     if (on_frame)
       on_frame(static_cast<std::size_t>(f) + 1, static_cast<std::size_t>(targets.rows()));
+    stop_point("solving the IK");
   }
   return path;
 }
@@ -183,6 +185,7 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
     if (options.on_frame) {
       options.on_frame(static_cast<std::size_t>(f) + 1, static_cast<std::size_t>(targets.rows()));
     }
+    stop_point("solving the IK");
   }
 
   // Brake to a stop.

@@ -48,14 +48,20 @@ void write_lafan_csv(std::ostream& out, const JointTrajectory& t) {
   }
 }
 
-void write_lafan_file(const std::filesystem::path& path, const JointTrajectory& knots, double fps,
-                      Overwrite overwrite) {
+void write_lafan_file(AtomicFile& file, const JointTrajectory& knots, double fps) {
   check_floating(knots);
   if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("fps", "must be a positive number");
   const bool at_rate =
       knots.step_count() < 2 || std::abs((knots.times_s[1] - knots.times_s[0]) * fps - 1.0) < 1e-9;
-  const JointTrajectory rows = at_rate ? knots : resample_within_limits(knots, fps);
-  write_file_atomically(path, overwrite, [&](std::ostream& out) { write_lafan_csv(out, rows); });
+  write_lafan_csv(file.stream(), at_rate ? knots : resample_within_limits(knots, fps));
+}
+
+void write_lafan_file(const std::filesystem::path& path, const JointTrajectory& knots, double fps,
+                      Overwrite overwrite) {
+  check_floating(knots);
+  AtomicFile file(path, overwrite);
+  write_lafan_file(file, knots, fps);
+  file.commit();
 }
 
 }  // namespace jl2p

@@ -180,6 +180,23 @@ TEST_F(RetargetCli, CtrlCStopsALongRetargetAndWritesNothing) {
   }
 }
 
+// ... and so does SIGTERM after the IK, while resampling to a high rate or writing (the phases a
+// 600 s motion at 2000 Hz spends most of its time in): 130, neither output written.
+TEST_F(RetargetCli, SigtermAfterTheIkStopsTheResamplingOrWritingAndWritesNothing) {
+  write_motion_file(dir_ / "long.csv", testing::arm_wave(600.0), Overwrite::kRefuse);
+  const auto r =
+      testing::run_process_and_signal({JL2P_CLI_PATH, "-q", "retarget", path("long.csv"), "--robot",
+                                       "so100_arm", "--out", path("o.json"), "--rate", "2000"},
+                                      "retargeting ", SIGTERM, 1.5);
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_TRUE(is_one_error_line(r)) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("interrupted: retargeting of 18001 frames stopped "));
+  EXPECT_THAT(r.err, HasSubstr("; nothing written"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir_.path())) {
+    EXPECT_EQ(entry.path().filename().string().find("o.json"), std::string::npos) << entry.path();
+  }
+}
+
 TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
   const auto r = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
                            path("walk.json"), "--lafan", path("walk_lafan.csv")});

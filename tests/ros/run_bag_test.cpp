@@ -12,12 +12,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "jl2p/testing/cli.hpp"
+#include "jl2p/testing/process.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 
 namespace jl2p {
@@ -113,6 +115,22 @@ TEST(RunBag, AnExistingBagIsRefusedBeforeAnythingRuns) {
   std::ifstream in(bag_path);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "mine");
   EXPECT_FALSE(std::ifstream((dir / "run.csv").string()).good());  // nothing was written
+}
+
+// A disk that fills while the bag is written (here the file-size limit, as `ulimit -f` sets
+// it): one error line naming the bag, exit 1, neither the bag nor its temporary left.
+TEST(RunBag, AFullDiskIsOneErrorAndLeavesNoFile) {
+  testing::TempDir dir;
+  const std::string bag_path = (dir / "run.bag").string();
+  const auto result = testing::run_process(
+      {"/bin/sh", "-c",
+       "ulimit -f 64 && exec \"$0\" -q run 'a person waves with the right hand' --robot "
+       "upper_body_11dof --dry-run --bag \"$1\"",
+       JL2P_CLI_PATH, bag_path});
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_TRUE(testing::is_one_error_line(result)) << result.err;
+  EXPECT_THAT(result.err, ::testing::HasSubstr(bag_path + ": could not write the bag"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/stop_signal.hpp"
 
 namespace jl2p {
 
@@ -62,6 +63,7 @@ JointTrajectory resample_within_limits(const JointTrajectory& knots, double rate
   out.velocities.resize(samples, joints);
   out.accelerations.resize(samples, joints);
   for (int s = 0; s < samples; ++s) {
+    if (s % 4096 == 0) stop_point("resampling the trajectory");
     const double t = std::min(s / rate_hz, duration);
     out.times_s.push_back(s / rate_hz);
     const int i = std::min(static_cast<int>(std::floor(t / dt)), segments - 1);

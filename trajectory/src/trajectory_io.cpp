@@ -10,6 +10,7 @@
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
+#include "jl2p/util/stop_signal.hpp"
 
 namespace jl2p {
 namespace {
@@ -232,6 +233,7 @@ Eigen::MatrixXd json_matrix(const JsonField& field, std::size_t rows, std::size_
 Json json_matrix_value(const Eigen::MatrixXd& m, const std::vector<double>& scales) {
   Json rows = Json::array();
   for (Eigen::Index k = 0; k < m.rows(); ++k) {
+    if (k % 4096 == 0) stop_point("writing the trajectory");
     Json row = Json::array();
     for (Eigen::Index j = 0; j < m.cols(); ++j)
       row.push_back(m(k, j) * scales[static_cast<std::size_t>(j)]);
@@ -268,6 +270,7 @@ void write_trajectory_csv(std::ostream& out, const JointTrajectory& trajectory,
   std::vector<double> row(columns.size());
   const auto n = static_cast<std::size_t>(trajectory.joint_count());
   for (int k = 0; k < trajectory.step_count(); ++k) {
+    if (k % 4096 == 0) stop_point("writing the trajectory");
     row[0] = trajectory.times_s[static_cast<std::size_t>(k)];
     std::size_t c = 1;
     const auto put = [&](const Eigen::MatrixXd& m) {
@@ -320,18 +323,23 @@ void check_trajectory_file_type(const std::filesystem::path& path) {
   if (ext != ".csv" && ext != ".json") unknown_extension(path);
 }
 
+void write_trajectory_file(AtomicFile& file, const JointTrajectory& trajectory,
+                           const TrajectoryFileOptions& options) {
+  check_trajectory_file_type(file.target());
+  if (extension_of(file.target()) == ".csv") {
+    write_trajectory_csv(file.stream(), trajectory, options);
+  } else {
+    write_trajectory_json(file.stream(), trajectory, options);
+  }
+}
+
 void write_trajectory_file(const std::filesystem::path& path, const JointTrajectory& trajectory,
                            const TrajectoryFileOptions& options, Overwrite overwrite) {
   check_trajectory_file_type(path);
-  const std::string ext = extension_of(path);
   check_writable(trajectory, options);  // before any file is created
-  write_file_atomically(path, overwrite, [&](std::ostream& out) {
-    if (ext == ".csv") {
-      write_trajectory_csv(out, trajectory, options);
-    } else {
-      write_trajectory_json(out, trajectory, options);
-    }
-  });
+  AtomicFile file(path, overwrite);
+  write_trajectory_file(file, trajectory, options);
+  file.commit();
 }
 
 JointTrajectory parse_trajectory_csv(std::string_view text, const std::string& source_name) {

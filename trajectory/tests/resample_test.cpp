@@ -3,7 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <random>
+
+#include "jl2p/trajectory/trajectory_io.hpp"
+#include "jl2p/util/stop_signal.hpp"
 
 #include "hermite.hpp"
 #include "jl2p/testing/input_error.hpp"
@@ -134,6 +139,26 @@ TEST(Resample, RefusesUnevenTimesAndMovingEnds) {
   EXPECT_THAT(testing::input_error_of(
                   [&] { resample_within_limits(chattering_knots(limits, 0.08, 1), 0.0); }),
               ::testing::HasSubstr("rate_hz: must be a positive number"));
+}
+
+// A Ctrl-C inside a command's StopScope reaches the resampler and the trajectory writers (the
+// long phases after the IK): they stop with Interrupted, naming the phase.
+TEST(Resample, AStopRequestEndsResamplingAndWriting) {
+  const std::vector<JointLimits> limits(3, JointLimits{-1.0, 1.0, 2.0, 10.0});
+  const JointTrajectory knots = chattering_knots(limits, 0.08, 7);
+  const JointTrajectory out = resample_within_limits(knots, 100.0);  // no request: runs
+  const StopScope scope;
+  ::raise(SIGINT);  // inside the scope: a request, not the end
+  ASSERT_TRUE(stop_requested());
+  EXPECT_THROW(
+      try { resample_within_limits(knots, 100.0); } catch (const Interrupted& e) {
+        EXPECT_STREQ(e.what(), "interrupted while resampling the trajectory");
+        throw;
+      },
+      Interrupted);
+  std::ostringstream csv, json;
+  EXPECT_THROW(write_trajectory_csv(csv, out), Interrupted);
+  EXPECT_THROW(write_trajectory_json(json, out), Interrupted);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "jl2p/util/atomic_file.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <stdio.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -18,31 +17,34 @@
 namespace jl2p {
 namespace {
 
-// The temporary files of the AtomicFiles open now, for a signal handler to remove: the paths
-// are owned by the AtomicFiles, which take them out before they change or free them.
-std::array<std::atomic<const char*>, 64> g_open_temporaries{};
+// What a signal handler removes before the process ends: the temporary files of the AtomicFiles
+// open now, and the files and folders of the OutputGroups not finished. The paths are owned by
+// their AtomicFile or OutputGroup, which take them out before they change or free them.
+std::array<std::atomic<const char*>, 64> g_files_to_remove{};
+std::array<std::atomic<const char*>, 16> g_folders_to_remove{};  // removed last, newest first
 static_assert(std::atomic<const char*>::is_always_lock_free, "read by a signal handler");
 
-void register_temporary(const char* path) {
-  for (auto& slot : g_open_temporaries) {
+template <std::size_t N>
+void register_path(std::array<std::atomic<const char*>, N>& slots, const char* path) {
+  for (auto& slot : slots) {
     const char* empty = nullptr;
     if (slot.compare_exchange_strong(empty, path)) return;
-  }  // more than 64 open at once: this one is not removed on a signal
+  }  // more than N at once: this one is not removed on a signal
 }
 
-void unregister_temporary(const char* path) {
-  for (auto& slot : g_open_temporaries) {
+template <std::size_t N>
+void unregister_path(std::array<std::atomic<const char*>, N>& slots, const char* path) {
+  for (auto& slot : slots) {
     const char* expected = path;
     slot.compare_exchange_strong(expected, nullptr);
   }
 }
 
-extern "C" void remove_temporaries_and_reraise(int signal_number) {
-  for (auto& slot : g_open_temporaries) {
-    if (const char* path = slot.load()) ::unlink(path);  // async-signal-safe
-  }
-  ::signal(signal_number, SIG_DFL);
-  ::raise(signal_number);
+void register_temporary(const char* path) {
+  register_path(g_files_to_remove, path);
+}
+void unregister_temporary(const char* path) {
+  unregister_path(g_files_to_remove, path);
 }
 
 }  // namespace
@@ -194,17 +196,44 @@ void AtomicFile::commit() {
   unregister_temporary(temp_.c_str());
 }
 
-void remove_temporary_files_on_signals() {
-  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
-    struct sigaction previous {};
-    ::sigaction(signal_number, nullptr, &previous);
-    if (previous.sa_handler == SIG_IGN)
-      continue;  // ignored on entry (nohup, a background job): stays so
-    struct sigaction action {};
-    action.sa_handler = remove_temporaries_and_reraise;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(signal_number, &action, nullptr);
+void remove_open_temporary_files() noexcept {
+  for (auto& slot : g_files_to_remove) {
+    if (const char* path = slot.load()) ::unlink(path);  // async-signal-safe
   }
+  for (auto it = g_folders_to_remove.rbegin(); it != g_folders_to_remove.rend(); ++it) {
+    if (const char* path = it->load()) ::rmdir(path);  // empty by now, or left alone
+  }
+}
+
+OutputGroup::~OutputGroup() {
+  for (const std::string& path : files_) unregister_path(g_files_to_remove, path.c_str());
+  for (const std::string& path : folders_) unregister_path(g_folders_to_remove, path.c_str());
+  if (finished_) return;
+  std::error_code ignored;
+  for (const std::string& path : files_) std::filesystem::remove(path, ignored);
+  for (auto it = folders_.rbegin(); it != folders_.rend(); ++it)
+    std::filesystem::remove(*it, ignored);
+}
+
+void OutputGroup::make_folders(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> missing;  // innermost first
+  for (std::filesystem::path p = folder; !p.empty() && !std::filesystem::exists(p);
+       p = p.parent_path()) {
+    missing.push_back(p);
+    if (p == p.parent_path()) break;
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    std::error_code error;
+    std::filesystem::create_directory(*it, error);
+    if (error) throw_system_error(*it, "create folder", error.value());
+    folders_.push_back(it->string());
+    register_path(g_folders_to_remove, folders_.back().c_str());
+  }
+}
+
+void OutputGroup::add(const std::filesystem::path& written) {
+  files_.push_back(written.string());
+  register_path(g_files_to_remove, files_.back().c_str());
 }
 
 void write_file_atomically(const std::filesystem::path& target, Overwrite overwrite,

@@ -128,22 +128,5 @@ TEST(AtomicFileDeathTest, WriteErrorMidwayLeavesTheTargetUntouched) {
   EXPECT_EXIT(write_past_the_limit(), ::testing::ExitedWithCode(0), "");
 }
 
-// A signal that ends the process while a file is being written (SIGTERM from a timeout, a
-// Ctrl-C with no handler of the command's own) takes the temporary file with it.
-TEST(AtomicFileDeathTest, ASignalMidWriteRemovesTheTemporary) {
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
-  testing::TempDir dir;
-  const auto killed_while_writing = [&] {
-    remove_temporary_files_on_signals();
-    AtomicFile file(dir / "out.csv", Overwrite::kRefuse);
-    file.stream() << std::string(1 << 20, 'x');
-    file.stream().flush();
-    ::raise(SIGTERM);
-    std::exit(0);  // not reached
-  };
-  EXPECT_EXIT(killed_while_writing(), ::testing::KilledBySignal(SIGTERM), "");
-  EXPECT_EQ(entries_in(dir.path()), 0u);
-}
-
 }  // namespace
 }  // namespace jl2p

@@ -51,6 +51,14 @@ CorpusBuilder::CorpusBuilder(std::filesystem::path dir, CorpusOptions options, O
   if (std::filesystem::exists(dir_, error) && !std::filesystem::is_directory(dir_, error)) {
     throw InputError(dir_.string(), "exists and is not a folder");
   }
+  // The files of a corpus whose writing was killed before corpus.json (kill -9): refused now,
+  // not after all the work.
+  for (const char* name : {"normaliser.jl2pnorm", "annotations.json"}) {
+    if (std::filesystem::exists(dir_ / name, error) && overwrite_ == Overwrite::kRefuse) {
+      throw InputError((dir_ / name).string(),
+                       "exists (an unfinished corpus?); pass --force to replace it");
+    }
+  }
   // The folders are made by finish(), when there is something to write.
 }
 
@@ -150,51 +158,28 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
     counts[name] = split.motions.size();
   }
   // Every file, corpus.json last (a folder without it holds no corpus). A failure (a full disk)
-  // removes what this call wrote and the folders it made, so a rerun starts clean.
-  std::vector<std::filesystem::path> written;
-  std::vector<std::filesystem::path> made;
-  try {
-    std::vector<std::filesystem::path> missing = {
-        dir_ / "splits"};  // the folders to make, innermost first
-    for (std::filesystem::path p = dir_; !p.empty() && !std::filesystem::exists(p);
-         p = p.parent_path()) {
-      missing.push_back(p);
-      if (p == p.parent_path()) break;
-    }
-    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-      const std::filesystem::path& folder = *it;
-      if (std::filesystem::is_directory(folder)) continue;
-      std::error_code error;
-      std::filesystem::create_directory(folder, error);
-      if (error) throw_system_error(folder, "create folder", error.value());
-      made.push_back(folder);
-    }
-    const auto write = [&](const std::filesystem::path& path, const auto& save) {
-      save(path);
-      written.push_back(path);
-    };
-    write(dir_ / "normaliser.jl2pnorm",
-          [&](const auto& path) { normaliser.save(path, overwrite_); });
-    write(dir_ / "annotations.json", [&](const auto& path) {
-      write_text(path, overwrite_, annotations_to_json(annotations_));
-    });
-    for (const auto& entry : splits_) {  // no structured binding: lambdas capture it below
-      const std::string& name = entry.first;
-      const DatasetSplit& split = entry.second;
-      write(dir_ / (name + ".jl2pds"), [&](const auto& path) { split.save(path, overwrite_); });
-      std::string ids;
-      for (const auto& motion : split.motions) ids += motion.id + "\n";
-      write(dir_ / "splits" / (name + ".txt"),
-            [&](const auto& path) { write_text(path, overwrite_, ids); });
-    }
-    write(dir_ / kCorpusFile,
-          [&](const auto& path) { write_text(path, overwrite_, manifest.dump(1) + "\n"); });
-  } catch (...) {
-    std::error_code ignored;
-    for (const auto& path : written) std::filesystem::remove(path, ignored);
-    for (auto it = made.rbegin(); it != made.rend(); ++it) std::filesystem::remove(*it, ignored);
-    throw;
+  // or a signal removes what this call wrote and the folders it made, so a rerun starts clean.
+  OutputGroup outputs;
+  outputs.make_folders(dir_ / "splits");
+  const auto write = [&](const std::filesystem::path& path, const auto& save) {
+    save(path);
+    outputs.add(path);
+  };
+  write(dir_ / "normaliser.jl2pnorm", [&](const auto& path) { normaliser.save(path, overwrite_); });
+  write(dir_ / "annotations.json",
+        [&](const auto& path) { write_text(path, overwrite_, annotations_to_json(annotations_)); });
+  for (const auto& entry : splits_) {  // no structured binding: lambdas capture it below
+    const std::string& name = entry.first;
+    const DatasetSplit& split = entry.second;
+    write(dir_ / (name + ".jl2pds"), [&](const auto& path) { split.save(path, overwrite_); });
+    std::string ids;
+    for (const auto& motion : split.motions) ids += motion.id + "\n";
+    write(dir_ / "splits" / (name + ".txt"),
+          [&](const auto& path) { write_text(path, overwrite_, ids); });
   }
+  write(dir_ / kCorpusFile,
+        [&](const auto& path) { write_text(path, overwrite_, manifest.dump(1) + "\n"); });
+  outputs.finish();
   return counts;
 }
 

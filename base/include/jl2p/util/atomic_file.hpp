@@ -6,10 +6,12 @@
 // its old content and a new one is never created half-written.
 #pragma once
 
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <ostream>
+#include <string>
 
 namespace jl2p {
 
@@ -54,11 +56,33 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// Makes SIGINT, SIGTERM and SIGHUP remove the temporary file of every AtomicFile still open
-// before the process ends as the signal says (the handler re-raises it with the default
-// action); signals ignored on entry stay ignored. A program calls it once at start; a handler
-// installed later for a while (a command's Ctrl-C handling) takes precedence meanwhile.
-void remove_temporary_files_on_signals();
+// Outputs that exist together or not at all (a corpus folder): the files written for it and the
+// folders it made are removed when it is destroyed unfinished (an exception, a full disk) and
+// when a signal ends the process first. Files a user had are only ever replaced, never removed,
+// when they were not written by this group.
+class OutputGroup {
+ public:
+  OutputGroup() = default;
+  ~OutputGroup();  // removes the group's files and folders unless finish() was called
+  OutputGroup(const OutputGroup&) = delete;
+  OutputGroup& operator=(const OutputGroup&) = delete;
+
+  // Creates `folder` and its missing parents, each removed with the group.
+  void make_folders(const std::filesystem::path& folder);
+  // `written`, committed just now (by an AtomicFile), belongs to the group.
+  void add(const std::filesystem::path& written);
+  void finish() { finished_ = true; }
+
+ private:
+  std::deque<std::string> files_;    // a deque: the signal handler holds c_str() pointers
+  std::deque<std::string> folders_;  // outermost first
+  bool finished_ = false;
+};
+
+// Removes the temporary file of every AtomicFile still open and the outputs of every OutputGroup
+// not finished (at most 64 files and 16 folders are tracked), for a signal handler about to end
+// the process (jl2p/util/stop_signal.hpp): async-signal-safe.
+void remove_open_temporary_files() noexcept;
 
 // Runs `write` on the stream of an AtomicFile for `target` and commits it.
 void write_file_atomically(const std::filesystem::path& target, Overwrite overwrite,

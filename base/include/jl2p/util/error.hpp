@@ -15,6 +15,7 @@ enum class ExitCode : int {
   kOk = 0,
   kRuntimeFailure = 1,  // the input was fine but the work failed (I/O, hardware fault, ...)
   kBadInput = 2,        // bad usage, or a bad input file, field or value
+  kInterrupted = 130,   // stopped by Ctrl-C, SIGTERM or SIGHUP (128 + SIGINT, as shells say)
 };
 
 class Error : public std::runtime_error {
@@ -41,6 +42,12 @@ class RuntimeError : public Error {
   explicit RuntimeError(const std::string& message) : Error(ExitCode::kRuntimeFailure, message) {}
   RuntimeError(const std::string& where, const std::string& message)
       : Error(ExitCode::kRuntimeFailure, where + ": " + message) {}
+};
+
+// The work stopped because a signal asked it to (jl2p/util/stop_signal.hpp): "interrupted...".
+class Interrupted : public Error {
+ public:
+  explicit Interrupted(const std::string& message) : Error(ExitCode::kInterrupted, message) {}
 };
 
 // An error every process of a data-parallel training run (jl2p/model/data_parallel.hpp) met at

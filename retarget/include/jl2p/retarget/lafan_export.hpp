@@ -26,5 +26,7 @@ void write_lafan_csv(std::ostream& out, const JointTrajectory& trajectory);
 // within the limits (jl2p/trajectory/resample.hpp) unless the knots are at that rate already.
 void write_lafan_file(const std::filesystem::path& path, const JointTrajectory& knots, double fps,
                       Overwrite overwrite);
+// The same into `file`, left for the caller to commit (with other outputs, all or none).
+void write_lafan_file(AtomicFile& file, const JointTrajectory& knots, double fps);
 
 }  // namespace jl2p

@@ -61,6 +61,9 @@ void write_trajectory_json(std::ostream& out, const JointTrajectory& trajectory,
 void write_trajectory_file(const std::filesystem::path& path, const JointTrajectory& trajectory,
                            const TrajectoryFileOptions& options = {},
                            Overwrite overwrite = Overwrite::kRefuse);
+// The same into `file` (its target's extension says the format), left for the caller to commit.
+void write_trajectory_file(AtomicFile& file, const JointTrajectory& trajectory,
+                           const TrajectoryFileOptions& options = {});
 
 // InputError unless `path` ends in .csv or .json (any case): check before long work.
 void check_trajectory_file_type(const std::filesystem::path& path);

@@ -1,0 +1,41 @@
+// Stopping on Ctrl-C (SIGINT), SIGTERM or SIGHUP without leaving anything half-done.
+//
+// A program calls end_on_signals() once at start. From then on a signal ends the process at
+// once: the temporary files of the AtomicFiles still open are removed (so no half-written output
+// is left), the program's one line goes to standard error and the exit code is 130 (128 +
+// SIGINT, as shells report a Ctrl-C). Signals ignored on entry (nohup, a background job) stay
+// ignored; SIGXFSZ (the file-size limit) is ignored so that the write fails with an error the
+// writer reports instead of killing the process.
+//
+// Work that must wind down by itself (servos braking to rest, a training checkpoint) runs inside
+// a StopScope: while one is open, the first signal only sets stop_requested(), which that work
+// polls; the long loops it calls (resampling, file writing) honour it through stop_point(), which
+// throws Interrupted. A second signal ends the process at once, as above.
+#pragma once
+
+#include <atomic>
+#include <string>
+
+namespace jl2p {
+
+// Installs the handlers. `message` (one line, newline included) is what standard error gets when
+// a signal ends the process outside a StopScope.
+void end_on_signals(const std::string& message);
+
+class StopScope {
+ public:
+  StopScope();  // clears an earlier request; installs the handlers if end_on_signals was not called
+  ~StopScope();  // signals end the process at once again once the last scope closes
+  StopScope(const StopScope&) = delete;
+  StopScope& operator=(const StopScope&) = delete;
+};
+
+// Whether a signal asked the work of the open StopScope to stop (the flag executors poll).
+bool stop_requested();
+const std::atomic<bool>& stop_flag();
+
+// A point where long work honours a stop request: throws Interrupted("interrupted while " +
+// `during`) if one was made. Cheap (one atomic load): loops call it every few thousand steps.
+void stop_point(const char* during);
+
+}  // namespace jl2p
