@@ -15,6 +15,7 @@ ExecutionSummary summarise(const ExecutionReport& report, const std::string& bac
   s.limited_commands = report.limited_commands;
   s.position_clamped_commands = report.position_clamped_commands;
   s.within_limits = report.within_limits();
+  s.deactivation_failure = report.deactivation_failure;
   for (const ExecutionEvent& e : report.events) {
     if (static_cast<int>(e.kind) >= static_cast<int>(EventKind::kRetry) &&
         e.kind != EventKind::kCompleted && e.kind != EventKind::kStopped) {
@@ -37,6 +38,14 @@ void print_execution_summary(std::ostream& out, const ExecutionSummary& s,
       << ", position-clamped: " << s.position_clamped_commands
       << "; faults: " << (s.faults.empty() ? "none" : std::to_string(s.faults.size())) << "\n";
   for (const auto& f : s.faults) out << "  " << f << "\n";
+  if (!s.deactivation_failure.empty())
+    out << drives_may_be_enabled(s.backend, s.deactivation_failure) << "\n";
+}
+
+std::string drives_may_be_enabled(const std::string& backend, const std::string& failure) {
+  return "WARNING: the drives of " + backend +
+         " may still be enabled: the torque-off was not confirmed (" + failure +
+         "); check the robot before approaching it";
 }
 
 }  // namespace jl2p::hw

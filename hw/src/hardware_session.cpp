@@ -73,12 +73,13 @@ void HardwareSession::open() {
   safety_ = std::move(safety);
 }
 
-void HardwareSession::close() {
+HardwareResult HardwareSession::close() {
   closed_ = true;
   executor_.reset();
   if (safety_) safety_->set_enable(false);
   safety_.reset();
-  if (hardware_->state() == LifecycleState::kActive) hardware_->deactivate();
+  if (hardware_->state() != LifecycleState::kActive) return HardwareResult::success();
+  return hardware_->deactivate();
 }
 
 ExecutionReport HardwareSession::execute(const JointTrajectory& trajectory,
@@ -112,6 +113,11 @@ SessionReport play_trajectory(const HardwareConfig& config, const JointTrajector
   SessionReport report;
   report.backend = session.backend();
   report.execution = session.execute(trajectory, stop_request, log);
+  report.state_before_close = session.state();
+  if (const HardwareResult off = session.close();
+      !off && report.execution.deactivation_failure.empty()) {
+    report.execution.deactivation_failure = off.message;
+  }
   return report;
 }
 

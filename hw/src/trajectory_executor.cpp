@@ -450,6 +450,7 @@ class Execution {
     release_enable();
     const HardwareResult r = hw_.deactivate();
     log_notices();
+    report_.deactivation_failure = r ? std::string() : r.message;
     add_event(EventKind::kStopped, r ? std::string("hardware deactivated (torque off)")
                                      : "deactivation reported a failure: " + r.message);
     return r;

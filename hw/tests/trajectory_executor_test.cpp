@@ -342,6 +342,8 @@ TEST(TrajectoryExecutor, ABusThatStopsAnsweringIsDeactivatedAndTheLogIsComplete)
   EXPECT_EQ(count_events(r, EventKind::kRetry), 2);  // 3 attempts in all
   EXPECT_EQ(r.events.back().kind, EventKind::kStopped);
   EXPECT_THAT(r.events.back().message, HasSubstr("deactivation reported a failure"));
+  // The report says what was not confirmed: the drives may still be enabled.
+  EXPECT_THAT(r.deactivation_failure, HasSubstr("the bus stopped answering"));
 }
 
 TEST(TrajectoryExecutor, ATransientFailureIsRetriedAndTheRunCompletes) {

@@ -13,6 +13,7 @@
 #include "command_registry.hpp"
 #include "interrupt.hpp"
 #include "jl2p/hw/execution_log.hpp"
+#include "jl2p/hw/execution_summary.hpp"
 #include "jl2p/hw/hardware_session.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
@@ -132,15 +133,24 @@ void run_run(const HwArgs& args) {
   std::cout << "within velocity and acceleration limits: " << (r.within_limits() ? "yes" : "NO")
             << "; commands limited: " << r.limited_commands
             << ", position-clamped: " << r.position_clamped_commands << "\n"
-            << "hardware left " << hw::to_string(r.final_state)
-            << (r.final_state == hw::LifecycleState::kActive
-                    ? " (holding its last position), then switched off as the session ends"
-                    : "")
+            << (r.deactivation_failure.empty()
+                    ? std::string("hardware left inactive") +
+                          (report.state_before_close == hw::LifecycleState::kActive
+                               ? " (it held its last position, then was switched off as the "
+                                 "session ended)"
+                               : "")
+                    : hw::drives_may_be_enabled(report.backend, r.deactivation_failure))
             << "\n";
   std::cout.flush();  // the outcome is on screen even if finishing the log fails (a full disk)
   if (log_file) {
     log_file->finish(r);
     std::cout << "wrote " << args.log << " (" << log_file->rows() << " rows)\n";
+  }
+  if (!r.deactivation_failure.empty()) {  // above an interruption: the operator must act
+    throw RuntimeError(report.backend,
+                       "the drives may still be enabled (the torque-off was not "
+                       "confirmed: " +
+                           r.deactivation_failure + ")");
   }
   if (r.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
   // Every report message names the joint or the bus at fault.

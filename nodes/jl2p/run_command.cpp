@@ -195,6 +195,12 @@ bool run_one(run::RunSession& session, const RunArgs& args,
   }
   if (!bag.empty()) write_bag(bag, plan, session, &recorder.log());
   std::cout.flush();
+  if (!report.deactivation_failure.empty()) {  // no next sentence, whatever stopped this one
+    throw RuntimeError(session.backend(),
+                       "the drives may still be enabled (the torque-off was "
+                       "not confirmed: " +
+                           report.deactivation_failure + ")");
+  }
   if (report.outcome == hw::ExecutionOutcome::kStopRequested) throw_interrupted();
   return report.completed();
 }
@@ -280,6 +286,27 @@ void run_run(RunArgs args, const CLI::App& app) {
   settings.fit = parse_fit_mode(args.fit.resolved(), "--fit");
   settings.play_refused = args.force_command;
   run::RunSession session(settings);
+  // The session's end switches the drives off (they hold between sentences): a failure to is
+  // said, whatever else ended the run.
+  struct SwitchOffAtTheEnd {
+    run::RunSession& session;
+    bool said = false;
+    void now() {
+      said = true;
+      if (const hw::HardwareResult off = session.close(); !off) {
+        std::cout << hw::drives_may_be_enabled(session.backend(), off.message) << "\n";
+        throw RuntimeError(session.backend(),
+                           "the drives may still be enabled (the torque-off "
+                           "was not confirmed: " +
+                               off.message + ")");
+      }
+    }
+    ~SwitchOffAtTheEnd() {
+      if (said) return;
+      if (const hw::HardwareResult off = session.close(); !off)
+        log_warn(hw::drives_may_be_enabled(session.backend(), off.message));
+    }
+  } switch_off{session};
   std::cout << session.limits_text() << "\n";
   log_debug("robot ", session.mapping().robot->name(), " on ", session.backend(),
             args.dry_run ? " (dry run)" : "", args.no_execute ? " (not executing)" : "");
@@ -319,6 +346,7 @@ void run_run(RunArgs args, const CLI::App& app) {
       return line;
     });
   }
+  switch_off.now();
   if (!ok) throw RuntimeError("run", "the execution did not complete (see the summary above)");
 }
 

@@ -181,6 +181,25 @@ TEST_F(HwCli, AFaultExitsOneWithTheLogWritten) {
   EXPECT_THAT(log, HasSubstr("stopped: hardware deactivated (torque off)"));
 }
 
+// A bus that stops answering cannot confirm the torque-off either: the summary and the error
+// say the drives may still be enabled, never "inactive".
+TEST_F(HwCli, AnUnconfirmedTorqueOffIsSaidAndExitsOne) {
+  write("dead.yaml",
+        "backend: sim\nexecutor: {rate_hz: 100, stop_mode: torque_off}\n"
+        "sim: {faults: {stop_answering_after_cycles: 20}}\njoints:\n"
+        "  - {name: shoulder_pitch, limits: {lower: -1.5, upper: 1.5, velocity: 2, acceleration: "
+        "10}}\n"
+        "  - {name: elbow, limits: {lower: 0, upper: 2.4, velocity: 3, acceleration: 15}}\n");
+  const auto r = run_jl2p({"hw", "run", "--hardware", path("dead.yaml"), "--trajectory",
+                           path("arm.csv"), "--dry-run", "--allow-limiting"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(is_one_error_line(r)) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("the drives may still be enabled (the torque-off was not "
+                               "confirmed: sim: the bus stopped answering"));
+  EXPECT_THAT(r.out, HasSubstr("WARNING: the drives of sim may still be enabled"));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("hardware left inactive")));
+}
+
 TEST_F(HwCli, BadInputExitsTwoAndWritesNothing) {
   write("run.csv", "keep me\n");
   const auto exists = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory",

@@ -1,5 +1,6 @@
 // What an execution did, in the lines `jl2p run` prints and the ROS node reports: the outcome,
-// the peaks per joint against its limits, the commands the limits held back, the faults.
+// the peaks per joint against its limits, the commands the limits held back, the faults, and a
+// warning when the drives were not confirmed off.
 #pragma once
 
 #include <ostream>
@@ -21,7 +22,12 @@ struct ExecutionSummary {
   long position_clamped_commands = 0;  // the trajectory asked a position outside the limits
   std::vector<std::string> faults;     // events of kind retry and more severe, in order
   bool within_limits = true;           // every joint's peaks within its limits
+  std::string deactivation_failure;    // ExecutionReport's: the drives may still be enabled
 };
+
+// The line an operator must see when a torque-off was not confirmed ("WARNING: the drives may
+// still be enabled ..."), naming the backend and what failed.
+std::string drives_may_be_enabled(const std::string& backend, const std::string& failure);
 
 ExecutionSummary summarise(const ExecutionReport& report, const std::string& backend);
 

@@ -43,8 +43,9 @@ class HardwareSession {
   // Opens the GPIO lines and configures the backend (nothing is enabled, nothing moves);
   // RuntimeError naming the backend when either fails. Once: later calls do nothing.
   void open();
-  // Ends the session: enable line released, drives off. Nothing moves after it.
-  void close();
+  // Ends the session: enable line released, drives off. Nothing moves after it. A failure is
+  // the backend's deactivation that was not confirmed: the drives may still be enabled.
+  HardwareResult close();
 
   // Plays `trajectory` (open() first); `stop` (may be null) brakes it to a stop within the
   // limits; `log` (may be null) receives the execution log as the run goes.
@@ -90,7 +91,8 @@ HardwareCheck check_hardware(const HardwareConfig& config, bool dry_run);
 
 struct SessionReport {
   std::string backend;
-  ExecutionReport execution;
+  ExecutionReport execution;  // deactivation_failure includes the session's end
+  LifecycleState state_before_close = LifecycleState::kInactive;  // active: it held, then off
 };
 
 // A HardwareSession's check_fits, open and execute of `trajectory`, under the config's executor

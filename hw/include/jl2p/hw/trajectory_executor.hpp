@@ -162,6 +162,9 @@ struct ExecutionReport {
   long position_clamped_commands = 0;  // trajectory position outside the limits, all joints
   std::vector<JointPeaks> joints;      // hardware order
   LifecycleState final_state = LifecycleState::kInactive;
+  // Set when a torque-off of this run was not confirmed by the backend (the disable sequence
+  // or torque-off write failed): the drives may still be enabled whatever final_state says.
+  std::string deactivation_failure;
   std::vector<double> start_positions;  // where the first command starts from (hardware order)
   std::vector<double> last_command;     // the last command in force (hardware order)
   static constexpr std::size_t kMaxEvents = 1000;

@@ -108,6 +108,9 @@ class RunSession {
   // `log` (may be null) receives the execution log as the run goes.
   hw::ExecutionReport execute(const Plan& plan, const std::atomic<bool>* stop = nullptr,
                               hw::ExecutionLogSink* log = nullptr);
+  // Ends the hardware session (hw::HardwareSession::close): a failure means the drives may
+  // still be enabled. The destructor closes too, without a word.
+  hw::HardwareResult close() { return hardware_.close(); }
   hw::ExecutionSummary summarise(const hw::ExecutionReport& report) const {
     return hw::summarise(report, backend());
   }
