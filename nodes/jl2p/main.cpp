@@ -2,6 +2,7 @@
 // 2 bad usage or bad input; errors are one line on standard error, "jl2p: error: ...".
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -43,6 +44,39 @@ int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
   std::cerr << kErrorPrefix << jl2p::printable(message) << " (see '" << chosen_command_path(root)
             << " --help')\n";
   return static_cast<int>(jl2p::ExitCode::kBadInput);
+}
+
+// A path as a message quotes it: a long one cut to its start, with its length.
+std::string quoted_path(const std::string& path) {
+  constexpr std::size_t kShown = 60;
+  if (path.size() <= kShown + 20) return path;
+  return path.substr(0, kShown) + "... (" + std::to_string(path.size()) + " characters)";
+}
+
+// A path the system refused (a name too long for it, a folder that is a file, no permission)
+// came from the user: the message names the option or argument it came from where one matches.
+int report_filesystem_error(const CLI::App& root, const std::filesystem::filesystem_error& error) {
+  const std::string path = error.path1().string();
+  std::string where;
+  for (const CLI::App* app = &root; app != nullptr && where.empty();
+       app = app->get_subcommands().empty() ? nullptr : app->get_subcommands().front()) {
+    for (const CLI::Option* option : app->get_options()) {
+      for (const std::string& value : option->results()) {
+        if (!value.empty() && path.find(value) != std::string::npos) {
+          where = option->get_name();
+          break;
+        }
+      }
+      if (!where.empty()) break;
+    }
+  }
+  const bool too_long = error.code() == std::errc::filename_too_long;
+  std::cerr << kErrorPrefix << (where.empty() ? "" : where + ": ") << quoted_path(path) << ": "
+            << (too_long ? "the name is too long for the file system (at most 255 bytes per "
+                           "file or folder name)"
+                         : error.code().message())
+            << "\n";
+  return static_cast<int>(too_long ? jl2p::ExitCode::kBadInput : jl2p::ExitCode::kRuntimeFailure);
 }
 
 }  // namespace
@@ -102,6 +136,8 @@ int main(int argc, char** argv) {
   } catch (const jl2p::Error& error) {
     std::cerr << kErrorPrefix << jl2p::printable(error.what()) << "\n";  // one line, no raw bytes
     return static_cast<int>(error.exit_code());
+  } catch (const std::filesystem::filesystem_error& error) {
+    return report_filesystem_error(app, error);
   } catch (const std::exception& error) {
     std::cerr << kErrorPrefix << "internal error: " << jl2p::printable(error.what()) << "\n";
     return static_cast<int>(jl2p::ExitCode::kRuntimeFailure);

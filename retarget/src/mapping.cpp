@@ -8,6 +8,7 @@
 #include "jl2p/retarget/kinematics.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
+#include "jl2p/util/text.hpp"
 #include "jl2p/util/yaml.hpp"
 
 namespace jl2p {
@@ -29,6 +30,10 @@ std::pair<YamlNode, YamlNode> pair_of(const YamlNode& node) {
   if (!node.is_sequence() || node.size() != 2) node.fail("expected a list of two names [from, to]");
   return {node.at(0), node.at(1)};
 }
+
+// A robot is a person seen at most 10x larger, and its targets sit within 10 m of the person's.
+constexpr double kMaxTargetScale = 10.0;
+constexpr double kMaxTargetOffsetM = 10.0;
 
 MappingTarget parse_position(const YamlNode& node, const RobotModel& robot, BaseMotion base) {
   node.expect_keys({"robot", "human", "anchor", "axes", "floor", "scale", "offset"});
@@ -66,12 +71,16 @@ MappingTarget parse_position(const YamlNode& node, const RobotModel& robot, Base
   }
   if (const auto scale = node.find("scale")) {
     t.scale = scale->as<double>();
-    if (!(t.scale > 0.0)) scale->fail("must be positive");
+    if (!(t.scale > 0.0 && t.scale <= kMaxTargetScale))
+      scale->fail("must be above 0 and at most " + format_brief(kMaxTargetScale) + ", got " +
+                  format_brief(t.scale));
   }
   if (const auto offset = node.find("offset")) {
-    const auto v = offset->as<std::vector<double>>();
-    if (v.size() != 3) offset->fail("expected 3 numbers [x, y, z] in metres");
-    t.offset = {v[0], v[1], v[2]};
+    if (!offset->is_sequence() || offset->size() != 3)
+      offset->fail("expected 3 numbers [x, y, z] in metres");
+    for (std::size_t i = 0; i < 3; ++i)
+      t.offset[static_cast<Eigen::Index>(i)] =
+          offset->at(i).number_in(-kMaxTargetOffsetM, kMaxTargetOffsetM, "m");
   }
   t.label = t.robot_frame + " <- " +
             std::string(kit::kJointNames[static_cast<std::size_t>(t.human_joint)]);
@@ -269,10 +278,10 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
   }
   if (const auto unreachable = root.find("unreachable")) {
     unreachable->expect_keys({"position_mm", "direction_deg"});
-    m.trajectory.unreachable_position_mm =
-        unreachable->get_or<double>("position_mm", m.trajectory.unreachable_position_mm);
-    m.trajectory.unreachable_direction_deg =
-        unreachable->get_or<double>("direction_deg", m.trajectory.unreachable_direction_deg);
+    m.trajectory.unreachable_position_mm = unreachable->number_in_or(
+        "position_mm", m.trajectory.unreachable_position_mm, 1.0, 1e4, "mm");
+    m.trajectory.unreachable_direction_deg = unreachable->number_in_or(
+        "direction_deg", m.trajectory.unreachable_direction_deg, 0.1, 180.0, "deg");
   }
 
   const YamlNode targets = root["targets"];

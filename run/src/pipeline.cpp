@@ -178,11 +178,22 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
 
 Plan RunSession::plan_trajectory(const JointTrajectory& trajectory, const std::string& source) {
   trajectory.validate(source);
-  for (const auto& name : trajectory.joint_names) {
-    if (robot_dof_.count(name) == 0) {
+  const std::vector<JointKind> robot_kinds = mapping_.ik_model->dof_kinds();
+  for (int j = 0; j < trajectory.joint_count(); ++j) {
+    const std::string& name = trajectory.joint_names[static_cast<std::size_t>(j)];
+    const auto dof = robot_dof_.find(name);
+    if (dof == robot_dof_.end()) {
       throw InputError(source, "joint '" + name + "' is not a joint of robot '" +
                                    mapping_.robot->name() + "' (" +
                                    join(mapping_.ik_model->dof_names()) + ")");
+    }
+    // Metres read as radians (or the reverse) would move the joint by the wrong amount.
+    if (const JointKind robot_kind = robot_kinds[dof->second];
+        trajectory.joint_kind(j) != robot_kind) {
+      throw InputError(source, "joint '" + name + "' is " +
+                                   std::string(joint_kind_name(trajectory.joint_kind(j))) +
+                                   " in the file but " + std::string(joint_kind_name(robot_kind)) +
+                                   " on robot '" + mapping_.robot->name() + "'");
     }
   }
   Plan plan;

@@ -1,14 +1,17 @@
 #include "jl2p/trajectory/trajectory_io.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/json.hpp"
 #include "jl2p/util/read_file.hpp"
 #include "jl2p/util/stop_signal.hpp"
 
@@ -114,8 +117,29 @@ CsvLayout csv_layout(const std::vector<std::string>& columns) {
 AngleUnit csv_angle_unit(const NumericTable& table) {
   for (const auto& comment : table.comments) {
     if (comment.rfind("units:", 0) != 0) continue;
-    const bool deg = comment.find("deg") != std::string::npos;
-    const bool rad = comment.find("rad") != std::string::npos;
+    // Every word must be a unit jl2p knows, or a word of its own units line: a file in
+    // gradians or turns is refused, not read as radians.
+    static const std::set<std::string, std::less<>> kWords = {
+        "units",  "time", "s",   "revolute", "prismatic", "joint",
+        "joints", "rad",  "deg", "m",        "radians",   "degrees"};
+    bool deg = false, rad = false;
+    for (std::size_t i = 0; i < comment.size();) {
+      if (!std::isalpha(static_cast<unsigned char>(comment[i]))) {
+        ++i;
+        continue;
+      }
+      std::size_t end = i;
+      while (end < comment.size() && std::isalpha(static_cast<unsigned char>(comment[end]))) ++end;
+      const std::string word = comment.substr(i, end - i);
+      if (!kWords.contains(word)) {
+        throw InputError(table.source, "unknown unit '" + word + "' in '# " + comment +
+                                           "' (revolute joints are in rad or deg, prismatic in "
+                                           "m, time in s)");
+      }
+      deg = deg || word.starts_with("deg");
+      rad = rad || word.starts_with("rad");
+      i = end;
+    }
     if (deg && rad) {
       throw InputError(table.source,
                        "the units comment names both degrees and radians: '# " + comment + "'");
@@ -378,16 +402,7 @@ JointTrajectory parse_trajectory_csv(std::string_view text, const std::string& s
 }
 
 JointTrajectory parse_trajectory_json(std::string_view text, const std::string& source_name) {
-  Json doc;
-  try {
-    doc = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 3, ...".
-    std::string message = e.what();
-    const auto start = message.find("] ");
-    if (start != std::string::npos) message = message.substr(start + 2);
-    throw InputError(source_name, "invalid JSON: " + message);
-  }
+  const Json doc = parse_json(text, source_name);
   const JsonField root(doc, source_name, "");
   if (!doc.is_object()) root.fail("expected a JSON object");
   if (root["format"].string() != kJsonFormat) {

@@ -149,8 +149,12 @@ TEST(TrajectoryCsv, BadFilesGiveOneClearError) {
             "bad.csv: trajectory format '2' is not supported (this jl2p reads format 1)");
   EXPECT_EQ(csv_error("# prismatic joints: z\ntime_s,a\n0,1\n"),
             "bad.csv: prismatic joint 'z' named in the comments has no position column");
-  EXPECT_EQ(csv_error("# units: deg or rad\ntime_s,a\n0,1\n"),
-            "bad.csv: the units comment names both degrees and radians: '# units: deg or rad'");
+  EXPECT_EQ(csv_error("# units: deg, rad\ntime_s,a\n0,1\n"),
+            "bad.csv: the units comment names both degrees and radians: '# units: deg, rad'");
+  // A unit jl2p does not know is refused, not read as radians.
+  EXPECT_EQ(csv_error("# units: time s; revolute joints grad\ntime_s,a\n0,1\n"),
+            "bad.csv: unknown unit 'grad' in '# units: time s; revolute joints grad' (revolute "
+            "joints are in rad or deg, prismatic in m, time in s)");
 }
 
 TEST(TrajectoryJson, RoundTripsPositionsDerivativesKindsAndLimits) {

@@ -393,7 +393,10 @@ class BvhParser {
     expect("Frame");
     expect("Time:");
     frame_time = number("Frame Time");
-    if (frame_time <= 0) fail("Frame Time must be positive");
+    if (!(frame_time >= 1.0 / Motion::kMaxFps && frame_time <= 1.0 / Motion::kMinFps)) {
+      static_assert(Motion::kMinFps == 1.0 && Motion::kMaxFps == 2000.0, "the text below");
+      fail("Frame Time must be 0.0005 to 1 s (1 to 2000 frames per second)");
+    }
     const std::size_t per_frame = static_cast<std::size_t>(skeleton.channel_count);
     const std::size_t remaining = tokens_.size() - position_;
     if (per_frame == 0) fail("the hierarchy has no channels");

@@ -20,7 +20,9 @@ std::vector<Vec3> gaussian_smooth(const std::vector<Vec3>& values, double sigma)
     throw InputError("facing smoothing",
                      "sigma must be a finite number >= 0, got " + format_number(sigma));
   }
-  if (sigma == 0 || values.size() < 2) return values;
+  // Under a twentieth of a frame the neighbours weigh less than e^-200: no smoothing (and no
+  // 0 / 0 at the kernel's centre for a sigma that underflows when squared).
+  if (sigma < 0.05 || values.size() < 2) return values;
   // Past the ends the edge value repeats, so a kernel wider than the motion changes nothing.
   const int radius =
       static_cast<int>(std::min(4.0 * sigma + 0.5, 4.0 * static_cast<double>(values.size())));

@@ -4,6 +4,7 @@
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 
@@ -15,15 +16,20 @@ Motion::Motion(Positions positions, double fps) : positions_(std::move(positions
 void Motion::validate(std::string_view source) const {
   const std::string where(source);
   if (frame_count() == 0) throw InputError(where, "motion has no frames");
-  if (!std::isfinite(fps_) || fps_ <= 0) {
-    throw InputError(where, "frame rate must be a positive number, got " + format_number(fps_));
+  if (!(fps_ >= kMinFps && fps_ <= kMaxFps)) {
+    throw InputError(where, "frame rate must be " + format_number(kMinFps) + " to " +
+                                format_number(kMaxFps) + " frames per second, got " +
+                                format_brief(fps_));
   }
   for (int f = 0; f < frame_count(); ++f) {
     for (int c = 0; c < positions_.cols(); ++c) {
-      if (!std::isfinite(positions_(f, c))) {
+      const double x = positions_(f, c);
+      if (!(std::abs(x) <= kMaxCoordinateMm)) {
         throw InputError(where, "frame " + std::to_string(f) + ", joint " +
                                     std::string(kit::kJointNames[static_cast<std::size_t>(c / 3)]) +
-                                    ": coordinate is not a finite number");
+                                    ": coordinate " +
+                                    (std::isfinite(x) ? format_brief(x) + " mm is beyond 1 km"
+                                                      : std::string("is not a finite number")));
       }
     }
   }

@@ -13,6 +13,7 @@
 #include "jl2p/motion/mmm.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/json.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/read_file.hpp"
 
@@ -180,12 +181,7 @@ double json_number(const nlohmann::json& value, const std::string& where) {
 }  // namespace
 
 Motion parse_motion_json(std::string_view text, const std::string& source) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(source, "invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
-  }
+  const nlohmann::json doc = parse_json(text, source);
   if (!doc.is_object()) throw InputError(source, "expected a JSON object");
   const auto& format = json_member(doc, "format", source);
   if (!format.is_string() || format.get<std::string>() != kJsonFormatName) {

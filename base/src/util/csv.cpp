@@ -7,6 +7,7 @@
 
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
+#include "jl2p/util/utf8.hpp"
 
 namespace jl2p {
 namespace {
@@ -101,6 +102,8 @@ NumericTable parse_numeric_csv(std::string_view text, const std::string& source_
           throw InputError(location(source_name, line_number, cell_columns[i]),
                            "empty column name in the header");
         }
+        // A name is printed and drawn (joint names in plots): it must be text.
+        check_utf8(cells[i], location(source_name, line_number, cell_columns[i]) + ": column name");
         table.columns.emplace_back(cells[i]);
       }
       have_header = true;

@@ -10,4 +10,10 @@ std::string format_fixed(double value, int decimals) {
   return buffer;
 }
 
+std::string format_brief(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
 }  // namespace jl2p

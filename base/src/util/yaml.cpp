@@ -156,6 +156,16 @@ std::string YamlNode::where() const {
   return key_path_.empty() ? location() : location() + ": " + key_path_;
 }
 
+double YamlNode::number_in(double lowest, double highest, std::string_view unit) const {
+  const double value = as<double>();
+  if (!(value >= lowest && value <= highest)) {
+    const std::string u = unit.empty() ? "" : " " + std::string(unit);
+    fail("must be " + format_brief(lowest) + " to " + format_brief(highest) + u + ", got " +
+         scalar_text());
+  }
+  return value;
+}
+
 void YamlNode::fail(const std::string& message) const {
   throw InputError(where(), message);
 }

@@ -170,7 +170,11 @@ TEST(Bvh, MalformedFilesGiveOneErrorWithTheLine) {
             "m.bvh:5: unknown channel 'Wrotation' (expected X/Y/Z position or rotation)");
   std::string zero_time = good;
   zero_time.replace(zero_time.find("Frame Time: 0.08"), 16, "Frame Time: 0");
-  EXPECT_NE(bvh_error(zero_time).find("Frame Time must be positive"), std::string::npos);
+  EXPECT_EQ(bvh_error(zero_time),
+            "m.bvh:130: Frame Time must be 0.0005 to 1 s (1 to 2000 frames per second)");
+  std::string tiny_time = good;  // 10^30 frames per second: refused, not retargeted
+  tiny_time.replace(tiny_time.find("Frame Time: 0.08"), 16, "Frame Time: 1e-30");
+  EXPECT_NE(bvh_error(tiny_time).find("Frame Time must be 0.0005 to 1 s"), std::string::npos);
   std::string twice = good;
   twice.replace(twice.find("JOINT LK"), 8, "JOINT LH");
   EXPECT_NE(bvh_error(twice).find("joint 'LH' defined twice"), std::string::npos);

@@ -71,6 +71,11 @@ TEST(Features, AFacingSigmaThatIsNotANumberIsAnError) {
   FeatureOptions huge;
   huge.facing_sigma_frames = 1e300;
   EXPECT_EQ(motion_to_features(motion, huge).rows(), 30);
+  // One so small that its square underflows smooths nothing (it used to make the kernel 0 / 0).
+  FeatureOptions tiny, none;
+  tiny.facing_sigma_frames = 1e-200;
+  none.facing_sigma_frames = 0.0;
+  EXPECT_TRUE(motion_to_features(motion, tiny).isApprox(motion_to_features(motion, none)));
 }
 
 TEST(Features, RealWalkRoundTripsAt100HzAnd12Point5Hz) {

@@ -35,6 +35,13 @@ TEST(Motion, ValidationNamesTheBadFrameAndJoint) {
             "walk.csv: frame 3, joint LK: coordinate is not a finite number");
   EXPECT_EQ(validation_error(Motion(0, 12.5)), "walk.csv: motion has no frames");
   EXPECT_NE(validation_error(Motion(2, 0.0)).find("frame rate"), std::string::npos);
+  // What no capture is: 10^30 frames per second, a joint 10^30 mm away.
+  EXPECT_EQ(validation_error(Motion(2, 1e30)),
+            "walk.csv: frame rate must be 1 to 2000 frames per second, got 1e+30");
+  Motion far(2, 12.5);
+  far.set_joint(1, kit::kRoot, {1e30, 0.0, 0.0});
+  EXPECT_EQ(validation_error(far),
+            "walk.csv: frame 1, joint root: coordinate 1e+30 mm is beyond 1 km");
   Motion labelled(2, 12.5);
   labelled.labels() = {"walk"};
   EXPECT_EQ(validation_error(labelled), "walk.csv: 1 frame labels for 2 frames");

@@ -50,6 +50,10 @@ TEST(Csv, BadCellNamesLineColumnAndColumnName) {
             "t.csv:3:5: column 'elbow': 'abc' is not a finite number");
   EXPECT_EQ(error_parsing("a,b\n1,nan\n"), "t.csv:2:3: column 'b': 'nan' is not a finite number");
   EXPECT_EQ(error_parsing("a,b\n1,\n"), "t.csv:2:3: column 'b': '' is not a finite number");
+  // A column name is printed and drawn: bytes that are not UTF-8 are refused where they are.
+  EXPECT_EQ(error_parsing("a,el\xff"
+                          "bow\n1,2\n"),
+            "t.csv:1:3: column name: byte 2 is not valid UTF-8 text");
 }
 
 // A byte-order mark first (as spreadsheet programs write UTF-8 CSV) is skipped: the '#' line

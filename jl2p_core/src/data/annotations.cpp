@@ -6,6 +6,7 @@
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/json.hpp"
 #include "jl2p/util/read_file.hpp"
 
 namespace jl2p {
@@ -163,12 +164,7 @@ Json performance_to_json(const Performance& performance) {
 }  // namespace
 
 AnnotationTable parse_annotations(std::string_view json_text, const std::string& source) {
-  Json doc;
-  try {
-    doc = Json::parse(json_text);
-  } catch (const Json::parse_error& e) {
-    throw InputError(source, "invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
-  }
+  const Json doc = parse_json(json_text, source);
   if (!doc.is_object()) throw InputError(source, "expected a JSON object of motions keyed by id");
   AnnotationTable table;
   for (const auto& [id, entry] : doc.items()) {

@@ -17,6 +17,7 @@
 #include "jl2p/text/tokenizer.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/json.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/progress.hpp"
 #include "jl2p/util/read_file.hpp"
@@ -419,12 +420,7 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
         dir.string(),
         "not a corpus folder (no corpus.json; make one with jl2p data synth or import-kit)");
   }
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(read_file(dir / kCorpusFile));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(manifest_path, "invalid JSON at byte " + std::to_string(e.byte));
-  }
+  nlohmann::json manifest = parse_json(read_file(dir / kCorpusFile), manifest_path);
   if (!manifest.is_object() || !manifest.contains("format") || !manifest["format"].is_string() ||
       manifest["format"].get<std::string>() != kFormat) {
     throw InputError(manifest_path, "not a jl2p corpus manifest");
@@ -435,6 +431,13 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
   out.dir = dir;
   if (manifest.contains("source") && manifest["source"].is_string())
     out.source = manifest["source"].get<std::string>();
+  if (manifest.contains("fps")) {  // the splits carry their own; a manifest that disagrees lies
+    const nlohmann::json& fps = manifest["fps"];
+    if (!fps.is_number() || !(fps.get<double>() >= 1.0 && fps.get<double>() <= 1000.0))
+      throw InputError(manifest_path + ": fps",
+                       "must be 1 to 1000 frames per second, got " + fps.dump());
+  }
+  std::map<std::filesystem::path, std::string> split_of_file;
   for (const auto& [name, entry] : manifest["splits"].items()) {
     if (!entry.is_object() || !entry.contains("file") || !entry["file"].is_string()) {
       throw InputError(manifest_path + ": splits." + name, "missing key 'file'");
@@ -443,6 +446,12 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
     if (file.empty() || file.has_parent_path() || file.is_absolute()) {
       throw InputError(manifest_path + ": splits." + name + ".file",
                        "must be a file name in the corpus folder");
+    }
+    // One file read as two splits (train as val) would validate a model on what it trained on.
+    if (const auto [other, fresh] = split_of_file.emplace(file, name); !fresh) {
+      throw InputError(manifest_path + ": splits." + name + ".file",
+                       "is the file of split '" + other->second + "' too (" + file.string() +
+                           "): every split needs its own");
     }
     out.split_files[name] = dir / file;
   }

@@ -5,6 +5,7 @@
 
 #include "jl2p/util/binary_file.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 namespace {
@@ -127,8 +128,8 @@ DatasetSplit DatasetSplit::load(const std::filesystem::path& path) {
   DatasetSplit split;
   split.name = reader.get_string("split name");
   split.fps = reader.get<double>("fps");
-  if (!std::isfinite(split.fps) || split.fps <= 0)
-    reader.fail("frame rate is not a positive number");
+  if (!(split.fps >= 1.0 && split.fps <= 1000.0))
+    reader.fail("frame rate " + format_brief(split.fps) + " is not 1 to 1000 frames per second");
   split.facing_sigma_frames = reader.get<double>("facing sigma");
   const auto dim = reader.get<std::uint32_t>("feature dimension");
   if (dim != kFeatureDim)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/json.hpp"
 #include "jl2p/util/read_file.hpp"
 
 namespace jl2p {
@@ -137,12 +138,7 @@ void for_each_kit_release_sample(const KitReleaseFiles& release, const MmmModel&
 
     const std::string annotations_name = id + "_annotations.json";
     const std::string where = release.describe(annotations_name);
-    nlohmann::json sentences;
-    try {
-      sentences = nlohmann::json::parse(release.read(annotations_name));
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError(where, "invalid JSON at byte " + std::to_string(e.byte));
-    }
+    const nlohmann::json sentences = parse_json(release.read(annotations_name), where);
     if (!sentences.is_array()) throw InputError(where, "expected a JSON array of sentences");
     for (std::size_t i = 0; i < sentences.size(); ++i) {
       if (!sentences[i].is_string())
@@ -152,13 +148,8 @@ void for_each_kit_release_sample(const KitReleaseFiles& release, const MmmModel&
 
     const std::string meta_name = id + "_meta.json";
     sample.meta_json = release.read(meta_name);
-    try {
-      if (!nlohmann::json::parse(sample.meta_json).is_object())
-        throw InputError(release.describe(meta_name), "expected a JSON object");
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError(release.describe(meta_name),
-                       "invalid JSON at byte " + std::to_string(e.byte));
-    }
+    if (!parse_json(sample.meta_json, release.describe(meta_name)).is_object())
+      throw InputError(release.describe(meta_name), "expected a JSON object");
     visit(std::move(sample));
   }
 }

@@ -40,9 +40,15 @@ class Motion {
   std::vector<std::string>& labels() { return labels_; }
   const std::vector<std::string>& labels() const { return labels_; }
 
-  // InputError naming `source` if the motion has no frames, a non-positive or non-finite
-  // frame rate, a NaN/infinite coordinate (with its frame and joint), or a label count that
-  // is neither 0 nor frame_count().
+  // What a motion can be: mocap runs at 30-480 fps, jl2p's corpora at 12.5; a person moves
+  // within a few metres of the origin.
+  static constexpr double kMinFps = 1.0;
+  static constexpr double kMaxFps = 2000.0;
+  static constexpr double kMaxCoordinateMm = 1e6;  // 1 km
+
+  // InputError naming `source` if the motion has no frames, a frame rate outside [kMinFps,
+  // kMaxFps], a coordinate that is NaN, infinite or beyond kMaxCoordinateMm (with its frame and
+  // joint), or a label count that is neither 0 nor frame_count().
   void validate(std::string_view source) const;
 
  private:

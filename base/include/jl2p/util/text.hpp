@@ -21,5 +21,7 @@ std::string join(const Range& items, std::string_view separator = ", ") {
 // `value` with exactly `decimals` digits after the point ("1.50", "-0.004"): for figures a
 // person reads. format_number (csv.hpp) is for numbers that must read back exactly.
 std::string format_fixed(double value, int decimals);
+// `value` to 6 significant digits ("1e+33", "0.0005", "10000"): a bad value quoted in a message.
+std::string format_brief(double value);
 
 }  // namespace jl2p

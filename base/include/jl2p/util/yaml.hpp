@@ -62,6 +62,15 @@ class YamlNode {
     return child ? child->as<T>() : fallback;
   }
 
+  // A number within [lowest, highest] (`unit` for the message: "m", "mm", "" ...); a value out
+  // of range fails naming the node, the range and the value.
+  double number_in(double lowest, double highest, std::string_view unit) const;
+  double number_in_or(std::string_view key, double fallback, double lowest, double highest,
+                      std::string_view unit) const {
+    const auto child = find(key);
+    return child ? child->number_in(lowest, highest, unit) : fallback;
+  }
+
   // "file:line:column" of this node (1-based), and its key path from the root.
   std::string location() const;
   const std::string& key_path() const { return key_path_; }
