@@ -1,13 +1,18 @@
 #include "jl2p/hw/modbus_hardware.hpp"
 
 #include <modbus.h>
+#include <poll.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cfloat>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
@@ -239,19 +244,39 @@ HardwareResult ModbusHardware::request_failed(int error, const std::string& what
 
 bool ModbusHardware::renew_link(int error) {
   if (config_.transport == ModbusTransport::kRtu) {
-    // A late reply may still be on the line: drop what it holds so far (a later one fails
-    // its CRC or slave check and is dropped the same way).
-    const int dropped = modbus_flush(ctx_);
-    if (dropped > 0) {
-      notice(describe() + ": dropped " + std::to_string(dropped) +
-             " stale bytes after: " + modbus_strerror(error));
+    // RTU replies carry no transaction id: a reply that comes after the timeout would be read
+    // as the answer to the retry, and every later request would read the one before it. So the
+    // line must fall quiet for a whole response timeout (what arrives meanwhile is dropped)
+    // before anything is sent again; kMaxQuietWaits bounds the wait on a line that never does.
+    constexpr int kMaxQuietWaits = 4;
+    const int fd = modbus_get_socket(ctx_);
+    const int timeout_ms = static_cast<int>(std::ceil(config_.response_timeout_s * 1000.0));
+    long dropped = 0;
+    for (int wait = 0; wait < kMaxQuietWaits && fd >= 0; ++wait) {
+      pollfd line{fd, POLLIN, 0};
+      if (::poll(&line, 1, timeout_ms) <= 0) break;  // quiet (an error shows on the retry)
+      std::array<char, 256> bytes{};
+      const ssize_t n = ::read(fd, bytes.data(), bytes.size());
+      if (n <= 0) break;
+      dropped += n;
     }
+    dropped += std::max(0, modbus_flush(ctx_));
+    notice(describe() + ": waited for the line to fall quiet (dropped " + std::to_string(dropped) +
+           " stale bytes) after: " + modbus_strerror(error));
     connected_ = true;
     return true;
   }
-  // TCP: a fresh connection, so that a late or garbled reply stays with the old one.
+  // TCP: a fresh connection, so that a late or garbled reply stays with the old one. After
+  // reconnects that failed in a row, back off (20 ms doubling to 320 ms, +-25% jitter so that
+  // several clients of one drive do not retry in step).
+  if (failed_reconnects_ > 0) {
+    const double backoff_s = 0.02 * std::pow(2.0, std::min(failed_reconnects_ - 1, 4));
+    std::uniform_real_distribution<double> jitter(0.75, 1.25);
+    std::this_thread::sleep_for(std::chrono::duration<double>(backoff_s * jitter(jitter_)));
+  }
   modbus_close(ctx_);
   connected_ = modbus_connect(ctx_) == 0;
+  failed_reconnects_ = connected_ ? 0 : failed_reconnects_ + 1;
   if (connected_) {
     notice(describe() + ": reconnected after: " + modbus_strerror(error));
   } else {

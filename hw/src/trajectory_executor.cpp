@@ -249,17 +249,19 @@ class Execution {
     report_.log.append(time_s_, row_event_, last_command_, measured_.positions);
   }
 
-  // Calls `call` until it succeeds, it has been tried max_attempts times, or the deadline
-  // passed; each failure is an event.
+  // Calls `call` until it succeeds, max_attempts bus attempts were made (a backend that
+  // retries by itself counts each of its own), or the deadline passed; each failure is an event.
   template <typename Call>
   HardwareResult with_retries(const char* what, Call&& call) {
     const double deadline_s = clock_.now_s() + config_.fault_deadline_s;
     HardwareResult result;
+    int attempts_made = 0;
     for (int attempt = 1;; ++attempt) {
       result = call();
       log_notices();
       if (result) return result;
-      if (attempt >= config_.max_attempts || clock_.now_s() >= deadline_s) break;
+      attempts_made += std::max(1, hw_.attempts_per_call());
+      if (attempts_made >= config_.max_attempts || clock_.now_s() >= deadline_s) break;
       add_event(EventKind::kRetry, std::string(what) + " failed (attempt " +
                                        std::to_string(attempt) + "), retrying: " + result.message);
     }

@@ -5,6 +5,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <chrono>
+#include <memory>
 
 #include <cmath>
 #include <functional>
@@ -192,6 +194,28 @@ TEST(ModbusHardware, ASilentSlaveAndARefusedConnectionAreReported) {
   }
   ModbusHardware nowhere({"a", "b", "c"}, three_joints(ModbusTransport::kTcp, closed_port));
   EXPECT_THAT(nowhere.configure().message, HasSubstr("cannot connect: Connection refused"));
+}
+
+// A drive that went away: each reconnect that fails waits longer before the next (20, 40, 80 ms,
+// +-25%), instead of hammering the port once per retry.
+TEST(ModbusHardware, ReconnectsThatFailInARowBackOff) {
+  auto server = std::make_unique<ModbusTestServer>(std::vector<int>{1, 2});
+  make_drive(*server);
+  ModbusConfig config = three_joints(ModbusTransport::kTcp, server->port());
+  config.retries = 4;
+  ModbusHardware hw({"a", "b", "c"}, config);
+  ASSERT_TRUE(hw.configure());
+  server.reset();  // the port now refuses
+  const auto started = std::chrono::steady_clock::now();
+  JointState state;
+  EXPECT_FALSE(hw.read(state));
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  int refused = 0;
+  for (const std::string& notice : hw.take_notices())
+    refused += notice.find("could not reconnect") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(refused, 4);  // attempts 2 to 5, after the one that found the drive gone
+  EXPECT_GE(elapsed, 0.75 * (0.02 + 0.04 + 0.08));
 }
 
 TEST(ModbusHardware, ACommandBeyondTheRegisterTypeWritesNothing) {
@@ -458,6 +482,44 @@ TEST(ModbusHardware, AnRtuReplyWithABadCrcIsReported) {
       r.message,
       HasSubstr(
           "slave 2, holding register 20 (joint 'c'): read failed after 2 attempts: Invalid CRC"));
+}
+
+// RTU has no transaction id: a reply that comes after the timeout looks like the reply to the
+// retry. The client must wait for the line to fall quiet before it retries, or every later
+// request would read the answer to the one before it (here: a read after a write would see the
+// old positions).
+TEST(ModbusHardware, AnRtuReplyAfterTheTimeoutIsNeverTakenForTheNextOne) {
+  auto pty = start_socat();
+  if (!pty) GTEST_SKIP() << "socat not found or did not open a pty pair";
+  ModbusTestServer server(pty->b, 115200, 1);
+  make_drive(server, false);
+  ModbusConfig c = rtu_config(pty->a);
+  c.response_timeout_s = 0.3;
+  ModbusHardware hw({"a", "b"}, c);
+  ASSERT_TRUE(hw.configure()) << hw.describe();
+  ASSERT_TRUE(hw.activate());
+  ASSERT_TRUE(hw.write({0.125, -0.75}));
+  server.delay_next_reply(0.45);  // the next read's reply comes 0.15 s after the timeout
+  JointState state;
+  ASSERT_TRUE(hw.read(state));  // the retry
+  EXPECT_NEAR(state.positions[0], 0.125, 1e-12);
+  // The drive moves by itself (joint a's present register, int32 high word first, 10^4 counts
+  // per rad): the next read must see it, not the answer left over from the retry.
+  server.set_register(1, RegisterTable::kInput, 100, 0);
+  server.set_register(1, RegisterTable::kInput, 101, 5000);
+  ASSERT_TRUE(hw.read(state));
+  EXPECT_NEAR(state.positions[0], 0.5, 1e-12) << "a reply behind";
+  for (const double goal : {0.25, -0.5, 0.375}) {
+    ASSERT_TRUE(hw.write({goal, goal / 2}));
+    ASSERT_TRUE(hw.read(state));
+    EXPECT_NEAR(state.positions[0], goal, 1e-12) << "a reply behind";
+    EXPECT_NEAR(state.positions[1], goal / 2, 1e-12) << "a reply behind";
+  }
+  bool waited = false;
+  for (const std::string& notice : hw.take_notices())
+    waited = waited || notice.find("waited for the line to fall quiet") != std::string::npos;
+  EXPECT_TRUE(waited);
+  ASSERT_TRUE(hw.deactivate());
 }
 
 // ---- pymodbus, an independent implementation of the protocol ----

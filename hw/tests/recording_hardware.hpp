@@ -15,6 +15,7 @@ class RecordingHardware final : public HardwareInterface {
       : HardwareInterface(inner.joint_names()), inner_(inner) {}
   std::string describe() const override { return inner_.describe(); }
   std::vector<std::string> take_notices() override { return inner_.take_notices(); }
+  int attempts_per_call() const override { return inner_.attempts_per_call(); }
 
   std::vector<std::vector<double>> writes;  // every command, in order
   // Called after each write with the number of writes so far (to inject a fault mid-run).

@@ -346,6 +346,48 @@ TEST(TrajectoryExecutor, ABusThatStopsAnsweringIsDeactivatedAndTheLogIsComplete)
   EXPECT_THAT(r.deactivation_failure, HasSubstr("the bus stopped answering"));
 }
 
+// A backend that retries by itself (Modbus: retries + 1 attempts per call) shares the
+// executor's budget of max_attempts bus attempts instead of multiplying it: 2 per call and a
+// budget of 3 make 2 calls (4 attempts), not 3 calls (6).
+class SelfRetryingHardware final : public HardwareInterface {
+ public:
+  explicit SelfRetryingHardware(HardwareInterface& inner)
+      : HardwareInterface(inner.joint_names()), inner_(inner) {}
+  std::string describe() const override { return inner_.describe(); }
+  int attempts_per_call() const override { return 2; }
+  int reads = 0;
+
+ protected:
+  HardwareResult on_configure() override { return inner_.configure(); }
+  HardwareResult on_activate() override { return inner_.activate(); }
+  HardwareResult on_read(JointState& state) override {
+    ++reads;
+    return inner_.read(state);
+  }
+  HardwareResult on_write(const std::vector<double>& positions) override {
+    return inner_.write(positions);
+  }
+  HardwareResult on_deactivate() override { return inner_.deactivate(); }
+
+ private:
+  HardwareInterface& inner_;
+};
+
+TEST(TrajectoryExecutor, ABackendsOwnRetriesCountAgainstTheExecutorsBudget) {
+  SimConfig sim_config = sim_for(1);
+  sim_config.faults.stop_answering_after_cycles = 20;
+  ManualClock clock;
+  SimHardware sim({"a"}, sim_config, clock);
+  SelfRetryingHardware backend(sim);
+  ASSERT_TRUE(backend.configure());
+  ExecutorConfig config = at_rate(100);
+  config.fault_deadline_s = 10.0;  // the attempts, not the time, end the retries here
+  TrajectoryExecutor executor(backend, {kLimits}, config, clock);
+  const ExecutionReport r = executor.run(move({"a"}, 0.0, 0.5, 1.0));
+  EXPECT_EQ(r.outcome, ExecutionOutcome::kBusFault);
+  EXPECT_EQ(count_events(r, EventKind::kRetry), 1);  // the second call was the last
+}
+
 TEST(TrajectoryExecutor, ATransientFailureIsRetriedAndTheRunCompletes) {
   SimConfig sim = sim_for(1);
   sim.faults.transient_failure = SimFaults::Transient{10, 2};

@@ -64,6 +64,11 @@ class HardwareInterface {
   // flushed), one line each, for the execution log. Decorators forward their inner backend's.
   virtual std::vector<std::string> take_notices();
 
+  // How many attempts one failed read() or write() made on the bus (a backend that retries
+  // by itself, as Modbus does, makes several): the executor counts them against its own
+  // max_attempts, so that the two retry loops share one budget instead of multiplying.
+  virtual int attempts_per_call() const { return 1; }
+
  protected:
   // Records a recovery for take_notices().
   void notice(std::string what) { notices_.push_back(std::move(what)); }

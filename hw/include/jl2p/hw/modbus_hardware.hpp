@@ -10,13 +10,18 @@
 // writes the disable sequence. A failed request is retried `retries` times; errors name the
 // slave, the registers and the joints. After a failure that is not an exception reply (a
 // timeout, a dropped connection, a garbled or stale reply), the link is renewed before the
-// next request: TCP reconnects (a late reply stays with the old socket), RTU flushes the line;
-// so a retry can succeed, and the disable sequence of a fault goes out on a fresh connection.
+// next request: TCP reconnects (a late reply stays with the old socket; reconnects that fail in
+// a row back off, with jitter), RTU waits until the line has been quiet for a whole response
+// timeout and flushes it (RTU has no transaction id: a late reply must never be read as the
+// answer to the next request); so a retry can succeed, and the disable sequence of a fault
+// goes out on a fresh connection. The executor counts these retries against its own
+// (attempts_per_call).
 // Each renewal is a notice (take_notices) for the execution log.
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -96,6 +101,7 @@ class ModbusHardware final : public HardwareInterface {
   ModbusHardware(std::vector<std::string> joint_names, ModbusConfig config);
   ~ModbusHardware() override;
   std::string describe() const override;
+  int attempts_per_call() const override { return config_.retries + 1; }
 
   // One request per block: the number of read/write requests a cycle costs.
   std::size_t read_request_count() const { return read_blocks_.size(); }
@@ -134,7 +140,9 @@ class ModbusHardware final : public HardwareInterface {
 
   ModbusConfig config_;
   modbus_t* ctx_ = nullptr;
-  bool connected_ = false;  // false after a failure that may have left the stream out of step
+  bool connected_ = false;     // false after a failure that may have left the stream out of step
+  int failed_reconnects_ = 0;  // TCP: in a row, for the backoff before the next one
+  std::minstd_rand jitter_{std::random_device{}()};
   std::vector<Block> read_blocks_;
   std::vector<Block> write_blocks_;
   std::vector<std::uint16_t> buffer_;

@@ -18,6 +18,7 @@ class SharedHardware final : public HardwareInterface {
   explicit SharedHardware(HardwareInterface& inner);
   std::string describe() const override { return inner_.describe(); }
   std::vector<std::string> take_notices() override;
+  int attempts_per_call() const override { return inner_.attempts_per_call(); }
 
   void set_executing(bool executing);
   // The latest successful read while executing, else a fresh read.

@@ -67,7 +67,8 @@ struct ExecutorConfig {
   double tracking_tolerance = 0.2;  // rad: |measured - command in force| beyond this stops
   StopMode stop_mode = StopMode::kHold;
   double fault_deadline_s = 0.02;  // a failing read/write is retried for at most this long
-  int max_attempts = 3;            // ... and at most this many calls in all (>= 1)
+  int max_attempts = 3;  // ... and at most this many bus attempts in all (>= 1), the backend's
+                         // own retries included (HardwareInterface::attempts_per_call)
   // Play a trajectory the limits cannot follow (or one starting away from the robot), slowed
   // within the limits, instead of refusing it.
   bool allow_limiting = false;
