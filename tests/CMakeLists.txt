@@ -6,6 +6,11 @@ target_link_libraries(jl2p_test_support PUBLIC GTest::gtest)
 jl2p_configure_target(jl2p_test_support)
 
 jl2p_add_cli_test(jl2p_cli_tests SOURCES cli/cli_test.cpp DEPS jl2p_core)
+# The numeric option checks as properties over random values (compiled from nodes/jl2p/).
+jl2p_add_test(jl2p_option_checks_tests
+  SOURCES cli/option_checks_test.cpp ${PROJECT_SOURCE_DIR}/nodes/jl2p/option_checks.cpp
+  DEPS jl2p_retarget CLI11::CLI11)
+target_include_directories(jl2p_option_checks_tests PRIVATE ${PROJECT_SOURCE_DIR}/nodes/jl2p)
 target_compile_definitions(jl2p_cli_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The README's tour, run as written.
 jl2p_add_cli_test(jl2p_readme_tour_tests SOURCES cli/readme_tour_test.cpp DEPS jl2p_base)

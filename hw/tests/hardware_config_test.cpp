@@ -4,12 +4,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "config_error.hpp"
 #include "jl2p/retarget/robot_model.hpp"
+#include "jl2p/testing/mutations.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
+#include "jl2p/util/yaml.hpp"
 
 namespace jl2p::hw {
 namespace {
@@ -238,6 +242,23 @@ TEST(HardwareConfig, TheSo100ServosMatchTheSo100RobotModel) {
     EXPECT_LE(c.limits[j].upper, it->limits.upper);
     EXPECT_LE(c.limits[j].velocity, it->limits.velocity);
   }
+}
+
+// Mutants of every shipped hardware config are parsed or refused with an InputError, never a
+// crash or another exception.
+TEST(HardwareConfig, MutantsOfTheShippedConfigsAreReadOrRefused) {
+  std::size_t mutants = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(JL2P_HARDWARE_CONFIG_DIR)) {
+    const std::string seed = read_file(entry.path());
+    for (const std::string& mutant : jl2p::testing::mutations_of(seed, 150, mutants)) {
+      ++mutants;
+      try {
+        (void)parse_hardware_config(YamlNode::load_string(mutant, entry.path().filename()));
+      } catch (const InputError&) {
+      }
+    }
+  }
+  EXPECT_GE(mutants, 600u);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // libFuzzer targets for the readers of untrusted files: MMM motion and model XML, NumPy .npy,
-// BVH, annotation JSON, jl2p's own motion CSV/JSON, and the YAML readers (robot models and
-// hardware configs; the training config's keys). Each reader must either return or throw
-// jl2p::InputError; anything else (a crash, a sanitizer report, another exception) is a bug.
+// BVH, annotation JSON, jl2p's own motion CSV/JSON and joint trajectories, and the YAML
+// readers (robot models and hardware configs; the training config's keys). Each reader must either
+// return or throw jl2p::InputError; anything else (a crash, a sanitizer report, another exception)
+// is a bug.
 //
 // Built only with -DJL2P_FUZZ=ON and clang (see CMakeLists.txt beside this file); the target is
 // chosen at compile time by JL2P_FUZZ_TARGET.
@@ -16,6 +17,7 @@
 #include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/robot_model.hpp"
+#include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/npy.hpp"
 #include "jl2p/util/yaml.hpp"
@@ -43,8 +45,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)jl2p::hw::parse_hardware_config(jl2p::YamlNode::load_string(text, "fuzz_hw.yaml"))
         .joint_names.size();
     (void)jl2p::parse_robot_yaml(text, "fuzz_robot.yaml").dof_count();
+#elif JL2P_FUZZ_TARGET == 8
+    (void)jl2p::parse_trajectory_csv(bytes, "fuzz.csv").step_count();
+    (void)jl2p::parse_trajectory_json(bytes, "fuzz.json").step_count();
 #else
-#error "JL2P_FUZZ_TARGET must be 1..7"
+#error "JL2P_FUZZ_TARGET must be 1..8"
 #endif
   } catch (const jl2p::InputError&) {
     // Expected for bad input.

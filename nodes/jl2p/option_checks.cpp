@@ -11,6 +11,16 @@
 #include "jl2p/util/log.hpp"
 
 namespace jl2p::cli {
+namespace {
+
+// The value as a message quotes it: a long one cut to its first 40 bytes.
+std::string cut_short(const std::string& text) {
+  return text.size() <= 48
+             ? text
+             : text.substr(0, 40) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+}  // namespace
 
 CLI::Validator number_in(double lo, double hi, const std::string& unit, bool open_below) {
   const std::string range = std::string(open_below ? "(" : "[") + format_number(lo) + ", " +
@@ -24,7 +34,7 @@ CLI::Validator number_in(double lo, double hi, const std::string& unit, bool ope
         const double value = decimal ? std::strtod(text.c_str(), &end) : 0.0;
         const bool parsed = decimal && end != text.c_str() && *end == '\0';
         const bool inside = parsed && (open_below ? value > lo : value >= lo) && value <= hi;
-        return inside ? std::string() : "must be a number in " + range + ", got " + text;
+        return inside ? std::string() : "must be a number in " + range + ", got " + cut_short(text);
       },
       range);
 }
@@ -37,7 +47,8 @@ CLI::Validator integer_in(long long lo, long long hi) {
         const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
         const bool inside =
             error == std::errc() && end == text.data() + text.size() && value >= lo && value <= hi;
-        return inside ? std::string() : "must be a whole number in " + range + ", got " + text;
+        return inside ? std::string()
+                      : "must be a whole number in " + range + ", got " + cut_short(text);
       },
       range);
 }

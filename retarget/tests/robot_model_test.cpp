@@ -9,9 +9,11 @@
 
 #include "jl2p/retarget/kinematics.hpp"
 #include "jl2p/testing/input_error.hpp"
+#include "jl2p/testing/mutations.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
 #include "test_robots.hpp"
 
 namespace jl2p {
@@ -280,6 +282,23 @@ TEST(RobotModel, UrdfVisualsAreKeptForViewersAndAMeshAsItsStlBoundingBox) {
 TEST(RobotModel, LoadingPicksTheFormatByExtension) {
   EXPECT_THROW(load_robot_model("robot.sdf"), InputError);
   EXPECT_THROW(load_robot_model("/nonexistent/robot.yaml"), InputError);
+}
+
+// Mutants of every shipped robot model are parsed or refused with an InputError, never a crash
+// or another exception.
+TEST(RobotModel, MutantsOfTheShippedRobotsAreReadOrRefused) {
+  std::size_t mutants = 0;
+  for (const char* name : {"upper_body_11dof.yaml", "so100_arm.yaml", "humanoid_20dof.yaml"}) {
+    const std::string seed = read_file(std::string(JL2P_CONFIG_DIR) + "/robots/" + name);
+    for (const std::string& mutant : testing::mutations_of(seed, 200, mutants)) {
+      ++mutants;
+      try {
+        (void)parse_robot_yaml(mutant, name);
+      } catch (const InputError&) {
+      }
+    }
+  }
+  EXPECT_EQ(mutants, 600u);
 }
 
 }  // namespace

@@ -17,21 +17,29 @@ std::string format_location(const std::string& source, const YAML::Mark& mark) {
 // aliases (a "billion laughs") would otherwise stand for billions of values, and every walk over
 // them would run for minutes.
 constexpr std::size_t kMaxExpandedValues = 1'000'000;
+constexpr int kMaxDepth = 100;  // levels of nesting: configs use under 10
 
 // InputError at the second occurrence of a key repeated in any map of the document (a repeated
 // key would otherwise keep its first value and silently drop the other), at a key that is not a
 // plain value (yaml-cpp would throw its own exception at the first look at it), and once the
 // walk, aliases expanded, has visited more than kMaxExpandedValues values.
 void reject_repeated_keys(const YAML::Node& node, const std::string& source,
-                          const std::string& path, std::size_t& visited) {
+                          const std::string& path, std::size_t& visited, int depth = 0) {
   if (++visited > kMaxExpandedValues) {
     throw InputError(source, "holds more than " + std::to_string(kMaxExpandedValues) +
                                  " values once its aliases (*name) are expanded: nested "
                                  "aliases are not a configuration");
   }
+  // An alias inside its own anchor ("&a [*a]") makes the tree a cycle: bounded by the depth.
+  if (depth > kMaxDepth) {
+    throw InputError(format_location(source, node.Mark()),
+                     "nested more than " + std::to_string(kMaxDepth) +
+                         " levels deep (or an alias *name inside its own &name)");
+  }
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      reject_repeated_keys(node[i], source, path + "[" + std::to_string(i) + "]", visited);
+      reject_repeated_keys(node[i], source, path + "[" + std::to_string(i) + "]", visited,
+                           depth + 1);
     }
     return;
   }
@@ -53,7 +61,7 @@ void reject_repeated_keys(const YAML::Node& node, const std::string& source,
       }
     }
     seen.emplace_back(key, item.first.Mark());
-    reject_repeated_keys(item.second, source, child, visited);
+    reject_repeated_keys(item.second, source, child, visited, depth + 1);
   }
 }
 
