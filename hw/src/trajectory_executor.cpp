@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -112,11 +113,15 @@ std::optional<std::string> first_limit_violation(const JointTrajectory& trajecto
         return at() + "is at " + format_short(q) + ", outside its limits [" +
                format_short(lim.lower) + ", " + format_short(lim.upper) + "]";
       }
-      if (std::abs(v) > lim.velocity * kSlack) {
+      // Plus the rounding of the finite differences themselves (a few ulps of the position per
+      // period), which a relative slack alone misses for tiny limits (1e-6 rad/s^2).
+      const double rounding_v =
+          8.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(q)) / period_s;
+      if (std::abs(v) > lim.velocity * kSlack + rounding_v) {
         return at() + "needs a velocity of " + format_short(std::abs(v)) + ", its limit is " +
                format_short(lim.velocity);
       }
-      if (std::abs(a) > lim.acceleration * kSlack) {
+      if (std::abs(a) > lim.acceleration * kSlack + 2.0 * rounding_v / period_s) {
         return at() + "needs an acceleration of " + format_short(std::abs(a)) + ", its limit is " +
                format_short(lim.acceleration);
       }
@@ -220,7 +225,9 @@ class Execution {
  private:
   // What the loop is doing: following the trajectory, or braking to rest (after a stop
   // request or, in hold mode, an e-stop or tracking error) with the outcome to report then.
-  enum class Phase { kPlaying, kBraking };
+  // kApproaching: from where the joints are to the trajectory's first point, within the limits,
+  // before the trajectory's clock starts (its timing is then played as planned, not limited).
+  enum class Phase { kApproaching, kPlaying, kBraking };
 
   ExecutionReport finish() {
     report_.final_state = hw_.state();
@@ -390,6 +397,11 @@ class Execution {
     report_.start_positions = start;
     last_command_ = start;
     targets_.emplace(trajectory_, columns_, limits_, start);
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (columns_[j] >= 0 &&
+          std::abs(limits_[j].clamp(trajectory_.positions(0, columns_[j])) - start[j]) > kOnTarget)
+        phase_ = Phase::kApproaching;
+    }
     report_.outcome = ExecutionOutcome::kCompleted;
     return true;
   }
@@ -397,7 +409,7 @@ class Execution {
   // command_ = one limited step towards the trajectory at time_s_. Returns whether every joint
   // is on its (clamped) target, slow enough to stand still at the next step.
   bool follow_command() {
-    targets_->advance(time_s_, period_s_);
+    targets_->advance(trajectory_time_s(), period_s_);
     bool reached = true;
     for (std::size_t j = 0; j < n_; ++j) {
       const JointLimits& lim = limits_[j];
@@ -407,6 +419,10 @@ class Execution {
       JointPeaks& peaks = report_.joints[j];
       if (std::abs(next - target) > kOnTarget) {
         reached = false;
+        if (phase_ == Phase::kApproaching) {  // on its way to the start: not the trajectory
+          command_[j] = next;
+          continue;
+        }
         ++peaks.limited_commands;
         ++report_.limited_commands;
         if (!limited_[j]) {
@@ -585,7 +601,17 @@ class Execution {
       log_row();
       return at_rest;
     }
-    const bool done = reached && time_s_ >= trajectory_.duration_s();
+    if (phase_ == Phase::kApproaching) {
+      if (reached) {  // at the first point, at rest: the trajectory's clock starts next cycle
+        phase_ = Phase::kPlaying;
+        approach_s_ = time_s_ + period_s_;
+        add_event(EventKind::kStart, "reached the trajectory's start in " +
+                                         format_short(approach_s_) + " s; playing it from there");
+      }
+      log_row();
+      return false;
+    }
+    const bool done = reached && trajectory_time_s() >= trajectory_.duration_s();
     if (done) {
       report_.message = "completed " + format_short(trajectory_.duration_s()) + " s in " +
                         std::to_string(cycle_ + 1) + " cycles";
@@ -625,6 +651,11 @@ class Execution {
   std::vector<bool> clamped_;  // per joint: a kPositionClamped event was given
   long cycle_ = 0;
   double time_s_ = 0.0;
+  double approach_s_ = 0.0;  // cycle time at which the trajectory's clock started
+  // Where in the trajectory the cycle at time_s_ is (0 while approaching its start).
+  double trajectory_time_s() const {
+    return phase_ == Phase::kApproaching ? 0.0 : time_s_ - approach_s_;
+  }
   EventKind row_event_ = EventKind::kNone;
   std::string estop_message_;
 };

@@ -559,10 +559,34 @@ TEST(TrajectoryExecutor, DryRunsAreDeterministicAndTheLogReadsBack) {
     EXPECT_THAT(table.rows[0][1], ::testing::AnyOf(static_cast<double>(EventKind::kStart),
                                                    static_cast<double>(EventKind::kMotionLimited)));
     EXPECT_EQ(table.rows.back()[2], 0.6);
-    EXPECT_THAT(logs[i], HasSubstr("\n# outcome: completed; cycles: 201; deadline_misses: 0\n"));
+    // The noisy measured start is 5 cycles of approach from the trajectory's first point, then
+    // the 201 cycles of its 1 s.
+    EXPECT_THAT(logs[i], HasSubstr("start: reached the trajectory's start in 0.025 s"));
+    EXPECT_THAT(logs[i], HasSubstr("\n# outcome: completed; cycles: 207; deadline_misses: 0\n"));
   }
   EXPECT_EQ(logs[0], logs[1]);
   EXPECT_THAT(logs[0], HasSubstr("# event: cycle 0 t=0 s start: playing 11 steps"));
+}
+
+// A trajectory that starts a little away from the joints (within the tracking tolerance) is
+// approached first, within the limits, and then played on its own clock: no command of the
+// trajectory itself is limited, and its timing is kept.
+TEST(TrajectoryExecutor, AStartAwayFromTheJointsIsApproachedThenPlayedOnTime) {
+  Rig rig({"a"}, sim_for(1), {kLimits}, at_rate(100));
+  const ExecutionReport r = rig.executor.run(move({"a"}, 0.1, 0.5, 1.0));  // the joint is at 0
+  ASSERT_TRUE(r.completed()) << r.message;
+  EXPECT_EQ(r.limited_commands, 0);
+  EXPECT_EQ(count_events(r, EventKind::kMotionLimited), 0);
+  double approach_s = -1;
+  for (const ExecutionEvent& e : r.events) {
+    const auto at = e.message.find("reached the trajectory's start in ");
+    if (at != std::string::npos) approach_s = std::stod(e.message.substr(at + 34));
+  }
+  // 0.1 rad at 10 rad/s^2 (the velocity limit 1 rad/s is not reached): 2 sqrt(0.1 / 10) = 0.2 s.
+  EXPECT_GT(approach_s, 0.19);
+  EXPECT_LT(approach_s, 0.3);
+  EXPECT_EQ(r.cycles, std::lround(approach_s * 100) + 101);  // then the 1 s at 100 Hz
+  EXPECT_TRUE(r.within_limits());
 }
 
 // Without a log sink, the in-memory log keeps its first kMaxRows rows: a day-long run does not
