@@ -32,8 +32,13 @@ extern "C" void on_stop_signal(int) {
 }
 
 // A pipe reader that went away (`jl2p ... | head`) ends the process as the signal says, but
-// without a temporary file left behind.
+// without a temporary file left behind; inside a StopScope it is a stop request (a motion
+// brakes to rest instead of dying with the drives on; the write itself fails with EPIPE).
 extern "C" void on_broken_pipe(int signal_number) {
+  if (g_open_scopes.load() > 0) {
+    g_stop = true;
+    return;
+  }
   remove_open_temporary_files();
   ::signal(signal_number, SIG_DFL);
   ::raise(signal_number);

@@ -76,6 +76,14 @@ TEST(StopSignalDeathTest, ASecondSignalInsideAScopeEndsTheProcess) {
   EXPECT_EXIT(insist(), ::testing::ExitedWithCode(130), "prog: interrupted");
 }
 
+// A reader of standard output that went away stops a motion's scope (it brakes) instead of
+// killing the process with the drives on.
+TEST(StopSignal, ABrokenPipeInsideAScopeIsAStopRequest) {
+  const StopScope scope;
+  ::raise(SIGPIPE);
+  EXPECT_TRUE(stop_requested());
+}
+
 // A new scope starts without the request of an earlier one.
 TEST(StopSignal, ANewScopeClearsAnEarlierRequest) {
   {

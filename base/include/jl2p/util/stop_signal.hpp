@@ -10,7 +10,9 @@
 // Work that must wind down by itself (servos braking to rest, a training checkpoint) runs inside
 // a StopScope: while one is open, the first signal only sets stop_requested(), which that work
 // polls; the long loops it calls (resampling, file writing) honour it through stop_point(), which
-// throws Interrupted. A second signal ends the process at once, as above.
+// throws Interrupted. A second signal ends the process at once, as above. A broken pipe
+// (SIGPIPE: the reader of standard output went away) ends the process as the signal says, or
+// inside a StopScope is a request too (a motion brakes to rest instead of dying mid-way).
 #pragma once
 
 #include <atomic>
