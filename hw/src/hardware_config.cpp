@@ -246,8 +246,8 @@ ServoBusConfig parse_servo_bus(BackendKind backend, const YamlNode& root) {
     bus["baud"].fail("unsupported baud rate " + std::to_string(config.baud) +
                      " (a standard rate from 9600 to 4000000)");
   }
-  config.reply_timeout_s = bus.get_or<double>("reply_timeout_s", config.reply_timeout_s);
-  if (!(config.reply_timeout_s > 0.0)) bus["reply_timeout_s"].fail("must be > 0");
+  config.reply_timeout_s =
+      bus.number_in_or("reply_timeout_s", config.reply_timeout_s, 1e-4, 10.0, "s");
   config.use_sync_read = bus.get_or<bool>("sync_read", config.use_sync_read);
   config.table = default_control_table(config.kind);
   if (const auto t = bus.find("control_table")) {
@@ -358,8 +358,8 @@ ModbusConfig parse_modbus(const YamlNode& root) {
       config.stop_bits = bounded_int(*bits, 1, 2, "stop_bits");
     config.rs485 = bus.get_or<bool>("rs485", config.rs485);
   }
-  config.response_timeout_s = bus.get_or<double>("response_timeout_s", config.response_timeout_s);
-  if (!(config.response_timeout_s > 0.0)) bus["response_timeout_s"].fail("must be > 0");
+  config.response_timeout_s =
+      bus.number_in_or("response_timeout_s", config.response_timeout_s, 1e-4, 10.0, "s");
   if (const auto retries = bus.find("retries"))
     config.retries = bounded_int(*retries, 0, 10, "retries");
   config.enable_sequence = parse_register_writes(bus.find("enable_sequence"));

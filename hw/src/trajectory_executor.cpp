@@ -79,6 +79,39 @@ class TargetSampler {
 
 // Where playing the trajectory exactly (from its first point at rest, to its last at rest,
 // sampled every period) would break a limit first: the joint, the time and the figure.
+// The first velocity of the file's velocity column that its positions contradict: the spline
+// through the points takes the file's velocities as its slopes, so a column that lies (scaled,
+// wrong sign, copied from another joint) would play another motion than the positions say.
+// Between two steps a velocity can change by at most acceleration * dt, so the velocity at a
+// point and the mean velocity of the positions around it differ by at most that.
+std::optional<std::string> first_contradicted_velocity(const JointTrajectory& trajectory,
+                                                       const std::vector<int>& columns,
+                                                       const std::vector<JointLimits>& limits,
+                                                       const std::vector<std::string>& names) {
+  const int steps = trajectory.step_count();
+  if (trajectory.velocities.size() == 0 || steps < 2) return std::nullopt;
+  for (std::size_t j = 0; j < columns.size(); ++j) {
+    const int c = columns[j];
+    if (c < 0) continue;
+    for (int k = 0; k < steps; ++k) {
+      const int before = std::max(k - 1, 0), after = std::min(k + 1, steps - 1);
+      const double span = trajectory.times_s[static_cast<std::size_t>(after)] -
+                          trajectory.times_s[static_cast<std::size_t>(before)];
+      const double mean = (trajectory.positions(after, c) - trajectory.positions(before, c)) / span;
+      const double given = trajectory.velocities(k, c);
+      const double allowed = limits[j].acceleration * span * 1.01 + 1e-6 * (1.0 + std::abs(mean));
+      if (std::abs(given - mean) > allowed) {
+        return "joint '" + names[j] +
+               "' at t=" + format_number(trajectory.times_s[static_cast<std::size_t>(k)]) +
+               " s: the file's velocity " + format_short(given) +
+               " disagrees with its positions, which move at " + format_short(mean) +
+               " there (more than its acceleration limit allows)";
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> first_limit_violation(const JointTrajectory& trajectory,
                                                  const std::vector<int>& columns,
                                                  const std::vector<JointLimits>& limits,
@@ -765,6 +798,9 @@ TrajectoryExecutor::TrajectoryFit TrajectoryExecutor::fit(const JointTrajectory&
                        "joint '" + names[j] + "': its limits do not overlap the hardware's");
     }
   }
+  if (const auto lie =
+          first_contradicted_velocity(trajectory, fitted.columns, fitted.limits, names))
+    throw InputError("trajectory", *lie);
   if (!config_.allow_limiting) {
     if (const auto violation = first_limit_violation(trajectory, fitted.columns, fitted.limits,
                                                      names, config_.rate_hz)) {

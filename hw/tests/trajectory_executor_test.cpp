@@ -12,6 +12,7 @@
 
 #include "jl2p/hw/execution_log.hpp"
 #include "jl2p/hw/sim_hardware.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
@@ -252,6 +253,29 @@ TEST(TrajectoryExecutor, RefusesATrajectoryThatStartsAwayFromTheRobot) {
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(limit_breach(rig.recorder.writes, {-0.5}, {kLimits}, 0.01), "");
   EXPECT_EQ(rig.recorder.writes.back()[0], 0.2);
+}
+
+// A velocity column its positions contradict (scaled x20, or of the wrong sign) is refused
+// before anything moves: the spline would take those velocities as its slopes. The true
+// velocities pass.
+TEST(TrajectoryExecutor, RefusesAVelocityColumnItsPositionsContradict) {
+  Rig rig({"a"}, sim_for(1), {kLimits}, limiting(at_rate(100)));
+  JointTrajectory t = move({"a"}, 0.0, 0.4, 2.0, 201);  // 10 ms steps: a tight bound
+  t.velocities.resize(t.step_count(), 1);
+  for (int k = 0; k < t.step_count(); ++k) {  // central differences: what the positions say
+    const int before = std::max(k - 1, 0), after = std::min(k + 1, t.step_count() - 1);
+    t.velocities(k, 0) =
+        (t.positions(after, 0) - t.positions(before, 0)) /
+        (t.times_s[static_cast<std::size_t>(after)] - t.times_s[static_cast<std::size_t>(before)]);
+  }
+  EXPECT_NO_THROW(rig.executor.check_fits(t));
+  for (const double lie : {20.0, -1.0}) {
+    JointTrajectory lying = t;
+    lying.velocities *= lie;
+    EXPECT_THAT(jl2p::testing::input_error_of([&] { rig.executor.check_fits(lying); }),
+                HasSubstr("disagrees with its positions"))
+        << lie;
+  }
 }
 
 // The property the executor exists for: over random trajectories (sampled at 1 Hz to 1 kHz,

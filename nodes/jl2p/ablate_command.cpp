@@ -107,11 +107,11 @@ void register_ablate_command(CommandRegistry& registry) {
       ->check(integer_in(0, kMaxSentences));
   app.add_option("--threads", f->threads,
                  "Training and generation threads (default from the config: 2)")
-      ->check(CLI::Range(1, 256));
+      ->check(integer_in(1, 256));
   app.add_option("--max-epochs", f->max_epochs, "At most this many epochs per model")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, 1'000'000));
   app.add_option("--hidden", f->hidden, "Hidden size (overrides the config)")
-      ->check(CLI::Range(1, 8192));
+      ->check(integer_in(1, 8192));
   app.add_option("--seed", f->seed, "Random seed of every model (default from the config: 11212)")
       ->check(integer_in(0, kMaxSeed))
       ->each([f](const std::string&) { f->seed_given = true; });

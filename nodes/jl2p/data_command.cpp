@@ -65,7 +65,7 @@ void register_data_command(CommandRegistry& registry) {
         ->check(integer_in(0, kMaxSeed));
     app.add_option("--threads", *threads, "Worker threads")
         ->capture_default_str()
-        ->check(CLI::Range(1, 256));
+        ->check(integer_in(1, 256));
     app.add_option("--variation", synth->variation,
                    "What no sentence states (idle lengths, which foot leads, a wave's phase and "
                    "rate, ...): varied (drawn at "

@@ -175,7 +175,7 @@ void register_eval_command(CommandRegistry& registry) {
       ->check(integer_in(0, kMaxSentences));
   app.add_option("--threads", f->threads, "Generation threads")
       ->capture_default_str()
-      ->check(CLI::Range(1, 256));
+      ->check(integer_in(1, 256));
   app.add_flag("--reference", f->reference,
                "Add a last row 'first frame held' (each sample's first frame, never moving): the "
                "floor a model must beat");

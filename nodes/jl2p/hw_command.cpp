@@ -22,6 +22,7 @@
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/stop_signal.hpp"
 #include "jl2p/util/text.hpp"
+#include "option_checks.hpp"
 
 namespace jl2p::cli {
 namespace {
@@ -188,7 +189,8 @@ void register_hw_command(CommandRegistry& registry) {
   run.add_option("--log", args->log,
                  "Write the execution log (CSV: commanded and measured per joint)");
   run.add_option("--rate", args->rate_hz,
-                 "Control rate in Hz, 10 to 2000 (default: the config's executor.rate_hz)");
+                 "Control rate in Hz, 10 to 2000 (default: the config's executor.rate_hz)")
+      ->check(number_in(hw::ExecutorConfig::kMinRateHz, hw::ExecutorConfig::kMaxRateHz, "Hz"));
   run.add_flag(
       "--allow-limiting", args->allow_limiting,
       "Play a trajectory the limits cannot follow, slowed within them (default: refuse it)");

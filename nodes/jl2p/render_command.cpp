@@ -126,7 +126,8 @@ void register_render_command(CommandRegistry& registry) {
   app.add_option("--out", args->out, "The viewer page: .html");
   app.add_option("--sheet", args->sheet, "Contact sheet of key frames: .png, .svg or .pdf");
   app.add_option("--key-frames", args->key_frames, "Key frames on the contact sheet (1..64)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integer_in(1, 64));
   app.add_option("--view", args->view,
                  "Contact sheet seen from the side (default), the front (a wave in the frontal "
                  "plane shows) or the top")

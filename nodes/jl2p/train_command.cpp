@@ -310,14 +310,14 @@ void register_train_command(CommandRegistry& registry) {
                  "lin: Lin et al. (pose autoencoder first, language regressed onto it)")
       ->check(CLI::IsMember({"lin"}));
   app.add_option("--threads", f->threads, "Threads over the batch (default from the config: 2)")
-      ->check(CLI::Range(1, 256));
+      ->check(integer_in(1, 256));
   app.add_option("--max-epochs", f->max_epochs, "Stop after this many epochs in all")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, 1'000'000));
   app.add_option("--budget-seconds", f->budget_s,
                  "Stop after this much training time, seconds (best weights kept)")
       ->check(number_in(0.0, kMaxTrainingSeconds, "s"));
   app.add_option("--hidden", f->hidden, "Hidden size (overrides the config)")
-      ->check(CLI::Range(1, 8192));
+      ->check(integer_in(1, 8192));
   app.add_option("--max-samples", f->max_samples,
                  "Use only the first N training samples (quick runs)")
       ->check(integer_in(0, kMaxSentences));

@@ -34,6 +34,8 @@ std::pair<YamlNode, YamlNode> pair_of(const YamlNode& node) {
 // A robot is a person seen at most 10x larger, and its targets sit within 10 m of the person's.
 constexpr double kMaxTargetScale = 10.0;
 constexpr double kMaxTargetOffsetM = 10.0;
+// IK weights are relative: a million to one is beyond any tuning.
+constexpr double kMaxWeight = 1e6;
 
 MappingTarget parse_position(const YamlNode& node, const RobotModel& robot, BaseMotion base) {
   node.expect_keys({"robot", "human", "anchor", "axes", "floor", "scale", "offset"});
@@ -265,9 +267,7 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
     const auto weight = [&](std::string_view key, double fallback) {
       const auto node = reg->find(key);
       if (!node) return fallback;
-      const auto w = node->as<double>();
-      if (w < 0.0) node->fail("a weight must not be negative, got " + std::to_string(w));
-      return w;
+      return node->number_in(0.0, kMaxWeight, "");
     };
     m.ik.smoothness_weight = weight("smoothness", m.ik.smoothness_weight);
     m.ik.damping_weight = weight("damping", m.ik.damping_weight);
@@ -294,7 +294,8 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
     MappingTarget t = node.has("position") ? parse_position(node["position"], robot, m.base)
                                            : parse_direction(node["direction"], robot);
     t.weight = node.get_or<double>("weight", 1.0);
-    if (!(t.weight > 0.0)) node["weight"].fail("must be positive");
+    if (!(t.weight > 0.0 && t.weight <= kMaxWeight))
+      node["weight"].fail("must be above 0 and at most " + format_brief(kMaxWeight));
     m.targets.push_back(std::move(t));
   }
   // A direction's vertical plane: the position target of the frame it names.

@@ -38,6 +38,21 @@ Eigen::Vector3d yaml_vector3(const YamlNode& node) {
   return {values[0], values[1], values[2]};
 }
 
+// The same with every number within +-`bound` (`unit` for the message).
+Eigen::Vector3d yaml_vector3_within(const YamlNode& node, double bound, std::string_view unit) {
+  const Eigen::Vector3d v = yaml_vector3(node);
+  for (std::size_t i = 0; i < 3; ++i) (void)node.at(i).number_in(-bound, bound, unit);
+  return v;
+}
+
+// What a robot model's numbers can be: a body within 100 m of its root, angles within a few
+// turns, joint ranges within 1000 rad (m), speeds and accelerations below 10^4 and 10^6.
+constexpr double kMaxOriginM = 100.0;
+constexpr double kMaxAngleRad = 10.0;
+constexpr double kMaxJointRange = 1000.0;
+constexpr double kMaxJointVelocity = 1e4;
+constexpr double kMaxJointAcceleration = 1e6;
+
 RobotJoint yaml_joint(const YamlNode& node, std::string& parent, std::string& child) {
   node.expect_keys({"name", "type", "parent", "child", "origin", "axis", "limits", "rest"});
   RobotJoint joint;
@@ -55,9 +70,10 @@ RobotJoint yaml_joint(const YamlNode& node, std::string& parent, std::string& ch
   child = node.get<std::string>("child");
   if (const auto origin = node.find("origin")) {
     origin->expect_keys({"xyz", "rpy"});
-    if (const auto xyz = origin->find("xyz")) joint.origin_translation = yaml_vector3(*xyz);
+    if (const auto xyz = origin->find("xyz"))
+      joint.origin_translation = yaml_vector3_within(*xyz, kMaxOriginM, "m");
     if (const auto rpy = origin->find("rpy")) {
-      const Eigen::Vector3d r = yaml_vector3(*rpy);
+      const Eigen::Vector3d r = yaml_vector3_within(*rpy, kMaxAngleRad, "rad");
       joint.origin_rotation = rpy_rotation(r[0], r[1], r[2]);
     }
   }
@@ -77,16 +93,17 @@ RobotJoint yaml_joint(const YamlNode& node, std::string& parent, std::string& ch
     joint.limits.upper = kInf;
   } else {
     limits.expect_keys({"lower", "upper", "velocity", "acceleration"});
-    joint.limits.lower = limits.get<double>("lower");
-    joint.limits.upper = limits.get<double>("upper");
+    joint.limits.lower = limits["lower"].number_in(-kMaxJointRange, kMaxJointRange, "");
+    joint.limits.upper = limits["upper"].number_in(-kMaxJointRange, kMaxJointRange, "");
     if (joint.limits.lower > joint.limits.upper) {
       limits["lower"].fail("joint '" + joint.name + "': lower limit " +
                            limits["lower"].as<std::string>() + " is above upper limit " +
                            limits["upper"].as<std::string>());
     }
   }
-  joint.limits.velocity = limits.get<double>("velocity");
-  joint.limits.acceleration = limits.get<double>("acceleration");
+  joint.limits.velocity = limits["velocity"].number_in(-kMaxJointVelocity, kMaxJointVelocity, "");
+  joint.limits.acceleration =
+      limits["acceleration"].number_in(-kMaxJointAcceleration, kMaxJointAcceleration, "");
   if (joint.limits.velocity <= 0) limits["velocity"].fail("must be positive");
   if (joint.limits.acceleration <= 0) limits["acceleration"].fail("must be positive");
   if (const auto rest = node.find("rest")) {

@@ -227,12 +227,12 @@ TEST_F(HwCli, BadInputExitsTwoAndWritesNothing) {
 
   // A control rate outside [10, 2000] Hz, 0 included, is refused, never ignored: at 0.5 Hz one
   // step at the velocity limit is a jump.
-  for (const char* bad : {"-5", "0", "0.5", "1e9", "nan"}) {
+  for (const char* bad : {"-5", "0", "0.5", "1e9", "nan", "0x10", ""}) {
     const auto rate = run_jl2p({"hw", "run", "--hardware", config("sim.yaml"), "--trajectory",
                                 path("arm.csv"), "--dry-run", "--rate", bad, "--allow-limiting"});
     EXPECT_EQ(rate.exit_code, 2) << bad;
     EXPECT_TRUE(is_one_error_line(rate)) << rate.err;
-    EXPECT_THAT(rate.err, HasSubstr("--rate: rate_hz must be in [10, 2000] Hz, got ")) << bad;
+    EXPECT_THAT(rate.err, HasSubstr("--rate: must be a number in [10, 2000] Hz, got ")) << bad;
     EXPECT_THAT(rate.out, ::testing::Not(HasSubstr("playing"))) << bad;
   }
 }

@@ -469,7 +469,7 @@ TEST_F(RetargetCli, BadRegularisationAndPostureWeightsNameTheFileKeyAndValue) {
   };
   const std::vector<Case> cases = {
       {"regularisation: {damping: -0.5}\n",
-       "bad_mapping.yaml:2:27: regularisation.damping: a weight must not be negative, got -0.5"},
+       "bad_mapping.yaml:2:27: regularisation.damping: must be 0 to 1e+06, got -0.5"},
       {"regularisation: {singular_damping: .nan}\n",
        "regularisation.singular_damping: expected a finite number"},
       {"regularisation: {smoothnes: 1}\n", "smoothnes"},

@@ -107,8 +107,38 @@ void write_motion_csv(std::ostream& out, const Motion& motion) {
   }
 }
 
+namespace {
+
+// A "units: ..." part of a comment names millimetres and seconds, the units the columns are in:
+// a file in other units (cm, m, furlongs) is refused, not read as millimetres.
+void check_csv_units(const NumericTable& table) {
+  for (const std::string& comment : table.comments) {
+    const auto at = comment.find("units:");
+    if (at == std::string::npos) continue;
+    const std::string units = comment.substr(at + 6, comment.find(';', at) - (at + 6));
+    std::size_t i = 0;
+    while (i < units.size()) {
+      if (!std::isalpha(static_cast<unsigned char>(units[i]))) {
+        ++i;
+        continue;
+      }
+      std::size_t end = i;
+      while (end < units.size() && std::isalpha(static_cast<unsigned char>(units[end]))) ++end;
+      const std::string word = units.substr(i, end - i);
+      if (word != "mm" && word != "seconds" && word != "s") {
+        throw InputError(table.source, "unit '" + word + "' in '# " + comment +
+                                           "': a motion CSV is in mm and seconds");
+      }
+      i = end;
+    }
+  }
+}
+
+}  // namespace
+
 Motion parse_motion_csv(std::string_view text, const std::string& source) {
   const NumericTable table = parse_numeric_csv(text, source);
+  check_csv_units(table);
   std::array<std::size_t, 3 * kit::kJointCount> columns{};
   for (int j = 0; j < kit::kJointCount; ++j) {
     for (int a = 0; a < 3; ++a)

@@ -4,6 +4,7 @@
 
 #include "jl2p/util/read_file.hpp"
 #include "jl2p/util/text.hpp"
+#include "jl2p/util/utf8.hpp"
 
 namespace jl2p {
 namespace {
@@ -162,6 +163,39 @@ std::string YamlNode::location() const {
 
 std::string YamlNode::where() const {
   return key_path_.empty() ? location() : location() + ": " + key_path_;
+}
+
+bool YamlNode::is_plain_number(bool integer) const {
+  const std::string& text = node_.Scalar();
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t start = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    return i - start;
+  };
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (!integer && i < text.size() && text[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (!integer && i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == text.size();
+}
+
+void YamlNode::check_text() const {
+  const std::string& text = node_.Scalar();
+  if (text.find('\0') != std::string::npos) fail("a NUL byte is not text");
+  try {
+    check_utf8(text, where());
+  } catch (const InputError&) {
+    fail("expected UTF-8 text, got bytes that are not");
+  }
 }
 
 double YamlNode::number_in(double lowest, double highest, std::string_view unit) const {

@@ -431,6 +431,34 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
   out.dir = dir;
   if (manifest.contains("source") && manifest["source"].is_string())
     out.source = manifest["source"].get<std::string>();
+  if (!manifest.contains("version") || !manifest["version"].is_number_integer() ||
+      manifest["version"].get<long long>() != kCorpusVersion) {
+    throw InputError(
+        manifest_path + ": version",
+        "expected " + std::to_string(kCorpusVersion) +
+            " (the corpus version this jl2p "
+            "reads), got " +
+            (manifest.contains("version") ? manifest["version"].dump() : std::string("nothing")));
+  }
+  // What the files hold, where the manifest says it: anything else is another kind of corpus.
+  for (const auto& [key, expected] : {std::pair<const char*, const char*>{"features", "jl2p-68"},
+                                      {"units", "mm"},
+                                      {"up_axis", "y"}}) {
+    if (manifest.contains(key) &&
+        (!manifest[key].is_string() || manifest[key].get<std::string>() != expected)) {
+      throw InputError(manifest_path + ": " + key,
+                       std::string("expected \"") + expected + "\", got " + manifest[key].dump());
+    }
+  }
+  if (manifest.contains("normaliser")) {
+    const nlohmann::json& name = manifest["normaliser"];
+    if (!name.is_string() || name.get<std::string>().empty() ||
+        std::filesystem::path(name.get<std::string>()).has_parent_path() ||
+        !std::filesystem::is_regular_file(dir / name.get<std::string>())) {
+      throw InputError(manifest_path + ": normaliser",
+                       "must name a file in the corpus folder, got " + name.dump());
+    }
+  }
   if (manifest.contains("fps")) {  // the splits carry their own; a manifest that disagrees lies
     const nlohmann::json& fps = manifest["fps"];
     if (!fps.is_number() || !(fps.get<double>() >= 1.0 && fps.get<double>() <= 1000.0))
@@ -446,6 +474,14 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
     if (file.empty() || file.has_parent_path() || file.is_absolute()) {
       throw InputError(manifest_path + ": splits." + name + ".file",
                        "must be a file name in the corpus folder");
+    }
+    for (const char* count : {"motions", "sentences", "frames"}) {
+      if (entry.contains(count) &&
+          (!entry[count].is_number_integer() || entry[count].get<long long>() < 0 ||
+           (std::string_view(count) == "motions" && entry[count].get<long long>() == 0))) {
+        throw InputError(manifest_path + ": splits." + name + "." + count,
+                         "expected a whole number of them, got " + entry[count].dump());
+      }
     }
     // One file read as two splits (train as val) would validate a model on what it trained on.
     if (const auto [other, fresh] = split_of_file.emplace(file, name); !fresh) {

@@ -85,6 +85,11 @@ class YamlNode {
   YamlNode(YAML::Node node, std::shared_ptr<const std::string> source, std::string key_path,
            YAML::Mark mark);
   std::string describe_found() const;
+  // Digits as a person writes them (an optional sign, decimals and exponent unless `integer`):
+  // not YAML's 0x10, 0o17, 1_000 or .inf.
+  bool is_plain_number(bool integer) const;
+  // Fails unless the scalar is UTF-8 text without NUL bytes (a name is printed and drawn).
+  void check_text() const;
   std::string scalar_text() const;
 
   YAML::Node node_;
@@ -97,6 +102,7 @@ template <typename T>
 T YamlNode::as() const {
   if constexpr (std::is_same_v<T, std::string>) {
     if (!node_.IsScalar()) fail("expected a string, got " + describe_found());
+    check_text();
     return node_.Scalar();
   } else if constexpr (std::is_same_v<T, bool>) {
     bool value = false;
@@ -106,7 +112,7 @@ T YamlNode::as() const {
     return value;
   } else if constexpr (std::is_integral_v<T>) {
     T value{};
-    if (!node_.IsScalar() || !YAML::convert<T>::decode(node_, value)) {
+    if (!node_.IsScalar() || !is_plain_number(true) || !YAML::convert<T>::decode(node_, value)) {
       fail(std::string("expected ") +
            (std::is_signed_v<T> ? "an integer" : "a non-negative integer") + ", got " +
            describe_found());
@@ -118,6 +124,8 @@ T YamlNode::as() const {
       fail("expected a number, got " + describe_found());
     }
     if (!std::isfinite(value)) fail("expected a finite number, got " + describe_found());
+    if (!is_plain_number(false))
+      fail("expected a number in decimal digits, got " + describe_found());
     return value;
   } else if constexpr (requires(T v) { v.push_back(std::declval<typename T::value_type>()); }) {
     if (!node_.IsSequence()) fail("expected a list, got " + describe_found());
