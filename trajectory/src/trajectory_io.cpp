@@ -14,6 +14,7 @@
 #include "jl2p/util/json.hpp"
 #include "jl2p/util/read_file.hpp"
 #include "jl2p/util/stop_signal.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 namespace {
@@ -123,14 +124,7 @@ AngleUnit csv_angle_unit(const NumericTable& table) {
         "units",  "time", "s",   "revolute", "prismatic", "joint",
         "joints", "rad",  "deg", "m",        "radians",   "degrees"};
     bool deg = false, rad = false;
-    for (std::size_t i = 0; i < comment.size();) {
-      if (!std::isalpha(static_cast<unsigned char>(comment[i]))) {
-        ++i;
-        continue;
-      }
-      std::size_t end = i;
-      while (end < comment.size() && std::isalpha(static_cast<unsigned char>(comment[end]))) ++end;
-      const std::string word = comment.substr(i, end - i);
+    for (const std::string& word : letter_words(comment)) {
       if (!kWords.contains(word)) {
         throw InputError(table.source, "unknown unit '" + word + "' in '# " + comment +
                                            "' (revolute joints are in rad or deg, prismatic in "
@@ -138,7 +132,6 @@ AngleUnit csv_angle_unit(const NumericTable& table) {
       }
       deg = deg || word.starts_with("deg");
       rad = rad || word.starts_with("rad");
-      i = end;
     }
     if (deg && rad) {
       throw InputError(table.source,

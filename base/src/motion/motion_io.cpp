@@ -16,6 +16,7 @@
 #include "jl2p/util/json.hpp"
 #include "jl2p/util/log.hpp"
 #include "jl2p/util/read_file.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p {
 namespace {
@@ -116,20 +117,11 @@ void check_csv_units(const NumericTable& table) {
     const auto at = comment.find("units:");
     if (at == std::string::npos) continue;
     const std::string units = comment.substr(at + 6, comment.find(';', at) - (at + 6));
-    std::size_t i = 0;
-    while (i < units.size()) {
-      if (!std::isalpha(static_cast<unsigned char>(units[i]))) {
-        ++i;
-        continue;
-      }
-      std::size_t end = i;
-      while (end < units.size() && std::isalpha(static_cast<unsigned char>(units[end]))) ++end;
-      const std::string word = units.substr(i, end - i);
+    for (const std::string& word : letter_words(units)) {
       if (word != "mm" && word != "seconds" && word != "s") {
         throw InputError(table.source, "unit '" + word + "' in '# " + comment +
                                            "': a motion CSV is in mm and seconds");
       }
-      i = end;
     }
   }
 }
