@@ -413,6 +413,31 @@ std::filesystem::path CorpusManifest::split_file(const std::string& split) const
   return it->second;
 }
 
+DatasetSplit CorpusManifest::load_split(const std::string& split) const {
+  DatasetSplit data = DatasetSplit::load(split_file(split));
+  const std::string where = (dir / kCorpusFile).string() + ": splits." + split;
+  if (fps && std::abs(*fps - data.fps) > 1e-9 * data.fps) {
+    throw InputError((dir / kCorpusFile).string() + ": fps",
+                     "says " + format_number(*fps) + " frames per second, but " +
+                         split_file(split).filename().string() + " is at " +
+                         format_number(data.fps));
+  }
+  const auto it = split_counts.find(split);
+  const Counts said = it == split_counts.end() ? Counts{} : it->second;
+  const auto check = [&](const char* what, const std::optional<long long>& expected,
+                         std::size_t found) {
+    if (expected && *expected != static_cast<long long>(found)) {
+      throw InputError(where + "." + what, "says " + std::to_string(*expected) + ", but " +
+                                               split_file(split).filename().string() + " holds " +
+                                               std::to_string(found));
+    }
+  };
+  check("motions", said.motions, data.motions.size());
+  check("sentences", said.sentences, data.sentences.size());
+  check("frames", said.frames, static_cast<std::size_t>(data.frame_count()));
+  return data;
+}
+
 CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
   const std::string manifest_path = (dir / kCorpusFile).string();
   if (!std::filesystem::exists(dir / kCorpusFile)) {
@@ -429,6 +454,7 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
     throw InputError(manifest_path, "missing key 'splits'");
   CorpusManifest out;
   out.dir = dir;
+  if (manifest.contains("fps")) out.fps = manifest["fps"].get<double>();
   if (manifest.contains("source") && manifest["source"].is_string())
     out.source = manifest["source"].get<std::string>();
   if (!manifest.contains("version") || !manifest["version"].is_number_integer() ||
@@ -483,6 +509,10 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
                          "expected a whole number of them, got " + entry[count].dump());
       }
     }
+    CorpusManifest::Counts& counts = out.split_counts[name];
+    if (entry.contains("motions")) counts.motions = entry["motions"].get<long long>();
+    if (entry.contains("sentences")) counts.sentences = entry["sentences"].get<long long>();
+    if (entry.contains("frames")) counts.frames = entry["frames"].get<long long>();
     // One file read as two splits (train as val) would validate a model on what it trained on.
     if (const auto [other, fresh] = split_of_file.emplace(file, name); !fresh) {
       throw InputError(manifest_path + ": splits." + name + ".file",
@@ -506,7 +536,7 @@ std::string corpus_stats(const std::filesystem::path& dir) {
       << std::setw(10) << "mean s"
       << "\n";
   for (const auto& [name, file] : manifest.split_files) {
-    DatasetSplit split = DatasetSplit::load(file);
+    DatasetSplit split = manifest.load_split(name);
     vocabulary = split.vocabulary.size();
     const double seconds = static_cast<double>(split.frame_count()) / split.fps;
     out << std::left << std::setw(20) << name << std::right << std::setw(9) << split.motions.size()

@@ -87,14 +87,16 @@ std::filesystem::path split_file(const std::filesystem::path& corpus_dir,
 EvaluationSet load_evaluation_set(const std::filesystem::path& corpus_dir, const std::string& split,
                                   std::size_t limit) {
   EvaluationSet set;
-  set.file = split_file(corpus_dir, split);
+  const CorpusManifest manifest = read_corpus_manifest(corpus_dir);
+  const std::string name = split == "compositional" ? "test_compositional" : split;
+  set.file = manifest.split_file(name);
   if (!std::filesystem::exists(set.file)) {
     throw InputError(set.file.string(),
                      "no such split file (is " + corpus_dir.string() +
                          " a corpus folder from `jl2p data synth` or an import, with split '" +
                          split + "'?)");
   }
-  const DatasetSplit data = DatasetSplit::load(set.file);
+  const DatasetSplit data = manifest.load_split(name);
   set.split = data.name;
   set.fps = data.fps;
   for (std::size_t m = 0; m < data.motions.size(); ++m) {

@@ -576,8 +576,8 @@ Trainer::Trainer(TrainerConfig config, const std::filesystem::path& corpus_dir)
   s.phases = phases_of(s.config);
   // The same reader as `jl2p data stats`: a manifest one refuses, the other refuses too.
   const CorpusManifest manifest = read_corpus_manifest(corpus_dir);
-  s.train_split = DatasetSplit::load(manifest.split_file("train"));
-  const DatasetSplit validation_split = DatasetSplit::load(manifest.split_file("val"));
+  s.train_split = manifest.load_split("train");
+  const DatasetSplit validation_split = manifest.load_split("val");
   s.normaliser = FeatureNormaliser::load(corpus_dir / "normaliser.jl2pnorm");
   s.train = prepare_split(s.train_split, s.normaliser, s.config);
   s.validation = prepare_split(validation_split, s.normaliser, s.config);

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -104,9 +105,17 @@ struct CorpusManifest {
   std::filesystem::path dir;
   std::string source;
   std::map<std::string, std::filesystem::path> split_files;  // split name -> its .jl2pds
+  std::optional<double> fps;                                 // where corpus.json says it
+  struct Counts {
+    std::optional<long long> motions, sentences, frames;
+  };
+  std::map<std::string, Counts> split_counts;  // what corpus.json says each split holds
 
   // The file of `split`; InputError naming corpus.json when the corpus has no such split.
   std::filesystem::path split_file(const std::string& split) const;
+  // The split, loaded; InputError naming corpus.json where the file holds other than it says
+  // (another frame rate, another number of motions, sentences or frames).
+  DatasetSplit load_split(const std::string& split) const;
 };
 
 // InputError naming DIR/corpus.json unless it exists and is a jl2p corpus manifest whose
