@@ -519,6 +519,16 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
                        "is the file of split '" + other->second + "' too (" + file.string() +
                            "): every split needs its own");
     }
+    // The same file under another name (a symlink, a hard link) is the same split too.
+    for (const auto& [other, other_file] : out.split_files) {
+      std::error_code ignored;
+      if (std::filesystem::equivalent(dir / file, other_file, ignored)) {
+        throw InputError(manifest_path + ": splits." + name + ".file",
+                         "is the file of split '" + other + "' too (" + file.string() +
+                             " is " + other_file.filename().string() +
+                             "): every split needs its own");
+      }
+    }
     out.split_files[name] = dir / file;
   }
   return out;
