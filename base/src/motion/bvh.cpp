@@ -328,6 +328,18 @@ class BvhParser {
       fail("expected '" + std::string(word) + "', got '" + std::string(peek().text) + "'");
     ++position_;
   }
+  // A bone length or offset: within 10^6 of the file's units (a km in mm, 10 km in cm).
+  double bone_number(const char* what) {
+    const std::string_view text = at_end() ? std::string_view() : peek().text;
+    const double value = number(what);
+    if (std::abs(value) > 1e6) {
+      --position_;
+      fail(std::string(what) + ": '" + std::string(text) +
+           "' is beyond 10^6 (no body is that big)");
+    }
+    return value;
+  }
+
   double number(const char* what) {
     if (at_end()) fail(std::string("unexpected end of file, expected ") + what);
     const std::string_view text = peek().text;
@@ -361,7 +373,7 @@ class BvhParser {
         fail("unexpected '" + std::string(word) + "' in an End Site (expected OFFSET or '}')");
       } else if (word == "OFFSET") {
         Vec3& offset = skeleton.joints[static_cast<std::size_t>(current)].offset;
-        for (int a = 0; a < 3; ++a) offset[a] = number("OFFSET");
+        for (int a = 0; a < 3; ++a) offset[a] = bone_number("OFFSET");
       } else if (word == "CHANNELS") {
         channels(skeleton, skeleton.joints[static_cast<std::size_t>(current)]);
       } else if (word == "JOINT") {
@@ -371,7 +383,7 @@ class BvhParser {
         expect("{");
         expect("OFFSET");
         Vec3 end;
-        for (int a = 0; a < 3; ++a) end[a] = number("End Site OFFSET");
+        for (int a = 0; a < 3; ++a) end[a] = bone_number("End Site OFFSET");
         skeleton.joints[static_cast<std::size_t>(current)].end_site = end;
         open.push_back(-2);
       } else {
