@@ -81,6 +81,11 @@ YamlNode YamlNode::load_file(const std::filesystem::path& path) {
 
 YamlNode YamlNode::load_string(const std::string& text, const std::string& source_name) {
   auto source = std::make_shared<const std::string>(source_name);
+  // yaml-cpp reads past a NUL byte as if it were not there: a file holding one is not text.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
+    throw InputError(source_name + ":" + std::to_string(line), "a NUL byte: not a text file");
+  }
   try {
     YAML::Node root = YAML::Load(text);
     std::size_t visited = 0;

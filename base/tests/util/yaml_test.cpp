@@ -79,6 +79,13 @@ TEST(Yaml, ARepeatedKeyIsAnErrorWhereItRepeats) {
             "hw.yaml:3:3: joints: a key must be a plain word, not a list, a map or nothing");
 }
 
+// A NUL byte (yaml-cpp would read on past it) makes a file not text: refused with its line.
+TEST(Yaml, ANulByteIsRefusedWithItsLine) {
+  const std::string text = std::string("a: 1\nname: ab") + '\0' + "c\n";
+  EXPECT_EQ(input_error_of([&] { (void)YamlNode::load_string(text, "n.yaml"); }),
+            "n.yaml:2: a NUL byte: not a text file");
+}
+
 TEST(Yaml, NanAndInfinityAreRejected) {
   const auto root = YamlNode::load_string("a: .nan\nb: -.inf\n", "n.yaml");
   EXPECT_NE(input_error_of([&] {

@@ -454,7 +454,8 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
     throw InputError(manifest_path, "missing key 'splits'");
   CorpusManifest out;
   out.dir = dir;
-  if (manifest.contains("fps")) out.fps = manifest["fps"].get<double>();
+  if (manifest.contains("fps") && manifest["fps"].is_number())
+    out.fps = manifest["fps"].get<double>();
   if (manifest.contains("source") && manifest["source"].is_string())
     out.source = manifest["source"].get<std::string>();
   if (!manifest.contains("version") || !manifest["version"].is_number_integer() ||
@@ -524,9 +525,8 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
       std::error_code ignored;
       if (std::filesystem::equivalent(dir / file, other_file, ignored)) {
         throw InputError(manifest_path + ": splits." + name + ".file",
-                         "is the file of split '" + other + "' too (" + file.string() +
-                             " is " + other_file.filename().string() +
-                             "): every split needs its own");
+                         "is the file of split '" + other + "' too (" + file.string() + " is " +
+                             other_file.filename().string() + "): every split needs its own");
       }
     }
     out.split_files[name] = dir / file;
