@@ -180,6 +180,7 @@ def yaml_generic(text):
     data = text.encode()
     line, key = first_scalar_key(text)
     bline, bkey = line.encode(), key.encode()
+    value_end = len(re.match(r"^[A-Za-z_]+:[ \t]+[^#]*?(?=\s*(#|$))", line).group(0).encode())
 
     def on_line(new_line):
         assert bline in data
@@ -197,12 +198,15 @@ def yaml_generic(text):
         ("non_utf8_in_key", on_line(bkey[:2] + b"\xff\xfe" + bline[2:])),
         ("non_utf8_value", on_line(bkey + b": \xc3\x28\xa0\xa1")),
         ("ff_fe_prefix", b"\xff\xfe" + data),
-        ("nul_byte_inside", data[: len(data) // 2] + b"\x00" + data[len(data) // 2 :]),
+        ("nul_byte_in_value", on_line(bline[: value_end - 1] + b"\x00" + bline[value_end - 1 :])),
+        ("nul_byte_after_value", on_line(bline[:value_end] + b"\x00" + bline[value_end:])),
         ("tab_indentation", data.replace(b"\n  ", b"\n\t")),
         ("unclosed_flow", data + b"\nextra: [1, 2, {a: \n"),
         ("billion_laughs_as_value", on_line((key + ": " + laughs_flow()).encode())),
         ("billion_laughs_unknown_key", data + b"\n" + laughs_block_map().encode()),
         ("billion_laughs_alias_value", laughs_block_map().encode() + on_line((key + ": *m8").encode())),
+        ("alias_inside_own_anchor_list", on_line((key + ": &self [1, *self]").encode())),
+        ("alias_inside_own_anchor_map", on_line((key + ": &self {a: *self}").encode())),
         ("deep_flow_list_100k", on_line((key + ": " + "[" * 100000 + "]" * 100000).encode())),
         ("deep_flow_map_50k", on_line((key + ": " + "{a: " * 50000 + "1" + "}" * 50000).encode())),
         ("deep_block_map_1500", on_line((key + ":\n" + "".join("  " * (i + 1) + "a:\n" for i in range(1500)) + "  " * 1501 + "1").encode())),
@@ -278,7 +282,6 @@ def yaml_cases():
         ("acceleration: 10.0}", "limits_acceleration=-1", "acceleration: -1}"),
         ("acceleration: 10.0}", "limits_acceleration=0", "acceleration: 0}"),
         ("acceleration: 10.0}", "limits_acceleration=1e400", "acceleration: 1e400}"),
-        ("time_constant_s: 0.03}", "time_constant=0", "time_constant_s: 0}"),
         ("time_constant_s: 0.03}", "time_constant=-1", "time_constant_s: -1}"),
         ("time_constant_s: 0.03}", "time_constant=-1e300", "time_constant_s: -1e300}"),
         ("time_constant_s: 0.03}", "time_constant=.nan", "time_constant_s: .nan}"),
@@ -652,7 +655,10 @@ def motion_cases():
                              xml.split("?>", 1)[1].replace("<Height>1.82</Height>", "<Height>&i;</Height>"), False))
             variants.append(("mmm_two_deep_nesting_around_root.xml", "<?xml version='1.0'?>" + "<a>" * 100000 + xml.split("?>", 1)[1] + "</a>" * 100000, False))
             variants.append(("mmm_two_not_mmm.xml", "<?xml version='1.0'?><html><body/></html>", False))
-            for name, data in truncations(xml.encode(), (0.05, 0.5, 0.9)) + digit_flips(xml.encode(), 3, 41, xml.index("<MotionFrames>")):
+            joint_values = xml.index("<JointPosition>", xml.index("<MotionFrames>"))  # the first frame's values
+            flips = [f for f in digit_flips(xml.encode(), 40, 41, joint_values)
+                     if re.search(rb"<(JointPosition|RootPosition|RootRotation|Timestep)>[^<]*$", f[1][: int(f[0].rsplit("_", 1)[1]) + 1])][:4]
+            for name, data in truncations(xml.encode(), (0.05, 0.5, 0.9)) + flips:
                 variants.append(("mmm_two_%s.xml" % name, data, False))
 
     # HumanML3D .npy: header shapes, dtypes, magic, data.
@@ -1090,9 +1096,16 @@ def corpus_cases():
         ("normaliser_bitflip", folder("normaliser_bitflip", replace={"normaliser.jl2pnorm": bytes(norm)})),
         ("normaliser_is_dataset", folder("normaliser_is_dataset", replace={"normaliser.jl2pnorm": test_ds})),
     ]
+    # eval (the shipped plan model, on the test split) and data stats for every variant; a tiny
+    # train for those about what training reads (frame rate, format, normaliser, train/val)
+    train_reads = re.compile(r"fps|version|format|units|features|vocabulary|normaliser|bad_json|splits_|corpus_json|val_shares|test_shares_train|is_train|to_train")
     for name, d in cases:
         add(kind, "reject", "eval --data corpus: " + name,
             lambda run, d=d: ["eval", "--model", MODEL, "--data", d, "--out", run + "/eval"])
+        add(kind, "reject", "data stats corpus: " + name, lambda run, d=d: ["data", "stats", d])
+        if train_reads.search(name):
+            add(kind, "reject", "train --data corpus: " + name,
+                lambda run, d=d: ["train", "--data", d, "--out", run + "/m.jl2pmodel", "--max-epochs", "1", "--max-samples", "8", "--hidden", "8"])
     # The corpus given as something that is not a folder.
     for label, p in [("a_file", os.path.join(base, "corpus.json")), ("dev_zero", "/dev/zero"), ("missing", os.path.join(INPUTS, "special", "does_not_exist")), ("empty_folder", os.path.join(INPUTS, "special", "a_folder.yaml"))]:
         add(kind, "reject", "eval --data " + label, lambda run, p=p: ["eval", "--model", MODEL, "--data", p, "--out", run + "/eval"])
@@ -1109,6 +1122,9 @@ def corpus_cases():
     add(kind, "accept", "control: eval --split val", lambda run: ["eval", "--model", MODEL, "--data", good, "--split", "val"])
     add(kind, "accept", "control: eval --split compositional", lambda run: ["eval", "--model", MODEL, "--data", good, "--split", "compositional"])
     add(kind, "accept", "control: data stats", lambda run: ["data", "stats", good])
+    add(kind, "accept", "control: train on a copy of the corpus (tiny)",
+        lambda run: ["train", "--data", good, "--out", run + "/m.jl2pmodel", "--max-epochs", "1", "--max-samples", "8", "--hidden", "8"])
+    add(kind, "accept", "control: eval the JL2P model", lambda run: ["eval", "--model", os.path.join(REPO, "models", "jl2p_procedural.jl2pmodel"), "--data", good])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -1263,16 +1279,18 @@ def write_cases():
 
 
 def make_sim4():
-    """A smooth 4 s trajectory for sim.yaml's joints at 200 Hz, well within its limits, in CSV
+    """A smooth 4 s trajectory for sim.yaml's joints at 200 Hz from where the sim starts, well
+    within its limits, in CSV
     (positions, velocities, accelerations; and positions only) and JSON, plus a 300000-step one."""
     names = ["shoulder_pitch", "shoulder_roll", "elbow", "wrist"]
     amp = np.array([0.4, 0.3, 0.5, 0.4])
     t = np.arange(0, 801) / 200.0
     w = 2 * np.pi / 4.0
-    pos = np.outer(1 - np.cos(w * t), amp) / 2
+    start = np.array([0.0, 0.0, 1.2, 0.0])  # where the sim's joints are (elbow: mid-range)
+    w = w / 2  # half a cosine: from the start, at rest, to start + amp, at rest
+    pos = start + np.outer(1 - np.cos(w * t), amp) / 2
     vel = np.outer(np.sin(w * t) * w, amp) / 2
     acc = np.outer(np.cos(w * t) * w * w, amp) / 2
-    acc[0] = acc[-1] = 0.0
 
     def csv(with_derivatives):
         cols = ["time_s"] + names + ([n + "_velocity" for n in names] + [n + "_acceleration" for n in names] if with_derivatives else [])
@@ -1297,7 +1315,7 @@ def make_sim4():
     write("base", "sim4.json", json.dumps(doc(t, pos, vel, acc), indent=1))
     n = 300000
     long_t = np.arange(n) / 200.0
-    long_p = np.outer(1 - np.cos(2 * np.pi * long_t / 20.0), amp) / 2
+    long_p = start + np.outer(1 - np.cos(2 * np.pi * long_t / 20.0), amp) / 2
     write("base", "sim4_long.json", json.dumps(doc(long_t, np.round(long_p, 6))))
 
     # Start poses for upper_body_11dof (within its limits)

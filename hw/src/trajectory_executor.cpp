@@ -100,6 +100,13 @@ std::optional<std::string> first_contradicted_velocity(const JointTrajectory& tr
       const double mean = (trajectory.positions(after, c) - trajectory.positions(before, c)) / span;
       const double given = trajectory.velocities(k, c);
       const double allowed = limits[j].acceleration * span * 1.01 + 1e-6 * (1.0 + std::abs(mean));
+      if (trajectory.accelerations.size() != 0 &&
+          !(std::abs(trajectory.accelerations(k, c)) <= limits[j].acceleration * 1.01 + 1e-9)) {
+        return "joint '" + names[j] +
+               "' at t=" + format_number(trajectory.times_s[static_cast<std::size_t>(k)]) +
+               " s: the file's acceleration " + format_short(trajectory.accelerations(k, c)) +
+               " is beyond its limit " + format_short(limits[j].acceleration);
+      }
       if (std::abs(given - mean) > allowed) {
         return "joint '" + names[j] +
                "' at t=" + format_number(trajectory.times_s[static_cast<std::size_t>(k)]) +

@@ -435,6 +435,12 @@ DatasetSplit CorpusManifest::load_split(const std::string& split) const {
   check("motions", said.motions, data.motions.size());
   check("sentences", said.sentences, data.sentences.size());
   check("frames", said.frames, static_cast<std::size_t>(data.frame_count()));
+  if (vocabulary_size && *vocabulary_size != static_cast<long long>(data.vocabulary.size())) {
+    throw InputError((dir / kCorpusFile).string() + ": vocabulary_size",
+                     "says " + std::to_string(*vocabulary_size) + ", but " +
+                         split_file(split).filename().string() + " has " +
+                         std::to_string(data.vocabulary.size()) + " words");
+  }
   return data;
 }
 
@@ -456,6 +462,14 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
   out.dir = dir;
   if (manifest.contains("fps") && manifest["fps"].is_number())
     out.fps = manifest["fps"].get<double>();
+  if (manifest.contains("vocabulary_size")) {
+    const nlohmann::json& size = manifest["vocabulary_size"];
+    if (!size.is_number_integer() || size.get<long long>() < 1) {
+      throw InputError(manifest_path + ": vocabulary_size",
+                       "expected a whole number of words, got " + size.dump());
+    }
+    out.vocabulary_size = size.get<long long>();
+  }
   if (manifest.contains("source") && manifest["source"].is_string())
     out.source = manifest["source"].get<std::string>();
   if (!manifest.contains("version") || !manifest["version"].is_number_integer() ||

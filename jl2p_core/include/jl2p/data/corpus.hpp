@@ -106,6 +106,7 @@ struct CorpusManifest {
   std::string source;
   std::map<std::string, std::filesystem::path> split_files;  // split name -> its .jl2pds
   std::optional<double> fps;                                 // where corpus.json says it
+  std::optional<long long> vocabulary_size;                  // the same
   struct Counts {
     std::optional<long long> motions, sentences, frames;
   };
