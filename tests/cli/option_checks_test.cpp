@@ -7,11 +7,41 @@
 
 #include <cmath>
 #include <random>
-#include <regex>
 #include <string>
 
 namespace jl2p::cli {
 namespace {
+
+// A plain decimal as the checks define it: [+-] digits [. digits] [e|E [+-] digits], with at
+// least one digit before the exponent (hand-written: std::regex trips -Wmaybe-uninitialized
+// in libstdc++ 12 under the sanitizer build's -O1).
+bool is_plain_decimal(const std::string& text) {
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t start = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    return i - start;
+  };
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == text.size();
+}
+
+// Digits with an optional leading minus.
+bool is_digits(const std::string& text) {
+  const std::size_t start = !text.empty() && text[0] == '-' ? 1 : 0;
+  return text.size() > start && text.find_first_not_of("0123456789", start) == std::string::npos;
+}
 
 // What a user may type: random bytes, numbers with junk around them, and the extremes.
 std::string random_value(std::mt19937_64& rng) {
@@ -44,12 +74,11 @@ std::string random_value(std::mt19937_64& rng) {
 TEST(OptionChecks, ANumberIsAcceptedExactlyWhenItIsAPlainDecimalInTheRange) {
   const CLI::Validator rate = number_in(1.0, 2000.0, "Hz");
   const CLI::Validator open = number_in(0.0, 1.0, "", true);
-  const std::regex plain(R"([+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)");
   std::mt19937_64 rng(20261224);
   int accepted = 0;
   for (int i = 0; i < 20000; ++i) {
     std::string value = random_value(rng);
-    const bool decimal = std::regex_match(value, plain);
+    const bool decimal = is_plain_decimal(value);
     const double x = decimal ? std::strtod(value.c_str(), nullptr) : std::nan("");
     std::string copy = value;
     const std::string rate_error = rate(copy);
@@ -68,7 +97,6 @@ TEST(OptionChecks, ANumberIsAcceptedExactlyWhenItIsAPlainDecimalInTheRange) {
 
 TEST(OptionChecks, AWholeNumberIsAcceptedExactlyWhenItIsDigitsInTheRange) {
   const CLI::Validator seed = integer_in(0, 9223372036854775807LL);
-  const std::regex digits(R"(-?\d+)");
   std::mt19937_64 rng(7);
   for (int i = 0; i < 20000; ++i) {
     std::string value = random_value(rng);
@@ -76,7 +104,7 @@ TEST(OptionChecks, AWholeNumberIsAcceptedExactlyWhenItIsDigitsInTheRange) {
     const std::string unsigned_part = !value.empty() && value[0] == '-' ? value.substr(1) : value;
     const std::string significant =
         unsigned_part.substr(std::min(unsigned_part.find_first_not_of('0'), unsigned_part.size()));
-    bool expected = std::regex_match(value, digits) && (value[0] != '-' || significant.empty());
+    bool expected = is_digits(value) && (value[0] != '-' || significant.empty());
     if (expected) {
       expected = significant.size() < 19 ||
                  (significant.size() == 19 && significant <= "9223372036854775807");
