@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <vector>
 
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
@@ -37,7 +38,7 @@ void write_run_bag(const std::string& path, const run::PlannedCommand& plan,
   output.add(temporary);
   // rosbag's destructor closes the file and throws if that fails (a full disk): with an error
   // already on its way that would end the process, so a bag that failed is closed here, and one
-  // whose close failed too is left unclosed (its memory is lost; the process is ending).
+  // whose close failed too is left unclosed (its memory is kept until the process ends).
   auto bag = std::make_unique<rosbag::Bag>();
   try {
     bag->open(temporary, rosbag::bagmode::Write);
@@ -59,7 +60,11 @@ void write_run_bag(const std::string& path, const run::PlannedCommand& plan,
     try {
       bag->close();
     } catch (const std::exception&) {
-      [[maybe_unused]] rosbag::Bag* unclosable = bag.release();
+      // Kept reachable (a leak checker sees it held) and never destroyed: its destructor would
+      // throw again.
+      // volatile: the store is kept though nothing reads it; trivially destroyed at exit.
+      [[maybe_unused]] static rosbag::Bag* volatile unclosable = nullptr;
+      unclosable = bag.release();
     }
     throw RuntimeError(path + ": could not write the bag: " + e.what());
   }
