@@ -25,7 +25,7 @@ option(JL2P_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # One Eigen ABI: every translation unit sees Eigen with the settings Debian's libceres is built
 # with (generic x86-64: 16-byte alignment, malloc already aligned), so an Eigen function or block
 # shared with Ceres means the same on both sides. The kernels' units each have a private copy of
-# Eigen under another name (jl2p_core/src/nn/kernels/kernel_set.inc).
+# Eigen under another name (jl2p_core/nn/src/kernels/kernel_set.inc).
 #
 # -ffp-contract=off keeps scalar arithmetic exactly IEEE (no fused multiply-adds the source did
 # not ask for), so scalar results do not depend on the instruction set; the kernels' matrix
@@ -88,31 +88,46 @@ set(JL2P_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
 
 # ---- the libraries, in data-flow order, then the nodes that wire them ----
 add_subdirectory(base)
-add_subdirectory(jl2p_core)
 add_subdirectory(trajectory)
 add_subdirectory(retarget)
+add_subdirectory(jl2p_core)
 add_subdirectory(viz)
 add_subdirectory(hw)
 add_subdirectory(run)
-if(JL2P_FUZZ)
-  add_subdirectory(jl2p_core/fuzz)
-endif()
+add_subdirectory(fuzz)  # the reader lists for the tests; the libFuzzer targets with JL2P_FUZZ
 add_subdirectory(nodes)
 
 # The layering (docs/DESIGN.md, Architecture): hw plays trajectories without the IK solver, the
-# robot-model parsers or the ML code; retarget and viz work without the ML code.
+# robot-model parsers or the ML code; retarget and viz work without the ML code; inference (model)
+# needs neither the corpus nor training, and `run` (the robot's front door) links inference only.
 include(Jl2pLayering)
-jl2p_forbid_links(jl2p_base FORBIDDEN jl2p_core jl2p_trajectory jl2p_retarget jl2p_hw jl2p_viz
-                  jl2p_run Ceres::ceres urdfdom::urdfdom_model)
-jl2p_forbid_links(jl2p_trajectory FORBIDDEN jl2p_core jl2p_retarget jl2p_hw Ceres::ceres)
-jl2p_forbid_links(jl2p_hw FORBIDDEN jl2p_core jl2p_retarget Ceres::ceres urdfdom::urdfdom_model)
-jl2p_forbid_links(jl2p_retarget FORBIDDEN jl2p_core jl2p_hw)
-jl2p_forbid_links(jl2p_viz FORBIDDEN jl2p_core jl2p_hw)
-jl2p_forbid_links(jl2p_core FORBIDDEN jl2p_trajectory jl2p_retarget jl2p_hw Ceres::ceres)
-jl2p_forbid_links(jl2p_run FORBIDDEN jl2p_viz)
+set(JL2P_ML_LIBRARIES jl2p_text jl2p_nn jl2p_data jl2p_checker jl2p_corpus jl2p_model
+    jl2p_training jl2p_eval)
+jl2p_forbid_links(jl2p_base FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_trajectory jl2p_retarget jl2p_hw
+                  jl2p_viz jl2p_run Ceres::ceres urdfdom::urdfdom_model)
+jl2p_forbid_links(jl2p_trajectory FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_retarget jl2p_hw Ceres::ceres)
+jl2p_forbid_links(jl2p_hw FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_retarget Ceres::ceres
+                  urdfdom::urdfdom_model)
+jl2p_forbid_links(jl2p_retarget FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_hw)
+jl2p_forbid_links(jl2p_viz FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_hw)
+jl2p_forbid_links(jl2p_text FORBIDDEN jl2p_nn jl2p_data jl2p_trajectory jl2p_retarget jl2p_hw)
+jl2p_forbid_links(jl2p_nn FORBIDDEN jl2p_text jl2p_data jl2p_trajectory jl2p_retarget jl2p_hw)
+jl2p_forbid_links(jl2p_data FORBIDDEN jl2p_nn jl2p_checker jl2p_corpus jl2p_model jl2p_training
+                  jl2p_eval jl2p_trajectory jl2p_retarget jl2p_hw)
+jl2p_forbid_links(jl2p_checker FORBIDDEN jl2p_nn jl2p_corpus jl2p_model jl2p_training jl2p_eval
+                  jl2p_trajectory jl2p_retarget jl2p_hw)
+jl2p_forbid_links(jl2p_corpus FORBIDDEN jl2p_nn jl2p_model jl2p_training jl2p_eval
+                  jl2p_trajectory jl2p_retarget jl2p_hw)
+jl2p_forbid_links(jl2p_model FORBIDDEN jl2p_checker jl2p_corpus jl2p_training jl2p_eval
+                  jl2p_trajectory jl2p_retarget jl2p_hw Ceres::ceres)
+jl2p_forbid_links(jl2p_training FORBIDDEN jl2p_checker jl2p_corpus jl2p_eval jl2p_trajectory
+                  jl2p_retarget jl2p_hw Ceres::ceres)
+jl2p_forbid_links(jl2p_eval FORBIDDEN jl2p_corpus jl2p_hw jl2p_run)
+jl2p_forbid_links(jl2p_run FORBIDDEN jl2p_viz jl2p_checker jl2p_corpus jl2p_training jl2p_eval)
 
 if(JL2P_BUILD_TESTS)
-  foreach(library jl2p_base jl2p_core jl2p_trajectory jl2p_retarget jl2p_hw jl2p_viz jl2p_run)
+  foreach(library jl2p_base ${JL2P_ML_LIBRARIES} jl2p_trajectory jl2p_retarget jl2p_hw jl2p_viz
+          jl2p_run)
     jl2p_add_link_alone_check(${library})
   endforeach()
   add_subdirectory(tests)

@@ -6,9 +6,9 @@
 #include <unistd.h>
 #include <filesystem>
 
-#include "jl2p/data/checker.hpp"
-#include "jl2p/data/corpus.hpp"
-#include "jl2p/data/synth.hpp"
+#include "jl2p/checker/checker.hpp"
+#include "jl2p/corpus/corpus.hpp"
+#include "jl2p/corpus/synth.hpp"
 
 namespace {
 

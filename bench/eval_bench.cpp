@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "jl2p/data/synth.hpp"
+#include "jl2p/corpus/synth.hpp"
 #include "jl2p/eval/command_following.hpp"
 #include "jl2p/eval/metrics.hpp"
 

@@ -32,9 +32,9 @@
 #include <string>
 #include <vector>
 
-#include "jl2p/data/checker.hpp"
+#include "jl2p/checker/checker.hpp"
+#include "jl2p/corpus/procedural.hpp"
 #include "jl2p/data/dataset.hpp"
-#include "jl2p/data/procedural.hpp"
 #include "jl2p/eval/evaluate.hpp"
 #include "jl2p/motion/features.hpp"
 #include "jl2p/util/error.hpp"

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "hermite.hpp"
-#include "jl2p/data/procedural.hpp"
+#include "jl2p/corpus/procedural.hpp"
 #include "jl2p/retarget/retarget.hpp"
 #include "jl2p/trajectory/resample.hpp"
 

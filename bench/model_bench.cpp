@@ -8,14 +8,14 @@
 
 #include <random>
 
-#include "jl2p/data/synth.hpp"
+#include "jl2p/corpus/synth.hpp"
 #include "jl2p/model/command_reader.hpp"
 #include "jl2p/model/generate.hpp"
 #include "jl2p/model/plan_decoder.hpp"
 #include "jl2p/model/sequence_model.hpp"
 #include "jl2p/model/text_to_motion.hpp"
-#include "jl2p/model/training_step.hpp"
 #include "jl2p/nn/optimizer.hpp"
+#include "jl2p/training/training_step.hpp"
 
 namespace {
 

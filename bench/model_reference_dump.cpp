@@ -77,7 +77,7 @@
 #include <vector>
 
 #include "jl2p/model/model_file.hpp"
-#include "jl2p/model/training_step.hpp"
+#include "jl2p/training/training_step.hpp"
 #include "jl2p/util/binary_file.hpp"
 #include "jl2p/util/error.hpp"
 
@@ -544,7 +544,7 @@ TrainingBatch<double> make_decoder_batch(const Options& options, const TrainedMo
 
 // The parser's loss and gradient over `threads` slices of the batch on as many threads, summed
 // in slice order (loss in double): what parser_training.cpp's ParallelParserGradients computes
-// (with run_slices of jl2p_core/src/model/slice_threads.hpp; both private to jl2p_core).
+// (with run_slices of jl2p_core/training/src/slice_threads.hpp; both private to jl2p_core).
 double sliced_parser_loss(const CommandParser& parser, const ParameterBuffer<float>& params,
                           const ParserBatch& batch, int threads, ParameterBuffer<float>& grads) {
   const std::size_t B = batch.inputs.size();

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "jl2p/data/synth.hpp"
+#include "jl2p/corpus/synth.hpp"
 #include "jl2p/motion/bvh.hpp"
 #include "jl2p/motion/features.hpp"
 #include "jl2p/motion/mmm.hpp"

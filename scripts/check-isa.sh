@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Checks that a jl2p program runs on every x86-64-v2 CPU: no function outside the AVX kernel
-# sets (jl2p_core/src/nn/kernels/kernel_set.inc: namespaces jl2p::nn::kernels::avx2/avx512 and
+# sets (jl2p_core/nn/src/kernels/kernel_set.inc: namespaces jl2p::nn::kernels::avx2/avx512 and
 # their private Eigen, jl2p_eigen_avx2/avx512) holds an instruction of AVX or later (a VEX or
 # EVEX instruction, a ymm/zmm/mask register, or BMI, LZCNT, MOVBE). Such a function would be
 # reached before the kernels are chosen and end the program with SIGILL on an older CPU. And

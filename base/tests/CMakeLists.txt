@@ -23,3 +23,6 @@ jl2p_add_test(jl2p_base_motion_tests
     motion/resample_test.cpp
     motion/rigid_bones_test.cpp
   DEPS jl2p_base)
+
+jl2p_add_test(jl2p_base_fuzz_tests SOURCES fuzz/fuzz_regression_test.cpp
+              DEPS jl2p_base jl2p_fuzz_readers)

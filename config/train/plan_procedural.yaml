@@ -1,6 +1,6 @@
-# The plan model (jl2p_core/include/jl2p/model/plan_decoder.hpp, command_parser.hpp): the command
-# parser reads a sentence into clauses, the plan puts them on a timeline, the plan decoder makes
-# the motion clause by clause. Trained on the commands corpus in every phrasing. Reproduce with
+# The plan model (jl2p_core/model/include/jl2p/model/plan_decoder.hpp, command_parser.hpp): the
+# command parser reads a sentence into clauses, the plan puts them on a timeline, the plan decoder
+# makes the motion clause by clause. Trained on the commands corpus in every phrasing. Reproduce with
 # scripts/train-shipped-model.sh plan.
 model: plan
 hidden_size: 256        # the plan decoder's GRU state

@@ -1,5 +1,5 @@
 # The shipped sequence model (models/sequence_procedural.jl2pmodel): whole-motion decoding with
-# time features, attention over the words and a duration head (jl2p_core/include/jl2p/model/
+# time features, attention over the words and a duration head (jl2p_core/model/include/jl2p/model/
 # sequence_model.hpp), on the procedural corpus worded as KIT-ML's annotators word things, with
 # twice the default share of two-clause samples. Reproduce with scripts/train-shipped-model.sh
 # (corpus: jl2p data synth --count 60000 --seed 1 --variation canonical --phrasing kit

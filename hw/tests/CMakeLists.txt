@@ -1,10 +1,11 @@
 jl2p_add_test(jl2p_hw_tests
   SOURCES sim_hardware_test.cpp hardware_config_test.cpp trajectory_executor_test.cpp
+    fuzz_regression_test.cpp
     trajectory_sampler_test.cpp
     servo_protocol_test.cpp servo_bus_hardware_test.cpp fake_servo_bus.cpp
     modbus_hardware_test.cpp modbus_test_server.cpp child_process.cpp
     gpio_safety_io_test.cpp hardware_session_test.cpp
-  DEPS jl2p_hw jl2p_retarget)  # jl2p_retarget: the shipped robots a config is matched against
+  DEPS jl2p_hw jl2p_retarget jl2p_fuzz_readers)  # jl2p_retarget: the shipped robots a config is matched against
 target_compile_definitions(jl2p_hw_tests PRIVATE
   JL2P_HARDWARE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/hardware"
   JL2P_HW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -1,8 +1,8 @@
-// `jl2p data ...`: make, import and inspect motion-language corpora (see jl2p/data/corpus.hpp).
+// `jl2p data ...`: make, import and inspect motion-language corpora (see jl2p/corpus/corpus.hpp).
 #include <iostream>
 
 #include "command_registry.hpp"
-#include "jl2p/data/corpus.hpp"
+#include "jl2p/corpus/corpus.hpp"
 #include "jl2p/util/error.hpp"
 #include "option_checks.hpp"
 

@@ -7,9 +7,9 @@
 #include "command_registry.hpp"
 #include "eval_plots.hpp"
 #include "jl2p/eval/evaluate.hpp"
+#include "jl2p/eval/robot_view.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/run/keep_timing.hpp"
-#include "jl2p/run/robot_view.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/log.hpp"
@@ -101,7 +101,7 @@ void run_eval(const EvalFlags& f) {
   }
   // The robot is read before the work too; its motions are the generated ones retargeted
   // (from rest, fitted as --fit says, with a plan model's plan telling kAuto which clauses keep
-  // their timing) and seen as a person (jl2p/run/robot_view.hpp).
+  // their timing) and seen as a person (jl2p/eval/robot_view.hpp).
   std::optional<Mapping> mapping;
   std::optional<eval::RobotView> robot;
   const std::string fit = f.fit.resolved();

@@ -1,12 +1,13 @@
-// `mpirun -np N jl2p train`: the MPI job a training run is part of (jl2p/model/data_parallel.hpp).
-// Built in when CMake finds MPI (JL2P_HAVE_MPI); without it, a program started by mpirun with
-// more than one rank refuses to train instead of training N times into the same files.
+// `mpirun -np N jl2p train`: the MPI job a training run is part of
+// (jl2p/training/data_parallel.hpp). Built in when CMake finds MPI (JL2P_HAVE_MPI); without it, a
+// program started by mpirun with more than one rank refuses to train instead of training N times
+// into the same files.
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include "jl2p/model/data_parallel.hpp"
+#include "jl2p/training/data_parallel.hpp"
 
 namespace jl2p::cli {
 

@@ -1,5 +1,5 @@
 // `jl2p train`: trains JL2P (or an ablation, or the Lin et al. baseline) on a corpus folder and
-// writes the model file (jl2p/model/trainer.hpp, model_file.hpp).
+// writes the model file (jl2p/training/trainer.hpp, model_file.hpp).
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -9,7 +9,7 @@
 
 #include "command_registry.hpp"
 #include "interrupt.hpp"
-#include "jl2p/model/trainer.hpp"
+#include "jl2p/training/trainer.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"

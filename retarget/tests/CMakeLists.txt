@@ -3,6 +3,7 @@ jl2p_add_test(jl2p_retarget_tests
     amplitude_fit_test.cpp
     example_robots_test.cpp
     fidelity_test.cpp
+    fuzz_regression_test.cpp
     ik_test.cpp
     lafan_export_test.cpp
     mocap_input_test.cpp
@@ -10,7 +11,7 @@ jl2p_add_test(jl2p_retarget_tests
     start_pose_test.cpp
     time_scaling_test.cpp
     urdf_export_test.cpp
-  DEPS jl2p_retarget nlohmann_json::nlohmann_json Ceres::ceres
+  DEPS jl2p_retarget jl2p_fuzz_readers nlohmann_json::nlohmann_json Ceres::ceres
        jl2p_core)  # the fidelity test retargets the shipped model's motions (tests only)
 # run/include for jl2p/run/defaults.hpp alone (header-only): the fidelity test runs the default
 # model, whichever it is.

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "jl2p/data/procedural.hpp"
+#include "jl2p/corpus/procedural.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/motion/features.hpp"
 #include "jl2p/text/tokenizer.hpp"

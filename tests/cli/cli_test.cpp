@@ -141,7 +141,7 @@ TEST(Cli, ImpossibleValuesInFilesAndPathsAreOneErrorNamingTheCulprit) {
     std::ofstream(dir / name, std::ios::binary) << text;
   };
   const std::string source = JL2P_SOURCE_DIR;
-  std::string bvh = read_file(source + "/jl2p_core/fuzz/corpus/bvh/walk3.bvh");
+  std::string bvh = read_file(source + "/fuzz/corpus/bvh/walk3.bvh");
   bvh.replace(bvh.find("Frame Time: 0.08"), 16, "Frame Time: 1e-30");
   write("fast.bvh", bvh);
   std::string mapping = read_file(source + "/config/robots/upper_body_11dof_mapping.yaml");

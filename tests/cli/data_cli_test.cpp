@@ -5,8 +5,8 @@
 #include <fstream>
 #include <random>
 
+#include "jl2p/corpus/procedural.hpp"
 #include "jl2p/data/dataset.hpp"
-#include "jl2p/data/procedural.hpp"
 #include "jl2p/testing/cli.hpp"
 #include "jl2p/testing/shared_data.hpp"
 #include "jl2p/testing/temp_dir.hpp"

@@ -12,7 +12,7 @@
 #include <fstream>
 #include <random>
 
-#include "jl2p/data/procedural.hpp"
+#include "jl2p/corpus/procedural.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/robot_model.hpp"
 #include "jl2p/testing/cli.hpp"

@@ -12,7 +12,6 @@
 #include <sstream>
 
 #include "jl2p/testing/input_error.hpp"
-#include "jl2p/testing/mutations.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
@@ -276,28 +275,6 @@ TEST(TrajectoryFile, RefusesBadRequestsWithoutCreatingAFile) {
   EXPECT_THAT(testing::input_error_of([&] { read_trajectory_file(dir / "missing.yaml"); }),
               HasSubstr("unknown trajectory file type '.yaml' (expected .csv or .json)"));
   EXPECT_THROW(read_trajectory_file(dir / "missing.csv"), InputError);
-}
-
-// Mutants of the seed trajectories (jl2p_core/fuzz/corpus/trajectory_text/) are read or refused
-// with an InputError, never a crash or another exception.
-TEST(TrajectoryFiles, MutantsOfTheSeedsAreReadOrRefused) {
-  std::size_t mutants = 0;
-  for (const char* name : {"arm3.csv", "arm3.json"}) {
-    const std::string seed =
-        read_file(std::string(JL2P_FUZZ_DIR) + "/corpus/trajectory_text/" + name);
-    for (const std::string& mutant : testing::mutations_of(seed, 500, mutants)) {
-      ++mutants;
-      try {
-        (void)parse_trajectory_csv(mutant, name);
-      } catch (const InputError&) {
-      }
-      try {
-        (void)parse_trajectory_json(mutant, name);
-      } catch (const InputError&) {
-      }
-    }
-  }
-  EXPECT_EQ(mutants, 1000u);
 }
 
 }  // namespace

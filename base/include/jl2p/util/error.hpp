@@ -50,7 +50,7 @@ class Interrupted : public Error {
   explicit Interrupted(const std::string& message) : Error(ExitCode::kInterrupted, message) {}
 };
 
-// An error every process of a data-parallel training run (jl2p/model/data_parallel.hpp) met at
+// An error every process of a data-parallel training run (jl2p/training/data_parallel.hpp) met at
 // the same point: the process that reports it (rank 0) prints the one line, the others end with
 // the same exit code and print nothing.
 class GroupError : public Error {

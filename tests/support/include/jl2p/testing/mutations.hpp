@@ -1,5 +1,5 @@
 // Mutated copies of a valid input, for the property tests of every file reader: what libFuzzer
-// does at length (jl2p_core/fuzz/), done here a bounded number of times in the ordinary test
+// does at length (fuzz/), done here a bounded number of times in the ordinary test
 // suite, so that every build (and the sanitizer build in CI) runs it.
 #pragma once
 

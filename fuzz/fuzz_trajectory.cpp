@@ -1,0 +1,11 @@
+// libFuzzer target: every reader of untrusted bytes in jl2p_trajectory
+// (fuzz/include/jl2p/fuzz/trajectory_readers.hpp). Built with -DJL2P_FUZZ=ON (fuzz/CMakeLists.txt).
+#include "jl2p/fuzz/target.hpp"
+#include "jl2p/fuzz/trajectory_readers.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  jl2p::fuzz::visit_trajectory_readers(
+      jl2p::fuzz::input_text(data, size), "fuzz_trajectory",
+      [](auto&& parse) { jl2p::fuzz::returned_or_refused(parse); });
+  return 0;
+}

@@ -1,0 +1,98 @@
+// The procedural motion-language corpus: random meanings (what KIT-ML's texts talk about
+// most), a sentence in KIT-ML's style for each with many paraphrases, and a motion animated
+// from it on a random subject.
+//
+// Every sample is a pure function of (seed, index), so samples can be made in parallel and
+// any one of them remade alone.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+#include <string_view>
+
+#include "jl2p/corpus/procedural.hpp"
+#include "jl2p/data/held_out.hpp"
+#include "jl2p/data/meaning.hpp"
+
+namespace jl2p {
+
+// The share of samples whose meaning has two clauses, unless asked otherwise.
+inline constexpr double kTwoClauseShare = 0.15;
+
+// A meaning with every attribute the animation needs chosen (direction, speed, count, side,
+// angle, rotation), one clause or (with probability two_clause_share) two.
+Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share = kTwoClauseShare);
+// A meaning of what robot operators ask: one to three clauses (60/28/12%), stepping and jogging
+// in place, counts from one, and for the actions that take one a duration in a quarter of the
+// clauses (half of the standing ones), with no count then: as many steps or waves as fit.
+Meaning sample_command_meaning(std::mt19937_64& rng);
+
+// Which meanings a corpus holds:
+//   kClassic   sample_full_meaning (every corpus made before this option)
+//   kCommands  sample_command_meaning
+enum class MeaningSet { kClassic, kCommands };
+// "classic" and "commands", for command-line options.
+const std::map<std::string, MeaningSet>& meaning_set_names();
+
+struct Description {
+  std::string sentence;
+  Meaning stated;  // the attributes the sentence states; the rest are kNone / 0
+};
+
+// How the corpus words its sentences.
+//   kProcedural  the corpus's own templates (the default, and what every corpus made before
+//                this option has).
+//   kKit         also the wordings of KIT-ML's training-split annotations, learned from their
+//                style (no sentence copied): "performs a kick", "makes a left turn", "for 4
+//                steps", "a few steps", "counter clockwise", "after walking forward, ...",
+//                "... before turning left"; their surface: lower-case starts, no full stop, a
+//                typo in about one sentence in 25 (never in a word that states an attribute).
+//   kCommand     commands as robot operators give them: the imperative ("wave your right
+//                hand", "take three steps back"), polite forms ("please ...", "could you
+//                ..."), durations ("for 2.5 s", "keep walking for ten seconds"), counts in
+//                words and digits, and "then", "after that", "followed by", "first ...
+//                then", "before you ...", "after ...ing" between up to three clauses.
+//   kMixed       each sentence in one of the above (command half of the time).
+enum class Phrasing { kProcedural, kKit, kCommand, kMixed };
+// "procedural", "kit", "command" and "mixed", for command-line options.
+const std::map<std::string, Phrasing>& phrasing_names();
+
+// A sentence for `full`; it may leave attributes unsaid (never the action).
+Description describe_meaning(const Meaning& full, std::mt19937_64& rng,
+                             Phrasing phrasing = Phrasing::kProcedural);
+
+struct SynthSample {
+  std::string id;        // "s000042"
+  Meaning full;          // what the motion does
+  Description text;      // what the sentence says (the sample's labels)
+  double height_mm = 0;  // the subject
+  ProceduralMotion motion;
+};
+
+// What a procedural corpus is made of. The defaults make the sentences and motions of the
+// corpora made before each option existed.
+struct SynthOptions {
+  Variation variation = Variation::kVaried;  // what no sentence states (procedural.hpp)
+  Phrasing phrasing = Phrasing::kProcedural;
+  MeaningSet meanings = MeaningSet::kClassic;
+  double two_clause_share = kTwoClauseShare;  // in [0, 1] (kClassic meanings)
+  // A corpus for a model that must know everything (the shipped one): the held-out
+  // combinations go to train/val/test like any sample, and there is no test_compositional.
+  bool all_combinations = false;
+};
+
+// The same (seed, index) gives the same meaning, sentence and subject in either variation, and
+// the same meaning, subject and motion in either phrasing (a kit sentence is drawn from a
+// stream of its own). Another two_clause_share gives other samples.
+SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps,
+                         const SynthOptions& options = {});
+
+// What the sample's motion does: its full meaning with the counts made and the durations
+// measured (clause_duration_s) on each clause's frames, and those frames.
+Performance performance_of(const SynthSample& sample);
+
+}  // namespace jl2p

@@ -1,0 +1,453 @@
+// Phrasing::kCommand: sentences as robot operators give commands. Each clause comes from the
+// operator idioms below (about half), or from the KIT-ML-style and procedural templates put in
+// the imperative; the sentence may be polite, and its clauses are put in order with "then",
+// "after that", "followed by", "first ... then", "before you ...", "after ...ing".
+// Every phrase records in its clause what its words state.
+#include <string>
+#include <vector>
+
+#include "jl2p/corpus/synth.hpp"
+#include "phrasing.hpp"
+
+namespace jl2p {
+namespace {
+
+using namespace phrasing;
+using Words = std::vector<std::string>;
+
+constexpr double kIdiomShare = 0.5;  // clauses worded by the idioms here
+
+std::string side_word(Side side) {
+  return side == Side::kLeft ? "left" : "right";
+}
+std::string your_or_the(Rng& rng) {
+  return pick(rng, Words{"your", "your", "the"});
+}
+
+std::string speed_words(Speed speed, Action action, Rng& rng) {
+  switch (speed) {
+    case Speed::kSlow:
+      return pick(rng, Words{"slowly", "slowly", "at a slow pace", "nice and slow", "very slowly"});
+    case Speed::kFast:
+      return action == Action::kWalk
+                 ? pick(rng, Words{"quickly", "fast", "briskly", "at a fast pace"})
+                 : pick(rng, Words{"quickly", "fast", "as fast as you can", "at full speed"});
+    case Speed::kNormal:
+      return pick(rng, Words{"at a normal pace", "at a normal speed", "at your usual pace"});
+    default: return "";
+  }
+}
+
+std::string direction_words(Direction direction, Rng& rng) {
+  switch (direction) {
+    case Direction::kForward: return pick(rng, Words{"forward", "forward", "forwards", "ahead"});
+    case Direction::kBackward: return pick(rng, Words{"back", "backward", "backwards"});
+    case Direction::kLeft:
+    case Direction::kRight: {
+      const std::string side = direction == Direction::kLeft ? "left" : "right";
+      return pick(rng, Words{"to the " + side, "to your " + side, "to the " + side + " side"});
+    }
+    case Direction::kInPlace: return pick(rng, Words{"in place", "on the spot"});
+    default: return "";
+  }
+}
+
+// "keep walking forward for ten seconds": the -ing form of a clause with a stated duration.
+std::string keep_going(const std::string& ing, const Clause& full, Clause& stated, Rng& rng) {
+  stated.duration_s = full.duration_s;
+  return join({pick(rng, Words{"keep", "keep on", "continue"}), ing, "for",
+               seconds_phrase(full.duration_s, rng)});
+}
+
+Phrase locomotion(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = full.action;
+  const bool walk = full.action == Action::kWalk;
+  const bool in_place = full.direction == Direction::kInPlace;
+  const std::string verb = walk ? (in_place ? pick(rng, Words{"walk", "step", "march"})
+                                            : pick(rng, Words{"walk", "walk", "go", "move"}))
+                           : full.action == Action::kJog ? "jog"
+                                                         : "run";
+  const std::string ing = walk ? "walking" : full.action == Action::kJog ? "jogging" : "running";
+  std::string direction;
+  if (full.direction != Direction::kForward || chance(rng, 0.75)) {
+    stated.direction = full.direction;
+    direction = direction_words(full.direction, rng);
+  }
+  std::string speed;
+  if (full.speed != Speed::kNormal ? chance(rng, 0.8) : chance(rng, 0.1)) {
+    stated.speed = full.speed;
+    speed = speed_words(full.speed, full.action, rng);
+  }
+  if (full.count > 0 && chance(rng, 0.55)) {
+    stated.count = full.count;
+    const std::string n = number_word(full.count, rng);
+    const std::string steps = full.count == 1 ? "step" : "steps";
+    if (in_place)
+      return {join({pick(rng, Words{"step", "march", verb}), direction,
+                    times_phrase(full.count, rng), speed}),
+              stated};
+    if (walk && full.direction == Direction::kBackward && chance(rng, 0.3))
+      return {join({"back up", n, steps, speed}), stated};
+    switch (uniform_int(rng, 0, 2)) {
+      case 0:
+        if (walk) return {join({"take", n, steps, direction, speed}), stated};
+        return {join({verb, n, steps, direction, speed}), stated};
+      case 1: return {join({verb, direction, n, steps, speed}), stated};
+      default: return {join({verb, n, steps, direction, speed}), stated};
+    }
+  }
+  if (full.duration_s > 0 && chance(rng, 0.35))
+    return {keep_going(join({ing, direction, speed}), full, stated, rng), stated};
+  std::string phrase;
+  if (walk && in_place && chance(rng, 0.5)) {
+    phrase = join({pick(rng, Words{"march", "step"}), direction, speed});
+  } else if (walk && full.direction == Direction::kBackward && chance(rng, 0.35)) {
+    phrase = join({pick(rng, Words{"back up", "step back", "go back", "move back"}), speed});
+    stated.direction = Direction::kBackward;
+  } else if (walk && stated.direction != Direction::kNone && !in_place &&
+             full.direction != Direction::kForward && chance(rng, 0.25)) {
+    phrase = join({full.direction == Direction::kBackward ? "step" : "sidestep", direction, speed});
+  } else if (!walk && stated.direction == Direction::kNone && chance(rng, 0.4)) {
+    phrase = join({pick(rng, Words{"start " + ing, "go " + ing, "do some " + ing}), speed});
+  } else if (full.action == Action::kRun && full.speed == Speed::kFast && chance(rng, 0.3)) {
+    stated.speed = Speed::kFast;
+    phrase = join({"sprint", direction});
+  } else if (!speed.empty() && speed.ends_with("ly") && chance(rng, 0.3)) {
+    phrase = join({verb, speed, direction});
+  } else {
+    phrase = join({verb, direction, speed});
+  }
+  Phrase result{phrase, stated};
+  add_duration(result, full, rng);
+  return result;
+}
+
+Phrase turn(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kTurn;
+  const std::string side = full.direction == Direction::kLeft ? "left" : "right";
+  if (full.angle_deg == 180 && chance(rng, 0.45)) {
+    stated.angle_deg = 180;
+    if (chance(rng, 0.3)) {
+      stated.direction = full.direction;
+      return {pick(rng, Words{"turn around to the " + side, "turn around to your " + side,
+                              "do a half turn to the " + side}),
+              stated};
+    }
+    return {pick(rng, Words{"turn around", "turn all the way around", "do a half turn",
+                            "turn 180 degrees", "spin around", "turn back"}),
+            stated};
+  }
+  stated.direction = full.direction;
+  const bool say_angle = chance(rng, 0.5);
+  if (say_angle) stated.angle_deg = full.angle_deg;
+  const std::string angle =
+      !say_angle ? ""
+      : full.angle_deg == 90
+          ? pick(rng, Words{"90 degrees", "ninety degrees", "by 90 degrees"})
+          : pick(rng, Words{"180 degrees", "one hundred and eighty degrees", "by 180 degrees"});
+  if (say_angle && full.angle_deg == 90 && chance(rng, 0.3))
+    return {pick(rng, Words{"make a quarter turn to the " + side,
+                            "do a quarter turn to the " + side, "turn a quarter to your " + side}),
+            stated};
+  const std::string where = pick(rng, Words{side, side, "to the " + side, "to your " + side});
+  const std::string verb = pick(rng, Words{"turn", "turn", "turn", "rotate"});
+  return {chance(rng, 0.5) ? join({verb, angle, where}) : join({verb, where, angle}), stated};
+}
+
+Phrase circle(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kCircle;
+  stated.rotation = full.rotation;
+  const std::string way = full.rotation == Rotation::kClockwise
+                              ? pick(rng, Words{"clockwise", "to the right", "to your right"})
+                              : pick(rng, Words{"counterclockwise", "anticlockwise",
+                                                "counter clockwise", "to the left"});
+  std::string part;
+  if (full.angle_deg != 360 || chance(rng, 0.5)) {
+    stated.angle_deg = full.angle_deg;
+    part = full.angle_deg == 90    ? "a quarter circle"
+           : full.angle_deg == 180 ? pick(rng, Words{"a half circle", "a semicircle"})
+                                   : pick(rng, Words{"a full circle", "a complete circle"});
+    return {join({pick(rng, Words{"walk", "make", "do"}), part, way}), stated};
+  }
+  return {join({pick(rng, Words{"walk in a circle", "go around in a circle",
+                                "walk around in a circle", "walk in a circle once"}),
+                way}),
+          stated};
+}
+
+Phrase jump(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kJump;
+  std::string where;
+  if (full.direction == Direction::kForward) {
+    stated.direction = Direction::kForward;
+    where = pick(rng, Words{"forward", "forwards", "ahead"});
+  } else if (chance(rng, 0.6)) {
+    stated.direction = Direction::kInPlace;
+    where = pick(rng, Words{"in place", "on the spot", "up and down", "straight up"});
+  }
+  if (chance(rng, 0.6)) {
+    stated.count = full.count;
+    if (chance(rng, 0.3))
+      return {join({pick(rng, Words{"do", "make"}), number_word(full.count, rng),
+                    full.count == 1 ? "jump" : "jumps", where}),
+              stated};
+    return {join({"jump", where, times_phrase(full.count, rng)}), stated};
+  }
+  return {join({pick(rng, Words{"jump", "jump", "leap"}), where}), stated};
+}
+
+Phrase hop(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kHop;
+  std::string leg = "on one " + pick(rng, Words{"leg", "foot"});
+  if (chance(rng, 0.85)) {
+    stated.side = full.side;
+    leg = "on " + your_or_the(rng) + " " + side_word(full.side) + " " +
+          pick(rng, Words{"leg", "foot"});
+  }
+  if (chance(rng, 0.5)) {
+    stated.count = full.count;
+    if (chance(rng, 0.5)) return {join({"hop", times_phrase(full.count, rng), leg}), stated};
+    return {join({"hop", leg, times_phrase(full.count, rng)}), stated};
+  }
+  return {join({"hop", leg}), stated};
+}
+
+Phrase wave(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kWave;
+  std::string hand;
+  if (chance(rng, 0.8)) {
+    stated.side = full.side;
+    if (full.side == Side::kBoth) {
+      hand = pick(rng, Words{"both hands", "with both hands", "with both arms", "both arms"});
+    } else {
+      const std::string s = side_word(full.side);
+      hand = pick(rng, Words{"your " + s + " hand", "with your " + s + " hand",
+                             "with your " + s + " arm", "the " + s + " hand"});
+    }
+  } else {
+    hand = pick(rng, Words{"", "your hand", "hello", "goodbye", "at me", "to me"});
+  }
+  std::string count;
+  if (full.count > 0 && chance(rng, 0.4)) {
+    stated.count = full.count;
+    count = times_phrase(full.count, rng);
+  }
+  if (chance(rng, 0.2)) {
+    Phrase phrase{join({"give", count.empty() ? "a wave" : number_word(full.count, rng) + " waves",
+                        hand.starts_with("with") || hand.empty() ? hand : ""}),
+                  stated};
+    if (!hand.starts_with("with")) phrase.second.side = Side::kNone;
+    add_duration(phrase, full, rng);
+    return phrase;
+  }
+  if (full.duration_s > 0 && count.empty() && chance(rng, 0.3))
+    return {keep_going(join({"waving", hand}), full, stated, rng), stated};
+  Phrase phrase{chance(rng, 0.5) ? join({"wave", hand, count}) : join({"wave", count, hand}),
+                stated};
+  add_duration(phrase, full, rng);
+  return phrase;
+}
+
+Phrase raise_arms(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kRaiseArms;
+  stated.side = full.side;
+  std::string phrase;
+  if (full.side == Side::kBoth) {
+    phrase = pick(rng, Words{"raise your arms", "raise both arms", "raise both hands",
+                             "lift both arms", "put your hands up", "put both hands up", "hands up",
+                             "arms up", "raise your arms above your head",
+                             "lift your hands over your head", "put your arms up in the air"});
+  } else {
+    const std::string s = side_word(full.side);
+    const std::string limb = pick(rng, Words{"arm", "hand"});
+    phrase = pick(
+        rng, Words{"raise your " + s + " " + limb, "lift your " + s + " " + limb,
+                   "put your " + s + " hand up", "raise the " + s + " arm",
+                   "raise your " + s + " arm above your head", "lift your " + s + " hand up high"});
+  }
+  Phrase result{phrase, stated};
+  if (full.duration_s > 0 && chance(rng, 0.4)) {
+    result.first += " and hold " + std::string(full.side == Side::kBoth ? "them" : "it") +
+                    " there for " + seconds_phrase(full.duration_s, rng);
+    result.second.duration_s = full.duration_s;
+    return result;
+  }
+  add_duration(result, full, rng);
+  return result;
+}
+
+Phrase kick(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kKick;
+  std::string limb;
+  if (chance(rng, 0.85)) {
+    stated.side = full.side;
+    limb = "with " + your_or_the(rng) + " " + side_word(full.side) + " " +
+           pick(rng, Words{"foot", "leg"});
+  }
+  if (!limb.empty() && chance(rng, 0.2))
+    return {"kick your " + side_word(full.side) + " leg forward", stated};
+  return {
+      join({pick(rng, Words{"kick", "kick", "do a kick", "give a kick", "kick forward"}), limb}),
+      stated};
+}
+
+// Squat, kneel, bow and stand: fixed phrases, a held duration when there is one.
+Phrase posture(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = full.action;
+  Words phrases;
+  Words timed;  // phrases a duration follows ("for five seconds")
+  switch (full.action) {
+    case Action::kSquat:
+      phrases = {"squat",          "squat down",  "do a squat",
+                 "crouch",         "crouch down", "get down into a squat",
+                 "go into a squat"};
+      timed = {"squat", "stay in a squat", "hold a squat", "crouch down"};
+      break;
+    case Action::kKneel:
+      phrases = {"kneel",
+                 "kneel down",
+                 "get down on one knee",
+                 "go down on one knee",
+                 "kneel on the floor",
+                 "take a knee"};
+      timed = {"kneel", "kneel down", "stay on one knee"};
+      break;
+    case Action::kBow:
+      phrases = {"bow",      "take a bow", "make a bow", "bow down",
+                 "do a bow", "give a bow", "bow forward"};
+      timed = {"bow", "hold a bow", "bow down"};
+      break;
+    default:
+      phrases = {"stand still",
+                 "stand where you are",
+                 "stay still",
+                 "stay where you are",
+                 "stay put",
+                 "don't move",
+                 "do not move",
+                 "hold still",
+                 "hold your position",
+                 "wait",
+                 "pause",
+                 "stop",
+                 "freeze",
+                 "remain standing",
+                 "stand and wait"};
+      timed = {"wait",       "stand still",        "pause",           "hold still",
+               "stay still", "stay where you are", "remain standing", "do nothing"};
+      break;
+  }
+  if (full.duration_s > 0 && chance(rng, 0.96)) {
+    stated.duration_s = full.duration_s;
+    return {join({pick(rng, timed), "for", seconds_phrase(full.duration_s, rng)}), stated};
+  }
+  return {pick(rng, phrases), stated};
+}
+
+Phrase idiom(const Clause& full, Rng& rng) {
+  switch (full.action) {
+    case Action::kWalk:
+    case Action::kJog:
+    case Action::kRun: return locomotion(full, rng);
+    case Action::kTurn: return turn(full, rng);
+    case Action::kCircle: return circle(full, rng);
+    case Action::kJump: return jump(full, rng);
+    case Action::kHop: return hop(full, rng);
+    case Action::kWave: return wave(full, rng);
+    case Action::kRaiseArms: return raise_arms(full, rng);
+    case Action::kKick: return kick(full, rng);
+    default: return posture(full, rng);
+  }
+}
+
+// One clause as a command, in `form` (the imperative, or -ing after "followed by").
+Phrase command_clause(const Clause& full, Form form, Rng& rng) {
+  if (form == Form::kImperative && chance(rng, kIdiomShare)) return idiom(full, rng);
+  return kit_clause_phrase(full, form, "your", rng);
+}
+
+// "please walk forward", "could you walk forward", ...
+std::string politely(const std::string& command, Rng& rng) {
+  switch (std::discrete_distribution<int>({55, 12, 5, 8, 6, 3, 3, 3, 3, 2})(rng)) {
+    case 0: return command;
+    case 1: return "please " + command;
+    case 2: return command + ", please";
+    case 3: return pick(rng, Words{"could you ", "can you ", "would you "}) + command;
+    case 4: return "now " + command;
+    case 5: return "I want you to " + command;
+    case 6: return "I would like you to " + command;
+    case 7: return "go ahead and " + command;
+    case 8: return pick(rng, Words{"okay, ", "ok, ", "robot, "}) + command;
+    default: return "please could you " + command;
+  }
+}
+
+std::string two_in_order(const Clause& first_full, const Clause& second_full,
+                         Description& description, Rng& rng) {
+  const int order = std::discrete_distribution<int>({22, 14, 10, 8, 8, 7, 7, 6, 6, 6, 6})(rng);
+  // Which clause is worded in -ing ("followed by waving", "before turning", "after waving").
+  const Form first_form = order == 9 ? Form::kIng : Form::kImperative;
+  const Form second_form = order == 6 || order == 7 ? Form::kIng : Form::kImperative;
+  const auto [a, a_stated] = command_clause(first_full, first_form, rng);
+  const auto [b, b_stated] = command_clause(second_full, second_form, rng);
+  description.stated.clauses = {a_stated, b_stated};
+  switch (order) {
+    case 0: return politely(a, rng) + pick(rng, Words{", then ", " then ", ", and then "}) + b;
+    case 1: return politely(a, rng) + " and then " + b;
+    case 2: return politely(a, rng) + " and " + b;
+    case 3:
+      return politely(a, rng) + pick(rng, Words{", after that ", ". After that, ", ". Then "}) + b;
+    case 4:
+      return pick(rng, Words{"first ", "first, "}) + a + pick(rng, Words{", then ", " and then "}) +
+             b;
+    case 5: return "before you " + b + ", " + a;
+    case 6: return politely(a, rng) + pick(rng, Words{", followed by ", " followed by "}) + b;
+    case 7: return politely(a, rng) + " before " + b;
+    case 8: return "after you " + a + ", " + b;
+    case 9: return "after " + a + ", " + b;
+    default: return politely(a, rng) + pick(rng, Words{", next ", ". Next, ", ", and next "}) + b;
+  }
+}
+
+}  // namespace
+
+Description describe_meaning_as_command(const Meaning& full, Rng& rng) {
+  Description description;
+  std::string sentence;
+  if (full.clauses.size() == 1) {
+    const auto [phrase, stated] = command_clause(full.clauses[0], Form::kImperative, rng);
+    description.stated.clauses = {stated};
+    sentence = politely(phrase, rng);
+  } else if (full.clauses.size() == 2) {
+    sentence = two_in_order(full.clauses[0], full.clauses[1], description, rng);
+  } else {
+    std::vector<std::string> phrases;
+    for (const Clause& clause : full.clauses) {
+      const auto [phrase, stated] = command_clause(clause, Form::kImperative, rng);
+      phrases.push_back(phrase);
+      description.stated.clauses.push_back(stated);
+    }
+    sentence = politely(three_in_order(phrases[0], phrases[1], phrases[2], rng), rng);
+  }
+  if (chance(rng, 0.6)) sentence = capitalised(sentence);
+  const int ending = std::discrete_distribution<int>({50, 40, 10})(rng);
+  if (ending == 0) sentence += ".";
+  if (ending == 2) sentence += "!";
+  if (sentence.starts_with("could you ") || sentence.starts_with("Could you ") ||
+      sentence.starts_with("can you ") || sentence.starts_with("Can you ")) {
+    if (ending == 0) sentence.back() = '?';
+  }
+  description.sentence = sentence;
+  return description;
+}
+
+}  // namespace jl2p

@@ -1,0 +1,520 @@
+// The KIT-ML-style wording of the corpus's meanings (Phrasing::kKit in jl2p/corpus/synth.hpp).
+//
+// The templates follow how the annotators of KIT-ML's training split describe these motions:
+// light verbs with a noun ("performs a kick", "makes a left turn", "does two squats"), counts
+// as "for 4 steps" or "with 4 steps", vague counts ("a few steps"), "counter clockwise" in two
+// words, "180degree", "with medium speed", order words ("before turning", "after walking
+// forward, ..."), subjects such as "Somebody", "Subject" or "The human", fragments without
+// "is" ("A person jogging forward"), and the surface of typed text: lower-case starts,
+// missing full stops, typos. No sentence of the dataset is copied.
+//
+// Every template is written in the third person and turned into the -ing form word by word
+// (in_form), so the two forms always state the same attributes.
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "jl2p/corpus/synth.hpp"
+#include "phrasing.hpp"
+
+namespace jl2p {
+namespace {
+
+using namespace phrasing;
+using Words = std::vector<std::string>;
+
+constexpr double kKitClauseShare = 0.6;  // clauses worded here; the rest use the procedural ones
+constexpr double kLowerCaseStart = 0.3;  // "a person walks forward."
+constexpr double kNoFullStop = 0.3;      // "A person walks forward"
+constexpr double kTypo = 0.04;           // one mistyped word
+
+std::string side_word(Side side) {
+  return side == Side::kLeft ? "left" : "right";
+}
+
+// "the left foot", "his left leg".
+std::string limb(Side side, const std::string& his, const Words& limbs, Rng& rng) {
+  return pick(rng, Words{"the", his}) + " " + side_word(side) + " " + pick(rng, limbs);
+}
+
+std::string speed_phrase(Speed speed, Rng& rng) {
+  switch (speed) {
+    case Speed::kSlow:
+      return pick(
+          rng, Words{"slowly", "quite slow", "very slowly", "with slow speed", "at a slow speed"});
+    case Speed::kFast:
+      return pick(rng, Words{"quickly", "quite fast", "fast", "with high speed", "at a high speed",
+                             "hastily"});
+    case Speed::kNormal:
+      return pick(rng, Words{"with medium speed", "at medium speed", "at a normal speed",
+                             "in a normal pace"});
+    default: return "";
+  }
+}
+
+std::string direction_phrase(Direction direction, const std::string& his, Rng& rng) {
+  switch (direction) {
+    case Direction::kForward:
+      return pick(rng, Words{"forward", "forwards", "straight forward", "in forward direction"});
+    case Direction::kBackward:
+      return pick(rng, Words{"backwards", "backward", "in backward direction"});
+    case Direction::kLeft:
+    case Direction::kRight: {
+      const std::string side = direction == Direction::kLeft ? "left" : "right";
+      return pick(rng, Words{"to the " + side, "to the " + side + " side", side + "wards",
+                             "sideways to the " + side, "to " + his + " " + side});
+    }
+    case Direction::kInPlace:
+      return pick(rng, Words{"in place", "on the spot", "on the same spot"});
+    default: return "";
+  }
+}
+
+Phrase locomotion(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = full.action;
+  // Phrases that state the action only ("performs a running motion").
+  if (full.direction == Direction::kForward && chance(rng, 0.15)) {
+    static const std::map<Action, Words> kActionOnly = {
+        {Action::kWalk, {"walks a few meters", "walks a short distance"}},
+        {Action::kJog,
+         {"jogs a short distance", "jogs for some meters", "performs a jogging motion"}},
+        {Action::kRun,
+         {"performs a running motion", "makes a short run", "runs a short distance"}}};
+    return {pick(rng, kActionOnly.at(full.action)), stated};
+  }
+  const bool sideways = full.direction == Direction::kLeft || full.direction == Direction::kRight;
+  std::string verb = full.action == Action::kJog   ? "jogs"
+                     : full.action == Action::kRun ? "runs"
+                     : full.direction == Direction::kInPlace
+                         ? pick(rng, Words{"walks", "steps"})
+                         : pick(rng, Words{"walks", "walks", "goes", "moves"});
+  if (full.action == Action::kWalk && sideways && chance(rng, 0.3)) verb = "steps sideways";
+  std::string direction;
+  if (full.direction != Direction::kForward || chance(rng, 0.8)) {
+    stated.direction = full.direction;
+    direction = direction_phrase(full.direction, his, rng);
+    if (verb == "steps sideways")
+      direction =
+          "to the " + side_word(full.direction == Direction::kLeft ? Side::kLeft : Side::kRight);
+  }
+  std::string speed;
+  if (full.speed != Speed::kNormal ? chance(rng, 0.85) : chance(rng, 0.2)) {
+    stated.speed = full.speed;
+    speed = speed_phrase(full.speed, rng);
+  }
+  const bool counts = verb != "steps sideways";         // not "steps sideways 4 steps"
+  if (counts && chance(rng, 0.45) && full.count > 0) {  // 0: a duration says how long
+    stated.count = full.count;
+    const std::string n = number_word(full.count, rng);
+    switch (uniform_int(rng, 0, 3)) {
+      case 0: return {join({verb, direction, "for " + n + " steps", speed}), stated};
+      case 1: return {join({verb, n + " steps", direction, speed}), stated};
+      case 2: return {join({verb, direction, "with " + n + " steps", speed}), stated};
+      default:
+        if (full.action == Action::kWalk)
+          return {join({pick(rng, Words{"makes", "takes"}), n, "steps", direction, speed}), stated};
+        return {join({verb, direction, "for " + n + " steps", speed}), stated};
+    }
+  }
+  if (counts && chance(rng, 0.3)) {
+    return {join({verb, pick(rng, Words{"a few steps", "some steps", "several steps"}), direction,
+                  speed}),
+            stated};
+  }
+  if (!speed.empty() && speed.ends_with("ly") && speed.find(' ') == std::string::npos &&
+      chance(rng, 0.25))
+    return {join({speed, verb, direction}), stated};
+  return {join({verb, direction, speed}), stated};
+}
+
+Phrase turn(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kTurn;
+  const std::string side = full.direction == Direction::kLeft ? "left" : "right";
+  if (full.angle_deg == 180 && chance(rng, 0.35)) {
+    stated.angle_deg = 180;
+    if (chance(rng, 0.5)) {
+      stated.direction = full.direction;
+      return {pick(rng, Words{"turns around to the " + side,
+                              "turns around over " + his + " " + side + " shoulder",
+                              "turns around on the spot to the " + side}),
+              stated};
+    }
+    return {pick(rng, Words{"turns around", "turns around on the spot", "turns back"}), stated};
+  }
+  stated.direction = full.direction;
+  if (chance(rng, 0.3))
+    return {pick(rng, Words{"makes a " + side + " turn", "does a " + side + " turn",
+                            "performs a " + side + " turn"}),
+            stated};
+  if (chance(rng, 0.4))
+    return {"turns " + pick(rng, Words{side, "to the " + side, "to " + his + " " + side,
+                                       "on the spot to the " + side}),
+            stated};
+  stated.angle_deg = full.angle_deg;
+  const bool quarter = full.angle_deg == 90;
+  const std::string number = quarter ? pick(rng, Words{"90", "90", "ninety"})
+                                     : pick(rng, Words{"180", "180", "a hundred and eighty"});
+  if (chance(rng, 0.3)) {
+    const std::string degrees = number.starts_with("a ") ? "180" : number;  // not "a a hundred"
+    return {join({pick(rng, Words{"does", "makes", "performs"}), "a", degrees, "degree turn to the",
+                  side}),
+            stated};
+  }
+  const std::string angle =
+      chance(rng, 0.15) && number.find(' ') == std::string::npos && number[0] != 'n'
+          ? number + "degree"
+          : pick(rng, Words{"", "by "}) + number +
+                pick(rng, Words{" degrees", " degrees", " degree"});
+  return {
+      join({"turns", angle, pick(rng, Words{"to the " + side, "to " + his + " " + side, side})}),
+      stated};
+}
+
+Phrase circle(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kCircle;
+  const bool clockwise = full.rotation == Rotation::kClockwise;
+  std::string rotation;
+  if (chance(rng, 0.85)) {
+    stated.rotation = full.rotation;
+    rotation =
+        clockwise
+            ? pick(rng, Words{"clockwise", "clockwise", "clock wise", "in clockwise direction",
+                              "to the right"})
+            : pick(rng, Words{"counter clockwise", "counterclockwise", "anti-clockwise",
+                              "anticlockwise", "in counterclockwise direction", "to the left"});
+  }
+  std::string part;
+  if (full.angle_deg != 360 || chance(rng, 0.5)) {
+    stated.angle_deg = full.angle_deg;
+    part = full.angle_deg == 90 ? pick(rng, Words{"a quarter circle", "a quarter of a circle"})
+           : full.angle_deg == 180
+               ? pick(rng, Words{"a half circle", "half a circle", "a semicircle"})
+               : pick(rng, Words{"a full circle", "a whole circle", "a complete circle"});
+  }
+  const std::string verb = pick(rng, Words{"walks", "walks", "goes", "moves"});
+  // "walks in a clockwise circle", "walks a counter clockwise half circle"
+  // (only where the rotation can stand before the noun: not "a clockwise full circle")
+  const bool before_noun = part.empty() || part == "a quarter circle" || part == "a half circle" ||
+                           part == "a semicircle";
+  if (!rotation.empty() && rotation.find(' ') == std::string::npos && before_noun &&
+      chance(rng, 0.3)) {
+    const std::string article = rotation.starts_with("a") ? "an" : "a";  // "an anticlockwise"
+    const std::string noun = part.empty() ? "circle" : part.substr(2);   // "quarter circle"
+    return {join({verb, part.empty() ? "in" : "", article, rotation, noun}), stated};
+  }
+  if (part.empty()) part = pick(rng, Words{"in a circle", "around in a circle", "in a big circle"});
+  return {join({verb, part, rotation}), stated};
+}
+
+Phrase jump(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kJump;
+  std::string where;
+  if (full.direction == Direction::kForward) {
+    stated.direction = Direction::kForward;
+    where = pick(rng, Words{"forward", "forwards", "to the front", "forward with both feet"});
+  } else if (chance(rng, 0.7)) {
+    stated.direction = Direction::kInPlace;
+    where = pick(rng, Words{"in place", "on the spot", "up and down", "on the same spot"});
+  }
+  if (chance(rng, 0.5) && full.count > 0) {
+    stated.count = full.count;
+    if (full.count == 1)
+      return {join({pick(rng, Words{"makes a single jump", "does one jump",
+                                    "performs a single jump", "jumps once"}),
+                    where}),
+              stated};
+    if (chance(rng, 0.5))
+      return {join({pick(rng, Words{"makes", "does", "performs"}), number_word(full.count, rng),
+                    "jumps", where}),
+              stated};
+    return {join({"jumps", where, times_phrase(full.count, rng)}), stated};
+  }
+  if (full.count > 1 && chance(rng, 0.3)) return {join({"jumps", where, "a few times"}), stated};
+  return {join({"jumps", where}), stated};
+}
+
+Phrase hop(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kHop;
+  std::string leg;
+  if (chance(rng, 0.85)) {
+    stated.side = full.side;
+    leg = pick(rng, Words{"on", "on", "with"}) + " " + limb(full.side, his, {"leg", "foot"}, rng);
+  } else {
+    leg = pick(rng, Words{"on one leg", "on one foot", "on a single leg"});
+  }
+  if (chance(rng, 0.4) && full.count > 0) {
+    stated.count = full.count;
+    if (chance(rng, 0.4))
+      return {join({pick(rng, Words{"makes", "does", "performs"}), number_word(full.count, rng),
+                    "hops", leg}),
+              stated};
+    return chance(rng, 0.5) ? Phrase{join({"hops", times_phrase(full.count, rng), leg}), stated}
+                            : Phrase{join({"hops", leg, times_phrase(full.count, rng)}), stated};
+  }
+  return {join({pick(rng, Words{"hops", "hops", "does a few hops"}), leg}), stated};
+}
+
+Phrase wave(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kWave;
+  std::string hand;  // starts with "with"
+  if (chance(rng, 0.85)) {
+    stated.side = full.side;
+    hand =
+        full.side == Side::kBoth
+            ? pick(rng, Words{"with both hands", "with both arms", "with both hands symmetrically"})
+            : "with " + limb(full.side, his, {"hand", "hand", "arm"}, rng);
+  }
+  std::string times;
+  if (chance(rng, 0.25) && full.count > 0) {
+    stated.count = full.count;
+    times = times_phrase(full.count, rng);
+  }
+  if (hand.empty())
+    return {join({"waves", pick(rng, Words{"", "to someone", "to greet"}), times}), stated};
+  switch (uniform_int(rng, 0, 3)) {
+    case 0: return {join({"performs a waving motion", hand, times}), stated};
+    case 1: return {join({"stands and waves", hand, times}), stated};
+    case 2: return {join({"waves", times, hand}), stated};
+    default:
+      return {join({"waves", hand, times, pick(rng, Words{"", "to greet", "to someone"})}), stated};
+  }
+}
+
+Phrase raise_arms(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kRaiseArms;
+  stated.side = full.side;
+  if (full.side == Side::kBoth && chance(rng, 0.3)) {
+    return {pick(rng, Words{"stretches both arms up", "stretches " + his + " arms up to the sky",
+                            "puts both hands in the air"}),
+            stated};
+  }
+  const std::string limbs =
+      full.side == Side::kBoth
+          ? pick(rng, Words{"both arms", "both hands", his + " arms", "the arms"})
+          : limb(full.side, his, {"arm", "arm", "hand"}, rng);
+  const std::string verb = pick(rng, Words{"raises", "lifts", "lifts up", "puts up"});
+  const std::string where = verb.ends_with(" up")
+                                ? pick(rng, Words{"", "above the head", "over " + his + " head"})
+                                : pick(rng, Words{"", "", "up", "above the head", "up high"});
+  return {join({verb, limbs, where}), stated};
+}
+
+Phrase kick(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kKick;
+  if (chance(rng, 0.15))
+    return {pick(rng, Words{"performs a kick", "performs a high kick", "does a kick",
+                            "kicks the air", "kicks something in front"}),
+            stated};
+  stated.side = full.side;
+  if (chance(rng, 0.25))
+    return {pick(rng, Words{"performs a ", "does a ", "makes a "}) + side_word(full.side) + " kick",
+            stated};
+  const std::string foot = limb(full.side, his, {"foot", "leg"}, rng);
+  return {pick(rng, Words{"performs a kick with ", "does a kick with ", "makes a kick with ",
+                          "kicks with ", "kicks the air with "}) +
+              foot,
+          stated};
+}
+
+Phrase posture(const Clause& full, Rng& rng) {
+  static const std::map<Action, Words> kPhrases = {
+      {Action::kSquat,
+       {"performs a squat", "does a squat", "performs a single squat", "makes a squat", "crouches",
+        "goes down into a squat", "does a squat and stands up again",
+        "goes down into a squat and comes back up"}},
+      {Action::kKneel,
+       {"kneels down", "gets down on one knee", "kneels down on the floor", "goes down on one knee",
+        "kneels down and stands up again", "kneels down for a moment"}},
+      {Action::kBow,
+       {"bows slightly", "bows gently", "does a ninety degree bow", "makes a bow",
+        "bends forward in a bow", "bows down", "takes a bow", "performs a bow"}},
+      {Action::kStand,
+       {"stands still", "stands on the same spot", "stands around", "stands without moving",
+        "stands in a relaxed pose", "stands and does nothing"}}};
+  Clause stated;
+  stated.action = full.action;
+  return {pick(rng, kPhrases.at(full.action)), stated};
+}
+
+// One clause in KIT style, third person.
+Phrase kit_words(const Clause& full, const std::string& his, Rng& rng) {
+  switch (full.action) {
+    case Action::kWalk:
+    case Action::kJog:
+    case Action::kRun: return locomotion(full, his, rng);
+    case Action::kTurn: return turn(full, his, rng);
+    case Action::kCircle: return circle(full, rng);
+    case Action::kJump: return jump(full, rng);
+    case Action::kHop: return hop(full, his, rng);
+    case Action::kWave: return wave(full, his, rng);
+    case Action::kRaiseArms: return raise_arms(full, his, rng);
+    case Action::kKick: return kick(full, his, rng);
+    default: return posture(full, rng);
+  }
+}
+
+}  // namespace
+
+// Either style, in `form`, with the clause's duration.
+Phrase phrasing::kit_clause_phrase(const Clause& full, Form form, const std::string& his,
+                                   Rng& rng) {
+  Phrase phrase;
+  if (!chance(rng, kKitClauseShare)) {
+    phrase = procedural_clause_phrase(full, form, his, rng);
+  } else {
+    phrase = kit_words(full, his, rng);
+    phrase.first = in_form(phrase.first, form);
+  }
+  add_duration(phrase, full, rng);
+  return phrase;
+}
+
+namespace {
+
+// Words a typo may not touch: those that state an action or an attribute.
+bool protected_word(const std::string& word) {
+  // Only words of five letters or more can get a typo.
+  static const std::set<std::string> kWords = {
+      // actions
+      "walks", "walking", "strolls", "strolling", "moves", "moving", "going", "steps", "stepping",
+      "jogging", "trots", "trotting", "running", "sprints", "sprinting", "turns", "turning",
+      "rotates", "rotating", "circle", "semicircle", "jumps", "jumping", "leaps", "leaping",
+      "hopping", "waves", "waving", "raises", "raising", "lifts", "lifting", "stretches",
+      "stretching", "putting", "kicks", "kicking", "squat", "squats", "squatting", "crouches",
+      "crouching", "kneels", "kneeling", "bowing", "bends", "bending", "straightens",
+      "straightening", "stands", "standing", "still",
+      // directions, rotations, angles, speeds, sides, counts
+      "forward", "forwards", "backward", "backwards", "sideways", "leftwards", "rightwards",
+      "front", "place", "ahead", "straight", "reverse", "around", "clock", "clockwise",
+      "counterclockwise", "anticlockwise", "counter", "quarter", "whole", "complete", "degree",
+      "degrees", "ninety", "hundred", "eighty", "slowly", "quickly", "hastily", "briskly",
+      "rapidly", "leisurely", "medium", "normal", "moderate", "right", "hands", "three", "seven",
+      "eight", "twice", "times", "single",
+      // durations
+      "second", "seconds", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen",
+      "seventeen", "eighteen", "nineteen", "twenty"};
+  return kWords.count(word) > 0;
+}
+
+}  // namespace
+
+std::string phrasing::with_typo(const std::string& sentence, Rng& rng) {
+  std::vector<std::pair<std::size_t, std::size_t>> candidates;  // [begin, end) of a word
+  for (std::size_t i = 0; i < sentence.size();) {
+    std::size_t end = i;
+    while (end < sentence.size() && std::isalpha(static_cast<unsigned char>(sentence[end]))) ++end;
+    if (end - i >= 5) {
+      std::string word = sentence.substr(i, end - i);
+      for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (!protected_word(word)) candidates.emplace_back(i, end);
+    }
+    i = end == i ? i + 1 : end;
+  }
+  if (candidates.empty()) return sentence;
+  const auto [begin, end] = pick(rng, candidates);
+  // A position inside the word, never its first letter.
+  const std::size_t at =
+      begin + 1 + static_cast<std::size_t>(uniform_int(rng, 0, static_cast<int>(end - begin) - 3));
+  std::string typed = sentence;
+  switch (uniform_int(rng, 0, 2)) {
+    case 0: typed.insert(at, 1, typed[at]); break;  // "joggs"
+    case 1: typed.erase(at, 1); break;              // "quater"
+    default:  // "perofrms" (two equal letters: dropped instead, "helo")
+      if (typed[at] == typed[at + 1]) {
+        typed.erase(at, 1);
+      } else {
+        std::swap(typed[at], typed[at + 1]);
+      }
+      break;
+  }
+  return typed;
+}
+
+namespace {
+
+// The procedural subjects and those KIT-ML's annotators add.
+Subject pick_kit_subject(Rng& rng) {
+  static const std::vector<Subject> kSubjects = {
+      {"A person", "his"}, {"A person", "his"},    {"A person", "their"},      {"A person", "her"},
+      {"Someone", "his"},  {"Somebody", "his"},    {"A human", "its"},         {"The human", "its"},
+      {"Subject", "his"},  {"The subject", "his"}, {"The person", "his"},      {"A man", "his"},
+      {"A woman", "her"},  {"Person", "his"},      {"A human subject", "his"}, {"He", "his"},
+      {"She", "her"},      {"The man", "his"},     {"The woman", "her"},       {"A figure", "its"}};
+  return pick(rng, kSubjects);
+}
+
+}  // namespace
+
+Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
+  const Subject subject = pick_kit_subject(rng);
+  // "A person walks", "A person is walking", "A person walking", "Walking".
+  const int style = std::discrete_distribution<int>({65, 20, 8, 7})(rng);
+  const Form form = style == 0 ? Form::kThird : Form::kIng;
+  const std::string head = style == 3 ? "" : style == 1 ? subject.text + " is" : subject.text;
+  Description description;
+  std::string sentence;
+  if (full.clauses.size() == 1) {
+    const auto [phrase, stated] = kit_clause_phrase(full.clauses[0], form, subject.his, rng);
+    description.stated.clauses.push_back(stated);
+    sentence = join({head, phrase});
+  } else if (full.clauses.size() == 3) {
+    std::vector<std::string> phrases;
+    for (const Clause& clause : full.clauses) {
+      auto [phrase, stated] = kit_clause_phrase(clause, form, subject.his, rng);
+      phrases.push_back(phrase);
+      description.stated.clauses.push_back(stated);
+    }
+    sentence = join({head, three_in_order(phrases[0], phrases[1], phrases[2], rng)});
+  } else {
+    // How the two clauses are put in order; fragments only take the plain joins.
+    const int order = style >= 2 ? uniform_int(rng, 0, 2) : uniform_int(rng, 0, 7);
+    const Form first_form = order == 6 ? Form::kIng : form;
+    const Form second_form = order == 5 ? Form::kIng : order == 6 ? Form::kThird : form;
+    const auto [first, first_stated] =
+        kit_clause_phrase(full.clauses[0], first_form, subject.his, rng);
+    const auto [second, second_stated] =
+        kit_clause_phrase(full.clauses[1], second_form, subject.his, rng);
+    description.stated.clauses = {first_stated, second_stated};
+    std::string lowered = subject.text;
+    lowered[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lowered[0])));
+    switch (order) {
+      case 0: sentence = join({head, first, "and then", second}); break;
+      case 1: sentence = join({head, first + ",", "then", second}); break;
+      case 2: sentence = join({head, first, "then", second}); break;
+      case 3: sentence = join({head, "first", first, "and then", second}); break;
+      case 4:
+        sentence =
+            join({head, first, pick(rng, Words{"and afterwards", "and after that"}), second});
+        break;
+      case 5: sentence = join({head, first, "before", second}); break;
+      case 6: sentence = join({"after", first + ",", lowered, second}); break;
+      default:
+        sentence = join({head, first + ". " + pick(rng, Words{"Then", "After that", "Afterwards"}),
+                         subject_pronoun(subject), style == 1 ? "is" : "", second});
+        break;
+    }
+  }
+  if (chance(rng, kLowerCaseStart)) {
+    sentence[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(sentence[0])));
+  } else {
+    sentence = capitalised(sentence);
+  }
+  if (!chance(rng, kNoFullStop)) sentence += ".";
+  if (chance(rng, kTypo)) sentence = with_typo(sentence, rng);
+  description.sentence = sentence;
+  return description;
+}
+
+}  // namespace jl2p

@@ -1,0 +1,983 @@
+#include "jl2p/corpus/procedural.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace jl2p {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+
+double uniform(std::mt19937_64& rng, double low, double high) {
+  return std::uniform_real_distribution<double>(low, high)(rng);
+}
+int uniform_int(std::mt19937_64& rng, int low, int high) {
+  return std::uniform_int_distribution<int>(low, high)(rng);
+}
+bool coin(std::mt19937_64& rng) {
+  return std::bernoulli_distribution(0.5)(rng);
+}
+
+Mat3 rot_x(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
+}
+Mat3 rot_y(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
+}
+Mat3 rot_z(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+}
+
+// 0 -> 0, 1 -> 1 with zero velocity and acceleration at both ends (minimum jerk).
+double ease(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10 + u * (-15 + 6 * u));
+}
+// 0 at the ends, 1 in the middle, smooth.
+double bump(double u) {
+  return u <= 0 || u >= 1 ? 0.0 : std::sin(kPi * u);
+}
+// Ramps 0 -> 1 over [a, b], holds 1, ramps back over [c, d].
+double hold(double t, double a, double b, double c, double d) {
+  if (t <= a || t >= d) return 0;
+  if (t < b) return ease((t - a) / (b - a));
+  if (t <= c) return 1;
+  return 1 - ease((t - c) / (d - c));
+}
+
+// Heading (rad from +Z towards +X) of a horizontal direction.
+Vec3 forward_of(double heading) {
+  return {std::sin(heading), 0, std::cos(heading)};
+}
+// The body's left when facing `heading` (+X when facing +Z).
+Vec3 left_of(double heading) {
+  return {std::cos(heading), 0, -std::sin(heading)};
+}
+
+// ---- the pose and the skeleton builder ----
+
+struct ArmPose {
+  Vec3 upper = Vec3(0, -1, 0);  // unit directions in the chest frame (x left, y up, z forward)
+  Vec3 fore = Vec3(0, -1, 0);
+};
+
+// Sagittal/frontal arm: pitch forward, abduction outward, elbow flexion forward; side +1 left.
+ArmPose arm_from_angles(double pitch, double abduction, double flexion, double side) {
+  ArmPose arm;
+  arm.upper = rot_x(-pitch) * rot_z(side * abduction) * Vec3(0, -1, 0);
+  arm.fore = rot_x(-pitch - flexion) * rot_z(side * abduction) * Vec3(0, -1, 0);
+  return arm;
+}
+
+struct FootPose {
+  Vec3 ankle;        // world, mm
+  double yaw = 0;    // toe heading
+  double pitch = 0;  // rad, + = toes up
+};
+
+struct Pose {
+  Vec3 root = Vec3::Zero();
+  double heading = 0;
+  double pelvis_roll = 0;        // rad, + = left hip up
+  double lean = 0;               // forward bend at BP (rad)
+  double chest_bend = 0;         // further bend at BT (rad)
+  double neck_bend = 0;          // at BLN (rad)
+  std::array<FootPose, 2> feet;  // 0 left, 1 right
+  std::array<ArmPose, 2> arms;
+  std::array<Vec3, 2> knee_pole = {Vec3::Zero(), Vec3::Zero()};  // zero: the foot's forward
+};
+
+constexpr std::array<int, 2> kHip = {kit::kLH, kit::kRH};
+constexpr std::array<int, 2> kKnee = {kit::kLK, kit::kRK};
+constexpr std::array<int, 2> kAnkle = {kit::kLA, kit::kRA};
+constexpr std::array<int, 2> kBall = {kit::kLMrot, kit::kRMrot};
+constexpr std::array<int, 2> kToe = {kit::kLF, kit::kRF};
+constexpr std::array<int, 2> kShoulder = {kit::kLS, kit::kRS};
+constexpr std::array<int, 2> kElbow = {kit::kLE, kit::kRE};
+constexpr std::array<int, 2> kWrist = {kit::kLW, kit::kRW};
+constexpr std::array<double, 2> kSideSign = {1.0, -1.0};  // left on +X
+
+// MMM foot offsets (1 m body, ankle frame: x left, y up, z forward).
+Vec3 ball_offset(double side) {
+  return {-0.6 * side, -18.7, 23.8};
+}
+Vec3 toe_offset(double side) {
+  return {-8.8 * side, -14.4, 53.7};
+}
+
+class SkeletonBuilder {
+ public:
+  explicit SkeletonBuilder(const BodyShape& body) : body_(body) {}
+
+  // Lowest height of a foot's joints (ankle, ball, toe) for this foot pose, mm.
+  double foot_lowest(const FootPose& foot, int side) const {
+    const Mat3 r = rot_y(foot.yaw) * rot_x(-foot.pitch);
+    const Vec3 ball = foot.ankle + r * (ball_offset(kSideSign[static_cast<std::size_t>(side)]) *
+                                        body_.foot_scale);
+    const Vec3 toe =
+        ball + r * (toe_offset(kSideSign[static_cast<std::size_t>(side)]) * body_.foot_scale);
+    return std::min({foot.ankle.y(), ball.y(), toe.y()});
+  }
+
+  double leg_length() const { return body_.thigh + body_.shin; }
+  Vec3 hip(const Pose& pose, int side) const {
+    return pose.root +
+           rot_y(pose.heading) * rot_z(-pose.pelvis_roll) *
+               Vec3(kSideSign[static_cast<std::size_t>(side)] * body_.hip_half_width, 0, 0);
+  }
+
+  void build(const Pose& input, Motion& motion, int frame) const {
+    Pose pose = input;
+    const Mat3 pelvis = rot_y(pose.heading) * rot_z(-pose.pelvis_roll);
+    const Mat3 spine = pelvis * rot_x(pose.lean);
+    const Mat3 chest = spine * rot_x(pose.chest_bend);
+    const Mat3 neck = chest * rot_x(pose.neck_bend);
+    auto set = [&](int joint, const Vec3& p) { motion.set_joint(frame, joint, p); };
+    set(kit::kRoot, pose.root);
+    const Vec3 bp = pose.root + pelvis * Vec3(0, body_.pelvis_to_waist, 0);
+    const Vec3 bt = bp + spine * Vec3(0, body_.waist_to_chest, 0);
+    const Vec3 bln = bt + chest * Vec3(0, body_.chest_to_neck, 0);
+    set(kit::kBP, bp);
+    set(kit::kBT, bt);
+    set(kit::kBLN, bln);
+    set(kit::kBUN, bln + neck * Vec3(0, body_.neck_to_head, 0));
+    for (int s = 0; s < 2; ++s) {
+      const auto i = static_cast<std::size_t>(s);
+      const Vec3 shoulder =
+          bt + chest * Vec3(kSideSign[i] * body_.shoulder_half_width, body_.shoulder_height, 0);
+      const Vec3 elbow = shoulder + chest * pose.arms[i].upper.normalized() * body_.upper_arm;
+      set(kShoulder[i], shoulder);
+      set(kElbow[i], elbow);
+      set(kWrist[i], elbow + chest * pose.arms[i].fore.normalized() * body_.forearm);
+
+      // Leg: two-bone IK from the hip to the ankle, the knee towards the pole.
+      FootPose& foot = pose.feet[i];
+      const double clearance = foot_lowest(foot, s);
+      if (clearance < 0) foot.ankle.y() -= clearance;  // never below the floor
+      const Vec3 hip = pose.root + pelvis * Vec3(kSideSign[i] * body_.hip_half_width, 0, 0);
+      Vec3 to_ankle = foot.ankle - hip;
+      const double reach = std::clamp(to_ankle.norm(), std::abs(body_.thigh - body_.shin) + 1.0,
+                                      body_.thigh + body_.shin - 1e-6);
+      const Vec3 along = to_ankle.norm() > 1e-9 ? Vec3(to_ankle.normalized()) : Vec3(0, -1, 0);
+      const Vec3 ankle = hip + along * reach;
+      Vec3 pole = input.knee_pole[i].isZero() ? forward_of(foot.yaw) : input.knee_pole[i];
+      Vec3 bend = pole - pole.dot(along) * along;
+      if (bend.norm() < 1e-9)
+        bend = forward_of(pose.heading) - forward_of(pose.heading).dot(along) * along;
+      bend.normalize();
+      const double cos_hip =
+          std::clamp((body_.thigh * body_.thigh + reach * reach - body_.shin * body_.shin) /
+                         (2 * body_.thigh * reach),
+                     -1.0, 1.0);
+      const Vec3 knee =
+          hip + body_.thigh * (cos_hip * along + std::sqrt(1 - cos_hip * cos_hip) * bend);
+      const Mat3 foot_rotation = rot_y(foot.yaw) * rot_x(-foot.pitch);
+      const Vec3 ball = ankle + foot_rotation * (ball_offset(kSideSign[i]) * body_.foot_scale);
+      set(kHip[i], hip);
+      set(kKnee[i], knee);
+      set(kAnkle[i], ankle);
+      set(kBall[i], ball);
+      set(kToe[i], ball + foot_rotation * (toe_offset(kSideSign[i]) * body_.foot_scale));
+    }
+  }
+
+  const BodyShape& body() const { return body_; }
+
+ private:
+  const BodyShape& body_;
+};
+
+// ---- the animator: a timeline of poses at the frame rate ----
+
+class Animator {
+ public:
+  Animator(const BodyShape& body, double fps, std::mt19937_64& rng, Variation variation)
+      : builder_(body), fps_(fps), rng_(rng), variation_(variation) {
+    standing_root_height_ = body.thigh + body.shin + body.ankle_height;
+    stance_half_width_ = body.hip_half_width * nuisance(1.0, 1.25);
+  }
+
+  const SkeletonBuilder& builder() const { return builder_; }
+  double dt() const { return 1.0 / fps_; }
+  std::mt19937_64& rng() { return rng_; }
+
+  // A detail of the motion no sentence states (a duration, a phase, a style amount): drawn
+  // uniformly from [low, high], or the middle of the range in canonical variation.
+  double nuisance(double low, double high) {
+    return variation_ == Variation::kCanonical ? 0.5 * (low + high) : uniform(rng_, low, high);
+  }
+  // One of `options` unstated choices (which foot leads, which knee goes down): 0 in
+  // canonical variation.
+  int nuisance_choice(int options) {
+    return variation_ == Variation::kCanonical ? 0 : uniform_int(rng_, 0, options - 1);
+  }
+  // An unstated yes/no (up through the side or the front): no in canonical variation.
+  bool nuisance_coin() { return variation_ == Variation::kVaried && coin(rng_); }
+
+  // Where the body stands now (after the last clause).
+  Vec3 position() const { return position_; }
+  double heading() const { return heading_; }
+  double standing_root_height() const { return standing_root_height_; }
+  double stance_half_width() const { return stance_half_width_; }
+
+  // A neutral standing pose at `position`/`heading` with feet side by side.
+  Pose standing_pose(const Vec3& position, double heading) const {
+    Pose pose;
+    pose.heading = heading;
+    pose.root = Vec3(position.x(), standing_root_height_ - 8.0, position.z());
+    for (int s = 0; s < 2; ++s) {
+      const auto i = static_cast<std::size_t>(s);
+      pose.feet[i].ankle = position + left_of(heading) * (kSideSign[i] * stance_half_width_) +
+                           Vec3(0, builder_.body().ankle_height, 0);
+      pose.feet[i].yaw = heading + kSideSign[i] * 5 * kDeg;  // toes slightly out
+      pose.arms[i] = arm_from_angles(2 * kDeg, 7 * kDeg, 12 * kDeg, kSideSign[i]);
+    }
+    pose.lean = 3 * kDeg;
+    return pose;
+  }
+
+  void push(const Pose& pose, const std::string& label) {
+    poses_.push_back(pose);
+    labels_.push_back(label);
+  }
+
+  // Standing still for `seconds` with a little postural sway.
+  void idle(double seconds, const std::string& label) {
+    const int frames = std::max(1, static_cast<int>(std::lround(seconds * fps_)));
+    const double phase = nuisance(0, 2 * kPi);
+    for (int f = 0; f < frames; ++f) {
+      Pose pose = standing_pose(position_, heading_);
+      const double t = f / fps_;
+      pose.root += left_of(heading_) * (6.0 * std::sin(2 * kPi * 0.3 * t + phase));
+      pose.root.y() += 2.0 * std::sin(2 * kPi * 0.25 * t + phase);
+      push(pose, label);
+    }
+  }
+
+  void finish_at(const Vec3& position, double heading) {
+    position_ = Vec3(position.x(), 0, position.z());
+    heading_ = heading;
+  }
+
+  int frame_count() const { return static_cast<int>(poses_.size()); }
+
+  Motion build() const {
+    Motion motion(frame_count(), fps_);
+    for (int f = 0; f < frame_count(); ++f)
+      builder_.build(poses_[static_cast<std::size_t>(f)], motion, f);
+    motion.labels() = labels_;
+    return motion;
+  }
+
+ private:
+  SkeletonBuilder builder_;
+  double fps_;
+  std::mt19937_64& rng_;
+  Variation variation_;
+  double standing_root_height_ = 0;
+  double stance_half_width_ = 0;
+  Vec3 position_ = Vec3::Zero();
+  double heading_ = 0;
+  std::vector<Pose> poses_;
+  std::vector<std::string> labels_;
+};
+
+// ---- locomotion from a footstep plan ----
+
+struct Foothold {
+  Vec3 position;  // on the floor (y = 0)
+  double yaw = 0;
+};
+
+struct Swing {
+  int foot = 0;               // 0 left, 1 right
+  double start = 0, end = 0;  // s
+  Foothold to;
+};
+
+struct GaitStyle {
+  double lift = 70;  // ankle lift mm
+  double arm_swing = 20 * kDeg;
+  double elbow = 15 * kDeg;
+  double lean = 4 * kDeg;
+  double crouch = 10;   // root lowered mm
+  double bob = 0;       // extra vertical oscillation (jog/run), mm
+  bool flight = false;  // root from mid-stance interpolation instead of feet midpoint
+  double step_period = 0.55;
+};
+
+// Samples the plan at the frame rate: feet from their footholds and swings, root over the
+// feet (midpoint, or mid-stance interpolation for running), heading from the feet.
+void play_footsteps(Animator& animator, std::array<Foothold, 2> start,
+                    const std::vector<Swing>& swings, const GaitStyle& style, double end_time,
+                    const std::string& label) {
+  const double dt = animator.dt();
+  const int frames = static_cast<int>(std::ceil(end_time / dt)) + 1;
+  const double ankle_height = animator.builder().body().ankle_height;
+  std::vector<std::array<FootPose, 2>> feet(static_cast<std::size_t>(frames));
+  std::vector<std::array<bool, 2>> grounded(static_cast<std::size_t>(frames));
+  for (int f = 0; f < frames; ++f) {
+    const double t = f * dt;
+    for (int s = 0; s < 2; ++s) {
+      Foothold from = start[static_cast<std::size_t>(s)];
+      FootPose pose{from.position + Vec3(0, ankle_height, 0), from.yaw, 0};
+      bool down = true;
+      for (const Swing& swing : swings) {
+        if (swing.foot != s) continue;
+        if (t >= swing.end) {
+          from = swing.to;
+          pose = FootPose{from.position + Vec3(0, ankle_height, 0), from.yaw, 0};
+          continue;
+        }
+        if (t > swing.start) {
+          const double u = (t - swing.start) / (swing.end - swing.start);
+          const double e = ease(u);
+          pose.ankle = from.position + (swing.to.position - from.position) * e +
+                       Vec3(0, ankle_height + style.lift * bump(u), 0);
+          double dyaw = std::remainder(swing.to.yaw - from.yaw, 2 * kPi);
+          pose.yaw = from.yaw + dyaw * e;
+          pose.pitch = -15 * kDeg * std::sin(2 * kPi * u);
+          down = false;
+        }
+        break;
+      }
+      feet[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)] = pose;
+      grounded[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)] = down;
+    }
+  }
+  // Root horizontal path and heading.
+  std::vector<Vec3> root(static_cast<std::size_t>(frames));
+  std::vector<double> heading(static_cast<std::size_t>(frames));
+  if (!style.flight) {
+    for (int f = 0; f < frames; ++f) {
+      const auto& p = feet[static_cast<std::size_t>(f)];
+      // Midpoint of the feet along the ground (the lift is replaced by the height below).
+      root[static_cast<std::size_t>(f)] = 0.5 * (p[0].ankle + p[1].ankle);
+    }
+  } else {
+    // Mid-stance interpolation: the root passes over each foothold halfway through its stance.
+    std::vector<std::pair<double, Vec3>> keys = {
+        {0.0, 0.5 * (start[0].position + start[1].position)}};
+    for (std::size_t i = 0; i + 2 < swings.size(); ++i) {
+      keys.emplace_back(0.5 * (swings[i].end + swings[i + 2].start), swings[i].to.position);
+    }
+    const Vec3 final_mid =
+        0.5 * (swings[swings.size() - 1].to.position + swings[swings.size() - 2].to.position);
+    keys.emplace_back(swings.back().end + 0.2 * style.step_period, final_mid);
+    if (swings.size() >= 1) keys[0].first = swings.front().start;
+    for (int f = 0; f < frames; ++f) {
+      const double t = f * dt;
+      Vec3 p = keys.back().second;
+      if (t <= keys.front().first) p = keys.front().second;
+      for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+        if (t >= keys[k].first && t <= keys[k + 1].first) {
+          const double u = (t - keys[k].first) / std::max(1e-9, keys[k + 1].first - keys[k].first);
+          p = keys[k].second + (keys[k + 1].second - keys[k].second) * u;
+          break;
+        }
+      }
+      root[static_cast<std::size_t>(f)] = p;
+    }
+  }
+  // Smooth the root path (Gaussian, sigma a third of a step) and take the heading from the
+  // footholds' yaws (unwrapped mean), smoothed the same way.
+  const double sigma = std::max(1.0, style.step_period / 3.0 / dt);
+  const int radius = static_cast<int>(3 * sigma);
+  std::vector<double> raw_heading(static_cast<std::size_t>(frames));
+  double previous = feet[0][0].yaw;
+  for (int f = 0; f < frames; ++f) {
+    const auto& p = feet[static_cast<std::size_t>(f)];
+    const double a = previous + std::remainder(p[0].yaw - previous, 2 * kPi);
+    const double b = a + std::remainder(p[1].yaw - a, 2 * kPi);
+    raw_heading[static_cast<std::size_t>(f)] = 0.5 * (a + b);
+    previous = raw_heading[static_cast<std::size_t>(f)];
+  }
+  std::vector<Vec3> smooth_root(root.size());
+  for (int f = 0; f < frames; ++f) {
+    double total = 0;
+    Vec3 sum = Vec3::Zero();
+    double heading_sum = 0;
+    for (int k = -radius; k <= radius; ++k) {
+      const int g = std::clamp(f + k, 0, frames - 1);
+      const double w = std::exp(-0.5 * k * k / (sigma * sigma));
+      sum += w * root[static_cast<std::size_t>(g)];
+      heading_sum += w * raw_heading[static_cast<std::size_t>(g)];
+      total += w;
+    }
+    smooth_root[static_cast<std::size_t>(f)] = sum / total;
+    heading[static_cast<std::size_t>(f)] = heading_sum / total;
+  }
+  const double leg = animator.builder().leg_length();
+  for (int f = 0; f < frames; ++f) {
+    const double t = f * dt;
+    Pose pose = animator.standing_pose(smooth_root[static_cast<std::size_t>(f)],
+                                       heading[static_cast<std::size_t>(f)]);
+    pose.feet = feet[static_cast<std::size_t>(f)];
+    // Gait intensity: 0 standing, 1 in full stride (ramps over the first and last step).
+    const double active =
+        swings.empty()
+            ? 0.0
+            : hold(t, swings.front().start - 0.1, swings.front().start + style.step_period,
+                   swings.back().end - style.step_period, swings.back().end + 0.1);
+    double height = animator.standing_root_height() - 8.0 - style.crouch * active;
+    if (style.bob > 0)
+      height += style.bob * active * std::cos(4 * kPi * t / (2 * style.step_period));
+    // Low enough that every grounded leg reaches its foot with the knee a little bent.
+    for (int s = 0; s < 2; ++s) {
+      if (!grounded[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)]) continue;
+      pose.root.y() = height;
+      const Vec3 hip = animator.builder().hip(pose, s);
+      const Vec3 ankle = pose.feet[static_cast<std::size_t>(s)].ankle;
+      const double horizontal = Vec3(hip.x() - ankle.x(), 0, hip.z() - ankle.z()).norm();
+      const double reach = 0.985 * leg;
+      if (horizontal < reach)
+        height = std::min(height, ankle.y() + std::sqrt(reach * reach - horizontal * horizontal));
+    }
+    pose.root.y() = height;
+    pose.lean = 3 * kDeg + style.lean * active;
+    // Arms swing against the legs: the left arm forward when the right foot is ahead.
+    const Vec3 facing = forward_of(pose.heading);
+    const double right_ahead = facing.dot(pose.feet[1].ankle - pose.feet[0].ankle);
+    const double swing = std::clamp(right_ahead / 400.0, -1.0, 1.0) * style.arm_swing * active;
+    for (int s = 0; s < 2; ++s) {
+      const double sign = s == 0 ? 1.0 : -1.0;
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles(2 * kDeg + sign * swing, 8 * kDeg, 12 * kDeg + style.elbow * active,
+                          kSideSign[static_cast<std::size_t>(s)]);
+    }
+    animator.push(pose, label);
+  }
+  animator.finish_at(smooth_root.back(), heading.back());
+}
+
+// Footholds of a foot standing beside the path point `center` facing `heading`.
+Foothold foothold(const Vec3& center, double heading, double lateral, double side, double toe_out) {
+  return {Vec3(center.x(), 0, center.z()) + left_of(heading) * (side * lateral),
+          heading + side * toe_out};
+}
+
+struct LocomotionPlan {
+  double speed = 0;  // mm/s along the path
+  int steps = 0;
+  double turn_deg = 0;
+};
+
+// Walk/jog/run along a straight line (forward, backward, sideways) or a circular arc.
+LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::string& label) {
+  std::mt19937_64& rng = animator.rng();
+  const Action action = clause.action;
+  const Direction direction = action == Action::kCircle              ? Direction::kForward
+                              : clause.direction == Direction::kNone ? Direction::kForward
+                                                                     : clause.direction;
+  const Speed speed_word = clause.speed == Speed::kNone ? Speed::kNormal : clause.speed;
+  const Action gait = action == Action::kCircle ? Action::kWalk : action;
+  const SpeedBand band = locomotion_speed_band(gait, speed_word);
+  const double speed = animator.nuisance(band.low, band.high) * direction_speed_factor(direction);
+  GaitStyle style;
+  if (gait == Action::kWalk) {
+    style.step_period = (speed_word == Speed::kSlow   ? 0.66
+                         : speed_word == Speed::kFast ? 0.47
+                                                      : 0.55) *
+                        animator.nuisance(0.95, 1.05);
+    style.lift = animator.nuisance(70, 95);
+    style.arm_swing =
+        (direction == Direction::kForward ? animator.nuisance(14, 26) : animator.nuisance(4, 10)) *
+        kDeg;
+    style.crouch = 10;
+  } else {
+    style.step_period = (gait == Action::kJog ? 0.36 : 0.31) * animator.nuisance(0.95, 1.05);
+    style.lift = gait == Action::kJog ? animator.nuisance(130, 170) : animator.nuisance(190, 250);
+    style.arm_swing =
+        (gait == Action::kJog ? animator.nuisance(28, 38) : animator.nuisance(38, 50)) * kDeg;
+    style.elbow = (gait == Action::kJog ? 70 : 85) * kDeg;
+    style.lean = (gait == Action::kJog ? 7 : 12) * kDeg;
+    style.crouch = gait == Action::kJog ? 40 : 60;
+    style.bob = gait == Action::kJog ? 18 : 25;
+    style.flight = true;
+  }
+  const double duty = gait == Action::kWalk ? 0.6 : gait == Action::kJog ? 0.4 : 0.35;
+  const double heading0 = animator.heading();
+  const Vec3 origin = animator.position();
+  const double lateral = animator.stance_half_width();
+  const double toe_out = 5 * kDeg;
+  const bool sideways = direction == Direction::kLeft || direction == Direction::kRight;
+  const bool in_place = direction == Direction::kInPlace;
+  if (in_place && action == Action::kRun) throw std::invalid_argument("running is never in place");
+  if (in_place) style.arm_swing *= 0.7;
+
+  int steps = clause.count;
+  if (clause.duration_s > 0) {
+    if (action == Action::kCircle) throw std::invalid_argument("a circle takes no duration");
+    // The stepping (first lift to last landing) lasts (steps - 1) periods and one swing: the
+    // steps come from the stated time at about the gait's period, then the period is fitted.
+    const double swing_periods = 2 * (1 - duty);
+    if (steps == 0) {
+      steps = std::max(2, static_cast<int>(std::lround(clause.duration_s / style.step_period -
+                                                       swing_periods + 1)));
+      if (sideways && steps % 2 != 0) ++steps;
+    }
+    style.step_period = clause.duration_s / (steps - 1 + swing_periods);
+  }
+  const double swing_time = (1 - duty) * 2 * style.step_period;
+  double path_length = 0;  // mm along the path
+  double arc_angle = 0;    // rad, + = turning left
+  double radius = 0;
+  if (action == Action::kCircle) {
+    arc_angle = (clause.angle_deg == 0 ? 360.0 : clause.angle_deg) * kDeg *
+                (clause.rotation == Rotation::kClockwise ? -1.0 : 1.0);
+    radius = animator.nuisance(1000, 1500);
+    path_length = std::abs(arc_angle) * radius;
+    steps =
+        std::max(3, static_cast<int>(std::lround(path_length / (speed * style.step_period))) + 1);
+  } else {
+    if (steps == 0) steps = sideways ? 2 * uniform_int(rng, 2, 4) : uniform_int(rng, 4, 8);
+    if (sideways && steps % 2 != 0)
+      throw std::invalid_argument("sideways walking takes an even number of steps");
+    if (steps < 2) throw std::invalid_argument("locomotion needs at least 2 steps");
+    const double step_length = in_place ? 0.0 : speed * style.step_period;
+    path_length = sideways ? step_length * steps : step_length * (steps - 1);
+  }
+  const Vec3 travel = direction == Direction::kForward    ? forward_of(heading0)
+                      : direction == Direction::kBackward ? Vec3(-forward_of(heading0))
+                      : direction == Direction::kLeft     ? left_of(heading0)
+                      : direction == Direction::kRight    ? Vec3(-left_of(heading0))
+                                                          : Vec3(0, 0, 0);
+  // Point and heading of the path at arc length s.
+  auto path_point = [&](double s) -> std::pair<Vec3, double> {
+    if (action != Action::kCircle) return {origin + travel * s, heading0};
+    const double angle = arc_angle * s / path_length;
+    const double turn_sign = arc_angle > 0 ? 1.0 : -1.0;
+    const Vec3 center = origin + left_of(heading0) * (turn_sign * radius);
+    const Vec3 from_center = origin - center;
+    return {center + rot_y(angle) * from_center, heading0 + angle};
+  };
+
+  std::array<Foothold, 2> start = {foothold(origin, heading0, lateral, 1, toe_out),
+                                   foothold(origin, heading0, lateral, -1, toe_out)};
+  std::vector<Swing> swings;
+  const double t0 = animator.nuisance(0.05, 0.15);
+  // The first foot: the lead side for sideways steps, otherwise either.
+  const int first =
+      sideways ? (direction == Direction::kLeft ? 0 : 1) : animator.nuisance_choice(2);
+  for (int i = 0; i < steps; ++i) {
+    Swing swing;
+    swing.foot = (i % 2 == 0) ? first : 1 - first;
+    swing.start = t0 + i * style.step_period;
+    swing.end = swing.start + swing_time;
+    double s = 0;
+    if (in_place) {
+      s = 0;
+    } else if (sideways) {
+      s = path_length * std::ceil((i + 1) / 2.0) / (steps / 2.0);
+    } else {
+      s = path_length * std::min(i + 1, steps - 1) / (steps - 1.0);
+    }
+    const auto [point, path_heading] = path_point(s);
+    swing.to = foothold(point, path_heading, lateral,
+                        kSideSign[static_cast<std::size_t>(swing.foot)], toe_out);
+    swings.push_back(swing);
+  }
+  const double end_time = swings.back().end + 0.35;
+  play_footsteps(animator, start, swings, style, end_time, label);
+  // The plan's end pose: exactly on the path's end (the smoothing may leave a few mm).
+  const auto [end_point, end_heading] = path_point(path_length);
+  animator.finish_at(end_point, end_heading);
+  return {in_place ? 0.0 : speed, steps, arc_angle / kDeg};
+}
+
+// Turning on the spot by stepping: each swing rotates one foot further.
+LocomotionPlan turn_in_place(Animator& animator, const Clause& clause, const std::string& label) {
+  const double angle = (clause.angle_deg == 0 ? 90.0 : clause.angle_deg) * kDeg *
+                       (clause.direction == Direction::kRight ? -1.0 : 1.0);
+  const int steps = std::max(2, static_cast<int>(std::ceil(std::abs(angle) / (60 * kDeg)))) + 1;
+  GaitStyle style;
+  style.step_period = animator.nuisance(0.5, 0.6);
+  style.lift = animator.nuisance(55, 75);
+  style.arm_swing = 0;
+  const double heading0 = animator.heading();
+  const Vec3 origin = animator.position();
+  const double lateral = animator.stance_half_width();
+  std::array<Foothold, 2> start = {foothold(origin, heading0, lateral, 1, 5 * kDeg),
+                                   foothold(origin, heading0, lateral, -1, 5 * kDeg)};
+  // The foot on the side of the turn moves first.
+  const int first = angle > 0 ? 0 : 1;
+  std::vector<Swing> swings;
+  const double t0 = animator.nuisance(0.05, 0.15);
+  for (int i = 0; i < steps; ++i) {
+    Swing swing;
+    swing.foot = (i % 2 == 0) ? first : 1 - first;
+    swing.start = t0 + i * style.step_period;
+    swing.end = swing.start + 0.8 * style.step_period;
+    const double heading = heading0 + angle * std::min(i + 1, steps - 1) / (steps - 1.0);
+    swing.to = foothold(origin, heading, lateral, kSideSign[static_cast<std::size_t>(swing.foot)],
+                        5 * kDeg);
+    swings.push_back(swing);
+  }
+  play_footsteps(animator, start, swings, style, swings.back().end + 0.35, label);
+  animator.finish_at(origin, heading0 + angle);
+  return {0, steps, angle / kDeg};
+}
+
+// ---- the other actions: a pose as a function of time around the current standing pose ----
+
+// Plays `duration` seconds of poses made by `shape(pose, t)` from the standing pose.
+template <typename Shape>
+void play(Animator& animator, double duration, const std::string& label, Shape shape) {
+  const int frames = std::max(2, static_cast<int>(std::ceil(duration * 1.0 / animator.dt())) + 1);
+  for (int f = 0; f < frames; ++f) {
+    Pose pose = animator.standing_pose(animator.position(), animator.heading());
+    shape(pose, std::min(f * animator.dt(), duration));
+    animator.push(pose, label);
+  }
+}
+
+int jump(Animator& animator, const Clause& clause, const std::string& label, bool one_leg) {
+  std::mt19937_64& rng = animator.rng();
+  const int count = clause.count > 0 ? clause.count : uniform_int(rng, 1, one_leg ? 5 : 3);
+  const bool forward = clause.direction == Direction::kForward;
+  const int stance = one_leg ? (clause.side == Side::kLeft ? 0 : 1) : -1;  // the leg hopped on
+  const double leg = animator.builder().leg_length();
+  const double crouch = one_leg ? animator.nuisance(50, 80) : animator.nuisance(120, 180);
+  const double apex = one_leg ? animator.nuisance(90, 130)
+                              : animator.nuisance(160, 240);      // feet clearance at the top
+  const double flight = 2 * std::sqrt(2 * (apex + 30) / 9810.0);  // s, ballistic
+  const double prepare = one_leg ? 0.22 : animator.nuisance(0.35, 0.45);
+  const double land = one_leg ? 0.2 : 0.3;
+  const double cycle = prepare + flight + land;
+  const double lift_time = one_leg ? 0.4 : 0.0;  // raising the free leg before the first hop
+  const double duration = lift_time + count * cycle + lift_time + 0.2;
+  const double distance =
+      forward ? animator.nuisance(400, 800) : (one_leg ? animator.nuisance(0, 150) : 0.0);
+  const Vec3 origin = animator.position();
+  const double heading = animator.heading();
+  const Vec3 facing = forward_of(heading);
+  const double ankle_height = animator.builder().body().ankle_height;
+  const double lateral = animator.stance_half_width();
+  play(animator, duration, label, [&](Pose& pose, double t) {
+    const double tj = t - lift_time;
+    const int k = std::clamp(static_cast<int>(std::floor(tj / cycle)), 0, count - 1);
+    const double u = tj - k * cycle;  // time within jump k
+    double travelled = tj < 0 ? 0.0 : distance * (k + std::clamp((u - prepare) / flight, 0.0, 1.0));
+    if (tj >= count * cycle) travelled = distance * count;
+    Vec3 base = origin + facing * travelled;
+    double rise = 0;  // root height above standing, mm (negative = crouched)
+    bool airborne = false;
+    if (tj >= 0 && tj < count * cycle) {
+      if (u < prepare) {
+        rise = -crouch * bump(u / prepare);  // down and back up by the take-off
+      } else if (u < prepare + flight) {
+        const double s = u - prepare;
+        rise = (apex + 30) * 4 * (s / flight) * (1 - s / flight);
+        airborne = true;
+      } else {
+        rise = -crouch * 0.8 * std::sin(kPi * (u - prepare - flight) / land);
+      }
+    }
+    pose.root = Vec3(base.x(), animator.standing_root_height() - 8.0 + rise, base.z());
+    pose.lean = 3 * kDeg + 0.25 * std::max(0.0, -rise) / crouch * 20 * kDeg;
+    for (int s = 0; s < 2; ++s) {
+      const auto i = static_cast<std::size_t>(s);
+      FootPose& foot = pose.feet[i];
+      foot.yaw = heading + kSideSign[i] * 5 * kDeg;
+      const Vec3 spot = base + left_of(heading) * (kSideSign[i] * lateral);
+      foot.ankle = spot + Vec3(0, ankle_height, 0);
+      if (airborne && (stance < 0 || s == stance)) foot.ankle.y() += std::max(0.0, rise - 30);
+      if (one_leg && s != stance) {
+        // The free leg: the foot raised behind, knee bent, held for the whole clause.
+        const double raised = hold(t, 0, lift_time, duration - lift_time - 0.2, duration - 0.2);
+        foot.ankle = spot + Vec3(0, ankle_height + raised * (0.28 * leg + std::max(0.0, rise)), 0) -
+                     facing * (raised * 0.22 * leg);
+        foot.pitch = -raised * 30 * kDeg;
+      }
+    }
+    // Arms swing up for the take-off.
+    const double arms = airborne ? 1.0 : (rise < 0 ? -0.5 * (-rise / crouch) : 0.0);
+    for (int s = 0; s < 2; ++s) {
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles((one_leg ? 15 : 35) * kDeg * arms, (one_leg ? 25 : 10) * kDeg, 25 * kDeg,
+                          kSideSign[static_cast<std::size_t>(s)]);
+    }
+  });
+  animator.finish_at(origin + facing * (distance * count), heading);
+  return count;
+}
+
+int wave(Animator& animator, const Clause& clause, const std::string& label) {
+  std::mt19937_64& rng = animator.rng();
+  int count = clause.count > 0 ? clause.count : uniform_int(rng, 2, 5);
+  double frequency = animator.nuisance(1.1, 1.6);  // waves per second
+  const double raise = animator.nuisance(0.45, 0.65);
+  if (clause.duration_s > 0) {
+    // The hand is above the shoulder from about the middle of the raise to the middle of the
+    // lowering: waving lasts the stated time less one raise.
+    const double waving = std::max(0.5, clause.duration_s - raise);
+    if (clause.count == 0) count = std::max(1, static_cast<int>(std::lround(waving * frequency)));
+    frequency = count / waving;
+  }
+  const double duration = raise + count / frequency + raise;
+  const double amplitude = animator.nuisance(28, 40) * kDeg;
+  const double abduction = animator.nuisance(70, 90) * kDeg;
+  const double phase0 = animator.nuisance_coin() ? 0.0 : kPi;
+  const bool left = clause.side == Side::kLeft || clause.side == Side::kBoth;
+  const bool right =
+      clause.side == Side::kRight || clause.side == Side::kBoth || clause.side == Side::kNone;
+  play(animator, duration, label, [&](Pose& pose, double t) {
+    const double up = hold(t, 0, raise, duration - raise, duration);
+    const double waving = (t > raise && t < duration - raise)
+                              ? std::sin(2 * kPi * frequency * (t - raise) + phase0)
+                              : 0.0;
+    for (int s = 0; s < 2; ++s) {
+      if (!(s == 0 ? left : right)) continue;
+      const double side = kSideSign[static_cast<std::size_t>(s)];
+      const ArmPose rest = pose.arms[static_cast<std::size_t>(s)];
+      ArmPose raised;
+      raised.upper = (rot_x(-20 * kDeg) * rot_z(side * abduction) * Vec3(0, -1, 0)).normalized();
+      // Forearm up, swinging side to side in the frontal plane.
+      const double tilt = side * (15 * kDeg + amplitude * waving * (s == 0 ? 1.0 : -1.0));
+      raised.fore = Vec3(std::sin(tilt), std::cos(tilt), 0.25).normalized();
+      ArmPose& arm = pose.arms[static_cast<std::size_t>(s)];
+      arm.upper = ((1 - up) * rest.upper + up * raised.upper).normalized();
+      arm.fore = ((1 - up) * rest.fore + up * raised.fore).normalized();
+    }
+  });
+  return count;
+}
+
+void raise_arms(Animator& animator, const Clause& clause, const std::string& label) {
+  const double raise = animator.nuisance(0.6, 0.9);
+  // Held up for the stated time (measured from the middle of the raise to the middle of the
+  // lowering), else for about a second.
+  const double held = clause.duration_s > 0 ? std::max(0.2, clause.duration_s - raise)
+                                            : animator.nuisance(0.8, 1.4);
+  const double duration = 2 * raise + held;
+  const bool sideways = animator.nuisance_coin();  // up through the side or through the front
+  const double angle = animator.nuisance(150, 172) * kDeg;
+  const bool left = clause.side != Side::kRight;
+  const bool right = clause.side != Side::kLeft;
+  play(animator, duration, label, [&](Pose& pose, double t) {
+    const double up = hold(t, 0, raise, raise + held, duration);
+    for (int s = 0; s < 2; ++s) {
+      if (!(s == 0 ? left : right)) continue;
+      const double side = kSideSign[static_cast<std::size_t>(s)];
+      pose.arms[static_cast<std::size_t>(s)] =
+          sideways ? arm_from_angles(5 * kDeg, 7 * kDeg + up * (angle - 7 * kDeg),
+                                     12 * kDeg * (1 - up), side)
+                   : arm_from_angles(2 * kDeg + up * angle, 7 * kDeg, 12 * kDeg * (1 - up), side);
+    }
+  });
+}
+
+void kick(Animator& animator, const Clause& clause, const std::string& label) {
+  const int kicker = clause.side == Side::kLeft ? 0 : 1;
+  const double leg = animator.builder().leg_length();
+  const double duration = animator.nuisance(1.1, 1.5);
+  const double reach = animator.nuisance(0.45, 0.6) * leg;
+  const double height = animator.nuisance(0.35, 0.5) * leg;
+  const Vec3 facing = forward_of(animator.heading());
+  play(animator, duration, label, [&](Pose& pose, double t) {
+    const double u = t / duration;
+    // Back-swing, strike forward and up, return.
+    const double strike = bump(std::clamp((u - 0.25) / 0.5, 0.0, 1.0));
+    const double back = u < 0.3 ? bump(u / 0.3) : 0.0;
+    FootPose& foot = pose.feet[static_cast<std::size_t>(kicker)];
+    foot.ankle += facing * (reach * strike - 0.15 * leg * back) +
+                  Vec3(0, height * strike + 0.12 * leg * back, 0);
+    foot.pitch = -25 * kDeg * strike;
+    pose.lean = 3 * kDeg - 10 * kDeg * strike;
+    pose.root -= facing * (40 * strike);
+    for (int s = 0; s < 2; ++s) {
+      const double counter = (s == kicker ? -1.0 : 1.0) * 25 * kDeg * strike;
+      pose.arms[static_cast<std::size_t>(s)] = arm_from_angles(
+          2 * kDeg + counter, 15 * kDeg, 20 * kDeg, kSideSign[static_cast<std::size_t>(s)]);
+    }
+  });
+}
+
+// How long a held pose (squat, kneel, bow) stays down: the stated time, measured from the
+// middle of going down to the middle of coming up, else `usual` seconds.
+double held_time(const Clause& clause, double down, double usual) {
+  return clause.duration_s > 0 ? std::max(0.2, clause.duration_s - down) : usual;
+}
+
+void squat(Animator& animator, const Clause& clause, const std::string& label) {
+  const double down = animator.nuisance(0.8, 1.2);
+  const double held = held_time(clause, down, animator.nuisance(0.4, 1.0));
+  const double duration = 2 * down + held;
+  const double depth = animator.nuisance(0.36, 0.46) * animator.standing_root_height();
+  const double lean = animator.nuisance(25, 40) * kDeg;
+  const Vec3 facing = forward_of(animator.heading());
+  play(animator, duration, label, [&](Pose& pose, double t) {
+    const double d = hold(t, 0, down, down + held, duration);
+    pose.root.y() -= depth * d;
+    pose.root -= facing * (80 * d);
+    pose.lean = 3 * kDeg + lean * d;
+    for (int s = 0; s < 2; ++s) {
+      pose.feet[static_cast<std::size_t>(s)].yaw +=
+          kSideSign[static_cast<std::size_t>(s)] * 10 * kDeg * d;
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles(2 * kDeg + d * 80 * kDeg - d * lean, 8 * kDeg, 12 * kDeg,
+                          kSideSign[static_cast<std::size_t>(s)]);
+    }
+  });
+}
+
+void kneel(Animator& animator, const Clause& clause, const std::string& label) {
+  const BodyShape& body = animator.builder().body();
+  const int knee_down = animator.nuisance_choice(2);
+  const double down = animator.nuisance(1.0, 1.4);
+  const double held = held_time(clause, down, animator.nuisance(0.6, 1.2));
+  const double duration = 2 * down + held;
+  const Vec3 facing = forward_of(animator.heading());
+  const double knee_height = 0.05 * body.thigh + 25;  // knee joint above the floor when kneeling
+  const double kneel_root = knee_height + body.thigh * 0.97;
+  play(animator, duration, label, [&](Pose& pose, double t) {
+    const double d = hold(t, 0, down, down + held, duration);
+    const double standing = pose.root.y();
+    pose.root.y() = standing + (kneel_root - standing) * d;
+    pose.lean = 3 * kDeg + 8 * kDeg * d;
+    // The kneeling leg's ankle goes back behind the knee; the other foot steps forward.
+    FootPose& back = pose.feet[static_cast<std::size_t>(knee_down)];
+    const Vec3 knee_spot = Vec3(back.ankle.x(), 0, back.ankle.z()) + facing * (0.24 * body.thigh);
+    const Vec3 kneeling_ankle = knee_spot - facing * (body.shin * 0.99) + Vec3(0, knee_height, 0);
+    back.ankle = back.ankle + (kneeling_ankle - back.ankle) * d;
+    back.pitch = -40 * kDeg * d;
+    pose.knee_pole[static_cast<std::size_t>(knee_down)] = facing - Vec3(0, 0.3 * d, 0);
+    FootPose& front = pose.feet[static_cast<std::size_t>(1 - knee_down)];
+    front.ankle += facing * (0.42 * body.thigh * d);
+  });
+}
+
+void bow(Animator& animator, const Clause& clause, const std::string& label) {
+  const double down = animator.nuisance(0.7, 1.0);
+  const double held = held_time(clause, down, animator.nuisance(0.3, 0.8));
+  const double duration = 2 * down + held;
+  const double lean = animator.nuisance(25, 40) * kDeg;
+  const double chest = animator.nuisance(10, 20) * kDeg;
+  const Vec3 facing = forward_of(animator.heading());
+  play(animator, duration, label, [&](Pose& pose, double t) {
+    const double d = hold(t, 0, down, down + held, duration);
+    pose.lean = 3 * kDeg + lean * d;
+    pose.chest_bend = chest * d;
+    pose.neck_bend = 20 * kDeg * d;
+    pose.root -= facing * (60 * d);
+    for (int s = 0; s < 2; ++s) {
+      // Arms hang: undo the trunk's bend so they point down.
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles(2 * kDeg - (lean + chest) * d * 0.8, 7 * kDeg, 12 * kDeg,
+                          kSideSign[static_cast<std::size_t>(s)]);
+    }
+  });
+}
+
+}  // namespace
+
+const std::map<std::string, Variation>& variation_names() {
+  static const std::map<std::string, Variation> names = {{"varied", Variation::kVaried},
+                                                         {"canonical", Variation::kCanonical}};
+  return names;
+}
+
+BodyShape make_body(double height, std::mt19937_64& rng, double jitter) {
+  const auto j = [&] { return 1.0 + uniform(rng, -jitter, jitter); };
+  BodyShape body;
+  body.height = height;
+  // Fractions of height after Winter (hip 0.530, chest 0.720, shoulder 0.818, chin 0.870).
+  body.pelvis_to_waist = 0.080 * height * j();
+  body.waist_to_chest = 0.115 * height * j();
+  body.chest_to_neck = 0.125 * height * j();
+  body.neck_to_head = 0.045 * height * j();
+  body.shoulder_height = 0.095 * height * j();
+  body.shoulder_half_width = 0.100 * height * j();
+  body.upper_arm = 0.186 * height * j();
+  body.forearm = 0.146 * height * j();
+  body.hip_half_width = 0.052 * height * j();
+  const double leg = j();
+  body.thigh = 0.245 * height * leg * j();
+  body.shin = 0.246 * height * leg * j();
+  body.ankle_height = 0.039 * height * j();
+  body.foot_scale = height / 1000.0 * j();
+  return body;
+}
+
+ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps,
+                         std::mt19937_64& rng, Variation variation) {
+  if (meaning.clauses.empty())
+    throw std::invalid_argument("animate: a meaning needs at least one clause");
+  if (meaning.clauses.size() > kMaxClauses)
+    throw std::invalid_argument("animate: a meaning has at most 3 clauses");
+  for (const Clause& clause : meaning.clauses) {
+    if (clause.duration_s != 0 && !takes_duration(clause.action))
+      throw std::invalid_argument("animate: " + std::string(action_name(clause.action)) +
+                                  " takes no duration");
+    if (clause.duration_s < 0 || clause.duration_s > kMaxClauseSeconds)
+      throw std::invalid_argument("animate: a duration outside (0, 600] s");
+  }
+  Animator animator(body, fps, rng, variation);
+  ProceduralMotion result;
+  // A standing clause of a stated length takes the idles beside it into itself, so it stands
+  // for exactly that long.
+  const auto timed_stand = [&meaning](std::size_t c) {
+    return c < meaning.clauses.size() && meaning.clauses[c].action == Action::kStand &&
+           meaning.clauses[c].duration_s > 0;
+  };
+  const double first_idle = animator.nuisance(0.3, 0.7);
+  if (!timed_stand(0)) animator.idle(first_idle, "idle");
+  for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
+    const Clause& clause = meaning.clauses[c];
+    const std::string label = std::to_string(c);
+    ClauseRealisation realised;
+    realised.first_frame = animator.frame_count();
+    switch (clause.action) {
+      case Action::kStand:
+        if (clause.duration_s > 0) {
+          animator.idle(clause.duration_s + 1 / fps, label);
+        } else {
+          animator.idle(animator.nuisance(1.5, 3.0), label);
+        }
+        break;
+      case Action::kWalk:
+      case Action::kJog:
+      case Action::kRun:
+      case Action::kCircle: {
+        const LocomotionPlan plan = locomotion(animator, clause, label);
+        realised.speed_mm_per_s = plan.speed;
+        realised.repetitions = plan.steps;
+        realised.turn_deg = plan.turn_deg;
+        break;
+      }
+      case Action::kTurn: {
+        if (clause.angle_deg != 0 && clause.angle_deg != 90 && clause.angle_deg != 180) {
+          throw std::invalid_argument("turns are 90 or 180 degrees");
+        }
+        const LocomotionPlan plan = turn_in_place(animator, clause, label);
+        realised.repetitions = plan.steps;
+        realised.turn_deg = plan.turn_deg;
+        break;
+      }
+      case Action::kJump: realised.repetitions = jump(animator, clause, label, false); break;
+      case Action::kHop: realised.repetitions = jump(animator, clause, label, true); break;
+      case Action::kWave: realised.repetitions = wave(animator, clause, label); break;
+      case Action::kRaiseArms: raise_arms(animator, clause, label); break;
+      case Action::kKick: kick(animator, clause, label); break;
+      case Action::kSquat: squat(animator, clause, label); break;
+      case Action::kKneel: kneel(animator, clause, label); break;
+      case Action::kBow: bow(animator, clause, label); break;
+    }
+    realised.end_frame = animator.frame_count();
+    result.clauses.push_back(realised);
+    const double idle =
+        c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7);
+    if (!timed_stand(c) && !timed_stand(c + 1)) animator.idle(idle, "idle");
+  }
+  result.motion = animator.build();
+  return result;
+}
+
+}  // namespace jl2p

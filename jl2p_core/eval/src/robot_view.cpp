@@ -1,0 +1,151 @@
+#include "jl2p/eval/robot_view.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include "jl2p/retarget/kinematics.hpp"
+
+namespace jl2p {
+namespace {
+
+using Body = std::array<Eigen::Vector3d, kit::kJointCount>;
+
+// The person at fractional frame s (linear between frames), in the robot's frame as
+// human_in_robot_frame gives it (only its bone lengths are used).
+Body person_at(const HumanFrames& human, double s) {
+  const auto last = static_cast<double>(human.size() - 1);
+  s = std::clamp(s, 0.0, last);
+  const auto i = static_cast<std::size_t>(std::floor(s));
+  const std::size_t j = std::min(i + 1, human.size() - 1);
+  const double f = s - static_cast<double>(i);
+  Body out;
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = (1.0 - f) * human[i][k] + f * human[j][k];
+  return out;
+}
+
+}  // namespace
+
+Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& result) {
+  const Motion& human = result.human;
+  const HumanFrames person = human_in_robot_frame(human);
+  const RobotModel& model = *mapping.ik_model;
+  const auto rest = frame_positions(model, model.rest_pose());
+  const Body first = person.front();
+  // Which target places each joint: the first position target following it, else the first
+  // direction target.
+  std::array<int, kit::kJointCount> placed_by;
+  placed_by.fill(-1);
+  for (const IkTargetKind kind : {IkTargetKind::kPosition, IkTargetKind::kDirection}) {
+    for (std::size_t t = 0; t < mapping.targets.size(); ++t) {
+      const MappingTarget& target = mapping.targets[t];
+      int& slot = placed_by[static_cast<std::size_t>(target.human_joint)];
+      if (target.kind == kind && slot < 0) slot = static_cast<int>(t);
+    }
+  }
+  // A moving base turns the joints no target follows with it (its yaw; 0 for a fixed base,
+  // which sees the person in their own heading).
+  const std::optional<int> base_yaw = model.find_dof("base_yaw");
+  const auto frames = static_cast<int>(result.ik.frames.size());
+  Motion out(frames, human.fps());
+  KinematicsWorkspace<double> ws(model);
+  for (int k = 0; k < frames; ++k) {
+    const IkFrameReport& report = result.ik.frames[static_cast<std::size_t>(k)];
+    const Eigen::VectorXd q = result.ik.trajectory.positions.row(report.step).transpose();
+    forward_kinematics(model, q.data(), ws);
+    const auto robot = [&](int frame) { return frame_position(model, ws, frame); };
+    const Body now = person_at(person, result.human_frames[static_cast<std::size_t>(k)]);
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(base_yaw ? q[*base_yaw] : 0.0, Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    Body body;
+    std::array<bool, kit::kJointCount> done{};
+    // Anchors before the joints they place (a shoulder line places LS from RS): a few passes.
+    for (int pass = 0; pass < kit::kJointCount; ++pass) {
+      for (int j = 0; j < kit::kJointCount; ++j) {
+        const auto jj = static_cast<std::size_t>(j);
+        if (done[jj]) continue;
+        const int t = placed_by[jj];
+        const int parent = kit::kParents[jj];
+        if (t < 0) {
+          if (parent >= 0 && !done[static_cast<std::size_t>(parent)]) continue;
+          body[jj] = parent < 0 ? first[jj]
+                                : body[static_cast<std::size_t>(parent)] +
+                                      turn * (first[jj] - first[static_cast<std::size_t>(parent)]);
+          done[jj] = true;
+          continue;
+        }
+        const MappingTarget& target = mapping.targets[static_cast<std::size_t>(t)];
+        const IkTarget& ik = mapping.ik_targets[static_cast<std::size_t>(t)];
+        const auto anchor = static_cast<std::size_t>(target.human_anchor);
+        if (target.human_anchor >= 0 && !done[anchor]) continue;
+        const double scale = result.mapped.target_scale[static_cast<std::size_t>(t)];
+        if (target.kind == IkTargetKind::kDirection) {
+          const Eigen::Vector3d direction = (robot(ik.frame) - robot(ik.anchor)).normalized();
+          body[jj] = body[anchor] + (now[jj] - now[anchor]).norm() * direction;
+        } else if (target.human_anchor >= 0) {
+          body[jj] = body[anchor] + (robot(ik.frame) - robot(ik.anchor) - target.offset) / scale;
+        } else {
+          const Eigen::Vector3d p = robot(ik.frame) - target.offset;
+          const double rest_z = rest[static_cast<std::size_t>(ik.frame)].z();
+          body[jj] = {p.x() / scale, p.y() / scale,
+                      target.horizontal_only
+                          ? first[jj].z()
+                          : result.mapped.floor_height[static_cast<std::size_t>(t)] +
+                                (p.z() - rest_z) / scale};
+        }
+        done[jj] = true;
+      }
+    }
+    // A joint whose anchor no target places (a mapping whose anchors form a cycle) stands where
+    // the person's first frame has it.
+    for (std::size_t j = 0; j < done.size(); ++j) {
+      if (!done[j]) body[j] = first[j];
+    }
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      const Eigen::Vector3d& p = body[static_cast<std::size_t>(j)];  // m, z up, x forward
+      out.set_joint(k, j, 1000.0 * Eigen::Vector3d(p.y(), p.z(), p.x()));
+    }
+  }
+  return out;
+}
+
+bool robot_can_show(const Mapping& mapping, const Meaning& meaning) {
+  const auto follows = [&](int joint) {
+    return std::any_of(mapping.targets.begin(), mapping.targets.end(),
+                       [&](const MappingTarget& t) { return t.human_joint == joint; });
+  };
+  bool root_over_floor = false;
+  bool root_in_height = false;
+  for (const MappingTarget& t : mapping.targets) {
+    if (t.human_joint != kit::kRoot || t.human_anchor >= 0 || t.kind != IkTargetKind::kPosition)
+      continue;
+    root_over_floor = true;
+    root_in_height = root_in_height || !t.horizontal_only;
+  }
+  const bool legs = root_in_height && follows(kit::kLA) && follows(kit::kRA);
+  for (const Clause& c : meaning.clauses) {
+    bool shown = true;
+    switch (c.action) {
+      case Action::kStand: break;
+      case Action::kWave:
+      case Action::kRaiseArms:
+        shown = (c.side == Side::kRight || follows(kit::kLW)) &&
+                (c.side == Side::kLeft || follows(kit::kRW));
+        break;
+      case Action::kWalk:
+      case Action::kJog:
+      case Action::kRun:
+      case Action::kTurn:
+      case Action::kCircle: shown = root_over_floor; break;
+      case Action::kBow: shown = follows(kit::kBT) || follows(kit::kBLN); break;
+      default: shown = legs; break;  // jump, hop, kick, squat, kneel
+    }
+    if (!shown) return false;
+  }
+  return true;
+}
+
+}  // namespace jl2p

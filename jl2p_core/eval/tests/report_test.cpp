@@ -1,0 +1,120 @@
+// The Markdown tables and CSV files of an evaluation, on results with known errors.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "jl2p/corpus/synth.hpp"
+#include "jl2p/eval/evaluate.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/csv.hpp"
+#include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
+
+namespace jl2p::eval {
+namespace {
+
+Motion shifted(const Motion& motion, double x_mm) {
+  Motion moved = motion;
+  for (int f = 0; f < moved.frame_count(); ++f) {
+    for (int j = 0; j < kit::kJointCount; ++j)
+      moved.set_joint(f, j, motion.joint(f, j) + Eigen::Vector3d(x_mm, 0, 0));
+  }
+  return moved;
+}
+
+// Model A is 10 mm off on every sample; model B 12, 14, 13, 15, 11 mm: differences
+// d = (2, 4, 3, 5, 1), mean 3, sample variance 2.5, t = 3 / sqrt(2.5 / 5) = 4.243 with 4 dof,
+// p = 0.0132 (dof-4 closed form, see eval_t_test_test.cpp): marked "*".
+EvaluationReport known_report() {
+  EvaluationReport report;
+  report.split = "test";
+  report.corpus = "corpus";
+  report.samples = 5;
+  report.command = "jl2p eval --model a.jl2pmodel --model b.jl2pmodel";
+  report.models.resize(2);
+  report.models[0].name = "A";
+  report.models[1].name = "B";
+  const double b_offsets[5] = {12, 14, 13, 15, 11};
+  for (int s = 0; s < 5; ++s) {
+    const SynthSample sample = synth_sample(5, static_cast<std::uint64_t>(s), 12.5);
+    const Motion& truth = sample.motion.motion;
+    report.models[0].errors.add(truth, shifted(truth, 10), "A");
+    report.models[1].errors.add(truth, shifted(truth, b_offsets[s]), "B");
+    report.ground_truth.add(truth, sample.text.stated);
+    report.models[0].following.add(truth, sample.text.stated);
+    report.models[1].following.add(shifted(truth, 0), sample.text.stated);
+  }
+  compute_significance(report);
+  return report;
+}
+
+TEST(EvaluationReport, SignificanceIsAgainstTheFirstModel) {
+  const EvaluationReport report = known_report();
+  ASSERT_EQ(report.tests.size(), 2u);
+  EXPECT_FALSE(report.tests[0].has_value());
+  ASSERT_TRUE(report.tests[1].has_value());
+  EXPECT_NEAR(report.tests[1]->mean_difference, 3, 1e-9);
+  EXPECT_NEAR(report.tests[1]->t, 3 / std::sqrt(0.5), 1e-6);
+  EXPECT_NEAR(report.tests[1]->p_value, 0.013236, 1e-5);
+}
+
+TEST(EvaluationReport, MarkdownHasTable1LayoutWithMarks) {
+  const std::string markdown = markdown_report(known_report());
+  EXPECT_NE(markdown.find("| Model | Mean | Mean w/o Root | Root | Torso | Head | LArm | RArm | "
+                          "LHip | RHip | LFoot | RFoot |"),
+            std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find("| A | 10.0 | 10.0 | 10.0 |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| B | 13.0* | 13.0 |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| Model | 35 mm | 40 mm | 45 mm | 50 mm | 55 mm |"), std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find("| A | 1.000 | 1.000 |"), std::string::npos)
+      << markdown;  // every joint 10 mm off
+  EXPECT_NE(markdown.find("| ground truth |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("Overall (n=5)"), std::string::npos) << markdown;
+}
+
+TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {
+  const EvaluationReport report = known_report();
+  testing::TempDir dir;
+  const auto written = write_report_csv(report, dir / "out", Overwrite::kRefuse);
+  EXPECT_EQ(written.size(), report_csv_files().size());
+
+  const NumericTable ape = read_numeric_csv(dir / "out/ape.csv");
+  ASSERT_EQ(ape.rows.size(), 2u);
+  EXPECT_NEAR(ape.rows[0][ape.column_index("mean")], 10, 1e-9);
+  EXPECT_NEAR(ape.rows[1][ape.column_index("left_foot")], 13, 1e-9);
+  EXPECT_EQ(ape.rows[1][ape.column_index("samples")], 5);
+  EXPECT_NE(ape.comments.back().find("model 1: B"), std::string::npos);
+
+  const NumericTable joints = read_numeric_csv(dir / "out/ape_per_joint.csv");
+  EXPECT_NEAR(joints.rows[1][joints.column_index("RMrot")], 13, 1e-9);
+  const NumericTable pck = read_numeric_csv(dir / "out/pck.csv");
+  EXPECT_EQ(pck.rows.size(), 2 * default_pck_thresholds_mm().size());
+  const NumericTable over_time = read_numeric_csv(dir / "out/ape_over_time.csv");
+  EXPECT_TRUE(over_time.has_column("arms") && over_time.has_column("legs") &&
+              over_time.has_column("mean"));
+  EXPECT_NEAR(over_time.rows[1][over_time.column_index("time_s")], 1 / 12.5, 1e-12);
+  EXPECT_NEAR(over_time.rows[0][over_time.column_index("root")], 10, 1e-9);
+  const NumericTable per_sample = read_numeric_csv(dir / "out/per_sample_ape.csv");
+  ASSERT_EQ(per_sample.rows.size(), 10u);
+  EXPECT_NEAR(per_sample.rows[6][per_sample.column_index("mean")], 14, 1e-9);  // model B, sample 1
+  const NumericTable t_test = read_numeric_csv(dir / "out/t_test.csv");
+  ASSERT_EQ(t_test.rows.size(), 1u);
+  EXPECT_NEAR(t_test.rows[0][t_test.column_index("p_value")], report.tests[1]->p_value, 1e-15);
+  const NumericTable following = read_numeric_csv(dir / "out/command_following.csv");
+  ASSERT_EQ(following.rows.size(), 3u);
+  EXPECT_EQ(following.rows[0][following.column_index("model")], -1);
+  EXPECT_EQ(following.rows[0][following.column_index("overall_total")], 5);
+  for (const char* column : {"jog_backward_total", "run_backward_passed", "hop_right_passed",
+                             "kick_left_accuracy", "kick_then_walk_total"})
+    EXPECT_TRUE(following.has_column(column)) << column;
+
+  const std::string before = read_file(dir / "out/ape.csv");
+  EXPECT_THROW(write_report_csv(known_report(), dir / "out", Overwrite::kRefuse), InputError);
+  EXPECT_EQ(read_file(dir / "out/ape.csv"), before);
+  EXPECT_NO_THROW(write_report_csv(report, dir / "out", Overwrite::kReplace));
+}
+
+}  // namespace
+}  // namespace jl2p::eval

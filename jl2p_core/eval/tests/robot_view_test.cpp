@@ -1,0 +1,101 @@
+#include "jl2p/eval/robot_view.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "human_motion.hpp"
+#include "jl2p/checker/checker.hpp"
+#include "shipped_mapping.hpp"
+
+namespace jl2p {
+namespace {
+
+Motion seen_on(const Mapping& mapping, const Motion& person) {
+  return robot_motion_as_person(mapping, retarget_motion(mapping, person, "person"));
+}
+
+Meaning meaning_of(Action action, Direction direction = Direction::kNone, Side side = Side::kNone) {
+  Clause c;
+  c.action = action;
+  c.direction = direction;
+  c.side = side;
+  return Meaning{{c}};
+}
+
+TEST(RobotView, AHumanoidTakesThePersonsStepsAsFarAsThePersonScaledToTheirSize) {
+  const Mapping m = testing::shipped_mapping("humanoid_20dof");
+  for (const double turn_rad_s : {0.0, 0.4}) {  // straight, and turning left 92 deg
+    const Motion person = testing::walk(4.0, 30.0, 800.0, turn_rad_s);
+    const Motion robot = seen_on(m, person);
+    ASSERT_GT(robot.frame_count(), 100);
+    // The checker measures the same steps and travel (this test walk has flight phases the
+    // checker does not call walking, so its verdict is the same on both: compare measures).
+    const MotionMeasurements p = measure(person, 0, person.frame_count(), estimate_body(person));
+    const MotionMeasurements r = measure(robot, 0, robot.frame_count(), estimate_body(robot));
+    EXPECT_NEAR(r.forward_mm, p.forward_mm, 0.1 * std::abs(p.forward_mm));
+    EXPECT_NEAR(r.lifts[0], p.lifts[0], 1);
+    EXPECT_NEAR(r.lifts[1], p.lifts[1], 1);
+    EXPECT_NEAR(r.turn_deg, p.turn_deg, 5.0);
+    const Meaning walk = meaning_of(Action::kWalk, Direction::kForward);
+    EXPECT_EQ(check_meaning(robot, walk).satisfied, check_meaning(person, walk).satisfied);
+    // Feet on the floor where the person's are: the lowest ankle within 3 cm of the person's.
+    double person_low = 1e9, robot_low = 1e9;
+    for (int f = 0; f < person.frame_count(); ++f)
+      person_low = std::min(person_low, person.joint(f, kit::kLA).y());
+    for (int f = 0; f < robot.frame_count(); ++f)
+      robot_low = std::min(robot_low, robot.joint(f, kit::kLA).y());
+    EXPECT_NEAR(robot_low, person_low, 30.0);
+  }
+}
+
+TEST(RobotView, AFixedBaseRobotDoesNotWalkWhateverThePersonDoes) {
+  const Mapping m = testing::shipped_mapping("upper_body_11dof");
+  const Motion robot = seen_on(m, testing::walk(4.0, 30.0, 800.0));
+  const double travel =
+      (robot.joint(robot.frame_count() - 1, kit::kRoot) - robot.joint(0, kit::kRoot)).norm();
+  EXPECT_LT(travel, 1.0);
+  EXPECT_FALSE(check_meaning(robot, meaning_of(Action::kWalk, Direction::kForward)).satisfied);
+}
+
+TEST(RobotView, TheRaisedWavingArmIsRaisedOnTheRobotToo) {
+  const Motion person = testing::arm_wave(6.0, 30.0);
+  for (const char* name : {"upper_body_11dof", "humanoid_20dof"}) {
+    const Motion robot = seen_on(testing::shipped_mapping(name), person);
+    const BodyEstimate body = estimate_body(person);
+    const MotionMeasurements p = measure(person, 0, person.frame_count(), body);
+    const MotionMeasurements r = measure(robot, 0, robot.frame_count(), estimate_body(robot));
+    ASSERT_TRUE(p.hand_raised[1]) << "the test motion raises the right hand";
+    EXPECT_TRUE(r.hand_raised[1]) << name;
+    EXPECT_FALSE(r.hand_raised[0]) << name;
+    EXPECT_EQ(r.waves[1], p.waves[1]) << name;
+  }
+}
+
+TEST(RobotView, WhatEachShippedRobotCanShow) {
+  const Mapping upper = testing::shipped_mapping("upper_body_11dof");
+  const Mapping humanoid = testing::shipped_mapping("humanoid_20dof");
+  const Mapping arm = testing::shipped_mapping("so100_arm");
+  const Mapping wheeled = testing::shipped_mapping("wheeled_arm");
+  const Meaning wave_left = meaning_of(Action::kWave, Direction::kNone, Side::kLeft);
+  const Meaning wave_right = meaning_of(Action::kWave, Direction::kNone, Side::kRight);
+  const Meaning walk = meaning_of(Action::kWalk, Direction::kForward);
+  const Meaning jump = meaning_of(Action::kJump);
+  const Meaning bow = meaning_of(Action::kBow);
+  for (const Meaning& m : {wave_left, wave_right, walk, jump, bow})
+    EXPECT_TRUE(robot_can_show(humanoid, m)) << describe(m);
+  EXPECT_TRUE(robot_can_show(upper, wave_left));
+  EXPECT_FALSE(robot_can_show(upper, walk));
+  EXPECT_FALSE(robot_can_show(upper, jump));
+  EXPECT_TRUE(robot_can_show(arm, wave_right));
+  EXPECT_FALSE(robot_can_show(arm, wave_left));
+  EXPECT_TRUE(robot_can_show(wheeled, walk));
+  EXPECT_FALSE(robot_can_show(wheeled, jump));
+  Meaning walk_then_wave = walk;
+  walk_then_wave.clauses.push_back(wave_right.clauses[0]);
+  EXPECT_TRUE(robot_can_show(wheeled, walk_then_wave));
+  EXPECT_FALSE(robot_can_show(upper, walk_then_wave));
+}
+
+}  // namespace
+}  // namespace jl2p

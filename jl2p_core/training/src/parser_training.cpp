@@ -1,0 +1,297 @@
+#include "jl2p/training/parser_training.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "jl2p/nn/optimizer.hpp"
+#include "jl2p/util/error.hpp"
+#include "slice_threads.hpp"
+
+namespace jl2p::model {
+namespace {
+
+// The share of sentences with a key that ask for one action, above which the key names it.
+constexpr double kActionWordShare = 0.7;
+
+struct Sample {
+  ParserInput input;
+  ParserTarget target;
+};
+
+// "No clause" in every slot.
+ParserTarget nothing() {
+  return ParserTarget{};
+}
+
+// What the negatives are made of: per key id, whether it names an action; the ids of the keys
+// that do not, with their counts (drawn by frequency).
+struct NegativeSource {
+  std::vector<bool> names_action;
+  std::vector<std::int32_t> plain_ids;
+  std::vector<double> plain_weights;
+};
+
+NegativeSource negative_source(const std::vector<Sample>& samples,
+                               const std::vector<std::vector<int>>& actions, std::size_t keys) {
+  std::vector<std::size_t> sentences(keys, 0);
+  std::vector<std::map<int, std::size_t>> with_action(keys);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    std::set<std::int32_t> seen(samples[i].input.ids.begin(), samples[i].input.ids.end());
+    for (const std::int32_t id : seen) {
+      ++sentences[static_cast<std::size_t>(id)];
+      for (const int action : actions[i]) ++with_action[static_cast<std::size_t>(id)][action];
+    }
+  }
+  NegativeSource source;
+  source.names_action.assign(keys, false);
+  for (std::size_t id = 2; id < keys; ++id) {
+    std::size_t most = 0;
+    for (const auto& [action, n] : with_action[id]) most = std::max(most, n);
+    source.names_action[id] =
+        sentences[id] > 0 && static_cast<double>(most) >= kActionWordShare * double(sentences[id]);
+    if (!source.names_action[id] && sentences[id] > 0) {
+      source.plain_ids.push_back(static_cast<std::int32_t>(id));
+      source.plain_weights.push_back(static_cast<double>(sentences[id]));
+    }
+  }
+  return source;
+}
+
+// One sentence that asks for nothing (see the header).
+Sample negative(const std::vector<Sample>& samples, const NegativeSource& source,
+                std::mt19937_64& rng) {
+  Sample made;
+  made.target = nothing();
+  const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
+  if (kind == 0) {
+    const Sample& from =
+        samples[std::uniform_int_distribution<std::size_t>(0, samples.size() - 1)(rng)];
+    made.input = from.input;
+    for (std::int32_t& id : made.input.ids) {
+      if (source.names_action[static_cast<std::size_t>(id)]) id = text::Vocabulary::kUnk;
+    }
+    return made;
+  }
+  const int length = std::uniform_int_distribution<int>(1, 6)(rng);
+  std::discrete_distribution<std::size_t> plain(source.plain_weights.begin(),
+                                                source.plain_weights.end());
+  for (int i = 0; i < length; ++i) {
+    const bool unknown = kind == 2 && std::bernoulli_distribution(0.5)(rng);
+    made.input.ids.push_back(unknown || source.plain_ids.empty() ? text::Vocabulary::kUnk
+                                                                 : source.plain_ids[plain(rng)]);
+    made.input.values.push_back(std::numeric_limits<double>::quiet_NaN());
+  }
+  return made;
+}
+
+// A positive sample with one or two <unk> words put in at random places.
+Sample with_unknown_words(const Sample& from, std::mt19937_64& rng) {
+  Sample made = from;
+  const int extra = std::uniform_int_distribution<int>(1, 2)(rng);
+  for (int k = 0; k < extra; ++k) {
+    const auto at = static_cast<std::ptrdiff_t>(
+        std::uniform_int_distribution<std::size_t>(0, made.input.ids.size())(rng));
+    made.input.ids.insert(made.input.ids.begin() + at, text::Vocabulary::kUnk);
+    made.input.values.insert(made.input.values.begin() + at,
+                             std::numeric_limits<double>::quiet_NaN());
+    // The pointers' positions after the new word move by one.
+    for (SlotTarget& slot : made.target) {
+      for (auto& positions : slot.positions) {
+        for (int& p : positions) p += p >= at ? 1 : 0;
+      }
+    }
+  }
+  return made;
+}
+
+// The loss and gradient of a batch over `threads` slices, summed in slice order.
+class ParallelParserGradients {
+ public:
+  ParallelParserGradients(const CommandParser& parser, int threads) : parser_(parser) {
+    for (int t = 0; t < threads; ++t) workers_.push_back(std::make_unique<Worker>(parser));
+  }
+
+  double compute(const ParameterBuffer<float>& params, const std::vector<const Sample*>& batch,
+                 ParameterBuffer<float>& grads) {
+    const std::size_t slices = std::min(workers_.size(), batch.size());
+    run_slices<float>(
+        static_cast<Index>(slices),
+        [&](Index k) {
+          Worker& w = *workers_[static_cast<std::size_t>(k)];
+          const std::size_t begin = batch.size() * static_cast<std::size_t>(k) / slices;
+          const std::size_t end = batch.size() * static_cast<std::size_t>(k + 1) / slices;
+          w.inputs.clear();
+          w.targets.clear();
+          for (std::size_t i = begin; i < end; ++i) {
+            w.inputs.push_back(batch[i]->input);
+            w.targets.push_back(batch[i]->target);
+          }
+          w.loss = parser_.loss<float>(params, w.inputs, w.targets, w.workspace, &w.grads);
+        },
+        [&](Index k) -> const ParameterBuffer<float>& {
+          return workers_[static_cast<std::size_t>(k)]->grads;
+        },
+        &grads);
+    double loss = 0;
+    for (std::size_t k = 0; k < slices; ++k) loss += workers_[k]->loss;
+    return loss;
+  }
+
+ private:
+  struct Worker {
+    explicit Worker(const CommandParser& parser) : grads(parser.layout()) {}
+    ParserWorkspace<float> workspace;
+    ParameterBuffer<float> grads;
+    std::vector<ParserInput> inputs;
+    std::vector<ParserTarget> targets;
+    double loss = 0;
+  };
+  const CommandParser& parser_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+};
+
+}  // namespace
+
+std::vector<LabelledSentence> labelled_sentences(const DatasetSplit& split) {
+  std::vector<LabelledSentence> sentences;
+  for (const DatasetSentence& sentence : split.sentences) {
+    const auto& meaning = split.motions.at(sentence.motion).meaning;
+    if (meaning) sentences.push_back({sentence.text, *meaning});
+  }
+  return sentences;
+}
+
+void ParserTrainingOptions::validate(const std::string& where) const {
+  if (epochs < 1 || batch_size < 1 || !(learning_rate > 0) || !(lr_decay > 0 && lr_decay <= 1) ||
+      !(clip_norm >= 0) || !(negative_share >= 0 && negative_share <= 1) || threads < 1 ||
+      network.embedding_dim < 1 || network.hidden_size < 1 || network.slot_size < 1)
+    throw InputError(where, "parser training settings out of range");
+}
+
+void add_to_accuracy(ParseAccuracy& accuracy, const Meaning& read, const Meaning& stated) {
+  ++accuracy.sentences;
+  accuracy.exact += read == stated;
+  if (read.clauses.size() != stated.clauses.size()) return;
+  ++accuracy.clause_count;
+  for (std::size_t c = 0; c < stated.clauses.size(); ++c) {
+    const Clause& r = read.clauses[c];
+    const Clause& s = stated.clauses[c];
+    ++accuracy.clauses;
+    const std::array<bool, 8> right = {r.action == s.action,     r.direction == s.direction,
+                                       r.speed == s.speed,       r.side == s.side,
+                                       r.rotation == s.rotation, r.angle_deg == s.angle_deg,
+                                       r.count == s.count,       r.duration_s == s.duration_s};
+    for (std::size_t f = 0; f < right.size(); ++f) accuracy.fields[f] += right[f];
+  }
+}
+
+TrainedParser train_parser(const std::vector<LabelledSentence>& train,
+                           const std::vector<LabelledSentence>& validation,
+                           const ParserTrainingOptions& options, const text::Lexicon& lexicon,
+                           const std::function<void(const ParserEpoch&)>& on_epoch) {
+  options.validate("parser training");
+  if (train.empty()) throw InputError("parser training", "no labelled training sentence");
+  TrainedParser trained;
+  // Keys: read every training sentence as is (nothing is substituted while the vocabulary is
+  // made), then the vocabulary of keys seen often enough.
+  const auto everything = [](std::string_view) { return true; };
+  std::vector<std::vector<text::ReadWord>> read;
+  std::vector<std::vector<std::string>> key_sentences;
+  for (const LabelledSentence& sentence : train) {
+    read.push_back(lexicon.read(sentence.text, "training sentence", kMaxCommandWords, everything));
+    std::vector<std::string> keys;
+    for (const text::ReadWord& w : read.back()) keys.push_back(w.key);
+    key_sentences.push_back(std::move(keys));
+  }
+  trained.keys = text::Vocabulary::build(key_sentences, options.min_key_count);
+  trained.config = options.network;
+  trained.config.vocabulary_size = static_cast<Index>(trained.keys.size());
+  const CommandParser parser(trained.config);
+  std::vector<Sample> samples;
+  std::vector<std::vector<int>> actions;
+  for (std::size_t i = 0; i < train.size(); ++i) {
+    const auto target = parser_target(train[i].stated, read[i]);
+    if (!target) {
+      ++trained.left_out;
+      continue;
+    }
+    samples.push_back({parser_input(read[i], trained.keys), *target});
+    std::vector<int> asked;
+    for (const Clause& clause : train[i].stated.clauses)
+      asked.push_back(static_cast<int>(clause.action));
+    actions.push_back(std::move(asked));
+  }
+  if (samples.empty()) throw InputError("parser training", "no sentence the parser can learn from");
+  const NegativeSource source = negative_source(samples, actions, trained.keys.size());
+  for (std::size_t id = 2; id < trained.keys.size(); ++id) {
+    if (source.names_action[id])
+      trained.action_keys.push_back(trained.keys.word(static_cast<std::int32_t>(id)));
+  }
+  std::sort(trained.action_keys.begin(), trained.action_keys.end());
+
+  ParameterBuffer<float> params = parser.initial_parameters<float>(options.seed);
+  ParameterBuffer<float> grads(parser.layout());
+  nn::Adam<float> adam(parser.layout(),
+                       {.learning_rate = options.learning_rate, .lr_decay = options.lr_decay});
+  ParallelParserGradients gradients(parser, options.threads);
+  const CommandReader reader(parser, params, trained.keys, lexicon);
+  std::vector<std::string> validation_texts;
+  for (const LabelledSentence& s : validation) validation_texts.push_back(s.text);
+  std::mt19937_64 rng(options.seed ^ 0x5041525345520000ull);  // "PARSER"
+  double best = -1;
+  for (int epoch = 1; epoch <= options.epochs; ++epoch) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<Sample> negatives;  // and positives with unknown words
+    const auto negative_count =
+        static_cast<std::size_t>(options.negative_share * double(samples.size()));
+    for (std::size_t i = 0; i < negative_count; ++i)
+      negatives.push_back(negative(samples, source, rng));
+    for (std::size_t i = 0; i < samples.size() / 10; ++i) {
+      negatives.push_back(with_unknown_words(
+          samples[std::uniform_int_distribution<std::size_t>(0, samples.size() - 1)(rng)], rng));
+    }
+    std::vector<const Sample*> order;
+    for (const Sample& s : samples) order.push_back(&s);
+    for (const Sample& s : negatives) order.push_back(&s);
+    std::shuffle(order.begin(), order.end(), rng);
+    double total = 0;
+    for (std::size_t first = 0; first < order.size();
+         first += static_cast<std::size_t>(options.batch_size)) {
+      const std::vector<const Sample*> batch(
+          order.begin() + static_cast<std::ptrdiff_t>(first),
+          order.begin() + static_cast<std::ptrdiff_t>(std::min(
+                              order.size(), first + static_cast<std::size_t>(options.batch_size))));
+      total += gradients.compute(params, batch, grads);
+      grads.flat() /= static_cast<float>(batch.size());
+      if (options.clip_norm > 0) nn::clip_gradient_norm(grads, options.clip_norm);
+      adam.step(params, grads);
+    }
+    adam.end_epoch();
+    ParseAccuracy accuracy;
+    if (!validation.empty()) {
+      const std::vector<ParsedCommand> parsed =
+          reader.read(validation_texts, "validation sentence");
+      for (std::size_t i = 0; i < validation.size(); ++i)
+        add_to_accuracy(accuracy, parsed[i].meaning, validation[i].stated);
+    }
+    ParserEpoch report;
+    report.epoch = epoch;
+    report.train_loss = total / double(order.size());
+    report.validation_exact = accuracy.exact_share();
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    trained.history.push_back(report);
+    if (on_epoch) on_epoch(report);
+    if (report.validation_exact > best || validation.empty()) {
+      best = report.validation_exact;
+      trained.params = params;
+    }
+  }
+  return trained;
+}
+
+}  // namespace jl2p::model

@@ -1,0 +1,139 @@
+// The plan model end to end on a small commands corpus: training (decoder, then parser, tables
+// and refusal), the model file, what it understands and refuses, and motions as long as their
+// plans.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "jl2p/corpus/corpus.hpp"
+#include "jl2p/model/model_file.hpp"
+#include "jl2p/model/text_to_motion.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/training/trainer.hpp"
+#include "jl2p/util/error.hpp"
+
+namespace jl2p::model {
+namespace {
+
+class PlanModelTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir();
+    CorpusOptions options;
+    options.synth.meanings = MeaningSet::kCommands;
+    options.synth.phrasing = Phrasing::kCommand;
+    options.synth.variation = Variation::kCanonical;
+    write_synthetic_corpus(*dir_ / "corpus", 1500, 5, options, 2, Overwrite::kRefuse);
+    TrainerConfig c;
+    c.model = ModelKind::kPlan;
+    c.hidden_size = 24;
+    c.batch_size = 32;
+    c.window = 32;
+    c.stages = {8, 32};
+    c.max_stage_epochs = 1;
+    c.max_epochs = 3;
+    c.parser_epochs = 40;
+    c.parser_lr_decay = 1;  // a small corpus's epochs are short
+    c.parser_hidden_size = 48;
+    c.parser_embedding_dim = 16;
+    c.parser_slot_size = 48;
+    Trainer trainer(c, *dir_ / "corpus");
+    model_ = new TrainedModel(*trainer.run({}, {}, nullptr));
+    model_->save(*dir_ / "plan.jl2pmodel", Overwrite::kRefuse);
+  }
+  static void TearDownTestSuite() {
+    delete model_;
+    delete dir_;
+  }
+  static testing::TempDir* dir_;
+  static TrainedModel* model_;
+};
+testing::TempDir* PlanModelTest::dir_ = nullptr;
+TrainedModel* PlanModelTest::model_ = nullptr;
+
+TEST_F(PlanModelTest, TheFileReadsBackTheSameModel) {
+  const TrainedModel back = TrainedModel::load(*dir_ / "plan.jl2pmodel");
+  EXPECT_EQ(back.kind, ModelKind::kPlan);
+  EXPECT_EQ(back.vocabulary.words(), model_->vocabulary.words());
+  EXPECT_EQ(back.action_keys, model_->action_keys);
+  EXPECT_FALSE(back.action_keys.empty());
+  EXPECT_EQ(back.refusal_confidence, model_->refusal_confidence);
+  EXPECT_TRUE(back.weights.flat() == model_->weights.flat());
+  EXPECT_TRUE(back.parser_weights.flat() == model_->parser_weights.flat());
+  const std::vector<std::string> sentence = {"walk forward for 3 seconds"};
+  EXPECT_EQ(describe_plan(understand_commands(back, sentence).front().plan),
+            describe_plan(understand_commands(*model_, sentence).front().plan));
+}
+
+TEST_F(PlanModelTest, NonsenseIsRefusedAndNamesTheUnknownWords) {
+  const std::vector<std::string> sentences = {"zzz qqq xyzzy", "then then then", "please"};
+  for (const CommandUnderstanding& u : understand_commands(*model_, sentences)) {
+    EXPECT_TRUE(u.refused()) << describe_plan(u.plan);
+    EXPECT_NE(u.refusal.find("jl2p can: stand, walk"), std::string::npos) << u.refusal;
+  }
+  const CommandUnderstanding u = understand_commands(*model_, sentences).front();
+  EXPECT_NE(u.refusal.find("words not understood: zzz, qqq, xyzzy"), std::string::npos)
+      << u.refusal;
+  // Bad sentences are errors, not refusals.
+  const std::vector<std::string> empty = {"  ,. "};
+  EXPECT_THROW(understand_commands(*model_, empty), InputError);
+}
+
+TEST_F(PlanModelTest, MotionsLastAsLongAsTheirPlansAndAStatedDurationSetsTheClause) {
+  TextToMotion generator(*model_);
+  const std::vector<std::string> sentences = {"walk forward for 6 seconds"};
+  const std::vector<Motion> motions = generator.generate(sentences, std::nullopt);
+  ASSERT_EQ(generator.understandings().size(), 1u);
+  const MotionPlan& plan = generator.understandings()[0].plan;
+  ASSERT_EQ(plan.clauses.size(), 1u);
+  EXPECT_EQ(plan.clauses[0].clause.action, Action::kWalk);
+  EXPECT_GT(plan.clauses[0].end_s - plan.clauses[0].start_s, 6.0);
+  EXPECT_NEAR(motions[0].frame_count() / motions[0].fps(), plan.duration_s, 1 / motions[0].fps());
+  // --seconds scales the whole plan.
+  const std::vector<Motion> scaled = generator.generate(sentences, 12.0);
+  EXPECT_NEAR(scaled[0].frame_count() / scaled[0].fps(), 12.0, 1 / scaled[0].fps());
+  const std::string json = plans_json(generator.understandings(), sentences);
+  EXPECT_NE(json.find("\"format\": \"jl2p-plan\""), std::string::npos);
+  EXPECT_NE(json.find("\"action\": \"walk\""), std::string::npos);
+}
+
+// Mirroring: every training motion gets a mirror image, except in a corpus that holds
+// combinations out, where none shows one (hop right, kick left are mirrors of trained ones).
+TEST(PlanMirroring, MirrorsEveryMotionAndNoHeldOutCombination) {
+  testing::TempDir dir;
+  CorpusOptions options;
+  options.synth.meanings = MeaningSet::kCommands;
+  options.synth.phrasing = Phrasing::kCommand;
+  write_synthetic_corpus(dir / "held", 800, 6, options, 2, Overwrite::kRefuse);
+  options.synth.all_combinations = true;
+  write_synthetic_corpus(dir / "all", 800, 6, options, 2, Overwrite::kRefuse);
+  TrainerConfig c;
+  c.model = ModelKind::kPlan;
+  c.mirror = true;
+  c.hidden_size = 8;
+  c.batch_size = 64;
+  c.window = 16;
+  c.stages = {16};
+  c.max_epochs = 1;
+  c.parser_epochs = 1;
+  c.parser_hidden_size = 8;
+  c.parser_embedding_dim = 8;
+  c.parser_slot_size = 8;
+  const auto images = [&](const char* corpus) {
+    Trainer trainer(c, dir / corpus);
+    const std::optional<TrainedModel> model = trainer.run({}, {}, nullptr);
+    const nlohmann::json info = nlohmann::json::parse(model->training_json);
+    return std::pair<int, int>(info.at("mirror_images").get<int>(),
+                               info.at("train_samples").get<int>());
+  };
+  const auto [all_images, all_motions] = images("all");
+  EXPECT_EQ(all_images, all_motions);
+  const auto [held_images, held_motions] = images("held");
+  EXPECT_LT(held_images, held_motions);
+  EXPECT_GT(held_images, 0.8 * held_motions);
+  c.model = ModelKind::kJl2p;
+  EXPECT_THROW(c.validate("test"), InputError);
+}
+
+}  // namespace
+}  // namespace jl2p::model
