@@ -98,20 +98,27 @@ add_subdirectory(fuzz)  # the reader lists for the tests; the libFuzzer targets 
 add_subdirectory(nodes)
 
 # The layering (docs/DESIGN.md, Architecture): hw plays trajectories without the IK solver, the
-# robot-model parsers or the ML code; retarget and viz work without the ML code; inference (model)
-# needs neither the corpus nor training, and `run` (the robot's front door) links inference only.
+# robot-model parsers, the motion readers (pugixml) or the ML code; retarget and viz work without
+# the ML code; inference (model) needs neither the corpus nor training, and `run` (the robot's
+# front door) links inference only.
 include(Jl2pLayering)
 set(JL2P_ML_LIBRARIES jl2p_text jl2p_nn jl2p_data jl2p_checker jl2p_corpus jl2p_model
     jl2p_training jl2p_eval)
-jl2p_forbid_links(jl2p_base FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_trajectory jl2p_retarget jl2p_hw
+jl2p_forbid_links(jl2p_util FORBIDDEN jl2p_motion ${JL2P_ML_LIBRARIES} jl2p_trajectory
+                  jl2p_retarget jl2p_hw jl2p_viz jl2p_run Ceres::ceres urdfdom::urdfdom_model
+                  pugixml::pugixml)
+jl2p_forbid_links(jl2p_motion FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_trajectory jl2p_retarget jl2p_hw
                   jl2p_viz jl2p_run Ceres::ceres urdfdom::urdfdom_model)
-jl2p_forbid_links(jl2p_trajectory FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_retarget jl2p_hw Ceres::ceres)
-jl2p_forbid_links(jl2p_hw FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_retarget Ceres::ceres
-                  urdfdom::urdfdom_model)
+jl2p_forbid_links(jl2p_trajectory FORBIDDEN jl2p_motion ${JL2P_ML_LIBRARIES} jl2p_retarget jl2p_hw
+                  Ceres::ceres pugixml::pugixml)
+jl2p_forbid_links(jl2p_hw FORBIDDEN jl2p_motion ${JL2P_ML_LIBRARIES} jl2p_retarget Ceres::ceres
+                  urdfdom::urdfdom_model pugixml::pugixml)
 jl2p_forbid_links(jl2p_retarget FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_hw)
 jl2p_forbid_links(jl2p_viz FORBIDDEN ${JL2P_ML_LIBRARIES} jl2p_hw)
-jl2p_forbid_links(jl2p_text FORBIDDEN jl2p_nn jl2p_data jl2p_trajectory jl2p_retarget jl2p_hw)
-jl2p_forbid_links(jl2p_nn FORBIDDEN jl2p_text jl2p_data jl2p_trajectory jl2p_retarget jl2p_hw)
+jl2p_forbid_links(jl2p_text FORBIDDEN jl2p_motion jl2p_nn jl2p_data jl2p_trajectory jl2p_retarget
+                  jl2p_hw)
+jl2p_forbid_links(jl2p_nn FORBIDDEN jl2p_motion jl2p_text jl2p_data jl2p_trajectory jl2p_retarget
+                  jl2p_hw)
 jl2p_forbid_links(jl2p_data FORBIDDEN jl2p_nn jl2p_checker jl2p_corpus jl2p_model jl2p_training
                   jl2p_eval jl2p_trajectory jl2p_retarget jl2p_hw)
 jl2p_forbid_links(jl2p_checker FORBIDDEN jl2p_nn jl2p_corpus jl2p_model jl2p_training jl2p_eval
@@ -124,10 +131,13 @@ jl2p_forbid_links(jl2p_training FORBIDDEN jl2p_checker jl2p_corpus jl2p_eval jl2
                   jl2p_retarget jl2p_hw Ceres::ceres)
 jl2p_forbid_links(jl2p_eval FORBIDDEN jl2p_corpus jl2p_hw jl2p_run)
 jl2p_forbid_links(jl2p_run FORBIDDEN jl2p_viz jl2p_checker jl2p_corpus jl2p_training jl2p_eval)
+if(TARGET jl2p_node)  # the ROS node: inference only, like run
+  jl2p_forbid_links(jl2p_node FORBIDDEN jl2p_viz jl2p_checker jl2p_corpus jl2p_training jl2p_eval)
+endif()
 
 if(JL2P_BUILD_TESTS)
-  foreach(library jl2p_base ${JL2P_ML_LIBRARIES} jl2p_trajectory jl2p_retarget jl2p_hw jl2p_viz
-          jl2p_run)
+  foreach(library jl2p_util jl2p_motion ${JL2P_ML_LIBRARIES} jl2p_trajectory jl2p_retarget jl2p_hw
+          jl2p_viz jl2p_run)
     jl2p_add_link_alone_check(${library})
   endforeach()
   add_subdirectory(tests)

@@ -45,7 +45,7 @@ std::string model_path() {
 }
 
 void BM_CommandToTrajectory(benchmark::State& state) {
-  jl2p::run::RunServiceSettings settings;
+  jl2p::run::RunSettings settings;
   settings.robot = "upper_body_11dof";
   settings.hardware = std::string(JL2P_SOURCE_DIR) + "/config/hardware/sim.yaml";
   settings.model = model_path();

@@ -2,7 +2,7 @@
 # in the build folder). The programs go to P/bin (jl2p) and P/lib/jl2p (jl2p_node). The shipped
 # files a default needs (models; robot, hardware, node and skeleton configs; launch files; the
 # ROS package manifest; the README and its docs) go to P/share/jl2p, where the installed
-# programs look for them relative to their own folder (base/include/jl2p/util/data_dir.hpp).
+# programs look for them relative to their own folder (base/util/include/jl2p/util/data_dir.hpp).
 # With P/share/jl2p on ROS_PACKAGE_PATH, `roslaunch jl2p jl2p_sim.launch` starts the installed
 # node.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/config

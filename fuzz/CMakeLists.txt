@@ -9,8 +9,8 @@ target_compile_definitions(jl2p_fuzz_readers INTERFACE JL2P_FUZZ_DIR="${CMAKE_CU
 # libFuzzer targets (clang only), one per library's readers:
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DJL2P_FUZZ=ON
 #         -DJL2P_BUILD_TESTS=OFF -DJL2P_BUILD_BENCHMARKS=OFF
-#   ninja -C build-fuzz fuzz_base
-#   ./build-fuzz/fuzz/fuzz_base /tmp/base-work fuzz/corpus/bvh fuzz/corpus/mmm_motion -max_total_time=120
+#   ninja -C build-fuzz fuzz_motion
+#   ./build-fuzz/fuzz/fuzz_motion /tmp/motion-work fuzz/corpus/bvh fuzz/corpus/mmm_motion -max_total_time=120
 # An input that crashes a reader goes under regressions/<format>/, where the library's
 # FuzzRegressions test replays it from then on.
 option(JL2P_FUZZ "Build the libFuzzer targets of the file readers (clang only)" OFF)
@@ -21,7 +21,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "JL2P_FUZZ needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 set(JL2P_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
-foreach(library base data trajectory retarget hw)
+foreach(library util motion data trajectory retarget hw)
   # Coverage instrumentation of the library under test.
   target_compile_options(jl2p_${library} PRIVATE -fsanitize=fuzzer-no-link,address,undefined -g)
   target_link_options(jl2p_${library} INTERFACE -fsanitize=address,undefined)

@@ -15,7 +15,7 @@ jl2p_add_library(jl2p_retarget
     src/start_pose.cpp
     src/time_scaling.cpp
     src/urdf_export.cpp
-  PUBLIC_DEPS jl2p_trajectory
+  PUBLIC_DEPS jl2p_trajectory jl2p_motion
   PRIVATE_DEPS Ceres::ceres urdfdom::urdfdom_model)
 # Where `--robot NAME` finds config/robots/NAME_mapping.yaml when run from outside the tree.
 

@@ -5,7 +5,7 @@ jl2p_add_library(jl2p_run
   SOURCES
     src/keep_timing.cpp
     src/launch.cpp
-    src/pipeline.cpp
+    src/session.cpp
     src/service.cpp
   PUBLIC_DEPS jl2p_model jl2p_retarget jl2p_hw)
 

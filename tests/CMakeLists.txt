@@ -13,13 +13,13 @@ jl2p_add_test(jl2p_option_checks_tests
 target_include_directories(jl2p_option_checks_tests PRIVATE ${PROJECT_SOURCE_DIR}/nodes/jl2p)
 target_compile_definitions(jl2p_cli_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The README's tour, run as written.
-jl2p_add_cli_test(jl2p_readme_tour_tests SOURCES cli/readme_tour_test.cpp DEPS jl2p_base)
+jl2p_add_cli_test(jl2p_readme_tour_tests SOURCES cli/readme_tour_test.cpp DEPS jl2p_motion)
 target_compile_definitions(jl2p_readme_tour_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 jl2p_add_cli_test(jl2p_data_cli_tests SOURCES cli/data_cli_test.cpp DEPS jl2p_core)
 # The hand-written command lists: read by eval-commands, named by no program or training source.
 jl2p_add_cli_test(jl2p_hand_written_lists_tests SOURCES cli/hand_written_lists_test.cpp
-                  DEPS jl2p_base)
+                  DEPS jl2p_motion)
 target_compile_definitions(jl2p_hand_written_lists_tests PRIVATE
                            JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jl2p_add_cli_test(jl2p_model_cli_tests SOURCES cli/model_cli_test.cpp DEPS jl2p_core)

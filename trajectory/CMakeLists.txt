@@ -7,7 +7,7 @@ jl2p_add_library(jl2p_trajectory
     src/limit_bounds.cpp
     src/resample.cpp
     src/trajectory_io.cpp
-  PUBLIC_DEPS jl2p_base
+  PUBLIC_DEPS jl2p_util
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 if(JL2P_BUILD_TESTS)

@@ -10,7 +10,7 @@ jl2p_add_library(jl2p_data
     src/humanml3d.cpp
     src/kit_release.cpp
     src/meaning.cpp
-  PUBLIC_DEPS jl2p_text
+  PUBLIC_DEPS jl2p_text jl2p_motion
   PRIVATE_DEPS nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 
 if(JL2P_BUILD_TESTS)

@@ -14,7 +14,7 @@ jl2p_add_library(jl2p_nn
     src/packed_sequences.cpp
     src/parameter_io.cpp
     src/parameters.cpp
-  PUBLIC_DEPS jl2p_base)
+  PUBLIC_DEPS jl2p_util)
 
 # The dispatched kernel sets (jl2p/nn/kernels.hpp): on x86-64 each AVX set is one unit built for
 # its own micro-architecture level; nothing else in the program uses those instructions

@@ -6,7 +6,7 @@ jl2p_add_library(jl2p_text
     src/vocabulary.cpp
     src/word_vectors.cpp
     src/wordnet.cpp
-  PUBLIC_DEPS jl2p_base
+  PUBLIC_DEPS jl2p_util
   PRIVATE_DEPS ZLIB::ZLIB Stemmer::Stemmer)
 
 if(JL2P_BUILD_TESTS)

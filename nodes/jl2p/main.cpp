@@ -30,6 +30,13 @@ std::string chosen_command_path(const CLI::App& root) {
   return path;
 }
 
+// The exit code, settled before the error line is printed: a signal from then on (mpirun ending
+// the other ranks of a failed job) keeps it and adds no line (jl2p/util/stop_signal.hpp).
+int settled(jl2p::ExitCode code) {
+  jl2p::settle_exit_code(static_cast<int>(code));
+  return static_cast<int>(code);
+}
+
 int report_parse_error(const CLI::App& root, const CLI::ParseError& error) {
   if (error.get_exit_code() == 0) return root.exit(error);  // --help, --version
   std::string message = error.what();
@@ -71,12 +78,13 @@ int report_filesystem_error(const CLI::App& root, const std::filesystem::filesys
     }
   }
   const bool too_long = error.code() == std::errc::filename_too_long;
+  const int code = settled(too_long ? jl2p::ExitCode::kBadInput : jl2p::ExitCode::kRuntimeFailure);
   std::cerr << kErrorPrefix << (where.empty() ? "" : where + ": ") << quoted_path(path) << ": "
             << (too_long ? "the name is too long for the file system (at most 255 bytes per "
                            "file or folder name)"
                          : error.code().message())
             << "\n";
-  return static_cast<int>(too_long ? jl2p::ExitCode::kBadInput : jl2p::ExitCode::kRuntimeFailure);
+  return code;
 }
 
 }  // namespace
@@ -131,15 +139,18 @@ int main(int argc, char** argv) {
     (*action)();
     return static_cast<int>(jl2p::ExitCode::kOk);
   } catch (const jl2p::GroupError& error) {  // a training rank's: rank 0 prints it
+    const int code = settled(error.exit_code());
     if (error.reported_here()) std::cerr << kErrorPrefix << jl2p::printable(error.what()) << "\n";
-    return static_cast<int>(error.exit_code());
+    return code;
   } catch (const jl2p::Error& error) {
+    const int code = settled(error.exit_code());
     std::cerr << kErrorPrefix << jl2p::printable(error.what()) << "\n";  // one line, no raw bytes
-    return static_cast<int>(error.exit_code());
+    return code;
   } catch (const std::filesystem::filesystem_error& error) {
     return report_filesystem_error(app, error);
   } catch (const std::exception& error) {
+    const int code = settled(jl2p::ExitCode::kRuntimeFailure);
     std::cerr << kErrorPrefix << "internal error: " << jl2p::printable(error.what()) << "\n";
-    return static_cast<int>(jl2p::ExitCode::kRuntimeFailure);
+    return code;
   }
 }

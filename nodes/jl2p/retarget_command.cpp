@@ -18,7 +18,7 @@
 #include "jl2p/retarget/retarget.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/retarget/start_pose.hpp"
-#include "jl2p/run/pipeline.hpp"
+#include "jl2p/run/session.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/csv.hpp"

@@ -3,7 +3,7 @@
 // Also from a motion file (--motion) or a trajectory file (--trajectory), one sentence per line
 // on standard input (--stdin), or as a standalone launch file says (--launch). Ctrl-C brakes
 // the robot to a stop within its limits and exits 130. The logic lives in jl2p_run
-// (run/include/jl2p/run/pipeline.hpp).
+// (run/include/jl2p/run/session.hpp).
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -19,7 +19,7 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/robot_catalog.hpp"
 #include "jl2p/run/launch.hpp"
-#include "jl2p/run/pipeline.hpp"
+#include "jl2p/run/session.hpp"
 #include "jl2p/trajectory/trajectory_io.hpp"
 #include "jl2p/util/atomic_file.hpp"
 #include "jl2p/util/error.hpp"
@@ -238,11 +238,14 @@ void run_run(RunArgs args, const CLI::App& app) {
     const run::LaunchFile launch = run::load_launch_file(args.launch);
     // The launch file's values, unless given on the command line.
     const auto given = [&](const char* option) { return app.get_option(option)->count() > 0; };
-    if (!given("--robot")) args.robot = launch.parameters.robot;
-    if (!given("--hardware")) args.hardware = launch.parameters.hardware.string();
-    if (!given("--model")) args.model = launch.parameters.model.string();
-    if (!given("--seconds")) args.seconds = launch.parameters.seconds;
-    if (args.fit.fit.empty() && args.fit.time_scaling.empty()) args.fit.fit = launch.parameters.fit;
+    const run::RunSettings& file = launch.parameters.session;
+    if (!given("--robot")) args.robot = file.robot;
+    if (!given("--hardware")) args.hardware = file.hardware;
+    if (!given("--model")) args.model = file.model;
+    if (!given("--seconds")) args.seconds = file.seconds;
+    if (args.fit.fit.empty() && args.fit.time_scaling.empty()) args.fit.fit = file.fit;
+    args.allow_limiting = args.allow_limiting || file.allow_limiting;
+    args.force_command = args.force_command || file.play_refused;
     if (!launch.parameters.execute) args.no_execute = true;
     launch_sentences = launch.sentences;
     if (!launch_sentences) args.from_stdin = true;
@@ -283,7 +286,7 @@ void run_run(RunArgs args, const CLI::App& app) {
   settings.seconds = args.seconds;
   settings.dry_run = args.dry_run;
   settings.allow_limiting = args.allow_limiting;
-  settings.fit = parse_fit_mode(args.fit.resolved(), "--fit");
+  settings.fit = std::string(fit_mode_name(parse_fit_mode(args.fit.resolved(), "--fit")));
   settings.play_refused = args.force_command;
   run::RunSession session(settings);
   // The session's end switches the drives off (they hold between sentences): a failure to is

@@ -45,7 +45,7 @@ std::string ms(double seconds) {
 
 class Node {
  public:
-  Node(ros::NodeHandle& nh, const run::RunServiceSettings& settings, bool execute, double rate_hz,
+  Node(ros::NodeHandle& nh, const run::RunSettings& settings, bool execute, double rate_hz,
        std::string frame_id)
       : session_(settings), execute_(execute), frame_id_(std::move(frame_id)) {
     trajectory_pub_ = nh.advertise<trajectory_msgs::JointTrajectory>("joint_trajectory", 10);
@@ -220,16 +220,19 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   using jl2p::ros_node::resolve;
   try {
-    const jl2p::run::RunServiceSettings defaults;
-    std::string root, robot, hardware, model, frame_id, fit = defaults.fit, time_scaling;
+    jl2p::run::RunSettings settings;  // the defaults, then the parameters given
+    std::string root, robot, hardware, model = settings.model, frame_id, fit = settings.fit,
+                                       time_scaling;
     bool execute = true;
     double rate = 50.0, seconds = 0.0;
     pnh.param<std::string>("package_root", root, "");
     if (!pnh.getParam("robot", robot) || robot.empty()) {
       throw jl2p::InputError("~robot", "is required (a robot name or mapping .yaml)");
     }
-    pnh.param<std::string>("hardware", hardware, defaults.hardware);
-    pnh.param<std::string>("model", model, defaults.model);
+    pnh.param<std::string>("hardware", hardware, "");
+    pnh.param<std::string>("model", model, model);
+    pnh.param("allow_limiting", settings.allow_limiting, settings.allow_limiting);
+    pnh.param("play_refused", settings.play_refused, settings.play_refused);
     pnh.param("execute", execute, execute);
     pnh.param("rate", rate, rate);
     const bool seconds_given = pnh.getParam("seconds", seconds);  // else the model's own
@@ -247,7 +250,6 @@ int main(int argc, char** argv) {
     }
     pnh.param<std::string>("frame_id", frame_id, "world");
     if (!(rate > 0.0 && rate <= 1000.0)) throw jl2p::InputError("~rate", "must be in (0, 1000] Hz");
-    jl2p::run::RunServiceSettings settings;
     const bool robot_is_path =
         robot.find('/') != std::string::npos ||
         (robot.size() > 5 && robot.compare(robot.size() - 5, 5, ".yaml") == 0);

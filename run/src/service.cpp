@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "jl2p/run/pipeline.hpp"
+#include "jl2p/run/session.hpp"
 #include "jl2p/util/log.hpp"
 
 namespace jl2p::run {
@@ -56,15 +56,8 @@ double human_frame_time_s(const PlannedCommand& plan, std::size_t frame) {
                                            : static_cast<double>(frame) / plan.human_fps;
 }
 
-RunService::RunService(const RunServiceSettings& s) {
-  RunSettings settings;
-  settings.robot = s.robot;
-  settings.hardware = s.hardware;
-  settings.model = s.model;
-  settings.seconds = s.seconds;
-  settings.dry_run = s.dry_run;
-  settings.fit = parse_fit_mode(s.fit, "fit");
-  session_ = std::make_unique<RunSession>(std::move(settings));
+RunService::RunService(const RunSettings& settings)
+    : session_(std::make_unique<RunSession>(settings)) {
   log_info(session_->limits_text());
 }
 
@@ -89,7 +82,7 @@ PlannedCommand RunService::plan_sentence(const std::string& sentence, const std:
 }
 
 ExecutedCommand RunService::execute(const PlannedCommand& command, const std::atomic<bool>* stop) {
-  const auto& plan = *static_cast<const Plan*>(command.plan.get());
+  const Plan& plan = *command.plan;
   const hw::ExecutionReport report = session_->execute(plan, stop);
   const hw::ExecutionSummary summary = session_->summarise(report);
   ExecutedCommand out;

@@ -301,6 +301,28 @@ TEST_F(RunCli, LaunchFileFitAndItsOldName) {
   }
 }
 
+// A parameter file fills the same settings as the options: `play_refused` plays a refused
+// sentence as --force-command does; a value that is not a boolean is one error naming the file.
+TEST_F(RunCli, LaunchFileSettingsAreTheOptionsSettings) {
+  const std::string shipped = std::string(JL2P_SOURCE_DIR) + "/models/plan_procedural.jl2pmodel";
+  const std::string params =
+      "robot: " + kRobot + "\nhardware: " + kSim + "\nmodel: " + shipped + "\n";
+  write("launch.yaml", "parameters: params.yaml\nsentences: [\"zzz qqq xyzzy\"]\n");
+  write("params.yaml", params);
+  const auto refused = run_jl2p({"run", "--launch", path("launch.yaml"), "--dry-run"});
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_THAT(refused.err, HasSubstr("refused before any motion"));
+  write("params.yaml", params + "play_refused: true\nallow_limiting: true\n");
+  const auto played = run_jl2p({"run", "--launch", path("launch.yaml"), "--dry-run"});
+  EXPECT_EQ(played.exit_code, 0) << played.err << played.out;
+  EXPECT_EQ(count(played.out, "executed on sim: completed"), 1) << played.out;
+  write("params.yaml", params + "allow_limiting: sometimes\n");
+  const auto bad = run_jl2p({"run", "--launch", path("launch.yaml"), "--dry-run"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(bad)) << bad.err;
+  EXPECT_THAT(bad.err, HasSubstr("params.yaml:4:"));
+}
+
 TEST_F(RunCli, CtrlCBrakesWithinTheAccelerationLimitAndExits130) {
   // 6 s of real-time motion; SIGINT 1 s after the plan is printed (just before it moves).
   write("long.csv",

@@ -1,6 +1,6 @@
 // The readers of untrusted bytes in jl2p_data: KIT-ML annotation JSON and HumanML3D text files.
 // What fuzz/fuzz_data.cpp runs and data's FuzzRegressions tests replay; `visit` as in
-// base_readers.hpp.
+// util_readers.hpp.
 #pragma once
 
 #include <string>

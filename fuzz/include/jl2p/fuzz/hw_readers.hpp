@@ -1,6 +1,6 @@
 // The readers of untrusted bytes in jl2p_hw: hardware config YAML (with no robot to intersect
 // its joints with, so its limits must be complete). What fuzz/fuzz_hw.cpp runs and hw's
-// FuzzRegressions tests replay; `visit` as in base_readers.hpp.
+// FuzzRegressions tests replay; `visit` as in util_readers.hpp.
 #pragma once
 
 #include <string>

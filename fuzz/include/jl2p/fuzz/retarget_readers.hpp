@@ -1,6 +1,6 @@
 // The readers of untrusted bytes in jl2p_retarget: robot model YAML. What
 // fuzz/fuzz_retarget.cpp runs and retarget's FuzzRegressions tests replay; `visit` as in
-// base_readers.hpp.
+// util_readers.hpp.
 #pragma once
 
 #include <string>

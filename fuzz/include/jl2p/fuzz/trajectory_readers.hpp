@@ -1,6 +1,6 @@
 // The readers of untrusted bytes in jl2p_trajectory: joint trajectory CSV and JSON. What
 // fuzz/fuzz_trajectory.cpp runs and trajectory's FuzzRegressions tests replay; `visit` as in
-// base_readers.hpp.
+// util_readers.hpp.
 #pragma once
 
 #include <string>

@@ -8,7 +8,10 @@
 //   execute: true                              # false: plan and publish, never move
 //   rate: 50                                   # Hz, joint_states publication, (0, 1000]
 //   seconds: 4                                 # length of a generated motion, (0, 600];
-//                                              # absent: the model's own (see RunSettings)
+//                                              # absent: the model's own (see settings.hpp)
+//   fit: auto                                  # time | amplitude | auto | none
+//   allow_limiting: false                      # play trajectories slowed within the limits
+//   play_refused: false                        # play a refused sentence as understood
 // Relative paths are relative to the jl2p package root: the nearest directory above the file
 // that holds package.xml (else the file's own directory).
 //
@@ -23,19 +26,15 @@
 #include <string>
 #include <vector>
 
-#include "jl2p/run/defaults.hpp"
+#include "jl2p/run/settings.hpp"
 #include "jl2p/util/yaml.hpp"
 
 namespace jl2p::run {
 
 struct NodeParameters {
-  std::string robot;
-  std::filesystem::path hardware;  // empty: the sim of the robot's own joints
-  std::filesystem::path model = kDefaultModelFile;
+  RunSettings session;  // robot, hardware, model, seconds, fit, allow_limiting, play_refused
   bool execute = true;
   double rate_hz = 50.0;
-  std::optional<double> seconds;  // nothing: the model's own
-  std::string fit = "auto";       // time | amplitude | auto | none (jl2p/retarget/retarget.hpp)
 };
 
 struct LaunchFile {

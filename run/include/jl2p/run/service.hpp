@@ -11,20 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "jl2p/run/defaults.hpp"
+#include "jl2p/run/settings.hpp"
 
 namespace jl2p::run {
 
 class RunSession;
-
-struct RunServiceSettings {
-  std::string robot;     // name or mapping .yaml
-  std::string hardware;  // empty: the sim of the robot's own joints
-  std::string model = kDefaultModelFile;
-  std::optional<double> seconds;  // nothing: the model's own (see RunSettings)
-  bool dry_run = false;
-  std::string fit = "auto";  // time | amplitude | auto | none (see jl2p/retarget/retarget.hpp)
-};
+struct Plan;
 
 struct PlannedCommand {
   std::string source;
@@ -43,7 +35,7 @@ struct PlannedCommand {
   // Per frame of `human`: the trajectory time (s) at which the robot shows it, time scaling
   // included (RetargetResult::human_frame_times_s); frame / human_fps where empty.
   std::vector<double> human_times_s;
-  std::shared_ptr<const void> plan;  // the Plan, for execute()
+  std::shared_ptr<const Plan> plan;  // for execute() (jl2p/run/session.hpp)
 };
 
 // When the robot shows frame `frame` of the plan's human motion (s from the trajectory's start).
@@ -65,7 +57,7 @@ struct ExecutedCommand {
 // Every method throws jl2p::Error (InputError / RuntimeError) on failure.
 class RunService {
  public:
-  explicit RunService(const RunServiceSettings& settings);
+  explicit RunService(const RunSettings& settings);
   ~RunService();
   RunService(const RunService&) = delete;
   RunService& operator=(const RunService&) = delete;

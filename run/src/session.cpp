@@ -1,4 +1,4 @@
-#include "jl2p/run/pipeline.hpp"
+#include "jl2p/run/session.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -38,9 +38,10 @@ hw::HardwareConfig hardware_config_for(const RunSettings& settings, const Mappin
   return config;
 }
 
-// The settings, their motion length checked before anything else is read or opened.
+// The settings, their motion length and fit mode checked before anything else is read or opened.
 RunSettings checked(RunSettings settings) {
   model::check_motion_seconds(settings.seconds, "seconds");
+  parse_fit_mode(settings.fit, "fit");  // time, amplitude, auto or none
   return settings;
 }
 
@@ -59,7 +60,7 @@ RunSession::RunSession(RunSettings settings)
       mapping_(load_mapping(resolve_robot_mapping(settings_.robot, "robot"))),
       hardware_(hardware_config_for(settings_, mapping_), settings_.dry_run) {
   // What is retargeted plays as planned.
-  limits_text_ = plan_within_hardware(mapping_, hardware_.config(), settings_.hardware.string());
+  limits_text_ = plan_within_hardware(mapping_, hardware_.config(), settings_.hardware);
   // The joint names, looked up once: the robot's degrees of freedom and the hardware's joints.
   const std::vector<std::string> dofs = mapping_.ik_model->dof_names();
   for (std::size_t i = 0; i < dofs.size(); ++i) robot_dof_.emplace(dofs[i], i);
@@ -79,8 +80,8 @@ void RunSession::load_model() {
   const auto start = std::chrono::steady_clock::now();
   model_ = std::make_unique<model::TrainedModel>(model::TrainedModel::load(settings_.model));
   text_to_motion_ = std::make_unique<model::TextToMotion>(*model_);
-  log_debug("model ", settings_.model.string(), " loaded in ",
-            format_fixed(seconds_since(start) * 1e3, 1), " ms");
+  log_debug("model ", settings_.model, " loaded in ", format_fixed(seconds_since(start) * 1e3, 1),
+            " ms");
 }
 
 hw::JointState RunSession::read_joints() {
@@ -127,7 +128,7 @@ Plan RunSession::plan_motion(const Motion& motion, const std::string& source,
   plan.source = source;
   plan.human = motion;
   RetargetOptions options;
-  options.fit = settings_.fit;
+  options.fit = parse_fit_mode(settings_.fit, "fit");
   options.keep_timing = std::move(keep_timing);
   options.start_pose = start_pose();
   // At the control rate, so that the executor plays the retargeted steps exactly (its spline

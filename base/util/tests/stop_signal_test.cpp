@@ -37,6 +37,23 @@ TEST(StopSignalDeathTest, ASignalMidWriteEndsAt130AndRemovesTheTemporary) {
   EXPECT_EQ(entries_in(dir.path()), 0u);
 }
 
+// Once the program has settled its exit (its error printed), a signal ends it with that code and
+// no line of its own, still taking the temporary file with it.
+TEST(StopSignalDeathTest, ASignalAfterTheExitIsSettledKeepsItsCodeAndAddsNoLine) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  testing::TempDir dir;
+  const auto killed_while_ending = [&] {
+    end_on_signals("prog: interrupted\n");
+    AtomicFile file(dir / "out.csv", Overwrite::kRefuse);
+    settle_exit_code(2);
+    std::fputs("prog: error: bad input\n", stderr);
+    ::raise(SIGTERM);
+    std::exit(0);  // not reached
+  };
+  EXPECT_EXIT(killed_while_ending(), ::testing::ExitedWithCode(2), "^prog: error: bad input\n$");
+  EXPECT_EQ(entries_in(dir.path()), 0u);
+}
+
 // Inside a scope the first signal is a request the work polls; stop_point throws Interrupted
 // naming the phase; the scope's end makes the next signal final again.
 TEST(StopSignalDeathTest, InsideAScopeTheFirstSignalIsARequest) {

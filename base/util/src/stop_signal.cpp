@@ -20,6 +20,7 @@ std::atomic<bool> g_installed{false};
 // The line written when a signal ends the process; set before the handlers are installed.
 std::array<char, 256> g_message{};
 std::atomic<std::size_t> g_message_length{0};
+std::atomic<int> g_exit_code{static_cast<int>(ExitCode::kInterrupted)};
 
 extern "C" void on_stop_signal(int) {
   // Inside a StopScope the first signal is a request; otherwise (or the second time) the end.
@@ -28,7 +29,7 @@ extern "C" void on_stop_signal(int) {
   const std::size_t length = g_message_length.load();
   if (length > 0) [[maybe_unused]]
     const ssize_t written = ::write(STDERR_FILENO, g_message.data(), length);
-  _exit(static_cast<int>(ExitCode::kInterrupted));
+  _exit(g_exit_code.load());
 }
 
 // A pipe reader that went away (`jl2p ... | head`) ends the process as the signal says, but
@@ -68,6 +69,11 @@ void end_on_signals(const std::string& message) {
   std::memcpy(g_message.data(), message.data(), length);
   g_message_length = length;
   install_handlers();
+}
+
+void settle_exit_code(int exit_code) {
+  g_message_length = 0;
+  g_exit_code = exit_code;
 }
 
 StopScope::StopScope() {

@@ -24,6 +24,12 @@ namespace jl2p {
 // a signal ends the process outside a StopScope.
 void end_on_signals(const std::string& message);
 
+// The program has decided how it ends (its error line is printed or about to be): a signal from
+// now on still removes the temporaries, but ends the process with `exit_code` and no line of its
+// own. (Under mpirun, the launcher ends the other ranks of a job whose rank failed: a rank that
+// already reported its own error must not add "interrupted".)
+void settle_exit_code(int exit_code);
+
 class StopScope {
  public:
   StopScope();  // clears an earlier request; installs the handlers if end_on_signals was not called

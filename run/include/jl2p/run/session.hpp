@@ -26,8 +26,8 @@
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/mapping.hpp"
 #include "jl2p/retarget/retarget.hpp"
-#include "jl2p/run/defaults.hpp"
 #include "jl2p/run/service.hpp"
+#include "jl2p/run/settings.hpp"
 #include "jl2p/trajectory/joint_trajectory.hpp"
 
 namespace jl2p::model {
@@ -36,23 +36,6 @@ class TextToMotion;
 }  // namespace jl2p::model
 
 namespace jl2p::run {
-
-struct RunSettings {
-  std::string robot;               // robot name or mapping .yaml
-  std::filesystem::path hardware;  // empty: the sim of the robot's own joints
-  std::filesystem::path model = kDefaultModelFile;
-  // Length of a generated motion, (0, 600]; nothing: the model's own (a sequence model's
-  // predicted duration of the command, 4 s for JL2P).
-  std::optional<double> seconds;
-  bool dry_run = false;  // the sim on a manual clock: deterministic, faster than real time
-  // Play trajectory files the limits cannot follow slowed within them (else refused); on top
-  // of the hardware config's executor.allow_limiting.
-  bool allow_limiting = false;
-  FitMode fit = FitMode::kAuto;  // of retargeted motions (a sentence's plan gives the spans)
-  // A plan model's refused sentence (model::understand_commands) is an InputError before any
-  // motion unless this is set: then it is played as understood, with a warning.
-  bool play_refused = false;
-};
 
 // One command made ready to execute.
 struct Plan {
@@ -76,6 +59,7 @@ class RunSession {
   // the hardware (hw::HardwareSession: InputError for bad files, RuntimeError when the
   // hardware cannot be opened). The model is loaded at the first sentence, or now with
   // load_model().
+  // InputError naming the setting for a bad motion length or fit mode (settings.hpp).
   explicit RunSession(RunSettings settings);
   ~RunSession();
   RunSession(const RunSession&) = delete;

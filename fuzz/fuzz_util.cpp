@@ -1,0 +1,10 @@
+// libFuzzer target: every reader of untrusted bytes in jl2p_util
+// (fuzz/include/jl2p/fuzz/util_readers.hpp). Built with -DJL2P_FUZZ=ON (fuzz/CMakeLists.txt).
+#include "jl2p/fuzz/target.hpp"
+#include "jl2p/fuzz/util_readers.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  jl2p::fuzz::visit_util_readers(jl2p::fuzz::input_text(data, size), "fuzz_util",
+                                 [](auto&& parse) { jl2p::fuzz::returned_or_refused(parse); });
+  return 0;
+}
