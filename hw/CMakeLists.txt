@@ -10,6 +10,7 @@ jl2p_add_library(jl2p_hw
     src/trajectory_executor.cpp
     src/execution_log.cpp
     src/hardware_config.cpp
+    src/servo_protocol.cpp
     src/dynamixel_protocol.cpp
     src/feetech_protocol.cpp
     src/serial_port.cpp

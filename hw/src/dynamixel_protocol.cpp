@@ -116,50 +116,8 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer) {
   return result;
 }
 
-Bytes Protocol::ping(std::uint8_t id) const {
-  return encode_packet(id, kPing, {});
-}
-
-Bytes Protocol::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const {
-  Bytes params;
-  put16(params, address);
-  put16(params, length);
-  return encode_packet(id, kRead, params);
-}
-
-Bytes Protocol::write(std::uint8_t id, std::uint16_t address,
-                      std::span<const std::uint8_t> data) const {
-  Bytes params;
-  params.reserve(2 + data.size());
-  put16(params, address);
-  params.insert(params.end(), data.begin(), data.end());
-  return encode_packet(id, kWrite, params);
-}
-
-Bytes Protocol::sync_write(std::uint16_t address, std::uint16_t length,
-                           std::span<const std::uint8_t> ids,
-                           std::span<const std::uint8_t> data) const {
-  if (data.size() != ids.size() * length) throw std::invalid_argument("sync_write: data size");
-  Bytes params;
-  params.reserve(4 + ids.size() * (1u + length));
-  put16(params, address);
-  put16(params, length);
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    params.push_back(ids[i]);
-    const auto chunk = data.subspan(i * length, length);
-    params.insert(params.end(), chunk.begin(), chunk.end());
-  }
-  return encode_packet(kBroadcastId, kSyncWrite, params);
-}
-
-Bytes Protocol::sync_read(std::uint16_t address, std::uint16_t length,
-                          std::span<const std::uint8_t> ids) const {
-  Bytes params;
-  params.reserve(4 + ids.size());
-  put16(params, address);
-  put16(params, length);
-  params.insert(params.end(), ids.begin(), ids.end());
-  return encode_packet(kBroadcastId, kSyncRead, params);
+void Protocol::put_field(Bytes& params, std::uint16_t value, const char*) const {
+  put16(params, value);  // every 16-bit address and length fits
 }
 
 bool Protocol::to_reply(const ServoPacket& packet, ServoReply& reply) const {

@@ -1,17 +1,9 @@
 #include "jl2p/hw/feetech_protocol.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace jl2p::hw::feetech {
-namespace {
-
-std::uint8_t byte_address(std::uint16_t address) {
-  if (address > 0xFF) throw std::invalid_argument("feetech: addresses are one byte");
-  return static_cast<std::uint8_t>(address);
-}
-
-}  // namespace
-
 std::uint8_t checksum(std::span<const std::uint8_t> id_through_params) {
   unsigned sum = 0;
   for (std::uint8_t b : id_through_params) sum += b;
@@ -68,52 +60,11 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer) {
   return result;
 }
 
-Bytes Protocol::ping(std::uint8_t id) const {
-  return encode_packet(id, kPing, {});
-}
-
-Bytes Protocol::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const {
-  if (length > 0xFF) throw std::invalid_argument("feetech: read length is one byte");
-  const std::uint8_t params[2] = {byte_address(address), static_cast<std::uint8_t>(length)};
-  return encode_packet(id, kRead, params);
-}
-
-Bytes Protocol::write(std::uint8_t id, std::uint16_t address,
-                      std::span<const std::uint8_t> data) const {
-  Bytes params;
-  params.reserve(1 + data.size());
-  params.push_back(byte_address(address));
-  params.insert(params.end(), data.begin(), data.end());
-  return encode_packet(id, kWrite, params);
-}
-
-Bytes Protocol::sync_write(std::uint16_t address, std::uint16_t length,
-                           std::span<const std::uint8_t> ids,
-                           std::span<const std::uint8_t> data) const {
-  if (data.size() != ids.size() * length || length > 0xFF) {
-    throw std::invalid_argument("feetech: sync_write data size");
-  }
-  Bytes params;
-  params.reserve(2 + ids.size() * (1u + length));
-  params.push_back(byte_address(address));
-  params.push_back(static_cast<std::uint8_t>(length));
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    params.push_back(ids[i]);
-    const auto chunk = data.subspan(i * length, length);
-    params.insert(params.end(), chunk.begin(), chunk.end());
-  }
-  return encode_packet(kBroadcastId, kSyncWrite, params);
-}
-
-Bytes Protocol::sync_read(std::uint16_t address, std::uint16_t length,
-                          std::span<const std::uint8_t> ids) const {
-  if (length > 0xFF) throw std::invalid_argument("feetech: read length is one byte");
-  Bytes params;
-  params.reserve(2 + ids.size());
-  params.push_back(byte_address(address));
-  params.push_back(static_cast<std::uint8_t>(length));
-  params.insert(params.end(), ids.begin(), ids.end());
-  return encode_packet(kBroadcastId, kSyncRead, params);
+void Protocol::put_field(Bytes& params, std::uint16_t value, const char* what) const {
+  if (value > 0xFF)
+    throw std::invalid_argument(std::string("feetech: a register ") + what + " is one byte, got " +
+                                std::to_string(value));
+  params.push_back(static_cast<std::uint8_t>(value));
 }
 
 bool Protocol::to_reply(const ServoPacket& packet, ServoReply& reply) const {

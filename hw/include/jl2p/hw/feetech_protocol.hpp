@@ -13,13 +13,13 @@
 namespace jl2p::hw::feetech {
 
 enum Instruction : std::uint8_t {
-  kPing = 0x01,
-  kRead = 0x02,
-  kWrite = 0x03,
-  kSyncRead = 0x82,
-  kSyncWrite = 0x83,
+  kPing = servo_instruction::kPing,
+  kRead = servo_instruction::kRead,
+  kWrite = servo_instruction::kWrite,
+  kSyncRead = servo_instruction::kSyncRead,
+  kSyncWrite = servo_instruction::kSyncWrite,
 };
-constexpr std::uint8_t kBroadcastId = 0xFE;
+constexpr std::uint8_t kBroadcastId = servo_instruction::kBroadcastId;
 // Status error bits.
 enum ErrorBit : std::uint8_t {
   kVoltage = 0x01,
@@ -36,31 +36,27 @@ Bytes encode_packet(std::uint8_t id, std::uint8_t instruction,
                     std::span<const std::uint8_t> params);
 DecodeResult decode_packet(std::span<const std::uint8_t> buffer);
 
-class Protocol final : public ServoProtocol {
+class Protocol final : public InstructionProtocol {
  public:
   explicit Protocol(Series series) : series_(series) {}
   const char* name() const override {
     return series_ == Series::kSts ? "feetech sts" : "feetech scs";
   }
-  std::uint8_t broadcast_id() const override { return kBroadcastId; }
-  Bytes ping(std::uint8_t id) const override;
-  Bytes read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const override;
-  Bytes write(std::uint8_t id, std::uint16_t address,
-              std::span<const std::uint8_t> data) const override;
-  Bytes sync_write(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids,
-                   std::span<const std::uint8_t> data) const override;
-  Bytes sync_read(std::uint16_t address, std::uint16_t length,
-                  std::span<const std::uint8_t> ids) const override;
   DecodeResult decode(std::span<const std::uint8_t> buffer) const override {
     return decode_packet(buffer);
   }
   bool to_reply(const ServoPacket& packet, ServoReply& reply) const override;
-  bool is_fault(std::uint8_t error) const override { return error != 0; }
   std::string describe_error(std::uint8_t error) const override;
   std::int64_t decode_value(const std::uint8_t* bytes, int size) const override;
   void encode_value(std::int64_t value, int size, std::uint8_t* out) const override;
 
  private:
+  Bytes frame(std::uint8_t id, std::uint8_t instruction,
+              std::span<const std::uint8_t> params) const override {
+    return encode_packet(id, instruction, params);
+  }
+  void put_field(Bytes& params, std::uint16_t value, const char* what) const override;
+
   Series series_;
 };
 

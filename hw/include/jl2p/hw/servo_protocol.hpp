@@ -2,7 +2,8 @@
 // requests into bytes and bytes into packets, so they are tested on byte vectors alone.
 //
 // Two protocols implement ServoProtocol: Dynamixel Protocol 2.0 (dynamixel_protocol.hpp) and
-// Feetech SCS/STS (feetech_protocol.hpp). The bus servo backend speaks through this interface.
+// Feetech SCS/STS (feetech_protocol.hpp), both through InstructionProtocol (below), which builds
+// the requests they share. The bus servo backend speaks through the ServoProtocol interface.
 #pragma once
 
 #include <cstdint>
@@ -72,6 +73,43 @@ class ServoProtocol {
   // convention (Dynamixel: two's complement; Feetech: sign and magnitude, sign in bit 15).
   virtual std::int64_t decode_value(const std::uint8_t* bytes, int size) const = 0;
   virtual void encode_value(std::int64_t value, int size, std::uint8_t* out) const = 0;
+};
+
+// The instructions both protocols share, with the same codes and broadcast id.
+namespace servo_instruction {
+enum : std::uint8_t {
+  kPing = 0x01,
+  kRead = 0x02,
+  kWrite = 0x03,
+  kSyncRead = 0x82,
+  kSyncWrite = 0x83,
+};
+inline constexpr std::uint8_t kBroadcastId = 0xFE;
+}  // namespace servo_instruction
+
+// The requests of both protocols: ping, read, write, sync write and sync read to the shared
+// instruction codes, their parameters starting with the register address (and length). A
+// protocol says how a packet is framed and how wide its address and length fields are.
+class InstructionProtocol : public ServoProtocol {
+ public:
+  std::uint8_t broadcast_id() const final { return servo_instruction::kBroadcastId; }
+  Bytes ping(std::uint8_t id) const final;
+  Bytes read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const final;
+  Bytes write(std::uint8_t id, std::uint16_t address,
+              std::span<const std::uint8_t> data) const final;
+  Bytes sync_write(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids,
+                   std::span<const std::uint8_t> data) const final;
+  Bytes sync_read(std::uint16_t address, std::uint16_t length,
+                  std::span<const std::uint8_t> ids) const final;
+  bool is_fault(std::uint8_t error) const final { return error != 0; }
+
+ protected:
+  // The whole packet of `instruction` with `params` to `id`.
+  virtual Bytes frame(std::uint8_t id, std::uint8_t instruction,
+                      std::span<const std::uint8_t> params) const = 0;
+  // Appends a register address or length (`what`) in the protocol's width;
+  // std::invalid_argument where it does not fit.
+  virtual void put_field(Bytes& params, std::uint16_t value, const char* what) const = 0;
 };
 
 }  // namespace jl2p::hw
