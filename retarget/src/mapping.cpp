@@ -201,22 +201,10 @@ double human_chain_length(const HumanFrames& human, int from_joint, int to_joint
   return length;
 }
 
-Mapping parse_mapping_yaml(const std::string& text, const std::string& source_name,
-                           const std::filesystem::path& base_dir) {
-  const YamlNode root = YamlNode::load_string(text, source_name);
-  if (!root.is_map()) root.fail("expected a mapping (a map with robot, base, targets)");
-  root.expect_keys({"robot", "base", "base_limits", "body_scale", "regularisation", "posture",
-                    "unreachable", "targets"});
-  Mapping m;
-  m.source = source_name;
-  const YamlNode robot_node = root["robot"];
-  const std::filesystem::path robot_path = base_dir / robot_node.as<std::string>();
-  if (!std::filesystem::exists(robot_path)) {
-    robot_node.fail("robot file '" + robot_path.string() + "' does not exist");
-  }
-  m.robot = std::make_shared<const RobotModel>(load_robot_model(robot_path));
-  const RobotModel& robot = *m.robot;
+namespace {
 
+// `base` (fixed, planar or floating) and `base_limits` of a mapping file.
+void read_base(const YamlNode& root, Mapping& m) {
   if (const auto base = root.find("base")) {
     const auto b = base->as<std::string>();
     if (b == "fixed") {
@@ -244,6 +232,10 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
       if (!(v > 0.0)) limits->fail("every base limit must be positive");
     }
   }
+}
+
+// `body_scale`: a number, or the robot's and the human's pair of frames whose distances give it.
+void read_body_scale(const YamlNode& root, const RobotModel& robot, Mapping& m) {
   if (const auto scale = root.find("body_scale")) {
     if (scale->is_scalar()) {
       m.body_scale.fixed = scale->as<double>();
@@ -262,6 +254,10 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
         (*scale)["robot"].fail("needs two different frames");
     }
   }
+}
+
+// `regularisation` and `unreachable`: the IK's weights and the thresholds of unreachable frames.
+void read_solver_settings(const YamlNode& root, Mapping& m) {
   if (const auto reg = root.find("regularisation")) {
     reg->expect_keys({"smoothness", "damping", "singular_damping", "rest", "max_iterations"});
     const auto weight = [&](std::string_view key, double fallback) {
@@ -283,7 +279,10 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
     m.trajectory.unreachable_direction_deg = unreachable->number_in_or(
         "direction_deg", m.trajectory.unreachable_direction_deg, 0.1, 180.0, "deg");
   }
+}
 
+// `targets`: each a position or a direction, and the vertical planes directions keep to.
+void read_targets(const YamlNode& root, const RobotModel& robot, Mapping& m) {
   const YamlNode targets = root["targets"];
   if (targets.size() == 0) targets.fail("a mapping needs at least one target");
   for (const YamlNode& node : targets.elements()) {
@@ -317,9 +316,10 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
           "base's arm moves with the base)");
     m.targets[i].vertical_plane_of = static_cast<int>(position - m.targets.begin());
   }
+}
 
-  const double height = m.base == BaseMotion::kFloating ? standing_height(robot) : 0.0;
-  m.ik_model = std::make_shared<const RobotModel>(robot.with_base(m.base, m.base_limits, height));
+// `posture`: per joint of the IK model, the weight that pulls it to its rest.
+void read_posture(const YamlNode& root, Mapping& m) {
   if (const auto posture = root.find("posture")) {
     if (!posture->is_map()) posture->fail("expected a map of joint name to weight");
     const std::vector<std::string>& names = m.ik_model->dof_names();
@@ -336,6 +336,10 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
       m.ik.posture_weights[static_cast<std::size_t>(at - names.begin())] = w;
     }
   }
+}
+
+// The targets with their frames resolved in the IK model (the robot with its base joints).
+void resolve_ik_targets(Mapping& m) {
   for (const MappingTarget& t : m.targets) {
     IkTarget ik;
     ik.kind = t.kind;
@@ -346,6 +350,33 @@ Mapping parse_mapping_yaml(const std::string& text, const std::string& source_na
     ik.label = t.label;
     m.ik_targets.push_back(ik);
   }
+}
+
+}  // namespace
+
+Mapping parse_mapping_yaml(const std::string& text, const std::string& source_name,
+                           const std::filesystem::path& base_dir) {
+  const YamlNode root = YamlNode::load_string(text, source_name);
+  if (!root.is_map()) root.fail("expected a mapping (a map with robot, base, targets)");
+  root.expect_keys({"robot", "base", "base_limits", "body_scale", "regularisation", "posture",
+                    "unreachable", "targets"});
+  Mapping m;
+  m.source = source_name;
+  const YamlNode robot_node = root["robot"];
+  const std::filesystem::path robot_path = base_dir / robot_node.as<std::string>();
+  if (!std::filesystem::exists(robot_path)) {
+    robot_node.fail("robot file '" + robot_path.string() + "' does not exist");
+  }
+  m.robot = std::make_shared<const RobotModel>(load_robot_model(robot_path));
+  const RobotModel& robot = *m.robot;
+  read_base(root, m);
+  read_body_scale(root, robot, m);
+  read_solver_settings(root, m);
+  read_targets(root, robot, m);
+  const double height = m.base == BaseMotion::kFloating ? standing_height(robot) : 0.0;
+  m.ik_model = std::make_shared<const RobotModel>(robot.with_base(m.base, m.base_limits, height));
+  read_posture(root, m);
+  resolve_ik_targets(m);
   return m;
 }
 

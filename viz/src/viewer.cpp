@@ -110,37 +110,43 @@ json robot_json(const RobotAnimation& robot) {
 
 }  // namespace
 
-RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& result) {
-  const RobotModel& model = *mapping.ik_model;
-  const JointTrajectory& t = result.ik.trajectory;
-  RobotAnimation a;
-  a.name = model.name();
-  a.trajectory = t;
+namespace {
+
+// Where each drawn point of the robot hangs: a link (its origin) or a tool frame (an offset from
+// its link), by point.
+struct PointFrames {
+  std::vector<int> link;
+  std::vector<Eigen::Vector3d> offset;  // m, in the link's frame
+};
+
+// The points of the robot: link origins first, then the tool frames (offset from their link).
+PointFrames add_points(const RobotModel& model, RobotAnimation& a) {
   const auto& links = model.links();
-  const auto& frames = model.frames();
-  // Link origins first, then the tool frames (offset from their link).
-  std::vector<int> frame_link;
-  std::vector<Eigen::Vector3d> frame_offset;
+  PointFrames frames;
   for (std::size_t l = 0; l < links.size(); ++l) {
     a.point_names.push_back(links[l].name);
     const int joint = links[l].parent_joint;
     a.point_parents.push_back(
         joint < 0 ? -1 : model.joints()[static_cast<std::size_t>(joint)].parent_link);
-    frame_link.push_back(static_cast<int>(l));
-    frame_offset.push_back(Eigen::Vector3d::Zero());
+    frames.link.push_back(static_cast<int>(l));
+    frames.offset.push_back(Eigen::Vector3d::Zero());
   }
-  for (const RobotFrame& f : frames) {
+  for (const RobotFrame& f : model.frames()) {
     if (f.offset.isZero() && static_cast<std::size_t>(f.link) < links.size() &&
         links[static_cast<std::size_t>(f.link)].name == f.name) {
       continue;  // a link's own frame, already a point
     }
     a.point_names.push_back(f.name);
     a.point_parents.push_back(f.link);
-    frame_link.push_back(f.link);
-    frame_offset.push_back(f.offset);
+    frames.link.push_back(f.link);
+    frames.offset.push_back(f.offset);
   }
-  // The robot as loaded starts at its own root link; the links before it (the world and a
-  // moving base's virtual links) stay hidden, as do lines into them.
+  return frames;
+}
+
+// The robot as loaded starts at its own root link; the links before it (the world and a moving
+// base's virtual links) stay hidden, as do lines into them.
+void mark_visible(const Mapping& mapping, const RobotModel& model, RobotAnimation& a) {
   const auto& robot_links = mapping.robot->links();
   const int root =
       model.find_link(robot_links[static_cast<std::size_t>(mapping.robot->root_link())].name)
@@ -153,6 +159,16 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
                                         a.point_visible[static_cast<std::size_t>(parent)]);
     if (static_cast<int>(p) == root) a.point_parents[p] = -1;
   }
+}
+
+// Viewer coordinates (mm, y up, the person's axes) of a point in the robot's world (m, z up).
+Eigen::RowVector3d viewer_point(const Eigen::Vector3d& w) {
+  return 1000.0 * Eigen::RowVector3d(w.y(), w.z(), w.x());
+}
+
+// Every point at every step of the trajectory.
+void place_points(const RobotModel& model, const JointTrajectory& t, const PointFrames& frames,
+                  RobotAnimation& a) {
   const auto points = static_cast<Eigen::Index>(a.point_names.size());
   a.point_positions.resize(t.step_count(), 3 * points);
   KinematicsWorkspace<double> ws(model);
@@ -160,88 +176,115 @@ RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& resul
     const Eigen::VectorXd q = t.positions.row(s).transpose();
     forward_kinematics(model, q.data(), ws);
     for (Eigen::Index p = 0; p < points; ++p) {
-      const auto link = static_cast<std::size_t>(frame_link[static_cast<std::size_t>(p)]);
+      const auto link = static_cast<std::size_t>(frames.link[static_cast<std::size_t>(p)]);
       const Eigen::Vector3d w = ws.link_translation[link] +
-                                ws.link_rotation[link] * frame_offset[static_cast<std::size_t>(p)];
-      a.point_positions.block<1, 3>(s, 3 * p) = 1000.0 * Eigen::RowVector3d(w.y(), w.z(), w.x());
+                                ws.link_rotation[link] * frames.offset[static_cast<std::size_t>(p)];
+      a.point_positions.block<1, 3>(s, 3 * p) = viewer_point(w);
     }
   }
-  // A visual's local points (box corners, cylinder ends, sphere centre) and where it hangs.
-  struct VisualCorners {
-    int link;
-    LinkVisual visual;
-    std::vector<Eigen::Vector3d> local;
-  };
-  std::vector<VisualCorners> visual_corners;
-  // Bodies: a capsule per visible segment, of radius 3.5% of the robot's height at rest (10-45
-  // mm).
-  {
-    const auto rest = frame_positions(model, model.rest_pose());
-    double low = 0.0, high = 0.0;
-    for (const auto& p : rest) {
-      low = std::min(low, p.z());
-      high = std::max(high, p.z());
-    }
-    const double radius = std::clamp(0.035 * 1000.0 * (high - low), 10.0, 45.0);
-    const auto side_of = [](const std::string& name) {
-      if (name.rfind("l_", 0) == 0 || name.rfind("left", 0) == 0) return "left";
-      if (name.rfind("r_", 0) == 0 || name.rfind("right", 0) == 0) return "right";
-      return "centre";
-    };
-    for (std::size_t p = 0; p < a.point_names.size(); ++p) {
-      const int parent = a.point_parents[p];
-      if (parent < 0 || !a.point_visible[p] || !a.point_visible[static_cast<std::size_t>(parent)])
-        continue;
-      // A link drawn by its visuals (a tool point on it too) needs no capsule.
-      if (!model.visuals_of(frame_link[p]).empty()) continue;
-      a.bodies.push_back({parent, static_cast<int>(p), radius, side_of(a.point_names[p])});
-    }
-    // URDF visuals of the visible links, placed at every step.
-    for (std::size_t l = 0; l < links.size(); ++l) {
-      if (!a.point_visible[l]) continue;
-      for (const LinkVisual& v : model.visuals_of(static_cast<int>(l))) {
-        RobotVisual out;
-        out.side = side_of(links[l].name);
-        std::vector<Eigen::Vector3d> local;  // in the visual's frame, metres
-        if (v.shape == LinkVisual::Shape::kBox) {
-          out.shape = "box";
-          for (int c = 0; c < 8; ++c) {
-            local.push_back(0.5 * Eigen::Vector3d((c & 1) ? v.size.x() : -v.size.x(),
-                                                  (c & 2) ? v.size.y() : -v.size.y(),
-                                                  (c & 4) ? v.size.z() : -v.size.z()));
-          }
-        } else if (v.shape == LinkVisual::Shape::kCylinder) {
-          out.shape = "cylinder";
-          out.radius_mm = 1000.0 * v.size.x();
-          local = {Eigen::Vector3d(0, 0, -0.5 * v.size.z()),
-                   Eigen::Vector3d(0, 0, 0.5 * v.size.z())};
-        } else {
-          out.shape = "sphere";
-          out.radius_mm = 1000.0 * v.size.x();
-          local = {Eigen::Vector3d::Zero()};
+}
+
+const char* side_of(const std::string& name) {
+  if (name.rfind("l_", 0) == 0 || name.rfind("left", 0) == 0) return "left";
+  if (name.rfind("r_", 0) == 0 || name.rfind("right", 0) == 0) return "right";
+  return "centre";
+}
+
+// Bodies: a capsule per visible segment whose link has no visual, of radius 3.5% of the robot's
+// height at rest (10-45 mm).
+void add_bodies(const RobotModel& model, const PointFrames& frames, RobotAnimation& a) {
+  const auto rest = frame_positions(model, model.rest_pose());
+  double low = 0.0, high = 0.0;
+  for (const auto& p : rest) {
+    low = std::min(low, p.z());
+    high = std::max(high, p.z());
+  }
+  const double radius = std::clamp(0.035 * 1000.0 * (high - low), 10.0, 45.0);
+  for (std::size_t p = 0; p < a.point_names.size(); ++p) {
+    const int parent = a.point_parents[p];
+    if (parent < 0 || !a.point_visible[p] || !a.point_visible[static_cast<std::size_t>(parent)])
+      continue;
+    // A link drawn by its visuals (a tool point on it too) needs no capsule.
+    if (!model.visuals_of(frames.link[p]).empty()) continue;
+    a.bodies.push_back({parent, static_cast<int>(p), radius, side_of(a.point_names[p])});
+  }
+}
+
+// A visual's local points (box corners, cylinder ends, sphere centre) and where it hangs.
+struct VisualCorners {
+  int link;
+  LinkVisual visual;
+  std::vector<Eigen::Vector3d> local;  // in the visual's frame, m
+};
+
+// The URDF visuals of the visible links, with room for their points at every step.
+std::vector<VisualCorners> add_visuals(const RobotModel& model, int steps, RobotAnimation& a) {
+  std::vector<VisualCorners> corners;
+  const auto& links = model.links();
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    if (!a.point_visible[l]) continue;
+    for (const LinkVisual& v : model.visuals_of(static_cast<int>(l))) {
+      RobotVisual out;
+      out.side = side_of(links[l].name);
+      std::vector<Eigen::Vector3d> local;
+      if (v.shape == LinkVisual::Shape::kBox) {
+        out.shape = "box";
+        for (int c = 0; c < 8; ++c) {
+          local.push_back(0.5 * Eigen::Vector3d((c & 1) ? v.size.x() : -v.size.x(),
+                                                (c & 2) ? v.size.y() : -v.size.y(),
+                                                (c & 4) ? v.size.z() : -v.size.z()));
         }
-        out.points.resize(t.step_count(), 3 * static_cast<Eigen::Index>(local.size()));
-        a.visuals.push_back(std::move(out));
-        visual_corners.push_back({static_cast<int>(l), v, std::move(local)});
+      } else if (v.shape == LinkVisual::Shape::kCylinder) {
+        out.shape = "cylinder";
+        out.radius_mm = 1000.0 * v.size.x();
+        local = {Eigen::Vector3d(0, 0, -0.5 * v.size.z()), Eigen::Vector3d(0, 0, 0.5 * v.size.z())};
+      } else {
+        out.shape = "sphere";
+        out.radius_mm = 1000.0 * v.size.x();
+        local = {Eigen::Vector3d::Zero()};
       }
+      out.points.resize(steps, 3 * static_cast<Eigen::Index>(local.size()));
+      a.visuals.push_back(std::move(out));
+      corners.push_back({static_cast<int>(l), v, std::move(local)});
     }
   }
-  for (int s = 0; s < t.step_count() && !visual_corners.empty(); ++s) {
+  return corners;
+}
+
+// Every visual's points at every step of the trajectory.
+void place_visuals(const RobotModel& model, const JointTrajectory& t,
+                   const std::vector<VisualCorners>& corners, RobotAnimation& a) {
+  KinematicsWorkspace<double> ws(model);
+  for (int s = 0; s < t.step_count() && !corners.empty(); ++s) {
     const Eigen::VectorXd q = t.positions.row(s).transpose();
     forward_kinematics(model, q.data(), ws);
-    for (std::size_t i = 0; i < visual_corners.size(); ++i) {
-      const VisualCorners& c = visual_corners[i];
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const VisualCorners& c = corners[i];
       const auto link = static_cast<std::size_t>(c.link);
       const Eigen::Matrix3d rotation = ws.link_rotation[link] * c.visual.origin_rotation;
       const Eigen::Vector3d origin =
           ws.link_translation[link] + ws.link_rotation[link] * c.visual.origin_translation;
       for (std::size_t k = 0; k < c.local.size(); ++k) {
-        const Eigen::Vector3d w = origin + rotation * c.local[k];
         a.visuals[i].points.block<1, 3>(s, 3 * static_cast<Eigen::Index>(k)) =
-            1000.0 * Eigen::RowVector3d(w.y(), w.z(), w.x());
+            viewer_point(origin + rotation * c.local[k]);
       }
     }
   }
+}
+
+}  // namespace
+
+RobotAnimation animate_robot(const Mapping& mapping, const RetargetResult& result) {
+  const RobotModel& model = *mapping.ik_model;
+  const JointTrajectory& t = result.ik.trajectory;
+  RobotAnimation a;
+  a.name = model.name();
+  a.trajectory = t;
+  const PointFrames frames = add_points(model, a);
+  mark_visible(mapping, model, a);
+  place_points(model, t, frames, a);
+  add_bodies(model, frames, a);
+  place_visuals(model, t, add_visuals(model, t.step_count(), a), a);
   // Which human frame goes with each step: the one the last frame solved at or before it
   // follows (time scaling may hold a human frame over several steps).
   a.human_frame.assign(static_cast<std::size_t>(t.step_count()), 0);

@@ -56,8 +56,10 @@ DatasetSplit CorpusManifest::load_split(const std::string& split) const {
   return data;
 }
 
-CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
-  const std::string manifest_path = (dir / kCorpusFile).string();
+namespace {
+
+// corpus.json of `dir`, parsed: InputError unless it is a jl2p corpus manifest with splits.
+nlohmann::json load_manifest(const std::filesystem::path& dir, const std::string& manifest_path) {
   if (!std::filesystem::exists(dir / kCorpusFile)) {
     throw InputError(
         dir.string(),
@@ -70,8 +72,12 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
   }
   if (!manifest.contains("splits") || !manifest["splits"].is_object())
     throw InputError(manifest_path, "missing key 'splits'");
-  CorpusManifest out;
-  out.dir = dir;
+  return manifest;
+}
+
+// What the manifest says of the corpus as a whole: its frame rate, vocabulary size and source.
+void read_manifest_settings(const nlohmann::json& manifest, const std::string& manifest_path,
+                            CorpusManifest& out) {
   if (manifest.contains("fps") && manifest["fps"].is_number())
     out.fps = manifest["fps"].get<double>();
   if (manifest.contains("vocabulary_size")) {
@@ -84,6 +90,12 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
   }
   if (manifest.contains("source") && manifest["source"].is_string())
     out.source = manifest["source"].get<std::string>();
+}
+
+// The manifest's version and what its files hold (features, units, axis, the normaliser, the
+// frame rate): InputError where it is another kind of corpus or names what is not there.
+void check_manifest_contents(const nlohmann::json& manifest, const std::string& manifest_path,
+                             const std::filesystem::path& dir) {
   if (!manifest.contains("version") || !manifest["version"].is_number_integer() ||
       manifest["version"].get<long long>() != kCorpusVersion) {
     throw InputError(
@@ -118,45 +130,63 @@ CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
       throw InputError(manifest_path + ": fps",
                        "must be 1 to 1000 frames per second, got " + fps.dump());
   }
-  std::map<std::filesystem::path, std::string> split_of_file;
-  for (const auto& [name, entry] : manifest["splits"].items()) {
-    if (!entry.is_object() || !entry.contains("file") || !entry["file"].is_string()) {
-      throw InputError(manifest_path + ": splits." + name, "missing key 'file'");
-    }
-    const std::filesystem::path file = entry["file"].get<std::string>();
-    if (file.empty() || file.has_parent_path() || file.is_absolute()) {
-      throw InputError(manifest_path + ": splits." + name + ".file",
-                       "must be a file name in the corpus folder");
-    }
-    for (const char* count : {"motions", "sentences", "frames"}) {
-      if (entry.contains(count) &&
-          (!entry[count].is_number_integer() || entry[count].get<long long>() < 0 ||
-           (std::string_view(count) == "motions" && entry[count].get<long long>() == 0))) {
-        throw InputError(manifest_path + ": splits." + name + "." + count,
-                         "expected a whole number of them, got " + entry[count].dump());
-      }
-    }
-    CorpusManifest::Counts& counts = out.split_counts[name];
-    if (entry.contains("motions")) counts.motions = entry["motions"].get<long long>();
-    if (entry.contains("sentences")) counts.sentences = entry["sentences"].get<long long>();
-    if (entry.contains("frames")) counts.frames = entry["frames"].get<long long>();
-    // One file read as two splits (train as val) would validate a model on what it trained on.
-    if (const auto [other, fresh] = split_of_file.emplace(file, name); !fresh) {
-      throw InputError(manifest_path + ": splits." + name + ".file",
-                       "is the file of split '" + other->second + "' too (" + file.string() +
-                           "): every split needs its own");
-    }
-    // The same file under another name (a symlink, a hard link) is the same split too.
-    for (const auto& [other, other_file] : out.split_files) {
-      std::error_code ignored;
-      if (std::filesystem::equivalent(dir / file, other_file, ignored)) {
-        throw InputError(manifest_path + ": splits." + name + ".file",
-                         "is the file of split '" + other + "' too (" + file.string() + " is " +
-                             other_file.filename().string() + "): every split needs its own");
-      }
-    }
-    out.split_files[name] = dir / file;
+}
+
+// One entry of `splits`: its file (a name in the folder, no other split's) and its counts.
+void read_split(const std::string& name, const nlohmann::json& entry,
+                const std::string& manifest_path,
+                std::map<std::filesystem::path, std::string>& split_of_file, CorpusManifest& out) {
+  const std::filesystem::path& dir = out.dir;
+  if (!entry.is_object() || !entry.contains("file") || !entry["file"].is_string()) {
+    throw InputError(manifest_path + ": splits." + name, "missing key 'file'");
   }
+  const std::filesystem::path file = entry["file"].get<std::string>();
+  if (file.empty() || file.has_parent_path() || file.is_absolute()) {
+    throw InputError(manifest_path + ": splits." + name + ".file",
+                     "must be a file name in the corpus folder");
+  }
+  for (const char* count : {"motions", "sentences", "frames"}) {
+    if (entry.contains(count) &&
+        (!entry[count].is_number_integer() || entry[count].get<long long>() < 0 ||
+         (std::string_view(count) == "motions" && entry[count].get<long long>() == 0))) {
+      throw InputError(manifest_path + ": splits." + name + "." + count,
+                       "expected a whole number of them, got " + entry[count].dump());
+    }
+  }
+  CorpusManifest::Counts& counts = out.split_counts[name];
+  if (entry.contains("motions")) counts.motions = entry["motions"].get<long long>();
+  if (entry.contains("sentences")) counts.sentences = entry["sentences"].get<long long>();
+  if (entry.contains("frames")) counts.frames = entry["frames"].get<long long>();
+  // One file read as two splits (train as val) would validate a model on what it trained on.
+  if (const auto [other, fresh] = split_of_file.emplace(file, name); !fresh) {
+    throw InputError(manifest_path + ": splits." + name + ".file",
+                     "is the file of split '" + other->second + "' too (" + file.string() +
+                         "): every split needs its own");
+  }
+  // The same file under another name (a symlink, a hard link) is the same split too.
+  for (const auto& [other, other_file] : out.split_files) {
+    std::error_code ignored;
+    if (std::filesystem::equivalent(dir / file, other_file, ignored)) {
+      throw InputError(manifest_path + ": splits." + name + ".file",
+                       "is the file of split '" + other + "' too (" + file.string() + " is " +
+                           other_file.filename().string() + "): every split needs its own");
+    }
+  }
+  out.split_files[name] = dir / file;
+}
+
+}  // namespace
+
+CorpusManifest read_corpus_manifest(const std::filesystem::path& dir) {
+  const std::string manifest_path = (dir / kCorpusFile).string();
+  const nlohmann::json manifest = load_manifest(dir, manifest_path);
+  CorpusManifest out;
+  out.dir = dir;
+  read_manifest_settings(manifest, manifest_path, out);
+  check_manifest_contents(manifest, manifest_path, dir);
+  std::map<std::filesystem::path, std::string> split_of_file;
+  for (const auto& [name, entry] : manifest["splits"].items())
+    read_split(name, entry, manifest_path, split_of_file, out);
   return out;
 }
 
