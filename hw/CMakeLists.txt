@@ -7,6 +7,9 @@ jl2p_add_library(jl2p_hw
     src/safety_io.cpp
     src/gpio_safety_io.cpp
     src/trajectory_sampler.cpp
+    src/execution.cpp
+    src/execution_recorder.cpp
+    src/tolerances.cpp
     src/trajectory_executor.cpp
     src/execution_log.cpp
     src/hardware_config.cpp
