@@ -104,8 +104,8 @@ int main(int argc, char** argv) {
     model::TextToMotion generator(model);
     const std::vector<std::string>& sentences =
         held_out ? testing::held_out_fidelity_sentences() : testing::fidelity_sentences();
-    const std::vector<Motion> motions = generator.generate(
-        sentences, seconds > 0.0 ? std::optional<double>(seconds) : std::nullopt);
+    const std::vector<Motion> motions = model::motions_of(generator.generate(
+        sentences, seconds > 0.0 ? std::optional<double>(seconds) : std::nullopt));
     if (!baseline_robots.empty()) run(sentences, motions, baseline_robots, true, "baseline");
     run(sentences, motions, robots, false, "now");
   } catch (const std::exception& e) {

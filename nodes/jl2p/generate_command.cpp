@@ -73,12 +73,14 @@ void register_generate_command(CommandRegistry& registry) {
         // The network's bones stretch from frame to frame; what is written has the motion's
         // median bone lengths (so a BVH reproduces it exactly). All are fitted before any is
         // written.
+        const std::vector<model::GeneratedMotion> generated =
+            generator.generate(*sentences, *seconds);
+        log_duration_plans(generated);
         std::vector<Motion> motions;
-        for (const Motion& raw : generator.generate(*sentences, *seconds)) {
+        for (const model::GeneratedMotion& raw : generated) {
           const std::string source = "sentence " + std::to_string(motions.size() + 1);
-          motions.push_back(fit_rigid_bones(raw, source).motion);
+          motions.push_back(fit_rigid_bones(raw.motion, source).motion);
         }
-        log_duration_plans(generator.plans());
         if (!plan_path->empty()) {
           const std::string json = model::plans_json(generator.understandings(), *sentences);
           write_file_atomically(*plan_path, overwrite, [&](std::ostream& o) { o << json; });

@@ -60,9 +60,9 @@ RenderInput read_or_generate(const RenderArgs& args) {
   model::TextToMotion generator(trained);
   const std::vector<std::string> sentences{args.input};
   log_info("no motion file '", args.input, "': generating it as a sentence with ", model_path);
-  Motion motion = std::move(generator.generate(sentences, args.seconds).front());
-  log_duration_plans(generator.plans());
-  return {std::move(motion), args.input, "sentence"};
+  std::vector<model::GeneratedMotion> generated = generator.generate(sentences, args.seconds);
+  log_duration_plans(generated);
+  return {std::move(generated.front().motion), args.input, "sentence"};
 }
 
 void run_render(const RenderArgs& args) {

@@ -35,7 +35,7 @@ class RetargetFidelity : public ::testing::Test {
                                       std::optional<double> seconds) {
     const model::TrainedModel model = model::TrainedModel::load(file);
     model::TextToMotion generator(model);
-    return generator.generate(testing::fidelity_sentences(), seconds);
+    return model::motions_of(generator.generate(testing::fidelity_sentences(), seconds));
   }
   static const Motion& motion(int sentence) {
     return (*motions_)[static_cast<std::size_t>(sentence)];

@@ -148,7 +148,7 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> one{sentence};
   const std::vector<std::string> name{source};
-  std::vector<Motion> motions;
+  std::vector<model::GeneratedMotion> motions;
   if (model_->kind == model::ModelKind::kPlan) {
     // Refused before anything is generated, moved or written: one error line.
     const model::CommandUnderstanding& u = text_to_motion_->understand(one, name).front();
@@ -158,18 +158,19 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
   } else {
     motions = text_to_motion_->generate(one, settings_.seconds, name);
   }
-  for (const model::DurationPlan& duration : text_to_motion_->plans())
-    log_info(source, ": ", model::duration_plan_text(duration));
+  if (const auto& duration = motions.at(0).duration)
+    log_info(source, ": ", model::duration_plan_text(*duration));
   std::string understood, plan_json;
   std::vector<TimeSpan> keep_timing;
   if (!text_to_motion_->understandings().empty()) {
     const model::CommandUnderstanding& u = text_to_motion_->understandings().front();
     understood = model::understanding_text(u);
     plan_json = model::plans_json(text_to_motion_->understandings(), one);
-    keep_timing = keep_timing_spans(u.plan, motions.at(0).frame_count() / motions.at(0).fps());
+    const Motion& motion = motions.at(0).motion;
+    keep_timing = keep_timing_spans(u.plan, motion.frame_count() / motion.fps());
   }
   const double generate_s = seconds_since(start);
-  Plan plan = plan_motion(motions.at(0), source, std::move(keep_timing));
+  Plan plan = plan_motion(motions.at(0).motion, source, std::move(keep_timing));
   plan.understood = std::move(understood);
   plan.plan_json = std::move(plan_json);
   plan.text = sentence;

@@ -68,7 +68,8 @@ CommandListResult evaluate_command_list(const model::TrainedModel& model, const 
     names.push_back(command.where);
   }
   model::TextToMotion generator(model);
-  const std::vector<Motion> motions = generator.generate(sentences, std::nullopt, names);
+  const std::vector<Motion> motions =
+      model::motions_of(generator.generate(sentences, std::nullopt, names));
   const bool plan = model.kind == model::ModelKind::kPlan;
   if (plan) result.parse = model::ParseAccuracy{};
   for (std::size_t i = 0; i < commands.size(); ++i) {

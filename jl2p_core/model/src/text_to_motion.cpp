@@ -89,9 +89,18 @@ std::string duration_plan_text(const DurationPlan& plan) {
          seconds_text(plan.predicted_s) + " s)";
 }
 
-void log_duration_plans(std::span<const DurationPlan> plans) {
-  for (std::size_t i = 0; i < plans.size(); ++i)
-    log_info("sentence ", i + 1, ": ", duration_plan_text(plans[i]));
+std::vector<Motion> motions_of(std::vector<GeneratedMotion> generated) {
+  std::vector<Motion> motions;
+  motions.reserve(generated.size());
+  for (GeneratedMotion& g : generated) motions.push_back(std::move(g.motion));
+  return motions;
+}
+
+void log_duration_plans(std::span<const GeneratedMotion> generated) {
+  for (std::size_t i = 0; i < generated.size(); ++i) {
+    if (generated[i].duration)
+      log_info("sentence ", i + 1, ": ", duration_plan_text(*generated[i].duration));
+  }
 }
 
 namespace {
@@ -406,7 +415,6 @@ MotionPlan plan_or_stand(const CommandUnderstanding& understood, const PlanTable
 const std::vector<CommandUnderstanding>& TextToMotion::understand(
     std::span<const std::string> sentences, std::span<const std::string> names) {
   check_sentences_and_names(sentences, names);
-  plans_.clear();
   understandings_.clear();
   understood_names_.clear();
   understandings_ = understand_commands(*model_, sentences, names);
@@ -417,10 +425,10 @@ const std::vector<CommandUnderstanding>& TextToMotion::understand(
   return understandings_;
 }
 
-std::vector<Motion> TextToMotion::generate_understood(std::optional<double> seconds) {
+std::vector<GeneratedMotion> TextToMotion::generate_understood(std::optional<double> seconds) {
   check_motion_seconds(seconds, "seconds");
   if (understandings_.empty()) throw InputError("sentence", "no sentence understood first");
-  std::vector<Motion> motions;
+  std::vector<GeneratedMotion> motions;
   for (std::size_t i = 0; i < understandings_.size(); ++i) {
     const CommandUnderstanding& u = understandings_[i];
     const std::string& name = understood_names_[i];
@@ -436,18 +444,19 @@ std::vector<Motion> TextToMotion::generate_understood(std::optional<double> seco
       plan = plan_scaled_to(plan, *seconds);
     }
     const Index frames = frames_for_seconds(plan.duration_s, model_->fps);
-    motions.push_back(motion_from_model_features(
-        *model_, plan_features(*model_, plan, model_->start_pose, frames, workspace_)));
+    motions.push_back(
+        {motion_from_model_features(
+             *model_, plan_features(*model_, plan, model_->start_pose, frames, workspace_)),
+         std::nullopt});
   }
   return motions;
 }
 
-std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentences,
-                                           std::optional<double> seconds,
-                                           std::span<const std::string> names) {
+std::vector<GeneratedMotion> TextToMotion::generate(std::span<const std::string> sentences,
+                                                    std::optional<double> seconds,
+                                                    std::span<const std::string> names) {
   check_motion_seconds(seconds, "seconds");
   check_sentences_and_names(sentences, names);
-  plans_.clear();
   understandings_.clear();
   if (model_->kind == ModelKind::kPlan) {
     understand(sentences, names);
@@ -463,27 +472,27 @@ std::vector<Motion> TextToMotion::generate(std::span<const std::string> sentence
   }
   const Matrix<float> first_frames =
       model_->start_pose.replicate(1, static_cast<Index>(ids.size()));
-  std::vector<Motion> motions;
+  std::vector<GeneratedMotion> motions;
   if (model_->kind == ModelKind::kJl2p) {
     for (const Matrix<float>& features :
          model_features(*model_, ids, first_frames,
                         frames_for_seconds(seconds.value_or(kDefaultJl2pSeconds), model_->fps), {},
                         workspace_)) {
-      motions.push_back(motion_from_model_features(*model_, features));
+      motions.push_back({motion_from_model_features(*model_, features), std::nullopt});
     }
     return motions;
   }
   // One sentence at a time: each motion is as long as its own command.
   const std::vector<double> predicted = predict_durations(*model_, ids, workspace_);
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    plans_.push_back(
-        plan_duration(*model_, predicted[i], seconds, name_of(i) + " \"" + sentences[i] + "\""));
-    const double planned = plans_.back().planned_s;
+    const DurationPlan duration =
+        plan_duration(*model_, predicted[i], seconds, name_of(i) + " \"" + sentences[i] + "\"");
+    const double planned = duration.planned_s;
     const Index frames = frames_for_seconds(seconds.value_or(planned), model_->fps);
     const std::vector<Matrix<float>> features = model_features(
         *model_, std::span<const Sentence>(&ids[i], 1), first_frames.col(static_cast<Index>(i)),
         frames, std::span<const double>(&planned, 1), workspace_);
-    motions.push_back(motion_from_model_features(*model_, features.front()));
+    motions.push_back({motion_from_model_features(*model_, features.front()), duration});
   }
   return motions;
 }

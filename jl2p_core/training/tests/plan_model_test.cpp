@@ -82,7 +82,7 @@ TEST_F(PlanModelTest, NonsenseIsRefusedAndNamesTheUnknownWords) {
 TEST_F(PlanModelTest, MotionsLastAsLongAsTheirPlansAndAStatedDurationSetsTheClause) {
   TextToMotion generator(*model_);
   const std::vector<std::string> sentences = {"walk forward for 6 seconds"};
-  const std::vector<Motion> motions = generator.generate(sentences, std::nullopt);
+  const std::vector<Motion> motions = motions_of(generator.generate(sentences, std::nullopt));
   ASSERT_EQ(generator.understandings().size(), 1u);
   const MotionPlan& plan = generator.understandings()[0].plan;
   ASSERT_EQ(plan.clauses.size(), 1u);
@@ -90,7 +90,7 @@ TEST_F(PlanModelTest, MotionsLastAsLongAsTheirPlansAndAStatedDurationSetsTheClau
   EXPECT_GT(plan.clauses[0].end_s - plan.clauses[0].start_s, 6.0);
   EXPECT_NEAR(motions[0].frame_count() / motions[0].fps(), plan.duration_s, 1 / motions[0].fps());
   // --seconds scales the whole plan.
-  const std::vector<Motion> scaled = generator.generate(sentences, 12.0);
+  const std::vector<Motion> scaled = motions_of(generator.generate(sentences, 12.0));
   EXPECT_NEAR(scaled[0].frame_count() / scaled[0].fps(), 12.0, 1 / scaled[0].fps());
   const std::string json = plans_json(generator.understandings(), sentences);
   EXPECT_NE(json.find("\"format\": \"jl2p-plan\""), std::string::npos);

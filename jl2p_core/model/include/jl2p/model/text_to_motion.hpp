@@ -130,8 +130,17 @@ DurationPlan plan_duration(const TrainedModel& model, double predicted_s,
 
 // "the command takes 4.32 s (predicted)" or "... planned over 6 s (predicted 4.32 s)".
 std::string duration_plan_text(const DurationPlan& plan);
-// One info line per plan, "sentence N: " + duration_plan_text.
-void log_duration_plans(std::span<const DurationPlan> plans);
+// A generated motion and, for a sequence model, how long its command was planned (nothing for
+// the JL2P model, whose motions are as long as asked or 4 s, and for a plan model, whose
+// motions are as long as their plans).
+struct GeneratedMotion {
+  Motion motion;
+  std::optional<DurationPlan> duration;
+};
+// The motions alone, in order.
+std::vector<Motion> motions_of(std::vector<GeneratedMotion> generated);
+// One info line per motion with a duration plan, "sentence N: " + duration_plan_text.
+void log_duration_plans(std::span<const GeneratedMotion> generated);
 
 class TextToMotion {
  public:
@@ -139,17 +148,16 @@ class TextToMotion {
 
   // One motion per sentence from the model's start pose, `seconds` long (frames = seconds * fps
   // rounded up, at least one). Without `seconds`: a sequence model's own predicted duration of
-  // each command (plans() tells it), a JL2P model's kDefaultJl2pSeconds. InputError for a bad
-  // sentence or seconds not in (0, kMaxMotionSeconds]. Messages name sentence i `names[i]`
+  // each command (each motion's `duration` tells it), a JL2P model's kDefaultJl2pSeconds.
+  // InputError for a bad sentence or seconds not in (0, kMaxMotionSeconds]. Messages name sentence
+  // i `names[i]`
   // ("sentence 2", a file and line), "sentence i+1" where `names` is empty.
-  std::vector<Motion> generate(std::span<const std::string> sentences,
-                               std::optional<double> seconds,
-                               std::span<const std::string> names = {});
+  std::vector<GeneratedMotion> generate(std::span<const std::string> sentences,
+                                        std::optional<double> seconds,
+                                        std::span<const std::string> names = {});
   // The z-normalised features of the same (F x frames per sentence), for tests and evaluation;
   // a sequence model plans each command over its own predicted duration.
   std::vector<Matrix<float>> generate_features(std::span<const Sentence> sentences, Index frames);
-  // A sequence model's duration plan of each sentence of the last generate() (empty for JL2P).
-  const std::vector<DurationPlan>& plans() const { return plans_; }
   // A plan model's reading of each sentence of the last generate(). A refused sentence is
   // still generated (its clauses, or standing when it has none), with a warning: whether to
   // move is the caller's decision.
@@ -162,12 +170,11 @@ class TextToMotion {
   // was understood first.
   const std::vector<CommandUnderstanding>& understand(std::span<const std::string> sentences,
                                                       std::span<const std::string> names = {});
-  std::vector<Motion> generate_understood(std::optional<double> seconds);
+  std::vector<GeneratedMotion> generate_understood(std::optional<double> seconds);
 
  private:
   const TrainedModel* model_;
   InferenceWorkspace workspace_;
-  std::vector<DurationPlan> plans_;
   std::vector<CommandUnderstanding> understandings_;
   std::vector<std::string> understood_names_;  // 'name "sentence"' of each understanding
 };
