@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "jl2p/hw/dynamixel_protocol.hpp"
-#include "jl2p/hw/feetech_protocol.hpp"
+#include "dynamixel_protocol.hpp"
+#include "feetech_protocol.hpp"
 #include "jl2p/hw/modbus_hardware.hpp"
 #include "jl2p/hw/sim_hardware.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"

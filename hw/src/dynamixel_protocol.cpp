@@ -1,4 +1,4 @@
-#include "jl2p/hw/dynamixel_protocol.hpp"
+#include "dynamixel_protocol.hpp"
 
 #include <array>
 #include <stdexcept>

@@ -14,9 +14,9 @@
 #include "jl2p/hw/hardware_interface.hpp"
 #include "jl2p/hw/safety_io.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
-#include "jl2p/hw/trajectory_sampler.hpp"
 #include "jl2p/trajectory/joint_limits.hpp"
 #include "jl2p/trajectory/joint_trajectory.hpp"
+#include "trajectory_sampler.hpp"
 
 namespace jl2p::hw {
 

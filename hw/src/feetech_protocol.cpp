@@ -1,4 +1,4 @@
-#include "jl2p/hw/feetech_protocol.hpp"
+#include "feetech_protocol.hpp"
 
 #include <stdexcept>
 #include <string>

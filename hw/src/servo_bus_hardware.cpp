@@ -5,9 +5,9 @@
 #include <numbers>
 #include <set>
 
+#include "dynamixel_protocol.hpp"
+#include "feetech_protocol.hpp"
 #include "jl2p/hw/clock.hpp"
-#include "jl2p/hw/dynamixel_protocol.hpp"
-#include "jl2p/hw/feetech_protocol.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p::hw {

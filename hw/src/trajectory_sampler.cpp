@@ -1,4 +1,4 @@
-#include "jl2p/hw/trajectory_sampler.hpp"
+#include "trajectory_sampler.hpp"
 
 namespace jl2p::hw {
 namespace {

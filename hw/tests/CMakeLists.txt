@@ -11,6 +11,8 @@ target_compile_definitions(jl2p_hw_tests PRIVATE
   JL2P_HW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   JL2P_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/config/robots")
 target_link_libraries(jl2p_hw_tests PRIVATE util PkgConfig::MODBUS)  # openpty, the test server
+# The codecs and the sampler are private to jl2p_hw (hw/src) and tested on their own.
+target_include_directories(jl2p_hw_tests PRIVATE ${PROJECT_SOURCE_DIR}/hw/src)
 if(GPIOD_FOUND)
   target_link_libraries(jl2p_hw_tests PRIVATE PkgConfig::GPIOD)  # to find simulated chips
 endif()

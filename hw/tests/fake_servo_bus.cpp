@@ -9,8 +9,8 @@
 
 #include <stdexcept>
 
-#include "jl2p/hw/dynamixel_protocol.hpp"
-#include "jl2p/hw/feetech_protocol.hpp"
+#include "dynamixel_protocol.hpp"
+#include "feetech_protocol.hpp"
 
 namespace jl2p::hw::testing {
 namespace {

@@ -9,8 +9,8 @@
 #include <numbers>
 
 #include "config_error.hpp"
+#include "dynamixel_protocol.hpp"
 #include "fake_servo_bus.hpp"
-#include "jl2p/hw/dynamixel_protocol.hpp"
 #include "jl2p/hw/hardware_config.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
 #include "jl2p/util/error.hpp"

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "jl2p/hw/dynamixel_protocol.hpp"
-#include "jl2p/hw/feetech_protocol.hpp"
+#include "dynamixel_protocol.hpp"
+#include "feetech_protocol.hpp"
 
 namespace jl2p::hw {
 namespace {

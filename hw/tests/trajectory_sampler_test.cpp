@@ -1,5 +1,5 @@
 // The executor's interpolation: through every point, continuous in velocity, no overshoot.
-#include "jl2p/hw/trajectory_sampler.hpp"
+#include "trajectory_sampler.hpp"
 
 #include <gtest/gtest.h>
 
