@@ -25,7 +25,7 @@ target_include_directories(jl2p_ros_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # ROS headers are system headers: our warnings-as-errors do not apply to them.
 target_include_directories(jl2p_ros_messages SYSTEM PUBLIC ${roscpp_INCLUDE_DIRS} ${JL2P_ROS_MSGS_INCLUDE})
 target_link_libraries(jl2p_ros_messages PUBLIC jl2p_run ${roscpp_LIBRARIES})
-target_include_directories(jl2p_ros_messages PUBLIC ${PROJECT_SOURCE_DIR}/base/include)
+target_include_directories(jl2p_ros_messages PUBLIC ${PROJECT_SOURCE_DIR}/base/util/include)
 jl2p_configure_target(jl2p_ros_messages)
 
 # `jl2p run --bag` where librosbag is found (Debian 12: librosbag-dev): the bag writer is C++17
