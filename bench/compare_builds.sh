@@ -13,7 +13,7 @@ out=$(mktemp -d)
 run_round() {  # build label round
   local build=$1 label=$2 round=$3
   "$build/bench/jl2p_bench_model" --benchmark_min_time=1 --benchmark_format=csv \
-    --benchmark_filter='BM_TrainingStep/hidden:256/batch:64/T:32/threads:2|BM_GenerateShippedConfig|BM_SequenceGenerate|BM_SequenceTrainingStep' \
+    --benchmark_filter='BM_TrainingStep/hidden:256/batch:64/T:32/threads:2|BM_GenerateShippedConfig|BM_SequenceGenerate|BM_SequenceTrainingStep|BM_PlanTrainingStep|BM_PlanGenerate' \
     2>/dev/null >"$out/$label.model.$round.csv"
   "$build/bench/jl2p_bench_retarget" --benchmark_format=csv \
     --benchmark_filter='BM_Humanoid20Dof_Walk$|BM_UpperBody11Dof_Wave|BM_ForwardKinematics_Humanoid' \
