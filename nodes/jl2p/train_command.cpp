@@ -265,12 +265,15 @@ void run_training(const TrainFlags& f) {
     train(f, group.get());
   } catch (const GroupError& e) {
     // Every rank met it: rank 0 prints it, and no rank ends before that line is out (mpirun
-    // ends the job when the first rank exits non-zero).
+    // ends the job when the first rank exits non-zero). The exit is settled first: mpirun's
+    // kill of the job, which may reach this rank after its line, keeps the code and adds no line.
+    settle_exit_code(static_cast<int>(e.exit_code()));
     if (group->rank() == 0) std::cerr << "jl2p: error: " << printable(e.what()) << std::endl;
     group->any(false);
     throw GroupError(e.exit_code(), e.what(), false);
   } catch (const Error& e) {
     // This rank's alone (a write error, say): the others would wait for it forever.
+    settle_exit_code(static_cast<int>(e.exit_code()));
     std::cerr << "jl2p: error: rank " << group->rank() << ": " << printable(e.what()) << "\n";
     abort_training_job(*group, static_cast<int>(e.exit_code()));
     throw;

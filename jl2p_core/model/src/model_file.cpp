@@ -95,16 +95,10 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
   writer.write_file(path, kModelFileMagic, kModelFileVersion, overwrite);
 }
 
-TrainedModel TrainedModel::load(const std::filesystem::path& path) {
-  BinaryReader reader = BinaryReader::open(path, kModelFileMagic, kModelFileVersion);
-  TrainedModel model;
-  if (reader.version() >= 2) {
-    const std::string kind = reader.get_string("model kind");
-    const std::optional<ModelKind> parsed = parse_model_kind(kind);
-    if (!parsed)
-      reader.fail("model kind '" + kind + "' is unknown (expected jl2p, sequence or plan)");
-    model.kind = *parsed;
-  }
+namespace {
+
+// The network's sizes, as the file states them (the first fields after the model kind).
+Jl2pConfig read_network_config(BinaryReader& reader) {
   Jl2pConfig config;
   config.vocabulary_size = read_dimension(reader, "vocabulary size");
   config.embedding_dim = read_dimension(reader, "embedding dimension");
@@ -119,7 +113,12 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
                 std::to_string(kFeatureDim));
   }
   config.train_embedding = reader.get<std::uint8_t>("train embedding flag") != 0;
+  return config;
+}
 
+// The frame rate, window and facing smoothing the model was trained at; a sequence model's
+// range of trained durations.
+void read_timing(BinaryReader& reader, TrainedModel& model) {
   model.fps = reader.get<double>("fps");
   if (!(model.fps > 0 && model.fps <= 1000)) reader.fail("fps is not in (0, 1000]");
   model.window = read_dimension(reader, "window length");
@@ -135,6 +134,12 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
       reader.fail("trained durations are not 0 < shortest <= longest <= 3600 s");
     }
   }
+}
+
+// The start pose, the vocabulary (as many words as the config says), the normaliser and the
+// training record.
+void read_start_and_vocabulary(BinaryReader& reader, const Jl2pConfig& config,
+                               TrainedModel& model) {
   const std::vector<float> start = reader.get_array<float>("start pose");
   if (static_cast<Index>(start.size()) != config.feature_dim)
     reader.fail("start pose is not 68 values long");
@@ -147,43 +152,71 @@ TrainedModel TrainedModel::load(const std::filesystem::path& path) {
   }
   model.normaliser = FeatureNormaliser::read(reader);
   model.training_json = reader.get_string("training description");
+}
+
+// A plan model's parser, refusal threshold, action keys, plan tables and decoder.
+void read_plan_parts(BinaryReader& reader, const Jl2pConfig& config, TrainedModel& model) {
+  CommandParserConfig parser;
+  parser.vocabulary_size = config.vocabulary_size;
+  parser.embedding_dim = read_dimension(reader, "parser embedding");
+  parser.hidden_size = read_dimension(reader, "parser hidden size");
+  parser.slot_size = read_dimension(reader, "parser slot size");
+  model.refusal_confidence = reader.get<double>("refusal confidence");
+  if (!(model.refusal_confidence >= 0 && model.refusal_confidence < 1))
+    reader.fail("refusal confidence is not in [0, 1)");
+  const auto action_keys = reader.get<std::uint64_t>("action key count");
+  if (action_keys > reader.remaining()) reader.fail("action key count is larger than the file");
+  for (std::uint64_t i = 0; i < action_keys; ++i)
+    model.action_keys.push_back(reader.get_string("action key"));
+  if (!std::is_sorted(model.action_keys.begin(), model.action_keys.end()))
+    reader.fail("action keys are not sorted");
+  model.plan_tables = PlanTables::read(reader);
+  try {
+    model.parser = std::make_shared<const CommandParser>(parser);
+    model.plan = std::make_shared<const PlanDecoder>(
+        PlanDecoderConfig{.hidden_size = config.hidden_size, .feature_dim = config.feature_dim});
+  } catch (const InputError& e) {
+    reader.fail(e.what());
+  }
+  model.parser_weights = ParameterBuffer<float>(model.parser->layout());
+  nn::read_parameters(reader, model.parser_weights, kMaxWeightMagnitude);
+  model.plan_config = config;
+}
+
+// The JL2P or sequence network of `config` (InputError through the reader where it is not one).
+void build_network(BinaryReader& reader, const Jl2pConfig& config,
+                   const std::filesystem::path& path, TrainedModel& model) {
+  try {
+    config.validate(path.string());
+    if (model.kind == ModelKind::kSequence) {
+      model.sequence = std::make_shared<const SequenceModel>(config);
+    } else {
+      model.network = std::make_shared<const Jl2pModel>(config);
+    }
+  } catch (const InputError& e) {
+    reader.fail(e.what());
+  }
+}
+
+}  // namespace
+
+TrainedModel TrainedModel::load(const std::filesystem::path& path) {
+  BinaryReader reader = BinaryReader::open(path, kModelFileMagic, kModelFileVersion);
+  TrainedModel model;
+  if (reader.version() >= 2) {
+    const std::string kind = reader.get_string("model kind");
+    const std::optional<ModelKind> parsed = parse_model_kind(kind);
+    if (!parsed)
+      reader.fail("model kind '" + kind + "' is unknown (expected jl2p, sequence or plan)");
+    model.kind = *parsed;
+  }
+  const Jl2pConfig config = read_network_config(reader);
+  read_timing(reader, model);
+  read_start_and_vocabulary(reader, config, model);
   if (model.kind == ModelKind::kPlan) {
-    CommandParserConfig parser;
-    parser.vocabulary_size = config.vocabulary_size;
-    parser.embedding_dim = read_dimension(reader, "parser embedding");
-    parser.hidden_size = read_dimension(reader, "parser hidden size");
-    parser.slot_size = read_dimension(reader, "parser slot size");
-    model.refusal_confidence = reader.get<double>("refusal confidence");
-    if (!(model.refusal_confidence >= 0 && model.refusal_confidence < 1))
-      reader.fail("refusal confidence is not in [0, 1)");
-    const auto action_keys = reader.get<std::uint64_t>("action key count");
-    if (action_keys > reader.remaining()) reader.fail("action key count is larger than the file");
-    for (std::uint64_t i = 0; i < action_keys; ++i)
-      model.action_keys.push_back(reader.get_string("action key"));
-    if (!std::is_sorted(model.action_keys.begin(), model.action_keys.end()))
-      reader.fail("action keys are not sorted");
-    model.plan_tables = PlanTables::read(reader);
-    try {
-      model.parser = std::make_shared<const CommandParser>(parser);
-      model.plan = std::make_shared<const PlanDecoder>(
-          PlanDecoderConfig{.hidden_size = config.hidden_size, .feature_dim = config.feature_dim});
-    } catch (const InputError& e) {
-      reader.fail(e.what());
-    }
-    model.parser_weights = ParameterBuffer<float>(model.parser->layout());
-    nn::read_parameters(reader, model.parser_weights, kMaxWeightMagnitude);
-    model.plan_config = config;
+    read_plan_parts(reader, config, model);
   } else {
-    try {
-      config.validate(path.string());
-      if (model.kind == ModelKind::kSequence) {
-        model.sequence = std::make_shared<const SequenceModel>(config);
-      } else {
-        model.network = std::make_shared<const Jl2pModel>(config);
-      }
-    } catch (const InputError& e) {
-      reader.fail(e.what());
-    }
+    build_network(reader, config, path, model);
   }
   model.weights = ParameterBuffer<float>(model.layout());
   nn::read_parameters(reader, model.weights, kMaxWeightMagnitude);
