@@ -4,8 +4,11 @@ jl2p_add_benchmark(jl2p_bench_model SOURCES model_bench.cpp DEPS jl2p_core)
 jl2p_add_benchmark(jl2p_bench_motion SOURCES motion_bench.cpp DEPS jl2p_core)  # synthetic motions
 jl2p_add_benchmark(jl2p_bench_data SOURCES data_bench.cpp DEPS jl2p_core)
 jl2p_add_benchmark(jl2p_bench_hw SOURCES hw_bench.cpp ${PROJECT_SOURCE_DIR}/hw/tests/modbus_test_server.cpp DEPS jl2p_hw PkgConfig::MODBUS)
-# hw/src: the bus-servo codecs, private to jl2p_hw, are benchmarked on their own.
-target_include_directories(jl2p_bench_hw PRIVATE ${PROJECT_SOURCE_DIR}/hw/tests ${PROJECT_SOURCE_DIR}/hw/src)
+# hw/src, hw/backends: the sim, the Modbus backend and the bus-servo codecs, private to jl2p_hw,
+# are benchmarked on their own.
+target_include_directories(jl2p_bench_hw PRIVATE ${PROJECT_SOURCE_DIR}/hw/tests
+                                                 ${PROJECT_SOURCE_DIR}/hw/src
+                                                 ${PROJECT_SOURCE_DIR}/hw/backends)
 jl2p_add_benchmark(jl2p_bench_retarget SOURCES retarget_bench.cpp DEPS jl2p_retarget)
 target_include_directories(jl2p_bench_retarget PRIVATE ${PROJECT_SOURCE_DIR}/retarget/tests)
 target_compile_definitions(jl2p_bench_retarget PRIVATE JL2P_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -8,12 +8,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "dynamixel_protocol.hpp"
-#include "feetech_protocol.hpp"
-#include "jl2p/hw/modbus_hardware.hpp"
-#include "jl2p/hw/sim_hardware.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
+#include "modbus/modbus_hardware.hpp"
 #include "modbus_test_server.hpp"
+#include "servo_bus/dynamixel_protocol.hpp"
+#include "servo_bus/feetech_protocol.hpp"
+#include "sim/sim_hardware.hpp"
 
 namespace {
 

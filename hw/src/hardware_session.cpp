@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "jl2p/util/error.hpp"
+#include "shared_hardware.hpp"
 
 namespace jl2p::hw {
 
@@ -54,6 +55,13 @@ HardwareSession::HardwareSession(HardwareConfig config, bool dry_run)
 
 HardwareSession::~HardwareSession() {
   close();
+}
+
+std::string HardwareSession::backend() const {
+  return hardware_->describe();
+}
+LifecycleState HardwareSession::state() const {
+  return hardware_->state();
 }
 
 void HardwareSession::check_fits(const JointTrajectory& trajectory) const {

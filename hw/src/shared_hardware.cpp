@@ -1,4 +1,4 @@
-#include "jl2p/hw/shared_hardware.hpp"
+#include "shared_hardware.hpp"
 
 namespace jl2p::hw {
 

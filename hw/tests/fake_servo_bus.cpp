@@ -9,8 +9,8 @@
 
 #include <stdexcept>
 
-#include "dynamixel_protocol.hpp"
-#include "feetech_protocol.hpp"
+#include "servo_bus/dynamixel_protocol.hpp"
+#include "servo_bus/feetech_protocol.hpp"
 
 namespace jl2p::hw::testing {
 namespace {

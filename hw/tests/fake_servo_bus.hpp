@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "jl2p/hw/servo_bus_hardware.hpp"
+#include "servo_bus/servo_bus_hardware.hpp"
 
 namespace jl2p::hw::testing {
 

@@ -51,7 +51,7 @@ joints:
 
 TEST(HardwareConfig, ReadsEveryFieldOfASimConfig) {
   const HardwareConfig c = parse(kSimConfig);
-  EXPECT_EQ(c.backend, BackendKind::kSim);
+  EXPECT_EQ(c.backend, "sim");
   EXPECT_EQ(c.joint_names, (std::vector<std::string>{"shoulder", "elbow"}));
   EXPECT_EQ(c.limits[1].lower, 0.1);
   EXPECT_EQ(c.limits[1].velocity, 3.0);
@@ -111,7 +111,7 @@ TEST(HardwareConfig, SimulatesARobotsOwnJoints) {
   const std::vector<RobotJointLimits> robot = {{"a", JointLimits{-1.0, 1.0, 2.0, 10.0}},
                                                {"b", JointLimits{0.5, 2.0, 1.0, 5.0}}};
   const HardwareConfig c = simulated_robot(robot, "two");
-  EXPECT_EQ(c.backend, BackendKind::kSim);
+  EXPECT_EQ(c.backend, "sim");
   EXPECT_EQ(c.joint_names, (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(c.limits[1].lower, 0.5);
   EXPECT_EQ(c.limits[1].acceleration, 5.0);
@@ -232,7 +232,7 @@ TEST(HardwareConfig, TheSo100ServosMatchTheSo100RobotModel) {
   const auto joints = robot_joint_limits(robot);
   const HardwareConfig c =
       load_hardware_config(std::string(JL2P_HARDWARE_CONFIG_DIR) + "/so100_feetech.yaml", joints);
-  EXPECT_EQ(c.backend, BackendKind::kFeetech);
+  EXPECT_EQ(c.backend, "feetech");
   ASSERT_EQ(c.joint_names.size(), 5u);
   for (std::size_t j = 0; j < c.joint_names.size(); ++j) {
     const auto it = std::find_if(joints.begin(), joints.end(),

@@ -1,7 +1,7 @@
 // The Modbus backend against real Modbus peers on loopback: libmodbus's own server in a
 // thread (TCP, and RTU over a socat pseudo-terminal pair), and Debian's pymodbus server as an
 // independent implementation where it is installed.
-#include "jl2p/hw/modbus_hardware.hpp"
+#include "modbus/modbus_hardware.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,11 +15,12 @@
 #include "child_process.hpp"
 #include "config_error.hpp"
 #include "jl2p/hw/hardware_config.hpp"
-#include "jl2p/hw/serial_port.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
 #include "jl2p/util/error.hpp"
+#include "modbus/modbus_backend.hpp"
 #include "modbus_test_server.hpp"
 #include "recording_hardware.hpp"
+#include "servo_bus/serial_port.hpp"
 
 namespace jl2p::hw {
 namespace {
@@ -365,15 +366,15 @@ joints:
     limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}
 )",
                                                  "drive.yaml");
-  ASSERT_TRUE(c.modbus);
-  EXPECT_EQ(c.modbus->transport, ModbusTransport::kRtu);
-  EXPECT_EQ(c.modbus->parity, 'E');
-  EXPECT_EQ(c.modbus->stop_bits, 2);
-  EXPECT_TRUE(c.modbus->rs485);
-  EXPECT_EQ(c.modbus->retries, 3);
-  EXPECT_EQ(c.modbus->enable_sequence[0].address, 7);
-  EXPECT_EQ(c.modbus->joints[0].goal.type, RegisterType::kFloat32);
-  EXPECT_EQ(c.modbus->joints[0].present.table, RegisterTable::kInput);
+  const ModbusConfig& drives = modbus_config(c);
+  EXPECT_EQ(drives.transport, ModbusTransport::kRtu);
+  EXPECT_EQ(drives.parity, 'E');
+  EXPECT_EQ(drives.stop_bits, 2);
+  EXPECT_TRUE(drives.rs485);
+  EXPECT_EQ(drives.retries, 3);
+  EXPECT_EQ(drives.enable_sequence[0].address, 7);
+  EXPECT_EQ(drives.joints[0].goal.type, RegisterType::kFloat32);
+  EXPECT_EQ(drives.joints[0].present.table, RegisterTable::kInput);
   ManualClock clock;
   EXPECT_EQ(make_hardware(c, clock, false)->describe(), "modbus rtu /dev/ttyUSB1");
 
@@ -399,8 +400,10 @@ joints:
                            "  - {name: b, slave: 1, goal: {address: 1}, present: {address: 12}, "
                            "limits: {lower: -1, upper: 1, velocity: 1, acceleration: 5}}\n"),
               HasSubstr("modbus: modbus: joints 'a' and 'b' share goal register 1 of slave 1"));
-  EXPECT_THAT(error("backend: modbus\nmodbus: {transport: udp}\njoints: [{name: a}]\n"),
-              HasSubstr("modbus.transport: unknown transport 'udp'"));
+  EXPECT_THAT(
+      error("backend: modbus\nmodbus: {transport: udp}\njoints: [{name: a, limits: {lower: -1, "
+            "upper: 1, velocity: 1, acceleration: 5}}]\n"),
+      HasSubstr("modbus.transport: unknown transport 'udp'"));
 }
 
 // ---- RTU over a socat pseudo-terminal pair ----

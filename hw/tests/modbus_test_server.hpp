@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "jl2p/hw/modbus_hardware.hpp"
+#include "modbus/modbus_hardware.hpp"
 
 struct _modbus_mapping_t;
 

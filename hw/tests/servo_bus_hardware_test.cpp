@@ -1,6 +1,6 @@
 // The Dynamixel and Feetech backends against a fake servo bus on a pseudo-terminal: the
 // lifecycle, unit conversion, sync read/write, and every fault a real bus shows.
-#include "jl2p/hw/servo_bus_hardware.hpp"
+#include "servo_bus/servo_bus_hardware.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,12 +9,13 @@
 #include <numbers>
 
 #include "config_error.hpp"
-#include "dynamixel_protocol.hpp"
 #include "fake_servo_bus.hpp"
 #include "jl2p/hw/hardware_config.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
 #include "jl2p/util/error.hpp"
 #include "recording_hardware.hpp"
+#include "servo_bus/dynamixel_protocol.hpp"
+#include "servo_bus/servo_bus_backend.hpp"
 
 namespace jl2p::hw {
 namespace {
@@ -268,14 +269,14 @@ joints:
      position_range: [0, 1023], limits: {lower: -1, upper: 1, velocity: 2, acceleration: 10}}
 )",
                                                  "bus.yaml");
-  ASSERT_TRUE(c.servo_bus);
-  EXPECT_EQ(c.servo_bus->kind, ServoBusKind::kFeetechScs);
-  EXPECT_EQ(c.servo_bus->baud, 500000);
-  EXPECT_FALSE(c.servo_bus->table.present_velocity);
-  EXPECT_EQ(c.servo_bus->table.goal_position, 42);
-  EXPECT_EQ(c.servo_bus->joints[0].id, 3);
-  EXPECT_EQ(c.servo_bus->joints[0].direction, -1);
-  EXPECT_EQ(c.servo_bus->joints[0].max_counts, 1023);
+  const ServoBusConfig& bus = servo_bus_config(c);
+  EXPECT_EQ(bus.kind, ServoBusKind::kFeetechScs);
+  EXPECT_EQ(bus.baud, 500000);
+  EXPECT_FALSE(bus.table.present_velocity);
+  EXPECT_EQ(bus.table.goal_position, 42);
+  EXPECT_EQ(bus.joints[0].id, 3);
+  EXPECT_EQ(bus.joints[0].direction, -1);
+  EXPECT_EQ(bus.joints[0].max_counts, 1023);
   ManualClock clock;
   EXPECT_EQ(make_hardware(c, clock, false)->describe(), "feetech scs /dev/ttyACM0");
   EXPECT_EQ(make_hardware(c, clock, true)->describe(), "sim");

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "dynamixel_protocol.hpp"
-#include "feetech_protocol.hpp"
+#include "servo_bus/dynamixel_protocol.hpp"
+#include "servo_bus/feetech_protocol.hpp"
 
 namespace jl2p::hw {
 namespace {

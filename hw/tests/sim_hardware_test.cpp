@@ -1,6 +1,6 @@
 // The sim backend: exact first-order dynamics under a velocity limit, latency, seeded noise,
 // injected faults, and the lifecycle rules every backend shares.
-#include "jl2p/hw/sim_hardware.hpp"
+#include "sim/sim_hardware.hpp"
 
 #include <gtest/gtest.h>
 

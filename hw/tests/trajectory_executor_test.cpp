@@ -11,7 +11,6 @@
 #include <stdexcept>
 
 #include "jl2p/hw/execution_log.hpp"
-#include "jl2p/hw/sim_hardware.hpp"
 #include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/csv.hpp"
@@ -19,6 +18,7 @@
 #include "jl2p/util/read_file.hpp"
 #include "limit_breach.hpp"
 #include "recording_hardware.hpp"
+#include "sim/sim_hardware.hpp"
 
 namespace jl2p::hw {
 namespace {

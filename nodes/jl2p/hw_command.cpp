@@ -115,9 +115,9 @@ void run_run(const HwArgs& args) {
     const StopScope signals;
     std::cout << "playing " << args.trajectory << ": " << trajectory.step_count() << " steps, "
               << format_fixed(trajectory.duration_s(), 2) << " s on "
-              << (args.dry_run                              ? "the sim (dry run)"
-                  : config.backend == hw::BackendKind::kSim ? "the sim"
-                                                            : "the hardware")
+              << (args.dry_run              ? "the sim (dry run)"
+                  : config.backend == "sim" ? "the sim"
+                                            : "the hardware")
               << std::endl;  // flushed: on screen before anything moves
     return hw::play_trajectory(config, trajectory, args.dry_run, &stop_flag(),
                                log_file ? &*log_file : nullptr);

@@ -126,7 +126,7 @@ std::vector<std::string> YamlNode::keys() const {
   return out;
 }
 
-void YamlNode::expect_keys(std::initializer_list<std::string_view> allowed) const {
+void YamlNode::expect_keys(std::span<const std::string_view> allowed) const {
   if (!node_.IsMap()) return;
   for (const auto& item : node_) {
     const std::string key = item.first.as<std::string>();
@@ -211,6 +211,21 @@ double YamlNode::number_in(double lowest, double highest, std::string_view unit)
          scalar_text());
   }
   return value;
+}
+
+int YamlNode::int_in(int lowest, int highest, std::string_view what) const {
+  const int value = as<int>();
+  if (value < lowest || value > highest) {
+    fail(std::string(what) + " must be in [" + std::to_string(lowest) + ", " +
+         std::to_string(highest) + "]");
+  }
+  return value;
+}
+
+void YamlNode::fail_unknown(std::string_view what, const std::string& name,
+                            const std::vector<std::string_view>& expected) const {
+  fail("unknown " + std::string(what) + " '" + name + "' (expected one of: " + join(expected) +
+       ")");
 }
 
 void YamlNode::fail(const std::string& message) const {

@@ -1,7 +1,7 @@
 // The hardware configuration file (config/hardware/*.yaml): which backend drives which joints,
 // with what limits, and how the executor runs the loop. Format and units in docs/hardware.md:
 //
-//   backend: sim                 # sim | dynamixel | feetech | modbus
+//   backend: sim                 # sim | dynamixel | feetech | modbus (jl2p/hw/backend.hpp)
 //   executor: {rate_hz: 200, tracking_tolerance: 0.2, stop_mode: hold, allow_limiting: false}
 //   sim: {seed: 1, noise_stddev: 0.0, latency_s: 0.0, faults: {...}}
 //   gpio: {chip: gpiochip0, enable: {offset: 17}, estop: {offset: 27, active_low: true}}
@@ -28,28 +28,25 @@
 #include "jl2p/hw/clock.hpp"
 #include "jl2p/hw/gpio_safety_io.hpp"
 #include "jl2p/hw/hardware_interface.hpp"
-#include "jl2p/hw/modbus_hardware.hpp"
 #include "jl2p/hw/safety_io.hpp"
-#include "jl2p/hw/servo_bus_hardware.hpp"
-#include "jl2p/hw/sim_hardware.hpp"
+#include "jl2p/hw/sim_config.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
 #include "jl2p/trajectory/joint_limits.hpp"
 #include "jl2p/util/yaml.hpp"
 
 namespace jl2p::hw {
 
-enum class BackendKind { kSim, kDynamixel, kFeetech, kModbus };
-const char* to_string(BackendKind kind);
+class BackendSettings;  // jl2p/hw/backend.hpp: what the backend read from its section
 
 struct HardwareConfig {
-  std::string source;  // file name, for messages
-  BackendKind backend = BackendKind::kSim;
+  std::string source;   // file name, for messages
+  std::string backend;  // the backend type's name (jl2p/hw/backend.hpp): "sim", "modbus", ...
   std::vector<std::string> joint_names;
   std::vector<JointLimits> limits;  // per joint: finite lower <= upper, velocity, acceleration > 0
   ExecutorConfig executor;
-  SimConfig sim;                            // always filled: dry runs use it whatever the backend
-  std::optional<ServoBusConfig> servo_bus;  // dynamixel and feetech
-  std::optional<ModbusConfig> modbus;
+  SimConfig sim;  // always filled: dry runs use it whatever the backend
+  std::shared_ptr<const BackendSettings>
+      settings;  // the backend's own part; never null once loaded
   std::optional<GpioConfig> gpio;
 };
 
@@ -87,6 +84,7 @@ HardwareConfig simulated_robot(std::span<const RobotJointLimits> robot,
                                const std::string& robot_name);
 
 // The backend of the config, unconfigured; with `dry_run` always the sim (on `clock`).
+// InputError when the config has no backend settings (a HardwareConfig not made here).
 std::unique_ptr<HardwareInterface> make_hardware(const HardwareConfig& config, const Clock& clock,
                                                  bool dry_run);
 // The GPIO safety lines of the config, or null where it has none or in a dry run.

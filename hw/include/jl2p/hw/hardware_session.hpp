@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "jl2p/hw/hardware_config.hpp"
-#include "jl2p/hw/shared_hardware.hpp"
 #include "jl2p/hw/trajectory_executor.hpp"
 #include "jl2p/trajectory/joint_trajectory.hpp"
 
 namespace jl2p::hw {
+
+class SharedHardware;  // hw/src/shared_hardware.hpp: the backend behind a lock
 
 // Everything that moves a robot, assembled in one place for `jl2p hw run`, `jl2p run` and the
 // ROS node: the clock (a manual one in a dry run), the backend (always the sim in a dry run)
@@ -57,8 +58,8 @@ class HardwareSession {
 
   const HardwareConfig& config() const { return config_; }
   bool dry_run() const { return dry_run_; }
-  std::string backend() const { return hardware_->describe(); }  // "sim", "dynamixel /dev/ttyUSB0"
-  LifecycleState state() const { return hardware_->state(); }
+  std::string backend() const;  // "sim", "dynamixel /dev/ttyUSB0"
+  LifecycleState state() const;
 
  private:
   HardwareConfig config_;

@@ -14,9 +14,11 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "jl2p/util/error.hpp"
@@ -42,7 +44,10 @@ class YamlNode {
   std::vector<std::string> keys() const;
   // Rejects keys outside `allowed` (catches typos such as "veloctiy" that would otherwise be
   // silently ignored and leave a default in force).
-  void expect_keys(std::initializer_list<std::string_view> allowed) const;
+  void expect_keys(std::span<const std::string_view> allowed) const;
+  void expect_keys(std::initializer_list<std::string_view> allowed) const {
+    expect_keys(std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
 
   // Sequence access (a map or scalar here is an error naming this node).
   std::size_t size() const;
@@ -71,6 +76,22 @@ class YamlNode {
     return child ? child->number_in(lowest, highest, unit) : fallback;
   }
 
+  // An integer within [lowest, highest]; `what` names it in the message ("slave id").
+  int int_in(int lowest, int highest, std::string_view what) const;
+
+  // One of a fixed set of names, e.g. node.one_of<StopMode>("stop_mode", {{"hold", kHold}});
+  // another name fails listing the expected ones.
+  template <typename T>
+  T one_of(std::string_view what, std::initializer_list<std::pair<const char*, T>> choices) const {
+    const auto name = as<std::string>();
+    std::vector<std::string_view> expected;
+    for (const auto& [choice, value] : choices) {
+      if (name == choice) return value;
+      expected.emplace_back(choice);
+    }
+    fail_unknown(what, name, expected);
+  }
+
   // "file:line:column" of this node (1-based), and its key path from the root.
   std::string location() const;
   const std::string& key_path() const { return key_path_; }
@@ -78,6 +99,9 @@ class YamlNode {
   std::string where() const;
   // Throws an InputError about this node.
   [[noreturn]] void fail(const std::string& message) const;
+  // Fails as "unknown <what> '<name>' (expected one of: <expected>)".
+  [[noreturn]] void fail_unknown(std::string_view what, const std::string& name,
+                                 const std::vector<std::string_view>& expected) const;
 
   const YAML::Node& raw() const { return node_; }
 

@@ -8,7 +8,7 @@
 // Multi-byte values are little-endian. E.g. ping of ID 1: FF FF FD 00 01 03 00 01 19 4E.
 #pragma once
 
-#include "jl2p/hw/servo_protocol.hpp"
+#include "servo_bus/servo_protocol.hpp"
 
 namespace jl2p::hw::dynamixel {
 
@@ -33,21 +33,12 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer);
 
 class Protocol final : public InstructionProtocol {
  public:
+  Protocol() : InstructionProtocol({encode_packet, decode_packet, 2}) {}
   const char* name() const override { return "dynamixel"; }
-  DecodeResult decode(std::span<const std::uint8_t> buffer) const override {
-    return decode_packet(buffer);
-  }
   bool to_reply(const ServoPacket& packet, ServoReply& reply) const override;
   std::string describe_error(std::uint8_t error) const override;
   std::int64_t decode_value(const std::uint8_t* bytes, int size) const override;
   void encode_value(std::int64_t value, int size, std::uint8_t* out) const override;
-
- private:
-  Bytes frame(std::uint8_t id, std::uint8_t instruction,
-              std::span<const std::uint8_t> params) const override {
-    return encode_packet(id, instruction, params);
-  }
-  void put_field(Bytes& params, std::uint16_t value, const char* what) const override;
 };
 
 }  // namespace jl2p::hw::dynamixel

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "jl2p/hw/hardware_interface.hpp"
-#include "jl2p/hw/serial_port.hpp"
-#include "jl2p/hw/servo_protocol.hpp"
+#include "servo_bus/serial_port.hpp"
+#include "servo_bus/servo_protocol.hpp"
 
 namespace jl2p::hw {
 

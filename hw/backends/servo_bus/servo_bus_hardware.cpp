@@ -1,14 +1,14 @@
-#include "jl2p/hw/servo_bus_hardware.hpp"
+#include "servo_bus/servo_bus_hardware.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
 
-#include "dynamixel_protocol.hpp"
-#include "feetech_protocol.hpp"
 #include "jl2p/hw/clock.hpp"
 #include "jl2p/util/error.hpp"
+#include "servo_bus/dynamixel_protocol.hpp"
+#include "servo_bus/feetech_protocol.hpp"
 
 namespace jl2p::hw {
 namespace {

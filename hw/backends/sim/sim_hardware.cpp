@@ -1,4 +1,4 @@
-#include "jl2p/hw/sim_hardware.hpp"
+#include "sim/sim_hardware.hpp"
 
 #include <algorithm>
 #include <cmath>

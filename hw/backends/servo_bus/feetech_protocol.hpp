@@ -8,7 +8,7 @@
 // sign in bit 15. E.g. ping of ID 1: FF FF 01 02 01 FB.
 #pragma once
 
-#include "jl2p/hw/servo_protocol.hpp"
+#include "servo_bus/servo_protocol.hpp"
 
 namespace jl2p::hw::feetech {
 
@@ -38,12 +38,10 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer);
 
 class Protocol final : public InstructionProtocol {
  public:
-  explicit Protocol(Series series) : series_(series) {}
+  explicit Protocol(Series series)
+      : InstructionProtocol({encode_packet, decode_packet, 1}), series_(series) {}
   const char* name() const override {
     return series_ == Series::kSts ? "feetech sts" : "feetech scs";
-  }
-  DecodeResult decode(std::span<const std::uint8_t> buffer) const override {
-    return decode_packet(buffer);
   }
   bool to_reply(const ServoPacket& packet, ServoReply& reply) const override;
   std::string describe_error(std::uint8_t error) const override;
@@ -51,12 +49,6 @@ class Protocol final : public InstructionProtocol {
   void encode_value(std::int64_t value, int size, std::uint8_t* out) const override;
 
  private:
-  Bytes frame(std::uint8_t id, std::uint8_t instruction,
-              std::span<const std::uint8_t> params) const override {
-    return encode_packet(id, instruction, params);
-  }
-  void put_field(Bytes& params, std::uint16_t value, const char* what) const override;
-
   Series series_;
 };
 

@@ -1,4 +1,4 @@
-#include "jl2p/hw/serial_port.hpp"
+#include "servo_bus/serial_port.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

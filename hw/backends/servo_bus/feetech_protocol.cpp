@@ -1,4 +1,4 @@
-#include "feetech_protocol.hpp"
+#include "servo_bus/feetech_protocol.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -58,13 +58,6 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer) {
   result.packet.code = packet[4];
   result.packet.params.assign(packet.begin() + 5, packet.end() - 1);
   return result;
-}
-
-void Protocol::put_field(Bytes& params, std::uint16_t value, const char* what) const {
-  if (value > 0xFF)
-    throw std::invalid_argument(std::string("feetech: a register ") + what + " is one byte, got " +
-                                std::to_string(value));
-  params.push_back(static_cast<std::uint8_t>(value));
 }
 
 bool Protocol::to_reply(const ServoPacket& packet, ServoReply& reply) const {

@@ -1,4 +1,4 @@
-#include "jl2p/hw/modbus_hardware.hpp"
+#include "modbus/modbus_hardware.hpp"
 
 #include <modbus.h>
 #include <poll.h>

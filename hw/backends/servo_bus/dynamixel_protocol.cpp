@@ -1,4 +1,4 @@
-#include "dynamixel_protocol.hpp"
+#include "servo_bus/dynamixel_protocol.hpp"
 
 #include <array>
 #include <stdexcept>
@@ -114,10 +114,6 @@ DecodeResult decode_packet(std::span<const std::uint8_t> buffer) {
   result.packet.code = region[0];
   result.packet.params.assign(region.begin() + 1, region.end());
   return result;
-}
-
-void Protocol::put_field(Bytes& params, std::uint16_t value, const char*) const {
-  put16(params, value);  // every 16-bit address and length fits
 }
 
 bool Protocol::to_reply(const ServoPacket& packet, ServoReply& reply) const {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "jl2p/hw/hardware_interface.hpp"
-#include "jl2p/hw/servo_protocol.hpp"
+#include "servo_bus/servo_protocol.hpp"
 
 namespace jl2p::hw {
 

@@ -92,6 +92,15 @@ inline constexpr std::uint8_t kBroadcastId = 0xFE;
 // protocol says how a packet is framed and how wide its address and length fields are.
 class InstructionProtocol : public ServoProtocol {
  public:
+  // How a protocol frames its packets: the whole packet of `code` with `params` to `id`, and
+  // the first packet in a buffer.
+  struct Framing {
+    Bytes (*encode)(std::uint8_t id, std::uint8_t code, std::span<const std::uint8_t> params);
+    DecodeResult (*decode)(std::span<const std::uint8_t> buffer);
+    int field_bytes;  // width of the register address and length fields: 1 or 2 (little-endian)
+  };
+  explicit InstructionProtocol(Framing framing) : framing_(framing) {}
+
   std::uint8_t broadcast_id() const final { return servo_instruction::kBroadcastId; }
   Bytes ping(std::uint8_t id) const final;
   Bytes read(std::uint8_t id, std::uint16_t address, std::uint16_t length) const final;
@@ -101,15 +110,17 @@ class InstructionProtocol : public ServoProtocol {
                    std::span<const std::uint8_t> data) const final;
   Bytes sync_read(std::uint16_t address, std::uint16_t length,
                   std::span<const std::uint8_t> ids) const final;
+  DecodeResult decode(std::span<const std::uint8_t> buffer) const final {
+    return framing_.decode(buffer);
+  }
   bool is_fault(std::uint8_t error) const final { return error != 0; }
 
- protected:
-  // The whole packet of `instruction` with `params` to `id`.
-  virtual Bytes frame(std::uint8_t id, std::uint8_t instruction,
-                      std::span<const std::uint8_t> params) const = 0;
+ private:
   // Appends a register address or length (`what`) in the protocol's width;
   // std::invalid_argument where it does not fit.
-  virtual void put_field(Bytes& params, std::uint16_t value, const char* what) const = 0;
+  void put_field(Bytes& params, std::uint16_t value, const char* what) const;
+
+  Framing framing_;
 };
 
 }  // namespace jl2p::hw

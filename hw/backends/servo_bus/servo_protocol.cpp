@@ -1,4 +1,4 @@
-#include "jl2p/hw/servo_protocol.hpp"
+#include "servo_bus/servo_protocol.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -7,8 +7,17 @@ namespace jl2p::hw {
 
 using namespace servo_instruction;
 
+void InstructionProtocol::put_field(Bytes& params, std::uint16_t value, const char* what) const {
+  if (framing_.field_bytes == 1 && value > 0xFF) {
+    throw std::invalid_argument(std::string(name()) + ": a register " + what +
+                                " is one byte, got " + std::to_string(value));
+  }
+  params.push_back(static_cast<std::uint8_t>(value & 0xFF));
+  if (framing_.field_bytes == 2) params.push_back(static_cast<std::uint8_t>(value >> 8));
+}
+
 Bytes InstructionProtocol::ping(std::uint8_t id) const {
-  return frame(id, kPing, {});
+  return framing_.encode(id, kPing, {});
 }
 
 Bytes InstructionProtocol::read(std::uint8_t id, std::uint16_t address,
@@ -16,7 +25,7 @@ Bytes InstructionProtocol::read(std::uint8_t id, std::uint16_t address,
   Bytes params;
   put_field(params, address, "address");
   put_field(params, length, "length");
-  return frame(id, kRead, params);
+  return framing_.encode(id, kRead, params);
 }
 
 Bytes InstructionProtocol::write(std::uint8_t id, std::uint16_t address,
@@ -25,7 +34,7 @@ Bytes InstructionProtocol::write(std::uint8_t id, std::uint16_t address,
   params.reserve(2 + data.size());
   put_field(params, address, "address");
   params.insert(params.end(), data.begin(), data.end());
-  return frame(id, kWrite, params);
+  return framing_.encode(id, kWrite, params);
 }
 
 Bytes InstructionProtocol::sync_write(std::uint16_t address, std::uint16_t length,
@@ -42,7 +51,7 @@ Bytes InstructionProtocol::sync_write(std::uint16_t address, std::uint16_t lengt
     const auto chunk = data.subspan(i * length, length);
     params.insert(params.end(), chunk.begin(), chunk.end());
   }
-  return frame(kBroadcastId, kSyncWrite, params);
+  return framing_.encode(kBroadcastId, kSyncWrite, params);
 }
 
 Bytes InstructionProtocol::sync_read(std::uint16_t address, std::uint16_t length,
@@ -52,7 +61,7 @@ Bytes InstructionProtocol::sync_read(std::uint16_t address, std::uint16_t length
   put_field(params, address, "address");
   put_field(params, length, "length");
   params.insert(params.end(), ids.begin(), ids.end());
-  return frame(kBroadcastId, kSyncRead, params);
+  return framing_.encode(kBroadcastId, kSyncRead, params);
 }
 
 }  // namespace jl2p::hw
