@@ -1,13 +1,17 @@
 #include "jl2p/run/session.hpp"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
+#include "jl2p/hw/hardware_session.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
@@ -55,7 +59,36 @@ std::string plan_within_hardware(Mapping& mapping, const hw::HardwareConfig& har
   return limits_used_text(*as_loaded, *mapping.ik_model, file);
 }
 
-RunSession::RunSession(RunSettings settings)
+// The session's state: what RunSession hides behind its interface.
+class RunSession::Impl {
+ public:
+  explicit Impl(RunSettings settings);
+
+  void load_model();
+  hw::JointState read_joints();
+  Plan plan_sentence(const std::string& sentence, const std::string& source);
+  Plan plan_motion(const Motion& motion, const std::string& source,
+                   std::vector<TimeSpan> keep_timing);
+  Plan plan_trajectory(const JointTrajectory& trajectory, const std::string& source);
+  hw::ExecutionReport execute(const Plan& plan, const std::atomic<bool>* stop,
+                              hw::ExecutionLogSink* log);
+
+  RunSettings settings_;
+  Mapping mapping_;
+  hw::HardwareSession hardware_;
+  std::map<std::string, std::size_t> robot_dof_;  // IK model joint name -> its index in q
+  std::vector<std::optional<std::size_t>> dof_of_hardware_joint_;  // per hardware joint
+  std::set<std::string> hardware_joints_;
+  std::string limits_text_;
+  std::unique_ptr<model::TrainedModel> model_;
+  std::unique_ptr<model::TextToMotion> text_to_motion_;
+
+ private:
+  Plan finish_plan(Plan plan);
+  Eigen::VectorXd start_pose();  // model joints: measured where the hardware drives them
+};
+
+RunSession::Impl::Impl(RunSettings settings)
     : settings_(checked(std::move(settings))),
       mapping_(load_mapping(resolve_robot_mapping(settings_.robot, "robot"))),
       hardware_(hardware_config_for(settings_, mapping_), settings_.dry_run) {
@@ -73,9 +106,7 @@ RunSession::RunSession(RunSettings settings)
   hardware_.open();
 }
 
-RunSession::~RunSession() = default;
-
-void RunSession::load_model() {
+void RunSession::Impl::load_model() {
   if (model_) return;
   const auto start = std::chrono::steady_clock::now();
   model_ = std::make_unique<model::TrainedModel>(model::TrainedModel::load(settings_.model));
@@ -84,11 +115,11 @@ void RunSession::load_model() {
             " ms");
 }
 
-hw::JointState RunSession::read_joints() {
+hw::JointState RunSession::Impl::read_joints() {
   return hardware_.read_joints();
 }
 
-Eigen::VectorXd RunSession::start_pose() {
+Eigen::VectorXd RunSession::Impl::start_pose() {
   const RobotModel& model = *mapping_.ik_model;
   Eigen::VectorXd pose = model.rest_pose();
   const hw::JointState state = read_joints();
@@ -102,7 +133,7 @@ Eigen::VectorXd RunSession::start_pose() {
   return pose;
 }
 
-Plan RunSession::finish_plan(Plan plan) {
+Plan RunSession::Impl::finish_plan(Plan plan) {
   const JointTrajectory& t = plan.trajectory;
   std::vector<std::string> driven;
   for (const std::string& name : t.joint_names) {
@@ -122,8 +153,8 @@ Plan RunSession::finish_plan(Plan plan) {
   return plan;
 }
 
-Plan RunSession::plan_motion(const Motion& motion, const std::string& source,
-                             std::vector<TimeSpan> keep_timing) {
+Plan RunSession::Impl::plan_motion(const Motion& motion, const std::string& source,
+                                   std::vector<TimeSpan> keep_timing) {
   Plan plan;
   plan.source = source;
   plan.human = motion;
@@ -143,7 +174,7 @@ Plan RunSession::plan_motion(const Motion& motion, const std::string& source,
   return finish_plan(std::move(plan));
 }
 
-Plan RunSession::plan_sentence(const std::string& sentence, const std::string& source) {
+Plan RunSession::Impl::plan_sentence(const std::string& sentence, const std::string& source) {
   load_model();
   const auto start = std::chrono::steady_clock::now();
   const std::vector<std::string> one{sentence};
@@ -178,7 +209,8 @@ Plan RunSession::plan_sentence(const std::string& sentence, const std::string& s
   return plan;
 }
 
-Plan RunSession::plan_trajectory(const JointTrajectory& trajectory, const std::string& source) {
+Plan RunSession::Impl::plan_trajectory(const JointTrajectory& trajectory,
+                                       const std::string& source) {
   trajectory.validate(source);
   const std::vector<JointKind> robot_kinds = mapping_.ik_model->dof_kinds();
   for (int j = 0; j < trajectory.joint_count(); ++j) {
@@ -204,6 +236,55 @@ Plan RunSession::plan_trajectory(const JointTrajectory& trajectory, const std::s
   return finish_plan(std::move(plan));
 }
 
+RunSession::RunSession(RunSettings settings) : impl_(std::make_unique<Impl>(std::move(settings))) {}
+RunSession::~RunSession() = default;
+
+void RunSession::load_model() {
+  impl_->load_model();
+}
+bool RunSession::model_loaded() const {
+  return impl_->model_ != nullptr;
+}
+const RunSettings& RunSession::settings() const {
+  return impl_->settings_;
+}
+const Mapping& RunSession::mapping() const {
+  return impl_->mapping_;
+}
+const hw::HardwareConfig& RunSession::hardware_config() const {
+  return impl_->hardware_.config();
+}
+std::string RunSession::backend() const {
+  return impl_->hardware_.backend();
+}
+const std::string& RunSession::limits_text() const {
+  return impl_->limits_text_;
+}
+hw::JointState RunSession::read_joints() {
+  return impl_->read_joints();
+}
+hw::HardwareResult RunSession::close() {
+  return impl_->hardware_.close();
+}
+hw::ExecutionSummary RunSession::summarise(const hw::ExecutionReport& report) const {
+  return hw::summarise(report, backend());
+}
+
+Plan RunSession::plan_sentence(const std::string& sentence, const std::string& source) {
+  return impl_->plan_sentence(sentence, source);
+}
+Plan RunSession::plan_motion(const Motion& motion, const std::string& source,
+                             std::vector<TimeSpan> keep_timing) {
+  return impl_->plan_motion(motion, source, std::move(keep_timing));
+}
+Plan RunSession::plan_trajectory(const JointTrajectory& trajectory, const std::string& source) {
+  return impl_->plan_trajectory(trajectory, source);
+}
+hw::ExecutionReport RunSession::execute(const Plan& plan, const std::atomic<bool>* stop,
+                                        hw::ExecutionLogSink* log) {
+  return impl_->execute(plan, stop, log);
+}
+
 Plan RunSession::plan_file(const std::filesystem::path& path, const MotionReadOptions& read) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
@@ -220,8 +301,8 @@ Plan RunSession::plan_file(const std::filesystem::path& path, const MotionReadOp
   return plan_motion(read_motion_file(path, read), path.string());
 }
 
-hw::ExecutionReport RunSession::execute(const Plan& plan, const std::atomic<bool>* stop,
-                                        hw::ExecutionLogSink* log) {
+hw::ExecutionReport RunSession::Impl::execute(const Plan& plan, const std::atomic<bool>* stop,
+                                              hw::ExecutionLogSink* log) {
   return hardware_.execute(plan.executable, stop, log);
 }
 

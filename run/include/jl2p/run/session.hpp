@@ -9,19 +9,17 @@
 // Units: radians (metres for prismatic joints), seconds; the human motion in millimetres.
 #pragma once
 
-#include <Eigen/Core>
 #include <atomic>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "jl2p/hw/execution_summary.hpp"
-#include "jl2p/hw/hardware_session.hpp"
+#include "jl2p/hw/hardware_config.hpp"
+#include "jl2p/hw/trajectory_executor.hpp"
 #include "jl2p/motion/motion.hpp"
 #include "jl2p/motion/motion_io.hpp"
 #include "jl2p/retarget/mapping.hpp"
@@ -29,11 +27,6 @@
 #include "jl2p/run/service.hpp"
 #include "jl2p/run/settings.hpp"
 #include "jl2p/trajectory/joint_trajectory.hpp"
-
-namespace jl2p::model {
-struct TrainedModel;
-class TextToMotion;
-}  // namespace jl2p::model
 
 namespace jl2p::run {
 
@@ -66,15 +59,15 @@ class RunSession {
   RunSession& operator=(const RunSession&) = delete;
 
   void load_model();
-  bool model_loaded() const { return model_ != nullptr; }
+  bool model_loaded() const;
 
-  const RunSettings& settings() const { return settings_; }
-  const Mapping& mapping() const { return mapping_; }
-  const hw::HardwareConfig& hardware_config() const { return hardware_.config(); }
-  std::string backend() const { return hardware_.backend(); }  // "sim", "dynamixel /dev/ttyUSB0"
+  const RunSettings& settings() const;
+  const Mapping& mapping() const;  // the robot's, within the hardware's limits
+  const hw::HardwareConfig& hardware_config() const;
+  std::string backend() const;  // "sim", "dynamixel /dev/ttyUSB0"
   // Which limits plans are made within: the robot model's, tightened by the hardware config's
   // (limits_used_text in jl2p/retarget/robot_model.hpp).
-  const std::string& limits_text() const { return limits_text_; }
+  const std::string& limits_text() const;
 
   // Planning never moves the robot. It starts from the robot's current pose (the last read of
   // the hardware). InputError naming `source` for a bad sentence, motion or trajectory.
@@ -94,10 +87,8 @@ class RunSession {
                               hw::ExecutionLogSink* log = nullptr);
   // Ends the hardware session (hw::HardwareSession::close): a failure means the drives may
   // still be enabled. The destructor closes too, without a word.
-  hw::HardwareResult close() { return hardware_.close(); }
-  hw::ExecutionSummary summarise(const hw::ExecutionReport& report) const {
-    return hw::summarise(report, backend());
-  }
+  hw::HardwareResult close();
+  hw::ExecutionSummary summarise(const hw::ExecutionReport& report) const;
 
   // The hardware's joint state now (positions per hardware joint, rad); RuntimeError when
   // the read fails. Safe to call from another thread while execute() runs: it then returns
@@ -105,18 +96,8 @@ class RunSession {
   hw::JointState read_joints();
 
  private:
-  Plan finish_plan(Plan plan);
-  Eigen::VectorXd start_pose();  // model joints: measured where the hardware drives them
-
-  RunSettings settings_;
-  Mapping mapping_;
-  hw::HardwareSession hardware_;
-  std::map<std::string, std::size_t> robot_dof_;  // IK model joint name -> its index in q
-  std::vector<std::optional<std::size_t>> dof_of_hardware_joint_;  // per hardware joint
-  std::set<std::string> hardware_joints_;
-  std::string limits_text_;
-  std::unique_ptr<model::TrainedModel> model_;
-  std::unique_ptr<model::TextToMotion> text_to_motion_;
+  class Impl;  // the robot, the hardware session and the model (run/src/session.cpp)
+  std::unique_ptr<Impl> impl_;
 };
 
 // Tightens `mapping` to the hardware's limits (per joint the tighter of the robot model's and
