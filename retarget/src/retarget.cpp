@@ -202,15 +202,15 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
       result.human_frames.push_back(static_cast<double>(k));
   }
   result.ik = solve_ik_trajectory(solver, *targets, dt, trajectory_options);
-  const bool resampled =
-      options.rate_hz > 0.0 && std::abs(options.rate_hz - human->fps()) > 1e-9 * human->fps();
-  if (resampled) {
-    result.trajectory = resample_within_limits(result.ik.trajectory, options.rate_hz);
-  } else {
-    result.trajectory = result.ik.trajectory;
-  }
+  // At every rate, the motion's own included, the output samples the one cubic B-spline through
+  // the IK's steps: its (position, velocity, acceleration) are the curve's, so a controller (or
+  // the executor) drawing through them redraws a curve within the limits. The steps themselves
+  // are within limits only as finite differences; a cubic through them and their differences
+  // is not (a wave's elbow needed 19.06 rad/s^2 of an 18 limit at 200 Hz).
+  result.trajectory = resample_within_limits(
+      result.ik.trajectory, options.rate_hz > 0.0 ? options.rate_hz : human->fps());
   result.human_frame_times_s =
-      human_frame_times(result, human->frame_count(), dt, resampled ? resample_delay_knots() : 0.0);
+      human_frame_times(result, human->frame_count(), dt, resample_delay_knots());
   return result;
 }
 

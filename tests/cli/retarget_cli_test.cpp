@@ -211,10 +211,11 @@ TEST_F(RetargetCli, WritesJsonWithLimitsAndTheLafanLayoutForAFloatingHumanoid) {
     ++rows;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), 7 + 20 - 1) << line;
   }
-  // LAFAN1's 30 fps, stated in the output: the walk is at 30 Hz, so one row per step.
+  // LAFAN1's 30 fps, stated in the output: the walk is at 30 Hz, so one row per IK step; the
+  // trajectory samples the B-spline through those steps, two steps longer.
   EXPECT_THAT(r.out, HasSubstr("walk_lafan.csv (LAFAN1 layout at 30 fps)"));
   ASSERT_NEAR(t.times_s[1], 1.0 / 30, 1e-12);
-  EXPECT_EQ(rows, t.step_count());
+  EXPECT_EQ(rows + 2, t.step_count());
   // Another rate resamples within the limits (the B-spline lasts two steps longer).
   const auto other = run_jl2p({"retarget", path("walk.csv"), "--robot", "humanoid_20dof", "--out",
                                path("walk2.json"), "--lafan", path("walk_lafan2.csv"),

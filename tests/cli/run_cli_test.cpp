@@ -182,6 +182,25 @@ TEST_F(RunCli, RefusesATrajectoryBeyondTheLimitsOrPlaysItLimited) {
   for (const auto& row : log.rows) EXPECT_LE(row[static_cast<std::size_t>(column)], 0.0);
 }
 
+// `jl2p retarget` at the motion's own rate (12.5 Hz) writes samples of one curve within the
+// limits, which the executor redraws at 200 Hz: nothing refused, nothing limited. (Its IK steps
+// with their finite differences were refused: l_elbow needed 19.06 rad/s^2, limit 18.)
+TEST_F(RunCli, ARetargetExportAtTheMotionsRateIsPlayedAsWritten) {
+  const std::string shipped = std::string(JL2P_SOURCE_DIR) + "/models/plan_procedural.jl2pmodel";
+  ASSERT_EQ(run_jl2p({"generate", "a person waves with the right hand", "--model", shipped, "--out",
+                      path("wave_motion.csv")})
+                .exit_code,
+            0);
+  const auto exported = run_jl2p(
+      {"retarget", path("wave_motion.csv"), "--robot", kRobot, "--out", path("wave12.csv")});
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  ASSERT_NEAR(read_trajectory_file(path("wave12.csv")).times_s[1], 0.08, 1e-12);
+  const auto r =
+      run_jl2p({"run", "--robot", kRobot, "--trajectory", path("wave12.csv"), "--dry-run"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("commands limited: 0, position-clamped: 0"));
+}
+
 TEST_F(RunCli, RetargetsAMotionFileWithinTheRobotsLimits) {
   write_right_wave("idle.csv", 3, 0);
   const auto r =

@@ -68,10 +68,12 @@ struct AmplitudeSummary {
 };
 
 struct RetargetResult {
-  JointTrajectory trajectory;  // at rate_hz (or the motion's rate), within limits
-  IkTrajectoryResult ik;       // the solve at the motion's rate, with the per-frame report
-  MappedMotion mapped;         // the targets and the scales used (at the motion's timing)
-  Motion human;                // the motion as retargeted (bones rigid unless asked otherwise)
+  // At rate_hz (or the motion's rate): samples of the cubic B-spline through ik.trajectory's
+  // steps (jl2p/trajectory/resample.hpp), within limits as a curve, not only as differences.
+  JointTrajectory trajectory;
+  IkTrajectoryResult ik;  // the solve at the motion's rate, with the per-frame report
+  MappedMotion mapped;    // the targets and the scales used (at the motion's timing)
+  Motion human;           // the motion as retargeted (bones rigid unless asked otherwise)
   double human_duration_s = 0.0;
   // Per solved frame (ik.frames): the frame of the human motion it follows, fractional where
   // time scaling resampled the motion (k for frame k without it).
