@@ -3,7 +3,7 @@
 
   python3 bench/code_shape.py [--top N]
 
-Prints, for the library code (each library's include/ and src/; tests, fuzz targets and the
+Prints, for the library code (each library's folder but its tests/: include/, src/, hw/backends/; tests, fuzz targets and the
 programs in nodes/ left out):
   - each library's non-blank lines and its share of all library lines,
   - the number of public headers of each library (include/),
@@ -33,10 +33,12 @@ def library_folders():
 
 
 def library_files(folder):
-    for part in ("include", "src"):
-        for path in sorted((folder / part).glob("**/*")):
-            if path.suffix in SOURCE_SUFFIXES and path.is_file():
-                yield path
+    """The library's sources: include/, src/ and its other folders (hw/backends/), not tests/."""
+    for path in sorted(folder.glob("**/*")):
+        if "tests" in path.relative_to(folder).parts:
+            continue
+        if path.suffix in SOURCE_SUFFIXES and path.is_file():
+            yield path
 
 
 def non_blank_lines(path):
