@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Peak commanded velocity and acceleration when coarse trajectories are played at the control
-# rate: `jl2p retarget`'s default output (12.5 Hz, the motion's frame rate) of the shipped
-# model's wave, played on the SO-100 (100 Hz) and on the 11-DOF upper body (200 Hz).
+# rate: `jl2p retarget`'s output at 12.5 Hz (the motion's frame rate; for the SO-100 within its
+# hardware config's limits) of the shipped model's wave, played on the SO-100 (100 Hz) and on the
+# 11-DOF upper body (200 Hz).
 #   executor: what `jl2p hw run --allow-limiting --dry-run` commanded (cubic Hermite spline +
 #             the second-order limiter), from its summary;
 #   linear:   the same points interpolated linearly at the same rate (the executor before), with
@@ -69,8 +70,12 @@ play() {  # label trajectory robot rate
 for robot in so100_arm:100 upper_body_11dof:200; do
   name=${robot%%:*}
   rate=${robot##*:}
-  "$jl2p" retarget "$work/wave.csv" --robot "$name" --out "$work/$name-12.5.csv" >/dev/null 2>&1
-  "$jl2p" retarget "$work/wave.csv" --robot "$name" --out "$work/$name-$rate.csv" --rate "$rate" >/dev/null 2>&1
-  play "$name, retarget's default 12.5 Hz output, played at $rate Hz:" "$work/$name-12.5.csv" "$name" "$rate"
+  # The SO-100's servos are tighter than its robot model: plan within the hardware config's
+  # limits (a file beyond them is refused whatever the interpolation).
+  within=()
+  [[ $name == so100_arm ]] && within=(--hardware "$root/config/hardware/so100_feetech.yaml")
+  "$jl2p" retarget "$work/wave.csv" --robot "$name" "${within[@]}" --out "$work/$name-12.5.csv" --rate 12.5 >/dev/null 2>&1
+  "$jl2p" retarget "$work/wave.csv" --robot "$name" "${within[@]}" --out "$work/$name-$rate.csv" --rate "$rate" >/dev/null 2>&1
+  play "$name, retarget's 12.5 Hz output, played at $rate Hz:" "$work/$name-12.5.csv" "$name" "$rate"
   play "$name, retargeted at the control rate ($rate Hz):" "$work/$name-$rate.csv" "$name" "$rate"
 done
