@@ -158,8 +158,7 @@ bool Execution::start_within_limits() {
   return true;
 }
 
-bool Execution::start() {
-  report_.outcome = ExecutionOutcome::kRefused;
+bool Execution::may_start() {
   if (hw_.state() == LifecycleState::kUnconfigured) {
     return refuse(hw_.describe() +
                   ": hardware must be configured and inactive (or active, holding) to start, "
@@ -171,13 +170,10 @@ bool Execution::start() {
     return refuse("stop requested before the start: nothing moved");
   }
   if (estop_pressed()) return refuse("refused to start: " + estop_message_);
-  const bool was_active = hw_.state() == LifecycleState::kActive;
-  if (!read_start("could not read the start position: ")) return false;
-  if (!start_within_limits()) return false;
-  // On hardware still active from the previous run the servos hold its last command (the
-  // measured position may sag below it): the commands go on from there, without a step.
-  std::vector<double> start = measured_.positions;
-  if (was_active && held_command_ != nullptr && held_command_->size() == n_) start = *held_command_;
+  return true;
+}
+
+bool Execution::start_near_trajectory(const std::vector<double>& start) {
   if (!config_.allow_limiting) {
     if (const auto far = start_too_far(hw_.joint_names(), trajectory_, columns_, start,
                                        config_.tracking_tolerance)) {
@@ -186,6 +182,10 @@ bool Execution::start() {
                     "the limits");
     }
   }
+  return true;
+}
+
+bool Execution::assert_enable(bool was_active) {
   if (safety_ != nullptr) {
     if (const HardwareResult r = safety_->set_enable(true); !r) {
       report_.outcome = ExecutionOutcome::kBusFault;
@@ -195,23 +195,28 @@ bool Execution::start() {
       return false;
     }
   }
-  if (!was_active) {
-    if (const HardwareResult r = hw_.activate(); !r) {
-      report_.outcome = ExecutionOutcome::kBusFault;
-      report_.message = "could not activate the hardware: " + r.message;
-      recorder_.event(EventKind::kBusFault, report_.message);
-      release_enable();
-      return false;
-    }
-    // Enabling may have moved a joint (a brake released, a loaded joint settling): the first
-    // command starts from where the joints are now, not from before.
-    if (!read_start("could not read the position after enabling: ")) return false;
-    if (!start_within_limits()) {
-      torque_off();
-      return false;
-    }
-    start = measured_.positions;
+  return true;
+}
+
+bool Execution::activate_for_start() {
+  if (const HardwareResult r = hw_.activate(); !r) {
+    report_.outcome = ExecutionOutcome::kBusFault;
+    report_.message = "could not activate the hardware: " + r.message;
+    recorder_.event(EventKind::kBusFault, report_.message);
+    release_enable();
+    return false;
   }
+  // Enabling may have moved a joint (a brake released, a loaded joint settling): the first
+  // command starts from where the joints are now, not from before.
+  if (!read_start("could not read the position after enabling: ")) return false;
+  if (!start_within_limits()) {
+    torque_off();
+    return false;
+  }
+  return true;
+}
+
+void Execution::begin_from(const std::vector<double>& start) {
   report_.start_positions = start;
   last_command_ = start;
   targets_.emplace(trajectory_, columns_, limits_, start);
@@ -220,6 +225,25 @@ bool Execution::start() {
         std::abs(limits_[j].clamp(trajectory_.positions(0, columns_[j])) - start[j]) > kOnTarget)
       phase_ = Phase::kApproaching;
   }
+}
+
+bool Execution::start() {
+  report_.outcome = ExecutionOutcome::kRefused;
+  if (!may_start()) return false;
+  const bool was_active = hw_.state() == LifecycleState::kActive;
+  if (!read_start("could not read the start position: ")) return false;
+  if (!start_within_limits()) return false;
+  // On hardware still active from the previous run the servos hold its last command (the
+  // measured position may sag below it): the commands go on from there, without a step.
+  std::vector<double> start = measured_.positions;
+  if (was_active && held_command_ != nullptr && held_command_->size() == n_) start = *held_command_;
+  if (!start_near_trajectory(start)) return false;
+  if (!assert_enable(was_active)) return false;
+  if (!was_active) {
+    if (!activate_for_start()) return false;
+    start = measured_.positions;
+  }
+  begin_from(start);
   report_.outcome = ExecutionOutcome::kCompleted;
   return true;
 }

@@ -111,6 +111,22 @@ class Execution {
   // Every measured joint within its limits, else refused (nothing may move).
   bool start_within_limits();
 
+  // The hardware configured, no stop request, the e-stop released; else refused.
+  bool may_start();
+
+  // Without allow_limiting, `start` must be near the trajectory's first point; else refused.
+  bool start_near_trajectory(const std::vector<double>& start);
+
+  // Asserts the enable line, if any; false with a bus fault (torque off where it was active).
+  bool assert_enable(bool was_active);
+
+  // Activates inactive hardware, then reads and checks the position again; false with the
+  // outcome set (the enable line released, or torque off).
+  bool activate_for_start();
+
+  // Commands and targets start at `start`; approaching when the trajectory starts elsewhere.
+  void begin_from(const std::vector<double>& start);
+
   // Start-up checks; false (with the outcome set) when nothing may move.
   bool start();
 

@@ -83,39 +83,56 @@ class FrameCost final : public ceres::CostFunction {
     if (jacobian != nullptr) std::fill_n(jacobian, num_residuals() * dof, 0.0);
     int r = 0;
     const double* desired = data_->desired;
-    const auto& targets = *data_->targets;
-    for (std::size_t i = 0; i < targets.size(); ++i, desired += 3) {
-      const IkTarget& target = targets[i];
-      const Eigen::Vector3d frame = frame_position(model, workspace_, target.frame);
-      Eigen::Vector3d v = frame;
-      Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
-      if (target.anchor >= 0) {
-        anchor = frame_position(model, workspace_, target.anchor);
-        v -= anchor;
-      }
-      // d(residual)/d(v): scale * I for positions; for directions the derivative of the
-      // normalisation u = v / s, s = sqrt(|v|^2 + eps): (I - u u^T) / s.
-      Eigen::Matrix3d d_residual = Eigen::Matrix3d::Identity();
-      const bool position = target.kind == IkTargetKind::kPosition;
-      if (!position) {
-        const double s = std::sqrt(v.squaredNorm() + 1e-18);
-        v /= s;
-        d_residual = (Eigen::Matrix3d::Identity() - v * v.transpose()) / s;
-      }
-      const double scale = target.weight / (position ? kIkPositionScaleM : kIkDirectionScale);
-      const int axes = target.horizontal_only ? 2 : 3;
-      for (int a = 0; a < axes; ++a) residuals[r + a] = scale * (v[a] - desired[a]);
-      if (jacobian != nullptr) {
-        target_jacobian_.setZero();
-        add_point_jacobian(frame_joints_[i], frame, 1.0);
-        if (target.anchor >= 0) add_point_jacobian(anchor_joints_[i], anchor, -1.0);
-        for (int a = 0; a < axes; ++a) {
-          Eigen::Map<Eigen::RowVectorXd>(jacobian + (r + a) * dof, dof) =
-              scale * (d_residual.row(a) * target_jacobian_);
-        }
-      }
-      r += axes;
+    for (std::size_t i = 0; i < data_->targets->size(); ++i, desired += 3)
+      r += target_residuals(i, desired, r, residuals, jacobian);
+    regulariser_residuals(q, r, residuals, jacobian);
+    if (jacobian != nullptr && data_->hold) zero_held_columns(jacobian);
+    return true;
+  }
+
+ private:
+  // Writes target i's 2 or 3 residuals (and Jacobian rows, if `jacobian`) from row r, at the
+  // configuration of the last forward_kinematics; returns how many rows it wrote.
+  int target_residuals(std::size_t i, const double* desired, int r, double* residuals,
+                       double* jacobian) const {
+    const RobotModel& model = *data_->model;
+    const int dof = model.dof_count();
+    const IkTarget& target = (*data_->targets)[i];
+    const Eigen::Vector3d frame = frame_position(model, workspace_, target.frame);
+    Eigen::Vector3d v = frame;
+    Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+    if (target.anchor >= 0) {
+      anchor = frame_position(model, workspace_, target.anchor);
+      v -= anchor;
     }
+    // d(residual)/d(v): scale * I for positions; for directions the derivative of the
+    // normalisation u = v / s, s = sqrt(|v|^2 + eps): (I - u u^T) / s.
+    Eigen::Matrix3d d_residual = Eigen::Matrix3d::Identity();
+    const bool position = target.kind == IkTargetKind::kPosition;
+    if (!position) {
+      const double s = std::sqrt(v.squaredNorm() + 1e-18);
+      v /= s;
+      d_residual = (Eigen::Matrix3d::Identity() - v * v.transpose()) / s;
+    }
+    const double scale = target.weight / (position ? kIkPositionScaleM : kIkDirectionScale);
+    const int axes = target.horizontal_only ? 2 : 3;
+    for (int a = 0; a < axes; ++a) residuals[r + a] = scale * (v[a] - desired[a]);
+    if (jacobian != nullptr) {
+      target_jacobian_.setZero();
+      add_point_jacobian(frame_joints_[i], frame, 1.0);
+      if (target.anchor >= 0) add_point_jacobian(anchor_joints_[i], anchor, -1.0);
+      for (int a = 0; a < axes; ++a) {
+        Eigen::Map<Eigen::RowVectorXd>(jacobian + (r + a) * dof, dof) =
+            scale * (d_residual.row(a) * target_jacobian_);
+      }
+    }
+    return axes;
+  }
+
+  // Writes the smoothness, damping and posture residual of each joint from row r (3 per joint,
+  // the last rows); their Jacobian entries are the diagonal weights.
+  void regulariser_residuals(const double* q, int r, double* residuals, double* jacobian) const {
+    const int dof = data_->model->dof_count();
     for (int j = 0; j < dof; ++j) {
       residuals[r] = data_->smoothness_weight * (q[j] - data_->prediction[j]);
       if (jacobian != nullptr) jacobian[r * dof + j] = data_->smoothness_weight;
@@ -129,16 +146,17 @@ class FrameCost final : public ceres::CostFunction {
       if (jacobian != nullptr) jacobian[r * dof + j] = data_->rest_weights[j];
       ++r;
     }
-    if (jacobian != nullptr && data_->hold) {
-      for (int j = 0; j < dof; ++j) {
-        if ((*data_->held)[static_cast<std::size_t>(j)] == HeldAt::kFree) continue;
-        for (int row = 0; row < num_residuals(); ++row) jacobian[row * dof + j] = 0.0;
-      }
-    }
-    return true;
   }
 
- private:
+  // Zeroes the Jacobian columns of the joints held at a bound (see FrameCostData::held).
+  void zero_held_columns(double* jacobian) const {
+    const int dof = data_->model->dof_count();
+    for (int j = 0; j < dof; ++j) {
+      if ((*data_->held)[static_cast<std::size_t>(j)] == HeldAt::kFree) continue;
+      for (int row = 0; row < num_residuals(); ++row) jacobian[row * dof + j] = 0.0;
+    }
+  }
+
   // target_jacobian_ += sign * d(point)/dq, for a point on the link below `joints`.
   void add_point_jacobian(const std::vector<int>& joints, const Eigen::Vector3d& point,
                           double sign) const {
@@ -186,6 +204,86 @@ constexpr double kMinLeverArmM = 0.01;
 // held set of a walking humanoid settles within two rounds in most frames).
 constexpr int kMaxActiveSetRounds = 4;
 
+// Throws std::invalid_argument for a target whose frame or anchor is not a frame of the model
+// (or a direction without a distinct anchor).
+void check_target_frames(const RobotModel& model, const std::vector<IkTarget>& targets) {
+  const int frame_count = static_cast<int>(model.frames().size());
+  for (const IkTarget& t : targets) {
+    if (t.frame < 0 || t.frame >= frame_count || t.anchor < -1 || t.anchor >= frame_count ||
+        (t.kind == IkTargetKind::kDirection && (t.anchor < 0 || t.anchor == t.frame))) {
+      throw std::invalid_argument("IkSolver: target '" + t.label + "' has bad frame indices");
+    }
+  }
+}
+
+// The regulariser weights and poses of the cost (prediction and previous start at zero).
+void set_regularisers(const RobotModel& model, const IkOptions& options, FrameCostData& d) {
+  const int dof = model.dof_count();
+  d.prediction = Eigen::VectorXd::Zero(dof);
+  d.previous = Eigen::VectorXd::Zero(dof);
+  d.rest = model.rest_pose();
+  d.smoothness_weight = options.smoothness_weight;
+  d.damping_weights = Eigen::VectorXd::Constant(dof, options.damping_weight);
+  d.rest_weights = Eigen::VectorXd::Constant(dof, options.rest_weight);
+  for (std::size_t j = 0; j < options.posture_weights.size(); ++j)
+    d.rest_weights[static_cast<Eigen::Index>(j)] = options.posture_weights[j];
+}
+
+// Per configuration value: whether it is a revolute joint with a lever on a position target.
+// A frame at a joint's origin, with only joints at the same point in between, never moves
+// with it (an ankle's target at the ankle): no lever. (Rigid offsets: measured at rest.)
+std::vector<bool> joints_with_lever(const RobotModel& model, const std::vector<IkTarget>& targets) {
+  std::vector<bool> has_lever(static_cast<std::size_t>(model.dof_count()), false);
+  const auto rest = frame_positions(model, model.rest_pose());
+  for (const IkTarget& t : targets) {
+    if (t.kind != IkTargetKind::kPosition) continue;
+    for (const int frame : {t.frame, t.anchor}) {
+      if (frame < 0) continue;
+      const std::vector<int> above = moving_joints_above(model, frame);
+      // Joints from the frame's nearest upwards: while every joint so far sits within
+      // kMinLeverArmM of the frame (an ankle's pitch and roll at the ankle), none has a lever.
+      bool all_at_frame = true;
+      for (const int index : above) {
+        const RobotJoint& joint = model.joints()[static_cast<std::size_t>(index)];
+        // A link's own frame has the link's index.
+        const Eigen::Vector3d origin = rest[static_cast<std::size_t>(joint.child_link)];
+        all_at_frame =
+            all_at_frame && (rest[static_cast<std::size_t>(frame)] - origin).norm() < kMinLeverArmM;
+        if (joint.kind == JointKind::kRevolute && !all_at_frame)
+          has_lever[static_cast<std::size_t>(joint.dof)] = true;
+      }
+    }
+  }
+  return has_lever;
+}
+
+// The residual rows of the position targets (in FrameCost's order).
+std::vector<Eigen::Index> position_target_rows(const std::vector<IkTarget>& targets) {
+  std::vector<Eigen::Index> rows;
+  Eigen::Index row = 0;
+  for (const IkTarget& t : targets) {
+    const int axes = t.horizontal_only ? 2 : 3;
+    for (int a = 0; a < axes; ++a, ++row) {
+      if (t.kind == IkTargetKind::kPosition) rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+// Ceres' settings for one frame's solve.
+void set_solver_options(int max_iterations, ceres::Solver::Options& o) {
+  // The normal equations (dof x dof) are much cheaper than a QR of the residual rows here,
+  // and the problem is well conditioned (the regularisers keep J^T J positive definite).
+  o.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  o.max_num_iterations = max_iterations;
+  o.function_tolerance = 1e-4;
+  o.gradient_tolerance = 1e-10;
+  o.parameter_tolerance = 1e-8;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  o.minimizer_progress_to_stdout = false;
+}
+
 }  // namespace
 
 struct IkSolver::Problem {
@@ -206,19 +304,82 @@ struct IkSolver::Problem {
   // Per configuration value: whether it is a revolute joint with a lever on a position target
   // (a target it moves that is not fixed at its own origin); only those get singularity damping.
   std::vector<bool> has_lever;
+
+  // Sets Ceres' bounds and the start x (q clamped into the bounds); a pinned joint is held.
+  void set_bounds(const std::vector<StepBounds>& bounds, const Eigen::VectorXd& q);
+  // Puts the held joints at their bounds; returns how many are held.
+  int place_held_joints(const std::vector<StepBounds>& bounds);
+  // One Ceres solve with the held joints fixed; returns its iterations. All but the last
+  // round stop at the first rejected step.
+  int solve_round(bool last_round);
+  // Holds the free joints that press against a bound and frees the held ones that pull back
+  // inside, by the sign of `gradient` at x (KKT); returns whether the held set changed.
+  bool update_held(const std::vector<StepBounds>& bounds);
 };
+
+void IkSolver::Problem::set_bounds(const std::vector<StepBounds>& bounds,
+                                   const Eigen::VectorXd& q) {
+  const int dof = data.model->dof_count();
+  for (int j = 0; j < dof; ++j) {
+    const StepBounds& b = bounds[static_cast<std::size_t>(j)];
+    // Ceres wants lower < upper; a box pinned to one value is solved as a hair-wide one and
+    // clamped below (and held: there is nothing to solve for).
+    const double upper = std::max(b.upper, b.lower + 1e-12);
+    problem.SetParameterLowerBound(x.data(), j, b.lower);
+    problem.SetParameterUpperBound(x.data(), j, upper);
+    x[j] = b.clamp(q[j]);
+    if (b.upper <= b.lower) held[static_cast<std::size_t>(j)] = HeldAt::kLower;
+  }
+}
+
+int IkSolver::Problem::place_held_joints(const std::vector<StepBounds>& bounds) {
+  const int dof = data.model->dof_count();
+  int held_count = 0;
+  for (int j = 0; j < dof; ++j) {
+    const HeldAt h = held[static_cast<std::size_t>(j)];
+    if (h == HeldAt::kFree) continue;
+    const StepBounds& b = bounds[static_cast<std::size_t>(j)];
+    x[j] = h == HeldAt::kLower ? b.lower : b.upper;
+    ++held_count;
+  }
+  return held_count;
+}
+
+int IkSolver::Problem::solve_round(bool last_round) {
+  options.callbacks.clear();
+  if (!last_round) options.callbacks.push_back(&stop_at_rejected_step);
+  ceres::Solver::Summary summary;
+  data.hold = true;
+  ceres::Solve(options, &problem, &summary);
+  data.hold = false;
+  return static_cast<int>(summary.iterations.size());
+}
+
+bool IkSolver::Problem::update_held(const std::vector<StepBounds>& bounds) {
+  const int dof = data.model->dof_count();
+  bool changed = false;
+  for (int j = 0; j < dof; ++j) {
+    const StepBounds& b = bounds[static_cast<std::size_t>(j)];
+    if (b.upper <= b.lower) continue;  // pinned: stays held
+    const double tolerance = 1e-12 * (1.0 + std::abs(x[j]));
+    const bool presses_lower = x[j] <= b.lower + tolerance && gradient[j] > 0.0;
+    const bool presses_upper = x[j] >= b.upper - tolerance && gradient[j] < 0.0;
+    const HeldAt want =
+        presses_lower ? HeldAt::kLower : (presses_upper ? HeldAt::kUpper : HeldAt::kFree);
+    HeldAt& h = held[static_cast<std::size_t>(j)];
+    if (want != h) {
+      h = want;
+      changed = true;
+    }
+  }
+  return changed;
+}
 
 IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOptions options)
     : model_(model), targets_(std::move(targets)), options_(options) {
   const int dof = model_.dof_count();
   if (dof < 1) throw InputError(model_.source(), "IK needs at least one movable joint");
-  const int frame_count = static_cast<int>(model_.frames().size());
-  for (const IkTarget& t : targets_) {
-    if (t.frame < 0 || t.frame >= frame_count || t.anchor < -1 || t.anchor >= frame_count ||
-        (t.kind == IkTargetKind::kDirection && (t.anchor < 0 || t.anchor == t.frame))) {
-      throw std::invalid_argument("IkSolver: target '" + t.label + "' has bad frame indices");
-    }
-  }
+  check_target_frames(model_, targets_);
   problem_ = std::make_unique<Problem>();
   FrameCostData& d = problem_->data;
   d.model = &model_;
@@ -227,61 +388,16 @@ IkSolver::IkSolver(const RobotModel& model, std::vector<IkTarget> targets, IkOpt
       static_cast<int>(options_.posture_weights.size()) != dof) {
     throw std::invalid_argument("IkSolver: posture_weights needs one weight per joint");
   }
-  d.prediction = Eigen::VectorXd::Zero(dof);
-  d.previous = Eigen::VectorXd::Zero(dof);
-  d.rest = model_.rest_pose();
-  d.smoothness_weight = options_.smoothness_weight;
-  d.damping_weights = Eigen::VectorXd::Constant(dof, options_.damping_weight);
-  d.rest_weights = Eigen::VectorXd::Constant(dof, options_.rest_weight);
-  for (std::size_t j = 0; j < options_.posture_weights.size(); ++j)
-    d.rest_weights[static_cast<Eigen::Index>(j)] = options_.posture_weights[j];
+  set_regularisers(model_, options_, d);
   d.held = &problem_->held;
   problem_->x = d.rest;
   auto* cost = new FrameCost(&d);
   problem_->cost = cost;
   problem_->problem.AddResidualBlock(cost, nullptr, problem_->x.data());
   problem_->held.assign(static_cast<std::size_t>(dof), HeldAt::kFree);
-  // A frame at a joint's origin, with only joints at the same point in between, never moves
-  // with it (an ankle's target at the ankle): no lever. (Rigid offsets: measured at rest.)
-  problem_->has_lever.assign(static_cast<std::size_t>(dof), false);
-  const auto rest = frame_positions(model_, model_.rest_pose());
-  for (const IkTarget& t : targets_) {
-    if (t.kind != IkTargetKind::kPosition) continue;
-    for (const int frame : {t.frame, t.anchor}) {
-      if (frame < 0) continue;
-      const std::vector<int> above = moving_joints_above(model_, frame);
-      // Joints from the frame's nearest upwards: while every joint so far sits within
-      // kMinLeverArmM of the frame (an ankle's pitch and roll at the ankle), none has a lever.
-      bool all_at_frame = true;
-      for (const int index : above) {
-        const RobotJoint& joint = model_.joints()[static_cast<std::size_t>(index)];
-        // A link's own frame has the link's index.
-        const Eigen::Vector3d origin = rest[static_cast<std::size_t>(joint.child_link)];
-        all_at_frame =
-            all_at_frame && (rest[static_cast<std::size_t>(frame)] - origin).norm() < kMinLeverArmM;
-        if (joint.kind == JointKind::kRevolute && !all_at_frame)
-          problem_->has_lever[static_cast<std::size_t>(joint.dof)] = true;
-      }
-    }
-  }
-  Eigen::Index row = 0;
-  for (const IkTarget& t : targets_) {
-    const int axes = t.horizontal_only ? 2 : 3;
-    for (int a = 0; a < axes; ++a, ++row) {
-      if (t.kind == IkTargetKind::kPosition) problem_->position_rows.push_back(row);
-    }
-  }
-  ceres::Solver::Options& o = problem_->options;
-  // The normal equations (dof x dof) are much cheaper than a QR of the residual rows here,
-  // and the problem is well conditioned (the regularisers keep J^T J positive definite).
-  o.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
-  o.max_num_iterations = options_.max_iterations;
-  o.function_tolerance = 1e-4;
-  o.gradient_tolerance = 1e-10;
-  o.parameter_tolerance = 1e-8;
-  o.num_threads = 1;
-  o.logging_type = ceres::SILENT;
-  o.minimizer_progress_to_stdout = false;
+  problem_->has_lever = joints_with_lever(model_, targets_);
+  problem_->position_rows = position_target_rows(targets_);
+  set_solver_options(options_.max_iterations, problem_->options);
 }
 
 IkSolver::~IkSolver() = default;
@@ -305,58 +421,20 @@ void IkSolver::solve(const double* desired, const Eigen::VectorXd& prediction,
   p.data.desired = desired;
   p.data.prediction = prediction;
   if (p.data.damped) p.data.previous = previous;
-  for (int j = 0; j < dof; ++j) {
-    const StepBounds& b = bounds[static_cast<std::size_t>(j)];
-    // Ceres wants lower < upper; a box pinned to one value is solved as a hair-wide one and
-    // clamped below (and held: there is nothing to solve for).
-    const double upper = std::max(b.upper, b.lower + 1e-12);
-    p.problem.SetParameterLowerBound(p.x.data(), j, b.lower);
-    p.problem.SetParameterUpperBound(p.x.data(), j, upper);
-    p.x[j] = b.clamp(q[j]);
-    if (b.upper <= b.lower) p.held[static_cast<std::size_t>(j)] = HeldAt::kLower;
-  }
+  p.set_bounds(bounds, q);
   last_iterations_ = 0;
   for (int round = 0; round < kMaxActiveSetRounds; ++round) {
     const bool last_round = round + 1 == kMaxActiveSetRounds;
-    int held_count = 0;
-    for (int j = 0; j < dof; ++j) {
-      const HeldAt h = p.held[static_cast<std::size_t>(j)];
-      if (h == HeldAt::kFree) continue;
-      const StepBounds& b = bounds[static_cast<std::size_t>(j)];
-      p.x[j] = h == HeldAt::kLower ? b.lower : b.upper;
-      ++held_count;
-    }
+    const int held_count = p.place_held_joints(bounds);
     p.stop_at_rejected_step.stopped = false;
-    if (held_count < dof) {
-      p.options.callbacks.clear();
-      if (!last_round) p.options.callbacks.push_back(&p.stop_at_rejected_step);
-      ceres::Solver::Summary summary;
-      p.data.hold = true;
-      ceres::Solve(p.options, &p.problem, &summary);
-      p.data.hold = false;
-      last_iterations_ += static_cast<int>(summary.iterations.size());
-    }
+    if (held_count < dof) last_iterations_ += p.solve_round(last_round);
     if (last_round) break;
     // KKT: the gradient of 1/2 |r|^2 is J^T r (all columns); at a lower bound a positive
     // component presses outward (the cost falls below the bound), at an upper bound a
     // negative one does.
     evaluate(desired, prediction, previous, p.x, p.residuals, p.jacobian);
     p.gradient.noalias() = p.jacobian.transpose() * p.residuals;
-    bool changed = false;
-    for (int j = 0; j < dof; ++j) {
-      const StepBounds& b = bounds[static_cast<std::size_t>(j)];
-      if (b.upper <= b.lower) continue;  // pinned: stays held
-      const double tolerance = 1e-12 * (1.0 + std::abs(p.x[j]));
-      const bool presses_lower = p.x[j] <= b.lower + tolerance && p.gradient[j] > 0.0;
-      const bool presses_upper = p.x[j] >= b.upper - tolerance && p.gradient[j] < 0.0;
-      const HeldAt want =
-          presses_lower ? HeldAt::kLower : (presses_upper ? HeldAt::kUpper : HeldAt::kFree);
-      HeldAt& h = p.held[static_cast<std::size_t>(j)];
-      if (want != h) {
-        h = want;
-        changed = true;
-      }
-    }
+    const bool changed = p.update_held(bounds);
     if (!changed && !p.stop_at_rejected_step.stopped) break;
   }
   for (int j = 0; j < dof; ++j) {

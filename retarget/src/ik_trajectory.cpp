@@ -92,6 +92,73 @@ Eigen::VectorXd solve_first_frame(IkSolver& solver, const double* desired,
   return first;
 }
 
+// The ramp from `start` to `first` after the step at `start`: ramp_step_count steps dt apart
+// along the trapezoid.
+void append_ramp(const Eigen::VectorXd& start, const Eigen::VectorXd& first,
+                 const std::vector<JointLimits>& limits, double dt,
+                 std::vector<Eigen::VectorXd>& steps) {
+  const int ramp = ramp_step_count(first - start, limits, dt);
+  for (int k = 1; k <= ramp; ++k) {
+    const double s = trapezoid_fraction(k * dt, ramp * dt);
+    steps.push_back(start + s * (first - start));
+  }
+}
+
+// The report of a frame solved at q (trajectory row `step`): its target errors and whether
+// they make it unreachable.
+IkFrameReport frame_report(const IkSolver& solver, const double* desired, const Eigen::VectorXd& q,
+                           int step, const IkTrajectoryOptions& options) {
+  IkFrameReport report;
+  report.step = step;
+  report.target_errors = solver.target_errors(desired, q);
+  for (std::size_t t = 0; t < report.target_errors.size(); ++t) {
+    const double e = report.target_errors[t];
+    if (solver.targets()[t].kind == IkTargetKind::kPosition) {
+      report.max_position_error_mm = std::max(report.max_position_error_mm, e);
+    } else {
+      report.max_direction_error_deg = std::max(report.max_direction_error_deg, e);
+    }
+  }
+  report.unreachable = report.max_position_error_mm > options.unreachable_position_mm ||
+                       report.max_direction_error_deg > options.unreachable_direction_deg;
+  return report;
+}
+
+// Brakes from (q, velocity per second) to a stop at the acceleration limits, appending the
+// steps (dt apart); returns how many.
+int append_braking(const std::vector<JointLimits>& limits, double dt, Eigen::VectorXd q,
+                   Eigen::VectorXd velocity, std::vector<Eigen::VectorXd>& steps) {
+  const auto dof = static_cast<int>(q.size());
+  int braking_steps = 0;
+  for (int k = 0; k < kMaxBrakingSteps && velocity.cwiseAbs().maxCoeff() > 0.0; ++k) {
+    Eigen::VectorXd next(dof);
+    for (int j = 0; j < dof; ++j) {
+      next[j] = braking_step(limits[static_cast<std::size_t>(j)], q[j], velocity[j], dt);
+    }
+    velocity = (next - q) / dt;
+    q = next;
+    steps.push_back(q);
+    ++braking_steps;
+  }
+  return braking_steps;
+}
+
+// The trajectory through `steps` (dt apart), with finite-difference derivatives.
+JointTrajectory trajectory_through(const RobotModel& model, const std::vector<JointLimits>& limits,
+                                   const std::vector<Eigen::VectorXd>& steps, double dt) {
+  JointTrajectory t;
+  t.joint_names = model.dof_names();
+  t.joint_kinds = model.dof_kinds();
+  t.limits = limits;
+  t.positions.resize(static_cast<Eigen::Index>(steps.size()), model.dof_count());
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    t.times_s.push_back(static_cast<double>(k) * dt);
+    t.positions.row(static_cast<Eigen::Index>(k)) = steps[k].transpose();
+  }
+  finite_difference_derivatives(t, dt);
+  return t;
+}
+
 }  // namespace
 
 Eigen::MatrixXd solve_ik_path(IkSolver& solver, const IkTargetFrames& targets, double dt,
@@ -141,11 +208,7 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
   std::vector<StepBounds> bounds = position_bounds(limits);
   const Eigen::VectorXd first = solve_first_frame(solver, targets.row(0).data(), bounds, start);
 
-  const int ramp = ramp_step_count(first - start, limits, dt);
-  for (int k = 1; k <= ramp; ++k) {
-    const double s = trapezoid_fraction(k * dt, ramp * dt);
-    steps.push_back(start + s * (first - start));
-  }
+  append_ramp(start, first, limits, dt, steps);
 
   IkTrajectoryResult result;
   result.ramp_steps = static_cast<int>(steps.size());
@@ -167,19 +230,8 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
     q = next;
     steps.push_back(q);
 
-    IkFrameReport report;
-    report.step = static_cast<int>(steps.size()) - 1;
-    report.target_errors = solver.target_errors(targets.row(f).data(), q);
-    for (std::size_t t = 0; t < report.target_errors.size(); ++t) {
-      const double e = report.target_errors[t];
-      if (solver.targets()[t].kind == IkTargetKind::kPosition) {
-        report.max_position_error_mm = std::max(report.max_position_error_mm, e);
-      } else {
-        report.max_direction_error_deg = std::max(report.max_direction_error_deg, e);
-      }
-    }
-    report.unreachable = report.max_position_error_mm > options.unreachable_position_mm ||
-                         report.max_direction_error_deg > options.unreachable_direction_deg;
+    IkFrameReport report =
+        frame_report(solver, targets.row(f).data(), q, static_cast<int>(steps.size()) - 1, options);
     if (report.unreachable) result.unreachable_frames.push_back(static_cast<int>(f));
     result.frames.push_back(std::move(report));
     if (options.on_frame) {
@@ -188,28 +240,8 @@ IkTrajectoryResult solve_ik_trajectory(IkSolver& solver, const IkTargetFrames& t
     stop_point("solving the IK");
   }
 
-  // Brake to a stop.
-  for (int k = 0; k < kMaxBrakingSteps && velocity.cwiseAbs().maxCoeff() > 0.0; ++k) {
-    Eigen::VectorXd next(dof);
-    for (int j = 0; j < dof; ++j) {
-      next[j] = braking_step(limits[static_cast<std::size_t>(j)], q[j], velocity[j], dt);
-    }
-    velocity = (next - q) / dt;
-    q = next;
-    steps.push_back(q);
-    ++result.braking_steps;
-  }
-
-  JointTrajectory& t = result.trajectory;
-  t.joint_names = model.dof_names();
-  t.joint_kinds = model.dof_kinds();
-  t.limits = limits;
-  t.positions.resize(static_cast<Eigen::Index>(steps.size()), dof);
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    t.times_s.push_back(static_cast<double>(k) * dt);
-    t.positions.row(static_cast<Eigen::Index>(k)) = steps[k].transpose();
-  }
-  finite_difference_derivatives(t, dt);
+  result.braking_steps = append_braking(limits, dt, q, velocity, steps);
+  result.trajectory = trajectory_through(model, limits, steps, dt);
   return result;
 }
 

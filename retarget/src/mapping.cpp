@@ -409,23 +409,26 @@ HumanFrames human_in_robot_frame(const Motion& motion) {
   return out;
 }
 
-MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std::string& source) {
-  motion.validate(source);
-  const HumanFrames human = human_in_robot_frame(motion);
-  const RobotModel& model = *mapping.ik_model;
-  MappedMotion out;
+namespace {
+
+// The robot's body_scale chain over the human's, or the mapping's fixed scale.
+double motion_body_scale(const Mapping& mapping, const HumanFrames& human, const RobotModel& model,
+                         const std::string& source) {
   if (!mapping.body_scale.robot_from.empty()) {
     const BodyScale& b = mapping.body_scale;
     const double h = human_chain_length(human, b.human_from, b.human_to);
     if (!(h > 1e-6)) throw InputError(source, "the human chain of body_scale has zero length");
-    out.body_scale =
-        robot_chain_length(model, *model.find_frame(b.robot_from), *model.find_frame(b.robot_to)) /
-        h;
-  } else {
-    out.body_scale = mapping.body_scale.fixed;
+    return robot_chain_length(model, *model.find_frame(b.robot_from),
+                              *model.find_frame(b.robot_to)) /
+           h;
   }
-  const auto rest_positions = frame_positions(model, model.rest_pose());
-  const std::size_t frames = human.size();
+  return mapping.body_scale.fixed;
+}
+
+// Per target: out.target_scale (1 for directions) and out.floor_height (the human height, m,
+// an unanchored position rises from; 0 for the others). Reads out.body_scale.
+void scale_targets(const Mapping& mapping, const HumanFrames& human, const RobotModel& model,
+                   const std::string& source, MappedMotion& out) {
   const std::size_t count = mapping.targets.size();
   std::vector<double> floor_reference(count, 0.0);
   for (std::size_t i = 0; i < count; ++i) {
@@ -455,6 +458,67 @@ MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std:
     }
   }
   out.floor_height = floor_reference;
+}
+
+// Row f of out.desired: every target of the human frame p, which `turn` turns into the robot's
+// view. rest_positions: the IK model's frames at rest (m).
+void place_targets(const Mapping& mapping, const HumanFrames::value_type& p,
+                   const Eigen::Matrix3d& turn, const std::vector<Eigen::Vector3d>& rest_positions,
+                   std::size_t f, MappedMotion& out) {
+  for (std::size_t i = 0; i < mapping.targets.size(); ++i) {
+    const MappingTarget& t = mapping.targets[i];
+    const Eigen::Vector3d& joint = p[static_cast<std::size_t>(t.human_joint)];
+    Eigen::Vector3d v;
+    if (t.kind == IkTargetKind::kDirection) {
+      v = turn * (joint - p[static_cast<std::size_t>(t.human_anchor)]);
+      const double n = v.norm();
+      v = n > 1e-9 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::UnitZ();
+    } else if (t.human_anchor < 0) {
+      const double s = out.target_scale[i];
+      const double rest_z =
+          rest_positions[static_cast<std::size_t>(mapping.ik_targets[i].frame)].z();
+      v = {s * joint.x(), s * joint.y(), rest_z + s * (joint.z() - out.floor_height[i])};
+    } else {
+      v = out.target_scale[i] * (turn * (joint - p[static_cast<std::size_t>(t.human_anchor)]));
+    }
+    if (t.kind == IkTargetKind::kPosition) v += t.offset;
+    out.desired.block<1, 3>(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(3 * i)) =
+        v.transpose();
+  }
+}
+
+// Directions into their vertical planes, once row `row` holds the frame's positions: the plane
+// through the z axis and the position target's horizontal direction (for an anchored target,
+// its vector from the anchor, which lies in the same plane).
+void keep_in_vertical_planes(const Mapping& mapping, Eigen::Index row, IkTargetFrames& desired) {
+  for (std::size_t i = 0; i < mapping.targets.size(); ++i) {
+    const int plane = mapping.targets[i].vertical_plane_of;
+    if (plane < 0) continue;
+    const Eigen::Vector3d to = desired.block<1, 3>(row, 3 * plane).transpose();
+    const Eigen::Vector3d horizontal(to.x(), to.y(), 0.0);
+    if (horizontal.norm() < 1e-6) continue;  // straight above or below: every plane holds it
+    const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ().cross(horizontal).normalized();
+    Eigen::Vector3d d = desired.block<1, 3>(row, static_cast<Eigen::Index>(3 * i)).transpose();
+    d -= d.dot(normal) * normal;
+    // A direction across the plane keeps the plane's nearest (the horizontal one).
+    d = d.norm() > 1e-6 ? Eigen::Vector3d(d.normalized())
+                        : Eigen::Vector3d(horizontal.normalized());
+    desired.block<1, 3>(row, static_cast<Eigen::Index>(3 * i)) = d.transpose();
+  }
+}
+
+}  // namespace
+
+MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std::string& source) {
+  motion.validate(source);
+  const HumanFrames human = human_in_robot_frame(motion);
+  const RobotModel& model = *mapping.ik_model;
+  MappedMotion out;
+  out.body_scale = motion_body_scale(mapping, human, model, source);
+  const auto rest_positions = frame_positions(model, model.rest_pose());
+  const std::size_t frames = human.size();
+  const std::size_t count = mapping.targets.size();
+  scale_targets(mapping, human, model, source, out);
   out.desired.resize(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(3 * count));
   double heading = 0.0;
   for (std::size_t f = 0; f < frames; ++f) {
@@ -463,45 +527,8 @@ MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std:
     heading = body_heading(p, heading);
     const Eigen::Matrix3d turn =
         mapping.base == BaseMotion::kFixed ? yaw_rotation(-heading) : Eigen::Matrix3d::Identity();
-    for (std::size_t i = 0; i < count; ++i) {
-      const MappingTarget& t = mapping.targets[i];
-      const Eigen::Vector3d& joint = p[static_cast<std::size_t>(t.human_joint)];
-      Eigen::Vector3d v;
-      if (t.kind == IkTargetKind::kDirection) {
-        v = turn * (joint - p[static_cast<std::size_t>(t.human_anchor)]);
-        const double n = v.norm();
-        v = n > 1e-9 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::UnitZ();
-      } else if (t.human_anchor < 0) {
-        const double s = out.target_scale[i];
-        const double rest_z =
-            rest_positions[static_cast<std::size_t>(mapping.ik_targets[i].frame)].z();
-        v = {s * joint.x(), s * joint.y(), rest_z + s * (joint.z() - floor_reference[i])};
-      } else {
-        v = out.target_scale[i] * (turn * (joint - p[static_cast<std::size_t>(t.human_anchor)]));
-      }
-      if (t.kind == IkTargetKind::kPosition) v += t.offset;
-      out.desired.block<1, 3>(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(3 * i)) =
-          v.transpose();
-    }
-    // Directions into their vertical planes, now that the frame's positions are known: the plane
-    // through the z axis and the position target's horizontal direction (for an anchored
-    // target, its vector from the anchor, which lies in the same plane).
-    for (std::size_t i = 0; i < count; ++i) {
-      const int plane = mapping.targets[i].vertical_plane_of;
-      if (plane < 0) continue;
-      const auto row = static_cast<Eigen::Index>(f);
-      const Eigen::Vector3d to = out.desired.block<1, 3>(row, 3 * plane).transpose();
-      const Eigen::Vector3d horizontal(to.x(), to.y(), 0.0);
-      if (horizontal.norm() < 1e-6) continue;  // straight above or below: every plane holds it
-      const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ().cross(horizontal).normalized();
-      Eigen::Vector3d d =
-          out.desired.block<1, 3>(row, static_cast<Eigen::Index>(3 * i)).transpose();
-      d -= d.dot(normal) * normal;
-      // A direction across the plane keeps the plane's nearest (the horizontal one).
-      d = d.norm() > 1e-6 ? Eigen::Vector3d(d.normalized())
-                          : Eigen::Vector3d(horizontal.normalized());
-      out.desired.block<1, 3>(row, static_cast<Eigen::Index>(3 * i)) = d.transpose();
-    }
+    place_targets(mapping, p, turn, rest_positions, f, out);
+    keep_in_vertical_planes(mapping, static_cast<Eigen::Index>(f), out.desired);
   }
   return out;
 }

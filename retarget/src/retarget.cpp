@@ -121,6 +121,76 @@ std::vector<double> human_frame_times(const RetargetResult& r, int frames, doubl
   return times;
 }
 
+// The travel joints: a moving base's virtual x, y and yaw (a fixed base has none, whatever
+// its joints are called); per configuration value of the IK model.
+std::vector<bool> travel_joints(const Mapping& mapping) {
+  std::vector<bool> travel;
+  for (const std::string& name : mapping.ik_model->dof_names()) {
+    travel.push_back(mapping.base != BaseMotion::kFixed &&
+                     (name == "base_x" || name == "base_y" || name == "base_yaw"));
+  }
+  return travel;
+}
+
+// A progress callback: (frames done, frames in all).
+using FrameProgress = std::function<void(std::size_t, std::size_t)>;
+
+// Progress of the path solve with two passes: its N frames of N + N (the second solve
+// estimated as long); empty without a callback or a second pass.
+FrameProgress path_progress(const RetargetOptions& options, bool two_passes) {
+  FrameProgress on_path;
+  if (options.on_frame && two_passes) {
+    on_path = [&options](std::size_t done, std::size_t total) {
+      options.on_frame(done, 2 * total);
+    };
+  }
+  return on_path;
+}
+
+// Progress of the solve under the limits: its M frames after the path's `offset` frames.
+FrameProgress final_progress(const RetargetOptions& options, std::size_t offset) {
+  return [&options, offset](std::size_t done, std::size_t total) {
+    options.on_frame(offset + done, offset + total);
+  };
+}
+
+// The fits between the two solves and the targets the final solve follows: the mapped ones
+// (`targets` starts there) or ones a fit made, owned here.
+struct TargetFits {
+  const Mapping& mapping;
+  const IkSolver& solver;
+  const IkTargetFrames* targets;
+  IkTargetFrames fitted, retimed;
+
+  // Fits `path` in amplitude over the frames in `keep` (dt apart; result in `amplitude`); when
+  // the fit changes it, `path` becomes the fitted path and `targets` follows it.
+  void fit_amplitude_over(const std::vector<bool>& keep, const std::vector<JointLimits>& limits,
+                          double dt, Eigen::MatrixXd& path, AmplitudeSummary& amplitude) {
+    AmplitudeFit fit = fit_amplitude(path, limits, travel_joints(mapping), keep, dt);
+    amplitude.min_amplitude = fit.min_amplitude;
+    amplitude.limiting_joint = fit.limiting_joint;
+    if (fit.changed()) {
+      fitted = fitted_targets(solver, *targets, path, fit.path);
+      targets = &fitted;
+      path = std::move(fit.path);
+    }
+  }
+
+  // Resamples `targets` (dt apart) to `scaling`; sets result.human_frames and time_scale.
+  void retime(const TimeScaling& scaling, double dt, RetargetResult& result) {
+    std::vector<IkTargetKind> kinds;
+    for (const IkTarget& t : mapping.ik_targets) kinds.push_back(t.kind);
+    retimed = resample_targets(*targets, kinds, scaling, dt);
+    targets = &retimed;
+    const double step = retimed.rows() > 1
+                            ? scaling.duration_s() / static_cast<double>(retimed.rows() - 1)
+                            : 0.0;  // dt, stretched to whole steps
+    for (Eigen::Index k = 0; k < retimed.rows(); ++k)
+      result.human_frames.push_back(scaling.frame_at(static_cast<double>(k) * step));
+    result.time_scale = static_cast<double>(retimed.rows() - 1) * dt / result.human_duration_s;
+  }
+};
+
 }  // namespace
 
 RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
@@ -144,59 +214,27 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
   // solve under the limits (M frames): N + M in all.
   const auto path_frames = static_cast<std::size_t>(result.mapped.desired.rows());
   const bool two_passes = options.fit != FitMode::kNone && result.mapped.desired.rows() > 1;
-  std::function<void(std::size_t, std::size_t)> on_path;
-  if (options.on_frame && two_passes) {
-    on_path = [&](std::size_t done, std::size_t total) { options.on_frame(done, 2 * total); };
-  }
-  if (options.on_frame) {
-    trajectory_options.on_frame = [&, offset = two_passes ? path_frames : 0](std::size_t done,
-                                                                             std::size_t total) {
-      options.on_frame(offset + done, offset + total);
-    };
-  }
-  const IkTargetFrames* targets = &result.mapped.desired;
-  IkTargetFrames fitted, retimed;
+  const FrameProgress on_path = path_progress(options, two_passes);
+  if (options.on_frame)
+    trajectory_options.on_frame = final_progress(options, two_passes ? path_frames : 0);
+  TargetFits fits{mapping, solver, &result.mapped.desired, {}, {}};
   if (two_passes) {
-    Eigen::MatrixXd path = solve_ik_path(solver, *targets, dt, options.start_pose, on_path);
+    Eigen::MatrixXd path = solve_ik_path(solver, *fits.targets, dt, options.start_pose, on_path);
     const std::vector<JointLimits> limits = mapping.ik_model->dof_limits();
     const std::vector<bool> keep = frames_keeping_timing(options, path.rows(), dt);
     result.amplitude.kept_frames = static_cast<int>(std::count(keep.begin(), keep.end(), true));
-    if (result.amplitude.kept_frames > 0) {
-      // The travel joints: a moving base's virtual x, y and yaw (a fixed base has none, whatever
-      // its joints are called).
-      std::vector<bool> travel;
-      for (const std::string& name : mapping.ik_model->dof_names()) {
-        travel.push_back(mapping.base != BaseMotion::kFixed &&
-                         (name == "base_x" || name == "base_y" || name == "base_yaw"));
-      }
-      AmplitudeFit fit = fit_amplitude(path, limits, travel, keep, dt);
-      result.amplitude.min_amplitude = fit.min_amplitude;
-      result.amplitude.limiting_joint = fit.limiting_joint;
-      if (fit.changed()) {
-        fitted = fitted_targets(solver, *targets, path, fit.path);
-        targets = &fitted;
-        path = std::move(fit.path);
-      }
-    }
+    if (result.amplitude.kept_frames > 0)
+      fits.fit_amplitude_over(keep, limits, dt, path, result.amplitude);
     // kAuto: the kept spans keep the human's pace in the time scaling too.
     TimeScalingOptions timing;
     if (result.amplitude.kept_frames > 0) timing.keep_pace = keep;
     const TimeScaling scaling = options.fit == FitMode::kAmplitude
                                     ? TimeScaling{}
                                     : time_scale_path(path, limits, dt, timing);
-    if (scaling.duration_s() > result.human_duration_s * (1.0 + 1e-9)) {
-      std::vector<IkTargetKind> kinds;
-      for (const IkTarget& t : mapping.ik_targets) kinds.push_back(t.kind);
-      retimed = resample_targets(*targets, kinds, scaling, dt);
-      targets = &retimed;
-      const double step = retimed.rows() > 1
-                              ? scaling.duration_s() / static_cast<double>(retimed.rows() - 1)
-                              : 0.0;  // dt, stretched to whole steps
-      for (Eigen::Index k = 0; k < retimed.rows(); ++k)
-        result.human_frames.push_back(scaling.frame_at(static_cast<double>(k) * step));
-      result.time_scale = static_cast<double>(retimed.rows() - 1) * dt / result.human_duration_s;
-    }
+    if (scaling.duration_s() > result.human_duration_s * (1.0 + 1e-9))
+      fits.retime(scaling, dt, result);
   }
+  const IkTargetFrames* targets = fits.targets;
   if (result.human_frames.empty()) {
     for (Eigen::Index k = 0; k < targets->rows(); ++k)
       result.human_frames.push_back(static_cast<double>(k));

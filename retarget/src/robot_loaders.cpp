@@ -53,6 +53,43 @@ constexpr double kMaxJointRange = 1000.0;
 constexpr double kMaxJointVelocity = 1e4;
 constexpr double kMaxJointAcceleration = 1e6;
 
+// A YAML joint's origin {xyz, rpy} (metres, radians; each optional) into `joint`.
+void read_yaml_origin(const YamlNode& origin, RobotJoint& joint) {
+  origin.expect_keys({"xyz", "rpy"});
+  if (const auto xyz = origin.find("xyz"))
+    joint.origin_translation = yaml_vector3_within(*xyz, kMaxOriginM, "m");
+  if (const auto rpy = origin.find("rpy")) {
+    const Eigen::Vector3d r = yaml_vector3_within(*rpy, kMaxAngleRad, "rad");
+    joint.origin_rotation = rpy_rotation(r[0], r[1], r[2]);
+  }
+}
+
+// A movable YAML joint's limits {lower, upper, velocity, acceleration} (a continuous joint has
+// no lower and upper: unlimited); `joint` names it in the messages.
+JointLimits yaml_joint_limits(const YamlNode& limits, bool continuous, const std::string& joint) {
+  JointLimits l;
+  if (continuous) {
+    limits.expect_keys({"velocity", "acceleration"});
+    l.lower = -kInf;
+    l.upper = kInf;
+  } else {
+    limits.expect_keys({"lower", "upper", "velocity", "acceleration"});
+    l.lower = limits["lower"].number_in(-kMaxJointRange, kMaxJointRange, "");
+    l.upper = limits["upper"].number_in(-kMaxJointRange, kMaxJointRange, "");
+    if (l.lower > l.upper) {
+      limits["lower"].fail("joint '" + joint + "': lower limit " +
+                           limits["lower"].as<std::string>() + " is above upper limit " +
+                           limits["upper"].as<std::string>());
+    }
+  }
+  l.velocity = limits["velocity"].number_in(-kMaxJointVelocity, kMaxJointVelocity, "");
+  l.acceleration =
+      limits["acceleration"].number_in(-kMaxJointAcceleration, kMaxJointAcceleration, "");
+  if (l.velocity <= 0) limits["velocity"].fail("must be positive");
+  if (l.acceleration <= 0) limits["acceleration"].fail("must be positive");
+  return l;
+}
+
 RobotJoint yaml_joint(const YamlNode& node, std::string& parent, std::string& child) {
   node.expect_keys({"name", "type", "parent", "child", "origin", "axis", "limits", "rest"});
   RobotJoint joint;
@@ -68,15 +105,7 @@ RobotJoint yaml_joint(const YamlNode& node, std::string& parent, std::string& ch
   joint.kind = *kind;
   parent = node.get<std::string>("parent");
   child = node.get<std::string>("child");
-  if (const auto origin = node.find("origin")) {
-    origin->expect_keys({"xyz", "rpy"});
-    if (const auto xyz = origin->find("xyz"))
-      joint.origin_translation = yaml_vector3_within(*xyz, kMaxOriginM, "m");
-    if (const auto rpy = origin->find("rpy")) {
-      const Eigen::Vector3d r = yaml_vector3_within(*rpy, kMaxAngleRad, "rad");
-      joint.origin_rotation = rpy_rotation(r[0], r[1], r[2]);
-    }
-  }
+  if (const auto origin = node.find("origin")) read_yaml_origin(*origin, joint);
   if (joint.kind == JointKind::kFixed) {
     for (const char* key : {"axis", "limits", "rest"}) {
       if (node.has(key)) node[key].fail("a fixed joint has no " + std::string(key));
@@ -86,26 +115,7 @@ RobotJoint yaml_joint(const YamlNode& node, std::string& parent, std::string& ch
   const YamlNode axis = node["axis"];
   joint.axis = yaml_vector3(axis);
   if (joint.axis.norm() < 1e-9) axis.fail("joint '" + joint.name + "': axis is zero");
-  const YamlNode limits = node["limits"];
-  if (continuous) {
-    limits.expect_keys({"velocity", "acceleration"});
-    joint.limits.lower = -kInf;
-    joint.limits.upper = kInf;
-  } else {
-    limits.expect_keys({"lower", "upper", "velocity", "acceleration"});
-    joint.limits.lower = limits["lower"].number_in(-kMaxJointRange, kMaxJointRange, "");
-    joint.limits.upper = limits["upper"].number_in(-kMaxJointRange, kMaxJointRange, "");
-    if (joint.limits.lower > joint.limits.upper) {
-      limits["lower"].fail("joint '" + joint.name + "': lower limit " +
-                           limits["lower"].as<std::string>() + " is above upper limit " +
-                           limits["upper"].as<std::string>());
-    }
-  }
-  joint.limits.velocity = limits["velocity"].number_in(-kMaxJointVelocity, kMaxJointVelocity, "");
-  joint.limits.acceleration =
-      limits["acceleration"].number_in(-kMaxJointAcceleration, kMaxJointAcceleration, "");
-  if (joint.limits.velocity <= 0) limits["velocity"].fail("must be positive");
-  if (joint.limits.acceleration <= 0) limits["acceleration"].fail("must be positive");
+  joint.limits = yaml_joint_limits(node["limits"], continuous, joint.name);
   if (const auto rest = node.find("rest")) {
     joint.rest = rest->as<double>();
     if (!joint.limits.contains(joint.rest)) rest->fail("rest position is outside the limits");
@@ -255,10 +265,9 @@ std::optional<LinkVisual> link_visual(const urdf::Visual& visual, const std::str
   return std::nullopt;
 }
 
-}  // namespace
-
-RobotModel parse_robot_urdf(const std::string& text, const std::string& source_name,
-                            double acceleration_per_velocity) {
+// urdfdom's model of a URDF text; InputError with urdfdom's first error when it fails.
+urdf::ModelInterfaceSharedPtr parse_urdf_model(const std::string& text,
+                                               const std::string& source_name) {
   static std::mutex console_mutex;  // console_bridge's handler is process-wide
   urdf::ModelInterfaceSharedPtr urdf_model;
   {
@@ -274,11 +283,13 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& source_n
                                                : capture.first_error));
     }
   }
-  const auto root_link = urdf_model->getRoot();
-  if (!root_link) throw InputError(source_name, "invalid URDF: no root link");
-  RobotModel model(urdf_model->getName(), root_link->name, source_name);
-  // urdfdom keeps joints in a map (sorted by name); URDF document order is what a user sees,
-  // so keep it: configuration order = order of <joint> elements in the file.
+  return urdf_model;
+}
+
+// The joint names in URDF document order (the order of <joint> elements in the file), then any
+// joint urdfdom knows that the scan missed, by name.
+std::vector<std::string> urdf_joint_order(const std::string& text,
+                                          const urdf::ModelInterface& urdf_model) {
   std::vector<std::string> order;
   for (std::size_t pos = text.find("<joint"); pos != std::string::npos;
        pos = text.find("<joint", pos + 1)) {
@@ -287,50 +298,70 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& source_n
     const char quote = text[name_at + 5];
     const std::size_t end = text.find(quote, name_at + 6);
     const std::string name = text.substr(name_at + 6, end - name_at - 6);
-    if (urdf_model->joints_.count(name) &&
+    if (urdf_model.joints_.count(name) &&
         std::find(order.begin(), order.end(), name) == order.end()) {
       order.push_back(name);
     }
   }
-  for (const auto& [name, j] : urdf_model->joints_) {
+  for (const auto& [name, j] : urdf_model.joints_) {
     if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
   }
-  for (const std::string& name : order) {
-    const auto& j = *urdf_model->joints_.at(name);
+  return order;
+}
+
+// A URDF joint as a RobotJoint: acceleration limit `acceleration_per_velocity` x its velocity
+// limit (per second), rest 0 clamped into the limits. InputError naming `where` and the joint
+// for an unsupported type or a movable joint without <limit>.
+RobotJoint urdf_joint(const urdf::Joint& j, const std::string& name,
+                      double acceleration_per_velocity, const std::string& where) {
+  RobotJoint joint;
+  joint.name = name;
+  const auto& p = j.parent_to_joint_origin_transform;
+  joint.origin_translation = {p.position.x, p.position.y, p.position.z};
+  joint.origin_rotation = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                              .normalized()
+                              .toRotationMatrix();
+  joint.axis = {j.axis.x, j.axis.y, j.axis.z};
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE: joint.kind = JointKind::kRevolute; break;
+    case urdf::Joint::CONTINUOUS: joint.kind = JointKind::kRevolute; break;
+    case urdf::Joint::PRISMATIC: joint.kind = JointKind::kPrismatic; break;
+    case urdf::Joint::FIXED: joint.kind = JointKind::kFixed; break;
+    default:
+      throw InputError(
+          where, "joint '" + name +
+                     "': type is not supported (only revolute, continuous, prismatic and fixed)");
+  }
+  if (joint.kind != JointKind::kFixed) {
+    if (!j.limits) throw InputError(where, "joint '" + name + "': a movable joint needs a <limit>");
+    if (j.type == urdf::Joint::CONTINUOUS) {
+      joint.limits.lower = -kInf;
+      joint.limits.upper = kInf;
+    } else {
+      joint.limits.lower = j.limits->lower;
+      joint.limits.upper = j.limits->upper;
+    }
+    joint.limits.velocity = j.limits->velocity;
+    joint.limits.acceleration = acceleration_per_velocity * j.limits->velocity;
+    if (joint.limits.lower <= joint.limits.upper) joint.rest = joint.limits.clamp(0.0);
+  }
+  return joint;
+}
+
+}  // namespace
+
+RobotModel parse_robot_urdf(const std::string& text, const std::string& source_name,
+                            double acceleration_per_velocity) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf_model(text, source_name);
+  const auto root_link = urdf_model->getRoot();
+  if (!root_link) throw InputError(source_name, "invalid URDF: no root link");
+  RobotModel model(urdf_model->getName(), root_link->name, source_name);
+  // urdfdom keeps joints in a map (sorted by name); URDF document order is what a user sees,
+  // so keep it: configuration order = order of <joint> elements in the file.
+  for (const std::string& name : urdf_joint_order(text, *urdf_model)) {
     const std::string& where = source_name;  // the messages name the joint
-    RobotJoint joint;
-    joint.name = name;
-    const auto& p = j.parent_to_joint_origin_transform;
-    joint.origin_translation = {p.position.x, p.position.y, p.position.z};
-    joint.origin_rotation =
-        Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-            .normalized()
-            .toRotationMatrix();
-    joint.axis = {j.axis.x, j.axis.y, j.axis.z};
-    switch (j.type) {
-      case urdf::Joint::REVOLUTE: joint.kind = JointKind::kRevolute; break;
-      case urdf::Joint::CONTINUOUS: joint.kind = JointKind::kRevolute; break;
-      case urdf::Joint::PRISMATIC: joint.kind = JointKind::kPrismatic; break;
-      case urdf::Joint::FIXED: joint.kind = JointKind::kFixed; break;
-      default:
-        throw InputError(
-            where, "joint '" + name +
-                       "': type is not supported (only revolute, continuous, prismatic and fixed)");
-    }
-    if (joint.kind != JointKind::kFixed) {
-      if (!j.limits)
-        throw InputError(where, "joint '" + name + "': a movable joint needs a <limit>");
-      if (j.type == urdf::Joint::CONTINUOUS) {
-        joint.limits.lower = -kInf;
-        joint.limits.upper = kInf;
-      } else {
-        joint.limits.lower = j.limits->lower;
-        joint.limits.upper = j.limits->upper;
-      }
-      joint.limits.velocity = j.limits->velocity;
-      joint.limits.acceleration = acceleration_per_velocity * j.limits->velocity;
-      if (joint.limits.lower <= joint.limits.upper) joint.rest = joint.limits.clamp(0.0);
-    }
+    const auto& j = *urdf_model->joints_.at(name);
+    RobotJoint joint = urdf_joint(j, name, acceleration_per_velocity, where);
     model.add_joint(std::move(joint), j.parent_link_name, j.child_link_name, where);
   }
   for (const auto& [link_name, link] : urdf_model->links_) {

@@ -9,6 +9,92 @@
 #include "jl2p/util/text.hpp"
 
 namespace jl2p {
+namespace {
+
+// Throws for a joint whose parent link is neither the root (link 0) nor the child of a joint.
+void check_parent_links(const std::vector<RobotJoint>& joints, const std::vector<RobotLink>& links,
+                        const std::vector<std::string>& wheres) {
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const RobotLink& parent = links[static_cast<std::size_t>(joints[j].parent_link)];
+    if (joints[j].parent_link != 0 && parent.parent_joint < 0) {
+      throw InputError(wheres[j], "joint '" + joints[j].name + "': unknown parent link '" +
+                                      parent.name + "' (neither the root '" + links[0].name +
+                                      "' nor the child of a joint)");
+    }
+  }
+}
+
+// The joint indices breadth-first from the root (link 0), parents first; throws for a joint
+// never reached (its links form a cycle).
+std::vector<int> parents_first_order(const std::vector<RobotJoint>& joints,
+                                     const std::vector<RobotLink>& links,
+                                     const std::vector<std::string>& wheres) {
+  std::vector<int> order;
+  std::vector<bool> reached(links.size(), false);
+  reached[0] = true;
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const RobotJoint& joint = joints[j];
+      if (reached[static_cast<std::size_t>(joint.parent_link)] &&
+          !reached[static_cast<std::size_t>(joint.child_link)]) {
+        reached[static_cast<std::size_t>(joint.child_link)] = true;
+        order.push_back(static_cast<int>(j));
+        progress = true;
+      }
+    }
+  }
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    if (!reached[static_cast<std::size_t>(joints[j].child_link)]) {
+      throw InputError(wheres[j], "joint '" + joints[j].name +
+                                      "' is part of a cycle (its links never reach the root '" +
+                                      links[0].name + "')");
+    }
+  }
+  return order;
+}
+
+// Sets the flags fast kinematics reads: RobotJoint::origin_is_identity and axis_index.
+void set_kinematics_flags(std::vector<RobotJoint>& joints) {
+  for (RobotJoint& j : joints) {
+    j.origin_is_identity = j.origin_rotation.isIdentity(1e-15);
+    j.axis_index = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (std::abs(std::abs(j.axis[a]) - 1.0) < 1e-15) j.axis_index = a;
+    }
+  }
+}
+
+// A virtual joint of a moving base (see BaseMotion).
+struct VirtualJoint {
+  const char* name;
+  JointKind kind;
+  Eigen::Vector3d axis;
+  JointLimits limits;
+};
+
+// The virtual joints of a planar or floating base, from the world down to the robot's root.
+std::vector<VirtualJoint> virtual_base_chain(BaseMotion motion, const BaseLimits& limits) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const JointLimits linear{-kInf, kInf, limits.linear_velocity, limits.linear_acceleration};
+  const JointLimits yaw{-kInf, kInf, limits.angular_velocity, limits.angular_acceleration};
+  const JointLimits tilt{-limits.max_tilt_rad, limits.max_tilt_rad, limits.angular_velocity,
+                         limits.angular_acceleration};
+  std::vector<VirtualJoint> chain;
+  chain.push_back({"base_x", JointKind::kPrismatic, Eigen::Vector3d::UnitX(), linear});
+  chain.push_back({"base_y", JointKind::kPrismatic, Eigen::Vector3d::UnitY(), linear});
+  if (motion == BaseMotion::kFloating) {
+    chain.push_back({"base_z", JointKind::kPrismatic, Eigen::Vector3d::UnitZ(), linear});
+  }
+  chain.push_back({"base_yaw", JointKind::kRevolute, Eigen::Vector3d::UnitZ(), yaw});
+  if (motion == BaseMotion::kFloating) {
+    chain.push_back({"base_pitch", JointKind::kRevolute, Eigen::Vector3d::UnitY(), tilt});
+    chain.push_back({"base_roll", JointKind::kRevolute, Eigen::Vector3d::UnitX(), tilt});
+  }
+  return chain;
+}
+
+}  // namespace
 
 RobotModel::RobotModel(std::string name, std::string root_link, std::string source)
     : name_(std::move(name)), source_(std::move(source)) {
@@ -92,38 +178,9 @@ void RobotModel::finalize() {
   if (finalized_) return;
   // Every link but the root hangs from a joint; a parent that is neither the root nor the
   // child of a joint is unknown.
-  for (std::size_t j = 0; j < joints_.size(); ++j) {
-    const RobotLink& parent = links_[static_cast<std::size_t>(joints_[j].parent_link)];
-    if (joints_[j].parent_link != root_link() && parent.parent_joint < 0) {
-      throw InputError(joint_wheres_[j], "joint '" + joints_[j].name + "': unknown parent link '" +
-                                             parent.name + "' (neither the root '" +
-                                             links_[0].name + "' nor the child of a joint)");
-    }
-  }
+  check_parent_links(joints_, links_, joint_wheres_);
   // Breadth-first from the root: joints never reached form a cycle.
-  std::vector<int> order;
-  std::vector<bool> reached(links_.size(), false);
-  reached[0] = true;
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (std::size_t j = 0; j < joints_.size(); ++j) {
-      const RobotJoint& joint = joints_[j];
-      if (reached[static_cast<std::size_t>(joint.parent_link)] &&
-          !reached[static_cast<std::size_t>(joint.child_link)]) {
-        reached[static_cast<std::size_t>(joint.child_link)] = true;
-        order.push_back(static_cast<int>(j));
-        progress = true;
-      }
-    }
-  }
-  for (std::size_t j = 0; j < joints_.size(); ++j) {
-    if (!reached[static_cast<std::size_t>(joints_[j].child_link)]) {
-      throw InputError(joint_wheres_[j],
-                       "joint '" + joints_[j].name +
-                           "' is part of a cycle (its links never reach the root '" +
-                           links_[0].name + "')");
-    }
-  }
+  const std::vector<int> order = parents_first_order(joints_, links_, joint_wheres_);
   // Reorder parents-first and renumber the links' parent joints.
   std::vector<RobotJoint> sorted;
   std::vector<std::string> sorted_wheres;
@@ -136,13 +193,7 @@ void RobotModel::finalize() {
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     links_[static_cast<std::size_t>(joints_[j].child_link)].parent_joint = static_cast<int>(j);
   }
-  for (RobotJoint& j : joints_) {
-    j.origin_is_identity = j.origin_rotation.isIdentity(1e-15);
-    j.axis_index = -1;
-    for (int a = 0; a < 3; ++a) {
-      if (std::abs(std::abs(j.axis[a]) - 1.0) < 1e-15) j.axis_index = a;
-    }
-  }
+  set_kinematics_flags(joints_);
   dof_joints_.assign(static_cast<std::size_t>(dof_count_), -1);
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     if (joints_[j].dof >= 0)
@@ -177,28 +228,7 @@ RobotModel RobotModel::with_base(BaseMotion motion, const BaseLimits& limits,
                                  double base_height) const {
   if (!finalized_) throw std::logic_error("RobotModel::with_base before finalize()");
   if (motion == BaseMotion::kFixed) return *this;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const JointLimits linear{-kInf, kInf, limits.linear_velocity, limits.linear_acceleration};
-  const JointLimits yaw{-kInf, kInf, limits.angular_velocity, limits.angular_acceleration};
-  const JointLimits tilt{-limits.max_tilt_rad, limits.max_tilt_rad, limits.angular_velocity,
-                         limits.angular_acceleration};
-  struct Virtual {
-    const char* name;
-    JointKind kind;
-    Eigen::Vector3d axis;
-    JointLimits limits;
-  };
-  std::vector<Virtual> chain;
-  chain.push_back({"base_x", JointKind::kPrismatic, Eigen::Vector3d::UnitX(), linear});
-  chain.push_back({"base_y", JointKind::kPrismatic, Eigen::Vector3d::UnitY(), linear});
-  if (motion == BaseMotion::kFloating) {
-    chain.push_back({"base_z", JointKind::kPrismatic, Eigen::Vector3d::UnitZ(), linear});
-  }
-  chain.push_back({"base_yaw", JointKind::kRevolute, Eigen::Vector3d::UnitZ(), yaw});
-  if (motion == BaseMotion::kFloating) {
-    chain.push_back({"base_pitch", JointKind::kRevolute, Eigen::Vector3d::UnitY(), tilt});
-    chain.push_back({"base_roll", JointKind::kRevolute, Eigen::Vector3d::UnitX(), tilt});
-  }
+  const std::vector<VirtualJoint> chain = virtual_base_chain(motion, limits);
   RobotModel out(name_, "world", source_);
   out.visuals_ = visuals_;
   const std::string where = source_ + ": root";

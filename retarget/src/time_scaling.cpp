@@ -101,29 +101,35 @@ double TimeScaling::frame_at(double t) const {
   return static_cast<double>(g) * kStep + ds;
 }
 
-TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<JointLimits>& limits,
-                            double dt, const TimeScalingOptions& options) {
+namespace {
+
+// Per joint: the velocity and acceleration limits times the share the scaling may use.
+struct ScaledLimits {
+  std::vector<double> velocity;
+  std::vector<double> accel;
+};
+
+ScaledLimits scaled_limits(const std::vector<JointLimits>& limits, double share) {
+  const auto dof = static_cast<Eigen::Index>(limits.size());
+  ScaledLimits out;
+  out.velocity.resize(static_cast<std::size_t>(dof));
+  out.accel.resize(static_cast<std::size_t>(dof));
+  for (Eigen::Index j = 0; j < dof; ++j) {
+    out.velocity[static_cast<std::size_t>(j)] =
+        limits[static_cast<std::size_t>(j)].velocity * share;
+    out.accel[static_cast<std::size_t>(j)] =
+        limits[static_cast<std::size_t>(j)].acceleration * share;
+  }
+  return out;
+}
+
+// The grid over the path's spline (kTimeScalingSubsteps points per frame, the path at least one
+// frame): its derivatives at each point and the cap the limits and the pace (frames per second)
+// put on x there. keep_pace: empty, or per frame as TimeScalingOptions::keep_pace.
+std::vector<GridPoint> path_grid(const Eigen::MatrixXd& path, const ScaledLimits& limits,
+                                 double pace, const std::vector<bool>& keep_pace) {
   const Eigen::Index n = path.rows();
   const Eigen::Index dof = path.cols();
-  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("time_scale_path: bad dt");
-  if (static_cast<Eigen::Index>(limits.size()) != dof)
-    throw std::invalid_argument("time_scale_path: one limit per joint expected");
-  if (!(options.limit_share > 0.0 && options.limit_share <= 1.0) || !(options.max_slowdown >= 1.0))
-    throw std::invalid_argument("time_scale_path: bad options");
-  TimeScaling scaling;
-  if (n == 0) return scaling;
-  const double pace = 1.0 / dt;  // frames per second at the human's timing
-  std::vector<double> velocity(static_cast<std::size_t>(dof));
-  std::vector<double> accel(static_cast<std::size_t>(dof));
-  for (Eigen::Index j = 0; j < dof; ++j) {
-    velocity[static_cast<std::size_t>(j)] =
-        limits[static_cast<std::size_t>(j)].velocity * options.limit_share;
-    accel[static_cast<std::size_t>(j)] =
-        limits[static_cast<std::size_t>(j)].acceleration * options.limit_share;
-  }
-
-  if (!options.keep_pace.empty() && static_cast<Eigen::Index>(options.keep_pace.size()) != n)
-    throw std::invalid_argument("time_scale_path: one keep_pace entry per frame expected");
   const auto points = static_cast<std::size_t>((n - 1) * kTimeScalingSubsteps + 1);
   std::vector<GridPoint> grid(points);
   for (std::size_t g = 0; g < points; ++g) {
@@ -137,21 +143,27 @@ TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<Joint
     p.second = spline_curvature(s, end ? 1.0 : f).transpose();
     p.x_cap = pace * pace;
     // A point of a kept frame (and the segment from it) has no constraint but the pace.
-    if (!options.keep_pace.empty() && options.keep_pace[static_cast<std::size_t>(frame)]) {
+    if (!keep_pace.empty() && keep_pace[static_cast<std::size_t>(frame)]) {
       p.first.setZero();
       p.second.setZero();
       continue;
     }
     for (Eigen::Index j = 0; j < dof; ++j) {
       const double d = std::abs(p.first[j]);
-      const double v = velocity[static_cast<std::size_t>(j)];
+      const double v = limits.velocity[static_cast<std::size_t>(j)];
       if (d > 0.0) p.x_cap = std::min(p.x_cap, (v / d) * (v / d));
       if (d == 0.0 && p.second[j] != 0.0)
-        p.x_cap = std::min(p.x_cap, accel[static_cast<std::size_t>(j)] / std::abs(p.second[j]));
+        p.x_cap =
+            std::min(p.x_cap, limits.accel[static_cast<std::size_t>(j)] / std::abs(p.second[j]));
     }
   }
+  return grid;
+}
 
-  // Backward pass: the largest x at each point from which the rest of the path stays feasible.
+// Backward pass: the largest x at each point from which the rest of the path stays feasible.
+std::vector<double> largest_feasible_x(const std::vector<GridPoint>& grid,
+                                       const std::vector<double>& accel) {
+  const std::size_t points = grid.size();
   std::vector<double> x_max(points);
   x_max.back() = grid.back().x_cap;
   for (std::size_t g = points - 1; g-- > 0;) {
@@ -169,8 +181,13 @@ TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<Joint
     }
     x_max[g] = lo;
   }
+  return x_max;
+}
 
-  // Forward pass: the fastest start, then the largest feasible acceleration at every point.
+// Forward pass: the fastest start, then the largest feasible acceleration at every point.
+std::vector<double> fastest_x(const std::vector<GridPoint>& grid, const std::vector<double>& accel,
+                              const std::vector<double>& x_max) {
+  const std::size_t points = grid.size();
   std::vector<double> x(points);
   x[0] = x_max[0];
   for (std::size_t g = 0; g + 1 < points; ++g) {
@@ -178,7 +195,13 @@ TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<Joint
     const double u = std::min(b.upper, (x_max[g + 1] - x[g]) / (2.0 * kStep));
     x[g + 1] = std::clamp(x[g] + 2.0 * kStep * u, 0.0, x_max[g + 1]);
   }
+  return x;
+}
 
+// The scaling's speeds and times from x = s-dot^2 at each grid point (frames dt apart).
+void set_grid_times(const std::vector<double>& x, double dt, double max_slowdown,
+                    TimeScaling& scaling) {
+  const std::size_t points = x.size();
   scaling.grid_times.assign(points, 0.0);
   scaling.grid_speeds.resize(points);
   for (std::size_t g = 0; g < points; ++g) scaling.grid_speeds[g] = std::sqrt(x[g]);
@@ -187,12 +210,36 @@ TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<Joint
     // At least the human's time (x <= pace^2); at most max_slowdown times it (a point the
     // limits stop the path at).
     const double fastest = kStep * dt;
-    const double slowest = options.max_slowdown * kStep * dt;
+    const double slowest = max_slowdown * kStep * dt;
     const double span = sum > 0.0 ? std::clamp(2.0 * kStep / sum, fastest, slowest) : slowest;
     scaling.grid_times[g + 1] = scaling.grid_times[g] + span;
   }
   for (std::size_t g = 0; g < points; g += kTimeScalingSubsteps)
     scaling.frame_times.push_back(scaling.grid_times[g]);
+}
+
+}  // namespace
+
+TimeScaling time_scale_path(const Eigen::MatrixXd& path, const std::vector<JointLimits>& limits,
+                            double dt, const TimeScalingOptions& options) {
+  const Eigen::Index n = path.rows();
+  const Eigen::Index dof = path.cols();
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("time_scale_path: bad dt");
+  if (static_cast<Eigen::Index>(limits.size()) != dof)
+    throw std::invalid_argument("time_scale_path: one limit per joint expected");
+  if (!(options.limit_share > 0.0 && options.limit_share <= 1.0) || !(options.max_slowdown >= 1.0))
+    throw std::invalid_argument("time_scale_path: bad options");
+  TimeScaling scaling;
+  if (n == 0) return scaling;
+  const double pace = 1.0 / dt;  // frames per second at the human's timing
+  const ScaledLimits scaled = scaled_limits(limits, options.limit_share);
+
+  if (!options.keep_pace.empty() && static_cast<Eigen::Index>(options.keep_pace.size()) != n)
+    throw std::invalid_argument("time_scale_path: one keep_pace entry per frame expected");
+  const std::vector<GridPoint> grid = path_grid(path, scaled, pace, options.keep_pace);
+  const std::vector<double> x_max = largest_feasible_x(grid, scaled.accel);
+  const std::vector<double> x = fastest_x(grid, scaled.accel, x_max);
+  set_grid_times(x, dt, options.max_slowdown, scaling);
   return scaling;
 }
 

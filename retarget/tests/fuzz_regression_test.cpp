@@ -12,7 +12,7 @@ namespace {
 TEST(FuzzRegressions, RetargetReadersReturnOrRefuseEverySavedInputAndItsMutants) {
   const testing::ReplayCounts counts =
       testing::replay_fuzz_inputs({"yaml"}, 200, fuzz::visit_retarget_readers);
-  EXPECT_GE(counts.seeds, 3u);
+  EXPECT_GE(counts.seeds, 4u);        // hardware configs, a robot model, a mapping
   EXPECT_GE(counts.regressions, 1u);  // the YAML alias inside its own anchor
   EXPECT_EQ(counts.mutants, 200 * counts.seeds);
 }

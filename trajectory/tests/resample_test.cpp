@@ -147,18 +147,24 @@ TEST(Resample, AStopRequestEndsResamplingAndWriting) {
   const std::vector<JointLimits> limits(3, JointLimits{-1.0, 1.0, 2.0, 10.0});
   const JointTrajectory knots = chattering_knots(limits, 0.08, 7);
   const JointTrajectory out = resample_within_limits(knots, 100.0);  // no request: runs
-  const StopScope scope;
-  ::raise(SIGINT);  // inside the scope: a request, not the end
-  ASSERT_TRUE(stop_requested());
-  EXPECT_THROW(
-      try { resample_within_limits(knots, 100.0); } catch (const Interrupted& e) {
-        EXPECT_STREQ(e.what(), "interrupted while resampling the trajectory");
-        throw;
-      },
-      Interrupted);
-  std::ostringstream csv, json;
-  EXPECT_THROW(write_trajectory_csv(csv, out), Interrupted);
-  EXPECT_THROW(write_trajectory_json(json, out), Interrupted);
+  {
+    const StopScope scope;
+    ::raise(SIGINT);  // inside the scope: a request, not the end
+    ASSERT_TRUE(stop_requested());
+    EXPECT_THROW(
+        try { resample_within_limits(knots, 100.0); } catch (const Interrupted& e) {
+          EXPECT_STREQ(e.what(), "interrupted while resampling the trajectory");
+          throw;
+        },
+        Interrupted);
+    std::ostringstream csv, json;
+    EXPECT_THROW(write_trajectory_csv(csv, out), Interrupted);
+    EXPECT_THROW(write_trajectory_json(json, out), Interrupted);
+  }
+  // The request outlives its scope until the next one opens: open one, so that the tests after
+  // this one in the same process (the whole binary run at once) write undisturbed.
+  { const StopScope next; }
+  EXPECT_FALSE(stop_requested());
 }
 
 }  // namespace

@@ -88,6 +88,64 @@ std::string time_caption(const Motion& motion, int frame) {
   return buffer;
 }
 
+// The scale shared by all cells and the `up` drawn at their bottom.
+struct SheetFit {
+  double lowest_mm;  // mm: the lowest `up` of the key frames, with a margin
+  double scale;      // canvas units per mm
+};
+
+// One scale for all cells: the tallest pose (head circle included) and the widest reach
+// across from the root fit. Side and front: a motion whose joints go below the floor (y < 0)
+// is lifted so they stay in the cell; top: the cells span the frames' reach forward and back.
+SheetFit fit_sheet(const Motion& motion, const std::vector<int>& frames, SheetView kind) {
+  const bool from_above = kind == SheetView::kTop;
+  double top_mm = from_above ? 300 : 1000, reach_mm = 300, lowest_mm = from_above ? -300 : 0;
+  for (const int f : frames) {
+    const CellView probe{kind, motion.joint(f, kit::kRoot), 0, 1, 0, 0};
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      const Eigen::Vector3d p = motion.joint(f, j);
+      lowest_mm = std::min(lowest_mm, probe.up(p) - (from_above ? 100 : 0));
+      top_mm = std::max(top_mm, probe.up(p) + (from_above ? 100 : 200));
+      reach_mm = std::max(reach_mm, std::abs(probe.across(p)) + (from_above ? 100 : 0));
+    }
+  }
+  const double scale =
+      std::min((kCellHeight - 30) / (top_mm - lowest_mm), (kCellWidth / 2 - 12) / reach_mm);
+  return {lowest_mm, scale};
+}
+
+// The cell of frame `f` with its top left at (left, cell_top): background, the floor (side and
+// front), the skeleton, the time and up to two lines of the frame's label.
+void draw_cell(cairo_t* cr, const Motion& motion, int f, SheetView kind, const SheetFit& fit,
+               double left, double cell_top) {
+  cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
+  cairo_rectangle(cr, left + 3, cell_top, kCellWidth - 6, kCellHeight);
+  cairo_fill(cr);
+  const CellView view{kind,      motion.joint(f, kit::kRoot), fit.lowest_mm,
+                      fit.scale, left + kCellWidth / 2,       cell_top + kCellHeight - 12};
+  if (kind != SheetView::kTop) {
+    cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);  // the floor
+    cairo_set_line_width(cr, 1.5);
+    cairo_move_to(cr, left + 8, view.floor_y());
+    cairo_line_to(cr, left + kCellWidth - 8, view.floor_y());
+    cairo_stroke(cr);
+  }
+  draw_skeleton(cr, motion, f, view);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  draw_text(cr, left + kCellWidth / 2, cell_top + kCellHeight + 16, time_caption(motion, f), 11,
+            Align::kCenter);
+  if (!motion.labels().empty()) {
+    const auto lines =
+        wrap_text(cr, motion.labels()[static_cast<std::size_t>(f)], 10, kCellWidth - 10);
+    cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+    for (std::size_t k = 0; k < lines.size() && k < 2; ++k) {
+      draw_text(cr, left + kCellWidth / 2,
+                cell_top + kCellHeight + 30 + 12 * static_cast<double>(k), lines[k], 10,
+                Align::kCenter);
+    }
+  }
+}
+
 }  // namespace
 
 SheetView parse_sheet_view(const std::string& text, const std::string& where) {
@@ -121,24 +179,7 @@ void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
   }
   motion.validate(source);
   const std::vector<int> frames = key_frame_indices(motion.frame_count(), options.key_frames);
-
-  // One scale for all cells: the tallest pose (head circle included) and the widest reach
-  // across from the root fit. Side and front: a motion whose joints go below the floor (y < 0)
-  // is lifted so they stay in the cell; top: the cells span the frames' reach forward and back.
-  const SheetView kind = options.view;
-  const bool from_above = kind == SheetView::kTop;
-  double top_mm = from_above ? 300 : 1000, reach_mm = 300, lowest_mm = from_above ? -300 : 0;
-  for (const int f : frames) {
-    const CellView probe{kind, motion.joint(f, kit::kRoot), 0, 1, 0, 0};
-    for (int j = 0; j < kit::kJointCount; ++j) {
-      const Eigen::Vector3d p = motion.joint(f, j);
-      lowest_mm = std::min(lowest_mm, probe.up(p) - (from_above ? 100 : 0));
-      top_mm = std::max(top_mm, probe.up(p) + (from_above ? 100 : 200));
-      reach_mm = std::max(reach_mm, std::abs(probe.across(p)) + (from_above ? 100 : 0));
-    }
-  }
-  const double scale =
-      std::min((kCellHeight - 30) / (top_mm - lowest_mm), (kCellWidth / 2 - 12) / reach_mm);
+  const SheetFit fit = fit_sheet(motion, frames, options.view);
 
   const int count = static_cast<int>(frames.size());
   const int columns = std::min(count, kMaxColumns);
@@ -153,35 +194,9 @@ void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
     draw_text(cr, width / 2, 24, options.title, 14, Align::kCenter, true);
   }
   for (int i = 0; i < count; ++i) {
-    const int f = frames[static_cast<std::size_t>(i)];
     const double left = 10 + kCellWidth * (i % kMaxColumns);
     const double cell_top = header + (kCellHeight + kCaption) * (i / kMaxColumns);
-    cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
-    cairo_rectangle(cr, left + 3, cell_top, kCellWidth - 6, kCellHeight);
-    cairo_fill(cr);
-    const CellView view{kind,  motion.joint(f, kit::kRoot), lowest_mm,
-                        scale, left + kCellWidth / 2,       cell_top + kCellHeight - 12};
-    if (!from_above) {
-      cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);  // the floor
-      cairo_set_line_width(cr, 1.5);
-      cairo_move_to(cr, left + 8, view.floor_y());
-      cairo_line_to(cr, left + kCellWidth - 8, view.floor_y());
-      cairo_stroke(cr);
-    }
-    draw_skeleton(cr, motion, f, view);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    draw_text(cr, left + kCellWidth / 2, cell_top + kCellHeight + 16, time_caption(motion, f), 11,
-              Align::kCenter);
-    if (!motion.labels().empty()) {
-      const auto lines =
-          wrap_text(cr, motion.labels()[static_cast<std::size_t>(f)], 10, kCellWidth - 10);
-      cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
-      for (std::size_t k = 0; k < lines.size() && k < 2; ++k) {
-        draw_text(cr, left + kCellWidth / 2,
-                  cell_top + kCellHeight + 30 + 12 * static_cast<double>(k), lines[k], 10,
-                  Align::kCenter);
-      }
-    }
+    draw_cell(cr, motion, frames[static_cast<std::size_t>(i)], options.view, fit, left, cell_top);
   }
   canvas.commit();
 }

@@ -115,6 +115,73 @@ void draw_path(cairo_t* cr, const Motion& motion, const TopView& view, const Rgb
   cairo_fill(cr);
 }
 
+// Column titles wrapped to the cell width. Measured on a scratch surface because the canvas
+// size depends on them.
+std::vector<std::vector<std::string>> wrap_titles(const std::vector<std::string>& column_titles) {
+  std::vector<std::vector<std::string>> title_lines(column_titles.size());
+  cairo_surface_t* scratch = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* measure = cairo_create(scratch);
+  for (std::size_t c = 0; c < column_titles.size(); ++c) {
+    title_lines[c] = wrap_text(measure, column_titles[c], kTitleFont, kCell - 8);
+  }
+  cairo_destroy(measure);
+  cairo_surface_destroy(scratch);
+  return title_lines;
+}
+
+// Where column `c`'s root paths go on the floor: x is x, y is z (mm).
+DataRange column_range(const std::vector<std::vector<Motion>>& motions, std::size_t c) {
+  DataRange range;
+  for (std::size_t r = 0; r < motions.size(); ++r) {
+    const Motion& m = motions[r][c];
+    for (int f = 0; f < m.frame_count(); ++f) {
+      range.add(m.joint(f, kit::kRoot).x(), m.joint(f, kit::kRoot).z());
+    }
+  }
+  return range;
+}
+
+// Column `c` at `cell_left`: its title above `top`, one cell per row with that row's path on
+// the column's common scale, and a scale bar under the cells.
+void draw_column(cairo_t* cr, const std::vector<std::vector<Motion>>& motions, std::size_t c,
+                 const std::vector<std::string>& title_lines, double cell_left, double top) {
+  const std::size_t rows = motions.size();
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  for (std::size_t i = 0; i < title_lines.size(); ++i) {
+    draw_text(cr, cell_left + kCell / 2, 12 + kTitleLine * (static_cast<double>(i) + 0.8),
+              title_lines[i], kTitleFont, Align::kCenter, true);
+  }
+  const DataRange range = column_range(motions, c);
+  const double extent =
+      std::max({range.x_max - range.x_min, range.y_max - range.y_min, kMinExtentMm});
+  const double scale = (kCell - 2 * kCellPad) / extent;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double cell_top = top + kCell * static_cast<double>(r);
+    cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
+    cairo_rectangle(cr, cell_left + 2, cell_top + 2, kCell - 4, kCell - 4);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+    const TopView view{(range.x_min + range.x_max) / 2, (range.y_min + range.y_max) / 2, scale,
+                       cell_left + kCell / 2, cell_top + kCell / 2};
+    draw_path(cr, motions[r][c], view, row_color(r));
+  }
+  draw_scale_bar(cr, cell_left + kCell / 2, top + kCell * static_cast<double>(rows) + 14, scale);
+}
+
+// Each row's label, wrapped, right-aligned in the left margin beside its cells.
+void draw_row_labels(cairo_t* cr, const std::vector<std::string>& row_labels, double top) {
+  for (std::size_t r = 0; r < row_labels.size(); ++r) {
+    const auto lines = wrap_text(cr, row_labels[r], 12, kRowLabelWidth - 14);
+    const double mid = top + kCell * (static_cast<double>(r) + 0.5);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const double offset = (static_cast<double>(i) - (static_cast<double>(lines.size()) - 1) / 2);
+      draw_text(cr, kRowLabelWidth - 8, mid + 4 + 15 * offset, lines[i], 12, Align::kRight, true);
+    }
+  }
+}
+
 }  // namespace
 
 void write_trajectory_grid(const std::filesystem::path& out,
@@ -128,20 +195,10 @@ void write_trajectory_grid(const std::filesystem::path& out,
       std::any_of(row_labels.begin(), row_labels.end(), [](const auto& l) { return !l.empty(); });
   const double left = has_row_labels ? kRowLabelWidth : 10;
 
-  // Titles wrap to the cell width; the tallest decides the header height. Measured on a
-  // scratch surface because the canvas size depends on it.
-  std::vector<std::vector<std::string>> title_lines(columns);
+  // The tallest wrapped title decides the header height.
+  const std::vector<std::vector<std::string>> title_lines = wrap_titles(column_titles);
   std::size_t max_lines = 1;
-  {
-    cairo_surface_t* scratch = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-    cairo_t* measure = cairo_create(scratch);
-    for (std::size_t c = 0; c < columns; ++c) {
-      title_lines[c] = wrap_text(measure, column_titles[c], kTitleFont, kCell - 8);
-      max_lines = std::max(max_lines, title_lines[c].size());
-    }
-    cairo_destroy(measure);
-    cairo_surface_destroy(scratch);
-  }
+  for (const auto& lines : title_lines) max_lines = std::max(max_lines, lines.size());
   const double top = 12 + kTitleLine * static_cast<double>(max_lines) + 8;
   const double width = std::max(330.0, left + kCell * static_cast<double>(columns) + 10);
   const double height = top + kCell * static_cast<double>(rows) + kBottom;
@@ -149,45 +206,10 @@ void write_trajectory_grid(const std::filesystem::path& out,
   Canvas canvas(out, width, height, overwrite);
   cairo_t* cr = canvas.cr();
   for (std::size_t c = 0; c < columns; ++c) {
-    const double cell_left = left + kCell * static_cast<double>(c);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    for (std::size_t i = 0; i < title_lines[c].size(); ++i) {
-      draw_text(cr, cell_left + kCell / 2, 12 + kTitleLine * (static_cast<double>(i) + 0.8),
-                title_lines[c][i], kTitleFont, Align::kCenter, true);
-    }
-    DataRange range;  // the column's root positions on the floor, mm
-    for (std::size_t r = 0; r < rows; ++r) {
-      const Motion& m = motions[r][c];
-      for (int f = 0; f < m.frame_count(); ++f) {
-        range.add(m.joint(f, kit::kRoot).x(), m.joint(f, kit::kRoot).z());
-      }
-    }
-    const double extent =
-        std::max({range.x_max - range.x_min, range.y_max - range.y_min, kMinExtentMm});
-    const double scale = (kCell - 2 * kCellPad) / extent;
-    for (std::size_t r = 0; r < rows; ++r) {
-      const double cell_top = top + kCell * static_cast<double>(r);
-      cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
-      cairo_rectangle(cr, cell_left + 2, cell_top + 2, kCell - 4, kCell - 4);
-      cairo_fill_preserve(cr);
-      cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
-      cairo_set_line_width(cr, 1);
-      cairo_stroke(cr);
-      const TopView view{(range.x_min + range.x_max) / 2, (range.y_min + range.y_max) / 2, scale,
-                         cell_left + kCell / 2, cell_top + kCell / 2};
-      draw_path(cr, motions[r][c], view, row_color(r));
-    }
-    draw_scale_bar(cr, cell_left + kCell / 2, top + kCell * static_cast<double>(rows) + 14, scale);
+    draw_column(cr, motions, c, title_lines[c], left + kCell * static_cast<double>(c), top);
   }
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  for (std::size_t r = 0; r < rows && has_row_labels; ++r) {
-    const auto lines = wrap_text(cr, row_labels[r], 12, kRowLabelWidth - 14);
-    const double mid = top + kCell * (static_cast<double>(r) + 0.5);
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      const double offset = (static_cast<double>(i) - (static_cast<double>(lines.size()) - 1) / 2);
-      draw_text(cr, kRowLabelWidth - 8, mid + 4 + 15 * offset, lines[i], 12, Align::kRight, true);
-    }
-  }
+  if (has_row_labels) draw_row_labels(cr, row_labels, top);
   cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
   draw_text(cr, 10, height - 20, "top view: forward (+z) up, left (+x) to the left", 10);
   draw_text(cr, 10, height - 7, "green dot: start, red square: end", 10);

@@ -46,16 +46,9 @@ json human_json(const Motion& motion) {
           {"sides", sides},      {"frames", frames}, {"labels", motion.labels()}};
 }
 
-json robot_json(const RobotAnimation& robot) {
-  const JointTrajectory& t = robot.trajectory;
-  json frames = json::array();
-  for (Eigen::Index s = 0; s < robot.point_positions.rows(); ++s) {
-    json row = json::array();
-    for (Eigen::Index c = 0; c < robot.point_positions.cols(); ++c) {
-      row.push_back(round_mm(robot.point_positions(s, c)));
-    }
-    frames.push_back(std::move(row));
-  }
+// The trajectory's joints: name, unit, values per step (revolute in degrees, prismatic in
+// metres) and the position limits where known.
+json trajectory_joints_json(const JointTrajectory& t) {
   json joints = json::array();
   for (int j = 0; j < t.joint_count(); ++j) {
     const bool prismatic = t.joint_kind(j) == JointKind::kPrismatic;
@@ -75,10 +68,13 @@ json robot_json(const RobotAnimation& robot) {
     }
     joints.push_back(std::move(joint));
   }
-  json visible = json::array();
-  for (const bool v : robot.point_visible) visible.push_back(v);
+  return joints;
+}
+
+// The robot's visual shapes with their points per step (mm, to 0.1).
+json visuals_json(const std::vector<RobotVisual>& robot_visuals) {
   json visuals = json::array();
-  for (const RobotVisual& v : robot.visuals) {
+  for (const RobotVisual& v : robot_visuals) {
     json steps = json::array();
     for (Eigen::Index s = 0; s < v.points.rows(); ++s) {
       json row = json::array();
@@ -91,6 +87,23 @@ json robot_json(const RobotAnimation& robot) {
                        {"radius", round_to(v.radius_mm, 0.1)},
                        {"frames", std::move(steps)}});
   }
+  return visuals;
+}
+
+json robot_json(const RobotAnimation& robot) {
+  const JointTrajectory& t = robot.trajectory;
+  json frames = json::array();
+  for (Eigen::Index s = 0; s < robot.point_positions.rows(); ++s) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < robot.point_positions.cols(); ++c) {
+      row.push_back(round_mm(robot.point_positions(s, c)));
+    }
+    frames.push_back(std::move(row));
+  }
+  const json joints = trajectory_joints_json(t);
+  json visible = json::array();
+  for (const bool v : robot.point_visible) visible.push_back(v);
+  const json visuals = visuals_json(robot.visuals);
   json bodies = json::array();
   for (const RobotBody& b : robot.bodies) {
     bodies.push_back(

@@ -131,15 +131,17 @@ Vec3 euler_zxy_near(const Mat3& m, const Vec3& previous) {
                                                                                      : second;
 }
 
-std::array<std::vector<int>, kit::kJointCount> bvh_children() {
-  std::array<std::vector<int>, kit::kJointCount> children;
+using Children = std::array<std::vector<int>, kit::kJointCount>;
+
+Children bvh_children() {
+  Children children;
   for (int j = 1; j < kit::kJointCount; ++j)
     children[static_cast<std::size_t>(kBvhParents[static_cast<std::size_t>(j)])].push_back(j);
   return children;
 }
 
-void write_joint(std::ostream& out, const BvhSkeleton& skeleton,
-                 const std::array<std::vector<int>, kit::kJointCount>& children, int j, int depth) {
+void write_joint(std::ostream& out, const BvhSkeleton& skeleton, const Children& children, int j,
+                 int depth) {
   const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
   const BvhJoint& joint = skeleton.joints[static_cast<std::size_t>(j)];
   out << indent << (j == 0 ? "ROOT " : "JOINT ") << joint.name << "\n" << indent << "{\n";
@@ -161,17 +163,22 @@ void write_joint(std::ostream& out, const BvhSkeleton& skeleton,
   out << indent << "}\n";
 }
 
-}  // namespace
+// The exported hierarchy (KIT joints, root translation and ZXY rotation channels) with the rest
+// bone vectors its offsets are made from.
+struct ExportSkeleton {
+  BvhSkeleton skeleton;
+  std::array<Vec3, kit::kJointCount> rest;  // mm, each joint's offset from its parent
+};
 
-BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
-  const auto children = bvh_children();
+// Rest offsets (file units): the mean length of each bone along its frame-0 direction; each
+// leaf gets an End Site.
+ExportSkeleton export_skeleton(const Motion& motion, const Children& children) {
   const int frames = motion.frame_count();
   const double mm_to_unit = 1.0 / kBvhMillimetresPerUnit;
-
-  // Rest offsets (file units): the mean length of each bone along its frame-0 direction.
-  BvhSkeleton skeleton;
+  ExportSkeleton result;
+  BvhSkeleton& skeleton = result.skeleton;
+  std::array<Vec3, kit::kJointCount>& rest = result.rest;
   skeleton.joints.resize(kit::kJointCount);
-  std::array<Vec3, kit::kJointCount> rest;  // mm
   rest.fill(Vec3::Zero());
   for (int j = 0; j < kit::kJointCount; ++j) {
     BvhJoint& joint = skeleton.joints[static_cast<std::size_t>(j)];
@@ -200,9 +207,41 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
     }
   }
   skeleton.channel_count = 6 + 3 * (kit::kJointCount - 1);
+  return result;
+}
 
-  // Per frame: a global rotation per joint mapping its rest child offsets onto the frame's
-  // bone vectors, then local = parent^T * global as continuous ZXY Euler angles.
+// The global rotation of joint `j` in frame `f` that maps its rest child offsets onto the
+// frame's bone vectors (the parent's rotation for a leaf or a bone with no direction).
+Mat3 joint_global_rotation(const Motion& motion, int f, int j, const std::vector<int>& kids,
+                           const std::array<Vec3, kit::kJointCount>& rest,
+                           const Mat3& parent_global) {
+  Mat3 rotation = parent_global;
+  if (kids.size() == 1) {
+    const int child = kids.front();
+    const Vec3 from = parent_global * rest[static_cast<std::size_t>(child)];
+    const Vec3 to = motion.joint(f, child) - motion.joint(f, j);
+    if (from.norm() > kTiny && to.norm() > kTiny) {
+      rotation = rotation_between(from, to) * parent_global;
+    }
+  } else if (kids.size() > 1) {
+    std::vector<Vec3> from;
+    std::vector<Vec3> to;
+    for (const int child : kids) {
+      from.push_back(rest[static_cast<std::size_t>(child)]);
+      to.push_back(motion.joint(f, child) - motion.joint(f, j));
+    }
+    rotation = best_fit_rotation(from, to);
+  }
+  return rotation;
+}
+
+// Channel values of every frame, frame after frame: root position (file units), then per joint
+// local = parent^T * global as continuous ZXY Euler angles (degrees).
+std::vector<double> export_channel_values(const Motion& motion, const ExportSkeleton& exported,
+                                          const Children& children) {
+  const int frames = motion.frame_count();
+  const double mm_to_unit = 1.0 / kBvhMillimetresPerUnit;
+  const BvhSkeleton& skeleton = exported.skeleton;
   std::vector<double> values(static_cast<std::size_t>(frames) *
                              static_cast<std::size_t>(skeleton.channel_count));
   std::array<Vec3, kit::kJointCount> previous_angles;  // Eigen does not zero on {}
@@ -212,27 +251,11 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
     double* row = values.data() +
                   static_cast<std::size_t>(f) * static_cast<std::size_t>(skeleton.channel_count);
     for (int j = 0; j < kit::kJointCount; ++j) {
-      const auto& kids = children[static_cast<std::size_t>(j)];
       const int parent = kBvhParents[static_cast<std::size_t>(j)];
       const Mat3 parent_global =
           parent < 0 ? Mat3::Identity() : global[static_cast<std::size_t>(parent)];
-      Mat3 rotation = parent_global;
-      if (kids.size() == 1) {
-        const int child = kids.front();
-        const Vec3 from = parent_global * rest[static_cast<std::size_t>(child)];
-        const Vec3 to = motion.joint(f, child) - motion.joint(f, j);
-        if (from.norm() > kTiny && to.norm() > kTiny) {
-          rotation = rotation_between(from, to) * parent_global;
-        }
-      } else if (kids.size() > 1) {
-        std::vector<Vec3> from;
-        std::vector<Vec3> to;
-        for (const int child : kids) {
-          from.push_back(rest[static_cast<std::size_t>(child)]);
-          to.push_back(motion.joint(f, child) - motion.joint(f, j));
-        }
-        rotation = best_fit_rotation(from, to);
-      }
+      const Mat3 rotation = joint_global_rotation(
+          motion, f, j, children[static_cast<std::size_t>(j)], exported.rest, parent_global);
       global[static_cast<std::size_t>(j)] = rotation;
       const Mat3 local = parent_global.transpose() * rotation;
       const Vec3 angles = euler_zxy_near(local, previous_angles[static_cast<std::size_t>(j)]);
@@ -245,9 +268,14 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
       *row++ = angles.z() * kDegrees;  // Y
     }
   }
+  return values;
+}
 
-  out << "HIERARCHY\n";
-  write_joint(out, skeleton, children, 0, 0);
+// Writes the MOTION section, one line of channel values per frame, and measures how far the
+// file's forward kinematics lands from the motion (mm).
+BvhExportStats write_frames(std::ostream& out, const BvhSkeleton& skeleton, const Motion& motion,
+                            const std::vector<double>& values) {
+  const int frames = motion.frame_count();
   out << "MOTION\nFrames: " << frames << "\nFrame Time: " << format_number(1.0 / motion.fps())
       << "\n";
   BvhExportStats stats;
@@ -272,6 +300,17 @@ BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
     }
   }
   return stats;
+}
+
+}  // namespace
+
+BvhExportStats write_motion_bvh(std::ostream& out, const Motion& motion) {
+  const Children children = bvh_children();
+  const ExportSkeleton exported = export_skeleton(motion, children);
+  const std::vector<double> values = export_channel_values(motion, exported, children);
+  out << "HIERARCHY\n";
+  write_joint(out, exported.skeleton, children, 0, 0);
+  return write_frames(out, exported.skeleton, motion, values);
 }
 
 // ---- import ----
@@ -531,33 +570,31 @@ SkeletonMatch match_skeleton(const BvhSkeleton& skeleton, const SkeletonMap& map
                                " (a skeleton map file names a joint for each KIT joint)");
 }
 
-}  // namespace
-
-Motion parse_motion_bvh(std::string_view text, const std::string& source,
-                        const std::vector<SkeletonMap>& skeletons, std::string* skeleton_used) {
-  for (const SkeletonMap& map : skeletons) {
-    if (!std::isfinite(map.mm_per_unit) || map.mm_per_unit <= 0) {
-      throw InputError(source, "millimetres per BVH unit must be a positive number, got " +
-                                   format_number(map.mm_per_unit));
-    }
-  }
-  BvhParser parser(text, source);
-  const BvhSkeleton skeleton = parser.hierarchy();
-  const SkeletonMap* chosen = nullptr;
+// The one skeleton map that fits the hierarchy, with where each KIT joint comes from.
+struct ChosenSkeleton {
+  const SkeletonMap* map = nullptr;
   std::array<KitSource, kit::kJointCount> sources{};
+};
+
+// The only map in `skeletons` that fits; InputError when two fit or none does (naming the first
+// missing KIT joint when the KIT naming alone was tried).
+ChosenSkeleton choose_skeleton(const BvhSkeleton& skeleton,
+                               const std::vector<SkeletonMap>& skeletons,
+                               const std::string& source) {
+  ChosenSkeleton chosen;
   std::vector<std::string> misses;
   for (const SkeletonMap& map : skeletons) {
     SkeletonMatch match = match_skeleton(skeleton, map);
     misses.push_back(match.missing);
     if (!match.missing.empty()) continue;
-    if (chosen) {
-      throw InputError(source, "its joints fit both skeleton '" + chosen->name + "' and '" +
+    if (chosen.map) {
+      throw InputError(source, "its joints fit both skeleton '" + chosen.map->name + "' and '" +
                                    map.name + "'; name the skeleton to read it with");
     }
-    chosen = &map;
-    sources = match.sources;
+    chosen.map = &map;
+    chosen.sources = match.sources;
   }
-  if (!chosen) {
+  if (!chosen.map) {
     if (skeletons.size() == 1 && skeletons.front().source.empty()) {
       // The KIT naming alone: name the first KIT joint missing, as before skeleton maps.
       for (const auto name : kit::kJointNames) {
@@ -570,6 +607,22 @@ Motion parse_motion_bvh(std::string_view text, const std::string& source,
     }
     no_skeleton_fits(skeleton, skeletons, misses, source);
   }
+  return chosen;
+}
+
+}  // namespace
+
+Motion parse_motion_bvh(std::string_view text, const std::string& source,
+                        const std::vector<SkeletonMap>& skeletons, std::string* skeleton_used) {
+  for (const SkeletonMap& map : skeletons) {
+    if (!std::isfinite(map.mm_per_unit) || map.mm_per_unit <= 0) {
+      throw InputError(source, "millimetres per BVH unit must be a positive number, got " +
+                                   format_number(map.mm_per_unit));
+    }
+  }
+  BvhParser parser(text, source);
+  const BvhSkeleton skeleton = parser.hierarchy();
+  const ChosenSkeleton chosen = choose_skeleton(skeleton, skeletons, source);
   int frames = 0;
   double frame_time = 0;
   const std::vector<double> values = parser.motion(skeleton, frames, frame_time);
@@ -583,15 +636,15 @@ Motion parse_motion_bvh(std::string_view text, const std::string& source,
                                            static_cast<std::size_t>(skeleton.channel_count),
                        positions, rotations);
     for (int j = 0; j < kit::kJointCount; ++j) {
-      const KitSource& from = sources[static_cast<std::size_t>(j)];
+      const KitSource& from = chosen.sources[static_cast<std::size_t>(j)];
       Vec3 p = positions[from.joint];
       if (from.end_site) p += rotations[from.joint] * *skeleton.joints[from.joint].end_site;
-      motion.set_joint(f, j, p * chosen->mm_per_unit);
+      motion.set_joint(f, j, p * chosen.map->mm_per_unit);
     }
   }
-  if (chosen->face_forward) face_forward_at_frame_zero(motion);
+  if (chosen.map->face_forward) face_forward_at_frame_zero(motion);
   motion.validate(source);
-  if (skeleton_used) *skeleton_used = chosen->name;
+  if (skeleton_used) *skeleton_used = chosen.map->name;
   return motion;
 }
 

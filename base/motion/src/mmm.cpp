@@ -219,73 +219,95 @@ MmmModel load_mmm_model(const std::filesystem::path& path) {
   return parse_mmm_model(read_file(path), path.string());
 }
 
-MmmMotion parse_mmm_motion(std::string_view text, const std::string& source) {
-  const XmlSource xml(text, source);
-  const pugi::xml_node root = xml.doc().child("MMM");
-  if (!root) throw InputError(source, "not an MMM motion file: no <MMM> element");
-  pugi::xml_node motion_node;
+namespace {
+
+// The first <Motion> of the <MMM> element that has a <JointOrder>.
+pugi::xml_node motion_with_joint_order(const XmlSource& xml, const pugi::xml_node& root) {
   for (const pugi::xml_node candidate : root.children("Motion")) {
-    if (candidate.child("JointOrder")) {
-      motion_node = candidate;
-      break;
-    }
+    if (candidate.child("JointOrder")) return candidate;
   }
-  if (!motion_node) xml.fail(root, "MMM", "no <Motion> with a <JointOrder>");
-  MmmMotion motion;
+  xml.fail(root, "MMM", "no <Motion> with a <JointOrder>");
+}
+
+// ModelProcessorConfig/Height: the subject's height, m, within 0.5..2.5.
+double subject_height_m(const XmlSource& xml, const pugi::xml_node& motion_node) {
   const pugi::xml_node config = xml.child(motion_node, "ModelProcessorConfig", "Motion");
   const pugi::xml_node height = xml.child(config, "Height", "Motion/ModelProcessorConfig");
-  motion.height_m = xml.number(height, height.text().get(), "Motion/ModelProcessorConfig/Height");
-  if (motion.height_m < 0.5 || motion.height_m > 2.5) {
+  const double height_m =
+      xml.number(height, height.text().get(), "Motion/ModelProcessorConfig/Height");
+  if (height_m < 0.5 || height_m > 2.5) {
     xml.fail(height, "Motion/ModelProcessorConfig/Height",
-             "subject height " + format_number(motion.height_m) + " m is outside 0.5..2.5 m");
+             "subject height " + format_number(height_m) + " m is outside 0.5..2.5 m");
   }
+  return height_m;
+}
+
+// The names of <JointOrder>, in order, each once.
+std::vector<std::string> joint_order(const XmlSource& xml, const pugi::xml_node& motion_node) {
+  std::vector<std::string> names;
   for (const pugi::xml_node joint : motion_node.child("JointOrder").children("Joint")) {
     const std::string name = joint.attribute("name").as_string();
     if (name.empty()) xml.fail(joint, "Motion/JointOrder/Joint@name", "missing attribute");
-    if (std::find(motion.joint_names.begin(), motion.joint_names.end(), name) !=
-        motion.joint_names.end()) {
+    if (std::find(names.begin(), names.end(), name) != names.end()) {
       xml.fail(joint, "Motion/JointOrder", "joint '" + name + "' listed twice");
     }
-    motion.joint_names.push_back(name);
+    names.push_back(name);
   }
-  const pugi::xml_node frames = xml.child(motion_node, "MotionFrames", "Motion");
+  return names;
+}
+
+// The values of every <MotionFrame>, frame after frame (row major).
+struct FrameValues {
+  std::vector<double> root_position;  // 3 per frame
+  std::vector<double> root_rotation;  // 3 per frame
+  std::vector<double> angles;         // one per JointOrder joint per frame
+};
+
+// Reads each <MotionFrame>: its Timestep onto motion.timesteps_s, its root pose and joint
+// positions (one per motion.joint_names) into the result.
+FrameValues read_motion_frames(const XmlSource& xml, const pugi::xml_node& frames,
+                               MmmMotion& motion) {
   const auto joint_count = static_cast<long>(motion.joint_names.size());
-  std::vector<double> root_position;
-  std::vector<double> root_rotation;
-  std::vector<double> angles;
+  FrameValues values;
   for (const pugi::xml_node frame : frames.children("MotionFrame")) {
     const std::string path = "MotionFrame[" + std::to_string(motion.timesteps_s.size()) + "]";
     const pugi::xml_node timestep = xml.child(frame, "Timestep", path);
     motion.timesteps_s.push_back(xml.number(timestep, timestep.text().get(), path + "/Timestep"));
     for (const double v :
          xml.numbers(xml.child(frame, "RootPosition", path), path + "/RootPosition", 3))
-      root_position.push_back(v);
+      values.root_position.push_back(v);
     for (const double v :
          xml.numbers(xml.child(frame, "RootRotation", path), path + "/RootRotation", 3))
-      root_rotation.push_back(v);
+      values.root_rotation.push_back(v);
     const pugi::xml_node joint_position = frame.child("JointPosition");
     if (joint_count > 0 || joint_position) {
       for (const double v : xml.numbers(xml.child(frame, "JointPosition", path),
                                         path + "/JointPosition", joint_count)) {
-        angles.push_back(v);
+        values.angles.push_back(v);
       }
     }
   }
-  const int count = motion.frame_count();
+  return values;
+}
+
+// At least one frame, timesteps strictly increasing and evenly spaced (a Motion has one frame
+// rate; 1% of a step of slack).
+void check_timesteps(const XmlSource& xml, const pugi::xml_node& frames,
+                     const std::vector<double>& timesteps_s) {
+  const int count = static_cast<int>(timesteps_s.size());
   if (count == 0) xml.fail(frames, "Motion/MotionFrames", "no <MotionFrame>");
   for (int f = 1; f < count; ++f) {
-    if (!(motion.timesteps_s[static_cast<std::size_t>(f)] >
-          motion.timesteps_s[static_cast<std::size_t>(f - 1)])) {
+    if (!(timesteps_s[static_cast<std::size_t>(f)] >
+          timesteps_s[static_cast<std::size_t>(f - 1)])) {
       xml.fail(frames, "MotionFrame[" + std::to_string(f) + "]/Timestep",
                "timesteps do not increase");
     }
   }
   if (count > 1) {
-    // Frames must be evenly spaced (a Motion has one frame rate); 1% of a step of slack.
-    const double step = (motion.timesteps_s.back() - motion.timesteps_s.front()) / (count - 1);
+    const double step = (timesteps_s.back() - timesteps_s.front()) / (count - 1);
     for (int f = 1; f < count; ++f) {
-      const double dt = motion.timesteps_s[static_cast<std::size_t>(f)] -
-                        motion.timesteps_s[static_cast<std::size_t>(f - 1)];
+      const double dt =
+          timesteps_s[static_cast<std::size_t>(f)] - timesteps_s[static_cast<std::size_t>(f - 1)];
       if (std::abs(dt - step) > 0.01 * step) {
         xml.fail(frames, "MotionFrame[" + std::to_string(f) + "]/Timestep",
                  "frames are not evenly spaced (step " + format_number(dt) + " s, mean " +
@@ -293,17 +315,34 @@ MmmMotion parse_mmm_motion(std::string_view text, const std::string& source) {
       }
     }
   }
+}
+
+}  // namespace
+
+MmmMotion parse_mmm_motion(std::string_view text, const std::string& source) {
+  const XmlSource xml(text, source);
+  const pugi::xml_node root = xml.doc().child("MMM");
+  if (!root) throw InputError(source, "not an MMM motion file: no <MMM> element");
+  const pugi::xml_node motion_node = motion_with_joint_order(xml, root);
+  MmmMotion motion;
+  motion.height_m = subject_height_m(xml, motion_node);
+  motion.joint_names = joint_order(xml, motion_node);
+  const pugi::xml_node frames = xml.child(motion_node, "MotionFrames", "Motion");
+  const auto joint_count = static_cast<long>(motion.joint_names.size());
+  const FrameValues values = read_motion_frames(xml, frames, motion);
+  check_timesteps(xml, frames, motion.timesteps_s);
+  const int count = motion.frame_count();
   motion.root_position_mm =
       Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
-          root_position.data(), count, 3);
+          values.root_position.data(), count, 3);
   motion.root_rotation_rad =
       Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
-          root_rotation.data(), count, 3);
+          values.root_rotation.data(), count, 3);
   motion.joint_angles.resize(count, joint_count);
   if (joint_count > 0) {
     motion.joint_angles =
         Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-            angles.data(), count, joint_count);
+            values.angles.data(), count, joint_count);
   }
   return motion;
 }
@@ -329,9 +368,12 @@ void face_forward_at_frame_zero(Motion& motion) {
   }
 }
 
-Motion kit_motion_from_mmm(const MmmModel& model, const MmmMotion& mmm, KitScale scale,
-                           const std::string& source) {
-  // Which motion column drives each model node (-1: held at 0).
+namespace {
+
+// Which motion column drives each model node (-1: held at 0); InputError for a motion joint
+// the model does not have.
+std::vector<int> motion_column_of_node(const MmmModel& model, const MmmMotion& mmm,
+                                       const std::string& source) {
   std::vector<int> column_of_node(model.nodes.size(), -1);
   for (std::size_t c = 0; c < mmm.joint_names.size(); ++c) {
     const int node = model.find(mmm.joint_names[c]);
@@ -341,6 +383,12 @@ Motion kit_motion_from_mmm(const MmmModel& model, const MmmMotion& mmm, KitScale
     }
     column_of_node[static_cast<std::size_t>(node)] = static_cast<int>(c);
   }
+  return column_of_node;
+}
+
+// The model node at each KIT joint (kMmmNodeOfKitJoint); InputError when one is missing.
+std::array<int, kit::kJointCount> node_of_kit_joint(const MmmModel& model,
+                                                    const std::string& source) {
   std::array<int, kit::kJointCount> node_of_joint{};
   for (int j = 0; j < kit::kJointCount; ++j) {
     node_of_joint[static_cast<std::size_t>(j)] =
@@ -352,6 +400,69 @@ Motion kit_motion_from_mmm(const MmmModel& model, const MmmMotion& mmm, KitScale
                                    std::string(kit::kJointNames[static_cast<std::size_t>(j)]));
     }
   }
+  return node_of_joint;
+}
+
+// The root's pose in frame `f`: roll-pitch-yaw rotation (rad) and position (mm), z up.
+Eigen::Isometry3d mmm_root_pose(const MmmMotion& mmm, int f) {
+  const Eigen::Vector3d rpy = mmm.root_rotation_rad.row(f).transpose();
+  Eigen::Isometry3d root_pose = Eigen::Isometry3d::Identity();
+  root_pose.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                        Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                           .toRotationMatrix();
+  root_pose.translation() = mmm.root_position_mm.row(f).transpose();
+  return root_pose;
+}
+
+// Every model node's pose in one frame, parents before children (MMM frame, mm, z up).
+struct NodePoses {
+  std::vector<Eigen::Isometry3d> global;  // the node's frame after its joint
+  std::vector<Eigen::Vector3d> origin;    // the node's origin (before its joint moves it)
+};
+
+// Forward kinematics of frame `f`: each node's offset (scaled by `offset_scale`) from its
+// parent, then its joint at the driving column's value.
+void pose_nodes(const MmmModel& model, const MmmMotion& mmm, const std::vector<int>& column_of_node,
+                double offset_scale, int f, NodePoses& poses) {
+  const Eigen::Isometry3d root_pose = mmm_root_pose(mmm, f);
+  for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+    const MmmNode& node = model.nodes[n];
+    Eigen::Isometry3d offset = node.transform;
+    offset.translation() *= offset_scale;
+    const Eigen::Isometry3d placed =
+        (node.parent < 0 ? root_pose : poses.global[static_cast<std::size_t>(node.parent)]) *
+        offset;
+    poses.origin[n] = placed.translation();
+    const int column = column_of_node[n];
+    const double q = column < 0 ? 0.0 : mmm.joint_angles(f, column);
+    Eigen::Isometry3d joint = Eigen::Isometry3d::Identity();
+    if (node.kind == MmmNode::Kind::kRevolute)
+      joint.linear() = Eigen::AngleAxisd(q, node.axis).toRotationMatrix();
+    if (node.kind == MmmNode::Kind::kPrismatic) joint.translation() = node.axis * q * offset_scale;
+    poses.global[n] = placed * joint;
+  }
+}
+
+// Moves the motion up or down so that the lowest foot joint of any frame is at y = 0.
+void put_lowest_foot_on_floor(Motion& motion) {
+  const int frames = motion.frame_count();
+  double lowest = motion.joint(0, kit::kLA).y();
+  for (int f = 0; f < frames; ++f) {
+    for (const int j : {kit::kLA, kit::kLMrot, kit::kLF, kit::kRA, kit::kRMrot, kit::kRF})
+      lowest = std::min(lowest, motion.joint(f, j).y());
+  }
+  for (int f = 0; f < frames; ++f) {
+    for (int j = 0; j < kit::kJointCount; ++j) motion.positions()(f, 3 * j + 1) -= lowest;
+  }
+}
+
+}  // namespace
+
+Motion kit_motion_from_mmm(const MmmModel& model, const MmmMotion& mmm, KitScale scale,
+                           const std::string& source) {
+  const std::vector<int> column_of_node = motion_column_of_node(model, mmm, source);
+  const std::array<int, kit::kJointCount> node_of_joint = node_of_kit_joint(model, source);
   const double offset_scale = scale == KitScale::kSubjectHeight ? mmm.height_m : 1.0;
   // z up (MMM) to y up: a rotation of -90 degrees about x, (x, y, z) -> (x, z, -y).
   Eigen::Matrix3d z_up_to_y_up;
@@ -361,49 +472,18 @@ Motion kit_motion_from_mmm(const MmmModel& model, const MmmMotion& mmm, KitScale
   const double fps =
       frames > 1 ? (frames - 1) / (mmm.timesteps_s.back() - mmm.timesteps_s.front()) : 100.0;
   Motion motion(frames, fps);
-  std::vector<Eigen::Isometry3d> global(model.nodes.size());
-  std::vector<Eigen::Vector3d> origin(model.nodes.size());
+  NodePoses poses{std::vector<Eigen::Isometry3d>(model.nodes.size()),
+                  std::vector<Eigen::Vector3d>(model.nodes.size())};
   for (int f = 0; f < frames; ++f) {
-    const Eigen::Vector3d rpy = mmm.root_rotation_rad.row(f).transpose();
-    Eigen::Isometry3d root_pose = Eigen::Isometry3d::Identity();
-    root_pose.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                             .toRotationMatrix();
-    root_pose.translation() = mmm.root_position_mm.row(f).transpose();
-    for (std::size_t n = 0; n < model.nodes.size(); ++n) {
-      const MmmNode& node = model.nodes[n];
-      Eigen::Isometry3d offset = node.transform;
-      offset.translation() *= offset_scale;
-      const Eigen::Isometry3d placed =
-          (node.parent < 0 ? root_pose : global[static_cast<std::size_t>(node.parent)]) * offset;
-      origin[n] = placed.translation();
-      const int column = column_of_node[n];
-      const double q = column < 0 ? 0.0 : mmm.joint_angles(f, column);
-      Eigen::Isometry3d joint = Eigen::Isometry3d::Identity();
-      if (node.kind == MmmNode::Kind::kRevolute)
-        joint.linear() = Eigen::AngleAxisd(q, node.axis).toRotationMatrix();
-      if (node.kind == MmmNode::Kind::kPrismatic)
-        joint.translation() = node.axis * q * offset_scale;
-      global[n] = placed * joint;
-    }
+    pose_nodes(model, mmm, column_of_node, offset_scale, f, poses);
     for (int j = 0; j < kit::kJointCount; ++j) {
       motion.set_joint(
           f, j,
           z_up_to_y_up *
-              origin[static_cast<std::size_t>(node_of_joint[static_cast<std::size_t>(j)])]);
+              poses.origin[static_cast<std::size_t>(node_of_joint[static_cast<std::size_t>(j)])]);
     }
   }
-  if (scale == KitScale::kReference) {
-    double lowest = motion.joint(0, kit::kLA).y();
-    for (int f = 0; f < frames; ++f) {
-      for (const int j : {kit::kLA, kit::kLMrot, kit::kLF, kit::kRA, kit::kRMrot, kit::kRF})
-        lowest = std::min(lowest, motion.joint(f, j).y());
-    }
-    for (int f = 0; f < frames; ++f) {
-      for (int j = 0; j < kit::kJointCount; ++j) motion.positions()(f, 3 * j + 1) -= lowest;
-    }
-  }
+  if (scale == KitScale::kReference) put_lowest_foot_on_floor(motion);
   face_forward_at_frame_zero(motion);
   motion.validate(source);
   return motion;

@@ -200,11 +200,8 @@ double json_number(const nlohmann::json& value, const std::string& where) {
   return number;
 }
 
-}  // namespace
-
-Motion parse_motion_json(std::string_view text, const std::string& source) {
-  const nlohmann::json doc = parse_json(text, source);
-  if (!doc.is_object()) throw InputError(source, "expected a JSON object");
+// The fixed header keys: format, version, units and up_axis.
+void check_json_header(const nlohmann::json& doc, const std::string& source) {
   const auto& format = json_member(doc, "format", source);
   if (!format.is_string() || format.get<std::string>() != kJsonFormatName) {
     throw InputError(source + ": format", "expected \"" + std::string(kJsonFormatName) + "\"");
@@ -223,7 +220,11 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
   if (!up.is_string() || up.get<std::string>() != "y") {
     throw InputError(source + ": up_axis", "expected \"y\", got " + up.dump());
   }
-  const double fps = json_number(json_member(doc, "fps", source), source + ": fps");
+}
+
+// The KIT joint of each slot of "joints": every KIT joint once, in any order.
+std::array<int, kit::kJointCount> json_joint_of_slot(const nlohmann::json& doc,
+                                                     const std::string& source) {
   const auto& joints = json_member(doc, "joints", source);
   if (!joints.is_array() || joints.size() != kit::kJointCount) {
     throw InputError(
@@ -241,9 +242,13 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
     seen[static_cast<std::size_t>(joint)] = true;
     joint_of_slot[i] = joint;
   }
-  const auto& frames = json_member(doc, "frames", source);
-  if (!frames.is_array()) throw InputError(source + ": frames", "expected an array of frames");
-  Motion motion(static_cast<int>(frames.size()), fps);
+  return joint_of_slot;
+}
+
+// Copies "frames" (per frame 3 numbers per slot, mm) into the motion's positions.
+void read_json_frames(const nlohmann::json& frames,
+                      const std::array<int, kit::kJointCount>& joint_of_slot,
+                      const std::string& source, Motion& motion) {
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const std::string where = source + ": frames[" + std::to_string(f) + "]";
     if (!frames[f].is_array() || frames[f].size() != 3 * kit::kJointCount) {
@@ -259,6 +264,10 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
       }
     }
   }
+}
+
+// The optional "labels": one string per frame, appended to the motion's labels.
+void read_json_labels(const nlohmann::json& doc, const std::string& source, Motion& motion) {
   if (const auto labels = doc.find("labels"); labels != doc.end()) {
     if (!labels->is_array()) throw InputError(source + ": labels", "expected an array of strings");
     for (std::size_t f = 0; f < labels->size(); ++f) {
@@ -268,6 +277,21 @@ Motion parse_motion_json(std::string_view text, const std::string& source) {
       motion.labels().push_back((*labels)[f].get<std::string>());
     }
   }
+}
+
+}  // namespace
+
+Motion parse_motion_json(std::string_view text, const std::string& source) {
+  const nlohmann::json doc = parse_json(text, source);
+  if (!doc.is_object()) throw InputError(source, "expected a JSON object");
+  check_json_header(doc, source);
+  const double fps = json_number(json_member(doc, "fps", source), source + ": fps");
+  const std::array<int, kit::kJointCount> joint_of_slot = json_joint_of_slot(doc, source);
+  const auto& frames = json_member(doc, "frames", source);
+  if (!frames.is_array()) throw InputError(source + ": frames", "expected an array of frames");
+  Motion motion(static_cast<int>(frames.size()), fps);
+  read_json_frames(frames, joint_of_slot, source, motion);
+  read_json_labels(doc, source, motion);
   motion.validate(source);
   return motion;
 }

@@ -88,26 +88,23 @@ double median(std::vector<double> values) {
   return *middle;
 }
 
-}  // namespace
+using Children = std::array<std::vector<int>, kit::kJointCount>;
 
-Eigen::Matrix3d best_fit_rotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) covariance += from[i] * to[i].transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance,
-                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d correction = Eigen::Matrix3d::Identity();
-  correction(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  return svd.matrixV() * correction * svd.matrixU().transpose();
-}
+// The rigid skeleton fitted to a motion: what placing a frame needs.
+struct BoneModel {
+  std::array<double, kit::kJointCount> length{};          // mm, the median over the frames
+  std::array<Vec3, kit::kJointCount> fallback_direction;  // unit, for frames with none
+  // Template child offsets (mm) of each joint with several children, in children order.
+  std::array<std::vector<Vec3>, kit::kJointCount> shape;
+};
 
-RigidBonesFit fit_rigid_bones(const Motion& motion, std::string_view source) {
-  motion.validate(source);
+// Median length of every bone, and a direction for frames where the bone has none (its first
+// frame with one, else +y); InputError when a bone has no length.
+BoneModel median_bones(const Motion& motion, std::string_view source) {
   const int frames = motion.frame_count();
-  const auto children = segment_children();
-
-  // Median length of every bone, and a direction for frames where the bone has none.
-  std::array<double, kit::kJointCount> length{};
-  std::array<Vec3, kit::kJointCount> fallback_direction;
+  BoneModel bones;
+  std::array<double, kit::kJointCount>& length = bones.length;
+  std::array<Vec3, kit::kJointCount>& fallback_direction = bones.fallback_direction;
   fallback_direction.fill(Vec3::UnitY());
   for (int j = 1; j < kit::kJointCount; ++j) {
     std::vector<double> lengths(static_cast<std::size_t>(frames));
@@ -131,68 +128,101 @@ RigidBonesFit fit_rigid_bones(const Motion& motion, std::string_view source) {
                            " mm over the frames), so the motion has no skeleton to fit");
     }
   }
+  return bones;
+}
 
-  // Template offsets of the multi-child segments: the Procrustes mean shape, scaled to the
-  // median lengths, started from frame 0.
-  std::array<std::vector<Vec3>, kit::kJointCount> shape;
+// Gives each template offset its bone's median length, keeping its direction (the fallback
+// direction for an offset that has none).
+void scale_to_lengths(std::vector<Vec3>& t, const std::vector<int>& kids, const BoneModel& bones) {
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    const double l = bones.length[static_cast<std::size_t>(kids[i])];
+    t[i] = t[i].norm() > kNoDirectionMm
+               ? Vec3(t[i].normalized() * l)
+               : Vec3(bones.fallback_direction[static_cast<std::size_t>(kids[i])] * l);
+  }
+}
+
+// Template offsets of a multi-child segment: the Procrustes mean shape of its child offsets,
+// scaled to the median lengths, started from frame 0.
+std::vector<Vec3> segment_template(const Motion& motion, const std::vector<int>& kids,
+                                   const BoneModel& bones) {
+  const int frames = motion.frame_count();
+  std::vector<Vec3> t;
+  for (const int c : kids) t.push_back(offset(motion, 0, c));
+  scale_to_lengths(t, kids, bones);
+  std::vector<Vec3> observed(kids.size());
+  for (int round = 0; round < kProcrustesRounds; ++round) {
+    std::vector<Vec3> sum(kids.size(), Vec3::Zero());
+    for (int f = 0; f < frames; ++f) {
+      for (std::size_t i = 0; i < kids.size(); ++i) observed[i] = offset(motion, f, kids[i]);
+      const Eigen::Matrix3d r = best_fit_rotation(t, observed);
+      for (std::size_t i = 0; i < kids.size(); ++i) sum[i] += r.transpose() * observed[i];
+    }
+    t = sum;
+    scale_to_lengths(t, kids, bones);
+  }
+  return t;
+}
+
+// Places frame `f` of `out` (its root already there), parents before children: legs by
+// two-bone IK, a single child along its input direction, several children as a rigid segment.
+// `observed` is scratch space kept across frames.
+void place_frame(const Motion& motion, int f, const Children& children, const BoneModel& bones,
+                 std::vector<Vec3>& observed, Motion& out) {
+  for (int j = 0; j < kit::kJointCount; ++j) {  // parents before children
+    const auto& kids = children[static_cast<std::size_t>(j)];
+    const Vec3 at = out.joint(f, j);
+    if (const Limb* limb = limb_from(j)) {
+      place_limb(motion, f, *limb, bones.length, out);
+      continue;
+    }
+    if (is_limb_middle(j)) continue;  // placed with its limb
+    if (kids.size() == 1) {
+      const int c = kids.front();
+      const Vec3 v = offset(motion, f, c);
+      const Vec3 direction =
+          v.norm() > kNoDirectionMm
+              ? Vec3(v.normalized())
+              : (f > 0 ? Vec3((out.joint(f - 1, c) - out.joint(f - 1, j)).normalized())
+                       : bones.fallback_direction[static_cast<std::size_t>(c)]);
+      out.set_joint(f, c, at + bones.length[static_cast<std::size_t>(c)] * direction);
+    } else if (kids.size() > 1) {
+      observed.clear();
+      for (const int c : kids) observed.push_back(offset(motion, f, c));
+      const auto& t = bones.shape[static_cast<std::size_t>(j)];
+      const Eigen::Matrix3d r = best_fit_rotation(t, observed);
+      for (std::size_t i = 0; i < kids.size(); ++i) out.set_joint(f, kids[i], at + r * t[i]);
+    }
+  }
+}
+
+}  // namespace
+
+Eigen::Matrix3d best_fit_rotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) covariance += from[i] * to[i].transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance,
+                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d correction = Eigen::Matrix3d::Identity();
+  correction(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  return svd.matrixV() * correction * svd.matrixU().transpose();
+}
+
+RigidBonesFit fit_rigid_bones(const Motion& motion, std::string_view source) {
+  motion.validate(source);
+  const int frames = motion.frame_count();
+  const Children children = segment_children();
+  BoneModel bones = median_bones(motion, source);
   for (int j = 0; j < kit::kJointCount; ++j) {
     const auto& kids = children[static_cast<std::size_t>(j)];
-    if (kids.size() < 2) continue;
-    auto& t = shape[static_cast<std::size_t>(j)];
-    const auto scale_to_lengths = [&] {
-      for (std::size_t i = 0; i < kids.size(); ++i) {
-        const double l = length[static_cast<std::size_t>(kids[i])];
-        t[i] = t[i].norm() > kNoDirectionMm
-                   ? Vec3(t[i].normalized() * l)
-                   : Vec3(fallback_direction[static_cast<std::size_t>(kids[i])] * l);
-      }
-    };
-    for (const int c : kids) t.push_back(offset(motion, 0, c));
-    scale_to_lengths();
-    std::vector<Vec3> observed(kids.size());
-    for (int round = 0; round < kProcrustesRounds; ++round) {
-      std::vector<Vec3> sum(kids.size(), Vec3::Zero());
-      for (int f = 0; f < frames; ++f) {
-        for (std::size_t i = 0; i < kids.size(); ++i) observed[i] = offset(motion, f, kids[i]);
-        const Eigen::Matrix3d r = best_fit_rotation(t, observed);
-        for (std::size_t i = 0; i < kids.size(); ++i) sum[i] += r.transpose() * observed[i];
-      }
-      t = sum;
-      scale_to_lengths();
-    }
+    if (kids.size() >= 2)
+      bones.shape[static_cast<std::size_t>(j)] = segment_template(motion, kids, bones);
   }
 
   RigidBonesFit fit{motion, 0.0};
   std::vector<Vec3> observed;
   for (int f = 0; f < frames; ++f) {
-    for (int j = 0; j < kit::kJointCount; ++j) {  // parents before children
-      const auto& kids = children[static_cast<std::size_t>(j)];
-      const Vec3 at = fit.motion.joint(f, j);
-      if (const Limb* limb = limb_from(j)) {
-        place_limb(motion, f, *limb, length, fit.motion);
-        continue;
-      }
-      if (is_limb_middle(j)) continue;  // placed with its limb
-      if (kids.size() == 1) {
-        const int c = kids.front();
-        const Vec3 v = offset(motion, f, c);
-        const Vec3 direction =
-            v.norm() > kNoDirectionMm
-                ? Vec3(v.normalized())
-                : (f > 0
-                       ? Vec3(
-                             (fit.motion.joint(f - 1, c) - fit.motion.joint(f - 1, j)).normalized())
-                       : fallback_direction[static_cast<std::size_t>(c)]);
-        fit.motion.set_joint(f, c, at + length[static_cast<std::size_t>(c)] * direction);
-      } else if (kids.size() > 1) {
-        observed.clear();
-        for (const int c : kids) observed.push_back(offset(motion, f, c));
-        const auto& t = shape[static_cast<std::size_t>(j)];
-        const Eigen::Matrix3d r = best_fit_rotation(t, observed);
-        for (std::size_t i = 0; i < kids.size(); ++i)
-          fit.motion.set_joint(f, kids[i], at + r * t[i]);
-      }
-    }
+    place_frame(motion, f, children, bones, observed, fit.motion);
     for (int j = 0; j < kit::kJointCount; ++j) {
       fit.max_change_mm =
           std::max(fit.max_change_mm, (fit.motion.joint(f, j) - motion.joint(f, j)).norm());

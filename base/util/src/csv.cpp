@@ -68,6 +68,68 @@ std::size_t NumericTable::column_index(std::string_view name) const {
   throw InputError(source, "missing column '" + std::string(name) + "'");
 }
 
+namespace {
+
+// The comma-separated cells of one line, trimmed, with the 1-based column where each starts.
+struct CsvCells {
+  std::vector<std::string_view> text;
+  std::vector<std::size_t> columns;
+};
+
+CsvCells split_cells(std::string_view line) {
+  CsvCells cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    cells.text.push_back(trim(line.substr(start, comma - start)));
+    cells.columns.push_back(start + 1);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+// The header line's cells become the table's column names: non-empty UTF-8 text.
+void add_header(const CsvCells& cells, const std::string& source_name, std::size_t line_number,
+                NumericTable& table) {
+  for (std::size_t i = 0; i < cells.text.size(); ++i) {
+    if (cells.text[i].empty()) {
+      throw InputError(location(source_name, line_number, cells.columns[i]),
+                       "empty column name in the header");
+    }
+    // A name is printed and drawn (joint names in plots): it must be text.
+    check_utf8(cells.text[i],
+               location(source_name, line_number, cells.columns[i]) + ": column name");
+    table.columns.emplace_back(cells.text[i]);
+  }
+}
+
+// A data line: one finite number per header column.
+std::vector<double> parse_row(const CsvCells& cells, const NumericTable& table,
+                              const std::string& source_name, std::size_t line_number) {
+  if (cells.text.size() != table.columns.size()) {
+    throw InputError(location(source_name, line_number, 1),
+                     "row has " + std::to_string(cells.text.size()) + " values, header has " +
+                         std::to_string(table.columns.size()) + " columns");
+  }
+  std::vector<double> row(cells.text.size());
+  for (std::size_t i = 0; i < cells.text.size(); ++i) {
+    const std::string_view cell = cells.text[i];
+    const char* first = cell.data();
+    const char* last = cell.data() + cell.size();
+    if (!cell.empty() && *first == '+') ++first;
+    const auto result = std::from_chars(first, last, row[i]);
+    if (cell.empty() || result.ec != std::errc() || result.ptr != last || !std::isfinite(row[i])) {
+      throw InputError(location(source_name, line_number, cells.columns[i]) + ": column '" +
+                           table.columns[i] + "'",
+                       "'" + std::string(cell) + "' is not a finite number");
+    }
+  }
+  return row;
+}
+
+}  // namespace
+
 NumericTable parse_numeric_csv(std::string_view text, const std::string& source_name) {
   NumericTable table;
   table.source = source_name;
@@ -86,49 +148,13 @@ NumericTable parse_numeric_csv(std::string_view text, const std::string& source_
       if (!have_header) table.comments.emplace_back(trim(content.substr(1)));
       continue;
     }
-    std::vector<std::string_view> cells;
-    std::vector<std::size_t> cell_columns;  // 1-based column of each cell in the line
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', start);
-      cells.push_back(trim(line.substr(start, comma - start)));
-      cell_columns.push_back(start + 1);
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
+    const CsvCells cells = split_cells(line);
     if (!have_header) {
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i].empty()) {
-          throw InputError(location(source_name, line_number, cell_columns[i]),
-                           "empty column name in the header");
-        }
-        // A name is printed and drawn (joint names in plots): it must be text.
-        check_utf8(cells[i], location(source_name, line_number, cell_columns[i]) + ": column name");
-        table.columns.emplace_back(cells[i]);
-      }
+      add_header(cells, source_name, line_number, table);
       have_header = true;
       continue;
     }
-    if (cells.size() != table.columns.size()) {
-      throw InputError(location(source_name, line_number, 1),
-                       "row has " + std::to_string(cells.size()) + " values, header has " +
-                           std::to_string(table.columns.size()) + " columns");
-    }
-    std::vector<double> row(cells.size());
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const std::string_view cell = cells[i];
-      const char* first = cell.data();
-      const char* last = cell.data() + cell.size();
-      if (!cell.empty() && *first == '+') ++first;
-      const auto result = std::from_chars(first, last, row[i]);
-      if (cell.empty() || result.ec != std::errc() || result.ptr != last ||
-          !std::isfinite(row[i])) {
-        throw InputError(location(source_name, line_number, cell_columns[i]) + ": column '" +
-                             table.columns[i] + "'",
-                         "'" + std::string(cell) + "' is not a finite number");
-      }
-    }
-    table.rows.push_back(std::move(row));
+    table.rows.push_back(parse_row(cells, table, source_name, line_number));
   }
   if (!have_header) throw InputError(source_name, "no header line (empty CSV file)");
   return table;

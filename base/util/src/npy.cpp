@@ -70,9 +70,14 @@ std::vector<std::size_t> parse_shape(std::string_view text, const std::string& s
   return shape;
 }
 
-}  // namespace
+// Where the header dictionary is in the file (after the magic, version and header length).
+struct NpyHeaderSpan {
+  std::size_t start = 0;   // bytes from the file's start
+  std::size_t length = 0;  // bytes, within the file
+};
 
-NpyArray parse_npy(std::string_view bytes, const std::string& source) {
+// Reads the magic, the format version (1, 2 or 3) and the header length.
+NpyHeaderSpan npy_header_span(std::string_view bytes, const std::string& source) {
   if (bytes.size() < 10 || bytes.substr(0, kMagic.size()) != kMagic)
     throw InputError(source, "not a .npy file (bad magic)");
   const auto major = static_cast<unsigned char>(bytes[6]);
@@ -93,37 +98,36 @@ NpyArray parse_npy(std::string_view bytes, const std::string& source) {
   }
   if (header_length > bytes.size() - header_start)
     throw InputError(source, "truncated .npy header");
-  const std::string_view header = bytes.substr(header_start, header_length);
-  if (header.empty() || header.back() != '\n' || header.front() != '{') {
-    throw InputError(source, "npy header is not a dictionary ending in a newline");
-  }
+  return {header_start, header_length};
+}
+
+// Bytes per value of the header's dtype: little-endian float32 or float64 only.
+std::size_t npy_item_size(std::string_view header, const std::string& source) {
   const std::string_view descr = header_value(header, "descr", source);
-  std::size_t item_size = 0;
-  if (descr == "'<f4'") {
-    item_size = 4;
-  } else if (descr == "'<f8'") {
-    item_size = 8;
-  } else {
-    throw InputError(
-        source, "npy dtype " + std::string(descr) + " is not supported (expected '<f4' or '<f8')");
-  }
-  const std::string_view fortran = header_value(header, "fortran_order", source);
-  if (fortran != "False") throw InputError(source, "npy array in Fortran order is not supported");
-  NpyArray array;
-  array.shape = parse_shape(header_value(header, "shape", source), source);
+  if (descr == "'<f4'") return 4;
+  if (descr == "'<f8'") return 8;
+  throw InputError(
+      source, "npy dtype " + std::string(descr) + " is not supported (expected '<f4' or '<f8')");
+}
+
+// The number of values of `shape`; InputError when their bytes would overflow a size_t.
+std::size_t npy_value_count(const std::vector<std::size_t>& shape, std::size_t item_size,
+                            const std::string& source) {
   std::size_t count = 1;
-  for (const std::size_t d : array.shape) {
+  for (const std::size_t d : shape) {
     if (d != 0 && count > std::numeric_limits<std::size_t>::max() / d / item_size) {
       throw InputError(source, "npy shape is too large");
     }
     count *= d;
   }
-  const std::string_view data = bytes.substr(header_start + header_length);
-  if (data.size() != count * item_size) {
-    throw InputError(source, "npy data has " + std::to_string(data.size()) +
-                                 " bytes, shape needs " + std::to_string(count * item_size));
-  }
-  array.values.resize(count);
+  return count;
+}
+
+// Decodes `count` little-endian values of `item_size` bytes from `data` into `values`, each a
+// finite number.
+void decode_npy_values(std::string_view data, std::size_t count, std::size_t item_size,
+                       const std::string& source, std::vector<double>& values) {
+  values.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
     double value = 0;
     if (item_size == 4) {
@@ -135,8 +139,30 @@ NpyArray parse_npy(std::string_view bytes, const std::string& source) {
     }
     if (!std::isfinite(value))
       throw InputError(source, "npy value " + std::to_string(i) + " is not a finite number");
-    array.values[i] = value;
+    values[i] = value;
   }
+}
+
+}  // namespace
+
+NpyArray parse_npy(std::string_view bytes, const std::string& source) {
+  const NpyHeaderSpan span = npy_header_span(bytes, source);
+  const std::string_view header = bytes.substr(span.start, span.length);
+  if (header.empty() || header.back() != '\n' || header.front() != '{') {
+    throw InputError(source, "npy header is not a dictionary ending in a newline");
+  }
+  const std::size_t item_size = npy_item_size(header, source);
+  const std::string_view fortran = header_value(header, "fortran_order", source);
+  if (fortran != "False") throw InputError(source, "npy array in Fortran order is not supported");
+  NpyArray array;
+  array.shape = parse_shape(header_value(header, "shape", source), source);
+  const std::size_t count = npy_value_count(array.shape, item_size, source);
+  const std::string_view data = bytes.substr(span.start + span.length);
+  if (data.size() != count * item_size) {
+    throw InputError(source, "npy data has " + std::to_string(data.size()) +
+                                 " bytes, shape needs " + std::to_string(count * item_size));
+  }
+  decode_npy_values(data, count, item_size, source, array.values);
   return array;
 }
 

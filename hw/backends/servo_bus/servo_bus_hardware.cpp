@@ -141,64 +141,75 @@ HardwareResult ServoBusHardware::transact(const Bytes& request, std::span<const 
   SteadyClock clock;
   bool echoed = false;  // the request came back: an adapter that echoes what it sends
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    const std::uint8_t id = ids[i];
     const double deadline_s = clock.now_s() + config_.reply_timeout_s;
-    for (;;) {
-      const DecodeResult d = protocol_->decode(rx_);
-      // The request's own bytes, as the first packet: its echo. (Feetech status packets have
-      // the instruction packets' form, so the echo would read as a reply with an error.)
-      const bool echo = !echoed && i == 0 && d.status == DecodeStatus::kComplete &&
-                        d.consumed >= request.size() &&
-                        std::equal(request.begin(), request.end(),
-                                   rx_.begin() + static_cast<long>(d.consumed - request.size()));
-      rx_.erase(rx_.begin(), rx_.begin() + static_cast<long>(d.consumed));
-      if (echo) {
-        echoed = true;
-        if (!echo_noticed_)
-          notice(describe() + ": the adapter echoes what it sends; echoes are skipped");
-        echo_noticed_ = true;
-        continue;
-      }
-      if (d.status == DecodeStatus::kComplete) {
-        ServoReply& reply = replies[i];
-        if (!protocol_->to_reply(d.packet, reply)) continue;  // an instruction packet
-        if (reply.id == kBroadcastServoId) continue;  // a late echo of a broadcast (sync write)
-        if (reply.id != id) {
-          return HardwareResult::failure(describe() + ": " + what + ": expected a reply from " +
-                                         servo_name(id) + ", got one from id " +
-                                         std::to_string(reply.id));
-        }
-        if (protocol_->is_fault(reply.error)) {
-          return HardwareResult::failure(describe() + ": " + what + ": " + servo_name(id) +
-                                         " reports " + protocol_->describe_error(reply.error));
-        }
-        break;
-      }
-      if (d.status == DecodeStatus::kBadCheck) {
-        return HardwareResult::failure(
-            describe() + ": " + what + ": the reply of " + servo_name(id) +
-            (config_.kind == ServoBusKind::kDynamixel ? " failed its CRC check"
-                                                      : " failed its checksum"));
-      }
-      if (d.status == DecodeStatus::kMalformed) continue;
-      const double remaining_s = deadline_s - clock.now_s();
-      const std::size_t before = rx_.size();
-      if (remaining_s > 0.0) {
-        if (HardwareResult r = port_->read_some(rx_, remaining_s); !r) {
-          return HardwareResult::failure(describe() + ": " + what + ": " + r.message);
-        }
-      }
-      if (rx_.size() == before && clock.now_s() >= deadline_s) {
-        return HardwareResult::failure(
-            describe() + ": " + what + ": " + servo_name(id) + " did not reply within " +
-            std::to_string(static_cast<int>(config_.reply_timeout_s * 1000)) + " ms" +
-            (echoed ? " (only the request's own echo came back: TX wired to RX, or an adapter "
-                      "not in half-duplex mode; a wiring or adapter problem, not a servo fault)"
-                    : ""));
-      }
+    if (HardwareResult r =
+            await_reply(request, ids[i], i == 0, deadline_s, clock, what, echoed, replies[i]);
+        !r) {
+      return r;
     }
   }
   return HardwareResult::success();
+}
+
+bool ServoBusHardware::is_echo(const DecodeResult& d, const Bytes& request) const {
+  return d.status == DecodeStatus::kComplete && d.consumed >= request.size() &&
+         std::equal(request.begin(), request.end(),
+                    rx_.begin() + static_cast<long>(d.consumed - request.size()));
+}
+
+HardwareResult ServoBusHardware::await_reply(const Bytes& request, std::uint8_t id, bool first,
+                                             double deadline_s, const Clock& clock,
+                                             const char* what, bool& echoed, ServoReply& reply) {
+  for (;;) {
+    const DecodeResult d = protocol_->decode(rx_);
+    // The request's own bytes, as the first packet: its echo. (Feetech status packets have
+    // the instruction packets' form, so the echo would read as a reply with an error.)
+    const bool echo = !echoed && first && is_echo(d, request);
+    rx_.erase(rx_.begin(), rx_.begin() + static_cast<long>(d.consumed));
+    if (echo) {
+      echoed = true;
+      if (!echo_noticed_)
+        notice(describe() + ": the adapter echoes what it sends; echoes are skipped");
+      echo_noticed_ = true;
+      continue;
+    }
+    if (d.status == DecodeStatus::kComplete) {
+      if (!protocol_->to_reply(d.packet, reply)) continue;  // an instruction packet
+      if (reply.id == kBroadcastServoId) continue;  // a late echo of a broadcast (sync write)
+      if (reply.id != id) {
+        return HardwareResult::failure(describe() + ": " + what + ": expected a reply from " +
+                                       servo_name(id) + ", got one from id " +
+                                       std::to_string(reply.id));
+      }
+      if (protocol_->is_fault(reply.error)) {
+        return HardwareResult::failure(describe() + ": " + what + ": " + servo_name(id) +
+                                       " reports " + protocol_->describe_error(reply.error));
+      }
+      return HardwareResult::success();
+    }
+    if (d.status == DecodeStatus::kBadCheck) {
+      return HardwareResult::failure(describe() + ": " + what + ": the reply of " + servo_name(id) +
+                                     (config_.kind == ServoBusKind::kDynamixel
+                                          ? " failed its CRC check"
+                                          : " failed its checksum"));
+    }
+    if (d.status == DecodeStatus::kMalformed) continue;
+    const double remaining_s = deadline_s - clock.now_s();
+    const std::size_t before = rx_.size();
+    if (remaining_s > 0.0) {
+      if (HardwareResult r = port_->read_some(rx_, remaining_s); !r) {
+        return HardwareResult::failure(describe() + ": " + what + ": " + r.message);
+      }
+    }
+    if (rx_.size() == before && clock.now_s() >= deadline_s) {
+      return HardwareResult::failure(
+          describe() + ": " + what + ": " + servo_name(id) + " did not reply within " +
+          std::to_string(static_cast<int>(config_.reply_timeout_s * 1000)) + " ms" +
+          (echoed ? " (only the request's own echo came back: TX wired to RX, or an adapter "
+                    "not in half-duplex mode; a wiring or adapter problem, not a servo fault)"
+                  : ""));
+    }
+  }
 }
 
 HardwareResult ServoBusHardware::write_register(std::size_t joint, std::uint16_t address,

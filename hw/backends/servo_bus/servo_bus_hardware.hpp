@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "jl2p/hw/clock.hpp"
 #include "jl2p/hw/hardware_interface.hpp"
 #include "servo_bus/serial_port.hpp"
 #include "servo_bus/servo_protocol.hpp"
@@ -79,6 +80,13 @@ class ServoBusHardware final : public HardwareInterface {
   // Sends `request` and collects one status packet from each of `ids`, in order.
   HardwareResult transact(const Bytes& request, std::span<const std::uint8_t> ids, const char* what,
                           std::vector<ServoReply>& replies);
+  // The reply of servo `id` (the first of the request's when `first`) by `deadline_s` on
+  // `clock`, skipping the request's echo (`echoed` is set when it came back) and packets that
+  // are not replies.
+  HardwareResult await_reply(const Bytes& request, std::uint8_t id, bool first, double deadline_s,
+                             const Clock& clock, const char* what, bool& echoed, ServoReply& reply);
+  // Whether the packet `d` found at the front of rx_ is `request` come back (its echo).
+  bool is_echo(const DecodeResult& d, const Bytes& request) const;
   HardwareResult send(const Bytes& request, const char* what);
   std::string servo_name(std::uint8_t id) const;
   HardwareResult activate_servos();  // goal := present, torque on, servo by servo

@@ -59,65 +59,89 @@ std::string keep_going(const std::string& ing, const Clause& full, Clause& state
                seconds_phrase(full.duration_s, rng)});
 }
 
+// The words of a locomotion command; direction and speed are empty when it leaves them unstated.
+struct LocomotionWords {
+  bool walk = false;
+  bool in_place = false;
+  std::string verb;  // "walk", "go", "move", "step", "march", "jog", "run"
+  std::string ing;   // "walking", "jogging", "running"
+  std::string direction;
+  std::string speed;
+};
+
+// A command stating the count: "take four steps forward", "back up 3 steps", "march in place
+// five times".
+Phrase counted_steps(const Clause& full, const LocomotionWords& words, Clause& stated, Rng& rng) {
+  stated.count = full.count;
+  const std::string n = number_word(full.count, rng);
+  const std::string steps = full.count == 1 ? "step" : "steps";
+  if (words.in_place)
+    return {join({pick(rng, Words{"step", "march", words.verb}), words.direction,
+                  times_phrase(full.count, rng), words.speed}),
+            stated};
+  if (words.walk && full.direction == Direction::kBackward && chance(rng, 0.3))
+    return {join({"back up", n, steps, words.speed}), stated};
+  switch (uniform_int(rng, 0, 2)) {
+    case 0:
+      if (words.walk) return {join({"take", n, steps, words.direction, words.speed}), stated};
+      return {join({words.verb, n, steps, words.direction, words.speed}), stated};
+    case 1: return {join({words.verb, words.direction, n, steps, words.speed}), stated};
+    default: return {join({words.verb, n, steps, words.direction, words.speed}), stated};
+  }
+}
+
+// The words of a command stating neither count nor duration: "march on the spot", "back up",
+// "sidestep to the left", "start jogging", "sprint forward", "slowly walk ahead", ...
+std::string uncounted_locomotion(const Clause& full, const LocomotionWords& words, Clause& stated,
+                                 Rng& rng) {
+  std::string phrase;
+  if (words.walk && words.in_place && chance(rng, 0.5)) {
+    phrase = join({pick(rng, Words{"march", "step"}), words.direction, words.speed});
+  } else if (words.walk && full.direction == Direction::kBackward && chance(rng, 0.35)) {
+    phrase = join({pick(rng, Words{"back up", "step back", "go back", "move back"}), words.speed});
+    stated.direction = Direction::kBackward;
+  } else if (words.walk && stated.direction != Direction::kNone && !words.in_place &&
+             full.direction != Direction::kForward && chance(rng, 0.25)) {
+    phrase = join({full.direction == Direction::kBackward ? "step" : "sidestep", words.direction,
+                   words.speed});
+  } else if (!words.walk && stated.direction == Direction::kNone && chance(rng, 0.4)) {
+    phrase =
+        join({pick(rng, Words{"start " + words.ing, "go " + words.ing, "do some " + words.ing}),
+              words.speed});
+  } else if (full.action == Action::kRun && full.speed == Speed::kFast && chance(rng, 0.3)) {
+    stated.speed = Speed::kFast;
+    phrase = join({"sprint", words.direction});
+  } else if (!words.speed.empty() && words.speed.ends_with("ly") && chance(rng, 0.3)) {
+    phrase = join({words.verb, words.speed, words.direction});
+  } else {
+    phrase = join({words.verb, words.direction, words.speed});
+  }
+  return phrase;
+}
+
 Phrase locomotion(const Clause& full, Rng& rng) {
   Clause stated;
   stated.action = full.action;
-  const bool walk = full.action == Action::kWalk;
-  const bool in_place = full.direction == Direction::kInPlace;
-  const std::string verb = walk ? (in_place ? pick(rng, Words{"walk", "step", "march"})
+  LocomotionWords words;
+  words.walk = full.action == Action::kWalk;
+  words.in_place = full.direction == Direction::kInPlace;
+  words.verb = words.walk ? (words.in_place ? pick(rng, Words{"walk", "step", "march"})
                                             : pick(rng, Words{"walk", "walk", "go", "move"}))
-                           : full.action == Action::kJog ? "jog"
-                                                         : "run";
-  const std::string ing = walk ? "walking" : full.action == Action::kJog ? "jogging" : "running";
-  std::string direction;
+               : full.action == Action::kJog ? "jog"
+                                             : "run";
+  words.ing = words.walk ? "walking" : full.action == Action::kJog ? "jogging" : "running";
   if (full.direction != Direction::kForward || chance(rng, 0.75)) {
     stated.direction = full.direction;
-    direction = direction_words(full.direction, rng);
+    words.direction = direction_words(full.direction, rng);
   }
-  std::string speed;
   if (full.speed != Speed::kNormal ? chance(rng, 0.8) : chance(rng, 0.1)) {
     stated.speed = full.speed;
-    speed = speed_words(full.speed, full.action, rng);
+    words.speed = speed_words(full.speed, full.action, rng);
   }
-  if (full.count > 0 && chance(rng, 0.55)) {
-    stated.count = full.count;
-    const std::string n = number_word(full.count, rng);
-    const std::string steps = full.count == 1 ? "step" : "steps";
-    if (in_place)
-      return {join({pick(rng, Words{"step", "march", verb}), direction,
-                    times_phrase(full.count, rng), speed}),
-              stated};
-    if (walk && full.direction == Direction::kBackward && chance(rng, 0.3))
-      return {join({"back up", n, steps, speed}), stated};
-    switch (uniform_int(rng, 0, 2)) {
-      case 0:
-        if (walk) return {join({"take", n, steps, direction, speed}), stated};
-        return {join({verb, n, steps, direction, speed}), stated};
-      case 1: return {join({verb, direction, n, steps, speed}), stated};
-      default: return {join({verb, n, steps, direction, speed}), stated};
-    }
-  }
+  if (full.count > 0 && chance(rng, 0.55)) return counted_steps(full, words, stated, rng);
   if (full.duration_s > 0 && chance(rng, 0.35))
-    return {keep_going(join({ing, direction, speed}), full, stated, rng), stated};
-  std::string phrase;
-  if (walk && in_place && chance(rng, 0.5)) {
-    phrase = join({pick(rng, Words{"march", "step"}), direction, speed});
-  } else if (walk && full.direction == Direction::kBackward && chance(rng, 0.35)) {
-    phrase = join({pick(rng, Words{"back up", "step back", "go back", "move back"}), speed});
-    stated.direction = Direction::kBackward;
-  } else if (walk && stated.direction != Direction::kNone && !in_place &&
-             full.direction != Direction::kForward && chance(rng, 0.25)) {
-    phrase = join({full.direction == Direction::kBackward ? "step" : "sidestep", direction, speed});
-  } else if (!walk && stated.direction == Direction::kNone && chance(rng, 0.4)) {
-    phrase = join({pick(rng, Words{"start " + ing, "go " + ing, "do some " + ing}), speed});
-  } else if (full.action == Action::kRun && full.speed == Speed::kFast && chance(rng, 0.3)) {
-    stated.speed = Speed::kFast;
-    phrase = join({"sprint", direction});
-  } else if (!speed.empty() && speed.ends_with("ly") && chance(rng, 0.3)) {
-    phrase = join({verb, speed, direction});
-  } else {
-    phrase = join({verb, direction, speed});
-  }
+    return {keep_going(join({words.ing, words.direction, words.speed}), full, stated, rng), stated};
+  const std::string phrase = uncounted_locomotion(full, words, stated, rng);
   Phrase result{phrase, stated};
   add_duration(result, full, rng);
   return result;

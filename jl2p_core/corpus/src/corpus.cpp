@@ -27,6 +27,110 @@ void write_text(const std::filesystem::path& path, Overwrite overwrite, const st
   write_file_atomically(path, overwrite, [&](std::ostream& out) { out << text; });
 }
 
+// The words of every sentence, by split, and those the vocabulary is built from.
+struct CorpusWords {
+  std::map<std::string, std::vector<std::vector<std::string>>> by_split;
+  std::vector<std::vector<std::string>> training;
+};
+
+// Tokenizes every split's sentences; a sentence without a single word is dropped from its split
+// with a warning. The training words are the train split's, every split's if there is none.
+CorpusWords tokenize_sentences(std::map<std::string, DatasetSplit>& splits, bool has_train) {
+  CorpusWords words;
+  for (auto& [name, split] : splits) {
+    auto& split_words = words.by_split[name];
+    std::vector<DatasetSentence> kept;
+    for (auto& sentence : split.sentences) {
+      try {
+        split_words.push_back(text::tokenize(
+            sentence.text, split.motions[sentence.motion].id + ": \"" + sentence.text + "\""));
+      } catch (const InputError& e) {
+        log_warn(e.what(), " (sentence left out)");
+        continue;
+      }
+      kept.push_back(std::move(sentence));
+      if (!has_train || name == "train") words.training.push_back(split_words.back());
+    }
+    split.sentences = std::move(kept);
+  }
+  return words;
+}
+
+// corpus.json: the format, the options the features were made with, and every split's sizes.
+nlohmann::json corpus_manifest(const CorpusOptions& options, const text::Vocabulary& vocabulary,
+                               const std::map<std::string, DatasetSplit>& splits) {
+  nlohmann::json manifest;
+  manifest["format"] = kCorpusFormat;
+  manifest["version"] = kCorpusVersion;
+  manifest["source"] = options.source;
+  manifest["fps"] = options.fps;
+  manifest["units"] = "mm";
+  manifest["up_axis"] = "y";
+  manifest["features"] = "jl2p-68";
+  manifest["facing_sigma_frames"] = options.facing_sigma_s * options.fps;
+  manifest["vocabulary_size"] = vocabulary.size();
+  manifest["normaliser"] = "normaliser.jl2pnorm";
+  for (const auto& [name, split] : splits) {
+    manifest["splits"][name] = {{"file", name + ".jl2pds"},
+                                {"motions", split.motions.size()},
+                                {"sentences", split.sentences.size()},
+                                {"frames", split.frame_count()}};
+  }
+  return manifest;
+}
+
+// The source line of a synthetic corpus: the seed, the count and the options off their default.
+std::string synthetic_source(std::uint64_t count, std::uint64_t seed,
+                             const CorpusOptions& options) {
+  return "jl2p procedural corpus, seed " + std::to_string(seed) + ", " + std::to_string(count) +
+         " samples" +
+         (options.synth.variation == Variation::kCanonical ? ", canonical variation" : "") +
+         (options.synth.phrasing == Phrasing::kKit ? ", kit phrasing" : "") +
+         (options.synth.two_clause_share != kTwoClauseShare
+              ? ", two clauses in " + format_number(options.synth.two_clause_share)
+              : "");
+}
+
+// The split of every synthetic sample (0 train, 1 val, 2 test): random 80/20 by sample, the 80
+// split again 72/8 for validation, from the seed.
+std::vector<std::uint8_t> synthetic_split_of(std::uint64_t count, std::uint64_t seed) {
+  std::vector<std::uint8_t> split_of(count);
+  std::vector<std::uint64_t> order(count);
+  for (std::uint64_t i = 0; i < count; ++i) order[i] = i;
+  std::mt19937_64 rng(seed ^ 0x5EED5B11ull);
+  std::shuffle(order.begin(), order.end(), rng);
+  for (std::uint64_t k = 0; k < count; ++k) {
+    const double share = static_cast<double>(k) / static_cast<double>(count);
+    split_of[order[k]] = share < 0.72 ? 0 : share < 0.80 ? 1 : 2;
+  }
+  return split_of;
+}
+
+// One synthetic sample made ready for the corpus (on a worker thread).
+struct MadeSample {
+  std::string id;
+  FeatureMatrix features;
+  AnnotatedMotion annotation;
+  bool held_out = false;
+};
+
+// Sample `index` of `seed`: its features, its sentence over the whole motion, its meanings.
+MadeSample make_sample(const CorpusBuilder& builder, std::uint64_t seed, std::uint64_t index,
+                       double fps, const SynthOptions& synth) {
+  SynthSample sample = synth_sample(seed, index, fps, synth);
+  MadeSample made;
+  made.id = sample.id;
+  made.features = builder.features_of(sample.motion.motion);
+  made.annotation.path = "synthetic";
+  made.annotation.duration_s = sample.motion.motion.duration_s();
+  made.annotation.annotations.push_back(
+      {sample.id + "_0", sample.text.sentence, 0.0, made.annotation.duration_s});
+  made.annotation.meaning = sample.text.stated;
+  made.annotation.performance = performance_of(sample);
+  made.held_out = !synth.all_combinations && is_held_out_combination(sample.full);
+  return made;
+}
+
 }  // namespace
 
 CorpusBuilder::CorpusBuilder(std::filesystem::path dir, CorpusOptions options, Overwrite overwrite)
@@ -103,55 +207,22 @@ std::map<std::string, std::size_t> CorpusBuilder::finish() {
   // Words of every sentence; the vocabulary comes from the training split's (every split's if
   // there is no train split). A sentence without a single word is dropped with a warning.
   const bool has_train = splits_.contains("train");
-  std::vector<std::vector<std::string>> training_words;
-  std::map<std::string, std::vector<std::vector<std::string>>> words;
-  for (auto& [name, split] : splits_) {
-    auto& split_words = words[name];
-    std::vector<DatasetSentence> kept;
-    for (auto& sentence : split.sentences) {
-      try {
-        split_words.push_back(text::tokenize(
-            sentence.text, split.motions[sentence.motion].id + ": \"" + sentence.text + "\""));
-      } catch (const InputError& e) {
-        log_warn(e.what(), " (sentence left out)");
-        continue;
-      }
-      kept.push_back(std::move(sentence));
-      if (!has_train || name == "train") training_words.push_back(split_words.back());
-    }
-    split.sentences = std::move(kept);
-  }
-  const text::Vocabulary vocabulary = text::Vocabulary::build(training_words);
+  const CorpusWords words = tokenize_sentences(splits_, has_train);
+  const text::Vocabulary vocabulary = text::Vocabulary::build(words.training);
   std::vector<FeatureMatrix> fit_on;
   for (auto& [name, split] : splits_) {
     split.vocabulary = vocabulary;
     for (std::size_t i = 0; i < split.sentences.size(); ++i)
-      split.sentences[i].tokens = vocabulary.encode(words[name][i]);
+      split.sentences[i].tokens = vocabulary.encode(words.by_split.at(name)[i]);
     if (!has_train || name == "train") {
       for (std::size_t m = 0; m < split.motions.size(); ++m)
         fit_on.push_back(split.motion_features(m).cast<double>());
     }
   }
   const FeatureNormaliser normaliser = FeatureNormaliser::fit(fit_on);
-  nlohmann::json manifest;
-  manifest["format"] = kCorpusFormat;
-  manifest["version"] = kCorpusVersion;
-  manifest["source"] = options_.source;
-  manifest["fps"] = options_.fps;
-  manifest["units"] = "mm";
-  manifest["up_axis"] = "y";
-  manifest["features"] = "jl2p-68";
-  manifest["facing_sigma_frames"] = options_.facing_sigma_s * options_.fps;
-  manifest["vocabulary_size"] = vocabulary.size();
-  manifest["normaliser"] = "normaliser.jl2pnorm";
+  const nlohmann::json manifest = corpus_manifest(options_, vocabulary, splits_);
   std::map<std::string, std::size_t> counts;
-  for (const auto& [name, split] : splits_) {
-    manifest["splits"][name] = {{"file", name + ".jl2pds"},
-                                {"motions", split.motions.size()},
-                                {"sentences", split.sentences.size()},
-                                {"frames", split.frame_count()}};
-    counts[name] = split.motions.size();
-  }
+  for (const auto& [name, split] : splits_) counts[name] = split.motions.size();
   // Every file, corpus.json last (a folder without it holds no corpus). A failure (a full disk)
   // or a signal removes what this call wrote and the folders it made, so a rerun starts clean.
   OutputGroup outputs;
@@ -207,56 +278,20 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
   if (count == 0) throw InputError("count", "must be at least 1");
   if (threads < 1) throw InputError("threads", "must be at least 1");
   CorpusOptions with_source = options;
-  if (with_source.source.empty()) {
-    with_source.source =
-        "jl2p procedural corpus, seed " + std::to_string(seed) + ", " + std::to_string(count) +
-        " samples" +
-        (options.synth.variation == Variation::kCanonical ? ", canonical variation" : "") +
-        (options.synth.phrasing == Phrasing::kKit ? ", kit phrasing" : "") +
-        (options.synth.two_clause_share != kTwoClauseShare
-             ? ", two clauses in " + format_number(options.synth.two_clause_share)
-             : "");
-  }
+  if (with_source.source.empty()) with_source.source = synthetic_source(count, seed, options);
   CorpusBuilder builder(dir, with_source, overwrite);
-  // Random 80/20 by sample (the 80 split again 72/8 for validation), from the seed.
-  std::vector<std::uint8_t> split_of(count);  // 0 train, 1 val, 2 test
-  {
-    std::vector<std::uint64_t> order(count);
-    for (std::uint64_t i = 0; i < count; ++i) order[i] = i;
-    std::mt19937_64 rng(seed ^ 0x5EED5B11ull);
-    std::shuffle(order.begin(), order.end(), rng);
-    for (std::uint64_t k = 0; k < count; ++k) {
-      const double share = static_cast<double>(k) / static_cast<double>(count);
-      split_of[order[k]] = share < 0.72 ? 0 : share < 0.80 ? 1 : 2;
-    }
-  }
+  const std::vector<std::uint8_t> split_of = synthetic_split_of(count, seed);
   static const char* kNames[] = {"train", "val", "test"};
-  struct Made {
-    std::string id;
-    FeatureMatrix features;
-    AnnotatedMotion annotation;
-    bool held_out = false;
-  };
   ProgressBar progress("synth", count);
   constexpr std::uint64_t kBatch = 512;
-  std::vector<Made> batch;
+  std::vector<MadeSample> batch;
   for (std::uint64_t first = 0; first < count; first += kBatch) {
     const std::uint64_t size = std::min(kBatch, count - first);
-    batch.assign(size, Made{});
+    batch.assign(size, MadeSample{});
     auto work = [&](int worker) {
       for (std::uint64_t i = static_cast<std::uint64_t>(worker); i < size;
            i += static_cast<std::uint64_t>(threads)) {
-        SynthSample sample = synth_sample(seed, first + i, with_source.fps, options.synth);
-        Made& made = batch[i];
-        made.id = sample.id;
-        made.features = builder.features_of(sample.motion.motion);
-        made.annotation.path = "synthetic";
-        made.annotation.duration_s = sample.motion.motion.duration_s();
-        made.annotation.annotations.push_back(
-            {sample.id + "_0", sample.text.sentence, 0.0, made.annotation.duration_s});
-        made.annotation.meaning = sample.text.stated;
-        made.annotation.performance = performance_of(sample);
-        made.held_out = !options.synth.all_combinations && is_held_out_combination(sample.full);
+        batch[i] = make_sample(builder, seed, first + i, with_source.fps, options.synth);
         progress.advance();
       }
     };
@@ -265,7 +300,7 @@ void write_synthetic_corpus(const std::filesystem::path& dir, std::uint64_t coun
     work(0);
     for (auto& thread : pool) thread.join();
     for (std::uint64_t i = 0; i < size; ++i) {
-      Made& made = batch[i];
+      MadeSample& made = batch[i];
       const std::string split = made.held_out ? "test_compositional" : kNames[split_of[first + i]];
       builder.add_features(split, made.id, made.features, std::move(made.annotation));
     }

@@ -313,16 +313,19 @@ struct GaitStyle {
   double step_period = 0.55;
 };
 
-// Samples the plan at the frame rate: feet from their footholds and swings, root over the
-// feet (midpoint, or mid-stance interpolation for running), heading from the feet.
-void play_footsteps(Animator& animator, std::array<Foothold, 2> start,
-                    const std::vector<Swing>& swings, const GaitStyle& style, double end_time,
-                    const std::string& label) {
-  const double dt = animator.dt();
-  const int frames = static_cast<int>(std::ceil(end_time / dt)) + 1;
-  const double ankle_height = animator.builder().body().ankle_height;
-  std::vector<std::array<FootPose, 2>> feet(static_cast<std::size_t>(frames));
-  std::vector<std::array<bool, 2>> grounded(static_cast<std::size_t>(frames));
+// The feet of every frame of a footstep plan, and which of them are on the ground.
+struct FootFrames {
+  std::vector<std::array<FootPose, 2>> feet;
+  std::vector<std::array<bool, 2>> grounded;  // false while the foot swings
+};
+
+// Samples each foot at `frames` frames `dt` s apart: on its last foothold, or eased along its
+// swing (lifted by `style.lift` mm at mid-swing, toes pitching).
+FootFrames sample_feet(const std::array<Foothold, 2>& start, const std::vector<Swing>& swings,
+                       const GaitStyle& style, double ankle_height, double dt, int frames) {
+  FootFrames out;
+  out.feet.resize(static_cast<std::size_t>(frames));
+  out.grounded.resize(static_cast<std::size_t>(frames));
   for (int f = 0; f < frames; ++f) {
     const double t = f * dt;
     for (int s = 0; s < 2; ++s) {
@@ -348,58 +351,83 @@ void play_footsteps(Animator& animator, std::array<Foothold, 2> start,
         }
         break;
       }
-      feet[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)] = pose;
-      grounded[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)] = down;
+      out.feet[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)] = pose;
+      out.grounded[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)] = down;
     }
   }
-  // Root horizontal path and heading.
+  return out;
+}
+
+// The root's horizontal path for walking: the midpoint of the feet (their height is replaced
+// later).
+std::vector<Vec3> feet_midpoints(const std::vector<std::array<FootPose, 2>>& feet) {
+  std::vector<Vec3> root(feet.size());
+  for (std::size_t f = 0; f < feet.size(); ++f) {
+    const auto& p = feet[f];
+    root[f] = 0.5 * (p[0].ankle + p[1].ankle);
+  }
+  return root;
+}
+
+// The root's horizontal path for jogging and running (mid-stance interpolation): the root
+// passes over each foothold halfway through its stance.
+std::vector<Vec3> mid_stance_path(const std::array<Foothold, 2>& start,
+                                  const std::vector<Swing>& swings, const GaitStyle& style,
+                                  double dt, int frames) {
+  std::vector<std::pair<double, Vec3>> keys = {
+      {0.0, 0.5 * (start[0].position + start[1].position)}};
+  for (std::size_t i = 0; i + 2 < swings.size(); ++i) {
+    keys.emplace_back(0.5 * (swings[i].end + swings[i + 2].start), swings[i].to.position);
+  }
+  const Vec3 final_mid =
+      0.5 * (swings[swings.size() - 1].to.position + swings[swings.size() - 2].to.position);
+  keys.emplace_back(swings.back().end + 0.2 * style.step_period, final_mid);
+  if (swings.size() >= 1) keys[0].first = swings.front().start;
   std::vector<Vec3> root(static_cast<std::size_t>(frames));
-  std::vector<double> heading(static_cast<std::size_t>(frames));
-  if (!style.flight) {
-    for (int f = 0; f < frames; ++f) {
-      const auto& p = feet[static_cast<std::size_t>(f)];
-      // Midpoint of the feet along the ground (the lift is replaced by the height below).
-      root[static_cast<std::size_t>(f)] = 0.5 * (p[0].ankle + p[1].ankle);
-    }
-  } else {
-    // Mid-stance interpolation: the root passes over each foothold halfway through its stance.
-    std::vector<std::pair<double, Vec3>> keys = {
-        {0.0, 0.5 * (start[0].position + start[1].position)}};
-    for (std::size_t i = 0; i + 2 < swings.size(); ++i) {
-      keys.emplace_back(0.5 * (swings[i].end + swings[i + 2].start), swings[i].to.position);
-    }
-    const Vec3 final_mid =
-        0.5 * (swings[swings.size() - 1].to.position + swings[swings.size() - 2].to.position);
-    keys.emplace_back(swings.back().end + 0.2 * style.step_period, final_mid);
-    if (swings.size() >= 1) keys[0].first = swings.front().start;
-    for (int f = 0; f < frames; ++f) {
-      const double t = f * dt;
-      Vec3 p = keys.back().second;
-      if (t <= keys.front().first) p = keys.front().second;
-      for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
-        if (t >= keys[k].first && t <= keys[k + 1].first) {
-          const double u = (t - keys[k].first) / std::max(1e-9, keys[k + 1].first - keys[k].first);
-          p = keys[k].second + (keys[k + 1].second - keys[k].second) * u;
-          break;
-        }
-      }
-      root[static_cast<std::size_t>(f)] = p;
-    }
-  }
-  // Smooth the root path (Gaussian, sigma a third of a step) and take the heading from the
-  // footholds' yaws (unwrapped mean), smoothed the same way.
-  const double sigma = std::max(1.0, style.step_period / 3.0 / dt);
-  const int radius = static_cast<int>(3 * sigma);
-  std::vector<double> raw_heading(static_cast<std::size_t>(frames));
-  double previous = feet[0][0].yaw;
   for (int f = 0; f < frames; ++f) {
-    const auto& p = feet[static_cast<std::size_t>(f)];
+    const double t = f * dt;
+    Vec3 p = keys.back().second;
+    if (t <= keys.front().first) p = keys.front().second;
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+      if (t >= keys[k].first && t <= keys[k + 1].first) {
+        const double u = (t - keys[k].first) / std::max(1e-9, keys[k + 1].first - keys[k].first);
+        p = keys[k].second + (keys[k + 1].second - keys[k].second) * u;
+        break;
+      }
+    }
+    root[static_cast<std::size_t>(f)] = p;
+  }
+  return root;
+}
+
+// The heading of every frame from the feet's yaws: their mean, unwrapped from frame to frame.
+std::vector<double> feet_headings(const std::vector<std::array<FootPose, 2>>& feet) {
+  std::vector<double> raw_heading(feet.size());
+  double previous = feet[0][0].yaw;
+  for (std::size_t f = 0; f < feet.size(); ++f) {
+    const auto& p = feet[f];
     const double a = previous + std::remainder(p[0].yaw - previous, 2 * kPi);
     const double b = a + std::remainder(p[1].yaw - a, 2 * kPi);
-    raw_heading[static_cast<std::size_t>(f)] = 0.5 * (a + b);
-    previous = raw_heading[static_cast<std::size_t>(f)];
+    raw_heading[f] = 0.5 * (a + b);
+    previous = raw_heading[f];
   }
-  std::vector<Vec3> smooth_root(root.size());
+  return raw_heading;
+}
+
+// The root's horizontal path (mm) and heading (rad) of every frame.
+struct RootPath {
+  std::vector<Vec3> root;
+  std::vector<double> heading;
+};
+
+// Both tracks smoothed with one Gaussian of `sigma` frames (cut at 3 sigma, clamped at the ends).
+RootPath smoothed(const std::vector<Vec3>& root, const std::vector<double>& raw_heading,
+                  double sigma) {
+  const int frames = static_cast<int>(root.size());
+  const int radius = static_cast<int>(3 * sigma);
+  RootPath out;
+  out.root.resize(root.size());
+  out.heading.resize(root.size());
   for (int f = 0; f < frames; ++f) {
     double total = 0;
     Vec3 sum = Vec3::Zero();
@@ -411,50 +439,81 @@ void play_footsteps(Animator& animator, std::array<Foothold, 2> start,
       heading_sum += w * raw_heading[static_cast<std::size_t>(g)];
       total += w;
     }
-    smooth_root[static_cast<std::size_t>(f)] = sum / total;
-    heading[static_cast<std::size_t>(f)] = heading_sum / total;
+    out.root[static_cast<std::size_t>(f)] = sum / total;
+    out.heading[static_cast<std::size_t>(f)] = heading_sum / total;
   }
+  return out;
+}
+
+// Gait intensity at `t` s: 0 standing, 1 in full stride (ramps over the first and last step).
+double gait_intensity(const std::vector<Swing>& swings, const GaitStyle& style, double t) {
+  return swings.empty()
+             ? 0.0
+             : hold(t, swings.front().start - 0.1, swings.front().start + style.step_period,
+                    swings.back().end - style.step_period, swings.back().end + 0.1);
+}
+
+// `height` (mm) lowered so that every grounded leg of `pose` reaches its foot with the knee a
+// little bent; leaves the last tried height in pose.root.
+double reachable_root_height(const SkeletonBuilder& builder, Pose& pose,
+                             const std::array<bool, 2>& grounded, double height, double leg) {
+  for (int s = 0; s < 2; ++s) {
+    if (!grounded[static_cast<std::size_t>(s)]) continue;
+    pose.root.y() = height;
+    const Vec3 hip = builder.hip(pose, s);
+    const Vec3 ankle = pose.feet[static_cast<std::size_t>(s)].ankle;
+    const double horizontal = Vec3(hip.x() - ankle.x(), 0, hip.z() - ankle.z()).norm();
+    const double reach = 0.985 * leg;
+    if (horizontal < reach)
+      height = std::min(height, ankle.y() + std::sqrt(reach * reach - horizontal * horizontal));
+  }
+  return height;
+}
+
+// Arms swing against the legs: the left arm forward when the right foot is ahead.
+void swing_arms(Pose& pose, const GaitStyle& style, double active) {
+  const Vec3 facing = forward_of(pose.heading);
+  const double right_ahead = facing.dot(pose.feet[1].ankle - pose.feet[0].ankle);
+  const double swing = std::clamp(right_ahead / 400.0, -1.0, 1.0) * style.arm_swing * active;
+  for (int s = 0; s < 2; ++s) {
+    const double sign = s == 0 ? 1.0 : -1.0;
+    pose.arms[static_cast<std::size_t>(s)] =
+        arm_from_angles(2 * kDeg + sign * swing, 8 * kDeg, 12 * kDeg + style.elbow * active,
+                        kSideSign[static_cast<std::size_t>(s)]);
+  }
+}
+
+// Samples the plan at the frame rate: feet from their footholds and swings, root over the
+// feet (midpoint, or mid-stance interpolation for running), heading from the feet.
+void play_footsteps(Animator& animator, std::array<Foothold, 2> start,
+                    const std::vector<Swing>& swings, const GaitStyle& style, double end_time,
+                    const std::string& label) {
+  const double dt = animator.dt();
+  const int frames = static_cast<int>(std::ceil(end_time / dt)) + 1;
+  const double ankle_height = animator.builder().body().ankle_height;
+  const FootFrames feet = sample_feet(start, swings, style, ankle_height, dt, frames);
+  const std::vector<Vec3> root =
+      !style.flight ? feet_midpoints(feet.feet) : mid_stance_path(start, swings, style, dt, frames);
+  // Smooth the root path (Gaussian, sigma a third of a step) and take the heading from the
+  // footholds' yaws (unwrapped mean), smoothed the same way.
+  const double sigma = std::max(1.0, style.step_period / 3.0 / dt);
+  const RootPath path = smoothed(root, feet_headings(feet.feet), sigma);
   const double leg = animator.builder().leg_length();
   for (int f = 0; f < frames; ++f) {
+    const auto i = static_cast<std::size_t>(f);
     const double t = f * dt;
-    Pose pose = animator.standing_pose(smooth_root[static_cast<std::size_t>(f)],
-                                       heading[static_cast<std::size_t>(f)]);
-    pose.feet = feet[static_cast<std::size_t>(f)];
-    // Gait intensity: 0 standing, 1 in full stride (ramps over the first and last step).
-    const double active =
-        swings.empty()
-            ? 0.0
-            : hold(t, swings.front().start - 0.1, swings.front().start + style.step_period,
-                   swings.back().end - style.step_period, swings.back().end + 0.1);
+    Pose pose = animator.standing_pose(path.root[i], path.heading[i]);
+    pose.feet = feet.feet[i];
+    const double active = gait_intensity(swings, style, t);
     double height = animator.standing_root_height() - 8.0 - style.crouch * active;
     if (style.bob > 0)
       height += style.bob * active * std::cos(4 * kPi * t / (2 * style.step_period));
-    // Low enough that every grounded leg reaches its foot with the knee a little bent.
-    for (int s = 0; s < 2; ++s) {
-      if (!grounded[static_cast<std::size_t>(f)][static_cast<std::size_t>(s)]) continue;
-      pose.root.y() = height;
-      const Vec3 hip = animator.builder().hip(pose, s);
-      const Vec3 ankle = pose.feet[static_cast<std::size_t>(s)].ankle;
-      const double horizontal = Vec3(hip.x() - ankle.x(), 0, hip.z() - ankle.z()).norm();
-      const double reach = 0.985 * leg;
-      if (horizontal < reach)
-        height = std::min(height, ankle.y() + std::sqrt(reach * reach - horizontal * horizontal));
-    }
-    pose.root.y() = height;
+    pose.root.y() = reachable_root_height(animator.builder(), pose, feet.grounded[i], height, leg);
     pose.lean = 3 * kDeg + style.lean * active;
-    // Arms swing against the legs: the left arm forward when the right foot is ahead.
-    const Vec3 facing = forward_of(pose.heading);
-    const double right_ahead = facing.dot(pose.feet[1].ankle - pose.feet[0].ankle);
-    const double swing = std::clamp(right_ahead / 400.0, -1.0, 1.0) * style.arm_swing * active;
-    for (int s = 0; s < 2; ++s) {
-      const double sign = s == 0 ? 1.0 : -1.0;
-      pose.arms[static_cast<std::size_t>(s)] =
-          arm_from_angles(2 * kDeg + sign * swing, 8 * kDeg, 12 * kDeg + style.elbow * active,
-                          kSideSign[static_cast<std::size_t>(s)]);
-    }
+    swing_arms(pose, style, active);
     animator.push(pose, label);
   }
-  animator.finish_at(smooth_root.back(), heading.back());
+  animator.finish_at(path.root.back(), path.heading.back());
 }
 
 // Footholds of a foot standing beside the path point `center` facing `heading`.
@@ -469,17 +528,11 @@ struct LocomotionPlan {
   double turn_deg = 0;
 };
 
-// Walk/jog/run along a straight line (forward, backward, sideways) or a circular arc.
-LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::string& label) {
-  std::mt19937_64& rng = animator.rng();
-  const Action action = clause.action;
-  const Direction direction = action == Action::kCircle              ? Direction::kForward
-                              : clause.direction == Direction::kNone ? Direction::kForward
-                                                                     : clause.direction;
-  const Speed speed_word = clause.speed == Speed::kNone ? Speed::kNormal : clause.speed;
-  const Action gait = action == Action::kCircle ? Action::kWalk : action;
-  const SpeedBand band = locomotion_speed_band(gait, speed_word);
-  const double speed = animator.nuisance(band.low, band.high) * direction_speed_factor(direction);
+constexpr double kToeOut = 5 * kDeg;  // each foot's yaw out from the path's heading
+
+// The style of a gait: walking takes its step period from the speed word, jogging and running
+// (with a flight phase) step faster, lift higher and swing their arms more.
+GaitStyle gait_style(Animator& animator, Action gait, Speed speed_word, Direction direction) {
   GaitStyle style;
   if (gait == Action::kWalk) {
     style.step_period = (speed_word == Speed::kSlow   ? 0.66
@@ -502,94 +555,165 @@ LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::s
     style.bob = gait == Action::kJog ? 18 : 25;
     style.flight = true;
   }
-  const double duty = gait == Action::kWalk ? 0.6 : gait == Action::kJog ? 0.4 : 0.35;
-  const double heading0 = animator.heading();
-  const Vec3 origin = animator.position();
-  const double lateral = animator.stance_half_width();
-  const double toe_out = 5 * kDeg;
-  const bool sideways = direction == Direction::kLeft || direction == Direction::kRight;
-  const bool in_place = direction == Direction::kInPlace;
-  if (in_place && action == Action::kRun) throw std::invalid_argument("running is never in place");
-  if (in_place) style.arm_swing *= 0.7;
+  return style;
+}
 
-  int steps = clause.count;
-  if (clause.duration_s > 0) {
-    if (action == Action::kCircle) throw std::invalid_argument("a circle takes no duration");
-    // The stepping (first lift to last landing) lasts (steps - 1) periods and one swing: the
-    // steps come from the stated time at about the gait's period, then the period is fitted.
-    const double swing_periods = 2 * (1 - duty);
-    if (steps == 0) {
-      steps = std::max(2, static_cast<int>(std::lround(clause.duration_s / style.step_period -
-                                                       swing_periods + 1)));
-      if (sideways && steps % 2 != 0) ++steps;
-    }
-    style.step_period = clause.duration_s / (steps - 1 + swing_periods);
-  }
-  const double swing_time = (1 - duty) * 2 * style.step_period;
-  double path_length = 0;  // mm along the path
-  double arc_angle = 0;    // rad, + = turning left
-  double radius = 0;
-  if (action == Action::kCircle) {
-    arc_angle = (clause.angle_deg == 0 ? 360.0 : clause.angle_deg) * kDeg *
-                (clause.rotation == Rotation::kClockwise ? -1.0 : 1.0);
-    radius = animator.nuisance(1000, 1500);
-    path_length = std::abs(arc_angle) * radius;
-    steps =
-        std::max(3, static_cast<int>(std::lround(path_length / (speed * style.step_period))) + 1);
-  } else {
-    if (steps == 0) steps = sideways ? 2 * uniform_int(rng, 2, 4) : uniform_int(rng, 4, 8);
-    if (sideways && steps % 2 != 0)
-      throw std::invalid_argument("sideways walking takes an even number of steps");
-    if (steps < 2) throw std::invalid_argument("locomotion needs at least 2 steps");
-    const double step_length = in_place ? 0.0 : speed * style.step_period;
-    path_length = sideways ? step_length * steps : step_length * (steps - 1);
-  }
-  const Vec3 travel = direction == Direction::kForward    ? forward_of(heading0)
-                      : direction == Direction::kBackward ? Vec3(-forward_of(heading0))
-                      : direction == Direction::kLeft     ? left_of(heading0)
-                      : direction == Direction::kRight    ? Vec3(-left_of(heading0))
-                                                          : Vec3(0, 0, 0);
+// The direction a straight path travels in when the body faces `heading` (zero in place).
+Vec3 travel_direction(Direction direction, double heading) {
+  return direction == Direction::kForward    ? forward_of(heading)
+         : direction == Direction::kBackward ? Vec3(-forward_of(heading))
+         : direction == Direction::kLeft     ? left_of(heading)
+         : direction == Direction::kRight    ? Vec3(-left_of(heading))
+                                             : Vec3(0, 0, 0);
+}
+
+// The path of a locomotion clause: a straight line along `travel`, or a circular arc.
+struct LocomotionPath {
+  Action action = Action::kWalk;
+  Vec3 origin = Vec3::Zero();
+  double heading0 = 0;
+  Vec3 travel = Vec3::Zero();
+  double length = 0;     // mm along the path
+  double arc_angle = 0;  // rad, + = turning left
+  double radius = 0;     // mm
+
   // Point and heading of the path at arc length s.
-  auto path_point = [&](double s) -> std::pair<Vec3, double> {
+  std::pair<Vec3, double> at(double s) const {
     if (action != Action::kCircle) return {origin + travel * s, heading0};
-    const double angle = arc_angle * s / path_length;
+    const double angle = arc_angle * s / length;
     const double turn_sign = arc_angle > 0 ? 1.0 : -1.0;
     const Vec3 center = origin + left_of(heading0) * (turn_sign * radius);
     const Vec3 from_center = origin - center;
     return {center + rot_y(angle) * from_center, heading0 + angle};
-  };
+  }
+};
 
-  std::array<Foothold, 2> start = {foothold(origin, heading0, lateral, 1, toe_out),
-                                   foothold(origin, heading0, lateral, -1, toe_out)};
+// A locomotion clause as it is planned: how it steps and the path it follows.
+struct StepPlan {
+  Direction direction = Direction::kForward;  // of travel, relative to the body
+  bool sideways = false;
+  bool in_place = false;
+  double speed = 0;  // mm/s along the path
+  double duty = 0;   // share of the step cycle each foot is on the ground
+  int steps = 0;
+  GaitStyle style;
+  LocomotionPath path;
+};
+
+// A stated duration: the steps, unless stated, from the time at about the gait's period; then
+// the period fitted to the time.
+void fit_to_duration(const Clause& clause, StepPlan& plan) {
+  if (clause.action == Action::kCircle) throw std::invalid_argument("a circle takes no duration");
+  // The stepping (first lift to last landing) lasts (steps - 1) periods and one swing.
+  const double swing_periods = 2 * (1 - plan.duty);
+  if (plan.steps == 0) {
+    plan.steps = std::max(2, static_cast<int>(std::lround(
+                                 clause.duration_s / plan.style.step_period - swing_periods + 1)));
+    if (plan.sideways && plan.steps % 2 != 0) ++plan.steps;
+  }
+  plan.style.step_period = clause.duration_s / (plan.steps - 1 + swing_periods);
+}
+
+// A circle: an arc of the stated angle (a full turn if none; clockwise is negative) on a drawn
+// radius, walked in as many steps as it takes at the plan's speed (at least 3).
+void plan_circle(Animator& animator, const Clause& clause, StepPlan& plan) {
+  LocomotionPath& path = plan.path;
+  path.arc_angle = (clause.angle_deg == 0 ? 360.0 : clause.angle_deg) * kDeg *
+                   (clause.rotation == Rotation::kClockwise ? -1.0 : 1.0);
+  path.radius = animator.nuisance(1000, 1500);
+  path.length = std::abs(path.arc_angle) * path.radius;
+  plan.steps = std::max(
+      3, static_cast<int>(std::lround(path.length / (plan.speed * plan.style.step_period))) + 1);
+}
+
+// A straight line of the stated steps (else drawn: 4 to 8, or 2 to 4 pairs sideways), a step
+// length (speed times period) apart; sideways the feet close up after each pair.
+void plan_line(std::mt19937_64& rng, StepPlan& plan) {
+  int& steps = plan.steps;
+  if (steps == 0) steps = plan.sideways ? 2 * uniform_int(rng, 2, 4) : uniform_int(rng, 4, 8);
+  if (plan.sideways && steps % 2 != 0)
+    throw std::invalid_argument("sideways walking takes an even number of steps");
+  if (steps < 2) throw std::invalid_argument("locomotion needs at least 2 steps");
+  const double step_length = plan.in_place ? 0.0 : plan.speed * plan.style.step_period;
+  plan.path.length = plan.sideways ? step_length * steps : step_length * (steps - 1);
+}
+
+// The footholds the feet start on and the swings that step along the path.
+struct Footsteps {
+  std::array<Foothold, 2> start;
   std::vector<Swing> swings;
+};
+
+// One swing a period after the other from a drawn start, the feet alternating from the lead
+// foot; each lands beside the point of the path it has reached.
+Footsteps plan_footsteps(Animator& animator, const StepPlan& plan) {
+  const LocomotionPath& path = plan.path;
+  const double lateral = animator.stance_half_width();
+  const double swing_time = (1 - plan.duty) * 2 * plan.style.step_period;
+  Footsteps out;
+  out.start = {foothold(path.origin, path.heading0, lateral, 1, kToeOut),
+               foothold(path.origin, path.heading0, lateral, -1, kToeOut)};
   const double t0 = animator.nuisance(0.05, 0.15);
   // The first foot: the lead side for sideways steps, otherwise either.
   const int first =
-      sideways ? (direction == Direction::kLeft ? 0 : 1) : animator.nuisance_choice(2);
-  for (int i = 0; i < steps; ++i) {
+      plan.sideways ? (plan.direction == Direction::kLeft ? 0 : 1) : animator.nuisance_choice(2);
+  for (int i = 0; i < plan.steps; ++i) {
     Swing swing;
     swing.foot = (i % 2 == 0) ? first : 1 - first;
-    swing.start = t0 + i * style.step_period;
+    swing.start = t0 + i * plan.style.step_period;
     swing.end = swing.start + swing_time;
     double s = 0;
-    if (in_place) {
+    if (plan.in_place) {
       s = 0;
-    } else if (sideways) {
-      s = path_length * std::ceil((i + 1) / 2.0) / (steps / 2.0);
+    } else if (plan.sideways) {
+      s = path.length * std::ceil((i + 1) / 2.0) / (plan.steps / 2.0);
     } else {
-      s = path_length * std::min(i + 1, steps - 1) / (steps - 1.0);
+      s = path.length * std::min(i + 1, plan.steps - 1) / (plan.steps - 1.0);
     }
-    const auto [point, path_heading] = path_point(s);
+    const auto [point, path_heading] = path.at(s);
     swing.to = foothold(point, path_heading, lateral,
-                        kSideSign[static_cast<std::size_t>(swing.foot)], toe_out);
-    swings.push_back(swing);
+                        kSideSign[static_cast<std::size_t>(swing.foot)], kToeOut);
+    out.swings.push_back(swing);
   }
-  const double end_time = swings.back().end + 0.35;
-  play_footsteps(animator, start, swings, style, end_time, label);
+  return out;
+}
+
+// Walk/jog/run along a straight line (forward, backward, sideways) or a circular arc.
+LocomotionPlan locomotion(Animator& animator, const Clause& clause, const std::string& label) {
+  const Action action = clause.action;
+  StepPlan plan;
+  plan.direction = action == Action::kCircle              ? Direction::kForward
+                   : clause.direction == Direction::kNone ? Direction::kForward
+                                                          : clause.direction;
+  const Speed speed_word = clause.speed == Speed::kNone ? Speed::kNormal : clause.speed;
+  const Action gait = action == Action::kCircle ? Action::kWalk : action;
+  const SpeedBand band = locomotion_speed_band(gait, speed_word);
+  plan.speed = animator.nuisance(band.low, band.high) * direction_speed_factor(plan.direction);
+  plan.style = gait_style(animator, gait, speed_word, plan.direction);
+  plan.duty = gait == Action::kWalk ? 0.6 : gait == Action::kJog ? 0.4 : 0.35;
+  plan.sideways = plan.direction == Direction::kLeft || plan.direction == Direction::kRight;
+  plan.in_place = plan.direction == Direction::kInPlace;
+  if (plan.in_place && action == Action::kRun)
+    throw std::invalid_argument("running is never in place");
+  if (plan.in_place) plan.style.arm_swing *= 0.7;
+  plan.steps = clause.count;
+  if (clause.duration_s > 0) fit_to_duration(clause, plan);
+  plan.path.action = action;
+  plan.path.origin = animator.position();
+  plan.path.heading0 = animator.heading();
+  plan.path.travel = travel_direction(plan.direction, plan.path.heading0);
+  if (action == Action::kCircle) {
+    plan_circle(animator, clause, plan);
+  } else {
+    plan_line(animator.rng(), plan);
+  }
+  const Footsteps footsteps = plan_footsteps(animator, plan);
+  const double end_time = footsteps.swings.back().end + 0.35;
+  play_footsteps(animator, footsteps.start, footsteps.swings, plan.style, end_time, label);
   // The plan's end pose: exactly on the path's end (the smoothing may leave a few mm).
-  const auto [end_point, end_heading] = path_point(path_length);
+  const auto [end_point, end_heading] = plan.path.at(plan.path.length);
   animator.finish_at(end_point, end_heading);
-  return {in_place ? 0.0 : speed, steps, arc_angle / kDeg};
+  return {plan.in_place ? 0.0 : plan.speed, plan.steps, plan.path.arc_angle / kDeg};
 }
 
 // Turning on the spot by stepping: each swing rotates one foot further.
@@ -638,29 +762,31 @@ void play(Animator& animator, double duration, const std::string& label, Shape s
   }
 }
 
-int jump(Animator& animator, const Clause& clause, const std::string& label, bool one_leg) {
-  std::mt19937_64& rng = animator.rng();
-  const int count = clause.count > 0 ? clause.count : uniform_int(rng, 1, one_leg ? 5 : 3);
-  const bool forward = clause.direction == Direction::kForward;
-  const int stance = one_leg ? (clause.side == Side::kLeft ? 0 : 1) : -1;  // the leg hopped on
-  const double leg = animator.builder().leg_length();
-  const double crouch = one_leg ? animator.nuisance(50, 80) : animator.nuisance(120, 180);
-  const double apex = one_leg ? animator.nuisance(90, 130)
-                              : animator.nuisance(160, 240);      // feet clearance at the top
-  const double flight = 2 * std::sqrt(2 * (apex + 30) / 9810.0);  // s, ballistic
-  const double prepare = one_leg ? 0.22 : animator.nuisance(0.35, 0.45);
-  const double land = one_leg ? 0.2 : 0.3;
-  const double cycle = prepare + flight + land;
-  const double lift_time = one_leg ? 0.4 : 0.0;  // raising the free leg before the first hop
-  const double duration = lift_time + count * cycle + lift_time + 0.2;
-  const double distance =
-      forward ? animator.nuisance(400, 800) : (one_leg ? animator.nuisance(0, 150) : 0.0);
-  const Vec3 origin = animator.position();
-  const double heading = animator.heading();
-  const Vec3 facing = forward_of(heading);
-  const double ankle_height = animator.builder().body().ankle_height;
-  const double lateral = animator.stance_half_width();
-  play(animator, duration, label, [&](Pose& pose, double t) {
+// A run of jumps (both feet) or hops (one leg): each a crouch to take off, a ballistic flight
+// and a landing, with the free leg of a hop held up behind for the whole clause.
+struct JumpPlan {
+  int count = 0;
+  bool one_leg = false;
+  int stance = -1;       // the leg hopped on (0 left, 1 right), -1 for jumps
+  double leg = 0;        // mm
+  double crouch = 0;     // mm the root goes down before each take-off
+  double apex = 0;       // feet clearance at the top, mm
+  double flight = 0;     // s
+  double prepare = 0;    // s from the start of a jump to take-off
+  double land = 0;       // s from touch-down to the next jump
+  double cycle = 0;      // s per jump
+  double lift_time = 0;  // s raising the free leg before the first hop (and lowering it after)
+  double duration = 0;   // s
+  double distance = 0;   // mm travelled per jump
+  Vec3 origin = Vec3::Zero();
+  double heading = 0;
+  Vec3 facing = Vec3::Zero();
+  double ankle_height = 0;  // mm
+  double lateral = 0;       // mm from the path to each foot
+  double standing_root_height = 0;
+
+  // Sets the root, lean, feet and arms of `pose` at `t` s into the clause.
+  void shape(Pose& pose, double t) const {
     const double tj = t - lift_time;
     const int k = std::clamp(static_cast<int>(std::floor(tj / cycle)), 0, count - 1);
     const double u = tj - k * cycle;  // time within jump k
@@ -680,8 +806,20 @@ int jump(Animator& animator, const Clause& clause, const std::string& label, boo
         rise = -crouch * 0.8 * std::sin(kPi * (u - prepare - flight) / land);
       }
     }
-    pose.root = Vec3(base.x(), animator.standing_root_height() - 8.0 + rise, base.z());
+    pose.root = Vec3(base.x(), standing_root_height - 8.0 + rise, base.z());
     pose.lean = 3 * kDeg + 0.25 * std::max(0.0, -rise) / crouch * 20 * kDeg;
+    place_feet(pose, base, t, rise, airborne);
+    // Arms swing up for the take-off.
+    const double arms = airborne ? 1.0 : (rise < 0 ? -0.5 * (-rise / crouch) : 0.0);
+    for (int s = 0; s < 2; ++s) {
+      pose.arms[static_cast<std::size_t>(s)] =
+          arm_from_angles((one_leg ? 15 : 35) * kDeg * arms, (one_leg ? 25 : 10) * kDeg, 25 * kDeg,
+                          kSideSign[static_cast<std::size_t>(s)]);
+    }
+  }
+
+  // The feet beside `base`, lifted with the root in flight (`rise` mm above standing).
+  void place_feet(Pose& pose, const Vec3& base, double t, double rise, bool airborne) const {
     for (int s = 0; s < 2; ++s) {
       const auto i = static_cast<std::size_t>(s);
       FootPose& foot = pose.feet[i];
@@ -697,16 +835,36 @@ int jump(Animator& animator, const Clause& clause, const std::string& label, boo
         foot.pitch = -raised * 30 * kDeg;
       }
     }
-    // Arms swing up for the take-off.
-    const double arms = airborne ? 1.0 : (rise < 0 ? -0.5 * (-rise / crouch) : 0.0);
-    for (int s = 0; s < 2; ++s) {
-      pose.arms[static_cast<std::size_t>(s)] =
-          arm_from_angles((one_leg ? 15 : 35) * kDeg * arms, (one_leg ? 25 : 10) * kDeg, 25 * kDeg,
-                          kSideSign[static_cast<std::size_t>(s)]);
-    }
-  });
-  animator.finish_at(origin + facing * (distance * count), heading);
-  return count;
+  }
+};
+
+int jump(Animator& animator, const Clause& clause, const std::string& label, bool one_leg) {
+  std::mt19937_64& rng = animator.rng();
+  JumpPlan plan;
+  plan.one_leg = one_leg;
+  plan.count = clause.count > 0 ? clause.count : uniform_int(rng, 1, one_leg ? 5 : 3);
+  const bool forward = clause.direction == Direction::kForward;
+  plan.stance = one_leg ? (clause.side == Side::kLeft ? 0 : 1) : -1;
+  plan.leg = animator.builder().leg_length();
+  plan.crouch = one_leg ? animator.nuisance(50, 80) : animator.nuisance(120, 180);
+  plan.apex = one_leg ? animator.nuisance(90, 130) : animator.nuisance(160, 240);
+  plan.flight = 2 * std::sqrt(2 * (plan.apex + 30) / 9810.0);  // ballistic
+  plan.prepare = one_leg ? 0.22 : animator.nuisance(0.35, 0.45);
+  plan.land = one_leg ? 0.2 : 0.3;
+  plan.cycle = plan.prepare + plan.flight + plan.land;
+  plan.lift_time = one_leg ? 0.4 : 0.0;
+  plan.duration = plan.lift_time + plan.count * plan.cycle + plan.lift_time + 0.2;
+  plan.distance =
+      forward ? animator.nuisance(400, 800) : (one_leg ? animator.nuisance(0, 150) : 0.0);
+  plan.origin = animator.position();
+  plan.heading = animator.heading();
+  plan.facing = forward_of(plan.heading);
+  plan.ankle_height = animator.builder().body().ankle_height;
+  plan.lateral = animator.stance_half_width();
+  plan.standing_root_height = animator.standing_root_height();
+  play(animator, plan.duration, label, [&plan](Pose& pose, double t) { plan.shape(pose, t); });
+  animator.finish_at(plan.origin + plan.facing * (plan.distance * plan.count), plan.heading);
+  return plan.count;
 }
 
 int wave(Animator& animator, const Clause& clause, const std::string& label) {
@@ -876,6 +1034,67 @@ void bow(Animator& animator, const Clause& clause, const std::string& label) {
   });
 }
 
+// std::invalid_argument unless `meaning` has 1 to kMaxClauses clauses whose durations are
+// allowed and within (0, kMaxClauseSeconds] s when stated.
+void check_animatable(const Meaning& meaning) {
+  if (meaning.clauses.empty())
+    throw std::invalid_argument("animate: a meaning needs at least one clause");
+  if (meaning.clauses.size() > kMaxClauses)
+    throw std::invalid_argument("animate: a meaning has at most 3 clauses");
+  for (const Clause& clause : meaning.clauses) {
+    if (clause.duration_s != 0 && !takes_duration(clause.action))
+      throw std::invalid_argument("animate: " + std::string(action_name(clause.action)) +
+                                  " takes no duration");
+    if (clause.duration_s < 0 || clause.duration_s > kMaxClauseSeconds)
+      throw std::invalid_argument("animate: a duration outside (0, 600] s");
+  }
+}
+
+// Animates `clause` at the end of the timeline; its frames and what it drew.
+ClauseRealisation perform_clause(Animator& animator, const Clause& clause,
+                                 const std::string& label) {
+  ClauseRealisation realised;
+  realised.first_frame = animator.frame_count();
+  switch (clause.action) {
+    case Action::kStand:
+      if (clause.duration_s > 0) {
+        animator.idle(clause.duration_s + animator.dt(), label);
+      } else {
+        animator.idle(animator.nuisance(1.5, 3.0), label);
+      }
+      break;
+    case Action::kWalk:
+    case Action::kJog:
+    case Action::kRun:
+    case Action::kCircle: {
+      const LocomotionPlan plan = locomotion(animator, clause, label);
+      realised.speed_mm_per_s = plan.speed;
+      realised.repetitions = plan.steps;
+      realised.turn_deg = plan.turn_deg;
+      break;
+    }
+    case Action::kTurn: {
+      if (clause.angle_deg != 0 && clause.angle_deg != 90 && clause.angle_deg != 180) {
+        throw std::invalid_argument("turns are 90 or 180 degrees");
+      }
+      const LocomotionPlan plan = turn_in_place(animator, clause, label);
+      realised.repetitions = plan.steps;
+      realised.turn_deg = plan.turn_deg;
+      break;
+    }
+    case Action::kJump: realised.repetitions = jump(animator, clause, label, false); break;
+    case Action::kHop: realised.repetitions = jump(animator, clause, label, true); break;
+    case Action::kWave: realised.repetitions = wave(animator, clause, label); break;
+    case Action::kRaiseArms: raise_arms(animator, clause, label); break;
+    case Action::kKick: kick(animator, clause, label); break;
+    case Action::kSquat: squat(animator, clause, label); break;
+    case Action::kKneel: kneel(animator, clause, label); break;
+    case Action::kBow: bow(animator, clause, label); break;
+  }
+  realised.end_frame = animator.frame_count();
+  return realised;
+}
+
 }  // namespace
 
 const std::map<std::string, Variation>& variation_names() {
@@ -908,17 +1127,7 @@ BodyShape make_body(double height, std::mt19937_64& rng, double jitter) {
 
 ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps,
                          std::mt19937_64& rng, Variation variation) {
-  if (meaning.clauses.empty())
-    throw std::invalid_argument("animate: a meaning needs at least one clause");
-  if (meaning.clauses.size() > kMaxClauses)
-    throw std::invalid_argument("animate: a meaning has at most 3 clauses");
-  for (const Clause& clause : meaning.clauses) {
-    if (clause.duration_s != 0 && !takes_duration(clause.action))
-      throw std::invalid_argument("animate: " + std::string(action_name(clause.action)) +
-                                  " takes no duration");
-    if (clause.duration_s < 0 || clause.duration_s > kMaxClauseSeconds)
-      throw std::invalid_argument("animate: a duration outside (0, 600] s");
-  }
+  check_animatable(meaning);
   Animator animator(body, fps, rng, variation);
   ProceduralMotion result;
   // A standing clause of a stated length takes the idles beside it into itself, so it stands
@@ -930,48 +1139,7 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
   const double first_idle = animator.nuisance(0.3, 0.7);
   if (!timed_stand(0)) animator.idle(first_idle, "idle");
   for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
-    const Clause& clause = meaning.clauses[c];
-    const std::string label = std::to_string(c);
-    ClauseRealisation realised;
-    realised.first_frame = animator.frame_count();
-    switch (clause.action) {
-      case Action::kStand:
-        if (clause.duration_s > 0) {
-          animator.idle(clause.duration_s + 1 / fps, label);
-        } else {
-          animator.idle(animator.nuisance(1.5, 3.0), label);
-        }
-        break;
-      case Action::kWalk:
-      case Action::kJog:
-      case Action::kRun:
-      case Action::kCircle: {
-        const LocomotionPlan plan = locomotion(animator, clause, label);
-        realised.speed_mm_per_s = plan.speed;
-        realised.repetitions = plan.steps;
-        realised.turn_deg = plan.turn_deg;
-        break;
-      }
-      case Action::kTurn: {
-        if (clause.angle_deg != 0 && clause.angle_deg != 90 && clause.angle_deg != 180) {
-          throw std::invalid_argument("turns are 90 or 180 degrees");
-        }
-        const LocomotionPlan plan = turn_in_place(animator, clause, label);
-        realised.repetitions = plan.steps;
-        realised.turn_deg = plan.turn_deg;
-        break;
-      }
-      case Action::kJump: realised.repetitions = jump(animator, clause, label, false); break;
-      case Action::kHop: realised.repetitions = jump(animator, clause, label, true); break;
-      case Action::kWave: realised.repetitions = wave(animator, clause, label); break;
-      case Action::kRaiseArms: raise_arms(animator, clause, label); break;
-      case Action::kKick: kick(animator, clause, label); break;
-      case Action::kSquat: squat(animator, clause, label); break;
-      case Action::kKneel: kneel(animator, clause, label); break;
-      case Action::kBow: bow(animator, clause, label); break;
-    }
-    realised.end_frame = animator.frame_count();
-    result.clauses.push_back(realised);
+    result.clauses.push_back(perform_clause(animator, meaning.clauses[c], std::to_string(c)));
     const double idle =
         c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7);
     if (!timed_stand(c) && !timed_stand(c + 1)) animator.idle(idle, "idle");

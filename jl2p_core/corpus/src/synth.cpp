@@ -172,8 +172,8 @@ namespace {
 
 using namespace phrasing;
 
-Clause sample_clause(std::mt19937_64& rng) {
-  // Rough shares of what KIT-ML's sentences describe (walking dominates).
+// An action drawn in rough shares of what KIT-ML's sentences describe (walking dominates).
+Action sample_action(std::mt19937_64& rng) {
   static const std::vector<std::pair<Action, double>> kWeights = {
       {Action::kWalk, 28},     {Action::kJog, 7},  {Action::kRun, 6},   {Action::kTurn, 8},
       {Action::kCircle, 6},    {Action::kJump, 7}, {Action::kHop, 5},   {Action::kWave, 7},
@@ -181,9 +181,14 @@ Clause sample_clause(std::mt19937_64& rng) {
       {Action::kBow, 3},       {Action::kStand, 3}};
   std::vector<double> weights;
   for (const auto& [action, weight] : kWeights) weights.push_back(weight);
+  return kWeights[std::discrete_distribution<std::size_t>(weights.begin(), weights.end())(rng)]
+      .first;
+}
+
+// A random clause: an action, then the details it takes (direction, speed, count, side, angle).
+Clause sample_clause(std::mt19937_64& rng) {
   Clause clause;
-  clause.action =
-      kWeights[std::discrete_distribution<std::size_t>(weights.begin(), weights.end())(rng)].first;
+  clause.action = sample_action(rng);
   const auto speed = [&] {
     return pick(rng,
                 std::vector<Speed>{Speed::kSlow, Speed::kNormal, Speed::kNormal, Speed::kFast});

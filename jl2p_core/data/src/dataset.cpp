@@ -61,6 +61,65 @@ Meaning read_meaning(BinaryReader& reader, const std::string& motion_id) {
   return meaning;
 }
 
+// The clause frame spans of a performance, after its meaning: in order and within `motion`.
+Performance read_performance(BinaryReader& reader, const DatasetMotion& motion) {
+  Performance performance;
+  performance.meaning = read_meaning(reader, motion.id);
+  int previous_end = 0;
+  for (std::size_t c = 0; c < performance.meaning.clauses.size(); ++c) {
+    ClauseFrames span;
+    span.begin = reader.get<std::int32_t>("clause first frame");
+    span.end = reader.get<std::int32_t>("clause end frame");
+    if (span.begin < previous_end || span.end <= span.begin ||
+        static_cast<std::uint32_t>(span.end) > motion.frame_count)
+      reader.fail("motion '" + motion.id + "': clause " + std::to_string(c) +
+                  " frames out of order or past the motion");
+    previous_end = span.end;
+    performance.frames.push_back(span);
+  }
+  return performance;
+}
+
+// One motion record; `frames` counts the frames of the motions before it and is advanced past it.
+DatasetMotion read_motion(BinaryReader& reader, std::uint64_t& frames) {
+  DatasetMotion motion;
+  motion.id = reader.get_string("motion id");
+  motion.frame_count = reader.get<std::uint32_t>("motion frames");
+  if (motion.frame_count == 0) reader.fail("motion '" + motion.id + "' has no frames");
+  motion.first_frame = static_cast<std::uint32_t>(frames);
+  frames += motion.frame_count;
+  if (frames > std::numeric_limits<std::uint32_t>::max()) reader.fail("more than 2^32 frames");
+  const auto has_meaning = reader.get<std::uint8_t>("motion has meaning");
+  if (has_meaning > 1) reader.fail("motion '" + motion.id + "': bad meaning flag");
+  if (has_meaning == 1) motion.meaning = read_meaning(reader, motion.id);
+  const auto has_performance =
+      reader.version() >= 2 ? reader.get<std::uint8_t>("motion has performance") : 0;
+  if (has_performance > 1) reader.fail("motion '" + motion.id + "': bad performance flag");
+  if (has_performance == 1) motion.performance = read_performance(reader, motion);
+  return motion;
+}
+
+// Sentence `i`: its motion must be one of `split`'s and its tokens ids of its vocabulary.
+DatasetSentence read_sentence(BinaryReader& reader, std::uint64_t i, const DatasetSplit& split) {
+  DatasetSentence sentence;
+  sentence.text = reader.get_string("sentence text");
+  sentence.motion = reader.get<std::uint32_t>("sentence motion");
+  if (sentence.motion >= split.motions.size())
+    reader.fail("sentence " + std::to_string(i) + " refers to motion " +
+                std::to_string(sentence.motion));
+  sentence.start_s = reader.get<double>("sentence start");
+  sentence.end_s = reader.get<double>("sentence end");
+  if (!(sentence.start_s >= 0 && sentence.end_s >= sentence.start_s))
+    reader.fail("sentence " + std::to_string(i) + ": bad time span");
+  sentence.tokens = reader.get_array<std::int32_t>("sentence tokens");
+  for (const auto token : sentence.tokens) {
+    if (token < 0 || static_cast<std::size_t>(token) >= split.vocabulary.size())
+      reader.fail("sentence " + std::to_string(i) + ": token id " + std::to_string(token) +
+                  " outside the vocabulary");
+  }
+  return sentence;
+}
+
 }  // namespace
 
 Eigen::Map<const DatasetSplit::FeatureRows> DatasetSplit::motion_features(
@@ -138,39 +197,8 @@ DatasetSplit DatasetSplit::load(const std::filesystem::path& path) {
   const auto motion_count = reader.get<std::uint64_t>("motion count");
   if (motion_count > reader.remaining()) reader.fail("motion count is larger than the file");
   std::uint64_t frames = 0;
-  for (std::uint64_t i = 0; i < motion_count; ++i) {
-    DatasetMotion motion;
-    motion.id = reader.get_string("motion id");
-    motion.frame_count = reader.get<std::uint32_t>("motion frames");
-    if (motion.frame_count == 0) reader.fail("motion '" + motion.id + "' has no frames");
-    motion.first_frame = static_cast<std::uint32_t>(frames);
-    frames += motion.frame_count;
-    if (frames > std::numeric_limits<std::uint32_t>::max()) reader.fail("more than 2^32 frames");
-    const auto has_meaning = reader.get<std::uint8_t>("motion has meaning");
-    if (has_meaning > 1) reader.fail("motion '" + motion.id + "': bad meaning flag");
-    if (has_meaning == 1) motion.meaning = read_meaning(reader, motion.id);
-    const auto has_performance =
-        reader.version() >= 2 ? reader.get<std::uint8_t>("motion has performance") : 0;
-    if (has_performance > 1) reader.fail("motion '" + motion.id + "': bad performance flag");
-    if (has_performance == 1) {
-      Performance performance;
-      performance.meaning = read_meaning(reader, motion.id);
-      int previous_end = 0;
-      for (std::size_t c = 0; c < performance.meaning.clauses.size(); ++c) {
-        ClauseFrames span;
-        span.begin = reader.get<std::int32_t>("clause first frame");
-        span.end = reader.get<std::int32_t>("clause end frame");
-        if (span.begin < previous_end || span.end <= span.begin ||
-            static_cast<std::uint32_t>(span.end) > motion.frame_count)
-          reader.fail("motion '" + motion.id + "': clause " + std::to_string(c) +
-                      " frames out of order or past the motion");
-        previous_end = span.end;
-        performance.frames.push_back(span);
-      }
-      motion.performance = std::move(performance);
-    }
-    split.motions.push_back(std::move(motion));
-  }
+  for (std::uint64_t i = 0; i < motion_count; ++i)
+    split.motions.push_back(read_motion(reader, frames));
   split.features = reader.get_array<float>("features");
   if (split.features.size() != frames * kFeatureDim) {
     reader.fail("feature array has " + std::to_string(split.features.size()) +
@@ -182,25 +210,8 @@ DatasetSplit DatasetSplit::load(const std::filesystem::path& path) {
   }
   const auto sentence_count = reader.get<std::uint64_t>("sentence count");
   if (sentence_count > reader.remaining()) reader.fail("sentence count is larger than the file");
-  for (std::uint64_t i = 0; i < sentence_count; ++i) {
-    DatasetSentence sentence;
-    sentence.text = reader.get_string("sentence text");
-    sentence.motion = reader.get<std::uint32_t>("sentence motion");
-    if (sentence.motion >= split.motions.size())
-      reader.fail("sentence " + std::to_string(i) + " refers to motion " +
-                  std::to_string(sentence.motion));
-    sentence.start_s = reader.get<double>("sentence start");
-    sentence.end_s = reader.get<double>("sentence end");
-    if (!(sentence.start_s >= 0 && sentence.end_s >= sentence.start_s))
-      reader.fail("sentence " + std::to_string(i) + ": bad time span");
-    sentence.tokens = reader.get_array<std::int32_t>("sentence tokens");
-    for (const auto token : sentence.tokens) {
-      if (token < 0 || static_cast<std::size_t>(token) >= split.vocabulary.size())
-        reader.fail("sentence " + std::to_string(i) + ": token id " + std::to_string(token) +
-                    " outside the vocabulary");
-    }
-    split.sentences.push_back(std::move(sentence));
-  }
+  for (std::uint64_t i = 0; i < sentence_count; ++i)
+    split.sentences.push_back(read_sentence(reader, i, split));
   reader.expect_end();
   return split;
 }

@@ -91,12 +91,16 @@ Performance mirrored(const Performance& performance) {
   return {mirrored(performance.meaning), performance.frames};
 }
 
-std::string mirrored_sentence(std::string_view sentence) {
-  // Word sequences (joined by one space or hyphen) and what they become, longest first.
-  struct Swap {
-    std::vector<std::string_view> words;
-    std::string_view becomes;
-  };
+namespace {
+
+// A word sequence (joined by one space or hyphen) and what it becomes in the mirrored sentence.
+struct Swap {
+  std::vector<std::string_view> words;
+  std::string_view becomes;
+};
+
+// Every swap of mirrored_sentence, longest first so that the longest match wins.
+const std::vector<Swap>& mirror_swaps() {
   static const std::vector<Swap> kSwaps = {
       {{"counter", "clock", "wise"}, "clockwise"},
       {{"anti", "clock", "wise"}, "clockwise"},
@@ -113,18 +117,57 @@ std::string mirrored_sentence(std::string_view sentence) {
       {{"leftwards"}, "rightwards"},
       {{"rightwards"}, "leftwards"},
   };
-  const auto is_letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
-  const auto is_upper = [](char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; };
-  // The end of the word `word` if it starts at `at` (letters, any case), else npos.
-  const auto match = [&](std::size_t at, std::string_view word) {
-    if (at + word.size() > sentence.size()) return std::string_view::npos;
-    for (std::size_t k = 0; k < word.size(); ++k) {
-      if (std::tolower(static_cast<unsigned char>(sentence[at + k])) != word[k])
-        return std::string_view::npos;
+  return kSwaps;
+}
+
+bool is_letter(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) != 0;
+}
+bool is_upper(char c) {
+  return std::isupper(static_cast<unsigned char>(c)) != 0;
+}
+
+// The end of the word `word` if it starts at `at` in `sentence` (letters, any case), else npos.
+std::size_t match_word(std::string_view sentence, std::size_t at, std::string_view word) {
+  if (at + word.size() > sentence.size()) return std::string_view::npos;
+  for (std::size_t k = 0; k < word.size(); ++k) {
+    if (std::tolower(static_cast<unsigned char>(sentence[at + k])) != word[k])
+      return std::string_view::npos;
+  }
+  const std::size_t end = at + word.size();
+  return end < sentence.size() && is_letter(sentence[end]) ? std::string_view::npos : end;
+}
+
+// The end of `swap`'s words if they start at `at` in `sentence`, else npos.
+std::size_t match_swap(std::string_view sentence, std::size_t at, const Swap& swap) {
+  for (std::size_t w = 0; w < swap.words.size() && at != std::string_view::npos; ++w) {
+    if (w > 0) {
+      if (at >= sentence.size() || (sentence[at] != ' ' && sentence[at] != '-')) {
+        at = std::string_view::npos;
+        break;
+      }
+      ++at;
     }
-    const std::size_t end = at + word.size();
-    return end < sentence.size() && is_letter(sentence[end]) ? std::string_view::npos : end;
-  };
+    at = match_word(sentence, at, swap.words[w]);
+  }
+  return at;
+}
+
+// `becomes` in the case of the word `first` it replaces: all capitals, a capital first letter,
+// or none.
+std::string in_case_of(std::string_view first, std::string_view becomes) {
+  const bool all_upper = first.size() > 1 && std::all_of(first.begin(), first.end(), is_upper);
+  std::string replaced(becomes);
+  for (std::size_t k = 0; k < replaced.size(); ++k) {
+    if (all_upper || (k == 0 && is_upper(first[0])))
+      replaced[k] = static_cast<char>(std::toupper(static_cast<unsigned char>(replaced[k])));
+  }
+  return replaced;
+}
+
+}  // namespace
+
+std::string mirrored_sentence(std::string_view sentence) {
   std::string out;
   std::size_t i = 0;
   while (i < sentence.size()) {
@@ -134,18 +177,8 @@ std::string mirrored_sentence(std::string_view sentence) {
     }
     std::size_t end = std::string_view::npos;
     const Swap* swap = nullptr;
-    for (const Swap& candidate : kSwaps) {
-      std::size_t at = i;
-      for (std::size_t w = 0; w < candidate.words.size() && at != std::string_view::npos; ++w) {
-        if (w > 0) {
-          if (at >= sentence.size() || (sentence[at] != ' ' && sentence[at] != '-')) {
-            at = std::string_view::npos;
-            break;
-          }
-          ++at;
-        }
-        at = match(at, candidate.words[w]);
-      }
+    for (const Swap& candidate : mirror_swaps()) {
+      const std::size_t at = match_swap(sentence, i, candidate);
       if (at != std::string_view::npos) {
         end = at;
         swap = &candidate;
@@ -156,15 +189,7 @@ std::string mirrored_sentence(std::string_view sentence) {
       while (i < sentence.size() && is_letter(sentence[i])) out += sentence[i++];
       continue;
     }
-    // The case of the first word carries over: all capitals, a capital first letter, or none.
-    const std::string_view first = sentence.substr(i, swap->words.front().size());
-    const bool all_upper = first.size() > 1 && std::all_of(first.begin(), first.end(), is_upper);
-    std::string replaced(swap->becomes);
-    for (std::size_t k = 0; k < replaced.size(); ++k) {
-      if (all_upper || (k == 0 && is_upper(first[0])))
-        replaced[k] = static_cast<char>(std::toupper(static_cast<unsigned char>(replaced[k])));
-    }
-    out += replaced;
+    out += in_case_of(sentence.substr(i, swap->words.front().size()), swap->becomes);
     i = end;
   }
   return out;

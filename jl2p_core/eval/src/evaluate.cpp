@@ -209,6 +209,109 @@ ModelResult evaluate_plan_model(const model::TrainedModel& model, ModelResult re
   return result;
 }
 
+// The frame count of sample i's ground truth.
+int truth_frames(const EvaluationSet& set, std::size_t i) {
+  return set.truths[set.samples[i].motion].frame_count();
+}
+
+// Each sample's token ids in the model's vocabulary (the split's own ids belong to its corpus);
+// adds the words it does not know to `unknown_words`.
+std::vector<model::Sentence> model_sentences(const model::TrainedModel& model,
+                                             const EvaluationSet& set, std::size_t& unknown_words) {
+  std::vector<model::Sentence> sentences;
+  sentences.reserve(set.samples.size());
+  for (const EvaluationSample& sample : set.samples) {
+    const std::string where = set.file.string() + ": sentence " + std::to_string(sample.sentence);
+    model::SentenceTokens tokens = model::encode_sentence(model, sample.text, where);
+    unknown_words += tokens.unknown_words.size();
+    sentences.push_back(std::move(tokens.ids));
+  }
+  return sentences;
+}
+
+// The samples, shortest ground truth first (ties in sample order).
+std::vector<std::size_t> samples_by_length(const EvaluationSet& set) {
+  std::vector<std::size_t> order(set.samples.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return truth_frames(set, a) < truth_frames(set, b);
+  });
+  return order;
+}
+
+// A JL2P or sequence model's motions for the samples, made in batches of kBatchSize samples of
+// `order` (each batch, on whichever thread takes it, writes only its own samples).
+struct BatchGeneration {
+  const model::TrainedModel& model;
+  const EvaluationSet& set;
+  DurationSource durations;
+  std::vector<model::Sentence> sentences;  // per sample, in the model's vocabulary
+  std::vector<std::size_t> order;          // samples by length
+  // A sequence model plans each command over its own predicted duration (clamped to what it
+  // was trained on): its motion for command following is that long, as a user gets it; for the
+  // position errors it is cut or held to the ground truth's length.
+  bool plans_duration;
+  std::vector<double> planned_s;  // per sample, seconds (sequence models)
+  std::vector<Motion> generated;  // per sample, as long as its ground truth
+  std::vector<Motion> commanded;  // per sample, as long as planned (sequence models)
+
+  std::size_t planned_frames(std::size_t i) const {
+    return static_cast<std::size_t>(model::frames_for_seconds(planned_s[i], model.fps));
+  }
+
+  // Samples begin..end of the order: their first frames, their motions.
+  void generate(std::size_t begin, std::size_t end, model::InferenceWorkspace& workspace) {
+    std::vector<model::Sentence> batch_sentences;
+    model::Matrix<float> first_frames(kFeatureDim, static_cast<Eigen::Index>(end - begin));
+    for (std::size_t i = begin; i < end; ++i) {
+      const EvaluationSample& sample = set.samples[order[i]];
+      batch_sentences.push_back(sentences[order[i]]);
+      const FeatureMatrix first =
+          model.normaliser.normalise(set.truth_features[sample.motion].topRows(1));
+      first_frames.col(static_cast<Eigen::Index>(i - begin)) =
+          first.row(0).transpose().cast<float>();
+    }
+    std::size_t longest = truth_frames(set, order[end - 1]);
+    const std::vector<double> batch_plans =
+        plan_durations(begin, end, batch_sentences, workspace, longest);
+    const std::vector<model::Matrix<float>> features =
+        model::model_features(model, batch_sentences, first_frames,
+                              static_cast<model::Index>(longest), batch_plans, workspace);
+    for (std::size_t i = begin; i < end; ++i) {
+      // Decoding is causal: the first frames of a longer generation are the shorter one's.
+      const model::Matrix<float>& all = features[i - begin];
+      generated[order[i]] = model::motion_from_model_features(
+          model, all.leftCols(static_cast<model::Index>(truth_frames(set, order[i]))));
+      if (plans_duration) {
+        commanded[order[i]] = model::motion_from_model_features(
+            model, all.leftCols(static_cast<model::Index>(planned_frames(order[i]))));
+      }
+    }
+  }
+
+  // With a sequence model, the planned durations (s) of samples begin..end of the order (the
+  // ground truth's with kTruth, else predicted and clamped to the trained range), noted in
+  // planned_s, `longest` raised to the longest planned frame count; empty for other models.
+  std::vector<double> plan_durations(std::size_t begin, std::size_t end,
+                                     const std::vector<model::Sentence>& batch_sentences,
+                                     model::InferenceWorkspace& workspace, std::size_t& longest) {
+    std::vector<double> batch_plans;
+    if (!plans_duration) return batch_plans;
+    batch_plans = durations == DurationSource::kTruth
+                      ? std::vector<double>(end - begin)
+                      : model::predict_durations(model, batch_sentences, workspace);
+    for (std::size_t i = begin; i < end; ++i) {
+      double& plan = batch_plans[i - begin];
+      plan = durations == DurationSource::kTruth
+                 ? static_cast<double>(truth_frames(set, order[i])) / model.fps
+                 : std::clamp(plan, model.min_duration_s, model.max_duration_s);
+      planned_s[order[i]] = plan;
+      longest = std::max(longest, planned_frames(order[i]));
+    }
+    return batch_plans;
+  }
+};
+
 }  // namespace
 
 ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
@@ -216,94 +319,36 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
                            DurationSource durations) {
   ModelResult result;
   result.name = std::move(name);
-  if (model.kind == model::ModelKind::kPlan) {
-    if (model.fps != set.fps) {
-      throw InputError(result.name, "the model makes motion at " + format_number(model.fps) +
-                                        " fps, the split " + set.file.string() + " is at " +
-                                        format_number(set.fps) + " fps");
-    }
-    return evaluate_plan_model(model, std::move(result), set, threads, robot, durations);
-  }
   if (model.fps != set.fps) {
     throw InputError(result.name, "the model makes motion at " + format_number(model.fps) +
                                       " fps, the split " + set.file.string() + " is at " +
                                       format_number(set.fps) + " fps");
   }
-  // Token ids in the model's vocabulary (the split's own ids belong to its corpus).
-  std::vector<model::Sentence> sentences;
-  sentences.reserve(set.samples.size());
-  for (const EvaluationSample& sample : set.samples) {
-    const std::string where = set.file.string() + ": sentence " + std::to_string(sample.sentence);
-    model::SentenceTokens tokens = model::encode_sentence(model, sample.text, where);
-    result.unknown_words += tokens.unknown_words.size();
-    sentences.push_back(std::move(tokens.ids));
-  }
-  std::vector<std::size_t> order(set.samples.size());
-  std::iota(order.begin(), order.end(), 0);
-  const auto frames_of = [&](std::size_t i) {
-    return set.truths[set.samples[i].motion].frame_count();
-  };
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return frames_of(a) < frames_of(b); });
-
-  // A sequence model plans each command over its own predicted duration (clamped to what it was
-  // trained on): its motion for command following is that long, as a user gets it; for the
-  // position errors it is cut or held to the ground truth's length.
+  if (model.kind == model::ModelKind::kPlan)
+    return evaluate_plan_model(model, std::move(result), set, threads, robot, durations);
+  std::vector<model::Sentence> sentences = model_sentences(model, set, result.unknown_words);
+  std::vector<std::size_t> order = samples_by_length(set);
   const bool plans_duration = model.kind == model::ModelKind::kSequence;
-  std::vector<double> planned_s(set.samples.size(), 0.0);
-  const auto planned_frames = [&](std::size_t i) {
-    return static_cast<std::size_t>(model::frames_for_seconds(planned_s[i], model.fps));
-  };
-  std::vector<Motion> generated(set.samples.size());
-  std::vector<Motion> commanded(plans_duration ? set.samples.size() : 0);
+  BatchGeneration generation{model,
+                             set,
+                             durations,
+                             std::move(sentences),
+                             std::move(order),
+                             plans_duration,
+                             std::vector<double>(set.samples.size(), 0.0),
+                             std::vector<Motion>(set.samples.size()),
+                             std::vector<Motion>(plans_duration ? set.samples.size() : 0)};
   std::atomic<std::size_t> next_batch{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  const std::size_t batches = (order.size() + kBatchSize - 1) / kBatchSize;
+  const std::size_t samples = generation.order.size();
+  const std::size_t batches = (samples + kBatchSize - 1) / kBatchSize;
   auto work = [&] {
     model::InferenceWorkspace workspace;
     try {
       for (std::size_t b = next_batch++; b < batches; b = next_batch++) {
         const std::size_t begin = b * kBatchSize;
-        const std::size_t end = std::min(order.size(), begin + kBatchSize);
-        std::vector<model::Sentence> batch_sentences;
-        model::Matrix<float> first_frames(kFeatureDim, static_cast<Eigen::Index>(end - begin));
-        for (std::size_t i = begin; i < end; ++i) {
-          const EvaluationSample& sample = set.samples[order[i]];
-          batch_sentences.push_back(sentences[order[i]]);
-          const FeatureMatrix first =
-              model.normaliser.normalise(set.truth_features[sample.motion].topRows(1));
-          first_frames.col(static_cast<Eigen::Index>(i - begin)) =
-              first.row(0).transpose().cast<float>();
-        }
-        std::vector<double> batch_plans;
-        std::size_t longest = frames_of(order[end - 1]);
-        if (plans_duration) {
-          batch_plans = durations == DurationSource::kTruth
-                            ? std::vector<double>(end - begin)
-                            : model::predict_durations(model, batch_sentences, workspace);
-          for (std::size_t i = begin; i < end; ++i) {
-            double& plan = batch_plans[i - begin];
-            plan = durations == DurationSource::kTruth
-                       ? static_cast<double>(frames_of(order[i])) / model.fps
-                       : std::clamp(plan, model.min_duration_s, model.max_duration_s);
-            planned_s[order[i]] = plan;
-            longest = std::max(longest, planned_frames(order[i]));
-          }
-        }
-        const std::vector<model::Matrix<float>> features =
-            model::model_features(model, batch_sentences, first_frames,
-                                  static_cast<model::Index>(longest), batch_plans, workspace);
-        for (std::size_t i = begin; i < end; ++i) {
-          // Decoding is causal: the first frames of a longer generation are the shorter one's.
-          const model::Matrix<float>& all = features[i - begin];
-          generated[order[i]] = model::motion_from_model_features(
-              model, all.leftCols(static_cast<model::Index>(frames_of(order[i]))));
-          if (plans_duration) {
-            commanded[order[i]] = model::motion_from_model_features(
-                model, all.leftCols(static_cast<model::Index>(planned_frames(order[i]))));
-          }
-        }
+        generation.generate(begin, std::min(samples, begin + kBatchSize), workspace);
       }
     } catch (...) {
       const std::lock_guard lock(failure_mutex);
@@ -312,9 +357,9 @@ ModelResult evaluate_model(const model::TrainedModel& model, std::string name,
     }
   };
   run_workers(threads, work, failure);
-  tally_samples(result, set, generated, plans_duration ? commanded : generated);
-  if (robot != nullptr)
-    result.robot = robot_following(*robot, set, plans_duration ? commanded : generated, threads);
+  const std::vector<Motion>& judged = plans_duration ? generation.commanded : generation.generated;
+  tally_samples(result, set, generation.generated, judged);
+  if (robot != nullptr) result.robot = robot_following(*robot, set, judged, threads);
   if (result.unknown_words > 0) {
     log_warn(result.name, ": ", result.unknown_words, " words of ", set.file.string(),
              " are not in the model's vocabulary (read as <unk>)");

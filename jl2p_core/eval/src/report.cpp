@@ -145,10 +145,8 @@ void write_plan_table(std::ostream& out, const EvaluationReport& report) {
   }
 }
 
-}  // namespace
-
-std::string markdown_report(const EvaluationReport& report) {
-  std::ostringstream out;
+// The APE per Table-1 body part of each model, and each model's t-test against the first.
+void write_ape_table(std::ostream& out, const EvaluationReport& report) {
   const auto& groups = table1_groups();
   out << "### APE in mm (split " << report.split << ", " << report.samples << " samples)\n\n";
   std::vector<std::string> columns = {"Model"};
@@ -176,66 +174,85 @@ std::string markdown_report(const EvaluationReport& report) {
     }
     out << "\n";
   }
+}
 
-  if (!report.models.empty() && !report.models.front().errors.pck_thresholds_mm().empty()) {
-    const std::vector<double>& thresholds = report.models.front().errors.pck_thresholds_mm();
-    const std::vector<std::size_t> shown = shown_thresholds(thresholds);
-    out << "\n### PCK: share of joint positions within sigma mm of the ground truth\n\n";
-    columns = {"Model"};
-    for (const std::size_t i : shown)
-      columns.push_back(fixed(thresholds[i], thresholds[i] == std::round(thresholds[i]) ? 0 : 1) +
-                        " mm");
-    table_header(out, columns);
-    for (const ModelResult& model : report.models) {
-      const std::vector<double> pck = model.errors.pck();
-      out << "| " << cell(model.name) << " |";
-      for (const std::size_t i : shown) out << " " << fixed(pck[i], 3) << " |";
-      out << "\n";
-    }
+// Each model's PCK at the shown thresholds, if the models have thresholds.
+void write_pck_table(std::ostream& out, const EvaluationReport& report) {
+  if (report.models.empty() || report.models.front().errors.pck_thresholds_mm().empty()) return;
+  const std::vector<double>& thresholds = report.models.front().errors.pck_thresholds_mm();
+  const std::vector<std::size_t> shown = shown_thresholds(thresholds);
+  out << "\n### PCK: share of joint positions within sigma mm of the ground truth\n\n";
+  std::vector<std::string> columns = {"Model"};
+  for (const std::size_t i : shown)
+    columns.push_back(fixed(thresholds[i], thresholds[i] == std::round(thresholds[i]) ? 0 : 1) +
+                      " mm");
+  table_header(out, columns);
+  for (const ModelResult& model : report.models) {
+    const std::vector<double> pck = model.errors.pck();
+    out << "| " << cell(model.name) << " |";
+    for (const std::size_t i : shown) out << " " << fixed(pck[i], 3) << " |";
+    out << "\n";
   }
+}
 
-  if (report.ground_truth.overall().total > 0) {
-    out << "\n### Command following: share of checks passed (n = samples or clauses checked)\n\n";
-    columns = {
-        "Motion", "Overall (n=" + std::to_string(report.ground_truth.overall().total) + ")",
-        "Two clauses (n=" + std::to_string(report.ground_truth.two_clauses().total) + ")",
-        "Three clauses (n=" + std::to_string(report.ground_truth.three_clauses().total) + ")"};
-    for (const LabelKind kind : kLabelKinds) {
-      columns.push_back(count_column(label_kind_name(kind), report.ground_truth.kind(kind)));
-    }
-    table_header(out, columns);
-    const auto row = [&out](const std::string& name, const CommandFollowing& following) {
-      out << "| " << cell(name) << " | " << percent(following.overall()) << " | "
-          << percent(following.two_clauses()) << " | " << percent(following.three_clauses())
-          << " |";
-      for (const LabelKind kind : kLabelKinds) out << " " << percent(following.kind(kind)) << " |";
-      out << "\n";
-    };
-    row("ground truth", report.ground_truth);
-    for (const ModelResult& model : report.models) row(model.name, model.following);
-    write_held_out_table(out, report);
-    write_plan_table(out, report);
-    for (const ModelResult& model : report.models) {
-      if (!model.robot) continue;
-      const RobotFollowing& r = *model.robot;
-      const std::string n = std::to_string(r.model.overall().total);
-      row(model.name + ", the " + n + " samples " + r.robot + " can show", r.model);
-      row(model.name + " on " + r.robot + " (n=" + n + ")", r.on_robot);
-    }
-    for (const ModelResult& model : report.models) {
-      if (!model.robot || model.robot->model.overall().total == 0) continue;
-      const RobotFollowing& r = *model.robot;
-      const double own = r.model.overall().accuracy();
-      out << "\n"
-          << r.robot << " follows " << percent(r.on_robot.overall()) << " of " << model.name
-          << "'s " << r.model.overall().total << " samples it can show; " << model.name
-          << "'s own motions " << percent(r.model.overall())
-          << (own > 0.0 ? " (the robot's share of the model's: " +
-                              fixed(100.0 * r.on_robot.overall().accuracy() / own, 1) + "%)"
-                        : std::string())
-          << ".\n";
-    }
+// For each model shown on a robot: the share of the samples the robot can show that it follows,
+// beside the model's own motions' share.
+void write_robot_summary(std::ostream& out, const EvaluationReport& report) {
+  for (const ModelResult& model : report.models) {
+    if (!model.robot || model.robot->model.overall().total == 0) continue;
+    const RobotFollowing& r = *model.robot;
+    const double own = r.model.overall().accuracy();
+    out << "\n"
+        << r.robot << " follows " << percent(r.on_robot.overall()) << " of " << model.name << "'s "
+        << r.model.overall().total << " samples it can show; " << model.name << "'s own motions "
+        << percent(r.model.overall())
+        << (own > 0.0 ? " (the robot's share of the model's: " +
+                            fixed(100.0 * r.on_robot.overall().accuracy() / own, 1) + "%)"
+                      : std::string())
+        << ".\n";
   }
+}
+
+// The command-following tables (overall, per clause count and label kind; held-out
+// combinations; the plan; on robots), if the ground truth was checked at all.
+void write_following_tables(std::ostream& out, const EvaluationReport& report) {
+  if (report.ground_truth.overall().total == 0) return;
+  out << "\n### Command following: share of checks passed (n = samples or clauses checked)\n\n";
+  std::vector<std::string> columns = {
+      "Motion", "Overall (n=" + std::to_string(report.ground_truth.overall().total) + ")",
+      "Two clauses (n=" + std::to_string(report.ground_truth.two_clauses().total) + ")",
+      "Three clauses (n=" + std::to_string(report.ground_truth.three_clauses().total) + ")"};
+  for (const LabelKind kind : kLabelKinds) {
+    columns.push_back(count_column(label_kind_name(kind), report.ground_truth.kind(kind)));
+  }
+  table_header(out, columns);
+  const auto row = [&out](const std::string& name, const CommandFollowing& following) {
+    out << "| " << cell(name) << " | " << percent(following.overall()) << " | "
+        << percent(following.two_clauses()) << " | " << percent(following.three_clauses()) << " |";
+    for (const LabelKind kind : kLabelKinds) out << " " << percent(following.kind(kind)) << " |";
+    out << "\n";
+  };
+  row("ground truth", report.ground_truth);
+  for (const ModelResult& model : report.models) row(model.name, model.following);
+  write_held_out_table(out, report);
+  write_plan_table(out, report);
+  for (const ModelResult& model : report.models) {
+    if (!model.robot) continue;
+    const RobotFollowing& r = *model.robot;
+    const std::string n = std::to_string(r.model.overall().total);
+    row(model.name + ", the " + n + " samples " + r.robot + " can show", r.model);
+    row(model.name + " on " + r.robot + " (n=" + n + ")", r.on_robot);
+  }
+  write_robot_summary(out, report);
+}
+
+}  // namespace
+
+std::string markdown_report(const EvaluationReport& report) {
+  std::ostringstream out;
+  write_ape_table(out, report);
+  write_pck_table(out, report);
+  write_following_tables(out, report);
   return out.str();
 }
 

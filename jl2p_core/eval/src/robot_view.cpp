@@ -26,16 +26,9 @@ Body person_at(const HumanFrames& human, double s) {
   return out;
 }
 
-}  // namespace
-
-Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& result) {
-  const Motion& human = result.human;
-  const HumanFrames person = human_in_robot_frame(human);
-  const RobotModel& model = *mapping.ik_model;
-  const auto rest = frame_positions(model, model.rest_pose());
-  const Body first = person.front();
-  // Which target places each joint: the first position target following it, else the first
-  // direction target.
+// Which target places each joint: the first position target following it, else the first
+// direction target (-1: none).
+std::array<int, kit::kJointCount> placing_targets(const Mapping& mapping) {
   std::array<int, kit::kJointCount> placed_by;
   placed_by.fill(-1);
   for (const IkTargetKind kind : {IkTargetKind::kPosition, IkTargetKind::kDirection}) {
@@ -45,6 +38,90 @@ Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& resu
       if (target.kind == kind && slot < 0) slot = static_cast<int>(t);
     }
   }
+  return placed_by;
+}
+
+// What places the person's joints in every frame: the mapping and its result, the robot's
+// frame positions at rest, the person's first frame and each joint's placing target.
+struct Placement {
+  const Mapping& mapping;
+  const RetargetResult& result;
+  const RobotModel& model;
+  std::vector<Eigen::Vector3d> rest;
+  Body first;
+  std::array<int, kit::kJointCount> placed_by;
+};
+
+// Joint jj placed by target t from the robot's pose in `ws` (after forward_kinematics), its
+// anchor (if any) already in `body`; `now` is the person at this frame. Metres, robot frame.
+Eigen::Vector3d placed_joint(const Placement& p, int t, std::size_t jj, const Body& body,
+                             const Body& now, const KinematicsWorkspace<double>& ws) {
+  const auto robot = [&](int frame) { return frame_position(p.model, ws, frame); };
+  const MappingTarget& target = p.mapping.targets[static_cast<std::size_t>(t)];
+  const IkTarget& ik = p.mapping.ik_targets[static_cast<std::size_t>(t)];
+  const auto anchor = static_cast<std::size_t>(target.human_anchor);
+  const double scale = p.result.mapped.target_scale[static_cast<std::size_t>(t)];
+  if (target.kind == IkTargetKind::kDirection) {
+    const Eigen::Vector3d direction = (robot(ik.frame) - robot(ik.anchor)).normalized();
+    return body[anchor] + (now[jj] - now[anchor]).norm() * direction;
+  }
+  if (target.human_anchor >= 0)
+    return body[anchor] + (robot(ik.frame) - robot(ik.anchor) - target.offset) / scale;
+  const Eigen::Vector3d q = robot(ik.frame) - target.offset;
+  const double rest_z = p.rest[static_cast<std::size_t>(ik.frame)].z();
+  return {q.x() / scale, q.y() / scale,
+          target.horizontal_only ? p.first[jj].z()
+                                 : p.result.mapped.floor_height[static_cast<std::size_t>(t)] +
+                                       (q.z() - rest_z) / scale};
+}
+
+// The person's joints at one frame (metres, robot frame): each placed by its target on the
+// robot's pose in `ws`, or from its parent turned by the base's yaw `turn` when no target places
+// it; `now` is the person at this frame.
+Body person_from_robot(const Placement& p, const Body& now, const Eigen::Matrix3d& turn,
+                       const KinematicsWorkspace<double>& ws) {
+  const Body& first = p.first;
+  Body body;
+  std::array<bool, kit::kJointCount> done{};
+  // Anchors before the joints they place (a shoulder line places LS from RS): a few passes.
+  for (int pass = 0; pass < kit::kJointCount; ++pass) {
+    for (int j = 0; j < kit::kJointCount; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      if (done[jj]) continue;
+      const int t = p.placed_by[jj];
+      const int parent = kit::kParents[jj];
+      if (t < 0) {
+        if (parent >= 0 && !done[static_cast<std::size_t>(parent)]) continue;
+        body[jj] = parent < 0 ? first[jj]
+                              : body[static_cast<std::size_t>(parent)] +
+                                    turn * (first[jj] - first[static_cast<std::size_t>(parent)]);
+        done[jj] = true;
+        continue;
+      }
+      const MappingTarget& target = p.mapping.targets[static_cast<std::size_t>(t)];
+      if (target.human_anchor >= 0 && !done[static_cast<std::size_t>(target.human_anchor)])
+        continue;
+      body[jj] = placed_joint(p, t, jj, body, now, ws);
+      done[jj] = true;
+    }
+  }
+  // A joint whose anchor no target places (a mapping whose anchors form a cycle) stands where
+  // the person's first frame has it.
+  for (std::size_t j = 0; j < done.size(); ++j) {
+    if (!done[j]) body[j] = first[j];
+  }
+  return body;
+}
+
+}  // namespace
+
+Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& result) {
+  const Motion& human = result.human;
+  const HumanFrames person = human_in_robot_frame(human);
+  const RobotModel& model = *mapping.ik_model;
+  const Placement placement{mapping,        result,
+                            model,          frame_positions(model, model.rest_pose()),
+                            person.front(), placing_targets(mapping)};
   // A moving base turns the joints no target follows with it (its yaw; 0 for a fixed base,
   // which sees the person in their own heading).
   const std::optional<int> base_yaw = model.find_dof("base_yaw");
@@ -55,55 +132,11 @@ Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& resu
     const IkFrameReport& report = result.ik.frames[static_cast<std::size_t>(k)];
     const Eigen::VectorXd q = result.ik.trajectory.positions.row(report.step).transpose();
     forward_kinematics(model, q.data(), ws);
-    const auto robot = [&](int frame) { return frame_position(model, ws, frame); };
     const Body now = person_at(person, result.human_frames[static_cast<std::size_t>(k)]);
     const Eigen::Matrix3d turn =
         Eigen::AngleAxisd(base_yaw ? q[*base_yaw] : 0.0, Eigen::Vector3d::UnitZ())
             .toRotationMatrix();
-    Body body;
-    std::array<bool, kit::kJointCount> done{};
-    // Anchors before the joints they place (a shoulder line places LS from RS): a few passes.
-    for (int pass = 0; pass < kit::kJointCount; ++pass) {
-      for (int j = 0; j < kit::kJointCount; ++j) {
-        const auto jj = static_cast<std::size_t>(j);
-        if (done[jj]) continue;
-        const int t = placed_by[jj];
-        const int parent = kit::kParents[jj];
-        if (t < 0) {
-          if (parent >= 0 && !done[static_cast<std::size_t>(parent)]) continue;
-          body[jj] = parent < 0 ? first[jj]
-                                : body[static_cast<std::size_t>(parent)] +
-                                      turn * (first[jj] - first[static_cast<std::size_t>(parent)]);
-          done[jj] = true;
-          continue;
-        }
-        const MappingTarget& target = mapping.targets[static_cast<std::size_t>(t)];
-        const IkTarget& ik = mapping.ik_targets[static_cast<std::size_t>(t)];
-        const auto anchor = static_cast<std::size_t>(target.human_anchor);
-        if (target.human_anchor >= 0 && !done[anchor]) continue;
-        const double scale = result.mapped.target_scale[static_cast<std::size_t>(t)];
-        if (target.kind == IkTargetKind::kDirection) {
-          const Eigen::Vector3d direction = (robot(ik.frame) - robot(ik.anchor)).normalized();
-          body[jj] = body[anchor] + (now[jj] - now[anchor]).norm() * direction;
-        } else if (target.human_anchor >= 0) {
-          body[jj] = body[anchor] + (robot(ik.frame) - robot(ik.anchor) - target.offset) / scale;
-        } else {
-          const Eigen::Vector3d p = robot(ik.frame) - target.offset;
-          const double rest_z = rest[static_cast<std::size_t>(ik.frame)].z();
-          body[jj] = {p.x() / scale, p.y() / scale,
-                      target.horizontal_only
-                          ? first[jj].z()
-                          : result.mapped.floor_height[static_cast<std::size_t>(t)] +
-                                (p.z() - rest_z) / scale};
-        }
-        done[jj] = true;
-      }
-    }
-    // A joint whose anchor no target places (a mapping whose anchors form a cycle) stands where
-    // the person's first frame has it.
-    for (std::size_t j = 0; j < done.size(); ++j) {
-      if (!done[j]) body[j] = first[j];
-    }
+    const Body body = person_from_robot(placement, now, turn, ws);
     for (int j = 0; j < kit::kJointCount; ++j) {
       const Eigen::Vector3d& p = body[static_cast<std::size_t>(j)];  // m, z up, x forward
       out.set_joint(k, j, 1000.0 * Eigen::Vector3d(p.y(), p.z(), p.x()));

@@ -62,6 +62,44 @@ struct Points {
   }
 };
 
+// What the tables are fitted on, per relation and key level: each key's (x, y) points, and
+// per level the counts each key was done with.
+struct PlanSamples {
+  std::array<std::array<std::map<PlanTables::Key, Points>, 3>, PlanTables::kRelations> points;
+  std::map<PlanTables::Key, std::vector<int>> counts[3];
+
+  // Adds a completed clause that took `span` seconds at each level of its key.
+  void add(const Clause& clause, double span) {
+    for (int level = 0; level < 3; ++level) {
+      const PlanTables::Key key = key_at(clause, level);
+      const auto l = static_cast<std::size_t>(level);
+      if (clause.duration_s > 0) {
+        points[PlanTables::kSpanFromDuration][l][key].x.push_back(clause.duration_s);
+        points[PlanTables::kSpanFromDuration][l][key].y.push_back(span);
+      }
+      if (has_count(clause.action)) {
+        points[PlanTables::kSpanFromCount][l][key].x.push_back(clause.count);
+        points[PlanTables::kSpanFromCount][l][key].y.push_back(span);
+        counts[l][key].push_back(clause.count);
+        if (clause.duration_s > 0) {
+          points[PlanTables::kCountFromDuration][l][key].x.push_back(clause.duration_s);
+          points[PlanTables::kCountFromDuration][l][key].y.push_back(clause.count);
+        }
+      } else {
+        points[PlanTables::kSpanFromCount][l][key].x.push_back(0);
+        points[PlanTables::kSpanFromCount][l][key].y.push_back(span);
+      }
+    }
+  }
+};
+
+// The median of `values` (the upper one of an even count).
+int median(std::vector<int> values) {
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2),
+                   values.end());
+  return values[values.size() / 2];
+}
+
 // One column of conditions for a clause (or zeros).
 void clause_features(const Clause* clause, Eigen::Ref<Eigen::VectorXf> out) {
   out.setZero();
@@ -90,8 +128,7 @@ constexpr Index kClauseFeatures = 37;
 PlanTables PlanTables::fit(const std::vector<Performance>& performances, double fps) {
   if (performances.empty()) throw InputError("plan tables", "no performance to fit on");
   PlanTables tables;
-  std::array<std::array<std::map<Key, Points>, 3>, kRelations> points;
-  std::map<Key, std::vector<int>> counts[3];
+  PlanSamples samples;
   double before = 0, between = 0;
   std::size_t n_before = 0, n_between = 0;
   for (const Performance& p : performances) {
@@ -105,26 +142,7 @@ PlanTables PlanTables::fit(const std::vector<Performance>& performances, double 
         between += (p.frames[c].begin - p.frames[c - 1].end) / fps;
         ++n_between;
       }
-      for (int level = 0; level < 3; ++level) {
-        const Key key = key_at(clause, level);
-        const auto l = static_cast<std::size_t>(level);
-        if (clause.duration_s > 0) {
-          points[kSpanFromDuration][l][key].x.push_back(clause.duration_s);
-          points[kSpanFromDuration][l][key].y.push_back(span);
-        }
-        if (has_count(clause.action)) {
-          points[kSpanFromCount][l][key].x.push_back(clause.count);
-          points[kSpanFromCount][l][key].y.push_back(span);
-          counts[l][key].push_back(clause.count);
-          if (clause.duration_s > 0) {
-            points[kCountFromDuration][l][key].x.push_back(clause.duration_s);
-            points[kCountFromDuration][l][key].y.push_back(clause.count);
-          }
-        } else {
-          points[kSpanFromCount][l][key].x.push_back(0);
-          points[kSpanFromCount][l][key].y.push_back(span);
-        }
-      }
+      samples.add(clause, span);
     }
   }
   // The last idle: from the last clause's end to the motion's end is not in a performance;
@@ -134,15 +152,10 @@ PlanTables PlanTables::fit(const std::vector<Performance>& performances, double 
   tables.idle_after_s = tables.idle_before_s;
   for (std::size_t r = 0; r < kRelations; ++r) {
     for (std::size_t level = 0; level < 3; ++level) {
-      for (const auto& [key, pts] : points[r][level]) {
+      for (const auto& [key, pts] : samples.points[r][level]) {
         Line line = pts.fit();
-        auto found = counts[level].find(key);
-        if (found != counts[level].end()) {
-          std::vector<int> sorted = found->second;
-          std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
-                           sorted.end());
-          line.median_count = sorted[sorted.size() / 2];
-        }
+        auto found = samples.counts[level].find(key);
+        if (found != samples.counts[level].end()) line.median_count = median(found->second);
         tables.lines_[r][level][key] = line;
       }
     }

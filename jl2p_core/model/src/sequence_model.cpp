@@ -21,6 +21,95 @@ constexpr std::array<double, 4> kTimePeriods_s = {0.5, 1.0, 2.0, 4.0};
 static_assert(3 + 2 * kProgressHarmonics + 2 * static_cast<int>(kTimePeriods_s.size()) ==
               kTimeFeatures);
 
+// Folds each sample's word outputs E into the weights that read its context c = E a (see
+// SequenceGenerationWorkspace): the query's weight and bias (times the attention's `scale`),
+// the cell input's context columns of w_ih and the output's of w_out.
+template <typename Scalar>
+void fold_word_outputs(const SequenceDecoderCache<Scalar>& d,
+                       const nn::ConstMatrixMap<Scalar>& w_query,
+                       const nn::ConstMatrixMap<Scalar>& b_query,
+                       const nn::ConstMatrixMap<Scalar>& w_ih,
+                       const nn::ConstMatrixMap<Scalar>& w_out, Scalar scale,
+                       SequenceGenerationWorkspace<Scalar>& ws) {
+  const Index H = w_query.rows();
+  const Index F = w_out.rows();
+  const std::size_t samples = d.word_begin.size();
+  ws.keys.resize(samples);
+  ws.key_bias.resize(samples);
+  ws.cell_values.resize(samples);
+  ws.out_values.resize(samples);
+  ws.previous_attention.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k) {
+    const auto words = d.words.middleCols(d.word_begin[k], d.word_count[k]);
+    // e . (W_q h + b_q) = (W_q^T e) . h + e . b_q
+    nn::assign_product(ws.keys[k], words.transpose(), w_query, scale);
+    nn::assign_product(ws.key_bias[k], words.transpose(), b_query.col(0), scale);
+    nn::assign_product(ws.cell_values[k], w_ih.middleCols(F, H), words);
+    nn::assign_product(ws.out_values[k], w_out.rightCols(H), words);
+  }
+}
+
+// The decoder's backward pass: the gradients kept for the weights (per step, columns t*B + b)
+// and those carried from step t+1 back to step t (H or F x B), with scratch.
+template <typename Scalar>
+struct DecoderGradients {
+  DecoderGradients(Index F, Index H, Index B, Index m)
+      : d_y_total(F, m),
+        d_gi(3 * H, m),
+        d_gh(3 * H, m),
+        d_query(H, m),
+        g_x(Matrix<Scalar>::Zero(F, B)),
+        dh(Matrix<Scalar>::Zero(H, B)),
+        dc(Matrix<Scalar>::Zero(H, B)),
+        d_hc(2 * H, B),
+        du(F + H + kTimeFeatures, B),
+        dh_prev(H, B) {}
+  Matrix<Scalar> d_y_total, d_gi, d_gh, d_query;
+  Matrix<Scalar> g_x;  // d loss / d x_{t+1}, from step t+1
+  Matrix<Scalar> dh;   // d loss / d h_{t+1}, from step t+1
+  Matrix<Scalar> dc;   // d loss / d c_{t+1}, from step t+1
+  Matrix<Scalar> d_hc, du, dh_prev;
+  Vector<Scalar> d_weights;
+};
+
+// Step t's context gradient g.dc back through each sample's attention c = words a,
+// a = softmax(scale words^T q): into g.d_query (step t's columns) and added to d_words.
+template <typename Scalar>
+void attention_backward(const SequenceDecoderCache<Scalar>& d, Index t, Scalar scale,
+                        DecoderGradients<Scalar>& g, Matrix<Scalar>& d_words) {
+  const Index B = d.batch;
+  for (Index b = 0; b < B; ++b) {
+    // c = words a, a = softmax(scale words^T q).
+    const Index n = d.word_count[static_cast<std::size_t>(b)];
+    const auto words = d.words.middleCols(d.word_begin[static_cast<std::size_t>(b)], n);
+    auto d_words_b = d_words.middleCols(d.word_begin[static_cast<std::size_t>(b)], n);
+    const auto weights = d.attention.col(t * B + b).head(n);
+    nn::assign_product(g.d_weights, words.transpose(), g.dc.col(b));
+    nn::add_product(d_words_b, g.dc.col(b), weights.transpose());
+    const Scalar mean = weights.dot(g.d_weights);
+    const Vector<Scalar> d_scores =
+        scale * (weights.array() * (g.d_weights.array() - mean)).matrix();
+    nn::assign_product(g.d_query.col(t * B + b), words, d_scores);
+    nn::add_product(d_words_b, d.query.col(t * B + b), d_scores.transpose());
+  }
+}
+
+// The gathered word gradients (H x total words) back in the sentence LSTM's packed order.
+template <typename Scalar>
+Matrix<Scalar> packed_word_gradients(const SequenceDecoderCache<Scalar>& d,
+                                     const nn::PackedLayout& layout,
+                                     const Matrix<Scalar>& d_words) {
+  const Index B = static_cast<Index>(d.word_count.size());
+  Matrix<Scalar> d_packed(d_words.rows(), layout.total_steps());
+  for (Index b = 0; b < B; ++b) {
+    for (Index t = 0; t < d.word_count[static_cast<std::size_t>(b)]; ++t) {
+      d_packed.col(layout.column(b, t)) =
+          d_words.col(d.word_begin[static_cast<std::size_t>(b)] + t);
+    }
+  }
+  return d_packed;
+}
+
 }  // namespace
 
 template <typename Scalar>
@@ -201,19 +290,8 @@ void SequenceModel::generate(const ParameterBuffer<Scalar>& params,
   const auto w_out = params[output_.weight()];  // F x 2H: [h | c] columns
   const Scalar scale = Scalar(1) / std::sqrt(static_cast<Scalar>(H));
   const auto samples = static_cast<std::size_t>(B);
-  ws.keys.resize(samples);
-  ws.key_bias.resize(samples);
-  ws.cell_values.resize(samples);
-  ws.out_values.resize(samples);
-  ws.previous_attention.resize(samples);
-  for (std::size_t k = 0; k < samples; ++k) {
-    const auto words = d.words.middleCols(d.word_begin[k], d.word_count[k]);
-    // e . (W_q h + b_q) = (W_q^T e) . h + e . b_q
-    nn::assign_product(ws.keys[k], words.transpose(), params[query_.weight()], scale);
-    nn::assign_product(ws.key_bias[k], words.transpose(), params[query_.bias()].col(0), scale);
-    nn::assign_product(ws.cell_values[k], w_ih.middleCols(F, H), words);
-    nn::assign_product(ws.out_values[k], w_out.rightCols(H), words);
-  }
+  fold_word_outputs<Scalar>(d, params[query_.weight()], params[query_.bias()], w_ih, w_out, scale,
+                            ws);
   outputs.resize(F, steps * B);
   ws.x = first_frame;
   ws.h = encoded.z;
@@ -270,49 +348,32 @@ void SequenceModel::backward(const ParameterBuffer<Scalar>& params,
     if (d.batch != B || grad_in.d_outputs.rows() != F || grad_in.d_outputs.cols() != m) {
       throw std::logic_error("SequenceModel::backward: d_outputs does not match the decode");
     }
-    Matrix<Scalar> d_y_total(F, m), d_gi(3 * H, m), d_gh(3 * H, m), d_query(H, m);
-    Matrix<Scalar> g_x = Matrix<Scalar>::Zero(F, B);  // d loss / d x_{t+1}, from step t+1
-    Matrix<Scalar> dh = Matrix<Scalar>::Zero(H, B);   // d loss / d h_{t+1}, from step t+1
-    Matrix<Scalar> dc = Matrix<Scalar>::Zero(H, B);   // d loss / d c_{t+1}, from step t+1
-    Matrix<Scalar> d_hc(2 * H, B), du(F + H + kTimeFeatures, B), dh_prev(H, B);
-    Vector<Scalar> d_weights;
+    DecoderGradients<Scalar> g(F, H, B, m);
     const auto w_out = params[output_.weight()];
     const auto w_query = params[query_.weight()];
     const Scalar scale = Scalar(1) / std::sqrt(static_cast<Scalar>(H));
     for (Index t = steps; t-- > 0;) {
-      auto d_y = d_y_total.middleCols(t * B, B);
-      d_y = grad_in.d_outputs.middleCols(t * B, B) + g_x;
-      nn::assign_product(d_hc, w_out.transpose(), d_y);
-      dh += d_hc.topRows(H);
-      dc += d_hc.bottomRows(H);
-      for (Index b = 0; b < B; ++b) {
-        // c = words a, a = softmax(scale words^T q).
-        const Index n = d.word_count[static_cast<std::size_t>(b)];
-        const auto words = d.words.middleCols(d.word_begin[static_cast<std::size_t>(b)], n);
-        auto d_words_b = d_words.middleCols(d.word_begin[static_cast<std::size_t>(b)], n);
-        const auto weights = d.attention.col(t * B + b).head(n);
-        nn::assign_product(d_weights, words.transpose(), dc.col(b));
-        nn::add_product(d_words_b, dc.col(b), weights.transpose());
-        const Scalar mean = weights.dot(d_weights);
-        const Vector<Scalar> d_scores =
-            scale * (weights.array() * (d_weights.array() - mean)).matrix();
-        nn::assign_product(d_query.col(t * B + b), words, d_scores);
-        nn::add_product(d_words_b, d.query.col(t * B + b), d_scores.transpose());
-      }
-      nn::add_product(dh, w_query.transpose(), d_query.middleCols(t * B, B));
+      auto d_y = g.d_y_total.middleCols(t * B, B);
+      d_y = grad_in.d_outputs.middleCols(t * B, B) + g.g_x;
+      nn::assign_product(g.d_hc, w_out.transpose(), d_y);
+      g.dh += g.d_hc.topRows(H);
+      g.dc += g.d_hc.bottomRows(H);
+      attention_backward<Scalar>(d, t, scale, g, d_words);
+      nn::add_product(g.dh, w_query.transpose(), g.d_query.middleCols(t * B, B));
       cell_.step_backward<Scalar>(params, d.gates.middleCols(t * B, B),
-                                  d.hidden_n.middleCols(t * B, B), d.h.middleCols(t * B, B), dh,
-                                  d_gi.middleCols(t * B, B), d_gh.middleCols(t * B, B), dh_prev);
-      dh.swap(dh_prev);
-      cell_.input_gradient<Scalar>(params, d_gi.middleCols(t * B, B), du);
-      g_x = du.topRows(F) + d_y;  // x_t fed the cell and the residual of y_t
-      dc = du.middleRows(F, H);   // c_t fed the cell (c_0 = 0: dropped after t = 0)
+                                  d.hidden_n.middleCols(t * B, B), d.h.middleCols(t * B, B), g.dh,
+                                  g.d_gi.middleCols(t * B, B), g.d_gh.middleCols(t * B, B),
+                                  g.dh_prev);
+      g.dh.swap(g.dh_prev);
+      cell_.input_gradient<Scalar>(params, g.d_gi.middleCols(t * B, B), g.du);
+      g.g_x = g.du.topRows(F) + d_y;  // x_t fed the cell and the residual of y_t
+      g.dc = g.du.middleRows(F, H);   // c_t fed the cell (c_0 = 0: dropped after t = 0)
     }
-    dz = dh;
-    if (d_first_frame != nullptr) *d_first_frame = g_x;
-    output_.backward<Scalar>(params, d.hc, d_y_total, grads, nullptr);
-    query_.backward<Scalar>(params, d.h.rightCols(m), d_query, grads, nullptr);
-    cell_.accumulate_weight_gradients<Scalar>(d.inputs, d.h.leftCols(m), d_gi, d_gh, grads);
+    dz = g.dh;
+    if (d_first_frame != nullptr) *d_first_frame = g.g_x;
+    output_.backward<Scalar>(params, d.hc, g.d_y_total, grads, nullptr);
+    query_.backward<Scalar>(params, d.h.rightCols(m), g.d_query, grads, nullptr);
+    cell_.accumulate_weight_gradients<Scalar>(d.inputs, d.h.leftCols(m), g.d_gi, g.d_gh, grads);
   } else if (d_first_frame != nullptr) {
     d_first_frame->setZero(F, B);
   }
@@ -322,14 +383,7 @@ void SequenceModel::backward(const ParameterBuffer<Scalar>& params,
     dz += dz_duration;
   }
   // The word gradients back into the LSTM's packed order.
-  const nn::PackedLayout& layout = cache.sentence.lstm.layout;
-  Matrix<Scalar> d_packed(H, layout.total_steps());
-  for (Index b = 0; b < B; ++b) {
-    for (Index t = 0; t < d.word_count[static_cast<std::size_t>(b)]; ++t) {
-      d_packed.col(layout.column(b, t)) =
-          d_words.col(d.word_begin[static_cast<std::size_t>(b)] + t);
-    }
-  }
+  Matrix<Scalar> d_packed = packed_word_gradients<Scalar>(d, cache.sentence.lstm.layout, d_words);
   sentence_encoder_.backward<Scalar>(params, cache.sentence, dz, grads, &d_packed);
 }
 

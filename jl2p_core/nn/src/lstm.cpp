@@ -6,6 +6,29 @@
 #include "jl2p/nn/products.hpp"
 
 namespace jl2p::nn {
+namespace {
+
+// The gradient w.r.t. the top layer's packed h sequence (H x total steps): d_top_sequence (0 if
+// null) plus d_last (H x batch) at each sample's last step.
+template <typename Scalar>
+Matrix<Scalar> top_sequence_gradient(const PackedLayout& layout, Index H,
+                                     const Eigen::Ref<const Matrix<Scalar>>& d_last,
+                                     const Matrix<Scalar>* d_top_sequence) {
+  const Index total = layout.total_steps();
+  const Index B = layout.batch_size();
+  Matrix<Scalar> d_h_seq = Matrix<Scalar>::Zero(H, total);
+  if (d_top_sequence != nullptr) {
+    if (d_top_sequence->rows() != H || d_top_sequence->cols() != total) {
+      throw std::logic_error("Lstm::backward: d_top_sequence is not H x total steps");
+    }
+    d_h_seq = *d_top_sequence;
+  }
+  for (Index b = 0; b < B; ++b)
+    d_h_seq.col(layout.column(b, layout.length(b) - 1)) += d_last.col(b);
+  return d_h_seq;
+}
+
+}  // namespace
 
 Lstm::Lstm(ParameterLayout& layout, const std::string& name, Index input_size, Index hidden_size,
            int layers)
@@ -92,16 +115,8 @@ void Lstm::backward(const ParameterBuffer<Scalar>& params, const LstmCache<Scala
   const Index H = hidden_;
   const Index total = layout.total_steps();
   const Index B = layout.batch_size();
-  // Gradient w.r.t. the current layer's h sequence; starts as d_last at the last steps.
-  Matrix<Scalar> d_h_seq = Matrix<Scalar>::Zero(H, total);
-  if (d_top_sequence != nullptr) {
-    if (d_top_sequence->rows() != H || d_top_sequence->cols() != total) {
-      throw std::logic_error("Lstm::backward: d_top_sequence is not H x total steps");
-    }
-    d_h_seq = *d_top_sequence;
-  }
-  for (Index b = 0; b < B; ++b)
-    d_h_seq.col(layout.column(b, layout.length(b) - 1)) += d_last.col(b);
+  // Gradient w.r.t. the current layer's h sequence; starts as the top layer's.
+  Matrix<Scalar> d_h_seq = top_sequence_gradient<Scalar>(layout, H, d_last, d_top_sequence);
   Matrix<Scalar> d_gates(4 * H, total);
   Matrix<Scalar> dh_carry(H, B), dc_carry(H, B), dh(H, B), dc(H, B);
   for (std::size_t l = layers_.size(); l-- > 0;) {

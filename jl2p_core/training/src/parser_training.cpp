@@ -154,6 +154,108 @@ class ParallelParserGradients {
   std::vector<std::unique_ptr<Worker>> workers_;
 };
 
+// Reads every training sentence as is into `read` (nothing is substituted while the
+// vocabulary is made) and returns the vocabulary of the keys seen at least min_key_count times.
+text::Vocabulary training_keys(const std::vector<LabelledSentence>& train,
+                               const text::Lexicon& lexicon, std::size_t min_key_count,
+                               std::vector<std::vector<text::ReadWord>>& read) {
+  const auto everything = [](std::string_view) { return true; };
+  std::vector<std::vector<std::string>> key_sentences;
+  for (const LabelledSentence& sentence : train) {
+    read.push_back(lexicon.read(sentence.text, "training sentence", kMaxCommandWords, everything));
+    std::vector<std::string> keys;
+    for (const text::ReadWord& w : read.back()) keys.push_back(w.key);
+    key_sentences.push_back(std::move(keys));
+  }
+  return text::Vocabulary::build(key_sentences, min_key_count);
+}
+
+// The training sentences the parser can learn from, and the actions each asks for.
+struct LearnableSentences {
+  std::vector<Sample> samples;
+  std::vector<std::vector<int>> actions;  // per sample, its clauses' actions in order
+};
+
+// The training sentences (read as `read`) as samples over `keys`; `left_out` counts those
+// whose numbers the words cannot point at.
+LearnableSentences learnable_sentences(const std::vector<LabelledSentence>& train,
+                                       const std::vector<std::vector<text::ReadWord>>& read,
+                                       const text::Vocabulary& keys, std::size_t& left_out) {
+  LearnableSentences learnable;
+  for (std::size_t i = 0; i < train.size(); ++i) {
+    const auto target = parser_target(train[i].stated, read[i]);
+    if (!target) {
+      ++left_out;
+      continue;
+    }
+    learnable.samples.push_back({parser_input(read[i], keys), *target});
+    std::vector<int> asked;
+    for (const Clause& clause : train[i].stated.clauses)
+      asked.push_back(static_cast<int>(clause.action));
+    learnable.actions.push_back(std::move(asked));
+  }
+  return learnable;
+}
+
+// The keys that name an action, sorted.
+std::vector<std::string> action_keys(const NegativeSource& source, const text::Vocabulary& keys) {
+  std::vector<std::string> names;
+  for (std::size_t id = 2; id < keys.size(); ++id) {
+    if (source.names_action[id]) names.push_back(keys.word(static_cast<std::int32_t>(id)));
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// One epoch's extra samples, drawn from rng in this order: negative_share of the sample count
+// in negatives, then a tenth of the samples again with unknown words.
+std::vector<Sample> epoch_negatives(const std::vector<Sample>& samples,
+                                    const NegativeSource& source, double negative_share,
+                                    std::mt19937_64& rng) {
+  std::vector<Sample> negatives;  // and positives with unknown words
+  const auto negative_count = static_cast<std::size_t>(negative_share * double(samples.size()));
+  for (std::size_t i = 0; i < negative_count; ++i)
+    negatives.push_back(negative(samples, source, rng));
+  for (std::size_t i = 0; i < samples.size() / 10; ++i) {
+    negatives.push_back(with_unknown_words(
+        samples[std::uniform_int_distribution<std::size_t>(0, samples.size() - 1)(rng)], rng));
+  }
+  return negatives;
+}
+
+// One pass over `order` in batches of options.batch_size, an Adam step on each batch's mean
+// (clipped) gradient. Returns the summed loss.
+double train_epoch(const std::vector<const Sample*>& order, const ParserTrainingOptions& options,
+                   ParallelParserGradients& gradients, nn::Adam<float>& adam,
+                   ParameterBuffer<float>& params, ParameterBuffer<float>& grads) {
+  double total = 0;
+  for (std::size_t first = 0; first < order.size();
+       first += static_cast<std::size_t>(options.batch_size)) {
+    const std::vector<const Sample*> batch(
+        order.begin() + static_cast<std::ptrdiff_t>(first),
+        order.begin() + static_cast<std::ptrdiff_t>(std::min(
+                            order.size(), first + static_cast<std::size_t>(options.batch_size))));
+    total += gradients.compute(params, batch, grads);
+    grads.flat() /= static_cast<float>(batch.size());
+    if (options.clip_norm > 0) nn::clip_gradient_norm(grads, options.clip_norm);
+    adam.step(params, grads);
+  }
+  return total;
+}
+
+// How well `reader` reads the validation sentences (`texts`, their texts) against their labels.
+ParseAccuracy validation_accuracy(const CommandReader& reader,
+                                  const std::vector<std::string>& texts,
+                                  const std::vector<LabelledSentence>& validation) {
+  ParseAccuracy accuracy;
+  if (!validation.empty()) {
+    const std::vector<ParsedCommand> parsed = reader.read(texts, "validation sentence");
+    for (std::size_t i = 0; i < validation.size(); ++i)
+      add_to_accuracy(accuracy, parsed[i].meaning, validation[i].stated);
+  }
+  return accuracy;
+}
+
 }  // namespace
 
 std::vector<LabelledSentence> labelled_sentences(const DatasetSplit& split) {
@@ -196,42 +298,17 @@ TrainedParser train_parser(const std::vector<LabelledSentence>& train,
   options.validate("parser training");
   if (train.empty()) throw InputError("parser training", "no labelled training sentence");
   TrainedParser trained;
-  // Keys: read every training sentence as is (nothing is substituted while the vocabulary is
-  // made), then the vocabulary of keys seen often enough.
-  const auto everything = [](std::string_view) { return true; };
   std::vector<std::vector<text::ReadWord>> read;
-  std::vector<std::vector<std::string>> key_sentences;
-  for (const LabelledSentence& sentence : train) {
-    read.push_back(lexicon.read(sentence.text, "training sentence", kMaxCommandWords, everything));
-    std::vector<std::string> keys;
-    for (const text::ReadWord& w : read.back()) keys.push_back(w.key);
-    key_sentences.push_back(std::move(keys));
-  }
-  trained.keys = text::Vocabulary::build(key_sentences, options.min_key_count);
+  trained.keys = training_keys(train, lexicon, options.min_key_count, read);
   trained.config = options.network;
   trained.config.vocabulary_size = static_cast<Index>(trained.keys.size());
   const CommandParser parser(trained.config);
-  std::vector<Sample> samples;
-  std::vector<std::vector<int>> actions;
-  for (std::size_t i = 0; i < train.size(); ++i) {
-    const auto target = parser_target(train[i].stated, read[i]);
-    if (!target) {
-      ++trained.left_out;
-      continue;
-    }
-    samples.push_back({parser_input(read[i], trained.keys), *target});
-    std::vector<int> asked;
-    for (const Clause& clause : train[i].stated.clauses)
-      asked.push_back(static_cast<int>(clause.action));
-    actions.push_back(std::move(asked));
-  }
+  const LearnableSentences learnable =
+      learnable_sentences(train, read, trained.keys, trained.left_out);
+  const std::vector<Sample>& samples = learnable.samples;
   if (samples.empty()) throw InputError("parser training", "no sentence the parser can learn from");
-  const NegativeSource source = negative_source(samples, actions, trained.keys.size());
-  for (std::size_t id = 2; id < trained.keys.size(); ++id) {
-    if (source.names_action[id])
-      trained.action_keys.push_back(trained.keys.word(static_cast<std::int32_t>(id)));
-  }
-  std::sort(trained.action_keys.begin(), trained.action_keys.end());
+  const NegativeSource source = negative_source(samples, learnable.actions, trained.keys.size());
+  trained.action_keys = action_keys(source, trained.keys);
 
   ParameterBuffer<float> params = parser.initial_parameters<float>(options.seed);
   ParameterBuffer<float> grads(parser.layout());
@@ -245,39 +322,15 @@ TrainedParser train_parser(const std::vector<LabelledSentence>& train,
   double best = -1;
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     const auto start = std::chrono::steady_clock::now();
-    std::vector<Sample> negatives;  // and positives with unknown words
-    const auto negative_count =
-        static_cast<std::size_t>(options.negative_share * double(samples.size()));
-    for (std::size_t i = 0; i < negative_count; ++i)
-      negatives.push_back(negative(samples, source, rng));
-    for (std::size_t i = 0; i < samples.size() / 10; ++i) {
-      negatives.push_back(with_unknown_words(
-          samples[std::uniform_int_distribution<std::size_t>(0, samples.size() - 1)(rng)], rng));
-    }
+    const std::vector<Sample> negatives =
+        epoch_negatives(samples, source, options.negative_share, rng);
     std::vector<const Sample*> order;
     for (const Sample& s : samples) order.push_back(&s);
     for (const Sample& s : negatives) order.push_back(&s);
     std::shuffle(order.begin(), order.end(), rng);
-    double total = 0;
-    for (std::size_t first = 0; first < order.size();
-         first += static_cast<std::size_t>(options.batch_size)) {
-      const std::vector<const Sample*> batch(
-          order.begin() + static_cast<std::ptrdiff_t>(first),
-          order.begin() + static_cast<std::ptrdiff_t>(std::min(
-                              order.size(), first + static_cast<std::size_t>(options.batch_size))));
-      total += gradients.compute(params, batch, grads);
-      grads.flat() /= static_cast<float>(batch.size());
-      if (options.clip_norm > 0) nn::clip_gradient_norm(grads, options.clip_norm);
-      adam.step(params, grads);
-    }
+    const double total = train_epoch(order, options, gradients, adam, params, grads);
     adam.end_epoch();
-    ParseAccuracy accuracy;
-    if (!validation.empty()) {
-      const std::vector<ParsedCommand> parsed =
-          reader.read(validation_texts, "validation sentence");
-      for (std::size_t i = 0; i < validation.size(); ++i)
-        add_to_accuracy(accuracy, parsed[i].meaning, validation[i].stated);
-    }
+    const ParseAccuracy accuracy = validation_accuracy(reader, validation_texts, validation);
     ParserEpoch report;
     report.epoch = epoch;
     report.train_loss = total / double(order.size());

@@ -279,6 +279,89 @@ std::pair<ExitCode, std::string> describe(const std::exception_ptr& error) {
   }
 }
 
+// How many of the `slices` each of `ranks` ranks computes: per_rank each, in rank order, until
+// the slices run out.
+std::vector<int> slices_of_ranks(Index ranks, Index per_rank, Index slices) {
+  std::vector<int> slices_per_rank(static_cast<std::size_t>(ranks));
+  for (Index r = 0; r < ranks; ++r) {
+    slices_per_rank[static_cast<std::size_t>(r)] =
+        static_cast<int>(std::clamp<Index>(slices - r * per_rank, 0, per_rank));
+  }
+  return slices_per_rank;
+}
+
+// Runs compute(j) for j = 0..count-1, j > 0 each on its own thread, 0 on the caller's; a thread
+// that cannot start leaves its exception in errors[j]. Returns once every thread has finished.
+template <typename Compute>
+void run_own_slices(Index count, const Compute& compute, std::vector<std::exception_ptr>& errors) {
+  std::vector<std::jthread> pool;
+  for (Index j = 1; j < count; ++j) {
+    try {
+      pool.emplace_back(compute, j);
+    } catch (...) {
+      errors[static_cast<std::size_t>(j)] = std::current_exception();
+    }
+  }
+  if (count > 0) compute(0);
+}
+
+// What a rank tells the others (per_rank + 1 values): its slices' losses (loss_of(j)), then the
+// exit code of its first failing slice (0: none), whose message goes to `failure`.
+template <typename LossOf>
+std::vector<double> rank_report(Index per_rank, const std::vector<std::exception_ptr>& errors,
+                                const LossOf& loss_of, std::string& failure) {
+  std::vector<double> report(static_cast<std::size_t>(per_rank + 1), 0.0);
+  for (Index j = 0; j < static_cast<Index>(errors.size()); ++j) {
+    const std::exception_ptr& error = errors[static_cast<std::size_t>(j)];
+    if (error && failure.empty()) {
+      const auto [code, message] = describe(error);
+      report[static_cast<std::size_t>(per_rank)] = static_cast<double>(code);
+      failure = message;
+    }
+    report[static_cast<std::size_t>(j)] = loss_of(j);
+  }
+  return report;
+}
+
+// Every rank's report, gathered in rank order.
+struct GatheredReports {
+  std::vector<double> all;
+  Index per_rank;
+  // Rank r's loss of its slice j (j < per_rank), or its exit code (j = per_rank).
+  double at(Index r, Index j) const {
+    return all[static_cast<std::size_t>(r * (per_rank + 1) + j)];
+  }
+};
+
+// If any rank failed, throws the first failing rank's error as a GroupError (on every rank:
+// each takes part in gathering the ranks' `failure` messages).
+void throw_first_failure(DataParallelGroup& group, const GatheredReports& reports, Index ranks,
+                         const std::string& failure) {
+  const Index per_rank = reports.per_rank;
+  bool failed = false;
+  for (Index r = 0; r < ranks; ++r) failed = failed || reports.at(r, per_rank) != 0;
+  if (failed) {  // every rank ends here with the first failing rank's error
+    const std::vector<std::string> messages = group.all_gather_strings(failure);
+    for (Index r = 0; r < ranks; ++r) {
+      if (reports.at(r, per_rank) == 0) continue;
+      throw GroupError(static_cast<ExitCode>(static_cast<int>(reports.at(r, per_rank))),
+                       "rank " + std::to_string(r) + ": " + messages[static_cast<std::size_t>(r)],
+                       group.rank() == 0);
+    }
+  }
+}
+
+// The slices' losses in slice order, as one process adds them.
+template <typename Scalar>
+Scalar total_loss(const GatheredReports& reports, const std::vector<int>& slices_per_rank) {
+  Scalar total = 0;
+  for (Index r = 0; r < static_cast<Index>(slices_per_rank.size()); ++r) {
+    for (Index j = 0; j < slices_per_rank[static_cast<std::size_t>(r)]; ++j)
+      total += static_cast<Scalar>(reports.at(r, j));
+  }
+  return total;
+}
+
 }  // namespace
 
 template <typename Scalar>
@@ -292,11 +375,7 @@ Scalar ParallelGradients<Scalar>::run_shared(const ParameterBuffer<Scalar>& para
   // Slice k is samples [B k / S, B (k + 1) / S), as in one process with S threads; rank r
   // computes slices r * per_rank onwards (a short batch leaves the last ranks fewer or none).
   const Index slices = std::min<Index>(ranks * per_rank, B);
-  std::vector<int> slices_per_rank(static_cast<std::size_t>(ranks));
-  for (Index r = 0; r < ranks; ++r) {
-    slices_per_rank[static_cast<std::size_t>(r)] =
-        static_cast<int>(std::clamp<Index>(slices - r * per_rank, 0, per_rank));
-  }
+  const std::vector<int> slices_per_rank = slices_of_ranks(ranks, per_rank, slices);
   const Index first = std::min<Index>(group.rank() * per_rank, slices);
   const Index mine = slices_per_rank[static_cast<std::size_t>(group.rank())];
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(mine));
@@ -308,44 +387,14 @@ Scalar ParallelGradients<Scalar>::run_shared(const ParameterBuffer<Scalar>& para
       errors[static_cast<std::size_t>(j)] = std::current_exception();
     }
   };
-  {
-    std::vector<std::jthread> pool;
-    for (Index j = 1; j < mine; ++j) {
-      try {
-        pool.emplace_back(compute, j);
-      } catch (...) {
-        errors[static_cast<std::size_t>(j)] = std::current_exception();
-      }
-    }
-    if (mine > 0) compute(0);
-  }
+  run_own_slices(mine, compute, errors);
   // Every slice's loss and each rank's failure (its exit code, 0: none), on every rank.
-  std::vector<double> report(static_cast<std::size_t>(per_rank + 1), 0.0);
   std::string failure;
-  for (Index j = 0; j < mine; ++j) {
-    const std::exception_ptr& error = errors[static_cast<std::size_t>(j)];
-    if (error && failure.empty()) {
-      const auto [code, message] = describe(error);
-      report[static_cast<std::size_t>(per_rank)] = static_cast<double>(code);
-      failure = message;
-    }
-    report[static_cast<std::size_t>(j)] = workers_[static_cast<std::size_t>(j)]->loss;
-  }
-  const std::vector<double> all = group.all_gather(report);
-  const auto at = [&](Index r, Index j) {
-    return all[static_cast<std::size_t>(r * (per_rank + 1) + j)];
-  };
-  bool failed = false;
-  for (Index r = 0; r < ranks; ++r) failed = failed || at(r, per_rank) != 0;
-  if (failed) {  // every rank ends here with the first failing rank's error
-    const std::vector<std::string> messages = group.all_gather_strings(failure);
-    for (Index r = 0; r < ranks; ++r) {
-      if (at(r, per_rank) == 0) continue;
-      throw GroupError(static_cast<ExitCode>(static_cast<int>(at(r, per_rank))),
-                       "rank " + std::to_string(r) + ": " + messages[static_cast<std::size_t>(r)],
-                       group.rank() == 0);
-    }
-  }
+  const std::vector<double> report = rank_report(
+      per_rank, errors, [&](Index j) { return workers_[static_cast<std::size_t>(j)]->loss; },
+      failure);
+  const GatheredReports reports{group.all_gather(report), per_rank};
+  throw_first_failure(group, reports, ranks, failure);
   if (grads != nullptr) {
     if constexpr (std::is_same_v<Scalar, float>) {
       std::vector<std::span<const float>> own;
@@ -358,13 +407,7 @@ Scalar ParallelGradients<Scalar>::run_shared(const ParameterBuffer<Scalar>& para
           std::span<float>(grads->flat().data(), static_cast<std::size_t>(grads->size())));
     }
   }
-  // The slices' losses in slice order, as one process adds them.
-  Scalar total = 0;
-  for (Index r = 0; r < ranks; ++r) {
-    for (Index j = 0; j < slices_per_rank[static_cast<std::size_t>(r)]; ++j)
-      total += static_cast<Scalar>(at(r, j));
-  }
-  return total;
+  return total_loss<Scalar>(reports, slices_per_rank);
 }
 
 #define JL2P_INSTANTIATE_TRAINING(S)                                                             \
