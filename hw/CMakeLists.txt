@@ -10,7 +10,6 @@ jl2p_add_library(jl2p_hw
     backends/sim/sim_backend.cpp
     src/safety_io.cpp
     src/gpio_safety_io.cpp
-    src/trajectory_sampler.cpp
     src/execution.cpp
     src/execution_recorder.cpp
     src/tolerances.cpp

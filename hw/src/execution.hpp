@@ -16,7 +16,7 @@
 #include "jl2p/hw/trajectory_executor.hpp"
 #include "jl2p/trajectory/joint_limits.hpp"
 #include "jl2p/trajectory/joint_trajectory.hpp"
-#include "trajectory_sampler.hpp"
+#include "jl2p/trajectory/sampler.hpp"
 
 namespace jl2p::hw {
 

@@ -175,6 +175,7 @@ HardwareConfig parse_hardware_config(const YamlNode& root,
     backend.joints.push_back({name, config.limits.back(), joint});
   }
   config.settings = type.parse(backend);
+  if (!config.settings) root["backend"].fail("backend '" + type.name + "' read no settings");
   parse_sim_section(root.find("sim"), config.joint_names, config.sim);
   config.gpio = parse_gpio(root.find("gpio"));
   return config;

@@ -149,6 +149,22 @@ TEST(BackendRegistry, RefusesANameTakenEmptyOrAKeyOfTheConfig) {
   EXPECT_EQ(find_backend_type("no_parser"), nullptr);
 }
 
+// A parser that returns no settings is the config's error, at its `backend:` line, not a crash
+// when the backend is made.
+TEST(BackendRegistry, AParserThatReadsNoSettingsIsAnErrorOfTheConfig) {
+  static const bool registered = [] {
+    register_backend_type({"empty_arm", {}, [](const BackendYaml&) {
+                             return std::shared_ptr<const BackendSettings>();
+                           }});
+    return true;
+  }();
+  ASSERT_TRUE(registered);
+  EXPECT_EQ(testing::config_error("backend: empty_arm\njoints:\n  - {name: a, limits: {lower: -1, "
+                                  "upper: 1, velocity: 1, acceleration: 5}}\n",
+                                  "arm.yaml"),
+            "arm.yaml:1:10: backend: backend 'empty_arm' read no settings");
+}
+
 TEST(BackendRegistry, ABuiltInConfigIsReadOnlyByItsOwnBackend) {
   // The settings of one backend are not another's: asking for the wrong ones is an error.
   const HardwareConfig sim = testing::parse_config(

@@ -157,9 +157,14 @@ FrameProgress final_progress(const RetargetOptions& options, std::size_t offset)
 // The fits between the two solves and the targets the final solve follows: the mapped ones
 // (`targets` starts there) or ones a fit made, owned here.
 struct TargetFits {
+  TargetFits(const Mapping& m, const IkSolver& s, const IkTargetFrames* t)
+      : mapping(m), solver(s), targets(t) {}
+  TargetFits(const TargetFits&) = delete;  // `targets` may point into this object
+  TargetFits& operator=(const TargetFits&) = delete;
+
   const Mapping& mapping;
   const IkSolver& solver;
-  const IkTargetFrames* targets;
+  const IkTargetFrames* targets;  // the targets the IK follows: the mapped, fitted or retimed ones
   IkTargetFrames fitted, retimed;
 
   // Fits `path` in amplitude over the frames in `keep` (dt apart; result in `amplitude`); when
@@ -217,7 +222,7 @@ RetargetResult retarget_motion(const Mapping& mapping, const Motion& motion,
   const FrameProgress on_path = path_progress(options, two_passes);
   if (options.on_frame)
     trajectory_options.on_frame = final_progress(options, two_passes ? path_frames : 0);
-  TargetFits fits{mapping, solver, &result.mapped.desired, {}, {}};
+  TargetFits fits(mapping, solver, &result.mapped.desired);
   if (two_passes) {
     Eigen::MatrixXd path = solve_ik_path(solver, *fits.targets, dt, options.start_pose, on_path);
     const std::vector<JointLimits> limits = mapping.ik_model->dof_limits();

@@ -90,8 +90,8 @@ std::string time_caption(const Motion& motion, int frame) {
 
 // The scale shared by all cells and the `up` drawn at their bottom.
 struct SheetFit {
-  double lowest_mm;  // mm: the lowest `up` of the key frames, with a margin
-  double scale;      // canvas units per mm
+  double lowest_mm = 0.0;  // mm: the lowest `up` of the key frames, with a margin
+  double scale = 1.0;      // canvas units per mm
 };
 
 // One scale for all cells: the tallest pose (head circle included) and the widest reach

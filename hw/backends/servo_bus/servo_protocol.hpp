@@ -95,9 +95,10 @@ class InstructionProtocol : public ServoProtocol {
   // How a protocol frames its packets: the whole packet of `code` with `params` to `id`, and
   // the first packet in a buffer.
   struct Framing {
-    Bytes (*encode)(std::uint8_t id, std::uint8_t code, std::span<const std::uint8_t> params);
-    DecodeResult (*decode)(std::span<const std::uint8_t> buffer);
-    int field_bytes;  // width of the register address and length fields: 1 or 2 (little-endian)
+    Bytes (*encode)(std::uint8_t id, std::uint8_t code,
+                    std::span<const std::uint8_t> params) = nullptr;
+    DecodeResult (*decode)(std::span<const std::uint8_t> buffer) = nullptr;
+    int field_bytes = 2;  // width of the register address and length fields: 1 or 2 (little-endian)
   };
   explicit InstructionProtocol(Framing framing) : framing_(framing) {}
 

@@ -250,7 +250,7 @@ struct BatchGeneration {
   // A sequence model plans each command over its own predicted duration (clamped to what it
   // was trained on): its motion for command following is that long, as a user gets it; for the
   // position errors it is cut or held to the ground truth's length.
-  bool plans_duration;
+  bool plans_duration = false;
   std::vector<double> planned_s;  // per sample, seconds (sequence models)
   std::vector<Motion> generated;  // per sample, as long as its ground truth
   std::vector<Motion> commanded;  // per sample, as long as planned (sequence models)

@@ -326,7 +326,7 @@ std::vector<double> rank_report(Index per_rank, const std::vector<std::exception
 // Every rank's report, gathered in rank order.
 struct GatheredReports {
   std::vector<double> all;
-  Index per_rank;
+  Index per_rank = 0;
   // Rank r's loss of its slice j (j < per_rank), or its exit code (j = per_rank).
   double at(Index r, Index j) const {
     return all[static_cast<std::size_t>(r * (per_rank + 1) + j)];

@@ -56,7 +56,10 @@ struct BackendType {
 };
 
 // Adds a backend type for configs loaded from now on (thread-safe). std::invalid_argument when
-// the name is empty, is a key of the config itself (joints, executor, sim, gpio) or is taken.
+// the name is empty, is a key of the config itself (backend, executor, gpio, joints), is taken
+// (sim and the other built-in ones are) or the type has no parser. Every registered name is a
+// key a config may carry, whatever its backend; a parser checks its own section's keys
+// (YamlNode::expect_keys), as the built-in ones do: nothing else does.
 void register_backend_type(BackendType type);
 // The type named `name`, or null. Registered types live as long as the program.
 const BackendType* find_backend_type(std::string_view name);

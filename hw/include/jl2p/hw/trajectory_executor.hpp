@@ -5,7 +5,8 @@
 //      fault_deadline_s);
 //   2. read the e-stop line (a line that cannot be read counts as pressed); compare each
 //      measured position with the command in force (tracking tolerance);
-//   3. target = the trajectory at t (TrajectorySampler: a cubic Hermite spline, continuous in
+//   3. target = the trajectory at t (jl2p/trajectory/sampler.hpp: a cubic Hermite spline,
+//   continuous in
 //      velocity), clamped to [lower, upper]; command = track_step() towards it (limit_bounds.hpp):
 //      the target itself when one step within the limits reaches it, else the nearest
 //      position within the velocity and acceleration limits that can still brake before the

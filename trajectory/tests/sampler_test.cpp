@@ -1,12 +1,12 @@
 // The executor's interpolation: through every point, continuous in velocity, no overshoot.
-#include "trajectory_sampler.hpp"
+#include "jl2p/trajectory/sampler.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace jl2p::hw {
+namespace jl2p {
 namespace {
 
 JointTrajectory points(const std::vector<double>& times, const std::vector<double>& positions) {
@@ -75,4 +75,4 @@ TEST(TrajectorySampler, UsesTheTrajectorysVelocitiesWhereItHasThem) {
 }
 
 }  // namespace
-}  // namespace jl2p::hw
+}  // namespace jl2p

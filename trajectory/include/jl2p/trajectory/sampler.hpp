@@ -1,4 +1,8 @@
-// Positions of a JointTrajectory between its points, continuous in velocity.
+// Positions of a JointTrajectory between its points, continuous in velocity: how the executor
+// (jl2p/hw/trajectory_executor.hpp) draws a trajectory at its control rate. The companion of
+// resample.hpp: where the points are samples of its cubic B-spline at a period that divides the
+// knots' (every `jl2p retarget` output), the cubic below through their positions and
+// velocities is that curve itself.
 //
 // Each joint follows a cubic Hermite spline through the trajectory's points. Its slope at a
 // point is the trajectory's velocity there when the trajectory has velocities; otherwise the
@@ -15,7 +19,7 @@
 
 #include "jl2p/trajectory/joint_trajectory.hpp"
 
-namespace jl2p::hw {
+namespace jl2p {
 
 class TrajectorySampler {
  public:
@@ -35,4 +39,4 @@ class TrajectorySampler {
   bool after_end_ = false;
 };
 
-}  // namespace jl2p::hw
+}  // namespace jl2p

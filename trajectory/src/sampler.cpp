@@ -1,6 +1,6 @@
-#include "trajectory_sampler.hpp"
+#include "jl2p/trajectory/sampler.hpp"
 
-namespace jl2p::hw {
+namespace jl2p {
 namespace {
 
 // PCHIP slope at an interior point from the secants before (over h0 seconds) and after (h1).
@@ -62,4 +62,4 @@ double TrajectorySampler::position(int column) const {
   return h00 * p0 + h10 * h * slopes_(k, column) + h01 * p1 + h11 * h * slopes_(k + 1, column);
 }
 
-}  // namespace jl2p::hw
+}  // namespace jl2p
