@@ -24,7 +24,7 @@ TEST(HandWrittenLists, NoProgramTrainingOrCorpusSourceNamesThem) {
       std::ifstream in(entry.path());
       std::stringstream text;
       text << in.rdbuf();
-      for (const char* list : {"operator_commands", "out_of_scope_commands"}) {
+      for (const char* list : {"operator_commands", "out_of_scope_commands", "arm_head_commands"}) {
         if (text.str().find(list) != std::string::npos)
           offenders += entry.path().string() + " names " + list + "\n";
       }
