@@ -161,10 +161,7 @@ TEST(Resample, AStopRequestEndsResamplingAndWriting) {
     EXPECT_THROW(write_trajectory_csv(csv, out), Interrupted);
     EXPECT_THROW(write_trajectory_json(json, out), Interrupted);
   }
-  // The request outlives its scope until the next one opens: open one, so that the tests after
-  // this one in the same process (the whole binary run at once) write undisturbed.
-  { const StopScope next; }
-  EXPECT_FALSE(stop_requested());
+  EXPECT_FALSE(stop_requested());  // the request ended with its scope
 }
 
 }  // namespace

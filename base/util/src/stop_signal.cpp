@@ -82,7 +82,7 @@ StopScope::StopScope() {
 }
 
 StopScope::~StopScope() {
-  g_open_scopes.fetch_sub(1);
+  if (g_open_scopes.fetch_sub(1) == 1) g_stop = false;
 }
 
 bool stop_requested() {

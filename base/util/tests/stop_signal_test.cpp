@@ -101,13 +101,20 @@ TEST(StopSignal, ABrokenPipeInsideAScopeIsAStopRequest) {
   EXPECT_TRUE(stop_requested());
 }
 
-// A new scope starts without the request of an earlier one.
-TEST(StopSignal, ANewScopeClearsAnEarlierRequest) {
+// A request ends with the work of its scope: after the last scope closes, and in a new scope,
+// nothing is asked to stop; while an inner scope closes, the outer one's request stands.
+TEST(StopSignal, ARequestEndsWithItsScope) {
   {
-    const StopScope scope;
-    ::raise(SIGINT);
+    const StopScope outer;
+    {
+      const StopScope inner;
+      ::raise(SIGINT);
+      EXPECT_TRUE(stop_requested());
+    }
     EXPECT_TRUE(stop_requested());
   }
+  EXPECT_FALSE(stop_requested());
+  EXPECT_NO_THROW(stop_point("writing"));
   const StopScope scope;
   EXPECT_FALSE(stop_requested());
 }

@@ -33,7 +33,9 @@ void settle_exit_code(int exit_code);
 class StopScope {
  public:
   StopScope();  // clears an earlier request; installs the handlers if end_on_signals was not called
-  ~StopScope();  // signals end the process at once again once the last scope closes
+  // The last scope to close ends its request (the work it asked to stop is over) and signals end
+  // the process at once again.
+  ~StopScope();
   StopScope(const StopScope&) = delete;
   StopScope& operator=(const StopScope&) = delete;
 };
