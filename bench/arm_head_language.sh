@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Arm and head commands (issue 30): how the shipped plan model treats the hand-written list
-# tests/data/commands/arm_head_commands.tsv (written before any template of these actions) and
-# the real KIT-ML test-split sentences of these kinds (bench/kit_action_sentences.py's committed
-# rule). Until the corpus has the actions, the model should refuse every one of them: the figure
-# is the share refused, and the list of those it would play as something else. Seconds to run.
+# Arm, trunk and head commands (issue 30): how a plan model follows the hand-written list
+# tests/data/commands/arm_head_commands.tsv (written before any animation, template or check of
+# these actions) and shows the actions of the real KIT-ML test-split sentences of these kinds
+# (bench/kit_action_sentences.py's committed rule). The list's commands of shaking the head are
+# left out of the following figure and counted apart: jl2p has no such action (the 21-joint
+# skeleton has no head yaw, jl2p/data/meaning.hpp). Seconds to run.
 #   bash bench/arm_head_language.sh [BUILD_DIR] [MODEL]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,12 +12,15 @@ build=${1:-build}
 model=${2:-models/plan_procedural.jl2pmodel}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-grep -v '^#' tests/data/commands/arm_head_commands.tsv | tail -n +2 | cut -f1 >"$work/hand_written.txt"
-python3 bench/kit_action_sentences.py --tsv "$work/kit.tsv" --sentences "$work/kit.txt"
-for list in hand_written kit; do
-  echo "== $list: $(wc -l <"$work/$list.txt") sentences"
-  # --commands: the operator list, which the report needs; only the refusal column is this list's.
-  "$build/nodes/jl2p" -q eval-commands --model "$model" \
-    --commands tests/data/commands/operator_commands.tsv --refuse "$work/$list.txt" 2>/dev/null |
-    sed -n '/| Model/,/^$/p;/should refuse but would play/,$p'
-done
+list=tests/data/commands/arm_head_commands.tsv
+grep -v '^#' "$list" | tail -n +2 | grep -v 'shake_head' >"$work/expressible.tsv"
+shakes=$(grep -v '^#' "$list" | tail -n +2 | grep -c 'shake_head' || true)
+python3 bench/kit_action_sentences.py --tsv "$work/kit_all.tsv" >/dev/null
+grep -v '^shake_head' "$work/kit_all.tsv" >"$work/kit.tsv" || true
+echo "== hand-written: $(wc -l <"$work/expressible.tsv") commands followed or not;" \
+  "$shakes of shaking the head left out (no such action)"
+"$build/nodes/jl2p" -q eval-commands --model "$model" --commands "$work/expressible.tsv" 2>/dev/null
+echo
+echo "== KIT-ML test-split sentences of these kinds: $(cut -f3 "$work/kit.tsv" | sort -u | wc -l)" \
+  "distinct; $(grep -c '^shake_head' "$work/kit_all.tsv" || true) of shaking the head left out"
+"$build/nodes/jl2p" -q eval-commands --model "$model" --kinds "$work/kit.tsv" 2>/dev/null

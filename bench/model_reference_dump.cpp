@@ -33,15 +33,16 @@
 //        ends inside the decoded frames, so the time features past a motion's end are
 //        exercised), "batch.fps" 1x1 (the model's), "batch.duration_weight" 1x1,
 //     plan model only: "batch.values.<b>" 1 x words (each word's number value, NaN for a word
-//        that is no number), "batch.classes" 6 x K*B (K = 3 slots, column k*B + b: the class
-//        of each head, action direction speed side rotation angle, -1 = not trained; action
-//        14 = no clause), "batch.right.<b>" (1 + words) x 2K (column p*K + k, pointer p = 0
-//        count, 1 duration: 1 where the answer is right, row 0 = none, row 1 + w = word w; all
-//        zeros in a slot with no clause: not trained), "batch.conditions" 93 x (T+1)*B (the
-//        plan conditions of frames 0..T, time-major like the poses: decoding step t reads
-//        frame t+1's; sample b's motion is "batch.frames"(b) frames long and past its end the
-//        conditions and poses are its last frame's, sample 0 ending inside the decoded
-//        frames), "batch.frames" 1 x B, "batch.fps" 1x1,
+//        that is no number), "batch.classes" 7 x K*B (kParserHeads rows; K = 3 slots, column
+//        k*B + b: the class of each head, action direction speed side rotation angle manner,
+//        -1 = not trained; action 28 = no clause), "batch.right.<b>" (1 + words) x 2K (column
+//        p*K + k, pointer p = 0 count, 1 duration: 1 where the answer is right, row 0 = none,
+//        row 1 + w = word w; all zeros in a slot with no clause: not trained),
+//        "batch.conditions" 141 x (T+1)*B (kPlanConditions rows: the conditions of frames
+//        0..T of random plans, any class of every factor, time-major like the poses: decoding
+//        step t reads frame t+1's; sample b's motion is "batch.frames"(b) frames long and past
+//        its end the conditions and poses are its last frame's, sample 0 ending inside the
+//        decoded frames), "batch.frames" 1 x B, "batch.fps" 1x1,
 //     then for precision P in {double, float} and path Q (JL2P: sentence, pose; the sequence
 //     model: sequence; the plan model: parser, decoder):
 //     "P.Q.z" H x B, sequence only "P.Q.duration" 1 x B (u), "P.Q.outputs" 68 x T*B (the
@@ -51,8 +52,8 @@
 //     jl2p shape (rows x cols; an embedding is dim x vocabulary, i.e. the transpose of
 //     PyTorch's weight). A frozen tensor's gradient is all zeros.
 //     The plan model's parser path has no z nor outputs but "P.parser.sentence" 2H x B (s =
-//     [f_last; b_first]), "P.parser.attention.<b>" words x K, "P.parser.logits" 36 x K*B (the
-//     six heads' logits stacked, column k*B + b), "P.parser.probabilities" 36 x K*B (each
+//     [f_last; b_first]), "P.parser.attention.<b>" words x K, "P.parser.logits" 60 x K*B (the
+//     seven heads' logits stacked, column k*B + b), "P.parser.probabilities" 60 x K*B (each
 //     head's softmax, from predict), "P.parser.pointer.<b>" (1 + words) x 2K (the pointers'
 //     probabilities from predict, laid out like batch.right; 0 for a word that is no number),
 //     then "P.parser.loss" and the parser's tensors' gradients; its decoder path has no z but
@@ -61,7 +62,6 @@
 //     path holds its own.
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -409,7 +409,7 @@ ParserBatch make_parser_batch(const Options& options, const CommandParser& parse
       jl2p::model::SlotTarget& slot = target[static_cast<std::size_t>(k)];
       for (std::size_t head = 0; head < slot.classes.size(); ++head) {
         const int classes = static_cast<int>(jl2p::model::kHeadClasses[head]);
-        // The action head: one of the 14 actions, never "no clause".
+        // The action head: one of the kActionCount actions, never "no clause".
         slot.classes[head] =
             std::uniform_int_distribution<int>(0, head == 0 ? classes - 2 : classes - 1)(rng);
       }
@@ -440,11 +440,12 @@ void add_parser_batch_records(Records& records, const ParserBatch& batch) {
                 Eigen::Map<const Matrix<double>>(input.values.data(), 1,
                                                  static_cast<Index>(input.values.size())));
   }
-  Matrix<double> classes(6, K * B);
+  constexpr Index kHeads = static_cast<Index>(jl2p::model::kParserHeads);
+  Matrix<double> classes(kHeads, K * B);
   for (Index b = 0; b < B; ++b) {
     const ParserTarget& target = batch.targets[static_cast<std::size_t>(b)];
     for (Index k = 0; k < K; ++k) {
-      for (Index head = 0; head < 6; ++head) {
+      for (Index head = 0; head < kHeads; ++head) {
         classes(head, k * B + b) =
             target[static_cast<std::size_t>(k)].classes[static_cast<std::size_t>(head)];
       }
@@ -468,29 +469,22 @@ void add_parser_batch_records(Records& records, const ParserBatch& batch) {
   }
 }
 
-// A random plan (see kUnitsPerWindow): uniform classes per attribute, on `unit_s` seconds.
+// A random plan (see kUnitsPerWindow): a uniform class of every clause factor
+// (clause_factors.hpp), on `unit_s` seconds.
 jl2p::model::MotionPlan random_plan(std::size_t clauses, double unit_s, std::mt19937_64& rng) {
-  using jl2p::Action;
-  using jl2p::Direction;
-  using jl2p::Rotation;
-  using jl2p::Side;
-  using jl2p::Speed;
   const auto uniform = [&rng](int last) {
     return std::uniform_int_distribution<int>(0, last)(rng);
   };
   std::uniform_real_distribution<double> span(kShortestClauseUnits, kLongestClauseUnits);
-  constexpr std::array<double, 4> kAngles = {0, 90, 180, 360};
   jl2p::model::MotionPlan plan;
   double t = kIdleBeforeUnits;
   for (std::size_t c = 0; c < clauses; ++c) {
     jl2p::model::PlannedClause planned;
     jl2p::Clause& clause = planned.clause;
-    clause.action = static_cast<Action>(uniform(jl2p::kActionCount - 1));
-    clause.direction = static_cast<Direction>(uniform(5));
-    clause.speed = static_cast<Speed>(uniform(3));
-    clause.side = static_cast<Side>(uniform(3));
-    clause.rotation = static_cast<Rotation>(uniform(2));
-    clause.angle_deg = kAngles[static_cast<std::size_t>(uniform(3))];
+    for (std::size_t f = 0; f < jl2p::model::kClauseFactorCount; ++f) {
+      jl2p::model::set_factor_class(clause, static_cast<jl2p::model::ClauseFactor>(f),
+                                    uniform(jl2p::model::kFactorClasses[f] - 1));
+    }
     clause.count = uniform(kLargestPlanCount);
     planned.stated = clause;
     planned.start_s = t * unit_s;

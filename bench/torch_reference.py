@@ -4,8 +4,10 @@ cross-check of jl2p's hand-written layers, and the JL2P speed baseline of bench/
 it with Debian's /usr/bin/python3 and python3-torch).
 
   torch_reference.py check MODEL DUMP [--sensitivity]
-      MODEL: a jl2p model file (JL2PMODL v1, or v2 of kind "jl2p", "sequence" or "plan"); DUMP:
-      what `jl2p_model_reference_dump MODEL DUMP` wrote (JL2PTREF v1: the batch plus jl2p's z,
+      MODEL: a jl2p model file (JL2PMODL v1, or v2..v3 of kind "jl2p", "sequence" or "plan";
+      a plan model must be v3 and its layout fields must record this script's clause factors,
+      FACTOR_CLASSES: 28 actions, 9 directions, ..., 7 manners); DUMP: what
+      `jl2p_model_reference_dump MODEL DUMP` wrote (JL2PTREF v1: the batch plus jl2p's z,
       decoder outputs, loss and gradients, in double and in float; for the sequence model also
       the duration head u; for the plan model its parser's and its decoder's, each on a batch
       of its own). Loads the weights into torch.nn modules and runs the same batch in float64:
@@ -20,13 +22,13 @@ it with Debian's /usr/bin/python3 and python3-torch).
         plan, path "parser" (model::CommandParser): nn.Embedding, a bidirectional nn.LSTM over
           pack_padded_sequence (jl2p's "parser.forward.*" and "parser.backward.*"), five
           nn.Linear (query, slot, heads, pointer, none); the three slots' scaled attention,
-          the tanh slot vectors, the six heads' softmax, the count and duration pointers over
+          the tanh slot vectors, the seven heads' softmax, the count and duration pointers over
           {none} and the number tokens and the loss (each trained head's cross-entropy, each
           pointer's -log of its right answers' total probability) written here in torch.
           Compared: s, every slot's attention, the heads' logits and probabilities, the
           pointers' probabilities, the loss and every parser gradient.
         plan, path "decoder" (model::PlanDecoder): nn.GRUCell over [x_t; u_{t+1}] from h_0 = 0
-          (u = the plan's conditions of each frame, 93 per frame), nn.Linear, the residual;
+          (u = the plan's conditions of each frame, 141 per frame), nn.Linear, the residual;
           Smooth L1 of frames 1..T summed. Compared: the outputs of training's decode and of
           generation's generate, the loss and every decoder gradient.
       Compares per tensor e = ||jl2p - torch||_2 / ||torch||_2 (Frobenius norm of the whole
@@ -150,13 +152,40 @@ def column_major(values, rows, cols):
 
 
 MODEL_KINDS = ("jl2p", "sequence", "plan")
+MODEL_FILE_VERSION = 3  # jl2p/model/model_file.hpp's kModelFileVersion
+# The clause factors (jl2p/model/clause_factors.hpp) and their class counts: action, direction,
+# speed, side, rotation, angle, manner. A plan model file records them (version 3 on).
+FACTOR_CLASSES = (28, 9, 4, 4, 3, 4, 7)
+FACTOR_NAMES = ("actions", "directions", "speeds", "sides", "rotations", "angles", "manners")
 PLAN_TABLES = 3 * 3  # PlanTables: per relation (3) and back-off level (3) a table of lines
-PLAN_LINE_BYTES = 6 * 4 + 4 * 8  # i32 key x 6, f64 intercept, f64 slope, u64 samples, f64 median
+# A table line: an i32 key per factor, f64 intercept, f64 slope, u64 samples, f64 median count.
+PLAN_LINE_BYTES = len(FACTOR_CLASSES) * 4 + 4 * 8
+
+
+def check_plan_layout(p):
+    """A plan model's recorded clause factors must be this script's (InputFileError naming the
+    first that differs); a version 2 plan model (14 actions, no manner) has none recorded."""
+    if p.version < 3:
+        raise InputFileError(f"{p.path}: a plan model of format version {p.version} (14 actions, "
+                             "6 directions, no manner): retrain it")
+    factors = p.get("I", "clause factor count")
+    if factors != len(FACTOR_CLASSES):
+        raise InputFileError(f"{p.path}: a plan model of {factors} clause factors, this script "
+                             f"knows {len(FACTOR_CLASSES)}")
+    for name, expected in zip(FACTOR_NAMES, FACTOR_CLASSES):
+        recorded = p.get("I", "clause factor classes")
+        if recorded != expected:
+            theirs = f"{recorded} {name}" if recorded > 1 else f"no {name[:-1]}"
+            raise InputFileError(f"{p.path}: a plan model of {theirs}; this script knows "
+                                 f"{expected} {name}: retrain it")
 
 
 def read_plan_section(p, config):
-    """The plan section of a plan model file into config (the parser's sizes); skips the
+    """The plan section of a plan model file into config (the parser's sizes), after checking
+    its clause factors; skips the seated start pose (f32 array, empty or 68 values), the
     refusal, the action keys and the plan tables. Returns the parser's weights."""
+    check_plan_layout(p)
+    p.get_array("f4", "seated start pose")
     config["parser_embedding_dim"] = p.get("Q", "parser embedding")
     config["parser_hidden_size"] = p.get("Q", "parser hidden size")
     config["parser_slot_size"] = p.get("Q", "parser slot size")
@@ -176,7 +205,7 @@ def read_model(path):
     version 1 file has no kind and is JL2P). Returns (config dict with "kind", {tensor name:
     float32 (rows x cols) array in jl2p's orientation}); a plan model's weights are the
     decoder's ("plan.*") and the parser's ("parser.*") together."""
-    p = Payload(path, b"JL2PMODL", 2)
+    p = Payload(path, b"JL2PMODL", MODEL_FILE_VERSION)
     kind = p.get_string("model kind") if p.version >= 2 else "jl2p"
     if kind not in MODEL_KINDS:
         raise InputFileError(f"{path}: model kind '{kind}' is unknown (expected jl2p, sequence "
@@ -393,11 +422,16 @@ class SequenceModel(nn.Module):
 
 
 PARSER_SLOTS = 3
-# The parser's heads, their logits stacked in this order: action (14 + "no clause"), direction,
-# speed, side, rotation, angle.
-HEAD_CLASSES = (15, 6, 4, 4, 3, 4)
-NO_CLAUSE = 14
-PLAN_CONDITIONS = 93
+# The parser's heads, their logits stacked in this order: one per clause factor, a class per
+# value, the action head with one more, "no clause": (29, 9, 4, 4, 3, 4, 7), 60 logits.
+HEAD_CLASSES = (FACTOR_CLASSES[0] + 1,) + FACTOR_CLASSES[1:]
+NO_CLAUSE = FACTOR_CLASSES[0]
+# The decoder's conditions per frame (model::plan_conditions): per clause, the frame's and the
+# next, a one-hot per factor plus count / 10 and "has a count" (61 rows each); then in a
+# clause / in an idle (2), progress (4), count phase (4), phase (4), clause index (3), past the
+# last clause (1), progress through the motion (1): 141 rows.
+CLAUSE_FEATURES = sum(FACTOR_CLASSES) + 2
+PLAN_CONDITIONS = 2 * CLAUSE_FEATURES + 2 + 4 + 4 + 4 + 3 + 1 + 1
 
 
 class CommandParser(nn.Module):
@@ -425,7 +459,7 @@ class CommandParser(nn.Module):
     def forward(self, sentences, values):
         """sentences: list of 1-D LongTensors (key ids); values: per sentence, each word's
         number value (NaN: no number). Returns s (batch x 2H) and per sample the attention
-        (slots x words), the logits (slots x 36) and the pointers' log-probabilities (slots x 2 x
+        (slots x words), the logits (slots x 60) and the pointers' log-probabilities (slots x 2 x
         (1 + words): none, then each word; -inf for a word that is no number)."""
         lengths = torch.tensor([len(s) for s in sentences])
         packed = pack_padded_sequence(self.embedding(pad_sequence(sentences)), lengths,
@@ -465,7 +499,7 @@ class PlanDecoder(nn.Module):
         self.condition_offset = 1  # step t decodes frame t + 1 and reads its conditions
 
     def forward(self, first_frame, conditions, steps):
-        """conditions: (frames, batch, 93) of frames 0..steps; returns y_0..y_{steps-1}."""
+        """conditions: (frames, batch, 141) of frames 0..steps; returns y_0..y_{steps-1}."""
         h = torch.zeros(first_frame.shape[0], self.cell.hidden_size, dtype=first_frame.dtype)
         x = first_frame
         outputs = []
@@ -598,8 +632,8 @@ class Batch:
     """The dump's batch: sentences (list of LongTensors), poses (frames, batch, 68) float64;
     the sequence model's also durations (batch) in seconds, fps and the duration weight; the
     plan model's also per sentence its words' number values (float64 tensors, NaN: no number)
-    and pointer targets (batch.right.<b>), the head classes (6 x slots*batch) and the
-    conditions of frames 0..T (frames, batch, 93)."""
+    and pointer targets (batch.right.<b>), the head classes (7 x slots*batch) and the
+    conditions of frames 0..T (frames, batch, 141)."""
 
     def __init__(self, sentences, poses, durations=None, fps=None, duration_weight=None,
                  values=None, classes=None, right=None, conditions=None):
@@ -657,7 +691,7 @@ def plan_batch_from_dump(records, sentences, poses):
     if classes.shape != (len(HEAD_CLASSES), PARSER_SLOTS * batch):
         raise InputFileError(f"batch.classes is {classes.shape}, expected "
                              f"{(len(HEAD_CLASSES), PARSER_SLOTS * batch)}")
-    conditions = dump_record(records, "batch.conditions")  # 93 x frames*B, column t*B + b
+    conditions = dump_record(records, "batch.conditions")  # 141 x frames*B, column t*B + b
     if conditions.shape != (PLAN_CONDITIONS, frames * batch):
         raise InputFileError(f"batch.conditions is {conditions.shape}, expected "
                              f"{(PLAN_CONDITIONS, frames * batch)}")

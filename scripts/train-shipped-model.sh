@@ -4,7 +4,8 @@
 # training.
 #   jl2p      models/jl2p_procedural.jl2pmodel with config/train/jl2p_procedural.yaml (the
 #             paper's model: about 16 minutes on a 2-core machine with AVX-512, 70 epochs at
-#             most), on the corpus in the procedural wording
+#             most), on the corpus in the procedural wording of the 14 whole-body actions
+#             (--actions whole-body: the shipped file predates the arm, trunk and head actions)
 #   sequence  models/sequence_procedural.jl2pmodel with config/train/sequence_procedural.yaml
 #             (the default model: 67 epochs, under an hour on a 2-core machine), on a corpus
 #             worded as KIT-ML's annotators word things (--phrasing kit) with twice the share
@@ -13,7 +14,8 @@
 #             model: the command parser, the plan and its decoder; see docs/model.md), on a corpus
 #             of the commands' meanings (--meanings commands: durations, stepping in place, up to
 #             three clauses) in every phrasing (--phrasing mixed), every combination included
-#             (--all-combinations: the held-out ones too)
+#             (--all-combinations: the held-out ones too), of every action (the arm, trunk and
+#             head ones too)
 #   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|plan|all] [OUT]
 # OUT replaces the model's path in models/ (one model only). The shipped JL2P file predates the
 # wider held-out set (docs/model.md, "The shipped models"): a rerun trains it without those samples.
@@ -29,16 +31,16 @@ case $which in
 esac
 [[ -x $build/nodes/jl2p ]] || { cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C "$build" jl2p; }
 train() {  # NAME PHRASING TWO_CLAUSE_SHARE: config/train/NAME_procedural.yaml -> models/NAME_...
-  local corpus=$build/corpus-$2-canonical-60k-two$3
+  local corpus=$build/corpus-$2-canonical-60k-two$3-whole-body
   [[ -f $corpus/corpus.json ]] || "$build/nodes/jl2p" data synth --count 60000 --seed 1 \
-    --variation canonical --phrasing "$2" --two-clauses "$3" --out "$corpus"
+    --variation canonical --phrasing "$2" --two-clauses "$3" --actions whole-body --out "$corpus"
   "$build/nodes/jl2p" train --data "$corpus" --config "config/train/$1_procedural.yaml" \
     --out "${out:-models/$1_procedural.jl2pmodel}" --force
 }
 [[ $which == jl2p || $which == all ]] && train jl2p procedural 0.15
 [[ $which == sequence || $which == all ]] && train sequence kit 0.3
 if [[ $which == plan || $which == all ]]; then
-  corpus=$build/corpus-commands-mixed-canonical-all-60k
+  corpus=$build/corpus-commands-mixed-canonical-all-60k-every-action
   [[ -f $corpus/corpus.json ]] || "$build/nodes/jl2p" data synth --count 60000 --seed 1 \
     --variation canonical --meanings commands --phrasing mixed --all-combinations --out "$corpus"
   "$build/nodes/jl2p" train --data "$corpus" --config config/train/plan_procedural.yaml \

@@ -3,6 +3,8 @@
 # synth`, `import-kit`, `import-humanml3d`).
 jl2p_add_library(jl2p_corpus
   SOURCES
+    src/arm_actions.cpp
+    src/body_actions.cpp
     src/command_phrasing.cpp
     src/corpus.cpp
     src/kit_phrasing.cpp
@@ -14,6 +16,8 @@ jl2p_add_library(jl2p_corpus
 if(JL2P_BUILD_TESTS)
   jl2p_add_test(jl2p_corpus_tests
     SOURCES
+      tests/arm_actions_test.cpp
+      tests/body_actions_test.cpp
       tests/phrasing_test.cpp
       tests/procedural_test.cpp
     DEPS jl2p_corpus jl2p_checker)

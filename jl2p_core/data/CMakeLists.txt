@@ -17,6 +17,7 @@ if(JL2P_BUILD_TESTS)
   jl2p_add_test(jl2p_data_tests
     SOURCES
       tests/annotations_test.cpp
+      tests/clause_defaults_test.cpp
       tests/dataset_test.cpp
       tests/fuzz_regression_test.cpp
       tests/kit_sources_test.cpp

@@ -3,6 +3,7 @@
 # machine-learning side.
 jl2p_add_library(jl2p_model
   SOURCES
+    src/clause_factors.cpp
     src/command_parser.cpp
     src/command_reader.cpp
     src/generate.cpp
@@ -20,8 +21,13 @@ if(JL2P_BUILD_TESTS)
   jl2p_add_test(jl2p_model_tests
     SOURCES
       tests/command_parser_test.cpp
+      tests/command_reader_test.cpp
       tests/jl2p_model_test.cpp
+      tests/model_file_test.cpp
       tests/plan_decoder_test.cpp
       tests/sequence_model_test.cpp
+      tests/text_to_motion_test.cpp
     DEPS jl2p_model jl2p_training jl2p_corpus)
+  # The shipped models (models/) the model file's tests load.
+  target_compile_definitions(jl2p_model_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

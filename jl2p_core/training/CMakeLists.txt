@@ -16,6 +16,7 @@ if(JL2P_BUILD_TESTS)
   jl2p_add_test(jl2p_training_tests
     SOURCES
       tests/data_parallel_test.cpp
+      tests/parse_accuracy_test.cpp
       tests/plan_model_test.cpp
       tests/trainer_test.cpp
     DEPS jl2p_training jl2p_corpus nlohmann_json::nlohmann_json)

@@ -86,6 +86,14 @@ void register_data_command(CommandRegistry& registry) {
                    "from one)")
         ->transform(CLI::CheckedTransformer(meaning_set_names()))
         ->capture_default_str();
+    app.add_option("--actions", synth->actions,
+                   "Which actions the samples do: all (also pointing, reaching, picking up, "
+                   "lifting, wiping, throwing, punching, clapping, stretching, bending, sitting, "
+                   "standing up, nodding and looking: about 35% of the clauses) or whole-body "
+                   "(walking ... bowing and standing only: the corpora made before those "
+                   "actions, their texts, labels and motions the same)")
+        ->transform(CLI::CheckedTransformer(action_set_names()))
+        ->capture_default_str();
     app.add_flag("--all-combinations", synth->all_combinations,
                  "Train, validate and test on every combination (the shipped model knows "
                  "everything): no test_compositional split of held-out combinations");

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "jl2p/testing/cli.hpp"
+#include "jl2p/testing/temp_dir.hpp"
 
 namespace jl2p {
 namespace {
@@ -43,6 +44,45 @@ TEST(HandWrittenLists, EvalCommandsReadsThemAndABadListIsOneErrorLine) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("README.md:3: expected SENTENCE<TAB>MEANING"), std::string::npos)
       << bad.err;
+}
+
+// A list of sentences of a kind: each sentence's action understood and shown, per kind; bad
+// lists and missing lists are one error line.
+TEST(HandWrittenLists, EvalCommandsShowsTheActionOfSentencesOfAKind) {
+  const testing::TempDir dir;
+  const auto kinds = dir.path() / "kinds.tsv";
+  std::ofstream(kinds) << "kind\tid\tsentence\n# a comment\n"
+                          "wave\t00001\tA person waves with the right hand.\n";
+  const std::string model = (kSource / "models/plan_procedural.jl2pmodel").string();
+  const testing::ProcessResult shown =
+      testing::run_jl2p({"eval-commands", "--model", model, "--kinds", kinds.string()});
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("| plan_procedural | wave | 1 | 100.0% | 100.0% (1/1) |"),
+            std::string::npos)
+      << shown.out;
+  const auto unknown = dir.path() / "unknown.tsv";
+  std::ofstream(unknown) << "shake_head\t00002\tsomeone shakes his head\n";
+  const testing::ProcessResult no_action =
+      testing::run_jl2p({"eval-commands", "--model", model, "--kinds", unknown.string()});
+  EXPECT_EQ(no_action.exit_code, 2);
+  EXPECT_NE(no_action.err.find("unknown.tsv:1: unknown kind 'shake_head': not an action"),
+            std::string::npos)
+      << no_action.err;
+  const auto bad = dir.path() / "bad.tsv";
+  std::ofstream(bad) << "wave\tA person waves.\n";
+  const testing::ProcessResult refused =
+      testing::run_jl2p({"eval-commands", "--model", model, "--kinds", bad.string()});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("bad.tsv:1: expected KIND<TAB>ID<TAB>SENTENCE"), std::string::npos)
+      << refused.err;
+  const testing::ProcessResult neither = testing::run_jl2p({"eval-commands", "--model", model});
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_NE(neither.err.find("give --commands, --kinds or both"), std::string::npos) << neither.err;
+  const testing::ProcessResult lone_refuse = testing::run_jl2p(
+      {"eval-commands", "--model", model, "--kinds", kinds.string(), "--refuse", kinds.string()});
+  EXPECT_EQ(lone_refuse.exit_code, 2);
+  EXPECT_NE(lone_refuse.err.find("--refuse: needs --commands"), std::string::npos)
+      << lone_refuse.err;
 }
 
 }  // namespace

@@ -192,6 +192,22 @@ TEST_F(ModelCli, GenerateFindsTheShippedModelFromAnyFolder) {
       << timed.err;
 }
 
+// "Stand up" begins seated: the shipped plan model starts it from the seated pose it recorded
+// and ends it standing; "sit down" the other way round.
+TEST_F(ModelCli, StandingUpStartsSeatedAndSittingDownEndsSeated) {
+  const auto root_heights = [&](const char* sentence, const char* file) {
+    const auto r = run_jl2p({"generate", sentence, "--out", (dir() / file).string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const Motion motion = read_motion_file(dir() / file);
+    return std::pair(motion.joint(0, kit::kRoot).y(),
+                     motion.joint(motion.frame_count() - 1, kit::kRoot).y());
+  };
+  const auto [up_first, up_last] = root_heights("stand up", "up.csv");
+  EXPECT_LT(up_first, 0.8 * up_last) << "the first frame is not seated";
+  const auto [down_first, down_last] = root_heights("sit down", "down.csv");
+  EXPECT_LT(down_last, 0.8 * down_first) << "the last frame is not seated";
+}
+
 TEST_F(ModelCli, BadGenerateInputIsOneErrorLineAndNoFile) {
   struct Case {
     std::vector<std::string> args;

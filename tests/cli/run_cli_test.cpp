@@ -126,6 +126,12 @@ TEST_F(RunCli, TheShippedModelRefusesWhatItCannotDoBeforeAnyMotion) {
     const auto other = run_jl2p(run_args({sentence, "--model", shipped, "--dry-run"}));
     EXPECT_EQ(other.exit_code, 2) << sentence << ": " << other.err;
   }
+  // Understood, but not in the posture the clause before leaves: walking while seated.
+  const auto seated = run_jl2p(run_args({"sit down, then walk forward", "--model", shipped,
+                                         "--dry-run", "--csv", path("seated.csv")}));
+  EXPECT_EQ(seated.exit_code, 2) << seated.err;
+  EXPECT_THAT(seated.err, HasSubstr("clause 2 (walk): not while seated: stand up first"));
+  EXPECT_FALSE(std::filesystem::exists(path("seated.csv")));
   const auto forced =
       run_jl2p(run_args({"zzz qqq xyzzy", "--model", shipped, "--dry-run", "--force-command"}));
   EXPECT_EQ(forced.exit_code, 0) << forced.err;

@@ -8,11 +8,14 @@
 #include <sstream>
 #include <tuple>
 
+#include "checks.hpp"
 #include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/motion/features.hpp"
 
 namespace jl2p {
 namespace {
+
+using namespace checks;
 
 using Vec3 = Eigen::Vector3d;
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -40,41 +43,11 @@ double foot_lift(const Motion& motion, int frame, int side, const FootFloors& fl
          floor[static_cast<std::size_t>(side)][0];
 }
 
-// Number of turning points of `signal` that are more than `step` away from the previous one.
-int count_extremes(const std::vector<double>& signal, double step) {
-  if (signal.empty()) return 0;
-  int extremes = 0;
-  int direction = 0;  // +1 rising, -1 falling, 0 not yet moved by `step`
-  double high = signal.front();
-  double low = signal.front();
-  double anchor = signal.front();
-  for (const double v : signal) {
-    if (direction == 0) {
-      high = std::max(high, v);
-      low = std::min(low, v);
-      if (high - low > step) {
-        direction = v == high ? 1 : -1;
-        anchor = v;
-      }
-    } else if (direction == 1) {
-      if (v > anchor) {
-        anchor = v;
-      } else if (anchor - v > step) {
-        ++extremes;
-        direction = -1;
-        anchor = v;
-      }
-    } else {
-      if (v < anchor) {
-        anchor = v;
-      } else if (v - anchor > step) {
-        ++extremes;
-        direction = 1;
-        anchor = v;
-      }
-    }
-  }
-  return extremes;
+// The median of `values` (the upper one of an even count); `values` is reordered.
+double median_of(std::vector<double>& values) {
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2),
+                   values.end());
+  return values[values.size() / 2];
 }
 
 FootFloors foot_floors(const Motion& motion) {
@@ -109,11 +82,25 @@ BodyEstimate estimate_body(const Motion& motion) {
               .norm());
     }
   }
-  std::nth_element(legs.begin(), legs.begin() + static_cast<long>(legs.size() / 2), legs.end());
   BodyEstimate body;
-  body.leg_mm = legs[legs.size() / 2];
+  body.leg_mm = median_of(legs);
   const auto floor = foot_floors(motion);
   body.standing_root_mm = body.leg_mm + 0.5 * (floor[0][0] + floor[1][0]);
+  std::vector<double> arms, trunks;  // per frame: both arms; root -> BP -> BT -> BLN -> BUN
+  for (int f = 0; f < motion.frame_count(); ++f) {
+    for (int s = 0; s < 2; ++s) {
+      const auto i = static_cast<std::size_t>(s);
+      arms.push_back((motion.joint(f, kElbows[i]) - motion.joint(f, kShoulders[i])).norm() +
+                     (motion.joint(f, kWrists[i]) - motion.joint(f, kElbows[i])).norm());
+    }
+    double trunk = 0;
+    const std::array<int, 5> chain = {kit::kRoot, kit::kBP, kit::kBT, kit::kBLN, kit::kBUN};
+    for (std::size_t k = 1; k < chain.size(); ++k)
+      trunk += (motion.joint(f, chain[k]) - motion.joint(f, chain[k - 1])).norm();
+    trunks.push_back(trunk);
+  }
+  body.arm_mm = median_of(arms);
+  body.height_mm = body.standing_root_mm + median_of(trunks);
   return body;
 }
 
@@ -218,7 +205,9 @@ void measure_hands(const Motion& motion, int begin, int end, const std::vector<d
     }
     m.hand_up_s[i] = first_up >= 0 ? (last_up - first_up + 1) / motion.fps() : 0.0;
     m.hand_raised[i] = raised_frames >= 0.3 * (end - begin);
-    m.waves[i] = m.hand_raised[i] ? (count_extremes(lateral, 0.25 * forearm) + 1) / 2 : 0;
+    // A wave swings the forearm both ways: one turning point is a single sideways move.
+    const int extremes = count_extremes(lateral, 0.25 * forearm);
+    m.waves[i] = m.hand_raised[i] && extremes >= 2 ? (extremes + 1) / 2 : 0;
   }
 }
 
@@ -277,6 +266,8 @@ MotionMeasurements measure_range(const Motion& motion, int begin, int end, const
   measure_feet(motion, begin, end, floor, scale, m);
   measure_hands(motion, begin, end, heading, m);
   measure_posture(motion, begin, end, body, floor, heading, m);
+  measure_arms(motion, begin, end, body, heading, m);
+  measure_trunk(motion, begin, end, body, heading, m);
   return m;
 }
 
@@ -308,7 +299,10 @@ double clause_duration_s(const MotionMeasurements& m, Action action) {
     case Action::kSquat:
     case Action::kKneel: return m.lowered_s;
     case Action::kBow: return m.bent_s;
-    default: return 0;
+    default:
+      if (is_trunk_action(action)) return trunk_action_duration_s(m, action);
+      if (is_arm_or_head_action(action)) return arm_action_duration_s(m, action);
+      return 0;
   }
 }
 
@@ -340,40 +334,12 @@ Action classify_gait(double speed) {
   return Action::kRun;
 }
 
-class Verdict {
- public:
-  explicit Verdict(const Clause& clause) : action_(action_name(clause.action)) {}
-  void require(bool ok, const std::string& what) {
-    if (!ok && result_.reason.empty()) result_.reason = std::string(action_) + ": " + what;
-  }
-  CheckResult result() {
-    result_.satisfied = result_.reason.empty();
-    return result_;
-  }
-
- private:
-  std::string_view action_;
-  CheckResult result_;
-};
-
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(3);
-  out << value;
-  return out.str();
-}
-
 Direction travel_direction(const MotionMeasurements& m) {
   if (m.forward_mm > 0.75 * m.distance_mm) return Direction::kForward;
   if (m.forward_mm < -0.75 * m.distance_mm) return Direction::kBackward;
   if (m.left_mm > 0.75 * m.distance_mm) return Direction::kLeft;
   if (m.left_mm < -0.75 * m.distance_mm) return Direction::kRight;
   return Direction::kNone;
-}
-
-// Which hands a side asks for: left, right.
-std::array<bool, 2> hands_of(Side side) {
-  return {side == Side::kLeft || side == Side::kBoth, side == Side::kRight || side == Side::kBoth};
 }
 
 }  // namespace
@@ -388,6 +354,14 @@ void check_stand(const MotionMeasurements& m, double scale, Verdict& verdict) {
   verdict.require(steps == 0, "lifted a foot " + std::to_string(steps) + " times");
   verdict.require(!m.hand_raised[0] && !m.hand_raised[1], "raised a hand");
   verdict.require(m.root_drop < 0.1 && m.torso_tilt_deg < 15, "bent down");
+  // The arms and the head at rest: no wrist moving over a quarter arm, no nod or held head
+  // pitch, the shoulders not turned over the hips.
+  const double moved = std::max(m.arm.excursion[0], m.arm.excursion[1]);
+  verdict.require(moved < 0.25, "a hand moved " + number(moved) + " arm lengths");
+  verdict.require(m.arm.nods == 0 && m.arm.head_down_s == 0 && m.arm.head_up_s == 0,
+                  "moved the head");
+  verdict.require(m.arm.shoulder_yaw_left_deg < 12 && m.arm.shoulder_yaw_right_deg > -12,
+                  "turned the shoulders");
 }
 
 // Walking, jogging, running: far enough, the stated direction, straight, the gait and speed
@@ -551,6 +525,15 @@ void check_raise_arms(const MotionMeasurements& m, const Clause& clause, Verdict
   }
   verdict.require(m.hand_raised[0] || m.hand_raised[1], "no hand raised");
   verdict.require(m.waves[0] <= 1 && m.waves[1] <= 1, "waved");
+  // Raised means well up: the wrist half an arm over its shoulder (a punch's guard, arms out
+  // to the sides or reaching forward stay near shoulder height).
+  for (int s = 0; s < 2; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    if (m.hand_raised[s] && (clause.side == Side::kNone || wanted[i]))
+      verdict.require(m.arm.highest[i] >= 0.5, std::string("the ") + (s == 0 ? "left" : "right") +
+                                                   " hand rose only " + number(m.arm.highest[i]) +
+                                                   " arm over its shoulder");
+  }
 }
 
 // Kicking: a foot swings forward while the other stays on the floor, the stated foot.
@@ -566,12 +549,18 @@ void check_kick(const MotionMeasurements& m, const Clause& clause, Verdict& verd
   }
 }
 
-// Squatting: the pelvis drops, the knees stay off the floor, no step.
+// Squatting: from standing the pelvis drops and comes back up, the knees stay off the floor,
+// the hands stay off it (not a pick up), no step.
 void check_squat(const MotionMeasurements& m, Verdict& verdict) {
   const int steps = m.lifts[0] + m.lifts[1];
   verdict.require(m.root_drop > 0.25, "pelvis dropped only " + number(m.root_drop));
   verdict.require(m.lowest_knee > 0.15, "a knee touched the floor");
   verdict.require(steps == 0, "stepped");
+  verdict.require(m.trunk.start_root >= 0.85 && m.trunk.end_root >= 0.85,
+                  "not from standing to standing (the root at " + number(m.trunk.start_root) +
+                      " and " + number(m.trunk.end_root) + " of standing)");
+  verdict.require(m.trunk.lowest_wrist >= 0.17,
+                  "a hand went down to " + number(m.trunk.lowest_wrist) + " of the height");
 }
 
 // Kneeling: the pelvis drops and a knee reaches the floor.
@@ -581,10 +570,17 @@ void check_kneel(const MotionMeasurements& m, Verdict& verdict) {
                   "no knee near the floor (" + number(m.lowest_knee) + " legs)");
 }
 
-// Bowing: the torso tilts, the pelvis stays up, no step.
+// Bowing: the torso tilts, less than a bend at the waist, the pelvis stays up, the hands do not
+// reach out ahead and come up (not a pick up or a lift from a table), no step.
 void check_bow(const MotionMeasurements& m, Verdict& verdict) {
   const int steps = m.lifts[0] + m.lifts[1];
   verdict.require(m.torso_tilt_deg > 20, "torso tilted only " + number(m.torso_tilt_deg) + " deg");
+  verdict.require(m.torso_tilt_deg < 70,
+                  "torso tilted " + number(m.torso_tilt_deg) + " deg: a bend, not a bow");
+  // A pick up or lift from a table reaches a hand well ahead at its height, then brings it up.
+  verdict.require(m.trunk.table_reach < 0.25 || m.trunk.table_reach_after < 0.55,
+                  "a hand reached " + number(m.trunk.table_reach) +
+                      " of the height ahead of the hips and brought something up");
   verdict.require(m.root_drop < 0.15, "pelvis dropped " + number(m.root_drop));
   verdict.require(steps == 0, "stepped");
 }
@@ -610,6 +606,10 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause,
     case Action::kSquat: check_squat(m, verdict); break;
     case Action::kKneel: check_kneel(m, verdict); break;
     case Action::kBow: check_bow(m, verdict); break;
+    default:  // the arm, head and trunk actions (checks.hpp)
+      if (is_trunk_action(clause.action)) check_trunk_action(m, clause, body, verdict);
+      if (is_arm_or_head_action(clause.action)) check_arm_action(m, clause, body, verdict);
+      break;
   }
   if (clause.duration_s > 0) {
     const double lasted = clause_duration_s(m, clause.action);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "jl2p/corpus/synth.hpp"
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/motion/features.hpp"
 #include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/resample.hpp"
@@ -106,6 +107,12 @@ std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
         c.direction = Direction::kLeft;
       else if (c.direction == Direction::kInPlace)
         c.direction = Direction::kForward;
+      else if (c.direction == Direction::kUp)
+        c.direction = Direction::kDown;
+      else if (c.direction == Direction::kDown)
+        c.direction = Direction::kUp;
+      else if (c.direction == Direction::kOut)
+        c.direction = Direction::kUp;
       else
         return std::nullopt;
       return wrong;
@@ -130,6 +137,20 @@ std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
       if (c.action != Action::kTurn) return std::nullopt;
       c.angle_deg = c.angle_deg == 90 ? 180 : 90;
       return wrong;
+    case 7: {
+      // The other manner of the same kind.
+      static constexpr std::pair<Manner, Manner> kOther[] = {
+          {Manner::kFloor, Manner::kTable},
+          {Manner::kBackAndForth, Manner::kCircles},
+          {Manner::kOverarm, Manner::kUnderarm}};
+      for (const auto& [a, b] : kOther) {
+        if (c.manner == a || c.manner == b) {
+          c.manner = c.manner == a ? b : a;
+          return wrong;
+        }
+      }
+      return std::nullopt;
+    }
     default: {
       // Another action, no attributes (walk, jog and run are told apart by speed: skip those).
       const bool locomotion = c.action == Action::kWalk || c.action == Action::kJog ||
@@ -148,44 +169,76 @@ std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
   }
 }
 
-TEST(Checker, RejectsLabelsThatContradictTheMotion) {
-  int tried = 0;
-  int rejected = 0;
+// How many of the single-clause samples' contradicted labels (contradicted(), every
+// attribute) the checker refuses; the accepted ones listed.
+struct Rejections {
+  int tried = 0, rejected = 0;
   std::string accepted;
-  for (int i = 0; i < kSamples; ++i) {
-    const SynthSample sample = synth_sample(77, static_cast<std::uint64_t>(i), 12.5);
+};
+Rejections contradicted_labels(const SynthOptions& options, int samples) {
+  Rejections r;
+  for (int i = 0; i < samples; ++i) {
+    const SynthSample sample = synth_sample(77, static_cast<std::uint64_t>(i), 12.5, options);
     if (sample.full.clauses.size() != 1) continue;
-    for (int attribute = 0; attribute < 7; ++attribute) {
+    for (int attribute = 0; attribute < 8; ++attribute) {
       const auto wrong = contradicted(sample.full, attribute);
       if (!wrong) continue;
-      ++tried;
+      ++r.tried;
       if (!check_meaning(sample.motion.motion, *wrong).satisfied) {
-        ++rejected;
-      } else if (accepted.size() < 2000) {
-        accepted += describe(sample.full) + " accepted as " + describe(*wrong) + "\n";
+        ++r.rejected;
+      } else if (r.accepted.size() < 2000) {
+        r.accepted += describe(sample.full) + " accepted as " + describe(*wrong) + "\n";
       }
     }
   }
-  EXPECT_GT(tried, 1000);
-  EXPECT_GE(rejected, 0.97 * tried) << accepted;
+  return r;
 }
 
-TEST(Checker, TwoClausesMustHappenInOrder) {
-  for (int i = 0; i < 200; ++i) {
-    const SynthSample sample = synth_sample(9, static_cast<std::uint64_t>(i), 12.5);
-    if (sample.full.clauses.size() != 2 ||
-        sample.full.clauses[0].action == sample.full.clauses[1].action)
-      continue;
-    Meaning swapped = sample.full;
+TEST(Checker, RejectsLabelsThatContradictTheMotion) {
+  SynthOptions whole_body;
+  whole_body.actions = ActionSet::kWholeBody;
+  const Rejections old = contradicted_labels(whole_body, kSamples);
+  EXPECT_GT(old.tried, 1000);
+  EXPECT_GE(old.rejected, 0.97 * old.tried) << old.accepted;
+  // Every action: a third of the clauses are the arm, trunk and head ones.
+  const Rejections all = contradicted_labels(SynthOptions{}, 2 * kSamples);
+  EXPECT_GT(all.tried, 1800);
+  EXPECT_GE(all.rejected, 0.97 * all.tried) << all.accepted;
+}
+
+// Two actions the checker cannot tell apart in either order, where the motions overlap in
+// what joints show: an arm raised overhead and a reach or a stretch up; the flight of a
+// running stride and a single jump forward.
+bool look_alike(Action a, Action b) {
+  const auto pair = [&](Action x, Action y) { return (a == x && b == y) || (a == y && b == x); };
+  return pair(Action::kRaiseArms, Action::kReach) || pair(Action::kRaiseArms, Action::kStretch) ||
+         pair(Action::kRun, Action::kJump) || pair(Action::kJog, Action::kJump);
+}
+
+void expect_order_matters(const SynthOptions& options, int samples) {
+  for (int i = 0; i < samples; ++i) {
+    const SynthSample sample = synth_sample(9, static_cast<std::uint64_t>(i), 12.5, options);
+    const Meaning& full = sample.full;
+    if (full.clauses.size() != 2 || full.clauses[0].action == full.clauses[1].action) continue;
+    Meaning swapped = full;
     std::swap(swapped.clauses[0], swapped.clauses[1]);
-    EXPECT_TRUE(check_meaning(sample.motion.motion, sample.full).satisfied) << sample.text.sentence;
-    // Swapped clauses can only pass if each clause also fits the other's part (e.g. stand).
-    const bool either_stands = sample.full.clauses[0].action == Action::kStand ||
-                               sample.full.clauses[1].action == Action::kStand;
-    if (!either_stands) {
+    EXPECT_TRUE(check_meaning(sample.motion.motion, full).satisfied) << sample.text.sentence;
+    // Swapped clauses can only pass if each clause also fits the other's part (e.g. stand),
+    // and a swapped sit or stand up is no meaning.
+    const bool either_stands =
+        full.clauses[0].action == Action::kStand || full.clauses[1].action == Action::kStand;
+    if (!either_stands && !look_alike(full.clauses[0].action, full.clauses[1].action) &&
+        posture_problem(swapped).empty()) {
       EXPECT_FALSE(check_meaning(sample.motion.motion, swapped).satisfied) << sample.text.sentence;
     }
   }
+}
+
+TEST(Checker, TwoClausesMustHappenInOrder) {
+  SynthOptions whole_body;
+  whole_body.actions = ActionSet::kWholeBody;
+  expect_order_matters(whole_body, 200);
+  expect_order_matters(SynthOptions{}, 400);
 }
 
 TEST(Checker, RealKitWalkIsAForwardWalk) {

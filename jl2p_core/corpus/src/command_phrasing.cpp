@@ -377,6 +377,234 @@ Phrase posture(const Clause& full, Rng& rng) {
   return {pick(rng, phrases), stated};
 }
 
+// ---- the arm, trunk and head actions ----
+
+// Where to point, reach, stretch or look: "to your left", "up at the ceiling", "at the floor".
+std::string command_where(Action action, Direction direction, Rng& rng) {
+  const bool reach = action == Action::kReach;
+  switch (direction) {
+    case Direction::kForward:
+      return reach ? pick(rng, Words{"forward", "out in front of you", "straight ahead"})
+                   : pick(rng, Words{"forward", "straight ahead", "ahead", "in front of you"});
+    case Direction::kLeft:
+    case Direction::kRight: {
+      const std::string side = direction == Direction::kLeft ? "left" : "right";
+      return pick(rng, Words{"to your " + side, "to the " + side, side, "to your " + side + " side",
+                             action == Action::kLook ? "over to the " + side : side});
+    }
+    case Direction::kUp:
+      if (action == Action::kStretch)
+        return pick(rng, Words{"up", "up high", "above your head", "over your head"});
+      if (reach)
+        return pick(rng, Words{"up", "up high", "for the ceiling", "up as high as you can"});
+      return pick(rng, Words{"up", "upwards", "up at the ceiling",
+                             action == Action::kLook ? "up at the sky" : "at the ceiling"});
+    case Direction::kDown:
+      if (reach) return pick(rng, Words{"down", "down to the floor", "down towards the ground"});
+      return pick(rng, Words{"down", "at the floor", "down at the floor", "at the ground",
+                             action == Action::kLook ? "down at your feet" : "down"});
+    case Direction::kOut:
+      return pick(rng, Words{"out to the sides", "out to your sides", "out wide", "out sideways"});
+    default: return "";
+  }
+}
+
+// The direction or hand said (recorded) or left unsaid (""): "with your right hand".
+std::string command_stated_where(const Clause& full, double share, Rng& rng, Clause& stated) {
+  return said_direction(full, share, rng, stated,
+                        [&] { return command_where(full.action, full.direction, rng); });
+}
+std::string command_stated_hand(const Clause& full, double share, Rng& rng, Clause& stated,
+                                const Words& limbs = {"hand", "hand", "arm"}) {
+  return said_side(full, share, rng, stated, [&] {
+    return with_hand(full.side, {"your", "your", "the"}, limbs, rng);
+  });
+}
+
+Phrase point(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kPoint;
+  const std::string where = command_stated_where(full, 0.7, rng, stated);
+  const std::string hand = command_stated_hand(full, 0.6, rng, stated);
+  if (where.empty()) return {join({"point", pick(rng, Words{"", "at something"}), hand}), stated};
+  if (!hand.empty() && chance(rng, 0.25))
+    return {join({"use your", side_word(full.side), "hand to point", where}), stated};
+  return {chance(rng, 0.6) ? join({"point", where, hand}) : join({"point", hand, where}), stated};
+}
+
+Phrase reach(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kReach;
+  std::string where = command_stated_where(full, 0.85, rng, stated);
+  if (where.empty()) where = pick(rng, Words{"", "for something"});
+  const std::string hand = command_stated_hand(full, 0.6, rng, stated);
+  // The hand first only before a phrase ("with your left hand down to the floor").
+  if (where.find(' ') != std::string::npos && chance(rng, 0.4))
+    return {join({"reach", hand, where}), stated};
+  return {join({"reach", where, hand}), stated};
+}
+
+// Pick up and lift: "pick up the box from the floor", "lift it off the table with both hands".
+Phrase take_up(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = full.action;
+  std::string from;
+  if (chance(rng, 0.8)) {
+    stated.manner = full.manner;
+    from = full.manner == Manner::kFloor ? pick(rng, Words{"from the floor", "off the floor",
+                                                           "from the ground", "off the ground"})
+                                         : pick(rng, Words{"from the table", "off the table"});
+  }
+  if (full.action == Action::kLift) {
+    const std::string thing = pick(rng, Words{"the box", "it", "that box", "the crate"});
+    const std::string hands = pick(rng, Words{"", "", "with both hands"});
+    if (chance(rng, 0.25)) return {join({"lift", thing, "up", from, "and put it back"}), stated};
+    return {join({"lift", thing, from, hands}), stated};
+  }
+  if (chance(rng, 0.5))
+    return {join({pick(rng, Words{"pick up", "pick up", "grab"}),
+                  pick(rng, Words{"the box", "the cup", "the object", "something"}), from}),
+            stated};
+  return {join({"pick", pick(rng, Words{"it", "that", "the box"}), "up", from}), stated};
+}
+
+Phrase wipe(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kWipe;
+  std::string pattern;
+  if (chance(rng, 0.7)) {
+    stated.manner = full.manner;
+    pattern = full.manner == Manner::kCircles
+                  ? pick(rng, Words{"in circles", "in small circles", "in a circular motion"})
+                  : pick(rng, Words{"back and forth", "from side to side", "side to side"});
+  }
+  const std::string times = said_times(full, 0.45, rng, stated);
+  const std::string hand = command_stated_hand(full, 0.6, rng, stated);
+  const std::string surface = pick(rng, Words{"the table", "the table", "the surface", ""});
+  if (full.duration_s > 0 && times.empty() && chance(rng, 0.3))
+    return {keep_going(join({"wiping", surface, pattern, hand}), full, stated, rng), stated};
+  const std::string verb = surface.empty() ? "wipe" : pick(rng, Words{"wipe", "wipe", "clean"});
+  Phrase phrase{chance(rng, 0.5) ? join({verb, surface, pattern, times, hand})
+                                 : join({verb, surface, hand, pattern, times}),
+                stated};
+  add_duration(phrase, full, rng);
+  return phrase;
+}
+
+Phrase throwing(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kThrow;
+  std::string style;
+  if (chance(rng, 0.7)) {
+    stated.manner = full.manner;
+    style = full.manner == Manner::kOverarm ? pick(rng, Words{"overarm", "overarm", "overhand"})
+                                            : pick(rng, Words{"underarm", "underarm", "underhand"});
+  }
+  const std::string hand = command_stated_hand(full, 0.7, rng, stated);
+  if (!style.empty() && chance(rng, 0.2)) return {join({"do an", style, "throw", hand}), stated};
+  const std::string verb =
+      full.manner == Manner::kUnderarm && !style.empty() && chance(rng, 0.3) ? "toss" : "throw";
+  const std::string thing = pick(rng, Words{"the ball", "it", "the ball", "something", ""});
+  return {chance(rng, 0.5) ? join({verb, thing, style, hand}) : join({verb, thing, hand, style}),
+          stated};
+}
+
+Phrase punch(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kPunch;
+  std::string hand = command_stated_hand(full, 0.7, rng, stated, {"fist", "fist", "hand"});
+  if (full.count > 0 && chance(rng, 0.2)) {
+    stated.count = full.count;
+    return {
+        join({"throw", number_word(full.count, rng), full.count == 1 ? "punch" : "punches", hand}),
+        stated};
+  }
+  const std::string times = said_times(full, 0.5, rng, stated);
+  if (times.empty() && full.count == 1 && chance(rng, 0.3))
+    return {join({"throw a punch", hand}), stated};
+  const std::string verb = pick(rng, Words{"punch", "punch", "punch forward", "punch the air"});
+  return {chance(rng, 0.5) ? join({verb, times, hand}) : join({verb, hand, times}), stated};
+}
+
+Phrase clap(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kClap;
+  if (full.count > 1 && chance(rng, 0.15)) {
+    stated.count = full.count;
+    return {join({"give me", number_word(full.count, rng), "claps"}), stated};
+  }
+  const std::string times = said_times(full, 0.6, rng, stated);
+  return {join({"clap", pick(rng, Words{"", "your hands"}), times}), stated};
+}
+
+Phrase stretch(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kStretch;
+  const std::string where = command_stated_where(full, 0.85, rng, stated);
+  Phrase phrase;
+  if (where.empty()) {
+    phrase = {pick(rng, Words{"stretch", "do a stretch", "stretch your arms"}), stated};
+  } else if (full.direction == Direction::kOut && chance(rng, 0.25)) {
+    phrase = {join({"spread your arms", where}), stated};
+  } else {
+    phrase = {join({"stretch", pick(rng, Words{"", "your arms", "both arms"}), where}), stated};
+  }
+  if (full.duration_s > 0 && chance(rng, 0.35)) {
+    phrase.first += " and hold it for " + seconds_phrase(full.duration_s, rng);
+    phrase.second.duration_s = full.duration_s;
+  }
+  add_duration(phrase, full, rng);
+  return phrase;
+}
+
+// Bend and sit: a phrase, and the duration when there is one ("and hold it for 3 seconds").
+Phrase bend_or_sit(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = full.action;
+  const bool bend = full.action == Action::kBend;
+  Phrase phrase{bend
+                    ? pick(rng, Words{"bend forward", "bend over", "bend down",
+                                      "bend forward at the waist", "bend down and touch your toes"})
+                    : pick(rng, Words{"sit down", "sit down", "sit", "take a seat", "have a seat",
+                                      "sit down on the chair", "sit on the chair"}),
+                stated};
+  if (full.duration_s > 0 && chance(rng, 0.35)) {
+    phrase.first += (bend ? pick(rng, Words{" and hold it", " and stay there"})
+                          : pick(rng, Words{" and stay there", " and stay seated"})) +
+                    " for " + seconds_phrase(full.duration_s, rng);
+    phrase.second.duration_s = full.duration_s;
+  }
+  add_duration(phrase, full, rng);
+  return phrase;
+}
+
+Phrase stand_up(Rng& rng) {
+  Clause stated;
+  stated.action = Action::kStandUp;
+  return {pick(rng, Words{"stand up", "stand up", "get up", "stand back up",
+                          "get up from the chair", "stand up from the chair", "get on your feet"}),
+          stated};
+}
+
+Phrase nod(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kNod;
+  const std::string times = said_times(full, 0.6, rng, stated);
+  if (times.empty() && full.count == 1 && chance(rng, 0.3)) return {"give me a nod", stated};
+  if (times.empty() && chance(rng, 0.15)) return {"nod yes", stated};
+  return {join({"nod", pick(rng, Words{"", "", "your head"}), times}), stated};
+}
+
+Phrase look(const Clause& full, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kLook;
+  stated.direction = full.direction;
+  const std::string where = command_where(Action::kLook, full.direction, rng);
+  const bool sideways = full.direction == Direction::kLeft || full.direction == Direction::kRight;
+  if (sideways && chance(rng, 0.15)) return {join({"glance", where}), stated};
+  return {join({"look", where}), stated};
+}
+
 Phrase idiom(const Clause& full, Rng& rng) {
   switch (full.action) {
     case Action::kWalk:
@@ -389,7 +617,21 @@ Phrase idiom(const Clause& full, Rng& rng) {
     case Action::kWave: return wave(full, rng);
     case Action::kRaiseArms: return raise_arms(full, rng);
     case Action::kKick: return kick(full, rng);
-    default: return posture(full, rng);
+    case Action::kPoint: return point(full, rng);
+    case Action::kReach: return reach(full, rng);
+    case Action::kPickUp:
+    case Action::kLift: return take_up(full, rng);
+    case Action::kWipe: return wipe(full, rng);
+    case Action::kThrow: return throwing(full, rng);
+    case Action::kPunch: return punch(full, rng);
+    case Action::kClap: return clap(full, rng);
+    case Action::kStretch: return stretch(full, rng);
+    case Action::kBend:
+    case Action::kSit: return bend_or_sit(full, rng);
+    case Action::kStandUp: return stand_up(rng);
+    case Action::kNod: return nod(full, rng);
+    case Action::kLook: return look(full, rng);
+    default: return posture(full, rng);  // squat, kneel, bow, stand
   }
 }
 

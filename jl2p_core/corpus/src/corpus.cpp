@@ -86,6 +86,7 @@ std::string synthetic_source(std::uint64_t count, std::uint64_t seed,
          " samples" +
          (options.synth.variation == Variation::kCanonical ? ", canonical variation" : "") +
          (options.synth.phrasing == Phrasing::kKit ? ", kit phrasing" : "") +
+         (options.synth.actions == ActionSet::kAll ? ", every action" : "") +
          (options.synth.two_clause_share != kTwoClauseShare
               ? ", two clauses in " + format_number(options.synth.two_clause_share)
               : "");

@@ -6,7 +6,10 @@
 // words, "180degree", "with medium speed", order words ("before turning", "after walking
 // forward, ..."), subjects such as "Somebody", "Subject" or "The human", fragments without
 // "is" ("A person jogging forward"), and the surface of typed text: lower-case starts,
-// missing full stops, typos. No sentence of the dataset is copied.
+// missing full stops, typos. No sentence of the dataset is copied. The arm, trunk and head
+// actions' templates ("points in front of him with his right hand", "performs a wiping motion",
+// "is boxing with his left hand") follow the training split's sentences of those kinds only:
+// the test split's are the held-out measure (bench/kit_action_sentences.py).
 //
 // Every template is written in the third person and turned into the -ing form word by word
 // (in_form), so the two forms always state the same attributes.
@@ -348,6 +351,291 @@ Phrase posture(const Clause& full, Rng& rng) {
   return {pick(rng, kPhrases.at(full.action)), stated};
 }
 
+// ---- the arm, trunk and head actions, as KIT-ML's annotators word them: "points in front of
+// him with his right hand", "reaches for something with their right hand", "picks something up
+// from the ground", "performs a wiping motion with the left hand", "makes a throwing gesture",
+// "is boxing with his left hand", "stretches his arms up to the sky", "bends over" ----
+
+// "with his right hand", "using the left fist"; both sides: "with both hands".
+std::string kit_hand(Side side, const std::string& his, Rng& rng,
+                     const Words& limbs = {"hand", "hand", "arm"}) {
+  return with_hand(side, {"the", his}, limbs, rng);
+}
+
+// Where an arm points or reaches, the arms stretch or the head looks, in KIT-ML's words.
+std::string kit_where(Action action, Direction direction, const std::string& his, Rng& rng) {
+  const std::string him = object_pronoun(his);
+  switch (direction) {
+    case Direction::kForward:
+      return pick(rng, Words{"in front of " + him, "forward", "to the front", "straight forward"});
+    case Direction::kLeft:
+    case Direction::kRight: {
+      const std::string side =
+          side_word(direction == Direction::kLeft ? Side::kLeft : Side::kRight);
+      return pick(rng,
+                  Words{"to the " + side, "to the " + side + " side", "to " + his + " " + side,
+                        action == Action::kPoint ? "to something on the " + side : side + "wards"});
+    }
+    case Direction::kUp:
+      if (action == Action::kStretch)
+        return pick(rng, Words{"up to the sky", "upwards", "above the head", "up"});
+      if (action == Action::kReach)
+        return pick(rng, Words{"up", "upwards", "for something high above", "up high"});
+      return pick(rng, Words{"into the air", "upwards", "up to the sky", "up to the ceiling"});
+    case Direction::kDown:
+      if (action == Action::kReach)
+        return pick(rng, Words{"down", "down to the floor", "for something on the ground"});
+      return pick(rng, Words{"to the ground", "down to the floor", "downwards", "at the floor"});
+    case Direction::kOut:
+      return pick(rng, Words{"out to the side", "out to the sides", "sideways", "to the sides"});
+    default: return "";
+  }
+}
+
+// The direction or hand said (recorded) or left unsaid ("").
+std::string kit_stated_where(const Clause& full, const std::string& his, double share, Rng& rng,
+                             Clause& stated) {
+  return said_direction(full, share, rng, stated,
+                        [&] { return kit_where(full.action, full.direction, his, rng); });
+}
+std::string kit_stated_hand(const Clause& full, const std::string& his, double share, Rng& rng,
+                            Clause& stated) {
+  return said_side(full, share, rng, stated, [&] { return kit_hand(full.side, his, rng); });
+}
+
+Phrase point(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kPoint;
+  const std::string where = kit_stated_where(full, his, 0.8, rng, stated);
+  const std::string hand = kit_stated_hand(full, his, 0.8, rng, stated);
+  if (where.empty())
+    return {join({pick(rng, Words{"points to something", "points at something",
+                                  "performs a pointing gesture"}),
+                  hand}),
+            stated};
+  if (chance(rng, 0.2)) return {join({"performs a pointing gesture", where, hand}), stated};
+  return {chance(rng, 0.6) ? join({"points", where, hand}) : join({"points", hand, where}), stated};
+}
+
+Phrase reach(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kReach;
+  std::string where = kit_stated_where(full, his, 0.75, rng, stated);
+  if (where.empty()) where = pick(rng, Words{"for something", "for an object"});
+  const std::string hand = kit_stated_hand(full, his, 0.8, rng, stated);
+  return {join({"reaches", where, hand}), stated};
+}
+
+// "from the ground", "from a table in front of him"
+std::string kit_from(Manner manner, const std::string& his, Rng& rng) {
+  return manner == Manner::kFloor
+             ? pick(rng, Words{"from the ground", "from the floor",
+                               "from the ground in front of " + object_pronoun(his)})
+             : pick(rng, Words{"from a table", "from the table",
+                               "from a table in front of " + object_pronoun(his)});
+}
+
+Phrase pick_up(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kPickUp;
+  std::string from;
+  if (chance(rng, 0.75)) {
+    stated.manner = full.manner;
+    from = kit_from(full.manner, his, rng);
+  }
+  const std::string thing = pick(rng, Words{"something", "an object", "a box"});
+  if (full.manner == Manner::kFloor && chance(rng, 0.2))
+    return {join({"bends down and picks up", thing, from}), stated};
+  return {chance(rng, 0.5) ? join({"picks up", thing, from}) : join({"picks", thing, "up", from}),
+          stated};
+}
+
+Phrase lift(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kLift;
+  std::string from;
+  if (chance(rng, 0.75)) {
+    stated.manner = full.manner;
+    from = kit_from(full.manner, his, rng);
+  }
+  const std::string thing =
+      pick(rng, Words{"something", "something heavy", "a heavy object", "an object", "a box"});
+  const std::string hands = pick(rng, Words{"", "with both hands", "using both hands"});
+  switch (uniform_int(rng, 0, 2)) {
+    case 0: return {join({"lifts", thing, "up", hands, from}), stated};
+    case 1: return {join({"lifts", thing, from, "and puts it down again"}), stated};
+    default: return {join({"lifts", thing, from, "up to the chest and lowers it again"}), stated};
+  }
+}
+
+Phrase wipe(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kWipe;
+  const bool circles = full.manner == Manner::kCircles;
+  std::string pattern;
+  if (chance(rng, 0.65)) {
+    stated.manner = full.manner;
+    pattern = circles
+                  ? pick(rng, Words{"in circles", "in a circular motion", "in circular movements"})
+                  : pick(rng, Words{"back and forth", "from side to side", "to and fro"});
+  }
+  std::string times;
+  if (full.count > 0 && chance(rng, 0.3)) {
+    stated.count = full.count;
+    times = times_phrase(full.count, rng);
+  }
+  const std::string hand = kit_stated_hand(full, his, 0.8, rng, stated);
+  switch (uniform_int(rng, 0, 3)) {
+    case 0:
+      return {join({"wipes", pick(rng, Words{"a surface", "something", "a table", "the table"}),
+                    pattern, hand, times}),
+              stated};
+    case 1:
+      return {join({pick(rng, Words{"performs a wiping motion", "makes a wiping movement",
+                                    "does a wiping move"}),
+                    hand, pattern, times}),
+              stated};
+    case 2: return {join({"wipes", pattern, times, hand}), stated};
+    default: return {join({"wipes something", hand, pattern, times}), stated};
+  }
+}
+
+Phrase throwing(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kThrow;
+  std::string style;
+  if (chance(rng, 0.6)) {
+    stated.manner = full.manner;
+    style = full.manner == Manner::kOverarm ? pick(rng, Words{"overhand", "overarm"})
+                                            : pick(rng, Words{"underhand", "underarm"});
+  }
+  if (chance(rng, 0.8)) stated.side = full.side;
+  const std::string hand = stated.side == Side::kNone ? "" : kit_hand(full.side, his, rng);
+  if (!hand.empty() && style.empty() && chance(rng, 0.2))
+    return {"performs a " + side_word(full.side) + " handed throwing motion", stated};
+  switch (uniform_int(rng, 0, 2)) {
+    case 0:
+      return {join({"throws", pick(rng, Words{"something", "an object", "a ball"}), style, hand}),
+              stated};
+    case 1:
+      return {join({pick(rng, Words{"performs a", "makes a"}), style,
+                    pick(rng, Words{"throwing motion", "throwing gesture"}), hand}),
+              stated};
+    default: return {join({"throws something", hand, style}), stated};
+  }
+}
+
+Phrase punch(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kPunch;
+  std::string hand;
+  if (chance(rng, 0.8)) {
+    stated.side = full.side;
+    hand =
+        full.side == Side::kBoth
+            ? pick(rng, Words{"alternately with both hands", "with both hands", "with both fists"})
+            : kit_hand(full.side, his, rng, {"hand", "hand", "fist"});
+  }
+  if (full.count > 0 && chance(rng, 0.4)) {
+    stated.count = full.count;
+    if (full.count > 1 && chance(rng, 0.4))
+      return {join({"performs", number_word(full.count, rng), "punches", hand}), stated};
+    return {join({"punches", pick(rng, Words{"", "forward"}), times_phrase(full.count, rng), hand}),
+            stated};
+  }
+  if (full.count == 1 && chance(rng, 0.3)) return {join({"performs a punch", hand}), stated};
+  return {join({pick(rng, Words{"punches forward", "performs a punching motion", "boxes",
+                                "punches the air"}),
+                hand}),
+          stated};
+}
+
+Phrase clap(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kClap;
+  const std::string hands = pick(rng, Words{his + " hands", his + " hands", "the hands"});
+  if (full.count > 0 && chance(rng, 0.5)) {
+    stated.count = full.count;
+    if (chance(rng, 0.3))
+      return {join({"performs", number_word(full.count, rng), "claps"}), stated};
+    return {join({"claps", hands, times_phrase(full.count, rng)}), stated};
+  }
+  return {join({"claps", pick(rng, Words{hands, hands + " together", "in front of the chest"})}),
+          stated};
+}
+
+Phrase stretch(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kStretch;
+  const std::string where = kit_stated_where(full, his, 0.75, rng, stated);
+  if (where.empty())
+    return {pick(rng, Words{"stretches " + his + " body", "performs a stretching movement",
+                            "stretches " + his + " arms"}),
+            stated};
+  if (full.direction == Direction::kUp && chance(rng, 0.2))
+    return {"stretches with the arms above the head", stated};
+  return {join({"stretches", pick(rng, Words{his + " arms", "both arms", "the arms"}), where}),
+          stated};
+}
+
+Phrase bend(const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kBend;
+  return {pick(rng, Words{"bends over", "bends down", "bends forward with a straight back",
+                          "bends " + his + " upper body forward", "bends down and comes back up",
+                          "performs a forward bend", "bends forward"}),
+          stated};
+}
+
+Phrase sit(const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kSit;
+  return {
+      pick(rng, Words{"sits down on a chair", "sits on a chair", "sits down", "takes a seat",
+                      "sits down on something", "sits on something behind " + object_pronoun(his)}),
+      stated};
+}
+
+Phrase stand_up(Rng& rng) {
+  Clause stated;
+  stated.action = Action::kStandUp;
+  return {pick(rng, Words{"stands up", "stands up", "stands up from the chair", "gets up",
+                          "gets up from the chair", "stands up from a sitting position",
+                          "stands up from sitting", "stands up again"}),
+          stated};
+}
+
+Phrase nod(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kNod;
+  if (full.count > 0 && chance(rng, 0.45)) {
+    stated.count = full.count;
+    return {join({"nods", pick(rng, Words{"", his + " head", "with the head"}),
+                  times_phrase(full.count, rng)}),
+            stated};
+  }
+  return {pick(rng, Words{"nods", "nods with the head", "nods " + his + " head",
+                          "performs a nodding motion", "makes a nodding gesture"}),
+          stated};
+}
+
+Phrase look(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = Action::kLook;
+  stated.direction = full.direction;
+  switch (full.direction) {
+    case Direction::kUp:
+      return {pick(rng, Words{"looks up to the sky", "looks up to the ceiling", "looks up",
+                              "looks upwards"}),
+              stated};
+    case Direction::kDown:
+      return {pick(rng, Words{"looks down to the ground", "looks at the floor", "looks down",
+                              "looks at the ground", "looks down at " + his + " feet"}),
+              stated};
+    default: return {"looks " + kit_where(Action::kLook, full.direction, his, rng), stated};
+  }
+}
+
 // One clause in KIT style, third person.
 Phrase kit_words(const Clause& full, const std::string& his, Rng& rng) {
   switch (full.action) {
@@ -361,7 +649,21 @@ Phrase kit_words(const Clause& full, const std::string& his, Rng& rng) {
     case Action::kWave: return wave(full, his, rng);
     case Action::kRaiseArms: return raise_arms(full, his, rng);
     case Action::kKick: return kick(full, his, rng);
-    default: return posture(full, rng);
+    case Action::kPoint: return point(full, his, rng);
+    case Action::kReach: return reach(full, his, rng);
+    case Action::kPickUp: return pick_up(full, his, rng);
+    case Action::kLift: return lift(full, his, rng);
+    case Action::kWipe: return wipe(full, his, rng);
+    case Action::kThrow: return throwing(full, his, rng);
+    case Action::kPunch: return punch(full, his, rng);
+    case Action::kClap: return clap(full, his, rng);
+    case Action::kStretch: return stretch(full, his, rng);
+    case Action::kBend: return bend(his, rng);
+    case Action::kSit: return sit(his, rng);
+    case Action::kStandUp: return stand_up(rng);
+    case Action::kNod: return nod(full, his, rng);
+    case Action::kLook: return look(full, his, rng);
+    default: return posture(full, rng);  // squat, kneel, bow, stand
   }
 }
 
@@ -382,6 +684,29 @@ Phrase phrasing::kit_clause_phrase(const Clause& full, Form form, const std::str
 }
 
 namespace {
+
+// Words that state an arm, trunk or head action or one of its attributes; a typo spares them
+// in the sentences of those actions only (the sentences of the others keep their typos).
+bool protected_arm_trunk_or_head_word(const std::string& word) {
+  // Only words of five letters or more can get a typo.
+  static const std::set<std::string> kWords = {
+      // actions
+      "points", "pointing", "reaches", "reaching", "picks", "picking", "lifts", "lifting", "wipes",
+      "wiping", "throw", "throws", "throwing", "tosses", "tossing", "punch", "punches", "punching",
+      "boxes", "boxing", "claps", "clapping", "applauds", "applauding", "stretch", "stretches",
+      "stretching", "spreads", "spreading", "bends", "bending", "sitting", "seated", "stands",
+      "standing", "rises", "rising", "nodding", "looks", "looking", "glances", "glancing",
+      // directions, manners, sides, counts
+      "forward", "forwards", "front", "ahead", "straight", "leftwards", "rightwards", "right",
+      "upwards", "upward", "above", "ceiling", "downwards", "downward", "floor", "ground",
+      "sideways", "sides", "table", "circles", "circle", "circular", "forth", "overarm", "overhand",
+      "underarm", "underhand", "hands", "fists", "handed", "three", "seven", "eight", "twice",
+      "times", "single",
+      // durations
+      "second", "seconds", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen",
+      "seventeen", "eighteen", "nineteen", "twenty"};
+  return kWords.count(word) > 0;
+}
 
 // Words a typo may not touch: those that state an action or an attribute.
 bool protected_word(const std::string& word) {
@@ -410,7 +735,10 @@ bool protected_word(const std::string& word) {
 
 }  // namespace
 
-std::string phrasing::with_typo(const std::string& sentence, Rng& rng) {
+std::string phrasing::with_typo(const std::string& sentence, const Meaning& meaning, Rng& rng) {
+  const bool arm_trunk_or_head =
+      std::any_of(meaning.clauses.begin(), meaning.clauses.end(),
+                  [](const Clause& clause) { return is_arm_trunk_or_head_action(clause.action); });
   std::vector<std::pair<std::size_t, std::size_t>> candidates;  // [begin, end) of a word
   for (std::size_t i = 0; i < sentence.size();) {
     std::size_t end = i;
@@ -418,7 +746,8 @@ std::string phrasing::with_typo(const std::string& sentence, Rng& rng) {
     if (end - i >= 5) {
       std::string word = sentence.substr(i, end - i);
       for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (!protected_word(word)) candidates.emplace_back(i, end);
+      if (!protected_word(word) && !(arm_trunk_or_head && protected_arm_trunk_or_head_word(word)))
+        candidates.emplace_back(i, end);
     }
     i = end == i ? i + 1 : end;
   }
@@ -512,7 +841,7 @@ Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
     sentence = capitalised(sentence);
   }
   if (!chance(rng, kNoFullStop)) sentence += ".";
-  if (chance(rng, kTypo)) sentence = with_typo(sentence, rng);
+  if (chance(rng, kTypo)) sentence = with_typo(sentence, full, rng);
   description.sentence = sentence;
   return description;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <random>
 #include <string>
 #include <utility>
@@ -53,11 +54,14 @@ std::string capitalised(std::string text);
 // "he" for a subject whose possessive is "his", "she", "it", else "the person" (for "their"):
 // the subject of a second sentence ("... Then he turns left.").
 std::string subject_pronoun(const Subject& subject);
+// The object form of a possessive: "his" -> "him", "her", "their" -> "them", "its" -> "it",
+// "your" -> "you" ("in front of him", "in front of you").
+std::string object_pronoun(const std::string& his);
 
 // One realistic typo (a doubled, dropped or swapped letter) in a word of five or more letters
-// that states neither the action nor an attribute, if the sentence has one; the sentence as is
-// otherwise.
-std::string with_typo(const std::string& sentence, Rng& rng);
+// that states neither an action nor an attribute of `meaning` (the sentence's), if the sentence
+// has one; the sentence as is otherwise.
+std::string with_typo(const std::string& sentence, const Meaning& meaning, Rng& rng);
 
 // A clause worded by the procedural templates: the verb phrase without its subject and the
 // attributes it states.
@@ -69,8 +73,29 @@ Phrase kit_clause_phrase(const Clause& full, Form form, const std::string& his, 
 // "five seconds", "2.5 s", "two and a half seconds", "10 secs".
 std::string seconds_phrase(double seconds, Rng& rng);
 // The clause's duration said after its words ("for five seconds") when it has one (nearly
-// always; recorded in the phrase's clause).
+// always; recorded in the phrase's clause), unless the words already state it.
 void add_duration(Phrase& phrase, const Clause& full, Rng& rng);
+
+// "with the right hand", "using his left arm": an owner ("the", "his", "your") and a limb drawn
+// from those given; both sides: "with both hands" (the first limb's plural).
+std::string with_hand(Side side, const std::vector<std::string>& owners,
+                      const std::vector<std::string>& limbs, Rng& rng);
+// The clause's direction or side said: recorded in `stated`, worded by `words`; "" when unsaid.
+// A side is said with probability `share`, a direction too when it is the one the animation
+// gives an unsaid direction (completed_clause: pointing forward, stretching up, ...), else
+// always: the plan plays an unsaid direction as that one.
+std::string said_direction(const Clause& full, double share, Rng& rng, Clause& stated,
+                           const std::function<std::string()>& words);
+std::string said_side(const Clause& full, double share, Rng& rng, Clause& stated,
+                      const std::function<std::string()>& words);
+// The clause's count said ("three times", recorded) with probability `share` when it has one.
+std::string said_times(const Clause& full, double share, Rng& rng, Clause& stated);
+
+// Whether the action is one of the arm, trunk and head actions (point ... look): their
+// sentences' typos spare more words (with_typo).
+inline bool is_arm_trunk_or_head_action(Action action) {
+  return is_arm_or_head_action(action) || is_trunk_action(action);
+}
 // Three clause phrases in order, in the style of `form` (third person, -ing, imperative):
 // "A, B and then C", "A, then B, then C", "first A, then B, and finally C", ...
 std::string three_in_order(const std::string& a, const std::string& b, const std::string& c,

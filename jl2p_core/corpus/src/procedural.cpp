@@ -1,5 +1,9 @@
 #include "jl2p/corpus/procedural.hpp"
 
+#include "animation.hpp"
+#include "arm_actions.hpp"
+#include "body_actions.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -10,284 +14,7 @@
 namespace jl2p {
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
-
-double uniform(std::mt19937_64& rng, double low, double high) {
-  return std::uniform_real_distribution<double>(low, high)(rng);
-}
-int uniform_int(std::mt19937_64& rng, int low, int high) {
-  return std::uniform_int_distribution<int>(low, high)(rng);
-}
-bool coin(std::mt19937_64& rng) {
-  return std::bernoulli_distribution(0.5)(rng);
-}
-
-Mat3 rot_x(double a) {
-  return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
-}
-Mat3 rot_y(double a) {
-  return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
-}
-Mat3 rot_z(double a) {
-  return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
-}
-
-// 0 -> 0, 1 -> 1 with zero velocity and acceleration at both ends (minimum jerk).
-double ease(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10 + u * (-15 + 6 * u));
-}
-// 0 at the ends, 1 in the middle, smooth.
-double bump(double u) {
-  return u <= 0 || u >= 1 ? 0.0 : std::sin(kPi * u);
-}
-// Ramps 0 -> 1 over [a, b], holds 1, ramps back over [c, d].
-double hold(double t, double a, double b, double c, double d) {
-  if (t <= a || t >= d) return 0;
-  if (t < b) return ease((t - a) / (b - a));
-  if (t <= c) return 1;
-  return 1 - ease((t - c) / (d - c));
-}
-
-// Heading (rad from +Z towards +X) of a horizontal direction.
-Vec3 forward_of(double heading) {
-  return {std::sin(heading), 0, std::cos(heading)};
-}
-// The body's left when facing `heading` (+X when facing +Z).
-Vec3 left_of(double heading) {
-  return {std::cos(heading), 0, -std::sin(heading)};
-}
-
-// ---- the pose and the skeleton builder ----
-
-struct ArmPose {
-  Vec3 upper = Vec3(0, -1, 0);  // unit directions in the chest frame (x left, y up, z forward)
-  Vec3 fore = Vec3(0, -1, 0);
-};
-
-// Sagittal/frontal arm: pitch forward, abduction outward, elbow flexion forward; side +1 left.
-ArmPose arm_from_angles(double pitch, double abduction, double flexion, double side) {
-  ArmPose arm;
-  arm.upper = rot_x(-pitch) * rot_z(side * abduction) * Vec3(0, -1, 0);
-  arm.fore = rot_x(-pitch - flexion) * rot_z(side * abduction) * Vec3(0, -1, 0);
-  return arm;
-}
-
-struct FootPose {
-  Vec3 ankle;        // world, mm
-  double yaw = 0;    // toe heading
-  double pitch = 0;  // rad, + = toes up
-};
-
-struct Pose {
-  Vec3 root = Vec3::Zero();
-  double heading = 0;
-  double pelvis_roll = 0;        // rad, + = left hip up
-  double lean = 0;               // forward bend at BP (rad)
-  double chest_bend = 0;         // further bend at BT (rad)
-  double neck_bend = 0;          // at BLN (rad)
-  std::array<FootPose, 2> feet;  // 0 left, 1 right
-  std::array<ArmPose, 2> arms;
-  std::array<Vec3, 2> knee_pole = {Vec3::Zero(), Vec3::Zero()};  // zero: the foot's forward
-};
-
-constexpr std::array<int, 2> kHip = {kit::kLH, kit::kRH};
-constexpr std::array<int, 2> kKnee = {kit::kLK, kit::kRK};
-constexpr std::array<int, 2> kAnkle = {kit::kLA, kit::kRA};
-constexpr std::array<int, 2> kBall = {kit::kLMrot, kit::kRMrot};
-constexpr std::array<int, 2> kToe = {kit::kLF, kit::kRF};
-constexpr std::array<int, 2> kShoulder = {kit::kLS, kit::kRS};
-constexpr std::array<int, 2> kElbow = {kit::kLE, kit::kRE};
-constexpr std::array<int, 2> kWrist = {kit::kLW, kit::kRW};
-constexpr std::array<double, 2> kSideSign = {1.0, -1.0};  // left on +X
-
-// MMM foot offsets (1 m body, ankle frame: x left, y up, z forward).
-Vec3 ball_offset(double side) {
-  return {-0.6 * side, -18.7, 23.8};
-}
-Vec3 toe_offset(double side) {
-  return {-8.8 * side, -14.4, 53.7};
-}
-
-class SkeletonBuilder {
- public:
-  explicit SkeletonBuilder(const BodyShape& body) : body_(body) {}
-
-  // Lowest height of a foot's joints (ankle, ball, toe) for this foot pose, mm.
-  double foot_lowest(const FootPose& foot, int side) const {
-    const Mat3 r = rot_y(foot.yaw) * rot_x(-foot.pitch);
-    const Vec3 ball = foot.ankle + r * (ball_offset(kSideSign[static_cast<std::size_t>(side)]) *
-                                        body_.foot_scale);
-    const Vec3 toe =
-        ball + r * (toe_offset(kSideSign[static_cast<std::size_t>(side)]) * body_.foot_scale);
-    return std::min({foot.ankle.y(), ball.y(), toe.y()});
-  }
-
-  double leg_length() const { return body_.thigh + body_.shin; }
-  Vec3 hip(const Pose& pose, int side) const {
-    return pose.root +
-           rot_y(pose.heading) * rot_z(-pose.pelvis_roll) *
-               Vec3(kSideSign[static_cast<std::size_t>(side)] * body_.hip_half_width, 0, 0);
-  }
-
-  void build(const Pose& input, Motion& motion, int frame) const {
-    Pose pose = input;
-    const Mat3 pelvis = rot_y(pose.heading) * rot_z(-pose.pelvis_roll);
-    const Mat3 spine = pelvis * rot_x(pose.lean);
-    const Mat3 chest = spine * rot_x(pose.chest_bend);
-    const Mat3 neck = chest * rot_x(pose.neck_bend);
-    auto set = [&](int joint, const Vec3& p) { motion.set_joint(frame, joint, p); };
-    set(kit::kRoot, pose.root);
-    const Vec3 bp = pose.root + pelvis * Vec3(0, body_.pelvis_to_waist, 0);
-    const Vec3 bt = bp + spine * Vec3(0, body_.waist_to_chest, 0);
-    const Vec3 bln = bt + chest * Vec3(0, body_.chest_to_neck, 0);
-    set(kit::kBP, bp);
-    set(kit::kBT, bt);
-    set(kit::kBLN, bln);
-    set(kit::kBUN, bln + neck * Vec3(0, body_.neck_to_head, 0));
-    for (int s = 0; s < 2; ++s) {
-      const auto i = static_cast<std::size_t>(s);
-      const Vec3 shoulder =
-          bt + chest * Vec3(kSideSign[i] * body_.shoulder_half_width, body_.shoulder_height, 0);
-      const Vec3 elbow = shoulder + chest * pose.arms[i].upper.normalized() * body_.upper_arm;
-      set(kShoulder[i], shoulder);
-      set(kElbow[i], elbow);
-      set(kWrist[i], elbow + chest * pose.arms[i].fore.normalized() * body_.forearm);
-
-      // Leg: two-bone IK from the hip to the ankle, the knee towards the pole.
-      FootPose& foot = pose.feet[i];
-      const double clearance = foot_lowest(foot, s);
-      if (clearance < 0) foot.ankle.y() -= clearance;  // never below the floor
-      const Vec3 hip = pose.root + pelvis * Vec3(kSideSign[i] * body_.hip_half_width, 0, 0);
-      Vec3 to_ankle = foot.ankle - hip;
-      const double reach = std::clamp(to_ankle.norm(), std::abs(body_.thigh - body_.shin) + 1.0,
-                                      body_.thigh + body_.shin - 1e-6);
-      const Vec3 along = to_ankle.norm() > 1e-9 ? Vec3(to_ankle.normalized()) : Vec3(0, -1, 0);
-      const Vec3 ankle = hip + along * reach;
-      Vec3 pole = input.knee_pole[i].isZero() ? forward_of(foot.yaw) : input.knee_pole[i];
-      Vec3 bend = pole - pole.dot(along) * along;
-      if (bend.norm() < 1e-9)
-        bend = forward_of(pose.heading) - forward_of(pose.heading).dot(along) * along;
-      bend.normalize();
-      const double cos_hip =
-          std::clamp((body_.thigh * body_.thigh + reach * reach - body_.shin * body_.shin) /
-                         (2 * body_.thigh * reach),
-                     -1.0, 1.0);
-      const Vec3 knee =
-          hip + body_.thigh * (cos_hip * along + std::sqrt(1 - cos_hip * cos_hip) * bend);
-      const Mat3 foot_rotation = rot_y(foot.yaw) * rot_x(-foot.pitch);
-      const Vec3 ball = ankle + foot_rotation * (ball_offset(kSideSign[i]) * body_.foot_scale);
-      set(kHip[i], hip);
-      set(kKnee[i], knee);
-      set(kAnkle[i], ankle);
-      set(kBall[i], ball);
-      set(kToe[i], ball + foot_rotation * (toe_offset(kSideSign[i]) * body_.foot_scale));
-    }
-  }
-
-  const BodyShape& body() const { return body_; }
-
- private:
-  const BodyShape& body_;
-};
-
-// ---- the animator: a timeline of poses at the frame rate ----
-
-class Animator {
- public:
-  Animator(const BodyShape& body, double fps, std::mt19937_64& rng, Variation variation)
-      : builder_(body), fps_(fps), rng_(rng), variation_(variation) {
-    standing_root_height_ = body.thigh + body.shin + body.ankle_height;
-    stance_half_width_ = body.hip_half_width * nuisance(1.0, 1.25);
-  }
-
-  const SkeletonBuilder& builder() const { return builder_; }
-  double dt() const { return 1.0 / fps_; }
-  std::mt19937_64& rng() { return rng_; }
-
-  // A detail of the motion no sentence states (a duration, a phase, a style amount): drawn
-  // uniformly from [low, high], or the middle of the range in canonical variation.
-  double nuisance(double low, double high) {
-    return variation_ == Variation::kCanonical ? 0.5 * (low + high) : uniform(rng_, low, high);
-  }
-  // One of `options` unstated choices (which foot leads, which knee goes down): 0 in
-  // canonical variation.
-  int nuisance_choice(int options) {
-    return variation_ == Variation::kCanonical ? 0 : uniform_int(rng_, 0, options - 1);
-  }
-  // An unstated yes/no (up through the side or the front): no in canonical variation.
-  bool nuisance_coin() { return variation_ == Variation::kVaried && coin(rng_); }
-
-  // Where the body stands now (after the last clause).
-  Vec3 position() const { return position_; }
-  double heading() const { return heading_; }
-  double standing_root_height() const { return standing_root_height_; }
-  double stance_half_width() const { return stance_half_width_; }
-
-  // A neutral standing pose at `position`/`heading` with feet side by side.
-  Pose standing_pose(const Vec3& position, double heading) const {
-    Pose pose;
-    pose.heading = heading;
-    pose.root = Vec3(position.x(), standing_root_height_ - 8.0, position.z());
-    for (int s = 0; s < 2; ++s) {
-      const auto i = static_cast<std::size_t>(s);
-      pose.feet[i].ankle = position + left_of(heading) * (kSideSign[i] * stance_half_width_) +
-                           Vec3(0, builder_.body().ankle_height, 0);
-      pose.feet[i].yaw = heading + kSideSign[i] * 5 * kDeg;  // toes slightly out
-      pose.arms[i] = arm_from_angles(2 * kDeg, 7 * kDeg, 12 * kDeg, kSideSign[i]);
-    }
-    pose.lean = 3 * kDeg;
-    return pose;
-  }
-
-  void push(const Pose& pose, const std::string& label) {
-    poses_.push_back(pose);
-    labels_.push_back(label);
-  }
-
-  // Standing still for `seconds` with a little postural sway.
-  void idle(double seconds, const std::string& label) {
-    const int frames = std::max(1, static_cast<int>(std::lround(seconds * fps_)));
-    const double phase = nuisance(0, 2 * kPi);
-    for (int f = 0; f < frames; ++f) {
-      Pose pose = standing_pose(position_, heading_);
-      const double t = f / fps_;
-      pose.root += left_of(heading_) * (6.0 * std::sin(2 * kPi * 0.3 * t + phase));
-      pose.root.y() += 2.0 * std::sin(2 * kPi * 0.25 * t + phase);
-      push(pose, label);
-    }
-  }
-
-  void finish_at(const Vec3& position, double heading) {
-    position_ = Vec3(position.x(), 0, position.z());
-    heading_ = heading;
-  }
-
-  int frame_count() const { return static_cast<int>(poses_.size()); }
-
-  Motion build() const {
-    Motion motion(frame_count(), fps_);
-    for (int f = 0; f < frame_count(); ++f)
-      builder_.build(poses_[static_cast<std::size_t>(f)], motion, f);
-    motion.labels() = labels_;
-    return motion;
-  }
-
- private:
-  SkeletonBuilder builder_;
-  double fps_;
-  std::mt19937_64& rng_;
-  Variation variation_;
-  double standing_root_height_ = 0;
-  double stance_half_width_ = 0;
-  Vec3 position_ = Vec3::Zero();
-  double heading_ = 0;
-  std::vector<Pose> poses_;
-  std::vector<std::string> labels_;
-};
+using namespace animation;
 
 // ---- locomotion from a footstep plan ----
 
@@ -751,17 +478,6 @@ LocomotionPlan turn_in_place(Animator& animator, const Clause& clause, const std
 
 // ---- the other actions: a pose as a function of time around the current standing pose ----
 
-// Plays `duration` seconds of poses made by `shape(pose, t)` from the standing pose.
-template <typename Shape>
-void play(Animator& animator, double duration, const std::string& label, Shape shape) {
-  const int frames = std::max(2, static_cast<int>(std::ceil(duration * 1.0 / animator.dt())) + 1);
-  for (int f = 0; f < frames; ++f) {
-    Pose pose = animator.standing_pose(animator.position(), animator.heading());
-    shape(pose, std::min(f * animator.dt(), duration));
-    animator.push(pose, label);
-  }
-}
-
 // A run of jumps (both feet) or hops (one leg): each a crouch to take off, a ballistic flight
 // and a landing, with the free leg of a hop held up behind for the whole clause.
 struct JumpPlan {
@@ -958,12 +674,6 @@ void kick(Animator& animator, const Clause& clause, const std::string& label) {
   });
 }
 
-// How long a held pose (squat, kneel, bow) stays down: the stated time, measured from the
-// middle of going down to the middle of coming up, else `usual` seconds.
-double held_time(const Clause& clause, double down, double usual) {
-  return clause.duration_s > 0 ? std::max(0.2, clause.duration_s - down) : usual;
-}
-
 void squat(Animator& animator, const Clause& clause, const std::string& label) {
   const double down = animator.nuisance(0.8, 1.2);
   const double held = held_time(clause, down, animator.nuisance(0.4, 1.0));
@@ -1048,6 +758,8 @@ void check_animatable(const Meaning& meaning) {
     if (clause.duration_s < 0 || clause.duration_s > kMaxClauseSeconds)
       throw std::invalid_argument("animate: a duration outside (0, 600] s");
   }
+  if (const std::string problem = posture_problem(meaning); !problem.empty())
+    throw std::invalid_argument("animate: " + problem);
 }
 
 // Animates `clause` at the end of the timeline; its frames and what it drew.
@@ -1090,6 +802,11 @@ ClauseRealisation perform_clause(Animator& animator, const Clause& clause,
     case Action::kSquat: squat(animator, clause, label); break;
     case Action::kKneel: kneel(animator, clause, label); break;
     case Action::kBow: bow(animator, clause, label); break;
+    default:  // the arm, head and trunk actions (arm_actions.hpp, body_actions.hpp)
+      realised.repetitions = is_trunk_action(clause.action)
+                                 ? perform_trunk_action(animator, clause, label)
+                                 : perform_arm_action(animator, clause, label);
+      break;
   }
   realised.end_frame = animator.frame_count();
   return realised;
@@ -1130,19 +847,15 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
   check_animatable(meaning);
   Animator animator(body, fps, rng, variation);
   ProceduralMotion result;
-  // A standing clause of a stated length takes the idles beside it into itself, so it stands
-  // for exactly that long.
-  const auto timed_stand = [&meaning](std::size_t c) {
-    return c < meaning.clauses.size() && meaning.clauses[c].action == Action::kStand &&
-           meaning.clauses[c].duration_s > 0;
-  };
+  // No idle inside a stated time (idles_in_gap): beside a timed stand, after a timed last sit.
   const double first_idle = animator.nuisance(0.3, 0.7);
-  if (!timed_stand(0)) animator.idle(first_idle, "idle");
+  if (starts_seated(meaning)) start_seated(animator);  // a first stand up rises from a seat
+  if (idles_in_gap(meaning, 0)) animator.idle(first_idle, "idle");
   for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
     result.clauses.push_back(perform_clause(animator, meaning.clauses[c], std::to_string(c)));
     const double idle =
         c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7);
-    if (!timed_stand(c) && !timed_stand(c + 1)) animator.idle(idle, "idle");
+    if (idles_in_gap(meaning, c + 1)) animator.idle(idle, "idle");
   }
   result.motion = animator.build();
   return result;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "jl2p/checker/checker.hpp"
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/util/csv.hpp"
 #include "phrasing.hpp"
 
@@ -22,44 +23,76 @@ struct VerbForms {
   std::string ing, base;
 };
 
-// The -ing and base forms of every verb the templates use, by its third-person form.
+// Every verb the templates use: its third-person, -ing and base forms.
+struct VerbRow {
+  const char *third, *ing, *base;
+};
+constexpr std::array<VerbRow, 56> kVerbRows = {{
+    {"applauds", "applauding", "applaud"},
+    {"bends", "bending", "bend"},
+    {"bows", "bowing", "bow"},
+    {"boxes", "boxing", "box"},
+    {"claps", "clapping", "clap"},
+    {"comes", "coming", "come"},
+    {"crouches", "crouching", "crouch"},
+    {"does", "doing", "do"},
+    {"gets", "getting", "get"},
+    {"gives", "giving", "give"},
+    {"glances", "glancing", "glance"},
+    {"goes", "going", "go"},
+    {"holds", "holding", "hold"},
+    {"hops", "hopping", "hop"},
+    {"jogs", "jogging", "jog"},
+    {"jumps", "jumping", "jump"},
+    {"kicks", "kicking", "kick"},
+    {"kneels", "kneeling", "kneel"},
+    {"leaps", "leaping", "leap"},
+    {"lifts", "lifting", "lift"},
+    {"looks", "looking", "look"},
+    {"lowers", "lowering", "lower"},
+    {"makes", "making", "make"},
+    {"moves", "moving", "move"},
+    {"nods", "nodding", "nod"},
+    {"performs", "performing", "perform"},
+    {"picks", "picking", "pick"},
+    {"points", "pointing", "point"},
+    {"punches", "punching", "punch"},
+    {"puts", "putting", "put"},
+    {"raises", "raising", "raise"},
+    {"reaches", "reaching", "reach"},
+    {"remains", "remaining", "remain"},
+    {"rises", "rising", "rise"},
+    {"rotates", "rotating", "rotate"},
+    {"runs", "running", "run"},
+    {"side-steps", "side-stepping", "side-step"},
+    {"sits", "sitting", "sit"},
+    {"spreads", "spreading", "spread"},
+    {"sprints", "sprinting", "sprint"},
+    {"squats", "squatting", "squat"},
+    {"stands", "standing", "stand"},
+    {"stays", "staying", "stay"},
+    {"steps", "stepping", "step"},
+    {"straightens", "straightening", "straighten"},
+    {"stretches", "stretching", "stretch"},
+    {"strolls", "strolling", "stroll"},
+    {"takes", "taking", "take"},
+    {"throws", "throwing", "throw"},
+    {"tilts", "tilting", "tilt"},
+    {"tosses", "tossing", "toss"},
+    {"trots", "trotting", "trot"},
+    {"turns", "turning", "turn"},
+    {"walks", "walking", "walk"},
+    {"waves", "waving", "wave"},
+    {"wipes", "wiping", "wipe"},
+}};
+
+// The -ing and base forms of those verbs, by the third-person form.
 const std::map<std::string, VerbForms>& verb_forms() {
-  static const std::map<std::string, VerbForms> forms = {
-      {"bends", {"bending", "bend"}},
-      {"bows", {"bowing", "bow"}},
-      {"comes", {"coming", "come"}},
-      {"crouches", {"crouching", "crouch"}},
-      {"does", {"doing", "do"}},
-      {"gets", {"getting", "get"}},
-      {"goes", {"going", "go"}},
-      {"hops", {"hopping", "hop"}},
-      {"jogs", {"jogging", "jog"}},
-      {"jumps", {"jumping", "jump"}},
-      {"kicks", {"kicking", "kick"}},
-      {"kneels", {"kneeling", "kneel"}},
-      {"leaps", {"leaping", "leap"}},
-      {"lifts", {"lifting", "lift"}},
-      {"makes", {"making", "make"}},
-      {"moves", {"moving", "move"}},
-      {"performs", {"performing", "perform"}},
-      {"puts", {"putting", "put"}},
-      {"raises", {"raising", "raise"}},
-      {"remains", {"remaining", "remain"}},
-      {"rotates", {"rotating", "rotate"}},
-      {"runs", {"running", "run"}},
-      {"side-steps", {"side-stepping", "side-step"}},
-      {"sprints", {"sprinting", "sprint"}},
-      {"squats", {"squatting", "squat"}},
-      {"stands", {"standing", "stand"}},
-      {"steps", {"stepping", "step"}},
-      {"straightens", {"straightening", "straighten"}},
-      {"stretches", {"stretching", "stretch"}},
-      {"strolls", {"strolling", "stroll"}},
-      {"takes", {"taking", "take"}},
-      {"trots", {"trotting", "trot"}},
-      {"turns", {"turning", "turn"}},
-      {"walks", {"walking", "walk"}},
-      {"waves", {"waving", "wave"}}};
+  static const std::map<std::string, VerbForms> forms = [] {
+    std::map<std::string, VerbForms> by_third;
+    for (const VerbRow& row : kVerbRows) by_third[row.third] = {row.ing, row.base};
+    return by_third;
+  }();
   return forms;
 }
 
@@ -103,6 +136,36 @@ std::string times_phrase(int n, Rng& rng) {
   return number_word(n, rng) + " times";
 }
 
+std::string with_hand(Side side, const std::vector<std::string>& owners,
+                      const std::vector<std::string>& limbs, Rng& rng) {
+  const std::string with = pick(rng, std::vector<std::string>{"with", "with", "using"});
+  if (side == Side::kBoth) return with + " both " + limbs[0] + "s";
+  return with + " " + pick(rng, owners) + (side == Side::kLeft ? " left " : " right ") +
+         pick(rng, limbs);
+}
+
+std::string said_direction(const Clause& full, double share, Rng& rng, Clause& stated,
+                           const std::function<std::string()>& words) {
+  const bool as_if_unsaid =
+      completed_clause(Clause{.action = full.action}).direction == full.direction;
+  if (as_if_unsaid && !chance(rng, share)) return "";
+  stated.direction = full.direction;
+  return words();
+}
+
+std::string said_side(const Clause& full, double share, Rng& rng, Clause& stated,
+                      const std::function<std::string()>& words) {
+  if (!chance(rng, share)) return "";
+  stated.side = full.side;
+  return words();
+}
+
+std::string said_times(const Clause& full, double share, Rng& rng, Clause& stated) {
+  if (full.count <= 0 || !chance(rng, share)) return "";  // 0: a duration says how long
+  stated.count = full.count;
+  return times_phrase(full.count, rng);
+}
+
 std::string seconds_phrase(double seconds, Rng& rng) {
   static const std::array<const char*, 21> kWords = {
       "zero",     "one",     "two",     "three",     "four",     "five",     "six",
@@ -126,6 +189,7 @@ std::string seconds_phrase(double seconds, Rng& rng) {
 }
 
 void add_duration(Phrase& phrase, const Clause& full, Rng& rng) {
+  if (phrase.second.duration_s > 0) return;  // the words said it ("and holds it for 3 s")
   if (full.duration_s <= 0 || chance(rng, 0.04)) return;
   phrase.first += " for " + seconds_phrase(full.duration_s, rng);
   phrase.second.duration_s = full.duration_s;
@@ -153,6 +217,14 @@ std::string join(const std::vector<std::string>& words) {
   return text;
 }
 
+std::string object_pronoun(const std::string& his) {
+  if (his == "his") return "him";
+  if (his == "their") return "them";
+  if (his == "its") return "it";
+  if (his == "your") return "you";
+  return his;  // "her"
+}
+
 std::string subject_pronoun(const Subject& subject) {
   if (subject.his == "his") return "he";
   if (subject.his == "her") return "she";
@@ -172,23 +244,106 @@ namespace {
 
 using namespace phrasing;
 
-// An action drawn in rough shares of what KIT-ML's sentences describe (walking dominates).
-Action sample_action(std::mt19937_64& rng) {
-  static const std::vector<std::pair<Action, double>> kWeights = {
+using ActionWeights = std::vector<std::pair<Action, double>>;
+
+// The whole-body actions in rough shares of what KIT-ML's sentences describe (walking
+// dominates); they sum to 98.
+const ActionWeights& whole_body_weights() {
+  static const ActionWeights kWeights = {
       {Action::kWalk, 28},     {Action::kJog, 7},  {Action::kRun, 6},   {Action::kTurn, 8},
       {Action::kCircle, 6},    {Action::kJump, 7}, {Action::kHop, 5},   {Action::kWave, 7},
       {Action::kRaiseArms, 5}, {Action::kKick, 6}, {Action::kSquat, 4}, {Action::kKneel, 3},
       {Action::kBow, 3},       {Action::kStand, 3}};
-  std::vector<double> weights;
-  for (const auto& [action, weight] : kWeights) weights.push_back(weight);
-  return kWeights[std::discrete_distribution<std::size_t>(weights.begin(), weights.end())(rng)]
-      .first;
+  return kWeights;
 }
 
-// A random clause: an action, then the details it takes (direction, speed, count, side, angle).
-Clause sample_clause(std::mt19937_64& rng) {
+// Every action: the whole-body ones as above, and the arm, trunk and head ones summing to 52.5,
+// about 35% of the draws. Their clause shares in a corpus differ a little from the draws' (a
+// stand_up after three sits in four, none drawn after the first clause but while seated).
+const ActionWeights& all_weights() {
+  static const ActionWeights kWeights = [] {
+    ActionWeights weights = whole_body_weights();
+    weights.insert(weights.end(), {{Action::kPoint, 4},
+                                   {Action::kReach, 3.5},
+                                   {Action::kPickUp, 4},
+                                   {Action::kLift, 3.5},
+                                   {Action::kWipe, 3.5},
+                                   {Action::kThrow, 4},
+                                   {Action::kPunch, 3.5},
+                                   {Action::kClap, 4},
+                                   {Action::kStretch, 3.5},
+                                   {Action::kBend, 3.5},
+                                   {Action::kSit, 4},
+                                   {Action::kStandUp, 4},
+                                   {Action::kNod, 3.5},
+                                   {Action::kLook, 4}});
+    return weights;
+  }();
+  return kWeights;
+}
+
+Action sample_action(std::mt19937_64& rng, ActionSet actions) {
+  const ActionWeights& table =
+      actions == ActionSet::kWholeBody ? whole_body_weights() : all_weights();
+  std::vector<double> weights;
+  for (const auto& [action, weight] : table) weights.push_back(weight);
+  return table[std::discrete_distribution<std::size_t>(weights.begin(), weights.end())(rng)].first;
+}
+
+// The attributes of an arm, trunk or head action (none drawn for another action). Counts in
+// ranges a person does: 2-6 wipe strokes, 1-6 punches (2-6 with both fists, one each at least),
+// 2-8 claps, 1-4 nods.
+void sample_arm_trunk_or_head_attributes(Clause& clause, std::mt19937_64& rng) {
+  const auto side = [&](bool both) {
+    return both ? pick(rng, std::vector<Side>{Side::kLeft, Side::kRight, Side::kBoth})
+                : pick(rng, std::vector<Side>{Side::kLeft, Side::kRight});
+  };
+  const auto either = [&](Manner a, Manner b) { return chance(rng, 0.5) ? a : b; };
+  switch (clause.action) {
+    case Action::kPoint:
+      clause.side = side(false);
+      clause.direction = pick(
+          rng, std::vector<Direction>{Direction::kForward, Direction::kForward, Direction::kLeft,
+                                      Direction::kRight, Direction::kUp, Direction::kDown});
+      break;
+    case Action::kReach:
+      clause.side = side(true);
+      clause.direction =
+          pick(rng, std::vector<Direction>{Direction::kForward, Direction::kUp, Direction::kDown});
+      break;
+    case Action::kPickUp:
+    case Action::kLift: clause.manner = either(Manner::kFloor, Manner::kTable); break;
+    case Action::kWipe:
+      clause.side = side(false);
+      clause.manner = either(Manner::kBackAndForth, Manner::kCircles);
+      clause.count = uniform_int(rng, 2, 6);
+      break;
+    case Action::kThrow:
+      clause.side = side(false);
+      clause.manner = either(Manner::kOverarm, Manner::kUnderarm);
+      break;
+    case Action::kPunch:
+      clause.side = side(true);
+      clause.count = uniform_int(rng, clause.side == Side::kBoth ? 2 : 1, 6);  // both: alternating
+      break;
+    case Action::kClap: clause.count = uniform_int(rng, 2, 8); break;
+    case Action::kStretch:
+      clause.direction = chance(rng, 0.5) ? Direction::kUp : Direction::kOut;
+      break;
+    case Action::kNod: clause.count = uniform_int(rng, 1, 4); break;
+    case Action::kLook:
+      clause.direction = pick(rng, std::vector<Direction>{Direction::kLeft, Direction::kRight,
+                                                          Direction::kUp, Direction::kDown});
+      break;
+    default: break;  // bend, sit, stand_up: nothing; the whole-body actions: sample_clause
+  }
+}
+
+// A random clause: an action, then the details it takes (direction, speed, count, side, angle,
+// manner).
+Clause sample_clause(std::mt19937_64& rng, ActionSet actions) {
   Clause clause;
-  clause.action = sample_action(rng);
+  clause.action = sample_action(rng, actions);
   const auto speed = [&] {
     return pick(rng,
                 std::vector<Speed>{Speed::kSlow, Speed::kNormal, Speed::kNormal, Speed::kFast});
@@ -237,9 +392,38 @@ Clause sample_clause(std::mt19937_64& rng) {
       break;
     case Action::kRaiseArms: clause.side = side(true); break;
     case Action::kKick: clause.side = side(false); break;
-    default: break;
+    default: sample_arm_trunk_or_head_attributes(clause, rng); break;
   }
   return clause;
+}
+
+// Whether a meaning whose clauses so far are `before` ends seated (a sit not yet stood up from).
+bool ends_seated(const std::vector<Clause>& before) {
+  bool seated = false;
+  for (const Clause& clause : before) {
+    if (clause.action == Action::kSit) seated = true;
+    if (clause.action == Action::kStandUp) seated = false;
+  }
+  return seated;
+}
+
+// The clause after `before`, drawn by `draw` (a clause of the meaning set) under the sequencing
+// rules: while seated, stand_up three times in four, else an action done seated; standing,
+// anything but stand_up, which only the first clause may be (its motion starts seated). A
+// whole-body draw never sits nor stands up, so it takes the draw's first clause as before.
+template <typename Draw>
+Clause next_clause(const std::vector<Clause>& before, Draw draw, std::mt19937_64& rng) {
+  if (ends_seated(before)) {
+    if (chance(rng, 0.75)) return Clause{.action = Action::kStandUp};
+    for (;;) {
+      const Clause clause = draw();
+      if (can_be_done_seated(clause.action)) return clause;
+    }
+  }
+  for (;;) {
+    const Clause clause = draw();
+    if (clause.action != Action::kStandUp || before.empty()) return clause;
+  }
 }
 
 // ---- sentences ----
@@ -565,6 +749,289 @@ std::vector<std::string> stand_words(Form form, Rng& rng) {
   return words;
 }
 
+// ---- the arm, trunk and head actions ----
+
+using Words = std::vector<std::string>;
+
+// Where an arm points or reaches, the arms stretch or the head looks: "to the left", "up at the
+// ceiling", "down at the floor", "out to the sides".
+std::string where_words(Action action, Direction direction, const std::string& his, Rng& rng) {
+  const std::string him = object_pronoun(his);
+  switch (direction) {
+    case Direction::kForward:
+      return action == Action::kReach ? pick(rng, Words{"forward", "forwards",
+                                                        "out in front of " + him, "straight ahead"})
+                                      : pick(rng, Words{"forward", "straight ahead", "ahead",
+                                                        "to the front", "in front of " + him});
+    case Direction::kLeft:
+    case Direction::kRight: {
+      const std::string side = direction == Direction::kLeft ? "left" : "right";
+      return pick(rng, Words{"to the " + side, "to " + his + " " + side, "to the " + side + " side",
+                             action == Action::kLook ? side : "to the " + side});
+    }
+    case Direction::kUp:
+      if (action == Action::kStretch)
+        return pick(rng, Words{"up", "upwards", "up high", "above " + his + " head",
+                               "over " + his + " head"});
+      if (action == Action::kReach)
+        return pick(rng, Words{"up", "upwards", "up high", "up towards the ceiling"});
+      return pick(rng, Words{"up", "upwards", "up at the ceiling", "up at the sky", "straight up"});
+    case Direction::kDown:
+      if (action == Action::kReach)
+        return pick(rng,
+                    Words{"down", "down to the floor", "down towards the ground", "downwards"});
+      return pick(rng, Words{"down", "downwards", "down at the floor", "at the ground",
+                             "down at the ground"});
+    case Direction::kOut:
+      return pick(rng, Words{"out to the sides", "out sideways", "out wide", "out to the side"});
+    default: return "";
+  }
+}
+
+// The direction, hand or count said (recorded) or left unsaid ("").
+std::string stated_where(const Clause& full, const std::string& his, double share, Rng& rng,
+                         Clause& stated) {
+  return said_direction(full, share, rng, stated,
+                        [&] { return where_words(full.action, full.direction, his, rng); });
+}
+std::string stated_hand(const Clause& full, const std::string& his, double share, Rng& rng,
+                        Clause& stated, const Words& limbs = {"hand", "hand", "arm"}) {
+  return said_side(full, share, rng, stated, [&] {
+    return with_hand(full.side, {"the", his}, limbs, rng);
+  });
+}
+
+// "points to the left with the right hand", "points his left arm straight ahead"
+std::vector<std::string> point_words(const Clause& full, Form form, const std::string& his,
+                                     Rng& rng, Clause& stated) {
+  std::string where = stated_where(full, his, 0.7, rng, stated);
+  if (where.empty()) where = pick(rng, Words{"", "at something", "somewhere"});
+  if (chance(rng, 0.2)) {
+    stated.side = full.side;
+    return {verb({"points", "pointing"}, form),
+            side_name_words(full.side, his, rng) + pick(rng, Words{" arm", " index finger"}),
+            where};
+  }
+  const std::string hand = stated_hand(full, his, 0.7, rng, stated);
+  if (chance(rng, 0.5)) return {verb({"points", "pointing"}, form), where, hand};
+  return {verb({"points", "pointing"}, form), hand, where};
+}
+
+// "reaches up with both hands", "reaches for something with the left hand"
+std::vector<std::string> reach_words(const Clause& full, Form form, const std::string& his,
+                                     Rng& rng, Clause& stated) {
+  std::string where = stated_where(full, his, 0.85, rng, stated);
+  if (where.empty()) where = pick(rng, Words{"for something", "for an object"});
+  const std::string hand = stated_hand(full, his, 0.7, rng, stated);
+  const std::string v = verb({"reaches", "reaching"}, form);
+  // The hand first only before a phrase ("with the left hand down to the floor", not "... down").
+  if (where.find(' ') != std::string::npos && chance(rng, 0.4)) return {v, hand, where};
+  return {v, where, hand};
+}
+
+// "from the floor", "off the table"
+std::string from_words(Manner manner, Rng& rng) {
+  return manner == Manner::kFloor
+             ? pick(rng,
+                    Words{"from the floor", "off the floor", "from the ground", "off the ground"})
+             : pick(rng, Words{"from the table", "off the table", "from a table", "off a table"});
+}
+
+// "picks something up from the floor", "bends down and picks up a box"
+std::vector<std::string> pick_up_words(const Clause& full, Form form, Rng& rng, Clause& stated) {
+  const bool say_from = chance(rng, 0.8);
+  if (say_from) stated.manner = full.manner;
+  const std::string from = say_from ? from_words(full.manner, rng) : "";
+  const std::string thing =
+      pick(rng, Words{"something", "something", "an object", "a box", "a small object"});
+  if (full.manner == Manner::kFloor && chance(rng, 0.2))
+    return {verb({"bends down and picks up", "bending down and picking up"}, form), thing, from};
+  if (chance(rng, 0.5)) return {verb({"picks up", "picking up"}, form), thing, from};
+  return {verb({"picks", "picking"}, form), thing, "up", from};
+}
+
+// "lifts a box from the table with both hands", "lifts something heavy off the floor"
+std::vector<std::string> lift_words(const Clause& full, Form form, Rng& rng, Clause& stated) {
+  const bool say_from = chance(rng, 0.8);
+  if (say_from) stated.manner = full.manner;
+  const std::string from = say_from ? from_words(full.manner, rng) : "";
+  const std::string thing =
+      pick(rng, Words{"a box", "a heavy box", "something heavy", "an object", "a crate"});
+  const std::string hands = pick(rng, Words{"", "", "with both hands", "using both hands"});
+  switch (uniform_int(rng, 0, 3)) {
+    case 0: return {verb({"lifts", "lifting"}, form), thing, from, hands};
+    case 1: return {verb({"lifts", "lifting"}, form), thing, hands, from};
+    case 2: return {verb({"lifts up", "lifting up"}, form), thing, from};
+    default:
+      return {verb({"lifts", "lifting"}, form), thing, from,
+              "and " + in_form("puts it back down", form)};
+  }
+}
+
+// "wipes the table in circles four times with the left hand"
+std::vector<std::string> wipe_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                    Clause& stated) {
+  std::string pattern;
+  if (chance(rng, 0.7)) {
+    stated.manner = full.manner;
+    pattern = full.manner == Manner::kCircles
+                  ? pick(rng, Words{"in circles", "in small circles", "in a circular motion",
+                                    "with circular strokes"})
+                  : pick(rng, Words{"back and forth", "from side to side", "side to side",
+                                    "to and fro", "with back and forth strokes"});
+  }
+  const std::string times = said_times(full, 0.35, rng, stated);
+  const std::string hand = stated_hand(full, his, 0.7, rng, stated);
+  const std::string surface =
+      pick(rng, Words{"a surface", "the surface", "something", "the table", "a table", ""});
+  const std::string v = verb({"wipes", "wiping"}, form);
+  return chance(rng, 0.5) ? Words{v, surface, pattern, times, hand}
+                          : Words{v, surface, hand, pattern, times};
+}
+
+// "throws a ball overarm with the right hand", "tosses something underarm"
+std::vector<std::string> throw_words(const Clause& full, Form form, const std::string& his,
+                                     Rng& rng, Clause& stated) {
+  std::string style;
+  if (chance(rng, 0.7)) {
+    stated.manner = full.manner;
+    style = full.manner == Manner::kOverarm ? pick(rng, Words{"overarm", "overarm", "overhand"})
+                                            : pick(rng, Words{"underarm", "underarm", "underhand"});
+  }
+  std::string thing = pick(rng, Words{"a ball", "something", "an object", "a small ball", ""});
+  const std::string hand = stated_hand(full, his, 0.75, rng, stated);
+  Verb v{"throws", "throwing"};
+  if (full.manner == Manner::kUnderarm && !style.empty() && chance(rng, 0.3))
+    v = Verb{"tosses", "tossing"};
+  if (!style.empty() && chance(rng, 0.2))
+    return {verb({"makes", "making"}, form), "an", style, "throw", hand};  // over-, under-
+  return chance(rng, 0.6) ? Words{verb(v, form), thing, style, hand}
+                          : Words{verb(v, form), thing, hand, style};
+}
+
+// "punches three times with the right fist", "throws four punches with both fists"
+std::vector<std::string> punch_words(const Clause& full, Form form, const std::string& his,
+                                     Rng& rng, Clause& stated) {
+  const std::string hand = stated_hand(full, his, 0.8, rng, stated, {"fist", "fist", "hand"});
+  if (full.count > 0 && chance(rng, 0.2)) {
+    stated.count = full.count;
+    const std::string n = number_word(full.count, rng);
+    return {verb(pick(rng, std::vector<Verb>{{"throws", "throwing"}, {"does", "doing"}}), form), n,
+            full.count == 1 ? "punch" : "punches", hand};
+  }
+  const std::string times = said_times(full, 0.4, rng, stated);
+  if (times.empty() && full.count == 1 && chance(rng, 0.3))
+    return {verb({"throws a punch", "throwing a punch"}, form), hand};
+  const Verb v = pick(rng, std::vector<Verb>{{"punches", "punching"},
+                                             {"punches", "punching"},
+                                             {"punches forward", "punching forward"},
+                                             {"punches the air", "punching the air"}});
+  return chance(rng, 0.5) ? Words{verb(v, form), times, hand} : Words{verb(v, form), hand, times};
+}
+
+// "claps his hands five times", "claps twice"
+std::vector<std::string> clap_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                    Clause& stated) {
+  const std::string times = said_times(full, 0.55, rng, stated);
+  if (times.empty() && chance(rng, 0.1)) return {verb({"applauds", "applauding"}, form)};
+  return {verb({"claps", "clapping"}, form), pick(rng, Words{"", "", his + " hands", "the hands"}),
+          times};
+}
+
+// "stretches both arms out to the sides", "stretches up"
+std::vector<std::string> stretch_words(const Clause& full, Form form, const std::string& his,
+                                       Rng& rng, Clause& stated) {
+  const std::string where = stated_where(full, his, 0.8, rng, stated);
+  if (where.empty())
+    return {pick(rng, Words{verb({"stretches", "stretching"}, form),
+                            verb({"stretches", "stretching"}, form) + " " + his + " arms",
+                            verb({"does a stretch", "doing a stretch"}, form)})};
+  const std::string arms = pick(rng, Words{"", "both arms", his + " arms", "the arms"});
+  if (full.direction == Direction::kOut && chance(rng, 0.2))
+    return {verb({"spreads", "spreading"}, form), arms.empty() ? his + " arms" : arms, where};
+  return {verb({"stretches", "stretching"}, form), arms, where};
+}
+
+// "... and holds it for three seconds": the duration the words of a held posture state.
+std::string held_for(const Clause& full, Form form, const Words& holds, Rng& rng, Clause& stated) {
+  if (full.duration_s <= 0 || !chance(rng, 0.35)) return "";
+  stated.duration_s = full.duration_s;
+  return "and " + in_form(pick(rng, holds), form) + " for " + seconds_phrase(full.duration_s, rng);
+}
+
+// "bends forward and holds it for three seconds", "bends over at the waist"
+std::vector<std::string> bend_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                    Clause& stated) {
+  const std::string bend = verb(
+      pick(rng,
+           std::vector<Verb>{
+               {"bends forward", "bending forward"},
+               {"bends over", "bending over"},
+               {"bends down", "bending down"},
+               {"bends forward at the waist", "bending forward at the waist"},
+               {"bends " + his + " upper body forward", "bending " + his + " upper body forward"},
+               {"bends down towards " + his + " toes", "bending down towards " + his + " toes"}}),
+      form);
+  const std::string held =
+      held_for(full, form, {"holds it", "stays there", "stays bent over"}, rng, stated);
+  if (held.empty() && chance(rng, 0.15)) return {bend, "and " + in_form("comes back up", form)};
+  return {bend, held};
+}
+
+// "sits down on a chair", "takes a seat and remains seated for 5 seconds"
+std::vector<std::string> sit_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                   Clause& stated) {
+  const std::string sit = pick(
+      rng,
+      Words{verb({"sits down", "sitting down"}, form), verb({"sits down", "sitting down"}, form),
+            verb({"sits", "sitting"}, form), verb({"takes a seat", "taking a seat"}, form),
+            verb({"sits down on a chair", "sitting down on a chair"}, form),
+            verb({"sits on a chair", "sitting on a chair"}, form),
+            verb({"sits down on the chair behind", "sitting down on the chair behind"}, form) +
+                " " + object_pronoun(his)});
+  return {sit,
+          held_for(full, form, {"stays seated", "remains seated", "stays there"}, rng, stated)};
+}
+
+// "stands up from the chair", "gets up"
+std::vector<std::string> stand_up_words(Form form, const std::string& his, Rng& rng) {
+  return {
+      pick(rng, std::vector<std::string>{
+                    verb({"stands up", "standing up"}, form),
+                    verb({"stands up", "standing up"}, form), verb({"gets up", "getting up"}, form),
+                    verb({"stands up from the chair", "standing up from the chair"}, form),
+                    verb({"gets up from the chair", "getting up from the chair"}, form),
+                    verb({"rises from the chair", "rising from the chair"}, form),
+                    verb({"stands back up", "standing back up"}, form),
+                    verb({"gets back on", "getting back on"}, form) + " " + his + " feet"})};
+}
+
+// "nods twice", "nods his head three times"
+std::vector<std::string> nod_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                   Clause& stated) {
+  const std::string times = said_times(full, 0.5, rng, stated);
+  if (times.empty() && full.count == 1 && chance(rng, 0.3))
+    return {verb({"gives a nod", "giving a nod"}, form)};
+  if (times.empty() && chance(rng, 0.15))
+    return {verb(pick(rng, std::vector<Verb>{{"nods yes", "nodding yes"},
+                                             {"nods in agreement", "nodding in agreement"}}),
+                 form)};
+  return {verb({"nods", "nodding"}, form), pick(rng, Words{"", "", his + " head", "the head"}),
+          times};
+}
+
+// "looks to the right", "tilts his head back and looks up"
+std::vector<std::string> look_words(const Clause& full, Form form, const std::string& his, Rng& rng,
+                                    Clause& stated) {
+  const std::string where = stated_where(full, his, 1, rng, stated);
+  if (full.direction == Direction::kUp && chance(rng, 0.15))
+    return {verb({"tilts", "tilting"}, form), his, "head back and", in_form("looks", form), where};
+  if ((full.direction == Direction::kLeft || full.direction == Direction::kRight) &&
+      chance(rng, 0.15))
+    return {verb({"glances", "glancing"}, form), where};
+  return {verb({"looks", "looking"}, form), where};
+}
+
 }  // namespace
 
 // A verb phrase (without subject) for one clause, and the meaning it states.
@@ -588,6 +1055,20 @@ Phrase phrasing::procedural_clause_phrase(const Clause& full, Form form, const s
     case Action::kKneel: words = kneel_words(form, rng); break;
     case Action::kBow: words = bow_words(form, rng); break;
     case Action::kStand: words = stand_words(form, rng); break;
+    case Action::kPoint: words = point_words(full, form, his, rng, stated); break;
+    case Action::kReach: words = reach_words(full, form, his, rng, stated); break;
+    case Action::kPickUp: words = pick_up_words(full, form, rng, stated); break;
+    case Action::kLift: words = lift_words(full, form, rng, stated); break;
+    case Action::kWipe: words = wipe_words(full, form, his, rng, stated); break;
+    case Action::kThrow: words = throw_words(full, form, his, rng, stated); break;
+    case Action::kPunch: words = punch_words(full, form, his, rng, stated); break;
+    case Action::kClap: words = clap_words(full, form, his, rng, stated); break;
+    case Action::kStretch: words = stretch_words(full, form, his, rng, stated); break;
+    case Action::kBend: words = bend_words(full, form, his, rng, stated); break;
+    case Action::kSit: words = sit_words(full, form, his, rng, stated); break;
+    case Action::kStandUp: words = stand_up_words(form, his, rng); break;
+    case Action::kNod: words = nod_words(full, form, his, rng, stated); break;
+    case Action::kLook: words = look_words(full, form, his, rng, stated); break;
   }
   return {join(words), stated};
 }
@@ -600,6 +1081,9 @@ double sample_duration(Action action, std::mt19937_64& rng) {
                          : action == Action::kWalk || action == Action::kJog ? 8
                          : action == Action::kRun                            ? 5
                          : action == Action::kWave                           ? 6
+                         : action == Action::kSit                            ? 8
+                         : action == Action::kWipe                           ? 6
+                         : action == Action::kStretch                        ? 5
                                                                              : 4;
   // From 1.5 s; locomotion from 2.5 s (a pace needs a few steps).
   const bool gait = action == Action::kWalk || action == Action::kJog || action == Action::kRun;
@@ -610,8 +1094,8 @@ double sample_duration(Action action, std::mt19937_64& rng) {
 
 // A clause of the commands corpus: the classic clause with in-place gaits, counts from one,
 // longer runs and, for the actions that take one, sometimes a duration instead of a count.
-Clause sample_command_clause(std::mt19937_64& rng) {
-  Clause clause = sample_clause(rng);
+Clause sample_command_clause(std::mt19937_64& rng, ActionSet actions) {
+  Clause clause = sample_clause(rng, actions);
   switch (clause.action) {
     case Action::kWalk:
       if (chance(rng, 0.08)) {
@@ -641,7 +1125,8 @@ Clause sample_command_clause(std::mt19937_64& rng) {
   const double duration_share = clause.action == Action::kStand ? 0.5 : 0.25;
   if (takes_duration(clause.action) && chance(rng, duration_share)) {
     clause.duration_s = sample_duration(clause.action, rng);
-    // A locomotion clause or a wave of a stated length makes as many steps or waves as fit.
+    // A locomotion clause, a wave or a wipe of a stated length makes as many steps, waves or
+    // strokes as fit.
     clause.count = 0;
   }
   return clause;
@@ -649,11 +1134,18 @@ Clause sample_command_clause(std::mt19937_64& rng) {
 
 }  // namespace
 
-Meaning sample_command_meaning(std::mt19937_64& rng) {
+const std::map<std::string, ActionSet>& action_set_names() {
+  static const std::map<std::string, ActionSet> names = {{"whole-body", ActionSet::kWholeBody},
+                                                         {"all", ActionSet::kAll}};
+  return names;
+}
+
+Meaning sample_command_meaning(std::mt19937_64& rng, ActionSet actions) {
   const int clauses = std::discrete_distribution<int>({0, 60, 28, 12})(rng);
   Meaning meaning;
+  const auto draw = [&] { return sample_command_clause(rng, actions); };
   while (static_cast<int>(meaning.clauses.size()) < clauses) {
-    Clause clause = sample_command_clause(rng);
+    Clause clause = next_clause(meaning.clauses, draw, rng);
     // No two standing clauses in a row: they would be one.
     if (!meaning.clauses.empty() && clause.action == Action::kStand &&
         meaning.clauses.back().action == Action::kStand)
@@ -663,13 +1155,14 @@ Meaning sample_command_meaning(std::mt19937_64& rng) {
   return meaning;
 }
 
-Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share) {
+Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share, ActionSet actions) {
   Meaning meaning;
-  meaning.clauses.push_back(sample_clause(rng));
+  const auto draw = [&] { return sample_clause(rng, actions); };
+  meaning.clauses.push_back(next_clause(meaning.clauses, draw, rng));
   if (chance(rng, two_clause_share)) {
-    Clause second = sample_clause(rng);
+    Clause second = next_clause(meaning.clauses, draw, rng);
     while (second.action == Action::kStand && meaning.clauses[0].action == Action::kStand)
-      second = sample_clause(rng);
+      second = next_clause(meaning.clauses, draw, rng);
     meaning.clauses.push_back(second);
   }
   return meaning;
@@ -752,8 +1245,8 @@ SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps,
   std::snprintf(id, sizeof id, "s%06llu", static_cast<unsigned long long>(index));
   sample.id = id;
   sample.full = options.meanings == MeaningSet::kCommands
-                    ? sample_command_meaning(rng)
-                    : sample_full_meaning(rng, options.two_clause_share);
+                    ? sample_command_meaning(rng, options.actions)
+                    : sample_full_meaning(rng, options.two_clause_share, options.actions);
   sample.text = describe_meaning(sample.full, rng);
   sample.height_mm = std::uniform_real_distribution<double>(1550, 1950)(rng);
   const BodyShape body = make_body(sample.height_mm, rng);
@@ -781,7 +1274,11 @@ Performance performance_of(const SynthSample& sample) {
       case Action::kRun:
       case Action::kJump:
       case Action::kHop:
-      case Action::kWave: clause.count = realised.repetitions; break;
+      case Action::kWave:
+      case Action::kWipe:
+      case Action::kPunch:
+      case Action::kClap:
+      case Action::kNod: clause.count = realised.repetitions; break;
       default: break;
     }
     if (takes_duration(clause.action)) {

@@ -6,13 +6,16 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "jl2p/checker/checker.hpp"
 #include "jl2p/corpus/synth.hpp"
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/text/tokenizer.hpp"
 // The generators' private helpers (with_typo), tested here directly.
 #include "../src/phrasing.hpp"
@@ -21,6 +24,12 @@ namespace jl2p {
 namespace {
 
 using Words = std::vector<std::string>;
+
+std::string join_words(const Words& words) {
+  std::string text;
+  for (const std::string& w : words) text += (text.empty() ? "" : " ") + w;
+  return text;
+}
 
 bool has_any(const Words& tokens, const Words& wanted) {
   return std::any_of(wanted.begin(), wanted.end(), [&](const std::string& w) {
@@ -47,6 +56,23 @@ Words direction_words(Direction direction) {
     case Direction::kLeft: return {"left", "leftwards"};
     case Direction::kRight: return {"right", "rightwards"};
     case Direction::kInPlace: return {"place", "spot", "up"};
+    case Direction::kUp:
+      return {"up",       "upward",  "upwards", "above", "over",
+              "overhead", "ceiling", "sky",     "air",   "high"};
+    case Direction::kDown: return {"down", "downward", "downwards", "floor", "ground", "feet"};
+    case Direction::kOut: return {"out", "sides", "side", "sideways", "wide"};
+    default: return {};
+  }
+}
+
+Words manner_words(Manner manner) {
+  switch (manner) {
+    case Manner::kFloor: return {"floor", "ground"};
+    case Manner::kTable: return {"table"};
+    case Manner::kBackAndForth: return {"forth", "fro", "side"};
+    case Manner::kCircles: return {"circles", "circle", "circular"};
+    case Manner::kOverarm: return {"overarm", "overhand"};
+    case Manner::kUnderarm: return {"underarm", "underhand"};
     default: return {};
   }
 }
@@ -95,7 +121,74 @@ std::string labels_missing_from_words(const std::string& sentence, const Meaning
             "rotation");
     require(clause.duration_s == 0 || has_any(tokens, {"seconds", "second", "secs", "sec", "s"}),
             "duration");
+    require(clause.manner == Manner::kNone || has_any(tokens, manner_words(clause.manner)),
+            "manner");
   }
+  return missing;
+}
+
+bool takes_side(Action action) {
+  return action == Action::kPoint || action == Action::kReach || action == Action::kWipe ||
+         action == Action::kThrow || action == Action::kPunch;
+}
+bool takes_direction(Action action) {
+  return action == Action::kPoint || action == Action::kReach || action == Action::kStretch ||
+         action == Action::kLook;
+}
+bool takes_count(Action action) {
+  return action == Action::kWipe || action == Action::kPunch || action == Action::kClap ||
+         action == Action::kNod;
+}
+
+// The attributes the words of a one-clause sentence of an arm, trunk or head action say that
+// its label leaves unstated ("direction; count"), or "": the words say nothing the label lacks.
+// "go ahead and" (a polite opening) says no direction.
+std::string words_missing_from_labels(std::string sentence, const Clause& stated,
+                                      double duration_s) {
+  for (const std::string_view opening : {"go ahead and ", "Go ahead and "}) {
+    if (sentence.starts_with(opening)) sentence = sentence.substr(opening.size());
+  }
+  const Words tokens = text::tokenize(sentence);
+  std::string missing;
+  const auto require = [&](bool said, bool labelled, const char* what) {
+    if (said && !labelled) missing += std::string(missing.empty() ? "" : "; ") + what;
+  };
+  const Action action = stated.action;
+  for (const auto& [side, word] :
+       {std::pair{Side::kLeft, "left"}, std::pair{Side::kRight, "right"}}) {
+    const Direction lateral = side == Side::kLeft ? Direction::kLeft : Direction::kRight;
+    require(has_any(tokens, {word}), stated.side == side || stated.direction == lateral, word);
+  }
+  if (takes_side(action)) require(has_any(tokens, {"both"}), stated.side == Side::kBoth, "both");
+  if (takes_direction(action)) {
+    const std::array<std::pair<Direction, Words>, 4> kSaid = {
+        {{Direction::kUp, {"up", "upwards", "upward", "above", "ceiling", "sky", "air"}},
+         {Direction::kDown, {"down", "downwards", "floor", "ground", "feet"}},
+         {Direction::kForward, {"forward", "forwards", "ahead", "front"}},
+         {Direction::kOut, {"sides", "sideways", "wide"}}}};
+    for (const auto& [direction, words] : kSaid)
+      require(has_any(tokens, words), stated.direction == direction, "direction");
+  }
+  for (int m = 1; m < kMannerCount; ++m) {
+    const Manner manner = static_cast<Manner>(m);
+    const bool kind =
+        action == Action::kWipe    ? manner == Manner::kBackAndForth || manner == Manner::kCircles
+        : action == Action::kThrow ? manner == Manner::kOverarm || manner == Manner::kUnderarm
+                                   : (action == Action::kPickUp || action == Action::kLift) &&
+                                         (manner == Manner::kFloor || manner == Manner::kTable);
+    Words words = manner_words(manner);
+    std::erase(words, "side");  // "from side to side", but also "the left side"
+    if (kind) require(has_any(tokens, words), stated.manner == manner, "manner");
+  }
+  Words numbers = {"once", "twice", "single"};
+  for (int n = 1; n <= 20; ++n) {
+    const Words words = count_words(n);
+    numbers.insert(numbers.end(), words.begin(), words.end());
+  }
+  // A duration's number is no count.
+  if (duration_s == 0) require(has_any(tokens, numbers), stated.count > 0, "count");
+  require(has_any(tokens, {"seconds", "second", "secs", "sec", "s"}), stated.duration_s > 0,
+          "duration");
   return missing;
 }
 
@@ -129,9 +222,22 @@ void expect_stated_is_true_and_said(const Meaning& full, const Description& text
     EXPECT_TRUE(stated.rotation == Rotation::kNone || stated.rotation == truth.rotation)
         << text.sentence;
     EXPECT_TRUE(stated.duration_s == 0 || stated.duration_s == truth.duration_s) << text.sentence;
+    EXPECT_TRUE(stated.manner == Manner::kNone || stated.manner == truth.manner) << text.sentence;
+    // An arm or head action's direction goes unsaid only when it is the one the animation and
+    // the checker give an unsaid direction.
+    if (phrasing::is_arm_trunk_or_head_action(truth.action) &&
+        stated.direction == Direction::kNone) {
+      EXPECT_EQ(completed_clause(stated).direction, truth.direction) << text.sentence;
+    }
   }
   EXPECT_EQ(labels_missing_from_words(text.sentence, text.stated), "")
       << "'" << text.sentence << "' " << describe(text.stated);
+  if (full.clauses.size() == 1 && phrasing::is_arm_trunk_or_head_action(full.clauses[0].action)) {
+    EXPECT_EQ(words_missing_from_labels(text.sentence, text.stated.clauses[0],
+                                        full.clauses[0].duration_s),
+              "")
+        << "'" << text.sentence << "' " << describe(text.stated);
+  }
 }
 
 // In both phrasings.
@@ -198,9 +304,10 @@ TEST(KitPhrasing, ATypoNeverTouchesAWordThatStatesSomething) {
   int changed = 0;
   constexpr int kCount = 6000;
   for (int i = 0; i < kCount; ++i) {
-    const Description text = describe_meaning(sample_full_meaning(rng), rng,
-                                              i % 2 == 0 ? Phrasing::kKit : Phrasing::kProcedural);
-    const std::string typed = phrasing::with_typo(text.sentence, rng);
+    const Meaning full = sample_full_meaning(rng);
+    const Description text =
+        describe_meaning(full, rng, i % 2 == 0 ? Phrasing::kKit : Phrasing::kProcedural);
+    const std::string typed = phrasing::with_typo(text.sentence, full, rng);
     changed += typed != text.sentence;
     EXPECT_EQ(labels_missing_from_words(typed, text.stated), "")
         << "'" << text.sentence << "' typed '" << typed << "'";
@@ -209,11 +316,13 @@ TEST(KitPhrasing, ATypoNeverTouchesAWordThatStatesSomething) {
   EXPECT_GT(changed, 0.7 * kCount);  // most sentences have a word free to mistype (78%)
 }
 
+// The whole-body actions' sentences (ArmTrunkAndHeadPhrasing has the others').
 TEST(KitPhrasing, ProgressiveSentencesUseTheIngForm) {
   std::mt19937_64 rng(8);
   int progressive = 0, ing = 0;
   for (int i = 0; i < 4000; ++i) {
-    const Description text = describe_meaning(sample_full_meaning(rng), rng, Phrasing::kKit);
+    const Meaning full = sample_full_meaning(rng, kTwoClauseShare, ActionSet::kWholeBody);
+    const Description text = describe_meaning(full, rng, Phrasing::kKit);
     const Words tokens = text::tokenize(text.sentence);
     for (std::size_t t = 0; t + 2 < tokens.size(); ++t) {
       if (tokens[t] != "is") continue;
@@ -236,7 +345,8 @@ TEST(KitPhrasing, HasTheSurfaceAndOrdersOfTypedText) {
   int lower_case = 0, no_full_stop = 0, before = 0, after = 0;
   std::set<std::string> kit_words, procedural_words;
   for (int i = 0; i < kCount; ++i) {
-    const Meaning full = sample_full_meaning(rng);
+    // The whole-body actions, whose wordings are listed below ("180degree" is a turn's).
+    const Meaning full = sample_full_meaning(rng, kTwoClauseShare, ActionSet::kWholeBody);
     const std::string sentence = describe_meaning(full, rng, Phrasing::kKit).sentence;
     lower_case += std::islower(static_cast<unsigned char>(sentence[0])) ? 1 : 0;
     no_full_stop += sentence.back() != '.' ? 1 : 0;
@@ -272,13 +382,194 @@ TEST(KitPhrasing, TheProceduralPhrasingIsUnchangedByTheOption) {
     EXPECT_EQ(synth_sample(4, i, 12.5).text.sentence,
               synth_sample(4, i, 12.5, {.phrasing = Phrasing::kProcedural}).text.sentence);
   }
-  // The first three sentences of `jl2p data synth --seed 1` before the option was added.
-  EXPECT_EQ(synth_sample(1, 0, 12.5, {.variation = Variation::kCanonical}).text.sentence,
-            "A man walks 4 steps ahead.");
-  EXPECT_EQ(synth_sample(1, 1, 12.5, {.variation = Variation::kCanonical}).text.sentence,
-            "Someone leaps ahead.");
-  EXPECT_EQ(synth_sample(1, 2, 12.5, {.variation = Variation::kCanonical}).text.sentence,
+  // The first three sentences of `jl2p data synth --seed 1` before the option was added (and
+  // before the arm, trunk and head actions).
+  const SynthOptions old{.variation = Variation::kCanonical, .actions = ActionSet::kWholeBody};
+  EXPECT_EQ(synth_sample(1, 0, 12.5, old).text.sentence, "A man walks 4 steps ahead.");
+  EXPECT_EQ(synth_sample(1, 1, 12.5, old).text.sentence, "Someone leaps ahead.");
+  EXPECT_EQ(synth_sample(1, 2, 12.5, old).text.sentence,
             "He turns a hundred and eighty degrees right.");
+}
+
+// ---- the arm, trunk and head actions ----
+
+constexpr std::array<Action, 14> kArmTrunkAndHeadActions = {
+    Action::kPoint, Action::kReach,   Action::kPickUp, Action::kLift,    Action::kWipe,
+    Action::kThrow, Action::kPunch,   Action::kClap,   Action::kStretch, Action::kBend,
+    Action::kSit,   Action::kStandUp, Action::kNod,    Action::kLook};
+
+// Every arm, trunk and head action with each value of each attribute it takes (a duration
+// instead of a count, as the commands' meanings have it).
+std::vector<Clause> every_arm_trunk_and_head_clause() {
+  std::vector<Clause> clauses;
+  for (const Action action : kArmTrunkAndHeadActions) {
+    std::vector<Side> sides = {Side::kNone};
+    if (takes_side(action)) sides = {Side::kLeft, Side::kRight};
+    if (action == Action::kReach || action == Action::kPunch) sides.push_back(Side::kBoth);
+    std::vector<Direction> directions = {Direction::kNone};
+    if (action == Action::kPoint)
+      directions = {Direction::kForward, Direction::kLeft, Direction::kRight, Direction::kUp,
+                    Direction::kDown};
+    if (action == Action::kReach)
+      directions = {Direction::kForward, Direction::kUp, Direction::kDown};
+    if (action == Action::kStretch) directions = {Direction::kUp, Direction::kOut};
+    if (action == Action::kLook)
+      directions = {Direction::kLeft, Direction::kRight, Direction::kUp, Direction::kDown};
+    std::vector<Manner> manners = {Manner::kNone};
+    if (action == Action::kPickUp || action == Action::kLift)
+      manners = {Manner::kFloor, Manner::kTable};
+    if (action == Action::kWipe) manners = {Manner::kBackAndForth, Manner::kCircles};
+    if (action == Action::kThrow) manners = {Manner::kOverarm, Manner::kUnderarm};
+    std::vector<std::pair<int, double>> amounts = {{takes_count(action) ? 3 : 0, 0.0}};
+    if (action == Action::kPunch || action == Action::kNod) amounts.push_back({1, 0});
+    if (takes_duration(action)) amounts.push_back({0, 3.5});
+    for (const Side side : sides)
+      for (const Direction direction : directions)
+        for (const Manner manner : manners)
+          for (const auto& [count, seconds] : amounts)
+            clauses.push_back({.action = action,
+                               .direction = direction,
+                               .count = count,
+                               .side = side,
+                               .duration_s = seconds,
+                               .manner = manner});
+  }
+  return clauses;
+}
+
+// In all three phrasings: the words state what the label says and nothing it does not, and
+// every attribute of every action is said by some sentence.
+TEST(ArmTrunkAndHeadPhrasing, SaysEveryAttributeAndOnlyWhatTheLabelStates) {
+  std::mt19937_64 rng(12);
+  for (const Clause& clause : every_arm_trunk_and_head_clause()) {
+    for (const Phrasing phrasing : {Phrasing::kProcedural, Phrasing::kKit, Phrasing::kCommand}) {
+      Clause said;  // every attribute some sentence stated
+      for (int i = 0; i < 40; ++i) {
+        const Meaning full{{clause}};
+        const Description text = describe_meaning(full, rng, phrasing);
+        expect_stated_is_true_and_said(full, text);
+        if (::testing::Test::HasFailure()) return;
+        const Clause& stated = text.stated.clauses[0];
+        if (stated.side != Side::kNone) said.side = stated.side;
+        if (stated.direction != Direction::kNone) said.direction = stated.direction;
+        if (stated.manner != Manner::kNone) said.manner = stated.manner;
+        if (stated.count != 0) said.count = stated.count;
+        if (stated.duration_s != 0) said.duration_s = stated.duration_s;
+      }
+      said.action = clause.action;
+      EXPECT_EQ(describe({{said}}), describe({{clause}})) << static_cast<int>(phrasing);
+    }
+  }
+}
+
+// Sentences of these actions, in -ing forms too ("A person is wiping ..."), and after "is".
+TEST(ArmTrunkAndHeadPhrasing, ProgressiveSentencesUseTheIngForm) {
+  std::mt19937_64 rng(13);
+  int progressive = 0, ing = 0;
+  for (const Clause& clause : every_arm_trunk_and_head_clause()) {
+    for (int i = 0; i < 30; ++i) {
+      const Phrasing phrasing = i % 2 ? Phrasing::kKit : Phrasing::kProcedural;
+      const Words tokens = text::tokenize(describe_meaning({{clause}}, rng, phrasing).sentence);
+      for (std::size_t t = 0; t + 1 < tokens.size(); ++t) {
+        if (tokens[t] != "is") continue;
+        ++progressive;
+        EXPECT_FALSE(tokens[t + 1].ends_with("s")) << join_words(tokens);  // never "is points"
+        ing += tokens[t + 1].ends_with("ing") ? 1 : 0;                     // typos aside
+      }
+    }
+  }
+  EXPECT_GT(progressive, 300);
+  EXPECT_GT(ing, 0.98 * progressive);
+}
+
+// A whole-body corpus is one made before these actions: none drawn, the same meanings.
+TEST(ActionSets, WholeBodyMeaningsDrawNoArmTrunkOrHeadAction) {
+  std::mt19937_64 rng(14);
+  for (int i = 0; i < 20000; ++i) {
+    for (const Meaning& meaning : {sample_full_meaning(rng, 0.5, ActionSet::kWholeBody),
+                                   sample_command_meaning(rng, ActionSet::kWholeBody)}) {
+      for (const Clause& clause : meaning.clauses) {
+        ASSERT_FALSE(phrasing::is_arm_trunk_or_head_action(clause.action)) << describe(meaning);
+      }
+    }
+  }
+  // The first sentences of `jl2p data synth --seed 5 --meanings commands --phrasing mixed`
+  // before these actions existed.
+  const SynthOptions old{.phrasing = Phrasing::kMixed,
+                         .meanings = MeaningSet::kCommands,
+                         .actions = ActionSet::kWholeBody};
+  EXPECT_EQ(synth_sample(5, 0, 12.5, old).text.sentence, "Running ahead at a slow pace.");
+  EXPECT_EQ(synth_sample(5, 1, 12.5, old).text.sentence,
+            "go ahead and walk in forward direction at medium speed for five seconds");
+  EXPECT_EQ(synth_sample(5, 2, 12.5, old).text.sentence,
+            "run some steps straight forward quite fast for 4 seconds");
+}
+
+// 20000 meanings of the commands' set or the classic one (two clauses in `two_clause_share`).
+std::vector<Meaning> sampled_meanings(std::uint64_t seed, bool commands, double two_clause_share) {
+  std::mt19937_64 rng(seed);
+  std::vector<Meaning> meanings;
+  for (int i = 0; i < 20000; ++i) {
+    meanings.push_back(commands ? sample_command_meaning(rng)
+                                : sample_full_meaning(rng, two_clause_share));
+  }
+  return meanings;
+}
+
+// Seated (after a sit, until stand_up) only stand_up or an action done seated; stand_up only
+// first or seated; a sit that has a clause after it is mostly followed by stand_up. (And
+// alternating punches are at least two.)
+TEST(ActionSets, SittingAndStandingUpFollowTheSequencingRules) {
+  for (const bool commands : {false, true}) {
+    int sits_followed = 0, stood_up = 0, first_stand_ups = 0;
+    for (const Meaning& meaning : sampled_meanings(17, commands, 0.5)) {
+      bool seated = false;
+      for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
+        const Action action = meaning.clauses[c].action;
+        if (action == Action::kStandUp) {
+          EXPECT_TRUE(c == 0 || seated) << describe(meaning);
+          first_stand_ups += c == 0;
+        } else if (seated) {
+          EXPECT_TRUE(can_be_done_seated(action)) << describe(meaning);
+        }
+        if (action == Action::kPunch && meaning.clauses[c].side == Side::kBoth) {
+          EXPECT_GE(meaning.clauses[c].count, 2) << describe(meaning);  // one with each fist
+        }
+        if (c > 0 && meaning.clauses[c - 1].action == Action::kSit) {
+          ++sits_followed;
+          stood_up += action == Action::kStandUp;
+        }
+        if (action == Action::kSit) seated = true;
+        if (action == Action::kStandUp) seated = false;
+      }
+      if (::testing::Test::HasFailure()) return;
+    }
+    EXPECT_GT(sits_followed, 100) << commands;
+    EXPECT_NEAR(stood_up / double(sits_followed), 0.75, 0.08) << commands;
+    EXPECT_GT(first_stand_ups, 200) << commands;  // a lone stand up starts seated
+  }
+}
+
+// Both sets draw every arm, trunk and head action, each in at least 2% of the clauses and all
+// in about 35%; the whole-body actions keep their shares relative to one another (walking is
+// still 28 in 98 of them, within 10%).
+TEST(ActionSets, EveryArmTrunkAndHeadActionIsInBothMeaningSets) {
+  for (const bool commands : {false, true}) {
+    std::map<Action, int> clauses;
+    int total = 0;
+    for (const Meaning& meaning : sampled_meanings(16, commands, kTwoClauseShare)) {
+      for (const Clause& clause : meaning.clauses) ++clauses[clause.action];
+      total += static_cast<int>(meaning.clauses.size());
+    }
+    int arm_trunk_and_head = 0;
+    for (const Action action : kArmTrunkAndHeadActions) {
+      EXPECT_GT(clauses[action], 0.02 * total) << action_name(action) << " " << commands;
+      arm_trunk_and_head += clauses[action];
+    }
+    EXPECT_NEAR(arm_trunk_and_head / double(total), 0.35, 0.03) << commands;
+    EXPECT_NEAR(clauses[Action::kWalk] / double(total - arm_trunk_and_head), 28.0 / 98, 0.028)
+        << commands;
+  }
 }
 
 }  // namespace

@@ -32,9 +32,11 @@ TEST(Procedural, MotionsAreKinematicallyPlausible) {
       for (int j = 0; j < kit::kJointCount; ++j)
         ASSERT_GE(motion.joint(f, j).y(), -1e-6) << sample.id << " below the floor";
       if (f > 0) {
-        // No joint faster than 12 m/s (a sprinting foot), i.e. no jumps between frames.
+        // No joint faster than 14 m/s, i.e. no jumps between frames: the swinging foot of the
+        // fastest run (4.9 m/s) peaks at about 13 m/s over a 12.5 Hz frame, a throwing wrist at
+        // about 10 m/s.
         for (int j = 0; j < kit::kJointCount; ++j) {
-          ASSERT_LT((motion.joint(f, j) - motion.joint(f - 1, j)).norm() * motion.fps(), 12000.0)
+          ASSERT_LT((motion.joint(f, j) - motion.joint(f - 1, j)).norm() * motion.fps(), 14000.0)
               << sample.id << " frame " << f;
         }
       }

@@ -64,6 +64,21 @@ Enum enum_field(const JsonFields& fields, const char* key,
   return *value;
 }
 
+// A clause's manner under the notation's key of its kind ("from": "floor", "pattern":
+// "circles", "style": "overarm"); at most one of them, and a value of that kind.
+Manner manner_field(const JsonFields& fields) {
+  Manner manner = Manner::kNone;
+  for (const char* key : {"from", "pattern", "style"}) {
+    if (fields.find(key) == nullptr) continue;
+    if (manner != Manner::kNone)
+      throw InputError(fields.path(key), "a second manner (from, pattern, style)");
+    manner = enum_field<Manner>(fields, key, parse_manner, Manner::kNone);
+    if (manner == Manner::kNone || manner_key(manner) != key)
+      throw InputError(fields.path(key), "unknown value '" + fields.string(key) + "'");
+  }
+  return manner;
+}
+
 Meaning parse_meaning(const Json& json, const std::string& where) {
   const JsonFields fields(json, where);
   const Json& clauses = fields.required("clauses");
@@ -84,6 +99,7 @@ Meaning parse_meaning(const Json& json, const std::string& where) {
     clause.side = enum_field<Side>(clause_fields, "side", parse_side, Side::kNone);
     clause.rotation =
         enum_field<Rotation>(clause_fields, "rotation", parse_rotation, Rotation::kNone);
+    clause.manner = manner_field(clause_fields);
     if (const Json* count = clause_fields.find("count")) {
       if (!count->is_number_integer() || count->get<long long>() < 0 ||
           count->get<long long>() > 1000) {
@@ -124,6 +140,8 @@ Json meaning_to_json(const Meaning& meaning) {
     if (clause.rotation != Rotation::kNone)
       c["rotation"] = std::string(rotation_name(clause.rotation));
     if (clause.duration_s != 0) c["duration_s"] = clause.duration_s;
+    if (clause.manner != Manner::kNone)
+      c[std::string(manner_key(clause.manner))] = std::string(manner_name(clause.manner));
     clauses.push_back(std::move(c));
   }
   return Json{{"clauses", std::move(clauses)}};

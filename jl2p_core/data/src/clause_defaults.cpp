@@ -30,9 +30,80 @@ Clause completed_clause(const Clause& stated) {
     case Action::kRaiseArms:
       if (c.side == Side::kNone) c.side = Side::kBoth;
       break;
+    case Action::kPoint:
+    case Action::kReach:
+      if (c.side == Side::kNone) c.side = Side::kRight;
+      if (c.direction == Direction::kNone) c.direction = Direction::kForward;
+      break;
+    case Action::kPickUp:
+      if (c.manner == Manner::kNone) c.manner = Manner::kFloor;
+      break;
+    case Action::kLift:
+      if (c.manner == Manner::kNone) c.manner = Manner::kTable;
+      break;
+    case Action::kWipe:
+      if (c.side == Side::kNone) c.side = Side::kRight;
+      if (c.manner == Manner::kNone) c.manner = Manner::kBackAndForth;
+      break;
+    case Action::kThrow:
+      if (c.side == Side::kNone) c.side = Side::kRight;
+      if (c.manner == Manner::kNone) c.manner = Manner::kOverarm;
+      break;
+    case Action::kPunch:
+      if (c.side == Side::kNone) c.side = Side::kRight;
+      break;
+    case Action::kStretch:
+      if (c.direction == Direction::kNone) c.direction = Direction::kUp;
+      break;
+    case Action::kLook:
+      if (c.direction == Direction::kNone) c.direction = Direction::kLeft;
+      break;
     default: break;
   }
   return c;
+}
+
+bool can_be_done_seated(Action action) {
+  switch (action) {
+    case Action::kPoint:
+    case Action::kReach:
+    case Action::kWave:
+    case Action::kRaiseArms:
+    case Action::kClap:
+    case Action::kPunch:
+    case Action::kStretch:
+    case Action::kNod:
+    case Action::kLook: return true;
+    default: return false;
+  }
+}
+
+bool starts_seated(const Meaning& meaning) {
+  return !meaning.clauses.empty() && meaning.clauses.front().action == Action::kStandUp;
+}
+
+std::string posture_problem(const Meaning& meaning) {
+  bool seated = starts_seated(meaning);
+  for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
+    const Action action = meaning.clauses[c].action;
+    const std::string clause =
+        "clause " + std::to_string(c + 1) + " (" + std::string(action_name(action)) + "): ";
+    if (seated && action != Action::kStandUp && !can_be_done_seated(action))
+      return clause + "not while seated: stand up first";
+    if (!seated && action == Action::kStandUp) return clause + "already standing";
+    if (action == Action::kSit) seated = true;
+    if (action == Action::kStandUp) seated = false;
+  }
+  return {};
+}
+
+bool idles_in_gap(const Meaning& meaning, std::size_t gap) {
+  const std::size_t n = meaning.clauses.size();
+  const auto timed = [&](std::size_t c, Action action) {
+    return c < n && meaning.clauses[c].action == action && meaning.clauses[c].duration_s > 0;
+  };
+  if (timed(gap, Action::kStand) || (gap > 0 && timed(gap - 1, Action::kStand))) return false;
+  return !(gap == n && gap > 0 && timed(gap - 1, Action::kSit));
 }
 
 SpeedBand locomotion_speed_band(Action action, Speed speed) {

@@ -11,7 +11,8 @@ namespace jl2p {
 namespace {
 
 constexpr const char* kMagic = "JL2PDSET";
-constexpr std::uint32_t kVersion = 2;
+// Version 2 added clause durations and performances, version 3 the clause's manner.
+constexpr std::uint32_t kVersion = 3;
 
 template <typename Enum>
 Enum enum_from_byte(BinaryReader& reader, std::uint8_t value, int count, const char* what) {
@@ -31,6 +32,7 @@ void write_meaning(BinaryWriter& writer, const Meaning& meaning) {
     writer.put<std::int32_t>(c.count);
     writer.put<double>(c.angle_deg);
     writer.put<double>(c.duration_s);
+    writer.put<std::uint8_t>(static_cast<std::uint8_t>(c.manner));
   }
 }
 
@@ -44,7 +46,7 @@ Meaning read_meaning(BinaryReader& reader, const std::string& motion_id) {
     clause.action = enum_from_byte<Action>(reader, reader.get<std::uint8_t>("clause action"),
                                            kActionCount, "action");
     clause.direction = enum_from_byte<Direction>(
-        reader, reader.get<std::uint8_t>("clause direction"), 6, "direction");
+        reader, reader.get<std::uint8_t>("clause direction"), kDirectionCount, "direction");
     clause.speed =
         enum_from_byte<Speed>(reader, reader.get<std::uint8_t>("clause speed"), 4, "speed");
     clause.side = enum_from_byte<Side>(reader, reader.get<std::uint8_t>("clause side"), 4, "side");
@@ -53,6 +55,10 @@ Meaning read_meaning(BinaryReader& reader, const std::string& motion_id) {
     clause.count = reader.get<std::int32_t>("clause count");
     clause.angle_deg = reader.get<double>("clause angle");
     if (reader.version() >= 2) clause.duration_s = reader.get<double>("clause duration");
+    if (reader.version() >= 3) {
+      clause.manner = enum_from_byte<Manner>(reader, reader.get<std::uint8_t>("clause manner"),
+                                             kMannerCount, "manner");
+    }
     if (clause.count < 0 || !std::isfinite(clause.angle_deg) ||
         !(clause.duration_s >= 0 && clause.duration_s <= kMaxClauseSeconds))
       reader.fail("motion '" + motion_id + "': bad clause count, angle or duration");

@@ -14,14 +14,20 @@ namespace jl2p {
 namespace {
 
 constexpr std::array<std::string_view, kActionCount> kActionNames = {
-    "stand", "walk", "jog",        "run",  "turn",  "circle", "jump",
-    "hop",   "wave", "raise_arms", "kick", "squat", "kneel",  "bow"};
-constexpr std::array<std::string_view, 6> kDirectionNames = {"none", "forward", "backward",
-                                                             "left", "right",   "in_place"};
+    "stand", "walk",    "jog",        "run",  "turn",     "circle", "jump",
+    "hop",   "wave",    "raise_arms", "kick", "squat",    "kneel",  "bow",
+    "point", "reach",   "pick_up",    "lift", "wipe",     "throw",  "punch",
+    "clap",  "stretch", "bend",       "sit",  "stand_up", "nod",    "look"};
+constexpr std::array<std::string_view, kDirectionCount> kDirectionNames = {
+    "none", "forward", "backward", "left", "right", "in_place", "up", "down", "out"};
 constexpr std::array<std::string_view, 4> kSpeedNames = {"none", "slow", "normal", "fast"};
 constexpr std::array<std::string_view, 4> kSideNames = {"none", "left", "right", "both"};
 constexpr std::array<std::string_view, 3> kRotationNames = {"none", "clockwise",
                                                             "counterclockwise"};
+constexpr std::array<std::string_view, kMannerCount> kMannerNames = {
+    "none", "floor", "table", "back_and_forth", "circles", "overarm", "underarm"};
+constexpr std::array<std::string_view, kMannerCount> kMannerKeys = {
+    "", "from", "from", "pattern", "pattern", "style", "style"};
 
 template <typename Enum, std::size_t N>
 std::optional<Enum> find_name(const std::array<std::string_view, N>& names, std::string_view name) {
@@ -48,6 +54,12 @@ std::string_view side_name(Side side) {
 std::string_view rotation_name(Rotation rotation) {
   return kRotationNames[static_cast<std::size_t>(rotation)];
 }
+std::string_view manner_name(Manner manner) {
+  return kMannerNames[static_cast<std::size_t>(manner)];
+}
+std::string_view manner_key(Manner manner) {
+  return kMannerKeys[static_cast<std::size_t>(manner)];
+}
 
 std::optional<Action> parse_action(std::string_view name) {
   return find_name<Action>(kActionNames, name);
@@ -63,6 +75,9 @@ std::optional<Side> parse_side(std::string_view name) {
 }
 std::optional<Rotation> parse_rotation(std::string_view name) {
   return find_name<Rotation>(kRotationNames, name);
+}
+std::optional<Manner> parse_manner(std::string_view name) {
+  return find_name<Manner>(kMannerNames, name);
 }
 
 Meaning mirrored(const Meaning& meaning) {
@@ -208,9 +223,39 @@ std::string describe(const Meaning& meaning) {
     if (clause.angle_deg != 0) text += " angle=" + format_number(clause.angle_deg);
     if (clause.rotation != Rotation::kNone)
       text += " rot=" + std::string(rotation_name(clause.rotation));
+    if (clause.manner != Manner::kNone) {
+      text += " " + std::string(manner_key(clause.manner)) + "=" +
+              std::string(manner_name(clause.manner));
+    }
     if (clause.duration_s != 0) text += " seconds=" + format_number(clause.duration_s);
   }
   return text;
+}
+
+bool is_arm_or_head_action(Action action) {
+  switch (action) {
+    case Action::kPoint:
+    case Action::kReach:
+    case Action::kWipe:
+    case Action::kThrow:
+    case Action::kPunch:
+    case Action::kClap:
+    case Action::kStretch:
+    case Action::kNod:
+    case Action::kLook: return true;
+    default: return false;
+  }
+}
+
+bool is_trunk_action(Action action) {
+  switch (action) {
+    case Action::kPickUp:
+    case Action::kLift:
+    case Action::kBend:
+    case Action::kSit:
+    case Action::kStandUp: return true;
+    default: return false;
+  }
 }
 
 bool takes_duration(Action action) {
@@ -223,7 +268,11 @@ bool takes_duration(Action action) {
     case Action::kRaiseArms:
     case Action::kSquat:
     case Action::kKneel:
-    case Action::kBow: return true;
+    case Action::kBow:
+    case Action::kWipe:
+    case Action::kStretch:
+    case Action::kBend:
+    case Action::kSit: return true;
     default: return false;
   }
 }
@@ -281,6 +330,13 @@ Clause parse_clause(std::string_view text, const std::string& where) {
       clause.side = parse_enum(parse_side, value, where, "side");
     } else if (key == "rot") {
       clause.rotation = parse_enum(parse_rotation, value, where, "rotation");
+    } else if (key == "from" || key == "pattern" || key == "style") {
+      if (clause.manner != Manner::kNone)
+        throw InputError(where, std::string(key) + "=" + std::string(value) +
+                                    ": a second manner (from, pattern, style)");
+      clause.manner = parse_enum(parse_manner, value, where, key);
+      if (manner_key(clause.manner) != key)
+        throw InputError(where, "unknown " + std::string(key) + " '" + std::string(value) + "'");
     } else if (key == "count") {
       const double count = parse_value(value, where, key);
       if (count != std::floor(count) || count < 0 || count > 1000)

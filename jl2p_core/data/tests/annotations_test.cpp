@@ -70,7 +70,12 @@ TEST(Annotations, PerformancesAndDurationsRoundTrip) {
       parse_description("wave side=right count=3 seconds=2.48; stand seconds=2", "test");
   performance.frames = {{5, 40}, {44, 70}};
   motion.performance = performance;
+  AnnotatedMotion& manners = table["s00010"];
+  manners.duration_s = 5;
+  manners.meaning = parse_description(
+      "wipe side=left pattern=circles; pick_up from=floor; throw style=underarm", "test");
   const AnnotationTable back = parse_annotations(annotations_to_json(table), "a.json");
+  EXPECT_EQ(back.at("s00010").meaning, manners.meaning);
   EXPECT_EQ(back.at("s00009").meaning, motion.meaning);
   EXPECT_EQ(back.at("s00009").performance, motion.performance);
   const std::string frames_out_of_order =
@@ -82,19 +87,36 @@ TEST(Annotations, PerformancesAndDurationsRoundTrip) {
       annotations_error(
           R"({"01": {"duration": 2, "annotations": [], "labels": {"clauses": [{"action": "wave", "duration_s": -1}]}}})"),
       "a.json: 01.labels.clauses[0].duration_s: expected seconds above 0 and at most 600");
+  EXPECT_EQ(
+      annotations_error(
+          R"({"01": {"duration": 2, "annotations": [], "labels": {"clauses": [{"action": "wipe", "pattern": "floor"}]}}})"),
+      "a.json: 01.labels.clauses[0].pattern: unknown value 'floor'");
+  EXPECT_EQ(
+      annotations_error(
+          R"({"01": {"duration": 2, "annotations": [], "labels": {"clauses": [{"action": "lift", "from": "table", "style": "overarm"}]}}})"),
+      "a.json: 01.labels.clauses[0].style: a second manner (from, pattern, style)");
 }
 
 TEST(Meaning, DescriptionsReadBackAndBadOnesAreNamed) {
-  for (const char* text : {"walk dir=forward speed=slow count=4; turn dir=left angle=180",
-                           "jog dir=in_place seconds=10", "wave count=2 side=both; bow; kneel",
-                           "circle angle=90 rot=counterclockwise", "stand seconds=2.5"}) {
+  for (const char* text :
+       {"walk dir=forward speed=slow count=4; turn dir=left angle=180",
+        "jog dir=in_place seconds=10", "wave count=2 side=both; bow; kneel",
+        "circle angle=90 rot=counterclockwise", "stand seconds=2.5", "point dir=up side=left",
+        "wipe count=3 side=left pattern=circles",
+        "pick_up from=table; throw side=right style=underarm", "stretch dir=out seconds=4"}) {
     EXPECT_EQ(describe(parse_description(text, "list:3")), text);
   }
   const auto error = [](const char* text) {
     return testing::input_error_of([text] { parse_description(text, "list:3"); });
   };
   EXPECT_EQ(error("fly"), "list:3: unknown action 'fly'");
-  EXPECT_EQ(error("walk dir=up"), "list:3: unknown direction 'up'");
+  EXPECT_EQ(error("walk dir=sideways"), "list:3: unknown direction 'sideways'");
+  EXPECT_EQ(error("wipe pattern=overarm"), "list:3: unknown pattern 'overarm'");
+  EXPECT_EQ(error("throw style=fast"), "list:3: unknown style 'fast'");
+  EXPECT_EQ(error("lift from=none"), "list:3: unknown from 'none'");
+  EXPECT_EQ(error("lift from=floor style=overarm"),
+            "list:3: style=overarm: a second manner (from, pattern, style)");
+  EXPECT_EQ(error("shake_head count=2"), "list:3: unknown action 'shake_head'");
   EXPECT_EQ(error("walk dir=none"), "list:3: unknown direction 'none'");
   EXPECT_EQ(error("walk pace=fast"), "list:3: unknown key 'pace'");
   EXPECT_EQ(error("walk forward"), "list:3: expected key=value, got 'forward'");

@@ -28,6 +28,8 @@ DatasetSplit small_split() {
   Meaning meaning;
   meaning.clauses.push_back(
       {Action::kWave, Direction::kNone, Speed::kNone, 3, Side::kLeft, 0, Rotation::kNone});
+  meaning.clauses.push_back({Action::kWipe, Direction::kNone, Speed::kNone, 2, Side::kRight, 0,
+                             Rotation::kNone, 0, Manner::kCircles});
   split.add_motion("m0", a, std::nullopt);
   split.add_motion("m1", b, meaning);
   Performance performance;
@@ -35,7 +37,7 @@ DatasetSplit small_split() {
   performance.meaning.clauses[0].duration_s = 2.25;
   performance.meaning.clauses.push_back(
       {Action::kStand, Direction::kNone, Speed::kNone, 0, Side::kNone, 0, Rotation::kNone, 1.5});
-  performance.frames = {{0, 1}, {2, 3}};
+  performance.frames = {{0, 1}, {1, 2}, {2, 3}};
   split.motions[1].performance = performance;
   split.sentences.push_back({"A person walks.", 0, 0.0, 0.32,
                              split.vocabulary.encode(text::tokenize("A person walks."))});

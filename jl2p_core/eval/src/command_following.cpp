@@ -16,6 +16,7 @@ std::string_view label_kind_name(LabelKind kind) {
     case LabelKind::kSide: return "side";
     case LabelKind::kTurn: return "turn";
     case LabelKind::kDuration: return "duration";
+    case LabelKind::kManner: return "manner";
   }
   return "?";
 }
@@ -29,6 +30,7 @@ bool clause_states(const Clause& clause, LabelKind kind) {
     case LabelKind::kSide: return clause.side != Side::kNone;
     case LabelKind::kTurn: return clause.angle_deg != 0 || clause.rotation != Rotation::kNone;
     case LabelKind::kDuration: return clause.duration_s > 0;
+    case LabelKind::kManner: return clause.manner != Manner::kNone;
   }
   return false;
 }
@@ -48,6 +50,7 @@ Clause reduced_clause(const Clause& clause, LabelKind kind) {
       reduced.rotation = clause.rotation;
       break;
     case LabelKind::kDuration: reduced.duration_s = clause.duration_s; break;
+    case LabelKind::kManner: reduced.manner = clause.manner; break;
   }
   // A place to step on is a kind of locomotion, not a direction the action check may ignore.
   if (clause.direction == Direction::kInPlace) reduced.direction = Direction::kInPlace;
@@ -122,12 +125,19 @@ MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meanin
     ++tally.total;
     tally.passed += verdict.satisfied;
   }
-  for (const KindVerdicts& clause : verdict.clauses) {
+  for (std::size_t c = 0; c < verdict.clauses.size(); ++c) {
+    const KindVerdicts& clause = verdict.clauses[c];
     for (std::size_t k = 0; k < kLabelKindCount; ++k) {
       if (!clause[k].has_value()) continue;
       ++kinds_[k].total;
       kinds_[k].passed += *clause[k];
     }
+    // The action kind's verdict again, tallied by the clause's action.
+    const std::optional<bool>& action = clause[static_cast<std::size_t>(LabelKind::kAction)];
+    if (!action.has_value()) continue;
+    Tally& tally = actions_[static_cast<std::size_t>(meaning.clauses[c].action)];
+    ++tally.total;
+    tally.passed += *action;
   }
   return verdict;
 }

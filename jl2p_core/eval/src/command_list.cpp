@@ -1,7 +1,11 @@
 #include "jl2p/eval/command_list.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <tuple>
 
+#include "jl2p/checker/checker.hpp"
 #include "jl2p/model/text_to_motion.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
@@ -106,6 +110,108 @@ CommandListResult evaluate_command_list(const model::TrainedModel& model, const 
     result.not_refused = refusals;
   }
   return result;
+}
+
+std::vector<KindSentence> read_kind_list(const std::filesystem::path& path) {
+  std::vector<KindSentence> listed;
+  for (const auto& [number, line] : content_lines(path)) {
+    const std::string where = path.string() + ":" + std::to_string(number);
+    const std::size_t first = line.find('\t');
+    const std::size_t second = first == std::string::npos ? first : line.find('\t', first + 1);
+    if (second == std::string::npos) throw InputError(where, "expected KIND<TAB>ID<TAB>SENTENCE");
+    KindSentence k;
+    k.kind = line.substr(0, first);
+    k.action = parse_action(k.kind);
+    if (k.kind == "kind") continue;  // a header line
+    if (!k.action) throw InputError(where, "unknown kind '" + k.kind + "': not an action");
+    k.id = line.substr(first + 1, second - first - 1);
+    k.sentence = line.substr(second + 1);
+    k.where = where;
+    if (k.sentence.find_first_not_of(" \t") == std::string::npos)
+      throw InputError(where, "an empty sentence");
+    listed.push_back(std::move(k));
+  }
+  if (listed.empty()) throw InputError(path.string(), "no sentence in the list");
+  return listed;
+}
+
+namespace {
+
+// Whether the plan's clause of `action` (the first) is understood and its frames show it.
+std::pair<bool, bool> shown_in_plan(const model::CommandUnderstanding& u, const Motion& motion,
+                                    Action action, std::string& why) {
+  for (const model::PlannedClause& planned : u.plan.clauses) {
+    if (planned.clause.action != action) continue;
+    const MotionMeasurer measurer(motion);
+    const int begin = static_cast<int>(std::floor(planned.start_s * motion.fps()));
+    const int end = std::min(motion.frame_count(),
+                             static_cast<int>(std::ceil(planned.end_s * motion.fps())) + 1);
+    const CheckResult checked =
+        check_clause(measurer.measure(begin, end), Clause{.action = action}, measurer.body());
+    why = checked.reason;
+    return {true, checked.satisfied};
+  }
+  why = model::understanding_text(u);
+  return {false, false};
+}
+
+}  // namespace
+
+KindListResult evaluate_kind_list(const model::TrainedModel& model, const std::string& name,
+                                  const std::vector<KindSentence>& sentences) {
+  KindListResult result;
+  result.model = name;
+  std::vector<std::string> texts, names;
+  for (const KindSentence& k : sentences) {
+    texts.push_back(k.sentence);
+    names.push_back(k.where);
+  }
+  model::TextToMotion generator(model);
+  const std::vector<Motion> motions =
+      model::motions_of(generator.generate(texts, std::nullopt, names));
+  const bool plan = model.kind == model::ModelKind::kPlan;
+  for (std::size_t i = 0; i < sentences.size(); ++i) {
+    const KindSentence& k = sentences[i];
+    bool understood = false, shown = false;
+    std::string why = "no action of jl2p's";
+    if (k.action && plan && generator.understandings()[i].refused()) {
+      why = "refused: " + generator.understandings()[i].refusal;
+    } else if (k.action && plan) {
+      std::tie(understood, shown) =
+          shown_in_plan(generator.understandings()[i], motions[i], *k.action, why);
+    } else if (k.action) {
+      const CheckResult checked = check_meaning(motions[i], Meaning{{Clause{.action = *k.action}}});
+      understood = shown = checked.satisfied;
+      why = checked.reason;
+    }
+    for (KindOutcome* o : {&result.kinds[k.kind], &result.overall}) {
+      ++o->sentences;
+      o->understood += understood;
+      o->shown += shown;
+    }
+    if (!shown) result.not_shown.push_back(k.kind + ": \"" + k.sentence + "\" -> " + why);
+  }
+  return result;
+}
+
+std::string kind_list_report(const std::vector<KindListResult>& results) {
+  std::ostringstream out;
+  out << "### Sentences of a kind: the action understood and shown\n\n";
+  out << "| Model | Kind | sentences | understood | shown |\n| --- | --- | ---: | ---: | ---: |\n";
+  const auto row = [&out](const std::string& model, const std::string& kind, const KindOutcome& o) {
+    out << "| " << model << " | " << kind << " | " << o.sentences << " | "
+        << percent(o.understood, o.sentences) << " | " << percent(o.shown, o.sentences) << " ("
+        << o.shown << "/" << o.sentences << ") |\n";
+  };
+  for (const KindListResult& r : results) {
+    row(r.model, "all", r.overall);
+    for (const auto& [kind, outcome] : r.kinds) row(r.model, kind, outcome);
+  }
+  for (const KindListResult& r : results) {
+    out << "\n#### " << r.model << ": sentences whose action was not shown\n\n";
+    for (const std::string& s : r.not_shown) out << "- " << s << "\n";
+  }
+  return out.str();
 }
 
 std::string command_list_report(const std::vector<CommandListResult>& results) {

@@ -120,6 +120,25 @@ void write_held_out_table(std::ostream& out, const EvaluationReport& report) {
   for (const ModelResult& model : report.models) row(model.name, model.following);
 }
 
+// Per action the split's clauses do: the share of them whose action check passes, for the
+// ground truth and each model (the models' n is the ground truth's: the same samples).
+void write_action_table(std::ostream& out, const EvaluationReport& report) {
+  out << "\n### Command following per action: share of the clauses of each action whose action "
+         "check passes\n\n";
+  std::vector<std::string> columns = {"Action", "Clauses", "ground truth"};
+  for (const ModelResult& model : report.models) columns.push_back(cell(model.name));
+  table_header(out, columns);
+  for (int a = 0; a < kActionCount; ++a) {
+    const auto action = static_cast<Action>(a);
+    if (report.ground_truth.action(action).total == 0) continue;
+    out << "| " << action_name(action) << " | " << report.ground_truth.action(action).total << " | "
+        << percent(report.ground_truth.action(action)) << " |";
+    for (const ModelResult& model : report.models)
+      out << " " << percent(model.following.action(action)) << " |";
+    out << "\n";
+  }
+}
+
 // What plan models understood: the share of sentences whose whole meaning was read exactly, of
 // clause counts read right, of clauses right per field (among sentences with the right count),
 // and of sentences refused; so a failure is placed in the parse or in the motion.
@@ -234,8 +253,7 @@ void write_following_tables(std::ostream& out, const EvaluationReport& report) {
   };
   row("ground truth", report.ground_truth);
   for (const ModelResult& model : report.models) row(model.name, model.following);
-  write_held_out_table(out, report);
-  write_plan_table(out, report);
+  // The robot rows belong to this table: before the tables that follow it.
   for (const ModelResult& model : report.models) {
     if (!model.robot) continue;
     const RobotFollowing& r = *model.robot;
@@ -243,6 +261,9 @@ void write_following_tables(std::ostream& out, const EvaluationReport& report) {
     row(model.name + ", the " + n + " samples " + r.robot + " can show", r.model);
     row(model.name + " on " + r.robot + " (n=" + n + ")", r.on_robot);
   }
+  write_action_table(out, report);
+  write_held_out_table(out, report);
+  write_plan_table(out, report);
   write_robot_summary(out, report);
 }
 
@@ -364,6 +385,8 @@ void write_command_following(const EvaluationReport& report, std::ostream& out) 
     std::replace(name.begin(), name.end(), ' ', '_');
     tallies.push_back(name);
   }
+  for (int a = 0; a < kActionCount; ++a)
+    tallies.push_back("action_" + std::string(action_name(static_cast<Action>(a))));
   std::vector<std::string> columns = {"model"};
   for (const std::string& tally : tallies) {
     for (const char* field : {"_passed", "_total", "_accuracy"}) columns.push_back(tally + field);
@@ -373,7 +396,8 @@ void write_command_following(const EvaluationReport& report, std::ostream& out) 
                                "command following: overall per sample, two_clauses per sample of "
                                "two clauses, per label kind per clause stating it, jog_backward / "
                                "run_backward / hop_right / kick_left / kick_then_walk per sample "
-                               "whose sentence states that held-out combination; model -1 = the "
+                               "whose sentence states that held-out combination, action_NAME "
+                               "per clause of that action (its action check); model -1 = the "
                                "ground truth; accuracy = passed / total (0 when total is 0)"));
   const auto row = [&csv](double model, const CommandFollowing& following) {
     std::vector<double> values = {model};
@@ -386,6 +410,7 @@ void write_command_following(const EvaluationReport& report, std::ostream& out) 
     add(following.two_clauses());
     for (const LabelKind kind : kLabelKinds) add(following.kind(kind));
     for (const HeldOutCombination c : kHeldOutCombinations) add(following.held_out(c));
+    for (int a = 0; a < kActionCount; ++a) add(following.action(static_cast<Action>(a)));
     csv.row(values);
   };
   row(-1, report.ground_truth);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/retarget/kinematics.hpp"
 
 namespace jl2p {
@@ -145,40 +146,89 @@ Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& resu
   return out;
 }
 
-bool robot_can_show(const Mapping& mapping, const Meaning& meaning) {
-  const auto follows = [&](int joint) {
-    return std::any_of(mapping.targets.begin(), mapping.targets.end(),
-                       [&](const MappingTarget& t) { return t.human_joint == joint; });
-  };
-  bool root_over_floor = false;
-  bool root_in_height = false;
-  for (const MappingTarget& t : mapping.targets) {
-    if (t.human_joint != kit::kRoot || t.human_anchor >= 0 || t.kind != IkTargetKind::kPosition)
-      continue;
-    root_over_floor = true;
-    root_in_height = root_in_height || !t.horizontal_only;
-  }
-  const bool legs = root_in_height && follows(kit::kLA) && follows(kit::kRA);
-  for (const Clause& c : meaning.clauses) {
-    bool shown = true;
-    switch (c.action) {
-      case Action::kStand: break;
-      case Action::kWave:
-      case Action::kRaiseArms:
-        shown = (c.side == Side::kRight || follows(kit::kLW)) &&
-                (c.side == Side::kLeft || follows(kit::kRW));
-        break;
-      case Action::kWalk:
-      case Action::kJog:
-      case Action::kRun:
-      case Action::kTurn:
-      case Action::kCircle: shown = root_over_floor; break;
-      case Action::kBow: shown = follows(kit::kBT) || follows(kit::kBLN); break;
-      default: shown = legs; break;  // jump, hop, kick, squat, kneel
+namespace {
+
+// What a mapping makes the robot follow of the person, as robot_can_show needs it.
+struct Followed {
+  std::array<bool, kit::kJointCount> joint{};  // a target places the joint
+  bool root_over_floor = false;                // the root's place over the floor
+  bool root_in_height = false;                 // ... and its height
+
+  explicit Followed(const Mapping& mapping) {
+    for (const MappingTarget& t : mapping.targets) {
+      joint[static_cast<std::size_t>(t.human_joint)] = true;
+      if (t.human_joint != kit::kRoot || t.human_anchor >= 0 || t.kind != IkTargetKind::kPosition)
+        continue;
+      root_over_floor = true;
+      root_in_height = root_in_height || !t.horizontal_only;
     }
-    if (!shown) return false;
   }
-  return true;
+  bool follows(int j) const { return joint[static_cast<std::size_t>(j)]; }
+  // The stated side's wrists (both when unstated: the motion may use either).
+  bool wrists(Side side) const {
+    return (side == Side::kRight || follows(kit::kLW)) &&
+           (side == Side::kLeft || follows(kit::kRW));
+  }
+  bool either_wrist() const { return follows(kit::kLW) || follows(kit::kRW); }
+  bool legs() const { return root_in_height && follows(kit::kLA) && follows(kit::kRA); }
+  bool trunk() const { return follows(kit::kBT) || follows(kit::kBLN); }  // the spine bends
+  bool head() const { return follows(kit::kBUN) || follows(kit::kBLN); }  // the head pitches
+  // The shoulder line turns over the hips (a line of one shoulder from the other turns it).
+  bool shoulders() const { return follows(kit::kLS) || follows(kit::kRS) || follows(kit::kBT); }
+};
+
+// Whether the robot shows an arm or head action: its hand(s), head or shoulders.
+bool shows_arms_or_head(const Followed& f, const Clause& c) {
+  switch (c.action) {
+    case Action::kWave:
+    case Action::kRaiseArms:
+    case Action::kPoint:
+    case Action::kReach:
+    case Action::kWipe:
+    case Action::kThrow:
+    case Action::kPunch: return f.wrists(c.side);
+    case Action::kClap:
+    case Action::kStretch: return f.wrists(Side::kBoth);
+    case Action::kNod: return f.head();
+    case Action::kLook:
+      return c.direction == Direction::kUp || c.direction == Direction::kDown ? f.head()
+                                                                              : f.shoulders();
+    default: return true;
+  }
+}
+
+// Whether the robot shows a clause: arms and head as above; the trunk, the legs, the root.
+bool shows(const Followed& f, const Clause& c) {
+  // Picking up or lifting from the floor (what is unstated, as the corpus animates it) squats.
+  const bool from_floor = completed_clause(c).manner == Manner::kFloor;
+  switch (c.action) {
+    case Action::kStand: return true;
+    case Action::kWalk:
+    case Action::kJog:
+    case Action::kRun:
+    case Action::kTurn:
+    case Action::kCircle: return f.root_over_floor;
+    case Action::kBow:
+    case Action::kBend: return f.trunk();
+    case Action::kPickUp: return f.either_wrist() && f.trunk() && (!from_floor || f.legs());
+    case Action::kLift: return f.wrists(Side::kBoth) && (!from_floor || f.legs());
+    case Action::kJump:
+    case Action::kHop:
+    case Action::kKick:
+    case Action::kSquat:
+    case Action::kKneel:
+    case Action::kSit:
+    case Action::kStandUp: return f.legs();
+    default: return shows_arms_or_head(f, c);
+  }
+}
+
+}  // namespace
+
+bool robot_can_show(const Mapping& mapping, const Meaning& meaning) {
+  const Followed followed(mapping);
+  return std::all_of(meaning.clauses.begin(), meaning.clauses.end(),
+                     [&followed](const Clause& c) { return shows(followed, c); });
 }
 
 }  // namespace jl2p

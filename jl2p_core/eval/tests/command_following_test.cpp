@@ -194,6 +194,48 @@ TEST(CommandFollowing, ReducedClausesKeepTheActionAndOneKind) {
             90);  // unstated, it would mean 360
   EXPECT_EQ(reduced_clause(circle, LabelKind::kAction).rotation, Rotation::kNone);
   EXPECT_EQ(reduced_clause(circle, LabelKind::kTurn).rotation, Rotation::kClockwise);
+  const Clause wipe{.action = Action::kWipe,
+                    .count = 3,
+                    .side = Side::kLeft,
+                    .duration_s = 4,
+                    .manner = Manner::kCircles};
+  EXPECT_TRUE(clause_states(wipe, LabelKind::kManner));
+  EXPECT_FALSE(clause_states(walk, LabelKind::kManner));
+  EXPECT_EQ(reduced_clause(wipe, LabelKind::kManner),
+            (Clause{.action = Action::kWipe, .manner = Manner::kCircles}));
+  EXPECT_EQ(reduced_clause(wipe, LabelKind::kCount), (Clause{.action = Action::kWipe, .count = 3}));
+  EXPECT_EQ(reduced_clause(wipe, LabelKind::kAction), Clause{.action = Action::kWipe});
+  const Clause look{.action = Action::kLook, .direction = Direction::kUp};
+  EXPECT_EQ(reduced_clause(look, LabelKind::kDirection).direction, Direction::kUp);
+  EXPECT_EQ(label_kind_name(LabelKind::kManner), "manner");
+}
+
+TEST(CommandFollowing, EachClauseIsTalliedUnderItsAction) {
+  const auto two = find_sample([](const Meaning& m) {
+    return m.clauses.size() == 2 && m.clauses[0].action != m.clauses[1].action;
+  });
+  const auto walk = find_sample([](const Meaning& m) {
+    return m.clauses.size() == 1 && m.clauses[0].action == Action::kWalk;
+  });
+  ASSERT_TRUE(two && walk);
+  CommandFollowing following;
+  following.add(two->motion.motion, two->text.stated);
+  for (const Clause& c : two->text.stated.clauses) {
+    EXPECT_EQ(following.action(c.action).total, 1u) << action_name(c.action);
+    EXPECT_EQ(following.action(c.action).passed, 1u) << action_name(c.action);
+  }
+  // A walking motion claps no hands, whatever else it does.
+  following.add(walk->motion.motion, Meaning{{Clause{.action = Action::kClap, .count = 2}}});
+  EXPECT_EQ(following.action(Action::kClap).total, 1u);
+  EXPECT_EQ(following.action(Action::kClap).passed, 0u);
+  std::size_t passed = 0, total = 0;
+  for (int a = 0; a < kActionCount; ++a) {
+    passed += following.action(static_cast<Action>(a)).passed;
+    total += following.action(static_cast<Action>(a)).total;
+  }
+  EXPECT_EQ(total, following.kind(LabelKind::kAction).total);
+  EXPECT_EQ(passed, following.kind(LabelKind::kAction).passed);
+  EXPECT_EQ(total, 3u);
 }
 
 }  // namespace

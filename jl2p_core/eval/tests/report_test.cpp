@@ -72,6 +72,40 @@ TEST(EvaluationReport, MarkdownHasTable1LayoutWithMarks) {
       << markdown;  // every joint 10 mm off
   EXPECT_NE(markdown.find("| ground truth |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("Overall (n=5)"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("Manner (n="), std::string::npos) << markdown;
+  // Per action: a row for each action the samples do, by name, with its clauses.
+  const EvaluationReport report = known_report();
+  EXPECT_NE(markdown.find("| Action | Clauses | ground truth | A | B |"), std::string::npos)
+      << markdown;
+  for (int a = 0; a < kActionCount; ++a) {
+    const auto action = static_cast<Action>(a);
+    const std::size_t clauses = report.ground_truth.action(action).total;
+    const std::string row =
+        "| " + std::string(action_name(action)) + " | " + std::to_string(clauses) + " | ";
+    EXPECT_EQ(markdown.find(row) != std::string::npos, clauses > 0) << row << "\n" << markdown;
+  }
+}
+
+// The robot's rows are rows of the main following table: right after the models', before the
+// per-action table (whose columns differ).
+TEST(EvaluationReport, RobotRowsStayInTheFollowingTable) {
+  EvaluationReport report = known_report();
+  RobotFollowing robot;
+  robot.robot = "upper_body_11dof";
+  robot.model = report.models[0].following;
+  robot.on_robot = report.models[0].following;
+  report.models[0].robot = robot;
+  const std::string markdown = markdown_report(report);
+  const std::size_t model_row = markdown.find("| B |", markdown.find("| ground truth |"));
+  const std::size_t robot_row = markdown.find("| A on upper_body_11dof (n=5) |");
+  const std::size_t action_table = markdown.find("| Action | Clauses |");
+  ASSERT_NE(robot_row, std::string::npos) << markdown;
+  ASSERT_NE(action_table, std::string::npos) << markdown;
+  EXPECT_LT(model_row, robot_row) << markdown;
+  EXPECT_LT(robot_row, action_table) << markdown;
+  // No blank line between the models' rows and the robot's: one table.
+  EXPECT_EQ(markdown.substr(model_row, robot_row - model_row).find("\n\n"), std::string::npos)
+      << markdown;
 }
 
 TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {
@@ -107,8 +141,17 @@ TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {
   EXPECT_EQ(following.rows[0][following.column_index("model")], -1);
   EXPECT_EQ(following.rows[0][following.column_index("overall_total")], 5);
   for (const char* column : {"jog_backward_total", "run_backward_passed", "hop_right_passed",
-                             "kick_left_accuracy", "kick_then_walk_total"})
+                             "kick_left_accuracy", "kick_then_walk_total", "manner_total"})
     EXPECT_TRUE(following.has_column(column)) << column;
+  // The per-action tallies add up to the action kind's.
+  double action_clauses = 0;
+  for (int a = 0; a < kActionCount; ++a) {
+    const std::string name = "action_" + std::string(action_name(static_cast<Action>(a)));
+    action_clauses += following.rows[0][following.column_index(name + "_total")];
+    EXPECT_TRUE(following.has_column(name + "_accuracy")) << name;
+  }
+  EXPECT_EQ(action_clauses, following.rows[0][following.column_index("action_total")]);
+  EXPECT_GT(action_clauses, 0);
 
   const std::string before = read_file(dir / "out/ape.csv");
   EXPECT_THROW(write_report_csv(known_report(), dir / "out", Overwrite::kRefuse), InputError);

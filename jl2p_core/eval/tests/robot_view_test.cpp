@@ -97,5 +97,36 @@ TEST(RobotView, WhatEachShippedRobotCanShow) {
   EXPECT_FALSE(robot_can_show(upper, walk_then_wave));
 }
 
+// The arm, trunk and head actions (issue 30): the stated wrists, the head, the shoulders or the
+// chest, the spine, the legs. The humanoid has no head target, the upper body no spine nor
+// legs, the arm and the wheeled arm one right wrist.
+TEST(RobotView, WhatEachShippedRobotCanShowOfTheArmTrunkAndHeadActions) {
+  const Mapping upper = testing::shipped_mapping("upper_body_11dof");
+  const Mapping humanoid = testing::shipped_mapping("humanoid_20dof");
+  const Mapping arm = testing::shipped_mapping("so100_arm");
+  const Mapping wheeled = testing::shipped_mapping("wheeled_arm");
+  const auto can = [](const Mapping& m, const std::string& notation) {
+    return robot_can_show(m, parse_description(notation, "test"));
+  };
+  for (const char* shown :
+       {"point side=left dir=up", "clap count=2", "stretch dir=out", "lift from=table", "lift",
+        "nod count=2", "look dir=up", "look", "throw side=right", "wipe side=both"})
+    EXPECT_TRUE(can(upper, shown)) << shown;
+  for (const char* not_shown : {"bend", "sit", "stand_up", "pick_up from=table", "lift from=floor"})
+    EXPECT_FALSE(can(upper, not_shown)) << not_shown;
+  for (const char* shown : {"point", "reach side=both dir=up", "pick_up", "lift from=floor",
+                            "bend seconds=2", "sit", "stand_up", "look dir=right", "punch"})
+    EXPECT_TRUE(can(humanoid, shown)) << shown;
+  for (const char* not_shown : {"nod", "look dir=down"})
+    EXPECT_FALSE(can(humanoid, not_shown)) << not_shown;
+  for (const char* shown : {"point side=right", "punch side=right count=3", "throw side=right"})
+    EXPECT_TRUE(can(arm, shown)) << shown;
+  // An unstated hand may be either: a robot of one hand cannot be sure to show it.
+  for (const char* not_shown : {"point", "point side=left", "clap", "stretch", "lift", "nod"})
+    EXPECT_FALSE(can(arm, not_shown)) << not_shown;
+  EXPECT_TRUE(can(wheeled, "walk; wipe side=right count=3"));
+  EXPECT_FALSE(can(wheeled, "sit; point side=right"));
+}
+
 }  // namespace
 }  // namespace jl2p

@@ -10,8 +10,6 @@
 namespace jl2p::model {
 namespace {
 
-constexpr std::array<Index, 6> kHeadOffsets = {0, 15, 21, 25, 29, 32};
-
 // Softmax of `logits` into `out`, numerically stable.
 template <typename Scalar>
 void softmax(const Eigen::Ref<const Vector<Scalar>>& logits, Eigen::Ref<Vector<Scalar>> out) {
@@ -197,7 +195,8 @@ Scalar output_losses(std::span<const ParserInput> inputs, std::span<const Parser
       const Index column = k * B + b;
       const SlotTarget& target = targets[static_cast<std::size_t>(b)][static_cast<std::size_t>(k)];
       add_head_losses<Scalar>(w.logits, column, target, total, d.logits);
-      if (target.classes[0] == kNoClause) continue;  // no clause: no numbers to point at
+      constexpr auto kAction = static_cast<std::size_t>(ParserHead::kAction);
+      if (target.classes[kAction] == kNoClause) continue;  // no clause: no numbers to point at
       for (int pointer = 0; pointer < 2; ++pointer) {
         add_pointer_loss<Scalar>(w, values, b, column, pointer,
                                  target.positions[static_cast<std::size_t>(pointer)], total, d);

@@ -14,13 +14,6 @@ int best(const std::vector<double>& probabilities) {
                           probabilities.begin());
 }
 
-int angle_class(double angle_deg) {
-  for (std::size_t i = 0; i < kAngleClasses.size(); ++i) {
-    if (kAngleClasses[i] == angle_deg) return static_cast<int>(i);
-  }
-  return -1;
-}
-
 // Seconds per unit of the word after a duration's number ("2 minutes"); 1 for seconds or none.
 double seconds_per_unit(const std::vector<text::ReadWord>& words, std::size_t number) {
   if (number + 1 >= words.size()) return 1;
@@ -57,11 +50,10 @@ std::optional<ParserTarget> parser_target(const Meaning& stated,
   for (std::size_t k = 0; k < stated.clauses.size(); ++k) {
     const Clause& clause = stated.clauses[k];
     SlotTarget& slot = target[k];
-    const int angle = angle_class(clause.angle_deg);
-    if (angle < 0) return std::nullopt;
-    slot.classes = {static_cast<int>(clause.action),   static_cast<int>(clause.direction),
-                    static_cast<int>(clause.speed),    static_cast<int>(clause.side),
-                    static_cast<int>(clause.rotation), angle};
+    for (std::size_t head = 0; head < kParserHeads; ++head) {
+      slot.classes[head] = factor_class(clause, static_cast<ParserHead>(head));
+      if (slot.classes[head] < 0) return std::nullopt;  // an angle the head has no class of
+    }
     if (clause.count > 0) {
       slot.positions[0] = positions_of(clause.count);
       if (slot.positions[0].empty()) return std::nullopt;
@@ -80,17 +72,14 @@ ParsedCommand decode_parse(const ParserOutput& output, std::vector<text::ReadWor
   parsed.confidence = 1;
   for (std::size_t k = 0; k < output.size(); ++k) {
     const SlotOutput& slot = output[k];
-    const int action = best(slot.probabilities[0]);
-    parsed.confidence =
-        std::min(parsed.confidence, slot.probabilities[0][static_cast<std::size_t>(action)]);
+    const std::vector<double>& actions =
+        slot.probabilities[static_cast<std::size_t>(ParserHead::kAction)];
+    const int action = best(actions);
+    parsed.confidence = std::min(parsed.confidence, actions[static_cast<std::size_t>(action)]);
     if (action == kNoClause) break;
     Clause clause;
-    clause.action = static_cast<Action>(action);
-    clause.direction = static_cast<Direction>(best(slot.probabilities[1]));
-    clause.speed = static_cast<Speed>(best(slot.probabilities[2]));
-    clause.side = static_cast<Side>(best(slot.probabilities[3]));
-    clause.rotation = static_cast<Rotation>(best(slot.probabilities[4]));
-    clause.angle_deg = kAngleClasses[static_cast<std::size_t>(best(slot.probabilities[5]))];
+    for (std::size_t head = 0; head < kParserHeads; ++head)
+      set_factor_class(clause, static_cast<ParserHead>(head), best(slot.probabilities[head]));
     for (int pointer = 0; pointer < 2; ++pointer) {
       const auto& p = slot.word_probabilities[static_cast<std::size_t>(pointer)];
       if (p.empty()) continue;

@@ -1,10 +1,12 @@
 #include "jl2p/model/model_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/nn/parameter_io.hpp"
 #include "jl2p/util/binary_file.hpp"
 #include "jl2p/util/error.hpp"
@@ -43,6 +45,10 @@ std::optional<ModelKind> parse_model_kind(std::string_view name) {
   return std::nullopt;
 }
 
+const Eigen::VectorXf& TrainedModel::start_pose_for(const Meaning& meaning) const {
+  return starts_seated(meaning) && seated_start_pose.size() != 0 ? seated_start_pose : start_pose;
+}
+
 const Jl2pConfig& TrainedModel::config() const {
   if (kind == ModelKind::kPlan) return plan_config;
   return kind == ModelKind::kSequence ? sequence->config() : network->config();
@@ -60,6 +66,8 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
   }
   if (start_pose.size() != c.feature_dim)
     throw std::logic_error("TrainedModel::save: start pose size");
+  if (seated_start_pose.size() != 0 && seated_start_pose.size() != c.feature_dim)
+    throw std::logic_error("TrainedModel::save: seated start pose size");
   BinaryWriter writer;
   writer.put_string(std::string(model_kind_name(kind)));
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.vocabulary_size));
@@ -81,6 +89,11 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
   normaliser.write(writer);
   writer.put_string(training_json);
   if (kind == ModelKind::kPlan) {
+    writer.put<std::uint32_t>(static_cast<std::uint32_t>(kClauseFactorCount));
+    for (const int classes : kFactorClasses)
+      writer.put<std::uint32_t>(static_cast<std::uint32_t>(classes));
+    writer.put_array<float>(std::span<const float>(
+        seated_start_pose.data(), static_cast<std::size_t>(seated_start_pose.size())));
     const CommandParserConfig& p = parser->config();
     writer.put<std::uint64_t>(static_cast<std::uint64_t>(p.embedding_dim));
     writer.put<std::uint64_t>(static_cast<std::uint64_t>(p.hidden_size));
@@ -154,8 +167,43 @@ void read_start_and_vocabulary(BinaryReader& reader, const Jl2pConfig& config,
   model.training_json = reader.get_string("training description");
 }
 
+// What a model trained on other clause factors than this jl2p's is told.
+constexpr std::string_view kRetrainPlan =
+    ": retrain it (jl2p train; the shipped model: scripts/train-shipped-model.sh BUILD plan)";
+
+// The clause factors' class counts a plan model was made for (version 3 on); InputError through
+// the reader unless they are this jl2p's (a version 2 file: the 14 actions before issue 30).
+void check_plan_layout(BinaryReader& reader) {
+  if (reader.version() < 3) {
+    constexpr std::array<int, kClauseFactorCount> kVersion2 = {14, 6, 4, 4, 3, 4, 1};
+    reader.fail("a plan model of format version 2, for " + factor_counts_difference(kVersion2) +
+                std::string(kRetrainPlan));
+  }
+  const auto factors = reader.get<std::uint32_t>("clause factor count");
+  if (factors != kClauseFactorCount) {
+    reader.fail("a plan model of " + std::to_string(factors) + " clause factors; this jl2p knows " +
+                std::to_string(kClauseFactorCount) + std::string(kRetrainPlan));
+  }
+  std::array<int, kClauseFactorCount> recorded{};
+  for (int& classes : recorded) {
+    const auto value = reader.get<std::uint32_t>("clause factor classes");
+    classes = static_cast<int>(std::min<std::uint32_t>(value, kMaxDimension));
+  }
+  const std::string difference = factor_counts_difference(recorded);
+  if (!difference.empty())
+    reader.fail("a plan model for " + difference + std::string(kRetrainPlan));
+}
+
 // A plan model's parser, refusal threshold, action keys, plan tables and decoder.
 void read_plan_parts(BinaryReader& reader, const Jl2pConfig& config, TrainedModel& model) {
+  check_plan_layout(reader);
+  const std::vector<float> seated = reader.get_array<float>("seated start pose");
+  if (!seated.empty() && static_cast<Index>(seated.size()) != config.feature_dim)
+    reader.fail("seated start pose is not 68 values long");
+  model.seated_start_pose =
+      Eigen::Map<const Eigen::VectorXf>(seated.data(), static_cast<Index>(seated.size()));
+  if (!model.seated_start_pose.allFinite())
+    reader.fail("seated start pose has a value that is not finite");
   CommandParserConfig parser;
   parser.vocabulary_size = config.vocabulary_size;
   parser.embedding_dim = read_dimension(reader, "parser embedding");

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <tuple>
 
 #include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/util/error.hpp"
@@ -10,34 +13,45 @@
 namespace jl2p::model {
 namespace {
 
-int angle_index(double angle_deg) {
-  return angle_deg == 90 ? 1 : angle_deg == 180 ? 2 : angle_deg == 360 ? 3 : 0;
+// The angle's class, none for an angle that is no class.
+int angle_index(const Clause& c) {
+  return std::max(factor_class(c, ClauseFactor::kAngle), 0);
 }
 
 PlanTables::Key key_at(const Clause& c, int level) {
   const int action = static_cast<int>(c.action);
-  if (level == 2) return {action, 0, 0, 0, 0, 0};
+  const int manner = static_cast<int>(c.manner);
+  if (level == 2) return {action, 0, 0, 0, 0, 0, 0};
   if (level == 1)
-    return {action, static_cast<int>(c.direction), static_cast<int>(c.speed), 0, 0, 0};
+    return {action, static_cast<int>(c.direction), static_cast<int>(c.speed), 0, 0, 0, manner};
   return {action,
           static_cast<int>(c.direction),
           static_cast<int>(c.speed),
           static_cast<int>(c.side),
           static_cast<int>(c.rotation),
-          angle_index(c.angle_deg)};
+          angle_index(c),
+          manner};
 }
 
-bool has_count(Action action) {
+}  // namespace
+
+bool plan_counts(Action action) {
   switch (action) {
     case Action::kWalk:
     case Action::kJog:
     case Action::kRun:
     case Action::kJump:
     case Action::kHop:
-    case Action::kWave: return true;
+    case Action::kWave:
+    case Action::kWipe:
+    case Action::kPunch:
+    case Action::kClap:
+    case Action::kNod: return true;
     default: return false;
   }
 }
+
+namespace {
 
 // Least squares y = a + b x (b = 0 when x does not vary).
 struct Points {
@@ -77,7 +91,7 @@ struct PlanSamples {
         points[PlanTables::kSpanFromDuration][l][key].x.push_back(clause.duration_s);
         points[PlanTables::kSpanFromDuration][l][key].y.push_back(span);
       }
-      if (has_count(clause.action)) {
+      if (plan_counts(clause.action)) {
         points[PlanTables::kSpanFromCount][l][key].x.push_back(clause.count);
         points[PlanTables::kSpanFromCount][l][key].y.push_back(span);
         counts[l][key].push_back(clause.count);
@@ -100,28 +114,22 @@ int median(std::vector<int> values) {
   return values[values.size() / 2];
 }
 
-// One column of conditions for a clause (or zeros).
+// One column of conditions for a clause (or zeros): kClauseFeatures rows.
 void clause_features(const Clause* clause, Eigen::Ref<Eigen::VectorXf> out) {
+  if (out.size() != kClauseFeatures)
+    throw std::logic_error("clause_features: " + std::to_string(out.size()) + " rows, expected " +
+                           std::to_string(kClauseFeatures));
   out.setZero();
   if (clause == nullptr) return;
   Index at = 0;
-  out(at + static_cast<Index>(clause->action)) = 1;
-  at += kActionCount;
-  out(at + static_cast<Index>(clause->direction)) = 1;
-  at += 6;
-  out(at + static_cast<Index>(clause->speed)) = 1;
-  at += 4;
-  out(at + static_cast<Index>(clause->side)) = 1;
-  at += 4;
-  out(at + static_cast<Index>(clause->rotation)) = 1;
-  at += 3;
-  out(at + angle_index(clause->angle_deg)) = 1;
-  at += 4;
+  for (std::size_t f = 0; f < kClauseFactorCount; ++f) {
+    const int value = factor_class(*clause, static_cast<ClauseFactor>(f));
+    out(at + std::max(value, 0)) = 1;  // an angle that is no class is none
+    at += kFactorClasses[f];
+  }
   out(at) = static_cast<float>(clause->count / 10.0);
   out(at + 1) = clause->count > 0 ? 1.0f : 0.0f;
 }
-
-constexpr Index kClauseFeatures = 37;
 
 }  // namespace
 
@@ -174,13 +182,13 @@ const PlanTables::Line* PlanTables::find(Relation relation, const Clause& comple
 }
 
 int PlanTables::default_count(const Clause& completed) const {
-  if (!has_count(completed.action)) return 0;
+  if (!plan_counts(completed.action)) return 0;
   const Line* line = find(kSpanFromCount, completed);
   return line != nullptr ? std::max(1, static_cast<int>(std::lround(line->median_count))) : 4;
 }
 
 int PlanTables::count_for_duration(const Clause& completed, double duration_s) const {
-  if (!has_count(completed.action)) return 0;
+  if (!plan_counts(completed.action)) return 0;
   const Line* line = find(kCountFromDuration, completed);
   if (line == nullptr) return default_count(completed);
   return std::max(1, static_cast<int>(std::lround(line->intercept + line->slope * duration_s)));
@@ -206,8 +214,7 @@ void PlanTables::write(BinaryWriter& writer) const {
     for (const auto& lines : levels) {
       writer.put<std::uint64_t>(lines.size());
       for (const auto& [key, line] : lines) {
-        const auto [a, d, s, side, r, angle] = key;
-        for (const int v : {a, d, s, side, r, angle}) writer.put<std::int32_t>(v);
+        std::apply([&writer](auto... v) { (writer.put<std::int32_t>(v), ...); }, key);
         writer.put<double>(line.intercept);
         writer.put<double>(line.slope);
         writer.put<std::uint64_t>(line.samples);
@@ -230,8 +237,10 @@ PlanTables PlanTables::read(BinaryReader& reader) {
       const auto count = reader.get<std::uint64_t>("plan table size");
       if (count > reader.remaining()) reader.fail("plan table larger than the file");
       for (std::uint64_t i = 0; i < count; ++i) {
-        std::array<std::int32_t, 6> k{};
-        for (auto& v : k) v = reader.get<std::int32_t>("plan table key");
+        Key key;
+        std::apply(
+            [&reader](auto&... v) { ((v = reader.get<std::int32_t>("plan table key")), ...); },
+            key);
         Line line;
         line.intercept = reader.get<double>("plan line intercept");
         line.slope = reader.get<double>("plan line slope");
@@ -240,7 +249,7 @@ PlanTables PlanTables::read(BinaryReader& reader) {
         if (!std::isfinite(line.intercept) || !std::isfinite(line.slope) ||
             !std::isfinite(line.median_count))
           reader.fail("plan line is not finite");
-        lines[{k[0], k[1], k[2], k[3], k[4], k[5]}] = line;
+        lines[key] = line;
       }
     }
   }
@@ -250,14 +259,14 @@ PlanTables PlanTables::read(BinaryReader& reader) {
 MotionPlan plan_motion(const Meaning& stated, const PlanTables& tables, const std::string& where) {
   if (stated.clauses.empty() || stated.clauses.size() > kMaxClauses)
     throw InputError(where, "a plan takes 1 to 3 clauses");
-  // As the corpus animates it: a standing clause of a stated length takes the idles beside it
-  // into itself (procedural.hpp's animate), so it stands exactly that long.
+  // As the corpus animates it (idles_in_gap): a standing clause of a stated length takes the
+  // idles beside it into itself, so it stands exactly that long; a timed last sit ends it.
   const auto timed_stand = [&stated](std::size_t c) {
     return c < stated.clauses.size() && stated.clauses[c].action == Action::kStand &&
            stated.clauses[c].duration_s > 0;
   };
   MotionPlan plan;
-  double t = timed_stand(0) ? 0.0 : tables.idle_before_s;
+  double t = idles_in_gap(stated, 0) ? tables.idle_before_s : 0.0;
   for (std::size_t c = 0; c < stated.clauses.size(); ++c) {
     PlannedClause planned;
     planned.stated = stated.clauses[c];
@@ -273,13 +282,13 @@ MotionPlan plan_motion(const Meaning& stated, const PlanTables& tables, const st
       if (clause.count == 0) clause.count = tables.default_count(clause);
       span = tables.span_for_count(clause, clause.count);
     }
-    if (c > 0 && !timed_stand(c) && !timed_stand(c - 1)) t += tables.idle_between_s;
+    if (c > 0 && idles_in_gap(stated, c)) t += tables.idle_between_s;
     planned.start_s = t;
     planned.end_s = t + span;
     t = planned.end_s;
     plan.clauses.push_back(planned);
   }
-  plan.duration_s = t + (timed_stand(stated.clauses.size() - 1) ? 0.0 : tables.idle_after_s);
+  plan.duration_s = t + (idles_in_gap(stated, stated.clauses.size()) ? tables.idle_after_s : 0.0);
   return plan;
 }
 
@@ -298,8 +307,9 @@ MotionPlan plan_of_performance(const Performance& performance, double fps, Index
 }
 
 Matrix<float> plan_conditions(const MotionPlan& plan, double fps, Index frames) {
-  Matrix<float> out = Matrix<float>::Zero(kPlanConditions, frames);
   const std::size_t n = plan.clauses.size();
+  if (n > kMaxClauses) throw std::logic_error("plan_conditions: more than kMaxClauses clauses");
+  Matrix<float> out = Matrix<float>::Zero(kPlanConditions, frames);
   for (Index k = 0; k < frames; ++k) {
     const double s = static_cast<double>(k) / fps;
     // The clause the frame is in, or the one after the idle it is in (n: past the last).
@@ -322,26 +332,27 @@ Matrix<float> plan_conditions(const MotionPlan& plan, double fps, Index frames) 
     auto col = out.col(k);
     clause_features(current, col.segment(0, kClauseFeatures));
     clause_features(upcoming, col.segment(kClauseFeatures, kClauseFeatures));
-    col(74) = in_clause ? 1 : 0;
-    col(75) = in_clause ? 0 : 1;
-    col(76) = static_cast<float>(p);
-    col(77) = static_cast<float>((s - start) / 5);
-    col(78) = static_cast<float>((end - s) / 5);
-    col(79) = static_cast<float>(std::log(length / 2));
+    col(kInClauseRow) = in_clause ? 1 : 0;
+    col(kInClauseRow + 1) = in_clause ? 0 : 1;
+    col(kProgressRow) = static_cast<float>(p);
+    col(kProgressRow + 1) = static_cast<float>((s - start) / 5);
+    col(kProgressRow + 2) = static_cast<float>((end - s) / 5);
+    col(kProgressRow + 3) = static_cast<float>(std::log(length / 2));
     const double count = current != nullptr ? current->count : 0;
     const double pi = std::numbers::pi;
-    col(80) = static_cast<float>(std::sin(2 * pi * p * count));
-    col(81) = static_cast<float>(std::cos(2 * pi * p * count));
-    col(82) = static_cast<float>(std::sin(pi * p * count));
-    col(83) = static_cast<float>(std::cos(pi * p * count));
-    col(84) = static_cast<float>(std::sin(2 * pi * p));
-    col(85) = static_cast<float>(std::cos(2 * pi * p));
-    col(86) = static_cast<float>(std::sin(pi * p));
-    col(87) = static_cast<float>(std::cos(pi * p));
+    col(kCountPhaseRow) = static_cast<float>(std::sin(2 * pi * p * count));
+    col(kCountPhaseRow + 1) = static_cast<float>(std::cos(2 * pi * p * count));
+    col(kCountPhaseRow + 2) = static_cast<float>(std::sin(pi * p * count));
+    col(kCountPhaseRow + 3) = static_cast<float>(std::cos(pi * p * count));
+    col(kPhaseRow) = static_cast<float>(std::sin(2 * pi * p));
+    col(kPhaseRow + 1) = static_cast<float>(std::cos(2 * pi * p));
+    col(kPhaseRow + 2) = static_cast<float>(std::sin(pi * p));
+    col(kPhaseRow + 3) = static_cast<float>(std::cos(pi * p));
     const std::size_t index = std::min(next, n - 1);
-    if (n > 0 && next < n) col(88 + static_cast<Index>(index)) = 1;
-    col(91) = next >= n ? 1 : 0;
-    col(92) = static_cast<float>(std::clamp(s / std::max(plan.duration_s, 1e-3), 0.0, 1.0));
+    if (n > 0 && next < n) col(kClauseIndexRow + static_cast<Index>(index)) = 1;
+    col(kPastLastRow) = next >= n ? 1 : 0;
+    col(kMotionProgressRow) =
+        static_cast<float>(std::clamp(s / std::max(plan.duration_s, 1e-3), 0.0, 1.0));
   }
   return out;
 }

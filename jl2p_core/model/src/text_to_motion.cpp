@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/text/tokenizer.hpp"
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
@@ -186,49 +188,121 @@ void check_motion_seconds(std::optional<double> seconds, const std::string& wher
 
 namespace {
 
-std::string clause_text(const PlannedClause& planned) {
-  const Clause& c = planned.clause;
-  const auto side = [&] { return std::string(side_name(c.side)); };
+// ", 3 times", ", 1 stroke"; nothing without a count.
+std::string count_text(int count, const char* one, const char* many) {
+  if (count <= 0) return "";
+  return ", " + std::to_string(count) + " " + (count == 1 ? one : many);
+}
+
+// "the right hand", "both hands".
+std::string hands_text(Side side) {
+  if (side == Side::kBoth) return "both hands";
+  if (side == Side::kNone) return "a hand";
+  return "the " + std::string(side_name(side)) + " hand";
+}
+
+// How: "from the floor", "back and forth", "overarm", ... ("" for none).
+std::string manner_text(Manner manner) {
+  switch (manner) {
+    case Manner::kNone: break;
+    case Manner::kFloor: return "from the floor";
+    case Manner::kTable: return "from the table";
+    case Manner::kBackAndForth: return "back and forth";
+    case Manner::kCircles: return "in circles";
+    case Manner::kOverarm: return "overarm";
+    case Manner::kUnderarm: return "underarm";
+  }
+  return "";
+}
+
+// The words, those not empty, with a space between.
+std::string joined(std::initializer_list<std::string> words) {
   std::string text;
+  for (const std::string& word : words) {
+    if (!word.empty()) text += (text.empty() ? "" : " ") + word;
+  }
+  return text;
+}
+
+// Walking, turning, circles, jumps, hops and kicks; "" for another action.
+std::string locomotion_text(const Clause& c) {
+  const std::string side(side_name(c.side));
   switch (c.action) {
     case Action::kWalk:
     case Action::kJog:
     case Action::kRun:
-      text = std::string(action_name(c.action)) + " " +
+      return std::string(action_name(c.action)) + " " +
              std::string(c.direction == Direction::kInPlace ? "in place"
-                                                            : direction_name(c.direction));
-      if (c.count > 0) text += ", " + std::to_string(c.count) + " steps";
-      if (c.speed != Speed::kNone) text += ", " + std::string(speed_name(c.speed));
-      break;
+                                                            : direction_name(c.direction)) +
+             count_text(c.count, "step", "steps") +
+             (c.speed != Speed::kNone ? ", " + std::string(speed_name(c.speed)) : "");
     case Action::kTurn:
-      text = "turn " + std::string(direction_name(c.direction)) + " " + format_number(c.angle_deg) +
+      return "turn " + std::string(direction_name(c.direction)) + " " + format_number(c.angle_deg) +
              " degrees";
-      break;
     case Action::kCircle:
-      text = "walk " +
+      return "walk " +
              std::string(c.angle_deg == 90    ? "a quarter circle"
                          : c.angle_deg == 180 ? "a half circle"
                                               : "a full circle") +
              " " + std::string(rotation_name(c.rotation));
-      break;
     case Action::kJump:
-      text = std::string("jump ") + (c.direction == Direction::kForward ? "forward" : "in place");
-      if (c.count > 0) text += ", " + std::to_string(c.count) + (c.count == 1 ? " time" : " times");
-      break;
-    case Action::kHop:
-      text = "hop on the " + side() + " leg";
-      if (c.count > 0) text += ", " + std::to_string(c.count) + (c.count == 1 ? " time" : " times");
-      break;
-    case Action::kWave:
-      text = c.side == Side::kBoth ? "wave both hands" : "wave " + side() + " hand";
-      if (c.count > 0) text += ", " + std::to_string(c.count) + (c.count == 1 ? " time" : " times");
-      break;
-    case Action::kRaiseArms:
-      text = c.side == Side::kBoth ? "raise both arms" : "raise " + side() + " arm";
-      break;
-    case Action::kKick: text = "kick with the " + side() + " foot"; break;
-    default: text = std::string(action_name(c.action)); break;
+      return std::string("jump ") + (c.direction == Direction::kForward ? "forward" : "in place") +
+             count_text(c.count, "time", "times");
+    case Action::kHop: return "hop on the " + side + " leg" + count_text(c.count, "time", "times");
+    case Action::kKick: return "kick with the " + side + " foot";
+    default: return "";
   }
+}
+
+// What the arms do: waves, raised arms, pointing, reaching, wiping, throwing, punching,
+// clapping, stretching; "" for another action.
+std::string arm_text(const Clause& c) {
+  const std::string side(side_name(c.side));
+  const std::string direction(direction_name(c.direction));
+  const std::string with = "with " + hands_text(c.side);
+  switch (c.action) {
+    case Action::kWave:
+      return (c.side == Side::kBoth ? "wave both hands" : "wave " + side + " hand") +
+             count_text(c.count, "time", "times");
+    case Action::kRaiseArms:
+      return c.side == Side::kBoth ? "raise both arms" : "raise " + side + " arm";
+    case Action::kPoint: return joined({"point", direction, with});
+    case Action::kReach: return joined({"reach", direction, with});
+    case Action::kWipe:
+      return joined({"wipe", manner_text(c.manner), with}) +
+             count_text(c.count, "stroke", "strokes");
+    case Action::kThrow: return joined({"throw", manner_text(c.manner), with});
+    case Action::kPunch:
+      return "punch " + with + (c.side == Side::kBoth ? " in turn" : "") +
+             count_text(c.count, "time", "times");
+    case Action::kClap: return "clap" + count_text(c.count, "time", "times");
+    case Action::kStretch:
+      return c.direction == Direction::kOut ? "stretch the arms out to the sides"
+                                            : "stretch the arms " + direction;
+    default: return "";
+  }
+}
+
+// The trunk, the legs and the head: picking up, lifting, bending, sitting, standing up,
+// nodding, looking; the action's name for the others (stand, squat, kneel, bow).
+std::string body_text(const Clause& c) {
+  switch (c.action) {
+    case Action::kPickUp: return joined({"pick up", manner_text(c.manner)});
+    case Action::kLift: return joined({"lift with both hands", manner_text(c.manner)});
+    case Action::kBend: return "bend forward";
+    case Action::kSit: return "sit down";
+    case Action::kStandUp: return "stand up";
+    case Action::kNod: return "nod" + count_text(c.count, "time", "times");
+    case Action::kLook: return "look " + std::string(direction_name(c.direction));
+    default: return std::string(action_name(c.action));
+  }
+}
+
+// "walk forward, 4 steps, normal", "wipe back and forth with the left hand, 3 strokes, for 4 s".
+std::string clause_text(const PlannedClause& planned) {
+  std::string text = locomotion_text(planned.clause);
+  if (text.empty()) text = arm_text(planned.clause);
+  if (text.empty()) text = body_text(planned.clause);
   if (planned.stated.duration_s > 0)
     text += ", for " + seconds_text(planned.stated.duration_s) + " s";
   return text;
@@ -295,6 +369,8 @@ std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
       std::string problems;
       for (const std::string& p : u.parsed.problems) problems += (problems.empty() ? "" : "; ") + p;
       u.refusal = "cannot do " + problems;
+    } else if (const std::string posture = posture_problem(u.parsed.meaning); !posture.empty()) {
+      u.refusal = "cannot do " + posture;
     } else if (u.parsed.confidence < model.refusal_confidence) {
       u.refusal = "not sure what was asked (confidence " +
                   format_number(std::round(u.parsed.confidence * 100) / 100) + ", below " +
@@ -319,6 +395,32 @@ std::string understanding_text(const CommandUnderstanding& understood) {
   return text;
 }
 
+namespace {
+
+// One planned clause of plans_json.
+nlohmann::json clause_json(const PlannedClause& planned) {
+  const Clause& c = planned.clause;
+  nlohmann::json clause;
+  clause["action"] = std::string(action_name(c.action));
+  clause["direction"] = std::string(direction_name(c.direction));
+  clause["speed"] = std::string(speed_name(c.speed));
+  clause["side"] = std::string(side_name(c.side));
+  clause["rotation"] = std::string(rotation_name(c.rotation));
+  clause["angle_deg"] = c.angle_deg;
+  clause["manner"] = std::string(manner_name(c.manner));
+  clause["count"] = c.count;
+  clause["duration_s"] = planned.stated.duration_s > 0 ? nlohmann::json(planned.stated.duration_s)
+                                                       : nlohmann::json(nullptr);
+  clause["start_s"] = planned.start_s;
+  clause["end_s"] = planned.end_s;
+  Meaning stated;
+  stated.clauses.push_back(planned.stated);
+  clause["stated"] = describe(stated);
+  return clause;
+}
+
+}  // namespace
+
 std::string plans_json(std::span<const CommandUnderstanding> understood,
                        std::span<const std::string> sentences) {
   nlohmann::json commands = nlohmann::json::array();
@@ -339,26 +441,7 @@ std::string plans_json(std::span<const CommandUnderstanding> understood,
     command["substitutions"] = std::move(substitutions);
     command["duration_s"] = u.plan.duration_s;
     nlohmann::json clauses = nlohmann::json::array();
-    for (const PlannedClause& planned : u.plan.clauses) {
-      const Clause& c = planned.clause;
-      nlohmann::json clause;
-      clause["action"] = std::string(action_name(c.action));
-      clause["direction"] = std::string(direction_name(c.direction));
-      clause["speed"] = std::string(speed_name(c.speed));
-      clause["side"] = std::string(side_name(c.side));
-      clause["rotation"] = std::string(rotation_name(c.rotation));
-      clause["angle_deg"] = c.angle_deg;
-      clause["count"] = c.count;
-      clause["duration_s"] = planned.stated.duration_s > 0
-                                 ? nlohmann::json(planned.stated.duration_s)
-                                 : nlohmann::json(nullptr);
-      clause["start_s"] = planned.start_s;
-      clause["end_s"] = planned.end_s;
-      Meaning stated;
-      stated.clauses.push_back(planned.stated);
-      clause["stated"] = describe(stated);
-      clauses.push_back(std::move(clause));
-    }
+    for (const PlannedClause& planned : u.plan.clauses) clauses.push_back(clause_json(planned));
     command["clauses"] = std::move(clauses);
     commands.push_back(std::move(command));
   }
@@ -446,7 +529,8 @@ std::vector<GeneratedMotion> TextToMotion::generate_understood(std::optional<dou
     const Index frames = frames_for_seconds(plan.duration_s, model_->fps);
     motions.push_back(
         {motion_from_model_features(
-             *model_, plan_features(*model_, plan, model_->start_pose, frames, workspace_)),
+             *model_, plan_features(*model_, plan, model_->start_pose_for(u.parsed.meaning), frames,
+                                    workspace_)),
          std::nullopt});
   }
   return motions;

@@ -15,21 +15,43 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Three sentences: "walk 3 steps", "wave for 2 s then bow", "xyz" (no clause); ids are made up.
+// Three sentences: "walk 3 steps", "wipe in circles for 2 s then look up", "xyz" (no clause);
+// ids are made up.
 std::vector<ParserInput> inputs() {
   return {{{2, 3, 4}, {kNaN, 3, kNaN}},
           {{5, 6, 7, 8, 9, 10}, {kNaN, kNaN, 2, kNaN, kNaN, kNaN}},
           {{1}, {kNaN}}};
 }
 
+// A slot's classes, head by head: action, direction, speed, side, rotation, angle, manner.
+std::array<int, kParserHeads> classes(Action action, Direction direction = Direction::kNone,
+                                      Side side = Side::kNone, Manner manner = Manner::kNone) {
+  return {static_cast<int>(action), static_cast<int>(direction), 0, static_cast<int>(side), 0, 0,
+          static_cast<int>(manner)};
+}
+
 std::vector<ParserTarget> targets() {
   std::vector<ParserTarget> t(3);
-  t[0][0].classes = {1, 1, 0, 0, 0, 0};   // walk forward
-  t[0][0].positions[0] = {1};             // count: word 1
-  t[1][0].classes = {8, 0, 0, 2, 0, 0};   // wave right
-  t[1][0].positions[1] = {2};             // duration: word 2
-  t[1][1].classes = {13, 0, 0, 0, 0, 0};  // bow
+  t[0][0].classes = classes(Action::kWalk, Direction::kForward);
+  t[0][0].positions[0] = {1};  // count: word 1
+  t[1][0].classes = classes(Action::kWipe, Direction::kNone, Side::kRight, Manner::kCircles);
+  t[1][0].positions[1] = {2};                                // duration: word 2
+  t[1][1].classes = classes(Action::kLook, Direction::kUp);  // the last action, a new direction
   return t;
+}
+
+TEST(CommandParser, HeadsHaveAClassPerValueOfEachFactorAndTheActionsNoClause) {
+  EXPECT_EQ(kHeadClasses, (std::array<Index, kParserHeads>{kActionCount + 1, kDirectionCount, 4, 4,
+                                                           3, 4, kMannerCount}));
+  EXPECT_EQ(kNoClause, kActionCount);
+  Index offset = 0;
+  for (std::size_t head = 0; head < kParserHeads; ++head) {
+    EXPECT_EQ(kHeadOffsets[head], offset) << head;
+    offset += kHeadClasses[head];
+  }
+  EXPECT_EQ(kHeadLogits, offset);
+  EXPECT_EQ(SlotTarget{}.classes[0], kNoClause);
+  for (std::size_t head = 1; head < kParserHeads; ++head) EXPECT_EQ(SlotTarget{}.classes[head], -1);
 }
 
 TEST(CommandParser, GradientsMatchFiniteDifferences) {
@@ -59,7 +81,8 @@ TEST(CommandParser, LearnsToReadAFewCommandsAndTheirNumbers) {
   const auto in = inputs();
   const auto want = targets();
   float loss = 0;
-  for (int step = 0; step < 300; ++step) {
+  // 800 steps: seven heads to learn in each of the five clauses.
+  for (int step = 0; step < 800; ++step) {
     loss = parser.loss<float>(params, in, want, workspace, &grads);
     adam.step(params, grads);
   }
@@ -72,7 +95,10 @@ TEST(CommandParser, LearnsToReadAFewCommandsAndTheirNumbers) {
   EXPECT_EQ(best(out[0][1].probabilities[0]), kNoClause);
   EXPECT_GT(out[0][0].word_probabilities[0][1], 0.9);
   EXPECT_EQ(out[0][0].word_probabilities[0][0], 0.0);  // not a number: never pointed at
-  EXPECT_EQ(best(out[1][1].probabilities[0]), 13);
+  for (std::size_t head = 0; head < kParserHeads; ++head) {
+    EXPECT_EQ(best(out[1][0].probabilities[head]), want[1][0].classes[head]) << head;
+    EXPECT_EQ(best(out[1][1].probabilities[head]), want[1][1].classes[head]) << head;
+  }
   EXPECT_GT(out[1][0].word_probabilities[1][2], 0.9);
   EXPECT_GT(out[1][0].none_probability[0], 0.9);
   EXPECT_EQ(best(out[2][0].probabilities[0]), kNoClause);

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "jl2p/corpus/synth.hpp"
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/testing/gradient_check.hpp"
+#include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/util/binary_file.hpp"
 #include "jl2p/util/error.hpp"
 
 namespace jl2p::model {
@@ -79,12 +82,143 @@ TEST(MotionPlan, ClausesFollowTheTablesAndAStatedDurationIsItsSpan) {
   const Matrix<float> u = plan_conditions(plan, 12.5, static_cast<Index>(plan.duration_s * 12.5));
   const Index in_walk = static_cast<Index>((walk.start_s + 1) * 12.5);
   EXPECT_EQ(u(static_cast<Index>(Action::kWalk), in_walk), 1.0f);
-  EXPECT_EQ(u(74, in_walk), 1.0f);
-  EXPECT_EQ(u(37 + static_cast<Index>(Action::kWave), in_walk), 1.0f);  // next: the wave
+  EXPECT_EQ(u(kInClauseRow, in_walk), 1.0f);
+  EXPECT_EQ(u(kClauseFeatures + static_cast<Index>(Action::kWave), in_walk), 1.0f);  // next
   const Index in_wave = static_cast<Index>((plan.clauses[1].start_s + 0.5) * 12.5);
   EXPECT_EQ(u(static_cast<Index>(Action::kWave), in_wave), 1.0f);
-  EXPECT_EQ(u(89, in_wave), 1.0f);  // clause 2
+  EXPECT_EQ(u(kClauseIndexRow + 1, in_wave), 1.0f);  // clause 2
   EXPECT_THROW(plan_motion(Meaning{}, tables, "t"), InputError);
+}
+
+// The rows of a clause's one-hots, counted here from the enums: action, direction, speed, side,
+// rotation, angle, manner.
+constexpr std::array<Index, 7> kFactorRows = {kActionCount, kDirectionCount, 4, 4, 3, 4,
+                                              kMannerCount};
+
+// What clause_features should say of `clause`, counted independently of it.
+Eigen::VectorXf expected_features(const Clause& clause) {
+  const std::array<int, 7> classes = {static_cast<int>(clause.action),
+                                      static_cast<int>(clause.direction),
+                                      static_cast<int>(clause.speed),
+                                      static_cast<int>(clause.side),
+                                      static_cast<int>(clause.rotation),
+                                      clause.angle_deg == 90    ? 1
+                                      : clause.angle_deg == 180 ? 2
+                                      : clause.angle_deg == 360 ? 3
+                                                                : 0,
+                                      static_cast<int>(clause.manner)};
+  Eigen::VectorXf features = Eigen::VectorXf::Zero(kClauseFeatures);
+  Index at = 0;
+  for (std::size_t f = 0; f < classes.size(); ++f) {
+    features(at + classes[f]) = 1;
+    at += kFactorRows[f];
+  }
+  features(at) = static_cast<float>(clause.count / 10.0);
+  features(at + 1) = clause.count > 0 ? 1.0f : 0.0f;
+  return features;
+}
+
+TEST(MotionPlan, TheConditionRowsAreCountedFromTheEnums) {
+  Index one_hots = 0;
+  for (const Index rows : kFactorRows) one_hots += rows;
+  EXPECT_EQ(kClauseFeatures, one_hots + 2);
+  EXPECT_EQ(kClauseFeatures, 61);  // 28 actions, 9 directions, 7 manners
+  EXPECT_EQ(kInClauseRow, 2 * kClauseFeatures);
+  EXPECT_EQ(kPlanConditions, kInClauseRow + 2 + 4 + 4 + 4 + 3 + 1 + 1);
+}
+
+// Every action (completed, with a count or a duration where it takes one) and every value of
+// the factors the new actions brought, as the clause a frame is in and as the next one: each
+// one-hot in its rows and nothing else (the 37-row layout wrote a 28-action one-hot past its
+// rows into the next clause's).
+TEST(MotionPlan, EveryClauseIsOneHotPerFactorInItsOwnRows) {
+  std::vector<Clause> clauses;
+  for (int a = 0; a < kActionCount; ++a) {
+    Clause c = completed_clause(Clause{.action = static_cast<Action>(a)});
+    c.count = plan_counts(c.action) ? 3 : 0;
+    c.duration_s = takes_duration(c.action) ? 2 : 0;
+    clauses.push_back(c);
+  }
+  for (int d = 0; d < kDirectionCount; ++d)
+    clauses.push_back({.action = Action::kPoint, .direction = static_cast<Direction>(d)});
+  for (int m = 0; m < kMannerCount; ++m)
+    clauses.push_back({.action = Action::kWipe, .manner = static_cast<Manner>(m)});
+  for (std::size_t i = 0; i < clauses.size(); ++i) {
+    const Clause& next = clauses[(i + 1) % clauses.size()];
+    MotionPlan plan{{{clauses[i], clauses[i], 0.5, 2.5}, {next, next, 3.0, 5.0}}, 5.5};
+    const Matrix<float> u = plan_conditions(plan, 10, 55);
+    ASSERT_EQ(u.rows(), kPlanConditions);
+    const auto in_first = u.col(10), in_idle = u.col(27), in_second = u.col(40);
+    EXPECT_EQ(in_first.head(kClauseFeatures), expected_features(clauses[i])) << i;
+    EXPECT_EQ(in_first.segment(kClauseFeatures, kClauseFeatures), expected_features(next)) << i;
+    EXPECT_TRUE(in_idle.head(kClauseFeatures).isZero()) << i;
+    EXPECT_EQ(in_idle.segment(kClauseFeatures, kClauseFeatures), expected_features(next)) << i;
+    EXPECT_EQ(in_second.head(kClauseFeatures), expected_features(next)) << i;
+    EXPECT_TRUE(in_second.segment(kClauseFeatures, kClauseFeatures).isZero()) << i;
+    EXPECT_EQ(in_first(kInClauseRow), 1.0f);
+    EXPECT_EQ(in_idle(kInClauseRow + 1), 1.0f);
+    EXPECT_EQ(in_second(kClauseIndexRow + 1), 1.0f);
+    EXPECT_FLOAT_EQ(in_first(kCountPhaseRow + 1),
+                    static_cast<float>(std::cos(2 * std::numbers::pi * 0.25 * clauses[i].count)));
+  }
+}
+
+// A performance of one clause spanning `span_s` from frame 5, at 10 fps.
+Performance performance(const Clause& clause, double span_s) {
+  return {Meaning{{clause}}, {{5, 5 + static_cast<int>(std::lround(span_s * 10))}}};
+}
+
+// Tables fitted on hand-made performances of the new counted and timed actions: counts, spans
+// and durations per action and manner, and the tables' file round trip.
+TEST(PlanTables, TheNewActionsAreCountedAndTimedPerManner) {
+  std::vector<Performance> performances;
+  for (int repeat = 0; repeat < 2; ++repeat) {
+    for (int count = 3; count <= 6; ++count) {
+      // A stroke back and forth takes 0.9 s, a circle 1.2 s; the hand is out 0.5 s less.
+      for (const auto& [manner, stroke_s] :
+           {std::pair{Manner::kBackAndForth, 0.9}, std::pair{Manner::kCircles, 1.2}}) {
+        const Clause wipe{.action = Action::kWipe,
+                          .count = count,
+                          .side = Side::kRight,
+                          .duration_s = count * stroke_s,
+                          .manner = manner};
+        performances.push_back(performance(wipe, 1.0 + count * stroke_s));
+      }
+      performances.push_back(performance({.action = Action::kNod, .count = count}, 0.5 * count));
+      const Clause sit{.action = Action::kSit, .duration_s = 1.0 + count};
+      performances.push_back(performance(sit, 3.0 + count));
+    }
+  }
+  const PlanTables tables = PlanTables::fit(performances, 10);
+  Clause wipe = completed_clause({.action = Action::kWipe});
+  EXPECT_EQ(wipe.manner, Manner::kBackAndForth);
+  EXPECT_EQ(tables.default_count(wipe), 5);  // the upper median of 3, 4, 5, 6
+  EXPECT_NEAR(tables.span_for_count(wipe, 4), 1.0 + 4 * 0.9, 0.05);
+  EXPECT_EQ(tables.count_for_duration(wipe, 4.5), 5);
+  wipe.manner = Manner::kCircles;
+  EXPECT_NEAR(tables.span_for_count(wipe, 4), 1.0 + 4 * 1.2, 0.05);
+  EXPECT_EQ(tables.count_for_duration(wipe, 4.8), 4);
+  const Clause nod{.action = Action::kNod};
+  EXPECT_EQ(tables.default_count(nod), 5);
+  EXPECT_NEAR(tables.span_for_count(nod, 2), 1.0, 0.05);
+  const Clause sit{.action = Action::kSit};
+  EXPECT_EQ(tables.default_count(sit), 0);  // no count
+  EXPECT_NEAR(tables.span_for_duration(sit, 2.5), 4.5, 0.05);
+  const MotionPlan plan = plan_motion(
+      parse_description("wipe pattern=circles count=4; sit seconds=2", "t"), tables, "t");
+  EXPECT_NEAR(plan.clauses[0].end_s - plan.clauses[0].start_s, 1.0 + 4 * 1.2, 0.05);
+  EXPECT_NEAR(plan.clauses[1].end_s - plan.clauses[1].start_s, 4.0, 0.05);
+
+  testing::TempDir dir;
+  BinaryWriter writer;
+  tables.write(writer);
+  writer.write_file(dir / "tables.bin", "JL2PTEST", 1, Overwrite::kRefuse);
+  BinaryReader reader = BinaryReader::open(dir / "tables.bin", "JL2PTEST", 1);
+  const PlanTables back = PlanTables::read(reader);
+  reader.expect_end();
+  EXPECT_EQ(back.span_for_count(wipe, 4), tables.span_for_count(wipe, 4));
+  EXPECT_EQ(back.count_for_duration(wipe, 4.8), 4);
+  EXPECT_EQ(back.span_for_duration(sit, 2.5), tables.span_for_duration(sit, 2.5));
 }
 
 }  // namespace

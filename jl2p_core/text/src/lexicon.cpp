@@ -48,17 +48,33 @@ struct Lexicon::Anchor {
 
 namespace {
 
-// The action verbs of the corpus's templates and the WordNet 3.0 sense (1-based) each means.
+// The action verbs of the corpus's templates and the WordNet 3.0 sense (1-based) each means. A
+// phrasal verb ("pick_up") is looked up whole and anchors its verb ("pick"), the word the
+// templates' vocabulary holds. Where two anchors share a synset the first listed wins.
+// Raising the arms is raise 2 ("raise from a lower to a higher position; raise your hands") and
+// raise 8 (= lift 3, "move upwards; lift one's eyes"); lifting a load is lift 2 ("take hold of
+// something and move it to a different location; lift the box onto the table"). The arm, trunk
+// and head actions, in the senses of their motions: point 1 ("indicate a place, direction,
+// person, or thing"), reach 3 ("move forward or upward in order to touch"), pick up 1 ("take and
+// lift upward") and 2 ("take up by hand"), wipe 1 ("rub with a circular motion"), throw 1
+// ("propel through the air"), punch 1 ("deliver a quick blow to"), clap 4 ("clap one's hands
+// together") and 3 (= applaud), stretch 2 ("extend one's limbs or muscles, or the entire body"),
+// bend 4 ("bend one's back forward from the waist on down"; also crouch and stoop), sit 3 ("take
+// a seat") and 1 ("be seated"), stand up 1 ("rise to one's feet"; also arise, rise, get up), nod 2
+// ("lower and raise the head"), look 1 ("perceive with attention; direct one's gaze towards").
 struct AnchorSense {
   const char* lemma;
   int sense;
 };
-constexpr std::array<AnchorSense, 26> kAnchorSenses = {{
-    {"walk", 1},  {"step", 1},   {"step", 6},   {"march", 3}, {"jog", 3},    {"jog", 4},
-    {"run", 1},   {"sprint", 1}, {"stroll", 1}, {"turn", 1},  {"rotate", 1}, {"circle", 2},
-    {"jump", 1},  {"hop", 1},    {"hop", 6},    {"wave", 1},  {"raise", 2},  {"lift", 3},
-    {"kick", 1},  {"kick", 3},   {"squat", 1},  {"kneel", 1}, {"bow", 1},    {"bow", 3},
-    {"stand", 1}, {"remain", 2},
+constexpr std::array<AnchorSense, 43> kAnchorSenses = {{
+    {"walk", 1},    {"step", 1},   {"step", 6},   {"march", 3}, {"jog", 3},      {"jog", 4},
+    {"run", 1},     {"sprint", 1}, {"stroll", 1}, {"turn", 1},  {"rotate", 1},   {"circle", 2},
+    {"jump", 1},    {"hop", 1},    {"hop", 6},    {"wave", 1},  {"raise", 2},    {"raise", 8},
+    {"kick", 1},    {"kick", 3},   {"squat", 1},  {"kneel", 1}, {"bow", 1},      {"bow", 3},
+    {"stand", 1},   {"remain", 2}, {"point", 1},  {"reach", 3}, {"pick_up", 1},  {"pick_up", 2},
+    {"lift", 2},    {"wipe", 1},   {"throw", 1},  {"punch", 1}, {"clap", 4},     {"clap", 3},
+    {"stretch", 2}, {"bend", 4},   {"sit", 3},    {"sit", 1},   {"stand_up", 1}, {"nod", 2},
+    {"look", 1},
 }};
 
 // The first three verb senses of a word are the ones a command means.
@@ -190,7 +206,9 @@ Lexicon::Lexicon(const WordNet& wordnet) : wordnet_(wordnet) {
                          "has no sense " + std::to_string(anchor.sense) + " of the verb '" +
                              anchor.lemma + "': not WordNet 3.0 (install Debian's wordnet-base)");
     }
-    anchors_.push_back({senses[static_cast<std::size_t>(anchor.sense - 1)], anchor.lemma});
+    const std::string_view lemma = anchor.lemma;
+    anchors_.push_back({senses[static_cast<std::size_t>(anchor.sense - 1)],
+                        std::string(lemma.substr(0, lemma.find('_')))});
   }
 }
 

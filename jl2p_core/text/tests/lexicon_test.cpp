@@ -96,8 +96,20 @@ TEST(Lexicon, UnknownWordsBecomeActionWordsOnlyWhereWordNetLinksThem) {
   EXPECT_EQ(l.substitute("spin"), "rotate");
   EXPECT_EQ(l.substitute("hunker"), "squat");
   EXPECT_EQ(l.substitute("beckon"), "wave");
+  // The arm, trunk and head actions' senses: synonyms and kinds of their motions.
+  EXPECT_EQ(l.substitute("hurl"), "throw");
+  EXPECT_EQ(l.substitute("hurled"), "throw");
+  EXPECT_EQ(l.substitute("applaud"), "clap");
+  EXPECT_EQ(l.substitute("glance"), "look");
+  EXPECT_EQ(l.substitute("peer"), "look");
+  EXPECT_EQ(l.substitute("stoop"), "bend");
+  EXPECT_EQ(l.substitute("perch"), "sit");
+  EXPECT_EQ(l.substitute("heft"), "lift");
+  EXPECT_EQ(l.substitute("sponge"), "wipe");
+  EXPECT_EQ(l.substitute("indicate"), "point");
+  EXPECT_EQ(l.substitute("rise"), "stand");  // "stand up": the anchor of a phrasal verb is its verb
   for (const char* other : {"swim", "fly", "climb", "juggle", "drive", "cook", "open", "dance",
-                            "throw", "sit", "zzz", "the"}) {
+                            "sew", "eat", "zzz", "the"}) {
     EXPECT_EQ(l.substitute(other), "") << other;
   }
   // read() substitutes only what the vocabulary lacks, and only onto what it has.

@@ -29,6 +29,7 @@ struct SplitData {
   std::vector<Matrix<float>> motions;
   std::vector<Eigen::VectorXf> held;      // per motion: its last frame with the root at rest
   std::vector<Matrix<float>> conditions;  // plan model, per motion: C x frames, its plan's
+  std::vector<char> seated_start;         // per motion: its meaning begins seated (stand up)
   std::vector<Sentence> sentences;
   std::vector<Sample> samples;
   // Mirroring (plan model): the first `originals` samples are the corpus's; mirror_of[i] is the

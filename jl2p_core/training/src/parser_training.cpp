@@ -283,10 +283,10 @@ void add_to_accuracy(ParseAccuracy& accuracy, const Meaning& read, const Meaning
     const Clause& r = read.clauses[c];
     const Clause& s = stated.clauses[c];
     ++accuracy.clauses;
-    const std::array<bool, 8> right = {r.action == s.action,     r.direction == s.direction,
-                                       r.speed == s.speed,       r.side == s.side,
-                                       r.rotation == s.rotation, r.angle_deg == s.angle_deg,
-                                       r.count == s.count,       r.duration_s == s.duration_s};
+    const std::array<bool, kParseFieldNames.size()> right = {
+        r.action == s.action, r.direction == s.direction, r.speed == s.speed,
+        r.side == s.side,     r.rotation == s.rotation,   r.angle_deg == s.angle_deg,
+        r.manner == s.manner, r.count == s.count,         r.duration_s == s.duration_s};
     for (std::size_t f = 0; f < right.size(); ++f) accuracy.fields[f] += right[f];
   }
 }

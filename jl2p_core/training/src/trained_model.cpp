@@ -74,9 +74,19 @@ TrainedModel Trainer::State::trained_model() const {
   model.fps = train_split.fps;
   model.window = config.window;
   model.facing_sigma_frames = train_split.facing_sigma_frames;
-  model.start_pose = Eigen::VectorXf::Zero(kFeatureDim);
-  for (const Matrix<float>& motion : train.motions) model.start_pose += motion.col(0);
-  model.start_pose /= static_cast<float>(train.motions.size());
+  // The mean first frame of the motions that begin standing, and (plan model) of those that
+  // begin seated.
+  Eigen::VectorXf sums[2] = {Eigen::VectorXf::Zero(kFeatureDim),
+                             Eigen::VectorXf::Zero(kFeatureDim)};
+  int counts[2] = {0, 0};
+  for (std::size_t m = 0; m < train.motions.size(); ++m) {
+    const int seated = train.seated_start[m] != 0 ? 1 : 0;
+    sums[seated] += train.motions[m].col(0);
+    ++counts[seated];
+  }
+  model.start_pose = counts[0] > 0 ? Eigen::VectorXf(sums[0] / static_cast<float>(counts[0]))
+                                   : Eigen::VectorXf(sums[1] / static_cast<float>(counts[1]));
+  if (plan && counts[1] > 0) model.seated_start_pose = sums[1] / static_cast<float>(counts[1]);
   model.training_json = training_info();
   return model;
 }

@@ -19,6 +19,78 @@
 
 namespace jl2p {
 
+// What the arms and head do in a range: pointing, reaching, wiping, throwing, punching,
+// clapping, stretching, nodding, looking (measured and checked in arm_checks.cpp). Arrays are
+// per arm (left, right). A wrist's place is taken from its shoulder in the hips' facing frame
+// (x left, y up, z forward), in arm lengths (upper arm + forearm); times are the longest run
+// of consecutive frames, s.
+struct ArmMeasurements {
+  static constexpr int kPointings = 5;  // forward, left, right, up, down
+  // The arm straight (shoulder to wrist >= 0.9 arm) and still (the wrist slower than 0.6 m/s)
+  // within 40 deg of each direction (25 of down); the nearest a straight arm came (deg).
+  std::array<std::array<double, kPointings>, 2> pointing_s{};
+  std::array<std::array<double, kPointings>, 2> nearest_deg{};
+  std::array<double, 2> highest{};    // the wrist's highest height over its shoulder
+  std::array<double, 2> hindmost{};   // the wrist's least ahead (negative: behind)
+  std::array<double, 2> excursion{};  // the diagonal of the box the wrist's place stays in
+  // Reaches, held still (the wrist slower than 0.6 m/s): ahead >= 0.8 at shoulder height
+  // +-0.25; above the head point; low (at most 0.7 leg over the ankles' standing height) and
+  // >= 0.5 arm ahead of the hips.
+  std::array<double, 2> reach_forward_s{}, reach_up_s{}, reach_down_s{};
+  double heels_up_mm = 0;   // the lower ankle's rise over its lowest in the range
+  double highest_root = 0;  // the root's highest height, / the standing root height
+  // Both wrists above the head point and within 0.3 m; both at shoulder height +-0.2 and
+  // >= 0.8 out to their sides.
+  double stretch_up_s = 0, stretch_out_s = 0;
+  // Wiping: the first to the last frame with the wrist out on a surface (>= 0.3 arm ahead and
+  // not above 0.5 arm), s, and the share of those frames it is out; of the arm out longest,
+  // its path's spread along its main axis (PCA, arm lengths), the spread across it over along
+  // it, its cycles side to side, and the longest it stays still out (slower than 0.1 m/s), s.
+  std::array<double, 2> out_s{}, out_share{};
+  int wiping_arm = -1;
+  double wipe_size = 0, wipe_spread = 0, wipe_still_s = 0;
+  int wipe_strokes = 0;
+  // Throwing: the wrist's fastest forward speed (mm/s); whether it was >= 0.3 arm behind its
+  // shoulder before that (the wind-up) and its highest height then; the higher and the lower
+  // height of the two frames of the fastest step.
+  std::array<double, 2> throw_speed{};
+  std::array<bool, 2> wound_up{};
+  std::array<double, 2> windup_height{}, release_high{}, release_low{};
+  // Punches: the wrist from < 0.6 to > 0.85 arm from its shoulder, >= 0.7 ahead at shoulder
+  // height +-0.25. Claps: the wrists from > 0.25 m to < 0.15 m apart, both ahead of the chest
+  // between 0.8 arm below their shoulders and 0.15 above.
+  std::array<int, 2> punches{};
+  int claps = 0;
+  // The head's pitch (BLN -> BUN from BP -> BLN, + = forward): its cycles of >= 8 deg, the
+  // longest time it stayed >= 15 deg down and up.
+  int nods = 0;
+  double head_down_s = 0, head_up_s = 0;
+  // The shoulder line's yaw over the hip line's (+ = left): most left and most right, deg;
+  // the hip line's largest turn from the first frame, deg; the torso tilt's range, deg.
+  double shoulder_yaw_left_deg = 0, shoulder_yaw_right_deg = 0;
+  double hip_turn_deg = 0;
+  double tilt_change_deg = 0;
+};
+
+// What the trunk and the legs do in a range beyond locomotion: picking up, lifting, bending,
+// sitting, standing up (measured and checked in body_checks.cpp). Heights and distances are
+// shares of the body's height, "ahead" along the facing direction from the hips' midpoint; root
+// heights are shares of the standing root height.
+struct TrunkMeasurements {
+  double lowest_wrist = 0;       // the lowest height of either wrist
+  double lowest_wrist_root = 0;  // the root's height at that frame
+  double highest_wrist = 0;      // the highest height of either wrist
+  double table_reach = 0;        // furthest ahead a wrist got at table height (0.35-0.55)
+  double table_reach_after = 0;  // that wrist's highest height after that frame
+  // Both wrists together (< 0.5 m apart) and ahead (>= 0.15): the lowest height of the higher
+  // one before the highest height of the lower one, over the rise of most gain (0 and 0 if
+  // they never were together ahead), and the torso's tilt at that lowest frame.
+  double lift_low = 0, lift_high = 0, lift_low_tilt_deg = 0;
+  double start_root = 0;    // the highest root in the range's first 10%
+  double end_root = 0;      // the root at the range's last frame
+  double end_tilt_deg = 0;  // the torso's tilt (BP -> BLN from vertical) there
+};
+
 // What one frame range [begin, end) of a motion does.
 struct MotionMeasurements {
   double duration_s = 0;
@@ -41,11 +113,15 @@ struct MotionMeasurements {
   double hand_up_s[2] = {0, 0};  // the first to the last frame with the wrist above the shoulder
   double lowered_s = 0;          // the pelvis more than half its largest drop below standing
   double bent_s = 0;             // the torso tilted more than half its largest tilt
+  ArmMeasurements arm;
+  TrunkMeasurements trunk;
 };
 
 struct BodyEstimate {
   double leg_mm = 0;            // thigh + shin
   double standing_root_mm = 0;  // root height when standing straight
+  double arm_mm = 0;            // upper arm + forearm
+  double height_mm = 0;         // the head point's height when standing straight
 };
 
 BodyEstimate estimate_body(const Motion& motion);

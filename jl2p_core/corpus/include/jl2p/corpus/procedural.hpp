@@ -1,6 +1,9 @@
 // A small procedural animation system for the KIT skeleton: root path, footsteps with
 // two-bone leg IK and swing arcs, arm swing, torso bob and lean, and the non-locomotion actions
-// of the motion-language corpus (jump, hop, wave, raise arms, kick, squat, kneel, bow, stand).
+// of the motion-language corpus (jump, hop, wave, raise arms, kick, squat, kneel, bow, stand;
+// the arm and head actions of arm_actions.cpp; the trunk actions and the seated posture of
+// body_actions.cpp). A clause starts and ends at the rest pose of its posture: standing, or
+// seated from a sit to a stand up (a meaning that begins with stand_up begins seated).
 //
 // Every motion is kinematically plausible by construction: bone lengths are constant (each
 // joint is its parent plus a rotated constant offset; the pelvis and the torso are rigid, as
@@ -62,10 +65,12 @@ enum class Variation { kVaried, kCanonical };
 // "varied" and "canonical", for command-line options.
 const std::map<std::string, Variation>& variation_names();
 
-// Animates every clause of `meaning` one after the other (each starts and ends standing),
-// with short standing idles before, between and after. Unstated attributes are chosen at
-// random (e.g. a walk without a speed gets a normal pace, without a count 3-8 steps).
-// std::invalid_argument for a clause the animator cannot realise (e.g. a turn of 45 degrees).
+// Animates every clause of `meaning` one after the other (each starts and ends at the rest
+// pose of its posture: standing, or seated from a sit to a stand up), with short idles before,
+// between and after except inside a stated time (idles_in_gap). Unstated attributes are chosen
+// at random (e.g. a walk without a speed gets a normal pace, without a count 3-8 steps).
+// std::invalid_argument for a clause the animator cannot realise (e.g. a turn of 45 degrees)
+// or a sequence its postures do not allow (posture_problem).
 ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double fps,
                          std::mt19937_64& rng, Variation variation = Variation::kVaried);
 

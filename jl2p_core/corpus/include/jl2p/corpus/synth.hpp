@@ -23,13 +23,29 @@ namespace jl2p {
 // The share of samples whose meaning has two clauses, unless asked otherwise.
 inline constexpr double kTwoClauseShare = 0.15;
 
+// Which actions the meanings draw:
+//   kWholeBody  the 14 actions before the arm, trunk and head ones (walk ... bow, stand), in
+//               their old shares and by the old draws: the corpora made before those actions
+//               existed, byte for byte (what the shipped models were trained on)
+//   kAll        also point, reach, pick_up, lift, wipe, throw, punch, clap, stretch, bend, sit,
+//               stand_up, nod and look: about 35% of the clauses together (each at least 2%),
+//               the whole-body actions keeping their shares relative to one another
+// Sequences: once seated (after a sit) a clause is stand_up (three times in four) or an arm or
+// head action (can_be_done_seated, clause_defaults.hpp), until stand_up; stand_up is the first
+// clause (the motion starts seated) or comes while seated.
+enum class ActionSet { kWholeBody, kAll };
+// "whole-body" and "all", for command-line options.
+const std::map<std::string, ActionSet>& action_set_names();
+
 // A meaning with every attribute the animation needs chosen (direction, speed, count, side,
-// angle, rotation), one clause or (with probability two_clause_share) two.
-Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share = kTwoClauseShare);
+// angle, rotation, manner), one clause or (with probability two_clause_share) two.
+Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share = kTwoClauseShare,
+                            ActionSet actions = ActionSet::kAll);
 // A meaning of what robot operators ask: one to three clauses (60/28/12%), stepping and jogging
 // in place, counts from one, and for the actions that take one a duration in a quarter of the
-// clauses (half of the standing ones), with no count then: as many steps or waves as fit.
-Meaning sample_command_meaning(std::mt19937_64& rng);
+// clauses (half of the standing ones), with no count then: as many steps, waves or wipe strokes
+// as fit.
+Meaning sample_command_meaning(std::mt19937_64& rng, ActionSet actions = ActionSet::kAll);
 
 // Which meanings a corpus holds:
 //   kClassic   sample_full_meaning (every corpus made before this option)
@@ -74,7 +90,7 @@ struct SynthSample {
 };
 
 // What a procedural corpus is made of. The defaults make the sentences and motions of the
-// corpora made before each option existed.
+// corpora made before each option existed, but for `actions` (whole-body makes those).
 struct SynthOptions {
   Variation variation = Variation::kVaried;  // what no sentence states (procedural.hpp)
   Phrasing phrasing = Phrasing::kProcedural;
@@ -83,6 +99,8 @@ struct SynthOptions {
   // A corpus for a model that must know everything (the shipped one): the held-out
   // combinations go to train/val/test like any sample, and there is no test_compositional.
   bool all_combinations = false;
+  // kWholeBody: the corpora made before the arm, trunk and head actions (see ActionSet).
+  ActionSet actions = ActionSet::kAll;
 };
 
 // The same (seed, index) gives the same meaning, sentence and subject in either variation, and

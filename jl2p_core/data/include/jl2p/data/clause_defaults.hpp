@@ -3,15 +3,37 @@
 // (checker/) must agree on, so they live below all three.
 #pragma once
 
+#include <string>
+
 #include "jl2p/data/meaning.hpp"
 
 namespace jl2p {
 
 // The clause as the corpus animates what it leaves unstated (corpus/procedural.hpp): locomotion
 // forward at a normal pace, a turn to the left of 90 degrees, a full circle counterclockwise, a
-// jump in place, a hop on and a wave and a kick with the right, both arms raised. Counts and
-// durations stay as given (the animation draws a count it is not given).
+// jump in place, a hop on and a wave and a kick with the right, both arms raised; pointing and
+// reaching forward with the right hand, picking up from the floor, lifting from a table, wiping
+// back and forth, throwing overarm and punching with the right, stretching up, looking left.
+// Counts and durations stay as given (the animation draws a count it is not given).
 Clause completed_clause(const Clause& stated);
+
+// Postures: a sit leaves the body seated until a stand up, and a meaning that begins with
+// stand_up begins seated. Seated, a body does only the arm and head actions (point, reach,
+// wave, raise arms, clap, punch, stretch, nod, look) and stands up; standing, it cannot stand up.
+bool can_be_done_seated(Action action);
+bool starts_seated(const Meaning& meaning);
+// The first clause the posture before it does not allow, as a reason ("clause 2 (walk): not
+// while seated: stand up first", "clause 1 (stand_up): already standing"); empty when every
+// clause can be done. The animation refuses such a meaning, the corpus never draws one and the
+// plan model refuses to play one.
+std::string posture_problem(const Meaning& meaning);
+
+// Whether the corpus idles in gap `gap` of `meaning` (0: before the first clause, c: between
+// clauses c - 1 and c, the clause count: after the last). It does not where the idle would lie
+// inside a stated time: beside a standing clause of a stated length (it stands exactly that
+// long), and after a sit of a stated length that ends the meaning (seated that long). The
+// animation and the plan lay out their timelines by it.
+bool idles_in_gap(const Meaning& meaning, std::size_t gap);
 
 // Walking speeds the corpus uses, mm/s, by action and speed word (forward; backward and
 // sideways use 70% and 35% of them). The checker's speed classes sit between these bands.

@@ -30,13 +30,44 @@ enum class Action {
   kSquat,      // duration = how long the squat is held
   kKneel,      // duration = how long the kneel is held
   kBow,        // duration = how long the bow is held
+  // Arm, trunk and head actions (issue 30). The hand or trunk is what the checker sees.
+  kPoint,    // side = hand; direction (forward, left, right, up, down) = where the arm points
+  kReach,    // side = hand(s); direction (forward, up, down) = where the hand(s) reach to
+  kPickUp,   // manner = where from (floor, table): bend or lean, reach, grasp, lift, stand
+  kLift,     // an object with both hands; manner = where from (floor, table)
+  kWipe,     // side = hand, manner = pattern (back and forth, circles), count = strokes;
+             // duration = how long the hand wipes
+  kThrow,    // side = hand, manner = style (overarm, underarm)
+  kPunch,    // side = hand (both: alternating), count = punches
+  kClap,     // count = claps
+  kStretch,  // direction (up: arms overhead, out: arms to the sides); duration = held
+  kBend,     // bend forward at the waist; duration = how long it is held
+  kSit,      // sit down (on a seat behind); duration = how long seated
+  kStandUp,  // stand up from sitting (the clause starts seated)
+  kNod,      // count = nods (head pitch)
+  kLook,     // direction (left, right: the head and shoulders turn; up, down: the head)
 };
-inline constexpr int kActionCount = 14;
+// The families of the actions issue 30 added, which their own files animate and check: the
+// arm and head actions (point, reach, wipe, throw, punch, clap, stretch, nod, look) and the
+// trunk actions (pick up, lift, bend, sit, stand up).
+bool is_arm_or_head_action(Action action);
+bool is_trunk_action(Action action);
+// Shaking the head is not an action: the 21-joint skeleton has one head point straight above
+// the neck, so a turn of the head about the vertical moves no joint (docs/data.md).
+inline constexpr int kActionCount = 28;
 
-enum class Direction { kNone, kForward, kBackward, kLeft, kRight, kInPlace };  // in place: jumps
+// Where: locomotion's direction (in place: stepping or jumps on the spot), and where an arm
+// points or reaches, a stretch goes (out: to the sides) or the head looks.
+enum class Direction { kNone, kForward, kBackward, kLeft, kRight, kInPlace, kUp, kDown, kOut };
+inline constexpr int kDirectionCount = 9;
 enum class Speed { kNone, kSlow, kNormal, kFast };
 enum class Side { kNone, kLeft, kRight, kBoth };
 enum class Rotation { kNone, kClockwise, kCounterClockwise };  // seen from above, y up
+// How an action is done, one attribute for the three actions that have one. In the notation
+// its key names the kind: from=floor|table (pick up, lift), pattern=back_and_forth|circles
+// (wipe), style=overarm|underarm (throw).
+enum class Manner { kNone, kFloor, kTable, kBackAndForth, kCircles, kOverarm, kUnderarm };
+inline constexpr int kMannerCount = 7;
 
 struct Clause {
   Action action = Action::kStand;
@@ -46,16 +77,19 @@ struct Clause {
   Side side = Side::kNone;
   double angle_deg = 0;  // turn angle or the part of a circle walked; 0 = not stated
   Rotation rotation = Rotation::kNone;
-  // How long the clause lasts, s; 0 = not stated. What is measured (clause_duration_measure in
+  // How long the clause lasts, s; 0 = not stated. What is measured (clause_duration_s in
   // checker.hpp): the feet's stepping for locomotion, the hand or arm up for a wave or a
-  // raise, the body lowered for a squat, kneel or bow, the whole clause for standing.
+  // raise, the body lowered for a squat, kneel or sit, the torso bent for a bow or a bend,
+  // the hand wiping for a wipe, the arms out for a stretch, the whole clause for standing.
   double duration_s = 0;
+  Manner manner = Manner::kNone;
 
   bool operator==(const Clause&) const = default;
 };
 
 // The clauses that may state a duration (kStand, kWalk, kJog, kRun, kWave, kRaiseArms,
-// kSquat, kKneel, kBow), and the longest duration a clause may have.
+// kSquat, kKneel, kBow, kWipe, kStretch, kBend, kSit), and the longest duration a clause may
+// have.
 bool takes_duration(Action action);
 inline constexpr double kMaxClauseSeconds = 600;
 // The most clauses a meaning has.
@@ -95,19 +129,23 @@ std::string_view direction_name(Direction direction);
 std::string_view speed_name(Speed speed);
 std::string_view side_name(Side side);
 std::string_view rotation_name(Rotation rotation);
+std::string_view manner_name(Manner manner);  // "floor", "back_and_forth", "overarm", ...
+// The notation's key of a manner: "from", "pattern" or "style".
+std::string_view manner_key(Manner manner);
 // Inverse of the above; nothing for an unknown name.
 std::optional<Action> parse_action(std::string_view name);
 std::optional<Direction> parse_direction(std::string_view name);
 std::optional<Speed> parse_speed(std::string_view name);
 std::optional<Side> parse_side(std::string_view name);
 std::optional<Rotation> parse_rotation(std::string_view name);
+std::optional<Manner> parse_manner(std::string_view name);
 
 // A compact text form, "walk dir=forward speed=slow count=4; turn dir=left angle=180",
-// "wave side=right seconds=2.5".
+// "wave side=right seconds=2.5", "wipe side=left count=3 pattern=circles".
 std::string describe(const Meaning& meaning);
 // The inverse of describe(); InputError naming `where` and the word for an unknown action,
-// key or value, a count outside 0..1000, an angle or duration that is not a number in range,
-// or more than kMaxClauses clauses.
+// key or value (a manner under another kind's key, "style=floor"), a count outside 0..1000, an
+// angle or duration that is not a number in range, or more than kMaxClauses clauses.
 Meaning parse_description(std::string_view text, const std::string& where);
 
 }  // namespace jl2p

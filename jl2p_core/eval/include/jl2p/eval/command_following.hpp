@@ -9,13 +9,17 @@
 //   action     every clause; the action alone (a circle keeps its angle: unstated, the checker
 //              would take a full circle)
 //   direction  direction stated (forward/backward/left/right of a gait, left/right of a turn,
-//              forward/in place of a jump)
+//              forward/in place of a jump, where an arm points or reaches, a stretch goes or
+//              the head looks: up/down/out)
 //   speed      speed stated (slow/normal/fast)
-//   count      count stated (steps, jumps, hops, waves)
+//   count      count stated (steps, jumps, hops, waves, wiping strokes, punches, claps, nods)
 //   side       side stated (left/right/both hand, foot or leg)
 //   turn       angle or rotation stated (how far and which way a turn or circle goes)
 //   duration   duration stated (how long the clause lasts, within 10%)
+//   manner     manner stated (picking up or lifting from the floor or a table, wiping back and
+//              forth or in circles, throwing overarm or underarm)
 // (A clause stepping in place keeps its direction in every kind: in place is a gait.)
+// Per action: among the clauses of that action, the share whose action check passes.
 // For a meaning of two or three clauses the motion is split as check_meaning does (every split
 // tried, each part at least 0.4 s): a clause's kind passes if for some split its reduced clause
 // passes on its part and every other clause's action passes on its own part.
@@ -34,13 +38,13 @@
 
 namespace jl2p::eval {
 
-enum class LabelKind { kAction, kDirection, kSpeed, kCount, kSide, kTurn, kDuration };
-inline constexpr std::size_t kLabelKindCount = 7;
+enum class LabelKind { kAction, kDirection, kSpeed, kCount, kSide, kTurn, kDuration, kManner };
+inline constexpr std::size_t kLabelKindCount = 8;
 inline constexpr std::array<LabelKind, kLabelKindCount> kLabelKinds = {
-    LabelKind::kAction, LabelKind::kDirection, LabelKind::kSpeed,   LabelKind::kCount,
-    LabelKind::kSide,   LabelKind::kTurn,      LabelKind::kDuration};
+    LabelKind::kAction, LabelKind::kDirection, LabelKind::kSpeed,    LabelKind::kCount,
+    LabelKind::kSide,   LabelKind::kTurn,      LabelKind::kDuration, LabelKind::kManner};
 
-// "action", "direction", "speed", "count", "side", "turn", "duration".
+// "action", "direction", "speed", "count", "side", "turn", "duration", "manner".
 std::string_view label_kind_name(LabelKind kind);
 // Whether the clause states an attribute of this kind (always for kAction).
 bool clause_states(const Clause& clause, LabelKind kind);
@@ -83,6 +87,8 @@ class CommandFollowing {
   const Tally& kind(LabelKind kind) const {
     return kinds_[static_cast<std::size_t>(kind)];
   }  // per clause
+  // Per clause of the action: whether its action check passed.
+  const Tally& action(Action action) const { return actions_[static_cast<std::size_t>(action)]; }
 
  private:
   Tally overall_;
@@ -90,6 +96,7 @@ class CommandFollowing {
   Tally three_clauses_;
   std::array<Tally, kHeldOutCombinations.size()> held_out_;
   std::array<Tally, kLabelKindCount> kinds_{};
+  std::array<Tally, kActionCount> actions_{};
 };
 
 }  // namespace jl2p::eval

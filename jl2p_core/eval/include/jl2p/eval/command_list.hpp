@@ -6,10 +6,14 @@
 //
 // Command list (.tsv): lines "SENTENCE<TAB>MEANING", MEANING in describe()'s notation
 // (jl2p/data/meaning.hpp); '#' starts a comment line; a header line "command<TAB>meaning" is
-// skipped. Refusal list (.txt): one sentence a line, '#' comments.
+// skipped. Refusal list (.txt): one sentence a line, '#' comments. Kind list (.tsv): lines
+// "KIND<TAB>ID<TAB>SENTENCE" (what bench/kit_action_sentences.py writes), KIND an action's name:
+// real sentences known only to ask for an action of that kind among whatever else they say.
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +55,35 @@ struct CommandListResult {
   std::vector<std::string> not_refused;            // refusal-list sentences it would play
   std::vector<CommandOutcome> outcomes;            // per command, in list order
 };
+
+struct KindSentence {
+  std::string kind;  // as listed
+  std::optional<Action> action;
+  std::string id, sentence;
+  std::string where;  // "FILE:LINE"
+};
+// InputError naming FILE:LINE for a line without three tab-separated fields, with a kind that
+// is no action's name or with an empty sentence, and for a list with none. A header line
+// "kind<TAB>..." is skipped.
+std::vector<KindSentence> read_kind_list(const std::filesystem::path& path);
+
+// Per kind: its sentences, those whose plan has a clause of the kind (understood), and those
+// whose motion shows it there (shown: the clause's own frames pass the checker's test of the
+// action alone). A JL2P or sequence model has no plan: shown when some part of the whole motion
+// passes (check_meaning of the action alone); understood is then shown.
+struct KindOutcome {
+  std::size_t sentences = 0, understood = 0, shown = 0;
+};
+struct KindListResult {
+  std::string model;
+  std::map<std::string, KindOutcome> kinds;  // by kind name
+  KindOutcome overall;                       // a sentence of several kinds counts once per kind
+  std::vector<std::string> not_shown;        // "KIND: SENTENCE -> what was understood / why"
+};
+KindListResult evaluate_kind_list(const model::TrainedModel& model, const std::string& name,
+                                  const std::vector<KindSentence>& sentences);
+// Markdown: per model and kind, sentences, understood and shown; then what was not shown.
+std::string kind_list_report(const std::vector<KindListResult>& results);
 
 // Generates every command with the model (its own durations; a plan model's refused commands
 // count as not followed) and reads every refusal sentence (a JL2P or sequence model refuses

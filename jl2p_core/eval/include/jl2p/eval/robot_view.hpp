@@ -22,9 +22,17 @@ namespace jl2p {
 // The person's proportions and first pose come from `result.human`.
 Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& result);
 
-// Whether the robot's mapping follows what the meaning's actions need: waves and raised arms the
-// stated side's wrists; walking, turning and circles a root that moves over the floor; jumps,
-// hops, kicks, squats and kneeling a root that moves in height and both ankles; bows the spine.
+// Whether the robot's mapping follows what the meaning's actions need (a target places the
+// joint):
+//   waves, raised arms, pointing, reaching, wiping, throwing, punching: the stated side's wrists
+//     (both for a side left unstated); clapping, stretching: both wrists; lifting: both wrists
+//     and, from the floor (stated or not), the legs; picking up: either wrist and the spine and,
+//     from the floor, the legs
+//   walking, turning, circles: a root that moves over the floor
+//   jumps, hops, kicks, squats, kneeling, sitting, standing up: "the legs", a root that moves
+//     in height and both ankles
+//   bows, bends: the spine (BT or BLN); nods, looking up or down: the head (BUN or BLN);
+//     looking left or right: the shoulder line (LS or RS) or the chest (BT)
 bool robot_can_show(const Mapping& mapping, const Meaning& meaning);
 
 }  // namespace jl2p

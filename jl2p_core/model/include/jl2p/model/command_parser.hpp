@@ -7,8 +7,9 @@
 //   slot k  (k = 0, 1, 2: the clauses in the order they are done)
 //           q_k = Q_k s (the slot's query), a_k = softmax_w(e_w . q_k / sqrt(2H)),
 //           c_k = sum_w a_kw e_w, g_k = tanh(G [c_k; s; onehot(k)])        (S)
-//   heads   from g_k, one softmax each: action (14 + "no clause"), direction (none + 5), speed
-//           (none + 3), side (none + 3), rotation (none + 2), angle (none, 90, 180, 360)
+//   heads   from g_k, one softmax per factor of clause_factors.hpp: action (kActionCount +
+//           "no clause"), direction (none + 8), speed (none + 3), side (none + 3), rotation
+//           (none + 2), angle (none, 90, 180, 360), manner (none + 6)
 //   numbers two pointers from g_k, the count and the duration: softmax over {none} and the
 //           sentence's number tokens, score_w = e_w . U_p g_k, none = V_p g_k; the value comes
 //           from the pointed token, so any number the sentence says can be read.
@@ -25,6 +26,7 @@
 #include <span>
 #include <vector>
 
+#include "jl2p/model/clause_factors.hpp"
 #include "jl2p/nn/embedding.hpp"
 #include "jl2p/nn/linear.hpp"
 #include "jl2p/nn/lstm.hpp"
@@ -46,12 +48,24 @@ struct CommandParserConfig {
 };
 
 inline constexpr Index kParserSlots = 3;
-// The heads' segments of the slot's logits, in order.
-enum class ParserHead { kAction, kDirection, kSpeed, kSide, kRotation, kAngle };
-inline constexpr std::array<Index, 6> kHeadClasses = {15, 6, 4, 4, 3, 4};
-inline constexpr Index kHeadLogits = 36;
-inline constexpr int kNoClause = 14;  // the action head's extra class
-inline constexpr std::array<double, 4> kAngleClasses = {0, 90, 180, 360};
+// The heads' segments of the slot's logits, in order: one per clause factor, each a class per
+// value of its factor; the action head has one more, "no clause".
+using ParserHead = ClauseFactor;
+inline constexpr std::size_t kParserHeads = kClauseFactorCount;
+inline constexpr int kNoClause = kActionCount;  // the action head's extra class
+inline constexpr std::array<Index, kParserHeads> kHeadClasses = [] {
+  std::array<Index, kParserHeads> classes{};
+  for (std::size_t h = 0; h < kParserHeads; ++h) classes[h] = kFactorClasses[h];
+  classes[static_cast<std::size_t>(ParserHead::kAction)] += 1;
+  return classes;
+}();
+// Where each head's segment starts in the logits, and their total.
+inline constexpr std::array<Index, kParserHeads> kHeadOffsets = [] {
+  std::array<Index, kParserHeads> offsets{};
+  for (std::size_t h = 1; h < kParserHeads; ++h) offsets[h] = offsets[h - 1] + kHeadClasses[h - 1];
+  return offsets;
+}();
+inline constexpr Index kHeadLogits = kHeadOffsets.back() + kHeadClasses.back();
 enum class ParserPointer { kCount, kDuration };
 
 // One sentence: its key ids and each word's number value (NaN for a word).
@@ -62,7 +76,12 @@ struct ParserInput {
 
 // What one slot should say. A class of -1 is not trained (a slot with no clause).
 struct SlotTarget {
-  std::array<int, 6> classes = {kNoClause, -1, -1, -1, -1, -1};
+  std::array<int, kParserHeads> classes = [] {
+    std::array<int, kParserHeads> untrained{};
+    untrained.fill(-1);
+    untrained[static_cast<std::size_t>(ParserHead::kAction)] = kNoClause;
+    return untrained;
+  }();
   // Per pointer: the word positions whose value is the stated one; empty: none stated.
   std::array<std::vector<int>, 2> positions;
 };
@@ -70,7 +89,7 @@ using ParserTarget = std::array<SlotTarget, kParserSlots>;
 
 // What the parser says of one slot.
 struct SlotOutput {
-  std::array<std::vector<double>, 6> probabilities;  // per head, per class
+  std::array<std::vector<double>, kParserHeads> probabilities;  // per head, per class
   // Per pointer: the probability of "none" and of each word (0 for a word that is no number).
   std::array<double, 2> none_probability = {1, 1};
   std::array<std::vector<double>, 2> word_probabilities;
@@ -88,7 +107,7 @@ struct ParserWorkspace {
   std::vector<Matrix<Scalar>> attention;  // per sample: n x K
   Matrix<Scalar> slot_input;              // (4H + K) x K*B, column k*B + b
   Matrix<Scalar> slot;                    // S x K*B (tanh)
-  Matrix<Scalar> logits;                  // 36 x K*B
+  Matrix<Scalar> logits;                  // kHeadLogits x K*B
   Matrix<Scalar> pointer_queries;         // 2*2H x K*B (count, duration)
   Matrix<Scalar> none_logits;             // 2 x K*B
 };
@@ -125,7 +144,7 @@ class CommandParser {
   nn::Lstm forward_, backward_;
   nn::Linear query_;    // 2H -> K*2H
   nn::Linear slot_;     // 4H + K -> S
-  nn::Linear heads_;    // S -> 36
+  nn::Linear heads_;    // S -> kHeadLogits
   nn::Linear pointer_;  // S -> 2*2H
   nn::Linear none_;     // S -> 2
   std::shared_ptr<const ParameterLayout> layout_;

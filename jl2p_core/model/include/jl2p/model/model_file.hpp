@@ -1,7 +1,7 @@
 // A trained JL2P model as one file: what `jl2p train` writes and `jl2p generate`, `jl2p eval`,
 // `jl2p run` and the ROS node read.
 //
-// File: BinaryWriter container (util/binary_file.hpp), magic "JL2PMODL", version 2; payload,
+// File: BinaryWriter container (util/binary_file.hpp), magic "JL2PMODL", version 3; payload,
 // little-endian, in this order:
 //   kind       string: "jl2p", "sequence" or "plan" (version 2 on; a version 1 file is JL2P)
 //   config     u64 vocabulary_size, u64 embedding_dim, u64 hidden_size, u32 sentence_layers,
@@ -10,19 +10,24 @@
 //              window, the T of training), f64 facing_sigma_frames
 //   durations  sequence model only: f64 shortest, f64 longest motion of training (seconds)
 //   start pose f32 array (feature_dim): the z-normalised first frame generation starts from
-//              (the mean first frame of the training windows)
+//              (the mean first frame of the training motions that begin standing)
 //   vocabulary text::Vocabulary::write (u64 count + strings; 0 "<pad>", 1 "<unk>")
 //   normaliser FeatureNormaliser::write (u32 dim, f64 means, f64 variances)
 //   training   string: JSON describing how it was made (data, config, command, epochs, losses)
-//   plan       plan model only: u64 parser embedding, u64 parser hidden, u64 parser slot size,
-//              f64 refusal confidence, u64 count + strings: the keys that name an action,
-//              the plan tables (PlanTables::write), the parser's
-//              weights (nn::write_parameters); `vocabulary` is then the parser's keys and
-//              config.hidden_size the decoder's
+//   plan       plan model only: u32 clause factor count (7), u32 per factor its class count
+//              (clause_factors.hpp: actions, directions, speeds, sides, rotations, angles,
+//              manners; version 3 on), f32 array (0 or feature_dim): the seated start pose
+//              (the mean first frame of the motions that begin by standing up), u64 parser
+//              embedding, u64 parser hidden, u64 parser slot size, f64 refusal confidence, u64
+//              count + strings: the keys that name an action, the plan tables (PlanTables::write:
+//              keys of 7 i32), the parser's weights (nn::write_parameters); `vocabulary` is then
+//              the parser's keys and config.hidden_size the decoder's
 //   weights    nn::write_parameters (u64 tensor count; per tensor: name, u64 rows, u64 cols,
 //              f32 array column-major; see parameter_io.hpp)
 // A truncated or corrupted file, an unknown kind, a newer version, or weights that do not fit
-// the kind and config is one InputError naming the file.
+// the kind and config is one InputError naming the file; so is a plan model made for other
+// clause factors (a version 2 plan model: 14 actions, no manner), saying what differs. Version 3
+// changed only the plan models: a JL2P or sequence model of version 1 or 2 reads as before.
 #pragma once
 
 #include <Eigen/Core>
@@ -44,7 +49,7 @@
 namespace jl2p::model {
 
 inline constexpr std::string_view kModelFileMagic = "JL2PMODL";
-inline constexpr std::uint32_t kModelFileVersion = 2;
+inline constexpr std::uint32_t kModelFileVersion = 3;
 
 enum class ModelKind {
   kJl2p,      // the paper's model (jl2p_model.hpp)
@@ -70,15 +75,21 @@ struct TrainedModel {
   ParameterBuffer<float> weights;  // of layout()
   text::Vocabulary vocabulary;
   FeatureNormaliser normaliser;
-  double fps = 12.5;                 // frame rate of generated features
-  Index window = 16;                 // frames per decoded window
-  double facing_sigma_frames = 0;    // the features' facing smoothing (provenance)
-  Eigen::VectorXf start_pose;        // feature_dim, z-normalised
+  double fps = 12.5;               // frame rate of generated features
+  Index window = 16;               // frames per decoded window
+  double facing_sigma_frames = 0;  // the features' facing smoothing (provenance)
+  Eigen::VectorXf start_pose;      // feature_dim, z-normalised: the first frame standing
+  // kPlan: the mean first frame of the trained motions that begin seated (their first clause
+  // stands up); empty when none was trained on (then start_pose).
+  Eigen::VectorXf seated_start_pose;
   std::string training_json = "{}";  // provenance
   // kSequence: the shortest and longest motion it was trained on; a duration it is asked to
   // plan is clamped to these.
   double min_duration_s = 0, max_duration_s = 0;
 
+  // The first frame a motion of `meaning` is generated from: seated when it begins by standing
+  // up (and the model was trained on such), else start_pose.
+  const Eigen::VectorXf& start_pose_for(const Meaning& meaning) const;
   const Jl2pConfig& config() const;
   const std::shared_ptr<const ParameterLayout>& layout() const;
   Index trainable_parameter_count() const { return layout()->trainable_size(); }

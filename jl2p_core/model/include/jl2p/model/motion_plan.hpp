@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "jl2p/data/meaning.hpp"
+#include "jl2p/model/clause_factors.hpp"
 #include "jl2p/nn/tensor.hpp"
 #include "jl2p/util/binary_file.hpp"
 
@@ -35,9 +36,14 @@ struct MotionPlan {
   double duration_s = 0;  // the whole motion, idles included
 };
 
+// Whether the plan gives clauses of this action a count (steps, jumps, hops, waves, strokes,
+// punches, claps, nods).
+bool plan_counts(Action action);
+
 // Counts and spans of completed clauses, fitted per combination of the clause's attributes
-// (action, direction, speed, side, rotation, angle) on a corpus's performances; a combination
-// the corpus lacks backs off to (action, direction, speed), then to the action.
+// (action, direction, speed, side, rotation, angle, manner) on a corpus's performances; a
+// combination the corpus lacks backs off to (action, direction, speed, manner), then to the
+// action.
 class PlanTables {
  public:
   // From performances at `fps` (clause frames -> spans). InputError if there is none.
@@ -62,12 +68,12 @@ class PlanTables {
     std::size_t samples = 0;
     double median_count = 0;
   };
-  using Key = std::tuple<int, int, int, int, int, int>;
+  using Key = std::tuple<int, int, int, int, int, int, int>;
   enum Relation { kSpanFromCount, kSpanFromDuration, kCountFromDuration, kRelations };
 
  private:
   const Line* find(Relation relation, const Clause& completed) const;
-  // Per relation and back-off level (0 full, 1 action/direction/speed, 2 action).
+  // Per relation and back-off level (0 full, 1 action/direction/speed/manner, 2 action).
   std::array<std::array<std::map<Key, Line>, 3>, kRelations> lines_;
 };
 
@@ -77,18 +83,34 @@ MotionPlan plan_motion(const Meaning& stated, const PlanTables& tables, const st
 // A performance's own plan: its full meaning, its clause frames as spans (training).
 MotionPlan plan_of_performance(const Performance& performance, double fps, Index frames);
 
-// The decoder's conditions: one column per frame, kPlanConditions rows:
-//   0..36   the clause the frame is in: one-hot action (14), direction (6), speed (4), side (4),
-//           rotation (3), angle none/90/180/360 (4); count / 10; whether it has a count
-//   37..73  the same for the next clause (the one an idle leads to, the one after a clause)
-//   74, 75  in a clause, in an idle
-//   76..79  progress p through the frame's span (clause or idle), seconds since its start / 5,
-//           seconds to its end / 5, ln(its length / 2 s)
-//   80..83  sin, cos of 2 pi p n and of pi p n, n = the clause's count (steps, waves, ...)
-//   84..87  sin, cos of 2 pi p and of pi p
-//   88..90  one-hot of the clause's index (or, in an idle, of the next clause's)
-//   91      past the last clause;  92  progress through the whole motion
-inline constexpr Index kPlanConditions = 93;
+// The decoder's conditions: one column per frame, kPlanConditions rows (with today's factors,
+// 61 rows per clause and 141 in all: the clause's 0..60, the next clause's 61..121, then the
+// rest 122..140):
+//   kClauseFeatures rows: the clause the frame is in: a one-hot per factor (action 28,
+//           direction 9, speed 4, side 4, rotation 3, angle none/90/180/360 4, manner 7),
+//           count / 10, whether it has a count
+//   kClauseFeatures rows: the same for the next clause (the one an idle leads to, the one after
+//           a clause)
+//   kInClauseRow +0, +1   in a clause, in an idle
+//   kProgressRow +0..3    progress p through the frame's span (clause or idle), seconds since
+//                         its start / 5, seconds to its end / 5, ln(its length / 2 s)
+//   kCountPhaseRow +0..3  sin, cos of 2 pi p n and of pi p n, n = the clause's count
+//   kPhaseRow +0..3       sin, cos of 2 pi p and of pi p
+//   kClauseIndexRow +0..2 one-hot of the clause's index (or, in an idle, of the next clause's)
+//   kPastLastRow          past the last clause;  kMotionProgressRow  progress through the motion
+inline constexpr Index kClauseFeatures = [] {
+  Index rows = 2;  // count / 10, has a count
+  for (const int classes : kFactorClasses) rows += classes;
+  return rows;
+}();
+inline constexpr Index kInClauseRow = 2 * kClauseFeatures;
+inline constexpr Index kProgressRow = kInClauseRow + 2;
+inline constexpr Index kCountPhaseRow = kProgressRow + 4;
+inline constexpr Index kPhaseRow = kCountPhaseRow + 4;
+inline constexpr Index kClauseIndexRow = kPhaseRow + 4;
+inline constexpr Index kPastLastRow = kClauseIndexRow + static_cast<Index>(kMaxClauses);
+inline constexpr Index kMotionProgressRow = kPastLastRow + 1;
+inline constexpr Index kPlanConditions = kMotionProgressRow + 1;
 Matrix<float> plan_conditions(const MotionPlan& plan, double fps, Index frames);
 
 }  // namespace jl2p::model

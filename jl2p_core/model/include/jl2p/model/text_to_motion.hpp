@@ -65,9 +65,10 @@ struct CommandUnderstanding {
 // naming the words not understood and listing the actions the model can do) when the parser
 // finds no action in it, is less sure than the model's refusal confidence, or points at a
 // number a clause cannot take (a count of 2.5, a duration of 0 or over 600 s, a count over
-// kMaxPlannedCount). InputError for a sentence text::tokenize refuses (empty, only
-// punctuation, over kMaxCommandWords words) or a model that is not a plan model. `names`
-// names the sentences in messages (empty: "sentence N").
+// kMaxPlannedCount), or asks for a clause its posture does not allow (posture_problem: "sit
+// down, then walk" walks while seated; "stand up" after walking). InputError for a sentence
+// text::tokenize refuses (empty, only punctuation, over kMaxCommandWords words) or a model that is
+// not a plan model. `names` names the sentences in messages (empty: "sentence N").
 std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
                                                       std::span<const std::string> sentences,
                                                       std::span<const std::string> names = {});
@@ -75,9 +76,10 @@ std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
 // clause) when nothing was understood. `name` names the sentence in messages.
 MotionPlan plan_or_stand(const CommandUnderstanding& understood, const PlanTables& tables,
                          const std::string& name);
-// The most steps, jumps, hops or waves a plan takes.
+// The most steps, jumps, hops, waves, strokes, punches, claps or nods a plan takes.
 inline constexpr int kMaxPlannedCount = 100;
-// "walk forward, 4 steps, slow; then wave right hand, 3 times; about 7.9 s".
+// "walk forward, 4 steps, slow; then wave right hand, 3 times; about 7.9 s", "point up with
+// the left hand; then wipe in circles with the right hand, 4 strokes; about 9.1 s".
 std::string describe_plan(const MotionPlan& plan);
 // "stand, walk, jog, ...": what a plan model can be asked.
 std::string known_actions_text();
@@ -90,8 +92,8 @@ Matrix<float> plan_features(const TrainedModel& model, const MotionPlan& plan,
 // node's plan topic): {"format": "jl2p-plan", "version": 1, "commands": [{"sentence",
 // "understood" (describe_plan), "confidence", "refused", "refusal", "unknown_words",
 // "substitutions": [{"word", "read_as"}], "duration_s", "clauses": [{"action", "direction",
-// "speed", "side", "rotation", "angle_deg", "count", "duration_s" (stated, or null), "start_s",
-// "end_s", "stated" (describe() of what the sentence said)}]}]}.
+// "speed", "side", "rotation", "angle_deg", "manner", "count", "duration_s" (stated, or null),
+// "start_s", "end_s", "stated" (describe() of what the sentence said)}]}]}.
 std::string plans_json(std::span<const CommandUnderstanding> understood,
                        std::span<const std::string> sentences);
 // "understood: walk forward, 4 steps, normal; about 4.2 s" or "refused: ...".

@@ -48,17 +48,19 @@ struct ParserTrainingOptions {
   void validate(const std::string& where) const;
 };
 
+// The fields a read clause is compared by, in this order: the clause factors
+// (jl2p/model/clause_factors.hpp), then the count and the duration.
+inline constexpr std::array<const char*, 9> kParseFieldNames = {
+    "action", "direction", "speed", "side", "rotation", "angle", "manner", "count", "duration"};
+
 // How well meanings were read: the whole meaning, and per field among the clauses whose
 // number of clauses was read right.
 struct ParseAccuracy {
   std::size_t sentences = 0, exact = 0, clause_count = 0;
-  std::size_t clauses = 0;              // clauses compared field by field
-  std::array<std::size_t, 8> fields{};  // action, direction, speed, side, rotation, angle,
-                                        // count, duration: right
+  std::size_t clauses = 0;                                    // clauses compared field by field
+  std::array<std::size_t, kParseFieldNames.size()> fields{};  // right, per kParseFieldNames
   double exact_share() const { return sentences == 0 ? 0 : double(exact) / double(sentences); }
 };
-inline constexpr std::array<const char*, 8> kParseFieldNames = {
-    "action", "direction", "speed", "side", "rotation", "angle", "count", "duration"};
 void add_to_accuracy(ParseAccuracy& accuracy, const Meaning& read, const Meaning& stated);
 
 struct ParserEpoch {
