@@ -13,10 +13,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source bench/held_out_corpora.sh "$@"
-corpus canonical --variation canonical --phrasing procedural
-corpus kit --variation canonical --phrasing kit
-corpus varied --variation varied --phrasing procedural
-corpus commands --variation canonical --meanings commands --phrasing command
+# The 14 whole-body actions (--actions whole-body), as these figures were first measured on: the
+# arm, trunk and head actions are measured by bench/arm_head_following.sh.
+corpus canonical --variation canonical --phrasing procedural --actions whole-body
+corpus kit --variation canonical --phrasing kit --actions whole-body
+corpus varied --variation varied --phrasing procedural --actions whole-body
+corpus commands --variation canonical --meanings commands --phrasing command --actions whole-body
 models=(--model models/plan_procedural.jl2pmodel --model models/sequence_procedural.jl2pmodel)
 for split in canonical kit varied commands; do
   "$jl2p" -q eval "${models[@]}" --data "$out/$split" --split test > "$out/$split.md"
