@@ -581,7 +581,7 @@ void check_look(const MotionMeasurements& m, const Clause& clause, Verdict& verd
 }  // namespace
 
 void measure_arms(const Motion& motion, int begin, int end, const BodyEstimate& body,
-                  const std::vector<double>& /*heading*/, MotionMeasurements& m) {
+                  MotionMeasurements& m) {
   ArmMeter meter(body, motion.fps(), end - begin);
   for (int f = begin; f < end; ++f) meter.add(arm_frame(motion, f, body.arm_mm));
   meter.finish(m.arm);

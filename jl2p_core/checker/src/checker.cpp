@@ -266,7 +266,7 @@ MotionMeasurements measure_range(const Motion& motion, int begin, int end, const
   measure_feet(motion, begin, end, floor, scale, m);
   measure_hands(motion, begin, end, heading, m);
   measure_posture(motion, begin, end, body, floor, heading, m);
-  measure_arms(motion, begin, end, body, heading, m);
+  measure_arms(motion, begin, end, body, m);
   measure_trunk(motion, begin, end, body, heading, m);
   return m;
 }

@@ -81,12 +81,12 @@ inline int count_extremes(const std::vector<double>& signal, double step) {
   return extremes;
 }
 
-// arm_checks.cpp: fills `m.arm` for [begin, end) (from the hips' own facing, not `heading`,
-// the hips' and shoulders' mean, which a look or a crossed point turns); judges point, reach, wipe,
-// throw, punch, clap, stretch, nod and look; how long such a clause lasted (0 for one that takes no
-// duration).
+// arm_checks.cpp: fills `m.arm` for [begin, end) (from the hips' own facing, not the facing
+// heading of the hips and shoulders, which a look or a crossed point turns); judges point, reach,
+// wipe, throw, punch, clap, stretch, nod and look; how long such a clause lasted (0 for one that
+// takes no duration).
 void measure_arms(const Motion& motion, int begin, int end, const BodyEstimate& body,
-                  const std::vector<double>& heading, MotionMeasurements& m);
+                  MotionMeasurements& m);
 void check_arm_action(const MotionMeasurements& m, const Clause& clause, const BodyEstimate& body,
                       Verdict& verdict);
 double arm_action_duration_s(const MotionMeasurements& m, Action action);

@@ -29,6 +29,19 @@ std::vector<std::pair<std::size_t, std::string>> content_lines(const std::filesy
   return lines;
 }
 
+// Each listed sentence (a ListedCommand or a KindSentence) generated at the model's own length,
+// named in messages by its FILE:LINE.
+template <typename Listed>
+std::vector<Motion> generate_listed(model::TextToMotion& generator,
+                                    const std::vector<Listed>& listed) {
+  std::vector<std::string> sentences, names;
+  for (const Listed& item : listed) {
+    sentences.push_back(item.sentence);
+    names.push_back(item.where);
+  }
+  return model::motions_of(generator.generate(sentences, std::nullopt, names));
+}
+
 std::string percent(std::size_t part, std::size_t whole) {
   return whole == 0 ? "-" : format_fixed(100.0 * double(part) / double(whole), 1) + "%";
 }
@@ -66,14 +79,8 @@ CommandListResult evaluate_command_list(const model::TrainedModel& model, const 
                                         const std::vector<std::string>& refusals) {
   CommandListResult result;
   result.model = name;
-  std::vector<std::string> sentences, names;
-  for (const ListedCommand& command : commands) {
-    sentences.push_back(command.sentence);
-    names.push_back(command.where);
-  }
   model::TextToMotion generator(model);
-  const std::vector<Motion> motions =
-      model::motions_of(generator.generate(sentences, std::nullopt, names));
+  const std::vector<Motion> motions = generate_listed(generator, commands);
   const bool plan = model.kind == model::ModelKind::kPlan;
   if (plan) result.parse = model::ParseAccuracy{};
   for (std::size_t i = 0; i < commands.size(); ++i) {
@@ -161,14 +168,8 @@ KindListResult evaluate_kind_list(const model::TrainedModel& model, const std::s
                                   const std::vector<KindSentence>& sentences) {
   KindListResult result;
   result.model = name;
-  std::vector<std::string> texts, names;
-  for (const KindSentence& k : sentences) {
-    texts.push_back(k.sentence);
-    names.push_back(k.where);
-  }
   model::TextToMotion generator(model);
-  const std::vector<Motion> motions =
-      model::motions_of(generator.generate(texts, std::nullopt, names));
+  const std::vector<Motion> motions = generate_listed(generator, sentences);
   const bool plan = model.kind == model::ModelKind::kPlan;
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     const KindSentence& k = sentences[i];
