@@ -83,10 +83,11 @@ ExecutionReport Execution::run() {
     }
     if (done) break;
   }
-  // The last cycle's period counts: N cycles at rate R take N / R seconds.
+  // The last cycle's period counts: N cycles at rate R take N / R seconds. Both terms are taken
+  // relative to the start: a steady clock's absolute seconds (days of uptime) would round the
+  // difference below N / R.
   report_.elapsed_s =
-      std::max(clock_.now_s(), start_s + lost_s + static_cast<double>(report_.cycles) * period_s_) -
-      start_s;
+      std::max(clock_.now_s() - start_s, lost_s + static_cast<double>(report_.cycles) * period_s_);
   return recorder_.finish(hw_.state(), last_command_);
 }
 

@@ -639,6 +639,22 @@ TEST(TrajectoryExecutor, RunsInRealTimeOnTheSteadyClock) {
   EXPECT_LE(r.achieved_rate_hz(), 200.0 + 1e-9);
 }
 
+// A robot computer up for weeks: its steady clock reads millions of seconds, where one rounding
+// step is 1e-10 s. The elapsed time is still N periods, and the achieved rate not above the rate.
+TEST(TrajectoryExecutor, TheElapsedTimeIsExactAfterWeeksOfUptime) {
+  for (const double uptime_s : {0.0, 1e6 + 0.3, 3.7e7 + 0.123}) {
+    ManualClock clock(uptime_s);
+    SimHardware sim({"a"}, sim_for(1), clock);
+    ASSERT_TRUE(sim.configure());
+    TrajectoryExecutor executor(sim, {kLimits}, at_rate(200), clock);
+    const ExecutionReport r = executor.run(move({"a"}, 0.0, 0.002, 0.05));
+    ASSERT_TRUE(r.completed()) << r.message;
+    EXPECT_EQ(r.cycles, 11);
+    EXPECT_NEAR(r.elapsed_s, 0.055, 1e-15) << "uptime " << uptime_s << " s";
+    EXPECT_LE(r.achieved_rate_hz(), 200.0 + 1e-9) << "uptime " << uptime_s << " s";
+  }
+}
+
 // A stop request mid-run (Ctrl-C, a new command): the command velocity comes down to zero at
 // the acceleration limit, positions stay within limits, then the robot holds where it stopped.
 TEST(TrajectoryExecutor, AStopRequestBrakesWithinTheAccelerationLimitAndHolds) {
