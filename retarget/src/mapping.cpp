@@ -143,12 +143,20 @@ std::vector<int> kit_path(int from, int to) {
   return path;
 }
 
+// The heading of a body whose left is `left` (radians about z): `previous` for a vertical line.
+double heading_of_left(const Eigen::Vector3d& left, double previous) {
+  if (std::hypot(left.x(), left.y()) < 1e-6) return previous;
+  return std::atan2(left.y(), left.x()) - std::numbers::pi / 2.0;
+}
+
 }  // namespace
 
 double body_heading(const std::array<Eigen::Vector3d, kit::kJointCount>& p, double previous) {
-  const Eigen::Vector3d left = (p[kit::kLH] - p[kit::kRH]) + (p[kit::kLS] - p[kit::kRS]);
-  if (std::hypot(left.x(), left.y()) < 1e-6) return previous;
-  return std::atan2(left.y(), left.x()) - std::numbers::pi / 2.0;
+  return heading_of_left((p[kit::kLH] - p[kit::kRH]) + (p[kit::kLS] - p[kit::kRS]), previous);
+}
+
+double hips_heading(const std::array<Eigen::Vector3d, kit::kJointCount>& p, double previous) {
+  return heading_of_left(p[kit::kLH] - p[kit::kRH], previous);
 }
 
 double robot_chain_length(const RobotModel& model, int from_frame, int to_frame) {
@@ -523,8 +531,10 @@ MappedMotion map_motion(const Mapping& mapping, const Motion& motion, const std:
   double heading = 0.0;
   for (std::size_t f = 0; f < frames; ++f) {
     const auto& p = human[f];
-    // A fixed base sees the body in its own heading; a moving base follows it in the world.
-    heading = body_heading(p, heading);
+    // A fixed base sees the body in its hips' heading (a turn of the whole body is not its to
+    // show, the shoulders turned over the hips are: its torso's yaw); a moving base follows the
+    // body in the world.
+    heading = hips_heading(p, heading);
     const Eigen::Matrix3d turn =
         mapping.base == BaseMotion::kFixed ? yaw_rotation(-heading) : Eigen::Matrix3d::Identity();
     place_targets(mapping, p, turn, rest_positions, f, out);

@@ -145,6 +145,19 @@ TEST(ExampleRobots, UpperBody11DofIgnoresTheWalkersHeading) {
   EXPECT_LT(median_error_mm(m, r), 15.0);
 }
 
+TEST(ExampleRobots, UpperBody11DofTurnsItsTorsoWhereTheShouldersTurnOverTheHips) {
+  // Looking left turns the shoulders over the still hips: the torso's yaw shows all of it (a
+  // heading of hips and shoulders together would take half of it away as a turn of the body).
+  const Mapping m = testing::shipped_mapping("upper_body_11dof");
+  const double twist_rad = 0.5;
+  const RetargetResult r = retarget_motion(m, testing::look_left(twist_rad), "look left");
+  expect_within_limits(m, r);
+  const int yaw = *m.ik_model->find_dof("torso_yaw");
+  EXPECT_NEAR(r.ik.trajectory.positions.col(yaw).maxCoeff(), twist_rad, 0.03);
+  EXPECT_GT(r.ik.trajectory.positions.col(yaw).minCoeff(), -0.02);  // never turned right
+  EXPECT_LT(median_error_mm(m, r), 15.0);
+}
+
 TEST(ExampleRobots, Humanoid20DofWalksForwardWithFeetOnTheFloor) {
   const Mapping m = testing::shipped_mapping("humanoid_20dof");
   EXPECT_EQ(m.robot->dof_count(), 20);

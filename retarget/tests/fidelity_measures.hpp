@@ -48,7 +48,7 @@ inline const std::vector<std::string>& held_out_fidelity_sentences() {
 // What a redundant yaw joint may follow in the person.
 enum class YawCounterpart {
   kNone,           // nothing (head pan: the KIT skeleton has no head orientation)
-  kShoulderTwist,  // the shoulder line against the body's heading (a torso yaw)
+  kShoulderTwist,  // the shoulder line against the hips' (a fixed base's torso yaw)
   kHeading,        // the body's heading (a moving base's yaw)
 };
 
@@ -127,10 +127,11 @@ inline double counterpart_range_deg(const HumanFrames& human, YawCounterpart cou
   std::vector<double> yaw;
   double heading = 0.0;
   for (const auto& body : human) {
-    heading = body_heading(body, heading);
     if (counterpart == YawCounterpart::kHeading) {
+      heading = body_heading(body, heading);
       yaw.push_back(heading);
     } else {
+      heading = hips_heading(body, heading);  // what a fixed base sees the body in (map_motion)
       const Eigen::Vector3d line = body[kit::kLS] - body[kit::kRS];
       yaw.push_back(std::atan2(line.y(), line.x()) - std::numbers::pi / 2.0 - heading);
     }

@@ -18,7 +18,8 @@ struct HumanPose {
   double r_flexion = 0, r_abduction = 0.1, r_elbow = 0.1;
   // Legs: hip flexion swings forward, knee bends back (rad).
   double l_hip = 0, l_knee = 0, r_hip = 0, r_knee = 0;
-  double torso_lean = 0;  // forward, rad
+  double torso_lean = 0;   // forward, rad
+  double chest_twist = 0;  // the shoulders turned over the hips about the spine, + = left, rad
 };
 
 inline void set_pose(Motion& m, int f, const HumanPose& p) {
@@ -31,6 +32,9 @@ inline void set_pose(Motion& m, int f, const HumanPose& p) {
   // Spine, leaning forward about the body's x axis.
   const Eigen::Matrix3d lean =
       Eigen::AngleAxisd(p.torso_lean, Vector3d::UnitX()).toRotationMatrix();
+  // The chest and what hangs from it (shoulders, arms) turn about the spine, +y, over the hips.
+  const Eigen::Matrix3d twist =
+      Eigen::AngleAxisd(p.chest_twist, Vector3d::UnitY()).toRotationMatrix();
   const Vector3d bp(0, 50, 0), bt = bp + lean * Vector3d(0, 200, 0),
                                bln = bp + lean * Vector3d(0, 400, 0),
                                bun = bp + lean * Vector3d(0, 520, 0);
@@ -41,10 +45,10 @@ inline void set_pose(Motion& m, int f, const HumanPose& p) {
   put(kit::kBUN, bun);
   const auto arm = [&](int s, int e, int w, double side, double flexion, double abduction,
                        double elbow) {
-    const Vector3d shoulder = bp + lean * Vector3d(side * 180, 370, 0);
+    const Vector3d shoulder = bp + lean * twist * Vector3d(side * 180, 370, 0);
     // Hanging down, raised sideways (about z, towards `side`) then forward (about -x).
     const Eigen::Matrix3d r =
-        Eigen::AngleAxisd(-flexion, Vector3d::UnitX()).toRotationMatrix() *
+        twist * Eigen::AngleAxisd(-flexion, Vector3d::UnitX()).toRotationMatrix() *
         Eigen::AngleAxisd(side * abduction, Vector3d::UnitZ()).toRotationMatrix();
     const Vector3d upper = r * Vector3d(0, -290, 0);
     const Vector3d fore =
@@ -96,6 +100,19 @@ inline Motion arm_wave(double seconds = 6.0, double fps = 30.0, double wave_hz =
     p.r_elbow = 0.1 + e * (1.0 + 0.5 * std::sin(w * t + 1.0));
     p.r_flexion = e * 0.3;
     p.l_flexion = 0.15 * e * std::sin(2 * std::numbers::pi * 0.5 * t);
+    set_pose(m, f, p);
+  }
+  return m;
+}
+
+// Looking left: the shoulders turn `twist_rad` over the still hips (the arms hanging) and
+// back, over `seconds`.
+inline Motion look_left(double twist_rad = 0.5, double seconds = 3.0, double fps = 30.0) {
+  const int frames = static_cast<int>(seconds * fps) + 1;
+  Motion m(frames, fps);
+  for (int f = 0; f < frames; ++f) {
+    HumanPose p;
+    p.chest_twist = twist_rad * envelope(f / fps, seconds);
     set_pose(m, f, p);
   }
   return m;

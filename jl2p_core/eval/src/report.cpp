@@ -121,12 +121,21 @@ void write_held_out_table(std::ostream& out, const EvaluationReport& report) {
 }
 
 // Per action the split's clauses do: the share of them whose action check passes, for the
-// ground truth and each model (the models' n is the ground truth's: the same samples).
+// ground truth and each model (the models' n is the ground truth's: the same samples); for a
+// model shown on a robot, the clauses of the samples the robot can show, the model's share of
+// them and the robot's.
 void write_action_table(std::ostream& out, const EvaluationReport& report) {
   out << "\n### Command following per action: share of the clauses of each action whose action "
          "check passes\n\n";
   std::vector<std::string> columns = {"Action", "Clauses", "ground truth"};
   for (const ModelResult& model : report.models) columns.push_back(cell(model.name));
+  for (const ModelResult& model : report.models) {
+    if (!model.robot) continue;
+    const std::string& robot = model.robot->robot;
+    columns.push_back(cell(robot + " clauses"));
+    columns.push_back(cell(model.name + ", " + robot + "'s clauses"));
+    columns.push_back(cell(model.name + " on " + robot));
+  }
   table_header(out, columns);
   for (int a = 0; a < kActionCount; ++a) {
     const auto action = static_cast<Action>(a);
@@ -135,6 +144,12 @@ void write_action_table(std::ostream& out, const EvaluationReport& report) {
         << percent(report.ground_truth.action(action)) << " |";
     for (const ModelResult& model : report.models)
       out << " " << percent(model.following.action(action)) << " |";
+    for (const ModelResult& model : report.models) {
+      if (!model.robot) continue;
+      const RobotFollowing& r = *model.robot;
+      out << " " << r.model.action(action).total << " | " << percent(r.model.action(action))
+          << " | " << percent(r.on_robot.action(action)) << " |";
+    }
     out << "\n";
   }
 }

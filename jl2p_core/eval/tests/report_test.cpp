@@ -9,6 +9,7 @@
 #include "jl2p/util/csv.hpp"
 #include "jl2p/util/error.hpp"
 #include "jl2p/util/read_file.hpp"
+#include "jl2p/util/text.hpp"
 
 namespace jl2p::eval {
 namespace {
@@ -106,6 +107,52 @@ TEST(EvaluationReport, RobotRowsStayInTheFollowingTable) {
   // No blank line between the models' rows and the robot's: one table.
   EXPECT_EQ(markdown.substr(model_row, robot_row - model_row).find("\n\n"), std::string::npos)
       << markdown;
+}
+
+// Per action, a model shown on a robot adds three columns: the clauses of the samples the robot
+// can show, the model's share of them and the robot's; an action the robot shows no clause of
+// reads 0, n/a, n/a.
+TEST(EvaluationReport, ThePerActionTableHasTheRobotsColumns) {
+  EvaluationReport report = known_report();
+  RobotFollowing robot;
+  robot.robot = "upper_body_11dof";
+  // The robot "shows" the first two samples: the model's own motion passes, the robot's (the
+  // first frame held) does not move at all.
+  for (int s = 0; s < 2; ++s) {
+    const SynthSample sample = synth_sample(5, static_cast<std::uint64_t>(s), 12.5);
+    const Motion& truth = sample.motion.motion;
+    Motion held(truth.frame_count(), truth.fps());
+    for (int f = 0; f < held.frame_count(); ++f) {
+      for (int j = 0; j < kit::kJointCount; ++j) held.set_joint(f, j, truth.joint(0, j));
+    }
+    robot.model.add(truth, sample.text.stated);
+    robot.on_robot.add(held, sample.text.stated);
+  }
+  report.models[0].robot = robot;
+  const std::string markdown = markdown_report(report);
+  EXPECT_NE(markdown.find("| Action | Clauses | ground truth | A | B | upper_body_11dof clauses | "
+                          "A, upper_body_11dof's clauses | A on upper_body_11dof |"),
+            std::string::npos)
+      << markdown;
+  int shown_actions = 0;
+  for (int a = 0; a < kActionCount; ++a) {
+    const auto action = static_cast<Action>(a);
+    if (report.ground_truth.action(action).total == 0) continue;
+    const std::size_t row = markdown.find("| " + std::string(action_name(action)) + " | ");
+    ASSERT_NE(row, std::string::npos) << action_name(action) << "\n" << markdown;
+    const std::string line = markdown.substr(row, markdown.find('\n', row) - row);
+    const Tally& model = robot.model.action(action);
+    if (model.total == 0) {
+      EXPECT_TRUE(line.ends_with(" | 0 | n/a | n/a |")) << line;
+      continue;
+    }
+    ++shown_actions;
+    EXPECT_TRUE(line.ends_with(" | " + std::to_string(model.total) + " | 100.0% | " +
+                               format_fixed(100 * robot.on_robot.action(action).accuracy(), 1) +
+                               "% |"))
+        << line;
+  }
+  EXPECT_GT(shown_actions, 0) << markdown;
 }
 
 TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {

@@ -118,6 +118,8 @@ HumanFrames human_in_robot_frame(const Motion& motion);
 // hip and shoulder lines, and it faces left turned -90 deg about z. `previous` when the body
 // gives no horizontal line.
 double body_heading(const std::array<Eigen::Vector3d, kit::kJointCount>& body, double previous);
+// Heading of the hips alone (their left is the hip line): what a fixed base sees the body in.
+double hips_heading(const std::array<Eigen::Vector3d, kit::kJointCount>& body, double previous);
 
 struct MappedMotion {
   IkTargetFrames desired;            // frames x (3 per target), see IkSolver
