@@ -119,7 +119,8 @@ void run_eval(const EvalFlags& f) {
           return robot_motion_as_person(
               *mapping, retarget_motion(*mapping, generated, "generated motion", shown));
         },
-        [&mapping](const Meaning& meaning) { return robot_can_show(*mapping, meaning); }};
+        [&mapping](const Meaning& meaning) { return robot_can_show(*mapping, meaning); },
+        robot_shown_parts(*mapping)};
   }
   const eval::EvaluationSet set = eval::load_evaluation_set(f.data, f.split, f.limit);
   std::string command = "jl2p eval";

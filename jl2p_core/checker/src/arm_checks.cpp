@@ -416,9 +416,10 @@ void check_point(const MotionMeasurements& m, const Clause& clause, Verdict& ver
 }
 
 // Reaching forward (ahead at shoulder height, leaning), up (above the head, on the toes unless
-// seated) or down (low ahead, bent over), with the stated arm(s) only, >= 0.2 s.
+// seated) or down (low ahead, bent over), with the stated arm(s) only, >= 0.2 s. The lean, the
+// bend and the toes only where the body shows them (`shown`).
 void check_reach(const MotionMeasurements& m, const Clause& clause, const BodyEstimate& body,
-                 Verdict& verdict) {
+                 const ShownParts& shown, Verdict& verdict) {
   const Direction direction = clause.direction;  // stated (check_arm_action)
   const std::array<double, 2>* held = direction == Direction::kForward ? &m.arm.reach_forward_s
                                       : direction == Direction::kUp    ? &m.arm.reach_up_s
@@ -436,14 +437,14 @@ void check_reach(const MotionMeasurements& m, const Clause& clause, const BodyEs
       verdict.require(did(s) == arms[s], "the " + std::string(kArmNames[s]) + " hand " +
                                              (did(s) ? "reached too" : "did not reach"));
   }
-  if (direction == Direction::kForward)
+  if (direction == Direction::kForward && shown.trunk)
     verdict.require(m.torso_tilt_deg >= 10,
                     "leaned only " + number(m.torso_tilt_deg) + " deg into the reach");
-  if (direction == Direction::kDown)
+  if (direction == Direction::kDown && shown.trunk)
     verdict.require(m.torso_tilt_deg >= 30,
                     "bent only " + number(m.torso_tilt_deg) + " deg reaching down");
   // Seated (the root 20% low all along) the heels stay down.
-  if (direction == Direction::kUp && m.arm.highest_root >= 0.8)
+  if (direction == Direction::kUp && m.arm.highest_root >= 0.8 && shown.heels)
     verdict.require(m.arm.heels_up_mm >= 25 * body.leg_mm / 860,
                     "the heels rose only " + number(m.arm.heels_up_mm) + " mm");
 }
@@ -605,7 +606,7 @@ std::vector<Direction> directions_of(Action action) {
 }
 
 void check_stated_arm_action(const MotionMeasurements& m, const Clause& clause,
-                             const BodyEstimate& body, Verdict& verdict);
+                             const BodyEstimate& body, const ShownParts& shown, Verdict& verdict);
 
 }  // namespace
 
@@ -613,29 +614,29 @@ void check_stated_arm_action(const MotionMeasurements& m, const Clause& clause,
 // directions will do; when none does, the reason is the completed clause's (point forward,
 // stretch up, look left).
 void check_arm_action(const MotionMeasurements& m, const Clause& clause, const BodyEstimate& body,
-                      Verdict& verdict) {
+                      const ShownParts& shown, Verdict& verdict) {
   const std::vector<Direction> directions = directions_of(clause.action);
   if (clause.direction != Direction::kNone || directions.empty()) {
-    check_stated_arm_action(m, clause, body, verdict);
+    check_stated_arm_action(m, clause, body, shown, verdict);
     return;
   }
   for (const Direction direction : directions) {
     Clause stated = clause;
     stated.direction = direction;
     Verdict tried = verdict;
-    check_stated_arm_action(m, stated, body, tried);
+    check_stated_arm_action(m, stated, body, shown, tried);
     if (tried.result().satisfied) return;
   }
-  check_stated_arm_action(m, completed_clause(clause), body, verdict);
+  check_stated_arm_action(m, completed_clause(clause), body, shown, verdict);
 }
 
 namespace {
 
 void check_stated_arm_action(const MotionMeasurements& m, const Clause& clause,
-                             const BodyEstimate& body, Verdict& verdict) {
+                             const BodyEstimate& body, const ShownParts& shown, Verdict& verdict) {
   switch (clause.action) {
     case Action::kPoint: check_point(m, clause, verdict); break;
-    case Action::kReach: check_reach(m, clause, body, verdict); break;
+    case Action::kReach: check_reach(m, clause, body, shown, verdict); break;
     case Action::kWipe: check_wipe(m, clause, verdict); break;
     case Action::kThrow: check_throw(m, clause, verdict); break;
     case Action::kPunch: check_punch(m, clause, verdict); break;

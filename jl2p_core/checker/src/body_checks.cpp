@@ -141,7 +141,9 @@ void check_pick_up(const MotionMeasurements& m, Manner stated, Verdict& verdict)
 
 // Both hands together, bent over to take it from the floor or a table, rise to chest height
 // in front.
-void check_lift(const MotionMeasurements& m, Manner stated, Verdict& verdict) {
+// (A body that shows no trunk, `shown`, is not asked to bend.)
+void check_lift(const MotionMeasurements& m, Manner stated, const ShownParts& shown,
+                Verdict& verdict) {
   const TrunkMeasurements& t = m.trunk;
   verdict.require(t.lift_high > 0, "the hands were never together in front");
   if (source(stated, t.lift_low) == Manner::kFloor) {
@@ -152,9 +154,10 @@ void check_lift(const MotionMeasurements& m, Manner stated, Verdict& verdict) {
         t.lift_low >= 0.3 && t.lift_low < 0.55,
         "the hands took it from " + number(t.lift_low) + " of the height, not a table (0.3-0.55)");
   }
-  verdict.require(t.lift_low_tilt_deg >= 20, "the torso was tilted only " +
-                                                 number(t.lift_low_tilt_deg) +
-                                                 " deg when the hands took it (>= 20)");
+  if (shown.trunk)
+    verdict.require(t.lift_low_tilt_deg >= 20, "the torso was tilted only " +
+                                                   number(t.lift_low_tilt_deg) +
+                                                   " deg when the hands took it (>= 20)");
   verdict.require(t.lift_high >= 0.72, "the hands rose together only to " + number(t.lift_high) +
                                            " of the height (>= 0.72)");
 }
@@ -174,13 +177,13 @@ void measure_trunk(const Motion& motion, int begin, int end, const BodyEstimate&
   t.end_tilt_deg = torso_tilt_deg(motion, end - 1);
 }
 
-void check_trunk_action(const MotionMeasurements& m, const Clause& clause,
-                        const BodyEstimate& /*body*/, Verdict& verdict) {
+void check_trunk_action(const MotionMeasurements& m, const Clause& clause, const ShownParts& shown,
+                        Verdict& verdict) {
   const TrunkMeasurements& t = m.trunk;
   const int steps = m.lifts[0] + m.lifts[1];
   switch (clause.action) {
     case Action::kPickUp: check_pick_up(m, clause.manner, verdict); break;
-    case Action::kLift: check_lift(m, clause.manner, verdict); break;
+    case Action::kLift: check_lift(m, clause.manner, shown, verdict); break;
     case Action::kBend:
       // Bent far at the waist, the pelvis up (not a squat), the feet still.
       verdict.require(m.torso_tilt_deg >= 70,

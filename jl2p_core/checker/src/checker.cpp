@@ -588,7 +588,7 @@ void check_bow(const MotionMeasurements& m, Verdict& verdict) {
 }  // namespace
 
 CheckResult check_clause(const MotionMeasurements& m, const Clause& clause,
-                         const BodyEstimate& body) {
+                         const BodyEstimate& body, const ShownParts& shown) {
   Verdict verdict(clause);
   const double scale = body.leg_mm / 860.0;  // distances are for an 860 mm leg
   switch (clause.action) {
@@ -607,8 +607,8 @@ CheckResult check_clause(const MotionMeasurements& m, const Clause& clause,
     case Action::kKneel: check_kneel(m, verdict); break;
     case Action::kBow: check_bow(m, verdict); break;
     default:  // the arm, head and trunk actions (checks.hpp)
-      if (is_trunk_action(clause.action)) check_trunk_action(m, clause, body, verdict);
-      if (is_arm_or_head_action(clause.action)) check_arm_action(m, clause, body, verdict);
+      if (is_trunk_action(clause.action)) check_trunk_action(m, clause, shown, verdict);
+      if (is_arm_or_head_action(clause.action)) check_arm_action(m, clause, body, shown, verdict);
       break;
   }
   if (clause.duration_s > 0) {
@@ -733,12 +733,12 @@ void for_each_accepted_split(
   search.run(visit);
 }
 
-CheckResult check_meaning(const Motion& motion, const Meaning& meaning) {
+CheckResult check_meaning(const Motion& motion, const Meaning& meaning, const ShownParts& shown) {
   const MotionMeasurer measurer(motion);
   const std::size_t parts = meaning.clauses.size();
   if (parts == 1) {
     return check_clause(measurer.measure(0, motion.frame_count()), meaning.clauses.front(),
-                        measurer.body());
+                        measurer.body(), shown);
   }
   if (parts == 0 || parts > kMaxClauses)
     return {false, "the checker takes 1 to " + std::to_string(kMaxClauses) + " clauses"};
@@ -746,7 +746,8 @@ CheckResult check_meaning(const Motion& motion, const Meaning& meaning) {
   std::size_t furthest = 0;
   std::string furthest_reason;
   const auto accept = [&](std::size_t part, const MotionMeasurements& measured) {
-    const CheckResult result = check_clause(measured, meaning.clauses[part], measurer.body());
+    const CheckResult result =
+        check_clause(measured, meaning.clauses[part], measurer.body(), shown);
     // The last judged range of the furthest part: the one that starts latest, so the least
     // mixed with the clauses before it.
     if (!result.satisfied && (furthest_reason.empty() || part >= furthest)) {

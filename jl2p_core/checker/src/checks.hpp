@@ -88,13 +88,13 @@ inline int count_extremes(const std::vector<double>& signal, double step) {
 void measure_arms(const Motion& motion, int begin, int end, const BodyEstimate& body,
                   MotionMeasurements& m);
 void check_arm_action(const MotionMeasurements& m, const Clause& clause, const BodyEstimate& body,
-                      Verdict& verdict);
+                      const ShownParts& shown, Verdict& verdict);
 double arm_action_duration_s(const MotionMeasurements& m, Action action);
 
 // body_checks.cpp: the same for pick up, lift, bend, sit and stand up (`m.trunk`).
 void measure_trunk(const Motion& motion, int begin, int end, const BodyEstimate& body,
                    const std::vector<double>& heading, MotionMeasurements& m);
-void check_trunk_action(const MotionMeasurements& m, const Clause& clause, const BodyEstimate& body,
+void check_trunk_action(const MotionMeasurements& m, const Clause& clause, const ShownParts& shown,
                         Verdict& verdict);
 double trunk_action_duration_s(const MotionMeasurements& m, Action action);
 

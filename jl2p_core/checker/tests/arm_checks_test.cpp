@@ -335,6 +335,40 @@ TEST(ArmChecks, PassSeatedGestures) {
   }
 }
 
+// A body that shows no trunk or heels (a robot's, ShownParts) is not asked to lean into a
+// reach or rise on its toes: an arm held straight ahead or up is its reach. A person's body is.
+TEST(ArmChecks, AskTheLeanAndTheToesOfAReachOnlyOfABodyThatShowsThem) {
+  const struct {
+    const char* motion;
+    const char* sentence;
+    const char* missing;  // what a person's reach has that the motion has not
+  } reaches[] = {
+      {"point side=right dir=forward", "reach side=right dir=forward", "leaned only"},
+      {"point side=left dir=up", "reach side=left dir=up", "the heels rose only"},
+  };
+  const ShownParts no_trunk{.trunk = false, .heels = true};
+  const ShownParts no_heels{.trunk = true, .heels = false};
+  for (const auto& r : reaches) {
+    const Meaning meaning = parse_description(r.sentence, "test");
+    for (const Case& c : cases()) {
+      if (!in_few_cases(c)) continue;
+      const Motion motion = animate_text(r.motion, c.height, c.fps, c.seed, c.variation);
+      const CheckResult person = check_meaning(motion, meaning);
+      EXPECT_FALSE(person.satisfied) << case_name(r.motion, c);
+      EXPECT_NE(person.reason.find(r.missing), std::string::npos)
+          << case_name(r.motion, c) << ": " << person.reason;
+      const bool forward = std::string(r.sentence).ends_with("forward");
+      const CheckResult robot = check_meaning(motion, meaning, forward ? no_trunk : no_heels);
+      EXPECT_TRUE(robot.satisfied) << case_name(r.motion, c) << ": " << robot.reason;
+      // The hand is still asked of any body: the other hand's reach is not this motion.
+      const Meaning other = parse_description(
+          forward ? "reach side=left dir=forward" : "reach side=right dir=up", "test");
+      EXPECT_FALSE(check_meaning(motion, other, ShownParts{false, false}).satisfied)
+          << case_name(r.motion, c);
+    }
+  }
+}
+
 // The time a wipe is out on its surface and a stretch is held, measured over the clause's own
 // frames, is the stated one within 10%.
 TEST(ArmChecks, MeasureTheStatedTimeOfAWipeAndAStretch) {

@@ -57,17 +57,18 @@ Clause reduced_clause(const Clause& clause, LabelKind kind) {
   return reduced;
 }
 
-MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meaning) {
+MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meaning,
+                                     const ShownParts& shown) {
   MeaningVerdict verdict;
-  const CheckResult whole = check_meaning(motion, meaning);
+  const CheckResult whole = check_meaning(motion, meaning, shown);
   verdict.satisfied = whole.satisfied;
   verdict.reason = whole.reason;
   verdict.clauses.resize(meaning.clauses.size());
   if (meaning.clauses.empty() || meaning.clauses.size() > kMaxClauses) return verdict;
   const MotionMeasurer measurer(motion);
-  const auto passes = [&measurer](const MotionMeasurements& measured, const Clause& clause,
-                                  LabelKind kind) {
-    return check_clause(measured, reduced_clause(clause, kind), measurer.body()).satisfied;
+  const auto passes = [&measurer, &shown](const MotionMeasurements& measured, const Clause& clause,
+                                          LabelKind kind) {
+    return check_clause(measured, reduced_clause(clause, kind), measurer.body(), shown).satisfied;
   };
   for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
     for (const LabelKind kind : kLabelKinds) {
@@ -110,8 +111,9 @@ double Tally::accuracy() const {
                     : static_cast<double>(passed) / static_cast<double>(total);
 }
 
-MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meaning) {
-  const MeaningVerdict verdict = check_meaning_by_kind(motion, meaning);
+MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meaning,
+                                     const ShownParts& shown) {
+  const MeaningVerdict verdict = check_meaning_by_kind(motion, meaning, shown);
   ++overall_.total;
   overall_.passed += verdict.satisfied;
   if (meaning.clauses.size() >= 2) {

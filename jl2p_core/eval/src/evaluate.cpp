@@ -26,8 +26,8 @@ constexpr std::size_t kBatchSize = 32;
 // Judges `motion` against `meaning`, tallies it in `following` and lists it in `verdicts`.
 void add_verdict(CommandFollowing& following, std::vector<SampleVerdict>& verdicts,
                  std::size_t sample, const Motion& motion, const Motion& truth,
-                 const Meaning& meaning) {
-  MeaningVerdict verdict = following.add(motion, meaning);
+                 const Meaning& meaning, const ShownParts& shown = {}) {
+  MeaningVerdict verdict = following.add(motion, meaning, shown);
   // Durations as frames / fps, the way commands are planned (frames_for_seconds).
   const auto seconds = [](const Motion& m) { return m.frame_count() / m.fps(); };
   verdicts.push_back(
@@ -70,7 +70,7 @@ RobotFollowing robot_following(const RobotView& robot, const EvaluationSet& set,
     const EvaluationSample& sample = set.samples[shown_samples[k]];
     const Meaning& meaning = *set.meanings[sample.motion];
     add_verdict(out.on_robot, out.verdicts, shown_samples[k], shown[k], set.truths[sample.motion],
-                meaning);
+                meaning, robot.shown);
     out.model.add(generated[shown_samples[k]], meaning);
   }
   return out;

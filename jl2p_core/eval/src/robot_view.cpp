@@ -180,10 +180,11 @@ struct Followed {
 // Whether the robot shows an arm or head action: its hand(s), head or shoulders.
 bool shows_arms_or_head(const Followed& f, const Clause& c) {
   switch (c.action) {
+    case Action::kReach:  // down to the floor bends over
+      return f.wrists(c.side) && (c.direction != Direction::kDown || f.trunk());
     case Action::kWave:
     case Action::kRaiseArms:
     case Action::kPoint:
-    case Action::kReach:
     case Action::kWipe:
     case Action::kThrow:
     case Action::kPunch: return f.wrists(c.side);
@@ -229,6 +230,11 @@ bool robot_can_show(const Mapping& mapping, const Meaning& meaning) {
   const Followed followed(mapping);
   return std::all_of(meaning.clauses.begin(), meaning.clauses.end(),
                      [&followed](const Clause& c) { return shows(followed, c); });
+}
+
+ShownParts robot_shown_parts(const Mapping& mapping) {
+  const Followed followed(mapping);
+  return {.trunk = followed.trunk(), .heels = followed.legs()};
 }
 
 }  // namespace jl2p

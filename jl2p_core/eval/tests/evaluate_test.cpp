@@ -135,7 +135,7 @@ TEST_F(EvaluatePipeline, ASequenceModelPlansItsOwnDurationOrTheTruthsOnRequest) 
                              shown_frames.insert(generated.frame_count());
                              return generated;
                            },
-                           [](const Meaning&) { return true; }};
+                           [](const Meaning&) { return true; }, ShownParts{}};
   std::multiset<int> truth_frames;
   for (const EvaluationSample& sample : set.samples)
     truth_frames.insert(set.truths[sample.motion].frame_count());

@@ -95,6 +95,14 @@ TEST(RobotView, WhatEachShippedRobotCanShow) {
   walk_then_wave.clauses.push_back(wave_right.clauses[0]);
   EXPECT_TRUE(robot_can_show(wheeled, walk_then_wave));
   EXPECT_FALSE(robot_can_show(upper, walk_then_wave));
+  // What of a person each shows to the checks: the humanoid leans and rises on its toes; the
+  // upper body (whose neck target follows the head, not the spine) and the SO-100 do neither.
+  EXPECT_TRUE(robot_shown_parts(humanoid).trunk);
+  EXPECT_TRUE(robot_shown_parts(humanoid).heels);
+  for (const Mapping* fixed : {&upper, &arm}) {
+    EXPECT_FALSE(robot_shown_parts(*fixed).trunk) << fixed->ik_model->name();
+    EXPECT_FALSE(robot_shown_parts(*fixed).heels) << fixed->ik_model->name();
+  }
 }
 
 // The arm, trunk and head actions (issue 30): the stated wrists, the head, the shoulders or the
@@ -110,12 +118,16 @@ TEST(RobotView, WhatEachShippedRobotCanShowOfTheArmTrunkAndHeadActions) {
   };
   for (const char* shown :
        {"point side=left dir=up", "clap count=2", "stretch dir=out", "lift from=table", "lift",
-        "nod count=2", "look dir=up", "look", "throw side=right", "wipe side=both"})
+        "nod count=2", "look dir=up", "look", "throw side=right", "wipe side=both",
+        "reach dir=forward", "reach side=left dir=up", "reach"})
     EXPECT_TRUE(can(upper, shown)) << shown;
-  for (const char* not_shown : {"bend", "sit", "stand_up", "pick_up from=table", "lift from=floor"})
+  // Reaching down to the floor bends over: a body without a spine target cannot.
+  for (const char* not_shown : {"bend", "sit", "stand_up", "pick_up from=table", "lift from=floor",
+                                "reach dir=down", "reach side=right dir=down"})
     EXPECT_FALSE(can(upper, not_shown)) << not_shown;
-  for (const char* shown : {"point", "reach side=both dir=up", "pick_up", "lift from=floor",
-                            "bend seconds=2", "sit", "stand_up", "look dir=right", "punch"})
+  for (const char* shown :
+       {"point", "reach side=both dir=up", "reach dir=down", "pick_up", "lift from=floor",
+        "bend seconds=2", "sit", "stand_up", "look dir=right", "punch"})
     EXPECT_TRUE(can(humanoid, shown)) << shown;
   for (const char* not_shown : {"nod", "look dir=down"})
     EXPECT_FALSE(can(humanoid, not_shown)) << not_shown;

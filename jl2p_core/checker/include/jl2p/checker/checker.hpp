@@ -151,6 +151,15 @@ double clause_duration_s(const MotionMeasurements& measured, Action action);
 // Whether a measured duration is the stated one: within 10%.
 bool duration_matches(double measured_s, double stated_s);
 
+// What a motion's body can show. A person shows everything; a robot seen as a person
+// (jl2p/eval/robot_view.hpp) only what its mapping follows, and a check then asks nothing of the
+// parts the robot cannot move: a reach's lean forward or down, its rise on the toes, a lift's
+// tilt of the torso. (What a check forbids, a lean while pointing, is still forbidden.)
+struct ShownParts {
+  bool trunk = true;  // the spine leans and bends
+  bool heels = true;  // the feet rise on the toes
+};
+
 struct CheckResult {
   bool satisfied = false;
   std::string reason;  // what failed, e.g. "clause 1 (turn): turned -88 deg, expected left"
@@ -158,10 +167,11 @@ struct CheckResult {
 
 // One clause over [begin, end).
 CheckResult check_clause(const MotionMeasurements& measured, const Clause& clause,
-                         const BodyEstimate& body);
+                         const BodyEstimate& body, const ShownParts& shown = {});
 // The whole meaning: one clause over the whole motion; two or three clauses over some split of
 // it into consecutive parts, each at least kShortestClauseSeconds long (every split is tried).
-CheckResult check_meaning(const Motion& motion, const Meaning& meaning);
+CheckResult check_meaning(const Motion& motion, const Meaning& meaning,
+                          const ShownParts& shown = {});
 inline constexpr double kShortestClauseSeconds = 0.4;
 
 // The shortest part check_meaning gives a clause, frames.

@@ -32,6 +32,7 @@
 #include <string_view>
 #include <vector>
 
+#include "jl2p/checker/checker.hpp"
 #include "jl2p/data/held_out.hpp"
 #include "jl2p/data/meaning.hpp"
 #include "jl2p/motion/motion.hpp"
@@ -61,7 +62,9 @@ struct MeaningVerdict {
 };
 
 // InputError (via Motion::validate) for an invalid motion.
-MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meaning);
+// `shown`: what the motion's body can show (a robot's, checker.hpp).
+MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meaning,
+                                     const ShownParts& shown = {});
 
 struct Tally {
   std::size_t passed = 0, total = 0;
@@ -73,7 +76,7 @@ struct Tally {
 class CommandFollowing {
  public:
   // Checks one sample, counts it and returns its verdict.
-  MeaningVerdict add(const Motion& motion, const Meaning& meaning);
+  MeaningVerdict add(const Motion& motion, const Meaning& meaning, const ShownParts& shown = {});
 
   const Tally& overall() const { return overall_; }  // per sample
   // Overall, among the samples whose meaning has two clauses ("..., then ...").

@@ -70,6 +70,7 @@ struct RobotView {
   std::string name;
   std::function<Motion(const Motion& generated, const model::MotionPlan* plan)> show;
   std::function<bool(const Meaning&)> can_show;  // the samples judged on the robot
+  ShownParts shown;  // what of a person the robot's motion shows (robot_shown_parts)
 };
 
 // Command following of a model's motions shown on a robot, beside the model's own on the same

@@ -12,6 +12,7 @@
 // facing +Z at frame 0).
 #pragma once
 
+#include "jl2p/checker/checker.hpp"
 #include "jl2p/data/meaning.hpp"
 #include "jl2p/motion/motion.hpp"
 #include "jl2p/retarget/mapping.hpp"
@@ -25,7 +26,8 @@ Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& resu
 // Whether the robot's mapping follows what the meaning's actions need (a target places the
 // joint):
 //   waves, raised arms, pointing, reaching, wiping, throwing, punching: the stated side's wrists
-//     (both for a side left unstated); clapping, stretching: both wrists; lifting: both wrists
+//     (both for a side left unstated), and for reaching down the spine too (it bends over);
+//     clapping, stretching: both wrists; lifting: both wrists
 //     and, from the floor (stated or not), the legs; picking up: either wrist and the spine and,
 //     from the floor, the legs
 //   walking, turning, circles: a root that moves over the floor
@@ -34,5 +36,9 @@ Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& resu
 //   bows, bends: the spine (BT or BLN); nods, looking up or down: the head (BUN or BLN);
 //     looking left or right: the shoulder line (LS or RS) or the chest (BT)
 bool robot_can_show(const Mapping& mapping, const Meaning& meaning);
+
+// What of a person the robot's motion shows, for the checks (checker.hpp): the trunk's lean
+// where a target follows the spine (BT or BLN), the heels where the legs are followed as above.
+ShownParts robot_shown_parts(const Mapping& mapping);
 
 }  // namespace jl2p
