@@ -35,7 +35,7 @@ struct RenderArgs {
   std::string out;
   std::string sheet;
   int key_frames = 8;
-  std::string view = "side";  // of the contact sheet
+  std::string view = "auto";  // of the contact sheet
   MotionInputArgs motion_input;
   bool force = false;
 };
@@ -129,9 +129,11 @@ void register_render_command(CommandRegistry& registry) {
       ->capture_default_str()
       ->check(integer_in(1, 64));
   app.add_option("--view", args->view,
-                 "Contact sheet seen from the side (default), the front (a wave in the frontal "
-                 "plane shows) or the top")
-      ->check(CLI::IsMember({"side", "front", "top"}));
+                 "Contact sheet seen from the side, the front (a wave in the frontal plane "
+                 "shows) or the top; auto: the side or the front, whichever the motion moves "
+                 "across more")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "side", "front", "top"}));
   app.add_flag("--force", args->force, "Replace output files that exist");
 }
 

@@ -1,5 +1,6 @@
 #include "jl2p/viz/contact_sheet.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,13 +73,24 @@ void draw_skeleton(cairo_t* cr, const Motion& motion, int frame, const CellView&
     cairo_arc(cr, view.px(b), view.py(b), 2.5, 0, 2 * std::numbers::pi);
     cairo_fill(cr);
   }
-  const Eigen::Vector3d head = motion.joint(frame, kit::kBUN);  // a head circle above the neck
+  // A head circle (radius 90 mm) above the neck, and a nose: 50 mm out of the circle where the
+  // face looks (across the shoulder line, square to the neck), so a nod and a look read.
+  const Eigen::Vector3d head = motion.joint(frame, kit::kBUN);
   const Eigen::Vector3d neck = motion.joint(frame, kit::kBLN);
-  const Eigen::Vector3d centre = head + (head - neck).normalized() * 90.0;
+  const Eigen::Vector3d up = (head - neck).normalized();
+  const Eigen::Vector3d centre = head + up * 90.0;
   cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
   cairo_set_line_width(cr, 3);
   cairo_new_sub_path(cr);
   cairo_arc(cr, view.px(centre), view.py(centre), 90.0 * view.scale, 0, 2 * std::numbers::pi);
+  cairo_stroke(cr);
+  Eigen::Vector3d left = motion.joint(frame, kit::kLS) - motion.joint(frame, kit::kRS);
+  left -= left.dot(up) * up;
+  if (left.norm() < 1e-6) return;  // shoulders along the neck: no face direction
+  const Eigen::Vector3d face = left.normalized().cross(up);  // +z for left +x, up +y
+  const Eigen::Vector3d nose_from = centre + face * 90.0, nose_to = centre + face * 140.0;
+  cairo_move_to(cr, view.px(nose_from), view.py(nose_from));
+  cairo_line_to(cr, view.px(nose_to), view.py(nose_to));
   cairo_stroke(cr);
 }
 
@@ -149,10 +161,25 @@ void draw_cell(cairo_t* cr, const Motion& motion, int f, SheetView kind, const S
 }  // namespace
 
 SheetView parse_sheet_view(const std::string& text, const std::string& where) {
+  if (text == "auto") return SheetView::kAuto;
   if (text == "side") return SheetView::kSide;
   if (text == "front") return SheetView::kFront;
   if (text == "top") return SheetView::kTop;
-  throw InputError(where, "expected side, front or top, got '" + text + "'");
+  throw InputError(where, "expected auto, side, front or top, got '" + text + "'");
+}
+
+SheetView revealing_view(const Motion& motion) {
+  motion.validate("motion to draw");
+  double across = 0, along = 0;  // mm, summed over frames and joints
+  for (int f = 1; f < motion.frame_count(); ++f) {
+    for (int j = 1; j < kit::kJointCount; ++j) {
+      const Eigen::Vector3d moved = (motion.joint(f, j) - motion.joint(f, kit::kRoot)) -
+                                    (motion.joint(0, j) - motion.joint(0, kit::kRoot));
+      across += std::abs(moved.x());
+      along += std::abs(moved.z());
+    }
+  }
+  return across > along ? SheetView::kFront : SheetView::kSide;
 }
 
 std::vector<int> key_frame_indices(int frame_count, int count) {
@@ -179,7 +206,8 @@ void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
   }
   motion.validate(source);
   const std::vector<int> frames = key_frame_indices(motion.frame_count(), options.key_frames);
-  const SheetFit fit = fit_sheet(motion, frames, options.view);
+  const SheetView view = options.view == SheetView::kAuto ? revealing_view(motion) : options.view;
+  const SheetFit fit = fit_sheet(motion, frames, view);
 
   const int count = static_cast<int>(frames.size());
   const int columns = std::min(count, kMaxColumns);
@@ -196,7 +224,7 @@ void write_contact_sheet(const std::filesystem::path& out, const Motion& motion,
   for (int i = 0; i < count; ++i) {
     const double left = 10 + kCellWidth * (i % kMaxColumns);
     const double cell_top = header + (kCellHeight + kCaption) * (i / kMaxColumns);
-    draw_cell(cr, motion, frames[static_cast<std::size_t>(i)], options.view, fit, left, cell_top);
+    draw_cell(cr, motion, frames[static_cast<std::size_t>(i)], view, fit, left, cell_top);
   }
   canvas.commit();
 }

@@ -4,9 +4,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "human_motion.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/error.hpp"
+#include "jl2p/util/read_file.hpp"
 #include "png_image.hpp"
 
 namespace jl2p::viz {
@@ -92,6 +95,67 @@ TEST(ContactSheet, FrontAndTopViewsShowWhatTheSideViewHides) {
       << "front " << red_columns[1] << " side " << red_columns[0];
   EXPECT_EQ(parse_sheet_view("front", "--view"), SheetView::kFront);
   EXPECT_THROW(parse_sheet_view("diagonal", "--view"), InputError);
+}
+
+// The default view shows what the motion does: a wave (in the frontal plane) from the front, a
+// walk from the side; every view is parsed by name.
+TEST(ContactSheet, TheAutomaticViewIsTheOneTheMotionMovesAcross) {
+  EXPECT_EQ(revealing_view(testing::arm_wave(4.0, 12.5)), SheetView::kFront);
+  EXPECT_EQ(revealing_view(testing::walk(4.0, 12.5)), SheetView::kSide);
+  EXPECT_EQ(ContactSheetOptions{}.view, SheetView::kAuto);
+  EXPECT_EQ(parse_sheet_view("auto", "--view"), SheetView::kAuto);
+  EXPECT_EQ(parse_sheet_view("side", "--view"), SheetView::kSide);
+  EXPECT_EQ(parse_sheet_view("top", "--view"), SheetView::kTop);
+  // The sheet drawn by default is the front one, pixel for pixel.
+  testing::TempDir dir;
+  const Motion wave = testing::arm_wave(4.0, 12.5);
+  ContactSheetOptions options;
+  options.key_frames = 3;
+  write_contact_sheet(dir / "auto.png", wave, "wave", options, Overwrite::kRefuse);
+  options.view = SheetView::kFront;
+  write_contact_sheet(dir / "front.png", wave, "wave", options, Overwrite::kRefuse);
+  options.view = SheetView::kSide;
+  write_contact_sheet(dir / "side.png", wave, "wave", options, Overwrite::kRefuse);
+  EXPECT_EQ(read_file(dir / "auto.png"), read_file(dir / "front.png"));
+  EXPECT_NE(read_file(dir / "auto.png"), read_file(dir / "side.png"));
+}
+
+// The head has a nose, 50 mm out of its circle where the face looks: from the side (forward to
+// the right), the head of a person facing forward reaches further right of the neck than left
+// of it; of one turned round (yaw 180 degrees), further left. (Without the nose the circle is
+// centred over the neck.)
+TEST(ContactSheet, TheHeadsNoseShowsWhereTheFaceLooks) {
+  testing::TempDir dir;
+  struct Extent {
+    int left, right, neck_x;  // px: the head's dark pixels, and the neck's column
+  };
+  const auto head_of = [&](double yaw_rad, const std::string& name) {
+    Motion pose(2, 12.5);
+    testing::HumanPose p;
+    p.yaw = yaw_rad;
+    for (int f = 0; f < 2; ++f) testing::set_pose(pose, f, p);
+    ContactSheetOptions options;
+    options.key_frames = 1;
+    options.view = SheetView::kSide;
+    write_contact_sheet(dir / name, pose, "pose", options, Overwrite::kRefuse);
+    const PngImage image(dir / name);
+    // The dark grey pixels of the cell's top quarter: the head's circle and nose, the neck.
+    const auto dark = [](testing::Rgb8 q) { return q.r < 90 && q.g < 90 && q.b < 90; };
+    Extent e{1 << 20, -1, 0};
+    for (int y = 10; y < 10 + kCellHeight / 4; ++y) {
+      for (int x = 10; x < 10 + kCellWidth; ++x) {
+        if (!dark(image.at(x, y))) continue;
+        e.left = std::min(e.left, x);
+        e.right = std::max(e.right, x);
+      }
+    }
+    e.neck_x = 10 + kCellWidth / 2;  // the root, under the upright neck, is the cell's middle
+    return e;
+  };
+  const Extent ahead = head_of(0.0, "ahead.png");
+  EXPECT_GT(ahead.right - ahead.neck_x, ahead.neck_x - ahead.left + 3);
+  const Extent back = head_of(std::numbers::pi, "back.png");
+  EXPECT_GT(back.neck_x - back.left, back.right - back.neck_x + 3);
 }
 
 TEST(ContactSheet, AMotionBelowTheFloorIsLiftedIntoItsCells) {

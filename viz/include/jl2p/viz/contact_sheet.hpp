@@ -4,9 +4,11 @@
 // Each key frame is an orthographic view of the KIT skeleton, by default from the side (the
 // performer's right at frame 0: forward (+z) to the right, up (+y) up, the floor (y = 0) as a
 // line); from the front (facing the performer: their left (+x) to the right, up up; a wave in
-// the frontal plane shows here) or from the top (forward up, so their left is on the left). The
+// the frontal plane shows here) or from the top (forward up, so their left is on the left); by
+// default (auto) from the side or the front, whichever the motion moves across more. The
 // view is centred on the frame's root, so a walk stays in its cell; all cells share one scale. The
-// right side of the body is drawn red, the left blue, the spine dark grey, the nearer on top.
+// right side of the body is drawn red, the left blue, the spine dark grey, the nearer on top;
+// the head is a circle with a nose where the face looks (a nod, a look left read).
 // Under each cell: the frame's time in seconds, its number, and its label when the motion has
 // labels. At most 8 cells per row; more key frames wrap onto further rows.
 #pragma once
@@ -20,15 +22,20 @@
 
 namespace jl2p::viz {
 
-enum class SheetView { kSide, kFront, kTop };
+enum class SheetView { kAuto, kSide, kFront, kTop };
 
-// "side", "front" or "top"; InputError naming `where` for anything else.
+// "auto", "side", "front" or "top"; InputError naming `where` for anything else.
 SheetView parse_sheet_view(const std::string& text, const std::string& where);
+
+// What kAuto draws: the front when the joints move across the body (along x, relative to the
+// root, from frame 0) more than along it (z): a point to the side, a wave, a clap, a stretch
+// out; else the side: a walk, a bow, a kick, a reach forward. InputError (Motion::validate).
+SheetView revealing_view(const Motion& motion);
 
 struct ContactSheetOptions {
   int key_frames = 8;  // 1..64; fewer when the motion has fewer frames
   std::string title;   // drawn above the cells when not empty
-  SheetView view = SheetView::kSide;
+  SheetView view = SheetView::kAuto;
 };
 
 // `count` frame indices spread evenly over 0..frame_count-1, the first and last included,
