@@ -8,7 +8,7 @@
 # OUT_DIR/robot-*.md, the per-sample verdicts (with what failed) in OUT_DIR/robot-*/. Then the
 # summary lines on the whole-body corpora of bench/arm_head_following.sh (the 14 actions before
 # issue 30: commands and canonical descriptions), which the robots' figures in
-# docs/evaluation.md are of. About 4 minutes on 2 cores.
+# docs/evaluation.md are of. About 1.5 minutes on 2 cores (the corpora made: 2 more).
 #   bash bench/robot_arm_head.sh BUILD_DIR OUT_DIR
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,7 +36,9 @@ for split in commands-whole-body canonical-whole-body; do
   [[ -f $dir/corpus.json ]] || "$jl2p" -q data synth --count 5000 --seed 4 --variation canonical \
     "${phrasing[@]}" --actions whole-body --out "$dir"
   for robot in upper_body_11dof so100_arm; do
-    echo "== $split: $("$jl2p" -q eval --model models/plan_procedural.jl2pmodel --data "$dir" \
-      --split test --robot "$robot" | tail -n 1)"
+    # Not inside echo's arguments: set -e would not see a failing eval there.
+    summary=$("$jl2p" -q eval --model models/plan_procedural.jl2pmodel --data "$dir" \
+      --split test --robot "$robot" | tail -n 1)
+    echo "== $split: $summary"
   done
 done

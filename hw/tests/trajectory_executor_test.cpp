@@ -640,7 +640,8 @@ TEST(TrajectoryExecutor, RunsInRealTimeOnTheSteadyClock) {
 }
 
 // A robot computer up for weeks: its steady clock reads millions of seconds, where one rounding
-// step is 1e-10 s. The elapsed time is still N periods, and the achieved rate not above the rate.
+// step is 1e-10 s (at 1e6 s; 7e-9 s at 3.7e7 s). The elapsed time is still N periods, and the
+// achieved rate not above the rate.
 TEST(TrajectoryExecutor, TheElapsedTimeIsExactAfterWeeksOfUptime) {
   for (const double uptime_s : {0.0, 1e6 + 0.3, 3.7e7 + 0.123}) {
     ManualClock clock(uptime_s);

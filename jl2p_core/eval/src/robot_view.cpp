@@ -118,13 +118,23 @@ Body person_from_robot(const Placement& p, const Body& now, const Eigen::Matrix3
 
 Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& result) {
   const Motion& human = result.human;
-  const HumanFrames person = human_in_robot_frame(human);
+  HumanFrames person = human_in_robot_frame(human);
+  // A fixed base sees the person in their hips' heading (map_motion): so do the joints no
+  // target follows, which stand as in the first frame (its shoulders may start turned).
+  if (mapping.base == BaseMotion::kFixed && !person.empty()) {
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(-hips_heading(person.front(), 0.0), Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    for (auto& frame : person) {
+      for (auto& p : frame) p = turn * p;
+    }
+  }
   const RobotModel& model = *mapping.ik_model;
   const Placement placement{mapping,        result,
                             model,          frame_positions(model, model.rest_pose()),
                             person.front(), placing_targets(mapping)};
   // A moving base turns the joints no target follows with it (its yaw; 0 for a fixed base,
-  // which sees the person in their own heading).
+  // which sees the person in their hips' heading).
   const std::optional<int> base_yaw = model.find_dof("base_yaw");
   const auto frames = static_cast<int>(result.ik.frames.size());
   Motion out(frames, human.fps());

@@ -4,8 +4,9 @@
 // Human motion (jl2p::Motion): millimetres, y up, body facing +Z at frame 0. It is turned into
 // the robot's world frame (metres, z up, x forward): robot (x, y, z) = human (z, x, y) / 1000,
 // then moved so that the human root starts above the origin, facing +x. For a fixed base the
-// vectors of every frame are also turned by the human's heading of that frame (the line
-// through hips and shoulders), so a performer who turns around does not twist the robot.
+// vectors of every frame are also turned by the heading of the human's hips in that frame, so
+// a performer who turns around does not twist the robot, while shoulders turned over the hips
+// turn its torso.
 //
 // Mapping YAML (documented in docs/retargeting.md):
 //   robot: upper_body_11dof.yaml       # robot file (.yaml or .urdf), relative to this file

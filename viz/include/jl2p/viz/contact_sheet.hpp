@@ -1,7 +1,7 @@
 // A contact sheet: key frames of a motion side by side, for READMEs and issue reports (PNG, SVG
 // or PDF by the extension of `out`).
 //
-// Each key frame is an orthographic view of the KIT skeleton, by default from the side (the
+// Each key frame is an orthographic view of the KIT skeleton: from the side (the
 // performer's right at frame 0: forward (+z) to the right, up (+y) up, the floor (y = 0) as a
 // line); from the front (facing the performer: their left (+x) to the right, up up; a wave in
 // the frontal plane shows here) or from the top (forward up, so their left is on the left); by
