@@ -95,6 +95,17 @@ std::string case_name(const std::string& text, const Case& c) {
   return out.str();
 }
 
+// The motion of `text` passes its own check in the few cases.
+void expect_passed_in_few_cases(const std::string& text) {
+  const Meaning meaning = parse_description(text, "test");
+  for (const Case& c : cases()) {
+    if (!in_few_cases(c)) continue;
+    const CheckResult result =
+        check_meaning(animate_text(text, c.height, c.fps, c.seed, c.variation), meaning);
+    EXPECT_TRUE(result.satisfied) << case_name(text, c) << ": " << result.reason;
+  }
+}
+
 TEST(ArmChecks, PassEveryMotionTheCorpusMakesOfThem) {
   std::map<std::string, std::pair<int, int>> passed;  // per action: passed, tried
   std::string failures;
@@ -306,13 +317,7 @@ TEST(ArmChecks, FindTheActionsInMeaningsOfTwoOrThreeClauses) {
         "reach dir=forward; point dir=forward",
         "walk dir=backward count=4; wipe pattern=circles seconds=3",
         "raise_arms side=both; stretch dir=out; look dir=up"}) {
-    const Meaning meaning = parse_description(text, "test");
-    for (const Case& c : cases()) {
-      if (!in_few_cases(c)) continue;
-      const CheckResult result =
-          check_meaning(animate_text(text, c.height, c.fps, c.seed, c.variation), meaning);
-      EXPECT_TRUE(result.satisfied) << case_name(text, c) << ": " << result.reason;
-    }
+    expect_passed_in_few_cases(text);
   }
 }
 
@@ -324,14 +329,7 @@ TEST(ArmChecks, PassSeatedGestures) {
         "reach side=both dir=up", "reach side=right dir=forward", "reach side=left dir=down",
         "clap count=3", "punch side=both count=2", "stretch dir=up", "stretch dir=out seconds=2",
         "nod count=2", "look dir=right", "look dir=up", "look dir=down"}) {
-    const std::string text = std::string("sit; ") + gesture;
-    const Meaning meaning = parse_description(text, "test");
-    for (const Case& c : cases()) {
-      if (!in_few_cases(c)) continue;
-      const CheckResult result =
-          check_meaning(animate_text(text, c.height, c.fps, c.seed, c.variation), meaning);
-      EXPECT_TRUE(result.satisfied) << case_name(text, c) << ": " << result.reason;
-    }
+    expect_passed_in_few_cases(std::string("sit; ") + gesture);
   }
 }
 
