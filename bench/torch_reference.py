@@ -6,7 +6,7 @@ it with Debian's /usr/bin/python3 and python3-torch).
   torch_reference.py check MODEL DUMP [--sensitivity]
       MODEL: a jl2p model file (JL2PMODL v1, or v2..v3 of kind "jl2p", "sequence" or "plan";
       a plan model must be v3 and its layout fields must record this script's clause factors,
-      FACTOR_CLASSES: 28 actions, 9 directions, ..., 7 manners); DUMP: what
+      FACTOR_CLASSES: 28 actions, 9 directions, ..., 8 manners); DUMP: what
       `jl2p_model_reference_dump MODEL DUMP` wrote (JL2PTREF v1: the batch plus jl2p's z,
       decoder outputs, loss and gradients, in double and in float; for the sequence model also
       the duration head u; for the plan model its parser's and its decoder's, each on a batch
@@ -28,7 +28,7 @@ it with Debian's /usr/bin/python3 and python3-torch).
           Compared: s, every slot's attention, the heads' logits and probabilities, the
           pointers' probabilities, the loss and every parser gradient.
         plan, path "decoder" (model::PlanDecoder): nn.GRUCell over [x_t; u_{t+1}] from h_0 = 0
-          (u = the plan's conditions of each frame, 141 per frame), nn.Linear, the residual;
+          (u = the plan's conditions of each frame, 143 per frame), nn.Linear, the residual;
           Smooth L1 of frames 1..T summed. Compared: the outputs of training's decode and of
           generation's generate, the loss and every decoder gradient.
       Compares per tensor e = ||jl2p - torch||_2 / ||torch||_2 (Frobenius norm of the whole
@@ -155,7 +155,7 @@ MODEL_KINDS = ("jl2p", "sequence", "plan")
 MODEL_FILE_VERSION = 3  # jl2p/model/model_file.hpp's kModelFileVersion
 # The clause factors (jl2p/model/clause_factors.hpp) and their class counts: action, direction,
 # speed, side, rotation, angle, manner. A plan model file records them (version 3 on).
-FACTOR_CLASSES = (28, 9, 4, 4, 3, 4, 7)
+FACTOR_CLASSES = (28, 9, 4, 4, 3, 4, 8)
 FACTOR_NAMES = ("actions", "directions", "speeds", "sides", "rotations", "angles", "manners")
 PLAN_TABLES = 3 * 3  # PlanTables: per relation (3) and back-off level (3) a table of lines
 # A table line: an i32 key per factor, f64 intercept, f64 slope, u64 samples, f64 median count.
@@ -182,10 +182,13 @@ def check_plan_layout(p):
 
 def read_plan_section(p, config):
     """The plan section of a plan model file into config (the parser's sizes), after checking
-    its clause factors; skips the seated start pose (f32 array, empty or 68 values), the
-    refusal, the action keys and the plan tables. Returns the parser's weights."""
+    its clause factors; skips the low start poses (a u32 count, then per pose a u32 posture and
+    an f32 array of 68 values), the refusal, the action keys and the plan tables. Returns the
+    parser's weights."""
     check_plan_layout(p)
-    p.get_array("f4", "seated start pose")
+    for _ in range(p.get("I", "low start pose count")):
+        p.get("I", "start posture")
+        p.get_array("f4", "low start pose")
     config["parser_embedding_dim"] = p.get("Q", "parser embedding")
     config["parser_hidden_size"] = p.get("Q", "parser hidden size")
     config["parser_slot_size"] = p.get("Q", "parser slot size")
@@ -423,13 +426,13 @@ class SequenceModel(nn.Module):
 
 PARSER_SLOTS = 3
 # The parser's heads, their logits stacked in this order: one per clause factor, a class per
-# value, the action head with one more, "no clause": (29, 9, 4, 4, 3, 4, 7), 60 logits.
+# value, the action head with one more, "no clause": (29, 9, 4, 4, 3, 4, 8), 61 logits.
 HEAD_CLASSES = (FACTOR_CLASSES[0] + 1,) + FACTOR_CLASSES[1:]
 NO_CLAUSE = FACTOR_CLASSES[0]
 # The decoder's conditions per frame (model::plan_conditions): per clause, the frame's and the
-# next, a one-hot per factor plus count / 10 and "has a count" (61 rows each); then in a
+# next, a one-hot per factor plus count / 10 and "has a count" (62 rows each); then in a
 # clause / in an idle (2), progress (4), count phase (4), phase (4), clause index (3), past the
-# last clause (1), progress through the motion (1): 141 rows.
+# last clause (1), progress through the motion (1): 143 rows.
 CLAUSE_FEATURES = sum(FACTOR_CLASSES) + 2
 PLAN_CONDITIONS = 2 * CLAUSE_FEATURES + 2 + 4 + 4 + 4 + 3 + 1 + 1
 
@@ -499,7 +502,7 @@ class PlanDecoder(nn.Module):
         self.condition_offset = 1  # step t decodes frame t + 1 and reads its conditions
 
     def forward(self, first_frame, conditions, steps):
-        """conditions: (frames, batch, 141) of frames 0..steps; returns y_0..y_{steps-1}."""
+        """conditions: (frames, batch, 143) of frames 0..steps; returns y_0..y_{steps-1}."""
         h = torch.zeros(first_frame.shape[0], self.cell.hidden_size, dtype=first_frame.dtype)
         x = first_frame
         outputs = []
@@ -633,7 +636,7 @@ class Batch:
     the sequence model's also durations (batch) in seconds, fps and the duration weight; the
     plan model's also per sentence its words' number values (float64 tensors, NaN: no number)
     and pointer targets (batch.right.<b>), the head classes (7 x slots*batch) and the
-    conditions of frames 0..T (frames, batch, 141)."""
+    conditions of frames 0..T (frames, batch, 143)."""
 
     def __init__(self, sentences, poses, durations=None, fps=None, duration_weight=None,
                  values=None, classes=None, right=None, conditions=None):
@@ -691,7 +694,7 @@ def plan_batch_from_dump(records, sentences, poses):
     if classes.shape != (len(HEAD_CLASSES), PARSER_SLOTS * batch):
         raise InputFileError(f"batch.classes is {classes.shape}, expected "
                              f"{(len(HEAD_CLASSES), PARSER_SLOTS * batch)}")
-    conditions = dump_record(records, "batch.conditions")  # 141 x frames*B, column t*B + b
+    conditions = dump_record(records, "batch.conditions")  # 143 x frames*B, column t*B + b
     if conditions.shape != (PLAN_CONDITIONS, frames * batch):
         raise InputFileError(f"batch.conditions is {conditions.shape}, expected "
                              f"{(PLAN_CONDITIONS, frames * batch)}")

@@ -118,6 +118,9 @@ Manner source(Manner stated, double low) {
 // shoulders" follows).
 void check_pick_up(const MotionMeasurements& m, Manner stated, Verdict& verdict) {
   const TrunkMeasurements& t = m.trunk;
+  // From standing (not getting up from the floor, whose hands push off it).
+  verdict.require(t.start_root >= 0.8, "started with the root at " + number(t.start_root) +
+                                           " of standing (not standing, >= 0.8)");
   verdict.require(t.highest_wrist < 0.72, "a hand went up to " + number(t.highest_wrist) +
                                               " of the height (a lift, < 0.72)");
   if (source(stated, t.lowest_wrist) == Manner::kFloor) {
@@ -205,12 +208,24 @@ void check_trunk_action(const MotionMeasurements& m, const Clause& clause, const
       verdict.require(steps == 0, "stepped");
       break;
     case Action::kStandUp:
-      // From seated (low from the start) to standing at the end, the feet still.
+      // From seated, kneeling or lying (low from the start) to standing at the end; from a seat
+      // the feet still, from the knees or the floor at most a step of each foot (rising brings
+      // them under the body).
       verdict.require(t.start_root <= 0.7, "started with the root at " + number(t.start_root) +
-                                               " of standing (not seated, <= 0.7)");
+                                               " of standing (not low, <= 0.7)");
       verdict.require(t.end_root >= 0.92, "ended with the root at " + number(t.end_root) +
                                               " of standing (not up, >= 0.92)");
-      verdict.require(steps == 0, "stepped");
+      if (clause.manner == Manner::kKnees || clause.manner == Manner::kFloor) {
+        verdict.require(steps <= 2, "took " + std::to_string(steps) + " steps (<= 2)");
+      } else {
+        verdict.require(steps == 0, "stepped");
+      }
+      if (clause.manner == Manner::kKnees)
+        verdict.require(m.lowest_knee < 0.15, "no knee near the floor (" + number(m.lowest_knee) +
+                                                  " legs): not from the knees");
+      if (clause.manner == Manner::kFloor)
+        verdict.require(t.start_root <= 0.3, "started with the root at " + number(t.start_root) +
+                                                 " of standing (not lying, <= 0.3)");
       break;
     default: verdict.require(false, "not a trunk action");
   }

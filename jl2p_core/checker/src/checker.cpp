@@ -733,7 +733,8 @@ void for_each_accepted_split(
   search.run(visit);
 }
 
-CheckResult check_meaning(const Motion& motion, const Meaning& meaning, const ShownParts& shown) {
+CheckResult check_meaning(const Motion& motion, const Meaning& stated, const ShownParts& shown) {
+  const Meaning meaning = with_stand_up_sources(stated);  // "kneel; stand up": from the knees
   const MotionMeasurer measurer(motion);
   const std::size_t parts = meaning.clauses.size();
   if (parts == 1) {

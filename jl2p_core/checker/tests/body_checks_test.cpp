@@ -39,6 +39,8 @@ std::vector<Meaning> single_trunk_meanings() {
     for (const double seconds : {0.0, 1.5, 2.0, 3.0, 4.0})
       meanings.push_back(meaning_of({clause_of(action, Manner::kNone, seconds)}));
   meanings.push_back(meaning_of({clause_of(Action::kStandUp)}));
+  meanings.push_back(meaning_of({clause_of(Action::kStandUp, Manner::kKnees)}));
+  meanings.push_back(meaning_of({clause_of(Action::kStandUp, Manner::kFloor)}));
   return meanings;
 }
 
@@ -141,9 +143,37 @@ TEST(BodyChecks, SequencesPassInOrderOnly) {
   EXPECT_TRUE(failures.empty()) << failures;
 }
 
+// Ground truth: a kneel before a stand up stays down and the stand up rises from the knees,
+// both passing their checks (and the stand up's from=knees stated or not), and a lone kneel's
+// motion is no stand up.
+TEST(BodyChecks, AKneelThenAStandUpPassesBothChecks) {
+  std::string failures;
+  int tried = 0;
+  for (const double seconds : {0.0, 2.5})
+    for (const Manner from : {Manner::kNone, Manner::kKnees}) {
+      const Meaning meaning = meaning_of(
+          {clause_of(Action::kKneel, Manner::kNone, seconds), clause_of(Action::kStandUp, from)});
+      for_each_draw(meaning, [&](const Motion& motion, const std::string& draw) {
+        ++tried;
+        const CheckResult result = check_meaning(motion, meaning);
+        if (!result.satisfied) failures += draw + ": " + result.reason + "\n";
+        const CheckResult walked = check_meaning(
+            motion, meaning_of({clause_of(Action::kKneel), clause_of(Action::kWalk)}));
+        if (walked.satisfied) failures += draw + " passed as kneel; walk\n";
+      });
+    }
+  const Meaning kneel = meaning_of({clause_of(Action::kKneel)});
+  for_each_draw(kneel, [&](const Motion& motion, const std::string& draw) {
+    if (check_meaning(motion, meaning_of({clause_of(Action::kStandUp, Manner::kKnees)})).satisfied)
+      failures += draw + " passed as stand_up from=knees\n";
+  });
+  EXPECT_EQ(tried, 96);
+  EXPECT_TRUE(failures.empty()) << failures;
+}
+
 // What each trunk action's motion is refused as: the other trunk actions (both sources of a
-// pick up and a lift) and squat, bow, kneel and stand. Pairs the old checks cannot tell apart
-// (see kAlsoPasses) are left out.
+// pick up and a lift) and squat, bow, kneel and stand. The pairs the checks cannot tell apart
+// (kAlsoPasses) are left out, and each is seen to pass.
 std::vector<Clause> rival_clauses() {
   return {clause_of(Action::kPickUp, Manner::kFloor),
           clause_of(Action::kPickUp, Manner::kTable),
@@ -152,23 +182,21 @@ std::vector<Clause> rival_clauses() {
           clause_of(Action::kBend),
           clause_of(Action::kSit),
           clause_of(Action::kStandUp),
+          clause_of(Action::kStandUp, Manner::kKnees),
+          clause_of(Action::kStandUp, Manner::kFloor),
           clause_of(Action::kSquat),
           clause_of(Action::kBow),
           clause_of(Action::kKneel),
           clause_of(Action::kStand)};
 }
 
-// Motion -> label pairs the checks accept (describe() of each): the squat check asks only for
-// a low pelvis with the knees up and no step, so it passes whatever goes down on bent knees
-// (picking up or lifting from the floor, sitting, standing up from a seat); the bow check asks
-// only for a tilted torso with the pelvis up, so it passes a bend and a reach over a table.
-const std::set<std::pair<std::string, std::string>> kAlsoPasses = {{"pick_up from=floor", "squat"},
-                                                                   {"lift from=floor", "squat"},
-                                                                   {"sit", "squat"},
-                                                                   {"stand_up", "squat"},
-                                                                   {"pick_up from=table", "bow"},
-                                                                   {"lift from=table", "bow"},
-                                                                   {"bend", "bow"}};
+// Motion -> label pairs the checks accept (describe() of each): a stand up from the knees or
+// the floor goes down on a knee (the kneel check asks a low pelvis and a knee on the floor), and
+// one from the floor rises through kneeling.
+const std::set<std::pair<std::string, std::string>> kAlsoPasses = {
+    {"stand_up from=knees", "kneel"},
+    {"stand_up from=floor", "kneel"},
+    {"stand_up from=floor", "stand_up from=knees"}};
 
 TEST(BodyChecks, TrunkActionsAreRefusedAsOtherActions) {
   const std::vector<Meaning> motions = {meaning_of({clause_of(Action::kPickUp, Manner::kFloor)}),
@@ -177,23 +205,34 @@ TEST(BodyChecks, TrunkActionsAreRefusedAsOtherActions) {
                                         meaning_of({clause_of(Action::kLift, Manner::kTable)}),
                                         meaning_of({clause_of(Action::kBend)}),
                                         meaning_of({clause_of(Action::kSit)}),
-                                        meaning_of({clause_of(Action::kStandUp)})};
+                                        meaning_of({clause_of(Action::kStandUp)}),
+                                        meaning_of({clause_of(Action::kStandUp, Manner::kKnees)}),
+                                        meaning_of({clause_of(Action::kStandUp, Manner::kFloor)})};
   int tried = 0;
   std::string accepted;
+  std::set<std::pair<std::string, std::string>> also_passed;  // of kAlsoPasses, seen to pass
   for (const Meaning& meaning : motions) {
     const Clause& done = meaning.clauses[0];
     for_each_draw(meaning, [&](const Motion& motion, const std::string& draw) {
       for (const Clause& rival : rival_clauses()) {
         const Meaning label = meaning_of({rival});
-        if (rival == done || kAlsoPasses.contains({describe(meaning), describe(label)})) continue;
-        ++tried;
+        if (rival == done) continue;
+        const std::pair<std::string, std::string> pair = {describe(meaning), describe(label)};
         const CheckResult result = check_meaning(motion, label);
+        if (kAlsoPasses.contains(pair)) {
+          if (result.satisfied) also_passed.insert(pair);
+          continue;
+        }
+        ++tried;
         if (result.satisfied) accepted += draw + " passed as " + describe(label) + "\n";
       }
     });
   }
   EXPECT_GT(tried, 1000);
   EXPECT_TRUE(accepted.empty()) << accepted;
+  // Every pair left out does pass (else it belongs among the refused).
+  for (const auto& pair : kAlsoPasses)
+    EXPECT_TRUE(also_passed.contains(pair)) << pair.first << " never passed as " << pair.second;
 }
 
 // And the old actions are refused as trunk actions.

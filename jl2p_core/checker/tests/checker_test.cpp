@@ -138,6 +138,13 @@ std::optional<Meaning> contradicted(const Meaning& meaning, int attribute) {
       c.angle_deg = c.angle_deg == 90 ? 180 : 90;
       return wrong;
     case 7: {
+      // A stand up from the knees said from the floor (one from the floor does kneel on its
+      // way up: no contradiction the other way).
+      if (c.action == Action::kStandUp) {
+        if (c.manner != Manner::kKnees) return std::nullopt;
+        c.manner = Manner::kFloor;
+        return wrong;
+      }
       // The other manner of the same kind.
       static constexpr std::pair<Manner, Manner> kOther[] = {
           {Manner::kFloor, Manner::kTable},

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "jl2p/corpus/procedural.hpp"
+#include "jl2p/data/clause_defaults.hpp"
 
 namespace jl2p::animation {
 
@@ -61,6 +62,16 @@ inline double hold(double t, double a, double b, double c, double d) {
   return 1 - ease((t - c) / (d - c));
 }
 
+// A foot's ankle stepped from `from` to `to` by the share `u` (0..1, eased by the caller):
+// lifted up to `height` mm (bump), moving along only in the middle half of the lift
+// (stepped_share), so that it leaves the floor and lands without sliding.
+inline double stepped_share(double u) {
+  return ease((u - 0.25) / 0.5);
+}
+inline Vec3 stepped(const Vec3& from, const Vec3& to, double u, double height) {
+  return from + (to - from) * stepped_share(u) + Vec3(0, height * bump(u), 0);
+}
+
 // Heading (rad from +Z towards +X) of a horizontal direction.
 inline Vec3 forward_of(double heading) {
   return {std::sin(heading), 0, std::cos(heading)};
@@ -85,6 +96,24 @@ inline ArmPose arm_from_angles(double pitch, double abduction, double flexion, d
   return arm;
 }
 
+// `a` turned towards `b` by the share `u` of the angle between them (unit vectors).
+inline Vec3 slerp(const Vec3& a, const Vec3& b, double u) {
+  const double angle = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+  if (angle < 1e-9) return b;
+  Vec3 axis = a.cross(b);
+  if (axis.norm() < 1e-9)
+    axis = a.cross(Vec3::UnitX()).norm() > 1e-6 ? a.cross(Vec3::UnitX()) : a.cross(Vec3::UnitZ());
+  return Eigen::AngleAxisd(angle * u, axis.normalized()) * a;
+}
+
+// Both segments of an arm turned from `from` towards `to` (slerp).
+inline ArmPose blend(const ArmPose& from, const ArmPose& to, double u) {
+  ArmPose arm;
+  arm.upper = slerp(from.upper.normalized(), to.upper.normalized(), u);
+  arm.fore = slerp(from.fore.normalized(), to.fore.normalized(), u);
+  return arm;
+}
+
 struct FootPose {
   Vec3 ankle;        // world, mm
   double yaw = 0;    // toe heading
@@ -95,6 +124,7 @@ struct Pose {
   Vec3 root = Vec3::Zero();
   double heading = 0;
   double pelvis_roll = 0;        // rad, + = left hip up
+  double pelvis_tilt = 0;        // rad, + = the pelvis, and the trunk on it, pitched forward
   double lean = 0;               // forward bend at BP (rad)
   double chest_bend = 0;         // further bend at BT (rad)
   double chest_twist = 0;        // the chest turned about the spine at BT (rad, + = left)
@@ -174,7 +204,10 @@ class SkeletonBuilder {
 
   TrunkFrames trunk(const Pose& pose) const {
     TrunkFrames t;
-    t.pelvis = rot_y(pose.heading) * rot_z(-pose.pelvis_roll);
+    // Untilted, exactly the product of before the tilt existed.
+    t.pelvis = pose.pelvis_tilt != 0
+                   ? Mat3(rot_y(pose.heading) * rot_z(-pose.pelvis_roll) * rot_x(pose.pelvis_tilt))
+                   : Mat3(rot_y(pose.heading) * rot_z(-pose.pelvis_roll));
     t.spine = t.pelvis * rot_x(pose.lean);
     // Untwisted, exactly the product of before the twist existed (no -0 turned +0).
     t.chest = pose.chest_twist != 0
@@ -248,8 +281,14 @@ class SkeletonBuilder {
 
 // ---- the animator: a timeline of poses at the frame rate ----
 
-// How the body rests between clauses: standing, or seated (after a sit, until a stand up).
-enum class Posture { kStanding, kSeated };
+// How the body rests between clauses is a jl2p::Posture (clause_defaults.hpp): standing, seated
+// (after a sit, until a stand up), kneeling (after a kneel, until the stand up after it) or
+// lying (before a first stand up from=floor).
+
+// How a kneel's feet go between standing and kneeling: stepped, lifted over the floor
+// (stepped()), or glided along it as a lone kneel of the corpus before issue 30's stand ups,
+// which the shipped JL2P and sequence models were trained on, still is (docs/data.md).
+enum class FeetPath { kStepped, kGlided };
 
 // How a seated body sits on its seat (drawn when it sits down); angles in rad.
 struct Seat {
@@ -297,14 +336,67 @@ class Animator {
     posture_ = Posture::kSeated;
     seat_ = seat;
   }
+  // On the knees, the leg `knee_down` (0 left, 1 right) kneeling (kneeling_pose).
+  void kneel_on(int knee_down) {
+    posture_ = Posture::kKneeling;
+    knee_down_ = knee_down;
+  }
+  // Lying face down, to rise onto the knee `knee_down` (lying_pose).
+  void lie_down(int knee_down) {
+    posture_ = Posture::kLying;
+    knee_down_ = knee_down;
+  }
   void stand() { posture_ = Posture::kStanding; }
   const Seat& seat() const { return seat_; }
+  int knee_down() const { return knee_down_; }
 
-  // The rest pose of the posture at `position`/`heading`: standing_pose, or seated_pose on the
-  // seat sat on.
+  // The rest pose of the posture at `position`/`heading`: standing_pose, seated_pose on the
+  // seat sat on, or kneeling_pose on the knee knelt on.
   Pose rest_pose(const Vec3& position, double heading) const {
-    return posture_ == Posture::kStanding ? standing_pose(position, heading)
-                                          : seated_pose(position, heading, seat_);
+    switch (posture_) {
+      case Posture::kSeated: return seated_pose(position, heading, seat_);
+      case Posture::kKneeling: return kneeling_pose(position, heading, knee_down_, 1.0);
+      case Posture::kLying: return lying_pose(position, heading, knee_down_, 0.0);
+      case Posture::kStanding: break;
+    }
+    return standing_pose(position, heading);
+  }
+
+  // The standing pose at `position`/`heading` lowered onto one knee by the share `depth` (0:
+  // standing, 1: kneeling): the root down to the kneeling height (the knee joint 0.05 thigh +
+  // 25 mm over the floor, the root a thigh above it), the trunk leaning 8 deg more; the leg
+  // `knee_down`'s foot steps back behind its knee, onto its toes (40 deg), while the other foot
+  // has stepped 0.42 thigh forward; `feet` says how the feet get there.
+  Pose kneeling_pose(const Vec3& position, double heading, int knee_down, double depth,
+                     FeetPath feet = FeetPath::kStepped) const {
+    Pose pose = standing_pose(position, heading);
+    const BodyShape& body = builder_.body();
+    const Vec3 facing = forward_of(heading);
+    const double knee_height = 0.05 * body.thigh + 25;
+    const double kneel_root = knee_height + body.thigh * 0.97;
+    pose.root.y() += (kneel_root - pose.root.y()) * depth;
+    pose.lean += 8 * kDeg * depth;
+    FootPose& back = pose.feet[static_cast<std::size_t>(knee_down)];
+    const Vec3 knee_spot = Vec3(back.ankle.x(), 0, back.ankle.z()) + facing * (0.24 * body.thigh);
+    const Vec3 kneeling_ankle = knee_spot - facing * (body.shin * 0.99) + Vec3(0, knee_height, 0);
+    pose.knee_pole[static_cast<std::size_t>(knee_down)] = facing - Vec3(0, 0.3 * depth, 0);
+    FootPose& front = pose.feet[static_cast<std::size_t>(1 - knee_down)];
+    const Vec3 front_ahead = front.ankle + facing * (0.42 * body.thigh);
+    if (feet == FeetPath::kGlided) {
+      back.ankle += (kneeling_ankle - back.ankle) * depth;
+      back.pitch = -40 * kDeg * depth;
+      front.ankle += facing * (0.42 * body.thigh * depth);
+      return pose;
+    }
+    // One foot off the floor at a time: the front foot steps forward over the first 35% of the
+    // way down (lifted up to 0.2 shin), the back foot back over the next 35% (lifted up to 0.45
+    // shin: its toes clear the floor), then the knee goes down with it planted on its toes.
+    const double front_step = ease(depth / 0.35);
+    const double back_step = ease((depth - 0.35) / 0.35);
+    front.ankle = stepped(front.ankle, front_ahead, front_step, 0.2 * body.shin);
+    back.ankle = stepped(back.ankle, kneeling_ankle, back_step, 0.45 * body.shin);
+    back.pitch = -40 * kDeg * stepped_share(back_step);
+    return pose;
   }
 
   // Seated on `seat` with the feet where standing_pose puts them: the root behind them on the
@@ -331,6 +423,66 @@ class Animator {
                             left_of(heading) * (kSideSign[i] * 0.015 * body.height);
       pose.arms[i] = builder_.arm_reaching(pose, s, on_thigh,
                                            left_of(heading) * (0.6 * kSideSign[i]) - facing);
+    }
+    return pose;
+  }
+
+  // On the floor, getting up onto the knees of kneeling_pose(position, heading, knee_down, 1)
+  // by the share `rise`: 0 lying face down (the root 0.065 of the height over the floor, the
+  // trunk level, the hands planted under the chest, the legs straight behind on the toes), 1 on
+  // all fours (the thighs upright over the knees, the trunk 12 deg over level, the arms slanting
+  // forward to the same hands). The hips turn about the knees, the feet and the hands stay where
+  // they are: nothing slides.
+  Pose lying_pose(const Vec3& position, double heading, int knee_down, double rise) const {
+    Pose pose = kneeling_pose(position, heading, knee_down, 1.0);
+    const BodyShape& body = builder_.body();
+    const Vec3 facing = forward_of(heading);
+    const Vec3 up(0, 1, 0);
+    const double knee_height = 0.05 * body.thigh + 25;
+    // Both legs as the kneeling one: the knee on the floor 0.24 thigh ahead of where its foot
+    // stands, the ankle a shin behind it, the toes down.
+    const auto back = static_cast<std::size_t>(knee_down);
+    const auto front = static_cast<std::size_t>(1 - knee_down);
+    const Vec3 stood_front = standing_pose(position, heading).feet[front].ankle;
+    pose.feet[front].ankle = Vec3(stood_front.x(), knee_height, stood_front.z()) +
+                             facing * (0.24 * body.thigh - 0.99 * body.shin);
+    pose.feet[front].pitch = pose.feet[back].pitch;
+    pose.knee_pole[front] = pose.knee_pole[back];
+    // The hips about the knees: from lying (the legs 0.985 straight) to over them.
+    const Vec3 knees = Vec3(position.x(), knee_height, position.z()) + facing * (0.24 * body.thigh);
+    const double lying_rise = 0.065 * body.height - knee_height;
+    const double lying_ahead =
+        std::sqrt(std::pow(0.985 * (body.thigh + body.shin), 2) - lying_rise * lying_rise) -
+        0.99 * body.shin;
+    const double radius = std::hypot(lying_ahead, lying_rise) +
+                          (0.97 * body.thigh - std::hypot(lying_ahead, lying_rise)) * rise;
+    const double from = std::atan2(lying_rise, lying_ahead);
+    const double angle = from + (kPi / 2 - from) * rise;
+    pose.root = knees + facing * (radius * std::cos(angle)) + up * (radius * std::sin(angle));
+    pose.lean = 0;
+    pose.pelvis_tilt = (90 - 12 * rise) * kDeg;
+    pose.neck_bend = -(45 - 15 * rise) * kDeg;
+    // The hands on the floor ahead of the shoulders of all fours, halfway to under those of
+    // lying, as far as the arm of all fours reaches them (0.97 of its length).
+    Pose all_fours = pose;
+    all_fours.root = knees + up * (0.97 * body.thigh);
+    all_fours.pelvis_tilt = 78 * kDeg;
+    Pose lying = pose;
+    lying.root = knees + facing * lying_ahead + up * lying_rise;
+    lying.pelvis_tilt = 90 * kDeg;
+    const TrunkFrames four_trunk = builder_.trunk(all_fours);
+    const TrunkFrames lying_trunk = builder_.trunk(lying);
+    const double hand_height = 0.025 * body.height;
+    for (int s = 0; s < 2; ++s) {
+      const Vec3 over = builder_.shoulder(four_trunk, s);
+      const double drop = over.y() - hand_height;
+      const double reach = 0.97 * (body.upper_arm + body.forearm);
+      const double ahead = std::min(0.5 * facing.dot(builder_.shoulder(lying_trunk, s) - over),
+                                    std::sqrt(std::max(0.0, reach * reach - drop * drop)));
+      const Vec3 hand = Vec3(over.x(), hand_height, over.z()) + facing * ahead;
+      pose.arms[static_cast<std::size_t>(s)] = builder_.arm_reaching(
+          pose, s, hand,
+          -facing + left_of(heading) * (0.5 * kSideSign[static_cast<std::size_t>(s)]));
     }
     return pose;
   }
@@ -395,6 +547,7 @@ class Animator {
   double heading_ = 0;
   Posture posture_ = Posture::kStanding;
   Seat seat_;
+  int knee_down_ = 0;
   std::vector<Pose> poses_;
   std::vector<std::string> labels_;
 };

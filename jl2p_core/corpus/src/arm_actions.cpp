@@ -22,23 +22,6 @@ struct Facing {
   }
 };
 
-// `a` turned towards `b` by the share `u` of the angle between them (unit vectors).
-Vec3 slerp(const Vec3& a, const Vec3& b, double u) {
-  const double angle = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
-  if (angle < 1e-9) return b;
-  Vec3 axis = a.cross(b);
-  if (axis.norm() < 1e-9)
-    axis = a.cross(Vec3::UnitX()).norm() > 1e-6 ? a.cross(Vec3::UnitX()) : a.cross(Vec3::UnitZ());
-  return Eigen::AngleAxisd(angle * u, axis.normalized()) * a;
-}
-
-ArmPose blend(const ArmPose& from, const ArmPose& to, double u) {
-  ArmPose arm;
-  arm.upper = slerp(from.upper.normalized(), to.upper.normalized(), u);
-  arm.fore = slerp(from.fore.normalized(), to.fore.normalized(), u);
-  return arm;
-}
-
 // The arm straight along `world_direction`, in the pose's chest frame.
 ArmPose straight_arm(const SkeletonBuilder& builder, const Pose& pose,
                      const Vec3& world_direction) {
@@ -757,11 +740,13 @@ int clap(Animator& animator, const Clause& clause, const std::string& label) {
 
 // ---- the head ----
 
-// The head pitching forward 15-25 deg and back, 1.5-2.5 nods a second.
+// The head pitching forward 17-25 deg and back, 1.3-2.0 nods a second: a deliberate nod, six
+// frames a nod at least at the corpus's 12.5 Hz (faster ones the decoder smoothed into fewer),
+// and more than 15 deg down for less than the checker's 0.4 s of looking down (0.34 s at most).
 int nod(Animator& animator, const Clause& clause, const std::string& label) {
   const int count = clause.count > 0 ? clause.count : uniform_int(animator.rng(), 2, 4);
-  const double rate = animator.nuisance(1.5, 2.5);
-  const double depth = animator.nuisance(15, 25) * kDeg;
+  const double rate = animator.nuisance(1.3, 2.0);
+  const double depth = animator.nuisance(17, 25) * kDeg;
   play(animator, count / rate, label, [&](Pose& pose, double t) {
     pose.neck_bend += depth * 0.5 * (1 - std::cos(2 * kPi * rate * t));
   });

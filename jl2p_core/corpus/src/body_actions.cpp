@@ -327,15 +327,66 @@ void sit(Animator& animator, const Clause& clause, const std::string& label) {
   animator.sit_on(seat);
 }
 
-// Standing up from the seat: lean forward 30 deg, then rise onto the feet in 1.0-1.4 s. The
-// animator is then standing.
+// From lying face down onto one knee: the hips pushed back and up over the knees in 0.9-1.2 s
+// (lying_pose), then the trunk up, the hands off the floor and the front foot stepped forward
+// in 0.7-1.0 s (to kneeling_pose). The animator is then kneeling.
+void get_onto_a_knee(Animator& animator, const std::string& label) {
+  const Vec3 position = animator.position();
+  const double heading = animator.heading();
+  const int knee_down = animator.knee_down();
+  const double push = animator.nuisance(0.9, 1.2);
+  const double rise = animator.nuisance(0.7, 1.0);
+  const Pose all_fours = animator.lying_pose(position, heading, knee_down, 1.0);
+  const Pose kneeling = animator.kneeling_pose(position, heading, knee_down, 1.0);
+  const auto front = static_cast<std::size_t>(1 - knee_down);
+  const double step_height = 0.45 * animator.builder().body().shin;  // the toes clear the floor
+  play(animator, push + rise, label, [&](Pose& pose, double t) {
+    if (t <= push) {
+      pose = animator.lying_pose(position, heading, knee_down, ease(t / push));
+      return;
+    }
+    const double u = ease((t - push) / rise);
+    pose = kneeling;
+    pose.root = all_fours.root + (kneeling.root - all_fours.root) * u;
+    pose.pelvis_tilt = all_fours.pelvis_tilt * (1 - u);
+    pose.lean = kneeling.lean * u;
+    pose.neck_bend = all_fours.neck_bend * (1 - u);
+    for (std::size_t i = 0; i < 2; ++i)
+      pose.arms[i] = blend(all_fours.arms[i], kneeling.arms[i], u);
+    FootPose& foot = pose.feet[front];
+    foot.ankle = stepped(all_fours.feet[front].ankle, kneeling.feet[front].ankle, u, step_height);
+    foot.pitch = all_fours.feet[front].pitch * (1 - stepped_share(u));
+    pose.knee_pole[front] = all_fours.knee_pole[front] * (1 - u) + kneeling.knee_pole[front] * u;
+  });
+  animator.kneel_on(knee_down);
+}
+
+// Standing up from the seat: lean forward 30 deg, then rise onto the feet in 1.0-1.4 s. From
+// the knees: the kneel reversed in 1.1-1.5 s, the trunk leaning 15-20 deg more on the way up.
+// From the floor: onto a knee (get_onto_a_knee), then as from the knees. The animator is then
+// standing.
 void stand_up(Animator& animator, const std::string& label) {
   if (animator.posture() == Posture::kStanding)
     throw std::invalid_argument("animate: a stand up while standing");
+  if (animator.posture() == Posture::kLying) get_onto_a_knee(animator, label);
+  const Vec3 position = animator.position();
+  const double heading = animator.heading();
+  if (animator.posture() == Posture::kKneeling) {
+    const double rise = animator.nuisance(1.1, 1.5);
+    const double lean = animator.nuisance(15, 20) * kDeg;
+    const int knee_down = animator.knee_down();
+    play(animator, rise, label, [&](Pose& pose, double t) {
+      const double u = t / rise;
+      pose = animator.kneeling_pose(position, heading, knee_down, 1 - ease((u - 0.1) / 0.9));
+      pose.lean += lean * swell(u);
+    });
+    animator.stand();
+    return;
+  }
   const double rise = animator.nuisance(1.0, 1.4);
   const double lean = animator.nuisance(27, 33) * kDeg;
-  const Pose on_seat = animator.rest_pose(animator.position(), animator.heading());
-  const Pose standing = animator.standing_pose(animator.position(), animator.heading());
+  const Pose on_seat = animator.rest_pose(position, heading);
+  const Pose standing = animator.standing_pose(position, heading);
   play(animator, rise, label, [&](Pose& pose, double t) {
     const double u = t / rise;
     pose = between_rests(on_seat, standing, ease((u - 0.15) / 0.85));  // the lean leads
@@ -361,9 +412,18 @@ int perform_trunk_action(Animator& animator, const Clause& clause, const std::st
   return 0;
 }
 
-void start_seated(Animator& animator) {
-  animator.sit_on(drawn_seat(animator));
-  // The seat where the body is (the motion starts with the root at the origin), the feet ahead.
+void start_low(Animator& animator, Posture posture) {
+  if (posture == Posture::kKneeling) {
+    animator.kneel_on(animator.nuisance_choice(2));
+    return;  // the feet stay where they are, the root over them
+  }
+  if (posture == Posture::kLying) {
+    animator.lie_down(animator.nuisance_choice(2));
+  } else {
+    animator.sit_on(drawn_seat(animator));
+  }
+  // The root where the body is (the motion starts with the root at the origin): the feet ahead
+  // of a seat, behind a body lying face down.
   Vec3 feet_to_root =
       animator.rest_pose(animator.position(), animator.heading()).root - animator.position();
   feet_to_root.y() = 0;

@@ -520,8 +520,10 @@ Phrase punch(const Clause& full, Rng& rng) {
         stated};
   }
   const std::string times = said_times(full, 0.5, rng, stated);
-  if (times.empty() && full.count == 1 && chance(rng, 0.3))
+  if (times.empty() && full.count == 1 && chance(rng, 0.3)) {
+    stated.count = 1;  // "a punch" says one
     return {join({"throw a punch", hand}), stated};
+  }
   const std::string verb = pick(rng, Words{"punch", "punch", "punch forward", "punch the air"});
   return {chance(rng, 0.5) ? join({verb, times, hand}) : join({verb, hand, times}), stated};
 }
@@ -578,9 +580,23 @@ Phrase bend_or_sit(const Clause& full, Rng& rng) {
   return phrase;
 }
 
-Phrase stand_up(Rng& rng) {
+Phrase stand_up(const Clause& full, Rng& rng) {
   Clause stated;
   stated.action = Action::kStandUp;
+  if (full.manner == Manner::kKnees) {
+    stated.manner = Manner::kKnees;
+    return {pick(rng, Words{"get up off your knees", "stand up from kneeling",
+                            "get up from your knees", "stand up from your knees",
+                            "rise from your knees", "stand up from a kneeling position"}),
+            stated};
+  }
+  if (full.manner == Manner::kFloor) {
+    stated.manner = Manner::kFloor;
+    return {pick(rng, Words{"get up off the floor", "get up from the ground",
+                            "stand up from lying on the floor",
+                            "get up from lying down on the floor", "stand up from the floor"}),
+            stated};
+  }
   return {pick(rng, Words{"stand up", "stand up", "get up", "stand back up",
                           "get up from the chair", "stand up from the chair", "get on your feet"}),
           stated};
@@ -590,7 +606,10 @@ Phrase nod(const Clause& full, Rng& rng) {
   Clause stated;
   stated.action = Action::kNod;
   const std::string times = said_times(full, 0.6, rng, stated);
-  if (times.empty() && full.count == 1 && chance(rng, 0.3)) return {"give me a nod", stated};
+  if (times.empty() && full.count == 1 && chance(rng, 0.3)) {
+    stated.count = 1;  // "a nod" says one
+    return {"give me a nod", stated};
+  }
   if (times.empty() && chance(rng, 0.15)) return {"nod yes", stated};
   return {join({"nod", pick(rng, Words{"", "", "your head"}), times}), stated};
 }
@@ -628,7 +647,7 @@ Phrase idiom(const Clause& full, Rng& rng) {
     case Action::kStretch: return stretch(full, rng);
     case Action::kBend:
     case Action::kSit: return bend_or_sit(full, rng);
-    case Action::kStandUp: return stand_up(rng);
+    case Action::kStandUp: return stand_up(full, rng);
     case Action::kNod: return nod(full, rng);
     case Action::kLook: return look(full, rng);
     default: return posture(full, rng);  // squat, kneel, bow, stand

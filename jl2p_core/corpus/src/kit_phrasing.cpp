@@ -543,7 +543,10 @@ Phrase punch(const Clause& full, const std::string& his, Rng& rng) {
     return {join({"punches", pick(rng, Words{"", "forward"}), times_phrase(full.count, rng), hand}),
             stated};
   }
-  if (full.count == 1 && chance(rng, 0.3)) return {join({"performs a punch", hand}), stated};
+  if (full.count == 1 && chance(rng, 0.3)) {
+    stated.count = 1;  // "a punch" says one
+    return {join({"performs a punch", hand}), stated};
+  }
   return {join({pick(rng, Words{"punches forward", "performs a punching motion", "boxes",
                                 "punches the air"}),
                 hand}),
@@ -596,9 +599,23 @@ Phrase sit(const std::string& his, Rng& rng) {
       stated};
 }
 
-Phrase stand_up(Rng& rng) {
+Phrase stand_up(const Clause& full, const std::string& his, Rng& rng) {
   Clause stated;
   stated.action = Action::kStandUp;
+  if (full.manner == Manner::kKnees) {
+    stated.manner = Manner::kKnees;
+    return {pick(rng, Words{"stands up from a kneeling position", "gets up from " + his + " knees",
+                            "stands up from kneeling", "rises from " + his + " knees",
+                            "stands up from the knees"}),
+            stated};
+  }
+  if (full.manner == Manner::kFloor) {
+    stated.manner = Manner::kFloor;
+    return {pick(rng, Words{"stands up from lying on the floor", "gets up from the ground",
+                            "stands up from lying on the ground", "gets up off the floor",
+                            "stands up from a lying position on the floor"}),
+            stated};
+  }
   return {pick(rng, Words{"stands up", "stands up", "stands up from the chair", "gets up",
                           "gets up from the chair", "stands up from a sitting position",
                           "stands up from sitting", "stands up again"}),
@@ -660,7 +677,7 @@ Phrase kit_words(const Clause& full, const std::string& his, Rng& rng) {
     case Action::kStretch: return stretch(full, his, rng);
     case Action::kBend: return bend(his, rng);
     case Action::kSit: return sit(his, rng);
-    case Action::kStandUp: return stand_up(rng);
+    case Action::kStandUp: return stand_up(full, his, rng);
     case Action::kNod: return nod(full, his, rng);
     case Action::kLook: return look(full, his, rng);
     default: return posture(full, rng);  // squat, kneel, bow, stand
@@ -700,8 +717,8 @@ bool protected_arm_trunk_or_head_word(const std::string& word) {
       "forward", "forwards", "front", "ahead", "straight", "leftwards", "rightwards", "right",
       "upwards", "upward", "above", "ceiling", "downwards", "downward", "floor", "ground",
       "sideways", "sides", "table", "circles", "circle", "circular", "forth", "overarm", "overhand",
-      "underarm", "underhand", "hands", "fists", "handed", "three", "seven", "eight", "twice",
-      "times", "single",
+      "underarm", "underhand", "knees", "kneeling", "lying", "hands", "fists", "handed", "three",
+      "seven", "eight", "twice", "times", "single",
       // durations
       "second", "seconds", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen",
       "seventeen", "eighteen", "nineteen", "twenty"};
@@ -800,8 +817,10 @@ Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
     sentence = join({head, phrase});
   } else if (full.clauses.size() == 3) {
     std::vector<std::string> phrases;
-    for (const Clause& clause : full.clauses) {
-      auto [phrase, stated] = kit_clause_phrase(clause, form, subject.his, rng);
+    for (std::size_t c = 0; c < full.clauses.size(); ++c) {
+      auto [phrase, stated] = phrase_in_meaning(full, c, [&](const Clause& clause) {
+        return kit_clause_phrase(clause, form, subject.his, rng);
+      });
       phrases.push_back(phrase);
       description.stated.clauses.push_back(stated);
     }
@@ -811,8 +830,9 @@ Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
     const int order = style >= 2 ? uniform_int(rng, 0, 2) : uniform_int(rng, 0, 7);
     const Form first_form = order == 6 ? Form::kIng : form;
     const Form second_form = order == 5 ? Form::kIng : order == 6 ? Form::kThird : form;
-    const auto [first, first_stated] =
-        kit_clause_phrase(full.clauses[0], first_form, subject.his, rng);
+    const auto [first, first_stated] = phrase_in_meaning(full, 0, [&](const Clause& clause) {
+      return kit_clause_phrase(clause, first_form, subject.his, rng);
+    });
     const auto [second, second_stated] =
         kit_clause_phrase(full.clauses[1], second_form, subject.his, rng);
     description.stated.clauses = {first_stated, second_stated};

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/data/meaning.hpp"
 
 namespace jl2p::phrasing {
@@ -69,6 +70,18 @@ using Phrase = std::pair<std::string, Clause>;
 Phrase procedural_clause_phrase(const Clause& full, Form form, const std::string& his, Rng& rng);
 // A clause worded by the KIT-ML-style templates or (less often) the procedural ones.
 Phrase kit_clause_phrase(const Clause& full, Form form, const std::string& his, Rng& rng);
+// Clause `c` of `full` worded by `phrase_clause` (a function of the clause), drawn again while a
+// kneel that stays down for the stand up after it (kneels_until_stand_up) is worded as getting
+// up again ("kneels down and gets back up"); 20 draws at most.
+template <typename PhraseClause>
+Phrase phrase_in_meaning(const Meaning& full, std::size_t c, PhraseClause phrase_clause) {
+  Phrase phrase = phrase_clause(full.clauses[c]);
+  for (int draw = 1;
+       draw < 20 && kneels_until_stand_up(full, c) && phrase.first.find(" up") != std::string::npos;
+       ++draw)
+    phrase = phrase_clause(full.clauses[c]);
+  return phrase;
+}
 
 // "five seconds", "2.5 s", "two and a half seconds", "10 secs".
 std::string seconds_phrase(double seconds, Rng& rng);

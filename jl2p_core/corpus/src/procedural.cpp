@@ -635,15 +635,19 @@ void raise_arms(Animator& animator, const Clause& clause, const std::string& lab
   const double angle = animator.nuisance(150, 172) * kDeg;
   const bool left = clause.side != Side::kRight;
   const bool right = clause.side != Side::kLeft;
+  const bool seated = animator.posture() == Posture::kSeated;
   play(animator, duration, label, [&](Pose& pose, double t) {
     const double up = hold(t, 0, raise, raise + held, duration);
     for (int s = 0; s < 2; ++s) {
       if (!(s == 0 ? left : right)) continue;
       const double side = kSideSign[static_cast<std::size_t>(s)];
-      pose.arms[static_cast<std::size_t>(s)] =
-          sideways ? arm_from_angles(5 * kDeg, 7 * kDeg + up * (angle - 7 * kDeg),
-                                     12 * kDeg * (1 - up), side)
-                   : arm_from_angles(2 * kDeg + up * angle, 7 * kDeg, 12 * kDeg * (1 - up), side);
+      ArmPose& arm = pose.arms[static_cast<std::size_t>(s)];
+      const ArmPose rest = arm;
+      arm = sideways ? arm_from_angles(5 * kDeg, 7 * kDeg + up * (angle - 7 * kDeg),
+                                       12 * kDeg * (1 - up), side)
+                     : arm_from_angles(2 * kDeg + up * angle, 7 * kDeg, 12 * kDeg * (1 - up), side);
+      // Seated, from the hands on the thighs: turned from there over the whole (eased) raise.
+      if (seated) arm = blend(rest, arm, up);
     }
   });
 }
@@ -696,29 +700,31 @@ void squat(Animator& animator, const Clause& clause, const std::string& label) {
   });
 }
 
-void kneel(Animator& animator, const Clause& clause, const std::string& label) {
-  const BodyShape& body = animator.builder().body();
+// Down on one knee in 1.0-1.4 s, held (the stated time, else 0.6-1.2 s) and up again, the feet
+// gliding as before issue 30 (FeetPath::kGlided); or, when
+// the stand up after it rises from the knees (`stays_down`), held and left kneeling: the held
+// time is then measured from the middle of going down to the clause's end, as a sit's.
+void kneel(Animator& animator, const Clause& clause, bool stays_down, const std::string& label) {
   const int knee_down = animator.nuisance_choice(2);
   const double down = animator.nuisance(1.0, 1.4);
-  const double held = held_time(clause, down, animator.nuisance(0.6, 1.2));
+  const double usual = animator.nuisance(0.6, 1.2);
+  const Vec3 position = animator.position();
+  const double heading = animator.heading();
+  if (stays_down) {
+    const double held = clause.duration_s > 0
+                            ? std::max(0.2, clause.duration_s - down / 2 - 0.5 * animator.dt())
+                            : usual;
+    play(animator, down + held, label, [&](Pose& pose, double t) {
+      pose = animator.kneeling_pose(position, heading, knee_down, ease(t / down));
+    });
+    animator.kneel_on(knee_down);
+    return;
+  }
+  const double held = held_time(clause, down, usual);
   const double duration = 2 * down + held;
-  const Vec3 facing = forward_of(animator.heading());
-  const double knee_height = 0.05 * body.thigh + 25;  // knee joint above the floor when kneeling
-  const double kneel_root = knee_height + body.thigh * 0.97;
   play(animator, duration, label, [&](Pose& pose, double t) {
-    const double d = hold(t, 0, down, down + held, duration);
-    const double standing = pose.root.y();
-    pose.root.y() = standing + (kneel_root - standing) * d;
-    pose.lean = 3 * kDeg + 8 * kDeg * d;
-    // The kneeling leg's ankle goes back behind the knee; the other foot steps forward.
-    FootPose& back = pose.feet[static_cast<std::size_t>(knee_down)];
-    const Vec3 knee_spot = Vec3(back.ankle.x(), 0, back.ankle.z()) + facing * (0.24 * body.thigh);
-    const Vec3 kneeling_ankle = knee_spot - facing * (body.shin * 0.99) + Vec3(0, knee_height, 0);
-    back.ankle = back.ankle + (kneeling_ankle - back.ankle) * d;
-    back.pitch = -40 * kDeg * d;
-    pose.knee_pole[static_cast<std::size_t>(knee_down)] = facing - Vec3(0, 0.3 * d, 0);
-    FootPose& front = pose.feet[static_cast<std::size_t>(1 - knee_down)];
-    front.ankle += facing * (0.42 * body.thigh * d);
+    pose = animator.kneeling_pose(position, heading, knee_down,
+                                  hold(t, 0, down, down + held, duration), FeetPath::kGlided);
   });
 }
 
@@ -763,8 +769,9 @@ void check_animatable(const Meaning& meaning) {
 }
 
 // Animates `clause` at the end of the timeline; its frames and what it drew.
-ClauseRealisation perform_clause(Animator& animator, const Clause& clause,
+ClauseRealisation perform_clause(Animator& animator, const Meaning& meaning, std::size_t c,
                                  const std::string& label) {
+  const Clause& clause = meaning.clauses[c];
   ClauseRealisation realised;
   realised.first_frame = animator.frame_count();
   switch (clause.action) {
@@ -800,7 +807,7 @@ ClauseRealisation perform_clause(Animator& animator, const Clause& clause,
     case Action::kRaiseArms: raise_arms(animator, clause, label); break;
     case Action::kKick: kick(animator, clause, label); break;
     case Action::kSquat: squat(animator, clause, label); break;
-    case Action::kKneel: kneel(animator, clause, label); break;
+    case Action::kKneel: kneel(animator, clause, kneels_until_stand_up(meaning, c), label); break;
     case Action::kBow: bow(animator, clause, label); break;
     default:  // the arm, head and trunk actions (arm_actions.hpp, body_actions.hpp)
       realised.repetitions = is_trunk_action(clause.action)
@@ -849,10 +856,11 @@ ProceduralMotion animate(const Meaning& meaning, const BodyShape& body, double f
   ProceduralMotion result;
   // No idle inside a stated time (idles_in_gap): beside a timed stand, after a timed last sit.
   const double first_idle = animator.nuisance(0.3, 0.7);
-  if (starts_seated(meaning)) start_seated(animator);  // a first stand up rises from a seat
+  // A first stand up rises from a seat, or from the knees if it says so.
+  if (start_posture(meaning) != Posture::kStanding) start_low(animator, start_posture(meaning));
   if (idles_in_gap(meaning, 0)) animator.idle(first_idle, "idle");
   for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
-    result.clauses.push_back(perform_clause(animator, meaning.clauses[c], std::to_string(c)));
+    result.clauses.push_back(perform_clause(animator, meaning, c, std::to_string(c)));
     const double idle =
         c + 1 < meaning.clauses.size() ? animator.nuisance(0.2, 0.4) : animator.nuisance(0.3, 0.7);
     if (idles_in_gap(meaning, c + 1)) animator.idle(idle, "idle");

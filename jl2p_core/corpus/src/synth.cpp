@@ -259,7 +259,8 @@ const ActionWeights& whole_body_weights() {
 
 // Every action: the whole-body ones as above, and the arm, trunk and head ones summing to 52.5,
 // about 35% of the draws. Their clause shares in a corpus differ a little from the draws' (a
-// stand_up after three sits in four, none drawn after the first clause but while seated).
+// stand_up after three sits in four and half the kneels, none drawn after the first clause
+// otherwise).
 const ActionWeights& all_weights() {
   static const ActionWeights kWeights = [] {
     ActionWeights weights = whole_body_weights();
@@ -335,7 +336,13 @@ void sample_arm_trunk_or_head_attributes(Clause& clause, std::mt19937_64& rng) {
       clause.direction = pick(rng, std::vector<Direction>{Direction::kLeft, Direction::kRight,
                                                           Direction::kUp, Direction::kDown});
       break;
-    default: break;  // bend, sit, stand_up: nothing; the whole-body actions: sample_clause
+    case Action::kStandUp: {  // only a first clause draws it (next_clause)
+      // A seat 40%, the knees 35%, the floor 25%.
+      const double from = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+      clause.manner = from < 0.35 ? Manner::kKnees : from < 0.6 ? Manner::kFloor : Manner::kNone;
+      break;
+    }
+    default: break;  // bend, sit: nothing; the whole-body actions: sample_clause
   }
 }
 
@@ -408,11 +415,16 @@ bool ends_seated(const std::vector<Clause>& before) {
 }
 
 // The clause after `before`, drawn by `draw` (a clause of the meaning set) under the sequencing
-// rules: while seated, stand_up three times in four, else an action done seated; standing,
-// anything but stand_up, which only the first clause may be (its motion starts seated). A
-// whole-body draw never sits nor stands up, so it takes the draw's first clause as before.
+// rules: while seated, stand_up three times in four, else an action done seated; after a kneel,
+// with every action, stand_up (from the knees) half the time; standing, anything but stand_up,
+// which only the first clause may be (its motion starts seated, kneeling or lying). A whole-body
+// draw never sits nor stands up, so it takes the draw's first clause as before.
 template <typename Draw>
-Clause next_clause(const std::vector<Clause>& before, Draw draw, std::mt19937_64& rng) {
+Clause next_clause(const std::vector<Clause>& before, Draw draw, ActionSet actions,
+                   std::mt19937_64& rng) {
+  if (actions == ActionSet::kAll && !before.empty() && before.back().action == Action::kKneel &&
+      chance(rng, 0.5))
+    return Clause{.action = Action::kStandUp, .manner = Manner::kKnees};
   if (ends_seated(before)) {
     if (chance(rng, 0.75)) return Clause{.action = Action::kStandUp};
     for (;;) {
@@ -920,8 +932,10 @@ std::vector<std::string> punch_words(const Clause& full, Form form, const std::s
             full.count == 1 ? "punch" : "punches", hand};
   }
   const std::string times = said_times(full, 0.4, rng, stated);
-  if (times.empty() && full.count == 1 && chance(rng, 0.3))
+  if (times.empty() && full.count == 1 && chance(rng, 0.3)) {
+    stated.count = 1;  // "a punch" says one
     return {verb({"throws a punch", "throwing a punch"}, form), hand};
+  }
   const Verb v = pick(rng, std::vector<Verb>{{"punches", "punching"},
                                              {"punches", "punching"},
                                              {"punches forward", "punching forward"},
@@ -994,7 +1008,29 @@ std::vector<std::string> sit_words(const Clause& full, Form form, const std::str
 }
 
 // "stands up from the chair", "gets up"
-std::vector<std::string> stand_up_words(Form form, const std::string& his, Rng& rng) {
+std::vector<std::string> stand_up_words(const Clause& full, Form form, const std::string& his,
+                                        Rng& rng, Clause& stated) {
+  if (full.manner == Manner::kKnees) {
+    stated.manner = Manner::kKnees;
+    return {pick(rng, std::vector<std::string>{
+                          verb({"stands up from a kneeling position",
+                                "standing up from a kneeling position"},
+                               form),
+                          verb({"gets up from", "getting up from"}, form) + " " + his + " knees",
+                          verb({"stands up from kneeling", "standing up from kneeling"}, form),
+                          verb({"rises from", "rising from"}, form) + " " + his + " knees"})};
+  }
+  if (full.manner == Manner::kFloor) {
+    stated.manner = Manner::kFloor;
+    return {pick(
+        rng,
+        std::vector<std::string>{
+            verb({"stands up from lying on the floor", "standing up from lying on the floor"},
+                 form),
+            verb({"gets up from lying on the ground", "getting up from lying on the ground"}, form),
+            verb({"gets up off the floor", "getting up off the floor"}, form),
+            verb({"gets up from the ground", "getting up from the ground"}, form)})};
+  }
   return {
       pick(rng, std::vector<std::string>{
                     verb({"stands up", "standing up"}, form),
@@ -1010,8 +1046,10 @@ std::vector<std::string> stand_up_words(Form form, const std::string& his, Rng& 
 std::vector<std::string> nod_words(const Clause& full, Form form, const std::string& his, Rng& rng,
                                    Clause& stated) {
   const std::string times = said_times(full, 0.5, rng, stated);
-  if (times.empty() && full.count == 1 && chance(rng, 0.3))
+  if (times.empty() && full.count == 1 && chance(rng, 0.3)) {
+    stated.count = 1;  // "a nod" says one
     return {verb({"gives a nod", "giving a nod"}, form)};
+  }
   if (times.empty() && chance(rng, 0.15))
     return {verb(pick(rng, std::vector<Verb>{{"nods yes", "nodding yes"},
                                              {"nods in agreement", "nodding in agreement"}}),
@@ -1066,7 +1104,7 @@ Phrase phrasing::procedural_clause_phrase(const Clause& full, Form form, const s
     case Action::kStretch: words = stretch_words(full, form, his, rng, stated); break;
     case Action::kBend: words = bend_words(full, form, his, rng, stated); break;
     case Action::kSit: words = sit_words(full, form, his, rng, stated); break;
-    case Action::kStandUp: words = stand_up_words(form, his, rng); break;
+    case Action::kStandUp: words = stand_up_words(full, form, his, rng, stated); break;
     case Action::kNod: words = nod_words(full, form, his, rng, stated); break;
     case Action::kLook: words = look_words(full, form, his, rng, stated); break;
   }
@@ -1145,7 +1183,7 @@ Meaning sample_command_meaning(std::mt19937_64& rng, ActionSet actions) {
   Meaning meaning;
   const auto draw = [&] { return sample_command_clause(rng, actions); };
   while (static_cast<int>(meaning.clauses.size()) < clauses) {
-    Clause clause = next_clause(meaning.clauses, draw, rng);
+    Clause clause = next_clause(meaning.clauses, draw, actions, rng);
     // No two standing clauses in a row: they would be one.
     if (!meaning.clauses.empty() && clause.action == Action::kStand &&
         meaning.clauses.back().action == Action::kStand)
@@ -1158,11 +1196,11 @@ Meaning sample_command_meaning(std::mt19937_64& rng, ActionSet actions) {
 Meaning sample_full_meaning(std::mt19937_64& rng, double two_clause_share, ActionSet actions) {
   Meaning meaning;
   const auto draw = [&] { return sample_clause(rng, actions); };
-  meaning.clauses.push_back(next_clause(meaning.clauses, draw, rng));
+  meaning.clauses.push_back(next_clause(meaning.clauses, draw, actions, rng));
   if (chance(rng, two_clause_share)) {
-    Clause second = next_clause(meaning.clauses, draw, rng);
+    Clause second = next_clause(meaning.clauses, draw, actions, rng);
     while (second.action == Action::kStand && meaning.clauses[0].action == Action::kStand)
-      second = next_clause(meaning.clauses, draw, rng);
+      second = next_clause(meaning.clauses, draw, actions, rng);
     meaning.clauses.push_back(second);
   }
   return meaning;
@@ -1195,8 +1233,11 @@ Description describe_meaning(const Meaning& full, std::mt19937_64& rng, Phrasing
   const bool progressive = !fragment && chance(rng, 0.25);  // "A man is walking forward."
   const Form form = fragment || progressive ? Form::kIng : Form::kThird;
   std::vector<std::string> phrases;
-  for (const Clause& clause : full.clauses) {
-    Phrase phrase = procedural_clause_phrase(clause, form, subject.his, rng);
+  for (std::size_t c = 0; c < full.clauses.size(); ++c) {
+    const Clause& clause = full.clauses[c];
+    Phrase phrase = phrase_in_meaning(full, c, [&](const Clause& said) {
+      return procedural_clause_phrase(said, form, subject.his, rng);
+    });
     add_duration(phrase, clause, rng);
     phrases.push_back(phrase.first);
     description.stated.clauses.push_back(phrase.second);

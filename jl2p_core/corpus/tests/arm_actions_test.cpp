@@ -67,7 +67,10 @@ double speed_mm_per_s(const Motion& motion, int frame, int joint) {
 double speed_limit(const std::string& clause, int joint) {
   const bool arm = joint == kit::kLW || joint == kit::kRW || joint == kit::kLE || joint == kit::kRE;
   const bool ballistic = clause.starts_with("throw") || clause.starts_with("punch");
-  return arm && ballistic ? 12000.0 : 4000.0;
+  // Raising the arms (procedural.cpp, as before issue 30) sweeps up to 170 deg in 0.6-0.9 s:
+  // the wrist peaks near 4.6 m/s.
+  const bool raise = clause.starts_with("raise_arms");
+  return arm && ballistic ? 12000.0 : arm && raise ? 5000.0 : 4000.0;
 }
 
 // The joints above the hips (the legs' follow the idles' sway of the root over still feet).
@@ -130,7 +133,8 @@ TEST(ArmActions, WorkSeated) {
        {"point side=right dir=left", "point side=left dir=up", "reach side=both dir=up",
         "reach side=right dir=forward", "reach side=left dir=down", "clap count=3",
         "punch side=both count=2", "stretch dir=up", "stretch dir=out seconds=2", "nod count=2",
-        "look dir=right", "look dir=up"})
+        "look dir=right", "look dir=up", "raise_arms side=both", "raise_arms side=left",
+        "wave side=right count=2"})
     for (const Variation variation : {Variation::kCanonical, Variation::kVaried}) {
       const ProceduralMotion result = animate_text("sit; " + clause, 1750, 12.5, 4, variation);
       expect_plausible(result, "seated " + clause, clause);

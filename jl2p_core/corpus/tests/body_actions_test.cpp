@@ -232,5 +232,78 @@ TEST(BodyActions, CanonicalVariationIsDeterministic) {
   }
 }
 
+// The fastest a foot joint (ankle, ball, toe) moves along the floor between two frames where it
+// is within 5 mm of its lowest height in the motion (on the floor), mm/s: what a foot slides.
+double fastest_slide_mm_per_s(const Motion& motion) {
+  constexpr std::array<int, 6> kFeet = {kit::kLA, kit::kLMrot, kit::kLF,
+                                        kit::kRA, kit::kRMrot, kit::kRF};
+  double fastest = 0;
+  for (const int joint : kFeet) {
+    double lowest = motion.joint(0, joint).y();
+    for (int f = 1; f < motion.frame_count(); ++f)
+      lowest = std::min(lowest, motion.joint(f, joint).y());
+    for (int f = 1; f < motion.frame_count(); ++f) {
+      const Vec3 a = motion.joint(f - 1, joint), b = motion.joint(f, joint);
+      if (a.y() > lowest + 5 || b.y() > lowest + 5) continue;
+      fastest = std::max(fastest, std::hypot(b.x() - a.x(), b.z() - a.z()) * motion.fps());
+    }
+  }
+  return fastest;
+}
+
+// Standing up from the knees or from lying face down: rigid bones, nothing below the floor, no
+// foot sliding along it (under 60 mm/s), never in the air; it starts low (kneeling: the root about
+// half of standing and a knee on the floor; lying: the root under 0.1 of the height, the trunk
+// level) and ends standing; a kneel before it stays down until it. (A lone kneel still glides its
+// feet as before, FeetPath::kGlided in animation.hpp.)
+TEST(BodyActions, StandingUpFromTheKneesAndFromTheFloor) {
+  for (const char* description :
+       {"stand_up from=knees", "stand_up from=floor", "kneel; stand_up",
+        "kneel seconds=3; stand_up", "stand_up from=floor; walk dir=forward count=4"})
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
+      const double height = 1550 + 80.0 * static_cast<double>(seed);
+      const Meaning meaning = parse_description(description, "test");
+      const ProceduralMotion result = animated(meaning, height, seed);
+      const Motion& motion = result.motion;
+      const std::string what = std::string(description) + " seed " + std::to_string(seed);
+      ASSERT_NO_THROW(motion.validate(what));
+      for (int f = 0; f < motion.frame_count(); ++f)
+        for (int j = 1; j < kit::kJointCount; ++j) {
+          const int parent = kBvhParents[static_cast<std::size_t>(j)];
+          ASSERT_NEAR((motion.joint(f, j) - motion.joint(f, parent)).norm(),
+                      (motion.joint(0, j) - motion.joint(0, parent)).norm(), 1e-6)
+              << what << " frame " << f;
+          ASSERT_GE(motion.joint(f, j).y(), -1e-6) << what << " frame " << f;
+        }
+      EXPECT_LT(fastest_slide_mm_per_s(motion), 60.0) << what;
+      // Never in the air: a foot, a knee or a hand is on the floor in every frame.
+      for (int f = 0; f < motion.frame_count(); ++f) {
+        double lowest = 1e9;
+        for (const int j : {kit::kLA, kit::kRA, kit::kLMrot, kit::kRMrot, kit::kLF, kit::kRF,
+                            kit::kLK, kit::kRK, kit::kLW, kit::kRW})
+          lowest = std::min(lowest, motion.joint(f, j).y());
+        ASSERT_LT(lowest, 30.0) << what << " frame " << f;
+      }
+      const double standing = animated(parse_description("stand", "test"), height, seed)
+                                  .motion.joint(0, kit::kRoot)
+                                  .y();
+      const double first_root = motion.joint(0, kit::kRoot).y();
+      const double last_root = motion.joint(motion.frame_count() - 1, kit::kRoot).y();
+      EXPECT_GT(last_root, 0.97 * standing) << what;
+      if (meaning.clauses[0].manner == Manner::kFloor) {
+        EXPECT_LT(first_root, 0.1 * height) << what;
+        const Vec3 spine = motion.joint(0, kit::kBLN) - motion.joint(0, kit::kRoot);
+        EXPECT_LT(std::abs(spine.y()), 0.25 * spine.norm()) << what << ": the trunk is not level";
+      } else if (meaning.clauses[0].manner == Manner::kKnees) {
+        EXPECT_NEAR(first_root / standing, 0.5, 0.08) << what;
+        EXPECT_LT(std::min(motion.joint(0, kit::kLK).y(), motion.joint(0, kit::kRK).y()), 60.0)
+            << what;
+      } else if (meaning.clauses.size() == 2) {  // kneel; stand_up: down from kneel to stand up
+        for (int f = result.clauses[0].end_frame - 1; f <= result.clauses[1].first_frame; ++f)
+          EXPECT_LT(motion.joint(f, kit::kRoot).y(), 0.6 * standing) << what << " frame " << f;
+      }
+    }
+}
+
 }  // namespace
 }  // namespace jl2p

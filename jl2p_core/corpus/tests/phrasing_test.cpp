@@ -73,6 +73,7 @@ Words manner_words(Manner manner) {
     case Manner::kCircles: return {"circles", "circle", "circular"};
     case Manner::kOverarm: return {"overarm", "overhand"};
     case Manner::kUnderarm: return {"underarm", "underhand"};
+    case Manner::kKnees: return {"knees", "kneeling"};
     default: return {};
   }
 }
@@ -102,7 +103,12 @@ std::string labels_missing_from_words(const std::string& sentence, const Meaning
     if (!present) missing += std::string(missing.empty() ? "" : "; ") + what;
   };
   for (const Clause& clause : stated.clauses) {
-    require(clause.count == 0 || has_any(tokens, count_words(clause.count)), "count");
+    // "a punch", "a nod": a count of one said by the article.
+    const bool said_by_article =
+        clause.count == 1 && (sentence.find("a punch") != std::string::npos ||
+                              sentence.find("a nod") != std::string::npos);
+    require(clause.count == 0 || has_any(tokens, count_words(clause.count)) || said_by_article,
+            "count");
     require(
         clause.direction == Direction::kNone || has_any(tokens, direction_words(clause.direction)),
         "direction");
@@ -172,10 +178,11 @@ std::string words_missing_from_labels(std::string sentence, const Clause& stated
   for (int m = 1; m < kMannerCount; ++m) {
     const Manner manner = static_cast<Manner>(m);
     const bool kind =
-        action == Action::kWipe    ? manner == Manner::kBackAndForth || manner == Manner::kCircles
-        : action == Action::kThrow ? manner == Manner::kOverarm || manner == Manner::kUnderarm
-                                   : (action == Action::kPickUp || action == Action::kLift) &&
-                                         (manner == Manner::kFloor || manner == Manner::kTable);
+        action == Action::kWipe      ? manner == Manner::kBackAndForth || manner == Manner::kCircles
+        : action == Action::kThrow   ? manner == Manner::kOverarm || manner == Manner::kUnderarm
+        : action == Action::kStandUp ? manner == Manner::kKnees || manner == Manner::kFloor
+                                     : (action == Action::kPickUp || action == Action::kLift) &&
+                                           (manner == Manner::kFloor || manner == Manner::kTable);
     Words words = manner_words(manner);
     std::erase(words, "side");  // "from side to side", but also "the left side"
     if (kind) require(has_any(tokens, words), stated.manner == manner, "manner");
@@ -517,18 +524,25 @@ std::vector<Meaning> sampled_meanings(std::uint64_t seed, bool commands, double 
 }
 
 // Seated (after a sit, until stand_up) only stand_up or an action done seated; stand_up only
-// first or seated; a sit that has a clause after it is mostly followed by stand_up. (And
+// first, seated or after a kneel; a sit that has a clause after it is mostly followed by
+// stand_up, a kneel half the time; a first stand up rises from the knees 35% of the time, from
+// the floor 25%. (And
 // alternating punches are at least two.)
 TEST(ActionSets, SittingAndStandingUpFollowTheSequencingRules) {
   for (const bool commands : {false, true}) {
-    int sits_followed = 0, stood_up = 0, first_stand_ups = 0;
+    int sits_followed = 0, stood_up = 0, first_stand_ups = 0, from_knees = 0, from_floor = 0;
+    int kneels_followed = 0, stood_from_kneel = 0;
     for (const Meaning& meaning : sampled_meanings(17, commands, 0.5)) {
+      EXPECT_EQ(posture_problem(meaning), "") << describe(meaning);
       bool seated = false;
       for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
         const Action action = meaning.clauses[c].action;
+        const bool after_kneel = c > 0 && meaning.clauses[c - 1].action == Action::kKneel;
         if (action == Action::kStandUp) {
-          EXPECT_TRUE(c == 0 || seated) << describe(meaning);
+          EXPECT_TRUE(c == 0 || seated || after_kneel) << describe(meaning);
           first_stand_ups += c == 0;
+          from_knees += c == 0 && meaning.clauses[c].manner == Manner::kKnees;
+          from_floor += c == 0 && meaning.clauses[c].manner == Manner::kFloor;
         } else if (seated) {
           EXPECT_TRUE(can_be_done_seated(action)) << describe(meaning);
         }
@@ -539,6 +553,10 @@ TEST(ActionSets, SittingAndStandingUpFollowTheSequencingRules) {
           ++sits_followed;
           stood_up += action == Action::kStandUp;
         }
+        if (after_kneel) {
+          ++kneels_followed;
+          stood_from_kneel += action == Action::kStandUp;
+        }
         if (action == Action::kSit) seated = true;
         if (action == Action::kStandUp) seated = false;
       }
@@ -546,7 +564,12 @@ TEST(ActionSets, SittingAndStandingUpFollowTheSequencingRules) {
     }
     EXPECT_GT(sits_followed, 100) << commands;
     EXPECT_NEAR(stood_up / double(sits_followed), 0.75, 0.08) << commands;
-    EXPECT_GT(first_stand_ups, 200) << commands;  // a lone stand up starts seated
+    EXPECT_GT(first_stand_ups, 200)
+        << commands;  // a lone stand up starts seated, kneeling or lying
+    EXPECT_NEAR(from_knees / double(first_stand_ups), 0.35, 0.08) << commands;
+    EXPECT_NEAR(from_floor / double(first_stand_ups), 0.25, 0.08) << commands;
+    EXPECT_GT(kneels_followed, 50) << commands;
+    EXPECT_NEAR(stood_from_kneel / double(kneels_followed), 0.5, 0.1) << commands;
   }
 }
 

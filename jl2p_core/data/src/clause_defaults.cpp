@@ -78,21 +78,61 @@ bool can_be_done_seated(Action action) {
   }
 }
 
-bool starts_seated(const Meaning& meaning) {
-  return !meaning.clauses.empty() && meaning.clauses.front().action == Action::kStandUp;
+std::string_view posture_name(Posture posture) {
+  switch (posture) {
+    case Posture::kSeated: return "seated";
+    case Posture::kKneeling: return "kneeling";
+    case Posture::kLying: return "lying";
+    case Posture::kStanding: break;
+  }
+  return "standing";
+}
+
+Posture start_posture(const Meaning& meaning) {
+  if (meaning.clauses.empty() || meaning.clauses.front().action != Action::kStandUp)
+    return Posture::kStanding;
+  switch (meaning.clauses.front().manner) {
+    case Manner::kKnees: return Posture::kKneeling;
+    case Manner::kFloor: return Posture::kLying;
+    default: return Posture::kSeated;
+  }
+}
+
+bool kneels_until_stand_up(const Meaning& meaning, std::size_t c) {
+  return c + 1 < meaning.clauses.size() && meaning.clauses[c].action == Action::kKneel &&
+         meaning.clauses[c + 1].action == Action::kStandUp;
+}
+
+Meaning with_stand_up_sources(const Meaning& meaning) {
+  Meaning said = meaning;
+  for (std::size_t c = 1; c < said.clauses.size(); ++c) {
+    Clause& clause = said.clauses[c];
+    if (clause.action == Action::kStandUp && clause.manner == Manner::kNone &&
+        kneels_until_stand_up(said, c - 1))
+      clause.manner = Manner::kKnees;
+  }
+  return said;
 }
 
 std::string posture_problem(const Meaning& meaning) {
-  bool seated = starts_seated(meaning);
+  Posture posture = start_posture(meaning);
   for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
-    const Action action = meaning.clauses[c].action;
-    const std::string clause =
-        "clause " + std::to_string(c + 1) + " (" + std::string(action_name(action)) + "): ";
-    if (seated && action != Action::kStandUp && !can_be_done_seated(action))
-      return clause + "not while seated: stand up first";
-    if (!seated && action == Action::kStandUp) return clause + "already standing";
-    if (action == Action::kSit) seated = true;
-    if (action == Action::kStandUp) seated = false;
+    const Clause& clause = meaning.clauses[c];
+    const std::string where =
+        "clause " + std::to_string(c + 1) + " (" + std::string(action_name(clause.action)) + "): ";
+    if (clause.action == Action::kStandUp) {
+      if (posture == Posture::kStanding) return where + "already standing";
+      if (clause.manner == Manner::kKnees && posture != Posture::kKneeling)
+        return where + "not kneeling: " + std::string(posture_name(posture));
+      if (clause.manner == Manner::kFloor && posture != Posture::kLying)
+        return where + "not lying: " + std::string(posture_name(posture));
+      posture = Posture::kStanding;
+      continue;
+    }
+    if (posture == Posture::kSeated && !can_be_done_seated(clause.action))
+      return where + "not while seated: stand up first";
+    if (clause.action == Action::kSit) posture = Posture::kSeated;
+    if (kneels_until_stand_up(meaning, c)) posture = Posture::kKneeling;
   }
   return {};
 }

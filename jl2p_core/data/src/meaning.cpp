@@ -25,9 +25,9 @@ constexpr std::array<std::string_view, 4> kSideNames = {"none", "left", "right",
 constexpr std::array<std::string_view, 3> kRotationNames = {"none", "clockwise",
                                                             "counterclockwise"};
 constexpr std::array<std::string_view, kMannerCount> kMannerNames = {
-    "none", "floor", "table", "back_and_forth", "circles", "overarm", "underarm"};
+    "none", "floor", "table", "back_and_forth", "circles", "overarm", "underarm", "knees"};
 constexpr std::array<std::string_view, kMannerCount> kMannerKeys = {
-    "", "from", "from", "pattern", "pattern", "style", "style"};
+    "", "from", "from", "pattern", "pattern", "style", "style", "from"};
 
 template <typename Enum, std::size_t N>
 std::optional<Enum> find_name(const std::array<std::string_view, N>& names, std::string_view name) {
@@ -258,6 +258,21 @@ bool is_trunk_action(Action action) {
   }
 }
 
+bool manner_fits(Action action, Manner manner) {
+  switch (manner) {
+    case Manner::kNone: return true;
+    case Manner::kFloor:
+      return action == Action::kPickUp || action == Action::kLift || action == Action::kStandUp;
+    case Manner::kTable: return action == Action::kPickUp || action == Action::kLift;
+    case Manner::kBackAndForth:
+    case Manner::kCircles: return action == Action::kWipe;
+    case Manner::kOverarm:
+    case Manner::kUnderarm: return action == Action::kThrow;
+    case Manner::kKnees: return action == Action::kStandUp;
+  }
+  return false;
+}
+
 bool takes_duration(Action action) {
   switch (action) {
     case Action::kStand:
@@ -358,6 +373,10 @@ Clause parse_clause(std::string_view text, const std::string& where) {
       throw InputError(where, "unknown key '" + std::string(key) + "'");
     }
   }
+  if (!manner_fits(clause.action, clause.manner))
+    throw InputError(where, std::string(action_name(clause.action)) + " takes no " +
+                                std::string(manner_key(clause.manner)) + "=" +
+                                std::string(manner_name(clause.manner)));
   return clause;
 }
 

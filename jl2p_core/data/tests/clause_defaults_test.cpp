@@ -19,8 +19,22 @@ TEST(Postures, ASitLeavesTheBodySeatedUntilAStandUp) {
   EXPECT_EQ(problem("sit; sit"), "clause 2 (sit): not while seated: stand up first");
   EXPECT_EQ(problem("walk; stand_up"), "clause 2 (stand_up): already standing");
   EXPECT_EQ(problem("stand_up; stand_up"), "clause 2 (stand_up): already standing");
-  EXPECT_TRUE(starts_seated(parse_description("stand_up; wave", "test")));
-  EXPECT_FALSE(starts_seated(parse_description("sit; stand_up", "test")));
+  EXPECT_EQ(start_posture(parse_description("stand_up; wave", "test")), Posture::kSeated);
+  EXPECT_EQ(start_posture(parse_description("sit; stand_up", "test")), Posture::kStanding);
+}
+
+TEST(Postures, AKneelBeforeAStandUpStaysOnItsKnees) {
+  EXPECT_EQ(problem("kneel; stand_up"), "");  // the stand up rises from the knees
+  EXPECT_EQ(problem("kneel; stand_up from=knees; walk"), "");
+  EXPECT_EQ(problem("stand_up from=knees; wave"), "");  // a motion that starts kneeling
+  EXPECT_EQ(start_posture(parse_description("stand_up from=knees", "test")), Posture::kKneeling);
+  EXPECT_TRUE(kneels_until_stand_up(parse_description("kneel; stand_up", "test"), 0));
+  EXPECT_FALSE(kneels_until_stand_up(parse_description("kneel; wave", "test"), 0));
+  EXPECT_FALSE(kneels_until_stand_up(parse_description("walk; kneel", "test"), 1));
+  // A kneel alone rises again by itself.
+  EXPECT_EQ(problem("kneel; walk; stand_up"), "clause 3 (stand_up): already standing");
+  EXPECT_EQ(problem("sit; stand_up from=knees"), "clause 2 (stand_up): not kneeling: seated");
+  EXPECT_EQ(problem("kneel; stand_up; stand_up"), "clause 3 (stand_up): already standing");
 }
 
 TEST(Postures, OnlyArmAndHeadActionsAreDoneSeated) {

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "jl2p/checker/checker.hpp"
+#include "jl2p/data/clause_defaults.hpp"
 
 namespace jl2p::eval {
 
@@ -39,6 +40,8 @@ Clause reduced_clause(const Clause& clause, LabelKind kind) {
   Clause reduced;
   reduced.action = clause.action;
   if (clause.action == Action::kCircle) reduced.angle_deg = clause.angle_deg;
+  // Where a stand up rises from decides how its feet may move (a step from the knees).
+  if (clause.action == Action::kStandUp) reduced.manner = clause.manner;
   switch (kind) {
     case LabelKind::kAction: break;
     case LabelKind::kDirection: reduced.direction = clause.direction; break;
@@ -59,6 +62,9 @@ Clause reduced_clause(const Clause& clause, LabelKind kind) {
 
 MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meaning,
                                      const ShownParts& shown) {
+  // Judged as check_meaning judges it: "kneel; stand_up" rises from the knees (what is stated
+  // is still counted from `meaning`).
+  const Meaning judged = with_stand_up_sources(meaning);
   MeaningVerdict verdict;
   const CheckResult whole = check_meaning(motion, meaning, shown);
   verdict.satisfied = whole.satisfied;
@@ -80,7 +86,7 @@ MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meanin
     const MotionMeasurements measured = measurer.measure(0, motion.frame_count());
     for (const LabelKind kind : kLabelKinds) {
       std::optional<bool>& result = verdict.clauses[0][static_cast<std::size_t>(kind)];
-      if (result.has_value()) result = passes(measured, meaning.clauses[0], kind);
+      if (result.has_value()) result = passes(measured, judged.clauses[0], kind);
     }
     return verdict;
   }
@@ -89,7 +95,7 @@ MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meanin
   for_each_accepted_split(
       measurer, meaning.clauses.size(),
       [&](std::size_t part, const MotionMeasurements& measured) {
-        return passes(measured, meaning.clauses[part], LabelKind::kAction);
+        return passes(measured, judged.clauses[part], LabelKind::kAction);
       },
       [&](const std::vector<int>&, const std::vector<const MotionMeasurements*>& measured) {
         bool all_passed = true;
@@ -97,7 +103,7 @@ MeaningVerdict check_meaning_by_kind(const Motion& motion, const Meaning& meanin
           for (const LabelKind kind : kLabelKinds) {
             std::optional<bool>& result = verdict.clauses[c][static_cast<std::size_t>(kind)];
             if (result.has_value() && !*result)
-              result = passes(*measured[c], meaning.clauses[c], kind);
+              result = passes(*measured[c], judged.clauses[c], kind);
             all_passed = all_passed && result.value_or(true);
           }
         }

@@ -144,6 +144,14 @@ std::vector<KindSentence> read_kind_list(const std::filesystem::path& path) {
 
 namespace {
 
+// The clauses that show `action` whatever its attributes: a stand up from any of its sources
+// (a seat, the knees, the floor), the action alone otherwise.
+std::vector<Clause> clauses_of_action(Action action) {
+  if (action != Action::kStandUp) return {Clause{.action = action}};
+  return {Clause{.action = action}, Clause{.action = action, .manner = Manner::kKnees},
+          Clause{.action = action, .manner = Manner::kFloor}};
+}
+
 // Whether the plan's clause of `action` (the first) is understood and its frames show it.
 std::pair<bool, bool> shown_in_plan(const model::CommandUnderstanding& u, const Motion& motion,
                                     Action action, std::string& why) {
@@ -153,10 +161,13 @@ std::pair<bool, bool> shown_in_plan(const model::CommandUnderstanding& u, const 
     const int begin = static_cast<int>(std::floor(planned.start_s * motion.fps()));
     const int end = std::min(motion.frame_count(),
                              static_cast<int>(std::ceil(planned.end_s * motion.fps())) + 1);
-    const CheckResult checked =
-        check_clause(measurer.measure(begin, end), Clause{.action = action}, measurer.body());
-    why = checked.reason;
-    return {true, checked.satisfied};
+    const MotionMeasurements measured = measurer.measure(begin, end);
+    for (const Clause& shown : clauses_of_action(action)) {
+      const CheckResult checked = check_clause(measured, shown, measurer.body());
+      if (checked.satisfied) return {true, true};
+      if (why.empty() || shown.manner == Manner::kNone) why = checked.reason;
+    }
+    return {true, false};
   }
   why = model::understanding_text(u);
   return {false, false};
@@ -181,9 +192,11 @@ KindListResult evaluate_kind_list(const model::TrainedModel& model, const std::s
       std::tie(understood, shown) =
           shown_in_plan(generator.understandings()[i], motions[i], *k.action, why);
     } else if (k.action) {
-      const CheckResult checked = check_meaning(motions[i], Meaning{{Clause{.action = *k.action}}});
-      understood = shown = checked.satisfied;
-      why = checked.reason;
+      for (const Clause& clause : clauses_of_action(*k.action)) {
+        const CheckResult checked = check_meaning(motions[i], Meaning{{clause}});
+        understood = shown = shown || checked.satisfied;
+        if (clause.manner == Manner::kNone) why = checked.reason;
+      }
     }
     for (KindOutcome* o : {&result.kinds[k.kind], &result.overall}) {
       ++o->sentences;

@@ -46,7 +46,8 @@ std::optional<ModelKind> parse_model_kind(std::string_view name) {
 }
 
 const Eigen::VectorXf& TrainedModel::start_pose_for(const Meaning& meaning) const {
-  return starts_seated(meaning) && seated_start_pose.size() != 0 ? seated_start_pose : start_pose;
+  const auto low = low_start_poses.find(start_posture(meaning));
+  return low != low_start_poses.end() ? low->second : start_pose;
 }
 
 const Jl2pConfig& TrainedModel::config() const {
@@ -66,8 +67,9 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
   }
   if (start_pose.size() != c.feature_dim)
     throw std::logic_error("TrainedModel::save: start pose size");
-  if (seated_start_pose.size() != 0 && seated_start_pose.size() != c.feature_dim)
-    throw std::logic_error("TrainedModel::save: seated start pose size");
+  for (const auto& [posture, pose] : low_start_poses)
+    if (posture == Posture::kStanding || pose.size() != c.feature_dim)
+      throw std::logic_error("TrainedModel::save: a low start pose's posture or size");
   BinaryWriter writer;
   writer.put_string(std::string(model_kind_name(kind)));
   writer.put<std::uint64_t>(static_cast<std::uint64_t>(c.vocabulary_size));
@@ -92,8 +94,12 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
     writer.put<std::uint32_t>(static_cast<std::uint32_t>(kClauseFactorCount));
     for (const int classes : kFactorClasses)
       writer.put<std::uint32_t>(static_cast<std::uint32_t>(classes));
-    writer.put_array<float>(std::span<const float>(
-        seated_start_pose.data(), static_cast<std::size_t>(seated_start_pose.size())));
+    writer.put<std::uint32_t>(static_cast<std::uint32_t>(low_start_poses.size()));
+    for (const auto& [posture, pose] : low_start_poses) {
+      writer.put<std::uint32_t>(static_cast<std::uint32_t>(posture));
+      writer.put_array<float>(
+          std::span<const float>(pose.data(), static_cast<std::size_t>(pose.size())));
+    }
     const CommandParserConfig& p = parser->config();
     writer.put<std::uint64_t>(static_cast<std::uint64_t>(p.embedding_dim));
     writer.put<std::uint64_t>(static_cast<std::uint64_t>(p.hidden_size));
@@ -194,16 +200,38 @@ void check_plan_layout(BinaryReader& reader) {
     reader.fail("a plan model for " + difference + std::string(kRetrainPlan));
 }
 
+// A plan model's low start poses: a count, then per pose its posture (seated, kneeling, lying:
+// one each at most) and feature_dim finite values.
+std::map<Posture, Eigen::VectorXf> read_low_start_poses(BinaryReader& reader,
+                                                        const Jl2pConfig& config) {
+  const auto count = reader.get<std::uint32_t>("low start pose count");
+  if (count >= kPostureCount)
+    reader.fail(std::to_string(count) + " low start poses, more than the " +
+                std::to_string(kPostureCount - 1) + " postures other than standing");
+  std::map<Posture, Eigen::VectorXf> poses;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const auto index = reader.get<std::uint32_t>("start posture");
+    if (index == 0 || index >= kPostureCount)
+      reader.fail("a low start pose of posture " + std::to_string(index) +
+                  " (expected 1 seated, 2 kneeling or 3 lying)");
+    const auto posture = static_cast<Posture>(index);
+    const std::string what = std::string(posture_name(posture)) + " start pose";
+    const std::vector<float> values = reader.get_array<float>(what);
+    if (static_cast<Index>(values.size()) != config.feature_dim)
+      reader.fail(what + " is not 68 values long");
+    Eigen::VectorXf pose =
+        Eigen::Map<const Eigen::VectorXf>(values.data(), static_cast<Index>(values.size()));
+    if (!pose.allFinite()) reader.fail(what + " has a value that is not finite");
+    if (!poses.emplace(posture, std::move(pose)).second) reader.fail("a second " + what);
+  }
+  return poses;
+}
+
 // A plan model's parser, refusal threshold, action keys, plan tables and decoder.
 void read_plan_parts(BinaryReader& reader, const Jl2pConfig& config, TrainedModel& model) {
   check_plan_layout(reader);
-  const std::vector<float> seated = reader.get_array<float>("seated start pose");
-  if (!seated.empty() && static_cast<Index>(seated.size()) != config.feature_dim)
-    reader.fail("seated start pose is not 68 values long");
-  model.seated_start_pose =
-      Eigen::Map<const Eigen::VectorXf>(seated.data(), static_cast<Index>(seated.size()));
-  if (!model.seated_start_pose.allFinite())
-    reader.fail("seated start pose has a value that is not finite");
+  // After the factor counts: a plan file of another layout was refused above, before these.
+  model.low_start_poses = read_low_start_poses(reader, config);
   CommandParserConfig parser;
   parser.vocabulary_size = config.vocabulary_size;
   parser.embedding_dim = read_dimension(reader, "parser embedding");

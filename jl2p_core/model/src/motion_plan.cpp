@@ -33,6 +33,15 @@ PlanTables::Key key_at(const Clause& c, int level) {
           manner};
 }
 
+// Clause `c` of `meaning` completed, as the tables key it: a kneel that stays down for the
+// stand up after it (kneels_until_stand_up) is keyed apart from one that rises again, as if
+// from=knees, since its span ends on the knees (a kneel's rise is not in it).
+Clause table_clause(const Meaning& meaning, std::size_t c) {
+  Clause clause = completed_clause(meaning.clauses[c]);
+  if (kneels_until_stand_up(meaning, c)) clause.manner = Manner::kKnees;
+  return clause;
+}
+
 }  // namespace
 
 bool plan_counts(Action action) {
@@ -144,7 +153,7 @@ PlanTables PlanTables::fit(const std::vector<Performance>& performances, double 
     before += p.frames.front().begin / fps;
     ++n_before;
     for (std::size_t c = 0; c < p.frames.size(); ++c) {
-      const Clause clause = completed_clause(p.meaning.clauses[c]);
+      const Clause clause = table_clause(p.meaning, c);
       const double span = (p.frames[c].end - p.frames[c].begin) / fps;
       if (c > 0) {
         between += (p.frames[c].begin - p.frames[c - 1].end) / fps;
@@ -272,15 +281,16 @@ MotionPlan plan_motion(const Meaning& stated, const PlanTables& tables, const st
     planned.stated = stated.clauses[c];
     planned.clause = completed_clause(stated.clauses[c]);
     Clause& clause = planned.clause;
+    const Clause keyed = table_clause(stated, c);  // what the tables are looked up by
     double span = 0;
     if (timed_stand(c)) {
       span = clause.duration_s;
     } else if (clause.duration_s > 0) {
-      if (clause.count == 0) clause.count = tables.count_for_duration(clause, clause.duration_s);
-      span = tables.span_for_duration(clause, clause.duration_s);
+      if (clause.count == 0) clause.count = tables.count_for_duration(keyed, clause.duration_s);
+      span = tables.span_for_duration(keyed, clause.duration_s);
     } else {
-      if (clause.count == 0) clause.count = tables.default_count(clause);
-      span = tables.span_for_count(clause, clause.count);
+      if (clause.count == 0) clause.count = tables.default_count(keyed);
+      span = tables.span_for_count(keyed, clause.count);
     }
     if (c > 0 && idles_in_gap(stated, c)) t += tables.idle_between_s;
     planned.start_s = t;

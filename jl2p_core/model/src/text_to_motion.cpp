@@ -211,6 +211,7 @@ std::string manner_text(Manner manner) {
     case Manner::kCircles: return "in circles";
     case Manner::kOverarm: return "overarm";
     case Manner::kUnderarm: return "underarm";
+    case Manner::kKnees: return "from the knees";
   }
   return "";
 }
@@ -291,7 +292,7 @@ std::string body_text(const Clause& c) {
     case Action::kLift: return joined({"lift with both hands", manner_text(c.manner)});
     case Action::kBend: return "bend forward";
     case Action::kSit: return "sit down";
-    case Action::kStandUp: return "stand up";
+    case Action::kStandUp: return joined({"stand up", manner_text(c.manner)});
     case Action::kNod: return "nod" + count_text(c.count, "time", "times");
     case Action::kLook: return "look " + std::string(direction_name(c.direction));
     default: return std::string(action_name(c.action));

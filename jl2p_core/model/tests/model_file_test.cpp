@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/util/binary_file.hpp"
@@ -81,21 +82,46 @@ TEST(ModelFile, AVersionTwoPlanModelIsOneErrorSayingWhatDiffersAndHowToRetrain) 
   const std::string error = load_error(dir / "plan_procedural.jl2pmodel");
   EXPECT_THAT(error, HasSubstr("plan_procedural.jl2pmodel: a plan model of format version 2, "
                                "for 14 actions, 6 directions and no manner; this jl2p knows 28 "
-                               "actions, 9 directions and 7 manners: retrain it"));
+                               "actions, 9 directions and 8 manners: retrain it"));
   EXPECT_THAT(error, HasSubstr("scripts/train-shipped-model.sh BUILD plan"));
 }
 
-// A plan that begins by standing up starts from the seated start pose the model recorded.
-TEST(ModelFile, APlanModelKeepsItsSeatedStartPose) {
+// A plan that begins by standing up starts from the seated, kneeling or lying start pose the
+// model recorded.
+TEST(ModelFile, APlanModelKeepsItsSeatedAndKneelingStartPoses) {
   testing::TempDir dir;
   TrainedModel model = tiny_plan_model();
-  model.seated_start_pose = Eigen::VectorXf::Constant(kFeatureDim, -0.5f);
+  model.low_start_poses[Posture::kSeated] = Eigen::VectorXf::Constant(kFeatureDim, -0.5f);
+  model.low_start_poses[Posture::kKneeling] = Eigen::VectorXf::Constant(kFeatureDim, -0.9f);
   model.save(dir / "seated.jl2pmodel", Overwrite::kRefuse);
   const TrainedModel back = TrainedModel::load(dir / "seated.jl2pmodel");
-  ASSERT_EQ(back.seated_start_pose.size(), kFeatureDim);
-  EXPECT_TRUE(back.seated_start_pose.isApprox(model.seated_start_pose));
+  ASSERT_EQ(back.low_start_poses.size(), 2u);
+  EXPECT_TRUE(back.low_start_poses.at(Posture::kSeated)
+                  .isApprox(model.low_start_poses.at(Posture::kSeated)));
+  EXPECT_TRUE(back.low_start_poses.at(Posture::kKneeling)
+                  .isApprox(model.low_start_poses.at(Posture::kKneeling)));
   EXPECT_EQ(&back.start_pose_for(parse_description("stand_up; walk", "test")),
-            &back.seated_start_pose);
+            &back.low_start_poses.at(Posture::kSeated));
+  EXPECT_EQ(&back.start_pose_for(parse_description("stand_up from=knees; walk", "test")),
+            &back.low_start_poses.at(Posture::kKneeling));
+  EXPECT_EQ(&back.start_pose_for(parse_description("kneel; stand_up", "test")), &back.start_pose);
+  // Lying too, and a value that is not finite is one error naming the pose.
+  model.low_start_poses[Posture::kLying] = Eigen::VectorXf::Constant(kFeatureDim, -1.2f);
+  model.save(dir / "lying.jl2pmodel", Overwrite::kRefuse);
+  const TrainedModel lying = TrainedModel::load(dir / "lying.jl2pmodel");
+  ASSERT_EQ(lying.low_start_poses.size(), 3u);
+  EXPECT_EQ(&lying.start_pose_for(parse_description("stand_up from=floor", "test")),
+            &lying.low_start_poses.at(Posture::kLying));
+  EXPECT_TRUE(lying.low_start_poses.at(Posture::kLying)
+                  .isApprox(model.low_start_poses.at(Posture::kLying)));
+  model.low_start_poses[Posture::kLying](3) = std::numeric_limits<float>::quiet_NaN();
+  model.save(dir / "nan.jl2pmodel", Overwrite::kRefuse);
+  try {
+    (void)TrainedModel::load(dir / "nan.jl2pmodel");
+    ADD_FAILURE() << "a start pose that is not finite was read";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("lying start pose has a value that is not finite"));
+  }
   EXPECT_EQ(&back.start_pose_for(parse_description("sit; stand_up", "test")), &back.start_pose);
   // None recorded (no motion of the corpus began seated): the standing one.
   const TrainedModel none = tiny_plan_model();

@@ -122,7 +122,7 @@ TEST(MotionPlan, TheConditionRowsAreCountedFromTheEnums) {
   Index one_hots = 0;
   for (const Index rows : kFactorRows) one_hots += rows;
   EXPECT_EQ(kClauseFeatures, one_hots + 2);
-  EXPECT_EQ(kClauseFeatures, 61);  // 28 actions, 9 directions, 7 manners
+  EXPECT_EQ(kClauseFeatures, 62);  // 28 actions, 9 directions, 8 manners
   EXPECT_EQ(kInClauseRow, 2 * kClauseFeatures);
   EXPECT_EQ(kPlanConditions, kInClauseRow + 2 + 4 + 4 + 4 + 3 + 1 + 1);
 }

@@ -40,6 +40,8 @@ TEST(DescribePlan, SaysEveryNewActionWithItsAttributes) {
   EXPECT_EQ(text_of("bend"), "bend forward; about 3 s");
   EXPECT_EQ(text_of("sit seconds=3"), "sit down, for 3 s; about 3 s");
   EXPECT_EQ(text_of("stand_up"), "stand up; about 3 s");
+  EXPECT_EQ(text_of("stand_up from=knees"), "stand up from the knees; about 3 s");
+  EXPECT_EQ(text_of("stand_up from=floor"), "stand up from the floor; about 3 s");
   EXPECT_EQ(text_of("nod count=3"), "nod, 3 times; about 3 s");
   EXPECT_EQ(text_of("look"), "look left; about 3 s");
   EXPECT_EQ(text_of("look dir=down"), "look down; about 3 s");

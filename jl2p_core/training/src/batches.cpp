@@ -38,7 +38,7 @@ SplitData prepare_split(const DatasetSplit& split, const FeatureNormaliser& norm
     if (config.pad_last_window) raw = hold_last_pose_to_whole_windows(raw, window);
     data.motions.push_back(normaliser.normalise(raw).transpose().cast<float>());
     const auto& meaning = split.motions[m].meaning;
-    data.seated_start.push_back(meaning && starts_seated(*meaning));
+    data.start_posture.push_back(meaning ? start_posture(*meaning) : Posture::kStanding);
     const bool whole_motions =
         config.model == ModelKind::kSequence || config.model == ModelKind::kPlan;
     if (whole_motions && raw.rows() > 0) {
@@ -93,7 +93,7 @@ void add_mirror_images(SplitData& data, const DatasetSplit& split,
     if (hold_out && is_held_out_combination(performance.meaning)) continue;
     const FeatureMatrix raw = mirrored_features(split.motion_features(m).cast<double>());
     data.motions.push_back(normaliser.normalise(raw).transpose().cast<float>());
-    data.seated_start.push_back(starts_seated(performance.meaning));
+    data.start_posture.push_back(start_posture(performance.meaning));
     const FeatureMatrix held = hold_last_pose_to_whole_windows(raw, raw.rows() + 1);
     data.held.push_back(normaliser.normalise(held.bottomRows(1)).row(0).transpose().cast<float>());
     const Index frames = data.motions.back().cols();

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/data/dataset.hpp"
 #include "jl2p/motion/normaliser.hpp"
 #include "jl2p/training/trainer_config.hpp"
@@ -29,7 +30,7 @@ struct SplitData {
   std::vector<Matrix<float>> motions;
   std::vector<Eigen::VectorXf> held;      // per motion: its last frame with the root at rest
   std::vector<Matrix<float>> conditions;  // plan model, per motion: C x frames, its plan's
-  std::vector<char> seated_start;         // per motion: its meaning begins seated (stand up)
+  std::vector<Posture> start_posture;     // per motion: how its meaning begins (a stand up: low)
   std::vector<Sentence> sentences;
   std::vector<Sample> samples;
   // Mirroring (plan model): the first `originals` samples are the corpus's; mirror_of[i] is the

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "jl2p/text/lexicon.hpp"
@@ -75,18 +76,25 @@ TrainedModel Trainer::State::trained_model() const {
   model.window = config.window;
   model.facing_sigma_frames = train_split.facing_sigma_frames;
   // The mean first frame of the motions that begin standing, and (plan model) of those that
-  // begin seated.
-  Eigen::VectorXf sums[2] = {Eigen::VectorXf::Zero(kFeatureDim),
-                             Eigen::VectorXf::Zero(kFeatureDim)};
-  int counts[2] = {0, 0};
+  // begin in each other posture.
+  std::array<Eigen::VectorXf, kPostureCount> sums;
+  sums.fill(Eigen::VectorXf::Zero(kFeatureDim));
+  std::array<int, kPostureCount> counts{};
   for (std::size_t m = 0; m < train.motions.size(); ++m) {
-    const int seated = train.seated_start[m] != 0 ? 1 : 0;
-    sums[seated] += train.motions[m].col(0);
-    ++counts[seated];
+    const auto posture = static_cast<std::size_t>(train.start_posture[m]);
+    sums[posture] += train.motions[m].col(0);
+    ++counts[posture];
   }
-  model.start_pose = counts[0] > 0 ? Eigen::VectorXf(sums[0] / static_cast<float>(counts[0]))
-                                   : Eigen::VectorXf(sums[1] / static_cast<float>(counts[1]));
-  if (plan && counts[1] > 0) model.seated_start_pose = sums[1] / static_cast<float>(counts[1]);
+  const auto mean = [&](Posture posture) -> Eigen::VectorXf {
+    const auto p = static_cast<std::size_t>(posture);
+    return counts[p] > 0 ? Eigen::VectorXf(sums[p] / static_cast<float>(counts[p]))
+                         : Eigen::VectorXf();
+  };
+  for (int p = 0; p < kPostureCount && model.start_pose.size() == 0; ++p)
+    model.start_pose = mean(static_cast<Posture>(p));  // standing, unless none began so
+  for (int p = 1; plan && p < kPostureCount; ++p)
+    if (counts[static_cast<std::size_t>(p)] > 0)
+      model.low_start_poses[static_cast<Posture>(p)] = mean(static_cast<Posture>(p));
   model.training_json = training_info();
   return model;
 }

@@ -65,6 +65,25 @@ TEST_F(PlanModelTest, TheFileReadsBackTheSameModel) {
             describe_plan(understand_commands(*model_, sentence).front().plan));
 }
 
+// The motions that begin low (their first clause stands up from a seat, the knees or the floor)
+// give a start pose each, their root (feature 0, z-normalised) under the standing one's and
+// lowest lying, then kneeling.
+TEST_F(PlanModelTest, ItRecordsAStartPoseForEachLowPosture) {
+  ASSERT_EQ(model_->low_start_poses.size(), 3u);
+  const float standing = model_->start_pose(0);
+  const float seated = model_->low_start_poses.at(Posture::kSeated)(0);
+  const float kneeling = model_->low_start_poses.at(Posture::kKneeling)(0);
+  const float lying = model_->low_start_poses.at(Posture::kLying)(0);
+  EXPECT_LT(seated, standing);
+  EXPECT_LT(kneeling, standing);
+  EXPECT_LT(lying, kneeling);
+  EXPECT_LT(lying, seated);
+  const TrainedModel back = TrainedModel::load(*dir_ / "plan.jl2pmodel");
+  EXPECT_EQ(back.low_start_poses.size(), 3u);
+  EXPECT_EQ(&back.start_pose_for(parse_description("stand_up from=floor", "test")),
+            &back.low_start_poses.at(Posture::kLying));
+}
+
 TEST_F(PlanModelTest, NonsenseIsRefusedAndNamesTheUnknownWords) {
   const std::vector<std::string> sentences = {"zzz qqq xyzzy", "then then then", "please"};
   for (const CommandUnderstanding& u : understand_commands(*model_, sentences)) {

@@ -2,8 +2,9 @@
 // two-bone leg IK and swing arcs, arm swing, torso bob and lean, and the non-locomotion actions
 // of the motion-language corpus (jump, hop, wave, raise arms, kick, squat, kneel, bow, stand;
 // the arm and head actions of arm_actions.cpp; the trunk actions and the seated posture of
-// body_actions.cpp). A clause starts and ends at the rest pose of its posture: standing, or
-// seated from a sit to a stand up (a meaning that begins with stand_up begins seated).
+// body_actions.cpp). A clause starts and ends at the rest pose of its posture: standing, seated
+// from a sit to a stand up, kneeling from a kneel to the stand up after it, or (only before a
+// first stand up from=floor) lying face down (Posture, clause_defaults.hpp).
 //
 // Every motion is kinematically plausible by construction: bone lengths are constant (each
 // joint is its parent plus a rotated constant offset; the pelvis and the torso are rigid, as

@@ -31,8 +31,9 @@ inline constexpr double kTwoClauseShare = 0.15;
 //               stand_up, nod and look: about 35% of the clauses together (each at least 2%),
 //               the whole-body actions keeping their shares relative to one another
 // Sequences: once seated (after a sit) a clause is stand_up (three times in four) or an arm or
-// head action (can_be_done_seated, clause_defaults.hpp), until stand_up; stand_up is the first
-// clause (the motion starts seated) or comes while seated.
+// head action (can_be_done_seated, clause_defaults.hpp), until stand_up; after a kneel (kAll)
+// stand_up from=knees half the time; stand_up is the first clause (the motion starts seated,
+// kneeling or lying: 40/35/25%), comes while seated or follows a kneel.
 enum class ActionSet { kWholeBody, kAll };
 // "whole-body" and "all", for command-line options.
 const std::map<std::string, ActionSet>& action_set_names();

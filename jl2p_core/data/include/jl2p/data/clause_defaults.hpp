@@ -17,11 +17,23 @@ namespace jl2p {
 // Counts and durations stay as given (the animation draws a count it is not given).
 Clause completed_clause(const Clause& stated);
 
-// Postures: a sit leaves the body seated until a stand up, and a meaning that begins with
-// stand_up begins seated. Seated, a body does only the arm and head actions (point, reach,
-// wave, raise arms, clap, punch, stretch, nod, look) and stands up; standing, it cannot stand up.
+// Postures: a sit leaves the body seated until a stand up; a kneel followed by a stand up stays
+// on its knees until it (a kneel otherwise rises again by itself). A meaning that begins with
+// stand_up begins kneeling if that stand up says from=knees, lying face down if from=floor, else
+// seated; only a first stand up rises from the floor. Seated, a body does
+// only the arm and head actions (point, reach, wave, raise arms, clap, punch, stretch, nod,
+// look) and stands up; kneeling, it only stands up; standing, it cannot stand up. An unstated
+// stand up rises from the posture before it, a stand up from=knees only from kneeling.
+enum class Posture { kStanding, kSeated, kKneeling, kLying };
+inline constexpr int kPostureCount = 4;
+std::string_view posture_name(Posture posture);  // "standing", "seated", "kneeling", "lying"
 bool can_be_done_seated(Action action);
-bool starts_seated(const Meaning& meaning);
+Posture start_posture(const Meaning& meaning);
+// Whether clause `c` of `meaning` is a kneel that stays down for the stand up after it.
+bool kneels_until_stand_up(const Meaning& meaning, std::size_t c);
+// `meaning` with the source of each unstated stand up said as the posture before it gives it:
+// from=knees after a kneel (from a seat is what an unsaid one means anyway).
+Meaning with_stand_up_sources(const Meaning& meaning);
 // The first clause the posture before it does not allow, as a reason ("clause 2 (walk): not
 // while seated: stand up first", "clause 1 (stand_up): already standing"); empty when every
 // clause can be done. The animation refuses such a meaning, the corpus never draws one and the

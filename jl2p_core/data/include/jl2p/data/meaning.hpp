@@ -43,7 +43,7 @@ enum class Action {
   kStretch,  // direction (up: arms overhead, out: arms to the sides); duration = held
   kBend,     // bend forward at the waist; duration = how long it is held
   kSit,      // sit down (on a seat behind); duration = how long seated
-  kStandUp,  // stand up from sitting (the clause starts seated)
+  kStandUp,  // stand up: from a seat, the knees or the floor (manner; the clause starts low)
   kNod,      // count = nods (head pitch)
   kLook,     // direction (left, right: the head and shoulders turn; up, down: the head)
 };
@@ -63,11 +63,12 @@ inline constexpr int kDirectionCount = 9;
 enum class Speed { kNone, kSlow, kNormal, kFast };
 enum class Side { kNone, kLeft, kRight, kBoth };
 enum class Rotation { kNone, kClockwise, kCounterClockwise };  // seen from above, y up
-// How an action is done, one attribute for the three actions that have one. In the notation
+// How an action is done, one attribute for the four actions that have one. In the notation
 // its key names the kind: from=floor|table (pick up, lift), pattern=back_and_forth|circles
-// (wipe), style=overarm|underarm (throw).
-enum class Manner { kNone, kFloor, kTable, kBackAndForth, kCircles, kOverarm, kUnderarm };
-inline constexpr int kMannerCount = 7;
+// (wipe), style=overarm|underarm (throw), from=knees|floor (stand up from kneeling or from lying
+// on the floor; unstated, a stand up rises from the posture before it, clause_defaults.hpp).
+enum class Manner { kNone, kFloor, kTable, kBackAndForth, kCircles, kOverarm, kUnderarm, kKnees };
+inline constexpr int kMannerCount = 8;
 
 struct Clause {
   Action action = Action::kStand;
@@ -86,6 +87,11 @@ struct Clause {
 
   bool operator==(const Clause&) const = default;
 };
+
+// Whether `action` is done in `manner` (kNone: any action): from=floor|table a pick up or a
+// lift, from=knees|floor a stand up, a pattern a wipe, a style a throw. The notation refuses
+// another pairing.
+bool manner_fits(Action action, Manner manner);
 
 // The clauses that may state a duration (kStand, kWalk, kJog, kRun, kWave, kRaiseArms,
 // kSquat, kKneel, kBow, kWipe, kStretch, kBend, kSit), and the longest duration a clause may

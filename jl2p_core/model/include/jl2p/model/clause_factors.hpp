@@ -25,7 +25,7 @@ static_assert(static_cast<int>(Direction::kOut) + 1 == kDirectionCount);
 static_assert(static_cast<int>(Speed::kFast) + 1 == kSpeedCount);
 static_assert(static_cast<int>(Side::kBoth) + 1 == kSideCount);
 static_assert(static_cast<int>(Rotation::kCounterClockwise) + 1 == kRotationCount);
-static_assert(static_cast<int>(Manner::kUnderarm) + 1 == kMannerCount);
+static_assert(static_cast<int>(Manner::kKnees) + 1 == kMannerCount);
 
 // The factors, in the order of the parser's heads and of a clause's condition rows.
 enum class ClauseFactor { kAction, kDirection, kSpeed, kSide, kRotation, kAngle, kManner };

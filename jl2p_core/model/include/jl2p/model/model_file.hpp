@@ -16,8 +16,9 @@
 //   training   string: JSON describing how it was made (data, config, command, epochs, losses)
 //   plan       plan model only: u32 clause factor count (7), u32 per factor its class count
 //              (clause_factors.hpp: actions, directions, speeds, sides, rotations, angles,
-//              manners; version 3 on), f32 array (0 or feature_dim): the seated start pose
-//              (the mean first frame of the motions that begin by standing up), u64 parser
+//              manners; version 3 on), u32 count then per low start pose u32 posture and
+//              f32 array (feature_dim): the mean first frame of the motions that begin by
+//              standing up from it (seated, kneeling, lying), u64 parser
 //              embedding, u64 parser hidden, u64 parser slot size, f64 refusal confidence, u64
 //              count + strings: the keys that name an action, the plan tables (PlanTables::write:
 //              keys of 7 i32), the parser's weights (nn::write_parameters); `vocabulary` is then
@@ -32,10 +33,12 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/model/command_parser.hpp"
 #include "jl2p/model/jl2p_model.hpp"
 #include "jl2p/model/motion_plan.hpp"
@@ -79,16 +82,19 @@ struct TrainedModel {
   Index window = 16;               // frames per decoded window
   double facing_sigma_frames = 0;  // the features' facing smoothing (provenance)
   Eigen::VectorXf start_pose;      // feature_dim, z-normalised: the first frame standing
-  // kPlan: the mean first frame of the trained motions that begin seated (their first clause
-  // stands up); empty when none was trained on (then start_pose).
-  Eigen::VectorXf seated_start_pose;
+  // kPlan: per posture other than standing, the mean first frame of the trained motions that
+  // begin in it (their first clause stands up: seated, kneeling from=knees, lying from=floor); a
+  // posture no
+  // trained motion began in has none (then start_pose).
+  std::map<Posture, Eigen::VectorXf> low_start_poses;
   std::string training_json = "{}";  // provenance
   // kSequence: the shortest and longest motion it was trained on; a duration it is asked to
   // plan is clamped to these.
   double min_duration_s = 0, max_duration_s = 0;
 
-  // The first frame a motion of `meaning` is generated from: seated when it begins by standing
-  // up (and the model was trained on such), else start_pose.
+  // The first frame a motion of `meaning` is generated from: seated, kneeling or lying when it
+  // begins by standing up from there (start_posture; and the model was trained on such), else
+  // start_pose.
   const Eigen::VectorXf& start_pose_for(const Meaning& meaning) const;
   const Jl2pConfig& config() const;
   const std::shared_ptr<const ParameterLayout>& layout() const;

@@ -84,10 +84,10 @@ MotionPlan plan_motion(const Meaning& stated, const PlanTables& tables, const st
 MotionPlan plan_of_performance(const Performance& performance, double fps, Index frames);
 
 // The decoder's conditions: one column per frame, kPlanConditions rows (with today's factors,
-// 61 rows per clause and 141 in all: the clause's 0..60, the next clause's 61..121, then the
-// rest 122..140):
+// 62 rows per clause and 143 in all: the clause's 0..61, the next clause's 62..123, then the
+// rest 124..142):
 //   kClauseFeatures rows: the clause the frame is in: a one-hot per factor (action 28,
-//           direction 9, speed 4, side 4, rotation 3, angle none/90/180/360 4, manner 7),
+//           direction 9, speed 4, side 4, rotation 3, angle none/90/180/360 4, manner 8),
 //           count / 10, whether it has a count
 //   kClauseFeatures rows: the same for the next clause (the one an idle leads to, the one after
 //           a clause)
