@@ -165,7 +165,7 @@ std::pair<bool, bool> shown_in_plan(const model::CommandUnderstanding& u, const 
     for (const Clause& shown : clauses_of_action(action)) {
       const CheckResult checked = check_clause(measured, shown, measurer.body());
       if (checked.satisfied) return {true, true};
-      if (why.empty() || shown.manner == Manner::kNone) why = checked.reason;
+      if (shown.manner == Manner::kNone) why = checked.reason;  // the plain action's reason
     }
     return {true, false};
   }
