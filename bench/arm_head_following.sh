@@ -32,7 +32,8 @@ corpus canonical-whole-body "$maker" --variation canonical --phrasing procedural
 "$jl2p" -q eval --model models/plan_procedural.jl2pmodel --data "$out/commands-every-action" \
   --split test >"$out/commands-every-action.md"
 echo "== commands of every action"
-table "Command following per action" "$out/commands-every-action.md"
+table "Command following per action:" "$out/commands-every-action.md"
+table "Command following per action, as stated" "$out/commands-every-action.md"
 for split in commands-whole-body canonical-whole-body; do
   "$jl2p" -q eval --model models/plan_procedural.jl2pmodel --data "$out/$split" --split test \
     >"$out/$split.md"

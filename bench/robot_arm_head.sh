@@ -24,7 +24,7 @@ for robot in upper_body_11dof so100_arm; do
     --robot "$robot" --out "$out/robot-$robot" --force >"$out/robot-$robot.md"
   echo "== $robot"
   # The per-action rows the robot has clauses of (its clause count, the 5th column, above 0).
-  awk -F'|' '/^### Command following per action/ { p = 1; next } p && /^###/ { exit }
+  awk -F'|' 'p && /^###/ { exit } /^### Command following per action:/ { p = 1; next }
              p && /^\| (Action|---)/ { print; next }
              p && /^\|/ && $6 + 0 > 0 { print }' "$out/robot-$robot.md"
   tail -n 1 "$out/robot-$robot.md"

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -604,16 +605,21 @@ Phrase stand_up(const Clause& full, const std::string& his, Rng& rng) {
   stated.action = Action::kStandUp;
   if (full.manner == Manner::kKnees) {
     stated.manner = Manner::kKnees;
-    return {pick(rng, Words{"stands up from a kneeling position", "gets up from " + his + " knees",
-                            "stands up from kneeling", "rises from " + his + " knees",
-                            "stands up from the knees"}),
-            stated};
+    return {
+        pick(rng, Words{"stands up from a kneeling position", "gets up from " + his + " knees",
+                        "stands up from kneeling", "rises from " + his + " knees",
+                        "stands up from the knees", "starts on " + his + " knees and stands up"}),
+        stated};
   }
   if (full.manner == Manner::kFloor) {
     stated.manner = Manner::kFloor;
     return {pick(rng, Words{"stands up from lying on the floor", "gets up from the ground",
                             "stands up from lying on the ground", "gets up off the floor",
-                            "stands up from a lying position on the floor"}),
+                            "stands up from a lying position on the floor",
+                            "lies on " + his + " face and stands up",
+                            "lies flat on the floor and gets up", "stands up from all fours",
+                            "starts on all fours and stands up",
+                            "stands up from laying flat on the ground"}),
             stated};
   }
   return {pick(rng, Words{"stands up", "stands up", "stands up from the chair", "gets up",
@@ -717,8 +723,8 @@ bool protected_arm_trunk_or_head_word(const std::string& word) {
       "forward", "forwards", "front", "ahead", "straight", "leftwards", "rightwards", "right",
       "upwards", "upward", "above", "ceiling", "downwards", "downward", "floor", "ground",
       "sideways", "sides", "table", "circles", "circle", "circular", "forth", "overarm", "overhand",
-      "underarm", "underhand", "knees", "kneeling", "lying", "hands", "fists", "handed", "three",
-      "seven", "eight", "twice", "times", "single",
+      "underarm", "underhand", "knees", "kneeling", "lying", "laying", "fours", "crawling", "hands",
+      "fists", "handed", "three", "seven", "eight", "twice", "times", "single",
       // durations
       "second", "seconds", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen",
       "seventeen", "eighteen", "nineteen", "twenty"};
@@ -801,17 +807,49 @@ Subject pick_kit_subject(Rng& rng) {
   return pick(rng, kSubjects);
 }
 
+// A stand up from the knees or the floor whose start is said of its subject, as KIT-ML's
+// annotators often put it ("A kneeling person stands up", "A crawling person stands up", from
+// the train split), three times in ten; none for other clauses.
+std::optional<Subject> low_start_subject(const Clause& full, Rng& rng) {
+  if (full.action != Action::kStandUp) return std::nullopt;
+  if (full.manner != Manner::kKnees && full.manner != Manner::kFloor) return std::nullopt;
+  if (!chance(rng, 0.3)) return std::nullopt;
+  static const std::vector<Subject> kKneeling = {{"A kneeling person", "his"},
+                                                 {"A person on his knees", "his"},
+                                                 {"A person down on his knees", "his"},
+                                                 {"Someone kneeling", "his"},
+                                                 {"A kneeling human", "its"},
+                                                 {"A person on both knees", "their"},
+                                                 {"A person sitting on his knees", "his"}};
+  static const std::vector<Subject> kLying = {
+      {"A crawling person", "his"},           {"A person on all fours", "his"},
+      {"A person lying on the floor", "his"}, {"Someone lying on the ground", "his"},
+      {"A person lying face down", "his"},    {"A person lying on his belly", "his"}};
+  return pick(rng, full.manner == Manner::kKnees ? kKneeling : kLying);
+}
+
 }  // namespace
 
 Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
-  const Subject subject = pick_kit_subject(rng);
+  Subject subject = pick_kit_subject(rng);
   // "A person walks", "A person is walking", "A person walking", "Walking".
   const int style = std::discrete_distribution<int>({65, 20, 8, 7})(rng);
   const Form form = style == 0 ? Form::kThird : Form::kIng;
-  const std::string head = style == 3 ? "" : style == 1 ? subject.text + " is" : subject.text;
+  const std::optional<Subject> low =
+      full.clauses.size() == 1 ? low_start_subject(full.clauses[0], rng) : std::nullopt;
+  if (low) subject = *low;
+  // A fragment without its subject says nothing of where a stand up starts.
+  const bool subjectless = style == 3 && !low;
+  const std::string head = subjectless ? "" : style == 1 ? subject.text + " is" : subject.text;
   Description description;
   std::string sentence;
-  if (full.clauses.size() == 1) {
+  if (low) {
+    Clause stated;
+    stated.action = Action::kStandUp;
+    stated.manner = full.clauses[0].manner;
+    description.stated.clauses.push_back(stated);
+    sentence = join({head, in_form(pick(rng, Words{"stands up", "gets up", "rises"}), form)});
+  } else if (full.clauses.size() == 1) {
     const auto [phrase, stated] = kit_clause_phrase(full.clauses[0], form, subject.his, rng);
     description.stated.clauses.push_back(stated);
     sentence = join({head, phrase});

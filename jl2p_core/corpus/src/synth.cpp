@@ -27,7 +27,7 @@ struct VerbForms {
 struct VerbRow {
   const char *third, *ing, *base;
 };
-constexpr std::array<VerbRow, 56> kVerbRows = {{
+constexpr std::array<VerbRow, 58> kVerbRows = {{
     {"applauds", "applauding", "applaud"},
     {"bends", "bending", "bend"},
     {"bows", "bowing", "bow"},
@@ -47,6 +47,7 @@ constexpr std::array<VerbRow, 56> kVerbRows = {{
     {"kicks", "kicking", "kick"},
     {"kneels", "kneeling", "kneel"},
     {"leaps", "leaping", "leap"},
+    {"lies", "lying", "lie"},
     {"lifts", "lifting", "lift"},
     {"looks", "looking", "look"},
     {"lowers", "lowering", "lower"},
@@ -70,6 +71,7 @@ constexpr std::array<VerbRow, 56> kVerbRows = {{
     {"sprints", "sprinting", "sprint"},
     {"squats", "squatting", "squat"},
     {"stands", "standing", "stand"},
+    {"starts", "starting", "start"},
     {"stays", "staying", "stay"},
     {"steps", "stepping", "step"},
     {"straightens", "straightening", "straighten"},

@@ -67,7 +67,7 @@ Words direction_words(Direction direction) {
 
 Words manner_words(Manner manner) {
   switch (manner) {
-    case Manner::kFloor: return {"floor", "ground"};
+    case Manner::kFloor: return {"floor", "ground", "fours", "crawling", "lying", "lies", "laying"};
     case Manner::kTable: return {"table"};
     case Manner::kBackAndForth: return {"forth", "fro", "side"};
     case Manner::kCircles: return {"circles", "circle", "circular"};

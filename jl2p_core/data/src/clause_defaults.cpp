@@ -107,14 +107,15 @@ Meaning with_stand_up_sources(const Meaning& meaning) {
   Meaning said = meaning;
   for (std::size_t c = 1; c < said.clauses.size(); ++c) {
     Clause& clause = said.clauses[c];
-    if (clause.action == Action::kStandUp && clause.manner == Manner::kNone &&
-        kneels_until_stand_up(said, c - 1))
+    const bool unsaid_or_floor = clause.manner == Manner::kNone || clause.manner == Manner::kFloor;
+    if (clause.action == Action::kStandUp && unsaid_or_floor && kneels_until_stand_up(said, c - 1))
       clause.manner = Manner::kKnees;
   }
   return said;
 }
 
-std::string posture_problem(const Meaning& meaning) {
+std::string posture_problem(const Meaning& stated) {
+  const Meaning meaning = with_stand_up_sources(stated);
   Posture posture = start_posture(meaning);
   for (std::size_t c = 0; c < meaning.clauses.size(); ++c) {
     const Clause& clause = meaning.clauses[c];

@@ -35,6 +35,16 @@ TEST(Postures, AKneelBeforeAStandUpStaysOnItsKnees) {
   EXPECT_EQ(problem("kneel; walk; stand_up"), "clause 3 (stand_up): already standing");
   EXPECT_EQ(problem("sit; stand_up from=knees"), "clause 2 (stand_up): not kneeling: seated");
   EXPECT_EQ(problem("kneel; stand_up; stand_up"), "clause 3 (stand_up): already standing");
+  // Kneeling, the knees are on the floor: getting up off the floor after a kneel is from them.
+  EXPECT_EQ(problem("kneel; stand_up from=floor"), "");
+  EXPECT_EQ(problem("sit; stand_up from=floor"), "clause 2 (stand_up): not lying: seated");
+  for (const char* after_kneel : {"kneel; stand_up", "kneel; stand_up from=floor"}) {
+    const Meaning sourced = with_stand_up_sources(parse_description(after_kneel, "test"));
+    EXPECT_EQ(sourced.clauses[1].manner, Manner::kKnees) << after_kneel;
+    EXPECT_EQ(sourced.clauses[0].manner, Manner::kNone) << after_kneel;
+  }
+  const Meaning after_sit = with_stand_up_sources(parse_description("sit; stand_up", "test"));
+  EXPECT_EQ(after_sit.clauses[1].manner, Manner::kNone);
 }
 
 TEST(Postures, OnlyArmAndHeadActionsAreDoneSeated) {

@@ -140,12 +140,17 @@ MeaningVerdict CommandFollowing::add(const Motion& motion, const Meaning& meanin
       ++kinds_[k].total;
       kinds_[k].passed += *clause[k];
     }
-    // The action kind's verdict again, tallied by the clause's action.
+    // The action kind's verdict again, and all the clause's kinds together, tallied by the
+    // clause's action.
     const std::optional<bool>& action = clause[static_cast<std::size_t>(LabelKind::kAction)];
     if (!action.has_value()) continue;
-    Tally& tally = actions_[static_cast<std::size_t>(meaning.clauses[c].action)];
-    ++tally.total;
-    tally.passed += *action;
+    const auto a = static_cast<std::size_t>(meaning.clauses[c].action);
+    ++actions_[a].total;
+    actions_[a].passed += *action;
+    ++actions_as_stated_[a].total;
+    actions_as_stated_[a].passed +=
+        std::all_of(clause.begin(), clause.end(),
+                    [](const std::optional<bool>& k) { return k.value_or(true); });
   }
   return verdict;
 }

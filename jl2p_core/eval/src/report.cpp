@@ -154,6 +154,25 @@ void write_action_table(std::ostream& out, const EvaluationReport& report) {
   }
 }
 
+// Per action the split's clauses do: the share of them whose every stated check passes (the
+// action, and its count, side, duration, ... where stated), for the ground truth and each model.
+void write_action_as_stated_table(std::ostream& out, const EvaluationReport& report) {
+  out << "\n### Command following per action, as stated: share of the clauses of each action "
+         "whose every check (action, count, side, duration, ...) passes\n\n";
+  std::vector<std::string> columns = {"Action", "Clauses", "ground truth"};
+  for (const ModelResult& model : report.models) columns.push_back(cell(model.name));
+  table_header(out, columns);
+  for (int a = 0; a < kActionCount; ++a) {
+    const auto action = static_cast<Action>(a);
+    const Tally& truth = report.ground_truth.action_as_stated(action);
+    if (truth.total == 0) continue;
+    out << "| " << action_name(action) << " | " << truth.total << " | " << percent(truth) << " |";
+    for (const ModelResult& model : report.models)
+      out << " " << percent(model.following.action_as_stated(action)) << " |";
+    out << "\n";
+  }
+}
+
 // What plan models understood: the share of sentences whose whole meaning was read exactly, of
 // clause counts read right, of clauses right per field (among sentences with the right count),
 // and of sentences refused; so a failure is placed in the parse or in the motion.
@@ -277,6 +296,7 @@ void write_following_tables(std::ostream& out, const EvaluationReport& report) {
     row(model.name + " on " + r.robot + " (n=" + n + ")", r.on_robot);
   }
   write_action_table(out, report);
+  write_action_as_stated_table(out, report);
   write_held_out_table(out, report);
   write_plan_table(out, report);
   write_robot_summary(out, report);
@@ -402,6 +422,8 @@ void write_command_following(const EvaluationReport& report, std::ostream& out) 
   }
   for (int a = 0; a < kActionCount; ++a)
     tallies.push_back("action_" + std::string(action_name(static_cast<Action>(a))));
+  for (int a = 0; a < kActionCount; ++a)
+    tallies.push_back("stated_" + std::string(action_name(static_cast<Action>(a))));
   std::vector<std::string> columns = {"model"};
   for (const std::string& tally : tallies) {
     for (const char* field : {"_passed", "_total", "_accuracy"}) columns.push_back(tally + field);
@@ -412,7 +434,8 @@ void write_command_following(const EvaluationReport& report, std::ostream& out) 
                                "two clauses, per label kind per clause stating it, jog_backward / "
                                "run_backward / hop_right / kick_left / kick_then_walk per sample "
                                "whose sentence states that held-out combination, action_NAME "
-                               "per clause of that action (its action check); model -1 = the "
+                               "per clause of that action (its action check), stated_NAME the "
+                               "same with every check of what the clause states; model -1 = the "
                                "ground truth; accuracy = passed / total (0 when total is 0)"));
   const auto row = [&csv](double model, const CommandFollowing& following) {
     std::vector<double> values = {model};
@@ -426,6 +449,7 @@ void write_command_following(const EvaluationReport& report, std::ostream& out) 
     for (const LabelKind kind : kLabelKinds) add(following.kind(kind));
     for (const HeldOutCombination c : kHeldOutCombinations) add(following.held_out(c));
     for (int a = 0; a < kActionCount; ++a) add(following.action(static_cast<Action>(a)));
+    for (int a = 0; a < kActionCount; ++a) add(following.action_as_stated(static_cast<Action>(a)));
     csv.row(values);
   };
   row(-1, report.ground_truth);

@@ -238,5 +238,23 @@ TEST(CommandFollowing, EachClauseIsTalliedUnderItsAction) {
   EXPECT_EQ(total, 3u);
 }
 
+// As stated: a clause counts only when every check of what it states passes. A walk said to
+// take 40 steps is a walk (its action passes) but not as stated (its count fails).
+TEST(CommandFollowing, AClauseAsStatedPassesOnlyWhenEveryStatedCheckDoes) {
+  const auto walk = find_sample([](const Meaning& m) {
+    return m.clauses.size() == 1 && m.clauses[0].action == Action::kWalk;
+  });
+  ASSERT_TRUE(walk);
+  CommandFollowing following;
+  following.add(walk->motion.motion, walk->text.stated);
+  EXPECT_EQ(following.action_as_stated(Action::kWalk).passed, 1u);
+  Meaning miscounted = walk->text.stated;
+  miscounted.clauses[0].count = 40;
+  following.add(walk->motion.motion, miscounted);
+  EXPECT_EQ(following.action(Action::kWalk).passed, 2u);
+  EXPECT_EQ(following.action_as_stated(Action::kWalk).total, 2u);
+  EXPECT_EQ(following.action_as_stated(Action::kWalk).passed, 1u);
+}
+
 }  // namespace
 }  // namespace jl2p::eval

@@ -33,13 +33,31 @@ PlanTables::Key key_at(const Clause& c, int level) {
           manner};
 }
 
-// Clause `c` of `meaning` completed, as the tables key it: a kneel that stays down for the
-// stand up after it (kneels_until_stand_up) is keyed apart from one that rises again, as if
-// from=knees, since its span ends on the knees (a kneel's rise is not in it).
-Clause table_clause(const Meaning& meaning, std::size_t c) {
-  Clause clause = completed_clause(meaning.clauses[c]);
+// Clause `c` of `meaning` with its kneeling marked, as the tables key it and the decoder is
+// conditioned on it: a kneel that stays down for the stand up after it (kneels_until_stand_up)
+// is marked apart from one that rises again, as if from=knees, since its span ends on the knees
+// (a kneel's rise is not in it); the stand up after it rises from the knees
+// (with_stand_up_sources), said so or not.
+Clause kneeling_marked(const Meaning& meaning, std::size_t c) {
+  Clause clause = with_stand_up_sources(meaning).clauses[c];
   if (kneels_until_stand_up(meaning, c)) clause.manner = Manner::kKnees;
   return clause;
+}
+
+// Clause `c` of `meaning` completed, as the tables key it.
+Clause table_clause(const Meaning& meaning, std::size_t c) {
+  return completed_clause(kneeling_marked(meaning, c));
+}
+
+// The planned clauses of `plan` as the decoder is conditioned on them, each with its planned
+// count.
+std::vector<Clause> conditioned_clauses(const MotionPlan& plan) {
+  Meaning planned;
+  for (const PlannedClause& p : plan.clauses) planned.clauses.push_back(p.clause);
+  std::vector<Clause> clauses;
+  for (std::size_t c = 0; c < planned.clauses.size(); ++c)
+    clauses.push_back(kneeling_marked(planned, c));
+  return clauses;
 }
 
 }  // namespace
@@ -320,15 +338,16 @@ Matrix<float> plan_conditions(const MotionPlan& plan, double fps, Index frames) 
   const std::size_t n = plan.clauses.size();
   if (n > kMaxClauses) throw std::logic_error("plan_conditions: more than kMaxClauses clauses");
   Matrix<float> out = Matrix<float>::Zero(kPlanConditions, frames);
+  const std::vector<Clause> conditioned = conditioned_clauses(plan);
   for (Index k = 0; k < frames; ++k) {
     const double s = static_cast<double>(k) / fps;
     // The clause the frame is in, or the one after the idle it is in (n: past the last).
     std::size_t next = 0;
     while (next < n && s >= plan.clauses[next].end_s) ++next;
     const bool in_clause = next < n && s >= plan.clauses[next].start_s;
-    const Clause* current = in_clause ? &plan.clauses[next].clause : nullptr;
+    const Clause* current = in_clause ? &conditioned[next] : nullptr;
     const std::size_t following = in_clause ? next + 1 : next;
-    const Clause* upcoming = following < n ? &plan.clauses[following].clause : nullptr;
+    const Clause* upcoming = following < n ? &conditioned[following] : nullptr;
     double start = 0, end = plan.duration_s;
     if (in_clause) {
       start = plan.clauses[next].start_s;

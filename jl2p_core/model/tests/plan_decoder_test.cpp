@@ -148,12 +148,20 @@ TEST(MotionPlan, EveryClauseIsOneHotPerFactorInItsOwnRows) {
     MotionPlan plan{{{clauses[i], clauses[i], 0.5, 2.5}, {next, next, 3.0, 5.0}}, 5.5};
     const Matrix<float> u = plan_conditions(plan, 10, 55);
     ASSERT_EQ(u.rows(), kPlanConditions);
+    // A kneel before a stand up stays down: both are conditioned as from the knees (below).
+    Clause first_conditioned = clauses[i], next_conditioned = next;
+    if (first_conditioned.action == Action::kKneel && next.action == Action::kStandUp)
+      first_conditioned.manner = next_conditioned.manner = Manner::kKnees;
     const auto in_first = u.col(10), in_idle = u.col(27), in_second = u.col(40);
-    EXPECT_EQ(in_first.head(kClauseFeatures), expected_features(clauses[i])) << i;
-    EXPECT_EQ(in_first.segment(kClauseFeatures, kClauseFeatures), expected_features(next)) << i;
+    EXPECT_EQ(in_first.head(kClauseFeatures), expected_features(first_conditioned)) << i;
+    EXPECT_EQ(in_first.segment(kClauseFeatures, kClauseFeatures),
+              expected_features(next_conditioned))
+        << i;
     EXPECT_TRUE(in_idle.head(kClauseFeatures).isZero()) << i;
-    EXPECT_EQ(in_idle.segment(kClauseFeatures, kClauseFeatures), expected_features(next)) << i;
-    EXPECT_EQ(in_second.head(kClauseFeatures), expected_features(next)) << i;
+    EXPECT_EQ(in_idle.segment(kClauseFeatures, kClauseFeatures),
+              expected_features(next_conditioned))
+        << i;
+    EXPECT_EQ(in_second.head(kClauseFeatures), expected_features(next_conditioned)) << i;
     EXPECT_TRUE(in_second.segment(kClauseFeatures, kClauseFeatures).isZero()) << i;
     EXPECT_EQ(in_first(kInClauseRow), 1.0f);
     EXPECT_EQ(in_idle(kInClauseRow + 1), 1.0f);
@@ -161,6 +169,41 @@ TEST(MotionPlan, EveryClauseIsOneHotPerFactorInItsOwnRows) {
     EXPECT_FLOAT_EQ(in_first(kCountPhaseRow + 1),
                     static_cast<float>(std::cos(2 * std::numbers::pi * 0.25 * clauses[i].count)));
   }
+}
+
+// A kneel that stays down for the stand up after it is told apart from one that rises again:
+// the decoder sees it, and the stand up, as from the knees; a lone kneel, a stand up after a
+// sit and a stand up said to rise from the floor keep their own manners.
+TEST(MotionPlan, AKneelThatStaysDownIsConditionedAsFromTheKnees) {
+  const auto manners_seen = [](const std::vector<Clause>& clauses) {
+    MotionPlan plan;
+    double t = 0;
+    for (const Clause& c : clauses) {
+      plan.clauses.push_back({c, c, t, t + 2});
+      t += 2;
+    }
+    plan.duration_s = t;
+    const Matrix<float> u = plan_conditions(plan, 10, static_cast<Index>(t * 10));
+    std::vector<Manner> manners;
+    for (std::size_t c = 0; c < clauses.size(); ++c) {
+      Clause seen = clauses[c];
+      for (int m = 0; m < kMannerCount; ++m) {
+        seen.manner = static_cast<Manner>(m);
+        if (u.col(static_cast<Index>(c * 20 + 10)).head(kClauseFeatures) == expected_features(seen))
+          manners.push_back(seen.manner);
+      }
+    }
+    return manners;
+  };
+  const Clause kneel{.action = Action::kKneel}, stand_up{.action = Action::kStandUp},
+      sit{.action = Action::kSit}, walk = completed_clause({.action = Action::kWalk});
+  EXPECT_EQ(manners_seen({kneel, stand_up}), (std::vector{Manner::kKnees, Manner::kKnees}));
+  EXPECT_EQ(manners_seen({walk, kneel, stand_up}),
+            (std::vector{Manner::kNone, Manner::kKnees, Manner::kKnees}));
+  EXPECT_EQ(manners_seen({kneel, walk}), (std::vector{Manner::kNone, Manner::kNone}));
+  EXPECT_EQ(manners_seen({sit, stand_up}), (std::vector{Manner::kNone, Manner::kNone}));
+  const Clause from_floor{.action = Action::kStandUp, .manner = Manner::kFloor};
+  EXPECT_EQ(manners_seen({from_floor, walk}), (std::vector{Manner::kFloor, Manner::kNone}));
 }
 
 // A performance of one clause spanning `span_s` from frame 5, at 10 fps.

@@ -31,13 +31,14 @@ bool can_be_done_seated(Action action);
 Posture start_posture(const Meaning& meaning);
 // Whether clause `c` of `meaning` is a kneel that stays down for the stand up after it.
 bool kneels_until_stand_up(const Meaning& meaning, std::size_t c);
-// `meaning` with the source of each unstated stand up said as the posture before it gives it:
-// from=knees after a kneel (from a seat is what an unsaid one means anyway).
+// `meaning` with the source of each stand up after a kneel said as that kneel gives it:
+// from=knees, unstated or said from the floor (kneeling, the knees are on the floor); from a seat
+// is what an unsaid one means anyway.
 Meaning with_stand_up_sources(const Meaning& meaning);
 // The first clause the posture before it does not allow, as a reason ("clause 2 (walk): not
 // while seated: stand up first", "clause 1 (stand_up): already standing"); empty when every
-// clause can be done. The animation refuses such a meaning, the corpus never draws one and the
-// plan model refuses to play one.
+// clause can be done (the stand ups' sources as with_stand_up_sources gives them). The animation
+// refuses such a meaning, the corpus never draws one and the plan model refuses to play one.
 std::string posture_problem(const Meaning& meaning);
 
 // Whether the corpus idles in gap `gap` of `meaning` (0: before the first clause, c: between

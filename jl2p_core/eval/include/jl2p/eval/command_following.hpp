@@ -92,6 +92,11 @@ class CommandFollowing {
   }  // per clause
   // Per clause of the action: whether its action check passed.
   const Tally& action(Action action) const { return actions_[static_cast<std::size_t>(action)]; }
+  // Per clause of the action: whether every check of what it states passed (its action, count,
+  // side, duration, ...).
+  const Tally& action_as_stated(Action action) const {
+    return actions_as_stated_[static_cast<std::size_t>(action)];
+  }
 
  private:
   Tally overall_;
@@ -100,6 +105,7 @@ class CommandFollowing {
   std::array<Tally, kHeldOutCombinations.size()> held_out_;
   std::array<Tally, kLabelKindCount> kinds_{};
   std::array<Tally, kActionCount> actions_{};
+  std::array<Tally, kActionCount> actions_as_stated_{};
 };
 
 }  // namespace jl2p::eval

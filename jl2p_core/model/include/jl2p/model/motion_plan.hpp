@@ -88,7 +88,8 @@ MotionPlan plan_of_performance(const Performance& performance, double fps, Index
 // rest 124..142):
 //   kClauseFeatures rows: the clause the frame is in: a one-hot per factor (action 28,
 //           direction 9, speed 4, side 4, rotation 3, angle none/90/180/360 4, manner 8),
-//           count / 10, whether it has a count
+//           count / 10, whether it has a count; a kneel that stays down for the stand up
+//           after it has manner knees, as has that stand up (the tables' keys, motion_plan.cpp)
 //   kClauseFeatures rows: the same for the next clause (the one an idle leads to, the one after
 //           a clause)
 //   kInClauseRow +0, +1   in a clause, in an idle
