@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include "jl2p/corpus/synth.hpp"
 #include "jl2p/eval/evaluate.hpp"
@@ -155,6 +156,42 @@ TEST(EvaluationReport, ThePerActionTableHasTheRobotsColumns) {
   EXPECT_GT(shown_actions, 0) << markdown;
 }
 
+// The as-stated table: a model whose motions do every action but not every count it states
+// (each sample's counts asked 40 times over) passes the per-action table and fails this one.
+TEST(EvaluationReport, TheAsStatedTableCountsAClauseOnlyWhenEveryStatedCheckPasses) {
+  EvaluationReport report = known_report();
+  report.ground_truth = report.models[0].following = report.models[1].following = {};
+  std::set<Action> miscounted;
+  for (int s = 0; s < 40 && miscounted.empty(); ++s) {
+    const SynthSample sample = synth_sample(5, static_cast<std::uint64_t>(s), 12.5);
+    Meaning asked = sample.text.stated;
+    for (Clause& c : asked.clauses) {
+      if (c.count == 0) continue;
+      c.count *= 40;
+      miscounted.insert(c.action);
+    }
+    report.ground_truth.add(sample.motion.motion, sample.text.stated);
+    report.models[0].following.add(sample.motion.motion, sample.text.stated);
+    report.models[1].following.add(sample.motion.motion, asked);
+  }
+  ASSERT_FALSE(miscounted.empty());
+  const std::string markdown = markdown_report(report);
+  const std::size_t table = markdown.find("### Command following per action, as stated");
+  ASSERT_NE(table, std::string::npos) << markdown;
+  for (const Action action : miscounted) {
+    const Tally& b = report.models[1].following.action_as_stated(action);
+    EXPECT_LT(b.passed, b.total) << action_name(action);
+    EXPECT_EQ(report.models[1].following.action(action).passed,
+              report.models[1].following.action(action).total)
+        << action_name(action);
+    const std::size_t row = markdown.find("| " + std::string(action_name(action)) + " | ", table);
+    ASSERT_NE(row, std::string::npos) << markdown;
+    const std::string line = markdown.substr(row, markdown.find('\n', row) - row);
+    EXPECT_TRUE(line.ends_with(" | 100.0% | " + format_fixed(100 * b.accuracy(), 1) + "% |"))
+        << line;
+  }
+}
+
 TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {
   const EvaluationReport report = known_report();
   testing::TempDir dir;
@@ -198,6 +235,13 @@ TEST(EvaluationReport, CsvFilesHoldEveryNumberAndAreNotReplacedWithoutForce) {
     EXPECT_TRUE(following.has_column(name + "_accuracy")) << name;
   }
   EXPECT_EQ(action_clauses, following.rows[0][following.column_index("action_total")]);
+  // ... and so do the as-stated ones (the same clauses, every stated check).
+  double stated_clauses = 0;
+  for (int a = 0; a < kActionCount; ++a) {
+    const std::string name = "stated_" + std::string(action_name(static_cast<Action>(a)));
+    stated_clauses += following.rows[0][following.column_index(name + "_total")];
+  }
+  EXPECT_EQ(stated_clauses, action_clauses);
   EXPECT_GT(action_clauses, 0);
 
   const std::string before = read_file(dir / "out/ape.csv");

@@ -294,10 +294,11 @@ MotionPlan plan_motion(const Meaning& stated, const PlanTables& tables, const st
   };
   MotionPlan plan;
   double t = idles_in_gap(stated, 0) ? tables.idle_before_s : 0.0;
+  const Meaning sourced = with_stand_up_sources(stated);  // "kneel; stand up": from the knees
   for (std::size_t c = 0; c < stated.clauses.size(); ++c) {
     PlannedClause planned;
     planned.stated = stated.clauses[c];
-    planned.clause = completed_clause(stated.clauses[c]);
+    planned.clause = completed_clause(sourced.clauses[c]);
     Clause& clause = planned.clause;
     const Clause keyed = table_clause(stated, c);  // what the tables are looked up by
     double span = 0;
@@ -322,9 +323,10 @@ MotionPlan plan_motion(const Meaning& stated, const PlanTables& tables, const st
 
 MotionPlan plan_of_performance(const Performance& performance, double fps, Index frames) {
   MotionPlan plan;
+  const Meaning sourced = with_stand_up_sources(performance.meaning);
   for (std::size_t c = 0; c < performance.meaning.clauses.size(); ++c) {
     PlannedClause planned;
-    planned.clause = completed_clause(performance.meaning.clauses[c]);
+    planned.clause = completed_clause(sourced.clauses[c]);
     planned.stated = performance.meaning.clauses[c];
     planned.start_s = performance.frames.at(c).begin / fps;
     planned.end_s = performance.frames.at(c).end / fps;

@@ -148,20 +148,14 @@ TEST(MotionPlan, EveryClauseIsOneHotPerFactorInItsOwnRows) {
     MotionPlan plan{{{clauses[i], clauses[i], 0.5, 2.5}, {next, next, 3.0, 5.0}}, 5.5};
     const Matrix<float> u = plan_conditions(plan, 10, 55);
     ASSERT_EQ(u.rows(), kPlanConditions);
-    // A kneel before a stand up stays down: both are conditioned as from the knees (below).
-    Clause first_conditioned = clauses[i], next_conditioned = next;
-    if (first_conditioned.action == Action::kKneel && next.action == Action::kStandUp)
-      first_conditioned.manner = next_conditioned.manner = Manner::kKnees;
+    // No pair here is a kneel before a stand up (conditioned apart: the test below).
+    ASSERT_FALSE(clauses[i].action == Action::kKneel && next.action == Action::kStandUp);
     const auto in_first = u.col(10), in_idle = u.col(27), in_second = u.col(40);
-    EXPECT_EQ(in_first.head(kClauseFeatures), expected_features(first_conditioned)) << i;
-    EXPECT_EQ(in_first.segment(kClauseFeatures, kClauseFeatures),
-              expected_features(next_conditioned))
-        << i;
+    EXPECT_EQ(in_first.head(kClauseFeatures), expected_features(clauses[i])) << i;
+    EXPECT_EQ(in_first.segment(kClauseFeatures, kClauseFeatures), expected_features(next)) << i;
     EXPECT_TRUE(in_idle.head(kClauseFeatures).isZero()) << i;
-    EXPECT_EQ(in_idle.segment(kClauseFeatures, kClauseFeatures),
-              expected_features(next_conditioned))
-        << i;
-    EXPECT_EQ(in_second.head(kClauseFeatures), expected_features(next_conditioned)) << i;
+    EXPECT_EQ(in_idle.segment(kClauseFeatures, kClauseFeatures), expected_features(next)) << i;
+    EXPECT_EQ(in_second.head(kClauseFeatures), expected_features(next)) << i;
     EXPECT_TRUE(in_second.segment(kClauseFeatures, kClauseFeatures).isZero()) << i;
     EXPECT_EQ(in_first(kInClauseRow), 1.0f);
     EXPECT_EQ(in_idle(kInClauseRow + 1), 1.0f);
@@ -204,6 +198,8 @@ TEST(MotionPlan, AKneelThatStaysDownIsConditionedAsFromTheKnees) {
   EXPECT_EQ(manners_seen({sit, stand_up}), (std::vector{Manner::kNone, Manner::kNone}));
   const Clause from_floor{.action = Action::kStandUp, .manner = Manner::kFloor};
   EXPECT_EQ(manners_seen({from_floor, walk}), (std::vector{Manner::kFloor, Manner::kNone}));
+  // Kneeling, the knees are on the floor: "kneel, then get up off the floor" rises from them.
+  EXPECT_EQ(manners_seen({kneel, from_floor}), (std::vector{Manner::kKnees, Manner::kKnees}));
 }
 
 // A performance of one clause spanning `span_s` from frame 5, at 10 fps.

@@ -20,10 +20,11 @@ Clause completed_clause(const Clause& stated);
 // Postures: a sit leaves the body seated until a stand up; a kneel followed by a stand up stays
 // on its knees until it (a kneel otherwise rises again by itself). A meaning that begins with
 // stand_up begins kneeling if that stand up says from=knees, lying face down if from=floor, else
-// seated; only a first stand up rises from the floor. Seated, a body does
+// seated; only a first stand up rises from lying. Seated, a body does
 // only the arm and head actions (point, reach, wave, raise arms, clap, punch, stretch, nod,
 // look) and stands up; kneeling, it only stands up; standing, it cannot stand up. An unstated
-// stand up rises from the posture before it, a stand up from=knees only from kneeling.
+// stand up rises from the posture before it, a stand up from=knees only from kneeling; after a
+// kneel, one said from the floor rises from the knees (with_stand_up_sources).
 enum class Posture { kStanding, kSeated, kKneeling, kLying };
 inline constexpr int kPostureCount = 4;
 std::string_view posture_name(Posture posture);  // "standing", "seated", "kneeling", "lying"
@@ -39,7 +40,7 @@ Meaning with_stand_up_sources(const Meaning& meaning);
 // while seated: stand up first", "clause 1 (stand_up): already standing"); empty when every
 // clause can be done (the stand ups' sources as with_stand_up_sources gives them). The animation
 // refuses such a meaning, the corpus never draws one and the plan model refuses to play one.
-std::string posture_problem(const Meaning& meaning);
+std::string posture_problem(const Meaning& stated);
 
 // Whether the corpus idles in gap `gap` of `meaning` (0: before the first clause, c: between
 // clauses c - 1 and c, the clause count: after the last). It does not where the idle would lie

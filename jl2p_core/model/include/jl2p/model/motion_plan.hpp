@@ -26,8 +26,9 @@ using nn::Index;
 using nn::Matrix;
 
 struct PlannedClause {
-  Clause clause;                  // every attribute the animation needs; count as planned (0: none)
-  Clause stated;                  // what the sentence said of it
+  Clause clause;  // every attribute the animation needs (a stand up after a kneel from the
+                  // knees, with_stand_up_sources); count as planned (0: none)
+  Clause stated;  // what the sentence said of it
   double start_s = 0, end_s = 0;  // the clause's span on the timeline
 };
 
