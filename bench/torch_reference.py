@@ -4,8 +4,8 @@ cross-check of jl2p's hand-written layers, and the JL2P speed baseline of bench/
 it with Debian's /usr/bin/python3 and python3-torch).
 
   torch_reference.py check MODEL DUMP [--sensitivity]
-      MODEL: a jl2p model file (JL2PMODL v1, or v2..v3 of kind "jl2p", "sequence" or "plan";
-      a plan model must be v3 and its layout fields must record this script's clause factors,
+      MODEL: a jl2p model file (JL2PMODL v1, or v2..v4 of kind "jl2p", "sequence" or "plan";
+      a plan model must be v3 or v4 and its layout fields must record this script's clause factors,
       FACTOR_CLASSES: 28 actions, 9 directions, ..., 8 manners); DUMP: what
       `jl2p_model_reference_dump MODEL DUMP` wrote (JL2PTREF v1: the batch plus jl2p's z,
       decoder outputs, loss and gradients, in double and in float; for the sequence model also
@@ -152,7 +152,7 @@ def column_major(values, rows, cols):
 
 
 MODEL_KINDS = ("jl2p", "sequence", "plan")
-MODEL_FILE_VERSION = 3  # jl2p/model/model_file.hpp's kModelFileVersion
+MODEL_FILE_VERSION = 4  # jl2p/model/model_file.hpp's kModelFileVersion
 # The clause factors (jl2p/model/clause_factors.hpp) and their class counts: action, direction,
 # speed, side, rotation, angle, manner. A plan model file records them (version 3 on).
 FACTOR_CLASSES = (28, 9, 4, 4, 3, 4, 8)
@@ -178,6 +178,10 @@ def check_plan_layout(p):
             theirs = f"{recorded} {name}" if recorded > 1 else f"no {name[:-1]}"
             raise InputFileError(f"{p.path}: a plan model of {theirs}; this script knows "
                                  f"{expected} {name}: retrain it")
+    if p.version >= 4:
+        # The version of the decoder's conditions it was trained with: the dump holds the
+        # conditions jl2p gave each frame, so any version is checked alike.
+        p.get("I", "decoder conditions version")
 
 
 def read_plan_section(p, config):

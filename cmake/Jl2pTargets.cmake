@@ -30,15 +30,35 @@ function(jl2p_add_library name)
   jl2p_configure_target(${name})
 endfunction()
 
-# jl2p_add_test(NAME SOURCES... DEPS...): one gtest executable, every test discovered by ctest.
+# jl2p_add_test(NAME SOURCES... DEPS... [ONE_PROCESS_SUITES suite...]): one gtest executable,
+# every test discovered by ctest as its own entry. A suite named in ONE_PROCESS_SUITES, whose
+# fixture is costly (it trains a model in SetUpTestSuite), runs as one ctest entry, so that
+# fixture is made once, not once per test.
 function(jl2p_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;ONE_PROCESS_SUITES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} jl2p_test_support GTest::gtest GTest::gmock
                                         GTest::gtest_main)
   jl2p_configure_target(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "JL2P_SHARED_DATA=${JL2P_SHARED_DATA_DIR}")
+  if(JL2P_SANITIZE)
+    # The tests' own code compiles at -O0 in the sanitizer build: with UBSan, -O1 takes twice as
+    # long to compile, and the code under test (the libraries) keeps the build's -O1.
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
+  set(environment "JL2P_SHARED_DATA=${JL2P_SHARED_DATA_DIR}")
+  set(suite_filters "")
+  foreach(suite IN LISTS ARG_ONE_PROCESS_SUITES)
+    add_test(NAME ${suite} COMMAND ${name} --gtest_filter=${suite}.*)
+    set_tests_properties(${suite} PROPERTIES ENVIRONMENT "${environment}")
+    list(APPEND suite_filters "${suite}.*")
+  endforeach()
+  set(discovery_filter "")
+  if(suite_filters)
+    list(JOIN suite_filters ":" joined)
+    set(discovery_filter TEST_FILTER "-${joined}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${discovery_filter}
+                       PROPERTIES ENVIRONMENT "${environment}")
 endfunction()
 
 # jl2p_add_benchmark(NAME SOURCES... DEPS...): a Google Benchmark program (not run by ctest).

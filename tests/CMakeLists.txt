@@ -3,6 +3,9 @@ add_library(jl2p_test_support STATIC support/src/process.cpp support/src/temp_di
                                      support/src/shared_data.cpp support/src/cli.cpp)
 target_include_directories(jl2p_test_support PUBLIC support/include)
 target_link_libraries(jl2p_test_support PUBLIC GTest::gtest)
+# "jl2p/testing/sanitizers.hpp": the statistical tests run fewer samples in the sanitizer build.
+target_compile_definitions(jl2p_test_support PUBLIC
+                           JL2P_TESTS_UNDER_SANITIZERS=$<BOOL:${JL2P_SANITIZE}>)
 jl2p_configure_target(jl2p_test_support)
 
 jl2p_add_cli_test(jl2p_cli_tests SOURCES cli/cli_test.cpp DEPS jl2p_core)

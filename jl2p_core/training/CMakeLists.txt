@@ -19,7 +19,8 @@ if(JL2P_BUILD_TESTS)
       tests/parse_accuracy_test.cpp
       tests/plan_model_test.cpp
       tests/trainer_test.cpp
-    DEPS jl2p_training jl2p_corpus nlohmann_json::nlohmann_json)
+    DEPS jl2p_training jl2p_corpus nlohmann_json::nlohmann_json
+    ONE_PROCESS_SUITES PlanModelTest)  # its fixture trains a plan model
   # The tests read the shipped model file (a version 1 file must still load).
   target_compile_definitions(jl2p_training_tests PRIVATE JL2P_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -9,12 +9,15 @@
 #include "jl2p/motion/features.hpp"
 #include "jl2p/motion/mmm.hpp"
 #include "jl2p/motion/resample.hpp"
+#include "jl2p/testing/sanitizers.hpp"
 #include "jl2p/testing/shared_data.hpp"
 
 namespace jl2p {
 namespace {
 
-constexpr int kSamples = 400;
+constexpr int kAllSamples = 400;
+// The slower tests run a quarter of them under the sanitizers ("jl2p/testing/sanitizers.hpp").
+constexpr int kSamples = testing::samples_for_this_build(kAllSamples);
 
 TEST(Checker, AgreesWithTheCorpusOwnLabels) {
   int agree_stated = 0;
@@ -204,11 +207,12 @@ Rejections contradicted_labels(const SynthOptions& options, int samples) {
 TEST(Checker, RejectsLabelsThatContradictTheMotion) {
   SynthOptions whole_body;
   whole_body.actions = ActionSet::kWholeBody;
-  const Rejections old = contradicted_labels(whole_body, kSamples);
+  // Quick (no motion is made twice): every build runs every sample.
+  const Rejections old = contradicted_labels(whole_body, kAllSamples);
   EXPECT_GT(old.tried, 1000);
   EXPECT_GE(old.rejected, 0.97 * old.tried) << old.accepted;
   // Every action: a third of the clauses are the arm, trunk and head ones.
-  const Rejections all = contradicted_labels(SynthOptions{}, 2 * kSamples);
+  const Rejections all = contradicted_labels(SynthOptions{}, 2 * kAllSamples);
   EXPECT_GT(all.tried, 1800);
   EXPECT_GE(all.rejected, 0.97 * all.tried) << all.accepted;
 }

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <random>
 
 #include "human_motion.hpp"
 #include "jl2p/checker/checker.hpp"
+#include "jl2p/corpus/procedural.hpp"
 #include "shipped_mapping.hpp"
 
 namespace jl2p {
@@ -138,6 +140,51 @@ TEST(RobotView, WhatEachShippedRobotCanShowOfTheArmTrunkAndHeadActions) {
     EXPECT_FALSE(can(arm, not_shown)) << not_shown;
   EXPECT_TRUE(can(wheeled, "walk; wipe side=right count=3"));
   EXPECT_FALSE(can(wheeled, "sit; point side=right"));
+}
+
+// The SO-100 follows the right wrist alone: its elbow, seen as a person's, lies between the
+// shoulder and the wrist the robot shows, with the person's upper arm, so a pointing arm is as
+// straight on the robot as it is on the person (before, the elbow hung where the first frame had
+// it and no point passed).
+TEST(RobotView, AnArmFollowedOnlyAtTheWristPointsStraightWhereThePersonPoints) {
+  const Mapping arm = testing::shipped_mapping("so100_arm");
+  for (const char* text :
+       {"point side=right dir=forward", "point side=right dir=up", "point side=right dir=right"}) {
+    std::mt19937_64 body_rng(11);
+    const BodyShape body = make_body(1750.0, body_rng);
+    std::mt19937_64 rng(12);
+    const Meaning meaning = parse_description(text, "test");
+    const Motion person = animate(meaning, body, 30.0, rng, Variation::kCanonical).motion;
+    ASSERT_TRUE(check_meaning(person, meaning).satisfied) << text;
+    const Motion robot = seen_on(arm, person);
+    const CheckResult seen = check_meaning(robot, meaning);
+    EXPECT_TRUE(seen.satisfied) << text << ": " << seen.reason;
+    // The upper arm keeps the person's length in every frame (mm).
+    for (int f = 0; f < robot.frame_count(); f += 10) {
+      const double upper = (robot.joint(f, kit::kRE) - robot.joint(f, kit::kRS)).norm();
+      EXPECT_NEAR(upper, (person.joint(0, kit::kRE) - person.joint(0, kit::kRS)).norm(), 5.0)
+          << text << " frame " << f;
+    }
+  }
+}
+
+// A nearly straight arm's bend plane is noise (a model's raised arm shakes its elbow by a
+// centimetre): where the robot's reach is shorter than the person's, the elbow it is seen with
+// bends in a steady plane, so a raised arm is not seen as waving.
+TEST(RobotView, AShakingElbowOfAStraightArmIsNotSeenAsAWave) {
+  const Mapping arm = testing::shipped_mapping("so100_arm");
+  std::mt19937_64 body_rng(11);
+  const BodyShape body = make_body(1750.0, body_rng);
+  std::mt19937_64 rng(12);
+  const Meaning raise = parse_description("raise_arms side=right", "test");
+  Motion person = animate(raise, body, 30.0, rng, Variation::kCanonical).motion;
+  for (int f = 0; f < person.frame_count(); ++f) {  // 10 mm sideways, one way then the other
+    const double shake_mm = (f / 3) % 2 == 0 ? 10.0 : -10.0;
+    person.set_joint(f, kit::kRE, person.joint(f, kit::kRE) + Eigen::Vector3d(shake_mm, 0, 0));
+  }
+  ASSERT_TRUE(check_meaning(person, raise).satisfied);
+  const CheckResult seen = check_meaning(seen_on(arm, person), raise);
+  EXPECT_TRUE(seen.satisfied) << seen.reason;
 }
 
 }  // namespace

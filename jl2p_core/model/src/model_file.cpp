@@ -94,6 +94,7 @@ void TrainedModel::save(const std::filesystem::path& path, Overwrite overwrite) 
     writer.put<std::uint32_t>(static_cast<std::uint32_t>(kClauseFactorCount));
     for (const int classes : kFactorClasses)
       writer.put<std::uint32_t>(static_cast<std::uint32_t>(classes));
+    writer.put<std::uint32_t>(plan_conditioning);
     writer.put<std::uint32_t>(static_cast<std::uint32_t>(low_start_poses.size()));
     for (const auto& [posture, pose] : low_start_poses) {
       writer.put<std::uint32_t>(static_cast<std::uint32_t>(posture));
@@ -200,6 +201,24 @@ void check_plan_layout(BinaryReader& reader) {
     reader.fail("a plan model for " + difference + std::string(kRetrainPlan));
 }
 
+// The version of the decoder's conditions a plan model was trained with (version 4 on; a
+// version 3 file: 2, which the shipped model of that format was trained with); InputError
+// through the reader unless it is this jl2p's.
+std::uint32_t read_plan_conditioning(BinaryReader& reader) {
+  if (reader.version() < 4) return 2;
+  const auto recorded = reader.get<std::uint32_t>("decoder conditions version");
+  if (recorded > kPlanConditioning)
+    reader.fail("a plan model trained with decoder conditions of version " +
+                std::to_string(recorded) + ", newer than this jl2p's " +
+                std::to_string(kPlanConditioning) + ": use the jl2p that trained it, or retrain");
+  if (recorded != kPlanConditioning)
+    reader.fail("a plan model trained with decoder conditions of version " +
+                std::to_string(recorded) + "; this jl2p's are version " +
+                std::to_string(kPlanConditioning) + " (" + std::string(kPlanConditioningChange) +
+                ")" + std::string(kRetrainPlan));
+  return recorded;
+}
+
 // A plan model's low start poses: a count, then per pose its posture (seated, kneeling, lying:
 // one each at most) and feature_dim finite values.
 std::map<Posture, Eigen::VectorXf> read_low_start_poses(BinaryReader& reader,
@@ -230,6 +249,7 @@ std::map<Posture, Eigen::VectorXf> read_low_start_poses(BinaryReader& reader,
 // A plan model's parser, refusal threshold, action keys, plan tables and decoder.
 void read_plan_parts(BinaryReader& reader, const Jl2pConfig& config, TrainedModel& model) {
   check_plan_layout(reader);
+  model.plan_conditioning = read_plan_conditioning(reader);
   // After the factor counts: a plan file of another layout was refused above, before these.
   model.low_start_poses = read_low_start_poses(reader, config);
   CommandParserConfig parser;

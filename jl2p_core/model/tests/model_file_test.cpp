@@ -86,6 +86,32 @@ TEST(ModelFile, AVersionTwoPlanModelIsOneErrorSayingWhatDiffersAndHowToRetrain) 
   EXPECT_THAT(error, HasSubstr("scripts/train-shipped-model.sh BUILD plan"));
 }
 
+// A plan model records the version of the decoder's conditions it was trained with
+// (kPlanConditioning); one of another version is refused, so that a change to what a plan's
+// conditions are never meets a decoder trained on the old ones. The shipped plan model, of
+// format 3, which recorded none, was trained with version 2.
+TEST(ModelFile, APlanModelOfOtherDecoderConditionsIsOneErrorSayingToRetrain) {
+  testing::TempDir dir;
+  TrainedModel model = tiny_plan_model();
+  model.save(dir / "now.jl2pmodel", Overwrite::kRefuse);
+  EXPECT_EQ(TrainedModel::load(dir / "now.jl2pmodel").plan_conditioning, kPlanConditioning);
+  model.plan_conditioning = kPlanConditioning - 1;
+  model.save(dir / "older.jl2pmodel", Overwrite::kRefuse);
+  std::string error = load_error(dir / "older.jl2pmodel");
+  EXPECT_THAT(error, HasSubstr("older.jl2pmodel: a plan model trained with decoder conditions of "
+                               "version 1; this jl2p's are version 2 (a kneel followed by a stand "
+                               "up, and that stand up, are conditioned as from the knees): "
+                               "retrain it"));
+  EXPECT_THAT(error, HasSubstr("scripts/train-shipped-model.sh BUILD plan"));
+  model.plan_conditioning = kPlanConditioning + 1;
+  model.save(dir / "newer.jl2pmodel", Overwrite::kRefuse);
+  error = load_error(dir / "newer.jl2pmodel");
+  EXPECT_THAT(error, HasSubstr("newer.jl2pmodel: a plan model trained with decoder conditions of "
+                               "version 3, newer than this jl2p's 2"));
+  const TrainedModel shipped = TrainedModel::load(kShipped / "plan_procedural.jl2pmodel");
+  EXPECT_EQ(shipped.plan_conditioning, 2u);
+}
+
 // A plan that begins by standing up starts from the seated, kneeling or lying start pose the
 // model recorded.
 TEST(ModelFile, APlanModelKeepsItsSeatedAndKneelingStartPoses) {

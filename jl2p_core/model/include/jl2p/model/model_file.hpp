@@ -1,7 +1,7 @@
 // A trained JL2P model as one file: what `jl2p train` writes and `jl2p generate`, `jl2p eval`,
 // `jl2p run` and the ROS node read.
 //
-// File: BinaryWriter container (util/binary_file.hpp), magic "JL2PMODL", version 3; payload,
+// File: BinaryWriter container (util/binary_file.hpp), magic "JL2PMODL", version 4; payload,
 // little-endian, in this order:
 //   kind       string: "jl2p", "sequence" or "plan" (version 2 on; a version 1 file is JL2P)
 //   config     u64 vocabulary_size, u64 embedding_dim, u64 hidden_size, u32 sentence_layers,
@@ -16,7 +16,9 @@
 //   training   string: JSON describing how it was made (data, config, command, epochs, losses)
 //   plan       plan model only: u32 clause factor count (7), u32 per factor its class count
 //              (clause_factors.hpp: actions, directions, speeds, sides, rotations, angles,
-//              manners; version 3 on), u32 count then per low start pose u32 posture and
+//              manners; version 3 on), u32 the version of the decoder's conditions it was
+//              trained with (kPlanConditioning, motion_plan.hpp; version 4 on: a version 3
+//              file is read as of conditions 2), u32 count then per low start pose u32 posture and
 //              f32 array (feature_dim): the mean first frame of the motions that begin by
 //              standing up from it (seated, kneeling, lying), u64 parser
 //              embedding, u64 parser hidden, u64 parser slot size, f64 refusal confidence, u64
@@ -27,8 +29,9 @@
 //              f32 array column-major; see parameter_io.hpp)
 // A truncated or corrupted file, an unknown kind, a newer version, or weights that do not fit
 // the kind and config is one InputError naming the file; so is a plan model made for other
-// clause factors (a version 2 plan model: 14 actions, no manner), saying what differs. Version 3
-// changed only the plan models: a JL2P or sequence model of version 1 or 2 reads as before.
+// clause factors (a version 2 plan model: 14 actions, no manner), saying what differs, and one
+// trained with other decoder conditions than this jl2p's, saying to retrain. Versions 3 and 4
+// changed only the plan models: a JL2P or sequence model of version 1 to 3 reads as before.
 #pragma once
 
 #include <Eigen/Core>
@@ -52,7 +55,7 @@
 namespace jl2p::model {
 
 inline constexpr std::string_view kModelFileMagic = "JL2PMODL";
-inline constexpr std::uint32_t kModelFileVersion = 3;
+inline constexpr std::uint32_t kModelFileVersion = 4;
 
 enum class ModelKind {
   kJl2p,      // the paper's model (jl2p_model.hpp)
@@ -72,6 +75,9 @@ struct TrainedModel {
   ParameterBuffer<float> parser_weights;
   PlanTables plan_tables;
   double refusal_confidence = 0;  // kPlan: a parse less sure than this is refused
+  // kPlan: the version of plan_conditions the decoder was trained with; load refuses a file of
+  // another than kPlanConditioning.
+  std::uint32_t plan_conditioning = kPlanConditioning;
   // kPlan: keys that name an action (sorted): a refusal says when a sentence has none.
   std::vector<std::string> action_keys;
   Jl2pConfig plan_config;          // kPlan: what config() says (keys, parser embedding, decoder)

@@ -11,7 +11,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <map>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -114,5 +116,16 @@ inline constexpr Index kPastLastRow = kClauseIndexRow + static_cast<Index>(kMaxC
 inline constexpr Index kMotionProgressRow = kPastLastRow + 1;
 inline constexpr Index kPlanConditions = kMotionProgressRow + 1;
 Matrix<float> plan_conditions(const MotionPlan& plan, double fps, Index frames);
+
+// What plan_conditions gives a plan, by version: a plan model file records the version its
+// decoder was trained with (model_file.hpp), and one of another version is refused. Raise it
+// with any change to what a plan's conditions are (not to their layout alone: the factors'
+// class counts are checked apart).
+//   1  each clause as the plan states it (plan model files of format 3, before 2026-12-24)
+//   2  a kneel followed by a stand up, and that stand up, with manner knees
+inline constexpr std::uint32_t kPlanConditioning = 2;
+// What version kPlanConditioning changed, in a few words (for the retrain message).
+inline constexpr std::string_view kPlanConditioningChange =
+    "a kneel followed by a stand up, and that stand up, are conditioned as from the knees";
 
 }  // namespace jl2p::model
