@@ -179,14 +179,14 @@ def check_plan_layout(p):
             raise InputFileError(f"{p.path}: a plan model of {theirs}; this script knows "
                                  f"{expected} {name}: retrain it")
     if p.version >= 4:
-        # The version of the decoder's conditions it was trained with: the dump holds the
-        # conditions jl2p gave each frame, so any version is checked alike.
+        # The version of the decoder's conditions it was trained with, skipped: the dump holds
+        # the conditions jl2p gave each frame, which the decoder is checked on.
         p.get("I", "decoder conditions version")
 
 
 def read_plan_section(p, config):
     """The plan section of a plan model file into config (the parser's sizes), after checking
-    its clause factors; skips the low start poses (a u32 count, then per pose a u32 posture and
+    its clause factors; skips the decoder conditions' version (format 4 on), the low start poses (a u32 count, then per pose a u32 posture and
     an f32 array of 68 values), the refusal, the action keys and the plan tables. Returns the
     parser's weights."""
     check_plan_layout(p)

@@ -49,7 +49,9 @@ function(jl2p_add_test name)
   set(suite_filters "")
   foreach(suite IN LISTS ARG_ONE_PROCESS_SUITES)
     add_test(NAME ${suite} COMMAND ${name} --gtest_filter=${suite}.*)
-    set_tests_properties(${suite} PROPERTIES ENVIRONMENT "${environment}")
+    # A filter that matches no test (a renamed suite) passes in gtest: fail it here.
+    set_tests_properties(${suite} PROPERTIES ENVIRONMENT "${environment}"
+                         FAIL_REGULAR_EXPRESSION "\\[  PASSED  \\] 0 tests")
     list(APPEND suite_filters "${suite}.*")
   endforeach()
   set(discovery_filter "")

@@ -42,67 +42,67 @@ std::array<int, kit::kJointCount> placing_targets(const Mapping& mapping) {
   return placed_by;
 }
 
-// The joints no target places that sit between their parent and a child a target does (an
-// elbow of a robot that follows only the wrist): each one's child (-1: none). That child's target
-// must not hang from the joint itself.
-std::array<int, kit::kJointCount> middle_joint_tips(
-    const Mapping& mapping, const std::array<int, kit::kJointCount>& placed_by) {
-  std::array<int, kit::kJointCount> children{};  // how many children each joint has
-  for (const int parent : kit::kParents) {
-    if (parent >= 0) ++children[static_cast<std::size_t>(parent)];
+// Per joint, the wrist that places it by two_bone_middle (-1: none): an elbow no target places
+// whose wrist a target does, the target not hanging from the elbow itself (the SO-100 follows
+// the right wrist alone). Only elbows: the steady bend below is an arm's.
+std::array<int, kit::kJointCount> elbow_wrists(const Mapping& mapping,
+                                               const std::array<int, kit::kJointCount>& placed_by) {
+  std::array<int, kit::kJointCount> wrist_of;
+  wrist_of.fill(-1);
+  for (const auto& [elbow, wrist] :
+       {std::pair{kit::kLE, kit::kLW}, std::pair{kit::kRE, kit::kRW}}) {
+    const int t = placed_by[static_cast<std::size_t>(wrist)];
+    if (placed_by[static_cast<std::size_t>(elbow)] < 0 && t >= 0 &&
+        mapping.targets[static_cast<std::size_t>(t)].human_anchor != elbow)
+      wrist_of[static_cast<std::size_t>(elbow)] = wrist;
   }
-  std::array<int, kit::kJointCount> tip;
-  tip.fill(-1);
-  for (int c = 0; c < kit::kJointCount; ++c) {
-    const int middle = kit::kParents[static_cast<std::size_t>(c)];
-    const int t = placed_by[static_cast<std::size_t>(c)];
-    if (middle <= 0 || t < 0 || children[static_cast<std::size_t>(middle)] != 1 ||
-        placed_by[static_cast<std::size_t>(middle)] >= 0 ||
-        mapping.targets[static_cast<std::size_t>(t)].human_anchor == middle)
-      continue;
-    tip[static_cast<std::size_t>(middle)] = c;
-  }
-  return tip;
+  return wrist_of;
 }
 
-// The middle joint of a two-bone limb (an elbow) whose ends `root` and `tip` are placed, with
-// the person's bone lengths and bend at this frame (`now_*`): in the plane the person's limb
-// bends in, turned as the person's root-to-tip line turns into this one; along that line, at the
-// upper bone's length, when the ends are as far apart as the bones are long, or further. Metres,
+// The elbow between a placed shoulder and wrist, with the person's upper arm and forearm at
+// this frame (`now_*`): as far out of the shoulder-to-wrist line as the two bones need to span
+// the distance between them (on the line, at the upper arm's length, when the wrist is an arm's
+// length away or further), towards the side the person's elbow is on, turned as the person's
+// shoulder-to-wrist line turns into this one. A small steady bend down and back (`turn`: the
+// base's yaw) is added to that side: where the person's arm is nearly straight, its side is
+// noise and would swing the forearm about; next to a clearly bent arm's it is small. Metres,
 // the robot's frame (x forward, z up).
 Eigen::Vector3d two_bone_middle(const Eigen::Vector3d& root, const Eigen::Vector3d& tip,
                                 const Eigen::Vector3d& now_root, const Eigen::Vector3d& now_middle,
-                                const Eigen::Vector3d& now_tip) {
+                                const Eigen::Vector3d& now_tip, const Eigen::Matrix3d& turn) {
   const double upper = (now_middle - now_root).norm();
   const double lower = (now_tip - now_middle).norm();
   const Eigen::Vector3d line = tip - root;
   const Eigen::Vector3d person_line = now_tip - now_root;
   constexpr double kTiny = 1e-9;  // m
-  if (line.norm() < kTiny || person_line.norm() < kTiny) return root + (now_middle - now_root);
+  if (line.norm() < kTiny || person_line.norm() < kTiny || upper + lower < kTiny)
+    return root + (now_middle - now_root);
   const Eigen::Vector3d axis = line.normalized();
   const auto across_axis = [&axis](const Eigen::Vector3d& v) -> Eigen::Vector3d {
     return v - v.dot(axis) * axis;
   };
-  // The person's bend, plus a little of a bend down and back (the way an elbow hangs) to keep
-  // its plane steady where the person's limb is nearly straight and the ends are nearer than
-  // the person's: there the person's plane is noise, and would swing the lower bone about.
-  constexpr double kSteadyBend = 0.15;  // of the upper bone's length
-  const Eigen::Vector3d person_bend =
+  constexpr double kSteadyBend = 0.15;  // of the upper arm's length
+  const Eigen::Vector3d person_side =
       across_axis(Eigen::Quaterniond::FromTwoVectors(person_line, line) * (now_middle - now_root));
-  const Eigen::Vector3d down_back = across_axis(Eigen::Vector3d(-0.5, 0.0, -1.0)).normalized();
-  Eigen::Vector3d bend = person_bend + kSteadyBend * upper * down_back;
-  bend = bend.norm() < kTiny ? axis.unitOrthogonal() : bend.normalized();
+  // Normalised after the projection, so as strong in every direction of the arm but two, where
+  // it turns over: down and back 27 deg from vertical, up and forward at 63 deg. Left to fade
+  // out there instead, it let a raised arm's noise through on its way up (the test of a shaking
+  // elbow fails so, and the SO-100 showed one canonical sample fewer).
+  const Eigen::Vector3d down_back =
+      across_axis(turn * Eigen::Vector3d(-0.5, 0.0, -1.0)).normalized();
+  Eigen::Vector3d side = person_side + kSteadyBend * upper * down_back;
+  side = side.norm() < kTiny ? axis.unitOrthogonal() : side.normalized();
   // The law of cosines, over the ends' distance within what the two bones can span.
   const double span =
       std::clamp(line.norm(), std::max(std::abs(upper - lower), kTiny), upper + lower);
   const double along = (upper * upper - lower * lower + span * span) / (2.0 * span);
   const double across = std::sqrt(std::max(0.0, upper * upper - along * along));
-  return root + along * axis + across * bend;
+  return root + along * axis + across * side;
 }
 
 // What places the person's joints in every frame: the mapping and its result, the robot's
 // frame positions at rest, the person's first frame, each joint's placing target, and each
-// middle joint's placed child (middle_joint_tips).
+// elbow's wrist where two_bone_middle places it (elbow_wrists).
 struct Placement {
   const Mapping& mapping;
   const RetargetResult& result;
@@ -110,7 +110,7 @@ struct Placement {
   std::vector<Eigen::Vector3d> rest;
   Body first;
   std::array<int, kit::kJointCount> placed_by;
-  std::array<int, kit::kJointCount> middle_tip;
+  std::array<int, kit::kJointCount> wrist_of;
 };
 
 // Joint jj placed by target t from the robot's pose in `ws` (after forward_kinematics), its
@@ -137,8 +137,8 @@ Eigen::Vector3d placed_joint(const Placement& p, int t, std::size_t jj, const Bo
 }
 
 // The person's joints at one frame (metres, robot frame): each placed by its target on the
-// robot's pose in `ws`; a middle joint no target places between two that are placed, by
-// two_bone_middle; any other joint no target places, from its parent turned by the base's yaw
+// robot's pose in `ws`; an elbow no target places whose wrist one does, by two_bone_middle;
+// any other joint no target places, from its parent turned by the base's yaw
 // `turn`. `now` is the person at this frame.
 Body person_from_robot(const Placement& p, const Body& now, const Eigen::Matrix3d& turn,
                        const KinematicsWorkspace<double>& ws) {
@@ -154,12 +154,12 @@ Body person_from_robot(const Placement& p, const Body& now, const Eigen::Matrix3
       const int parent = kit::kParents[jj];
       if (t < 0) {
         if (parent >= 0 && !done[static_cast<std::size_t>(parent)]) continue;
-        const int tip = p.middle_tip[jj];
-        if (tip >= 0) {
-          const auto tt = static_cast<std::size_t>(tip);
+        const int wrist = p.wrist_of[jj];
+        if (wrist >= 0) {
+          const auto ww = static_cast<std::size_t>(wrist);
           const auto pp = static_cast<std::size_t>(parent);
-          if (!done[tt]) continue;
-          body[jj] = two_bone_middle(body[pp], body[tt], now[pp], now[jj], now[tt]);
+          if (!done[ww]) continue;
+          body[jj] = two_bone_middle(body[pp], body[ww], now[pp], now[jj], now[ww], turn);
         } else {
           body[jj] = parent < 0 ? first[jj]
                                 : body[static_cast<std::size_t>(parent)] +
@@ -206,7 +206,7 @@ Motion robot_motion_as_person(const Mapping& mapping, const RetargetResult& resu
                             frame_positions(model, model.rest_pose()),
                             person.front(),
                             placed_by,
-                            middle_joint_tips(mapping, placed_by)};
+                            elbow_wrists(mapping, placed_by)};
   // A moving base turns the joints no target follows with it (its yaw; 0 for a fixed base,
   // which sees the person in their hips' heading).
   const std::optional<int> base_yaw = model.find_dof("base_yaw");

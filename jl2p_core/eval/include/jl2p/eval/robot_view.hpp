@@ -6,10 +6,10 @@
 // target puts its human joint at its human anchor + (robot frame - robot anchor - offset) /
 // scale; a floor target puts it at the robot frame's place over the floor / body scale; a
 // direction target puts its human joint along the robot's direction at the person's bone
-// length. A joint no target follows that joins its parent to a child a target places (the elbow
-// of an arm whose wrist alone is followed, as on the SO-100) is placed between them with the
-// person's bone lengths, bending in the plane the person's arm bends in at that frame (straight
-// when the two are an arm's length apart). Any other joint no target follows moves with its
+// length. An elbow no target follows whose wrist a target places (the SO-100 follows the wrist
+// alone) lies between the shoulder and the wrist with the person's bone lengths, as far out of
+// their line as the bones need (straight when the two are an arm's length apart), on the side
+// the person's elbow is on at that frame. Any other joint no target follows moves with its
 // parent as it stood in the person's first frame (a fixed-base robot's legs stand still,
 // whatever the person's did). Frames at the
 // robot's timing (time-scaled motions last longer), in jl2p::Motion's conventions (mm, y up,

@@ -121,7 +121,8 @@ Matrix<float> plan_conditions(const MotionPlan& plan, double fps, Index frames);
 // decoder was trained with (model_file.hpp), and one of another version is refused. Raise it
 // with any change to what a plan's conditions are (not to their layout alone: the factors'
 // class counts are checked apart).
-//   1  each clause as the plan states it (plan model files of format 3, before 2026-12-24)
+//   1  each clause as the plan states it (plan model files of format 3 trained by jl2p before
+//      commit 62d07ff, issue 30's step 6)
 //   2  a kneel followed by a stand up, and that stand up, with manner knees
 inline constexpr std::uint32_t kPlanConditioning = 2;
 // What version kPlanConditioning changed, in a few words (for the retrain message).
