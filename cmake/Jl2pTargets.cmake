@@ -42,7 +42,9 @@ function(jl2p_add_test name)
   jl2p_configure_target(${name})
   if(JL2P_SANITIZE)
     # The tests' own code compiles at -O0 in the sanitizer build: with UBSan, -O1 takes twice as
-    # long to compile, and the code under test (the libraries) keeps the build's -O1.
+    # long to compile. The libraries keep the build's -O1, but inline code of their headers that
+    # a test instantiates (Eigen, Motion::joint) may be linked from the test's -O0 copy for the
+    # libraries' calls too, so some tests run slower (docs/development.md).
     target_compile_options(${name} PRIVATE -O0)
   endif()
   set(environment "JL2P_SHARED_DATA=${JL2P_SHARED_DATA_DIR}")
