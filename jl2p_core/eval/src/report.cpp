@@ -120,57 +120,68 @@ void write_held_out_table(std::ostream& out, const EvaluationReport& report) {
   for (const ModelResult& model : report.models) row(model.name, model.following);
 }
 
+// Which of a CommandFollowing's per-action tallies a table shows: the action's check alone,
+// or every stated check.
+using ActionTally = const Tally& (CommandFollowing::*)(Action) const;
+
+// A per-action table: `title`; per action the split's clauses do (by `tally`), its ground
+// truth's clauses and share and each model's share, then the cells `more_cells` writes (each
+// one " value |") under the `more_columns` headers.
+void write_per_action_table(std::ostream& out, const EvaluationReport& report,
+                            const std::string& title, ActionTally tally,
+                            const std::vector<std::string>& more_columns,
+                            const std::function<void(Action)>& more_cells) {
+  out << "\n### " << title << "\n\n";
+  std::vector<std::string> columns = {"Action", "Clauses", "ground truth"};
+  for (const ModelResult& model : report.models) columns.push_back(cell(model.name));
+  columns.insert(columns.end(), more_columns.begin(), more_columns.end());
+  table_header(out, columns);
+  for (int a = 0; a < kActionCount; ++a) {
+    const auto action = static_cast<Action>(a);
+    const Tally& truth = (report.ground_truth.*tally)(action);
+    if (truth.total == 0) continue;
+    out << "| " << action_name(action) << " | " << truth.total << " | " << percent(truth) << " |";
+    for (const ModelResult& model : report.models)
+      out << " " << percent((model.following.*tally)(action)) << " |";
+    more_cells(action);
+    out << "\n";
+  }
+}
+
 // Per action the split's clauses do: the share of them whose action check passes, for the
 // ground truth and each model (the models' n is the ground truth's: the same samples); for a
 // model shown on a robot, the clauses of the samples the robot can show, the model's share of
 // them and the robot's.
 void write_action_table(std::ostream& out, const EvaluationReport& report) {
-  out << "\n### Command following per action: share of the clauses of each action whose action "
-         "check passes\n\n";
-  std::vector<std::string> columns = {"Action", "Clauses", "ground truth"};
-  for (const ModelResult& model : report.models) columns.push_back(cell(model.name));
+  std::vector<std::string> robot_columns;
   for (const ModelResult& model : report.models) {
     if (!model.robot) continue;
     const std::string& robot = model.robot->robot;
-    columns.push_back(cell(robot + " clauses"));
-    columns.push_back(cell(model.name + ", " + robot + "'s clauses"));
-    columns.push_back(cell(model.name + " on " + robot));
+    robot_columns.push_back(cell(robot + " clauses"));
+    robot_columns.push_back(cell(model.name + ", " + robot + "'s clauses"));
+    robot_columns.push_back(cell(model.name + " on " + robot));
   }
-  table_header(out, columns);
-  for (int a = 0; a < kActionCount; ++a) {
-    const auto action = static_cast<Action>(a);
-    if (report.ground_truth.action(action).total == 0) continue;
-    out << "| " << action_name(action) << " | " << report.ground_truth.action(action).total << " | "
-        << percent(report.ground_truth.action(action)) << " |";
-    for (const ModelResult& model : report.models)
-      out << " " << percent(model.following.action(action)) << " |";
-    for (const ModelResult& model : report.models) {
-      if (!model.robot) continue;
-      const RobotFollowing& r = *model.robot;
-      out << " " << r.model.action(action).total << " | " << percent(r.model.action(action))
-          << " | " << percent(r.on_robot.action(action)) << " |";
-    }
-    out << "\n";
-  }
+  write_per_action_table(
+      out, report,
+      "Command following per action: share of the clauses of each action whose action check "
+      "passes",
+      &CommandFollowing::action, robot_columns, [&](Action action) {
+        for (const ModelResult& model : report.models) {
+          if (!model.robot) continue;
+          const RobotFollowing& r = *model.robot;
+          out << " " << r.model.action(action).total << " | " << percent(r.model.action(action))
+              << " | " << percent(r.on_robot.action(action)) << " |";
+        }
+      });
 }
 
 // Per action the split's clauses do: the share of them whose every stated check passes (the
 // action, and its count, side, duration, ... where stated), for the ground truth and each model.
 void write_action_as_stated_table(std::ostream& out, const EvaluationReport& report) {
-  out << "\n### Command following per action, as stated: share of the clauses of each action "
-         "whose every check (action, count, side, duration, ...) passes\n\n";
-  std::vector<std::string> columns = {"Action", "Clauses", "ground truth"};
-  for (const ModelResult& model : report.models) columns.push_back(cell(model.name));
-  table_header(out, columns);
-  for (int a = 0; a < kActionCount; ++a) {
-    const auto action = static_cast<Action>(a);
-    const Tally& truth = report.ground_truth.action_as_stated(action);
-    if (truth.total == 0) continue;
-    out << "| " << action_name(action) << " | " << truth.total << " | " << percent(truth) << " |";
-    for (const ModelResult& model : report.models)
-      out << " " << percent(model.following.action_as_stated(action)) << " |";
-    out << "\n";
-  }
+  write_per_action_table(out, report,
+                         "Command following per action, as stated: share of the clauses of each "
+                         "action whose every check (action, count, side, duration, ...) passes",
+                         &CommandFollowing::action_as_stated, {}, [](Action) {});
 }
 
 // What plan models understood: the share of sentences whose whole meaning was read exactly, of

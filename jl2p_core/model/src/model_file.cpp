@@ -202,21 +202,21 @@ void check_plan_layout(BinaryReader& reader) {
 }
 
 // The version of the decoder's conditions a plan model was trained with (version 4 on; a
-// version 3 file: 2, which the shipped model of that format was trained with); InputError
-// through the reader unless it is this jl2p's.
+// version 3 file: kFormat3PlanConditioning); InputError through the reader unless it is this
+// jl2p's.
 std::uint32_t read_plan_conditioning(BinaryReader& reader) {
-  if (reader.version() < 4) return 2;
+  constexpr std::uint32_t kFormat3PlanConditioning = 2;  // the shipped model of format 3's
+  if (reader.version() < 4) return kFormat3PlanConditioning;
   const auto recorded = reader.get<std::uint32_t>("decoder conditions version");
+  if (recorded == kPlanConditioning) return recorded;
+  const std::string trained =
+      "a plan model trained with decoder conditions of version " + std::to_string(recorded);
+  const std::string ours = std::to_string(kPlanConditioning);
   if (recorded > kPlanConditioning)
-    reader.fail("a plan model trained with decoder conditions of version " +
-                std::to_string(recorded) + ", newer than this jl2p's " +
-                std::to_string(kPlanConditioning) + ": use the jl2p that trained it, or retrain");
-  if (recorded != kPlanConditioning)
-    reader.fail("a plan model trained with decoder conditions of version " +
-                std::to_string(recorded) + "; this jl2p's are version " +
-                std::to_string(kPlanConditioning) + " (" + std::string(kPlanConditioningChange) +
-                ")" + std::string(kRetrainPlan));
-  return recorded;
+    reader.fail(trained + ", newer than this jl2p's " + ours +
+                ": use the jl2p that trained it, or retrain");
+  reader.fail(trained + "; this jl2p's are version " + ours + " (" +
+              std::string(kPlanConditioningChange) + ")" + std::string(kRetrainPlan));
 }
 
 // A plan model's low start poses: a count, then per pose its posture (seated, kneeling, lying:
