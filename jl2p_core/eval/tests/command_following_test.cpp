@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "jl2p/corpus/synth.hpp"
+#include "jl2p/testing/sanitizers.hpp"
 
 namespace jl2p::eval {
 namespace {
@@ -35,14 +36,16 @@ TEST(CommandFollowing, GroundTruthFollowsItsOwnLabels) {
   SynthOptions options;
   options.meanings = MeaningSet::kCommands;
   options.phrasing = Phrasing::kCommand;
+  // 120 samples; 30 under the sanitizers (each takes 0.7 s there), on which the same bars hold.
+  constexpr int kSamples = testing::samples_for_this_build(120);
   CommandFollowing following;
   std::size_t clauses = 0;
-  for (std::uint64_t i = 0; i < 120; ++i) {
+  for (std::uint64_t i = 0; i < kSamples; ++i) {
     const SynthSample sample = synth_sample(kSeed, i, 12.5, options);
     following.add(sample.motion.motion, sample.text.stated);
     clauses += sample.text.stated.clauses.size();
   }
-  EXPECT_EQ(following.overall().total, 120u);
+  EXPECT_EQ(following.overall().total, static_cast<std::size_t>(kSamples));
   EXPECT_GE(following.overall().accuracy(), 0.97);
   EXPECT_GT(following.two_clauses().total, 0u);
   EXPECT_GT(following.three_clauses().total, 0u);
