@@ -36,7 +36,7 @@ TEST(CommandFollowing, GroundTruthFollowsItsOwnLabels) {
   SynthOptions options;
   options.meanings = MeaningSet::kCommands;
   options.phrasing = Phrasing::kCommand;
-  // 120 samples; 30 under the sanitizers (each takes 0.7 s there), on which the same bars hold.
+  // 120 samples; 30 under the sanitizers (120 took 95 s there), on which the same bars hold.
   constexpr int kSamples = testing::samples_for_this_build(120);
   CommandFollowing following;
   std::size_t clauses = 0;

@@ -142,14 +142,12 @@ TEST(RobotView, WhatEachShippedRobotCanShowOfTheArmTrunkAndHeadActions) {
   EXPECT_FALSE(can(wheeled, "sit; point side=right"));
 }
 
-// The corpus's canonical motion of `notation` ("point side=right dir=up") for one subject of
-// 1.75 m, at 30 fps.
-Motion canonical_motion(const std::string& notation) {
+// The corpus's canonical motion of `meaning` for one subject of 1.75 m, at 30 fps.
+Motion canonical_motion(const Meaning& meaning) {
   std::mt19937_64 body_rng(11);
   const BodyShape body = make_body(1750.0, body_rng);
   std::mt19937_64 rng(12);
-  return animate(parse_description(notation, "test"), body, 30.0, rng, Variation::kCanonical)
-      .motion;
+  return animate(meaning, body, 30.0, rng, Variation::kCanonical).motion;
 }
 
 // The SO-100 follows the right wrist alone: its elbow, seen as a person's, lies between the
@@ -161,7 +159,7 @@ TEST(RobotView, AnArmFollowedOnlyAtTheWristPointsStraightWhereThePersonPoints) {
   for (const char* text :
        {"point side=right dir=forward", "point side=right dir=up", "point side=right dir=right"}) {
     const Meaning meaning = parse_description(text, "test");
-    const Motion person = canonical_motion(text);
+    const Motion person = canonical_motion(meaning);
     ASSERT_TRUE(check_meaning(person, meaning).satisfied) << text;
     const Motion robot = seen_on(arm, person);
     const CheckResult seen = check_meaning(robot, meaning);
@@ -181,7 +179,7 @@ TEST(RobotView, AnArmFollowedOnlyAtTheWristPointsStraightWhereThePersonPoints) {
 TEST(RobotView, AShakingElbowOfAStraightArmIsNotSeenAsAWave) {
   const Mapping arm = testing::shipped_mapping("so100_arm");
   const Meaning raise = parse_description("raise_arms side=right", "test");
-  Motion person = canonical_motion("raise_arms side=right");
+  Motion person = canonical_motion(raise);
   for (int f = 0; f < person.frame_count(); ++f) {  // 10 mm sideways, one way then the other
     const double shake_mm = (f / 3) % 2 == 0 ? 10.0 : -10.0;
     person.set_joint(f, kit::kRE, person.joint(f, kit::kRE) + Eigen::Vector3d(shake_mm, 0, 0));
