@@ -24,9 +24,17 @@ jl2p_add_library(jl2p_nn
 if(JL2P_KERNELS_X86)
   target_sources(jl2p_nn PRIVATE src/kernels/kernel_set_avx2.cpp src/kernels/kernel_set_avx512.cpp)
   target_compile_definitions(jl2p_nn PUBLIC JL2P_KERNELS_X86)
-  set_source_files_properties(src/kernels/kernel_set_avx2.cpp
-                              PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3;-O3")
+  set(avx2_options -march=x86-64-v3 -O3)
   set(avx512_options -march=x86-64-v4 -O3)
+  if(JL2P_SANITIZE)
+    # UndefinedBehaviorSanitizer at -O3 doubles these two units' compile time (170 s against
+    # 80 s each), so the sanitizer build checks them with AddressSanitizer only. Their code
+    # (kernel_set.inc) is the generic set's too, which the sanitizer build checks with both.
+    list(APPEND avx2_options -fno-sanitize=undefined)
+    list(APPEND avx512_options -fno-sanitize=undefined)
+  endif()
+  set_source_files_properties(src/kernels/kernel_set_avx2.cpp
+                              PROPERTIES COMPILE_OPTIONS "${avx2_options}")
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # GCC 12's own AVX-512 headers trip -Wuninitialized and -Wmaybe-uninitialized once inlined
     # (GCC bug 105593, fixed in 13): off for this unit only.

@@ -1,6 +1,6 @@
 // One kernel set (jl2p/nn/kernel_interface.hpp), included by one translation unit per instruction
 // set after it defines JL2P_KERNEL_SET (generic, avx2 or avx512); the build gives each unit its
-// own -march (jl2p_core/CMakeLists.txt).
+// own -march (jl2p_core/nn/CMakeLists.txt).
 //
 // Eigen is included here under a private name (jl2p_eigen_<set>): the templates instantiated for
 // one instruction set are then other symbols than the rest of the program's, so the linker can

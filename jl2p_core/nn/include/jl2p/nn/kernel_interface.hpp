@@ -1,7 +1,7 @@
 // The interface of one kernel set: plain structs of pointers and sizes, nothing of Eigen and no
 // library type, because each kernel set is compiled for its own instruction set with a private
-// copy of Eigen (src/nn/kernels/kernel_set.inc) and only these structs cross between them and the
-// rest of the program.
+// copy of Eigen (jl2p_core/nn/src/kernels/kernel_set.inc) and only these structs cross between them
+// and the rest of the program.
 //
 // Every matrix is column-major: element (r, c) of a View is data[r + c * stride], stride >= rows.
 // Hidden size H is the rows of `h`; a step of n samples has n columns.
