@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <deque>
 #include <streambuf>
 #include <string>
 #include <vector>
@@ -45,6 +46,13 @@ void register_temporary(const char* path) {
 }
 void unregister_temporary(const char* path) {
   unregister_path(g_files_to_remove, path);
+}
+
+// A signal no longer removes these (an output group's files and folders).
+void unregister_group(const std::deque<std::string>& files,
+                      const std::deque<std::string>& folders) {
+  for (const std::string& path : files) unregister_path(g_files_to_remove, path.c_str());
+  for (const std::string& path : folders) unregister_path(g_folders_to_remove, path.c_str());
 }
 
 }  // namespace
@@ -206,13 +214,17 @@ void remove_open_temporary_files() noexcept {
 }
 
 OutputGroup::~OutputGroup() {
-  for (const std::string& path : files_) unregister_path(g_files_to_remove, path.c_str());
-  for (const std::string& path : folders_) unregister_path(g_folders_to_remove, path.c_str());
-  if (finished_) return;
+  if (finished_) return;  // unregistered by finish()
+  unregister_group(files_, folders_);
   std::error_code ignored;
   for (const std::string& path : files_) std::filesystem::remove(path, ignored);
   for (auto it = folders_.rbegin(); it != folders_.rend(); ++it)
     std::filesystem::remove(*it, ignored);
+}
+
+void OutputGroup::finish() {
+  unregister_group(files_, folders_);
+  finished_ = true;
 }
 
 void OutputGroup::make_folders(const std::filesystem::path& folder) {

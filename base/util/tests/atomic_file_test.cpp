@@ -107,8 +107,9 @@ TEST(AtomicFile, MissingDirectoryIsABadInputNamingIt) {
 // neither a partial file nor a temporary, and keep an existing file's content.
 TEST(AtomicFileDeathTest, WriteErrorMidwayLeavesTheTargetUntouched) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  testing::TempDir dir;
-  write_file_atomically(dir / "big.bin", Overwrite::kRefuse,
+  testing::DeathTestDir dir;
+  // The child runs this line too, on the same directory: kReplace, the same content.
+  write_file_atomically(dir / "big.bin", Overwrite::kReplace,
                         [](std::ostream& out) { out << "old"; });
   const auto write_past_the_limit = [&] {
     ::signal(SIGXFSZ, SIG_IGN);  // make the kernel return EFBIG instead of killing us
@@ -126,6 +127,8 @@ TEST(AtomicFileDeathTest, WriteErrorMidwayLeavesTheTargetUntouched) {
     std::exit(reported && intact ? 0 : 1);
   };
   EXPECT_EXIT(write_past_the_limit(), ::testing::ExitedWithCode(0), "");
+  EXPECT_EQ(slurp(dir / "big.bin"), "old");
+  EXPECT_EQ(entries_in(dir.path()), 1u);
 }
 
 }  // namespace

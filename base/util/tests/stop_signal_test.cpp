@@ -24,7 +24,7 @@ std::size_t entries_in(const std::filesystem::path& dir) {
 // takes the temporary file of the output being written with it.
 TEST(StopSignalDeathTest, ASignalMidWriteEndsAt130AndRemovesTheTemporary) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  testing::TempDir dir;
+  testing::DeathTestDir dir;
   const auto killed_while_writing = [&] {
     end_on_signals("prog: interrupted\n");
     AtomicFile file(dir / "out.csv", Overwrite::kRefuse);
@@ -41,7 +41,7 @@ TEST(StopSignalDeathTest, ASignalMidWriteEndsAt130AndRemovesTheTemporary) {
 // no line of its own, still taking the temporary file with it.
 TEST(StopSignalDeathTest, ASignalAfterTheExitIsSettledKeepsItsCodeAndAddsNoLine) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  testing::TempDir dir;
+  testing::DeathTestDir dir;
   const auto killed_while_ending = [&] {
     end_on_signals("prog: interrupted\n");
     AtomicFile file(dir / "out.csv", Overwrite::kRefuse);
@@ -123,7 +123,7 @@ TEST(StopSignal, ARequestEndsWithItsScope) {
 // killing the process (which would leave the temporary behind).
 TEST(StopSignalDeathTest, TheFileSizeLimitIsAWriteErrorNotADeath) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  testing::TempDir dir;
+  testing::DeathTestDir dir;
   const auto write_past_the_limit = [&] {
     end_on_signals("prog: interrupted\n");
     const rlimit limit{1 << 16, 1 << 16};
@@ -144,7 +144,7 @@ TEST(StopSignalDeathTest, TheFileSizeLimitIsAWriteErrorNotADeath) {
 // finish() removes its committed files and the folders it made; finish() keeps them.
 TEST(StopSignalDeathTest, ASignalRemovesAnUnfinishedOutputGroup) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  testing::TempDir dir;
+  testing::DeathTestDir dir;
   const auto killed_between_files = [&] {
     end_on_signals("prog: interrupted\n");
     OutputGroup group;
@@ -160,6 +160,25 @@ TEST(StopSignalDeathTest, ASignalRemovesAnUnfinishedOutputGroup) {
   };
   EXPECT_EXIT(killed_between_files(), ::testing::ExitedWithCode(130), "prog: interrupted");
   EXPECT_EQ(entries_in(dir.path()), 0u);
+}
+
+// Once finished, a group is the user's: a signal before the group goes out of scope keeps it.
+TEST(StopSignalDeathTest, ASignalAfterFinishKeepsTheOutputGroup) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  testing::DeathTestDir dir;
+  const auto killed_after_finish = [&] {
+    end_on_signals("prog: interrupted\n");
+    OutputGroup group;
+    group.make_folders(dir / "corpus");
+    write_file_atomically(dir / "corpus" / "a.txt", Overwrite::kRefuse,
+                          [](std::ostream& out) { out << "a"; });
+    group.add(dir / "corpus" / "a.txt");
+    group.finish();
+    ::raise(SIGTERM);
+    std::exit(0);
+  };
+  EXPECT_EXIT(killed_after_finish(), ::testing::ExitedWithCode(130), "prog: interrupted");
+  EXPECT_TRUE(std::filesystem::exists(dir / "corpus" / "a.txt"));
 }
 
 TEST(OutputGroup, AnExceptionRemovesItsFilesAndFoldersAndFinishKeepsThem) {

@@ -71,7 +71,8 @@ class OutputGroup {
   void make_folders(const std::filesystem::path& folder);
   // `written`, committed just now (by an AtomicFile), belongs to the group.
   void add(const std::filesystem::path& written);
-  void finish() { finished_ = true; }
+  // The group is whole: from now on neither its destruction nor a signal removes it.
+  void finish();
 
  private:
   std::deque<std::string> files_;    // a deque: the signal handler holds c_str() pointers

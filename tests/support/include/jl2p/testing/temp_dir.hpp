@@ -1,4 +1,4 @@
-// A fresh directory for one test, removed with everything in it when the test ends.
+// Fresh directories for tests, removed with everything in them when the test ends.
 #pragma once
 
 #include <filesystem>
@@ -17,6 +17,25 @@ class TempDir {
 
  private:
   std::filesystem::path path_;
+};
+
+// The directory of a death test in gtest's "threadsafe" style, whose child process runs the test
+// again from its start: the parent makes the directory and passes its path to the child in the
+// environment (JL2P_DEATH_TEST_DIR), so the child works in the very directory the parent checks
+// after EXPECT_EXIT. Only the parent removes it. One per test.
+class DeathTestDir {
+ public:
+  DeathTestDir();
+  ~DeathTestDir();
+  DeathTestDir(const DeathTestDir&) = delete;
+  DeathTestDir& operator=(const DeathTestDir&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::filesystem::path& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+  bool owner_ = false;  // the parent: it made the directory
 };
 
 }  // namespace jl2p::testing
