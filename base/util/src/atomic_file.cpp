@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cerrno>
 #include <deque>
+#include <stdexcept>
 #include <streambuf>
 #include <string>
 #include <vector>
@@ -228,6 +229,7 @@ void OutputGroup::finish() {
 }
 
 void OutputGroup::make_folders(const std::filesystem::path& folder) {
+  if (finished_) throw std::logic_error("OutputGroup::make_folders after finish()");
   std::vector<std::filesystem::path> missing;  // innermost first
   for (std::filesystem::path p = folder; !p.empty() && !std::filesystem::exists(p);
        p = p.parent_path()) {
@@ -244,6 +246,8 @@ void OutputGroup::make_folders(const std::filesystem::path& folder) {
 }
 
 void OutputGroup::add(const std::filesystem::path& written) {
+  // Registered after finish(), the path would stay in the signal handler's table past the group.
+  if (finished_) throw std::logic_error("OutputGroup::add after finish()");
   files_.push_back(written.string());
   register_path(g_files_to_remove, files_.back().c_str());
 }

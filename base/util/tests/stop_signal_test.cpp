@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "jl2p/testing/temp_dir.hpp"
@@ -202,8 +203,11 @@ TEST(OutputGroup, AnExceptionRemovesItsFilesAndFoldersAndFinishKeepsThem) {
                           [](std::ostream& out) { out << "f"; });
     group.add(dir / "out" / "f.txt");
     group.finish();
+    EXPECT_THROW(group.add(dir / "out" / "f.txt"), std::logic_error);
+    EXPECT_THROW(group.make_folders(dir / "out" / "more"), std::logic_error);
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "f.txt"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "more"));
 }
 
 }  // namespace

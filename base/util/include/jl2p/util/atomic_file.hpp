@@ -71,7 +71,8 @@ class OutputGroup {
   void make_folders(const std::filesystem::path& folder);
   // `written`, committed just now (by an AtomicFile), belongs to the group.
   void add(const std::filesystem::path& written);
-  // The group is whole: from now on neither its destruction nor a signal removes it.
+  // The group is whole: from now on neither its destruction nor a signal removes it, and
+  // add or make_folders throw std::logic_error.
   void finish();
 
  private:
