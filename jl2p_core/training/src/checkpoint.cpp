@@ -58,6 +58,7 @@ void Trainer::State::write_checkpoint(const std::filesystem::path& path) const {
   write_history(w, history);
   nn::write_parameters(w, weights);
   nn::write_parameters(w, best_weights);
+  if (config.weight_average > 0) nn::write_parameters(w, averaged);  // the config says it is there
   nn::write_parameters(w, adam->first_moment());
   nn::write_parameters(w, adam->second_moment());
   w.write_file(path, kCheckpointMagic, kCheckpointVersion, Overwrite::kReplace);
@@ -108,6 +109,7 @@ void Trainer::State::read_checkpoint(const std::filesystem::path& path) {
   read_history(r);
   nn::read_parameters(r, weights);
   nn::read_parameters(r, best_weights);
+  if (config.weight_average > 0) nn::read_parameters(r, averaged);
   ParameterBuffer<float> m(layout()), v(layout());
   nn::read_parameters(r, m);
   nn::read_parameters(r, v);

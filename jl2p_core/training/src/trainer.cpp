@@ -188,6 +188,7 @@ void Trainer::State::fill_embedding_from_word_vectors(Index embedding_dim) {
 // Adam, the training stream and the fixed validation subset (drawn by its own seeded stream).
 void Trainer::State::start_optimiser() {
   best_weights = weights;
+  if (config.weight_average > 0) averaged = weights;
   grads = ParameterBuffer<float>(layout());
   nn::AdamConfig adam_config;
   adam_config.learning_rate = config.learning_rate;
@@ -337,6 +338,10 @@ void Trainer::State::train_batch(ParallelGradients<float>& gradients, TrainingBa
   epoch_gradient_norm_sum += gradient_norm;
   epoch_gradient_norm_max = std::max(epoch_gradient_norm_max, gradient_norm);
   adam->step(weights, grads, current.update_prefix);
+  if (config.weight_average > 0) {
+    const auto d = static_cast<float>(config.weight_average);
+    averaged.flat() = d * averaged.flat() + (1 - d) * weights.flat();
+  }
   next_sample += count;
   epoch_loss += loss;
   epoch_seconds += std::chrono::duration<double>(Clock::now() - started).count();
@@ -360,7 +365,7 @@ double Trainer::State::validate(ParallelGradients<float>& gradients, TrainingBat
     const std::size_t count = std::min(batch_size, validation_order.size() - begin);
     fill(validation, std::span<const std::int32_t>(validation_order).subspan(begin, count), steps,
          batch);
-    loss += gradients.evaluate(weights, batch, current.validation_path, current.loss);
+    loss += gradients.evaluate(validated_weights(), batch, current.validation_path, current.loss);
   }
   loss /= static_cast<double>(validation_order.size());
   epoch_seconds += std::chrono::duration<double>(Clock::now() - started).count();
@@ -389,7 +394,7 @@ EpochReport Trainer::State::end_epoch(const Phase& current, Index steps, double 
   adam->end_epoch();
   if (validation_loss < best_validation) {
     best_validation = validation_loss;
-    best_weights = weights;
+    best_weights = validated_weights();
   }
   rising = validation_loss > previous_validation ? rising + 1 : 0;
   previous_validation = validation_loss;
@@ -419,7 +424,8 @@ bool Trainer::State::advance_schedule(const Phase& current, double epoch_seconds
       rising >= config.patience ||
       (!final_stage && config.max_stage_epochs > 0 && stage_epochs >= config.max_stage_epochs);
   if (!stage_done && !out_of_time && !out_of_epochs) return false;
-  weights = best_weights;  // the stage's best validation epoch
+  weights = best_weights;                             // the stage's best validation epoch
+  if (config.weight_average > 0) averaged = weights;  // the next stage averages from there
   stage_epochs = 0;
   rising = 0;
   previous_validation = INFINITY;

@@ -34,6 +34,7 @@ std::string checkpoint_fingerprint(const TrainerConfig& c) {
   for (Index s : c.stage_lengths()) out << ' ' << s;
   if (c.pad_last_window)
     out << " pad_last_window";  // only when set: older checkpoints stay resumable
+  if (c.weight_average > 0) out << " weight_average " << c.weight_average;  // likewise
   if (c.model == ModelKind::kSequence) out << " sequence " << c.duration_weight;
   if (c.model == ModelKind::kPlan) {
     out << " plan " << c.parser_epochs << ' ' << c.parser_lr_decay << ' ' << c.parser_hidden_size
@@ -50,9 +51,9 @@ std::string describe_config(const TrainerConfig& c) {
       << ", sentence_layers " << c.sentence_layers << ", word_vectors '" << c.word_vectors.string()
       << "', freeze_word_vectors " << c.freeze_word_vectors << ", batch_size " << c.batch_size
       << ", learning_rate " << c.learning_rate << ", lr_decay " << c.lr_decay << ", clip_norm "
-      << c.clip_norm << ", loss " << loss_name(c.loss) << ", schedule " << schedule_name(c.schedule)
-      << ", window " << c.window << ", pad_last_window " << c.pad_last_window << ", curriculum "
-      << c.curriculum << ", stages";
+      << c.clip_norm << ", weight_average " << c.weight_average << ", loss " << loss_name(c.loss)
+      << ", schedule " << schedule_name(c.schedule) << ", window " << c.window
+      << ", pad_last_window " << c.pad_last_window << ", curriculum " << c.curriculum << ", stages";
   for (Index stage : c.stage_lengths()) out << ' ' << stage;
   out << ", patience " << c.patience << ", max_stage_epochs " << c.max_stage_epochs
       << ", max_epochs " << c.max_epochs << ", time_budget_s " << c.time_budget_s
@@ -85,6 +86,7 @@ void TrainerConfig::validate(const std::string& where) const {
        "learning_rate must be a positive number");
   need(lr_decay > 0 && lr_decay <= 1, "lr_decay must be in (0, 1]");
   need(clip_norm >= 0 && std::isfinite(clip_norm), "clip_norm must be >= 0 (0 = off)");
+  need(weight_average >= 0 && weight_average < 1, "weight_average must be in [0, 1) (0 = off)");
   need(window >= 1 && window <= 4096, "window must be in 1..4096 frames");
   need(patience >= 1, "patience must be at least 1 epoch");
   need(max_stage_epochs >= 0, "max_stage_epochs must be >= 0 (0 = no limit)");
@@ -167,6 +169,7 @@ void read_optimisation(const YamlNode& root, TrainerConfig& c) {
   c.learning_rate = root.get_or<double>("learning_rate", c.learning_rate);
   c.lr_decay = root.get_or<double>("lr_decay", c.lr_decay);
   c.clip_norm = root.get_or<double>("clip_norm", c.clip_norm);
+  c.weight_average = root.get_or<double>("weight_average", c.weight_average);
   read_choice<nn::LossKind>(
       root, "loss", {{"smooth_l1", nn::LossKind::kSmoothL1}, {"l2", nn::LossKind::kL2}}, c.loss);
   read_choice<TrainingSchedule>(root, "schedule",
@@ -208,6 +211,7 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
                     "learning_rate",
                     "lr_decay",
                     "clip_norm",
+                    "weight_average",
                     "loss",
                     "schedule",
                     "window",

@@ -83,6 +83,12 @@ struct Trainer::State {
     return sequence ? sequence->sentence_encoder() : network->sentence_encoder();
   }
   ParameterBuffer<float> weights, best_weights, grads;
+  // config.weight_average > 0: the moving average of the weights, which validation sees and the
+  // weights kept are taken from; else empty.
+  ParameterBuffer<float> averaged;
+  const ParameterBuffer<float>& validated_weights() const {
+    return config.weight_average > 0 ? averaged : weights;
+  }
   std::unique_ptr<nn::Adam<float>> adam;
   std::mt19937_64 rng;
 

@@ -49,6 +49,20 @@ class TrainerTest : public ::testing::Test {
     return c;
   }
 
+  // A run of `c` stopped in its second epoch (at its 13th batch, of 8 an epoch), its checkpoint
+  // written to `checkpoint`.
+  static void stop_mid_epoch(const TrainerConfig& c, const std::filesystem::path& checkpoint) {
+    std::atomic<bool> stop{false};
+    int batches = 0;
+    TrainerCallbacks callbacks;
+    callbacks.on_batch = [&](const BatchProgress&) {
+      if (++batches == 13) stop = true;
+    };
+    Trainer interrupted(c, corpus());
+    EXPECT_FALSE(interrupted.run(callbacks, checkpoint, &stop).has_value());
+    ASSERT_TRUE(std::filesystem::exists(checkpoint));
+  }
+
  private:
   static testing::TempDir* dir_;
 };
@@ -120,15 +134,7 @@ TEST_F(TrainerTest, AnInterruptedRunResumesBitForBit) {
   ASSERT_TRUE(expected);
 
   const std::filesystem::path checkpoint = dir() / "resume.ckpt";
-  std::atomic<bool> stop{false};
-  int batches = 0;
-  TrainerCallbacks callbacks;
-  callbacks.on_batch = [&](const BatchProgress&) {
-    if (++batches == 13) stop = true;  // mid-epoch (8 batches per epoch)
-  };
-  Trainer interrupted(c, corpus());
-  EXPECT_FALSE(interrupted.run(callbacks, checkpoint, &stop).has_value());
-  ASSERT_TRUE(std::filesystem::exists(checkpoint));
+  stop_mid_epoch(c, checkpoint);
 
   Trainer resumed(c, corpus());
   resumed.resume(checkpoint);
@@ -169,6 +175,52 @@ TEST_F(TrainerTest, TheCheckpointBetweenEpochsResumesBitForBit) {
   const auto result = resumed.run({}, {}, nullptr);
   ASSERT_TRUE(result);
   EXPECT_EQ(result->weights.flat(), expected->weights.flat());
+}
+
+// With weight_average, validation sees the moving average and the weights kept are taken from
+// it: averaged over about ten million batches, the weights stay where they started, so the
+// validation loss stays where it started while plain training lowers it.
+TEST_F(TrainerTest, WeightAveragingValidatesAndKeepsTheAverage) {
+  TrainerConfig c = tiny_config();
+  c.curriculum = false;
+  Trainer plain(c, corpus());
+  const auto trained = plain.run({}, {}, nullptr);
+  c.weight_average = 0.9999999;
+  Trainer averaged(c, corpus());
+  const auto kept = averaged.run({}, {}, nullptr);
+  ASSERT_TRUE(trained && kept);
+  const auto& p = plain.history();
+  const auto& a = averaged.history();
+  ASSERT_EQ(a.size(), p.size());
+  EXPECT_LT(p.back().validation_loss, 0.9 * p.front().validation_loss);
+  for (const EpochReport& r : a)
+    EXPECT_NEAR(r.validation_loss, a.front().validation_loss, 1e-3 * a.front().validation_loss);
+  // The training itself is the same: the same losses on the same batches up to the first epoch's
+  // end (the weights trained do not depend on the average).
+  EXPECT_EQ(a.front().train_loss, p.front().train_loss);
+  EXPECT_NE(kept->weights.flat(), trained->weights.flat());
+}
+
+// The average is in the checkpoint: a run with it resumes bit for bit.
+TEST_F(TrainerTest, AnInterruptedRunWithWeightAveragingResumesBitForBit) {
+  TrainerConfig c = tiny_config();
+  c.weight_average = 0.9;
+  Trainer uninterrupted(c, corpus());
+  const auto expected = uninterrupted.run({}, {}, nullptr);
+  ASSERT_TRUE(expected);
+  const std::filesystem::path checkpoint = dir() / "averaged.ckpt";
+  stop_mid_epoch(c, checkpoint);
+  Trainer resumed(c, corpus());
+  resumed.resume(checkpoint);
+  const auto result = resumed.run({}, {}, nullptr);
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->weights.flat(), expected->weights.flat());
+  // A checkpoint of the run without the average is refused by the run with it.
+  TrainerConfig without = c;
+  without.weight_average = 0;
+  Trainer other(without, corpus());
+  EXPECT_THAT(input_error_of([&] { other.resume(checkpoint); }),
+              HasSubstr("another training config"));
 }
 
 TEST_F(TrainerTest, ReportsTheGradientNormBeforeClipping) {
@@ -271,6 +323,11 @@ TEST_F(TrainerTest, ConfigYamlIsCheckedKeyByKey) {
   std::ofstream(loss) << "loss: huber\n";
   EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(loss); }),
               HasSubstr("smooth_l1 or l2"));
+  const std::filesystem::path average = dir() / "average.yaml";
+  std::ofstream(average) << "weight_average: 1\n";
+  EXPECT_THAT(
+      input_error_of([&] { TrainerConfig::load_yaml(average); }),
+      ::testing::AllOf(HasSubstr("average.yaml"), HasSubstr("weight_average must be in [0, 1)")));
 }
 
 TEST_F(TrainerTest, ACorpusWithoutWindowsIsAClearError) {

@@ -47,6 +47,10 @@ struct TrainerConfig {
   double learning_rate = 1e-3;
   double lr_decay = 0.99;  // per epoch, never reset
   double clip_norm = 0;    // 0: no clipping
+  // 0: off; else in (0, 1): validation and the weights kept see the exponential moving average
+  // of the weights, avg = d * avg + (1 - d) * weights after every batch, restarted from the
+  // weights kept at each stage's start (its time constant is 1 / (1 - d) batches).
+  double weight_average = 0;
   nn::LossKind loss = nn::LossKind::kSmoothL1;
   TrainingSchedule schedule = TrainingSchedule::kJoint;
   // Windows and curriculum.
