@@ -114,6 +114,8 @@ std::string Trainer::State::training_info() const {
   info["batch_size"] = config.batch_size;
   info["learning_rate"] = config.learning_rate;
   info["lr_decay"] = config.lr_decay;
+  if (config.clip_norm > 0) info["clip_norm"] = config.clip_norm;
+  if (config.weight_average > 0) info["weight_average"] = config.weight_average;
   info["window"] = config.window;
   info["pad_last_window"] = config.pad_last_window;
   info["stages"] = config.stage_lengths();

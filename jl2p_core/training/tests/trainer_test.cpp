@@ -199,6 +199,10 @@ TEST_F(TrainerTest, WeightAveragingValidatesAndKeepsTheAverage) {
   // end (the weights trained do not depend on the average).
   EXPECT_EQ(a.front().train_loss, p.front().train_loss);
   EXPECT_NE(kept->weights.flat(), trained->weights.flat());
+  // The model file's training record says so.
+  EXPECT_EQ(nlohmann::json::parse(kept->training_json).at("weight_average").get<double>(),
+            c.weight_average);
+  EXPECT_FALSE(nlohmann::json::parse(trained->training_json).contains("weight_average"));
 }
 
 // The average is in the checkpoint: a run with it resumes bit for bit.
