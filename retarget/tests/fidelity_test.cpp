@@ -117,7 +117,8 @@ TEST_F(RetargetFidelity, HumanoidMeetsTheTargetsButTheStillLegsShowThePersonsKne
 // The 5-DOF desk arm points its gripper within its own vertical plane (the mapping's
 // vertical_plane_of), but the raised arm is out of its reach and a hanging forearm cannot be
 // followed close to its base: more frames are unreachable than the 5% target allows (7.9%
-// here, 14% with the default model; 21% and 25% when the forearm's own direction was asked).
+// here; 3.6% with the default model of issue 30, step 9, 14% with earlier ones; 21% and 25% when
+// the forearm's own direction was asked).
 TEST_F(RetargetFidelity, So100ArmKeepsItsReachedFramesClose) {
   expect_within("so100_arm", {0.0, 0.0, 0.0, 0.10, 30.0}, *motions_);
 }
@@ -130,14 +131,14 @@ TEST_F(RetargetFidelity, So100ArmKeepsItsReachedFramesClose) {
 // issue 30 turns on the spot pivoting: each foot stays within 100 mm of its hip (so the leg
 // counts as still) while it yaws 53-58 deg against the hips, which the humanoid's hip yaw
 // follows (45 deg, at 74% of its velocity limit, 23 deg beyond the person's pitch-plane angle),
-// and its upper body's arms reach 41% of their velocity limit as the torso turns under them.
-// The still-limb rule sees positions only; the bounds for the turn's legs are the measured ones.
+// and on the upper body the elbows of its hanging arms bend 23 deg as the torso turns, at 47% of
+// their velocity limit (plan model of issue 30, step 9), 2.4 deg beyond the person's own. The
+// still-limb rule sees positions only; the bounds for the turn's limbs are the measured ones.
 // The shoulder's yaw is the upper arm's twist, which the person's own range (the upper arm's
-// directions) does not see: in the plan model of issue 30, step 6, the still right arm of a left
-// wave bends its elbow 7-20 deg with the forearm swinging over 12 deg, and the robot's shoulder
-// yaw follows that 6.0 deg beyond the upper arm's range (the bound, 6.5, holds it).
+// directions) does not see: the still right arm of a left wave bends its elbow and swings its
+// forearm, and the robot's shoulder yaw follows that 3.5 deg beyond the upper arm's range.
 TEST_F(RetargetFidelity, WithTheDefaultModelStillLimbsMoveOnlyAsThePersonsOwnJoints) {
-  expect_within("upper_body_11dof", {5.0, 25.0, 0.45, 0.05, 30.0, 6.5}, *default_motions_);
+  expect_within("upper_body_11dof", {5.0, 25.0, 0.50, 0.05, 30.0, 5.0}, *default_motions_);
   expect_within("humanoid_20dof", {5.0, 45.0, 0.75, 0.05, 30.0, 25.0}, *default_motions_);
   // The desk arm: see So100ArmKeepsItsReachedFramesClose.
   expect_within("so100_arm", {0.0, 0.0, 0.0, 0.20, 30.0, 0.0}, *default_motions_);

@@ -4,6 +4,7 @@
 // goes along a line to a point (two-bone IK); timings and ranges not stated are nuisances.
 #include "arm_actions.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace jl2p::animation {
@@ -740,15 +741,20 @@ int clap(Animator& animator, const Clause& clause, const std::string& label) {
 
 // ---- the head ----
 
-// The head pitching forward 17-25 deg and back, 1.3-2.0 nods a second: a deliberate nod, six
-// frames a nod at least at the corpus's 12.5 Hz (faster ones the decoder smoothed into fewer),
-// and more than 15 deg down for less than the checker's 0.4 s of looking down (0.34 s at most).
+// The head pitching forward 18-26 deg and back up in 0.5-0.65 s, then upright for 0.15-0.3 s
+// before the next: a deliberate nod, 1.05-1.55 a second. Each nod takes six frames at least at
+// the corpus's 12.5 Hz, and the head rests upright between nods (without the rest the decoder
+// did not bring it back up and counted nods came out as fewer); it is more than 15 deg down for
+// 0.3 s at most, under the checker's 0.4 s of looking down.
 int nod(Animator& animator, const Clause& clause, const std::string& label) {
   const int count = clause.count > 0 ? clause.count : uniform_int(animator.rng(), 2, 4);
-  const double rate = animator.nuisance(1.3, 2.0);
-  const double depth = animator.nuisance(17, 25) * kDeg;
-  play(animator, count / rate, label, [&](Pose& pose, double t) {
-    pose.neck_bend += depth * 0.5 * (1 - std::cos(2 * kPi * rate * t));
+  const double nod_s = animator.nuisance(0.5, 0.65);
+  const double rest_s = animator.nuisance(0.15, 0.3);
+  const double depth = animator.nuisance(18, 26) * kDeg;
+  const double period = nod_s + rest_s;
+  play(animator, count * nod_s + (count - 1) * rest_s, label, [&](Pose& pose, double t) {
+    const double phase = std::fmod(t, period) / nod_s;  // past 1: resting upright
+    if (phase < 1) pose.neck_bend += depth * 0.5 * (1 - std::cos(2 * kPi * phase));
   });
   return count;
 }
