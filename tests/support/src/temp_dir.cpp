@@ -33,17 +33,13 @@ DeathTestDir::DeathTestDir() {
     path_ = parents;  // the death test's child
     return;
   }
-  path_ = make_temp_directory();
-  owner_ = true;
+  path_ = made_.emplace().path();
   if (::setenv(kDeathTestDirVariable, path_.c_str(), 1) != 0)
     throw std::runtime_error("setenv failed");
 }
 
 DeathTestDir::~DeathTestDir() {
-  if (!owner_) return;
-  ::unsetenv(kDeathTestDirVariable);
-  std::error_code ignored;
-  std::filesystem::remove_all(path_, ignored);
+  if (made_) ::unsetenv(kDeathTestDirVariable);
 }
 
 }  // namespace jl2p::testing

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 
 namespace jl2p::testing {
 
@@ -34,8 +35,8 @@ class DeathTestDir {
   std::filesystem::path operator/(const std::filesystem::path& name) const { return path_ / name; }
 
  private:
+  std::optional<TempDir> made_;  // the parent's: it made the directory and removes it
   std::filesystem::path path_;
-  bool owner_ = false;  // the parent: it made the directory
 };
 
 }  // namespace jl2p::testing
