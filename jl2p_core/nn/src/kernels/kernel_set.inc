@@ -12,6 +12,8 @@
 #error "define JL2P_KERNEL_SET (generic, avx2 or avx512) before including kernel_set.inc"
 #endif
 
+#include <cstddef>
+
 #include "jl2p/nn/kernel_interface.hpp"
 
 #define JL2P_KERNEL_CAT_(a, b) a##b
@@ -58,8 +60,29 @@ void multiply(const Gemm<Scalar>& g, const A& a, const B& b) {
   }
 }
 
+// Eigen cuts a product's inner dimension into blocks sized from the L1 data cache it reads off
+// the CPU and sums the blocks in turn, so on another L1 (48 KiB here, 32 KiB on most x86-64
+// cores) the sums round otherwise and a training run drifts from the same run elsewhere. Fixed
+// sizes make this set's results the same on every CPU that runs it; L2 and L3 only set how rows
+// and columns are cut, not the order of any sum (bytes).
+constexpr std::ptrdiff_t kPinnedL1 = 32 * 1024, kPinnedL2 = 1024 * 1024, kPinnedL3 = 32 << 20;
+
+void pin_cache_sizes() {
+  static const bool pinned = [] {
+    Eigen::setCpuCacheSizes(kPinnedL1, kPinnedL2, kPinnedL3);
+    return true;
+  }();
+  (void)pinned;
+}
+
+std::ptrdiff_t blocking_l1_bytes() {
+  pin_cache_sizes();
+  return Eigen::l1CacheSize();
+}
+
 template <typename Scalar>
 void gemm(const Gemm<Scalar>& g) {
+  pin_cache_sizes();
   const ConstMap<Scalar> a = map(g.a);
   const ConstMap<Scalar> b = map(g.b);
   if (g.transpose_a && g.transpose_b) {
@@ -154,9 +177,9 @@ constexpr Functions<Scalar> functions() {
 namespace jl2p::nn::kernels {
 
 const KernelSet& JL2P_KERNEL_CAT(JL2P_KERNEL_SET, _kernel_set)() {
-  static constexpr KernelSet set{JL2P_KERNEL_SET_NAME, JL2P_KERNEL_SET_INSTRUCTIONS,
-                                 JL2P_KERNEL_SET::functions<float>(),
-                                 JL2P_KERNEL_SET::functions<double>()};
+  static constexpr KernelSet set{
+      JL2P_KERNEL_SET_NAME, JL2P_KERNEL_SET_INSTRUCTIONS, JL2P_KERNEL_SET::functions<float>(),
+      JL2P_KERNEL_SET::functions<double>(), &JL2P_KERNEL_SET::blocking_l1_bytes};
   return set;
 }
 

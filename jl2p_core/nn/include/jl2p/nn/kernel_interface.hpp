@@ -104,6 +104,9 @@ struct KernelSet {
   const char* instructions;  // what it is compiled for, for `jl2p version`
   Functions<float> f32;
   Functions<double> f64;
+  // The L1 size (bytes) the set's products are blocked for: fixed, not the CPU's, so that the
+  // set's sums are the same on every CPU that runs it.
+  std::ptrdiff_t (*blocking_l1_bytes)();
 
   template <typename Scalar>
   const Functions<Scalar>& functions() const {
