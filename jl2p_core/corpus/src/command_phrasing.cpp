@@ -676,14 +676,21 @@ std::string politely(const std::string& command, Rng& rng) {
   }
 }
 
-std::string two_in_order(const Clause& first_full, const Clause& second_full,
-                         Description& description, Rng& rng) {
+// Clause `c` of `full` as a command in `form`, as its meaning needs (phrase_in_meaning).
+Phrase command_in_meaning(const Meaning& full, std::size_t c, Form form, ActionSet actions,
+                          Rng& rng) {
+  return phrase_in_meaning(full, c, form, actions, rng,
+                           [&](const Clause& clause) { return command_clause(clause, form, rng); });
+}
+
+std::string two_in_order(const Meaning& full, ActionSet actions, Description& description,
+                         Rng& rng) {
   const int order = std::discrete_distribution<int>({22, 14, 10, 8, 8, 7, 7, 6, 6, 6, 6})(rng);
   // Which clause is worded in -ing ("followed by waving", "before turning", "after waving").
   const Form first_form = order == 9 ? Form::kIng : Form::kImperative;
   const Form second_form = order == 6 || order == 7 ? Form::kIng : Form::kImperative;
-  const auto [a, a_stated] = command_clause(first_full, first_form, rng);
-  const auto [b, b_stated] = command_clause(second_full, second_form, rng);
+  const auto [a, a_stated] = command_in_meaning(full, 0, first_form, actions, rng);
+  const auto [b, b_stated] = command_in_meaning(full, 1, second_form, actions, rng);
   description.stated.clauses = {a_stated, b_stated};
   switch (order) {
     case 0: return politely(a, rng) + pick(rng, Words{", then ", " then ", ", and then "}) + b;
@@ -705,19 +712,19 @@ std::string two_in_order(const Clause& first_full, const Clause& second_full,
 
 }  // namespace
 
-Description describe_meaning_as_command(const Meaning& full, Rng& rng) {
+Description describe_meaning_as_command(const Meaning& full, Rng& rng, ActionSet actions) {
   Description description;
   std::string sentence;
   if (full.clauses.size() == 1) {
-    const auto [phrase, stated] = command_clause(full.clauses[0], Form::kImperative, rng);
+    const auto [phrase, stated] = command_in_meaning(full, 0, Form::kImperative, actions, rng);
     description.stated.clauses = {stated};
     sentence = politely(phrase, rng);
   } else if (full.clauses.size() == 2) {
-    sentence = two_in_order(full.clauses[0], full.clauses[1], description, rng);
+    sentence = two_in_order(full, actions, description, rng);
   } else {
     std::vector<std::string> phrases;
-    for (const Clause& clause : full.clauses) {
-      const auto [phrase, stated] = command_clause(clause, Form::kImperative, rng);
+    for (std::size_t c = 0; c < full.clauses.size(); ++c) {
+      const auto [phrase, stated] = command_in_meaning(full, c, Form::kImperative, actions, rng);
       phrases.push_back(phrase);
       description.stated.clauses.push_back(stated);
     }

@@ -830,7 +830,7 @@ std::optional<Subject> low_start_subject(const Clause& full, Rng& rng) {
 
 }  // namespace
 
-Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
+Description describe_meaning_kit_style(const Meaning& full, Rng& rng, ActionSet actions) {
   Subject subject = pick_kit_subject(rng);
   // "A person walks", "A person is walking", "A person walking", "Walking".
   const int style = std::discrete_distribution<int>({65, 20, 8, 7})(rng);
@@ -850,15 +850,17 @@ Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
     description.stated.clauses.push_back(stated);
     sentence = join({head, in_form(pick(rng, Words{"stands up", "gets up", "rises"}), form)});
   } else if (full.clauses.size() == 1) {
-    const auto [phrase, stated] = kit_clause_phrase(full.clauses[0], form, subject.his, rng);
+    const auto [phrase, stated] = phrase_in_meaning(
+        full, 0, form, actions, rng,
+        [&](const Clause& clause) { return kit_clause_phrase(clause, form, subject.his, rng); });
     description.stated.clauses.push_back(stated);
     sentence = join({head, phrase});
   } else if (full.clauses.size() == 3) {
     std::vector<std::string> phrases;
     for (std::size_t c = 0; c < full.clauses.size(); ++c) {
-      auto [phrase, stated] = phrase_in_meaning(full, c, [&](const Clause& clause) {
-        return kit_clause_phrase(clause, form, subject.his, rng);
-      });
+      auto [phrase, stated] = phrase_in_meaning(
+          full, c, form, actions, rng,
+          [&](const Clause& clause) { return kit_clause_phrase(clause, form, subject.his, rng); });
       phrases.push_back(phrase);
       description.stated.clauses.push_back(stated);
     }
@@ -868,11 +870,13 @@ Description describe_meaning_kit_style(const Meaning& full, Rng& rng) {
     const int order = style >= 2 ? uniform_int(rng, 0, 2) : uniform_int(rng, 0, 7);
     const Form first_form = order == 6 ? Form::kIng : form;
     const Form second_form = order == 5 ? Form::kIng : order == 6 ? Form::kThird : form;
-    const auto [first, first_stated] = phrase_in_meaning(full, 0, [&](const Clause& clause) {
-      return kit_clause_phrase(clause, first_form, subject.his, rng);
-    });
-    const auto [second, second_stated] =
-        kit_clause_phrase(full.clauses[1], second_form, subject.his, rng);
+    const auto phrase_in_form = [&](std::size_t c, Form clause_form) {
+      return phrase_in_meaning(full, c, clause_form, actions, rng, [&](const Clause& clause) {
+        return kit_clause_phrase(clause, clause_form, subject.his, rng);
+      });
+    };
+    const auto [first, first_stated] = phrase_in_form(0, first_form);
+    const auto [second, second_stated] = phrase_in_form(1, second_form);
     description.stated.clauses = {first_stated, second_stated};
     std::string lowered = subject.text;
     lowered[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lowered[0])));

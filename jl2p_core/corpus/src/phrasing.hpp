@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "jl2p/corpus/synth.hpp"
 #include "jl2p/data/clause_defaults.hpp"
 #include "jl2p/data/meaning.hpp"
 
@@ -70,14 +71,26 @@ using Phrase = std::pair<std::string, Clause>;
 Phrase procedural_clause_phrase(const Clause& full, Form form, const std::string& his, Rng& rng);
 // A clause worded by the KIT-ML-style templates or (less often) the procedural ones.
 Phrase kit_clause_phrase(const Clause& full, Form form, const std::string& his, Rng& rng);
-// Clause `c` of `full` worded by `phrase_clause` (a function of the clause), drawn again while a
-// kneel that stays down for the stand up after it (kneels_until_stand_up) is worded as getting
-// up again ("kneels down and gets back up"); 20 draws at most.
+// The stand up after a kneel worded plainly, in `form`, stating no source ("stands up again",
+// "gets back up"): the kneel before it says where it rises from (with_stand_up_sources).
+Phrase rising_again(Form form, Rng& rng);
+// Clause `c` of `full` worded by `phrase_clause` (a function of the clause) in `form`, as its
+// meaning and the corpus's `actions` need. A kneel is drawn again (20 draws at most) while it is
+// worded as getting up again ("kneels down and gets back up") where it stays down for the stand
+// up after it (kneels_until_stand_up) or where standing up is an action of the corpus
+// (ActionSet::kAll: the rise is said as a clause of its own, so "kneels and gets up" is always
+// two), and there the stand up after a kneel that stays down is worded plainly half the time
+// (rising_again). ActionSet::kWholeBody draws exactly as before these rules (a lone kneel may
+// say it rises again): the sentence of synth_sample's main stream is worded so.
 template <typename PhraseClause>
-Phrase phrase_in_meaning(const Meaning& full, std::size_t c, PhraseClause phrase_clause) {
+Phrase phrase_in_meaning(const Meaning& full, std::size_t c, Form form, ActionSet actions, Rng& rng,
+                         PhraseClause phrase_clause) {
+  if (actions == ActionSet::kAll && c > 0 && kneels_until_stand_up(full, c - 1) && chance(rng, 0.5))
+    return rising_again(form, rng);
+  const bool rise_unsaid = full.clauses[c].action == Action::kKneel &&
+                           (actions == ActionSet::kAll || kneels_until_stand_up(full, c));
   Phrase phrase = phrase_clause(full.clauses[c]);
-  for (int draw = 1;
-       draw < 20 && kneels_until_stand_up(full, c) && phrase.first.find(" up") != std::string::npos;
+  for (int draw = 1; draw < 20 && rise_unsaid && phrase.first.find(" up") != std::string::npos;
        ++draw)
     phrase = phrase_clause(full.clauses[c]);
   return phrase;
@@ -119,7 +132,7 @@ std::string three_in_order(const std::string& a, const std::string& b, const std
 namespace jl2p {
 struct Description;
 // describe_meaning for Phrasing::kKit (kit_phrasing.cpp).
-Description describe_meaning_kit_style(const Meaning& full, phrasing::Rng& rng);
+Description describe_meaning_kit_style(const Meaning& full, phrasing::Rng& rng, ActionSet actions);
 // describe_meaning for Phrasing::kCommand (command_phrasing.cpp).
-Description describe_meaning_as_command(const Meaning& full, phrasing::Rng& rng);
+Description describe_meaning_as_command(const Meaning& full, phrasing::Rng& rng, ActionSet actions);
 }  // namespace jl2p

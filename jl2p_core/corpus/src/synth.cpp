@@ -125,6 +125,13 @@ std::string in_form(const std::string& third, Form form) {
   return join(words);
 }
 
+Phrase rising_again(Form form, Rng& rng) {
+  static const std::vector<std::string> kWords = {
+      "stands up",    "stands up again", "gets up",    "gets up again",
+      "gets back up", "stands back up",  "rises again"};
+  return {in_form(pick(rng, kWords), form), Clause{.action = Action::kStandUp}};
+}
+
 std::string number_word(int n, Rng& rng) {
   static const std::array<const char*, 11> kWords = {
       "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"};
@@ -1222,13 +1229,14 @@ const std::map<std::string, MeaningSet>& meaning_set_names() {
   return names;
 }
 
-Description describe_meaning(const Meaning& full, std::mt19937_64& rng, Phrasing phrasing) {
+Description describe_meaning(const Meaning& full, std::mt19937_64& rng, Phrasing phrasing,
+                             ActionSet actions) {
   if (phrasing == Phrasing::kMixed) {
     phrasing = pick(rng, std::vector<Phrasing>{Phrasing::kProcedural, Phrasing::kKit,
                                                Phrasing::kCommand, Phrasing::kCommand});
   }
-  if (phrasing == Phrasing::kKit) return describe_meaning_kit_style(full, rng);
-  if (phrasing == Phrasing::kCommand) return describe_meaning_as_command(full, rng);
+  if (phrasing == Phrasing::kKit) return describe_meaning_kit_style(full, rng, actions);
+  if (phrasing == Phrasing::kCommand) return describe_meaning_as_command(full, rng, actions);
   const Subject subject = pick_subject(rng);
   Description description;
   const bool fragment = chance(rng, 0.12);                  // "Walking forward."
@@ -1237,7 +1245,7 @@ Description describe_meaning(const Meaning& full, std::mt19937_64& rng, Phrasing
   std::vector<std::string> phrases;
   for (std::size_t c = 0; c < full.clauses.size(); ++c) {
     const Clause& clause = full.clauses[c];
-    Phrase phrase = phrase_in_meaning(full, c, [&](const Clause& said) {
+    Phrase phrase = phrase_in_meaning(full, c, form, actions, rng, [&](const Clause& said) {
       return procedural_clause_phrase(said, form, subject.his, rng);
     });
     add_duration(phrase, clause, rng);
@@ -1290,15 +1298,17 @@ SynthSample synth_sample(std::uint64_t seed, std::uint64_t index, double fps,
   sample.full = options.meanings == MeaningSet::kCommands
                     ? sample_command_meaning(rng, options.actions)
                     : sample_full_meaning(rng, options.two_clause_share, options.actions);
-  sample.text = describe_meaning(sample.full, rng);
+  // The main stream's sentence is worded as the whole-body corpora word it, whatever the
+  // corpus's actions, so that the body and motion drawn after it stay those of earlier versions.
+  sample.text = describe_meaning(sample.full, rng, Phrasing::kProcedural, ActionSet::kWholeBody);
   sample.height_mm = std::uniform_real_distribution<double>(1550, 1950)(rng);
   const BodyShape body = make_body(sample.height_mm, rng);
   sample.motion = animate(sample.full, body, fps, rng, options.variation);
-  if (options.phrasing != Phrasing::kProcedural) {
+  if (options.phrasing != Phrasing::kProcedural || options.actions == ActionSet::kAll) {
     // From a stream of its own, so that the meaning, subject and motion stay those of the
-    // procedural sample.
+    // procedural whole-body wording.
     std::mt19937_64 text_rng(state ^ 0x4B49544D4C2D3132ull);  // "KITML-12"
-    sample.text = describe_meaning(sample.full, text_rng, options.phrasing);
+    sample.text = describe_meaning(sample.full, text_rng, options.phrasing, options.actions);
   }
   return sample;
 }

@@ -573,6 +573,41 @@ TEST(ActionSets, SittingAndStandingUpFollowTheSequencingRules) {
   }
 }
 
+// A kneel and then a stand up, in every phrasing: the stand up is worded plainly about half the
+// time ("stands up again", "get back up"), its source left to the kneel before it, and the kneel
+// that stays down is never worded as getting up; a lone kneel never says it stands up either
+// (that wording is of the two clauses). The labels keep both clauses.
+TEST(KneelPhrasing, AStandUpAfterAKneelIsSometimesWordedPlainly) {
+  const Meaning kneel_then_stand = parse_description("kneel; stand_up from=knees", "test");
+  const Meaning lone_kneel = parse_description("kneel", "test");
+  std::mt19937_64 rng(23);
+  for (const Phrasing phrasing : {Phrasing::kProcedural, Phrasing::kKit, Phrasing::kCommand}) {
+    int plain = 0;
+    const int sentences = 400;
+    for (int i = 0; i < sentences; ++i) {
+      const Description text = describe_meaning(kneel_then_stand, rng, phrasing);
+      ASSERT_EQ(text.stated.clauses.size(), 2u) << text.sentence;
+      EXPECT_EQ(text.stated.clauses[0].action, Action::kKneel) << text.sentence;
+      EXPECT_EQ(text.stated.clauses[1].action, Action::kStandUp) << text.sentence;
+      plain += text.stated.clauses[1].manner == Manner::kNone;
+      EXPECT_EQ(with_stand_up_sources(text.stated).clauses[1].manner, Manner::kKnees)
+          << text.sentence;
+      const Words alone = text::tokenize(describe_meaning(lone_kneel, rng, phrasing).sentence);
+      EXPECT_FALSE(has_any(alone, {"up", "stands", "standing", "stand", "rises"}))
+          << join_words(alone);
+    }
+    EXPECT_NEAR(plain / double(sentences), 0.5, 0.12) << static_cast<int>(phrasing);
+  }
+  // The corpora of the whole-body actions, which have no stand up, still say a kneel's rise.
+  int rises = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Words alone = text::tokenize(
+        describe_meaning(lone_kneel, rng, Phrasing::kKit, ActionSet::kWholeBody).sentence);
+    rises += has_any(alone, {"up"});
+  }
+  EXPECT_GT(rises, 0);
+}
+
 // Both sets draw every arm, trunk and head action, each in at least 2% of the clauses and all
 // in about 35%; the whole-body actions keep their shares relative to one another (walking is
 // still 28 in 98 of them, within 10%).

@@ -357,10 +357,16 @@ std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
       }
       if (clause.duration_s > 0 && !takes_duration(clause.action)) clause.duration_s = 0;
     }
-    const bool names_an_action =
-        std::any_of(u.parsed.words.begin(), u.parsed.words.end(), [&](const text::ReadWord& w) {
-          return std::binary_search(model.action_keys.begin(), model.action_keys.end(), w.key);
-        });
+    const auto names_action = [&model](const std::string& key) {
+      return std::binary_search(model.action_keys.begin(), model.action_keys.end(), key);
+    };
+    const std::vector<text::ReadWord>& words = u.parsed.words;
+    bool names_an_action = false;
+    for (std::size_t w = 0; w < words.size(); ++w) {
+      names_an_action =
+          names_an_action || names_action(words[w].key) ||
+          (w + 1 < words.size() && names_action(words[w].key + " " + words[w + 1].key));
+    }
     // Said when the words lack one; not a refusal by itself ("hands up" names none).
     const std::string no_action_word = names_an_action ? "" : " (no word names an action)";
     if (u.parsed.meaning.clauses.empty()) {

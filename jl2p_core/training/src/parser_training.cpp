@@ -16,6 +16,9 @@ namespace {
 
 // The share of sentences with a key that ask for one action, above which the key names it.
 constexpr double kActionWordShare = 0.7;
+// A pair of keys names an action only when this many sentences or more have it (a rare pair
+// would name the action of its few sentences).
+constexpr std::size_t kMinActionPairSentences = 20;
 
 struct Sample {
   ParserInput input;
@@ -197,11 +200,37 @@ LearnableSentences learnable_sentences(const std::vector<LabelledSentence>& trai
   return learnable;
 }
 
-// The keys that name an action, sorted.
-std::vector<std::string> action_keys(const NegativeSource& source, const text::Vocabulary& keys) {
+// The keys that name an action, and the pairs of adjacent keys that do where neither key alone
+// does ("stand up": "stand" is as often standing still), written "stand up"; sorted.
+std::vector<std::string> action_keys(const std::vector<Sample>& samples,
+                                     const std::vector<std::vector<int>>& actions,
+                                     const NegativeSource& source, const text::Vocabulary& keys) {
   std::vector<std::string> names;
   for (std::size_t id = 2; id < keys.size(); ++id) {
     if (source.names_action[id]) names.push_back(keys.word(static_cast<std::int32_t>(id)));
+  }
+  std::map<std::pair<std::int32_t, std::int32_t>, std::map<int, std::size_t>> with_action;
+  std::map<std::pair<std::int32_t, std::int32_t>, std::size_t> sentences;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const std::vector<std::int32_t>& ids = samples[i].input.ids;
+    std::set<std::pair<std::int32_t, std::int32_t>> seen;
+    for (std::size_t w = 0; w + 1 < ids.size(); ++w) {
+      const auto first = static_cast<std::size_t>(ids[w]),
+                 second = static_cast<std::size_t>(ids[w + 1]);
+      if (first >= 2 && second >= 2 && !source.names_action[first] && !source.names_action[second])
+        seen.insert({ids[w], ids[w + 1]});
+    }
+    for (const auto& pair : seen) {
+      ++sentences[pair];
+      for (const int action : actions[i]) ++with_action[pair][action];
+    }
+  }
+  for (const auto& [pair, count] : sentences) {
+    std::size_t most = 0;
+    for (const auto& [action, n] : with_action[pair]) most = std::max(most, n);
+    if (count >= kMinActionPairSentences &&
+        static_cast<double>(most) >= kActionWordShare * double(count))
+      names.push_back(keys.word(pair.first) + " " + keys.word(pair.second));
   }
   std::sort(names.begin(), names.end());
   return names;
@@ -308,7 +337,7 @@ TrainedParser train_parser(const std::vector<LabelledSentence>& train,
   const std::vector<Sample>& samples = learnable.samples;
   if (samples.empty()) throw InputError("parser training", "no sentence the parser can learn from");
   const NegativeSource source = negative_source(samples, learnable.actions, trained.keys.size());
-  trained.action_keys = action_keys(source, trained.keys);
+  trained.action_keys = action_keys(samples, learnable.actions, source, trained.keys);
 
   ParameterBuffer<float> params = parser.initial_parameters<float>(options.seed);
   ParameterBuffer<float> grads(parser.layout());

@@ -3,6 +3,8 @@
 // plans.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "jl2p/corpus/corpus.hpp"
@@ -82,6 +84,20 @@ TEST_F(PlanModelTest, ItRecordsAStartPoseForEachLowPosture) {
   EXPECT_EQ(back.low_start_poses.size(), 3u);
   EXPECT_EQ(&back.start_pose_for(parse_description("stand_up from=floor", "test")),
             &back.low_start_poses.at(Posture::kLying));
+}
+
+// "stand" is as often standing still and "up" raising the arms, but "stand up" is standing up:
+// the pair names the action, the words alone do not.
+TEST_F(PlanModelTest, APairOfWordsNamesAnActionWhereNeitherAloneDoes) {
+  const std::vector<std::string>& keys = model_->action_keys;
+  const auto named = [&keys](const std::string& key) {
+    return std::binary_search(keys.begin(), keys.end(), key);
+  };
+  ASSERT_TRUE(std::is_sorted(keys.begin(), keys.end()));
+  EXPECT_TRUE(named("stand up"));
+  EXPECT_FALSE(named("stand"));
+  EXPECT_FALSE(named("up"));
+  EXPECT_TRUE(named("wave"));
 }
 
 TEST_F(PlanModelTest, NonsenseIsRefusedAndNamesTheUnknownWords) {

@@ -78,9 +78,12 @@ enum class Phrasing { kProcedural, kKit, kCommand, kMixed };
 // "procedural", "kit", "command" and "mixed", for command-line options.
 const std::map<std::string, Phrasing>& phrasing_names();
 
-// A sentence for `full`; it may leave attributes unsaid (never the action).
+// A sentence for `full`; it may leave attributes unsaid (never the action). Where standing up is
+// an action of the corpus (`actions` kAll), a kneel is never worded as getting up again: that is
+// said as a stand up of its own.
 Description describe_meaning(const Meaning& full, std::mt19937_64& rng,
-                             Phrasing phrasing = Phrasing::kProcedural);
+                             Phrasing phrasing = Phrasing::kProcedural,
+                             ActionSet actions = ActionSet::kAll);
 
 struct SynthSample {
   std::string id;        // "s000042"

@@ -78,7 +78,8 @@ struct TrainedModel {
   // kPlan: the version of plan_conditions the decoder was trained with; load refuses a file of
   // another than kPlanConditioning.
   std::uint32_t plan_conditioning = kPlanConditioning;
-  // kPlan: keys that name an action (sorted): a refusal says when a sentence has none.
+  // kPlan: keys that name an action, and pairs of adjacent keys as "stand up" (sorted): a
+  // refusal says when a sentence has none.
   std::vector<std::string> action_keys;
   Jl2pConfig plan_config;          // kPlan: what config() says (keys, parser embedding, decoder)
   ParameterBuffer<float> weights;  // of layout()

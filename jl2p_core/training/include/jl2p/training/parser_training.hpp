@@ -76,8 +76,9 @@ struct TrainedParser {
   ParameterBuffer<float> params;
   std::vector<ParserEpoch> history;
   std::size_t left_out = 0;  // training sentences whose numbers the words cannot point at
-  // The keys that name an action (see above), sorted: a refusal says so when a sentence has
-  // none (not a refusal by itself: "hands up" names an action with no such word).
+  // The keys that name an action (see above), and the pairs of adjacent keys that do where
+  // neither alone does, as "stand up"; sorted. A refusal says so when a sentence has none (not
+  // a refusal by itself: "hands up" names an action with no such word).
   std::vector<std::string> action_keys;
 };
 
