@@ -19,6 +19,8 @@
 #   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|plan|all] [OUT]
 # OUT replaces the model's path in models/ (one model only). The shipped JL2P file predates the
 # wider held-out set (docs/model.md, "The shipped models"): a rerun trains it without those samples.
+# The shipped plan file predates the kneel wording and the kernels' fixed blocking: a rerun gives
+# the same motions and other weights (the same weights on every CPU of one kernel set).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "jl2p/nn/kernels.hpp"
 #include "jl2p/text/lexicon.hpp"
 #include "jl2p/util/log.hpp"
 #include "trainer_state.hpp"
@@ -122,6 +123,11 @@ std::string Trainer::State::training_info() const {
   info["patience"] = config.patience;
   info["seed"] = config.seed;
   info["threads"] = config.threads;
+  // The kernel set and the L1 its products are blocked for: with the seed and threads, what
+  // makes a run's weights the same bit for bit.
+  const nn::kernels::KernelSet& kernels = nn::kernels::active();
+  info["kernels"] = kernels.name;
+  info["blocking_l1_bytes"] = kernels.blocking_l1_bytes();
   info["epochs"] = epoch;
   info["seconds"] = total_seconds;
   // The best validation loss of the last completed stage (the weights returned).

@@ -110,6 +110,9 @@ TEST_F(TrainerTest, TheReturnedModelHoldsTheBestWeightsOfTheLastStage) {
   const auto info = nlohmann::json::parse(model->training_json);
   EXPECT_DOUBLE_EQ(info.at("validation_loss").get<double>(), best);
   EXPECT_EQ(info.at("epochs").get<int>(), 6);
+  // What a rerun needs to give the same weights: the kernel set and its products' blocking.
+  EXPECT_EQ(info.at("kernels").get<std::string>(), nn::kernels::active().name);
+  EXPECT_EQ(info.at("blocking_l1_bytes").get<int>(), 32 * 1024);
 }
 
 TEST_F(TrainerTest, SameSeedAndThreadsGiveTheSameWeights) {
