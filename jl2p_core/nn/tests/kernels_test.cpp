@@ -196,9 +196,9 @@ TEST(KernelsTest, EverySetStepsTheRecurrentCellsWithinRounding) {
   }
 }
 
-// Every set blocks its products for the same L1 size whatever the CPU reports (this machine's
-// is 48 KiB, most x86-64 cores' 32 KiB): the order of each sum, and so a training run's weights,
-// is then the set's own, not the CPU's.
+// Every set blocks its products for the same L1 size whatever the CPU reports (48 KiB on some
+// recent cores, 32 KiB on most x86-64 ones): the order of each sum, and so a training run's
+// weights, is then the set's own, not the CPU's.
 TEST(KernelsTest, EverySetBlocksItsProductsForOneL1SizeWhateverTheCpu) {
   for (const KernelSet* set : runnable_sets()) EXPECT_EQ(set->blocking_l1_bytes(), 32 * 1024);
 }

@@ -61,10 +61,10 @@ void multiply(const Gemm<Scalar>& g, const A& a, const B& b) {
 }
 
 // Eigen cuts a product's inner dimension into blocks sized from the L1 data cache it reads off
-// the CPU and sums the blocks in turn, so on another L1 (48 KiB here, 32 KiB on most x86-64
-// cores) the sums round otherwise and a training run drifts from the same run elsewhere. Fixed
-// sizes make this set's results the same on every CPU that runs it; L2 and L3 only set how rows
-// and columns are cut, not the order of any sum (bytes).
+// the CPU and sums the blocks in turn, so on another L1 (48 KiB on some recent cores, 32 KiB on
+// most x86-64 ones) the sums round otherwise and a training run drifts from the same run
+// elsewhere. Fixed sizes make this set's results the same on every CPU that runs it; L2 and L3
+// only set how rows and columns are cut, not the order of any sum (bytes).
 constexpr std::ptrdiff_t kPinnedL1 = 32 * 1024, kPinnedL2 = 1024 * 1024, kPinnedL3 = 32 << 20;
 
 void pin_cache_sizes() {
