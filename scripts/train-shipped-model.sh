@@ -16,7 +16,11 @@
 #             three clauses) in every phrasing (--phrasing mixed), every combination included
 #             (--all-combinations: the held-out ones too), of every action (the arm, trunk and
 #             head ones too)
-#   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|plan|all] [OUT]
+#   plan-parser  the plan model's parser, tables and refusal trained anew on that corpus onto the
+#             decoder of models/plan_procedural.jl2pmodel, kept bit for bit (`jl2p train
+#             --keep-decoder`: the decoder reads no word, so a change of wording needs no new
+#             decoder; a few minutes)
+#   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|plan|plan-parser|all] [OUT]
 # OUT replaces the model's path in models/ (one model only). The shipped JL2P file predates the
 # wider held-out set (docs/model.md, "The shipped models"): a rerun trains it without those samples.
 # The shipped plan file predates the kneel wording and the kernels' fixed blocking: a rerun gives
@@ -27,9 +31,9 @@ build=${1:-build}
 which=${2:-all}
 out=${3:-}
 case $which in
-  jl2p | sequence | plan) ;;
+  jl2p | sequence | plan | plan-parser) ;;
   all) [[ -z $out ]] || { echo "train-shipped-model.sh: OUT needs one model, not all" >&2; exit 2; } ;;
-  *) echo "train-shipped-model.sh: expected jl2p, sequence, plan or all, got '$which'" >&2; exit 2 ;;
+  *) echo "train-shipped-model.sh: expected jl2p, sequence, plan, plan-parser or all, got '$which'" >&2; exit 2 ;;
 esac
 [[ -x $build/nodes/jl2p ]] || { cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C "$build" jl2p; }
 train() {  # NAME PHRASING TWO_CLAUSE_SHARE: config/train/NAME_procedural.yaml -> models/NAME_...
@@ -41,11 +45,13 @@ train() {  # NAME PHRASING TWO_CLAUSE_SHARE: config/train/NAME_procedural.yaml -
 }
 [[ $which == jl2p || $which == all ]] && train jl2p procedural 0.15
 [[ $which == sequence || $which == all ]] && train sequence kit 0.3
-if [[ $which == plan || $which == all ]]; then
+if [[ $which == plan || $which == plan-parser || $which == all ]]; then
   corpus=$build/corpus-commands-mixed-canonical-all-60k-every-action
   [[ -f $corpus/corpus.json ]] || "$build/nodes/jl2p" data synth --count 60000 --seed 1 \
     --variation canonical --meanings commands --phrasing mixed --all-combinations --out "$corpus"
+  keep=()
+  [[ $which == plan-parser ]] && keep=(--keep-decoder models/plan_procedural.jl2pmodel)
   "$build/nodes/jl2p" train --data "$corpus" --config config/train/plan_procedural.yaml \
-    --out "${out:-models/plan_procedural.jl2pmodel}" --force
+    "${keep[@]}" --out "${out:-models/plan_procedural.jl2pmodel}" --force
 fi
 exit 0

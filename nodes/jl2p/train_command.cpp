@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "command_registry.hpp"
@@ -24,7 +25,7 @@ namespace jl2p::cli {
 namespace {
 
 struct TrainFlags {
-  std::string data, config, out, checkpoint, loss, baseline;
+  std::string data, config, out, checkpoint, loss, baseline, keep_decoder;
   bool force = false, resume = false, no_curriculum = false, no_joint = false;
   int threads = 0, max_epochs = 0;
   double budget_s = -1;
@@ -47,6 +48,7 @@ std::string command_line_of(const TrainFlags& f) {
   if (f.hidden > 0) line += " --hidden " + std::to_string(f.hidden);
   if (f.max_samples >= 0) line += " --max-samples " + std::to_string(f.max_samples);
   if (f.seed_given) line += " --seed " + std::to_string(f.seed);
+  if (!f.keep_decoder.empty()) line += " --keep-decoder " + f.keep_decoder;
   return line;
 }
 
@@ -108,10 +110,16 @@ void check_outputs(const TrainFlags& f, const Outputs& outputs) {
 // loaded and, with --resume, the checkpoint read (every rank reads it: a shared folder).
 std::unique_ptr<model::Trainer> prepare_trainer(const TrainFlags& f, const Outputs& outputs,
                                                 model::DataParallelGroup* group) {
+  if (!f.keep_decoder.empty() && f.resume)
+    throw InputError("--keep-decoder", "cannot be combined with --resume");
   const model::TrainerConfig config = config_of(f);
   if (group == nullptr || group->rank() == 0) check_outputs(f, outputs);
+  // Read before the corpus, so a bad file is named before minutes of loading.
+  std::optional<model::TrainedModel> kept;
+  if (!f.keep_decoder.empty()) kept = model::TrainedModel::load(f.keep_decoder);
   auto trainer = std::make_unique<model::Trainer>(config, f.data);
   trainer->share_work_with(group);
+  if (kept) trainer->keep_decoder(*kept, f.keep_decoder);
   if (f.resume) trainer->resume(outputs.checkpoint);
   return trainer;
 }
@@ -303,6 +311,9 @@ void register_train_command(CommandRegistry& registry) {
   app.add_option("--checkpoint", f->checkpoint,
                  "Checkpoint file, written every epoch and on Ctrl-C (default OUT.ckpt)");
   app.add_flag("--resume", f->resume, "Continue from the checkpoint");
+  app.add_option("--keep-decoder", f->keep_decoder,
+                 "Plan model (.jl2pmodel) whose decoder to keep: trains only the parser, tables "
+                 "and refusal, on a corpus of the same motions (its sentences may differ)");
   app.add_flag("--no-curriculum", f->no_curriculum,
                "Ablation: train at the full window length from the start");
   app.add_option("--loss", f->loss, "smooth_l1 (default) or l2 (ablation)")

@@ -91,6 +91,35 @@ TEST_F(ModelCli, TrainRefusesTheCorpusManifestsStatsRefuses) {
   EXPECT_FALSE(std::filesystem::exists(dir / "m.jl2pmodel"));
 }
 
+// --keep-decoder is checked before any training: a missing file, a run that is not of the plan
+// model, and --resume with it are each one error line, exit 2, and no model file.
+TEST_F(ModelCli, AKeptDecoderThatCannotBeKeptIsOneErrorLine) {
+  testing::TempDir dir;
+  const std::string out = (dir / "m.jl2pmodel").string();
+  const std::vector<std::string> train = {"-q",       "train",
+                                          "--data",   (dir_path() / "corpus").string(),
+                                          "--config", (dir_path() / "tiny.yaml").string(),
+                                          "--out",    out};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = train;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_jl2p(args);
+  };
+  const auto missing = with({"--keep-decoder", (dir / "none.jl2pmodel").string()});
+  const auto not_plan = with({"--keep-decoder", model().string()});
+  const auto resumed = with({"--keep-decoder", model().string(), "--resume"});
+  for (const auto* r : {&missing, &not_plan, &resumed}) {
+    EXPECT_EQ(r->exit_code, 2) << r->err;
+    EXPECT_TRUE(is_one_error_line(*r)) << r->err;
+  }
+  EXPECT_NE(missing.err.find("none.jl2pmodel"), std::string::npos) << missing.err;
+  EXPECT_NE(not_plan.err.find("only a plan run keeps a decoder"), std::string::npos)
+      << not_plan.err;
+  EXPECT_NE(resumed.err.find("--keep-decoder: cannot be combined with --resume"), std::string::npos)
+      << resumed.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST_F(ModelCli, AblationFlagsTrainTheirVariants) {
   for (const std::vector<std::string>& flags : std::vector<std::vector<std::string>>{
            {"--no-curriculum"}, {"--loss", "l2"}, {"--no-joint"}, {"--baseline", "lin"}}) {

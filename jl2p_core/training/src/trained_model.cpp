@@ -137,6 +137,10 @@ std::string Trainer::State::training_info() const {
     final_validation = std::min(final_validation, it->validation_loss);
   }
   if (std::isfinite(final_validation)) info["validation_loss"] = final_validation;
+  if (!kept_decoder_from.empty()) {
+    info["decoder_from"] = kept_decoder_from;
+    info["decoder"] = nlohmann::json::parse(kept_decoder_record, nullptr, false);
+  }
   info["train_samples"] = train.originals;
   if (config.mirror) {
     info["mirror_images"] = std::count_if(train.mirror_of.begin(), train.mirror_of.end(),

@@ -233,7 +233,35 @@ const TrainerConfig& Trainer::config() const {
 }
 
 void Trainer::resume(const std::filesystem::path& checkpoint) {
+  if (!state_->kept_decoder_from.empty())
+    throw InputError(checkpoint.string(), "a run that keeps a decoder has no checkpoint to resume");
   state_->read_checkpoint(checkpoint);
+}
+
+void Trainer::keep_decoder(const TrainedModel& from, const std::string& where) {
+  State& s = *state_;
+  if (!s.plan)
+    throw InputError(where, "only a plan run keeps a decoder (the config is not model: plan)");
+  if (s.epoch > 0) throw InputError(where, "cannot keep a decoder in a resumed run");
+  if (from.kind != ModelKind::kPlan || !from.plan)
+    throw InputError(where, "is a " + std::string(model_kind_name(from.kind)) +
+                                " model; only a plan model's decoder can be kept");
+  if (from.plan->config().hidden_size != s.plan->config().hidden_size ||
+      from.weights.flat().size() != s.weights.flat().size()) {
+    throw InputError(where, "its decoder has hidden size " +
+                                std::to_string(from.plan->config().hidden_size) + ", the config " +
+                                std::to_string(s.plan->config().hidden_size));
+  }
+  if (from.normaliser.mean() != s.normaliser.mean() ||
+      from.normaliser.variance() != s.normaliser.variance()) {
+    throw InputError(where, "its decoder was trained on other motions than " +
+                                s.corpus_dir.string() + "'s (the normalisers differ)");
+  }
+  s.weights.flat() = from.weights.flat();  // the same tensors: the sizes and conditioning match
+  s.best_weights = s.weights;
+  s.finished = true;
+  s.kept_decoder_from = where;
+  s.kept_decoder_record = from.training_json;
 }
 
 // ---------------------------------------------------------------------------------------------

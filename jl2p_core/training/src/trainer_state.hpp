@@ -69,6 +69,8 @@ struct Trainer::State {
   double min_duration_s = 0, max_duration_s = 0;  // of the training motions
   // kPlan: the parser, tables and refusal trained after the decoder (not checkpointed).
   std::optional<TrainedParser> parser;
+  // keep_decoder(): where the kept decoder came from and its own training record; else empty.
+  std::string kept_decoder_from, kept_decoder_record;
   PlanTables plan_tables;
   double refusal_confidence = 0;
   std::vector<LabelledSentence> parser_train, parser_validation;

@@ -1,6 +1,7 @@
 // The plan model end to end on a small commands corpus: training (decoder, then parser, tables
 // and refusal), the model file, what it understands and refuses, and motions as long as their
 // plans.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "jl2p/corpus/corpus.hpp"
 #include "jl2p/model/model_file.hpp"
 #include "jl2p/model/text_to_motion.hpp"
+#include "jl2p/testing/input_error.hpp"
 #include "jl2p/testing/temp_dir.hpp"
 #include "jl2p/training/trainer.hpp"
 #include "jl2p/util/error.hpp"
@@ -17,29 +19,41 @@
 namespace jl2p::model {
 namespace {
 
+using ::testing::HasSubstr;
+
+// The test corpus: 1500 commands of seed 5, in `phrasing` (the same motions in every one).
+void write_commands_corpus(const std::filesystem::path& dir, Phrasing phrasing,
+                           std::uint64_t seed = 5, std::size_t count = 1500) {
+  CorpusOptions options;
+  options.synth.meanings = MeaningSet::kCommands;
+  options.synth.phrasing = phrasing;
+  options.synth.variation = Variation::kCanonical;
+  write_synthetic_corpus(dir, count, seed, options, 2, Overwrite::kRefuse);
+}
+
+TrainerConfig tiny_plan_config() {
+  TrainerConfig c;
+  c.model = ModelKind::kPlan;
+  c.hidden_size = 24;
+  c.batch_size = 32;
+  c.window = 32;
+  c.stages = {8, 32};
+  c.max_stage_epochs = 1;
+  c.max_epochs = 3;
+  c.parser_epochs = 40;
+  c.parser_lr_decay = 1;  // a small corpus's epochs are short
+  c.parser_hidden_size = 48;
+  c.parser_embedding_dim = 16;
+  c.parser_slot_size = 48;
+  return c;
+}
+
 class PlanModelTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new testing::TempDir();
-    CorpusOptions options;
-    options.synth.meanings = MeaningSet::kCommands;
-    options.synth.phrasing = Phrasing::kCommand;
-    options.synth.variation = Variation::kCanonical;
-    write_synthetic_corpus(*dir_ / "corpus", 1500, 5, options, 2, Overwrite::kRefuse);
-    TrainerConfig c;
-    c.model = ModelKind::kPlan;
-    c.hidden_size = 24;
-    c.batch_size = 32;
-    c.window = 32;
-    c.stages = {8, 32};
-    c.max_stage_epochs = 1;
-    c.max_epochs = 3;
-    c.parser_epochs = 40;
-    c.parser_lr_decay = 1;  // a small corpus's epochs are short
-    c.parser_hidden_size = 48;
-    c.parser_embedding_dim = 16;
-    c.parser_slot_size = 48;
-    Trainer trainer(c, *dir_ / "corpus");
+    write_commands_corpus(*dir_ / "corpus", Phrasing::kCommand);
+    Trainer trainer(tiny_plan_config(), *dir_ / "corpus");
     model_ = new TrainedModel(*trainer.run({}, {}, nullptr));
     model_->save(*dir_ / "plan.jl2pmodel", Overwrite::kRefuse);
   }
@@ -84,6 +98,47 @@ TEST_F(PlanModelTest, ItRecordsAStartPoseForEachLowPosture) {
   EXPECT_EQ(back.low_start_poses.size(), 3u);
   EXPECT_EQ(&back.start_pose_for(parse_description("stand_up from=floor", "test")),
             &back.low_start_poses.at(Posture::kLying));
+}
+
+// The decoder reads no word: a corpus of the same motions in other words (KIT-ML style here)
+// trains a new parser onto the kept decoder, whose weights stay bit for bit, and the training
+// record says where the decoder came from and keeps its own record.
+TEST_F(PlanModelTest, AKeptDecoderStaysBitForBitAndOnlyTheParserTrains) {
+  write_commands_corpus(*dir_ / "corpus-kit", Phrasing::kKit);
+  Trainer trainer(tiny_plan_config(), *dir_ / "corpus-kit");
+  trainer.keep_decoder(*model_, "plan.jl2pmodel");
+  const std::optional<TrainedModel> kept = trainer.run({}, {}, nullptr);
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_TRUE(trainer.history().empty());  // no decoder epoch
+  EXPECT_TRUE(kept->weights.flat() == model_->weights.flat());
+  EXPECT_FALSE(kept->parser_weights.flat() == model_->parser_weights.flat());
+  const nlohmann::json info = nlohmann::json::parse(kept->training_json);
+  EXPECT_EQ(info.at("decoder_from").get<std::string>(), "plan.jl2pmodel");
+  EXPECT_EQ(info.at("decoder"), nlohmann::json::parse(model_->training_json));
+  const std::vector<std::string> kit = {"A person waves with the right hand three times."};
+  const CommandUnderstanding u = understand_commands(*kept, kit).front();
+  EXPECT_FALSE(u.refused()) << u.refusal;
+  EXPECT_EQ(describe_plan(u.plan).rfind("wave right hand, 3 times", 0), 0u)
+      << describe_plan(u.plan);
+}
+
+// A decoder is kept only for a plan run of its sizes on the motions it was trained on.
+TEST_F(PlanModelTest, ADecoderOfOtherMotionsOrOtherSizesIsNotKept) {
+  write_commands_corpus(*dir_ / "corpus-seed-6", Phrasing::kCommand, 6, 300);
+  Trainer other_motions(tiny_plan_config(), *dir_ / "corpus-seed-6");
+  EXPECT_THAT(
+      testing::input_error_of([&] { other_motions.keep_decoder(*model_, "plan.jl2pmodel"); }),
+      HasSubstr("plan.jl2pmodel: its decoder was trained on other motions"));
+  TrainerConfig wider = tiny_plan_config();
+  wider.hidden_size = 32;
+  Trainer other_size(wider, *dir_ / "corpus");
+  EXPECT_THAT(testing::input_error_of([&] { other_size.keep_decoder(*model_, "plan.jl2pmodel"); }),
+              HasSubstr("its decoder has hidden size 24, the config 32"));
+  TrainerConfig sequence = tiny_plan_config();
+  sequence.model = ModelKind::kSequence;
+  Trainer not_plan(sequence, *dir_ / "corpus");
+  EXPECT_THAT(testing::input_error_of([&] { not_plan.keep_decoder(*model_, "plan.jl2pmodel"); }),
+              HasSubstr("only a plan run keeps a decoder"));
 }
 
 // "stand" is as often standing still and "up" raising the arms, but "stand up" is standing up:

@@ -77,6 +77,14 @@ class Trainer {
   // Continues from a checkpoint this trainer's config and corpus wrote; InputError if the
   // file is damaged or was made with another config or corpus.
   void resume(const std::filesystem::path& checkpoint);
+  // A plan model's parser onto a kept decoder: run() then trains no decoder epoch and keeps
+  // `from`'s decoder weights bit for bit, and trains the parser, fits the tables and calibrates
+  // the refusal on this corpus's sentences (the decoder reads no word, so a corpus of the same
+  // motions in other words needs no new decoder). `where` names `from` in errors and in the
+  // training record, which keeps the decoder's own. InputError naming `where` unless this is a
+  // plan run, `from` a plan model whose decoder has this config's sizes, and this corpus the
+  // motions it was trained on (its normaliser, bit for bit); or after resume().
+  void keep_decoder(const TrainedModel& from, const std::string& where);
   // Data-parallel training (jl2p/training/data_parallel.hpp): from now on this trainer is one rank
   // of `group` (not owned; nullptr: alone). Every rank must run the same config on the same
   // corpus (compare fingerprint()); only rank 0 writes the checkpoint. InputError if the group
