@@ -23,8 +23,9 @@
 #   bash scripts/train-shipped-model.sh [BUILD_DIR] [jl2p|sequence|plan|plan-parser|all] [OUT]
 # OUT replaces the model's path in models/ (one model only). The shipped JL2P file predates the
 # wider held-out set (docs/model.md, "The shipped models"): a rerun trains it without those samples.
-# The shipped plan file predates the kneel wording and the kernels' fixed blocking: a rerun gives
-# the same motions and other weights (the same weights on every CPU of one kernel set).
+# The shipped plan file's decoder predates the kernels' fixed blocking: `plan` remakes its
+# motions and recipe, not its weights (the same weights on every CPU of one kernel set);
+# `plan-parser` remakes the file from itself.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
