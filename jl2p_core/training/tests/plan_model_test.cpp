@@ -111,7 +111,9 @@ TEST_F(PlanModelTest, AKeptDecoderStaysBitForBitAndOnlyTheParserTrains) {
   ASSERT_TRUE(kept.has_value());
   EXPECT_TRUE(trainer.history().empty());  // no decoder epoch
   EXPECT_TRUE(kept->weights.flat() == model_->weights.flat());
-  EXPECT_FALSE(kept->parser_weights.flat() == model_->parser_weights.flat());
+  // A new parser: the KIT-ML words make another vocabulary, so other embedding rows too.
+  EXPECT_NE(kept->vocabulary.words(), model_->vocabulary.words());
+  EXPECT_NE(kept->parser_weights.flat().size(), model_->parser_weights.flat().size());
   const nlohmann::json info = nlohmann::json::parse(kept->training_json);
   EXPECT_EQ(info.at("decoder_from").get<std::string>(), "plan.jl2pmodel");
   EXPECT_EQ(info.at("decoder"), nlohmann::json::parse(model_->training_json));
