@@ -362,9 +362,9 @@ std::vector<CommandUnderstanding> understand_commands(const TrainedModel& model,
     };
     const std::vector<text::ReadWord>& words = u.parsed.words;
     bool names_an_action = false;
-    for (std::size_t w = 0; w < words.size(); ++w) {
+    for (std::size_t w = 0; w < words.size() && !names_an_action; ++w) {
       names_an_action =
-          names_an_action || names_action(words[w].key) ||
+          names_action(words[w].key) ||
           (w + 1 < words.size() && names_action(words[w].key + " " + words[w + 1].key));
     }
     // Said when the words lack one; not a refusal by itself ("hands up" names none).

@@ -20,6 +20,14 @@ constexpr double kActionWordShare = 0.7;
 // would name the action of its few sentences).
 constexpr std::size_t kMinActionPairSentences = 20;
 
+// Whether `sentences` sentences, `with_action` of them per action asked, ask for one action in
+// kActionWordShare of them or more.
+bool names_one_action(const std::map<int, std::size_t>& with_action, std::size_t sentences) {
+  std::size_t most = 0;
+  for (const auto& [action, n] : with_action) most = std::max(most, n);
+  return sentences > 0 && static_cast<double>(most) >= kActionWordShare * double(sentences);
+}
+
 struct Sample {
   ParserInput input;
   ParserTarget target;
@@ -52,10 +60,7 @@ NegativeSource negative_source(const std::vector<Sample>& samples,
   NegativeSource source;
   source.names_action.assign(keys, false);
   for (std::size_t id = 2; id < keys; ++id) {
-    std::size_t most = 0;
-    for (const auto& [action, n] : with_action[id]) most = std::max(most, n);
-    source.names_action[id] =
-        sentences[id] > 0 && static_cast<double>(most) >= kActionWordShare * double(sentences[id]);
+    source.names_action[id] = names_one_action(with_action[id], sentences[id]);
     if (!source.names_action[id] && sentences[id] > 0) {
       source.plain_ids.push_back(static_cast<std::int32_t>(id));
       source.plain_weights.push_back(static_cast<double>(sentences[id]));
@@ -226,10 +231,7 @@ std::vector<std::string> action_keys(const std::vector<Sample>& samples,
     }
   }
   for (const auto& [pair, count] : sentences) {
-    std::size_t most = 0;
-    for (const auto& [action, n] : with_action[pair]) most = std::max(most, n);
-    if (count >= kMinActionPairSentences &&
-        static_cast<double>(most) >= kActionWordShare * double(count))
+    if (count >= kMinActionPairSentences && names_one_action(with_action[pair], count))
       names.push_back(keys.word(pair.first) + " " + keys.word(pair.second));
   }
   std::sort(names.begin(), names.end());
