@@ -182,7 +182,7 @@ void BM_PlanTrainingStep(benchmark::State& state) {
   jl2p::nn::ParameterBuffer<float> params = decoder.initial_parameters<float>(1);
   jl2p::nn::ParameterBuffer<float> grads(decoder.layout());
   jl2p::nn::Adam<float> adam(decoder.layout(), {});
-  jl2p::model::ParallelGradients<float> gradients(decoder, static_cast<int>(state.range(2)));
+  jl2p::model::ParallelGradients<float> gradients(decoder, 1.0, static_cast<int>(state.range(2)));
   jl2p::model::TrainingBatch<float> batch;
   batch.sentences.assign(static_cast<std::size_t>(batch_size), Sentence());
   batch.steps = steps;

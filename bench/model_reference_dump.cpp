@@ -679,7 +679,7 @@ void dump_plan(Records& records, const Options& options, const TrainedModel& tra
   ParameterBuffer<double> grads_double(decoder.layout());
   ModelWorkspace<double> workspace_double;
   const double loss_double = jl2p::model::plan_batch_loss<double>(
-      decoder, params_double, batch, LossKind::kSmoothL1, workspace_double, &grads_double);
+      decoder, params_double, batch, LossKind::kSmoothL1, 1.0, workspace_double, &grads_double);
   add_decoder_records(records, "double.decoder", decoder, params_double, batch, workspace_double,
                       loss_double, grads_double);
 
@@ -689,13 +689,13 @@ void dump_plan(Records& records, const Options& options, const TrainedModel& tra
   add_parser_records(records, "float.parser", parser, trained.parser_weights, parser_batch,
                      parser_loss_float, parser_grads_float);
   const TrainingBatch<float> batch_float = float_batch(batch);
-  ParallelGradients<float> gradients(decoder, kFloatThreads);
+  ParallelGradients<float> gradients(decoder, 1.0, kFloatThreads);
   ParameterBuffer<float> grads_float(decoder.layout());
   const float loss_float = gradients.compute(trained.weights, batch_float, EncoderPath::kSentence,
                                              LossKind::kSmoothL1, grads_float);
   ModelWorkspace<float> workspace_float;
   jl2p::model::plan_batch_loss<float>(decoder, trained.weights, batch_float, LossKind::kSmoothL1,
-                                      workspace_float, nullptr);
+                                      1.0, workspace_float, nullptr);
   add_decoder_records(records, "float.decoder", decoder, trained.weights, batch_float,
                       workspace_float, loss_float, grads_float);
 }

@@ -16,6 +16,11 @@ max_stage_epochs: 3
 max_epochs: 36
 time_budget_s: 0
 seed: 11212
+# The parser's own seed: of seeds 1-8 and 11212 trained onto the shipped decoder, the best mean
+# of the development list (KIT-ML train-split sentences of the arm, trunk and head kinds:
+# bench/kit_action_sentences.py --split train) and the commands followed on a corpus of seed 5
+# in every phrasing (bench/RESULTS.md, issue 30, step 12).
+parser_seed: 2
 threads: 2
 parser_epochs: 12
 parser_hidden_size: 96

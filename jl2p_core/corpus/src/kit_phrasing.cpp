@@ -332,7 +332,13 @@ Phrase kick(const Clause& full, const std::string& his, Rng& rng) {
           stated};
 }
 
-Phrase posture(const Clause& full, Rng& rng) {
+Phrase posture(const Clause& full, const std::string& his, Rng& rng) {
+  Clause stated;
+  stated.action = full.action;
+  if (full.action == Action::kKneel && chance(rng, 0.2))
+    return {pick(rng, Words{"goes down on " + his + " knees", "gets down on " + his + " knees",
+                            "goes down to " + his + " knees"}),
+            stated};
   static const std::map<Action, Words> kPhrases = {
       {Action::kSquat,
        {"performs a squat", "does a squat", "performs a single squat", "makes a squat", "crouches",
@@ -347,8 +353,6 @@ Phrase posture(const Clause& full, Rng& rng) {
       {Action::kStand,
        {"stands still", "stands on the same spot", "stands around", "stands without moving",
         "stands in a relaxed pose", "stands and does nothing"}}};
-  Clause stated;
-  stated.action = full.action;
   return {pick(rng, kPhrases.at(full.action)), stated};
 }
 
@@ -600,7 +604,33 @@ Phrase sit(const std::string& his, Rng& rng) {
       stated};
 }
 
-Phrase stand_up(const Clause& full, const std::string& his, Rng& rng) {
+// "himself" for "his", "herself", "themselves", "itself", "yourself".
+std::string reflexive_pronoun(const std::string& his) {
+  if (his == "her") return "herself";
+  if (his == "their") return "themselves";
+  if (his == "its") return "itself";
+  if (his == "your") return "yourself";
+  return "himself";
+}
+
+// How a stand up is helped, as KIT-ML's annotators add it a quarter of the time ("using his
+// hands", "with the support of the left hand", from the train split); "" otherwise. A hand
+// said here is no side of the stand up, which has none.
+std::string kit_rising_support(const std::string& his, Rng& rng) {
+  if (!chance(rng, 0.25)) return "";
+  const std::string hand = pick(rng, Words{"left", "right"}) + " hand";
+  const std::string self = reflexive_pronoun(his);
+  return pick(
+      rng,
+      Words{"using " + his + " hands", "using both hands", "using " + his + " " + hand,
+            "using the " + hand, "with the help of " + his + " hands",
+            "with the support of the " + hand, "with the support of " + his + " " + hand,
+            "supporting " + self + " with " + his + " " + hand,
+            "by using both of " + his + " hands", "pushing " + self + " up with " + his + " hands",
+            "leaning on " + his + " " + hand});
+}
+
+Phrase stand_up_words(const Clause& full, const std::string& his, Rng& rng) {
   Clause stated;
   stated.action = Action::kStandUp;
   if (full.manner == Manner::kKnees) {
@@ -626,6 +656,12 @@ Phrase stand_up(const Clause& full, const std::string& his, Rng& rng) {
                           "gets up from the chair", "stands up from a sitting position",
                           "stands up from sitting", "stands up again"}),
           stated};
+}
+
+Phrase stand_up(const Clause& full, const std::string& his, Rng& rng) {
+  Phrase phrase = stand_up_words(full, his, rng);
+  phrase.first = join({phrase.first, kit_rising_support(his, rng)});
+  return phrase;
 }
 
 Phrase nod(const Clause& full, const std::string& his, Rng& rng) {
@@ -686,7 +722,7 @@ Phrase kit_words(const Clause& full, const std::string& his, Rng& rng) {
     case Action::kStandUp: return stand_up(full, his, rng);
     case Action::kNod: return nod(full, his, rng);
     case Action::kLook: return look(full, his, rng);
-    default: return posture(full, rng);  // squat, kneel, bow, stand
+    default: return posture(full, his, rng);  // squat, kneel, bow, stand
   }
 }
 
@@ -807,12 +843,12 @@ Subject pick_kit_subject(Rng& rng) {
   return pick(rng, kSubjects);
 }
 
-// A stand up from the knees or the floor whose start is said of its subject, as KIT-ML's
-// annotators often put it ("A kneeling person stands up", "A crawling person stands up", from
-// the train split), three times in ten; none for other clauses.
+// A first clause's stand up whose start is said of the subject, as KIT-ML's annotators often
+// put it ("A kneeling person stands up", "A sitting person is standing up", "A crawling person
+// stands up", from the train split), three times in ten; none for other clauses. A stand up
+// without a manner rises from a seat (only a first clause stands up: next_clause in synth.cpp).
 std::optional<Subject> low_start_subject(const Clause& full, Rng& rng) {
   if (full.action != Action::kStandUp) return std::nullopt;
-  if (full.manner != Manner::kKnees && full.manner != Manner::kFloor) return std::nullopt;
   if (!chance(rng, 0.3)) return std::nullopt;
   static const std::vector<Subject> kKneeling = {{"A kneeling person", "his"},
                                                  {"A person on his knees", "his"},
@@ -820,12 +856,30 @@ std::optional<Subject> low_start_subject(const Clause& full, Rng& rng) {
                                                  {"Someone kneeling", "his"},
                                                  {"A kneeling human", "its"},
                                                  {"A person on both knees", "their"},
-                                                 {"A person sitting on his knees", "his"}};
-  static const std::vector<Subject> kLying = {
-      {"A crawling person", "his"},           {"A person on all fours", "his"},
-      {"A person lying on the floor", "his"}, {"Someone lying on the ground", "his"},
-      {"A person lying face down", "his"},    {"A person lying on his belly", "his"}};
-  return pick(rng, full.manner == Manner::kKnees ? kKneeling : kLying);
+                                                 {"A person sitting on his knees", "his"},
+                                                 {"The kneeling person", "his"},
+                                                 {"Kneeling person", "his"},
+                                                 {"A person who is kneeling", "her"},
+                                                 {"The person kneeled down", "his"}};
+  static const std::vector<Subject> kLying = {{"A crawling person", "his"},
+                                              {"A person on all fours", "his"},
+                                              {"A person lying on the floor", "his"},
+                                              {"Someone lying on the ground", "his"},
+                                              {"A person lying face down", "his"},
+                                              {"A person lying on his belly", "his"},
+                                              {"The person lying on the floor", "his"}};
+  static const std::vector<Subject> kSeated = {{"A sitting person", "his"},
+                                               {"A seated person", "his"},
+                                               {"A person sitting on a chair", "his"},
+                                               {"Someone sitting on a chair", "her"},
+                                               {"A person who is sitting", "their"},
+                                               {"The sitting person", "his"},
+                                               {"A seated human", "its"}};
+  switch (full.manner) {
+    case Manner::kKnees: return pick(rng, kKneeling);
+    case Manner::kFloor: return pick(rng, kLying);
+    default: return pick(rng, kSeated);
+  }
 }
 
 }  // namespace
@@ -835,48 +889,48 @@ Description describe_meaning_kit_style(const Meaning& full, Rng& rng, ActionSet 
   // "A person walks", "A person is walking", "A person walking", "Walking".
   const int style = std::discrete_distribution<int>({65, 20, 8, 7})(rng);
   const Form form = style == 0 ? Form::kThird : Form::kIng;
-  const std::optional<Subject> low =
-      full.clauses.size() == 1 ? low_start_subject(full.clauses[0], rng) : std::nullopt;
+  const std::optional<Subject> low = low_start_subject(full.clauses[0], rng);
   if (low) subject = *low;
   // A fragment without its subject says nothing of where a stand up starts.
   const bool subjectless = style == 3 && !low;
   const std::string head = subjectless ? "" : style == 1 ? subject.text + " is" : subject.text;
+  // Clause `c` in `clause_form`; the first clause's stand up of a low start in a word or two.
+  const auto clause_phrase = [&](std::size_t c, Form clause_form) -> Phrase {
+    if (c == 0 && low) {
+      Clause stated;
+      stated.action = Action::kStandUp;
+      stated.manner = full.clauses[0].manner;
+      return {join({in_form(pick(rng, Words{"stands up", "gets up", "rises"}), clause_form),
+                    kit_rising_support(subject.his, rng)}),
+              stated};
+    }
+    return phrase_in_meaning(full, c, clause_form, actions, rng, [&](const Clause& clause) {
+      return kit_clause_phrase(clause, clause_form, subject.his, rng);
+    });
+  };
   Description description;
   std::string sentence;
-  if (low) {
-    Clause stated;
-    stated.action = Action::kStandUp;
-    stated.manner = full.clauses[0].manner;
-    description.stated.clauses.push_back(stated);
-    sentence = join({head, in_form(pick(rng, Words{"stands up", "gets up", "rises"}), form)});
-  } else if (full.clauses.size() == 1) {
-    const auto [phrase, stated] = phrase_in_meaning(
-        full, 0, form, actions, rng,
-        [&](const Clause& clause) { return kit_clause_phrase(clause, form, subject.his, rng); });
+  if (full.clauses.size() == 1) {
+    const auto [phrase, stated] = clause_phrase(0, form);
     description.stated.clauses.push_back(stated);
     sentence = join({head, phrase});
   } else if (full.clauses.size() == 3) {
     std::vector<std::string> phrases;
     for (std::size_t c = 0; c < full.clauses.size(); ++c) {
-      auto [phrase, stated] = phrase_in_meaning(
-          full, c, form, actions, rng,
-          [&](const Clause& clause) { return kit_clause_phrase(clause, form, subject.his, rng); });
+      auto [phrase, stated] = clause_phrase(c, form);
       phrases.push_back(phrase);
       description.stated.clauses.push_back(stated);
     }
     sentence = join({head, three_in_order(phrases[0], phrases[1], phrases[2], rng)});
   } else {
-    // How the two clauses are put in order; fragments only take the plain joins.
-    const int order = style >= 2 ? uniform_int(rng, 0, 2) : uniform_int(rng, 0, 7);
+    // How the two clauses are put in order; fragments only take the plain joins. A low start
+    // keeps its subject first ("A kneeling person gets up and then walks forward").
+    int order = style >= 2 ? uniform_int(rng, 0, 2) : uniform_int(rng, 0, 7);
+    if (low && order == 6) order = 0;
     const Form first_form = order == 6 ? Form::kIng : form;
     const Form second_form = order == 5 ? Form::kIng : order == 6 ? Form::kThird : form;
-    const auto phrase_in_form = [&](std::size_t c, Form clause_form) {
-      return phrase_in_meaning(full, c, clause_form, actions, rng, [&](const Clause& clause) {
-        return kit_clause_phrase(clause, clause_form, subject.his, rng);
-      });
-    };
-    const auto [first, first_stated] = phrase_in_form(0, first_form);
-    const auto [second, second_stated] = phrase_in_form(1, second_form);
+    const auto [first, first_stated] = clause_phrase(0, first_form);
+    const auto [second, second_stated] = clause_phrase(1, second_form);
     description.stated.clauses = {first_stated, second_stated};
     std::string lowered = subject.text;
     lowered[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lowered[0])));

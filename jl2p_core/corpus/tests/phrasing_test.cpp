@@ -67,7 +67,8 @@ Words direction_words(Direction direction) {
 
 Words manner_words(Manner manner) {
   switch (manner) {
-    case Manner::kFloor: return {"floor", "ground", "fours", "crawling", "lying", "lies", "laying"};
+    case Manner::kFloor:
+      return {"floor", "ground", "fours", "crawling", "lying", "lies", "lie", "laying"};
     case Manner::kTable: return {"table"};
     case Manner::kBackAndForth: return {"forth", "fro", "side"};
     case Manner::kCircles: return {"circles", "circle", "circular"};
@@ -160,10 +161,19 @@ std::string words_missing_from_labels(std::string sentence, const Clause& stated
     if (said && !labelled) missing += std::string(missing.empty() ? "" : "; ") + what;
   };
   const Action action = stated.action;
+  // A stand up has no side: the hand it leans on ("gets up using the left hand") is none.
+  const auto says_side = [&](const std::string& word) {
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      const bool helping_hand =
+          action == Action::kStandUp && i + 1 < tokens.size() && tokens[i + 1] == "hand";
+      if (tokens[i] == word && !helping_hand) return true;
+    }
+    return false;
+  };
   for (const auto& [side, word] :
        {std::pair{Side::kLeft, "left"}, std::pair{Side::kRight, "right"}}) {
     const Direction lateral = side == Side::kLeft ? Direction::kLeft : Direction::kRight;
-    require(has_any(tokens, {word}), stated.side == side || stated.direction == lateral, word);
+    require(says_side(word), stated.side == side || stated.direction == lateral, word);
   }
   if (takes_side(action)) require(has_any(tokens, {"both"}), stated.side == Side::kBoth, "both");
   if (takes_direction(action)) {
@@ -606,6 +616,44 @@ TEST(KneelPhrasing, AStandUpAfterAKneelIsSometimesWordedPlainly) {
     rises += has_any(alone, {"up"});
   }
   EXPECT_GT(rises, 0);
+}
+
+// A first clause's stand up, in KIT-ML's wording, says where it starts in its subject in about
+// three sentences in ten, in a sentence of one clause or of several ("A kneeling person gets up
+// and then walks forward", "A sitting person is standing up"), and a stand up says how it is
+// helped a quarter of the time it is worded so; the labels keep every clause and its source.
+TEST(KitPhrasing, AStandUpSaysWhereItStartsInItsSubjectAndHowItIsHelped) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"stand_up from=knees", {"kneeling", "knees", "kneeled"}},
+      {"stand_up", {"sitting", "seated"}},
+      {"stand_up from=floor; walk dir=forward", {"crawling", "fours", "lying"}}};
+  std::mt19937_64 rng(29);
+  for (const auto& [description, start_words] : cases) {
+    const Meaning meaning = parse_description(description, "test");
+    int said_in_subject = 0, helped = 0;
+    const int sentences = 600;
+    for (int i = 0; i < sentences; ++i) {
+      const Description text = describe_meaning(meaning, rng, Phrasing::kKit);
+      ASSERT_EQ(text.stated.clauses.size(), meaning.clauses.size()) << text.sentence;
+      EXPECT_EQ(text.stated.clauses[0].action, Action::kStandUp) << text.sentence;
+      const Words tokens = text::tokenize(text.sentence);
+      // "A kneeling person stands up": the start word before the verb of rising.
+      const auto verb = std::find_if(tokens.begin(), tokens.end(), [](const std::string& w) {
+        return w == "stands" || w == "gets" || w == "rises" || w == "standing" || w == "getting" ||
+               w == "rising";
+      });
+      if (std::any_of(tokens.begin(), verb, [&](const std::string& w) {
+            return std::find(start_words.begin(), start_words.end(), w) != start_words.end();
+          })) {
+        ++said_in_subject;
+        EXPECT_EQ(text.stated.clauses[0].manner, meaning.clauses[0].manner) << text.sentence;
+      }
+      helped += has_any(tokens, {"using", "support", "help", "supporting", "pushing", "leaning"});
+    }
+    EXPECT_NEAR(said_in_subject / double(sentences), 0.3, 0.08) << description;
+    // A quarter of the stand ups said in the subject (0.3) or in KIT-ML's words (0.7 x 0.6).
+    EXPECT_NEAR(helped / double(sentences), 0.25 * (0.3 + 0.7 * 0.6), 0.05) << description;
+  }
 }
 
 // Both sets draw every arm, trunk and head action, each in at least 2% of the clauses and all

@@ -6,8 +6,10 @@
 
 #include "jl2p/corpus/synth.hpp"
 #include "jl2p/data/clause_defaults.hpp"
+#include "jl2p/motion/features.hpp"
 #include "jl2p/testing/gradient_check.hpp"
 #include "jl2p/testing/temp_dir.hpp"
+#include "jl2p/training/training_step.hpp"
 #include "jl2p/util/binary_file.hpp"
 #include "jl2p/util/error.hpp"
 
@@ -36,6 +38,39 @@ TEST(PlanDecoder, GradientsMatchFiniteDifferences) {
   Matrix<double> d_first;
   decoder.backward<double>(params, cache, cache.outputs - target, grads, &d_first);
   nn::testing::expect_gradients_match(params, grads, first, d_first, loss);
+}
+
+// The head's three features count head_loss_weight times in the training loss, the other
+// features once, and the gradient of the weighted loss is its finite differences.
+TEST(PlanDecoder, TheHeadsLossWeightWeighsTheHeadsFeaturesOnly) {
+  const PlanDecoder decoder({.hidden_size = 4, .feature_dim = kFeatureDim});
+  ParameterBuffer<double> params = decoder.initial_parameters<double>(6);
+  TrainingBatch<double> batch;
+  batch.steps = 3;
+  batch.sentences.resize(2);
+  batch.poses = nn::testing::random_matrix(kFeatureDim, (batch.steps + 1) * 2, 7);
+  batch.conditions = conditions_for(batch.steps, 2);
+  for (const nn::LossKind kind : {nn::LossKind::kSmoothL1, nn::LossKind::kL2}) {
+    SCOPED_TRACE(static_cast<int>(kind));
+    const auto loss = [&](double weight) {
+      ModelWorkspace<double> w;
+      return plan_batch_loss<double>(decoder, params, batch, kind, weight, w, nullptr);
+    };
+    // Two more times the loss of the head's rows (BUN's x, y and z), and nothing else.
+    PlanDecoderCache<double> cache;
+    const Matrix<double>& outputs =
+        decoder.decode<double>(params, batch.poses.leftCols(2), batch.conditions, 3, cache);
+    const Index head = feature_column(kit::kBUN, 0);
+    const double head_loss =
+        nn::loss<double>(kind, outputs.middleRows(head, 3),
+                         batch.poses.rightCols(3 * 2).middleRows(head, 3), nullptr);
+    EXPECT_GT(head_loss, 1e-3);
+    EXPECT_NEAR(loss(3) - loss(1), 2 * head_loss, 1e-9);
+    ModelWorkspace<double> workspace;
+    ParameterBuffer<double> grads(decoder.layout());
+    plan_batch_loss<double>(decoder, params, batch, kind, 3.0, workspace, &grads);
+    nn::testing::expect_parameter_gradients_match(params, grads, [&] { return loss(3); });
+  }
 }
 
 TEST(PlanDecoder, GenerateMakesTheFramesOfDecode) {

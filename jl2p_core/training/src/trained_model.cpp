@@ -20,7 +20,7 @@ void Trainer::State::finish_plan() {
                      .slot_size = config.parser_slot_size};
   options.epochs = config.parser_epochs;
   options.lr_decay = config.parser_lr_decay;
-  options.seed = config.seed;
+  options.seed = config.parser_seed.value_or(config.seed);
   options.threads = config.threads;
   const text::Lexicon& lexicon = text::Lexicon::installed();
   parser =
@@ -122,6 +122,14 @@ std::string Trainer::State::training_info() const {
   info["stages"] = config.stage_lengths();
   info["patience"] = config.patience;
   info["seed"] = config.seed;
+  if (config.parser_seed) info["parser_seed"] = *config.parser_seed;
+  if (config.head_loss_weight != 1) info["head_loss_weight"] = config.head_loss_weight;
+  if (parser && !parser->history.empty()) {
+    // The share of the validation sentences the kept parser reads exactly (its best epoch's).
+    double best = 0;
+    for (const ParserEpoch& e : parser->history) best = std::max(best, e.validation_exact);
+    info["parser_validation_exact"] = best;
+  }
   info["threads"] = config.threads;
   // The kernel set and the L1 its products are blocked for: with the seed and threads, what
   // makes a run's weights the same bit for bit.

@@ -305,7 +305,7 @@ std::optional<TrainedModel> Trainer::run(const TrainerCallbacks& callbacks,
 }
 
 ParallelGradients<float> Trainer::State::make_gradients() const {
-  if (plan) return ParallelGradients<float>(*plan, config.threads);
+  if (plan) return ParallelGradients<float>(*plan, config.head_loss_weight, config.threads);
   if (sequence) return ParallelGradients<float>(*sequence, config.duration_weight, config.threads);
   return ParallelGradients<float>(*network, config.threads);
 }

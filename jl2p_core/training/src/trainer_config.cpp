@@ -40,6 +40,7 @@ std::string checkpoint_fingerprint(const TrainerConfig& c) {
     out << " plan " << c.parser_epochs << ' ' << c.parser_lr_decay << ' ' << c.parser_hidden_size
         << ' ' << c.parser_embedding_dim << ' ' << c.parser_slot_size;
     if (c.mirror) out << " mirror";
+    if (c.head_loss_weight != 1) out << " head_loss_weight " << c.head_loss_weight;
   }
   return out.str();
 }
@@ -62,6 +63,8 @@ std::string describe_config(const TrainerConfig& c) {
       << c.parser_lr_decay << ", parser_hidden_size " << c.parser_hidden_size
       << ", parser_embedding_dim " << c.parser_embedding_dim << ", parser_slot_size "
       << c.parser_slot_size << ", mirror " << c.mirror;
+  if (c.parser_seed) out << ", parser_seed " << *c.parser_seed;
+  if (c.head_loss_weight != 1) out << ", head_loss_weight " << c.head_loss_weight;
   return out.str();
 }
 
@@ -96,6 +99,10 @@ void TrainerConfig::validate(const std::string& where) const {
   need(threads >= 1 && threads <= 256, "threads must be in 1..256");
   need(parser_epochs >= 1 && parser_epochs <= 1000, "parser_epochs must be in 1..1000");
   need(parser_lr_decay > 0 && parser_lr_decay <= 1, "parser_lr_decay must be in (0, 1]");
+  need(head_loss_weight >= 1 && head_loss_weight <= 100, "head_loss_weight must be in [1, 100]");
+  need(model == ModelKind::kPlan || head_loss_weight == 1,
+       "head_loss_weight is a setting of the plan model");
+  need(model == ModelKind::kPlan || !parser_seed, "parser_seed is a setting of the plan model");
   need(parser_hidden_size >= 1 && parser_hidden_size <= 4096,
        "parser_hidden_size must be in 1..4096");
   need(parser_embedding_dim >= 1 && parser_embedding_dim <= 4096,
@@ -161,6 +168,8 @@ void read_network(const YamlNode& root, const std::filesystem::path& path, Train
   c.parser_embedding_dim =
       root.get_or<std::int64_t>("parser_embedding_dim", c.parser_embedding_dim);
   c.parser_slot_size = root.get_or<std::int64_t>("parser_slot_size", c.parser_slot_size);
+  if (root.find("parser_seed")) c.parser_seed = root.get_or<std::uint64_t>("parser_seed", 0);
+  c.head_loss_weight = root.get_or<double>("head_loss_weight", c.head_loss_weight);
   c.mirror = root.get_or<bool>("mirror", c.mirror);
 }
 
@@ -230,6 +239,8 @@ TrainerConfig TrainerConfig::load_yaml(const std::filesystem::path& path) {
                     "parser_hidden_size",
                     "parser_embedding_dim",
                     "parser_slot_size",
+                    "parser_seed",
+                    "head_loss_weight",
                     "mirror"});
   TrainerConfig c;
   read_network(root, path, c);

@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "jl2p/motion/features.hpp"
 #include "jl2p/nn/allocator.hpp"
 #include "jl2p/util/error.hpp"
 #include "slice_threads.hpp"
@@ -123,7 +124,8 @@ Scalar sequence_batch_loss(const SequenceModel& model, const ParameterBuffer<Sca
 template <typename Scalar>
 Scalar plan_batch_loss(const PlanDecoder& decoder, const ParameterBuffer<Scalar>& params,
                        const TrainingBatch<Scalar>& batch, nn::LossKind loss,
-                       ModelWorkspace<Scalar>& workspace, ParameterBuffer<Scalar>* grads) {
+                       double head_loss_weight, ModelWorkspace<Scalar>& workspace,
+                       ParameterBuffer<Scalar>* grads) {
   const Index B = batch.batch_size();
   const Index F = decoder.config().feature_dim;
   if (B < 1 || batch.steps < 1 || batch.poses.rows() != F ||
@@ -139,8 +141,19 @@ Scalar plan_batch_loss(const PlanDecoder& decoder, const ParameterBuffer<Scalar>
   }
   const Matrix<Scalar>& outputs = decoder.decode<Scalar>(
       params, batch.poses.leftCols(B), batch.conditions, batch.steps, workspace.plan);
-  const Scalar value = nn::loss<Scalar>(loss, outputs, batch.poses.rightCols(batch.steps * B),
-                                        grads != nullptr ? &workspace.d_outputs : nullptr);
+  const auto targets = batch.poses.rightCols(batch.steps * B);
+  Scalar value =
+      nn::loss<Scalar>(loss, outputs, targets, grads != nullptr ? &workspace.d_outputs : nullptr);
+  if (head_loss_weight != 1) {
+    // The head's rows count head_loss_weight times: (weight - 1) more of their loss, and their
+    // gradient scaled.
+    constexpr Index kHeadRow = feature_column(kit::kBUN, 0);
+    value += static_cast<Scalar>(head_loss_weight - 1) *
+             nn::loss<Scalar>(loss, outputs.middleRows(kHeadRow, 3),
+                              targets.middleRows(kHeadRow, 3), nullptr);
+    if (grads != nullptr)
+      workspace.d_outputs.middleRows(kHeadRow, 3) *= static_cast<Scalar>(head_loss_weight);
+  }
   if (grads == nullptr) return value;
   grads->set_zero();
   decoder.backward<Scalar>(params, workspace.plan, workspace.d_outputs, *grads, nullptr);
@@ -149,9 +162,9 @@ Scalar plan_batch_loss(const PlanDecoder& decoder, const ParameterBuffer<Scalar>
 
 template <typename Scalar>
 ParallelGradients<Scalar>::ParallelGradients(const Jl2pModel* model, const SequenceModel* sequence,
-                                             const PlanDecoder* plan, double duration_weight,
+                                             const PlanDecoder* plan, double loss_weight,
                                              int threads)
-    : model_(model), sequence_(sequence), plan_(plan), duration_weight_(duration_weight) {
+    : model_(model), sequence_(sequence), plan_(plan), loss_weight_(loss_weight) {
   if (threads < 1) throw InputError("threads", "must be at least 1");
   nn::keep_freed_memory_for_reuse();
   for (int k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>());
@@ -163,9 +176,10 @@ Scalar ParallelGradients<Scalar>::slice_loss(const ParameterBuffer<Scalar>& para
                                              nn::LossKind loss, ModelWorkspace<Scalar>& workspace,
                                              ParameterBuffer<Scalar>* grads) const {
   if (sequence_ != nullptr) {
-    return sequence_batch_loss(*sequence_, params, batch, loss, duration_weight_, workspace, grads);
+    return sequence_batch_loss(*sequence_, params, batch, loss, loss_weight_, workspace, grads);
   }
-  if (plan_ != nullptr) return plan_batch_loss(*plan_, params, batch, loss, workspace, grads);
+  if (plan_ != nullptr)
+    return plan_batch_loss(*plan_, params, batch, loss, loss_weight_, workspace, grads);
   return batch_loss(*model_, params, batch, path, loss, workspace, grads);
 }
 
@@ -410,16 +424,16 @@ Scalar ParallelGradients<Scalar>::run_shared(const ParameterBuffer<Scalar>& para
   return total_loss<Scalar>(reports, slices_per_rank);
 }
 
-#define JL2P_INSTANTIATE_TRAINING(S)                                                             \
-  template Matrix<S> time_major_poses<S>(const std::vector<Matrix<S>>&);                         \
-  template S batch_loss<S>(const Jl2pModel&, const ParameterBuffer<S>&, const TrainingBatch<S>&, \
-                           EncoderPath, nn::LossKind, ModelWorkspace<S>&, ParameterBuffer<S>*);  \
-  template S sequence_batch_loss<S>(const SequenceModel&, const ParameterBuffer<S>&,             \
-                                    const TrainingBatch<S>&, nn::LossKind, double,               \
-                                    ModelWorkspace<S>&, ParameterBuffer<S>*);                    \
-  template S plan_batch_loss<S>(const PlanDecoder&, const ParameterBuffer<S>&,                   \
-                                const TrainingBatch<S>&, nn::LossKind, ModelWorkspace<S>&,       \
-                                ParameterBuffer<S>*);                                            \
+#define JL2P_INSTANTIATE_TRAINING(S)                                                               \
+  template Matrix<S> time_major_poses<S>(const std::vector<Matrix<S>>&);                           \
+  template S batch_loss<S>(const Jl2pModel&, const ParameterBuffer<S>&, const TrainingBatch<S>&,   \
+                           EncoderPath, nn::LossKind, ModelWorkspace<S>&, ParameterBuffer<S>*);    \
+  template S sequence_batch_loss<S>(const SequenceModel&, const ParameterBuffer<S>&,               \
+                                    const TrainingBatch<S>&, nn::LossKind, double,                 \
+                                    ModelWorkspace<S>&, ParameterBuffer<S>*);                      \
+  template S plan_batch_loss<S>(const PlanDecoder&, const ParameterBuffer<S>&,                     \
+                                const TrainingBatch<S>&, nn::LossKind, double, ModelWorkspace<S>&, \
+                                ParameterBuffer<S>*);                                              \
   template class ParallelGradients<S>;
 JL2P_INSTANTIATE_TRAINING(float)
 JL2P_INSTANTIATE_TRAINING(double)

@@ -100,6 +100,33 @@ TEST_F(PlanModelTest, ItRecordsAStartPoseForEachLowPosture) {
             &back.low_start_poses.at(Posture::kLying));
 }
 
+// A parser seed of its own trains another parser of the same words onto the same decoder; the
+// training record names it. Unset, the parser takes the config's seed: the same parser again.
+TEST_F(PlanModelTest, AParserSeedOfItsOwnTrainsAnotherParserOntoTheKeptDecoder) {
+  const auto parser_of = [](std::optional<std::uint64_t> parser_seed) {
+    TrainerConfig c = tiny_plan_config();
+    c.parser_seed = parser_seed;
+    Trainer trainer(c, *dir_ / "corpus");
+    trainer.keep_decoder(*model_, "plan.jl2pmodel");
+    return *trainer.run({}, {}, nullptr);
+  };
+  const TrainedModel same = parser_of(std::nullopt);
+  EXPECT_TRUE(same.parser_weights.flat() == model_->parser_weights.flat());
+  const TrainedModel other = parser_of(tiny_plan_config().seed + 1);
+  EXPECT_TRUE(other.weights.flat() == model_->weights.flat());
+  EXPECT_EQ(other.vocabulary.words(), model_->vocabulary.words());
+  EXPECT_FALSE(other.parser_weights.flat() == model_->parser_weights.flat());
+  EXPECT_EQ(nlohmann::json::parse(other.training_json).at("parser_seed").get<std::uint64_t>(),
+            tiny_plan_config().seed + 1);
+  EXPECT_FALSE(nlohmann::json::parse(same.training_json).contains("parser_seed"));
+  // The record keeps the share of the validation sentences the parser read exactly (a tiny
+  // parser of a tiny corpus: some).
+  const double exact =
+      nlohmann::json::parse(other.training_json).at("parser_validation_exact").get<double>();
+  EXPECT_GT(exact, 0.0);
+  EXPECT_LE(exact, 1.0);
+}
+
 // The decoder reads no word: a corpus of the same motions in other words (KIT-ML style here)
 // trains a new parser onto the kept decoder, whose weights stay bit for bit, and the training
 // record says where the decoder came from and keeps its own record.

@@ -335,6 +335,31 @@ TEST_F(TrainerTest, ConfigYamlIsCheckedKeyByKey) {
   EXPECT_THAT(
       input_error_of([&] { TrainerConfig::load_yaml(average); }),
       ::testing::AllOf(HasSubstr("average.yaml"), HasSubstr("weight_average must be in [0, 1)")));
+  // The parser's own seed; unset, it is the config's seed. A seed of -1 is refused.
+  const std::filesystem::path parser = dir() / "parser.yaml";
+  std::ofstream(parser) << "model: plan\nseed: 5\nparser_seed: 3\n";
+  const TrainerConfig p = TrainerConfig::load_yaml(parser);
+  EXPECT_EQ(p.seed, 5u);
+  EXPECT_EQ(p.parser_seed, std::optional<std::uint64_t>(3));
+  EXPECT_FALSE(TrainerConfig::load_yaml(good).parser_seed);
+  const std::filesystem::path negative = dir() / "negative.yaml";
+  std::ofstream(negative) << "model: plan\nparser_seed: -1\n";
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(negative); }),
+              ::testing::AllOf(HasSubstr("negative.yaml:2"), HasSubstr("parser_seed")));
+  // The head's loss weight: the plan model's, in [1, 100].
+  const std::filesystem::path head = dir() / "head.yaml";
+  std::ofstream(head) << "model: plan\nhead_loss_weight: 4\n";
+  EXPECT_EQ(TrainerConfig::load_yaml(head).head_loss_weight, 4);
+  std::ofstream(head) << "model: plan\nhead_loss_weight: 0.5\n";
+  EXPECT_THAT(
+      input_error_of([&] { TrainerConfig::load_yaml(head); }),
+      ::testing::AllOf(HasSubstr("head.yaml"), HasSubstr("head_loss_weight must be in [1, 100]")));
+  std::ofstream(head) << "model: plan\nhead_loss_weight: .nan\n";
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(head); }),
+              ::testing::AllOf(HasSubstr("head.yaml:2"), HasSubstr("finite number")));
+  std::ofstream(head) << "model: sequence\nhead_loss_weight: 4\n";
+  EXPECT_THAT(input_error_of([&] { TrainerConfig::load_yaml(head); }),
+              HasSubstr("head_loss_weight is a setting of the plan model"));
 }
 
 TEST_F(TrainerTest, ACorpusWithoutWindowsIsAClearError) {

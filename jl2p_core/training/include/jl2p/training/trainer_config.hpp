@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,12 @@ struct TrainerConfig {
   Index parser_hidden_size = 96;
   Index parser_embedding_dim = 64;
   Index parser_slot_size = 128;
+  // kPlan: the parser's initial weights and sample order; unset: `seed`. The decoder reads no word,
+  // so a parser trained onto a kept decoder (--keep-decoder) may take a seed of its own.
+  std::optional<std::uint64_t> parser_seed;
+  // kPlan: the weight of the head's three features (BUN's) in the decoder's loss; a nod moves
+  // them a few centimetres where a bow moves them half a metre.
+  double head_loss_weight = 1;
   // kPlan: left-right mirroring as augmentation. Each epoch, each training motion is replaced
   // by its mirror image (mirrored_features, the mirrored performance) with probability 1/2, and
   // each parser sentence by its mirror (mirrored_sentence) with probability 1/2, drawn once. In

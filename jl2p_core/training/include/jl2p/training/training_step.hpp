@@ -70,11 +70,13 @@ Scalar sequence_batch_loss(const SequenceModel& model, const ParameterBuffer<Sca
                            ParameterBuffer<Scalar>* grads);
 
 // The plan model's summed pose loss of frames 1..steps, decoded from each sample's first frame
-// under the batch's conditions. If grads is not null it is SET to the gradient.
+// under the batch's conditions, the head's three features (BUN's, a nod's and a look's) weighted
+// head_loss_weight. If grads is not null it is SET to the gradient.
 template <typename Scalar>
 Scalar plan_batch_loss(const PlanDecoder& decoder, const ParameterBuffer<Scalar>& params,
                        const TrainingBatch<Scalar>& batch, nn::LossKind loss,
-                       ModelWorkspace<Scalar>& workspace, ParameterBuffer<Scalar>* grads);
+                       double head_loss_weight, ModelWorkspace<Scalar>& workspace,
+                       ParameterBuffer<Scalar>* grads);
 
 // Summed loss of the batch: z from `path`, decoded for batch.steps frames from each window's
 // first frame and compared with every frame. If grads is not null it is SET to the gradient of
@@ -99,9 +101,10 @@ class ParallelGradients {
   // For the sequence model (`path` is then ignored: it has only the sentence path).
   ParallelGradients(const SequenceModel& model, double duration_weight, int threads)
       : ParallelGradients(nullptr, &model, nullptr, duration_weight, threads) {}
-  // For the plan model's decoder (`path` is ignored).
-  ParallelGradients(const PlanDecoder& decoder, int threads)
-      : ParallelGradients(nullptr, nullptr, &decoder, 0, threads) {}
+  // For the plan model's decoder (`path` is ignored), the head's loss weighted
+  // `head_loss_weight` (plan_batch_loss).
+  ParallelGradients(const PlanDecoder& decoder, double head_loss_weight, int threads)
+      : ParallelGradients(nullptr, nullptr, &decoder, head_loss_weight, threads) {}
   int threads() const { return static_cast<int>(workers_.size()); }
   // From now on every batch is shared with the group's other ranks (float only; nullptr: this
   // process alone). Every rank must then call compute and evaluate with the same batches.
@@ -121,9 +124,10 @@ class ParallelGradients {
     ParameterBuffer<Scalar> grads;
     Scalar loss = 0;
   };
-  // Exactly one of the models is given.
+  // Exactly one of the models is given; `loss_weight` is the sequence model's duration_weight or
+  // the plan decoder's head_loss_weight.
   ParallelGradients(const Jl2pModel* model, const SequenceModel* sequence, const PlanDecoder* plan,
-                    double duration_weight, int threads);
+                    double loss_weight, int threads);
   Scalar run(const ParameterBuffer<Scalar>& params, const TrainingBatch<Scalar>& batch,
              EncoderPath path, nn::LossKind loss, ParameterBuffer<Scalar>* grads);
 
@@ -151,7 +155,7 @@ class ParallelGradients {
   const Jl2pModel* model_ = nullptr;  // one of the two
   const SequenceModel* sequence_ = nullptr;
   const PlanDecoder* plan_ = nullptr;
-  double duration_weight_ = 0;
+  double loss_weight_ = 0;
   std::vector<std::unique_ptr<Worker>> workers_;
   DataParallelGroup* group_ = nullptr;  // not owned
 };
