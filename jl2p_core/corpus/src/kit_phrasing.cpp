@@ -604,15 +604,6 @@ Phrase sit(const std::string& his, Rng& rng) {
       stated};
 }
 
-// "himself" for "his", "herself", "themselves", "itself", "yourself".
-std::string reflexive_pronoun(const std::string& his) {
-  if (his == "her") return "herself";
-  if (his == "their") return "themselves";
-  if (his == "its") return "itself";
-  if (his == "your") return "yourself";
-  return "himself";
-}
-
 // How a stand up is helped, as KIT-ML's annotators add it a quarter of the time ("using his
 // hands", "with the support of the left hand", from the train split); "" otherwise. A hand
 // said here is no side of the stand up, which has none.

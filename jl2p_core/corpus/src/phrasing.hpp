@@ -59,6 +59,9 @@ std::string subject_pronoun(const Subject& subject);
 // The object form of a possessive: "his" -> "him", "her", "their" -> "them", "its" -> "it",
 // "your" -> "you" ("in front of him", "in front of you").
 std::string object_pronoun(const std::string& his);
+// The reflexive of a possessive: "his" -> "himself", "her" -> "herself", "their" ->
+// "themselves", "its" -> "itself", "your" -> "yourself" ("supporting himself").
+std::string reflexive_pronoun(const std::string& his);
 
 // One realistic typo (a doubled, dropped or swapped letter) in a word of five or more letters
 // that states neither an action nor an attribute of `meaning` (the sentence's), if the sentence

@@ -234,6 +234,14 @@ std::string object_pronoun(const std::string& his) {
   return his;  // "her"
 }
 
+std::string reflexive_pronoun(const std::string& his) {
+  if (his == "her") return "herself";
+  if (his == "their") return "themselves";
+  if (his == "its") return "itself";
+  if (his == "your") return "yourself";
+  return "himself";
+}
+
 std::string subject_pronoun(const Subject& subject) {
   if (subject.his == "his") return "he";
   if (subject.his == "her") return "she";
